@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file json_util.h
+/// Field access that names the path of a bad value: "scenario.imu.gyro_bias_deg_h: expected
+/// a number, got string". Used by every JSON reader in the core.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "error.h"
+
+namespace starcal::jsonu {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& path, const std::string& expected, const json* got = nullptr);
+std::string typeName(const json& j);
+
+const json& object(const json& j, const std::string& path);
+bool has(const json& obj, const char* key);
+double number(const json& obj, const char* key, const std::string& path);
+double numberOr(const json& obj, const char* key, const std::string& path, double dflt);
+std::optional<double> optNumber(const json& obj, const char* key, const std::string& path);
+std::string string(const json& obj, const char* key, const std::string& path);
+std::string stringOr(const json& obj, const char* key, const std::string& path, const std::string& dflt);
+bool boolOr(const json& obj, const char* key, const std::string& path, bool dflt);
+std::uint64_t uintOr(const json& obj, const char* key, const std::string& path, std::uint64_t dflt);
+/// A number (same value on all three axes) or an array of three numbers.
+std::array<double, 3> vec3(const json& obj, const char* key, const std::string& path);
+std::array<double, 3> vec3Or(const json& obj, const char* key, const std::string& path, std::array<double, 3> dflt);
+/// Rejects keys not in the list, so a typo never passes silently.
+void onlyKeys(const json& obj, const std::vector<std::string>& keys, const std::string& path);
+/// Reads and parses a JSON file; parse errors name the file, line and column.
+json readFile(const std::string& path);
+/// Writes atomically (temporary file, then rename).
+void writeFileAtomic(const std::string& path, const std::string& text);
+
+}  // namespace starcal::jsonu

@@ -1,0 +1,1 @@
+# Reusable Qt widgets (plots, editors, views). Added with the workbench GUI.
