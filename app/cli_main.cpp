@@ -1,1 +1,201 @@
-int main(){return 0;}
+// SPDX-License-Identifier: GPL-3.0-or-later
+// starcal-cli: headless calibration runs, Monte Carlo and observability analysis.
+// Exit codes: 0 success, 2 usage error, 3 bad input. Errors go to stderr, progress to stderr.
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_args.h"
+#include "cli_commands.h"
+#include "error.h"
+#include "json_util.h"
+#include "montecarlo.h"
+#include "scenario.h"
+#include "session.h"
+#include "units.h"
+
+using namespace starcal;
+using cli::Args;
+using cli::UsageError;
+using nlohmann::json;
+
+namespace {
+
+const char* kUsage =
+    "usage: starcal-cli <command> [options]\n"
+    "commands:\n"
+    "  presets                                   list the built-in scenarios\n"
+    "  run (--preset NAME | --scenario FILE) [--plan FILE] [--seed N] [--out DIR]\n"
+    "      [--decimate S] [--json FILE] [--quiet]  one simulated calibration\n"
+    "  montecarlo (--preset NAME | --scenario FILE) --runs N [--plan FILE] [--seed N]\n"
+    "      [--threads K] [--json FILE] [--csv FILE] [--quiet]  Table 2 statistics\n"
+    "  observability (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
+    "                                            predicted sigma, rank, weak directions, checks\n"
+    "  scenario (--preset NAME | --scenario FILE) [--plan FILE] [--out FILE]\n"
+    "                                            print or save the resolved scenario JSON\n"
+    "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
+
+Scenario loadScenario(const Args& a) {
+  if (a.has("--preset") == a.has("--scenario")) throw UsageError("give exactly one of --preset NAME or --scenario FILE");
+  Scenario sc = a.has("--preset") ? Scenario::preset(a.get("--preset")) : Scenario::load(a.get("--scenario"));
+  if (a.has("--plan")) sc.plan = Plan::load(a.get("--plan"));
+  if (a.has("--seed")) sc.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, (1LL << 62)));
+  sc.validate();
+  return sc;
+}
+
+void writeText(const std::string& path, const std::string& text) { jsonu::writeFileAtomic(path, text); }
+
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet) {}
+  void operator()(double frac) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (frac < 1.0 && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    std::fprintf(stderr, "\r%5.1f %%", 100.0 * frac);
+    if (frac >= 1.0) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool quiet_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+int cmdPresets() {
+  for (const auto& n : Scenario::presetNames()) std::printf("%-14s %s\n", n.c_str(), Scenario::presetDescription(n).c_str());
+  return 0;
+}
+
+int cmdScenario(const std::vector<std::string>& args) {
+  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out"}, {});
+  const Scenario sc = loadScenario(a);
+  if (a.has("--out")) sc.save(a.get("--out"));
+  else std::printf("%s\n", sc.toJson().dump(2).c_str());
+  return 0;
+}
+
+int cmdRun(const std::vector<std::string>& args) {
+  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out", "--json", "--decimate"}, {"--quiet"});
+  const Scenario sc = loadScenario(a);
+  RunOptions opt;
+  opt.historyInterval = a.real("--decimate", 1.0);
+  if (!(opt.historyInterval > 0)) throw UsageError("--decimate: expected a positive interval in s");
+  Progress prog(a.has("--quiet"));
+  opt.progress = [&](double f) { prog(f); };
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunResult r = runSimulation(sc, sc.seed, opt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  json summary = runSummaryJson(r);
+  summary["wall_s"] = wall;
+  if (a.has("--out")) {
+    const std::filesystem::path dir = a.get("--out");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError(dir.string() + ": cannot create the output directory (" + ec.message() + ")");
+    writeText((dir / "timeseries.csv").string(), timeseriesCsv(r));
+    writeText((dir / "summary.json").string(), summary.dump(2) + "\n");
+  }
+  if (a.has("--json")) writeText(a.get("--json"), summary.dump(2) + "\n");
+  // Human-readable summary.
+  std::printf("scenario %s, seed %llu, %.0f s simulated in %.3f s\n", sc.name.c_str(),
+              static_cast<unsigned long long>(r.seed), r.endTime, wall);
+  std::printf("%-9s %14s %14s %12s %12s %7s  %s\n", "state", "estimate", "truth", "error", "sigma", "err/sig", "unit");
+  for (int i = 0; i < kNumStates; ++i) {
+    const double k = stateScale(i);
+    const double e = r.finalEst[i] - r.finalTruth[i];
+    std::printf("%-9s %14.6g %14.6g %12.4g %12.4g %7.2f  %s\n", std::string(kStateNames[i]).c_str(), r.finalEst[i] * k,
+                r.finalTruth[i] * k, e * k, r.finalSigma[i] * k, r.finalSigma[i] > 0 ? e / r.finalSigma[i] : 0.0,
+                std::string(stateUnit(i)).c_str());
+  }
+  std::printf("stars used %llu, rejected %llu, velocity updates %llu\n",
+              static_cast<unsigned long long>(r.counters.starsUsed), static_cast<unsigned long long>(r.counters.starsRejected),
+              static_cast<unsigned long long>(r.counters.velocityUpdates));
+  if (r.lsq) {
+    std::printf("least squares alpha (free SINS attitude), error arcsec: %.3f %.3f %.3f\n",
+                (r.lsq->alpha.x() - r.finalTruth[kAlpha]) / units::kArcsec,
+                (r.lsq->alpha.y() - r.finalTruth[kAlpha + 1]) / units::kArcsec,
+                (r.lsq->alpha.z() - r.finalTruth[kAlpha + 2]) / units::kArcsec);
+  }
+  return 0;
+}
+
+int cmdMonteCarlo(const std::vector<std::string>& args) {
+  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--runs", "--threads", "--json", "--csv"}, {"--quiet"});
+  if (!a.has("--runs")) throw UsageError("montecarlo: --runs N is required");
+  const Scenario sc = loadScenario(a);
+  MonteCarloOptions opt;
+  opt.runs = static_cast<int>(a.integer("--runs", 100, 1, 1000000));
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.threads = static_cast<int>(a.integer("--threads", hw, 1, 256));
+  opt.seed = sc.seed;
+  const bool quiet = a.has("--quiet");
+  auto last = std::chrono::steady_clock::now();
+  opt.progress = [&](int done, int total) {
+    if (quiet) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total && now - last < std::chrono::milliseconds(200)) return;
+    last = now;
+    std::fprintf(stderr, "\r%d / %d runs", done, total);
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+  const MonteCarloResult r = runMonteCarlo(sc, opt);
+  if (a.has("--json")) writeText(a.get("--json"), monteCarloJson(r).dump(2) + "\n");
+  if (a.has("--csv")) {
+    std::string csv = "run";
+    for (int i = 0; i < kNumStates; ++i) csv += "," + std::string(kStateNames[i]) + "_error," + std::string(kStateNames[i]) + "_sigma";
+    csv += "\n";
+    char buf[64];
+    for (std::size_t k = 0; k < r.errors.size(); ++k) {
+      csv += std::to_string(k);
+      for (int i = 0; i < kNumStates; ++i) {
+        std::snprintf(buf, sizeof buf, ",%.9g,%.9g", r.errors[k][i] * stateScale(i), r.sigmas[k][i] * stateScale(i));
+        csv += buf;
+      }
+      csv += "\n";
+    }
+    writeText(a.get("--csv"), csv);
+  }
+  std::printf("%s", monteCarloTable(r).c_str());
+  std::printf("%d runs on %d threads in %.2f s\n", r.runs, r.threads, r.wallSeconds);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  const std::string cmd = args[0];
+  args.erase(args.begin());
+  try {
+    if (cmd == "presets") return cmdPresets();
+    if (cmd == "run") return cmdRun(args);
+    if (cmd == "montecarlo") return cmdMonteCarlo(args);
+    if (cmd == "scenario") return cmdScenario(args);
+    if (cmd == "observability") return cli::cmdObservability(args);
+    if (cmd == "sky") return cli::cmdSky(args);
+    throw UsageError("unknown command \"" + cmd + "\"");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "starcal-cli: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "starcal-cli: error: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "starcal-cli: internal error: %s\n", e.what());
+    return 1;
+  }
+}

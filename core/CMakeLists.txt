@@ -2,10 +2,18 @@
 add_library(starcal_core STATIC
   attitude.cpp attitude.h
   earth.cpp earth.h
+  engine.cpp engine.h
+  filter.cpp filter.h
+  mechanization.cpp mechanization.h
+  montecarlo.cpp montecarlo.h
   error.h
   json_util.cpp json_util.h
   plan.cpp plan.h
   random.cpp random.h
+  scenario.cpp scenario.h
+  session.cpp session.h
+  simulator.cpp simulator.h
+  states.cpp states.h
   units.h
 )
 target_include_directories(starcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,3 +22,4 @@ starcal_add_test(tst_plan LABELS unit)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sky/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/link/tests.cmake OPTIONAL)
+starcal_add_test(tst_mechanization LABELS unit)

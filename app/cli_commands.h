@@ -1,0 +1,9 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <string>
+#include <vector>
+
+namespace starcal::cli {
+int cmdObservability(const std::vector<std::string>& args);
+int cmdSky(const std::vector<std::string>& args);
+}  // namespace starcal::cli

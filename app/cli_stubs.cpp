@@ -1,0 +1,9 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Temporary: commands not yet built report that plainly (exit 2).
+#include "cli_args.h"
+#include "cli_commands.h"
+
+namespace starcal::cli {
+int cmdObservability(const std::vector<std::string>&) { throw UsageError("observability: not built yet"); }
+int cmdSky(const std::vector<std::string>&) { throw UsageError("sky: not built yet"); }
+}  // namespace starcal::cli

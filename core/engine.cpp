@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine.h"
+
+namespace starcal {
+
+CalibrationEngine::CalibrationEngine(const EngineConfig& cfg)
+    : cfg_(cfg), mech_(cfg.site, cfg.C_n_m0, cfg.v_n0), filter_(cfg.site, cfg.filter) {}
+
+void CalibrationEngine::addImu(const ImuSample& s) {
+  const Mat3 C0 = mech_.C_n_m();
+  mech_.update(s.dtheta - eps_ * s.dt, s.dvel - nabla_ * s.dt, s.dt);
+  // Mid-step attitude for the covariance sums (average of the two ends, orthogonal to 2nd order).
+  const Mat3 Cmid = 0.5 * (C0 + mech_.C_n_m());
+  filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), s.dt);
+  t_ = s.t;
+  ++counters_.imuSamples;
+  if (filter_.pending() >= cfg_.covarianceInterval - 1e-9) {
+    filter_.propagate();
+    ++counters_.propagations;
+  }
+}
+
+const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
+  lastInfo_.clear();
+  if (filter_.pending() > 0.0) {
+    filter_.propagate();
+    ++counters_.propagations;
+  }
+  ++counters_.starFrames;
+  const Vec3 alphaNom = cfg_.filter.model == MeasurementModel::Relinearized ? alpha_ : Vec3::Zero();
+  for (const StarMeasurement& m : f.stars) {
+    const UpdateInfo info = filter_.updateStar(m.r_s, m.r_n, mech_.C_n_m(), alphaNom, m.sigmaX, m.sigmaY);
+    if (info.accepted) {
+      ++counters_.starsUsed;
+      feedback();
+    } else {
+      ++counters_.starsRejected;
+    }
+    lastInfo_.push_back(info);
+  }
+  return lastInfo_;
+}
+
+UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sigma) {
+  if (filter_.pending() > 0.0) {
+    filter_.propagate();
+    ++counters_.propagations;
+  }
+  const UpdateInfo info = filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
+  if (info.accepted) {
+    ++counters_.velocityUpdates;
+    feedback();
+  }
+  return info;
+}
+
+void CalibrationEngine::feedback() {
+  const StateVec fb = filter_.takeFeedback();
+  mech_.correct(fb.segment<3>(kPhi), fb.segment<3>(kDv));
+  eps_ += fb.segment<3>(kEps);
+  nabla_ += fb.segment<3>(kNabla);
+  alpha_ += fb.segment<3>(kAlpha);
+}
+
+Vec3 CalibrationEngine::installation() const { return alpha_ + filter_.x().segment<3>(kAlpha); }
+
+Estimate CalibrationEngine::estimate() const {
+  Estimate e;
+  e.t = t_;
+  e.x = filter_.x();
+  e.x.segment<3>(kEps) += eps_;
+  e.x.segment<3>(kNabla) += nabla_;
+  e.x.segment<3>(kAlpha) += alpha_;
+  e.sigma = filter_.P().diagonal().cwiseMax(0.0).cwiseSqrt();
+  return e;
+}
+
+}  // namespace starcal

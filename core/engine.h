@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file engine.h
+/// The calibration engine: a push API in the spirit of KF-GINS' GIEngine. Feed IMU samples,
+/// star frames and velocity references in time order; read the state and covariance at any
+/// time. It does not own a loop, a clock or a thread; the caller (simulation, replay or live
+/// link) drives it. Memory does not grow with time.
+#include <cstdint>
+#include <vector>
+
+#include "filter.h"
+#include "mechanization.h"
+
+namespace starcal {
+
+/// One IMU sample: increments over (t - dt, t].
+struct ImuSample {
+  double t = 0.0;          ///< s, end of the integration interval
+  double dt = 0.01;        ///< s
+  Vec3 dtheta = Vec3::Zero();  ///< rad, in m
+  Vec3 dvel = Vec3::Zero();    ///< m/s, in m
+};
+
+/// One identified star of a star frame.
+struct StarMeasurement {
+  std::int64_t id = 0;       ///< catalogue id or simulated star number
+  Vec3 r_s = Vec3::UnitZ();  ///< measured unit vector in s
+  Vec3 r_n = Vec3::UnitZ();  ///< reference direction in n at the frame time (from the sky model)
+  double sigmaX = 0.0;       ///< 1-sigma about the cross axes, rad
+  double sigmaY = 0.0;
+};
+
+struct StarFrame {
+  double t = 0.0;  ///< s, time of validity (mid-exposure)
+  std::vector<StarMeasurement> stars;
+};
+
+struct EngineConfig {
+  Site site;
+  Mat3 C_n_m0 = Mat3::Identity();  ///< initial attitude estimate (truth perturbed by the misalignment)
+  Vec3 v_n0 = Vec3::Zero();
+  FilterConfig filter;
+  double covarianceInterval = 1.0;  ///< s between covariance propagations (flushed before every update)
+};
+
+/// Total-state estimate and its uncertainty, SI.
+struct Estimate {
+  double t = 0.0;
+  StateVec x = StateVec::Zero();      ///< phi and dV: error-state estimate (0 after feedback); eps, nabla, alpha: totals
+  StateVec sigma = StateVec::Zero();  ///< 1-sigma
+};
+
+struct EngineCounters {
+  std::uint64_t imuSamples = 0;
+  std::uint64_t starFrames = 0;
+  std::uint64_t starsUsed = 0;
+  std::uint64_t starsRejected = 0;  ///< by innovation gating
+  std::uint64_t velocityUpdates = 0;
+  std::uint64_t propagations = 0;
+};
+
+class CalibrationEngine {
+ public:
+  explicit CalibrationEngine(const EngineConfig& cfg);
+
+  /// Mechanizes one sample (compensated by the estimated biases) and accumulates the
+  /// covariance propagation.
+  void addImu(const ImuSample& s);
+  /// Star update at the current IMU time (the caller feeds a frame once the IMU has reached
+  /// its time of validity). Returns one UpdateInfo per star.
+  const std::vector<UpdateInfo>& addStars(const StarFrame& f);
+  /// Velocity update against a reference (zero on a static base), 1-sigma m/s per axis.
+  UpdateInfo addVelocityReference(const Vec3& v_ref, double sigma);
+
+  double time() const { return t_; }
+  Estimate estimate() const;
+  const StateMat& covariance() const { return filter_.P(); }
+  Mat3 attitude() const { return mech_.C_n_m(); }  ///< computed C_n_m (the p frame)
+  const Vec3& velocity() const { return mech_.v_n(); }
+  const Vec3& gyroBias() const { return eps_; }
+  const Vec3& accelBias() const { return nabla_; }
+  Vec3 installation() const;  ///< alpha estimate, rad
+  const EngineCounters& counters() const { return counters_; }
+  const CalibrationFilter& filter() const { return filter_; }
+  const EngineConfig& config() const { return cfg_; }
+
+ private:
+  void feedback();
+  EngineConfig cfg_;
+  Mechanization mech_;
+  CalibrationFilter filter_;
+  Vec3 eps_ = Vec3::Zero(), nabla_ = Vec3::Zero(), alpha_ = Vec3::Zero();  // nominal (fed back)
+  double t_ = 0.0;
+  EngineCounters counters_;
+  std::vector<UpdateInfo> lastInfo_;
+};
+
+}  // namespace starcal

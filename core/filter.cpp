@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "filter.h"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+namespace starcal {
+
+CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) : site_(site), cfg_(cfg) {
+  P_ = cfg.p0Sigma.cwiseProduct(cfg.p0Sigma).asDiagonal();
+  w_ie_n_ = earthRateN(site);
+  rm_ = radiusMeridian(site.lat) + site.height;
+  rn_ = radiusPrimeVertical(site.lat) + site.height;
+  sC_.setZero(); sCt_.setZero(); sQg_.setZero(); sQa_.setZero(); sF_.setZero(); sV_.setZero();
+}
+
+void CalibrationFilter::accumulate(const Mat3& C, const Vec3& f_n, const Vec3& v_n, double dt) {
+  const double tMid = T_ + 0.5 * dt;
+  sC_ += C * dt;
+  sCt_ += C * (tMid * dt);
+  const Mat3 Qg = cfg_.arw.cwiseProduct(cfg_.arw).asDiagonal();
+  const Mat3 Qa = cfg_.vrw.cwiseProduct(cfg_.vrw).asDiagonal();
+  sQg_ += C * Qg * C.transpose() * dt;
+  sQa_ += C * Qa * C.transpose() * dt;
+  sF_ += f_n * dt;
+  sV_ += v_n * dt;
+  T_ += dt;
+}
+
+void CalibrationFilter::propagate() {
+  if (T_ <= 0.0) return;
+  const double T = T_;
+  const Mat3 Cbar = sC_ / T;
+  const Vec3 f = sF_ / T;
+  const Vec3 v = sV_ / T;
+  const Vec3 w_en(-v.y() / rm_, v.x() / rn_, v.x() * std::tan(site_.lat) / rn_);
+  const Vec3 w_in = w_ie_n_ + w_en;
+  Mat3 Mpv = Mat3::Zero();
+  Mpv(0, 1) = -1.0 / rm_;
+  Mpv(1, 0) = 1.0 / rn_;
+  Mpv(2, 0) = std::tan(site_.lat) / rn_;
+
+  StateMat F = StateMat::Zero();
+  F.block<3, 3>(kPhi, kPhi) = -skew(w_in);
+  F.block<3, 3>(kPhi, kDv) = Mpv;
+  F.block<3, 3>(kPhi, kEps) = -Cbar;
+  F.block<3, 3>(kDv, kPhi) = skew(f);
+  F.block<3, 3>(kDv, kDv) = -skew(2.0 * w_ie_n_ + w_en);
+  F.block<3, 3>(kDv, kNabla) = Cbar;
+
+  const StateMat FT = F * T;
+  Phi_ = StateMat::Identity() + FT + 0.5 * FT * FT;
+  // The attitude-dependent blocks from exact sums over the IMU steps rather than the mean
+  // attitude: phi <- eps is -int C dt, dV <- nabla is int C dt, dV <- eps is
+  // -[f x] int (T - t) C dt (to second order).
+  const Mat3 sC2 = T * sC_ - sCt_;
+  Phi_.block<3, 3>(kPhi, kEps) = -sC_ + 0.5 * T * (skew(w_in) * sC_);
+  Phi_.block<3, 3>(kDv, kNabla) = sC_ - 0.5 * T * skew(2.0 * w_ie_n_ + w_en) * sC_;
+  Phi_.block<3, 3>(kDv, kEps) = -skew(f) * sC2;
+
+  // Process noise: int Phi G Q G^T Phi^T dt to the leading order of each block.
+  StateMat Qd = StateMat::Zero();
+  const Mat3 fx = skew(f);
+  Qd.block<3, 3>(kPhi, kPhi) = sQg_;
+  // int_0^T (T-t)^2 q dt = (q T) T^2/3 and int_0^T (T-t) q dt = (q T) T/2, with sQg_ = int C Qg C^T dt.
+  Qd.block<3, 3>(kDv, kDv) = sQa_ + fx * sQg_ * fx.transpose() * (T * T / 3.0);
+  Qd.block<3, 3>(kPhi, kDv) = 0.5 * T * sQg_ * fx.transpose();
+  Qd.block<3, 3>(kDv, kPhi) = Qd.block<3, 3>(kPhi, kDv).transpose();
+
+  P_ = Phi_ * P_ * Phi_.transpose() + Qd;
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  x_ = Phi_ * x_;
+
+  T_ = 0.0;
+  sC_.setZero(); sCt_.setZero(); sQg_.setZero(); sQa_.setZero(); sF_.setZero(); sV_.setZero();
+}
+
+void CalibrationFilter::starModel(const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNom, Vec3& rsPred,
+                                  Eigen::Matrix<double, 3, kNumStates>& H) const {
+  H.setZero();
+  const Mat3 C_m_n = C_n_m.transpose();
+  const Vec3 u = C_m_n * r_n;  // star in m as the SINS sees it
+  if (cfg_.model == MeasurementModel::Relinearized) {
+    const Mat3 C_s_m = installationDcm(alphaNom).transpose();
+    rsPred = C_s_m * u;
+    // True r_s = C_s_m(alpha) C_m_n (I - [phi x]) r_n = C_s_m(alpha) C_m_n (r_n + r_n x phi).
+    H.block<3, 3>(0, kPhi) = C_s_m * C_m_n * skew(r_n);
+    H.block<3, 3>(0, kAlpha) = installationTransposeJacobian(alphaNom, u);
+  } else {
+    rsPred = u;  // ideal sensor, C_m_sp = I (eq. 7)
+    H.block<3, 3>(0, kPhi) = C_m_n * skew(r_n);                               // M2, eq. (8)
+    H.block<3, 3>(0, kAlpha) = (cfg_.paperPrintedM1Sign ? -1.0 : 1.0) * skew(u);  // M1
+  }
+}
+
+template <int M>
+UpdateInfo CalibrationFilter::update(const Eigen::Matrix<double, M, kNumStates>& H, const Eigen::Matrix<double, M, 1>& z,
+                                     const Eigen::Matrix<double, M, M>& R, bool gate) {
+  using MatMN = Eigen::Matrix<double, M, kNumStates>;
+  using MatNM = Eigen::Matrix<double, kNumStates, M>;
+  UpdateInfo info;
+  info.dof = M;
+  const Eigen::Matrix<double, M, 1> nu = z - H * x_;
+  const MatMN HP = H * P_;
+  const Eigen::Matrix<double, M, M> S = HP * H.transpose() + R;
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
+  if (llt.info() != Eigen::Success) return info;
+  info.nis = nu.dot(llt.solve(nu));
+  for (int i = 0; i < M && i < 3; ++i) info.innovation[i] = nu[i];
+  if (gate && cfg_.gateChi2 > 0.0 && info.nis > cfg_.gateChi2) return info;
+  const MatNM K = llt.solve(HP).transpose();  // P H^T S^-1
+  x_ += K * nu;
+  // Joseph form with the sparse structure: A = (I - K H) P, P+ = A (I - K H)^T + K R K^T.
+  const StateMat A = P_ - K * HP;
+  P_ = A - (A * H.transpose()) * K.transpose() + K * R * K.transpose();
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  info.accepted = true;
+  return info;
+}
+
+UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNom,
+                                         double sigmaX, double sigmaY) {
+  Vec3 rp;
+  Eigen::Matrix<double, 3, kNumStates> H3;
+  starModel(r_n, C_n_m, alphaNom, rp, H3);
+  // Tangent-plane basis at the predicted direction: e1 along the sensor x axis projected,
+  // e2 = r x e1. The along-star component of r_s - rp is second order and carries no information.
+  const Vec3 r = rp.normalized();
+  Vec3 e1 = Vec3::UnitX() - r.x() * r;
+  if (e1.norm() < 1e-6) e1 = Vec3::UnitY() - r.y() * r;
+  e1.normalize();
+  const Vec3 e2 = r.cross(e1);
+  Eigen::Matrix<double, 2, 3> E;
+  E.row(0) = e1.transpose();
+  E.row(1) = e2.transpose();
+  const Eigen::Matrix<double, 2, kNumStates> H = E * H3;
+  const Eigen::Vector2d z = E * (r_s - rp);
+  Eigen::Matrix2d R = Eigen::Matrix2d::Zero();
+  R(0, 0) = sigmaX * sigmaX;
+  R(1, 1) = sigmaY * sigmaY;
+  return update<2>(H, z, R, true);
+}
+
+UpdateInfo CalibrationFilter::updateVelocity(const Vec3& v_n, const Vec3& v_ref, double sigma) {
+  Eigen::Matrix<double, 3, kNumStates> H = Eigen::Matrix<double, 3, kNumStates>::Zero();
+  H.block<3, 3>(0, kDv).setIdentity();
+  const Vec3 z = v_n - v_ref;
+  const Mat3 R = Mat3::Identity() * sigma * sigma;
+  return update<3>(H, z, R, false);
+}
+
+StateVec CalibrationFilter::takeFeedback() {
+  StateVec fb = StateVec::Zero();
+  const int n = cfg_.model == MeasurementModel::PaperLinear ? kAlpha : kNumStates;
+  fb.head(n) = x_.head(n);
+  x_.head(n).setZero();
+  return fb;
+}
+
+}  // namespace starcal

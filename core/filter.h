@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file filter.h
+/// The paper's 15-state Kalman filter (Section 1.2), error-state form with closed-loop
+/// feedback. Continuous error model (PSINS signs, static base, position held):
+///   phi'   = -[w_in x] phi + M_pv dV - C_n_m eps - C_n_m w_g
+///   dV'    = [f_n x] phi - [(2 w_ie + w_en) x] dV + C_n_m nabla + C_n_m w_a
+///   eps' = nabla' = alpha' = 0
+/// Measurements: the star vector difference (eqs. 8-10), projected on the plane normal to the
+/// predicted star direction (2 rows per star, see docs/algorithm.md), and the zero velocity of
+/// the base (eq. 11). Joseph-form updates.
+#include <vector>
+
+#include "attitude.h"
+#include "earth.h"
+#include "states.h"
+
+namespace starcal {
+
+/// How the star measurement is linearised.
+enum class MeasurementModel {
+  /// Predicted with the estimated installation C_m_s(alpha_hat) (eq. (1), exact) and linearised
+  /// about the current estimate; alpha is fed back like the other states.
+  Relinearized,
+  /// The paper's literal linear form: predicted with the ideal sensor C_m_sp = I and
+  /// Z1 = M2 phi + M1 alpha linearised about alpha = 0 (alpha stays a total-state estimate).
+  /// M1 is derived from eq. (1): M1 = +[(C_m_n r_n) x]. The printed M1 = -[(C_m_n r_n) x]
+  /// belongs to eq. (2)'s I - [alpha x] and converges to -alpha (option paperPrintedM1Sign).
+  PaperLinear,
+};
+
+struct FilterConfig {
+  MeasurementModel model = MeasurementModel::Relinearized;
+  bool paperPrintedM1Sign = false;  ///< only with PaperLinear: use the printed sign of M1
+  StateVec p0Sigma = StateVec::Ones();  ///< initial 1-sigma, SI
+  Vec3 arw = Vec3::Zero();              ///< gyro angle random walk, rad/sqrt(s), per axis
+  Vec3 vrw = Vec3::Zero();              ///< accelerometer velocity random walk, m/s/sqrt(s)
+  double gateChi2 = 0.0;                ///< reject a star when its NIS exceeds this (0 = off)
+};
+
+/// Result of one measurement update.
+struct UpdateInfo {
+  bool accepted = false;
+  double nis = 0.0;       ///< normalised innovation squared
+  int dof = 0;            ///< measurement dimension
+  Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  ///< innovation (first dof entries), rad or m/s
+};
+
+class CalibrationFilter {
+ public:
+  CalibrationFilter(const Site& site, const FilterConfig& cfg);
+
+  const FilterConfig& config() const { return cfg_; }
+  /// Error-state estimate (entries that are fed back are zero between updates).
+  const StateVec& x() const { return x_; }
+  const StateMat& P() const { return P_; }
+  void setP(const StateMat& P) { P_ = P; }
+
+  /// Accumulates one IMU step into the pending covariance propagation: C_n_m at the middle
+  /// of the step, specific force in n, and the step dt.
+  void accumulate(const Mat3& C_n_m, const Vec3& f_n, const Vec3& v_n, double dt);
+  /// Time accumulated since the last propagation, s.
+  double pending() const { return T_; }
+  /// Propagates P (and x) over the accumulated interval; a no-op when nothing is pending.
+  void propagate();
+
+  /// Star update. r_s: measured unit vector in s; r_n: reference direction in n;
+  /// C_n_m: computed attitude; alphaNominal: the installation estimate the prediction uses
+  /// (zero in PaperLinear). sigmaX, sigmaY: 1-sigma noise about the two cross axes, rad.
+  UpdateInfo updateStar(const Vec3& r_s, const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNominal,
+                        double sigmaX, double sigmaY);
+  /// Zero-velocity update: v_n computed, v_ref reference, sigma 1-sigma m/s per axis.
+  UpdateInfo updateVelocity(const Vec3& v_n, const Vec3& v_ref, double sigma);
+
+  /// Star measurement model, exposed for tests: predicted r_s and the 3x15 Jacobian of
+  /// r_s with respect to the error state at x = 0 (or at x_alpha for PaperLinear).
+  void starModel(const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNominal, Vec3& rsPred,
+                 Eigen::Matrix<double, 3, kNumStates>& H) const;
+  /// Discrete transition matrix of the last propagation (for tests).
+  const StateMat& lastPhi() const { return Phi_; }
+
+  /// Takes the fed-back part of x out (phi, dV, eps, nabla and, unless PaperLinear, alpha)
+  /// and zeroes it in x. The caller applies it to the mechanization and the nominal biases.
+  StateVec takeFeedback();
+
+ private:
+  template <int M>
+  UpdateInfo update(const Eigen::Matrix<double, M, kNumStates>& H, const Eigen::Matrix<double, M, 1>& z,
+                    const Eigen::Matrix<double, M, M>& R, bool gate);
+  Site site_;
+  FilterConfig cfg_;
+  StateVec x_ = StateVec::Zero();
+  StateMat P_;
+  StateMat Phi_ = StateMat::Identity();
+  Vec3 w_ie_n_;
+  double rm_, rn_;
+  // Pending propagation sums.
+  double T_ = 0.0;
+  Mat3 sC_, sCt_, sQg_, sQa_;
+  Vec3 sF_, sV_;
+};
+
+}  // namespace starcal

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file scenario.h
+/// A calibration scenario: site, epoch, IMU errors, star sensor, initial misalignment, filter
+/// tuning, plan and seed; the versioned JSON format (keys carry their units) and the built-in
+/// presets paper-group1 ... paper-group6 (Table 1 and Section 3 of Xu et al. 2022).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "earth.h"
+#include "filter.h"
+#include "plan.h"
+
+namespace starcal {
+
+/// How the constant errors of a run are chosen.
+enum class TruthMode {
+  Fixed,  ///< exactly the stated values (gyro and accelerometer bias, misalignment, installation error)
+  Drawn,  ///< drawn per run from N(0, stated value^2), axis by axis
+};
+
+struct ImuConfig {
+  double rateHz = 100.0;
+  Vec3 gyroBias = Vec3::Zero();   ///< rad/s
+  Vec3 arw = Vec3::Zero();        ///< rad/sqrt(s)
+  Vec3 accelBias = Vec3::Zero();  ///< m/s^2
+  Vec3 vrw = Vec3::Zero();        ///< m/s/sqrt(s)
+};
+
+enum class StarMode {
+  Synthetic,  ///< random direction in the field, uniform on the tangent plane, then fixed in i
+  Boresight,  ///< within boresightRadius of the boresight (the paper's group 3)
+  Catalog,    ///< real catalogue stars (see the sky module)
+};
+
+struct StarSensorConfig {
+  double fieldX = 10.0 * 0.017453292519943295;  ///< full field width about s-x, rad
+  double fieldY = 10.0 * 0.017453292519943295;  ///< full field height, rad
+  double rateHz = 1.0;
+  double changeInterval = 15.0;   ///< s, a new star at least this often
+  Vec3 installation = Vec3::Zero();  ///< alpha, rad (eq. (1))
+  double noiseX = 0.0, noiseY = 0.0;  ///< 1-sigma about the cross axes, rad
+  StarMode mode = StarMode::Synthetic;
+  double boresightRadius = 0.0;   ///< rad (Boresight mode)
+  int starsPerFrame = 1;
+  std::string catalog;            ///< catalogue file (Catalog mode)
+  double magnitudeLimit = 6.5;    ///< Catalog mode
+};
+
+struct FilterTuning {
+  MeasurementModel model = MeasurementModel::Relinearized;
+  bool paperPrintedM1Sign = false;
+  // 1-sigma of P0; unset = matched to the truth configuration.
+  std::optional<Vec3> p0Phi, p0Dv, p0Eps, p0Nabla, p0Alpha;
+  std::optional<Vec3> arw, vrw;            ///< Q; unset = the simulated IMU noise
+  std::optional<double> starNoise;         ///< R, 1-sigma rad; unset = the simulated sensor noise
+  double covarianceInterval = 1.0;         ///< s
+  double gateChi2 = 25.0;                  ///< star innovation gate (2 dof); 0 = off
+};
+
+struct Scenario {
+  std::string name = "custom";
+  std::string description;
+  Site site;
+  std::string epochUtc = "2025-06-15T14:00:00Z";
+  std::uint64_t seed = 1;
+  TruthMode truth = TruthMode::Fixed;
+  ImuConfig imu;
+  StarSensorConfig star;
+  Vec3 misalignment = Vec3::Zero();  ///< initial attitude error phi (E, N, U), rad
+  double zeroVelocityInterval = 1.0; ///< s
+  double zeroVelocitySigma = 1e-3;   ///< m/s, reference noise (simulated and assumed)
+  FilterTuning filter;
+  Plan plan = Plan::paperDefault();
+  bool lsqBaseline = false;          ///< also run the least-squares estimate of alpha (group 6)
+
+  void validate() const;  ///< throws InputError naming the field
+  static Scenario fromJson(const nlohmann::json& j, const std::string& where = "scenario",
+                           const std::string& baseDir = ".");
+  nlohmann::json toJson() const;
+  static Scenario load(const std::string& path);
+  void save(const std::string& path) const;
+
+  /// Names of the built-in presets, in order.
+  static std::vector<std::string> presetNames();
+  /// A built-in preset; throws InputError for an unknown name (the message lists the names).
+  static Scenario preset(const std::string& name);
+  /// One-line description of a preset.
+  static std::string presetDescription(const std::string& name);
+};
+
+/// Earth rotation angle A of eq. (6) at t = 0 for the scenario epoch (Greenwich apparent
+/// sidereal time, ERFA eraGst06a with UT1 = UTC), rad. Throws InputError for a bad epoch.
+double earthAngleAtEpoch(const std::string& epochUtc);
+/// Parses "YYYY-MM-DDTHH:MM:SS[.fff][Z]" into a two-part UTC Julian date; throws InputError.
+void parseUtc(const std::string& iso, double& jd1, double& jd2, const std::string& field);
+
+}  // namespace starcal

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file session.h
+/// One simulated calibration run through the engine: histories (decimated, bounded), the
+/// final estimate against the truth, the least-squares baseline, and the run summary.
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "engine.h"
+#include "scenario.h"
+
+namespace starcal {
+
+struct HistoryRow {
+  double t = 0.0;
+  StateVec est = StateVec::Zero(), truth = StateVec::Zero(), sigma = StateVec::Zero();
+  int segment = 0;
+};
+
+struct InnovationRow {
+  double t = 0.0;
+  std::int64_t star = 0;
+  double nis = 0.0;
+  int dof = 0;
+  bool accepted = false;
+  double innovX = 0.0, innovY = 0.0;  ///< rad, tangent-plane components
+  Vec3 r_s = Vec3::UnitZ();           ///< measured direction (for the star-field view)
+};
+
+/// A history with a hard bound: when it would exceed maxRows it drops every other row and
+/// doubles its interval, so a 10-hour session keeps a fixed memory.
+template <typename Row>
+class DecimatedHistory {
+ public:
+  DecimatedHistory(double interval = 1.0, std::size_t maxRows = 20000) : interval_(interval), max_(maxRows) {}
+  bool due(double t) const { return rows_.empty() || t >= next_ - 1e-9; }
+  void push(const Row& r) {
+    rows_.push_back(r);
+    next_ = r.t + interval_;
+    if (rows_.size() > max_) {
+      std::vector<Row> half;
+      half.reserve(rows_.size() / 2 + 1);
+      for (std::size_t i = 0; i < rows_.size(); i += 2) half.push_back(rows_[i]);
+      rows_.swap(half);
+      interval_ *= 2.0;
+    }
+  }
+  const std::vector<Row>& rows() const { return rows_; }
+  double interval() const { return interval_; }
+
+ private:
+  double interval_;
+  std::size_t max_;
+  double next_ = 0.0;
+  std::vector<Row> rows_;
+};
+
+struct RunOptions {
+  double historyInterval = 1.0;        ///< s between stored history rows (0 = none kept)
+  std::size_t maxHistoryRows = 20000;
+  bool keepInnovations = true;
+  /// Called about every 1 % of the run with the fraction done; may be empty.
+  std::function<void(double)> progress;
+  /// Called for every history row as it is produced (live plots); may be empty.
+  std::function<void(const HistoryRow&)> onRow;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct LsqResult {
+  Vec3 alpha = Vec3::Zero();  ///< rad
+  int stars = 0;
+};
+
+struct RunResult {
+  Scenario scenario;
+  std::uint64_t seed = 0;
+  bool cancelled = false;
+  double endTime = 0.0;
+  StateVec finalEst = StateVec::Zero(), finalTruth = StateVec::Zero(), finalSigma = StateVec::Zero();
+  std::vector<HistoryRow> history;
+  std::vector<InnovationRow> innovations;
+  EngineCounters counters;
+  std::optional<LsqResult> lsq;
+  std::vector<SegmentSpan> spans;
+};
+
+/// Runs the scenario's simulation with the given seed.
+RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions& opt = {});
+
+/// Truth in state layout: phi from the computed and true attitude, dV = v computed (true v = 0).
+StateVec truthVector(const Mat3& C_n_m_est, const Mat3& C_n_m_true, const Vec3& v_est, const Vec3& gyroBias,
+                     const Vec3& accelBias, const Vec3& alpha);
+
+/// Least-squares installation estimate (Wahba's problem, SVD) from pairs of measured sensor
+/// vectors r_s and the same stars in m as a given attitude sees them (u = C_m_n r_n).
+class InstallationLsq {
+ public:
+  void add(const Vec3& r_s, const Vec3& u_m, double weight = 1.0);
+  bool ready() const { return n_ >= 2; }
+  LsqResult solve() const;
+
+ private:
+  Mat3 B_ = Mat3::Zero();
+  int n_ = 0;
+};
+
+/// Summary JSON: {"scenario", "seed", "end_s", "final": {NAME: {"estimate","truth","error","sigma","unit"}},
+/// "counters", "lsq"}.
+nlohmann::json runSummaryJson(const RunResult& r);
+/// Time series CSV: time_s, then per state NAME, NAME_truth, NAME_sigma (reporting units).
+std::string timeseriesCsv(const RunResult& r);
+
+}  // namespace starcal

@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "simulator.h"
+
+#include <cmath>
+
+#include "units.h"
+
+namespace starcal {
+
+bool inField(const Vec3& r, double fx, double fy) {
+  if (r.z() <= 0.0) return false;
+  return std::abs(r.x() / r.z()) <= std::tan(0.5 * fx) && std::abs(r.y() / r.z()) <= std::tan(0.5 * fy);
+}
+
+void SyntheticStarSource::observe(double t, const Mat3& C_n_s, const Mat3& C_n_i, Rng& rng, std::vector<SkyStar>& out) {
+  out.clear();
+  const Mat3 C_s_n = C_n_s.transpose();
+  // Keep the stars still in the field and younger than the change interval.
+  std::vector<Tracked> keep;
+  for (const Tracked& s : tracked_) {
+    const Vec3 r_n = C_n_i * s.r_i;
+    if (t - s.born < cfg_.changeInterval - 1e-9 && inField(C_s_n * r_n, cfg_.fieldX, cfg_.fieldY)) keep.push_back(s);
+  }
+  tracked_.swap(keep);
+  while (static_cast<int>(tracked_.size()) < cfg_.starsPerFrame) {
+    double x, y;
+    if (cfg_.mode == StarMode::Boresight) {
+      const double rho = cfg_.boresightRadius * std::sqrt(rng.uniform());
+      const double th = 2.0 * units::kPi * rng.uniform();
+      x = std::tan(rho) * std::cos(th);
+      y = std::tan(rho) * std::sin(th);
+    } else {
+      x = std::tan(0.5 * cfg_.fieldX) * rng.uniform(-1.0, 1.0);
+      y = std::tan(0.5 * cfg_.fieldY) * rng.uniform(-1.0, 1.0);
+    }
+    const Vec3 r_s = Vec3(x, y, 1.0).normalized();
+    tracked_.push_back({nextId_++, C_n_i.transpose() * (C_n_s * r_s), t});
+  }
+  for (const Tracked& s : tracked_) out.push_back({s.id, C_n_i * s.r_i});
+}
+
+Simulator::Simulator(const Scenario& sc, std::uint64_t seed, std::unique_ptr<StarSource> source)
+    : sc_(sc),
+      traj_(sc.plan),
+      rngImu_(Rng::deriveSeed(seed, 1)),
+      rngStar_(Rng::deriveSeed(seed, 2)),
+      rngVel_(Rng::deriveSeed(seed, 3)),
+      source_(std::move(source)) {
+  sc_.validate();
+  if (!source_) source_ = std::make_unique<SyntheticStarSource>(sc.star);
+  dt_ = 1.0 / sc.imu.rateHz;
+  nSamples_ = static_cast<std::int64_t>(std::llround(traj_.duration() * sc.imu.rateHz));
+  nextStar_ = 1.0 / sc.star.rateHz;
+  nextVel_ = sc.zeroVelocityInterval;
+  w_ie_n_ = earthRateN(sc.site);
+  f_n_ = -gravityN(sc.site);
+  C_n_e_ = dcmNE(sc.site);
+  A0_ = earthAngleAtEpoch(sc.epochUtc);
+  Rng rngTruth(Rng::deriveSeed(seed, 0));
+  if (sc.truth == TruthMode::Fixed) {
+    truth_.gyroBias = sc.imu.gyroBias;
+    truth_.accelBias = sc.imu.accelBias;
+    truth_.installation = sc.star.installation;
+    truth_.misalignment = sc.misalignment;
+  } else {
+    auto draw = [&](const Vec3& s) { return Vec3(s.x() * rngTruth.normal(), s.y() * rngTruth.normal(), s.z() * rngTruth.normal()); };
+    truth_.gyroBias = draw(sc.imu.gyroBias);
+    truth_.accelBias = draw(sc.imu.accelBias);
+    truth_.installation = draw(sc.star.installation);
+    truth_.misalignment = draw(sc.misalignment);
+  }
+}
+
+Mat3 Simulator::C_n_i(double t) const { return C_n_e_ * dcmEI(A0_ + wgs84::kWie * t); }
+
+bool Simulator::next(ImuSample& s) {
+  if (k_ >= nSamples_) return false;
+  const double ta = static_cast<double>(k_) * dt_;
+  ++k_;
+  t_ = static_cast<double>(k_) * dt_;
+  Mat3 M;
+  Vec3 rot;
+  traj_.integrate(ta, t_, M, rot);
+  const ImuConfig& imu = sc_.imu;
+  const double sq = std::sqrt(dt_);
+  s.t = t_;
+  s.dt = dt_;
+  s.dtheta = rot + M * w_ie_n_ + truth_.gyroBias * dt_;
+  s.dvel = M * f_n_ + truth_.accelBias * dt_;
+  for (int i = 0; i < 3; ++i) {
+    if (imu.arw[i] > 0) s.dtheta[i] += imu.arw[i] * sq * rngImu_.normal();
+    if (imu.vrw[i] > 0) s.dvel[i] += imu.vrw[i] * sq * rngImu_.normal();
+  }
+  starDue_ = t_ >= nextStar_ - 0.5 * dt_;
+  if (starDue_) nextStar_ += 1.0 / sc_.star.rateHz;
+  velDue_ = t_ >= nextVel_ - 0.5 * dt_;
+  if (velDue_) nextVel_ += sc_.zeroVelocityInterval;
+  return true;
+}
+
+StarFrame Simulator::starFrame() {
+  StarFrame f;
+  f.t = t_;
+  const Mat3 C_n_m = traj_.attitude(t_);
+  const Mat3 C_m_s = installationDcm(truth_.installation);
+  const Mat3 C_n_s = C_n_m * C_m_s;
+  source_->observe(t_, C_n_s, C_n_i(t_), rngStar_, sky_);
+  const Mat3 C_s_n = C_n_s.transpose();
+  const double sx = sc_.star.noiseX, sy = sc_.star.noiseY;
+  for (const SkyStar& s : sky_) {
+    const Vec3 r = C_s_n * s.r_n;
+    if (!inField(r, sc_.star.fieldX, sc_.star.fieldY)) continue;
+    Vec3 e1 = Vec3::UnitX() - r.x() * r;
+    e1.normalize();
+    const Vec3 e2 = r.cross(e1);
+    StarMeasurement m;
+    m.id = s.id;
+    m.r_s = (r + sx * rngStar_.normal() * e1 + sy * rngStar_.normal() * e2).normalized();
+    m.r_n = s.r_n;
+    m.sigmaX = sx;
+    m.sigmaY = sy;
+    f.stars.push_back(m);
+  }
+  return f;
+}
+
+Vec3 Simulator::velocityReference() {
+  const double s = sc_.zeroVelocitySigma;
+  return Vec3(s * rngVel_.normal(), s * rngVel_.normal(), s * rngVel_.normal());
+}
+
+EngineConfig Simulator::engineConfig() const {
+  using namespace units;
+  EngineConfig c;
+  c.site = sc_.site;
+  c.C_n_m0 = rotvecToDcm(-truth_.misalignment) * traj_.attitude(0.0);
+  c.v_n0 = Vec3::Zero();
+  c.covarianceInterval = sc_.filter.covarianceInterval;
+  FilterConfig& f = c.filter;
+  f.model = sc_.filter.model;
+  f.paperPrintedM1Sign = sc_.filter.paperPrintedM1Sign;
+  f.gateChi2 = sc_.filter.gateChi2;
+  auto floorAbs = [](const Vec3& v, double lo) { return v.cwiseAbs().cwiseMax(lo); };
+  const FilterTuning& t = sc_.filter;
+  f.p0Sigma.segment<3>(kPhi) = t.p0Phi ? *t.p0Phi : floorAbs(sc_.misalignment, 1.0 * kArcsec);
+  f.p0Sigma.segment<3>(kDv) = t.p0Dv ? *t.p0Dv : Vec3::Constant(1e-3);
+  f.p0Sigma.segment<3>(kEps) = t.p0Eps ? *t.p0Eps : floorAbs(sc_.imu.gyroBias, 1e-3 * kDegPerHour);
+  f.p0Sigma.segment<3>(kNabla) = t.p0Nabla ? *t.p0Nabla : floorAbs(sc_.imu.accelBias, 1.0 * kMicroG);
+  f.p0Sigma.segment<3>(kAlpha) = t.p0Alpha ? *t.p0Alpha : floorAbs(sc_.star.installation, 1.0 * kArcsec);
+  f.arw = t.arw ? *t.arw : sc_.imu.arw;
+  f.vrw = t.vrw ? *t.vrw : sc_.imu.vrw;
+  return c;
+}
+
+}  // namespace starcal

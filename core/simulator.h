@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file simulator.h
+/// Simulation of a static-base calibration session: the true motion from the plan, exact
+/// IMU increments with the sensor error model, star frames from a star source, and the
+/// zero-velocity reference. Seeded and reproducible: the truth draws, the IMU noise, the stars
+/// and the velocity reference use independent streams derived from one seed.
+#include <memory>
+#include <vector>
+
+#include "engine.h"
+#include "random.h"
+#include "scenario.h"
+
+namespace starcal {
+
+/// A star as the sky presents it: its true direction in n at time t (the sky model's).
+struct SkyStar {
+  std::int64_t id = 0;
+  Vec3 r_n = Vec3::UnitZ();
+};
+
+/// Where star directions come from. The simulator asks at each star frame which stars the
+/// sensor (true attitude C_n_s) sees; C_n_i is the inertial-to-navigation rotation at t.
+class StarSource {
+ public:
+  virtual ~StarSource() = default;
+  virtual void observe(double t, const Mat3& C_n_s, const Mat3& C_n_i, Rng& rng, std::vector<SkyStar>& out) = 0;
+};
+
+/// The paper's synthetic stars: a random direction inside the field (uniform on the tangent
+/// plane, or within a radius of the boresight), then fixed in inertial space; a new star every
+/// changeInterval seconds and whenever a star leaves the field.
+class SyntheticStarSource : public StarSource {
+ public:
+  explicit SyntheticStarSource(const StarSensorConfig& cfg) : cfg_(cfg) {}
+  void observe(double t, const Mat3& C_n_s, const Mat3& C_n_i, Rng& rng, std::vector<SkyStar>& out) override;
+  std::int64_t starsDrawn() const { return nextId_ - 1; }
+
+ private:
+  struct Tracked {
+    std::int64_t id;
+    Vec3 r_i;
+    double born;
+  };
+  StarSensorConfig cfg_;
+  std::vector<Tracked> tracked_;
+  std::int64_t nextId_ = 1;
+};
+
+/// True sensor-frame vector is inside a field of full width fx, height fy (boresight = s-z).
+bool inField(const Vec3& r_s, double fieldX, double fieldY);
+
+/// Constant truth of one run.
+struct RunTruth {
+  Vec3 gyroBias = Vec3::Zero();    ///< rad/s
+  Vec3 accelBias = Vec3::Zero();   ///< m/s^2
+  Vec3 installation = Vec3::Zero();///< alpha, rad
+  Vec3 misalignment = Vec3::Zero();///< initial phi, rad
+};
+
+class Simulator {
+ public:
+  Simulator(const Scenario& sc, std::uint64_t seed, std::unique_ptr<StarSource> source = nullptr);
+
+  const Scenario& scenario() const { return sc_; }
+  const Trajectory& trajectory() const { return traj_; }
+  const RunTruth& truth() const { return truth_; }
+  double dt() const { return dt_; }
+  std::int64_t sampleCount() const { return nSamples_; }
+  /// Time of the last sample produced, s.
+  double time() const { return t_; }
+
+  /// The next IMU sample; false past the end of the plan.
+  bool next(ImuSample& out);
+  /// True attitude C_n_m at the current time.
+  Mat3 trueAttitude() const { return traj_.attitude(t_); }
+  /// Whether a star frame, or a velocity reference, falls on the current sample.
+  bool starFrameDue() const { return starDue_; }
+  bool velocityDue() const { return velDue_; }
+  /// The star frame at the current time (measured vectors with noise, reference directions).
+  StarFrame starFrame();
+  /// Zero-velocity reference with its simulated noise, m/s.
+  Vec3 velocityReference();
+  /// Inertial-to-navigation rotation at time t (simple model of eq. (6)).
+  Mat3 C_n_i(double t) const;
+
+  /// Engine configuration matched to this scenario and run: initial attitude perturbed by the
+  /// misalignment, P0 from the stated errors, Q and R from the simulated noise unless tuned.
+  EngineConfig engineConfig() const;
+
+ private:
+  Scenario sc_;
+  Trajectory traj_;
+  RunTruth truth_;
+  Rng rngImu_, rngStar_, rngVel_;
+  std::unique_ptr<StarSource> source_;
+  double dt_;
+  std::int64_t nSamples_, k_ = 0;
+  double t_ = 0.0;
+  double nextStar_, nextVel_;
+  bool starDue_ = false, velDue_ = false;
+  Vec3 w_ie_n_, f_n_;
+  Mat3 C_n_e_;
+  double A0_;
+  std::vector<SkyStar> sky_;
+};
+
+}  // namespace starcal
