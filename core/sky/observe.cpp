@@ -16,6 +16,9 @@ namespace starcal::sky {
 struct ObservingContext::Erfa {
   eraASTROM astrom{};
   double eo = 0.0;  ///< equation of the origins, rad
+  /// ERFA 2.0 declares its "given" arguments non-const; eraAtciq, eraAtciqz, eraAtioq and eraRxp
+  /// only read them, so sharing one immutable state between copies and threads is safe.
+  eraASTROM* given() const { return const_cast<eraASTROM*>(&astrom); }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -165,7 +168,7 @@ void ObservingContext::init(const EarthOrientation& eo) {
 
 ObservedPlace ObservingContext::fromCirs(double ri, double di) const {
   double aob = 0.0, zob = 0.0, hob = 0.0, dob = 0.0, rob = 0.0;
-  eraAtioq(ri, di, &erfa_->astrom, &aob, &zob, &hob, &dob, &rob);
+  eraAtioq(ri, di, erfa_->given(), &aob, &zob, &hob, &dob, &rob);
   ObservedPlace p;
   p.azimuth = aob;
   p.zenith = zob;
@@ -180,8 +183,8 @@ ObservedPlace ObservingContext::fromCirs(double ri, double di) const {
 
 Vec3 ObservingContext::enuOfGeocentric(const double p[3]) const {
   // GCRS -> CIRS with the bias-precession-nutation matrix, then the observed place.
-  double c[3];
-  eraRxp(erfa_->astrom.bpn, p, c);
+  double g[3] = {p[0], p[1], p[2]}, c[3];
+  eraRxp(erfa_->given()->bpn, g, c);
   double ri = 0.0, di = 0.0;
   eraC2s(c, &ri, &di);
   return fromCirs(eraAnp(ri), di).enu;
@@ -189,13 +192,13 @@ Vec3 ObservingContext::enuOfGeocentric(const double p[3]) const {
 
 ObservedPlace ObservingContext::observe(const CatalogStar& s) const {
   double ri = 0.0, di = 0.0;
-  eraAtciq(s.ra, s.dec, s.pmRa, s.pmDec, s.parallax, s.rv, &erfa_->astrom, &ri, &di);
+  eraAtciq(s.ra, s.dec, s.pmRa, s.pmDec, s.parallax, s.rv, erfa_->given(), &ri, &di);
   return fromCirs(ri, di);
 }
 
 ObservedPlace ObservingContext::observeDirection(double ra, double dec) const {
   double ri = 0.0, di = 0.0;
-  eraAtciqz(ra, dec, &erfa_->astrom, &ri, &di);
+  eraAtciqz(ra, dec, erfa_->given(), &ri, &di);
   return fromCirs(ri, di);
 }
 

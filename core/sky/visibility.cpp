@@ -56,18 +56,6 @@ struct Tester {
   }
 };
 
-SkyQueryResult start(const ObservingContext& ctx, const VisibilityLimits& lim, std::size_t needed, Tester*& t,
-                     Tester& storage) {
-  lim.validate();
-  SkyQueryResult r;
-  r.needed = needed;
-  r.sunEnu = ctx.sunEnu();
-  r.moonEnu = ctx.moonEnu();
-  (void)t;
-  (void)storage;
-  return r;
-}
-
 double sunElevation(const SkyQueryResult& r) { return std::asin(std::clamp(r.sunEnu.z(), -1.0, 1.0)); }
 
 std::string deeperCatalogueAdvice() {
@@ -115,9 +103,11 @@ Mat3 boresightAttitude(double az, double el, double roll) {
 
 SkyQueryResult visibleStars(const ObservingContext& ctx, const StarCatalog& cat, const VisibilityLimits& lim,
                             std::size_t needed) {
-  Tester* unused = nullptr;
-  Tester dummy{ctx, lim, *static_cast<SkyQueryResult*>(nullptr)};
-  SkyQueryResult r = start(ctx, lim, needed, unused, dummy);
+  lim.validate();
+  SkyQueryResult r;
+  r.needed = needed;
+  r.sunEnu = ctx.sunEnu();
+  r.moonEnu = ctx.moonEnu();
   Tester t{ctx, lim, r};
   t.sunTooHigh = lim.sunMaxElevation && sunElevation(r) > *lim.sunMaxElevation;
   for (const auto& s : cat.stars) {
