@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file observability.h
+/// Global observability analysis of a plan and its star sequence, and a covariance-only
+/// prediction (no noise realisation) of what the filter will achieve.
+///
+/// - Covariance observability degree of state i at time t: d_i(t) = sqrt(P0_ii / P_ii(t))
+///   (1 = nothing learned; 10 = sigma reduced tenfold).
+/// - Information matrix of the initial state, in P0-normalised coordinates,
+///   J(t) = D (sum_k Phi_k0^T H_k^T R_k^-1 H_k Phi_k0) D with D = diag(sigma0), accumulated
+///   segment by segment. Its eigenvalues say how much the measurements tell about each
+///   direction compared with the prior; its eigenvectors name the weak directions.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "scenario.h"
+#include "states.h"
+
+namespace starcal {
+
+struct ObservabilityOptions {
+  double stepInterval = 1.0;       ///< s, covariance steps (the filter's covariance interval)
+  double weakThreshold = 1.0;      ///< a direction is weak when its normalised information is below this
+  double rankTolerance = 1e-6;     ///< relative to the largest eigenvalue
+  double historyInterval = 1.0;    ///< s between stored curve points (0 = none)
+  /// Requested final 1-sigma per state, SI (0 = no request) for the "plan too short" check.
+  StateVec target = StateVec::Zero();
+  bool runChecks = true;
+};
+
+/// A weak or unobservable direction: a unit vector in P0-normalised state space.
+struct WeakDirection {
+  double information = 0.0;          ///< normalised eigenvalue
+  StateVec vector = StateVec::Zero();
+  std::string text;                  ///< e.g. "phi_U and alpha_z move together: only their sum is seen"
+  std::vector<int> states;           ///< the states that make up the direction (|component| > 0.3)
+};
+
+struct SegmentObservability {
+  int segment = 0;
+  double end = 0.0;                  ///< s
+  int rank = 0;
+  StateVec sigma = StateVec::Zero(); ///< predicted 1-sigma at the segment end, SI
+  StateVec degree = StateVec::Zero();
+  Eigen::Matrix<double, kNumStates, 1> eigenvalues = Eigen::Matrix<double, kNumStates, 1>::Zero();
+  std::vector<WeakDirection> weak;
+  int starSightings = 0;             ///< star measurements so far
+};
+
+struct PlanCheck {
+  std::string code;      ///< e.g. "single_rotation_axis"
+  std::string severity;  ///< "error", "warning" or "info"
+  std::string message;
+  std::string fix;
+  std::vector<int> states;
+  int segment = -1;      ///< the segment it points at, or -1
+};
+
+struct ObservabilityPoint {
+  double t = 0.0;
+  StateVec sigma = StateVec::Zero();
+  StateVec degree = StateVec::Zero();
+};
+
+struct ObservabilityReport {
+  std::vector<SegmentObservability> segments;
+  StateVec finalSigma = StateVec::Zero();
+  StateVec finalDegree = StateVec::Zero();
+  std::vector<WeakDirection> finalWeak;
+  int finalRank = 0;
+  std::vector<PlanCheck> checks;
+  std::vector<ObservabilityPoint> curve;  ///< sigma and degree over time
+  double duration = 0.0;
+};
+
+/// Analyses the scenario's plan and star sequence (the scenario's star source with its seed,
+/// no noise drawn). Linearised at the truth.
+ObservabilityReport analyzeObservability(const Scenario& sc, const ObservabilityOptions& opt = {});
+
+/// State-by-state comparison of two analyses (b relative to a): ratio of final sigmas.
+struct WhatIfRow {
+  int state = 0;
+  double sigmaA = 0.0, sigmaB = 0.0, ratio = 0.0;  ///< SI; ratio = sigmaB / sigmaA
+};
+std::vector<WhatIfRow> compareObservability(const ObservabilityReport& a, const ObservabilityReport& b);
+
+/// JSON as specified for `starcal-cli observability` (reporting units).
+nlohmann::json observabilityJson(const ObservabilityReport& r);
+
+}  // namespace starcal
