@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "link_health.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace starcal::link {
+
+LinkHealth::LinkHealth() : LinkHealth(Options{}) {}
+
+LinkHealth::LinkHealth(Options opts) : opts_(opts) {
+  opts_.reorder_window = std::clamp<std::uint32_t>(opts_.reorder_window, 1, 64);
+  opts_.max_gap = std::max<std::uint32_t>(opts_.max_gap, 1);
+}
+
+Verdict LinkHealth::onFrame(const FrameHeader& h, std::int64_t rx_ns) {
+  return onFrame({h.source_id, h.type}, h.sequence, h.flags, h.time_base, h.tov_ns, rx_ns);
+}
+
+void LinkHealth::baseline(State& s, std::uint32_t seq, std::uint8_t time_base, std::int64_t tov) {
+  s.started = true;
+  s.stats.last_sequence = seq;
+  s.stats.last_tov_ns = tov;
+  s.time_base = time_base;
+  s.seen = 1;
+  s.tov_ring[seq & 63u] = tov;
+  s.period_ns = 0.0;
+  s.period_intervals = 0;
+  s.stats.period_s = 0.0;
+}
+
+void LinkHealth::countRate(State& s, std::int64_t rx_ns) const {
+  if (s.stats.frames == 1) {
+    s.window_start_ns = rx_ns;
+    s.window_count = 0;
+    return;
+  }
+  ++s.window_count;
+  const std::int64_t span = rx_ns - s.window_start_ns;
+  if (span >= opts_.rate_window_ns && span > 0) {
+    s.stats.rate_hz = static_cast<double>(s.window_count) * 1e9 / static_cast<double>(span);
+    s.window_start_ns = rx_ns;
+    s.window_count = 0;
+  }
+}
+
+Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags, std::uint8_t time_base,
+                            std::int64_t tov_ns, std::int64_t rx_ns) {
+  Verdict v;
+  auto it = streams_.find(key);
+  if (it == streams_.end()) {
+    if (streams_.size() >= opts_.max_streams) {
+      ++untracked_;
+      v.seq = SeqEvent::Ignored;
+      return v;
+    }
+    it = streams_.emplace(key, State{}).first;
+  }
+  State& s = it->second;
+  StreamStats& st = s.stats;
+  ++st.frames;
+  st.last_rx_ns = rx_ns;
+  countRate(s, rx_ns);
+  if (flags & flag::kDegraded) ++st.degraded;
+  const bool rebooted = (flags & flag::kRebooted) != 0;
+
+  if (!s.started) {
+    v.seq = SeqEvent::First;
+    baseline(s, seq, time_base, tov_ns);
+    s.last_rebooted = rebooted;
+    return v;
+  }
+
+  const std::int64_t d = seqDelta(seq, st.last_sequence);
+  if (rebooted && !s.last_rebooted) {
+    // The device sets REBOOTED only during its first second: turning on means it restarted,
+    // whatever the counter says.
+    v.seq = SeqEvent::Reboot;
+  } else if (d > 0 && d <= std::int64_t(opts_.max_gap)) {
+    v.seq = d == 1 ? SeqEvent::InOrder : SeqEvent::Gap;
+    v.lost = static_cast<std::uint32_t>(d - 1);
+  } else if (d <= 0 && -d < std::int64_t(opts_.reorder_window)) {
+    const std::uint64_t bit = 1ull << static_cast<unsigned>(-d);
+    if (!(s.seen & bit)) {
+      v.seq = SeqEvent::Late;
+    } else if (s.tov_ring[seq & 63u] == tov_ns) {
+      v.seq = SeqEvent::Duplicate;
+    } else {
+      // Same sequence number, different time: the counter was reused, not repeated.
+      v.seq = rebooted ? SeqEvent::Reboot : SeqEvent::Restart;
+    }
+  } else {
+    v.seq = rebooted ? SeqEvent::Reboot : SeqEvent::Restart;
+  }
+
+  switch (v.seq) {
+    case SeqEvent::Duplicate:
+      ++st.duplicates;
+      return v;
+    case SeqEvent::Late:
+      ++st.late;
+      if (st.lost > 0) --st.lost;
+      s.seen |= 1ull << static_cast<unsigned>(-d);
+      s.tov_ring[seq & 63u] = tov_ns;
+      return v;
+    case SeqEvent::Reboot:
+    case SeqEvent::Restart:
+      ++(v.seq == SeqEvent::Reboot ? st.reboots : st.restarts);
+      baseline(s, seq, time_base, tov_ns);
+      s.last_rebooted = rebooted;
+      return v;
+    default:
+      break;
+  }
+
+  // In order or a gap: advance the window, then check the clock.
+  if (v.seq == SeqEvent::Gap) {
+    ++st.gaps;
+    st.lost += v.lost;
+  } else {
+    ++st.in_order;
+  }
+  s.seen = (d >= 64 ? 0 : s.seen << d) | 1u;
+  s.tov_ring[seq & 63u] = tov_ns;
+  s.last_rebooted = rebooted;
+  st.last_sequence = seq;
+  const std::int64_t dt =
+      static_cast<std::int64_t>(static_cast<std::uint64_t>(tov_ns) - static_cast<std::uint64_t>(st.last_tov_ns));
+  st.last_tov_ns = tov_ns;
+  v.tov_step_ns = dt;
+
+  bool reset_period = false;
+  if (time_base != s.time_base) {
+    v.clock = ClockEvent::TimeBaseChanged;
+    ++st.time_base_changes;
+    s.time_base = time_base;
+    reset_period = true;
+  } else if (flags & flag::kTimeDiscontinuity) {
+    v.clock = ClockEvent::Announced;
+    ++st.time_discontinuities;
+    reset_period = true;
+  } else if (dt < 0) {
+    v.clock = ClockEvent::Backwards;
+    ++st.clock_backwards;
+    reset_period = true;
+  } else {
+    v.clock = ClockEvent::Ok;
+    const double per_step = static_cast<double>(dt) / static_cast<double>(d);
+    const bool regular = key.type < 64 && ((opts_.regular_type_mask >> key.type) & 1u);
+    if (regular && s.period_intervals >= opts_.period_settle_intervals) {
+      const double expected = static_cast<double>(d) * s.period_ns;
+      const double tol = static_cast<double>(opts_.clock_tolerance_ns) + opts_.clock_tolerance_frac * expected;
+      if (std::abs(static_cast<double>(dt) - expected) > tol) {
+        v.clock = ClockEvent::Jump;
+        ++st.clock_jumps;
+        reset_period = true;
+      }
+    }
+    if (v.clock == ClockEvent::Ok) {
+      // Exponential average with a short start-up (plain mean of the first 16 intervals).
+      const int n = std::min(s.period_intervals + 1, 16);
+      s.period_ns += (per_step - s.period_ns) / n;
+      ++s.period_intervals;
+      st.period_s = s.period_ns * 1e-9;
+    }
+  }
+  if (reset_period) {
+    s.period_ns = 0.0;
+    s.period_intervals = 0;
+    st.period_s = 0.0;
+  }
+  return v;
+}
+
+const StreamStats* LinkHealth::stream(StreamKey key) const {
+  const auto it = streams_.find(key);
+  return it == streams_.end() ? nullptr : &it->second.stats;
+}
+
+std::vector<std::pair<StreamKey, StreamStats>> LinkHealth::streams() const {
+  std::vector<std::pair<StreamKey, StreamStats>> out;
+  out.reserve(streams_.size());
+  for (const auto& [k, s] : streams_) out.emplace_back(k, s.stats);
+  return out;
+}
+
+LinkTotals LinkHealth::totals() const {
+  LinkTotals t;
+  StreamStats& a = t.streams;
+  for (const auto& [k, s] : streams_) {
+    const StreamStats& b = s.stats;
+    a.frames += b.frames;
+    a.in_order += b.in_order;
+    a.gaps += b.gaps;
+    a.lost += b.lost;
+    a.late += b.late;
+    a.duplicates += b.duplicates;
+    a.reboots += b.reboots;
+    a.restarts += b.restarts;
+    a.clock_backwards += b.clock_backwards;
+    a.clock_jumps += b.clock_jumps;
+    a.time_discontinuities += b.time_discontinuities;
+    a.time_base_changes += b.time_base_changes;
+    a.degraded += b.degraded;
+    a.rate_hz += b.rate_hz;
+  }
+  t.bad_header_crc = decoder_.bad_header_crc;
+  t.bad_payload_crc = decoder_.bad_payload_crc;
+  t.crc_failures = decoder_.crcFailures();
+  t.bytes_skipped = decoder_.bytes_skipped;
+  t.untracked_frames = untracked_;
+  t.stream_count = streams_.size();
+  return t;
+}
+
+void LinkHealth::reset() {
+  streams_.clear();
+  decoder_ = DecoderCounters{};
+  untracked_ = 0;
+}
+
+}  // namespace starcal::link
