@@ -41,7 +41,10 @@ const char* kUsage =
     "                                            print or save the resolved scenario JSON\n"
     "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
 
-Scenario loadScenario(const Args& a) {
+}  // namespace
+
+namespace starcal::cli {
+Scenario loadScenarioArgs(const Args& a) {
   if (a.has("--preset") == a.has("--scenario")) throw UsageError("give exactly one of --preset NAME or --scenario FILE");
   Scenario sc = a.has("--preset") ? Scenario::preset(a.get("--preset")) : Scenario::load(a.get("--scenario"));
   if (a.has("--plan")) sc.plan = Plan::load(a.get("--plan"));
@@ -49,6 +52,10 @@ Scenario loadScenario(const Args& a) {
   sc.validate();
   return sc;
 }
+}  // namespace starcal::cli
+
+namespace {
+using cli::loadScenarioArgs;
 
 void writeText(const std::string& path, const std::string& text) { jsonu::writeFileAtomic(path, text); }
 
@@ -77,7 +84,7 @@ int cmdPresets() {
 
 int cmdScenario(const std::vector<std::string>& args) {
   Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out"}, {});
-  const Scenario sc = loadScenario(a);
+  const Scenario sc = loadScenarioArgs(a);
   if (a.has("--out")) sc.save(a.get("--out"));
   else std::printf("%s\n", sc.toJson().dump(2).c_str());
   return 0;
@@ -85,7 +92,7 @@ int cmdScenario(const std::vector<std::string>& args) {
 
 int cmdRun(const std::vector<std::string>& args) {
   Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out", "--json", "--decimate"}, {"--quiet"});
-  const Scenario sc = loadScenario(a);
+  const Scenario sc = loadScenarioArgs(a);
   RunOptions opt;
   opt.historyInterval = a.real("--decimate", 1.0);
   if (!(opt.historyInterval > 0)) throw UsageError("--decimate: expected a positive interval in s");
@@ -131,7 +138,7 @@ int cmdRun(const std::vector<std::string>& args) {
 int cmdMonteCarlo(const std::vector<std::string>& args) {
   Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--runs", "--threads", "--json", "--csv"}, {"--quiet"});
   if (!a.has("--runs")) throw UsageError("montecarlo: --runs N is required");
-  const Scenario sc = loadScenario(a);
+  const Scenario sc = loadScenarioArgs(a);
   MonteCarloOptions opt;
   opt.runs = static_cast<int>(a.integer("--runs", 100, 1, 1000000));
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -4,6 +4,5 @@
 #include "cli_commands.h"
 
 namespace starcal::cli {
-int cmdObservability(const std::vector<std::string>&) { throw UsageError("observability: not built yet"); }
 int cmdSky(const std::vector<std::string>&) { throw UsageError("sky: not built yet"); }
 }  // namespace starcal::cli

@@ -6,6 +6,7 @@ add_library(starcal_core STATIC
   filter.cpp filter.h
   mechanization.cpp mechanization.h
   montecarlo.cpp montecarlo.h
+  observability.cpp observability.h
   error.h
   json_util.cpp json_util.h
   plan.cpp plan.h

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// starcal-cli observability: per-segment predicted sigma and degree, rank, weak directions, checks.
+#include <chrono>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_args.h"
+#include "cli_commands.h"
+#include "json_util.h"
+#include "observability.h"
+#include "scenario.h"
+
+namespace starcal::cli {
+
+Scenario loadScenarioArgs(const Args& a);
+
+int cmdObservability(const std::vector<std::string>& args) {
+  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--json", "--target"}, {});
+  const Scenario sc = loadScenarioArgs(a);
+  ObservabilityOptions opt;
+  // --target NAME=VALUE[,NAME=VALUE...] in reporting units, e.g. alpha_z=0.5
+  if (a.has("--target")) {
+    std::string spec = a.get("--target");
+    std::size_t pos = 0;
+    while (pos <= spec.size()) {
+      const std::size_t comma = spec.find(',', pos);
+      const std::string item = spec.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+      const std::size_t eq = item.find('=');
+      const int k = eq == std::string::npos ? -1 : stateIndex(item.substr(0, eq));
+      double v = 0;
+      try {
+        v = k >= 0 ? std::stod(item.substr(eq + 1)) : 0;
+      } catch (...) {
+        v = -1;
+      }
+      if (k < 0 || !(v > 0)) throw UsageError("--target: expected NAME=VALUE pairs such as alpha_z=0.5, got \"" + item + "\"");
+      opt.target[k] = v / stateScale(k);
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const ObservabilityReport r = analyzeObservability(sc, opt);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), observabilityJson(r).dump(2) + "\n");
+
+  std::printf("observability of %s (%.0f s plan), predicted in %.1f ms\n", sc.name.c_str(), r.duration, ms);
+  const int order[] = {kPhi, kPhi + 1, kPhi + 2, kEps, kEps + 1, kEps + 2, kNabla, kNabla + 1, kNabla + 2,
+                       kAlpha, kAlpha + 1, kAlpha + 2};
+  std::printf("predicted 1-sigma at the end of each segment (degree sqrt(P0/P) in brackets)\n");
+  std::printf("%-4s %7s %4s", "seg", "end_s", "rank");
+  for (int i : order) std::printf(" %15s", std::string(kStateNames[i]).c_str());
+  std::printf("\n%-4s %7s %4s", "", "", "");
+  for (int i : order) std::printf(" %15s", std::string(stateUnit(i)).c_str());
+  std::printf("\n");
+  for (const auto& s : r.segments) {
+    std::printf("%-4d %7.1f %4d", s.segment + 1, s.end, s.rank);
+    for (int i : order) {
+      char cell[32];
+      std::snprintf(cell, sizeof cell, "%.3g (%.3g)", s.sigma[i] * stateScale(i), s.degree[i]);
+      std::printf(" %15s", cell);
+    }
+    std::printf("\n");
+    for (const auto& w : s.weak) std::printf("       weak: %s\n", w.text.c_str());
+  }
+  std::printf("checks:\n");
+  if (r.checks.empty()) std::printf("  none: every state is observable with this plan\n");
+  for (const auto& c : r.checks) std::printf("  [%s] %s: %s\n      fix: %s\n", c.severity.c_str(), c.code.c_str(), c.message.c_str(), c.fix.c_str());
+  return 0;
+}
+
+}  // namespace starcal::cli

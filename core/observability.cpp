@@ -1,0 +1,359 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "observability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include <Eigen/Eigenvalues>
+#include <nlohmann/json.hpp>
+
+#include "simulator.h"
+#include "units.h"
+
+namespace starcal {
+
+using nlohmann::json;
+
+namespace {
+
+std::string name(int i) { return std::string(kStateNames[i]); }
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+/// Describes the weak eigen-directions of the normalised information matrix, using the
+/// predicted posterior correlations to name the states that move together.
+std::vector<WeakDirection> weakDirections(const Eigen::SelfAdjointEigenSolver<StateMat>& es, const StateMat& P,
+                                          double weakThreshold, double lambdaMax, double rankTol) {
+  std::vector<WeakDirection> out;
+  std::set<int> leadsSeen;
+  for (int k = 0; k < kNumStates; ++k) {
+    const double lam = es.eigenvalues()[k];
+    if (lam >= weakThreshold) break;
+    const StateVec v = es.eigenvectors().col(k);
+    int lead = 0;
+    v.cwiseAbs().maxCoeff(&lead);
+    if (lead >= kDv && lead < kEps) continue;  // velocity errors are reset by the zero-velocity updates
+    if (leadsSeen.count(lead)) continue;
+    leadsSeen.insert(lead);
+    WeakDirection w;
+    w.information = std::max(0.0, lam);
+    w.vector = v;
+    w.states.push_back(lead);
+    std::string sumOf, diffOf;
+    for (int j = 0; j < kNumStates; ++j) {
+      if (j == lead || (j >= kDv && j < kEps)) continue;
+      const double c = P(lead, j) / std::sqrt(P(lead, lead) * P(j, j));
+      if (std::abs(c) > 0.9) {
+        w.states.push_back(j);
+        (c < 0 ? sumOf : diffOf) += (c < 0 ? sumOf : diffOf).empty() ? name(j) : ", " + name(j);
+      }
+    }
+    const bool unobs = lam < rankTol * lambdaMax || lam < 1e-6;
+    if (!sumOf.empty()) {
+      w.text = name(lead) + " and " + sumOf + " move together: only their sum is seen";
+    } else if (!diffOf.empty()) {
+      w.text = name(lead) + " and " + diffOf + " move together: only their difference is seen";
+    } else {
+      w.text = name(lead) + (unobs ? " is unobservable" : " is weakly observable") +
+               ": the measurements add little beyond the prior";
+    }
+    w.text += " (information " + fmt("%.3g", w.information) + ")";
+    out.push_back(w);
+  }
+  return out;
+}
+
+int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
+  const double mx = es.eigenvalues().maxCoeff();
+  int r = 0;
+  for (int k = 0; k < kNumStates; ++k) r += es.eigenvalues()[k] > tol * mx;
+  return r;
+}
+
+bool involves(const WeakDirection& w, int s) { return std::find(w.states.begin(), w.states.end(), s) != w.states.end(); }
+
+}  // namespace
+
+ObservabilityReport analyzeObservability(const Scenario& sc, const ObservabilityOptions& opt) {
+  ObservabilityReport rep;
+  Simulator sim(sc, sc.seed);
+  const Trajectory& traj = sim.trajectory();
+  const EngineConfig ecfg = sim.engineConfig();
+  FilterConfig fcfg = ecfg.filter;
+  fcfg.model = MeasurementModel::Relinearized;
+  fcfg.gateChi2 = 0.0;
+  CalibrationFilter filter(sc.site, fcfg);
+  const StateVec sigma0 = fcfg.p0Sigma;
+  const RunTruth truth = sim.truth();
+  const Mat3 C_m_s = installationDcm(truth.installation);
+  const Vec3 f_n = -gravityN(sc.site);
+  const double dtImu = 1.0 / sc.imu.rateHz;
+  const double starNoiseX = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseX;
+  const double starNoiseY = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseY;
+  SyntheticStarSource source(sc.star);
+  Rng rng(Rng::deriveSeed(sc.seed, 2));
+  std::vector<SkyStar> sky;
+
+  StateMat Psi = StateMat::Identity();  // Phi(t, 0)
+  StateMat J = StateMat::Zero();        // information about x(0)
+  const auto D = sigma0.asDiagonal();
+  const double T = traj.duration();
+  rep.duration = T;
+  const double starPeriod = 1.0 / sc.star.rateHz;
+  double nextStar = starPeriod, nextVel = sc.zeroVelocityInterval;
+  const double step = std::min({opt.stepInterval, starPeriod, sc.zeroVelocityInterval});
+  std::set<std::int64_t> starIds;
+  int sightings = 0;
+  double offBoresightSum = 0.0;
+  std::size_t segIdx = 0;
+  const auto& spans = traj.spans();
+  double nextCurve = 0.0;
+  auto sigmaNow = [&]() { return StateVec(filter.P().diagonal().cwiseMax(0.0).cwiseSqrt()); };
+  auto pushCurve = [&](double t) {
+    if (opt.historyInterval <= 0) return;
+    ObservabilityPoint p;
+    p.t = t;
+    p.sigma = sigmaNow();
+    p.degree = sigma0.cwiseQuotient(p.sigma);
+    rep.curve.push_back(p);
+    nextCurve = t + opt.historyInterval;
+  };
+  pushCurve(0.0);
+
+  auto segmentReport = [&](int segment, double tEnd) {
+    SegmentObservability s;
+    s.segment = segment;
+    s.end = tEnd;
+    s.sigma = sigmaNow();
+    s.degree = sigma0.cwiseQuotient(s.sigma);
+    const StateMat Jn = D * J * D;
+    Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()));
+    s.eigenvalues = es.eigenvalues();
+    s.rank = rankOf(es, opt.rankTolerance);
+    s.weak = weakDirections(es, filter.P(), opt.weakThreshold, es.eigenvalues().maxCoeff(), opt.rankTolerance);
+    s.starSightings = sightings;
+    return s;
+  };
+
+  double t = 0.0;
+  while (t < T - 1e-9) {
+    const double tNext = std::min(T, t + step);
+    // Accumulate the covariance sums over [t, tNext] from the exact motion: one call per
+    // constant-attitude piece, IMU-rate sub-steps inside rotations.
+    double a = t;
+    while (a < tNext - 1e-12) {
+      const MotionPiece* piece = nullptr;
+      for (const auto& p : traj.pieces())
+        if (a >= p.t0 - 1e-12 && a < p.t1 - 1e-12) { piece = &p; break; }
+      const double b = piece ? std::min(tNext, piece->t1) : tNext;
+      if (!piece || (piece->rate0 == 0.0 && piece->accel == 0.0)) {
+        filter.accumulate(traj.attitude(a), f_n, Vec3::Zero(), b - a);
+      } else {
+        for (double u = a; u < b - 1e-12; u += dtImu) {
+          const double h = std::min(dtImu, b - u);
+          filter.accumulate(traj.attitude(u + 0.5 * h), f_n, Vec3::Zero(), h);
+        }
+      }
+      a = b;
+    }
+    filter.propagate();
+    Psi = filter.lastPhi() * Psi;
+    t = tNext;
+    const Mat3 C_n_m = traj.attitude(t);
+    if (t >= nextStar - 1e-9) {
+      nextStar += starPeriod;
+      const Mat3 C_n_s = C_n_m * C_m_s;
+      source.observe(t, C_n_s, sim.C_n_i(t), rng, sky);
+      for (const SkyStar& st : sky) {
+        const Vec3 r_s = C_n_s.transpose() * st.r_n;
+        if (!inField(r_s, sc.star.fieldX, sc.star.fieldY)) continue;
+        // Information: H at the truth, projected on the tangent plane like the filter does.
+        Vec3 rp;
+        Eigen::Matrix<double, 3, kNumStates> H3;
+        filter.starModel(st.r_n, C_n_m, truth.installation, rp, H3);
+        Vec3 e1 = Vec3::UnitX() - rp.x() * rp;
+        e1.normalize();
+        const Vec3 e2 = rp.cross(e1);
+        Eigen::Matrix<double, 2, kNumStates> H;
+        H.row(0) = e1.transpose() * H3 / starNoiseX;
+        H.row(1) = e2.transpose() * H3 / starNoiseY;
+        const Eigen::Matrix<double, 2, kNumStates> HPsi = H * Psi;
+        J.noalias() += HPsi.transpose() * HPsi;
+        filter.updateStar(rp, st.r_n, C_n_m, truth.installation, starNoiseX, starNoiseY);
+        filter.takeFeedback();
+        starIds.insert(st.id);
+        ++sightings;
+        offBoresightSum += std::acos(std::clamp(r_s.z(), -1.0, 1.0));
+      }
+    }
+    if (t >= nextVel - 1e-9) {
+      nextVel += sc.zeroVelocityInterval;
+      const Eigen::Matrix<double, 3, kNumStates> HPsi = Psi.middleRows<3>(kDv) / sc.zeroVelocitySigma;
+      J.noalias() += HPsi.transpose() * HPsi;
+      filter.updateVelocity(Vec3::Zero(), Vec3::Zero(), sc.zeroVelocitySigma);
+      filter.takeFeedback();
+    }
+    if (opt.historyInterval > 0 && t >= nextCurve - 1e-9) pushCurve(t);
+    while (segIdx < spans.size() && spans[segIdx].end <= t + 1e-9) {
+      rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
+      ++segIdx;
+    }
+  }
+  while (segIdx < spans.size()) {
+    rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
+    ++segIdx;
+  }
+  const SegmentObservability& last = rep.segments.back();
+  rep.finalSigma = last.sigma;
+  rep.finalDegree = last.degree;
+  rep.finalWeak = last.weak;
+  rep.finalRank = last.rank;
+  if (!opt.runChecks) return rep;
+
+  // ---- Plan checks, derived from what the analysis found. ----
+  auto check = [&](std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states, int seg = -1) {
+    rep.checks.push_back({std::move(code), std::move(sev), std::move(msg), std::move(fix), std::move(states), seg});
+  };
+  // Rotation axes in n (the geometry behind a phi-alpha coupling).
+  std::vector<Vec3> axesN;
+  for (const auto& sp : spans) {
+    if (std::abs(sp.angle) < 1e-9) continue;
+    const Vec3 e = eulerToDcm(sp.startAttitude) * sp.axis;
+    bool dup = false;
+    for (const Vec3& a2 : axesN) dup = dup || a2.cross(e).norm() < std::sin(5 * units::kDeg);
+    if (!dup) axesN.push_back(e);
+  }
+  const double meanOffBoresight = sightings ? offBoresightSum / sightings : 0.0;
+  const double noise = std::max(starNoiseX, starNoiseY);
+  for (const WeakDirection& w : rep.finalWeak) {
+    std::vector<std::string> names;
+    for (int s : w.states) names.push_back(name(s));
+    const bool phiAlpha = std::any_of(w.states.begin(), w.states.end(), [](int s) { return s < 3; }) &&
+                          std::any_of(w.states.begin(), w.states.end(), [](int s) { return s >= kAlpha; });
+    if (involves(w, kAlpha + 2) && sightings > 0 && meanOffBoresight < 200.0 * noise) {
+      check("star_on_boresight", "error",
+            "alpha_z is not observable: the stars lie " + fmt("%.1f", meanOffBoresight / units::kArcsec) +
+                " arcsec from the boresight on average, so a turn about the boresight moves them by almost nothing. " + w.text + ".",
+            "Choose stars well off the boresight (at least a few tenths of the field), or use a wider field.", w.states);
+    } else if (phiAlpha && axesN.size() < 2) {
+      check("single_rotation_axis", "error",
+            std::string(axesN.empty() ? "The plan has no rotation" : "Every rotation turns about one axis") + ": " + w.text + ".",
+            "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.", w.states);
+    } else if (static_cast<int>(starIds.size()) < 3) {
+      check("few_star_sightings", "error",
+            "Only " + std::to_string(starIds.size()) + " distinct star(s) seen: " + w.text + ".",
+            "Sight at least three different stars, at different attitudes.", w.states);
+    } else {
+      check("weak_direction", "warning", w.text + ".",
+            "Lengthen the plan or add a dwell at a new attitude after a rotation about another axis.", w.states);
+    }
+  }
+  if (static_cast<int>(starIds.size()) < 3 &&
+      std::none_of(rep.checks.begin(), rep.checks.end(), [](const PlanCheck& c) { return c.code == "few_star_sightings"; }))
+    check("few_star_sightings", "error", "Only " + std::to_string(starIds.size()) + " distinct star(s) seen in the whole plan.",
+          "Sight at least three different stars, at different attitudes.", {kAlpha, kAlpha + 1, kAlpha + 2});
+  // Dwells that add no information: no phi/eps/nabla/alpha sigma drops by 1 % over the dwell.
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    const auto& sp = spans[i];
+    if (std::abs(sp.angle) > 1e-9 || sp.end - sp.start < 10.0) continue;
+    const StateVec before = i == 0 ? sigma0 : rep.segments[i - 1].sigma;
+    const StateVec after = rep.segments[i].sigma;
+    double best = 0.0;
+    int bestState = -1;
+    for (int k = 0; k < kNumStates; ++k) {
+      if (k >= kDv && k < kEps) continue;
+      const double gain = 1.0 - after[k] / before[k];
+      if (gain > best) { best = gain; bestState = k; }
+    }
+    if (best < 0.01)
+      check("dwell_no_information", "info",
+            "The dwell of segment " + std::to_string(i + 1) + " (" + fmt("%.0f", sp.end - sp.start) +
+                " s) reduces no uncertainty by even 1 %.",
+            "Shorten it, or move it to an attitude reached by a rotation about a new axis.", {}, static_cast<int>(i));
+    (void)bestState;
+  }
+  // Rotations fast enough to lose the star between two frames.
+  const double field = std::min(sc.star.fieldX, sc.star.fieldY);
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    const auto& sp = spans[i];
+    if (sp.peakRate <= 0.0) continue;
+    const double crossing = field / sp.peakRate;
+    if (crossing < starPeriod)
+      check("rotation_loses_star", "warning",
+            "Segment " + std::to_string(i + 1) + " turns at " + fmt("%.1f", sp.peakRate / units::kDeg) +
+                " deg/s: a star crosses the " + fmt("%.1f", field / units::kDeg) + " deg field in " + fmt("%.2f", crossing) +
+                " s, faster than the " + fmt("%.1f", starPeriod) + " s frame period, so no star is tracked during the turn.",
+            "Turn slower than " + fmt("%.2f", field / starPeriod / units::kDeg) +
+                " deg/s to keep tracking, or accept re-acquisition after the turn.",
+            {}, static_cast<int>(i));
+  }
+  // Requested accuracy.
+  for (int k = 0; k < kNumStates; ++k) {
+    if (opt.target[k] <= 0 || rep.finalSigma[k] <= opt.target[k]) continue;
+    const double factor = std::pow(rep.finalSigma[k] / opt.target[k], 2.0);
+    check("plan_too_short", "warning",
+          name(k) + " reaches " + fmt("%.3g", rep.finalSigma[k] * stateScale(k)) + " " + std::string(stateUnit(k)) +
+              " (1 sigma), not the requested " + fmt("%.3g", opt.target[k] * stateScale(k)) + ".",
+          "For a noise-limited state, about " + fmt("%.0f", T * factor) + " s of plan would be needed (" +
+              fmt("%.1f", factor) + "x longer), or better stars/sensors.",
+          {k});
+  }
+  // States the plan does not improve at all.
+  for (int k = 0; k < kNumStates; ++k) {
+    if (k >= kDv && k < kEps) continue;
+    if (rep.finalDegree[k] < 1.05 &&
+        std::none_of(rep.checks.begin(), rep.checks.end(), [&](const PlanCheck& c) {
+          return std::find(c.states.begin(), c.states.end(), k) != c.states.end();
+        }))
+      check("state_not_improved", "warning", name(k) + " ends with almost its initial uncertainty (degree " +
+                                                 fmt("%.2f", rep.finalDegree[k]) + ").",
+            "See the weak directions: the plan does not excite this state.", {k});
+  }
+  return rep;
+}
+
+std::vector<WhatIfRow> compareObservability(const ObservabilityReport& a, const ObservabilityReport& b) {
+  std::vector<WhatIfRow> rows;
+  for (int k = 0; k < kNumStates; ++k)
+    rows.push_back({k, a.finalSigma[k], b.finalSigma[k], a.finalSigma[k] > 0 ? b.finalSigma[k] / a.finalSigma[k] : 0.0});
+  return rows;
+}
+
+json observabilityJson(const ObservabilityReport& r) {
+  auto states = [](const StateVec& v, bool scale) {
+    json o = json::object();
+    for (int i = 0; i < kNumStates; ++i) o[name(i)] = scale ? v[i] * stateScale(i) : v[i];
+    return o;
+  };
+  json segs = json::array();
+  for (const auto& s : r.segments) {
+    json w = json::array();
+    for (const auto& d : s.weak) w.push_back(d.text);
+    segs.push_back({{"segment", s.segment}, {"end_s", s.end}, {"rank", s.rank}, {"sigma", states(s.sigma, true)},
+                    {"degree", states(s.degree, false)}, {"weak_directions", w}, {"star_sightings", s.starSightings}});
+  }
+  json checks = json::array();
+  for (const auto& c : r.checks) {
+    json st = json::array();
+    for (int s : c.states) st.push_back(name(s));
+    json o = {{"code", c.code}, {"severity", c.severity}, {"message", c.message}, {"states", st}, {"fix", c.fix}};
+    if (c.segment >= 0) o["segment"] = c.segment;
+    checks.push_back(o);
+  }
+  json units = json::object();
+  for (int i = 0; i < kNumStates; ++i) units[name(i)] = std::string(stateUnit(i));
+  return {{"schema_version", 1},
+          {"segments", segs},
+          {"final", {{"sigma", states(r.finalSigma, true)}, {"degree", states(r.finalDegree, false)}, {"rank", r.finalRank}}},
+          {"checks", checks},
+          {"units", units},
+          {"degree_definition", "sqrt(P0_ii / P_ii(t))"}};
+}
+
+}  // namespace starcal
