@@ -114,6 +114,9 @@ EopRow EopTable::at(double mjd) const {
   auto hi = std::lower_bound(rows_.begin(), rows_.end(), mjd, [](const EopRow& r, double v) { return r.mjd < v; });
   if (hi->mjd == mjd) return *hi;
   auto lo = hi - 1;
+  if (hi->mjd - lo->mjd > 5.0)
+    throw InputError(source_ + ": " + mjdText(mjd) + " falls in a gap of the Bulletin A table (" + mjdText(lo->mjd) +
+                     " to " + mjdText(hi->mjd) + "): expected daily rows");
   const double f = (mjd - lo->mjd) / (hi->mjd - lo->mjd);
   auto lerp = [f](double a, double b) { return a + f * (b - a); };
   EopRow r;

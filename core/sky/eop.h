@@ -44,7 +44,8 @@ class EopTable {
   static EopTable readFinals2000A(const std::string& path);
 
   /// Values at mjdUtc, linearly interpolated between the two neighbouring rows. Throws
-  /// InputError when mjdUtc is outside [firstMjd, lastMjd] (naming the date and the file's span).
+  /// InputError when mjdUtc is outside [firstMjd, lastMjd] (naming the date and the file's span)
+  /// or between two rows more than 5 days apart.
   EopRow at(double mjdUtc) const;
 
   double firstMjd() const { return rows_.front().mjd; }
