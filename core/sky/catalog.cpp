@@ -145,11 +145,10 @@ StarCatalog readBsc5(std::istream& in, const std::string& src) {
     const double pmra = detail::numberOr(cols(l, 149, 154), F("pmRA*cos(Dec)", 149, 154), "arcsec/yr (F6.3) or blank", 0.0);
     const double pmde = detail::numberOr(cols(l, 155, 160), F("pmDec", 155, 160), "arcsec/yr (F6.3) or blank", 0.0);
     const double plx = detail::numberOr(cols(l, 162, 166), F("parallax", 162, 166), "arcsec (F5.3) or blank", 0.0);
-    if (plx < 0.0) fieldError(F("parallax", 162, 166), "a parallax >= 0 arcsec or blank", cols(l, 162, 166));
     s.rv = detail::numberOr(cols(l, 167, 170), F("radial velocity", 167, 170), "km/s (I4) or blank", 0.0);
     s.pmDec = pmde * units::kArcsec;
     s.pmRa = raRate(pmra * units::kArcsec, s.dec);
-    s.parallax = plx;
+    s.parallax = std::max(plx, 0.0);  // a negative measured parallax: too small to measure
     cat.stars.push_back(std::move(s));
   }
   if (in.bad()) throw InputError(src + ": read error");
@@ -227,8 +226,7 @@ StarCatalog readStarCsv(std::istream& in, const std::string& src) {
     if (decDeg < -90.0 || decDeg > 90.0) fieldError(F(2), "a declination in degrees, -90..90", f[2]);
     const double pmra = detail::numberOr(f[3], F(3), "pmRA*cos(Dec) in mas/yr or empty", 0.0);
     const double pmde = detail::numberOr(f[4], F(4), "pmDec in mas/yr or empty", 0.0);
-    const double plx = detail::numberOr(f[5], F(5), "a parallax in mas >= 0 or empty", 0.0);
-    if (plx < 0.0) fieldError(F(5), "a parallax in mas >= 0 or empty (use 0 for a negative measured parallax)", f[5]);
+    const double plx = detail::numberOr(f[5], F(5), "a parallax in mas or empty", 0.0);
     s.rv = detail::numberOr(f[6], F(6), "a radial velocity in km/s or empty", 0.0);
     s.vmag = detail::requireNumber(f[7], F(7), "a V magnitude");
     if (nCols == 9) s.name = std::string(f[8]);
@@ -236,7 +234,7 @@ StarCatalog readStarCsv(std::istream& in, const std::string& src) {
     s.dec = decDeg * units::kDeg;
     s.pmDec = pmde * kMasToRad;
     s.pmRa = raRate(pmra * kMasToRad, s.dec);
-    s.parallax = plx / 1000.0;
+    s.parallax = std::max(plx, 0.0) / 1000.0;  // negative measured parallax: too small to measure
     cat.stars.push_back(std::move(s));
   }
   if (in.bad()) throw InputError(src + ": read error");
@@ -282,12 +280,13 @@ StarCatalog readKstarsStars(std::istream& in, const std::string& src) {
     s.id = "KS" + std::to_string(lineNo);
     const double rah = checkedInt(cols(l, 1, 2), F("RA hours", 1, 2), "an integer 0-23", 0, 23);
     const double ram = checkedInt(cols(l, 3, 4), F("RA minutes", 3, 4), "an integer 0-59", 0, 59);
-    const double ras = checkedRange(cols(l, 5, 9), F("RA seconds", 5, 9), "a number 0 <= s < 60 (ss.ss)", 0, 60);
+    // The file has a few "60.00" seconds (rounding carried no further, e.g. kap Cas): accept <= 60.
+    const double ras = checkedRange(cols(l, 5, 9), F("RA seconds", 5, 9), "a number 0 <= s <= 60 (ss.ss)", 0, 60.0001);
     const std::string_view sign = cols(l, 11, 11);
     if (sign != "+" && sign != "-") fieldError(F("Dec sign", 11, 11), "'+' or '-'", sign);
     const double ded = checkedInt(cols(l, 12, 13), F("Dec degrees", 12, 13), "an integer 0-90", 0, 90);
     const double dem = checkedInt(cols(l, 14, 15), F("Dec arcminutes", 14, 15), "an integer 0-59", 0, 59);
-    const double des = checkedRange(cols(l, 16, 19), F("Dec arcseconds", 16, 19), "a number 0 <= s < 60 (ss.s)", 0, 60);
+    const double des = checkedRange(cols(l, 16, 19), F("Dec arcseconds", 16, 19), "a number 0 <= s <= 60 (ss.s)", 0, 60.0001);
     s.ra = (rah + ram / 60.0 + ras / 3600.0) * 15.0 * units::kDeg;
     s.dec = (sign == "-" ? -1.0 : 1.0) * (ded + dem / 60.0 + des / 3600.0) * units::kDeg;
     if (std::abs(s.dec) > 90.0 * units::kDeg + 1e-12)
@@ -295,11 +294,10 @@ StarCatalog readKstarsStars(std::istream& in, const std::string& src) {
     const double pmra = detail::requireNumber(cols(l, 21, 29), F("pmRA*cos(Dec)", 21, 29), "mas/yr (sNNNNNN.N)");
     const double pmde = detail::requireNumber(cols(l, 30, 38), F("pmDec", 30, 38), "mas/yr (sNNNNNN.N)");
     const double plx = detail::requireNumber(cols(l, 39, 45), F("parallax", 39, 45), "mas (NNNNN.N)");
-    if (plx < 0.0) fieldError(F("parallax", 39, 45), "a parallax >= 0 mas", cols(l, 39, 45));
     s.vmag = detail::requireNumber(cols(l, 47, 51), F("V magnitude", 47, 51), "a magnitude (NN.NN)");
     s.pmDec = pmde * kMasToRad;
     s.pmRa = raRate(pmra * kMasToRad, s.dec);
-    s.parallax = plx / 1000.0;
+    s.parallax = std::max(plx, 0.0) / 1000.0;
     if (raw.size() > 72) {
       const auto comma = raw.find(',', 72);
       if (comma != std::string::npos) {

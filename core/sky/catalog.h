@@ -8,7 +8,8 @@
 ///   ra, dec      rad
 ///   pmRa         dRA/dt in rad/yr (the catalogues' pmRA*cos(Dec) divided by cos(Dec))
 ///   pmDec        dDec/dt in rad/yr
-///   parallax     arcsec (0 = unknown or negligible)
+///   parallax     arcsec (0 = unknown or negligible; a negative measured parallax, as BSC5 and
+///                Hipparcos list for distant stars, is read as 0: eraAtciq needs a distance)
 ///   rv           radial velocity, km/s, positive receding (0 = unknown)
 ///
 /// Formats (docs/astrometry.md describes them in full):
@@ -65,7 +66,7 @@ StarCatalog readBsc5(std::istream& in, const std::string& sourceName);
 ///   id,ra_deg,dec_deg,pmra_mas_yr,pmdec_mas_yr,parallax_mas,rv_km_s,vmag
 /// optionally followed by ",name". Lines starting with '#' (after blanks) and blank lines are
 /// comments. ra_deg in [0, 360), dec_deg in [-90, 90], pmra_mas_yr is pmRA*cos(Dec) in mas/yr,
-/// parallax in mas (>= 0). pmra, pmdec, parallax and rv may be empty (= 0); id, ra, dec and vmag
+/// parallax in mas (negative values are read as 0). pmra, pmdec, parallax and rv may be empty (= 0); id, ra, dec and vmag
 /// are required; ids must be unique. Fields are trimmed; no quoting (names hold no commas).
 StarCatalog readStarCsv(const std::string& path);
 StarCatalog readStarCsv(std::istream& in, const std::string& sourceName);

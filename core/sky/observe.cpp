@@ -27,10 +27,11 @@ struct ObservingContext::Erfa {
 UtcTime utcFromCalendar(int year, int month, int day, int hour, int minute, double second) {
   UtcTime t;
   const int j = eraDtf2d("UTC", year, month, day, hour, minute, second, &t.jd1, &t.jd2);
-  if (j < 0) {
+  if (j < 0 || j >= 2) {  // +2: time after the end of the day (e.g. 23:59:60 on a day without a leap second)
     char buf[160];
     std::snprintf(buf, sizeof buf, "UTC %04d-%02d-%02d %02d:%02d:%06.3f: %s", year, month, day, hour, minute, second,
-                  j == -1   ? "bad year"
+                  j >= 2    ? "time after the end of the day (seconds >= 60 outside a leap second)"
+                  : j == -1 ? "bad year"
                   : j == -2 ? "bad month"
                   : j == -3 ? "bad day"
                   : j == -4 ? "bad hour"
