@@ -153,13 +153,16 @@ std::optional<Frame> FrameDecoder::poll() {
 }
 
 void FrameDecoder::finish() {
-  const std::size_t pending = pendingBytes();
-  if (pending > 0) {
+  // No more bytes will come, so a candidate still waiting is truncated (or its length field
+  // lied). Abandon it, skip its sync byte, and parse what follows it: the frames behind a cut
+  // frame are recovered instead of being thrown away with it.
+  while (pendingBytes() > 0) {
     // A lone byte that could only have been the start of a sync word is garbage, not a frame.
-    if (header_ok_ || pending >= 2) ++c_.truncated;
-    skip(pending);
+    if (header_ok_ || pendingBytes() >= 2) ++c_.truncated;
+    header_ok_ = false;
+    skip(1);
+    parse();
   }
-  header_ok_ = false;
   buf_.clear();
   pos_ = 0;
   skipping_ = false;

@@ -74,8 +74,11 @@ class FrameDecoder {
   /// Routes decoded frames to cb instead of the queue (nullptr: back to the queue).
   void setCallback(Callback cb) { callback_ = std::move(cb); }
 
-  /// End of stream (file end, TCP close, serial port closed): an incomplete frame that is
-  /// still pending is discarded and counted as truncated, its bytes as skipped.
+  /// End of a stream or datagram (file end, TCP close, port closed, the end of each UDP
+  /// datagram, since frames never span datagrams): an incomplete frame still pending is
+  /// counted as truncated and abandoned, and the bytes after its sync word are parsed again,
+  /// so good frames behind a cut frame (whose length field promised more) are recovered.
+  /// Afterwards nothing is pending; the decoder can be fed again.
   void finish();
   /// Drops pending bytes and queued frames and zeroes the counters.
   void reset();
