@@ -134,12 +134,67 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
   Eigen::Matrix<double, 2, 3> E;
   E.row(0) = e1.transpose();
   E.row(1) = e2.transpose();
-  const Eigen::Matrix<double, 2, kNumStates> H = E * H3;
-  const Eigen::Vector2d z = E * (r_s - rp);
   Eigen::Matrix2d R = Eigen::Matrix2d::Zero();
   R(0, 0) = sigmaX * sigmaX;
   R(1, 1) = sigmaY * sigmaY;
-  return update<2>(H, z, R, true);
+  if (cfg_.model != MeasurementModel::Relinearized) {
+    const Eigen::Matrix<double, 2, kNumStates> H = E * H3;
+    const Eigen::Vector2d z = E * (r_s - rp);
+    return update<2>(H, z, R, true);
+  }
+  // Iterated update (Gauss-Newton on the exact eq. (1) model): relinearise about the updated
+  // estimate until the step is negligible. One iteration is the ordinary EKF; large installation
+  // errors (degrees) need a few. Gating uses the first (prior) linearisation.
+  // Second-order term: while the rotation between sensor and sky is still uncertain by theta,
+  // the neglected curvature (theta x (theta x u))/2 has a variance of about (tr P_theta)^2 / 4 per
+  // axis (second-order EKF). Adding it to R keeps early updates from overconfidence when the
+  // installation error is degrees; it vanishes as P shrinks (below 1e-3" once sigma < 10").
+  {
+    const double trTheta = P_.block<3, 3>(kAlpha, kAlpha).trace() + P_.block<3, 3>(kPhi, kPhi).trace();
+    const double var2 = 0.25 * trTheta * trTheta;
+    R(0, 0) += var2;
+    R(1, 1) += var2;
+  }
+  using Mat2N = Eigen::Matrix<double, 2, kNumStates>;
+  Mat2N H = E * H3;
+  Eigen::Vector2d z = E * (r_s - rp);
+  StateVec xi = x_;
+  const StateVec x0 = x_;
+  const StateMat P0 = P_;
+  UpdateInfo info;
+  for (int it = 0; it < 10; ++it) {
+    const Eigen::Matrix2d S = H * P0 * H.transpose() + R;
+    const Eigen::LLT<Eigen::Matrix2d> llt(S);
+    if (llt.info() != Eigen::Success) return info;
+    // Innovation about x_i: z_i = E (r_s - h(x_i)), linear term H (x0 - x_i).
+    const Eigen::Vector2d nu = z - H * (x0 - xi);
+    if (it == 0) {
+      info.dof = 2;
+      info.nis = nu.dot(llt.solve(nu));
+      info.innovation.head<2>() = nu;
+      if (cfg_.gateChi2 > 0.0 && info.nis > cfg_.gateChi2) return info;
+    }
+    const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(H * P0).transpose();
+    const StateVec xn = x0 + K * nu;
+    const double step = (xn - xi).norm();
+    xi = xn;
+    if (step < 1e-12) break;
+    // Relinearise at x_i: true C_n_m = Rot(phi_i) Chat, alpha = alphaNom + dalpha_i.
+    const Mat3 Ci = rotvecToDcm(xi.segment<3>(kPhi)) * C_n_m;
+    starModel(r_n, Ci, alphaNom + xi.segment<3>(kAlpha), rp, H3);
+    H = E * H3;
+    z = E * (r_s - rp);
+  }
+  // Covariance with the final linearisation (Joseph form).
+  const Eigen::Matrix2d S = H * P0 * H.transpose() + R;
+  const Eigen::LLT<Eigen::Matrix2d> llt(S);
+  const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(H * P0).transpose();
+  const StateMat A = P0 - K * (H * P0);
+  P_ = A - (A * H.transpose()) * K.transpose() + K * R * K.transpose();
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  x_ = xi;
+  info.accepted = true;
+  return info;
 }
 
 UpdateInfo CalibrationFilter::updateVelocity(const Vec3& v_n, const Vec3& v_ref, double sigma) {
