@@ -26,44 +26,58 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-/// Describes the weak eigen-directions of the normalised information matrix, using the
-/// predicted posterior correlations to name the states that move together.
-std::vector<WeakDirection> weakDirections(const Eigen::SelfAdjointEigenSolver<StateMat>& es, const StateMat& P,
-                                          double weakThreshold, double lambdaMax, double rankTol) {
+/// Weak directions from the predicted posterior covariance.
+/// (1) Couplings: eigenvectors of the posterior correlation matrix (velocity errors left out)
+///     with a small eigenvalue mu. For such a vector v the combination sum_i v_i x_i / sigma_i is
+///     known with variance mu while each x_i alone is not: with two states, "only their sum (or
+///     difference) is seen". mu < couplingThreshold (0.1, i.e. |correlation| > 0.9 for a pair).
+/// (2) States the plan barely improves: degree sqrt(P0/P) below 1.5.
+std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sigma0, double couplingThreshold) {
   std::vector<WeakDirection> out;
-  std::set<int> leadsSeen;
-  for (int k = 0; k < kNumStates; ++k) {
-    const double lam = es.eigenvalues()[k];
-    if (lam >= weakThreshold) break;
-    const StateVec v = es.eigenvectors().col(k);
-    int lead = 0;
-    v.cwiseAbs().maxCoeff(&lead);
-    if (lead >= kDv && lead < kEps) continue;  // velocity errors are reset by the zero-velocity updates
-    if (leadsSeen.count(lead)) continue;
-    leadsSeen.insert(lead);
+  constexpr int kN = 12;
+  const int idx[kN] = {0, 1, 2, 6, 7, 8, 9, 10, 11, 12, 13, 14};
+  Eigen::Matrix<double, kN, kN> Corr;
+  Eigen::Matrix<double, kN, 1> sig;
+  for (int a = 0; a < kN; ++a) sig[a] = std::sqrt(std::max(P(idx[a], idx[a]), 1e-300));
+  for (int a = 0; a < kN; ++a)
+    for (int b = 0; b < kN; ++b) Corr(a, b) = P(idx[a], idx[b]) / (sig[a] * sig[b]);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kN, kN>> es(Corr);
+  for (int k = 0; k < kN; ++k) {
+    const double mu = es.eigenvalues()[k];
+    if (mu >= couplingThreshold) break;
+    const Eigen::Matrix<double, kN, 1> v = es.eigenvectors().col(k);
+    const double vmax = v.cwiseAbs().maxCoeff();
     WeakDirection w;
-    w.information = std::max(0.0, lam);
-    w.vector = v;
-    w.states.push_back(lead);
-    std::string sumOf, diffOf;
-    for (int j = 0; j < kNumStates; ++j) {
-      if (j == lead || (j >= kDv && j < kEps)) continue;
-      const double c = P(lead, j) / std::sqrt(P(lead, lead) * P(j, j));
-      if (std::abs(c) > 0.9) {
-        w.states.push_back(j);
-        (c < 0 ? sumOf : diffOf) += (c < 0 ? sumOf : diffOf).empty() ? name(j) : ", " + name(j);
-      }
+    w.information = std::max(0.0, mu);
+    std::vector<std::pair<int, double>> comp;
+    for (int a = 0; a < kN; ++a) {
+      w.vector[idx[a]] = v[a];
+      if (std::abs(v[a]) > 0.3 * vmax) comp.push_back({idx[a], v[a]});
     }
-    const bool unobs = lam < rankTol * lambdaMax || lam < 1e-6;
-    if (!sumOf.empty()) {
-      w.text = name(lead) + " and " + sumOf + " move together: only their sum is seen";
-    } else if (!diffOf.empty()) {
-      w.text = name(lead) + " and " + diffOf + " move together: only their difference is seen";
+    std::sort(comp.begin(), comp.end(), [](auto& x, auto& y) { return std::abs(x.second) > std::abs(y.second); });
+    for (auto& c : comp) w.states.push_back(c.first);
+    if (comp.size() == 2) {
+      const bool same = comp[0].second * comp[1].second > 0;
+      w.text = name(comp[0].first) + " and " + name(comp[1].first) + " move together: only their " +
+               (same ? "sum" : "difference") + " is seen";
     } else {
-      w.text = name(lead) + (unobs ? " is unobservable" : " is weakly observable") +
-               ": the measurements add little beyond the prior";
+      std::string list;
+      for (std::size_t i = 0; i < comp.size(); ++i)
+        list += (i == 0 ? "" : i + 1 == comp.size() ? " and " : ", ") + name(comp[i].first);
+      w.text = list + " move together: only a combination of them is seen";
     }
-    w.text += " (information " + fmt("%.3g", w.information) + ")";
+    w.text += " (correlation eigenvalue " + fmt("%.3g", mu) + ")";
+    out.push_back(w);
+  }
+  for (int i = 0; i < kNumStates; ++i) {
+    if (i >= kDv && i < kEps) continue;
+    const double degree = sigma0[i] / std::sqrt(std::max(P(i, i), 1e-300));
+    if (degree >= 1.5) continue;
+    WeakDirection w;
+    w.information = degree;
+    w.vector[i] = 1.0;
+    w.states = {i};
+    w.text = name(i) + " is weakly observable: its uncertainty falls only by a factor " + fmt("%.2f", degree);
     out.push_back(w);
   }
   return out;
@@ -76,7 +90,6 @@ int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
   return r;
 }
 
-bool involves(const WeakDirection& w, int s) { return std::find(w.states.begin(), w.states.end(), s) != w.states.end(); }
 
 }  // namespace
 
@@ -136,7 +149,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()));
     s.eigenvalues = es.eigenvalues();
     s.rank = rankOf(es, opt.rankTolerance);
-    s.weak = weakDirections(es, filter.P(), opt.weakThreshold, es.eigenvalues().maxCoeff(), opt.rankTolerance);
+    s.weak = weakDirections(filter.P(), sigma0, opt.couplingThreshold);
     s.starSightings = sightings;
     return s;
   };
@@ -189,7 +202,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         filter.takeFeedback();
         starIds.insert(st.id);
         ++sightings;
-        offBoresightSum += std::acos(std::clamp(r_s.z(), -1.0, 1.0));
+        offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
       }
     }
     if (t >= nextVel - 1e-9) {
@@ -230,18 +243,26 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     if (!dup) axesN.push_back(e);
   }
   const double meanOffBoresight = sightings ? offBoresightSum / sightings : 0.0;
-  const double noise = std::max(starNoiseX, starNoiseY);
+  const double field = std::min(sc.star.fieldX, sc.star.fieldY);
+  // alpha_z against the cross-boresight installation angles: a star on the boresight gives no
+  // lever arm for a turn about it.
+  {
+    const double ratio = rep.finalSigma[kAlpha + 2] / std::max(rep.finalSigma[kAlpha], rep.finalSigma[kAlpha + 1]);
+    if (ratio > 20.0 && sightings > 0) {
+      const bool onAxis = ratio > 50.0;
+      check(onAxis ? "star_on_boresight" : "stars_near_boresight", onAxis ? "error" : "warning",
+            "alpha_z ends " + fmt("%.0f", ratio) + " times less certain than alpha_x/alpha_y (" +
+                fmt("%.3g", rep.finalSigma[kAlpha + 2] / units::kArcsec) + " arcsec): the stars lie " +
+                fmt("%.1f", meanOffBoresight / units::kArcsec) +
+                " arcsec from the boresight on average, so a turn about the boresight hardly moves them.",
+            "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.",
+            {kAlpha + 2});
+    }
+  }
   for (const WeakDirection& w : rep.finalWeak) {
-    std::vector<std::string> names;
-    for (int s : w.states) names.push_back(name(s));
     const bool phiAlpha = std::any_of(w.states.begin(), w.states.end(), [](int s) { return s < 3; }) &&
                           std::any_of(w.states.begin(), w.states.end(), [](int s) { return s >= kAlpha; });
-    if (involves(w, kAlpha + 2) && sightings > 0 && meanOffBoresight < 200.0 * noise) {
-      check("star_on_boresight", "error",
-            "alpha_z is not observable: the stars lie " + fmt("%.1f", meanOffBoresight / units::kArcsec) +
-                " arcsec from the boresight on average, so a turn about the boresight moves them by almost nothing. " + w.text + ".",
-            "Choose stars well off the boresight (at least a few tenths of the field), or use a wider field.", w.states);
-    } else if (phiAlpha && axesN.size() < 2) {
+    if (phiAlpha && axesN.size() < 2) {
       check("single_rotation_axis", "error",
             std::string(axesN.empty() ? "The plan has no rotation" : "Every rotation turns about one axis") + ": " + w.text + ".",
             "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.", w.states);
@@ -249,9 +270,12 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
       check("few_star_sightings", "error",
             "Only " + std::to_string(starIds.size()) + " distinct star(s) seen: " + w.text + ".",
             "Sight at least three different stars, at different attitudes.", w.states);
+    } else if (w.states.size() == 1) {
+      check("weakly_observable_state", "info", w.text + " over this plan.",
+            "Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T).", w.states);
     } else {
       check("weak_direction", "warning", w.text + ".",
-            "Lengthen the plan or add a dwell at a new attitude after a rotation about another axis.", w.states);
+            "Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis.", w.states);
     }
   }
   if (static_cast<int>(starIds.size()) < 3 &&
@@ -278,15 +302,18 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
             "Shorten it, or move it to an attitude reached by a rotation about a new axis.", {}, static_cast<int>(i));
     (void)bestState;
   }
-  // Rotations fast enough to lose the star between two frames.
-  const double field = std::min(sc.star.fieldX, sc.star.fieldY);
+  // Rotations fast enough to lose the star between two frames: the boresight sweeps the sky at
+  // the rate component perpendicular to it.
+  const Vec3 boresight_m = C_m_s * Vec3::UnitZ();
   for (std::size_t i = 0; i < spans.size(); ++i) {
     const auto& sp = spans[i];
     if (sp.peakRate <= 0.0) continue;
-    const double crossing = field / sp.peakRate;
+    const double sweep = sp.peakRate * sp.axis.cross(boresight_m).norm();
+    if (sweep <= 0.0) continue;
+    const double crossing = field / sweep;
     if (crossing < starPeriod)
       check("rotation_loses_star", "warning",
-            "Segment " + std::to_string(i + 1) + " turns at " + fmt("%.1f", sp.peakRate / units::kDeg) +
+            "Segment " + std::to_string(i + 1) + " sweeps the boresight at " + fmt("%.1f", sweep / units::kDeg) +
                 " deg/s: a star crosses the " + fmt("%.1f", field / units::kDeg) + " deg field in " + fmt("%.2f", crossing) +
                 " s, faster than the " + fmt("%.1f", starPeriod) + " s frame period, so no star is tracked during the turn.",
             "Turn slower than " + fmt("%.2f", field / starPeriod / units::kDeg) +

@@ -22,7 +22,7 @@ namespace starcal {
 
 struct ObservabilityOptions {
   double stepInterval = 1.0;       ///< s, covariance steps (the filter's covariance interval)
-  double weakThreshold = 1.0;      ///< a direction is weak when its normalised information is below this
+  double couplingThreshold = 0.1;  ///< posterior-correlation eigenvalue below which states are coupled
   double rankTolerance = 1e-6;     ///< relative to the largest eigenvalue
   double historyInterval = 1.0;    ///< s between stored curve points (0 = none)
   /// Requested final 1-sigma per state, SI (0 = no request) for the "plan too short" check.
@@ -30,9 +30,10 @@ struct ObservabilityOptions {
   bool runChecks = true;
 };
 
-/// A weak or unobservable direction: a unit vector in P0-normalised state space.
+/// A weak direction: states only a combination of which is known (a small eigenvalue of the
+/// posterior correlation matrix), or a single state the plan barely improves.
 struct WeakDirection {
-  double information = 0.0;          ///< normalised eigenvalue
+  double information = 0.0;          ///< correlation eigenvalue (coupling) or degree (single state)
   StateVec vector = StateVec::Zero();
   std::string text;                  ///< e.g. "phi_U and alpha_z move together: only their sum is seen"
   std::vector<int> states;           ///< the states that make up the direction (|component| > 0.3)
