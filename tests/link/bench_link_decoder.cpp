@@ -2,6 +2,7 @@
 // Decode throughput of the live-link FrameDecoder on realistic traffic: 100 Hz IMU sent as
 // single-sample frames and as 10-sample batches, 1 Hz star lists of 20 stars, fed in 1400-byte
 // chunks (a UDP datagram) and byte by byte (a slow serial driver). Prints frames/s and MB/s.
+// Last, the adversarial worst case: nothing but valid headers promising maximal payloads.
 #include <chrono>
 #include <cstdio>
 #include <vector>
@@ -64,5 +65,22 @@ int main() {
   run("IMU 10 samples/frame + stars", batched, n10, 1400, 20);
   run("IMU 1 sample/frame + stars", single, n1, 1, 2);
   run("IMU 10 samples/frame + stars", batched, n10, 1, 2);
+
+  // Worst case: valid headers that promise 64 KiB payloads that never come (1 MiB of them).
+  std::vector<std::uint8_t> hostile;
+  FrameHeader h;
+  h.type = 0x02;
+  h.payload_length = kMaxPayload;
+  std::uint8_t hdr[kHeaderSize];
+  writeHeader(h, hdr);
+  while (hostile.size() < (1u << 20)) hostile.insert(hostile.end(), hdr, hdr + kHeaderSize);
+  FrameDecoder d;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t at = 0; at < hostile.size(); at += 1400)
+    d.feed(hostile.data() + at, std::min<std::size_t>(1400, hostile.size() - at));
+  d.finish();
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("%-34s chunk  1400: %10.3f MB/s (%llu payload CRCs over 64 KiB)\n", "hostile: max-length headers only",
+              hostile.size() / dt / 1e6, static_cast<unsigned long long>(d.counters().bad_payload_crc));
   return 0;
 }
