@@ -5,5 +5,5 @@
 
 namespace starcal::cli {
 int cmdObservability(const std::vector<std::string>& args);
-int cmdSky(const std::vector<std::string>& args);
+
 }  // namespace starcal::cli

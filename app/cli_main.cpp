@@ -13,6 +13,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_sky.h"
 #include "error.h"
 #include "json_util.h"
 #include "montecarlo.h"
@@ -193,7 +194,7 @@ int main(int argc, char** argv) {
     if (cmd == "montecarlo") return cmdMonteCarlo(args);
     if (cmd == "scenario") return cmdScenario(args);
     if (cmd == "observability") return cli::cmdObservability(args);
-    if (cmd == "sky") return cli::cmdSky(args);
+    if (cmd == "sky") return cli::runSkyCommand(args, std::cout, std::cerr, cli::defaultSkyCatalogPath());
     throw UsageError("unknown command \"" + cmd + "\"");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "starcal-cli: %s\n%s", e.what(), kUsage);
