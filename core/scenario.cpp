@@ -100,9 +100,13 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
            w);
   const auto ver = uintOr(j, "schema_version", w, 1);
   if (ver != 1) throw InputError(w + ".schema_version: expected 1, got " + std::to_string(ver));
-  // A scenario may start from a preset and override fields.
-  Scenario s = has(j, "preset") ? preset(string(j, "preset", w)) : Scenario{};
-  if (!has(j, "preset")) s.name = "custom";
+  // A scenario may start from a preset and override fields; without one, missing fields take
+  // the values of paper-group1.
+  Scenario s = preset(has(j, "preset") ? string(j, "preset", w) : std::string("paper-group1"));
+  if (!has(j, "preset")) {
+    s.name = "custom";
+    s.description.clear();
+  }
   s.name = stringOr(j, "name", w, s.name);
   s.description = stringOr(j, "description", w, s.description);
   if (has(j, "site")) {

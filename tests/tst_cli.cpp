@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// starcal-cli end to end: exit codes, files, JSON layouts, error messages.
+#include <QtTest>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <nlohmann/json.hpp>
+
+using nlohmann::json;
+
+namespace {
+struct Out {
+  int code = -1;
+  QString out, err;
+};
+Out cli(const QStringList& args) {
+  QProcess p;
+  p.start(QStringLiteral(STARCAL_BINARY_DIR "/app/starcal-cli"), args);
+  p.waitForFinished(600000);
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+          QString::fromUtf8(p.readAllStandardError())};
+}
+json readJson(const QString& f) {
+  QFile file(f);
+  if (!file.open(QIODevice::ReadOnly)) return json();
+  return json::parse(file.readAll().toStdString());
+}
+const char* kStates[] = {"phi_E", "phi_N", "phi_U", "dV_E", "dV_N", "dV_U", "eps_x", "eps_y", "eps_z",
+                         "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"};
+}  // namespace
+
+class TstCli : public QObject {
+  Q_OBJECT
+ private slots:
+  void presets() {
+    const Out o = cli({"presets"});
+    QCOMPARE(o.code, 0);
+    for (int g = 1; g <= 6; ++g) QVERIFY(o.out.contains(QString("paper-group%1").arg(g)));
+  }
+  void runWritesTimeseriesAndSummary() {
+    QTemporaryDir dir;
+    const Out o = cli({"run", "--preset", "paper-group1", "--seed", "5", "--out", dir.path(), "--json", dir.filePath("s.json"),
+                       "--decimate", "10"});
+    QCOMPARE(o.code, 0);
+    QVERIFY(o.err.contains("%"));  // progress
+    const json s = readJson(dir.filePath("s.json"));
+    for (const char* n : kStates) {
+      QVERIFY2(s["final"].contains(n), n);
+      for (const char* k : {"estimate", "truth", "error", "sigma", "unit"}) QVERIFY(s["final"][n].contains(k));
+    }
+    QCOMPARE(QString::fromStdString(s["final"]["alpha_z"]["unit"].get<std::string>()), QString("arcsec"));
+    QCOMPARE(QString::fromStdString(s["final"]["eps_x"]["unit"].get<std::string>()), QString("deg/h"));
+    QVERIFY(std::abs(s["final"]["alpha_x"]["truth"].get<double>() - 600.0) < 1e-9);
+    QFile csv(dir.filePath("timeseries.csv"));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(csv.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 1 + 101);  // header, t = 0, 10, ..., 1000
+    QVERIFY(lines[0].startsWith("time_s,segment,phi_E,phi_E_truth,phi_E_sigma"));
+    QCOMPARE(lines[1].split(',').size(), 2 + 45);
+    QVERIFY(QFile::exists(dir.filePath("summary.json")));
+    // Same seed, same numbers.
+    const Out o2 = cli({"run", "--preset", "paper-group1", "--seed", "5", "--json", dir.filePath("s2.json"), "--quiet"});
+    QCOMPARE(o2.code, 0);
+    QCOMPARE(readJson(dir.filePath("s2.json"))["final"].dump(), s["final"].dump());
+  }
+  void monteCarloJson() {
+    QTemporaryDir dir;
+    const Out o = cli({"montecarlo", "--preset", "paper-group4", "--runs", "8", "--threads", "2", "--json", dir.filePath("m.json"),
+                       "--csv", dir.filePath("m.csv")});
+    QCOMPARE(o.code, 0);
+    QVERIFY(o.out.contains("mean") && o.out.contains("std") && o.out.contains("NEES"));
+    const json m = readJson(dir.filePath("m.json"));
+    QCOMPARE(m["runs"].get<int>(), 8);
+    for (const char* n : kStates)
+      for (const char* k : {"mean", "std", "rms", "mean_sigma", "nees", "within_3sigma", "unit"}) QVERIFY(m["states"][n].contains(k));
+  }
+  void observabilityJson() {
+    QTemporaryDir dir;
+    const Out o = cli({"observability", "--preset", "paper-group3", "--json", dir.filePath("o.json")});
+    QCOMPARE(o.code, 0);
+    QVERIFY(o.out.contains("star_on_boresight"));
+    const json j = readJson(dir.filePath("o.json"));
+    QCOMPARE(int(j["segments"].size()), 7);
+    for (const char* k : {"end_s", "rank", "sigma", "degree", "weak_directions"}) QVERIFY(j["segments"][0].contains(k));
+    QVERIFY(j["final"].contains("sigma") && j["final"].contains("degree"));
+    bool found = false;
+    for (const auto& c : j["checks"]) found = found || c["code"] == "star_on_boresight";
+    QVERIFY(found);
+  }
+  void usageErrorsExit2() {
+    QCOMPARE(cli({}).code, 2);
+    QCOMPARE(cli({"fly"}).code, 2);
+    QCOMPARE(cli({"run"}).code, 2);
+    QCOMPARE(cli({"run", "--preset", "paper-group1", "--scenario", "x.json"}).code, 2);
+    QCOMPARE(cli({"montecarlo", "--preset", "paper-group1"}).code, 2);
+    const Out o = cli({"montecarlo", "--preset", "paper-group1", "--runs", "many"});
+    QCOMPARE(o.code, 2);
+    QVERIFY(o.err.contains("--runs: expected an integer"));
+    QCOMPARE(cli({"run", "--preset", "paper-group1", "--bogus"}).code, 2);
+  }
+  void badInputExit3() {
+    QTemporaryDir dir;
+    const Out a = cli({"run", "--preset", "nope"});
+    QCOMPARE(a.code, 3);
+    QVERIFY(a.err.contains("unknown preset"));
+    QFile f(dir.filePath("bad.json"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{\"preset\": \"paper-group1\",\n \"imu\": {\"rate_hz\": -5}}\n");
+    f.close();
+    const Out b = cli({"run", "--scenario", dir.filePath("bad.json")});
+    QCOMPARE(b.code, 3);
+    QVERIFY2(b.err.contains("bad.json") && b.err.contains("imu.rate_hz"), qPrintable(b.err));
+    const Out c = cli({"run", "--scenario", dir.filePath("missing.json")});
+    QCOMPARE(c.code, 3);
+    QVERIFY(c.err.contains("missing.json: cannot open"));
+    QFile p(dir.filePath("plan.json"));
+    QVERIFY(p.open(QIODevice::WriteOnly));
+    p.write("{\"segments\": [ {\"type\": \"rotate\", \"axis\": \"q\"} ]}");
+    p.close();
+    const Out d = cli({"run", "--preset", "paper-group1", "--plan", dir.filePath("plan.json")});
+    QCOMPARE(d.code, 3);
+    QVERIFY2(d.err.contains("plan.json") && d.err.contains("segments[0].axis"), qPrintable(d.err));
+  }
+};
+
+QTEST_GUILESS_MAIN(TstCli)
+#include "tst_cli.moc"

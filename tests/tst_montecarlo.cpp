@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Filter consistency over Monte Carlo runs, and the paper's qualitative results.
+// Q and R are the simulated noise (matched automatically), never inflated.
+#include <QtTest>
+
+#include "montecarlo.h"
+#include "units.h"
+
+using namespace starcal;
+
+namespace {
+MonteCarloResult mc(const std::string& preset, int runs, std::uint64_t seed = 1) {
+  MonteCarloOptions o;
+  o.runs = runs;
+  o.threads = 2;
+  o.seed = seed;
+  return runMonteCarlo(Scenario::preset(preset), o);
+}
+}  // namespace
+
+class TstMonteCarlo : public QObject {
+  Q_OBJECT
+ private slots:
+  void consistent_data() {
+    QTest::addColumn<QString>("preset");
+    for (const char* p : {"paper-group1", "paper-group2", "paper-group4", "paper-group5"}) QTest::newRow(p) << p;
+  }
+  void consistent() {
+    QFETCH(QString, preset);
+    const MonteCarloResult r = mc(preset.toStdString(), 200);
+    QCOMPARE(r.runs, 200);
+    for (int k = 0; k < kNumStates; ++k) {
+      if (k >= kDv && k < kEps) continue;  // the issue asks for phi, eps, nabla, alpha
+      const StateStats& s = r.states[k];
+      QVERIFY2(s.nees > 0.6 && s.nees < 1.4, qPrintable(QString("%1 NEES %2").arg(kStateNames[k].data()).arg(s.nees)));
+      QVERIFY2(s.within3Sigma >= 0.95, qPrintable(QString("%1 within 3 sigma %2").arg(kStateNames[k].data()).arg(s.within3Sigma)));
+    }
+  }
+  void threadsDoNotChangeResults() {
+    MonteCarloOptions o;
+    o.runs = 6;
+    o.seed = 9;
+    o.threads = 1;
+    const MonteCarloResult a = runMonteCarlo(Scenario::preset("paper-group1"), o);
+    o.threads = 3;
+    const MonteCarloResult b = runMonteCarlo(Scenario::preset("paper-group1"), o);
+    for (int i = 0; i < 6; ++i) QVERIFY(a.errors[i] == b.errors[i]);
+  }
+  void group3LeavesAlphaZ() {
+    const MonteCarloResult g3 = mc("paper-group3", 40);
+    const MonteCarloResult g2 = mc("paper-group2", 40);
+    qInfo("alpha_z std: group 3 %.1f\", group 2 %.2f\"", g3.states[kAlpha + 2].std / units::kArcsec,
+          g2.states[kAlpha + 2].std / units::kArcsec);
+    QVERIFY(g3.states[kAlpha + 2].std > 5 * g2.states[kAlpha + 2].std);
+    QVERIFY(g3.states[kAlpha + 2].std > 20 * g3.states[kAlpha].std);
+  }
+  void group5WorseThanGroup1() {
+    const MonteCarloResult g1 = mc("paper-group1", 60);
+    const MonteCarloResult g5 = mc("paper-group5", 60);
+    for (int k = kAlpha; k < kAlpha + 3; ++k) {
+      qInfo("%s rms: group 1 %.3f\", group 5 %.3f\"", kStateNames[k].data(), g1.states[k].rms / units::kArcsec,
+            g5.states[k].rms / units::kArcsec);
+      QVERIFY(g5.states[k].rms > g1.states[k].rms);
+    }
+  }
+  void leastSquaresWorseThanFilter() {
+    const MonteCarloResult g6 = mc("paper-group6", 40);
+    QVERIFY(g6.lsq.has_value());
+    for (int k = 0; k < 3; ++k) {
+      qInfo("alpha_%c rms: filter %.3f\", least squares %.3f\"", "xyz"[k], g6.states[kAlpha + k].rms / units::kArcsec,
+            (*g6.lsq)[k].rms / units::kArcsec);
+      QVERIFY((*g6.lsq)[k].rms > 2 * g6.states[kAlpha + k].rms);
+    }
+  }
+};
+
+QTEST_GUILESS_MAIN(TstMonteCarlo)
+#include "tst_montecarlo.moc"

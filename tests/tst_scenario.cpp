@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <QtTest>
+#include <QTemporaryDir>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario.h"
+#include "units.h"
+
+using namespace starcal;
+using nlohmann::json;
+
+class TstScenario : public QObject {
+  Q_OBJECT
+ private slots:
+  void presetsFollowTable1() {
+    QVERIFY(Scenario::presetNames().size() >= 6);
+    const Scenario g1 = Scenario::preset("paper-group1");
+    QVERIFY(std::abs(g1.site.lon / units::kDeg - 108.9) < 1e-12 && std::abs(g1.site.lat / units::kDeg - 34.2) < 1e-12);
+    QCOMPARE(g1.site.height, 400.0);
+    QVERIFY(std::abs(g1.star.installation.z() / units::kArcmin - 20.0) < 1e-12);  // (10, 10, 20) read as arcmin
+    QVERIFY(std::abs(g1.imu.arw.x() / units::kDegPerSqrtHour - 0.005) < 1e-15);
+    QVERIFY(std::abs(g1.imu.vrw.x() / units::kMicroGPerSqrtHz - 10.0) < 1e-12);
+    QVERIFY(std::abs(g1.star.noiseX / units::kArcsec - 1.0) < 1e-12);  // 3" (3 sigma)
+    QVERIFY(std::abs(Scenario::preset("paper-group5").star.noiseX / units::kArcsec - 5.0) < 1e-12);
+    QVERIFY(std::abs(Scenario::preset("paper-group4").imu.gyroBias.x() / units::kDegPerHour - 0.003) < 1e-15);
+    QCOMPARE(Scenario::preset("paper-group3").star.mode, StarMode::Boresight);
+    QVERIFY(std::abs(Scenario::preset("paper-group2").star.fieldX / units::kDeg - 1.0) < 1e-12);
+    try {
+      Scenario::preset("paper-group9");
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QVERIFY(QString(e.what()).contains("paper-group1"));
+    }
+  }
+  void roundTrip() {
+    for (const auto& n : Scenario::presetNames()) {
+      const Scenario a = Scenario::preset(n);
+      QTemporaryDir dir;
+      const std::string f = dir.filePath("s.json").toStdString();
+      a.save(f);
+      const Scenario b = Scenario::load(f);
+      QCOMPARE(QString::fromStdString(b.toJson().dump()), QString::fromStdString(a.toJson().dump()));
+    }
+  }
+  void presetOverride() {
+    const Scenario s = Scenario::fromJson(json::parse(R"({"preset":"paper-group1","seed":42,"imu":{"gyro_bias_deg_h":[0.02,0,0]}})"));
+    QCOMPARE(s.seed, std::uint64_t(42));
+    QVERIFY(std::abs(s.imu.gyroBias.x() / units::kDegPerHour - 0.02) < 1e-15);
+    QVERIFY(std::abs(s.imu.accelBias.x() / units::kMicroG - 50) < 1e-12);
+  }
+  void errorsNameField_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("lat") << R"({"site":{"lat_deg":95}})" << "scenario.site.lat_deg";
+    QTest::newRow("unit") << R"({"imu":{"gyro_bias_deg_h":"0.01"}})" << "scenario.imu.gyro_bias_deg_h: expected a number or an array";
+    QTest::newRow("typo") << R"({"imu":{"gyro_bias":0.01}})" << "scenario.imu.gyro_bias: unknown field";
+    QTest::newRow("noise") << R"({"star_sensor":{"noise_arcsec_3sigma":0}})" << "scenario.star_sensor.noise_arcsec_3sigma";
+    QTest::newRow("mode") << R"({"star_sensor":{"mode":"random"}})" << "scenario.star_sensor.mode: expected";
+    QTest::newRow("epoch") << R"({"epoch_utc":"yesterday"})" << "scenario.epoch_utc: expected a UTC time";
+    QTest::newRow("model") << R"({"filter":{"measurement_model":"ukf"}})" << "scenario.filter.measurement_model";
+    QTest::newRow("plan") << R"({"plan":{"segments":[{"type":"hold"}]}})" << "scenario.plan.segments[0] (hold).duration_s";
+    QTest::newRow("field") << R"({"star_sensor":{"field_deg":[10]}})" << "scenario.star_sensor.field_deg";
+    QTest::newRow("seed") << R"({"seed":-3})" << "scenario.seed: expected a non-negative integer";
+  }
+  void errorsNameField() {
+    QFETCH(QString, text);
+    QFETCH(QString, expected);
+    try {
+      Scenario::fromJson(json::parse(text.toStdString()));
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains(expected), e.what());
+    }
+  }
+  void planFileRelativeToScenario() {
+    QTemporaryDir dir;
+    Plan::paperDefault().save(dir.filePath("p.json").toStdString());
+    QFile f(dir.filePath("s.json"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"preset":"paper-group2","plan_file":"p.json"})");
+    f.close();
+    const Scenario s = Scenario::load(dir.filePath("s.json").toStdString());
+    QCOMPARE(int(s.plan.segments.size()), 7);
+    QFile g(dir.filePath("bad.json"));
+    QVERIFY(g.open(QIODevice::WriteOnly));
+    g.write(R"({"plan_file":"missing.json"})");
+    g.close();
+    try {
+      Scenario::load(dir.filePath("bad.json").toStdString());
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("missing.json: cannot open"), e.what());
+    }
+  }
+};
+
+QTEST_GUILESS_MAIN(TstScenario)
+#include "tst_scenario.moc"
