@@ -1,3 +1,7 @@
 # Benchmarks: separate executables, labelled "bench", excluded from the default test run
 # (.ci/run and the README run `ctest -LE bench`). Run them with `ctest -L bench -V`.
 include(${CMAKE_CURRENT_SOURCE_DIR}/gui.cmake OPTIONAL)
+add_executable(bench_engine bench_engine.cpp)
+target_link_libraries(bench_engine PRIVATE starcal_core starcal_flags)
+add_test(NAME bench_engine COMMAND bench_engine)
+set_tests_properties(bench_engine PROPERTIES LABELS bench TIMEOUT 900)

@@ -68,11 +68,11 @@ Euler dcmToEuler(const Mat3& C) {
 Quat rotvecToQuat(const Vec3& rv) {
   const double a = rv.norm();
   Quat q;
-  if (a < 1e-8) {
-    // Series to fourth order: exact to double precision at this size.
+  if (a < 1e-4) {
+    // Series: the next terms are a^4/384 and a^4/3840, below 1e-18 at this size.
     const double a2 = a * a;
-    const double s = 0.5 - a2 / 48.0;
-    q.w() = 1.0 - a2 / 8.0;
+    const double s = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;
+    q.w() = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;
     q.vec() = s * rv;
   } else {
     q.w() = std::cos(0.5 * a);

@@ -4,13 +4,14 @@
 namespace starcal {
 
 CalibrationEngine::CalibrationEngine(const EngineConfig& cfg)
-    : cfg_(cfg), mech_(cfg.site, cfg.C_n_m0, cfg.v_n0), filter_(cfg.site, cfg.filter) {}
+    : cfg_(cfg), mech_(cfg.site, cfg.C_n_m0, cfg.v_n0), filter_(cfg.site, cfg.filter), prevC_(mech_.C_n_m()) {}
 
 void CalibrationEngine::addImu(const ImuSample& s) {
-  const Mat3 C0 = mech_.C_n_m();
   mech_.update(s.dtheta - eps_ * s.dt, s.dvel - nabla_ * s.dt, s.dt);
   // Mid-step attitude for the covariance sums (average of the two ends, orthogonal to 2nd order).
-  const Mat3 Cmid = 0.5 * (C0 + mech_.C_n_m());
+  const Mat3 C1 = mech_.C_n_m();
+  const Mat3 Cmid = 0.5 * (prevC_ + C1);
+  prevC_ = C1;
   filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), s.dt);
   t_ = s.t;
   ++counters_.imuSamples;
@@ -57,6 +58,7 @@ UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sig
 void CalibrationEngine::feedback() {
   const StateVec fb = filter_.takeFeedback();
   mech_.correct(fb.segment<3>(kPhi), fb.segment<3>(kDv));
+  prevC_ = mech_.C_n_m();
   eps_ += fb.segment<3>(kEps);
   nabla_ += fb.segment<3>(kNabla);
   alpha_ += fb.segment<3>(kAlpha);

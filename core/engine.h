@@ -93,6 +93,7 @@ class CalibrationEngine {
   double t_ = 0.0;
   EngineCounters counters_;
   std::vector<UpdateInfo> lastInfo_;
+  Mat3 prevC_;
 };
 
 }  // namespace starcal

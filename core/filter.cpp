@@ -19,10 +19,17 @@ void CalibrationFilter::accumulate(const Mat3& C, const Vec3& f_n, const Vec3& v
   const double tMid = T_ + 0.5 * dt;
   sC_ += C * dt;
   sCt_ += C * (tMid * dt);
-  const Mat3 Qg = cfg_.arw.cwiseProduct(cfg_.arw).asDiagonal();
-  const Mat3 Qa = cfg_.vrw.cwiseProduct(cfg_.vrw).asDiagonal();
-  sQg_ += C * Qg * C.transpose() * dt;
-  sQa_ += C * Qa * C.transpose() * dt;
+  // C Q C^T: with equal noise on the three axes it is q I whatever the attitude.
+  auto addRotated = [&](Mat3& acc, const Vec3& sigma) {
+    if (sigma.x() == sigma.y() && sigma.y() == sigma.z()) {
+      acc.diagonal().array() += sigma.x() * sigma.x() * dt;
+    } else {
+      const Mat3 CQ = C * sigma.cwiseProduct(sigma).asDiagonal();
+      acc.noalias() += (CQ * C.transpose()) * dt;
+    }
+  };
+  addRotated(sQg_, cfg_.arw);
+  addRotated(sQa_, cfg_.vrw);
   sF_ += f_n * dt;
   sV_ += v_n * dt;
   T_ += dt;
@@ -49,8 +56,11 @@ void CalibrationFilter::propagate() {
   F.block<3, 3>(kDv, kDv) = -skew(2.0 * w_ie_n_ + w_en);
   F.block<3, 3>(kDv, kNabla) = Cbar;
 
+  // F has non-zero rows only for phi and dV (rows 0-5), and no alpha columns: F^2 needs only
+  // the 6x6 top-left block times the top rows.
   const StateMat FT = F * T;
-  Phi_ = StateMat::Identity() + FT + 0.5 * FT * FT;
+  Phi_ = StateMat::Identity() + FT;
+  Phi_.topRows<6>().noalias() += 0.5 * FT.topLeftCorner<6, 6>().lazyProduct(FT.topRows<6>());
   // The attitude-dependent blocks from exact sums over the IMU steps rather than the mean
   // attitude: phi <- eps is -int C dt, dV <- nabla is int C dt, dV <- eps is
   // -[f x] int (T - t) C dt (to second order).
@@ -68,7 +78,16 @@ void CalibrationFilter::propagate() {
   Qd.block<3, 3>(kPhi, kDv) = 0.5 * T * sQg_ * fx.transpose();
   Qd.block<3, 3>(kDv, kPhi) = Qd.block<3, 3>(kPhi, kDv).transpose();
 
-  P_ = Phi_ * P_ * Phi_.transpose() + Qd;
+  // Phi = I except rows 0-5 (phi, dV), whose alpha columns are zero. So
+  //   (Phi P)_top = Phi_top[:, 0:12] P[0:12, :], the other rows are P's;
+  //   (Phi P Phi^T)[top, top] = (Phi P)_top[:, 0:12] Phi_top[:, 0:12]^T, [top, rest] = (Phi P)_top[:, 6:15].
+  const Eigen::Matrix<double, 6, 12> Pt = Phi_.topLeftCorner<6, 12>();
+  const Eigen::Matrix<double, 6, kNumStates> M = Pt.lazyProduct(P_.topRows<12>());
+  StateMat Pn = P_;
+  Pn.topLeftCorner<6, 6>() = M.leftCols<12>().lazyProduct(Pt.transpose());
+  Pn.topRightCorner<6, 9>() = M.rightCols<9>();
+  Pn.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
+  P_ = Pn + Qd;
   P_ = 0.5 * (P_ + P_.transpose()).eval();
   x_ = Phi_ * x_;
 
@@ -102,8 +121,8 @@ UpdateInfo CalibrationFilter::update(const Eigen::Matrix<double, M, kNumStates>&
   UpdateInfo info;
   info.dof = M;
   const Eigen::Matrix<double, M, 1> nu = z - H * x_;
-  const MatMN HP = H * P_;
-  const Eigen::Matrix<double, M, M> S = HP * H.transpose() + R;
+  const MatMN HP = H.lazyProduct(P_);
+  const Eigen::Matrix<double, M, M> S = HP.lazyProduct(H.transpose()) + R;
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   if (llt.info() != Eigen::Success) return info;
   info.nis = nu.dot(llt.solve(nu));
@@ -111,9 +130,12 @@ UpdateInfo CalibrationFilter::update(const Eigen::Matrix<double, M, kNumStates>&
   if (gate && cfg_.gateChi2 > 0.0 && info.nis > cfg_.gateChi2) return info;
   const MatNM K = llt.solve(HP).transpose();  // P H^T S^-1
   x_ += K * nu;
-  // Joseph form with the sparse structure: A = (I - K H) P, P+ = A (I - K H)^T + K R K^T.
-  const StateMat A = P_ - K * HP;
-  P_ = A - (A * H.transpose()) * K.transpose() + K * R * K.transpose();
+  // Joseph form: A = (I - K H) P, P+ = A (I - K H)^T + K R K^T (coefficient-wise products: at
+  // this size they beat the blocked GEMM path).
+  const StateMat A = P_ - K.lazyProduct(HP);
+  const MatNM AHt = A.lazyProduct(H.transpose());
+  const MatNM KR = K.lazyProduct(R);
+  P_ = A - AHt.lazyProduct(K.transpose()) + KR.lazyProduct(K.transpose());
   P_ = 0.5 * (P_ + P_.transpose()).eval();
   info.accepted = true;
   return info;
@@ -163,7 +185,8 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
   const StateMat P0 = P_;
   UpdateInfo info;
   for (int it = 0; it < 10; ++it) {
-    const Eigen::Matrix2d S = H * P0 * H.transpose() + R;
+    const Mat2N HP0 = H.lazyProduct(P0);
+    const Eigen::Matrix2d S = HP0.lazyProduct(H.transpose()) + R;
     const Eigen::LLT<Eigen::Matrix2d> llt(S);
     if (llt.info() != Eigen::Success) return info;
     // Innovation about x_i: z_i = E (r_s - h(x_i)), linear term H (x0 - x_i).
@@ -174,11 +197,12 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
       info.innovation.head<2>() = nu;
       if (cfg_.gateChi2 > 0.0 && info.nis > cfg_.gateChi2) return info;
     }
-    const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(H * P0).transpose();
+    const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(HP0).transpose();
     const StateVec xn = x0 + K * nu;
-    const double step = (xn - xi).norm();
+    // Converged when the attitude and installation parts move by less than 1e-9 rad (0.2 mas).
+    const double step = std::max((xn - xi).segment<3>(kPhi).cwiseAbs().maxCoeff(), (xn - xi).segment<3>(kAlpha).cwiseAbs().maxCoeff());
     xi = xn;
-    if (step < 1e-12) break;
+    if (step < 1e-9) break;
     // Relinearise at x_i: true C_n_m = Rot(phi_i) Chat, alpha = alphaNom + dalpha_i.
     const Mat3 Ci = rotvecToDcm(xi.segment<3>(kPhi)) * C_n_m;
     starModel(r_n, Ci, alphaNom + xi.segment<3>(kAlpha), rp, H3);
@@ -186,11 +210,14 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
     z = E * (r_s - rp);
   }
   // Covariance with the final linearisation (Joseph form).
-  const Eigen::Matrix2d S = H * P0 * H.transpose() + R;
+  const Mat2N HP0 = H.lazyProduct(P0);
+  const Eigen::Matrix2d S = HP0.lazyProduct(H.transpose()) + R;
   const Eigen::LLT<Eigen::Matrix2d> llt(S);
-  const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(H * P0).transpose();
-  const StateMat A = P0 - K * (H * P0);
-  P_ = A - (A * H.transpose()) * K.transpose() + K * R * K.transpose();
+  const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(HP0).transpose();
+  const StateMat A = P0 - K.lazyProduct(HP0);
+  const Eigen::Matrix<double, kNumStates, 2> AHt = A.lazyProduct(H.transpose());
+  const Eigen::Matrix<double, kNumStates, 2> KR = K.lazyProduct(R);
+  P_ = A - AHt.lazyProduct(K.transpose()) + KR.lazyProduct(K.transpose());
   P_ = 0.5 * (P_ + P_.transpose()).eval();
   x_ = xi;
   info.accepted = true;
@@ -198,11 +225,25 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
 }
 
 UpdateInfo CalibrationFilter::updateVelocity(const Vec3& v_n, const Vec3& v_ref, double sigma) {
-  Eigen::Matrix<double, 3, kNumStates> H = Eigen::Matrix<double, 3, kNumStates>::Zero();
-  H.block<3, 3>(0, kDv).setIdentity();
-  const Vec3 z = v_n - v_ref;
+  // H = [0 I 0 0 0] selects dV: the products of the general update reduce to row and column picks.
+  UpdateInfo info;
+  info.dof = 3;
+  const Vec3 nu = (v_n - v_ref) - x_.segment<3>(kDv);
   const Mat3 R = Mat3::Identity() * sigma * sigma;
-  return update<3>(H, z, R, false);
+  const Eigen::Matrix<double, 3, kNumStates> HP = P_.middleRows<3>(kDv);
+  const Mat3 S = HP.middleCols<3>(kDv) + R;
+  const Eigen::LLT<Mat3> llt(S);
+  if (llt.info() != Eigen::Success) return info;
+  info.nis = nu.dot(llt.solve(nu));
+  info.innovation = nu;
+  const Eigen::Matrix<double, kNumStates, 3> K = llt.solve(HP).transpose();
+  x_ += K * nu;
+  const StateMat A = P_ - K.lazyProduct(HP);
+  const Eigen::Matrix<double, kNumStates, 3> AHt = A.middleCols<3>(kDv);
+  P_ = A - AHt.lazyProduct(K.transpose()) + (sigma * sigma) * K.lazyProduct(K.transpose());
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  info.accepted = true;
+  return info;
 }
 
 StateVec CalibrationFilter::takeFeedback() {

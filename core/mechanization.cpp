@@ -12,10 +12,11 @@ Mechanization::Mechanization(const Site& site, const Mat3& C_n_m, const Vec3& v_
   w_ie_n_ = earthRateN(site);
   rm_ = radiusMeridian(site.lat) + site.height;
   rn_ = radiusPrimeVertical(site.lat) + site.height;
+  tanLat_ = std::tan(site.lat);
 }
 
 void Mechanization::update(const Vec3& dtheta, const Vec3& dv, double dt) {
-  const Vec3 w_en_n(-v_n_.y() / rm_, v_n_.x() / rn_, v_n_.x() * std::tan(site_.lat) / rn_);
+  const Vec3 w_en_n(-v_n_.y() / rm_, v_n_.x() / rn_, v_n_.x() * tanLat_ / rn_);
   const Vec3 w_in_n = w_ie_n_ + w_en_n;
 
   // Velocity (uses the attitude at the start of the step).

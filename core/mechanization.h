@@ -40,7 +40,7 @@ class Mechanization {
   Vec3 f_n_ = Vec3::Zero();
   Vec3 g_n_, w_ie_n_;
   Vec3 prevDtheta_ = Vec3::Zero();
-  double rm_, rn_;
+  double rm_, rn_, tanLat_;
 };
 
 }  // namespace starcal
