@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// starcal: the workbench. Interactive by default; scripted with --run/--screenshot/--report/--quit:
+//   starcal --preset paper-group1 --run --screenshot main.png --report report.pdf --quit
+// Without a display (no DISPLAY, no WAYLAND_DISPLAY, no -platform and no QT_QPA_PLATFORM) it
+// switches itself to the offscreen platform and to the scripted mode (see scriptedFallback()).
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QTimer>
+#include <qcustomplot.h>
+
+#include "i18n.h"
+#include "mainwindow.h"
+#include "montecarlowindow.h"
+#include "planeditor.h"
+
+using namespace starcal::gui;
+
+namespace {
+
+bool hasEnv(const char* n) {
+  const char* v = std::getenv(n);
+  return v && *v;
+}
+
+/// True when Qt would have nowhere to draw: no X11 or Wayland display, no -platform argument and
+/// no QT_QPA_PLATFORM. Then the program uses the offscreen platform and the scripted mode.
+bool noDisplay(int argc, char** argv) {
+  if (hasEnv("DISPLAY") || hasEnv("WAYLAND_DISPLAY") || hasEnv("QT_QPA_PLATFORM")) return false;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "-platform") || !std::strcmp(argv[i], "--platform") || !std::strncmp(argv[i], "-platform=", 10))
+      return false;
+  return true;
+}
+
+void replotAll(MainWindow& w) {
+  for (QCustomPlot* p : w.allPlots()) p->replot(QCustomPlot::rpImmediateRefresh);
+}
+
+bool saveShot(QWidget* w, const QString& path) {
+  const QString dir = QFileInfo(path).absolutePath();
+  QDir().mkpath(dir);
+  const bool ok = w->grab().save(path);
+  std::fprintf(stderr, "starcal: %s %s\n", ok ? "saved" : "could not save", qPrintable(path));
+  return ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool headless = noDisplay(argc, argv);
+  if (headless) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("StarCal"));
+  QApplication::setOrganizationName(QStringLiteral("StarCal"));
+  QApplication::setApplicationVersion(QStringLiteral(STARCAL_VERSION));
+
+  QCommandLineParser cl;
+  cl.setApplicationDescription(QStringLiteral("StarCal workbench: SINS/star-sensor calibration"));
+  cl.addHelpOption();
+  cl.addVersionOption();
+  QCommandLineOption preset("preset", "Start from the built-in scenario NAME.", "NAME");
+  QCommandLineOption scenarioOpt("scenario", "Open a scenario (or plan) JSON file.", "FILE");
+  QCommandLineOption runOpt("run", "Run the scenario once the window is up.");
+  QCommandLineOption shot("screenshot", "After the run, save a PNG of the main window.", "FILE");
+  QCommandLineOption reportOpt("report", "After the run, write the calibration report PDF.", "FILE");
+  QCommandLineOption csvOpt("csv", "After the run, write the time series CSV.", "FILE");
+  QCommandLineOption quitOpt("quit", "Exit when the scripted steps are done.");
+  QCommandLineOption speedOpt("speed", "Run speed in x real time; 0 = as fast as possible (scripted default).", "X");
+  QCommandLineOption seedOpt("seed", "Seed of the run.", "N");
+  QCommandLineOption langOpt("lang", "Language for this session: en or zh_CN.", "LANG");
+  QCommandLineOption planShot("plan-screenshot", "Also save a PNG of the plan editor.", "FILE");
+  QCommandLineOption mcShot("montecarlo-screenshot", "Also run a Monte Carlo and save a PNG of its window.", "FILE");
+  QCommandLineOption mcRuns("montecarlo-runs", "Runs for --montecarlo-screenshot (default 50).", "N");
+  cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, mcShot, mcRuns});
+  cl.addPositionalArgument("file", "Scenario or plan JSON file to open.", "[file]");
+  cl.process(app);
+
+  const QString lang = cl.isSet(langOpt) ? cl.value(langOpt) : preferredLanguage();
+  if (!installLanguage(lang) && lang != QLatin1String("en"))
+    std::fprintf(stderr, "starcal: no translation for \"%s\"\n", qPrintable(lang));
+
+  bool scripted = cl.isSet(runOpt) || cl.isSet(shot) || cl.isSet(reportOpt) || cl.isSet(quitOpt) || cl.isSet(csvOpt);
+  QString shotPath = cl.value(shot);
+  if (headless) {
+    // No display: do what the scripted mode would do with defaults, then exit.
+    scripted = true;
+    if (shotPath.isEmpty()) shotPath = QStringLiteral("starcal-screenshot.png");
+    std::fprintf(stderr, "starcal: no display (DISPLAY/WAYLAND_DISPLAY unset): running %s headless on the offscreen "
+                 "platform, screenshot %s\n",
+                 cl.isSet(preset) ? qPrintable(cl.value(preset)) : "paper-group1", qPrintable(shotPath));
+  }
+  const bool doRun = cl.isSet(runOpt) || headless;
+  const bool quitAfter = cl.isSet(quitOpt) || headless;
+
+  MainWindow w;
+  w.setQuiet(scripted);
+  if (scripted) w.resize(1600, 1000);
+  QString err;
+  if (cl.isSet(preset) && !w.loadPreset(cl.value(preset), &err)) {
+    std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
+    return 3;
+  }
+  QString file = cl.value(scenarioOpt);
+  if (file.isEmpty() && !cl.positionalArguments().isEmpty()) file = cl.positionalArguments().first();
+  if (!file.isEmpty() && !w.openFile(file, &err)) {
+    std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
+    if (scripted) return 3;
+  }
+  if (cl.isSet(seedOpt)) {
+    starcal::Scenario sc = w.scenario();
+    sc.seed = cl.value(seedOpt).toULongLong();
+    w.setScenario(sc);
+  }
+  w.show();
+  if (!scripted) return app.exec();
+
+  // Scripted steps, in order: run, screenshots, report, Monte Carlo, quit.
+  int exitCode = 0;
+  auto finish = [&] {
+    // Let the coalesced replots and a pending observability analysis land first.
+    auto* wait = new QTimer(&w);
+    auto* started = new QElapsedTimer;
+    started->start();
+    QObject::connect(wait, &QTimer::timeout, &w, [&, wait, started] {
+      if (w.observability()->busy() && started->elapsed() < 20000) return;
+      wait->stop();
+      delete started;
+      replotAll(w);
+      if (!shotPath.isEmpty() && !saveShot(&w, shotPath)) exitCode = 1;
+      if (cl.isSet(planShot)) {
+        w.planEditor()->resize(1100, 560);
+        if (!saveShot(w.planEditor(), cl.value(planShot))) exitCode = 1;
+      }
+      if (cl.isSet(csvOpt) && !w.exportTimeseries(cl.value(csvOpt), &err)) {
+        std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
+        exitCode = 1;
+      }
+      if (cl.isSet(reportOpt)) {
+        if (w.exportReport(cl.value(reportOpt), &err)) std::fprintf(stderr, "starcal: saved %s\n", qPrintable(cl.value(reportOpt)));
+        else {
+          std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
+          exitCode = 1;
+        }
+      }
+      if (cl.isSet(mcShot)) {
+        MonteCarloWindow* mc = w.monteCarloWindow();
+        mc->setRuns(cl.isSet(mcRuns) ? cl.value(mcRuns).toInt() : 50);
+        mc->show();
+        QObject::connect(mc, &MonteCarloWindow::finished, &w, [&, mc] {
+          QTimer::singleShot(200, &w, [&, mc] {
+            mc->histogram()->replot(QCustomPlot::rpImmediateRefresh);
+            if (!saveShot(mc, cl.value(mcShot))) exitCode = 1;
+            if (quitAfter) QApplication::exit(exitCode);
+          });
+        });
+        mc->start();
+        return;
+      }
+      if (quitAfter) QApplication::exit(exitCode);
+    });
+    wait->start(100);
+  };
+  if (doRun) {
+    QObject::connect(&w, &MainWindow::runFinished, &w, [&] { QTimer::singleShot(150, &w, finish); });
+    w.runController()->setSpeed(cl.isSet(speedOpt) ? cl.value(speedOpt).toDouble() : 0.0);
+    QTimer::singleShot(0, &w, [&] {
+      w.startRun();
+      if (w.runController()->state() == RunController::State::Idle) {  // refused
+        std::fprintf(stderr, "starcal: the run could not start\n");
+        QApplication::exit(3);
+      }
+    });
+  } else {
+    QTimer::singleShot(300, &w, finish);
+  }
+  return app.exec();
+}

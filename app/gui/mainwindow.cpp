@@ -1,0 +1,575 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "mainwindow.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QToolBar>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <qcustomplot.h>
+
+#include "exports.h"
+#include "i18n.h"
+#include "innovationplot.h"
+#include "montecarlowindow.h"
+#include "observabilityplot.h"
+#include "panels.h"
+#include "planeditor.h"
+#include "planmodel.h"
+#include "plantimeline.h"
+#include "plotstyle.h"
+#include "scenarioform.h"
+#include "starfieldview.h"
+#include "timeplot.h"
+
+namespace starcal::gui {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName(QStringLiteral("main-window"));
+  run_ = new RunController(this);
+  obs_ = new ObservabilityController(this);
+  statusRun_ = new QLabel(tr("Idle"), this);
+  statusBar()->addPermanentWidget(statusRun_);
+  buildCentral();
+  buildDocks();
+  buildMenus();
+  setAcceptDrops(true);
+
+  connect(run_, &RunController::batchReady, this, &MainWindow::onBatch);
+  connect(run_, &RunController::finished, this, &MainWindow::onFinished);
+  connect(run_, &RunController::stateChanged, this, &MainWindow::onRunState);
+  connect(run_, &RunController::failed, this, [this](const QString& m) { report(tr("Run refused: %1").arg(m), true); });
+  connect(run_, &RunController::progress, this, [this](double f, double t, double left) {
+    runPanel_->setProgress(f, t, run_->planDuration(), left);
+  });
+  connect(obs_, &ObservabilityController::computing, obsPanel_, &ObservabilityPanel::setComputing);
+  connect(obs_, &ObservabilityController::failed, obsPanel_, &ObservabilityPanel::setFailed);
+  connect(obs_, &ObservabilityController::reportReady, this, [this](ObservabilityPtr r) {
+    obsPanel_->setReport(*r, planEditor_->model()->spans());
+  });
+  connect(planEditor_, &PlanEditor::planEdited, this, &MainWindow::scenarioEdited);
+  connect(form_, &ScenarioForm::scenarioChanged, this, &MainWindow::scenarioEdited);
+  connect(form_, &ScenarioForm::changeRefused, this, [this](const QString& m) { report(tr("Refused: %1").arg(m), true); });
+
+  setScenario(Scenario::preset("paper-group1"));
+  restoreSettings();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildCentral() {
+  tabs_ = new QTabWidget(this);
+  tabs_->setObjectName(QStringLiteral("central-tabs"));
+  auto* est = new QWidget(tabs_);
+  auto* grid = new QGridLayout(est);
+  grid->setContentsMargins(2, 2, 2, 2);
+  grid->setSpacing(4);
+  std::vector<QCustomPlot*> linked;
+  for (int g = 0; g < 5; ++g) {
+    auto* p = new TimePlot(3 * g, est);
+    timePlots_ << p;
+    linked.push_back(p->plot());
+    grid->addWidget(p, g / 2, g % 2);
+  }
+  final_ = new FinalTable(est);
+  grid->addWidget(final_, 2, 1);
+  for (int r = 0; r < 3; ++r) grid->setRowStretch(r, 1);
+  grid->setColumnStretch(0, 1);
+  grid->setColumnStretch(1, 1);
+  tabs_->addTab(est, tr("Estimation"));
+
+  auto* innovTab = new QSplitter(Qt::Horizontal, tabs_);
+  innov_ = new InnovationPlot(innovTab);
+  starField_ = new StarFieldView(innovTab);
+  innovTab->addWidget(innov_);
+  innovTab->addWidget(starField_);
+  innovTab->setStretchFactor(0, 3);
+  innovTab->setStretchFactor(1, 2);
+  tabs_->addTab(innovTab, tr("Innovations && stars"));
+  linked.push_back(innov_->plot());
+  linkTimeAxes(linked);
+
+  obsPanel_ = new ObservabilityPanel(tabs_);
+  tabs_->addTab(obsPanel_, tr("Observability"));
+  setCentralWidget(tabs_);
+  for (QCustomPlot* p : allPlots()) attachPlotMenu(p);
+}
+
+void MainWindow::buildDocks() {
+  runPanel_ = new RunPanel(this);
+  runDock_ = new QDockWidget(tr("Run"), this);
+  runDock_->setObjectName(QStringLiteral("dock-run"));
+  runDock_->setWidget(runPanel_);
+  addDockWidget(Qt::LeftDockWidgetArea, runDock_);
+  connect(runPanel_, &RunPanel::startClicked, this, &MainWindow::startRun);
+  connect(runPanel_, &RunPanel::pauseClicked, this, &MainWindow::togglePause);
+  connect(runPanel_, &RunPanel::stopClicked, this, &MainWindow::stopRun);
+  connect(runPanel_, &RunPanel::speedChanged, run_, &RunController::setSpeed);
+  run_->setSpeed(runPanel_->speed());
+
+  form_ = new ScenarioForm(this);
+  scenarioDock_ = new QDockWidget(tr("Scenario"), this);
+  scenarioDock_->setObjectName(QStringLiteral("dock-scenario"));
+  scenarioDock_->setWidget(form_);
+  addDockWidget(Qt::LeftDockWidgetArea, scenarioDock_);
+
+  planEditor_ = new PlanEditor(this);
+  planDock_ = new QDockWidget(tr("Plan"), this);
+  planDock_->setObjectName(QStringLiteral("dock-plan"));
+  planDock_->setWidget(planEditor_);
+  addDockWidget(Qt::BottomDockWidgetArea, planDock_);
+  attachPlotMenu(planEditor_->timeline()->plot());
+  resizeDocks({runDock_, scenarioDock_}, {200, 600}, Qt::Vertical);
+  resizeDocks({runDock_}, {380}, Qt::Horizontal);
+  resizeDocks({planDock_}, {250}, Qt::Vertical);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QMenu* presets = file->addMenu(tr("New from &preset"));
+  for (const std::string& n : Scenario::presetNames()) {
+    const QString name = QString::fromStdString(n);
+    QAction* a = presets->addAction(name, this, [this, name] {
+      if (maybeSave()) loadPreset(name);
+    });
+    a->setToolTip(QString::fromStdString(Scenario::presetDescription(n)));
+  }
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+    if (!maybeSave()) return;
+    const QString dir = QSettings().value("files/lastDir").toString();
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open scenario or plan"), dir, tr("JSON files (*.json)"));
+    if (!p.isEmpty()) openFile(p);
+  });
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  file->addAction(tr("&Save scenario"), QKeySequence::Save, this, [this] {
+    if (currentFile_.isEmpty()) {
+      const QString p = QFileDialog::getSaveFileName(this, tr("Save scenario"), QStringLiteral("scenario.json"), tr("JSON files (*.json)"));
+      if (!p.isEmpty()) saveScenario(p);
+    } else {
+      saveScenario(currentFile_);
+    }
+  });
+  file->addAction(tr("Save scenario &as…"), QKeySequence::SaveAs, this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save scenario"), currentFile_, tr("JSON files (*.json)"));
+    if (!p.isEmpty()) saveScenario(p);
+  });
+  file->addAction(tr("Save &plan as…"), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save plan"), QStringLiteral("plan.json"), tr("JSON files (*.json)"));
+    if (!p.isEmpty()) savePlan(p);
+  });
+  file->addSeparator();
+  QMenu* exp = file->addMenu(tr("&Export"));
+  exp->addAction(tr("Calibration &report (PDF)…"), QKeySequence::Print, this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Calibration report"), QStringLiteral("report.pdf"), tr("PDF files (*.pdf)"));
+    QString err;
+    if (!p.isEmpty() && !exportReport(p, &err)) report(err, true);
+  });
+  exp->addAction(tr("Time series (&CSV)…"), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Time series"), QStringLiteral("timeseries.csv"), tr("CSV files (*.csv)"));
+    QString err;
+    if (!p.isEmpty() && !exportTimeseries(p, &err)) report(err, true);
+  });
+  exp->addAction(tr("All &plots (PNG, PDF, SVG)…"), this, [this] {
+    const QString d = QFileDialog::getExistingDirectory(this, tr("Folder for the plots"));
+    QString err;
+    if (!d.isEmpty()) {
+      const QStringList files = exportAllPlots(d, &err);
+      report(err.isEmpty() ? tr("%n file(s) written to %1", nullptr, files.size()).arg(d) : err, !err.isEmpty());
+    }
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(planEditor_->undoAction());
+  edit->addAction(planEditor_->redoAction());
+
+  QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
+  startAct_ = runMenu->addAction(tr("&Start"), QKeySequence(Qt::Key_F5), this, &MainWindow::startRun);
+  pauseAct_ = runMenu->addAction(tr("&Pause / resume"), QKeySequence(Qt::Key_F6), this, &MainWindow::togglePause);
+  stopAct_ = runMenu->addAction(tr("S&top"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this, &MainWindow::stopRun);
+  runMenu->addSeparator();
+  runMenu->addAction(tr("&Monte Carlo…"), QKeySequence(Qt::CTRL | Qt::Key_M), this, &MainWindow::showMonteCarlo);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  estimateAct_ = view->addAction(tr("&Estimate vs truth (instead of error ±3σ)"));
+  estimateAct_->setCheckable(true);
+  estimateAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+  connect(estimateAct_, &QAction::toggled, this, [this](bool on) {
+    for (TimePlot* p : timePlots_) p->setMode(on ? TimePlot::Mode::EstimateTruth : TimePlot::Mode::Error);
+  });
+  view->addSeparator();
+  for (QDockWidget* d : {runDock_, scenarioDock_, planDock_}) view->addAction(d->toggleViewAction());
+
+  QMenu* settings = menuBar()->addMenu(tr("&Settings"));
+  QMenu* lang = settings->addMenu(tr("&Language"));
+  auto* group = new QActionGroup(this);
+  const QString current = preferredLanguage();
+  for (const auto& [code, name] : {std::pair{QStringLiteral("en"), QStringLiteral("English")},
+                                   std::pair{QStringLiteral("zh_CN"), QStringLiteral("简体中文")}}) {
+    QAction* a = lang->addAction(name);
+    a->setCheckable(true);
+    a->setChecked(code == current);
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, code = code] {
+      saveLanguage(code);
+      report(tr("The language changes at the next start."), false);
+    });
+  }
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About StarCal"), this, [this] {
+    QMessageBox::about(this, tr("About StarCal"),
+                       tr("<b>StarCal</b> %1<br>Calibration of a strapdown INS with a star sensor: the 15-state "
+                          "Kalman filter of Xu et al. (2022).")
+                           .arg(QCoreApplication::applicationVersion()));
+  });
+
+  auto* tb = addToolBar(tr("Run"));
+  tb->setObjectName(QStringLiteral("toolbar-run"));
+  tb->addAction(startAct_);
+  tb->addAction(pauseAct_);
+  tb->addAction(stopAct_);
+  tb->addSeparator();
+  tb->addAction(estimateAct_);
+  updateRecentMenu();
+  onRunState();
+}
+
+void MainWindow::restoreSettings() {
+  QSettings s;
+  if (!restoreGeometry(s.value("window/geometry").toByteArray())) resize(1600, 1000);
+  restoreState(s.value("window/state").toByteArray());
+  runPanel_->setSpeed(s.value("run/speed", 0.0).toDouble());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!maybeSave()) {
+    e->ignore();
+    return;
+  }
+  run_->stop();
+  QSettings s;
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
+  s.setValue("run/speed", runPanel_->speed());
+  if (mc_) mc_->close();
+  e->accept();
+}
+
+bool MainWindow::maybeSave() {
+  if (!modified_ || quiet_) return true;
+  const auto b = QMessageBox::question(this, tr("Unsaved changes"), tr("The scenario has changes. Discard them?"),
+                                       QMessageBox::Discard | QMessageBox::Cancel);
+  return b == QMessageBox::Discard;
+}
+
+Scenario MainWindow::scenario() const {
+  Scenario sc = form_->scenario();
+  sc.plan = planEditor_->plan();
+  return sc;
+}
+
+void MainWindow::setScenario(const Scenario& sc) {
+  form_->setScenario(sc);
+  planEditor_->setPlan(sc.plan);
+  runPanel_->setSeed(sc.seed);
+  if (mc_) mc_->setScenario(sc);
+  modified_ = false;
+  updateTitle();
+  obs_->request(scenario());
+}
+
+bool MainWindow::loadPreset(const QString& name, QString* error) {
+  try {
+    setScenario(Scenario::preset(name.toStdString()));
+    currentFile_.clear();
+    updateTitle();
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    report(QString::fromStdString(e.what()), true);
+    return false;
+  }
+}
+
+bool MainWindow::openFile(const QString& path, QString* error) {
+  try {
+    std::ifstream in(path.toStdString());
+    if (!in) throw InputError(path.toStdString() + ": cannot open the file");
+    nlohmann::json j;
+    try {
+      in >> j;
+    } catch (const std::exception& e) {
+      throw InputError(path.toStdString() + ": not valid JSON (" + e.what() + ")");
+    }
+    const bool isPlan = j.is_object() && j.contains("segments") && !j.contains("imu") && !j.contains("plan");
+    if (isPlan) {
+      planEditor_->setPlan(Plan::load(path.toStdString()));
+      report(tr("Plan loaded from %1").arg(path), false);
+    } else {
+      setScenario(Scenario::load(path.toStdString()));
+      currentFile_ = path;
+      report(tr("Scenario loaded from %1").arg(path), false);
+    }
+    addRecent(path);
+    QSettings().setValue("files/lastDir", QFileInfo(path).absolutePath());
+    updateTitle();
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    report(QString::fromStdString(e.what()), true);
+    return false;
+  }
+}
+
+bool MainWindow::saveScenario(const QString& path, QString* error) {
+  QString err;
+  bool ok = false;
+  try {
+    const Scenario sc = scenario();
+    sc.validate();
+    ok = saveFileAtomic(path, QByteArray::fromStdString(sc.toJson().dump(2) + "\n"), &err);
+  } catch (const std::exception& e) {
+    err = QString::fromStdString(e.what());
+  }
+  if (!ok) {
+    if (error) *error = err;
+    report(err, true);
+    return false;
+  }
+  currentFile_ = path;
+  modified_ = false;
+  addRecent(path);
+  updateTitle();
+  report(tr("Saved %1").arg(path), false);
+  return true;
+}
+
+bool MainWindow::savePlan(const QString& path, QString* error) {
+  QString err;
+  bool ok = false;
+  try {
+    planEditor_->plan().validate();
+    ok = saveFileAtomic(path, QByteArray::fromStdString(planEditor_->plan().toJson().dump(2) + "\n"), &err);
+  } catch (const std::exception& e) {
+    err = QString::fromStdString(e.what());
+  }
+  if (!ok) {
+    if (error) *error = err;
+    report(err, true);
+  }
+  return ok;
+}
+
+void MainWindow::scenarioEdited() {
+  modified_ = true;
+  updateTitle();
+  if (mc_) mc_->setScenario(scenario());
+  if (planEditor_->model()->isValid()) obs_->request(scenario());
+  else obsPanel_->setFailed(tr("the plan is invalid: %1").arg(planEditor_->model()->validationError()));
+}
+
+void MainWindow::updateTitle() {
+  const QString name = currentFile_.isEmpty() ? QString::fromStdString(form_->scenario().name) : QFileInfo(currentFile_).fileName();
+  setWindowTitle(QStringLiteral("%1%2 — StarCal").arg(name, modified_ ? QStringLiteral(" *") : QString()));
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings s;
+  QStringList r = s.value("files/recent").toStringList();
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  r.removeAll(abs);
+  r.prepend(abs);
+  while (r.size() > 8) r.removeLast();
+  s.setValue("files/recent", r);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  recentMenu_->clear();
+  const QStringList r = QSettings().value("files/recent").toStringList();
+  for (const QString& p : r) recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openFile(p); })->setToolTip(p);
+  recentMenu_->setEnabled(!r.isEmpty());
+}
+
+void MainWindow::report(const QString& message, bool error) {
+  statusBar()->showMessage(message, error ? 15000 : 5000);
+  if (error && quiet_) qWarning("starcal: %s", qPrintable(message));
+  else if (error && isVisible()) QMessageBox::warning(this, tr("StarCal"), message);
+}
+
+void MainWindow::startRun() {
+  if (run_->state() != RunController::State::Idle) return;
+  const Scenario sc = scenario();
+  std::vector<SegmentSpan> spans;
+  try {
+    sc.validate();
+    spans = Trajectory(sc.plan).spans();
+  } catch (const std::exception& e) {
+    report(tr("Cannot start: %1").arg(QString::fromStdString(e.what())), true);
+    return;
+  }
+  const double dur = spans.empty() ? 1.0 : spans.back().end;
+  for (TimePlot* p : timePlots_) {
+    p->clear();
+    p->setSpans(spans);
+    p->setTimeRange(0, dur);
+  }
+  innov_->clear();
+  innov_->setSpans(spans);
+  innov_->setGate(sc.filter.gateChi2);
+  innov_->setTimeRange(0, dur);
+  starField_->clear();
+  starField_->setField(sc.star.fieldX, sc.star.fieldY);
+  final_->clear();
+  run_->start(sc, runPanel_->seed());
+}
+
+void MainWindow::togglePause() {
+  if (run_->state() == RunController::State::Running) run_->pause();
+  else if (run_->state() == RunController::State::Paused) run_->resume();
+}
+
+void MainWindow::stopRun() { run_->stop(); }
+
+void MainWindow::onBatch(const RunBatchPtr& b) {
+  for (TimePlot* p : timePlots_) p->appendRows(b->rows);
+  innov_->appendInnovations(b->innovations);
+  starField_->appendInnovations(b->innovations);
+  if (!b->rows.empty()) final_->setRow(b->rows.back());
+}
+
+void MainWindow::onFinished(const RunResultPtr& r) {
+  for (TimePlot* p : timePlots_)
+    if (p->pointCount() != static_cast<int>(r->history.size())) p->setRows(r->history);
+  final_->setResult(*r);
+  report(r->cancelled ? tr("Run stopped at t = %1 s").arg(r->endTime, 0, 'f', 0)
+                      : tr("Run finished: %1 s, %2 stars used, %3 rejected")
+                            .arg(r->endTime, 0, 'f', 0)
+                            .arg(r->counters.starsUsed)
+                            .arg(r->counters.starsRejected),
+         false);
+  emit runFinished();
+}
+
+void MainWindow::onRunState() {
+  const auto s = run_->state();
+  const bool running = s != RunController::State::Idle;
+  runPanel_->setRunning(running, s == RunController::State::Paused);
+  startAct_->setEnabled(!running);
+  pauseAct_->setEnabled(running);
+  stopAct_->setEnabled(running);
+  statusRun_->setText(s == RunController::State::Idle ? tr("Idle") : s == RunController::State::Paused ? tr("Paused") : tr("Running"));
+}
+
+MonteCarloWindow* MainWindow::monteCarloWindow() {
+  if (!mc_) {
+    mc_ = new MonteCarloWindow(this);
+    mc_->setScenario(scenario());
+  }
+  return mc_;
+}
+
+void MainWindow::showMonteCarlo() {
+  MonteCarloWindow* w = monteCarloWindow();
+  w->show();
+  w->raise();
+  w->activateWindow();
+}
+
+QList<QCustomPlot*> MainWindow::allPlots() const {
+  QList<QCustomPlot*> out;
+  for (TimePlot* p : timePlots_) out << p->plot();
+  out << innov_->plot() << starField_->plot() << obsPanel_->plot()->plot();
+  if (planEditor_) out << planEditor_->timeline()->plot();
+  return out;
+}
+
+void MainWindow::attachPlotMenu(QCustomPlot* plot) {
+  plot->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(plot, &QWidget::customContextMenuRequested, this, [this, plot](const QPoint& pos) {
+    QMenu menu(plot);
+    menu.addAction(tr("Export plot…"), this, [this, plot] { exportPlotInteractive(plot); });
+    menu.addAction(tr("Fit data"), plot, [plot] {
+      plot->rescaleAxes(true);
+      plot->replot(QCustomPlot::rpQueuedReplot);
+    });
+    menu.exec(plot->mapToGlobal(pos));
+  });
+}
+
+void MainWindow::exportPlotInteractive(QCustomPlot* plot) {
+  const QString p = QFileDialog::getSaveFileName(this, tr("Export plot"), plot->objectName() + QStringLiteral(".png"),
+                                                 tr("PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)"));
+  QString err;
+  if (!p.isEmpty() && !exportPlot(plot, p, 0, 0, &err)) report(err, true);
+}
+
+bool MainWindow::exportTimeseries(const QString& path, QString* error) {
+  const RunResultPtr r = run_->lastResult();
+  if (!r) {
+    if (error) *error = tr("no run to export yet");
+    return false;
+  }
+  return writeTimeseriesCsv(path, *r, error);
+}
+
+bool MainWindow::exportReport(const QString& path, QString* error) {
+  ReportInput in;
+  in.scenario = scenario();
+  const RunResultPtr r = run_->lastResult();
+  if (r) {
+    in.run = r.get();
+    in.scenario = r->scenario;
+  }
+  const ObservabilityPtr o = obs_->last();
+  in.observability = o.get();
+  for (TimePlot* p : timePlots_) in.plots << p->plot();
+  in.plots << innov_->plot();
+  if (o) in.plots << obsPanel_->plot()->plot();
+  return writeReportPdf(path, in, error);
+}
+
+QStringList MainWindow::exportAllPlots(const QString& dir, QString* error) {
+  QStringList out;
+  for (QCustomPlot* p : allPlots()) {
+    for (const char* ext : {"png", "pdf", "svg"}) {
+      const QString f = QDir(dir).filePath(p->objectName() + QLatin1Char('.') + QLatin1String(ext));
+      const int w = p->width() > 50 ? p->width() : 900, h = p->height() > 50 ? p->height() : 500;
+      if (exportPlot(p, f, w, h, error)) out << f;
+      else return out;
+    }
+  }
+  return out;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  for (const QUrl& u : e->mimeData()->urls())
+    if (u.isLocalFile() && u.toLocalFile().endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) {
+      e->acceptProposedAction();
+      return;
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  for (const QUrl& u : e->mimeData()->urls())
+    if (u.isLocalFile() && u.toLocalFile().endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) openFile(u.toLocalFile());
+  e->acceptProposedAction();
+}
+
+}  // namespace starcal::gui

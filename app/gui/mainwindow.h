@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file mainwindow.h
+/// The workbench window: a composition of the widgets in widgets/ and the controllers here.
+/// Central tabs: estimation plots, innovations and star field, observability. Docks: run
+/// control, scenario form, plan editor. Menus with the standard shortcuts, recent files, drag
+/// and drop of scenario and plan JSON files, layout and geometry kept in QSettings.
+#include <QList>
+#include <QMainWindow>
+#include <QPointer>
+
+#include "observabilitycontroller.h"
+#include "runcontroller.h"
+#include "scenario.h"
+
+class QCustomPlot;
+class QMenu;
+class QAction;
+class QTabWidget;
+class QDockWidget;
+class QLabel;
+
+namespace starcal::gui {
+
+class TimePlot;
+class InnovationPlot;
+class StarFieldView;
+class PlanEditor;
+class ScenarioForm;
+class ObservabilityPanel;
+class FinalTable;
+class RunPanel;
+class MonteCarloWindow;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// The scenario being edited, with the plan from the plan editor.
+  Scenario scenario() const;
+  void setScenario(const Scenario& sc);
+  /// Loads a preset by name; false (and *error) for an unknown name.
+  bool loadPreset(const QString& name, QString* error = nullptr);
+  /// Opens a scenario or plan JSON file (told apart by their keys).
+  bool openFile(const QString& path, QString* error = nullptr);
+  bool saveScenario(const QString& path, QString* error = nullptr);
+  bool savePlan(const QString& path, QString* error = nullptr);
+
+  bool exportTimeseries(const QString& path, QString* error = nullptr);
+  bool exportReport(const QString& path, QString* error = nullptr);
+  /// Every plot as PNG, PDF and SVG into dir; returns the files written.
+  QStringList exportAllPlots(const QString& dir, QString* error = nullptr);
+
+  RunController* runController() const { return run_; }
+  ObservabilityController* observability() const { return obs_; }
+  PlanEditor* planEditor() const { return planEditor_; }
+  ScenarioForm* scenarioForm() const { return form_; }
+  const QList<TimePlot*>& timePlots() const { return timePlots_; }
+  InnovationPlot* innovationPlot() const { return innov_; }
+  StarFieldView* starField() const { return starField_; }
+  ObservabilityPanel* observabilityPanel() const { return obsPanel_; }
+  MonteCarloWindow* monteCarloWindow();
+  QTabWidget* tabs() const { return tabs_; }
+  /// Every plot in the window (time plots, innovations, star field, observability, timeline).
+  QList<QCustomPlot*> allPlots() const;
+  /// Suppresses message boxes (scripted mode, tests): errors go to the status bar and stderr.
+  void setQuiet(bool q) { quiet_ = q; }
+
+ public slots:
+  void startRun();
+  void togglePause();
+  void stopRun();
+  void showMonteCarlo();
+
+ signals:
+  void runFinished();
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
+ private:
+  void buildCentral();
+  void buildDocks();
+  void buildMenus();
+  void restoreSettings();
+  void scenarioEdited();
+  void onBatch(const RunBatchPtr& b);
+  void onFinished(const RunResultPtr& r);
+  void onRunState();
+  void addRecent(const QString& path);
+  void updateRecentMenu();
+  void updateTitle();
+  void report(const QString& message, bool error);
+  void exportPlotInteractive(QCustomPlot* plot);
+  void attachPlotMenu(QCustomPlot* plot);
+  bool maybeSave();
+
+  RunController* run_ = nullptr;
+  ObservabilityController* obs_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  QList<TimePlot*> timePlots_;
+  InnovationPlot* innov_ = nullptr;
+  StarFieldView* starField_ = nullptr;
+  ObservabilityPanel* obsPanel_ = nullptr;
+  FinalTable* final_ = nullptr;
+  PlanEditor* planEditor_ = nullptr;
+  ScenarioForm* form_ = nullptr;
+  RunPanel* runPanel_ = nullptr;
+  QDockWidget *runDock_ = nullptr, *scenarioDock_ = nullptr, *planDock_ = nullptr;
+  QPointer<MonteCarloWindow> mc_;
+  QMenu* recentMenu_ = nullptr;
+  QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *stopAct_ = nullptr, *estimateAct_ = nullptr;
+  QLabel* statusRun_ = nullptr;
+  QString currentFile_;
+  bool modified_ = false, quiet_ = false;
+};
+
+}  // namespace starcal::gui

@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "panels.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStyle>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "observabilityplot.h"
+#include "plotstyle.h"
+#include "states.h"
+
+namespace starcal::gui {
+
+namespace {
+
+QTableWidgetItem* cell(const QString& text, bool right = true) {
+  auto* it = new QTableWidgetItem(text);
+  it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+  if (right) it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return it;
+}
+
+QString fmt(double v, int prec = 4) { return std::isfinite(v) ? QString::number(v, 'g', prec) : QStringLiteral("—"); }
+
+void compactTable(QTableWidget* t) {
+  t->verticalHeader()->setVisible(false);
+  t->verticalHeader()->setDefaultSectionSize(t->fontMetrics().height() + 6);
+  t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  t->horizontalHeader()->setStretchLastSection(true);
+  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  t->setAlternatingRowColors(true);
+}
+
+}  // namespace
+
+ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
+  plot_ = new ObservabilityPlot(this);
+  table_ = new QTableWidget(kNumStates, 4, this);
+  table_->setObjectName(QStringLiteral("predicted-sigma"));
+  table_->setHorizontalHeaderLabels({tr("State"), tr("Unit"), tr("Predicted σ"), tr("Degree")});
+  compactTable(table_);
+  for (int i = 0; i < kNumStates; ++i) {
+    table_->setItem(i, 0, cell(stateLabel(i), false));
+    table_->setItem(i, 1, cell(stateUnitLabel(i), false));
+    table_->setItem(i, 2, cell(QStringLiteral("—")));
+    table_->setItem(i, 3, cell(QStringLiteral("—")));
+  }
+  checks_ = new QListWidget(this);
+  checks_->setObjectName(QStringLiteral("plan-checks"));
+  checks_->setWordWrap(true);
+  status_ = new QLabel(this);
+  status_->setWordWrap(true);
+  auto* right = new QWidget(this);
+  auto* rl = new QVBoxLayout(right);
+  rl->setContentsMargins(0, 0, 0, 0);
+  rl->addWidget(new QLabel(tr("<b>Predicted final σ</b> (covariance only)"), right));
+  rl->addWidget(table_, 3);
+  rl->addWidget(new QLabel(tr("<b>Plan checks</b>"), right));
+  rl->addWidget(checks_, 2);
+  auto* split = new QSplitter(Qt::Horizontal, this);
+  split->addWidget(plot_);
+  split->addWidget(right);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+  auto* lay = new QVBoxLayout(this);
+  lay->addWidget(status_);
+  lay->addWidget(split, 1);
+  setFailed(tr("No analysis yet."));
+}
+
+void ObservabilityPanel::setComputing() { status_->setText(tr("Analysing the plan…")); }
+
+void ObservabilityPanel::setFailed(const QString& why) {
+  status_->setText(tr("<span style='color:#b00000'>Observability: %1</span>").arg(why.toHtmlEscaped()));
+}
+
+void ObservabilityPanel::setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans) {
+  plot_->setReport(r, spans);
+  for (int i = 0; i < kNumStates; ++i) {
+    const double sig = r.finalSigma[i] * stateScale(i);
+    table_->item(i, 2)->setText(r.finalSigma[i] > 0 ? fmt(sig) : QStringLiteral("—"));
+    table_->item(i, 3)->setText(r.finalDegree[i] > 0 ? fmt(r.finalDegree[i], 3) : QStringLiteral("—"));
+  }
+  checks_->clear();
+  for (const PlanCheck& c : r.checks) {
+    QString text = QString::fromStdString(c.message);
+    if (!c.fix.empty()) text += QStringLiteral("\n→ ") + QString::fromStdString(c.fix);
+    if (c.segment >= 0) text = tr("Segment %1: ").arg(c.segment + 1) + text;
+    auto* it = new QListWidgetItem(text, checks_);
+    const QStyle::StandardPixmap icon = c.severity == "error"     ? QStyle::SP_MessageBoxCritical
+                                        : c.severity == "warning" ? QStyle::SP_MessageBoxWarning
+                                                                  : QStyle::SP_MessageBoxInformation;
+    it->setIcon(style()->standardIcon(icon));
+    it->setToolTip(QString::fromStdString(c.code));
+  }
+  if (r.checks.empty()) new QListWidgetItem(tr("No findings."), checks_);
+  status_->setText(tr("Rank %1 of 15 at the end of the plan (%2 s), %3 weak direction(s).")
+                       .arg(r.finalRank)
+                       .arg(r.duration, 0, 'f', 0)
+                       .arg(r.finalWeak.size()));
+}
+
+FinalTable::FinalTable(QWidget* parent) : QWidget(parent) {
+  caption_ = new QLabel(tr("<b>Final estimates</b>"), this);
+  table_ = new QTableWidget(kNumStates, 6, this);
+  table_->setObjectName(QStringLiteral("final-estimates"));
+  table_->setHorizontalHeaderLabels({tr("State"), tr("Estimate"), tr("Truth"), tr("Error"), tr("σ"), tr("Unit")});
+  compactTable(table_);
+  for (int i = 0; i < kNumStates; ++i) {
+    table_->setItem(i, 0, cell(stateLabel(i), false));
+    for (int c = 1; c < 5; ++c) table_->setItem(i, c, cell(QString()));
+    table_->setItem(i, 5, cell(stateUnitLabel(i), false));
+  }
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(0, 0, 0, 0);
+  lay->addWidget(caption_);
+  lay->addWidget(table_);
+}
+
+void FinalTable::setRow(const HistoryRow& row) {
+  for (int i = 0; i < kNumStates; ++i) {
+    const double k = stateScale(i);
+    const double err = row.est[i] - row.truth[i];
+    table_->item(i, 1)->setText(fmt(row.est[i] * k));
+    table_->item(i, 2)->setText(fmt(row.truth[i] * k));
+    table_->item(i, 3)->setText(fmt(err * k));
+    table_->item(i, 4)->setText(fmt(row.sigma[i] * k));
+    // Errors beyond 3 sigma stand out.
+    table_->item(i, 3)->setForeground(std::abs(err) > 3 * row.sigma[i] ? QColor(190, 0, 0) : palette().color(QPalette::Text));
+  }
+  caption_->setText(tr("<b>Estimates at t = %1 s</b>").arg(row.t, 0, 'f', 0));
+}
+
+void FinalTable::setResult(const RunResult& r) {
+  HistoryRow row;
+  row.t = r.endTime;
+  row.est = r.finalEst;
+  row.truth = r.finalTruth;
+  row.sigma = r.finalSigma;
+  setRow(row);
+  caption_->setText(r.cancelled ? tr("<b>Estimates when stopped at t = %1 s</b>").arg(r.endTime, 0, 'f', 0)
+                                : tr("<b>Final estimates (t = %1 s)</b>").arg(r.endTime, 0, 'f', 0));
+}
+
+void FinalTable::clear() {
+  for (int i = 0; i < kNumStates; ++i)
+    for (int c = 1; c < 5; ++c) table_->item(i, c)->setText(QString());
+  caption_->setText(tr("<b>Final estimates</b>"));
+}
+
+RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
+  start_ = new QPushButton(style()->standardIcon(QStyle::SP_MediaPlay), tr("Start"), this);
+  start_->setObjectName(QStringLiteral("run-start"));
+  pause_ = new QPushButton(style()->standardIcon(QStyle::SP_MediaPause), tr("Pause"), this);
+  stop_ = new QPushButton(style()->standardIcon(QStyle::SP_MediaStop), tr("Stop"), this);
+  speed_ = new QComboBox(this);
+  speed_->setObjectName(QStringLiteral("run-speed"));
+  for (double x : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0}) speed_->addItem(QStringLiteral("×%1").arg(x), x);
+  speed_->addItem(tr("as fast as possible"), 0.0);
+  speed_->setCurrentIndex(speed_->count() - 1);
+  seed_ = new QSpinBox(this);
+  seed_->setRange(0, std::numeric_limits<int>::max());
+  seed_->setValue(1);
+  bar_ = new QProgressBar(this);
+  bar_->setRange(0, 1000);
+  bar_->setFormat(QStringLiteral("%p %"));
+  info_ = new QLabel(tr("Idle"), this);
+  info_->setWordWrap(true);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(start_);
+  buttons->addWidget(pause_);
+  buttons->addWidget(stop_);
+  auto* form = new QFormLayout;
+  form->addRow(tr("Source"), new QLabel(tr("simulation"), this));
+  form->addRow(tr("Speed"), speed_);
+  form->addRow(tr("Seed"), seed_);
+  auto* lay = new QVBoxLayout(this);
+  lay->addLayout(buttons);
+  lay->addLayout(form);
+  lay->addWidget(bar_);
+  lay->addWidget(info_);
+  lay->addStretch(1);
+  connect(start_, &QPushButton::clicked, this, &RunPanel::startClicked);
+  connect(pause_, &QPushButton::clicked, this, &RunPanel::pauseClicked);
+  connect(stop_, &QPushButton::clicked, this, &RunPanel::stopClicked);
+  connect(speed_, &QComboBox::currentIndexChanged, this, [this] { emit speedChanged(speed()); });
+  setRunning(false, false);
+}
+
+double RunPanel::speed() const { return speed_->currentData().toDouble(); }
+void RunPanel::setSpeed(double x) {
+  const int i = speed_->findData(x);
+  if (i >= 0) speed_->setCurrentIndex(i);
+}
+quint64 RunPanel::seed() const { return static_cast<quint64>(seed_->value()); }
+void RunPanel::setSeed(quint64 s) { seed_->setValue(static_cast<int>(std::min<quint64>(s, INT32_MAX))); }
+
+void RunPanel::setRunning(bool running, bool paused) {
+  start_->setEnabled(!running);
+  pause_->setEnabled(running);
+  pause_->setText(paused ? tr("Resume") : tr("Pause"));
+  pause_->setIcon(style()->standardIcon(paused ? QStyle::SP_MediaPlay : QStyle::SP_MediaPause));
+  stop_->setEnabled(running);
+  seed_->setEnabled(!running);
+  if (!running) info_->setText(tr("Idle"));
+}
+
+void RunPanel::setProgress(double fraction, double simTime, double duration, double secondsLeft) {
+  bar_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000)));
+  QString left = secondsLeft < 0 ? tr("—") : secondsLeft < 1 ? tr("< 1 s") : tr("%1 s").arg(secondsLeft, 0, 'f', 0);
+  info_->setText(tr("t = %1 / %2 s, time left %3").arg(simTime, 0, 'f', 0).arg(duration, 0, 'f', 0).arg(left));
+}
+
+}  // namespace starcal::gui

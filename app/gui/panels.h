@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file panels.h
+/// Small compositions for the main window: the observability panel (degree plot, predicted
+/// sigma per state, plan checks), the final-estimates table and the run-control panel.
+#include <QWidget>
+
+#include "observabilitycontroller.h"
+#include "session.h"
+
+class QTableWidget;
+class QListWidget;
+class QLabel;
+class QPushButton;
+class QComboBox;
+class QProgressBar;
+class QSpinBox;
+
+namespace starcal::gui {
+
+class ObservabilityPlot;
+
+class ObservabilityPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ObservabilityPanel(QWidget* parent = nullptr);
+  void setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans);
+  void setComputing();
+  void setFailed(const QString& why);
+  ObservabilityPlot* plot() const { return plot_; }
+  QTableWidget* table() const { return table_; }
+  QListWidget* checks() const { return checks_; }
+
+ private:
+  ObservabilityPlot* plot_;
+  QTableWidget* table_;
+  QListWidget* checks_;
+  QLabel* status_;
+};
+
+/// Final estimate, truth, error and sigma per state, in reporting units.
+class FinalTable : public QWidget {
+  Q_OBJECT
+ public:
+  explicit FinalTable(QWidget* parent = nullptr);
+  void setResult(const RunResult& r);
+  /// Live: the last history row of a run in progress.
+  void setRow(const HistoryRow& row);
+  void clear();
+  QTableWidget* table() const { return table_; }
+
+ private:
+  QTableWidget* table_;
+  QLabel* caption_;
+};
+
+/// Start / pause / resume / stop, speed, seed, progress with time left.
+class RunPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RunPanel(QWidget* parent = nullptr);
+  /// x real time, 0 = as fast as possible.
+  double speed() const;
+  void setSpeed(double x);
+  quint64 seed() const;
+  void setSeed(quint64 s);
+  void setRunning(bool running, bool paused);
+  void setProgress(double fraction, double simTime, double duration, double secondsLeft);
+  QPushButton* startButton() const { return start_; }
+
+ signals:
+  void startClicked();
+  void pauseClicked();
+  void stopClicked();
+  void speedChanged(double x);
+
+ private:
+  QPushButton *start_, *pause_, *stop_;
+  QComboBox* speed_;
+  QSpinBox* seed_;
+  QProgressBar* bar_;
+  QLabel* info_;
+};
+
+}  // namespace starcal::gui

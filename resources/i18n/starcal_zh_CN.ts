@@ -1,0 +1,1313 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Attitude error φ</source>
+        <translation>姿态误差 φ</translation>
+    </message>
+    <message>
+        <source>Velocity error δV</source>
+        <translation>速度误差 δV</translation>
+    </message>
+    <message>
+        <source>Gyro drift ε</source>
+        <translation>陀螺漂移 ε</translation>
+    </message>
+    <message>
+        <source>Accelerometer bias ∇</source>
+        <translation>加速度计零偏 ∇</translation>
+    </message>
+    <message>
+        <source>Installation error α</source>
+        <translation>安装误差 α</translation>
+    </message>
+    <message>
+        <source>%1: unknown format "%2" (expected png, pdf or svg)</source>
+        <translation>%1: 未知格式“%2”(应为 png、pdf 或 svg)</translation>
+    </message>
+    <message>
+        <source>%1: could not write the file</source>
+        <translation>%1: 无法写入文件</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;StarCal calibration report&lt;/h1&gt;&lt;p&gt;Scenario &lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;Generated %3&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;StarCal 标定报告&lt;/h1&gt;&lt;p&gt;场景 &lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;生成于 %3&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Scenario&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;场景&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Site (lon, lat, height)</source>
+        <translation>站点(经度、纬度、高度)</translation>
+    </message>
+    <message>
+        <source>Epoch (UTC)</source>
+        <translation>历元 (UTC)</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>IMU rate</source>
+        <translation>IMU 频率</translation>
+    </message>
+    <message>
+        <source>Gyro bias</source>
+        <translation>陀螺零偏</translation>
+    </message>
+    <message>
+        <source>Gyro ARW</source>
+        <translation>陀螺角度随机游走</translation>
+    </message>
+    <message>
+        <source>Accelerometer bias</source>
+        <translation>加速度计零偏</translation>
+    </message>
+    <message>
+        <source>Accelerometer VRW</source>
+        <translation>加速度计速度随机游走</translation>
+    </message>
+    <message>
+        <source>Star sensor field</source>
+        <translation>星敏感器视场</translation>
+    </message>
+    <message>
+        <source>Star noise (3σ)</source>
+        <translation>星敏感器噪声 (3σ)</translation>
+    </message>
+    <message>
+        <source>Initial misalignment</source>
+        <translation>初始失准角</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Plan&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;转位方案&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Axis</source>
+        <translation>轴</translation>
+    </message>
+    <message>
+        <source>Rate [°/s]</source>
+        <translation>角速度 [°/s]</translation>
+    </message>
+    <message>
+        <source>Start [s]</source>
+        <translation>开始 [s]</translation>
+    </message>
+    <message>
+        <source>End [s]</source>
+        <translation>结束 [s]</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>标签</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Final estimates (t = %1 s%2)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;最终估计 (t = %1 秒%2)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>, stopped</source>
+        <translation>,已停止</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>估计</translation>
+    </message>
+    <message>
+        <source>Truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>误差</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Stars used %1, rejected %2, velocity updates %3.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;使用星 %1 颗,剔除 %2 颗,速度更新 %3 次。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Least-squares α baseline: %1 arcsec (%2 stars).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;最小二乘 α 基准:%1 角秒(%2 颗星)。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Final estimates&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;最终估计&lt;/h2&gt;&lt;p&gt;尚未运行。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Plan checks&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;方案检查&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;No observability analysis available.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;无可观测性分析结果。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;No findings. Final rank %1 of 15.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;无问题。最终秩 %1 / 15。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Plots&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;曲线&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>StarCal calibration report</source>
+        <translation>StarCal 标定报告</translation>
+    </message>
+    <message>
+        <source>%1: could not write the report</source>
+        <translation>%1: 无法写入报告</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::FinalTable</name>
+    <message>
+        <source>&lt;b&gt;Final estimates&lt;/b&gt;</source>
+        <translation>&lt;b&gt;最终估计&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>估计</translation>
+    </message>
+    <message>
+        <source>Truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>误差</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</source>
+        <translation>&lt;b&gt;t = %1 秒时的估计&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Estimates when stopped at t = %1 s&lt;/b&gt;</source>
+        <translation>&lt;b&gt;停止于 t = %1 秒时的估计&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Final estimates (t = %1 s)&lt;/b&gt;</source>
+        <translation>&lt;b&gt;最终估计 (t = %1 秒)&lt;/b&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::InnovationPlot</name>
+    <message>
+        <source>Star innovations</source>
+        <translation>星观测新息</translation>
+    </message>
+    <message>
+        <source>innovation [arcsec]</source>
+        <translation>新息 [角秒]</translation>
+    </message>
+    <message>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
+    </message>
+    <message>
+        <source>NIS [-]</source>
+        <translation>NIS [-]</translation>
+    </message>
+    <message>
+        <source>x (accepted)</source>
+        <translation>x(接受)</translation>
+    </message>
+    <message>
+        <source>y (accepted)</source>
+        <translation>y(接受)</translation>
+    </message>
+    <message>
+        <source>NIS accepted</source>
+        <translation>NIS 接受</translation>
+    </message>
+    <message>
+        <source>NIS rejected</source>
+        <translation>NIS 剔除</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::MainWindow</name>
+    <message>
+        <source>Idle</source>
+        <translation>空闲</translation>
+    </message>
+    <message>
+        <source>Run refused: %1</source>
+        <translation>运行被拒绝:%1</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>已拒绝:%1</translation>
+    </message>
+    <message>
+        <source>Estimation</source>
+        <translation>估计</translation>
+    </message>
+    <message>
+        <source>Innovations &amp;&amp; stars</source>
+        <translation>新息与星点</translation>
+    </message>
+    <message>
+        <source>Observability</source>
+        <translation>可观测性</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>场景</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>转位方案</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>New from &amp;preset</source>
+        <translation>从预设新建(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>打开(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Open scenario or plan</source>
+        <translation>打开场景或方案</translation>
+    </message>
+    <message>
+        <source>JSON files (*.json)</source>
+        <translation>JSON 文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Save scenario</source>
+        <translation>保存场景(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save scenario</source>
+        <translation>保存场景</translation>
+    </message>
+    <message>
+        <source>Save scenario &amp;as…</source>
+        <translation>场景另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Save &amp;plan as…</source>
+        <translation>方案另存为(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Save plan</source>
+        <translation>保存方案</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>导出(&amp;X)</translation>
+    </message>
+    <message>
+        <source>Calibration &amp;report (PDF)…</source>
+        <translation>标定报告 (PDF)(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Calibration report</source>
+        <translation>标定报告</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>PDF 文件 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Time series (&amp;CSV)…</source>
+        <translation>时间序列 (CSV)(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Time series</source>
+        <translation>时间序列</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+    <message>
+        <source>All &amp;plots (PNG, PDF, SVG)…</source>
+        <translation>全部曲线 (PNG、PDF、SVG)(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Folder for the plots</source>
+        <translation>曲线保存目录</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) written to %1</source>
+        <translation><numerusform>已写入 %n 个文件到 %1</numerusform></translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>运行(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>开始(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Pause / resume</source>
+        <translation>暂停 / 继续(&amp;P)</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>停止(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Monte Carlo…</source>
+        <translation>蒙特卡洛(&amp;M)…</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Estimate vs truth (instead of error ±3σ)</source>
+        <translation>估计值与真值(代替误差 ±3σ)(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Settings</source>
+        <translation>设置(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>语言(&amp;L)</translation>
+    </message>
+    <message>
+        <source>The language changes at the next start.</source>
+        <translation>语言将在下次启动时生效。</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About StarCal</source>
+        <translation>关于 StarCal(&amp;A)</translation>
+    </message>
+    <message>
+        <source>About StarCal</source>
+        <translation>关于 StarCal</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;StarCal&lt;/b&gt; %1&lt;br&gt;Calibration of a strapdown INS with a star sensor: the 15-state Kalman filter of Xu et al. (2022).</source>
+        <translation>&lt;b&gt;StarCal&lt;/b&gt; %1&lt;br&gt;捷联惯导与星敏感器联合标定:Xu 等 (2022) 的 15 维卡尔曼滤波。</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存的修改</translation>
+    </message>
+    <message>
+        <source>The scenario has changes. Discard them?</source>
+        <translation>场景已修改。放弃修改吗?</translation>
+    </message>
+    <message>
+        <source>Plan loaded from %1</source>
+        <translation>已从 %1 载入方案</translation>
+    </message>
+    <message>
+        <source>Scenario loaded from %1</source>
+        <translation>已从 %1 载入场景</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>已保存 %1</translation>
+    </message>
+    <message>
+        <source>the plan is invalid: %1</source>
+        <translation>方案无效:%1</translation>
+    </message>
+    <message>
+        <source>StarCal</source>
+        <translation>StarCal</translation>
+    </message>
+    <message>
+        <source>Cannot start: %1</source>
+        <translation>无法开始:%1</translation>
+    </message>
+    <message>
+        <source>Run stopped at t = %1 s</source>
+        <translation>运行停止于 t = %1 秒</translation>
+    </message>
+    <message>
+        <source>Run finished: %1 s, %2 stars used, %3 rejected</source>
+        <translation>运行完成:%1 秒,使用星 %2 颗,剔除 %3 颗</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>已暂停</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>运行中</translation>
+    </message>
+    <message>
+        <source>Export plot…</source>
+        <translation>导出曲线…</translation>
+    </message>
+    <message>
+        <source>Fit data</source>
+        <translation>适应数据</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>导出曲线</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)</source>
+        <translation>PNG 图像 (*.png);;PDF 文档 (*.pdf);;SVG 图形 (*.svg)</translation>
+    </message>
+    <message>
+        <source>no run to export yet</source>
+        <translation>尚无可导出的运行</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::MonteCarloWindow</name>
+    <message>
+        <source>StarCal — Monte Carlo</source>
+        <translation>StarCal — 蒙特卡洛</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>导出 CSV…</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>场景</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>运行次数</translation>
+    </message>
+    <message>
+        <source>Threads</source>
+        <translation>线程数</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Mean error</source>
+        <translation>误差均值</translation>
+    </message>
+    <message>
+        <source>Std</source>
+        <translation>标准差</translation>
+    </message>
+    <message>
+        <source>RMS</source>
+        <translation>均方根</translation>
+    </message>
+    <message>
+        <source>Filter σ</source>
+        <translation>滤波 σ</translation>
+    </message>
+    <message>
+        <source>NEES</source>
+        <translation>NEES</translation>
+    </message>
+    <message>
+        <source>Within 3σ</source>
+        <translation>3σ 内比例</translation>
+    </message>
+    <message>
+        <source>NEES: mean of error²/σ² over the runs (1 when the filter's σ is right).</source>
+        <translation>NEES:各次运行 误差²/σ² 的均值(滤波 σ 正确时为 1)。</translation>
+    </message>
+    <message>
+        <source>Histogram of the final error of</source>
+        <translation>最终误差直方图:</translation>
+    </message>
+    <message>
+        <source>%1 of %2 runs</source>
+        <translation>%1 / %2 次</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;Failed: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;失败:%1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>Running…</source>
+        <translation>运行中…</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 runs</source>
+        <translation>运行 %1 次后取消</translation>
+    </message>
+    <message>
+        <source>%1 runs</source>
+        <translation>%1 次运行</translation>
+    </message>
+    <message>
+        <source>, %1 thread(s), %2 s</source>
+        <translation>,%1 个线程,%2 秒</translation>
+    </message>
+    <message>
+        <source>final error %1 [%2]</source>
+        <translation>最终误差 %1 [%2]</translation>
+    </message>
+    <message>
+        <source>runs</source>
+        <translation>次数</translation>
+    </message>
+    <message>
+        <source>N(0, filter σ²)</source>
+        <translation>N(0, 滤波 σ²)</translation>
+    </message>
+    <message>
+        <source>Export Monte Carlo runs</source>
+        <translation>导出蒙特卡洛结果</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>导出失败</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::ObservabilityPanel</name>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Predicted σ</source>
+        <translation>预测 σ</translation>
+    </message>
+    <message>
+        <source>Degree</source>
+        <translation>可观测度</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Predicted final σ&lt;/b&gt; (covariance only)</source>
+        <translation>&lt;b&gt;预测最终 σ&lt;/b&gt;(仅协方差)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Plan checks&lt;/b&gt;</source>
+        <translation>&lt;b&gt;方案检查&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>No analysis yet.</source>
+        <translation>尚无分析。</translation>
+    </message>
+    <message>
+        <source>Analysing the plan…</source>
+        <translation>正在分析方案…</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;Observability: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;可观测性:%1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>Segment %1: </source>
+        <translation>第 %1 段:</translation>
+    </message>
+    <message>
+        <source>No findings.</source>
+        <translation>无问题。</translation>
+    </message>
+    <message>
+        <source>Rank %1 of 15 at the end of the plan (%2 s), %3 weak direction(s).</source>
+        <translation>方案结束时 (%2 秒) 秩为 %1 / 15,弱可观方向 %3 个。</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::ObservabilityPlot</name>
+    <message>
+        <source>All states</source>
+        <translation>全部状态</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>显示:</translation>
+    </message>
+    <message>
+        <source>Predicted observability degree</source>
+        <translation>预测可观测度</translation>
+    </message>
+    <message>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
+    </message>
+    <message>
+        <source>degree √(P0/P) [-]</source>
+        <translation>可观测度 √(P0/P) [-]</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::ObservabilityWorker</name>
+    <message>
+        <source>the observability analysis is not part of this build of the core</source>
+        <translation>此版本的核心库不含可观测性分析</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::PlanEditor</name>
+    <message>
+        <source>+ Hold</source>
+        <translation>+ 静止</translation>
+    </message>
+    <message>
+        <source>Add a hold after the selected segment</source>
+        <translation>在所选段后添加静止段</translation>
+    </message>
+    <message>
+        <source>+ Rotate</source>
+        <translation>+ 转动</translation>
+    </message>
+    <message>
+        <source>Add a rotation about a body axis</source>
+        <translation>添加绕体轴的转动</translation>
+    </message>
+    <message>
+        <source>+ Rotate to</source>
+        <translation>+ 转至</translation>
+    </message>
+    <message>
+        <source>Add a slew to a target attitude</source>
+        <translation>添加转至目标姿态</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>复制</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>上移</translation>
+    </message>
+    <message>
+        <source>Move the selected segment up</source>
+        <translation>将所选段上移</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>下移</translation>
+    </message>
+    <message>
+        <source>Move the selected segment down</source>
+        <translation>将所选段下移</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>撤销</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>重做</translation>
+    </message>
+    <message>
+        <source>Initial attitude:</source>
+        <translation>初始姿态:</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>俯仰</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>横滚</translation>
+    </message>
+    <message>
+        <source>yaw</source>
+        <translation>航向</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;Refused: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;已拒绝:%1&lt;/span&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;span style='color:#006000'&gt;Valid plan: %n segment(s), %1 s.&lt;/span&gt;</source>
+        <translation><numerusform>&lt;span style='color:#006000'&gt;方案有效:%n 段,%1 秒。&lt;/span&gt;</numerusform></translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;方案无效:%1&lt;/span&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::PlanModel</name>
+    <message>
+        <source>hold</source>
+        <translation>静止</translation>
+    </message>
+    <message>
+        <source>rotate</source>
+        <translation>转动</translation>
+    </message>
+    <message>
+        <source>rotate to</source>
+        <translation>转至</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Axis</source>
+        <translation>轴</translation>
+    </message>
+    <message>
+        <source>Rate [°/s]</source>
+        <translation>角速度 [°/s]</translation>
+    </message>
+    <message>
+        <source>Duration [s]</source>
+        <translation>时长 [s]</translation>
+    </message>
+    <message>
+        <source>Angle [°]</source>
+        <translation>角度 [°]</translation>
+    </message>
+    <message>
+        <source>Until [s]</source>
+        <translation>直到 [s]</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>标签</translation>
+    </message>
+    <message>
+        <source>Start [s]</source>
+        <translation>开始 [s]</translation>
+    </message>
+    <message>
+        <source>End [s]</source>
+        <translation>结束 [s]</translation>
+    </message>
+    <message>
+        <source>End attitude p, r, y [°]</source>
+        <translation>结束姿态 俯仰, 横滚, 航向 [°]</translation>
+    </message>
+    <message>
+        <source>max %1</source>
+        <translation>最大 %1</translation>
+    </message>
+    <message>
+        <source>computed from the plan</source>
+        <translation>由方案计算</translation>
+    </message>
+    <message>
+        <source>type: expected hold, rotate or rotate_to</source>
+        <translation>类型:应为 hold、rotate 或 rotate_to</translation>
+    </message>
+    <message>
+        <source>Change segment type</source>
+        <translation>修改段类型</translation>
+    </message>
+    <message>
+        <source>axis: expected x, y or z</source>
+        <translation>轴:应为 x、y 或 z</translation>
+    </message>
+    <message>
+        <source>Change axis</source>
+        <translation>修改轴</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>最大</translation>
+    </message>
+    <message>
+        <source>rate: expected a number in deg/s</source>
+        <translation>角速度:应为数值(度/秒)</translation>
+    </message>
+    <message>
+        <source>rate: expected a non-zero rate in deg/s</source>
+        <translation>角速度:应为非零值(度/秒)</translation>
+    </message>
+    <message>
+        <source>max rate: expected a positive rate in deg/s</source>
+        <translation>最大角速度:应为正值(度/秒)</translation>
+    </message>
+    <message>
+        <source>Change rate</source>
+        <translation>修改角速度</translation>
+    </message>
+    <message>
+        <source>duration: expected a positive number of seconds</source>
+        <translation>时长:应为正的秒数</translation>
+    </message>
+    <message>
+        <source>Change duration</source>
+        <translation>修改时长</translation>
+    </message>
+    <message>
+        <source>angle: expected a non-zero angle in deg</source>
+        <translation>角度:应为非零角度(度)</translation>
+    </message>
+    <message>
+        <source>Change angle</source>
+        <translation>修改角度</translation>
+    </message>
+    <message>
+        <source>until: expected an end time in s</source>
+        <translation>直到:应为结束时间(秒)</translation>
+    </message>
+    <message>
+        <source>Change end time</source>
+        <translation>修改结束时间</translation>
+    </message>
+    <message>
+        <source>Change label</source>
+        <translation>修改标签</translation>
+    </message>
+    <message>
+        <source>attitude: expected pitch, roll, yaw in deg</source>
+        <translation>姿态:应为 俯仰, 横滚, 航向(度)</translation>
+    </message>
+    <message>
+        <source>Change target attitude</source>
+        <translation>修改目标姿态</translation>
+    </message>
+    <message>
+        <source>Add segment</source>
+        <translation>添加段</translation>
+    </message>
+    <message>
+        <source>Duplicate segment</source>
+        <translation>复制段</translation>
+    </message>
+    <message>
+        <source>Remove segment</source>
+        <translation>删除段</translation>
+    </message>
+    <message>
+        <source>Move segment up</source>
+        <translation>上移段</translation>
+    </message>
+    <message>
+        <source>Move segment down</source>
+        <translation>下移段</translation>
+    </message>
+    <message>
+        <source>Change initial attitude</source>
+        <translation>修改初始姿态</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::PlanTimeline</name>
+    <message>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
+    </message>
+    <message>
+        <source>attitude [°]</source>
+        <translation>姿态 [°]</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>俯仰</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>横滚</translation>
+    </message>
+    <message>
+        <source>yaw</source>
+        <translation>航向</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::RunPanel</name>
+    <message>
+        <source>Start</source>
+        <translation>开始</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>as fast as possible</source>
+        <translation>尽可能快</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>空闲</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>数据源</translation>
+    </message>
+    <message>
+        <source>simulation</source>
+        <translation>仿真</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>继续</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>&lt; 1 s</source>
+        <translation>&lt; 1 秒</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>t = %1 / %2 s, time left %3</source>
+        <translation>t = %1 / %2 秒,剩余 %3</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::ScenarioForm</name>
+    <message>
+        <source>General</source>
+        <translation>常规</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>名称</translation>
+    </message>
+    <message>
+        <source>Epoch (UTC)</source>
+        <translation>历元 (UTC)</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>fixed (the stated errors)</source>
+        <translation>固定(给定误差)</translation>
+    </message>
+    <message>
+        <source>drawn per run from N(0, stated²)</source>
+        <translation>每次从 N(0, 给定值²) 抽取</translation>
+    </message>
+    <message>
+        <source>Truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>站点</translation>
+    </message>
+    <message>
+        <source>Longitude</source>
+        <translation>经度</translation>
+    </message>
+    <message>
+        <source>east positive</source>
+        <translation>东经为正</translation>
+    </message>
+    <message>
+        <source>Latitude</source>
+        <translation>纬度</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>高度</translation>
+    </message>
+    <message>
+        <source>above the ellipsoid</source>
+        <translation>椭球面以上</translation>
+    </message>
+    <message>
+        <source>IMU</source>
+        <translation>惯性测量单元</translation>
+    </message>
+    <message>
+        <source>Rate</source>
+        <translation>频率</translation>
+    </message>
+    <message>
+        <source>Gyro bias ε</source>
+        <translation>陀螺零偏 ε</translation>
+    </message>
+    <message>
+        <source>Gyro ARW</source>
+        <translation>陀螺角度随机游走</translation>
+    </message>
+    <message>
+        <source>Accel bias ∇</source>
+        <translation>加速度计零偏 ∇</translation>
+    </message>
+    <message>
+        <source>Accel VRW</source>
+        <translation>加速度计速度随机游走</translation>
+    </message>
+    <message>
+        <source>Star sensor</source>
+        <translation>星敏感器</translation>
+    </message>
+    <message>
+        <source>Field width</source>
+        <translation>视场宽度</translation>
+    </message>
+    <message>
+        <source>Field height</source>
+        <translation>视场高度</translation>
+    </message>
+    <message>
+        <source>Frame rate</source>
+        <translation>帧率</translation>
+    </message>
+    <message>
+        <source>New star every</source>
+        <translation>换星间隔</translation>
+    </message>
+    <message>
+        <source>Installation α</source>
+        <translation>安装误差 α</translation>
+    </message>
+    <message>
+        <source>Noise x (3σ)</source>
+        <translation>噪声 x (3σ)</translation>
+    </message>
+    <message>
+        <source>Noise y (3σ)</source>
+        <translation>噪声 y (3σ)</translation>
+    </message>
+    <message>
+        <source>synthetic (random in the field)</source>
+        <translation>合成(视场内随机)</translation>
+    </message>
+    <message>
+        <source>boresight (near the centre)</source>
+        <translation>视轴附近</translation>
+    </message>
+    <message>
+        <source>catalogue stars</source>
+        <translation>星表恒星</translation>
+    </message>
+    <message>
+        <source>Stars</source>
+        <translation>星点</translation>
+    </message>
+    <message>
+        <source>Boresight radius</source>
+        <translation>视轴半径</translation>
+    </message>
+    <message>
+        <source>Stars per frame</source>
+        <translation>每帧星数</translation>
+    </message>
+    <message>
+        <source>Catalogue file</source>
+        <translation>星表文件</translation>
+    </message>
+    <message>
+        <source>Magnitude limit</source>
+        <translation>极限星等</translation>
+    </message>
+    <message>
+        <source>mag</source>
+        <translation>等</translation>
+    </message>
+    <message>
+        <source>Initial misalignment and references</source>
+        <translation>初始失准角与参考</translation>
+    </message>
+    <message>
+        <source>Misalignment φ</source>
+        <translation>失准角 φ</translation>
+    </message>
+    <message>
+        <source>Zero-velocity interval</source>
+        <translation>零速间隔</translation>
+    </message>
+    <message>
+        <source>Zero-velocity σ</source>
+        <translation>零速 σ</translation>
+    </message>
+    <message>
+        <source>Filter</source>
+        <translation>滤波器</translation>
+    </message>
+    <message>
+        <source>relinearized (exact installation)</source>
+        <translation>重线性化(精确安装矩阵)</translation>
+    </message>
+    <message>
+        <source>paper linear (eqs. 8-10)</source>
+        <translation>论文线性模型(式 8-10)</translation>
+    </message>
+    <message>
+        <source>Star model</source>
+        <translation>星观测模型</translation>
+    </message>
+    <message>
+        <source>printed sign of M1</source>
+        <translation>采用论文印刷的 M1 符号</translation>
+    </message>
+    <message>
+        <source>Covariance interval</source>
+        <translation>协方差间隔</translation>
+    </message>
+    <message>
+        <source>Innovation gate</source>
+        <translation>新息门限</translation>
+    </message>
+    <message>
+        <source>χ² (0 = off)</source>
+        <translation>χ²(0 = 关闭)</translation>
+    </message>
+    <message>
+        <source>also run the least-squares α baseline</source>
+        <translation>同时计算最小二乘 α 基准</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>已拒绝:%1</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::StarFieldView</name>
+    <message>
+        <source>Star sensor field</source>
+        <translation>星敏感器视场</translation>
+    </message>
+    <message>
+        <source>s-x angle [deg]</source>
+        <translation>s-x 角 [°]</translation>
+    </message>
+    <message>
+        <source>s-y angle [deg]</source>
+        <translation>s-y 角 [°]</translation>
+    </message>
+    <message>
+        <source>current star</source>
+        <translation>当前星</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::TimePlot</name>
+    <message>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
+    </message>
+    <message>
+        <source>%1 error</source>
+        <translation>%1 误差</translation>
+    </message>
+    <message>
+        <source>±3σ %1</source>
+        <translation>±3σ %1</translation>
+    </message>
+    <message>
+        <source>%1 estimate</source>
+        <translation>%1 估计</translation>
+    </message>
+    <message>
+        <source>%1 truth</source>
+        <translation>%1 真值</translation>
+    </message>
+    <message>
+        <source>error [%1]</source>
+        <translation>误差 [%1]</translation>
+    </message>
+    <message>
+        <source>value [%1]</source>
+        <translation>数值 [%1]</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 秒</translation>
+    </message>
+    <message>
+        <source>  (truth %1)</source>
+        <translation>  (真值 %1)</translation>
+    </message>
+</context>
+</TS>

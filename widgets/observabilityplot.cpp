@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "observabilityplot.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+#include <qcustomplot.h>
+
+#include "plotstyle.h"
+
+namespace starcal::gui {
+
+ObservabilityPlot::ObservabilityPlot(QWidget* parent) : QWidget(parent) {
+  plot_ = new QCustomPlot(this);
+  plot_->setObjectName(QStringLiteral("observability-plot"));
+  groupBox_ = new QComboBox(this);
+  groupBox_->addItem(tr("All states"), -1);
+  for (int g = 0; g < 5; ++g) groupBox_->addItem(groupTitle(3 * g), 3 * g);
+  auto* top = new QHBoxLayout;
+  top->addWidget(new QLabel(tr("Show:"), this));
+  top->addWidget(groupBox_);
+  top->addStretch(1);
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(0, 0, 0, 0);
+  lay->addLayout(top);
+  lay->addWidget(plot_, 1);
+  stylePlot(plot_);
+  replot_ = new ReplotCoalescer(plot_);
+  plot_->plotLayout()->insertRow(0);
+  plot_->plotLayout()->addElement(0, 0, new QCPTextElement(plot_, tr("Predicted observability degree"),
+                                                           QFont(font().family(), font().pointSize(), QFont::Bold)));
+  plot_->xAxis->setLabel(tr("time [s]"));
+  plot_->yAxis->setLabel(tr("degree √(P0/P) [-]"));
+  plot_->yAxis->setScaleType(QCPAxis::stLogarithmic);
+  plot_->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+  plot_->yAxis->setNumberFormat("eb");
+  plot_->yAxis->setNumberPrecision(0);
+  plot_->legend->setVisible(true);
+  plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  plot_->legend->setWrap(5);
+  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  connect(groupBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    group_ = groupBox_->itemData(i).toInt();
+    rebuild();
+  });
+}
+
+void ObservabilityPlot::setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans) {
+  report_ = r;
+  markSegments(plot_, spans);
+  rebuild();
+}
+
+void ObservabilityPlot::setGroup(int first) {
+  const int idx = groupBox_->findData(first);
+  if (idx >= 0) groupBox_->setCurrentIndex(idx);
+}
+
+int ObservabilityPlot::pointCount() const { return plot_->graphCount() ? plot_->graph(0)->data()->size() : 0; }
+
+void ObservabilityPlot::rebuild() {
+  plot_->clearGraphs();
+  const int from = group_ < 0 ? 0 : group_, to = group_ < 0 ? kNumStates : group_ + 3;
+  static const Qt::PenStyle styles[5] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine, Qt::DashDotDotLine};
+  const int n = static_cast<int>(report_.curve.size());
+  QVector<double> t(n), v(n);
+  for (int i = 0; i < n; ++i) t[i] = report_.curve[i].t;
+  for (int s = from; s < to; ++s) {
+    QCPGraph* g = plot_->addGraph();
+    g->setPen(QPen(axisColor(s % 3), group_ < 0 ? 1.2 : 1.8, group_ < 0 ? styles[s / 3] : Qt::SolidLine));
+    g->setName(stateLabel(s));
+    for (int i = 0; i < n; ++i) {
+      const double d = report_.curve[i].degree[s];
+      v[i] = d > 0 ? plotSafe(d) : std::numeric_limits<double>::quiet_NaN();
+    }
+    g->addData(t, v, true);
+  }
+  plot_->rescaleAxes();
+  QCPRange yr = plot_->yAxis->range();
+  plot_->yAxis->setRange(std::max(0.5, yr.lower * 0.8), std::max(10.0, yr.upper * 1.5));
+  if (n == 0) plot_->xAxis->setRange(0, std::max(1.0, report_.duration));
+  replot_->flush();
+}
+
+}  // namespace starcal::gui

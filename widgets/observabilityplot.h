@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file observabilityplot.h
+/// Covariance observability degree d_i(t) = sqrt(P0_ii / P_ii(t)) over time (log scale), for one
+/// group of three states or all fifteen, from an ObservabilityReport.
+#include <QWidget>
+
+#include "observability.h"
+
+class QCustomPlot;
+class QComboBox;
+
+namespace starcal::gui {
+
+class ReplotCoalescer;
+
+class ObservabilityPlot : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ObservabilityPlot(QWidget* parent = nullptr);
+  void setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans = {});
+  /// -1 = all states, otherwise the first state of a group (0, 3, ..., 12).
+  void setGroup(int first);
+  int group() const { return group_; }
+  int pointCount() const;
+  QCustomPlot* plot() const { return plot_; }
+
+ private:
+  void rebuild();
+  QCustomPlot* plot_;
+  QComboBox* groupBox_;
+  ReplotCoalescer* replot_;
+  ObservabilityReport report_;
+  int group_ = -1;
+};
+
+}  // namespace starcal::gui

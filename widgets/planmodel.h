@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file planmodel.h
+/// Table model of a maneuver plan: one row per segment (type, axis, rate, duration, angle,
+/// until, label) plus the start, end and end attitude computed from the Trajectory's spans.
+/// Every edit goes through a QUndoStack (snapshot commands: plans are small). Plan::validate()
+/// runs after every change; its message and the segment it names are exposed for display.
+#include <vector>
+
+#include <QAbstractTableModel>
+#include <QStyledItemDelegate>
+
+#include "plan.h"
+
+class QUndoStack;
+
+namespace starcal::gui {
+
+class PlanModel : public QAbstractTableModel {
+  Q_OBJECT
+ public:
+  enum Column { ColType, ColAxis, ColRate, ColDuration, ColAngle, ColUntil, ColLabel, ColStart, ColEnd, ColAttitude, ColCount };
+
+  explicit PlanModel(QObject* parent = nullptr);
+
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  QVariant headerData(int section, Qt::Orientation o, int role = Qt::DisplayRole) const override;
+  Qt::ItemFlags flags(const QModelIndex& index) const override;
+  bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
+
+  const Plan& plan() const { return plan_; }
+  /// Replaces the plan (a file was opened): clears the undo history.
+  void setPlan(const Plan& p);
+  /// Replaces the plan as one undoable step named text.
+  void changePlan(const Plan& p, const QString& text);
+
+  void insertSegment(int row, const Segment& s);
+  void duplicateSegment(int row);
+  void removeSegment(int row);
+  /// Moves a segment one place up (-1) or down (+1).
+  void moveSegment(int row, int delta);
+  void setInitialAttitude(const Euler& e);
+
+  QUndoStack* undoStack() const { return undo_; }
+  bool isValid() const { return error_.isEmpty(); }
+  /// Plan::validate()'s message, empty when valid.
+  QString validationError() const { return error_; }
+  /// Segment named by the error, or -1.
+  int errorRow() const { return errorRow_; }
+  /// Spans of the compiled plan (empty when invalid).
+  const std::vector<SegmentSpan>& spans() const { return spans_; }
+  double duration() const { return spans_.empty() ? 0.0 : spans_.back().end; }
+  /// Reason the last setData() refused a value, empty when accepted.
+  QString lastEditError() const { return editError_; }
+
+  /// Used by the undo commands.
+  void applyPlan(const Plan& p);
+
+ signals:
+  void planChanged();
+  void editRefused(const QString& reason);
+
+ private:
+  void revalidate();
+  Plan plan_;
+  std::vector<SegmentSpan> spans_;
+  QString error_, editError_;
+  int errorRow_ = -1;
+  QUndoStack* undo_;
+};
+
+/// Combo boxes for the type and axis columns, line edits elsewhere.
+class PlanDelegate : public QStyledItemDelegate {
+  Q_OBJECT
+ public:
+  using QStyledItemDelegate::QStyledItemDelegate;
+  QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem& option, const QModelIndex& index) const override;
+  void setEditorData(QWidget* editor, const QModelIndex& index) const override;
+  void setModelData(QWidget* editor, QAbstractItemModel* model, const QModelIndex& index) const override;
+};
+
+/// Display name and JSON name of segment types.
+QString segmentTypeLabel(SegmentType t);
+
+}  // namespace starcal::gui

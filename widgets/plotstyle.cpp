@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "plotstyle.h"
+
+#include <QFileInfo>
+#include <QPainter>
+#include <QSvgGenerator>
+#include <qcustomplot.h>
+
+#include "plan.h"
+#include "states.h"
+
+namespace starcal::gui {
+
+QColor axisColor(int k) {
+  static const QColor c[3] = {QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c), QColor(0x1f, 0x77, 0xb4)};
+  return c[((k % 3) + 3) % 3];
+}
+
+QString stateLabel(int i) {
+  static const char* const base[5] = {"φ", "δV", "ε", "∇", "α"};
+  static const char* const sub[2][3] = {{"E", "N", "U"}, {"x", "y", "z"}};
+  if (i < 0 || i >= kNumStates) return QString();
+  const int g = i / 3, k = i % 3;
+  return QString::fromUtf8(base[g]) + QString::fromLatin1(sub[g < 2 ? 0 : 1][k]);
+}
+
+QString stateUnitLabel(int i) { return QString::fromUtf8(std::string(stateUnit(i)).c_str()); }
+
+QString groupTitle(int first) {
+  switch (first / 3) {
+    case 0: return QObject::tr("Attitude error φ");
+    case 1: return QObject::tr("Velocity error δV");
+    case 2: return QObject::tr("Gyro drift ε");
+    case 3: return QObject::tr("Accelerometer bias ∇");
+    case 4: return QObject::tr("Installation error α");
+  }
+  return QString();
+}
+
+void stylePlot(QCustomPlot* plot) {
+  plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  plot->axisRect()->setRangeDrag(Qt::Horizontal | Qt::Vertical);
+  plot->axisRect()->setRangeZoom(Qt::Horizontal);
+  plot->setNoAntialiasingOnDrag(true);
+  plot->setPlottingHint(QCP::phCacheLabels, true);
+  QFont f = plot->font();
+  f.setPointSizeF(std::max(7.0, f.pointSizeF() - 1));
+  for (QCPAxis* a : {plot->xAxis, plot->yAxis}) {
+    a->setTickLabelFont(f);
+    a->setLabelFont(f);
+    a->grid()->setSubGridVisible(false);
+  }
+  plot->legend->setFont(f);
+  plot->legend->setBrush(QColor(255, 255, 255, 200));
+  plot->legend->setRowSpacing(-3);
+  plot->legend->setIconSize(18, 8);
+  // Double click fits the data.
+  QObject::connect(plot, &QCustomPlot::mouseDoubleClick, plot, [plot](QMouseEvent*) {
+    plot->rescaleAxes(true);
+    plot->replot(QCustomPlot::rpQueuedReplot);
+  });
+}
+
+ReplotCoalescer::ReplotCoalescer(QCustomPlot* plot, int intervalMs) : QObject(plot), plot_(plot) {
+  timer_.setSingleShot(true);
+  timer_.setInterval(intervalMs);
+  connect(&timer_, &QTimer::timeout, this, [this] {
+    if (plot_) plot_->replot(QCustomPlot::rpQueuedReplot);
+  });
+}
+
+void ReplotCoalescer::request() {
+  if (!timer_.isActive()) timer_.start();
+}
+
+void ReplotCoalescer::flush() {
+  timer_.stop();
+  if (plot_) plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void linkTimeAxes(const std::vector<QCustomPlot*>& plots) {
+  for (QCustomPlot* a : plots)
+    for (QCustomPlot* b : plots) {
+      if (a == b) continue;
+      QObject::connect(a->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), b, [b](const QCPRange& r) {
+        const QCPRange cur = b->xAxis->range();
+        if (cur.lower == r.lower && cur.upper == r.upper) return;
+        b->xAxis->setRange(r);
+        b->replot(QCustomPlot::rpQueuedReplot);
+      });
+    }
+}
+
+void markSegments(QCustomPlot* plot, const std::vector<SegmentSpan>& spans) {
+  for (int i = plot->itemCount() - 1; i >= 0; --i)
+    if (plot->item(i)->objectName() == QLatin1String("segment-boundary")) plot->removeItem(i);
+  QPen pen(QColor(120, 120, 120), 0, Qt::DashLine);
+  for (std::size_t k = 0; k + 1 < spans.size(); ++k) {
+    auto* line = new QCPItemStraightLine(plot);
+    line->setObjectName(QStringLiteral("segment-boundary"));
+    line->setPen(pen);
+    line->setSelectable(false);
+    line->setLayer(plot->layer("grid") ? "grid" : "main");
+    line->point1->setCoords(spans[k].end, 0);
+    line->point2->setCoords(spans[k].end, 1);
+  }
+}
+
+bool exportPlot(QCustomPlot* plot, const QString& path, int width, int height, QString* error) {
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  const int w = width > 0 ? width : plot->width();
+  const int h = height > 0 ? height : plot->height();
+  bool ok = false;
+  if (suffix == "png") {
+    ok = plot->savePng(path, w, h, 1.0, -1, 96);
+  } else if (suffix == "pdf") {
+    ok = plot->savePdf(path, w, h, QCP::epNoCosmetic);
+  } else if (suffix == "svg") {
+    QSvgGenerator gen;
+    gen.setFileName(path);
+    gen.setSize(QSize(w, h));
+    gen.setViewBox(QRect(0, 0, w, h));
+    gen.setTitle(plot->objectName());
+    QCPPainter painter;
+    if (painter.begin(&gen)) {
+      plot->toPainter(&painter, w, h);
+      painter.end();
+      ok = QFileInfo(path).size() > 0;
+    }
+  } else {
+    if (error) *error = QObject::tr("%1: unknown format \"%2\" (expected png, pdf or svg)").arg(path, suffix);
+    return false;
+  }
+  if (!ok && error) *error = QObject::tr("%1: could not write the file").arg(path);
+  return ok;
+}
+
+}  // namespace starcal::gui
