@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// GUI benchmark (offscreen):
+//  1. Event-loop stall probe: a 2 ms timer records the longest gap between its ticks while the
+//     paper plan (paper-group1, 1000 s) runs as fast as possible and at x1000, with the window
+//     shown and the live plots updating. Pass: max stall <= 50 ms.
+//  2. Replot: each plot of the window holding the full 1000 s history is replotted
+//     (rpImmediateRefresh) 15 times; pass: the median of the slowest plot <= 20 ms.
+// Exit code 0 when both pass, 1 otherwise. Usage: bench_gui [--runs N]
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTimer>
+#include <qcustomplot.h>
+
+#include "mainwindow.h"
+#include "planeditor.h"
+
+using namespace starcal::gui;
+
+namespace {
+
+struct Probe {
+  QElapsedTimer clock;
+  qint64 last = 0, maxGapNs = 0;
+  QTimer timer;
+  explicit Probe(int intervalMs) {
+    timer.setTimerType(Qt::PreciseTimer);
+    timer.setInterval(intervalMs);
+    QObject::connect(&timer, &QTimer::timeout, [this] {
+      const qint64 now = clock.nsecsElapsed();
+      maxGapNs = std::max(maxGapNs, now - last);
+      last = now;
+    });
+  }
+  void start() {
+    clock.start();
+    last = 0;
+    maxGapNs = 0;
+    timer.start();
+  }
+  double stallMs() const { return std::max(0.0, maxGapNs * 1e-6 - timer.interval()); }
+};
+
+double runOnce(MainWindow& w, double speed, double* wallMs) {
+  QSignalSpy finished(&w, &MainWindow::runFinished);
+  w.runController()->setSpeed(speed);
+  Probe probe(2);
+  probe.start();
+  QElapsedTimer wall;
+  wall.start();
+  w.startRun();
+  finished.wait(120000);
+  // Include the coalesced replots that follow the last batch.
+  QElapsedTimer tail;
+  tail.start();
+  while (tail.elapsed() < 150) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+  probe.timer.stop();
+  *wallMs = static_cast<double>(wall.elapsed());
+  return probe.stallMs();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("StarCal-bench");
+  QStandardPaths::setTestModeEnabled(true);
+  int runs = 3;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (QByteArray(argv[i]) == "--runs") runs = std::max(1, atoi(argv[i + 1]));
+
+  MainWindow w;
+  w.setQuiet(true);
+  w.resize(1600, 1000);
+  w.show();
+  QString err;
+  w.loadPreset("paper-group1", &err);
+  QElapsedTimer settle;
+  settle.start();
+  while (settle.elapsed() < 300) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+
+  bool ok = true;
+  double worst = 0;
+  for (double speed : {0.0, 1000.0}) {
+    for (int k = 0; k < (speed == 0.0 ? runs : 1); ++k) {
+      double wallMs = 0;
+      const double stall = runOnce(w, speed, &wallMs);
+      worst = std::max(worst, stall);
+      std::printf("stall probe: paper-group1 at %s, run %d: wall %.0f ms, max event-loop stall %.1f ms\n",
+                  speed == 0.0 ? "full speed" : "x1000", k + 1, wallMs, stall);
+    }
+  }
+  const bool stallOk = worst <= 50.0;
+  ok = ok && stallOk;
+  std::printf("max stall %.1f ms (limit 50 ms): %s\n", worst, stallOk ? "PASS" : "FAIL");
+
+  // Replot with the full history, each plot shown (tabs switched so it has its real size).
+  double slowest = 0;
+  QTabWidget* tabs = w.tabs();
+  for (QCustomPlot* p : w.allPlots()) {
+    for (int t = 0; t < tabs->count(); ++t)
+      if (tabs->widget(t)->isAncestorOf(p)) tabs->setCurrentIndex(t);
+    QCoreApplication::processEvents();
+    p->replot(QCustomPlot::rpImmediateRefresh);  // warm up (layout, label cache)
+    std::vector<double> ms;
+    for (int i = 0; i < 15; ++i) {
+      QElapsedTimer t;
+      t.start();
+      p->replot(QCustomPlot::rpImmediateRefresh);
+      ms.push_back(t.nsecsElapsed() * 1e-6);
+    }
+    std::sort(ms.begin(), ms.end());
+    int points = 0;
+    for (int g = 0; g < p->plottableCount(); ++g) {
+      if (auto* gr = qobject_cast<QCPGraph*>(p->plottable(g))) points += gr->dataCount();
+      else if (auto* c = qobject_cast<QCPCurve*>(p->plottable(g))) points += c->dataCount();
+    }
+    std::printf("replot %-22s %4dx%-4d %6d points: median %.2f ms, max %.2f ms\n", qPrintable(p->objectName()), p->width(),
+                p->height(), points, ms[ms.size() / 2], ms.back());
+    slowest = std::max(slowest, ms[ms.size() / 2]);
+  }
+  tabs->setCurrentIndex(0);
+  const bool replotOk = slowest <= 20.0;
+  ok = ok && replotOk;
+  std::printf("slowest replot median %.2f ms (limit 20 ms): %s\n", slowest, replotOk ? "PASS" : "FAIL");
+  return ok ? 0 : 1;
+}

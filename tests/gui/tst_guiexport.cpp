@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Exports: every plot to a loadable PNG and non-empty PDF and SVG; time series CSV; the
+// calibration report PDF; Monte Carlo table, histogram and CSV.
+#include <QFile>
+#include <QImage>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <qcustomplot.h>
+
+#include "exports.h"
+#include "mainwindow.h"
+#include "montecarlowindow.h"
+#include "plotstyle.h"
+#include "timeplot.h"
+
+using namespace starcal;
+using namespace starcal::gui;
+
+namespace {
+
+QByteArray head(const QString& path, int n) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.read(n) : QByteArray();
+}
+
+Scenario shortScenario() {
+  Scenario sc = Scenario::preset("paper-group1");
+  Plan p;
+  Segment h1, r, h2;
+  h1.duration = 15.0;
+  r.type = SegmentType::Rotate;
+  r.axisName = "y";
+  r.axis = Vec3::UnitY();
+  r.rate = 0.2617993877991494;  // 15 deg/s
+  r.duration = 3.0;
+  h2.until = 40.0;
+  p.segments = {h1, r, h2};
+  sc.plan = p;
+  return sc;
+}
+
+}  // namespace
+
+class TstGuiExport : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void plotsAndReport() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    MainWindow w;
+    w.setQuiet(true);
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setScenario(shortScenario());
+    QSignalSpy finished(&w, &MainWindow::runFinished);
+    w.runController()->setSpeed(0.0);
+    w.startRun();
+    QVERIFY(finished.wait(60000));
+
+    QCustomPlot* plot = w.timePlots()[0]->plot();
+    const QString png = dir.filePath("phi.png"), pdf = dir.filePath("phi.pdf"), svg = dir.filePath("phi.svg");
+    QString err;
+    QVERIFY2(exportPlot(plot, png, 800, 400, &err), qPrintable(err));
+    QVERIFY2(exportPlot(plot, pdf, 800, 400, &err), qPrintable(err));
+    QVERIFY2(exportPlot(plot, svg, 800, 400, &err), qPrintable(err));
+    QImage img(png);
+    QVERIFY(!img.isNull());
+    QCOMPARE(img.size(), QSize(800, 400));
+    QVERIFY(QFileInfo(pdf).size() > 1000);
+    QCOMPARE(head(pdf, 5), QByteArray("%PDF-"));
+    QVERIFY(QFileInfo(svg).size() > 1000);
+    QVERIFY(head(svg, 400).contains("<svg"));
+    QVERIFY(!exportPlot(plot, dir.filePath("phi.bmpx"), 0, 0, &err));
+    QVERIFY(err.contains("bmpx"));
+
+    err.clear();
+    const QStringList all = w.exportAllPlots(dir.path(), &err);
+    QVERIFY2(err.isEmpty(), qPrintable(err));
+    QCOMPARE(all.size(), 3 * w.allPlots().size());
+    for (const QString& f : all)
+      if (f.endsWith(".png")) QVERIFY2(!QImage(f).isNull(), qPrintable(f));
+
+    const QString csv = dir.filePath("ts.csv");
+    QVERIFY2(w.exportTimeseries(csv, &err), qPrintable(err));
+    QVERIFY(head(csv, 200).startsWith("time_s,segment,phi_E,phi_E_truth,phi_E_sigma"));
+
+    const QString report = dir.filePath("report.pdf");
+    QVERIFY2(w.exportReport(report, &err), qPrintable(err));
+    QCOMPARE(head(report, 5), QByteArray("%PDF-"));
+    QVERIFY(QFileInfo(report).size() > 20000);  // text plus the plot images
+    QVERIFY(!QFile::exists(report + ".part"));
+    ReportInput in;
+    in.scenario = w.scenario();
+    in.run = w.runController()->lastResult().get();
+    const QString html = reportHtml(in);
+    QVERIFY(html.contains("alpha") || html.contains(QString::fromUtf8("αx")));
+    QVERIFY(html.contains("arcsec"));
+  }
+
+  void monteCarloWindow() {
+    QTemporaryDir dir;
+    MonteCarloWindow mc;
+    mc.setScenario(shortScenario());
+    mc.setRuns(12);
+    mc.setThreads(2);
+    mc.show();
+    QSignalSpy done(&mc, &MonteCarloWindow::finished);
+    mc.start();
+    QVERIFY(done.wait(120000));
+    QVERIFY(mc.result());
+    QCOMPARE(static_cast<int>(mc.result()->errors.size()), 12);
+    QVERIFY(!mc.table()->item(12, 2)->text().isEmpty());  // alpha_x mean error
+    QVERIFY(!mc.table()->item(12, 6)->text().isEmpty());  // NEES
+    QVERIFY(mc.histogram()->plottableCount() >= 1);
+    const QString csv = dir.filePath("mc.csv");
+    QString err;
+    QVERIFY2(writeMonteCarloCsv(csv, *mc.result(), &err), qPrintable(err));
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+    QCOMPARE(lines.size(), 13);
+    QVERIFY(lines[0].startsWith("run,phi_E_error_arcsec,phi_E_sigma_arcsec"));
+  }
+};
+
+QTEST_MAIN(TstGuiExport)
+#include "tst_guiexport.moc"

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A short plan run end to end through the main window (worker thread, batches, plots), waited
+// for with QSignalSpy; pause/resume/stop at a paced speed; the observability panel updating
+// after a plan edit.
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QtTest>
+#include <qcustomplot.h>
+
+#include "innovationplot.h"
+#include "mainwindow.h"
+#include "observabilityplot.h"
+#include "panels.h"
+#include "planeditor.h"
+#include "planmodel.h"
+#include "starfieldview.h"
+#include "timeplot.h"
+#include "units.h"
+
+using namespace starcal;
+using namespace starcal::gui;
+
+namespace {
+
+/// 20 s hold, a 90 deg heading turn, hold to 60 s.
+Scenario shortScenario() {
+  Scenario sc = Scenario::preset("paper-group1");
+  Plan p;
+  Segment h1, r, h2;
+  h1.duration = 20.0;
+  r.type = SegmentType::Rotate;
+  r.axisName = "z";
+  r.axis = Vec3::UnitZ();
+  r.rate = 15 * units::kDeg;
+  r.duration = 6.0;
+  h2.until = 60.0;
+  p.segments = {h1, r, h2};
+  sc.plan = p;
+  return sc;
+}
+
+}  // namespace
+
+class TstGuiRun : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void shortRunFillsPlots() {
+    MainWindow w;
+    w.setQuiet(true);
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setScenario(shortScenario());
+    QCOMPARE(w.planEditor()->model()->duration(), 60.0);
+    w.runController()->setSpeed(0.0);
+    QSignalSpy finished(&w, &MainWindow::runFinished);
+    QSignalSpy batches(w.runController(), &RunController::batchReady);
+    w.startRun();
+    QVERIFY(w.runController()->state() != RunController::State::Idle);
+    QVERIFY(finished.wait(60000));
+    const RunResultPtr r = w.runController()->lastResult();
+    QVERIFY(r);
+    QVERIFY(!r->cancelled);
+    QVERIFY(std::abs(r->endTime - 60.0) < 0.02);
+    QVERIFY(batches.count() >= 1);
+    QVERIFY(r->history.size() >= 60);
+    for (TimePlot* p : w.timePlots()) {
+      QCOMPARE(p->pointCount(), static_cast<int>(r->history.size()));
+      // Error curve equals est - truth in reporting units at the last row.
+      const double expect = (r->history.back().est[p->firstState()] - r->history.back().truth[p->firstState()]) *
+                            stateScale(p->firstState());
+      const double shown = (p->plot()->graph(0)->data()->constEnd() - 1)->value;
+      QVERIFY2(std::abs(shown - expect) <= 1e-9 * std::max(1.0, std::abs(expect)), qPrintable(p->title()));
+    }
+    QCOMPARE(w.innovationPlot()->pointCount(), static_cast<int>(r->innovations.size()));
+    QVERIFY(r->innovations.size() >= 55);  // 1 Hz star frames
+    QVERIFY(w.starField()->trackCount() >= 4);  // a new star at least every 15 s
+    QVERIFY(w.starField()->pointCount() > 0);
+    auto* table = w.findChild<QTableWidget*>(QStringLiteral("final-estimates"));
+    QVERIFY(table);
+    QVERIFY(!table->item(12, 1)->text().isEmpty());
+    // Time axes are linked: zooming one plot moves the others.
+    w.timePlots()[0]->plot()->xAxis->setRange(10, 30);
+    QCOMPARE(w.timePlots()[3]->plot()->xAxis->range().lower, 10.0);
+    QCOMPARE(w.innovationPlot()->plot()->xAxis->range().upper, 30.0);
+    // Switching to estimate vs truth keeps the data.
+    w.timePlots()[4]->setMode(TimePlot::Mode::EstimateTruth);
+    QCOMPARE(w.timePlots()[4]->pointCount(), static_cast<int>(r->history.size()));
+  }
+
+  void pauseResumeStop() {
+    MainWindow w;
+    w.setQuiet(true);
+    w.setScenario(shortScenario());
+    w.runController()->setSpeed(20.0);  // 60 s of plan in 3 s
+    QSignalSpy finished(&w, &MainWindow::runFinished);
+    QSignalSpy progress(w.runController(), &RunController::progress);
+    w.startRun();
+    QTRY_VERIFY_WITH_TIMEOUT(progress.count() >= 3, 10000);
+    w.togglePause();
+    QCOMPARE(w.runController()->state(), RunController::State::Paused);
+    QTest::qWait(100);
+    const int before = progress.count();
+    QTest::qWait(300);
+    QVERIFY(progress.count() - before <= 1);  // nothing moves while paused
+    w.togglePause();
+    QCOMPARE(w.runController()->state(), RunController::State::Running);
+    QTRY_VERIFY_WITH_TIMEOUT(progress.count() > before + 2, 10000);
+    w.stopRun();
+    QVERIFY(finished.wait(10000));
+    const RunResultPtr r = w.runController()->lastResult();
+    QVERIFY(r->cancelled);
+    QVERIFY(r->endTime < 60.0);
+    QCOMPARE(w.runController()->state(), RunController::State::Idle);
+  }
+
+  void observabilityFollowsPlanEdits() {
+    if (!ObservabilityController::available()) QSKIP("core built without the observability analysis");
+    MainWindow w;
+    w.setQuiet(true);
+    QSignalSpy ready(w.observability(), &ObservabilityController::reportReady);
+    w.setScenario(shortScenario());
+    QVERIFY(ready.wait(60000));
+    // A burst of edits gives one more analysis, not one per edit (debounced).
+    ready.clear();
+    PlanModel* m = w.planEditor()->model();
+    for (int i = 0; i < 5; ++i) m->setData(m->index(2, PlanModel::ColUntil), QString::number(70 + 10 * i));
+    QVERIFY(ready.wait(60000));
+    QTest::qWait(800);
+    QCOMPARE(ready.count(), 1);
+    const ObservabilityPtr o = w.observability()->last();
+    QVERIFY(o);
+    QVERIFY(std::abs(o->duration - 110.0) < 1e-6);
+    auto* table = w.findChild<QTableWidget*>(QStringLiteral("predicted-sigma"));
+    QVERIFY(table);
+    QVERIFY(table->item(12, 2)->text() != QStringLiteral("—"));
+  }
+};
+
+QTEST_MAIN(TstGuiRun)
+#include "tst_guirun.moc"

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Plan table edits through the model with undo/redo, inline validation, and the scenario form
+// refusing invalid values with Scenario::validate()'s reason.
+#include <QAbstractSpinBox>
+#include <QDoubleSpinBox>
+#include <QSignalSpy>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "planeditor.h"
+#include "planmodel.h"
+#include "plantimeline.h"
+#include "scenarioform.h"
+#include "units.h"
+
+using namespace starcal;
+using namespace starcal::gui;
+
+class TstPlanEditor : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void addRemoveUndoRedo() {
+    PlanModel m;
+    QCOMPARE(m.rowCount(), 7);  // Plan::paperDefault()
+    QVERIFY(m.isValid());
+    QCOMPARE(m.duration(), 1000.0);
+    Segment s;
+    s.type = SegmentType::Hold;
+    s.duration = 100.0;
+    m.insertSegment(7, s);
+    QCOMPARE(m.rowCount(), 8);
+    QCOMPARE(m.duration(), 1100.0);
+    m.undoStack()->undo();
+    QCOMPARE(m.rowCount(), 7);
+    QCOMPARE(m.duration(), 1000.0);
+    m.undoStack()->redo();
+    QCOMPARE(m.rowCount(), 8);
+    m.duplicateSegment(7);
+    QCOMPARE(m.rowCount(), 9);
+    QCOMPARE(m.duration(), 1200.0);
+    m.removeSegment(8);
+    m.removeSegment(7);
+    QCOMPARE(m.rowCount(), 7);
+    QCOMPARE(m.undoStack()->count(), 4);
+    m.undoStack()->undo();
+    m.undoStack()->undo();
+    QCOMPARE(m.rowCount(), 9);
+  }
+
+  void editCellsUndoRedo() {
+    PlanModel m;
+    QSignalSpy changed(&m, &PlanModel::planChanged);
+    // Row 2 (index 1): rotate z +15 deg/s for 6 s. Make it 30 deg/s: 180 deg in 6 s.
+    QVERIFY(m.setData(m.index(1, PlanModel::ColRate), QStringLiteral("30")));
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(std::abs(m.plan().segments[1].rate - 30 * units::kDeg) < 1e-12);
+    QCOMPARE(m.data(m.index(1, PlanModel::ColAngle)).toString(), QStringLiteral("180"));
+    // Angle instead of duration: 45 deg at 30 deg/s = 1.5 s, end 301.5 s.
+    QVERIFY(m.setData(m.index(1, PlanModel::ColAngle), QStringLiteral("45")));
+    QCOMPARE(m.data(m.index(1, PlanModel::ColEnd)).toString(), QStringLiteral("301.5"));
+    QVERIFY(!m.plan().segments[1].duration.has_value());
+    m.undoStack()->undo();
+    QCOMPARE(m.data(m.index(1, PlanModel::ColEnd)).toString(), QStringLiteral("306"));
+    m.undoStack()->undo();
+    QVERIFY(std::abs(m.plan().segments[1].rate - 15 * units::kDeg) < 1e-12);
+    m.undoStack()->redo();
+    QVERIFY(std::abs(m.plan().segments[1].rate - 30 * units::kDeg) < 1e-12);
+    // Axis and type through the same path.
+    QVERIFY(m.setData(m.index(1, PlanModel::ColAxis), QStringLiteral("x")));
+    QCOMPARE(m.plan().segments[1].axisName, std::string("x"));
+    QVERIFY(m.setData(m.index(1, PlanModel::ColType), QStringLiteral("hold")));
+    QCOMPARE(m.plan().segments[1].type, SegmentType::Hold);
+    m.undoStack()->undo();
+    QCOMPARE(m.plan().segments[1].type, SegmentType::Rotate);
+  }
+
+  void refusedAndInvalid() {
+    PlanModel m;
+    QSignalSpy refused(&m, &PlanModel::editRefused);
+    // A value the cell cannot hold is refused and nothing changes.
+    QVERIFY(!m.setData(m.index(0, PlanModel::ColUntil), QStringLiteral("abc")));
+    QVERIFY(!m.setData(m.index(1, PlanModel::ColDuration), QStringLiteral("-5")));
+    QCOMPARE(refused.count(), 2);
+    QVERIFY(!m.lastEditError().isEmpty());
+    QCOMPARE(m.undoStack()->count(), 0);
+    // A well-formed value that makes the plan invalid is kept (so it can be fixed) and shown:
+    // segment 3 holds until 500 s; 200 s is before its start (306 s).
+    QVERIFY(m.setData(m.index(2, PlanModel::ColUntil), QStringLiteral("200")));
+    QVERIFY(!m.isValid());
+    QCOMPARE(m.errorRow(), 2);
+    QVERIFY2(m.validationError().contains(QStringLiteral("until_s")), qPrintable(m.validationError()));
+    QCOMPARE(m.data(m.index(2, 0), Qt::ToolTipRole).toString(), m.validationError());
+    QVERIFY(m.spans().empty());
+    m.undoStack()->undo();
+    QVERIFY(m.isValid());
+    QCOMPARE(m.errorRow(), -1);
+  }
+
+  void moveAndEditorWidget() {
+    PlanEditor ed;
+    ed.resize(900, 500);
+    ed.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&ed));
+    QVERIFY(ed.timeline()->pointCount() > 10);
+    QSignalSpy edited(&ed, &PlanEditor::planEdited);
+    ed.model()->moveSegment(1, +1);  // hold first, then the rotation
+    QCOMPARE(edited.count(), 1);
+    QCOMPARE(ed.plan().segments[2].type, SegmentType::Rotate);
+    ed.undoAction()->trigger();
+    QCOMPARE(ed.plan().segments[1].type, SegmentType::Rotate);
+    ed.redoAction()->trigger();
+    QCOMPARE(ed.plan().segments[2].type, SegmentType::Rotate);
+    Plan p;
+    Segment h;
+    h.duration = 10.0;
+    p.segments = {h};
+    ed.setPlan(p);
+    QCOMPARE(ed.model()->rowCount(), 1);
+    QVERIFY(!ed.undoAction()->isEnabled());  // loading clears the history
+  }
+
+  void scenarioFormRefuses() {
+    ScenarioForm f;
+    f.setScenario(Scenario::preset("paper-group1"));
+    QSignalSpy refused(&f, &ScenarioForm::changeRefused);
+    QSignalSpy changed(&f, &ScenarioForm::scenarioChanged);
+    auto* lat = f.findChild<QDoubleSpinBox*>(QStringLiteral("site.lat_deg"));
+    QVERIFY(lat);
+    lat->setValue(89.5);  // validate(): |latitude| <= 89 deg
+    QCOMPARE(refused.count(), 1);
+    QVERIFY2(f.lastError().contains(QStringLiteral("site.lat_deg")), qPrintable(f.lastError()));
+    QVERIFY(std::abs(f.scenario().site.lat - 34.2 * units::kDeg) < 1e-12);
+    QVERIFY(std::abs(lat->value() - 34.2) < 1e-9);  // back to the last valid value
+    lat->setValue(40.0);
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(f.lastError().isEmpty());
+    QVERIFY(std::abs(f.scenario().site.lat - 40.0 * units::kDeg) < 1e-12);
+    auto* noise = f.findChild<QDoubleSpinBox*>(QStringLiteral("star_sensor.noise_arcsec_3sigma.x"));
+    QVERIFY(noise);
+    QVERIFY(std::abs(noise->value() - 3.0) < 1e-9);  // shown as 3 sigma
+    noise->setValue(0.0);
+    QVERIFY(f.lastError().contains(QStringLiteral("noise")));
+    auto* gyro = f.findChild<QDoubleSpinBox*>(QStringLiteral("imu.gyro_bias_deg_h.z"));
+    QVERIFY(gyro);
+    QCOMPARE(gyro->suffix(), QStringLiteral(" °/h"));
+  }
+};
+
+QTEST_MAIN(TstPlanEditor)
+#include "tst_planeditor.moc"
