@@ -52,7 +52,7 @@ struct Verdict {
   ClockEvent clock = ClockEvent::None;
   std::uint32_t lost = 0;      ///< for Gap: frames missing between the previous and this one
   std::int64_t tov_step_ns = 0;  ///< tov minus the previous frame's tov (when checked)
-  /// True when the frame must not be used (a duplicate, or an untracked stream is not dropped).
+  /// True when the frame must not be used: it is a duplicate of one already delivered.
   bool drop() const { return seq == SeqEvent::Duplicate; }
   /// True when this frame starts a new time-base segment for the stream.
   bool splitsTimeBase() const {

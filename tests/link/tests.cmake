@@ -33,6 +33,11 @@ if(STARCAL_LINK_LIBFUZZER)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "STARCAL_LINK_LIBFUZZER needs clang (CMAKE_CXX_COMPILER=clang++)")
   endif()
+  # Coverage feedback needs the decoder itself instrumented: in this (separate!) build tree
+  # the whole core gets -fsanitize=fuzzer-no-link and the sanitizers, and so every consumer
+  # links the sanitizer runtimes.
+  target_compile_options(starcal_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_link_options(starcal_core INTERFACE -fsanitize=address,undefined)
   add_executable(fuzz_decoder_libfuzzer ${STARCAL_LINK_TEST_DIR}/fuzz_decoder.cpp)
   target_compile_options(fuzz_decoder_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_decoder_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
