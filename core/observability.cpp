@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "simulator.h"
+#include "sky/pointing.h"
 #include "units.h"
 
 namespace starcal {
@@ -109,7 +110,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   const double dtImu = 1.0 / sc.imu.rateHz;
   const double starNoiseX = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseX;
   const double starNoiseY = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseY;
-  SyntheticStarSource source(sc.star);
+  const std::unique_ptr<StarSource> source = makeStarSource(sim.scenario());
   Rng rng(Rng::deriveSeed(sc.seed, 2));
   std::vector<SkyStar> sky;
 
@@ -182,7 +183,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     if (t >= nextStar - 1e-9) {
       nextStar += starPeriod;
       const Mat3 C_n_s = C_n_m * C_m_s;
-      source.observe(t, C_n_s, sim.C_n_i(t), rng, sky);
+      source->observe(t, C_n_s, sim.C_n_i(t), rng, sky);
       for (const SkyStar& st : sky) {
         const Vec3 r_s = C_n_s.transpose() * st.r_n;
         if (!inField(r_s, sc.star.fieldX, sc.star.fieldY)) continue;
@@ -319,6 +320,11 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
             "Turn slower than " + fmt("%.2f", field / starPeriod / units::kDeg) +
                 " deg/s to keep tracking, or accept re-acquisition after the turn.",
             {}, static_cast<int>(i));
+  }
+  // Catalogue stars: a field too small for the catalogue's density.
+  if (sc.star.mode == StarMode::Catalog) {
+    const sky::StarAvailability av = sky::assessStarAvailability(sim.scenario());
+    if (av.few) check("few_catalog_stars", av.emptyDwells > 0 ? "warning" : "info", av.message, av.suggestion, {});
   }
   // Requested accuracy.
   for (int k = 0; k < kNumStates; ++k) {

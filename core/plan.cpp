@@ -52,6 +52,7 @@ const char* typeName(SegmentType t) {
     case SegmentType::Hold: return "hold";
     case SegmentType::Rotate: return "rotate";
     case SegmentType::RotateTo: return "rotate_to";
+    case SegmentType::PointAt: return "point_at";
   }
   return "?";
 }
@@ -125,6 +126,14 @@ void Plan::validate() const {
           throw InputError(p + ".attitude_deg: pitch must lie in [-90, 90] deg");
         break;
       }
+      case SegmentType::PointAt: {
+        if (s.star.empty()) throw InputError(p + ".star: expected a catalogue id or name such as \"HR7001\"");
+        if (!finitePos(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a positive rate in deg/s");
+        if (s.maxAccel && !finitePos(*s.maxAccel))
+          throw InputError(p + ".max_accel_deg_s2: expected a positive angular acceleration in deg/s^2");
+        if (s.roll && !std::isfinite(*s.roll)) throw InputError(p + ".roll_deg: expected a finite angle");
+        break;
+      }
     }
   }
   if (!std::isfinite(initialAttitude.pitch) || std::abs(initialAttitude.pitch) > M_PI / 2 + 1e-12)
@@ -181,8 +190,15 @@ Plan Plan::fromJson(const json& j, const std::string& where) {
       s.target = eulerFromJson(o.at("attitude_deg"), sp + ".attitude_deg");
       s.maxRate = jsonu::number(o, "max_rate_deg_s", sp) * kDeg;
       if (auto a = jsonu::optNumber(o, "max_accel_deg_s2", sp)) s.maxAccel = *a * kDeg;
+    } else if (type == "point_at") {
+      s.type = SegmentType::PointAt;
+      jsonu::onlyKeys(o, {"type", "label", "star", "max_rate_deg_s", "max_accel_deg_s2", "roll_deg"}, sp);
+      s.star = jsonu::string(o, "star", sp);
+      s.maxRate = jsonu::number(o, "max_rate_deg_s", sp) * kDeg;
+      if (auto a = jsonu::optNumber(o, "max_accel_deg_s2", sp)) s.maxAccel = *a * kDeg;
+      if (auto r = jsonu::optNumber(o, "roll_deg", sp)) s.roll = *r * kDeg;
     } else {
-      jsonu::fail(sp + ".type", "\"hold\", \"rotate\" or \"rotate_to\"", &o.at("type"));
+      jsonu::fail(sp + ".type", "\"hold\", \"rotate\", \"rotate_to\" or \"point_at\"", &o.at("type"));
     }
     p.segments.push_back(s);
   }
@@ -218,6 +234,12 @@ json Plan::toJson() const {
         o["attitude_deg"] = eulerToJson(s.target);
         o["max_rate_deg_s"] = s.maxRate / kDeg;
         if (s.maxAccel) o["max_accel_deg_s2"] = *s.maxAccel / kDeg;
+        break;
+      case SegmentType::PointAt:
+        o["star"] = s.star;
+        o["max_rate_deg_s"] = s.maxRate / kDeg;
+        if (s.maxAccel) o["max_accel_deg_s2"] = *s.maxAccel / kDeg;
+        if (s.roll) o["roll_deg"] = *s.roll / kDeg;
         break;
     }
     segs.push_back(o);
@@ -307,6 +329,10 @@ Trajectory::Trajectory(const Plan& plan) {
         C = Ct;
         break;
       }
+      case SegmentType::PointAt:
+        throw InputError(segPath(i) + " (point_at " + s.star +
+                         "): the star's direction is not known to the plan; resolve the pointing against the sky "
+                         "first (sky::resolvePointing, done by the simulator and the observability analysis)");
     }
     span.end = t;
     span.endAttitude = dcmToEuler(C);

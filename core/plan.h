@@ -19,7 +19,10 @@
 
 namespace starcal {
 
-enum class SegmentType { Hold, Rotate, RotateTo };
+/// PointAt turns the sensor boresight onto a catalogue star. The plan itself knows no sky:
+/// sky::resolvePointing (core/sky/pointing.h) replaces every PointAt with a RotateTo to the
+/// computed attitude before a Trajectory is built; Trajectory rejects an unresolved PointAt.
+enum class SegmentType { Hold, Rotate, RotateTo, PointAt };
 
 struct Segment {
   SegmentType type = SegmentType::Hold;
@@ -33,9 +36,12 @@ struct Segment {
   double rate = 0.0;                    ///< rad/s, signed (rotate)
   std::optional<double> angle;          ///< rad, signed (rotate): duration = angle / rate
   // rotate_to
-  Euler target;                         ///< target attitude (rotate_to)
-  double maxRate = 0.0;                 ///< rad/s (rotate_to), > 0
-  std::optional<double> maxAccel;       ///< rad/s^2 (rotate_to), optional
+  Euler target;                         ///< target attitude (rotate_to; point_at once resolved)
+  double maxRate = 0.0;                 ///< rad/s (rotate_to, point_at), > 0
+  std::optional<double> maxAccel;       ///< rad/s^2 (rotate_to, point_at), optional
+  // point_at (maxRate and maxAccel as for rotate_to)
+  std::string star;                     ///< catalogue id or name, e.g. "HR7001" (point_at; kept when resolved)
+  std::optional<double> roll;           ///< rad, turn about the boresight (point_at); unset = smallest turn
 };
 
 /// One piece of motion with a quadratic angle profile about a fixed body axis.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -83,6 +84,24 @@ void Scenario::validate() const {
   if (!(filter.covarianceInterval > 0 && filter.covarianceInterval <= 10))
     bad("filter.covariance_interval_s", "expected an interval in (0, 10] s");
   if (!(filter.gateChi2 >= 0)) bad("filter.gate_chi2", "expected 0 (off) or a positive threshold");
+  if (!(sky.elevationMask >= -10 * kDeg && sky.elevationMask <= 89 * kDeg))
+    bad("sky.elevation_mask_deg", "expected -10 to 89 deg");
+  if (!(sky.sunExclusion >= 0 && sky.sunExclusion <= 180 * kDeg)) bad("sky.sun_exclusion_deg", "expected 0 to 180 deg");
+  if (!(sky.moonExclusion >= 0 && sky.moonExclusion <= 180 * kDeg)) bad("sky.moon_exclusion_deg", "expected 0 to 180 deg");
+  if (sky.sunMaxElevation && !(std::abs(*sky.sunMaxElevation) <= 90 * kDeg))
+    bad("sky.sun_max_elevation_deg", "expected -90 to 90 deg");
+  if (!(sky.pressureHpa == 0 || (sky.pressureHpa >= 500 && sky.pressureHpa <= 1100)))
+    bad("sky.pressure_hpa", "expected 0 (no refraction) or 500 to 1100 hPa");
+  if (!(sky.temperatureC >= -60 && sky.temperatureC <= 60)) bad("sky.temperature_c", "expected -60 to 60 C");
+  if (!(sky.humidity >= 0 && sky.humidity <= 1)) bad("sky.humidity", "expected a fraction 0 to 1");
+  if (!(sky.wavelengthUm >= 0.3 && sky.wavelengthUm <= 20)) bad("sky.wavelength_um", "expected 0.3 to 20 um");
+  if (!(std::abs(sky.ut1MinusUtc) <= 0.9)) bad("sky.ut1_utc_s", "expected -0.9 to 0.9 s");
+  if (!(std::abs(sky.polarX) <= 2 * kArcsec && std::abs(sky.polarY) <= 2 * kArcsec))
+    bad("sky.polar_motion_arcsec", "expected values within 2 arcsec");
+  if (!(sky.refreshInterval > 0 && sky.refreshInterval <= 45))
+    bad("sky.refresh_interval_s", "expected an interval in (0, 45] s (star directions then stay within 1 mas)");
+  if (star.mode == StarMode::Catalog && !(std::isfinite(star.magnitudeLimit) && star.magnitudeLimit < 30))
+    bad("star_sensor.magnitude_limit", "expected a finite V magnitude");
   double u1, u2;
   parseUtc(epochUtc, u1, u2, "scenario.epoch_utc");
   try {
@@ -96,7 +115,7 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   using namespace jsonu;
   object(j, w);
   onlyKeys(j, {"schema_version", "name", "description", "preset", "site", "epoch_utc", "seed", "truth_mode", "imu",
-               "star_sensor", "initial_misalignment_deg", "zero_velocity", "filter", "plan", "plan_file", "lsq_baseline"},
+               "star_sensor", "initial_misalignment_deg", "zero_velocity", "filter", "plan", "plan_file", "sky", "lsq_baseline"},
            w);
   const auto ver = uintOr(j, "schema_version", w, 1);
   if (ver != 1) throw InputError(w + ".schema_version: expected 1, got " + std::to_string(ver));
@@ -169,7 +188,13 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
     }
     s.star.boresightRadius = numberOr(o, "boresight_radius_arcsec", p, s.star.boresightRadius / kArcsec) * kArcsec;
     s.star.starsPerFrame = static_cast<int>(uintOr(o, "stars_per_frame", p, s.star.starsPerFrame));
-    s.star.catalog = stringOr(o, "catalog", p, s.star.catalog);
+    if (has(o, "catalog")) {
+      // A relative catalogue path is relative to the scenario file, like plan_file.
+      std::string c = string(o, "catalog", p);
+      if (!c.empty() && c != kBundledCatalog && std::filesystem::path(c).is_relative())
+        c = (std::filesystem::path(baseDir) / c).lexically_normal().string();
+      s.star.catalog = c;
+    }
     s.star.magnitudeLimit = numberOr(o, "magnitude_limit", p, s.star.magnitudeLimit);
   }
   if (has(j, "initial_misalignment_deg"))
@@ -225,6 +250,37 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
     if (pf.is_relative()) pf = std::filesystem::path(baseDir) / pf;
     s.plan = Plan::load(pf.string());
   }
+  if (has(j, "sky")) {
+    const std::string p = w + ".sky";
+    const json& o = object(j.at("sky"), p);
+    onlyKeys(o, {"elevation_mask_deg", "sun_exclusion_deg", "moon_exclusion_deg", "sun_max_elevation_deg", "pressure_hpa",
+                 "temperature_c", "humidity", "wavelength_um", "ut1_utc_s", "polar_motion_arcsec", "eop_file",
+                 "refresh_interval_s"},
+             p);
+    SkyConfig& k = s.sky;
+    k.elevationMask = numberOr(o, "elevation_mask_deg", p, k.elevationMask / kDeg) * kDeg;
+    k.sunExclusion = numberOr(o, "sun_exclusion_deg", p, k.sunExclusion / kDeg) * kDeg;
+    k.moonExclusion = numberOr(o, "moon_exclusion_deg", p, k.moonExclusion / kDeg) * kDeg;
+    if (auto v = optNumber(o, "sun_max_elevation_deg", p)) k.sunMaxElevation = *v * kDeg;
+    k.pressureHpa = numberOr(o, "pressure_hpa", p, k.pressureHpa);
+    k.temperatureC = numberOr(o, "temperature_c", p, k.temperatureC);
+    k.humidity = numberOr(o, "humidity", p, k.humidity);
+    k.wavelengthUm = numberOr(o, "wavelength_um", p, k.wavelengthUm);
+    k.ut1MinusUtc = numberOr(o, "ut1_utc_s", p, k.ut1MinusUtc);
+    if (has(o, "polar_motion_arcsec")) {
+      const json& pm = o.at("polar_motion_arcsec");
+      if (!(pm.is_array() && pm.size() == 2 && pm[0].is_number() && pm[1].is_number()))
+        fail(p + ".polar_motion_arcsec", "[xp, yp] in arcsec", &pm);
+      k.polarX = pm[0].get<double>() * kArcsec;
+      k.polarY = pm[1].get<double>() * kArcsec;
+    }
+    if (has(o, "eop_file")) {
+      std::filesystem::path ef = string(o, "eop_file", p);
+      if (!ef.empty() && ef.is_relative()) ef = std::filesystem::path(baseDir) / ef;
+      k.eopFile = ef.lexically_normal().string();
+    }
+    k.refreshInterval = numberOr(o, "refresh_interval_s", p, k.refreshInterval);
+  }
   s.lsqBaseline = boolOr(j, "lsq_baseline", w, s.lsqBaseline);
   s.validate();
   return s;
@@ -277,6 +333,20 @@ json Scenario::toJson() const {
   if (filter.starNoise) f["r"] = {{"star_noise_arcsec_3sigma", 3.0 * *filter.starNoise / kArcsec}};
   j["filter"] = f;
   j["plan"] = plan.toJson();
+  const bool pointing = std::any_of(plan.segments.begin(), plan.segments.end(),
+                                    [](const Segment& g) { return g.type == SegmentType::PointAt; });
+  if (star.mode == StarMode::Catalog || pointing) {
+    if (star.mode != StarMode::Catalog) j["star_sensor"]["catalog"] = star.catalog;
+    json k = {{"elevation_mask_deg", sky.elevationMask / kDeg}, {"sun_exclusion_deg", sky.sunExclusion / kDeg},
+              {"moon_exclusion_deg", sky.moonExclusion / kDeg},   {"pressure_hpa", sky.pressureHpa},
+              {"temperature_c", sky.temperatureC},                {"humidity", sky.humidity},
+              {"wavelength_um", sky.wavelengthUm},                {"ut1_utc_s", sky.ut1MinusUtc},
+              {"polar_motion_arcsec", {sky.polarX / kArcsec, sky.polarY / kArcsec}},
+              {"refresh_interval_s", sky.refreshInterval}};
+    if (sky.sunMaxElevation) k["sun_max_elevation_deg"] = *sky.sunMaxElevation / kDeg;
+    if (!sky.eopFile.empty()) k["eop_file"] = sky.eopFile;
+    j["sky"] = k;
+  }
   if (lsqBaseline) j["lsq_baseline"] = true;
   return j;
 }
@@ -296,7 +366,8 @@ Scenario Scenario::load(const std::string& path) {
 void Scenario::save(const std::string& path) const { jsonu::writeFileAtomic(path, toJson().dump(2) + "\n"); }
 
 std::vector<std::string> Scenario::presetNames() {
-  return {"paper-group1", "paper-group2", "paper-group3", "paper-group4", "paper-group5", "paper-group6"};
+  return {"paper-group1", "paper-group2", "paper-group3", "paper-group4", "paper-group5", "paper-group6",
+          "sky-wide",     "sky-narrow"};
 }
 
 std::string Scenario::presetDescription(const std::string& n) {
@@ -306,6 +377,12 @@ std::string Scenario::presetDescription(const std::string& n) {
   if (n == "paper-group4") return "group 1 with gyro bias 0.003 deg/h and ARW 0.0005 deg/sqrt(h) (group 4)";
   if (n == "paper-group5") return "group 1 with star noise 15 arcsec (3 sigma) (group 5)";
   if (n == "paper-group6") return "group 1 plus the least-squares estimate of alpha (group 6 reference method)";
+  if (n == "sky-wide")
+    return "real sky: bundled V<=6.5 catalogue, 10x10 deg field, 3 brightest stars per frame, 2025-06-15 14:00 UTC at "
+           "the paper site, dwells pointed at Vega, Arcturus, Alioth and Rasalhague";
+  if (n == "sky-narrow")
+    return "real sky: bundled V<=6.5 catalogue, 1x1 deg field, brightest star in the field, 2025-06-15 14:00 UTC at the "
+           "paper site, 60 s dwells pointed at bright stars (a zenith dwell first: empty frames)";
   return "";
 }
 
@@ -345,6 +422,56 @@ Scenario Scenario::preset(const std::string& n) {
     s.star.noiseX = s.star.noiseY = 5.0 * kArcsec;
   } else if (n == "paper-group6") {
     s.lsqBaseline = true;
+  } else if (n == "sky-wide" || n == "sky-narrow") {
+    // Catalogue stars at a real epoch: everything else as group 1. Full ERFA model, no
+    // refraction (the simulated sensor and the filter use the same r_n, so refraction would only
+    // move the stars), Sun and Moon below the horizon at 14:00 UTC (22:00 local time).
+    const bool wide = n == "sky-wide";
+    s.star.mode = StarMode::Catalog;
+    s.star.catalog = kBundledCatalog;
+    s.star.magnitudeLimit = 6.5;
+    s.star.fieldX = s.star.fieldY = (wide ? 10.0 : 1.0) * kDeg;
+    s.star.starsPerFrame = wide ? 3 : 1;
+    s.epochUtc = "2025-06-15T14:00:00Z";
+    // Stars high in the sky at that epoch (starcal-cli sky --utc 2025-06-15T14:00:00Z):
+    // Arcturus HR5340 az 210 el 73, Vega HR7001 az 67 el 45, Alioth HR4905 az 326 el 61,
+    // Rasalhague HR6556 az 110 el 47, Alkaid HR5191 az 327 el 71, Alphecca HR5793 az 126 el 78.
+    auto hold = [](double d) {
+      Segment g;
+      g.type = SegmentType::Hold;
+      g.duration = d;
+      return g;
+    };
+    auto point = [](const char* star, double rateDeg, double accelDeg) {
+      Segment g;
+      g.type = SegmentType::PointAt;
+      g.star = star;
+      g.maxRate = rateDeg * kDeg;
+      g.maxAccel = accelDeg * kDeg;
+      return g;
+    };
+    Plan p;
+    if (wide) {
+      // Vega first: a first turn of 45 deg separates phi_U from alpha_z at once. (Starting with
+      // the 17 deg turn to Arcturus leaves 3 of 30 Monte Carlo runs with an 80" phi_U/alpha_z
+      // error at a 5" sigma: the filter's multi-star update after a small first turn; see
+      // docs/astrometry.md.)
+      p.segments = {hold(100.0),
+                    point("HR7001", 5.0, 2.0), hold(200.0),
+                    point("HR5340", 5.0, 2.0), hold(200.0),
+                    point("HR4905", 5.0, 2.0), hold(200.0),
+                    point("HR6556", 5.0, 2.0), hold(200.0)};
+    } else {
+      // A narrow field loses its star within a minute or two as the sky turns (15"/s), so the
+      // plan re-points every 60 s.
+      p.segments = {hold(60.0)};
+      for (const char* star : {"HR5340", "HR7001", "HR4905", "HR6556", "HR5191", "HR5793", "HR5340", "HR7001",
+                               "HR4905", "HR6556", "HR5191", "HR5793"}) {
+        p.segments.push_back(point(star, 5.0, 2.0));
+        p.segments.push_back(hold(60.0));
+      }
+    }
+    s.plan = p;
   } else {
     std::string list;
     for (const auto& p : presetNames()) list += (list.empty() ? "" : ", ") + p;

@@ -47,8 +47,30 @@ struct StarSensorConfig {
   StarMode mode = StarMode::Synthetic;
   double boresightRadius = 0.0;   ///< rad (Boresight mode)
   int starsPerFrame = 1;
-  std::string catalog;            ///< catalogue file (Catalog mode)
-  double magnitudeLimit = 6.5;    ///< Catalog mode
+  std::string catalog;            ///< catalogue file, or kBundledCatalog / empty (Catalog mode, point_at)
+  double magnitudeLimit = 6.5;    ///< faintest V the sensor detects (Catalog mode)
+};
+
+/// Where the catalogue of StarMode::Catalog (and of point_at segments) comes from. The value
+/// kBundledCatalog (or an empty string) means the V <= 6.5 catalogue bundled with StarCal,
+/// found by sky::resolveCatalogPath (core/sky/catalog_source.h) from any build or install.
+inline constexpr const char* kBundledCatalog = "bundled";
+
+/// The real sky of StarMode::Catalog: visibility limits, weather for refraction, Earth
+/// orientation, and how often the cached ERFA context is refreshed. Angles in rad.
+struct SkyConfig {
+  double elevationMask = 10.0 * 0.017453292519943295;  ///< rad, minimum observed elevation
+  double sunExclusion = 30.0 * 0.017453292519943295;   ///< rad, minimum star-Sun angle
+  double moonExclusion = 10.0 * 0.017453292519943295;  ///< rad, minimum star-Moon angle
+  std::optional<double> sunMaxElevation;               ///< rad; unset = the sensor sees by day
+  double pressureHpa = 0.0;     ///< hPa; 0 = no refraction
+  double temperatureC = 15.0;   ///< deg C
+  double humidity = 0.5;        ///< 0..1
+  double wavelengthUm = 0.55;   ///< micrometres
+  double ut1MinusUtc = 0.0;     ///< s (ignored when eopFile is set)
+  double polarX = 0.0, polarY = 0.0;  ///< rad (ignored when eopFile is set)
+  std::string eopFile;          ///< IERS finals2000A file; empty = the values above
+  double refreshInterval = 5.0; ///< s of simulated time between full ERFA contexts (eraApco13); <= 45 s
 };
 
 struct FilterTuning {
@@ -76,6 +98,7 @@ struct Scenario {
   double zeroVelocitySigma = 1e-3;   ///< m/s, reference noise (simulated and assumed)
   FilterTuning filter;
   Plan plan = Plan::paperDefault();
+  SkyConfig sky;                     ///< the real sky (Catalog mode and point_at)
   bool lsqBaseline = false;          ///< also run the least-squares estimate of alpha (group 6)
 
   void validate() const;  ///< throws InputError naming the field

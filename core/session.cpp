@@ -127,6 +127,7 @@ RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions
   res.history = hist.rows();
   res.innovations = innov.rows();
   res.counters = engine.counters();
+  res.emptyStarFrames = sim.emptyStarFrames();
   if (freeIns && lsq.ready()) res.lsq = lsq.solve();
   return res;
 }
@@ -150,7 +151,7 @@ json runSummaryJson(const RunResult& r) {
   j["final"] = fin;
   j["counters"] = {{"imu_samples", r.counters.imuSamples},   {"star_frames", r.counters.starFrames},
                    {"stars_used", r.counters.starsUsed},     {"stars_rejected", r.counters.starsRejected},
-                   {"velocity_updates", r.counters.velocityUpdates}};
+                   {"velocity_updates", r.counters.velocityUpdates}, {"empty_star_frames", r.emptyStarFrames}};
   if (r.lsq) {
     json l = json::object();
     const char* names[3] = {"alpha_x", "alpha_y", "alpha_z"};

@@ -85,6 +85,7 @@ struct RunResult {
   std::vector<HistoryRow> history;
   std::vector<InnovationRow> innovations;
   EngineCounters counters;
+  std::uint64_t emptyStarFrames = 0;  ///< star frames with no star in the field (Simulator::emptyStarFrames)
   std::optional<LsqResult> lsq;
   std::vector<SegmentSpan> spans;
 };

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "sky/catalog_source.h"
+#include "sky/pointing.h"
 #include "units.h"
 
 namespace starcal {
@@ -39,15 +41,21 @@ void SyntheticStarSource::observe(double t, const Mat3& C_n_s, const Mat3& C_n_i
   for (const Tracked& s : tracked_) out.push_back({s.id, C_n_i * s.r_i});
 }
 
-Simulator::Simulator(const Scenario& sc, std::uint64_t seed, std::unique_ptr<StarSource> source)
-    : sc_(sc),
-      traj_(sc.plan),
+std::unique_ptr<StarSource> makeStarSource(const Scenario& sc) {
+  if (sc.star.mode == StarMode::Catalog) return sky::makeCatalogStarSource(sc);
+  return std::make_unique<SyntheticStarSource>(sc.star);
+}
+
+Simulator::Simulator(const Scenario& scIn, std::uint64_t seed, std::unique_ptr<StarSource> source)
+    : sc_(sky::resolvedPointing(scIn)),
+      traj_(sc_.plan),
       rngImu_(Rng::deriveSeed(seed, 1)),
       rngStar_(Rng::deriveSeed(seed, 2)),
       rngVel_(Rng::deriveSeed(seed, 3)),
       source_(std::move(source)) {
+  const Scenario& sc = sc_;
   sc_.validate();
-  if (!source_) source_ = std::make_unique<SyntheticStarSource>(sc.star);
+  if (!source_) source_ = makeStarSource(sc_);
   dt_ = 1.0 / sc.imu.rateHz;
   nSamples_ = static_cast<std::int64_t>(std::llround(traj_.duration() * sc.imu.rateHz));
   nextStar_ = 1.0 / sc.star.rateHz;
@@ -121,6 +129,7 @@ StarFrame Simulator::starFrame() {
     m.sigmaY = sy;
     f.stars.push_back(m);
   }
+  if (f.stars.empty()) ++emptyStarFrames_;
   return f;
 }
 

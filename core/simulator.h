@@ -48,6 +48,12 @@ class SyntheticStarSource : public StarSource {
   std::int64_t nextId_ = 1;
 };
 
+/// The star source a scenario asks for: the catalogue source (core/sky/catalog_source.h) for
+/// StarMode::Catalog, the synthetic one otherwise. Used by Simulator (when given no source) and
+/// by analyzeObservability, so every mode works everywhere. Throws InputError for a missing
+/// catalogue.
+std::unique_ptr<StarSource> makeStarSource(const Scenario& sc);
+
 /// True sensor-frame vector is inside a field of full width fx, height fy (boresight = s-z).
 bool inField(const Vec3& r_s, double fieldX, double fieldY);
 
@@ -61,6 +67,9 @@ struct RunTruth {
 
 class Simulator {
  public:
+  /// Resolves the plan's point_at segments against the sky first (sky::resolvePointing), so
+  /// scenario() and trajectory() hold rotate_to segments in their place. source: where stars
+  /// come from; null = makeStarSource(scenario).
   Simulator(const Scenario& sc, std::uint64_t seed, std::unique_ptr<StarSource> source = nullptr);
 
   const Scenario& scenario() const { return sc_; }
@@ -80,6 +89,11 @@ class Simulator {
   bool velocityDue() const { return velDue_; }
   /// The star frame at the current time (measured vectors with noise, reference directions).
   StarFrame starFrame();
+  /// Star frames so far that carried no star (the field held none: an empty sky, the Sun, the
+  /// horizon, a fast turn). The run goes on; the filter just propagates.
+  std::uint64_t emptyStarFrames() const { return emptyStarFrames_; }
+  /// The star source in use.
+  StarSource& starSource() { return *source_; }
   /// Zero-velocity reference with its simulated noise, m/s.
   Vec3 velocityReference();
   /// Inertial-to-navigation rotation at time t (simple model of eq. (6)).
@@ -104,6 +118,7 @@ class Simulator {
   Mat3 C_n_e_;
   double A0_;
   std::vector<SkyStar> sky_;
+  std::uint64_t emptyStarFrames_ = 0;
 };
 
 }  // namespace starcal

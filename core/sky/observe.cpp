@@ -16,6 +16,7 @@ namespace starcal::sky {
 struct ObservingContext::Erfa {
   eraASTROM astrom{};
   double eo = 0.0;  ///< equation of the origins, rad
+  double sunGcrs[3] = {0, 0, 0}, moonGcrs[3] = {0, 0, 0};  ///< topocentric directions in GCRS, AU
   /// ERFA 2.0 declares its "given" arguments non-const; eraAtciq, eraAtciqz, eraAtioq and eraRxp
   /// only read them, so sharing one immutable state between copies and threads is safe.
   eraASTROM* given() const { return const_cast<eraASTROM*>(&astrom); }
@@ -159,12 +160,35 @@ void ObservingContext::init(const EarthOrientation& eo) {
   eraEpv00(tt1_, tt2_, pvh, pvb);
   double obs[3];
   for (int k = 0; k < 3; ++k) obs[k] = e->astrom.eb[k] - pvb[0][k];
-  double sun[3], moon[3], moonPv[2][3];
-  for (int k = 0; k < 3; ++k) sun[k] = -pvh[0][k] - obs[k];
+  double moonPv[2][3];
+  for (int k = 0; k < 3; ++k) e->sunGcrs[k] = -pvh[0][k] - obs[k];
   eraMoon98(tt1_, tt2_, moonPv);
-  for (int k = 0; k < 3; ++k) moon[k] = moonPv[0][k] - obs[k];
-  sunEnu_ = enuOfGeocentric(sun);
-  moonEnu_ = enuOfGeocentric(moon);
+  for (int k = 0; k < 3; ++k) e->moonGcrs[k] = moonPv[0][k] - obs[k];
+  updateSunMoon();
+}
+
+void ObservingContext::updateSunMoon() {
+  sunEnu_ = enuOfGeocentric(erfa_->sunGcrs);
+  moonEnu_ = enuOfGeocentric(erfa_->moonGcrs);
+}
+
+ObservingContext ObservingContext::advancedBy(double seconds) const {
+  ObservingContext c = *this;
+  if (seconds == 0.0) return c;
+  auto e = std::make_shared<Erfa>(*erfa_);
+  const double days = seconds / ERFA_DAYSEC;
+  c.utc_.jd2 += days;
+  c.tt2_ += days;
+  double ut11 = 0.0, ut12 = 0.0;
+  eraUtcut1(c.utc_.jd1, c.utc_.jd2, eo_.dut1, &ut11, &ut12);
+  eraAper13(ut11, ut12, &e->astrom);
+  c.era_ = eraEra00(ut11, ut12);
+  const double gmst = eraGmst06(ut11, ut12, c.tt1_, c.tt2_);
+  c.gast_ = eraAnp(gmst + (gast_ - gmst_));
+  c.gmst_ = gmst;
+  c.erfa_ = e;
+  c.updateSunMoon();
+  return c;
 }
 
 ObservedPlace ObservingContext::fromCirs(double ri, double di) const {

@@ -74,6 +74,17 @@ class ObservingContext {
 
   /// Observed place of a catalogue star: eraAtciq + eraAtioq.
   ObservedPlace observe(const CatalogStar& star) const;
+  /// The same context with Earth rotation advanced by `seconds` of time (eraAper13 with UT1 =
+  /// UTC + seconds + UT1-UTC): the observed places of stars, Sun and Moon follow the Earth's
+  /// rotation, while the star-independent quantities of eraApco13 stay those of this context's
+  /// epoch: annual aberration, light deflection, precession-nutation, polar motion, the Sun and
+  /// Moon among the stars, and the observer's velocity, whose diurnal part (0.3" of diurnal
+  /// aberration) turns with the Earth. That last one dominates: star directions drift from a
+  /// fresh context by 0.022 mas per second advanced (measured in tst_sky_source: 0.11 mas after
+  /// 5 s, 0.22 mas after 10 s, 1.3 mas after 60 s). Costs a few microseconds instead of
+  /// eraApco13's ~50. utc() and the Earth angles are advanced; GAST keeps this epoch's equation
+  /// of the equinoxes.
+  ObservingContext advancedBy(double seconds) const;
   /// Observed place of an ICRS astrometric direction with no proper motion or parallax
   /// (a quasar-like source): eraAtciqz + eraAtioq.
   ObservedPlace observeDirection(double ra, double dec) const;
@@ -104,6 +115,7 @@ class ObservingContext {
   void init(const EarthOrientation& eo);
   ObservedPlace fromCirs(double ri, double di) const;
   Vec3 enuOfGeocentric(const double pGcrsAu[3]) const;
+  void updateSunMoon();
 
   UtcTime utc_;
   Site site_;
