@@ -37,7 +37,8 @@ const char* kUsage =
     "  montecarlo (--preset NAME | --scenario FILE) --runs N [--plan FILE] [--seed N]\n"
     "      [--threads K] [--json FILE] [--csv FILE] [--quiet]  Table 2 statistics\n"
     "  observability (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
-    "                                            predicted sigma, rank, weak directions, checks\n"
+    "      [--target NAME=VALUE,...] [--compare-plan FILE | --without-segment N]\n"
+    "                                            predicted sigma, rank, weak directions, checks, what-if\n"
     "  scenario (--preset NAME | --scenario FILE) [--plan FILE] [--out FILE]\n"
     "                                            print or save the resolved scenario JSON\n"
     "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";

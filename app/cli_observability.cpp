@@ -16,7 +16,7 @@ namespace starcal::cli {
 Scenario loadScenarioArgs(const Args& a);
 
 int cmdObservability(const std::vector<std::string>& args) {
-  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--json", "--target"}, {});
+  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--json", "--target", "--compare-plan", "--without-segment"}, {});
   const Scenario sc = loadScenarioArgs(a);
   ObservabilityOptions opt;
   // --target NAME=VALUE[,NAME=VALUE...] in reporting units, e.g. alpha_z=0.5
@@ -63,6 +63,41 @@ int cmdObservability(const std::vector<std::string>& args) {
     }
     std::printf("\n");
     for (const auto& w : s.weak) std::printf("       weak: %s\n", w.text.c_str());
+  }
+  // What-if: the same scenario with another plan, or with one segment removed, state by state.
+  if (a.has("--compare-plan") || a.has("--without-segment")) {
+    Scenario other = sc;
+    std::string what;
+    if (a.has("--compare-plan")) {
+      other.plan = Plan::load(a.get("--compare-plan"));
+      what = "plan " + a.get("--compare-plan");
+    } else {
+      const long long n = a.integer("--without-segment", 1, 1, static_cast<long long>(sc.plan.segments.size()));
+      other.plan.segments.erase(other.plan.segments.begin() + (n - 1));
+      if (other.plan.segments.empty()) throw UsageError("--without-segment: the plan would have no segment left");
+      // A removed segment shifts later absolute hold ends; keep them valid by converting them to durations.
+      double t = 0.0;
+      Trajectory orig(sc.plan);
+      for (std::size_t i = 0, j = 0; i < sc.plan.segments.size(); ++i) {
+        if (static_cast<long long>(i) == n - 1) continue;
+        Segment& s = other.plan.segments[j++];
+        if (s.type == SegmentType::Hold && s.until) {
+          s.duration = orig.spans()[i].end - orig.spans()[i].start;
+          s.until.reset();
+        }
+        (void)t;
+      }
+      what = "without segment " + std::to_string(n);
+    }
+    other.plan.validate();
+    const ObservabilityReport b = analyzeObservability(other, opt);
+    std::printf("what-if: %s (final 1-sigma, ratio = what-if / this plan)\n", what.c_str());
+    std::printf("  %-9s %12s %12s %8s  %s\n", "state", "this plan", "what-if", "ratio", "unit");
+    for (const WhatIfRow& w : compareObservability(r, b)) {
+      if (w.state >= kDv && w.state < kEps) continue;
+      std::printf("  %-9s %12.4g %12.4g %8.3f  %s\n", std::string(kStateNames[w.state]).c_str(), w.sigmaA * stateScale(w.state),
+                  w.sigmaB * stateScale(w.state), w.ratio, std::string(stateUnit(w.state)).c_str());
+    }
   }
   std::printf("checks:\n");
   if (r.checks.empty()) std::printf("  none: every state is observable with this plan\n");

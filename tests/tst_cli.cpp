@@ -87,6 +87,27 @@ class TstCli : public QObject {
     for (const auto& c : j["checks"]) found = found || c["code"] == "star_on_boresight";
     QVERIFY(found);
   }
+  void observabilityWhatIf() {
+    // Removing the first roll of the paper's plan: alpha_z gets worse, and the table says so.
+    const Out o = cli({"observability", "--preset", "paper-group1", "--without-segment", "4"});
+    QCOMPARE(o.code, 0);
+    QVERIFY(o.out.contains("what-if: without segment 4"));
+    const QStringList lines = o.out.split('\n');
+    bool found = false;
+    for (const QString& l : lines) {
+      const QStringList f = l.simplified().split(' ');
+      if (f.size() >= 4 && f[0] == "alpha_z") {
+        found = true;
+        QVERIFY2(f[3].toDouble() > 1.1, qPrintable(l));
+      }
+    }
+    QVERIFY(found);
+    QCOMPARE(cli({"observability", "--preset", "paper-group1", "--without-segment", "99"}).code, 2);
+    QCOMPARE(cli({"observability", "--preset", "paper-group1", "--target", "alpha_q=1"}).code, 2);
+    const Out t = cli({"observability", "--preset", "paper-group1", "--target", "alpha_z=0.5"});
+    QCOMPARE(t.code, 0);
+    QVERIFY(t.out.contains("plan_too_short"));
+  }
   void usageErrorsExit2() {
     QCOMPARE(cli({}).code, 2);
     QCOMPARE(cli({"fly"}).code, 2);
