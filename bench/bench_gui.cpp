@@ -24,6 +24,28 @@ using namespace starcal::gui;
 
 namespace {
 
+/// Longest single event deliveries (where a stall comes from), via QApplication::notify.
+class TimingApp : public QApplication {
+ public:
+  using QApplication::QApplication;
+  struct Slow {
+    double ms;
+    int type;
+    QString receiver;
+  };
+  std::vector<Slow> slow;
+  bool notify(QObject* r, QEvent* e) override {
+    QElapsedTimer t;
+    t.start();
+    const int type = e->type();
+    const bool res = QApplication::notify(r, e);
+    const double ms = t.nsecsElapsed() * 1e-6;
+    if (ms > 8.0 && slow.size() < 2000)
+      slow.push_back({ms, type, QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
+    return res;
+  }
+};
+
 struct Probe {
   QElapsedTimer clock;
   qint64 last = 0, maxGapNs = 0;
@@ -68,7 +90,7 @@ double runOnce(MainWindow& w, double speed, double* wallMs) {
 
 int main(int argc, char** argv) {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  QApplication app(argc, argv);
+  TimingApp app(argc, argv);
   QApplication::setOrganizationName("StarCal-bench");
   QStandardPaths::setTestModeEnabled(true);
   int runs = 3;
@@ -96,6 +118,9 @@ int main(int argc, char** argv) {
                   speed == 0.0 ? "full speed" : "x1000", k + 1, wallMs, stall);
     }
   }
+  std::sort(app.slow.begin(), app.slow.end(), [](const auto& a, const auto& b) { return a.ms > b.ms; });
+  for (std::size_t i = 0; i < std::min<std::size_t>(6, app.slow.size()); ++i)
+    std::printf("  slow event: %.1f ms, type %d, to %s\n", app.slow[i].ms, app.slow[i].type, qPrintable(app.slow[i].receiver));
   const bool stallOk = worst <= 50.0;
   ok = ok && stallOk;
   std::printf("max stall %.1f ms (limit 50 ms): %s\n", worst, stallOk ? "PASS" : "FAIL");

@@ -62,13 +62,15 @@ int ObservabilityPlot::pointCount() const { return plot_->graphCount() ? plot_->
 void ObservabilityPlot::rebuild() {
   plot_->clearGraphs();
   const int from = group_ < 0 ? 0 : group_, to = group_ < 0 ? kNumStates : group_ + 3;
-  static const Qt::PenStyle styles[5] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine, Qt::DashDotDotLine};
   const int n = static_cast<int>(report_.curve.size());
   QVector<double> t(n), v(n);
   for (int i = 0; i < n; ++i) t[i] = report_.curve[i].t;
   for (int s = from; s < to; ++s) {
     QCPGraph* g = plot_->addGraph();
-    g->setPen(QPen(axisColor(s % 3), group_ < 0 ? 1.2 : 1.8, group_ < 0 ? styles[s / 3] : Qt::SolidLine));
+    // All states: one hue per group, three shades per component; one group: the axis colours.
+    static const int hues[5] = {0, 30, 120, 210, 280};
+    const QColor col = group_ < 0 ? QColor::fromHsv(hues[s / 3], 220, 120 + 55 * (s % 3)) : axisColor(s % 3);
+    g->setPen(QPen(col, 1));
     g->setName(stateLabel(s));
     for (int i = 0; i < n; ++i) {
       const double d = report_.curve[i].degree[s];

@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QSplitter>
 #include <QTableView>
 #include <QToolBar>
@@ -81,7 +82,8 @@ PlanEditor::PlanEditor(QWidget* parent) : QWidget(parent) {
   view_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                          QAbstractItemView::AnyKeyPressed);
   view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  view_->horizontalHeader()->setStretchLastSection(true);
+  view_->horizontalHeader()->setStretchLastSection(false);
+  view_->horizontalHeader()->setSectionResizeMode(PlanModel::ColLabel, QHeaderView::Stretch);
   view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 8);
   status_ = new QLabel(this);
   status_->setWordWrap(true);
@@ -89,7 +91,7 @@ PlanEditor::PlanEditor(QWidget* parent) : QWidget(parent) {
   timeline_ = new PlanTimeline(this);
   timeline_->setMinimumHeight(140);
 
-  auto* split = new QSplitter(Qt::Vertical, this);
+  auto* split = split_ = new QSplitter(Qt::Vertical, this);
   auto* top = new QWidget(split);
   auto* tl = new QVBoxLayout(top);
   tl->setContentsMargins(0, 0, 0, 0);
@@ -114,11 +116,17 @@ PlanEditor::PlanEditor(QWidget* parent) : QWidget(parent) {
   });
   connect(view_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& cur) { timeline_->highlightSegment(cur.row()); });
-  connect(model_, &QAbstractItemModel::modelReset, this, [this] {
-    connect(view_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-            [this](const QModelIndex& cur) { timeline_->highlightSegment(cur.row()); }, Qt::UniqueConnection);
-  });
   refresh();
+}
+
+void PlanEditor::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  // Wide and short (a bottom dock): table and timeline side by side; otherwise stacked.
+  const Qt::Orientation o = width() > 2.2 * height() ? Qt::Horizontal : Qt::Vertical;
+  if (split_->orientation() != o) {
+    split_->setOrientation(o);
+    split_->setSizes(o == Qt::Horizontal ? QList<int>{width() * 3 / 5, width() * 2 / 5} : QList<int>{height() * 3 / 5, height() * 2 / 5});
+  }
 }
 
 const Plan& PlanEditor::plan() const { return model_->plan(); }

@@ -12,6 +12,7 @@ class QLabel;
 class QDoubleSpinBox;
 class QToolBar;
 class QAction;
+class QSplitter;
 
 namespace starcal::gui {
 
@@ -37,12 +38,14 @@ class PlanEditor : public QWidget {
   void planEdited();
 
  private:
+  void resizeEvent(QResizeEvent* e) override;
   void refresh();
   void addSegment(int type);
   PlanModel* model_;
   QTableView* view_;
   PlanTimeline* timeline_;
   QLabel* status_;
+  QSplitter* split_;
   QDoubleSpinBox* init_[3];
   QAction *undoAct_, *redoAct_;
   bool syncing_ = false;

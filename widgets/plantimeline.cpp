@@ -24,7 +24,7 @@ PlanTimeline::PlanTimeline(QWidget* parent) : QWidget(parent) {
   const QString names[3] = {tr("pitch"), tr("roll"), tr("yaw")};
   for (int k = 0; k < 3; ++k) {
     QCPGraph* g = plot_->addGraph();
-    g->setPen(QPen(axisColor(k), 1.8));
+    g->setPen(QPen(axisColor(k), 1));
     g->setName(names[k]);
   }
   plot_->legend->setVisible(true);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "plotstyle.h"
 
+#include <deque>
+
 #include <QFileInfo>
 #include <QPainter>
 #include <QSvgGenerator>
@@ -24,7 +26,11 @@ QString stateLabel(int i) {
   return QString::fromUtf8(base[g]) + QString::fromLatin1(sub[g < 2 ? 0 : 1][k]);
 }
 
-QString stateUnitLabel(int i) { return QString::fromUtf8(std::string(stateUnit(i)).c_str()); }
+QString stateUnitLabel(int i) {
+  const std::string_view u = stateUnit(i);
+  if (u == "ug") return QString::fromUtf8("µg");  // files say "ug"; the screen can say µg
+  return QString::fromUtf8(std::string(u).c_str());
+}
 
 QString groupTitle(int first) {
   switch (first / 3) {
@@ -42,7 +48,11 @@ void stylePlot(QCustomPlot* plot) {
   plot->axisRect()->setRangeDrag(Qt::Horizontal | Qt::Vertical);
   plot->axisRect()->setRangeZoom(Qt::Horizontal);
   plot->setNoAntialiasingOnDrag(true);
+  // Antialiased polylines cost ~10x in the raster engine; data lines are drawn aliased.
+  plot->setNotAntialiasedElements(QCP::aePlottables | QCP::aeItems | QCP::aeGrid | QCP::aeSubGrid | QCP::aeAxes |
+                                  QCP::aeZeroLine | QCP::aeFills);
   plot->setPlottingHint(QCP::phCacheLabels, true);
+  plot->setPlottingHint(QCP::phFastPolylines, true);
   QFont f = plot->font();
   f.setPointSizeF(std::max(7.0, f.pointSizeF() - 1));
   for (QCPAxis* a : {plot->xAxis, plot->yAxis}) {
@@ -61,12 +71,66 @@ void stylePlot(QCustomPlot* plot) {
   });
 }
 
+namespace {
+
+/// Draws due plots one per event-loop pass, so a burst of requests (a batch touches every plot)
+/// never blocks the loop for more than one replot.
+class ReplotScheduler : public QObject {
+ public:
+  static ReplotScheduler& instance() {
+    static ReplotScheduler* s = new ReplotScheduler;  // lives as long as the application
+    return *s;
+  }
+  void enqueue(QCustomPlot* p) {
+    for (const auto& q : queue_)
+      if (q == p) return;
+    queue_.push_back(p);
+    if (!timer_.isActive()) timer_.start();
+  }
+
+ private:
+  ReplotScheduler() {
+    timer_.setSingleShot(true);
+    timer_.setInterval(0);
+    QObject::connect(&timer_, &QTimer::timeout, this, [this] {
+      while (!queue_.empty()) {
+        QPointer<QCustomPlot> p = queue_.front();
+        queue_.pop_front();
+        if (!p) continue;
+        p->replot(QCustomPlot::rpQueuedRefresh);  // draws now, blits with the next paint
+        break;
+      }
+      if (!queue_.empty()) timer_.start();
+    });
+  }
+  std::deque<QPointer<QCustomPlot>> queue_;
+  QTimer timer_;
+};
+
+}  // namespace
+
 ReplotCoalescer::ReplotCoalescer(QCustomPlot* plot, int intervalMs) : QObject(plot), plot_(plot) {
   timer_.setSingleShot(true);
   timer_.setInterval(intervalMs);
   connect(&timer_, &QTimer::timeout, this, [this] {
-    if (plot_) plot_->replot(QCustomPlot::rpQueuedReplot);
+    if (!plot_) return;
+    // A plot on a hidden tab is not drawn; it is replotted when it is shown.
+    if (!plot_->isVisible()) {
+      dirty_ = true;
+      return;
+    }
+    dirty_ = false;
+    ReplotScheduler::instance().enqueue(plot_);
   });
+  plot->installEventFilter(this);
+}
+
+bool ReplotCoalescer::eventFilter(QObject* o, QEvent* e) {
+  if (o == plot_ && e->type() == QEvent::Show && dirty_) {
+    dirty_ = false;
+    ReplotScheduler::instance().enqueue(plot_);
+  }
+  return false;
 }
 
 void ReplotCoalescer::request() {
@@ -75,7 +139,12 @@ void ReplotCoalescer::request() {
 
 void ReplotCoalescer::flush() {
   timer_.stop();
-  if (plot_) plot_->replot(QCustomPlot::rpQueuedReplot);
+  if (!plot_) return;
+  if (!plot_->isVisible()) {
+    dirty_ = true;
+    return;
+  }
+  ReplotScheduler::instance().enqueue(plot_);
 }
 
 void linkTimeAxes(const std::vector<QCustomPlot*>& plots) {

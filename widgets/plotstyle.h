@@ -44,7 +44,11 @@ class ReplotCoalescer : public QObject {
   /// Replots now (queued) and cancels a pending request.
   void flush();
 
+ protected:
+  bool eventFilter(QObject* o, QEvent* e) override;
+
  private:
+  bool dirty_ = false;
   QPointer<QCustomPlot> plot_;
   QTimer timer_;
 };

@@ -34,7 +34,7 @@ class NumberBox : public QDoubleSpinBox {
     setKeyboardTracking(false);
     setAccelerated(true);
     setButtonSymbols(QAbstractSpinBox::NoButtons);
-    setMinimumWidth(70);
+    setMinimumWidth(40);
   }
   QString textFromValue(double v) const override { return QString::number(v, 'g', 9); }
   double valueFromText(const QString& t) const override {

@@ -27,20 +27,21 @@ TimePlot::TimePlot(int firstState, QWidget* parent) : QWidget(parent), first_(fi
     const QColor c = axisColor(k);
     const QString name = stateLabel(first_ + k);
     err_[k] = plot_->addGraph();
-    err_[k]->setPen(QPen(c, 1.5));
+    err_[k]->setPen(QPen(c, 1));
     err_[k]->setName(tr("%1 error").arg(name));
     up_[k] = plot_->addGraph();
     lo_[k] = plot_->addGraph();
-    QPen dashed(c, 1, Qt::DashLine);
-    up_[k]->setPen(dashed);
-    lo_[k]->setPen(dashed);
+    // Solid, lighter envelope: dashed polylines are slow to draw and clutter with three states.
+    QPen envelope(c.lighter(150), 1);
+    up_[k]->setPen(envelope);
+    lo_[k]->setPen(envelope);
     up_[k]->setName(tr("±3σ %1").arg(name));
-    est_[k] = plot_->addGraph();
-    est_[k]->setPen(QPen(c, 1.5));
-    est_[k]->setName(tr("%1 estimate").arg(name));
-    tru_[k] = plot_->addGraph();
-    tru_[k]->setPen(QPen(c.darker(140), 1, Qt::DotLine));
+    tru_[k] = plot_->addGraph();  // under the estimate
+    tru_[k]->setPen(QPen(c.lighter(130), 1, Qt::DashLine));  // only drawn in estimate-vs-truth mode
     tru_[k]->setName(tr("%1 truth").arg(name));
+    est_[k] = plot_->addGraph();
+    est_[k]->setPen(QPen(c.darker(120), 1));
+    est_[k]->setName(tr("%1 estimate").arg(name));
   }
   plot_->legend->setVisible(true);
   plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);

@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QTabWidget>
 #include <QTimer>
 #include <qcustomplot.h>
 
@@ -40,7 +41,8 @@ bool noDisplay(int argc, char** argv) {
 }
 
 void replotAll(MainWindow& w) {
-  for (QCustomPlot* p : w.allPlots()) p->replot(QCustomPlot::rpImmediateRefresh);
+  for (QCustomPlot* p : w.allPlots())
+    if (p->isVisible() && p->width() > 0 && p->height() > 0) p->replot(QCustomPlot::rpImmediateRefresh);
 }
 
 bool saveShot(QWidget* w, const QString& path) {
@@ -77,8 +79,9 @@ int main(int argc, char** argv) {
   QCommandLineOption langOpt("lang", "Language for this session: en or zh_CN.", "LANG");
   QCommandLineOption planShot("plan-screenshot", "Also save a PNG of the plan editor.", "FILE");
   QCommandLineOption mcShot("montecarlo-screenshot", "Also run a Monte Carlo and save a PNG of its window.", "FILE");
+  QCommandLineOption allTabs("all-tabs", "With --screenshot, also save FILE-tab2.png ... for the other tabs.");
   QCommandLineOption mcRuns("montecarlo-runs", "Runs for --montecarlo-screenshot (default 50).", "N");
-  cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, mcShot, mcRuns});
+  cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, mcShot, mcRuns, allTabs});
   cl.addPositionalArgument("file", "Scenario or plan JSON file to open.", "[file]");
   cl.process(app);
 
@@ -134,6 +137,17 @@ int main(int argc, char** argv) {
       delete started;
       replotAll(w);
       if (!shotPath.isEmpty() && !saveShot(&w, shotPath)) exitCode = 1;
+      if (!shotPath.isEmpty() && cl.isSet(allTabs)) {
+        const QFileInfo fi(shotPath);
+        for (int t = 1; t < w.tabs()->count(); ++t) {
+          w.tabs()->setCurrentIndex(t);
+          QCoreApplication::processEvents();
+          replotAll(w);
+          const QString p = fi.dir().filePath(QStringLiteral("%1-tab%2.%3").arg(fi.completeBaseName()).arg(t + 1).arg(fi.suffix()));
+          if (!saveShot(&w, p)) exitCode = 1;
+        }
+        w.tabs()->setCurrentIndex(0);
+      }
       if (cl.isSet(planShot)) {
         w.planEditor()->resize(1100, 560);
         if (!saveShot(w.planEditor(), cl.value(planShot))) exitCode = 1;

@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -43,6 +44,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   run_ = new RunController(this);
   obs_ = new ObservabilityController(this);
   statusRun_ = new QLabel(tr("Idle"), this);
+  // Fixed size: its text changes during a run and must not re-lay out the window each time.
+  statusRun_->setFixedSize(statusRun_->fontMetrics().horizontalAdvance(QStringLiteral("M")) * 22,
+                           statusRun_->fontMetrics().height() + 4);
   statusBar()->addPermanentWidget(statusRun_);
   buildCentral();
   buildDocks();
@@ -55,6 +59,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(run_, &RunController::failed, this, [this](const QString& m) { report(tr("Run refused: %1").arg(m), true); });
   connect(run_, &RunController::progress, this, [this](double f, double t, double left) {
     runPanel_->setProgress(f, t, run_->planDuration(), left);
+    static QElapsedTimer clock;
+    if (clock.isValid() && clock.elapsed() < 250 && f < 1.0) return;
+    clock.start();
+    if (run_->state() == RunController::State::Running)
+      statusRun_->setText(left >= 0 ? tr("Running: %1 %, %2 s left").arg(std::lround(100 * f)).arg(left, 0, 'f', 0)
+                                    : tr("Running: %1 %").arg(std::lround(100 * f)));
   });
   connect(obs_, &ObservabilityController::computing, obsPanel_, &ObservabilityPanel::setComputing);
   connect(obs_, &ObservabilityController::failed, obsPanel_, &ObservabilityPanel::setFailed);
@@ -134,7 +144,7 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::BottomDockWidgetArea, planDock_);
   attachPlotMenu(planEditor_->timeline()->plot());
   resizeDocks({runDock_, scenarioDock_}, {200, 600}, Qt::Vertical);
-  resizeDocks({runDock_}, {380}, Qt::Horizontal);
+  resizeDocks({runDock_}, {430}, Qt::Horizontal);
   resizeDocks({planDock_}, {250}, Qt::Vertical);
 }
 

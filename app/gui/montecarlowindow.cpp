@@ -74,11 +74,19 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
   export_ = new QPushButton(tr("Export CSV…"), this);
   bar_ = new QProgressBar(this);
   status_ = new QLabel(this);
-  auto* form = new QFormLayout;
-  form->addRow(tr("Scenario"), scenarioLabel_);
-  form->addRow(tr("Runs"), runs_);
-  form->addRow(tr("Threads"), threads_);
-  form->addRow(tr("Seed"), seed_);
+  auto* form = new QHBoxLayout;
+  form->addWidget(new QLabel(tr("Scenario"), this));
+  form->addWidget(scenarioLabel_, 1);
+  auto* params = new QHBoxLayout;
+  params->addWidget(new QLabel(tr("Runs"), this));
+  params->addWidget(runs_);
+  params->addSpacing(12);
+  params->addWidget(new QLabel(tr("Threads"), this));
+  params->addWidget(threads_);
+  params->addSpacing(12);
+  params->addWidget(new QLabel(tr("Seed"), this));
+  params->addWidget(seed_);
+  params->addStretch(1);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(start_);
   buttons->addWidget(cancel_);
@@ -122,10 +130,11 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(table_);
   split->addWidget(histBox);
-  split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 2);
+  split->setStretchFactor(0, 5);
+  split->setStretchFactor(1, 3);
   auto* lay = new QVBoxLayout(this);
   lay->addLayout(form);
+  lay->addLayout(params);
   lay->addLayout(buttons);
   lay->addWidget(status_);
   lay->addWidget(split, 1);
@@ -158,7 +167,7 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
   cancel_->setEnabled(false);
   export_->setEnabled(false);
   setScenario(Scenario::preset("paper-group1"));
-  resize(900, 720);
+  resize(920, 820);
 }
 
 MonteCarloWindow::~MonteCarloWindow() {

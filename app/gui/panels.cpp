@@ -35,7 +35,7 @@ QString fmt(double v, int prec = 4) { return std::isfinite(v) ? QString::number(
 void compactTable(QTableWidget* t) {
   t->verticalHeader()->setVisible(false);
   t->verticalHeader()->setDefaultSectionSize(t->fontMetrics().height() + 6);
-  t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  t->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
   t->horizontalHeader()->setStretchLastSection(true);
   t->setEditTriggers(QAbstractItemView::NoEditTriggers);
   t->setAlternatingRowColors(true);
@@ -55,6 +55,7 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
     table_->setItem(i, 2, cell(QStringLiteral("—")));
     table_->setItem(i, 3, cell(QStringLiteral("—")));
   }
+  table_->resizeColumnsToContents();
   checks_ = new QListWidget(this);
   checks_->setObjectName(QStringLiteral("plan-checks"));
   checks_->setWordWrap(true);
@@ -91,6 +92,7 @@ void ObservabilityPanel::setReport(const ObservabilityReport& r, const std::vect
     table_->item(i, 2)->setText(r.finalSigma[i] > 0 ? fmt(sig) : QStringLiteral("—"));
     table_->item(i, 3)->setText(r.finalDegree[i] > 0 ? fmt(r.finalDegree[i], 3) : QStringLiteral("—"));
   }
+  table_->resizeColumnsToContents();
   checks_->clear();
   for (const PlanCheck& c : r.checks) {
     QString text = QString::fromStdString(c.message);
@@ -120,7 +122,10 @@ FinalTable::FinalTable(QWidget* parent) : QWidget(parent) {
     table_->setItem(i, 0, cell(stateLabel(i), false));
     for (int c = 1; c < 5; ++c) table_->setItem(i, c, cell(QString()));
     table_->setItem(i, 5, cell(stateUnitLabel(i), false));
+    for (int c = 1; c < 5; ++c) table_->item(i, c)->setText(QStringLiteral("-0.00000000"));  // width of a value
   }
+  table_->resizeColumnsToContents();
+  clear();
   auto* lay = new QVBoxLayout(this);
   lay->setContentsMargins(0, 0, 0, 0);
   lay->addWidget(caption_);
@@ -128,6 +133,14 @@ FinalTable::FinalTable(QWidget* parent) : QWidget(parent) {
 }
 
 void FinalTable::setRow(const HistoryRow& row) {
+  // Live updates at most 4 times a second: 60 cell texts per update are not free.
+  if (live_.isValid() && live_.elapsed() < 250) return;
+  live_.start();
+  apply(row);
+}
+
+void FinalTable::apply(const HistoryRow& row) {
+  table_->setUpdatesEnabled(false);
   for (int i = 0; i < kNumStates; ++i) {
     const double k = stateScale(i);
     const double err = row.est[i] - row.truth[i];
@@ -138,6 +151,7 @@ void FinalTable::setRow(const HistoryRow& row) {
     // Errors beyond 3 sigma stand out.
     table_->item(i, 3)->setForeground(std::abs(err) > 3 * row.sigma[i] ? QColor(190, 0, 0) : palette().color(QPalette::Text));
   }
+  table_->setUpdatesEnabled(true);
   caption_->setText(tr("<b>Estimates at t = %1 s</b>").arg(row.t, 0, 'f', 0));
 }
 
@@ -147,7 +161,9 @@ void FinalTable::setResult(const RunResult& r) {
   row.est = r.finalEst;
   row.truth = r.finalTruth;
   row.sigma = r.finalSigma;
-  setRow(row);
+  apply(row);
+  live_.invalidate();
+  table_->resizeColumnsToContents();
   caption_->setText(r.cancelled ? tr("<b>Estimates when stopped at t = %1 s</b>").arg(r.endTime, 0, 'f', 0)
                                 : tr("<b>Final estimates (t = %1 s)</b>").arg(r.endTime, 0, 'f', 0));
 }
@@ -217,6 +233,9 @@ void RunPanel::setRunning(bool running, bool paused) {
 
 void RunPanel::setProgress(double fraction, double simTime, double duration, double secondsLeft) {
   bar_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000)));
+  // Text (and the layout pass it causes) at most 4 times a second, and always at the end.
+  if (fraction < 1.0 && textClock_.isValid() && textClock_.elapsed() < 250) return;
+  textClock_.start();
   QString left = secondsLeft < 0 ? tr("—") : secondsLeft < 1 ? tr("< 1 s") : tr("%1 s").arg(secondsLeft, 0, 'f', 0);
   info_->setText(tr("t = %1 / %2 s, time left %3").arg(simTime, 0, 'f', 0).arg(duration, 0, 'f', 0).arg(left));
 }

@@ -3,6 +3,7 @@
 /// @file panels.h
 /// Small compositions for the main window: the observability panel (degree plot, predicted
 /// sigma per state, plan checks), the final-estimates table and the run-control panel.
+#include <QElapsedTimer>
 #include <QWidget>
 
 #include "observabilitycontroller.h"
@@ -50,8 +51,10 @@ class FinalTable : public QWidget {
   QTableWidget* table() const { return table_; }
 
  private:
+  void apply(const HistoryRow& row);
   QTableWidget* table_;
   QLabel* caption_;
+  QElapsedTimer live_;
 };
 
 /// Start / pause / resume / stop, speed, seed, progress with time left.
@@ -80,6 +83,7 @@ class RunPanel : public QWidget {
   QSpinBox* seed_;
   QProgressBar* bar_;
   QLabel* info_;
+  QElapsedTimer textClock_;
 };
 
 }  // namespace starcal::gui

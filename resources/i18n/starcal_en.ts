@@ -516,6 +516,14 @@
         <source>no run to export yet</source>
         <translation>no run to export yet</translation>
     </message>
+    <message>
+        <source>Running: %1 %, %2 s left</source>
+        <translation>Running: %1 %, %2 s left</translation>
+    </message>
+    <message>
+        <source>Running: %1 %</source>
+        <translation>Running: %1 %</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -613,7 +621,7 @@
     </message>
     <message>
         <source>, %1 thread(s), %2 s</source>
-        <translation>, %1 thread(s), %2 s</translation>
+        <translation>, %1 threads, %2 s</translation>
     </message>
     <message>
         <source>final error %1 [%2]</source>
@@ -688,7 +696,7 @@
     </message>
     <message>
         <source>Rank %1 of 15 at the end of the plan (%2 s), %3 weak direction(s).</source>
-        <translation>Rank %1 of 15 at the end of the plan (%2 s), %3 weak direction(s).</translation>
+        <translation>Rank %1 of 15 at the end of the plan (%2 s), %3 weak directions.</translation>
     </message>
 </context>
 <context>

@@ -516,6 +516,14 @@
         <source>no run to export yet</source>
         <translation>尚无可导出的运行</translation>
     </message>
+    <message>
+        <source>Running: %1 %, %2 s left</source>
+        <translation>运行中:%1 %,剩余 %2 秒</translation>
+    </message>
+    <message>
+        <source>Running: %1 %</source>
+        <translation>运行中:%1 %</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-# Fills resources/i18n/starcal_zh_CN.ts from the glossary below (source text -> Simplified Chinese).
+# Fills resources/i18n/starcal_zh_CN.ts from the glossary below (source text -> Simplified Chinese);
+# with --english fills starcal_en.ts with the source texts.
 # Run after `cmake --build <dir> --target starcal_lupdate`; strings not in the glossary stay
 # unfinished (shown in English). Usage: python3 zh_CN_glossary.py starcal_zh_CN.ts
+#                                      python3 zh_CN_glossary.py --english starcal_en.ts
 import sys
 import xml.etree.ElementTree as ET
 
@@ -189,6 +191,8 @@ ZH = {
     "Run stopped at t = %1 s": "运行停止于 t = %1 秒",
     "Running": "运行中",
     "Running…": "运行中…",
+    "Running: %1 %, %2 s left": "运行中:%1 %,剩余 %2 秒",
+    "Running: %1 %": "运行中:%1 %",
     "Runs": "运行次数",
     "S&top": "停止(&T)",
     "Save &plan as…": "方案另存为(&P)…",
@@ -293,13 +297,13 @@ ZH = {
 }
 
 
-def main(path):
+def main(path, english=False):
     tree = ET.parse(path)
     missing = []
     for msg in tree.getroot().iter("message"):
         src = msg.find("source").text or ""
         tr = msg.find("translation")
-        zh = ZH.get(src)
+        zh = src.replace("(s)", "s") if english else ZH.get(src)
         if zh is None:
             missing.append(src)
             continue
@@ -308,8 +312,9 @@ def main(path):
             tr.remove(child)
         if numerus:
             tr.text = None
-            form = ET.SubElement(tr, "numerusform")
-            form.text = zh
+            forms = [src.replace("(s)", ""), zh] if english else [zh]  # English: singular, plural
+            for text in forms:
+                ET.SubElement(tr, "numerusform").text = text
         else:
             tr.text = zh
         tr.attrib.pop("type", None)
@@ -326,4 +331,8 @@ def main(path):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    # --english FILE: the English file translates every text to itself.
+    if sys.argv[1] == "--english":
+        main(sys.argv[2], english=True)
+    else:
+        main(sys.argv[1])
