@@ -28,8 +28,9 @@ const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
     ++counters_.propagations;
   }
   ++counters_.starFrames;
-  const Vec3 alphaNom = cfg_.filter.model == MeasurementModel::Relinearized ? alpha_ : Vec3::Zero();
   for (const StarMeasurement& m : f.stars) {
+    // The installation nominal changes with every accepted star (feedback): take it per star.
+    const Vec3 alphaNom = cfg_.filter.model == MeasurementModel::Relinearized ? alpha_ : Vec3::Zero();
     const UpdateInfo info = filter_.updateStar(m.r_s, m.r_n, mech_.C_n_m(), alphaNom, m.sigmaX, m.sigmaY);
     if (info.accepted) {
       ++counters_.starsUsed;

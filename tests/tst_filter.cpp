@@ -184,6 +184,23 @@ class TstFilter : public QObject {
     for (int k = kAlpha; k < kAlpha + 3; ++k) QVERIFY(r.finalSigma[k] < 10 * kArcsec);
     QCOMPARE(r.counters.starsRejected, 0ULL);
   }
+  void severalStarsPerFrame() {
+    // Regression: with several stars in one frame each star must be predicted with the
+    // installation estimate updated by the stars before it (it once used the frame's first
+    // nominal, and 3 stars per frame diverged to 1000" errors with sigmas below 1").
+    Scenario sc = Scenario::preset("paper-group1");
+    sc.star.starsPerFrame = 3;
+    sc.filter.gateChi2 = 0;
+    int inside = 0, total = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      const RunResult r = runSimulation(sc, seed);
+      for (int k = 0; k < kNumStates; ++k) {
+        inside += std::abs(r.finalEst[k] - r.finalTruth[k]) < 3.5 * r.finalSigma[k];
+        ++total;
+      }
+    }
+    QVERIFY2(inside >= total - 2, qPrintable(QString("%1 of %2 inside 3.5 sigma").arg(inside).arg(total)));
+  }
   void printedM1SignConvergesToMinusAlpha() {
     // The paper's literal linear form with the printed M1 and eq. (1) truth: alpha_hat -> -alpha.
     Scenario sc = Scenario::preset("paper-group1");
