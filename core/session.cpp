@@ -42,26 +42,29 @@ LsqResult InstallationLsq::solve() const {
   return r;
 }
 
-RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions& opt) {
-  RunResult res;
-  res.scenario = sc;
-  res.seed = seed;
-  Simulator sim(sc, seed);
-  res.spans = sim.trajectory().spans();
-  const EngineConfig ecfg = sim.engineConfig();
-  CalibrationEngine engine(ecfg);
-  const RunTruth& tr = sim.truth();
-  std::optional<Mechanization> freeIns;
-  InstallationLsq lsq;
-  if (sc.lsqBaseline) freeIns.emplace(sc.site, ecfg.C_n_m0, Vec3::Zero());
-
-  DecimatedHistory<HistoryRow> hist(opt.historyInterval > 0 ? opt.historyInterval : 1e300, opt.maxHistoryRows);
-  DecimatedHistory<InnovationRow> innov(0.0, opt.maxHistoryRows);
-  const std::int64_t n = sim.sampleCount();
-  const std::int64_t progressStep = std::max<std::int64_t>(1, n / 100);
-  auto snapshot = [&](int segment) {
+struct SimulationRun::Impl {
+  Impl(const Scenario& sc, std::uint64_t seed, const RunOptions& o)
+      : opt(o),
+        sim(sc, seed),
+        ecfg(sim.engineConfig()),
+        engine(ecfg),
+        hist(o.historyInterval > 0 ? o.historyInterval : 1e300, o.maxHistoryRows),
+        innov(0.0, o.maxHistoryRows) {
+    res.scenario = sc;
+    res.seed = seed;
+    res.spans = sim.trajectory().spans();
+    if (sc.lsqBaseline) freeIns.emplace(sc.site, ecfg.C_n_m0, Vec3::Zero());
+    HistoryRow r0 = snapshot(0);
+    r0.t = 0.0;
+    if (opt.historyInterval > 0) {
+      hist.push(r0);
+      if (opt.onRow) opt.onRow(r0);
+    }
+  }
+  HistoryRow snapshot(int segment) const {
     HistoryRow row;
     const Estimate e = engine.estimate();
+    const RunTruth& tr = sim.truth();
     row.t = e.t;
     row.est = e.x;
     row.sigma = e.sigma;
@@ -69,16 +72,11 @@ RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions
                             tr.installation);
     row.segment = segment;
     return row;
-  };
-  {
-    HistoryRow r0 = snapshot(0);
-    r0.t = 0.0;
-    if (opt.historyInterval > 0) hist.push(r0);
   }
-  ImuSample s;
-  std::int64_t k = 0;
-  while (sim.next(s)) {
-    ++k;
+  bool stepOne() {
+    ImuSample s;
+    if (!sim.next(s)) return false;
+    const Scenario& sc = res.scenario;
     engine.addImu(s);
     if (freeIns) freeIns->update(s.dtheta, s.dvel, s.dt);
     if (sim.starFrameDue()) {
@@ -86,7 +84,7 @@ RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions
       if (sc.filter.starNoise)
         for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sc.filter.starNoise;
       const auto& infos = engine.addStars(f);
-      if (opt.keepInnovations) {
+      if (opt.keepInnovations || opt.onInnovation) {
         for (std::size_t i = 0; i < infos.size(); ++i) {
           InnovationRow ir;
           ir.t = f.t;
@@ -97,7 +95,8 @@ RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions
           ir.innovX = infos[i].innovation[0];
           ir.innovY = infos[i].innovation[1];
           ir.r_s = f.stars[i].r_s;
-          innov.push(ir);
+          if (opt.keepInnovations) innov.push(ir);
+          if (opt.onInnovation) opt.onInnovation(ir);
         }
       }
       if (freeIns) {
@@ -111,25 +110,67 @@ RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions
       hist.push(row);
       if (opt.onRow) opt.onRow(row);
     }
-    if (k % progressStep == 0) {
-      if (opt.progress) opt.progress(static_cast<double>(k) / static_cast<double>(n));
-      if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) {
-        res.cancelled = true;
-        break;
-      }
-    }
+    return true;
   }
-  const HistoryRow last = snapshot(sim.trajectory().segmentAt(std::max(0.0, sim.time() - 1e-9)));
-  res.endTime = sim.time();
+  RunOptions opt;
+  RunResult res;
+  Simulator sim;
+  EngineConfig ecfg;
+  CalibrationEngine engine;
+  std::optional<Mechanization> freeIns;
+  InstallationLsq lsq;
+  DecimatedHistory<HistoryRow> hist;
+  DecimatedHistory<InnovationRow> innov;
+  std::int64_t done = 0;
+};
+
+SimulationRun::SimulationRun(const Scenario& sc, std::uint64_t seed, const RunOptions& opt)
+    : d_(std::make_unique<Impl>(sc, seed, opt)) {}
+SimulationRun::~SimulationRun() = default;
+
+bool SimulationRun::step(std::int64_t n) {
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!d_->stepOne()) return false;
+    ++d_->done;
+  }
+  return d_->done < d_->sim.sampleCount();
+}
+
+double SimulationRun::time() const { return d_->sim.time(); }
+double SimulationRun::duration() const { return d_->sim.trajectory().duration(); }
+std::int64_t SimulationRun::samplesDone() const { return d_->done; }
+std::int64_t SimulationRun::sampleCount() const { return d_->sim.sampleCount(); }
+HistoryRow SimulationRun::current() const { return d_->snapshot(d_->sim.trajectory().segmentAt(std::max(0.0, d_->sim.time() - 1e-9))); }
+const CalibrationEngine& SimulationRun::engine() const { return d_->engine; }
+const Simulator& SimulationRun::simulator() const { return d_->sim; }
+
+RunResult SimulationRun::finish(bool cancelled) {
+  RunResult& res = d_->res;
+  const HistoryRow last = current();
+  res.cancelled = cancelled;
+  res.endTime = d_->sim.time();
   res.finalEst = last.est;
   res.finalTruth = last.truth;
   res.finalSigma = last.sigma;
-  res.history = hist.rows();
-  res.innovations = innov.rows();
-  res.counters = engine.counters();
-  res.emptyStarFrames = sim.emptyStarFrames();
-  if (freeIns && lsq.ready()) res.lsq = lsq.solve();
+  res.history = d_->hist.rows();
+  res.innovations = d_->innov.rows();
+  res.counters = d_->engine.counters();
+  res.emptyStarFrames = d_->sim.emptyStarFrames();
+  if (d_->freeIns && d_->lsq.ready()) res.lsq = d_->lsq.solve();
   return res;
+}
+
+RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions& opt) {
+  SimulationRun run(sc, seed, opt);
+  const std::int64_t n = run.sampleCount();
+  const std::int64_t progressStep = std::max<std::int64_t>(1, n / 100);
+  bool more = n > 0;
+  while (more) {
+    more = run.step(progressStep);
+    if (opt.progress) opt.progress(static_cast<double>(run.samplesDone()) / static_cast<double>(n));
+    if (more && opt.cancel && opt.cancel->load(std::memory_order_relaxed)) return run.finish(true);
+  }
+  return run.finish(false);
 }
 
 json runSummaryJson(const RunResult& r) {

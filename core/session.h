@@ -5,6 +5,7 @@
 /// final estimate against the truth, the least-squares baseline, and the run summary.
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,6 +69,8 @@ struct RunOptions {
   std::function<void(double)> progress;
   /// Called for every history row as it is produced (live plots); may be empty.
   std::function<void(const HistoryRow&)> onRow;
+  /// Called for every star update as it is made; may be empty.
+  std::function<void(const InnovationRow&)> onInnovation;
   const std::atomic<bool>* cancel = nullptr;
 };
 
@@ -90,7 +93,35 @@ struct RunResult {
   std::vector<SegmentSpan> spans;
 };
 
-/// Runs the scenario's simulation with the given seed.
+class CalibrationEngine;
+class Simulator;
+
+/// A simulated run that the caller advances in steps (a GUI paces it, pauses it, or lets it run):
+/// the same loop as runSimulation. Not copyable; not thread-safe (one thread drives it).
+class SimulationRun {
+ public:
+  SimulationRun(const Scenario& sc, std::uint64_t seed, const RunOptions& opt = {});
+  ~SimulationRun();
+  SimulationRun(const SimulationRun&) = delete;
+  SimulationRun& operator=(const SimulationRun&) = delete;
+  /// Advances by up to n IMU samples; returns false once the plan is over.
+  bool step(std::int64_t n);
+  double time() const;      ///< s, time of the last sample
+  double duration() const;  ///< s, length of the plan
+  std::int64_t samplesDone() const;
+  std::int64_t sampleCount() const;
+  HistoryRow current() const;  ///< estimate, truth and sigma now
+  const CalibrationEngine& engine() const;
+  const Simulator& simulator() const;
+  /// The result so far (call once, at the end or when stopping).
+  RunResult finish(bool cancelled = false);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> d_;
+};
+
+/// Runs the scenario's simulation with the given seed (a SimulationRun driven to the end).
 RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions& opt = {});
 
 /// Truth in state layout: phi from the computed and true attitude, dV = v computed (true v = 0).
