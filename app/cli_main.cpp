@@ -41,6 +41,8 @@ const char* kUsage =
     "                                            predicted sigma, rank, weak directions, checks, what-if\n"
     "  scenario (--preset NAME | --scenario FILE) [--plan FILE] [--out FILE]\n"
     "                                            print or save the resolved scenario JSON\n"
+    "  stars (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
+    "                                            catalogue stars seen during each dwell\n"
     "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
 
 }  // namespace
@@ -195,6 +197,7 @@ int main(int argc, char** argv) {
     if (cmd == "montecarlo") return cmdMonteCarlo(args);
     if (cmd == "scenario") return cmdScenario(args);
     if (cmd == "observability") return cli::cmdObservability(args);
+    if (cmd == "stars") return cli::cmdStars(args);
     if (cmd == "sky") return cli::runSkyCommand(args, std::cout, std::cerr, cli::defaultSkyCatalogPath());
     throw UsageError("unknown command \"" + cmd + "\"");
   } catch (const UsageError& e) {

@@ -108,6 +108,23 @@ class TstCli : public QObject {
     QCOMPARE(t.code, 0);
     QVERIFY(t.out.contains("plan_too_short"));
   }
+  void starsPerDwellNarrowField() {
+    // A 1x1 deg field with the bundled V<=6.5 catalogue finds few stars, and StarCal says what to do.
+    QTemporaryDir dir;
+    QFile f(dir.filePath("narrow.json"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"preset":"paper-group2","star_sensor":{"mode":"catalog","catalog":"bundled"}})");
+    f.close();
+    const Out o = cli({"stars", "--scenario", dir.filePath("narrow.json"), "--json", dir.filePath("s.json")});
+    QCOMPARE(o.code, 0);
+    QVERIFY(o.out.contains("suggestion:") && o.out.contains("deeper catalogue"));
+    const json j = readJson(dir.filePath("s.json"));
+    QVERIFY(j["availability"]["few"].get<bool>());
+    QVERIFY(j["availability"]["expected_in_field"].get<double>() < 1.0);
+    const Out w = cli({"stars", "--preset", "sky-wide"});
+    QCOMPARE(w.code, 0);
+    QVERIFY(w.out.contains("HR"));
+  }
   void usageErrorsExit2() {
     QCOMPARE(cli({}).code, 2);
     QCOMPARE(cli({"fly"}).code, 2);
