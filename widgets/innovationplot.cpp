@@ -124,7 +124,8 @@ void InnovationPlot::setTimeRange(double t0, double t1) {
 
 void InnovationPlot::clear() {
   for (QCPGraph* g : {ix_, iy_, nisOk_, nisBad_}) g->data()->clear();
-  maxNis_ = maxInnov_ = 1.0;
+  maxNis_ = 1.0;
+  maxInnov_ = maxEarly_ = 0.0;
   replot_->request();
 }
 
@@ -140,7 +141,9 @@ void InnovationPlot::appendInnovations(const std::vector<InnovationRow>& rows) {
       y << plotSafe(r.innovY / units::kArcsec);
       to << r.t;
       no << nis;
-      maxInnov_ = std::max({maxInnov_, std::abs(x.back()), std::abs(y.back())});
+      // The first frames carry the whole installation error (up to degrees): scale to the rest.
+      double& m = r.t > 10.0 ? maxInnov_ : maxEarly_;
+      if (std::isfinite(x.back()) && std::isfinite(y.back())) m = std::max({m, std::abs(x.back()), std::abs(y.back())});
     } else {
       tb << r.t;
       nb << nis;
@@ -152,7 +155,8 @@ void InnovationPlot::appendInnovations(const std::vector<InnovationRow>& rows) {
   nisOk_->addData(to, no, true);
   nisBad_->addData(tb, nb, true);
   if (rows.back().t > plot_->xAxis->range().upper) plot_->xAxis->setRangeUpper(rows.back().t);
-  plot_->yAxis->setRange(-1.1 * maxInnov_, 1.1 * maxInnov_);
+  const double m = maxInnov_ > 0.0 ? maxInnov_ : std::max(1.0, maxEarly_);
+  plot_->yAxis->setRange(-1.1 * m, 1.1 * m);
   const double g = gate_->visible() ? gate_->point1->value() : 0.0;
   double up = std::max(10.0, 1.1 * maxNis_);
   if (g > 0) up = std::max(10.0, std::min(up, 2.0 * g));

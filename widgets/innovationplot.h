@@ -38,7 +38,7 @@ class InnovationPlot : public QWidget {
   QCPAxisRect* nisRect_;
   QCPGraph *ix_, *iy_, *nisOk_, *nisBad_;
   QCPItemStraightLine *bound_, *gate_;
-  double maxNis_ = 1.0, maxInnov_ = 1.0;
+  double maxNis_ = 1.0, maxInnov_ = 0.0, maxEarly_ = 0.0;
 };
 
 }  // namespace starcal::gui

@@ -171,7 +171,7 @@ void PlanEditor::refresh() {
                         model_->rowCount()).arg(model_->duration(), 0, 'f', 1));
   else
     status_->setText(tr("<span style='color:#b00000'>Invalid plan: %1</span>").arg(model_->validationError().toHtmlEscaped()));
-  timeline_->setPlan(model_->plan());
+  timeline_->setPlan(model_->resolvedPlan());
 }
 
 }  // namespace starcal::gui

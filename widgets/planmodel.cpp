@@ -29,8 +29,9 @@ class PlanCommand : public QUndoCommand {
   Plan before_, after_;
 };
 
+// Types offered in the editor (point_at segments come from files and are shown and kept).
 const SegmentType kTypes[3] = {SegmentType::Hold, SegmentType::Rotate, SegmentType::RotateTo};
-const char* const kTypeKeys[3] = {"hold", "rotate", "rotate_to"};
+const char* const kTypeKeys[4] = {"hold", "rotate", "rotate_to", "point_at"};
 
 QString num(double v, int prec = 6) { return QString::number(v, 'g', prec); }
 
@@ -47,6 +48,7 @@ QString segmentTypeLabel(SegmentType t) {
     case SegmentType::Hold: return PlanModel::tr("hold");
     case SegmentType::Rotate: return PlanModel::tr("rotate");
     case SegmentType::RotateTo: return PlanModel::tr("rotate to");
+    case SegmentType::PointAt: return PlanModel::tr("point at");
   }
   return QString();
 }
@@ -87,7 +89,7 @@ Qt::ItemFlags PlanModel::flags(const QModelIndex& index) const {
   switch (index.column()) {
     case ColType: case ColLabel: editable = true; break;
     case ColAxis: case ColAngle: editable = s.type == SegmentType::Rotate; break;
-    case ColRate: editable = s.type != SegmentType::Hold; break;
+    case ColRate: editable = s.type == SegmentType::Rotate || s.type == SegmentType::RotateTo; break;
     case ColDuration: editable = s.type != SegmentType::RotateTo; break;
     case ColUntil: editable = s.type == SegmentType::Hold; break;
     case ColAttitude: editable = s.type == SegmentType::RotateTo; break;
@@ -115,7 +117,7 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const {
       break;
     case ColRate:
       if (s.type == SegmentType::Rotate) text = num(s.rate / kDeg);
-      else if (s.type == SegmentType::RotateTo) text = tr("max %1").arg(num(s.maxRate / kDeg));
+      else text = s.type == SegmentType::Hold ? QString() : tr("max %1").arg(num(s.maxRate / kDeg));
       if (role == Qt::EditRole) return num((s.type == SegmentType::Rotate ? s.rate : s.maxRate) / kDeg, 10);
       break;
     case ColDuration:
@@ -138,6 +140,14 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const {
     case ColStart: if (span) text = num(span->start); derived = true; break;
     case ColEnd: if (span) text = num(span->end); derived = true; break;
     case ColAttitude: {
+      if (s.type == SegmentType::PointAt) {
+        text = tr("→ star %1").arg(QString::fromStdString(s.star));
+        if (span) {
+          const Euler& a = span->endAttitude;
+          text += QStringLiteral(" (%1, %2, %3)").arg(num(a.pitch / kDeg, 4), num(a.roll / kDeg, 4), num(a.yaw / kDeg, 4));
+        }
+        break;
+      }
       const Euler e = s.type == SegmentType::RotateTo ? s.target : (span ? span->endAttitude : Euler{});
       if (s.type == SegmentType::RotateTo || span)
         text = QStringLiteral("%1, %2, %3").arg(num(e.pitch / kDeg, 4), num(e.roll / kDeg, 4), num(e.yaw / kDeg, 4));
@@ -330,7 +340,7 @@ void PlanModel::revalidate() {
   errorRow_ = -1;
   spans_.clear();
   try {
-    Trajectory traj(plan_);
+    Trajectory traj(resolver_ ? resolver_(plan_) : plan_);
     spans_ = traj.spans();
   } catch (const std::exception& e) {
     error_ = QString::fromStdString(e.what());

@@ -5,6 +5,7 @@
 /// until, label) plus the start, end and end attitude computed from the Trajectory's spans.
 /// Every edit goes through a QUndoStack (snapshot commands: plans are small). Plan::validate()
 /// runs after every change; its message and the segment it names are exposed for display.
+#include <functional>
 #include <vector>
 
 #include <QAbstractTableModel>
@@ -31,6 +32,15 @@ class PlanModel : public QAbstractTableModel {
   bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
 
   const Plan& plan() const { return plan_; }
+  /// The plan with point_at segments resolved (the plan itself without a resolver or on failure).
+  Plan resolvedPlan() const {
+    if (!resolver_) return plan_;
+    try {
+      return resolver_(plan_);
+    } catch (const std::exception&) {
+      return plan_;
+    }
+  }
   /// Replaces the plan (a file was opened): clears the undo history.
   void setPlan(const Plan& p);
   /// Replaces the plan as one undoable step named text.
@@ -55,6 +65,13 @@ class PlanModel : public QAbstractTableModel {
   /// Reason the last setData() refused a value, empty when accepted.
   QString lastEditError() const { return editError_; }
 
+  /// Turns point_at segments into rotate_to (they need the sky: site, epoch, catalogue) before
+  /// the plan is compiled for display. Without one, a plan with point_at shows as invalid.
+  void setResolver(std::function<Plan(const Plan&)> r) {
+    resolver_ = std::move(r);
+    revalidate();
+  }
+
   /// Used by the undo commands.
   void applyPlan(const Plan& p);
 
@@ -68,6 +85,7 @@ class PlanModel : public QAbstractTableModel {
   std::vector<SegmentSpan> spans_;
   QString error_, editError_;
   int errorRow_ = -1;
+  std::function<Plan(const Plan&)> resolver_;
   QUndoStack* undo_;
 };
 

@@ -96,7 +96,7 @@ class ReplotScheduler : public QObject {
       while (!queue_.empty()) {
         QPointer<QCustomPlot> p = queue_.front();
         queue_.pop_front();
-        if (!p) continue;
+        if (!p || p->width() <= 0 || p->height() <= 0) continue;  // resizing replots it anyway
         p->replot(QCustomPlot::rpQueuedRefresh);  // draws now, blits with the next paint
         break;
       }

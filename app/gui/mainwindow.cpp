@@ -24,6 +24,7 @@
 #include <qcustomplot.h>
 
 #include "exports.h"
+#include "sky/pointing.h"
 #include "i18n.h"
 #include "innovationplot.h"
 #include "montecarlowindow.h"
@@ -75,6 +76,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(form_, &ScenarioForm::scenarioChanged, this, &MainWindow::scenarioEdited);
   connect(form_, &ScenarioForm::changeRefused, this, [this](const QString& m) { report(tr("Refused: %1").arg(m), true); });
 
+  planEditor_->model()->setResolver([this](const Plan& p) {
+    Scenario sc = form_->scenario();
+    sc.plan = p;
+    sky::resolvePointing(sc);
+    return sc.plan;
+  });
   setScenario(Scenario::preset("paper-group1"));
   restoreSettings();
 }
@@ -294,6 +301,22 @@ Scenario MainWindow::scenario() const {
   return sc;
 }
 
+Scenario MainWindow::bestScenario() const {
+  try {
+    return runnableScenario();
+  } catch (const std::exception&) {
+    return scenario();  // the run will name the problem
+  }
+}
+
+Scenario MainWindow::runnableScenario() const {
+  Scenario sc = scenario();
+  const bool pointing = std::any_of(sc.plan.segments.begin(), sc.plan.segments.end(),
+                                    [](const Segment& s) { return s.type == SegmentType::PointAt; });
+  if (pointing) sky::resolvePointing(sc);  // throws InputError naming the star
+  return sc;
+}
+
 void MainWindow::setScenario(const Scenario& sc) {
   form_->setScenario(sc);
   planEditor_->setPlan(sc.plan);
@@ -301,7 +324,11 @@ void MainWindow::setScenario(const Scenario& sc) {
   if (mc_) mc_->setScenario(sc);
   modified_ = false;
   updateTitle();
-  obs_->request(scenario());
+  try {
+    obs_->request(runnableScenario());
+  } catch (const std::exception& e) {
+    obsPanel_->setFailed(QString::fromStdString(e.what()));
+  }
 }
 
 bool MainWindow::loadPreset(const QString& name, QString* error) {
@@ -389,8 +416,14 @@ bool MainWindow::savePlan(const QString& path, QString* error) {
 void MainWindow::scenarioEdited() {
   modified_ = true;
   updateTitle();
-  if (mc_) mc_->setScenario(scenario());
-  if (planEditor_->model()->isValid()) obs_->request(scenario());
+  if (mc_) mc_->setScenario(bestScenario());
+  if (planEditor_->model()->isValid()) {
+    try {
+      obs_->request(runnableScenario());
+    } catch (const std::exception& e) {
+      obsPanel_->setFailed(QString::fromStdString(e.what()));
+    }
+  }
   else obsPanel_->setFailed(tr("the plan is invalid: %1").arg(planEditor_->model()->validationError()));
 }
 
@@ -425,9 +458,10 @@ void MainWindow::report(const QString& message, bool error) {
 
 void MainWindow::startRun() {
   if (run_->state() != RunController::State::Idle) return;
-  const Scenario sc = scenario();
+  Scenario sc;
   std::vector<SegmentSpan> spans;
   try {
+    sc = runnableScenario();
     sc.validate();
     spans = Trajectory(sc.plan).spans();
   } catch (const std::exception& e) {
@@ -490,7 +524,7 @@ void MainWindow::onRunState() {
 MonteCarloWindow* MainWindow::monteCarloWindow() {
   if (!mc_) {
     mc_ = new MonteCarloWindow(this);
-    mc_->setScenario(scenario());
+    mc_->setScenario(bestScenario());
   }
   return mc_;
 }

@@ -41,6 +41,10 @@ class MainWindow : public QMainWindow {
   /// The scenario being edited, with the plan from the plan editor.
   Scenario scenario() const;
   void setScenario(const Scenario& sc);
+  /// scenario() with point_at segments resolved against the sky (what a run and the analysis use).
+  Scenario runnableScenario() const;
+  /// runnableScenario(), or scenario() when a point_at cannot be resolved.
+  Scenario bestScenario() const;
   /// Loads a preset by name; false (and *error) for an unknown name.
   bool loadPreset(const QString& name, QString* error = nullptr);
   /// Opens a scenario or plan JSON file (told apart by their keys).

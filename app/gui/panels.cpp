@@ -152,7 +152,8 @@ void FinalTable::apply(const HistoryRow& row) {
     table_->item(i, 3)->setForeground(std::abs(err) > 3 * row.sigma[i] ? QColor(190, 0, 0) : palette().color(QPalette::Text));
   }
   table_->setUpdatesEnabled(true);
-  caption_->setText(tr("<b>Estimates at t = %1 s</b>").arg(row.t, 0, 'f', 0));
+  // The time goes into a header, not the caption: a label's new text re-lays out the whole window.
+  table_->horizontalHeaderItem(1)->setText(tr("Estimate (t = %1 s)").arg(row.t, 0, 'f', 0));
 }
 
 void FinalTable::setResult(const RunResult& r) {
@@ -164,6 +165,7 @@ void FinalTable::setResult(const RunResult& r) {
   apply(row);
   live_.invalidate();
   table_->resizeColumnsToContents();
+  table_->horizontalHeaderItem(1)->setText(tr("Estimate"));
   caption_->setText(r.cancelled ? tr("<b>Estimates when stopped at t = %1 s</b>").arg(r.endTime, 0, 'f', 0)
                                 : tr("<b>Final estimates (t = %1 s)</b>").arg(r.endTime, 0, 'f', 0));
 }
@@ -172,6 +174,7 @@ void FinalTable::clear() {
   for (int i = 0; i < kNumStates; ++i)
     for (int c = 1; c < 5; ++c) table_->item(i, c)->setText(QString());
   caption_->setText(tr("<b>Final estimates</b>"));
+  table_->horizontalHeaderItem(1)->setText(tr("Estimate"));
 }
 
 RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
@@ -206,6 +209,12 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
   lay->addWidget(bar_);
   lay->addWidget(info_);
   lay->addStretch(1);
+  // Texts that change with the run state must not change size hints: a new hint re-lays out the
+  // window, resizes every plot and so redraws them all at once.
+  const int w = std::max(pause_->fontMetrics().horizontalAdvance(tr("Resume")), pause_->fontMetrics().horizontalAdvance(tr("Pause")));
+  pause_->setMinimumWidth(w + pause_->iconSize().width() + 24);
+  info_->setWordWrap(false);
+  info_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   connect(start_, &QPushButton::clicked, this, &RunPanel::startClicked);
   connect(pause_, &QPushButton::clicked, this, &RunPanel::pauseClicked);
   connect(stop_, &QPushButton::clicked, this, &RunPanel::stopClicked);
@@ -228,7 +237,7 @@ void RunPanel::setRunning(bool running, bool paused) {
   pause_->setIcon(style()->standardIcon(paused ? QStyle::SP_MediaPlay : QStyle::SP_MediaPause));
   stop_->setEnabled(running);
   seed_->setEnabled(!running);
-  if (!running) info_->setText(tr("Idle"));
+  info_->setText(!running ? tr("Idle") : paused ? tr("Paused") : tr("Running"));
 }
 
 void RunPanel::setProgress(double fraction, double simTime, double duration, double secondsLeft) {
@@ -237,7 +246,8 @@ void RunPanel::setProgress(double fraction, double simTime, double duration, dou
   if (fraction < 1.0 && textClock_.isValid() && textClock_.elapsed() < 250) return;
   textClock_.start();
   QString left = secondsLeft < 0 ? tr("—") : secondsLeft < 1 ? tr("< 1 s") : tr("%1 s").arg(secondsLeft, 0, 'f', 0);
-  info_->setText(tr("t = %1 / %2 s, time left %3").arg(simTime, 0, 'f', 0).arg(duration, 0, 'f', 0).arg(left));
+  // In the bar's format (repaints only), not a label (a label's new text re-lays out the window).
+  bar_->setFormat(tr("%p % — t = %1 / %2 s, time left %3").arg(simTime, 0, 'f', 0).arg(duration, 0, 'f', 0).arg(left));
 }
 
 }  // namespace starcal::gui

@@ -2,6 +2,10 @@
 #include "runcontroller.h"
 
 #include <optional>
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 #include <thread>
 
 #include "simulator.h"
@@ -9,6 +13,12 @@
 namespace starcal::gui {
 
 void SimWorker::run(const Scenario& sc, quint64 seed, double historyInterval) {
+#ifdef __linux__
+  // The engine runs flat out at full speed; the GUI thread must win the CPU when both want it.
+  // (QThread priorities are no-ops under SCHED_OTHER; a per-thread nice value is not.)
+  static thread_local bool niced = [] { return setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 5) == 0; }();
+  (void)niced;
+#endif
   try {
     auto res = std::make_shared<RunResult>();
     res->scenario = sc;

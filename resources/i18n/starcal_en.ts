@@ -215,16 +215,16 @@
         <translation>Unit</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</source>
-        <translation>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</translation>
-    </message>
-    <message>
         <source>&lt;b&gt;Estimates when stopped at t = %1 s&lt;/b&gt;</source>
         <translation>&lt;b&gt;Estimates when stopped at t = %1 s&lt;/b&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;Final estimates (t = %1 s)&lt;/b&gt;</source>
         <translation>&lt;b&gt;Final estimates (t = %1 s)&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Estimate (t = %1 s)</source>
+        <translation>Estimate (t = %1 s)</translation>
     </message>
 </context>
 <context>
@@ -974,6 +974,14 @@
         <source>Change initial attitude</source>
         <translation>Change initial attitude</translation>
     </message>
+    <message>
+        <source>point at</source>
+        <translation>point at</translation>
+    </message>
+    <message>
+        <source>→ star %1</source>
+        <translation>→ star %1</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::PlanTimeline</name>
@@ -1053,8 +1061,16 @@
         <translation>%1 s</translation>
     </message>
     <message>
-        <source>t = %1 / %2 s, time left %3</source>
-        <translation>t = %1 / %2 s, time left %3</translation>
+        <source>Paused</source>
+        <translation>Paused</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>Running</translation>
+    </message>
+    <message>
+        <source>%p % — t = %1 / %2 s, time left %3</source>
+        <translation>%p % — t = %1 / %2 s, time left %3</translation>
     </message>
 </context>
 <context>

@@ -215,16 +215,16 @@
         <translation>单位</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</source>
-        <translation>&lt;b&gt;t = %1 秒时的估计&lt;/b&gt;</translation>
-    </message>
-    <message>
         <source>&lt;b&gt;Estimates when stopped at t = %1 s&lt;/b&gt;</source>
         <translation>&lt;b&gt;停止于 t = %1 秒时的估计&lt;/b&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;Final estimates (t = %1 s)&lt;/b&gt;</source>
         <translation>&lt;b&gt;最终估计 (t = %1 秒)&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Estimate (t = %1 s)</source>
+        <translation>估计 (t = %1 秒)</translation>
     </message>
 </context>
 <context>
@@ -974,6 +974,14 @@
         <source>Change initial attitude</source>
         <translation>修改初始姿态</translation>
     </message>
+    <message>
+        <source>point at</source>
+        <translation>指向</translation>
+    </message>
+    <message>
+        <source>→ star %1</source>
+        <translation>→ 星 %1</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::PlanTimeline</name>
@@ -1053,8 +1061,16 @@
         <translation>%1 秒</translation>
     </message>
     <message>
-        <source>t = %1 / %2 s, time left %3</source>
-        <translation>t = %1 / %2 秒,剩余 %3</translation>
+        <source>Paused</source>
+        <translation>已暂停</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>运行中</translation>
+    </message>
+    <message>
+        <source>%p % — t = %1 / %2 s, time left %3</source>
+        <translation>%p % — t = %1 / %2 秒,剩余 %3</translation>
     </message>
 </context>
 <context>
