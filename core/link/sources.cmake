@@ -9,3 +9,4 @@ target_sources(starcal_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/link_url.cpp ${CMAKE_CURRENT_LIST_DIR}/link_url.h
 )
 target_include_directories(starcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/link)
+include(${CMAKE_CURRENT_LIST_DIR}/../live/sources.cmake OPTIONAL)

@@ -49,3 +49,4 @@ add_executable(bench_link_decoder ${STARCAL_LINK_TEST_DIR}/bench_link_decoder.cp
 target_link_libraries(bench_link_decoder PRIVATE starcal_core starcal_flags)
 add_test(NAME bench_link_decoder COMMAND bench_link_decoder)
 set_tests_properties(bench_link_decoder PROPERTIES LABELS "bench" TIMEOUT 300)
+include(${CMAKE_CURRENT_LIST_DIR}/../live/tests.cmake OPTIONAL)

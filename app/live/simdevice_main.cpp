@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// starcal-simdevice: plays a scenario as live-link frames over UDP, TCP or a serial line (or
+// a pseudo-terminal it creates), in real time or N times faster, with faults injected.
+// The frames come from the core's SimDevice; this file only paces and writes them.
+//   --to udp://HOST:PORT          datagrams to HOST:PORT, one frame each
+//   --to tcp://HOST:PORT          connect to a receiver listening there (retries for 10 s)
+//   --to tcp://HOST:PORT?listen=1 serve one receiver on HOST:PORT (localhost by default)
+//   --to serial:///dev/ttyS0      write to a serial device (raw, at its baud)
+//   --to serial://pty             create a pseudo-terminal and print "pty /dev/pts/N"
+// The report (injected fault counts) goes to --report FILE and to stdout as one JSON line.
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <pty.h>
+#include <sys/ioctl.h>
+#include <sys/socket.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "../cli_args.h"
+#include "error.h"
+#include "json_util.h"
+#include "link_url.h"
+#include "sim_device.h"
+
+using namespace starcal;
+using cli::Args;
+using cli::UsageError;
+
+namespace {
+
+const char* kUsage =
+    "usage: starcal-simdevice (--preset NAME | --scenario FILE) --to URL [--plan FILE] [--speed N] [--seed N]\n"
+    "       [--drop P] [--duplicate P] [--reorder P] [--corrupt P] [--clock-jump SECONDS] [--bad-stars P]\n"
+    "       [--batch N] [--fault-seed N] [--no-truth] [--report FILE]\n"
+    "  --speed N: N times real time; 0 (default) = as fast as the link allows\n";
+
+struct Sink {
+  int fd = -1, listenFd = -1, ptySlave = -1;
+  bool datagram = false;
+  sockaddr_storage dst{};
+  socklen_t dstLen = 0;
+  std::string describe;
+
+  void write(const std::uint8_t* p, std::size_t n) {
+    if (datagram) {
+      while (::sendto(fd, p, n, 0, reinterpret_cast<const sockaddr*>(&dst), dstLen) < 0) {
+        if (errno == ENOBUFS || errno == EAGAIN || errno == EINTR) {
+          std::this_thread::sleep_for(std::chrono::microseconds(50));
+          continue;
+        }
+        if (errno == ECONNREFUSED) return;  // nobody listening (yet): UDP loses it
+        throw InputError(std::string("udp send: ") + std::strerror(errno));
+      }
+      return;
+    }
+    while (n > 0) {
+      const ssize_t w = ::write(fd, p, n);
+      if (w < 0) {
+        if (errno == EINTR || errno == EAGAIN) continue;
+        throw InputError(std::string("write: ") + std::strerror(errno) + " (the receiver went away?)");
+      }
+      p += w;
+      n -= static_cast<std::size_t>(w);
+    }
+  }
+};
+
+bool resolve(const std::string& host, std::uint16_t port, int type, sockaddr_storage& out, socklen_t& len) {
+  addrinfo hints{}, *res = nullptr;
+  hints.ai_socktype = type;
+  if (::getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &res) != 0 || !res) return false;
+  std::memcpy(&out, res->ai_addr, res->ai_addrlen);
+  len = res->ai_addrlen;
+  ::freeaddrinfo(res);
+  return true;
+}
+
+Sink openSink(const std::string& to) {
+  Sink s;
+  if (to == "serial://pty") {
+    int master = -1, slave = -1;
+    char name[256] = {};
+    if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) throw InputError(std::string("openpty: ") + std::strerror(errno));
+    termios t{};
+    ::tcgetattr(slave, &t);
+    ::cfmakeraw(&t);
+    ::tcsetattr(slave, TCSANOW, &t);
+    s.fd = master;
+    s.ptySlave = slave;  // kept open so the master never sees a hang-up before the receiver opens it
+    s.describe = name;
+    std::printf("pty %s\n", name);
+    std::fflush(stdout);
+    return s;
+  }
+  const link::LinkUrl u = link::parseLinkUrl(to);
+  using S = link::LinkUrl::Scheme;
+  if (u.scheme == S::Udp) {
+    if (!resolve(u.host, u.port, SOCK_DGRAM, s.dst, s.dstLen)) throw InputError(to + ": cannot resolve " + u.host);
+    s.fd = ::socket(s.dst.ss_family, SOCK_DGRAM, 0);
+    int buf = 4 << 20;
+    ::setsockopt(s.fd, SOL_SOCKET, SO_SNDBUF, &buf, sizeof buf);
+    s.datagram = true;
+    s.describe = u.toString();
+    return s;
+  }
+  if (u.scheme == S::Tcp) {
+    sockaddr_storage a{};
+    socklen_t len = 0;
+    if (!resolve(u.host, u.port, SOCK_STREAM, a, len)) throw InputError(to + ": cannot resolve " + u.host);
+    if (u.listen) {
+      s.listenFd = ::socket(a.ss_family, SOCK_STREAM, 0);
+      int one = 1;
+      ::setsockopt(s.listenFd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+      if (::bind(s.listenFd, reinterpret_cast<sockaddr*>(&a), len) != 0 || ::listen(s.listenFd, 1) != 0)
+        throw InputError(to + ": cannot listen: " + std::strerror(errno));
+      sockaddr_storage b{};
+      socklen_t bl = sizeof b;
+      ::getsockname(s.listenFd, reinterpret_cast<sockaddr*>(&b), &bl);
+      const int port = ntohs(reinterpret_cast<sockaddr_in*>(&b)->sin_port);
+      std::fprintf(stderr, "serving on tcp://%s:%d\n", u.host.c_str(), port);
+      std::fflush(stderr);
+      s.fd = ::accept(s.listenFd, nullptr, nullptr);
+      if (s.fd < 0) throw InputError(std::string("accept: ") + std::strerror(errno));
+    } else {
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (true) {
+        s.fd = ::socket(a.ss_family, SOCK_STREAM, 0);
+        if (::connect(s.fd, reinterpret_cast<sockaddr*>(&a), len) == 0) break;
+        ::close(s.fd);
+        if (std::chrono::steady_clock::now() > deadline) throw InputError(to + ": cannot connect: " + std::strerror(errno));
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    }
+    int one = 1;
+    ::setsockopt(s.fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    s.describe = u.toString();
+    return s;
+  }
+  s.fd = ::open(u.device.c_str(), O_WRONLY | O_NOCTTY);
+  if (s.fd < 0) throw InputError(u.device + ": cannot open: " + std::strerror(errno));
+  termios t{};
+  if (::tcgetattr(s.fd, &t) == 0) {
+    ::cfmakeraw(&t);
+    ::tcsetattr(s.fd, TCSANOW, &t);
+  }
+  s.describe = u.toString();
+  return s;
+}
+
+int run(const std::vector<std::string>& args) {
+  Args a(args,
+         {"--preset", "--scenario", "--plan", "--to", "--speed", "--seed", "--drop", "--duplicate", "--reorder", "--corrupt",
+          "--clock-jump", "--bad-stars", "--batch", "--fault-seed", "--report"},
+         {"--no-truth"});
+  if (a.has("--preset") == a.has("--scenario")) throw UsageError("give exactly one of --preset NAME or --scenario FILE");
+  if (!a.has("--to")) throw UsageError("--to URL is required");
+  Scenario sc = a.has("--preset") ? Scenario::preset(a.get("--preset")) : Scenario::load(a.get("--scenario"));
+  if (a.has("--plan")) sc.plan = Plan::load(a.get("--plan"));
+  if (a.has("--seed")) sc.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, (1LL << 62)));
+  sc.validate();
+  // The receiver rebuilds the scenario from its JSON; do the same so both simulate the same numbers.
+  sc = Scenario::fromJson(sc.toJson(), "scenario");
+  auto prob = [&](const char* n) {
+    const double p = a.real(n, 0.0);
+    if (!(p >= 0.0 && p <= 1.0)) throw UsageError(std::string(n) + ": expected a probability 0..1");
+    return p;
+  };
+  live::SimDeviceOptions o;
+  o.batch = static_cast<int>(a.integer("--batch", 10, 1, 50));
+  o.sendTruth = !a.has("--no-truth");
+  o.faults.drop = prob("--drop");
+  o.faults.duplicate = prob("--duplicate");
+  o.faults.reorder = prob("--reorder");
+  o.faults.corrupt = prob("--corrupt");
+  o.faults.badStars = prob("--bad-stars");
+  if (a.has("--clock-jump")) o.faults.clockJump = a.real("--clock-jump", 0.0);
+  o.faults.seed = static_cast<std::uint64_t>(a.integer("--fault-seed", 7, 0, (1LL << 62)));
+  const double speed = a.real("--speed", 0.0);
+  if (!(speed >= 0)) throw UsageError("--speed: expected N >= 0");
+  std::signal(SIGPIPE, SIG_IGN);
+  live::SimDevice dev(sc, sc.seed, o);
+  Sink sink = openSink(a.get("--to"));
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<live::OutFrame> frames;
+  std::vector<std::uint8_t> buf;
+  while (dev.next(frames)) {
+    if (speed > 0 && speed < 1e9 && !frames.empty()) {
+      const auto due = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(frames.front().t / speed));
+      std::this_thread::sleep_until(due);
+    }
+    if (sink.datagram) {
+      for (const auto& f : frames) sink.write(f.bytes.data(), f.bytes.size());
+    } else {
+      buf.clear();
+      for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
+      sink.write(buf.data(), buf.size());
+    }
+    frames.clear();
+  }
+  if (sink.ptySlave >= 0) {  // let the receiver drain the pty before the hang-up
+    for (int i = 0; i < 200; ++i) {
+      int pending = 0;
+      if (::ioctl(sink.fd, TIOCOUTQ, &pending) == 0 && pending == 0) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  if (!sink.datagram) ::shutdown(sink.fd, SHUT_WR);
+  ::close(sink.fd);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json rep = {{"to", sink.describe}, {"scenario", sc.name}, {"seed", sc.seed}, {"simulated_s", dev.duration()},
+                        {"wall_s", wall}, {"injected", dev.injected().toJson()}};
+  if (a.has("--report")) jsonu::writeFileAtomic(a.get("--report"), rep.dump(2) + "\n");
+  std::printf("%s\n", rep.dump().c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  try {
+    return run(args);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "starcal-simdevice: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "starcal-simdevice: error: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "starcal-simdevice: internal error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file live_events.h
+/// The one data-source interface of StarCal: a time-ordered stream of events that feeds the
+/// calibration engine, whatever produces it (a simulation, a recording, a live link).
+///
+/// Producers implement DataSource (pull: next() until it returns false). The consumer is an
+/// EventSink (push: onEvent()). EngineFeeder (live_feeder.h) is the sink that drives a
+/// CalibrationEngine; SimulationSource (simulation_source.h) and LiveSession (live_session.h)
+/// are the sources. Events come in the order the engine must see them: an IMU sample, then the
+/// star frame and velocity reference that fall on it, then the next sample. Times are engine
+/// seconds (SI throughout).
+#include <cstdint>
+#include <string>
+#include <variant>
+
+#include "engine.h"
+
+namespace starcal::live {
+
+/// ImuEvent::flags bits.
+namespace imu_flag {
+inline constexpr std::uint32_t kBridged = 1u << 0;        ///< made up by holding the last rates over a gap
+inline constexpr std::uint32_t kAssumedInterval = 1u << 1;  ///< dt is the nominal period (first sample, after a split)
+inline constexpr std::uint32_t kDeviceFault = 1u << 2;    ///< the device flagged the sample (status bits)
+}  // namespace imu_flag
+
+struct ImuEvent {
+  ImuSample sample;        ///< t, dt in s; increments in rad and m/s, frame m
+  std::uint32_t flags = 0;  ///< imu_flag bits
+};
+struct StarEvent {
+  StarFrame frame;  ///< measured r_s with their reference directions r_n at frame.t
+};
+struct VelocityEvent {
+  double t = 0.0;           ///< s
+  Vec3 v_ref = Vec3::Zero();  ///< m/s, n frame (zero on a static base)
+  double sigma = 1e-3;      ///< m/s, 1-sigma per axis
+};
+/// Simulation truth (only from simulated sources).
+struct TruthEvent {
+  double t = 0.0;
+  Mat3 C_n_m = Mat3::Identity();   ///< true attitude at t
+  Vec3 gyroBias = Vec3::Zero();    ///< rad/s
+  Vec3 accelBias = Vec3::Zero();   ///< m/s^2
+  Vec3 installation = Vec3::Zero();  ///< alpha, rad
+};
+/// Something the operator should see: gaps, splits, warnings, the stop reason.
+struct StatusEvent {
+  enum class Severity { Info, Warning, Error };
+  double t = 0.0;
+  Severity severity = Severity::Info;
+  std::string code;  ///< stable key, e.g. "imu_gap_bridged", "clock_step", "stopped"
+  std::string text;  ///< one line for the operator
+};
+
+using Event = std::variant<ImuEvent, StarEvent, VelocityEvent, TruthEvent, StatusEvent>;
+
+/// A producer of time-ordered events.
+class DataSource {
+ public:
+  virtual ~DataSource() = default;
+  /// The next event; false when none is available now (a live source may have more later)
+  /// or the source has ended (see ended()).
+  virtual bool next(Event& out) = 0;
+  virtual bool ended() const = 0;
+};
+
+/// A consumer of events.
+class EventSink {
+ public:
+  virtual ~EventSink() = default;
+  virtual void onEvent(const Event& e) = 0;
+};
+
+/// Moves every available event from src to sink; returns how many.
+inline std::size_t drain(DataSource& src, EventSink& sink) {
+  std::size_t n = 0;
+  Event e;
+  while (src.next(e)) {
+    sink.onEvent(e);
+    ++n;
+  }
+  return n;
+}
+
+const char* severityName(StatusEvent::Severity s);
+
+}  // namespace starcal::live

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "live_feeder.h"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "earth.h"
+
+namespace starcal::live {
+
+using nlohmann::json;
+
+EngineFeeder::EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uint64_t seed, FeederOptions opt)
+    : engine_(cfg), sc_(sc), seed_(seed), opt_(opt) {
+  sigma0_ = engine_.estimate().sigma;
+  if (opt_.guidance) {
+    try {
+      guidance_.emplace(sc_.plan);
+    } catch (const std::exception& e) {
+      message(StatusEvent::Severity::Warning, "guidance", std::string("no guidance: ") + e.what());
+    }
+  }
+  nextObs_ = opt_.observabilityInterval;
+}
+
+void EngineFeeder::message(StatusEvent::Severity s, const std::string& code, const std::string& text) {
+  messages_.push_back(StatusEvent{engine_.time(), s, code, text});
+  while (messages_.size() > opt_.maxMessages) messages_.pop_front();
+}
+
+std::vector<StatusEvent> EngineFeeder::takeMessages() {
+  std::vector<StatusEvent> v(messages_.begin(), messages_.end());
+  messages_.clear();
+  return v;
+}
+
+void EngineFeeder::inflateForGap() {
+  if (bridgedTime_ <= 0) return;
+  // The engine has no public inflation API yet: it owns its filter, and we own the engine (a
+  // non-const object), so the const_cast is well defined. See docs/live.md.
+  auto& f = const_cast<CalibrationFilter&>(engine_.filter());
+  StateMat P = f.P();
+  const double s = opt_.bridgeRateSigma * bridgedTime_;
+  for (int i = 0; i < 3; ++i) P(kPhi + i, kPhi + i) += s * s;
+  f.setP(P);
+  bridgedTime_ = 0.0;
+}
+
+void EngineFeeder::onEvent(const Event& ev) {
+  if (const auto* im = std::get_if<ImuEvent>(&ev)) {
+    if (im->flags & imu_flag::kBridged) {
+      bridgedTime_ += im->sample.dt;
+      ++bridged_;
+    } else {
+      inflateForGap();
+    }
+    engine_.addImu(im->sample);
+    if (guidance_) {
+      // The gyros also see the Earth's rotation (15 deg/h): take it out before checking the plan.
+      const Vec3 dth = im->sample.dtheta - engine_.attitude().transpose() * earthRateN(engine_.config().site) * im->sample.dt;
+      for (const StepCheck& c : guidance_->onImu(im->sample.t, dth, im->sample.dt)) {
+        if (!c.ok) ++stepWarnings_;
+        message(c.ok ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning, c.ok ? "step_ok" : "step_not_as_planned",
+                c.text);
+        const GuidanceState g = guidance_->state(im->sample.t);
+        if (!g.next.empty() || g.step + 1 < g.stepCount) {
+          const GuidanceStep& nx = guidance_->steps()[static_cast<std::size_t>(std::min(c.step + 1, g.stepCount - 1))];
+          if (c.step + 1 < g.stepCount) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "step %d/%d in %.0f s: ", c.step + 2, g.stepCount,
+                          std::max(0.0, nx.start - im->sample.t));
+            message(StatusEvent::Severity::Info, "next_step", buf + nx.instruction);
+          }
+        }
+      }
+    }
+    if (opt_.observabilityInterval > 0 && im->sample.t >= nextObs_) {
+      nextObs_ += opt_.observabilityInterval;
+      std::string weak;
+      for (const ObservabilityStatus& s : observabilityStatus(sigma0_, engine_.estimate().sigma))
+        if (!s.observable && s.state >= kEps) weak += (weak.empty() ? "" : "; ") + s.text;
+      if (!weak.empty()) message(StatusEvent::Severity::Info, "observability", weak);
+    }
+  } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
+    inflateForGap();
+    engine_.addStars(st->frame);
+  } else if (const auto* v = std::get_if<VelocityEvent>(&ev)) {
+    inflateForGap();
+    engine_.addVelocityReference(v->v_ref, v->sigma);
+  } else if (const auto* t = std::get_if<TruthEvent>(&ev)) {
+    truth_ = *t;
+  } else if (const auto* s = std::get_if<StatusEvent>(&ev)) {
+    messages_.push_back(*s);
+    while (messages_.size() > opt_.maxMessages) messages_.pop_front();
+  }
+}
+
+RunResult EngineFeeder::result() const {
+  RunResult r;
+  r.scenario = sc_;
+  r.seed = seed_;
+  const Estimate e = engine_.estimate();
+  r.endTime = e.t;
+  r.finalEst = e.x;
+  r.finalSigma = e.sigma;
+  if (truth_) {
+    r.finalTruth = truthVector(engine_.attitude(), truth_->C_n_m, engine_.velocity(), truth_->gyroBias,
+                               truth_->accelBias, truth_->installation);
+  }
+  r.counters = engine_.counters();
+  return r;
+}
+
+json EngineFeeder::summaryJson(const json& link) const {
+  const RunResult r = result();
+  json j = runSummaryJson(r);
+  if (!truth_) {
+    for (auto& [k, v] : j["final"].items()) {
+      v["truth"] = nullptr;
+      v["error"] = nullptr;
+    }
+  } else {
+    j["truth_time_s"] = truth_->t;
+  }
+  j["link"] = link;
+  json g = json::array();
+  if (guidance_)
+    for (const StepCheck& c : guidance_->checks()) g.push_back({{"step", c.step + 1}, {"ok", c.ok}, {"text", c.text}});
+  j["guidance"] = {{"checks", g}, {"warnings", stepWarnings_}};
+  json o = json::object();
+  for (const ObservabilityStatus& s : observabilityStatus(sigma0_, r.finalSigma))
+    o[std::string(kStateNames[s.state])] = {{"degree", s.degree}, {"observable", s.observable}, {"text", s.text}};
+  j["observability"] = o;
+  j["bridged_imu_samples"] = bridged_;
+  return j;
+}
+
+}  // namespace starcal::live

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file live_feeder.h
+/// EngineFeeder: the EventSink that drives a CalibrationEngine from any DataSource, tracks the
+/// simulation truth when there is one, runs the operator guidance, and produces the run
+/// summary in the core layout (runSummaryJson) plus a "link" section.
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "engine.h"
+#include "guidance.h"
+#include "live_events.h"
+#include "scenario.h"
+#include "session.h"
+
+namespace starcal::live {
+
+struct FeederOptions {
+  /// Rate uncertainty assumed while a gap is bridged by holding the last rates, rad/s: the
+  /// attitude covariance grows by (bridgeRateSigma * gap length)^2 per axis.
+  double bridgeRateSigma = 0.01 * 0.017453292519943295;
+  double observabilityInterval = 60.0;  ///< s of engine time between observability messages (0 = never)
+  bool guidance = true;
+  std::size_t maxMessages = 10000;      ///< messages kept for takeMessages()
+};
+
+class EngineFeeder : public EventSink {
+ public:
+  /// sc: the resolved scenario (Simulator::scenario()), for the plan and the summary.
+  EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uint64_t seed, FeederOptions opt = {});
+
+  void onEvent(const Event& e) override;
+
+  const CalibrationEngine& engine() const { return engine_; }
+  bool hasTruth() const { return truth_.has_value(); }
+  const std::optional<TruthEvent>& truth() const { return truth_; }
+  const Guidance* guidance() const { return guidance_ ? &*guidance_ : nullptr; }
+  /// Operator messages since the last call (status events passed through, step checks,
+  /// observability status), oldest first.
+  std::vector<StatusEvent> takeMessages();
+  std::uint64_t bridgedSamples() const { return bridged_; }
+  std::uint64_t stepWarnings() const { return stepWarnings_; }
+
+  /// Final estimate against the truth (truth zero when there was none).
+  RunResult result() const;
+  /// runSummaryJson(result()) with "truth" and "error" null when there was no truth, plus
+  /// "link" = link, "guidance" (step checks) and "observability" (per state degree).
+  nlohmann::json summaryJson(const nlohmann::json& link) const;
+
+ private:
+  void message(StatusEvent::Severity s, const std::string& code, const std::string& text);
+  void inflateForGap();
+  CalibrationEngine engine_;
+  Scenario sc_;
+  std::uint64_t seed_;
+  FeederOptions opt_;
+  StateVec sigma0_;
+  std::optional<TruthEvent> truth_;
+  std::optional<Guidance> guidance_;
+  std::deque<StatusEvent> messages_;
+  double bridgedTime_ = 0.0;
+  std::uint64_t bridged_ = 0, stepWarnings_ = 0;
+  double nextObs_ = 0.0;
+};
+
+}  // namespace starcal::live

@@ -1,0 +1,446 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "live_session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+namespace starcal::live {
+
+using nlohmann::json;
+namespace lk = starcal::link;
+
+json LiveOptions::toJson() const {
+  json j = {{"max_bridge_samples", maxBridgeSamples},
+            {"reorder_window_ms", static_cast<double>(reorderWindowNs) * 1e-6},
+            {"reorder_max_frames", reorderMaxFrames},
+            {"zero_velocity_interval_s", zeroVelocityInterval},
+            {"zero_velocity_sigma_m_s", zeroVelocitySigma},
+            {"fallback_star_sigma_rad", fallbackStarSigma},
+            {"max_star_lag_s", maxStarLag}};
+  j["star_noise_rad"] = starNoise ? json(*starNoise) : json(nullptr);
+  return j;
+}
+
+LiveOptions LiveOptions::fromJson(const json& j) {
+  LiveOptions o;
+  o.maxBridgeSamples = j.value("max_bridge_samples", o.maxBridgeSamples);
+  o.reorderWindowNs = static_cast<std::int64_t>(std::llround(j.value("reorder_window_ms", 50.0) * 1e6));
+  o.reorderMaxFrames = j.value("reorder_max_frames", o.reorderMaxFrames);
+  o.zeroVelocityInterval = j.value("zero_velocity_interval_s", o.zeroVelocityInterval);
+  o.zeroVelocitySigma = j.value("zero_velocity_sigma_m_s", o.zeroVelocitySigma);
+  o.fallbackStarSigma = j.value("fallback_star_sigma_rad", o.fallbackStarSigma);
+  o.maxStarLag = j.value("max_star_lag_s", o.maxStarLag);
+  if (j.contains("star_noise_rad") && j["star_noise_rad"].is_number()) o.starNoise = j["star_noise_rad"].get<double>();
+  return o;
+}
+
+LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs)
+    : opt_(opt), refs_(std::move(refs)) {
+  dec_.setCallback([this](const lk::Frame& f) { decoded_.push_back(f); });
+  nextVel_ = opt_.zeroVelocityInterval;
+}
+
+void LiveSession::feedStream(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns) {
+  rx_ = rx_ns;
+  dec_.feed(p, n);
+  for (const lk::Frame& f : decoded_) onFrame(f);
+  decoded_.clear();
+  releaseHeld(rx_, false);
+}
+
+void LiveSession::feedDatagram(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns) {
+  rx_ = rx_ns;
+  dec_.feed(p, n);
+  dec_.finish();
+  for (const lk::Frame& f : decoded_) onFrame(f);
+  decoded_.clear();
+  releaseHeld(rx_, false);
+}
+
+void LiveSession::endOfStream(std::int64_t rx_ns) {
+  rx_ = rx_ns;
+  dec_.finish();
+  for (const lk::Frame& f : decoded_) onFrame(f);
+  decoded_.clear();
+}
+
+void LiveSession::tick(std::int64_t rx_ns) {
+  rx_ = rx_ns;
+  releaseHeld(rx_, false);
+}
+
+void LiveSession::finish() {
+  if (finished_) return;
+  dec_.finish();
+  for (const lk::Frame& f : decoded_) onFrame(f);
+  decoded_.clear();
+  releaseHeld(rx_, true);
+  finished_ = true;
+}
+
+bool LiveSession::next(Event& out) {
+  if (out_.empty()) return false;
+  out = std::move(out_.front());
+  out_.pop_front();
+  return true;
+}
+
+void LiveSession::status(StatusEvent::Severity sev, const std::string& code, const std::string& text) {
+  out_.push_back(StatusEvent{lastT_, sev, code, text});
+}
+
+void LiveSession::stop(const std::string& reason) {
+  if (stopped_) return;
+  stopped_ = true;
+  stopReason_ = reason;
+  held_.clear();
+  status(StatusEvent::Severity::Error, "stopped", reason);
+}
+
+void LiveSession::onFrame(const lk::Frame& f) {
+  ++c_.frames;
+  const lk::FrameHeader& h = f.header;
+  if (h.flags & lk::flag::kSimulated) simulated_ = true;
+  const lk::Verdict v = health_.onFrame(h, rx_);
+  health_.setDecoderCounters(dec_.counters());
+  if (v.drop()) {
+    ++c_.duplicates_dropped;
+    return;
+  }
+  if (stopped_) return;
+  const lk::StreamKey key{h.source_id, h.type};
+  if (v.splitsTimeBase() && v.seq != lk::SeqEvent::First) ++c_.time_base_splits;
+
+  switch (static_cast<lk::MsgType>(h.type)) {
+    case lk::MsgType::ImuIncrements: {
+      const bool restart = v.seq == lk::SeqEvent::First || v.seq == lk::SeqEvent::Reboot ||
+                           v.seq == lk::SeqEvent::Restart || v.seq == lk::SeqEvent::Ignored ||
+                           v.splitsTimeBase();
+      if (restart || !imuStarted_) {
+        releaseHeld(rx_, true);
+        if (stopped_) return;
+        imuStarted_ = true;
+        imuNext_ = h.sequence;
+        held_.emplace(imuNextU_, Held{f, v, rx_});
+        releaseHeld(rx_, false);
+        return;
+      }
+      const std::int64_t u = imuNextU_ + lk::seqDelta(h.sequence, imuNext_);
+      if (u < imuNextU_) {
+        ++c_.imu_late_discarded;
+        status(StatusEvent::Severity::Warning, "imu_late_discarded",
+               "IMU frame " + std::to_string(h.sequence) + " arrived after its slot was released: not used");
+        return;
+      }
+      if (v.seq == lk::SeqEvent::Late) ++c_.imu_late_used;
+      held_.emplace(u, Held{f, v, rx_});
+      releaseHeld(rx_, false);
+      return;
+    }
+    case lk::MsgType::StarList: {
+      ++c_.star_frames;
+      const auto& sl = std::get<lk::StarList>(f.message);
+      c_.stars_received += sl.stars.size();
+      if (!haveSample_ && h.time_base != lk::time_base::kSimulation) {
+        ++c_.star_frames_stale;  // no IMU time to relate it to yet
+        break;
+      }
+      const std::int64_t t = mapTime(h, v);
+      if (haveSample_ && t < lastEng_ - periodNs_ / 2) {
+        ++c_.star_frames_stale;
+        status(StatusEvent::Severity::Warning, "star_frame_stale",
+               "star frame " + std::to_string(sl.frame_counter) + " arrived after the IMU passed its time: not used");
+        break;
+      }
+      auto it = std::upper_bound(stars_.begin(), stars_.end(), t,
+                                 [](std::int64_t a, const PendingStars& b) { return a < b.t_ns; });
+      stars_.insert(it, PendingStars{t, sl});
+      while (stars_.size() > 4096) {
+        stars_.pop_front();
+        ++c_.star_frames_stale;
+      }
+      if (haveSample_) releaseDue(lastEng_);  // the IMU may be there already
+      break;
+    }
+    case lk::MsgType::SimTruth: {
+      ++c_.truth_frames;
+      if (!haveSample_ && h.time_base != lk::time_base::kSimulation) break;
+      const std::int64_t t = mapTime(h, v);
+      auto it = std::upper_bound(truth_.begin(), truth_.end(), t,
+                                 [](std::int64_t a, const PendingTruth& b) { return a < b.t_ns; });
+      truth_.insert(it, PendingTruth{t, std::get<lk::SimTruth>(f.message)});
+      while (truth_.size() > 4096) truth_.pop_front();
+      if (haveSample_) releaseDue(lastEng_);
+      break;
+    }
+    case lk::MsgType::DeviceStatus: {
+      ++c_.status_frames;
+      const auto& st = std::get<lk::DeviceStatus>(f.message);
+      if (st.health != 0) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "device health bits 0x%08x, error code %u", st.health, st.error_code);
+        status(StatusEvent::Severity::Warning, "device_health", buf);
+      }
+      break;
+    }
+    case lk::MsgType::DeviceInfo: {
+      ++c_.info_frames;
+      const auto& di = std::get<lk::DeviceInfo>(f.message);
+      if (di.name != deviceName_ || di.firmware_version != deviceFw_) {
+        deviceName_ = di.name;
+        deviceFw_ = di.firmware_version;
+        status(StatusEvent::Severity::Info, "device_info", "device \"" + deviceName_ + "\", firmware \"" + deviceFw_ + "\"");
+      }
+      break;
+    }
+    case lk::MsgType::TimeSync: ++c_.time_sync_frames; break;
+    default: break;
+  }
+  // Remember the settled period of regular streams for the next split.
+  if (const lk::StreamStats* st = health_.stream(key); st && st->period_s > 0) clocks_[key].period_ns = st->period_s * 1e9;
+}
+
+std::int64_t LiveSession::mapTime(const lk::FrameHeader& h, const lk::Verdict& v) {
+  const lk::StreamKey key{h.source_id, h.type};
+  auto [it, inserted] = clocks_.try_emplace(key);
+  StreamClock& sc = it->second;
+  if (inserted || v.seq == lk::SeqEvent::First || v.seq == lk::SeqEvent::Reboot || v.seq == lk::SeqEvent::Restart) {
+    sc.offset_ns = imuOffset_;  // one clock for the device: start from the IMU's mapping
+  } else if (v.splitsTimeBase()) {
+    const double d = v.seq == lk::SeqEvent::Gap ? static_cast<double>(v.lost) + 1.0 : 1.0;
+    if (sc.period_ns > 0) {
+      sc.offset_ns += v.tov_step_ns - static_cast<std::int64_t>(std::llround(d * sc.period_ns));
+    } else {
+      sc.offset_ns = imuOffset_;
+    }
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "clock step on stream %s/%u: %.6f s; later times shifted", lk::messageTypeName(h.type),
+                  h.source_id, static_cast<double>(v.tov_step_ns) * 1e-9 - d * sc.period_ns * 1e-9);
+    status(StatusEvent::Severity::Warning, "clock_step", buf);
+  }
+  return h.tov_ns - sc.offset_ns;
+}
+
+void LiveSession::releaseHeld(std::int64_t now, bool all) {
+  while (!held_.empty() && !stopped_) {
+    auto first = held_.begin();
+    const bool inOrder = first->first == imuNextU_;
+    if (!inOrder && !all && now - first->second.rx_ns < opt_.reorderWindowNs && held_.size() <= opt_.reorderMaxFrames)
+      break;
+    Held h = std::move(first->second);
+    const std::int64_t u = first->first;
+    held_.erase(first);
+    imuNextU_ = u + 1;
+    imuNext_ = h.frame.header.sequence + 1;
+    processImu(h.frame, h.verdict);
+  }
+}
+
+void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
+  ++c_.imu_frames;
+  const auto& b = std::get<lk::ImuBatch>(f.message);
+  if (b.sample_period_ns > 0) periodNs_ = b.sample_period_ns;
+  const bool split = v.splitsTimeBase() && v.seq != lk::SeqEvent::First;
+  const double period = static_cast<double>(periodNs_);
+  for (std::size_t i = 0; i < b.samples.size() && !stopped_; ++i) {
+    const lk::ImuSample& w = b.samples[i];
+    std::uint32_t flags = 0;
+    if (w.status != 0) {
+      flags |= imu_flag::kDeviceFault;
+      ++c_.imu_device_faults;
+    }
+    std::int64_t eng;
+    if (!haveSample_) {
+      imuOffset_ = f.header.time_base == lk::time_base::kSimulation ? 0 : w.tov_ns - periodNs_;
+      eng = w.tov_ns - imuOffset_;
+      flags |= imu_flag::kAssumedInterval;
+      ImuSample s{static_cast<double>(eng) * 1e-9, period * 1e-9, w.dtheta_m, w.dvel_m};
+      haveSample_ = true;
+      lastTov_ = w.tov_ns;
+      emitSample(s, flags);
+      lastEng_ = eng;
+      continue;
+    }
+    if (i == 0 && split) {
+      eng = lastEng_ + periodNs_;
+      const std::int64_t step = w.tov_ns - lastTov_ - periodNs_;
+      imuOffset_ = w.tov_ns - eng;
+      flags |= imu_flag::kAssumedInterval;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "IMU time base split (%s): step %.6f s; the interval across it is taken as %.3f ms",
+                    v.seq == lk::SeqEvent::Reboot    ? "device reboot"
+                    : v.seq == lk::SeqEvent::Restart ? "counter restart"
+                                                     : "clock step",
+                    static_cast<double>(step) * 1e-9, period * 1e-6);
+      status(StatusEvent::Severity::Warning, "imu_time_split", buf);
+      ImuSample s{static_cast<double>(eng) * 1e-9, period * 1e-9, w.dtheta_m, w.dvel_m};
+      lastTov_ = w.tov_ns;
+      emitSample(s, flags);
+      lastEng_ = eng;
+      continue;
+    }
+    const std::int64_t delta = w.tov_ns - lastTov_;
+    if (delta <= 0) {
+      ++c_.imu_out_of_order_samples;
+      continue;
+    }
+    const std::int64_t missing = static_cast<std::int64_t>(std::llround(static_cast<double>(delta) / period)) - 1;
+    if (missing >= 1) {
+      if (missing > opt_.maxBridgeSamples) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "IMU gap of %lld samples (%.3f s) after t = %.3f s exceeds the bridge limit of %d samples",
+                      static_cast<long long>(missing), static_cast<double>(missing) * period * 1e-9, lastT_,
+                      opt_.maxBridgeSamples);
+        stop(buf);
+        return;
+      }
+      for (std::int64_t k = 0; k < missing; ++k) {
+        const std::int64_t e = lastEng_ + periodNs_;
+        const double dt = period * 1e-9;
+        ImuSample s{static_cast<double>(e) * 1e-9, dt, lastRateTheta_ * dt, lastRateVel_ * dt};
+        const Vec3 keepT = lastRateTheta_, keepV = lastRateVel_;
+        emitSample(s, imu_flag::kBridged);
+        lastRateTheta_ = keepT;
+        lastRateVel_ = keepV;
+        lastEng_ = e;
+        lastTov_ += periodNs_;
+        ++c_.imu_samples_bridged;
+      }
+      ++c_.imu_gaps_bridged;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "IMU gap of %lld samples (%.3f s) bridged by holding the last rates",
+                    static_cast<long long>(missing), static_cast<double>(missing) * period * 1e-9);
+      status(StatusEvent::Severity::Warning, "imu_gap_bridged", buf);
+    }
+    eng = lastEng_ + (w.tov_ns - lastTov_);
+    ImuSample s{static_cast<double>(eng) * 1e-9, static_cast<double>(eng - lastEng_) * 1e-9, w.dtheta_m, w.dvel_m};
+    lastTov_ = w.tov_ns;
+    emitSample(s, flags);
+    lastEng_ = eng;
+  }
+}
+
+void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags) {
+  out_.push_back(ImuEvent{s, flags});
+  if (!(flags & imu_flag::kBridged)) ++c_.imu_samples;
+  if (s.dt > 0) {
+    lastRateTheta_ = s.dtheta / s.dt;
+    lastRateVel_ = s.dvel / s.dt;
+  }
+  lastT_ = s.t;
+  const std::int64_t eng = static_cast<std::int64_t>(std::llround(s.t * 1e9));
+  releaseDue(eng);
+  if (opt_.zeroVelocityInterval > 0 && s.t >= nextVel_ - 0.5 * s.dt) {
+    out_.push_back(VelocityEvent{s.t, Vec3::Zero(), opt_.zeroVelocitySigma});
+    ++c_.velocity_references;
+    nextVel_ += opt_.zeroVelocityInterval;
+  }
+}
+
+void LiveSession::releaseDue(std::int64_t upTo) {
+  const std::int64_t lim = upTo + periodNs_ / 2;
+  while (!stars_.empty() && stars_.front().t_ns <= lim) {
+    PendingStars p = std::move(stars_.front());
+    stars_.pop_front();
+    emitStars(p);
+  }
+  while (!truth_.empty() && truth_.front().t_ns <= lim) {
+    const PendingTruth& p = truth_.front();
+    TruthEvent te;
+    te.t = static_cast<double>(p.t_ns) * 1e-9;
+    te.C_n_m = p.truth.q_n_m.normalized().toRotationMatrix();
+    te.gyroBias = p.truth.gyro_bias_m;
+    te.accelBias = p.truth.accel_bias_m;
+    te.installation = p.truth.install_alpha;
+    out_.push_back(te);
+    truth_.pop_front();
+  }
+}
+
+void LiveSession::emitStars(const PendingStars& p) {
+  StarFrame f;
+  f.t = static_cast<double>(p.t_ns) * 1e-9;
+  for (const lk::StarObs& o : p.list.stars) {
+    if (!(o.flags & lk::star_flag::kIdentified) || o.catalogue == lk::catalogue::kNone) {
+      ++c_.stars_unidentified;
+      continue;
+    }
+    const std::optional<Vec3> r_n = refs_ ? refs_->direction(o.catalogue, o.catalogue_id, f.t) : std::nullopt;
+    if (!r_n) {
+      ++c_.stars_no_reference;
+      continue;
+    }
+    StarMeasurement m;
+    m.id = o.catalogue_id;
+    const double nrm = o.u_s.norm();
+    m.r_s = std::abs(nrm - 1.0) < 1e-9 ? o.u_s : Vec3(o.u_s / nrm);
+    m.r_n = *r_n;
+    const double sig = opt_.starNoise ? *opt_.starNoise : (o.sigma_rad > 0 ? static_cast<double>(o.sigma_rad) : opt_.fallbackStarSigma);
+    m.sigmaX = m.sigmaY = sig;
+    f.stars.push_back(m);
+  }
+  ++c_.star_frames_used;
+  out_.push_back(StarEvent{std::move(f)});
+}
+
+json LiveSession::linkJson() const {
+  const lk::DecoderCounters& d = dec_.counters();
+  json dec = {{"bytes_fed", d.bytes_fed},         {"bytes_in_frames", d.bytes_in_frames},
+              {"bytes_skipped", d.bytes_skipped}, {"frames_ok", d.frames_ok},
+              {"bad_header_crc", d.bad_header_crc}, {"bad_payload_crc", d.bad_payload_crc},
+              {"crc_failures", d.crcFailures()},  {"oversize", d.oversize},
+              {"unknown_type", d.unknown_type},   {"unsupported_major", d.unsupported_major},
+              {"malformed", d.malformed},         {"newer_minor", d.newer_minor},
+              {"resyncs", d.resyncs},             {"truncated", d.truncated},
+              {"queue_overflow", d.queue_overflow}};
+  json streams = json::array();
+  lk::StreamStats sum;
+  for (const auto& [k, s] : health_.streams()) {
+    streams.push_back({{"source", k.source_id}, {"type", lk::messageTypeName(k.type)}, {"frames", s.frames},
+                       {"in_order", s.in_order}, {"gaps", s.gaps}, {"lost", s.lost}, {"late", s.late},
+                       {"duplicates", s.duplicates}, {"reboots", s.reboots}, {"restarts", s.restarts},
+                       {"clock_backwards", s.clock_backwards}, {"clock_jumps", s.clock_jumps},
+                       {"time_discontinuities", s.time_discontinuities}, {"time_base_changes", s.time_base_changes},
+                       {"degraded", s.degraded}, {"period_s", s.period_s}});
+  }
+  const lk::LinkTotals t = health_.totals();
+  json totals = {{"frames", t.streams.frames},         {"gaps", t.streams.gaps},
+                 {"lost", t.streams.lost},             {"late", t.streams.late},
+                 {"duplicates", t.streams.duplicates}, {"reboots", t.streams.reboots},
+                 {"restarts", t.streams.restarts},     {"clock_backwards", t.streams.clock_backwards},
+                 {"clock_jumps", t.streams.clock_jumps}, {"time_discontinuities", t.streams.time_discontinuities},
+                 {"crc_failures", d.crcFailures()}};
+  json ses = {{"frames", c_.frames},
+              {"duplicates_dropped", c_.duplicates_dropped},
+              {"imu_frames", c_.imu_frames},
+              {"imu_samples", c_.imu_samples},
+              {"imu_late_used", c_.imu_late_used},
+              {"imu_late_discarded", c_.imu_late_discarded},
+              {"imu_out_of_order_samples", c_.imu_out_of_order_samples},
+              {"imu_gaps_bridged", c_.imu_gaps_bridged},
+              {"imu_samples_bridged", c_.imu_samples_bridged},
+              {"imu_device_faults", c_.imu_device_faults},
+              {"time_base_splits", c_.time_base_splits},
+              {"star_frames", c_.star_frames},
+              {"star_frames_used", c_.star_frames_used},
+              {"star_frames_stale", c_.star_frames_stale},
+              {"stars_received", c_.stars_received},
+              {"stars_unidentified", c_.stars_unidentified},
+              {"stars_no_reference", c_.stars_no_reference},
+              {"truth_frames", c_.truth_frames},
+              {"status_frames", c_.status_frames},
+              {"info_frames", c_.info_frames},
+              {"time_sync_frames", c_.time_sync_frames},
+              {"velocity_references", c_.velocity_references},
+              {"star_frames_waiting", stars_.size()}};
+  json j = {{"decoder", dec}, {"streams", streams}, {"totals", totals}, {"session", ses}};
+  j["device"] = {{"name", deviceName_}, {"firmware", deviceFw_}, {"simulated", simulated_}};
+  j["stopped"] = stopped_ ? json(stopReason_) : json(nullptr);
+  return j;
+}
+
+}  // namespace starcal::live

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file live_session.h
+/// LiveSession: bytes from a live link (or a recording of one) in, engine events out.
+///
+/// Pipeline: FrameDecoder (CRC, resync) -> LinkHealth (gaps, duplicates, reordering, reboots,
+/// clock steps) -> IMU reorder buffer -> conversion to engine events:
+///  - IMU batches become ImuSample (dt from consecutive times of validity); gaps of up to
+///    maxBridgeSamples are bridged by holding the last rates (flagged, counted, attitude
+///    covariance inflated by the feeder); a larger gap stops the session with the reason.
+///  - star lists wait until the IMU time reaches their time of validity; each identified star
+///    becomes a StarMeasurement whose r_n comes from the StarReferenceProvider.
+///  - zero-velocity references at the scenario's interval of engine time (static base).
+///  - clock steps, reboots and restarts split the time base: the first sample after a split is
+///    taken one nominal period after the last one, and later times of that stream are shifted
+///    by the measured step so engine time stays continuous.
+/// Deterministic: the output depends only on the sequence of calls and their rx_ns arguments,
+/// so a recording replayed through the same calls gives the same events bit for bit.
+/// No Qt, no I/O; the app does the sockets and the clock.
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "link_decoder.h"
+#include "link_health.h"
+#include "live_events.h"
+#include "star_reference.h"
+
+namespace starcal::live {
+
+struct LiveOptions {
+  int maxBridgeSamples = 50;                 ///< longest IMU gap bridged, samples; longer stops the session
+  std::int64_t reorderWindowNs = 50'000'000; ///< receive time a frame waits for a missing earlier IMU frame
+  std::size_t reorderMaxFrames = 64;         ///< ... or this many frames held
+  double zeroVelocityInterval = 1.0;         ///< s of engine time between zero-velocity references; 0 = none
+  double zeroVelocitySigma = 1e-3;           ///< m/s
+  std::optional<double> starNoise;           ///< R override, rad 1-sigma (else the star's sigma_rad)
+  double fallbackStarSigma = 1e-5;           ///< rad, when the device sends sigma 0
+  double maxStarLag = 10.0;                  ///< s: star frames this far ahead of the IMU are kept waiting, older are stale
+
+  nlohmann::json toJson() const;
+  static LiveOptions fromJson(const nlohmann::json& j);
+};
+
+struct LiveCounters {
+  std::uint64_t frames = 0;            ///< good frames decoded
+  std::uint64_t duplicates_dropped = 0;
+  std::uint64_t imu_frames = 0;
+  std::uint64_t imu_samples = 0;       ///< real samples passed to the engine
+  std::uint64_t imu_late_used = 0;     ///< reordered IMU frames put back in order
+  std::uint64_t imu_late_discarded = 0;  ///< arrived after their slot was released
+  std::uint64_t imu_out_of_order_samples = 0;  ///< samples not after the previous one: skipped
+  std::uint64_t imu_gaps_bridged = 0;
+  std::uint64_t imu_samples_bridged = 0;
+  std::uint64_t imu_device_faults = 0;  ///< samples with status bits set
+  std::uint64_t time_base_splits = 0;   ///< all streams
+  std::uint64_t star_frames = 0;       ///< star lists received
+  std::uint64_t star_frames_used = 0;  ///< passed to the engine
+  std::uint64_t star_frames_stale = 0;  ///< their time had passed already
+  std::uint64_t stars_received = 0;
+  std::uint64_t stars_unidentified = 0;  ///< not flagged identified, or no catalogue
+  std::uint64_t stars_no_reference = 0;  ///< the reference provider does not know them
+  std::uint64_t truth_frames = 0;
+  std::uint64_t status_frames = 0;
+  std::uint64_t info_frames = 0;
+  std::uint64_t time_sync_frames = 0;
+  std::uint64_t velocity_references = 0;
+};
+
+class LiveSession : public DataSource {
+ public:
+  LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs);
+
+  /// Bytes of a byte stream (TCP, serial) received at rx_ns (any monotonic clock, ns).
+  void feedStream(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns);
+  /// One UDP datagram (frames never span datagrams).
+  void feedDatagram(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns);
+  /// End of a byte stream (TCP closed, port closed): an incomplete frame is abandoned.
+  void endOfStream(std::int64_t rx_ns);
+  /// Time passes without data: releases IMU frames held longer than the reorder window.
+  void tick(std::int64_t rx_ns);
+  /// True when tick() could change something (frames are held for reordering).
+  bool holding() const { return !held_.empty(); }
+  /// End of the session: releases everything held and the star frames the IMU has reached.
+  void finish();
+
+  bool next(Event& out) override;
+  bool ended() const override { return finished_ && out_.empty(); }
+
+  bool stopped() const { return stopped_; }
+  const std::string& stopReason() const { return stopReason_; }
+  /// Engine time of the last IMU sample emitted, s.
+  double imuTime() const { return lastT_; }
+  const LiveCounters& counters() const { return c_; }
+  const link::DecoderCounters& decoderCounters() const { return dec_.counters(); }
+  const link::LinkHealth& health() const { return health_; }
+  /// The DEVICE_INFO strings seen last ("" when none).
+  const std::string& deviceName() const { return deviceName_; }
+  const std::string& deviceFirmware() const { return deviceFw_; }
+  bool simulated() const { return simulated_; }
+  /// {"decoder": {...}, "streams": [...], "session": {...}, "stopped": reason|null}
+  nlohmann::json linkJson() const;
+
+ private:
+  struct Held {
+    link::Frame frame;
+    link::Verdict verdict;
+    std::int64_t rx_ns;
+  };
+  struct PendingStars {
+    std::int64_t t_ns;  // engine ns
+    link::StarList list;
+  };
+  struct PendingTruth {
+    std::int64_t t_ns;
+    link::SimTruth truth;
+  };
+  struct StreamClock {
+    std::int64_t offset_ns = 0;  // engine ns = tov - offset
+    double period_ns = 0.0;      // last settled period before a split
+  };
+
+  void onFrame(const link::Frame& f);
+  void releaseHeld(std::int64_t now_ns, bool all);
+  void processImu(const link::Frame& f, const link::Verdict& v);
+  void emitSample(const ImuSample& s, std::uint32_t flags);
+  void releaseDue(std::int64_t upTo_ns);
+  void emitStars(const PendingStars& p);
+  void status(StatusEvent::Severity sev, const std::string& code, const std::string& text);
+  void stop(const std::string& reason);
+  std::int64_t mapTime(const link::FrameHeader& h, const link::Verdict& v);
+
+  LiveOptions opt_;
+  std::unique_ptr<StarReferenceProvider> refs_;
+  link::FrameDecoder dec_;
+  link::LinkHealth health_;
+  std::vector<link::Frame> decoded_;
+  std::int64_t rx_ = 0;
+  // IMU ordering
+  bool imuStarted_ = false;
+  std::uint32_t imuNext_ = 0;     // wire sequence expected next
+  std::int64_t imuNextU_ = 0;     // the same, unwrapped (keys of held_)
+  std::map<std::int64_t, Held> held_;
+  std::int64_t periodNs_ = 10'000'000;  // nominal IMU sample period
+  // IMU state
+  bool haveSample_ = false;
+  std::int64_t lastTov_ = 0;   // device ns of the last sample
+  std::int64_t lastEng_ = 0;   // engine ns of the last sample
+  std::int64_t imuOffset_ = 0; // engine = tov - imuOffset_
+  bool pendingSplit_ = false;
+  Vec3 lastRateTheta_ = Vec3::Zero(), lastRateVel_ = Vec3::Zero();  // per second
+  double lastT_ = 0.0;
+  double nextVel_ = 0.0;
+  std::map<link::StreamKey, StreamClock> clocks_;
+  std::deque<PendingStars> stars_;
+  std::deque<PendingTruth> truth_;
+  std::deque<Event> out_;
+  LiveCounters c_;
+  bool stopped_ = false, finished_ = false, simulated_ = false;
+  std::string stopReason_, deviceName_, deviceFw_;
+};
+
+}  // namespace starcal::live

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "simulation_source.h"
+
+namespace starcal::live {
+
+SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed) : sim_(sc, seed) {}
+
+TruthEvent SimulationSource::truthNow() const {
+  TruthEvent t;
+  t.t = sim_.time();
+  t.C_n_m = sim_.trueAttitude();
+  t.gyroBias = sim_.truth().gyroBias;
+  t.accelBias = sim_.truth().accelBias;
+  t.installation = sim_.truth().installation;
+  return t;
+}
+
+bool SimulationSource::next(Event& out) {
+  if (q_.empty() && !done_) {
+    ImuSample s;
+    if (!sim_.next(s)) {
+      done_ = true;
+      q_.push_back(truthNow());
+    } else {
+      q_.push_back(ImuEvent{s, 0});
+      if (sim_.starFrameDue()) {
+        StarFrame f = sim_.starFrame();
+        if (sim_.scenario().filter.starNoise)
+          for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sim_.scenario().filter.starNoise;
+        q_.push_back(StarEvent{std::move(f)});
+        q_.push_back(truthNow());
+      }
+      if (sim_.velocityDue()) q_.push_back(VelocityEvent{s.t, sim_.velocityReference(), sim_.scenario().zeroVelocitySigma});
+    }
+  }
+  if (q_.empty()) return false;
+  out = std::move(q_.front());
+  q_.pop_front();
+  return true;
+}
+
+}  // namespace starcal::live

@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// LiveSession in process: simulated device frames -> session -> engine. Convergence, every
+// fault type counted, gap limit, recordings (bit-for-bit replay, cut files), guidance, and the
+// simulation data source against runSimulation.
+#include <QtTest>
+#include <QTemporaryDir>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "live_feeder.h"
+#include "live_session.h"
+#include "recording.h"
+#include "sim_device.h"
+#include "simulation_source.h"
+#include "session.h"
+
+using namespace starcal;
+using namespace starcal::live;
+
+namespace {
+
+struct Run {
+  std::unique_ptr<LiveSession> session;
+  std::unique_ptr<EngineFeeder> feeder;
+  InjectedFaults injected;
+};
+
+Scenario group1() { return Scenario::fromJson(Scenario::preset("paper-group1").toJson(), "scenario"); }
+
+std::unique_ptr<Run> makeRun(const Scenario& sc, std::uint64_t seed, LiveOptions lo = {}) {
+  auto r = std::make_unique<Run>();
+  const Simulator cfg(sc, seed);
+  lo.zeroVelocityInterval = sc.zeroVelocityInterval;
+  lo.zeroVelocitySigma = sc.zeroVelocitySigma;
+  r->feeder = std::make_unique<EngineFeeder>(cfg.engineConfig(), cfg.scenario(), seed);
+  r->session = std::make_unique<LiveSession>(lo, std::make_unique<SimulatedSkyReference>(sc, seed));
+  return r;
+}
+
+/// Plays the device into the session as a TCP-like stream, chunks of every frame batch, 1 ms
+/// of receive time per chunk. rec: also recorded. skip: frames to withhold (by index).
+std::unique_ptr<Run> play(const SimDeviceOptions& o, RecordingWriter* rec = nullptr,
+                          std::function<bool(const OutFrame&)> skip = {}) {
+  const Scenario sc = group1();
+  auto r = makeRun(sc, sc.seed);
+  SimDevice dev(sc, sc.seed, o);
+  std::vector<OutFrame> frames;
+  std::vector<std::uint8_t> buf;
+  std::int64_t rx = 0;
+  while (dev.next(frames)) {
+    buf.clear();
+    for (const auto& f : frames)
+      if (!skip || !skip(f)) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
+    frames.clear();
+    rx += 1'000'000;
+    if (rec) rec->append(RecordKind::Stream, rx, buf.data(), buf.size());
+    r->session->feedStream(buf.data(), buf.size(), rx);
+    drain(*r->session, *r->feeder);
+  }
+  r->session->finish();
+  drain(*r->session, *r->feeder);
+  r->injected = dev.injected();
+  return r;
+}
+
+QString within3Sigma(const RunResult& r) {
+  QString bad;
+  for (int i = 0; i < kNumStates; ++i) {
+    if (i >= kDv && i < kEps) continue;  // dV is fed back to 0; its truth is the computed velocity
+    const double e = std::abs(r.finalEst[i] - r.finalTruth[i]);
+    if (!(e <= 3.0 * r.finalSigma[i]))
+      bad += QString("%1: |error| %2 > 3 sigma %3; ").arg(QString::fromUtf8(kStateNames[i].data(), int(kStateNames[i].size())))
+                 .arg(e * stateScale(i)).arg(3 * r.finalSigma[i] * stateScale(i));
+  }
+  return bad;
+}
+
+std::uint64_t lostImu(const LiveSession& s) {
+  const auto* st = s.health().stream({1, 0x01});
+  return st ? st->lost : 0;
+}
+
+}  // namespace
+
+class TstLiveSession : public QObject {
+  Q_OBJECT
+ private slots:
+  void cleanRunConvergesAndCountsNothing() {
+    auto r = play({});
+    const RunResult res = r->feeder->result();
+    QVERIFY(r->feeder->hasTruth());
+    const QString bad = within3Sigma(res);
+    QVERIFY2(bad.isEmpty(), qPrintable(bad));
+    const auto& c = r->session->counters();
+    QCOMPARE(c.imu_samples, std::uint64_t(100000));
+    QCOMPARE(c.star_frames_used, c.star_frames);
+    QCOMPARE(c.imu_samples_bridged, std::uint64_t(0));
+    QCOMPARE(c.time_base_splits, std::uint64_t(0));
+    QCOMPARE(r->session->decoderCounters().crcFailures(), std::uint64_t(0));
+    QCOMPARE(res.counters.velocityUpdates, std::uint64_t(1000));
+    QVERIFY(!r->session->stopped());
+    // The gyros confirm every step of the plan.
+    QCOMPARE(r->feeder->stepWarnings(), std::uint64_t(0));
+    QCOMPARE(int(r->feeder->guidance()->checks().size()), 7);
+  }
+
+  void eachFaultAloneCountedAndConverges_data() {
+    QTest::addColumn<QString>("fault");
+    for (const char* f : {"drop", "duplicate", "reorder", "corrupt", "bad-stars", "clock-jump", "all"}) QTest::newRow(f) << f;
+  }
+  void eachFaultAloneCountedAndConverges() {
+    QFETCH(QString, fault);
+    SimDeviceOptions o;
+    const bool all = fault == "all";
+    if (all || fault == "drop") o.faults.drop = 0.002;
+    if (all || fault == "duplicate") o.faults.duplicate = 0.01;
+    if (all || fault == "reorder") o.faults.reorder = 0.01;
+    if (all || fault == "corrupt") o.faults.corrupt = 0.002;
+    if (all || fault == "bad-stars") o.faults.badStars = 0.05;
+    if (all || fault == "clock-jump") o.faults.clockJump = 3.7;
+    auto r = play(o);
+    const InjectedFaults& in = r->injected;
+    const auto& c = r->session->counters();
+    const auto& d = r->session->decoderCounters();
+    const link::LinkTotals t = r->session->health().totals();
+    QVERIFY2(!r->session->stopped(), r->session->stopReason().c_str());
+    QCOMPARE(c.duplicates_dropped, in.duplicated);
+    QCOMPARE(t.streams.late, in.reordered);
+    QVERIFY(d.crcFailures() >= in.corrupted);
+    QCOMPARE(t.streams.lost, in.dropped + in.corrupted);
+    QCOMPARE(lostImu(*r->session), in.imuDropped + in.imuCorrupted);
+    QCOMPARE(c.imu_samples_bridged, 10 * (in.imuDropped + in.imuCorrupted));
+    QCOMPARE(c.imu_samples + c.imu_samples_bridged, std::uint64_t(100000));
+    QCOMPARE(c.imu_late_discarded, std::uint64_t(0));
+    const RunResult res = r->feeder->result();
+    QCOMPARE(res.counters.starsRejected >= in.badStars, true);
+    QVERIFY(res.counters.starsRejected <= in.badStars + 12);  // the clean run rejects a few by chance
+    if (in.clockJumps) {
+      QCOMPARE(t.streams.time_discontinuities, std::uint64_t(5));  // imu, stars, truth, status, info
+      QCOMPARE(std::abs(r->session->imuTime() - 1000.0) < 1e-6, true);  // engine time kept continuous
+    }
+    if (fault != "all") {
+      if (fault != "drop" && fault != "corrupt") QCOMPARE(c.imu_samples_bridged, std::uint64_t(0));
+      if (fault == "bad-stars") QVERIFY(in.badStars > 20);
+      if (fault == "duplicate") QVERIFY(in.duplicated > 50);
+      if (fault == "reorder") QVERIFY(in.reordered > 50);
+      if (fault == "drop") QVERIFY(in.dropped > 10);
+      if (fault == "corrupt") QVERIFY(in.corrupted > 10);
+    }
+    const QString bad = within3Sigma(res);
+    QVERIFY2(bad.isEmpty(), qPrintable(bad));
+  }
+
+  void largeGapStopsWithReason() {
+    auto r = play({}, nullptr, [](const OutFrame& f) { return f.type == 0x01 && f.t > 100.0 && f.t <= 101.0; });
+    QVERIFY(r->session->stopped());
+    QVERIFY2(r->session->stopReason().find("exceeds the bridge limit of 50 samples") != std::string::npos,
+             r->session->stopReason().c_str());
+    QVERIFY(std::abs(r->session->imuTime() - 100.0) < 0.01);
+  }
+
+  void replayIsBitForBitAndCutFilesReplay() {
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("s.scr").toStdString();
+    SimDeviceOptions o;
+    o.faults.drop = 0.002;
+    o.faults.reorder = 0.01;
+    o.faults.duplicate = 0.01;
+    std::unique_ptr<Run> live;
+    {
+      RecordingWriter w(path, nlohmann::json{{"schema_version", 1}});
+      live = play(o, &w);
+    }
+    QVERIFY_THROWS_EXCEPTION(InputError, RecordingWriter(path, nlohmann::json::object()));
+    auto replay = [&](const std::string& p, bool& truncated) {
+      const Scenario sc = group1();
+      auto r = makeRun(sc, sc.seed);
+      RecordingReader rd(p);
+      Record rec;
+      while (rd.next(rec)) {
+        applyRecord(*r->session, rec);
+        drain(*r->session, *r->feeder);
+      }
+      truncated = rd.truncated();
+      r->session->finish();
+      drain(*r->session, *r->feeder);
+      return r;
+    };
+    bool trunc = true;
+    auto full = replay(path, trunc);
+    QVERIFY(!trunc);
+    const Estimate a = live->feeder->engine().estimate(), b = full->feeder->engine().estimate();
+    QVERIFY(std::memcmp(a.x.data(), b.x.data(), sizeof(double) * kNumStates) == 0);
+    QVERIFY(std::memcmp(a.sigma.data(), b.sigma.data(), sizeof(double) * kNumStates) == 0);
+    QCOMPARE(live->session->linkJson().dump(), full->session->linkJson().dump());
+    // Cut anywhere: replays up to the cut.
+    const auto size = std::filesystem::file_size(path);
+    std::ifstream in(path, std::ios::binary);
+    std::vector<char> all(size);
+    in.read(all.data(), static_cast<std::streamsize>(size));
+    double prevT = -1;
+    for (double frac : {0.1, 0.37, 0.5, 0.81, 0.999}) {
+      const std::string cut = dir.filePath(QString("cut%1.scr").arg(frac)).toStdString();
+      std::ofstream(cut, std::ios::binary).write(all.data(), static_cast<std::streamsize>(size * frac));
+      bool t2 = false;
+      auto r = replay(cut, t2);
+      QVERIFY(t2);
+      const double t = r->session->imuTime();
+      QVERIFY2(t > prevT && t < 1000.0, qPrintable(QString::number(t)));
+      QVERIFY(std::abs(t - 1000.0 * frac) < 30.0);
+      prevT = t;
+    }
+  }
+
+  void guidanceTextAndPlanCheck() {
+    const Scenario sc = group1();
+    Guidance g(sc.plan);
+    QCOMPARE(int(g.steps().size()), 7);
+    QCOMPARE(QString::fromStdString(g.steps()[1].instruction), QString("rotate heading +90 deg at 15 deg/s now"));
+    QCOMPARE(QString::fromStdString(g.steps()[0].instruction), QString("hold still for 300 s"));
+    const GuidanceState s = g.state(290.0);
+    QCOMPARE(s.step, 0);
+    QVERIFY(std::abs(s.remaining - 10.0) < 1e-9);
+    QCOMPARE(QString::fromStdString(s.next), QString("rotate heading +90 deg at 15 deg/s now"));
+    // The device turns only 45 deg at step 2: the gyro check warns.
+    Scenario wrong = sc;
+    wrong.plan.segments[1].duration = 3.0;
+    Simulator sim(wrong, 1);
+    ImuSample smp;
+    std::vector<StepCheck> checks;
+    while (sim.next(smp) && smp.t < 320.0)
+      for (const auto& c : g.onImu(smp.t, smp.dtheta - sim.trueAttitude().transpose() * earthRateN(sc.site) * smp.dt, smp.dt))
+        checks.push_back(c);
+    QCOMPARE(int(checks.size()), 2);
+    QVERIFY(checks[0].ok);
+    QVERIFY(!checks[1].ok);
+    QVERIFY2(checks[1].text.find("angle 45.00 deg instead of 90.00 deg") != std::string::npos, checks[1].text.c_str());
+    // Observability hints.
+    StateVec s0 = StateVec::Ones(), s1 = StateVec::Ones();
+    s1[kAlpha + 2] = 0.9;
+    const auto st = observabilityStatus(s0, s1);
+    QCOMPARE(QString::fromStdString(st[kAlpha + 2].text), QString("alpha_z not observable yet: rotate about a second axis"));
+  }
+
+  void simulationSourceMatchesRunSimulation() {
+    const Scenario sc = Scenario::preset("paper-group1");
+    RunOptions ro;
+    ro.historyInterval = 0;
+    const RunResult ref = runSimulation(sc, 3, ro);
+    SimulationSource src(sc, 3);
+    EngineFeeder f(src.simulator().engineConfig(), src.simulator().scenario(), 3, FeederOptions{0.0, 0.0, false});
+    drain(src, f);
+    QVERIFY(src.ended());
+    const RunResult r = f.result();
+    QVERIFY(std::memcmp(r.finalEst.data(), ref.finalEst.data(), sizeof(double) * kNumStates) == 0);
+    QVERIFY(std::memcmp(r.finalTruth.data(), ref.finalTruth.data(), sizeof(double) * kNumStates) == 0);
+  }
+};
+
+QTEST_GUILESS_MAIN(TstLiveSession)
+#include "tst_live_session.moc"
