@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <map>
@@ -172,6 +173,8 @@ int runLiveCommand(const std::vector<std::string>& args) {
   qint64 lastData = app::monotonicNs();
   bool gotData = false;
   double maxLatencyMs = 0.0;
+  std::vector<std::uint64_t> hist(10001, 0);  // chunk latency, 0.01 ms bins, last = overflow
+  std::uint64_t chunks = 0;
 
   app::LinkReceiver rx(
       url,
@@ -182,7 +185,10 @@ int runLiveCommand(const std::vector<std::string>& args) {
         r.bytes.assign(p, p + b.size());
         live::applyRecord(*pipe->session, r);
         live::drain(*pipe->session, *pipe->feeder);
-        maxLatencyMs = std::max(maxLatencyMs, static_cast<double>(app::monotonicNs() - t) * 1e-6);
+        const double lat = static_cast<double>(app::monotonicNs() - t) * 1e-6;
+        maxLatencyMs = std::max(maxLatencyMs, lat);
+        ++hist[std::min<std::size_t>(hist.size() - 1, static_cast<std::size_t>(lat * 100.0))];
+        ++chunks;
         pr.print(pipe->feeder->takeMessages());
         lastData = t;
         gotData = true;
@@ -231,7 +237,18 @@ int runLiveCommand(const std::vector<std::string>& args) {
   app.exec();
   if (rec) rec->flush();
   if (!quiet) std::fprintf(stderr, "live session ended: %s\n", endReason.c_str());
-  json extra = {{"end_reason", endReason}, {"max_chunk_latency_ms", maxLatencyMs}};
+  // Latency from a chunk's arrival (its receipt stamp) to the end of its processing by the filter.
+  auto quantile = [&](double q) {
+    std::uint64_t acc = 0;
+    const auto need = static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(chunks)));
+    for (std::size_t i = 0; i < hist.size(); ++i)
+      if ((acc += hist[i]) >= need && need > 0) return static_cast<double>(i + 1) * 0.01;
+    return 0.0;
+  };
+  json extra = {{"end_reason", endReason},
+                {"max_chunk_latency_ms", maxLatencyMs},
+                {"chunk_latency_ms", {{"chunks", chunks}, {"p50", quantile(0.5)}, {"p99", quantile(0.99)},
+                                      {"p999", quantile(0.999)}, {"max", maxLatencyMs}}}};
   if (rec) extra["recording"] = {{"file", a.get("--record")}, {"records", rec->records()}, {"bytes", rec->bytes()}};
   return finishAndReport(*pipe, pr, a.get("--json"), extra, quiet);
 }
