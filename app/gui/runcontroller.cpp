@@ -8,7 +8,7 @@
 #endif
 #include <thread>
 
-#include "simulator.h"
+#include "session.h"
 
 namespace starcal::gui {
 
@@ -20,31 +20,15 @@ void SimWorker::run(const Scenario& sc, quint64 seed, double historyInterval) {
   (void)niced;
 #endif
   try {
-    auto res = std::make_shared<RunResult>();
-    res->scenario = sc;
-    res->seed = seed;
-    Simulator sim(sc, seed);
-    res->spans = sim.trajectory().spans();
-    const EngineConfig ecfg = sim.engineConfig();
-    CalibrationEngine engine(ecfg);
-    const RunTruth& tr = sim.truth();
-    std::optional<Mechanization> freeIns;
-    InstallationLsq lsq;
-    if (sc.lsqBaseline) freeIns.emplace(sc.site, ecfg.C_n_m0, Vec3::Zero());
-    DecimatedHistory<HistoryRow> hist(historyInterval > 0 ? historyInterval : 1.0);
-    const double duration = sim.trajectory().duration();
-    auto snapshot = [&](int segment) {
-      HistoryRow row;
-      const Estimate e = engine.estimate();
-      row.t = e.t;
-      row.est = e.x;
-      row.sigma = e.sigma;
-      row.truth = truthVector(engine.attitude(), sim.trueAttitude(), engine.velocity(), tr.gyroBias, tr.accelBias,
-                              tr.installation);
-      row.segment = segment;
-      return row;
-    };
+    // The same loop as runSimulation (core/session.cpp), stepped 16 samples at a time so that
+    // the worker can pace, pause and cancel it; rows and innovations reach the GUI in batches.
     auto pending = std::make_shared<RunBatch>();
+    RunOptions opt;
+    opt.historyInterval = historyInterval > 0 ? historyInterval : 1.0;
+    opt.onRow = [&](const HistoryRow& row) { pending->rows.push_back(row); };
+    opt.onInnovation = [&](const InnovationRow& ir) { pending->innovations.push_back(ir); };
+    SimulationRun run(sc, seed, opt);
+    const double duration = run.duration();
     QElapsedTimer flushTimer, pace;
     flushTimer.start();
     pace.start();
@@ -56,84 +40,37 @@ void SimWorker::run(const Scenario& sc, quint64 seed, double historyInterval) {
       pending = std::make_shared<RunBatch>();
       flushTimer.restart();
     };
-    {
-      HistoryRow r0 = snapshot(0);
-      r0.t = 0.0;
-      hist.push(r0);
-      pending->rows.push_back(r0);
-    }
-    ImuSample s;
-    std::int64_t k = 0;
-    while (sim.next(s)) {
-      ++k;
-      engine.addImu(s);
-      if (freeIns) freeIns->update(s.dtheta, s.dvel, s.dt);
-      if (sim.starFrameDue()) {
-        StarFrame f = sim.starFrame();
-        if (sc.filter.starNoise)
-          for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sc.filter.starNoise;
-        const auto& infos = engine.addStars(f);
-        for (std::size_t i = 0; i < infos.size(); ++i) {
-          InnovationRow ir;
-          ir.t = f.t;
-          ir.star = f.stars[i].id;
-          ir.nis = infos[i].nis;
-          ir.dof = infos[i].dof;
-          ir.accepted = infos[i].accepted;
-          ir.innovX = infos[i].innovation[0];
-          ir.innovY = infos[i].innovation[1];
-          ir.r_s = f.stars[i].r_s;
-          res->innovations.push_back(ir);
-          pending->innovations.push_back(ir);
-        }
-        if (freeIns) {
-          const Mat3 C_m_n = freeIns->C_n_m().transpose();
-          for (const auto& m : f.stars) lsq.add(m.r_s, C_m_n * m.r_n);
-        }
-      }
-      if (sim.velocityDue()) engine.addVelocityReference(sim.velocityReference(), sc.zeroVelocitySigma);
-      if (hist.due(s.t)) {
-        const HistoryRow row = snapshot(sim.trajectory().segmentAt(s.t - 0.5 * s.dt));
-        hist.push(row);
-        pending->rows.push_back(row);
-      }
-      if ((k & 15) != 0) continue;
-      // Every 16 samples: cancel, pause, pacing and the batch clock.
+    bool cancelled = false;
+    while (run.step(16)) {
+      const double t = run.time();
       if (cancel.load(std::memory_order_relaxed)) {
-        res->cancelled = true;
+        cancelled = true;
         break;
       }
       if (paused.load()) {
-        flush(s.t);
+        flush(t);
         while (paused.load() && !cancel.load()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
         pace.restart();
-        paceSim = s.t;
+        paceSim = t;
       }
       const double sp = speed.load(std::memory_order_relaxed);
       if (sp != paceSpeed) {
         paceSpeed = sp;
         pace.restart();
-        paceSim = s.t;
+        paceSim = t;
       }
       if (sp > 0) {
         for (;;) {
-          const double ahead = (s.t - paceSim) / sp - pace.nsecsElapsed() * 1e-9;  // wall seconds
+          const double ahead = (t - paceSim) / sp - pace.nsecsElapsed() * 1e-9;  // wall seconds
           if (ahead <= 0 || cancel.load() || paused.load() || speed.load() != sp) break;
-          if (flushTimer.elapsed() >= batchIntervalMs) flush(s.t);
+          if (flushTimer.elapsed() >= batchIntervalMs) flush(t);
           std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(std::min(ahead, 0.01) * 1e6)));
         }
       }
-      if (flushTimer.elapsed() >= batchIntervalMs) flush(s.t);
+      if (flushTimer.elapsed() >= batchIntervalMs) flush(t);
     }
-    const HistoryRow last = snapshot(sim.trajectory().segmentAt(std::max(0.0, sim.time() - 1e-9)));
-    res->endTime = sim.time();
-    res->finalEst = last.est;
-    res->finalTruth = last.truth;
-    res->finalSigma = last.sigma;
-    res->history = hist.rows();
-    res->counters = engine.counters();
-    if (freeIns && lsq.ready()) res->lsq = lsq.solve();
-    flush(sim.time());
+    auto res = std::make_shared<RunResult>(run.finish(cancelled));
+    flush(run.time());
     emit finished(res);
   } catch (const std::exception& e) {
     emit failed(QString::fromStdString(e.what()));
