@@ -13,6 +13,7 @@ add_library(starcal_gui STATIC
   ${_gui}/observabilitycontroller.cpp ${_gui}/observabilitycontroller.h
   ${_gui}/panels.cpp ${_gui}/panels.h
   ${_gui}/runcontroller.cpp ${_gui}/runcontroller.h
+  ${_gui}/skypanel.cpp ${_gui}/skypanel.h
 )
 set_target_properties(starcal_gui PROPERTIES AUTOMOC ON)
 target_include_directories(starcal_gui PUBLIC ${_gui})

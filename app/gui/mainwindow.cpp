@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mainwindow.h"
 
+#include <QTimer>
+
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -30,6 +32,7 @@
 #include "montecarlowindow.h"
 #include "observabilityplot.h"
 #include "panels.h"
+#include "skypanel.h"
 #include "planeditor.h"
 #include "planmodel.h"
 #include "plantimeline.h"
@@ -122,6 +125,12 @@ void MainWindow::buildCentral() {
 
   obsPanel_ = new ObservabilityPanel(tabs_);
   tabs_->addTab(obsPanel_, tr("Observability"));
+  skyPanel_ = new SkyPanel(tabs_);
+  tabs_->addTab(skyPanel_, tr("Sky"));
+  // The sky is computed when its tab is shown (about 50 ms), not on every keystroke elsewhere.
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] {
+    if (tabs_->currentWidget() == skyPanel_ && skyDirty_) refreshSky();
+  });
   setCentralWidget(tabs_);
   for (QCustomPlot* p : allPlots()) attachPlotMenu(p);
 }
@@ -318,6 +327,7 @@ Scenario MainWindow::runnableScenario() const {
 }
 
 void MainWindow::setScenario(const Scenario& sc) {
+  markSkyDirty();
   form_->setScenario(sc);
   planEditor_->setPlan(sc.plan);
   runPanel_->setSeed(sc.seed);
@@ -413,7 +423,21 @@ bool MainWindow::savePlan(const QString& path, QString* error) {
   return ok;
 }
 
+void MainWindow::refreshSky() {
+  skyDirty_ = false;
+  skyPanel_->showScenario(scenario());
+}
+
+void MainWindow::markSkyDirty() {
+  skyDirty_ = true;
+  if (tabs_->currentWidget() == skyPanel_)
+    QTimer::singleShot(300, this, [this] {
+      if (skyDirty_) refreshSky();
+    });
+}
+
 void MainWindow::scenarioEdited() {
+  markSkyDirty();
   modified_ = true;
   updateTitle();
   if (mc_) mc_->setScenario(bestScenario());

@@ -28,6 +28,7 @@ class StarFieldView;
 class PlanEditor;
 class ScenarioForm;
 class ObservabilityPanel;
+class SkyPanel;
 class FinalTable;
 class RunPanel;
 class MonteCarloWindow;
@@ -65,6 +66,7 @@ class MainWindow : public QMainWindow {
   InnovationPlot* innovationPlot() const { return innov_; }
   StarFieldView* starField() const { return starField_; }
   ObservabilityPanel* observabilityPanel() const { return obsPanel_; }
+  SkyPanel* skyPanel() const { return skyPanel_; }
   MonteCarloWindow* monteCarloWindow();
   QTabWidget* tabs() const { return tabs_; }
   /// Every plot in the window (time plots, innovations, star field, observability, timeline).
@@ -110,6 +112,10 @@ class MainWindow : public QMainWindow {
   InnovationPlot* innov_ = nullptr;
   StarFieldView* starField_ = nullptr;
   ObservabilityPanel* obsPanel_ = nullptr;
+  SkyPanel* skyPanel_ = nullptr;
+  bool skyDirty_ = true;
+  void refreshSky();
+  void markSkyDirty();
   FinalTable* final_ = nullptr;
   PlanEditor* planEditor_ = nullptr;
   ScenarioForm* form_ = nullptr;
