@@ -13,6 +13,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_live.h"
 #include "cli_sky.h"
 #include "error.h"
 #include "json_util.h"
@@ -43,6 +44,9 @@ const char* kUsage =
     "                                            print or save the resolved scenario JSON\n"
     "  stars (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
     "                                            catalogue stars seen during each dwell\n"
+    "  live --listen URL [--preset NAME | --scenario FILE] [--plan FILE] [--record FILE]\n"
+    "      [--duration S] [--json FILE]          calibrate from a live link (udp://, tcp://, serial://)\n"
+    "  replay FILE [--json FILE]                 replay a recording through the same pipeline\n"
     "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
 
 }  // namespace
@@ -198,6 +202,8 @@ int main(int argc, char** argv) {
     if (cmd == "scenario") return cmdScenario(args);
     if (cmd == "observability") return cli::cmdObservability(args);
     if (cmd == "stars") return cli::cmdStars(args);
+    if (cmd == "live") return cli::runLiveCommand(args);
+    if (cmd == "replay") return cli::runReplayCommand(args);
     if (cmd == "sky") return cli::runSkyCommand(args, std::cout, std::cerr, cli::defaultSkyCatalogPath());
     throw UsageError("unknown command \"" + cmd + "\"");
   } catch (const UsageError& e) {
