@@ -155,7 +155,10 @@ void linkTimeAxes(const std::vector<QCustomPlot*>& plots) {
         const QCPRange cur = b->xAxis->range();
         if (cur.lower == r.lower && cur.upper == r.upper) return;
         b->xAxis->setRange(r);
-        b->replot(QCustomPlot::rpQueuedReplot);
+        // Through the scheduler (one plot per event-loop pass): a growing run extends the time
+        // range with every batch, and replotting all linked plots in one pass stalled the event
+        // loop by 40-110 ms.
+        ReplotScheduler::instance().enqueue(b);
       });
     }
 }

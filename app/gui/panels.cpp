@@ -241,10 +241,11 @@ void RunPanel::setRunning(bool running, bool paused) {
 }
 
 void RunPanel::setProgress(double fraction, double simTime, double duration, double secondsLeft) {
-  bar_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000)));
-  // Text (and the layout pass it causes) at most 4 times a second, and always at the end.
+  // Value and text at most 4 times a second, and always at the end: QProgressBar::setValue
+  // repaints synchronously, and under load one such repaint was seen to hold the event loop 65 ms.
   if (fraction < 1.0 && textClock_.isValid() && textClock_.elapsed() < 250) return;
   textClock_.start();
+  bar_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000)));
   QString left = secondsLeft < 0 ? tr("—") : secondsLeft < 1 ? tr("< 1 s") : tr("%1 s").arg(secondsLeft, 0, 'f', 0);
   // In the bar's format (repaints only), not a label (a label's new text re-lays out the window).
   bar_->setFormat(tr("%p % — t = %1 / %2 s, time left %3").arg(simTime, 0, 'f', 0).arg(duration, 0, 'f', 0).arg(left));
