@@ -10,6 +10,7 @@
 #include "json_util.h"
 #include "observability.h"
 #include "scenario.h"
+#include "sky/pointing.h"
 
 namespace starcal::cli {
 
@@ -73,20 +74,10 @@ int cmdObservability(const std::vector<std::string>& args) {
       what = "plan " + a.get("--compare-plan");
     } else {
       const long long n = a.integer("--without-segment", 1, 1, static_cast<long long>(sc.plan.segments.size()));
+      // Holds given as durations: removing a segment must not move later absolute hold ends.
+      other.plan = sky::resolvedPointing(sc).plan.withDurations();
       other.plan.segments.erase(other.plan.segments.begin() + (n - 1));
       if (other.plan.segments.empty()) throw UsageError("--without-segment: the plan would have no segment left");
-      // A removed segment shifts later absolute hold ends; keep them valid by converting them to durations.
-      double t = 0.0;
-      Trajectory orig(sc.plan);
-      for (std::size_t i = 0, j = 0; i < sc.plan.segments.size(); ++i) {
-        if (static_cast<long long>(i) == n - 1) continue;
-        Segment& s = other.plan.segments[j++];
-        if (s.type == SegmentType::Hold && s.until) {
-          s.duration = orig.spans()[i].end - orig.spans()[i].start;
-          s.until.reset();
-        }
-        (void)t;
-      }
       what = "without segment " + std::to_string(n);
     }
     other.plan.validate();

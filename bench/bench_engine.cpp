@@ -99,33 +99,9 @@ int main() {
 
   // 10 hours: the paper plan's motions repeated, holds stretched.
   Scenario longSc = g1;
-  Plan p = Plan::paperDefault();
+  const Plan one = Plan::paperDefault().withDurations();
   Plan lp;
-  double t = 0;
-  for (int rep = 0; rep < 36; ++rep)
-    for (const Segment& s : p.segments) {
-      Segment c = s;
-      if (c.until) {
-        c.duration = *c.until - (rep == 0 && &s == &p.segments.front() ? 0.0 : 0.0);
-        c.until.reset();
-      }
-      lp.segments.push_back(c);
-    }
-  // Convert the paper's absolute holds into durations once per repetition.
-  lp.segments.clear();
-  for (int rep = 0; rep < 36; ++rep) {
-    double tt = 0;
-    for (const Segment& s : p.segments) {
-      Segment c = s;
-      if (c.until) {
-        c.duration = *c.until - tt;
-        c.until.reset();
-      }
-      tt += *c.duration;
-      lp.segments.push_back(c);
-    }
-  }
-  (void)t;
+  for (int rep = 0; rep < 36; ++rep) lp.segments.insert(lp.segments.end(), one.segments.begin(), one.segments.end());
   longSc.plan = lp;
   const long rss0 = maxRssKb();
   RunOptions lo;

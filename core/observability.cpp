@@ -290,18 +290,16 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     const StateVec before = i == 0 ? sigma0 : rep.segments[i - 1].sigma;
     const StateVec after = rep.segments[i].sigma;
     double best = 0.0;
-    int bestState = -1;
     for (int k = 0; k < kNumStates; ++k) {
       if (k >= kDv && k < kEps) continue;
       const double gain = 1.0 - after[k] / before[k];
-      if (gain > best) { best = gain; bestState = k; }
+      best = std::max(best, gain);
     }
     if (best < 0.01)
       check("dwell_no_information", "info",
             "The dwell of segment " + std::to_string(i + 1) + " (" + fmt("%.0f", sp.end - sp.start) +
                 " s) reduces no uncertainty by even 1 %.",
             "Shorten it, or move it to an attitude reached by a rotation about a new axis.", {}, static_cast<int>(i));
-    (void)bestState;
   }
   // Rotations fast enough to lose the star between two frames: the boresight sweeps the sky at
   // the rate component perpendicular to it.

@@ -140,6 +140,31 @@ void Plan::validate() const {
     throw InputError("plan.initial_attitude_deg: pitch must lie in [-90, 90] deg");
 }
 
+Plan Plan::withDurations() const {
+  validate();
+  Plan p = *this;
+  double t = 0.0;
+  for (Segment& s : p.segments) {
+    if (s.type == SegmentType::Hold && s.until) {
+      s.duration = *s.until - t;
+      s.until.reset();
+    }
+    // Only holds carry absolute times; the others' durations follow from the segment alone, so
+    // the running time is needed only up to the next until_s.
+    if (s.type == SegmentType::Hold) t += *s.duration;
+    else if (s.type == SegmentType::Rotate) t += s.duration ? *s.duration : *s.angle / s.rate;
+    else if (s.type == SegmentType::PointAt)
+      throw InputError("plan: resolve point_at segments (sky::resolvePointing) before converting holds to durations");
+    else {
+      // rotate_to depends on the attitude reached: measure it on the trajectory.
+      Plan prefix = p;
+      prefix.segments.resize(static_cast<std::size_t>(&s - p.segments.data()) + 1);
+      t = Trajectory(prefix).duration();
+    }
+  }
+  return p;
+}
+
 Plan Plan::fromJson(const json& j, const std::string& where) {
   jsonu::object(j, where);
   jsonu::onlyKeys(j, {"schema_version", "initial_attitude_deg", "segments", "name", "description"}, where);

@@ -79,6 +79,10 @@ class Plan {
   /// Checks every segment; throws InputError naming the segment and field.
   void validate() const;
 
+  /// The same plan with every hold given as a duration (until_s turned into duration_s), so that
+  /// segments can be removed, inserted or repeated without moving later segments' absolute ends.
+  Plan withDurations() const;
+
   static Plan fromJson(const nlohmann::json& j, const std::string& where = "plan");
   nlohmann::json toJson() const;
   static Plan load(const std::string& path);

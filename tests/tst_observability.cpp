@@ -35,7 +35,6 @@ Scenario withPlan(const char* preset, std::vector<Segment> segs, Euler start = {
   sc.plan.initialAttitude = start;
   return sc;
 }
-double corr(const ObservabilityReport&, const StateMat& P, int a, int b) { return P(a, b) / std::sqrt(P(a, a) * P(b, b)); }
 bool hasCheck(const ObservabilityReport& r, const std::string& code) {
   for (const auto& c : r.checks)
     if (c.code == code) return true;

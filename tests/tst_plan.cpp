@@ -53,6 +53,32 @@ class TstPlan : public QObject {
     for (int i = 0; i < n; ++i) rref += tr.bodyRate(ta + (i + 0.5) * (tb - ta) / n) * ((tb - ta) / n);
     QVERIFY((rot - rref).norm() < 1e-12);
   }
+  void withDurationsKeepsTheMotion() {
+    Plan p = Plan::paperDefault();
+    Segment to;
+    to.type = SegmentType::RotateTo;
+    to.target = Euler{0, 20 * kDeg, 45 * kDeg};
+    to.maxRate = 10 * kDeg;
+    to.maxAccel = 5 * kDeg;
+    p.segments.insert(p.segments.begin() + 3, to);  // a rotate_to before later until_s holds
+    Segment h;
+    h.type = SegmentType::Hold;
+    h.until = 1200;
+    p.segments.push_back(h);
+    const Plan d = p.withDurations();
+    for (const Segment& s : d.segments) QVERIFY(!s.until);
+    const Trajectory a(p), b(d);
+    QCOMPARE(a.spans().size(), b.spans().size());
+    for (std::size_t i = 0; i < a.spans().size(); ++i) {
+      QVERIFY(std::abs(a.spans()[i].end - b.spans()[i].end) < 1e-9);
+      QVERIFY((a.attitude(a.spans()[i].end - 0.5) - b.attitude(b.spans()[i].end - 0.5)).norm() < 1e-12);
+    }
+    // Removing a segment no longer shifts the later absolute ends into an invalid plan.
+    Plan cut = d;
+    cut.segments.erase(cut.segments.begin() + 1);
+    cut.validate();
+    QVERIFY(std::abs(Trajectory(cut).duration() - (a.duration() - (a.spans()[1].end - a.spans()[1].start))) < 1e-9);
+  }
   void jsonRoundTrip() {
     const Plan p = Plan::paperDefault();
     QTemporaryDir dir;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mainwindow.h"
 
+#include "json_util.h"
+
 #include <QTimer>
 
 #include <QActionGroup>
@@ -21,7 +23,6 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <qcustomplot.h>
 
@@ -356,14 +357,8 @@ bool MainWindow::loadPreset(const QString& name, QString* error) {
 
 bool MainWindow::openFile(const QString& path, QString* error) {
   try {
-    std::ifstream in(path.toStdString());
-    if (!in) throw InputError(path.toStdString() + ": cannot open the file");
-    nlohmann::json j;
-    try {
-      in >> j;
-    } catch (const std::exception& e) {
-      throw InputError(path.toStdString() + ": not valid JSON (" + e.what() + ")");
-    }
+    // The core's reader: its errors name the file, line and column.
+    const nlohmann::json j = jsonu::readFile(path.toStdString());
     const bool isPlan = j.is_object() && j.contains("segments") && !j.contains("imu") && !j.contains("plan");
     if (isPlan) {
       planEditor_->setPlan(Plan::load(path.toStdString()));
