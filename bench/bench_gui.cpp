@@ -7,14 +7,18 @@
 //     (rpImmediateRefresh) 15 times; pass: the median of the slowest plot <= 20 ms.
 // Exit code 0 when both pass, 1 otherwise. Usage: bench_gui [--runs N]
 #include <algorithm>
+#include <memory>
 #include <cstdio>
+#include <ctime>
 #include <vector>
 
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTabWidget>
+#include <QThread>
 #include <QTimer>
+#include <QMap>
 #include <qcustomplot.h>
 
 #include "mainwindow.h"
@@ -24,24 +28,40 @@ using namespace starcal::gui;
 
 namespace {
 
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 /// Longest single event deliveries (where a stall comes from), via QApplication::notify.
 class TimingApp : public QApplication {
  public:
   using QApplication::QApplication;
   struct Slow {
     double ms;
+    double cpuMs;  ///< CPU time of the GUI thread during the delivery: ms - cpuMs is time descheduled
     int type;
+    int depth;
     QString receiver;
   };
-  std::vector<Slow> slow;
+  std::vector<Slow> slow;  ///< GUI-thread deliveries over 8 ms, innermost first within a nest
+  int depth = 0;
+  QMap<QString, int> layoutRequests;  ///< LayoutRequest deliveries per receiver (what re-lays out during a run)
   bool notify(QObject* r, QEvent* e) override {
+    if (QThread::currentThread() != thread()) return QApplication::notify(r, e);
+    if (e->type() == QEvent::LayoutRequest)
+      ++layoutRequests[QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()];
     QElapsedTimer t;
     t.start();
+    const double cpu0 = threadCpuMs();
     const int type = e->type();
+    ++depth;
     const bool res = QApplication::notify(r, e);
+    --depth;
     const double ms = t.nsecsElapsed() * 1e-6;
     if (ms > 8.0 && slow.size() < 2000)
-      slow.push_back({ms, type, QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
+      slow.push_back({ms, threadCpuMs() - cpu0, type, depth, QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
     return res;
   }
 };
@@ -49,26 +69,34 @@ class TimingApp : public QApplication {
 struct Probe {
   QElapsedTimer clock;
   qint64 last = 0, maxGapNs = 0;
+  double lastCpu = 0, maxGapCpuMs = 0;  ///< GUI-thread CPU time spent inside the longest gap
   QTimer timer;
   explicit Probe(int intervalMs) {
     timer.setTimerType(Qt::PreciseTimer);
     timer.setInterval(intervalMs);
     QObject::connect(&timer, &QTimer::timeout, [this] {
       const qint64 now = clock.nsecsElapsed();
-      maxGapNs = std::max(maxGapNs, now - last);
+      const double cpu = threadCpuMs();
+      if (now - last > maxGapNs) {
+        maxGapNs = now - last;
+        maxGapCpuMs = cpu - lastCpu;
+      }
       last = now;
+      lastCpu = cpu;
     });
   }
   void start() {
     clock.start();
     last = 0;
     maxGapNs = 0;
+    lastCpu = threadCpuMs();
+    maxGapCpuMs = 0;
     timer.start();
   }
   double stallMs() const { return std::max(0.0, maxGapNs * 1e-6 - timer.interval()); }
 };
 
-double runOnce(MainWindow& w, double speed, double* wallMs) {
+double runOnce(MainWindow& w, double speed, double* wallMs, double* stallCpuMs) {
   QSignalSpy finished(&w, &MainWindow::runFinished);
   w.runController()->setSpeed(speed);
   Probe probe(2);
@@ -83,6 +111,7 @@ double runOnce(MainWindow& w, double speed, double* wallMs) {
   while (tail.elapsed() < 150) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
   probe.timer.stop();
   *wallMs = static_cast<double>(wall.elapsed());
+  *stallCpuMs = probe.maxGapCpuMs;
   return probe.stallMs();
 }
 
@@ -107,28 +136,78 @@ int main(int argc, char** argv) {
   settle.start();
   while (settle.elapsed() < 300) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
 
+  // Slow replots (CPU ms of the GUI thread), to attribute stalls to a plot.
+  struct SlowReplot {
+    QString plot;
+    double cpuMs;
+    int points;
+    QString ranges;
+  };
+  std::vector<SlowReplot> slowReplots;
+  auto countPoints = [](QCustomPlot* p) {
+    int points = 0;
+    for (int g = 0; g < p->plottableCount(); ++g) {
+      if (auto* gr = qobject_cast<QCPGraph*>(p->plottable(g))) points += gr->dataCount();
+      else if (auto* c = qobject_cast<QCPCurve*>(p->plottable(g))) points += c->dataCount();
+    }
+    return points;
+  };
+  auto replotStart = std::make_shared<double>(0.0);
+  for (QCustomPlot* p : w.allPlots()) {
+    QObject::connect(p, &QCustomPlot::beforeReplot, p, [replotStart] { *replotStart = threadCpuMs(); });
+    QObject::connect(p, &QCustomPlot::afterReplot, p, [&, p, replotStart] {
+      const double ms = threadCpuMs() - *replotStart;
+      if (ms > 8.0 && slowReplots.size() < 1000)
+        slowReplots.push_back({p->objectName(), ms, countPoints(p),
+                               QStringLiteral("x [%1, %2] y [%3, %4]")
+                                   .arg(p->xAxis->range().lower)
+                                   .arg(p->xAxis->range().upper)
+                                   .arg(p->yAxis->range().lower)
+                                   .arg(p->yAxis->range().upper)});
+    });
+  }
+
   bool ok = true;
   double worst = 0;
   {
     // One warm-up run, not counted: the first run of a session pays one-time costs (glyph and
     // layout caches of every plot, the first observability analysis). It is printed all the same.
-    double wallMs = 0;
-    const double stall = runOnce(w, 0.0, &wallMs);
+    double wallMs = 0, cpuMs = 0;
+    const double stall = runOnce(w, 0.0, &wallMs, &cpuMs);
     std::printf("warm-up run (not judged): wall %.0f ms, max event-loop stall %.1f ms\n", wallMs, stall);
     app.slow.clear();
   }
+  std::size_t traced = 0;
   for (double speed : {0.0, 1000.0}) {
     for (int k = 0; k < (speed == 0.0 ? runs : 1); ++k) {
-      double wallMs = 0;
-      const double stall = runOnce(w, speed, &wallMs);
+      double wallMs = 0, cpuMs = 0;
+      const double stall = runOnce(w, speed, &wallMs, &cpuMs);
       worst = std::max(worst, stall);
-      std::printf("stall probe: paper-group1 at %s, run %d: wall %.0f ms, max event-loop stall %.1f ms\n",
-                  speed == 0.0 ? "full speed" : "x1000", k + 1, wallMs, stall);
+      if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE"))  // nests of slow events, innermost first
+        for (std::size_t i = traced; i < app.slow.size(); ++i)
+          std::printf("  trace: %*s%.1f ms (%.1f ms CPU) type %d %s\n", 2 * app.slow[i].depth, "", app.slow[i].ms,
+                      app.slow[i].cpuMs, app.slow[i].type,
+                      qPrintable(app.slow[i].receiver));
+      traced = app.slow.size();
+      if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE"))
+        for (auto it = app.layoutRequests.cbegin(); it != app.layoutRequests.cend(); ++it)
+          std::printf("  layout requests: %d to %s\n", it.value(), qPrintable(it.key()));
+      app.layoutRequests.clear();
+      std::printf("stall probe: paper-group1 at %s, run %d: wall %.0f ms, max event-loop stall %.1f ms "
+                  "(GUI thread on CPU %.1f ms of it)\n",
+                  speed == 0.0 ? "full speed" : "x1000", k + 1, wallMs, stall, cpuMs);
     }
   }
   std::sort(app.slow.begin(), app.slow.end(), [](const auto& a, const auto& b) { return a.ms > b.ms; });
   for (std::size_t i = 0; i < std::min<std::size_t>(6, app.slow.size()); ++i)
-    std::printf("  slow event: %.1f ms, type %d, to %s\n", app.slow[i].ms, app.slow[i].type, qPrintable(app.slow[i].receiver));
+    std::printf("  slow GUI-thread event: %.1f ms (%.1f ms CPU), type %d, depth %d, to %s\n", app.slow[i].ms,
+                app.slow[i].cpuMs, app.slow[i].type,
+                app.slow[i].depth, qPrintable(app.slow[i].receiver));
+
+  std::sort(slowReplots.begin(), slowReplots.end(), [](const auto& a, const auto& b) { return a.cpuMs > b.cpuMs; });
+  for (std::size_t i = 0; i < std::min<std::size_t>(6, slowReplots.size()); ++i)
+    std::printf("  slow replot: %s, %.1f ms CPU, %d points, %s\n", qPrintable(slowReplots[i].plot), slowReplots[i].cpuMs,
+                slowReplots[i].points, qPrintable(slowReplots[i].ranges));
   const bool stallOk = worst <= 50.0;
   ok = ok && stallOk;
   std::printf("max stall %.1f ms (limit 50 ms): %s\n", worst, stallOk ? "PASS" : "FAIL");

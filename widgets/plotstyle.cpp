@@ -90,6 +90,7 @@ class ReplotScheduler : public QObject {
 
  private:
   ReplotScheduler() {
+    timer_.setObjectName(QStringLiteral("replot-scheduler"));
     timer_.setSingleShot(true);
     timer_.setInterval(0);
     QObject::connect(&timer_, &QTimer::timeout, this, [this] {
@@ -110,6 +111,7 @@ class ReplotScheduler : public QObject {
 }  // namespace
 
 ReplotCoalescer::ReplotCoalescer(QCustomPlot* plot, int intervalMs) : QObject(plot), plot_(plot) {
+  timer_.setObjectName(QStringLiteral("replot-coalescer"));
   timer_.setSingleShot(true);
   timer_.setInterval(intervalMs);
   connect(&timer_, &QTimer::timeout, this, [this] {

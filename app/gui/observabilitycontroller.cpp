@@ -32,6 +32,7 @@ ObservabilityController::ObservabilityController(QObject* parent, int debounceMs
   qRegisterMetaType<ObservabilityPtr>();
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  debounce_.setObjectName(QStringLiteral("observability-debounce"));
   debounce_.setSingleShot(true);
   debounce_.setInterval(debounceMs);
   connect(&debounce_, &QTimer::timeout, this, &ObservabilityController::launch);
