@@ -84,6 +84,18 @@ void Scenario::validate() const {
   if (!(filter.covarianceInterval > 0 && filter.covarianceInterval <= 10))
     bad("filter.covariance_interval_s", "expected an interval in (0, 10] s");
   if (!(filter.gateChi2 >= 0)) bad("filter.gate_chi2", "expected 0 (off) or a positive threshold");
+  auto positive = [&](const std::optional<Vec3>& v, const char* f) {
+    if (v && !(v->allFinite() && v->minCoeff() > 0)) bad(f, "expected positive 1-sigma values (a zero sigma would fix the state)");
+  };
+  positive(filter.p0Phi, "filter.p0.phi_arcsec");
+  positive(filter.p0Dv, "filter.p0.dv_m_s");
+  positive(filter.p0Eps, "filter.p0.eps_deg_h");
+  positive(filter.p0Nabla, "filter.p0.nabla_ug");
+  positive(filter.p0Alpha, "filter.p0.alpha_arcsec");
+  if (filter.arw) nonneg(*filter.arw, "filter.q.arw_deg_sqrt_h");
+  if (filter.vrw) nonneg(*filter.vrw, "filter.q.vrw_ug_sqrt_hz");
+  if (filter.starNoise && !(*filter.starNoise > 0 && *filter.starNoise < 3600 * kArcsec))
+    bad("filter.r.star_noise_arcsec_3sigma", "expected a positive noise below 3600 arcsec");
   if (!(sky.elevationMask >= -10 * kDeg && sky.elevationMask <= 89 * kDeg))
     bad("sky.elevation_mask_deg", "expected -10 to 89 deg");
   if (!(sky.sunExclusion >= 0 && sky.sunExclusion <= 180 * kDeg)) bad("sky.sun_exclusion_deg", "expected 0 to 180 deg");

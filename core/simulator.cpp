@@ -138,6 +138,19 @@ Vec3 Simulator::velocityReference() {
   return Vec3(s * rngVel_.normal(), s * rngVel_.normal(), s * rngVel_.normal());
 }
 
+StateVec initialSigma(const Scenario& sc) {
+  using namespace units;
+  auto floorAbs = [](const Vec3& v, double lo) { return v.cwiseAbs().cwiseMax(lo); };
+  const FilterTuning& t = sc.filter;
+  StateVec s;
+  s.segment<3>(kPhi) = t.p0Phi ? *t.p0Phi : floorAbs(sc.misalignment, 1.0 * kArcsec);
+  s.segment<3>(kDv) = t.p0Dv ? *t.p0Dv : Vec3::Constant(1e-3);
+  s.segment<3>(kEps) = t.p0Eps ? *t.p0Eps : floorAbs(sc.imu.gyroBias, 1e-3 * kDegPerHour);
+  s.segment<3>(kNabla) = t.p0Nabla ? *t.p0Nabla : floorAbs(sc.imu.accelBias, 1.0 * kMicroG);
+  s.segment<3>(kAlpha) = t.p0Alpha ? *t.p0Alpha : floorAbs(sc.star.installation, 1.0 * kArcsec);
+  return s;
+}
+
 EngineConfig Simulator::engineConfig() const {
   using namespace units;
   EngineConfig c;
@@ -149,13 +162,8 @@ EngineConfig Simulator::engineConfig() const {
   f.model = sc_.filter.model;
   f.paperPrintedM1Sign = sc_.filter.paperPrintedM1Sign;
   f.gateChi2 = sc_.filter.gateChi2;
-  auto floorAbs = [](const Vec3& v, double lo) { return v.cwiseAbs().cwiseMax(lo); };
   const FilterTuning& t = sc_.filter;
-  f.p0Sigma.segment<3>(kPhi) = t.p0Phi ? *t.p0Phi : floorAbs(sc_.misalignment, 1.0 * kArcsec);
-  f.p0Sigma.segment<3>(kDv) = t.p0Dv ? *t.p0Dv : Vec3::Constant(1e-3);
-  f.p0Sigma.segment<3>(kEps) = t.p0Eps ? *t.p0Eps : floorAbs(sc_.imu.gyroBias, 1e-3 * kDegPerHour);
-  f.p0Sigma.segment<3>(kNabla) = t.p0Nabla ? *t.p0Nabla : floorAbs(sc_.imu.accelBias, 1.0 * kMicroG);
-  f.p0Sigma.segment<3>(kAlpha) = t.p0Alpha ? *t.p0Alpha : floorAbs(sc_.star.installation, 1.0 * kArcsec);
+  f.p0Sigma = initialSigma(sc_);
   f.arw = t.arw ? *t.arw : sc_.imu.arw;
   f.vrw = t.vrw ? *t.vrw : sc_.imu.vrw;
   return c;

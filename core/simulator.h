@@ -57,6 +57,11 @@ std::unique_ptr<StarSource> makeStarSource(const Scenario& sc);
 /// True sensor-frame vector is inside a field of full width fx, height fy (boresight = s-z).
 bool inField(const Vec3& r_s, double fieldX, double fieldY);
 
+/// The filter's initial 1-sigma for a scenario (FilterConfig::p0Sigma): the stated P0 where the
+/// scenario sets one, else matched to the stated errors (misalignment, biases, installation,
+/// each floored: 1", 1 mm/s, 0.001 deg/h, 1 ug, 1").
+StateVec initialSigma(const Scenario& sc);
+
 /// Constant truth of one run.
 struct RunTruth {
   Vec3 gyroBias = Vec3::Zero();    ///< rad/s

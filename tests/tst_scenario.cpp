@@ -62,6 +62,9 @@ class TstScenario : public QObject {
     QTest::newRow("plan") << R"({"plan":{"segments":[{"type":"hold"}]}})" << "scenario.plan.segments[0] (hold).duration_s";
     QTest::newRow("field") << R"({"star_sensor":{"field_deg":[10]}})" << "scenario.star_sensor.field_deg";
     QTest::newRow("seed") << R"({"seed":-3})" << "scenario.seed: expected a non-negative integer";
+    QTest::newRow("p0 zero") << R"({"filter":{"p0":{"alpha_arcsec":[10,0,10]}}})" << "scenario.filter.p0.alpha_arcsec: expected positive";
+    QTest::newRow("q negative") << R"({"filter":{"q":{"arw_deg_sqrt_h":[-1,0,0]}}})" << "scenario.filter.q.arw_deg_sqrt_h: expected non-negative";
+    QTest::newRow("r zero") << R"({"filter":{"r":{"star_noise_arcsec_3sigma":0}}})" << "scenario.filter.r.star_noise_arcsec_3sigma";
   }
   void errorsNameField() {
     QFETCH(QString, text);

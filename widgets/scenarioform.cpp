@@ -18,6 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "simulator.h"
+#include "states.h"
 #include "units.h"
 
 namespace starcal::gui {
@@ -90,6 +92,88 @@ QWidget* ScenarioForm::vec3(const QString& key, const QString& unit, std::functi
   return w;
 }
 
+QWidget* ScenarioForm::optionalVec3(const QString& key, const QString& unit,
+                                    std::function<std::optional<Vec3>&(Scenario&)> field,
+                                    std::function<Vec3(const Scenario&)> fallback, double scale, const QString& unsetText,
+                                    const QStringList& names) {
+  auto* w = new QWidget(this);
+  auto* h = new QHBoxLayout(w);
+  h->setContentsMargins(0, 0, 0, 0);
+  h->setSpacing(3);
+  auto* set = new QCheckBox(w);
+  set->setObjectName(key + QStringLiteral(".set"));
+  set->setToolTip(tr("Checked: use these values. Unchecked: %1 (shown greyed).").arg(unsetText));
+  h->addWidget(set);
+  NumberBox* box[3];
+  for (int k = 0; k < 3; ++k) {
+    h->addWidget(new QLabel(names[k], w));
+    box[k] = new NumberBox(w);
+    box[k]->setObjectName(key + "." + names[k]);
+    box[k]->setRange(-1e12, 1e12);
+    if (!unit.isEmpty()) box[k]->setSuffix(QStringLiteral(" ") + unit);
+    box[k]->setToolTip(key + "." + names[k]);
+    h->addWidget(box[k], 1);
+    connect(box[k], &QDoubleSpinBox::valueChanged, this, &ScenarioForm::commit);
+  }
+  bindings_.push_back({[=](Scenario& s) {
+                         if (!set->isChecked()) {
+                           field(s).reset();
+                           return;
+                         }
+                         field(s) = Vec3(box[0]->value(), box[1]->value(), box[2]->value()) * scale;
+                       },
+                       [=](const Scenario& s) {
+                         auto& f = field(const_cast<Scenario&>(s));
+                         set->setChecked(f.has_value());
+                         const Vec3 v = f ? *f : fallback(s);
+                         for (int k = 0; k < 3; ++k) {
+                           box[k]->setValue(v[k] / scale);
+                           box[k]->setEnabled(f.has_value());
+                         }
+                       }});
+  connect(set, &QCheckBox::toggled, this, [=](bool on) {
+    for (auto* b : box) b->setEnabled(on);
+    commit();
+  });
+  return w;
+}
+
+QWidget* ScenarioForm::optionalNumber(const QString& key, double min, double max, const QString& unit,
+                                      std::function<std::optional<double>&(Scenario&)> field,
+                                      std::function<double(const Scenario&)> fallback, double scale,
+                                      const QString& unsetText) {
+  auto* w = new QWidget(this);
+  auto* h = new QHBoxLayout(w);
+  h->setContentsMargins(0, 0, 0, 0);
+  h->setSpacing(3);
+  auto* set = new QCheckBox(w);
+  set->setObjectName(key + QStringLiteral(".set"));
+  set->setToolTip(tr("Checked: use this value. Unchecked: %1 (shown greyed).").arg(unsetText));
+  h->addWidget(set);
+  auto* box = new NumberBox(w);
+  box->setObjectName(key);
+  box->setRange(min, max);
+  if (!unit.isEmpty()) box->setSuffix(QStringLiteral(" ") + unit);
+  box->setToolTip(key);
+  h->addWidget(box, 1);
+  bindings_.push_back({[=](Scenario& s) {
+                         if (set->isChecked()) field(s) = box->value() * scale;
+                         else field(s).reset();
+                       },
+                       [=](const Scenario& s) {
+                         auto& f = field(const_cast<Scenario&>(s));
+                         set->setChecked(f.has_value());
+                         box->setValue((f ? *f : fallback(s)) / scale);
+                         box->setEnabled(f.has_value());
+                       }});
+  connect(set, &QCheckBox::toggled, this, [=](bool on) {
+    box->setEnabled(on);
+    commit();
+  });
+  connect(box, &QDoubleSpinBox::valueChanged, this, &ScenarioForm::commit);
+  return w;
+}
+
 ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("scenario-form"));
   auto* inner = new QWidget;
@@ -105,6 +189,20 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
 
   // General
   v->addWidget(group(tr("General"), f, inner));
+  auto* preset = new QComboBox(inner);
+  preset->setObjectName("preset");
+  preset->addItem(tr("(choose a preset to start from)"));
+  for (const std::string& n : Scenario::presetNames()) {
+    preset->addItem(QString::fromStdString(n), QString::fromStdString(n));
+    preset->setItemData(preset->count() - 1, QString::fromStdString(Scenario::presetDescription(n)), Qt::ToolTipRole);
+  }
+  preset->setToolTip(tr("Replaces the whole scenario and plan with a built-in preset"));
+  f->addRow(tr("Preset"), preset);
+  connect(preset, &QComboBox::activated, this, [this, preset](int i) {
+    const QString name = preset->itemData(i).toString();
+    preset->setCurrentIndex(0);
+    if (!name.isEmpty()) emit presetRequested(name);
+  });
   auto* name = new QLineEdit(inner);
   name->setObjectName("name");
   f->addRow(tr("Name"), name);
@@ -207,12 +305,64 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   connect(m1, &QCheckBox::toggled, this, &ScenarioForm::commit);
   f->addRow(tr("Covariance interval"), number("filter.covariance_interval_s", -big, big, "s", [](Scenario& s) -> double& { return s.filter.covarianceInterval; }, 1.0));
   f->addRow(tr("Innovation gate"), number("filter.gate_chi2", -big, big, tr("χ² (0 = off)"), [](Scenario& s) -> double& { return s.filter.gateChi2; }, 1.0));
+  // Tuning: P0, Q and R. Unset, each follows the simulated truth (what a matched filter assumes).
+  auto p0 = [](int first) {
+    return [first](const Scenario& s) -> Vec3 {
+      Scenario c = s;
+      c.filter.p0Phi.reset();
+      c.filter.p0Dv.reset();
+      c.filter.p0Eps.reset();
+      c.filter.p0Nabla.reset();
+      c.filter.p0Alpha.reset();
+      return initialSigma(c).segment<3>(first);
+    };
+  };
+  const QString matched = tr("matched to the stated errors");
+  f->addRow(tr("P0 σ φ"), optionalVec3("filter.p0.phi_arcsec", "″", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Phi; }, p0(kPhi), kArcsec, matched,
+                                       {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
+  f->addRow(tr("P0 σ δV"), optionalVec3("filter.p0.dv_m_s", "m/s", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Dv; }, p0(kDv), 1.0, matched,
+                                        {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
+  f->addRow(tr("P0 σ ε"), optionalVec3("filter.p0.eps_deg_h", "°/h", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Eps; }, p0(kEps), kDegPerHour, matched));
+  f->addRow(tr("P0 σ ∇"), optionalVec3("filter.p0.nabla_ug", "µg", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Nabla; }, p0(kNabla), kMicroG, matched));
+  f->addRow(tr("P0 σ α"), optionalVec3("filter.p0.alpha_arcsec", "″", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Alpha; }, p0(kAlpha), kArcsec, matched));
+  const QString simulated = tr("the simulated noise");
+  f->addRow(tr("Q: gyro ARW"), optionalVec3("filter.q.arw_deg_sqrt_h", "°/√h", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.arw; },
+                                            [](const Scenario& s) { return s.imu.arw; }, kDegPerSqrtHour, simulated));
+  f->addRow(tr("Q: accel VRW"), optionalVec3("filter.q.vrw_ug_sqrt_hz", "µg/√Hz", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.vrw; },
+                                             [](const Scenario& s) { return s.imu.vrw; }, kMicroGPerSqrtHz, simulated));
+  f->addRow(tr("R: star noise (3σ)"), optionalNumber("filter.r.star_noise_arcsec_3sigma", -big, big, "″",
+                                                   [](Scenario& s) -> std::optional<double>& { return s.filter.starNoise; },
+                                                   [](const Scenario& s) { return std::max(s.star.noiseX, s.star.noiseY); }, kArcsec / 3.0,
+                                                   tr("the sensor noise of each axis")));
   auto* lsq = new QCheckBox(tr("also run the least-squares α baseline"), inner);
   lsq->setObjectName("lsq_baseline");
   f->addRow(QString(), lsq);
   bindings_.push_back({[=](Scenario& s) { s.lsqBaseline = lsq->isChecked(); },
                        [=](const Scenario& s) { lsq->setChecked(s.lsqBaseline); }});
   connect(lsq, &QCheckBox::toggled, this, &ScenarioForm::commit);
+
+  // The real sky (catalogue stars and point_at segments)
+  v->addWidget(group(tr("Sky (catalogue stars, point_at)"), f, inner));
+  f->addRow(tr("Elevation mask"), number("sky.elevation_mask_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.elevationMask; }, kDeg, tr("stars below are not seen")));
+  f->addRow(tr("Sun exclusion"), number("sky.sun_exclusion_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.sunExclusion; }, kDeg, tr("minimum star-Sun angle")));
+  f->addRow(tr("Moon exclusion"), number("sky.moon_exclusion_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.moonExclusion; }, kDeg, tr("minimum star-Moon angle")));
+  f->addRow(tr("Sun below"), optionalNumber("sky.sun_max_elevation_deg", -big, big, "°", [](Scenario& s) -> std::optional<double>& { return s.sky.sunMaxElevation; },
+                                            [](const Scenario&) { return -18.0 * kDeg; }, kDeg, tr("the sensor also sees by day")));
+  f->addRow(tr("Pressure"), number("sky.pressure_hpa", -big, big, "hPa", [](Scenario& s) -> double& { return s.sky.pressureHpa; }, 1.0, tr("0 = no refraction")));
+  f->addRow(tr("Temperature"), number("sky.temperature_c", -big, big, "°C", [](Scenario& s) -> double& { return s.sky.temperatureC; }, 1.0));
+  f->addRow(tr("Relative humidity"), number("sky.humidity", -big, big, tr("(0-1)"), [](Scenario& s) -> double& { return s.sky.humidity; }, 1.0));
+  f->addRow(tr("Wavelength"), number("sky.wavelength_um", -big, big, "µm", [](Scenario& s) -> double& { return s.sky.wavelengthUm; }, 1.0));
+  f->addRow(tr("UT1 − UTC"), number("sky.ut1_utc_s", -big, big, "s", [](Scenario& s) -> double& { return s.sky.ut1MinusUtc; }, 1.0, tr("ignored with an EOP file")));
+  f->addRow(tr("Polar motion xp"), number("sky.polar_motion_arcsec.x", -big, big, "″", [](Scenario& s) -> double& { return s.sky.polarX; }, kArcsec, tr("ignored with an EOP file")));
+  f->addRow(tr("Polar motion yp"), number("sky.polar_motion_arcsec.y", -big, big, "″", [](Scenario& s) -> double& { return s.sky.polarY; }, kArcsec, tr("ignored with an EOP file")));
+  auto* eop = new QLineEdit(inner);
+  eop->setObjectName("sky.eop_file");
+  eop->setPlaceholderText(tr("IERS finals2000A file (optional)"));
+  f->addRow(tr("EOP file"), eop);
+  bindings_.push_back({[=](Scenario& s) { s.sky.eopFile = eop->text().trimmed().toStdString(); },
+                       [=](const Scenario& s) { eop->setText(QString::fromStdString(s.sky.eopFile)); }});
+  connect(eop, &QLineEdit::editingFinished, this, &ScenarioForm::commit);
+  f->addRow(tr("ERFA refresh"), number("sky.refresh_interval_s", -big, big, "s", [](Scenario& s) -> double& { return s.sky.refreshInterval; }, 1.0, tr("simulated time between full ERFA contexts")));
   v->addStretch(1);
 
   auto* scroll = new QScrollArea(this);

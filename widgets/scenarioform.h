@@ -7,6 +7,7 @@
 /// carried through unchanged. Each editor's objectName is its JSON key (e.g. "site.lat_deg",
 /// "imu.gyro_bias_deg_h.x").
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <QWidget>
@@ -32,6 +33,8 @@ class ScenarioForm : public QWidget {
  signals:
   void scenarioChanged();
   void changeRefused(const QString& reason);
+  /// The operator chose a preset in the form's preset box (the window loads it).
+  void presetRequested(const QString& name);
 
  private:
   struct Binding {
@@ -44,6 +47,14 @@ class ScenarioForm : public QWidget {
                   std::function<double&(Scenario&)> field, double scale, const QString& tip = {});
   QWidget* vec3(const QString& key, const QString& unit, std::function<Vec3&(Scenario&)> field, double scale,
                 const QStringList& names = {QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")});
+  /// An optional vector: a check box "set" and three boxes. Unchecked, the field is unset and
+  /// the boxes show (disabled) the value used instead, fallback(scenario).
+  QWidget* optionalVec3(const QString& key, const QString& unit, std::function<std::optional<Vec3>&(Scenario&)> field,
+                        std::function<Vec3(const Scenario&)> fallback, double scale, const QString& unsetText,
+                        const QStringList& names = {QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")});
+  QWidget* optionalNumber(const QString& key, double min, double max, const QString& unit,
+                          std::function<std::optional<double>&(Scenario&)> field,
+                          std::function<double(const Scenario&)> fallback, double scale, const QString& unsetText);
   std::vector<Binding> bindings_;
   Scenario sc_;
   QLabel* errorLabel_;

@@ -79,6 +79,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(planEditor_, &PlanEditor::planEdited, this, &MainWindow::scenarioEdited);
   connect(form_, &ScenarioForm::scenarioChanged, this, &MainWindow::scenarioEdited);
   connect(form_, &ScenarioForm::changeRefused, this, [this](const QString& m) { report(tr("Refused: %1").arg(m), true); });
+  connect(form_, &ScenarioForm::presetRequested, this, [this](const QString& name) {
+    if (maybeSave()) loadPreset(name);
+  });
 
   planEditor_->model()->setResolver([this](const Plan& p) {
     Scenario sc = form_->scenario();

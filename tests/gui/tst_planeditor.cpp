@@ -3,6 +3,8 @@
 // refusing invalid values with Scenario::validate()'s reason.
 #include <QAbstractSpinBox>
 #include <QDoubleSpinBox>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QSignalSpy>
 #include <QUndoStack>
 #include <QtTest>
@@ -11,6 +13,7 @@
 #include "planmodel.h"
 #include "plantimeline.h"
 #include "scenarioform.h"
+#include <nlohmann/json.hpp>
 #include "units.h"
 
 using namespace starcal;
@@ -145,6 +148,65 @@ class TstPlanEditor : public QObject {
     auto* gyro = f.findChild<QDoubleSpinBox*>(QStringLiteral("imu.gyro_bias_deg_h.z"));
     QVERIFY(gyro);
     QCOMPARE(gyro->suffix(), QStringLiteral(" °/h"));
+  }
+
+  void scenarioFormTuningAndSky() {
+    ScenarioForm f;
+    f.setScenario(Scenario::preset("paper-group1"));
+    QSignalSpy refused(&f, &ScenarioForm::changeRefused);
+    // P0 of alpha: unset, the boxes show the matched value (the stated 10', 10', 20') greyed.
+    auto* set = f.findChild<QCheckBox*>(QStringLiteral("filter.p0.alpha_arcsec.set"));
+    auto* az = f.findChild<QDoubleSpinBox*>(QStringLiteral("filter.p0.alpha_arcsec.z"));
+    QVERIFY(set && az);
+    QVERIFY(!set->isChecked());
+    QVERIFY(!az->isEnabled());
+    QVERIFY2(std::abs(az->value() - f.scenario().star.installation.z() / units::kArcsec) < 1e-6, qPrintable(az->text()));
+    QVERIFY(!f.scenario().filter.p0Alpha);
+    set->setChecked(true);  // now set, to the value shown
+    QVERIFY(az->isEnabled());
+    QVERIFY(f.scenario().filter.p0Alpha.has_value());
+    az->setValue(3600.0);
+    QVERIFY(std::abs(f.scenario().filter.p0Alpha->z() - 3600.0 * units::kArcsec) < 1e-15);
+    QCOMPARE(f.scenario().toJson()["filter"]["p0"]["alpha_arcsec"][2].get<double>(), 3600.0);
+    az->setValue(0.0);  // a zero sigma is refused, naming the field
+    QCOMPARE(refused.count(), 1);
+    QVERIFY2(f.lastError().contains(QStringLiteral("filter.p0.alpha_arcsec")), qPrintable(f.lastError()));
+    QVERIFY(std::abs(f.scenario().filter.p0Alpha->z() - 3600.0 * units::kArcsec) < 1e-15);
+    set->setChecked(false);
+    QVERIFY(!f.scenario().filter.p0Alpha);
+    // R: unset follows the sensor noise; set overrides.
+    auto* rset = f.findChild<QCheckBox*>(QStringLiteral("filter.r.star_noise_arcsec_3sigma.set"));
+    auto* r = f.findChild<QDoubleSpinBox*>(QStringLiteral("filter.r.star_noise_arcsec_3sigma"));
+    QVERIFY(rset && r);
+    QVERIFY(std::abs(r->value() - 3.0) < 1e-9);
+    rset->setChecked(true);
+    r->setValue(6.0);
+    QVERIFY(std::abs(*f.scenario().filter.starNoise - 2.0 * units::kArcsec) < 1e-15);
+    // Q
+    auto* qset = f.findChild<QCheckBox*>(QStringLiteral("filter.q.arw_deg_sqrt_h.set"));
+    QVERIFY(qset);
+    qset->setChecked(true);
+    QVERIFY(f.scenario().filter.arw.has_value());
+    // Sky
+    auto* mask = f.findChild<QDoubleSpinBox*>(QStringLiteral("sky.elevation_mask_deg"));
+    QVERIFY(mask);
+    mask->setValue(95.0);
+    QVERIFY2(f.lastError().contains(QStringLiteral("sky.elevation_mask_deg")), qPrintable(f.lastError()));
+    mask->setValue(20.0);
+    QVERIFY(std::abs(f.scenario().sky.elevationMask - 20.0 * units::kDeg) < 1e-12);
+    auto* sunSet = f.findChild<QCheckBox*>(QStringLiteral("sky.sun_max_elevation_deg.set"));
+    QVERIFY(sunSet);
+    sunSet->setChecked(true);
+    QVERIFY(f.scenario().sky.sunMaxElevation.has_value());
+    // Presets: the box asks the window to load one.
+    QSignalSpy preset(&f, &ScenarioForm::presetRequested);
+    auto* box = f.findChild<QComboBox*>(QStringLiteral("preset"));
+    QVERIFY(box);
+    const int i = box->findData(QStringLiteral("paper-group3"));
+    QVERIFY(i > 0);
+    QMetaObject::invokeMethod(box, "activated", Q_ARG(int, i));
+    QCOMPARE(preset.count(), 1);
+    QCOMPARE(preset.first().first().toString(), QStringLiteral("paper-group3"));
   }
 };
 
