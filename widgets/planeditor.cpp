@@ -29,6 +29,8 @@ PlanEditor::PlanEditor(QWidget* parent) : QWidget(parent) {
   bar->addAction(tr("+ Hold"), this, [this] { addSegment(0); })->setToolTip(tr("Add a hold after the selected segment"));
   bar->addAction(tr("+ Rotate"), this, [this] { addSegment(1); })->setToolTip(tr("Add a rotation about a body axis"));
   bar->addAction(tr("+ Rotate to"), this, [this] { addSegment(2); })->setToolTip(tr("Add a slew to a target attitude"));
+  bar->addAction(tr("+ Point at"), this, [this] { addSegment(3); })
+      ->setToolTip(tr("Add a slew that puts the boresight on a catalogue star (needs the site, epoch and catalogue)"));
   bar->addSeparator();
   QAction* dup = bar->addAction(tr("Duplicate"), this, [this] { model_->duplicateSegment(currentRow()); });
   dup->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
@@ -149,10 +151,15 @@ void PlanEditor::addSegment(int type) {
     s.axis = Vec3::UnitZ();
     s.rate = 15.0 * kDeg;
     s.angle = 90.0 * kDeg;
-  } else {
+  } else if (type == 2) {
     s.type = SegmentType::RotateTo;
     s.maxRate = 10.0 * kDeg;
     s.maxAccel = 5.0 * kDeg;
+  } else {
+    s.type = SegmentType::PointAt;
+    s.maxRate = 10.0 * kDeg;
+    s.maxAccel = 5.0 * kDeg;
+    s.star = "HR7001";  // Vega; the plan status says when it is not up at the site and epoch
   }
   const int row = currentRow() + 1;
   model_->insertSegment(row, s);

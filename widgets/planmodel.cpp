@@ -29,8 +29,9 @@ class PlanCommand : public QUndoCommand {
   Plan before_, after_;
 };
 
-// Types offered in the editor (point_at segments come from files and are shown and kept).
-const SegmentType kTypes[3] = {SegmentType::Hold, SegmentType::Rotate, SegmentType::RotateTo};
+// Types offered in the editor, in the order of SegmentType.
+constexpr int kTypeCount = 4;
+const SegmentType kTypes[kTypeCount] = {SegmentType::Hold, SegmentType::Rotate, SegmentType::RotateTo, SegmentType::PointAt};
 const char* const kTypeKeys[4] = {"hold", "rotate", "rotate_to", "point_at"};
 
 QString num(double v, int prec = 6) { return QString::number(v, 'g', prec); }
@@ -89,10 +90,10 @@ Qt::ItemFlags PlanModel::flags(const QModelIndex& index) const {
   switch (index.column()) {
     case ColType: case ColLabel: editable = true; break;
     case ColAxis: case ColAngle: editable = s.type == SegmentType::Rotate; break;
-    case ColRate: editable = s.type == SegmentType::Rotate || s.type == SegmentType::RotateTo; break;
-    case ColDuration: editable = s.type != SegmentType::RotateTo; break;
+    case ColRate: editable = s.type != SegmentType::Hold; break;
+    case ColDuration: editable = s.type == SegmentType::Hold || s.type == SegmentType::Rotate; break;
     case ColUntil: editable = s.type == SegmentType::Hold; break;
-    case ColAttitude: editable = s.type == SegmentType::RotateTo; break;
+    case ColAttitude: editable = s.type == SegmentType::RotateTo || s.type == SegmentType::PointAt; break;
     default: break;
   }
   return editable ? f | Qt::ItemIsEditable : f;
@@ -141,7 +142,14 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const {
     case ColEnd: if (span) text = num(span->end); derived = true; break;
     case ColAttitude: {
       if (s.type == SegmentType::PointAt) {
-        text = tr("→ star %1").arg(QString::fromStdString(s.star));
+        if (role == Qt::EditRole)
+          return s.roll ? QStringLiteral("%1, roll %2").arg(QString::fromStdString(s.star), num(*s.roll / kDeg, 10))
+                        : QString::fromStdString(s.star);
+        if (role == Qt::ToolTipRole && static_cast<int>(r) != errorRow_)
+          return tr("Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally \", roll 30\" for a "
+                    "turn about the boresight in deg");
+        text = s.roll ? tr("→ star %1, roll %2°").arg(QString::fromStdString(s.star), num(*s.roll / kDeg, 4))
+                      : tr("→ star %1").arg(QString::fromStdString(s.star));
         if (span) {
           const Euler& a = span->endAttitude;
           text += QStringLiteral(" (%1, %2, %3)").arg(num(a.pitch / kDeg, 4), num(a.roll / kDeg, 4), num(a.yaw / kDeg, 4));
@@ -198,9 +206,9 @@ bool PlanModel::setData(const QModelIndex& index, const QVariant& value, int rol
   switch (index.column()) {
     case ColType: {
       int t = -1;
-      for (int k = 0; k < 3; ++k)
+      for (int k = 0; k < kTypeCount; ++k)
         if (str == QLatin1String(kTypeKeys[k]) || str == segmentTypeLabel(kTypes[k])) t = k;
-      if (t < 0) return refuse(tr("type: expected hold, rotate or rotate_to"));
+      if (t < 0) return refuse(tr("type: expected hold, rotate, rotate_to or point_at"));
       if (kTypes[t] == s.type) return false;
       const double dur = spans_.size() > static_cast<std::size_t>(index.row())
                              ? spans_[index.row()].end - spans_[index.row()].start : 10.0;
@@ -210,6 +218,11 @@ bool PlanModel::setData(const QModelIndex& index, const QVariant& value, int rol
       if (n.type == SegmentType::Hold) n.duration = dur > 0 ? dur : 10.0;
       if (n.type == SegmentType::Rotate) { n.rate = 15 * kDeg; n.duration = 6.0; }
       if (n.type == SegmentType::RotateTo) { n.maxRate = 10 * kDeg; }
+      if (n.type == SegmentType::PointAt) {
+        n.maxRate = 10 * kDeg;
+        n.maxAccel = 5 * kDeg;
+        n.star = "HR7001";
+      }
       s = n;
       what = tr("Change segment type");
       break;
@@ -260,6 +273,24 @@ bool PlanModel::setData(const QModelIndex& index, const QVariant& value, int rol
       what = tr("Change label");
       break;
     case ColAttitude: {
+      if (s.type == SegmentType::PointAt) {
+        // "HR7001", "Vega", "HR7001, roll 30", "Vega roll -15"
+        static const QRegularExpression re(QStringLiteral("^(.*?)(?:\\s*,?\\s*\\broll\\b\\s*([^\\s,]+)|\\s*,\\s*([^\\s,]+))?\\s*$"),
+                                           QRegularExpression::CaseInsensitiveOption);
+        const auto m = re.match(str);
+        const QString star = m.captured(1).trimmed();
+        if (star.isEmpty()) return refuse(tr("star: expected a catalogue id or name such as HR7001, optionally \", roll 30\""));
+        const QString rollText = m.captured(2).isEmpty() ? m.captured(3) : m.captured(2);
+        if (!rollText.isEmpty()) {
+          if (!parseNumber(rollText, v)) return refuse(tr("roll: expected an angle in deg after the star"));
+          s.roll = v * kDeg;
+        } else {
+          s.roll.reset();
+        }
+        s.star = star.toStdString();
+        what = tr("Change target star");
+        break;
+      }
       const QStringList parts = str.split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts);
       double e[3];
       if (parts.size() != 3 || !parseNumber(parts[0], e[0]) || !parseNumber(parts[1], e[1]) || !parseNumber(parts[2], e[2]))
@@ -353,7 +384,7 @@ void PlanModel::revalidate() {
 QWidget* PlanDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem& option, const QModelIndex& index) const {
   if (index.column() == PlanModel::ColType) {
     auto* box = new QComboBox(parent);
-    for (int k = 0; k < 3; ++k) box->addItem(segmentTypeLabel(kTypes[k]), QString::fromLatin1(kTypeKeys[k]));
+    for (int k = 0; k < kTypeCount; ++k) box->addItem(segmentTypeLabel(kTypes[k]), QString::fromLatin1(kTypeKeys[k]));
     return box;
   }
   if (index.column() == PlanModel::ColAxis) {

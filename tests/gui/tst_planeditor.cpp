@@ -13,6 +13,7 @@
 #include "planmodel.h"
 #include "plantimeline.h"
 #include "scenarioform.h"
+#include "sky/pointing.h"
 #include <nlohmann/json.hpp>
 #include "units.h"
 
@@ -148,6 +149,56 @@ class TstPlanEditor : public QObject {
     auto* gyro = f.findChild<QDoubleSpinBox*>(QStringLiteral("imu.gyro_bias_deg_h.z"));
     QVERIFY(gyro);
     QCOMPARE(gyro->suffix(), QStringLiteral(" °/h"));
+  }
+
+  void pointAtRows() {
+    PlanModel m;
+    // Without the sky a point_at cannot be compiled: the plan says so.
+    m.setData(m.index(2, PlanModel::ColType), QStringLiteral("point_at"));
+    QCOMPARE(m.plan().segments[2].type, SegmentType::PointAt);
+    QCOMPARE(m.plan().segments[2].star, std::string("HR7001"));
+    QVERIFY(!m.isValid());
+    QVERIFY(m.flags(m.index(2, PlanModel::ColAttitude)) & Qt::ItemIsEditable);
+    QVERIFY(!(m.flags(m.index(2, PlanModel::ColDuration)) & Qt::ItemIsEditable));
+    QVERIFY(m.setData(m.index(2, PlanModel::ColAttitude), QStringLiteral("Vega, roll 30")));
+    QCOMPARE(m.plan().segments[2].star, std::string("Vega"));
+    QVERIFY(m.plan().segments[2].roll && std::abs(*m.plan().segments[2].roll - 30 * units::kDeg) < 1e-15);
+    QCOMPARE(m.data(m.index(2, PlanModel::ColAttitude), Qt::EditRole).toString(), QStringLiteral("Vega, roll 30"));
+    QVERIFY(m.setData(m.index(2, PlanModel::ColAttitude), QStringLiteral("HR7557 roll -15")));
+    QCOMPARE(m.plan().segments[2].star, std::string("HR7557"));
+    QVERIFY(std::abs(*m.plan().segments[2].roll + 15 * units::kDeg) < 1e-15);
+    QVERIFY(m.setData(m.index(2, PlanModel::ColAttitude), QStringLiteral("HR7001")));
+    QVERIFY(!m.plan().segments[2].roll);
+    QVERIFY(!m.setData(m.index(2, PlanModel::ColAttitude), QStringLiteral(", roll 5")));
+    QVERIFY(m.lastEditError().contains(QStringLiteral("star")));
+    QVERIFY(!m.setData(m.index(2, PlanModel::ColAttitude), QStringLiteral("Vega, roll abc")));
+    QVERIFY(m.lastEditError().contains(QStringLiteral("roll")));
+    QVERIFY(m.setData(m.index(2, PlanModel::ColRate), QStringLiteral("5")));
+    QVERIFY(std::abs(m.plan().segments[2].maxRate - 5 * units::kDeg) < 1e-15);
+    // Saved as point_at, and read back.
+    const Plan back = Plan::fromJson(m.plan().toJson());
+    QCOMPARE(back.segments[2].type, SegmentType::PointAt);
+    QCOMPARE(back.segments[2].star, std::string("HR7001"));
+    // With the sky the row resolves to a slew that ends on the star.
+    m.setResolver([](const Plan& p) {
+      Scenario sc = Scenario::preset("paper-group1");
+      sc.plan = p;
+      sky::resolvePointing(sc);
+      return sc.plan;
+    });
+    QVERIFY2(m.isValid(), qPrintable(m.validationError()));
+    QVERIFY(m.spans()[2].end > m.spans()[2].start);
+    QVERIFY(m.data(m.index(2, PlanModel::ColAttitude)).toString().startsWith(QStringLiteral("→ star HR7001 (")));
+    // An unknown star is named by the plan status.
+    QVERIFY(m.setData(m.index(2, PlanModel::ColAttitude), QStringLiteral("HR99999")));
+    QVERIFY(!m.isValid());
+    QVERIFY2(m.validationError().contains(QStringLiteral("HR99999")), qPrintable(m.validationError()));
+    QCOMPARE(m.errorRow(), 2);
+    // Undo walks back through the edits.
+    m.undoStack()->undo();
+    QVERIFY(m.isValid());
+    while (m.undoStack()->canUndo()) m.undoStack()->undo();
+    QCOMPARE(m.plan().toJson(), Plan::paperDefault().toJson());
   }
 
   void scenarioFormTuningAndSky() {
