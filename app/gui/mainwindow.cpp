@@ -3,6 +3,7 @@
 
 #include "json_util.h"
 
+#include <algorithm>
 #include <QTimer>
 
 #include <QActionGroup>
@@ -358,12 +359,18 @@ bool MainWindow::loadPreset(const QString& name, QString* error) {
   }
 }
 
+namespace {
+/// A plan file (its segments at the top) rather than a scenario (which may hold a plan).
+bool isPlanJson(const nlohmann::json& j) {
+  return j.is_object() && j.contains("segments") && !j.contains("imu") && !j.contains("plan");
+}
+}  // namespace
+
 bool MainWindow::openFile(const QString& path, QString* error) {
   try {
     // The core's reader: its errors name the file, line and column.
     const nlohmann::json j = jsonu::readFile(path.toStdString());
-    const bool isPlan = j.is_object() && j.contains("segments") && !j.contains("imu") && !j.contains("plan");
-    if (isPlan) {
+    if (isPlanJson(j)) {
       planEditor_->setPlan(Plan::load(path.toStdString()));
       report(tr("Plan loaded from %1").arg(path), false);
     } else {
@@ -633,9 +640,22 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
 }
 
 void MainWindow::dropEvent(QDropEvent* e) {
+  QStringList files;
   for (const QUrl& u : e->mimeData()->urls())
-    if (u.isLocalFile() && u.toLocalFile().endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) openFile(u.toLocalFile());
+    if (u.isLocalFile() && u.toLocalFile().endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) files << u.toLocalFile();
+  if (files.isEmpty()) return;
   e->acceptProposedAction();
+  // Dropped files replace the scenario or its plan: unsaved edits are asked about first. A
+  // scenario and a plan dropped together load in that order, so the plan is the one kept.
+  if (!maybeSave()) return;
+  std::stable_partition(files.begin(), files.end(), [](const QString& f) {
+    try {
+      return !isPlanJson(jsonu::readFile(f.toStdString()));
+    } catch (const std::exception&) {
+      return true;  // openFile reports it
+    }
+  });
+  for (const QString& f : files) openFile(f);
 }
 
 }  // namespace starcal::gui

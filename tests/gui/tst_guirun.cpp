@@ -2,10 +2,14 @@
 // A short plan run end to end through the main window (worker thread, batches, plots), waited
 // for with QSignalSpy; pause/resume/stop at a paced speed; the observability panel updating
 // after a plan edit.
+#include <QMimeData>
 #include <QSignalSpy>
+#include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTableWidget>
 #include <QtTest>
 #include <qcustomplot.h>
+#include <nlohmann/json.hpp>
 
 #include "innovationplot.h"
 #include "mainwindow.h"
@@ -114,6 +118,59 @@ class TstGuiRun : public QObject {
     QVERIFY(r->cancelled);
     QVERIFY(r->endTime < 60.0);
     QCOMPARE(w.runController()->state(), RunController::State::Idle);
+  }
+
+  void dragAndDropFiles() {
+    MainWindow w;
+    w.setQuiet(true);
+    w.resize(1200, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    auto write = [&](const QString& name, const QByteArray& text) {
+      QFile f(dir.filePath(name));
+      if (!f.open(QIODevice::WriteOnly)) return QString();
+      f.write(text);
+      return f.fileName();
+    };
+    Scenario g3 = Scenario::preset("paper-group3");
+    const QString scenarioFile = write("g3.json", QByteArray::fromStdString(g3.toJson().dump(2)));
+    const QString planFile = write("short-plan.json", QByteArray::fromStdString(shortScenario().plan.toJson().dump(2)));
+    const QString notes = write("notes.txt", "not a plan");
+    const QString broken = write("broken.json", "{\n  \"imu\": {\n    \"rate_hz\": ,\n  }\n}\n");
+    auto mime = [](const QStringList& files) {
+      auto* m = new QMimeData;
+      QList<QUrl> urls;
+      for (const QString& f : files) urls << QUrl::fromLocalFile(f);
+      m->setUrls(urls);
+      return m;
+    };
+    auto enterAccepted = [&](const QStringList& files) {
+      std::unique_ptr<QMimeData> m(mime(files));
+      QDragEnterEvent e(QPoint(50, 50), Qt::CopyAction, m.get(), Qt::LeftButton, Qt::NoModifier);
+      QCoreApplication::sendEvent(&w, &e);
+      return e.isAccepted();
+    };
+    auto drop = [&](const QStringList& files) {
+      // As a real drag: Qt delivers the drop to the widget that accepted the drag's entry.
+      QVERIFY(enterAccepted(files));
+      std::unique_ptr<QMimeData> m(mime(files));
+      QDropEvent e(QPointF(50, 50), Qt::CopyAction, m.get(), Qt::LeftButton, Qt::NoModifier);
+      QCoreApplication::sendEvent(&w, &e);
+    };
+    QVERIFY(!enterAccepted({notes}));  // only JSON files are taken
+    QVERIFY(enterAccepted({scenarioFile}));
+    // A plan and a scenario dropped together: the scenario first, then its plan replaced.
+    drop({planFile, scenarioFile});
+    QCOMPARE(w.scenario().star.mode, StarMode::Boresight);  // group 3: the star on the boresight
+    QCOMPARE(w.planEditor()->model()->duration(), 60.0);
+    // A broken file: nothing changes, and the message names the file and the line.
+    const std::string before = w.scenario().toJson().dump();
+    drop({broken});
+    QCOMPARE(w.scenario().toJson().dump(), before);
+    const QString msg = w.statusBar()->currentMessage();
+    QVERIFY2(msg.contains(QStringLiteral("broken.json:3:")), qPrintable(msg));
   }
 
   void observabilityFollowsPlanEdits() {
