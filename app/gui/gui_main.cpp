@@ -122,7 +122,10 @@ int main(int argc, char** argv) {
     w.setScenario(sc);
   }
   w.show();
-  if (!scripted) return app.exec();
+  if (!scripted) {
+    followLanguageChanges(&w);  // Settings > Language rebuilds the window in that language
+    return app.exec();
+  }
 
   // Scripted steps, in order: run, screenshots, report, Monte Carlo, quit.
   int exitCode = 0;

@@ -7,6 +7,7 @@
 #include <QTimer>
 
 #include <QActionGroup>
+#include <QMetaMethod>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -258,7 +259,12 @@ void MainWindow::buildMenus() {
     group->addAction(a);
     connect(a, &QAction::triggered, this, [this, code = code] {
       saveLanguage(code);
-      report(tr("The language changes at the next start."), false);
+      if (!isSignalConnected(QMetaMethod::fromSignal(&MainWindow::languageChangeRequested)))
+        report(tr("The language changes at the next start."), false);
+      else if (run_->state() != RunController::State::Idle)
+        report(tr("The language changes when this run has ended and the window is rebuilt, or at the next start."), false);
+      else
+        emit languageChangeRequested(code);  // the window is rebuilt in the new language
     });
   }
 
@@ -294,12 +300,31 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     return;
   }
   run_->stop();
+  saveSettings();
+  if (mc_) mc_->close();
+  e->accept();
+}
+
+void MainWindow::saveSettings() {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
   s.setValue("run/speed", runPanel_->speed());
-  if (mc_) mc_->close();
-  e->accept();
+}
+
+MainWindow::Handover MainWindow::handover() const { return Handover{scenario(), currentFile_, modified_, run_->lastResult()}; }
+
+void MainWindow::takeOver(const Handover& h) {
+  setScenario(h.scenario);
+  currentFile_ = h.file;
+  modified_ = h.modified;
+  updateTitle();
+  if (h.lastRun) {
+    run_->adoptResult(h.lastRun);
+    innov_->setInnovations(h.lastRun->innovations);
+    starField_->setInnovations(h.lastRun->innovations);
+    showResult(*h.lastRun);
+  }
 }
 
 bool MainWindow::maybeSave() {
@@ -527,10 +552,14 @@ void MainWindow::onBatch(const RunBatchPtr& b) {
   if (!b->rows.empty()) final_->setRow(b->rows.back());
 }
 
-void MainWindow::onFinished(const RunResultPtr& r) {
+void MainWindow::showResult(const RunResult& r) {
   for (TimePlot* p : timePlots_)
-    if (p->pointCount() != static_cast<int>(r->history.size())) p->setRows(r->history);
-  final_->setResult(*r);
+    if (p->pointCount() != static_cast<int>(r.history.size())) p->setRows(r.history);
+  final_->setResult(r);
+}
+
+void MainWindow::onFinished(const RunResultPtr& r) {
+  showResult(*r);
   report(r->cancelled ? tr("Run stopped at t = %1 s").arg(r->endTime, 0, 'f', 0)
                       : tr("Run finished: %1 s, %2 stars used, %3 rejected")
                             .arg(r->endTime, 0, 'f', 0)
@@ -656,6 +685,25 @@ void MainWindow::dropEvent(QDropEvent* e) {
     }
   });
   for (const QString& f : files) openFile(f);
+}
+
+void followLanguageChanges(MainWindow* w, bool deleteWhenReplaced, std::function<void(MainWindow*)> newWindow) {
+  QObject::connect(w, &MainWindow::languageChangeRequested, w, [w, deleteWhenReplaced, newWindow](const QString& code) {
+    // Queued: the old window's menu action is still being delivered.
+    QTimer::singleShot(0, qApp, [w, deleteWhenReplaced, newWindow, code] {
+      const MainWindow::Handover h = w->handover();
+      w->saveSettings();
+      installLanguage(code);
+      auto* next = new MainWindow;
+      next->setAttribute(Qt::WA_DeleteOnClose);
+      next->takeOver(h);
+      followLanguageChanges(next, true, newWindow);
+      next->show();
+      w->hide();
+      if (deleteWhenReplaced) w->deleteLater();
+      if (newWindow) newWindow(next);
+    });
+  });
 }
 
 }  // namespace starcal::gui

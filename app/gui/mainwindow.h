@@ -5,6 +5,8 @@
 /// Central tabs: estimation plots, innovations and star field, observability. Docks: run
 /// control, scenario form, plan editor. Menus with the standard shortcuts, recent files, drag
 /// and drop of scenario and plan JSON files, layout and geometry kept in QSettings.
+#include <functional>
+
 #include <QList>
 #include <QMainWindow>
 #include <QPointer>
@@ -82,6 +84,24 @@ class MainWindow : public QMainWindow {
 
  signals:
   void runFinished();
+  /// The operator chose another language in Settings (saved already). The application answers by
+  /// rebuilding the window in that language (gui_main.cpp); with nobody connected it applies at
+  /// the next start.
+  void languageChangeRequested(const QString& code);
+
+ public:
+  /// What a rebuilt window takes over from this one: the scenario being edited, its file and
+  /// modified state, and the last run (plots, final table, exports).
+  struct Handover {
+    Scenario scenario;
+    QString file;
+    bool modified = false;
+    RunResultPtr lastRun;
+  };
+  Handover handover() const;
+  void takeOver(const Handover& h);
+  /// Writes geometry, dock layout and speed to QSettings (also done on close).
+  void saveSettings();
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -96,6 +116,8 @@ class MainWindow : public QMainWindow {
   void scenarioEdited();
   void onBatch(const RunBatchPtr& b);
   void onFinished(const RunResultPtr& r);
+  /// The plots and the final table of a finished run.
+  void showResult(const RunResult& r);
   void onRunState();
   void addRecent(const QString& path);
   void updateRecentMenu();
@@ -128,5 +150,12 @@ class MainWindow : public QMainWindow {
   QString currentFile_;
   bool modified_ = false, quiet_ = false;
 };
+
+/// Makes a language change in w's Settings rebuild the window in that language: a new window
+/// takes over w's state (MainWindow::Handover) and layout, and w is hidden; it is deleted too
+/// when deleteWhenReplaced (a window on the heap). Windows built this way follow in turn.
+/// Returns through newWindow (may be null) each window it builds, for tests.
+void followLanguageChanges(MainWindow* w, bool deleteWhenReplaced = false,
+                           std::function<void(MainWindow*)> newWindow = {});
 
 }  // namespace starcal::gui

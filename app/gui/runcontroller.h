@@ -56,6 +56,8 @@ class RunController : public QObject {
   double speed() const { return worker_->speed.load(); }
   /// Last finished run (null before the first).
   RunResultPtr lastResult() const { return last_; }
+  /// A finished run made elsewhere (a rebuilt window takes over its predecessor's).
+  void adoptResult(RunResultPtr r) { last_ = std::move(r); }
   double planDuration() const { return duration_; }
 
  public slots:
