@@ -8,6 +8,7 @@ pkgs=(
   libqcustomplot-dev libqcustomplot2.1-qt6
   libeigen3-dev liberfa-dev nlohmann-json3-dev
   xvfb xauth
+  fonts-dejavu-core fonts-wqy-microhei
 )
 missing=()
 for p in "${pkgs[@]}"; do

@@ -13,10 +13,12 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QTabWidget>
+#include <QScrollArea>
 #include <QTimer>
 #include <qcustomplot.h>
 
 #include "i18n.h"
+#include "scenarioform.h"
 #include "mainwindow.h"
 #include "montecarlowindow.h"
 #include "planeditor.h"
@@ -78,10 +80,12 @@ int main(int argc, char** argv) {
   QCommandLineOption seedOpt("seed", "Seed of the run.", "N");
   QCommandLineOption langOpt("lang", "Language for this session: en or zh_CN.", "LANG");
   QCommandLineOption planShot("plan-screenshot", "Also save a PNG of the plan editor.", "FILE");
+  QCommandLineOption formShot("form-screenshot", "Also save a PNG of the whole scenario form (unscrolled).", "FILE");
   QCommandLineOption mcShot("montecarlo-screenshot", "Also run a Monte Carlo and save a PNG of its window.", "FILE");
   QCommandLineOption allTabs("all-tabs", "With --screenshot, also save FILE-tab2.png ... for the other tabs.");
   QCommandLineOption mcRuns("montecarlo-runs", "Runs for --montecarlo-screenshot (default 50).", "N");
-  cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, mcShot, mcRuns, allTabs});
+  cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, formShot, mcShot,
+                 mcRuns, allTabs});
   cl.addPositionalArgument("file", "Scenario or plan JSON file to open.", "[file]");
   cl.process(app);
 
@@ -89,7 +93,7 @@ int main(int argc, char** argv) {
   if (!installLanguage(lang) && lang != QLatin1String("en"))
     std::fprintf(stderr, "starcal: no translation for \"%s\"\n", qPrintable(lang));
 
-  bool scripted = cl.isSet(runOpt) || cl.isSet(shot) || cl.isSet(reportOpt) || cl.isSet(quitOpt) || cl.isSet(csvOpt);
+  bool scripted = cl.isSet(runOpt) || cl.isSet(shot) || cl.isSet(formShot) || cl.isSet(planShot) || cl.isSet(reportOpt) || cl.isSet(quitOpt) || cl.isSet(csvOpt);
   QString shotPath = cl.value(shot);
   if (headless) {
     // No display: do what the scripted mode would do with defaults, then exit.
@@ -154,6 +158,14 @@ int main(int argc, char** argv) {
       if (cl.isSet(planShot)) {
         w.planEditor()->resize(1100, 560);
         if (!saveShot(w.planEditor(), cl.value(planShot))) exitCode = 1;
+      }
+      if (cl.isSet(formShot)) {
+        // The form's contents at their full height, as if the dock were tall enough.
+        QWidget* inner = w.scenarioForm()->findChild<QScrollArea*>()->widget();
+        const QSize keep = inner->size();
+        inner->resize(std::max(keep.width(), 460), inner->sizeHint().height());
+        if (!saveShot(inner, cl.value(formShot))) exitCode = 1;
+        inner->resize(keep);
       }
       if (cl.isSet(csvOpt) && !w.exportTimeseries(cl.value(csvOpt), &err)) {
         std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
