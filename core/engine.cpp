@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine.h"
 
+#include <cmath>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "error.h"
+
 namespace starcal {
 
 CalibrationEngine::CalibrationEngine(const EngineConfig& cfg)
@@ -23,10 +30,7 @@ void CalibrationEngine::addImu(const ImuSample& s) {
 
 const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
   lastInfo_.clear();
-  if (filter_.pending() > 0.0) {
-    filter_.propagate();
-    ++counters_.propagations;
-  }
+  flushPropagation();
   ++counters_.starFrames;
   for (const StarMeasurement& m : f.stars) {
     // The installation nominal changes with every accepted star (feedback): take it per star.
@@ -44,16 +48,47 @@ const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
 }
 
 UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sigma) {
-  if (filter_.pending() > 0.0) {
-    filter_.propagate();
-    ++counters_.propagations;
-  }
+  flushPropagation();
   const UpdateInfo info = filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
   if (info.accepted) {
     ++counters_.velocityUpdates;
     feedback();
   }
   return info;
+}
+
+void CalibrationEngine::flushPropagation() {
+  if (filter_.pending() > 0.0) {
+    filter_.propagate();
+    ++counters_.propagations;
+  }
+}
+
+void CalibrationEngine::inflateCovariance(const StateVec& q) {
+  for (int i = 0; i < kNumStates; ++i)
+    if (!std::isfinite(q[i]) || q[i] < 0.0)
+      throw InputError("inflateCovariance: the added variance of " + std::string(kStateNames[i]) +
+                       " must be finite and >= 0");
+  flushPropagation();
+  StateMat P = filter_.P();
+  P.diagonal() += q;
+  filter_.setP(P);
+}
+
+void CalibrationEngine::inflateCovarianceMatrix(const StateMat& Q) {
+  if (!Q.allFinite()) throw InputError("inflateCovarianceMatrix: the added covariance must be finite");
+  const double scale = Q.cwiseAbs().maxCoeff();
+  if ((Q - Q.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
+    throw InputError("inflateCovarianceMatrix: the added covariance must be symmetric");
+  if (scale > 0.0) {
+    const Eigen::SelfAdjointEigenSolver<StateMat> es(Q, Eigen::EigenvaluesOnly);
+    if (es.eigenvalues().minCoeff() < -1e-12 * scale)
+      throw InputError("inflateCovarianceMatrix: the added covariance must be positive semi-definite");
+  }
+  flushPropagation();
+  StateMat P = filter_.P() + Q;
+  P = 0.5 * (P + P.transpose()).eval();
+  filter_.setP(P);
 }
 
 void CalibrationEngine::feedback() {

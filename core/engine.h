@@ -72,6 +72,26 @@ class CalibrationEngine {
   /// Velocity update against a reference (zero on a static base), 1-sigma m/s per axis.
   UpdateInfo addVelocityReference(const Vec3& v_ref, double sigma);
 
+  /// Adds process noise to the covariance at the current engine time time(): P += diag(addedVariance).
+  /// For model errors the continuous noise densities do not cover, e.g. an IMU gap bridged by
+  /// holding the last rates (the feeder adds (rate sigma x gap length)^2 to phi).
+  ///
+  /// Units: the variance of each state in SI squared, in the order of states.h: rad^2 (phi),
+  /// (m/s)^2 (dV), (rad/s)^2 (eps), (m/s^2)^2 (nabla), rad^2 (alpha). Entries must be finite and
+  /// >= 0 (throws InputError naming the state otherwise).
+  ///
+  /// Epoch: P is propagated lazily, every EngineConfig::covarianceInterval s of IMU time, from
+  /// the IMU steps accumulated since the last propagation. Adding to P while steps are pending
+  /// would put the variance at the last propagation epoch and then propagate it through the
+  /// pending interval. So the pending propagation is flushed first (one extra propagation,
+  /// counted in counters().propagations) and the variance is added at time(); the next
+  /// propagation carries it forward as Phi D Phi^T, once. The propagation grid restarts at
+  /// time() (as after a star or velocity update).
+  void inflateCovariance(const StateVec& addedVariance);
+  /// Full form: P += Q (a separate name: Zero() expressions would make an overload ambiguous). Q must be symmetric (to 1e-12 relative) and positive semi-definite
+  /// (throws InputError otherwise); same epoch rule as the diagonal form.
+  void inflateCovarianceMatrix(const StateMat& addedCovariance);
+
   double time() const { return t_; }
   Estimate estimate() const;
   const StateMat& covariance() const { return filter_.P(); }
@@ -86,6 +106,7 @@ class CalibrationEngine {
 
  private:
   void feedback();
+  void flushPropagation();
   EngineConfig cfg_;
   Mechanization mech_;
   CalibrationFilter filter_;

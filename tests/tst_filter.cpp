@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include "engine.h"
+#include "error.h"
 #include "mechanization.h"
 #include "session.h"
 #include "simulator.h"
@@ -218,6 +219,71 @@ class TstFilter : public QObject {
       QVERIFY(std::abs(bad.finalEst[k] + truth) < 0.1 * std::abs(truth));
       QVERIFY(std::abs(good.finalEst[k] - truth) < 0.02 * std::abs(truth));
     }
+  }
+  void inflateCovarianceAddsAtCurrentTime() {
+    // CalibrationEngine::inflateCovariance: the variance lands on the diagonal at time(), the
+    // pending propagation is flushed first (not lost, not propagated twice), and the next
+    // propagation carries it as Phi D Phi^T.
+    const Scenario sc = shortScenario();
+    Simulator sim(sc, 3);
+    CalibrationEngine a(sim.engineConfig()), b(sim.engineConfig());
+    ImuSample s;
+    for (int i = 0; i < 137; ++i) {  // 1.37 s at 100 Hz: one propagation done, 0.37 s pending
+      QVERIFY(sim.next(s));
+      a.addImu(s);
+      b.addImu(s);
+    }
+    QVERIFY(std::abs(a.filter().pending() - 0.37) < 1e-9);
+    const std::uint64_t props = a.counters().propagations;
+    StateVec q;
+    for (int k = 0; k < kNumStates; ++k) q[k] = 1e-3 * (k + 1) * a.covariance()(k, k);
+    a.inflateCovariance(q);
+    QCOMPARE(a.filter().pending(), 0.0);
+    QCOMPARE(a.counters().propagations, props + 1);
+    QCOMPARE(a.time(), b.time());
+    b.inflateCovariance(StateVec::Zero());  // flushes b to the same epoch, adds nothing
+    const StateMat d0 = a.covariance() - b.covariance();
+    for (int i = 0; i < kNumStates; ++i)
+      for (int j = 0; j < kNumStates; ++j) {
+        const double expect = i == j ? q[i] : 0.0;
+        const double tol = 1e-14 * std::sqrt(a.covariance()(i, i) * a.covariance()(j, j));
+        QVERIFY2(std::abs(d0(i, j) - expect) <= tol, qPrintable(QString("P(%1,%2): %3 vs %4").arg(i).arg(j).arg(d0(i, j)).arg(expect)));
+      }
+    // Two halves are one whole (nothing is double-counted by the flush).
+    CalibrationEngine c = b;
+    c.inflateCovariance(StateVec(0.5 * q));
+    c.inflateCovariance(StateVec(0.5 * q));
+    QVERIFY((c.covariance() - a.covariance()).cwiseAbs().maxCoeff() <= 1e-14 * a.covariance().cwiseAbs().maxCoeff());
+    // One covariance interval later: the difference is exactly the propagated inflation.
+    for (int i = 0; i < 100; ++i) {
+      QVERIFY(sim.next(s));
+      a.addImu(s);
+      b.addImu(s);
+    }
+    QCOMPARE(a.counters().propagations, props + 2);
+    QCOMPARE(a.filter().pending(), 0.0);
+    const StateMat& Phi = a.filter().lastPhi();
+    QVERIFY((Phi - b.filter().lastPhi()).cwiseAbs().maxCoeff() < 1e-15);
+    const StateMat expect = Phi * StateMat(q.asDiagonal()) * Phi.transpose();
+    const StateMat d1 = a.covariance() - b.covariance();
+    for (int i = 0; i < kNumStates; ++i)
+      for (int j = 0; j < kNumStates; ++j) {
+        const double tol = 1e-12 * std::sqrt(a.covariance()(i, i) * a.covariance()(j, j));
+        QVERIFY2(std::abs(d1(i, j) - expect(i, j)) <= tol,
+                 qPrintable(QString("P(%1,%2): %3 vs %4").arg(i).arg(j).arg(d1(i, j)).arg(expect(i, j))));
+      }
+    // The full form is the same operation; bad input is refused.
+    CalibrationEngine e = b;
+    e.inflateCovarianceMatrix(StateMat(q.asDiagonal()));
+    CalibrationEngine f = b;
+    f.inflateCovariance(q);
+    QVERIFY((e.covariance() - f.covariance()).cwiseAbs().maxCoeff() == 0.0);
+    StateVec neg = StateVec::Zero();
+    neg[kAlpha] = -1e-12;
+    QVERIFY_THROWS_EXCEPTION(InputError, e.inflateCovariance(neg));
+    StateMat asym = StateMat::Zero();
+    asym(0, 1) = 1e-10;
+    QVERIFY_THROWS_EXCEPTION(InputError, e.inflateCovarianceMatrix(asym));
   }
   void covarianceIntervalChangesSigmaBelowPointOnePercent() {
     // Issue 2: propagating P every 1 s instead of every 10 ms IMU sample changes sigma by < 0.1 %.

@@ -37,13 +37,12 @@ std::vector<StatusEvent> EngineFeeder::takeMessages() {
 
 void EngineFeeder::inflateForGap() {
   if (bridgedTime_ <= 0) return;
-  // The engine has no public inflation API yet: it owns its filter, and we own the engine (a
-  // non-const object), so the const_cast is well defined. See docs/live.md.
-  auto& f = const_cast<CalibrationFilter&>(engine_.filter());
-  StateMat P = f.P();
+  // At the end of the gap (engine time = the last bridged sample): the engine flushes its
+  // pending propagation first, so the variance is added at this epoch and propagated once.
   const double s = opt_.bridgeRateSigma * bridgedTime_;
-  for (int i = 0; i < 3; ++i) P(kPhi + i, kPhi + i) += s * s;
-  f.setP(P);
+  StateVec q = StateVec::Zero();
+  q.segment<3>(kPhi).setConstant(s * s);
+  engine_.inflateCovariance(q);
   bridgedTime_ = 0.0;
 }
 
