@@ -9,5 +9,6 @@ target_sources(starcal_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/sim_device.cpp ${CMAKE_CURRENT_LIST_DIR}/sim_device.h
   ${CMAKE_CURRENT_LIST_DIR}/simulation_source.cpp ${CMAKE_CURRENT_LIST_DIR}/simulation_source.h
   ${CMAKE_CURRENT_LIST_DIR}/star_reference.cpp ${CMAKE_CURRENT_LIST_DIR}/star_reference.h
+  ${CMAKE_CURRENT_LIST_DIR}/time_sync.cpp ${CMAKE_CURRENT_LIST_DIR}/time_sync.h
 )
 target_include_directories(starcal_core PUBLIC ${CMAKE_CURRENT_LIST_DIR})
