@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -46,7 +47,11 @@ const char* kUsage =
     "usage: starcal-simdevice (--preset NAME | --scenario FILE) --to URL [--plan FILE] [--speed N] [--seed N]\n"
     "       [--drop P] [--duplicate P] [--reorder P] [--corrupt P] [--clock-jump SECONDS] [--bad-stars P]\n"
     "       [--batch N] [--fault-seed N] [--no-truth] [--report FILE]\n"
-    "  --speed N: N times real time; 0 (default) = as fast as the link allows\n";
+    "       [--star-clock-offset SECONDS] [--star-clock-drift PPM] [--star-source ID] [--no-time-sync]\n"
+    "  --speed N: N times real time; 0 (default) = as fast as the link allows\n"
+    "  --star-clock-offset/--star-clock-drift/--star-source: the star sensor becomes its own source (id 2 by\n"
+    "    default) on a free-running clock: offset + (1 + drift) x simulation time\n"
+    "  --no-time-sync: no TIME_SYNC frames (default: one per source at every whole TAI second)\n";
 
 struct Sink {
   int fd = -1, listenFd = -1, ptySlave = -1;
@@ -164,8 +169,9 @@ Sink openSink(const std::string& to) {
 int run(const std::vector<std::string>& args) {
   Args a(args,
          {"--preset", "--scenario", "--plan", "--to", "--speed", "--seed", "--drop", "--duplicate", "--reorder", "--corrupt",
-          "--clock-jump", "--bad-stars", "--batch", "--fault-seed", "--report"},
-         {"--no-truth"});
+          "--clock-jump", "--bad-stars", "--batch", "--fault-seed", "--report", "--star-clock-offset", "--star-clock-drift",
+          "--star-source"},
+         {"--no-truth", "--no-time-sync"});
   if (a.has("--preset") == a.has("--scenario")) throw UsageError("give exactly one of --preset NAME or --scenario FILE");
   if (!a.has("--to")) throw UsageError("--to URL is required");
   Scenario sc = a.has("--preset") ? Scenario::preset(a.get("--preset")) : Scenario::load(a.get("--scenario"));
@@ -189,6 +195,16 @@ int run(const std::vector<std::string>& args) {
   o.faults.badStars = prob("--bad-stars");
   if (a.has("--clock-jump")) o.faults.clockJump = a.real("--clock-jump", 0.0);
   o.faults.seed = static_cast<std::uint64_t>(a.integer("--fault-seed", 7, 0, (1LL << 62)));
+  o.sendTimeSync = !a.has("--no-time-sync");
+  if (a.has("--star-clock-offset") || a.has("--star-clock-drift") || a.has("--star-source")) {
+    o.starClock.separate = true;
+    o.starClock.offset = a.real("--star-clock-offset", 0.0);
+    o.starClock.driftPpm = a.real("--star-clock-drift", 0.0);
+    o.starClock.starSourceId = static_cast<std::uint8_t>(a.integer("--star-source", 2, 0, 255));
+    if (!(std::abs(o.starClock.offset) <= 1e6)) throw UsageError("--star-clock-offset: expected |SECONDS| <= 1e6");
+    if (!(std::abs(o.starClock.driftPpm) <= 1e4)) throw UsageError("--star-clock-drift: expected |PPM| <= 10000");
+    if (o.starClock.starSourceId == o.sourceId) throw UsageError("--star-source: must differ from the IMU's source id 1");
+  }
   const double speed = a.real("--speed", 0.0);
   if (!(speed >= 0)) throw UsageError("--speed: expected N >= 0");
   std::signal(SIGPIPE, SIG_IGN);

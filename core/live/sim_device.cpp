@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenario.h"
+#include "time_sync.h"
 #include "units.h"
 
 namespace starcal::live {
@@ -23,8 +25,23 @@ SimDevice::SimDevice(const Scenario& sc, std::uint64_t seed, SimDeviceOptions op
     : sim_(sc, seed),
       opt_(opt),
       enc_(opt.sourceId, lk::time_base::kSimulation, lk::flag::kSimulated),
-      rng_(Rng::deriveSeed(opt.faults.seed, 99)) {
+      starEnc_(opt.starClock.starSourceId, lk::time_base::kDevice, lk::flag::kSimulated),
+      rng_(Rng::deriveSeed(opt.faults.seed, 99)),
+      syncRng_(Rng::deriveSeed(opt.faults.seed, 98)) {
   if (opt_.batch < 1 || opt_.batch > 50) throw InputError("simdevice: batch must be 1..50 samples");
+  if (opt_.starClock.separate && opt_.starClock.starSourceId == opt_.sourceId)
+    throw InputError("simdevice: the star sensor's source id must differ from the IMU's");
+  if (!std::isfinite(opt_.starClock.offset) || !std::isfinite(opt_.starClock.driftPpm) || std::abs(opt_.starClock.driftPpm) > 1e4)
+    throw InputError("simdevice: star clock offset and drift must be finite, |drift| <= 10000 ppm");
+  {
+    double u1 = 0, u2 = 0;
+    parseUtc(sc.epochUtc, u1, u2, "scenario.epoch_utc");
+    taiEpochNs_ = taiNsFromUtcJd(u1, u2);
+    taiMinusUtc_ = static_cast<std::int8_t>(taiMinusUtcAt(taiEpochNs_));
+    // The first PPS edge: the first whole TAI second at or after t = 0.
+    const std::int64_t sub = ((taiEpochNs_ % 1'000'000'000) + 1'000'000'000) % 1'000'000'000;
+    nextSync_ = sub == 0 ? 0.0 : static_cast<double>(1'000'000'000 - sub) * 1e-9;
+  }
   duration_ = static_cast<double>(sim_.sampleCount()) * sim_.dt();
   jumpAt_ = opt_.faults.clockJumpAt >= 0 ? opt_.faults.clockJumpAt : 0.5 * duration_;
   starCatalogue_ = sim_.scenario().star.mode == StarMode::Catalog ? lk::catalogue::kBsc : lk::catalogue::kDevice;
@@ -34,33 +51,66 @@ SimDevice::SimDevice(const Scenario& sc, std::uint64_t seed, SimDeviceOptions op
 
 std::int64_t SimDevice::tov(double t) const { return static_cast<std::int64_t>(std::llround(t * 1e9)) + shift_; }
 
+std::int64_t SimDevice::starTov(double t) const {
+  if (!opt_.starClock.separate) return tov(t);
+  const StarClockOptions& c = opt_.starClock;
+  // offset + (1 + drift) t in ns, the drift term separately so t * 1e9 stays exact.
+  return static_cast<std::int64_t>(std::llround(t * 1e9)) + std::llround((c.offset + c.driftPpm * 1e-6 * t) * 1e9) + shift_;
+}
+
+void SimDevice::sendTimeSyncs(std::vector<OutFrame>& out, double tEdge) {
+  const std::int64_t tai = taiEpochNs_ + static_cast<std::int64_t>(std::llround(tEdge * 1e9));
+  auto pair = [&](std::int64_t device) {
+    lk::TimeSync ts;
+    ts.device_ns = device + static_cast<std::int64_t>(std::llround(opt_.timeSyncJitterNs * syncRng_.normal()));
+    ts.tai_ns = tai;
+    ts.pps_counter = ppsCount_;
+    ts.accuracy_ns = opt_.timeSyncAccuracyNs;
+    ts.reference = 1;  // GNSS
+    ts.tai_minus_utc_s = taiMinusUtc_;
+    return ts;
+  };
+  lk::TimeSync imu = pair(tov(tEdge));
+  sendFrame(out, tEdge, imu, imu.device_ns);
+  if (opt_.starClock.separate) {
+    lk::TimeSync st = pair(starTov(tEdge));
+    sendFrame(out, tEdge, st, st.device_ns, true);
+  }
+  ++ppsCount_;
+}
+
 bool SimDevice::faultsAllowed(double t) const {
   if (t > duration_ - opt_.faults.quietTail) return false;
   if (opt_.faults.clockJump && std::abs(t - jumpAt_) < 1.5) return false;
   return true;
 }
 
-void SimDevice::sendFrame(std::vector<OutFrame>& out, double t, const lk::Message& m, std::optional<std::int64_t> tv) {
+void SimDevice::sendFrame(std::vector<OutFrame>& out, double t, const lk::Message& m, std::optional<std::int64_t> tv,
+                          bool fromStar) {
   const std::uint8_t type = static_cast<std::uint8_t>(lk::messageType(m));
+  const std::size_t stream = type + (fromStar ? 256u : 0u);
   std::uint8_t extra = 0;
   if (t < 1.0) extra |= lk::flag::kRebooted;
-  if (discPending_[type]) {
+  if (discPending_[stream]) {
     extra |= lk::flag::kTimeDiscontinuity;
-    discPending_[type] = false;
+    discPending_[stream] = false;
   }
   OutFrame f;
   f.t = t;
   f.type = type;
-  enc_.append(f.bytes, m, extra, tv);
+  (fromStar ? starEnc_ : enc_).append(f.bytes, m, extra, tv);
   ++inj_.frames;
   const FaultOptions& fo = opt_.faults;
-  auto put = [&](OutFrame&& fr) {
+  // A held-back frame goes out after the next one of its stream; it is counted as reordered
+  // only when that one arrives (not dropped, not corrupted): otherwise it is simply in order.
+  auto put = [&](OutFrame&& fr, bool arrives = true) {
     ++inj_.sent;
     out.push_back(std::move(fr));
-    if (heldBack_[type]) {  // the frame held back goes after the next one of its stream
+    if (heldBack_[stream]) {
+      if (arrives) ++inj_.reordered;
       ++inj_.sent;
-      out.push_back(std::move(*heldBack_[type]));
-      heldBack_[type].reset();
+      out.push_back(std::move(*heldBack_[stream]));
+      heldBack_[stream].reset();
     }
   };
   if (!faultsAllowed(t) || (extra & lk::flag::kTimeDiscontinuity)) {
@@ -73,10 +123,10 @@ void SimDevice::sendFrame(std::vector<OutFrame>& out, double t, const lk::Messag
     ++inj_.dropped;
     if (type == 0x01) ++inj_.imuDropped;
     // a held-back frame still goes out after this (missing) one
-    if (heldBack_[type]) {
+    if (heldBack_[stream]) {
       ++inj_.sent;
-      out.push_back(std::move(*heldBack_[type]));
-      heldBack_[type].reset();
+      out.push_back(std::move(*heldBack_[stream]));
+      heldBack_[stream].reset();
     }
     return;
   }
@@ -88,18 +138,19 @@ void SimDevice::sendFrame(std::vector<OutFrame>& out, double t, const lk::Messag
     out.push_back(std::move(copy));
     return;
   }
-  if (u < (acc += fo.reorder) && !heldBack_[type]) {
-    ++inj_.reordered;
-    heldBack_[type] = std::move(f);
+  if (u < (acc += fo.reorder) && !heldBack_[stream]) {
+    heldBack_[stream] = std::move(f);
     return;
   }
+  bool arrives = true;
   if (u >= acc && u < acc + fo.corrupt) {
+    arrives = false;
     ++inj_.corrupted;
     if (type == 0x01) ++inj_.imuCorrupted;
     const std::size_t pos = 2 + static_cast<std::size_t>(rng_.uniform() * static_cast<double>(f.bytes.size() - 2));
     f.bytes[std::min(pos, f.bytes.size() - 1)] ^= static_cast<std::uint8_t>(1u << static_cast<int>(rng_.uniform() * 8.0));
   }
-  put(std::move(f));
+  put(std::move(f), arrives);
 }
 
 void SimDevice::flushBatch(std::vector<OutFrame>& out) {
@@ -139,6 +190,10 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
       std::fill(discPending_.begin(), discPending_.end(), true);
     }
     lastT_ = s.t;
+    if (opt_.sendTimeSync && s.t >= nextSync_ - 0.5 * sim_.dt()) {
+      sendTimeSyncs(out, nextSync_);
+      nextSync_ += 1.0;
+    }
     if (s.t >= nextInfo_ - 0.5 * sim_.dt()) {
       nextInfo_ += 10.0;
       lk::DeviceInfo di;
@@ -158,8 +213,9 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
       flushed = true;
       const StarFrame f = sim_.starFrame();
       lk::StarList sl;
-      sl.frame_counter = static_cast<std::uint32_t>(enc_.nextSequence(0x02));
-      sl.exposure_mid_ns = tov(f.t);
+      const bool fromStar = opt_.starClock.separate;
+      sl.frame_counter = static_cast<std::uint32_t>((fromStar ? starEnc_ : enc_).nextSequence(0x02));
+      sl.exposure_mid_ns = starTov(f.t);
       sl.exposure_ns = 100'000'000;
       const bool bad = !f.stars.empty() && faultsAllowed(s.t) && rng_.uniform() < opt_.faults.badStars;
       const std::size_t badIdx = bad ? static_cast<std::size_t>(rng_.uniform() * static_cast<double>(f.stars.size())) % f.stars.size() : 0;
@@ -180,7 +236,7 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
         o.flags = lk::star_flag::kIdentified;
         sl.stars.push_back(o);
       }
-      sendFrame(out, s.t, sl);
+      sendFrame(out, s.t, sl, std::nullopt, fromStar);
       if (opt_.sendTruth) nextTruth_ = s.t - 1e-9;  // a truth with every star frame
     }
     if (opt_.sendTruth && s.t >= nextTruth_ - 0.5 * sim_.dt()) {

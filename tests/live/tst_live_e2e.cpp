@@ -123,8 +123,27 @@ class TstLiveE2e : public QObject {
     QCOMPARE(L["totals"]["late"].get<int>(), in["reordered"].get<int>());
     QCOMPARE(L["totals"]["lost"].get<int>(), in["dropped"].get<int>() + in["corrupted"].get<int>());
     QVERIFY(L["decoder"]["crc_failures"].get<int>() >= in["corrupted"].get<int>());
-    QCOMPARE(L["totals"]["time_discontinuities"].get<int>(), 5);  // imu, stars, truth, status, info
+    QCOMPARE(L["totals"]["time_discontinuities"].get<int>(), 6);  // imu, stars, truth, status, info, time sync
     QVERIFY(s["counters"]["stars_rejected"].get<int>() >= in["bad_stars"].get<int>());
+    QVERIFY2(within3Sigma(s).isEmpty(), qPrintable(within3Sigma(s)));
+  }
+
+  void starSensorOnItsOwnClockOverTcp() {
+    // starcal-simdevice --star-clock-offset/--star-clock-drift: the star sensor is source 2 on its
+    // own clock; the receiver maps its times through TAI (docs/live.md, "Clocks").
+    QTemporaryDir d;
+    QProcess live;
+    const QString url = startLive(live, {"--listen", "tcp://127.0.0.1:0?listen=1", "--preset", "paper-group1", "--json",
+                                         d.filePath("live.json"), "--quiet"});
+    QVERIFY(!url.isEmpty());
+    simdevice({"--preset", "paper-group1", "--to", "tcp://127.0.0.1:" + port(url), "--speed", "0", "--star-clock-offset",
+               "0.5", "--star-clock-drift", "20"});
+    QCOMPARE(finish(live), 0);
+    const json s = readJson(d.filePath("live.json"));
+    const json& ts = s["link"]["time_sync"];
+    QCOMPARE(ts["mode"].get<std::string>(), std::string("tai"));
+    QCOMPARE(ts["sources"].size(), std::size_t(2));
+    QCOMPARE(ts["star_frames_mapped"].get<int>(), s["link"]["session"]["star_frames"].get<int>());
     QVERIFY2(within3Sigma(s).isEmpty(), qPrintable(within3Sigma(s)));
   }
 

@@ -139,7 +139,7 @@ class TstLiveSession : public QObject {
     QCOMPARE(res.counters.starsRejected >= in.badStars, true);
     QVERIFY(res.counters.starsRejected <= in.badStars + 12);  // the clean run rejects a few by chance
     if (in.clockJumps) {
-      QCOMPARE(t.streams.time_discontinuities, std::uint64_t(5));  // imu, stars, truth, status, info
+      QCOMPARE(t.streams.time_discontinuities, std::uint64_t(6));  // imu, stars, truth, status, info, time sync
       QCOMPARE(std::abs(r->session->imuTime() - 1000.0) < 1e-6, true);  // engine time kept continuous
     }
     if (fault != "all") {
