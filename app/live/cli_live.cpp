@@ -138,13 +138,14 @@ int runLiveCommand(const std::vector<std::string>& args) {
   Args a(args,
          {"--listen", "--preset", "--scenario", "--plan", "--seed", "--record", "--duration", "--idle", "--json",
           "--max-bridge", "--reorder-ms"},
-         {"--quiet"});
+         {"--quiet", "--no-star-time-mapping"});
   if (!a.has("--listen")) throw UsageError("live: --listen URL is required (udp://:5600, tcp://HOST:PORT[?listen=1], serial:///dev/ttyUSB0)");
   const link::LinkUrl url = link::parseLinkUrl(a.get("--listen"));
   const Scenario sc = scenarioFromArgs(a);
   live::LiveOptions lo;
   lo.maxBridgeSamples = static_cast<int>(a.integer("--max-bridge", lo.maxBridgeSamples, 0, 1000000));
   lo.reorderWindowNs = static_cast<std::int64_t>(a.real("--reorder-ms", 50.0) * 1e6);
+  lo.mapStarTimes = !a.has("--no-star-time-mapping");
   lo.zeroVelocityInterval = sc.zeroVelocityInterval;
   lo.zeroVelocitySigma = sc.zeroVelocitySigma;
   lo.starNoise = sc.filter.starNoise;

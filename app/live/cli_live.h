@@ -9,6 +9,7 @@
 namespace starcal::cli {
 /// live --listen URL (--preset NAME | --scenario FILE) [--plan FILE] [--seed N] [--record FILE]
 ///      [--duration S] [--idle S] [--json FILE] [--max-bridge N] [--reorder-ms MS] [--quiet]
+///      [--no-star-time-mapping]
 int runLiveCommand(const std::vector<std::string>& args);
 /// replay FILE [--json FILE] [--quiet]
 int runReplayCommand(const std::vector<std::string>& args);

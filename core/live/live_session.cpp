@@ -19,7 +19,11 @@ json LiveOptions::toJson() const {
             {"zero_velocity_interval_s", zeroVelocityInterval},
             {"zero_velocity_sigma_m_s", zeroVelocitySigma},
             {"fallback_star_sigma_rad", fallbackStarSigma},
-            {"max_star_lag_s", maxStarLag}};
+            {"max_star_lag_s", maxStarLag},
+            {"map_star_times", mapStarTimes},
+            {"time_sync_window", timeSync.window},
+            {"time_sync_outlier_sigma", timeSync.outlierSigma},
+            {"time_sync_outlier_floor_ns", timeSync.outlierFloorNs}};
   j["star_noise_rad"] = starNoise ? json(*starNoise) : json(nullptr);
   return j;
 }
@@ -33,6 +37,10 @@ LiveOptions LiveOptions::fromJson(const json& j) {
   o.zeroVelocitySigma = j.value("zero_velocity_sigma_m_s", o.zeroVelocitySigma);
   o.fallbackStarSigma = j.value("fallback_star_sigma_rad", o.fallbackStarSigma);
   o.maxStarLag = j.value("max_star_lag_s", o.maxStarLag);
+  o.mapStarTimes = j.value("map_star_times", o.mapStarTimes);
+  o.timeSync.window = j.value("time_sync_window", o.timeSync.window);
+  o.timeSync.outlierSigma = j.value("time_sync_outlier_sigma", o.timeSync.outlierSigma);
+  o.timeSync.outlierFloorNs = j.value("time_sync_outlier_floor_ns", o.timeSync.outlierFloorNs);
   if (j.contains("star_noise_rad") && j["star_noise_rad"].is_number()) o.starNoise = j["star_noise_rad"].get<double>();
   return o;
 }
@@ -112,10 +120,19 @@ void LiveSession::onFrame(const lk::Frame& f) {
   }
   if (stopped_) return;
   const lk::StreamKey key{h.source_id, h.type};
-  if (v.splitsTimeBase() && v.seq != lk::SeqEvent::First) ++c_.time_base_splits;
+  if (v.splitsTimeBase() && v.seq != lk::SeqEvent::First) {
+    ++c_.time_base_splits;
+    // The source's clock restarted or stepped: its relation to TAI holds again only from the
+    // next TIME_SYNC pair (a split of the TIME_SYNC stream itself resets the fit, onTimeSync).
+    if (h.type != static_cast<std::uint8_t>(lk::MsgType::TimeSync))
+      if (auto it = syncs_.find(h.source_id); it != syncs_.end() && it->second.fit.ready()) it->second.suspended = true;
+  }
 
   switch (static_cast<lk::MsgType>(h.type)) {
     case lk::MsgType::ImuIncrements: {
+      haveImuSource_ = true;
+      imuSource_ = h.source_id;
+      imuTimeBase_ = h.time_base;
       const bool restart = v.seq == lk::SeqEvent::First || v.seq == lk::SeqEvent::Reboot ||
                            v.seq == lk::SeqEvent::Restart || v.seq == lk::SeqEvent::Ignored ||
                            v.splitsTimeBase();
@@ -148,7 +165,15 @@ void LiveSession::onFrame(const lk::Frame& f) {
         ++c_.star_frames_stale;  // no IMU time to relate it to yet
         break;
       }
-      const std::int64_t t = mapTime(h, v);
+      std::int64_t t = mapTime(h, v);
+      bool unsynced = false;
+      std::int64_t viaTai = 0;
+      if (mapStarTime(h, viaTai, unsynced)) {
+        t = viaTai;
+      } else if (unsynced) {
+        ++c_.star_frames_unsynced;
+        break;
+      }
       if (haveSample_ && t < lastEng_ - periodNs_ / 2) {
         ++c_.star_frames_stale;
         status(StatusEvent::Severity::Warning, "star_frame_stale",
@@ -196,7 +221,10 @@ void LiveSession::onFrame(const lk::Frame& f) {
       }
       break;
     }
-    case lk::MsgType::TimeSync: ++c_.time_sync_frames; break;
+    case lk::MsgType::TimeSync:
+      ++c_.time_sync_frames;
+      onTimeSync(h, v, std::get<lk::TimeSync>(f.message));
+      break;
     default: break;
   }
   // Remember the settled period of regular streams for the next split.
@@ -222,6 +250,190 @@ std::int64_t LiveSession::mapTime(const lk::FrameHeader& h, const lk::Verdict& v
     status(StatusEvent::Severity::Warning, "clock_step", buf);
   }
   return h.tov_ns - sc.offset_ns;
+}
+
+void LiveSession::syncWarning(SourceSync& s, const std::string& code, const std::string& text) {
+  ++s.warnings;
+  status(StatusEvent::Severity::Warning, code, text);
+}
+
+void LiveSession::onTimeSync(const lk::FrameHeader& h, const lk::Verdict& v, const lk::TimeSync& ts) {
+  auto [it, inserted] = syncs_.try_emplace(h.source_id, SourceSync{ClockFit(opt_.timeSync)});
+  SourceSync& s = it->second;
+  char buf[256];
+  if (!inserted && v.splitsTimeBase() && v.seq != lk::SeqEvent::First && s.fit.ready()) {
+    s.fit.reset();
+    ++s.resets;
+    std::snprintf(buf, sizeof buf, "source %u: clock relation to TAI reset (%s); re-established from the next TIME_SYNC pairs",
+                  h.source_id,
+                  v.seq == lk::SeqEvent::Reboot                   ? "device reboot"
+                  : v.seq == lk::SeqEvent::Restart                ? "counter restart"
+                  : v.clock == lk::ClockEvent::TimeBaseChanged    ? "time-base change"
+                                                                  : "clock step");
+    syncWarning(s, "time_sync_reset", buf);
+  }
+  s.timeBase = h.time_base;
+  s.reference = ts.reference;
+  s.accuracyNs = ts.accuracy_ns;
+  s.taiMinusUtc = ts.tai_minus_utc_s;
+  s.suspended = false;
+  ++s.pairs;
+  const PairResult r = s.fit.add(ts);
+  if (r.kind == PairResult::Kind::Outlier) {
+    ++s.outliers;
+    std::snprintf(buf, sizeof buf,
+                  "source %u: TIME_SYNC pair (PPS %u) disagrees with the clock fit by %.3f us (tolerance %.3f us): not used",
+                  h.source_id, ts.pps_counter, r.residualNs * 1e-3, r.toleranceNs * 1e-3);
+    syncWarning(s, "time_sync_outlier", buf);
+  } else if (r.kind == PairResult::Kind::Restarted) {
+    ++s.outliers;
+    ++s.restarts;
+    std::snprintf(buf, sizeof buf,
+                  "source %u: %d consecutive TIME_SYNC pairs agree with each other but not with the clock fit (by %.6f s): "
+                  "the clock relation changed without an announced step; fit restarted from them",
+                  h.source_id, opt_.timeSync.restartAfterOutliers, r.residualNs * 1e-9);
+    syncWarning(s, "time_sync_reset", buf);
+  }
+  if (r.leapMismatch) {
+    ++s.leapMismatches;
+    if (!s.leapWarned || s.leapWarnedValue != ts.tai_minus_utc_s) {
+      s.leapWarned = true;
+      s.leapWarnedValue = ts.tai_minus_utc_s;
+      std::snprintf(buf, sizeof buf, "source %u: device says TAI-UTC = %d s, the leap-second table (ERFA) says %d s at that date",
+                    h.source_id, ts.tai_minus_utc_s, r.tableTaiMinusUtc);
+      syncWarning(s, "leap_seconds", buf);
+    }
+  }
+  if (r.leapTableDubious && !s.dubiousWarned) {
+    s.dubiousWarned = true;
+    std::snprintf(buf, sizeof buf,
+                  "source %u: the date of its TIME_SYNC is past the reliable range of ERFA's leap-second table: "
+                  "check that no leap second was announced since",
+                  h.source_id);
+    status(StatusEvent::Severity::Info, "leap_second_table", buf);
+  }
+}
+
+const LiveSession::SourceSync* LiveSession::usableSync(std::uint8_t source, std::uint8_t timeBase) const {
+  const auto it = syncs_.find(source);
+  if (it == syncs_.end()) return nullptr;
+  const SourceSync& s = it->second;
+  // The pairs relate the clock of their header's time base; a disagreeing newest pair or a
+  // split data stream pauses the relation until the next pair settles it.
+  if (!s.fit.ready() || s.suspended || s.fit.pendingOutliers() > 0 || s.timeBase != timeBase) return nullptr;
+  return &s;
+}
+
+bool LiveSession::toTai(std::uint8_t source, std::uint8_t tb, std::int64_t tov, std::int64_t& tai) const {
+  if (tb == lk::time_base::kTai) {
+    tai = tov;
+    return true;
+  }
+  if (tb == lk::time_base::kGps) {
+    tai = tov + kGpsToTaiNs;
+    return true;
+  }
+  const SourceSync* s = usableSync(source, tb);
+  if (!s) return false;
+  tai = s->fit.toTai(tov);
+  return true;
+}
+
+bool LiveSession::fromTai(std::uint8_t source, std::uint8_t tb, std::int64_t tai, std::int64_t& tov) const {
+  if (tb == lk::time_base::kTai) {
+    tov = tai;
+    return true;
+  }
+  if (tb == lk::time_base::kGps) {
+    tov = tai - kGpsToTaiNs;
+    return true;
+  }
+  const SourceSync* s = usableSync(source, tb);
+  if (!s) return false;
+  tov = s->fit.toDevice(tai);
+  return true;
+}
+
+bool LiveSession::mapStarTime(const lk::FrameHeader& h, std::int64_t& t, bool& unsynced) {
+  unsynced = false;
+  if (!haveImuSource_ || h.source_id == imuSource_) return false;  // one device, one clock
+  const std::uint8_t src = h.source_id;
+  char buf[320];
+  if (!opt_.mapStarTimes) {
+    if (!sharedClockWarned_[src]) {
+      sharedClockWarned_[src] = true;
+      std::snprintf(buf, sizeof buf,
+                    "star source %u differs from IMU source %u, and mapping through TAI is off: star times are taken "
+                    "on the IMU clock as if shared",
+                    src, imuSource_);
+      status(StatusEvent::Severity::Warning, "shared_clock", buf);
+    }
+    return false;
+  }
+  std::int64_t tai = 0, imuTov = 0;
+  if (haveSample_ && toTai(src, h.time_base, h.tov_ns, tai) && fromTai(imuSource_, imuTimeBase_, tai, imuTov)) {
+    t = imuTov - imuOffset_;
+    starSourceMapped_[src] = true;
+    starOutageWarned_[src] = false;
+    ++c_.star_frames_mapped;
+    return true;
+  }
+  if (starSourceMapped_[src]) {
+    // Mapped before: the relation is being re-established (reboot, step, outlier). A frame on
+    // the wrong clock would bias the estimate, so it is not used.
+    unsynced = true;
+    if (!starOutageWarned_[src]) {
+      starOutageWarned_[src] = true;
+      std::snprintf(buf, sizeof buf,
+                    "star frames of source %u not used until its clock and the IMU's (source %u) are related to TAI again",
+                    src, imuSource_);
+      status(StatusEvent::Severity::Warning, "star_time_unsynced", buf);
+    }
+    return false;
+  }
+  if (!sharedClockWarned_[src]) {
+    sharedClockWarned_[src] = true;
+    std::snprintf(buf, sizeof buf,
+                  "star source %u and IMU source %u are different devices, but their clocks are not both related to TAI "
+                  "(TIME_SYNC): star times are taken on the IMU clock as if shared; an offset between the clocks biases "
+                  "the calibration (the sky moves 15\"/s)",
+                  src, imuSource_);
+    status(StatusEvent::Severity::Warning, "shared_clock", buf);
+  }
+  return false;
+}
+
+json LiveSession::timeSyncJson() const {
+  json sources = json::array();
+  for (const auto& [id, s] : syncs_) {
+    json e = {{"source", id},
+              {"time_base", s.timeBase},
+              {"pairs", s.pairs},
+              {"pairs_in_fit", s.fit.size()},
+              {"fitted", s.fit.ready()},
+              {"drift_ppm", s.fit.driftPpm()},
+              {"residual_rms_ns", s.fit.residualRmsNs()},
+              {"reference", timeReferenceName(s.reference)},
+              {"tai_minus_utc_s", s.taiMinusUtc},
+              {"outliers", s.outliers},
+              {"restarts", s.restarts},
+              {"resets", s.resets},
+              {"leap_second_mismatches", s.leapMismatches},
+              {"warnings", s.warnings}};
+    e["a_ns"] = s.fit.ready() ? json(s.fit.offsetNs()) : json(nullptr);
+    e["at_device_ns"] = s.fit.ready() ? json(s.fit.referenceDeviceNs()) : json(nullptr);
+    e["accuracy_ns"] = s.accuracyNs == 0xFFFFFFFFu ? json(nullptr) : json(s.accuracyNs);
+    sources.push_back(e);
+  }
+  std::string mode = "one_source";
+  if (!starSourceMapped_.empty() || !sharedClockWarned_.empty()) mode = c_.star_frames_mapped > 0 ? "tai" : "shared_clock";
+  json j = {{"mode", mode},
+            {"map_star_times", opt_.mapStarTimes},
+            {"star_frames_mapped", c_.star_frames_mapped},
+            {"star_frames_unsynced", c_.star_frames_unsynced},
+            {"sources", sources}};
+  j["imu_source"] = haveImuSource_ ? json(imuSource_) : json(nullptr);
+  return j;
 }
 
 void LiveSession::releaseHeld(std::int64_t now, bool all) {
@@ -435,9 +647,11 @@ json LiveSession::linkJson() const {
               {"status_frames", c_.status_frames},
               {"info_frames", c_.info_frames},
               {"time_sync_frames", c_.time_sync_frames},
+              {"star_frames_mapped", c_.star_frames_mapped},
+              {"star_frames_unsynced", c_.star_frames_unsynced},
               {"velocity_references", c_.velocity_references},
               {"star_frames_waiting", stars_.size()}};
-  json j = {{"decoder", dec}, {"streams", streams}, {"totals", totals}, {"session", ses}};
+  json j = {{"decoder", dec}, {"streams", streams}, {"totals", totals}, {"session", ses}, {"time_sync", timeSyncJson()}};
   j["device"] = {{"name", deviceName_}, {"firmware", deviceFw_}, {"simulated", simulated_}};
   j["stopped"] = stopped_ ? json(stopReason_) : json(nullptr);
   return j;

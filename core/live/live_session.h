@@ -11,6 +11,10 @@
 ///  - star lists wait until the IMU time reaches their time of validity; each identified star
 ///    becomes a StarMeasurement whose r_n comes from the StarReferenceProvider.
 ///  - zero-velocity references at the scenario's interval of engine time (static base).
+///  - TIME_SYNC pairs fit each source's clock to TAI (ClockFit, time_sync.h). When the star
+///    lists come from another source than the IMU and both clocks are related to TAI, star
+///    times of validity are mapped onto the IMU clock through TAI before they wait; otherwise
+///    the two are taken as one clock (said once).
 ///  - clock steps, reboots and restarts split the time base: the first sample after a split is
 ///    taken one nominal period after the last one, and later times of that stream are shifted
 ///    by the measured step so engine time stays continuous.
@@ -31,6 +35,7 @@
 #include "link_health.h"
 #include "live_events.h"
 #include "star_reference.h"
+#include "time_sync.h"
 
 namespace starcal::live {
 
@@ -43,6 +48,11 @@ struct LiveOptions {
   std::optional<double> starNoise;           ///< R override, rad 1-sigma (else the star's sigma_rad)
   double fallbackStarSigma = 1e-5;           ///< rad, when the device sends sigma 0
   double maxStarLag = 10.0;                  ///< s: star frames this far ahead of the IMU are kept waiting, older are stale
+  /// Map star times onto the IMU clock through TAI when the star source differs from the IMU
+  /// source and both clocks are related to TAI (TIME_SYNC, or TAI/GPS time bases). false: take
+  /// them as one clock (the behaviour without TIME_SYNC).
+  bool mapStarTimes = true;
+  ClockFitOptions timeSync;                  ///< the per-source clock fit
 
   nlohmann::json toJson() const;
   static LiveOptions fromJson(const nlohmann::json& j);
@@ -70,6 +80,8 @@ struct LiveCounters {
   std::uint64_t status_frames = 0;
   std::uint64_t info_frames = 0;
   std::uint64_t time_sync_frames = 0;
+  std::uint64_t star_frames_mapped = 0;    ///< star times mapped onto the IMU clock through TAI
+  std::uint64_t star_frames_unsynced = 0;  ///< not used: their clock relation was being re-established
   std::uint64_t velocity_references = 0;
 };
 
@@ -104,7 +116,7 @@ class LiveSession : public DataSource {
   const std::string& deviceName() const { return deviceName_; }
   const std::string& deviceFirmware() const { return deviceFw_; }
   bool simulated() const { return simulated_; }
-  /// {"decoder": {...}, "streams": [...], "session": {...}, "stopped": reason|null}
+  /// {"decoder": {...}, "streams": [...], "session": {...}, "time_sync": {...}, "stopped": reason|null}
   nlohmann::json linkJson() const;
 
  private:
@@ -121,6 +133,18 @@ class LiveSession : public DataSource {
     std::int64_t t_ns;
     link::SimTruth truth;
   };
+  /// One source's clock against TAI.
+  struct SourceSync {
+    ClockFit fit;
+    std::uint64_t pairs = 0, outliers = 0, restarts = 0, resets = 0, leapMismatches = 0, warnings = 0;
+    std::uint8_t timeBase = 0;       // header time base of its TIME_SYNC frames (the clock device_ns is on)
+    std::uint8_t reference = 0;
+    std::uint32_t accuracyNs = 0xFFFFFFFFu;
+    std::int8_t taiMinusUtc = 0;
+    bool suspended = false;          // a data stream of the source split: wait for the next pair
+    bool leapWarned = false, dubiousWarned = false;
+    std::int8_t leapWarnedValue = 0;
+  };
   struct StreamClock {
     std::int64_t offset_ns = 0;  // engine ns = tov - offset
     double period_ns = 0.0;      // last settled period before a split
@@ -135,6 +159,16 @@ class LiveSession : public DataSource {
   void status(StatusEvent::Severity sev, const std::string& code, const std::string& text);
   void stop(const std::string& reason);
   std::int64_t mapTime(const link::FrameHeader& h, const link::Verdict& v);
+  void onTimeSync(const link::FrameHeader& h, const link::Verdict& v, const link::TimeSync& ts);
+  void syncWarning(SourceSync& s, const std::string& code, const std::string& text);
+  /// TAI of time tov on the clock of (source, time base); false when not related to TAI.
+  bool toTai(std::uint8_t source, std::uint8_t timeBase, std::int64_t tov, std::int64_t& tai) const;
+  bool fromTai(std::uint8_t source, std::uint8_t timeBase, std::int64_t tai, std::int64_t& tov) const;
+  const SourceSync* usableSync(std::uint8_t source, std::uint8_t timeBase) const;
+  /// How star frames of source src get their engine time: true when through TAI (t set), false
+  /// when the caller uses the shared-clock mapping; unsynced set when the frame must be dropped.
+  bool mapStarTime(const link::FrameHeader& h, std::int64_t& t, bool& unsynced);
+  nlohmann::json timeSyncJson() const;
 
   LiveOptions opt_;
   std::unique_ptr<StarReferenceProvider> refs_;
@@ -158,6 +192,12 @@ class LiveSession : public DataSource {
   double lastT_ = 0.0;
   double nextVel_ = 0.0;
   std::map<link::StreamKey, StreamClock> clocks_;
+  std::map<std::uint8_t, SourceSync> syncs_;
+  bool haveImuSource_ = false;
+  std::uint8_t imuSource_ = 0, imuTimeBase_ = 0;
+  std::map<std::uint8_t, bool> starSourceMapped_;   // star source -> has been mapped through TAI
+  std::map<std::uint8_t, bool> sharedClockWarned_;  // star source -> the "shared clock" message was given
+  std::map<std::uint8_t, bool> starOutageWarned_;   // star source -> "not used until related again" given
   std::deque<PendingStars> stars_;
   std::deque<PendingTruth> truth_;
   std::deque<Event> out_;
