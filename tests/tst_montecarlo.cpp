@@ -36,6 +36,26 @@ class TstMonteCarlo : public QObject {
       QVERIFY2(s.within3Sigma >= 0.95, qPrintable(QString("%1 within 3 sigma %2").arg(kStateNames[k].data()).arg(s.within3Sigma)));
     }
   }
+  void threeStarsPerFrameConsistent() {
+    // Investigated: "phi_U NEES 1.6 with 3 stars per frame against 1.1 with one" is the first
+    // 100 runs of seed 1 (1.603). Over 2000 runs phi_U NEES is 1.025 with 3 stars and 1.020 with
+    // one; blocks of 100 runs range 0.77-1.60 (3 stars) and 0.78-1.51 (one star), no dependence
+    // on the geometry (phi_U sigma quintiles 0.93-1.12), z kurtosis 2.95 (docs/results.md).
+    // 600 runs put the standard error of a NEES near 0.06: a real 1.6 would fail here.
+    Scenario sc = Scenario::preset("paper-group1");
+    sc.star.starsPerFrame = 3;
+    MonteCarloOptions o;
+    o.runs = 600;
+    o.threads = 2;
+    o.seed = 11;
+    const MonteCarloResult r = runMonteCarlo(sc, o);
+    for (int k = 0; k < kNumStates; ++k) {
+      if (k >= kDv && k < kEps) continue;
+      const StateStats& s = r.states[k];
+      qInfo("%s NEES %.3f", kStateNames[k].data(), s.nees);
+      QVERIFY2(s.nees > 0.75 && s.nees < 1.25, qPrintable(QString("%1 NEES %2").arg(kStateNames[k].data()).arg(s.nees)));
+    }
+  }
   void threadsDoNotChangeResults() {
     MonteCarloOptions o;
     o.runs = 6;
