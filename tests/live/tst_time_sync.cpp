@@ -191,6 +191,24 @@ class TstTimeSync : public QObject {
     QVERIFY(!fit.ready());
   }
 
+  void optionsRoundTrip() {
+    // The options travel in a recording header (live_options): the new keys must come back.
+    LiveOptions o;
+    o.mapStarTimes = false;
+    o.timeSync.window = 30;
+    o.timeSync.outlierSigma = 4.0;
+    o.timeSync.outlierFloorNs = 2500.0;
+    const LiveOptions b = LiveOptions::fromJson(o.toJson());
+    QCOMPARE(b.mapStarTimes, false);
+    QCOMPARE(b.timeSync.window, std::size_t(30));
+    QCOMPARE(b.timeSync.outlierSigma, 4.0);
+    QCOMPARE(b.timeSync.outlierFloorNs, 2500.0);
+    // A header written before these keys existed keeps the defaults.
+    const LiveOptions old = LiveOptions::fromJson(nlohmann::json{{"max_bridge_samples", 50}});
+    QCOMPARE(old.mapStarTimes, true);
+    QCOMPARE(old.timeSync.window, std::size_t(60));
+  }
+
   void sessionWarnsAndResetsOnReboot() {
     // TIME_SYNC frames straight into a LiveSession: an outlier, a wrong leap count, a reboot.
     LiveSession s(LiveOptions{}, nullptr);
