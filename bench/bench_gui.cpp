@@ -18,6 +18,7 @@
 #include <QTabWidget>
 #include <QThread>
 #include <QTimer>
+#include <QPaintEvent>
 #include <QMap>
 #include <qcustomplot.h>
 
@@ -34,6 +35,16 @@ double threadCpuMs() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+/// One clock for the probe and the event log (ns since the program started).
+QElapsedTimer& benchClock() {
+  static QElapsedTimer c = [] {
+    QElapsedTimer t;
+    t.start();
+    return t;
+  }();
+  return c;
+}
+
 /// Longest single event deliveries (where a stall comes from), via QApplication::notify.
 class TimingApp : public QApplication {
  public:
@@ -48,18 +59,38 @@ class TimingApp : public QApplication {
   std::vector<Slow> slow;  ///< GUI-thread deliveries over 8 ms, innermost first within a nest
   int depth = 0;
   QMap<QString, int> layoutRequests;  ///< LayoutRequest deliveries per receiver (what re-lays out during a run)
+  QMap<QString, int> paints;          ///< Paint deliveries per receiver (with STARCAL_BENCH_TRACE)
+  struct Logged {
+    qint64 startNs;
+    double ms, cpuMs;
+    int type;
+    QString receiver;
+  };
+  std::vector<Logged> log;  ///< top-level GUI-thread deliveries over 0.5 ms (with STARCAL_BENCH_TRACE)
+  bool logging = qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE");
   bool notify(QObject* r, QEvent* e) override {
     if (QThread::currentThread() != thread()) return QApplication::notify(r, e);
+    if (e->type() == QEvent::Paint && logging) {
+      QString key = QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName();
+      if (qobject_cast<QTabWidget*>(r)) {
+        const QRect b = static_cast<QPaintEvent*>(e)->region().boundingRect();
+        key += QStringLiteral(" [%1x%2+%3+%4]").arg(b.width()).arg(b.height()).arg(b.x()).arg(b.y());
+      }
+      ++paints[key];
+    }
     if (e->type() == QEvent::LayoutRequest)
       ++layoutRequests[QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()];
     QElapsedTimer t;
     t.start();
+    const qint64 startNs = benchClock().nsecsElapsed();
     const double cpu0 = threadCpuMs();
     const int type = e->type();
     ++depth;
     const bool res = QApplication::notify(r, e);
     --depth;
     const double ms = t.nsecsElapsed() * 1e-6;
+    if (logging && depth == 0 && ms > 0.5 && log.size() < 200000)
+      log.push_back({startNs, ms, threadCpuMs() - cpu0, type, QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
     if (ms > 8.0 && slow.size() < 2000)
       slow.push_back({ms, threadCpuMs() - cpu0, type, depth, QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
     return res;
@@ -70,16 +101,22 @@ struct Probe {
   QElapsedTimer clock;
   qint64 last = 0, maxGapNs = 0;
   double lastCpu = 0, maxGapCpuMs = 0;  ///< GUI-thread CPU time spent inside the longest gap
+  double maxGapAtMs = 0;                 ///< when the longest gap ended (bench clock, ms)
+  qint64 maxGapEndNs = 0;
+  qint64 maxBusyGapNs = 0;  ///< longest gap in which the GUI thread was on the CPU at least half the time (our work)
   QTimer timer;
   explicit Probe(int intervalMs) {
     timer.setTimerType(Qt::PreciseTimer);
     timer.setInterval(intervalMs);
     QObject::connect(&timer, &QTimer::timeout, [this] {
-      const qint64 now = clock.nsecsElapsed();
+      const qint64 now = benchClock().nsecsElapsed();
       const double cpu = threadCpuMs();
+      if ((cpu - lastCpu) * 1e6 >= 0.5 * (now - last)) maxBusyGapNs = std::max(maxBusyGapNs, now - last);
       if (now - last > maxGapNs) {
         maxGapNs = now - last;
         maxGapCpuMs = cpu - lastCpu;
+        maxGapAtMs = now * 1e-6;
+        maxGapEndNs = now;
       }
       last = now;
       lastCpu = cpu;
@@ -87,23 +124,30 @@ struct Probe {
   }
   void start() {
     clock.start();
-    last = 0;
+    last = benchClock().nsecsElapsed();
     maxGapNs = 0;
     lastCpu = threadCpuMs();
     maxGapCpuMs = 0;
+    maxBusyGapNs = 0;
     timer.start();
   }
   double stallMs() const { return std::max(0.0, maxGapNs * 1e-6 - timer.interval()); }
+  double busyStallMs() const { return std::max(0.0, maxBusyGapNs * 1e-6 - timer.interval()); }
 };
 
-double runOnce(MainWindow& w, double speed, double* wallMs, double* stallCpuMs) {
+double runOnce(MainWindow& w, double speed, double* wallMs, double* stallCpuMs, double* busyStallMs = nullptr) {
   QSignalSpy finished(&w, &MainWindow::runFinished);
   w.runController()->setSpeed(speed);
   Probe probe(2);
   probe.start();
   QElapsedTimer wall;
   wall.start();
+  const double startCpu = threadCpuMs();
+  QElapsedTimer startClock;
+  startClock.start();
   w.startRun();
+  if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE"))
+    std::printf("  startRun(): %.1f ms (%.1f ms CPU)\n", startClock.nsecsElapsed() * 1e-6, threadCpuMs() - startCpu);
   finished.wait(120000);
   // Include the coalesced replots that follow the last batch.
   QElapsedTimer tail;
@@ -112,6 +156,17 @@ double runOnce(MainWindow& w, double speed, double* wallMs, double* stallCpuMs) 
   probe.timer.stop();
   *wallMs = static_cast<double>(wall.elapsed());
   *stallCpuMs = probe.maxGapCpuMs;
+  if (busyStallMs) *busyStallMs = probe.busyStallMs();
+  if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE")) {
+    auto* app = static_cast<TimingApp*>(qApp);
+    const qint64 end = probe.maxGapEndNs, begin = end - probe.maxGapNs;
+    std::printf("  longest gap: %.1f ms; the GUI thread's deliveries over 0.5 ms inside it:\n", probe.maxGapNs * 1e-6);
+    for (const auto& l : app->log)
+      if (l.startNs + static_cast<qint64>(l.ms * 1e6) >= begin && l.startNs <= end)
+        std::printf("    +%.1f ms: %.1f ms (%.1f CPU) type %d %s\n", (l.startNs - begin) * 1e-6, l.ms, l.cpuMs, l.type,
+                    qPrintable(l.receiver));
+    app->log.clear();
+  }
   return probe.stallMs();
 }
 
@@ -136,6 +191,10 @@ int main(int argc, char** argv) {
   settle.start();
   while (settle.elapsed() < 300) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
 
+  if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE"))
+    for (QCustomPlot* p : w.allPlots())
+      std::printf("  %s: opaque paint %d, autofill %d\n", qPrintable(p->objectName()), p->testAttribute(Qt::WA_OpaquePaintEvent),
+                  p->autoFillBackground());
   // Slow replots (CPU ms of the GUI thread), to attribute stalls to a plot.
   struct SlowReplot {
     QString plot;
@@ -178,11 +237,13 @@ int main(int argc, char** argv) {
     app.slow.clear();
   }
   std::size_t traced = 0;
+  double worstBusy = 0;
   for (double speed : {0.0, 1000.0}) {
     for (int k = 0; k < (speed == 0.0 ? runs : 1); ++k) {
-      double wallMs = 0, cpuMs = 0;
-      const double stall = runOnce(w, speed, &wallMs, &cpuMs);
+      double wallMs = 0, cpuMs = 0, busy = 0;
+      const double stall = runOnce(w, speed, &wallMs, &cpuMs, &busy);
       worst = std::max(worst, stall);
+      worstBusy = std::max(worstBusy, busy);
       if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE"))  // nests of slow events, innermost first
         for (std::size_t i = traced; i < app.slow.size(); ++i)
           std::printf("  trace: %*s%.1f ms (%.1f ms CPU) type %d %s\n", 2 * app.slow[i].depth, "", app.slow[i].ms,
@@ -193,6 +254,10 @@ int main(int argc, char** argv) {
         for (auto it = app.layoutRequests.cbegin(); it != app.layoutRequests.cend(); ++it)
           std::printf("  layout requests: %d to %s\n", it.value(), qPrintable(it.key()));
       app.layoutRequests.clear();
+      if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE"))
+        for (auto it = app.paints.cbegin(); it != app.paints.cend(); ++it)
+          std::printf("  paints: %d to %s\n", it.value(), qPrintable(it.key()));
+      app.paints.clear();
       std::printf("stall probe: paper-group1 at %s, run %d: wall %.0f ms, max event-loop stall %.1f ms "
                   "(GUI thread on CPU %.1f ms of it)\n",
                   speed == 0.0 ? "full speed" : "x1000", k + 1, wallMs, stall, cpuMs);
@@ -211,6 +276,8 @@ int main(int argc, char** argv) {
   const bool stallOk = worst <= 50.0;
   ok = ok && stallOk;
   std::printf("max stall %.1f ms (limit 50 ms): %s\n", worst, stallOk ? "PASS" : "FAIL");
+  std::printf("max stall with the GUI thread busy (on the CPU at least half of the gap; the rest is the machine): %.1f ms\n",
+              worstBusy);
 
   // Replot with the full history, each plot shown (tabs switched so it has its real size).
   double slowest = 0;

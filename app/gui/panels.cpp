@@ -114,6 +114,11 @@ void ObservabilityPanel::setReport(const ObservabilityReport& r, const std::vect
 
 FinalTable::FinalTable(QWidget* parent) : QWidget(parent) {
   caption_ = new QLabel(tr("<b>Final estimates</b>"), this);
+  // Fixed size (the width follows the widget in resizeEvent) and opaque: a new text then neither
+  // re-lays out the window (the tab widget repaints whole on a layout request) nor repaints the
+  // widgets under the label.
+  caption_->setFixedHeight(caption_->sizeHint().height());
+  caption_->setAutoFillBackground(true);
   table_ = new QTableWidget(kNumStates, 6, this);
   table_->setObjectName(QStringLiteral("final-estimates"));
   table_->setHorizontalHeaderLabels({tr("State"), tr("Estimate"), tr("Truth"), tr("Error"), tr("σ"), tr("Unit")});
@@ -132,6 +137,11 @@ FinalTable::FinalTable(QWidget* parent) : QWidget(parent) {
   lay->addWidget(table_);
 }
 
+void FinalTable::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  caption_->setFixedWidth(width());
+}
+
 void FinalTable::setRow(const HistoryRow& row) {
   // Live updates at most 4 times a second: 60 cell texts per update are not free.
   if (live_.isValid() && live_.elapsed() < 250) return;
@@ -140,7 +150,11 @@ void FinalTable::setRow(const HistoryRow& row) {
 }
 
 void FinalTable::apply(const HistoryRow& row) {
-  table_->setUpdatesEnabled(false);
+  // No setUpdatesEnabled(false/true) around this: re-enabling updates repaints the whole table
+  // with its frame and scroll bars, and, the table's frame not being opaque, the tab widget and
+  // window under it. Qt's raster engine hands fills that tall to its thread pool, and on a busy
+  // machine those hand-offs held the event loop for up to 150 ms. A cell's new text repaints the
+  // cell only (the viewport is opaque).
   for (int i = 0; i < kNumStates; ++i) {
     const double k = stateScale(i);
     const double err = row.est[i] - row.truth[i];
@@ -151,9 +165,9 @@ void FinalTable::apply(const HistoryRow& row) {
     // Errors beyond 3 sigma stand out.
     table_->item(i, 3)->setForeground(std::abs(err) > 3 * row.sigma[i] ? QColor(190, 0, 0) : palette().color(QPalette::Text));
   }
-  table_->setUpdatesEnabled(true);
-  // The time goes into a header, not the caption: a label's new text re-lays out the whole window.
-  table_->horizontalHeaderItem(1)->setText(tr("Estimate (t = %1 s)").arg(row.t, 0, 'f', 0));
+  // The time goes into the caption (fixed height, so a new text never moves the table), not the
+  // header: a header text of another width resizes the section and repaints the whole table.
+  caption_->setText(tr("<b>Estimates at t = %1 s</b>").arg(row.t, 0, 'f', 0));
 }
 
 void FinalTable::setResult(const RunResult& r) {
@@ -165,7 +179,6 @@ void FinalTable::setResult(const RunResult& r) {
   apply(row);
   live_.invalidate();
   table_->resizeColumnsToContents();
-  table_->horizontalHeaderItem(1)->setText(tr("Estimate"));
   caption_->setText(r.cancelled ? tr("<b>Estimates when stopped at t = %1 s</b>").arg(r.endTime, 0, 'f', 0)
                                 : tr("<b>Final estimates (t = %1 s)</b>").arg(r.endTime, 0, 'f', 0));
 }
@@ -174,7 +187,6 @@ void FinalTable::clear() {
   for (int i = 0; i < kNumStates; ++i)
     for (int c = 1; c < 5; ++c) table_->item(i, c)->setText(QString());
   caption_->setText(tr("<b>Final estimates</b>"));
-  table_->horizontalHeaderItem(1)->setText(tr("Estimate"));
 }
 
 RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
@@ -193,6 +205,10 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
   bar_ = new QProgressBar(this);
   bar_->setRange(0, 1000);
   bar_->setFormat(QStringLiteral("%p %"));
+  // A flat chunk: the Fusion style draws the chunk's stripes with many lines, which Qt's raster
+  // engine splits across its thread pool; on a busy machine each hand-off can hold the event loop.
+  bar_->setStyleSheet(QStringLiteral("QProgressBar { border: 1px solid palette(mid); border-radius: 3px; text-align: center; }"
+                                     "QProgressBar::chunk { background-color: palette(highlight); border-radius: 2px; }"));
   info_ = new QLabel(tr("Idle"), this);
   info_->setWordWrap(true);
   auto* buttons = new QHBoxLayout;
@@ -214,7 +230,12 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
   const int w = std::max(pause_->fontMetrics().horizontalAdvance(tr("Resume")), pause_->fontMetrics().horizontalAdvance(tr("Pause")));
   pause_->setMinimumWidth(w + pause_->iconSize().width() + 24);
   info_->setWordWrap(false);
-  info_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  {
+    const QFontMetrics fm = info_->fontMetrics();
+    int iw = 0;
+    for (const QString& t : {tr("Idle"), tr("Paused"), tr("Running")}) iw = std::max(iw, fm.horizontalAdvance(t));
+    info_->setFixedSize(iw + 8, fm.height() + 4);  // fixed: a new text posts no layout request
+  }
   connect(start_, &QPushButton::clicked, this, &RunPanel::startClicked);
   connect(pause_, &QPushButton::clicked, this, &RunPanel::pauseClicked);
   connect(stop_, &QPushButton::clicked, this, &RunPanel::stopClicked);
@@ -233,8 +254,12 @@ void RunPanel::setSeed(quint64 s) { seed_->setValue(static_cast<int>(std::min<qu
 void RunPanel::setRunning(bool running, bool paused) {
   start_->setEnabled(!running);
   pause_->setEnabled(running);
-  pause_->setText(paused ? tr("Resume") : tr("Pause"));
-  pause_->setIcon(style()->standardIcon(paused ? QStyle::SP_MediaPlay : QStyle::SP_MediaPause));
+  // setIcon re-lays out the button (and the window) even for the same icon: only on a change.
+  const QString pauseText = paused ? tr("Resume") : tr("Pause");
+  if (pause_->text() != pauseText) {
+    pause_->setText(pauseText);
+    pause_->setIcon(style()->standardIcon(paused ? QStyle::SP_MediaPlay : QStyle::SP_MediaPause));
+  }
   stop_->setEnabled(running);
   seed_->setEnabled(!running);
   info_->setText(!running ? tr("Idle") : paused ? tr("Paused") : tr("Running"));

@@ -50,6 +50,9 @@ class FinalTable : public QWidget {
   void clear();
   QTableWidget* table() const { return table_; }
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
   void apply(const HistoryRow& row);
   QTableWidget* table_;
