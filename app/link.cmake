@@ -2,6 +2,7 @@
 # Included by app/CMakeLists.txt.
 add_library(starcal_live_transport STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/live/transports.cpp ${CMAKE_CURRENT_SOURCE_DIR}/live/transports.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/live/live_link.cpp ${CMAKE_CURRENT_SOURCE_DIR}/live/live_link.h
   ${CMAKE_CURRENT_SOURCE_DIR}/live/cli_live.cpp ${CMAKE_CURRENT_SOURCE_DIR}/live/cli_live.h)
 target_include_directories(starcal_live_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/live)
 target_link_libraries(starcal_live_transport

@@ -84,7 +84,8 @@ void EngineFeeder::onEvent(const Event& ev) {
     }
   } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
     inflateForGap();
-    engine_.addStars(st->frame);
+    const std::vector<UpdateInfo>& infos = engine_.addStars(st->frame);
+    if (opt_.onStarUpdate) opt_.onStarUpdate(st->frame, infos);
   } else if (const auto* v = std::get_if<VelocityEvent>(&ev)) {
     inflateForGap();
     engine_.addVelocityReference(v->v_ref, v->sigma);

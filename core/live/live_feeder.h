@@ -5,6 +5,7 @@
 /// simulation truth when there is one, runs the operator guidance, and produces the run
 /// summary in the core layout (runSummaryJson) plus a "link" section.
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct FeederOptions {
   double observabilityInterval = 60.0;  ///< s of engine time between observability messages (0 = never)
   bool guidance = true;
   std::size_t maxMessages = 10000;      ///< messages kept for takeMessages()
+  /// Called after every star update with the frame and the engine's answer per star (the
+  /// innovations a live plot shows); may be empty.
+  std::function<void(const StarFrame&, const std::vector<UpdateInfo>&)> onStarUpdate{};
 };
 
 class EngineFeeder : public EventSink {

@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "live_pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "simulator.h"
+#include "star_reference.h"
+
+namespace starcal::live {
+
+using nlohmann::json;
+
+void LatencyHistogram::add(double ms) {
+  max_ = std::max(max_, ms);
+  ++hist_[std::min<std::size_t>(hist_.size() - 1, static_cast<std::size_t>(std::max(0.0, ms) * 100.0))];
+  ++n_;
+}
+
+double LatencyHistogram::quantile(double q) const {
+  std::uint64_t acc = 0;
+  const auto need = static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(n_)));
+  for (std::size_t i = 0; i < hist_.size(); ++i)
+    if ((acc += hist_[i]) >= need && need > 0) return static_cast<double>(i + 1) * 0.01;
+  return 0.0;
+}
+
+json LatencyHistogram::toJson() const {
+  return {{"chunks", n_}, {"p50", quantile(0.5)}, {"p99", quantile(0.99)}, {"p999", quantile(0.999)}, {"max", max_}};
+}
+
+/// Forwards every event to the feeder and takes the history rows the way SimulationRun does:
+/// a row shows the state after a sample and the star and velocity updates that fall on it, so
+/// it is taken just before the next sample is fed. With truth on the link, rows are due at the
+/// truth messages (their attitude is exact only at their own time); without, every interval of
+/// engine time.
+class LivePipeline::Sink : public EventSink {
+ public:
+  Sink(LivePipeline& p) : p_(p), hist_(p.opt_.historyInterval > 0 ? p.opt_.historyInterval : 1e300, p.opt_.maxHistoryRows),
+                          innov_(0.0, p.opt_.maxHistoryRows), traj_(p.sc_.plan) {}
+
+  void onEvent(const Event& e) override {
+    const auto* im = std::get_if<ImuEvent>(&e);
+    if (pending_ && im) pushRow();
+    p_.feeder_->onEvent(e);
+    if (p_.opt_.historyInterval <= 0) return;
+    const double interval = hist_.interval();
+    if (im) {
+      lastDt_ = im->sample.dt;
+      const double t = im->sample.t;
+      const bool truthFlows = sawTruth_ && t - lastTruthT_ <= 2.0 * interval;
+      if (!pending_ && hist_.due(t) && !truthFlows) pending_ = true;
+    } else if (const auto* te = std::get_if<TruthEvent>(&e)) {
+      sawTruth_ = true;
+      lastTruthT_ = te->t;
+      const double t = p_.feeder_->engine().time();
+      if (!pending_ && hist_.due(t) && std::abs(te->t - t) <= 0.5 * lastDt_) pending_ = true;
+    }
+  }
+
+  void onStars(const StarFrame& f, const std::vector<UpdateInfo>& infos) {
+    if (!p_.opt_.keepInnovations && !p_.opt_.onInnovation) return;
+    for (std::size_t i = 0; i < infos.size() && i < f.stars.size(); ++i) {
+      InnovationRow ir;
+      ir.t = f.t;
+      ir.star = f.stars[i].id;
+      ir.nis = infos[i].nis;
+      ir.dof = infos[i].dof;
+      ir.accepted = infos[i].accepted;
+      ir.innovX = infos[i].innovation[0];
+      ir.innovY = infos[i].innovation[1];
+      ir.r_s = f.stars[i].r_s;
+      if (p_.opt_.keepInnovations) innov_.push(ir);
+      if (p_.opt_.onInnovation) p_.opt_.onInnovation(ir);
+    }
+  }
+
+  HistoryRow row() const {
+    const CalibrationEngine& eng = p_.feeder_->engine();
+    const Estimate est = eng.estimate();
+    HistoryRow r;
+    r.t = est.t;
+    r.est = est.x;
+    r.sigma = est.sigma;
+    const auto& tr = p_.feeder_->truth();
+    if (tr && std::abs(tr->t - est.t) <= 0.5 * lastDt_ + 1e-9)
+      r.truth = truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
+    else
+      r.truth.setConstant(std::numeric_limits<double>::quiet_NaN());
+    r.segment = std::max(0, traj_.segmentAt(std::max(0.0, est.t - 0.5 * lastDt_)));
+    return r;
+  }
+
+  void pushRow() {
+    pending_ = false;
+    const HistoryRow r = row();
+    hist_.push(r);
+    if (p_.opt_.onRow) p_.opt_.onRow(r);
+  }
+  void flush() {
+    if (pending_) pushRow();
+  }
+
+  LivePipeline& p_;
+  DecimatedHistory<HistoryRow> hist_;
+  DecimatedHistory<InnovationRow> innov_;
+  Trajectory traj_;
+  bool pending_ = false, sawTruth_ = false;
+  double lastTruthT_ = 0.0, lastDt_ = 0.01;
+};
+
+LiveOptions LivePipeline::optionsFor(const Scenario& sc, LiveOptions lo) {
+  lo.zeroVelocityInterval = sc.zeroVelocityInterval;
+  lo.zeroVelocitySigma = sc.zeroVelocitySigma;
+  lo.starNoise = sc.filter.starNoise;
+  return lo;
+}
+
+json LivePipeline::header(const Scenario& sc, const LiveOptions& lo, const std::string& listen) {
+  return {{"schema_version", 1},
+          {"format", "starcal-live-recording"},
+          {"scenario", sc.toJson()},
+          {"seed", sc.seed},
+          {"live_options", lo.toJson()},
+          {"listen", listen}};
+}
+
+LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(header), opt_(std::move(opt)) {
+  const Scenario sc = Scenario::fromJson(header.at("scenario"), "recording.scenario");
+  seed_ = header.at("seed").get<std::uint64_t>();
+  const LiveOptions lo = LiveOptions::fromJson(header.at("live_options"));
+  const Simulator cfgSim(sc, seed_);  // engine configuration and resolved plan
+  sc_ = cfgSim.scenario();
+  FeederOptions fo = opt_.feeder;
+  fo.onStarUpdate = [this](const StarFrame& f, const std::vector<UpdateInfo>& infos) {
+    if (sink_) sink_->onStars(f, infos);
+  };
+  feeder_ = std::make_unique<EngineFeeder>(cfgSim.engineConfig(), sc_, seed_, fo);
+  session_ = std::make_unique<LiveSession>(lo, std::make_unique<SimulatedSkyReference>(sc, seed_));
+  sink_ = std::make_unique<Sink>(*this);
+  sigma0_ = feeder_->engine().estimate().sigma;
+}
+
+LivePipeline::~LivePipeline() = default;
+
+void LivePipeline::record(const std::string& path) { rec_ = std::make_unique<RecordingWriter>(path, header_); }
+
+void LivePipeline::drain() { live::drain(*session_, *sink_); }
+
+void LivePipeline::apply(RecordKind kind, std::int64_t rx_ns, const std::uint8_t* p, std::size_t n) {
+  if (rec_) rec_->append(kind, rx_ns, p, n);
+  Record r{kind, rx_ns, {}};
+  if (n) r.bytes.assign(p, p + n);
+  applyRecord(*session_, r);
+  drain();
+}
+
+void LivePipeline::apply(const Record& r) {
+  if (rec_) rec_->append(r.kind, r.rx_ns, r.bytes.data(), r.bytes.size());
+  applyRecord(*session_, r);
+  drain();
+}
+
+bool LivePipeline::tick(std::int64_t now_ns) {
+  if (!session_->holding()) return false;
+  if (rec_) rec_->append(RecordKind::Tick, now_ns, nullptr, 0);
+  session_->tick(now_ns);
+  drain();
+  return true;
+}
+
+void LivePipeline::finish() {
+  session_->finish();
+  drain();
+  sink_->flush();
+  if (rec_) rec_->flush();
+}
+
+void LivePipeline::flushRecording() {
+  if (rec_) rec_->flush();
+}
+
+double LivePipeline::duration() const { return sink_->traj_.duration(); }
+
+HistoryRow LivePipeline::current() const { return sink_->row(); }
+
+RunResult LivePipeline::result(bool cancelled) const {
+  RunResult r = feeder_->result();
+  r.cancelled = cancelled;
+  if (!feeder_->hasTruth()) r.finalTruth.setConstant(std::numeric_limits<double>::quiet_NaN());
+  r.history = sink_->hist_.rows();
+  r.innovations = sink_->innov_.rows();
+  r.spans = sink_->traj_.spans();
+  return r;
+}
+
+}  // namespace starcal::live
