@@ -8,7 +8,9 @@ set(_gui ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 add_library(starcal_gui STATIC
   ${_gui}/exports.cpp ${_gui}/exports.h
   ${_gui}/i18n.cpp ${_gui}/i18n.h
-  ${_gui}/mainwindow.cpp ${_gui}/mainwindow.h
+  ${_gui}/livecontroller.cpp ${_gui}/livecontroller.h
+  ${_gui}/livepanels.cpp ${_gui}/livepanels.h
+  ${_gui}/mainwindow.cpp ${_gui}/mainwindow.h ${_gui}/mainwindow_live.cpp
   ${_gui}/montecarlowindow.cpp ${_gui}/montecarlowindow.h
   ${_gui}/observabilitycontroller.cpp ${_gui}/observabilitycontroller.h
   ${_gui}/panels.cpp ${_gui}/panels.h
@@ -17,7 +19,7 @@ add_library(starcal_gui STATIC
 )
 set_target_properties(starcal_gui PROPERTIES AUTOMOC ON)
 target_include_directories(starcal_gui PUBLIC ${_gui})
-target_link_libraries(starcal_gui PUBLIC starcal_widgets starcal_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+target_link_libraries(starcal_gui PUBLIC starcal_widgets starcal_core starcal_live_transport Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                       PRIVATE starcal_flags)
 
 # analyzeObservability() is linked only when the core has its implementation.

@@ -27,6 +27,8 @@
 #include <qcustomplot.h>
 
 #include "exports.h"
+#include "livecontroller.h"
+#include "livepanels.h"
 #include "sky/pointing.h"
 #include "i18n.h"
 #include "innovationplot.h"
@@ -55,6 +57,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(statusRun_);
   buildCentral();
   buildDocks();
+  buildLiveDocks();
   buildMenus();
   setAcceptDrops(true);
 
@@ -241,6 +244,7 @@ void MainWindow::buildMenus() {
   });
   view->addSeparator();
   for (QDockWidget* d : {runDock_, scenarioDock_, planDock_}) view->addAction(d->toggleViewAction());
+  for (QDockWidget* d : liveDocks_) view->addAction(d->toggleViewAction());
 
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QMenu* lang = settings->addMenu(tr("&Language"));
@@ -290,6 +294,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     return;
   }
   run_->stop();
+  live_->stop();
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
@@ -476,17 +481,23 @@ void MainWindow::report(const QString& message, bool error) {
 }
 
 void MainWindow::startRun() {
-  if (run_->state() != RunController::State::Idle) return;
+  if (busy()) return;
+  if (source_ && source_->source() != SourceSelector::Source::Simulation) return startLive();
   Scenario sc;
-  std::vector<SegmentSpan> spans;
   try {
     sc = runnableScenario();
     sc.validate();
-    spans = Trajectory(sc.plan).spans();
+    (void)Trajectory(sc.plan);
   } catch (const std::exception& e) {
     report(tr("Cannot start: %1").arg(QString::fromStdString(e.what())), true);
     return;
   }
+  resetPlots(sc);
+  run_->start(sc, runPanel_->seed());
+}
+
+void MainWindow::resetPlots(const Scenario& sc) {
+  const std::vector<SegmentSpan> spans = Trajectory(sc.plan).spans();
   const double dur = spans.empty() ? 1.0 : spans.back().end;
   for (TimePlot* p : timePlots_) {
     p->clear();
@@ -500,15 +511,19 @@ void MainWindow::startRun() {
   starField_->clear();
   starField_->setField(sc.star.fieldX, sc.star.fieldY);
   final_->clear();
-  run_->start(sc, runPanel_->seed());
 }
 
 void MainWindow::togglePause() {
-  if (run_->state() == RunController::State::Running) run_->pause();
+  if (live_->state() == LiveController::State::Running) live_->pause();
+  else if (live_->state() == LiveController::State::Paused) live_->resume();
+  else if (run_->state() == RunController::State::Running) run_->pause();
   else if (run_->state() == RunController::State::Paused) run_->resume();
 }
 
-void MainWindow::stopRun() { run_->stop(); }
+void MainWindow::stopRun() {
+  run_->stop();
+  live_->stop();
+}
 
 void MainWindow::onBatch(const RunBatchPtr& b) {
   for (TimePlot* p : timePlots_) p->appendRows(b->rows);
@@ -531,13 +546,16 @@ void MainWindow::onFinished(const RunResultPtr& r) {
 }
 
 void MainWindow::onRunState() {
-  const auto s = run_->state();
+  auto s = run_->state();
+  if (live_->state() != LiveController::State::Idle)  // at most one of the two runs
+    s = live_->state() == LiveController::State::Paused ? RunController::State::Paused : RunController::State::Running;
   const bool running = s != RunController::State::Idle;
   runPanel_->setRunning(running, s == RunController::State::Paused);
   startAct_->setEnabled(!running);
   pauseAct_->setEnabled(running);
   stopAct_->setEnabled(running);
   statusRun_->setText(s == RunController::State::Idle ? tr("Idle") : s == RunController::State::Paused ? tr("Paused") : tr("Running"));
+  updateLiveControls();
 }
 
 MonteCarloWindow* MainWindow::monteCarloWindow() {

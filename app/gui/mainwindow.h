@@ -32,6 +32,11 @@ class SkyPanel;
 class FinalTable;
 class RunPanel;
 class MonteCarloWindow;
+class LiveController;
+class SourceSelector;
+class LinkSettingsPanel;
+class HealthPanel;
+class ProcedurePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -68,6 +73,14 @@ class MainWindow : public QMainWindow {
   ObservabilityPanel* observabilityPanel() const { return obsPanel_; }
   SkyPanel* skyPanel() const { return skyPanel_; }
   MonteCarloWindow* monteCarloWindow();
+  // Live calibration (mainwindow_live.cpp)
+  LiveController* liveController() const { return live_; }
+  SourceSelector* sourceSelector() const { return source_; }
+  LinkSettingsPanel* linkSettings() const { return linkPanel_; }
+  HealthPanel* healthPanel() const { return healthPanel_; }
+  ProcedurePanel* procedurePanel() const { return procedurePanel_; }
+  /// True while a simulation, a replay or a live session runs.
+  bool busy() const;
   QTabWidget* tabs() const { return tabs_; }
   /// Every plot in the window (time plots, innovations, star field, observability, timeline).
   QList<QCustomPlot*> allPlots() const;
@@ -92,6 +105,12 @@ class MainWindow : public QMainWindow {
   void buildCentral();
   void buildDocks();
   void buildMenus();
+  /// Clears the plots and sets their spans and time range for a run of sc.
+  void resetPlots(const Scenario& sc);
+  // Live calibration (mainwindow_live.cpp): source selector, link, health and procedure docks.
+  void buildLiveDocks();
+  void startLive();
+  void updateLiveControls();
   void restoreSettings();
   void scenarioEdited();
   void onBatch(const RunBatchPtr& b);
@@ -122,6 +141,12 @@ class MainWindow : public QMainWindow {
   RunPanel* runPanel_ = nullptr;
   QDockWidget *runDock_ = nullptr, *scenarioDock_ = nullptr, *planDock_ = nullptr;
   QPointer<MonteCarloWindow> mc_;
+  LiveController* live_ = nullptr;
+  SourceSelector* source_ = nullptr;
+  LinkSettingsPanel* linkPanel_ = nullptr;
+  HealthPanel* healthPanel_ = nullptr;
+  ProcedurePanel* procedurePanel_ = nullptr;
+  QList<QDockWidget*> liveDocks_;
   QMenu* recentMenu_ = nullptr;
   QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *stopAct_ = nullptr, *estimateAct_ = nullptr;
   QLabel* statusRun_ = nullptr;

@@ -199,7 +199,7 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(start_);
   buttons->addWidget(pause_);
   buttons->addWidget(stop_);
-  auto* form = new QFormLayout;
+  auto* form = form_ = new QFormLayout;
   form->addRow(tr("Source"), new QLabel(tr("simulation"), this));
   form->addRow(tr("Speed"), speed_);
   form->addRow(tr("Seed"), seed_);
@@ -230,9 +230,27 @@ void RunPanel::setSpeed(double x) {
 quint64 RunPanel::seed() const { return static_cast<quint64>(seed_->value()); }
 void RunPanel::setSeed(quint64 s) { seed_->setValue(static_cast<int>(std::min<quint64>(s, INT32_MAX))); }
 
+void RunPanel::setSourceWidget(QWidget* w) {
+  QLayoutItem* old = form_->itemAt(0, QFormLayout::FieldRole);
+  if (old && old->widget()) {
+    QWidget* label = old->widget();
+    form_->removeWidget(label);
+    delete label;
+  }
+  w->setParent(this);
+  form_->setWidget(0, QFormLayout::FieldRole, w);
+}
+
+void RunPanel::setPauseAvailable(bool available, const QString& why) {
+  pauseAvailable_ = available;
+  pause_->setToolTip(available ? QString() : why);
+  pause_->setEnabled(running_ && pauseAvailable_);
+}
+
 void RunPanel::setRunning(bool running, bool paused) {
+  running_ = running;
   start_->setEnabled(!running);
-  pause_->setEnabled(running);
+  pause_->setEnabled(running && pauseAvailable_);
   pause_->setText(paused ? tr("Resume") : tr("Pause"));
   pause_->setIcon(style()->standardIcon(paused ? QStyle::SP_MediaPlay : QStyle::SP_MediaPause));
   stop_->setEnabled(running);

@@ -16,6 +16,7 @@ class QPushButton;
 class QComboBox;
 class QProgressBar;
 class QSpinBox;
+class QFormLayout;
 
 namespace starcal::gui {
 
@@ -69,7 +70,13 @@ class RunPanel : public QWidget {
   void setSeed(quint64 s);
   void setRunning(bool running, bool paused);
   void setProgress(double fraction, double simTime, double duration, double secondsLeft);
+  /// Replaces the "Source: simulation" text by a selector (the live panels' SourceSelector).
+  void setSourceWidget(QWidget* w);
+  /// Pause is not offered for some sources (a live device does not wait): disabled, with why.
+  void setPauseAvailable(bool available, const QString& why);
   QPushButton* startButton() const { return start_; }
+  QPushButton* pauseButton() const { return pause_; }
+  QPushButton* stopButton() const { return stop_; }
 
  signals:
   void startClicked();
@@ -84,6 +91,8 @@ class RunPanel : public QWidget {
   QProgressBar* bar_;
   QLabel* info_;
   QElapsedTimer textClock_;
+  QFormLayout* form_ = nullptr;
+  bool pauseAvailable_ = true, running_ = false;
 };
 
 }  // namespace starcal::gui

@@ -10,3 +10,9 @@ foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview)
   set_tests_properties(${_t} PROPERTIES LABELS widget TIMEOUT 300
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()
+# Live calibration in the workbench: replay, UDP loopback, link settings (issue #5).
+add_executable(tst_guilive ${CMAKE_CURRENT_SOURCE_DIR}/gui/tst_guilive.cpp)
+target_link_libraries(tst_guilive PRIVATE starcal_gui starcal_widgets starcal_core starcal_flags Qt6::Test Qt6::Network)
+set_target_properties(tst_guilive PROPERTIES AUTOMOC ON)
+add_test(NAME tst_guilive COMMAND tst_guilive)
+set_tests_properties(tst_guilive PROPERTIES LABELS "widget;live" TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

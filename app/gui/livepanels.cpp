@@ -1,0 +1,541 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "livepanels.h"
+
+#include <cmath>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QStyle>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "link_protocol.h"
+#include "link_url.h"
+#include "states.h"
+
+namespace starcal::gui {
+
+namespace {
+
+const QColor kWarnBg(255, 222, 150);
+const QColor kErrorBg(255, 185, 185);
+
+QTableWidgetItem* cell(const QString& text, bool right) {
+  auto* it = new QTableWidgetItem(text);
+  it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+  if (right) it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return it;
+}
+
+void compact(QTableWidget* t) {
+  t->verticalHeader()->setVisible(false);
+  t->verticalHeader()->setDefaultSectionSize(t->fontMetrics().height() + 6);
+  t->horizontalHeader()->setStretchLastSection(true);
+  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  t->setSelectionMode(QAbstractItemView::NoSelection);
+  t->setWordWrap(false);
+}
+
+/// A label whose new texts never change the window layout (see RunPanel).
+QLabel* steadyLabel(QWidget* parent, int lines, double scale = 1.0, bool bold = false) {
+  auto* l = new QLabel(parent);
+  QFont f = l->font();
+  if (scale != 1.0) f.setPointSizeF(f.pointSizeF() * scale);
+  f.setBold(bold);
+  l->setFont(f);
+  l->setWordWrap(lines > 1);
+  l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  l->setFixedHeight(QFontMetrics(f).lineSpacing() * lines + 6);
+  l->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  return l;
+}
+
+QString u64(std::uint64_t v) { return QString::number(static_cast<qulonglong>(v)); }
+
+QString streamName(std::uint8_t type) {
+  switch (static_cast<link::MsgType>(type)) {
+    case link::MsgType::ImuIncrements: return QObject::tr("IMU");
+    case link::MsgType::StarList: return QObject::tr("Stars");
+    case link::MsgType::TimeSync: return QObject::tr("Time sync");
+    case link::MsgType::DeviceStatus: return QObject::tr("Status");
+    case link::MsgType::DeviceInfo: return QObject::tr("Info");
+    case link::MsgType::SimTruth: return QObject::tr("Truth");
+  }
+  return QObject::tr("type 0x%1").arg(type, 2, 16, QLatin1Char('0'));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
+  combo_ = new QComboBox(this);
+  combo_->setObjectName(QStringLiteral("run-source"));
+  combo_->addItem(tr("Simulation"));
+  combo_->addItem(tr("Replay of a recording"));
+  combo_->addItem(tr("Live link"));
+  combo_->setToolTip(tr("What the Start button runs: the scenario's simulation, a recorded session (.scr) "
+                        "or a device on the link set in the Link dock"));
+  replayRow_ = new QWidget(this);
+  file_ = new QLineEdit(replayRow_);
+  file_->setObjectName(QStringLiteral("replay-file"));
+  file_->setPlaceholderText(tr("recording.scr"));
+  auto* browse = new QPushButton(tr("Browse…"), replayRow_);
+  auto* rl = new QHBoxLayout(replayRow_);
+  rl->setContentsMargins(0, 0, 0, 0);
+  rl->addWidget(file_, 1);
+  rl->addWidget(browse);
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(0, 0, 0, 0);
+  lay->addWidget(combo_);
+  lay->addWidget(replayRow_);
+  replayRow_->setVisible(false);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString dir = file_->text().isEmpty() ? LinkSettingsPanel::defaultRecordPath() : file_->text();
+    const QString p = QFileDialog::getOpenFileName(this, tr("Replay a recording"), QFileInfo(dir).absolutePath(),
+                                                   tr("StarCal recordings (*.scr);;All files (*)"));
+    if (!p.isEmpty()) file_->setText(p);
+  });
+  connect(combo_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    replayRow_->setVisible(i == static_cast<int>(Source::Replay));
+    emit sourceChanged(static_cast<Source>(i));
+  });
+}
+
+SourceSelector::Source SourceSelector::source() const { return static_cast<Source>(combo_->currentIndex()); }
+void SourceSelector::setSource(Source s) { combo_->setCurrentIndex(static_cast<int>(s)); }
+QString SourceSelector::replayFile() const { return file_->text().trimmed(); }
+void SourceSelector::setReplayFile(const QString& path) { file_->setText(path); }
+
+// ---------------------------------------------------------------------------------------------
+LinkSettingsPanel::LinkSettingsPanel(QWidget* parent) : QWidget(parent) {
+  transport_ = new QComboBox(this);
+  transport_->setObjectName(QStringLiteral("link-transport"));
+  transport_->addItem(tr("UDP (receive datagrams)"));
+  transport_->addItem(tr("TCP client (connect to the device)"));
+  transport_->addItem(tr("TCP listen (the device connects)"));
+  transport_->addItem(tr("Serial port"));
+  host_ = new QLineEdit(QStringLiteral("127.0.0.1"), this);
+  host_->setObjectName(QStringLiteral("link-host"));
+  host_->setToolTip(tr("UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; "
+                       "0.0.0.0 accepts every network). TCP client: the device's address."));
+  port_ = new QLineEdit(QStringLiteral("5600"), this);
+  port_->setObjectName(QStringLiteral("link-port"));
+  port_->setToolTip(tr("0..65535; 0 lets a listener pick a free port (shown once it listens)"));
+  device_ = new QLineEdit(QStringLiteral("/dev/ttyUSB0"), this);
+  device_->setObjectName(QStringLiteral("link-device"));
+  baud_ = new QComboBox(this);
+  baud_->setObjectName(QStringLiteral("link-baud"));
+  baud_->setEditable(true);
+  for (int b : {9600, 115200, 230400, 460800, 921600, 1000000, 2000000, 3000000}) baud_->addItem(QString::number(b));
+  baud_->setCurrentText(QStringLiteral("921600"));
+  recordOn_ = new QCheckBox(tr("Record to"), this);
+  recordOn_->setObjectName(QStringLiteral("link-record-on"));
+  recordOn_->setChecked(true);
+  record_ = new QLineEdit(this);
+  record_->setObjectName(QStringLiteral("link-record"));
+  record_->setPlaceholderText(tr("a new timestamped file under %1").arg(QDir::toNativeSeparators(
+      QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recordings"))));
+  record_->setToolTip(tr("A new file (an existing one is never overwritten); empty = a timestamped file in the "
+                         "application's recordings folder"));
+  auto* browse = new QPushButton(tr("…"), this);
+  browse->setToolTip(tr("Choose the recording file"));
+  idle_ = new QDoubleSpinBox(this);
+  idle_->setObjectName(QStringLiteral("link-idle"));
+  idle_->setRange(0, 86400);
+  idle_->setDecimals(1);
+  idle_->setValue(10.0);
+  idle_->setSuffix(tr(" s"));
+  idle_->setSpecialValueText(tr("never"));
+  idle_->setToolTip(tr("The session ends after this long without data (counted from the first data)"));
+  address_ = steadyLabel(this, 1);
+  address_->setObjectName(QStringLiteral("link-address"));
+  address_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  error_ = steadyLabel(this, 3);
+  error_->setObjectName(QStringLiteral("link-error"));
+  error_->setStyleSheet(QStringLiteral("color: #b00000"));
+
+  netRows_ = new QWidget(this);
+  auto* nf = new QFormLayout(netRows_);
+  nf->setContentsMargins(0, 0, 0, 0);
+  nf->addRow(tr("Host"), host_);
+  nf->addRow(tr("Port"), port_);
+  serialRows_ = new QWidget(this);
+  auto* sf = new QFormLayout(serialRows_);
+  sf->setContentsMargins(0, 0, 0, 0);
+  sf->addRow(tr("Device"), device_);
+  sf->addRow(tr("Baud rate"), baud_);
+  auto* recRow = new QHBoxLayout;
+  recRow->addWidget(record_, 1);
+  recRow->addWidget(browse);
+  auto* form = new QFormLayout;
+  form->addRow(tr("Transport"), transport_);
+  auto* lay = new QVBoxLayout(this);
+  lay->addLayout(form);
+  lay->addWidget(netRows_);
+  lay->addWidget(serialRows_);
+  auto* form2 = new QFormLayout;
+  form2->addRow(recordOn_, recRow);
+  form2->addRow(tr("Idle timeout"), idle_);
+  form2->addRow(tr("Address"), address_);
+  lay->addLayout(form2);
+  lay->addWidget(error_);
+  lay->addStretch(1);
+
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Record the session to"), recordPath(),
+                                                   tr("StarCal recordings (*.scr)"), nullptr, QFileDialog::DontConfirmOverwrite);
+    if (!p.isEmpty()) record_->setText(p);
+  });
+  auto edited = [this] {
+    external_.clear();
+    refresh();
+    emit changed();
+  };
+  connect(transport_, &QComboBox::currentIndexChanged, this, edited);
+  for (QLineEdit* e : {host_, port_, device_, record_}) connect(e, &QLineEdit::textChanged, this, edited);
+  connect(baud_, &QComboBox::currentTextChanged, this, edited);
+  connect(recordOn_, &QCheckBox::toggled, this, [this, edited] {
+    record_->setEnabled(recordOn_->isChecked());
+    edited();
+  });
+  connect(idle_, &QDoubleSpinBox::valueChanged, this, edited);
+  refresh();
+}
+
+QString LinkSettingsPanel::url() const {
+  const auto t = static_cast<Transport>(transport_->currentIndex());
+  if (t == Transport::Serial) return QStringLiteral("serial://%1?baud=%2").arg(device_->text().trimmed(), baud_->currentText().trimmed());
+  QString host = host_->text().trimmed();
+  if (host.contains(QLatin1Char(':')) && !host.startsWith(QLatin1Char('['))) host = QLatin1Char('[') + host + QLatin1Char(']');
+  const QString u = QStringLiteral("%1://%2:%3").arg(t == Transport::Udp ? QStringLiteral("udp") : QStringLiteral("tcp"), host,
+                                                     port_->text().trimmed());
+  return t == Transport::TcpListen ? u + QStringLiteral("?listen=1") : u;
+}
+
+bool LinkSettingsPanel::setUrl(const QString& text) {
+  link::LinkUrl u;
+  try {
+    u = link::parseLinkUrl(text.toStdString());
+  } catch (const std::exception& e) {
+    showError(QString::fromStdString(e.what()));
+    return false;
+  }
+  const QSignalBlocker b(this);
+  if (u.scheme == link::LinkUrl::Scheme::Serial) {
+    transport_->setCurrentIndex(static_cast<int>(Transport::Serial));
+    device_->setText(QString::fromStdString(u.device));
+    baud_->setCurrentText(QString::number(u.baud));
+  } else {
+    transport_->setCurrentIndex(static_cast<int>(u.scheme == link::LinkUrl::Scheme::Udp ? Transport::Udp
+                                                 : u.listen                             ? Transport::TcpListen
+                                                                                        : Transport::TcpClient));
+    host_->setText(QString::fromStdString(u.host));
+    port_->setText(QString::number(u.port));
+  }
+  external_.clear();
+  refresh();
+  return true;
+}
+
+QString LinkSettingsPanel::validationError() const {
+  // (The default recording path is always new; the scenario is checked when the session starts.)
+  QString err = LiveController::validateLink(url(), idleTimeout(), recordOn_->isChecked() ? record_->text().trimmed() : QString());
+  if (err.isEmpty() && static_cast<Transport>(transport_->currentIndex()) != Transport::Serial && host_->text().trimmed().isEmpty())
+    err = tr("give a host address");
+  return err;
+}
+
+void LinkSettingsPanel::refresh() {
+  const bool serial = static_cast<Transport>(transport_->currentIndex()) == Transport::Serial;
+  netRows_->setVisible(!serial);
+  serialRows_->setVisible(serial);
+  address_->setText(url());
+  const QString err = external_.isEmpty() ? validationError() : external_;
+  error_->setText(err);
+  port_->setStyleSheet(err.contains(QLatin1String("port")) ? QStringLiteral("background: #ffd0d0") : QString());
+}
+
+void LinkSettingsPanel::showError(const QString& message) {
+  external_ = message;
+  error_->setText(message);
+  error_->setToolTip(message);
+}
+
+QString LinkSettingsPanel::recordPath() const {
+  if (!recordOn_->isChecked()) return {};
+  const QString p = record_->text().trimmed();
+  return p.isEmpty() ? defaultRecordPath() : p;
+}
+
+void LinkSettingsPanel::setRecordPath(const QString& path) { record_->setText(path); }
+void LinkSettingsPanel::setRecording(bool on) { recordOn_->setChecked(on); }
+double LinkSettingsPanel::idleTimeout() const { return idle_->value(); }
+void LinkSettingsPanel::setIdleTimeout(double s) { idle_->setValue(s); }
+
+QString LinkSettingsPanel::defaultRecordPath() {
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recordings");
+  return dir + QStringLiteral("/session-%1.scr").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+}
+
+// ---------------------------------------------------------------------------------------------
+HealthPanel::HealthPanel(QWidget* parent) : QWidget(parent) {
+  caption_ = steadyLabel(this, 1, 1.0, true);
+  table_ = new QTableWidget(0, 2, this);
+  table_->setObjectName(QStringLiteral("live-health"));
+  table_->setHorizontalHeaderLabels({tr("Counter"), tr("Value")});
+  compact(table_);
+  const std::pair<const char*, QString> rows[] = {
+      {"link", tr("Link")},
+      {"device", tr("Device")},
+      {"frames", tr("Frames decoded")},
+      {"imu", tr("IMU frames / samples")},
+      {"stars", tr("Star frames received / used / stale")},
+      {"stars_used", tr("Stars used / gated out")},
+      {"truth", tr("Truth frames")},
+      {"lost", tr("Frames lost (gaps)")},
+      {"duplicates", tr("Duplicates dropped")},
+      {"late", tr("Late frames used / discarded")},
+      {"crc", tr("Checksum failures (header / payload)")},
+      {"skipped", tr("Bytes skipped (resync)")},
+      {"clock", tr("Clock steps (time-base splits)")},
+      {"bridged", tr("IMU gaps bridged (samples)")},
+      {"faults", tr("Device fault samples")},
+      {"latency", tr("Latency p50 / p99 / max")},
+      {"last_data", tr("Last data")},
+      {"recording", tr("Recorded")},
+  };
+  for (const auto& [key, label] : rows) {
+    const int r = table_->rowCount();
+    table_->insertRow(r);
+    auto* it = cell(label, false);
+    it->setData(Qt::UserRole, QString::fromLatin1(key));
+    table_->setItem(r, 0, it);
+    table_->setItem(r, 1, cell(QStringLiteral("—"), true));
+  }
+  table_->setColumnWidth(0, table_->fontMetrics().horizontalAdvance(tr("Star frames received / used / stale")) + 16);
+  streams_ = new QTableWidget(0, 8, this);
+  streams_->setObjectName(QStringLiteral("live-streams"));
+  streams_->setHorizontalHeaderLabels({tr("Stream"), tr("Frames"), tr("Rate [Hz]"), tr("Lost"), tr("Gaps"), tr("Late"),
+                                       tr("Dup."), tr("Clock")});
+  compact(streams_);
+  streams_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  auto* lay = new QVBoxLayout(this);
+  lay->addWidget(caption_);
+  lay->addWidget(table_, 3);
+  lay->addWidget(new QLabel(tr("<b>Streams</b>"), this));
+  lay->addWidget(streams_, 1);
+  clear();
+}
+
+void HealthPanel::clear() {
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    table_->item(r, 1)->setText(QStringLiteral("—"));
+    table_->item(r, 1)->setBackground(QBrush());
+    table_->item(r, 0)->setBackground(QBrush());
+  }
+  streams_->setRowCount(0);
+  caption_->setText(tr("No live session yet"));
+  clock_.invalidate();
+}
+
+void HealthPanel::setRow(const QString& key, const QString& value, int level) {
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    if (table_->item(r, 0)->data(Qt::UserRole).toString() != key) continue;
+    table_->item(r, 1)->setText(value);
+    const QBrush bg = level >= 2 ? QBrush(kErrorBg) : level == 1 ? QBrush(kWarnBg) : QBrush();
+    table_->item(r, 0)->setBackground(bg);
+    table_->item(r, 1)->setBackground(bg);
+    return;
+  }
+}
+
+QString HealthPanel::value(const QString& key) const {
+  for (int r = 0; r < table_->rowCount(); ++r)
+    if (table_->item(r, 0)->data(Qt::UserRole).toString() == key) return table_->item(r, 1)->text();
+  return {};
+}
+
+void HealthPanel::setSnapshot(const LiveSnapshot& s, bool force) {
+  // At most 4 updates a second: 40 cell texts per update are not free (see FinalTable).
+  if (!force && clock_.isValid() && clock_.elapsed() < 250) return;
+  clock_.start();
+  const auto& c = s.session;
+  const auto& d = s.decoder;
+  std::uint64_t lost = 0, gaps = 0;
+  for (const auto& [k, st] : s.streams) {
+    lost += st.lost;
+    gaps += st.gaps;
+  }
+  table_->setUpdatesEnabled(false);
+  caption_->setText(s.replay ? tr("Replay, t = %1 s").arg(s.engineTime, 0, 'f', 1) : tr("Live, t = %1 s").arg(s.engineTime, 0, 'f', 1));
+  setRow(QStringLiteral("link"), s.where);
+  QString dev = s.device.empty() ? tr("(no DEVICE_INFO yet)") : QString::fromStdString(s.device);
+  if (!s.firmware.empty()) dev += QStringLiteral(" ") + QString::fromStdString(s.firmware);
+  if (s.simulated) dev += tr(" (simulated, truth %1)").arg(s.hasTruth ? tr("on") : tr("off"));
+  setRow(QStringLiteral("device"), dev);
+  setRow(QStringLiteral("frames"), u64(c.frames));
+  setRow(QStringLiteral("imu"), QStringLiteral("%1 / %2").arg(u64(c.imu_frames), u64(c.imu_samples)));
+  setRow(QStringLiteral("stars"), QStringLiteral("%1 / %2 / %3").arg(u64(c.star_frames), u64(c.star_frames_used), u64(c.star_frames_stale)),
+         c.star_frames_stale ? 1 : 0);
+  setRow(QStringLiteral("stars_used"), QStringLiteral("%1 / %2").arg(u64(s.engine.starsUsed), u64(s.engine.starsRejected)),
+         s.engine.starsRejected ? 1 : 0);
+  setRow(QStringLiteral("truth"), u64(c.truth_frames));
+  setRow(QStringLiteral("lost"), QStringLiteral("%1 (%2)").arg(u64(lost), u64(gaps)), lost ? 2 : gaps ? 1 : 0);
+  setRow(QStringLiteral("duplicates"), u64(c.duplicates_dropped), c.duplicates_dropped ? 1 : 0);
+  setRow(QStringLiteral("late"), QStringLiteral("%1 / %2").arg(u64(c.imu_late_used), u64(c.imu_late_discarded)),
+         c.imu_late_discarded ? 2 : c.imu_late_used ? 1 : 0);
+  setRow(QStringLiteral("crc"), QStringLiteral("%1 / %2").arg(u64(d.bad_header_crc), u64(d.bad_payload_crc)),
+         d.crcFailures() ? 2 : 0);
+  setRow(QStringLiteral("skipped"), u64(d.bytes_skipped), d.bytes_skipped ? 1 : 0);
+  setRow(QStringLiteral("clock"), u64(c.time_base_splits), c.time_base_splits ? 2 : 0);
+  setRow(QStringLiteral("bridged"), QStringLiteral("%1 (%2)").arg(u64(c.imu_gaps_bridged), u64(c.imu_samples_bridged)),
+         c.imu_gaps_bridged ? 1 : 0);
+  setRow(QStringLiteral("faults"), u64(c.imu_device_faults), c.imu_device_faults ? 1 : 0);
+  setRow(QStringLiteral("latency"), s.replay || s.chunks == 0 ? QStringLiteral("—")
+                                                             : tr("%1 / %2 / %3 ms").arg(s.latencyP50Ms, 0, 'f', 2)
+                                                                   .arg(s.latencyP99Ms, 0, 'f', 2).arg(s.latencyMaxMs, 0, 'f', 1),
+         s.latencyP99Ms > 20 ? 1 : 0);
+  setRow(QStringLiteral("last_data"), s.lastDataAge < 0 ? QStringLiteral("—") : tr("%1 s ago").arg(s.lastDataAge, 0, 'f', 1),
+         s.lastDataAge > 2 ? 1 : 0);
+  setRow(QStringLiteral("recording"), s.recordedRecords ? tr("%1 records, %2 MB").arg(u64(s.recordedRecords))
+                                                               .arg(static_cast<double>(s.recordedBytes) / 1e6, 0, 'f', 2)
+                                                         : QStringLiteral("—"));
+  table_->setUpdatesEnabled(true);
+
+  streams_->setUpdatesEnabled(false);
+  streams_->setRowCount(static_cast<int>(s.streams.size()));
+  int r = 0;
+  for (const auto& [k, st] : s.streams) {
+    const std::uint64_t clock = st.clock_backwards + st.clock_jumps + st.time_discontinuities + st.time_base_changes;
+    const QString vals[8] = {streamName(k.type) + (k.source_id != 1 ? QStringLiteral(" #%1").arg(k.source_id) : QString()),
+                             u64(st.frames), QString::number(st.rate_hz, 'f', 1), u64(st.lost), u64(st.gaps),
+                             u64(st.late), u64(st.duplicates), u64(clock)};
+    const int levels[8] = {0, 0, 0, st.lost ? 2 : 0, st.gaps ? 1 : 0, st.late ? 1 : 0, st.duplicates ? 1 : 0, clock ? 2 : 0};
+    for (int col = 0; col < 8; ++col) {
+      QTableWidgetItem* it = streams_->item(r, col);
+      if (!it) streams_->setItem(r, col, it = cell(QString(), col > 0));
+      it->setText(vals[col]);
+      it->setBackground(levels[col] >= 2 ? QBrush(kErrorBg) : levels[col] == 1 ? QBrush(kWarnBg) : QBrush());
+    }
+    ++r;
+  }
+  streams_->setUpdatesEnabled(true);
+}
+
+// ---------------------------------------------------------------------------------------------
+ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
+  step_ = steadyLabel(this, 1, 1.15, true);
+  step_->setObjectName(QStringLiteral("procedure-step"));
+  countdown_ = steadyLabel(this, 1, 3.0, true);
+  countdown_->setObjectName(QStringLiteral("procedure-countdown"));
+  countdown_->setAlignment(Qt::AlignCenter);
+  instruction_ = steadyLabel(this, 2, 1.3, true);
+  instruction_->setObjectName(QStringLiteral("procedure-instruction"));
+  instruction_->setAlignment(Qt::AlignCenter);
+  next_ = steadyLabel(this, 2);
+  next_->setObjectName(QStringLiteral("procedure-next"));
+  checks_ = new QListWidget(this);
+  checks_->setObjectName(QStringLiteral("procedure-checks"));
+  checks_->setWordWrap(true);
+  obs_ = new QListWidget(this);
+  obs_->setObjectName(QStringLiteral("procedure-observability"));
+  obs_->setWordWrap(true);
+  messages_ = new QListWidget(this);
+  messages_->setObjectName(QStringLiteral("procedure-messages"));
+  messages_->setWordWrap(true);
+  auto* lay = new QVBoxLayout(this);
+  lay->addWidget(step_);
+  lay->addWidget(countdown_);
+  lay->addWidget(instruction_);
+  lay->addWidget(next_);
+  lay->addWidget(new QLabel(tr("<b>Step checks</b> (from the gyros)"), this));
+  lay->addWidget(checks_, 2);
+  lay->addWidget(new QLabel(tr("<b>Observability now</b>"), this));
+  lay->addWidget(obs_, 2);
+  lay->addWidget(new QLabel(tr("<b>Messages</b>"), this));
+  lay->addWidget(messages_, 2);
+  clear();
+}
+
+void ProcedurePanel::clear() {
+  step_->setText(tr("No live session"));
+  countdown_->setText(QStringLiteral("—"));
+  instruction_->setText(tr("Start a replay or a live session to be guided through the plan."));
+  next_->clear();
+  checks_->clear();
+  obs_->clear();
+  messages_->clear();
+  highest_ = -1;
+  checksShown_ = 0;
+  clock_.invalidate();
+}
+
+void ProcedurePanel::setSnapshot(const LiveSnapshot& s, bool force) {
+  // Messages and checks are never dropped; the labels follow at most 10 times a second.
+  for (const live::StatusEvent& m : s.messages) {
+    auto* it = new QListWidgetItem(QStringLiteral("[%1 s] %2").arg(m.t, 0, 'f', 1).arg(QString::fromStdString(m.text)), messages_);
+    it->setToolTip(QString::fromStdString(m.code));
+    if (m.severity == live::StatusEvent::Severity::Warning) it->setBackground(kWarnBg);
+    if (m.severity == live::StatusEvent::Severity::Error) it->setBackground(kErrorBg);
+  }
+  while (messages_->count() > 500) delete messages_->takeItem(0);
+  if (!s.messages.empty()) messages_->scrollToBottom();
+  for (; checksShown_ < s.checks.size(); ++checksShown_) {
+    const live::StepCheck& c = s.checks[checksShown_];
+    auto* it = new QListWidgetItem(QString::fromStdString(c.text), checks_);
+    it->setIcon(style()->standardIcon(c.ok ? QStyle::SP_DialogApplyButton : QStyle::SP_MessageBoxWarning));
+    if (!c.ok) it->setBackground(kWarnBg);
+    checks_->scrollToBottom();
+  }
+  if (!force && clock_.isValid() && clock_.elapsed() < 100) return;
+  clock_.start();
+  if (!s.hasGuidance || s.guidance.stepCount == 0) {
+    step_->setText(tr("No guidance (the plan has no steps)"));
+  } else {
+    const live::GuidanceState& g = s.guidance;
+    const bool over = s.duration > 0 && s.engineTime >= s.duration - 1e-6;
+    highest_ = std::max(highest_, g.step);
+    if (g.step < 0) {
+      step_->setText(tr("Waiting for data: %1 steps").arg(g.stepCount));
+      countdown_->setText(QStringLiteral("—"));
+      instruction_->setText(QString::fromStdString(s.steps.empty() ? std::string() : s.steps.front().instruction));
+    } else if (over) {
+      step_->setText(tr("Step %1 of %2: plan complete").arg(g.stepCount).arg(g.stepCount));
+      countdown_->setText(QStringLiteral("0 s"));
+      instruction_->setText(tr("Plan done: hold still"));
+    } else {
+      step_->setText(tr("Step %1 of %2").arg(g.step + 1).arg(g.stepCount));
+      countdown_->setText(tr("%1 s").arg(std::ceil(std::max(0.0, g.remaining)), 0, 'f', 0));
+      instruction_->setText(QString::fromStdString(g.instruction));
+    }
+    const bool rotating = g.step >= 0 && g.step < static_cast<int>(s.steps.size()) && s.steps[g.step].rotation && !over;
+    instruction_->setStyleSheet(rotating ? QStringLiteral("color: #0040c0") : QString());
+    next_->setText(g.next.empty() || over ? tr("Next: end of the plan") : tr("Next: %1").arg(QString::fromStdString(g.next)));
+  }
+  // Observability: the bias and installation states that are not observable yet, with what to do.
+  QStringList lines;
+  for (const live::ObservabilityStatus& o : s.observability)
+    if (!o.observable && o.state >= kEps) lines << QString::fromStdString(o.text);
+  if (lines.isEmpty()) lines << tr("All bias and installation states are observable.");
+  bool same = obs_->count() == lines.size();
+  for (int i = 0; same && i < lines.size(); ++i) same = obs_->item(i)->text() == lines[i];
+  if (!same) {
+    obs_->clear();
+    obs_->addItems(lines);
+  }
+}
+
+}  // namespace starcal::gui

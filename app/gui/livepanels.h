@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file livepanels.h
+/// The workbench's live-calibration panels (issue #5): the source selector of the run panel
+/// (simulation, replay of a recording, live link), the link settings (validated with the
+/// core's LinkUrl parser), the link-health table and the procedure panel (step, countdown,
+/// instruction, step checks, observability status, operator messages).
+#include <QElapsedTimer>
+#include <QWidget>
+
+#include "livecontroller.h"
+
+class QComboBox;
+class QLineEdit;
+class QLabel;
+class QCheckBox;
+class QDoubleSpinBox;
+class QListWidget;
+class QTableWidget;
+class QPushButton;
+class QStackedWidget;
+
+namespace starcal::gui {
+
+/// Simulation | Replay (with its file) | Live link.
+class SourceSelector : public QWidget {
+  Q_OBJECT
+ public:
+  enum class Source { Simulation = 0, Replay = 1, Live = 2 };
+  explicit SourceSelector(QWidget* parent = nullptr);
+  Source source() const;
+  void setSource(Source s);
+  QString replayFile() const;
+  void setReplayFile(const QString& path);
+  QComboBox* combo() const { return combo_; }
+
+ signals:
+  void sourceChanged(starcal::gui::SourceSelector::Source s);
+
+ private:
+  QComboBox* combo_;
+  QWidget* replayRow_;
+  QLineEdit* file_;
+};
+
+/// Transport, address, serial settings, recording and idle timeout of a live session.
+class LinkSettingsPanel : public QWidget {
+  Q_OBJECT
+ public:
+  enum class Transport { Udp = 0, TcpClient = 1, TcpListen = 2, Serial = 3 };
+  explicit LinkSettingsPanel(QWidget* parent = nullptr);
+  /// The link address the fields make (udp://127.0.0.1:5600, serial:///dev/ttyUSB0?baud=...).
+  QString url() const;
+  /// Fills the fields from an address; false (and the reason shown) when it does not parse.
+  bool setUrl(const QString& url);
+  /// Why the settings cannot start a session ("" = they can). Also shown in the panel.
+  QString validationError() const;
+  /// The recording to write, "" = do not record.
+  QString recordPath() const;
+  void setRecordPath(const QString& path);
+  void setRecording(bool on);
+  double idleTimeout() const;
+  void setIdleTimeout(double s);
+  /// A timestamped file under the application data directory.
+  static QString defaultRecordPath();
+  /// Shows an error from outside (e.g. the port could not be bound).
+  void showError(const QString& message);
+  QLabel* errorLabel() const { return error_; }
+  QComboBox* transport() const { return transport_; }
+  QLineEdit* hostEdit() const { return host_; }
+  QLineEdit* portEdit() const { return port_; }
+
+ signals:
+  void changed();
+
+ private:
+  void refresh();
+  QComboBox* transport_;
+  QLineEdit *host_, *port_, *device_, *record_;
+  QComboBox* baud_;
+  QCheckBox* recordOn_;
+  QDoubleSpinBox* idle_;
+  QLabel *address_, *error_;
+  QWidget *netRows_, *serialRows_;
+  QString external_;
+};
+
+/// Decoder and session counters, per-stream rates and faults; warnings coloured.
+class HealthPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit HealthPanel(QWidget* parent = nullptr);
+  /// force: update now (else at most 4 times a second).
+  void setSnapshot(const LiveSnapshot& s, bool force = false);
+  void clear();
+  QTableWidget* table() const { return table_; }
+  QTableWidget* streams() const { return streams_; }
+  /// The value cell of a counter row by its key (e.g. "frames"), for tests.
+  QString value(const QString& key) const;
+
+ private:
+  void setRow(const QString& key, const QString& value, int level = 0);
+  QTableWidget* table_;
+  QTableWidget* streams_;
+  QLabel* caption_;
+  QElapsedTimer clock_;
+};
+
+/// Step N of M, countdown, instruction, next step, finished step checks, observability, messages.
+class ProcedurePanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ProcedurePanel(QWidget* parent = nullptr);
+  void setSnapshot(const LiveSnapshot& s, bool force = false);
+  void clear();
+  QLabel* stepLabel() const { return step_; }
+  QLabel* countdownLabel() const { return countdown_; }
+  QLabel* instructionLabel() const { return instruction_; }
+  QLabel* nextLabel() const { return next_; }
+  QListWidget* checks() const { return checks_; }
+  QListWidget* observability() const { return obs_; }
+  QListWidget* messages() const { return messages_; }
+  /// Highest step index shown so far in this session (-1 none).
+  int highestStep() const { return highest_; }
+
+ private:
+  QLabel *step_, *countdown_, *instruction_, *next_;
+  QListWidget *checks_, *obs_, *messages_;
+  QElapsedTimer clock_;
+  int highest_ = -1;
+  std::size_t checksShown_ = 0;
+};
+
+}  // namespace starcal::gui

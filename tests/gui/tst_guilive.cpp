@@ -1,0 +1,292 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Live calibration in the workbench (issue #5), offscreen:
+//  (a) a recording made here (simulated device with faults -> RecordingWriter) replayed through
+//      the GUI's LiveController gives the same final estimate as `starcal-cli replay`, bit for bit;
+//  (b) a live UDP loopback: simulated-device frames sent from this thread to the controller's
+//      socket; the health table counts what was sent, the procedure panel goes through every
+//      step, the plots fill;
+//  (c) bad link settings (port, TCP client without a port, a host that is no address, a port
+//      in use) show the reason and start nothing.
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUdpSocket>
+#include <QtTest>
+#include <qcustomplot.h>
+
+#include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_live.h"
+#include "innovationplot.h"
+#include "link_protocol.h"
+#include "live_pipeline.h"
+#include "livecontroller.h"
+#include "livepanels.h"
+#include "mainwindow.h"
+#include "panels.h"
+#include "recording.h"
+#include "sim_device.h"
+#include "timeplot.h"
+#include "units.h"
+
+using namespace starcal;
+using namespace starcal::gui;
+
+namespace {
+
+/// 20 s hold, a 90 deg heading turn at 15 deg/s, hold to 60 s: three steps.
+Scenario shortScenario() {
+  Scenario sc = Scenario::preset("paper-group1");
+  Plan p;
+  Segment h1, r, h2;
+  h1.duration = 20.0;
+  r.type = SegmentType::Rotate;
+  r.axisName = "z";
+  r.axis = Vec3::UnitZ();
+  r.rate = 15 * units::kDeg;
+  r.duration = 6.0;
+  h2.until = 60.0;
+  p.segments = {h1, r, h2};
+  sc.plan = p;
+  return sc;
+}
+
+/// Plays the simulated device into a recording, one datagram per frame, 0.1 ms apart.
+live::InjectedFaults writeRecording(const QString& path, const Scenario& sc, const live::SimDeviceOptions& o) {
+  const live::LiveOptions lo = live::LivePipeline::optionsFor(sc);
+  live::RecordingWriter w(path.toStdString(), live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
+  live::SimDevice dev(sc, sc.seed, o);
+  std::vector<live::OutFrame> frames;
+  std::int64_t rx = 1'000'000'000;
+  while (dev.next(frames)) {
+    for (const auto& f : frames) {
+      rx += 100'000;
+      w.append(live::RecordKind::Datagram, rx, f.bytes.data(), f.bytes.size());
+    }
+    frames.clear();
+  }
+  w.flush();
+  return dev.injected();
+}
+
+}  // namespace
+
+class TstGuiLive : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void replayMatchesHeadlessBitForBit() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString scr = dir.filePath("s.scr"), js = dir.filePath("replay.json");
+    live::SimDeviceOptions o;
+    o.faults.drop = 0.003;
+    o.faults.duplicate = 0.01;
+    o.faults.reorder = 0.01;
+    o.faults.corrupt = 0.003;
+    const live::InjectedFaults inj = writeRecording(scr, shortScenario(), o);
+    QVERIFY(inj.dropped > 0 && inj.duplicated > 0 && inj.reordered > 0);
+
+    // The headless path: `starcal-cli replay FILE --json FILE`.
+    QCOMPARE(cli::runReplayCommand({scr.toStdString(), "--json", js.toStdString(), "--quiet"}), 0);
+    std::ifstream in(js.toStdString());
+    const nlohmann::json headless = nlohmann::json::parse(in);
+
+    MainWindow w;
+    w.setQuiet(true);
+    w.resize(1500, 950);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.sourceSelector()->setSource(SourceSelector::Source::Replay);
+    w.sourceSelector()->setReplayFile(scr);
+    w.liveController()->setSpeed(0.0);
+    QSignalSpy finished(&w, &MainWindow::runFinished);
+    w.startRun();
+    QCOMPARE(w.liveController()->state(), LiveController::State::Running);
+    QVERIFY(finished.wait(30000));
+    const LiveEndPtr e = w.liveController()->lastEnd();
+    QVERIFY(e && e->result);
+    QVERIFY(!e->sessionStopped);
+    QCOMPARE(e->reason, QString("end of the recording"));
+    const RunResult& r = *e->result;
+    for (int i = 0; i < kNumStates; ++i) {
+      const auto& h = headless.at("final").at(std::string(kStateNames[i]));
+      const double k = stateScale(i);
+      // Exact: the same doubles, scaled by the same factor (JSON doubles round-trip).
+      QVERIFY2(r.finalEst[i] * k == h.at("estimate").get<double>(), kStateNames[i].data());
+      QVERIFY2(r.finalSigma[i] * k == h.at("sigma").get<double>(), kStateNames[i].data());
+      QVERIFY2(r.finalTruth[i] * k == h.at("truth").get<double>(), kStateNames[i].data());
+    }
+    QCOMPARE(r.counters.starsUsed, headless.at("counters").at("stars_used").get<std::uint64_t>());
+    const nlohmann::json gui = nlohmann::json::parse(e->summaryJson.toStdString());
+    QCOMPARE(gui.at("link").dump(), headless.at("link").dump());
+    QCOMPARE(gui.at("final").dump(), headless.at("final").dump());
+    // The plots and the final table show the replay.
+    QVERIFY(r.history.size() >= 55);
+    for (TimePlot* p : w.timePlots()) QCOMPARE(p->pointCount(), static_cast<int>(r.history.size()));
+    QCOMPARE(w.innovationPlot()->pointCount(), static_cast<int>(r.innovations.size()));
+    QVERIFY(r.innovations.size() >= 50);
+    // With truth on the link, every row has it; the error of the last row is est - truth.
+    QVERIFY(std::isfinite(r.history.back().truth[kAlpha + 2]));
+    auto* table = w.findChild<QTableWidget*>(QStringLiteral("final-estimates"));
+    QVERIFY(table && !table->item(12, 1)->text().isEmpty());
+    // Health shows the faults the device injected.
+    HealthPanel* hp = w.healthPanel();
+    QCOMPARE(hp->value("duplicates"), QString::number(inj.duplicated));
+    QVERIFY(hp->value("crc") != QStringLiteral("0 / 0"));
+    QCOMPARE(w.procedurePanel()->checks()->count(), 3);
+  }
+
+  void liveUdpLoopback() {
+    const Scenario sc = shortScenario();
+    MainWindow w;
+    w.setQuiet(true);
+    w.resize(1500, 950);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setScenario(sc);
+    QTemporaryDir dir;
+    const QString scr = dir.filePath("live.scr");
+    w.sourceSelector()->setSource(SourceSelector::Source::Live);
+    QVERIFY(w.linkSettings()->setUrl("udp://127.0.0.1:0"));
+    w.linkSettings()->setRecordPath(scr);
+    w.linkSettings()->setIdleTimeout(1.0);
+    QVERIFY2(w.linkSettings()->validationError().isEmpty(), qPrintable(w.linkSettings()->validationError()));
+    // A device does not wait: no pause for a live link.
+    QVERIFY(!w.findChild<RunPanel*>()->pauseButton()->toolTip().isEmpty());
+    QSignalSpy started(w.liveController(), &LiveController::started);
+    QSignalSpy snaps(w.liveController(), &LiveController::snapshotReady);
+    QSignalSpy finished(&w, &MainWindow::runFinished);
+    w.startRun();
+    QVERIFY(started.wait(10000));
+    QVERIFY(!w.findChild<RunPanel*>()->pauseButton()->isEnabled());
+    const QString where = started.at(0).at(1).toString();
+    const int port = where.section(':', -1).toInt();
+    QVERIFY2(where.startsWith("udp://127.0.0.1:") && port > 0, qPrintable(where));
+
+    // The device: frames as datagrams at 40x real time (60 s in 1.5 s).
+    live::SimDevice dev(sc, sc.seed);
+    QUdpSocket tx;
+    std::vector<live::OutFrame> frames;
+    std::map<std::uint8_t, std::uint64_t> sentByType;
+    std::uint64_t sent = 0;
+    QElapsedTimer clock;
+    clock.start();
+    while (dev.next(frames)) {
+      for (const auto& f : frames) {
+        QCOMPARE(tx.writeDatagram(reinterpret_cast<const char*>(f.bytes.data()), qint64(f.bytes.size()), QHostAddress::LocalHost,
+                                  quint16(port)),
+                 qint64(f.bytes.size()));
+        ++sentByType[f.type];
+        ++sent;
+      }
+      const double ahead = frames.back().t / 40.0 - clock.nsecsElapsed() * 1e-9;
+      frames.clear();
+      if (ahead > 0.002) QTest::qWait(int(ahead * 1000));
+    }
+    QCOMPARE(sent, dev.injected().sent);
+    QVERIFY(finished.wait(20000));  // the idle timeout ends it
+    const LiveEndPtr e = w.liveController()->lastEnd();
+    QVERIFY(e);
+    QCOMPARE(e->reason, QString("no data for the idle time"));
+
+    // Health: the frame counts the device sent.
+    HealthPanel* hp = w.healthPanel();
+    QCOMPARE(hp->value("frames"), QString::number(sent));
+    QCOMPARE(hp->value("lost"), QString("0 (0)"));
+    QCOMPARE(hp->value("crc"), QString("0 / 0"));
+    QTableWidget* st = hp->streams();
+    bool imuSeen = false;
+    for (int r = 0; r < st->rowCount(); ++r)
+      if (st->item(r, 0)->text() == "IMU") {
+        imuSeen = true;
+        QCOMPARE(st->item(r, 1)->text(), QString::number(sentByType[std::uint8_t(link::MsgType::ImuIncrements)]));
+      }
+    QVERIFY(imuSeen);
+    QVERIFY(hp->value("recording").contains("records"));
+    QVERIFY(QFileInfo(scr).size() > 1000);
+
+    // Procedure: every step was current at some snapshot, and all three were checked.
+    std::set<int> steps;
+    for (const auto& args : snaps) steps.insert(args.at(0).value<LiveSnapshotPtr>()->guidance.step);
+    QVERIFY(steps.count(0) && steps.count(1) && steps.count(2));
+    ProcedurePanel* pp = w.procedurePanel();
+    QCOMPARE(pp->highestStep(), 2);
+    QCOMPARE(pp->checks()->count(), 3);
+    QVERIFY(pp->stepLabel()->text().contains("3"));
+    QVERIFY(pp->observability()->count() >= 1);
+    QVERIFY(pp->messages()->count() >= 1);
+
+    // Plots hold the live estimates.
+    const RunResult& r = *e->result;
+    QVERIFY(r.history.size() >= 50);
+    for (TimePlot* p : w.timePlots()) QVERIFY(p->pointCount() >= 50);
+    QVERIFY(w.innovationPlot()->pointCount() >= 50);
+    QVERIFY(std::abs(r.endTime - 60.0) < 0.05);
+    QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
+  }
+
+  void badLinkSettingsRefused() {
+    MainWindow w;
+    w.setQuiet(true);
+    w.setScenario(shortScenario());
+    w.sourceSelector()->setSource(SourceSelector::Source::Live);
+    LinkSettingsPanel* ls = w.linkSettings();
+    QSignalSpy started(w.liveController(), &LiveController::started);
+
+    ls->setRecording(false);
+    ls->transport()->setCurrentIndex(int(LinkSettingsPanel::Transport::Udp));
+    ls->portEdit()->setText("70000");
+    QVERIFY2(ls->errorLabel()->text().contains("port must be an integer 0..65535"), qPrintable(ls->errorLabel()->text()));
+    w.startRun();
+    QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
+
+    ls->portEdit()->setText("abc");
+    QVERIFY(ls->errorLabel()->text().contains("port must be an integer"));
+    ls->transport()->setCurrentIndex(int(LinkSettingsPanel::Transport::TcpClient));
+    ls->portEdit()->setText("0");
+    QVERIFY2(ls->errorLabel()->text().contains("TCP client needs"), qPrintable(ls->errorLabel()->text()));
+    w.startRun();
+    QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
+
+    // Errors found when opening the link come back from the worker and are shown too.
+    QSignalSpy failed(w.liveController(), &LiveController::failed);
+    ls->transport()->setCurrentIndex(int(LinkSettingsPanel::Transport::Udp));
+    ls->hostEdit()->setText("999.1.1.1");
+    ls->portEdit()->setText("5600");
+    QVERIFY(ls->errorLabel()->text().isEmpty());
+    w.startRun();
+    QVERIFY(failed.wait(5000));
+    QVERIFY2(ls->errorLabel()->text().contains("not an address"), qPrintable(ls->errorLabel()->text()));
+    QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
+
+    QUdpSocket busy;
+    QVERIFY(busy.bind(QHostAddress::LocalHost, 0, QUdpSocket::DontShareAddress));
+    ls->hostEdit()->setText("127.0.0.1");
+    ls->portEdit()->setText(QString::number(busy.localPort()));
+    w.startRun();
+    QVERIFY(failed.wait(5000));
+    QVERIFY2(ls->errorLabel()->text().contains("cannot bind"), qPrintable(ls->errorLabel()->text()));
+    QCOMPARE(started.count(), 0);
+
+    // A replay of a file that is not there.
+    w.sourceSelector()->setSource(SourceSelector::Source::Replay);
+    w.sourceSelector()->setReplayFile("/nonexistent/x.scr");
+    const int before = failed.count();
+    w.startRun();  // refused before the worker sees it: failed() comes at once
+    QCOMPARE(failed.count(), before + 1);
+    QVERIFY(failed.last().at(0).toString().contains("does not exist"));
+    QCOMPARE(started.count(), 0);
+  }
+};
+
+QTEST_MAIN(TstGuiLive)
+#include "tst_guilive.moc"
