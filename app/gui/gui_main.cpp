@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // starcal: the workbench. Interactive by default; scripted with --run/--screenshot/--report/--quit:
 //   starcal --preset paper-group1 --run --screenshot main.png --report report.pdf --quit
+// --replay FILE or --listen URL make the run a replay of a recording or a live session:
+//   starcal --replay s.scr --speed 50 --run --midrun-screenshot mid.png --screenshot end.png --quit
 // Without a display (no DISPLAY, no WAYLAND_DISPLAY, no -platform and no QT_QPA_PLATFORM) it
 // switches itself to the offscreen platform and to the scripted mode (see scriptedFallback()).
 #include <cstdio>
@@ -8,6 +10,7 @@
 #include <cstring>
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QElapsedTimer>
@@ -17,6 +20,8 @@
 #include <qcustomplot.h>
 
 #include "i18n.h"
+#include "livecontroller.h"
+#include "livepanels.h"
 #include "mainwindow.h"
 #include "montecarlowindow.h"
 #include "planeditor.h"
@@ -81,7 +86,15 @@ int main(int argc, char** argv) {
   QCommandLineOption mcShot("montecarlo-screenshot", "Also run a Monte Carlo and save a PNG of its window.", "FILE");
   QCommandLineOption allTabs("all-tabs", "With --screenshot, also save FILE-tab2.png ... for the other tabs.");
   QCommandLineOption mcRuns("montecarlo-runs", "Runs for --montecarlo-screenshot (default 50).", "N");
-  cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, mcShot, mcRuns, allTabs});
+  QCommandLineOption replayOpt("replay", "Source: replay the recording FILE (.scr) instead of simulating.", "FILE");
+  QCommandLineOption listenOpt("listen", "Source: a live session on the link URL (udp://HOST:PORT, tcp://HOST:PORT[?listen=1], "
+                               "serial://DEVICE?baud=N) with the scenario and seed given.", "URL");
+  QCommandLineOption idleOpt("idle", "Live: end after S seconds without data (default 10).", "S");
+  QCommandLineOption recordOpt("record", "Live: record the session to FILE (scripted default: no recording).", "FILE");
+  QCommandLineOption midShot("midrun-screenshot", "Also save a PNG of the window when the run is half done "
+                             "(with a replay or live source also FILE-health.png with the Link-health dock raised).", "FILE");
+  cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, mcShot, mcRuns, allTabs,
+                 replayOpt, listenOpt, idleOpt, recordOpt, midShot});
   cl.addPositionalArgument("file", "Scenario or plan JSON file to open.", "[file]");
   cl.process(app);
 
@@ -120,6 +133,24 @@ int main(int argc, char** argv) {
     starcal::Scenario sc = w.scenario();
     sc.seed = cl.value(seedOpt).toULongLong();
     w.setScenario(sc);
+  }
+  if (cl.isSet(replayOpt) && cl.isSet(listenOpt)) {
+    std::fprintf(stderr, "starcal: give --replay or --listen, not both\n");
+    return 2;
+  }
+  if (cl.isSet(replayOpt)) {
+    w.sourceSelector()->setSource(SourceSelector::Source::Replay);
+    w.sourceSelector()->setReplayFile(cl.value(replayOpt));
+  }
+  if (cl.isSet(listenOpt)) {
+    w.sourceSelector()->setSource(SourceSelector::Source::Live);
+    if (!w.linkSettings()->setUrl(cl.value(listenOpt))) {
+      std::fprintf(stderr, "starcal: %s\n", qPrintable(w.linkSettings()->errorLabel()->text()));
+      return 3;
+    }
+    w.linkSettings()->setRecording(cl.isSet(recordOpt) || !scripted);
+    if (cl.isSet(recordOpt)) w.linkSettings()->setRecordPath(cl.value(recordOpt));
+    if (cl.isSet(idleOpt)) w.linkSettings()->setIdleTimeout(cl.value(idleOpt).toDouble());
   }
   w.show();
   if (!scripted) return app.exec();
@@ -184,9 +215,36 @@ int main(int argc, char** argv) {
   if (doRun) {
     QObject::connect(&w, &MainWindow::runFinished, &w, [&] { QTimer::singleShot(150, &w, finish); });
     w.runController()->setSpeed(cl.isSet(speedOpt) ? cl.value(speedOpt).toDouble() : 0.0);
+    w.liveController()->setSpeed(cl.isSet(speedOpt) ? cl.value(speedOpt).toDouble() : 0.0);
+    QObject::connect(w.liveController(), &LiveController::failed, &w, [](const QString& m) {
+      std::fprintf(stderr, "starcal: the session could not start: %s\n", qPrintable(m));
+      QApplication::exit(3);
+    });
+    QObject::connect(w.liveController(), &LiveController::started, &w, [](std::shared_ptr<const starcal::Scenario>, const QString& where) {
+      std::fprintf(stderr, "starcal: %s\n", qPrintable(where));
+    });
+    if (cl.isSet(midShot)) {
+      auto midrun = [&, done = std::make_shared<bool>(false)](double fraction, double, double) {
+        if (*done || fraction < 0.5) return;
+        *done = true;
+        // A moment for the snapshot that follows this batch and the throttled labels to land.
+        QTimer::singleShot(400, &w, [&] {
+          replotAll(w);
+          if (!saveShot(&w, cl.value(midShot))) exitCode = 1;
+          if (w.sourceSelector()->source() == SourceSelector::Source::Simulation) return;
+          w.liveDocks().value(2)->raise();  // Link health
+          QCoreApplication::processEvents();
+          const QFileInfo fi(cl.value(midShot));
+          if (!saveShot(&w, fi.dir().filePath(fi.completeBaseName() + QStringLiteral("-health.") + fi.suffix()))) exitCode = 1;
+          w.liveDocks().value(1)->raise();  // Procedure
+        });
+      };
+      QObject::connect(w.runController(), &RunController::progress, &w, midrun);
+      QObject::connect(w.liveController(), &LiveController::progress, &w, midrun);
+    }
     QTimer::singleShot(0, &w, [&] {
       w.startRun();
-      if (w.runController()->state() == RunController::State::Idle) {  // refused
+      if (!w.busy()) {  // refused
         std::fprintf(stderr, "starcal: the run could not start\n");
         QApplication::exit(3);
       }

@@ -69,9 +69,11 @@ void LiveWorker::runReplay(const LiveRequest& req) {
   s.wall.start();
   s.sincePublish.start();
   emit prepared(std::make_shared<const Scenario>(s.pipe->scenario()), s.where);
+  // Paced by engine time, like a simulation: x1 replays the session as long as it lasted
+  // (a recording made at full link speed has no usable receipt times to pace by).
   QElapsedTimer pace;
   pace.start();
-  std::int64_t paceRx = -1;
+  double paceT = -1.0;
   double paceSpeed = speed.load();
   live::Record r;
   bool cancelled = false;
@@ -83,18 +85,18 @@ void LiveWorker::runReplay(const LiveRequest& req) {
     if (paused.load()) {
       publish(s, true);
       while (paused.load() && !cancel.load()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      paceRx = -1;
+      paceT = -1.0;
     }
     const double sp = speed.load();
-    if (sp != paceSpeed || paceRx < 0) {
+    const double t = s.pipe->session().imuTime();
+    if (sp != paceSpeed || paceT < 0) {
       paceSpeed = sp;
-      paceRx = r.rx_ns;
+      paceT = t;
       pace.restart();
     }
     if (sp > 0) {
-      // Pace by the recorded receipt times.
       for (;;) {
-        const double ahead = static_cast<double>(r.rx_ns - paceRx) * 1e-9 / sp - static_cast<double>(pace.nsecsElapsed()) * 1e-9;
+        const double ahead = (t - paceT) / sp - static_cast<double>(pace.nsecsElapsed()) * 1e-9;  // wall seconds
         if (ahead <= 0 || cancel.load() || paused.load() || speed.load() != sp) break;
         publish(s, false);
         std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(std::min(ahead, 0.01) * 1e6)));
@@ -335,7 +337,7 @@ void LiveController::start(const LiveRequest& req) {
   mode_ = req.mode;
   worker_->cancel = false;
   worker_->paused = false;
-  if (req.mode == LiveRequest::Mode::Replay) worker_->speed = req.replaySpeed;
+  if (req.mode == LiveRequest::Mode::Replay && req.replaySpeed >= 0) worker_->speed = req.replaySpeed;
   where_.clear();
   snap_.reset();
   duration_ = 0.0;

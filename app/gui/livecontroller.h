@@ -34,7 +34,7 @@ struct LiveRequest {
   QString recordPath;       ///< live: .scr file to create; empty = no recording
   QString replayPath;       ///< replay: the recording
   double idleTimeout = 5.0; ///< live: s without data (after the first) that end the session; 0 = never
-  double replaySpeed = 0.0; ///< replay: x the recorded receive times; 0 = as fast as possible
+  double replaySpeed = -1.0; ///< replay: x real time of the session (engine time); 0 = as fast as possible; < 0 = setSpeed()'s
   int maxBridgeSamples = 50;
 };
 
@@ -135,7 +135,7 @@ class LiveController : public QObject {
   void pause();
   void resume();
   void stop();
-  /// Replay pace in x the recorded receive time; 0 = as fast as possible.
+  /// Replay pace in x real time of the session (engine time); 0 = as fast as possible.
   void setSpeed(double x);
 
  signals:

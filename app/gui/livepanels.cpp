@@ -20,6 +20,7 @@
 #include <QStandardPaths>
 #include <QStyle>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "link_protocol.h"
@@ -302,18 +303,18 @@ HealthPanel::HealthPanel(QWidget* parent) : QWidget(parent) {
       {"device", tr("Device")},
       {"frames", tr("Frames decoded")},
       {"imu", tr("IMU frames / samples")},
-      {"stars", tr("Star frames received / used / stale")},
-      {"stars_used", tr("Stars used / gated out")},
+      {"stars", tr("Star frames / used / stale")},
+      {"stars_used", tr("Stars used / gated")},
       {"truth", tr("Truth frames")},
       {"lost", tr("Frames lost (gaps)")},
       {"duplicates", tr("Duplicates dropped")},
-      {"late", tr("Late frames used / discarded")},
-      {"crc", tr("Checksum failures (header / payload)")},
-      {"skipped", tr("Bytes skipped (resync)")},
-      {"clock", tr("Clock steps (time-base splits)")},
-      {"bridged", tr("IMU gaps bridged (samples)")},
-      {"faults", tr("Device fault samples")},
-      {"latency", tr("Latency p50 / p99 / max")},
+      {"late", tr("Late used / discarded")},
+      {"crc", tr("CRC failures (hdr / payload)")},
+      {"skipped", tr("Bytes skipped")},
+      {"clock", tr("Clock steps")},
+      {"bridged", tr("IMU gaps bridged")},
+      {"faults", tr("Device faults")},
+      {"latency", tr("Latency p50/p99/max")},
       {"last_data", tr("Last data")},
       {"recording", tr("Recorded")},
   };
@@ -325,13 +326,22 @@ HealthPanel::HealthPanel(QWidget* parent) : QWidget(parent) {
     table_->setItem(r, 0, it);
     table_->setItem(r, 1, cell(QStringLiteral("—"), true));
   }
-  table_->setColumnWidth(0, table_->fontMetrics().horizontalAdvance(tr("Star frames received / used / stale")) + 16);
-  streams_ = new QTableWidget(0, 8, this);
+  table_->resizeColumnToContents(0);
+  streams_ = new QTableWidget(0, 7, this);
   streams_->setObjectName(QStringLiteral("live-streams"));
-  streams_->setHorizontalHeaderLabels({tr("Stream"), tr("Frames"), tr("Rate [Hz]"), tr("Lost"), tr("Gaps"), tr("Late"),
-                                       tr("Dup."), tr("Clock")});
+  streams_->setHorizontalHeaderLabels({tr("Stream"), tr("Frames"), tr("Hz"), tr("Lost"), tr("Late"), tr("Dup."), tr("Clock")});
+  streams_->horizontalHeaderItem(2)->setToolTip(tr("Receive rate over the last second"));
+  streams_->horizontalHeaderItem(3)->setToolTip(tr("Frames missing now (gaps minus late arrivals)"));
+  streams_->horizontalHeaderItem(6)->setToolTip(tr("Clock steps: backwards, jumps, announced discontinuities, time-base changes"));
   compact(streams_);
   streams_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->setMinimumHeight(60);
+  streams_->setMinimumHeight(60);
+  later_ = new QTimer(this);
+  later_->setSingleShot(true);
+  connect(later_, &QTimer::timeout, this, [this] {
+    if (pending_) setSnapshot(LiveSnapshotPtr(std::move(pending_)), true);
+  });
   auto* lay = new QVBoxLayout(this);
   lay->addWidget(caption_);
   lay->addWidget(table_, 3);
@@ -349,12 +359,15 @@ void HealthPanel::clear() {
   streams_->setRowCount(0);
   caption_->setText(tr("No live session yet"));
   clock_.invalidate();
+  later_->stop();
+  pending_.reset();
 }
 
 void HealthPanel::setRow(const QString& key, const QString& value, int level) {
   for (int r = 0; r < table_->rowCount(); ++r) {
     if (table_->item(r, 0)->data(Qt::UserRole).toString() != key) continue;
     table_->item(r, 1)->setText(value);
+    table_->item(r, 1)->setToolTip(value);
     const QBrush bg = level >= 2 ? QBrush(kErrorBg) : level == 1 ? QBrush(kWarnBg) : QBrush();
     table_->item(r, 0)->setBackground(bg);
     table_->item(r, 1)->setBackground(bg);
@@ -368,10 +381,22 @@ QString HealthPanel::value(const QString& key) const {
   return {};
 }
 
-void HealthPanel::setSnapshot(const LiveSnapshot& s, bool force) {
-  // At most 4 updates a second: 40 cell texts per update are not free (see FinalTable).
-  if (!force && clock_.isValid() && clock_.elapsed() < 250) return;
+void HealthPanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
+  if (!sp) return;
+  // At most 4 updates a second: 40 cell texts per update are not free (see FinalTable). A
+  // throttled snapshot is shown when the interval is over, so the table never stays behind.
+  if (!force && clock_.isValid() && clock_.elapsed() < 250) {
+    pending_ = sp;
+    if (!later_->isActive()) later_->start(static_cast<int>(std::max<qint64>(1, 250 - clock_.elapsed())));
+    return;
+  }
   clock_.start();
+  later_->stop();
+  pending_.reset();
+  apply(*sp);
+}
+
+void HealthPanel::apply(const LiveSnapshot& s) {
   const auto& c = s.session;
   const auto& d = s.decoder;
   std::uint64_t lost = 0, gaps = 0;
@@ -420,16 +445,17 @@ void HealthPanel::setSnapshot(const LiveSnapshot& s, bool force) {
   int r = 0;
   for (const auto& [k, st] : s.streams) {
     const std::uint64_t clock = st.clock_backwards + st.clock_jumps + st.time_discontinuities + st.time_base_changes;
-    const QString vals[8] = {streamName(k.type) + (k.source_id != 1 ? QStringLiteral(" #%1").arg(k.source_id) : QString()),
-                             u64(st.frames), QString::number(st.rate_hz, 'f', 1), u64(st.lost), u64(st.gaps),
+    const QString vals[7] = {streamName(k.type) + (k.source_id != 1 ? QStringLiteral(" #%1").arg(k.source_id) : QString()),
+                             u64(st.frames), QString::number(st.rate_hz, 'f', 1), u64(st.lost),
                              u64(st.late), u64(st.duplicates), u64(clock)};
-    const int levels[8] = {0, 0, 0, st.lost ? 2 : 0, st.gaps ? 1 : 0, st.late ? 1 : 0, st.duplicates ? 1 : 0, clock ? 2 : 0};
-    for (int col = 0; col < 8; ++col) {
+    const int levels[7] = {0, 0, 0, st.lost ? 2 : st.gaps ? 1 : 0, st.late ? 1 : 0, st.duplicates ? 1 : 0, clock ? 2 : 0};
+    for (int col = 0; col < 7; ++col) {
       QTableWidgetItem* it = streams_->item(r, col);
       if (!it) streams_->setItem(r, col, it = cell(QString(), col > 0));
       it->setText(vals[col]);
       it->setBackground(levels[col] >= 2 ? QBrush(kErrorBg) : levels[col] == 1 ? QBrush(kWarnBg) : QBrush());
     }
+    streams_->item(r, 3)->setToolTip(tr("%1 gap(s)").arg(u64(st.gaps)));
     ++r;
   }
   streams_->setUpdatesEnabled(true);
@@ -456,6 +482,15 @@ ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
   messages_ = new QListWidget(this);
   messages_->setObjectName(QStringLiteral("procedure-messages"));
   messages_->setWordWrap(true);
+  for (QListWidget* l : {checks_, obs_, messages_}) l->setMinimumHeight(48);
+  later_ = new QTimer(this);
+  later_->setSingleShot(true);
+  connect(later_, &QTimer::timeout, this, [this] {
+    if (!pending_) return;
+    const LiveSnapshotPtr s = std::move(pending_);
+    clock_.start();
+    apply(*s);
+  });
   auto* lay = new QVBoxLayout(this);
   lay->addWidget(step_);
   lay->addWidget(countdown_);
@@ -481,9 +516,13 @@ void ProcedurePanel::clear() {
   highest_ = -1;
   checksShown_ = 0;
   clock_.invalidate();
+  later_->stop();
+  pending_.reset();
 }
 
-void ProcedurePanel::setSnapshot(const LiveSnapshot& s, bool force) {
+void ProcedurePanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
+  if (!sp) return;
+  const LiveSnapshot& s = *sp;
   // Messages and checks are never dropped; the labels follow at most 10 times a second.
   for (const live::StatusEvent& m : s.messages) {
     auto* it = new QListWidgetItem(QStringLiteral("[%1 s] %2").arg(m.t, 0, 'f', 1).arg(QString::fromStdString(m.text)), messages_);
@@ -500,8 +539,18 @@ void ProcedurePanel::setSnapshot(const LiveSnapshot& s, bool force) {
     if (!c.ok) it->setBackground(kWarnBg);
     checks_->scrollToBottom();
   }
-  if (!force && clock_.isValid() && clock_.elapsed() < 100) return;
+  if (!force && clock_.isValid() && clock_.elapsed() < 100) {
+    pending_ = sp;
+    if (!later_->isActive()) later_->start(static_cast<int>(std::max<qint64>(1, 100 - clock_.elapsed())));
+    return;
+  }
   clock_.start();
+  later_->stop();
+  pending_.reset();
+  apply(s);
+}
+
+void ProcedurePanel::apply(const LiveSnapshot& s) {
   if (!s.hasGuidance || s.guidance.stepCount == 0) {
     step_->setText(tr("No guidance (the plan has no steps)"));
   } else {

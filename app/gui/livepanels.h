@@ -19,6 +19,7 @@ class QListWidget;
 class QTableWidget;
 class QPushButton;
 class QStackedWidget;
+class QTimer;
 
 namespace starcal::gui {
 
@@ -90,8 +91,8 @@ class HealthPanel : public QWidget {
   Q_OBJECT
  public:
   explicit HealthPanel(QWidget* parent = nullptr);
-  /// force: update now (else at most 4 times a second).
-  void setSnapshot(const LiveSnapshot& s, bool force = false);
+  /// force: update now (else at most 4 times a second; the latest one is always shown).
+  void setSnapshot(const LiveSnapshotPtr& s, bool force = false);
   void clear();
   QTableWidget* table() const { return table_; }
   QTableWidget* streams() const { return streams_; }
@@ -100,10 +101,13 @@ class HealthPanel : public QWidget {
 
  private:
   void setRow(const QString& key, const QString& value, int level = 0);
+  void apply(const LiveSnapshot& s);
   QTableWidget* table_;
   QTableWidget* streams_;
   QLabel* caption_;
   QElapsedTimer clock_;
+  QTimer* later_;
+  LiveSnapshotPtr pending_;
 };
 
 /// Step N of M, countdown, instruction, next step, finished step checks, observability, messages.
@@ -111,7 +115,9 @@ class ProcedurePanel : public QWidget {
   Q_OBJECT
  public:
   explicit ProcedurePanel(QWidget* parent = nullptr);
-  void setSnapshot(const LiveSnapshot& s, bool force = false);
+  /// Messages and step checks are added at once; the labels follow at most 10 times a
+  /// second (the latest snapshot is always shown). force: labels now.
+  void setSnapshot(const LiveSnapshotPtr& s, bool force = false);
   void clear();
   QLabel* stepLabel() const { return step_; }
   QLabel* countdownLabel() const { return countdown_; }
@@ -124,9 +130,12 @@ class ProcedurePanel : public QWidget {
   int highestStep() const { return highest_; }
 
  private:
+  void apply(const LiveSnapshot& s);
   QLabel *step_, *countdown_, *instruction_, *next_;
   QListWidget *checks_, *obs_, *messages_;
   QElapsedTimer clock_;
+  QTimer* later_;
+  LiveSnapshotPtr pending_;
   int highest_ = -1;
   std::size_t checksShown_ = 0;
 };

@@ -79,6 +79,8 @@ class MainWindow : public QMainWindow {
   LinkSettingsPanel* linkSettings() const { return linkPanel_; }
   HealthPanel* healthPanel() const { return healthPanel_; }
   ProcedurePanel* procedurePanel() const { return procedurePanel_; }
+  /// The Link, Procedure and Link-health docks.
+  const QList<QDockWidget*>& liveDocks() const { return liveDocks_; }
   /// True while a simulation, a replay or a live session runs.
   bool busy() const;
   QTabWidget* tabs() const { return tabs_; }

@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QStatusBar>
 #include <QLabel>
+#include <QScrollArea>
 
 #include "livecontroller.h"
 #include "livepanels.h"
@@ -14,6 +15,19 @@
 #include "panels.h"
 
 namespace starcal::gui {
+
+namespace {
+/// The panel in a scroll area: tabbed docks take the largest minimum height of their tabs,
+/// and these panels must not make the window taller than the screen.
+QScrollArea* scrolled(QWidget* panel, QWidget* parent) {
+  auto* a = new QScrollArea(parent);
+  a->setWidget(panel);
+  a->setWidgetResizable(true);
+  a->setFrameShape(QFrame::NoFrame);
+  a->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  return a;
+}
+}  // namespace
 
 bool MainWindow::busy() const {
   return run_->state() != RunController::State::Idle || live_->state() != LiveController::State::Idle;
@@ -27,7 +41,7 @@ void MainWindow::buildLiveDocks() {
   linkPanel_ = new LinkSettingsPanel(this);
   auto* linkDock = new QDockWidget(tr("Link"), this);
   linkDock->setObjectName(QStringLiteral("dock-link"));
-  linkDock->setWidget(linkPanel_);
+  linkDock->setWidget(scrolled(linkPanel_, linkDock));
   addDockWidget(Qt::LeftDockWidgetArea, linkDock);
   tabifyDockWidget(scenarioDock_, linkDock);
   scenarioDock_->raise();
@@ -35,22 +49,24 @@ void MainWindow::buildLiveDocks() {
   procedurePanel_ = new ProcedurePanel(this);
   auto* procDock = new QDockWidget(tr("Procedure"), this);
   procDock->setObjectName(QStringLiteral("dock-procedure"));
-  procDock->setWidget(procedurePanel_);
-  addDockWidget(Qt::RightDockWidgetArea, procDock);
+  procDock->setWidget(scrolled(procedurePanel_, procDock));
   healthPanel_ = new HealthPanel(this);
   auto* healthDock = new QDockWidget(tr("Link health"), this);
   healthDock->setObjectName(QStringLiteral("dock-health"));
-  healthDock->setWidget(healthPanel_);
-  addDockWidget(Qt::RightDockWidgetArea, healthDock);
+  healthDock->setWidget(scrolled(healthPanel_, healthDock));
+  // Tabbed with the scenario under the run panel: the plots keep their width, and during a
+  // session (when the scenario and link cannot be edited) the procedure takes that place.
+  addDockWidget(Qt::LeftDockWidgetArea, procDock);
+  addDockWidget(Qt::LeftDockWidgetArea, healthDock);
+  tabifyDockWidget(linkDock, procDock);
   tabifyDockWidget(procDock, healthDock);
-  procDock->raise();
-  resizeDocks({procDock}, {380}, Qt::Horizontal);
+  scenarioDock_->raise();
   liveDocks_ = {linkDock, procDock, healthDock};
 
   connect(source_, &SourceSelector::sourceChanged, this, [this, linkDock, procDock](SourceSelector::Source s) {
     if (s == SourceSelector::Source::Live) linkDock->raise();
+    else if (s == SourceSelector::Source::Replay) procDock->raise();
     else scenarioDock_->raise();
-    if (s != SourceSelector::Source::Simulation) procDock->raise();
     updateLiveControls();
   });
   connect(runPanel_, &RunPanel::speedChanged, live_, &LiveController::setSpeed);
@@ -65,8 +81,8 @@ void MainWindow::buildLiveDocks() {
   });
   connect(live_, &LiveController::batchReady, this, &MainWindow::onBatch);
   connect(live_, &LiveController::snapshotReady, this, [this](LiveSnapshotPtr s) {
-    healthPanel_->setSnapshot(*s);
-    procedurePanel_->setSnapshot(*s);
+    healthPanel_->setSnapshot(s);
+    procedurePanel_->setSnapshot(s);
   });
   connect(live_, &LiveController::progress, this, [this](double f, double t, double left) {
     runPanel_->setProgress(f, t, live_->planDuration(), left);
@@ -78,8 +94,8 @@ void MainWindow::buildLiveDocks() {
   });
   connect(live_, &LiveController::finished, this, [this](LiveEndPtr e) {
     if (const LiveSnapshotPtr s = live_->lastSnapshot()) {
-      LiveSnapshot last = *s;
-      last.messages.clear();  // already shown
+      auto last = std::make_shared<LiveSnapshot>(*s);
+      last->messages.clear();  // already shown
       healthPanel_->setSnapshot(last, true);
       procedurePanel_->setSnapshot(last, true);
     }
@@ -92,8 +108,7 @@ void MainWindow::startLive() {
   LiveRequest req;
   if (source_->source() == SourceSelector::Source::Replay) {
     req.mode = LiveRequest::Mode::Replay;
-    req.replayPath = source_->replayFile();
-    req.replaySpeed = runPanel_->speed();
+    req.replayPath = source_->replayFile();  // at the run panel's speed (LiveController::setSpeed)
   } else {
     const QString err = linkPanel_->validationError();
     if (!err.isEmpty()) {
