@@ -455,7 +455,7 @@ void HealthPanel::apply(const LiveSnapshot& s) {
       it->setText(vals[col]);
       it->setBackground(levels[col] >= 2 ? QBrush(kErrorBg) : levels[col] == 1 ? QBrush(kWarnBg) : QBrush());
     }
-    streams_->item(r, 3)->setToolTip(tr("%1 gap(s)").arg(u64(st.gaps)));
+    streams_->item(r, 3)->setToolTip(tr("%n gap(s)", nullptr, static_cast<int>(std::min<std::uint64_t>(st.gaps, INT32_MAX))));
     ++r;
   }
   streams_->setUpdatesEnabled(true);

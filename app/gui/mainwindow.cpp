@@ -533,6 +533,7 @@ void MainWindow::onBatch(const RunBatchPtr& b) {
 }
 
 void MainWindow::onFinished(const RunResultPtr& r) {
+  lastRun_ = r;  // a simulation, a replay or a live session: what the exports write
   for (TimePlot* p : timePlots_)
     if (p->pointCount() != static_cast<int>(r->history.size())) p->setRows(r->history);
   final_->setResult(*r);
@@ -602,7 +603,7 @@ void MainWindow::exportPlotInteractive(QCustomPlot* plot) {
 }
 
 bool MainWindow::exportTimeseries(const QString& path, QString* error) {
-  const RunResultPtr r = run_->lastResult();
+  const RunResultPtr r = lastRun_ ? lastRun_ : run_->lastResult();
   if (!r) {
     if (error) *error = tr("no run to export yet");
     return false;
@@ -613,7 +614,7 @@ bool MainWindow::exportTimeseries(const QString& path, QString* error) {
 bool MainWindow::exportReport(const QString& path, QString* error) {
   ReportInput in;
   in.scenario = scenario();
-  const RunResultPtr r = run_->lastResult();
+  const RunResultPtr r = lastRun_ ? lastRun_ : run_->lastResult();
   if (r) {
     in.run = r.get();
     in.scenario = r->scenario;

@@ -149,6 +149,7 @@ class MainWindow : public QMainWindow {
   HealthPanel* healthPanel_ = nullptr;
   ProcedurePanel* procedurePanel_ = nullptr;
   QList<QDockWidget*> liveDocks_;
+  RunResultPtr lastRun_;  ///< the last finished run of any source
   QMenu* recentMenu_ = nullptr;
   QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *stopAct_ = nullptr, *estimateAct_ = nullptr;
   QLabel* statusRun_ = nullptr;

@@ -183,6 +183,45 @@
         <source>%1: could not write the report</source>
         <translation>%1: could not write the report</translation>
     </message>
+    <message>
+        <source>IMU</source>
+        <translation>IMU</translation>
+    </message>
+    <message>
+        <source>Stars</source>
+        <translation>Stars</translation>
+    </message>
+    <message>
+        <source>Time sync</source>
+        <translation>Time sync</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Info</source>
+        <translation>Info</translation>
+    </message>
+    <message>
+        <source>type 0x%1</source>
+        <translation>type 0x%1</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::SkyView</name>
+    <message>
+        <source> (below horizon)</source>
+        <translation> (below horizon)</translation>
+    </message>
+    <message>
+        <source>Sun</source>
+        <translation>Sun</translation>
+    </message>
+    <message>
+        <source>Moon</source>
+        <translation>Moon</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::FinalTable</name>
@@ -228,6 +267,177 @@
     </message>
 </context>
 <context>
+    <name>starcal::gui::HealthPanel</name>
+    <message>
+        <source>Counter</source>
+        <translation>Counter</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Value</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Link</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Device</translation>
+    </message>
+    <message>
+        <source>Frames decoded</source>
+        <translation>Frames decoded</translation>
+    </message>
+    <message>
+        <source>IMU frames / samples</source>
+        <translation>IMU frames / samples</translation>
+    </message>
+    <message>
+        <source>Star frames / used / stale</source>
+        <translation>Star frames / used / stale</translation>
+    </message>
+    <message>
+        <source>Stars used / gated</source>
+        <translation>Stars used / gated</translation>
+    </message>
+    <message>
+        <source>Truth frames</source>
+        <translation>Truth frames</translation>
+    </message>
+    <message>
+        <source>Frames lost (gaps)</source>
+        <translation>Frames lost (gaps)</translation>
+    </message>
+    <message>
+        <source>Duplicates dropped</source>
+        <translation>Duplicates dropped</translation>
+    </message>
+    <message>
+        <source>Late used / discarded</source>
+        <translation>Late used / discarded</translation>
+    </message>
+    <message>
+        <source>CRC failures (hdr / payload)</source>
+        <translation>CRC failures (hdr / payload)</translation>
+    </message>
+    <message>
+        <source>Bytes skipped</source>
+        <translation>Bytes skipped</translation>
+    </message>
+    <message>
+        <source>Clock steps</source>
+        <translation>Clock steps</translation>
+    </message>
+    <message>
+        <source>IMU gaps bridged</source>
+        <translation>IMU gaps bridged</translation>
+    </message>
+    <message>
+        <source>Device faults</source>
+        <translation>Device faults</translation>
+    </message>
+    <message>
+        <source>Latency p50/p99/max</source>
+        <translation>Latency p50/p99/max</translation>
+    </message>
+    <message>
+        <source>Last data</source>
+        <translation>Last data</translation>
+    </message>
+    <message>
+        <source>Recorded</source>
+        <translation>Recorded</translation>
+    </message>
+    <message>
+        <source>Stream</source>
+        <translation>Stream</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Frames</translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <source>Lost</source>
+        <translation>Lost</translation>
+    </message>
+    <message>
+        <source>Late</source>
+        <translation>Late</translation>
+    </message>
+    <message>
+        <source>Dup.</source>
+        <translation>Dup.</translation>
+    </message>
+    <message>
+        <source>Clock</source>
+        <translation>Clock</translation>
+    </message>
+    <message>
+        <source>Receive rate over the last second</source>
+        <translation>Receive rate over the last second</translation>
+    </message>
+    <message>
+        <source>Frames missing now (gaps minus late arrivals)</source>
+        <translation>Frames missing now (gaps minus late arrivals)</translation>
+    </message>
+    <message>
+        <source>Clock steps: backwards, jumps, announced discontinuities, time-base changes</source>
+        <translation>Clock steps: backwards, jumps, announced discontinuities, time-base changes</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Streams&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Streams&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>No live session yet</source>
+        <translation>No live session yet</translation>
+    </message>
+    <message>
+        <source>Replay, t = %1 s</source>
+        <translation>Replay, t = %1 s</translation>
+    </message>
+    <message>
+        <source>Live, t = %1 s</source>
+        <translation>Live, t = %1 s</translation>
+    </message>
+    <message>
+        <source>(no DEVICE_INFO yet)</source>
+        <translation>(no DEVICE_INFO yet)</translation>
+    </message>
+    <message>
+        <source> (simulated, truth %1)</source>
+        <translation> (simulated, truth %1)</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>on</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>off</translation>
+    </message>
+    <message>
+        <source>%1 / %2 / %3 ms</source>
+        <translation>%1 / %2 / %3 ms</translation>
+    </message>
+    <message>
+        <source>%1 s ago</source>
+        <translation>%1 s ago</translation>
+    </message>
+    <message>
+        <source>%1 records, %2 MB</source>
+        <translation>%1 records, %2 MB</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n gap(s)</source>
+        <translation><numerusform>%n gap</numerusform><numerusform>%n gaps</numerusform></translation>
+    </message>
+</context>
+<context>
     <name>starcal::gui::InnovationPlot</name>
     <message>
         <source>Star innovations</source>
@@ -260,6 +470,155 @@
     <message>
         <source>NIS rejected</source>
         <translation>NIS rejected</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::LinkSettingsPanel</name>
+    <message>
+        <source>UDP (receive datagrams)</source>
+        <translation>UDP (receive datagrams)</translation>
+    </message>
+    <message>
+        <source>TCP client (connect to the device)</source>
+        <translation>TCP client (connect to the device)</translation>
+    </message>
+    <message>
+        <source>TCP listen (the device connects)</source>
+        <translation>TCP listen (the device connects)</translation>
+    </message>
+    <message>
+        <source>Serial port</source>
+        <translation>Serial port</translation>
+    </message>
+    <message>
+        <source>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device's address.</source>
+        <translation>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device's address.</translation>
+    </message>
+    <message>
+        <source>0..65535; 0 lets a listener pick a free port (shown once it listens)</source>
+        <translation>0..65535; 0 lets a listener pick a free port (shown once it listens)</translation>
+    </message>
+    <message>
+        <source>Record to</source>
+        <translation>Record to</translation>
+    </message>
+    <message>
+        <source>a new timestamped file under %1</source>
+        <translation>a new timestamped file under %1</translation>
+    </message>
+    <message>
+        <source>A new file (an existing one is never overwritten); empty = a timestamped file in the application's recordings folder</source>
+        <translation>A new file (an existing one is never overwritten); empty = a timestamped file in the application's recordings folder</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Choose the recording file</source>
+        <translation>Choose the recording file</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>never</translation>
+    </message>
+    <message>
+        <source>The session ends after this long without data (counted from the first data)</source>
+        <translation>The session ends after this long without data (counted from the first data)</translation>
+    </message>
+    <message>
+        <source>Host</source>
+        <translation>Host</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Device</translation>
+    </message>
+    <message>
+        <source>Baud rate</source>
+        <translation>Baud rate</translation>
+    </message>
+    <message>
+        <source>Transport</source>
+        <translation>Transport</translation>
+    </message>
+    <message>
+        <source>Idle timeout</source>
+        <translation>Idle timeout</translation>
+    </message>
+    <message>
+        <source>Address</source>
+        <translation>Address</translation>
+    </message>
+    <message>
+        <source>Record the session to</source>
+        <translation>Record the session to</translation>
+    </message>
+    <message>
+        <source>StarCal recordings (*.scr)</source>
+        <translation>StarCal recordings (*.scr)</translation>
+    </message>
+    <message>
+        <source>give a host address</source>
+        <translation>give a host address</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::LiveController</name>
+    <message>
+        <source>choose a recording (.scr) to replay</source>
+        <translation>choose a recording (.scr) to replay</translation>
+    </message>
+    <message>
+        <source>the recording %1 does not exist</source>
+        <translation>the recording %1 does not exist</translation>
+    </message>
+    <message>
+        <source>the recording %1 cannot be read</source>
+        <translation>the recording %1 cannot be read</translation>
+    </message>
+    <message>
+        <source>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</source>
+        <translation>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</translation>
+    </message>
+    <message>
+        <source>the idle timeout must be 0 (never) or a positive number of seconds</source>
+        <translation>the idle timeout must be 0 (never) or a positive number of seconds</translation>
+    </message>
+    <message>
+        <source>the recording file %1 exists already (a recording never overwrites a file)</source>
+        <translation>the recording file %1 exists already (a recording never overwrites a file)</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::LiveWorker</name>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>stopped by the operator</translation>
+    </message>
+    <message>
+        <source>end of the recording (it ends in a partial record)</source>
+        <translation>end of the recording (it ends in a partial record)</translation>
+    </message>
+    <message>
+        <source>end of the recording</source>
+        <translation>end of the recording</translation>
+    </message>
+    <message>
+        <source>no data for the idle time</source>
+        <translation>no data for the idle time</translation>
+    </message>
+    <message>
+        <source>session stopped: %1</source>
+        <translation>session stopped: %1</translation>
     </message>
 </context>
 <context>
@@ -523,6 +882,42 @@
     <message>
         <source>Running: %1 %</source>
         <translation>Running: %1 %</translation>
+    </message>
+    <message>
+        <source>Sky</source>
+        <translation>Sky</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Link</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>Procedure</translation>
+    </message>
+    <message>
+        <source>Link health</source>
+        <translation>Link health</translation>
+    </message>
+    <message>
+        <source>Replaying %1 (scenario %2)</source>
+        <translation>Replaying %1 (scenario %2)</translation>
+    </message>
+    <message>
+        <source>Listening on %1</source>
+        <translation>Listening on %1</translation>
+    </message>
+    <message>
+        <source>Session stopped: %1</source>
+        <translation>Session stopped: %1</translation>
+    </message>
+    <message>
+        <source>Session ended: %1</source>
+        <translation>Session ended: %1</translation>
+    </message>
+    <message>
+        <source>A live device does not wait: pause is not available for a live link (Stop ends the session)</source>
+        <translation>A live device does not wait: pause is not available for a live link (Stop ends the session)</translation>
     </message>
 </context>
 <context>
@@ -1007,6 +1402,65 @@
     </message>
 </context>
 <context>
+    <name>starcal::gui::ProcedurePanel</name>
+    <message>
+        <source>&lt;b&gt;Step checks&lt;/b&gt; (from the gyros)</source>
+        <translation>&lt;b&gt;Step checks&lt;/b&gt; (from the gyros)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Observability now&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Observability now&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Messages&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Messages&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>No live session</source>
+        <translation>No live session</translation>
+    </message>
+    <message>
+        <source>Start a replay or a live session to be guided through the plan.</source>
+        <translation>Start a replay or a live session to be guided through the plan.</translation>
+    </message>
+    <message>
+        <source>No guidance (the plan has no steps)</source>
+        <translation>No guidance (the plan has no steps)</translation>
+    </message>
+    <message>
+        <source>Waiting for data: %1 steps</source>
+        <translation>Waiting for data: %1 steps</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: plan complete</source>
+        <translation>Step %1 of %2: plan complete</translation>
+    </message>
+    <message>
+        <source>Plan done: hold still</source>
+        <translation>Plan done: hold still</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2</source>
+        <translation>Step %1 of %2</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Next: end of the plan</source>
+        <translation>Next: end of the plan</translation>
+    </message>
+    <message>
+        <source>Next: %1</source>
+        <translation>Next: %1</translation>
+    </message>
+    <message>
+        <source>All bias and installation states are observable.</source>
+        <translation>All bias and installation states are observable.</translation>
+    </message>
+</context>
+<context>
     <name>starcal::gui::RunPanel</name>
     <message>
         <source>Start</source>
@@ -1274,6 +1728,92 @@
     <message>
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::SkyPanel</name>
+    <message>
+        <source>Dwell</source>
+        <translation>Dwell</translation>
+    </message>
+    <message>
+        <source>Star</source>
+        <translation>Star</translation>
+    </message>
+    <message>
+        <source>V [mag]</source>
+        <translation>V [mag]</translation>
+    </message>
+    <message>
+        <source>Off boresight [°]</source>
+        <translation>Off boresight [°]</translation>
+    </message>
+    <message>
+        <source>In view [%]</source>
+        <translation>In view [%]</translation>
+    </message>
+    <message>
+        <source>Sun</source>
+        <translation>Sun</translation>
+    </message>
+    <message>
+        <source>Moon</source>
+        <translation>Moon</translation>
+    </message>
+    <message>
+        <source>%1 at %2, %3 stars to V %4 above %5°</source>
+        <translation>%1 at %2, %3 stars to V %4 above %5°</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <source>This scenario simulates synthetic stars; shown here is the real sky it would see with the bundled catalogue. </source>
+        <translation>This scenario simulates synthetic stars; shown here is the real sky it would see with the bundled catalogue. </translation>
+    </message>
+    <message>
+        <source>Suggestion: </source>
+        <translation>Suggestion: </translation>
+    </message>
+    <message>
+        <source>Sky not available: %1</source>
+        <translation>Sky not available: %1</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::SourceSelector</name>
+    <message>
+        <source>Simulation</source>
+        <translation>Simulation</translation>
+    </message>
+    <message>
+        <source>Replay of a recording</source>
+        <translation>Replay of a recording</translation>
+    </message>
+    <message>
+        <source>Live link</source>
+        <translation>Live link</translation>
+    </message>
+    <message>
+        <source>What the Start button runs: the scenario's simulation, a recorded session (.scr) or a device on the link set in the Link dock</source>
+        <translation>What the Start button runs: the scenario's simulation, a recorded session (.scr) or a device on the link set in the Link dock</translation>
+    </message>
+    <message>
+        <source>recording.scr</source>
+        <translation>recording.scr</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <source>Replay a recording</source>
+        <translation>Replay a recording</translation>
+    </message>
+    <message>
+        <source>StarCal recordings (*.scr);;All files (*)</source>
+        <translation>StarCal recordings (*.scr);;All files (*)</translation>
     </message>
 </context>
 <context>

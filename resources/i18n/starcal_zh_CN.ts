@@ -183,6 +183,45 @@
         <source>%1: could not write the report</source>
         <translation>%1: 无法写入报告</translation>
     </message>
+    <message>
+        <source>IMU</source>
+        <translation>惯性测量单元</translation>
+    </message>
+    <message>
+        <source>Stars</source>
+        <translation>星点</translation>
+    </message>
+    <message>
+        <source>Time sync</source>
+        <translation>时间同步</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Info</source>
+        <translation>信息</translation>
+    </message>
+    <message>
+        <source>type 0x%1</source>
+        <translation>类型 0x%1</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::SkyView</name>
+    <message>
+        <source> (below horizon)</source>
+        <translation> (地平线以下)</translation>
+    </message>
+    <message>
+        <source>Sun</source>
+        <translation>太阳</translation>
+    </message>
+    <message>
+        <source>Moon</source>
+        <translation>月亮</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::FinalTable</name>
@@ -228,6 +267,177 @@
     </message>
 </context>
 <context>
+    <name>starcal::gui::HealthPanel</name>
+    <message>
+        <source>Counter</source>
+        <translation>计数项</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>值</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>链路</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <source>Frames decoded</source>
+        <translation>已解码帧</translation>
+    </message>
+    <message>
+        <source>IMU frames / samples</source>
+        <translation>IMU 帧 / 采样</translation>
+    </message>
+    <message>
+        <source>Star frames / used / stale</source>
+        <translation>星图帧 / 已用 / 过时</translation>
+    </message>
+    <message>
+        <source>Stars used / gated</source>
+        <translation>已用星 / 门限剔除</translation>
+    </message>
+    <message>
+        <source>Truth frames</source>
+        <translation>真值帧</translation>
+    </message>
+    <message>
+        <source>Frames lost (gaps)</source>
+        <translation>丢失帧(间断)</translation>
+    </message>
+    <message>
+        <source>Duplicates dropped</source>
+        <translation>丢弃的重复帧</translation>
+    </message>
+    <message>
+        <source>Late used / discarded</source>
+        <translation>迟到帧 已用 / 丢弃</translation>
+    </message>
+    <message>
+        <source>CRC failures (hdr / payload)</source>
+        <translation>CRC 错误(帧头 / 载荷)</translation>
+    </message>
+    <message>
+        <source>Bytes skipped</source>
+        <translation>跳过的字节</translation>
+    </message>
+    <message>
+        <source>Clock steps</source>
+        <translation>时钟跳变</translation>
+    </message>
+    <message>
+        <source>IMU gaps bridged</source>
+        <translation>已桥接的 IMU 间断</translation>
+    </message>
+    <message>
+        <source>Device faults</source>
+        <translation>设备故障</translation>
+    </message>
+    <message>
+        <source>Latency p50/p99/max</source>
+        <translation>延迟 p50/p99/最大</translation>
+    </message>
+    <message>
+        <source>Last data</source>
+        <translation>最近数据</translation>
+    </message>
+    <message>
+        <source>Recorded</source>
+        <translation>已记录</translation>
+    </message>
+    <message>
+        <source>Stream</source>
+        <translation>数据流</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <source>Lost</source>
+        <translation>丢失</translation>
+    </message>
+    <message>
+        <source>Late</source>
+        <translation>迟到</translation>
+    </message>
+    <message>
+        <source>Dup.</source>
+        <translation>重复</translation>
+    </message>
+    <message>
+        <source>Clock</source>
+        <translation>时钟</translation>
+    </message>
+    <message>
+        <source>Receive rate over the last second</source>
+        <translation>最近一秒的接收速率</translation>
+    </message>
+    <message>
+        <source>Frames missing now (gaps minus late arrivals)</source>
+        <translation>当前缺失的帧(间断减去迟到帧)</translation>
+    </message>
+    <message>
+        <source>Clock steps: backwards, jumps, announced discontinuities, time-base changes</source>
+        <translation>时钟跳变:倒退、跳跃、声明的不连续、时基变化</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Streams&lt;/b&gt;</source>
+        <translation>&lt;b&gt;数据流&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>No live session yet</source>
+        <translation>尚无实时会话</translation>
+    </message>
+    <message>
+        <source>Replay, t = %1 s</source>
+        <translation>回放,t = %1 秒</translation>
+    </message>
+    <message>
+        <source>Live, t = %1 s</source>
+        <translation>实时,t = %1 秒</translation>
+    </message>
+    <message>
+        <source>(no DEVICE_INFO yet)</source>
+        <translation>(尚无 DEVICE_INFO)</translation>
+    </message>
+    <message>
+        <source> (simulated, truth %1)</source>
+        <translation> (仿真,真值%1)</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>开</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>关</translation>
+    </message>
+    <message>
+        <source>%1 / %2 / %3 ms</source>
+        <translation>%1 / %2 / %3 毫秒</translation>
+    </message>
+    <message>
+        <source>%1 s ago</source>
+        <translation>%1 秒前</translation>
+    </message>
+    <message>
+        <source>%1 records, %2 MB</source>
+        <translation>%1 条记录,%2 MB</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n gap(s)</source>
+        <translation><numerusform>%n 处间断</numerusform></translation>
+    </message>
+</context>
+<context>
     <name>starcal::gui::InnovationPlot</name>
     <message>
         <source>Star innovations</source>
@@ -260,6 +470,155 @@
     <message>
         <source>NIS rejected</source>
         <translation>NIS 剔除</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::LinkSettingsPanel</name>
+    <message>
+        <source>UDP (receive datagrams)</source>
+        <translation>UDP(接收数据报)</translation>
+    </message>
+    <message>
+        <source>TCP client (connect to the device)</source>
+        <translation>TCP 客户端(连接设备)</translation>
+    </message>
+    <message>
+        <source>TCP listen (the device connects)</source>
+        <translation>TCP 监听(设备连接本机)</translation>
+    </message>
+    <message>
+        <source>Serial port</source>
+        <translation>串口</translation>
+    </message>
+    <message>
+        <source>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device's address.</source>
+        <translation>UDP 与 TCP 监听:要绑定的本地地址(127.0.0.1 = 仅本机;0.0.0.0 接受所有网络)。TCP 客户端:设备的地址。</translation>
+    </message>
+    <message>
+        <source>0..65535; 0 lets a listener pick a free port (shown once it listens)</source>
+        <translation>0..65535;0 表示监听端自选空闲端口(监听后显示)</translation>
+    </message>
+    <message>
+        <source>Record to</source>
+        <translation>记录到</translation>
+    </message>
+    <message>
+        <source>a new timestamped file under %1</source>
+        <translation>%1 下带时间戳的新文件</translation>
+    </message>
+    <message>
+        <source>A new file (an existing one is never overwritten); empty = a timestamped file in the application's recordings folder</source>
+        <translation>新文件(不会覆盖已有文件);留空 = 应用记录目录中带时间戳的文件</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Choose the recording file</source>
+        <translation>选择记录文件</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>从不</translation>
+    </message>
+    <message>
+        <source>The session ends after this long without data (counted from the first data)</source>
+        <translation>无数据达到此时长后会话结束(从首个数据起算)</translation>
+    </message>
+    <message>
+        <source>Host</source>
+        <translation>主机</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>端口</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <source>Baud rate</source>
+        <translation>波特率</translation>
+    </message>
+    <message>
+        <source>Transport</source>
+        <translation>传输方式</translation>
+    </message>
+    <message>
+        <source>Idle timeout</source>
+        <translation>空闲超时</translation>
+    </message>
+    <message>
+        <source>Address</source>
+        <translation>地址</translation>
+    </message>
+    <message>
+        <source>Record the session to</source>
+        <translation>会话记录到</translation>
+    </message>
+    <message>
+        <source>StarCal recordings (*.scr)</source>
+        <translation>StarCal 记录 (*.scr)</translation>
+    </message>
+    <message>
+        <source>give a host address</source>
+        <translation>请给出主机地址</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::LiveController</name>
+    <message>
+        <source>choose a recording (.scr) to replay</source>
+        <translation>请选择要回放的记录 (.scr)</translation>
+    </message>
+    <message>
+        <source>the recording %1 does not exist</source>
+        <translation>记录 %1 不存在</translation>
+    </message>
+    <message>
+        <source>the recording %1 cannot be read</source>
+        <translation>无法读取记录 %1</translation>
+    </message>
+    <message>
+        <source>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</source>
+        <translation>TCP 客户端需要设备端口 (1..65535);端口 0 仅用于监听</translation>
+    </message>
+    <message>
+        <source>the idle timeout must be 0 (never) or a positive number of seconds</source>
+        <translation>空闲超时必须为 0(从不)或正的秒数</translation>
+    </message>
+    <message>
+        <source>the recording file %1 exists already (a recording never overwrites a file)</source>
+        <translation>记录文件 %1 已存在(记录不会覆盖文件)</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::LiveWorker</name>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>操作员已停止</translation>
+    </message>
+    <message>
+        <source>end of the recording (it ends in a partial record)</source>
+        <translation>记录结束(末尾为不完整记录)</translation>
+    </message>
+    <message>
+        <source>end of the recording</source>
+        <translation>记录结束</translation>
+    </message>
+    <message>
+        <source>no data for the idle time</source>
+        <translation>空闲时间内无数据</translation>
+    </message>
+    <message>
+        <source>session stopped: %1</source>
+        <translation>会话已停止:%1</translation>
     </message>
 </context>
 <context>
@@ -523,6 +882,42 @@
     <message>
         <source>Running: %1 %</source>
         <translation>运行中:%1 %</translation>
+    </message>
+    <message>
+        <source>Sky</source>
+        <translation>天空</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>链路</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>操作步骤</translation>
+    </message>
+    <message>
+        <source>Link health</source>
+        <translation>链路状态</translation>
+    </message>
+    <message>
+        <source>Replaying %1 (scenario %2)</source>
+        <translation>正在回放 %1(场景 %2)</translation>
+    </message>
+    <message>
+        <source>Listening on %1</source>
+        <translation>正在监听 %1</translation>
+    </message>
+    <message>
+        <source>Session stopped: %1</source>
+        <translation>会话已停止:%1</translation>
+    </message>
+    <message>
+        <source>Session ended: %1</source>
+        <translation>会话结束:%1</translation>
+    </message>
+    <message>
+        <source>A live device does not wait: pause is not available for a live link (Stop ends the session)</source>
+        <translation>实时设备不会等待:实时链路不能暂停(停止将结束会话)</translation>
     </message>
 </context>
 <context>
@@ -1007,6 +1402,65 @@
     </message>
 </context>
 <context>
+    <name>starcal::gui::ProcedurePanel</name>
+    <message>
+        <source>&lt;b&gt;Step checks&lt;/b&gt; (from the gyros)</source>
+        <translation>&lt;b&gt;步骤检查&lt;/b&gt;(基于陀螺)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Observability now&lt;/b&gt;</source>
+        <translation>&lt;b&gt;当前可观测性&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Messages&lt;/b&gt;</source>
+        <translation>&lt;b&gt;消息&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>No live session</source>
+        <translation>无实时会话</translation>
+    </message>
+    <message>
+        <source>Start a replay or a live session to be guided through the plan.</source>
+        <translation>开始回放或实时会话,按方案逐步指导。</translation>
+    </message>
+    <message>
+        <source>No guidance (the plan has no steps)</source>
+        <translation>无指导(方案没有步骤)</translation>
+    </message>
+    <message>
+        <source>Waiting for data: %1 steps</source>
+        <translation>等待数据:共 %1 步</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: plan complete</source>
+        <translation>第 %1 / %2 步:方案完成</translation>
+    </message>
+    <message>
+        <source>Plan done: hold still</source>
+        <translation>方案完成:保持静止</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2</source>
+        <translation>第 %1 / %2 步</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>Next: end of the plan</source>
+        <translation>下一步:方案结束</translation>
+    </message>
+    <message>
+        <source>Next: %1</source>
+        <translation>下一步:%1</translation>
+    </message>
+    <message>
+        <source>All bias and installation states are observable.</source>
+        <translation>所有零偏与安装误差状态均可观测。</translation>
+    </message>
+</context>
+<context>
     <name>starcal::gui::RunPanel</name>
     <message>
         <source>Start</source>
@@ -1274,6 +1728,92 @@
     <message>
         <source>Refused: %1</source>
         <translation>已拒绝:%1</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::SkyPanel</name>
+    <message>
+        <source>Dwell</source>
+        <translation>驻留</translation>
+    </message>
+    <message>
+        <source>Star</source>
+        <translation>星</translation>
+    </message>
+    <message>
+        <source>V [mag]</source>
+        <translation>V [星等]</translation>
+    </message>
+    <message>
+        <source>Off boresight [°]</source>
+        <translation>偏离视轴 [°]</translation>
+    </message>
+    <message>
+        <source>In view [%]</source>
+        <translation>可见 [%]</translation>
+    </message>
+    <message>
+        <source>Sun</source>
+        <translation>太阳</translation>
+    </message>
+    <message>
+        <source>Moon</source>
+        <translation>月亮</translation>
+    </message>
+    <message>
+        <source>%1 at %2, %3 stars to V %4 above %5°</source>
+        <translation>%1,%2,%3 颗亮于 V %4 且高于 %5° 的星</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>This scenario simulates synthetic stars; shown here is the real sky it would see with the bundled catalogue. </source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Suggestion: </source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Sky not available: %1</source>
+        <translation>天空不可用:%1</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::SourceSelector</name>
+    <message>
+        <source>Simulation</source>
+        <translation>仿真</translation>
+    </message>
+    <message>
+        <source>Replay of a recording</source>
+        <translation>回放记录</translation>
+    </message>
+    <message>
+        <source>Live link</source>
+        <translation>实时链路</translation>
+    </message>
+    <message>
+        <source>What the Start button runs: the scenario's simulation, a recorded session (.scr) or a device on the link set in the Link dock</source>
+        <translation>开始按钮运行的内容:场景仿真、已记录的会话 (.scr) 或链路面板中设置的设备</translation>
+    </message>
+    <message>
+        <source>recording.scr</source>
+        <translation>recording.scr</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <source>Replay a recording</source>
+        <translation>回放记录</translation>
+    </message>
+    <message>
+        <source>StarCal recordings (*.scr);;All files (*)</source>
+        <translation>StarCal 记录 (*.scr);;所有文件 (*)</translation>
     </message>
 </context>
 <context>
