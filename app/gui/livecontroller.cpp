@@ -107,9 +107,11 @@ void LiveWorker::runReplay(const LiveRequest& req) {
     publish(s, false);
   }
   s.truncated = rd.truncated();
-  endSession(cancelled ? tr("stopped by the operator")
-                       : s.truncated ? tr("end of the recording (it ends in a partial record)") : tr("end of the recording"),
-             cancelled);
+  QString reason = cancelled ? tr("stopped by the operator")
+                   : s.truncated ? tr("end of the recording (it ends in a partial record)") : tr("end of the recording");
+  if (!cancelled && s.pipe->session().stopped())
+    reason = tr("session stopped: %1").arg(QString::fromStdString(s.pipe->session().stopReason()));
+  endSession(reason, cancelled);
   s_.reset();
 }
 

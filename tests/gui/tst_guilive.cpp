@@ -13,6 +13,7 @@
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QTcpSocket>
 #include <QTemporaryDir>
 #include <QUdpSocket>
 #include <QtTest>
@@ -58,8 +59,10 @@ Scenario shortScenario() {
   return sc;
 }
 
-/// Plays the simulated device into a recording, one datagram per frame, 0.1 ms apart.
-live::InjectedFaults writeRecording(const QString& path, const Scenario& sc, const live::SimDeviceOptions& o) {
+/// Plays the simulated device into a recording, one datagram per frame, 0.1 ms apart; frames
+/// for which skip() is true are left out.
+live::InjectedFaults writeRecording(const QString& path, const Scenario& sc, const live::SimDeviceOptions& o,
+                                    std::function<bool(const live::OutFrame&)> skip = {}) {
   const live::LiveOptions lo = live::LivePipeline::optionsFor(sc);
   live::RecordingWriter w(path.toStdString(), live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
   live::SimDevice dev(sc, sc.seed, o);
@@ -68,7 +71,7 @@ live::InjectedFaults writeRecording(const QString& path, const Scenario& sc, con
   while (dev.next(frames)) {
     for (const auto& f : frames) {
       rx += 100'000;
-      w.append(live::RecordKind::Datagram, rx, f.bytes.data(), f.bytes.size());
+      if (!skip || !skip(f)) w.append(live::RecordKind::Datagram, rx, f.bytes.data(), f.bytes.size());
     }
     frames.clear();
   }
@@ -143,6 +146,69 @@ class TstGuiLive : public QObject {
     QCOMPARE(hp->value("duplicates"), QString::number(inj.duplicated));
     QVERIFY(hp->value("crc") != QStringLiteral("0 / 0"));
     QCOMPARE(w.procedurePanel()->checks()->count(), 3);
+  }
+
+  void replayStopsOnALargeGap() {
+    // 2 s of IMU frames missing (200 samples > the bridge limit of 50): the session stops itself.
+    QTemporaryDir dir;
+    const QString scr = dir.filePath("gap.scr");
+    writeRecording(scr, shortScenario(), {}, [](const live::OutFrame& f) {
+      return f.type == std::uint8_t(link::MsgType::ImuIncrements) && f.t > 30.0 && f.t <= 32.0;
+    });
+    MainWindow w;
+    w.setQuiet(true);
+    w.sourceSelector()->setSource(SourceSelector::Source::Replay);
+    w.sourceSelector()->setReplayFile(scr);
+    QSignalSpy finished(&w, &MainWindow::runFinished);
+    w.startRun();
+    QVERIFY(finished.wait(30000));
+    const LiveEndPtr e = w.liveController()->lastEnd();
+    QVERIFY(e->sessionStopped);
+    QVERIFY2(e->reason.startsWith("session stopped: IMU gap of"), qPrintable(e->reason));
+    QVERIFY2(e->result->cancelled, "a stopped session is not a finished one");
+    QVERIFY2(e->result->endTime < 31.0, qPrintable(QString::number(e->result->endTime)));
+    bool shown = false;
+    QListWidget* msgs = w.procedurePanel()->messages();
+    for (int i = 0; i < msgs->count(); ++i) shown |= msgs->item(i)->text().contains("exceeds the bridge limit");
+    QVERIFY(shown);
+  }
+
+  void liveTcpListenEndsWhenTheDeviceCloses() {
+    const Scenario sc = shortScenario();
+    MainWindow w;
+    w.setQuiet(true);
+    w.setScenario(sc);
+    w.sourceSelector()->setSource(SourceSelector::Source::Live);
+    QVERIFY(w.linkSettings()->setUrl("tcp://127.0.0.1:0?listen=1"));
+    QCOMPARE(w.linkSettings()->transport()->currentIndex(), int(LinkSettingsPanel::Transport::TcpListen));
+    w.linkSettings()->setRecording(false);
+    w.linkSettings()->setIdleTimeout(0.0);  // only the link closing ends it
+    QSignalSpy started(w.liveController(), &LiveController::started);
+    QSignalSpy finished(&w, &MainWindow::runFinished);
+    w.startRun();
+    QVERIFY(started.wait(10000));
+    const QString where = started.at(0).at(1).toString();
+    QVERIFY2(where.startsWith("tcp://127.0.0.1:") && where.endsWith("?listen=1"), qPrintable(where));
+    QTcpSocket dev;
+    dev.connectToHost(QHostAddress::LocalHost, quint16(where.section(':', -1).section('?', 0, 0).toInt()));
+    QVERIFY(dev.waitForConnected(5000));
+    live::SimDevice sim(sc, sc.seed);
+    std::vector<live::OutFrame> frames;
+    std::uint64_t sent = 0;
+    while (sim.next(frames)) {
+      for (const auto& f : frames) dev.write(reinterpret_cast<const char*>(f.bytes.data()), qint64(f.bytes.size()));
+      sent += frames.size();
+      frames.clear();
+      if (dev.bytesToWrite() > (1 << 16)) dev.waitForBytesWritten(1000);
+    }
+    while (dev.bytesToWrite() > 0 && dev.waitForBytesWritten(1000)) {
+    }
+    dev.disconnectFromHost();
+    QVERIFY(finished.wait(20000));
+    const LiveEndPtr e = w.liveController()->lastEnd();
+    QCOMPARE(e->reason, QString("the device closed the TCP connection"));
+    QCOMPARE(w.healthPanel()->value("frames"), QString::number(sent));
+    QVERIFY(std::abs(e->result->endTime - 60.0) < 0.05);
   }
 
   void liveUdpLoopback() {
