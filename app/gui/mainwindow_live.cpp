@@ -4,6 +4,7 @@
 // sessions. The rest of the window (plots, final table, progress) is shared with simulations:
 // the controller sends the same RunBatch and RunResult.
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QStatusBar>
 #include <QLabel>
@@ -143,6 +144,8 @@ void MainWindow::updateLiveControls() {
     if (liveLink) pauseAct_->setEnabled(false);
     pauseAct_->setToolTip(liveLink ? why : QString());
   }
+  runPanel_->speedBox()->setEnabled(!liveLink);
+  runPanel_->speedBox()->setToolTip(liveLink ? tr("A live session runs at the device's pace") : QString());
   source_->setEnabled(!busy());
   linkPanel_->setEnabled(live_->state() == LiveController::State::Idle);
 }

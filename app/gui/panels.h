@@ -77,6 +77,7 @@ class RunPanel : public QWidget {
   QPushButton* startButton() const { return start_; }
   QPushButton* pauseButton() const { return pause_; }
   QPushButton* stopButton() const { return stop_; }
+  QComboBox* speedBox() const { return speed_; }
 
  signals:
   void startClicked();

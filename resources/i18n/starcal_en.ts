@@ -919,6 +919,10 @@
         <source>A live device does not wait: pause is not available for a live link (Stop ends the session)</source>
         <translation>A live device does not wait: pause is not available for a live link (Stop ends the session)</translation>
     </message>
+    <message>
+        <source>A live session runs at the device's pace</source>
+        <translation>A live session runs at the device's pace</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>

@@ -919,6 +919,10 @@
         <source>A live device does not wait: pause is not available for a live link (Stop ends the session)</source>
         <translation>实时设备不会等待:实时链路不能暂停(停止将结束会话)</translation>
     </message>
+    <message>
+        <source>A live session runs at the device's pace</source>
+        <translation>实时会话以设备的节奏运行</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>

@@ -299,6 +299,7 @@ ZH = {
     "χ² (0 = off)": "χ²(0 = 关闭)",
     "—": "—",
     # Live calibration (issue 5) and the sky panel
+    "A live session runs at the device's pace": "实时会话以设备的节奏运行",
     "Time sync": "时间同步",
     "Status": "状态",
     "Info": "信息",
