@@ -29,6 +29,8 @@
 #include <qcustomplot.h>
 
 #include "exports.h"
+#include "livecontroller.h"
+#include "livepanels.h"
 #include "sky/pointing.h"
 #include "i18n.h"
 #include "innovationplot.h"
@@ -57,6 +59,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(statusRun_);
   buildCentral();
   buildDocks();
+  buildLiveDocks();
   buildMenus();
   setAcceptDrops(true);
 
@@ -246,6 +249,7 @@ void MainWindow::buildMenus() {
   });
   view->addSeparator();
   for (QDockWidget* d : {runDock_, scenarioDock_, planDock_}) view->addAction(d->toggleViewAction());
+  for (QDockWidget* d : liveDocks_) view->addAction(d->toggleViewAction());
 
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QMenu* lang = settings->addMenu(tr("&Language"));
@@ -300,6 +304,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     return;
   }
   run_->stop();
+  live_->stop();
   saveSettings();
   if (mc_) mc_->close();
   e->accept();
@@ -312,7 +317,7 @@ void MainWindow::saveSettings() {
   s.setValue("run/speed", runPanel_->speed());
 }
 
-MainWindow::Handover MainWindow::handover() const { return Handover{scenario(), currentFile_, modified_, run_->lastResult()}; }
+MainWindow::Handover MainWindow::handover() const { return Handover{scenario(), currentFile_, modified_, lastRun_}; }
 
 void MainWindow::takeOver(const Handover& h) {
   setScenario(h.scenario);
@@ -320,7 +325,7 @@ void MainWindow::takeOver(const Handover& h) {
   modified_ = h.modified;
   updateTitle();
   if (h.lastRun) {
-    run_->adoptResult(h.lastRun);
+    lastRun_ = h.lastRun;
     innov_->setInnovations(h.lastRun->innovations);
     starField_->setInnovations(h.lastRun->innovations);
     showResult(*h.lastRun);
@@ -511,17 +516,23 @@ void MainWindow::report(const QString& message, bool error) {
 }
 
 void MainWindow::startRun() {
-  if (run_->state() != RunController::State::Idle) return;
+  if (busy()) return;
+  if (source_ && source_->source() != SourceSelector::Source::Simulation) return startLive();
   Scenario sc;
-  std::vector<SegmentSpan> spans;
   try {
     sc = runnableScenario();
     sc.validate();
-    spans = Trajectory(sc.plan).spans();
+    (void)Trajectory(sc.plan);
   } catch (const std::exception& e) {
     report(tr("Cannot start: %1").arg(QString::fromStdString(e.what())), true);
     return;
   }
+  resetPlots(sc);
+  run_->start(sc, runPanel_->seed());
+}
+
+void MainWindow::resetPlots(const Scenario& sc) {
+  const std::vector<SegmentSpan> spans = Trajectory(sc.plan).spans();
   const double dur = spans.empty() ? 1.0 : spans.back().end;
   for (TimePlot* p : timePlots_) {
     p->clear();
@@ -535,15 +546,19 @@ void MainWindow::startRun() {
   starField_->clear();
   starField_->setField(sc.star.fieldX, sc.star.fieldY);
   final_->clear();
-  run_->start(sc, runPanel_->seed());
 }
 
 void MainWindow::togglePause() {
-  if (run_->state() == RunController::State::Running) run_->pause();
+  if (live_->state() == LiveController::State::Running) live_->pause();
+  else if (live_->state() == LiveController::State::Paused) live_->resume();
+  else if (run_->state() == RunController::State::Running) run_->pause();
   else if (run_->state() == RunController::State::Paused) run_->resume();
 }
 
-void MainWindow::stopRun() { run_->stop(); }
+void MainWindow::stopRun() {
+  run_->stop();
+  live_->stop();
+}
 
 void MainWindow::onBatch(const RunBatchPtr& b) {
   for (TimePlot* p : timePlots_) p->appendRows(b->rows);
@@ -559,6 +574,7 @@ void MainWindow::showResult(const RunResult& r) {
 }
 
 void MainWindow::onFinished(const RunResultPtr& r) {
+  lastRun_ = r;  // a simulation, a replay or a live session: what the exports write
   showResult(*r);
   report(r->cancelled ? tr("Run stopped at t = %1 s").arg(r->endTime, 0, 'f', 0)
                       : tr("Run finished: %1 s, %2 stars used, %3 rejected")
@@ -570,13 +586,16 @@ void MainWindow::onFinished(const RunResultPtr& r) {
 }
 
 void MainWindow::onRunState() {
-  const auto s = run_->state();
+  auto s = run_->state();
+  if (live_->state() != LiveController::State::Idle)  // at most one of the two runs
+    s = live_->state() == LiveController::State::Paused ? RunController::State::Paused : RunController::State::Running;
   const bool running = s != RunController::State::Idle;
   runPanel_->setRunning(running, s == RunController::State::Paused);
   startAct_->setEnabled(!running);
   pauseAct_->setEnabled(running);
   stopAct_->setEnabled(running);
   statusRun_->setText(s == RunController::State::Idle ? tr("Idle") : s == RunController::State::Paused ? tr("Paused") : tr("Running"));
+  updateLiveControls();
 }
 
 MonteCarloWindow* MainWindow::monteCarloWindow() {
@@ -623,7 +642,7 @@ void MainWindow::exportPlotInteractive(QCustomPlot* plot) {
 }
 
 bool MainWindow::exportTimeseries(const QString& path, QString* error) {
-  const RunResultPtr r = run_->lastResult();
+  const RunResultPtr r = lastRun_ ? lastRun_ : run_->lastResult();
   if (!r) {
     if (error) *error = tr("no run to export yet");
     return false;
@@ -634,7 +653,7 @@ bool MainWindow::exportTimeseries(const QString& path, QString* error) {
 bool MainWindow::exportReport(const QString& path, QString* error) {
   ReportInput in;
   in.scenario = scenario();
-  const RunResultPtr r = run_->lastResult();
+  const RunResultPtr r = lastRun_ ? lastRun_ : run_->lastResult();
   if (r) {
     in.run = r.get();
     in.scenario = r->scenario;
