@@ -262,8 +262,8 @@
         <translation>&lt;b&gt;Final estimates (t = %1 s)&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>Estimate (t = %1 s)</source>
-        <translation>Estimate (t = %1 s)</translation>
+        <source>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</translation>
     </message>
 </context>
 <context>
@@ -923,6 +923,10 @@
         <source>A live session runs at the device's pace</source>
         <translation>A live session runs at the device's pace</translation>
     </message>
+    <message>
+        <source>The language changes when this run has ended and the window is rebuilt, or at the next start.</source>
+        <translation>The language changes when this run has ended and the window is rebuilt, or at the next start.</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -1214,6 +1218,14 @@
         <source>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</source>
         <translation>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</translation>
     </message>
+    <message>
+        <source>+ Point at</source>
+        <translation>+ Point at</translation>
+    </message>
+    <message>
+        <source>Add a slew that puts the boresight on a catalogue star (needs the site, epoch and catalogue)</source>
+        <translation>Add a slew that puts the boresight on a catalogue star (needs the site, epoch and catalogue)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::PlanModel</name>
@@ -1276,10 +1288,6 @@
     <message>
         <source>computed from the plan</source>
         <translation>computed from the plan</translation>
-    </message>
-    <message>
-        <source>type: expected hold, rotate or rotate_to</source>
-        <translation>type: expected hold, rotate or rotate_to</translation>
     </message>
     <message>
         <source>Change segment type</source>
@@ -1380,6 +1388,30 @@
     <message>
         <source>→ star %1</source>
         <translation>→ star %1</translation>
+    </message>
+    <message>
+        <source>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally ", roll 30" for a turn about the boresight in deg</source>
+        <translation>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally ", roll 30" for a turn about the boresight in deg</translation>
+    </message>
+    <message>
+        <source>→ star %1, roll %2°</source>
+        <translation>→ star %1, roll %2°</translation>
+    </message>
+    <message>
+        <source>type: expected hold, rotate, rotate_to or point_at</source>
+        <translation>type: expected hold, rotate, rotate_to or point_at</translation>
+    </message>
+    <message>
+        <source>star: expected a catalogue id or name such as HR7001, optionally ", roll 30"</source>
+        <translation>star: expected a catalogue id or name such as HR7001, optionally ", roll 30"</translation>
+    </message>
+    <message>
+        <source>roll: expected an angle in deg after the star</source>
+        <translation>roll: expected an angle in deg after the star</translation>
+    </message>
+    <message>
+        <source>Change target star</source>
+        <translation>Change target star</translation>
     </message>
 </context>
 <context>
@@ -1732,6 +1764,162 @@
     <message>
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
+    </message>
+    <message>
+        <source>Checked: use these values. Unchecked: %1 (shown greyed).</source>
+        <translation>Checked: use these values. Unchecked: %1 (shown greyed).</translation>
+    </message>
+    <message>
+        <source>Checked: use this value. Unchecked: %1 (shown greyed).</source>
+        <translation>Checked: use this value. Unchecked: %1 (shown greyed).</translation>
+    </message>
+    <message>
+        <source>(choose a preset to start from)</source>
+        <translation>(choose a preset to start from)</translation>
+    </message>
+    <message>
+        <source>Replaces the whole scenario and plan with a built-in preset</source>
+        <translation>Replaces the whole scenario and plan with a built-in preset</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>Preset</translation>
+    </message>
+    <message>
+        <source>matched to the stated errors</source>
+        <translation>matched to the stated errors</translation>
+    </message>
+    <message>
+        <source>P0 σ φ</source>
+        <translation>P0 σ φ</translation>
+    </message>
+    <message>
+        <source>P0 σ δV</source>
+        <translation>P0 σ δV</translation>
+    </message>
+    <message>
+        <source>P0 σ ε</source>
+        <translation>P0 σ ε</translation>
+    </message>
+    <message>
+        <source>P0 σ ∇</source>
+        <translation>P0 σ ∇</translation>
+    </message>
+    <message>
+        <source>P0 σ α</source>
+        <translation>P0 σ α</translation>
+    </message>
+    <message>
+        <source>the simulated noise</source>
+        <translation>the simulated noise</translation>
+    </message>
+    <message>
+        <source>Q: gyro ARW</source>
+        <translation>Q: gyro ARW</translation>
+    </message>
+    <message>
+        <source>Q: accel VRW</source>
+        <translation>Q: accel VRW</translation>
+    </message>
+    <message>
+        <source>R: star noise (3σ)</source>
+        <translation>R: star noise (3σ)</translation>
+    </message>
+    <message>
+        <source>the sensor noise of each axis</source>
+        <translation>the sensor noise of each axis</translation>
+    </message>
+    <message>
+        <source>Sky (catalogue stars, point_at)</source>
+        <translation>Sky (catalogue stars, point_at)</translation>
+    </message>
+    <message>
+        <source>Elevation mask</source>
+        <translation>Elevation mask</translation>
+    </message>
+    <message>
+        <source>stars below are not seen</source>
+        <translation>stars below are not seen</translation>
+    </message>
+    <message>
+        <source>Sun exclusion</source>
+        <translation>Sun exclusion</translation>
+    </message>
+    <message>
+        <source>minimum star-Sun angle</source>
+        <translation>minimum star-Sun angle</translation>
+    </message>
+    <message>
+        <source>Moon exclusion</source>
+        <translation>Moon exclusion</translation>
+    </message>
+    <message>
+        <source>minimum star-Moon angle</source>
+        <translation>minimum star-Moon angle</translation>
+    </message>
+    <message>
+        <source>Sun below</source>
+        <translation>Sun below</translation>
+    </message>
+    <message>
+        <source>the sensor also sees by day</source>
+        <translation>the sensor also sees by day</translation>
+    </message>
+    <message>
+        <source>Pressure</source>
+        <translation>Pressure</translation>
+    </message>
+    <message>
+        <source>0 = no refraction</source>
+        <translation>0 = no refraction</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>Temperature</translation>
+    </message>
+    <message>
+        <source>Relative humidity</source>
+        <translation>Relative humidity</translation>
+    </message>
+    <message>
+        <source>(0-1)</source>
+        <translation>(0-1)</translation>
+    </message>
+    <message>
+        <source>Wavelength</source>
+        <translation>Wavelength</translation>
+    </message>
+    <message>
+        <source>UT1 − UTC</source>
+        <translation>UT1 − UTC</translation>
+    </message>
+    <message>
+        <source>ignored with an EOP file</source>
+        <translation>ignored with an EOP file</translation>
+    </message>
+    <message>
+        <source>Polar motion xp</source>
+        <translation>Polar motion xp</translation>
+    </message>
+    <message>
+        <source>Polar motion yp</source>
+        <translation>Polar motion yp</translation>
+    </message>
+    <message>
+        <source>IERS finals2000A file (optional)</source>
+        <translation>IERS finals2000A file (optional)</translation>
+    </message>
+    <message>
+        <source>EOP file</source>
+        <translation>EOP file</translation>
+    </message>
+    <message>
+        <source>ERFA refresh</source>
+        <translation>ERFA refresh</translation>
+    </message>
+    <message>
+        <source>simulated time between full ERFA contexts</source>
+        <translation>simulated time between full ERFA contexts</translation>
     </message>
 </context>
 <context>

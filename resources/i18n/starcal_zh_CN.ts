@@ -262,8 +262,8 @@
         <translation>&lt;b&gt;最终估计 (t = %1 秒)&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>Estimate (t = %1 s)</source>
-        <translation>估计 (t = %1 秒)</translation>
+        <source>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</source>
+        <translation>&lt;b&gt;t = %1 秒时的估计&lt;/b&gt;</translation>
     </message>
 </context>
 <context>
@@ -923,6 +923,10 @@
         <source>A live session runs at the device's pace</source>
         <translation>实时会话以设备的节奏运行</translation>
     </message>
+    <message>
+        <source>The language changes when this run has ended and the window is rebuilt, or at the next start.</source>
+        <translation>运行结束后重建窗口时或下次启动时切换语言。</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -1214,6 +1218,14 @@
         <source>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</source>
         <translation>&lt;span style='color:#b00000'&gt;方案无效:%1&lt;/span&gt;</translation>
     </message>
+    <message>
+        <source>+ Point at</source>
+        <translation>+ 指向星</translation>
+    </message>
+    <message>
+        <source>Add a slew that puts the boresight on a catalogue star (needs the site, epoch and catalogue)</source>
+        <translation>添加一次转动,使视轴对准星表中的恒星(需要站点、历元和星表)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::PlanModel</name>
@@ -1276,10 +1288,6 @@
     <message>
         <source>computed from the plan</source>
         <translation>由方案计算</translation>
-    </message>
-    <message>
-        <source>type: expected hold, rotate or rotate_to</source>
-        <translation>类型:应为 hold、rotate 或 rotate_to</translation>
     </message>
     <message>
         <source>Change segment type</source>
@@ -1380,6 +1388,30 @@
     <message>
         <source>→ star %1</source>
         <translation>→ 星 %1</translation>
+    </message>
+    <message>
+        <source>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally ", roll 30" for a turn about the boresight in deg</source>
+        <translation>视轴对准星表恒星:输入编号或名称(HR7001、Vega),可选 ", roll 30" 表示绕视轴转动的角度(°)</translation>
+    </message>
+    <message>
+        <source>→ star %1, roll %2°</source>
+        <translation>→ 恒星 %1,滚转 %2°</translation>
+    </message>
+    <message>
+        <source>type: expected hold, rotate, rotate_to or point_at</source>
+        <translation>类型:应为 hold、rotate、rotate_to 或 point_at</translation>
+    </message>
+    <message>
+        <source>star: expected a catalogue id or name such as HR7001, optionally ", roll 30"</source>
+        <translation>恒星:应为星表编号或名称,如 HR7001,可选 ", roll 30"</translation>
+    </message>
+    <message>
+        <source>roll: expected an angle in deg after the star</source>
+        <translation>滚转:恒星之后应为角度(°)</translation>
+    </message>
+    <message>
+        <source>Change target star</source>
+        <translation>更改目标恒星</translation>
     </message>
 </context>
 <context>
@@ -1733,6 +1765,162 @@
         <source>Refused: %1</source>
         <translation>已拒绝:%1</translation>
     </message>
+    <message>
+        <source>Checked: use these values. Unchecked: %1 (shown greyed).</source>
+        <translation>勾选:使用这些值。不勾选:%1(灰色显示)。</translation>
+    </message>
+    <message>
+        <source>Checked: use this value. Unchecked: %1 (shown greyed).</source>
+        <translation>勾选:使用此值。不勾选:%1(灰色显示)。</translation>
+    </message>
+    <message>
+        <source>(choose a preset to start from)</source>
+        <translation>(选择一个预设作为起点)</translation>
+    </message>
+    <message>
+        <source>Replaces the whole scenario and plan with a built-in preset</source>
+        <translation>用内置预设替换整个场景和计划</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>预设</translation>
+    </message>
+    <message>
+        <source>matched to the stated errors</source>
+        <translation>与给定误差匹配</translation>
+    </message>
+    <message>
+        <source>P0 σ φ</source>
+        <translation>P0 σ φ</translation>
+    </message>
+    <message>
+        <source>P0 σ δV</source>
+        <translation>P0 σ δV</translation>
+    </message>
+    <message>
+        <source>P0 σ ε</source>
+        <translation>P0 σ ε</translation>
+    </message>
+    <message>
+        <source>P0 σ ∇</source>
+        <translation>P0 σ ∇</translation>
+    </message>
+    <message>
+        <source>P0 σ α</source>
+        <translation>P0 σ α</translation>
+    </message>
+    <message>
+        <source>the simulated noise</source>
+        <translation>仿真噪声</translation>
+    </message>
+    <message>
+        <source>Q: gyro ARW</source>
+        <translation>Q:陀螺角度随机游走</translation>
+    </message>
+    <message>
+        <source>Q: accel VRW</source>
+        <translation>Q:加速度计速度随机游走</translation>
+    </message>
+    <message>
+        <source>R: star noise (3σ)</source>
+        <translation>R:星点噪声(3σ)</translation>
+    </message>
+    <message>
+        <source>the sensor noise of each axis</source>
+        <translation>各轴的敏感器噪声</translation>
+    </message>
+    <message>
+        <source>Sky (catalogue stars, point_at)</source>
+        <translation>天空(星表恒星、point_at)</translation>
+    </message>
+    <message>
+        <source>Elevation mask</source>
+        <translation>高度角截止</translation>
+    </message>
+    <message>
+        <source>stars below are not seen</source>
+        <translation>低于此高度的恒星不可见</translation>
+    </message>
+    <message>
+        <source>Sun exclusion</source>
+        <translation>太阳规避角</translation>
+    </message>
+    <message>
+        <source>minimum star-Sun angle</source>
+        <translation>恒星与太阳的最小夹角</translation>
+    </message>
+    <message>
+        <source>Moon exclusion</source>
+        <translation>月球规避角</translation>
+    </message>
+    <message>
+        <source>minimum star-Moon angle</source>
+        <translation>恒星与月球的最小夹角</translation>
+    </message>
+    <message>
+        <source>Sun below</source>
+        <translation>太阳低于</translation>
+    </message>
+    <message>
+        <source>the sensor also sees by day</source>
+        <translation>白天也能观星</translation>
+    </message>
+    <message>
+        <source>Pressure</source>
+        <translation>气压</translation>
+    </message>
+    <message>
+        <source>0 = no refraction</source>
+        <translation>0 = 不计大气折射</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>Relative humidity</source>
+        <translation>相对湿度</translation>
+    </message>
+    <message>
+        <source>(0-1)</source>
+        <translation>(0-1)</translation>
+    </message>
+    <message>
+        <source>Wavelength</source>
+        <translation>波长</translation>
+    </message>
+    <message>
+        <source>UT1 − UTC</source>
+        <translation>UT1 − UTC</translation>
+    </message>
+    <message>
+        <source>ignored with an EOP file</source>
+        <translation>有 EOP 文件时忽略</translation>
+    </message>
+    <message>
+        <source>Polar motion xp</source>
+        <translation>极移 xp</translation>
+    </message>
+    <message>
+        <source>Polar motion yp</source>
+        <translation>极移 yp</translation>
+    </message>
+    <message>
+        <source>IERS finals2000A file (optional)</source>
+        <translation>IERS finals2000A 文件(可选)</translation>
+    </message>
+    <message>
+        <source>EOP file</source>
+        <translation>EOP 文件</translation>
+    </message>
+    <message>
+        <source>ERFA refresh</source>
+        <translation>ERFA 刷新间隔</translation>
+    </message>
+    <message>
+        <source>simulated time between full ERFA contexts</source>
+        <translation>两次完整 ERFA 上下文之间的仿真时间</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::SkyPanel</name>
@@ -1774,11 +1962,11 @@
     </message>
     <message>
         <source>This scenario simulates synthetic stars; shown here is the real sky it would see with the bundled catalogue. </source>
-        <translation type="unfinished" />
+        <translation>此场景使用合成星点;这里显示的是使用内置星表时它将看到的真实天空。</translation>
     </message>
     <message>
         <source>Suggestion: </source>
-        <translation type="unfinished" />
+        <translation>建议:</translation>
     </message>
     <message>
         <source>Sky not available: %1</source>
