@@ -86,15 +86,7 @@ struct SimulationRun::Impl {
       const auto& infos = engine.addStars(f);
       if (opt.keepInnovations || opt.onInnovation) {
         for (std::size_t i = 0; i < infos.size(); ++i) {
-          InnovationRow ir;
-          ir.t = f.t;
-          ir.star = f.stars[i].id;
-          ir.nis = infos[i].nis;
-          ir.dof = infos[i].dof;
-          ir.accepted = infos[i].accepted;
-          ir.innovX = infos[i].innovation[0];
-          ir.innovY = infos[i].innovation[1];
-          ir.r_s = f.stars[i].r_s;
+          const InnovationRow ir = InnovationRow::of(f.t, f.stars[i], infos[i]);
           if (opt.keepInnovations) innov.push(ir);
           if (opt.onInnovation) opt.onInnovation(ir);
         }

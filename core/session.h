@@ -31,6 +31,20 @@ struct InnovationRow {
   bool accepted = false;
   double innovX = 0.0, innovY = 0.0;  ///< rad, tangent-plane components
   Vec3 r_s = Vec3::UnitZ();           ///< measured direction (for the star-field view)
+
+  /// The row of one star update at time t.
+  static InnovationRow of(double t, const StarMeasurement& star, const UpdateInfo& info) {
+    InnovationRow ir;
+    ir.t = t;
+    ir.star = star.id;
+    ir.nis = info.nis;
+    ir.dof = info.dof;
+    ir.accepted = info.accepted;
+    ir.innovX = info.innovation[0];
+    ir.innovY = info.innovation[1];
+    ir.r_s = star.r_s;
+    return ir;
+  }
 };
 
 /// A history with a hard bound: when it would exceed maxRows it drops every other row and

@@ -62,15 +62,7 @@ class LivePipeline::Sink : public EventSink {
   void onStars(const StarFrame& f, const std::vector<UpdateInfo>& infos) {
     if (!p_.opt_.keepInnovations && !p_.opt_.onInnovation) return;
     for (std::size_t i = 0; i < infos.size() && i < f.stars.size(); ++i) {
-      InnovationRow ir;
-      ir.t = f.t;
-      ir.star = f.stars[i].id;
-      ir.nis = infos[i].nis;
-      ir.dof = infos[i].dof;
-      ir.accepted = infos[i].accepted;
-      ir.innovX = infos[i].innovation[0];
-      ir.innovY = infos[i].innovation[1];
-      ir.r_s = f.stars[i].r_s;
+      const InnovationRow ir = InnovationRow::of(f.t, f.stars[i], infos[i]);
       if (p_.opt_.keepInnovations) innov_.push(ir);
       if (p_.opt_.onInnovation) p_.opt_.onInnovation(ir);
     }

@@ -35,6 +35,7 @@
 #include "recording.h"
 #include "sim_device.h"
 #include "timeplot.h"
+#include "gui_test_util.h"
 #include "units.h"
 
 using namespace starcal;
@@ -42,22 +43,7 @@ using namespace starcal::gui;
 
 namespace {
 
-/// 20 s hold, a 90 deg heading turn at 15 deg/s, hold to 60 s: three steps.
-Scenario shortScenario() {
-  Scenario sc = Scenario::preset("paper-group1");
-  Plan p;
-  Segment h1, r, h2;
-  h1.duration = 20.0;
-  r.type = SegmentType::Rotate;
-  r.axisName = "z";
-  r.axis = Vec3::UnitZ();
-  r.rate = 15 * units::kDeg;
-  r.duration = 6.0;
-  h2.until = 60.0;
-  p.segments = {h1, r, h2};
-  sc.plan = p;
-  return sc;
-}
+using test::shortScenario;
 
 /// Plays the simulated device into a recording, one datagram per frame, 0.1 ms apart; frames
 /// for which skip() is true are left out.

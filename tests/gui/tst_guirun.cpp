@@ -19,6 +19,7 @@
 #include "planmodel.h"
 #include "starfieldview.h"
 #include "timeplot.h"
+#include "gui_test_util.h"
 #include "units.h"
 
 using namespace starcal;
@@ -26,22 +27,7 @@ using namespace starcal::gui;
 
 namespace {
 
-/// 20 s hold, a 90 deg heading turn, hold to 60 s.
-Scenario shortScenario() {
-  Scenario sc = Scenario::preset("paper-group1");
-  Plan p;
-  Segment h1, r, h2;
-  h1.duration = 20.0;
-  r.type = SegmentType::Rotate;
-  r.axisName = "z";
-  r.axis = Vec3::UnitZ();
-  r.rate = 15 * units::kDeg;
-  r.duration = 6.0;
-  h2.until = 60.0;
-  p.segments = {h1, r, h2};
-  sc.plan = p;
-  return sc;
-}
+using test::shortScenario;
 
 }  // namespace
 
