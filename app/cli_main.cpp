@@ -45,7 +45,8 @@ const char* kUsage =
     "  stars (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
     "                                            catalogue stars seen during each dwell\n"
     "  live --listen URL [--preset NAME | --scenario FILE] [--plan FILE] [--record FILE]\n"
-    "      [--duration S] [--json FILE]          calibrate from a live link (udp://, tcp://, serial://)\n"
+    "      [--duration S] [--idle S] [--json FILE] [--seed N] [--max-bridge N] [--reorder-ms MS]\n"
+    "      [--no-star-time-mapping] [--quiet]    calibrate from a live link (udp://, tcp://, serial://)\n"
     "  replay FILE [--json FILE]                 replay a recording through the same pipeline\n"
     "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
 

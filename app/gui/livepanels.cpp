@@ -25,7 +25,9 @@
 
 #include "link_protocol.h"
 #include "link_url.h"
+#include "plotstyle.h"
 #include "states.h"
+#include "units.h"
 
 namespace starcal::gui {
 
@@ -534,7 +536,9 @@ void ProcedurePanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
   if (!s.messages.empty()) messages_->scrollToBottom();
   for (; checksShown_ < s.checks.size(); ++checksShown_) {
     const live::StepCheck& c = s.checks[checksShown_];
-    auto* it = new QListWidgetItem(QString::fromStdString(c.text), checks_);
+    const live::GuidanceStep* st = c.step >= 0 && c.step < static_cast<int>(s.steps.size()) ? &s.steps[c.step] : nullptr;
+    auto* it = new QListWidgetItem(checkText(c, st), checks_);
+    it->setToolTip(QString::fromStdString(c.text));
     it->setIcon(style()->standardIcon(c.ok ? QStyle::SP_DialogApplyButton : QStyle::SP_MessageBoxWarning));
     if (!c.ok) it->setBackground(kWarnBg);
     checks_->scrollToBottom();
@@ -550,6 +554,66 @@ void ProcedurePanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
   apply(s);
 }
 
+QString ProcedurePanel::instructionText(const live::GuidanceStep& st) {
+  const double deg = 1.0 / units::kDeg;
+  const QString label = QString::fromStdString(st.label);
+  switch (st.kind) {
+    case live::GuidanceStep::Kind::Hold: return tr("hold still for %1 s").arg(st.end - st.start, 0, 'f', 0);
+    case live::GuidanceStep::Kind::Rotate: {
+      const QString axis = st.axisName == "z"   ? tr("heading")
+                           : st.axisName == "y" ? tr("roll")
+                           : st.axisName == "x" ? tr("pitch")
+                                                : tr("the plan axis");
+      const QString what = !label.isEmpty() ? label
+                                            : tr("%1 %2 deg").arg(axis).arg(QString::asprintf("%+.0f", st.angle * deg));
+      return tr("rotate %1 at %2 deg/s now").arg(what).arg(std::abs(st.rate) * deg, 0, 'f', 0);
+    }
+    case live::GuidanceStep::Kind::Slew: {
+      QString t = tr("turn to pitch %1, roll %2, heading %3 deg at up to %4 deg/s now")
+                      .arg(st.endAttitude.pitch * deg, 0, 'f', 1)
+                      .arg(st.endAttitude.roll * deg, 0, 'f', 1)
+                      .arg(st.endAttitude.yaw * deg, 0, 'f', 1)
+                      .arg(std::abs(st.rate) * deg, 0, 'f', 0);
+      if (!label.isEmpty()) t += QStringLiteral(" (%1)").arg(label);
+      return t;
+    }
+  }
+  return QString::fromStdString(st.instruction);
+}
+
+QString ProcedurePanel::checkText(const live::StepCheck& c, const live::GuidanceStep* st) {
+  const double deg = 1.0 / units::kDeg;
+  if (!st) return QString::fromStdString(c.text);
+  if (!st->rotation) {
+    QString t = tr("step %1 (hold): %2 deg turned").arg(c.step + 1).arg(c.angleMeasured * deg, 0, 'f', 3);
+    if (c.moved) t += tr(" - WARNING: the IMU moved during a hold (limit %1 deg)").arg(c.holdLimit * deg, 0, 'f', 2);
+    return t;
+  }
+  QString t = tr("step %1 (rotation): %2 deg, axis error %3 deg, peak %4 deg/s")
+                  .arg(c.step + 1)
+                  .arg(c.angleMeasured * deg, 0, 'f', 2)
+                  .arg(c.axisErrorAngle * deg, 0, 'f', 1)
+                  .arg(c.peakRate * deg, 0, 'f', 1);
+  QStringList warn;
+  if (c.angleOff) warn << tr("angle %1 deg instead of %2 deg").arg(c.angleMeasured * deg, 0, 'f', 2).arg(c.anglePlanned * deg, 0, 'f', 2);
+  if (c.axisOff) warn << tr("axis off by %1 deg (or the wrong sense)").arg(c.axisErrorAngle * deg, 0, 'f', 1);
+  if (c.rateOff) warn << tr("peak rate %1 deg/s instead of %2 deg/s").arg(c.peakRate * deg, 0, 'f', 1).arg(c.ratePlanned * deg, 0, 'f', 1);
+  if (!warn.isEmpty()) t += tr(" - WARNING: not done as planned: %1").arg(warn.join(QStringLiteral("; ")));
+  return t;
+}
+
+QString ProcedurePanel::observabilityText(const live::ObservabilityStatus& o) {
+  const QString name = stateLabel(o.state);
+  if (o.observable) return tr("%1 observable (sigma reduced %2-fold)").arg(name).arg(o.degree, 0, 'f', 1);
+  QString hint;
+  if (o.state == kAlpha + 2 || o.state == kPhi + 2) hint = tr("rotate about a second axis");
+  else if (o.state >= kAlpha) hint = tr("wait for more star frames");
+  else if (o.state >= kEps && o.state < kNabla) hint = tr("hold still longer, then rotate heading");
+  else if (o.state >= kNabla && o.state < kAlpha) hint = tr("tilt (roll) the IMU to separate it from the attitude error");
+  else hint = tr("keep the session running");
+  return tr("%1 not observable yet: %2").arg(name, hint);
+}
+
 void ProcedurePanel::apply(const LiveSnapshot& s) {
   if (!s.hasGuidance || s.guidance.stepCount == 0) {
     step_->setText(tr("No guidance (the plan has no steps)"));
@@ -560,7 +624,7 @@ void ProcedurePanel::apply(const LiveSnapshot& s) {
     if (g.step < 0) {
       step_->setText(tr("Waiting for data: %1 steps").arg(g.stepCount));
       countdown_->setText(QStringLiteral("—"));
-      instruction_->setText(QString::fromStdString(s.steps.empty() ? std::string() : s.steps.front().instruction));
+      instruction_->setText(s.steps.empty() ? QString() : instructionText(s.steps.front()));
     } else if (over) {
       step_->setText(tr("Step %1 of %2: plan complete").arg(g.stepCount).arg(g.stepCount));
       countdown_->setText(QStringLiteral("0 s"));
@@ -568,16 +632,20 @@ void ProcedurePanel::apply(const LiveSnapshot& s) {
     } else {
       step_->setText(tr("Step %1 of %2").arg(g.step + 1).arg(g.stepCount));
       countdown_->setText(tr("%1 s").arg(std::ceil(std::max(0.0, g.remaining)), 0, 'f', 0));
-      instruction_->setText(QString::fromStdString(g.instruction));
+      instruction_->setText(g.step < static_cast<int>(s.steps.size()) ? instructionText(s.steps[g.step])
+                                                                       : QString::fromStdString(g.instruction));
     }
     const bool rotating = g.step >= 0 && g.step < static_cast<int>(s.steps.size()) && s.steps[g.step].rotation && !over;
     instruction_->setStyleSheet(rotating ? QStringLiteral("color: #0040c0") : QString());
-    next_->setText(g.next.empty() || over ? tr("Next: end of the plan") : tr("Next: %1").arg(QString::fromStdString(g.next)));
+    const int ni = g.step + 1;
+    next_->setText(g.next.empty() || over || ni >= static_cast<int>(s.steps.size())
+                       ? tr("Next: end of the plan")
+                       : tr("Next: %1").arg(instructionText(s.steps[ni])));
   }
   // Observability: the bias and installation states that are not observable yet, with what to do.
   QStringList lines;
   for (const live::ObservabilityStatus& o : s.observability)
-    if (!o.observable && o.state >= kEps) lines << QString::fromStdString(o.text);
+    if (!o.observable && o.state >= kEps) lines << observabilityText(o);
   if (lines.isEmpty()) lines << tr("All bias and installation states are observable.");
   bool same = obs_->count() == lines.size();
   for (int i = 0; same && i < lines.size(); ++i) same = obs_->item(i)->text() == lines[i];

@@ -129,6 +129,13 @@ class ProcedurePanel : public QWidget {
   /// Highest step index shown so far in this session (-1 none).
   int highestStep() const { return highest_; }
 
+ public:
+  /// The instruction, step check and observability line of the core, worded in the UI's language
+  /// from their parts (the core's own English texts go to the CLI and the JSON summary).
+  static QString instructionText(const live::GuidanceStep& st);
+  static QString checkText(const live::StepCheck& c, const live::GuidanceStep* st);
+  static QString observabilityText(const live::ObservabilityStatus& o);
+
  private:
   void apply(const LiveSnapshot& s);
   QLabel *step_, *countdown_, *instruction_, *next_;

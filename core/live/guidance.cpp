@@ -35,6 +35,11 @@ Guidance::Guidance(const Plan& plan, Tolerances tol) : tol_(tol) {
     st.start = sp.start;
     st.end = sp.end;
     st.rotation = seg.type != SegmentType::Hold && std::abs(sp.angle) > 1e-9;
+    st.kind = !st.rotation ? GuidanceStep::Kind::Hold
+                           : seg.type == SegmentType::Rotate ? GuidanceStep::Kind::Rotate : GuidanceStep::Kind::Slew;
+    st.label = seg.label;
+    st.axisName = seg.axisName;
+    st.endAttitude = sp.endAttitude;
     st.axis = sp.axis;
     st.angle = sp.angle;
     st.rate = sp.peakRate;
@@ -89,8 +94,12 @@ StepCheck Guidance::evaluate(int i) const {
   c.angleMeasured = a.rot.norm();
   c.peakRate = a.peak;
   const double deg = 1.0 / units::kDeg;
+  c.holdLimit = tol_.holdMotion;
+  c.anglePlanned = std::abs(s.angle);
+  c.ratePlanned = std::abs(s.rate);
   if (!s.rotation) {
     c.ok = c.angleMeasured <= tol_.holdMotion;
+    c.moved = !c.ok;
     c.text = fmt("step %.0f (hold): %.3f deg turned", i + 1.0, c.angleMeasured * deg);
     if (!c.ok) c.text += fmt(" - WARNING: the IMU moved during a hold (limit %.2f deg)", tol_.holdMotion * deg);
     return c;
@@ -101,11 +110,12 @@ StepCheck Guidance::evaluate(int i) const {
   const double angErr = c.angleMeasured - std::abs(s.angle);
   const double rateErr = c.peakRate - std::abs(s.rate);
   std::string warn;
-  if (std::abs(angErr) > std::max(tol_.angleAbs, tol_.angleRel * std::abs(s.angle)))
-    warn += fmt(" angle %.2f deg instead of %.2f deg;", c.angleMeasured * deg, std::abs(s.angle) * deg);
-  if (c.axisErrorAngle > tol_.axis) warn += fmt(" axis off by %.1f deg (or the wrong sense);", c.axisErrorAngle * deg);
-  if (std::abs(rateErr) > tol_.rateRel * std::abs(s.rate))
-    warn += fmt(" peak rate %.1f deg/s instead of %.1f deg/s;", c.peakRate * deg, std::abs(s.rate) * deg);
+  c.angleOff = std::abs(angErr) > std::max(tol_.angleAbs, tol_.angleRel * std::abs(s.angle));
+  c.axisOff = c.axisErrorAngle > tol_.axis;
+  c.rateOff = std::abs(rateErr) > tol_.rateRel * std::abs(s.rate);
+  if (c.angleOff) warn += fmt(" angle %.2f deg instead of %.2f deg;", c.angleMeasured * deg, std::abs(s.angle) * deg);
+  if (c.axisOff) warn += fmt(" axis off by %.1f deg (or the wrong sense);", c.axisErrorAngle * deg);
+  if (c.rateOff) warn += fmt(" peak rate %.1f deg/s instead of %.1f deg/s;", c.peakRate * deg, std::abs(s.rate) * deg);
   c.ok = warn.empty();
   c.text = fmt("step %.0f (rotation): %.2f deg, axis error %.1f deg", i + 1.0, c.angleMeasured * deg, c.axisErrorAngle * deg) +
            fmt(", peak %.1f deg/s", c.peakRate * deg);

@@ -13,8 +13,14 @@
 namespace starcal::live {
 
 struct GuidanceStep {
+  /// What the operator does (the instruction's parts, for a GUI that words it in its language).
+  enum class Kind { Hold, Rotate, Slew };
   int segment = 0;
   double start = 0.0, end = 0.0;  ///< s, engine time
+  Kind kind = Kind::Hold;
+  std::string label;              ///< the segment's label, "" when none
+  std::string axisName;           ///< Rotate: "x", "y", "z" or "vector"
+  Euler endAttitude;              ///< attitude when the step ends
   bool rotation = false;
   Vec3 axis = Vec3::UnitZ();      ///< body axis (rotations)
   double angle = 0.0;             ///< rad, signed
@@ -29,6 +35,10 @@ struct StepCheck {
   double angleMeasured = 0.0;   ///< rad, |integrated rotation vector|
   double axisErrorAngle = 0.0;  ///< rad between measured and planned axis (rotations)
   double peakRate = 0.0;        ///< rad/s measured
+  // What failed (all false when ok), with the planned values and the hold limit, so a GUI can word it.
+  bool moved = false;           ///< a hold turned more than holdLimit
+  bool angleOff = false, axisOff = false, rateOff = false;
+  double anglePlanned = 0.0, ratePlanned = 0.0, holdLimit = 0.0;  ///< rad, rad/s, rad
   std::string text;             ///< what was found, and the warning when not ok
 };
 

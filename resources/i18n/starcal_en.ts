@@ -1495,6 +1495,94 @@
         <source>All bias and installation states are observable.</source>
         <translation>All bias and installation states are observable.</translation>
     </message>
+    <message>
+        <source>hold still for %1 s</source>
+        <translation>hold still for %1 s</translation>
+    </message>
+    <message>
+        <source>heading</source>
+        <translation>heading</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>roll</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>pitch</translation>
+    </message>
+    <message>
+        <source>the plan axis</source>
+        <translation>the plan axis</translation>
+    </message>
+    <message>
+        <source>%1 %2 deg</source>
+        <translation>%1 %2 deg</translation>
+    </message>
+    <message>
+        <source>rotate %1 at %2 deg/s now</source>
+        <translation>rotate %1 at %2 deg/s now</translation>
+    </message>
+    <message>
+        <source>turn to pitch %1, roll %2, heading %3 deg at up to %4 deg/s now</source>
+        <translation>turn to pitch %1, roll %2, heading %3 deg at up to %4 deg/s now</translation>
+    </message>
+    <message>
+        <source>step %1 (hold): %2 deg turned</source>
+        <translation>step %1 (hold): %2 deg turned</translation>
+    </message>
+    <message>
+        <source> - WARNING: the IMU moved during a hold (limit %1 deg)</source>
+        <translation> - WARNING: the IMU moved during a hold (limit %1 deg)</translation>
+    </message>
+    <message>
+        <source>step %1 (rotation): %2 deg, axis error %3 deg, peak %4 deg/s</source>
+        <translation>step %1 (rotation): %2 deg, axis error %3 deg, peak %4 deg/s</translation>
+    </message>
+    <message>
+        <source>angle %1 deg instead of %2 deg</source>
+        <translation>angle %1 deg instead of %2 deg</translation>
+    </message>
+    <message>
+        <source>axis off by %1 deg (or the wrong sense)</source>
+        <translation>axis off by %1 deg (or the wrong sense)</translation>
+    </message>
+    <message>
+        <source>peak rate %1 deg/s instead of %2 deg/s</source>
+        <translation>peak rate %1 deg/s instead of %2 deg/s</translation>
+    </message>
+    <message>
+        <source> - WARNING: not done as planned: %1</source>
+        <translation> - WARNING: not done as planned: %1</translation>
+    </message>
+    <message>
+        <source>%1 observable (sigma reduced %2-fold)</source>
+        <translation>%1 observable (sigma reduced %2-fold)</translation>
+    </message>
+    <message>
+        <source>rotate about a second axis</source>
+        <translation>rotate about a second axis</translation>
+    </message>
+    <message>
+        <source>wait for more star frames</source>
+        <translation>wait for more star frames</translation>
+    </message>
+    <message>
+        <source>hold still longer, then rotate heading</source>
+        <translation>hold still longer, then rotate heading</translation>
+    </message>
+    <message>
+        <source>tilt (roll) the IMU to separate it from the attitude error</source>
+        <translation>tilt (roll) the IMU to separate it from the attitude error</translation>
+    </message>
+    <message>
+        <source>keep the session running</source>
+        <translation>keep the session running</translation>
+    </message>
+    <message>
+        <source>%1 not observable yet: %2</source>
+        <translation>%1 not observable yet: %2</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::RunPanel</name>

@@ -1495,6 +1495,94 @@
         <source>All bias and installation states are observable.</source>
         <translation>所有零偏与安装误差状态均可观测。</translation>
     </message>
+    <message>
+        <source>hold still for %1 s</source>
+        <translation>保持静止 %1 秒</translation>
+    </message>
+    <message>
+        <source>heading</source>
+        <translation>航向</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>横滚</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>俯仰</translation>
+    </message>
+    <message>
+        <source>the plan axis</source>
+        <translation>计划的转轴</translation>
+    </message>
+    <message>
+        <source>%1 %2 deg</source>
+        <translation>%1 %2°</translation>
+    </message>
+    <message>
+        <source>rotate %1 at %2 deg/s now</source>
+        <translation>现在以 %2°/s 转动:%1</translation>
+    </message>
+    <message>
+        <source>turn to pitch %1, roll %2, heading %3 deg at up to %4 deg/s now</source>
+        <translation>现在以不超过 %4°/s 转至俯仰 %1°、横滚 %2°、航向 %3°</translation>
+    </message>
+    <message>
+        <source>step %1 (hold): %2 deg turned</source>
+        <translation>第 %1 步(静止):转动了 %2°</translation>
+    </message>
+    <message>
+        <source> - WARNING: the IMU moved during a hold (limit %1 deg)</source>
+        <translation> - 警告:静止期间 IMU 发生了转动(限值 %1°)</translation>
+    </message>
+    <message>
+        <source>step %1 (rotation): %2 deg, axis error %3 deg, peak %4 deg/s</source>
+        <translation>第 %1 步(转动):%2°,转轴误差 %3°,峰值 %4°/s</translation>
+    </message>
+    <message>
+        <source>angle %1 deg instead of %2 deg</source>
+        <translation>转角 %1°,应为 %2°</translation>
+    </message>
+    <message>
+        <source>axis off by %1 deg (or the wrong sense)</source>
+        <translation>转轴偏差 %1°(或方向相反)</translation>
+    </message>
+    <message>
+        <source>peak rate %1 deg/s instead of %2 deg/s</source>
+        <translation>峰值角速度 %1°/s,应为 %2°/s</translation>
+    </message>
+    <message>
+        <source> - WARNING: not done as planned: %1</source>
+        <translation> - 警告:未按计划完成:%1</translation>
+    </message>
+    <message>
+        <source>%1 observable (sigma reduced %2-fold)</source>
+        <translation>%1 可观(σ 减小为 1/%2)</translation>
+    </message>
+    <message>
+        <source>rotate about a second axis</source>
+        <translation>请绕第二个轴转动</translation>
+    </message>
+    <message>
+        <source>wait for more star frames</source>
+        <translation>请等待更多星图帧</translation>
+    </message>
+    <message>
+        <source>hold still longer, then rotate heading</source>
+        <translation>请再静止一段时间,然后转动航向</translation>
+    </message>
+    <message>
+        <source>tilt (roll) the IMU to separate it from the attitude error</source>
+        <translation>请使 IMU 倾斜(横滚),以与姿态误差分离</translation>
+    </message>
+    <message>
+        <source>keep the session running</source>
+        <translation>请继续运行会话</translation>
+    </message>
+    <message>
+        <source>%1 not observable yet: %2</source>
+        <translation>%1 尚不可观:%2</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::RunPanel</name>

@@ -36,6 +36,10 @@
 #include "sim_device.h"
 #include "timeplot.h"
 #include "gui_test_util.h"
+#include "guidance.h"
+#include "i18n.h"
+#include "plotstyle.h"
+#include "states.h"
 #include "units.h"
 
 using namespace starcal;
@@ -284,6 +288,65 @@ class TstGuiLive : public QObject {
     QVERIFY(w.innovationPlot()->pointCount() >= 50);
     QVERIFY(std::abs(r.endTime - 60.0) < 0.05);
     QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
+  }
+
+  void guidanceWordedInTheUiLanguage() {
+    // In English the panel's words are the core's (so the two cannot drift apart); in Chinese
+    // they are translated, numbers and plan labels kept.
+    QVERIFY(installLanguage("en"));
+    Plan plan = Plan::paperDefault();
+    Segment slew;
+    slew.type = SegmentType::RotateTo;
+    slew.target = Euler{10 * units::kDeg, 20 * units::kDeg, 30 * units::kDeg};
+    slew.maxRate = 5 * units::kDeg;
+    plan.segments.push_back(slew);
+    Segment unlabelled;
+    unlabelled.type = SegmentType::Rotate;
+    unlabelled.axisName = "x";
+    unlabelled.axis = Vec3::UnitX();
+    unlabelled.rate = -10 * units::kDeg;
+    unlabelled.angle = -30 * units::kDeg;
+    plan.segments.push_back(unlabelled);
+    live::Guidance g(plan);
+    QCOMPARE(static_cast<int>(g.steps().size()), 9);
+    for (const live::GuidanceStep& st : g.steps())
+      QCOMPARE(ProcedurePanel::instructionText(st), QString::fromStdString(st.instruction));
+    // Checks: drive the gyros through the plan, the second rotation only half way, so one fails.
+    const double dt = 0.01;
+    Trajectory traj(plan);
+    for (double t = dt; t <= traj.duration() + 2.0; t += dt) {
+      Vec3 w = traj.bodyRate(std::min(t - 0.5 * dt, traj.duration()));
+      if (t > 500 && t < 504) w *= 0.5;
+      g.onImu(t, w * dt, dt);
+    }
+    QCOMPARE(static_cast<int>(g.checks().size()), 9);
+    int failed = 0;
+    for (const live::StepCheck& c : g.checks()) {
+      QCOMPARE(ProcedurePanel::checkText(c, &g.steps()[c.step]), QString::fromStdString(c.text));
+      failed += c.ok ? 0 : 1;
+    }
+    QVERIFY(failed >= 1);
+    StateVec s0 = StateVec::Constant(1.0), s1 = StateVec::Constant(1.0);
+    s1.head<10>().setConstant(0.1);
+    for (const live::ObservabilityStatus& o : live::observabilityStatus(s0, s1)) {
+      // the same words; the GUI names the state with its symbol (phi_E -> φE)
+      QString core = QString::fromStdString(o.text);
+      core.replace(QString::fromUtf8(kStateNames[o.state].data(), static_cast<int>(kStateNames[o.state].size())), stateLabel(o.state));
+      QCOMPARE(ProcedurePanel::observabilityText(o), core);
+    }
+    // Chinese
+    QVERIFY(installLanguage("zh_CN"));
+    const QString hold = ProcedurePanel::instructionText(g.steps()[0]);
+    QVERIFY2(hold.contains(QStringLiteral("300")) && hold != QString::fromStdString(g.steps()[0].instruction), qPrintable(hold));
+    const QString rot = ProcedurePanel::instructionText(g.steps()[8]);
+    QVERIFY2(rot.contains(QStringLiteral("-30")) && !rot.contains(QStringLiteral("rotate")), qPrintable(rot));
+    QVERIFY(!g.checks()[3].ok);  // the roll done at half rate
+    const QString warn = ProcedurePanel::checkText(g.checks()[3], &g.steps()[3]);
+    QVERIFY2(!warn.contains(QStringLiteral("WARNING")) && warn.contains(QString::fromUtf8("警告")), qPrintable(warn));
+    const auto obs = live::observabilityStatus(s0, s1);
+    const QString az = ProcedurePanel::observabilityText(obs[kAlpha + 2]);
+    QVERIFY2(!az.contains(QStringLiteral("not observable")), qPrintable(az));
+    QVERIFY(installLanguage("en"));
   }
 
   void badLinkSettingsRefused() {
