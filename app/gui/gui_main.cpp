@@ -228,8 +228,7 @@ int main(int argc, char** argv) {
   };
   if (doRun) {
     QObject::connect(&w, &MainWindow::runFinished, &w, [&] { QTimer::singleShot(150, &w, finish); });
-    w.runController()->setSpeed(cl.isSet(speedOpt) ? cl.value(speedOpt).toDouble() : 0.0);
-    w.liveController()->setSpeed(cl.isSet(speedOpt) ? cl.value(speedOpt).toDouble() : 0.0);
+    w.setRunSpeed(cl.isSet(speedOpt) ? cl.value(speedOpt).toDouble() : 0.0);
     QObject::connect(w.liveController(), &LiveController::failed, &w, [](const QString& m) {
       std::fprintf(stderr, "starcal: the session could not start: %s\n", qPrintable(m));
       QApplication::exit(3);

@@ -310,6 +310,12 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   e->accept();
 }
 
+void MainWindow::setRunSpeed(double x) {
+  runPanel_->setSpeed(x);
+  run_->setSpeed(x);
+  live_->setSpeed(x);
+}
+
 void MainWindow::saveSettings() {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());

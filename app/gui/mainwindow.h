@@ -115,6 +115,9 @@ class MainWindow : public QMainWindow {
   };
   Handover handover() const;
   void takeOver(const Handover& h);
+  /// Run speed for every source, x real time (0 = as fast as possible); the run panel shows it
+  /// when it is one of its choices.
+  void setRunSpeed(double x);
   /// Writes geometry, dock layout and speed to QSettings (also done on close).
   void saveSettings();
 
