@@ -35,6 +35,11 @@ qt_standard_project_setup()
 # Flags shared by every StarCal target (applied per target, never globally).
 add_library(starcal_flags INTERFACE)
 target_compile_options(starcal_flags INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 warns -Wrestrict inside libstdc++'s own std::string concatenation at -O2 (GCC bug 105329, a
+# false positive fixed in GCC 13); our code has no restrict pointers.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(starcal_flags INTERFACE -Wno-restrict)
+endif()
 if(STARCAL_WERROR)
   target_compile_options(starcal_flags INTERFACE -Werror)
 endif()
