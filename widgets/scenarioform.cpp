@@ -131,7 +131,7 @@ QWidget* ScenarioForm::optionalVec3(const QString& key, const QString& unit,
                            box[k]->setEnabled(f.has_value());
                          }
                        }});
-  connect(set, &QCheckBox::toggled, this, [=](bool on) {
+  connect(set, &QCheckBox::toggled, this, [=, this](bool on) {
     for (auto* b : box) b->setEnabled(on);
     commit();
   });
@@ -166,7 +166,7 @@ QWidget* ScenarioForm::optionalNumber(const QString& key, double min, double max
                          box->setValue((f ? *f : fallback(s)) / scale);
                          box->setEnabled(f.has_value());
                        }});
-  connect(set, &QCheckBox::toggled, this, [=](bool on) {
+  connect(set, &QCheckBox::toggled, this, [=, this](bool on) {
     box->setEnabled(on);
     commit();
   });
