@@ -411,7 +411,7 @@ json LiveSession::timeSyncJson() const {
               {"pairs", s.pairs},
               {"pairs_in_fit", s.fit.size()},
               {"fitted", s.fit.ready()},
-              {"drift_ppm", s.fit.driftPpm()},
+              {"drift_ppm", s.fit.rateErrorPpm()},
               {"residual_rms_ns", s.fit.residualRmsNs()},
               {"reference", timeReferenceName(s.reference)},
               {"tai_minus_utc_s", s.taiMinusUtc},

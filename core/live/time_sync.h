@@ -74,6 +74,9 @@ class ClockFit {
   /// b - 1, in parts per million (0 with fewer than two pairs): TAI gained per device second.
   /// A device clock that runs fast by r ppm gives -r / (1 + r 1e-6).
   double driftPpm() const { return c1_ * 1e6; }
+  /// How fast the device clock runs against TAI, ppm: +r for a clock r ppm fast (1/b - 1), the
+  /// sense of starcal-simdevice --star-clock-drift. The summary's drift_ppm.
+  double rateErrorPpm() const { return (1.0 / (1.0 + c1_) - 1.0) * 1e6; }
   /// rms of the residuals of the pairs in the fit, ns (with n - 2 degrees of freedom; 0 below 3 pairs).
   double residualRmsNs() const { return rms_; }
   /// TAI - device at the newest pair's device time, per the fit, ns (the "a" of the newest segment).

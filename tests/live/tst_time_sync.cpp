@@ -232,7 +232,8 @@ class TstTimeSync : public QObject {
     QCOMPARE(j["outliers"].get<int>(), 1);
     QCOMPARE(j["leap_second_mismatches"].get<int>(), 4);
     QCOMPARE(j["reference"].get<std::string>(), std::string("gnss"));
-    QVERIFY(std::abs(j["drift_ppm"].get<double>() - 20.0) < 1e-6);
+    // TAI gains 20 ppm per device second: the device clock is slow, 1/(1 + 20e-6) - 1.
+    QVERIFY(std::abs(j["drift_ppm"].get<double>() - (1.0 / (1.0 + 20e-6) - 1.0) * 1e6) < 1e-6);
     QCOMPARE(j["a_ns"].get<std::int64_t>(), kTai2025 + off + 24 * 20'000);
     // Reboot: counters restart at 0 with REBOOTED, device clock from 0 again, another offset.
     enc.restartCounters();
@@ -269,8 +270,8 @@ class TstTimeSync : public QObject {
     QCOMPARE(c.star_frames_unsynced, std::uint64_t(0));
     QCOMPARE(ts["sources"].size(), std::size_t(2));
     for (const auto& src : ts["sources"]) {
-      // drift_ppm is b - 1 of tai = a + b device: a clock 20 ppm fast gives -20 / (1 + 20e-6) ppm.
-      const double want = src["source"].get<int>() == 2 ? -20.0 / (1.0 + 20e-6) : 0.0;
+      // drift_ppm: how fast the clock runs against TAI, the sense of --star-clock-drift.
+      const double want = src["source"].get<int>() == 2 ? 20.0 : 0.0;
       qInfo("source %d: %d pairs, drift %.6f ppm, rms %.1f ns", src["source"].get<int>(), src["pairs"].get<int>(),
             src["drift_ppm"].get<double>(), src["residual_rms_ns"].get<double>());
       QVERIFY(std::abs(src["drift_ppm"].get<double>() - want) < 0.01);
