@@ -92,10 +92,9 @@ QWidget* ScenarioForm::vec3(const QString& key, const QString& unit, std::functi
   return w;
 }
 
-QWidget* ScenarioForm::optionalVec3(const QString& key, const QString& unit,
-                                    std::function<std::optional<Vec3>&(Scenario&)> field,
-                                    std::function<Vec3(const Scenario&)> fallback, double scale, const QString& unsetText,
-                                    const QStringList& names) {
+QWidget* ScenarioForm::optionalRow(const QString& key, const QStringList& names, double min, double max, const QString& unit,
+                                   const QString& unsetText, std::function<void(Scenario&, const std::vector<double>*)> read,
+                                   std::function<bool(const Scenario&, std::vector<double>&)> write) {
   auto* w = new QWidget(this);
   auto* h = new QHBoxLayout(w);
   h->setContentsMargins(0, 0, 0, 0);
@@ -104,74 +103,73 @@ QWidget* ScenarioForm::optionalVec3(const QString& key, const QString& unit,
   set->setObjectName(key + QStringLiteral(".set"));
   set->setToolTip(tr("Checked: use these values. Unchecked: %1 (shown greyed).").arg(unsetText));
   h->addWidget(set);
-  NumberBox* box[3];
-  for (int k = 0; k < 3; ++k) {
-    h->addWidget(new QLabel(names[k], w));
-    box[k] = new NumberBox(w);
-    box[k]->setObjectName(key + "." + names[k]);
-    box[k]->setRange(-1e12, 1e12);
-    if (!unit.isEmpty()) box[k]->setSuffix(QStringLiteral(" ") + unit);
-    box[k]->setToolTip(key + "." + names[k]);
-    h->addWidget(box[k], 1);
-    connect(box[k], &QDoubleSpinBox::valueChanged, this, &ScenarioForm::commit);
+  std::vector<NumberBox*> boxes;
+  for (int k = 0; k < std::max<int>(1, names.size()); ++k) {
+    if (!names.isEmpty()) h->addWidget(new QLabel(names[k], w));
+    auto* box = new NumberBox(w);
+    box->setObjectName(names.isEmpty() ? key : key + "." + names[k]);
+    box->setRange(min, max);
+    if (!unit.isEmpty()) box->setSuffix(QStringLiteral(" ") + unit);
+    box->setToolTip(box->objectName());
+    h->addWidget(box, 1);
+    connect(box, &QDoubleSpinBox::valueChanged, this, &ScenarioForm::commit);
+    boxes.push_back(box);
   }
   bindings_.push_back({[=](Scenario& s) {
-                         if (!set->isChecked()) {
-                           field(s).reset();
-                           return;
-                         }
-                         field(s) = Vec3(box[0]->value(), box[1]->value(), box[2]->value()) * scale;
+                         if (!set->isChecked()) return read(s, nullptr);
+                         std::vector<double> v;
+                         for (auto* b : boxes) v.push_back(b->value());
+                         read(s, &v);
                        },
                        [=](const Scenario& s) {
-                         auto& f = field(const_cast<Scenario&>(s));
-                         set->setChecked(f.has_value());
-                         const Vec3 v = f ? *f : fallback(s);
-                         for (int k = 0; k < 3; ++k) {
-                           box[k]->setValue(v[k] / scale);
-                           box[k]->setEnabled(f.has_value());
+                         std::vector<double> v(boxes.size(), 0.0);
+                         const bool has = write(s, v);
+                         set->setChecked(has);
+                         for (std::size_t k = 0; k < boxes.size(); ++k) {
+                           boxes[k]->setValue(v[k]);
+                           boxes[k]->setEnabled(has);
                          }
                        }});
   connect(set, &QCheckBox::toggled, this, [=, this](bool on) {
-    for (auto* b : box) b->setEnabled(on);
+    for (auto* b : boxes) b->setEnabled(on);
     commit();
   });
   return w;
+}
+
+QWidget* ScenarioForm::optionalVec3(const QString& key, const QString& unit,
+                                    std::function<std::optional<Vec3>&(Scenario&)> field,
+                                    std::function<Vec3(const Scenario&)> fallback, double scale, const QString& unsetText,
+                                    const QStringList& names) {
+  return optionalRow(
+      key, names, -1e12, 1e12, unit, unsetText,
+      [=](Scenario& s, const std::vector<double>* v) {
+        if (v) field(s) = Vec3((*v)[0], (*v)[1], (*v)[2]) * scale;
+        else field(s).reset();
+      },
+      [=](const Scenario& s, std::vector<double>& v) {
+        const auto& f = field(const_cast<Scenario&>(s));
+        const Vec3 x = f ? *f : fallback(s);
+        for (int k = 0; k < 3; ++k) v[k] = x[k] / scale;
+        return f.has_value();
+      });
 }
 
 QWidget* ScenarioForm::optionalNumber(const QString& key, double min, double max, const QString& unit,
                                       std::function<std::optional<double>&(Scenario&)> field,
                                       std::function<double(const Scenario&)> fallback, double scale,
                                       const QString& unsetText) {
-  auto* w = new QWidget(this);
-  auto* h = new QHBoxLayout(w);
-  h->setContentsMargins(0, 0, 0, 0);
-  h->setSpacing(3);
-  auto* set = new QCheckBox(w);
-  set->setObjectName(key + QStringLiteral(".set"));
-  set->setToolTip(tr("Checked: use this value. Unchecked: %1 (shown greyed).").arg(unsetText));
-  h->addWidget(set);
-  auto* box = new NumberBox(w);
-  box->setObjectName(key);
-  box->setRange(min, max);
-  if (!unit.isEmpty()) box->setSuffix(QStringLiteral(" ") + unit);
-  box->setToolTip(key);
-  h->addWidget(box, 1);
-  bindings_.push_back({[=](Scenario& s) {
-                         if (set->isChecked()) field(s) = box->value() * scale;
-                         else field(s).reset();
-                       },
-                       [=](const Scenario& s) {
-                         auto& f = field(const_cast<Scenario&>(s));
-                         set->setChecked(f.has_value());
-                         box->setValue((f ? *f : fallback(s)) / scale);
-                         box->setEnabled(f.has_value());
-                       }});
-  connect(set, &QCheckBox::toggled, this, [=, this](bool on) {
-    box->setEnabled(on);
-    commit();
-  });
-  connect(box, &QDoubleSpinBox::valueChanged, this, &ScenarioForm::commit);
-  return w;
+  return optionalRow(
+      key, {}, min, max, unit, unsetText,
+      [=](Scenario& s, const std::vector<double>* v) {
+        if (v) field(s) = (*v)[0] * scale;
+        else field(s).reset();
+      },
+      [=](const Scenario& s, std::vector<double>& v) {
+        const auto& f = field(const_cast<Scenario&>(s));
+        v[0] = (f ? *f : fallback(s)) / scale;
+        return f.has_value();
+      });
 }
 
 ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {

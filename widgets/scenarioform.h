@@ -52,6 +52,12 @@ class ScenarioForm : public QWidget {
   QWidget* optionalVec3(const QString& key, const QString& unit, std::function<std::optional<Vec3>&(Scenario&)> field,
                         std::function<Vec3(const Scenario&)> fallback, double scale, const QString& unsetText,
                         const QStringList& names = {QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")});
+  /// The row behind both: a check box and one box per name (one box named key without names).
+  /// read gets the shown values, or null when unchecked; write fills the values to show and says
+  /// whether the field is set.
+  QWidget* optionalRow(const QString& key, const QStringList& names, double min, double max, const QString& unit,
+                       const QString& unsetText, std::function<void(Scenario&, const std::vector<double>*)> read,
+                       std::function<bool(const Scenario&, std::vector<double>&)> write);
   QWidget* optionalNumber(const QString& key, double min, double max, const QString& unit,
                           std::function<std::optional<double>&(Scenario&)> field,
                           std::function<double(const Scenario&)> fallback, double scale, const QString& unsetText);

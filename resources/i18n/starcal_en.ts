@@ -1858,10 +1858,6 @@
         <translation>Checked: use these values. Unchecked: %1 (shown greyed).</translation>
     </message>
     <message>
-        <source>Checked: use this value. Unchecked: %1 (shown greyed).</source>
-        <translation>Checked: use this value. Unchecked: %1 (shown greyed).</translation>
-    </message>
-    <message>
         <source>(choose a preset to start from)</source>
         <translation>(choose a preset to start from)</translation>
     </message>

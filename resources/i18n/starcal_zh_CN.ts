@@ -1858,10 +1858,6 @@
         <translation>勾选:使用这些值。不勾选:%1(灰色显示)。</translation>
     </message>
     <message>
-        <source>Checked: use this value. Unchecked: %1 (shown greyed).</source>
-        <translation>勾选:使用此值。不勾选:%1(灰色显示)。</translation>
-    </message>
-    <message>
         <source>(choose a preset to start from)</source>
         <translation>(选择一个预设作为起点)</translation>
     </message>
