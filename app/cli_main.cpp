@@ -13,6 +13,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_scenario.h"
 #include "cli_live.h"
 #include "cli_sky.h"
 #include "error.h"
@@ -51,17 +52,6 @@ const char* kUsage =
     "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
 
 }  // namespace
-
-namespace starcal::cli {
-Scenario loadScenarioArgs(const Args& a) {
-  if (a.has("--preset") == a.has("--scenario")) throw UsageError("give exactly one of --preset NAME or --scenario FILE");
-  Scenario sc = a.has("--preset") ? Scenario::preset(a.get("--preset")) : Scenario::load(a.get("--scenario"));
-  if (a.has("--plan")) sc.plan = Plan::load(a.get("--plan"));
-  if (a.has("--seed")) sc.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, (1LL << 62)));
-  sc.validate();
-  return sc;
-}
-}  // namespace starcal::cli
 
 namespace {
 using cli::loadScenarioArgs;

@@ -7,6 +7,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_scenario.h"
 #include "json_util.h"
 #include "observability.h"
 #include "scenario.h"
@@ -14,7 +15,6 @@
 
 namespace starcal::cli {
 
-Scenario loadScenarioArgs(const Args& a);
 
 int cmdObservability(const std::vector<std::string>& args) {
   Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--json", "--target", "--compare-plan", "--without-segment"}, {});

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../cli_args.h"
+#include "../cli_scenario.h"
 #include "error.h"
 #include "json_util.h"
 #include "link_url.h"
@@ -103,15 +104,6 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   return 0;
 }
 
-Scenario scenarioFromArgs(const Args& a) {
-  if (a.has("--preset") == a.has("--scenario")) throw UsageError("give exactly one of --preset NAME or --scenario FILE");
-  Scenario sc = a.has("--preset") ? Scenario::preset(a.get("--preset")) : Scenario::load(a.get("--scenario"));
-  if (a.has("--plan")) sc.plan = Plan::load(a.get("--plan"));
-  if (a.has("--seed")) sc.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, (1LL << 62)));
-  sc.validate();
-  return sc;
-}
-
 }  // namespace
 
 int runLiveCommand(const std::vector<std::string>& args) {
@@ -121,7 +113,7 @@ int runLiveCommand(const std::vector<std::string>& args) {
          {"--quiet", "--no-star-time-mapping"});
   if (!a.has("--listen")) throw UsageError("live: --listen URL is required (udp://:5600, tcp://HOST:PORT[?listen=1], serial:///dev/ttyUSB0)");
   const link::LinkUrl url = link::parseLinkUrl(a.get("--listen"));
-  const Scenario sc = scenarioFromArgs(a);
+  const Scenario sc = loadScenarioArgs(a);
   live::LiveOptions lo = LivePipeline::optionsFor(sc);
   lo.maxBridgeSamples = static_cast<int>(a.integer("--max-bridge", lo.maxBridgeSamples, 0, 1000000));
   lo.reorderWindowNs = static_cast<std::int64_t>(a.real("--reorder-ms", 50.0) * 1e6);

@@ -32,6 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../cli_args.h"
+#include "../cli_scenario.h"
 #include "error.h"
 #include "json_util.h"
 #include "link_url.h"
@@ -39,6 +40,7 @@
 
 using namespace starcal;
 using cli::Args;
+using cli::loadScenarioArgs;
 using cli::UsageError;
 
 namespace {
@@ -172,12 +174,8 @@ int run(const std::vector<std::string>& args) {
           "--clock-jump", "--bad-stars", "--batch", "--fault-seed", "--report", "--star-clock-offset", "--star-clock-drift",
           "--star-source"},
          {"--no-truth", "--no-time-sync"});
-  if (a.has("--preset") == a.has("--scenario")) throw UsageError("give exactly one of --preset NAME or --scenario FILE");
   if (!a.has("--to")) throw UsageError("--to URL is required");
-  Scenario sc = a.has("--preset") ? Scenario::preset(a.get("--preset")) : Scenario::load(a.get("--scenario"));
-  if (a.has("--plan")) sc.plan = Plan::load(a.get("--plan"));
-  if (a.has("--seed")) sc.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, (1LL << 62)));
-  sc.validate();
+  Scenario sc = loadScenarioArgs(a);
   // The receiver rebuilds the scenario from its JSON; do the same so both simulate the same numbers.
   sc = Scenario::fromJson(sc.toJson(), "scenario");
   auto prob = [&](const char* n) {

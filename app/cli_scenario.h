@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file cli_scenario.h
+/// The scenario options every command shares: (--preset NAME | --scenario FILE) [--plan FILE] [--seed N].
+#include <cstdint>
+
+#include "cli_args.h"
+#include "scenario.h"
+
+namespace starcal::cli {
+
+/// The scenario the options name, validated; UsageError or InputError (naming the file and field).
+inline Scenario loadScenarioArgs(const Args& a) {
+  if (a.has("--preset") == a.has("--scenario")) throw UsageError("give exactly one of --preset NAME or --scenario FILE");
+  Scenario sc = a.has("--preset") ? Scenario::preset(a.get("--preset")) : Scenario::load(a.get("--scenario"));
+  if (a.has("--plan")) sc.plan = Plan::load(a.get("--plan"));
+  if (a.has("--seed")) sc.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, (1LL << 62)));
+  sc.validate();
+  return sc;
+}
+
+}  // namespace starcal::cli
