@@ -1,5 +1,6 @@
 # starcal_core: everything that computes. Plain C++20, Eigen, ERFA, nlohmann-json; no Qt.
 add_library(starcal_core STATIC
+  alignment.cpp alignment.h
   attitude.cpp attitude.h
   earth.cpp earth.h
   engine.cpp engine.h

@@ -8,7 +8,7 @@
 namespace starcal {
 
 CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) : site_(site), cfg_(cfg) {
-  P_ = cfg.p0Sigma.cwiseProduct(cfg.p0Sigma).asDiagonal();
+  P_ = cfg.p0 ? *cfg.p0 : StateMat(cfg.p0Sigma.cwiseProduct(cfg.p0Sigma).asDiagonal());
   w_ie_n_ = earthRateN(site);
   rm_ = radiusMeridian(site.lat) + site.height;
   rn_ = radiusPrimeVertical(site.lat) + site.height;

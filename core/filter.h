@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include <optional>
 /// @file filter.h
 /// The paper's 15-state Kalman filter (Section 1.2), error-state form with closed-loop
 /// feedback. Continuous error model (PSINS signs, static base, position held):
@@ -33,6 +34,9 @@ struct FilterConfig {
   MeasurementModel model = MeasurementModel::Relinearized;
   bool paperPrintedM1Sign = false;  ///< only with PaperLinear: use the printed sign of M1
   StateVec p0Sigma = StateVec::Ones();  ///< initial 1-sigma, SI
+  /// Full initial covariance (SI), when set it replaces diag(p0Sigma^2): a coarse alignment
+  /// correlates phi with alpha, nabla and eps (core/alignment.h).
+  std::optional<StateMat> p0;
   Vec3 arw = Vec3::Zero();              ///< gyro angle random walk, rad/sqrt(s), per axis
   Vec3 vrw = Vec3::Zero();              ///< accelerometer velocity random walk, m/s/sqrt(s)
   double gateChi2 = 0.0;                ///< reject a star when its NIS exceeds this (0 = off)

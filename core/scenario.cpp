@@ -127,7 +127,8 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   using namespace jsonu;
   object(j, w);
   onlyKeys(j, {"schema_version", "name", "description", "preset", "site", "epoch_utc", "seed", "truth_mode", "imu",
-               "star_sensor", "initial_misalignment_deg", "zero_velocity", "filter", "plan", "plan_file", "sky", "lsq_baseline"},
+               "star_sensor", "initial_misalignment_deg", "zero_velocity", "filter", "plan", "plan_file", "sky", "lsq_baseline",
+               "alignment"},
            w);
   const auto ver = uintOr(j, "schema_version", w, 1);
   if (ver != 1) throw InputError(w + ".schema_version: expected 1, got " + std::to_string(ver));
@@ -208,6 +209,12 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
       s.star.catalog = c;
     }
     s.star.magnitudeLimit = numberOr(o, "magnitude_limit", p, s.star.magnitudeLimit);
+  }
+  if (has(j, "alignment")) {
+    const std::string a = string(j, "alignment", w);
+    if (a == "given") s.alignment = AlignmentMode::Given;
+    else if (a == "from_data") s.alignment = AlignmentMode::FromData;
+    else fail(w + ".alignment", "\"given\" or \"from_data\"", &j.at("alignment"));
   }
   if (has(j, "initial_misalignment_deg"))
     s.misalignment = vec(vec3(j, "initial_misalignment_deg", w), kDeg);
@@ -326,6 +333,7 @@ json Scenario::toJson() const {
   }
   j["star_sensor"] = st;
   j["initial_misalignment_deg"] = arr(misalignment, kDeg);
+  if (alignment == AlignmentMode::FromData) j["alignment"] = "from_data";
   j["zero_velocity"] = {{"interval_s", zeroVelocityInterval}, {"sigma_m_s", zeroVelocitySigma}};
   json f = {{"measurement_model", modelName(filter.model)},
             {"covariance_interval_s", filter.covarianceInterval},

@@ -84,6 +84,13 @@ struct FilterTuning {
   double gateChi2 = 25.0;                  ///< star innovation gate (2 dof); 0 = off
 };
 
+/// Where a simulated run's initial attitude comes from (live, replay and file sessions always
+/// align from their data).
+enum class AlignmentMode {
+  Given,     ///< the true attitude perturbed by initial_misalignment_deg (the paper's phi0)
+  FromData,  ///< the coarse alignment of core/alignment.h, as for real hardware
+};
+
 struct Scenario {
   std::string name = "custom";
   std::string description;
@@ -100,6 +107,7 @@ struct Scenario {
   Plan plan = Plan::paperDefault();
   SkyConfig sky;                     ///< the real sky (Catalog mode and point_at)
   bool lsqBaseline = false;          ///< also run the least-squares estimate of alpha (group 6)
+  AlignmentMode alignment = AlignmentMode::Given;  ///< JSON "alignment": "given" | "from_data"
 
   void validate() const;  ///< throws InputError naming the field
   static Scenario fromJson(const nlohmann::json& j, const std::string& where = "scenario",

@@ -8,6 +8,9 @@
 #include <Eigen/SVD>
 #include <nlohmann/json.hpp>
 
+#include "error.h"
+#include "live/live_feeder.h"
+#include "live/simulation_source.h"
 #include "simulator.h"
 #include "units.h"
 
@@ -43,26 +46,40 @@ LsqResult InstallationLsq::solve() const {
 }
 
 struct SimulationRun::Impl {
+  static live::FeederOptions feederOptions(const Scenario& sc) {
+    live::FeederOptions fo;
+    fo.observabilityInterval = 0.0;
+    fo.guidance = false;
+    fo.alignFromData = sc.alignment == AlignmentMode::FromData;
+    return fo;
+  }
   Impl(const Scenario& sc, std::uint64_t seed, const RunOptions& o)
       : opt(o),
-        sim(sc, seed),
-        ecfg(sim.engineConfig()),
-        engine(ecfg),
-        hist(o.historyInterval > 0 ? o.historyInterval : 1e300, o.maxHistoryRows),
-        innov(0.0, o.maxHistoryRows) {
+        src(sc, seed),
+        feeder(src.simulator().scenario().alignment == AlignmentMode::FromData
+                   ? engineConfigFor(src.simulator().scenario(), Mat3::Identity())
+                   : src.simulator().engineConfig(),
+               src.simulator().scenario(), seed, withStars(feederOptions(src.simulator().scenario()))),
+        rec(o.historyInterval, o.maxHistoryRows, o.keepInnovations, o.onRow, o.onInnovation) {
+    const Simulator& sim = src.simulator();
     res.scenario = sc;
     res.seed = seed;
     res.spans = sim.trajectory().spans();
-    if (sc.lsqBaseline) freeIns.emplace(sc.site, ecfg.C_n_m0, Vec3::Zero());
-    HistoryRow r0 = snapshot(0);
-    r0.t = 0.0;
-    if (opt.historyInterval > 0) {
-      hist.push(r0);
-      if (opt.onRow) opt.onRow(r0);
+    if (sc.lsqBaseline && feeder.aligned()) freeIns.emplace(sc.site, feeder.engine().config().C_n_m0, Vec3::Zero());
+    if (feeder.aligned()) {
+      HistoryRow r0 = snapshot(0);
+      r0.t = 0.0;
+      rec.row(r0);
     }
+  }
+  live::FeederOptions withStars(live::FeederOptions fo) {
+    fo.onStarUpdate = [this](const StarFrame& f, const std::vector<UpdateInfo>& infos) { rec.stars(f, infos); };
+    return fo;
   }
   HistoryRow snapshot(int segment) const {
     HistoryRow row;
+    const CalibrationEngine& engine = feeder.engine();
+    const Simulator& sim = src.simulator();
     const Estimate e = engine.estimate();
     const RunTruth& tr = sim.truth();
     row.t = e.t;
@@ -74,45 +91,33 @@ struct SimulationRun::Impl {
     return row;
   }
   bool stepOne() {
-    ImuSample s;
-    if (!sim.next(s)) return false;
-    const Scenario& sc = res.scenario;
-    engine.addImu(s);
-    if (freeIns) freeIns->update(s.dtheta, s.dvel, s.dt);
-    if (sim.starFrameDue()) {
-      StarFrame f = sim.starFrame();
-      if (sc.filter.starNoise)
-        for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sc.filter.starNoise;
-      const auto& infos = engine.addStars(f);
-      if (opt.keepInnovations || opt.onInnovation) {
-        for (std::size_t i = 0; i < infos.size(); ++i) {
-          const InnovationRow ir = InnovationRow::of(f.t, f.stars[i], infos[i]);
-          if (opt.keepInnovations) innov.push(ir);
-          if (opt.onInnovation) opt.onInnovation(ir);
-        }
-      }
-      if (freeIns) {
+    if (!src.nextSample(events)) return false;
+    bool imu = false;
+    double t = 0.0, dt = 0.0;
+    for (const live::Event& e : events) {
+      feeder.onEvent(e);
+      if (const auto* im = std::get_if<live::ImuEvent>(&e)) {
+        imu = true;
+        t = im->sample.t;
+        dt = im->sample.dt;
+        if (freeIns) freeIns->update(im->sample.dtheta, im->sample.dvel, im->sample.dt);
+      } else if (const auto* st = std::get_if<live::StarEvent>(&e); st && freeIns) {
         const Mat3 C_m_n = freeIns->C_n_m().transpose();
-        for (const auto& m : f.stars) lsq.add(m.r_s, C_m_n * m.r_n);
+        for (const auto& m : st->frame.stars) lsq.add(m.r_s, C_m_n * m.r_n);
       }
     }
-    if (sim.velocityDue()) engine.addVelocityReference(sim.velocityReference(), sc.zeroVelocitySigma);
-    if (opt.historyInterval > 0 && hist.due(s.t)) {
-      const HistoryRow row = snapshot(sim.trajectory().segmentAt(s.t - 0.5 * s.dt));
-      hist.push(row);
-      if (opt.onRow) opt.onRow(row);
-    }
+    if (!imu) return false;  // only the final truth was left
+    if (feeder.aligned() && rec.due(t)) rec.row(snapshot(src.simulator().trajectory().segmentAt(t - 0.5 * dt)));
     return true;
   }
   RunOptions opt;
   RunResult res;
-  Simulator sim;
-  EngineConfig ecfg;
-  CalibrationEngine engine;
+  live::SimulationSource src;
+  live::EngineFeeder feeder;
+  RunRecorder rec;
+  std::vector<live::Event> events;
   std::optional<Mechanization> freeIns;
   InstallationLsq lsq;
-  DecimatedHistory<HistoryRow> hist;
-  DecimatedHistory<InnovationRow> innov;
   std::int64_t done = 0;
 };
 
@@ -125,30 +130,33 @@ bool SimulationRun::step(std::int64_t n) {
     if (!d_->stepOne()) return false;
     ++d_->done;
   }
-  return d_->done < d_->sim.sampleCount();
+  return d_->done < d_->src.simulator().sampleCount();
 }
 
-double SimulationRun::time() const { return d_->sim.time(); }
-double SimulationRun::duration() const { return d_->sim.trajectory().duration(); }
+double SimulationRun::time() const { return d_->src.simulator().time(); }
+double SimulationRun::duration() const { return d_->src.simulator().trajectory().duration(); }
 std::int64_t SimulationRun::samplesDone() const { return d_->done; }
-std::int64_t SimulationRun::sampleCount() const { return d_->sim.sampleCount(); }
-HistoryRow SimulationRun::current() const { return d_->snapshot(d_->sim.trajectory().segmentAt(std::max(0.0, d_->sim.time() - 1e-9))); }
-const CalibrationEngine& SimulationRun::engine() const { return d_->engine; }
-const Simulator& SimulationRun::simulator() const { return d_->sim; }
+std::int64_t SimulationRun::sampleCount() const { return d_->src.simulator().sampleCount(); }
+HistoryRow SimulationRun::current() const {
+  return d_->snapshot(d_->src.simulator().trajectory().segmentAt(std::max(0.0, d_->src.simulator().time() - 1e-9)));
+}
+const CalibrationEngine& SimulationRun::engine() const { return d_->feeder.engine(); }
+const Simulator& SimulationRun::simulator() const { return d_->src.simulator(); }
 
 RunResult SimulationRun::finish(bool cancelled) {
   RunResult& res = d_->res;
   const HistoryRow last = current();
   res.cancelled = cancelled;
-  res.endTime = d_->sim.time();
+  res.endTime = d_->src.simulator().time();
   res.finalEst = last.est;
   res.finalTruth = last.truth;
   res.finalSigma = last.sigma;
-  res.history = d_->hist.rows();
-  res.innovations = d_->innov.rows();
-  res.counters = d_->engine.counters();
-  res.emptyStarFrames = d_->sim.emptyStarFrames();
+  res.history = d_->rec.history();
+  res.innovations = d_->rec.innovations();
+  res.counters = d_->feeder.engine().counters();
+  res.emptyStarFrames = d_->src.simulator().emptyStarFrames();
   if (d_->freeIns && d_->lsq.ready()) res.lsq = d_->lsq.solve();
+  res.alignment = d_->feeder.alignment();
   return res;
 }
 
@@ -163,6 +171,20 @@ RunResult runSimulation(const Scenario& sc, std::uint64_t seed, const RunOptions
     if (more && opt.cancel && opt.cancel->load(std::memory_order_relaxed)) return run.finish(true);
   }
   return run.finish(false);
+}
+
+json alignmentJson(const std::optional<AlignmentResult>& a) {
+  if (!a) return {{"mode", "given"}};
+  const Euler e = dcmToEuler(a->C_n_m);
+  return {{"mode", "from_data"},
+          {"method", a->method},
+          {"t_s", a->t},
+          {"static_s", a->staticSeconds},
+          {"stars", a->stars},
+          {"frames", a->frames},
+          {"attitude_deg", {e.pitch / units::kDeg, e.roll / units::kDeg, e.yaw / units::kDeg}},
+          {"sigma_phi_arcsec", {a->sigmaPhi.x() / units::kArcsec, a->sigmaPhi.y() / units::kArcsec, a->sigmaPhi.z() / units::kArcsec}},
+          {"text", a->text}};
 }
 
 json runSummaryJson(const RunResult& r) {
@@ -185,6 +207,7 @@ json runSummaryJson(const RunResult& r) {
   j["counters"] = {{"imu_samples", r.counters.imuSamples},   {"star_frames", r.counters.starFrames},
                    {"stars_used", r.counters.starsUsed},     {"stars_rejected", r.counters.starsRejected},
                    {"velocity_updates", r.counters.velocityUpdates}, {"empty_star_frames", r.emptyStarFrames}};
+  j["alignment"] = alignmentJson(r.alignment);
   if (r.lsq) {
     json l = json::object();
     const char* names[3] = {"alpha_x", "alpha_y", "alpha_z"};

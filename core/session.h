@@ -12,6 +12,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "alignment.h"
 #include "engine.h"
 #include "scenario.h"
 
@@ -75,6 +76,47 @@ class DecimatedHistory {
   std::vector<Row> rows_;
 };
 
+/// The one recorder of a run, whatever its source: history rows and one innovation row per
+/// star update, each bounded (DecimatedHistory), each also handed to a callback as it comes.
+class RunRecorder {
+ public:
+  RunRecorder(double historyInterval, std::size_t maxRows, bool keepInnovations,
+              std::function<void(const HistoryRow&)> onRow = {}, std::function<void(const InnovationRow&)> onInnovation = {})
+      : hist_(historyInterval > 0 ? historyInterval : 1e300, maxRows),
+        innov_(0.0, maxRows),
+        keepRows_(historyInterval > 0),
+        keepInnov_(keepInnovations),
+        onRow_(std::move(onRow)),
+        onInnov_(std::move(onInnovation)) {}
+  bool keepsRows() const { return keepRows_; }
+  /// Whether a history row is due at engine time t.
+  bool due(double t) const { return keepRows_ && hist_.due(t); }
+  double interval() const { return hist_.interval(); }
+  void row(const HistoryRow& r) {
+    if (!keepRows_) return;
+    hist_.push(r);
+    if (onRow_) onRow_(r);
+  }
+  /// The engine's answer to a star frame, one row per star.
+  void stars(const StarFrame& f, const std::vector<UpdateInfo>& infos) {
+    if (!keepInnov_ && !onInnov_) return;
+    for (std::size_t i = 0; i < infos.size() && i < f.stars.size(); ++i) {
+      const InnovationRow ir = InnovationRow::of(f.t, f.stars[i], infos[i]);
+      if (keepInnov_) innov_.push(ir);
+      if (onInnov_) onInnov_(ir);
+    }
+  }
+  const std::vector<HistoryRow>& history() const { return hist_.rows(); }
+  const std::vector<InnovationRow>& innovations() const { return innov_.rows(); }
+
+ private:
+  DecimatedHistory<HistoryRow> hist_;
+  DecimatedHistory<InnovationRow> innov_;
+  bool keepRows_, keepInnov_;
+  std::function<void(const HistoryRow&)> onRow_;
+  std::function<void(const InnovationRow&)> onInnov_;
+};
+
 struct RunOptions {
   double historyInterval = 1.0;        ///< s between stored history rows (0 = none kept)
   std::size_t maxHistoryRows = 20000;
@@ -105,13 +147,18 @@ struct RunResult {
   std::uint64_t emptyStarFrames = 0;  ///< star frames with no star in the field (Simulator::emptyStarFrames)
   std::optional<LsqResult> lsq;
   std::vector<SegmentSpan> spans;
+  /// The coarse alignment the engine started from (none: the given, paper-style phi0).
+  std::optional<AlignmentResult> alignment;
 };
 
 class CalibrationEngine;
 class Simulator;
 
 /// A simulated run that the caller advances in steps (a GUI paces it, pauses it, or lets it run):
-/// the same loop as runSimulation. Not copyable; not thread-safe (one thread drives it).
+/// the same loop as runSimulation. It is the one pipeline of every source, with the simulation as
+/// the source: SimulationSource -> EngineFeeder (with its coarse alignment when the scenario says
+/// "from_data") -> RunRecorder, plus what only a simulation has: the truth of every row and the
+/// least-squares baseline. Not copyable; not thread-safe (one thread drives it).
 class SimulationRun {
  public:
   SimulationRun(const Scenario& sc, std::uint64_t seed, const RunOptions& opt = {});
@@ -158,6 +205,9 @@ class InstallationLsq {
 /// Summary JSON: {"scenario", "seed", "end_s", "final": {NAME: {"estimate","truth","error","sigma","unit"}},
 /// "counters", "lsq"}.
 nlohmann::json runSummaryJson(const RunResult& r);
+/// {"mode": "given"} or {"mode": "from_data", "method", "t_s", "static_s", "stars", "frames",
+/// "attitude_deg" [pitch, roll, heading], "sigma_phi_arcsec" [E, N, U], "text"}.
+nlohmann::json alignmentJson(const std::optional<AlignmentResult>& a);
 /// Time series CSV: time_s, then per state NAME, NAME_truth, NAME_sigma (reporting units).
 std::string timeseriesCsv(const RunResult& r);
 

@@ -151,22 +151,46 @@ StateVec initialSigma(const Scenario& sc) {
   return s;
 }
 
-EngineConfig Simulator::engineConfig() const {
-  using namespace units;
+EngineConfig engineConfigFor(const Scenario& sc, const Mat3& C_n_m0) {
   EngineConfig c;
-  c.site = sc_.site;
-  c.C_n_m0 = rotvecToDcm(-truth_.misalignment) * traj_.attitude(0.0);
+  c.site = sc.site;
+  c.C_n_m0 = C_n_m0;
   c.v_n0 = Vec3::Zero();
-  c.covarianceInterval = sc_.filter.covarianceInterval;
+  c.covarianceInterval = sc.filter.covarianceInterval;
   FilterConfig& f = c.filter;
-  f.model = sc_.filter.model;
-  f.paperPrintedM1Sign = sc_.filter.paperPrintedM1Sign;
-  f.gateChi2 = sc_.filter.gateChi2;
-  const FilterTuning& t = sc_.filter;
-  f.p0Sigma = initialSigma(sc_);
-  f.arw = t.arw ? *t.arw : sc_.imu.arw;
-  f.vrw = t.vrw ? *t.vrw : sc_.imu.vrw;
+  f.model = sc.filter.model;
+  f.paperPrintedM1Sign = sc.filter.paperPrintedM1Sign;
+  f.gateChi2 = sc.filter.gateChi2;
+  const FilterTuning& t = sc.filter;
+  f.p0Sigma = initialSigma(sc);
+  f.arw = t.arw ? *t.arw : sc.imu.arw;
+  f.vrw = t.vrw ? *t.vrw : sc.imu.vrw;
   return c;
+}
+
+AlignmentPriors alignmentPriors(const Scenario& sc) {
+  const EngineConfig c = engineConfigFor(sc, Mat3::Identity());
+  AlignmentPriors p;
+  p.sigma0 = c.filter.p0Sigma;
+  p.alpha0 = Vec3::Zero();
+  p.sigmaAlpha = p.sigma0.segment<3>(kAlpha);
+  p.sigmaNabla = p.sigma0.segment<3>(kNabla);
+  p.sigmaEps = p.sigma0.segment<3>(kEps);
+  p.arw = c.filter.arw;
+  p.vrw = c.filter.vrw;
+  return p;
+}
+
+EngineConfig engineConfigFor(const Scenario& sc, const AlignmentResult& a) {
+  EngineConfig c = engineConfigFor(sc, a.C_n_m);
+  c.filter.p0 = a.P0;
+  c.filter.p0Sigma = a.P0.diagonal().cwiseSqrt();
+  return c;
+}
+
+EngineConfig Simulator::engineConfig() const {
+  // The paper's phi0: the true initial attitude perturbed by the stated misalignment.
+  return engineConfigFor(sc_, Mat3(rotvecToDcm(-truth_.misalignment) * traj_.attitude(0.0)));
 }
 
 }  // namespace starcal

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "alignment.h"
 #include "engine.h"
 #include "random.h"
 #include "scenario.h"
@@ -61,6 +62,15 @@ bool inField(const Vec3& r_s, double fieldX, double fieldY);
 /// scenario sets one, else matched to the stated errors (misalignment, biases, installation,
 /// each floored: 1", 1 mm/s, 0.001 deg/h, 1 ug, 1").
 StateVec initialSigma(const Scenario& sc);
+
+/// The engine configuration for a resolved scenario and an initial attitude estimate, using no
+/// truth: P0 from initialSigma, Q from the tuned or stated noise, the gate and the model.
+EngineConfig engineConfigFor(const Scenario& sc, const Mat3& C_n_m0);
+/// What a coarse alignment assumes of a scenario's errors (core/alignment.h): installation
+/// nominal 0 with the P0 sigma of alpha, nabla and eps, and the filter's ARW and VRW.
+AlignmentPriors alignmentPriors(const Scenario& sc);
+/// The engine configuration after a coarse alignment: attitude and full P0 from it.
+EngineConfig engineConfigFor(const Scenario& sc, const AlignmentResult& a);
 
 /// Constant truth of one run.
 struct RunTruth {

@@ -19,6 +19,7 @@ endfunction()
 
 starcal_add_test(tst_attitude LABELS unit)
 starcal_add_test(tst_plan LABELS unit)
+starcal_add_test(tst_alignment LABELS unit)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sky/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/link/tests.cmake OPTIONAL)

@@ -6,14 +6,16 @@
 #include <nlohmann/json.hpp>
 
 #include "earth.h"
+#include "simulator.h"
 
 namespace starcal::live {
 
 using nlohmann::json;
 
 EngineFeeder::EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uint64_t seed, FeederOptions opt)
-    : engine_(cfg), sc_(sc), seed_(seed), opt_(opt) {
-  sigma0_ = engine_.estimate().sigma;
+    : engine_(std::in_place, cfg), sc_(sc), seed_(seed), opt_(opt) {
+  sigma0_ = engine_->estimate().sigma;
+  if (opt_.alignFromData) aligner_.emplace(cfg.site, alignmentPriors(sc_), opt_.alignment);
   if (opt_.guidance) {
     try {
       guidance_.emplace(sc_.plan);
@@ -24,8 +26,13 @@ EngineFeeder::EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uin
   nextObs_ = opt_.observabilityInterval;
 }
 
+std::unique_ptr<EngineFeeder> EngineFeeder::receiver(const Scenario& sc, FeederOptions opt) {
+  opt.alignFromData = true;
+  return std::make_unique<EngineFeeder>(engineConfigFor(sc, Mat3::Identity()), sc, 0, std::move(opt));
+}
+
 void EngineFeeder::message(StatusEvent::Severity s, const std::string& code, const std::string& text) {
-  messages_.push_back(StatusEvent{engine_.time(), s, code, text});
+  messages_.push_back(StatusEvent{engine_->time(), s, code, text});
   while (messages_.size() > opt_.maxMessages) messages_.pop_front();
 }
 
@@ -42,11 +49,50 @@ void EngineFeeder::inflateForGap() {
   const double s = opt_.bridgeRateSigma * bridgedTime_;
   StateVec q = StateVec::Zero();
   q.segment<3>(kPhi).setConstant(s * s);
-  engine_.inflateCovariance(q);
+  engine_->inflateCovariance(q);
   bridgedTime_ = 0.0;
 }
 
+bool EngineFeeder::aligning(const Event& ev) {
+  if (const auto* im = std::get_if<ImuEvent>(&ev)) {
+    aligner_->addImu(im->sample);
+    if (guidance_) {
+      // Not aligned yet: take out the mean static rate (Earth rate and drift) instead.
+      const Vec3 dth = im->sample.dtheta - aligner_->staticRate() * im->sample.dt;
+      for (const StepCheck& c : guidance_->onImu(im->sample.t, dth, im->sample.dt)) {
+        if (!c.ok) ++stepWarnings_;
+        message(c.ok ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning, c.ok ? "step_ok" : "step_not_as_planned", c.text);
+      }
+    }
+    std::optional<AlignmentResult> r = aligner_->fallback();
+    if (!r) {
+      if (im->sample.t - lastWaitMessage_ >= 30.0) {
+        lastWaitMessage_ = im->sample.t;
+        message(StatusEvent::Severity::Info, "aligning", aligner_->waitingFor());
+      }
+      return true;
+    }
+    alignment_ = std::move(r);
+  } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
+    std::optional<AlignmentResult> r = aligner_->addStars(st->frame);
+    if (!r) return true;
+    alignment_ = std::move(r);
+  } else if (std::holds_alternative<VelocityEvent>(ev)) {
+    return true;
+  } else {
+    return false;  // truth and status pass through
+  }
+  // Aligned: the engine starts here, from the alignment's attitude and covariance.
+  engine_.emplace(engineConfigFor(sc_, *alignment_));
+  sigma0_ = engine_->estimate().sigma;
+  aligner_.reset();
+  message(alignment_->method == "stars" ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning, "aligned",
+          alignment_->text);
+  return true;
+}
+
 void EngineFeeder::onEvent(const Event& ev) {
+  if (aligner_ && aligning(ev)) return;
   if (const auto* im = std::get_if<ImuEvent>(&ev)) {
     if (im->flags & imu_flag::kBridged) {
       bridgedTime_ += im->sample.dt;
@@ -54,10 +100,10 @@ void EngineFeeder::onEvent(const Event& ev) {
     } else {
       inflateForGap();
     }
-    engine_.addImu(im->sample);
+    engine_->addImu(im->sample);
     if (guidance_) {
       // The gyros also see the Earth's rotation (15 deg/h): take it out before checking the plan.
-      const Vec3 dth = im->sample.dtheta - engine_.attitude().transpose() * earthRateN(engine_.config().site) * im->sample.dt;
+      const Vec3 dth = im->sample.dtheta - engine_->attitude().transpose() * earthRateN(engine_->config().site) * im->sample.dt;
       for (const StepCheck& c : guidance_->onImu(im->sample.t, dth, im->sample.dt)) {
         if (!c.ok) ++stepWarnings_;
         message(c.ok ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning, c.ok ? "step_ok" : "step_not_as_planned",
@@ -77,17 +123,17 @@ void EngineFeeder::onEvent(const Event& ev) {
     if (opt_.observabilityInterval > 0 && im->sample.t >= nextObs_) {
       nextObs_ += opt_.observabilityInterval;
       std::string weak;
-      for (const ObservabilityStatus& s : observabilityStatus(sigma0_, engine_.estimate().sigma))
+      for (const ObservabilityStatus& s : observabilityStatus(sigma0_, engine_->estimate().sigma))
         if (!s.observable && s.state >= kEps) weak += (weak.empty() ? "" : "; ") + s.text;
       if (!weak.empty()) message(StatusEvent::Severity::Info, "observability", weak);
     }
   } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
     inflateForGap();
-    const std::vector<UpdateInfo>& infos = engine_.addStars(st->frame);
+    const std::vector<UpdateInfo>& infos = engine_->addStars(st->frame);
     if (opt_.onStarUpdate) opt_.onStarUpdate(st->frame, infos);
   } else if (const auto* v = std::get_if<VelocityEvent>(&ev)) {
     inflateForGap();
-    engine_.addVelocityReference(v->v_ref, v->sigma);
+    engine_->addVelocityReference(v->v_ref, v->sigma);
   } else if (const auto* t = std::get_if<TruthEvent>(&ev)) {
     truth_ = *t;
   } else if (const auto* s = std::get_if<StatusEvent>(&ev)) {
@@ -100,15 +146,16 @@ RunResult EngineFeeder::result() const {
   RunResult r;
   r.scenario = sc_;
   r.seed = seed_;
-  const Estimate e = engine_.estimate();
+  const Estimate e = engine_->estimate();
   r.endTime = e.t;
   r.finalEst = e.x;
   r.finalSigma = e.sigma;
   if (truth_) {
-    r.finalTruth = truthVector(engine_.attitude(), truth_->C_n_m, engine_.velocity(), truth_->gyroBias,
+    r.finalTruth = truthVector(engine_->attitude(), truth_->C_n_m, engine_->velocity(), truth_->gyroBias,
                                truth_->accelBias, truth_->installation);
   }
-  r.counters = engine_.counters();
+  r.counters = engine_->counters();
+  r.alignment = alignment_;
   return r;
 }
 
@@ -124,6 +171,10 @@ json EngineFeeder::summaryJson(const json& link) const {
     j["truth_time_s"] = truth_->t;
   }
   j["link"] = link;
+  if (opt_.alignFromData) {
+    j["seed"] = nullptr;  // a receiver of real data has no seed
+    if (!alignment_) j["alignment"] = {{"mode", "from_data"}, {"method", nullptr}, {"text", "never aligned"}};
+  }
   json g = json::array();
   if (guidance_)
     for (const StepCheck& c : guidance_->checks()) g.push_back({{"step", c.step + 1}, {"ok", c.ok}, {"text", c.text}});

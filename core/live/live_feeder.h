@@ -6,12 +6,14 @@
 /// summary in the core layout (runSummaryJson) plus a "link" section.
 #include <deque>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "alignment.h"
 #include "engine.h"
 #include "guidance.h"
 #include "live_events.h"
@@ -26,6 +28,11 @@ struct FeederOptions {
   double bridgeRateSigma = 0.01 * 0.017453292519943295;
   double observabilityInterval = 60.0;  ///< s of engine time between observability messages (0 = never)
   bool guidance = true;
+  /// Start from a coarse alignment of the data (core/alignment.h) instead of the configured
+  /// C_n_m0 and P0: the only way for data that do not come from StarCal's own simulation. The
+  /// engine starts at the star frame that completes the alignment; events before it only align.
+  bool alignFromData = false;
+  AlignmentOptions alignment{};
   std::size_t maxMessages = 10000;      ///< messages kept for takeMessages()
   /// Called after every star update with the frame and the engine's answer per star (the
   /// innovations a live plot shows); may be empty.
@@ -37,9 +44,19 @@ class EngineFeeder : public EventSink {
   /// sc: the resolved scenario (Simulator::scenario()), for the plan and the summary.
   EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uint64_t seed, FeederOptions opt = {});
 
+  /// The feeder of a receiver of data that StarCal did not simulate (live, replay, files): no
+  /// truth, no seed, no plan attitude; it aligns from the data (opt.alignFromData is forced).
+  /// sc: the scenario with point_at resolved (sky::resolvedPointing).
+  static std::unique_ptr<EngineFeeder> receiver(const Scenario& sc, FeederOptions opt = {});
+
   void onEvent(const Event& e) override;
 
-  const CalibrationEngine& engine() const { return engine_; }
+  const CalibrationEngine& engine() const { return *engine_; }
+  /// False while a data alignment waits for its static data and stars.
+  bool aligned() const { return !aligner_; }
+  /// Sigma at the start of the engine (after the alignment when there is one).
+  const StateVec& sigma0() const { return sigma0_; }
+  const std::optional<AlignmentResult>& alignment() const { return alignment_; }
   bool hasTruth() const { return truth_.has_value(); }
   const std::optional<TruthEvent>& truth() const { return truth_; }
   const Guidance* guidance() const { return guidance_ ? &*guidance_ : nullptr; }
@@ -58,7 +75,12 @@ class EngineFeeder : public EventSink {
  private:
   void message(StatusEvent::Severity s, const std::string& code, const std::string& text);
   void inflateForGap();
-  CalibrationEngine engine_;
+  /// While aligning: feeds the aligner; true when the event is consumed.
+  bool aligning(const Event& ev);
+  std::optional<CalibrationEngine> engine_;
+  std::optional<CoarseAligner> aligner_;
+  std::optional<AlignmentResult> alignment_;
+  double lastWaitMessage_ = -1e300;
   Scenario sc_;
   std::uint64_t seed_;
   FeederOptions opt_;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "simulator.h"
+#include "sky/pointing.h"
 #include "star_reference.h"
 
 namespace starcal::live {
@@ -37,36 +38,30 @@ json LatencyHistogram::toJson() const {
 /// engine time.
 class LivePipeline::Sink : public EventSink {
  public:
-  Sink(LivePipeline& p) : p_(p), hist_(p.opt_.historyInterval > 0 ? p.opt_.historyInterval : 1e300, p.opt_.maxHistoryRows),
-                          innov_(0.0, p.opt_.maxHistoryRows), traj_(p.sc_.plan) {}
+  Sink(LivePipeline& p)
+      : p_(p), rec_(p.opt_.historyInterval, p.opt_.maxHistoryRows, p.opt_.keepInnovations, p.opt_.onRow, p.opt_.onInnovation),
+        traj_(p.sc_.plan) {}
 
   void onEvent(const Event& e) override {
     const auto* im = std::get_if<ImuEvent>(&e);
     if (pending_ && im) pushRow();
     p_.feeder_->onEvent(e);
-    if (p_.opt_.historyInterval <= 0) return;
-    const double interval = hist_.interval();
+    if (!rec_.keepsRows() || !p_.feeder_->aligned()) return;  // no engine yet while aligning
+    const double interval = rec_.interval();
     if (im) {
       lastDt_ = im->sample.dt;
       const double t = im->sample.t;
       const bool truthFlows = sawTruth_ && t - lastTruthT_ <= 2.0 * interval;
-      if (!pending_ && hist_.due(t) && !truthFlows) pending_ = true;
+      if (!pending_ && rec_.due(t) && !truthFlows) pending_ = true;
     } else if (const auto* te = std::get_if<TruthEvent>(&e)) {
       sawTruth_ = true;
       lastTruthT_ = te->t;
       const double t = p_.feeder_->engine().time();
-      if (!pending_ && hist_.due(t) && std::abs(te->t - t) <= 0.5 * lastDt_) pending_ = true;
+      if (!pending_ && rec_.due(t) && std::abs(te->t - t) <= 0.5 * lastDt_) pending_ = true;
     }
   }
 
-  void onStars(const StarFrame& f, const std::vector<UpdateInfo>& infos) {
-    if (!p_.opt_.keepInnovations && !p_.opt_.onInnovation) return;
-    for (std::size_t i = 0; i < infos.size() && i < f.stars.size(); ++i) {
-      const InnovationRow ir = InnovationRow::of(f.t, f.stars[i], infos[i]);
-      if (p_.opt_.keepInnovations) innov_.push(ir);
-      if (p_.opt_.onInnovation) p_.opt_.onInnovation(ir);
-    }
-  }
+  void onStars(const StarFrame& f, const std::vector<UpdateInfo>& infos) { rec_.stars(f, infos); }
 
   HistoryRow row() const {
     const CalibrationEngine& eng = p_.feeder_->engine();
@@ -86,17 +81,14 @@ class LivePipeline::Sink : public EventSink {
 
   void pushRow() {
     pending_ = false;
-    const HistoryRow r = row();
-    hist_.push(r);
-    if (p_.opt_.onRow) p_.opt_.onRow(r);
+    rec_.row(row());
   }
   void flush() {
     if (pending_) pushRow();
   }
 
   LivePipeline& p_;
-  DecimatedHistory<HistoryRow> hist_;
-  DecimatedHistory<InnovationRow> innov_;
+  RunRecorder rec_;
   Trajectory traj_;
   bool pending_ = false, sawTruth_ = false;
   double lastTruthT_ = 0.0, lastDt_ = 0.01;
@@ -113,23 +105,26 @@ json LivePipeline::header(const Scenario& sc, const LiveOptions& lo, const std::
   return {{"schema_version", 1},
           {"format", "starcal-live-recording"},
           {"scenario", sc.toJson()},
-          {"seed", sc.seed},
           {"live_options", lo.toJson()},
           {"listen", listen}};
 }
 
 LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(header), opt_(std::move(opt)) {
   const Scenario sc = Scenario::fromJson(header.at("scenario"), "recording.scenario");
-  seed_ = header.at("seed").get<std::uint64_t>();
+  // The header's seed (older recordings) is kept for the record only: nothing here simulates.
+  seed_ = header.contains("seed") && header["seed"].is_number_unsigned() ? header["seed"].get<std::uint64_t>() : 0;
   const LiveOptions lo = LiveOptions::fromJson(header.at("live_options"));
-  const Simulator cfgSim(sc, seed_);  // engine configuration and resolved plan
-  sc_ = cfgSim.scenario();
+  sc_ = sky::resolvedPointing(sc);  // the plan as the guidance follows it
   FeederOptions fo = opt_.feeder;
   fo.onStarUpdate = [this](const StarFrame& f, const std::vector<UpdateInfo>& infos) {
     if (sink_) sink_->onStars(f, infos);
   };
-  feeder_ = std::make_unique<EngineFeeder>(cfgSim.engineConfig(), sc_, seed_, fo);
-  session_ = std::make_unique<LiveSession>(lo, std::make_unique<SimulatedSkyReference>(sc, seed_));
+  // No truth, no seed, no plan attitude: the engine starts from a coarse alignment of the data,
+  // and star references come from the sky (catalogue and ERFA, or the sender's STAR_DEFINE).
+  feeder_ = EngineFeeder::receiver(sc_, fo);
+  auto refs = std::make_unique<SkyReference>(sc_);
+  refs_ = refs.get();
+  session_ = std::make_unique<LiveSession>(lo, std::move(refs));
   sink_ = std::make_unique<Sink>(*this);
   sigma0_ = feeder_->engine().estimate().sigma;
 }
@@ -181,8 +176,8 @@ RunResult LivePipeline::result(bool cancelled) const {
   RunResult r = feeder_->result();
   r.cancelled = cancelled;
   if (!feeder_->hasTruth()) r.finalTruth.setConstant(std::numeric_limits<double>::quiet_NaN());
-  r.history = sink_->hist_.rows();
-  r.innovations = sink_->innov_.rows();
+  r.history = sink_->rec_.history();
+  r.innovations = sink_->rec_.innovations();
   r.spans = sink_->traj_.spans();
   return r;
 }

@@ -21,6 +21,7 @@
 #include "live_session.h"
 #include "recording.h"
 #include "session.h"
+#include "star_reference.h"
 
 namespace starcal::live {
 
@@ -85,8 +86,9 @@ class LivePipeline {
   std::uint64_t seed() const { return seed_; }
   const nlohmann::json& headerJson() const { return header_; }
   const RecordingWriter* recording() const { return rec_.get(); }
-  /// Sigma of every state at the start (for observabilityStatus).
-  const StateVec& sigma0() const { return sigma0_; }
+  /// Sigma of every state at the start (for observabilityStatus); after the alignment, its own.
+  const StateVec& sigma0() const { return feeder_->sigma0(); }
+  const SkyReference& sky() const { return *refs_; }
   /// Plan duration, s.
   double duration() const;
 
@@ -107,6 +109,7 @@ class LivePipeline {
   std::unique_ptr<EngineFeeder> feeder_;
   std::unique_ptr<Sink> sink_;
   std::unique_ptr<RecordingWriter> rec_;
+  SkyReference* refs_ = nullptr;  // owned by the session
   StateVec sigma0_ = StateVec::Zero();
 };
 

@@ -20,6 +20,7 @@ json LiveOptions::toJson() const {
             {"zero_velocity_sigma_m_s", zeroVelocitySigma},
             {"fallback_star_sigma_rad", fallbackStarSigma},
             {"max_star_lag_s", maxStarLag},
+            {"max_star_latency_s", maxStarLatency},
             {"map_star_times", mapStarTimes},
             {"time_sync_window", timeSync.window},
             {"time_sync_outlier_sigma", timeSync.outlierSigma},
@@ -37,6 +38,7 @@ LiveOptions LiveOptions::fromJson(const json& j) {
   o.zeroVelocitySigma = j.value("zero_velocity_sigma_m_s", o.zeroVelocitySigma);
   o.fallbackStarSigma = j.value("fallback_star_sigma_rad", o.fallbackStarSigma);
   o.maxStarLag = j.value("max_star_lag_s", o.maxStarLag);
+  o.maxStarLatency = j.value("max_star_latency_s", o.maxStarLatency);
   o.mapStarTimes = j.value("map_star_times", o.mapStarTimes);
   o.timeSync.window = j.value("time_sync_window", o.timeSync.window);
   o.timeSync.outlierSigma = j.value("time_sync_outlier_sigma", o.timeSync.outlierSigma);
@@ -86,6 +88,7 @@ void LiveSession::finish() {
   for (const lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
   releaseHeld(rx_, true);
+  releaseImu(true);
   finished_ = true;
 }
 
@@ -105,6 +108,7 @@ void LiveSession::stop(const std::string& reason) {
   stopped_ = true;
   stopReason_ = reason;
   held_.clear();
+  releaseImu(true);  // what came before the fault is good data
   status(StatusEvent::Severity::Error, "stopped", reason);
 }
 
@@ -174,20 +178,36 @@ void LiveSession::onFrame(const lk::Frame& f) {
         ++c_.star_frames_unsynced;
         break;
       }
-      if (haveSample_ && t < lastEng_ - periodNs_ / 2) {
+      if (haveSample_ && t < releasedEng_ - periodNs_ / 2) {
         ++c_.star_frames_stale;
-        status(StatusEvent::Severity::Warning, "star_frame_stale",
-               "star frame " + std::to_string(sl.frame_counter) + " arrived after the IMU passed its time: not used");
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "star frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
+                      sl.frame_counter, static_cast<double>(lastEng_ - t) * 1e-9, opt_.maxStarLatency);
+        status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
         break;
       }
+      PendingStars ps{t, sl, std::nullopt};
+      std::int64_t tai = 0;
+      if (toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
+      newestStarNs_ = std::max(newestStarNs_, t);
       auto it = std::upper_bound(stars_.begin(), stars_.end(), t,
                                  [](std::int64_t a, const PendingStars& b) { return a < b.t_ns; });
-      stars_.insert(it, PendingStars{t, sl});
+      stars_.insert(it, std::move(ps));
       while (stars_.size() > 4096) {
         stars_.pop_front();
         ++c_.star_frames_stale;
       }
-      if (haveSample_) releaseDue(lastEng_);  // the IMU may be there already
+      if (haveSample_) releaseImu(false);  // the IMU may be waiting for this list
+      if (haveSample_) releaseDue(releasedEng_);
+      break;
+    }
+    case lk::MsgType::StarDefine: {
+      ++c_.star_defines;
+      for (const lk::StarDefinition& d : std::get<lk::StarDefine>(f.message).stars) {
+        if (refs_) refs_->define(d.id, d.r_i);
+        ++c_.stars_defined;
+      }
       break;
     }
     case lk::MsgType::SimTruth: {
@@ -529,7 +549,14 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
       status(StatusEvent::Severity::Warning, "imu_gap_bridged", buf);
     }
     eng = lastEng_ + (w.tov_ns - lastTov_);
-    ImuSample s{static_cast<double>(eng) * 1e-9, static_cast<double>(eng - lastEng_) * 1e-9, w.dtheta_m, w.dvel_m};
+    // dt on the TAI scale when the IMU clock is fitted to TAI (a clock r ppm fast counts r ppm
+    // too many ns); engine time stays on the device clock, as star times are mapped onto it.
+    double dt = static_cast<double>(eng - lastEng_) * 1e-9;
+    if (const SourceSync* ss = haveImuSource_ ? usableSync(imuSource_, imuTimeBase_) : nullptr) {
+      dt /= 1.0 + ss->fit.rateErrorPpm() * 1e-6;
+      ++c_.imu_samples_tai_rate;
+    }
+    ImuSample s{static_cast<double>(eng) * 1e-9, dt, w.dtheta_m, w.dvel_m};
     lastTov_ = w.tov_ns;
     emitSample(s, flags);
     lastEng_ = eng;
@@ -537,13 +564,35 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
 }
 
 void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags) {
-  out_.push_back(ImuEvent{s, flags});
   if (!(flags & imu_flag::kBridged)) ++c_.imu_samples;
   if (s.dt > 0) {
     lastRateTheta_ = s.dtheta / s.dt;
     lastRateVel_ = s.dvel / s.dt;
   }
   lastT_ = s.t;
+  imuDelay_.push_back(ImuEvent{s, flags});
+  releaseImu(false);
+}
+
+void LiveSession::releaseImu(bool all) {
+  // A sample waits until the star lists of its time can have arrived: until a star list at or
+  // after it has come (lists come in time order), or until the IMU is maxStarLatency past it.
+  // Late lists are then used at their time of validity, exactly, at the cost of the engine
+  // running up to maxStarLatency behind the link.
+  const std::int64_t budget = static_cast<std::int64_t>(std::llround(opt_.maxStarLatency * 1e9));
+  const std::int64_t newest = static_cast<std::int64_t>(std::llround(lastT_ * 1e9));
+  while (!imuDelay_.empty()) {
+    const std::int64_t t = static_cast<std::int64_t>(std::llround(imuDelay_.front().sample.t * 1e9));
+    if (!all && newest - t < budget && newestStarNs_ < t) break;
+    const ImuEvent e = imuDelay_.front();
+    imuDelay_.pop_front();
+    releaseSample(e);
+  }
+}
+
+void LiveSession::releaseSample(const ImuEvent& ev) {
+  const ImuSample& s = ev.sample;
+  out_.push_back(ev);
   const std::int64_t eng = static_cast<std::int64_t>(std::llround(s.t * 1e9));
   releaseDue(eng);
   if (opt_.zeroVelocityInterval > 0 && s.t >= nextVel_ - 0.5 * s.dt) {
@@ -555,6 +604,7 @@ void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags) {
 
 void LiveSession::releaseDue(std::int64_t upTo) {
   const std::int64_t lim = upTo + periodNs_ / 2;
+  releasedEng_ = upTo;
   while (!stars_.empty() && stars_.front().t_ns <= lim) {
     PendingStars p = std::move(stars_.front());
     stars_.pop_front();
@@ -574,6 +624,12 @@ void LiveSession::releaseDue(std::int64_t upTo) {
 }
 
 void LiveSession::emitStars(const PendingStars& p) {
+  if (!p.taiNs && !noTaiWarned_) {
+    noTaiWarned_ = true;
+    status(StatusEvent::Severity::Warning, "sky_time_from_epoch",
+           "star frames carry no time related to TAI (no TIME_SYNC from their source): the sky is taken at the "
+           "scenario's epoch_utc + engine time; an error in it biases the calibration (the sky moves 15\"/s)");
+  }
   StarFrame f;
   f.t = static_cast<double>(p.t_ns) * 1e-9;
   for (const lk::StarObs& o : p.list.stars) {
@@ -581,9 +637,17 @@ void LiveSession::emitStars(const PendingStars& p) {
       ++c_.stars_unidentified;
       continue;
     }
-    const std::optional<Vec3> r_n = refs_ ? refs_->direction(o.catalogue, o.catalogue_id, f.t) : std::nullopt;
+    const std::optional<Vec3> r_n = refs_ ? refs_->direction(o.catalogue, o.catalogue_id, FrameTime{f.t, p.taiNs}) : std::nullopt;
     if (!r_n) {
       ++c_.stars_no_reference;
+      const std::pair<int, std::int64_t> key{o.catalogue, o.catalogue_id};
+      if (unknownNamed_.size() < 10 && unknownNamed_.insert(key).second) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "star %lld of catalogue code %d is not known to the sky reference%s: not used",
+                      static_cast<long long>(o.catalogue_id), o.catalogue,
+                      unknownNamed_.size() == 10 ? " (further unknown ids are only counted: stars_unknown_id)" : "");
+        status(StatusEvent::Severity::Warning, "star_unknown_id", buf);
+      }
       continue;
     }
     StarMeasurement m;
@@ -643,6 +707,10 @@ json LiveSession::linkJson() const {
               {"stars_received", c_.stars_received},
               {"stars_unidentified", c_.stars_unidentified},
               {"stars_no_reference", c_.stars_no_reference},
+              {"stars_unknown_id", c_.stars_no_reference},
+              {"star_defines", c_.star_defines},
+              {"stars_defined", c_.stars_defined},
+              {"imu_samples_tai_rate", c_.imu_samples_tai_rate},
               {"truth_frames", c_.truth_frames},
               {"status_frames", c_.status_frames},
               {"info_frames", c_.info_frames},

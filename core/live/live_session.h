@@ -23,7 +23,9 @@
 /// No Qt, no I/O; the app does the sockets and the clock.
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 #include <string>
@@ -47,7 +49,11 @@ struct LiveOptions {
   double zeroVelocitySigma = 1e-3;           ///< m/s
   std::optional<double> starNoise;           ///< R override, rad 1-sigma (else the star's sigma_rad)
   double fallbackStarSigma = 1e-5;           ///< rad, when the device sends sigma 0
-  double maxStarLag = 10.0;                  ///< s: star frames this far ahead of the IMU are kept waiting, older are stale
+  double maxStarLag = 10.0;                  ///< s: star frames this far ahead of the IMU are kept waiting
+  /// s: latency budget of star lists. IMU samples are held back until the star lists of their
+  /// time have come (a list at or after them) or the IMU is this far past them; a list later
+  /// than that is stale (counted, not used).
+  double maxStarLatency = 1.0;
   /// Map star times onto the IMU clock through TAI when the star source differs from the IMU
   /// source and both clocks are related to TAI (TIME_SYNC, or TAI/GPS time bases). false: take
   /// them as one clock (the behaviour without TIME_SYNC).
@@ -83,6 +89,9 @@ struct LiveCounters {
   std::uint64_t star_frames_mapped = 0;    ///< star times mapped onto the IMU clock through TAI
   std::uint64_t star_frames_unsynced = 0;  ///< not used: their clock relation was being re-established
   std::uint64_t velocity_references = 0;
+  std::uint64_t star_defines = 0;          ///< STAR_DEFINE frames (protocol 1.1)
+  std::uint64_t stars_defined = 0;         ///< star definitions in them
+  std::uint64_t imu_samples_tai_rate = 0;  ///< samples whose dt was put on the TAI scale by the clock fit
 };
 
 class LiveSession : public DataSource {
@@ -128,6 +137,7 @@ class LiveSession : public DataSource {
   struct PendingStars {
     std::int64_t t_ns;  // engine ns
     link::StarList list;
+    std::optional<std::int64_t> taiNs;  // TAI of the time of validity, when the source's clock is related
   };
   struct PendingTruth {
     std::int64_t t_ns;
@@ -154,6 +164,8 @@ class LiveSession : public DataSource {
   void releaseHeld(std::int64_t now_ns, bool all);
   void processImu(const link::Frame& f, const link::Verdict& v);
   void emitSample(const ImuSample& s, std::uint32_t flags);
+  void releaseImu(bool all);
+  void releaseSample(const ImuEvent& e);
   void releaseDue(std::int64_t upTo_ns);
   void emitStars(const PendingStars& p);
   void status(StatusEvent::Severity sev, const std::string& code, const std::string& text);
@@ -199,9 +211,14 @@ class LiveSession : public DataSource {
   std::map<std::uint8_t, bool> sharedClockWarned_;  // star source -> the "shared clock" message was given
   std::map<std::uint8_t, bool> starOutageWarned_;   // star source -> "not used until related again" given
   std::deque<PendingStars> stars_;
+  std::deque<ImuEvent> imuDelay_;        // samples waiting for their star lists (maxStarLatency)
+  std::int64_t releasedEng_ = std::numeric_limits<std::int64_t>::min() / 4;  // engine ns of the last sample released
+  std::int64_t newestStarNs_ = std::numeric_limits<std::int64_t>::min() / 4;  // latest star list time received
   std::deque<PendingTruth> truth_;
   std::deque<Event> out_;
   LiveCounters c_;
+  std::set<std::pair<int, std::int64_t>> unknownNamed_;  // unknown (code, id) already named
+  bool noTaiWarned_ = false;
   bool stopped_ = false, finished_ = false, simulated_ = false;
   std::string stopReason_, deviceName_, deviceFw_;
 };

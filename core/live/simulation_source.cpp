@@ -39,4 +39,16 @@ bool SimulationSource::next(Event& out) {
   return true;
 }
 
+bool SimulationSource::nextSample(std::vector<Event>& out) {
+  out.clear();
+  Event e;
+  if (!next(e)) return false;
+  out.push_back(std::move(e));
+  while (!q_.empty()) {
+    out.push_back(std::move(q_.front()));
+    q_.pop_front();
+  }
+  return true;
+}
+
 }  // namespace starcal::live

@@ -4,6 +4,7 @@
 /// A simulation as a DataSource: the same events runSimulation feeds the engine (IMU samples,
 /// star frames, velocity references), plus the truth at every star frame and at the end.
 #include <deque>
+#include <vector>
 
 #include "live_events.h"
 #include "simulator.h"
@@ -15,7 +16,11 @@ class SimulationSource : public DataSource {
   SimulationSource(const Scenario& sc, std::uint64_t seed);
   bool next(Event& out) override;
   bool ended() const override { return done_ && q_.empty(); }
+  /// Every event of the next sample (the sample first, then its star frame, truth and velocity
+  /// reference), or the final truth alone; false when nothing is left.
+  bool nextSample(std::vector<Event>& out);
   Simulator& simulator() { return sim_; }
+  const Simulator& simulator() const { return sim_; }
 
  private:
   TruthEvent truthNow() const;

@@ -2,10 +2,19 @@
 #include "star_reference.h"
 
 #include <cmath>
+#include <cstdlib>
 
+#include <erfa.h>
+
+#include "earth.h"
+#include "error.h"
 #include "live_events.h"
+#include "link_protocol.h"
+#include "sky/catalog_source.h"
 
 namespace starcal::live {
+
+namespace lk = starcal::link;
 
 const char* severityName(StatusEvent::Severity s) {
   switch (s) {
@@ -16,24 +25,101 @@ const char* severityName(StatusEvent::Severity s) {
   return "info";
 }
 
-SimulatedSkyReference::SimulatedSkyReference(const Scenario& sc, std::uint64_t seed) : sim_(sc, seed) {}
+namespace {
 
-void SimulatedSkyReference::advanceTo(double t) {
-  ImuSample s;
-  while (sim_.time() < t - 0.25 * sim_.dt() && sim_.next(s)) {
-    if (!sim_.starFrameDue()) continue;
-    const StarFrame f = sim_.starFrame();
-    const Mat3 C_i_n = sim_.C_n_i(f.t).transpose();
-    for (const StarMeasurement& m : f.stars) stars_[m.id] = Known{f.t, m.r_n, C_i_n * m.r_n};
+/// "HR5435" -> (2, 5435); "HIP91262" -> (1, 91262); "TYC1234-567-1" -> (3, 123405671).
+std::optional<std::pair<int, std::int64_t>> codeOf(const std::string& id) {
+  auto num = [](const std::string& s, std::int64_t& out) {
+    if (s.empty() || s.size() > 12) return false;
+    for (char c : s)
+      if (c < '0' || c > '9') return false;
+    out = std::strtoll(s.c_str(), nullptr, 10);
+    return true;
+  };
+  std::int64_t n = 0;
+  if (id.rfind("HIP", 0) == 0 && num(id.substr(3), n)) return std::make_pair(int(lk::catalogue::kHipparcos), n);
+  if (id.rfind("HR", 0) == 0 && num(id.substr(2), n)) return std::make_pair(int(lk::catalogue::kBsc), n);
+  if (id.rfind("TYC", 0) == 0) {
+    std::string rest = id.substr(3);
+    const auto d1 = rest.find('-'), d2 = rest.find('-', d1 == std::string::npos ? 0 : d1 + 1);
+    std::int64_t a = 0, b = 0, c = 0;
+    if (d1 != std::string::npos && d2 != std::string::npos && num(rest.substr(0, d1), a) &&
+        num(rest.substr(d1 + 1, d2 - d1 - 1), b) && num(rest.substr(d2 + 1), c))
+      return std::make_pair(int(lk::catalogue::kTycho2), a * 100000 + b * 10 + c);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+SkyReference::SkyReference(const Scenario& sc) : sc_(sc), C_n_e_(dcmNE(sc.site)) {
+  double u1, u2;
+  parseUtc(sc.epochUtc, u1, u2, "scenario.epoch_utc");
+  eraUtctai(u1, u2, &epochTai1_, &epochTai2_);
+}
+
+SkyReference::~SkyReference() = default;
+
+void SkyReference::loadCatalogue() {
+  catTried_ = true;
+  try {
+    Scenario c = sc_;
+    c.star.mode = StarMode::Catalog;
+    auto catalog = sky::sharedCatalog(c.star.catalog);
+    cat_ = std::make_unique<sky::CatalogStarSource>(catalog, sky::catalogSourceConfig(c));
+    for (std::size_t i = 0; i < catalog->stars.size(); ++i) {
+      if (auto k = codeOf(catalog->stars[i].id)) index_.emplace(*k, i);
+      index_.emplace(std::make_pair(int(lk::catalogue::kDevice), static_cast<std::int64_t>(i + 1)), i);
+    }
+  } catch (const std::exception& e) {
+    catError_ = e.what();
+    cat_.reset();
   }
 }
 
-std::optional<Vec3> SimulatedSkyReference::direction(std::uint8_t, std::int64_t id, double t) {
-  advanceTo(t);
-  auto it = stars_.find(id);
-  if (it == stars_.end()) return std::nullopt;
-  if (std::abs(it->second.t - t) < 1e-7) return it->second.r_n;
-  return Vec3(sim_.C_n_i(t) * it->second.r_i);
+double SkyReference::secondsSinceEpoch(const FrameTime& ft) {
+  if (!ft.taiNs) {
+    ++noTai_;
+    return ft.t;
+  }
+  // TAI elapsed since the epoch: (JD(1970 TAI) - epoch TAI) days + tai_ns.
+  return ((2440587.5 - epochTai1_) - epochTai2_) * 86400.0 + static_cast<double>(*ft.taiNs) * 1e-9;
+}
+
+void SkyReference::define(std::int64_t id, const Vec3& r_i) {
+  const double n = r_i.norm();
+  if (!(n > 0.5 && n < 1.5) || !r_i.allFinite()) return;
+  defined_[id] = r_i / n;
+}
+
+std::optional<Vec3> SkyReference::direction(std::uint8_t code, std::int64_t id, const FrameTime& ft) {
+  const double t = secondsSinceEpoch(ft);
+  auto unknown = [&]() -> std::optional<Vec3> {
+    ++unknown_;
+    if (unknownNamed_.size() < 20) unknownNamed_.insert({code, id});
+    return std::nullopt;
+  };
+  if (code == lk::catalogue::kDefined) {
+    auto it = defined_.find(id);
+    if (it == defined_.end()) return unknown();
+    // The simple model's angle: GAST at the first use (UT1 = UTC), then the Earth's rate. Over a
+    // session this equals GAST to well under a milliarcsecond; it is the sender's model too.
+    if (!anchorT_) {
+      anchorT_ = t;
+      double u1, u2, t1, t2;
+      eraTaiutc(epochTai1_, epochTai2_ + t / 86400.0, &u1, &u2);
+      eraTaitt(epochTai1_, epochTai2_ + t / 86400.0, &t1, &t2);
+      anchorA_ = eraGst06a(u1, u2, t1, t2);
+    }
+    const double A = anchorA_ + wgs84::kWie * (t - *anchorT_);
+    return Vec3(C_n_e_ * dcmEI(A) * it->second);
+  }
+  if (!catTried_) loadCatalogue();
+  if (!cat_) return unknown();
+  auto it = index_.find({code, id});
+  if (it == index_.end()) return unknown();
+  const sky::ObservingContext ctx = cat_->contextAt(t);
+  return ctx.observe(cat_->catalog().stars[it->second]).enu;
 }
 
 }  // namespace starcal::live

@@ -2,51 +2,82 @@
 #pragma once
 /// @file star_reference.h
 /// Where the receiver gets a star's reference direction r_n. A star tracker sends, per star, a
-/// catalogue id and the measured direction u_s; the filter also needs the star's direction in
-/// n at the frame time, which comes from a catalogue and the sky model.
+/// catalogue code and id and the measured direction u_s; the filter also needs the star's
+/// direction in n at the frame's time, which comes from the sky: the catalogue through the
+/// ERFA observed-place path (core/sky/observe.h), at the frame's UTC. Nothing here knows the
+/// sender's truth, plan or seed.
 ///
-/// For StarCal's simulated device the "catalogue" is the simulation itself:
-/// SimulatedSkyReference runs the same scenario's star source with the same seed (a mirror
-/// Simulator) and answers with the direction that star had there. The link protocol stays
-/// unchanged (no reference directions on the wire, as with a real tracker), and a device that
-/// lies about u_s is still caught by the filter's innovation gate.
+/// Codes (link::catalogue): 1 HIP, 2 HR, 3 Tycho-2 (TYC1*100000 + TYC2*10 + TYC3), looked up by
+/// the catalogue's ids ("HIP<n>", "HR<n>", "TYC<a>-<b>-<c>"); 255 the row of the scenario's
+/// catalogue (1-based); 254 a star the sender announced with STAR_DEFINE (protocol 1.1): a
+/// fixed direction r_i in the frame of StarCal's simple sky model, r_n = C_n_e Rz(A)^T r_i
+/// with A the Greenwich apparent sidereal time (eq. (6); the simulator's synthetic stars).
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
+#include <string>
+#include <utility>
 
 #include "scenario.h"
-#include "simulator.h"
+
+namespace starcal::sky {
+class CatalogStarSource;
+}
 
 namespace starcal::live {
+
+/// The time of a star frame: engine time, and TAI when the source's clock is related to TAI.
+struct FrameTime {
+  double t = 0.0;                      ///< s, engine time
+  std::optional<std::int64_t> taiNs;   ///< ns since 1970-01-01T00:00:00 TAI
+};
 
 class StarReferenceProvider {
  public:
   virtual ~StarReferenceProvider() = default;
-  /// Reference direction in n (unit) of star `id` of catalogue code `catalogue`
-  /// (link::catalogue) at engine time t, s; nothing when the star is unknown.
-  virtual std::optional<Vec3> direction(std::uint8_t catalogue, std::int64_t id, double t) = 0;
+  /// Reference direction in n (unit) of star `id` of catalogue code `catalogue` at the frame
+  /// time; nothing when the star is unknown.
+  virtual std::optional<Vec3> direction(std::uint8_t catalogue, std::int64_t id, const FrameTime& t) = 0;
+  /// A STAR_DEFINE announcement: star `id` of code 254 has direction r_i (simple-model frame).
+  virtual void define(std::int64_t id, const Vec3& r_i) { (void)id, (void)r_i; }
 };
 
-/// The simulated device's sky: a mirror Simulator (same scenario, same seed) stepped up to
-/// the asked time. Stars are remembered as inertial directions, so a star asked for at another
-/// time is rotated to it (exact at the time the mirror saw it). Queries should come in roughly
-/// increasing time; the mirror never steps back.
-class SimulatedSkyReference : public StarReferenceProvider {
+/// The sky as a receiver knows it: the scenario's site, epoch, weather, Earth orientation and
+/// catalogue, and the stars announced on the link.
+class SkyReference : public StarReferenceProvider {
  public:
-  SimulatedSkyReference(const Scenario& sc, std::uint64_t seed);
-  std::optional<Vec3> direction(std::uint8_t catalogue, std::int64_t id, double t) override;
-  const Simulator& mirror() const { return sim_; }
+  /// u_s is taken as observed (aberration, light deflection and refraction in, as a camera on
+  /// the ground sees it): r_n is the full ERFA observed place.
+  explicit SkyReference(const Scenario& sc);
+  ~SkyReference() override;
+  std::optional<Vec3> direction(std::uint8_t catalogue, std::int64_t id, const FrameTime& t) override;
+  void define(std::int64_t id, const Vec3& r_i) override;
+
+  /// Frames whose UTC came from epoch_utc + engine time (no TAI from the source).
+  std::uint64_t framesWithoutTai() const { return noTai_; }
+  std::uint64_t unknownIds() const { return unknown_; }
+  /// The first unknown (code, id) pairs, for the operator (at most 20).
+  const std::set<std::pair<int, std::int64_t>>& unknownNamed() const { return unknownNamed_; }
+  /// Seconds since the scenario epoch (TAI elapsed) of a frame time.
+  double secondsSinceEpoch(const FrameTime& t);
 
  private:
-  struct Known {
-    double t;   // time the mirror saw it
-    Vec3 r_n;   // direction at t
-    Vec3 r_i;   // inertial direction
-  };
-  void advanceTo(double t);
-  Simulator sim_;
-  std::map<std::int64_t, Known> stars_;
+  void loadCatalogue();
+  Scenario sc_;
+  std::unique_ptr<sky::CatalogStarSource> cat_;
+  bool catTried_ = false;
+  std::string catError_;
+  std::map<std::pair<int, std::int64_t>, std::size_t> index_;  // (code, number) -> catalogue row
+  std::map<std::int64_t, Vec3> defined_;
+  double epochTai1_ = 0.0, epochTai2_ = 0.0;
+  double lastT_ = -1e300;
+  std::optional<double> anchorT_;  // s since epoch, where the simple model's angle is taken
+  double anchorA_ = 0.0;
+  Mat3 C_n_e_;
+  std::uint64_t noTai_ = 0, unknown_ = 0;
+  std::set<std::pair<int, std::int64_t>> unknownNamed_;
 };
 
 }  // namespace starcal::live

@@ -12,6 +12,8 @@
 
 #include "live_feeder.h"
 #include "live_session.h"
+#include "sky/pointing.h"
+#include "star_reference.h"
 #include "recording.h"
 #include "sim_device.h"
 #include "simulation_source.h"
@@ -30,13 +32,14 @@ struct Run {
 
 Scenario group1() { return Scenario::fromJson(Scenario::preset("paper-group1").toJson(), "scenario"); }
 
-std::unique_ptr<Run> makeRun(const Scenario& sc, std::uint64_t seed, LiveOptions lo = {}) {
+std::unique_ptr<Run> makeRun(const Scenario& sc, std::uint64_t /*seed: the receiver has none*/, LiveOptions lo = {}) {
   auto r = std::make_unique<Run>();
-  const Simulator cfg(sc, seed);
+  // The receiver knows only the scenario: no truth, no seed (it aligns from the data).
+  const Scenario res = sky::resolvedPointing(sc);
   lo.zeroVelocityInterval = sc.zeroVelocityInterval;
   lo.zeroVelocitySigma = sc.zeroVelocitySigma;
-  r->feeder = std::make_unique<EngineFeeder>(cfg.engineConfig(), cfg.scenario(), seed);
-  r->session = std::make_unique<LiveSession>(lo, std::make_unique<SimulatedSkyReference>(sc, seed));
+  r->feeder = EngineFeeder::receiver(res);
+  r->session = std::make_unique<LiveSession>(lo, std::make_unique<SkyReference>(res));
   return r;
 }
 

@@ -13,6 +13,8 @@
 #include "link_codec.h"
 #include "live_feeder.h"
 #include "live_session.h"
+#include "sky/pointing.h"
+#include "star_reference.h"
 #include "random.h"
 #include "scenario.h"
 #include "sim_device.h"
@@ -51,11 +53,12 @@ Scenario group1() { return Scenario::fromJson(Scenario::preset("paper-group1").t
 std::unique_ptr<Run> play(const SimDeviceOptions& o, LiveOptions lo, bool dropTimeSync = false) {
   const Scenario sc = group1();
   auto r = std::make_unique<Run>();
-  const Simulator cfg(sc, sc.seed);
+  // The receiver knows only the scenario: no truth, no seed (it aligns from the data).
+  const Scenario res = sky::resolvedPointing(sc);
   lo.zeroVelocityInterval = sc.zeroVelocityInterval;
   lo.zeroVelocitySigma = sc.zeroVelocitySigma;
-  r->feeder = std::make_unique<EngineFeeder>(cfg.engineConfig(), cfg.scenario(), sc.seed);
-  r->session = std::make_unique<LiveSession>(lo, std::make_unique<SimulatedSkyReference>(sc, sc.seed));
+  r->feeder = EngineFeeder::receiver(res);
+  r->session = std::make_unique<LiveSession>(lo, std::make_unique<SkyReference>(res));
   SimDevice dev(sc, sc.seed, o);
   std::vector<OutFrame> frames;
   std::vector<std::uint8_t> buf;

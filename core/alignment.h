@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file alignment.h
+/// Coarse alignment on a static base from the data alone: no truth, no plan attitude.
+///
+///  - Level (pitch, roll of m) from the mean specific force over the static samples so far
+///    (error about nabla / g).
+///  - Heading from the identified stars seen while static: C_n_s from Wahba's problem (SVD) over
+///    the pairs (u_s, r_n(t)) of every frame of the static window (the base is still, so C_n_s is
+///    one matrix; the sky's rotation is in r_n(t)), then C_n_m = C_n_s C_s_m(alpha prior). Its
+///    heading error is the heading part of the installation error plus noise / star separation.
+///    The tilt of that C_n_m is replaced by the levelled one.
+///  - Without stars (none identified within AlignmentOptions::maxStarWait of static data):
+///    analytic gyrocompassing, the heading from the horizontal part of the mean gyro rate (error
+///    about eps / (w_ie cos L): fine for navigation-grade gyros, hopeless for 1 deg/h ones; the
+///    covariance says so).
+///
+/// The initial covariance is the alignment's own: phi = J_alpha d_alpha + J_nabla d_nabla +
+/// J_eps d_eps + J_noise n, with every Jacobian taken by central differences of the very solver
+/// that produced the attitude, so P0 carries the phi-alpha, phi-nabla and phi-eps correlations
+/// (the heading from stars is wrong by exactly the installation error's heading part, and the
+/// filter must know it to stay consistent).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine.h"
+
+namespace starcal {
+
+struct AlignmentOptions {
+  double staticRate = 0.3 * 0.017453292519943295;  ///< rad/s: a sample turning faster is motion
+  double staticAccel = 0.2;                        ///< m/s^2: | |f| - g | above this is motion
+  double minStatic = 1.0;            ///< s of static data before the level is trusted
+  int minStars = 2;                  ///< distinct stars for a heading from stars
+  double maxNoiseSigma = 0.02 * 0.017453292519943295;  ///< rad: accept when the noise part of phi is below
+  double maxStarWait = 120.0;        ///< s of static data without a usable star geometry: gyrocompass
+  double maxGyrocompassSigma = 2.0 * 0.017453292519943295;  ///< rad: a worse heading is refused (keep waiting)
+};
+
+/// Priors of the error states the alignment depends on (1-sigma, SI) and the installation
+/// nominal: from the scenario's P0 (initialSigma) and noise densities.
+struct AlignmentPriors {
+  Vec3 alpha0 = Vec3::Zero();       ///< installation prior (nominal), rad
+  Vec3 sigmaAlpha = Vec3::Zero();   ///< rad
+  Vec3 sigmaNabla = Vec3::Zero();   ///< m/s^2
+  Vec3 sigmaEps = Vec3::Zero();     ///< rad/s
+  Vec3 arw = Vec3::Zero();          ///< rad/sqrt(s)
+  Vec3 vrw = Vec3::Zero();          ///< m/s/sqrt(s)
+  StateVec sigma0 = StateVec::Ones();  ///< the diagonal P0 the covariance starts from (dV, eps, nabla, alpha)
+};
+
+struct AlignmentResult {
+  double t = 0.0;                 ///< s, time of validity: the engine starts here
+  Mat3 C_n_m = Mat3::Identity();  ///< aligned attitude
+  StateMat P0 = StateMat::Identity();  ///< full initial covariance (phi blocks from the alignment)
+  std::string method;             ///< "stars" or "gyrocompass"
+  int stars = 0;                  ///< distinct stars used
+  int frames = 0;                 ///< star frames used
+  double staticSeconds = 0.0;     ///< length of the static window used
+  Vec3 sigmaPhi = Vec3::Zero();   ///< rad, sqrt(diag(P0_phi))
+  std::string text;               ///< one line for the operator
+};
+
+/// Feed it the events of a session from its start, in order. It keeps the current static
+/// window (a moving sample resets it) and the star pairs seen inside it.
+class CoarseAligner {
+ public:
+  CoarseAligner(const Site& site, const AlignmentPriors& priors, AlignmentOptions opt = {});
+  void addImu(const ImuSample& s);
+  /// A star frame (identified stars with r_n). Returns the alignment when this frame completes it.
+  std::optional<AlignmentResult> addStars(const StarFrame& f);
+  /// After an IMU sample: the gyrocompass alignment when no usable star geometry came within
+  /// maxStarWait of static data (and its heading sigma is acceptable).
+  std::optional<AlignmentResult> fallback();
+  /// Mean body rate over the static window (Earth rate + drift), rad/s; zero before any.
+  Vec3 staticRate() const;
+  double staticSeconds() const { return staticT_; }
+  /// Why there is no alignment yet (for the operator).
+  std::string waitingFor() const;
+
+ private:
+  struct Pair {
+    Vec3 u_s, r_n;
+    double sigma;
+    std::int64_t id;
+  };
+  struct Inputs {
+    Vec3 f_m, w_m, alpha0;
+    std::vector<Pair> pairs;
+  };
+  std::optional<Mat3> solve(const Inputs& in, bool useStars) const;
+  std::optional<AlignmentResult> finish(double t, bool useStars);
+  void reset();
+  Site site_;
+  AlignmentPriors pri_;
+  AlignmentOptions opt_;
+  double g_;
+  Vec3 sumDv_ = Vec3::Zero(), sumDth_ = Vec3::Zero();
+  double staticT_ = 0.0;
+  double lastT_ = 0.0;
+  std::vector<Pair> pairs_;
+  int frames_ = 0;
+  bool fallbackTried_ = false;
+  double lastFallbackTry_ = -1.0;
+};
+
+/// Deterministic Wahba solution C maximising sum w_i r_i^T C b_i (SVD, proper rotation).
+Mat3 wahba(const std::vector<Vec3>& b, const std::vector<Vec3>& r, const std::vector<double>& w);
+
+}  // namespace starcal

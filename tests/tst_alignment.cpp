@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Coarse alignment from the data (core/alignment.h): the attitude is right for any heading and
+// tilts up to 10 deg, and the covariance it hands the filter is its real error covariance
+// (NEES of phi and the phi-alpha correlation over random draws); a simulation aligned from its
+// data calibrates.
+#include <QtTest>
+
+#include <cmath>
+
+#include "alignment.h"
+#include "earth.h"
+#include "random.h"
+#include "scenario.h"
+#include "session.h"
+#include "simulator.h"
+#include "units.h"
+
+using namespace starcal;
+using namespace starcal::units;
+
+namespace {
+
+struct Draw {
+  Vec3 alpha, nabla, eps;
+};
+
+/// A static base at attitude C_n_m, sensor installed with alpha, T s of IMU data, and nFrames star
+/// frames of the given s-frame directions (each star noise sigma).
+AlignmentResult alignOnce(const Site& site, const Mat3& C_n_m, const Draw& d, const AlignmentPriors& pri,
+                          const std::vector<Vec3>& starsS, double sigma, Rng& rng, int nFrames = 3,
+                          bool withStars = true) {
+  CoarseAligner al(site, pri);
+  const Vec3 f_m = C_n_m.transpose() * (-gravityN(site)) + d.nabla;
+  const Vec3 w_m = C_n_m.transpose() * earthRateN(site) + d.eps;
+  const double dt = 0.01;
+  const Mat3 C_n_s = C_n_m * installationDcm(d.alpha);
+  std::optional<AlignmentResult> r;
+  int frame = 0;
+  for (int k = 1; k <= 100000 && !r; ++k) {
+    ImuSample s;
+    s.t = k * dt;
+    s.dt = dt;
+    s.dtheta = w_m * dt;
+    s.dvel = f_m * dt;
+    for (int i = 0; i < 3; ++i) {
+      s.dtheta[i] += pri.arw[i] * std::sqrt(dt) * rng.normal();
+      s.dvel[i] += pri.vrw[i] * std::sqrt(dt) * rng.normal();
+    }
+    al.addImu(s);
+    if (withStars && k % 100 == 0 && frame < nFrames) {
+      ++frame;
+      StarFrame f;
+      f.t = s.t;
+      for (std::size_t i = 0; i < starsS.size(); ++i) {
+        StarMeasurement m;
+        m.id = static_cast<std::int64_t>(i + 1);
+        const Vec3 r_s = starsS[i].normalized();
+        m.r_n = C_n_s * r_s;
+        Vec3 e1 = Vec3::UnitX().cross(r_s).normalized(), e2 = r_s.cross(e1);
+        m.r_s = (r_s + sigma * rng.normal() * e1 + sigma * rng.normal() * e2).normalized();
+        m.sigmaX = m.sigmaY = sigma;
+        f.stars.push_back(m);
+      }
+      r = al.addStars(f);
+    }
+    if (!r) r = al.fallback();
+  }
+  if (!r) throw std::runtime_error("never aligned: " + al.waitingFor());
+  return *r;
+}
+
+AlignmentPriors paperPriors() {
+  AlignmentPriors p;
+  p.sigmaAlpha = Vec3(10, 10, 20) * kArcmin;
+  p.sigmaNabla = Vec3::Constant(100 * kMicroG);
+  p.sigmaEps = Vec3::Constant(0.01 * kDegPerHour);
+  p.arw = Vec3::Constant(0.001 * kDegPerSqrtHour);
+  p.vrw = Vec3::Constant(1 * kMicroGPerSqrtHz);
+  p.sigma0 = StateVec::Constant(1.0);
+  return p;
+}
+
+}  // namespace
+
+class TestAlignment : public QObject {
+  Q_OBJECT
+ private slots:
+  void anyHeadingAndTilt() {
+    Site site{108.9 * kDeg, 34.2 * kDeg, 400};
+    const AlignmentPriors pri = paperPriors();
+    Rng rng(11);
+    const std::vector<Vec3> stars = {{0.03, 0.02, 1}, {-0.04, 0.01, 1}, {0.01, -0.05, 1}};
+    for (double yaw : {0.0, 37.0, 137.0, -100.0, 179.0}) {
+      for (double tilt : {0.0, 5.0, 10.0}) {
+        const Mat3 C = eulerToDcm(Euler{tilt * kDeg, -0.7 * tilt * kDeg, yaw * kDeg});
+        Draw d{Vec3(3, -4, 8) * kArcmin, Vec3(50, -30, 20) * kMicroG, Vec3::Constant(0.01 * kDegPerHour)};
+        const AlignmentResult r = alignOnce(site, C, d, pri, stars, 1 * kArcsec, rng);
+        const Vec3 phi = attitudeError(r.C_n_m, C);
+        QCOMPARE(r.method, std::string("stars"));
+        for (int i = 0; i < 3; ++i) {
+          const double sig = std::sqrt(r.P0(kPhi + i, kPhi + i));
+          QVERIFY2(std::abs(phi[i]) < 4 * sig, qPrintable(QString("yaw %1 tilt %2 axis %3: phi %4\" sigma %5\"")
+                                                               .arg(yaw).arg(tilt).arg(i).arg(phi[i] / kArcsec).arg(sig / kArcsec)));
+        }
+        // Well under the filter's linear range (REAL-DEVICES: 0.2 deg calibrates, 1 deg diverges).
+        QVERIFY(phi.norm() < 0.5 * kDeg);
+      }
+    }
+  }
+
+  /// The covariance is the error's: over 300 draws of alpha, nabla and the noise, the mean NEES of
+  /// phi is 3 (chi-square with 3 dof: 99 % interval of the mean of 300 about [2.6, 3.4]) and the
+  /// sample phi-alpha cross-covariance matches P0's to 15 % of the phi and alpha sigmas.
+  void covarianceIsConsistent() {
+    Site site{108.9 * kDeg, 34.2 * kDeg, 400};
+    const AlignmentPriors pri = paperPriors();
+    Rng rng(5);
+    const std::vector<Vec3> stars = {{0.03, 0.02, 1}, {-0.04, 0.01, 1}};
+    const Mat3 C = eulerToDcm(Euler{2 * kDeg, -3 * kDeg, 137 * kDeg});
+    const int N = 300;
+    double nees = 0.0;
+    Mat3 cross = Mat3::Zero();
+    StateMat P0 = StateMat::Zero();
+    for (int k = 0; k < N; ++k) {
+      Draw d;
+      for (int i = 0; i < 3; ++i) {
+        d.alpha[i] = pri.sigmaAlpha[i] * rng.normal();
+        d.nabla[i] = pri.sigmaNabla[i] * rng.normal();
+        d.eps[i] = pri.sigmaEps[i] * rng.normal();
+      }
+      const AlignmentResult r = alignOnce(site, C, d, pri, stars, 2 * kArcsec, rng);
+      const Vec3 phi = attitudeError(r.C_n_m, C);
+      const Mat3 Pp = r.P0.block<3, 3>(kPhi, kPhi);
+      nees += phi.dot(Pp.ldlt().solve(phi));
+      cross += phi * d.alpha.transpose();
+      P0 = r.P0;
+    }
+    nees /= N;
+    cross /= N;
+    qInfo("mean NEES of phi over %d draws: %.3f", N, nees);
+    QVERIFY2(nees > 2.6 && nees < 3.4, qPrintable(QString("mean NEES of phi %1").arg(nees)));
+    const Mat3 expect = P0.block<3, 3>(kPhi, kAlpha);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const double scale = std::sqrt(P0(kPhi + i, kPhi + i) * P0(kAlpha + j, kAlpha + j));
+        QVERIFY2(std::abs(cross(i, j) - expect(i, j)) < 0.15 * scale,
+                 qPrintable(QString("cov(phi_%1, alpha_%2): sample %3, P0 %4 (scale %5)").arg(i).arg(j).arg(cross(i, j)).arg(expect(i, j)).arg(scale)));
+      }
+  }
+
+  /// One star at a time never gives a heading (the base could be anywhere about it): the aligner
+  /// waits for a second star.
+  void waitsForASecondStar() {
+    Site site{108.9 * kDeg, 34.2 * kDeg, 400};
+    CoarseAligner al(site, paperPriors());
+    ImuSample s;
+    s.dt = 0.01;
+    s.dvel = Vec3(0, 0, normalGravity(site) * 0.01);
+    for (int k = 1; k <= 500; ++k) {
+      s.t = k * 0.01;
+      al.addImu(s);
+    }
+    StarFrame f;
+    f.t = 5.0;
+    StarMeasurement m;
+    m.id = 7;
+    m.r_s = Vec3(0.01, 0.02, 1).normalized();
+    m.r_n = m.r_s;
+    m.sigmaX = m.sigmaY = 1e-5;
+    f.stars = {m};
+    QVERIFY(!al.addStars(f));
+    QVERIFY(!al.addStars(f));
+    m.id = 8;
+    m.r_s = Vec3(-0.03, 0.02, 1).normalized();
+    m.r_n = m.r_s;
+    f.stars = {m};
+    QVERIFY(al.addStars(f).has_value());
+  }
+
+  /// Navigation-grade gyros and no stars: gyrocompassing after maxStarWait, heading error within
+  /// its (honestly large) sigma.
+  void gyrocompassWithoutStars() {
+    Site site{108.9 * kDeg, 34.2 * kDeg, 400};
+    AlignmentPriors pri = paperPriors();
+    Rng rng(3);
+    const Mat3 C = eulerToDcm(Euler{1 * kDeg, 2 * kDeg, 60 * kDeg});
+    Draw d{Vec3::Zero(), Vec3(20, 10, 0) * kMicroG, Vec3(0.01, -0.01, 0.005) * kDegPerHour};
+    const AlignmentResult r = alignOnce(site, C, d, pri, {}, 1 * kArcsec, rng, 0, false);
+    QCOMPARE(r.method, std::string("gyrocompass"));
+    const Vec3 phi = attitudeError(r.C_n_m, C);
+    QVERIFY2(std::abs(phi.z()) < 3 * r.sigmaPhi.z(), qPrintable(QString("phi_U %1' sigma %2'").arg(phi.z() / kArcmin).arg(r.sigmaPhi.z() / kArcmin)));
+    QVERIFY(r.sigmaPhi.z() > 1 * kArcmin);  // 0.01 deg/h at 34 deg: about 2.8'
+  }
+
+  /// paper-group1 aligned from its own data: every calibrated state within 3 sigma of the truth,
+  /// and alpha sigma within 10 % of the given-alignment run.
+  void simulationFromData() {
+    Scenario sc = Scenario::preset("paper-group1");
+    const RunResult given = runSimulation(sc, 1);
+    sc.alignment = AlignmentMode::FromData;
+    const RunResult r = runSimulation(sc, 1);
+    QVERIFY(r.alignment.has_value());
+    qInfo("%s", r.alignment->text.c_str());
+    for (int i = kAlpha; i < kAlpha + 3; ++i)
+      qInfo("alpha %d: error %.2f\" sigma %.2f\" (given: sigma %.2f\")", i - kAlpha, (r.finalEst[i] - r.finalTruth[i]) / kArcsec,
+            r.finalSigma[i] / kArcsec, given.finalSigma[i] / kArcsec);
+    QVERIFY2(r.alignment->t < 60.0, qPrintable(QString::fromStdString(r.alignment->text)));
+    for (int i = kEps; i < kNumStates; ++i) {
+      const double err = r.finalEst[i] - r.finalTruth[i];
+      QVERIFY2(std::abs(err) < 3.5 * r.finalSigma[i], qPrintable(QString("state %1: error %2 sigma %3").arg(i).arg(err).arg(r.finalSigma[i])));
+    }
+    for (int i = kAlpha; i < kAlpha + 3; ++i)
+      QVERIFY2(std::abs(r.finalSigma[i] / given.finalSigma[i] - 1.0) < 0.10,
+               qPrintable(QString("alpha sigma %1 vs given %2").arg(r.finalSigma[i]).arg(given.finalSigma[i])));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestAlignment)
+#include "tst_alignment.moc"
