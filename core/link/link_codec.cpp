@@ -178,6 +178,17 @@ void encodeBody(Writer& w, const SimTruth& m, std::int64_t) {
   w.vec3(m.install_alpha);
 }
 
+void encodeBody(Writer& w, const StarDefine& m, std::int64_t) {
+  if (m.stars.size() > 0xFFFF)
+    throw InputError("link: a star definition carries at most 65535 stars, got " + std::to_string(m.stars.size()));
+  w.u16(static_cast<std::uint16_t>(m.stars.size()));
+  w.u16(static_cast<std::uint16_t>(kStarDefineRecordSize));
+  for (const StarDefinition& s : m.stars) {
+    w.u32(s.id);
+    w.vec3(s.r_i);
+  }
+}
+
 std::vector<std::uint8_t> encodePayloadAt(const Message& m, std::int64_t header_tov) {
   std::vector<std::uint8_t> out;
   Writer w(out);
@@ -271,6 +282,22 @@ bool decodeBody(Reader& r, const FrameHeader&, SimTruth& m) {
   return r.ok();
 }
 
+bool decodeBody(Reader& r, const FrameHeader&, StarDefine& m) {
+  const std::uint16_t count = r.u16();
+  const std::uint16_t rec = r.u16();
+  if (!r.ok() || rec < kStarDefineRecordSize) return false;
+  if (std::size_t(count) * rec > r.remaining()) return false;
+  m.stars.resize(count);
+  const std::size_t base = r.pos();
+  for (std::size_t i = 0; i < count; ++i) {
+    r.seek(base + i * rec);
+    StarDefinition& s = m.stars[i];
+    s.id = r.u32();
+    s.r_i = r.vec3();
+  }
+  return r.ok();
+}
+
 template <class T>
 PayloadResult decodeAs(const FrameHeader& h, const std::uint8_t* p, std::size_t n, Message& out) {
   T body;
@@ -284,7 +311,8 @@ PayloadResult decodeAs(const FrameHeader& h, const std::uint8_t* p, std::size_t 
 
 MsgType messageType(const Message& m) {
   static constexpr MsgType kTypes[] = {MsgType::ImuIncrements, MsgType::StarList,   MsgType::TimeSync,
-                                       MsgType::DeviceStatus,  MsgType::DeviceInfo, MsgType::SimTruth};
+                                       MsgType::DeviceStatus,  MsgType::DeviceInfo, MsgType::SimTruth,
+                                       MsgType::StarDefine};
   static_assert(std::variant_size_v<Message> == std::size(kTypes));
   return kTypes[m.index()];
 }
@@ -297,6 +325,7 @@ const char* messageTypeName(std::uint8_t type) {
     case MsgType::DeviceStatus: return "status";
     case MsgType::DeviceInfo: return "info";
     case MsgType::SimTruth: return "truth";
+    case MsgType::StarDefine: return "stardefine";
   }
   return "unknown";
 }
@@ -386,6 +415,7 @@ PayloadResult decodePayload(const FrameHeader& h, const std::uint8_t* p, std::si
     case MsgType::DeviceStatus: return decodeAs<DeviceStatus>(h, p, n, out);
     case MsgType::DeviceInfo: return decodeAs<DeviceInfo>(h, p, n, out);
     case MsgType::SimTruth: return decodeAs<SimTruth>(h, p, n, out);
+    case MsgType::StarDefine: return decodeAs<StarDefine>(h, p, n, out);
   }
   return PayloadResult::UnknownType;
 }

@@ -22,7 +22,7 @@ FrameHeader readHeader(const std::uint8_t p[kHeaderSize]);
 /// True when bytes 24..25 hold the CRC-16/CCITT-FALSE of bytes 0..23.
 bool headerCrcOk(const std::uint8_t p[kHeaderSize]);
 
-/// Serialises the v1.0 payload of m. IMU sample offsets (ImuTimeMode::OffsetFromHeader) are
+/// Serialises the v1.1 payload of m (this implementation's layout: 1.0 plus STAR_DEFINE). IMU sample offsets (ImuTimeMode::OffsetFromHeader) are
 /// taken relative to impliedTov(m), the tov a frame carrying this payload must have. Throws InputError when m cannot be represented
 /// (IMU batch with 0 or more than 50 samples, more than 65535 stars, a string longer than
 /// 255 bytes, a payload larger than kMaxPayload).
@@ -50,7 +50,7 @@ enum class PayloadResult {
 };
 
 /// Decodes the payload of a frame whose CRCs are already checked. Fields appended by later
-/// minor versions (bytes after the v1.0 fields, longer records) are ignored. Never reads
+/// minor versions (bytes after the fields this version knows, longer records) are ignored. Never reads
 /// outside [p, p + n) and allocates at most proportionally to n.
 PayloadResult decodePayload(const FrameHeader& h, const std::uint8_t* p, std::size_t n, Message& out);
 

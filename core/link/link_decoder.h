@@ -35,7 +35,7 @@ struct DecoderCounters {
   std::uint64_t unknown_type = 0;     ///< good frame of a type v1 does not define: skipped
   std::uint64_t unsupported_major = 0;  ///< good frame of another major version: skipped
   std::uint64_t malformed = 0;        ///< good CRCs, known type, payload fields invalid: skipped
-  std::uint64_t newer_minor = 0;      ///< frames of a later minor version (decoded as 1.0)
+  std::uint64_t newer_minor = 0;      ///< frames of a later minor version than kVersionMinor (decoded as this one)
   std::uint64_t resyncs = 0;          ///< times the decoder lost frame lock and hunted again
   std::uint64_t truncated = 0;        ///< incomplete frames discarded by finish()
   std::uint64_t queue_overflow = 0;   ///< decoded frames dropped because nobody polled

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file link_protocol.h
-/// StarCal live-link frame protocol, version 1.0: constants, the frame header and the typed
+/// StarCal live-link frame protocol, version 1.1: constants, the frame header and the typed
 /// messages. The byte layout is specified in docs/protocol.md; this header is its C++ mirror.
 ///
 /// Everything here is plain C++ (no Qt). Units are SI: rad, m/s, s; times are signed 64-bit
@@ -23,7 +23,7 @@ namespace starcal::link {
 inline constexpr std::uint8_t kSync0 = 0xEB;  ///< first byte on the wire
 inline constexpr std::uint8_t kSync1 = 0x90;  ///< second byte on the wire
 inline constexpr std::uint8_t kVersionMajor = 1;
-inline constexpr std::uint8_t kVersionMinor = 0;  ///< this implementation writes 1.0
+inline constexpr std::uint8_t kVersionMinor = 1;  ///< this implementation writes 1.1 (1.0 + STAR_DEFINE)
 inline constexpr std::size_t kHeaderSize = 26;    ///< bytes 0..25, header CRC included
 inline constexpr std::size_t kHeaderCrcOffset = 24;
 inline constexpr std::size_t kTrailerSize = 4;  ///< CRC-32 after the payload
@@ -39,6 +39,7 @@ enum class MsgType : std::uint8_t {
   DeviceStatus = 0x04,
   DeviceInfo = 0x05,
   SimTruth = 0x06,
+  StarDefine = 0x08,  ///< since 1.1
 };
 
 /// Time-base codes (header byte 6). Any other value is passed through as "unknown": such
@@ -121,6 +122,7 @@ inline constexpr std::uint8_t kNone = 0;       ///< star not identified; id is a
 inline constexpr std::uint8_t kHipparcos = 1;  ///< HIP number
 inline constexpr std::uint8_t kBsc = 2;        ///< Yale Bright Star Catalogue HR number
 inline constexpr std::uint8_t kTycho2 = 3;     ///< TYC1*100000+TYC2*10+TYC3 (fits in 32 bits)
+inline constexpr std::uint8_t kDefined = 254;  ///< a star announced by STAR_DEFINE (0x08, since 1.1)
 inline constexpr std::uint8_t kDevice = 255;   ///< the sensor's own on-board catalogue index
 }  // namespace catalogue
 
@@ -218,8 +220,26 @@ struct SimTruth {
 };
 inline constexpr std::size_t kSimTruthSize = 104;
 
+/// One star of a STAR_DEFINE: its fixed direction in the inertial frame i of StarCal's simple
+/// sky model (paper eq. (6)): r_n(t) = C_n_e(site) * dcmEI(A(t)) * r_i, A(t) the Greenwich
+/// apparent sidereal time at the UTC of t.
+struct StarDefinition {
+  std::uint32_t id = 0;      ///< the catalogue_id a STAR_LIST record with catalogue kDefined carries
+  Vec3 r_i = Vec3::UnitZ();  ///< unit direction, inertial frame i
+};
+
+inline constexpr std::size_t kStarDefinePrefixSize = 4;
+inline constexpr std::size_t kStarDefineRecordSize = 28;  ///< v1.1 bytes per definition record
+
+/// Message 0x08 (since 1.1): defines stars that are in no catalogue (simulated synthetic stars).
+/// A STAR_LIST star with catalogue kDefined and id N refers to the last definition of N from
+/// the same source. Header tov = time of the announcement (no implied tov: pass it explicitly).
+struct StarDefine {
+  std::vector<StarDefinition> stars;  ///< 0..65535 (bounded by the payload size: at most 2 340)
+};
+
 /// Any v1 message.
-using Message = std::variant<ImuBatch, StarList, TimeSync, DeviceStatus, DeviceInfo, SimTruth>;
+using Message = std::variant<ImuBatch, StarList, TimeSync, DeviceStatus, DeviceInfo, SimTruth, StarDefine>;
 
 /// The type code of a message.
 MsgType messageType(const Message& m);

@@ -51,7 +51,7 @@ inline std::int64_t anyI64(Rng& r) {
   }
 }
 
-/// A random message of v1 type index k (0..5 = variant index), sizes bounded by max_items.
+/// A random message of v1 type index k (0..6 = variant index), sizes bounded by max_items.
 inline Message randomMessage(Rng& r, std::size_t k, std::size_t max_items = 50) {
   switch (k) {
     case 0: {
@@ -119,12 +119,18 @@ inline Message randomMessage(Rng& r, std::size_t k, std::size_t max_items = 50) 
       for (std::size_t i = 0; i < b; ++i) m.firmware_version.push_back(static_cast<char>(r.next()));
       return m;
     }
-    default: {
+    case 5: {
       SimTruth m;
       m.q_n_m = Quat(anyDouble(r), anyDouble(r), anyDouble(r), anyDouble(r));
       m.gyro_bias_m = anyVec3(r);
       m.accel_bias_m = anyVec3(r);
       m.install_alpha = anyVec3(r);
+      return m;
+    }
+    default: {
+      StarDefine m;
+      const std::size_t n = below(r, static_cast<std::uint32_t>(max_items + 1));
+      for (std::size_t i = 0; i < n; ++i) m.stars.push_back({static_cast<std::uint32_t>(r.next()), anyVec3(r)});
       return m;
     }
   }
@@ -177,6 +183,13 @@ inline bool sameMessage(const Message& a, const Message& b) {
     return x->kind == y.kind && x->serial_number == y.serial_number && x->name == y.name &&
            x->firmware_version == y.firmware_version;
   }
+  if (const auto* x = std::get_if<StarDefine>(&a)) {
+    const auto& y = std::get<StarDefine>(b);
+    if (x->stars.size() != y.stars.size()) return false;
+    for (std::size_t i = 0; i < x->stars.size(); ++i)
+      if (x->stars[i].id != y.stars[i].id || !same(x->stars[i].r_i, y.stars[i].r_i)) return false;
+    return true;
+  }
   const auto& x = std::get<SimTruth>(a);
   const auto& y = std::get<SimTruth>(b);
   return same(x.q_n_m.w(), y.q_n_m.w()) && same(x.q_n_m.x(), y.q_n_m.x()) && same(x.q_n_m.y(), y.q_n_m.y()) &&
@@ -189,7 +202,7 @@ inline bool sameFrame(const Frame& a, const Frame& b) { return a.header == b.hea
 /// A random valid frame appended to out; returns the frame as the decoder should deliver it.
 inline Frame appendRandomFrame(Rng& r, std::vector<std::uint8_t>& out, std::size_t max_items = 12) {
   Frame f;
-  f.message = randomMessage(r, below(r, 6), max_items);
+  f.message = randomMessage(r, below(r, static_cast<std::uint32_t>(std::variant_size_v<Message>)), max_items);
   FrameHeader& h = f.header;
   h.source_id = static_cast<std::uint8_t>(r.next());
   h.time_base = static_cast<std::uint8_t>(below(r, 5));
@@ -297,7 +310,7 @@ inline void mutate(Rng& r, std::vector<std::uint8_t>& b, const std::vector<std::
       }
       default: {  // a valid header claiming a long payload that never comes
         FrameHeader h;
-        h.type = static_cast<std::uint8_t>(1 + below(r, 6));
+        h.type = static_cast<std::uint8_t>(1 + below(r, 8));
         h.payload_length = below(r, 2) ? below(r, 4096) : kMaxPayload + below(r, 3);
         std::uint8_t hdr[kHeaderSize];
         writeHeader(h, hdr);
