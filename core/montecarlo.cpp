@@ -64,7 +64,13 @@ MonteCarloResult runMonteCarlo(const Scenario& sc, const MonteCarloOptions& opt)
       const int i = next.fetch_add(1);
       if (i >= opt.runs) return;
       if (opt.cancel && opt.cancel->load()) return;
-      const RunResult rr = runSimulation(sc, Rng::deriveSeed(opt.seed, static_cast<std::uint64_t>(i)), ro);
+      const std::uint64_t seed = Rng::deriveSeed(opt.seed, static_cast<std::uint64_t>(i));
+      Scenario sci = sc;
+      if (opt.randomHeading) {
+        Rng h(Rng::deriveSeed(seed, 99));
+        sci.plan.initialAttitude.yaw = h.uniform(-units::kPi, units::kPi);
+      }
+      const RunResult rr = runSimulation(sci, seed, ro);
       if (rr.cancelled) return;
       err[i] = rr.finalEst - rr.finalTruth;
       sig[i] = rr.finalSigma;

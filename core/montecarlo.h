@@ -37,6 +37,9 @@ struct MonteCarloOptions {
   int runs = 100;
   int threads = 1;
   std::uint64_t seed = 1;
+  /// Each run's table heading (the plan's initial yaw) drawn uniformly in [-180, 180) deg from the
+  /// run's seed: with "alignment": "from_data" this measures the whole procedure at any heading.
+  bool randomHeading = false;
   std::function<void(int done, int total)> progress;  ///< called from worker threads, serialised
   const std::atomic<bool>* cancel = nullptr;
 };

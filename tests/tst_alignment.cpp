@@ -9,6 +9,7 @@
 
 #include "alignment.h"
 #include "earth.h"
+#include "montecarlo.h"
 #include "random.h"
 #include "scenario.h"
 #include "session.h"
@@ -212,6 +213,31 @@ class TestAlignment : public QObject {
     for (int i = kAlpha; i < kAlpha + 3; ++i)
       QVERIFY2(std::abs(r.finalSigma[i] / given.finalSigma[i] - 1.0) < 0.10,
                qPrintable(QString("alpha sigma %1 vs given %2").arg(r.finalSigma[i]).arg(given.finalSigma[i])));
+  }
+
+  /// The whole procedure, alignment included, is consistent: 200 Monte Carlo runs of paper-group1
+  /// aligned from their data at a random heading, NEES of every phi, eps, nabla and alpha state
+  /// in [0.6, 1.4] (the chi-square 99 % interval of the mean of 200 is about [0.76, 1.27]).
+  void monteCarloFromDataRandomHeading() {
+    Scenario sc = Scenario::preset("paper-group1");
+    sc.alignment = AlignmentMode::FromData;
+    MonteCarloOptions mo;
+    mo.runs = 200;
+    mo.threads = 2;
+    mo.seed = 21;
+    mo.randomHeading = true;
+    const MonteCarloResult r = runMonteCarlo(sc, mo);
+    QCOMPARE(r.runs, 200);
+    QString line;
+    for (int i = 0; i < kNumStates; ++i) {
+      if (i >= kDv && i < kEps) continue;
+      line += QString("%1 %2  ").arg(QString::fromUtf8(kStateNames[i].data(), int(kStateNames[i].size()))).arg(r.states[i].nees, 0, 'f', 2);
+    }
+    qInfo("NEES: %s", qPrintable(line));
+    for (int i = 0; i < kNumStates; ++i) {
+      if (i >= kDv && i < kEps) continue;
+      QVERIFY2(r.states[i].nees > 0.6 && r.states[i].nees < 1.4, qPrintable(line));
+    }
   }
 };
 
