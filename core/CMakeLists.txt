@@ -16,6 +16,7 @@ add_library(starcal_core STATIC
   simulator.cpp simulator.h
   states.cpp states.h
   units.h
+  verdict.cpp verdict.h
 )
 target_include_directories(starcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(starcal_core

@@ -1,0 +1,367 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "verdict.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "error.h"
+#include "live/guidance.h"
+
+namespace starcal {
+
+using nlohmann::json;
+
+namespace {
+
+template <typename... A>
+std::string fmt(const char* f, A... a) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, f, a...);
+  return buf;
+}
+
+int rank(VerdictReason::Severity s) {
+  switch (s) {
+    case VerdictReason::Severity::Fail: return 0;
+    case VerdictReason::Severity::Inconclusive: return 1;
+    case VerdictReason::Severity::Warning: return 2;
+    case VerdictReason::Severity::Info: return 3;
+  }
+  return 3;
+}
+
+/// Mean and variance of min(X, g) for X chi-square with k degrees of freedom (g <= 0: no cap).
+/// E[X 1{X<g}] = k F_{k+2}(g), E[X^2 1{X<g}] = k (k+2) F_{k+4}(g), since x f_k(x) = k f_{k+2}(x).
+std::pair<double, double> cappedChi2Moments(int k, double g) {
+  const double kk = k;
+  if (!(g > 0)) return {kk, 2.0 * kk};
+  const double tail = 1.0 - chi2Cdf(g, kk);
+  const double m1 = kk * chi2Cdf(g, kk + 2) + g * tail;
+  const double m2 = kk * (kk + 2) * chi2Cdf(g, kk + 4) + g * g * tail;
+  return {m1, std::max(0.0, m2 - m1 * m1)};
+}
+
+}  // namespace
+
+// ---- chi-square helpers ----
+
+double regularizedGammaP(double a, double x) {
+  if (!(a > 0)) throw InputError("regularizedGammaP: expected a > 0");
+  if (x <= 0) return 0.0;
+  const double lnPre = a * std::log(x) - x - std::lgamma(a);
+  if (x < a + 1.0) {
+    // Series: P = x^a e^-x / Gamma(a+1) * sum x^n / ((a+1)...(a+n)).
+    double term = 1.0 / a, sum = term, ap = a;
+    for (int n = 0; n < 10000; ++n) {
+      ap += 1.0;
+      term *= x / ap;
+      sum += term;
+      if (std::abs(term) < std::abs(sum) * 1e-16) break;
+    }
+    return std::min(1.0, sum * std::exp(lnPre));
+  }
+  // Continued fraction for Q (modified Lentz), P = 1 - Q.
+  const double tiny = 1e-300;
+  double b = x + 1.0 - a, c = 1.0 / tiny, d = 1.0 / b, h = d;
+  for (int i = 1; i < 10000; ++i) {
+    const double an = -i * (i - a);
+    b += 2.0;
+    d = an * d + b;
+    if (std::abs(d) < tiny) d = tiny;
+    c = b + an / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    const double del = d * c;
+    h *= del;
+    if (std::abs(del - 1.0) < 1e-16) break;
+  }
+  return std::max(0.0, 1.0 - std::exp(lnPre) * h);
+}
+
+double chi2Cdf(double x, double dof) { return regularizedGammaP(0.5 * dof, 0.5 * x); }
+
+double normalQuantile(double p) {
+  // Acklam's rational approximation (relative error < 1.2e-9), one Halley step on erfc.
+  if (!(p > 0 && p < 1)) return p <= 0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                             1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01,  -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00, 3.754408661907416e+00};
+  double x;
+  if (p < 0.02425) {
+    const double q = std::sqrt(-2 * std::log(p));
+    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  } else if (p > 1 - 0.02425) {
+    const double q = std::sqrt(-2 * std::log(1 - p));
+    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  } else {
+    const double q = p - 0.5, r = q * q;
+    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+  }
+  const double e = 0.5 * std::erfc(-x / std::sqrt(2.0)) - p;
+  const double u = e * std::sqrt(2 * 3.141592653589793) * std::exp(x * x / 2);
+  return x - u / (1 + x * u / 2);
+}
+
+double chi2Quantile(double p, double dof) {
+  if (!(dof > 0)) throw InputError("chi2Quantile: expected dof > 0");
+  // Wilson-Hilferty: (X/nu)^(1/3) is nearly normal with mean 1 - 2/(9 nu), variance 2/(9 nu).
+  const double s = 2.0 / (9.0 * dof);
+  const double base = std::max(0.0, 1.0 - s + normalQuantile(p) * std::sqrt(s));
+  return dof * base * base * base;
+}
+
+// ---- star update statistics ----
+
+void StarUpdateStats::add(double t, double nis, int dof, bool accepted) {
+  if (frames_ == 0 || t != lastT_) ++frames_;
+  lastT_ = t;
+  if (!accepted) ++rejected_;
+  runs(t, accepted);
+  if (frames_ <= burnIn_) {
+    ++burnInN_;
+    return;
+  }
+  ++n_;
+  dof_ += dof;
+  nisRaw_ += nis;
+  const bool cap = gate_ > 0 && nis > gate_;
+  if (cap) ++capped_;
+  nisCapped_ += cap ? gate_ : nis;
+  const auto [m, v] = cappedChi2Moments(std::max(1, dof), gate_);
+  expSum_ += m;
+  expVar_ += v;
+}
+
+void StarUpdateStats::runs(double t, bool accepted) {
+  if (accepted) {
+    runN_ = runFrames_ = 0;
+    return;
+  }
+  if (runN_ == 0) {
+    runStart_ = t;
+    runFrames_ = 1;
+  } else if (t != runLastT_) {
+    ++runFrames_;
+  }
+  runLastT_ = t;
+  ++runN_;
+  if (runFrames_ > runMaxFrames_ || (runFrames_ == runMaxFrames_ && runN_ > runMaxN_)) {
+    runMaxFrames_ = runFrames_;
+    runMaxN_ = runN_;
+    runMaxStart_ = runStart_;
+  }
+}
+
+StarUpdateStats StarUpdateStats::of(const std::vector<InnovationRow>& rows, double gateChi2) {
+  StarUpdateStats s(gateChi2);
+  for (const InnovationRow& r : rows) s.add(r);
+  return s;
+}
+
+std::pair<double, double> StarUpdateStats::interval(double p) const {
+  if (n_ == 0 || !(expVar_ > 0)) return {expSum_, expSum_};
+  // Sum ~ c chi2(nu) with the same mean and variance: c = V / (2 M), nu = 2 M^2 / V.
+  const double c = expVar_ / (2.0 * expSum_), nu = 2.0 * expSum_ * expSum_ / expVar_;
+  const double lo = 0.5 * (1.0 - p), hi = 1.0 - lo;
+  return {c * chi2Quantile(lo, nu), c * chi2Quantile(hi, nu)};
+}
+
+// ---- the verdict ----
+
+Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
+  const VerdictThresholds& th = opt.thresholds;
+  Verdict v;
+  auto add = [&](const std::string& code, VerdictReason::Severity s, const std::string& msg, std::vector<std::string> states = {}) {
+    v.reasons.push_back(VerdictReason{code, s, msg, std::move(states)});
+  };
+  using S = VerdictReason::Severity;
+
+  // Stopped or incomplete.
+  if (r.cancelled || !opt.stopReason.empty())
+    add("run_stopped", S::Inconclusive,
+        "the run was stopped before its end" + (opt.stopReason.empty() ? std::string() : " (" + opt.stopReason + ")"));
+  const double planEnd = opt.planDuration > 0 ? opt.planDuration : (r.spans.empty() ? 0.0 : r.spans.back().end);
+  if (planEnd > 0 && r.endTime < planEnd - th.planEndTolerance)
+    add("plan_incomplete", S::Inconclusive, fmt("the data end at %.1f s, the plan at %.1f s", r.endTime, planEnd));
+
+  // Stars used and rejected.
+  const std::uint64_t used = r.counters.starsUsed, rej = r.counters.starsRejected;
+  if (used == 0) {
+    add("no_stars_used", S::Fail,
+        rej == 0 ? std::string("no star update was made: nothing calibrated alpha")
+                 : fmt("all %llu star updates were rejected by the innovation gate", static_cast<unsigned long long>(rej)));
+  } else {
+    const double fr = static_cast<double>(rej) / static_cast<double>(used + rej);
+    const std::string msg = fmt("%.1f %% of the star updates rejected (%llu of %llu)", 100.0 * fr,
+                                static_cast<unsigned long long>(rej), static_cast<unsigned long long>(used + rej));
+    if (1.0 - fr < th.minUsedFraction)
+      add("stars_used_fraction_low", S::Fail, msg + fmt(": fewer than %.0f %% used", 100.0 * th.minUsedFraction));
+    else if (rej > 0)
+      add("stars_rejected", fr >= th.rejectedWarnFraction ? S::Warning : S::Info, msg);
+  }
+
+  // NIS consistency and runs of rejected stars.
+  const StarUpdateStats st = opt.stars ? *opt.stars : StarUpdateStats::of(r.innovations, r.scenario.filter.gateChi2);
+  if (st.updates() < th.minNisUpdates) {
+    if (used + rej > 0)
+      add("nis_not_tested", S::Info,
+          fmt("%llu star updates after the first %llu star frames: too few for a NIS test (at least %llu)",
+              static_cast<unsigned long long>(st.updates()), static_cast<unsigned long long>(st.burnInFrames()),
+              static_cast<unsigned long long>(th.minNisUpdates)));
+  } else {
+    const auto [lo, hi] = st.interval(th.nisProbability);
+    const double k = st.dofSum();
+    const double mean = st.nisSum() / k;
+    std::string msg = fmt("NIS mean %.3f per degree of freedom over %llu star updates, %.0f %% interval [%.3f, %.3f]", mean,
+                          static_cast<unsigned long long>(st.updates()), 100.0 * th.nisProbability, lo / k, hi / k);
+    if (st.burnInUpdates() > 0)
+      msg += fmt(" (the %llu updates of the first %llu star frames left out: filter start-up)",
+                 static_cast<unsigned long long>(st.burnInUpdates()), static_cast<unsigned long long>(st.burnInFrames()));
+    if (st.capped() > 0)
+      msg += fmt(" (NIS capped at the gate %.3g for %llu updates; uncapped mean %.3g)", st.gate(),
+                 static_cast<unsigned long long>(st.capped()), st.nisSumRaw() / k);
+    if (st.nisSum() > hi)
+      add("nis_too_large", S::Fail, msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)");
+    else if (st.nisSum() < lo)
+      add("nis_too_small", S::Fail, msg + ": the innovations are smaller than the filter expects (R too large: the sigmas are too pessimistic)");
+    else
+      add("nis_consistent", S::Info, msg);
+  }
+  if (st.longestRejectedRunFrames() > th.maxRejectedRunFrames)
+    add("rejected_run_long", S::Fail,
+        fmt("%llu consecutive star updates rejected over %llu star frames from t = %.1f s (limit %llu frames)",
+            static_cast<unsigned long long>(st.longestRejectedRun()), static_cast<unsigned long long>(st.longestRejectedRunFrames()),
+            st.longestRejectedRunStart(), static_cast<unsigned long long>(th.maxRejectedRunFrames)));
+
+  // Targets, or the default observability rule.
+  std::optional<StateVec> sigma0 = opt.sigma0;
+  if (!sigma0 && !r.history.empty() && r.history.front().t == 0.0) sigma0 = r.history.front().sigma;
+  if ((opt.target.array() > 0).any()) {
+    std::vector<std::string> missed;
+    std::string detail;
+    for (int i = 0; i < kNumStates; ++i) {
+      if (!(opt.target[i] > 0)) continue;
+      if (!(r.finalSigma[i] <= opt.target[i])) {
+        missed.emplace_back(kStateNames[i]);
+        detail += fmt("%s%s %.4g > %.4g %s", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
+                      r.finalSigma[i] * stateScale(i), opt.target[i] * stateScale(i), std::string(stateUnit(i)).c_str());
+      }
+    }
+    if (!missed.empty())
+      add("target_not_reached", S::Inconclusive, "final sigma above the target: " + detail, missed);
+    else
+      add("targets_reached", S::Info, "every requested sigma target was reached");
+  } else if (!sigma0) {
+    add("observability_not_checked", S::Info, "no initial sigma: the shrinking of the sigmas was not checked");
+  } else {
+    std::vector<std::string> weak;
+    std::string detail;
+    for (const live::ObservabilityStatus& s : live::observabilityStatus(*sigma0, r.finalSigma, th.observabilityFactor)) {
+      if (s.state < kEps || s.observable) continue;  // alpha, eps, nabla only
+      weak.emplace_back(kStateNames[s.state]);
+      detail += fmt("%s%s %.2f-fold", detail.empty() ? "" : ", ", std::string(kStateNames[s.state]).c_str(), s.degree);
+    }
+    if (!weak.empty())
+      add("not_observable", S::Inconclusive,
+          fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detail +
+              " (the plan or the star data did not make these states observable)",
+          weak);
+    else
+      add("observable", S::Info,
+          fmt("the sigma of every alpha, eps and nabla state shrank at least %.3g-fold", th.observabilityFactor));
+  }
+
+  // Clock fits of a live link.
+  for (const ClockResidual& c : opt.clock) {
+    const std::string msg = fmt("clock fit of %s: rms residual %.3g us", c.source.c_str(), c.residualRmsNs * 1e-3);
+    if (c.residualRmsNs > th.clockFailNs)
+      add("clock_residual_high", S::Fail, msg + fmt(" above %.3g us: star times are not trustworthy", th.clockFailNs * 1e-3));
+    else if (c.residualRmsNs > th.clockWarnNs)
+      add("clock_residual_high", S::Warning, msg + fmt(" above %.3g us", th.clockWarnNs * 1e-3));
+  }
+
+  std::stable_sort(v.reasons.begin(), v.reasons.end(),
+                   [](const VerdictReason& a, const VerdictReason& b) { return rank(a.severity) < rank(b.severity); });
+  v.status = Verdict::Status::Pass;
+  for (const auto& x : v.reasons) {
+    if (x.severity == S::Fail) v.status = Verdict::Status::Fail;
+    else if (x.severity == S::Inconclusive && v.status == Verdict::Status::Pass) v.status = Verdict::Status::Inconclusive;
+  }
+  return v;
+}
+
+const char* verdictStatusName(Verdict::Status s) {
+  switch (s) {
+    case Verdict::Status::Pass: return "PASS";
+    case Verdict::Status::Fail: return "FAIL";
+    case Verdict::Status::Inconclusive: return "INCONCLUSIVE";
+  }
+  return "FAIL";
+}
+
+const char* verdictSeverityName(VerdictReason::Severity s) {
+  switch (s) {
+    case VerdictReason::Severity::Info: return "info";
+    case VerdictReason::Severity::Warning: return "warning";
+    case VerdictReason::Severity::Fail: return "fail";
+    case VerdictReason::Severity::Inconclusive: return "inconclusive";
+  }
+  return "fail";
+}
+
+json verdictJson(const Verdict& v) {
+  json reasons = json::array();
+  for (const auto& r : v.reasons)
+    reasons.push_back({{"code", r.code}, {"severity", verdictSeverityName(r.severity)}, {"message", r.message}, {"states", r.states}});
+  return {{"status", verdictStatusName(v.status)}, {"reasons", reasons}};
+}
+
+std::string verdictLine(const Verdict& v) {
+  std::string out = std::string("verdict: ") + verdictStatusName(v.status);
+  std::string why;
+  for (const auto& r : v.reasons) {
+    if (r.severity == VerdictReason::Severity::Info) continue;
+    why += (why.empty() ? "" : "; ") + r.code + ": " + r.message;
+  }
+  if (!why.empty()) out += " - " + why;
+  return out;
+}
+
+StateVec parseSigmaTargets(std::string_view spec) {
+  StateVec t = StateVec::Zero();
+  std::size_t pos = 0;
+  while (pos <= spec.size()) {
+    const std::size_t comma = spec.find(',', pos);
+    const std::string item(spec.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos));
+    const std::size_t eq = item.find('=');
+    const int k = eq == std::string::npos ? -1 : stateIndex(item.substr(0, eq));
+    double x = -1;
+    if (k >= 0) {
+      try {
+        std::size_t used = 0;
+        const std::string num = item.substr(eq + 1);
+        x = std::stod(num, &used);
+        if (used != num.size()) x = -1;
+      } catch (...) {
+        x = -1;
+      }
+    }
+    if (k < 0 || !(x > 0) || !std::isfinite(x))
+      throw InputError("--target: expected NAME=VALUE pairs such as alpha_z=0.5, got \"" + item + "\"");
+    t[k] = x / stateScale(k);
+    if (comma == std::string_view::npos) break;
+    pos = comma + 1;
+  }
+  return t;
+}
+
+}  // namespace starcal

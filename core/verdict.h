@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file verdict.h
+/// The verdict of a calibration run (docs/verdict.md): PASS, FAIL or INCONCLUSIVE with the
+/// reasons, from what every run has (final sigma, the star updates' NIS and acceptance, the
+/// counters), the initial sigma, optional per-state sigma targets and, for a live link, the
+/// clock fits' residuals. So that a wrong result never looks like a good one. No I/O.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "session.h"
+#include "states.h"
+
+namespace starcal {
+
+struct VerdictReason {
+  enum class Severity { Info, Warning, Fail, Inconclusive };
+  std::string code;                 ///< e.g. "nis_too_large"
+  Severity severity = Severity::Info;
+  std::string message;              ///< one sentence with the numbers
+  std::vector<std::string> states;  ///< state names (states.h) the reason is about, often none
+};
+
+struct Verdict {
+  enum class Status { Pass, Fail, Inconclusive };
+  Status status = Status::Pass;
+  std::vector<VerdictReason> reasons;  ///< Fail first, then Inconclusive, Warning, Info
+};
+
+/// Statistics of the star updates of a run, fed one update at a time (a live session keeps no
+/// innovation rows) or from a run's innovation rows.
+///
+/// NIS: the innovation gate rejects an update whose NIS exceeds the gate g, so the NIS of the
+/// accepted updates alone is truncated. Every update, accepted or rejected, is counted with
+/// its NIS capped at g: under a consistent filter Y = min(NIS, g) has the mean and variance of
+/// a chi-square of dof degrees censored at g (computed exactly), and the sum over N updates is
+/// matched to a scaled chi-square (Satterthwaite) for its interval. Capping keeps a few wild
+/// outliers (a misidentified star, rejected by the gate) from deciding the mean alone, while a
+/// filter whose NIS is systematically too large still shows it through the capped updates.
+///
+/// Start-up: the NIS sums leave out the updates of the first burnInFrames star frames. While the
+/// installation and attitude are still uncertain by arcminutes the filter adds the second-order
+/// term (tr P)^2 / 4 to R (filter.cpp), deliberately pessimistic: measured on paper-group1 over 40
+/// seeds, updates 2-17 have a NIS mean of 0.1 per dof, from the 20th on 1.00. Those updates still
+/// count for the stars used and the runs of rejected stars.
+class StarUpdateStats {
+ public:
+  static constexpr std::uint64_t kDefaultBurnInFrames = 30;
+  /// gateChi2: the filter's gate (FilterTuning::gateChi2), 0 = no gate (no cap).
+  explicit StarUpdateStats(double gateChi2 = 0.0, std::uint64_t burnInFrames = kDefaultBurnInFrames)
+      : gate_(gateChi2), burnIn_(burnInFrames) {}
+  /// One star update at frame time t (updates in the order they were made).
+  void add(double t, double nis, int dof, bool accepted);
+  void add(const InnovationRow& r) { add(r.t, r.nis, r.dof, r.accepted); }
+  static StarUpdateStats of(const std::vector<InnovationRow>& rows, double gateChi2);
+
+  double gate() const { return gate_; }
+  std::uint64_t burnInFrames() const { return burnIn_; }
+  std::uint64_t frames() const { return frames_; }            ///< star frames seen (distinct times)
+  std::uint64_t burnInUpdates() const { return burnInN_; }    ///< updates left out of the NIS sums
+  std::uint64_t updates() const { return n_; }                ///< updates in the NIS sums
+  std::uint64_t rejected() const { return rejected_; }  ///< all rejected updates, start-up included
+  std::uint64_t capped() const { return capped_; }  ///< updates whose NIS exceeded the gate
+  double dofSum() const { return dof_; }
+  double nisSum() const { return nisCapped_; }      ///< sum of min(NIS, gate)
+  double nisSumRaw() const { return nisRaw_; }      ///< sum of NIS, uncapped
+  double expectedSum() const { return expSum_; }    ///< E[sum of min(NIS, gate)] for a consistent filter
+  double expectedVar() const { return expVar_; }    ///< its variance
+  /// Central interval of the capped NIS sum holding probability p for a consistent filter.
+  std::pair<double, double> interval(double p) const;
+  /// Longest run of consecutive rejected updates: its length in updates and in star frames
+  /// (distinct frame times), and the time of its first update.
+  std::uint64_t longestRejectedRun() const { return runMaxN_; }
+  std::uint64_t longestRejectedRunFrames() const { return runMaxFrames_; }
+  double longestRejectedRunStart() const { return runMaxStart_; }
+
+ private:
+  void runs(double t, bool accepted);
+  double gate_;
+  std::uint64_t burnIn_, frames_ = 0, burnInN_ = 0;
+  double lastT_ = 0;
+  std::uint64_t n_ = 0, rejected_ = 0, capped_ = 0;
+  double dof_ = 0, nisCapped_ = 0, nisRaw_ = 0, expSum_ = 0, expVar_ = 0;
+  std::uint64_t runN_ = 0, runFrames_ = 0, runMaxN_ = 0, runMaxFrames_ = 0;
+  double runStart_ = 0, runLastT_ = 0, runMaxStart_ = 0;
+};
+
+/// The residual of one device clock's fit to TAI (live links; link.time_sync.sources[]).
+struct ClockResidual {
+  std::string source;        ///< e.g. "source 1"
+  double residualRmsNs = 0;  ///< rms residual of the fit, ns
+};
+
+/// Thresholds of the verdict (docs/verdict.md says why each is what it is).
+struct VerdictThresholds {
+  double minUsedFraction = 0.8;        ///< FAIL below: used / (used + rejected)
+  double rejectedWarnFraction = 0.01;  ///< Warning at or above this rejected fraction, Info below
+  double nisProbability = 0.99;        ///< two-sided interval of the NIS mean
+  std::uint64_t minNisUpdates = 10;    ///< fewer star updates: no NIS test (Info)
+  std::uint64_t maxRejectedRunFrames = 10;  ///< FAIL when a run of rejected stars spans more frames
+  double observabilityFactor = 2.0;    ///< default rule: sigma must shrink by this factor
+  double clockWarnNs = 1.0e5;          ///< clock-fit rms residual: Warning above (100 us)
+  double clockFailNs = 1.0e6;          ///< FAIL above (1 ms)
+  double planEndTolerance = 1.0;       ///< s: a run ending earlier than the plan is incomplete
+};
+
+struct VerdictOptions {
+  /// Requested final 1-sigma per state, SI (0 = none). Any > 0: states above their target are
+  /// INCONCLUSIVE; all 0: the default rule (alpha, eps, nabla must shrink observabilityFactor-fold).
+  StateVec target = StateVec::Zero();
+  /// Initial 1-sigma; unset: the run's first history row when it is at t = 0.
+  std::optional<StateVec> sigma0;
+  /// Star update statistics; unset: from the run's innovation rows (complete unless decimated).
+  std::optional<StarUpdateStats> stars;
+  std::vector<ClockResidual> clock;
+  /// s; 0: the end of the run's last segment span (none: not checked).
+  double planDuration = 0.0;
+  /// Why the run stopped early ("" = it did not; RunResult::cancelled also counts).
+  std::string stopReason;
+  VerdictThresholds thresholds;
+};
+
+/// The verdict of a run.
+Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt = {});
+
+/// "PASS", "FAIL", "INCONCLUSIVE"; "info", "warning", "fail", "inconclusive".
+const char* verdictStatusName(Verdict::Status s);
+const char* verdictSeverityName(VerdictReason::Severity s);
+/// {"status", "reasons": [{"code", "severity", "message", "states": [...]}]}
+nlohmann::json verdictJson(const Verdict& v);
+/// One line for a human: "verdict: FAIL - nis_too_large: ...; ..." (Info reasons left out).
+std::string verdictLine(const Verdict& v);
+
+/// Per-state sigma targets "NAME=VALUE[,NAME=VALUE...]" in reporting units (stateUnit), e.g.
+/// "alpha_z=0.5,eps_x=0.01"; returns SI, 0 where not given. InputError for a bad spec.
+StateVec parseSigmaTargets(std::string_view spec);
+
+/// Chi-square helpers (exposed for tests): the regularized lower incomplete gamma P(a, x),
+/// the chi-square CDF, the standard normal quantile, and the Wilson-Hilferty chi-square quantile.
+double regularizedGammaP(double a, double x);
+double chi2Cdf(double x, double dof);
+double normalQuantile(double p);
+double chi2Quantile(double p, double dof);
+
+}  // namespace starcal
