@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The verdict of a calibration run (core/verdict.h): chi-square helpers, each reason on
+// synthetic runs, and the real simulation (hold-only plan, the paper's plan).
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "error.h"
+#include "scenario.h"
+#include "session.h"
+#include "verdict.h"
+
+using namespace starcal;
+using nlohmann::json;
+
+namespace {
+
+/// A finished run with n star updates, one star per 1 s frame: NIS = scale x chi2(2) draws; the
+/// updates whose index is in [rejFrom, rejFrom + rejCount) are rejected. Sigma shrinks 10-fold.
+RunResult synthetic(int n, double scale, int rejFrom = 0, int rejCount = 0, std::uint32_t seed = 1) {
+  RunResult r;
+  r.scenario.filter.gateChi2 = 25.0;
+  r.endTime = n;
+  r.finalSigma = StateVec::Constant(0.1);
+  std::mt19937 g(seed);
+  std::chi_squared_distribution<double> chi(2.0);
+  for (int i = 0; i < n; ++i) {
+    InnovationRow ir;
+    ir.t = i;
+    ir.dof = 2;
+    ir.nis = scale * chi(g);
+    ir.accepted = !(i >= rejFrom && i < rejFrom + rejCount) && ir.nis <= 25.0;
+    if (ir.accepted) ++r.counters.starsUsed;
+    else ++r.counters.starsRejected;
+    r.innovations.push_back(ir);
+  }
+  return r;
+}
+
+VerdictOptions withSigma0() {
+  VerdictOptions o;
+  o.sigma0 = StateVec::Ones();
+  return o;
+}
+
+bool hasCode(const Verdict& v, const std::string& code, VerdictReason::Severity s) {
+  return std::any_of(v.reasons.begin(), v.reasons.end(), [&](const VerdictReason& r) { return r.code == code && r.severity == s; });
+}
+const VerdictReason* reason(const Verdict& v, const std::string& code) {
+  for (const auto& r : v.reasons)
+    if (r.code == code) return &r;
+  return nullptr;
+}
+QString describe(const Verdict& v) { return QString::fromStdString(verdictJson(v).dump(1)); }
+
+Scenario scenarioFrom(const char* text) { return Scenario::fromJson(json::parse(text), "test"); }
+
+/// A real simulated run of sc with its verdict (every star update counted).
+Verdict simulate(const Scenario& sc, const StateVec& target = StateVec::Zero(), json* summary = nullptr) {
+  RunOptions ro;
+  ro.historyInterval = 10.0;
+  ro.keepInnovations = false;
+  StarUpdateStats st(sc.filter.gateChi2);
+  ro.onInnovation = [&](const InnovationRow& ir) { st.add(ir); };
+  const RunResult r = runSimulation(sc, sc.seed, ro);
+  VerdictOptions vo;
+  vo.stars = st;
+  vo.target = target;
+  const Verdict v = computeVerdict(r, vo);
+  if (summary) *summary = verdictJson(v);
+  return v;
+}
+
+}  // namespace
+
+class TstVerdict : public QObject {
+  Q_OBJECT
+ private slots:
+  void chiSquareHelpers() {
+    QVERIFY(std::abs(normalQuantile(0.995) - 2.5758293035489) < 1e-8);
+    QVERIFY(std::abs(normalQuantile(0.5)) < 1e-12);
+    QVERIFY(std::abs(chi2Cdf(25.0, 2.0) - (1.0 - std::exp(-12.5))) < 1e-12);
+    QVERIFY(std::abs(chi2Cdf(3.0, 5.0) - 0.3000142) < 1e-6);
+    // Exact chi2 quantiles 0.005 / 0.995 (incomplete gamma, to 1e-9): 1000 dof 888.5635, 1118.9481;
+    // 20 dof 7.4338, 39.9968. Wilson-Hilferty is within 0.01 at 1000 dof and 0.7 % at 20 (the fewest the test uses).
+    QVERIFY(std::abs(chi2Quantile(0.995, 1000) - 1118.9481) < 0.02);
+    QVERIFY(std::abs(chi2Quantile(0.005, 1000) - 888.5635) < 0.02);
+    QVERIFY(std::abs(chi2Quantile(0.995, 20) / 39.9968 - 1) < 0.007);
+    QVERIFY(std::abs(chi2Quantile(0.005, 20) / 7.4338 - 1) < 0.007);
+  }
+  void cappedNisMoments() {
+    // Without a gate the expected sum is N dof with variance 2 N dof; with a gate a little less.
+    StarUpdateStats a(0.0, 0), b(25.0, 0), c(9.0, 0);
+    for (int i = 0; i < 100; ++i) a.add(i, 1.0, 2, true), b.add(i, 1.0, 2, true), c.add(i, 1.0, 2, true);
+    QVERIFY(std::abs(a.expectedSum() - 200.0) < 1e-9 && std::abs(a.expectedVar() - 400.0) < 1e-9);
+    // E[min(X, g)] = 2 (1 - e^{-g/2}) for 2 dof.
+    QVERIFY(std::abs(b.expectedSum() - 200.0 * (1 - std::exp(-12.5))) < 1e-9);
+    QVERIFY(std::abs(c.expectedSum() - 200.0 * (1 - std::exp(-4.5))) < 1e-9);
+    QVERIFY(c.expectedVar() < b.expectedVar());
+    b.add(100, 1e6, 2, false);  // a wild outlier counts as the gate, not as 1e6
+    QCOMPARE(b.capped(), std::uint64_t(1));
+    QVERIFY(std::abs(b.nisSum() - 125.0) < 1e-9);
+  }
+  void allGoodPasses() {
+    const Verdict v = computeVerdict(synthetic(3000, 1.0), withSigma0());
+    QVERIFY2(v.status == Verdict::Status::Pass, qPrintable(describe(v)));
+    QVERIFY(hasCode(v, "nis_consistent", VerdictReason::Severity::Info));
+    QVERIFY(hasCode(v, "observable", VerdictReason::Severity::Info));
+  }
+  void thirtyPercentRejectedFails() {
+    // 30 % rejected, spread (every third-ish update) so no long run: the fraction alone fails.
+    RunResult r = synthetic(3000, 1.0);
+    r.counters = {};
+    for (std::size_t i = 0; i < r.innovations.size(); ++i) {
+      r.innovations[i].accepted = (i % 10) >= 3;
+      if (r.innovations[i].accepted) ++r.counters.starsUsed;
+      else ++r.counters.starsRejected;
+    }
+    const Verdict v = computeVerdict(r, withSigma0());
+    QVERIFY2(v.status == Verdict::Status::Fail, qPrintable(describe(v)));
+    QVERIFY(hasCode(v, "stars_used_fraction_low", VerdictReason::Severity::Fail));
+    QVERIFY(reason(v, "stars_used_fraction_low")->message.find("30.0 %") != std::string::npos);
+    QVERIFY(!reason(v, "rejected_run_long"));
+    QCOMPARE(v.reasons.front().severity, VerdictReason::Severity::Fail);  // sorted by severity
+  }
+  void fewRejectedWarns() {
+    RunResult r = synthetic(3000, 1.0, 100, 60);  // 2 % rejected in one run of 60 frames
+    const Verdict v = computeVerdict(r, withSigma0());
+    QVERIFY(hasCode(v, "stars_rejected", VerdictReason::Severity::Warning));
+    QVERIFY(hasCode(v, "rejected_run_long", VerdictReason::Severity::Fail));
+    QVERIFY(reason(v, "rejected_run_long")->message.find("60 consecutive") != std::string::npos);
+    // A run of 10 frames is still tolerated.
+    const Verdict w = computeVerdict(synthetic(3000, 1.0, 100, 10), withSigma0());
+    QVERIFY2(w.status == Verdict::Status::Pass, qPrintable(describe(w)));
+    QVERIFY(!reason(w, "rejected_run_long"));
+  }
+  void nisTooLargeFails() {
+    const Verdict v = computeVerdict(synthetic(3000, 3.0), withSigma0());
+    QVERIFY2(v.status == Verdict::Status::Fail, qPrintable(describe(v)));
+    QVERIFY(hasCode(v, "nis_too_large", VerdictReason::Severity::Fail));
+    // A NIS 20 % too large over 3000 updates is still well outside the 99 % interval.
+    QVERIFY(hasCode(computeVerdict(synthetic(3000, 1.2), withSigma0()), "nis_too_large", VerdictReason::Severity::Fail));
+  }
+  void nisTooSmallFails() {
+    const Verdict v = computeVerdict(synthetic(3000, 0.5), withSigma0());
+    QVERIFY2(v.status == Verdict::Status::Fail, qPrintable(describe(v)));
+    QVERIFY(hasCode(v, "nis_too_small", VerdictReason::Severity::Fail));
+  }
+  void nisSeedsMostlyPass() {
+    // A consistent filter falls outside the 99 % interval about 1 time in 100.
+    int fails = 0;
+    for (std::uint32_t s = 1; s <= 200; ++s)
+      fails += computeVerdict(synthetic(500, 1.0, 0, 0, s), withSigma0()).status == Verdict::Status::Fail;
+    QVERIFY2(fails <= 8, qPrintable(QString::number(fails)));
+  }
+  void targetNotReachedIsInconclusive() {
+    VerdictOptions o = withSigma0();
+    o.target = parseSigmaTargets("alpha_z=0.5,eps_x=1");  // arcsec, deg/h
+    RunResult r = synthetic(3000, 1.0);
+    r.finalSigma[kAlpha + 2] = 0.6 / stateScale(kAlpha + 2);
+    r.finalSigma[kEps] = 0.9 / stateScale(kEps);
+    const Verdict v = computeVerdict(r, o);
+    QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(describe(v)));
+    const VerdictReason* t = reason(v, "target_not_reached");
+    QVERIFY(t);
+    QCOMPARE(t->states, std::vector<std::string>{"alpha_z"});
+    // Reached: PASS.
+    r.finalSigma[kAlpha + 2] = 0.4 / stateScale(kAlpha + 2);
+    QVERIFY(computeVerdict(r, o).status == Verdict::Status::Pass);
+    // Parser: the observability command's syntax, errors name the item.
+    QVERIFY_THROWS_EXCEPTION(InputError, parseSigmaTargets("alpha_q=1"));
+    QVERIFY_THROWS_EXCEPTION(InputError, parseSigmaTargets("alpha_z=-1"));
+    QVERIFY_THROWS_EXCEPTION(InputError, parseSigmaTargets("alpha_z=1x"));
+    QVERIFY_THROWS_EXCEPTION(InputError, parseSigmaTargets(""));
+  }
+  void notShrunkIsInconclusive() {
+    RunResult r = synthetic(3000, 1.0);
+    r.finalSigma[kAlpha + 2] = 0.8;  // sigma0 = 1: shrank 1.25-fold
+    r.finalSigma[kNabla] = 0.6;
+    r.finalSigma[kPhi + 2] = 0.9;    // phi is not in the rule
+    const Verdict v = computeVerdict(r, withSigma0());
+    QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(describe(v)));
+    QCOMPARE(reason(v, "not_observable")->states, (std::vector<std::string>{"nabla_x", "alpha_z"}));
+  }
+  void noStarsFails() {
+    RunResult r;
+    r.finalSigma = StateVec::Constant(0.1);
+    const Verdict v = computeVerdict(r, withSigma0());
+    QVERIFY(v.status == Verdict::Status::Fail);
+    QVERIFY(hasCode(v, "no_stars_used", VerdictReason::Severity::Fail));
+  }
+  void stoppedIsInconclusive() {
+    RunResult r = synthetic(3000, 1.0);
+    r.cancelled = true;
+    QVERIFY(computeVerdict(r, withSigma0()).status == Verdict::Status::Inconclusive);
+    VerdictOptions o = withSigma0();
+    o.planDuration = 5000;  // data end at 3000 s
+    const Verdict v = computeVerdict(synthetic(3000, 1.0), o);
+    QVERIFY(hasCode(v, "plan_incomplete", VerdictReason::Severity::Inconclusive));
+  }
+  void clockResiduals() {
+    VerdictOptions o = withSigma0();
+    o.clock = {{"source 1", 2e5}};
+    Verdict v = computeVerdict(synthetic(3000, 1.0), o);
+    QVERIFY(v.status == Verdict::Status::Pass && hasCode(v, "clock_residual_high", VerdictReason::Severity::Warning));
+    o.clock = {{"source 1", 2e6}};
+    v = computeVerdict(synthetic(3000, 1.0), o);
+    QVERIFY(v.status == Verdict::Status::Fail && hasCode(v, "clock_residual_high", VerdictReason::Severity::Fail));
+  }
+  void jsonLayout() {
+    RunResult r = synthetic(3000, 1.0);
+    r.finalSigma[kAlpha + 2] = 0.8;
+    const json j = verdictJson(computeVerdict(r, withSigma0()));
+    QCOMPARE(QString::fromStdString(j["status"].get<std::string>()), QString("INCONCLUSIVE"));
+    QVERIFY(j["reasons"].is_array() && !j["reasons"].empty());
+    for (const auto& x : j["reasons"])
+      for (const char* k : {"code", "severity", "message", "states"}) QVERIFY2(x.contains(k), k);
+    QCOMPARE(QString::fromStdString(j["reasons"][0]["severity"].get<std::string>()), QString("inconclusive"));
+    QCOMPARE(QString::fromStdString(j["reasons"][0]["states"][0].get<std::string>()), QString("alpha_z"));
+  }
+  void holdOnlyPlanIsInconclusive() {
+    // A single 1000 s hold: no rotation. The horizontal accelerometer biases stay inseparable from
+    // the tilt and the drifts barely move: INCONCLUSIVE naming them.
+    const Scenario sc = scenarioFrom(R"({"preset": "paper-group1", "plan": {"segments": [{"type": "hold", "duration_s": 1000}]}})");
+    json j;
+    const Verdict v = simulate(sc, StateVec::Zero(), &j);
+    QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(QString::fromStdString(j.dump(1))));
+    const VerdictReason* t = reason(v, "not_observable");
+    QVERIFY(t);
+    for (const char* n : {"nabla_x", "nabla_y", "eps_x", "eps_y", "eps_z"})
+      QVERIFY2(std::find(t->states.begin(), t->states.end(), n) != t->states.end(), n);
+    // alpha_z is not named by the 2-fold rule: its sigma falls 1200" -> 141" (8.5-fold) because
+    // phi_U + alpha_z is seen and phi_U's prior is 180"; only the sum is known (docs/verdict.md).
+    QVERIFY(std::find(t->states.begin(), t->states.end(), "alpha_z") == t->states.end());
+    // A target says what the rule cannot: alpha_z is far from calibrated.
+    const Verdict w = simulate(sc, parseSigmaTargets("alpha_z=5"), &j);
+    QVERIFY2(w.status == Verdict::Status::Inconclusive, qPrintable(QString::fromStdString(j.dump(1))));
+    QCOMPARE(reason(w, "target_not_reached")->states, std::vector<std::string>{"alpha_z"});
+  }
+  void paperPlan() {
+    // The paper's plan, default seed: nothing FAILs, but the gyro drifts are weakly observable in
+    // 1000 s (sigma 0.01 -> 0.0069 deg/h, docs/results.md), so the default rule says INCONCLUSIVE
+    // and names exactly them.
+    json j;
+    const Scenario sc = Scenario::preset("paper-group1");
+    const Verdict v = simulate(sc, StateVec::Zero(), &j);
+    QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(QString::fromStdString(j.dump(1))));
+    QCOMPARE(reason(v, "not_observable")->states, (std::vector<std::string>{"eps_x", "eps_y", "eps_z"}));
+    QVERIFY(hasCode(v, "nis_consistent", VerdictReason::Severity::Info));
+    // With the targets of an installation calibration (arcsec) it PASSes.
+    const Verdict w = simulate(sc, parseSigmaTargets("alpha_x=1,alpha_y=0.5,alpha_z=2"), &j);
+    QVERIFY2(w.status == Verdict::Status::Pass, qPrintable(QString::fromStdString(j.dump(1))));
+  }
+  void starNoiseUnderstatedFails() {
+    // The filter assumes 0.3 arcsec (3 sigma) where the sensor has 3: NIS about 100 times too large.
+    const Scenario sc = scenarioFrom(R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}})");
+    json j;
+    const Verdict v = simulate(sc, StateVec::Zero(), &j);
+    QVERIFY2(v.status == Verdict::Status::Fail, qPrintable(QString::fromStdString(j.dump(1))));
+    QVERIFY(hasCode(v, "nis_too_large", VerdictReason::Severity::Fail));
+  }
+};
+
+QTEST_GUILESS_MAIN(TstVerdict)
+#include "tst_verdict.moc"
