@@ -34,14 +34,15 @@ int rank(VerdictReason::Severity s) {
   return 3;
 }
 
-/// Mean and variance of min(X, g) for X chi-square with k degrees of freedom (g <= 0: no cap).
+/// Mean and variance of X | X <= g for X chi-square with k degrees of freedom (g <= 0: no gate).
 /// E[X 1{X<g}] = k F_{k+2}(g), E[X^2 1{X<g}] = k (k+2) F_{k+4}(g), since x f_k(x) = k f_{k+2}(x).
-std::pair<double, double> cappedChi2Moments(int k, double g) {
+std::pair<double, double> truncatedChi2Moments(int k, double g) {
   const double kk = k;
   if (!(g > 0)) return {kk, 2.0 * kk};
-  const double tail = 1.0 - chi2Cdf(g, kk);
-  const double m1 = kk * chi2Cdf(g, kk + 2) + g * tail;
-  const double m2 = kk * (kk + 2) * chi2Cdf(g, kk + 4) + g * g * tail;
+  const double inside = chi2Cdf(g, kk);
+  if (!(inside > 0)) return {kk, 2.0 * kk};
+  const double m1 = kk * chi2Cdf(g, kk + 2) / inside;
+  const double m2 = kk * (kk + 2) * chi2Cdf(g, kk + 4) / inside;
   return {m1, std::max(0.0, m2 - m1 * m1)};
 }
 
@@ -130,15 +131,20 @@ void StarUpdateStats::add(double t, double nis, int dof, bool accepted) {
     ++burnInN_;
     return;
   }
+  if (!accepted) {
+    ++rejectedLate_;
+    return;
+  }
   ++n_;
   dof_ += dof;
-  nisRaw_ += nis;
-  const bool cap = gate_ > 0 && nis > gate_;
-  if (cap) ++capped_;
-  nisCapped_ += cap ? gate_ : nis;
-  const auto [m, v] = cappedChi2Moments(std::max(1, dof), gate_);
-  expSum_ += m;
-  expVar_ += v;
+  nis_ += nis;
+  const int k = std::max(1, dof);
+  if (k != cachedDof_) {
+    cachedDof_ = k;
+    cached_ = truncatedChi2Moments(k, gate_);
+  }
+  expSum_ += cached_.first;
+  expVar_ += cached_.second;
 }
 
 void StarUpdateStats::runs(double t, bool accepted) {
@@ -214,21 +220,19 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   if (st.updates() < th.minNisUpdates) {
     if (used + rej > 0)
       add("nis_not_tested", S::Info,
-          fmt("%llu star updates after the first %llu star frames: too few for a NIS test (at least %llu)",
+          fmt("%llu accepted star updates after the first %llu star frames: too few for a NIS test (at least %llu)",
               static_cast<unsigned long long>(st.updates()), static_cast<unsigned long long>(st.burnInFrames()),
               static_cast<unsigned long long>(th.minNisUpdates)));
   } else {
     const auto [lo, hi] = st.interval(th.nisProbability);
     const double k = st.dofSum();
     const double mean = st.nisSum() / k;
-    std::string msg = fmt("NIS mean %.3f per degree of freedom over %llu star updates, %.0f %% interval [%.3f, %.3f]", mean,
-                          static_cast<unsigned long long>(st.updates()), 100.0 * th.nisProbability, lo / k, hi / k);
+    std::string msg = fmt("NIS mean %.3f per degree of freedom over %llu accepted star updates, %.0f %% interval [%.3f, %.3f]",
+                          mean, static_cast<unsigned long long>(st.updates()), 100.0 * th.nisProbability, lo / k, hi / k);
+    if (st.gate() > 0) msg += fmt(" (chi-square truncated at the gate %.3g)", st.gate());
     if (st.burnInUpdates() > 0)
-      msg += fmt(" (the %llu updates of the first %llu star frames left out: filter start-up)",
+      msg += fmt("; the %llu updates of the first %llu star frames left out (filter start-up)",
                  static_cast<unsigned long long>(st.burnInUpdates()), static_cast<unsigned long long>(st.burnInFrames()));
-    if (st.capped() > 0)
-      msg += fmt(" (NIS capped at the gate %.3g for %llu updates; uncapped mean %.3g)", st.gate(),
-                 static_cast<unsigned long long>(st.capped()), st.nisSumRaw() / k);
     if (st.nisSum() > hi)
       add("nis_too_large", S::Fail, msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)");
     else if (st.nisSum() < lo)

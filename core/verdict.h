@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -36,12 +37,14 @@ struct Verdict {
 /// innovation rows) or from a run's innovation rows.
 ///
 /// NIS: the innovation gate rejects an update whose NIS exceeds the gate g, so the NIS of the
-/// accepted updates alone is truncated. Every update, accepted or rejected, is counted with
-/// its NIS capped at g: under a consistent filter Y = min(NIS, g) has the mean and variance of
-/// a chi-square of dof degrees censored at g (computed exactly), and the sum over N updates is
-/// matched to a scaled chi-square (Satterthwaite) for its interval. Capping keeps a few wild
-/// outliers (a misidentified star, rejected by the gate) from deciding the mean alone, while a
-/// filter whose NIS is systematically too large still shows it through the capped updates.
+/// accepted updates is a chi-square of dof degrees truncated at g. The NIS sums run over the
+/// accepted updates, against the exact mean and variance of that truncated chi-square; the sum over
+/// N updates is matched to a scaled chi-square (Satterthwaite) for its interval. The rejected
+/// updates are judged by their number (the stars-used fraction and the runs of rejected stars):
+/// counting their NIS in, even capped at g, lets a few percent of outliers that the gate handled
+/// correctly (misidentified stars) FAIL a good run (measured: --bad-stars 0.05 of the simulated
+/// device, every final error within 1.7 sigma, NIS mean 1.41 with the rejected capped in). A filter
+/// whose NIS is too large still shows it: 3x too large gives 2.8 per dof among the accepted ones.
 ///
 /// Start-up: the NIS sums leave out the updates of the first burnInFrames star frames. While the
 /// installation and attitude are still uncertain by arcminutes the filter adds the second-order
@@ -63,15 +66,14 @@ class StarUpdateStats {
   std::uint64_t burnInFrames() const { return burnIn_; }
   std::uint64_t frames() const { return frames_; }            ///< star frames seen (distinct times)
   std::uint64_t burnInUpdates() const { return burnInN_; }    ///< updates left out of the NIS sums
-  std::uint64_t updates() const { return n_; }                ///< updates in the NIS sums
+  std::uint64_t updates() const { return n_; }                ///< accepted updates in the NIS sums
   std::uint64_t rejected() const { return rejected_; }  ///< all rejected updates, start-up included
-  std::uint64_t capped() const { return capped_; }  ///< updates whose NIS exceeded the gate
+  std::uint64_t rejectedAfterBurnIn() const { return rejectedLate_; }  ///< rejected, not in the sums
   double dofSum() const { return dof_; }
-  double nisSum() const { return nisCapped_; }      ///< sum of min(NIS, gate)
-  double nisSumRaw() const { return nisRaw_; }      ///< sum of NIS, uncapped
-  double expectedSum() const { return expSum_; }    ///< E[sum of min(NIS, gate)] for a consistent filter
+  double nisSum() const { return nis_; }            ///< sum of the NIS of the accepted updates
+  double expectedSum() const { return expSum_; }    ///< its expectation for a consistent filter
   double expectedVar() const { return expVar_; }    ///< its variance
-  /// Central interval of the capped NIS sum holding probability p for a consistent filter.
+  /// Central interval of the NIS sum holding probability p for a consistent filter.
   std::pair<double, double> interval(double p) const;
   /// Longest run of consecutive rejected updates: its length in updates and in star frames
   /// (distinct frame times), and the time of its first update.
@@ -84,8 +86,10 @@ class StarUpdateStats {
   double gate_;
   std::uint64_t burnIn_, frames_ = 0, burnInN_ = 0;
   double lastT_ = 0;
-  std::uint64_t n_ = 0, rejected_ = 0, capped_ = 0;
-  double dof_ = 0, nisCapped_ = 0, nisRaw_ = 0, expSum_ = 0, expVar_ = 0;
+  std::uint64_t n_ = 0, rejected_ = 0, rejectedLate_ = 0;
+  double dof_ = 0, nis_ = 0, expSum_ = 0, expVar_ = 0;
+  int cachedDof_ = -1;
+  std::pair<double, double> cached_{0.0, 0.0};
   std::uint64_t runN_ = 0, runFrames_ = 0, runMaxN_ = 0, runMaxFrames_ = 0;
   double runStart_ = 0, runLastT_ = 0, runMaxStart_ = 0;
 };

@@ -92,18 +92,40 @@ class TstVerdict : public QObject {
     QVERIFY(std::abs(chi2Quantile(0.995, 20) / 39.9968 - 1) < 0.007);
     QVERIFY(std::abs(chi2Quantile(0.005, 20) / 7.4338 - 1) < 0.007);
   }
-  void cappedNisMoments() {
-    // Without a gate the expected sum is N dof with variance 2 N dof; with a gate a little less.
+  void truncatedNisMoments() {
+    // Without a gate the expected sum is N dof with variance 2 N dof; with a gate, the accepted
+    // NIS is a truncated chi-square: for 2 dof E[X | X <= g] = 2 - g e^{-g/2} / (1 - e^{-g/2}).
     StarUpdateStats a(0.0, 0), b(25.0, 0), c(9.0, 0);
     for (int i = 0; i < 100; ++i) a.add(i, 1.0, 2, true), b.add(i, 1.0, 2, true), c.add(i, 1.0, 2, true);
     QVERIFY(std::abs(a.expectedSum() - 200.0) < 1e-9 && std::abs(a.expectedVar() - 400.0) < 1e-9);
-    // E[min(X, g)] = 2 (1 - e^{-g/2}) for 2 dof.
-    QVERIFY(std::abs(b.expectedSum() - 200.0 * (1 - std::exp(-12.5))) < 1e-9);
-    QVERIFY(std::abs(c.expectedSum() - 200.0 * (1 - std::exp(-4.5))) < 1e-9);
+    auto trunc = [](double g) { return 2.0 - g * std::exp(-g / 2) / (1 - std::exp(-g / 2)); };
+    QVERIFY(std::abs(b.expectedSum() - 100.0 * trunc(25.0)) < 1e-9);
+    QVERIFY(std::abs(c.expectedSum() - 100.0 * trunc(9.0)) < 1e-9);
     QVERIFY(c.expectedVar() < b.expectedVar());
-    b.add(100, 1e6, 2, false);  // a wild outlier counts as the gate, not as 1e6
-    QCOMPARE(b.capped(), std::uint64_t(1));
-    QVERIFY(std::abs(b.nisSum() - 125.0) < 1e-9);
+    b.add(100, 1e6, 2, false);  // a rejected outlier is counted as rejected, not in the NIS sums
+    QCOMPARE(b.rejected(), std::uint64_t(1));
+    QCOMPARE(b.updates(), std::uint64_t(100));
+    QVERIFY(std::abs(b.nisSum() - 100.0) < 1e-9);
+    // The first frames are left out of the sums (filter start-up), but their rejections count.
+    StarUpdateStats d(25.0, 3);
+    for (int i = 0; i < 10; ++i) d.add(i, 1.0, 2, i != 1);
+    QCOMPARE(d.burnInUpdates(), std::uint64_t(3));
+    QCOMPARE(d.updates(), std::uint64_t(7));
+    QCOMPARE(d.rejected(), std::uint64_t(1));
+  }
+  void outliersHandledByTheGatePass() {
+    // 3 % wild outliers (misidentified stars), rejected by the gate, among consistent updates:
+    // a warning, not a FAIL.
+    RunResult r = synthetic(3000, 1.0);
+    r.counters = {};
+    for (std::size_t i = 0; i < r.innovations.size(); ++i) {
+      if (i % 33 == 5) r.innovations[i].nis = 1e5, r.innovations[i].accepted = false;
+      if (r.innovations[i].accepted) ++r.counters.starsUsed;
+      else ++r.counters.starsRejected;
+    }
+    const Verdict v = computeVerdict(r, withSigma0());
+    QVERIFY2(v.status == Verdict::Status::Pass, qPrintable(describe(v)));
+    QVERIFY(hasCode(v, "stars_rejected", VerdictReason::Severity::Warning));
   }
   void allGoodPasses() {
     const Verdict v = computeVerdict(synthetic(3000, 1.0), withSigma0());
