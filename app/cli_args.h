@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "error.h"
+#include "verdict.h"
+
 namespace starcal::cli {
 
 struct UsageError : std::runtime_error {
@@ -86,5 +89,16 @@ class Args {
   std::set<std::string> flags_;
   std::vector<std::string> positional_;
 };
+
+/// --target NAME=VALUE[,NAME=VALUE...] in reporting units (observability, run, live, replay):
+/// SI sigma targets, 0 where none; a bad spec is a usage error.
+inline StateVec sigmaTargetsArg(const Args& a) {
+  if (!a.has("--target")) return StateVec::Zero();
+  try {
+    return parseSigmaTargets(a.get("--target"));
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+}
 
 }  // namespace starcal::cli

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // starcal-cli: headless calibration runs, Monte Carlo and observability analysis.
-// Exit codes: 0 success, 2 usage error, 3 bad input. Errors go to stderr, progress to stderr.
+// Exit codes: 0 success (a PASS or INCONCLUSIVE verdict), 1 internal error, 2 usage error, 3 bad input,
+// 4 live session stopped, 5 calibration verdict FAIL. Errors go to stderr, progress to stderr.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "scenario.h"
 #include "session.h"
 #include "units.h"
+#include "verdict.h"
 
 using namespace starcal;
 using cli::Args;
@@ -35,7 +37,8 @@ const char* kUsage =
     "commands:\n"
     "  presets                                   list the built-in scenarios\n"
     "  run (--preset NAME | --scenario FILE) [--plan FILE] [--seed N] [--out DIR]\n"
-    "      [--decimate S] [--json FILE] [--quiet]  one simulated calibration\n"
+    "      [--decimate S] [--json FILE] [--target NAME=VALUE,...] [--quiet]\n"
+    "                                            one simulated calibration, with its verdict\n"
     "  montecarlo (--preset NAME | --scenario FILE) --runs N [--plan FILE] [--seed N]\n"
     "      [--threads K] [--json FILE] [--csv FILE] [--quiet]  Table 2 statistics\n"
     "  observability (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
@@ -47,8 +50,11 @@ const char* kUsage =
     "                                            catalogue stars seen during each dwell\n"
     "  live --listen URL [--preset NAME | --scenario FILE] [--plan FILE] [--record FILE]\n"
     "      [--duration S] [--idle S] [--json FILE] [--seed N] [--max-bridge N] [--reorder-ms MS]\n"
-    "      [--no-star-time-mapping] [--quiet]    calibrate from a live link (udp://, tcp://, serial://)\n"
-    "  replay FILE [--json FILE]                 replay a recording through the same pipeline\n"
+    "      [--no-star-time-mapping] [--target NAME=VALUE,...] [--quiet]\n"
+    "                                            calibrate from a live link (udp://, tcp://, serial://)\n"
+    "  replay FILE [--json FILE] [--target NAME=VALUE,...] [--quiet]\n"
+    "                                            replay a recording through the same pipeline\n"
+    "run, live and replay end with a verdict (PASS, FAIL, INCONCLUSIVE); FAIL exits 5\n"
     "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
 
 }  // namespace
@@ -90,18 +96,27 @@ int cmdScenario(const std::vector<std::string>& args) {
 }
 
 int cmdRun(const std::vector<std::string>& args) {
-  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out", "--json", "--decimate"}, {"--quiet"});
+  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out", "--json", "--decimate", "--target"}, {"--quiet"});
   const Scenario sc = loadScenarioArgs(a);
+  VerdictOptions vo;
+  vo.target = cli::sigmaTargetsArg(a);
   RunOptions opt;
   opt.historyInterval = a.real("--decimate", 1.0);
   if (!(opt.historyInterval > 0)) throw UsageError("--decimate: expected a positive interval in s");
   Progress prog(a.has("--quiet"));
   opt.progress = [&](double f) { prog(f); };
+  // Every star update into the verdict's statistics (the kept innovation rows may be decimated).
+  StarUpdateStats stars(sc.filter.gateChi2);
+  opt.onInnovation = [&](const InnovationRow& ir) { stars.add(ir); };
+  opt.keepInnovations = false;
   const auto t0 = std::chrono::steady_clock::now();
   const RunResult r = runSimulation(sc, sc.seed, opt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json summary = runSummaryJson(r);
   summary["wall_s"] = wall;
+  vo.stars = stars;
+  const Verdict verdict = computeVerdict(r, vo);
+  summary["verdict"] = verdictJson(verdict);
   if (a.has("--out")) {
     const std::filesystem::path dir = a.get("--out");
     std::error_code ec;
@@ -131,7 +146,8 @@ int cmdRun(const std::vector<std::string>& args) {
                 (r.lsq->alpha.y() - r.finalTruth[kAlpha + 1]) / units::kArcsec,
                 (r.lsq->alpha.z() - r.finalTruth[kAlpha + 2]) / units::kArcsec);
   }
-  return 0;
+  std::printf("%s\n", verdictLine(verdict).c_str());
+  return verdict.status == Verdict::Status::Fail ? 5 : 0;
 }
 
 int cmdMonteCarlo(const std::vector<std::string>& args) {

@@ -21,26 +21,7 @@ int cmdObservability(const std::vector<std::string>& args) {
   const Scenario sc = loadScenarioArgs(a);
   ObservabilityOptions opt;
   // --target NAME=VALUE[,NAME=VALUE...] in reporting units, e.g. alpha_z=0.5
-  if (a.has("--target")) {
-    std::string spec = a.get("--target");
-    std::size_t pos = 0;
-    while (pos <= spec.size()) {
-      const std::size_t comma = spec.find(',', pos);
-      const std::string item = spec.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-      const std::size_t eq = item.find('=');
-      const int k = eq == std::string::npos ? -1 : stateIndex(item.substr(0, eq));
-      double v = 0;
-      try {
-        v = k >= 0 ? std::stod(item.substr(eq + 1)) : 0;
-      } catch (...) {
-        v = -1;
-      }
-      if (k < 0 || !(v > 0)) throw UsageError("--target: expected NAME=VALUE pairs such as alpha_z=0.5, got \"" + item + "\"");
-      opt.target[k] = v / stateScale(k);
-      if (comma == std::string::npos) break;
-      pos = comma + 1;
-    }
-  }
+  opt.target = sigmaTargetsArg(a);
   const auto t0 = std::chrono::steady_clock::now();
   const ObservabilityReport r = analyzeObservability(sc, opt);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

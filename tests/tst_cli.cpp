@@ -63,6 +63,45 @@ class TstCli : public QObject {
     QCOMPARE(o2.code, 0);
     QCOMPARE(readJson(dir.filePath("s2.json"))["final"].dump(), s["final"].dump());
   }
+  void runVerdict() {
+    // The paper's plan: no FAIL (exit 0); the summary carries the verdict and the CLI prints it.
+    QTemporaryDir dir;
+    const Out o = cli({"run", "--preset", "paper-group1", "--json", dir.filePath("v.json"), "--quiet"});
+    QCOMPARE(o.code, 0);
+    QVERIFY2(o.out.contains("verdict: INCONCLUSIVE - not_observable"), qPrintable(o.out));
+    const json v = readJson(dir.filePath("v.json"))["verdict"];
+    QCOMPARE(QString::fromStdString(v["status"].get<std::string>()), QString("INCONCLUSIVE"));
+    for (const auto& r : v["reasons"])
+      for (const char* k : {"code", "severity", "message", "states"}) QVERIFY2(r.contains(k), k);
+    // Targets of an installation calibration: PASS, exit 0.
+    const Out t = cli({"run", "--preset", "paper-group1", "--target", "alpha_x=1,alpha_y=0.5,alpha_z=2", "--json",
+                       dir.filePath("t.json"), "--quiet"});
+    QCOMPARE(t.code, 0);
+    QVERIFY2(t.out.contains("verdict: PASS"), qPrintable(t.out));
+    QCOMPARE(QString::fromStdString(readJson(dir.filePath("t.json"))["verdict"]["status"].get<std::string>()), QString("PASS"));
+    // A target not reached: INCONCLUSIVE naming the state, still exit 0.
+    const Out n = cli({"run", "--preset", "paper-group1", "--target", "alpha_z=0.1", "--json", dir.filePath("n.json"), "--quiet"});
+    QCOMPARE(n.code, 0);
+    const json nv = readJson(dir.filePath("n.json"))["verdict"];
+    QCOMPARE(QString::fromStdString(nv["reasons"][0]["code"].get<std::string>()), QString("target_not_reached"));
+    QCOMPARE(QString::fromStdString(nv["reasons"][0]["states"][0].get<std::string>()), QString("alpha_z"));
+    QCOMPARE(cli({"run", "--preset", "paper-group1", "--target", "alpha_q=1", "--quiet"}).code, 2);
+  }
+  void runFailExits5() {
+    // The filter assumes 0.3 arcsec (3 sigma) star noise where the simulated sensor has 3: the
+    // innovations are about 10 times larger than the filter expects. Honestly wrong: FAIL, exit 5.
+    QTemporaryDir dir;
+    QFile f(dir.filePath("understated.json"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}})");
+    f.close();
+    const Out o = cli({"run", "--scenario", dir.filePath("understated.json"), "--json", dir.filePath("f.json"), "--quiet"});
+    QCOMPARE(o.code, 5);
+    QVERIFY2(o.out.contains("verdict: FAIL") && o.out.contains("nis_too_large"), qPrintable(o.out));
+    const json v = readJson(dir.filePath("f.json"))["verdict"];
+    QCOMPARE(QString::fromStdString(v["status"].get<std::string>()), QString("FAIL"));
+    QCOMPARE(QString::fromStdString(v["reasons"][0]["severity"].get<std::string>()), QString("fail"));
+  }
   void monteCarloJson() {
     QTemporaryDir dir;
     const Out o = cli({"montecarlo", "--preset", "paper-group4", "--runs", "8", "--threads", "2", "--json", dir.filePath("m.json"),

@@ -26,6 +26,7 @@
 #include "star_reference.h"
 #include "live_link.h"
 #include "transports.h"
+#include "verdict.h"
 
 namespace starcal::cli {
 
@@ -64,15 +65,46 @@ class MessagePrinter {
   std::map<std::string, int> count_;
 };
 
-int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& jsonPath, const json& extra, bool quiet) {
+/// The clock fits of the link summary (link.time_sync.sources[]) with a residual (3 pairs or more).
+std::vector<ClockResidual> clockResiduals(const json& link) {
+  std::vector<ClockResidual> out;
+  const json* src = nullptr;
+  if (link.contains("time_sync") && link["time_sync"].contains("sources")) src = &link["time_sync"]["sources"];
+  if (!src || !src->is_array()) return out;
+  for (const json& e : *src) {
+    if (!e.value("fitted", false) || e.value("pairs_in_fit", 0) < 3 || !e.contains("residual_rms_ns")) continue;
+    out.push_back({"source " + e.value("source", json(0)).dump(), e["residual_rms_ns"].get<double>()});
+  }
+  return out;
+}
+
+/// What the verdict needs beyond the pipeline: the star statistics fed by the pipeline's
+/// onInnovation, the --target spec, and why the session ended early ("" = it did not).
+struct VerdictContext {
+  StarUpdateStats stars;
+  StateVec target = StateVec::Zero();
+  std::string stopReason;
+};
+
+int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& jsonPath, const json& extra, bool quiet,
+                    VerdictContext& vc) {
   p.finish();
   pr.print(p.feeder().takeMessages());
   json s = p.feeder().summaryJson(p.session().linkJson());
   for (auto& [k, v] : extra.items()) s[k] = v;
   s["messages"] = pr.counts();
+  const RunResult r = p.feeder().result();
+  VerdictOptions vo;
+  vo.target = vc.target;
+  vo.sigma0 = p.sigma0();
+  vo.stars = vc.stars;
+  vo.clock = clockResiduals(s["link"]);
+  vo.planDuration = p.duration();
+  vo.stopReason = p.session().stopped() ? p.session().stopReason() : vc.stopReason;
+  const Verdict verdict = computeVerdict(r, vo);
+  s["verdict"] = verdictJson(verdict);
   if (!jsonPath.empty()) jsonu::writeFileAtomic(jsonPath, s.dump(2) + "\n");
   const bool truth = p.feeder().hasTruth();
-  const RunResult r = p.feeder().result();
   if (!quiet) {
     std::printf("scenario %s, %.1f s of IMU data, %llu star frames, %llu stars used, %llu rejected\n", p.scenario().name.c_str(),
                 r.endTime, static_cast<unsigned long long>(r.counters.starFrames),
@@ -97,11 +129,12 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
                 static_cast<unsigned long long>(c.imu_samples_bridged), static_cast<unsigned long long>(c.imu_late_used),
                 static_cast<unsigned long long>(c.time_base_splits));
   }
+  std::printf("%s\n", verdictLine(verdict).c_str());
   if (p.session().stopped()) {
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", p.session().stopReason().c_str());
     return 4;
   }
-  return 0;
+  return verdict.status == Verdict::Status::Fail ? 5 : 0;
 }
 
 }  // namespace
@@ -109,7 +142,7 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
 int runLiveCommand(const std::vector<std::string>& args) {
   Args a(args,
          {"--listen", "--preset", "--scenario", "--plan", "--seed", "--record", "--duration", "--idle", "--json",
-          "--max-bridge", "--reorder-ms"},
+          "--max-bridge", "--reorder-ms", "--target"},
          {"--quiet", "--no-star-time-mapping"});
   if (!a.has("--listen")) throw UsageError("live: --listen URL is required (udp://:5600, tcp://HOST:PORT[?listen=1], serial:///dev/ttyUSB0)");
   const link::LinkUrl url = link::parseLinkUrl(a.get("--listen"));
@@ -121,12 +154,16 @@ int runLiveCommand(const std::vector<std::string>& args) {
   const double duration = a.real("--duration", 0.0);
   const double idle = a.real("--idle", 0.0);
   const bool quiet = a.has("--quiet");
+  VerdictContext vc;
+  vc.target = sigmaTargetsArg(a);
 
   live::PipelineOptions po;
   po.historyInterval = 0.0;  // the command line keeps no history
   po.keepInnovations = false;
+  po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   // From the header: the replay builds exactly this.
   LivePipeline pipe(LivePipeline::header(sc, lo, url.toString()), po);
+  vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
   if (a.has("--record")) pipe.record(a.get("--record"));
 
   static int argc = 1;
@@ -153,17 +190,23 @@ int runLiveCommand(const std::vector<std::string>& args) {
   json extra = {{"end_reason", endReason}, {"max_chunk_latency_ms", latency.max()}, {"chunk_latency_ms", latency.toJson()}};
   if (const auto* rec = pipe.recording())
     extra["recording"] = {{"file", a.get("--record")}, {"records", rec->records()}, {"bytes", rec->bytes()}};
-  return finishAndReport(pipe, pr, a.get("--json"), extra, quiet);
+  // Cancelled by the user (an early end by --duration or by the idle time shows as plan_incomplete).
+  if (endReason == "interrupted") vc.stopReason = endReason;
+  return finishAndReport(pipe, pr, a.get("--json"), extra, quiet, vc);
 }
 
 int runReplayCommand(const std::vector<std::string>& args) {
-  Args a(args, {"--json"}, {"--quiet"});
+  Args a(args, {"--json", "--target"}, {"--quiet"});
   if (a.positional().size() != 1) throw UsageError("replay: expected one recording FILE");
+  VerdictContext vc;
+  vc.target = sigmaTargetsArg(a);
   live::RecordingReader rd(a.positional()[0]);
   live::PipelineOptions po;
   po.historyInterval = 0.0;
   po.keepInnovations = false;
+  po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   LivePipeline pipe(rd.header(), po);
+  vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
   MessagePrinter pr(a.has("--quiet"));
   live::Record r;
   while (rd.next(r)) {
@@ -174,7 +217,7 @@ int runReplayCommand(const std::vector<std::string>& args) {
     std::fprintf(stderr, "starcal-cli: %s: the recording ends in a partial record (receiver killed?): replayed up to it\n",
                  a.positional()[0].c_str());
   json extra = {{"recording", {{"file", a.positional()[0]}, {"records", rd.records()}, {"truncated", rd.truncated()}}}};
-  return finishAndReport(pipe, pr, a.get("--json"), extra, a.has("--quiet"));
+  return finishAndReport(pipe, pr, a.get("--json"), extra, a.has("--quiet"), vc);
 }
 
 }  // namespace starcal::cli
