@@ -6,6 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "live_pipeline.h"
+#include "recording.h"
+#include "scenario.h"
+#include "sim_device.h"
+
 using nlohmann::json;
 
 namespace {
@@ -24,6 +29,20 @@ json readJson(const QString& f) {
   QFile file(f);
   if (!file.open(QIODevice::ReadOnly)) return json();
   return json::parse(file.readAll().toStdString());
+}
+/// A recording of the simulated device playing scenario JSON text (one datagram per frame).
+void writeRecording(const QString& path, const char* scenarioJson) {
+  const starcal::Scenario sc = starcal::Scenario::fromJson(json::parse(scenarioJson), "test");
+  const starcal::live::LiveOptions lo = starcal::live::LivePipeline::optionsFor(sc);
+  starcal::live::RecordingWriter w(path.toStdString(), starcal::live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
+  starcal::live::SimDevice dev(sc, sc.seed);
+  std::vector<starcal::live::OutFrame> frames;
+  std::int64_t rx = 1'000'000'000;
+  while (dev.next(frames)) {
+    for (const auto& f : frames) w.append(starcal::live::RecordKind::Datagram, rx += 100'000, f.bytes.data(), f.bytes.size());
+    frames.clear();
+  }
+  w.flush();
 }
 const char* kStates[] = {"phi_E", "phi_N", "phi_U", "dV_E", "dV_N", "dV_U", "eps_x", "eps_y", "eps_z",
                          "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"};
@@ -101,6 +120,29 @@ class TstCli : public QObject {
     const json v = readJson(dir.filePath("f.json"))["verdict"];
     QCOMPARE(QString::fromStdString(v["status"].get<std::string>()), QString("FAIL"));
     QCOMPARE(QString::fromStdString(v["reasons"][0]["severity"].get<std::string>()), QString("fail"));
+  }
+  void replayVerdict() {
+    // replay: the verdict in its JSON and on stdout, --target, and exit 5 on FAIL.
+    QTemporaryDir dir;
+    const char* shortPlan = R"("plan": {"segments": [{"type": "hold", "duration_s": 40}, {"type": "rotate", "axis": "z",
+                              "rate_deg_s": 15, "duration_s": 6}, {"type": "hold", "until_s": 120}]})";
+    writeRecording(dir.filePath("ok.scr"), (std::string(R"({"preset": "paper-group1", )") + shortPlan + "}").c_str());
+    const Out o = cli({"replay", dir.filePath("ok.scr"), "--json", dir.filePath("ok.json"), "--target", "alpha_z=0.01", "--quiet"});
+    QCOMPARE(o.code, 0);
+    QVERIFY2(o.out.contains("verdict: INCONCLUSIVE - target_not_reached"), qPrintable(o.out));
+    const json v = readJson(dir.filePath("ok.json"))["verdict"];
+    QCOMPARE(QString::fromStdString(v["reasons"][0]["states"][0].get<std::string>()), QString("alpha_z"));
+    bool nis = false;
+    for (const auto& r : v["reasons"]) nis = nis || r["code"] == "nis_consistent";
+    QVERIFY2(nis, qPrintable(QString::fromStdString(v.dump(1))));
+    QCOMPARE(cli({"replay", dir.filePath("ok.scr"), "--target", "alpha_q=1"}).code, 2);
+    // The receiver assumes 0.3 arcsec star noise (3 sigma) for a 3 arcsec sensor: FAIL, exit 5.
+    writeRecording(dir.filePath("bad.scr"), (std::string(R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}, )") +
+                                             shortPlan + "}").c_str());
+    const Out b = cli({"replay", dir.filePath("bad.scr"), "--json", dir.filePath("bad.json"), "--quiet"});
+    QCOMPARE(b.code, 5);
+    QVERIFY2(b.out.contains("verdict: FAIL"), qPrintable(b.out));
+    QCOMPARE(QString::fromStdString(readJson(dir.filePath("bad.json"))["verdict"]["status"].get<std::string>()), QString("FAIL"));
   }
   void monteCarloJson() {
     QTemporaryDir dir;
