@@ -236,7 +236,9 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     if (st.nisSum() > hi)
       add("nis_too_large", S::Fail, msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)");
     else if (st.nisSum() < lo)
-      add("nis_too_small", S::Fail, msg + ": the innovations are smaller than the filter expects (R too large: the sigmas are too pessimistic)");
+      // Conservative, not wrong: the estimate is at least as good as its sigma says.
+      add("nis_too_small", S::Warning, msg + ": the innovations are smaller than the filter expects (R too large or "
+                                             "covariance inflated: the sigmas are pessimistic)");
     else
       add("nis_consistent", S::Info, msg);
   }
@@ -267,19 +269,51 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   } else if (!sigma0) {
     add("observability_not_checked", S::Info, "no initial sigma: the shrinking of the sigmas was not checked");
   } else {
-    std::vector<std::string> weak;
-    std::string detail;
+    // alpha is what the calibration is for: each axis must be determined on its own, i.e. its
+    // sigma shrank observabilityFactor-fold AND it is not tied to another state (|correlation| above
+    // maxCorrelation: only a combination is known, e.g. alpha_z + phi_U on a hold-only plan, whose
+    // sum shrinks while alpha_z alone does not). eps and nabla not shrinking is a warning: with the
+    // paper's noise the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md).
+    std::vector<std::string> weakAlpha, weakOther;
+    std::string detailAlpha, detailOther;
+    const bool haveP = r.finalCovariance.diagonal().maxCoeff() > 0.0;
     for (const live::ObservabilityStatus& s : live::observabilityStatus(*sigma0, r.finalSigma, th.observabilityFactor)) {
-      if (s.state < kEps || s.observable) continue;  // alpha, eps, nabla only
-      weak.emplace_back(kStateNames[s.state]);
-      detail += fmt("%s%s %.2f-fold", detail.empty() ? "" : ", ", std::string(kStateNames[s.state]).c_str(), s.degree);
+      if (s.state < kEps) continue;
+      const std::string name(kStateNames[s.state]);
+      std::string why;
+      if (!s.observable) why = fmt("%s %.2f-fold", name.c_str(), s.degree);
+      if (s.state >= kAlpha && haveP) {
+        int partner = -1;
+        double worst = 0.0;
+        for (int j = 0; j < kNumStates; ++j) {
+          if (j == s.state) continue;
+          const double den = std::sqrt(r.finalCovariance(s.state, s.state) * r.finalCovariance(j, j));
+          const double c = den > 0 ? r.finalCovariance(s.state, j) / den : 0.0;
+          if (std::abs(c) > std::abs(worst)) worst = c, partner = j;
+        }
+        if (partner >= 0 && std::abs(worst) > th.maxCorrelation)
+          why += fmt("%s%s correlated %.3f with %s (only their combination is known)", why.empty() ? "" : "; ", name.c_str(),
+                     worst, std::string(kStateNames[partner]).c_str());
+      }
+      if (why.empty()) continue;
+      if (s.state >= kAlpha) {
+        weakAlpha.push_back(name);
+        detailAlpha += (detailAlpha.empty() ? "" : ", ") + why;
+      } else {
+        weakOther.push_back(name);
+        detailOther += (detailOther.empty() ? "" : ", ") + why;
+      }
     }
-    if (!weak.empty())
+    if (!weakAlpha.empty())
       add("not_observable", S::Inconclusive,
-          fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detail +
-              " (the plan or the star data did not make these states observable)",
-          weak);
-    else
+          "the installation error is not determined: " + detailAlpha +
+              fmt(" (sigma must shrink %.3g-fold, |correlation| at most %.3g; the plan or the star data did not make these "
+                  "states observable)", th.observabilityFactor, th.maxCorrelation),
+          weakAlpha);
+    if (!weakOther.empty())
+      add("weakly_observable", S::Warning,
+          fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther, weakOther);
+    if (weakAlpha.empty() && weakOther.empty())
       add("observable", S::Info,
           fmt("the sigma of every alpha, eps and nabla state shrank at least %.3g-fold", th.observabilityFactor));
   }

@@ -167,10 +167,11 @@ class TstVerdict : public QObject {
     // A NIS 20 % too large over 3000 updates is still well outside the 99 % interval.
     QVERIFY(hasCode(computeVerdict(synthetic(3000, 1.2), withSigma0()), "nis_too_large", VerdictReason::Severity::Fail));
   }
-  void nisTooSmallFails() {
+  void nisTooSmallWarns() {
+    // Pessimistic sigmas are not a wrong result: a warning, the run still PASSes.
     const Verdict v = computeVerdict(synthetic(3000, 0.5), withSigma0());
-    QVERIFY2(v.status == Verdict::Status::Fail, qPrintable(describe(v)));
-    QVERIFY(hasCode(v, "nis_too_small", VerdictReason::Severity::Fail));
+    QVERIFY2(v.status == Verdict::Status::Pass, qPrintable(describe(v)));
+    QVERIFY(hasCode(v, "nis_too_small", VerdictReason::Severity::Warning));
   }
   void nisSeedsMostlyPass() {
     // A consistent filter falls outside the 99 % interval about 1 time in 100.
@@ -206,7 +207,11 @@ class TstVerdict : public QObject {
     r.finalSigma[kPhi + 2] = 0.9;    // phi is not in the rule
     const Verdict v = computeVerdict(r, withSigma0());
     QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(describe(v)));
-    QCOMPARE(reason(v, "not_observable")->states, (std::vector<std::string>{"nabla_x", "alpha_z"}));
+    QCOMPARE(reason(v, "not_observable")->states, (std::vector<std::string>{"alpha_z"}));
+    QCOMPARE(reason(v, "weakly_observable")->states, (std::vector<std::string>{"nabla_x"}));
+    // nabla alone not shrinking is a warning, not a missing calibration.
+    r.finalSigma[kAlpha + 2] = 0.1;
+    QVERIFY2(computeVerdict(r, withSigma0()).status == Verdict::Status::Pass, qPrintable(describe(computeVerdict(r, withSigma0()))));
   }
   void noStarsFails() {
     RunResult r;
@@ -251,27 +256,31 @@ class TstVerdict : public QObject {
     json j;
     const Verdict v = simulate(sc, StateVec::Zero(), &j);
     QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(QString::fromStdString(j.dump(1))));
+    // alpha_z: its sigma falls 1200" -> 141" (8.5-fold) only because phi_U + alpha_z is seen;
+    // the final covariance ties the two (correlation near -1), which names it.
     const VerdictReason* t = reason(v, "not_observable");
     QVERIFY(t);
+    QVERIFY2(std::find(t->states.begin(), t->states.end(), "alpha_z") != t->states.end(), t->message.c_str());
+    QVERIFY2(t->message.find("phi_U") != std::string::npos, t->message.c_str());
+    // The horizontal accelerometer biases stay inseparable from the tilt and the drifts barely move.
+    const VerdictReason* w0 = reason(v, "weakly_observable");
+    QVERIFY(w0);
     for (const char* n : {"nabla_x", "nabla_y", "eps_x", "eps_y", "eps_z"})
-      QVERIFY2(std::find(t->states.begin(), t->states.end(), n) != t->states.end(), n);
-    // alpha_z is not named by the 2-fold rule: its sigma falls 1200" -> 141" (8.5-fold) because
-    // phi_U + alpha_z is seen and phi_U's prior is 180"; only the sum is known (docs/verdict.md).
-    QVERIFY(std::find(t->states.begin(), t->states.end(), "alpha_z") == t->states.end());
+      QVERIFY2(std::find(w0->states.begin(), w0->states.end(), n) != w0->states.end(), n);
     // A target says what the rule cannot: alpha_z is far from calibrated.
     const Verdict w = simulate(sc, parseSigmaTargets("alpha_z=5"), &j);
     QVERIFY2(w.status == Verdict::Status::Inconclusive, qPrintable(QString::fromStdString(j.dump(1))));
     QCOMPARE(reason(w, "target_not_reached")->states, std::vector<std::string>{"alpha_z"});
   }
   void paperPlan() {
-    // The paper's plan, default seed: nothing FAILs, but the gyro drifts are weakly observable in
-    // 1000 s (sigma 0.01 -> 0.0069 deg/h, docs/results.md), so the default rule says INCONCLUSIVE
-    // and names exactly them.
+    // The paper's plan, default seed: every alpha determined, PASS; the gyro drifts are weakly
+    // observable in 1000 s (sigma 0.01 -> 0.0069 deg/h, docs/results.md): a warning naming them.
     json j;
     const Scenario sc = Scenario::preset("paper-group1");
     const Verdict v = simulate(sc, StateVec::Zero(), &j);
-    QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(QString::fromStdString(j.dump(1))));
-    QCOMPARE(reason(v, "not_observable")->states, (std::vector<std::string>{"eps_x", "eps_y", "eps_z"}));
+    QVERIFY2(v.status == Verdict::Status::Pass, qPrintable(QString::fromStdString(j.dump(1))));
+    QVERIFY(!reason(v, "not_observable"));
+    QCOMPARE(reason(v, "weakly_observable")->states, (std::vector<std::string>{"eps_x", "eps_y", "eps_z"}));
     QVERIFY(hasCode(v, "nis_consistent", VerdictReason::Severity::Info));
     // With the targets of an installation calibration (arcsec) it PASSes.
     const Verdict w = simulate(sc, parseSigmaTargets("alpha_x=1,alpha_y=0.5,alpha_z=2"), &j);

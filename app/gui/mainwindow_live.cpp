@@ -127,7 +127,7 @@ void MainWindow::startLive() {
       report(tr("Cannot start: %1").arg(QString::fromStdString(e.what())), true);
       return;
     }
-    req.scenario.seed = runPanel_->seed();  // the device's seed: the star references come from it
+    // No seed: the receiver takes star references from the sky and aligns from the data.
   }
   healthPanel_->clear();
   procedurePanel_->clear();
