@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "guidance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -19,6 +20,31 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
   char buf[200];
   std::snprintf(buf, sizeof buf, f, a, b, c);
   return buf;
+}
+constexpr double kPi = 3.141592653589793;
+/// What a step does, for the check texts: "heading +90 deg" (or its label), "turn to ...".
+std::string whatText(const GuidanceStep& st) {
+  const double deg = 1.0 / units::kDeg;
+  switch (st.kind) {
+    case GuidanceStep::Kind::Hold: return "hold still";
+    case GuidanceStep::Kind::Rotate: {
+      if (!st.label.empty()) return st.label;
+      const std::string axis = st.axisName == "z" ? "heading" : st.axisName == "y" ? "roll" : st.axisName == "x" ? "pitch" : "the plan axis";
+      return axis + fmt(" %+.0f deg", st.angle * deg);
+    }
+    case GuidanceStep::Kind::Slew: {
+      std::string t = fmt("turn to pitch %.1f, roll %.1f, heading %.1f deg", st.endAttitude.pitch * deg, st.endAttitude.roll * deg,
+                          st.endAttitude.yaw * deg);
+      if (!st.label.empty()) t += " (" + st.label + ")";
+      return t;
+    }
+  }
+  return st.instruction;
+}
+/// ", started 3.2 s late" / "... early" / ", started on time" (within 0.05 s).
+std::string timingText(double offset) {
+  if (std::abs(offset) < 0.05) return ", started on time";
+  return fmt(offset > 0 ? ", started %.1f s late" : ", started %.1f s early", std::abs(offset));
 }
 }  // namespace
 
@@ -58,55 +84,327 @@ Guidance::Guidance(const Plan& plan, Tolerances tol) : tol_(tol) {
     }
     steps_.push_back(st);
   }
-  acc_.resize(steps_.size());
+  // A turn must be told from a bump: minTurn is at most half the smallest planned rotation.
+  for (const GuidanceStep& st : steps_)
+    if (st.rotation) tol_.minTurn = std::min(tol_.minTurn, 0.5 * std::abs(st.angle));
+  nextRot_ = nextRotation(0);
+}
+
+// ---- turn detection ------------------------------------------------------------------------
+
+void Guidance::Motion::add(const Sample& s, double stopRate, bool keep) {
+  if (count == 0) {
+    start = s.t - s.dt;
+    lastActive = s.t;
+  }
+  end = s.t;
+  // Body-frame increments compose on the right: C(t) = C(t0) * R(d1) * R(d2) * ...
+  q = (q * rotvecToQuat(s.d)).normalized();
+  sum += s.d;
+  // Peak rate of the average only over windows inside this motion (not mixed with the one before).
+  if (s.windowStart >= start - 1e-9) peakFull = std::max(peakFull, s.rate);
+  peakAny = std::max(peakAny, s.rate);
+  if (s.raw > stopRate && s.rate > stopRate) lastActive = s.t;
+  ++count;
+  if (keep) samples.push_back(s);
+}
+
+void Guidance::Motion::append(const Motion& m) {
+  if (m.count == 0) return;
+  if (count == 0) {
+    *this = m;
+    return;
+  }
+  end = m.end;
+  q = (q * m.q).normalized();
+  sum += m.sum;
+  peakFull = std::max(peakFull, m.peakFull);
+  peakAny = std::max(peakAny, m.peakAny);
+  above += m.above;
+  lastActive = m.lastActive > m.start ? m.lastActive : lastActive;
+  count += m.count;
+  samples.insert(samples.end(), m.samples.begin(), m.samples.end());
+}
+
+Vec3 Guidance::Motion::rotvec() const {
+  // The composed rotation, with its angle unwrapped past 180 deg: of the equivalent rotation
+  // vectors (a + 2 pi n) u, the one nearest the summed increments.
+  const Vec3 rv = quatToRotvec(q);
+  const double a = rv.norm();
+  if (a < 1e-12) return rv;
+  const Vec3 u = rv / a;
+  const double n = std::round((sum.dot(u) - a) / (2.0 * kPi));
+  return (a + 2.0 * kPi * n) * u;
 }
 
 std::vector<StepCheck> Guidance::onImu(double t, const Vec3& dtheta, double dt) {
   std::vector<StepCheck> out;
-  const double rate = dt > 0 ? dtheta.norm() / dt : 0.0;
-  for (std::size_t i = nextCheck_; i < steps_.size(); ++i) {
-    const GuidanceStep& s = steps_[i];
-    const double a = s.rotation ? s.start - tol_.margin : s.start + tol_.margin;
-    const double b = s.rotation ? s.end + tol_.margin : s.end - tol_.margin;
-    if (t - 0.5 * dt < a) break;
-    if (t - 0.5 * dt <= b) {
-      acc_[i].rot += dtheta;
-      acc_[i].peak = std::max(acc_[i].peak, rate);
+  Sample s;
+  s.t = t;
+  s.dt = dt;
+  s.d = dtheta;
+  s.raw = dt > 0 ? dtheta.norm() / dt : 0.0;
+  // Moving average of the rate over the last `smoothing` s (vibration averages out).
+  window_.push_back(s);
+  double wdt = 0.0;
+  for (const Sample& w : window_) wdt += w.dt;
+  while (window_.size() > 1 && wdt - window_.front().dt >= tol_.smoothing) {
+    wdt -= window_.front().dt;
+    window_.pop_front();
+  }
+  Vec3 wsum = Vec3::Zero();
+  for (const Sample& w : window_) wsum += w.d;
+  s.rate = wdt > 0 ? wsum.norm() / wdt : 0.0;
+  window_.back().rate = s.rate;
+  s.windowStart = t - wdt;
+
+  if (mode_ == Mode::Idle) {
+    if (s.rate > tol_.stopRate) {
+      cand_.add(s, tol_.stopRate, true);
+      if (s.rate > tol_.startRate) cand_.above += dt;
+      if (cand_.above >= tol_.startPersist) {
+        turn_ = cand_;
+        turn_.samples.clear();
+        cand_ = Motion{};
+        mode_ = Mode::Turning;
+        committed_ = false;
+        if (turn_.rotvec().norm() >= tol_.minTurn) commitTurn();
+      }
+    } else {
+      for (const Sample& c : cand_.samples) toHold(c);
+      cand_ = Motion{};
+      toHold(s);
+    }
+  } else {
+    if (s.rate <= tol_.stopRate) {
+      tail_.add(s, tol_.stopRate, true);
+      if (tail_.duration() >= tol_.settle) finishTurn(out);
+    } else {
+      Motion& into = split_.count > 0 ? split_ : turn_;
+      for (const Sample& c : tail_.samples) into.add(c, tol_.stopRate, false);
+      tail_ = Motion{};
+      // The axis test uses this sample's own rate: the moving average would mix the two axes of
+      // back-to-back rotations for a window and put the change late.
+      const Vec3 rv = turn_.rotvec();
+      const bool axisKnown = rv.norm() >= 1.0 * units::kDeg && s.raw > tol_.startRate;
+      const bool deviates = axisKnown && std::acos(std::clamp(s.d.dot(rv) / (s.d.norm() * rv.norm()), -1.0, 1.0)) > tol_.axisSplit;
+      if (deviates) {
+        split_.add(s, tol_.stopRate, false);
+        split_.above += dt;
+        if (split_.above >= tol_.startPersist && split_.rotvec().norm() >= tol_.minTurn) {
+          // The rate axis has turned away for a turn of its own (not an overshoot being taken
+          // back): the turn so far ended, a new one started, with no hold between.
+          Motion next = split_;
+          split_ = Motion{};
+          finishTurn(out);
+          mode_ = Mode::Turning;
+          turn_ = next;
+          commitTurn();
+        }
+      } else if (axisKnown || split_.count == 0) {
+        turn_.append(split_);
+        split_ = Motion{};
+        turn_.add(s, tol_.stopRate, false);
+      } else {
+        split_.add(s, tol_.stopRate, false);
+      }
+      if (!committed_ && turn_.rotvec().norm() >= tol_.minTurn) commitTurn();
     }
   }
-  while (nextCheck_ < steps_.size()) {
-    const GuidanceStep& s = steps_[nextCheck_];
-    const double b = s.rotation ? s.end + tol_.margin : s.end - tol_.margin;
-    if (t < b) break;
-    StepCheck c = evaluate(static_cast<int>(nextCheck_));
-    done_.push_back(c);
-    out.push_back(c);
-    ++nextCheck_;
+  // Samples older than margin before any turn that may still start belong to the hold.
+  if (mode_ == Mode::Idle) releaseHold((cand_.count > 0 ? cand_.start : t) - tol_.margin);
+
+  // The holds after the last rotation end when their planned time has passed.
+  if (!finished_ && nextRot_ == npos && mode_ == Mode::Idle && cand_.count == 0 && !steps_.empty() &&
+      t >= planEnd() - tol_.margin) {
+    releaseHold(1e300);
+    for (std::size_t i = static_cast<std::size_t>(lastRot_ + 1); i < steps_.size(); ++i) record(holdCheck(i), out);
+    finished_ = true;
   }
   return out;
 }
 
-StepCheck Guidance::evaluate(int i) const {
-  const GuidanceStep& s = steps_[static_cast<std::size_t>(i)];
-  const Acc& a = acc_[static_cast<std::size_t>(i)];
+void Guidance::toHold(const Sample& s) {
+  if (s.t - s.dt < holdAfter_ - 1e-9) return;  // in the margin after a turn
+  delay_.push_back(s);
+}
+
+void Guidance::releaseHold(double upTo) {
+  while (!delay_.empty() && delay_.front().t <= upTo) {
+    const Sample& s = delay_.front();
+    holdSum_ += s.d;
+    holdMax_ = std::max(holdMax_, holdSum_.norm());
+    if (holdFrom_ < 0) holdFrom_ = s.t - s.dt;
+    holdTo_ = s.t;
+    delay_.pop_front();
+  }
+}
+
+void Guidance::commitTurn() {
+  // A real turn (not a bump): the samples within margin before it are not part of the hold.
+  committed_ = true;
+  releaseHold(turn_.start - tol_.margin);
+  delay_.clear();
+}
+
+void Guidance::finishTurn(std::vector<StepCheck>& out) {
+  turn_.append(split_);
+  split_ = Motion{};
+  Motion m = turn_;
+  turn_ = Motion{};
+  mode_ = Mode::Idle;
+  m.end = m.lastActive;
+  const Vec3 rv = m.rotvec();
+  Motion tail = tail_;
+  tail_ = Motion{};
+  if (!committed_) {
+    // Too small for a turn: motion during the hold, as one increment.
+    Sample b;
+    b.t = m.end;
+    b.dt = m.duration();
+    b.d = rv;
+    toHold(b);
+    for (const Sample& c : tail.samples) toHold(c);
+    return;
+  }
+  if (finished_) return;  // the plan is done: the operator may move the IMU
+  m.samples.clear();
+  bool axisOk = false, angleOk = false;
+  std::size_t match = npos;
+  const std::size_t k = nextRot_;
+  if (k != npos) {
+    const bool full = matches(k, rv, axisOk, angleOk);
+    if (full) match = k;
+    for (std::size_t j = nextRotation(k + 1); match == npos && j != npos; j = nextRotation(j + 1)) {
+      bool a = false, b = false;
+      if (matches(j, rv, a, b)) match = j;
+    }
+    if (match == npos && (axisOk || angleOk)) match = k;  // the expected turn, not done as planned
+  }
+  const double deg = 1.0 / units::kDeg;
+  if (match == npos) {
+    // A turn that is no step of the plan: reported; the expected rotation stays due.
+    const std::size_t i = k != npos ? k : steps_.size() - 1;
+    StepCheck c = k != npos ? rotationCheck(k, m, dueTime(k)) : holdCheck(i);
+    c.step = static_cast<int>(i);
+    c.ok = false;
+    c.unexpected = true;
+    c.moved = false;
+    c.start = m.start;
+    c.end = m.end;
+    c.rotation = rv;
+    c.angleMeasured = rv.norm();
+    c.peakRate = m.peak();
+    Vec3 u = rv.norm() > 0 ? Vec3(rv.normalized()) : Vec3::UnitZ();
+    for (int j = 0; j < 3; ++j) u[j] = std::round(u[j] * 100.0) / 100.0 + 0.0;  // no "-0.00"
+    c.text = fmt("step %.0f: unexpected turn of %.2f deg", i + 1.0, c.angleMeasured * deg) +
+             fmt(" about body (%.2f, %.2f, %.2f)", u.x(), u.y(), u.z()) + fmt(", peak %.1f deg/s", m.peak() * deg) +
+             " - WARNING: it matches no step of the plan; expected: " +
+             (k != npos ? whatText(steps_[k]) : std::string("hold still"));
+    record(c, out);
+    for (const Sample& cs : tail.samples) toHold(cs);  // toHold skips the margin
+    return;
+  }
+  // The holds before the expected rotation end where this turn started.
+  for (std::size_t i = static_cast<std::size_t>(lastRot_ + 1); i < k; ++i) record(holdCheck(i), out);
+  for (std::size_t i = k; i < match; ++i) {
+    StepCheck c;
+    c.step = static_cast<int>(i);
+    c.skipped = true;
+    c.seenStep = static_cast<int>(match);
+    c.holdLimit = tol_.holdMotion;
+    c.anglePlanned = std::abs(steps_[i].angle);
+    c.ratePlanned = std::abs(steps_[i].rate);
+    c.start = c.end = m.start;
+    c.rotation = rv;
+    if (steps_[i].rotation) {
+      c.ok = false;
+      c.text = fmt("step %.0f (rotation): not seen", i + 1.0) + " - WARNING: skipped: expected " + whatText(steps_[i]) +
+               fmt("; the turn seen (%.2f deg) matches step %.0f", rv.norm() * deg, match + 1.0);
+    } else {
+      c.text = fmt("step %.0f (hold): skipped (the turn seen matches step %.0f)", i + 1.0, match + 1.0);
+    }
+    record(c, out);
+  }
+  const double due = dueTime(match);
+  record(rotationCheck(match, m, due), out);
+  lastRot_ = static_cast<long>(match);
+  lastEnd_ = m.end;
+  nextRot_ = nextRotation(match + 1);
+  // A new hold starts margin after this turn.
+  delay_.clear();
+  holdSum_.setZero();
+  holdMax_ = 0.0;
+  holdFrom_ = holdTo_ = -1.0;
+  holdAfter_ = m.end + tol_.margin;
+  for (const Sample& cs : tail.samples) toHold(cs);
+}
+
+void Guidance::record(StepCheck c, std::vector<StepCheck>& out) {
+  done_.push_back(c);
+  out.push_back(std::move(c));
+}
+
+bool Guidance::matches(std::size_t i, const Vec3& rv, bool& axisOk, bool& angleOk) const {
+  const GuidanceStep& s = steps_[i];
+  const double a = rv.norm();
+  const Vec3 planned = s.axis * s.angle;
+  const double axisErr = a > 0 ? std::acos(std::clamp(rv.dot(planned) / (a * std::abs(s.angle)), -1.0, 1.0)) : kPi;
+  axisOk = axisErr <= tol_.axis;
+  angleOk = std::abs(a - std::abs(s.angle)) <= std::max(tol_.angleAbs, tol_.angleRel * std::abs(s.angle));
+  return axisOk && angleOk;
+}
+
+std::size_t Guidance::nextRotation(std::size_t from) const {
+  for (std::size_t i = from; i < steps_.size(); ++i)
+    if (steps_[i].rotation) return i;
+  return npos;
+}
+
+double Guidance::dueTime(std::size_t i) const {
+  if (lastRot_ < 0) return steps_[i].start;
+  return lastEnd_ + (steps_[i].start - steps_[static_cast<std::size_t>(lastRot_)].end);
+}
+
+double Guidance::planEnd() const {
+  if (lastRot_ < 0) return steps_.back().end;
+  return lastEnd_ + (steps_.back().end - steps_[static_cast<std::size_t>(lastRot_)].end);
+}
+
+StepCheck Guidance::holdCheck(std::size_t i) const {
   StepCheck c;
-  c.step = i;
-  c.angleMeasured = a.rot.norm();
-  c.peakRate = a.peak;
+  c.step = static_cast<int>(i);
+  const double deg = 1.0 / units::kDeg;
+  c.holdLimit = tol_.holdMotion;
+  c.angleMeasured = holdMax_;
+  c.start = holdFrom_;
+  c.end = holdTo_;
+  c.ok = c.angleMeasured <= tol_.holdMotion;
+  c.moved = !c.ok;
+  c.text = fmt("step %.0f (hold): %.3f deg turned", i + 1.0, c.angleMeasured * deg);
+  if (!c.ok) c.text += fmt(" - WARNING: the IMU moved during a hold (limit %.2f deg)", tol_.holdMotion * deg);
+  return c;
+}
+
+StepCheck Guidance::rotationCheck(std::size_t i, const Motion& m, double due) const {
+  const GuidanceStep& s = steps_[i];
+  const Vec3 rv = m.rotvec();
+  StepCheck c;
+  c.step = static_cast<int>(i);
+  c.rotation = rv;
+  c.start = m.start;
+  c.end = m.end;
+  c.timingOffset = m.start - due;
+  c.planOffset = m.start - s.start;
+  c.angleMeasured = rv.norm();
+  c.peakRate = m.peak();
   const double deg = 1.0 / units::kDeg;
   c.holdLimit = tol_.holdMotion;
   c.anglePlanned = std::abs(s.angle);
   c.ratePlanned = std::abs(s.rate);
-  if (!s.rotation) {
-    c.ok = c.angleMeasured <= tol_.holdMotion;
-    c.moved = !c.ok;
-    c.text = fmt("step %.0f (hold): %.3f deg turned", i + 1.0, c.angleMeasured * deg);
-    if (!c.ok) c.text += fmt(" - WARNING: the IMU moved during a hold (limit %.2f deg)", tol_.holdMotion * deg);
-    return c;
-  }
   const Vec3 planned = s.axis * s.angle;
-  c.axisErrorAngle = c.angleMeasured > 0 ? std::acos(std::clamp(a.rot.dot(planned) / (c.angleMeasured * std::abs(s.angle)), -1.0, 1.0))
-                                         : 3.141592653589793;
+  c.axisErrorAngle = c.angleMeasured > 0 ? std::acos(std::clamp(rv.dot(planned) / (c.angleMeasured * std::abs(s.angle)), -1.0, 1.0))
+                                         : kPi;
   const double angErr = c.angleMeasured - std::abs(s.angle);
   const double rateErr = c.peakRate - std::abs(s.rate);
   std::string warn;
@@ -118,7 +416,7 @@ StepCheck Guidance::evaluate(int i) const {
   if (c.rateOff) warn += fmt(" peak rate %.1f deg/s instead of %.1f deg/s;", c.peakRate * deg, std::abs(s.rate) * deg);
   c.ok = warn.empty();
   c.text = fmt("step %.0f (rotation): %.2f deg, axis error %.1f deg", i + 1.0, c.angleMeasured * deg, c.axisErrorAngle * deg) +
-           fmt(", peak %.1f deg/s", c.peakRate * deg);
+           fmt(", peak %.1f deg/s", c.peakRate * deg) + timingText(c.timingOffset);
   if (!c.ok) c.text += " - WARNING: not done as planned:" + warn.substr(0, warn.size() - 1);
   return c;
 }
@@ -126,16 +424,48 @@ StepCheck Guidance::evaluate(int i) const {
 GuidanceState Guidance::state(double t) const {
   GuidanceState g;
   g.stepCount = static_cast<int>(steps_.size());
-  for (std::size_t i = 0; i < steps_.size(); ++i) {
-    if (t < steps_[i].end || i + 1 == steps_.size()) {
-      g.step = static_cast<int>(i);
-      g.remaining = std::max(0.0, steps_[i].end - t);
-      g.instruction = steps_[i].instruction;
-      if (i + 1 < steps_.size()) g.next = steps_[i + 1].instruction;
+  if (steps_.empty()) return g;
+  auto set = [&](std::size_t i, double remaining) {
+    g.step = static_cast<int>(i);
+    g.remaining = std::max(0.0, remaining);
+    g.instruction = steps_[i].instruction;
+    if (i + 1 < steps_.size()) g.next = steps_[i + 1].instruction;
+  };
+  if (!finished_ && nextRot_ != npos && mode_ == Mode::Turning && committed_) {
+    const GuidanceStep& s = steps_[nextRot_];
+    set(nextRot_, (s.end - s.start) - (t - turn_.start));
+    g.turning = true;
+    return g;
+  }
+  if (finished_) {
+    set(steps_.size() - 1, 0.0);
+    return g;
+  }
+  double ref = lastRot_ < 0 ? steps_.front().start : lastEnd_;
+  for (std::size_t i = static_cast<std::size_t>(lastRot_ + 1); i < steps_.size(); ++i) {
+    if (steps_[i].rotation) {
+      set(i, 0.0);
+      g.due = true;
+      g.overdue = std::max(0.0, t - ref);
       return g;
     }
+    const double len = steps_[i].end - steps_[i].start;
+    if (t < ref + len || i + 1 == steps_.size()) {
+      set(i, ref + len - t);
+      return g;
+    }
+    ref += len;
   }
+  set(steps_.size() - 1, 0.0);
   return g;
+}
+
+double Guidance::startsIn(int step, double t) const {
+  const GuidanceState g = state(t);
+  if (step <= g.step || step >= g.stepCount) return 0.0;
+  double in = g.remaining;
+  for (int i = g.step + 1; i < step; ++i) in += steps_[static_cast<std::size_t>(i)].end - steps_[static_cast<std::size_t>(i)].start;
+  return in;
 }
 
 std::vector<ObservabilityStatus> observabilityStatus(const StateVec& sigma0, const StateVec& sigma, double threshold) {
