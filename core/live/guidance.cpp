@@ -22,6 +22,7 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
   return buf;
 }
 constexpr double kPi = 3.141592653589793;
+constexpr double kCreep = 10.0;  ///< s a turn may take to reach startRate from stopRate
 /// What a step does, for the check texts: "heading +90 deg" (or its label), "turn to ...".
 std::string whatText(const GuidanceStep& st) {
   const double deg = 1.0 / units::kDeg;
@@ -162,7 +163,11 @@ std::vector<StepCheck> Guidance::onImu(double t, const Vec3& dtheta, double dt) 
     if (s.rate > tol_.stopRate) {
       cand_.add(s, tol_.stopRate, true);
       if (s.rate > tol_.startRate) cand_.above += dt;
-      if (cand_.above >= tol_.startPersist) {
+      if (cand_.duration() > kCreep && cand_.above < tol_.startPersist) {
+        // Creeping for so long without becoming a turn: motion during the hold.
+        for (const Sample& c : cand_.samples) toHold(c);
+        cand_ = Motion{};
+      } else if (cand_.above >= tol_.startPersist) {
         turn_ = cand_;
         turn_.samples.clear();
         cand_ = Motion{};
@@ -302,6 +307,7 @@ void Guidance::finishTurn(std::vector<StepCheck>& out) {
              " - WARNING: it matches no step of the plan; expected: " +
              (k != npos ? whatText(steps_[k]) : std::string("hold still"));
     record(c, out);
+    holdAfter_ = m.end + tol_.margin;
     for (const Sample& cs : tail.samples) toHold(cs);  // toHold skips the margin
     return;
   }

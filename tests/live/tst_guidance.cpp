@@ -283,6 +283,7 @@ class TstGuidance : public QObject {
     QTest::newRow("0.6 deg slow creep") << 0.6 << 0.3 << true;
     QTest::newRow("0.6 deg bump (above the start rate)") << 0.6 << 1.2 << true;
     QTest::newRow("3 deg bump (shorter than a turn)") << 3.0 << 3.0 << true;
+    QTest::newRow("3 deg creep over 12 s (never a turn)") << 3.0 << 0.25 << true;
     QTest::newRow("0.3 deg creep (below the limit)") << 0.3 << 0.3 << false;
   }
   void motionDuringHoldWarns() {
