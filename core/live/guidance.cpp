@@ -22,6 +22,8 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
   return buf;
 }
 constexpr double kPi = 3.141592653589793;
+constexpr std::size_t kMaxProfile = 360000;  ///< samples of a turn's angle profile (1 h at 100 Hz)
+constexpr double kEdge = 0.1 * units::kDeg;   ///< rad: a turn's start and end, from its angle profile
 constexpr double kCreep = 10.0;  ///< s a turn may take to reach startRate from stopRate
 /// What a step does, for the check texts: "heading +90 deg" (or its label), "turn to ...".
 std::string whatText(const GuidanceStep& st) {
@@ -93,7 +95,7 @@ Guidance::Guidance(const Plan& plan, Tolerances tol) : tol_(tol) {
 
 // ---- turn detection ------------------------------------------------------------------------
 
-void Guidance::Motion::add(const Sample& s, double stopRate, bool keep) {
+void Guidance::Motion::add(const Sample& s, double activeRate, bool keep) {
   if (count == 0) {
     start = s.t - s.dt;
     lastActive = s.t;
@@ -105,9 +107,73 @@ void Guidance::Motion::add(const Sample& s, double stopRate, bool keep) {
   // Peak rate of the average only over windows inside this motion (not mixed with the one before).
   if (s.windowStart >= start - 1e-9) peakFull = std::max(peakFull, s.rate);
   peakAny = std::max(peakAny, s.rate);
-  if (s.raw > stopRate && s.rate > stopRate) lastActive = s.t;
+  // The end of a turn: its last sample above the start rate, alone and averaged.
+  if (s.raw > activeRate && s.rate > activeRate) lastActive = s.t;
   ++count;
   if (keep) samples.push_back(s);
+  if (ts.size() < kMaxProfile) {
+    ts.push_back(s.t);
+    cum.push_back(sum);
+  }
+}
+
+namespace {
+/// Where a motion's edge is, from its angle profile seen from that edge: tau[i] s away from the
+/// edge's sample, theta[i] turned since (both ascending from 0). The angle theta ~ tau^p from
+/// the true edge (p = 1 constant rate, p = 2 constant acceleration) is fitted through the
+/// crossings of delta and 4 delta, so that neither vibration below delta nor a ramp moves it.
+double edgeOffset(const std::vector<double>& tau, const std::vector<double>& theta, double delta) {
+  auto cross = [&](double level, double& r) {
+    for (std::size_t i = 1; i < tau.size(); ++i)
+      if (theta[i] > level) {
+        r = (theta[i] - theta[i - 1]) / std::max(tau[i] - tau[i - 1], 1e-12);
+        return tau[i - 1] + (level - theta[i - 1]) / std::max(r, 1e-12);
+      }
+    r = 0.0;
+    return -1.0;
+  };
+  double r1 = 0.0, r4 = 0.0;
+  const double t1 = cross(delta, r1), t4 = cross(4.0 * delta, r4);
+  if (t1 < 0 || t4 < 0 || r1 <= 0) return std::max(0.0, t1);
+  // (4^(1/p) - 1) p = (t4 - t1) r1 / delta: 3 at p = 1, 2 at p = 2, decreasing.
+  const double g = (t4 - t1) * r1 / delta;
+  double lo = 1.0, hi = 4.0;
+  auto f = [](double p) { return (std::pow(4.0, 1.0 / p) - 1.0) * p; };
+  if (g >= f(lo)) hi = lo;
+  else if (g <= f(hi)) lo = hi;
+  for (int it = 0; it < 40 && hi - lo > 1e-4; ++it) {
+    const double m = 0.5 * (lo + hi);
+    (f(m) > g ? lo : hi) = m;
+  }
+  const double p = 0.5 * (lo + hi);
+  return std::max(0.0, t1 - p * delta / r1);
+}
+}  // namespace
+
+bool Guidance::Motion::span(double delta, double& t0, double& t1) const {
+  const Vec3 rv = rotvec();
+  if (ts.size() < 2 || ts.size() != static_cast<std::size_t>(count) || rv.norm() < 10.0 * delta) return false;
+  const Vec3 u = rv.normalized();
+  const double total = sum.dot(u);
+  const std::size_t n = ts.size();
+  std::vector<double> tau{0.0}, theta{0.0};
+  tau.reserve(n + 1);
+  theta.reserve(n + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    tau.push_back(ts[i] - start);
+    theta.push_back(cum[i].dot(u));
+  }
+  t0 = start + edgeOffset(tau, theta, delta);
+  tau.assign(1, 0.0);
+  theta.assign(1, 0.0);
+  for (std::size_t i = n - 1; i-- > 0;) {
+    tau.push_back(ts[n - 1] - ts[i]);
+    theta.push_back(total - cum[i].dot(u));
+  }
+  tau.push_back(ts[n - 1] - start);
+  theta.push_back(total);
+  t1 = ts[n - 1] - edgeOffset(tau, theta, delta);
+  return t1 > t0;
 }
 
 void Guidance::Motion::append(const Motion& m) {
@@ -123,6 +189,10 @@ void Guidance::Motion::append(const Motion& m) {
   peakAny = std::max(peakAny, m.peakAny);
   above += m.above;
   lastActive = m.lastActive > m.start ? m.lastActive : lastActive;
+  for (std::size_t i = 0; i < m.ts.size() && ts.size() < kMaxProfile; ++i) {
+    ts.push_back(m.ts[i]);
+    cum.push_back(sum - m.sum + m.cum[i]);
+  }
   count += m.count;
   samples.insert(samples.end(), m.samples.begin(), m.samples.end());
 }
@@ -161,7 +231,7 @@ std::vector<StepCheck> Guidance::onImu(double t, const Vec3& dtheta, double dt) 
 
   if (mode_ == Mode::Idle) {
     if (s.rate > tol_.stopRate) {
-      cand_.add(s, tol_.stopRate, true);
+      cand_.add(s, tol_.startRate, true);
       if (s.rate > tol_.startRate) cand_.above += dt;
       if (cand_.duration() > kCreep && cand_.above < tol_.startPersist) {
         // Creeping for so long without becoming a turn: motion during the hold.
@@ -181,27 +251,45 @@ std::vector<StepCheck> Guidance::onImu(double t, const Vec3& dtheta, double dt) 
       toHold(s);
     }
   } else {
-    if (s.rate <= tol_.stopRate) {
-      tail_.add(s, tol_.stopRate, true);
-      if (tail_.duration() >= tol_.settle) finishTurn(out);
+    if (s.rate <= tol_.startRate) {
+      // Quiet or slow: the turn has ended once the rate averaged over the last settle s is below
+      // stopRate (an average over 1 s, so that vibration does not hold the turn open). Slow
+      // motion before that window still belongs to the turn.
+      tail_.push_back(s);
+      if (tail_.back().t - (tail_.front().t - tail_.front().dt) >= tol_.settle - 1e-9) {
+        Vec3 sum = Vec3::Zero();
+        double dur = 0.0;
+        std::size_t w = tail_.size();
+        while (w > 0 && dur < tol_.settle - 1e-9) {
+          --w;
+          sum += tail_[w].d;
+          dur += tail_[w].dt;
+        }
+        Motion& into = split_.count > 0 ? split_ : turn_;
+        const bool settled = dur > 0 && sum.norm() / dur < tol_.stopRate;
+        for (std::size_t i = 0; i < w; ++i) into.add(tail_[i], tol_.startRate, false);
+        if (!settled && w > 0) creptUntil_ = tail_[w - 1].t;  // still moving slowly: the turn goes on
+        tail_.erase(tail_.begin(), tail_.begin() + static_cast<std::ptrdiff_t>(w));
+        if (settled) finishTurn(out, creptUntil_);
+      }
     } else {
       Motion& into = split_.count > 0 ? split_ : turn_;
-      for (const Sample& c : tail_.samples) into.add(c, tol_.stopRate, false);
-      tail_ = Motion{};
+      for (const Sample& c : tail_) into.add(c, tol_.startRate, false);
+      tail_.clear();
       // The axis test uses this sample's own rate: the moving average would mix the two axes of
       // back-to-back rotations for a window and put the change late.
       const Vec3 rv = turn_.rotvec();
       const bool axisKnown = rv.norm() >= 1.0 * units::kDeg && s.raw > tol_.startRate;
       const bool deviates = axisKnown && std::acos(std::clamp(s.d.dot(rv) / (s.d.norm() * rv.norm()), -1.0, 1.0)) > tol_.axisSplit;
       if (deviates) {
-        split_.add(s, tol_.stopRate, false);
+        split_.add(s, tol_.startRate, false);
         split_.above += dt;
         if (split_.above >= tol_.startPersist && split_.rotvec().norm() >= tol_.minTurn) {
           // The rate axis has turned away for a turn of its own (not an overshoot being taken
           // back): the turn so far ended, a new one started, with no hold between.
           Motion next = split_;
           split_ = Motion{};
-          finishTurn(out);
+          finishTurn(out, -1e300);
           mode_ = Mode::Turning;
           turn_ = next;
           commitTurn();
@@ -209,11 +297,14 @@ std::vector<StepCheck> Guidance::onImu(double t, const Vec3& dtheta, double dt) 
       } else if (axisKnown || split_.count == 0) {
         turn_.append(split_);
         split_ = Motion{};
-        turn_.add(s, tol_.stopRate, false);
+        turn_.add(s, tol_.startRate, false);
       } else {
-        split_.add(s, tol_.stopRate, false);
+        split_.add(s, tol_.startRate, false);
       }
       if (!committed_ && turn_.rotvec().norm() >= tol_.minTurn) commitTurn();
+      // Rate above the thresholds for so long without turning minTurn (slow sway, vibration
+      // below the averaging window's frequencies): motion during the hold.
+      if (!committed_ && turn_.duration() > kCreep) finishTurn(out, -1e300);
     }
   }
   // Samples older than margin before any turn that may still start belong to the hold.
@@ -239,7 +330,7 @@ void Guidance::releaseHold(double upTo) {
     const Sample& s = delay_.front();
     holdSum_ += s.d;
     holdMax_ = std::max(holdMax_, holdSum_.norm());
-    if (holdFrom_ < 0) holdFrom_ = s.t - s.dt;
+    if (std::isnan(holdFrom_)) holdFrom_ = s.t - s.dt;
     holdTo_ = s.t;
     delay_.pop_front();
   }
@@ -248,20 +339,43 @@ void Guidance::releaseHold(double upTo) {
 void Guidance::commitTurn() {
   // A real turn (not a bump): the samples within margin before it are not part of the hold.
   committed_ = true;
+  turn_.seen = turn_.start;
   releaseHold(turn_.start - tol_.margin);
+  // They go to the turn instead: the start of a ramp (below stopRate) is in them.
+  if (!delay_.empty()) {
+    Motion pre;
+    for (const Sample& d : delay_) pre.add(d, tol_.startRate, false);
+    pre.append(turn_);
+    pre.seen = turn_.seen;
+    turn_ = pre;
+  }
   delay_.clear();
 }
 
-void Guidance::finishTurn(std::vector<StepCheck>& out) {
+void Guidance::finishTurn(std::vector<StepCheck>& out, double creptUntil) {
   turn_.append(split_);
   split_ = Motion{};
   Motion m = turn_;
   turn_ = Motion{};
   mode_ = Mode::Idle;
-  m.end = m.lastActive;
+  const std::deque<Sample> tail = std::move(tail_);
+  tail_.clear();
+  // A real turn takes its quiet tail too: the end of a ramp (below startRate) is in it.
+  if (committed_)
+    for (const Sample& c : tail) m.add(c, tol_.startRate, false);
+  // Start and end where the angle is 0.1 deg from its first and final values: not moved by
+  // vibration or the moving average's window. Without a profile: where the rate rose, and the
+  // last sample above startRate (or the end of slow motion after it).
+  double t0 = 0.0, t1 = 0.0;
+  if (m.span(kEdge, t0, t1)) {
+    m.start = t0;
+    m.end = t1;
+  } else {
+    m.start = std::max(m.start, m.seen);
+    m.end = std::max(m.lastActive, creptUntil);
+  }
+  creptUntil_ = -1e300;
   const Vec3 rv = m.rotvec();
-  Motion tail = tail_;
-  tail_ = Motion{};
   if (!committed_) {
     // Too small for a turn: motion during the hold, as one increment.
     Sample b;
@@ -269,7 +383,7 @@ void Guidance::finishTurn(std::vector<StepCheck>& out) {
     b.dt = m.duration();
     b.d = rv;
     toHold(b);
-    for (const Sample& c : tail.samples) toHold(c);
+    for (const Sample& c : tail) toHold(c);
     return;
   }
   if (finished_) return;  // the plan is done: the operator may move the IMU
@@ -308,7 +422,6 @@ void Guidance::finishTurn(std::vector<StepCheck>& out) {
              (k != npos ? whatText(steps_[k]) : std::string("hold still"));
     record(c, out);
     holdAfter_ = m.end + tol_.margin;
-    for (const Sample& cs : tail.samples) toHold(cs);  // toHold skips the margin
     return;
   }
   // The holds before the expected rotation end where this turn started.
@@ -341,9 +454,8 @@ void Guidance::finishTurn(std::vector<StepCheck>& out) {
   delay_.clear();
   holdSum_.setZero();
   holdMax_ = 0.0;
-  holdFrom_ = holdTo_ = -1.0;
+  holdFrom_ = holdTo_ = std::nan("");
   holdAfter_ = m.end + tol_.margin;
-  for (const Sample& cs : tail.samples) toHold(cs);
 }
 
 void Guidance::record(StepCheck c, std::vector<StepCheck>& out) {
@@ -383,8 +495,8 @@ StepCheck Guidance::holdCheck(std::size_t i) const {
   const double deg = 1.0 / units::kDeg;
   c.holdLimit = tol_.holdMotion;
   c.angleMeasured = holdMax_;
-  c.start = holdFrom_;
-  c.end = holdTo_;
+  c.start = std::isnan(holdFrom_) ? 0.0 : holdFrom_;  // 0, 0: no sample in the hold
+  c.end = std::isnan(holdTo_) ? 0.0 : holdTo_;
   c.ok = c.angleMeasured <= tol_.holdMotion;
   c.moved = !c.ok;
   c.text = fmt("step %.0f (hold): %.3f deg turned", i + 1.0, c.angleMeasured * deg);
@@ -439,7 +551,7 @@ GuidanceState Guidance::state(double t) const {
   };
   if (!finished_ && nextRot_ != npos && mode_ == Mode::Turning && committed_) {
     const GuidanceStep& s = steps_[nextRot_];
-    set(nextRot_, (s.end - s.start) - (t - turn_.start));
+    set(nextRot_, (s.end - s.start) - (t - turn_.seen));
     g.turning = true;
     return g;
   }

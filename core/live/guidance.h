@@ -9,6 +9,7 @@
 /// (start and stop thresholds with persistence), each detected turn is matched to the next
 /// rotation step of the plan (or a later one: a skipped step), holds are checked between the
 /// detected turns, and the countdown runs from the end of the last detected turn.
+#include <cmath>
 #include <cstddef>
 #include <deque>
 #include <string>
@@ -80,8 +81,9 @@ class Guidance {
     // Turn detection, on the rate averaged over `smoothing` s (Earth rate removed by the caller).
     double startRate = 0.5 * 0.017453292519943295;  ///< rad/s: a turn starts above this ...
     double startPersist = 0.2;                     ///< s ... once it has been above it this long
-    double stopRate = 0.2 * 0.017453292519943295;   ///< rad/s: a turn ends below this ...
-    double settle = 1.0;                           ///< s ... once it has stayed below it this long
+    double stopRate = 0.2 * 0.017453292519943295;   ///< rad/s: a turn ends when the rate averaged
+    double settle = 1.0;                           ///< over the last settle s is below stopRate
+                                                   ///< (and the moving average below startRate)
     double smoothing = 0.1;                        ///< s, moving average of the rate
     double minTurn = 5.0 * 0.017453292519943295;    ///< rad: a shorter turn is motion during a hold
                                                    ///< (at most half the smallest planned rotation)
@@ -115,13 +117,19 @@ class Guidance {
   /// A run of samples composed into one rotation.
   struct Motion {
     double start = 0.0, end = 0.0, lastActive = 0.0, above = 0.0, peakFull = 0.0, peakAny = 0.0;
+    double seen = -1e300;  ///< s, where the rate first rose (start also covers the margin before)
     Quat q = Quat::Identity();
     Vec3 sum = Vec3::Zero();
     int count = 0;
-    std::vector<Sample> samples;  ///< kept only while needed (candidates, tails)
-    void add(const Sample& s, double stopRate, bool keep);
+    std::vector<Sample> samples;  ///< kept only while needed (candidates)
+    std::vector<double> ts;       ///< s, sample ends, and
+    std::vector<Vec3> cum;        ///< the summed increments to them (the angle profile)
+    void add(const Sample& s, double activeRate, bool keep);
     void append(const Motion& m);
     Vec3 rotvec() const;
+    /// Start and end from the angle profile: where the angle along the turn's axis is delta
+    /// from its first and its final value. false without a profile.
+    bool span(double delta, double& t0, double& t1) const;
     double duration() const { return end - start; }
     double peak() const { return peakFull > 0 ? peakFull : peakAny; }
   };
@@ -132,7 +140,9 @@ class Guidance {
   void toHold(const Sample& s);
   void releaseHold(double upTo);
   void commitTurn();
-  void finishTurn(std::vector<StepCheck>& out);
+  /// Ends turn_ (split_ merged): checks it against the plan. Its end: the last sample above
+  /// startRate, or creptUntil when it went on slowly after that.
+  void finishTurn(std::vector<StepCheck>& out, double creptUntil);
   void record(StepCheck c, std::vector<StepCheck>& out);
   StepCheck holdCheck(std::size_t i) const;
   StepCheck rotationCheck(std::size_t i, const Motion& m, double due) const;
@@ -147,7 +157,9 @@ class Guidance {
   // detection
   std::deque<Sample> window_;
   Mode mode_ = Mode::Idle;
-  Motion cand_, turn_, split_, tail_;
+  Motion cand_, turn_, split_;
+  std::deque<Sample> tail_;  ///< after the turn's last sample above startRate
+  double creptUntil_ = -1e300;  ///< s, slow motion in the tail taken into the turn up to here
   bool committed_ = false;  ///< turn_ has reached minTurn
   // progress
   std::size_t nextRot_ = npos;  ///< the rotation step expected next
@@ -157,7 +169,7 @@ class Guidance {
   // the hold being measured (samples delayed by margin, so that a turn can still claim them)
   std::deque<Sample> delay_;
   Vec3 holdSum_ = Vec3::Zero();
-  double holdMax_ = 0.0, holdFrom_ = -1.0, holdTo_ = -1.0, holdAfter_ = -1e300;
+  double holdMax_ = 0.0, holdFrom_ = std::nan(""), holdTo_ = std::nan(""), holdAfter_ = -1e300;
 };
 
 /// Observability of one state from the filter covariance: degree = sigma0 / sigma.

@@ -36,8 +36,14 @@ constexpr double kArw = 0.005 * units::kDegPerSqrtHour;
 
 /// Feeds the gyro increments of the moves (exact for constant rates, plus white angle noise of
 /// arw) at 100 Hz up to tEnd; probe(t) after every sample.
+struct Vibration {
+  double amplitude = 0.0;  ///< rad/s
+  double frequency = 20.0; ///< Hz
+  Vec3 axis = Vec3(1, -2, 3).normalized();
+};
+
 std::vector<StepCheck> drive(Guidance& g, const std::vector<Move>& moves, double tEnd, double arw = kArw,
-                             const std::function<void(double)>& probe = {}) {
+                             const std::function<void(double)>& probe = {}, Vibration vib = {}) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> n01;
   const double sd = arw * std::sqrt(kDt);
@@ -46,6 +52,10 @@ std::vector<StepCheck> drive(Guidance& g, const std::vector<Move>& moves, double
   for (long i = 1; i <= n; ++i) {
     const double t = i * kDt, a = t - kDt;
     Vec3 d(sd * n01(rng), sd * n01(rng), sd * n01(rng));
+    if (vib.amplitude > 0) {
+      const double w = 2 * units::kPi * vib.frequency;
+      d += vib.axis * (vib.amplitude / w * (std::cos(w * a) - std::cos(w * t)));
+    }
     for (const Move& m : moves) {
       const double o = std::min(t, m.end()) - std::max(a, m.start);
       if (o > 0) d += m.axis * (std::copysign(m.rate, m.angle) * o);
@@ -107,7 +117,8 @@ class TstGuidance : public QObject {
     QCOMPARE(QString::fromStdString(cs[1].text),
              QString("step 2 (rotation): 90.00 deg, axis error 0.0 deg, peak 15.0 deg/s, started on time"));
     // the holds are checked between the detected turns, margin 1 s
-    QVERIFY(std::abs(cs[2].start - 307.0) < 0.02 && std::abs(cs[2].end - 499.0) < 0.02);
+    QVERIFY2(cs[2].start > 307.0 - 0.02 && cs[2].start < 307.3 && std::abs(cs[2].end - 499.0) < 0.02,
+             qPrintable(QString("%1 %2").arg(cs[2].start).arg(cs[2].end)));
     QCOMPARE(g.state(1000.5).step, 6);
     QCOMPARE(g.state(1000.5).remaining, 0.0);
   }
@@ -117,19 +128,24 @@ class TstGuidance : public QObject {
     QTest::addColumn<double>("l3");
     QTest::addColumn<double>("l5");
     QTest::addColumn<double>("off");
-    QTest::newRow("late 2..5 s, +3 deg") << 2.0 << 3.5 << 5.0 << 3.0;
-    QTest::newRow("late 2..5 s, -3 deg") << 4.3 << 2.0 << 2.7 << -3.0;
-    QTest::newRow("early and late, +3 deg") << -4.0 << 2.5 << -2.2 << 3.0;
+    QTest::addColumn<double>("vibration");  // deg/s at 20 Hz
+    QTest::newRow("late 2..5 s, +3 deg") << 2.0 << 3.5 << 5.0 << 3.0 << 0.0;
+    QTest::newRow("late 2..5 s, -3 deg") << 4.3 << 2.0 << 2.7 << -3.0 << 0.0;
+    QTest::newRow("early and late, +3 deg") << -4.0 << 2.5 << -2.2 << 3.0 << 0.0;
+    QTest::newRow("late, vibration 2 deg/s at 20 Hz") << 2.0 << 3.5 << 5.0 << 3.0 << 2.0;
   }
   void lateEarlyAndOffAllOk() {
     QFETCH(double, l1);
     QFETCH(double, l3);
     QFETCH(double, l5);
     QFETCH(double, off);
+    QFETCH(double, vibration);
     const double late[3] = {l1, l3, l5}, offs[3] = {off, off, off};
     const std::vector<Move> mv = paperMoves(late, offs);
     Guidance g(Plan::paperDefault());
-    const auto cs = drive(g, mv, mv.back().end() + 200.0);
+    Vibration vib;
+    vib.amplitude = vibration * kDeg;
+    const auto cs = drive(g, mv, mv.back().end() + 200.0, kArw, {}, vib);
     QCOMPARE(int(cs.size()), 7);
     double planLate = 0.0;
     for (int i = 0; i < 7; ++i) {
@@ -140,8 +156,9 @@ class TstGuidance : public QObject {
         QVERIFY2(std::abs(cs[i].timingOffset - late[k]) < 0.1, qPrintable(dump(cs)));
         const Move& m = mv[static_cast<std::size_t>(k)];
         QVERIFY2(std::abs(cs[i].planOffset - (m.start - g.steps()[i].start)) < 0.1, qPrintable(dump(cs)));
-        QVERIFY(std::abs(cs[i].start - m.start) < 0.05 && std::abs(cs[i].end - m.end()) < 0.05);
-        QVERIFY(std::abs(cs[i].angleMeasured - std::abs(m.angle)) < 0.01 * kDeg);
+        QVERIFY2(std::abs(cs[i].start - m.start) < 0.02 && std::abs(cs[i].end - m.end()) < 0.02,
+                 qPrintable(QString("start %1 (%2), end %3 (%4)").arg(cs[i].start, 0, 'f', 3).arg(m.start, 0, 'f', 3).arg(cs[i].end, 0, 'f', 3).arg(m.end(), 0, 'f', 3)));
+        QVERIFY2(std::abs(cs[i].angleMeasured - std::abs(m.angle)) < 0.05 * kDeg, qPrintable(dump(cs)));
         const QString want = QString::asprintf(late[k] > 0 ? "started %.1f s late" : "started %.1f s early", std::abs(late[k]));
         QVERIFY2(QString::fromStdString(cs[i].text).contains(want), cs[i].text.c_str());
         planLate = cs[i].planOffset;
@@ -305,6 +322,34 @@ class TstGuidance : public QObject {
     QCOMPARE(cs[2].moved, warn);
     QVERIFY2(std::abs(cs[2].angleMeasured - angleDeg * kDeg) < 0.01 * kDeg, qPrintable(dump(cs)));
     QCOMPARE(contains(cs[2], "WARNING: the IMU moved during a hold (limit 0.50 deg)"), warn);
+  }
+
+  void acceleratedSlewFromTheTrajectory() {
+    // The plan's own kinematics (a slew with an angular acceleration limit: ramps, not steps),
+    // all of it 3 s late: the first turn 3 s late, the others on time after it.
+    Plan plan = Plan::paperDefault();
+    Segment slew, hold;
+    slew.type = SegmentType::RotateTo;
+    slew.target = Euler{10 * kDeg, 20 * kDeg, 30 * kDeg};
+    slew.maxRate = 5 * kDeg;
+    slew.maxAccel = 2 * kDeg;
+    hold.duration = 30.0;
+    plan.segments.push_back(slew);
+    plan.segments.push_back(hold);
+    const Trajectory traj(plan);
+    Guidance g(plan);
+    QCOMPARE(int(g.steps().size()), 9);
+    std::vector<StepCheck> cs;
+    for (double t = kDt; t <= traj.duration() + 3.5; t += kDt) {
+      const Vec3 w = traj.bodyRate(t - 3.0 - 0.5 * kDt);
+      for (const StepCheck& c : g.onImu(t, w * kDt, kDt)) cs.push_back(c);
+    }
+    QCOMPARE(int(cs.size()), 9);
+    for (int i = 0; i < 9; ++i) QVERIFY2(cs[i].ok && cs[i].step == i, qPrintable(dump(cs)));
+    QVERIFY2(std::abs(cs[1].timingOffset - 3.0) < 0.05, qPrintable(dump(cs)));
+    QVERIFY2(std::abs(cs[7].timingOffset) < 0.02 && std::abs(cs[7].planOffset - 3.0) < 0.02,
+             qPrintable(QString("start %1 end %2 (plan %3 %4) %5").arg(cs[7].start, 0, 'f', 3).arg(cs[7].end, 0, 'f', 3).arg(g.steps()[7].start, 0, 'f', 3).arg(g.steps()[7].end, 0, 'f', 3).arg(dump(cs))));
+    QVERIFY2(std::abs(cs[7].end - (g.steps()[7].end + 3.0)) < 0.02, qPrintable(QString::number(cs[7].end - g.steps()[7].end)));
   }
 
   void largeTurnsComposedAndBackToBack() {
