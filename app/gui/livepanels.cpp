@@ -584,6 +584,50 @@ QString ProcedurePanel::instructionText(const live::GuidanceStep& st) {
 QString ProcedurePanel::checkText(const live::StepCheck& c, const live::GuidanceStep* st) {
   const double deg = 1.0 / units::kDeg;
   if (!st) return QString::fromStdString(c.text);
+  // What a step does (the core's whatText): "heading +90 deg" or its label, "turn to ...".
+  auto what = [&](const live::GuidanceStep& s) -> QString {
+    const QString label = QString::fromStdString(s.label);
+    switch (s.kind) {
+      case live::GuidanceStep::Kind::Hold: return tr("hold still");
+      case live::GuidanceStep::Kind::Rotate: {
+        if (!label.isEmpty()) return label;
+        const QString axis = s.axisName == "z"   ? tr("heading")
+                             : s.axisName == "y" ? tr("roll")
+                             : s.axisName == "x" ? tr("pitch")
+                                                 : tr("the plan axis");
+        return tr("%1 %2 deg").arg(axis).arg(QString::asprintf("%+.0f", s.angle * deg));
+      }
+      case live::GuidanceStep::Kind::Slew: {
+        QString t = tr("turn to pitch %1, roll %2, heading %3 deg")
+                        .arg(s.endAttitude.pitch * deg, 0, 'f', 1)
+                        .arg(s.endAttitude.roll * deg, 0, 'f', 1)
+                        .arg(s.endAttitude.yaw * deg, 0, 'f', 1);
+        if (!label.isEmpty()) t += QStringLiteral(" (%1)").arg(label);
+        return t;
+      }
+    }
+    return QString::fromStdString(s.instruction);
+  };
+  if (c.unexpected) {
+    Vec3 u = c.rotation.norm() > 0 ? Vec3(c.rotation.normalized()) : Vec3::UnitZ();
+    for (int j = 0; j < 3; ++j) u[j] = std::round(u[j] * 100.0) / 100.0 + 0.0;
+    return tr("step %1: unexpected turn of %2 deg about body (%3, %4, %5), peak %6 deg/s")
+               .arg(c.step + 1)
+               .arg(c.angleMeasured * deg, 0, 'f', 2)
+               .arg(u.x(), 0, 'f', 2)
+               .arg(u.y(), 0, 'f', 2)
+               .arg(u.z(), 0, 'f', 2)
+               .arg(c.peakRate * deg, 0, 'f', 1) +
+           tr(" - WARNING: it matches no step of the plan; expected: %1").arg(st->rotation ? what(*st) : tr("hold still"));
+  }
+  if (c.skipped) {
+    if (!st->rotation) return tr("step %1 (hold): skipped (the turn seen matches step %2)").arg(c.step + 1).arg(c.seenStep + 1);
+    return tr("step %1 (rotation): not seen").arg(c.step + 1) +
+           tr(" - WARNING: skipped: expected %1; the turn seen (%2 deg) matches step %3")
+               .arg(what(*st))
+               .arg(c.rotation.norm() * deg, 0, 'f', 2)
+               .arg(c.seenStep + 1);
+  }
   if (!st->rotation) {
     QString t = tr("step %1 (hold): %2 deg turned").arg(c.step + 1).arg(c.angleMeasured * deg, 0, 'f', 3);
     if (c.moved) t += tr(" - WARNING: the IMU moved during a hold (limit %1 deg)").arg(c.holdLimit * deg, 0, 'f', 2);
@@ -594,6 +638,10 @@ QString ProcedurePanel::checkText(const live::StepCheck& c, const live::Guidance
                   .arg(c.angleMeasured * deg, 0, 'f', 2)
                   .arg(c.axisErrorAngle * deg, 0, 'f', 1)
                   .arg(c.peakRate * deg, 0, 'f', 1);
+  // When it started against when it was due (from the detected progress, not the plan's clock).
+  if (std::abs(c.timingOffset) < 0.05) t += tr(", started on time");
+  else if (c.timingOffset > 0) t += tr(", started %1 s late").arg(c.timingOffset, 0, 'f', 1);
+  else t += tr(", started %1 s early").arg(-c.timingOffset, 0, 'f', 1);
   QStringList warn;
   if (c.angleOff) warn << tr("angle %1 deg instead of %2 deg").arg(c.angleMeasured * deg, 0, 'f', 2).arg(c.anglePlanned * deg, 0, 'f', 2);
   if (c.axisOff) warn << tr("axis off by %1 deg (or the wrong sense)").arg(c.axisErrorAngle * deg, 0, 'f', 1);
