@@ -24,7 +24,7 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
 constexpr double kPi = 3.141592653589793;
 constexpr std::size_t kMaxProfile = 360000;  ///< samples of a turn's angle profile (1 h at 100 Hz)
 constexpr double kEdge = 0.1 * units::kDeg;   ///< rad: a turn's start and end, from its angle profile
-constexpr double kCreep = 10.0;  ///< s a turn may take to reach startRate from stopRate
+constexpr double kCreep = 10.0;  ///< s: motion that is not a turn (minTurn) by then is motion during the hold
 /// What a step does, for the check texts: "heading +90 deg" (or its label), "turn to ...".
 std::string whatText(const GuidanceStep& st) {
   const double deg = 1.0 / units::kDeg;
