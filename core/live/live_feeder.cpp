@@ -114,7 +114,7 @@ void EngineFeeder::onEvent(const Event& ev) {
           if (c.step + 1 < g.stepCount) {
             char buf[64];
             std::snprintf(buf, sizeof buf, "step %d/%d in %.0f s: ", c.step + 2, g.stepCount,
-                          std::max(0.0, nx.start - im->sample.t));
+                          guidance_->startsIn(c.step + 1, im->sample.t));
             message(StatusEvent::Severity::Info, "next_step", buf + nx.instruction);
           }
         }
