@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim_device.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
 #include "scenario.h"
+#include "sky/catalog_source.h"
+#include "sky/pointing.h"
 #include "time_sync.h"
 #include "units.h"
 
@@ -18,13 +23,119 @@ json InjectedFaults::toJson() const {
   return {{"frames", frames},         {"sent", sent},           {"dropped", dropped},
           {"duplicated", duplicated}, {"reordered", reordered}, {"corrupted", corrupted},
           {"bad_stars", badStars},    {"clock_jumps", clockJumps}, {"imu_dropped", imuDropped},
-          {"imu_corrupted", imuCorrupted}};
+          {"imu_corrupted", imuCorrupted}, {"star_definitions", starDefinitions}};
 }
 
-SimDevice::SimDevice(const Scenario& sc, std::uint64_t seed, SimDeviceOptions opt)
-    : sim_(sc, seed),
+bool RigOptions::any() const {
+  return attitudeOffset.pitch != 0.0 || attitudeOffset.roll != 0.0 || attitudeOffset.yaw != 0.0 || jitterAngle != 0.0 ||
+         jitterStart != 0.0 || startUtc.has_value();
+}
+
+namespace {
+
+// Duration of a rotate_to turn by th (rad) with the profile Trajectory compiles (plan.cpp).
+double turnDuration(double th, double w, const std::optional<double>& a) {
+  if (!a) return th / w;
+  if (th >= w * w / *a) return th / w + w / *a;
+  return 2.0 * std::sqrt(th / *a);
+}
+
+}  // namespace
+
+Scenario rigScenario(const Scenario& scIn, const RigOptions& rig, std::uint64_t seed) {
+  const Euler& off = rig.attitudeOffset;
+  if (!std::isfinite(off.pitch) || !std::isfinite(off.roll) || !std::isfinite(off.yaw))
+    throw InputError("simdevice: the attitude offset must be finite");
+  if (!(rig.jitterAngle >= 0.0 && rig.jitterAngle <= units::kPi) || !(rig.jitterStart >= 0.0 && std::isfinite(rig.jitterStart)))
+    throw InputError("simdevice: plan jitter must be 0..180 deg and a finite time >= 0");
+  Scenario sc = scIn;
+  if (rig.startUtc) {
+    double u1 = 0, u2 = 0;
+    parseUtc(*rig.startUtc, u1, u2, "simdevice start UTC");
+    sc.epochUtc = *rig.startUtc;
+  }
+  // The rig computes its point_at turns against the sky it runs under, from the attitude it
+  // believes it starts at (the nominal one).
+  sky::resolvePointing(sc);
+  const bool offset = off.pitch != 0.0 || off.roll != 0.0 || off.yaw != 0.0;
+  if (!offset && rig.jitterAngle == 0.0 && rig.jitterStart == 0.0) return sc;
+
+  const Plan nominal = sc.plan;
+  const Trajectory nomTraj(nominal);
+  const std::vector<SegmentSpan>& spans = nomTraj.spans();
+  const std::size_t n = nominal.segments.size();
+  // Two draws per rotation, angle then start, in plan order (drawn even when unused, so one
+  // jitter does not change the other's values).
+  Rng rng(Rng::deriveSeed(seed, 77));
+  std::vector<double> dAngle(n, 0.0), dStart(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (nominal.segments[i].type == SegmentType::Hold) continue;
+    dAngle[i] = rng.uniform(-1.0, 1.0) * rig.jitterAngle;
+    dStart[i] = rng.uniform(-1.0, 1.0) * rig.jitterStart;
+    if (i == 0 || nominal.segments[i - 1].type != SegmentType::Hold) dStart[i] = 0.0;
+  }
+
+  Plan out = nominal;
+  out.segments.clear();
+  out.initialAttitude = Euler{nominal.initialAttitude.pitch + off.pitch, nominal.initialAttitude.roll + off.roll,
+                              nominal.initialAttitude.yaw + off.yaw};
+  Mat3 Cnom = eulerToDcm(nominal.initialAttitude);  // where the rig believes it is
+  Mat3 Ctrue = eulerToDcm(out.initialAttitude);     // where it is
+  double t = 0.0;                                   // time in the rig's plan
+  for (std::size_t i = 0; i < n; ++i) {
+    Segment s = nominal.segments[i];
+    switch (s.type) {
+      case SegmentType::Hold: {
+        double end = spans[i].end;
+        if (i + 1 < n && nominal.segments[i + 1].type != SegmentType::Hold) end += dStart[i + 1];
+        const double planned = spans[i].end - spans[i].start;
+        const double len = std::max(end - t, 0.5 * planned);
+        s.until.reset();
+        s.duration = len;
+        t += len;
+        break;
+      }
+      case SegmentType::Rotate: {
+        const double d0 = s.duration ? *s.duration : *s.angle / s.rate;
+        const double th0 = s.rate * d0;  // signed, as planned
+        const double mag = std::max(std::abs(th0) + dAngle[i], 0.5 * std::abs(th0));
+        const double th = std::copysign(mag, th0);
+        s.angle.reset();
+        s.duration = th / s.rate;
+        Cnom = Cnom * axisAngle(s.axis, th0);
+        Ctrue = Ctrue * axisAngle(s.axis, th);
+        t += *s.duration;
+        break;
+      }
+      case SegmentType::RotateTo: {
+        const Mat3 Ct = eulerToDcm(s.target);
+        const Vec3 rv = dcmToRotvec(Cnom.transpose() * Ct);  // the body turn the plan asks for
+        const double th0 = rv.norm();
+        Cnom = Ct;
+        if (th0 >= 1e-12) {
+          // At most just under 180 deg: a longer turn would be flown the short way round.
+          const double th = std::min(std::max(th0 + dAngle[i], 0.5 * th0), units::kPi - 1e-6);
+          Ctrue = Ctrue * axisAngle(rv / th0, th);
+          t += turnDuration(th, s.maxRate, s.maxAccel);
+        }
+        s.target = dcmToEuler(Ctrue);
+        break;
+      }
+      case SegmentType::PointAt:
+        throw InputError("simdevice: unresolved point_at segment");  // resolvePointing replaced them
+    }
+    out.segments.push_back(s);
+  }
+  out.validate();
+  sc.plan = out;
+  return sc;
+}
+
+SimDevice::SimDevice(const Scenario& scIn, std::uint64_t seed, SimDeviceOptions opt)
+    : seed_(seed),
+      sim_(rigScenario(scIn, opt.rig, seed), seed),
       opt_(opt),
-      enc_(opt.sourceId, lk::time_base::kSimulation, lk::flag::kSimulated),
+      enc_(opt.sourceId, opt.imuClockPpm != 0.0 ? lk::time_base::kDevice : lk::time_base::kSimulation, lk::flag::kSimulated),
       starEnc_(opt.starClock.starSourceId, lk::time_base::kDevice, lk::flag::kSimulated),
       rng_(Rng::deriveSeed(opt.faults.seed, 99)),
       syncRng_(Rng::deriveSeed(opt.faults.seed, 98)) {
@@ -33,6 +144,9 @@ SimDevice::SimDevice(const Scenario& sc, std::uint64_t seed, SimDeviceOptions op
     throw InputError("simdevice: the star sensor's source id must differ from the IMU's");
   if (!std::isfinite(opt_.starClock.offset) || !std::isfinite(opt_.starClock.driftPpm) || std::abs(opt_.starClock.driftPpm) > 1e4)
     throw InputError("simdevice: star clock offset and drift must be finite, |drift| <= 10000 ppm");
+  if (!(std::abs(opt_.imuClockPpm) <= 1e4)) throw InputError("simdevice: the IMU clock rate error must be |ppm| <= 10000");
+  if (!(opt_.starLatency >= 0.0 && opt_.starLatency <= 60.0)) throw InputError("simdevice: star latency must be 0..60 s");
+  const Scenario& sc = sim_.scenario();
   {
     double u1 = 0, u2 = 0;
     parseUtc(sc.epochUtc, u1, u2, "scenario.epoch_utc");
@@ -44,12 +158,70 @@ SimDevice::SimDevice(const Scenario& sc, std::uint64_t seed, SimDeviceOptions op
   }
   duration_ = static_cast<double>(sim_.sampleCount()) * sim_.dt();
   jumpAt_ = opt_.faults.clockJumpAt >= 0 ? opt_.faults.clockJumpAt : 0.5 * duration_;
-  starCatalogue_ = sim_.scenario().star.mode == StarMode::Catalog ? lk::catalogue::kBsc : lk::catalogue::kDevice;
+  synthetic_ = sc.star.mode != StarMode::Catalog;
   batch_.sample_period_ns = static_cast<std::uint32_t>(std::llround(sim_.dt() * 1e9));
   batch_.time_mode = lk::ImuTimeMode::OffsetFromHeader;
 }
 
-std::int64_t SimDevice::tov(double t) const { return static_cast<std::int64_t>(std::llround(t * 1e9)) + shift_; }
+std::int64_t SimDevice::tov(double t) const {
+  // (1 + ppm 1e-6) t in ns, the rate term separately so t * 1e9 stays exact.
+  std::int64_t v = static_cast<std::int64_t>(std::llround(t * 1e9)) + shift_;
+  if (opt_.imuClockPpm != 0.0) v += static_cast<std::int64_t>(std::llround(opt_.imuClockPpm * 1e3 * t));
+  return v;
+}
+
+std::pair<std::uint8_t, std::uint32_t> SimDevice::starCode(std::int64_t skyId) {
+  if (synthetic_) return {lk::catalogue::kDefined, static_cast<std::uint32_t>(skyId)};
+  if (auto it = codes_.find(skyId); it != codes_.end()) return it->second;
+  std::pair<std::uint8_t, std::uint32_t> code{lk::catalogue::kDevice, static_cast<std::uint32_t>(skyId)};
+  const auto* src = dynamic_cast<const sky::CatalogStarSource*>(&sim_.starSource());
+  if (const sky::CatalogStar* st = src ? src->star(skyId) : nullptr) {
+    // "HR<n>": the Bright Star number, sent under code 2.
+    const std::string& id = st->id;
+    if (id.size() > 2 && id.size() <= 12 && id[0] == 'H' && id[1] == 'R' &&
+        std::all_of(id.begin() + 2, id.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      const unsigned long long hr = std::stoull(id.substr(2));
+      if (hr > 0 && hr <= std::numeric_limits<std::uint32_t>::max()) code = {lk::catalogue::kBsc, static_cast<std::uint32_t>(hr)};
+    }
+  }
+  codes_.emplace(skyId, code);
+  return code;
+}
+
+json SimDevice::truthJson() const {
+  using namespace units;
+  const RunTruth& tr = sim_.truth();
+  const Scenario& sc = sim_.scenario();
+  auto arr = [](const Vec3& v, double unit) { return json::array({v.x() / unit, v.y() / unit, v.z() / unit}); };
+  const Euler& e0 = sc.plan.initialAttitude;
+  const Quat q0(eulerToDcm(e0));
+  json rotations = json::array();
+  const auto& spans = sim_.trajectory().spans();
+  for (std::size_t i = 0; i < spans.size() && i < sc.plan.segments.size(); ++i) {
+    const Segment& seg = sc.plan.segments[i];
+    if (seg.type == SegmentType::Hold) continue;
+    rotations.push_back({{"segment", i},
+                         {"type", seg.type == SegmentType::Rotate ? "rotate" : "rotate_to"},
+                         {"start_s", spans[i].start},
+                         {"end_s", spans[i].end},
+                         {"angle_deg", spans[i].angle / kDeg},
+                         {"axis_m", arr(spans[i].axis, 1.0)}});
+  }
+  return {{"seed", seed_},
+          {"gyro_bias_rad_s", arr(tr.gyroBias, 1.0)},
+          {"gyro_bias_deg_h", arr(tr.gyroBias, kDegPerHour)},
+          {"accel_bias_m_s2", arr(tr.accelBias, 1.0)},
+          {"accel_bias_ug", arr(tr.accelBias, kMicroG)},
+          {"install_alpha_rad", arr(tr.installation, 1.0)},
+          {"install_alpha_arcsec", arr(tr.installation, kArcsec)},
+          {"initial_attitude_deg", {{"pitch", e0.pitch / kDeg}, {"roll", e0.roll / kDeg}, {"yaw", e0.yaw / kDeg}}},
+          {"initial_q_n_m", json::array({q0.w(), q0.x(), q0.y(), q0.z()})},
+          {"epoch_utc", sc.epochUtc},
+          {"duration_s", duration_},
+          {"imu_clock_ppm", opt_.imuClockPpm},
+          {"star_latency_s", opt_.starLatency},
+          {"rotations", rotations}};
+}
 
 std::int64_t SimDevice::starTov(double t) const {
   if (!opt_.starClock.separate) return tov(t);
@@ -159,12 +331,24 @@ void SimDevice::flushBatch(std::vector<OutFrame>& out) {
   batch_.samples.clear();
 }
 
+void SimDevice::releaseStars(std::vector<OutFrame>& out, double upTo) {
+  const bool fromStar = opt_.starClock.separate;
+  while (!pendingStars_.empty() && pendingStars_.front().release <= upTo + 0.5 * sim_.dt()) {
+    PendingStars ps = std::move(pendingStars_.front());
+    pendingStars_.erase(pendingStars_.begin());
+    // Definitions first (on the star list's source, announced now), then the list itself.
+    if (!ps.defs.stars.empty()) sendFrame(out, lastT_, ps.defs, fromStar ? starTov(lastT_) : tov(lastT_), fromStar);
+    sendFrame(out, lastT_, ps.list, std::nullopt, fromStar);
+  }
+}
+
 bool SimDevice::next(std::vector<OutFrame>& out) {
   if (done_) return false;
   ImuSample s;
   while (true) {
     if (!sim_.next(s)) {
       flushBatch(out);
+      releaseStars(out, std::numeric_limits<double>::infinity());
       if (opt_.sendTruth && lastT_ > lastTruthT_) {
         lk::SimTruth tr;
         tr.q_n_m = Quat(sim_.trueAttitude());
@@ -184,6 +368,7 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
     }
     if (opt_.faults.clockJump && !jumped_ && s.t >= jumpAt_ - 0.5 * sim_.dt()) {
       flushBatch(out);
+      releaseStars(out, std::numeric_limits<double>::infinity());  // on the clock they were stamped with
       jumped_ = true;
       shift_ += static_cast<std::int64_t>(std::llround(*opt_.faults.clockJump * 1e9));
       ++inj_.clockJumps;
@@ -208,13 +393,20 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
     w.dvel_m = s.dvel;
     batch_.samples.push_back(w);
     bool flushed = false;
+    // Star lists whose latency is over go out after the IMU frame that ends with this sample.
+    if (!pendingStars_.empty() && pendingStars_.front().release <= s.t + 0.5 * sim_.dt()) {
+      flushBatch(out);
+      flushed = true;
+      releaseStars(out, s.t);
+    }
     if (sim_.starFrameDue()) {
       flushBatch(out);
       flushed = true;
       const StarFrame f = sim_.starFrame();
-      lk::StarList sl;
-      const bool fromStar = opt_.starClock.separate;
-      sl.frame_counter = static_cast<std::uint32_t>((fromStar ? starEnc_ : enc_).nextSequence(0x02));
+      PendingStars ps;
+      ps.release = f.t + opt_.starLatency;
+      lk::StarList& sl = ps.list;
+      sl.frame_counter = starFrameCounter_++;
       sl.exposure_mid_ns = starTov(f.t);
       sl.exposure_ns = 100'000'000;
       const bool bad = !f.stars.empty() && faultsAllowed(s.t) && rng_.uniform() < opt_.faults.badStars;
@@ -222,8 +414,12 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
       for (std::size_t i = 0; i < f.stars.size(); ++i) {
         const StarMeasurement& m = f.stars[i];
         lk::StarObs o;
-        o.catalogue_id = static_cast<std::uint32_t>(m.id);
-        o.catalogue = starCatalogue_;
+        std::tie(o.catalogue, o.catalogue_id) = starCode(m.id);
+        if (o.catalogue == lk::catalogue::kDefined && defined_.insert(m.id).second) {
+          // r_n = C_n_i(t) r_i exactly (the synthetic source keeps r_i fixed), so r_i = C_n_i(t)^T r_n.
+          ps.defs.stars.push_back({o.catalogue_id, sim_.C_n_i(f.t).transpose() * m.r_n});
+          ++inj_.starDefinitions;
+        }
         o.u_s = m.r_s;
         if (bad && i == badIdx) {
           Vec3 perp = m.r_s.cross(Vec3::UnitX());
@@ -236,7 +432,8 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
         o.flags = lk::star_flag::kIdentified;
         sl.stars.push_back(o);
       }
-      sendFrame(out, s.t, sl, std::nullopt, fromStar);
+      pendingStars_.push_back(std::move(ps));
+      releaseStars(out, s.t);  // now, without latency
       if (opt_.sendTruth) nextTruth_ = s.t - 1e-9;  // a truth with every star frame
     }
     if (opt_.sendTruth && s.t >= nextTruth_ - 0.5 * sim_.dt()) {
