@@ -7,7 +7,10 @@
 //   --to tcp://HOST:PORT?listen=1 serve one receiver on HOST:PORT (localhost by default)
 //   --to serial:///dev/ttyS0      write to a serial device (raw, at its baud)
 //   --to serial://pty             create a pseudo-terminal and print "pty /dev/pts/N"
-// The report (injected fault counts) goes to --report FILE and to stdout as one JSON line.
+// It plays an imperfect rig with a seed of its own (--seed, default live::kDefaultDeviceSeed):
+// attitude offset, plan jitter, star latency, a drifting IMU clock, another start UTC.
+// The report (injected fault counts, the device's truth) goes to --report FILE and to stdout as
+// one JSON line.
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netdb.h>
@@ -25,6 +28,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -37,6 +41,7 @@
 #include "json_util.h"
 #include "link_url.h"
 #include "sim_device.h"
+#include "units.h"
 
 using namespace starcal;
 using cli::Args;
@@ -50,7 +55,16 @@ const char* kUsage =
     "       [--drop P] [--duplicate P] [--reorder P] [--corrupt P] [--clock-jump SECONDS] [--bad-stars P]\n"
     "       [--batch N] [--fault-seed N] [--no-truth] [--report FILE]\n"
     "       [--star-clock-offset SECONDS] [--star-clock-drift PPM] [--star-source ID] [--no-time-sync]\n"
+    "       [--attitude-offset P,R,Y] [--plan-jitter DEG,S] [--star-latency MS] [--imu-clock-ppm PPM]\n"
+    "       [--start-utc ISO]\n"
     "  --speed N: N times real time; 0 (default) = as fast as the link allows\n"
+    "  --seed N: the device's own seed (truth draws, noise, stars, jitter); default 20260415, never the\n"
+    "    receiver's\n"
+    "  --attitude-offset P,R,Y: true initial attitude = the plan's + pitch, roll, yaw (deg)\n"
+    "  --plan-jitter DEG,S: each rotation turns up to DEG deg more or less and starts up to S s early or late\n"
+    "  --star-latency MS: star lists go on the wire MS ms (simulation time) after their time of validity\n"
+    "  --imu-clock-ppm PPM: the IMU source's clock runs PPM ppm fast (time base DEVICE when not 0)\n"
+    "  --start-utc ISO: the device's sky and TAI run from this UTC (YYYY-MM-DDTHH:MM:SS[.fff]Z)\n"
     "  --star-clock-offset/--star-clock-drift/--star-source: the star sensor becomes its own source (id 2 by\n"
     "    default) on a free-running clock: offset + (1 + drift) x simulation time\n"
     "  --no-time-sync: no TIME_SYNC frames (default: one per source at every whole TAI second)\n";
@@ -172,9 +186,32 @@ int run(const std::vector<std::string>& args) {
   Args a(args,
          {"--preset", "--scenario", "--plan", "--to", "--speed", "--seed", "--drop", "--duplicate", "--reorder", "--corrupt",
           "--clock-jump", "--bad-stars", "--batch", "--fault-seed", "--report", "--star-clock-offset", "--star-clock-drift",
-          "--star-source"},
+          "--star-source", "--attitude-offset", "--plan-jitter", "--star-latency", "--imu-clock-ppm", "--start-utc"},
          {"--no-truth", "--no-time-sync"});
   if (!a.has("--to")) throw UsageError("--to URL is required");
+  // Comma-separated reals, exactly n of them.
+  auto reals = [&](const char* name, std::size_t n, const char* expected) {
+    const std::string v = a.get(name);
+    std::vector<double> out;
+    std::stringstream ss(v);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      std::size_t pos = 0;
+      double x = 0;
+      try {
+        x = std::stod(item, &pos);
+      } catch (const std::exception&) {
+        pos = 0;
+      }
+      while (pos < item.size() && item[pos] == ' ') ++pos;
+      if (item.empty() || pos != item.size() || !std::isfinite(x))
+        throw UsageError(std::string(name) + ": expected " + expected + ", got \"" + v + "\"");
+      out.push_back(x);
+    }
+    if (out.size() != n || (!v.empty() && v.back() == ','))
+      throw UsageError(std::string(name) + ": expected " + expected + ", got \"" + v + "\"");
+    return out;
+  };
   Scenario sc = loadScenarioArgs(a);
   // The receiver rebuilds the scenario from its JSON; do the same so both simulate the same numbers.
   sc = Scenario::fromJson(sc.toJson(), "scenario");
@@ -203,10 +240,44 @@ int run(const std::vector<std::string>& args) {
     if (!(std::abs(o.starClock.driftPpm) <= 1e4)) throw UsageError("--star-clock-drift: expected |PPM| <= 10000");
     if (o.starClock.starSourceId == o.sourceId) throw UsageError("--star-source: must differ from the IMU's source id 1");
   }
+  if (a.has("--attitude-offset")) {
+    const auto v = reals("--attitude-offset", 3, "P,R,Y: pitch, roll and yaw offsets in degrees, e.g. 0.1,-0.05,0.3");
+    for (double x : v)
+      if (!(std::abs(x) <= 180.0)) throw UsageError("--attitude-offset: expected each angle within +-180 deg");
+    o.rig.attitudeOffset = Euler{v[0] * units::kDeg, v[1] * units::kDeg, v[2] * units::kDeg};
+  }
+  if (a.has("--plan-jitter")) {
+    const auto v = reals("--plan-jitter", 2, "DEG,S: the largest angle error in degrees and start error in seconds, e.g. 0.5,2");
+    if (!(v[0] >= 0.0 && v[0] <= 180.0)) throw UsageError("--plan-jitter: expected DEG in 0..180");
+    if (!(v[1] >= 0.0 && v[1] <= 1e5)) throw UsageError("--plan-jitter: expected S in 0..100000 seconds");
+    o.rig.jitterAngle = v[0] * units::kDeg;
+    o.rig.jitterStart = v[1];
+  }
+  if (a.has("--star-latency")) {
+    const double ms = a.real("--star-latency", 0.0);
+    if (!(ms >= 0.0 && ms <= 60000.0)) throw UsageError("--star-latency: expected MS in 0..60000 milliseconds");
+    o.starLatency = ms * 1e-3;
+  }
+  if (a.has("--imu-clock-ppm")) {
+    o.imuClockPpm = a.real("--imu-clock-ppm", 0.0);
+    if (!(std::abs(o.imuClockPpm) <= 1e4)) throw UsageError("--imu-clock-ppm: expected |PPM| <= 10000");
+  }
+  if (a.has("--start-utc")) {
+    const std::string utc = a.get("--start-utc");
+    try {
+      double u1 = 0, u2 = 0;
+      parseUtc(utc, u1, u2, "--start-utc");
+    } catch (const InputError& e) {
+      throw UsageError(e.what());  // "--start-utc: expected a UTC time YYYY-MM-DDTHH:MM:SS[.fff]Z, got ..." 
+    }
+    o.rig.startUtc = utc;
+  }
+  // The device's own seed: --seed N, else a fixed default of the device (never the receiver's).
+  const std::uint64_t deviceSeed = a.has("--seed") ? sc.seed : live::kDefaultDeviceSeed;
   const double speed = a.real("--speed", 0.0);
   if (!(speed >= 0)) throw UsageError("--speed: expected N >= 0");
   std::signal(SIGPIPE, SIG_IGN);
-  live::SimDevice dev(sc, sc.seed, o);
+  live::SimDevice dev(sc, deviceSeed, o);
   Sink sink = openSink(a.get("--to"));
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<live::OutFrame> frames;
@@ -237,8 +308,10 @@ int run(const std::vector<std::string>& args) {
   if (!sink.datagram) ::shutdown(sink.fd, SHUT_WR);
   ::close(sink.fd);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  nlohmann::json rep = {{"to", sink.describe}, {"scenario", sc.name}, {"seed", sc.seed}, {"simulated_s", dev.duration()},
-                        {"wall_s", wall}, {"injected", dev.injected().toJson()}};
+  nlohmann::json rep = {{"to", sink.describe},          {"scenario", sc.name},
+                        {"seed", deviceSeed},               {"simulated_s", dev.duration()},
+                        {"wall_s", wall},                   {"injected", dev.injected().toJson()},
+                        {"truth", dev.truthJson()}};
   if (a.has("--report")) jsonu::writeFileAtomic(a.get("--report"), rep.dump(2) + "\n");
   std::printf("%s\n", rep.dump().c_str());
   return 0;
