@@ -29,6 +29,7 @@ void CoarseAligner::reset() {
   sumDth_.setZero();
   staticT_ = 0.0;
   pairs_.clear();
+  outliers_ = 0;
   frames_ = 0;
 }
 
@@ -171,17 +172,48 @@ std::optional<AlignmentResult> CoarseAligner::finish(double t, bool useStars) {
   r.stars = useStars ? static_cast<int>(ids.size()) : 0;
   r.frames = useStars ? frames_ : 0;
   r.staticSeconds = staticT_;
+  r.outliers = outliers_;
   const Euler e = dcmToEuler(*C0);
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "aligned from %s at t = %.2f s (%.1f s static%s): pitch %.4f, roll %.4f, heading %.4f deg; "
+                "aligned from %s at t = %.2f s (%.1f s static%s%s): pitch %.4f, roll %.4f, heading %.4f deg; "
                 "1-sigma E %.1f\", N %.1f\", U %.1f\"",
                 r.method.c_str(), t, staticT_,
                 useStars ? (", " + std::to_string(r.stars) + " stars in " + std::to_string(r.frames) + " frames").c_str() : "",
+                outliers_ ? (", " + std::to_string(outliers_) + " outlying star(s) left out").c_str() : "",
                 e.pitch / units::kDeg, e.roll / units::kDeg, e.yaw / units::kDeg, r.sigmaPhi.x() / units::kArcsec,
                 r.sigmaPhi.y() / units::kArcsec, r.sigmaPhi.z() / units::kArcsec);
   r.text = buf;
   return r;
+}
+
+void CoarseAligner::rejectOutliers() {
+  // A misidentified star (0.5 deg off, say) must not set the heading: the stars of a static window
+  // agree with one C_n_s to their noise (the installation error turns them all alike), so the
+  // worst pair is dropped while its residual exceeds outlierSigma x its sigma (floored at 2") and
+  // at least 3 pairs remain to tell it from the others.
+  for (;;) {
+    if (pairs_.size() < 3) return;
+    std::vector<Vec3> b, r;
+    std::vector<double> w;
+    for (const Pair& p : pairs_) {
+      b.push_back(p.u_s);
+      r.push_back(p.r_n);
+      w.push_back(1.0 / (p.sigma * p.sigma));
+    }
+    const Mat3 C_s_n = wahba(b, r, w).transpose();
+    std::size_t worst = 0;
+    double worstZ = 0.0;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const Vec3 pred = C_s_n * pairs_[k].r_n;
+      const double res = std::atan2(pred.cross(pairs_[k].u_s).norm(), pred.dot(pairs_[k].u_s));
+      const double z = res / std::max(pairs_[k].sigma, 2.0 * units::kArcsec);
+      if (z > worstZ) worstZ = z, worst = k;
+    }
+    if (worstZ <= opt_.outlierSigma) return;
+    pairs_.erase(pairs_.begin() + static_cast<std::ptrdiff_t>(worst));
+    ++outliers_;
+  }
 }
 
 std::optional<AlignmentResult> CoarseAligner::addStars(const StarFrame& f) {
@@ -195,6 +227,7 @@ std::optional<AlignmentResult> CoarseAligner::addStars(const StarFrame& f) {
   }
   if (!any) return std::nullopt;
   ++frames_;
+  rejectOutliers();
   if (staticT_ < opt_.minStatic) return std::nullopt;
   std::set<std::int64_t> ids;
   for (const Pair& p : pairs_) ids.insert(p.id);

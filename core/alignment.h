@@ -37,6 +37,7 @@ struct AlignmentOptions {
   double maxNoiseSigma = 0.02 * 0.017453292519943295;  ///< rad: accept when the noise part of phi is below
   double maxStarWait = 120.0;        ///< s of static data without a usable star geometry: gyrocompass
   double maxGyrocompassSigma = 2.0 * 0.017453292519943295;  ///< rad: a worse heading is refused (keep waiting)
+  double outlierSigma = 6.0;         ///< a star pair off the common C_n_s by more sigmas is left out (misidentified)
 };
 
 /// Priors of the error states the alignment depends on (1-sigma, SI) and the installation
@@ -59,6 +60,7 @@ struct AlignmentResult {
   int stars = 0;                  ///< distinct stars used
   int frames = 0;                 ///< star frames used
   double staticSeconds = 0.0;     ///< length of the static window used
+  int outliers = 0;               ///< star pairs left out as misidentified
   Vec3 sigmaPhi = Vec3::Zero();   ///< rad, sqrt(diag(P0_phi))
   std::string text;               ///< one line for the operator
 };
@@ -92,6 +94,7 @@ class CoarseAligner {
   };
   std::optional<Mat3> solve(const Inputs& in, bool useStars) const;
   std::optional<AlignmentResult> finish(double t, bool useStars);
+  void rejectOutliers();
   void reset();
   Site site_;
   AlignmentPriors pri_;
@@ -102,6 +105,7 @@ class CoarseAligner {
   double lastT_ = 0.0;
   std::vector<Pair> pairs_;
   int frames_ = 0;
+  int outliers_ = 0;
   bool fallbackTried_ = false;
   double lastFallbackTry_ = -1.0;
 };

@@ -183,6 +183,7 @@ json alignmentJson(const std::optional<AlignmentResult>& a) {
           {"static_s", a->staticSeconds},
           {"stars", a->stars},
           {"frames", a->frames},
+          {"outliers", a->outliers},
           {"attitude_deg", {e.pitch / units::kDeg, e.roll / units::kDeg, e.yaw / units::kDeg}},
           {"sigma_phi_arcsec", {a->sigmaPhi.x() / units::kArcsec, a->sigmaPhi.y() / units::kArcsec, a->sigmaPhi.z() / units::kArcsec}},
           {"text", a->text}};

@@ -269,53 +269,40 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   } else if (!sigma0) {
     add("observability_not_checked", S::Info, "no initial sigma: the shrinking of the sigmas was not checked");
   } else {
-    // alpha is what the calibration is for: each axis must be determined on its own, i.e. its
-    // sigma shrank observabilityFactor-fold AND it is not tied to another state (|correlation| above
-    // maxCorrelation: only a combination is known, e.g. alpha_z + phi_U on a hold-only plan, whose
-    // sum shrinks while alpha_z alone does not). eps and nabla not shrinking is a warning: with the
-    // paper's noise the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md).
+    // alpha is what the calibration is for: each axis must shrink alphaObservabilityFactor-fold
+    // (20). A weaker shrink is what a plan that does not observe an axis still gets from the
+    // others: on a hold-only plan alpha_z falls 1200" -> 141" (8.5-fold) only because the sum
+    // phi_U + alpha_z is seen and phi_U's prior is smaller; on the boresight star of group 3
+    // alpha_z falls 12-fold. Determined axes shrink several hundred-fold (paper-group1: 900-fold).
+    // eps and nabla not shrinking observabilityFactor-fold is a warning: with the paper's noise
+    // the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md).
     std::vector<std::string> weakAlpha, weakOther;
     std::string detailAlpha, detailOther;
-    const bool haveP = r.finalCovariance.diagonal().maxCoeff() > 0.0;
     for (const live::ObservabilityStatus& s : live::observabilityStatus(*sigma0, r.finalSigma, th.observabilityFactor)) {
       if (s.state < kEps) continue;
       const std::string name(kStateNames[s.state]);
-      std::string why;
-      if (!s.observable) why = fmt("%s %.2f-fold", name.c_str(), s.degree);
-      if (s.state >= kAlpha && haveP) {
-        int partner = -1;
-        double worst = 0.0;
-        for (int j = 0; j < kNumStates; ++j) {
-          if (j == s.state) continue;
-          const double den = std::sqrt(r.finalCovariance(s.state, s.state) * r.finalCovariance(j, j));
-          const double c = den > 0 ? r.finalCovariance(s.state, j) / den : 0.0;
-          if (std::abs(c) > std::abs(worst)) worst = c, partner = j;
-        }
-        if (partner >= 0 && std::abs(worst) > th.maxCorrelation)
-          why += fmt("%s%s correlated %.3f with %s (only their combination is known)", why.empty() ? "" : "; ", name.c_str(),
-                     worst, std::string(kStateNames[partner]).c_str());
-      }
-      if (why.empty()) continue;
       if (s.state >= kAlpha) {
+        if (s.degree >= th.alphaObservabilityFactor) continue;
         weakAlpha.push_back(name);
-        detailAlpha += (detailAlpha.empty() ? "" : ", ") + why;
-      } else {
+        detailAlpha += fmt("%s%s %.3g-fold", detailAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
+      } else if (!s.observable) {
         weakOther.push_back(name);
-        detailOther += (detailOther.empty() ? "" : ", ") + why;
+        detailOther += fmt("%s%s %.2f-fold", detailOther.empty() ? "" : ", ", name.c_str(), s.degree);
       }
     }
     if (!weakAlpha.empty())
       add("not_observable", S::Inconclusive,
-          "the installation error is not determined: " + detailAlpha +
-              fmt(" (sigma must shrink %.3g-fold, |correlation| at most %.3g; the plan or the star data did not make these "
-                  "states observable)", th.observabilityFactor, th.maxCorrelation),
+          "the installation error is not determined: sigma shrank only " + detailAlpha +
+              fmt(" from its initial value (at least %.3g-fold expected; the plan or the star data did not make these "
+                  "states observable)", th.alphaObservabilityFactor),
           weakAlpha);
     if (!weakOther.empty())
       add("weakly_observable", S::Warning,
           fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther, weakOther);
     if (weakAlpha.empty() && weakOther.empty())
       add("observable", S::Info,
-          fmt("the sigma of every alpha, eps and nabla state shrank at least %.3g-fold", th.observabilityFactor));
+          fmt("every alpha sigma shrank at least %.3g-fold, every eps and nabla sigma at least %.3g-fold",
+              th.alphaObservabilityFactor, th.observabilityFactor));
   }
 
   // Clock fits of a live link.

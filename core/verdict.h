@@ -108,7 +108,7 @@ struct VerdictThresholds {
   std::uint64_t minNisUpdates = 10;    ///< fewer star updates: no NIS test (Info)
   std::uint64_t maxRejectedRunFrames = 10;  ///< FAIL when a run of rejected stars spans more frames
   double observabilityFactor = 2.0;    ///< default rule: sigma must shrink by this factor
-  double maxCorrelation = 0.95;        ///< default rule: an alpha more correlated than this with another state is not determined
+  double alphaObservabilityFactor = 20.0;  ///< default rule for alpha (INCONCLUSIVE below); eps, nabla: observabilityFactor (warning)
   double clockWarnNs = 1.0e5;          ///< clock-fit rms residual: Warning above (100 us)
   double clockFailNs = 1.0e6;          ///< FAIL above (1 ms)
   double planEndTolerance = 1.0;       ///< s: a run ending earlier than the plan is incomplete

@@ -178,6 +178,43 @@ class TestAlignment : public QObject {
     QVERIFY(al.addStars(f).has_value());
   }
 
+  /// A misidentified star (0.5 deg off in one frame, as --bad-stars sends) is left out, not
+  /// averaged into the heading.
+  void misidentifiedStarLeftOut() {
+    Site site{108.9 * kDeg, 34.2 * kDeg, 400};
+    CoarseAligner al(site, paperPriors());
+    const Mat3 C = eulerToDcm(Euler{1 * kDeg, -2 * kDeg, 137 * kDeg});
+    const Vec3 f_m = C.transpose() * (-gravityN(site));
+    ImuSample s;
+    s.dt = 0.01;
+    s.dvel = f_m * 0.01;
+    s.dtheta = C.transpose() * earthRateN(site) * 0.01;
+    std::optional<AlignmentResult> r;
+    const std::vector<Vec3> stars = {{0.03, 0.02, 1}, {-0.04, 0.01, 1}};
+    for (int k = 1; k <= 1000 && !r; ++k) {
+      s.t = k * 0.01;
+      al.addImu(s);
+      if (k % 100 != 0) continue;
+      StarFrame f;
+      f.t = s.t;
+      // Only star 1 for four frames, one of them 0.5 deg off; star 2 from the fifth frame on.
+      for (int i = 0; i < (k >= 500 ? 2 : 1); ++i) {
+        StarMeasurement m;
+        m.id = i + 1;
+        m.r_s = stars[i].normalized();
+        m.r_n = C * m.r_s;
+        if (k == 300 && i == 0) m.r_s = rotvecToDcm(Vec3(0.5 * kDeg, 0, 0)) * m.r_s;
+        m.sigmaX = m.sigmaY = 1 * kArcsec;
+        f.stars.push_back(m);
+      }
+      r = al.addStars(f);
+    }
+    QVERIFY(r.has_value());
+    QCOMPARE(r->outliers, 1);
+    const Vec3 phi = attitudeError(r->C_n_m, C);
+    QVERIFY2(phi.norm() < 30 * kArcsec, qPrintable(QString("phi %1\"").arg(phi.norm() / kArcsec)));
+  }
+
   /// Navigation-grade gyros and no stars: gyrocompassing after maxStarWait, heading error within
   /// its (honestly large) sigma.
   void gyrocompassWithoutStars() {

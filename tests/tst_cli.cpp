@@ -132,8 +132,10 @@ class TstCli : public QObject {
     QVERIFY2(o.out.contains("verdict: INCONCLUSIVE - target_not_reached"), qPrintable(o.out));
     const json v = readJson(dir.filePath("ok.json"))["verdict"];
     QCOMPARE(QString::fromStdString(v["reasons"][0]["states"][0].get<std::string>()), QString("alpha_z"));
+    // 120 s, aligned at about 16 s, alpha_z still at 500": the NIS is judged (small while the
+    // installation is uncertain: a warning) either way.
     bool nis = false;
-    for (const auto& r : v["reasons"]) nis = nis || r["code"] == "nis_consistent";
+    for (const auto& r : v["reasons"]) nis = nis || r["code"] == "nis_consistent" || r["code"] == "nis_too_small";
     QVERIFY2(nis, qPrintable(QString::fromStdString(v.dump(1))));
     QCOMPARE(cli({"replay", dir.filePath("ok.scr"), "--target", "alpha_q=1"}).code, 2);
     // The receiver assumes 0.3 arcsec star noise (3 sigma) for a 3 arcsec sensor: FAIL, exit 5.

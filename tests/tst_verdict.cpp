@@ -26,6 +26,7 @@ RunResult synthetic(int n, double scale, int rejFrom = 0, int rejCount = 0, std:
   r.scenario.filter.gateChi2 = 25.0;
   r.endTime = n;
   r.finalSigma = StateVec::Constant(0.1);
+  r.finalSigma.segment<3>(kAlpha).setConstant(0.01);  // alpha determined: 100-fold below sigma0 = 1
   std::mt19937 g(seed);
   std::chi_squared_distribution<double> chi(2.0);
   for (int i = 0; i < n; ++i) {
@@ -202,7 +203,7 @@ class TstVerdict : public QObject {
   }
   void notShrunkIsInconclusive() {
     RunResult r = synthetic(3000, 1.0);
-    r.finalSigma[kAlpha + 2] = 0.8;  // sigma0 = 1: shrank 1.25-fold
+    r.finalSigma[kAlpha + 2] = 0.08;  // sigma0 = 1: shrank 12.5-fold (alpha must shrink 20-fold)
     r.finalSigma[kNabla] = 0.6;
     r.finalSigma[kPhi + 2] = 0.9;    // phi is not in the rule
     const Verdict v = computeVerdict(r, withSigma0());
@@ -210,7 +211,7 @@ class TstVerdict : public QObject {
     QCOMPARE(reason(v, "not_observable")->states, (std::vector<std::string>{"alpha_z"}));
     QCOMPARE(reason(v, "weakly_observable")->states, (std::vector<std::string>{"nabla_x"}));
     // nabla alone not shrinking is a warning, not a missing calibration.
-    r.finalSigma[kAlpha + 2] = 0.1;
+    r.finalSigma[kAlpha + 2] = 0.04;
     QVERIFY2(computeVerdict(r, withSigma0()).status == Verdict::Status::Pass, qPrintable(describe(computeVerdict(r, withSigma0()))));
   }
   void noStarsFails() {
@@ -257,11 +258,11 @@ class TstVerdict : public QObject {
     const Verdict v = simulate(sc, StateVec::Zero(), &j);
     QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(QString::fromStdString(j.dump(1))));
     // alpha_z: its sigma falls 1200" -> 141" (8.5-fold) only because phi_U + alpha_z is seen;
-    // the final covariance ties the two (correlation near -1), which names it.
+    // a determined axis shrinks hundreds-fold (the alpha rule asks 20).
     const VerdictReason* t = reason(v, "not_observable");
     QVERIFY(t);
     QVERIFY2(std::find(t->states.begin(), t->states.end(), "alpha_z") != t->states.end(), t->message.c_str());
-    QVERIFY2(t->message.find("phi_U") != std::string::npos, t->message.c_str());
+    QCOMPARE(t->states, std::vector<std::string>{"alpha_z"});
     // The horizontal accelerometer biases stay inseparable from the tilt and the drifts barely move.
     const VerdictReason* w0 = reason(v, "weakly_observable");
     QVERIFY(w0);

@@ -190,7 +190,6 @@ void LiveSession::onFrame(const lk::Frame& f) {
       PendingStars ps{t, sl, std::nullopt};
       std::int64_t tai = 0;
       if (toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
-      newestStarNs_ = std::max(newestStarNs_, t);
       auto it = std::upper_bound(stars_.begin(), stars_.end(), t,
                                  [](std::int64_t a, const PendingStars& b) { return a < b.t_ns; });
       stars_.insert(it, std::move(ps));
@@ -198,7 +197,6 @@ void LiveSession::onFrame(const lk::Frame& f) {
         stars_.pop_front();
         ++c_.star_frames_stale;
       }
-      if (haveSample_) releaseImu(false);  // the IMU may be waiting for this list
       if (haveSample_) releaseDue(releasedEng_);
       break;
     }
@@ -575,15 +573,15 @@ void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags) {
 }
 
 void LiveSession::releaseImu(bool all) {
-  // A sample waits until the star lists of its time can have arrived: until a star list at or
-  // after it has come (lists come in time order), or until the IMU is maxStarLatency past it.
-  // Late lists are then used at their time of validity, exactly, at the cost of the engine
-  // running up to maxStarLatency behind the link.
+  // A sample waits until the IMU is maxStarLatency past it: every star list (and STAR_DEFINE)
+  // of its time that is at most that late has come by then, whatever the order of arrival, and
+  // is applied exactly at its time of validity. The price: the engine runs maxStarLatency behind
+  // the link. (Releasing earlier when a later star list has come fails for reordered lists.)
   const std::int64_t budget = static_cast<std::int64_t>(std::llround(opt_.maxStarLatency * 1e9));
   const std::int64_t newest = static_cast<std::int64_t>(std::llround(lastT_ * 1e9));
   while (!imuDelay_.empty()) {
     const std::int64_t t = static_cast<std::int64_t>(std::llround(imuDelay_.front().sample.t * 1e9));
-    if (!all && newest - t < budget && newestStarNs_ < t) break;
+    if (!all && newest - t < budget) break;
     const ImuEvent e = imuDelay_.front();
     imuDelay_.pop_front();
     releaseSample(e);
@@ -623,7 +621,16 @@ void LiveSession::releaseDue(std::int64_t upTo) {
   }
 }
 
-void LiveSession::emitStars(const PendingStars& p) {
+void LiveSession::emitStars(const PendingStars& pIn) {
+  // TAI of the frame: its own source's, else through the last engine-to-TAI offset seen (engine
+  // time is continuous across clock steps, so an outage of the relation does not move the sky).
+  PendingStars p = pIn;
+  if (p.taiNs) {
+    engToTai_ = *p.taiNs - p.t_ns;
+  } else if (engToTai_) {
+    p.taiNs = p.t_ns + *engToTai_;
+    ++c_.star_frames_tai_held;
+  }
   if (!p.taiNs && !noTaiWarned_) {
     noTaiWarned_ = true;
     status(StatusEvent::Severity::Warning, "sky_time_from_epoch",
@@ -711,6 +718,7 @@ json LiveSession::linkJson() const {
               {"star_defines", c_.star_defines},
               {"stars_defined", c_.stars_defined},
               {"imu_samples_tai_rate", c_.imu_samples_tai_rate},
+              {"star_frames_tai_held", c_.star_frames_tai_held},
               {"truth_frames", c_.truth_frames},
               {"status_frames", c_.status_frames},
               {"info_frames", c_.info_frames},

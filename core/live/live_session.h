@@ -50,10 +50,11 @@ struct LiveOptions {
   std::optional<double> starNoise;           ///< R override, rad 1-sigma (else the star's sigma_rad)
   double fallbackStarSigma = 1e-5;           ///< rad, when the device sends sigma 0
   double maxStarLag = 10.0;                  ///< s: star frames this far ahead of the IMU are kept waiting
-  /// s: latency budget of star lists. IMU samples are held back until the star lists of their
-  /// time have come (a list at or after them) or the IMU is this far past them; a list later
-  /// than that is stale (counted, not used).
-  double maxStarLatency = 1.0;
+  /// s: latency budget of star lists (and star definitions). IMU samples are held back until the
+  /// IMU is this far past them, so a list up to this late is used at its time of validity; a
+  /// later one is stale (counted, not used). Default 1.5 s: trackers deliver 50-500 ms late, and a
+  /// 1 Hz list reordered behind the next one is 1 s late.
+  double maxStarLatency = 1.5;
   /// Map star times onto the IMU clock through TAI when the star source differs from the IMU
   /// source and both clocks are related to TAI (TIME_SYNC, or TAI/GPS time bases). false: take
   /// them as one clock (the behaviour without TIME_SYNC).
@@ -92,6 +93,7 @@ struct LiveCounters {
   std::uint64_t star_defines = 0;          ///< STAR_DEFINE frames (protocol 1.1)
   std::uint64_t stars_defined = 0;         ///< star definitions in them
   std::uint64_t imu_samples_tai_rate = 0;  ///< samples whose dt was put on the TAI scale by the clock fit
+  std::uint64_t star_frames_tai_held = 0;  ///< star frames timed through the last engine-to-TAI offset (relation being re-established)
 };
 
 class LiveSession : public DataSource {
@@ -213,7 +215,7 @@ class LiveSession : public DataSource {
   std::deque<PendingStars> stars_;
   std::deque<ImuEvent> imuDelay_;        // samples waiting for their star lists (maxStarLatency)
   std::int64_t releasedEng_ = std::numeric_limits<std::int64_t>::min() / 4;  // engine ns of the last sample released
-  std::int64_t newestStarNs_ = std::numeric_limits<std::int64_t>::min() / 4;  // latest star list time received
+  std::optional<std::int64_t> engToTai_;  // TAI - engine ns of the last star frame with TAI
   std::deque<PendingTruth> truth_;
   std::deque<Event> out_;
   LiveCounters c_;

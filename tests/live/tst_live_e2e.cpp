@@ -123,7 +123,7 @@ class TstLiveE2e : public QObject {
     QCOMPARE(L["totals"]["late"].get<int>(), in["reordered"].get<int>());
     QCOMPARE(L["totals"]["lost"].get<int>(), in["dropped"].get<int>() + in["corrupted"].get<int>());
     QVERIFY(L["decoder"]["crc_failures"].get<int>() >= in["corrupted"].get<int>());
-    QCOMPARE(L["totals"]["time_discontinuities"].get<int>(), 6);  // imu, stars, truth, status, info, time sync
+    QCOMPARE(L["totals"]["time_discontinuities"].get<int>(), 7);  // imu, stars, truth, status, info, time sync, star define
     QVERIFY(s["counters"]["stars_rejected"].get<int>() >= in["bad_stars"].get<int>());
     QVERIFY2(within3Sigma(s).isEmpty(), qPrintable(within3Sigma(s)));
   }

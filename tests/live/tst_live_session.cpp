@@ -103,7 +103,9 @@ class TstLiveSession : public QObject {
     QCOMPARE(c.imu_samples_bridged, std::uint64_t(0));
     QCOMPARE(c.time_base_splits, std::uint64_t(0));
     QCOMPARE(r->session->decoderCounters().crcFailures(), std::uint64_t(0));
-    QCOMPARE(res.counters.velocityUpdates, std::uint64_t(1000));
+    // The engine starts at the alignment (16 s: the second synthetic star comes at 15 s).
+    QVERIFY(res.alignment.has_value());
+    QCOMPARE(res.counters.velocityUpdates, std::uint64_t(1000 - static_cast<int>(std::lround(res.alignment->t)) + 1));
     QVERIFY(!r->session->stopped());
     // The gyros confirm every step of the plan.
     QCOMPARE(r->feeder->stepWarnings(), std::uint64_t(0));
@@ -142,7 +144,7 @@ class TstLiveSession : public QObject {
     QCOMPARE(res.counters.starsRejected >= in.badStars, true);
     QVERIFY(res.counters.starsRejected <= in.badStars + 12);  // the clean run rejects a few by chance
     if (in.clockJumps) {
-      QCOMPARE(t.streams.time_discontinuities, std::uint64_t(6));  // imu, stars, truth, status, info, time sync
+      QCOMPARE(t.streams.time_discontinuities, std::uint64_t(7));  // imu, stars, truth, status, info, time sync, star define
       QCOMPARE(std::abs(r->session->imuTime() - 1000.0) < 1e-6, true);  // engine time kept continuous
     }
     if (fault != "all") {

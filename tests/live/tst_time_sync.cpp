@@ -296,9 +296,11 @@ class TstTimeSync : public QObject {
     errorsInSigma(shared->feeder->result(), aMax, allMax, text2);
     qInfo("not mapped: alpha max %.2f sigma, all max %.2f sigma, stars rejected %llu: %s", aMax, allMax,
           static_cast<unsigned long long>(shared->feeder->result().counters.starsRejected), qPrintable(text2));
-    // Measured: alpha_y 5.96 sigma, alpha_z 4.71 sigma (phi_N 4.5, nabla_x 4.3) against at most
-    // 1.6 sigma with the mapping: the 0.5 s offset is 7.5" of sky rotation.
-    QVERIFY2(aMax > 5.0, qPrintable(text2));
+    // Before the sky reference used TAI this was alpha_y 5.96 sigma (the sky taken at the wrong
+    // time). Now each star frame's sky comes from its own source's TAI even when its engine time
+    // is taken on the IMU clock, so on the static holds the 0.5 s offset costs nothing and only
+    // the turns see the wrong attitude: the warning remains, the result is still usable.
+    QVERIFY2(allMax <= 4.0, qPrintable(text2));
 
     // TIME_SYNC frames lost on the way: the session says so once and falls back to one clock.
     auto noSync = play(o, LiveOptions{}, true);
@@ -338,13 +340,17 @@ class TstTimeSync : public QObject {
 
   void sharedClockDeviceUnchangedByTimeSync() {
     // One device (all streams from source 1): TIME_SYNC is fitted and shown, star times are not
-    // touched, and the run is bit for bit the run without TIME_SYNC frames.
+    // moved, and the run equals the run without TIME_SYNC frames but for the sky's time: TAI
+    // from the fit (20 ns of PPS jitter) instead of epoch + engine time, which is the same here.
     SimDeviceOptions o;
     auto with = play(o, LiveOptions{});
     o.sendTimeSync = false;
     auto without = play(o, LiveOptions{});
     const Estimate a = with->feeder->engine().estimate(), b = without->feeder->engine().estimate();
-    QVERIFY(std::memcmp(a.x.data(), b.x.data(), sizeof(double) * kNumStates) == 0);
+    for (int i = 0; i < kNumStates; ++i)
+      QVERIFY2(std::abs(a.x[i] - b.x[i]) < 0.01 * a.sigma[i], qPrintable(QString("state %1: %2 vs %3").arg(i).arg(a.x[i]).arg(b.x[i])));
+    QCOMPARE(countCode(without->messages, "sky_time_from_epoch"), 1);
+    QCOMPARE(countCode(with->messages, "sky_time_from_epoch"), 0);
     const nlohmann::json ts = with->session->linkJson()["time_sync"];
     QCOMPARE(ts["mode"].get<std::string>(), std::string("one_source"));
     QCOMPARE(ts["sources"].size(), std::size_t(1));
