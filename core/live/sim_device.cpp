@@ -138,7 +138,8 @@ SimDevice::SimDevice(const Scenario& scIn, std::uint64_t seed, SimDeviceOptions 
       enc_(opt.sourceId, opt.imuClockPpm != 0.0 ? lk::time_base::kDevice : lk::time_base::kSimulation, lk::flag::kSimulated),
       starEnc_(opt.starClock.starSourceId, lk::time_base::kDevice, lk::flag::kSimulated),
       rng_(Rng::deriveSeed(opt.faults.seed, 99)),
-      syncRng_(Rng::deriveSeed(opt.faults.seed, 98)) {
+      syncRng_(Rng::deriveSeed(opt.faults.seed, 98)),
+      defRng_(Rng::deriveSeed(opt.faults.seed, 97)) {
   if (opt_.batch < 1 || opt_.batch > 50) throw InputError("simdevice: batch must be 1..50 samples");
   if (opt_.starClock.separate && opt_.starClock.starSourceId == opt_.sourceId)
     throw InputError("simdevice: the star sensor's source id must differ from the IMU's");
@@ -289,7 +290,10 @@ void SimDevice::sendFrame(std::vector<OutFrame>& out, double t, const lk::Messag
     put(std::move(f));
     return;
   }
-  const double u = rng_.uniform();
+  // STAR_DEFINE frames draw their faults from a stream of their own, so that the faults of all
+  // other frames are the same with and without them.
+  Rng& rng = type == static_cast<std::uint8_t>(lk::MsgType::StarDefine) ? defRng_ : rng_;
+  const double u = rng.uniform();
   double acc = fo.drop;
   if (u < acc) {
     ++inj_.dropped;
@@ -310,7 +314,9 @@ void SimDevice::sendFrame(std::vector<OutFrame>& out, double t, const lk::Messag
     out.push_back(std::move(copy));
     return;
   }
-  if (u < (acc += fo.reorder) && !heldBack_[stream]) {
+  // A definition is not held back behind the next STAR_DEFINE (that may be many star lists
+  // later): reordering models frames overtaking each other, not a definition arriving after use.
+  if (u < (acc += fo.reorder) && !heldBack_[stream] && type != static_cast<std::uint8_t>(lk::MsgType::StarDefine)) {
     heldBack_[stream] = std::move(f);
     return;
   }
@@ -319,8 +325,8 @@ void SimDevice::sendFrame(std::vector<OutFrame>& out, double t, const lk::Messag
     arrives = false;
     ++inj_.corrupted;
     if (type == 0x01) ++inj_.imuCorrupted;
-    const std::size_t pos = 2 + static_cast<std::size_t>(rng_.uniform() * static_cast<double>(f.bytes.size() - 2));
-    f.bytes[std::min(pos, f.bytes.size() - 1)] ^= static_cast<std::uint8_t>(1u << static_cast<int>(rng_.uniform() * 8.0));
+    const std::size_t pos = 2 + static_cast<std::size_t>(rng.uniform() * static_cast<double>(f.bytes.size() - 2));
+    f.bytes[std::min(pos, f.bytes.size() - 1)] ^= static_cast<std::uint8_t>(1u << static_cast<int>(rng.uniform() * 8.0));
   }
   put(std::move(f), arrives);
 }
@@ -409,16 +415,23 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
       sl.frame_counter = starFrameCounter_++;
       sl.exposure_mid_ns = starTov(f.t);
       sl.exposure_ns = 100'000'000;
+      const bool redefine = synthetic_ && f.t >= nextRedefine_ - 0.5 * sim_.dt();
+      if (redefine) nextRedefine_ += 10.0;
       const bool bad = !f.stars.empty() && faultsAllowed(s.t) && rng_.uniform() < opt_.faults.badStars;
       const std::size_t badIdx = bad ? static_cast<std::size_t>(rng_.uniform() * static_cast<double>(f.stars.size())) % f.stars.size() : 0;
       for (std::size_t i = 0; i < f.stars.size(); ++i) {
         const StarMeasurement& m = f.stars[i];
         lk::StarObs o;
         std::tie(o.catalogue, o.catalogue_id) = starCode(m.id);
-        if (o.catalogue == lk::catalogue::kDefined && defined_.insert(m.id).second) {
-          // r_n = C_n_i(t) r_i exactly (the synthetic source keeps r_i fixed), so r_i = C_n_i(t)^T r_n.
-          ps.defs.stars.push_back({o.catalogue_id, sim_.C_n_i(f.t).transpose() * m.r_n});
-          ++inj_.starDefinitions;
+        if (o.catalogue == lk::catalogue::kDefined) {
+          const bool first = defined_.insert(m.id).second;
+          // New stars are defined before their first list; every 10 s the list's stars are
+          // defined again, so a receiver that lost a STAR_DEFINE (or joined late) recovers.
+          if (first || redefine) {
+            // r_n = C_n_i(t) r_i exactly (the synthetic source keeps r_i fixed), so r_i = C_n_i(t)^T r_n.
+            ps.defs.stars.push_back({o.catalogue_id, sim_.C_n_i(f.t).transpose() * m.r_n});
+            if (first) ++inj_.starDefinitions;
+          }
         }
         o.u_s = m.r_s;
         if (bad && i == badIdx) {

@@ -110,7 +110,7 @@ struct InjectedFaults {
   /// back behind one that is then dropped or corrupted arrives in order and is not counted).
   std::uint64_t dropped = 0, duplicated = 0, reordered = 0, corrupted = 0, badStars = 0, clockJumps = 0;
   std::uint64_t imuDropped = 0, imuCorrupted = 0;  ///< the IMU part of dropped and corrupted
-  std::uint64_t starDefinitions = 0;  ///< synthetic stars defined (STAR_DEFINE records generated)
+  std::uint64_t starDefinitions = 0;  ///< synthetic stars defined (first definitions; repeats not counted)
   nlohmann::json toJson() const;
 };
 
@@ -155,7 +155,7 @@ class SimDevice {
   Simulator sim_;
   SimDeviceOptions opt_;
   link::FrameEncoder enc_, starEnc_;
-  Rng rng_, syncRng_;
+  Rng rng_, syncRng_, defRng_;
   double duration_, jumpAt_;
   std::int64_t shift_ = 0;
   bool jumped_ = false, done_ = false;
@@ -176,6 +176,7 @@ class SimDevice {
   std::uint32_t starFrameCounter_ = 0;
   std::map<std::int64_t, std::pair<std::uint8_t, std::uint32_t>> codes_;  // SkyStar id -> (code, id)
   std::set<std::int64_t> defined_;  // synthetic ids already defined
+  double nextRedefine_ = 10.0;      // next star list whose defined stars are announced again
   bool synthetic_ = false;
   double lastT_ = 0.0, lastTruthT_ = -1.0, nextTruth_ = 0.0, nextStatus_ = 0.0, nextInfo_ = 0.0;
   InjectedFaults inj_;

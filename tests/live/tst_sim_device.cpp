@@ -400,13 +400,18 @@ class TstSimDevice : public QObject {
       while (mirror.next(s))
         if (mirror.starFrameDue()) truthFrames.push_back(mirror.starFrame());
       std::map<std::uint32_t, Vec3> defined;
-      std::size_t lists = 0, stars = 0, defs = 0;
+      std::size_t lists = 0, stars = 0, defs = 0, repeats = 0;
       for (const auto& f : g.frames) {
         if (const auto* d = std::get_if<lk::StarDefine>(&f.message)) {
           QCOMPARE(f.header.source_id, std::uint8_t(1));
           for (const auto& def : d->stars) {
-            QVERIFY2(!defined.count(def.id), "defined twice");
             QVERIFY(std::abs(def.r_i.norm() - 1.0) < 1e-12);
+            if (defined.count(def.id)) {
+              // Announced again (every 10 s): the same direction.
+              QVERIFY((defined[def.id] - def.r_i).norm() < 1e-15);
+              ++repeats;
+              continue;
+            }
             defined[def.id] = def.r_i;
             ++defs;
           }
@@ -430,6 +435,7 @@ class TstSimDevice : public QObject {
       QVERIFY(stars >= 40);
       QVERIFY(defs >= 3);  // a new star at least every 15 s
       QCOMPARE(dev.injected().starDefinitions, std::uint64_t(defs));
+      QVERIFY(repeats >= 3);  // at 10, 20, 30 s
     }
   }
 
