@@ -260,6 +260,7 @@ class TstSimDevice : public QObject {
     const Got g = collect(dev);
     std::vector<std::int64_t> tovs;
     std::size_t syncs = 0;
+    std::int64_t tai0 = 0, dev0 = 0;
     for (const auto& f : g.frames) {
       if (f.header.source_id == 1) QCOMPARE(f.header.time_base, lk::time_base::kDevice);
       if (const auto* b = std::get_if<lk::ImuBatch>(&f.message)) {
@@ -270,7 +271,6 @@ class TstSimDevice : public QObject {
         // device = (1 + 1e-4) t at each PPS edge t (TAI - TAI at t = 0).
         ++syncs;
         if (syncs > 1) {
-          static std::int64_t tai0 = 0, dev0 = 0;
           if (syncs == 2) {
             tai0 = ts->tai_ns;
             dev0 = ts->device_ns;
@@ -388,9 +388,12 @@ class TstSimDevice : public QObject {
 
   void syntheticStarsAreDefinedBeforeUse() {
     const Scenario sc = shortGroup1();
-    for (const double latency : {0.0, 1.5}) {
+    for (const double latency : {0.0, 1.5, -1.0}) {
       SimDeviceOptions o;
-      o.starLatency = latency;
+      o.starLatency = std::max(latency, 0.0);
+      const bool ownClock = latency < 0;  // the star sensor as a source of its own
+      o.starClock.separate = ownClock;
+      o.starClock.offset = 12.5;
       SimDevice dev(sc, 5, o);
       const Got g = collect(dev);
       // The simulator the device runs, mirrored: same rig, same seed, same star frames.
@@ -403,7 +406,9 @@ class TstSimDevice : public QObject {
       std::size_t lists = 0, stars = 0, defs = 0, repeats = 0;
       for (const auto& f : g.frames) {
         if (const auto* d = std::get_if<lk::StarDefine>(&f.message)) {
-          QCOMPARE(f.header.source_id, std::uint8_t(1));
+          // From the star lists' source, on their clock.
+          QCOMPARE(f.header.source_id, std::uint8_t(ownClock ? 2 : 1));
+          QCOMPARE(f.header.time_base, ownClock ? lk::time_base::kDevice : lk::time_base::kSimulation);
           for (const auto& def : d->stars) {
             QVERIFY(std::abs(def.r_i.norm() - 1.0) < 1e-12);
             if (defined.count(def.id)) {
