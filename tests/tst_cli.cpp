@@ -83,13 +83,14 @@ class TstCli : public QObject {
     QCOMPARE(readJson(dir.filePath("s2.json"))["final"].dump(), s["final"].dump());
   }
   void runVerdict() {
-    // The paper's plan: no FAIL (exit 0); the summary carries the verdict and the CLI prints it.
+    // The paper's plan: PASS (exit 0), with the weakly observable drifts named in a warning; the
+    // summary carries the verdict and the CLI prints it.
     QTemporaryDir dir;
     const Out o = cli({"run", "--preset", "paper-group1", "--json", dir.filePath("v.json"), "--quiet"});
     QCOMPARE(o.code, 0);
-    QVERIFY2(o.out.contains("verdict: INCONCLUSIVE - not_observable"), qPrintable(o.out));
+    QVERIFY2(o.out.contains("verdict: PASS - weakly_observable"), qPrintable(o.out));
     const json v = readJson(dir.filePath("v.json"))["verdict"];
-    QCOMPARE(QString::fromStdString(v["status"].get<std::string>()), QString("INCONCLUSIVE"));
+    QCOMPARE(QString::fromStdString(v["status"].get<std::string>()), QString("PASS"));
     for (const auto& r : v["reasons"])
       for (const char* k : {"code", "severity", "message", "states"}) QVERIFY2(r.contains(k), k);
     // Targets of an installation calibration: PASS, exit 0.
@@ -139,8 +140,9 @@ class TstCli : public QObject {
     QVERIFY2(nis, qPrintable(QString::fromStdString(v.dump(1))));
     QCOMPARE(cli({"replay", dir.filePath("ok.scr"), "--target", "alpha_q=1"}).code, 2);
     // The receiver assumes 0.3 arcsec star noise (3 sigma) for a 3 arcsec sensor: FAIL, exit 5.
-    writeRecording(dir.filePath("bad.scr"), (std::string(R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}, )") +
-                                             shortPlan + "}").c_str());
+    // The paper's plan: over a short plan the installation is still uncertain (the filter's
+    // second-order R term dominates), so the understated R shows only once alpha converges.
+    writeRecording(dir.filePath("bad.scr"), R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}})");
     const Out b = cli({"replay", dir.filePath("bad.scr"), "--json", dir.filePath("bad.json"), "--quiet"});
     QCOMPARE(b.code, 5);
     QVERIFY2(b.out.contains("verdict: FAIL"), qPrintable(b.out));

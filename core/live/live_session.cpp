@@ -216,7 +216,7 @@ void LiveSession::onFrame(const lk::Frame& f) {
                                  [](std::int64_t a, const PendingTruth& b) { return a < b.t_ns; });
       truth_.insert(it, PendingTruth{t, std::get<lk::SimTruth>(f.message)});
       while (truth_.size() > 4096) truth_.pop_front();
-      if (haveSample_) releaseDue(lastEng_);
+      if (haveSample_) releaseDue(releasedEng_);
       break;
     }
     case lk::MsgType::DeviceStatus: {

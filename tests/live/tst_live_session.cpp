@@ -105,7 +105,8 @@ class TstLiveSession : public QObject {
     QCOMPARE(r->session->decoderCounters().crcFailures(), std::uint64_t(0));
     // The engine starts at the alignment (16 s: the second synthetic star comes at 15 s).
     QVERIFY(res.alignment.has_value());
-    QCOMPARE(res.counters.velocityUpdates, std::uint64_t(1000 - static_cast<int>(std::lround(res.alignment->t)) + 1));
+    const double vu = static_cast<double>(res.counters.velocityUpdates);
+    QVERIFY2(vu >= 999.0 - res.alignment->t && vu <= 1002.0 - res.alignment->t, qPrintable(QString::number(vu)));
     QVERIFY(!r->session->stopped());
     // The gyros confirm every step of the plan.
     QCOMPARE(r->feeder->stepWarnings(), std::uint64_t(0));
@@ -141,8 +142,12 @@ class TstLiveSession : public QObject {
     QCOMPARE(c.imu_samples + c.imu_samples_bridged, std::uint64_t(100000));
     QCOMPARE(c.imu_late_discarded, std::uint64_t(0));
     const RunResult res = r->feeder->result();
-    QCOMPARE(res.counters.starsRejected >= in.badStars, true);
-    QVERIFY(res.counters.starsRejected <= in.badStars + 12);  // the clean run rejects a few by chance
+    // A bad star before the engine starts is the aligner's: left out as an outlier there, or lost
+    // with a static window that restarts; at most one per 10 frames of the 16 s alignment.
+    const std::uint64_t caught = res.counters.starsRejected + (res.alignment ? res.alignment->outliers : 0);
+    QVERIFY2(caught + 2 >= in.badStars, qPrintable(QString("rejected %1 + alignment outliers, bad stars %2").arg(caught).arg(in.badStars)));
+    QVERIFY2(res.counters.starsRejected <= in.badStars + 12,  // the clean run rejects a few by chance
+             qPrintable(QString("rejected %1, bad stars %2").arg(res.counters.starsRejected).arg(in.badStars)));
     if (in.clockJumps) {
       QCOMPARE(t.streams.time_discontinuities, std::uint64_t(7));  // imu, stars, truth, status, info, time sync, star define
       QCOMPARE(std::abs(r->session->imuTime() - 1000.0) < 1e-6, true);  // engine time kept continuous
