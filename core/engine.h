@@ -74,7 +74,7 @@ class CalibrationEngine {
 
   /// Adds process noise to the covariance at the current engine time time(): P += diag(addedVariance).
   /// For model errors the continuous noise densities do not cover, e.g. an IMU gap bridged by
-  /// holding the last rates (the feeder adds (rate sigma x gap length)^2 to phi).
+  /// interpolating the rates (the feeder adds (rate sigma x gap length)^2 to phi).
   ///
   /// Units: the variance of each state in SI squared, in the order of states.h: rad^2 (phi),
   /// (m/s)^2 (dV), (rad/s)^2 (eps), (m/s^2)^2 (nabla), rad^2 (alpha). Entries must be finite and

@@ -20,7 +20,7 @@ namespace starcal::live {
 
 /// ImuEvent::flags bits.
 namespace imu_flag {
-inline constexpr std::uint32_t kBridged = 1u << 0;        ///< made up by holding the last rates over a gap
+inline constexpr std::uint32_t kBridged = 1u << 0;        ///< made up over a gap (rates interpolated across it)
 inline constexpr std::uint32_t kAssumedInterval = 1u << 1;  ///< dt is the nominal period (first sample, after a split)
 inline constexpr std::uint32_t kDeviceFault = 1u << 2;    ///< the device flagged the sample (status bits)
 }  // namespace imu_flag
@@ -28,6 +28,9 @@ inline constexpr std::uint32_t kDeviceFault = 1u << 2;    ///< the device flagge
 struct ImuEvent {
   ImuSample sample;        ///< t, dt in s; increments in rad and m/s, frame m
   std::uint32_t flags = 0;  ///< imu_flag bits
+  /// kBridged samples: 1-sigma of the made-up rate, rad/s (the rate change across the gap over
+  /// sqrt(12)); errors of one gap's samples are fully correlated.
+  double rateSigma = 0.0;
 };
 struct StarEvent {
   StarFrame frame;  ///< measured r_s with their reference directions r_n at frame.t

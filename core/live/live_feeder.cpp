@@ -46,11 +46,13 @@ void EngineFeeder::inflateForGap() {
   if (bridgedTime_ <= 0) return;
   // At the end of the gap (engine time = the last bridged sample): the engine flushes its
   // pending propagation first, so the variance is added at this epoch and propagated once.
-  const double s = opt_.bridgeRateSigma * bridgedTime_;
+  // One gap's made-up samples share their rate error: the angle errors add linearly.
+  const double s = bridgedAngle_;
   StateVec q = StateVec::Zero();
   q.segment<3>(kPhi).setConstant(s * s);
   engine_->inflateCovariance(q);
   bridgedTime_ = 0.0;
+  bridgedAngle_ = 0.0;
 }
 
 bool EngineFeeder::aligning(const Event& ev) {
@@ -96,6 +98,7 @@ void EngineFeeder::onEvent(const Event& ev) {
   if (const auto* im = std::get_if<ImuEvent>(&ev)) {
     if (im->flags & imu_flag::kBridged) {
       bridgedTime_ += im->sample.dt;
+      bridgedAngle_ += std::max(opt_.bridgeRateSigma, im->rateSigma) * im->sample.dt;
       ++bridged_;
     } else {
       inflateForGap();

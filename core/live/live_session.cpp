@@ -528,21 +528,31 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
         stop(buf);
         return;
       }
+      // The sample after the gap is here: interpolate the rates linearly between the last one
+      // before and this one (a constant rate or a ramp is then exact), and say how uncertain
+      // that is: for a rate step at a uniformly random point of the gap (a turn starting) the
+      // interpolated angle is off by a uniform error of +-half the change times the gap, whose
+      // sigma is the change times the gap over sqrt(12).
+      const double dtAfter = period * 1e-9;
+      const Vec3 rateThetaAfter = w.dtheta_m / dtAfter, rateVelAfter = w.dvel_m / dtAfter;
+      const Vec3 rate0 = lastRateTheta_, vel0 = lastRateVel_;
+      const double rateSigma = (rateThetaAfter - rate0).norm() / std::sqrt(12.0);
       for (std::int64_t k = 0; k < missing; ++k) {
         const std::int64_t e = lastEng_ + periodNs_;
         const double dt = period * 1e-9;
-        ImuSample s{static_cast<double>(e) * 1e-9, dt, lastRateTheta_ * dt, lastRateVel_ * dt};
-        const Vec3 keepT = lastRateTheta_, keepV = lastRateVel_;
-        emitSample(s, imu_flag::kBridged);
-        lastRateTheta_ = keepT;
-        lastRateVel_ = keepV;
+        const double fr = static_cast<double>(k + 1) / static_cast<double>(missing + 1);
+        const Vec3 rt = rate0 + fr * (rateThetaAfter - rate0), rv = vel0 + fr * (rateVelAfter - vel0);
+        ImuSample s{static_cast<double>(e) * 1e-9, dt, rt * dt, rv * dt};
+        emitSample(s, imu_flag::kBridged, rateSigma);
+        lastRateTheta_ = rate0;
+        lastRateVel_ = vel0;
         lastEng_ = e;
         lastTov_ += periodNs_;
         ++c_.imu_samples_bridged;
       }
       ++c_.imu_gaps_bridged;
       char buf[160];
-      std::snprintf(buf, sizeof buf, "IMU gap of %lld samples (%.3f s) bridged by holding the last rates",
+      std::snprintf(buf, sizeof buf, "IMU gap of %lld samples (%.3f s) bridged by interpolating the rates",
                     static_cast<long long>(missing), static_cast<double>(missing) * period * 1e-9);
       status(StatusEvent::Severity::Warning, "imu_gap_bridged", buf);
     }
@@ -561,14 +571,14 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
   }
 }
 
-void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags) {
+void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags, double rateSigma) {
   if (!(flags & imu_flag::kBridged)) ++c_.imu_samples;
   if (s.dt > 0) {
     lastRateTheta_ = s.dtheta / s.dt;
     lastRateVel_ = s.dvel / s.dt;
   }
   lastT_ = s.t;
-  imuDelay_.push_back(ImuEvent{s, flags});
+  imuDelay_.push_back(ImuEvent{s, flags, rateSigma});
   releaseImu(false);
 }
 

@@ -218,6 +218,7 @@ json SimDevice::truthJson() const {
           {"initial_attitude_deg", {{"pitch", e0.pitch / kDeg}, {"roll", e0.roll / kDeg}, {"yaw", e0.yaw / kDeg}}},
           {"initial_q_n_m", json::array({q0.w(), q0.x(), q0.y(), q0.z()})},
           {"epoch_utc", sc.epochUtc},
+          {"scenario", sc.toJson()},  // the true motion and errors, loadable by starcal-cli run --scenario
           {"duration_s", duration_},
           {"imu_clock_ppm", opt_.imuClockPpm},
           {"star_latency_s", opt_.starLatency},

@@ -12,3 +12,10 @@ set_tests_properties(tst_guidance PROPERTIES LABELS "unit" TIMEOUT 300 ENVIRONME
 set_tests_properties(tst_sim_device PROPERTIES LABELS "unit" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 set_tests_properties(tst_live_e2e PROPERTIES LABELS "e2e" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 add_dependencies(tst_live_e2e starcal-live starcal-simdevice)
+# An imperfect rig (attitude offset, plan jitter, late stars, a drifting IMU clock, drops and
+# duplicates, its own seed) calibrates over UDP for four geometries (tests/live/imperfect_rig.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME tst_imperfect_rig COMMAND ${Python3_EXECUTABLE} ${STARCAL_LIVE_TEST_DIR}/imperfect_rig.py ${PROJECT_BINARY_DIR})
+  set_tests_properties(tst_imperfect_rig PROPERTIES LABELS "e2e" TIMEOUT 600)
+endif()

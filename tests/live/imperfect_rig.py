@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""An imperfect rig calibrates (issue "Calibrate real hardware", done-when 1).
+
+starcal-simdevice plays a rig that shares nothing with the receiver but the scenario file: its
+own seed, a table 4/-3/137 deg off the scenario's attitude, every turn up to 3 deg and 2 s off,
+star lists 300 ms late, an IMU clock 20 ppm fast, 2 % of the frames dropped and 2 % duplicated.
+`starcal-cli live` receives it over UDP with no seed. For the paper-group1 and sky-wide
+geometries, with synthetic and with catalogue stars, it checks that
+  - every alpha, eps and nabla is within 3 sigma of the device's truth,
+  - each sigma is within 10 % of a simulation of the same true motion with the paper's given
+    alignment (the device's report carries that motion as a scenario),
+  - at least 95 % of the identified stars are used, and the verdict is PASS.
+usage: imperfect_rig.py BINARY_DIR [--table FILE.md]
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+B = os.path.join(sys.argv[1], "app")
+TABLE = sys.argv[sys.argv.index("--table") + 1] if "--table" in sys.argv else None
+RIG = ["--attitude-offset", "4,-3,137", "--plan-jitter", "3,2", "--star-latency", "300", "--imu-clock-ppm", "20",
+       "--seed", "9", "--drop", "0.02", "--duplicate", "0.02"]
+CASES = [
+    ("paper-group1, synthetic stars", {"preset": "paper-group1"}),
+    ("paper-group1, catalogue stars", {"preset": "paper-group1", "star_sensor": {"mode": "catalog", "catalog": "bundled",
+                                                                                  "stars_per_frame": 3}}),
+    ("sky-wide, catalogue stars", {"preset": "sky-wide"}),
+    ("sky-wide, synthetic stars", {"preset": "sky-wide", "star_sensor": {"mode": "synthetic", "stars_per_frame": 3}}),
+]
+if os.environ.get("STARCAL_RIG"):  # experiments: other rig options, one case
+    RIG = os.environ["STARCAL_RIG"].split()
+    CASES = CASES[int(os.environ.get("STARCAL_RIG_CASE", "0")):][:1]
+STATES = ["eps_x", "eps_y", "eps_z", "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"]
+
+
+def run_case(d, i, name, scenario):
+    sc = os.path.join(d, f"sc{i}.json")
+    json.dump(scenario, open(sc, "w"))
+    live_json, rep_json, sim_json = (os.path.join(d, f"{k}{i}.json") for k in ("live", "rep", "sim"))
+    live = subprocess.Popen([os.path.join(B, "starcal-cli"), "live", "--listen", "udp://127.0.0.1:0", "--scenario", sc,
+                             "--idle", "2", "--json", live_json, "--quiet"], stderr=subprocess.PIPE, text=True)
+    line = live.stderr.readline()  # "listening on udp://127.0.0.1:PORT"
+    if "listening on" not in line:
+        raise SystemExit(f"{name}: receiver did not start: {line}")
+    port = line.strip().rsplit(":", 1)[1]
+    dev = subprocess.run([os.path.join(B, "starcal-simdevice"), "--scenario", sc, "--to", f"udp://127.0.0.1:{port}",
+                          "--speed", "250", "--report", rep_json] + RIG, capture_output=True, text=True)
+    if dev.returncode != 0:
+        raise SystemExit(f"{name}: simdevice failed: {dev.stderr}")
+    code = live.wait(timeout=600)
+    s = json.load(open(live_json))
+    rep = json.load(open(rep_json))
+    # The same true motion, simulated, with the paper's given alignment.
+    true_sc = os.path.join(d, f"true{i}.json")
+    json.dump(rep["truth"]["scenario"], open(true_sc, "w"))
+    subprocess.run([os.path.join(B, "starcal-cli"), "run", "--scenario", true_sc, "--seed", str(rep["truth"]["seed"]),
+                    "--json", sim_json, "--quiet"],
+                   capture_output=True, check=False)
+    sim = json.load(open(sim_json))
+    return code, s, rep, sim
+
+
+def main():
+    failures = []
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        for i, (name, scenario) in enumerate(CASES):
+            t0 = time.time()
+            code, s, rep, sim = run_case(d, i, name, scenario)
+            fin, sfin = s["final"], sim["final"]
+            worst_z, worst_ratio = 0.0, 0.0
+            for k in STATES:
+                v = fin[k]
+                if v["error"] is None:
+                    failures.append(f"{name}: no truth for {k}")
+                    continue
+                z = abs(v["error"]) / v["sigma"]
+                ratio = v["sigma"] / sfin[k]["sigma"] - 1.0
+                worst_z = max(worst_z, z)
+                worst_ratio = max(worst_ratio, abs(ratio))
+                if z > 3.0:
+                    failures.append(f"{name}: {k} error {v['error']:.4g} {v['unit']} is {z:.2f} sigma")
+                if abs(ratio) > 0.10:
+                    failures.append(f"{name}: {k} sigma {v['sigma']:.4g} vs {sfin[k]['sigma']:.4g} of the simulation "
+                                    f"({100 * ratio:+.1f} %)")
+            sess = s["link"]["session"]
+            identified = sess["stars_received"] - sess["stars_unidentified"]
+            used = s["counters"]["stars_used"]
+            frac = used / identified if identified else 0.0
+            if frac < 0.95:
+                failures.append(f"{name}: {used} of {identified} identified stars used ({100 * frac:.1f} %)")
+            status = s["verdict"]["status"]
+            if status != "PASS" or code != 0:
+                failures.append(f"{name}: verdict {status}, exit {code}: " +
+                                "; ".join(r["code"] for r in s["verdict"]["reasons"] if r["severity"] != "info"))
+            a = s["alignment"]
+            errs = " ".join("%+.2f" % fin[k]["error"] for k in STATES[6:])
+            sigs = " ".join("%.2f" % fin[k]["sigma"] for k in STATES[6:])
+            rows.append(f"| {name} | {status} | {worst_z:.2f} | {100 * worst_ratio:.1f} % | {used}/{identified} "
+                        f"({100 * frac:.1f} %) | {sess['stars_no_reference']} | {sess['star_frames_stale']} | "
+                        f"{a.get('method')} at {a.get('t_s', 0):.0f} s | "
+                        f"{errs} | {sigs} | {time.time() - t0:.0f} s |")
+    table = ("| case | verdict | worst error/sigma (eps, nabla, alpha) | worst sigma vs given-alignment simulation | "
+             "stars used/identified | unknown ids | stale lists | alignment | alpha error x y z (\") | "
+             "alpha sigma x y z (\") | wall |\n|---|---|---|---|---|---|---|---|---|---|---|\n" + "\n".join(rows))
+    print(table)
+    if TABLE:
+        open(TABLE, "w").write(table + "\n")
+    for f in failures:
+        print("FAIL:", f)
+    print(f"{len(CASES) - len({f.split(':')[0] for f in failures})} passed, "
+          f"{len({f.split(':')[0] for f in failures})} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
