@@ -52,7 +52,7 @@ namespace {
 
 const char* kUsage =
     "usage: starcal-simdevice (--preset NAME | --scenario FILE) --to URL [--plan FILE] [--speed N] [--seed N]\n"
-    "       [--drop P] [--duplicate P] [--reorder P] [--corrupt P] [--clock-jump SECONDS] [--bad-stars P]\n"
+    "       [--drop P] [--duplicate P] [--reorder P] [--corrupt P] [--clock-jump SECONDS] [--bad-stars P] [--mirror-axis x|y|z]\n"
     "       [--batch N] [--fault-seed N] [--no-truth] [--report FILE]\n"
     "       [--star-clock-offset SECONDS] [--star-clock-drift PPM] [--star-source ID] [--no-time-sync]\n"
     "       [--attitude-offset P,R,Y] [--plan-jitter DEG,S] [--star-latency MS] [--imu-clock-ppm PPM]\n"
@@ -185,7 +185,7 @@ Sink openSink(const std::string& to) {
 int run(const std::vector<std::string>& args) {
   Args a(args,
          {"--preset", "--scenario", "--plan", "--to", "--speed", "--seed", "--drop", "--duplicate", "--reorder", "--corrupt",
-          "--clock-jump", "--bad-stars", "--batch", "--fault-seed", "--report", "--star-clock-offset", "--star-clock-drift",
+          "--clock-jump", "--bad-stars", "--mirror-axis", "--batch", "--fault-seed", "--report", "--star-clock-offset", "--star-clock-drift",
           "--star-source", "--attitude-offset", "--plan-jitter", "--star-latency", "--imu-clock-ppm", "--start-utc"},
          {"--no-truth", "--no-time-sync"});
   if (!a.has("--to")) throw UsageError("--to URL is required");
@@ -228,6 +228,13 @@ int run(const std::vector<std::string>& args) {
   o.faults.reorder = prob("--reorder");
   o.faults.corrupt = prob("--corrupt");
   o.faults.badStars = prob("--bad-stars");
+  if (a.has("--mirror-axis")) {
+    const std::string ax = a.get("--mirror-axis");
+    if (ax == "x" || ax == "X") o.faults.mirrorAxis = 0;
+    else if (ax == "y" || ax == "Y") o.faults.mirrorAxis = 1;
+    else if (ax == "z" || ax == "Z") o.faults.mirrorAxis = 2;
+    else throw UsageError("--mirror-axis: expected x, y or z, got \"" + ax + "\"");
+  }
   if (a.has("--clock-jump")) o.faults.clockJump = a.real("--clock-jump", 0.0);
   o.faults.seed = static_cast<std::uint64_t>(a.integer("--fault-seed", 7, 0, (1LL << 62)));
   o.sendTimeSync = !a.has("--no-time-sync");

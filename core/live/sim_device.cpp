@@ -435,6 +435,7 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
           }
         }
         o.u_s = m.r_s;
+        if (opt_.faults.mirrorAxis >= 0 && opt_.faults.mirrorAxis < 3) o.u_s[opt_.faults.mirrorAxis] = -o.u_s[opt_.faults.mirrorAxis];
         if (bad && i == badIdx) {
           Vec3 perp = m.r_s.cross(Vec3::UnitX());
           if (perp.norm() < 1e-3) perp = m.r_s.cross(Vec3::UnitY());

@@ -28,6 +28,7 @@ struct FaultOptions {
   double reorder = 0.0;    ///< ... of sending it after the next frame of its stream
   double corrupt = 0.0;    ///< ... of flipping one bit (never in the sync word)
   double badStars = 0.0;   ///< probability per star frame that one star's u_s is 0.5 deg off (misidentified)
+  int mirrorAxis = -1;     ///< 0, 1, 2: every u_s has that axis mirrored (a wiring or sign slip in the tracker); -1 none
   std::optional<double> clockJump;  ///< s: step the device clock once, at clockJumpAt
   double clockJumpAt = -1.0;        ///< s of simulation time; < 0 = the middle of the run
   std::uint64_t seed = 7;

@@ -123,10 +123,10 @@ class TstGuiLive : public QObject {
     QCOMPARE(gui.at("link").dump(), headless.at("link").dump());
     QCOMPARE(gui.at("final").dump(), headless.at("final").dump());
     // The plots and the final table show the replay.
-    QVERIFY(r.history.size() >= 55);
+    QVERIFY(r.history.size() >= 40);  // 60 s, the engine starting at the alignment (16 s)
     for (TimePlot* p : w.timePlots()) QCOMPARE(p->pointCount(), static_cast<int>(r.history.size()));
     QCOMPARE(w.innovationPlot()->pointCount(), static_cast<int>(r.innovations.size()));
-    QVERIFY(r.innovations.size() >= 50);
+    QVERIFY(r.innovations.size() >= 40);  // one star a frame from the alignment (16 s) on
     // With truth on the link, every row has it; the error of the last row is est - truth.
     QVERIFY(std::isfinite(r.history.back().truth[kAlpha + 2]));
     auto* table = w.findChild<QTableWidget*>(QStringLiteral("final-estimates"));
@@ -283,9 +283,9 @@ class TstGuiLive : public QObject {
 
     // Plots hold the live estimates.
     const RunResult& r = *e->result;
-    QVERIFY(r.history.size() >= 50);
-    for (TimePlot* p : w.timePlots()) QVERIFY(p->pointCount() >= 50);
-    QVERIFY(w.innovationPlot()->pointCount() >= 50);
+    QVERIFY(r.history.size() >= 40);  // the engine starts at the alignment (16 s)
+    for (TimePlot* p : w.timePlots()) QVERIFY(p->pointCount() >= 40);
+    QVERIFY(w.innovationPlot()->pointCount() >= 40);
     QVERIFY(std::abs(r.endTime - 60.0) < 0.05);
     QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
   }

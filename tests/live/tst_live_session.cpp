@@ -11,8 +11,11 @@
 #include <fstream>
 
 #include "live_feeder.h"
-#include "live_session.h"
+#include "live_pipeline.h"
+#include "sky/catalog_source.h"
 #include "sky/pointing.h"
+#include "verdict.h"
+#include "live_session.h"
 #include "star_reference.h"
 #include "recording.h"
 #include "sim_device.h"
@@ -84,6 +87,33 @@ QString within3Sigma(const RunResult& r) {
 std::uint64_t lostImu(const LiveSession& s) {
   const auto* st = s.health().stream({1, 0x01});
   return st ? st->lost : 0;
+}
+
+/// Device (its own seed 9) -> stream -> LivePipeline of the receiver's scenario rx; the verdict.
+RunResult pipelineRun(const Scenario& rx, const Scenario& device, const SimDeviceOptions& o, Verdict& v) {
+  LivePipeline p(LivePipeline::header(rx, LivePipeline::optionsFor(rx), "test"));
+  SimDevice dev(device, 9, o);
+  std::vector<OutFrame> frames;
+  std::vector<std::uint8_t> buf;
+  std::int64_t rxNs = 0;
+  while (dev.next(frames)) {
+    buf.clear();
+    for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
+    frames.clear();
+    p.apply(RecordKind::Stream, rxNs += 1'000'000, buf.data(), buf.size());
+  }
+  p.finish();
+  const RunResult r = p.result(false);
+  VerdictOptions vo;
+  vo.sigma0 = p.sigma0();
+  v = computeVerdict(r, vo);
+  return r;
+}
+
+bool hasReason(const Verdict& v, const std::string& code) {
+  for (const auto& r : v.reasons)
+    if (r.code == code) return true;
+  return false;
 }
 
 }  // namespace
@@ -162,6 +192,61 @@ class TstLiveSession : public QObject {
     }
     const QString bad = within3Sigma(res);
     QVERIFY2(bad.isEmpty(), qPrintable(bad));
+  }
+
+  /// A tracker whose u_s has its x axis mirrored (a sign slip): the geometry of two stars can
+  /// still be rotated onto the sky, so the alignment succeeds, but the turns expose it: FAIL.
+  void mirroredAxisFails() {
+    SimDeviceOptions o;
+    o.faults.mirrorAxis = 0;
+    Verdict v;
+    pipelineRun(group1(), group1(), o, v);
+    QVERIFY2(v.status == Verdict::Status::Fail, verdictLine(v).c_str());
+    QVERIFY2(hasReason(v, "nis_too_large") || hasReason(v, "stars_used_fraction_low"), verdictLine(v).c_str());
+  }
+
+  /// The receiver's catalogue is not the tracker's (every HR number one row off): FAIL, never a
+  /// calibration of the wrong stars.
+  void wrongCatalogueFails() {
+    QTemporaryDir dir;
+    auto cat = sky::sharedCatalog(kBundledCatalog);
+    sky::StarCatalog shifted = *cat;
+    for (std::size_t i = 0; i < shifted.stars.size(); ++i) shifted.stars[i].id = cat->stars[(i + 1) % cat->stars.size()].id;
+    const std::string path = dir.filePath("shifted.csv").toStdString();
+    {
+      std::ofstream out(path);
+      sky::writeStarCsv(out, shifted, "bundled catalogue with every id one row off");
+    }
+    const Scenario device = Scenario::preset("sky-wide");
+    // The receiver's plan as the device resolved it (pointing at a star of the wrong catalogue
+    // would already be refused when the plan is resolved: another way the mismatch shows).
+    Scenario rx = sky::resolvedPointing(device);
+    rx.star.catalog = path;
+    Verdict v;
+    const RunResult r = pipelineRun(rx, device, SimDeviceOptions{}, v);
+    QVERIFY2(v.status == Verdict::Status::Fail, verdictLine(v).c_str());
+    // And the right catalogue calibrates (the test is about the catalogue, not the geometry).
+    Verdict good;
+    pipelineRun(device, device, SimDeviceOptions{}, good);
+    QVERIFY2(good.status == Verdict::Status::Pass, verdictLine(good).c_str());
+    (void)r;
+  }
+
+  /// 30 % of the star frames carry a misidentified star: FAIL, or PASS with the rejected fraction
+  /// named and every alpha within 3 sigma; never a biased PASS.
+  void badStarsNeverABiasedPass() {
+    SimDeviceOptions o;
+    o.faults.badStars = 0.3;
+    Verdict v;
+    const RunResult r = pipelineRun(group1(), group1(), o, v);
+    qInfo("%s", verdictLine(v).c_str());
+    if (v.status == Verdict::Status::Pass) {
+      QVERIFY(hasReason(v, "stars_rejected"));
+      for (int i = kAlpha; i < kAlpha + 3; ++i)
+        QVERIFY2(std::abs(r.finalEst[i] - r.finalTruth[i]) <= 3.0 * r.finalSigma[i], qPrintable(QString::number(i)));
+    } else {
+      QVERIFY(v.status == Verdict::Status::Fail);
+    }
   }
 
   void largeGapStopsWithReason() {
