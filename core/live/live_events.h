@@ -28,9 +28,10 @@ inline constexpr std::uint32_t kDeviceFault = 1u << 2;    ///< the device flagge
 struct ImuEvent {
   ImuSample sample;        ///< t, dt in s; increments in rad and m/s, frame m
   std::uint32_t flags = 0;  ///< imu_flag bits
-  /// kBridged samples: 1-sigma of the made-up rate, rad/s (the rate change across the gap over
-  /// sqrt(12)); errors of one gap's samples are fully correlated.
-  double rateSigma = 0.0;
+  /// kBridged samples: 1-sigma of the made-up rate as a vector in m, rad/s (the rate change
+  /// across the gap over sqrt(12)): the error lies along the change (a turn starting or ending
+  /// inside the gap), and one gap's samples share it.
+  Vec3 rateSigma = Vec3::Zero();
 };
 struct StarEvent {
   StarFrame frame;  ///< measured r_s with their reference directions r_n at frame.t

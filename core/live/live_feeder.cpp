@@ -45,14 +45,16 @@ std::vector<StatusEvent> EngineFeeder::takeMessages() {
 void EngineFeeder::inflateForGap() {
   if (bridgedTime_ <= 0) return;
   // At the end of the gap (engine time = the last bridged sample): the engine flushes its
-  // pending propagation first, so the variance is added at this epoch and propagated once.
-  // One gap's made-up samples share their rate error: the angle errors add linearly.
-  const double s = bridgedAngle_;
-  StateVec q = StateVec::Zero();
-  q.segment<3>(kPhi).setConstant(s * s);
-  engine_->inflateCovariance(q);
+  // pending propagation first, so the covariance is added at this epoch and propagated once.
+  // The made-up rotation is off along the rate change across the gap (its samples share the
+  // error, so the angles add linearly), plus a floor on every axis.
+  const Vec3 v_n = engine_->attitude() * bridgedAngle_;
+  const double fl = opt_.bridgeRateSigma * bridgedTime_;
+  StateMat q = StateMat::Zero();
+  q.block<3, 3>(kPhi, kPhi) = v_n * v_n.transpose() + Mat3::Identity() * (fl * fl);
+  engine_->inflateCovarianceMatrix(q);
   bridgedTime_ = 0.0;
-  bridgedAngle_ = 0.0;
+  bridgedAngle_.setZero();
 }
 
 bool EngineFeeder::aligning(const Event& ev) {
@@ -98,7 +100,7 @@ void EngineFeeder::onEvent(const Event& ev) {
   if (const auto* im = std::get_if<ImuEvent>(&ev)) {
     if (im->flags & imu_flag::kBridged) {
       bridgedTime_ += im->sample.dt;
-      bridgedAngle_ += std::max(opt_.bridgeRateSigma, im->rateSigma) * im->sample.dt;
+      bridgedAngle_ += im->rateSigma * im->sample.dt;
       ++bridged_;
     } else {
       inflateForGap();

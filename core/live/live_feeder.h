@@ -24,8 +24,8 @@ namespace starcal::live {
 
 struct FeederOptions {
   /// Rate uncertainty assumed at least while a gap is bridged by interpolated rates, rad/s: the
-  /// attitude covariance grows by (rate sigma * gap length)^2 per axis, the rate sigma being the
-  /// larger of this floor and the session's (ImuEvent::rateSigma: half the rate change across the gap).
+  /// attitude covariance grows by (this floor * gap length)^2 per axis, plus v v^T along the rate
+  /// change across the gap (v = ImuEvent::rateSigma integrated over the gap, turned to n).
   double bridgeRateSigma = 0.001 * 0.017453292519943295;
   double observabilityInterval = 60.0;  ///< s of engine time between observability messages (0 = never)
   bool guidance = true;
@@ -90,7 +90,7 @@ class EngineFeeder : public EventSink {
   std::optional<Guidance> guidance_;
   std::deque<StatusEvent> messages_;
   double bridgedTime_ = 0.0;
-  double bridgedAngle_ = 0.0;  // rad, 1-sigma of the gap's made-up rotation
+  Vec3 bridgedAngle_ = Vec3::Zero();  // rad in m, 1-sigma of the gap's made-up rotation (along the rate change)
   std::uint64_t bridged_ = 0, stepWarnings_ = 0;
   double nextObs_ = 0.0;
 };

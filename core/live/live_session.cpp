@@ -536,7 +536,7 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
       const double dtAfter = period * 1e-9;
       const Vec3 rateThetaAfter = w.dtheta_m / dtAfter, rateVelAfter = w.dvel_m / dtAfter;
       const Vec3 rate0 = lastRateTheta_, vel0 = lastRateVel_;
-      const double rateSigma = (rateThetaAfter - rate0).norm() / std::sqrt(12.0);
+      const Vec3 rateSigma = (rateThetaAfter - rate0) / std::sqrt(12.0);
       for (std::int64_t k = 0; k < missing; ++k) {
         const std::int64_t e = lastEng_ + periodNs_;
         const double dt = period * 1e-9;
@@ -571,7 +571,7 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
   }
 }
 
-void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags, double rateSigma) {
+void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags, const Vec3& rateSigma) {
   if (!(flags & imu_flag::kBridged)) ++c_.imu_samples;
   if (s.dt > 0) {
     lastRateTheta_ = s.dtheta / s.dt;

@@ -165,7 +165,7 @@ class LiveSession : public DataSource {
   void onFrame(const link::Frame& f);
   void releaseHeld(std::int64_t now_ns, bool all);
   void processImu(const link::Frame& f, const link::Verdict& v);
-  void emitSample(const ImuSample& s, std::uint32_t flags, double rateSigma = 0.0);
+  void emitSample(const ImuSample& s, std::uint32_t flags, const Vec3& rateSigma = Vec3::Zero());
   void releaseImu(bool all);
   void releaseSample(const ImuEvent& e);
   void releaseDue(std::int64_t upTo_ns);
