@@ -24,31 +24,38 @@ B = os.path.join(sys.argv[1], "app")
 TABLE = sys.argv[sys.argv.index("--table") + 1] if "--table" in sys.argv else None
 RIG = ["--attitude-offset", "4,-3,137", "--plan-jitter", "3,2", "--star-latency", "300", "--imu-clock-ppm", "20",
        "--seed", "9", "--drop", "0.02", "--duplicate", "0.02"]
+# name, scenario, rig options (None: RIG)
 CASES = [
     ("paper-group1, synthetic stars", {"preset": "paper-group1"}),
     ("paper-group1, catalogue stars", {"preset": "paper-group1", "star_sensor": {"mode": "catalog", "catalog": "bundled",
                                                                                   "stars_per_frame": 3}}),
     ("sky-wide, catalogue stars", {"preset": "sky-wide"}),
     ("sky-wide, synthetic stars", {"preset": "sky-wide", "star_sensor": {"mode": "synthetic", "stars_per_frame": 3}}),
+    # The two sessions the issue opened with (15 stars used, alpha_y 2814" off; 1 star of 2264).
+    ("issue case 1: paper-group1, device seed 5, 2 % drops and duplicates", {"preset": "paper-group1"},
+     ["--seed", "5", "--drop", "0.02", "--duplicate", "0.02"]),
+    ("issue case 2: sky-wide, table heading 20 deg off", {"preset": "sky-wide"}, ["--attitude-offset", "0,0,20"]),
 ]
 if os.environ.get("STARCAL_RIG"):  # experiments: other rig options, one case
     RIG = os.environ["STARCAL_RIG"].split()
-    CASES = CASES[int(os.environ.get("STARCAL_RIG_CASE", "0")):][:1]
+    CASES = [c[:2] for c in CASES[int(os.environ.get("STARCAL_RIG_CASE", "0")):][:1]]
 STATES = ["eps_x", "eps_y", "eps_z", "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"]
 
 
-def run_case(d, i, name, scenario):
+def run_case(d, i, name, scenario, rig):
     sc = os.path.join(d, f"sc{i}.json")
     json.dump(scenario, open(sc, "w"))
     live_json, rep_json, sim_json = (os.path.join(d, f"{k}{i}.json") for k in ("live", "rep", "sim"))
+    rec = os.path.join(d, f"s{i}.scr")
     live = subprocess.Popen([os.path.join(B, "starcal-cli"), "live", "--listen", "udp://127.0.0.1:0", "--scenario", sc,
-                             "--idle", "2", "--json", live_json, "--quiet"], stderr=subprocess.PIPE, text=True)
+                             "--idle", "2", "--record", rec, "--json", live_json, "--quiet"], stderr=subprocess.PIPE,
+                            text=True)
     line = live.stderr.readline()  # "listening on udp://127.0.0.1:PORT"
     if "listening on" not in line:
         raise SystemExit(f"{name}: receiver did not start: {line}")
     port = line.strip().rsplit(":", 1)[1]
     dev = subprocess.run([os.path.join(B, "starcal-simdevice"), "--scenario", sc, "--to", f"udp://127.0.0.1:{port}",
-                          "--speed", "250", "--report", rep_json] + RIG, capture_output=True, text=True)
+                          "--speed", "250", "--report", rep_json] + rig, capture_output=True, text=True)
     if dev.returncode != 0:
         raise SystemExit(f"{name}: simdevice failed: {dev.stderr}")
     code = live.wait(timeout=600)
@@ -61,16 +68,26 @@ def run_case(d, i, name, scenario):
                     "--json", sim_json, "--quiet"],
                    capture_output=True, check=False)
     sim = json.load(open(sim_json))
-    return code, s, rep, sim
+    # The replay of the recording is the live session, bit for bit.
+    rep_out = os.path.join(d, f"replay{i}.json")
+    subprocess.run([os.path.join(B, "starcal-cli"), "replay", rec, "--json", rep_out, "--quiet"], capture_output=True)
+    replay = json.load(open(rep_out))
+    same = all(json.dumps(replay[k], sort_keys=True) == json.dumps(s[k], sort_keys=True)
+               for k in ("final", "counters", "verdict", "alignment"))
+    return code, s, rep, sim, same
 
 
 def main():
     failures = []
     rows = []
     with tempfile.TemporaryDirectory() as d:
-        for i, (name, scenario) in enumerate(CASES):
+        for i, case in enumerate(CASES):
+            name, scenario = case[0], case[1]
+            rig = case[2] if len(case) > 2 else RIG
             t0 = time.time()
-            code, s, rep, sim = run_case(d, i, name, scenario)
+            code, s, rep, sim, same = run_case(d, i, name, scenario, rig)
+            if not same:
+                failures.append(f"{name}: the replay of the recording differs from the live result")
             fin, sfin = s["final"], sim["final"]
             worst_z, worst_ratio = 0.0, 0.0
             for k in STATES:
@@ -103,10 +120,11 @@ def main():
             rows.append(f"| {name} | {status} | {worst_z:.2f} | {100 * worst_ratio:.1f} % | {used}/{identified} "
                         f"({100 * frac:.1f} %) | {sess['stars_no_reference']} | {sess['star_frames_stale']} | "
                         f"{a.get('method')} at {a.get('t_s', 0):.0f} s | "
-                        f"{errs} | {sigs} | {time.time() - t0:.0f} s |")
+                        f"{errs} | {sigs} | {'yes' if same else 'NO'} | {time.time() - t0:.0f} s |")
     table = ("| case | verdict | worst error/sigma (eps, nabla, alpha) | worst sigma vs given-alignment simulation | "
              "stars used/identified | unknown ids | stale lists | alignment | alpha error x y z (\") | "
-             "alpha sigma x y z (\") | wall |\n|---|---|---|---|---|---|---|---|---|---|---|\n" + "\n".join(rows))
+             "alpha sigma x y z (\") | replay bit for bit | wall |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
+             "\n".join(rows))
     print(table)
     if TABLE:
         open(TABLE, "w").write(table + "\n")
