@@ -128,7 +128,7 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   object(j, w);
   onlyKeys(j, {"schema_version", "name", "description", "preset", "site", "epoch_utc", "seed", "truth_mode", "imu",
                "star_sensor", "initial_misalignment_deg", "zero_velocity", "filter", "plan", "plan_file", "sky", "lsq_baseline",
-               "alignment"},
+               "alignment", "device"},
            w);
   const auto ver = uintOr(j, "schema_version", w, 1);
   if (ver != 1) throw InputError(w + ".schema_version: expected 1, got " + std::to_string(ver));
@@ -215,6 +215,18 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
     if (a == "given") s.alignment = AlignmentMode::Given;
     else if (a == "from_data") s.alignment = AlignmentMode::FromData;
     else fail(w + ".alignment", "\"given\" or \"from_data\"", &j.at("alignment"));
+  }
+  if (has(j, "device")) {
+    const std::string p = w + ".device";
+    const json& o = object(j.at("device"), p);
+    onlyKeys(o, {"star_vectors"}, p);
+    if (has(o, "star_vectors")) {
+      const std::string v = string(o, "star_vectors", p);
+      if (v == "observed") s.starVectors = StarVectors::Observed;
+      else if (v == "astrometric") s.starVectors = StarVectors::Astrometric;
+      else if (v == "geometric") s.starVectors = StarVectors::Geometric;
+      else fail(p + ".star_vectors", "\"observed\", \"astrometric\" or \"geometric\"", &o.at("star_vectors"));
+    }
   }
   if (has(j, "initial_misalignment_deg"))
     s.misalignment = vec(vec3(j, "initial_misalignment_deg", w), kDeg);
@@ -334,6 +346,8 @@ json Scenario::toJson() const {
   j["star_sensor"] = st;
   j["initial_misalignment_deg"] = arr(misalignment, kDeg);
   if (alignment == AlignmentMode::FromData) j["alignment"] = "from_data";
+  if (starVectors != StarVectors::Observed)
+    j["device"] = {{"star_vectors", starVectors == StarVectors::Geometric ? "geometric" : "astrometric"}};
   j["zero_velocity"] = {{"interval_s", zeroVelocityInterval}, {"sigma_m_s", zeroVelocitySigma}};
   json f = {{"measurement_model", modelName(filter.model)},
             {"covariance_interval_s", filter.covarianceInterval},

@@ -91,6 +91,14 @@ enum class AlignmentMode {
   FromData,  ///< the coarse alignment of core/alignment.h, as for real hardware
 };
 
+/// What a star tracker's u_s already contains (scenario "device": {"star_vectors": ...}); the
+/// receiver's reference directions, and the simulator's star vectors, contain the same.
+enum class StarVectors {
+  Observed,     ///< "observed": aberration, light deflection and refraction in (a camera on the ground)
+  Astrometric,  ///< "astrometric": the tracker removed aberration on board; refraction in
+  Geometric,    ///< "geometric": aberration and refraction removed
+};
+
 struct Scenario {
   std::string name = "custom";
   std::string description;
@@ -108,6 +116,7 @@ struct Scenario {
   SkyConfig sky;                     ///< the real sky (Catalog mode and point_at)
   bool lsqBaseline = false;          ///< also run the least-squares estimate of alpha (group 6)
   AlignmentMode alignment = AlignmentMode::Given;  ///< JSON "alignment": "given" | "from_data"
+  StarVectors starVectors = StarVectors::Observed;  ///< JSON "device": {"star_vectors": ...}
 
   void validate() const;  ///< throws InputError naming the field
   static Scenario fromJson(const nlohmann::json& j, const std::string& where = "scenario",

@@ -43,6 +43,17 @@ class TstScenario : public QObject {
       QCOMPARE(QString::fromStdString(b.toJson().dump()), QString::fromStdString(a.toJson().dump()));
     }
   }
+  void alignmentAndDeviceKeysRoundTrip() {
+    const Scenario s = Scenario::fromJson(json::parse(R"({"preset":"sky-wide","alignment":"from_data","device":{"star_vectors":"geometric"}})"));
+    QVERIFY(s.alignment == AlignmentMode::FromData);
+    QVERIFY(s.starVectors == StarVectors::Geometric);
+    const Scenario b = Scenario::fromJson(s.toJson());
+    QVERIFY(b.alignment == AlignmentMode::FromData);
+    QVERIFY(b.starVectors == StarVectors::Geometric);
+    // Defaults stay out of the JSON (older files and tools see what they saw).
+    const json d = Scenario::preset("paper-group1").toJson();
+    QVERIFY(!d.contains("alignment") && !d.contains("device"));
+  }
   void presetOverride() {
     const Scenario s = Scenario::fromJson(json::parse(R"({"preset":"paper-group1","seed":42,"imu":{"gyro_bias_deg_h":[0.02,0,0]}})"));
     QCOMPARE(s.seed, std::uint64_t(42));
@@ -65,6 +76,9 @@ class TstScenario : public QObject {
     QTest::newRow("p0 zero") << R"({"filter":{"p0":{"alpha_arcsec":[10,0,10]}}})" << "scenario.filter.p0.alpha_arcsec: expected positive";
     QTest::newRow("q negative") << R"({"filter":{"q":{"arw_deg_sqrt_h":[-1,0,0]}}})" << "scenario.filter.q.arw_deg_sqrt_h: expected non-negative";
     QTest::newRow("r zero") << R"({"filter":{"r":{"star_noise_arcsec_3sigma":0}}})" << "scenario.filter.r.star_noise_arcsec_3sigma";
+    QTest::newRow("alignment") << R"({"alignment":"truth"})" << "scenario.alignment: expected \"given\" or \"from_data\"";
+    QTest::newRow("star vectors") << R"({"device":{"star_vectors":"apparent"}})" << "scenario.device.star_vectors: expected";
+    QTest::newRow("device key") << R"({"device":{"vectors":"observed"}})" << "scenario.device.vectors: unknown field";
   }
   void errorsNameField() {
     QFETCH(QString, text);

@@ -119,7 +119,7 @@ std::optional<Vec3> SkyReference::direction(std::uint8_t code, std::int64_t id, 
   auto it = index_.find({code, id});
   if (it == index_.end()) return unknown();
   const sky::ObservingContext ctx = cat_->contextAt(t);
-  return ctx.observe(cat_->catalog().stars[it->second]).enu;
+  return ctx.observe(cat_->catalog().stars[it->second], cat_->config().contents).enu;
 }
 
 }  // namespace starcal::live

@@ -48,8 +48,9 @@ class StarReferenceProvider {
 /// catalogue, and the stars announced on the link.
 class SkyReference : public StarReferenceProvider {
  public:
-  /// u_s is taken as observed (aberration, light deflection and refraction in, as a camera on
-  /// the ground sees it): r_n is the full ERFA observed place.
+  /// r_n contains what the scenario's device.star_vectors says the tracker's u_s contains
+  /// (default observed: aberration, light deflection and refraction in, as a camera on the
+  /// ground sees it, the full ERFA observed place).
   explicit SkyReference(const Scenario& sc);
   ~SkyReference() override;
   std::optional<Vec3> direction(std::uint8_t catalogue, std::int64_t id, const FrameTime& t) override;

@@ -85,6 +85,9 @@ CatalogSourceConfig catalogSourceConfig(const Scenario& sc) {
   const bool narrow = std::max(sc.star.fieldX, sc.star.fieldY) <= kNarrowFieldLimit;
   c.maxStars = narrow ? 1 : sc.star.starsPerFrame;
   c.refreshInterval = sc.sky.refreshInterval;
+  c.contents = sc.starVectors == StarVectors::Geometric     ? ObservingContext::Contents::Geometric
+               : sc.starVectors == StarVectors::Astrometric ? ObservingContext::Contents::Astrometric
+                                                            : ObservingContext::Contents::Observed;
   return c;
 }
 
@@ -155,7 +158,7 @@ std::vector<FieldStar> CatalogStarSource::starsInField(double t, const Mat3& C_n
   for (const Usable& u : usable_) {
     if (u.cirs.dot(bore_c) < coneCos_) continue;
     const CatalogStar& s = catalog_->stars[u.index];
-    const ObservedPlace p = ctx.observe(s);
+    const ObservedPlace p = ctx.observe(s, cfg_.contents);
     if (p.elevation < lim.elevationMask) continue;
     if (angle(p.enu, sun) < lim.sunExclusion || angle(p.enu, moon) < lim.moonExclusion) continue;
     const Vec3 r_s = C_s_n * p.enu;

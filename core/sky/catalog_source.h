@@ -67,6 +67,8 @@ struct CatalogSourceConfig {
   SensorField field;                      ///< full width (about s-x) and height, rad
   int maxStars = 1;                       ///< stars reported per frame, brightest first
   double refreshInterval = 5.0;           ///< s, grid of the full ERFA context
+  /// What the reported directions contain (the device's u_s; scenario device.star_vectors).
+  ObservingContext::Contents contents = ObservingContext::Contents::Observed;
 };
 
 /// The configuration a scenario implies: its epoch, site, sky settings, field and magnitude

@@ -221,6 +221,29 @@ ObservedPlace ObservingContext::observe(const CatalogStar& s) const {
   return fromCirs(ri, di);
 }
 
+ObservedPlace ObservingContext::observe(const CatalogStar& s, Contents contents) const {
+  if (contents == Contents::Observed) return observe(s);
+  eraASTROM a = erfa_->astrom;
+  a.v[0] = a.v[1] = a.v[2] = 0.0;  // no annual aberration (eraAb with v = 0, bm1 = 1)
+  a.bm1 = 1.0;
+  a.diurab = 0.0;                  // no diurnal aberration (eraAtioq)
+  if (contents == Contents::Geometric) a.refa = a.refb = 0.0;  // no refraction
+  double ri = 0.0, di = 0.0;
+  eraAtciq(s.ra, s.dec, s.pmRa, s.pmDec, s.parallax, s.rv, &a, &ri, &di);
+  double aob = 0.0, zob = 0.0, hob = 0.0, dob = 0.0, rob = 0.0;
+  eraAtioq(ri, di, &a, &aob, &zob, &hob, &dob, &rob);
+  ObservedPlace p;
+  p.azimuth = aob;
+  p.zenith = zob;
+  p.elevation = units::kPi / 2 - zob;
+  p.enu = enuFromAzZenith(aob, zob);
+  p.hourAngle = hob;
+  p.decObs = dob;
+  p.raCirs = ri;
+  p.decCirs = di;
+  return p;
+}
+
 ObservedPlace ObservingContext::observeDirection(double ra, double dec) const {
   double ri = 0.0, di = 0.0;
   eraAtciqz(ra, dec, erfa_->given(), &ri, &di);

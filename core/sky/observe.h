@@ -72,8 +72,17 @@ class ObservingContext {
   /// Same, with UT1-UTC and polar motion interpolated from a Bulletin A table (throws outside it).
   ObservingContext(const UtcTime& utc, const Site& site, const EopTable& eop, const Weather& weather = {});
 
+  /// What a direction contains (a star tracker's u_s, scenario "device": {"star_vectors"}).
+  enum class Contents {
+    Observed,     ///< everything a camera on the ground sees: aberration, light deflection, refraction
+    Astrometric,  ///< annual and diurnal aberration removed (refraction still in)
+    Geometric,    ///< aberration and refraction removed (light deflection, < 0.01" away from the Sun, kept)
+  };
   /// Observed place of a catalogue star: eraAtciq + eraAtioq.
   ObservedPlace observe(const CatalogStar& star) const;
+  /// The same with aberration and/or refraction left out (eraASTROM copies with v = 0, bm1 = 1,
+  /// diurab = 0, and refa = refb = 0 for Geometric).
+  ObservedPlace observe(const CatalogStar& star, Contents contents) const;
   /// The same context with Earth rotation advanced by `seconds` of time (eraAper13 with UT1 =
   /// UTC + seconds + UT1-UTC): the observed places of stars, Sun and Moon follow the Earth's
   /// rotation, while the star-independent quantities of eraApco13 stay those of this context's

@@ -232,6 +232,29 @@ class TstLiveSession : public QObject {
     (void)r;
   }
 
+  /// device.star_vectors: a tracker that removes aberration on board (astrometric u_s) calibrates
+  /// when the scenario says so; taken as observed, the aberration (about 20") moves the stars
+  /// almost alike across a 10 deg field: alpha is biased and, over 2700 updates, the NIS shows it.
+  void starVectorsMustMatchTheTracker() {
+    Scenario device = Scenario::preset("sky-wide");
+    device.starVectors = StarVectors::Astrometric;
+    Verdict v;
+    RunResult r = pipelineRun(device, device, SimDeviceOptions{}, v);
+    double worst = 0.0;
+    for (int i = kAlpha; i < kAlpha + 3; ++i) worst = std::max(worst, std::abs(r.finalEst[i] - r.finalTruth[i]) / r.finalSigma[i]);
+    qInfo("astrometric u_s, astrometric reference: %s; worst alpha error %.2f sigma", verdictLine(v).c_str(), worst);
+    QVERIFY2(worst < 3.0, qPrintable(QString::number(worst)));
+    QVERIFY(v.status == Verdict::Status::Pass);
+    Scenario rx = device;
+    rx.starVectors = StarVectors::Observed;
+    r = pipelineRun(rx, device, SimDeviceOptions{}, v);
+    worst = 0.0;
+    for (int i = kAlpha; i < kAlpha + 3; ++i) worst = std::max(worst, std::abs(r.finalEst[i] - r.finalTruth[i]) / r.finalSigma[i]);
+    qInfo("astrometric u_s, observed reference: %s; worst alpha error %.2f sigma", verdictLine(v).c_str(), worst);
+    QVERIFY2(worst > 5.0, qPrintable(QString::number(worst)));
+    QVERIFY2(v.status == Verdict::Status::Fail, verdictLine(v).c_str());
+  }
+
   /// 30 % of the star frames carry a misidentified star: FAIL, or PASS with the rejected fraction
   /// named and every alpha within 3 sigma; never a biased PASS.
   void badStarsNeverABiasedPass() {
