@@ -22,6 +22,26 @@ struct ObservingContext::Erfa {
   eraASTROM* given() const { return const_cast<eraASTROM*>(&astrom); }
 };
 
+namespace {
+
+/// CIRS (ri, di) to the observed place with the given ERFA state (eraAtioq).
+ObservedPlace placeOfCirs(double ri, double di, eraASTROM* a) {
+  double aob = 0.0, zob = 0.0, hob = 0.0, dob = 0.0, rob = 0.0;
+  eraAtioq(ri, di, a, &aob, &zob, &hob, &dob, &rob);
+  ObservedPlace p;
+  p.azimuth = aob;
+  p.zenith = zob;
+  p.elevation = units::kPi / 2 - zob;
+  p.enu = enuFromAzZenith(aob, zob);
+  p.hourAngle = hob;
+  p.decObs = dob;
+  p.raCirs = ri;
+  p.decCirs = di;
+  return p;
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------------------------------------
 // Time
 
@@ -191,20 +211,7 @@ ObservingContext ObservingContext::advancedBy(double seconds) const {
   return c;
 }
 
-ObservedPlace ObservingContext::fromCirs(double ri, double di) const {
-  double aob = 0.0, zob = 0.0, hob = 0.0, dob = 0.0, rob = 0.0;
-  eraAtioq(ri, di, erfa_->given(), &aob, &zob, &hob, &dob, &rob);
-  ObservedPlace p;
-  p.azimuth = aob;
-  p.zenith = zob;
-  p.elevation = units::kPi / 2 - zob;
-  p.enu = enuFromAzZenith(aob, zob);
-  p.hourAngle = hob;
-  p.decObs = dob;
-  p.raCirs = ri;
-  p.decCirs = di;
-  return p;
-}
+ObservedPlace ObservingContext::fromCirs(double ri, double di) const { return placeOfCirs(ri, di, erfa_->given()); }
 
 Vec3 ObservingContext::enuOfGeocentric(const double p[3]) const {
   // GCRS -> CIRS with the bias-precession-nutation matrix, then the observed place.
@@ -230,18 +237,7 @@ ObservedPlace ObservingContext::observe(const CatalogStar& s, Contents contents)
   if (contents == Contents::Geometric) a.refa = a.refb = 0.0;  // no refraction
   double ri = 0.0, di = 0.0;
   eraAtciq(s.ra, s.dec, s.pmRa, s.pmDec, s.parallax, s.rv, &a, &ri, &di);
-  double aob = 0.0, zob = 0.0, hob = 0.0, dob = 0.0, rob = 0.0;
-  eraAtioq(ri, di, &a, &aob, &zob, &hob, &dob, &rob);
-  ObservedPlace p;
-  p.azimuth = aob;
-  p.zenith = zob;
-  p.elevation = units::kPi / 2 - zob;
-  p.enu = enuFromAzZenith(aob, zob);
-  p.hourAngle = hob;
-  p.decObs = dob;
-  p.raCirs = ri;
-  p.decCirs = di;
-  return p;
+  return placeOfCirs(ri, di, &a);
 }
 
 ObservedPlace ObservingContext::observeDirection(double ra, double dec) const {
