@@ -202,7 +202,9 @@ class TstLiveSession : public QObject {
     Verdict v;
     pipelineRun(group1(), group1(), o, v);
     QVERIFY2(v.status == Verdict::Status::Fail, verdictLine(v).c_str());
-    QVERIFY2(hasReason(v, "nis_too_large") || hasReason(v, "stars_used_fraction_low"), verdictLine(v).c_str());
+    // The innovation gate (NIS > 25) rejects the stars: too few or none are used.
+    QVERIFY2(hasReason(v, "nis_too_large") || hasReason(v, "stars_used_fraction_low") || hasReason(v, "no_stars_used"),
+             verdictLine(v).c_str());
   }
 
   /// The receiver's catalogue is not the tracker's (every HR number one row off): FAIL, never a
