@@ -106,7 +106,6 @@ class CoarseAligner {
   std::vector<Pair> pairs_;
   int frames_ = 0;
   int outliers_ = 0;
-  bool fallbackTried_ = false;
   double lastFallbackTry_ = -1.0;
 };
 

@@ -32,7 +32,7 @@ std::unique_ptr<EngineFeeder> EngineFeeder::receiver(const Scenario& sc, FeederO
 }
 
 void EngineFeeder::message(StatusEvent::Severity s, const std::string& code, const std::string& text) {
-  messages_.push_back(StatusEvent{engine_->time(), s, code, text});
+  messages_.push_back(StatusEvent{lastT_, s, code, text});
   while (messages_.size() > opt_.maxMessages) messages_.pop_front();
 }
 
@@ -96,6 +96,7 @@ bool EngineFeeder::aligning(const Event& ev) {
 }
 
 void EngineFeeder::onEvent(const Event& ev) {
+  if (const auto* im = std::get_if<ImuEvent>(&ev)) lastT_ = im->sample.t;  // messages carry the data's time
   if (aligner_ && aligning(ev)) return;
   if (const auto* im = std::get_if<ImuEvent>(&ev)) {
     if (im->flags & imu_flag::kBridged) {

@@ -82,6 +82,7 @@ class EngineFeeder : public EventSink {
   std::optional<CoarseAligner> aligner_;
   std::optional<AlignmentResult> alignment_;
   double lastWaitMessage_ = -1e300;
+  double lastT_ = 0.0;  // s, time of the latest IMU sample seen (aligning or not)
   Scenario sc_;
   std::uint64_t seed_;
   FeederOptions opt_;
