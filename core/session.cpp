@@ -154,7 +154,6 @@ RunResult SimulationRun::finish(bool cancelled) {
   res.history = d_->rec.history();
   res.innovations = d_->rec.innovations();
   res.counters = d_->feeder.engine().counters();
-  res.finalCovariance = d_->feeder.engine().covariance();
   res.emptyStarFrames = d_->src.simulator().emptyStarFrames();
   if (d_->freeIns && d_->lsq.ready()) res.lsq = d_->lsq.solve();
   res.alignment = d_->feeder.alignment();

@@ -141,7 +141,6 @@ struct RunResult {
   bool cancelled = false;
   double endTime = 0.0;
   StateVec finalEst = StateVec::Zero(), finalTruth = StateVec::Zero(), finalSigma = StateVec::Zero();
-  StateMat finalCovariance = StateMat::Zero();  ///< the engine's P at the end (zero when unknown)
   std::vector<HistoryRow> history;
   std::vector<InnovationRow> innovations;
   EngineCounters counters;

@@ -2,7 +2,8 @@
 #pragma once
 /// @file cli_live.h
 /// `starcal-cli live` and `starcal-cli replay` (docs/live.md). Exit codes: 0 success,
-/// 2 usage error, 3 bad input, 4 the session stopped with a reason (still summarised).
+/// 2 usage error, 3 bad input, 4 the session stopped with a reason (still summarised), 5 the
+/// verdict is FAIL (README, "Exit codes").
 #include <string>
 #include <vector>
 

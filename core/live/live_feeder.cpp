@@ -161,7 +161,6 @@ RunResult EngineFeeder::result() const {
                                truth_->accelBias, truth_->installation);
   }
   r.counters = engine_->counters();
-  r.finalCovariance = engine_->covariance();
   r.alignment = alignment_;
   return r;
 }

@@ -122,11 +122,8 @@ LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(he
   // No truth, no seed, no plan attitude: the engine starts from a coarse alignment of the data,
   // and star references come from the sky (catalogue and ERFA, or the sender's STAR_DEFINE).
   feeder_ = EngineFeeder::receiver(sc_, fo);
-  auto refs = std::make_unique<SkyReference>(sc_);
-  refs_ = refs.get();
-  session_ = std::make_unique<LiveSession>(lo, std::move(refs));
+  session_ = std::make_unique<LiveSession>(lo, std::make_unique<SkyReference>(sc_));
   sink_ = std::make_unique<Sink>(*this);
-  sigma0_ = feeder_->engine().estimate().sigma;
 }
 
 LivePipeline::~LivePipeline() = default;

@@ -88,7 +88,6 @@ class LivePipeline {
   const RecordingWriter* recording() const { return rec_.get(); }
   /// Sigma of every state at the start (for observabilityStatus); after the alignment, its own.
   const StateVec& sigma0() const { return feeder_->sigma0(); }
-  const SkyReference& sky() const { return *refs_; }
   /// Plan duration, s.
   double duration() const;
 
@@ -109,8 +108,6 @@ class LivePipeline {
   std::unique_ptr<EngineFeeder> feeder_;
   std::unique_ptr<Sink> sink_;
   std::unique_ptr<RecordingWriter> rec_;
-  SkyReference* refs_ = nullptr;  // owned by the session
-  StateVec sigma0_ = StateVec::Zero();
 };
 
 }  // namespace starcal::live

@@ -631,17 +631,17 @@ void LiveSession::releaseDue(std::int64_t upTo) {
   }
 }
 
-void LiveSession::emitStars(const PendingStars& pIn) {
+void LiveSession::emitStars(const PendingStars& p) {
   // TAI of the frame: its own source's, else through the last engine-to-TAI offset seen (engine
   // time is continuous across clock steps, so an outage of the relation does not move the sky).
-  PendingStars p = pIn;
-  if (p.taiNs) {
-    engToTai_ = *p.taiNs - p.t_ns;
+  std::optional<std::int64_t> tai = p.taiNs;
+  if (tai) {
+    engToTai_ = *tai - p.t_ns;
   } else if (engToTai_) {
-    p.taiNs = p.t_ns + *engToTai_;
+    tai = p.t_ns + *engToTai_;
     ++c_.star_frames_tai_held;
   }
-  if (!p.taiNs && !noTaiWarned_) {
+  if (!tai && !noTaiWarned_) {
     noTaiWarned_ = true;
     status(StatusEvent::Severity::Warning, "sky_time_from_epoch",
            "star frames carry no time related to TAI (no TIME_SYNC from their source): the sky is taken at the "
@@ -654,7 +654,7 @@ void LiveSession::emitStars(const PendingStars& pIn) {
       ++c_.stars_unidentified;
       continue;
     }
-    const std::optional<Vec3> r_n = refs_ ? refs_->direction(o.catalogue, o.catalogue_id, FrameTime{f.t, p.taiNs}) : std::nullopt;
+    const std::optional<Vec3> r_n = refs_ ? refs_->direction(o.catalogue, o.catalogue_id, FrameTime{f.t, tai}) : std::nullopt;
     if (!r_n) {
       ++c_.stars_no_reference;
       const std::pair<int, std::int64_t> key{o.catalogue, o.catalogue_id};

@@ -78,10 +78,7 @@ void SkyReference::loadCatalogue() {
 }
 
 double SkyReference::secondsSinceEpoch(const FrameTime& ft) {
-  if (!ft.taiNs) {
-    ++noTai_;
-    return ft.t;
-  }
+  if (!ft.taiNs) return ft.t;
   // TAI elapsed since the epoch: (JD(1970 TAI) - epoch TAI) days + tai_ns.
   return ((2440587.5 - epochTai1_) - epochTai2_) * 86400.0 + static_cast<double>(*ft.taiNs) * 1e-9;
 }
@@ -94,14 +91,9 @@ void SkyReference::define(std::int64_t id, const Vec3& r_i) {
 
 std::optional<Vec3> SkyReference::direction(std::uint8_t code, std::int64_t id, const FrameTime& ft) {
   const double t = secondsSinceEpoch(ft);
-  auto unknown = [&]() -> std::optional<Vec3> {
-    ++unknown_;
-    if (unknownNamed_.size() < 20) unknownNamed_.insert({code, id});
-    return std::nullopt;
-  };
   if (code == lk::catalogue::kDefined) {
     auto it = defined_.find(id);
-    if (it == defined_.end()) return unknown();
+    if (it == defined_.end()) return std::nullopt;
     // The simple model's angle: GAST at the first use (UT1 = UTC), then the Earth's rate. Over a
     // session this equals GAST to well under a milliarcsecond; it is the sender's model too.
     if (!anchorT_) {
@@ -115,9 +107,9 @@ std::optional<Vec3> SkyReference::direction(std::uint8_t code, std::int64_t id, 
     return Vec3(C_n_e_ * dcmEI(A) * it->second);
   }
   if (!catTried_) loadCatalogue();
-  if (!cat_) return unknown();
+  if (!cat_) return std::nullopt;
   auto it = index_.find({code, id});
-  if (it == index_.end()) return unknown();
+  if (it == index_.end()) return std::nullopt;
   const sky::ObservingContext ctx = cat_->contextAt(t);
   return ctx.observe(cat_->catalog().stars[it->second], cat_->config().contents).enu;
 }

@@ -16,7 +16,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <utility>
 
@@ -56,11 +55,7 @@ class SkyReference : public StarReferenceProvider {
   std::optional<Vec3> direction(std::uint8_t catalogue, std::int64_t id, const FrameTime& t) override;
   void define(std::int64_t id, const Vec3& r_i) override;
 
-  /// Frames whose UTC came from epoch_utc + engine time (no TAI from the source).
-  std::uint64_t framesWithoutTai() const { return noTai_; }
-  std::uint64_t unknownIds() const { return unknown_; }
-  /// The first unknown (code, id) pairs, for the operator (at most 20).
-  const std::set<std::pair<int, std::int64_t>>& unknownNamed() const { return unknownNamed_; }
+  /// The session counts and names unknown ids (stars_unknown_id) and frames without TAI.
   /// Seconds since the scenario epoch (TAI elapsed) of a frame time.
   double secondsSinceEpoch(const FrameTime& t);
 
@@ -77,8 +72,6 @@ class SkyReference : public StarReferenceProvider {
   std::optional<double> anchorT_;  // s since epoch, where the simple model's angle is taken
   double anchorA_ = 0.0;
   Mat3 C_n_e_;
-  std::uint64_t noTai_ = 0, unknown_ = 0;
-  std::set<std::pair<int, std::int64_t>> unknownNamed_;
 };
 
 }  // namespace starcal::live
