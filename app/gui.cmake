@@ -8,13 +8,12 @@ set(_gui ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 add_library(starcal_gui STATIC
   ${_gui}/exports.cpp ${_gui}/exports.h
   ${_gui}/i18n.cpp ${_gui}/i18n.h
-  ${_gui}/livecontroller.cpp ${_gui}/livecontroller.h
+  ${_gui}/sessioncontroller.cpp ${_gui}/sessioncontroller.h
   ${_gui}/livepanels.cpp ${_gui}/livepanels.h
   ${_gui}/mainwindow.cpp ${_gui}/mainwindow.h ${_gui}/mainwindow_live.cpp
   ${_gui}/montecarlowindow.cpp ${_gui}/montecarlowindow.h
   ${_gui}/observabilitycontroller.cpp ${_gui}/observabilitycontroller.h
   ${_gui}/panels.cpp ${_gui}/panels.h
-  ${_gui}/runcontroller.cpp ${_gui}/runcontroller.h
   ${_gui}/skypanel.cpp ${_gui}/skypanel.h
 )
 set_target_properties(starcal_gui PROPERTIES AUTOMOC ON)

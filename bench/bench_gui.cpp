@@ -150,7 +150,7 @@ struct Probe {
 
 double runOnce(MainWindow& w, double speed, double* wallMs, double* stallCpuMs, double* busyStallMs = nullptr) {
   QSignalSpy finished(&w, &MainWindow::runFinished);
-  w.runController()->setSpeed(speed);
+  w.sessionController()->setSpeed(speed);
   Probe probe(2);
   probe.start();
   QElapsedTimer wall;

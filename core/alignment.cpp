@@ -31,6 +31,7 @@ void CoarseAligner::reset() {
   pairs_.clear();
   outliers_ = 0;
   frames_ = 0;
+  lastSingleTry_ = -1.0;
 }
 
 void CoarseAligner::addImu(const ImuSample& s) {
@@ -53,12 +54,12 @@ std::string CoarseAligner::waitingFor() const {
   std::set<std::int64_t> ids;
   for (const Pair& p : pairs_) ids.insert(p.id);
   char buf[200];
-  std::snprintf(buf, sizeof buf, "aligning: %.1f s static, %zu star(s) in %d frame(s) (need %d well-separated stars)", staticT_,
-                ids.size(), frames_, opt_.minStars);
+  std::snprintf(buf, sizeof buf, "aligning: %.1f s static, %zu star(s) in %d frame(s) (need %d well-separated stars, or one for %.0f s)",
+                staticT_, ids.size(), frames_, opt_.minStars, opt_.singleStarWait);
   return buf;
 }
 
-std::optional<Mat3> CoarseAligner::solve(const Inputs& in, bool useStars) const {
+std::optional<Mat3> CoarseAligner::solve(const Inputs& in, Heading how) const {
   const double fn = in.f_m.norm();
   if (!(fn > 0.0)) return std::nullopt;
   const Vec3 f = in.f_m / fn;
@@ -67,7 +68,19 @@ std::optional<Mat3> CoarseAligner::solve(const Inputs& in, bool useStars) const 
   const double roll = std::atan2(-f.x(), f.z());
   const Mat3 L = rotX(pitch) * rotY(roll);  // m -> level frame (heading 0)
   double yaw = 0.0;
-  if (useStars) {
+  if (how == Heading::LevelAndStar) {
+    // r_n = Rz(yaw) a with a = L C_m_s u_s: maximise sum w r^T Rz(yaw) a over the pairs.
+    const Mat3 C_m_s = installationDcm(in.alpha0);  // C_n_m = C_n_s C_s_m with C_s_m = D(alpha)^T
+    double sy = 0.0, cy = 0.0;
+    for (const Pair& p : in.pairs) {
+      const Vec3 a = L * (C_m_s * p.u_s);
+      const double w = 1.0 / (p.sigma * p.sigma);
+      sy += w * (a.x() * p.r_n.y() - a.y() * p.r_n.x());
+      cy += w * (a.x() * p.r_n.x() + a.y() * p.r_n.y());
+    }
+    if (std::hypot(sy, cy) <= 0.0) return std::nullopt;
+    yaw = std::atan2(sy, cy);
+  } else if (how == Heading::Stars) {
     std::vector<Vec3> b, r;
     std::vector<double> w;
     for (const Pair& p : in.pairs) {
@@ -88,19 +101,20 @@ std::optional<Mat3> CoarseAligner::solve(const Inputs& in, bool useStars) const 
   return Mat3(rotZ(yaw) * L);
 }
 
-std::optional<AlignmentResult> CoarseAligner::finish(double t, bool useStars) {
+std::optional<AlignmentResult> CoarseAligner::finish(double t, Heading how) {
+  const bool useStars = how != Heading::Gyrocompass;
   if (staticT_ <= 0.0) return std::nullopt;
   Inputs in;
   in.f_m = sumDv_ / staticT_;
   in.w_m = sumDth_ / staticT_;
   in.alpha0 = pri_.alpha0;
   in.pairs = pairs_;
-  const std::optional<Mat3> C0 = solve(in, useStars);
+  const std::optional<Mat3> C0 = solve(in, how);
   if (!C0) return std::nullopt;
   // phi = attitudeError(C_est, C_true) with C_true = solve(true inputs); each Jacobian by central
   // differences of solve() itself.
   auto phiOf = [&](const Inputs& x) -> Vec3 {
-    const std::optional<Mat3> C = solve(x, useStars);
+    const std::optional<Mat3> C = solve(x, how);
     return C ? attitudeError(*C0, *C) : Vec3::Zero();
   };
   Mat3 Ja, Jn, Je;
@@ -165,10 +179,16 @@ std::optional<AlignmentResult> CoarseAligner::finish(double t, bool useStars) {
   r.P0.block<3, 3>(kPhi, kEps) = Je * Pe;
   r.P0.block<3, 3>(kEps, kPhi) = (Je * Pe).transpose();
   r.sigmaPhi = r.P0.block<3, 3>(kPhi, kPhi).diagonal().cwiseSqrt();
-  if (!useStars && r.sigmaPhi.z() > opt_.maxGyrocompassSigma) return std::nullopt;
+  if (how == Heading::Gyrocompass && r.sigmaPhi.z() > opt_.maxGyrocompassSigma) return std::nullopt;
+  if (how == Heading::LevelAndStar) {
+    // The installation's part is correlated with alpha and the filter undoes it (as for two stars);
+    // the rest (the level's error over the star's zenith distance, the noise) is not.
+    const Mat3 Prest = Jn * Pn * Jn.transpose() + Je * Pe * Je.transpose() + Pnoise;
+    if (!(std::sqrt(Prest(2, 2)) <= opt_.maxSingleStarSigma)) return std::nullopt;
+  }
   std::set<std::int64_t> ids;
   for (const Pair& p : pairs_) ids.insert(p.id);
-  r.method = useStars ? "stars" : "gyrocompass";
+  r.method = how == Heading::Stars ? "stars" : how == Heading::LevelAndStar ? "level_and_star" : "gyrocompass";
   r.stars = useStars ? static_cast<int>(ids.size()) : 0;
   r.frames = useStars ? frames_ : 0;
   r.staticSeconds = staticT_;
@@ -231,8 +251,13 @@ std::optional<AlignmentResult> CoarseAligner::addStars(const StarFrame& f) {
   if (staticT_ < opt_.minStatic) return std::nullopt;
   std::set<std::int64_t> ids;
   for (const Pair& p : pairs_) ids.insert(p.id);
-  if (static_cast<int>(ids.size()) < std::max(2, opt_.minStars)) return std::nullopt;
-  return finish(f.t, true);
+  if (static_cast<int>(ids.size()) >= std::max(2, opt_.minStars)) return finish(f.t, Heading::Stars);
+  if (ids.size() == 1 && staticT_ >= opt_.singleStarWait && frames_ >= opt_.minSingleStarFrames &&
+      (lastSingleTry_ < 0 || f.t - lastSingleTry_ >= 10.0)) {  // refused: try again every 10 s
+    lastSingleTry_ = f.t;
+    return finish(f.t, Heading::LevelAndStar);
+  }
+  return std::nullopt;
 }
 
 std::optional<AlignmentResult> CoarseAligner::fallback() {
@@ -240,7 +265,7 @@ std::optional<AlignmentResult> CoarseAligner::fallback() {
   // Try again every 10 s of data (the random-walk part shrinks with time).
   if (lastFallbackTry_ >= 0 && lastT_ - lastFallbackTry_ < 10.0) return std::nullopt;
   lastFallbackTry_ = lastT_;
-  return finish(lastT_, false);
+  return finish(lastT_, Heading::Gyrocompass);
 }
 
 }  // namespace starcal

@@ -10,6 +10,13 @@
 ///    one matrix; the sky's rotation is in r_n(t)), then C_n_m = C_n_s C_s_m(alpha prior). Its
 ///    heading error is the heading part of the installation error plus noise / star separation.
 ///    The tilt of that C_n_m is replaced by the levelled one.
+///  - With one star only (a narrow field, or a tracker that reports one star) after
+///    AlignmentOptions::singleStarWait of static data: the heading that turns that star, seen
+///    through the installation prior and the level, onto its r_n (one rotation about the
+///    vertical). Its error carries the level's error divided by the star's zenith distance (the
+///    Jacobian of nabla says so): a zenith-looking sensor's one star gives no usable heading, and
+///    a heading sigma (without the installation's correlated part) above maxSingleStarSigma is
+///    refused (keep waiting).
 ///  - Without stars (none identified within AlignmentOptions::maxStarWait of static data):
 ///    analytic gyrocompassing, the heading from the horizontal part of the mean gyro rate (error
 ///    about eps / (w_ie cos L): fine for navigation-grade gyros, hopeless for 1 deg/h ones; the
@@ -35,6 +42,11 @@ struct AlignmentOptions {
   double minStatic = 1.0;            ///< s of static data before the level is trusted
   int minStars = 2;                  ///< distinct stars for a heading from stars
   double maxNoiseSigma = 0.02 * 0.017453292519943295;  ///< rad: accept when the noise part of phi is below
+  double singleStarWait = 20.0;      ///< s of static data with one star only: heading from the level and that star
+  int minSingleStarFrames = 3;       ///< frames of that star before it is used alone
+  double maxSingleStarSigma = 0.1 * 0.017453292519943295;  ///< rad: refused when the heading sigma from all but the
+                                     ///< installation (which the filter undoes) is above: a star near the zenith
+                                     ///< carries the level's error divided by its zenith distance
   double maxStarWait = 120.0;        ///< s of static data without a usable star geometry: gyrocompass
   double maxGyrocompassSigma = 2.0 * 0.017453292519943295;  ///< rad: a worse heading is refused (keep waiting)
   double outlierSigma = 6.0;         ///< a star pair off the common C_n_s by more sigmas is left out (misidentified)
@@ -56,7 +68,7 @@ struct AlignmentResult {
   double t = 0.0;                 ///< s, time of validity: the engine starts here
   Mat3 C_n_m = Mat3::Identity();  ///< aligned attitude
   StateMat P0 = StateMat::Identity();  ///< full initial covariance (phi blocks from the alignment)
-  std::string method;             ///< "stars" or "gyrocompass"
+  std::string method;             ///< "stars", "level_and_star" or "gyrocompass"
   int stars = 0;                  ///< distinct stars used
   int frames = 0;                 ///< star frames used
   double staticSeconds = 0.0;     ///< length of the static window used
@@ -92,8 +104,9 @@ class CoarseAligner {
     Vec3 f_m, w_m, alpha0;
     std::vector<Pair> pairs;
   };
-  std::optional<Mat3> solve(const Inputs& in, bool useStars) const;
-  std::optional<AlignmentResult> finish(double t, bool useStars);
+  enum class Heading { Stars, LevelAndStar, Gyrocompass };
+  std::optional<Mat3> solve(const Inputs& in, Heading how) const;
+  std::optional<AlignmentResult> finish(double t, Heading how);
   void rejectOutliers();
   void reset();
   Site site_;
@@ -107,6 +120,7 @@ class CoarseAligner {
   int frames_ = 0;
   int outliers_ = 0;
   double lastFallbackTry_ = -1.0;
+  double lastSingleTry_ = -1.0;
 };
 
 /// Deterministic Wahba solution C maximising sum w_i r_i^T C b_i (SVD, proper rotation).

@@ -149,8 +149,8 @@ class TestAlignment : public QObject {
       }
   }
 
-  /// One star at a time never gives a heading (the base could be anywhere about it): the aligner
-  /// waits for a second star.
+  /// One star for a few seconds: the aligner waits for a second star (two give the heading
+  /// without the level's error), up to singleStarWait.
   void waitsForASecondStar() {
     Site site{108.9 * kDeg, 34.2 * kDeg, 400};
     CoarseAligner al(site, paperPriors());
@@ -176,6 +176,61 @@ class TestAlignment : public QObject {
     m.r_n = m.r_s;
     f.stars = {m};
     QVERIFY(al.addStars(f).has_value());
+  }
+
+  /// A narrow field shows one star. On a sensor inclined 30 deg from the zenith, after
+  /// singleStarWait the heading comes from the level and that star, at any heading and tilt up to
+  /// 10 deg, within its covariance; over 300 draws of alpha, nabla and the noise the mean NEES of
+  /// phi is 3 (99 % interval about [2.6, 3.4]). On a zenith-looking sensor the same star gives no
+  /// usable heading (the level's 20" error over a 0.2 deg zenith distance): refused, the aligner
+  /// gyrocompasses after maxStarWait instead.
+  void singleStarWithTheLevel() {
+    Site site{108.9 * kDeg, 34.2 * kDeg, 400};
+    AlignmentPriors pri = paperPriors();
+    Rng rng(17);
+    const std::vector<Vec3> one = {{0.002, -0.003, 1}};  // 1x1 deg field, near the boresight
+    const Draw small{Vec3(3, -4, 8) * kArcmin, Vec3(50, -30, 20) * kMicroG, Vec3::Constant(0.01 * kDegPerHour)};
+    {
+      const AlignmentResult r = alignOnce(site, eulerToDcm(Euler{0, 0, 40 * kDeg}), small, pri, one, 1 * kArcsec, rng, 200);
+      QCOMPARE(r.method, std::string("gyrocompass"));
+    }
+    pri.alpha0 = Vec3(30 * kDeg, 0, 0);  // the sensor looks 30 deg off the zenith
+    for (double yaw : {0.0, 137.0, -100.0}) {
+      for (double tilt : {0.0, 10.0}) {
+        const Mat3 C = eulerToDcm(Euler{tilt * kDeg, -0.7 * tilt * kDeg, yaw * kDeg});
+        Draw d = small;
+        d.alpha += pri.alpha0;
+        const AlignmentResult r = alignOnce(site, C, d, pri, one, 1 * kArcsec, rng, 40);
+        QCOMPARE(r.method, std::string("level_and_star"));
+        QCOMPARE(r.stars, 1);
+        QVERIFY2(r.t >= 20.0 && r.t <= 21.0, qPrintable(QString::fromStdString(r.text)));
+        const Vec3 phi = attitudeError(r.C_n_m, C);
+        for (int i = 0; i < 3; ++i) {
+          const double sig = std::sqrt(r.P0(kPhi + i, kPhi + i));
+          QVERIFY2(std::abs(phi[i]) < 4 * sig, qPrintable(QString("yaw %1 tilt %2 axis %3: phi %4\" sigma %5\"")
+                                                               .arg(yaw).arg(tilt).arg(i).arg(phi[i] / kArcsec).arg(sig / kArcsec)));
+        }
+        QVERIFY(phi.norm() < 0.5 * kDeg);
+        if (yaw == 137.0 && tilt == 10.0) qInfo("%s", r.text.c_str());
+      }
+    }
+    const Mat3 C = eulerToDcm(Euler{2 * kDeg, -3 * kDeg, 137 * kDeg});
+    const int N = 300;
+    double nees = 0.0;
+    for (int k = 0; k < N; ++k) {
+      Draw d;
+      for (int i = 0; i < 3; ++i) {
+        d.alpha[i] = pri.alpha0[i] + pri.sigmaAlpha[i] * rng.normal();
+        d.nabla[i] = pri.sigmaNabla[i] * rng.normal();
+        d.eps[i] = pri.sigmaEps[i] * rng.normal();
+      }
+      const AlignmentResult r = alignOnce(site, C, d, pri, one, 2 * kArcsec, rng, 40);
+      const Vec3 phi = attitudeError(r.C_n_m, C);
+      nees += phi.dot(r.P0.block<3, 3>(kPhi, kPhi).ldlt().solve(phi));
+    }
+    nees /= N;
+    qInfo("level and one star: mean NEES of phi over %d draws: %.3f", N, nees);
+    QVERIFY2(nees > 2.6 && nees < 3.4, qPrintable(QString("mean NEES of phi %1").arg(nees)));
   }
 
   /// A misidentified star (0.5 deg off in one frame, as --bad-stars sends) is left out, not

@@ -21,7 +21,7 @@
 #include <qcustomplot.h>
 
 #include "i18n.h"
-#include "livecontroller.h"
+#include "sessioncontroller.h"
 #include "livepanels.h"
 #include "scenarioform.h"
 #include "mainwindow.h"
@@ -229,12 +229,12 @@ int main(int argc, char** argv) {
   if (doRun) {
     QObject::connect(&w, &MainWindow::runFinished, &w, [&] { QTimer::singleShot(150, &w, finish); });
     w.setRunSpeed(cl.isSet(speedOpt) ? cl.value(speedOpt).toDouble() : 0.0);
-    QObject::connect(w.liveController(), &LiveController::failed, &w, [](const QString& m) {
+    QObject::connect(w.sessionController(), &SessionController::failed, &w, [](const QString& m) {
       std::fprintf(stderr, "starcal: the session could not start: %s\n", qPrintable(m));
       QApplication::exit(3);
     });
-    QObject::connect(w.liveController(), &LiveController::started, &w, [](std::shared_ptr<const starcal::Scenario>, const QString& where) {
-      std::fprintf(stderr, "starcal: %s\n", qPrintable(where));
+    QObject::connect(w.sessionController(), &SessionController::started, &w, [&w](std::shared_ptr<const starcal::Scenario>, const QString& where) {
+      if (w.sessionController()->mode() != SessionController::Mode::Simulation) std::fprintf(stderr, "starcal: %s\n", qPrintable(where));
     });
     if (cl.isSet(midShot)) {
       auto midrun = [&, done = std::make_shared<bool>(false)](double fraction, double, double) {
@@ -252,8 +252,7 @@ int main(int argc, char** argv) {
           w.liveDocks().value(1)->raise();  // Procedure
         });
       };
-      QObject::connect(w.runController(), &RunController::progress, &w, midrun);
-      QObject::connect(w.liveController(), &LiveController::progress, &w, midrun);
+      QObject::connect(w.sessionController(), &SessionController::progress, &w, midrun);
     }
     QTimer::singleShot(0, &w, [&] {
       w.startRun();

@@ -256,7 +256,7 @@ bool LinkSettingsPanel::setUrl(const QString& text) {
 
 QString LinkSettingsPanel::validationError() const {
   // (The default recording path is always new; the scenario is checked when the session starts.)
-  QString err = LiveController::validateLink(url(), idleTimeout(), recordOn_->isChecked() ? record_->text().trimmed() : QString());
+  QString err = SessionController::validateLink(url(), idleTimeout(), recordOn_->isChecked() ? record_->text().trimmed() : QString());
   if (err.isEmpty() && static_cast<Transport>(transport_->currentIndex()) != Transport::Serial && host_->text().trimmed().isEmpty())
     err = tr("give a host address");
   return err;
@@ -681,8 +681,20 @@ void ProcedurePanel::apply(const LiveSnapshot& s) {
     } else {
       step_->setText(tr("Step %1 of %2").arg(g.step + 1).arg(g.stepCount));
       countdown_->setText(tr("%1 s").arg(std::ceil(std::max(0.0, g.remaining)), 0, 'f', 0));
-      instruction_->setText(g.step < static_cast<int>(s.steps.size()) ? instructionText(s.steps[g.step])
-                                                                       : QString::fromStdString(g.instruction));
+      QString text = g.step < static_cast<int>(s.steps.size()) ? instructionText(s.steps[g.step])
+                                                               : QString::fromStdString(g.instruction);
+      // A slew's target is absolute (the plan's, or the sky's for point_at); the table stands at
+      // whatever heading the room gives: say where the IMU stands now and what is left to turn.
+      if (g.hasAttitude && g.step < static_cast<int>(s.steps.size()) && s.steps[g.step].kind == live::GuidanceStep::Kind::Slew) {
+        const double deg = 1.0 / units::kDeg;
+        const double dyaw = std::remainder(s.steps[g.step].endAttitude.yaw - g.attitude.yaw, 2.0 * units::kPi);
+        text += tr(" (now pitch %1, roll %2, heading %3 deg: heading %4 deg to go)")
+                    .arg(g.attitude.pitch * deg, 0, 'f', 1)
+                    .arg(g.attitude.roll * deg, 0, 'f', 1)
+                    .arg(g.attitude.yaw * deg, 0, 'f', 1)
+                    .arg(QString::asprintf("%+.1f", dyaw * deg));
+      }
+      instruction_->setText(text);
     }
     const bool rotating = g.step >= 0 && g.step < static_cast<int>(s.steps.size()) && s.steps[g.step].rotation && !over;
     instruction_->setStyleSheet(rotating ? QStringLiteral("color: #0040c0") : QString());

@@ -8,7 +8,7 @@
 #include <QElapsedTimer>
 #include <QWidget>
 
-#include "livecontroller.h"
+#include "sessioncontroller.h"
 
 class QComboBox;
 class QLineEdit;

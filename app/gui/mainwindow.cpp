@@ -29,7 +29,6 @@
 #include <qcustomplot.h>
 
 #include "exports.h"
-#include "livecontroller.h"
 #include "livepanels.h"
 #include "sky/pointing.h"
 #include "i18n.h"
@@ -50,7 +49,7 @@ namespace starcal::gui {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("main-window"));
-  run_ = new RunController(this);
+  session_ = new SessionController(this);
   obs_ = new ObservabilityController(this);
   statusRun_ = new QLabel(tr("Idle"), this);
   // Fixed size: its text changes during a run and must not re-lay out the window each time.
@@ -63,19 +62,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildMenus();
   setAcceptDrops(true);
 
-  connect(run_, &RunController::batchReady, this, &MainWindow::onBatch);
-  connect(run_, &RunController::finished, this, &MainWindow::onFinished);
-  connect(run_, &RunController::stateChanged, this, &MainWindow::onRunState);
-  connect(run_, &RunController::failed, this, [this](const QString& m) { report(tr("Run refused: %1").arg(m), true); });
-  connect(run_, &RunController::progress, this, [this](double f, double t, double left) {
-    runPanel_->setProgress(f, t, run_->planDuration(), left);
-    static QElapsedTimer clock;
-    if (clock.isValid() && clock.elapsed() < 250 && f < 1.0) return;
-    clock.start();
-    if (run_->state() == RunController::State::Running)
-      statusRun_->setText(left >= 0 ? tr("Running: %1 %, %2 s left").arg(std::lround(100 * f)).arg(left, 0, 'f', 0)
-                                    : tr("Running: %1 %").arg(std::lround(100 * f)));
-  });
   connect(obs_, &ObservabilityController::computing, obsPanel_, &ObservabilityPanel::setComputing);
   connect(obs_, &ObservabilityController::failed, obsPanel_, &ObservabilityPanel::setFailed);
   connect(obs_, &ObservabilityController::reportReady, this, [this](ObservabilityPtr r) {
@@ -153,8 +139,8 @@ void MainWindow::buildDocks() {
   connect(runPanel_, &RunPanel::startClicked, this, &MainWindow::startRun);
   connect(runPanel_, &RunPanel::pauseClicked, this, &MainWindow::togglePause);
   connect(runPanel_, &RunPanel::stopClicked, this, &MainWindow::stopRun);
-  connect(runPanel_, &RunPanel::speedChanged, run_, &RunController::setSpeed);
-  run_->setSpeed(runPanel_->speed());
+  connect(runPanel_, &RunPanel::speedChanged, session_, &SessionController::setSpeed);
+  session_->setSpeed(runPanel_->speed());
 
   form_ = new ScenarioForm(this);
   scenarioDock_ = new QDockWidget(tr("Scenario"), this);
@@ -265,7 +251,7 @@ void MainWindow::buildMenus() {
       saveLanguage(code);
       if (!isSignalConnected(QMetaMethod::fromSignal(&MainWindow::languageChangeRequested)))
         report(tr("The language changes at the next start."), false);
-      else if (run_->state() != RunController::State::Idle)
+      else if (busy())
         report(tr("The language changes when this run has ended and the window is rebuilt, or at the next start."), false);
       else
         emit languageChangeRequested(code);  // the window is rebuilt in the new language
@@ -303,8 +289,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
-  run_->stop();
-  live_->stop();
+  session_->stop();
   saveSettings();
   if (mc_) mc_->close();
   e->accept();
@@ -312,8 +297,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 
 void MainWindow::setRunSpeed(double x) {
   runPanel_->setSpeed(x);
-  run_->setSpeed(x);
-  live_->setSpeed(x);
+  session_->setSpeed(x);
 }
 
 void MainWindow::saveSettings() {
@@ -523,18 +507,16 @@ void MainWindow::report(const QString& message, bool error) {
 
 void MainWindow::startRun() {
   if (busy()) return;
-  if (source_ && source_->source() != SourceSelector::Source::Simulation) return startLive();
-  Scenario sc;
-  try {
-    sc = runnableScenario();
-    sc.validate();
-    (void)Trajectory(sc.plan);
-  } catch (const std::exception& e) {
-    report(tr("Cannot start: %1").arg(QString::fromStdString(e.what())), true);
+  SessionRequest req;
+  QString err;
+  if (!sessionRequest(&req, &err)) {
+    if (source_->source() == SourceSelector::Source::Live) linkPanel_->showError(err);
+    report(tr("Cannot start: %1").arg(err), true);
     return;
   }
-  resetPlots(sc);
-  run_->start(sc, runPanel_->seed());
+  healthPanel_->clear();
+  procedurePanel_->clear();
+  session_->start(req);  // started() resets the plots for the session's scenario
 }
 
 void MainWindow::resetPlots(const Scenario& sc) {
@@ -555,15 +537,12 @@ void MainWindow::resetPlots(const Scenario& sc) {
 }
 
 void MainWindow::togglePause() {
-  if (live_->state() == LiveController::State::Running) live_->pause();
-  else if (live_->state() == LiveController::State::Paused) live_->resume();
-  else if (run_->state() == RunController::State::Running) run_->pause();
-  else if (run_->state() == RunController::State::Paused) run_->resume();
+  if (session_->state() == SessionController::State::Running) session_->pause();
+  else if (session_->state() == SessionController::State::Paused) session_->resume();
 }
 
 void MainWindow::stopRun() {
-  run_->stop();
-  live_->stop();
+  session_->stop();
 }
 
 void MainWindow::onBatch(const RunBatchPtr& b) {
@@ -579,28 +558,44 @@ void MainWindow::showResult(const RunResult& r) {
   final_->setResult(r);
 }
 
-void MainWindow::onFinished(const RunResultPtr& r) {
+void MainWindow::onFinished(const SessionEndPtr& e) {
+  const RunResultPtr& r = e->result;
   lastRun_ = r;  // a simulation, a replay or a live session: what the exports write
   showResult(*r);
-  report(r->cancelled ? tr("Run stopped at t = %1 s").arg(r->endTime, 0, 'f', 0)
-                      : tr("Run finished: %1 s, %2 stars used, %3 rejected")
-                            .arg(r->endTime, 0, 'f', 0)
-                            .arg(r->counters.starsUsed)
-                            .arg(r->counters.starsRejected),
-         false);
+  // The verdict of the core (summary JSON, as the CLI writes it) with its first reason.
+  QString verdict;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(e->summaryJson.toStdString());
+    if (j.contains("verdict") && j["verdict"].is_object()) {
+      const nlohmann::json& v = j["verdict"];
+      verdict = tr("verdict %1").arg(QString::fromStdString(v.value("status", std::string("?"))));
+      if (v.contains("reasons") && v["reasons"].is_array() && !v["reasons"].empty())
+        verdict += QStringLiteral(": ") + QString::fromStdString(v["reasons"][0].value("message", std::string()));
+    }
+  } catch (const std::exception&) {
+    verdict = tr("no verdict (the summary could not be read)");
+  }
+  QString what;
+  if (e->mode == SessionRequest::Mode::Simulation)
+    what = r->cancelled ? tr("Run stopped at t = %1 s").arg(r->endTime, 0, 'f', 0)
+                        : tr("Run finished: %1 s, %2 stars used, %3 rejected")
+                              .arg(r->endTime, 0, 'f', 0)
+                              .arg(r->counters.starsUsed)
+                              .arg(r->counters.starsRejected);
+  else
+    what = e->sessionStopped ? tr("Session stopped: %1").arg(e->reason) : tr("Session ended: %1").arg(e->reason);
+  report(verdict.isEmpty() ? what : what + QStringLiteral("; ") + verdict, e->sessionStopped);
   emit runFinished();
 }
 
 void MainWindow::onRunState() {
-  auto s = run_->state();
-  if (live_->state() != LiveController::State::Idle)  // at most one of the two runs
-    s = live_->state() == LiveController::State::Paused ? RunController::State::Paused : RunController::State::Running;
-  const bool running = s != RunController::State::Idle;
-  runPanel_->setRunning(running, s == RunController::State::Paused);
+  const auto s = session_->state();
+  const bool running = s != SessionController::State::Idle;
+  runPanel_->setRunning(running, s == SessionController::State::Paused);
   startAct_->setEnabled(!running);
   pauseAct_->setEnabled(running);
   stopAct_->setEnabled(running);
-  statusRun_->setText(s == RunController::State::Idle ? tr("Idle") : s == RunController::State::Paused ? tr("Paused") : tr("Running"));
+  statusRun_->setText(s == SessionController::State::Idle ? tr("Idle") : s == SessionController::State::Paused ? tr("Paused") : tr("Running"));
   updateLiveControls();
 }
 
@@ -648,7 +643,7 @@ void MainWindow::exportPlotInteractive(QCustomPlot* plot) {
 }
 
 bool MainWindow::exportTimeseries(const QString& path, QString* error) {
-  const RunResultPtr r = lastRun_ ? lastRun_ : run_->lastResult();
+  const RunResultPtr r = lastRun_ ? lastRun_ : session_->lastResult();
   if (!r) {
     if (error) *error = tr("no run to export yet");
     return false;
@@ -659,7 +654,7 @@ bool MainWindow::exportTimeseries(const QString& path, QString* error) {
 bool MainWindow::exportReport(const QString& path, QString* error) {
   ReportInput in;
   in.scenario = scenario();
-  const RunResultPtr r = lastRun_ ? lastRun_ : run_->lastResult();
+  const RunResultPtr r = lastRun_ ? lastRun_ : session_->lastResult();
   if (r) {
     in.run = r.get();
     in.scenario = r->scenario;

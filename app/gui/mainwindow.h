@@ -7,12 +7,13 @@
 /// and drop of scenario and plan JSON files, layout and geometry kept in QSettings.
 #include <functional>
 
+#include <QElapsedTimer>
 #include <QList>
 #include <QMainWindow>
 #include <QPointer>
 
 #include "observabilitycontroller.h"
-#include "runcontroller.h"
+#include "sessioncontroller.h"
 #include "scenario.h"
 
 class QCustomPlot;
@@ -34,7 +35,6 @@ class SkyPanel;
 class FinalTable;
 class RunPanel;
 class MonteCarloWindow;
-class LiveController;
 class SourceSelector;
 class LinkSettingsPanel;
 class HealthPanel;
@@ -65,7 +65,8 @@ class MainWindow : public QMainWindow {
   /// Every plot as PNG, PDF and SVG into dir; returns the files written.
   QStringList exportAllPlots(const QString& dir, QString* error = nullptr);
 
-  RunController* runController() const { return run_; }
+  /// Runs every source: simulation, replay and live link.
+  SessionController* sessionController() const { return session_; }
   ObservabilityController* observability() const { return obs_; }
   PlanEditor* planEditor() const { return planEditor_; }
   ScenarioForm* scenarioForm() const { return form_; }
@@ -76,7 +77,6 @@ class MainWindow : public QMainWindow {
   SkyPanel* skyPanel() const { return skyPanel_; }
   MonteCarloWindow* monteCarloWindow();
   // Live calibration (mainwindow_live.cpp)
-  LiveController* liveController() const { return live_; }
   SourceSelector* sourceSelector() const { return source_; }
   LinkSettingsPanel* linkSettings() const { return linkPanel_; }
   HealthPanel* healthPanel() const { return healthPanel_; }
@@ -134,12 +134,13 @@ class MainWindow : public QMainWindow {
   void resetPlots(const Scenario& sc);
   // Live calibration (mainwindow_live.cpp): source selector, link, health and procedure docks.
   void buildLiveDocks();
-  void startLive();
+  /// The request for the chosen source (false and *error when it cannot start).
+  bool sessionRequest(SessionRequest* req, QString* error);
   void updateLiveControls();
   void restoreSettings();
   void scenarioEdited();
   void onBatch(const RunBatchPtr& b);
-  void onFinished(const RunResultPtr& r);
+  void onFinished(const SessionEndPtr& e);
   /// The plots and the final table of a finished run.
   void showResult(const RunResult& r);
   void onRunState();
@@ -151,7 +152,7 @@ class MainWindow : public QMainWindow {
   void attachPlotMenu(QCustomPlot* plot);
   bool maybeSave();
 
-  RunController* run_ = nullptr;
+  SessionController* session_ = nullptr;
   ObservabilityController* obs_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   QList<TimePlot*> timePlots_;
@@ -168,7 +169,6 @@ class MainWindow : public QMainWindow {
   RunPanel* runPanel_ = nullptr;
   QDockWidget *runDock_ = nullptr, *scenarioDock_ = nullptr, *planDock_ = nullptr;
   QPointer<MonteCarloWindow> mc_;
-  LiveController* live_ = nullptr;
   SourceSelector* source_ = nullptr;
   LinkSettingsPanel* linkPanel_ = nullptr;
   HealthPanel* healthPanel_ = nullptr;
@@ -178,6 +178,7 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *stopAct_ = nullptr, *estimateAct_ = nullptr;
   QLabel* statusRun_ = nullptr;
+  QElapsedTimer statusThrottle_;  ///< the status-bar progress text changes at most 4 times a second
   QString currentFile_;
   bool modified_ = false, quiet_ = false;
 };

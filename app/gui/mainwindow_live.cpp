@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// MainWindow, live calibration part (issue #5): the source selector in the run panel, the
-// Link, Procedure and Link-health docks, and the LiveController that runs replays and live
-// sessions. The rest of the window (plots, final table, progress) is shared with simulations:
-// the controller sends the same RunBatch and RunResult.
+// MainWindow, the sources part: the source selector in the run panel, the Link, Procedure and
+// Link-health docks, and the wiring of the one SessionController that runs every source
+// (simulation, replay, live link). The rest of the window (plots, final table, progress) does not
+// care which source runs: the controller sends the same RunBatch and SessionEnd for all.
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
@@ -10,7 +10,7 @@
 #include <QLabel>
 #include <QScrollArea>
 
-#include "livecontroller.h"
+#include "sessioncontroller.h"
 #include "livepanels.h"
 #include "mainwindow.h"
 #include "panels.h"
@@ -31,11 +31,10 @@ QScrollArea* scrolled(QWidget* panel, QWidget* parent) {
 }  // namespace
 
 bool MainWindow::busy() const {
-  return run_->state() != RunController::State::Idle || live_->state() != LiveController::State::Idle;
+  return session_->state() != SessionController::State::Idle;
 }
 
 void MainWindow::buildLiveDocks() {
-  live_ = new LiveController(this);
   source_ = new SourceSelector(this);
   runPanel_->setSourceWidget(source_);
 
@@ -70,74 +69,77 @@ void MainWindow::buildLiveDocks() {
     else scenarioDock_->raise();
     updateLiveControls();
   });
-  connect(runPanel_, &RunPanel::speedChanged, live_, &LiveController::setSpeed);
-  live_->setSpeed(runPanel_->speed());
-
-  connect(live_, &LiveController::started, this, [this, procDock](std::shared_ptr<const Scenario> sc, const QString& where) {
+  connect(session_, &SessionController::started, this, [this, procDock](std::shared_ptr<const Scenario> sc, const QString& where) {
     resetPlots(*sc);
+    if (session_->mode() == SessionController::Mode::Simulation) return;
     procDock->raise();
-    report(live_->isReplay() ? tr("Replaying %1 (scenario %2)").arg(where, QString::fromStdString(sc->name))
-                             : tr("Listening on %1").arg(where),
+    report(session_->isReplay() ? tr("Replaying %1 (scenario %2)").arg(where, QString::fromStdString(sc->name))
+                                : tr("Listening on %1").arg(where),
            false);
   });
-  connect(live_, &LiveController::batchReady, this, &MainWindow::onBatch);
-  connect(live_, &LiveController::snapshotReady, this, [this](LiveSnapshotPtr s) {
+  connect(session_, &SessionController::batchReady, this, &MainWindow::onBatch);
+  connect(session_, &SessionController::snapshotReady, this, [this](LiveSnapshotPtr s) {
     healthPanel_->setSnapshot(s);
     procedurePanel_->setSnapshot(s);
   });
-  connect(live_, &LiveController::progress, this, [this](double f, double t, double left) {
-    runPanel_->setProgress(f, t, live_->planDuration(), left);
+  connect(session_, &SessionController::progress, this, [this](double f, double t, double left) {
+    runPanel_->setProgress(f, t, session_->planDuration(), left);
+    if (statusThrottle_.isValid() && statusThrottle_.elapsed() < 250 && f < 1.0) return;
+    statusThrottle_.start();
+    if (session_->state() == SessionController::State::Running)
+      statusRun_->setText(left >= 0 ? tr("Running: %1 %, %2 s left").arg(std::lround(100 * f)).arg(left, 0, 'f', 0)
+                                    : tr("Running: %1 %").arg(std::lround(100 * f)));
   });
-  connect(live_, &LiveController::stateChanged, this, &MainWindow::onRunState);
-  connect(live_, &LiveController::failed, this, [this](const QString& m) {
-    if (source_->source() == SourceSelector::Source::Live) linkPanel_->showError(m);
+  connect(session_, &SessionController::stateChanged, this, &MainWindow::onRunState);
+  connect(session_, &SessionController::failed, this, [this](const QString& m) {
+    if (session_->isLive()) linkPanel_->showError(m);
     report(tr("Cannot start: %1").arg(m), true);
   });
-  connect(live_, &LiveController::finished, this, [this](LiveEndPtr e) {
-    if (const LiveSnapshotPtr s = live_->lastSnapshot()) {
+  connect(session_, &SessionController::finished, this, [this](SessionEndPtr e) {
+    if (const LiveSnapshotPtr s = session_->lastSnapshot(); s && e->mode != SessionController::Mode::Simulation) {
       auto last = std::make_shared<LiveSnapshot>(*s);
       last->messages.clear();  // already shown
       healthPanel_->setSnapshot(last, true);
       procedurePanel_->setSnapshot(last, true);
     }
-    onFinished(e->result);
-    report(e->sessionStopped ? tr("Session stopped: %1").arg(e->reason) : tr("Session ended: %1").arg(e->reason), e->sessionStopped);
+    onFinished(e);
   });
 }
 
-void MainWindow::startLive() {
-  LiveRequest req;
-  if (source_->source() == SourceSelector::Source::Replay) {
-    req.mode = LiveRequest::Mode::Replay;
-    req.replayPath = source_->replayFile();  // at the run panel's speed (LiveController::setSpeed)
-  } else {
-    const QString err = linkPanel_->validationError();
-    if (!err.isEmpty()) {
-      linkPanel_->showError(err);
-      report(tr("Cannot start: %1").arg(err), true);
-      return;
-    }
-    req.mode = LiveRequest::Mode::Live;
-    req.url = linkPanel_->url();
-    req.recordPath = linkPanel_->recordPath();
-    req.idleTimeout = linkPanel_->idleTimeout();
-    try {
-      req.scenario = runnableScenario();
-    } catch (const std::exception& e) {
-      report(tr("Cannot start: %1").arg(QString::fromStdString(e.what())), true);
-      return;
-    }
-    // No seed: the receiver takes star references from the sky and aligns from the data.
+bool MainWindow::sessionRequest(SessionRequest* req, QString* error) {
+  switch (source_->source()) {
+    case SourceSelector::Source::Replay:
+      req->mode = SessionRequest::Mode::Replay;
+      req->replayPath = source_->replayFile();  // at the run panel's speed (SessionController::setSpeed)
+      return true;
+    case SourceSelector::Source::Live:
+      if (const QString err = linkPanel_->validationError(); !err.isEmpty()) {
+        *error = err;
+        return false;
+      }
+      req->mode = SessionRequest::Mode::Live;
+      req->url = linkPanel_->url();
+      req->recordPath = linkPanel_->recordPath();
+      req->idleTimeout = linkPanel_->idleTimeout();
+      // No seed: the receiver takes star references from the sky and aligns from the data.
+      break;
+    case SourceSelector::Source::Simulation:
+      req->mode = SessionRequest::Mode::Simulation;
+      req->seed = runPanel_->seed();
+      break;
   }
-  healthPanel_->clear();
-  procedurePanel_->clear();
-  live_->start(req);
+  try {
+    req->scenario = runnableScenario();
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
 }
 
 void MainWindow::updateLiveControls() {
-  if (!live_ || !source_) return;
-  const bool liveLink = live_->state() != LiveController::State::Idle ? !live_->isReplay()
-                                                                      : source_->source() == SourceSelector::Source::Live;
+  if (!session_ || !source_) return;
+  const bool liveLink = busy() ? session_->isLive() : source_->source() == SourceSelector::Source::Live;
   const QString why = tr("A live device does not wait: pause is not available for a live link (Stop ends the session)");
   runPanel_->setPauseAvailable(!liveLink, why);
   if (pauseAct_) {
@@ -147,7 +149,7 @@ void MainWindow::updateLiveControls() {
   runPanel_->speedBox()->setEnabled(!liveLink);
   runPanel_->speedBox()->setToolTip(liveLink ? tr("A live session runs at the device's pace") : QString());
   source_->setEnabled(!busy());
-  linkPanel_->setEnabled(live_->state() == LiveController::State::Idle);
+  linkPanel_->setEnabled(!busy());
 }
 
 }  // namespace starcal::gui

@@ -5,7 +5,7 @@
 /// session (docs/live.md, section 5): the link closing, the session stopping, no data for the
 /// idle time, a wall-clock duration, or a stop request polled every tick. It also ticks the
 /// session's reorder window (10 ms), flushes the recording (500 ms) and measures the chunk
-/// latency. `starcal-cli live` and the workbench's LiveController both run sessions through it.
+/// latency. `starcal-cli live` and the workbench's SessionController both run sessions through it.
 /// Must live on a thread with a Qt event loop (the transports need one).
 #include <functional>
 #include <memory>

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "attitude.h"
 #include "units.h"
 
 namespace starcal::live {
@@ -546,9 +547,13 @@ GuidanceState Guidance::state(double t) const {
   auto set = [&](std::size_t i, double remaining) {
     g.step = static_cast<int>(i);
     g.remaining = std::max(0.0, remaining);
-    g.instruction = steps_[i].instruction;
-    if (i + 1 < steps_.size()) g.next = steps_[i + 1].instruction;
+    g.instruction = instructionNow(i);
+    if (i + 1 < steps_.size()) g.next = instructionNow(i + 1);
   };
+  if (hasAttitude_) {
+    g.hasAttitude = true;
+    g.attitude = dcmToEuler(C_now_);
+  }
   if (!finished_ && nextRot_ != npos && mode_ == Mode::Turning && committed_) {
     const GuidanceStep& s = steps_[nextRot_];
     set(nextRot_, (s.end - s.start) - (t - turn_.seen));
@@ -576,6 +581,18 @@ GuidanceState Guidance::state(double t) const {
   }
   set(steps_.size() - 1, 0.0);
   return g;
+}
+
+std::string Guidance::instructionNow(std::size_t i) const {
+  const GuidanceStep& st = steps_.at(i);
+  if (st.kind != GuidanceStep::Kind::Slew || !hasAttitude_) return st.instruction;
+  const double deg = 1.0 / units::kDeg;
+  const Euler now = dcmToEuler(C_now_);
+  const double dyaw = std::remainder(st.endAttitude.yaw - now.yaw, 2.0 * units::kPi);
+  char buf[128];
+  std::snprintf(buf, sizeof buf, " (now pitch %.1f, roll %.1f, heading %.1f deg: heading %+.1f deg to go)", now.pitch * deg,
+                now.roll * deg, now.yaw * deg, dyaw * deg);
+  return st.instruction + buf;
 }
 
 double Guidance::startsIn(int step, double t) const {

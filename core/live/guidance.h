@@ -67,6 +67,12 @@ struct GuidanceState {
   bool turning = false;   ///< a turn is being detected now (step: the rotation expected)
   bool due = false;       ///< step is a rotation whose hold is over and no turn has started yet
   double overdue = 0.0;   ///< s since that rotation became due (0 unless due)
+  /// The attitude now, from the engine (setAttitude); unset before the alignment. A slew's
+  /// instruction then also says where the IMU stands and the heading change that is left: the
+  /// plan's targets are absolute (a point_at target comes from the sky), and the table stands at
+  /// whatever heading the room gives.
+  bool hasAttitude = false;
+  Euler attitude;
 };
 
 class Guidance {
@@ -106,8 +112,17 @@ class Guidance {
   double startsIn(int step, double t) const;
   const std::vector<StepCheck>& checks() const { return done_; }
   const Tolerances& tolerances() const { return tol_; }
+  /// The attitude estimate now (C_n_m of the engine, after the alignment).
+  void setAttitude(const Mat3& C_n_m) {
+    C_now_ = C_n_m;
+    hasAttitude_ = true;
+  }
+  /// Step i's instruction for the attitude now: a slew adds the current attitude and the turn left.
+  std::string instructionNow(std::size_t i) const;
 
  private:
+  Mat3 C_now_ = Mat3::Identity();
+  bool hasAttitude_ = false;
   struct Sample {
     double t = 0.0, dt = 0.0;
     Vec3 d = Vec3::Zero();

@@ -108,6 +108,7 @@ void EngineFeeder::onEvent(const Event& ev) {
     }
     engine_->addImu(im->sample);
     if (guidance_) {
+      guidance_->setAttitude(engine_->attitude());
       // The gyros also see the Earth's rotation (15 deg/h): take it out before checking the plan.
       const Vec3 dth = im->sample.dtheta - engine_->attitude().transpose() * earthRateN(engine_->config().site) * im->sample.dt;
       for (const StepCheck& c : guidance_->onImu(im->sample.t, dth, im->sample.dt)) {
@@ -121,7 +122,7 @@ void EngineFeeder::onEvent(const Event& ev) {
             char buf[64];
             std::snprintf(buf, sizeof buf, "step %d/%d in %.0f s: ", c.step + 2, g.stepCount,
                           guidance_->startsIn(c.step + 1, im->sample.t));
-            message(StatusEvent::Severity::Info, "next_step", buf + nx.instruction);
+            message(StatusEvent::Severity::Info, "next_step", buf + guidance_->instructionNow(static_cast<std::size_t>(c.step + 1)));
           }
         }
       }

@@ -2,7 +2,7 @@
 #pragma once
 /// @file live_pipeline.h
 /// LivePipeline: the receiver side of a live session or a replay, wired once for every front
-/// end (`starcal-cli live|replay`, the workbench's LiveController):
+/// end (`starcal-cli live|replay`, the workbench's SessionController):
 ///   received chunk -> [RecordingWriter] -> LiveSession -> EngineFeeder
 /// built from the recording header (docs/live.md, section 4), so that a live session and the
 /// replay of its recording compute the same estimates bit for bit. On top of the feeder it

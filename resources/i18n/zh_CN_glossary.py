@@ -490,6 +490,11 @@ ZH = {
     "Browse…": "浏览…",
     "Replay a recording": "回放记录",
     "StarCal recordings (*.scr);;All files (*)": "StarCal 记录 (*.scr);;所有文件 (*)",
+    "simulation (seed %1)": "仿真(种子 %1)",
+    "end of the plan": "计划结束",
+    " (now pitch %1, roll %2, heading %3 deg: heading %4 deg to go)": "(当前俯仰 %1°、横滚 %2°、航向 %3°:航向还需转动 %4°)",
+    "verdict %1": "结论 %1",
+    "no verdict (the summary could not be read)": "无结论(无法读取摘要)",
 }
 
 

@@ -58,7 +58,7 @@ class TstGuiExport : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.setScenario(shortScenario());
     QSignalSpy finished(&w, &MainWindow::runFinished);
-    w.runController()->setSpeed(0.0);
+    w.sessionController()->setSpeed(0.0);
     w.startRun();
     QVERIFY(finished.wait(60000));
 
@@ -96,7 +96,7 @@ class TstGuiExport : public QObject {
     QVERIFY(!QFile::exists(report + ".part"));
     ReportInput in;
     in.scenario = w.scenario();
-    in.run = w.runController()->lastResult().get();
+    in.run = w.sessionController()->lastResult().get();
     const QString html = reportHtml(in);
     QVERIFY(html.contains("alpha") || html.contains(QString::fromUtf8("αx")));
     QVERIFY(html.contains("arcsec"));

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Live calibration in the workbench (issue #5), offscreen:
 //  (a) a recording made here (simulated device with faults -> RecordingWriter) replayed through
-//      the GUI's LiveController gives the same final estimate as `starcal-cli replay`, bit for bit;
+//      the GUI's SessionController gives the same final estimate as `starcal-cli replay`, bit for bit;
 //  (b) a live UDP loopback: simulated-device frames sent from this thread to the controller's
 //      socket; the health table counts what was sent, the procedure panel goes through every
 //      step, the plots fill;
@@ -28,7 +28,7 @@
 #include "innovationplot.h"
 #include "link_protocol.h"
 #include "live_pipeline.h"
-#include "livecontroller.h"
+#include "sessioncontroller.h"
 #include "livepanels.h"
 #include "mainwindow.h"
 #include "panels.h"
@@ -100,12 +100,12 @@ class TstGuiLive : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.sourceSelector()->setSource(SourceSelector::Source::Replay);
     w.sourceSelector()->setReplayFile(scr);
-    w.liveController()->setSpeed(0.0);
+    w.sessionController()->setSpeed(0.0);
     QSignalSpy finished(&w, &MainWindow::runFinished);
     w.startRun();
-    QCOMPARE(w.liveController()->state(), LiveController::State::Running);
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Running);
     QVERIFY(finished.wait(30000));
-    const LiveEndPtr e = w.liveController()->lastEnd();
+    const SessionEndPtr e = w.sessionController()->lastEnd();
     QVERIFY(e && e->result);
     QVERIFY(!e->sessionStopped);
     QCOMPARE(e->reason, QString("end of the recording"));
@@ -152,7 +152,7 @@ class TstGuiLive : public QObject {
     QSignalSpy finished(&w, &MainWindow::runFinished);
     w.startRun();
     QVERIFY(finished.wait(30000));
-    const LiveEndPtr e = w.liveController()->lastEnd();
+    const SessionEndPtr e = w.sessionController()->lastEnd();
     QVERIFY(e->sessionStopped);
     QVERIFY2(e->reason.startsWith("session stopped: IMU gap of"), qPrintable(e->reason));
     QVERIFY2(e->result->cancelled, "a stopped session is not a finished one");
@@ -173,7 +173,7 @@ class TstGuiLive : public QObject {
     QCOMPARE(w.linkSettings()->transport()->currentIndex(), int(LinkSettingsPanel::Transport::TcpListen));
     w.linkSettings()->setRecording(false);
     w.linkSettings()->setIdleTimeout(0.0);  // only the link closing ends it
-    QSignalSpy started(w.liveController(), &LiveController::started);
+    QSignalSpy started(w.sessionController(), &SessionController::started);
     QSignalSpy finished(&w, &MainWindow::runFinished);
     w.startRun();
     QVERIFY(started.wait(10000));
@@ -195,7 +195,7 @@ class TstGuiLive : public QObject {
     }
     dev.disconnectFromHost();
     QVERIFY(finished.wait(20000));
-    const LiveEndPtr e = w.liveController()->lastEnd();
+    const SessionEndPtr e = w.sessionController()->lastEnd();
     QCOMPARE(e->reason, QString("the device closed the TCP connection"));
     QCOMPARE(w.healthPanel()->value("frames"), QString::number(sent));
     QVERIFY(std::abs(e->result->endTime - 60.0) < 0.05);
@@ -218,8 +218,8 @@ class TstGuiLive : public QObject {
     QVERIFY2(w.linkSettings()->validationError().isEmpty(), qPrintable(w.linkSettings()->validationError()));
     // A device does not wait: no pause for a live link.
     QVERIFY(!w.findChild<RunPanel*>()->pauseButton()->toolTip().isEmpty());
-    QSignalSpy started(w.liveController(), &LiveController::started);
-    QSignalSpy snaps(w.liveController(), &LiveController::snapshotReady);
+    QSignalSpy started(w.sessionController(), &SessionController::started);
+    QSignalSpy snaps(w.sessionController(), &SessionController::snapshotReady);
     QSignalSpy finished(&w, &MainWindow::runFinished);
     w.startRun();
     QVERIFY(started.wait(10000));
@@ -250,7 +250,7 @@ class TstGuiLive : public QObject {
     }
     QCOMPARE(sent, dev.injected().sent);
     QVERIFY(finished.wait(20000));  // the idle timeout ends it
-    const LiveEndPtr e = w.liveController()->lastEnd();
+    const SessionEndPtr e = w.sessionController()->lastEnd();
     QVERIFY(e);
     QCOMPARE(e->reason, QString("no data for the idle time"));
 
@@ -287,7 +287,7 @@ class TstGuiLive : public QObject {
     for (TimePlot* p : w.timePlots()) QVERIFY(p->pointCount() >= 40);
     QVERIFY(w.innovationPlot()->pointCount() >= 40);
     QVERIFY(std::abs(r.endTime - 60.0) < 0.05);
-    QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Idle);
   }
 
   void guidanceWordedInTheUiLanguage() {
@@ -355,14 +355,14 @@ class TstGuiLive : public QObject {
     w.setScenario(shortScenario());
     w.sourceSelector()->setSource(SourceSelector::Source::Live);
     LinkSettingsPanel* ls = w.linkSettings();
-    QSignalSpy started(w.liveController(), &LiveController::started);
+    QSignalSpy started(w.sessionController(), &SessionController::started);
 
     ls->setRecording(false);
     ls->transport()->setCurrentIndex(int(LinkSettingsPanel::Transport::Udp));
     ls->portEdit()->setText("70000");
     QVERIFY2(ls->errorLabel()->text().contains("port must be an integer 0..65535"), qPrintable(ls->errorLabel()->text()));
     w.startRun();
-    QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Idle);
 
     ls->portEdit()->setText("abc");
     QVERIFY(ls->errorLabel()->text().contains("port must be an integer"));
@@ -370,10 +370,10 @@ class TstGuiLive : public QObject {
     ls->portEdit()->setText("0");
     QVERIFY2(ls->errorLabel()->text().contains("TCP client needs"), qPrintable(ls->errorLabel()->text()));
     w.startRun();
-    QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Idle);
 
     // Errors found when opening the link come back from the worker and are shown too.
-    QSignalSpy failed(w.liveController(), &LiveController::failed);
+    QSignalSpy failed(w.sessionController(), &SessionController::failed);
     ls->transport()->setCurrentIndex(int(LinkSettingsPanel::Transport::Udp));
     ls->hostEdit()->setText("999.1.1.1");
     ls->portEdit()->setText("5600");
@@ -381,7 +381,7 @@ class TstGuiLive : public QObject {
     w.startRun();
     QVERIFY(failed.wait(5000));
     QVERIFY2(ls->errorLabel()->text().contains("not an address"), qPrintable(ls->errorLabel()->text()));
-    QCOMPARE(w.liveController()->state(), LiveController::State::Idle);
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Idle);
 
     QUdpSocket busy;
     QVERIFY(busy.bind(QHostAddress::LocalHost, 0, QUdpSocket::DontShareAddress));

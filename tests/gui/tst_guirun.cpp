@@ -44,13 +44,13 @@ class TstGuiRun : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.setScenario(shortScenario());
     QCOMPARE(w.planEditor()->model()->duration(), 60.0);
-    w.runController()->setSpeed(0.0);
+    w.sessionController()->setSpeed(0.0);
     QSignalSpy finished(&w, &MainWindow::runFinished);
-    QSignalSpy batches(w.runController(), &RunController::batchReady);
+    QSignalSpy batches(w.sessionController(), &SessionController::batchReady);
     w.startRun();
-    QVERIFY(w.runController()->state() != RunController::State::Idle);
+    QVERIFY(w.sessionController()->state() != SessionController::State::Idle);
     QVERIFY(finished.wait(60000));
-    const RunResultPtr r = w.runController()->lastResult();
+    const RunResultPtr r = w.sessionController()->lastResult();
     QVERIFY(r);
     QVERIFY(!r->cancelled);
     QVERIFY(std::abs(r->endTime - 60.0) < 0.02);
@@ -84,26 +84,26 @@ class TstGuiRun : public QObject {
     MainWindow w;
     w.setQuiet(true);
     w.setScenario(shortScenario());
-    w.runController()->setSpeed(20.0);  // 60 s of plan in 3 s
+    w.sessionController()->setSpeed(20.0);  // 60 s of plan in 3 s
     QSignalSpy finished(&w, &MainWindow::runFinished);
-    QSignalSpy progress(w.runController(), &RunController::progress);
+    QSignalSpy progress(w.sessionController(), &SessionController::progress);
     w.startRun();
     QTRY_VERIFY_WITH_TIMEOUT(progress.count() >= 3, 10000);
     w.togglePause();
-    QCOMPARE(w.runController()->state(), RunController::State::Paused);
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Paused);
     QTest::qWait(100);
     const int before = progress.count();
     QTest::qWait(300);
     QVERIFY(progress.count() - before <= 1);  // nothing moves while paused
     w.togglePause();
-    QCOMPARE(w.runController()->state(), RunController::State::Running);
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Running);
     QTRY_VERIFY_WITH_TIMEOUT(progress.count() > before + 2, 10000);
     w.stopRun();
     QVERIFY(finished.wait(10000));
-    const RunResultPtr r = w.runController()->lastResult();
+    const RunResultPtr r = w.sessionController()->lastResult();
     QVERIFY(r->cancelled);
     QVERIFY(r->endTime < 60.0);
-    QCOMPARE(w.runController()->state(), RunController::State::Idle);
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Idle);
   }
 
   void dragAndDropFiles() {

@@ -352,6 +352,35 @@ class TstGuidance : public QObject {
     QVERIFY2(std::abs(cs[7].end - (g.steps()[7].end + 3.0)) < 0.02, qPrintable(QString::number(cs[7].end - g.steps()[7].end)));
   }
 
+  void slewInstructionFromTheAttitudeNow() {
+    // A slew's target is absolute; the table stands 137 deg off the plan's heading. Once the engine
+    // gives the attitude, the instruction says where the IMU stands and the heading left to turn
+    // (the plan's nominal start would say 30 deg; the truth is 30 - 137 - 5 = -112 deg).
+    Plan plan;
+    Segment hold, slew;
+    hold.duration = 10.0;
+    slew.type = SegmentType::RotateTo;
+    slew.target = Euler{0.0, 0.0, 30 * kDeg};
+    slew.maxRate = 5 * kDeg;
+    plan.segments = {hold, slew, hold};
+    Guidance g(plan);
+    QCOMPARE(g.steps()[1].kind, GuidanceStep::Kind::Slew);
+    const std::string before = g.instructionNow(1);
+    QCOMPARE(before, g.steps()[1].instruction);  // no attitude yet: the plan's words only
+    QVERIFY(!g.state(1.0).hasAttitude);
+    g.setAttitude(eulerToDcm(Euler{2 * kDeg, -1 * kDeg, 142 * kDeg}));
+    const std::string now = g.instructionNow(1);
+    QVERIFY2(now.find("now pitch 2.0, roll -1.0, heading 142.0 deg") != std::string::npos, now.c_str());
+    QVERIFY2(now.find("heading -112.0 deg to go") != std::string::npos, now.c_str());
+    const GuidanceState st = g.state(10.5);  // the slew is due
+    QVERIFY(st.hasAttitude);
+    QCOMPARE(st.step, 1);
+    QVERIFY2(st.instruction == now, st.instruction.c_str());
+    QVERIFY(std::abs(st.attitude.yaw - 142 * kDeg) < 1e-9);
+    // Holds and body-axis rotations keep their words: they do not depend on the heading.
+    QCOMPARE(g.instructionNow(0), g.steps()[0].instruction);
+  }
+
   void largeTurnsComposedAndBackToBack() {
     // heading +270 deg (past 180: unwrapped), then pitch -30 deg straight after, no hold between.
     Plan p;

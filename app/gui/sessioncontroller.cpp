@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "livecontroller.h"
+#include "sessioncontroller.h"
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 #include <thread>
 
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QTimer>
 
@@ -21,32 +24,113 @@ namespace starcal::gui {
 
 namespace {
 constexpr std::size_t kMaxMessagesPerSnapshot = 200;
-}
 
-struct LiveWorker::Session {
-  bool replay = false;
+void lowerThreadPriority() {
+#ifdef __linux__
+  // Simulations and replays run flat out at full speed; the GUI thread must win the CPU when both
+  // want it. (QThread priorities are no-ops under SCHED_OTHER; a per-thread nice value is not.)
+  static thread_local bool niced = [] { return setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 5) == 0; }();
+  (void)niced;
+#endif
+}
+}  // namespace
+
+struct SessionWorker::Session {
+  SessionRequest::Mode mode = SessionRequest::Mode::Simulation;
   QString where;
-  std::unique_ptr<live::LivePipeline> pipe;
-  std::unique_ptr<app::LiveLinkRun> link;
-  std::unique_ptr<QTimer> publishTimer;
+  std::unique_ptr<live::LivePipeline> pipe;  ///< replay, live
+  std::unique_ptr<app::LiveLinkRun> link;    ///< live
+  std::unique_ptr<QTimer> publishTimer;      ///< live
   std::shared_ptr<RunBatch> pending = std::make_shared<RunBatch>();
   std::vector<live::StatusEvent> messages;
   QElapsedTimer wall, sincePublish;
   bool dirty = true, truncated = false;
 };
 
-LiveWorker::LiveWorker() = default;
-LiveWorker::~LiveWorker() = default;
+SessionWorker::SessionWorker() = default;
+SessionWorker::~SessionWorker() = default;
 
-void LiveWorker::run(const LiveRequest& req) {
+void SessionWorker::run(const SessionRequest& req) {
   s_.reset();  // a session that ended inside a link callback is deleted here at the latest
+  lowerThreadPriority();
   try {
-    if (req.mode == LiveRequest::Mode::Replay) runReplay(req);
-    else startLive(req);
+    switch (req.mode) {
+      case SessionRequest::Mode::Simulation: runSimulation(req); break;
+      case SessionRequest::Mode::Replay: runReplay(req); break;
+      case SessionRequest::Mode::Live: startLive(req); break;
+    }
   } catch (const std::exception& e) {
     s_.reset();
     emit failed(QString::fromStdString(e.what()));
   }
+}
+
+template <class Step, class Now, class Publish>
+bool SessionWorker::paced(Step step, Now now, Publish publish) {
+  QElapsedTimer pace;
+  pace.start();
+  double paceT = -1.0;
+  double paceSpeed = speed.load();
+  for (;;) {
+    if (cancel.load(std::memory_order_relaxed)) return true;
+    if (paused.load()) {
+      publish(true);
+      while (paused.load() && !cancel.load()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      paceT = -1.0;
+    }
+    const double sp = speed.load(std::memory_order_relaxed);
+    const double t = now();
+    if (sp != paceSpeed || paceT < 0) {
+      paceSpeed = sp;
+      paceT = t;
+      pace.restart();
+    }
+    if (sp > 0) {
+      for (;;) {
+        const double ahead = (t - paceT) / sp - static_cast<double>(pace.nsecsElapsed()) * 1e-9;  // wall seconds
+        if (ahead <= 0 || cancel.load() || paused.load() || speed.load() != sp) break;
+        publish(false);
+        std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(std::min(ahead, 0.01) * 1e6)));
+      }
+    }
+    if (!step()) return false;
+    publish(false);
+  }
+}
+
+void SessionWorker::runSimulation(const SessionRequest& req) {
+  s_ = std::make_unique<Session>();
+  Session& s = *s_;
+  s.mode = req.mode;
+  s.where = tr("simulation (seed %1)").arg(req.seed);
+  RunOptions opt;
+  opt.historyInterval = 1.0;
+  opt.onRow = [&s](const HistoryRow& row) { s.pending->rows.push_back(row); };
+  opt.onInnovation = [&s](const InnovationRow& ir) { s.pending->innovations.push_back(ir); };
+  SimulationRun run(req.scenario, req.seed, opt);
+  const double duration = run.duration();
+  emit prepared(std::make_shared<const Scenario>(req.scenario), s.where);
+  s.sincePublish.start();
+  auto flush = [&](bool force) {
+    if (!force && s.sincePublish.elapsed() < batchIntervalMs) return;
+    s.sincePublish.restart();
+    s.pending->simTime = run.time();
+    s.pending->fraction = duration > 0 ? run.time() / duration : 1.0;
+    emit batch(s.pending);
+    s.pending = std::make_shared<RunBatch>();
+  };
+  // The loop of runSimulation (core/session.cpp), 16 samples a step so that it can pace, pause
+  // and cancel.
+  const bool cancelled = paced([&] { return run.step(16); }, [&] { return run.time(); }, flush);
+  auto e = std::make_shared<SessionEnd>();
+  e->mode = req.mode;
+  e->reason = cancelled ? tr("stopped by the operator") : tr("end of the plan");
+  auto res = std::make_shared<RunResult>(run.finish(cancelled));
+  e->result = res;
+  e->summaryJson = QString::fromStdString(runSummaryJson(*res).dump(2));
+  flush(true);
+  s_.reset();
+  emit ended(e);
 }
 
 namespace {
@@ -59,11 +143,11 @@ live::PipelineOptions pipelineOptions(std::shared_ptr<RunBatch>* pending) {
 }
 }  // namespace
 
-void LiveWorker::runReplay(const LiveRequest& req) {
+void SessionWorker::runReplay(const SessionRequest& req) {
   live::RecordingReader rd(req.replayPath.toStdString());
   s_ = std::make_unique<Session>();
   Session& s = *s_;
-  s.replay = true;
+  s.mode = req.mode;
   s.where = req.replayPath;
   s.pipe = std::make_unique<live::LivePipeline>(rd.header(), pipelineOptions(&s.pending));
   s.wall.start();
@@ -71,41 +155,15 @@ void LiveWorker::runReplay(const LiveRequest& req) {
   emit prepared(std::make_shared<const Scenario>(s.pipe->scenario()), s.where);
   // Paced by engine time, like a simulation: x1 replays the session as long as it lasted
   // (a recording made at full link speed has no usable receipt times to pace by).
-  QElapsedTimer pace;
-  pace.start();
-  double paceT = -1.0;
-  double paceSpeed = speed.load();
   live::Record r;
-  bool cancelled = false;
-  while (rd.next(r)) {
-    if (cancel.load()) {
-      cancelled = true;
-      break;
-    }
-    if (paused.load()) {
-      publish(s, true);
-      while (paused.load() && !cancel.load()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      paceT = -1.0;
-    }
-    const double sp = speed.load();
-    const double t = s.pipe->session().imuTime();
-    if (sp != paceSpeed || paceT < 0) {
-      paceSpeed = sp;
-      paceT = t;
-      pace.restart();
-    }
-    if (sp > 0) {
-      for (;;) {
-        const double ahead = (t - paceT) / sp - static_cast<double>(pace.nsecsElapsed()) * 1e-9;  // wall seconds
-        if (ahead <= 0 || cancel.load() || paused.load() || speed.load() != sp) break;
-        publish(s, false);
-        std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(std::min(ahead, 0.01) * 1e6)));
-      }
-    }
-    s.pipe->apply(r);  // the same call as `starcal-cli replay`
-    s.dirty = true;
-    publish(s, false);
-  }
+  const bool cancelled = paced(
+      [&] {
+        if (!rd.next(r)) return false;
+        s.pipe->apply(r);  // the same call as `starcal-cli replay`
+        s.dirty = true;
+        return true;
+      },
+      [&] { return s.pipe->session().imuTime(); }, [&](bool force) { publish(s, force); });
   s.truncated = rd.truncated();
   QString reason = cancelled ? tr("stopped by the operator")
                    : s.truncated ? tr("end of the recording (it ends in a partial record)") : tr("end of the recording");
@@ -115,7 +173,7 @@ void LiveWorker::runReplay(const LiveRequest& req) {
   s_.reset();
 }
 
-void LiveWorker::startLive(const LiveRequest& req) {
+void SessionWorker::startLive(const SessionRequest& req) {
   const link::LinkUrl url = link::parseLinkUrl(req.url.toStdString());
   Scenario sc = req.scenario;
   sc.validate();
@@ -123,6 +181,7 @@ void LiveWorker::startLive(const LiveRequest& req) {
   lo.maxBridgeSamples = req.maxBridgeSamples;
   s_ = std::make_unique<Session>();
   Session& s = *s_;
+  s.mode = req.mode;
   s.pipe = std::make_unique<live::LivePipeline>(live::LivePipeline::header(sc, lo, url.toString()), pipelineOptions(&s.pending));
   if (!req.recordPath.isEmpty()) {
     QDir().mkpath(QFileInfo(req.recordPath).absolutePath());
@@ -167,7 +226,7 @@ void LiveWorker::startLive(const LiveRequest& req) {
   publish(s, true);
 }
 
-void LiveWorker::publish(Session& s, bool force) {
+void SessionWorker::publish(Session& s, bool force) {
   for (live::StatusEvent& m : s.pipe->feeder().takeMessages()) {
     s.messages.push_back(std::move(m));
     s.dirty = true;
@@ -180,7 +239,7 @@ void LiveWorker::publish(Session& s, bool force) {
   const live::LivePipeline& p = *s.pipe;
   const live::LiveSession& ses = p.session();
   auto sn = std::make_shared<LiveSnapshot>();
-  sn->replay = s.replay;
+  sn->replay = s.mode == SessionRequest::Mode::Replay;
   sn->where = s.where;
   sn->engineTime = ses.imuTime();
   sn->duration = p.duration();
@@ -224,13 +283,14 @@ void LiveWorker::publish(Session& s, bool force) {
   emit snapshot(sn);
 }
 
-void LiveWorker::endSession(const QString& reason, bool cancelled) {
+void SessionWorker::endSession(const QString& reason, bool cancelled) {
   if (!s_) return;
   Session& s = *s_;
   if (s.publishTimer) s.publishTimer->stop();
   s.pipe->finish();
   publish(s, true);
-  auto e = std::make_shared<LiveEnd>();
+  auto e = std::make_shared<SessionEnd>();
+  e->mode = s.mode;
   e->reason = reason;
   e->sessionStopped = s.pipe->session().stopped();
   e->truncated = s.truncated;
@@ -244,45 +304,60 @@ void LiveWorker::endSession(const QString& reason, bool cancelled) {
   emit ended(e);
 }
 
-LiveController::LiveController(QObject* parent) : QObject(parent), worker_(new LiveWorker) {
+SessionController::SessionController(QObject* parent) : QObject(parent), worker_(new SessionWorker) {
   qRegisterMetaType<RunBatchPtr>();
   qRegisterMetaType<RunResultPtr>();
-  qRegisterMetaType<LiveRequest>();
+  qRegisterMetaType<SessionRequest>();
   qRegisterMetaType<LiveSnapshotPtr>();
-  qRegisterMetaType<LiveEndPtr>();
+  qRegisterMetaType<SessionEndPtr>();
+  qRegisterMetaType<Scenario>();
   qRegisterMetaType<std::shared_ptr<const Scenario>>();
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-  connect(worker_, &LiveWorker::prepared, this, [this](std::shared_ptr<const Scenario> sc, const QString& where) {
+  connect(worker_, &SessionWorker::prepared, this, [this](std::shared_ptr<const Scenario> sc, const QString& where) {
     where_ = where;
     duration_ = Trajectory(sc->plan).duration();
     emit started(sc, where);
   });
-  connect(worker_, &LiveWorker::batch, this, [this](RunBatchPtr b) {
+  connect(worker_, &SessionWorker::batch, this, [this](RunBatchPtr b) {
     if (state_ == State::Idle) return;
+    const qint64 ms = wall_.elapsed();
+    if (ms > lastWallMs_ && b->simTime > lastT_) {
+      const double r = (b->simTime - lastT_) / (static_cast<double>(ms - lastWallMs_) * 1e-3);
+      rateEstimate_ = rateEstimate_ > 0 ? 0.8 * rateEstimate_ + 0.2 * r : r;
+    }
+    lastT_ = b->simTime;
+    lastWallMs_ = ms;
     emit batchReady(b);
-    const double sp = worker_->speed.load();
+    // Time left: a live session runs at the device's pace (1 s of engine time a second); a paced
+    // run at its speed; an unpaced one at the rate measured so far.
     const double left = std::max(0.0, duration_ - b->simTime);
-    emit progress(b->fraction, b->simTime, !isReplay() ? left : sp > 0 ? left / sp : -1.0);
+    const double sp = worker_->speed.load();
+    const double secondsLeft = state_ == State::Paused ? -1.0
+                               : isLive()              ? left
+                               : sp > 0                ? left / sp
+                               : rateEstimate_ > 0     ? left / rateEstimate_
+                                                       : -1.0;
+    emit progress(b->fraction, b->simTime, secondsLeft);
   });
-  connect(worker_, &LiveWorker::snapshot, this, [this](LiveSnapshotPtr s) {
+  connect(worker_, &SessionWorker::snapshot, this, [this](LiveSnapshotPtr s) {
     snap_ = s;
     emit snapshotReady(s);
   });
-  connect(worker_, &LiveWorker::ended, this, [this](LiveEndPtr e) {
+  connect(worker_, &SessionWorker::ended, this, [this](SessionEndPtr e) {
     last_ = e;
     setState(State::Idle);
     emit finished(e);
   });
-  connect(worker_, &LiveWorker::failed, this, [this](const QString& m) {
+  connect(worker_, &SessionWorker::failed, this, [this](const QString& m) {
     setState(State::Idle);
     emit failed(m);
   });
-  thread_.setObjectName(QStringLiteral("starcal-live"));
+  thread_.setObjectName(QStringLiteral("starcal-session"));
   thread_.start();
 }
 
-LiveController::~LiveController() {
+SessionController::~SessionController() {
   worker_->cancel = true;
   worker_->paused = false;
   // A live session ends at the worker's next tick; its last signals are dropped with us.
@@ -290,31 +365,34 @@ LiveController::~LiveController() {
   thread_.wait();
 }
 
-void LiveController::setState(State s) {
+void SessionController::setState(State s) {
   if (s == state_) return;
   state_ = s;
   emit stateChanged(s);
 }
 
-QString LiveController::validate(const LiveRequest& req) {
-  if (req.mode == LiveRequest::Mode::Replay) {
+QString SessionController::validate(const SessionRequest& req) {
+  if (req.mode == Mode::Replay) {
     if (req.replayPath.trimmed().isEmpty()) return tr("choose a recording (.scr) to replay");
     const QFileInfo fi(req.replayPath);
     if (!fi.exists()) return tr("the recording %1 does not exist").arg(req.replayPath);
     if (!fi.isFile() || !fi.isReadable()) return tr("the recording %1 cannot be read").arg(req.replayPath);
     return {};
   }
-  const QString err = validateLink(req.url, req.idleTimeout, req.recordPath);
-  if (!err.isEmpty()) return err;
+  if (req.mode == Mode::Live) {
+    const QString err = validateLink(req.url, req.idleTimeout, req.recordPath);
+    if (!err.isEmpty()) return err;
+  }
   try {
     req.scenario.validate();
+    (void)Trajectory(req.scenario.plan);
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }
   return {};
 }
 
-QString LiveController::validateLink(const QString& url, double idleTimeout, const QString& recordPath) {
+QString SessionController::validateLink(const QString& url, double idleTimeout, const QString& recordPath) {
   link::LinkUrl u;
   try {
     u = link::parseLinkUrl(url.toStdString());
@@ -329,7 +407,7 @@ QString LiveController::validateLink(const QString& url, double idleTimeout, con
   return {};
 }
 
-void LiveController::start(const LiveRequest& req) {
+void SessionController::start(const SessionRequest& req) {
   if (state_ != State::Idle) return;
   const QString err = validate(req);
   if (!err.isEmpty()) {
@@ -339,33 +417,39 @@ void LiveController::start(const LiveRequest& req) {
   mode_ = req.mode;
   worker_->cancel = false;
   worker_->paused = false;
-  if (req.mode == LiveRequest::Mode::Replay && req.replaySpeed >= 0) worker_->speed = req.replaySpeed;
+  if (req.mode != Mode::Live && req.speed >= 0) worker_->speed = req.speed;
   where_.clear();
   snap_.reset();
   duration_ = 0.0;
+  lastT_ = 0.0;
+  lastWallMs_ = 0;
+  rateEstimate_ = 0.0;
+  wall_.start();
   setState(State::Running);
-  LiveWorker* w = worker_;
+  SessionWorker* w = worker_;
   QMetaObject::invokeMethod(w, [w, req] { w->run(req); }, Qt::QueuedConnection);
 }
 
-void LiveController::pause() {
-  if (state_ != State::Running || !isReplay()) return;
+void SessionController::pause() {
+  if (state_ != State::Running || isLive()) return;
   worker_->paused = true;
   setState(State::Paused);
 }
 
-void LiveController::resume() {
+void SessionController::resume() {
   if (state_ != State::Paused) return;
   worker_->paused = false;
+  rateEstimate_ = 0.0;
+  lastWallMs_ = wall_.elapsed();
   setState(State::Running);
 }
 
-void LiveController::stop() {
+void SessionController::stop() {
   if (state_ == State::Idle) return;
   worker_->cancel = true;
   worker_->paused = false;
 }
 
-void LiveController::setSpeed(double x) { worker_->speed = x < 0 ? 0.0 : x; }
+void SessionController::setSpeed(double x) { worker_->speed = x < 0 ? 0.0 : x; }
 
 }  // namespace starcal::gui
