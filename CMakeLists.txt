@@ -44,7 +44,7 @@ if(STARCAL_WERROR)
   target_compile_options(starcal_flags INTERFACE -Werror)
 endif()
 if(STARCAL_ENABLE_SANITIZERS)
-  target_compile_options(starcal_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_compile_options(starcal_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(starcal_flags INTERFACE -fsanitize=address,undefined)
 endif()
 

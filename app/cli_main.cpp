@@ -10,10 +10,13 @@
 #include <iostream>
 #include <thread>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_exit.h"
 #include "cli_scenario.h"
 #include "cli_live.h"
 #include "cli_sky.h"
@@ -64,9 +67,11 @@ using cli::loadScenarioArgs;
 
 void writeText(const std::string& path, const std::string& text) { jsonu::writeFileAtomic(path, text); }
 
+/// "\r 42.0 %" on a terminal; nothing when stderr is a file or a pipe (a log would collect
+/// every update on one line: " 1.0 %100.0 %").
 class Progress {
  public:
-  explicit Progress(bool quiet) : quiet_(quiet) {}
+  explicit Progress(bool quiet) : quiet_(quiet || !isatty(fileno(stderr))) {}
   void operator()(double frac) {
     if (quiet_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -147,7 +152,7 @@ int cmdRun(const std::vector<std::string>& args) {
                 (r.lsq->alpha.z() - r.finalTruth[kAlpha + 2]) / units::kArcsec);
   }
   std::printf("%s\n", verdictLine(verdict).c_str());
-  return verdict.status == Verdict::Status::Fail ? 5 : 0;
+  return verdict.status == Verdict::Status::Fail ? cli::kExitVerdictFail : cli::kExitOk;
 }
 
 int cmdMonteCarlo(const std::vector<std::string>& args) {
@@ -159,7 +164,7 @@ int cmdMonteCarlo(const std::vector<std::string>& args) {
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   opt.threads = static_cast<int>(a.integer("--threads", hw, 1, 256));
   opt.seed = sc.seed;
-  const bool quiet = a.has("--quiet");
+  const bool quiet = a.has("--quiet") || !isatty(fileno(stderr));  // no "\r" updates into a log
   auto last = std::chrono::steady_clock::now();
   opt.progress = [&](int done, int total) {
     if (quiet) return;
@@ -202,7 +207,7 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
-  try {
+  return cli::runMapped("starcal-cli", kUsage, [&]() -> int {
     if (cmd == "presets") return cmdPresets();
     if (cmd == "run") return cmdRun(args);
     if (cmd == "montecarlo") return cmdMonteCarlo(args);
@@ -213,14 +218,5 @@ int main(int argc, char** argv) {
     if (cmd == "replay") return cli::runReplayCommand(args);
     if (cmd == "sky") return cli::runSkyCommand(args, std::cout, std::cerr, cli::defaultSkyCatalogPath());
     throw UsageError("unknown command \"" + cmd + "\"");
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "starcal-cli: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "starcal-cli: error: %s\n", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "starcal-cli: internal error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -12,11 +13,7 @@ std::string typeName(const json& j) { return j.type_name(); }
 
 void fail(const std::string& path, const std::string& expected, const json* got) {
   std::string msg = path + ": expected " + expected;
-  if (got) {
-    std::string dump = got->dump();
-    if (dump.size() > 40) dump = dump.substr(0, 37) + "...";
-    msg += ", got " + typeName(*got) + " " + dump;
-  }
+  if (got) msg += ", got " + typeName(*got) + " " + brief(*got);
   throw InputError(msg);
 }
 
@@ -107,27 +104,188 @@ void onlyKeys(const json& obj, const std::vector<std::string>& keys, const std::
   }
 }
 
+namespace {
+
+std::string lineCol(const std::string& text, std::size_t off) {
+  if (off > text.size()) off = text.size();
+  int line = 1, col = 1;
+  for (std::size_t i = 0; i < off; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(col);
+}
+
+/// Raised by the parser callback; carries the message and where to look for the position.
+struct Refused {
+  std::string why;
+  std::string key;  // a duplicate key: its second occurrence is the place
+};
+
+/// Offset of the bracket that opens level depth + 1 (outside strings), or npos.
+std::size_t tooDeepAt(const std::string& text, int depth) {
+  int d = 0;
+  bool str = false, esc = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (str) {
+      if (esc) esc = false;
+      else if (c == '\\') esc = true;
+      else if (c == '"') str = false;
+    } else if (c == '"') {
+      str = true;
+    } else if (c == '[' || c == '{') {
+      if (++d > depth) return i;
+    } else if (c == ']' || c == '}') {
+      --d;
+    }
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
+json parse(const std::string& text, const std::string& where) {
+  // The callback sees every start, key and end: it bounds the depth (the library's dump, copy
+  // and comparison recurse, so a 100k-deep value would overflow the stack) and refuses a key
+  // given twice in one object (the library keeps the last silently).
+  std::vector<std::vector<std::string>> keys;  // per open object (arrays: an empty marker)
+  int depth = 0;
+  auto cb = [&](int, json::parse_event_t ev, json& parsed) -> bool {
+    switch (ev) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        if (++depth > kMaxDepth)
+          throw Refused{"values nested deeper than " + std::to_string(kMaxDepth) + " levels", ""};
+        keys.emplace_back();
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        --depth;
+        if (!keys.empty()) keys.pop_back();
+        break;
+      case json::parse_event_t::key:
+        if (!keys.empty() && parsed.is_string()) {
+          const std::string& k = parsed.get_ref<const std::string&>();
+          for (const auto& seen : keys.back())
+            if (seen == k) throw Refused{"key \"" + printable(k, 40) + "\" given twice in one object", k};
+          keys.back().push_back(k);
+        }
+        break;
+      case json::parse_event_t::value: break;
+    }
+    return true;
+  };
+  try {
+    return json::parse(text, cb);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto pos = what.find("syntax error");
+    if (pos != std::string::npos) what = what.substr(pos);
+    throw InputError(where + ":" + lineCol(text, e.byte > 0 ? e.byte - 1 : 0) + ": invalid JSON: " + what);
+  } catch (const Refused& r) {
+    // The callback does not know the offset: find the place in the text.
+    std::size_t off = std::string::npos;
+    if (r.key.empty()) {
+      off = tooDeepAt(text, kMaxDepth);
+    } else {
+      const std::string quoted = json(r.key).dump();
+      off = text.find(quoted);
+      if (off != std::string::npos) off = text.find(quoted, off + 1);
+    }
+    throw InputError(where + (off == std::string::npos ? "" : ":" + lineCol(text, off)) + ": invalid JSON: " + r.why);
+  } catch (const json::out_of_range& e) {
+    // "number overflow parsing '1e309'": find the number for its line and column.
+    std::string what = e.what();
+    std::string at;
+    const auto q1 = what.find('\''), q2 = what.rfind('\'');
+    if (q1 != std::string::npos && q2 > q1) {
+      const std::string num = what.substr(q1 + 1, q2 - q1 - 1);
+      const auto off = text.find(num);
+      if (off != std::string::npos) at = ":" + lineCol(text, off);
+      what = "the number " + printable(num, 40) + " is beyond the range of a double";
+    }
+    throw InputError(where + at + ": invalid JSON: " + what);
+  } catch (const json::exception& e) {
+    throw InputError(where + ": invalid JSON: " + e.what());
+  }
+}
+
 json readFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file for reading");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    // Translate the byte offset into line and column.
-    std::size_t off = e.byte > 0 ? e.byte - 1 : 0;
-    if (off > text.size()) off = text.size();
-    int line = 1, col = 1;
-    for (std::size_t i = 0; i < off; ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
-    }
-    std::string what = e.what();
-    const auto pos = what.find("syntax error");
-    if (pos != std::string::npos) what = what.substr(pos);
-    throw InputError(path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": invalid JSON: " + what);
+  if (in.bad()) throw InputError(path + ": read failed");
+  return parse(ss.str(), path);
+}
+
+std::string brief(const json& j, std::size_t maxLen) {
+  std::string out;
+  switch (j.type()) {
+    case json::value_t::object: out = "{...} (" + std::to_string(j.size()) + " keys)"; break;
+    case json::value_t::array: out = "[...] (" + std::to_string(j.size()) + " elements)"; break;
+    case json::value_t::string: out = "\"" + printable(j.get_ref<const std::string&>(), maxLen) + "\""; break;
+    default: out = j.dump(); break;  // a scalar: no recursion
   }
+  if (out.size() > maxLen) out = out.substr(0, maxLen - 3) + "...";
+  return out;
+}
+
+std::string printable(const std::string& s, std::size_t maxLen) {
+  std::string out;
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  auto hex = [&](unsigned char c) {
+    static const char* d = "0123456789abcdef";
+    out += "\\x";
+    out += d[c >> 4];
+    out += d[c & 15];
+  };
+  std::size_t i = 0;
+  while (i < n && out.size() < maxLen) {
+    const unsigned char c = p[i];
+    if (c < 0x20 || c == 0x7f) {
+      hex(c);
+      ++i;
+      continue;
+    }
+    if (c < 0x80) {
+      out += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    // A well-formed UTF-8 sequence (no overlongs, no surrogates, at most U+10FFFF), else \xNN.
+    int len = 0;
+    std::uint32_t cp = 0;
+    if ((c & 0xe0) == 0xc0) len = 2, cp = c & 0x1f;
+    else if ((c & 0xf0) == 0xe0) len = 3, cp = c & 0x0f;
+    else if ((c & 0xf8) == 0xf0) len = 4, cp = c & 0x07;
+    bool ok = len > 0 && i + static_cast<std::size_t>(len) <= n;
+    for (int k = 1; ok && k < len; ++k) {
+      if ((p[i + k] & 0xc0) != 0x80) ok = false;
+      else cp = (cp << 6) | (p[i + k] & 0x3f);
+    }
+    if (ok) {
+      const std::uint32_t minCp = len == 2 ? 0x80 : len == 3 ? 0x800 : 0x10000;
+      ok = cp >= minCp && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff) && !(cp >= 0x80 && cp < 0xa0);
+    }
+    if (!ok) {
+      hex(c);
+      ++i;
+      continue;
+    }
+    out.append(s, i, static_cast<std::size_t>(len));
+    i += static_cast<std::size_t>(len);
+  }
+  if (i < n) out += "...";
+  return out;
 }
 
 void writeFileAtomic(const std::string& path, const std::string& text) {

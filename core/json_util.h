@@ -33,8 +33,19 @@ std::array<double, 3> vec3(const json& obj, const char* key, const std::string& 
 std::array<double, 3> vec3Or(const json& obj, const char* key, const std::string& path, std::array<double, 3> dflt);
 /// Rejects keys not in the list, so a typo never passes silently.
 void onlyKeys(const json& obj, const std::vector<std::string>& keys, const std::string& path);
-/// Reads and parses a JSON file; parse errors name the file, line and column.
+/// Deepest nesting of arrays and objects parse() accepts (a scenario needs 5).
+inline constexpr int kMaxDepth = 64;
+/// Parses text as JSON, refusing nesting deeper than kMaxDepth, duplicate keys and numbers
+/// beyond double range; every error is an InputError naming where (a file name), line and column.
+json parse(const std::string& text, const std::string& where);
+/// Reads and parses a JSON file (parse()); errors name the file, line and column.
 json readFile(const std::string& path);
+/// A short, printable description of a value for an error message: at most maxLen characters,
+/// nested values summarised (never a recursive dump of untrusted input).
+std::string brief(const json& j, std::size_t maxLen = 40);
+/// Text from outside (a device, a path) made safe for a terminal and for JSON: valid UTF-8 is
+/// kept, control characters and invalid bytes become \xNN, at most maxLen bytes.
+std::string printable(const std::string& s, std::size_t maxLen = 256);
 /// Writes atomically (temporary file, then rename).
 void writeFileAtomic(const std::string& path, const std::string& text);
 

@@ -81,7 +81,11 @@ json eulerToJson(const Euler& e) { return json::array({e.pitch / kDeg, e.roll / 
 void Plan::validate() const {
   if (segments.empty()) throw InputError("plan.segments: expected at least one segment, got none");
   double t = 0.0;
-  auto finitePos = [](double v) { return std::isfinite(v) && v > 0.0; };
+  // A duration below 1 ms is shorter than a sample at any supported IMU rate; plans longer than
+  // kMaxDuration would overflow sample counts and memory (docs/formats.md).
+  auto finitePos = [](double v) { return std::isfinite(v) && v >= 1e-3; };
+  auto rateOk = [](double v) { return std::isfinite(v) && v >= 1e-3 * kDeg && v <= 1000.0 * kDeg; };
+  auto accelOk = [](double v) { return std::isfinite(v) && v >= 1e-3 * kDeg && v <= 1e4 * kDeg; };
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const Segment& s = segments[i];
     const std::string p = segPath(i) + " (" + typeName(s.type) + ")";
@@ -90,8 +94,8 @@ void Plan::validate() const {
         if (s.duration && s.until) throw InputError(p + ": give duration_s or until_s, not both");
         if (!s.duration && !s.until) throw InputError(p + ".duration_s: expected a duration in s (or until_s)");
         if (s.duration && !finitePos(*s.duration))
-          throw InputError(p + ".duration_s: expected a positive number of seconds");
-        if (s.until && !(std::isfinite(*s.until) && *s.until > t + 1e-9))
+          throw InputError(p + ".duration_s: expected a duration of at least 0.001 s");
+        if (s.until && !(std::isfinite(*s.until) && *s.until >= t + 1e-3))
           throw InputError(p + ".until_s: expected a time after the segment start (" + std::to_string(t) + " s)");
         t = s.until ? *s.until : t + *s.duration;
         break;
@@ -99,13 +103,14 @@ void Plan::validate() const {
       case SegmentType::Rotate: {
         if (!std::isfinite(s.axis.norm()) || std::abs(s.axis.norm() - 1.0) > 1e-9)
           throw InputError(p + ".axis: expected x, y, z or a unit vector");
-        if (!std::isfinite(s.rate) || s.rate == 0.0) throw InputError(p + ".rate_deg_s: expected a non-zero rate in deg/s");
+        if (!std::isfinite(s.rate) || std::abs(s.rate) < 1e-3 * kDeg)
+          throw InputError(p + ".rate_deg_s: expected a rate of at least 0.001 deg/s in magnitude");
         if (std::abs(s.rate) > 1000.0 * kDeg) throw InputError(p + ".rate_deg_s: expected at most 1000 deg/s");
         if (s.duration && s.angle) throw InputError(p + ": give duration_s or angle_deg, not both");
         if (!s.duration && !s.angle) throw InputError(p + ".duration_s: expected a duration in s (or angle_deg)");
         double d = 0;
         if (s.duration) {
-          if (!finitePos(*s.duration)) throw InputError(p + ".duration_s: expected a positive number of seconds");
+          if (!finitePos(*s.duration)) throw InputError(p + ".duration_s: expected a duration of at least 0.001 s");
           d = *s.duration;
         } else {
           if (!std::isfinite(*s.angle) || *s.angle == 0.0) throw InputError(p + ".angle_deg: expected a non-zero angle");
@@ -113,31 +118,41 @@ void Plan::validate() const {
             throw InputError(p + ".angle_deg: the angle and rate_deg_s have opposite signs");
           d = *s.angle / s.rate;
         }
+        if (!(d >= 1e-3)) throw InputError(p + ".angle_deg: the turn lasts under 0.001 s at that rate");
         t += d;
         break;
       }
       case SegmentType::RotateTo: {
-        if (!finitePos(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a positive rate in deg/s");
-        if (s.maxAccel && !finitePos(*s.maxAccel))
-          throw InputError(p + ".max_accel_deg_s2: expected a positive angular acceleration in deg/s^2");
+        if (!rateOk(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a rate from 0.001 to 1000 deg/s");
+        if (s.maxAccel && !accelOk(*s.maxAccel))
+          throw InputError(p + ".max_accel_deg_s2: expected an angular acceleration from 0.001 to 10000 deg/s^2");
         if (!std::isfinite(s.target.pitch) || !std::isfinite(s.target.roll) || !std::isfinite(s.target.yaw))
           throw InputError(p + ".attitude_deg: expected finite angles");
         if (std::abs(s.target.pitch) > M_PI / 2 + 1e-12)
           throw InputError(p + ".attitude_deg: pitch must lie in [-90, 90] deg");
+        if (std::abs(s.target.roll) > M_PI + 1e-12) throw InputError(p + ".attitude_deg: roll must lie in [-180, 180] deg");
+        if (std::abs(s.target.yaw) > 2 * M_PI + 1e-12) throw InputError(p + ".attitude_deg: yaw must lie in [-360, 360] deg");
         break;
       }
       case SegmentType::PointAt: {
         if (s.star.empty()) throw InputError(p + ".star: expected a catalogue id or name such as \"HR7001\"");
-        if (!finitePos(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a positive rate in deg/s");
-        if (s.maxAccel && !finitePos(*s.maxAccel))
-          throw InputError(p + ".max_accel_deg_s2: expected a positive angular acceleration in deg/s^2");
-        if (s.roll && !std::isfinite(*s.roll)) throw InputError(p + ".roll_deg: expected a finite angle");
+        if (!rateOk(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a rate from 0.001 to 1000 deg/s");
+        if (s.maxAccel && !accelOk(*s.maxAccel))
+          throw InputError(p + ".max_accel_deg_s2: expected an angular acceleration from 0.001 to 10000 deg/s^2");
+        if (s.roll && !(std::abs(*s.roll) <= 2 * M_PI + 1e-12)) throw InputError(p + ".roll_deg: expected an angle in [-360, 360] deg");
         break;
       }
     }
   }
+  if (!(t <= kMaxDuration))
+    throw InputError("plan: the segments add up to " + std::to_string(t) + " s, more than the limit of " +
+                     std::to_string(static_cast<int>(kMaxDuration)) + " s (1 day)");
   if (!std::isfinite(initialAttitude.pitch) || std::abs(initialAttitude.pitch) > M_PI / 2 + 1e-12)
     throw InputError("plan.initial_attitude_deg: pitch must lie in [-90, 90] deg");
+  if (!std::isfinite(initialAttitude.roll) || std::abs(initialAttitude.roll) > M_PI + 1e-12)
+    throw InputError("plan.initial_attitude_deg: roll must lie in [-180, 180] deg");
+  if (!std::isfinite(initialAttitude.yaw) || std::abs(initialAttitude.yaw) > 2 * M_PI + 1e-12)
+    throw InputError("plan.initial_attitude_deg: yaw must lie in [-360, 360] deg");
 }
 
 Plan Plan::withDurations() const {
@@ -365,6 +380,9 @@ Trajectory::Trajectory(const Plan& plan) {
   }
   duration_ = t;
   if (pieces_.empty()) throw InputError("plan: the segments add up to zero duration");
+  if (!(t <= Plan::kMaxDuration))
+    throw InputError("plan: the segments (with their turns) add up to " + std::to_string(t) + " s, more than the limit of " +
+                     std::to_string(static_cast<int>(Plan::kMaxDuration)) + " s (1 day)");
 }
 
 const MotionPiece& Trajectory::pieceAt(double t) const {

@@ -68,6 +68,8 @@ struct SegmentSpan {
 
 class Plan {
  public:
+  /// Longest plan accepted, s (1 day): sample counts and histories stay bounded.
+  static constexpr double kMaxDuration = 86400.0;
   Euler initialAttitude;
   std::vector<Segment> segments;
 

@@ -9,6 +9,7 @@
 #include <erfa.h>
 
 #include "json_util.h"
+#include "sky/observe.h"
 #include "units.h"
 
 namespace starcal {
@@ -35,13 +36,15 @@ const char* modelName(MeasurementModel m) { return m == MeasurementModel::Reline
 }  // namespace
 
 void parseUtc(const std::string& iso, double& jd1, double& jd2, const std::string& field) {
-  int y, mo, d, h = 0, mi = 0;
-  double s = 0;
-  char tail[8] = {0};
-  const int n = std::sscanf(iso.c_str(), "%4d-%2d-%2dT%2d:%2d:%lf%7s", &y, &mo, &d, &h, &mi, &s, tail);
-  const bool tailOk = n < 7 || std::string(tail) == "Z";
-  if (n < 6 || !tailOk || eraDtf2d("UTC", y, mo, d, h, mi, s, &jd1, &jd2) < 0)
-    throw InputError(field + ": expected a UTC time YYYY-MM-DDTHH:MM:SS[.fff]Z, got \"" + iso + "\"");
+  // One UTC parser for the whole program (sky::parseUtcIso8601): the scenario, the sky command
+  // and the simulated device accept the same texts.
+  try {
+    const sky::UtcTime t = sky::parseUtcIso8601(iso);
+    jd1 = t.jd1;
+    jd2 = t.jd2;
+  } catch (const InputError& e) {
+    throw InputError(field + ": " + e.what());
+  }
 }
 
 double earthAngleAtEpoch(const std::string& epochUtc) {
@@ -61,15 +64,24 @@ void Scenario::validate() const {
   };
   if (!(site.lat >= -M_PI / 2 && site.lat <= M_PI / 2)) bad("site.lat_deg", "expected a latitude in [-90, 90] deg");
   if (std::abs(site.lat) > 89.0 * kDeg) bad("site.lat_deg", "the ENU mechanization needs |latitude| <= 89 deg");
-  if (!std::isfinite(site.lon)) bad("site.lon_deg", "expected a finite longitude");
+  if (!(site.lon >= -360 * kDeg && site.lon <= 360 * kDeg)) bad("site.lon_deg", "expected a longitude in [-360, 360] deg");
   if (!(site.height > -1000 && site.height < 20000)) bad("site.height_m", "expected a height between -1000 and 20000 m");
   if (!(imu.rateHz >= 1 && imu.rateHz <= 10000)) bad("imu.rate_hz", "expected 1 to 10000 Hz");
   nonneg(imu.arw, "imu.arw_deg_sqrt_h");
   nonneg(imu.vrw, "imu.vrw_ug_sqrt_hz");
-  if (!(star.fieldX > 0 && star.fieldX < 60 * kDeg)) bad("star_sensor.field_deg", "expected a width in (0, 60) deg");
-  if (!(star.fieldY > 0 && star.fieldY < 60 * kDeg)) bad("star_sensor.field_deg", "expected a height in (0, 60) deg");
-  if (!(star.rateHz > 0 && star.rateHz <= imu.rateHz)) bad("star_sensor.rate_hz", "expected a rate in (0, imu.rate_hz]");
-  if (!(star.changeInterval > 0)) bad("star_sensor.change_interval_s", "expected a positive interval");
+  // Upper bounds: beyond them no IMU, and the filter's arithmetic overflows to NaN tables.
+  auto atMost = [&](const Vec3& v, double hi, const char* f, const char* range) {
+    if (!v.allFinite() || v.cwiseAbs().maxCoeff() > hi) bad(f, std::string("expected values within ") + range);
+  };
+  atMost(imu.gyroBias, 3600 * kDegPerHour, "imu.gyro_bias_deg_h", "+-3600 deg/h (1 deg/s)");
+  atMost(imu.arw, 10 * kDegPerSqrtHour, "imu.arw_deg_sqrt_h", "10 deg/sqrt(h)");
+  atMost(imu.accelBias, 1e5 * kMicroG, "imu.accel_bias_ug", "+-1e5 ug (0.1 g)");
+  atMost(imu.vrw, 1e5 * kMicroGPerSqrtHz, "imu.vrw_ug_sqrt_hz", "1e5 ug/sqrt(Hz)");
+  if (!(star.fieldX >= 0.01 * kDeg && star.fieldX < 60 * kDeg)) bad("star_sensor.field_deg", "expected a width in [0.01, 60) deg");
+  if (!(star.fieldY >= 0.01 * kDeg && star.fieldY < 60 * kDeg)) bad("star_sensor.field_deg", "expected a height in [0.01, 60) deg");
+  if (!(star.rateHz >= 0.001 && star.rateHz <= imu.rateHz))
+    bad("star_sensor.rate_hz", "expected a rate in [0.001, imu.rate_hz] Hz");
+  if (!(star.changeInterval > 0 && star.changeInterval <= 1e6)) bad("star_sensor.change_interval_s", "expected an interval in (0, 1e6] s");
   if (!(star.noiseX > 0 && star.noiseY > 0 && star.noiseX < 3600 * kArcsec && star.noiseY < 3600 * kArcsec))
     bad("star_sensor.noise_arcsec_3sigma", "expected a positive noise below 3600 arcsec");
   if (star.installation.cwiseAbs().maxCoeff() > 20 * kDeg || !star.installation.allFinite())
@@ -79,21 +91,28 @@ void Scenario::validate() const {
   if (star.starsPerFrame < 1 || star.starsPerFrame > 50) bad("star_sensor.stars_per_frame", "expected 1 to 50");
   if (!misalignment.allFinite() || misalignment.cwiseAbs().maxCoeff() > 5 * kDeg)
     bad("initial_misalignment_deg", "expected angles below 5 deg (the error model is linear)");
-  if (!(zeroVelocityInterval > 0)) bad("zero_velocity.interval_s", "expected a positive interval");
-  if (!(zeroVelocitySigma > 0)) bad("zero_velocity.sigma_m_s", "expected a positive sigma");
+  if (!(zeroVelocityInterval > 0 && zeroVelocityInterval <= 3600)) bad("zero_velocity.interval_s", "expected an interval in (0, 3600] s");
+  if (!(zeroVelocitySigma > 0 && zeroVelocitySigma <= 10)) bad("zero_velocity.sigma_m_s", "expected a sigma in (0, 10] m/s");
   if (!(filter.covarianceInterval > 0 && filter.covarianceInterval <= 10))
     bad("filter.covariance_interval_s", "expected an interval in (0, 10] s");
-  if (!(filter.gateChi2 >= 0)) bad("filter.gate_chi2", "expected 0 (off) or a positive threshold");
-  auto positive = [&](const std::optional<Vec3>& v, const char* f) {
+  if (!(filter.gateChi2 >= 0 && filter.gateChi2 <= 1e6)) bad("filter.gate_chi2", "expected 0 (off) or a threshold up to 1e6");
+  auto positive = [&](const std::optional<Vec3>& v, double hi, const char* f, const char* range) {
     if (v && !(v->allFinite() && v->minCoeff() > 0)) bad(f, "expected positive 1-sigma values (a zero sigma would fix the state)");
+    if (v && v->maxCoeff() > hi) bad(f, std::string("expected 1-sigma values up to ") + range);
   };
-  positive(filter.p0Phi, "filter.p0.phi_arcsec");
-  positive(filter.p0Dv, "filter.p0.dv_m_s");
-  positive(filter.p0Eps, "filter.p0.eps_deg_h");
-  positive(filter.p0Nabla, "filter.p0.nabla_ug");
-  positive(filter.p0Alpha, "filter.p0.alpha_arcsec");
-  if (filter.arw) nonneg(*filter.arw, "filter.q.arw_deg_sqrt_h");
-  if (filter.vrw) nonneg(*filter.vrw, "filter.q.vrw_ug_sqrt_hz");
+  positive(filter.p0Phi, 36000 * kArcsec, "filter.p0.phi_arcsec", "36000 arcsec (10 deg)");
+  positive(filter.p0Dv, 100.0, "filter.p0.dv_m_s", "100 m/s");
+  positive(filter.p0Eps, 3600 * kDegPerHour, "filter.p0.eps_deg_h", "3600 deg/h");
+  positive(filter.p0Nabla, 1e5 * kMicroG, "filter.p0.nabla_ug", "1e5 ug");
+  positive(filter.p0Alpha, 72000 * kArcsec, "filter.p0.alpha_arcsec", "72000 arcsec (20 deg)");
+  if (filter.arw) {
+    nonneg(*filter.arw, "filter.q.arw_deg_sqrt_h");
+    atMost(*filter.arw, 10 * kDegPerSqrtHour, "filter.q.arw_deg_sqrt_h", "10 deg/sqrt(h)");
+  }
+  if (filter.vrw) {
+    nonneg(*filter.vrw, "filter.q.vrw_ug_sqrt_hz");
+    atMost(*filter.vrw, 1e5 * kMicroGPerSqrtHz, "filter.q.vrw_ug_sqrt_hz", "1e5 ug/sqrt(Hz)");
+  }
   if (filter.starNoise && !(*filter.starNoise > 0 && *filter.starNoise < 3600 * kArcsec))
     bad("filter.r.star_noise_arcsec_3sigma", "expected a positive noise below 3600 arcsec");
   if (!(sky.elevationMask >= -10 * kDeg && sky.elevationMask <= 89 * kDeg))
@@ -200,7 +219,9 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
       else fail(p + ".mode", "\"synthetic\", \"boresight\" or \"catalog\"", &o.at("mode"));
     }
     s.star.boresightRadius = numberOr(o, "boresight_radius_arcsec", p, s.star.boresightRadius / kArcsec) * kArcsec;
-    s.star.starsPerFrame = static_cast<int>(uintOr(o, "stars_per_frame", p, s.star.starsPerFrame));
+    const std::uint64_t spf = uintOr(o, "stars_per_frame", p, static_cast<std::uint64_t>(s.star.starsPerFrame));
+    if (spf < 1 || spf > 50) fail(p + ".stars_per_frame", "1 to 50", &o.at("stars_per_frame"));
+    s.star.starsPerFrame = static_cast<int>(spf);
     if (has(o, "catalog")) {
       // A relative catalogue path is relative to the scenario file, like plan_file.
       std::string c = string(o, "catalog", p);

@@ -136,7 +136,8 @@ struct Scenario {
 /// Earth rotation angle A of eq. (6) at t = 0 for the scenario epoch (Greenwich apparent
 /// sidereal time, ERFA eraGst06a with UT1 = UTC), rad. Throws InputError for a bad epoch.
 double earthAngleAtEpoch(const std::string& epochUtc);
-/// Parses "YYYY-MM-DDTHH:MM:SS[.fff][Z]" into a two-part UTC Julian date; throws InputError.
+/// Parses ISO 8601 UTC (sky::parseUtcIso8601: "2025-06-15T14:00:00Z", "2025-06-15T14:00Z", ...) into a
+/// two-part UTC Julian date; throws InputError naming field.
 void parseUtc(const std::string& iso, double& jd1, double& jd2, const std::string& field);
 
 }  // namespace starcal

@@ -82,13 +82,33 @@ class TstMechanization : public QObject {
     // peak 1.7e-5 m/s here); it returns to the truth once the rate is constant again.
     QVERIFY(e.maxVel < 5e-5);
   }
-  void withoutSecondOrderTermVelocityDrifts() {
-    // The (1/12) dtheta x (dtheta x dv) term is what makes the roll rotations exact. Check the
-    // size of what it removes, so the test above could fail: a roll at 15 deg/s for 3 s without
-    // it leaves (a^2/12) g dt per sample, a = 15 deg/s * 10 ms: about 2.7e-5 m/s.
-    const double a = 15 * kDeg * 0.01;
-    const double perSample = a * a / 12.0 * 9.8 * 0.01;
-    QVERIFY(perSample * 300 > 1e-5);
+  void oneFastRollSampleIsExact() {
+    // One sample of a fast roll (0.1 rad in 10 ms about x) on a static, level base, with the
+    // exact body increments of that motion: the specific force -g is fixed in n, so the body sees
+    // it turn, dv_m = integral of R_x(-w t) f0. The velocity must stay at 0: the rotation
+    // compensation (1/2 dtheta x dv) removes 4.9e-3 m/s here and the second-order term
+    // (1/12 dtheta x (dtheta x dv)) 8.2e-5 m/s, so an implementation without either fails.
+    const Site site{108.9 * kDeg, 34.2 * kDeg, 400.0};
+    const double dt = 0.01, w = 10.0, a = w * dt;
+    // g_n of the mechanization's own model: one step without motion and without force.
+    Mechanization g(site, Mat3::Identity(), Vec3::Zero());
+    g.update(Vec3::Zero(), Vec3::Zero(), dt);
+    const Vec3 gn = g.v_n() / dt;
+    QVERIFY(std::abs(gn.norm() - 9.79) < 0.03 && gn.z() < 0);
+    const Vec3 f0 = -gn;  // specific force in m at t = 0 (m = n at the start)
+    // R_x(-w t) applied to f0: y' = cos fy + sin fz, z' = -sin fy + cos fz; integrated over dt.
+    const double S = std::sin(a) / w, C = (1.0 - std::cos(a)) / w;
+    const Vec3 dv(f0.x() * dt, S * f0.y() + C * f0.z(), -C * f0.y() + S * f0.z());
+    Mechanization m(site, Mat3::Identity(), Vec3::Zero());
+    m.update(Vec3(a, 0, 0), dv, dt);
+    qInfo("one 0.1 rad roll sample: velocity error %.3g m/s", m.v_n().norm());
+    QVERIFY2(m.v_n().norm() < 2e-6, qPrintable(QString::number(m.v_n().norm())));
+    // The attitude turned by the increment (and the Earth's rotation, 7e-7 rad): roll 0.1 rad.
+    const Vec3 phi = attitudeError(m.C_n_m(), Mat3(Eigen::AngleAxisd(a, Vec3::UnitX())));
+    QVERIFY2(phi.norm() < 1e-5, qPrintable(QString::number(phi.norm())));
+    // And what the two terms are worth, so the bound above means something: the uncompensated
+    // increment dv alone is off by half the turn.
+    QVERIFY((dv - f0 * dt).norm() > 1e-3);
   }
   void biasesPropagateWithPsinsSigns() {
     // A gyro bias eps (m frame) turns the computed frame: phi' = -C_n_m eps.

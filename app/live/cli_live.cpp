@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../cli_args.h"
+#include "../cli_exit.h"
 #include "../cli_scenario.h"
 #include "error.h"
 #include "json_util.h"
@@ -103,7 +104,8 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   vo.stopReason = p.session().stopped() ? p.session().stopReason() : vc.stopReason;
   const Verdict verdict = computeVerdict(r, vo);
   s["verdict"] = verdictJson(verdict);
-  if (!jsonPath.empty()) jsonu::writeFileAtomic(jsonPath, s.dump(2) + "\n");
+  if (!jsonPath.empty())
+    jsonu::writeFileAtomic(jsonPath, s.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   const bool truth = p.feeder().hasTruth();
   if (!quiet) {
     std::printf("scenario %s, %.1f s of IMU data, %llu star frames, %llu stars used, %llu rejected\n", p.scenario().name.c_str(),
@@ -132,9 +134,9 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   std::printf("%s\n", verdictLine(verdict).c_str());
   if (p.session().stopped()) {
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", p.session().stopReason().c_str());
-    return 4;
+    return kExitStopped;
   }
-  return verdict.status == Verdict::Status::Fail ? 5 : 0;
+  return verdict.status == Verdict::Status::Fail ? kExitVerdictFail : kExitOk;
 }
 
 }  // namespace
@@ -149,10 +151,16 @@ int runLiveCommand(const std::vector<std::string>& args) {
   const Scenario sc = loadScenarioArgs(a);
   live::LiveOptions lo = LivePipeline::optionsFor(sc);
   lo.maxBridgeSamples = static_cast<int>(a.integer("--max-bridge", lo.maxBridgeSamples, 0, 1000000));
-  lo.reorderWindowNs = static_cast<std::int64_t>(a.real("--reorder-ms", 50.0) * 1e6);
+  const double reorderMs = a.real("--reorder-ms", 50.0);
+  if (!(reorderMs >= 0 && reorderMs <= 10000)) throw UsageError("--reorder-ms: expected 0 to 10000 ms, got " + a.get("--reorder-ms"));
+  lo.reorderWindowNs = static_cast<std::int64_t>(reorderMs * 1e6);
   lo.mapStarTimes = !a.has("--no-star-time-mapping");
   const double duration = a.real("--duration", 0.0);
+  if (!(duration >= 0 && duration <= 1e7))
+    throw UsageError("--duration: expected 0 (no limit) to 1e7 s, got " + a.get("--duration"));
   const double idle = a.real("--idle", 0.0);
+  if (!(idle >= 0 && idle <= 1e6)) throw UsageError("--idle: expected 0 (no limit) to 1e6 s, got " + a.get("--idle"));
+  lo.validate("live options");
   const bool quiet = a.has("--quiet");
   VerdictContext vc;
   vc.target = sigmaTargetsArg(a);
@@ -189,7 +197,7 @@ int runLiveCommand(const std::vector<std::string>& args) {
   // Latency from a chunk's arrival (its receipt stamp) to the end of its processing by the filter.
   json extra = {{"end_reason", endReason}, {"max_chunk_latency_ms", latency.max()}, {"chunk_latency_ms", latency.toJson()}};
   if (const auto* rec = pipe.recording())
-    extra["recording"] = {{"file", a.get("--record")}, {"records", rec->records()}, {"bytes", rec->bytes()}};
+    extra["recording"] = {{"file", jsonu::printable(a.get("--record"), 4096)}, {"records", rec->records()}, {"bytes", rec->bytes()}};
   // Cancelled by the user (an early end by --duration or by the idle time shows as plan_incomplete).
   if (endReason == "interrupted") vc.stopReason = endReason;
   return finishAndReport(pipe, pr, a.get("--json"), extra, quiet, vc);
@@ -209,15 +217,34 @@ int runReplayCommand(const std::vector<std::string>& args) {
   vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
   MessagePrinter pr(a.has("--quiet"));
   live::Record r;
+  std::size_t corrupt = 0;
   while (rd.next(r)) {
+    for (; corrupt < rd.corruptions().size(); ++corrupt)
+      if (corrupt < 10) std::fprintf(stderr, "starcal-cli: error: %s\n", jsonu::printable(rd.describe(rd.corruptions()[corrupt]), 4096).c_str());
     pipe.apply(r);
     pr.print(pipe.feeder().takeMessages());
   }
+  for (; corrupt < rd.corruptions().size(); ++corrupt)
+    if (corrupt < 10) std::fprintf(stderr, "starcal-cli: error: %s\n", jsonu::printable(rd.describe(rd.corruptions()[corrupt]), 4096).c_str());
+  const std::string file = jsonu::printable(a.positional()[0], 4096);
   if (rd.truncated())
-    std::fprintf(stderr, "starcal-cli: %s: the recording ends in a partial record (receiver killed?): replayed up to it\n",
-                 a.positional()[0].c_str());
-  json extra = {{"recording", {{"file", a.positional()[0]}, {"records", rd.records()}, {"truncated", rd.truncated()}}}};
-  return finishAndReport(pipe, pr, a.get("--json"), extra, a.has("--quiet"), vc);
+    std::fprintf(stderr,
+                 "starcal-cli: %s: the recording ends in a partial record at byte offset %llu (receiver killed?): "
+                 "replayed up to it\n",
+                 file.c_str(), static_cast<unsigned long long>(rd.truncatedAt()));
+  json bad = json::array();
+  for (const auto& c : rd.corruptions())
+    bad.push_back({{"record", c.record}, {"offset", c.offset}, {"skipped_bytes", c.skipped}, {"why", c.why}});
+  json extra = {{"recording",
+                 {{"file", file}, {"records", rd.records()}, {"truncated", rd.truncated()}, {"corrupt_records", bad}}}};
+  const int rc = finishAndReport(pipe, pr, a.get("--json"), extra, a.has("--quiet"), vc);
+  if (!rd.corruptions().empty()) {
+    // Corruption is bad input: the replay went on past it, but the result is not the recording's.
+    std::fprintf(stderr, "starcal-cli: error: %s: %zu corrupt record(s) skipped; the result above lacks their data\n",
+                 file.c_str(), rd.corruptions().size());
+    return kExitBadInput;
+  }
+  return rc;
 }
 
 }  // namespace starcal::cli

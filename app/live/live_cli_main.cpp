@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "../cli_args.h"
+#include "../cli_exit.h"
 #include "cli_live.h"
 #include "error.h"
 
@@ -19,18 +20,9 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
-  try {
+  return starcal::cli::runMapped("starcal-live", usage, [&]() -> int {
     if (cmd == "live") return starcal::cli::runLiveCommand(args);
     if (cmd == "replay") return starcal::cli::runReplayCommand(args);
     throw starcal::cli::UsageError("unknown command \"" + cmd + "\"");
-  } catch (const starcal::cli::UsageError& e) {
-    std::fprintf(stderr, "starcal-live: %s\n%s", e.what(), usage);
-    return 2;
-  } catch (const starcal::InputError& e) {
-    std::fprintf(stderr, "starcal-live: error: %s\n", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "starcal-live: internal error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

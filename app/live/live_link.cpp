@@ -10,7 +10,7 @@ namespace starcal::app {
 LiveLinkRun::LiveLinkRun(live::LivePipeline& pipe, const link::LinkUrl& url, Options opt)
     : pipe_(pipe), url_(url), opt_(opt) {}
 
-LiveLinkRun::~LiveLinkRun() { *alive_ = false; }
+LiveLinkRun::~LiveLinkRun() { *alive_ = false; }  // dying_ (a closed receiver not yet deleted) goes with us
 
 QString LiveLinkRun::open() {
   rx_ = std::make_unique<LinkReceiver>(
@@ -27,6 +27,11 @@ QString LiveLinkRun::open() {
       [this, alive = alive_](const QString& why) {
         if (*alive && !ended_) end(why.toStdString());
       });
+  // A connection counts as activity: the idle time of a client that connects and stays silent
+  // runs from its connection (it holds the one device slot).
+  rx_->onConnected = [this, alive = alive_] {
+    if (*alive && !ended_) lastData_ = monotonicNs();
+  };
   const QString err = rx_->open();
   if (!err.isEmpty()) {
     rx_.reset();
@@ -45,7 +50,9 @@ QString LiveLinkRun::open() {
       if (!why.empty()) return end(why);
     }
     if (opt_.duration > 0 && static_cast<double>(now - t0_) * 1e-9 >= opt_.duration) return end("duration reached");
-    if (opt_.idle > 0 && gotData_ && static_cast<double>(now - lastData_) * 1e-9 >= opt_.idle)
+    // Counted from the start of listening, the last connection or the last data: a link that
+    // never sends anything ends too.
+    if (opt_.idle > 0 && static_cast<double>(now - lastData_) * 1e-9 >= opt_.idle)
       return end("no data for the idle time");
   });
   tick_->start();
@@ -66,9 +73,12 @@ void LiveLinkRun::end(const std::string& reason) {
   if (flush_) flush_->stop();
   pipe_.flushRecording();
   // The receiver may be inside one of its own callbacks: close it once control is back in the loop.
+  // If the loop quits first (the CLI quits in onEnd), the destructor deletes it: no leak.
   if (rx_) {
-    LinkReceiver* r = rx_.release();
-    QTimer::singleShot(0, [r] { delete r; });
+    dying_ = std::move(rx_);
+    QTimer::singleShot(0, [this, alive = alive_] {
+      if (*alive) dying_.reset();
+    });
   }
   if (onEnd) onEnd(reason);
 }

@@ -26,7 +26,7 @@ class LiveLinkRun {
  public:
   struct Options {
     double duration = 0.0;  ///< s of wall time; 0 = no limit
-    double idle = 0.0;      ///< s without data, after the first data; 0 = no limit
+    double idle = 0.0;      ///< s without data (counted from open, a connection or the last data); 0 = no limit
     int tickMs = 10;
     int recordFlushMs = 500;
   };
@@ -58,7 +58,7 @@ class LiveLinkRun {
   live::LivePipeline& pipe_;
   link::LinkUrl url_;
   Options opt_;
-  std::unique_ptr<LinkReceiver> rx_;
+  std::unique_ptr<LinkReceiver> rx_, dying_;
   std::unique_ptr<QTimer> tick_, flush_;
   live::LatencyHistogram latency_;
   qint64 t0_ = 0, lastData_ = 0;

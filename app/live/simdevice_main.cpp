@@ -36,6 +36,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../cli_args.h"
+#include "../cli_exit.h"
 #include "../cli_scenario.h"
 #include "error.h"
 #include "json_util.h"
@@ -332,16 +333,5 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;
   }
-  try {
-    return run(args);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "starcal-simdevice: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "starcal-simdevice: error: %s\n", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "starcal-simdevice: internal error: %s\n", e.what());
-    return 1;
-  }
+  return starcal::cli::runMapped("starcal-simdevice", kUsage, [&] { return run(args); });
 }

@@ -3,6 +3,7 @@
 
 #include <QElapsedTimer>
 #include <QHostAddress>
+#include <QHostInfo>
 #include <QNetworkDatagram>
 #include <QSerialPort>
 #include <QTcpServer>
@@ -20,6 +21,28 @@ qint64 monotonicNs() {
   return t.nsecsElapsed();
 }
 
+namespace {
+/// An address, or a host name (protocol.md 11 allows them: "localhost", the machine's name).
+bool resolve(const QString& host, QHostAddress& addr) {
+  if (addr.setAddress(host)) return true;
+  if (host.compare("localhost", Qt::CaseInsensitive) == 0) {
+    addr = QHostAddress(QHostAddress::LocalHost);
+    return true;
+  }
+  const QHostInfo info = QHostInfo::fromName(host);
+  for (const QHostAddress& a : info.addresses())
+    if (a.protocol() == QAbstractSocket::IPv4Protocol) {
+      addr = a;
+      return true;
+    }
+  if (!info.addresses().isEmpty()) {
+    addr = info.addresses().first();
+    return true;
+  }
+  return false;
+}
+}  // namespace
+
 LinkReceiver::LinkReceiver(const link::LinkUrl& url, DataFn onData, ClosedFn onClosed)
     : url_(url), onData_(std::move(onData)), onClosed_(std::move(onClosed)), ctx_(std::make_unique<QObject>()) {}
 
@@ -31,7 +54,7 @@ QString LinkReceiver::open() {
   if (url_.scheme == S::Udp) {
     udp_ = new QUdpSocket(ctx_.get());
     QHostAddress addr;
-    if (!addr.setAddress(host)) return "udp: \"" + host + "\" is not an address to bind to";
+    if (!resolve(host, addr)) return "udp: \"" + host + "\" is not an address or a host name of this machine to bind to";
     if (!udp_->bind(addr, url_.port)) return "udp: cannot bind " + host + ":" + QString::number(url_.port) + ": " + udp_->errorString();
     udp_->setSocketOption(QAbstractSocket::ReceiveBufferSizeSocketOption, 8 << 20);
     QObject::connect(udp_, &QUdpSocket::readyRead, ctx_.get(), [this] {
@@ -59,7 +82,7 @@ QString LinkReceiver::open() {
     if (url_.listen) {
       server_ = new QTcpServer(ctx_.get());
       QHostAddress addr;
-      if (!addr.setAddress(host)) return "tcp: \"" + host + "\" is not an address to listen on";
+      if (!resolve(host, addr)) return "tcp: \"" + host + "\" is not an address or a host name of this machine to listen on";
       if (!server_->listen(addr, url_.port)) return "tcp: cannot listen on " + host + ":" + QString::number(url_.port) + ": " + server_->errorString();
       QObject::connect(server_, &QTcpServer::newConnection, ctx_.get(), [this, wire] {
         QTcpSocket* s = server_->nextPendingConnection();
@@ -69,6 +92,7 @@ QString LinkReceiver::open() {
           return;
         }
         wire(s);
+        if (onConnected) onConnected();
         if (s->bytesAvailable()) readTcp();
       });
       return {};

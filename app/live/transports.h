@@ -36,6 +36,8 @@ class LinkReceiver {
   QString open();
   /// The address in use, with the port actually bound (e.g. "udp://127.0.0.1:40123").
   QString where() const;
+  /// Called when a TCP client connects (listen mode) or the TCP connection is made; may be empty.
+  std::function<void()> onConnected;
 
  private:
   void readTcp();

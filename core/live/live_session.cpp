@@ -7,6 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "error.h"
+#include "json_util.h"
+
 namespace starcal::live {
 
 using nlohmann::json;
@@ -24,27 +27,70 @@ json LiveOptions::toJson() const {
             {"map_star_times", mapStarTimes},
             {"time_sync_window", timeSync.window},
             {"time_sync_outlier_sigma", timeSync.outlierSigma},
-            {"time_sync_outlier_floor_ns", timeSync.outlierFloorNs}};
+            {"time_sync_outlier_floor_ns", timeSync.outlierFloorNs},
+            {"time_sync_unknown_accuracy_ns", timeSync.unknownAccuracyNs},
+            {"time_sync_restart_after_outliers", timeSync.restartAfterOutliers},
+            {"time_sync_prior_drift_ppm", timeSync.priorDriftPpm}};
   j["star_noise_rad"] = starNoise ? json(*starNoise) : json(nullptr);
   return j;
 }
 
-LiveOptions LiveOptions::fromJson(const json& j) {
+LiveOptions LiveOptions::fromJson(const json& j, const std::string& w) {
+  using namespace jsonu;
+  object(j, w);
+  onlyKeys(j, {"max_bridge_samples", "reorder_window_ms", "reorder_max_frames", "zero_velocity_interval_s",
+               "zero_velocity_sigma_m_s", "fallback_star_sigma_rad", "max_star_lag_s", "max_star_latency_s",
+               "map_star_times", "time_sync_window", "time_sync_outlier_sigma", "time_sync_outlier_floor_ns",
+               "time_sync_unknown_accuracy_ns", "time_sync_restart_after_outliers", "time_sync_prior_drift_ppm",
+               "star_noise_rad"},
+           w);
   LiveOptions o;
-  o.maxBridgeSamples = j.value("max_bridge_samples", o.maxBridgeSamples);
-  o.reorderWindowNs = static_cast<std::int64_t>(std::llround(j.value("reorder_window_ms", 50.0) * 1e6));
-  o.reorderMaxFrames = j.value("reorder_max_frames", o.reorderMaxFrames);
-  o.zeroVelocityInterval = j.value("zero_velocity_interval_s", o.zeroVelocityInterval);
-  o.zeroVelocitySigma = j.value("zero_velocity_sigma_m_s", o.zeroVelocitySigma);
-  o.fallbackStarSigma = j.value("fallback_star_sigma_rad", o.fallbackStarSigma);
-  o.maxStarLag = j.value("max_star_lag_s", o.maxStarLag);
-  o.maxStarLatency = j.value("max_star_latency_s", o.maxStarLatency);
-  o.mapStarTimes = j.value("map_star_times", o.mapStarTimes);
-  o.timeSync.window = j.value("time_sync_window", o.timeSync.window);
-  o.timeSync.outlierSigma = j.value("time_sync_outlier_sigma", o.timeSync.outlierSigma);
-  o.timeSync.outlierFloorNs = j.value("time_sync_outlier_floor_ns", o.timeSync.outlierFloorNs);
-  if (j.contains("star_noise_rad") && j["star_noise_rad"].is_number()) o.starNoise = j["star_noise_rad"].get<double>();
+  auto integer = [&](const char* k, std::uint64_t dflt, std::uint64_t hi) {
+    const std::uint64_t v = uintOr(j, k, w, dflt);
+    if (v > hi) fail(w + "." + k, "an integer from 0 to " + std::to_string(hi), &j.at(k));
+    return v;
+  };
+  o.maxBridgeSamples = static_cast<int>(integer("max_bridge_samples", static_cast<std::uint64_t>(o.maxBridgeSamples), 1000000));
+  o.reorderWindowNs = static_cast<std::int64_t>(std::llround(
+      std::clamp(numberOr(j, "reorder_window_ms", w, static_cast<double>(o.reorderWindowNs) * 1e-6), -1.0, 1e7) * 1e6));
+  o.reorderMaxFrames = static_cast<std::size_t>(integer("reorder_max_frames", o.reorderMaxFrames, 1000000));
+  o.zeroVelocityInterval = numberOr(j, "zero_velocity_interval_s", w, o.zeroVelocityInterval);
+  o.zeroVelocitySigma = numberOr(j, "zero_velocity_sigma_m_s", w, o.zeroVelocitySigma);
+  o.fallbackStarSigma = numberOr(j, "fallback_star_sigma_rad", w, o.fallbackStarSigma);
+  o.maxStarLag = numberOr(j, "max_star_lag_s", w, o.maxStarLag);
+  o.maxStarLatency = numberOr(j, "max_star_latency_s", w, o.maxStarLatency);
+  o.mapStarTimes = boolOr(j, "map_star_times", w, o.mapStarTimes);
+  o.timeSync.window = static_cast<std::size_t>(integer("time_sync_window", o.timeSync.window, 100000));
+  o.timeSync.outlierSigma = numberOr(j, "time_sync_outlier_sigma", w, o.timeSync.outlierSigma);
+  o.timeSync.outlierFloorNs = numberOr(j, "time_sync_outlier_floor_ns", w, o.timeSync.outlierFloorNs);
+  o.timeSync.unknownAccuracyNs = numberOr(j, "time_sync_unknown_accuracy_ns", w, o.timeSync.unknownAccuracyNs);
+  o.timeSync.restartAfterOutliers = static_cast<int>(
+      integer("time_sync_restart_after_outliers", static_cast<std::uint64_t>(o.timeSync.restartAfterOutliers), 1000));
+  o.timeSync.priorDriftPpm = numberOr(j, "time_sync_prior_drift_ppm", w, o.timeSync.priorDriftPpm);
+  if (auto v = optNumber(j, "star_noise_rad", w)) o.starNoise = *v;
+  o.validate(w);
   return o;
+}
+
+void LiveOptions::validate(const std::string& w) const {
+  auto bad = [&](const char* k, const std::string& why) { throw InputError(w + "." + k + ": expected " + why); };
+  if (!(maxBridgeSamples >= 0 && maxBridgeSamples <= 1000000)) bad("max_bridge_samples", "0 to 1000000 samples");
+  if (!(reorderWindowNs >= 0 && reorderWindowNs <= 10'000'000'000LL)) bad("reorder_window_ms", "0 to 10000 ms");
+  if (!(reorderMaxFrames >= 1 && reorderMaxFrames <= 100000)) bad("reorder_max_frames", "1 to 100000 frames");
+  if (!(zeroVelocityInterval >= 0 && zeroVelocityInterval <= 3600)) bad("zero_velocity_interval_s", "0 (none) to 3600 s");
+  if (!(zeroVelocitySigma > 0 && zeroVelocitySigma <= 10)) bad("zero_velocity_sigma_m_s", "a sigma in (0, 10] m/s");
+  if (!(fallbackStarSigma > 0 && fallbackStarSigma <= 0.1)) bad("fallback_star_sigma_rad", "a sigma in (0, 0.1] rad");
+  if (!(maxStarLag > 0 && maxStarLag <= 3600)) bad("max_star_lag_s", "a lag in (0, 3600] s");
+  if (!(maxStarLatency >= 0 && maxStarLatency <= 60)) bad("max_star_latency_s", "a latency from 0 to 60 s");
+  if (!(timeSync.window >= 1 && timeSync.window <= 100000)) bad("time_sync_window", "1 to 100000 pairs");
+  if (!(timeSync.outlierSigma > 0 && timeSync.outlierSigma <= 1000)) bad("time_sync_outlier_sigma", "a factor in (0, 1000]");
+  if (!(timeSync.outlierFloorNs >= 0 && timeSync.outlierFloorNs <= 1e12)) bad("time_sync_outlier_floor_ns", "0 to 1e12 ns");
+  if (!(timeSync.unknownAccuracyNs > 0 && timeSync.unknownAccuracyNs <= 1e12))
+    bad("time_sync_unknown_accuracy_ns", "a sigma in (0, 1e12] ns");
+  if (!(timeSync.restartAfterOutliers >= 1 && timeSync.restartAfterOutliers <= 1000))
+    bad("time_sync_restart_after_outliers", "1 to 1000 pairs");
+  if (!(timeSync.priorDriftPpm >= 0 && timeSync.priorDriftPpm <= 1e5)) bad("time_sync_prior_drift_ppm", "0 to 1e5 ppm");
+  if (starNoise && !(*starNoise > 0 && *starNoise <= 0.1)) bad("star_noise_rad", "null or a sigma in (0, 0.1] rad");
 }
 
 LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs)
@@ -54,38 +100,38 @@ LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferencePr
 }
 
 void LiveSession::feedStream(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns) {
-  rx_ = rx_ns;
+  rx_ = clampTime(rx_ns);
   dec_.feed(p, n);
-  for (const lk::Frame& f : decoded_) onFrame(f);
+  for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
   releaseHeld(rx_, false);
 }
 
 void LiveSession::feedDatagram(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns) {
-  rx_ = rx_ns;
+  rx_ = clampTime(rx_ns);
   dec_.feed(p, n);
   dec_.finish();
-  for (const lk::Frame& f : decoded_) onFrame(f);
+  for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
   releaseHeld(rx_, false);
 }
 
 void LiveSession::endOfStream(std::int64_t rx_ns) {
-  rx_ = rx_ns;
+  rx_ = clampTime(rx_ns);
   dec_.finish();
-  for (const lk::Frame& f : decoded_) onFrame(f);
+  for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
 }
 
 void LiveSession::tick(std::int64_t rx_ns) {
-  rx_ = rx_ns;
+  rx_ = clampTime(rx_ns);
   releaseHeld(rx_, false);
 }
 
 void LiveSession::finish() {
   if (finished_) return;
   dec_.finish();
-  for (const lk::Frame& f : decoded_) onFrame(f);
+  for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
   releaseHeld(rx_, true);
   releaseImu(true);
@@ -112,8 +158,86 @@ void LiveSession::stop(const std::string& reason) {
   status(StatusEvent::Severity::Error, "stopped", reason);
 }
 
-void LiveSession::onFrame(const lk::Frame& f) {
+std::string LiveSession::screen(lk::Frame& f) {
+  // Times within +-kMaxAbsTimeNs (126 years): every difference of two then fits an int64.
+  auto timeOk = [](std::int64_t t) { return t >= -kMaxAbsTimeNs && t <= kMaxAbsTimeNs; };
+  auto finite = [](const Vec3& v) { return v.allFinite(); };
+  char buf[200];
+  if (!timeOk(f.header.tov_ns)) {
+    std::snprintf(buf, sizeof buf, "time of validity %lld ns is beyond +-%.0f years",
+                  static_cast<long long>(f.header.tov_ns), static_cast<double>(kMaxAbsTimeNs) * 1e-9 / 3.15576e7);
+    return buf;
+  }
+  std::size_t dropped = 0;
+  std::string what;
+  if (auto* b = std::get_if<lk::ImuBatch>(&f.message)) {
+    // Increments beyond pi rad or 1000 m/s per sample (>10 000 g at 100 Hz) are not a sensor's.
+    auto bad = [&](const lk::ImuSample& w) {
+      return !timeOk(w.tov_ns) || !finite(w.dtheta_m) || !finite(w.dvel_m) || w.dtheta_m.norm() > M_PI ||
+             w.dvel_m.norm() > 1000.0;
+    };
+    const std::size_t n0 = b->samples.size();
+    b->samples.erase(std::remove_if(b->samples.begin(), b->samples.end(), bad), b->samples.end());
+    dropped = n0 - b->samples.size();
+    c_.imu_samples_rejected += dropped;
+    what = "IMU samples (non-finite, beyond pi rad or 1000 m/s per sample, or time out of range): treated as missing";
+    if (b->samples.empty() && n0 > 0) return "every IMU sample of the frame is non-finite, absurd or out of time range";
+  } else if (auto* l = std::get_if<lk::StarList>(&f.message)) {
+    auto bad = [&](const lk::StarObs& o) {
+      const double n = o.u_s.norm();
+      return !finite(o.u_s) || !(n > 0.5 && n < 1.5) || !std::isfinite(o.sigma_rad) || o.sigma_rad < 0 ||
+             o.sigma_rad > 0.1f;
+    };
+    const std::size_t n0 = l->stars.size();
+    l->stars.erase(std::remove_if(l->stars.begin(), l->stars.end(), bad), l->stars.end());
+    dropped = n0 - l->stars.size();
+    c_.stars_rejected += dropped;
+    what = "stars (direction not a unit vector, or sigma not in [0, 0.1] rad): not used";
+  } else if (auto* d = std::get_if<lk::StarDefine>(&f.message)) {
+    const std::size_t n0 = d->stars.size();
+    d->stars.erase(std::remove_if(d->stars.begin(), d->stars.end(),
+                                  [&](const lk::StarDefinition& x) {
+                                    const double n = x.r_i.norm();
+                                    return !finite(x.r_i) || !(n > 0.5 && n < 1.5);
+                                  }),
+                   d->stars.end());
+    dropped = n0 - d->stars.size();
+    c_.stars_rejected += dropped;
+    what = "star definitions (direction not a unit vector): not used";
+  } else if (auto* t = std::get_if<lk::TimeSync>(&f.message)) {
+    if (!timeOk(t->device_ns) || !timeOk(t->tai_ns)) return "TIME_SYNC times beyond +-126 years";
+  } else if (auto* tr = std::get_if<lk::SimTruth>(&f.message)) {
+    if (!tr->q_n_m.coeffs().allFinite() || !(tr->q_n_m.norm() > 0.5) || !finite(tr->gyro_bias_m) ||
+        !finite(tr->accel_bias_m) || !finite(tr->install_alpha))
+      return "truth values not finite";
+  } else if (auto* di = std::get_if<lk::DeviceInfo>(&f.message)) {
+    // Device strings go to terminals and JSON: invalid UTF-8 and control characters become \xNN.
+    di->name = jsonu::printable(di->name, 64);
+    di->firmware_version = jsonu::printable(di->firmware_version, 64);
+  }
+  if (dropped > 0) {
+    ++c_.frames_with_rejected_values;
+    if (c_.frames_with_rejected_values <= 10) {
+      std::snprintf(buf, sizeof buf, "%s frame %u: %zu ", lk::messageTypeName(f.header.type), f.header.sequence, dropped);
+      status(StatusEvent::Severity::Warning, "values_rejected",
+             buf + what + (c_.frames_with_rejected_values == 10 ? " (further ones are only counted)" : ""));
+    }
+  }
+  return {};
+}
+
+void LiveSession::onFrame(lk::Frame& f) {
   ++c_.frames;
+  if (const std::string why = screen(f); !why.empty()) {
+    ++c_.frames_rejected;
+    if (c_.frames_rejected <= 10) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%s frame %u rejected: ", lk::messageTypeName(f.header.type), f.header.sequence);
+      status(StatusEvent::Severity::Warning, "frame_rejected",
+             buf + why + (c_.frames_rejected == 10 ? " (further rejected frames are only counted)" : ""));
+    }
+    return;
+  }
   const lk::FrameHeader& h = f.header;
   if (h.flags & lk::flag::kSimulated) simulated_ = true;
   const lk::Verdict v = health_.onFrame(h, rx_);
@@ -178,12 +302,12 @@ void LiveSession::onFrame(const lk::Frame& f) {
         ++c_.star_frames_unsynced;
         break;
       }
-      if (haveSample_ && t < releasedEng_ - periodNs_ / 2) {
+      if (haveSample_ && t < tsub(releasedEng_, periodNs_ / 2)) {
         ++c_.star_frames_stale;
         char buf[200];
         std::snprintf(buf, sizeof buf,
                       "star frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
-                      sl.frame_counter, static_cast<double>(lastEng_ - t) * 1e-9, opt_.maxStarLatency);
+                      sl.frame_counter, static_cast<double>(tsub(lastEng_, t)) * 1e-9, opt_.maxStarLatency);
         status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
         break;
       }
@@ -192,10 +316,14 @@ void LiveSession::onFrame(const lk::Frame& f) {
       if (toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
       auto it = std::upper_bound(stars_.begin(), stars_.end(), t,
                                  [](std::int64_t a, const PendingStars& b) { return a < b.t_ns; });
+      starsPending_ += ps.list.stars.size();
       stars_.insert(it, std::move(ps));
-      while (stars_.size() > 4096) {
+      // Bounded by frames and by stars (bytes): future-stamped 1724-star lists pinned 355 MB.
+      while (stars_.size() > 4096 || starsPending_ > kMaxPendingStars) {
+        starsPending_ -= stars_.front().list.stars.size();
         stars_.pop_front();
         ++c_.star_frames_stale;
+        ++c_.star_frames_dropped_memory;
       }
       if (haveSample_) releaseDue(releasedEng_);
       break;
@@ -258,7 +386,7 @@ std::int64_t LiveSession::mapTime(const lk::FrameHeader& h, const lk::Verdict& v
   } else if (v.splitsTimeBase()) {
     const double d = v.seq == lk::SeqEvent::Gap ? static_cast<double>(v.lost) + 1.0 : 1.0;
     if (sc.period_ns > 0) {
-      sc.offset_ns += v.tov_step_ns - static_cast<std::int64_t>(std::llround(d * sc.period_ns));
+      sc.offset_ns = tadd(sc.offset_ns, tsub(v.tov_step_ns, roundNs(d * sc.period_ns)));
     } else {
       sc.offset_ns = imuOffset_;
     }
@@ -267,7 +395,7 @@ std::int64_t LiveSession::mapTime(const lk::FrameHeader& h, const lk::Verdict& v
                   h.source_id, static_cast<double>(v.tov_step_ns) * 1e-9 - d * sc.period_ns * 1e-9);
     status(StatusEvent::Severity::Warning, "clock_step", buf);
   }
-  return h.tov_ns - sc.offset_ns;
+  return tsub(h.tov_ns, sc.offset_ns);
 }
 
 void LiveSession::syncWarning(SourceSync& s, const std::string& code, const std::string& text) {
@@ -390,7 +518,7 @@ bool LiveSession::mapStarTime(const lk::FrameHeader& h, std::int64_t& t, bool& u
   }
   std::int64_t tai = 0, imuTov = 0;
   if (haveSample_ && toTai(src, h.time_base, h.tov_ns, tai) && fromTai(imuSource_, imuTimeBase_, tai, imuTov)) {
-    t = imuTov - imuOffset_;
+    t = tsub(imuTov, imuOffset_);
     starSourceMapped_[src] = true;
     starOutageWarned_[src] = false;
     ++c_.star_frames_mapped;
@@ -458,7 +586,7 @@ void LiveSession::releaseHeld(std::int64_t now, bool all) {
   while (!held_.empty() && !stopped_) {
     auto first = held_.begin();
     const bool inOrder = first->first == imuNextU_;
-    if (!inOrder && !all && now - first->second.rx_ns < opt_.reorderWindowNs && held_.size() <= opt_.reorderMaxFrames)
+    if (!inOrder && !all && tsub(now, first->second.rx_ns) < opt_.reorderWindowNs && held_.size() <= opt_.reorderMaxFrames)
       break;
     Held h = std::move(first->second);
     const std::int64_t u = first->first;
@@ -484,8 +612,8 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
     }
     std::int64_t eng;
     if (!haveSample_) {
-      imuOffset_ = f.header.time_base == lk::time_base::kSimulation ? 0 : w.tov_ns - periodNs_;
-      eng = w.tov_ns - imuOffset_;
+      imuOffset_ = f.header.time_base == lk::time_base::kSimulation ? 0 : tsub(w.tov_ns, periodNs_);
+      eng = tsub(w.tov_ns, imuOffset_);
       flags |= imu_flag::kAssumedInterval;
       ImuSample s{static_cast<double>(eng) * 1e-9, period * 1e-9, w.dtheta_m, w.dvel_m};
       haveSample_ = true;
@@ -495,9 +623,9 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
       continue;
     }
     if (i == 0 && split) {
-      eng = lastEng_ + periodNs_;
-      const std::int64_t step = w.tov_ns - lastTov_ - periodNs_;
-      imuOffset_ = w.tov_ns - eng;
+      eng = tadd(lastEng_, periodNs_);
+      const std::int64_t step = tsub(tsub(w.tov_ns, lastTov_), periodNs_);
+      imuOffset_ = tsub(w.tov_ns, eng);
       flags |= imu_flag::kAssumedInterval;
       char buf[160];
       std::snprintf(buf, sizeof buf, "IMU time base split (%s): step %.6f s; the interval across it is taken as %.3f ms",
@@ -512,7 +640,7 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
       lastEng_ = eng;
       continue;
     }
-    const std::int64_t delta = w.tov_ns - lastTov_;
+    const std::int64_t delta = tsub(w.tov_ns, lastTov_);
     if (delta <= 0) {
       ++c_.imu_out_of_order_samples;
       continue;
@@ -538,7 +666,7 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
       const Vec3 rate0 = lastRateTheta_, vel0 = lastRateVel_;
       const Vec3 rateSigma = (rateThetaAfter - rate0) / std::sqrt(12.0);
       for (std::int64_t k = 0; k < missing; ++k) {
-        const std::int64_t e = lastEng_ + periodNs_;
+        const std::int64_t e = tadd(lastEng_, periodNs_);
         const double dt = period * 1e-9;
         const double fr = static_cast<double>(k + 1) / static_cast<double>(missing + 1);
         const Vec3 rt = rate0 + fr * (rateThetaAfter - rate0), rv = vel0 + fr * (rateVelAfter - vel0);
@@ -556,7 +684,7 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
                     static_cast<long long>(missing), static_cast<double>(missing) * period * 1e-9);
       status(StatusEvent::Severity::Warning, "imu_gap_bridged", buf);
     }
-    eng = lastEng_ + (w.tov_ns - lastTov_);
+    eng = tadd(lastEng_, tsub(w.tov_ns, lastTov_));
     // dt on the TAI scale when the IMU clock is fitted to TAI (a clock r ppm fast counts r ppm
     // too many ns); engine time stays on the device clock, as star times are mapped onto it.
     double dt = static_cast<double>(eng - lastEng_) * 1e-9;
@@ -591,7 +719,7 @@ void LiveSession::releaseImu(bool all) {
   const std::int64_t newest = static_cast<std::int64_t>(std::llround(lastT_ * 1e9));
   while (!imuDelay_.empty()) {
     const std::int64_t t = static_cast<std::int64_t>(std::llround(imuDelay_.front().sample.t * 1e9));
-    if (!all && newest - t < budget) break;
+    if (!all && tsub(newest, t) < budget) break;
     const ImuEvent e = imuDelay_.front();
     imuDelay_.pop_front();
     releaseSample(e);
@@ -616,6 +744,7 @@ void LiveSession::releaseDue(std::int64_t upTo) {
   while (!stars_.empty() && stars_.front().t_ns <= lim) {
     PendingStars p = std::move(stars_.front());
     stars_.pop_front();
+    starsPending_ -= p.list.stars.size();
     emitStars(p);
   }
   while (!truth_.empty() && truth_.front().t_ns <= lim) {
@@ -636,9 +765,9 @@ void LiveSession::emitStars(const PendingStars& p) {
   // time is continuous across clock steps, so an outage of the relation does not move the sky).
   std::optional<std::int64_t> tai = p.taiNs;
   if (tai) {
-    engToTai_ = *tai - p.t_ns;
+    engToTai_ = tsub(*tai, p.t_ns);
   } else if (engToTai_) {
-    tai = p.t_ns + *engToTai_;
+    tai = tadd(p.t_ns, *engToTai_);
     ++c_.star_frames_tai_held;
   }
   if (!tai && !noTaiWarned_) {
@@ -736,7 +865,12 @@ json LiveSession::linkJson() const {
               {"star_frames_mapped", c_.star_frames_mapped},
               {"star_frames_unsynced", c_.star_frames_unsynced},
               {"velocity_references", c_.velocity_references},
-              {"star_frames_waiting", stars_.size()}};
+              {"star_frames_waiting", stars_.size()},
+              {"frames_rejected", c_.frames_rejected},
+              {"star_frames_dropped_memory", c_.star_frames_dropped_memory},
+              {"frames_with_rejected_values", c_.frames_with_rejected_values},
+              {"imu_samples_rejected", c_.imu_samples_rejected},
+              {"stars_rejected", c_.stars_rejected}};
   json j = {{"decoder", dec}, {"streams", streams}, {"totals", totals}, {"session", ses}, {"time_sync", timeSyncJson()}};
   j["device"] = {{"name", deviceName_}, {"firmware", deviceFw_}, {"simulated", simulated_}};
   j["stopped"] = stopped_ ? json(stopReason_) : json(nullptr);

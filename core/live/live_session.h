@@ -62,7 +62,11 @@ struct LiveOptions {
   ClockFitOptions timeSync;                  ///< the per-source clock fit
 
   nlohmann::json toJson() const;
-  static LiveOptions fromJson(const nlohmann::json& j);
+  /// Reads what toJson wrote (every key optional, older recordings lack some); InputError naming
+  /// where.key for a wrong type, an unknown key or a value out of range (validate()).
+  static LiveOptions fromJson(const nlohmann::json& j, const std::string& where = "live_options");
+  /// InputError naming where.key and the range when a value is out of range or not finite.
+  void validate(const std::string& where = "live_options") const;
 };
 
 struct LiveCounters {
@@ -93,7 +97,13 @@ struct LiveCounters {
   std::uint64_t star_defines = 0;          ///< STAR_DEFINE frames (protocol 1.1)
   std::uint64_t stars_defined = 0;         ///< star definitions in them
   std::uint64_t imu_samples_tai_rate = 0;  ///< samples whose dt was put on the TAI scale by the clock fit
-  std::uint64_t star_frames_tai_held = 0;  ///< star frames timed through the last engine-to-TAI offset (relation being re-established)
+  std::uint64_t star_frames_tai_held = 0;
+  // Hostile or broken input (docs/live.md "What the receiver refuses"): counted and said, never used.
+  std::uint64_t frames_rejected = 0;              ///< whole frames refused (time out of range, non-finite truth)
+  std::uint64_t frames_with_rejected_values = 0;  ///< frames of which some samples or stars were refused
+  std::uint64_t imu_samples_rejected = 0;         ///< non-finite or absurd IMU samples (then bridged as missing)
+  std::uint64_t stars_rejected = 0;               ///< non-unit directions, bad sigmas
+  std::uint64_t star_frames_dropped_memory = 0;   ///< oldest waiting star lists dropped: kMaxPendingStars held  ///< star frames timed through the last engine-to-TAI offset (relation being re-established)
 };
 
 class LiveSession : public DataSource {
@@ -162,7 +172,10 @@ class LiveSession : public DataSource {
     double period_ns = 0.0;      // last settled period before a split
   };
 
-  void onFrame(const link::Frame& f);
+  void onFrame(link::Frame& f);
+  /// Refuses what no device sends (times beyond +-126 years, non-finite or absurd values): a
+  /// reason to drop the whole frame, or "" after removing the bad samples or stars (counted).
+  std::string screen(link::Frame& f);
   void releaseHeld(std::int64_t now_ns, bool all);
   void processImu(const link::Frame& f, const link::Verdict& v);
   void emitSample(const ImuSample& s, std::uint32_t flags, const Vec3& rateSigma = Vec3::Zero());
@@ -213,6 +226,8 @@ class LiveSession : public DataSource {
   std::map<std::uint8_t, bool> sharedClockWarned_;  // star source -> the "shared clock" message was given
   std::map<std::uint8_t, bool> starOutageWarned_;   // star source -> "not used until related again" given
   std::deque<PendingStars> stars_;
+  std::size_t starsPending_ = 0;  // stars in stars_
+  static constexpr std::size_t kMaxPendingStars = 100000;  // ~10 MB of star lists waiting for the IMU
   std::deque<ImuEvent> imuDelay_;        // samples waiting for their star lists (maxStarLatency)
   std::int64_t releasedEng_ = std::numeric_limits<std::int64_t>::min() / 4;  // engine ns of the last sample released
   std::optional<std::int64_t> engToTai_;  // TAI - engine ns of the last star frame with TAI

@@ -9,7 +9,10 @@
 ///   then records: u8 kind, u8[3] zero, u32 length L, i64 rx_ns, L bytes, u32 CRC-32 (of the
 ///   16-byte record head and the L bytes).
 /// kind: 1 stream bytes, 2 one datagram, 3 tick (L = 0), 4 end of stream (L = 0).
-/// A file cut anywhere (receiver killed) replays up to its last complete record.
+/// A file cut anywhere (receiver killed) replays up to its last complete record (truncated()).
+/// A damaged record (bad head or CRC) in the middle is corruption: the reader names it (its
+/// index and byte offset), scans on for the next record whose head and CRC are good, and
+/// resumes there (corruptions()).
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -60,18 +63,34 @@ class RecordingReader {
   RecordingReader(const RecordingReader&) = delete;
   RecordingReader& operator=(const RecordingReader&) = delete;
   const nlohmann::json& header() const { return header_; }
-  /// The next complete record; false at the end. A truncated or damaged last record ends the
-  /// file (truncated() then says so).
+  /// A damaged stretch of the file.
+  struct Corruption {
+    std::uint64_t record = 0;   ///< 1-based index the damaged record would have had
+    std::uint64_t offset = 0;   ///< byte offset of its head in the file
+    std::uint64_t skipped = 0;  ///< bytes skipped to the next good record (to the end: none found)
+    std::string why;            ///< "CRC mismatch", "bad record head", ...
+  };
+  /// The next good record; false at the end. Damaged records are skipped (corruptions()); a
+  /// record cut by the end of the file ends it (truncated()).
   bool next(Record& r);
   bool truncated() const { return truncated_; }
+  /// Byte offset of the cut record when truncated().
+  std::uint64_t truncatedAt() const { return truncatedAt_; }
+  const std::vector<Corruption>& corruptions() const { return corruptions_; }
   std::uint64_t records() const { return records_; }
+  /// "FILE: record N at byte offset X: why; K bytes skipped, resumed at the next good record".
+  std::string describe(const Corruption& c) const;
 
  private:
+  /// Reads the record at offset (full check); 0 = good, else the reason.
+  void readHeader();
+  const char* readAt(std::uint64_t offset, Record& r, bool& cut);
   std::FILE* f_ = nullptr;
   std::string path_;
   nlohmann::json header_;
-  bool truncated_ = false;
-  std::uint64_t records_ = 0;
+  bool truncated_ = false, done_ = false;
+  std::uint64_t records_ = 0, offset_ = 0, size_ = 0, truncatedAt_ = 0;
+  std::vector<Corruption> corruptions_;
 };
 
 }  // namespace starcal::live

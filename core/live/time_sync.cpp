@@ -24,24 +24,24 @@ double ClockFit::sigmaOf(const link::TimeSync& ts) const {
 }
 
 double ClockFit::predictDelta(std::int64_t dev) const {
-  return c0_ + c1_ * static_cast<double>(dev - refDev_);
+  return c0_ + c1_ * static_cast<double>(tsub(dev, refDev_));
 }
 
 std::int64_t ClockFit::toTai(std::int64_t dev) const {
-  const std::int64_t dx = dev - refDev_;
-  return refTai_ + dx + std::llround(predictDelta(dev));
+  const std::int64_t dx = tsub(dev, refDev_);
+  return tadd(tadd(refTai_, dx), roundNs(predictDelta(dev)));
 }
 
 std::int64_t ClockFit::toDevice(std::int64_t tai) const {
   // dt = dx + c0 + c1 dx  =>  dx = dt - (c0 + c1 dt) / (1 + c1)
-  const std::int64_t dt = tai - refTai_;
-  return refDev_ + dt - std::llround((c0_ + c1_ * static_cast<double>(dt)) / (1.0 + c1_));
+  const std::int64_t dt = tsub(tai, refTai_);
+  return tsub(tadd(refDev_, dt), roundNs((c0_ + c1_ * static_cast<double>(dt)) / (1.0 + c1_)));
 }
 
-std::int64_t ClockFit::offsetNs() const { return toTai(refDev_) - refDev_; }
+std::int64_t ClockFit::offsetNs() const { return tsub(toTai(refDev_), refDev_); }
 
 double ClockFit::predictionSigma(std::int64_t dev) const {
-  const double x = static_cast<double>(dev - refDev_);
+  const double x = static_cast<double>(tsub(dev, refDev_));
   const double s = std::max(rms_, sPair_);
   if (pairs_.size() < 2 || sxx_ <= 0.0) return std::hypot(s, opt_.priorDriftPpm * 1e-6 * x);
   const double n = static_cast<double>(pairs_.size());
@@ -64,8 +64,8 @@ void ClockFit::refit() {
   double sw = 0, sx = 0, sy = 0;
   std::vector<double> x(n), y(n), w(n);
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] = static_cast<double>(pairs_[i].dev - refDev_);
-    y[i] = static_cast<double>((pairs_[i].tai - refTai_) - (pairs_[i].dev - refDev_));
+    x[i] = static_cast<double>(tsub(pairs_[i].dev, refDev_));
+    y[i] = static_cast<double>(tsub(tsub(pairs_[i].tai, refTai_), tsub(pairs_[i].dev, refDev_)));
     const double s = std::max(pairs_[i].sigma, 1.0);
     w[i] = 1.0 / (s * s);
     sw += w[i];
@@ -111,14 +111,14 @@ PairResult ClockFit::add(const link::TimeSync& ts) {
       return r;
     }
   if (!pairs_.empty()) {
-    r.residualNs = static_cast<double>(ts.tai_ns - toTai(ts.device_ns));
+    r.residualNs = static_cast<double>(tsub(ts.tai_ns, toTai(ts.device_ns)));
     r.toleranceNs = opt_.outlierSigma * std::hypot(sigma, predictionSigma(ts.device_ns)) + opt_.outlierFloorNs;
     if (std::abs(r.residualNs) > r.toleranceNs) {
       // Consecutive outliers that agree with each other (same offset from the old fit, within
       // the tolerance) mean the relation changed, not that the pairs are wrong.
       if (!outliers_.empty()) {
         const Pair& o = outliers_.back();
-        const double prevRes = static_cast<double>(o.tai - toTai(o.dev));
+        const double prevRes = static_cast<double>(tsub(o.tai, toTai(o.dev)));
         if (std::abs(prevRes - r.residualNs) > r.toleranceNs) outliers_.clear();
       }
       outliers_.push_back(p);

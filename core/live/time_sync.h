@@ -18,6 +18,7 @@
 /// double's 2^53); the fit works on differences from the newest pair, in double ns, and maps
 /// back to int64, so a mapping is exact to well under 1 ns over hours.
 /// Plain C++ (ERFA for the leap seconds), deterministic, no I/O.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -25,6 +26,30 @@
 #include "link_protocol.h"
 
 namespace starcal::live {
+
+/// Device and receive times the receiver accepts, ns (+-126 years; TAI since 1970 is 1.8e18
+/// ns in 2027): any difference of two of them fits an int64. Derived times saturate at these
+/// bounds (tadd, tsub), so no time arithmetic overflows whatever a device sends.
+inline constexpr std::int64_t kMaxAbsTimeNs = 4'000'000'000'000'000'000LL;
+inline std::int64_t clampTime(std::int64_t t) {
+  return t < -kMaxAbsTimeNs ? -kMaxAbsTimeNs : t > kMaxAbsTimeNs ? kMaxAbsTimeNs : t;
+}
+/// a + b and a - b, clamped to +-kMaxAbsTimeNs (also when the exact result overflows an int64).
+inline std::int64_t tadd(std::int64_t a, std::int64_t b) {
+  std::int64_t r = 0;
+  if (__builtin_add_overflow(a, b, &r)) return b > 0 ? kMaxAbsTimeNs : -kMaxAbsTimeNs;
+  return clampTime(r);
+}
+inline std::int64_t tsub(std::int64_t a, std::int64_t b) {
+  std::int64_t r = 0;
+  if (__builtin_sub_overflow(a, b, &r)) return b < 0 ? kMaxAbsTimeNs : -kMaxAbsTimeNs;
+  return clampTime(r);
+}
+/// llround of a double ns value, clamped (a cast of an out-of-range double is undefined).
+inline std::int64_t roundNs(double x) {
+  if (!(x == x)) return 0;
+  return x <= -4e18 ? -kMaxAbsTimeNs : x >= 4e18 ? kMaxAbsTimeNs : static_cast<std::int64_t>(std::llround(x));
+}
 
 struct ClockFitOptions {
   std::size_t window = 60;             ///< pairs in the fit (the most recent by device time)

@@ -74,6 +74,8 @@ UtcTime parseUtcIso8601(const std::string& text) {
   const int h = m[4].matched ? std::stoi(m[4]) : 0;
   const int mi = m[5].matched ? std::stoi(m[5]) : 0;
   const double s = m[6].matched ? std::stod(m[6]) : 0.0;
+  // UTC as ERFA defines it starts in 1960; far-future dates have no leap-second table.
+  if (y < 1960 || y > 2199) throw InputError("UTC '" + text + "': expected a year from 1960 to 2199");
   try {
     return utcFromCalendar(y, mo, d, h, mi, s);
   } catch (const InputError& e) {

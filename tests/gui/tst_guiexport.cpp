@@ -98,8 +98,22 @@ class TstGuiExport : public QObject {
     in.scenario = w.scenario();
     in.run = w.runController()->lastResult().get();
     const QString html = reportHtml(in);
-    QVERIFY(html.contains("alpha") || html.contains(QString::fromUtf8("αx")));
     QVERIFY(html.contains("arcsec"));
+    // The final table carries this run's numbers: each state's estimate and sigma (as the
+    // report formats them, 5 significant digits), in state order. A report of another run, of
+    // the truth, or with the columns swapped fails.
+    const RunResult& r = *in.run;
+    int at = html.indexOf(QStringLiteral("<h2>"));
+    for (int i = 0; i < kNumStates; ++i) {
+      const double k = stateScale(i);
+      const QString est = QString::number(r.finalEst[i] * k, 'g', 5), sig = QString::number(r.finalSigma[i] * k, 'g', 5);
+      const int e = html.indexOf(">" + est + "<", at);
+      QVERIFY2(e > at, qPrintable(QString("state %1: estimate %2 not in the report after offset %3").arg(i).arg(est).arg(at)));
+      const int g = html.indexOf(">" + sig + "<", e);
+      QVERIFY2(g > e, qPrintable(QString("state %1: sigma %2 not after its estimate").arg(i).arg(sig)));
+      at = g;
+    }
+    QVERIFY(html.contains(QString::number(in.run->seed)));
   }
 
   void monteCarloWindow() {

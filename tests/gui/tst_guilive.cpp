@@ -244,6 +244,7 @@ class TstGuiLive : public QObject {
         ++sentByType[f.type];
         ++sent;
       }
+      if (frames.empty()) continue;  // a step may produce no frame (drops): back() would be undefined
       const double ahead = frames.back().t / 40.0 - clock.nsecsElapsed() * 1e-9;
       frames.clear();
       if (ahead > 0.002) QTest::qWait(int(ahead * 1000));

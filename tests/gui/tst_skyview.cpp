@@ -31,11 +31,44 @@ class TstSkyView : public QObject {
     v.setFootprints({{{{1.0, 0.5, 0, {}}, {1.1, 0.5, 0, {}}, {1.1, 0.6, 0, {}}, {1.0, 0.6, 0, {}}}, "1"}});
     QImage img(v.size(), QImage::Format_ARGB32);
     v.render(&img);
-    // The bright star near the zenith to the north paints a light pixel where it projects.
-    const QPointF p = SkyView::project(0.0, 1.2, QRectF(QRectF(v.rect()).adjusted(28, 34, -28, -28)).center(),
-                                       0.5 * std::min(400 - 56.0, 400 - 62.0));
-    const QColor col = img.pixelColor(p.toPoint());
-    QVERIFY2(col.lightness() > 150, qPrintable(QString::number(col.lightness())));
+    // The drawing agrees with SkyView::project without knowing the widget's margins: stars at
+    // the zenith, on the north and east horizon and 45 deg up in the south, each found as the
+    // centroid of the pixels it changes, must sit where the projection puts them relative to
+    // each other (north straight up at radius R, east to the left at R, south-45 at R/2 down).
+    v.setFootprints({});
+    auto render = [&](std::vector<SkyMark> stars) {
+      v.setStars(std::move(stars));
+      QImage im(v.size(), QImage::Format_ARGB32);
+      im.fill(Qt::black);
+      v.render(&im);
+      return im;
+    };
+    const QImage blank = render({});
+    auto where = [&](double az, double el) {
+      const QImage im = render({{az, el, 0.0, QString()}});
+      double sx = 0, sy = 0, n = 0;
+      for (int y = 0; y < im.height(); ++y)
+        for (int x = 0; x < im.width(); ++x)
+          if (im.pixel(x, y) != blank.pixel(x, y)) {
+            sx += x;
+            sy += y;
+            n += 1;
+          }
+      return n > 0 ? QPointF(sx / n, sy / n) : QPointF(-1e9, -1e9);
+    };
+    const QPointF c = where(0.0, M_PI / 2), north = where(0.0, 0.02), east = where(M_PI / 2, 0.02), south45 = where(M_PI, M_PI / 4);
+    const double R = c.y() - north.y();
+    QVERIFY2(R > 100, qPrintable(QString("zenith (%1, %2), north (%3, %4)").arg(c.x()).arg(c.y()).arg(north.x()).arg(north.y())));
+    // Each projected relative to the zenith with the measured radius (0.02 rad above the horizon).
+    auto check = [&](const QPointF& got, double az, double el, const char* what) {
+      const QPointF want = SkyView::project(az, el, c, R / (SkyView::project(0.0, 0.02, QPointF(0, 0), 1.0).y() * -1.0));
+      QVERIFY2(QLineF(got, want).length() < 2.5,
+               qPrintable(QString("%1 at (%2, %3), projection says (%4, %5)").arg(what).arg(got.x()).arg(got.y()).arg(want.x()).arg(want.y())));
+    };
+    check(north, 0.0, 0.02, "north");
+    check(east, M_PI / 2, 0.02, "east");
+    QVERIFY(east.x() < c.x() - 100);  // east to the left, looking up
+    check(south45, M_PI, M_PI / 4, "south at 45 deg");
   }
   void skyTabForPointingPlan() {
     gui::SkyPanel panel;

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file cli_exit.h
+/// The one mapping from errors to exit codes of the command-line programs (starcal-cli,
+/// starcal-live, starcal-simdevice; README "Exit codes"): 0 success, 1 internal error, 2 usage
+/// error, 3 bad input, 4 live session stopped, 5 verdict FAIL (the last two are returned by the
+/// commands themselves). Messages are made printable: they may quote a path or a device string.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "cli_args.h"
+#include "error.h"
+#include "json_util.h"
+
+namespace starcal::cli {
+
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitInternal = 1,
+  kExitUsage = 2,
+  kExitBadInput = 3,
+  kExitStopped = 4,
+  kExitVerdictFail = 5,
+};
+
+/// Runs body() and maps what it throws: UsageError -> 2 (the message, then usage), InputError
+/// -> 3, any other exception -> 1. prog names the program in the messages.
+template <class F>
+int runMapped(const char* prog, const char* usage, F&& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "%s: %s\n%s", prog, jsonu::printable(e.what(), 4096).c_str(), usage);
+    return kExitUsage;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", prog, jsonu::printable(e.what(), 4096).c_str());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", prog, jsonu::printable(e.what(), 4096).c_str());
+    return kExitInternal;
+  }
+}
+
+}  // namespace starcal::cli
