@@ -94,7 +94,7 @@ void Plan::validate() const {
         if (s.duration && s.until) throw InputError(p + ": give duration_s or until_s, not both");
         if (!s.duration && !s.until) throw InputError(p + ".duration_s: expected a duration in s (or until_s)");
         if (s.duration && !finitePos(*s.duration))
-          throw InputError(p + ".duration_s: expected a duration of at least 0.001 s");
+          throw InputError(p + ".duration_s: expected a positive duration of at least 0.001 s");
         if (s.until && !(std::isfinite(*s.until) && *s.until >= t + 1e-3))
           throw InputError(p + ".until_s: expected a time after the segment start (" + std::to_string(t) + " s)");
         t = s.until ? *s.until : t + *s.duration;
@@ -110,7 +110,7 @@ void Plan::validate() const {
         if (!s.duration && !s.angle) throw InputError(p + ".duration_s: expected a duration in s (or angle_deg)");
         double d = 0;
         if (s.duration) {
-          if (!finitePos(*s.duration)) throw InputError(p + ".duration_s: expected a duration of at least 0.001 s");
+          if (!finitePos(*s.duration)) throw InputError(p + ".duration_s: expected a positive duration of at least 0.001 s");
           d = *s.duration;
         } else {
           if (!std::isfinite(*s.angle) || *s.angle == 0.0) throw InputError(p + ".angle_deg: expected a non-zero angle");
@@ -123,7 +123,7 @@ void Plan::validate() const {
         break;
       }
       case SegmentType::RotateTo: {
-        if (!rateOk(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a rate from 0.001 to 1000 deg/s");
+        if (!rateOk(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a positive rate from 0.001 to 1000 deg/s");
         if (s.maxAccel && !accelOk(*s.maxAccel))
           throw InputError(p + ".max_accel_deg_s2: expected an angular acceleration from 0.001 to 10000 deg/s^2");
         if (!std::isfinite(s.target.pitch) || !std::isfinite(s.target.roll) || !std::isfinite(s.target.yaw))
@@ -136,7 +136,7 @@ void Plan::validate() const {
       }
       case SegmentType::PointAt: {
         if (s.star.empty()) throw InputError(p + ".star: expected a catalogue id or name such as \"HR7001\"");
-        if (!rateOk(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a rate from 0.001 to 1000 deg/s");
+        if (!rateOk(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a positive rate from 0.001 to 1000 deg/s");
         if (s.maxAccel && !accelOk(*s.maxAccel))
           throw InputError(p + ".max_accel_deg_s2: expected an angular acceleration from 0.001 to 10000 deg/s^2");
         if (s.roll && !(std::abs(*s.roll) <= 2 * M_PI + 1e-12)) throw InputError(p + ".roll_deg: expected an angle in [-360, 360] deg");

@@ -43,7 +43,7 @@ void parseUtc(const std::string& iso, double& jd1, double& jd2, const std::strin
     jd1 = t.jd1;
     jd2 = t.jd2;
   } catch (const InputError& e) {
-    throw InputError(field + ": " + e.what());
+    throw InputError(field + ": expected a UTC time: " + e.what());
   }
 }
 
