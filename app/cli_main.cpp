@@ -115,8 +115,10 @@ int cmdRun(const std::vector<std::string>& args) {
   json summary = runSummaryJson(r);
   summary["wall_s"] = wall;
   vo.stars = stars;
+  vo.alphaTolerance = sc.alphaTolerance;
   const Verdict verdict = computeVerdict(r, vo);
   summary["verdict"] = verdictJson(verdict);
+  summary["result"] = resultJson(r, sc.alphaTolerance);
   if (a.has("--out")) {
     const std::filesystem::path dir = a.get("--out");
     std::error_code ec;
@@ -146,6 +148,10 @@ int cmdRun(const std::vector<std::string>& args) {
                 (r.lsq->alpha.y() - r.finalTruth[kAlpha + 1]) / units::kArcsec,
                 (r.lsq->alpha.z() - r.finalTruth[kAlpha + 2]) / units::kArcsec);
   }
+  // The result banner (the window's and the report's), then the full verdict line.
+  const std::vector<std::string> banner = resultBannerLines(r, verdict, sc.alphaTolerance);
+  std::printf("result:\n");
+  for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
   std::printf("%s\n", verdictLine(verdict).c_str());
   return verdict.status == Verdict::Status::Fail ? 5 : 0;
 }

@@ -15,6 +15,7 @@
 #include "error.h"
 #include "json_util.h"
 #include "sky/catalog.h"
+#include "sky/catalog_source.h"
 #include "sky/eop.h"
 #include "sky/observe.h"
 #include "sky/visibility.h"
@@ -315,6 +316,11 @@ int runSkyCommand(const std::vector<std::string>& args, std::ostream& out, std::
 }
 
 std::string defaultSkyCatalogPath() {
+  // The scenarios' "bundled" catalogue: an installed tree's own copy first (sky::resolveCatalogPath).
+  try {
+    return sky::resolveCatalogPath(starcal::kBundledCatalog);
+  } catch (const InputError&) {
+  }
 #ifdef STARCAL_SKY_DEFAULT_CATALOG
   return STARCAL_SKY_DEFAULT_CATALOG;
 #else

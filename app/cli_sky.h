@@ -27,8 +27,9 @@ namespace starcal::cli {
 int runSkyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                   const std::string& defaultCatalogPath);
 
-/// The bundled catalogue of this build: <source dir>/resources/catalog/bsc5.csv (set by
-/// app/sky.cmake as STARCAL_SKY_DEFAULT_CATALOG), else "resources/catalog/bsc5.csv".
+/// The bundled catalogue: sky::resolveCatalogPath("bundled") (an installed tree's own copy, then
+/// this source tree), else <source dir>/resources/catalog/bsc5.csv (STARCAL_SKY_DEFAULT_CATALOG of
+/// app/sky.cmake), else "resources/catalog/bsc5.csv".
 std::string defaultSkyCatalogPath();
 
 }  // namespace starcal::cli

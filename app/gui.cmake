@@ -45,3 +45,10 @@ add_custom_target(starcal_lupdate
 add_executable(starcal ${_gui}/gui_main.cpp)
 target_link_libraries(starcal PRIVATE starcal_gui starcal_flags)
 target_compile_definitions(starcal PRIVATE STARCAL_VERSION="${PROJECT_VERSION}")
+
+# The certificate names the software version and the git commit this build was configured from
+# (a "-dirty" suffix when the tree had changes; "" outside a git checkout). Only exports.cpp uses them.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --abbrev=12
+                OUTPUT_VARIABLE _starcal_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set_property(SOURCE ${_gui}/exports.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             STARCAL_VERSION="${PROJECT_VERSION}" STARCAL_GIT_COMMIT="${_starcal_commit}")

@@ -77,6 +77,8 @@ void Scenario::validate() const {
   if (star.mode == StarMode::Boresight && !(star.boresightRadius >= 0 && star.boresightRadius < 0.5 * std::min(star.fieldX, star.fieldY)))
     bad("star_sensor.boresight_radius_arcsec", "expected a radius inside the field");
   if (star.starsPerFrame < 1 || star.starsPerFrame > 50) bad("star_sensor.stars_per_frame", "expected 1 to 50");
+  if (!(alphaTolerance > 0 && alphaTolerance <= 3600 * kArcsec))
+    bad("verdict.alpha_tolerance_arcsec", "expected a tolerance (U, k = 2) in (0, 3600] arcsec");
   if (!misalignment.allFinite() || misalignment.cwiseAbs().maxCoeff() > 5 * kDeg)
     bad("initial_misalignment_deg", "expected angles below 5 deg (the error model is linear)");
   if (!(zeroVelocityInterval > 0)) bad("zero_velocity.interval_s", "expected a positive interval");
@@ -128,7 +130,7 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   object(j, w);
   onlyKeys(j, {"schema_version", "name", "description", "preset", "site", "epoch_utc", "seed", "truth_mode", "imu",
                "star_sensor", "initial_misalignment_deg", "zero_velocity", "filter", "plan", "plan_file", "sky", "lsq_baseline",
-               "alignment", "device"},
+               "alignment", "device", "verdict"},
            w);
   const auto ver = uintOr(j, "schema_version", w, 1);
   if (ver != 1) throw InputError(w + ".schema_version: expected 1, got " + std::to_string(ver));
@@ -313,6 +315,13 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
     k.refreshInterval = numberOr(o, "refresh_interval_s", p, k.refreshInterval);
   }
   s.lsqBaseline = boolOr(j, "lsq_baseline", w, s.lsqBaseline);
+  if (has(j, "verdict")) {
+    const std::string p = w + ".verdict";
+    const json& o = j.at("verdict");
+    object(o, p);
+    onlyKeys(o, {"alpha_tolerance_arcsec"}, p);
+    s.alphaTolerance = numberOr(o, "alpha_tolerance_arcsec", p, s.alphaTolerance / kArcsec) * kArcsec;
+  }
   s.validate();
   return s;
 }
@@ -382,6 +391,8 @@ json Scenario::toJson() const {
     j["sky"] = k;
   }
   if (lsqBaseline) j["lsq_baseline"] = true;
+  // Like the other optional keys, the default stays out of the JSON.
+  if (alphaTolerance != kDefaultAlphaToleranceArcsec * kArcsec) j["verdict"] = {{"alpha_tolerance_arcsec", alphaTolerance / kArcsec}};
   return j;
 }
 

@@ -14,6 +14,7 @@
 #include "earth.h"
 #include "filter.h"
 #include "plan.h"
+#include "units.h"
 
 namespace starcal {
 
@@ -117,6 +118,11 @@ struct Scenario {
   bool lsqBaseline = false;          ///< also run the least-squares estimate of alpha (group 6)
   AlignmentMode alignment = AlignmentMode::Given;  ///< JSON "alignment": "given" | "from_data"
   StarVectors starVectors = StarVectors::Observed;  ///< JSON "device": {"star_vectors": ...}
+  /// JSON "verdict": {"alpha_tolerance_arcsec": ...}: the operator's tolerance on the result, rad.
+  /// alpha has converged when its expanded uncertainty U = 2 sigma (k = 2) is at most this on every
+  /// axis; otherwise the verdict is INCONCLUSIVE (tolerance_not_met, docs/verdict.md).
+  double alphaTolerance = kDefaultAlphaToleranceArcsec * units::kArcsec;
+  static constexpr double kDefaultAlphaToleranceArcsec = 10.0;
 
   void validate() const;  ///< throws InputError naming the field
   static Scenario fromJson(const nlohmann::json& j, const std::string& where = "scenario",

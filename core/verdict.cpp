@@ -10,6 +10,7 @@
 
 #include "error.h"
 #include "live/guidance.h"
+#include "units.h"
 
 namespace starcal {
 
@@ -305,6 +306,24 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
               th.alphaObservabilityFactor, th.observabilityFactor));
   }
 
+  // The operator's tolerance on alpha: U = k sigma on every axis.
+  if (opt.alphaTolerance > 0) {
+    std::vector<std::string> over;
+    std::string detail;
+    for (int i = kAlpha; i < kAlpha + 3; ++i) {
+      const double U = kCoverageFactor * r.finalSigma[i];
+      if (U <= opt.alphaTolerance) continue;
+      over.emplace_back(kStateNames[i]);
+      detail += fmt("%s%s U = %.4g\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), U / units::kArcsec);
+    }
+    if (!over.empty())
+      add("tolerance_not_met", S::Inconclusive,
+          "alpha has not converged to the tolerance U <= " + fmt("%.4g\" (k = 2): ", opt.alphaTolerance / units::kArcsec) + detail,
+          over);
+    else
+      add("tolerance_met", S::Info, fmt("every alpha axis converged to U <= %.4g\" (k = 2)", opt.alphaTolerance / units::kArcsec));
+  }
+
   // Clock fits of a live link.
   for (const ClockResidual& c : opt.clock) {
     const std::string msg = fmt("clock fit of %s: rms residual %.3g us", c.source.c_str(), c.residualRmsNs * 1e-3);
@@ -358,6 +377,56 @@ std::string verdictLine(const Verdict& v) {
     why += (why.empty() ? "" : "; ") + r.code + ": " + r.message;
   }
   if (!why.empty()) out += " - " + why;
+  return out;
+}
+
+int uncertaintyDecimals(double U) {
+  if (!(U > 0) || !std::isfinite(U)) return 0;
+  return std::max(0, 1 - static_cast<int>(std::floor(std::log10(U))));
+}
+
+std::string roundedToUncertainty(double v, double U) {
+  const int d = uncertaintyDecimals(U);
+  std::string s = fmt("%+.*f", d, v);
+  if (s == fmt("%+.*f", d, -0.0) || s == fmt("%+.*f", d, 0.0)) s = fmt("%.*f", d, 0.0);  // no "-0.0"
+  return s;
+}
+
+nlohmann::json resultJson(const RunResult& r, double alphaTolerance) {
+  nlohmann::json a = nlohmann::json::array(), u = nlohmann::json::array();
+  bool converged = true;
+  for (int i = kAlpha; i < kAlpha + 3; ++i) {
+    a.push_back(r.finalEst[i] / units::kArcsec);
+    u.push_back(kCoverageFactor * r.finalSigma[i] / units::kArcsec);
+    converged = converged && kCoverageFactor * r.finalSigma[i] <= alphaTolerance;
+  }
+  return {{"alpha_arcsec", a}, {"u_arcsec", u}, {"coverage_factor", kCoverageFactor},
+          {"alpha_tolerance_arcsec", alphaTolerance / units::kArcsec}, {"converged", converged}};
+}
+
+const VerdictReason* firstVerdictReason(const Verdict& v) {
+  for (const auto& r : v.reasons)
+    if (r.severity != VerdictReason::Severity::Info) return &r;
+  return v.reasons.empty() ? nullptr : &v.reasons.front();
+}
+
+std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance) {
+  std::vector<std::string> out;
+  std::string over;
+  for (int i = kAlpha; i < kAlpha + 3; ++i) {
+    const double est = r.finalEst[i] / units::kArcsec, U = kCoverageFactor * r.finalSigma[i] / units::kArcsec;
+    const std::string name(kStateNames[i]);
+    out.push_back(name + " = " + roundedToUncertainty(est, U) + "\" = " + roundedToUncertainty(est / 60.0, U / 60.0) +
+                  "' +- " + fmt("%.*f", uncertaintyDecimals(U), U) + "\" (U, k = 2)");
+    if (alphaTolerance > 0 && !(U * units::kArcsec <= alphaTolerance))
+      over += (over.empty() ? "" : ", ") + name + " U = " + fmt("%.*f", uncertaintyDecimals(U), U) + "\"";
+  }
+  if (alphaTolerance > 0)
+    out.push_back(fmt("tolerance U <= %g\" (k = 2): ", alphaTolerance / units::kArcsec) +
+                  (over.empty() ? std::string("met") : "not met: " + over));
+  std::string line = std::string("verdict: ") + verdictStatusName(v.status);
+  if (const VerdictReason* first = firstVerdictReason(v)) line += " - " + first->code + ": " + first->message;
+  out.push_back(line);
   return out;
 }
 

@@ -127,6 +127,10 @@ struct VerdictOptions {
   double planDuration = 0.0;
   /// Why the run stopped early ("" = it did not; RunResult::cancelled also counts).
   std::string stopReason;
+  /// The operator's tolerance on alpha (Scenario::alphaTolerance), rad: each axis's expanded
+  /// uncertainty U = 2 sigma (k = 2) must be at most this, else INCONCLUSIVE (tolerance_not_met).
+  /// 0 = not judged.
+  double alphaTolerance = 0.0;
   VerdictThresholds thresholds;
 };
 
@@ -140,6 +144,26 @@ const char* verdictSeverityName(VerdictReason::Severity s);
 nlohmann::json verdictJson(const Verdict& v);
 /// One line for a human: "verdict: FAIL - nis_too_large: ...; ..." (Info reasons left out).
 std::string verdictLine(const Verdict& v);
+
+/// Coverage factor of the expanded uncertainty U = k sigma in every result StarCal reports.
+inline constexpr double kCoverageFactor = 2.0;
+
+/// The decimals that show U to two significant digits (never negative): 3.14 -> 1, 0.0314 -> 3, 194 -> 0.
+int uncertaintyDecimals(double U);
+/// "v" rounded to the decimal place of U's second significant digit, with its sign: (-26.437, 3.14) -> "-26.4".
+std::string roundedToUncertainty(double v, double U);
+
+/// The result banner of a run, the same in the CLI summary, the window and page 1 of the report:
+///   alpha_x = -26.4" = -0.440' +- 3.1" (U, k = 2)        (one line per axis)
+///   tolerance U <= 10" (k = 2): met | not met: alpha_z U = 194"
+///   verdict: PASS - weakly_observable: <first reason's message>
+/// With truth unknown (replay, live) nothing changes: the banner never shows the truth.
+std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance);
+/// The banner's numbers for the summary JSON: {"alpha_arcsec": [x, y, z], "u_arcsec": [...],
+/// "coverage_factor": 2, "alpha_tolerance_arcsec": T, "converged": bool}.
+nlohmann::json resultJson(const RunResult& r, double alphaTolerance);
+/// The reason the banner shows: the first one that is not Info, else the first one (null if none).
+const VerdictReason* firstVerdictReason(const Verdict& v);
 
 /// Per-state sigma targets "NAME=VALUE[,NAME=VALUE...]" in reporting units (stateUnit), e.g.
 /// "alpha_z=0.5,eps_x=0.01"; returns SI, 0 where not given. InputError for a bad spec.

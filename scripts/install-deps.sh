@@ -7,7 +7,7 @@ pkgs=(
   qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev qt6-serialport-dev libgl-dev
   libqcustomplot-dev libqcustomplot2.1-qt6
   libeigen3-dev liberfa-dev nlohmann-json3-dev
-  xvfb xauth
+  xvfb xauth poppler-utils
   fonts-dejavu-core fonts-wqy-microhei
 )
 missing=()

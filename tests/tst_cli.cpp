@@ -10,6 +10,7 @@
 #include "recording.h"
 #include "scenario.h"
 #include "sim_device.h"
+#include "verdict.h"
 
 using nlohmann::json;
 
@@ -93,6 +94,30 @@ class TstCli : public QObject {
     QCOMPARE(QString::fromStdString(v["status"].get<std::string>()), QString("PASS"));
     for (const auto& r : v["reasons"])
       for (const char* k : {"code", "severity", "message", "states"}) QVERIFY2(r.contains(k), k);
+    // The result banner (the window's and the certificate's): alpha rounded to U (k = 2), the
+    // tolerance of the scenario (default 10"), the same numbers as the summary's "result".
+    const json res = readJson(dir.filePath("v.json"))["result"];
+    QCOMPARE(res["coverage_factor"].get<double>(), 2.0);
+    QCOMPARE(res["alpha_tolerance_arcsec"].get<double>(), 10.0);
+    QVERIFY(res["converged"].get<bool>());
+    QVERIFY2(o.out.contains("result:\n  alpha_x = "), qPrintable(o.out));
+    QVERIFY2(o.out.contains("tolerance U <= 10\" (k = 2): met"), qPrintable(o.out));
+    for (int i = 0; i < 3; ++i) {
+      const double a = res["alpha_arcsec"][i].get<double>(), u = res["u_arcsec"][i].get<double>();
+      const QString line = QString::fromStdString(std::string("alpha_") + "xyz"[i] + " = " + roundedToUncertainty(a, u) + "\"");
+      QVERIFY2(o.out.contains(line), qPrintable(line + "\n" + o.out));
+      QVERIFY2(u > 0.1 && u < 10, qPrintable(QString::number(u)));
+    }
+    // A tolerance the run does not meet (scenario key verdict.alpha_tolerance_arcsec): INCONCLUSIVE.
+    {
+      QFile f(dir.filePath("tight.json"));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(R"({"preset": "paper-group1", "verdict": {"alpha_tolerance_arcsec": 0.5}})");
+    }
+    const Out tight = cli({"run", "--scenario", dir.filePath("tight.json"), "--quiet"});
+    QCOMPARE(tight.code, 0);
+    QVERIFY2(tight.out.contains("verdict: INCONCLUSIVE - tolerance_not_met"), qPrintable(tight.out));
+    QVERIFY2(tight.out.contains("tolerance U <= 0.5\" (k = 2): not met"), qPrintable(tight.out));
     // Targets of an installation calibration: PASS, exit 0.
     const Out t = cli({"run", "--preset", "paper-group1", "--target", "alpha_x=1,alpha_y=0.5,alpha_z=2", "--json",
                        dir.filePath("t.json"), "--quiet"});

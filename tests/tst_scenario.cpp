@@ -54,6 +54,21 @@ class TstScenario : public QObject {
     const json d = Scenario::preset("paper-group1").toJson();
     QVERIFY(!d.contains("alignment") && !d.contains("device"));
   }
+  void verdictToleranceRoundTrips() {
+    // The operator's tolerance on alpha: a default of 10", kept in the scenario when changed.
+    const Scenario d = Scenario::preset("paper-group1");
+    QCOMPARE(d.alphaTolerance / units::kArcsec, Scenario::kDefaultAlphaToleranceArcsec);
+    QVERIFY(!d.toJson().contains("verdict"));
+    const Scenario s = Scenario::fromJson(json::parse(R"({"preset":"paper-group1","verdict":{"alpha_tolerance_arcsec":2.5}})"));
+    QVERIFY(std::abs(s.alphaTolerance / units::kArcsec - 2.5) < 1e-12);
+    const json j = s.toJson();
+    QCOMPARE(j["verdict"]["alpha_tolerance_arcsec"].get<double>(), 2.5);
+    QVERIFY(std::abs(Scenario::fromJson(j).alphaTolerance - s.alphaTolerance) < 1e-18);
+    QTemporaryDir dir;
+    const std::string f = dir.filePath("t.json").toStdString();
+    s.save(f);
+    QVERIFY(std::abs(Scenario::load(f).alphaTolerance - s.alphaTolerance) < 1e-18);
+  }
   void presetOverride() {
     const Scenario s = Scenario::fromJson(json::parse(R"({"preset":"paper-group1","seed":42,"imu":{"gyro_bias_deg_h":[0.02,0,0]}})"));
     QCOMPARE(s.seed, std::uint64_t(42));
@@ -79,6 +94,8 @@ class TstScenario : public QObject {
     QTest::newRow("alignment") << R"({"alignment":"truth"})" << "scenario.alignment: expected \"given\" or \"from_data\"";
     QTest::newRow("star vectors") << R"({"device":{"star_vectors":"apparent"}})" << "scenario.device.star_vectors: expected";
     QTest::newRow("device key") << R"({"device":{"vectors":"observed"}})" << "scenario.device.vectors: unknown field";
+    QTest::newRow("tolerance") << R"({"verdict":{"alpha_tolerance_arcsec":0}})" << "scenario.verdict.alpha_tolerance_arcsec: expected a tolerance";
+    QTest::newRow("tolerance key") << R"({"verdict":{"tolerance":5}})" << "scenario.verdict.tolerance: unknown field";
   }
   void errorsNameField() {
     QFETCH(QString, text);

@@ -287,6 +287,56 @@ class TstVerdict : public QObject {
     const Verdict w = simulate(sc, parseSigmaTargets("alpha_x=1,alpha_y=0.5,alpha_z=2"), &j);
     QVERIFY2(w.status == Verdict::Status::Pass, qPrintable(QString::fromStdString(j.dump(1))));
   }
+  void toleranceJudgesU() {
+    // U = 2 sigma against the operator's tolerance: synthetic alpha sigma 0.01 rad = 2063", so a
+    // tolerance of 5000" is met and 4000" is not (INCONCLUSIVE naming every axis).
+    RunResult r = synthetic(3000, 1.0);
+    VerdictOptions o = withSigma0();
+    o.alphaTolerance = 5000 * units::kArcsec;
+    Verdict v = computeVerdict(r, o);
+    QVERIFY2(v.status == Verdict::Status::Pass && hasCode(v, "tolerance_met", VerdictReason::Severity::Info), qPrintable(describe(v)));
+    r.finalSigma[kAlpha + 1] = 2500 * units::kArcsec;  // U = 5000": exactly at the tolerance, met
+    QVERIFY(computeVerdict(r, o).status == Verdict::Status::Pass);
+    o.alphaTolerance = 4000 * units::kArcsec;
+    v = computeVerdict(r, o);
+    QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(describe(v)));
+    QCOMPARE(reason(v, "tolerance_not_met")->states, (std::vector<std::string>{"alpha_x", "alpha_y", "alpha_z"}));
+    QVERIFY2(reason(v, "tolerance_not_met")->message.find("alpha_y U = 5000\"") != std::string::npos, reason(v, "tolerance_not_met")->message.c_str());
+    // Not judged without a tolerance.
+    QVERIFY(!reason(computeVerdict(r, withSigma0()), "tolerance_not_met"));
+  }
+  void bannerRounding() {
+    QCOMPARE(uncertaintyDecimals(3.14), 1);
+    QCOMPARE(uncertaintyDecimals(0.0314), 3);
+    QCOMPARE(uncertaintyDecimals(1.0), 1);
+    QCOMPARE(uncertaintyDecimals(9.99), 1);
+    QCOMPARE(uncertaintyDecimals(10.0), 0);
+    QCOMPARE(uncertaintyDecimals(194.0), 0);
+    QCOMPARE(roundedToUncertainty(-26.437, 3.14), std::string("-26.4"));
+    QCOMPARE(roundedToUncertainty(1198.56, 3.2), std::string("+1198.6"));
+    QCOMPARE(roundedToUncertainty(-0.01, 3.2), std::string("0.0"));
+    RunResult r = synthetic(3000, 1.0);
+    r.finalEst[kAlpha] = -26.437 * units::kArcsec;
+    r.finalSigma[kAlpha] = 1.57 * units::kArcsec;  // U = 3.14"
+    r.finalEst[kAlpha + 1] = 60.0 * units::kArcsec;
+    r.finalSigma[kAlpha + 1] = 0.5 * units::kArcsec;
+    r.finalEst[kAlpha + 2] = 1198.55 * units::kArcsec;
+    r.finalSigma[kAlpha + 2] = 97.0 * units::kArcsec;
+    VerdictOptions o = withSigma0();
+    o.alphaTolerance = 10 * units::kArcsec;
+    const Verdict v = computeVerdict(r, o);
+    const std::vector<std::string> b = resultBannerLines(r, v, o.alphaTolerance);
+    QCOMPARE(b.size(), std::size_t(5));
+    QCOMPARE(QString::fromStdString(b[0]), QString("alpha_x = -26.4\" = -0.441' +- 3.1\" (U, k = 2)"));
+    QCOMPARE(QString::fromStdString(b[1]), QString("alpha_y = +60.0\" = +1.000' +- 1.0\" (U, k = 2)"));
+    QCOMPARE(QString::fromStdString(b[2]), QString("alpha_z = +1199\" = +20.0' +- 194\" (U, k = 2)"));
+    QCOMPARE(QString::fromStdString(b[3]), QString("tolerance U <= 10\" (k = 2): not met: alpha_z U = 194\""));
+    QVERIFY2(b[4].rfind("verdict: INCONCLUSIVE - tolerance_not_met: ", 0) == 0, b[4].c_str());
+    const json j = resultJson(r, o.alphaTolerance);
+    QCOMPARE(j["converged"].get<bool>(), false);
+    QCOMPARE(j["coverage_factor"].get<double>(), 2.0);
+    QVERIFY(std::abs(j["u_arcsec"][2].get<double>() - 194.0) < 1e-9);
+  }
   void starNoiseUnderstatedFails() {
     // The filter assumes 0.3 arcsec (3 sigma) where the sensor has 3: NIS about 100 times too large.
     const Scenario sc = scenarioFrom(R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}})");

@@ -173,12 +173,30 @@ void PlanEditor::refresh() {
   init_[1]->setValue(e.roll / kDeg);
   init_[2]->setValue(e.yaw / kDeg);
   syncing_ = false;
-  if (model_->isValid())
-    status_->setText(tr("<span style='color:#006000'>Valid plan: %n segment(s), %1 s.</span>", nullptr,
-                        model_->rowCount()).arg(model_->duration(), 0, 'f', 1));
-  else
-    status_->setText(tr("<span style='color:#b00000'>Invalid plan: %1</span>").arg(model_->validationError().toHtmlEscaped()));
+  showStatus();
   timeline_->setPlan(model_->resolvedPlan());
+}
+
+void PlanEditor::setWorstCheck(const QString& severity, const QString& text) {
+  worstSeverity_ = severity;
+  worstText_ = text;
+  showStatus();
+}
+
+void PlanEditor::showStatus() {
+  if (!model_->isValid()) {
+    status_->setText(tr("<span style='color:#b00000'>Invalid plan: %1</span>").arg(model_->validationError().toHtmlEscaped()));
+    return;
+  }
+  const QString valid = tr("Valid plan: %n segment(s), %1 s.", nullptr, model_->rowCount()).arg(model_->duration(), 0, 'f', 1);
+  // Green only when no error or warning check stands.
+  const bool error = worstSeverity_ == QLatin1String("error"), warning = worstSeverity_ == QLatin1String("warning");
+  const char* colour = error ? "#b00000" : warning ? "#8a5a00" : "#006000";
+  QString html = QStringLiteral("<span style='color:%1'>%2</span>").arg(QLatin1String(colour), valid.toHtmlEscaped());
+  if ((error || warning) && !worstText_.isEmpty())
+    html += QStringLiteral(" <span style='color:%1'>%2 %3</span>")
+                .arg(QLatin1String(colour), error ? tr("Error:") : tr("Warning:"), worstText_.toHtmlEscaped());
+  status_->setText(html);
 }
 
 }  // namespace starcal::gui

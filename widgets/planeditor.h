@@ -32,6 +32,9 @@ class PlanEditor : public QWidget {
   void setPlan(const Plan& p);
   const Plan& plan() const;
   int currentRow() const;
+  /// The worst plan check of the observability analysis ("error", "warning", "info" or "" for
+  /// none), repeated in the status line; a valid plan with an error check is not shown green.
+  void setWorstCheck(const QString& severity, const QString& text);
 
  signals:
   /// After every change (valid or not); check model()->isValid().
@@ -49,6 +52,8 @@ class PlanEditor : public QWidget {
   QDoubleSpinBox* init_[3];
   QAction *undoAct_, *redoAct_;
   bool syncing_ = false;
+  QString worstSeverity_, worstText_;
+  void showStatus();
 };
 
 }  // namespace starcal::gui

@@ -339,6 +339,12 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
                        [=](const Scenario& s) { lsq->setChecked(s.lsqBaseline); }});
   connect(lsq, &QCheckBox::toggled, this, &ScenarioForm::commit);
 
+  // The verdict: the operator's tolerance on the result (scenario verdict.alpha_tolerance_arcsec).
+  v->addWidget(group(tr("Verdict"), f, inner));
+  f->addRow(tr("α tolerance U (k = 2)"),
+            number("verdict.alpha_tolerance_arcsec", -big, big, "″", [](Scenario& s) -> double& { return s.alphaTolerance; }, kArcsec,
+                   tr("α has converged when its expanded uncertainty U = 2σ is at most this on every axis")));
+
   // The real sky (catalogue stars and point_at segments)
   v->addWidget(group(tr("Sky (catalogue stars, point_at)"), f, inner));
   f->addRow(tr("Elevation mask"), number("sky.elevation_mask_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.elevationMask; }, kDeg, tr("stars below are not seen")));

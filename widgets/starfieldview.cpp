@@ -70,6 +70,7 @@ void StarFieldView::resizeEvent(QResizeEvent* e) {
 void StarFieldView::clear() {
   for (auto& [id, c] : tracks_) plot_->removePlottable(c);
   tracks_.clear();
+  last_.clear();
   newest_->data()->clear();
   replot_->request();
 }
@@ -94,10 +95,17 @@ void StarFieldView::appendInnovations(const std::vector<InnovationRow>& rows) {
       it = tracks_.emplace(r.star, c).first;
       while (static_cast<int>(tracks_.size()) > kMaxTracks) {
         plot_->removePlottable(tracks_.begin()->second);
+        last_.erase(tracks_.begin()->first);
         tracks_.erase(tracks_.begin());
       }
       it = tracks_.find(r.star);
     }
+    if (auto l = last_.find(r.star); l != last_.end()) {
+      const double jump = std::hypot(x - l->second.x, y - l->second.y);
+      if (r.t - l->second.t > 5.0 || jump > 0.5 * std::max(halfX_, halfY_))
+        it->second->addData(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
+    }
+    last_[r.star] = Last{r.t, x, y};
     it->second->addData(x, y);
   }
   // Newest positions: stars measured in the last frame.
@@ -115,7 +123,8 @@ void StarFieldView::setInnovations(const std::vector<InnovationRow>& rows) {
 
 int StarFieldView::pointCount() const {
   int n = 0;
-  for (const auto& [id, c] : tracks_) n += c->data()->size();
+  for (const auto& [id, c] : tracks_)
+    for (auto it = c->data()->constBegin(); it != c->data()->constEnd(); ++it) n += std::isfinite(it->key) ? 1 : 0;
   return n;
 }
 

@@ -44,6 +44,12 @@ class StarFieldView : public QWidget {
   ReplotCoalescer* replot_;
   QCPItemRect* fieldRect_;
   std::map<std::int64_t, QCPCurve*> tracks_;
+  /// Per track: time and place of its last point, to break the line where the star was lost or
+  /// jumped (a slew): more than 5 s unseen or a jump of a quarter of the field.
+  struct Last {
+    double t, x, y;
+  };
+  std::map<std::int64_t, Last> last_;
   QCPCurve* newest_ = nullptr;
   double halfX_ = 5.0, halfY_ = 5.0;  // deg
   int colorIndex_ = 0;

@@ -17,6 +17,7 @@
 #include <QFileInfo>
 #include <QTabWidget>
 #include <QScrollArea>
+#include <QSettings>
 #include <QTimer>
 #include <qcustomplot.h>
 
@@ -94,10 +95,12 @@ int main(int argc, char** argv) {
                                "serial://DEVICE?baud=N) with the scenario and seed given.", "URL");
   QCommandLineOption idleOpt("idle", "Live: end after S seconds without data (default 10).", "S");
   QCommandLineOption recordOpt("record", "Live: record the session to FILE (scripted default: no recording).", "FILE");
+  QCommandLineOption sizeOpt("size", "Scripted mode: the window size WxH (default 1600x1000).", "WxH");
+  QCommandLineOption operatorOpt("operator", "The operator named on the certificate (saved in the settings).", "NAME");
   QCommandLineOption midShot("midrun-screenshot", "Also save a PNG of the window when the run is half done "
                              "(with a replay or live source also FILE-health.png with the Link-health dock raised).", "FILE");
   cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, formShot, mcShot,
-                 mcRuns, allTabs, replayOpt, listenOpt, idleOpt, recordOpt, midShot});
+                 mcRuns, allTabs, replayOpt, listenOpt, idleOpt, recordOpt, midShot, sizeOpt, operatorOpt});
   cl.addPositionalArgument("file", "Scenario or plan JSON file to open.", "[file]");
   cl.process(app);
 
@@ -120,7 +123,20 @@ int main(int argc, char** argv) {
 
   MainWindow w;
   w.setQuiet(scripted);
-  if (scripted) w.resize(1600, 1000);
+  if (scripted) {
+    QSize size(1600, 1000);
+    if (cl.isSet(sizeOpt)) {
+      const QStringList wh = cl.value(sizeOpt).split(QLatin1Char('x'));
+      const int sw = wh.value(0).toInt(), sh = wh.value(1).toInt();
+      if (wh.size() != 2 || sw < 200 || sh < 200) {
+        std::fprintf(stderr, "starcal: --size: expected WxH such as 1366x740, got \"%s\"\n", qPrintable(cl.value(sizeOpt)));
+        return 2;
+      }
+      size = QSize(sw, sh);
+    }
+    w.resize(size);
+  }
+  if (cl.isSet(operatorOpt)) QSettings().setValue(QStringLiteral("report/operator"), cl.value(operatorOpt));
   QString err;
   if (cl.isSet(preset) && !w.loadPreset(cl.value(preset), &err)) {
     std::fprintf(stderr, "starcal: %s\n", qPrintable(err));

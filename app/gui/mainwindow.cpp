@@ -24,6 +24,12 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+#include <QCryptographicHash>
 #include <QToolBar>
 #include <nlohmann/json.hpp>
 #include <qcustomplot.h>
@@ -61,6 +67,28 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildDocks();
   buildLiveDocks();
   buildMenus();
+  // What the banner and the certificate need of a replay or live session beyond its RunResult
+  // (connected after buildLiveDocks, so it runs after onFinished).
+  connect(live_, &LiveController::finished, this, [this](LiveEndPtr e) {
+    if (!e || !e->result || e->result != lastRun_) return;
+    nlohmann::json summary;
+    try {
+      summary = nlohmann::json::parse(e->summaryJson.toStdString());
+    } catch (const std::exception&) {
+    }
+    const bool replay = source_->source() == SourceSelector::Source::Replay;
+    outcome_ = runOutcome(*e->result, replay ? RunOutcome::Source::Replay : RunOutcome::Source::Live, summary);
+    if (replay) {
+      outcome_.sourceFile = QFileInfo(source_->replayFile()).absoluteFilePath();
+      QFile f(outcome_.sourceFile);
+      QCryptographicHash sha(QCryptographicHash::Sha256);
+      if (f.open(QIODevice::ReadOnly) && sha.addData(&f)) outcome_.sourceSha256 = QString::fromLatin1(sha.result().toHex());
+    } else {
+      outcome_.linkUrl = linkPanel_->url();
+    }
+    if (outcome_.endReason.isEmpty()) outcome_.endReason = e->reason;
+    banner_->setOutcome(*e->result, outcome_);
+  });
   setAcceptDrops(true);
 
   connect(run_, &RunController::batchReady, this, &MainWindow::onBatch);
@@ -80,6 +108,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(obs_, &ObservabilityController::failed, obsPanel_, &ObservabilityPanel::setFailed);
   connect(obs_, &ObservabilityController::reportReady, this, [this](ObservabilityPtr r) {
     obsPanel_->setReport(*r, planEditor_->model()->spans());
+    const std::vector<PlanCheck> checks = sortedChecks(r->checks);
+    if (checks.empty()) planEditor_->setWorstCheck(QString(), QString());
+    else planEditor_->setWorstCheck(QString::fromStdString(checks.front().severity), checkDisplayText(checks.front()).replace(QLatin1Char('\n'), QLatin1Char(' ')));
   });
   connect(planEditor_, &PlanEditor::planEdited, this, &MainWindow::scenarioEdited);
   connect(form_, &ScenarioForm::scenarioChanged, this, &MainWindow::scenarioEdited);
@@ -104,8 +135,37 @@ void MainWindow::buildCentral() {
   tabs_ = new QTabWidget(this);
   tabs_->setObjectName(QStringLiteral("central-tabs"));
   auto* est = new QWidget(tabs_);
-  auto* grid = new QGridLayout(est);
-  grid->setContentsMargins(2, 2, 2, 2);
+  auto* estLay = new QVBoxLayout(est);
+  estLay->setContentsMargins(2, 2, 2, 2);
+  estLay->setSpacing(2);
+  // The view of the five time plots: with truth, four views; without, the estimate with its band.
+  auto* viewRow = new QHBoxLayout;
+  viewRow->setContentsMargins(2, 0, 2, 0);
+  viewBox_ = new QComboBox(est);
+  viewBox_->setObjectName(QStringLiteral("plot-view"));
+  viewBox_->addItem(tr("Error ±3σ"), static_cast<int>(TimePlot::Mode::Error));
+  viewBox_->addItem(tr("Estimate vs truth"), static_cast<int>(TimePlot::Mode::EstimateTruth));
+  viewBox_->addItem(tr("Error / σ"), static_cast<int>(TimePlot::Mode::Normalized));
+  viewBox_->addItem(tr("log |error| with σ"), static_cast<int>(TimePlot::Mode::LogError));
+  convergedBox_ = new QCheckBox(tr("Converged view"), est);
+  convergedBox_->setObjectName(QStringLiteral("plot-converged"));
+  convergedBox_->setToolTip(tr("The last part of the run, from where every σ came within 1.5 times its final value"));
+  viewHint_ = new QLabel(tr("Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · "
+                            "click a legend entry: hide it"),
+                         est);
+  viewHint_->setStyleSheet(QStringLiteral("color:palette(mid)"));
+  viewHint_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  viewRow->addWidget(new QLabel(tr("View:"), est));
+  viewRow->addWidget(viewBox_);
+  viewRow->addWidget(convergedBox_);
+  viewRow->addSpacing(12);
+  viewRow->addWidget(viewHint_, 1);
+  estLay->addLayout(viewRow);
+  connect(viewBox_, &QComboBox::currentIndexChanged, this, &MainWindow::applyPlotView);
+  connect(convergedBox_, &QCheckBox::toggled, this, &MainWindow::applyPlotView);
+  auto* grid = new QGridLayout;
+  estLay->addLayout(grid, 1);
+  grid->setContentsMargins(0, 0, 0, 0);
   grid->setSpacing(4);
   std::vector<QCustomPlot*> linked;
   for (int g = 0; g < 5; ++g) {
@@ -140,7 +200,15 @@ void MainWindow::buildCentral() {
   connect(tabs_, &QTabWidget::currentChanged, this, [this] {
     if (tabs_->currentWidget() == skyPanel_ && skyDirty_) refreshSky();
   });
-  setCentralWidget(tabs_);
+  // The result banner above the tabs.
+  auto* central = new QWidget(this);
+  auto* cv = new QVBoxLayout(central);
+  cv->setContentsMargins(0, 0, 0, 0);
+  cv->setSpacing(2);
+  banner_ = new ResultBanner(central);
+  cv->addWidget(banner_);
+  cv->addWidget(tabs_, 1);
+  setCentralWidget(central);
   for (QCustomPlot* p : allPlots()) attachPlotMenu(p);
 }
 
@@ -245,8 +313,14 @@ void MainWindow::buildMenus() {
   estimateAct_->setCheckable(true);
   estimateAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
   connect(estimateAct_, &QAction::toggled, this, [this](bool on) {
-    for (TimePlot* p : timePlots_) p->setMode(on ? TimePlot::Mode::EstimateTruth : TimePlot::Mode::Error);
+    const int want = on ? 1 : 0;
+    if ((viewBox_->currentIndex() == 1) != on) viewBox_->setCurrentIndex(want);
   });
+  QAction* convAct = view->addAction(tr("&Converged view"));
+  convAct->setCheckable(true);
+  convAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+  connect(convAct, &QAction::toggled, convergedBox_, &QCheckBox::setChecked);
+  connect(convergedBox_, &QCheckBox::toggled, convAct, &QAction::setChecked);
   view->addSeparator();
   for (QDockWidget* d : {runDock_, scenarioDock_, planDock_}) view->addAction(d->toggleViewAction());
   for (QDockWidget* d : liveDocks_) view->addAction(d->toggleViewAction());
@@ -323,18 +397,24 @@ void MainWindow::saveSettings() {
   s.setValue("run/speed", runPanel_->speed());
 }
 
-MainWindow::Handover MainWindow::handover() const { return Handover{scenario(), currentFile_, modified_, lastRun_}; }
+MainWindow::Handover MainWindow::handover() const {
+  return Handover{scenario(), currentFile_, modified_, lastRun_, outcome_, static_cast<int>(source_->source()), source_->replayFile()};
+}
 
 void MainWindow::takeOver(const Handover& h) {
   setScenario(h.scenario);
   currentFile_ = h.file;
   modified_ = h.modified;
   updateTitle();
+  if (!h.replayFile.isEmpty()) source_->setReplayFile(h.replayFile);
+  source_->setSource(static_cast<SourceSelector::Source>(h.source));
   if (h.lastRun) {
     lastRun_ = h.lastRun;
     innov_->setInnovations(h.lastRun->innovations);
     starField_->setInnovations(h.lastRun->innovations);
     showResult(*h.lastRun);
+    outcome_ = h.outcome;
+    banner_->setOutcome(*h.lastRun, outcome_);  // in this window's language
   }
 }
 
@@ -552,6 +632,7 @@ void MainWindow::resetPlots(const Scenario& sc) {
   starField_->clear();
   starField_->setField(sc.star.fieldX, sc.star.fieldY);
   final_->clear();
+  banner_->clear(true);
 }
 
 void MainWindow::togglePause() {
@@ -566,6 +647,19 @@ void MainWindow::stopRun() {
   live_->stop();
 }
 
+void MainWindow::applyPlotView() {
+  const auto m = static_cast<TimePlot::Mode>(viewBox_->currentData().toInt());
+  if (estimateAct_ && estimateAct_->isChecked() != (m == TimePlot::Mode::EstimateTruth)) {
+    const QSignalBlocker block(estimateAct_);
+    estimateAct_->setChecked(m == TimePlot::Mode::EstimateTruth);
+  }
+  // The time axes are linked: the alpha plot, set last, decides the converged view's time range.
+  for (TimePlot* p : timePlots_) {
+    p->setMode(m);
+    p->setConvergedView(convergedBox_->isChecked());
+  }
+}
+
 void MainWindow::onBatch(const RunBatchPtr& b) {
   for (TimePlot* p : timePlots_) p->appendRows(b->rows);
   innov_->appendInnovations(b->innovations);
@@ -577,17 +671,31 @@ void MainWindow::showResult(const RunResult& r) {
   for (TimePlot* p : timePlots_)
     if (p->pointCount() != static_cast<int>(r.history.size())) p->setRows(r.history);
   final_->setResult(r);
+  // Data without truth have one view: the estimate with its band.
+  const bool truth = timePlots_.isEmpty() || timePlots_.first()->hasTruth();
+  viewBox_->setEnabled(truth);
+  viewBox_->setToolTip(truth ? QString() : tr("The data have no truth: the estimate is drawn with its ±3σ band"));
+  if (convergedBox_->isChecked()) applyPlotView();
 }
 
 void MainWindow::onFinished(const RunResultPtr& r) {
   lastRun_ = r;  // a simulation, a replay or a live session: what the exports write
   showResult(*r);
-  report(r->cancelled ? tr("Run stopped at t = %1 s").arg(r->endTime, 0, 'f', 0)
-                      : tr("Run finished: %1 s, %2 stars used, %3 rejected")
+  // The verdict as the CLI computes it; a replay or live session completes it from its summary
+  // (the LiveController::finished handler of the constructor).
+  const SourceSelector::Source src = source_ ? source_->source() : SourceSelector::Source::Simulation;
+  outcome_ = runOutcome(*r, src == SourceSelector::Source::Simulation ? RunOutcome::Source::Simulation
+                            : src == SourceSelector::Source::Replay   ? RunOutcome::Source::Replay
+                                                                      : RunOutcome::Source::Live);
+  banner_->setOutcome(*r, outcome_);
+  const QString verdict = verdictStatusText(outcome_.verdict.status);
+  report(r->cancelled ? tr("Run stopped at t = %1 s: %2").arg(r->endTime, 0, 'f', 0).arg(verdict)
+                      : tr("Run finished: %1 s, %2 stars used, %3 rejected: %4")
                             .arg(r->endTime, 0, 'f', 0)
                             .arg(r->counters.starsUsed)
-                            .arg(r->counters.starsRejected),
-         false);
+                            .arg(r->counters.starsRejected)
+                            .arg(verdict),
+         false);  // the banner shows a FAIL; no message box
   emit runFinished();
 }
 
@@ -597,6 +705,15 @@ void MainWindow::onRunState() {
     s = live_->state() == LiveController::State::Paused ? RunController::State::Paused : RunController::State::Running;
   const bool running = s != RunController::State::Idle;
   runPanel_->setRunning(running, s == RunController::State::Paused);
+  // The plan dock folds away during a run so that the plots keep their height (1366x740: the
+  // dock took half of it); it comes back when the run ends.
+  if (running && planDock_->isVisible() && !planDock_->isFloating()) {
+    planDock_->hide();
+    planDockFolded_ = true;
+  } else if (!running && planDockFolded_) {
+    planDock_->show();
+    planDockFolded_ = false;
+  }
   startAct_->setEnabled(!running);
   pauseAct_->setEnabled(running);
   stopAct_->setEnabled(running);
@@ -660,10 +777,16 @@ bool MainWindow::exportReport(const QString& path, QString* error) {
   ReportInput in;
   in.scenario = scenario();
   const RunResultPtr r = lastRun_ ? lastRun_ : run_->lastResult();
+  RunOutcome outcome;
   if (r) {
     in.run = r.get();
     in.scenario = r->scenario;
+    outcome = r == lastRun_ ? outcome_ : runOutcome(*r, RunOutcome::Source::Simulation);
+    in.outcome = &outcome;
   }
+  // The operator: Settings "report/operator", else the login name.
+  in.operatorName = QSettings().value(QStringLiteral("report/operator")).toString();
+  if (in.operatorName.isEmpty()) in.operatorName = QString::fromLocal8Bit(qgetenv("USER"));
   const ObservabilityPtr o = obs_->last();
   in.observability = o.get();
   for (TimePlot* p : timePlots_) in.plots << p->plot();

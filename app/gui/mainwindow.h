@@ -12,6 +12,7 @@
 #include <QPointer>
 
 #include "observabilitycontroller.h"
+#include "panels.h"
 #include "runcontroller.h"
 #include "scenario.h"
 
@@ -21,6 +22,8 @@ class QAction;
 class QTabWidget;
 class QDockWidget;
 class QLabel;
+class QComboBox;
+class QCheckBox;
 
 namespace starcal::gui {
 
@@ -33,6 +36,7 @@ class ObservabilityPanel;
 class SkyPanel;
 class FinalTable;
 class RunPanel;
+class ResultBanner;
 class MonteCarloWindow;
 class LiveController;
 class SourceSelector;
@@ -75,6 +79,12 @@ class MainWindow : public QMainWindow {
   ObservabilityPanel* observabilityPanel() const { return obsPanel_; }
   SkyPanel* skyPanel() const { return skyPanel_; }
   MonteCarloWindow* monteCarloWindow();
+  /// The result banner above the tabs, and what it shows (valid after a run).
+  ResultBanner* resultBanner() const { return banner_; }
+  /// The Estimation tab's view selector (TimePlot::Mode order) and converged-view switch.
+  QComboBox* plotViewBox() const { return viewBox_; }
+  QCheckBox* convergedBox() const { return convergedBox_; }
+  const RunOutcome& lastOutcome() const { return outcome_; }
   // Live calibration (mainwindow_live.cpp)
   LiveController* liveController() const { return live_; }
   SourceSelector* sourceSelector() const { return source_; }
@@ -112,6 +122,9 @@ class MainWindow : public QMainWindow {
     QString file;
     bool modified = false;
     RunResultPtr lastRun;
+    RunOutcome outcome;  ///< of lastRun
+    int source = 0;      ///< SourceSelector::Source of the run panel
+    QString replayFile;  ///< the replay source's file
   };
   Handover handover() const;
   void takeOver(const Handover& h);
@@ -175,6 +188,14 @@ class MainWindow : public QMainWindow {
   ProcedurePanel* procedurePanel_ = nullptr;
   QList<QDockWidget*> liveDocks_;
   RunResultPtr lastRun_;  ///< the last finished run of any source
+  ResultBanner* banner_ = nullptr;
+  QComboBox* viewBox_ = nullptr;
+  QCheckBox* convergedBox_ = nullptr;
+  QLabel* viewHint_ = nullptr;
+  void applyPlotView();
+  RunOutcome outcome_;    ///< of lastRun_: verdict, tolerance, source (banner, certificate)
+  /// The plan dock folds away while a run goes (the plots keep their height on a laptop screen).
+  bool planDockFolded_ = false;
   QMenu* recentMenu_ = nullptr;
   QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *stopAct_ = nullptr, *estimateAct_ = nullptr;
   QLabel* statusRun_ = nullptr;

@@ -21,6 +21,7 @@
 #include "exports.h"
 #include "plotstyle.h"
 #include "states.h"
+#include "verdict.h"
 
 namespace starcal::gui {
 
@@ -205,6 +206,12 @@ void MonteCarloWindow::start() {
 void MonteCarloWindow::cancel() { worker_->cancel = true; }
 
 void MonteCarloWindow::showResult(const MonteCarloResult& r) {
+  // NEES of one state over N runs: N x NEES is chi-square with N degrees of freedom for a filter
+  // whose sigma is right, so its 95 % band is [chi2(0.025, N), chi2(0.975, N)] / N (50 runs:
+  // [0.65, 1.43]). A state outside it is flagged.
+  const int n = static_cast<int>(r.errors.size());
+  const double bandLo = n > 0 ? chi2Quantile(0.025, n) / n : 0.0, bandHi = n > 0 ? chi2Quantile(0.975, n) / n : 0.0;
+  int outside = 0;
   for (int i = 0; i < kNumStates; ++i) {
     const StateStats& s = r.states[static_cast<std::size_t>(i)];
     const double k = stateScale(i);
@@ -214,12 +221,18 @@ void MonteCarloWindow::showResult(const MonteCarloResult& r) {
       if (c == 5) t = QString::number(vals[c], 'f', 1) + QStringLiteral(" %");
       table_->item(i, c + 2)->setText(t);
     }
-    // NEES far from 1 means the filter's sigma does not describe its error.
-    const bool off = r.runs >= 20 && (s.nees > 2.0 || s.nees < 0.3);
+    // Outside the band: the filter's sigma does not describe its error.
+    const bool off = n >= 2 && (s.nees > bandHi || s.nees < bandLo);
+    outside += off ? 1 : 0;
     table_->item(i, 6)->setForeground(off ? QColor(190, 0, 0) : palette().color(QPalette::Text));
+    table_->item(i, 6)->setToolTip(off ? tr("outside the 95 % band [%1, %2] for %3 runs").arg(bandLo, 0, 'f', 2).arg(bandHi, 0, 'f', 2).arg(n)
+                                       : QString());
   }
+  table_->horizontalHeaderItem(6)->setText(n >= 2 ? tr("NEES [%1, %2]").arg(bandLo, 0, 'f', 2).arg(bandHi, 0, 'f', 2) : tr("NEES"));
   status_->setText((r.cancelled ? tr("Cancelled after %1 runs") : tr("%1 runs")).arg(r.errors.size()) +
-                   tr(", %1 thread(s), %2 s").arg(r.threads).arg(r.wallSeconds, 0, 'f', 1));
+                   tr(", %1 thread(s), %2 s").arg(r.threads).arg(r.wallSeconds, 0, 'f', 1) +
+                   (n >= 2 ? tr("; NEES 95 % band [%1, %2]: %3 state(s) outside").arg(bandLo, 0, 'f', 2).arg(bandHi, 0, 'f', 2).arg(outside)
+                           : QString()));
   showHistogram(histState_->currentData().toInt());
 }
 
@@ -268,6 +281,11 @@ void MonteCarloWindow::showHistogram(int state) {
   hist_->rescaleAxes();
   hist_->yAxis->setRangeLower(0);
   hist_->yAxis->setRangeUpper(hist_->yAxis->range().upper * 1.15);
+  // Counts are whole runs: ticks on integers only.
+  QSharedPointer<QCPAxisTickerFixed> whole(new QCPAxisTickerFixed);
+  whole->setTickStep(1.0);
+  whole->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+  hist_->yAxis->setTicker(whole);
   hist_->replot(QCustomPlot::rpQueuedReplot);
 }
 

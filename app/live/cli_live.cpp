@@ -101,8 +101,10 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   vo.clock = clockResiduals(s["link"]);
   vo.planDuration = p.duration();
   vo.stopReason = p.session().stopped() ? p.session().stopReason() : vc.stopReason;
+  vo.alphaTolerance = p.scenario().alphaTolerance;
   const Verdict verdict = computeVerdict(r, vo);
   s["verdict"] = verdictJson(verdict);
+  s["result"] = resultJson(r, vo.alphaTolerance);
   if (!jsonPath.empty()) jsonu::writeFileAtomic(jsonPath, s.dump(2) + "\n");
   const bool truth = p.feeder().hasTruth();
   if (!quiet) {
@@ -128,6 +130,11 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
                 static_cast<unsigned long long>(c.duplicates_dropped), static_cast<unsigned long long>(c.imu_gaps_bridged),
                 static_cast<unsigned long long>(c.imu_samples_bridged), static_cast<unsigned long long>(c.imu_late_used),
                 static_cast<unsigned long long>(c.time_base_splits));
+  }
+  if (!quiet) {
+    const std::vector<std::string> banner = resultBannerLines(r, verdict, vo.alphaTolerance);
+    std::printf("result:\n");
+    for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
   }
   std::printf("%s\n", verdictLine(verdict).c_str());
   if (p.session().stopped()) {

@@ -30,13 +30,16 @@ std::string resolveCatalogPath(const std::string& name) {
   if (!name.empty() && name != kBundledCatalog) return name;
   std::vector<fs::path> tried;
   if (const char* dir = std::getenv("STARCAL_CATALOG_DIR"); dir && *dir) tried.push_back(fs::path(dir) / "bsc5.csv");
+  // An installed tree (<prefix>/bin/..., moved or not) uses its own copy before the source tree
+  // compiled in, which may still exist on the machine that built it.
+  const fs::path ed = executableDir();
+  if (!ed.empty()) tried.push_back(ed / ".." / "share" / "starcal" / "catalog" / "bsc5.csv");
 #ifdef STARCAL_BUNDLED_CATALOG
   tried.push_back(fs::path(STARCAL_BUNDLED_CATALOG));
 #endif
-  if (const fs::path ed = executableDir(); !ed.empty()) {
+  if (!ed.empty()) {
     tried.push_back(ed / "resources" / "catalog" / "bsc5.csv");
     tried.push_back(ed / ".." / "resources" / "catalog" / "bsc5.csv");
-    tried.push_back(ed / ".." / "share" / "starcal" / "catalog" / "bsc5.csv");
   }
   std::string list;
   for (const fs::path& p : tried) {

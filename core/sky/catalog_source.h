@@ -44,11 +44,12 @@ inline constexpr double kNarrowFieldLimit = 2.0 * units::kDeg;
 /// The file behind a scenario's catalogue name. kBundledCatalog ("bundled") or an empty name is
 /// the catalogue bundled with StarCal (resources/catalog/bsc5.csv), looked for in order at:
 ///  1. $STARCAL_CATALOG_DIR/bsc5.csv, if that environment variable is set;
-///  2. the source tree the library was built from (compile definition STARCAL_BUNDLED_CATALOG,
+///  2. <exe dir>/../share/starcal/catalog/bsc5.csv: an installed tree (cmake/install.cmake), moved
+///     or not, uses its own copy;
+///  3. the source tree the library was built from (compile definition STARCAL_BUNDLED_CATALOG,
 ///     set in core/sky/sources.cmake), so a fresh clone's build finds it without installing;
-///  3. next to the running executable: <exe dir>/resources/catalog/bsc5.csv,
-///     <exe dir>/../resources/catalog/bsc5.csv and <exe dir>/../share/starcal/catalog/bsc5.csv
-///     (a relocated or installed build).
+///  4. next to the running executable: <exe dir>/resources/catalog/bsc5.csv and
+///     <exe dir>/../resources/catalog/bsc5.csv (a relocated build tree).
 /// Any other name is returned as it is. Throws InputError listing the places tried.
 std::string resolveCatalogPath(const std::string& name);
 

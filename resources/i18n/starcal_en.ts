@@ -36,22 +36,6 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>&lt;h1&gt;StarCal calibration report&lt;/h1&gt;&lt;p&gt;Scenario &lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;Generated %3&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;StarCal calibration report&lt;/h1&gt;&lt;p&gt;Scenario &lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;Generated %3&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Scenario&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Scenario&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>Site (lon, lat, height)</source>
-        <translation>Site (lon, lat, height)</translation>
-    </message>
-    <message>
-        <source>Epoch (UTC)</source>
-        <translation>Epoch (UTC)</translation>
-    </message>
-    <message>
         <source>Seed</source>
         <translation>Seed</translation>
     </message>
@@ -116,10 +100,6 @@
         <translation>Label</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Final estimates (t = %1 s%2)&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Final estimates (t = %1 s%2)&lt;/h2&gt;</translation>
-    </message>
-    <message>
         <source>, stopped</source>
         <translation>, stopped</translation>
     </message>
@@ -148,16 +128,8 @@
         <translation>Unit</translation>
     </message>
     <message>
-        <source>&lt;p&gt;Stars used %1, rejected %2, velocity updates %3.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Stars used %1, rejected %2, velocity updates %3.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>&lt;p&gt;Least-squares α baseline: %1 arcsec (%2 stars).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Least-squares α baseline: %1 arcsec (%2 stars).&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Final estimates&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;Final estimates&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h2&gt;Plan checks&lt;/h2&gt;</source>
@@ -174,10 +146,6 @@
     <message>
         <source>&lt;h2&gt;Plots&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;Plots&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>StarCal calibration report</source>
-        <translation>StarCal calibration report</translation>
     </message>
     <message>
         <source>%1: could not write the report</source>
@@ -206,6 +174,317 @@
     <message>
         <source>type 0x%1</source>
         <translation>type 0x%1</translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation>fail</translation>
+    </message>
+    <message>
+        <source>inconclusive</source>
+        <translation>inconclusive</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>warning</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation>info</translation>
+    </message>
+    <message>
+        <source>%1 (commit %2)</source>
+        <translation>%1 (commit %2)</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Simulation (scenario %1)</source>
+        <translation>Simulation (scenario %1)</translation>
+    </message>
+    <message>
+        <source>device not identified (no DEVICE_INFO)</source>
+        <translation>device not identified (no DEVICE_INFO)</translation>
+    </message>
+    <message>
+        <source>%1; serial: %2; firmware: %3%4</source>
+        <translation>%1; serial: %2; firmware: %3%4</translation>
+    </message>
+    <message>
+        <source>not sent</source>
+        <translation>not sent</translation>
+    </message>
+    <message>
+        <source> (a simulated device)</source>
+        <translation> (a simulated device)</translation>
+    </message>
+    <message>
+        <source>Item calibrated</source>
+        <translation>Item calibrated</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Quantity</translation>
+    </message>
+    <message>
+        <source>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</source>
+        <translation>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Date</translation>
+    </message>
+    <message>
+        <source>report %1; data epoch %2</source>
+        <translation>report %1; data epoch %2</translation>
+    </message>
+    <message>
+        <source>Place</source>
+        <translation>Place</translation>
+    </message>
+    <message>
+        <source>longitude %1°, latitude %2°, height %3 m</source>
+        <translation>longitude %1°, latitude %2°, height %3 m</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Operator</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>not given</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Estimate [arcsec]</source>
+        <translation>Estimate [arcsec]</translation>
+    </message>
+    <message>
+        <source>Estimate [arcmin]</source>
+        <translation>Estimate [arcmin]</translation>
+    </message>
+    <message>
+        <source>U (k = 2) [arcsec]</source>
+        <translation>U (k = 2) [arcsec]</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Verdict:</source>
+        <translation>Verdict:</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Data source&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Data source&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Source</translation>
+    </message>
+    <message>
+        <source>simulation, seed %1 (settings in the appendix)</source>
+        <translation>simulation, seed %1 (settings in the appendix)</translation>
+    </message>
+    <message>
+        <source>replay of a recording</source>
+        <translation>replay of a recording</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>File</translation>
+    </message>
+    <message>
+        <source>SHA-256</source>
+        <translation>SHA-256</translation>
+    </message>
+    <message>
+        <source>not computed</source>
+        <translation>not computed</translation>
+    </message>
+    <message>
+        <source>live link %1</source>
+        <translation>live link %1</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Link</translation>
+    </message>
+    <message>
+        <source>no link counters</source>
+        <translation>no link counters</translation>
+    </message>
+    <message>
+        <source>End</source>
+        <translation>End</translation>
+    </message>
+    <message>
+        <source>sent by the device (errors in the tables)</source>
+        <translation>sent by the device (errors in the tables)</translation>
+    </message>
+    <message>
+        <source>unknown (real data)</source>
+        <translation>unknown (real data)</translation>
+    </message>
+    <message>
+        <source>Software</source>
+        <translation>Software</translation>
+    </message>
+    <message>
+        <source>StarCal %1, Qt %2</source>
+        <translation>StarCal %1, Qt %2</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>Scenario</translation>
+    </message>
+    <message>
+        <source>Installation error α (truth)</source>
+        <translation>Installation error α (truth)</translation>
+    </message>
+    <message>
+        <source>Figure %1</source>
+        <translation>Figure %1</translation>
+    </message>
+    <message>
+        <source>Figure %1: %2</source>
+        <translation>Figure %1: %2</translation>
+    </message>
+    <message>
+        <source>StarCal calibration certificate</source>
+        <translation>StarCal calibration certificate</translation>
+    </message>
+    <message>
+        <source>Star definitions</source>
+        <translation>Star definitions</translation>
+    </message>
+    <message>
+        <source>%1 frames; %2 CRC failures, %3 gaps, %4 lost, %5 late, %6 duplicates, %7 clock jumps</source>
+        <translation>%1 frames; %2 CRC failures, %3 gaps, %4 lost, %5 late, %6 duplicates, %7 clock jumps</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>PASS</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>FAIL</translation>
+    </message>
+    <message>
+        <source>INCONCLUSIVE</source>
+        <translation>INCONCLUSIVE</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2): met</source>
+        <translation>Tolerance U ≤ %1″ (k = 2): met</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2): not met (%2)</source>
+        <translation>Tolerance U ≤ %1″ (k = 2): not met (%2)</translation>
+    </message>
+    <message>
+        <source>Verdict: %1</source>
+        <translation>Verdict: %1</translation>
+    </message>
+</context>
+<context>
+    <name>Verdict</name>
+    <message>
+        <source>No star used</source>
+        <translation>No star used</translation>
+    </message>
+    <message>
+        <source>Too few stars used</source>
+        <translation>Too few stars used</translation>
+    </message>
+    <message>
+        <source>Stars rejected</source>
+        <translation>Stars rejected</translation>
+    </message>
+    <message>
+        <source>Innovations too large (NIS)</source>
+        <translation>Innovations too large (NIS)</translation>
+    </message>
+    <message>
+        <source>Innovations too small (NIS): sigmas pessimistic</source>
+        <translation>Innovations too small (NIS): sigmas pessimistic</translation>
+    </message>
+    <message>
+        <source>Innovations consistent (NIS)</source>
+        <translation>Innovations consistent (NIS)</translation>
+    </message>
+    <message>
+        <source>NIS not tested</source>
+        <translation>NIS not tested</translation>
+    </message>
+    <message>
+        <source>Long run of rejected stars</source>
+        <translation>Long run of rejected stars</translation>
+    </message>
+    <message>
+        <source>Sigma target not reached</source>
+        <translation>Sigma target not reached</translation>
+    </message>
+    <message>
+        <source>Sigma targets reached</source>
+        <translation>Sigma targets reached</translation>
+    </message>
+    <message>
+        <source>Installation error not determined</source>
+        <translation>Installation error not determined</translation>
+    </message>
+    <message>
+        <source>Weakly observable states</source>
+        <translation>Weakly observable states</translation>
+    </message>
+    <message>
+        <source>Every calibrated state observable</source>
+        <translation>Every calibrated state observable</translation>
+    </message>
+    <message>
+        <source>Observability not checked</source>
+        <translation>Observability not checked</translation>
+    </message>
+    <message>
+        <source>Clock fit residual high</source>
+        <translation>Clock fit residual high</translation>
+    </message>
+    <message>
+        <source>Run stopped</source>
+        <translation>Run stopped</translation>
+    </message>
+    <message>
+        <source>Plan incomplete</source>
+        <translation>Plan incomplete</translation>
+    </message>
+    <message>
+        <source>Tolerance not met</source>
+        <translation>Tolerance not met</translation>
+    </message>
+    <message>
+        <source>Tolerance met</source>
+        <translation>Tolerance met</translation>
     </message>
 </context>
 <context>
@@ -840,14 +1119,6 @@
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <source>Run stopped at t = %1 s</source>
-        <translation>Run stopped at t = %1 s</translation>
-    </message>
-    <message>
-        <source>Run finished: %1 s, %2 stars used, %3 rejected</source>
-        <translation>Run finished: %1 s, %2 stars used, %3 rejected</translation>
-    </message>
-    <message>
         <source>Paused</source>
         <translation>Paused</translation>
     </message>
@@ -926,6 +1197,54 @@
     <message>
         <source>The language changes when this run has ended and the window is rebuilt, or at the next start.</source>
         <translation>The language changes when this run has ended and the window is rebuilt, or at the next start.</translation>
+    </message>
+    <message>
+        <source>Error ±3σ</source>
+        <translation>Error ±3σ</translation>
+    </message>
+    <message>
+        <source>Estimate vs truth</source>
+        <translation>Estimate vs truth</translation>
+    </message>
+    <message>
+        <source>Error / σ</source>
+        <translation>Error / σ</translation>
+    </message>
+    <message>
+        <source>log |error| with σ</source>
+        <translation>log |error| with σ</translation>
+    </message>
+    <message>
+        <source>Converged view</source>
+        <translation>Converged view</translation>
+    </message>
+    <message>
+        <source>The last part of the run, from where every σ came within 1.5 times its final value</source>
+        <translation>The last part of the run, from where every σ came within 1.5 times its final value</translation>
+    </message>
+    <message>
+        <source>Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · click a legend entry: hide it</source>
+        <translation>Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · click a legend entry: hide it</translation>
+    </message>
+    <message>
+        <source>View:</source>
+        <translation>View:</translation>
+    </message>
+    <message>
+        <source>&amp;Converged view</source>
+        <translation>&amp;Converged view</translation>
+    </message>
+    <message>
+        <source>The data have no truth: the estimate is drawn with its ±3σ band</source>
+        <translation>The data have no truth: the estimate is drawn with its ±3σ band</translation>
+    </message>
+    <message>
+        <source>Run stopped at t = %1 s: %2</source>
+        <translation>Run stopped at t = %1 s: %2</translation>
+    </message>
+    <message>
+        <source>Run finished: %1 s, %2 stars used, %3 rejected: %4</source>
+        <translation>Run finished: %1 s, %2 stars used, %3 rejected: %4</translation>
     </message>
 </context>
 <context>
@@ -1583,6 +1902,69 @@
         <source>%1 not observable yet: %2</source>
         <translation>%1 not observable yet: %2</translation>
     </message>
+    <message>
+        <source>hold still</source>
+        <translation>hold still</translation>
+    </message>
+    <message>
+        <source>turn to pitch %1, roll %2, heading %3 deg</source>
+        <translation>turn to pitch %1, roll %2, heading %3 deg</translation>
+    </message>
+    <message>
+        <source>step %1: unexpected turn of %2 deg about body (%3, %4, %5), peak %6 deg/s</source>
+        <translation>step %1: unexpected turn of %2 deg about body (%3, %4, %5), peak %6 deg/s</translation>
+    </message>
+    <message>
+        <source> - WARNING: it matches no step of the plan; expected: %1</source>
+        <translation> - WARNING: it matches no step of the plan; expected: %1</translation>
+    </message>
+    <message>
+        <source>step %1 (hold): skipped (the turn seen matches step %2)</source>
+        <translation>step %1 (hold): skipped (the turn seen matches step %2)</translation>
+    </message>
+    <message>
+        <source>step %1 (rotation): not seen</source>
+        <translation>step %1 (rotation): not seen</translation>
+    </message>
+    <message>
+        <source> - WARNING: skipped: expected %1; the turn seen (%2 deg) matches step %3</source>
+        <translation> - WARNING: skipped: expected %1; the turn seen (%2 deg) matches step %3</translation>
+    </message>
+    <message>
+        <source>, started on time</source>
+        <translation>, started on time</translation>
+    </message>
+    <message>
+        <source>, started %1 s late</source>
+        <translation>, started %1 s late</translation>
+    </message>
+    <message>
+        <source>, started %1 s early</source>
+        <translation>, started %1 s early</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::ResultBanner</name>
+    <message>
+        <source>running…</source>
+        <translation>running…</translation>
+    </message>
+    <message>
+        <source>no result</source>
+        <translation>no result</translation>
+    </message>
+    <message>
+        <source>The result appears when the run ends.</source>
+        <translation>The result appears when the run ends.</translation>
+    </message>
+    <message>
+        <source>Start a run (F5) to calibrate.</source>
+        <translation>Start a run (F5) to calibrate.</translation>
+    </message>
+    <message>
+        <source>   (U, k = 2)</source>
+        <translation>   (U, k = 2)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::RunPanel</name>
@@ -2005,6 +2387,18 @@
         <source>simulated time between full ERFA contexts</source>
         <translation>simulated time between full ERFA contexts</translation>
     </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <source>α tolerance U (k = 2)</source>
+        <translation>α tolerance U (k = 2)</translation>
+    </message>
+    <message>
+        <source>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</source>
+        <translation>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::SkyPanel</name>
@@ -2146,8 +2540,36 @@
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <source>  (truth %1)</source>
-        <translation>  (truth %1)</translation>
+        <source>%1 error/σ</source>
+        <translation>%1 error/σ</translation>
+    </message>
+    <message>
+        <source>±3 (%1)</source>
+        <translation>±3 (%1)</translation>
+    </message>
+    <message>
+        <source>|%1 error|</source>
+        <translation>|%1 error|</translation>
+    </message>
+    <message>
+        <source>3σ %1</source>
+        <translation>3σ %1</translation>
+    </message>
+    <message>
+        <source>error / σ</source>
+        <translation>error / σ</translation>
+    </message>
+    <message>
+        <source>|error|, σ [%1]</source>
+        <translation>|error|, σ [%1]</translation>
+    </message>
+    <message>
+        <source>estimate [%1]</source>
+        <translation>estimate [%1]</translation>
+    </message>
+    <message>
+        <source> (truth %1)</source>
+        <translation> (truth %1)</translation>
     </message>
 </context>
 </TS>

@@ -36,22 +36,6 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>&lt;h1&gt;StarCal calibration report&lt;/h1&gt;&lt;p&gt;Scenario &lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;Generated %3&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;StarCal 标定报告&lt;/h1&gt;&lt;p&gt;场景 &lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;生成于 %3&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Scenario&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;场景&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>Site (lon, lat, height)</source>
-        <translation>站点(经度、纬度、高度)</translation>
-    </message>
-    <message>
-        <source>Epoch (UTC)</source>
-        <translation>历元 (UTC)</translation>
-    </message>
-    <message>
         <source>Seed</source>
         <translation>随机种子</translation>
     </message>
@@ -116,10 +100,6 @@
         <translation>标签</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Final estimates (t = %1 s%2)&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;最终估计 (t = %1 秒%2)&lt;/h2&gt;</translation>
-    </message>
-    <message>
         <source>, stopped</source>
         <translation>,已停止</translation>
     </message>
@@ -148,16 +128,8 @@
         <translation>单位</translation>
     </message>
     <message>
-        <source>&lt;p&gt;Stars used %1, rejected %2, velocity updates %3.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;使用星 %1 颗,剔除 %2 颗,速度更新 %3 次。&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>&lt;p&gt;Least-squares α baseline: %1 arcsec (%2 stars).&lt;/p&gt;</source>
         <translation>&lt;p&gt;最小二乘 α 基准:%1 角秒(%2 颗星)。&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Final estimates&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;最终估计&lt;/h2&gt;&lt;p&gt;尚未运行。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h2&gt;Plan checks&lt;/h2&gt;</source>
@@ -174,10 +146,6 @@
     <message>
         <source>&lt;h2&gt;Plots&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;曲线&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>StarCal calibration report</source>
-        <translation>StarCal 标定报告</translation>
     </message>
     <message>
         <source>%1: could not write the report</source>
@@ -206,6 +174,317 @@
     <message>
         <source>type 0x%1</source>
         <translation>类型 0x%1</translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation>不通过</translation>
+    </message>
+    <message>
+        <source>inconclusive</source>
+        <translation>无定论</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation>信息</translation>
+    </message>
+    <message>
+        <source>%1 (commit %2)</source>
+        <translation>%1(提交 %2)</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;标定证书&lt;/h1&gt;&lt;p class='small'&gt;StarCal 标定报告:星敏感器在捷联惯导系统(SINS)上的安装误差&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Simulation (scenario %1)</source>
+        <translation>仿真(场景 %1)</translation>
+    </message>
+    <message>
+        <source>device not identified (no DEVICE_INFO)</source>
+        <translation>设备未识别(无 DEVICE_INFO)</translation>
+    </message>
+    <message>
+        <source>%1; serial: %2; firmware: %3%4</source>
+        <translation>%1;序列号:%2;固件:%3%4</translation>
+    </message>
+    <message>
+        <source>not sent</source>
+        <translation>未发送</translation>
+    </message>
+    <message>
+        <source> (a simulated device)</source>
+        <translation>(仿真设备)</translation>
+    </message>
+    <message>
+        <source>Item calibrated</source>
+        <translation>被标定对象</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>被测量</translation>
+    </message>
+    <message>
+        <source>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</source>
+        <translation>星敏感器安装误差 α(载体系),以及 IMU 的陀螺漂移和加速度计零偏</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>日期</translation>
+    </message>
+    <message>
+        <source>report %1; data epoch %2</source>
+        <translation>报告 %1;数据历元 %2</translation>
+    </message>
+    <message>
+        <source>Place</source>
+        <translation>地点</translation>
+    </message>
+    <message>
+        <source>longitude %1°, latitude %2°, height %3 m</source>
+        <translation>经度 %1°,纬度 %2°,高度 %3 m</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>未填写</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;结果&lt;/h2&gt;&lt;p&gt;尚未运行。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;结果(t = %1 s%2)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Estimate [arcsec]</source>
+        <translation>估计值 [角秒]</translation>
+    </message>
+    <message>
+        <source>Estimate [arcmin]</source>
+        <translation>估计值 [角分]</translation>
+    </message>
+    <message>
+        <source>U (k = 2) [arcsec]</source>
+        <translation>U(k = 2)[角秒]</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U 为包含因子 k = 2 的扩展不确定度(U = 滤波协方差的 2σ,正态误差约 95 %);各值修约到其 U 的末位。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Verdict:</source>
+        <translation>判定:</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;使用星 %1,拒绝 %2;速度更新 %3。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Data source&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;数据来源&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>数据源</translation>
+    </message>
+    <message>
+        <source>simulation, seed %1 (settings in the appendix)</source>
+        <translation>仿真,种子 %1(设置见附录)</translation>
+    </message>
+    <message>
+        <source>replay of a recording</source>
+        <translation>记录回放</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>文件</translation>
+    </message>
+    <message>
+        <source>SHA-256</source>
+        <translation>SHA-256</translation>
+    </message>
+    <message>
+        <source>not computed</source>
+        <translation>未计算</translation>
+    </message>
+    <message>
+        <source>live link %1</source>
+        <translation>实时链路 %1</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>链路</translation>
+    </message>
+    <message>
+        <source>no link counters</source>
+        <translation>无链路计数</translation>
+    </message>
+    <message>
+        <source>End</source>
+        <translation>结束</translation>
+    </message>
+    <message>
+        <source>sent by the device (errors in the tables)</source>
+        <translation>由设备发送(误差见表)</translation>
+    </message>
+    <message>
+        <source>unknown (real data)</source>
+        <translation>未知(实测数据)</translation>
+    </message>
+    <message>
+        <source>Software</source>
+        <translation>软件</translation>
+    </message>
+    <message>
+        <source>StarCal %1, Qt %2</source>
+        <translation>StarCal %1,Qt %2</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;全部状态(t = %1 s)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;附录:仿真设置&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>场景</translation>
+    </message>
+    <message>
+        <source>Installation error α (truth)</source>
+        <translation>安装误差 α(真值)</translation>
+    </message>
+    <message>
+        <source>Figure %1</source>
+        <translation>图 %1</translation>
+    </message>
+    <message>
+        <source>Figure %1: %2</source>
+        <translation>图 %1:%2</translation>
+    </message>
+    <message>
+        <source>StarCal calibration certificate</source>
+        <translation>StarCal 标定证书</translation>
+    </message>
+    <message>
+        <source>Star definitions</source>
+        <translation>星定义</translation>
+    </message>
+    <message>
+        <source>%1 frames; %2 CRC failures, %3 gaps, %4 lost, %5 late, %6 duplicates, %7 clock jumps</source>
+        <translation>%1 帧;%2 次 CRC 错误,%3 处间断,%4 帧丢失,%5 帧迟到,%6 帧重复,%7 次时钟跳变</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不通过</translation>
+    </message>
+    <message>
+        <source>INCONCLUSIVE</source>
+        <translation>无定论</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2): met</source>
+        <translation>容差 U ≤ %1″(k = 2):满足</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2): not met (%2)</source>
+        <translation>容差 U ≤ %1″(k = 2):不满足(%2)</translation>
+    </message>
+    <message>
+        <source>Verdict: %1</source>
+        <translation>判定:%1</translation>
+    </message>
+</context>
+<context>
+    <name>Verdict</name>
+    <message>
+        <source>No star used</source>
+        <translation>未使用任何星</translation>
+    </message>
+    <message>
+        <source>Too few stars used</source>
+        <translation>使用的星太少</translation>
+    </message>
+    <message>
+        <source>Stars rejected</source>
+        <translation>有星被拒绝</translation>
+    </message>
+    <message>
+        <source>Innovations too large (NIS)</source>
+        <translation>新息过大(NIS)</translation>
+    </message>
+    <message>
+        <source>Innovations too small (NIS): sigmas pessimistic</source>
+        <translation>新息过小(NIS):σ 偏保守</translation>
+    </message>
+    <message>
+        <source>Innovations consistent (NIS)</source>
+        <translation>新息一致(NIS)</translation>
+    </message>
+    <message>
+        <source>NIS not tested</source>
+        <translation>未检验 NIS</translation>
+    </message>
+    <message>
+        <source>Long run of rejected stars</source>
+        <translation>连续拒绝星过长</translation>
+    </message>
+    <message>
+        <source>Sigma target not reached</source>
+        <translation>未达到 σ 目标</translation>
+    </message>
+    <message>
+        <source>Sigma targets reached</source>
+        <translation>已达到 σ 目标</translation>
+    </message>
+    <message>
+        <source>Installation error not determined</source>
+        <translation>安装误差未确定</translation>
+    </message>
+    <message>
+        <source>Weakly observable states</source>
+        <translation>弱可观状态</translation>
+    </message>
+    <message>
+        <source>Every calibrated state observable</source>
+        <translation>全部标定状态可观</translation>
+    </message>
+    <message>
+        <source>Observability not checked</source>
+        <translation>未检查可观性</translation>
+    </message>
+    <message>
+        <source>Clock fit residual high</source>
+        <translation>时钟拟合残差大</translation>
+    </message>
+    <message>
+        <source>Run stopped</source>
+        <translation>运行已停止</translation>
+    </message>
+    <message>
+        <source>Plan incomplete</source>
+        <translation>计划未完成</translation>
+    </message>
+    <message>
+        <source>Tolerance not met</source>
+        <translation>未满足容差</translation>
+    </message>
+    <message>
+        <source>Tolerance met</source>
+        <translation>满足容差</translation>
     </message>
 </context>
 <context>
@@ -840,14 +1119,6 @@
         <translation>无法开始:%1</translation>
     </message>
     <message>
-        <source>Run stopped at t = %1 s</source>
-        <translation>运行停止于 t = %1 秒</translation>
-    </message>
-    <message>
-        <source>Run finished: %1 s, %2 stars used, %3 rejected</source>
-        <translation>运行完成:%1 秒,使用星 %2 颗,剔除 %3 颗</translation>
-    </message>
-    <message>
         <source>Paused</source>
         <translation>已暂停</translation>
     </message>
@@ -926,6 +1197,54 @@
     <message>
         <source>The language changes when this run has ended and the window is rebuilt, or at the next start.</source>
         <translation>运行结束后重建窗口时或下次启动时切换语言。</translation>
+    </message>
+    <message>
+        <source>Error ±3σ</source>
+        <translation>误差 ±3σ</translation>
+    </message>
+    <message>
+        <source>Estimate vs truth</source>
+        <translation>估计值与真值</translation>
+    </message>
+    <message>
+        <source>Error / σ</source>
+        <translation>误差 / σ</translation>
+    </message>
+    <message>
+        <source>log |error| with σ</source>
+        <translation>对数 |误差| 与 σ</translation>
+    </message>
+    <message>
+        <source>Converged view</source>
+        <translation>收敛视图</translation>
+    </message>
+    <message>
+        <source>The last part of the run, from where every σ came within 1.5 times its final value</source>
+        <translation>运行的最后一段:从各 σ 都降到其最终值 1.5 倍以内处开始</translation>
+    </message>
+    <message>
+        <source>Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · click a legend entry: hide it</source>
+        <translation>滚轮:缩放时间 · Ctrl+滚轮:缩放数值 · Shift+拖动:框选缩放 · 双击:适应数据 · 单击图例:隐藏曲线</translation>
+    </message>
+    <message>
+        <source>View:</source>
+        <translation>视图:</translation>
+    </message>
+    <message>
+        <source>&amp;Converged view</source>
+        <translation>收敛视图(&amp;C)</translation>
+    </message>
+    <message>
+        <source>The data have no truth: the estimate is drawn with its ±3σ band</source>
+        <translation>数据无真值:绘制估计值及其 ±3σ 带</translation>
+    </message>
+    <message>
+        <source>Run stopped at t = %1 s: %2</source>
+        <translation>运行在 t = %1 s 停止:%2</translation>
+    </message>
+    <message>
+        <source>Run finished: %1 s, %2 stars used, %3 rejected: %4</source>
+        <translation>运行完成:%1 s,使用星 %2,拒绝 %3:%4</translation>
     </message>
 </context>
 <context>
@@ -1583,6 +1902,69 @@
         <source>%1 not observable yet: %2</source>
         <translation>%1 尚不可观:%2</translation>
     </message>
+    <message>
+        <source>hold still</source>
+        <translation>保持静止</translation>
+    </message>
+    <message>
+        <source>turn to pitch %1, roll %2, heading %3 deg</source>
+        <translation>转至俯仰 %1°、横滚 %2°、航向 %3°</translation>
+    </message>
+    <message>
+        <source>step %1: unexpected turn of %2 deg about body (%3, %4, %5), peak %6 deg/s</source>
+        <translation>第 %1 步:绕载体轴 (%3, %4, %5) 意外转动 %2°,峰值 %6°/s</translation>
+    </message>
+    <message>
+        <source> - WARNING: it matches no step of the plan; expected: %1</source>
+        <translation> - 警告:与计划中任何一步都不符;应为:%1</translation>
+    </message>
+    <message>
+        <source>step %1 (hold): skipped (the turn seen matches step %2)</source>
+        <translation>第 %1 步(静止):已跳过(观测到的转动与第 %2 步相符)</translation>
+    </message>
+    <message>
+        <source>step %1 (rotation): not seen</source>
+        <translation>第 %1 步(转动):未观测到</translation>
+    </message>
+    <message>
+        <source> - WARNING: skipped: expected %1; the turn seen (%2 deg) matches step %3</source>
+        <translation> - 警告:已跳过:应为 %1;观测到的转动(%2°)与第 %3 步相符</translation>
+    </message>
+    <message>
+        <source>, started on time</source>
+        <translation>,按时开始</translation>
+    </message>
+    <message>
+        <source>, started %1 s late</source>
+        <translation>,晚 %1 s 开始</translation>
+    </message>
+    <message>
+        <source>, started %1 s early</source>
+        <translation>,早 %1 s 开始</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::ResultBanner</name>
+    <message>
+        <source>running…</source>
+        <translation>运行中…</translation>
+    </message>
+    <message>
+        <source>no result</source>
+        <translation>无结果</translation>
+    </message>
+    <message>
+        <source>The result appears when the run ends.</source>
+        <translation>运行结束后显示结果。</translation>
+    </message>
+    <message>
+        <source>Start a run (F5) to calibrate.</source>
+        <translation>开始运行(F5)进行标定。</translation>
+    </message>
+    <message>
+        <source>   (U, k = 2)</source>
+        <translation>   (U,k = 2)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::RunPanel</name>
@@ -2005,6 +2387,18 @@
         <source>simulated time between full ERFA contexts</source>
         <translation>两次完整 ERFA 上下文之间的仿真时间</translation>
     </message>
+    <message>
+        <source>Verdict</source>
+        <translation>判定</translation>
+    </message>
+    <message>
+        <source>α tolerance U (k = 2)</source>
+        <translation>α 容差 U(k = 2)</translation>
+    </message>
+    <message>
+        <source>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</source>
+        <translation>当各轴扩展不确定度 U = 2σ 均不大于此值时,α 视为已收敛</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::SkyPanel</name>
@@ -2146,8 +2540,36 @@
         <translation>t = %1 秒</translation>
     </message>
     <message>
-        <source>  (truth %1)</source>
-        <translation>  (真值 %1)</translation>
+        <source>%1 error/σ</source>
+        <translation>%1 误差/σ</translation>
+    </message>
+    <message>
+        <source>±3 (%1)</source>
+        <translation>±3(%1)</translation>
+    </message>
+    <message>
+        <source>|%1 error|</source>
+        <translation>|%1 误差|</translation>
+    </message>
+    <message>
+        <source>3σ %1</source>
+        <translation>3σ %1</translation>
+    </message>
+    <message>
+        <source>error / σ</source>
+        <translation>误差 / σ</translation>
+    </message>
+    <message>
+        <source>|error|, σ [%1]</source>
+        <translation>|误差|、σ [%1]</translation>
+    </message>
+    <message>
+        <source>estimate [%1]</source>
+        <translation>估计值 [%1]</translation>
+    </message>
+    <message>
+        <source> (truth %1)</source>
+        <translation>(真值 %1)</translation>
     </message>
 </context>
 </TS>

@@ -130,7 +130,7 @@ class TstGuiLive : public QObject {
     // With truth on the link, every row has it; the error of the last row is est - truth.
     QVERIFY(std::isfinite(r.history.back().truth[kAlpha + 2]));
     auto* table = w.findChild<QTableWidget*>(QStringLiteral("final-estimates"));
-    QVERIFY(table && !table->item(12, 1)->text().isEmpty());
+    QVERIFY(table && !table->item(FinalTable::rowOf(kAlpha), 1)->text().isEmpty());
     // Health shows the faults the device injected.
     HealthPanel* hp = w.healthPanel();
     QCOMPARE(hp->value("duplicates"), QString::number(inj.duplicated));

@@ -70,7 +70,7 @@ class TstGuiRun : public QObject {
     QVERIFY(w.starField()->pointCount() > 0);
     auto* table = w.findChild<QTableWidget*>(QStringLiteral("final-estimates"));
     QVERIFY(table);
-    QVERIFY(!table->item(12, 1)->text().isEmpty());
+    QVERIFY(!table->item(FinalTable::rowOf(kAlpha), 1)->text().isEmpty());
     // Time axes are linked: zooming one plot moves the others.
     w.timePlots()[0]->plot()->xAxis->setRange(10, 30);
     QCOMPARE(w.timePlots()[3]->plot()->xAxis->range().lower, 10.0);
