@@ -45,7 +45,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-wqy-microhei")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "Calibrates the installation of a star sensor on a strapdown inertial navigation system\n together with the IMU errors (Xu et al. 2022): simulation, replay of recordings and a live\n link, with a verdict and a PDF calibration certificate. Command line (starcal-cli), workbench\n (starcal) and a simulated device (starcal-simdevice).")
+    "Calibrates the installation of a star sensor on a strapdown inertial navigation system\ntogether with the IMU errors (Xu et al. 2022): simulation, replay of recordings and a live\nlink, with a verdict and a PDF calibration certificate. Command line (starcal-cli), workbench\n(starcal) and a simulated device (starcal-simdevice).")
 include(CPack)
 
 if(STARCAL_BUILD_TESTS)

@@ -104,7 +104,7 @@ class TstCli : public QObject {
     QVERIFY2(o.out.contains("tolerance U <= 10\" (k = 2): met"), qPrintable(o.out));
     for (int i = 0; i < 3; ++i) {
       const double a = res["alpha_arcsec"][i].get<double>(), u = res["u_arcsec"][i].get<double>();
-      const QString line = QString::fromStdString(std::string("alpha_") + "xyz"[i] + " = " + roundedToUncertainty(a, u) + "\"");
+      const QString line = QString::fromStdString(std::string("alpha_") + "xyz"[i] + " = " + starcal::roundedToUncertainty(a, u) + "\"");
       QVERIFY2(o.out.contains(line), qPrintable(line + "\n" + o.out));
       QVERIFY2(u > 0.1 && u < 10, qPrintable(QString::number(u)));
     }

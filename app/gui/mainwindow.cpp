@@ -711,8 +711,10 @@ void MainWindow::onRunState() {
     planDock_->hide();
     planDockFolded_ = true;
   } else if (!running && planDockFolded_) {
-    planDock_->show();
+    // Back after the run when the window has room for it and the plots; on a laptop screen the
+    // plots (the result) keep the room and View > Plan brings the dock back.
     planDockFolded_ = false;
+    if (height() >= 900) planDock_->show();
   }
   startAct_->setEnabled(!running);
   pauseAct_->setEnabled(running);

@@ -270,6 +270,18 @@ RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohm
                          .arg(c("frames"), c("crc_failures"), c("gaps"), c("lost"), c("late"), c("duplicates"), c("clock_jumps"));
     }
     o.endReason = QString::fromStdString(summary.value("end_reason", std::string()));
+    // The initial sigma of a session starts at its alignment, not at t = 0: the summary's
+    // observability degrees are sigma0 / sigma (EngineFeeder::summaryJson), as the CLI judges them.
+    if (summary.contains("observability") && summary["observability"].is_object()) {
+      StateVec s0 = StateVec::Zero();
+      bool all = true;
+      for (int i = 0; i < kNumStates; ++i) {
+        const json& e = summary["observability"].value(std::string(kStateNames[i]), json());
+        if (!e.is_object() || !e.contains("degree") || !e["degree"].is_number()) all = false;
+        else s0[i] = e["degree"].get<double>() * r.finalSigma[i];
+      }
+      if (all) vo.sigma0 = s0;
+    }
   }
   o.verdict = computeVerdict(r, vo);
   return o;
@@ -403,7 +415,11 @@ void ResultBanner::setOutcome(const RunResult& r, const RunOutcome& o) {
   for (int i = 0; i < 3; ++i) alpha_[i]->setText(t[i] + (i == 0 ? tr("   (U, k = 2)") : QString()));
   tolerance_->setText(t[3]);
   const VerdictReason* first = firstVerdictReason(o.verdict);
-  reason_->setText(first ? verdictReasonText(*first) : QString());
+  // Two lines at most: the whole reason and every other one are in the tooltip.
+  QString why = first ? verdictReasonText(*first) : QString();
+  const int room = std::max(200, 2 * reason_->width() - 40);
+  why = reason_->fontMetrics().elidedText(why, Qt::ElideRight, room);
+  reason_->setText(why);
   QStringList all;
   for (const auto& x : o.verdict.reasons) all << QStringLiteral("• ") + verdictReasonText(x);
   reason_->setToolTip(all.join(QLatin1Char('\n')));

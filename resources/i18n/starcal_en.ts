@@ -407,6 +407,14 @@
         <source>Verdict: %1</source>
         <translation>Verdict: %1</translation>
     </message>
+    <message>
+        <source>error</source>
+        <translation>error</translation>
+    </message>
+    <message>
+        <source>Segment %1: </source>
+        <translation>Segment %1: </translation>
+    </message>
 </context>
 <context>
     <name>Verdict</name>
@@ -543,6 +551,14 @@
     <message>
         <source>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</source>
         <translation>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>show φ, δV</source>
+        <translation>show φ, δV</translation>
+    </message>
+    <message>
+        <source>The attitude and velocity errors: navigation states, not calibration results</source>
+        <translation>The attitude and velocity errors: navigation states, not calibration results</translation>
     </message>
 </context>
 <context>
@@ -1369,6 +1385,18 @@
         <source>Export failed</source>
         <translation>Export failed</translation>
     </message>
+    <message>
+        <source>outside the 95 % band [%1, %2] for %3 runs</source>
+        <translation>outside the 95 % band [%1, %2] for %3 runs</translation>
+    </message>
+    <message>
+        <source>NEES [%1, %2]</source>
+        <translation>NEES [%1, %2]</translation>
+    </message>
+    <message>
+        <source>; NEES 95 % band [%1, %2]: %3 state(s) outside</source>
+        <translation>; NEES 95 % band [%1, %2]: %3 states outside</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ObservabilityPanel</name>
@@ -1407,10 +1435,6 @@
     <message>
         <source>&lt;span style='color:#b00000'&gt;Observability: %1&lt;/span&gt;</source>
         <translation>&lt;span style='color:#b00000'&gt;Observability: %1&lt;/span&gt;</translation>
-    </message>
-    <message>
-        <source>Segment %1: </source>
-        <translation>Segment %1: </translation>
     </message>
     <message>
         <source>No findings.</source>
@@ -1529,10 +1553,6 @@
         <source>&lt;span style='color:#b00000'&gt;Refused: %1&lt;/span&gt;</source>
         <translation>&lt;span style='color:#b00000'&gt;Refused: %1&lt;/span&gt;</translation>
     </message>
-    <message numerus="yes">
-        <source>&lt;span style='color:#006000'&gt;Valid plan: %n segment(s), %1 s.&lt;/span&gt;</source>
-        <translation><numerusform>&lt;span style='color:#006000'&gt;Valid plan: %n segment, %1 s.&lt;/span&gt;</numerusform><numerusform>&lt;span style='color:#006000'&gt;Valid plan: %n segments, %1 s.&lt;/span&gt;</numerusform></translation>
-    </message>
     <message>
         <source>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</source>
         <translation>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</translation>
@@ -1544,6 +1564,18 @@
     <message>
         <source>Add a slew that puts the boresight on a catalogue star (needs the site, epoch and catalogue)</source>
         <translation>Add a slew that puts the boresight on a catalogue star (needs the site, epoch and catalogue)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Valid plan: %n segment(s), %1 s.</source>
+        <translation><numerusform>Valid plan: %n segment, %1 s.</numerusform><numerusform>Valid plan: %n segments, %1 s.</numerusform></translation>
+    </message>
+    <message>
+        <source>Error:</source>
+        <translation>Error:</translation>
+    </message>
+    <message>
+        <source>Warning:</source>
+        <translation>Warning:</translation>
     </message>
 </context>
 <context>

@@ -407,6 +407,14 @@
         <source>Verdict: %1</source>
         <translation>判定:%1</translation>
     </message>
+    <message>
+        <source>error</source>
+        <translation>错误</translation>
+    </message>
+    <message>
+        <source>Segment %1: </source>
+        <translation>第 %1 段:</translation>
+    </message>
 </context>
 <context>
     <name>Verdict</name>
@@ -543,6 +551,14 @@
     <message>
         <source>&lt;b&gt;Estimates at t = %1 s&lt;/b&gt;</source>
         <translation>&lt;b&gt;t = %1 秒时的估计&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>show φ, δV</source>
+        <translation>显示 φ、δV</translation>
+    </message>
+    <message>
+        <source>The attitude and velocity errors: navigation states, not calibration results</source>
+        <translation>姿态误差与速度误差:导航状态,不是标定结果</translation>
     </message>
 </context>
 <context>
@@ -1369,6 +1385,18 @@
         <source>Export failed</source>
         <translation>导出失败</translation>
     </message>
+    <message>
+        <source>outside the 95 % band [%1, %2] for %3 runs</source>
+        <translation>超出 %3 次运行的 95 % 区间 [%1, %2]</translation>
+    </message>
+    <message>
+        <source>NEES [%1, %2]</source>
+        <translation>NEES [%1, %2]</translation>
+    </message>
+    <message>
+        <source>; NEES 95 % band [%1, %2]: %3 state(s) outside</source>
+        <translation>;NEES 95 % 区间 [%1, %2]:%3 个状态超出</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ObservabilityPanel</name>
@@ -1407,10 +1435,6 @@
     <message>
         <source>&lt;span style='color:#b00000'&gt;Observability: %1&lt;/span&gt;</source>
         <translation>&lt;span style='color:#b00000'&gt;可观测性:%1&lt;/span&gt;</translation>
-    </message>
-    <message>
-        <source>Segment %1: </source>
-        <translation>第 %1 段:</translation>
     </message>
     <message>
         <source>No findings.</source>
@@ -1529,10 +1553,6 @@
         <source>&lt;span style='color:#b00000'&gt;Refused: %1&lt;/span&gt;</source>
         <translation>&lt;span style='color:#b00000'&gt;已拒绝:%1&lt;/span&gt;</translation>
     </message>
-    <message numerus="yes">
-        <source>&lt;span style='color:#006000'&gt;Valid plan: %n segment(s), %1 s.&lt;/span&gt;</source>
-        <translation><numerusform>&lt;span style='color:#006000'&gt;方案有效:%n 段,%1 秒。&lt;/span&gt;</numerusform></translation>
-    </message>
     <message>
         <source>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</source>
         <translation>&lt;span style='color:#b00000'&gt;方案无效:%1&lt;/span&gt;</translation>
@@ -1544,6 +1564,18 @@
     <message>
         <source>Add a slew that puts the boresight on a catalogue star (needs the site, epoch and catalogue)</source>
         <translation>添加一次转动,使视轴对准星表中的恒星(需要站点、历元和星表)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Valid plan: %n segment(s), %1 s.</source>
+        <translation><numerusform>有效计划:%n 段,%1 秒。</numerusform></translation>
+    </message>
+    <message>
+        <source>Error:</source>
+        <translation>错误:</translation>
+    </message>
+    <message>
+        <source>Warning:</source>
+        <translation>警告:</translation>
     </message>
 </context>
 <context>

@@ -603,6 +603,16 @@ ZH = {
     "|error|, σ [%1]": "|误差|、σ [%1]",
     "estimate [%1]": "估计值 [%1]",
     " (truth %1)": "(真值 %1)",
+    "show φ, δV": "显示 φ、δV",
+    "The attitude and velocity errors: navigation states, not calibration results": "姿态误差与速度误差:导航状态,不是标定结果",
+    "Valid plan: %n segment(s), %1 s.": "有效计划:%n 段,%1 秒。",
+    "Error:": "错误:",
+    "Warning:": "警告:",
+    "error": "错误",
+    "Segment %1: ": "第 %1 段:",
+    "outside the 95 % band [%1, %2] for %3 runs": "超出 %3 次运行的 95 % 区间 [%1, %2]",
+    "NEES [%1, %2]": "NEES [%1, %2]",
+    "; NEES 95 % band [%1, %2]: %3 state(s) outside": ";NEES 95 % 区间 [%1, %2]:%3 个状态超出",
 }
 
 

@@ -31,7 +31,8 @@ QString pdfPageText(const QString& pdf, int page) {
   p.start(QStringLiteral("pdftotext"), {QStringLiteral("-f"), QString::number(page), QStringLiteral("-l"), QString::number(page),
                                          QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
   if (!p.waitForFinished(60000) || p.exitCode() != 0) return QStringLiteral("pdftotext failed: ") + p.errorString();
-  return QString::fromUtf8(p.readAllStandardOutput());
+  // The PDF's text uses typographic ligatures (fi, fl); compare plain letters.
+  return QString::fromUtf8(p.readAllStandardOutput()).replace(QChar(0xFB01), QStringLiteral("fi")).replace(QChar(0xFB02), QStringLiteral("fl"));
 }
 
 }  // namespace

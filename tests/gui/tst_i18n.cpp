@@ -6,6 +6,7 @@
 #include <QtTest>
 
 #include "i18n.h"
+#include "livepanels.h"
 #include "mainwindow.h"
 #include "scenario.h"
 
@@ -45,6 +46,9 @@ class TstI18n : public QObject {
     Scenario sc = Scenario::preset("paper-group5");
     sc.site.lat = 40.5 * 0.017453292519943295;
     w->setScenario(sc);
+    // The source and its file come along too (issue 12).
+    w->sourceSelector()->setReplayFile(QStringLiteral("/data/session.scr"));
+    w->sourceSelector()->setSource(SourceSelector::Source::Replay);
     MainWindow* rebuilt = nullptr;
     followLanguageChanges(w, true, [&](MainWindow* n) { rebuilt = n; });
     QPointer<MainWindow> old(w);
@@ -60,6 +64,8 @@ class TstI18n : public QObject {
     // The edited scenario came along, and the old window is gone.
     QVERIFY(std::abs(rebuilt->scenario().site.lat - sc.site.lat) < 1e-12);
     QVERIFY(rebuilt->scenario().plan.toJson() == sc.plan.toJson());
+    QVERIFY(rebuilt->sourceSelector()->source() == SourceSelector::Source::Replay);
+    QCOMPARE(rebuilt->sourceSelector()->replayFile(), QStringLiteral("/data/session.scr"));
     QTRY_VERIFY(old.isNull());
     QVERIFY(rebuilt->isVisible());
     // And back.

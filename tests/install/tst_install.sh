@@ -37,7 +37,7 @@ fi
 
 cat="$p/share/starcal/catalog/bsc5.csv"
 # The CLI's sky command names the catalogue it read.
-out=$("$p/bin/starcal-cli" sky --site 108.9,34.2,400 --utc 2025-06-15T14:00:00Z --star Vega) || fail "installed starcal-cli sky failed: $out"
+out=$("$p/bin/starcal-cli" sky --site 108.9,34.2,400 --utc 2025-06-15T14:00:00Z --star HR7001) || fail "installed starcal-cli sky failed: $out"
 grep -qF "catalogue $cat " <<<"$out" || fail "starcal-cli sky did not read $cat: $(grep catalogue <<<"$out")"
 # A scenario's "bundled" catalogue (sky-wide) too.
 "$p/bin/starcal-cli" stars --preset sky-wide >"$work/stars.txt" 2>&1 || fail "installed starcal-cli stars failed: $(cat "$work/stars.txt")"
@@ -58,4 +58,4 @@ if [ "$gui" = 1 ]; then
 fi
 cp "$work/bsc5.keep" "$cat"
 rm -rf "$work"
-echo "tst_install: installed, moved to $p, starcal-cli${gui:+ and starcal} found $cat"
+echo "tst_install: installed, moved to $p; the installed programs (GUI: $gui) read $cat"
