@@ -55,7 +55,7 @@ class TstGuiCertificate : public QObject {
     QSignalSpy finished(&w, &MainWindow::runFinished);
     w.startRun();
     QVERIFY(finished.wait(240000));
-    const RunResultPtr r = w.runController()->lastResult();
+    const RunResultPtr r = w.sessionController()->lastResult();
     QVERIFY(r);
     const RunOutcome& o = w.lastOutcome();
     // The verdict of the CLI for this run: PASS (docs/verdict.md), the tolerance met.
