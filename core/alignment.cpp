@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 #include "earth.h"
@@ -223,6 +224,21 @@ std::optional<AlignmentResult> CoarseAligner::addStars(const StarFrame& f) {
     if (!m.r_s.allFinite() || !m.r_n.allFinite()) continue;
     const double s = std::max(1e-7, std::hypot(m.sigmaX, m.sigmaY) / std::sqrt(2.0));
     pairs_.push_back({m.r_s.normalized(), m.r_n.normalized(), s, m.id});
+    any = true;
+  }
+  if (f.attitude && f.attitude->C_n_s.allFinite() && f.attitude->cov.allFinite()) {
+    // An attitude-output tracker: three pseudo-stars along the principal axes v_k of its
+    // covariance, u_s = v_k, r_n = C_n_s v_k, with weights w_k such that the information about
+    // axis j, sum over k != j of w_k, is 1 / lambda_j: w_k = (sum_j 1/lambda_j) / 2 - 1/lambda_k.
+    const Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (f.attitude->cov + f.attitude->cov.transpose()));
+    const Vec3 lam = es.eigenvalues().cwiseMax(1e-18);
+    const Vec3 inv = lam.cwiseInverse();
+    const double half = 0.5 * inv.sum();
+    for (int k = 0; k < 3; ++k) {
+      const double w = std::max(half - inv[k], 1e-3 * inv.maxCoeff());
+      const Vec3 v = es.eigenvectors().col(k).normalized();
+      pairs_.push_back({v, (f.attitude->C_n_s * v).normalized(), 1.0 / std::sqrt(w), -1 - k});
+    }
     any = true;
   }
   if (!any) return std::nullopt;

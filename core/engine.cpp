@@ -11,7 +11,13 @@
 namespace starcal {
 
 CalibrationEngine::CalibrationEngine(const EngineConfig& cfg)
-    : cfg_(cfg), mech_(cfg.site, cfg.C_n_m0, cfg.v_n0), filter_(cfg.site, cfg.filter), prevC_(mech_.C_n_m()) {}
+    : cfg_(cfg), mech_(cfg.site, cfg.C_n_m0, cfg.v_n0), filter_(cfg.site, cfg.filter), prevC_(mech_.C_n_m()) {
+  if (cfg.timeOffset.enabled) {
+    offset_.emplace();
+    offset_->var = cfg.timeOffset.sigma0 * cfg.timeOffset.sigma0;
+    offset_->randomWalk = cfg.timeOffset.randomWalk;
+  }
+}
 
 void CalibrationEngine::addImu(const ImuSample& s) {
   mech_.update(s.dtheta - eps_ * s.dt, s.dvel - nabla_ * s.dt, s.dt);
@@ -22,9 +28,12 @@ void CalibrationEngine::addImu(const ImuSample& s) {
   filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), s.dt);
   t_ = s.t;
   ++counters_.imuSamples;
+  if (offset_ && s.dt > 0) rate_ = s.dtheta / s.dt - eps_;
   if (filter_.pending() >= cfg_.covarianceInterval - 1e-9) {
+    const double T = filter_.pending();
     filter_.propagate();
     ++counters_.propagations;
+    if (offset_) offset_->propagated(filter_.lastPhi(), T);
   }
 }
 
@@ -35,7 +44,8 @@ const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
   for (const StarMeasurement& m : f.stars) {
     // The installation nominal changes with every accepted star (feedback): take it per star.
     const Vec3 alphaNom = cfg_.filter.model == MeasurementModel::Relinearized ? alpha_ : Vec3::Zero();
-    const UpdateInfo info = filter_.updateStar(m.r_s, m.r_n, mech_.C_n_m(), alphaNom, m.sigmaX, m.sigmaY);
+    const UpdateInfo info = offset_ ? offsetStarUpdate(m, f.t)
+                                    : filter_.updateStar(m.r_s, m.r_n, mech_.C_n_m(), alphaNom, m.sigmaX, m.sigmaY);
     if (info.accepted) {
       ++counters_.starsUsed;
       feedback();
@@ -44,12 +54,22 @@ const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
     }
     lastInfo_.push_back(info);
   }
+  if (f.attitude) {
+    const UpdateInfo info = attitudeUpdate(*f.attitude, f.t);
+    if (info.accepted) {
+      ++counters_.attitudesUsed;
+      feedback();
+    } else {
+      ++counters_.attitudesRejected;
+    }
+    lastInfo_.push_back(info);
+  }
   return lastInfo_;
 }
 
 UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sigma) {
   flushPropagation();
-  const UpdateInfo info = filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
+  const UpdateInfo info = offset_ ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
   if (info.accepted) {
     ++counters_.velocityUpdates;
     feedback();
@@ -59,8 +79,10 @@ UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sig
 
 void CalibrationEngine::flushPropagation() {
   if (filter_.pending() > 0.0) {
+    const double T = filter_.pending();
     filter_.propagate();
     ++counters_.propagations;
+    if (offset_) offset_->propagated(filter_.lastPhi(), T);
   }
 }
 
@@ -98,6 +120,10 @@ void CalibrationEngine::feedback() {
   eps_ += fb.segment<3>(kEps);
   nabla_ += fb.segment<3>(kNabla);
   alpha_ += fb.segment<3>(kAlpha);
+  if (offset_) {
+    offset_->nominal += offset_->x;
+    offset_->x = 0.0;
+  }
 }
 
 Vec3 CalibrationEngine::installation() const { return alpha_ + filter_.x().segment<3>(kAlpha); }
@@ -110,7 +136,128 @@ Estimate CalibrationEngine::estimate() const {
   e.x.segment<3>(kNabla) += nabla_;
   e.x.segment<3>(kAlpha) += alpha_;
   e.sigma = filter_.P().diagonal().cwiseMax(0.0).cwiseSqrt();
+  if (offset_) {
+    e.hasTimeOffset = true;
+    e.timeOffset = offset_->nominal + offset_->x;
+    e.timeOffsetSigma = std::sqrt(std::max(0.0, offset_->var));
+  }
   return e;
+}
+
+// ---- updates through tracker_updates.h (attitude measurements, the time-offset state) ----
+
+namespace {
+using Vec16 = Eigen::Matrix<double, kNumStates + 1, 1>;
+}
+
+UpdateInfo CalibrationEngine::offsetVelocityUpdate(const Vec3& v_ref, double sigma) {
+  const Vec3 z = mech_.v_n() - v_ref;
+  const AugModel<3> model = [&](const Vec16& xi, Eigen::Vector3d& y, Eigen::Matrix<double, 3, kNumStates + 1>& H) {
+    H.setZero();
+    H.block<3, 3>(0, kDv).setIdentity();
+    y = z - xi.segment<3>(kDv);
+  };
+  return augmentedUpdate<3>(filter_, &*offset_, model, Mat3::Identity() * (sigma * sigma), 0.0, 1);
+}
+
+UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double frameT) {
+  // The star was seen at IMU time frameT - dt: the sensor then pointed Rot(w (t - frameT + dt))
+  // back along the body rate w. Predicted with C_n_m Rot(-w d), as filter.starModel takes it.
+  const bool relin = cfg_.filter.model == MeasurementModel::Relinearized;
+  const Vec3 alphaNom = relin ? alpha_ : Vec3::Zero();
+  const Mat3 C = mech_.C_n_m();
+  const double d0 = (t_ - frameT) + offset_->nominal;
+  const Vec3 w = rate_;
+  Eigen::Matrix<double, 2, 3> E;
+  bool haveE = false;
+  Eigen::Vector2d zLin = Eigen::Vector2d::Zero();
+  Eigen::Matrix<double, 2, kNumStates + 1> HLin;
+  const AugModel<2> model = [&](const Vec16& xi, Eigen::Vector2d& y, Eigen::Matrix<double, 2, kNumStates + 1>& H) {
+    if (!relin && haveE) {  // the paper's linear form: one fixed linearisation
+      H = HLin;
+      y = zLin - HLin * xi;
+      return;
+    }
+    const double di = d0 + (relin ? xi[kNumStates] : 0.0);
+    const Mat3 Ci = (relin ? rotvecToDcm(xi.segment<3>(kPhi)) * C : C) * rotvecToDcm(-w * di);
+    const Vec3 al = relin ? Vec3(alphaNom + xi.segment<3>(kAlpha)) : alphaNom;
+    Vec3 rp;
+    Eigen::Matrix<double, 3, kNumStates> H3;
+    filter_.starModel(m.r_n, Ci, al, rp, H3);
+    if (!haveE) {
+      const Vec3 r = rp.normalized();
+      Vec3 e1 = Vec3::UnitX() - r.x() * r;
+      if (e1.norm() < 1e-6) e1 = Vec3::UnitY() - r.y() * r;
+      e1.normalize();
+      E.row(0) = e1.transpose();
+      E.row(1) = r.cross(e1).transpose();
+      haveE = true;
+    }
+    Vec3 drdd;
+    delayedStar(m.r_n, Ci, relin ? al : Vec3::Zero(), w, 0.0, &drdd);  // Ci already holds Rot(-w d)
+    H.leftCols<kNumStates>() = E * H3;
+    H.col(kNumStates) = E * drdd;
+    y = E * (m.r_s - rp);
+    if (!relin) {
+      HLin = H;
+      zLin = y;
+      y = zLin - HLin * xi;
+    }
+  };
+  Eigen::Matrix2d R = Eigen::Matrix2d::Zero();
+  R(0, 0) = m.sigmaX * m.sigmaX;
+  R(1, 1) = m.sigmaY * m.sigmaY;
+  if (relin) {
+    // The second-order term of CalibrationFilter::updateStar, (tr P_theta)^2 / 4, with P_theta the
+    // covariance of the sensor-to-sky rotation theta = C_s_m C_m_n phi + G d_alpha + C_s_m w d_dt
+    // (as the attitude update): the separate traces of phi and alpha would stay tens of arcseconds
+    // until the first turn separates phi_U from alpha_z, and weaken the very stars of the turn
+    // that carry the time offset (its sigma came out 6 times its error).
+    const StateMat& P = filter_.P();
+    const Mat3 C_s_m = installationDcm(alphaNom).transpose();
+    Eigen::Matrix<double, 3, kNumStates> A = Eigen::Matrix<double, 3, kNumStates>::Zero();
+    A.block<3, 3>(0, kPhi) = C_s_m * rotvecToDcm(w * d0) * C.transpose();
+    A.block<3, 3>(0, kAlpha) = installationRightJacobian(alphaNom);
+    const Vec3 ad = C_s_m * w;
+    const double tr = (A * P * A.transpose()).trace() + 2.0 * ad.dot(A * offset_->cross) + ad.squaredNorm() * offset_->var;
+    R.diagonal().array() += 0.25 * tr * tr;
+  }
+  return augmentedUpdate<2>(filter_, &*offset_, model, R, cfg_.filter.gateChi2, relin ? 10 : 1);
+}
+
+UpdateInfo CalibrationEngine::attitudeUpdate(const AttitudeMeasurement& a, double frameT) {
+  // Always relinearised (the model is exact); alpha_ is zero in PaperLinear, where x holds alpha.
+  const Vec3 alphaNom = cfg_.filter.model == MeasurementModel::Relinearized ? alpha_ : Vec3::Zero();
+  const Mat3 C = mech_.C_n_m();
+  const double d0 = offset_ ? (t_ - frameT) + offset_->nominal : 0.0;
+  const Vec3 w = rate_;
+  const AugModel<3> model = [&](const Vec16& xi, Eigen::Vector3d& y, Eigen::Matrix<double, 3, kNumStates + 1>& H) {
+    const Vec3 al = alphaNom + xi.segment<3>(kAlpha);
+    const Vec3 dth = offset_ ? Vec3(w * (d0 + xi[kNumStates])) : Vec3::Zero();
+    Eigen::Matrix<double, 3, kNumStates> H3;
+    attitudeModel(a.C_n_s, rotvecToDcm(xi.segment<3>(kPhi)) * C, al, dth, y, H3);
+    H.leftCols<kNumStates>() = H3;
+    H.col(kNumStates) = offset_ ? Vec3(installationDcm(al).transpose() * w) : Vec3::Zero();
+  };
+  Mat3 R = 0.5 * (a.cov + a.cov.transpose());
+  {
+    // Second-order term as for stars, (tr P_theta)^2 / 4, but with P_theta the covariance of the
+    // sensor-to-sky rotation itself, theta = C_s_n phi + G d_alpha (+ C_s_m w d_dt): phi and
+    // alpha are nearly opposite before the first turn, and their separate traces would add tens
+    // of arcseconds to R for a rotation known to a fraction of one.
+    const StateMat& P = filter_.P();
+    Eigen::Matrix<double, 3, kNumStates> A = Eigen::Matrix<double, 3, kNumStates>::Zero();
+    A.block<3, 3>(0, kPhi) = installationDcm(alphaNom).transpose() * C.transpose();
+    A.block<3, 3>(0, kAlpha) = installationRightJacobian(alphaNom);
+    double tr = (A * P * A.transpose()).trace();
+    if (offset_) {
+      const Vec3 ad = installationDcm(alphaNom).transpose() * w;
+      tr += 2.0 * ad.dot(A * offset_->cross) + ad.squaredNorm() * offset_->var;
+    }
+    R.diagonal().array() += 0.25 * tr * tr;
+  }
+  flushPropagation();
+  return augmentedUpdate<3>(filter_, offset_ ? &*offset_ : nullptr, model, R, cfg_.filter.gateChi2, 10);
 }
 
 }  // namespace starcal

@@ -6,10 +6,12 @@
 /// time. It does not own a loop, a clock or a thread; the caller (simulation, replay or live
 /// link) drives it. Memory does not grow with time.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "filter.h"
 #include "mechanization.h"
+#include "tracker_updates.h"
 
 namespace starcal {
 
@@ -30,9 +32,26 @@ struct StarMeasurement {
   double sigmaY = 0.0;
 };
 
+/// The attitude of a tracker that outputs attitude (protocol STAR_ATTITUDE), brought to n.
+struct AttitudeMeasurement {
+  Mat3 C_n_s = Mat3::Identity();  ///< measured attitude of s in n at the frame time
+  /// Covariance of the error rotation e in s, rad^2: C_s_n(measured) = Exp([e x]) C_s_n(true).
+  Mat3 cov = Mat3::Identity() * 1e-10;
+  int stars = 0;  ///< stars in the tracker's solution (0 = unknown)
+};
+
 struct StarFrame {
   double t = 0.0;  ///< s, time of validity (mid-exposure)
   std::vector<StarMeasurement> stars;
+  std::optional<AttitudeMeasurement> attitude;  ///< from an attitude-output tracker (then stars is usually empty)
+};
+
+/// The optional time-offset state (docs/algorithm.md, "Time offset"): dt = star time minus IMU
+/// time, s. A frame stamped t was taken at IMU time t - dt.
+struct TimeOffsetConfig {
+  bool enabled = false;
+  double sigma0 = 0.05;     ///< s, initial 1-sigma (the estimate starts at 0)
+  double randomWalk = 0.0;  ///< s/sqrt(s)
 };
 
 struct EngineConfig {
@@ -41,6 +60,7 @@ struct EngineConfig {
   Vec3 v_n0 = Vec3::Zero();
   FilterConfig filter;
   double covarianceInterval = 1.0;  ///< s between covariance propagations (flushed before every update)
+  TimeOffsetConfig timeOffset;      ///< off: the 15-state filter exactly as without it
 };
 
 /// Total-state estimate and its uncertainty, SI.
@@ -48,6 +68,9 @@ struct Estimate {
   double t = 0.0;
   StateVec x = StateVec::Zero();      ///< phi and dV: error-state estimate (0 after feedback); eps, nabla, alpha: totals
   StateVec sigma = StateVec::Zero();  ///< 1-sigma
+  bool hasTimeOffset = false;   ///< the time-offset state is on
+  double timeOffset = 0.0;      ///< s, star time minus IMU time
+  double timeOffsetSigma = 0.0; ///< s
 };
 
 struct EngineCounters {
@@ -57,6 +80,8 @@ struct EngineCounters {
   std::uint64_t starsRejected = 0;  ///< by innovation gating
   std::uint64_t velocityUpdates = 0;
   std::uint64_t propagations = 0;
+  std::uint64_t attitudesUsed = 0;      ///< attitude measurements (STAR_ATTITUDE) accepted
+  std::uint64_t attitudesRejected = 0;  ///< ... rejected by innovation gating
 };
 
 class CalibrationEngine {
@@ -67,7 +92,8 @@ class CalibrationEngine {
   /// covariance propagation.
   void addImu(const ImuSample& s);
   /// Star update at the current IMU time (the caller feeds a frame once the IMU has reached
-  /// its time of validity). Returns one UpdateInfo per star.
+  /// its time of validity). Returns one UpdateInfo per star, then one for the frame's attitude
+  /// measurement when it has one (dof 3).
   const std::vector<UpdateInfo>& addStars(const StarFrame& f);
   /// Velocity update against a reference (zero on a static base), 1-sigma m/s per axis.
   UpdateInfo addVelocityReference(const Vec3& v_ref, double sigma);
@@ -102,11 +128,16 @@ class CalibrationEngine {
   Vec3 installation() const;  ///< alpha estimate, rad
   const EngineCounters& counters() const { return counters_; }
   const CalibrationFilter& filter() const { return filter_; }
+  /// The time-offset augmentation, null when the state is off.
+  const TimeOffsetState* timeOffset() const { return offset_ ? &*offset_ : nullptr; }
   const EngineConfig& config() const { return cfg_; }
 
  private:
   void feedback();
   void flushPropagation();
+  UpdateInfo offsetStarUpdate(const StarMeasurement& m, double frameT);
+  UpdateInfo attitudeUpdate(const AttitudeMeasurement& a, double frameT);
+  UpdateInfo offsetVelocityUpdate(const Vec3& v_ref, double sigma);
   EngineConfig cfg_;
   Mechanization mech_;
   CalibrationFilter filter_;
@@ -115,6 +146,8 @@ class CalibrationEngine {
   EngineCounters counters_;
   std::vector<UpdateInfo> lastInfo_;
   Mat3 prevC_;
+  std::optional<TimeOffsetState> offset_;
+  Vec3 rate_ = Vec3::Zero();  // compensated body rate of the last IMU sample (w_im in m), rad/s
 };
 
 }  // namespace starcal

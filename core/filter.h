@@ -59,6 +59,8 @@ class CalibrationFilter {
   const StateVec& x() const { return x_; }
   const StateMat& P() const { return P_; }
   void setP(const StateMat& P) { P_ = P; }
+  /// Replaces x and P (updates computed outside, tracker_updates.h).
+  void setState(const StateVec& x, const StateMat& P) { x_ = x; P_ = P; }
 
   /// Accumulates one IMU step into the pending covariance propagation: C_n_m at the middle
   /// of the step, specific force in n, and the step dt.

@@ -84,6 +84,8 @@ void Scenario::validate() const {
   if (!(filter.covarianceInterval > 0 && filter.covarianceInterval <= 10))
     bad("filter.covariance_interval_s", "expected an interval in (0, 10] s");
   if (!(filter.gateChi2 >= 0)) bad("filter.gate_chi2", "expected 0 (off) or a positive threshold");
+  if (!(filter.timeOffsetSigma > 0 && filter.timeOffsetSigma <= 10))
+    bad("filter.time_offset_sigma_ms", "expected a 1-sigma in (0, 10000] ms");
   auto positive = [&](const std::optional<Vec3>& v, const char* f) {
     if (v && !(v->allFinite() && v->minCoeff() > 0)) bad(f, "expected positive 1-sigma values (a zero sigma would fix the state)");
   };
@@ -240,7 +242,8 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   if (has(j, "filter")) {
     const std::string p = w + ".filter";
     const json& o = object(j.at("filter"), p);
-    onlyKeys(o, {"measurement_model", "paper_printed_m1_sign", "p0", "q", "r", "covariance_interval_s", "gate_chi2"}, p);
+    onlyKeys(o, {"measurement_model", "paper_printed_m1_sign", "p0", "q", "r", "covariance_interval_s", "gate_chi2",
+                 "time_offset_state", "time_offset_sigma_ms"}, p);
     if (has(o, "measurement_model")) {
       const std::string m = string(o, "measurement_model", p);
       if (m == "relinearized") s.filter.model = MeasurementModel::Relinearized;
@@ -250,6 +253,8 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
     s.filter.paperPrintedM1Sign = boolOr(o, "paper_printed_m1_sign", p, s.filter.paperPrintedM1Sign);
     s.filter.covarianceInterval = numberOr(o, "covariance_interval_s", p, s.filter.covarianceInterval);
     s.filter.gateChi2 = numberOr(o, "gate_chi2", p, s.filter.gateChi2);
+    if (has(o, "time_offset_state")) s.filter.timeOffsetState = boolOr(o, "time_offset_state", p, false);
+    s.filter.timeOffsetSigma = numberOr(o, "time_offset_sigma_ms", p, s.filter.timeOffsetSigma * 1e3) * 1e-3;
     if (has(o, "p0")) {
       const std::string pp = p + ".p0";
       const json& q = object(o.at("p0"), pp);
@@ -353,6 +358,8 @@ json Scenario::toJson() const {
             {"covariance_interval_s", filter.covarianceInterval},
             {"gate_chi2", filter.gateChi2}};
   if (filter.paperPrintedM1Sign) f["paper_printed_m1_sign"] = true;
+  if (filter.timeOffsetState) f["time_offset_state"] = *filter.timeOffsetState;
+  if (filter.timeOffsetSigma != 0.05) f["time_offset_sigma_ms"] = filter.timeOffsetSigma * 1e3;
   json p0 = json::object();
   if (filter.p0Phi) p0["phi_arcsec"] = arr(*filter.p0Phi, kArcsec);
   if (filter.p0Dv) p0["dv_m_s"] = arr(*filter.p0Dv, 1.0);

@@ -82,6 +82,11 @@ struct FilterTuning {
   std::optional<double> starNoise;         ///< R, 1-sigma rad; unset = the simulated sensor noise
   double covarianceInterval = 1.0;         ///< s
   double gateChi2 = 25.0;                  ///< star innovation gate (2 dof); 0 = off
+  /// The time-offset state (star time minus IMU time, docs/algorithm.md): JSON
+  /// filter.time_offset_state true | false; unset = on for receivers of real data (live, replay,
+  /// files: EngineFeeder::receiver) and off for simulations (the paper presets).
+  std::optional<bool> timeOffsetState;
+  double timeOffsetSigma = 0.05;           ///< s, its initial 1-sigma (JSON filter.time_offset_sigma_ms)
 };
 
 /// Where a simulated run's initial attitude comes from (live, replay and file sessions always

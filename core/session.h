@@ -105,6 +105,14 @@ class RunRecorder {
       if (keepInnov_) innov_.push(ir);
       if (onInnov_) onInnov_(ir);
     }
+    if (f.attitude && infos.size() > f.stars.size()) {
+      // The attitude measurement: star id -1, 3 dof, the boresight as its direction.
+      StarMeasurement bore;
+      bore.id = -1;
+      const InnovationRow ir = InnovationRow::of(f.t, bore, infos[f.stars.size()]);
+      if (keepInnov_) innov_.push(ir);
+      if (onInnov_) onInnov_(ir);
+    }
   }
   const std::vector<HistoryRow>& history() const { return hist_.rows(); }
   const std::vector<InnovationRow>& innovations() const { return innov_.rows(); }

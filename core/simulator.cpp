@@ -165,6 +165,8 @@ EngineConfig engineConfigFor(const Scenario& sc, const Mat3& C_n_m0) {
   f.p0Sigma = initialSigma(sc);
   f.arw = t.arw ? *t.arw : sc.imu.arw;
   f.vrw = t.vrw ? *t.vrw : sc.imu.vrw;
+  c.timeOffset.enabled = t.timeOffsetState.value_or(false);
+  c.timeOffset.sigma0 = t.timeOffsetSigma;
   return c;
 }
 

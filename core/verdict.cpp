@@ -200,7 +200,9 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     add("plan_incomplete", S::Inconclusive, fmt("the data end at %.1f s, the plan at %.1f s", r.endTime, planEnd));
 
   // Stars used and rejected.
-  const std::uint64_t used = r.counters.starsUsed, rej = r.counters.starsRejected;
+  // Attitude measurements (STAR_ATTITUDE) count as star updates.
+  const std::uint64_t used = r.counters.starsUsed + r.counters.attitudesUsed,
+                      rej = r.counters.starsRejected + r.counters.attitudesRejected;
   if (used == 0) {
     add("no_stars_used", S::Fail,
         rej == 0 ? std::string("no star update was made: nothing calibrated alpha")

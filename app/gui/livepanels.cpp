@@ -77,6 +77,7 @@ QString streamName(std::uint8_t type) {
     case link::MsgType::DeviceInfo: return QObject::tr("Info");
     case link::MsgType::SimTruth: return QObject::tr("Truth");
     case link::MsgType::StarDefine: return QObject::tr("Star definitions");
+    case link::MsgType::StarAttitude: return QObject::tr("Star attitude");
   }
   return QObject::tr("type 0x%1").arg(type, 2, 16, QLatin1Char('0'));
 }

@@ -56,7 +56,7 @@ const char* kUsage =
     "       [--batch N] [--fault-seed N] [--no-truth] [--report FILE]\n"
     "       [--star-clock-offset SECONDS] [--star-clock-drift PPM] [--star-source ID] [--no-time-sync]\n"
     "       [--attitude-offset P,R,Y] [--plan-jitter DEG,S] [--star-latency MS] [--imu-clock-ppm PPM]\n"
-    "       [--start-utc ISO]\n"
+    "       [--start-utc ISO] [--star-output vectors|attitude] [--star-time-offset MS]\n"
     "  --speed N: N times real time; 0 (default) = as fast as the link allows\n"
     "  --seed N: the device's own seed (truth draws, noise, stars, jitter); default 20260415, never the\n"
     "    receiver's\n"
@@ -65,6 +65,10 @@ const char* kUsage =
     "  --star-latency MS: star lists go on the wire MS ms (simulation time) after their time of validity\n"
     "  --imu-clock-ppm PPM: the IMU source's clock runs PPM ppm fast (time base DEVICE when not 0)\n"
     "  --start-utc ISO: the device's sky and TAI run from this UTC (YYYY-MM-DDTHH:MM:SS[.fff]Z)\n"
+    "  --star-output vectors|attitude: star lists (default) or STAR_ATTITUDE frames, the attitude solved from\n"
+    "    the frame's stars (frames with fewer than 2 stars send nothing)\n"
+    "  --star-time-offset MS: star times of validity read MS ms (may be negative) later than the instant the\n"
+    "    stars were seen, on the IMU's clock (an unmeasured tracker-IMU offset)\n"
     "  --star-clock-offset/--star-clock-drift/--star-source: the star sensor becomes its own source (id 2 by\n"
     "    default) on a free-running clock: offset + (1 + drift) x simulation time\n"
     "  --no-time-sync: no TIME_SYNC frames (default: one per source at every whole TAI second)\n";
@@ -186,7 +190,8 @@ int run(const std::vector<std::string>& args) {
   Args a(args,
          {"--preset", "--scenario", "--plan", "--to", "--speed", "--seed", "--drop", "--duplicate", "--reorder", "--corrupt",
           "--clock-jump", "--bad-stars", "--mirror-axis", "--batch", "--fault-seed", "--report", "--star-clock-offset", "--star-clock-drift",
-          "--star-source", "--attitude-offset", "--plan-jitter", "--star-latency", "--imu-clock-ppm", "--start-utc"},
+          "--star-source", "--attitude-offset", "--plan-jitter", "--star-latency", "--imu-clock-ppm", "--start-utc",
+          "--star-output", "--star-time-offset"},
          {"--no-truth", "--no-time-sync"});
   if (!a.has("--to")) throw UsageError("--to URL is required");
   // Comma-separated reals, exactly n of them.
@@ -264,6 +269,17 @@ int run(const std::vector<std::string>& args) {
     const double ms = a.real("--star-latency", 0.0);
     if (!(ms >= 0.0 && ms <= 60000.0)) throw UsageError("--star-latency: expected MS in 0..60000 milliseconds");
     o.starLatency = ms * 1e-3;
+  }
+  if (a.has("--star-output")) {
+    const std::string v = a.get("--star-output");
+    if (v == "vectors") o.starOutput = StarOutput::Vectors;
+    else if (v == "attitude") o.starOutput = StarOutput::Attitude;
+    else throw UsageError("--star-output: expected vectors or attitude, got \"" + v + "\"");
+  }
+  if (a.has("--star-time-offset")) {
+    const double ms = a.real("--star-time-offset", 0.0);
+    if (!(std::abs(ms) <= 10000.0)) throw UsageError("--star-time-offset: expected MS in -10000..10000 milliseconds");
+    o.starTimeOffset = ms * 1e-3;
   }
   if (a.has("--imu-clock-ppm")) {
     o.imuClockPpm = a.real("--imu-clock-ppm", 0.0);

@@ -189,6 +189,20 @@ void encodeBody(Writer& w, const StarDefine& m, std::int64_t) {
   }
 }
 
+void encodeBody(Writer& w, const StarAttitude& m, std::int64_t) {
+  w.u32(m.frame_counter);
+  w.i64(m.exposure_mid_ns);
+  w.u32(m.exposure_ns);
+  w.u8(m.frame);
+  w.u8(m.flags);
+  w.u16(m.stars_used);
+  w.f64(m.q_c_s.w());
+  w.f64(m.q_c_s.x());
+  w.f64(m.q_c_s.y());
+  w.f64(m.q_c_s.z());
+  for (double c : m.cov) w.f64(c);
+}
+
 std::vector<std::uint8_t> encodePayloadAt(const Message& m, std::int64_t header_tov) {
   std::vector<std::uint8_t> out;
   Writer w(out);
@@ -298,6 +312,20 @@ bool decodeBody(Reader& r, const FrameHeader&, StarDefine& m) {
   return r.ok();
 }
 
+bool decodeBody(Reader& r, const FrameHeader&, StarAttitude& m) {
+  if (r.remaining() < kStarAttitudeSize) return false;
+  m.frame_counter = r.u32();
+  m.exposure_mid_ns = r.i64();
+  m.exposure_ns = r.u32();
+  m.frame = r.u8();
+  m.flags = r.u8();
+  m.stars_used = r.u16();
+  const double w = r.f64(), x = r.f64(), y = r.f64(), z = r.f64();
+  m.q_c_s = Quat(w, x, y, z);
+  for (double& c : m.cov) c = r.f64();
+  return r.ok();
+}
+
 template <class T>
 PayloadResult decodeAs(const FrameHeader& h, const std::uint8_t* p, std::size_t n, Message& out) {
   T body;
@@ -312,7 +340,7 @@ PayloadResult decodeAs(const FrameHeader& h, const std::uint8_t* p, std::size_t 
 MsgType messageType(const Message& m) {
   static constexpr MsgType kTypes[] = {MsgType::ImuIncrements, MsgType::StarList,   MsgType::TimeSync,
                                        MsgType::DeviceStatus,  MsgType::DeviceInfo, MsgType::SimTruth,
-                                       MsgType::StarDefine};
+                                       MsgType::StarDefine,    MsgType::StarAttitude};
   static_assert(std::variant_size_v<Message> == std::size(kTypes));
   return kTypes[m.index()];
 }
@@ -326,6 +354,7 @@ const char* messageTypeName(std::uint8_t type) {
     case MsgType::DeviceInfo: return "info";
     case MsgType::SimTruth: return "truth";
     case MsgType::StarDefine: return "stardefine";
+    case MsgType::StarAttitude: return "attitude";
   }
   return "unknown";
 }
@@ -403,6 +432,8 @@ std::optional<std::int64_t> impliedTov(const Message& m) {
     return st->exposure_mid_ns;
   } else if (const auto* ts = std::get_if<TimeSync>(&m)) {
     return ts->device_ns;
+  } else if (const auto* sa = std::get_if<StarAttitude>(&m)) {
+    return sa->exposure_mid_ns;
   }
   return std::nullopt;
 }
@@ -416,6 +447,7 @@ PayloadResult decodePayload(const FrameHeader& h, const std::uint8_t* p, std::si
     case MsgType::DeviceInfo: return decodeAs<DeviceInfo>(h, p, n, out);
     case MsgType::SimTruth: return decodeAs<SimTruth>(h, p, n, out);
     case MsgType::StarDefine: return decodeAs<StarDefine>(h, p, n, out);
+    case MsgType::StarAttitude: return decodeAs<StarAttitude>(h, p, n, out);
   }
   return PayloadResult::UnknownType;
 }

@@ -7,6 +7,7 @@
 /// Everything here is plain C++ (no Qt). Units are SI: rad, m/s, s; times are signed 64-bit
 /// nanoseconds in the time base named by the header (TimeBase). Vectors are expressed in the
 /// frame named by their suffix (m IMU body, s star sensor, n navigation), see attitude.h.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -23,7 +24,7 @@ namespace starcal::link {
 inline constexpr std::uint8_t kSync0 = 0xEB;  ///< first byte on the wire
 inline constexpr std::uint8_t kSync1 = 0x90;  ///< second byte on the wire
 inline constexpr std::uint8_t kVersionMajor = 1;
-inline constexpr std::uint8_t kVersionMinor = 1;  ///< this implementation writes 1.1 (1.0 + STAR_DEFINE)
+inline constexpr std::uint8_t kVersionMinor = 1;  ///< this implementation writes 1.1 (1.0 + STAR_ATTITUDE, STAR_DEFINE)
 inline constexpr std::size_t kHeaderSize = 26;    ///< bytes 0..25, header CRC included
 inline constexpr std::size_t kHeaderCrcOffset = 24;
 inline constexpr std::size_t kTrailerSize = 4;  ///< CRC-32 after the payload
@@ -39,6 +40,7 @@ enum class MsgType : std::uint8_t {
   DeviceStatus = 0x04,
   DeviceInfo = 0x05,
   SimTruth = 0x06,
+  StarAttitude = 0x07,  ///< since 1.1
   StarDefine = 0x08,  ///< since 1.1
 };
 
@@ -238,8 +240,40 @@ struct StarDefine {
   std::vector<StarDefinition> stars;  ///< 0..65535 (bounded by the payload size: at most 2 340)
 };
 
+/// Reference frames c of a STAR_ATTITUDE (StarAttitude::frame).
+namespace attitude_frame {
+/// The inertial frame i of StarCal's simple sky model (STAR_DEFINE's frame, paper eq. (6)):
+/// r_n(t) = C_n_e(site) dcmEI(A(t)) r_i with A the Greenwich apparent sidereal time.
+inline constexpr std::uint8_t kSimpleInertial = 0;
+/// GCRS (axes those of the ICRS to far below a milliarcsecond). The receiver brings it to n at the
+/// frame's time through ERFA (IAU 2006/2000A celestial-to-terrestrial matrix, polar motion, site).
+inline constexpr std::uint8_t kGcrs = 1;
+}  // namespace attitude_frame
+
+/// STAR_ATTITUDE flag bits.
+namespace attitude_flag {
+inline constexpr std::uint8_t kDegraded = 1u << 0;  ///< few stars or a poor geometry (the covariance says how poor)
+}  // namespace attitude_flag
+
+inline constexpr std::size_t kStarAttitudeSize = 100;  ///< v1.1 payload bytes
+
+/// Message 0x07 (since 1.1): the attitude of a star tracker that outputs attitude instead of
+/// star vectors. Header tov = exposure_mid_ns.
+struct StarAttitude {
+  std::uint32_t frame_counter = 0;   ///< the sensor's own exposure counter
+  std::int64_t exposure_mid_ns = 0;  ///< mid-exposure time, header time base
+  std::uint32_t exposure_ns = 0;     ///< 0 = unknown
+  std::uint8_t frame = attitude_frame::kGcrs;  ///< reference frame c (attitude_frame)
+  std::uint8_t flags = 0;            ///< attitude_flag bits
+  std::uint16_t stars_used = 0;      ///< stars in the solution, 0 = unknown
+  Quat q_c_s = Quat::Identity();     ///< C_c_s (v_c = q v_s q*), unit; wire order w, x, y, z
+  /// Covariance of the attitude error e, rad^2, in s: C_s_c(measured) = Exp([e x]) C_s_c(true).
+  /// Upper triangle xx, xy, xz, yy, yz, zz. A sender with sigmas per axis sends the diagonal.
+  std::array<double, 6> cov{};
+};
+
 /// Any v1 message.
-using Message = std::variant<ImuBatch, StarList, TimeSync, DeviceStatus, DeviceInfo, SimTruth, StarDefine>;
+using Message = std::variant<ImuBatch, StarList, TimeSync, DeviceStatus, DeviceInfo, SimTruth, StarDefine, StarAttitude>;
 
 /// The type code of a message.
 MsgType messageType(const Message& m);

@@ -26,8 +26,12 @@ EngineFeeder::EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uin
   nextObs_ = opt_.observabilityInterval;
 }
 
-std::unique_ptr<EngineFeeder> EngineFeeder::receiver(const Scenario& sc, FeederOptions opt) {
+std::unique_ptr<EngineFeeder> EngineFeeder::receiver(const Scenario& scIn, FeederOptions opt) {
   opt.alignFromData = true;
+  // Real devices have a time offset nobody measured: the time-offset state is on unless the
+  // scenario says otherwise.
+  Scenario sc = scIn;
+  if (!sc.filter.timeOffsetState) sc.filter.timeOffsetState = true;
   return std::make_unique<EngineFeeder>(engineConfigFor(sc, Mat3::Identity()), sc, 0, std::move(opt));
 }
 
@@ -190,6 +194,11 @@ json EngineFeeder::summaryJson(const json& link) const {
     o[std::string(kStateNames[s.state])] = {{"degree", s.degree}, {"observable", s.observable}, {"text", s.text}};
   j["observability"] = o;
   j["bridged_imu_samples"] = bridged_;
+  const Estimate e = engine_->estimate();
+  j["time_offset"] = e.hasTimeOffset ? json{{"estimated", true}, {"star_minus_imu_ms", e.timeOffset * 1e3},
+                                            {"sigma_ms", e.timeOffsetSigma * 1e3}}
+                                     : json{{"estimated", false}};
+  j["attitude_updates"] = {{"used", r.counters.attitudesUsed}, {"rejected", r.counters.attitudesRejected}};
   return j;
 }
 

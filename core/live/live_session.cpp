@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Cholesky>
 #include <nlohmann/json.hpp>
 
 namespace starcal::live {
@@ -161,9 +162,14 @@ void LiveSession::onFrame(const lk::Frame& f) {
       releaseHeld(rx_, false);
       return;
     }
-    case lk::MsgType::StarList: {
-      ++c_.star_frames;
-      const auto& sl = std::get<lk::StarList>(f.message);
+    case lk::MsgType::StarList:
+    case lk::MsgType::StarAttitude: {
+      // An attitude frame takes the star list's path (clock mapping, latency, staleness) with no stars.
+      const auto* att = std::get_if<lk::StarAttitude>(&f.message);
+      static const lk::StarList kNoStars;
+      if (att) ++c_.attitude_frames;
+      else ++c_.star_frames;
+      const lk::StarList& sl = att ? kNoStars : std::get<lk::StarList>(f.message);
       c_.stars_received += sl.stars.size();
       if (!haveSample_ && h.time_base != lk::time_base::kSimulation) {
         ++c_.star_frames_stale;  // no IMU time to relate it to yet
@@ -182,12 +188,13 @@ void LiveSession::onFrame(const lk::Frame& f) {
         ++c_.star_frames_stale;
         char buf[200];
         std::snprintf(buf, sizeof buf,
-                      "star frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
-                      sl.frame_counter, static_cast<double>(lastEng_ - t) * 1e-9, opt_.maxStarLatency);
+                      "%s frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
+                      att ? "attitude" : "star", att ? att->frame_counter : sl.frame_counter, static_cast<double>(lastEng_ - t) * 1e-9, opt_.maxStarLatency);
         status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
         break;
       }
-      PendingStars ps{t, sl, std::nullopt};
+      PendingStars ps{t, sl, std::nullopt, std::nullopt};
+      if (att) ps.attitude = *att;
       std::int64_t tai = 0;
       if (toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
       auto it = std::upper_bound(stars_.begin(), stars_.end(), t,
@@ -676,6 +683,34 @@ void LiveSession::emitStars(const PendingStars& p) {
     m.sigmaX = m.sigmaY = sig;
     f.stars.push_back(m);
   }
+  if (p.attitude) {
+    const lk::StarAttitude& a = *p.attitude;
+    Mat3 cov;
+    cov << a.cov[0], a.cov[1], a.cov[2], a.cov[1], a.cov[3], a.cov[4], a.cov[2], a.cov[4], a.cov[5];
+    const double qn = a.q_c_s.coeffs().norm();
+    const Eigen::LLT<Mat3> llt(cov);
+    if (!(std::abs(qn - 1.0) < 1e-6) || !cov.allFinite() || llt.info() != Eigen::Success || !(cov.diagonal().minCoeff() > 0)) {
+      if (c_.attitude_invalid++ == 0)
+        status(StatusEvent::Severity::Warning, "attitude_invalid",
+               "attitude frame " + std::to_string(a.frame_counter) +
+                   ": the quaternion is not of unit norm or the covariance is not finite and positive definite: not used "
+                   "(further ones are only counted: attitude_invalid)");
+      return;
+    }
+    const std::optional<Mat3> C_n_c = refs_ ? refs_->celestialToN(a.frame, FrameTime{f.t, tai}) : std::nullopt;
+    if (!C_n_c) {
+      if (c_.attitude_no_reference++ == 0)
+        status(StatusEvent::Severity::Warning, "attitude_unknown_frame",
+               "attitude frame " + std::to_string(a.frame_counter) + ": reference frame code " + std::to_string(a.frame) +
+                   " is not known (0 simple-model inertial, 1 GCRS): not used");
+      return;
+    }
+    AttitudeMeasurement am;
+    am.C_n_s = *C_n_c * Quat(a.q_c_s.coeffs() / qn).toRotationMatrix();
+    am.cov = cov;
+    am.stars = a.stars_used;
+    f.attitude = am;
+  }
   ++c_.star_frames_used;
   out_.push_back(StarEvent{std::move(f)});
 }
@@ -729,6 +764,9 @@ json LiveSession::linkJson() const {
               {"stars_defined", c_.stars_defined},
               {"imu_samples_tai_rate", c_.imu_samples_tai_rate},
               {"star_frames_tai_held", c_.star_frames_tai_held},
+              {"attitude_frames", c_.attitude_frames},
+              {"attitude_invalid", c_.attitude_invalid},
+              {"attitude_no_reference", c_.attitude_no_reference},
               {"truth_frames", c_.truth_frames},
               {"status_frames", c_.status_frames},
               {"info_frames", c_.info_frames},

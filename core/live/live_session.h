@@ -9,7 +9,9 @@
 ///    maxBridgeSamples are bridged by holding the last rates (flagged, counted, attitude
 ///    covariance inflated by the feeder); a larger gap stops the session with the reason.
 ///  - star lists wait until the IMU time reaches their time of validity; each identified star
-///    becomes a StarMeasurement whose r_n comes from the StarReferenceProvider.
+///    becomes a StarMeasurement whose r_n comes from the StarReferenceProvider. STAR_ATTITUDE
+///    frames travel the same way and become the frame's AttitudeMeasurement (C_n_s = C_n_c C_c_s
+///    with C_n_c from the provider at the frame time).
 ///  - zero-velocity references at the scenario's interval of engine time (static base).
 ///  - TIME_SYNC pairs fit each source's clock to TAI (ClockFit, time_sync.h). When the star
 ///    lists come from another source than the IMU and both clocks are related to TAI, star
@@ -94,6 +96,9 @@ struct LiveCounters {
   std::uint64_t stars_defined = 0;         ///< star definitions in them
   std::uint64_t imu_samples_tai_rate = 0;  ///< samples whose dt was put on the TAI scale by the clock fit
   std::uint64_t star_frames_tai_held = 0;  ///< star frames timed through the last engine-to-TAI offset (relation being re-established)
+  std::uint64_t attitude_frames = 0;       ///< STAR_ATTITUDE frames received (protocol 1.1); the used ones count in star_frames_used
+  std::uint64_t attitude_invalid = 0;      ///< not used: quaternion not unit, covariance not finite and positive definite
+  std::uint64_t attitude_no_reference = 0; ///< not used: a reference frame the sky reference does not know
 };
 
 class LiveSession : public DataSource {
@@ -140,6 +145,7 @@ class LiveSession : public DataSource {
     std::int64_t t_ns;  // engine ns
     link::StarList list;
     std::optional<std::int64_t> taiNs;  // TAI of the time of validity, when the source's clock is related
+    std::optional<link::StarAttitude> attitude;  // a STAR_ATTITUDE frame instead of a star list
   };
   struct PendingTruth {
     std::int64_t t_ns;

@@ -11,6 +11,7 @@
 #include "scenario.h"
 #include "sky/catalog_source.h"
 #include "sky/pointing.h"
+#include "star_reference.h"
 #include "time_sync.h"
 #include "units.h"
 
@@ -23,7 +24,8 @@ json InjectedFaults::toJson() const {
   return {{"frames", frames},         {"sent", sent},           {"dropped", dropped},
           {"duplicated", duplicated}, {"reordered", reordered}, {"corrupted", corrupted},
           {"bad_stars", badStars},    {"clock_jumps", clockJumps}, {"imu_dropped", imuDropped},
-          {"imu_corrupted", imuCorrupted}, {"star_definitions", starDefinitions}};
+          {"imu_corrupted", imuCorrupted}, {"star_definitions", starDefinitions},
+          {"attitude_frames", attitudeFrames}, {"attitude_skipped", attitudeSkipped}};
 }
 
 bool RigOptions::any() const {
@@ -222,6 +224,8 @@ json SimDevice::truthJson() const {
           {"duration_s", duration_},
           {"imu_clock_ppm", opt_.imuClockPpm},
           {"star_latency_s", opt_.starLatency},
+          {"star_output", opt_.starOutput == StarOutput::Attitude ? "attitude" : "vectors"},
+          {"star_time_offset_s", opt_.starTimeOffset},
           {"rotations", rotations}};
 }
 
@@ -343,6 +347,10 @@ void SimDevice::releaseStars(std::vector<OutFrame>& out, double upTo) {
   while (!pendingStars_.empty() && pendingStars_.front().release <= upTo + 0.5 * sim_.dt()) {
     PendingStars ps = std::move(pendingStars_.front());
     pendingStars_.erase(pendingStars_.begin());
+    if (ps.attitude) {
+      sendFrame(out, lastT_, *ps.attitude, std::nullopt, fromStar);
+      continue;
+    }
     // Definitions first (on the star list's source, announced now), then the list itself.
     if (!ps.defs.stars.empty()) sendFrame(out, lastT_, ps.defs, fromStar ? starTov(lastT_) : tov(lastT_), fromStar);
     sendFrame(out, lastT_, ps.list, std::nullopt, fromStar);
@@ -414,7 +422,7 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
       ps.release = f.t + opt_.starLatency;
       lk::StarList& sl = ps.list;
       sl.frame_counter = starFrameCounter_++;
-      sl.exposure_mid_ns = starTov(f.t);
+      sl.exposure_mid_ns = starTov(f.t) + std::llround(opt_.starTimeOffset * 1e9);
       sl.exposure_ns = 100'000'000;
       const bool redefine = synthetic_ && f.t >= nextRedefine_ - 0.5 * sim_.dt();
       if (redefine) nextRedefine_ += 10.0;
@@ -447,7 +455,44 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
         o.flags = lk::star_flag::kIdentified;
         sl.stars.push_back(o);
       }
-      pendingStars_.push_back(std::move(ps));
+      if (opt_.starOutput == StarOutput::Attitude) {
+        // The tracker solves its attitude from the frame's stars (Wahba, weights 1/sigma^2) and
+        // sends C_c_s with the covariance of that solution, (sum w (I - u u^T))^-1 in s. Synthetic
+        // stars: c = the simple model's inertial frame; catalogue stars: c = GCRS (ERFA).
+        ps.defs.stars.clear();
+        if (sl.stars.size() < 2) {
+          ++inj_.attitudeSkipped;
+        } else {
+          std::vector<Vec3> b, r;
+          std::vector<double> w;
+          Mat3 info = Mat3::Zero();
+          for (std::size_t i = 0; i < sl.stars.size(); ++i) {
+            const Vec3 u = sl.stars[i].u_s.normalized();
+            const double sg = std::max(1e-9, f.stars[i].sigmaX);
+            b.push_back(u);
+            r.push_back(f.stars[i].r_n);
+            w.push_back(1.0 / (sg * sg));
+            info += (Mat3::Identity() - u * u.transpose()) / (sg * sg);
+          }
+          const Mat3 C_n_s = wahba(b, r, w);
+          const Mat3 cov = info.inverse();
+          lk::StarAttitude a;
+          a.frame_counter = sl.frame_counter;
+          a.exposure_mid_ns = sl.exposure_mid_ns;
+          a.exposure_ns = sl.exposure_ns;
+          a.frame = synthetic_ ? lk::attitude_frame::kSimpleInertial : lk::attitude_frame::kGcrs;
+          a.stars_used = static_cast<std::uint16_t>(sl.stars.size());
+          const Mat3 C_n_c = synthetic_ ? sim_.C_n_i(f.t) : gcrsToEnu(sim_.scenario(), f.t);
+          a.q_c_s = Quat(Mat3(C_n_c.transpose() * C_n_s)).normalized();
+          a.cov = {cov(0, 0), cov(0, 1), cov(0, 2), cov(1, 1), cov(1, 2), cov(2, 2)};
+          if (sl.stars.size() < 3) a.flags |= lk::attitude_flag::kDegraded;
+          ps.attitude = a;
+          ++inj_.attitudeFrames;
+          pendingStars_.push_back(std::move(ps));
+        }
+      } else {
+        pendingStars_.push_back(std::move(ps));
+      }
       releaseStars(out, s.t);  // now, without latency
       if (opt_.sendTruth) nextTruth_ = s.t - 1e-9;  // a truth with every star frame
     }

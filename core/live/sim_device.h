@@ -80,6 +80,12 @@ struct RigOptions {
 /// plan order. With no offset and no jitter, steps 3-4 leave the plan as it is.
 Scenario rigScenario(const Scenario& sc, const RigOptions& rig, std::uint64_t seed);
 
+/// What the star tracker sends.
+enum class StarOutput {
+  Vectors,   ///< STAR_LIST: identified stars with u_s (default)
+  Attitude,  ///< STAR_ATTITUDE: the attitude solved from the frame's stars (Wahba), with its covariance
+};
+
 struct SimDeviceOptions {
   int batch = 10;                 ///< IMU samples per frame (1..50)
   std::uint8_t sourceId = 1;
@@ -102,6 +108,10 @@ struct SimDeviceOptions {
   /// (1 + ppm 1e-6) x simulation time (+ the clock jump). Non-zero: the source is on time base
   /// DEVICE instead of SIMULATION.
   double imuClockPpm = 0.0;
+  StarOutput starOutput = StarOutput::Vectors;
+  /// s: star times of validity (lists and attitudes) read this much later than the instant the
+  /// stars were seen (star time minus IMU time; --star-time-offset).
+  double starTimeOffset = 0.0;
 };
 
 struct InjectedFaults {
@@ -112,6 +122,8 @@ struct InjectedFaults {
   std::uint64_t dropped = 0, duplicated = 0, reordered = 0, corrupted = 0, badStars = 0, clockJumps = 0;
   std::uint64_t imuDropped = 0, imuCorrupted = 0;  ///< the IMU part of dropped and corrupted
   std::uint64_t starDefinitions = 0;  ///< synthetic stars defined (first definitions; repeats not counted)
+  std::uint64_t attitudeFrames = 0;   ///< STAR_ATTITUDE frames made (StarOutput::Attitude)
+  std::uint64_t attitudeSkipped = 0;  ///< star frames with fewer than 2 stars: no attitude
   nlohmann::json toJson() const;
 };
 
@@ -172,6 +184,7 @@ class SimDevice {
     double release;  // simulation time it goes on the wire
     link::StarList list;
     link::StarDefine defs;  // synthetic stars it uses for the first time
+    std::optional<link::StarAttitude> attitude;  // StarOutput::Attitude: sent instead of the list
   };
   std::vector<PendingStars> pendingStars_;
   std::uint32_t starFrameCounter_ = 0;

@@ -11,6 +11,7 @@
 #include "live_events.h"
 #include "link_protocol.h"
 #include "sky/catalog_source.h"
+#include "sky/eop.h"
 
 namespace starcal::live {
 
@@ -89,22 +90,59 @@ void SkyReference::define(std::int64_t id, const Vec3& r_i) {
   defined_[id] = r_i / n;
 }
 
+double SkyReference::simpleAngle(double t) {
+  // The simple model's angle: GAST at the first use (UT1 = UTC), then the Earth's rate. Over a
+  // session this equals GAST to well under a milliarcsecond; it is the sender's model too.
+  if (!anchorT_) {
+    anchorT_ = t;
+    double u1, u2, t1, t2;
+    eraTaiutc(epochTai1_, epochTai2_ + t / 86400.0, &u1, &u2);
+    eraTaitt(epochTai1_, epochTai2_ + t / 86400.0, &t1, &t2);
+    anchorA_ = eraGst06a(u1, u2, t1, t2);
+  }
+  return anchorA_ + wgs84::kWie * (t - *anchorT_);
+}
+
+std::optional<Mat3> SkyReference::celestialToN(std::uint8_t frame, const FrameTime& ft) {
+  const double t = secondsSinceEpoch(ft);
+  if (frame == lk::attitude_frame::kSimpleInertial) return Mat3(C_n_e_ * dcmEI(simpleAngle(t)));
+  if (frame == lk::attitude_frame::kGcrs) return gcrsToEnu(sc_, t);
+  return std::nullopt;
+}
+
+Mat3 gcrsToEnu(const Scenario& sc, double t) {
+  double u1, u2, a1, a2;
+  parseUtc(sc.epochUtc, u1, u2, "scenario.epoch_utc");
+  eraUtctai(u1, u2, &a1, &a2);
+  a2 += t / 86400.0;
+  double tt1, tt2, c1, c2, ut11, ut12;
+  eraTaitt(a1, a2, &tt1, &tt2);
+  eraTaiutc(a1, a2, &c1, &c2);
+  sky::EarthOrientation eo{sc.sky.ut1MinusUtc, sc.sky.polarX, sc.sky.polarY};
+  if (!sc.sky.eopFile.empty()) {
+    static thread_local std::string cachedPath;
+    static thread_local std::optional<sky::EopTable> cached;
+    if (!cached || cachedPath != sc.sky.eopFile) {
+      cached = sky::EopTable::readFinals2000A(sc.sky.eopFile);
+      cachedPath = sc.sky.eopFile;
+    }
+    eo = cached->at((c1 - 2400000.5) + c2).eo;
+  }
+  eraUtcut1(c1, c2, eo.dut1, &ut11, &ut12);
+  double r[3][3];
+  eraC2t06a(tt1, tt2, ut11, ut12, eo.xp, eo.yp, r);
+  Mat3 C_itrs_gcrs;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) C_itrs_gcrs(i, j) = r[i][j];
+  return dcmNE(sc.site) * C_itrs_gcrs;
+}
+
 std::optional<Vec3> SkyReference::direction(std::uint8_t code, std::int64_t id, const FrameTime& ft) {
   const double t = secondsSinceEpoch(ft);
   if (code == lk::catalogue::kDefined) {
     auto it = defined_.find(id);
     if (it == defined_.end()) return std::nullopt;
-    // The simple model's angle: GAST at the first use (UT1 = UTC), then the Earth's rate. Over a
-    // session this equals GAST to well under a milliarcsecond; it is the sender's model too.
-    if (!anchorT_) {
-      anchorT_ = t;
-      double u1, u2, t1, t2;
-      eraTaiutc(epochTai1_, epochTai2_ + t / 86400.0, &u1, &u2);
-      eraTaitt(epochTai1_, epochTai2_ + t / 86400.0, &t1, &t2);
-      anchorA_ = eraGst06a(u1, u2, t1, t2);
-    }
-    const double A = anchorA_ + wgs84::kWie * (t - *anchorT_);
-    return Vec3(C_n_e_ * dcmEI(A) * it->second);
+    return Vec3(C_n_e_ * dcmEI(simpleAngle(t)) * it->second);
   }
   if (!catTried_) loadCatalogue();
   if (!cat_) return std::nullopt;

@@ -41,7 +41,17 @@ class StarReferenceProvider {
   virtual std::optional<Vec3> direction(std::uint8_t catalogue, std::int64_t id, const FrameTime& t) = 0;
   /// A STAR_DEFINE announcement: star `id` of code 254 has direction r_i (simple-model frame).
   virtual void define(std::int64_t id, const Vec3& r_i) { (void)id, (void)r_i; }
+  /// C_n_c at the frame time for the reference frame c of a STAR_ATTITUDE (link::attitude_frame:
+  /// 0 the simple model's inertial frame, 1 GCRS); nothing for a frame it does not know.
+  virtual std::optional<Mat3> celestialToN(std::uint8_t frame, const FrameTime& t) { (void)frame, (void)t; return std::nullopt; }
 };
+
+/// C_n_gcrs at TAI elapsed tSinceEpoch s after the scenario's epoch: the ERFA celestial-to-
+/// terrestrial matrix (eraC2t06a: IAU 2006/2000A precession-nutation, Earth rotation angle of
+/// UT1, polar motion) then ECEF to ENU at the site. UT1-UTC and polar motion from the scenario's
+/// sky (the EOP file's values at that date when it names one). Used by the receiver for
+/// STAR_ATTITUDE frames in GCRS and by the simulated device that sends them.
+Mat3 gcrsToEnu(const Scenario& sc, double tSinceEpoch);
 
 /// The sky as a receiver knows it: the scenario's site, epoch, weather, Earth orientation and
 /// catalogue, and the stars announced on the link.
@@ -54,6 +64,7 @@ class SkyReference : public StarReferenceProvider {
   ~SkyReference() override;
   std::optional<Vec3> direction(std::uint8_t catalogue, std::int64_t id, const FrameTime& t) override;
   void define(std::int64_t id, const Vec3& r_i) override;
+  std::optional<Mat3> celestialToN(std::uint8_t frame, const FrameTime& t) override;
 
   /// The session counts and names unknown ids (stars_unknown_id) and frames without TAI.
   /// Seconds since the scenario epoch (TAI elapsed) of a frame time.
@@ -61,6 +72,7 @@ class SkyReference : public StarReferenceProvider {
 
  private:
   void loadCatalogue();
+  double simpleAngle(double t);  ///< the simple model's Earth angle at t s since the epoch
   Scenario sc_;
   std::unique_ptr<sky::CatalogStarSource> cat_;
   bool catTried_ = false;

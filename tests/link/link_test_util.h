@@ -51,7 +51,7 @@ inline std::int64_t anyI64(Rng& r) {
   }
 }
 
-/// A random message of v1 type index k (0..6 = variant index), sizes bounded by max_items.
+/// A random message of v1 type index k (0..7 = variant index), sizes bounded by max_items.
 inline Message randomMessage(Rng& r, std::size_t k, std::size_t max_items = 50) {
   switch (k) {
     case 0: {
@@ -127,10 +127,22 @@ inline Message randomMessage(Rng& r, std::size_t k, std::size_t max_items = 50) 
       m.install_alpha = anyVec3(r);
       return m;
     }
-    default: {
+    case 6: {
       StarDefine m;
       const std::size_t n = below(r, static_cast<std::uint32_t>(max_items + 1));
       for (std::size_t i = 0; i < n; ++i) m.stars.push_back({static_cast<std::uint32_t>(r.next()), anyVec3(r)});
+      return m;
+    }
+    default: {
+      StarAttitude m;
+      m.frame_counter = static_cast<std::uint32_t>(r.next());
+      m.exposure_mid_ns = anyI64(r);
+      m.exposure_ns = static_cast<std::uint32_t>(r.next());
+      m.frame = static_cast<std::uint8_t>(r.next());
+      m.flags = static_cast<std::uint8_t>(r.next());
+      m.stars_used = static_cast<std::uint16_t>(r.next());
+      m.q_c_s = Quat(anyDouble(r), anyDouble(r), anyDouble(r), anyDouble(r));
+      for (double& c : m.cov) c = anyDouble(r);
       return m;
     }
   }
@@ -189,6 +201,15 @@ inline bool sameMessage(const Message& a, const Message& b) {
     for (std::size_t i = 0; i < x->stars.size(); ++i)
       if (x->stars[i].id != y.stars[i].id || !same(x->stars[i].r_i, y.stars[i].r_i)) return false;
     return true;
+  }
+  if (const auto* x = std::get_if<StarAttitude>(&a)) {
+    const auto& y = std::get<StarAttitude>(b);
+    bool ok = x->frame_counter == y.frame_counter && x->exposure_mid_ns == y.exposure_mid_ns &&
+              x->exposure_ns == y.exposure_ns && x->frame == y.frame && x->flags == y.flags &&
+              x->stars_used == y.stars_used && same(x->q_c_s.w(), y.q_c_s.w()) && same(x->q_c_s.x(), y.q_c_s.x()) &&
+              same(x->q_c_s.y(), y.q_c_s.y()) && same(x->q_c_s.z(), y.q_c_s.z());
+    for (std::size_t i = 0; i < 6; ++i) ok = ok && same(x->cov[i], y.cov[i]);
+    return ok;
   }
   const auto& x = std::get<SimTruth>(a);
   const auto& y = std::get<SimTruth>(b);

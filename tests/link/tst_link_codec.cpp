@@ -76,6 +76,16 @@ const char* kStarDefineFrameHex =
     "eb90010108010301000000003c00000000943577000000004fc102001c001100"
     "0000333333333333e33f00000000000000009a9999999999e93f120000000000"
     "000000000000000000000000f0bf0000000000000000f22d16f9";
+//   a = struct.pack('<IqIBBH', 12, 3_000_000_000, 50_000_000, 1, 0, 3)
+//   a += struct.pack('<4d', 0.5, 0.5, -0.5, 0.5)
+//   a += struct.pack('<6d', 1e-10, 2e-12, 0.0, 1e-10, -3e-12, 4e-9)
+//   frame(0x07, 2, 1, 0x00, 5, 3_000_000_000, a).hex()
+const char* kStarAttitudeFrameHex =
+    "eb900101070201000500000064000000005ed0b2000000008de20c000000005e"
+    "d0b20000000080f0fa0201000300000000000000e03f000000000000e03f0000"
+    "00000000e0bf000000000000e03fbbbdd7d9df7cdb3d11ea2d819997813d0000"
+    "000000000000bbbdd7d9df7cdb3d1adfc44166638abd95d626e80b2e313ea28a"
+    "9b03";
 
 }  // namespace
 
@@ -172,6 +182,39 @@ class TstLinkCodec : public QObject {
     QVERIFY(sameMessage(frames[0].message, d));
     QVERIFY(!impliedTov(d));
   }
+  void starAttitudeFrameMatchesIndependentEncoding() {
+    const auto golden = fromHex(kStarAttitudeFrameHex);
+    QCOMPARE(golden.size(), kFrameOverhead + kStarAttitudeSize);
+    StarAttitude a;
+    a.frame_counter = 12;
+    a.exposure_mid_ns = 3'000'000'000;
+    a.exposure_ns = 50'000'000;
+    a.frame = attitude_frame::kGcrs;
+    a.stars_used = 3;
+    a.q_c_s = Quat(0.5, 0.5, -0.5, 0.5);
+    a.cov = {1e-10, 2e-12, 0.0, 1e-10, -3e-12, 4e-9};
+    FrameEncoder enc(2, time_base::kTai, 0);
+    enc.setNextSequence(0x07, 5);
+    QVERIFY(enc.encode(a) == golden);  // tov implied: mid-exposure
+    const auto frames = decodeAll(golden);
+    QCOMPARE(frames.size(), std::size_t(1));
+    QCOMPARE(int(frames[0].header.type), 0x07);
+    QCOMPARE(frames[0].header.tov_ns, std::int64_t(3'000'000'000));
+    QVERIFY(sameMessage(frames[0].message, a));
+    QCOMPARE(std::string(messageTypeName(0x07)), std::string("attitude"));
+    // Malformed one byte short; bytes appended by a later minor version are ignored.
+    std::vector<std::uint8_t> p = encodePayload(a);
+    QCOMPARE(p.size(), kStarAttitudeSize);
+    FrameHeader h;
+    h.type = 0x07;
+    Message m;
+    p.push_back(0xAA);
+    QCOMPARE(int(decodePayload(h, p.data(), p.size(), m)), int(PayloadResult::Ok));
+    QVERIFY(sameMessage(m, a));
+    p.resize(kStarAttitudeSize - 1);
+    QCOMPARE(int(decodePayload(h, p.data(), p.size(), m)), int(PayloadResult::Malformed));
+    QCOMPARE(int(decodePayload(h, p.data(), 0, m)), int(PayloadResult::Malformed));
+  }
   void largestStarDefineFits() {
     StarDefine d;
     const std::size_t n = (kMaxPayload - kStarDefinePrefixSize) / kStarDefineRecordSize;  // 2340
@@ -191,13 +234,13 @@ class TstLinkCodec : public QObject {
   void version10ReceiverSkipsStarDefine() {
     // A 1.0 receiver does not know type 0x08: by the envelope rule it checks the CRC, skips the
     // frame by its length and counts it as an unknown type; the frames around it are delivered.
-    // Simulated here by a frame of an unknown type with the same envelope (0x07, still reserved).
+    // Simulated here by a frame of an unknown type with the same envelope (0x09, still reserved).
     FrameEncoder enc(1, time_base::kSimulation, flag::kSimulated);
     StarDefine d;
     d.stars.push_back({5, Vec3::UnitX()});
     std::vector<std::uint8_t> bytes = enc.encode(TimeSync{});
     std::vector<std::uint8_t> def = enc.encode(d, 0, 10);
-    def[4] = 0x07;
+    def[4] = 0x09;
     fixCrcs(def, 0);
     bytes.insert(bytes.end(), def.begin(), def.end());
     enc.append(bytes, TimeSync{});
@@ -419,7 +462,8 @@ class TstLinkCodec : public QObject {
       check(type, q, PayloadResult::Malformed, "fixed one byte short");
     }
     check(0x00, {}, PayloadResult::UnknownType, "type 0");
-    check(0x07, {1, 2, 3}, PayloadResult::UnknownType, "type 7");
+    check(0x07, {1, 2, 3}, PayloadResult::Malformed, "attitude too short");
+    check(0x09, {1, 2, 3}, PayloadResult::UnknownType, "type 9");
     check(0xC3, {}, PayloadResult::UnknownType, "vendor type");
   }
   void longerRecordsOfLaterMinorVersions() {

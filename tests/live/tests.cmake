@@ -1,6 +1,6 @@
 # Live-session tests (docs/live.md). Included from tests/link/tests.cmake.
 set(STARCAL_LIVE_TEST_DIR ${CMAKE_CURRENT_LIST_DIR})
-foreach(t tst_live_session tst_live_e2e tst_time_sync tst_guidance tst_sim_device)
+foreach(t tst_live_session tst_live_e2e tst_time_sync tst_guidance tst_sim_device tst_attitude_output)
   add_executable(${t} ${STARCAL_LIVE_TEST_DIR}/${t}.cpp)
   target_link_libraries(${t} PRIVATE starcal_core starcal_flags Qt6::Test Qt6::Core)
   target_compile_definitions(${t} PRIVATE STARCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -10,6 +10,7 @@ set_tests_properties(tst_live_session PROPERTIES LABELS "unit" TIMEOUT 300 ENVIR
 set_tests_properties(tst_time_sync PROPERTIES LABELS "unit" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 set_tests_properties(tst_guidance PROPERTIES LABELS "unit" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 set_tests_properties(tst_sim_device PROPERTIES LABELS "unit" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+set_tests_properties(tst_attitude_output PROPERTIES LABELS "unit" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 set_tests_properties(tst_live_e2e PROPERTIES LABELS "e2e" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 add_dependencies(tst_live_e2e starcal-live starcal-simdevice)
 # An imperfect rig (attitude offset, plan jitter, late stars, a drifting IMU clock, drops and

@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The attitude measurement of attitude-output trackers and the time-offset state
+// (core/tracker_updates.h): every Jacobian against central finite differences, the engine's
+// attitude update converging from a few frames, and the 15-state path unchanged when the
+// time-offset state is off.
+#include <QtTest>
+
+#include <cmath>
+
+#include "alignment.h"
+#include "engine.h"
+#include "random.h"
+#include "simulator.h"
+#include "tracker_updates.h"
+#include "units.h"
+
+using namespace starcal;
+
+namespace {
+
+Vec3 randomVec(Rng& r, double s) { return Vec3(r.normal(), r.normal(), r.normal()) * s; }
+
+}  // namespace
+
+class TstTrackerUpdates : public QObject {
+  Q_OBJECT
+ private slots:
+  void installationRightJacobianAgainstFiniteDifferences() {
+    Rng rng(3);
+    for (int k = 0; k < 20; ++k) {
+      const Vec3 a = randomVec(rng, k < 10 ? 20.0 * units::kArcmin : 5.0 * units::kDeg);
+      const Mat3 G = installationRightJacobian(a);
+      const double h = 1e-6;
+      for (int j = 0; j < 3; ++j) {
+        Vec3 p = a, m = a;
+        p[j] += h;
+        m[j] -= h;
+        // C_m_s(a + d) = C_m_s(a) Exp(G d): the column is log(C(a)^T C(a +- h e_j)) / (2h).
+        const Vec3 col = (dcmToRotvec(installationDcm(a).transpose() * installationDcm(p)) -
+                          dcmToRotvec(installationDcm(a).transpose() * installationDcm(m))) / (2 * h);
+        QVERIFY2((col - G.col(j)).norm() < 1e-8, qPrintable(QString("k %1 column %2: %3").arg(k).arg(j).arg((col - G.col(j)).norm())));
+      }
+    }
+  }
+
+  void attitudeJacobianAgainstFiniteDifferences() {
+    // The measurement a state x produces: C_n_m = Rot(phi) C_hat, alpha = alpha_hat + d_alpha,
+    // seen dt earlier along the rate w. z(x) from the model at the hat point must be H x (+ the
+    // offset column times d_dt) to first order; checked by central differences.
+    Rng rng(5);
+    for (int k = 0; k < 20; ++k) {
+      const Mat3 Chat = rotvecToDcm(randomVec(rng, 1.0));
+      const Vec3 ahat = randomVec(rng, k < 10 ? 20.0 * units::kArcmin : 3.0 * units::kDeg);
+      const Vec3 w = randomVec(rng, 10.0 * units::kDeg);
+      const double d0 = 0.02;
+      auto measured = [&](const Eigen::Matrix<double, 16, 1>& x) {
+        const Mat3 C = rotvecToDcm(x.segment<3>(kPhi)) * Chat;
+        const Mat3 C_s_n = installationDcm(ahat + x.segment<3>(kAlpha)).transpose() * rotvecToDcm(w * (d0 + x[15])) * C.transpose();
+        return Mat3(C_s_n.transpose());
+      };
+      Vec3 z0;
+      Eigen::Matrix<double, 3, kNumStates> H;
+      attitudeModel(measured(Eigen::Matrix<double, 16, 1>::Zero()), Chat, ahat, w * d0, z0, H);
+      QVERIFY(z0.norm() < 1e-12);
+      const Vec3 hd = installationDcm(ahat).transpose() * w;  // the engine's offset column
+      const double h = 1e-6;
+      for (int j = 0; j < 16; ++j) {
+        if (j >= kDv && j < kAlpha) continue;  // no dependence: H is zero there (checked below)
+        Eigen::Matrix<double, 16, 1> xp = Eigen::Matrix<double, 16, 1>::Zero(), xm = xp;
+        const double hj = j == 15 ? 1e-5 : h;
+        xp[j] = hj;
+        xm[j] = -hj;
+        Vec3 zp, zm;
+        Eigen::Matrix<double, 3, kNumStates> dummy;
+        attitudeModel(measured(xp), Chat, ahat, w * d0, zp, dummy);
+        attitudeModel(measured(xm), Chat, ahat, w * d0, zm, dummy);
+        const Vec3 fd = (zp - zm) / (2 * hj);
+        const Vec3 an = j == 15 ? hd : Vec3(H.col(j));
+        QVERIFY2((fd - an).norm() < 1e-7 * std::max(1.0, an.norm()),
+                 qPrintable(QString("k %1 state %2: fd (%3 %4 %5) H (%6 %7 %8)").arg(k).arg(j).arg(fd.x()).arg(fd.y()).arg(fd.z())
+                                .arg(an.x()).arg(an.y()).arg(an.z())));
+      }
+      QVERIFY((H.block<3, 9>(0, kDv).isZero()));
+    }
+  }
+
+  void delayedStarJacobianAgainstFiniteDifferences() {
+    Rng rng(8);
+    for (int k = 0; k < 20; ++k) {
+      const Mat3 C = rotvecToDcm(randomVec(rng, 1.0));
+      const Vec3 a = randomVec(rng, 20.0 * units::kArcmin);
+      const Vec3 w = randomVec(rng, 15.0 * units::kDeg);
+      const Vec3 r_n = randomVec(rng, 1.0).normalized();
+      const double d = 0.03 * rng.normal(), h = 1e-6;
+      Vec3 an;
+      delayedStar(r_n, C, a, w, d, &an);
+      const Vec3 fd = (delayedStar(r_n, C, a, w, d + h) - delayedStar(r_n, C, a, w, d - h)) / (2 * h);
+      QVERIFY2((fd - an).norm() < 1e-8 * std::max(1.0, an.norm()), qPrintable(QString::number((fd - an).norm())));
+      // And it is the star measurement the filter predicts for C_n_m Rot(-w d) (the engine's use).
+      Vec3 rp;
+      Eigen::Matrix<double, 3, kNumStates> H3;
+      CalibrationFilter f(Site{}, FilterConfig{});
+      f.starModel(r_n, Mat3(C * rotvecToDcm(-w * d)), a, rp, H3);
+      QVERIFY((rp - delayedStar(r_n, C, a, w, d)).norm() < 1e-14);
+    }
+  }
+
+  void attitudeFramesCalibrateAStaticThenTurningEngine() {
+    // The engine alone: true attitude frames with noise, the paper's group-1 IMU and plan. The
+    // installation is found from attitude frames as from stars.
+    Scenario sc = Scenario::preset("paper-group1");
+    sc.star.starsPerFrame = 3;
+    Simulator sim(sc, 4);
+    CalibrationEngine eng(sim.engineConfig());
+    Rng rng(9);
+    ImuSample s;
+    const double sig = 2.0 * units::kArcsec;
+    Mat3 cov = Mat3::Identity() * sig * sig;
+    cov(2, 2) = std::pow(20.0 * units::kArcsec, 2);  // weak roll about the boresight
+    while (sim.next(s)) {
+      eng.addImu(s);
+      if (sim.starFrameDue()) {
+        StarFrame f;
+        f.t = s.t;
+        const Mat3 C_s_n = installationDcm(sim.truth().installation).transpose() * sim.trueAttitude().transpose();
+        const Vec3 e(rng.normal() * sig, rng.normal() * sig, rng.normal() * 20.0 * units::kArcsec);
+        AttitudeMeasurement a;
+        a.C_n_s = (rotvecToDcm(e) * C_s_n).transpose();
+        a.cov = cov;
+        f.attitude = a;
+        const auto& infos = eng.addStars(f);
+        QCOMPARE(int(infos.size()), 1);
+        QCOMPARE(infos[0].dof, 3);
+      }
+      if (sim.velocityDue()) eng.addVelocityReference(sim.velocityReference(), sc.zeroVelocitySigma);
+    }
+    const Estimate e = eng.estimate();
+    for (int i = kAlpha; i < kAlpha + 3; ++i) {
+      const double err = e.x[i] - sim.truth().installation[i - kAlpha];
+      QVERIFY2(std::abs(err) < 3.0 * e.sigma[i] && e.sigma[i] < 10.0 * units::kArcsec,
+               qPrintable(QString("alpha %1: error %2\" sigma %3\"").arg(i - kAlpha).arg(err / units::kArcsec).arg(e.sigma[i] / units::kArcsec)));
+    }
+    QVERIFY(eng.counters().attitudesUsed > 900);
+    QCOMPARE(eng.counters().attitudesRejected, std::uint64_t(0));
+    QVERIFY(!e.hasTimeOffset);
+  }
+
+  void wahbaAttitudeCovarianceIsHonest() {
+    // What the simulated tracker sends (SimDevice, --star-output attitude): the Wahba attitude of
+    // a frame's stars and (sum (I - u u^T) / sigma^2)^-1. Its NEES against the truth is 1.
+    Scenario sc = Scenario::preset("paper-group1");
+    sc.star.starsPerFrame = 3;
+    Simulator sim(sc, 12);
+    ImuSample s;
+    double nees = 0, roll = 0, cross = 0;
+    int n = 0;
+    while (sim.next(s)) {
+      if (!sim.starFrameDue()) continue;
+      const StarFrame f = sim.starFrame();
+      if (f.stars.size() < 2) continue;
+      std::vector<Vec3> b, r;
+      std::vector<double> w;
+      Mat3 info = Mat3::Zero();
+      for (const StarMeasurement& m : f.stars) {
+        b.push_back(m.r_s);
+        r.push_back(m.r_n);
+        w.push_back(1.0 / (m.sigmaX * m.sigmaX));
+        info += (Mat3::Identity() - m.r_s * m.r_s.transpose()) / (m.sigmaX * m.sigmaX);
+      }
+      const Mat3 C_n_s = wahba(b, r, w);
+      const Mat3 C_s_n_true = installationDcm(sim.truth().installation).transpose() * sim.trueAttitude().transpose();
+      const Vec3 e = dcmToRotvec(C_n_s.transpose() * C_s_n_true.transpose());
+      nees += e.dot(info * e);
+      const Mat3 cov = info.inverse();
+      roll += std::sqrt(cov(2, 2));
+      cross += std::sqrt(0.5 * (cov(0, 0) + cov(1, 1)));
+      ++n;
+    }
+    nees /= 3.0 * n;
+    qInfo("%d frames: NEES per axis %.3f; mean sigma roll %.2f\", cross %.2f\"", n, nees, roll / n / units::kArcsec,
+          cross / n / units::kArcsec);
+    QVERIFY2(nees > 0.9 && nees < 1.1, qPrintable(QString::number(nees)));
+  }
+
+  void timeOffsetOffLeavesTheFifteenStatePathBitForBit() {
+    // TimeOffsetConfig disabled: the engine is the 15-state filter exactly (same P, bit for bit,
+    // as an engine that never heard of it); enabled with a tiny sigma it agrees closely.
+    Scenario sc = Scenario::preset("paper-group1");
+    sc.plan.segments.resize(3);  // hold, heading turn, hold to 500 s
+    Simulator a(sc, 2), b(sc, 2), c(sc, 2);
+    EngineConfig cfg = a.engineConfig();
+    CalibrationEngine e1(cfg);
+    cfg.timeOffset.enabled = false;
+    cfg.timeOffset.sigma0 = 1.0;
+    CalibrationEngine e2(cfg);
+    cfg.timeOffset.enabled = true;
+    cfg.timeOffset.sigma0 = 1e-9;
+    CalibrationEngine e3(cfg);
+    ImuSample s1, s2, s3;
+    while (a.next(s1) && b.next(s2) && c.next(s3)) {
+      e1.addImu(s1);
+      e2.addImu(s2);
+      e3.addImu(s3);
+      if (a.starFrameDue()) {
+        e1.addStars(a.starFrame());
+        e2.addStars(b.starFrame());
+        e3.addStars(c.starFrame());
+      }
+      if (a.velocityDue()) {
+        e1.addVelocityReference(a.velocityReference(), sc.zeroVelocitySigma);
+        e2.addVelocityReference(b.velocityReference(), sc.zeroVelocitySigma);
+        e3.addVelocityReference(c.velocityReference(), sc.zeroVelocitySigma);
+      }
+    }
+    QVERIFY(e1.covariance() == e2.covariance());
+    QVERIFY(e1.estimate().x == e2.estimate().x);
+    const StateVec s1v = e1.estimate().sigma, s3v = e3.estimate().sigma;
+    for (int i = 0; i < kNumStates; ++i)
+      QVERIFY2(std::abs(s3v[i] / s1v[i] - 1.0) < 1e-3, qPrintable(QString("%1: %2 vs %3").arg(i).arg(s1v[i]).arg(s3v[i])));
+    QVERIFY(e3.estimate().hasTimeOffset);
+    QVERIFY(std::abs(e3.estimate().timeOffset) < 1e-6);
+  }
+};
+
+QTEST_APPLESS_MAIN(TstTrackerUpdates)
+#include "tst_tracker_updates.moc"
