@@ -20,6 +20,42 @@ namespace {
 
 Vec3 randomVec(Rng& r, double s) { return Vec3(r.normal(), r.normal(), r.normal()) * s; }
 
+/// paper-group1 engine fed with attitude frames: true error sigmas (2", 2", 20") about s
+/// (x, y, z = boresight), the covariance stated as `stated` (arcsec per axis). Returns the
+/// normalised errors of alpha.
+Vec3 attitudeRun(std::uint64_t seed, const Vec3& stated, Vec3* sigmaOut = nullptr, CalibrationEngine** keep = nullptr) {
+  Scenario sc = Scenario::preset("paper-group1");
+  Simulator sim(sc, seed);
+  auto* eng = new CalibrationEngine(sim.engineConfig());
+  Rng rng(seed + 1000);
+  const Vec3 trueSig = Vec3(2.0, 2.0, 20.0) * units::kArcsec;
+  Mat3 cov = Mat3::Zero();
+  cov.diagonal() = (stated * units::kArcsec).cwiseProduct(stated * units::kArcsec);
+  ImuSample s;
+  while (sim.next(s)) {
+    eng->addImu(s);
+    if (sim.starFrameDue()) {
+      StarFrame f;
+      f.t = s.t;
+      const Mat3 C_s_n = installationDcm(sim.truth().installation).transpose() * sim.trueAttitude().transpose();
+      const Vec3 e(rng.normal() * trueSig.x(), rng.normal() * trueSig.y(), rng.normal() * trueSig.z());
+      AttitudeMeasurement a;
+      a.C_n_s = (rotvecToDcm(e) * C_s_n).transpose();
+      a.cov = cov;
+      f.attitude = a;
+      eng->addStars(f);
+    }
+    if (sim.velocityDue()) eng->addVelocityReference(sim.velocityReference(), sc.zeroVelocitySigma);
+  }
+  const Estimate est = eng->estimate();
+  Vec3 z;
+  for (int i = 0; i < 3; ++i) z[i] = (est.x[kAlpha + i] - sim.truth().installation[i]) / est.sigma[kAlpha + i];
+  if (sigmaOut) *sigmaOut = est.sigma.segment<3>(kAlpha);
+  if (keep) *keep = eng;
+  else delete eng;
+  return z;
+}
+
 }  // namespace
 
 class TstTrackerUpdates : public QObject {
@@ -145,6 +181,30 @@ class TstTrackerUpdates : public QObject {
     QVERIFY(!e.hasTimeOffset);
   }
 
+  void isotropicTrackerSigmaIsOverconfident() {
+    // A tracker that states one sigma for all axes (the cross-boresight 2") while its roll is
+    // 20": the filter trusts the roll of every frame and alpha comes out overconfident. With the
+    // true covariance it is consistent.
+    const int n = 20;
+    Vec3 honest = Vec3::Zero(), iso = Vec3::Zero(), sh = Vec3::Zero(), si = Vec3::Zero();
+    for (int k = 0; k < n; ++k) {
+      Vec3 s1, s2;
+      honest += attitudeRun(40 + k, Vec3(2.0, 2.0, 20.0), &s1).cwiseAbs2();
+      iso += attitudeRun(40 + k, Vec3(2.0, 2.0, 2.0), &s2).cwiseAbs2();
+      sh += s1;
+      si += s2;
+    }
+    honest /= n;
+    iso /= n;
+    qInfo("alpha NEES over %d runs: true covariance (%.2f %.2f %.2f), isotropic 2\" (%.2f %.2f %.2f)", n, honest.x(), honest.y(),
+          honest.z(), iso.x(), iso.y(), iso.z());
+    qInfo("alpha mean sigma: true covariance (%.3f %.3f %.3f)\", isotropic (%.3f %.3f %.3f)\"", sh.x() / n / units::kArcsec,
+          sh.y() / n / units::kArcsec, sh.z() / n / units::kArcsec, si.x() / n / units::kArcsec, si.y() / n / units::kArcsec,
+          si.z() / n / units::kArcsec);
+    for (int i = 0; i < 3; ++i) QVERIFY2(honest[i] > 0.4 && honest[i] < 2.0, qPrintable(QString::number(honest[i])));
+    QVERIFY2(iso.maxCoeff() > 3.0, qPrintable(QString::number(iso.maxCoeff())));
+  }
+
   void wahbaAttitudeCovarianceIsHonest() {
     // What the simulated tracker sends (SimDevice, --star-output attitude): the Wahba attitude of
     // a frame's stars and (sum (I - u u^T) / sigma^2)^-1. Its NEES against the truth is 1.
@@ -215,8 +275,11 @@ class TstTrackerUpdates : public QObject {
     QVERIFY(e1.covariance() == e2.covariance());
     QVERIFY(e1.estimate().x == e2.estimate().x);
     const StateVec s1v = e1.estimate().sigma, s3v = e3.estimate().sigma;
+    // Not bit for bit: with the state on, the star update's second-order R term uses the
+    // covariance of the sensor-to-sky rotation instead of the separate phi and alpha traces
+    // (engine.cpp, offsetStarUpdate), which differs while phi_U and alpha_z are still one.
     for (int i = 0; i < kNumStates; ++i)
-      QVERIFY2(std::abs(s3v[i] / s1v[i] - 1.0) < 1e-3, qPrintable(QString("%1: %2 vs %3").arg(i).arg(s1v[i]).arg(s3v[i])));
+      QVERIFY2(std::abs(s3v[i] / s1v[i] - 1.0) < 1e-2, qPrintable(QString("%1: %2 vs %3").arg(i).arg(s1v[i]).arg(s3v[i])));
     QVERIFY(e3.estimate().hasTimeOffset);
     QVERIFY(std::abs(e3.estimate().timeOffset) < 1e-6);
   }

@@ -272,8 +272,8 @@ int run(const std::vector<std::string>& args) {
   }
   if (a.has("--star-output")) {
     const std::string v = a.get("--star-output");
-    if (v == "vectors") o.starOutput = StarOutput::Vectors;
-    else if (v == "attitude") o.starOutput = StarOutput::Attitude;
+    if (v == "vectors") o.starOutput = live::StarOutput::Vectors;
+    else if (v == "attitude") o.starOutput = live::StarOutput::Attitude;
     else throw UsageError("--star-output: expected vectors or attitude, got \"" + v + "\"");
   }
   if (a.has("--star-time-offset")) {

@@ -161,18 +161,22 @@ class TstAttitudeOutput : public QObject {
     SimDeviceOptions o;
     o.starTimeOffset = 0.020;
     double nees = 0;
+    const int seed0 = std::getenv("STARCAL_SEED0") ? std::atoi(std::getenv("STARCAL_SEED0")) : 200;
     for (int k = 0; k < n; ++k) {
-      const Outcome a = run(sc, sc, 200 + k, o);
+      const Outcome a = run(sc, sc, seed0 + k, o);
       QVERIFY(a.e.hasTimeOffset);
       const double err = a.e.timeOffset - 0.020;
-      qInfo("seed %d: offset %.4f ms, sigma %.4f ms; alpha error (%.2f %.2f %.2f)\" sigma (%.2f %.2f %.2f)\"", 200 + k,
+      qInfo("seed %d: offset %.4f ms, sigma %.4f ms; alpha error (%.2f %.2f %.2f)\" sigma (%.2f %.2f %.2f)\"", seed0 + k,
             a.e.timeOffset * 1e3, a.e.timeOffsetSigma * 1e3, (a.r.finalEst[12] - a.r.finalTruth[12]) / units::kArcsec,
             (a.r.finalEst[13] - a.r.finalTruth[13]) / units::kArcsec, (a.r.finalEst[14] - a.r.finalTruth[14]) / units::kArcsec,
             a.r.finalSigma[12] / units::kArcsec, a.r.finalSigma[13] / units::kArcsec, a.r.finalSigma[14] / units::kArcsec);
       QVERIFY2(std::abs(err) < 1e-3, qPrintable(QString::number(err * 1e3)));
       QVERIFY2(a.e.timeOffsetSigma < 1e-3, qPrintable(QString::number(a.e.timeOffsetSigma * 1e3)));
       QVERIFY2(std::abs(err) < 3.5 * a.e.timeOffsetSigma, qPrintable(QString("%1 ms vs sigma %2 ms").arg(err * 1e3).arg(a.e.timeOffsetSigma * 1e3)));
-      QCOMPARE(a.v.status, Verdict::Status::Pass);
+      QString why;
+      for (const auto& r : a.v.reasons)
+        if (r.severity != VerdictReason::Severity::Info) why += QString::fromStdString(r.code + ": " + r.message + "; ");
+      QVERIFY2(a.v.status == Verdict::Status::Pass, qPrintable(why));
       nees += err * err / (a.e.timeOffsetSigma * a.e.timeOffsetSigma);
     }
     qInfo("time offset NEES over %d runs: %.3f", n, nees / n);
