@@ -7,8 +7,11 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "alignment.h"
 #include "engine.h"
+#include "error.h"
 #include "random.h"
 #include "simulator.h"
 #include "tracker_updates.h"
@@ -240,6 +243,33 @@ class TstTrackerUpdates : public QObject {
     qInfo("%d frames: NEES per axis %.3f; mean sigma roll %.2f\", cross %.2f\"", n, nees, roll / n / units::kArcsec,
           cross / n / units::kArcsec);
     QVERIFY2(nees > 0.9 && nees < 1.1, qPrintable(QString::number(nees)));
+  }
+
+  void timeOffsetSwitch() {
+    // Off for the paper presets and simulations, on with filter.time_offset_state true; the
+    // JSON round-trips; a bad sigma names the field.
+    const Scenario p = Scenario::preset("paper-group1");
+    QVERIFY(!p.filter.timeOffsetState.has_value());
+    QVERIFY(!engineConfigFor(p, Mat3::Identity()).timeOffset.enabled);
+    nlohmann::json j = p.toJson();
+    QVERIFY(!j["filter"].contains("time_offset_state"));
+    j["filter"]["time_offset_state"] = true;
+    j["filter"]["time_offset_sigma_ms"] = 20;
+    const Scenario on = Scenario::fromJson(j, "scenario");
+    const EngineConfig c = engineConfigFor(on, Mat3::Identity());
+    QVERIFY(c.timeOffset.enabled);
+    QCOMPARE(c.timeOffset.sigma0, 0.02);
+    QCOMPARE(Scenario::fromJson(on.toJson(), "scenario").filter.timeOffsetState.value_or(false), true);
+    CalibrationEngine e(c);
+    QVERIFY(e.estimate().hasTimeOffset);
+    QCOMPARE(e.estimate().timeOffsetSigma, 0.02);
+    j["filter"]["time_offset_sigma_ms"] = -1;
+    try {
+      Scenario::fromJson(j, "scenario");
+      QFAIL("a negative sigma was accepted");
+    } catch (const InputError& err) {
+      QVERIFY2(std::string(err.what()).find("filter.time_offset_sigma_ms") != std::string::npos, err.what());
+    }
   }
 
   void timeOffsetOffLeavesTheFifteenStatePathBitForBit() {

@@ -432,7 +432,7 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
         const StarMeasurement& m = f.stars[i];
         lk::StarObs o;
         std::tie(o.catalogue, o.catalogue_id) = starCode(m.id);
-        if (o.catalogue == lk::catalogue::kDefined) {
+        if (o.catalogue == lk::catalogue::kDefined && opt_.starOutput == StarOutput::Vectors) {
           const bool first = defined_.insert(m.id).second;
           // New stars are defined before their first list; every 10 s the list's stars are
           // defined again, so a receiver that lost a STAR_DEFINE (or joined late) recovers.

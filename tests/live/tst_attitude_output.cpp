@@ -159,13 +159,14 @@ class TstAttitudeOutput : public QObject {
     const Scenario sc = Scenario::fromJson(Scenario::preset("paper-group1").toJson(), "scenario");
     const int n = mcRuns(3);
     SimDeviceOptions o;
-    o.starTimeOffset = 0.020;
+    const double truth = std::getenv("STARCAL_OFFSET_MS") ? std::atof(std::getenv("STARCAL_OFFSET_MS")) * 1e-3 : 0.020;
+    o.starTimeOffset = truth;
     double nees = 0;
     const int seed0 = std::getenv("STARCAL_SEED0") ? std::atoi(std::getenv("STARCAL_SEED0")) : 200;
     for (int k = 0; k < n; ++k) {
       const Outcome a = run(sc, sc, seed0 + k, o);
       QVERIFY(a.e.hasTimeOffset);
-      const double err = a.e.timeOffset - 0.020;
+      const double err = a.e.timeOffset - truth;
       qInfo("seed %d: offset %.4f ms, sigma %.4f ms; alpha error (%.2f %.2f %.2f)\" sigma (%.2f %.2f %.2f)\"", seed0 + k,
             a.e.timeOffset * 1e3, a.e.timeOffsetSigma * 1e3, (a.r.finalEst[12] - a.r.finalTruth[12]) / units::kArcsec,
             (a.r.finalEst[13] - a.r.finalTruth[13]) / units::kArcsec, (a.r.finalEst[14] - a.r.finalTruth[14]) / units::kArcsec,
