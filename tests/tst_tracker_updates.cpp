@@ -26,8 +26,10 @@ Vec3 randomVec(Rng& r, double s) { return Vec3(r.normal(), r.normal(), r.normal(
 /// paper-group1 engine fed with attitude frames: true error sigmas (2", 2", 20") about s
 /// (x, y, z = boresight), the covariance stated as `stated` (arcsec per axis). Returns the
 /// normalised errors of alpha.
-Vec3 attitudeRun(std::uint64_t seed, const Vec3& stated, Vec3* sigmaOut = nullptr, CalibrationEngine** keep = nullptr) {
+Vec3 attitudeRun(std::uint64_t seed, const Vec3& stated, Vec3* sigmaOut = nullptr, CalibrationEngine** keep = nullptr,
+                 const Vec3* installation = nullptr) {
   Scenario sc = Scenario::preset("paper-group1");
+  if (installation) sc.star.installation = *installation;
   Simulator sim(sc, seed);
   auto* eng = new CalibrationEngine(sim.engineConfig());
   Rng rng(seed + 1000);
@@ -206,6 +208,19 @@ class TstTrackerUpdates : public QObject {
           si.z() / n / units::kArcsec);
     for (int i = 0; i < 3; ++i) QVERIFY2(honest[i] > 0.4 && honest[i] < 2.0, qPrintable(QString::number(honest[i])));
     QVERIFY2(iso.maxCoeff() > 3.0, qPrintable(QString::number(iso.maxCoeff())));
+  }
+
+  void attitudeFramesConvergeFromDegrees() {
+    // Installation errors of degrees (prior sigma = the error): the iterated update on the exact
+    // eq. (1) model converges from attitude frames as from stars.
+    for (double deg : {1.0, 5.0}) {
+      const Vec3 inst = Vec3(1.0, -1.0, 2.0) * deg * units::kDeg;
+      Vec3 sig;
+      const Vec3 z = attitudeRun(77, Vec3(2.0, 2.0, 20.0), &sig, nullptr, &inst);
+      qInfo("installation (%g, %g, %g) deg: alpha error/sigma (%.2f %.2f %.2f), sigma (%.2f %.2f %.2f)\"", deg, -deg, 2 * deg, z.x(),
+            z.y(), z.z(), sig.x() / units::kArcsec, sig.y() / units::kArcsec, sig.z() / units::kArcsec);
+      QVERIFY2(z.cwiseAbs().maxCoeff() < 3.0 && sig.maxCoeff() < 5.0 * units::kArcsec, qPrintable(QString::number(deg)));
+    }
   }
 
   void wahbaAttitudeCovarianceIsHonest() {
