@@ -205,6 +205,10 @@ std::string LiveSession::screen(lk::Frame& f) {
     dropped = n0 - d->stars.size();
     c_.stars_rejected += dropped;
     what = "star definitions (direction not a unit vector): not used";
+  } else if (auto* a = std::get_if<lk::StarAttitude>(&f.message)) {
+    // A non-unit quaternion or a covariance that is not positive definite is counted as
+    // attitude_invalid where the frame is used; its time must fit the arithmetic first.
+    if (!timeOk(a->exposure_mid_ns)) return "STAR_ATTITUDE exposure time beyond +-126 years";
   } else if (auto* t = std::get_if<lk::TimeSync>(&f.message)) {
     if (!timeOk(t->device_ns) || !timeOk(t->tai_ns)) return "TIME_SYNC times beyond +-126 years";
   } else if (auto* tr = std::get_if<lk::SimTruth>(&f.message)) {
