@@ -14,6 +14,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_import.h"
 #include "cli_scenario.h"
 #include "cli_live.h"
 #include "cli_sky.h"
@@ -54,7 +55,14 @@ const char* kUsage =
     "                                            calibrate from a live link (udp://, tcp://, serial://)\n"
     "  replay FILE [--json FILE] [--target NAME=VALUE,...] [--quiet]\n"
     "                                            replay a recording through the same pipeline\n"
-    "run, live and replay end with a verdict (PASS, FAIL, INCONCLUSIVE); FAIL exits 5\n"
+    "  import --imu F --stars F [--sync F] (--scenario F | --preset NAME) --out session.scr\n"
+    "      [--imu-format auto|starcal|kf-gins|psins] [--imu-columns MAP] [--imu-axes MAP]\n"
+    "      [--star-columns MAP] [--star-axes MAP] [--star-offset-ms MS]\n"
+    "                                            device logs to a recording (docs/formats.md)\n"
+    "  calibrate --imu F --stars F [--sync F] (--scenario F | --preset NAME) [--out F] [--json FILE]\n"
+    "      [layout options as import] [--target NAME=VALUE,...] [--quiet]\n"
+    "                                            calibrate from device logs directly\n"
+    "run, live, replay and calibrate end with a verdict (PASS, FAIL, INCONCLUSIVE); FAIL exits 5\n"
     "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
 
 }  // namespace
@@ -211,6 +219,8 @@ int main(int argc, char** argv) {
     if (cmd == "stars") return cli::cmdStars(args);
     if (cmd == "live") return cli::runLiveCommand(args);
     if (cmd == "replay") return cli::runReplayCommand(args);
+    if (cmd == "import") return cli::cmdImport(args);
+    if (cmd == "calibrate") return cli::cmdCalibrate(args);
     if (cmd == "sky") return cli::runSkyCommand(args, std::cout, std::cerr, cli::defaultSkyCatalogPath());
     throw UsageError("unknown command \"" + cmd + "\"");
   } catch (const UsageError& e) {

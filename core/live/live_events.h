@@ -11,7 +11,9 @@
 /// star frame and velocity reference that fall on it, then the next sample. Times are engine
 /// seconds (SI throughout).
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 #include <variant>
 
 #include "engine.h"
@@ -33,8 +35,18 @@ struct ImuEvent {
   /// inside the gap), and one gap's samples share it.
   Vec3 rateSigma = Vec3::Zero();
 };
+/// A star spot that the sender did not identify (catalogue code 0): identified by the receiver
+/// (star_identifier.h) before the engine sees it.
+struct Spot {
+  Vec3 u_s = Vec3::UnitZ();  ///< unit line of sight, frame s
+  double sigma = 0.0;        ///< rad, 1-sigma per axis (0 = unknown)
+  double magnitude = 0.0;    ///< visual magnitude (instrumental), NaN when unknown
+  std::int64_t track = 0;    ///< the sender's track id (its catalogue_id field), 0 = none
+};
 struct StarEvent {
   StarFrame frame;  ///< measured r_s with their reference directions r_n at frame.t
+  std::vector<Spot> spots;            ///< unidentified spots of the same exposure
+  std::optional<std::int64_t> taiNs;  ///< TAI of frame.t when the source's clock is related to TAI
 };
 struct VelocityEvent {
   double t = 0.0;           ///< s

@@ -95,7 +95,44 @@ bool EngineFeeder::aligning(const Event& ev) {
   return true;
 }
 
-void EngineFeeder::onEvent(const Event& ev) {
+StarEvent EngineFeeder::identifySpots(const StarEvent& st) {
+  if (!identifier_) identifier_ = std::make_unique<StarIdentifier>(sc_, opt_.identifier);
+  std::optional<AttitudePrior> prior;
+  if (!aligner_) {
+    // Predicted r_s = C_s_m(alpha) C_m_n r_n; its rotation error delta (r_s = r_pred + r_pred x
+    // delta) is C_s_n phi from the attitude and -a_j per unit alpha_j from the installation,
+    // C_s_m(alpha + h e_j) C_m_s(alpha) = I + h [a_j x] (central differences).
+    const Vec3 alpha = engine_->installation();
+    const Mat3 C_m_s = installationDcm(alpha);
+    AttitudePrior p;
+    p.C_n_s = engine_->attitude() * C_m_s;
+    Eigen::Matrix<double, 3, kNumStates> J = Eigen::Matrix<double, 3, kNumStates>::Zero();
+    J.block<3, 3>(0, kPhi) = p.C_n_s.transpose();
+    const double h = 1e-6;
+    for (int j = 0; j < 3; ++j) {
+      Vec3 ap = alpha, am = alpha;
+      ap[j] += h;
+      am[j] -= h;
+      const Mat3 D = (installationDcm(ap).transpose() - installationDcm(am).transpose()) * C_m_s / (2.0 * h);
+      J.col(kAlpha + j) = -Vec3(D(2, 1), D(0, 2), D(1, 0));
+    }
+    // The covariance may be up to one propagation interval old: doubled for the gate.
+    p.P_delta = 2.0 * J * engine_->covariance() * J.transpose();
+    prior = p;
+  }
+  StarEvent out = st;
+  const StarIdentifier::Result r = identifier_->identify(FrameTime{st.frame.t, st.taiNs}, st.spots, prior ? &*prior : nullptr);
+  out.frame.stars.insert(out.frame.stars.end(), r.stars.begin(), r.stars.end());
+  out.spots.clear();
+  return out;
+}
+
+void EngineFeeder::onEvent(const Event& evIn) {
+  // Spots first become stars (or stay unmatched); the rest sees an ordinary star frame.
+  Event identified;
+  const auto* spotted = std::get_if<StarEvent>(&evIn);
+  if (spotted && !spotted->spots.empty()) identified = identifySpots(*spotted);
+  const Event& ev = spotted && !spotted->spots.empty() ? identified : evIn;
   if (const auto* im = std::get_if<ImuEvent>(&ev)) lastT_ = im->sample.t;  // messages carry the data's time
   if (aligner_ && aligning(ev)) return;
   if (const auto* im = std::get_if<ImuEvent>(&ev)) {
@@ -190,6 +227,7 @@ json EngineFeeder::summaryJson(const json& link) const {
     o[std::string(kStateNames[s.state])] = {{"degree", s.degree}, {"observable", s.observable}, {"text", s.text}};
   j["observability"] = o;
   j["bridged_imu_samples"] = bridged_;
+  j["identification"] = identifier_ ? identifier_->toJson() : json(nullptr);
   return j;
 }
 

@@ -19,6 +19,7 @@
 #include "live_events.h"
 #include "scenario.h"
 #include "session.h"
+#include "star_identifier.h"
 
 namespace starcal::live {
 
@@ -38,6 +39,10 @@ struct FeederOptions {
   /// Called after every star update with the frame and the engine's answer per star (the
   /// innovations a live plot shows); may be empty.
   std::function<void(const StarFrame&, const std::vector<UpdateInfo>&)> onStarUpdate{};
+  /// Unidentified spots (StarEvent::spots) are identified against the scenario's catalogue
+  /// (star_identifier.h): tracking from the current attitude and installation once aligned, lost
+  /// in space before and after a loss.
+  IdentifierOptions identifier{};
 };
 
 class EngineFeeder : public EventSink {
@@ -66,6 +71,8 @@ class EngineFeeder : public EventSink {
   std::vector<StatusEvent> takeMessages();
   std::uint64_t bridgedSamples() const { return bridged_; }
   std::uint64_t stepWarnings() const { return stepWarnings_; }
+  /// The spot identifier, once a frame with spots came (nullptr before).
+  const StarIdentifier* identifier() const { return identifier_.get(); }
 
   /// Final estimate against the truth (truth zero when there was none).
   RunResult result() const;
@@ -78,6 +85,9 @@ class EngineFeeder : public EventSink {
   void inflateForGap();
   /// While aligning: feeds the aligner; true when the event is consumed.
   bool aligning(const Event& ev);
+  /// The star event with its spots identified and added to its stars.
+  StarEvent identifySpots(const StarEvent& st);
+  std::unique_ptr<StarIdentifier> identifier_;
   std::optional<CalibrationEngine> engine_;
   std::optional<CoarseAligner> aligner_;
   std::optional<AlignmentResult> alignment_;

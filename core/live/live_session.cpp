@@ -649,9 +649,16 @@ void LiveSession::emitStars(const PendingStars& p) {
   }
   StarFrame f;
   f.t = static_cast<double>(p.t_ns) * 1e-9;
+  std::vector<Spot> spots;
   for (const lk::StarObs& o : p.list.stars) {
     if (!(o.flags & lk::star_flag::kIdentified) || o.catalogue == lk::catalogue::kNone) {
+      // Identified by the feeder (star_identifier.h) from the catalogue.
       ++c_.stars_unidentified;
+      const double nrm = o.u_s.norm();
+      if (o.u_s.allFinite() && nrm > 0.5 && nrm < 1.5)
+        spots.push_back(Spot{o.u_s / nrm, std::isfinite(o.sigma_rad) && o.sigma_rad > 0 ? double(o.sigma_rad) : 0.0,
+                             o.magnitude != 0.0f && std::isfinite(o.magnitude) ? double(o.magnitude) : std::nan(""),
+                             static_cast<std::int64_t>(o.catalogue_id)});
       continue;
     }
     const std::optional<Vec3> r_n = refs_ ? refs_->direction(o.catalogue, o.catalogue_id, FrameTime{f.t, tai}) : std::nullopt;
@@ -677,7 +684,7 @@ void LiveSession::emitStars(const PendingStars& p) {
     f.stars.push_back(m);
   }
   ++c_.star_frames_used;
-  out_.push_back(StarEvent{std::move(f)});
+  out_.push_back(StarEvent{std::move(f), std::move(spots), tai});
 }
 
 json LiveSession::linkJson() const {

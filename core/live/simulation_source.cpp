@@ -27,7 +27,7 @@ bool SimulationSource::next(Event& out) {
         StarFrame f = sim_.starFrame();
         if (sim_.scenario().filter.starNoise)
           for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sim_.scenario().filter.starNoise;
-        q_.push_back(StarEvent{std::move(f)});
+        q_.push_back(StarEvent{std::move(f), {}, std::nullopt});
         q_.push_back(truthNow());
       }
       if (sim_.velocityDue()) q_.push_back(VelocityEvent{s.t, sim_.velocityReference(), sim_.scenario().zeroVelocitySigma});

@@ -6,6 +6,8 @@ target_sources(starcal_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/live_feeder.cpp ${CMAKE_CURRENT_LIST_DIR}/live_feeder.h
   ${CMAKE_CURRENT_LIST_DIR}/live_pipeline.cpp ${CMAKE_CURRENT_LIST_DIR}/live_pipeline.h
   ${CMAKE_CURRENT_LIST_DIR}/live_session.cpp ${CMAKE_CURRENT_LIST_DIR}/live_session.h
+  ${CMAKE_CURRENT_LIST_DIR}/log_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/log_reader.h
+  ${CMAKE_CURRENT_LIST_DIR}/star_identifier.cpp ${CMAKE_CURRENT_LIST_DIR}/star_identifier.h
   ${CMAKE_CURRENT_LIST_DIR}/recording.cpp ${CMAKE_CURRENT_LIST_DIR}/recording.h
   ${CMAKE_CURRENT_LIST_DIR}/sim_device.cpp ${CMAKE_CURRENT_LIST_DIR}/sim_device.h
   ${CMAKE_CURRENT_LIST_DIR}/simulation_source.cpp ${CMAKE_CURRENT_LIST_DIR}/simulation_source.h
