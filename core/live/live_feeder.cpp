@@ -99,23 +99,12 @@ StarEvent EngineFeeder::identifySpots(const StarEvent& st) {
   if (!identifier_) identifier_ = std::make_unique<StarIdentifier>(sc_, opt_.identifier);
   std::optional<AttitudePrior> prior;
   if (!aligner_) {
-    // Predicted r_s = C_s_m(alpha) C_m_n r_n; its rotation error delta (r_s = r_pred + r_pred x
-    // delta) is C_s_n phi from the attitude and -a_j per unit alpha_j from the installation,
-    // C_s_m(alpha + h e_j) C_m_s(alpha) = I + h [a_j x] (central differences).
+    // The rotation error of the predicted directions (starRotationJacobian) from the attitude
+    // and installation covariance.
     const Vec3 alpha = engine_->installation();
-    const Mat3 C_m_s = installationDcm(alpha);
     AttitudePrior p;
-    p.C_n_s = engine_->attitude() * C_m_s;
-    Eigen::Matrix<double, 3, kNumStates> J = Eigen::Matrix<double, 3, kNumStates>::Zero();
-    J.block<3, 3>(0, kPhi) = p.C_n_s.transpose();
-    const double h = 1e-6;
-    for (int j = 0; j < 3; ++j) {
-      Vec3 ap = alpha, am = alpha;
-      ap[j] += h;
-      am[j] -= h;
-      const Mat3 D = (installationDcm(ap).transpose() - installationDcm(am).transpose()) * C_m_s / (2.0 * h);
-      J.col(kAlpha + j) = -Vec3(D(2, 1), D(0, 2), D(1, 0));
-    }
+    p.C_n_s = engine_->attitude() * installationDcm(alpha);
+    const Eigen::Matrix<double, 3, kNumStates> J = starRotationJacobian(engine_->attitude(), alpha);
     // The covariance may be up to one propagation interval old: doubled for the gate.
     p.P_delta = 2.0 * J * engine_->covariance() * J.transpose();
     prior = p;

@@ -28,10 +28,20 @@ void tangentBasis(const Vec3& r, Vec3& e1, Vec3& e2) {
 }
 }  // namespace
 
-struct StarIdentifier::FieldCand {
-  int row;      // catalogue row
-  Vec3 r_n;
-};
+Eigen::Matrix<double, 3, kNumStates> starRotationJacobian(const Mat3& C_n_m, const Vec3& alpha) {
+  const Mat3 C_m_s = installationDcm(alpha);
+  Eigen::Matrix<double, 3, kNumStates> J = Eigen::Matrix<double, 3, kNumStates>::Zero();
+  J.block<3, 3>(0, kPhi) = (C_n_m * C_m_s).transpose();
+  const double h = 1e-6;
+  for (int j = 0; j < 3; ++j) {
+    Vec3 ap = alpha, am = alpha;
+    ap[j] += h;
+    am[j] -= h;
+    const Mat3 D = (installationDcm(ap).transpose() - installationDcm(am).transpose()) * C_m_s / (2.0 * h);
+    J.col(kAlpha + j) = -Vec3(D(2, 1), D(0, 2), D(1, 0));
+  }
+  return J;
+}
 
 StarIdentifier::StarIdentifier(const Scenario& sc, IdentifierOptions opt) : sc_(sc), opt_(opt) {
   Scenario c = sc;
@@ -116,14 +126,18 @@ int StarIdentifier::matchTight(double t, const std::vector<Spot>& spots, const M
   std::vector<int> claims(field.size(), 0);
   for (std::size_t i = 0; i < n; ++i) {
     const double gate = opt_.tightGateSigma * spotSigma(spots[i]) * std::sqrt(2.0) + opt_.tightGateFloor;
+    int near = 0;
     for (std::size_t j = 0; j < field.size(); ++j) {
       const double d = angleBetween(spots[i].u_s, C_s_n * field[j].r_n);
+      if (d < opt_.blendFactor * gate) ++near;
       if (d < gate) {
         ++count[i];
         ++claims[j];
         best[i] = static_cast<int>(j);
       }
     }
+    // A second star near the gate: the spot may be their blend, its centroid anywhere between.
+    if (count[i] == 1 && near > 1) count[i] = 2;
   }
   r.star.assign(n, -1);
   r.stars.clear();
@@ -215,20 +229,32 @@ StarIdentifier::Result StarIdentifier::track(double t, const std::vector<Spot>& 
   if (b.size() >= 2) {
     r.solved = true;
     r.C_n_s = C;
-    matchTight(t, spots, C, r, nullptr);
+    std::vector<int> tight(n, 0);
+    matchTight(t, spots, C, r, &tight);
+    for (std::size_t i = 0; i < n; ++i)
+      if (tight[i] == 2) flag[i] = 2;  // a blend, or two stars within the tight gate
   } else if (b.size() == 1) {
-    // One unique match: no rotation fit; kept when it is unique within the wide gate.
+    // One unique match: no rotation fit; kept when it is unique within the wide gate and no
+    // other catalogue star is near enough to blend with it.
     r.solved = false;
     r.star.assign(n, -1);
     const std::size_t i = static_cast<std::size_t>(used[0]);
     const sky::FieldStar& f = field[static_cast<std::size_t>(cand[i][0])];
-    r.star[i] = static_cast<int>(f.id - 1);
-    StarMeasurement m;
-    m.id = f.id;
-    m.r_s = spots[i].u_s;
-    m.r_n = f.r_n;
-    m.sigmaX = m.sigmaY = spotSigma(spots[i]);
-    r.stars.push_back(m);
+    const double blend = opt_.blendFactor * (opt_.tightGateSigma * spotSigma(spots[i]) * std::sqrt(2.0) + opt_.tightGateFloor);
+    bool alone = true;
+    for (const sky::FieldStar& o : field)
+      if (&o != &f && angleBetween(o.r_n, f.r_n) < blend) alone = false;
+    if (alone) {
+      r.star[i] = static_cast<int>(f.id - 1);
+      StarMeasurement m;
+      m.id = f.id;
+      m.r_s = spots[i].u_s;
+      m.r_n = f.r_n;
+      m.sigmaX = m.sigmaY = spotSigma(spots[i]);
+      r.stars.push_back(m);
+    } else {
+      flag[i] = 2;
+    }
   } else {
     r.star.assign(n, -1);
   }

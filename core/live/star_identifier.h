@@ -27,6 +27,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "engine.h"
+#include "states.h"
 #include "live_events.h"
 #include "scenario.h"
 #include "star_reference.h"
@@ -41,6 +42,9 @@ struct IdentifierOptions {
   double trackGateSigma = 5.0;    ///< tracking gate, sigma (chi-square of 2 dof below its square)
   double tightGateSigma = 5.0;    ///< after the frame's rotation fit: spot sigma times this ...
   double tightGateFloor = 2.0 * 4.84813681109536e-6;  ///< ... plus this, rad
+  /// A spot with a second catalogue star within this many tight gates is ambiguous: it may be
+  /// the blend of the two (a double star the sensor does not resolve).
+  double blendFactor = 3.0;
   int lisSpots = 10;              ///< brightest spots tried in triangles
   int lisMinVerified = 4;         ///< stars a lost-in-space solution must match (3 of the pattern + 1)
   int trackMinStars = 3;          ///< fewer identified in tracking (of at least 3 spots): lost
@@ -69,6 +73,13 @@ struct AttitudePrior {
   Mat3 C_n_s = Mat3::Identity();
   Mat3 P_delta = Mat3::Zero();
 };
+
+/// Jacobian of the rotation error delta of a predicted star direction in s with respect to the
+/// filter's error state (states.h): r_s = C_s_m(alpha) C_m_n (I - [phi x]) r_n (filter.cpp) is, to
+/// first order, r_pred + r_pred x (J x), J = [C_s_n (phi) | 0 | 0 | 0 | -A (alpha)], with
+/// C_s_m(alpha + h e_j) C_m_s(alpha) = I + h [a_j x] (central differences). C_n_m: computed
+/// attitude; alpha: installation estimate. Checked against finite differences (tst_star_identifier).
+Eigen::Matrix<double, 3, kNumStates> starRotationJacobian(const Mat3& C_n_m, const Vec3& alpha);
 
 class StarIdentifier {
  public:

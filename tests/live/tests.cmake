@@ -19,3 +19,17 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME tst_imperfect_rig COMMAND ${Python3_EXECUTABLE} ${STARCAL_LIVE_TEST_DIR}/imperfect_rig.py ${PROJECT_BINARY_DIR})
   set_tests_properties(tst_imperfect_rig PROPERTIES LABELS "e2e" TIMEOUT 600)
 endif()
+# Device logs and unidentified spots (issue 11, items 1 and 2).
+foreach(t tst_star_identifier tst_log_reader)
+  add_executable(${t} ${STARCAL_LIVE_TEST_DIR}/${t}.cpp)
+  target_link_libraries(${t} PRIVATE starcal_core starcal_flags Qt6::Test Qt6::Core)
+  target_compile_definitions(${t} PRIVATE STARCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${t} COMMAND ${t})
+  set_tests_properties(${t} PROPERTIES LABELS "unit" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
+# A session written as logs by an independent script (its own rig, sky and truth) is imported and
+# calibrated (tests/live/device_logs.py).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME tst_device_logs COMMAND ${Python3_EXECUTABLE} ${STARCAL_LIVE_TEST_DIR}/device_logs.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(tst_device_logs PROPERTIES LABELS "e2e" TIMEOUT 600)
+endif()

@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Device logs (issue 11, item 1): the documented text formats, the KF-GINS and PSINS files with no
+// editing, rates integrated to increments, the column map, axis maps, clock pairs, errors that
+// name file:line:column and the field, and logs -> recording -> the same pipeline as replay.
+#include <QtTest>
+#include <QTemporaryDir>
+
+#include <cmath>
+#include <fstream>
+
+#include "error.h"
+#include "live_pipeline.h"
+#include "log_reader.h"
+#include "recording.h"
+
+using namespace starcal;
+using namespace starcal::live;
+
+namespace {
+std::string write(const QTemporaryDir& d, const std::string& name, const std::string& text) {
+  const std::string p = d.filePath(QString::fromStdString(name)).toStdString();
+  std::ofstream(p) << text;
+  return p;
+}
+
+/// The message of the InputError fn throws ("" when it does not).
+template <class F>
+std::string errorOf(F fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+class TstLogReader : public QObject {
+  Q_OBJECT
+ private slots:
+  void kfGinsWithoutEditing();
+  void psinsCsvWithoutEditing();
+  void headerRatesAndUnits();
+  void columnMap();
+  void axisMaps();
+  void starLog();
+  void clockLog();
+  void errorsNameFileLineColumn();
+  void importReplays();
+};
+
+void TstLogReader::kfGinsWithoutEditing() {
+  QTemporaryDir d;
+  // KF-GINS: GPS seconds of week, dtheta (rad), dv (m/s), forward-right-down.
+  const std::string p = write(d, "imu.txt",
+                              "356000.010  1.0e-6  2.0e-6  3.0e-6  0.001  0.002 -0.098\n"
+                              "356000.020  1.0e-6  2.0e-6  3.0e-6  0.001  0.002 -0.098\n"
+                              "356000.030  1.0e-6  2.0e-6  3.0e-6  0.001  0.002 -0.098\n");
+  const ImuLog log = readImuLog(p);
+  QCOMPARE(log.format, std::string("kf-gins"));
+  QCOMPARE(log.samples.size(), std::size_t(3));
+  QCOMPARE(log.samples[0].t_ns, 356000010000000LL);  // exact
+  QCOMPARE(log.periodNs, 10000000LL);
+  // FRD -> m (right, forward, up): m = (dev_y, dev_x, -dev_z).
+  QVERIFY((log.samples[1].dtheta - Vec3(2e-6, 1e-6, -3e-6)).norm() < 1e-18);
+  QVERIFY((log.samples[1].dvel - Vec3(0.002, 0.001, 0.098)).norm() < 1e-15);
+}
+
+void TstLogReader::psinsCsvWithoutEditing() {
+  QTemporaryDir d;
+  const std::string p = write(d, "imu.csv",
+                              "1e-6,2e-6,3e-6,0.001,0.002,0.098,0.01\n"
+                              "1e-6,2e-6,3e-6,0.001,0.002,0.098,0.02\n"
+                              "1e-6,2e-6,3e-6,0.001,0.002,0.098,0.03\n");
+  const ImuLog log = readImuLog(p);
+  QCOMPARE(log.format, std::string("psins"));
+  QCOMPARE(log.samples[2].t_ns, 30000000LL);
+  QVERIFY((log.samples[0].dtheta - Vec3(1e-6, 2e-6, 3e-6)).norm() < 1e-18);  // right-forward-up: identity
+}
+
+void TstLogReader::headerRatesAndUnits() {
+  QTemporaryDir d;
+  const std::string p = write(d, "imu.txt",
+                              "# a comment\n"
+                              "t[ms] gyro_x[deg/s] gyro_y[deg/s] gyro_z[deg/s] accel_x[g] accel_y[g] accel_z[g] status\n"
+                              "10 1 0 0 0 0 1 0\n"
+                              "20 3 0 0 0 0 1 0\n"
+                              "30 3 0 0 0 0 1 4\n");
+  const ImuLog log = readImuLog(p);
+  QVERIFY(log.rates);
+  const double kD = 0.017453292519943295;
+  // Trapezoid: (1 + 3) / 2 deg/s over 10 ms; the first sample over one period at its own rate.
+  QVERIFY(std::abs(log.samples[0].dtheta.x() - 1 * kD * 0.01) < 1e-15);
+  QVERIFY(std::abs(log.samples[1].dtheta.x() - 2 * kD * 0.01) < 1e-15);
+  QVERIFY(std::abs(log.samples[2].dvel.z() - 9.80665 * 0.01) < 1e-14);
+  QCOMPARE(log.samples[2].status, 4u);
+}
+
+void TstLogReader::columnMap() {
+  QTemporaryDir d;
+  // A vendor layout with its own header and a counter column.
+  const std::string p = write(d, "vendor.csv",
+                              "counter;time_us;wx;wy;wz;ax;ay;az\n"
+                              "1;1000000;0.1;0;0;0;0;9.8\n"
+                              "2;1010000;0.1;0;0;0;0;9.8\n");
+  ImuLogOptions o;
+  o.columns = "skip t[us] gyro_x[rad/s] gyro_y[rad/s] gyro_z[rad/s] accel_x[m/s^2] accel_y[m/s^2] accel_z[m/s^2]";
+  const ImuLog log = readImuLog(p, o);
+  QCOMPARE(log.samples.size(), std::size_t(2));
+  QCOMPARE(log.samples[1].t_ns, 1010000000LL);
+  QVERIFY(std::abs(log.samples[1].dtheta.x() - 0.001) < 1e-15);
+}
+
+void TstLogReader::axisMaps() {
+  const Mat3 frd = parseAxisMap("frd", "--imu-axes");
+  QVERIFY((frd * Vec3(1, 2, 3) - Vec3(2, 1, -3)).norm() < 1e-15);
+  QVERIFY((parseAxisMap("y,x,-z", "a") - frd).norm() < 1e-15);
+  QVERIFY((parseAxisMap("0,1,0, 1,0,0, 0,0,-1", "a") - frd).norm() < 1e-15);
+  QVERIFY((parseAxisMap("flu", "a") * Vec3(1, 2, 3) - Vec3(-2, 1, 3)).norm() < 1e-15);
+  QVERIFY(errorOf([] { parseAxisMap("x,y,-z", "--imu-axes"); }).find("mirror") != std::string::npos);
+  QVERIFY(errorOf([] { parseAxisMap("x,x,z", "--imu-axes"); }).find("not a rotation") != std::string::npos);
+  QVERIFY(errorOf([] { parseAxisMap("x,q,z", "--imu-axes"); }).find("--imu-axes") != std::string::npos);
+}
+
+void TstLogReader::starLog() {
+  QTemporaryDir d;
+  const std::string p = write(d, "stars.txt",
+                              "t[s] code id u_x u_y u_z sigma[arcsec] mag\n"
+                              "1.5 hr 5435 0 0 1 2 3.1\n"
+                              "1.5 0 0 0.6 0 0.8 1 -\n"
+                              "2.5 3 123-4567-1 0 0.6 0.8 1 5\n"
+                              "3.5 - - - - - - -\n");
+  StarLogOptions o;
+  o.axes = parseAxisMap("x,-y,-z", "--star-axes");
+  const StarLog log = readStarLog(p, o);
+  QCOMPARE(log.frames.size(), std::size_t(3));
+  QCOMPARE(log.frames[0].stars.size(), std::size_t(2));
+  QCOMPARE(log.frames[0].stars[0].code, std::uint8_t(2));
+  QCOMPARE(log.frames[0].stars[0].id, 5435u);
+  QVERIFY((log.frames[0].stars[0].u_s - Vec3(0, 0, -1)).norm() < 1e-15);
+  QVERIFY(std::abs(log.frames[0].stars[0].sigma - 2 * 4.84813681109536e-6) < 1e-18);
+  QVERIFY(std::isnan(log.frames[0].stars[1].magnitude));
+  QCOMPARE(log.frames[1].stars[0].id, 12345671u);
+  QVERIFY(log.frames[2].stars.empty());
+  QCOMPARE(log.spots, 1u);
+  QCOMPARE(log.stars, 2u);
+  // Attitude records are reserved: refused with the reason.
+  const std::string q = write(d, "att.txt", "t[s] q_w q_x q_y q_z sigma[arcsec]\n1 1 0 0 0 5\n");
+  QVERIFY(errorOf([&] { readStarLog(q); }).find("attitude records") != std::string::npos);
+}
+
+void TstLogReader::clockLog() {
+  QTemporaryDir d;
+  const std::string p = write(d, "sync.txt",
+                              "device[s] utc[iso] accuracy[us] clock\n"
+                              "100 2017-01-01T00:00:00Z 1 both\n"
+                              "101 2017-01-01T00:00:01Z 1 stars\n");
+  const ClockLog log = readClockLog(p);
+  QCOMPARE(log.pairs.size(), std::size_t(2));
+  // 2017-01-01 UTC = 1483228800 s after 1970; TAI - UTC = 37 s from that day on.
+  QCOMPARE(log.pairs[0].tai_ns, (1483228800LL + 37) * 1000000000LL);
+  QCOMPARE(log.pairs[0].accuracy_ns, 1000u);
+  QVERIFY(log.pairs[1].clock == ClockPair::Clock::Stars);
+  const std::string g = write(d, "gps.txt", "device[ms] gps[s]\n5 10.5\n");
+  QCOMPARE(readClockLog(g).pairs[0].tai_ns, 10500000000LL + kGpsToTaiNs);
+}
+
+void TstLogReader::errorsNameFileLineColumn() {
+  QTemporaryDir d;
+  const std::string p = write(d, "bad.txt",
+                              "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n"
+                              "0.01 0 0 0 0 0 0\n"
+                              "0.02 0 0 x 0 0 0\n");
+  const std::string e = errorOf([&] { readImuLog(p); });
+  QVERIFY2(e.find(p + ":3:10: expected a number") != std::string::npos, e.c_str());
+  const std::string u = write(d, "unit.txt", "t[min] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n");
+  QVERIFY(errorOf([&] { readImuLog(u); }).find(u + ":1:1: expected the time unit") != std::string::npos);
+  const std::string b = write(d, "back.txt",
+                              "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n"
+                              "0.02 0 0 0 0 0 0\n0.01 0 0 0 0 0 0\n");
+  QVERIFY(errorOf([&] { readImuLog(b); }).find(b + ":3:1: expected a time after") != std::string::npos);
+  const std::string s = write(d, "s.txt", "t[s] code id u_x u_y u_z\n1 7 3 0 0 1\n");
+  QVERIFY(errorOf([&] { readStarLog(s); }).find(s + ":2:3: expected the catalogue code") != std::string::npos);
+  const std::string n = write(d, "n.txt", "t[s] u_x u_y u_z\n1 0 0 2\n");
+  QVERIFY(errorOf([&] { readStarLog(n); }).find(n + ":2:3: expected a unit vector") != std::string::npos);
+  const std::string c = write(d, "c.txt", "device[s] tai[s]\n1 x\n");
+  QVERIFY(errorOf([&] { readClockLog(c); }).find(c + ":2:3: expected the tai time") != std::string::npos);
+  QVERIFY(errorOf([&] { readImuLog(d.filePath("none.txt").toStdString()); }).find("cannot open") != std::string::npos);
+}
+
+void TstLogReader::importReplays() {
+  // 30 s static, level, heading 0, with stars of code 2 from the sky reference's own catalogue:
+  // the session imports, and its recording replays to the same estimate as the records applied
+  // directly.
+  QTemporaryDir d;
+  std::string imu = "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n";
+  const double g = 9.79, wie = 7.292115e-5, lat = 34.2 * 0.017453292519943295;
+  char buf[200];
+  for (int k = 1; k <= 3000; ++k) {
+    std::snprintf(buf, sizeof buf, "%.2f 0 %.12e %.12e 0 0 %.9f\n", k * 0.01, wie * std::cos(lat) * 0.01, wie * std::sin(lat) * 0.01,
+                  g * 0.01);
+    imu += buf;
+  }
+  const std::string ip = write(d, "imu.txt", imu);
+  const std::string sp = write(d, "stars.txt", "t[s] code id u_x u_y u_z sigma[arcsec] mag\n1.0 0 0 0 0 1 1 4\n2.0 0 0 0 0.01 0.99995 1 4\n");
+  const std::string cp = write(d, "sync.txt", "device[s] tai[s]\n0 1750000000\n10 1750000010\n20 1750000020\n");
+  ImportOptions o;
+  o.imuFile = ip;
+  o.starFile = sp;
+  o.syncFile = cp;
+  const Scenario sc = Scenario::preset("sky-wide");
+  const ImportedSession s = importLogs(o, sc);
+  QCOMPARE(s.summary.imuSamples, 3000u);
+  QCOMPARE(s.summary.spots, 2u);
+  QCOMPARE(s.summary.clockPairs, 3u);
+  QVERIFY(s.header.contains("import"));
+  const std::string rec = d.filePath("s.scr").toStdString();
+  importLogsToRecording(o, sc, rec);
+  QVERIFY(!errorOf([&] { importLogsToRecording(o, sc, rec); }).empty());  // never overwritten
+  LivePipeline a(s.header), b(RecordingReader(rec).header());
+  for (const Record& r : s.records) a.apply(r);
+  RecordingReader rd(rec);
+  Record r;
+  while (rd.next(r)) b.apply(r);
+  a.finish();
+  b.finish();
+  QCOMPARE(a.session().counters().imu_samples, 3000u);
+  QCOMPARE(a.session().counters().stars_unidentified, 2u);
+  QCOMPARE(a.session().counters().time_sync_frames, 3u);
+  QCOMPARE(a.feeder().summaryJson(a.session().linkJson()).dump(), b.feeder().summaryJson(b.session().linkJson()).dump());
+}
+
+QTEST_GUILESS_MAIN(TstLogReader)
+#include "tst_log_reader.moc"
