@@ -6,3 +6,8 @@ target_link_libraries(bench_engine PRIVATE starcal_core starcal_flags)
 add_test(NAME bench_engine COMMAND bench_engine)
 set_tests_properties(bench_engine PROPERTIES LABELS bench TIMEOUT 900)
 include(${CMAKE_CURRENT_SOURCE_DIR}/live.cmake OPTIONAL)
+# Lost-in-space identification speed (issue 11): <= 50 ms per frame.
+add_executable(bench_identify bench_identify.cpp)
+target_link_libraries(bench_identify PRIVATE starcal_core starcal_flags)
+add_test(NAME bench_identify COMMAND bench_identify)
+set_tests_properties(bench_identify PROPERTIES LABELS bench TIMEOUT 600)
