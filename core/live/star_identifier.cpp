@@ -6,6 +6,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include <Eigen/Eigenvalues>
 #include <erfa.h>
 #include <nlohmann/json.hpp>
 
@@ -411,6 +412,15 @@ StarIdentifier::Result StarIdentifier::identify(const FrameTime& ft, const std::
   c_.spots += spots.size();
   const double t = skyTime(ft);
   int ambiguous = 0, rejected = 0;
+  // A prior whose gate reaches past the widened predicted field cannot tell a unique match from
+  // a truncated candidate list (a gyrocompass heading of 1-2 deg and a 1 deg field): not tracked.
+  if (prior) {
+    const double maxVar = Eigen::SelfAdjointEigenSolver<Mat3>(prior->P_delta).eigenvalues().maxCoeff();
+    if (!(opt_.trackGateSigma * std::sqrt(std::max(0.0, maxVar)) < opt_.fieldMargin)) {
+      prior = nullptr;
+      ++c_.untracked_frames;
+    }
+  }
   bool needLis = prior == nullptr;
   if (prior) {
     ++c_.tracked_frames;
@@ -451,7 +461,8 @@ json StarIdentifier::toJson() const {
           {"lost_in_space_frames", c_.lost_in_space_frames},
           {"lost_in_space_solved", c_.lost_in_space_solved},
           {"lost_in_space_failed", c_.lost_in_space_failed},
-          {"losses", c_.losses}};
+          {"losses", c_.losses},
+          {"untracked_frames", c_.untracked_frames}};
 }
 
 }  // namespace starcal::live

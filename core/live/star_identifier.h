@@ -65,6 +65,7 @@ struct IdentificationCounters {
   std::uint64_t lost_in_space_solved = 0;
   std::uint64_t lost_in_space_failed = 0;
   std::uint64_t losses = 0;        ///< tracking found too few stars: lost in space instead
+  std::uint64_t untracked_frames = 0;  ///< the estimate too uncertain for tracking (gate beyond the field margin)
 };
 
 /// What tracking predicts from: the attitude of s and the covariance of its rotation error
