@@ -99,7 +99,33 @@ bool EngineFeeder::aligning(const Event& ev) {
   return true;
 }
 
-void EngineFeeder::onEvent(const Event& ev) {
+StarEvent EngineFeeder::identifySpots(const StarEvent& st) {
+  if (!identifier_) identifier_ = std::make_unique<StarIdentifier>(sc_, opt_.identifier);
+  std::optional<AttitudePrior> prior;
+  if (!aligner_) {
+    // The rotation error of the predicted directions (starRotationJacobian) from the attitude
+    // and installation covariance.
+    const Vec3 alpha = engine_->installation();
+    AttitudePrior p;
+    p.C_n_s = engine_->attitude() * installationDcm(alpha);
+    const Eigen::Matrix<double, 3, kNumStates> J = starRotationJacobian(engine_->attitude(), alpha);
+    // The covariance may be up to one propagation interval old: doubled for the gate.
+    p.P_delta = 2.0 * J * engine_->covariance() * J.transpose();
+    prior = p;
+  }
+  StarEvent out = st;
+  const StarIdentifier::Result r = identifier_->identify(FrameTime{st.frame.t, st.taiNs}, st.spots, prior ? &*prior : nullptr);
+  out.frame.stars.insert(out.frame.stars.end(), r.stars.begin(), r.stars.end());
+  out.spots.clear();
+  return out;
+}
+
+void EngineFeeder::onEvent(const Event& evIn) {
+  // Spots first become stars (or stay unmatched); the rest sees an ordinary star frame.
+  Event identified;
+  const auto* spotted = std::get_if<StarEvent>(&evIn);
+  if (spotted && !spotted->spots.empty()) identified = identifySpots(*spotted);
+  const Event& ev = spotted && !spotted->spots.empty() ? identified : evIn;
   if (const auto* im = std::get_if<ImuEvent>(&ev)) lastT_ = im->sample.t;  // messages carry the data's time
   if (aligner_ && aligning(ev)) return;
   if (const auto* im = std::get_if<ImuEvent>(&ev)) {
@@ -200,6 +226,7 @@ json EngineFeeder::summaryJson(const json& link) const {
                                             {"sigma_ms", e.timeOffsetSigma * 1e3}}
                                      : json{{"estimated", false}};
   j["attitude_updates"] = {{"used", r.counters.attitudesUsed}, {"rejected", r.counters.attitudesRejected}};
+  j["identification"] = identifier_ ? identifier_->toJson() : json(nullptr);
   return j;
 }
 
