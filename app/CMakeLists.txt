@@ -6,4 +6,5 @@ target_link_libraries(starcal-cli PRIVATE starcal_core starcal_flags)
 # Commands developed separately add their sources to starcal-cli here.
 include(${CMAKE_CURRENT_SOURCE_DIR}/sky.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/link.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/design.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gui.cmake OPTIONAL)

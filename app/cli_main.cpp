@@ -48,6 +48,10 @@ const char* kUsage =
     "                                            print or save the resolved scenario JSON\n"
     "  stars (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
     "                                            catalogue stars seen during each dwell\n"
+    "  design (--preset NAME | --scenario FILE) --target alpha=1,1,3[,eps=...,nabla=...]\n"
+    "      [--table two-axis|three-axis|manual] [--axes z,y] [--max-rate DEG_S] [--max-accel DEG_S2]\n"
+    "      [--settle S] [--max-duration S] [--json FILE] [--quiet]\n"
+    "                                            the shortest plan that reaches the targets (exit 6: none)\n"
     "  live --listen URL [--preset NAME | --scenario FILE] [--plan FILE] [--record FILE]\n"
     "      [--duration S] [--idle S] [--json FILE] [--seed N] [--max-bridge N] [--reorder-ms MS]\n"
     "      [--no-star-time-mapping] [--target NAME=VALUE,...] [--quiet]\n"
@@ -209,6 +213,7 @@ int main(int argc, char** argv) {
     if (cmd == "scenario") return cmdScenario(args);
     if (cmd == "observability") return cli::cmdObservability(args);
     if (cmd == "stars") return cli::cmdStars(args);
+    if (cmd == "design") return cli::cmdDesign(args);
     if (cmd == "live") return cli::runLiveCommand(args);
     if (cmd == "replay") return cli::runReplayCommand(args);
     if (cmd == "sky") return cli::runSkyCommand(args, std::cout, std::cerr, cli::defaultSkyCatalogPath());

@@ -26,3 +26,4 @@ target_link_libraries(starcal_core
 # Modules developed separately add their sources here.
 include(${CMAKE_CURRENT_SOURCE_DIR}/sky/sources.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/link/sources.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/design.cmake OPTIONAL)

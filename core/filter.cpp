@@ -48,19 +48,18 @@ void CalibrationFilter::propagate() {
   Mpv(1, 0) = 1.0 / rn_;
   Mpv(2, 0) = std::tan(site_.lat) / rn_;
 
-  StateMat F = StateMat::Zero();
-  F.block<3, 3>(kPhi, kPhi) = -skew(w_in);
-  F.block<3, 3>(kPhi, kDv) = Mpv;
-  F.block<3, 3>(kPhi, kEps) = -Cbar;
-  F.block<3, 3>(kDv, kPhi) = skew(f);
-  F.block<3, 3>(kDv, kDv) = -skew(2.0 * w_ie_n_ + w_en);
-  F.block<3, 3>(kDv, kNabla) = Cbar;
-
-  // F has non-zero rows only for phi and dV (rows 0-5), and no alpha columns: F^2 needs only
-  // the 6x6 top-left block times the top rows.
-  const StateMat FT = F * T;
-  Phi_ = StateMat::Identity() + FT;
-  Phi_.topRows<6>().noalias() += 0.5 * FT.topLeftCorner<6, 6>().lazyProduct(FT.topRows<6>());
+  // F has non-zero rows only for phi and dV (rows 0-5), and no alpha columns: F T is kept as
+  // its top rows G, and F^2 needs only the 6x6 top-left block of G times G.
+  Eigen::Matrix<double, 6, kNumStates> G = Eigen::Matrix<double, 6, kNumStates>::Zero();
+  G.block<3, 3>(kPhi, kPhi) = -skew(w_in) * T;
+  G.block<3, 3>(kPhi, kDv) = Mpv * T;
+  G.block<3, 3>(kPhi, kEps) = -Cbar * T;
+  G.block<3, 3>(kDv, kPhi) = skew(f) * T;
+  G.block<3, 3>(kDv, kDv) = -skew(2.0 * w_ie_n_ + w_en) * T;
+  G.block<3, 3>(kDv, kNabla) = Cbar * T;
+  Phi_.setIdentity();
+  Phi_.topRows<6>() += G;
+  Phi_.topRows<6>().noalias() += 0.5 * G.leftCols<6>().lazyProduct(G);
   // The attitude-dependent blocks from exact sums over the IMU steps rather than the mean
   // attitude: phi <- eps is -int C dt, dV <- nabla is int C dt, dV <- eps is
   // -[f x] int (T - t) C dt (to second order).
@@ -69,8 +68,9 @@ void CalibrationFilter::propagate() {
   Phi_.block<3, 3>(kDv, kNabla) = sC_ - 0.5 * T * skew(2.0 * w_ie_n_ + w_en) * sC_;
   Phi_.block<3, 3>(kDv, kEps) = -skew(f) * sC2;
 
-  // Process noise: int Phi G Q G^T Phi^T dt to the leading order of each block.
-  StateMat Qd = StateMat::Zero();
+  // Process noise: int Phi G Q G^T Phi^T dt to the leading order of each block (only the
+  // phi/dV 6x6 block is non-zero).
+  Eigen::Matrix<double, 6, 6> Qd = Eigen::Matrix<double, 6, 6>::Zero();
   const Mat3 fx = skew(f);
   Qd.block<3, 3>(kPhi, kPhi) = sQg_;
   // int_0^T (T-t)^2 q dt = (q T) T^2/3 and int_0^T (T-t) q dt = (q T) T/2, with sQg_ = int C Qg C^T dt.
@@ -87,9 +87,10 @@ void CalibrationFilter::propagate() {
   Pn.topLeftCorner<6, 6>() = M.leftCols<12>().lazyProduct(Pt.transpose());
   Pn.topRightCorner<6, 9>() = M.rightCols<9>();
   Pn.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
-  P_ = Pn + Qd;
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
-  x_ = Phi_ * x_;
+  Pn.topLeftCorner<6, 6>() += Qd;
+  P_ = 0.5 * (Pn + Pn.transpose());
+  const Eigen::Matrix<double, 6, 1> xTop = Phi_.topRows<6>() * x_;
+  x_.head<6>() = xTop;
 
   T_ = 0.0;
   sC_.setZero(); sCt_.setZero(); sQg_.setZero(); sQa_.setZero(); sF_.setZero(); sV_.setZero();

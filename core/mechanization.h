@@ -22,7 +22,8 @@ class Mechanization {
   void update(const Vec3& dtheta, const Vec3& dv, double dt);
 
   const Quat& q_n_m() const { return q_n_m_; }
-  Mat3 C_n_m() const { return q_n_m_.toRotationMatrix(); }
+  /// C_n_m of q_n_m(), kept with the quaternion (computed once per update, not per query).
+  const Mat3& C_n_m() const { return C_n_m_; }
   const Vec3& v_n() const { return v_n_; }
   /// Specific force in n of the last step (C_n_m dv_sf / dt), m/s^2.
   const Vec3& f_n() const { return f_n_; }
@@ -36,6 +37,7 @@ class Mechanization {
  private:
   Site site_;
   Quat q_n_m_;
+  Mat3 C_n_m_;
   Vec3 v_n_;
   Vec3 f_n_ = Vec3::Zero();
   Vec3 g_n_, w_ie_n_;

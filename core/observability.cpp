@@ -84,6 +84,36 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
   return out;
 }
 
+/// Covariance-only measurement updates for the prediction: the filter's updates (updateStar,
+/// Relinearized, and updateVelocity) at a zero error state, where the measurement equals its
+/// prediction, the Gauss-Newton loop stops after its first pass and x stays zero. What is left
+/// is P+ = P - (HP)^T S^-1 (HP) with the filter's R (star noise plus the second-order term);
+/// the filter's Joseph form gives the same P up to rounding (tst_observability checks 1e-9).
+/// The caller symmetrises P once per step.
+void predictStarUpdate(StateMat& P, const Eigen::Matrix<double, 2, kNumStates>& H, double sx, double sy) {
+  // R as CalibrationFilter::updateStar builds it, second-order term included.
+  const double trTheta = P.block<3, 3>(kAlpha, kAlpha).trace() + P.block<3, 3>(kPhi, kPhi).trace();
+  const double var2 = 0.25 * trTheta * trTheta;
+  const Eigen::Matrix<double, 2, kNumStates> HP = H.lazyProduct(P);
+  Eigen::Matrix2d S = HP.lazyProduct(H.transpose());
+  S(0, 0) += sx * sx + var2;
+  S(1, 1) += sy * sy + var2;
+  const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
+  if (!(det > 0.0)) return;
+  Eigen::Matrix2d Si;
+  Si << S(1, 1), -S(0, 1), -S(1, 0), S(0, 0);
+  Si /= det;
+  const Eigen::Matrix<double, 2, kNumStates> W = Si * HP;
+  P.noalias() -= HP.transpose().lazyProduct(W);
+}
+
+void predictVelocityUpdate(StateMat& P, double sigma) {
+  const Eigen::Matrix<double, 3, kNumStates> HP = P.middleRows<3>(kDv);
+  const Mat3 S = HP.middleCols<3>(kDv) + Mat3::Identity() * sigma * sigma;
+  const Eigen::Matrix<double, 3, kNumStates> W = S.inverse() * HP;
+  P.noalias() -= HP.transpose().lazyProduct(W);
+}
+
 int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
   const double mx = es.eigenvalues().maxCoeff();
   int r = 0;
@@ -102,8 +132,12 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   FilterConfig fcfg = ecfg.filter;
   fcfg.model = MeasurementModel::Relinearized;
   fcfg.gateChi2 = 0.0;
+  if (opt.initialP) {
+    fcfg.p0 = *opt.initialP;
+    fcfg.p0Sigma = opt.initialP->diagonal().cwiseMax(0.0).cwiseSqrt();
+  }
   CalibrationFilter filter(sc.site, fcfg);
-  const StateVec sigma0 = fcfg.p0Sigma;
+  const StateVec sigma0 = opt.sigma0 ? *opt.sigma0 : fcfg.p0Sigma;
   const RunTruth truth = sim.truth();
   const Mat3 C_m_s = installationDcm(truth.installation);
   const Vec3 f_n = -gravityN(sc.site);
@@ -146,12 +180,13 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     s.end = tEnd;
     s.sigma = sigmaNow();
     s.degree = sigma0.cwiseQuotient(s.sigma);
+    s.starSightings = sightings;
+    if (!opt.segmentDetails) return s;
     const StateMat Jn = D * J * D;
     Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()));
     s.eigenvalues = es.eigenvalues();
     s.rank = rankOf(es, opt.rankTolerance);
     s.weak = weakDirections(filter.P(), sigma0, opt.couplingThreshold);
-    s.starSightings = sightings;
     return s;
   };
 
@@ -177,7 +212,12 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
       a = b;
     }
     filter.propagate();
-    Psi = filter.lastPhi() * Psi;
+    // Phi is the identity outside its phi and dV rows: only those rows of Psi change.
+    {
+      const Eigen::Matrix<double, 6, kNumStates> top = filter.lastPhi().topRows<6>().lazyProduct(Psi);
+      Psi.topRows<6>() = top;
+    }
+    StateMat P = filter.P();
     t = tNext;
     const Mat3 C_n_m = traj.attitude(t);
     if (t >= nextStar - 1e-9) {
@@ -197,10 +237,18 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         Eigen::Matrix<double, 2, kNumStates> H;
         H.row(0) = e1.transpose() * H3 / starNoiseX;
         H.row(1) = e2.transpose() * H3 / starNoiseY;
-        const Eigen::Matrix<double, 2, kNumStates> HPsi = H * Psi;
-        J.noalias() += HPsi.transpose() * HPsi;
-        filter.updateStar(rp, st.r_n, C_n_m, truth.installation, starNoiseX, starNoiseY);
-        filter.takeFeedback();
+        const Eigen::Matrix<double, 2, kNumStates> HPsi = H.lazyProduct(Psi);
+        J.noalias() += HPsi.transpose().lazyProduct(HPsi);
+        // The filter's update basis (updateStar: rp normalised, e1 from the sensor x axis).
+        const Vec3 r = rp.normalized();
+        Vec3 f1 = Vec3::UnitX() - r.x() * r;
+        if (f1.norm() < 1e-6) f1 = Vec3::UnitY() - r.y() * r;
+        f1.normalize();
+        const Vec3 f2 = r.cross(f1);
+        Eigen::Matrix<double, 2, kNumStates> Hu;
+        Hu.row(0) = f1.transpose() * H3;
+        Hu.row(1) = f2.transpose() * H3;
+        predictStarUpdate(P, Hu, starNoiseX, starNoiseY);
         starIds.insert(st.id);
         ++sightings;
         offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
@@ -209,10 +257,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     if (t >= nextVel - 1e-9) {
       nextVel += sc.zeroVelocityInterval;
       const Eigen::Matrix<double, 3, kNumStates> HPsi = Psi.middleRows<3>(kDv) / sc.zeroVelocitySigma;
-      J.noalias() += HPsi.transpose() * HPsi;
-      filter.updateVelocity(Vec3::Zero(), Vec3::Zero(), sc.zeroVelocitySigma);
-      filter.takeFeedback();
+      J.noalias() += HPsi.transpose().lazyProduct(HPsi);
+      predictVelocityUpdate(P, sc.zeroVelocitySigma);
     }
+    filter.setP(0.5 * (P + P.transpose()));
     if (opt.historyInterval > 0 && t >= nextCurve - 1e-9) pushCurve(t);
     while (segIdx < spans.size() && spans[segIdx].end <= t + 1e-9) {
       rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));

@@ -10,6 +10,7 @@
 ///   J(t) = D (sum_k Phi_k0^T H_k^T R_k^-1 H_k Phi_k0) D with D = diag(sigma0), accumulated
 ///   segment by segment. Its eigenvalues say how much the measurements tell about each
 ///   direction compared with the prior; its eigenvectors name the weak directions.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,13 @@ struct ObservabilityOptions {
   /// Requested final 1-sigma per state, SI (0 = no request) for the "plan too short" check.
   StateVec target = StateVec::Zero();
   bool runChecks = true;
+  /// Start from this covariance (SI) instead of the scenario's P0: a prediction from a live
+  /// session's covariance (nextBestManeuver). Degrees are then relative to sigma0 below, or
+  /// to this covariance's own sigma.
+  std::optional<StateMat> initialP;
+  std::optional<StateVec> sigma0;
+  /// Skip the per-segment eigen-analyses and weak directions (a search needs only sigma).
+  bool segmentDetails = true;
 };
 
 /// A weak direction: states only a combination of which is known (a small eigenvalue of the

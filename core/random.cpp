@@ -14,8 +14,6 @@ std::uint64_t splitmix(std::uint64_t& x) {
   return z ^ (z >> 31);
 }
 
-inline std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
 // Ziggurat tables for the normal density f(x) = exp(-x^2/2), 128 layers.
 struct Ziggurat {
   static constexpr int kN = 128;
@@ -45,24 +43,13 @@ const Ziggurat& zig() {
 void Rng::reseed(std::uint64_t seed) {
   std::uint64_t x = seed;
   for (auto& s : s_) s = splitmix(x);
+  zx_ = zig().x.data();
 }
 
-std::uint64_t Rng::next() {
-  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
-}
-
-double Rng::normal() {
+double Rng::normalSlow(std::uint64_t first) {
   const Ziggurat& z = zig();
-  for (;;) {
-    const std::uint64_t bits = next();
+  for (bool again = false;; again = true) {
+    const std::uint64_t bits = again ? next() : first;
     const int i = static_cast<int>(bits & 0x7f);             // layer
     const double sign = (bits & 0x80) ? -1.0 : 1.0;
     const double u = static_cast<double>(bits >> 11) * 0x1.0p-53;  // [0,1)

@@ -16,6 +16,7 @@
 #include "../cli_args.h"
 #include "../cli_scenario.h"
 #include "error.h"
+#include "design.h"
 #include "json_util.h"
 #include "link_url.h"
 #include "live_feeder.h"
@@ -103,6 +104,21 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   vo.stopReason = p.session().stopped() ? p.session().stopReason() : vc.stopReason;
   const Verdict verdict = computeVerdict(r, vo);
   s["verdict"] = verdictJson(verdict);
+  // The rotation that would now most reduce the worst sigma against its target (core/design.h),
+  // from the session's final covariance, on the default two-axis table.
+  std::string nextBest;
+  s["next_best_maneuver"] = nullptr;
+  if (p.feeder().aligned()) {
+    try {
+      const CalibrationEngine& e = p.feeder().engine();
+      const ManeuverSuggestion nb = nextBestManeuver(p.scenario(), r.endTime, e.attitude(), e.covariance(), vc.target,
+                                                     defaultTable(TableKind::TwoAxis), &p.scenario().plan);
+      s["next_best_maneuver"] = maneuverJson(nb);
+      nextBest = nb.text;
+    } catch (const std::exception& ex) {
+      nextBest = std::string("next best maneuver: not computed (") + ex.what() + ")";
+    }
+  }
   if (!jsonPath.empty()) jsonu::writeFileAtomic(jsonPath, s.dump(2) + "\n");
   const bool truth = p.feeder().hasTruth();
   if (!quiet) {
@@ -129,6 +145,7 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
                 static_cast<unsigned long long>(c.imu_samples_bridged), static_cast<unsigned long long>(c.imu_late_used),
                 static_cast<unsigned long long>(c.time_base_splits));
   }
+  if (!quiet && !nextBest.empty()) std::printf("%s\n", nextBest.c_str());
   std::printf("%s\n", verdictLine(verdict).c_str());
   if (p.session().stopped()) {
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", p.session().stopReason().c_str());

@@ -41,13 +41,35 @@ bool SimulationSource::next(Event& out) {
 
 bool SimulationSource::nextSample(std::vector<Event>& out) {
   out.clear();
-  Event e;
-  if (!next(e)) return false;
-  out.push_back(std::move(e));
-  while (!q_.empty()) {
-    out.push_back(std::move(q_.front()));
-    q_.pop_front();
+  if (!q_.empty() || done_) {
+    // Events left by next(): hand them over in order.
+    Event e;
+    if (!next(e)) return false;
+    out.push_back(std::move(e));
+    while (!q_.empty()) {
+      out.push_back(std::move(q_.front()));
+      q_.pop_front();
+    }
+    return true;
   }
+  // The same events as next() would queue, built in place (no queue round trip per sample).
+  ImuSample s;
+  if (!sim_.next(s)) {
+    done_ = true;
+    out.emplace_back(truthNow());
+    return true;
+  }
+  out.emplace_back(std::in_place_type<ImuEvent>, ImuEvent{s, 0});
+  if (sim_.starFrameDue()) {
+    StarFrame f = sim_.starFrame();
+    if (sim_.scenario().filter.starNoise)
+      for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sim_.scenario().filter.starNoise;
+    out.emplace_back(std::in_place_type<StarEvent>, StarEvent{std::move(f)});
+    out.emplace_back(truthNow());
+  }
+  if (sim_.velocityDue())
+    out.emplace_back(std::in_place_type<VelocityEvent>,
+                     VelocityEvent{s.t, sim_.velocityReference(), sim_.scenario().zeroVelocitySigma});
   return true;
 }
 
