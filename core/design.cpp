@@ -21,6 +21,9 @@ using units::kDeg;
 
 namespace {
 
+constexpr int kSearchSeeds = 4;  // star sequences per candidate in the search (synthetic stars)
+constexpr int kFinalSeeds = 8;   // and for the final prediction
+
 std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -129,18 +132,39 @@ double worstRatio(const StateVec& sigma, const StateVec& target, int* worst = nu
   return w;
 }
 
+/// The prediction of a candidate plan. Synthetic stars are random: a plan tuned to one draw
+/// of the star sequence is lucky, not good (the Monte Carlo runs each draw their own). So a
+/// candidate is predicted for `seeds` star sequences and its sigma is the RMS over them, which
+/// is what the spread of the errors over runs follows. A catalogue's sky is one sequence.
 struct Evaluator {
   Scenario sc;
+  int seeds = 1;
   int count = 0;
-  ObservabilityReport operator()(const Plan& p, bool details = false) {
+  ObservabilityReport operator()(const Plan& p, bool details = false, int nSeeds = 0) {
     Scenario s = sc;
     s.plan = p;
     ObservabilityOptions o;
     o.historyInterval = 0.0;
     o.runChecks = false;
     o.segmentDetails = details;
-    ++count;
-    return analyzeObservability(s, o);
+    const int n = nSeeds > 0 ? nSeeds : seeds;
+    ObservabilityReport first;
+    StateVec var = StateVec::Zero();
+    std::vector<StateVec> segVar;
+    for (int k = 0; k < n; ++k) {
+      s.seed = sc.seed + static_cast<std::uint64_t>(k);
+      ObservabilityReport r = analyzeObservability(s, o);
+      ++count;
+      var += r.finalSigma.cwiseProduct(r.finalSigma);
+      if (segVar.empty()) segVar.assign(r.segments.size(), StateVec::Zero());
+      for (std::size_t i = 0; i < r.segments.size() && i < segVar.size(); ++i)
+        segVar[i] += r.segments[i].sigma.cwiseProduct(r.segments[i].sigma);
+      if (k == 0) first = std::move(r);
+    }
+    first.finalSigma = (var / n).cwiseSqrt();
+    for (std::size_t i = 0; i < first.segments.size() && i < segVar.size(); ++i)
+      first.segments[i].sigma = (segVar[i] / n).cwiseSqrt();
+    return first;
   }
 };
 
@@ -170,7 +194,7 @@ TableLimits defaultTable(TableKind kind) {
       t.maxRate = 5.0 * kDeg;
       t.settle = 60.0;
       t.maxTurns = 4;
-      t.angles = {90.0 * kDeg, 180.0 * kDeg};
+      t.angles = {45.0 * kDeg, 90.0 * kDeg, 180.0 * kDeg};
       break;
   }
   return t;
@@ -284,6 +308,8 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
   res.table = tb;
   res.target = opt.target;
   Evaluator eval{scIn};
+  const bool randomStars = scIn.star.mode != StarMode::Catalog;
+  eval.seeds = randomStars ? kSearchSeeds : 1;
   eval.sc.plan = sky::resolvedPointing(scIn).plan;  // the initial attitude only
   const Euler initial = eval.sc.plan.initialAttitude;
   const bool catalog = scIn.star.mode == StarMode::Catalog;
@@ -292,16 +318,10 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
   };
   auto cancelled = [&] { return opt.cancel && opt.cancel->load(std::memory_order_relaxed); };
 
-  // The paper plan in the same scenario, for the comparison.
+  // The paper plan in the same scenario, for the comparison (RMS over the final star sequences).
   {
     progress(0.0, "paper plan");
-    Scenario ps = scIn;
-    ps.plan = Plan::paperDefault();
-    ObservabilityOptions o;
-    o.historyInterval = 0;
-    o.runChecks = false;
-    o.segmentDetails = false;
-    const ObservabilityReport pr = analyzeObservability(ps, o);
+    const ObservabilityReport pr = eval(Plan::paperDefault(), false, randomStars ? kFinalSeeds : 1);
     res.paperSigma = pr.finalSigma;
     res.paperDuration = pr.duration;
   }
@@ -421,8 +441,35 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
 
   // ---- The result, with the details of the final prediction. ----
   progress(0.95, "final prediction");
+  const int finalSeeds = randomStars ? kFinalSeeds : 1;
+  if (res.reached) {
+    // The final check over more star sequences; a plan that misses by a little there gets its
+    // last dwell lengthened (bisection on whole seconds) until it reaches, within the limits.
+    auto ratioOf = [&](const std::vector<Stage>& st) {
+      return worstRatio(eval(buildPlan(initial, st, tb), false, finalSeeds).finalSigma, opt.target);
+    };
+    if (ratioOf(best) > 1.0) {
+      const double room = tb.maxDuration - planDuration(best, tb);
+      auto s = best;
+      s.back().dwell += room;
+      if (room <= 0 || ratioOf(s) > 1.0) {
+        best = s;
+        res.reached = false;
+      } else {
+        double lo = best.back().dwell, hi = s.back().dwell;
+        while (hi - lo > 1.0) {
+          const double mid = std::floor(0.5 * (lo + hi));
+          if (mid <= lo) break;
+          s.back().dwell = mid;
+          if (ratioOf(s) <= 1.0) hi = mid;
+          else lo = mid;
+        }
+        best.back().dwell = hi;
+      }
+    }
+  }
   res.plan = buildPlan(initial, best, tb);
-  const ObservabilityReport rep = eval(res.plan, true);
+  const ObservabilityReport rep = eval(res.plan, true, finalSeeds);
   res.sigma = rep.finalSigma;
   res.duration = rep.duration;
   res.worstRatio = worstRatio(res.sigma, opt.target);

@@ -43,8 +43,8 @@ struct TableLimits {
 };
 
 /// Defaults for a table kind: two-axis z,y (heading and roll, like the paper's table), 15 deg/s;
-/// three-axis x,y,z, 15 deg/s; manual: z,y, 5 deg/s, 60 s settle, at most 4 turns of 90 or
-/// 180 deg. maxDuration 1000 s.
+/// three-axis x,y,z, 15 deg/s; manual: z,y, 5 deg/s, 60 s settle, at most 4 turns of 45, 90
+/// or 180 deg. maxDuration 1000 s.
 TableLimits defaultTable(TableKind kind);
 /// "two-axis" | "three-axis" | "manual"; InputError naming `field` otherwise.
 TableKind parseTableKind(const std::string& s, const std::string& field = "--table");
