@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Engine benchmarks (issue 2 and 3 targets). Run on demand: ctest -L bench -V, or directly.
-//   1. one 1000 s paper-group1 run (simulation, mechanization, filter): <= 20 ms on one core
+// Engine benchmarks (issue 2, 3 and 14 targets). Run on demand: ctest -L bench -V, or directly.
+//   1. one 1000 s paper-group1 run (simulation, mechanization, filter): <= 8 ms on one core (issue 14;
+//      issue 2 asked for 20 ms)
 //   2. Monte Carlo scales with --threads (ratio of wall times measured in the same process)
 //   3. a 10-hour session runs in bounded memory (history decimated to a fixed number of rows)
-//   4. covariance-only observability prediction of the paper's plan: <= 10 ms
+//   4. covariance-only observability prediction of the paper's plan: <= 1 ms (issue 14; issue 3: 10 ms)
+//   5. a design search for a two-axis table (paper-group1, the paper plan's alpha sigma): <= 10 s
+// The issue-14 targets are reported as met or missed; the exit code judges the older ones (the
+// machine is shared: compare with the previous code by running its bench in the same session,
+// docs/results.md).
 // Exits 1 when a target is missed. Timings are medians; the machine is shared, so compare ratios.
 #include <sys/resource.h>
 #include <time.h>
@@ -14,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "design.h"
 #include "montecarlo.h"
 #include "observability.h"
 #include "session.h"
@@ -72,13 +78,32 @@ int main() {
   const double tBare = medianCpuMs(21, [&] { runSimulation(g1, 1, noHist); });
   const double tWall = medianMs(21, [&] { runSimulation(g1, 1); });
   std::printf("1. paper-group1, 1000 s: %.2f ms CPU with 1 s history (wall %.2f ms), %.2f ms CPU without history "
-              "(target <= 20 ms on one core)\n", tRun, tWall, tBare);
+              "(target <= 8 ms on one core: %s; issue 2's 20 ms: %s)\n", tRun, tWall, tBare, tRun <= 8.0 ? "met" : "MISSED",
+              tRun <= 20.0 ? "met" : "MISSED");
   ok = ok && tRun <= 20.0;
 
   const double tObs = medianCpuMs(21, [&] { analyzeObservability(g1); });
-  std::printf("4. observability prediction, paper plan: %.2f ms CPU (wall %.2f ms) (target <= 10 ms)\n", tObs,
-              medianMs(11, [&] { analyzeObservability(g1); }));
+  std::printf("4. observability prediction, paper plan: %.2f ms CPU (wall %.2f ms) (target <= 1 ms: %s; issue 3's 10 ms: %s)\n",
+              tObs, medianMs(11, [&] { analyzeObservability(g1); }), tObs <= 1.0 ? "met" : "MISSED",
+              tObs <= 10.0 ? "met" : "MISSED");
   ok = ok && tObs <= 10.0;
+
+  {
+    ObservabilityOptions o;
+    o.historyInterval = 0;
+    o.runChecks = false;
+    DesignOptions dopt;
+    dopt.target.segment<3>(kAlpha) = analyzeObservability(g1, o).finalSigma.segment<3>(kAlpha);
+    dopt.table = defaultTable(TableKind::TwoAxis);
+    const double c0 = threadCpuMs();
+    const DesignResult dr = designPlan(g1, dopt);
+    const double tDesign = (threadCpuMs() - c0) / 1000.0;
+    std::printf("5. design search, two-axis table, paper-group1 to the paper plan's alpha sigma: %.2f s CPU (wall %.2f s), "
+                "%d predictions, %s a %.0f s plan (target <= 10 s: %s)\n",
+                tDesign, dr.searchSeconds, dr.evaluations, dr.reached ? "reached with" : "NOT reached, best", dr.duration,
+                tDesign <= 10.0 ? "met" : "MISSED");
+    ok = ok && dr.reached;
+  }
 
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   MonteCarloOptions mo;
