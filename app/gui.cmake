@@ -6,6 +6,7 @@ endif()
 
 set(_gui ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 add_library(starcal_gui STATIC
+  ${_gui}/designdialog.cpp ${_gui}/designdialog.h
   ${_gui}/exports.cpp ${_gui}/exports.h
   ${_gui}/i18n.cpp ${_gui}/i18n.h
   ${_gui}/livecontroller.cpp ${_gui}/livecontroller.h

@@ -34,6 +34,7 @@
 #include "sky/pointing.h"
 #include "i18n.h"
 #include "innovationplot.h"
+#include "designdialog.h"
 #include "montecarlowindow.h"
 #include "observabilityplot.h"
 #include "panels.h"
@@ -239,6 +240,12 @@ void MainWindow::buildMenus() {
   stopAct_ = runMenu->addAction(tr("S&top"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this, &MainWindow::stopRun);
   runMenu->addSeparator();
   runMenu->addAction(tr("&Monte Carlo…"), QKeySequence(Qt::CTRL | Qt::Key_M), this, &MainWindow::showMonteCarlo);
+  runMenu->addAction(tr("&Design plan…"), this, [this] {
+    // The plan optimizer (docs/design.md); its plan replaces the editor's as one undoable step.
+    auto* d = new DesignDialog(scenario(), [this](const Plan& p) { planEditor_->model()->changePlan(p, tr("Design plan")); }, this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    d->show();
+  });
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   estimateAct_ = view->addAction(tr("&Estimate vs truth (instead of error ±3σ)"));

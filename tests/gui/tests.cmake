@@ -16,3 +16,9 @@ target_link_libraries(tst_guilive PRIVATE starcal_gui starcal_widgets starcal_co
 set_target_properties(tst_guilive PROPERTIES AUTOMOC ON)
 add_test(NAME tst_guilive COMMAND tst_guilive)
 set_tests_properties(tst_guilive PROPERTIES LABELS "widget;live" TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# The "Design plan..." dialog (issue 14).
+add_executable(tst_designdialog ${CMAKE_CURRENT_SOURCE_DIR}/gui/tst_designdialog.cpp)
+target_link_libraries(tst_designdialog PRIVATE starcal_gui starcal_widgets starcal_core starcal_flags Qt6::Test)
+set_target_properties(tst_designdialog PROPERTIES AUTOMOC ON)
+add_test(NAME tst_designdialog COMMAND tst_designdialog)
+set_tests_properties(tst_designdialog PROPERTIES LABELS widget TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
