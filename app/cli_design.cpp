@@ -64,10 +64,10 @@ int cmdDesign(const std::vector<std::string>& args) {
 
   std::string axes;
   for (const auto& x : tb.axes) axes += (axes.empty() ? "" : ",") + x;
+  char accel[48] = "";
+  if (tb.maxAccel) std::snprintf(accel, sizeof accel, ", %.3g deg/s^2", *tb.maxAccel / units::kDeg);
   std::printf("design for %s: %s table (axes %s, %.3g deg/s%s, settle %.0f s, at most %.0f s)\n", sc.name.c_str(),
-              tableKindName(tb.kind), axes.c_str(), tb.maxRate / units::kDeg,
-              tb.maxAccel ? (", " + std::to_string(*tb.maxAccel / units::kDeg) + " deg/s^2").c_str() : "", tb.settle,
-              tb.maxDuration);
+              tableKindName(tb.kind), axes.c_str(), tb.maxRate / units::kDeg, accel, tb.settle, tb.maxDuration);
   std::printf("search: %d predictions in %.2f s\n", r.evaluations, r.searchSeconds);
   if (r.reached)
     std::printf("REACHED: a %.0f s plan (the paper plan takes %.0f s)\n", r.duration, r.paperDuration);
