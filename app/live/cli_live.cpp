@@ -17,6 +17,7 @@
 #include "../cli_exit.h"
 #include "../cli_scenario.h"
 #include "error.h"
+#include "design.h"
 #include "json_util.h"
 #include "link_url.h"
 #include "live_feeder.h"
@@ -106,6 +107,21 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   const Verdict verdict = computeVerdict(r, vo);
   s["verdict"] = verdictJson(verdict);
   s["result"] = resultJson(r, vo.alphaTolerance);
+  // The rotation that would now most reduce the worst sigma against its target (core/design.h),
+  // from the session's final covariance, on the default two-axis table.
+  std::string nextBest;
+  s["next_best_maneuver"] = nullptr;
+  if (p.feeder().aligned()) {
+    try {
+      const CalibrationEngine& e = p.feeder().engine();
+      const ManeuverSuggestion nb = nextBestManeuver(p.scenario(), r.endTime, e.attitude(), e.covariance(), vc.target,
+                                                     defaultTable(TableKind::TwoAxis), &p.scenario().plan);
+      s["next_best_maneuver"] = maneuverJson(nb);
+      nextBest = nb.text;
+    } catch (const std::exception& ex) {
+      nextBest = std::string("next best maneuver: not computed (") + ex.what() + ")";
+    }
+  }
   if (!jsonPath.empty())
     jsonu::writeFileAtomic(jsonPath, s.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   const bool truth = p.feeder().hasTruth();
@@ -138,6 +154,7 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
     std::printf("result:\n");
     for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
   }
+  if (!quiet && !nextBest.empty()) std::printf("%s\n", nextBest.c_str());
   std::printf("%s\n", verdictLine(verdict).c_str());
   if (p.session().stopped()) {
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", p.session().stopReason().c_str());
