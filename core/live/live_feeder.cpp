@@ -28,10 +28,11 @@ EngineFeeder::EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uin
 
 std::unique_ptr<EngineFeeder> EngineFeeder::receiver(const Scenario& scIn, FeederOptions opt) {
   opt.alignFromData = true;
-  // Real devices have a time offset nobody measured: the time-offset state is on unless the
-  // scenario says otherwise.
-  Scenario sc = scIn;
-  if (!sc.filter.timeOffsetState) sc.filter.timeOffsetState = true;
+  // The time-offset state (star minus IMU time) is on when the scenario sets
+  // filter.time_offset_state: true. It is not on by default yet: with it, a session whose IMU gaps
+  // are bridged during turns (2 % drops) rejects a run of 15 stars and FAILs (docs/results.md,
+  // "Time offset"); without it, that session PASSes.
+  const Scenario& sc = scIn;
   return std::make_unique<EngineFeeder>(engineConfigFor(sc, Mat3::Identity()), sc, 0, std::move(opt));
 }
 
