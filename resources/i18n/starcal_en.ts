@@ -415,6 +415,37 @@
         <source>Segment %1: </source>
         <translation>Segment %1: </translation>
     </message>
+    <message>
+        <source>Star attitude</source>
+        <translation>Star attitude</translation>
+    </message>
+</context>
+<context>
+    <name>SessionController</name>
+    <message>
+        <source>choose a recording (.scr) to replay</source>
+        <translation>choose a recording (.scr) to replay</translation>
+    </message>
+    <message>
+        <source>the recording %1 does not exist</source>
+        <translation>the recording %1 does not exist</translation>
+    </message>
+    <message>
+        <source>the recording %1 cannot be read</source>
+        <translation>the recording %1 cannot be read</translation>
+    </message>
+    <message>
+        <source>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</source>
+        <translation>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</translation>
+    </message>
+    <message>
+        <source>the idle timeout must be 0 (never) or a positive number of seconds</source>
+        <translation>the idle timeout must be 0 (never) or a positive number of seconds</translation>
+    </message>
+    <message>
+        <source>the recording file %1 exists already (a recording never overwrites a file)</source>
+        <translation>the recording file %1 exists already (a recording never overwrites a file)</translation>
+    </message>
 </context>
 <context>
     <name>Verdict</name>
@@ -508,6 +539,115 @@
     <message>
         <source>Moon</source>
         <translation>Moon</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::DesignDialog</name>
+    <message>
+        <source>Design plan</source>
+        <translation>Design plan</translation>
+    </message>
+    <message>
+        <source>1-sigma to reach, display units: alpha=1,1,3[,eps=...,nabla=...] or alpha_z=3</source>
+        <translation>1-sigma to reach, display units: alpha=1,1,3[,eps=...,nabla=...] or alpha_z=3</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Target</translation>
+    </message>
+    <message>
+        <source>Table</source>
+        <translation>Table</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Axes</translation>
+    </message>
+    <message>
+        <source> deg/s</source>
+        <translation> deg/s</translation>
+    </message>
+    <message>
+        <source> deg/s²</source>
+        <translation> deg/s²</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Max rate</source>
+        <translation>Max rate</translation>
+    </message>
+    <message>
+        <source>Max acceleration</source>
+        <translation>Max acceleration</translation>
+    </message>
+    <message>
+        <source>Settle</source>
+        <translation>Settle</translation>
+    </message>
+    <message>
+        <source>Max duration</source>
+        <translation>Max duration</translation>
+    </message>
+    <message>
+        <source>&amp;Design</source>
+        <translation>&amp;Design</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel search</source>
+        <translation>&amp;Cancel search</translation>
+    </message>
+    <message>
+        <source>&amp;Load into plan editor</source>
+        <translation>&amp;Load into plan editor</translation>
+    </message>
+    <message>
+        <source>Design failed: %1</source>
+        <translation>Design failed: %1</translation>
+    </message>
+    <message>
+        <source>Search cancelled.
+</source>
+        <translation>Search cancelled.
+</translation>
+    </message>
+    <message>
+        <source>Reached: a %1 s plan (the paper plan takes %2 s), %3 predictions in %4 s.
+</source>
+        <translation>Reached: a %1 s plan (the paper plan takes %2 s), %3 predictions in %4 s.
+</translation>
+    </message>
+    <message>
+        <source>Not reached within the limits:
+%1
+Best plan found: %2 s.
+</source>
+        <translation>Not reached within the limits:
+%1
+Best plan found: %2 s.
+</translation>
+    </message>
+    <message>
+        <source>
+state      target    designed  paper plan
+</source>
+        <translation>
+state      target    designed  paper plan
+</translation>
+    </message>
+    <message>
+        <source>Reached</source>
+        <translation>Reached</translation>
+    </message>
+    <message>
+        <source>Not reached</source>
+        <translation>Not reached</translation>
     </message>
 </context>
 <context>
@@ -867,64 +1007,10 @@
     </message>
 </context>
 <context>
-    <name>starcal::gui::LiveController</name>
-    <message>
-        <source>choose a recording (.scr) to replay</source>
-        <translation>choose a recording (.scr) to replay</translation>
-    </message>
-    <message>
-        <source>the recording %1 does not exist</source>
-        <translation>the recording %1 does not exist</translation>
-    </message>
-    <message>
-        <source>the recording %1 cannot be read</source>
-        <translation>the recording %1 cannot be read</translation>
-    </message>
-    <message>
-        <source>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</source>
-        <translation>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</translation>
-    </message>
-    <message>
-        <source>the idle timeout must be 0 (never) or a positive number of seconds</source>
-        <translation>the idle timeout must be 0 (never) or a positive number of seconds</translation>
-    </message>
-    <message>
-        <source>the recording file %1 exists already (a recording never overwrites a file)</source>
-        <translation>the recording file %1 exists already (a recording never overwrites a file)</translation>
-    </message>
-</context>
-<context>
-    <name>starcal::gui::LiveWorker</name>
-    <message>
-        <source>stopped by the operator</source>
-        <translation>stopped by the operator</translation>
-    </message>
-    <message>
-        <source>end of the recording (it ends in a partial record)</source>
-        <translation>end of the recording (it ends in a partial record)</translation>
-    </message>
-    <message>
-        <source>end of the recording</source>
-        <translation>end of the recording</translation>
-    </message>
-    <message>
-        <source>no data for the idle time</source>
-        <translation>no data for the idle time</translation>
-    </message>
-    <message>
-        <source>session stopped: %1</source>
-        <translation>session stopped: %1</translation>
-    </message>
-</context>
-<context>
     <name>starcal::gui::MainWindow</name>
     <message>
         <source>Idle</source>
         <translation>Idle</translation>
-    </message>
-    <message>
-        <source>Run refused: %1</source>
-        <translation>Run refused: %1</translation>
     </message>
     <message>
         <source>Refused: %1</source>
@@ -1261,6 +1347,14 @@
     <message>
         <source>Run finished: %1 s, %2 stars used, %3 rejected: %4</source>
         <translation>Run finished: %1 s, %2 stars used, %3 rejected: %4</translation>
+    </message>
+    <message>
+        <source>&amp;Design plan…</source>
+        <translation>&amp;Design plan…</translation>
+    </message>
+    <message>
+        <source>Design plan</source>
+        <translation>Design plan</translation>
     </message>
 </context>
 <context>
@@ -1974,6 +2068,10 @@
         <source>, started %1 s early</source>
         <translation>, started %1 s early</translation>
     </message>
+    <message>
+        <source> (now pitch %1, roll %2, heading %3 deg: heading %4 deg to go)</source>
+        <translation> (now pitch %1, roll %2, heading %3 deg: heading %4 deg to go)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ResultBanner</name>
@@ -2430,6 +2528,37 @@
     <message>
         <source>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</source>
         <translation>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::SessionWorker</name>
+    <message>
+        <source>simulation (seed %1)</source>
+        <translation>simulation (seed %1)</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>stopped by the operator</translation>
+    </message>
+    <message>
+        <source>end of the plan</source>
+        <translation>end of the plan</translation>
+    </message>
+    <message>
+        <source>end of the recording (it ends in a partial record)</source>
+        <translation>end of the recording (it ends in a partial record)</translation>
+    </message>
+    <message>
+        <source>end of the recording</source>
+        <translation>end of the recording</translation>
+    </message>
+    <message>
+        <source>session stopped: %1</source>
+        <translation>session stopped: %1</translation>
+    </message>
+    <message>
+        <source>no data for the idle time</source>
+        <translation>no data for the idle time</translation>
     </message>
 </context>
 <context>

@@ -415,6 +415,37 @@
         <source>Segment %1: </source>
         <translation>第 %1 段:</translation>
     </message>
+    <message>
+        <source>Star attitude</source>
+        <translation>星敏姿态</translation>
+    </message>
+</context>
+<context>
+    <name>SessionController</name>
+    <message>
+        <source>choose a recording (.scr) to replay</source>
+        <translation>请选择要回放的记录 (.scr)</translation>
+    </message>
+    <message>
+        <source>the recording %1 does not exist</source>
+        <translation>记录 %1 不存在</translation>
+    </message>
+    <message>
+        <source>the recording %1 cannot be read</source>
+        <translation>无法读取记录 %1</translation>
+    </message>
+    <message>
+        <source>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</source>
+        <translation>TCP 客户端需要设备端口 (1..65535);端口 0 仅用于监听</translation>
+    </message>
+    <message>
+        <source>the idle timeout must be 0 (never) or a positive number of seconds</source>
+        <translation>空闲超时必须为 0(从不)或正的秒数</translation>
+    </message>
+    <message>
+        <source>the recording file %1 exists already (a recording never overwrites a file)</source>
+        <translation>记录文件 %1 已存在(记录不会覆盖文件)</translation>
+    </message>
 </context>
 <context>
     <name>Verdict</name>
@@ -508,6 +539,108 @@
     <message>
         <source>Moon</source>
         <translation>月亮</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::DesignDialog</name>
+    <message>
+        <source>Design plan</source>
+        <translation>设计计划</translation>
+    </message>
+    <message>
+        <source>1-sigma to reach, display units: alpha=1,1,3[,eps=...,nabla=...] or alpha_z=3</source>
+        <translation>要达到的 1σ,显示单位:alpha=1,1,3[,eps=...,nabla=...] 或 alpha_z=3</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <source>Table</source>
+        <translation>转台</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>轴</translation>
+    </message>
+    <message>
+        <source> deg/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source> deg/s²</source>
+        <translation> °/s²</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <source>Max rate</source>
+        <translation>最大角速度</translation>
+    </message>
+    <message>
+        <source>Max acceleration</source>
+        <translation>最大角加速度</translation>
+    </message>
+    <message>
+        <source>Settle</source>
+        <translation>稳定时间</translation>
+    </message>
+    <message>
+        <source>Max duration</source>
+        <translation>最长时长</translation>
+    </message>
+    <message>
+        <source>&amp;Design</source>
+        <translation>设计(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel search</source>
+        <translation>取消搜索(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Load into plan editor</source>
+        <translation>载入计划编辑器(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Design failed: %1</source>
+        <translation>设计失败:%1</translation>
+    </message>
+    <message>
+        <source>Search cancelled.
+</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Reached: a %1 s plan (the paper plan takes %2 s), %3 predictions in %4 s.
+</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Not reached within the limits:
+%1
+Best plan found: %2 s.
+</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>
+state      target    designed  paper plan
+</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Reached</source>
+        <translation>已达到</translation>
+    </message>
+    <message>
+        <source>Not reached</source>
+        <translation>未达到</translation>
     </message>
 </context>
 <context>
@@ -867,64 +1000,10 @@
     </message>
 </context>
 <context>
-    <name>starcal::gui::LiveController</name>
-    <message>
-        <source>choose a recording (.scr) to replay</source>
-        <translation>请选择要回放的记录 (.scr)</translation>
-    </message>
-    <message>
-        <source>the recording %1 does not exist</source>
-        <translation>记录 %1 不存在</translation>
-    </message>
-    <message>
-        <source>the recording %1 cannot be read</source>
-        <translation>无法读取记录 %1</translation>
-    </message>
-    <message>
-        <source>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</source>
-        <translation>TCP 客户端需要设备端口 (1..65535);端口 0 仅用于监听</translation>
-    </message>
-    <message>
-        <source>the idle timeout must be 0 (never) or a positive number of seconds</source>
-        <translation>空闲超时必须为 0(从不)或正的秒数</translation>
-    </message>
-    <message>
-        <source>the recording file %1 exists already (a recording never overwrites a file)</source>
-        <translation>记录文件 %1 已存在(记录不会覆盖文件)</translation>
-    </message>
-</context>
-<context>
-    <name>starcal::gui::LiveWorker</name>
-    <message>
-        <source>stopped by the operator</source>
-        <translation>操作员已停止</translation>
-    </message>
-    <message>
-        <source>end of the recording (it ends in a partial record)</source>
-        <translation>记录结束(末尾为不完整记录)</translation>
-    </message>
-    <message>
-        <source>end of the recording</source>
-        <translation>记录结束</translation>
-    </message>
-    <message>
-        <source>no data for the idle time</source>
-        <translation>空闲时间内无数据</translation>
-    </message>
-    <message>
-        <source>session stopped: %1</source>
-        <translation>会话已停止:%1</translation>
-    </message>
-</context>
-<context>
     <name>starcal::gui::MainWindow</name>
     <message>
         <source>Idle</source>
         <translation>空闲</translation>
-    </message>
-    <message>
-        <source>Run refused: %1</source>
-        <translation>运行被拒绝:%1</translation>
     </message>
     <message>
         <source>Refused: %1</source>
@@ -1261,6 +1340,14 @@
     <message>
         <source>Run finished: %1 s, %2 stars used, %3 rejected: %4</source>
         <translation>运行完成:%1 s,使用星 %2,拒绝 %3:%4</translation>
+    </message>
+    <message>
+        <source>&amp;Design plan…</source>
+        <translation>设计计划(&amp;D)…</translation>
+    </message>
+    <message>
+        <source>Design plan</source>
+        <translation>设计计划</translation>
     </message>
 </context>
 <context>
@@ -1974,6 +2061,10 @@
         <source>, started %1 s early</source>
         <translation>,早 %1 s 开始</translation>
     </message>
+    <message>
+        <source> (now pitch %1, roll %2, heading %3 deg: heading %4 deg to go)</source>
+        <translation>(当前俯仰 %1°、横滚 %2°、航向 %3°:航向还需转动 %4°)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ResultBanner</name>
@@ -2430,6 +2521,37 @@
     <message>
         <source>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</source>
         <translation>当各轴扩展不确定度 U = 2σ 均不大于此值时,α 视为已收敛</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::SessionWorker</name>
+    <message>
+        <source>simulation (seed %1)</source>
+        <translation>仿真(种子 %1)</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>操作员已停止</translation>
+    </message>
+    <message>
+        <source>end of the plan</source>
+        <translation>计划结束</translation>
+    </message>
+    <message>
+        <source>end of the recording (it ends in a partial record)</source>
+        <translation>记录结束(末尾为不完整记录)</translation>
+    </message>
+    <message>
+        <source>end of the recording</source>
+        <translation>记录结束</translation>
+    </message>
+    <message>
+        <source>session stopped: %1</source>
+        <translation>会话已停止:%1</translation>
+    </message>
+    <message>
+        <source>no data for the idle time</source>
+        <translation>空闲时间内无数据</translation>
     </message>
 </context>
 <context>
