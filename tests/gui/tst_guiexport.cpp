@@ -12,6 +12,7 @@
 #include "exports.h"
 #include "mainwindow.h"
 #include "montecarlowindow.h"
+#include "verdict.h"
 #include "plotstyle.h"
 #include "timeplot.h"
 
@@ -99,14 +100,21 @@ class TstGuiExport : public QObject {
     in.run = w.sessionController()->lastResult().get();
     const QString html = reportHtml(in);
     QVERIFY(html.contains("arcsec"));
-    // The final table carries this run's numbers: each state's estimate and sigma (as the
-    // report formats them, 5 significant digits), in state order. A report of another run, of
-    // the truth, or with the columns swapped fails.
+    // The "Every state" table carries this run's numbers: each state's estimate (to the decimal
+    // place of sigma/10) and sigma (2 significant digits), alpha first, then eps, nabla, phi, dV.
+    // A report of another run, of the truth, or with the columns swapped fails.
     const RunResult& r = *in.run;
-    int at = html.indexOf(QStringLiteral("<h2>"));
-    for (int i = 0; i < kNumStates; ++i) {
-      const double k = stateScale(i);
-      const QString est = QString::number(r.finalEst[i] * k, 'g', 5), sig = QString::number(r.finalSigma[i] * k, 'g', 5);
+    int at = html.indexOf(QStringLiteral("<h2>Every state"));
+    QVERIFY2(at >= 0, "no \"Every state\" table in the report");
+    std::vector<int> order;
+    for (int i = kAlpha; i < kAlpha + 3; ++i) order.push_back(i);
+    for (int i = kEps; i < kAlpha; ++i) order.push_back(i);
+    for (int i = 0; i < kEps; ++i) order.push_back(i);
+    for (int i : order) {
+      const double k = stateScale(i), sg = r.finalSigma[i] * k;
+      QString est = QString::number(r.finalEst[i] * k, 'f', uncertaintyDecimals(sg));
+      if (est.startsWith(QLatin1Char('-'))) est.replace(0, 1, QChar(0x2212));
+      const QString sig = QString::number(sg, 'g', 2);
       const int e = html.indexOf(">" + est + "<", at);
       QVERIFY2(e > at, qPrintable(QString("state %1: estimate %2 not in the report after offset %3").arg(i).arg(est).arg(at)));
       const int g = html.indexOf(">" + sig + "<", e);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Attitude-output trackers (STAR_ATTITUDE) and the time offset between tracker and IMU, through
 // the whole receiver: SimDevice frames -> LivePipeline (LiveSession -> EngineFeeder). The
-// receiver knows only the scenario; it aligns from the data and estimates the time offset (on by
-// default for real sources).
+// receiver knows only the scenario; it aligns from the data and estimates the time offset when
+// the scenario switches the state on (filter.time_offset_state; off by default for now).
 //
 // STARCAL_MC_RUNS=N sets the Monte Carlo size of the NEES tests (default small for CI; the
 // docs/results.md figures use 200 for attitude mode and 50 for the time offset).
@@ -155,8 +155,10 @@ class TstAttitudeOutput : public QObject {
 
   void timeOffsetEstimatedWithinOneMillisecond() {
     // A 20 ms offset (star time of validity 20 ms late on the IMU clock); the receiver's
-    // time-offset state is on by default. Over a few device seeds: within 1 ms, honest sigma.
-    const Scenario sc = Scenario::fromJson(Scenario::preset("paper-group1").toJson(), "scenario");
+    // time-offset state switched on (filter.time_offset_state, off by default for now). Over a few
+    // device seeds: within 1 ms, honest sigma.
+    Scenario sc = Scenario::fromJson(Scenario::preset("paper-group1").toJson(), "scenario");
+    sc.filter.timeOffsetState = true;
     const int n = mcRuns(3);
     SimDeviceOptions o;
     const double truth = std::getenv("STARCAL_OFFSET_MS") ? std::atof(std::getenv("STARCAL_OFFSET_MS")) * 1e-3 : 0.020;
@@ -193,13 +195,15 @@ class TstAttitudeOutput : public QObject {
     const Scenario dev = Scenario::fromJson(Scenario::preset("paper-group1").toJson(), "scenario");
     Scenario rx = dev;
     rx.filter.timeOffsetState = false;
+    Scenario rxOn = dev;
+    rxOn.filter.timeOffsetState = true;
     Scenario rxNoGate = rx;
     rxNoGate.filter.gateChi2 = 0.0;
     for (double ms : {3.0, 10.0, 20.0, 50.0}) {
       SimDeviceOptions o;
       o.starTimeOffset = ms * 1e-3;
       const Outcome off = run(rx, dev, 200, o);
-      const Outcome on = run(dev, dev, 200, o);
+      const Outcome on = run(rxOn, dev, 200, o);
       const Outcome ng = run(rxNoGate, dev, 200, o);
       QVERIFY(!off.e.hasTimeOffset);
       QString line = QString("offset %1 ms: ").arg(ms);
