@@ -92,7 +92,8 @@ void MainWindow::buildLiveDocks() {
   });
   connect(session_, &SessionController::stateChanged, this, &MainWindow::onRunState);
   connect(session_, &SessionController::failed, this, [this](const QString& m) {
-    if (session_->isLive()) linkPanel_->showError(m);
+    // mode() is still the previous session's when the request was refused before it started.
+    if (source_->source() == SourceSelector::Source::Live) linkPanel_->showError(m);
     report(tr("Cannot start: %1").arg(m), true);
   });
   connect(session_, &SessionController::finished, this, [this](SessionEndPtr e) {
