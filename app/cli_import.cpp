@@ -44,12 +44,12 @@ live::ImportOptions importOptions(const Args& a, const char* cmd) {
 void printSummary(const live::ImportSummary& s, const std::string& what) {
   std::fprintf(stderr,
                "%s: IMU %llu samples (%s: %s%s), %.1f s at %.3f ms; %llu star frames, %llu identified stars, %llu "
-               "unidentified spots; %llu clock pairs; %llu frames\n",
+               "unidentified spots, %llu attitude records; %llu clock pairs; %llu frames\n",
                what.c_str(), static_cast<unsigned long long>(s.imuSamples), s.imuFormat.c_str(), s.imuLayout.c_str(),
                s.imuRates ? ", rates integrated" : "", s.durationS, s.imuPeriodS * 1e3,
                static_cast<unsigned long long>(s.starFrames), static_cast<unsigned long long>(s.stars),
-               static_cast<unsigned long long>(s.spots), static_cast<unsigned long long>(s.clockPairs),
-               static_cast<unsigned long long>(s.frames));
+               static_cast<unsigned long long>(s.spots), static_cast<unsigned long long>(s.attitudes),
+               static_cast<unsigned long long>(s.clockPairs), static_cast<unsigned long long>(s.frames));
 }
 
 std::vector<ClockResidual> clockResiduals(const json& link) {
@@ -118,9 +118,13 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   s["verdict"] = verdictJson(verdict);
   if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), s.dump(2) + "\n");
   if (!quiet) {
-    std::printf("scenario %s, %.1f s of IMU data, %llu star frames, %llu stars used, %llu rejected\n", pipe.scenario().name.c_str(),
+    std::printf("scenario %s, %.1f s of IMU data, %llu star frames, %llu stars used, %llu rejected", pipe.scenario().name.c_str(),
                 r.endTime, static_cast<unsigned long long>(r.counters.starFrames),
                 static_cast<unsigned long long>(r.counters.starsUsed), static_cast<unsigned long long>(r.counters.starsRejected));
+    if (r.counters.attitudesUsed + r.counters.attitudesRejected > 0)
+      std::printf(", %llu attitudes used, %llu rejected", static_cast<unsigned long long>(r.counters.attitudesUsed),
+                  static_cast<unsigned long long>(r.counters.attitudesRejected));
+    std::printf("\n");
     if (const auto* id = pipe.feeder().identifier()) {
       const auto& c = id->counters();
       std::printf("spots: %llu in %llu frames: %llu identified, %llu unmatched, %llu ambiguous, %llu rejected; "

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 
+#include <Eigen/Cholesky>
 #include <erfa.h>
 
 #include "error.h"
@@ -446,6 +447,122 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
 // ---------------------------------------------------------------------------------------------
 // Star frames
 
+namespace {
+/// The attitude table of a tracker that outputs attitude (docs/formats.md, "Attitude records").
+/// lines[i] is the first line after the header; cols the parsed header.
+void readAttitudeTable(const std::string& path, const std::vector<std::string>& lines, std::size_t i,
+                       const std::vector<Column>& cols, const std::string& where, std::size_t hl, StarLog& log) {
+  static const char* kCov[6] = {"c_xx", "c_xy", "c_xz", "c_yy", "c_yz", "c_zz"};
+  static const char* kSig[3] = {"sigma_x", "sigma_y", "sigma_z"};
+  int ct = -1, cq[4] = {-1, -1, -1, -1}, cc[6] = {-1, -1, -1, -1, -1, -1}, csg[3] = {-1, -1, -1}, cf = -1, cn = -1;
+  std::int64_t tScale = 1;
+  double kCovU[6] = {1, 1, 1, 1, 1, 1}, kSigU[3] = {1, 1, 1};
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    const Column& col = cols[k];
+    const int kk = static_cast<int>(k);
+    bool known = false;
+    if (col.name == "t" || col.name == "time") {
+      if (!timeUnit(col.unit, tScale, log.clock)) fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
+      ct = kk;
+      known = true;
+    }
+    for (int a = 0; a < 4; ++a)
+      if (col.name == std::string("q_") + "wxyz"[a]) {
+        if (!col.unit.empty() && col.unit != "1") fail(where, hl, col.col, "expected a quaternion component without a unit, got '[" + col.unit + "]'");
+        cq[a] = kk;
+        known = true;
+      }
+    for (int a = 0; a < 6; ++a)
+      if (col.name == kCov[a]) {
+        if (col.unit == "rad2" || col.unit == "rad^2") kCovU[a] = 1.0;
+        else if (col.unit == "arcsec2" || col.unit == "arcsec^2") kCovU[a] = kArcsecR * kArcsecR;
+        else if (col.unit == "urad2" || col.unit == "urad^2") kCovU[a] = 1e-12;
+        else fail(where, hl, col.col, std::string("expected the covariance unit rad2, urad2 or arcsec2 for ") + kCov[a] + ", got '" + col.unit + "'");
+        cc[a] = kk;
+        known = true;
+      }
+    for (int a = 0; a < 3; ++a)
+      if (col.name == kSig[a]) {
+        if (!angleUnit(col.unit, kSigU[a])) fail(where, hl, col.col, std::string("expected an angle unit for ") + kSig[a] + " (rad, mrad, urad, deg, arcsec), got '" + col.unit + "'");
+        csg[a] = kk;
+        known = true;
+      }
+    if (col.name == "frame") { cf = kk; known = true; }
+    if (col.name == "stars") { cn = kk; known = true; }
+    if (col.name == "skip") known = true;
+    if (!known)
+      fail(where, hl, col.col, "expected an attitude column t, q_w, q_x, q_y, q_z, c_xx ... c_zz, sigma_x|y|z, frame, stars or skip, got '" + col.name + "'");
+  }
+  if (ct < 0) fail(where, hl, 1, "expected a time column t[unit]");
+  for (int a = 0; a < 4; ++a)
+    if (cq[a] < 0) fail(where, hl, 1, std::string("expected the quaternion column q_") + "wxyz"[a] + " (C_c_s, scalar first)");
+  const bool anyCov = cc[0] >= 0 || cc[1] >= 0 || cc[2] >= 0 || cc[3] >= 0 || cc[4] >= 0 || cc[5] >= 0;
+  const bool anySig = csg[0] >= 0 || csg[1] >= 0 || csg[2] >= 0;
+  if (anyCov && anySig) fail(where, hl, 1, "expected either the covariance c_xx ... c_zz or the sigmas sigma_x|y|z, got both");
+  if (!anyCov && !anySig) fail(where, hl, 1, "expected the attitude's covariance (c_xx c_xy c_xz c_yy c_yz c_zz) or its sigmas (sigma_x sigma_y sigma_z)");
+  for (int a = 0; a < 6 && anyCov; ++a)
+    if (cc[a] < 0) fail(where, hl, 1, std::string("expected the covariance column ") + kCov[a]);
+  for (int a = 0; a < 3 && anySig; ++a)
+    if (csg[a] < 0) fail(where, hl, 1, std::string("expected the sigma column ") + kSig[a]);
+  const Quat qAxes(log.axes.transpose());  // C_dev_s (v_s = axes v_dev)
+  for (; i < lines.size(); ++i) {
+    if (isComment(lines[i])) continue;
+    const std::vector<Field> fs = split(lines[i]);
+    if (fs.size() != cols.size())
+      fail(path, i + 1, fs.empty() ? 1 : fs.back().col, "expected " + std::to_string(cols.size()) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
+    LogAttitude a;
+    if (!parseTimeNs(fs[ct].text, tScale, a.t_ns)) fail(path, i + 1, fs[ct].col, "expected the time t (a number), got '" + fs[ct].text + "'");
+    if (!log.attitudes.empty() && a.t_ns <= log.attitudes.back().t_ns)
+      fail(path, i + 1, fs[ct].col, "expected a time after the previous record's (one attitude per time, in time order), got '" + fs[ct].text + "'");
+    double q[4];
+    for (int k = 0; k < 4; ++k)
+      if (!parseDouble(fs[cq[k]].text, q[k])) fail(path, i + 1, fs[cq[k]].col, std::string("expected q_") + "wxyz"[k] + " (a number), got '" + fs[cq[k]].text + "'");
+    const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(std::abs(qn - 1.0) <= 1e-6))
+      fail(path, i + 1, fs[cq[0]].col, "expected a unit quaternion (|q| = 1 to 1e-6), got |q| = " + std::to_string(qn));
+    const Quat qdev(q[0] / qn, q[1] / qn, q[2] / qn, q[3] / qn);  // C_c_dev
+    a.q_c_s = (qdev * qAxes).normalized();                          // C_c_s = C_c_dev C_dev_s
+    Mat3 c = Mat3::Zero();
+    if (anyCov) {
+      const int ij[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+      for (int k = 0; k < 6; ++k) {
+        double v;
+        if (!parseDouble(fs[cc[k]].text, v)) fail(path, i + 1, fs[cc[k]].col, std::string("expected ") + kCov[k] + " (a number), got '" + fs[cc[k]].text + "'");
+        c(ij[k][0], ij[k][1]) = c(ij[k][1], ij[k][0]) = v * kCovU[k];
+      }
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        double v;
+        if (!parseDouble(fs[csg[k]].text, v) || !(v > 0))
+          fail(path, i + 1, fs[csg[k]].col, std::string("expected ") + kSig[k] + " > 0, got '" + fs[csg[k]].text + "'");
+        c(k, k) = v * kSigU[k] * v * kSigU[k];
+      }
+    }
+    const Eigen::LLT<Mat3> llt(c);
+    if (llt.info() != Eigen::Success || !(c.diagonal().minCoeff() > 0))
+      fail(path, i + 1, fs[anyCov ? cc[0] : csg[0]].col, "expected a positive-definite covariance of the attitude error");
+    if (!(c.diagonal().maxCoeff() < 1.0))
+      fail(path, i + 1, fs[anyCov ? cc[0] : csg[0]].col, "expected an attitude sigma below 1 rad (is the unit right?)");
+    a.cov = log.axes * c * log.axes.transpose();
+    if (cf >= 0) {
+      std::string f = fs[cf].text;
+      std::transform(f.begin(), f.end(), f.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      if (f == "gcrs" || f == "icrs" || f == "1") a.frame = lk::attitude_frame::kGcrs;
+      else if (f == "simple-inertial" || f == "0") a.frame = lk::attitude_frame::kSimpleInertial;
+      else fail(path, i + 1, fs[cf].col, "expected the frame gcrs (1) or simple-inertial (0), got '" + fs[cf].text + "'");
+    }
+    if (cn >= 0) {
+      double v;
+      if (!parseDouble(fs[cn].text, v) || v < 0 || v > 65535 || v != std::floor(v))
+        fail(path, i + 1, fs[cn].col, "expected the number of stars used (0 to 65535), got '" + fs[cn].text + "'");
+      a.stars = static_cast<std::uint16_t>(v);
+    }
+    log.attitudes.push_back(a);
+  }
+  if (log.attitudes.empty()) throw InputError(path + ": the attitude log has no records");
+}
+}  // namespace
+
 StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
   const std::vector<std::string> lines = readLines(path, "star log");
   StarLog log;
@@ -470,16 +587,17 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
   }
   log.layout = layout;
   const std::vector<Column> cols = parseHeader(split(layout), where, hl);
+  for (const Column& col : cols)
+    if (col.name == "q_w" || col.name == "q_x" || col.name == "q_y" || col.name == "q_z") {
+      readAttitudeTable(path, lines, i, cols, where, hl, log);
+      return log;
+    }
   int ct = -1, cc = -1, ci = -1, cu[3] = {-1, -1, -1}, cs = -1, cm = -1;
   std::int64_t tScale = 1;
   double kSigma = 1.0;
   for (std::size_t k = 0; k < cols.size(); ++k) {
     const Column& col = cols[k];
     const int kk = static_cast<int>(k);
-    if (col.name == "q_w" || col.name == "q_x" || col.name == "q_y" || col.name == "q_z")
-      fail(where, hl, col.col,
-           "this file holds attitude records (q_w q_x q_y q_z): attitude-output trackers are not read by this version; "
-           "expected star records t code id u_x u_y u_z sigma mag");
     if (col.name == "t" || col.name == "time") {
       if (!timeUnit(col.unit, tScale, log.clock)) fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
       ct = kk;
@@ -670,7 +788,7 @@ json ImportSummary::toJson() const {
   };
   return {{"imu_samples", imuSamples}, {"imu_format", imuFormat}, {"imu_layout", imuLayout}, {"imu_rates", imuRates},
           {"imu_period_s", imuPeriodS}, {"imu_axes", mat(imuAxes)}, {"star_frames", starFrames}, {"stars", stars},
-          {"spots", spots},           {"star_layout", starLayout}, {"star_axes", mat(starAxes)},
+          {"spots", spots},           {"attitudes", attitudes},   {"star_layout", starLayout}, {"star_axes", mat(starAxes)},
           {"clock_pairs", clockPairs}, {"clock_layout", clockLayout}, {"frames", frames}, {"duration_s", durationS}};
 }
 
@@ -691,6 +809,7 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
   ClockLog clock;
   if (!opt.syncFile.empty()) clock = readClockLog(opt.syncFile);
   for (LogStarFrame& f : stars.frames) f.t_ns += opt.starOffsetNs;
+  for (LogAttitude& a : stars.attitudes) a.t_ns += opt.starOffsetNs;
 
   bool starOwnClock = false;
   for (const ClockPair& p : clock.pairs) starOwnClock |= p.clock == ClockPair::Clock::Stars;
@@ -748,6 +867,16 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
     }
     outs.push_back({starKey(f.t_ns), 1, starEnc.encode(sl)});
   }
+  for (const LogAttitude& a : stars.attitudes) {
+    lk::StarAttitude sa;
+    sa.frame_counter = counter++;
+    sa.exposure_mid_ns = a.t_ns;
+    sa.frame = a.frame;
+    sa.stars_used = a.stars;
+    sa.q_c_s = a.q_c_s;
+    sa.cov = {a.cov(0, 0), a.cov(0, 1), a.cov(0, 2), a.cov(1, 1), a.cov(1, 2), a.cov(2, 2)};
+    outs.push_back({starKey(a.t_ns), 1, starEnc.encode(sa)});
+  }
   std::uint32_t pps = 0;
   for (const ClockPair& p : clock.pairs) {
     lk::TimeSync ts;
@@ -789,6 +918,7 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
   m.imuPeriodS = static_cast<double>(imu.periodNs) * 1e-9;
   m.imuAxes = imu.axes;
   m.starFrames = stars.frames.size();
+  m.attitudes = stars.attitudes.size();
   m.stars = stars.stars;
   m.spots = stars.spots;
   m.starLayout = stars.layout;

@@ -81,6 +81,14 @@ struct LogStarFrame {
   std::int64_t t_ns = 0;  ///< mid-exposure, on the log's clock
   std::vector<LogStar> stars;
 };
+/// One attitude record of a tracker that outputs attitude (the log-line STAR_ATTITUDE).
+struct LogAttitude {
+  std::int64_t t_ns = 0;         ///< mid-exposure, on the log's clock
+  Quat q_c_s = Quat::Identity(); ///< C_c_s (axis map applied: s is StarCal's sensor frame)
+  Mat3 cov = Mat3::Zero();       ///< rad^2, attitude error e in s (C_s_c(meas) = Exp([e x]) C_s_c(true))
+  std::uint8_t frame = 1;        ///< reference frame c: 0 simple-inertial, 1 GCRS (link attitude_frame)
+  std::uint16_t stars = 0;       ///< stars in the solution, 0 = unknown
+};
 struct StarLogOptions {
   std::string columns;            ///< column map, as for the IMU
   std::optional<Mat3> axes;       ///< C_s_dev; unset: identity
@@ -91,10 +99,14 @@ struct StarLog {
   Mat3 axes = Mat3::Identity();
   std::vector<LogStarFrame> frames;
   std::uint64_t stars = 0, spots = 0;  ///< identified stars and unidentified spots
+  /// Attitude records instead of star frames (a header with q_w q_x q_y q_z): then frames is empty.
+  std::vector<LogAttitude> attitudes;
 };
 /// Star frames: lines with the same time form one frame (times must not decrease). A file whose
-/// header has q_w q_x q_y q_z instead of code/id/u_* holds attitude records (reserved for
-/// trackers that output attitude): refused here with that reason.
+/// header has q_w q_x q_y q_z instead of code/id/u_* holds attitude records (docs/formats.md,
+/// "Attitude records"): t, the quaternion C_c_s, its covariance (c_xx c_xy c_xz c_yy c_yz c_zz
+/// in rad2 or arcsec2) or sigmas (sigma_x sigma_y sigma_z, an angle unit), and optionally the
+/// frame (gcrs | simple-inertial, default gcrs) and the stars used.
 StarLog readStarLog(const std::string& path, const StarLogOptions& opt = {});
 
 /// Clock pairs: device time against TAI (tai[s]), GPS (gps[s]) or UTC (utc[iso]); optional
@@ -120,6 +132,7 @@ struct ImportOptions {
 };
 struct ImportSummary {
   std::uint64_t imuSamples = 0, starFrames = 0, stars = 0, spots = 0, clockPairs = 0, frames = 0;
+  std::uint64_t attitudes = 0;  ///< attitude records (a tracker that outputs attitude)
   std::string imuFormat, imuLayout, starLayout, clockLayout;
   bool imuRates = false;
   double imuPeriodS = 0.0, durationS = 0.0;

@@ -21,7 +21,12 @@ Then `starcal-cli import` writes a recording, `starcal-cli replay` and `starcal-
 run it, and the test checks: every eps, nabla and alpha within 3 sigma of the truth, verdict
 PASS, replay == calibrate, at least 99 % of the true stars identified and no more identified
 than there were true stars.
-usage: device_logs.py BINARY_DIR SOURCE_DIR [--keep DIR] [--table]
+With --attitude the tracker is one that outputs attitude (docs/formats.md, "Attitude records"): each
+second its C_c_s against the GCRS (the script's own sky model), with an error of 1", 1" and 8" (about the
+boresight) drawn from the covariance it writes, in its own axes (x forward, y right, z down against
+StarCal's sensor frame: the axis map --star-axes frd). Checked: the same, with at least 99 % of the
+attitude records used instead of the identification counts.
+usage: device_logs.py BINARY_DIR SOURCE_DIR [--keep DIR] [--table] [--attitude]
 """
 import calendar
 import csv
@@ -37,6 +42,7 @@ BIN = os.path.join(sys.argv[1], "app", "starcal-cli")
 SRC = sys.argv[2]
 KEEP = sys.argv[sys.argv.index("--keep") + 1] if "--keep" in sys.argv else None
 TABLE = "--table" in sys.argv
+ATTITUDE = "--attitude" in sys.argv
 
 AS = math.pi / 180 / 3600
 DEG = math.pi / 180
@@ -401,6 +407,68 @@ def write_stars(path):
     return nframes, nstars, nfalse, resolvable[0]
 
 
+def dcm_to_quat(C):
+    """Scalar-first Hamilton quaternion of a rotation matrix (v_a = C v_b), Shepperd's method."""
+    tr_ = C[0][0] + C[1][1] + C[2][2]
+    cands = [tr_, C[0][0], C[1][1], C[2][2]]
+    k = max(range(4), key=lambda i: cands[i])
+    if k == 0:
+        w = math.sqrt(1 + tr_) / 2
+        q = [w, (C[2][1] - C[1][2]) / (4 * w), (C[0][2] - C[2][0]) / (4 * w), (C[1][0] - C[0][1]) / (4 * w)]
+    elif k == 1:
+        x = math.sqrt(1 + 2 * C[0][0] - tr_) / 2
+        q = [(C[2][1] - C[1][2]) / (4 * x), x, (C[0][1] + C[1][0]) / (4 * x), (C[0][2] + C[2][0]) / (4 * x)]
+    elif k == 2:
+        y = math.sqrt(1 + 2 * C[1][1] - tr_) / 2
+        q = [(C[0][2] - C[2][0]) / (4 * y), (C[0][1] + C[1][0]) / (4 * y), y, (C[1][2] + C[2][1]) / (4 * y)]
+    else:
+        z = math.sqrt(1 + 2 * C[2][2] - tr_) / 2
+        q = [(C[1][0] - C[0][1]) / (4 * z), (C[0][2] + C[2][0]) / (4 * z), (C[1][2] + C[2][1]) / (4 * z), z]
+    return q if q[0] >= 0 else [-x for x in q]
+
+
+ATT_SIGMA = [1.0 * AS, 1.0 * AS, 8.0 * AS]  # the tracker's attitude error in s: cross-boresight, about it
+A_S_DEV = [[0, 1, 0], [1, 0, 0], [0, 0, -1]]  # v_s = A v_dev: the tracker's x forward, y right, z down (frd)
+
+
+def write_attitudes(path):
+    """An attitude-output tracker: C_c_s (c = GCRS) per second, in the tracker's own axes."""
+    NPB, _ = sky_model(T_END / 2)
+    E = [-math.sin(lon), math.cos(lon), 0.0]
+    Nn = [-math.sin(lat) * math.cos(lon), -math.sin(lat) * math.sin(lon), math.cos(lat)]
+    U = [math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat)]
+    C_n_e = [E, Nn, U]
+    _, gast0 = sky_model(0.0)
+    cov_s = [[ATT_SIGMA[i] ** 2 if i == j else 0.0 for j in range(3)] for i in range(3)]
+    cov_dev = mm(mm(tr(A_S_DEV), cov_s), A_S_DEV)  # e_s = A e_dev
+    lines = ["# written by tests/live/device_logs.py --attitude: C_c_s of an attitude-output tracker, c = GCRS\n",
+             "t[s] q_w q_x q_y q_z c_xx[arcsec2] c_xy[arcsec2] c_xz[arcsec2] c_yy[arcsec2] c_yz[arcsec2] "
+             "c_zz[arcsec2] frame stars\n"]
+    n = 0
+    for k in range(1, int(T_END) + 1):
+        tt = float(k) + 0.5
+        if tt > T_END - 1:
+            break
+        gast = gast0 + WIE * tt
+        C_n_tod = mm(C_n_e, P3(gast))
+        C, _ = attitude(tt)
+        C_n_s = mm(C, C_m_s)
+        C_gcrs_n = mm(tr(NPB), tr(C_n_tod))  # v_tod = NPB v_gcrs, r_n = C_n_tod v_tod
+        C_c_s = mm(C_gcrs_n, C_n_s)
+        # measured C_s_c = Exp([e x]) C_s_c(true), so C_c_s(meas) = C_c_s(true) Exp(-[e x])
+        e = [rng.gauss(0, ATT_SIGMA[i]) for i in range(3)]
+        ang = math.sqrt(sum(x * x for x in e))
+        C_meas = mm(C_c_s, rot_axis([x / ang for x in e], -ang)) if ang > 0 else C_c_s
+        q = dcm_to_quat(mm(C_meas, A_S_DEV))  # C_c_dev = C_c_s C_s_dev
+        c = [cov_dev[0][0], cov_dev[0][1], cov_dev[0][2], cov_dev[1][1], cov_dev[1][2], cov_dev[2][2]]
+        lines.append("%.6f %.12f %.12f %.12f %.12f " % (GPS_SOW0 + tt, q[0], q[1], q[2], q[3]) +
+                     " ".join("%.6g" % (x / AS ** 2) for x in c) + " gcrs 12\n")
+        n += 1
+    with open(path, "w") as fh:
+        fh.writelines(lines)
+    return n
+
+
 def write_sync(path):
     y, mo, d, h, mi, s = EPOCH
     tai0 = calendar.timegm((y, mo, d, h, mi, s)) + TAI_MINUS_UTC  # TAI s since 1970 TAI
@@ -434,15 +502,19 @@ def main():
     os.makedirs(d, exist_ok=True)
     imu, st, sy, sc = (os.path.join(d, n) for n in ("imu.txt", "stars.txt", "sync.txt", "scenario.json"))
     n_imu = write_imu(imu)
-    nframes, nstars, nfalse, nres = write_stars(st)
+    if ATTITUDE:
+        natt = write_attitudes(st)
+        print(f"wrote {n_imu} IMU samples and {natt} attitude records in {d}")
+    else:
+        nframes, nstars, nfalse, nres = write_stars(st)
+        print(f"wrote {n_imu} IMU samples, {nframes} star frames with {nstars} star spots ({nres} resolvable stars) "
+              f"and {nfalse} false spots in {d}")
     write_sync(sy)
     json.dump(scenario(), open(sc, "w"), indent=1)
-    print(f"wrote {n_imu} IMU samples, {nframes} star frames with {nstars} star spots ({nres} resolvable stars) and "
-          f"{nfalse} false spots in {d}")
     rec = os.path.join(d, "session.scr")
     if os.path.exists(rec):
         os.remove(rec)
-    common = ["--imu", imu, "--stars", st, "--sync", sy, "--scenario", sc]
+    common = ["--imu", imu, "--stars", st, "--sync", sy, "--scenario", sc] + (["--star-axes", "frd"] if ATTITUDE else [])
     r = subprocess.run([BIN, "import"] + common + ["--out", rec], capture_output=True, text=True)
     if r.returncode != 0:
         raise SystemExit(f"import failed ({r.returncode}): {r.stderr}")
@@ -477,6 +549,18 @@ def main():
     for name, j in (("replay", a), ("calibrate", b)):
         if j["verdict"]["status"] != "PASS":
             fails.append(f"{name}: verdict {j['verdict']['status']}: {j['verdict']['reasons']}")
+    if ATTITUDE:
+        au = b.get("attitude_updates") or {}
+        print("attitude updates:", json.dumps(au))
+        if au.get("used", 0) < 0.99 * natt:
+            fails.append(f"attitude updates: {au} of {natt} records (< 99 % used)")
+        if b["alignment"].get("method") != "stars":
+            fails.append(f"alignment: {b['alignment']}")
+        if fails:
+            print("FAIL:\n  " + "\n  ".join(fails))
+            sys.exit(1)
+        print("PASS")
+        return
     ident = b.get("identification") or {}
     print("identification:", json.dumps(ident))
     print(f"identified {ident.get('identified', 0)} spots: {100.0 * ident.get('identified', 0) / nres:.2f} % of the {nres} "

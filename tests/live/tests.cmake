@@ -33,4 +33,7 @@ endforeach()
 if(Python3_Interpreter_FOUND)
   add_test(NAME tst_device_logs COMMAND ${Python3_EXECUTABLE} ${STARCAL_LIVE_TEST_DIR}/device_logs.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(tst_device_logs PROPERTIES LABELS "e2e" TIMEOUT 600)
+  # The same rig with an attitude-output tracker: an attitude log in the tracker's own axes (frd).
+  add_test(NAME tst_device_logs_attitude COMMAND ${Python3_EXECUTABLE} ${STARCAL_LIVE_TEST_DIR}/device_logs.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} --attitude)
+  set_tests_properties(tst_device_logs_attitude PROPERTIES LABELS "e2e" TIMEOUT 600)
 endif()

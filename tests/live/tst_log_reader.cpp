@@ -44,6 +44,7 @@ class TstLogReader : public QObject {
   void columnMap();
   void axisMaps();
   void starLog();
+  void attitudeLog();
   void clockLog();
   void errorsNameFileLineColumn();
   void importReplays();
@@ -144,9 +145,57 @@ void TstLogReader::starLog() {
   QVERIFY(log.frames[2].stars.empty());
   QCOMPARE(log.spots, 1u);
   QCOMPARE(log.stars, 2u);
-  // Attitude records are reserved: refused with the reason.
-  const std::string q = write(d, "att.txt", "t[s] q_w q_x q_y q_z sigma[arcsec]\n1 1 0 0 0 5\n");
-  QVERIFY(errorOf([&] { readStarLog(q); }).find("attitude records") != std::string::npos);
+}
+
+void TstLogReader::attitudeLog() {
+  QTemporaryDir d;
+  // C_c_dev a 90 deg turn about z: q = (cos 45, 0, 0, sin 45); the tracker's axes frd against s.
+  const double h = std::sqrt(0.5);
+  char buf[600];
+  std::snprintf(buf, sizeof buf,
+                "# an attitude-output tracker\n"
+                "t[ms] q_w q_x q_y q_z c_xx[arcsec2] c_xy[arcsec2] c_xz[arcsec2] c_yy[arcsec2] c_yz[arcsec2] c_zz[arcsec2] frame stars\n"
+                "1000 %.12f 0 0 %.12f 1 0.5 0 4 0 100 gcrs 7\n"
+                "2000 %.12f 0 0 %.12f 1 0.5 0 4 0 100 simple-inertial 0\n",
+                h, h, h, h);
+  StarLogOptions o;
+  o.axes = parseAxisMap("frd", "--star-axes");
+  const StarLog log = readStarLog(write(d, "att.txt", buf), o);
+  QVERIFY(log.frames.empty());
+  QCOMPARE(log.attitudes.size(), std::size_t(2));
+  const LogAttitude& a = log.attitudes[0];
+  QCOMPARE(a.t_ns, std::int64_t(1'000'000'000));
+  QCOMPARE(a.frame, std::uint8_t(1));
+  QCOMPARE(a.stars, std::uint16_t(7));
+  QCOMPARE(log.attitudes[1].frame, std::uint8_t(0));
+  // C_c_s = C_c_dev C_dev_s with v_s = A v_dev (A = frd: y, x, -z).
+  const Mat3 A = *o.axes;
+  const Mat3 C_c_dev = Quat(h, 0, 0, h).toRotationMatrix();
+  QVERIFY((a.q_c_s.toRotationMatrix() - C_c_dev * A.transpose()).norm() < 1e-12);
+  // The covariance turns with the axes: cov_s = A cov_dev A^T.
+  const double as2 = std::pow(4.84813681109536e-6, 2);
+  Mat3 cdev;
+  cdev << 1, 0.5, 0, 0.5, 4, 0, 0, 0, 100;
+  QVERIFY((a.cov - A * (cdev * as2) * A.transpose()).norm() < 1e-6 * as2);
+  QVERIFY(std::abs(a.cov(0, 0) - 4 * as2) < 1e-9 * as2);  // s_x = dev_y
+  // Sigmas per axis instead of a covariance.
+  const StarLog s2 = readStarLog(write(d, "att2.txt", "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec]\n1 1 0 0 0 1 2 20\n"));
+  QVERIFY(std::abs(s2.attitudes[0].cov(2, 2) - 400 * as2) < 1e-9 * as2);
+  QCOMPARE(s2.attitudes[0].frame, std::uint8_t(1));  // GCRS by default
+  // Errors name file:line:column and what was expected.
+  const std::string hdr = "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec]\n";
+  const std::string e1 = errorOf([&] { readStarLog(write(d, "e1.txt", hdr + "1 1 0 0 0.01 1 1 1\n")); });
+  QVERIFY2(e1.find("e1.txt:2:3: expected a unit quaternion") != std::string::npos, e1.c_str());
+  const std::string e2 = errorOf([&] { readStarLog(write(d, "e2.txt", "t[s] q_w q_x q_y q_z c_xx[rad2] c_xy[rad2] c_xz[rad2] c_yy[rad2] c_yz[rad2] c_zz[rad2]\n1 1 0 0 0 1e-10 2e-10 0 1e-10 0 1e-10\n")); });
+  QVERIFY2(e2.find("e2.txt:2:") != std::string::npos && e2.find("positive-definite") != std::string::npos, e2.c_str());
+  const std::string e3 = errorOf([&] { readStarLog(write(d, "e3.txt", "t[s] q_w q_x q_y q_z\n1 1 0 0 0\n")); });
+  QVERIFY2(e3.find("e3.txt:1:1: expected the attitude's covariance") != std::string::npos, e3.c_str());
+  const std::string e4 = errorOf([&] { readStarLog(write(d, "e4.txt", hdr + "2 1 0 0 0 1 1 1\n1 1 0 0 0 1 1 1\n")); });
+  QVERIFY2(e4.find("e4.txt:3:1: expected a time after the previous record's") != std::string::npos, e4.c_str());
+  const std::string e5 = errorOf([&] { readStarLog(write(d, "e5.txt", hdr.substr(0, hdr.size() - 1) + " frame\n1 1 0 0 0 1 1 1 itrs\n")); });
+  QVERIFY2(e5.find("e5.txt:2:") != std::string::npos && e5.find("expected the frame gcrs") != std::string::npos, e5.c_str());
+  const std::string e6 = errorOf([&] { readStarLog(write(d, "e6.txt", "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec] u_x\n")); });
+  QVERIFY2(e6.find("e6.txt:1:") != std::string::npos && e6.find("expected an attitude column") != std::string::npos, e6.c_str());
 }
 
 void TstLogReader::clockLog() {
@@ -228,6 +277,16 @@ void TstLogReader::importReplays() {
   QCOMPARE(a.session().counters().stars_unidentified, 2u);
   QCOMPARE(a.session().counters().time_sync_frames, 3u);
   QCOMPARE(a.feeder().summaryJson(a.session().linkJson()).dump(), b.feeder().summaryJson(b.session().linkJson()).dump());
+  // An attitude log imports to STAR_ATTITUDE frames: every record reaches the receiver.
+  o.starFile = write(d, "att.txt", "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec]\n1 1 0 0 0 1 1 10\n2 1 0 0 0 1 1 10\n3 1 0 0 0 1 1 10\n");
+  const ImportedSession sa = importLogs(o, sc);
+  QCOMPARE(sa.summary.attitudes, 3u);
+  QCOMPARE(sa.summary.starFrames, 0u);
+  QCOMPARE(sa.header["import"]["attitudes"].get<int>(), 3);
+  LivePipeline c(sa.header);
+  for (const Record& rr : sa.records) c.apply(rr);
+  c.finish();
+  QCOMPARE(c.session().counters().attitude_frames, 3u);
 }
 
 QTEST_GUILESS_MAIN(TstLogReader)
