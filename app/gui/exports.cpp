@@ -174,6 +174,9 @@ QString certificateHtml(const ReportInput& in) {
     h += QStringLiteral("</ul>");
     h += QObject::tr("<p class='small'>Stars used %1, rejected %2; velocity updates %3.</p>")
              .arg(r.counters.starsUsed).arg(r.counters.starsRejected).arg(r.counters.velocityUpdates);
+    if (r.counters.attitudesUsed + r.counters.attitudesRejected > 0)
+      h += QObject::tr("<p class='small'>Tracker attitudes used %1, rejected %2.</p>")
+               .arg(r.counters.attitudesUsed).arg(r.counters.attitudesRejected);
   }
 
   h += QObject::tr("<h2>Data source</h2>");
@@ -183,7 +186,9 @@ QString certificateHtml(const ReportInput& in) {
       row(QObject::tr("Source"), QObject::tr("simulation, seed %1 (settings in the appendix)").arg(in.run ? in.run->seed : s.seed));
       break;
     case RunOutcome::Source::Replay:
-      row(QObject::tr("Source"), QObject::tr("replay of a recording"));
+      row(QObject::tr("Source"), o.importedFrom.isEmpty() ? QObject::tr("replay of a recording")
+                                                          : QObject::tr("device logs, imported into a recording"));
+      if (!o.importedFrom.isEmpty()) row(QObject::tr("Logs"), o.importedFrom.toHtmlEscaped());
       row(QObject::tr("File"), o.sourceFile.toHtmlEscaped());
       row(QObject::tr("SHA-256"), QStringLiteral("<span style='font-family:monospace'>%1</span>").arg(o.sourceSha256.isEmpty() ? QObject::tr("not computed") : o.sourceSha256));
       break;

@@ -99,8 +99,14 @@ int main(int argc, char** argv) {
   QCommandLineOption operatorOpt("operator", "The operator named on the certificate (saved in the settings).", "NAME");
   QCommandLineOption midShot("midrun-screenshot", "Also save a PNG of the window when the run is half done "
                              "(with a replay or live source also FILE-health.png with the Link-health dock raised).", "FILE");
+  QCommandLineOption imuLogOpt("imu-log", "Source: device logs (docs/formats.md), the IMU log FILE; with --star-log.", "FILE");
+  QCommandLineOption starLogOpt("star-log", "Device logs: the star log FILE (stars, spots or attitude records).", "FILE");
+  QCommandLineOption syncLogOpt("sync-log", "Device logs: the clock pairs FILE (optional).", "FILE");
+  QCommandLineOption imuAxesOpt("imu-axes", "Device logs: the IMU's axis map (rfu, frd, y,x,-z, ...).", "MAP");
+  QCommandLineOption starAxesOpt("star-axes", "Device logs: the star sensor's axis map.", "MAP");
   cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, formShot, mcShot,
-                 mcRuns, allTabs, replayOpt, listenOpt, idleOpt, recordOpt, midShot, sizeOpt, operatorOpt});
+                 mcRuns, allTabs, replayOpt, listenOpt, idleOpt, recordOpt, midShot, sizeOpt, operatorOpt, imuLogOpt, starLogOpt,
+                 syncLogOpt, imuAxesOpt, starAxesOpt});
   cl.addPositionalArgument("file", "Scenario or plan JSON file to open.", "[file]");
   cl.process(app);
 
@@ -153,9 +159,23 @@ int main(int argc, char** argv) {
     sc.seed = cl.value(seedOpt).toULongLong();
     w.setScenario(sc);
   }
-  if (cl.isSet(replayOpt) && cl.isSet(listenOpt)) {
-    std::fprintf(stderr, "starcal: give --replay or --listen, not both\n");
+  if (int(cl.isSet(replayOpt)) + int(cl.isSet(listenOpt)) + int(cl.isSet(imuLogOpt) || cl.isSet(starLogOpt)) > 1) {
+    std::fprintf(stderr, "starcal: give one source: --replay, --listen or --imu-log with --star-log\n");
     return 2;
+  }
+  if (cl.isSet(imuLogOpt) != cl.isSet(starLogOpt)) {
+    std::fprintf(stderr, "starcal: device logs need both --imu-log FILE and --star-log FILE\n");
+    return 2;
+  }
+  if (cl.isSet(imuLogOpt)) {
+    SourceSelector::DeviceLogs d;
+    d.imu = cl.value(imuLogOpt);
+    d.stars = cl.value(starLogOpt);
+    d.sync = cl.value(syncLogOpt);
+    d.imuAxes = cl.value(imuAxesOpt);
+    d.starAxes = cl.value(starAxesOpt);
+    w.sourceSelector()->setDeviceLogs(d);
+    w.sourceSelector()->setSource(SourceSelector::Source::DeviceLog);
   }
   if (cl.isSet(replayOpt)) {
     w.sourceSelector()->setSource(SourceSelector::Source::Replay);

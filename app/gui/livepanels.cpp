@@ -91,8 +91,9 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   combo_->addItem(tr("Simulation"));
   combo_->addItem(tr("Replay of a recording"));
   combo_->addItem(tr("Live link"));
-  combo_->setToolTip(tr("What the Start button runs: the scenario's simulation, a recorded session (.scr) "
-                        "or a device on the link set in the Link dock"));
+  combo_->addItem(tr("Device log…"));
+  combo_->setToolTip(tr("What the Start button runs: the scenario's simulation, a recorded session (.scr), "
+                        "a device on the link set in the Link dock, or an IMU log and a star log from files"));
   replayRow_ = new QWidget(this);
   file_ = new QLineEdit(replayRow_);
   file_->setObjectName(QStringLiteral("replay-file"));
@@ -107,6 +108,50 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   lay->addWidget(combo_);
   lay->addWidget(replayRow_);
   replayRow_->setVisible(false);
+  // Device logs: the IMU and star logs (and clock pairs), their layout and axis maps.
+  logRows_ = new QWidget(this);
+  auto* form = new QFormLayout(logRows_);
+  form->setContentsMargins(0, 0, 0, 0);
+  auto fileRow = [this, form](QLineEdit*& edit, const char* name, const QString& label, const QString& placeholder,
+                              const QString& caption) {
+    auto* row = new QWidget(logRows_);
+    edit = new QLineEdit(row);
+    edit->setObjectName(QString::fromLatin1(name));
+    edit->setPlaceholderText(placeholder);
+    auto* b = new QPushButton(tr("Browse…"), row);
+    auto* h = new QHBoxLayout(row);
+    h->setContentsMargins(0, 0, 0, 0);
+    h->addWidget(edit, 1);
+    h->addWidget(b);
+    form->addRow(label, row);
+    QLineEdit* e = edit;
+    connect(b, &QPushButton::clicked, this, [this, e, caption] {
+      const QString p = QFileDialog::getOpenFileName(this, caption, QFileInfo(e->text()).absolutePath(),
+                                                     tr("Logs (*.txt *.csv *.log *.dat);;All files (*)"));
+      if (!p.isEmpty()) e->setText(p);
+    });
+  };
+  fileRow(imuLog_, "log-imu", tr("IMU log"), tr("imu.txt"), tr("IMU log"));
+  fileRow(starLog_, "log-stars", tr("Star log"), tr("stars.txt (stars, spots or attitudes)"), tr("Star log"));
+  fileRow(syncLog_, "log-sync", tr("Clock pairs"), tr("optional"), tr("Clock pairs"));
+  imuFormat_ = new QComboBox(logRows_);
+  imuFormat_->setObjectName(QStringLiteral("log-imu-format"));
+  for (const char* f : {"auto", "starcal", "kf-gins", "psins"}) imuFormat_->addItem(QString::fromLatin1(f));
+  imuFormat_->setToolTip(tr("auto: the file's header line, else a 7-column KF-GINS or PSINS file"));
+  form->addRow(tr("IMU format"), imuFormat_);
+  imuAxes_ = new QLineEdit(logRows_);
+  imuAxes_->setObjectName(QStringLiteral("log-imu-axes"));
+  imuAxes_->setPlaceholderText(tr("the layout's own (KF-GINS: frd)"));
+  imuAxes_->setToolTip(tr("From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed "
+                          "permutation such as y,x,-z, or nine numbers"));
+  form->addRow(tr("IMU axes"), imuAxes_);
+  starAxes_ = new QLineEdit(logRows_);
+  starAxes_->setObjectName(QStringLiteral("log-star-axes"));
+  starAxes_->setPlaceholderText(tr("rfu (as the sensor frame s)"));
+  starAxes_->setToolTip(tr("From the star sensor's axes to StarCal's s, as for the IMU"));
+  form->addRow(tr("Star axes"), starAxes_);
+  lay->addWidget(logRows_);
+  logRows_->setVisible(false);
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString dir = file_->text().isEmpty() ? LinkSettingsPanel::defaultRecordPath() : file_->text();
     const QString p = QFileDialog::getOpenFileName(this, tr("Replay a recording"), QFileInfo(dir).absolutePath(),
@@ -115,6 +160,7 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   });
   connect(combo_, &QComboBox::currentIndexChanged, this, [this](int i) {
     replayRow_->setVisible(i == static_cast<int>(Source::Replay));
+    logRows_->setVisible(i == static_cast<int>(Source::DeviceLog));
     emit sourceChanged(static_cast<Source>(i));
   });
 }
@@ -123,6 +169,27 @@ SourceSelector::Source SourceSelector::source() const { return static_cast<Sourc
 void SourceSelector::setSource(Source s) { combo_->setCurrentIndex(static_cast<int>(s)); }
 QString SourceSelector::replayFile() const { return file_->text().trimmed(); }
 void SourceSelector::setReplayFile(const QString& path) { file_->setText(path); }
+
+SourceSelector::DeviceLogs SourceSelector::deviceLogs() const {
+  DeviceLogs d;
+  d.imu = imuLog_->text().trimmed();
+  d.stars = starLog_->text().trimmed();
+  d.sync = syncLog_->text().trimmed();
+  d.imuFormat = imuFormat_->currentText();
+  d.imuAxes = imuAxes_->text().trimmed();
+  d.starAxes = starAxes_->text().trimmed();
+  return d;
+}
+
+void SourceSelector::setDeviceLogs(const DeviceLogs& d) {
+  imuLog_->setText(d.imu);
+  starLog_->setText(d.stars);
+  syncLog_->setText(d.sync);
+  const int k = imuFormat_->findText(d.imuFormat);
+  imuFormat_->setCurrentIndex(k < 0 ? 0 : k);
+  imuAxes_->setText(d.imuAxes);
+  starAxes_->setText(d.starAxes);
+}
 
 // ---------------------------------------------------------------------------------------------
 LinkSettingsPanel::LinkSettingsPanel(QWidget* parent) : QWidget(parent) {

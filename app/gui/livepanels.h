@@ -23,17 +23,27 @@ class QTimer;
 
 namespace starcal::gui {
 
-/// Simulation | Replay (with its file) | Live link.
+/// Simulation | Replay (with its file) | Live link | Device log (IMU and star logs, docs/formats.md).
 class SourceSelector : public QWidget {
   Q_OBJECT
  public:
-  enum class Source { Simulation = 0, Replay = 1, Live = 2 };
+  enum class Source { Simulation = 0, Replay = 1, Live = 2, DeviceLog = 3 };
+  /// The files and layout options of a device-log source (as `starcal-cli import`).
+  struct DeviceLogs {
+    QString imu, stars, sync;  ///< sync: clock pairs, may be empty
+    QString imuFormat = QStringLiteral("auto");  ///< auto | starcal | kf-gins | psins
+    QString imuAxes, starAxes;  ///< axis maps ("" = the layout's own / identity)
+  };
   explicit SourceSelector(QWidget* parent = nullptr);
   Source source() const;
   void setSource(Source s);
   QString replayFile() const;
   void setReplayFile(const QString& path);
+  DeviceLogs deviceLogs() const;
+  void setDeviceLogs(const DeviceLogs& d);
   QComboBox* combo() const { return combo_; }
+  QLineEdit* imuLogEdit() const { return imuLog_; }
+  QLineEdit* starLogEdit() const { return starLog_; }
 
  signals:
   void sourceChanged(starcal::gui::SourceSelector::Source s);
@@ -42,6 +52,9 @@ class SourceSelector : public QWidget {
   QComboBox* combo_;
   QWidget* replayRow_;
   QLineEdit* file_;
+  QWidget* logRows_;
+  QLineEdit *imuLog_, *starLog_, *syncLog_, *imuAxes_, *starAxes_;
+  QComboBox* imuFormat_;
 };
 
 /// Transport, address, serial settings, recording and idle timeout of a live session.

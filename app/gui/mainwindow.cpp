@@ -367,7 +367,8 @@ void MainWindow::saveSettings() {
 }
 
 MainWindow::Handover MainWindow::handover() const {
-  return Handover{scenario(), currentFile_, modified_, lastRun_, outcome_, static_cast<int>(source_->source()), source_->replayFile()};
+  return Handover{scenario(), currentFile_, modified_, lastRun_, outcome_, static_cast<int>(source_->source()), source_->replayFile(),
+                  source_->deviceLogs()};
 }
 
 void MainWindow::takeOver(const Handover& h) {
@@ -376,6 +377,7 @@ void MainWindow::takeOver(const Handover& h) {
   modified_ = h.modified;
   updateTitle();
   if (!h.replayFile.isEmpty()) source_->setReplayFile(h.replayFile);
+  source_->setDeviceLogs(h.logs);
   source_->setSource(static_cast<SourceSelector::Source>(h.source));
   if (h.lastRun) {
     lastRun_ = h.lastRun;
@@ -664,6 +666,7 @@ void MainWindow::onFinished(const SessionEndPtr& e) {
     QFile f(outcome_.sourceFile);
     QCryptographicHash sha(QCryptographicHash::Sha256);
     if (f.open(QIODevice::ReadOnly) && sha.addData(&f)) outcome_.sourceSha256 = QString::fromLatin1(sha.result().toHex());
+    outcome_.importedFrom = importedLogs_;
   } else if (!sim) {
     outcome_.linkUrl = linkPanel_->url();
   }

@@ -12,6 +12,7 @@
 #include <QMainWindow>
 #include <QPointer>
 
+#include "livepanels.h"
 #include "observabilitycontroller.h"
 #include "panels.h"
 #include "sessioncontroller.h"
@@ -125,6 +126,7 @@ class MainWindow : public QMainWindow {
     RunOutcome outcome;  ///< of lastRun
     int source = 0;      ///< SourceSelector::Source of the run panel
     QString replayFile;  ///< the replay source's file
+    SourceSelector::DeviceLogs logs;  ///< the device-log source's files and options
   };
   Handover handover() const;
   void takeOver(const Handover& h);
@@ -194,6 +196,7 @@ class MainWindow : public QMainWindow {
   QLabel* viewHint_ = nullptr;
   void applyPlotView();
   RunOutcome outcome_;    ///< of lastRun_: verdict, tolerance, source (banner, certificate)
+  QString importedLogs_;  ///< the device logs the replay was imported from ("" = a recording)
   /// The plan dock folds away while a run goes (the plots keep their height on a laptop screen).
   bool planDockFolded_ = false;
   QMenu* recentMenu_ = nullptr;

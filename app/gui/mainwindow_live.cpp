@@ -4,12 +4,17 @@
 // (simulation, replay, live link). The rest of the window (plots, final table, progress) does not
 // care which source runs: the controller sends the same RunBatch and SessionEnd for all.
 #include <QAction>
+#include <QFileInfo>
+#include <QDir>
+#include <QDateTime>
+#include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QStatusBar>
 #include <QLabel>
 #include <QScrollArea>
 
+#include "live/log_reader.h"
 #include "sessioncontroller.h"
 #include "livepanels.h"
 #include "mainwindow.h"
@@ -65,7 +70,7 @@ void MainWindow::buildLiveDocks() {
 
   connect(source_, &SourceSelector::sourceChanged, this, [this, linkDock, procDock](SourceSelector::Source s) {
     if (s == SourceSelector::Source::Live) linkDock->raise();
-    else if (s == SourceSelector::Source::Replay) procDock->raise();
+    else if (s == SourceSelector::Source::Replay || s == SourceSelector::Source::DeviceLog) procDock->raise();
     else scenarioDock_->raise();
     updateLiveControls();
   });
@@ -108,7 +113,49 @@ void MainWindow::buildLiveDocks() {
 }
 
 bool MainWindow::sessionRequest(SessionRequest* req, QString* error) {
+  importedLogs_.clear();
   switch (source_->source()) {
+    case SourceSelector::Source::DeviceLog: {
+      // The logs become a recording (as `starcal-cli import`), which then replays like any other:
+      // one pipeline for every source. The receiver's scenario is the one in the window.
+      const SourceSelector::DeviceLogs d = source_->deviceLogs();
+      if (d.imu.isEmpty() || d.stars.isEmpty()) {
+        *error = tr("Device log: choose the IMU log and the star log");
+        return false;
+      }
+      live::ImportOptions o;
+      o.imuFile = d.imu.toStdString();
+      o.starFile = d.stars.toStdString();
+      o.syncFile = d.sync.toStdString();
+      o.imu.format = d.imuFormat.toStdString();
+      const QString out = QFileInfo(LinkSettingsPanel::defaultRecordPath()).absolutePath() +
+                          QStringLiteral("/import-%1-%2.scr")
+                              .arg(QFileInfo(d.imu).completeBaseName(),
+                                   QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
+      try {
+        if (!d.imuAxes.isEmpty()) o.imu.axes = live::parseAxisMap(d.imuAxes.toStdString(), "IMU axes");
+        if (!d.starAxes.isEmpty()) o.stars.axes = live::parseAxisMap(d.starAxes.toStdString(), "Star axes");
+        const Scenario sc = runnableScenario();
+        QDir().mkpath(QFileInfo(out).absolutePath());
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        const live::ImportSummary m = live::importLogsToRecording(o, sc, out.toStdString());
+        QApplication::restoreOverrideCursor();
+        importedLogs_ = tr("IMU log %1, star log %2%3 (%4 IMU samples, %5 star frames, %6 attitude records)")
+                            .arg(d.imu, d.stars, d.sync.isEmpty() ? QString() : tr(", clock pairs %1").arg(d.sync))
+                            .arg(m.imuSamples)
+                            .arg(m.starFrames)
+                            .arg(m.attitudes);
+      } catch (const std::exception& e) {
+        QApplication::restoreOverrideCursor();
+        *error = tr("Device log: %1").arg(QString::fromStdString(e.what()));
+        return false;
+      }
+      source_->setReplayFile(out);
+      req->mode = SessionRequest::Mode::Replay;
+      req->replayPath = out;
+      report(tr("Device logs imported: %1").arg(importedLogs_), false);
+      return true;
+    }
     case SourceSelector::Source::Replay:
       req->mode = SessionRequest::Mode::Replay;
       req->replayPath = source_->replayFile();  // at the run panel's speed (SessionController::setSpeed)

@@ -43,6 +43,7 @@ struct RunOutcome {
   double alphaTolerance = 0.0;  ///< rad, U (k = 2); the scenario's verdict.alpha_tolerance_arcsec
   bool hasTruth = true;         ///< simulation, or a replay/live feed that sent the truth
   QString sourceFile;           ///< replay: the recording
+  QString importedFrom;         ///< replay of device logs: the logs it was imported from ("" = a recording)
   QString sourceSha256;         ///< replay: SHA-256 of the recording (hex)
   QString linkUrl;              ///< live: the link
   QString deviceName, deviceFirmware;  ///< DEVICE_INFO ("" when none)

@@ -12,6 +12,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTcpSocket>
 #include <QTemporaryDir>
@@ -28,6 +29,8 @@
 #include "innovationplot.h"
 #include "link_protocol.h"
 #include "live_pipeline.h"
+#include "log_reader.h"
+#include "simulator.h"
 #include "sessioncontroller.h"
 #include "livepanels.h"
 #include "mainwindow.h"
@@ -348,6 +351,85 @@ class TstGuiLive : public QObject {
     const QString az = ProcedurePanel::observabilityText(obs[kAlpha + 2]);
     QVERIFY2(!az.contains(QStringLiteral("not observable")), qPrintable(az));
     QVERIFY(installLanguage("en"));
+  }
+
+  void deviceLogSource() {
+    // Logs written from a simulation of a short sky-wide session: an IMU table and a star table of
+    // unidentified spots. The "Device log..." source imports them and runs the replay pipeline:
+    // the same summary as importLogs applied to a pipeline here, and the certificate names the logs.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    Scenario sc = Scenario::preset("sky-wide");
+    sc.plan = shortScenario().plan;
+    sc.star.starsPerFrame = 8;  // lost in space needs a few stars a frame
+    Simulator sim(sc, 7);
+    std::string imu = "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n";
+    std::string stars = "t[s] code id u_x u_y u_z sigma[arcsec]\n";
+    ImuSample smp;
+    char buf[256];
+    int frames = 0;
+    while (sim.next(smp)) {
+      std::snprintf(buf, sizeof buf, "%.2f %.17g %.17g %.17g %.17g %.17g %.17g\n", smp.t, smp.dtheta.x(), smp.dtheta.y(),
+                    smp.dtheta.z(), smp.dvel.x(), smp.dvel.y(), smp.dvel.z());
+      imu += buf;
+      if (!sim.starFrameDue()) continue;
+      const StarFrame f = sim.starFrame();
+      for (const StarMeasurement& m : f.stars) {
+        std::snprintf(buf, sizeof buf, "%.2f 0 0 %.17g %.17g %.17g 1\n", f.t, m.r_s.x(), m.r_s.y(), m.r_s.z());
+        stars += buf;
+      }
+      ++frames;
+    }
+    QVERIFY(frames >= 50);
+    const QString ip = dir.filePath("imu.txt"), sp = dir.filePath("stars.txt"), bad = dir.filePath("bad.txt");
+    std::ofstream(ip.toStdString()) << imu;
+    std::ofstream(sp.toStdString()) << stars;
+    std::ofstream(bad.toStdString()) << "t[s] code id u_x u_y u_z sigma[arcsec]\n1.0 0 0 0 0 x 1\n";
+
+    MainWindow w;
+    w.setQuiet(true);
+    w.setScenario(sc);
+    w.resize(1500, 950);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    SourceSelector* src = w.sourceSelector();
+    src->setSource(SourceSelector::Source::DeviceLog);
+    QVERIFY(src->imuLogEdit()->isVisible() && src->starLogEdit()->isVisible());
+    // A bad star log: refused, naming file:line:column; nothing starts.
+    QSignalSpy finished(&w, &MainWindow::runFinished);
+    src->setDeviceLogs({ip, bad, {}, QStringLiteral("auto"), {}, {}});
+    w.startRun();
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Idle);
+    const QString msg = w.statusBar()->currentMessage();
+    QVERIFY2(msg.contains("bad.txt:2:13: expected u_z"), qPrintable(msg));
+    // The good logs run to the end.
+    src->setDeviceLogs({ip, sp, {}, QStringLiteral("auto"), {}, {}});
+    w.sessionController()->setSpeed(0.0);
+    w.startRun();
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Running);
+    QVERIFY(finished.wait(60000));
+    const SessionEndPtr e = w.sessionController()->lastEnd();
+    QVERIFY(e && e->result);
+    QCOMPARE(e->reason, QString("end of the recording"));
+    const nlohmann::json gui = nlohmann::json::parse(e->summaryJson.toStdString());
+    QCOMPARE(gui.at("link").at("session").at("imu_samples").get<int>(), int(sim.sampleCount()));
+    QVERIFY(gui.at("counters").at("stars_used").get<int>() >= 40);
+    // The same logs through importLogs and a pipeline here: the same final estimate.
+    live::ImportOptions o;
+    o.imuFile = ip.toStdString();
+    o.starFile = sp.toStdString();
+    const live::ImportedSession is = live::importLogs(o, w.runnableScenario());
+    live::LivePipeline pipe(is.header);
+    for (const live::Record& r : is.records) pipe.apply(r);
+    pipe.finish();
+    QCOMPARE(gui.at("final").dump(), pipe.feeder().summaryJson(pipe.session().linkJson()).at("final").dump());
+    // The outcome names the logs, and the recording made from them.
+    QVERIFY2(w.lastOutcome().importedFrom.contains(ip) && w.lastOutcome().importedFrom.contains(sp),
+             qPrintable(w.lastOutcome().importedFrom));
+    QCOMPARE(w.lastOutcome().sourceFile, QFileInfo(src->replayFile()).absoluteFilePath());
+    QVERIFY(!w.lastOutcome().sourceSha256.isEmpty());
+    QVERIFY(QFileInfo::exists(src->replayFile()));
+    QCOMPARE(src->source(), SourceSelector::Source::DeviceLog);
   }
 
   void badLinkSettingsRefused() {
