@@ -28,11 +28,11 @@ EngineFeeder::EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uin
 
 std::unique_ptr<EngineFeeder> EngineFeeder::receiver(const Scenario& scIn, FeederOptions opt) {
   opt.alignFromData = true;
-  // The time-offset state (star minus IMU time) is on when the scenario sets
-  // filter.time_offset_state: true. It is not on by default yet: with it, a session whose IMU gaps
-  // are bridged during turns (2 % drops) rejects a run of 15 stars and FAILs (docs/results.md,
-  // "Time offset"); without it, that session PASSes.
-  const Scenario& sc = scIn;
+  // Real data: the time-offset state (star minus IMU time) is on unless the scenario says
+  // filter.time_offset_state: false. No two real devices share a clock to the millisecond, and an
+  // unmodelled 10 ms offset biases alpha by 9 sigma during the turns (docs/results.md).
+  Scenario sc = scIn;
+  if (!sc.filter.timeOffsetState) sc.filter.timeOffsetState = true;
   return std::make_unique<EngineFeeder>(engineConfigFor(sc, Mat3::Identity()), sc, 0, std::move(opt));
 }
 
@@ -47,6 +47,23 @@ std::vector<StatusEvent> EngineFeeder::takeMessages() {
   return v;
 }
 
+Eigen::Matrix<double, 6, 6> bridgedGapCovariance(const Mat3& Se, double T, const Vec3& f_n) {
+  // The made-up rotation's error e grows over the gap from 0 to its end value, and the velocity
+  // integrated through the wrong attitude meanwhile is off by int [f x] e(t) dt (dV' = [f x] phi).
+  // For a rate step at a uniform point of the gap its regression on e is (T/2) [f x] e, and the
+  // rest is independent of e with variance (T^2/60) [f x] Se [f x]^T (docs/algorithm.md, "IMU
+  // gaps"). Without the dV part the zero-velocity updates after a gap in a turn saw an unexplained
+  // velocity error and moved the tilt (and, with the time-offset state, dt through its correlation
+  // with the turn's attitude).
+  const Mat3 fx = skew(f_n);
+  Eigen::Matrix<double, 6, 3> J;
+  J.topRows<3>() = Mat3::Identity();
+  J.bottomRows<3>() = 0.5 * T * fx;
+  Eigen::Matrix<double, 6, 6> q = J * Se * J.transpose();
+  q.bottomRightCorner<3, 3>() += (T * T / 60.0) * fx * Se * fx.transpose();
+  return q;
+}
+
 void EngineFeeder::inflateForGap() {
   if (bridgedTime_ <= 0) return;
   // At the end of the gap (engine time = the last bridged sample): the engine flushes its
@@ -55,8 +72,9 @@ void EngineFeeder::inflateForGap() {
   // error, so the angles add linearly), plus a floor on every axis.
   const Vec3 v_n = engine_->attitude() * bridgedAngle_;
   const double fl = opt_.bridgeRateSigma * bridgedTime_;
+  const Mat3 Se = v_n * v_n.transpose() + Mat3::Identity() * (fl * fl);
   StateMat q = StateMat::Zero();
-  q.block<3, 3>(kPhi, kPhi) = v_n * v_n.transpose() + Mat3::Identity() * (fl * fl);
+  q.topLeftCorner<6, 6>() = bridgedGapCovariance(Se, bridgedTime_, -gravityN(engine_->config().site));  // f: up g, static base
   engine_->inflateCovarianceMatrix(q);
   bridgedTime_ = 0.0;
   bridgedAngle_.setZero();

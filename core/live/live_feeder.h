@@ -45,6 +45,11 @@ struct FeederOptions {
   IdentifierOptions identifier{};
 };
 
+/// What an IMU gap of T s bridged by interpolated rates leaves in the error state (phi, dV; 6x6):
+/// Se the covariance of the made-up rotation's error at the end of the gap (n), f_n the specific
+/// force. J Se J^T with J = [I; (T/2) [f x]], plus (T^2/60) [f x] Se [f x]^T on dV.
+Eigen::Matrix<double, 6, 6> bridgedGapCovariance(const Mat3& Se, double T, const Vec3& f_n);
+
 class EngineFeeder : public EventSink {
  public:
   /// sc: the resolved scenario (Simulator::scenario()), for the plan and the summary.

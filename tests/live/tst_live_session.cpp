@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "live_feeder.h"
 #include "live_pipeline.h"
@@ -141,6 +142,47 @@ class TstLiveSession : public QObject {
     // The gyros confirm every step of the plan.
     QCOMPARE(r->feeder->stepWarnings(), std::uint64_t(0));
     QCOMPARE(int(r->feeder->guidance()->checks().size()), 7);
+  }
+
+  void bridgedGapCovarianceMatchesTheStepModel() {
+    // A 15 deg/s turn starts (or a rate steps) at a uniform point of a 0.1 s gap that the session
+    // bridges by interpolating the rates linearly. Simulated here at 1 ms: the attitude error e(t) =
+    // int (true - interpolated rate) and the velocity error int [f x] e dt; their sample covariance
+    // at the end of the gap must be bridgedGapCovariance(v v^T, T, f) with v = change x T / sqrt(12).
+    // (The phi-only inflation it replaced gave zero for the dV rows: that fails here.)
+    const double T = 0.1;
+    const Vec3 dr(0.05, 0.2618, -0.03), f(0.0, 0.0, 9.79);
+    const int M = 100, N = 40000;
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    Eigen::Matrix<double, 6, 6> S = Eigen::Matrix<double, 6, 6>::Zero();
+    for (int n = 0; n < N; ++n) {
+      const double s0 = uni(rng) * T;
+      Vec3 e = Vec3::Zero(), dv = Vec3::Zero();
+      const double h = T / M;
+      for (int k = 0; k < M; ++k) {
+        // midpoint rule on each 1 ms step
+        const double tm = (k + 0.5) * h;
+        const double step = std::clamp((k + 1) * h - std::max(s0, k * h), 0.0, h);  // time with the new rate
+        const Vec3 de = dr * step - dr * (tm / T) * h;
+        dv += f.cross(e + 0.5 * de) * h;
+        e += de;
+      }
+      Eigen::Matrix<double, 6, 1> x;
+      x << e, dv;
+      S += x * x.transpose();
+    }
+    S /= N;
+    const Vec3 v = dr * T / std::sqrt(12.0);
+    const Eigen::Matrix<double, 6, 6> Q = bridgedGapCovariance(v * v.transpose(), T, f);
+    const double scaleE = Q.topLeftCorner<3, 3>().cwiseAbs().maxCoeff(), scaleV = Q.bottomRightCorner<3, 3>().cwiseAbs().maxCoeff();
+    const double scaleX = std::sqrt(scaleE * scaleV);
+    const double dE = (S - Q).topLeftCorner<3, 3>().cwiseAbs().maxCoeff() / scaleE;
+    const double dX = (S - Q).topRightCorner<3, 3>().cwiseAbs().maxCoeff() / scaleX;
+    const double dV = (S - Q).bottomRightCorner<3, 3>().cwiseAbs().maxCoeff() / scaleV;
+    QVERIFY2(dE < 0.03 && dX < 0.03 && dV < 0.03, qPrintable(QString("relative differences e %1, e-dv %2, dv %3").arg(dE).arg(dX).arg(dV)));
+    // The velocity part matters: about T/2 g e, a few mm/s for a 0.75 deg error (the ZUPT sigma is 1 mm/s).
+    QVERIFY(std::sqrt(scaleV) > 1e-3);
   }
 
   void eachFaultAloneCountedAndConverges_data() {
