@@ -6,6 +6,8 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
+#include <QDialogButtonBox>
+#include <QDialog>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -108,16 +110,38 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   lay->addWidget(combo_);
   lay->addWidget(replayRow_);
   replayRow_->setVisible(false);
-  // Device logs: the IMU and star logs (and clock pairs), their layout and axis maps.
-  logRows_ = new QWidget(this);
-  auto* form = new QFormLayout(logRows_);
-  form->setContentsMargins(0, 0, 0, 0);
+  // Device logs: the IMU and star logs (and clock pairs), their layout and axis maps, chosen in a
+  // dialog; the run panel shows one line (the dock stays small on a laptop screen).
+  logRow_ = new QWidget(this);
+  logSummary_ = new QLabel(logRow_);
+  logSummary_->setObjectName(QStringLiteral("log-summary"));
+  logSummary_->setTextFormat(Qt::PlainText);
+  logSummary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  auto* choose = new QPushButton(tr("Logs…"), logRow_);
+  choose->setObjectName(QStringLiteral("log-choose"));
+  auto* lr = new QHBoxLayout(logRow_);
+  lr->setContentsMargins(0, 0, 0, 0);
+  lr->addWidget(logSummary_, 1);
+  lr->addWidget(choose);
+  logDialog_ = new QDialog(this);
+  logDialog_->setObjectName(QStringLiteral("device-log-dialog"));
+  logDialog_->setWindowTitle(tr("Device logs"));
+  auto* dl = new QVBoxLayout(logDialog_);
+  auto* intro = new QLabel(tr("An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text "
+                              "tables (docs/formats.md, \"Device logs\"), with optional clock pairs. They are imported "
+                              "into a recording, which then runs like a replay."),
+                           logDialog_);
+  intro->setWordWrap(true);
+  dl->addWidget(intro);
+  auto* form = new QFormLayout;
+  dl->addLayout(form);
   auto fileRow = [this, form](QLineEdit*& edit, const char* name, const QString& label, const QString& placeholder,
                               const QString& caption) {
-    auto* row = new QWidget(logRows_);
+    auto* row = new QWidget(logDialog_);
     edit = new QLineEdit(row);
     edit->setObjectName(QString::fromLatin1(name));
     edit->setPlaceholderText(placeholder);
+    edit->setMinimumWidth(360);
     auto* b = new QPushButton(tr("Browse…"), row);
     auto* h = new QHBoxLayout(row);
     h->setContentsMargins(0, 0, 0, 0);
@@ -126,7 +150,7 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
     form->addRow(label, row);
     QLineEdit* e = edit;
     connect(b, &QPushButton::clicked, this, [this, e, caption] {
-      const QString p = QFileDialog::getOpenFileName(this, caption, QFileInfo(e->text()).absolutePath(),
+      const QString p = QFileDialog::getOpenFileName(logDialog_, caption, QFileInfo(e->text()).absolutePath(),
                                                      tr("Logs (*.txt *.csv *.log *.dat);;All files (*)"));
       if (!p.isEmpty()) e->setText(p);
     });
@@ -134,24 +158,34 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   fileRow(imuLog_, "log-imu", tr("IMU log"), tr("imu.txt"), tr("IMU log"));
   fileRow(starLog_, "log-stars", tr("Star log"), tr("stars.txt (stars, spots or attitudes)"), tr("Star log"));
   fileRow(syncLog_, "log-sync", tr("Clock pairs"), tr("optional"), tr("Clock pairs"));
-  imuFormat_ = new QComboBox(logRows_);
+  imuFormat_ = new QComboBox(logDialog_);
   imuFormat_->setObjectName(QStringLiteral("log-imu-format"));
   for (const char* f : {"auto", "starcal", "kf-gins", "psins"}) imuFormat_->addItem(QString::fromLatin1(f));
   imuFormat_->setToolTip(tr("auto: the file's header line, else a 7-column KF-GINS or PSINS file"));
   form->addRow(tr("IMU format"), imuFormat_);
-  imuAxes_ = new QLineEdit(logRows_);
+  imuAxes_ = new QLineEdit(logDialog_);
   imuAxes_->setObjectName(QStringLiteral("log-imu-axes"));
   imuAxes_->setPlaceholderText(tr("the layout's own (KF-GINS: frd)"));
   imuAxes_->setToolTip(tr("From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed "
                           "permutation such as y,x,-z, or nine numbers"));
   form->addRow(tr("IMU axes"), imuAxes_);
-  starAxes_ = new QLineEdit(logRows_);
+  starAxes_ = new QLineEdit(logDialog_);
   starAxes_->setObjectName(QStringLiteral("log-star-axes"));
   starAxes_->setPlaceholderText(tr("rfu (as the sensor frame s)"));
   starAxes_->setToolTip(tr("From the star sensor's axes to StarCal's s, as for the IMU"));
   form->addRow(tr("Star axes"), starAxes_);
-  lay->addWidget(logRows_);
-  logRows_->setVisible(false);
+  auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, logDialog_);
+  dl->addWidget(bb);
+  connect(bb, &QDialogButtonBox::accepted, logDialog_, &QDialog::accept);
+  connect(bb, &QDialogButtonBox::rejected, logDialog_, &QDialog::reject);
+  lay->addWidget(logRow_);
+  logRow_->setVisible(false);
+  updateLogSummary();
+  connect(choose, &QPushButton::clicked, this, &SourceSelector::chooseLogs);
+  // Choosing "Device log..." by hand with no logs yet opens the dialog (the ellipsis says so).
+  connect(combo_, &QComboBox::activated, this, [this](int i) {
+    if (i == static_cast<int>(Source::DeviceLog) && imuLog_->text().trimmed().isEmpty()) chooseLogs();
+  });
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString dir = file_->text().isEmpty() ? LinkSettingsPanel::defaultRecordPath() : file_->text();
     const QString p = QFileDialog::getOpenFileName(this, tr("Replay a recording"), QFileInfo(dir).absolutePath(),
@@ -160,7 +194,7 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   });
   connect(combo_, &QComboBox::currentIndexChanged, this, [this](int i) {
     replayRow_->setVisible(i == static_cast<int>(Source::Replay));
-    logRows_->setVisible(i == static_cast<int>(Source::DeviceLog));
+    logRow_->setVisible(i == static_cast<int>(Source::DeviceLog));
     emit sourceChanged(static_cast<Source>(i));
   });
 }
@@ -189,6 +223,29 @@ void SourceSelector::setDeviceLogs(const DeviceLogs& d) {
   imuFormat_->setCurrentIndex(k < 0 ? 0 : k);
   imuAxes_->setText(d.imuAxes);
   starAxes_->setText(d.starAxes);
+  updateLogSummary();
+}
+
+void SourceSelector::chooseLogs() {
+  const DeviceLogs before = deviceLogs();
+  if (logDialog_->exec() != QDialog::Accepted) setDeviceLogs(before);
+  updateLogSummary();
+}
+
+void SourceSelector::updateLogSummary() {
+  const DeviceLogs d = deviceLogs();
+  if (d.imu.isEmpty() && d.stars.isEmpty()) {
+    logSummary_->setText(tr("no logs chosen"));
+    logSummary_->setToolTip(QString());
+    return;
+  }
+  QString t = QFileInfo(d.imu).fileName() + QStringLiteral(" + ") + QFileInfo(d.stars).fileName();
+  if (!d.sync.isEmpty()) t += QStringLiteral(" + ") + QFileInfo(d.sync).fileName();
+  logSummary_->setText(t);
+  logSummary_->setToolTip(tr("IMU log %1\nStar log %2\nClock pairs %3\nIMU format %4, IMU axes %5, star axes %6")
+                              .arg(d.imu, d.stars, d.sync.isEmpty() ? tr("none") : d.sync, d.imuFormat,
+                                   d.imuAxes.isEmpty() ? tr("the layout's") : d.imuAxes,
+                                   d.starAxes.isEmpty() ? QStringLiteral("rfu") : d.starAxes));
 }
 
 // ---------------------------------------------------------------------------------------------

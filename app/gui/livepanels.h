@@ -11,6 +11,7 @@
 #include "sessioncontroller.h"
 
 class QComboBox;
+class QDialog;
 class QLineEdit;
 class QLabel;
 class QCheckBox;
@@ -42,8 +43,11 @@ class SourceSelector : public QWidget {
   DeviceLogs deviceLogs() const;
   void setDeviceLogs(const DeviceLogs& d);
   QComboBox* combo() const { return combo_; }
-  QLineEdit* imuLogEdit() const { return imuLog_; }
-  QLineEdit* starLogEdit() const { return starLog_; }
+  /// The one-line summary of the chosen logs (shown with the Device log source) and the dialog.
+  QLabel* logSummary() const { return logSummary_; }
+  QDialog* logDialog() const { return logDialog_; }
+  /// Opens the device-log dialog (modal); Cancel keeps the previous choice.
+  void chooseLogs();
 
  signals:
   void sourceChanged(starcal::gui::SourceSelector::Source s);
@@ -52,7 +56,10 @@ class SourceSelector : public QWidget {
   QComboBox* combo_;
   QWidget* replayRow_;
   QLineEdit* file_;
-  QWidget* logRows_;
+  void updateLogSummary();
+  QWidget* logRow_;
+  QLabel* logSummary_;
+  QDialog* logDialog_;
   QLineEdit *imuLog_, *starLog_, *syncLog_, *imuAxes_, *starAxes_;
   QComboBox* imuFormat_;
 };

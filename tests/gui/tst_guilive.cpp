@@ -394,7 +394,8 @@ class TstGuiLive : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     SourceSelector* src = w.sourceSelector();
     src->setSource(SourceSelector::Source::DeviceLog);
-    QVERIFY(src->imuLogEdit()->isVisible() && src->starLogEdit()->isVisible());
+    QVERIFY(src->logSummary()->isVisible());
+    QCOMPARE(src->logSummary()->text(), QString("no logs chosen"));
     // A bad star log: refused, naming file:line:column; nothing starts.
     QSignalSpy finished(&w, &MainWindow::runFinished);
     src->setDeviceLogs({ip, bad, {}, QStringLiteral("auto"), {}, {}});
@@ -404,6 +405,13 @@ class TstGuiLive : public QObject {
     QVERIFY2(msg.contains("bad.txt:2:13: expected u_z"), qPrintable(msg));
     // The good logs run to the end.
     src->setDeviceLogs({ip, sp, {}, QStringLiteral("auto"), {}, {}});
+    QCOMPARE(src->logSummary()->text(), QString("imu.txt + stars.txt"));
+    if (const QByteArray shots = qgetenv("STARCAL_SHOT_DIR"); !shots.isEmpty()) {  // for looking at it
+      src->logDialog()->show();
+      QVERIFY(QTest::qWaitForWindowExposed(src->logDialog()));
+      src->logDialog()->grab().save(QString::fromLocal8Bit(shots) + "/device-log-dialog.png");
+      src->logDialog()->hide();
+    }
     w.sessionController()->setSpeed(0.0);
     w.startRun();
     QCOMPARE(w.sessionController()->state(), SessionController::State::Running);
