@@ -16,6 +16,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -66,9 +68,50 @@ long maxRssKb() {
 }
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   bool ok = true;
   const Scenario g1 = Scenario::preset("paper-group1");
+  // Profiling aid: "bench_engine run N" or "bench_engine predict N" repeats one item N times, no report.
+  // "bench_engine dump": the numbers a speed-up must not change (predictions and runs of five presets,
+  // a 100-run Monte Carlo of paper-group1), printed to 17 digits for a diff against the previous code.
+  if (argc == 2 && std::string(argv[1]) == "dump") {
+    for (const char* name : {"paper-group1", "paper-group2", "paper-group3", "sky-wide", "sky-narrow"}) {
+      const Scenario sc = Scenario::preset(name);
+      const ObservabilityReport r = analyzeObservability(sc);
+      for (const auto& seg : r.segments)
+        for (int i = 0; i < kNumStates; ++i) std::printf("pred %s seg %d %d %.17g\n", name, seg.segment, i, seg.sigma[i]);
+      for (int i = 0; i < kNumStates; ++i) std::printf("pred %s eig %d %.17g\n", name, i, r.segments.back().eigenvalues[i]);
+      for (const auto& c : r.checks) std::printf("pred %s check %s\n", name, c.code.c_str());
+      const RunResult rr = runSimulation(sc, 3);
+      for (int i = 0; i < kNumStates; ++i)
+        std::printf("run %s %d est %.17g sigma %.17g\n", name, i, rr.finalEst[i], rr.finalSigma[i]);
+    }
+    MonteCarloOptions mo;
+    mo.runs = 100;
+    mo.threads = 2;
+    const MonteCarloResult mc = runMonteCarlo(g1, mo);
+    for (int i = 0; i < kNumStates; ++i)
+      std::printf("mc %d mean %.17g std %.17g rms %.17g sigma %.17g nees %.17g\n", i, mc.states[i].mean, mc.states[i].std,
+                  mc.states[i].rms, mc.states[i].meanSigma, mc.states[i].nees);
+    return 0;
+  }
+  if (argc == 3) {
+    const std::string what = argv[1];
+    const int n = std::atoi(argv[2]);
+    for (int i = 0; i < n; ++i) {
+      if (what == "run") runSimulation(g1, 1);
+      else if (what == "predict") analyzeObservability(g1);
+      else if (what == "sigma") {  // what a design search asks: sigma only
+        ObservabilityOptions o;
+        o.historyInterval = 0;
+        o.runChecks = false;
+        o.segmentDetails = false;
+        analyzeObservability(g1, o);
+      }
+      else return 2;
+    }
+    return 0;
+  }
   runSimulation(g1, 1);  // warm up
 
   RunOptions noHist;

@@ -12,6 +12,7 @@ CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) 
   w_ie_n_ = earthRateN(site);
   rm_ = radiusMeridian(site.lat) + site.height;
   rn_ = radiusPrimeVertical(site.lat) + site.height;
+  tanLat_ = std::tan(site.lat);
   sC_.setZero(); sCt_.setZero(); sQg_.setZero(); sQa_.setZero(); sF_.setZero(); sV_.setZero();
 }
 
@@ -35,18 +36,17 @@ void CalibrationFilter::accumulate(const Mat3& C, const Vec3& f_n, const Vec3& v
   T_ += dt;
 }
 
-void CalibrationFilter::propagate() {
-  if (T_ <= 0.0) return;
+void CalibrationFilter::transition(Eigen::Matrix<double, 6, kNumStates>& phiTop, Eigen::Matrix<double, 6, 6>& Qd) {
   const double T = T_;
   const Mat3 Cbar = sC_ / T;
   const Vec3 f = sF_ / T;
   const Vec3 v = sV_ / T;
-  const Vec3 w_en(-v.y() / rm_, v.x() / rn_, v.x() * std::tan(site_.lat) / rn_);
+  const Vec3 w_en(-v.y() / rm_, v.x() / rn_, v.x() * tanLat_ / rn_);
   const Vec3 w_in = w_ie_n_ + w_en;
   Mat3 Mpv = Mat3::Zero();
   Mpv(0, 1) = -1.0 / rm_;
   Mpv(1, 0) = 1.0 / rn_;
-  Mpv(2, 0) = std::tan(site_.lat) / rn_;
+  Mpv(2, 0) = tanLat_ / rn_;
 
   // F has non-zero rows only for phi and dV (rows 0-5), and no alpha columns: F T is kept as
   // its top rows G, and F^2 needs only the 6x6 top-left block of G times G.
@@ -57,7 +57,8 @@ void CalibrationFilter::propagate() {
   G.block<3, 3>(kDv, kPhi) = skew(f) * T;
   G.block<3, 3>(kDv, kDv) = -skew(2.0 * w_ie_n_ + w_en) * T;
   G.block<3, 3>(kDv, kNabla) = Cbar * T;
-  Phi_.setIdentity();
+  // Phi_'s rows 6-14 stay the identity's (set in the constructor): only the top rows are built.
+  Phi_.topRows<6>().setIdentity();
   Phi_.topRows<6>() += G;
   Phi_.topRows<6>().noalias() += 0.5 * G.leftCols<6>().lazyProduct(G);
   // The attitude-dependent blocks from exact sums over the IMU steps rather than the mean
@@ -70,14 +71,23 @@ void CalibrationFilter::propagate() {
 
   // Process noise: int Phi G Q G^T Phi^T dt to the leading order of each block (only the
   // phi/dV 6x6 block is non-zero).
-  Eigen::Matrix<double, 6, 6> Qd = Eigen::Matrix<double, 6, 6>::Zero();
+  Qd.setZero();
   const Mat3 fx = skew(f);
   Qd.block<3, 3>(kPhi, kPhi) = sQg_;
   // int_0^T (T-t)^2 q dt = (q T) T^2/3 and int_0^T (T-t) q dt = (q T) T/2, with sQg_ = int C Qg C^T dt.
   Qd.block<3, 3>(kDv, kDv) = sQa_ + fx * sQg_ * fx.transpose() * (T * T / 3.0);
   Qd.block<3, 3>(kPhi, kDv) = 0.5 * T * sQg_ * fx.transpose();
   Qd.block<3, 3>(kDv, kPhi) = Qd.block<3, 3>(kPhi, kDv).transpose();
+  phiTop = Phi_.topRows<6>();
+  T_ = 0.0;
+  sC_.setZero(); sCt_.setZero(); sQg_.setZero(); sQa_.setZero(); sF_.setZero(); sV_.setZero();
+}
 
+void CalibrationFilter::propagate() {
+  if (T_ <= 0.0) return;
+  Eigen::Matrix<double, 6, kNumStates> phiTop;
+  Eigen::Matrix<double, 6, 6> Qd;
+  transition(phiTop, Qd);
   // Phi = I except rows 0-5 (phi, dV), whose alpha columns are zero. So
   //   (Phi P)_top = Phi_top[:, 0:12] P[0:12, :], the other rows are P's;
   //   (Phi P Phi^T)[top, top] = (Phi P)_top[:, 0:12] Phi_top[:, 0:12]^T, [top, rest] = (Phi P)_top[:, 6:15].
@@ -88,12 +98,10 @@ void CalibrationFilter::propagate() {
   Pn.topRightCorner<6, 9>() = M.rightCols<9>();
   Pn.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
   Pn.topLeftCorner<6, 6>() += Qd;
-  P_ = 0.5 * (Pn + Pn.transpose());
+  P_ = Pn;
+  symmetrize(P_);
   const Eigen::Matrix<double, 6, 1> xTop = Phi_.topRows<6>() * x_;
   x_.head<6>() = xTop;
-
-  T_ = 0.0;
-  sC_.setZero(); sCt_.setZero(); sQg_.setZero(); sQa_.setZero(); sF_.setZero(); sV_.setZero();
 }
 
 void CalibrationFilter::starModel(const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNom, Vec3& rsPred,
@@ -137,7 +145,7 @@ UpdateInfo CalibrationFilter::update(const Eigen::Matrix<double, M, kNumStates>&
   const MatNM AHt = A.lazyProduct(H.transpose());
   const MatNM KR = K.lazyProduct(R);
   P_ = A - AHt.lazyProduct(K.transpose()) + KR.lazyProduct(K.transpose());
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  symmetrize(P_);
   info.accepted = true;
   return info;
 }
@@ -219,7 +227,7 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
   const Eigen::Matrix<double, kNumStates, 2> AHt = A.lazyProduct(H.transpose());
   const Eigen::Matrix<double, kNumStates, 2> KR = K.lazyProduct(R);
   P_ = A - AHt.lazyProduct(K.transpose()) + KR.lazyProduct(K.transpose());
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  symmetrize(P_);
   x_ = xi;
   info.accepted = true;
   return info;
@@ -242,7 +250,7 @@ UpdateInfo CalibrationFilter::updateVelocity(const Vec3& v_n, const Vec3& v_ref,
   const StateMat A = P_ - K.lazyProduct(HP);
   const Eigen::Matrix<double, kNumStates, 3> AHt = A.middleCols<3>(kDv);
   P_ = A - AHt.lazyProduct(K.transpose()) + (sigma * sigma) * K.lazyProduct(K.transpose());
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  symmetrize(P_);
   info.accepted = true;
   return info;
 }

@@ -50,6 +50,17 @@ struct UpdateInfo {
   Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  ///< innovation (first dof entries), rad or m/s
 };
 
+/// P <- (P + P^T) / 2, pair by pair: the same numbers as the expression (the sum commutes, the
+/// diagonal stays), without the transposed temporary.
+inline void symmetrize(StateMat& P) {
+  for (int j = 0; j < kNumStates; ++j)
+    for (int i = j + 1; i < kNumStates; ++i) {
+      const double v = 0.5 * (P(i, j) + P(j, i));
+      P(i, j) = v;
+      P(j, i) = v;
+    }
+}
+
 class CalibrationFilter {
  public:
   CalibrationFilter(const Site& site, const FilterConfig& cfg);
@@ -69,6 +80,12 @@ class CalibrationFilter {
   double pending() const { return T_; }
   /// Propagates P (and x) over the accumulated interval; a no-op when nothing is pending.
   void propagate();
+  /// The transition of the pending interval without applying it (for a covariance-only
+  /// prediction that keeps its own P): the top 6 rows of Phi (phi and dV; the other rows are the
+  /// identity's, and the alpha columns of these rows are zero) and the phi/dV block of Qd (the
+  /// rest of Qd is zero). Clears the pending sums; lastPhi() is this Phi. propagate() is this
+  /// followed by P <- Phi P Phi^T + Qd. Only when pending() > 0.
+  void transition(Eigen::Matrix<double, 6, kNumStates>& phiTop, Eigen::Matrix<double, 6, 6>& Qd);
 
   /// Star update. r_s: measured unit vector in s; r_n: reference direction in n;
   /// C_n_m: computed attitude; alphaNominal: the installation estimate the prediction uses
@@ -99,7 +116,7 @@ class CalibrationFilter {
   StateMat P_;
   StateMat Phi_ = StateMat::Identity();
   Vec3 w_ie_n_;
-  double rm_, rn_;
+  double rm_, rn_, tanLat_;
   // Pending propagation sums.
   double T_ = 0.0;
   Mat3 sC_, sCt_, sQg_, sQa_;

@@ -90,12 +90,16 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
 /// is P+ = P - (HP)^T S^-1 (HP) with the filter's R (star noise plus the second-order term);
 /// the filter's Joseph form gives the same P up to rounding (tst_observability checks 1e-9).
 /// The caller symmetrises P once per step.
-void predictStarUpdate(StateMat& P, const Eigen::Matrix<double, 2, kNumStates>& H, double sx, double sy) {
+/// H is non-zero only in its phi and alpha columns (Hphi, Ha), and the products use that.
+void predictStarUpdate(StateMat& P, const Eigen::Matrix<double, 2, 3>& Hphi, const Eigen::Matrix<double, 2, 3>& Ha,
+                       double sx, double sy) {
   // R as CalibrationFilter::updateStar builds it, second-order term included.
   const double trTheta = P.block<3, 3>(kAlpha, kAlpha).trace() + P.block<3, 3>(kPhi, kPhi).trace();
   const double var2 = 0.25 * trTheta * trTheta;
-  const Eigen::Matrix<double, 2, kNumStates> HP = H.lazyProduct(P);
-  Eigen::Matrix2d S = HP.lazyProduct(H.transpose());
+  Eigen::Matrix<double, 2, kNumStates> HP = Hphi.lazyProduct(P.middleRows<3>(kPhi));
+  HP.noalias() += Ha.lazyProduct(P.middleRows<3>(kAlpha));
+  Eigen::Matrix2d S = HP.middleCols<3>(kPhi).lazyProduct(Hphi.transpose());
+  S.noalias() += HP.middleCols<3>(kAlpha).lazyProduct(Ha.transpose());
   S(0, 0) += sx * sx + var2;
   S(1, 1) += sy * sy + var2;
   const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
@@ -148,8 +152,17 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   Rng rng(Rng::deriveSeed(sc.seed, 2));
   std::vector<SkyStar> sky;
 
-  StateMat Psi = StateMat::Identity();  // Phi(t, 0)
+  // Phi(t, 0) = [A 0; 0 I]: Phi is the identity outside its phi and dV rows, whose alpha columns
+  // are zero, so only A (those rows, columns phi to nabla) changes. Kept with J only when the
+  // segment details ask for it.
+  const bool details = opt.segmentDetails;
+  Eigen::Matrix<double, 6, 12> A = Eigen::Matrix<double, 6, 12>::Zero();
+  A.leftCols<6>().setIdentity();
   StateMat J = StateMat::Zero();        // information about x(0)
+  StateMat P = filter.P();              // the predicted covariance; the filter builds the transitions
+  symmetrize(P);
+  Eigen::Matrix<double, 6, kNumStates> phiTop;
+  Eigen::Matrix<double, 6, 6> Qd;
   const auto D = sigma0.asDiagonal();
   const double T = traj.duration();
   rep.duration = T;
@@ -162,7 +175,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   std::size_t segIdx = 0;
   const auto& spans = traj.spans();
   double nextCurve = 0.0;
-  auto sigmaNow = [&]() { return StateVec(filter.P().diagonal().cwiseMax(0.0).cwiseSqrt()); };
+  auto sigmaNow = [&]() { return StateVec(P.diagonal().cwiseMax(0.0).cwiseSqrt()); };
   auto pushCurve = [&](double t) {
     if (opt.historyInterval <= 0) return;
     ObservabilityPoint p;
@@ -172,6 +185,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     rep.curve.push_back(p);
     nextCurve = t + opt.historyInterval;
   };
+  if (opt.historyInterval > 0) rep.curve.reserve(static_cast<std::size_t>(T / opt.historyInterval) + 2);
   pushCurve(0.0);
 
   auto segmentReport = [&](int segment, double tEnd) {
@@ -186,7 +200,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()));
     s.eigenvalues = es.eigenvalues();
     s.rank = rankOf(es, opt.rankTolerance);
-    s.weak = weakDirections(filter.P(), sigma0, opt.couplingThreshold);
+    s.weak = weakDirections(P, sigma0, opt.couplingThreshold);
     return s;
   };
 
@@ -211,13 +225,24 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
       }
       a = b;
     }
-    filter.propagate();
-    // Phi is the identity outside its phi and dV rows: only those rows of Psi change.
-    {
-      const Eigen::Matrix<double, 6, kNumStates> top = filter.lastPhi().topRows<6>().lazyProduct(Psi);
-      Psi.topRows<6>() = top;
+    if (filter.pending() > 0.0) {
+      filter.transition(phiTop, Qd);
+      // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it. P is symmetric here, and
+      // so are the blocks outside the top-left 6x6, which is symmetrised.
+      const Eigen::Matrix<double, 6, 12> Pt = phiTop.leftCols<12>();
+      const Eigen::Matrix<double, 6, kNumStates> M = Pt.lazyProduct(P.topRows<12>());
+      Eigen::Matrix<double, 6, 6> Ptl = M.leftCols<12>().lazyProduct(Pt.transpose());
+      Ptl += Qd;
+      P.topLeftCorner<6, 6>() = 0.5 * (Ptl + Ptl.transpose());
+      P.topRightCorner<6, 9>() = M.rightCols<9>();
+      P.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
+      if (details) {
+        // [A 0] <- Phi_top [A 0; 0 I]: A <- Phi_top[:, 0:6] A + [0, Phi_top[:, 6:12]].
+        Eigen::Matrix<double, 6, 12> An = phiTop.leftCols<6>().lazyProduct(A);
+        An.rightCols<6>() += phiTop.middleCols<6>(6);
+        A = An;
+      }
     }
-    StateMat P = filter.P();
     t = tNext;
     const Mat3 C_n_m = traj.attitude(t);
     if (t >= nextStar - 1e-9) {
@@ -234,21 +259,30 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         Vec3 e1 = Vec3::UnitX() - rp.x() * rp;
         e1.normalize();
         const Vec3 e2 = rp.cross(e1);
-        Eigen::Matrix<double, 2, kNumStates> H;
-        H.row(0) = e1.transpose() * H3 / starNoiseX;
-        H.row(1) = e2.transpose() * H3 / starNoiseY;
-        const Eigen::Matrix<double, 2, kNumStates> HPsi = H.lazyProduct(Psi);
-        J.noalias() += HPsi.transpose().lazyProduct(HPsi);
+        if (details) {
+          // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
+          Eigen::Matrix<double, 2, 3> Hp, Ha;
+          Hp.row(0) = e1.transpose() * H3.middleCols<3>(kPhi) / starNoiseX;
+          Hp.row(1) = e2.transpose() * H3.middleCols<3>(kPhi) / starNoiseY;
+          Ha.row(0) = e1.transpose() * H3.middleCols<3>(kAlpha) / starNoiseX;
+          Ha.row(1) = e2.transpose() * H3.middleCols<3>(kAlpha) / starNoiseY;
+          Eigen::Matrix<double, 2, kNumStates> HPsi;
+          HPsi.leftCols<12>() = Hp.lazyProduct(A.topRows<3>());
+          HPsi.rightCols<3>() = Ha;
+          J.noalias() += HPsi.transpose().lazyProduct(HPsi);
+        }
         // The filter's update basis (updateStar: rp normalised, e1 from the sensor x axis).
         const Vec3 r = rp.normalized();
         Vec3 f1 = Vec3::UnitX() - r.x() * r;
         if (f1.norm() < 1e-6) f1 = Vec3::UnitY() - r.y() * r;
         f1.normalize();
         const Vec3 f2 = r.cross(f1);
-        Eigen::Matrix<double, 2, kNumStates> Hu;
-        Hu.row(0) = f1.transpose() * H3;
-        Hu.row(1) = f2.transpose() * H3;
-        predictStarUpdate(P, Hu, starNoiseX, starNoiseY);
+        Eigen::Matrix<double, 2, 3> Hup, Hua;
+        Hup.row(0) = f1.transpose() * H3.middleCols<3>(kPhi);
+        Hup.row(1) = f2.transpose() * H3.middleCols<3>(kPhi);
+        Hua.row(0) = f1.transpose() * H3.middleCols<3>(kAlpha);
+        Hua.row(1) = f2.transpose() * H3.middleCols<3>(kAlpha);
+        predictStarUpdate(P, Hup, Hua, starNoiseX, starNoiseY);
         starIds.insert(st.id);
         ++sightings;
         offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
@@ -256,11 +290,13 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     }
     if (t >= nextVel - 1e-9) {
       nextVel += sc.zeroVelocityInterval;
-      const Eigen::Matrix<double, 3, kNumStates> HPsi = Psi.middleRows<3>(kDv) / sc.zeroVelocitySigma;
-      J.noalias() += HPsi.transpose().lazyProduct(HPsi);
+      if (details) {
+        const Eigen::Matrix<double, 3, 12> HPsi = A.middleRows<3>(kDv) / sc.zeroVelocitySigma;
+        J.topLeftCorner<12, 12>().noalias() += HPsi.transpose().lazyProduct(HPsi);
+      }
       predictVelocityUpdate(P, sc.zeroVelocitySigma);
     }
-    filter.setP(0.5 * (P + P.transpose()));
+    symmetrize(P);
     if (opt.historyInterval > 0 && t >= nextCurve - 1e-9) pushCurve(t);
     while (segIdx < spans.size() && spans[segIdx].end <= t + 1e-9) {
       rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
