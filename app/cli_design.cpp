@@ -28,7 +28,7 @@ std::vector<std::string> splitAxes(const std::string& s) {
 int cmdDesign(const std::vector<std::string>& args) {
   Args a(args,
          {"--preset", "--scenario", "--plan", "--seed", "--json", "--target", "--table", "--axes", "--max-rate",
-          "--max-accel", "--settle", "--max-duration"},
+          "--max-accel", "--settle", "--max-duration", "--margin"},
          {"--quiet"});
   const Scenario sc = loadScenarioArgs(a);
   if (!a.has("--target")) throw UsageError("--target: expected the sigma to reach, e.g. --target alpha=1,1,3");
@@ -39,6 +39,8 @@ int cmdDesign(const std::vector<std::string>& args) {
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }
+  if (a.has("--margin")) opt.margin = a.real("--margin", 0);
+  if (!(opt.margin >= 0.0 && opt.margin < 0.9)) throw UsageError("--margin: expected a fraction in [0, 0.9), e.g. 0.15");
   TableLimits& tb = opt.table;
   if (a.has("--axes")) tb.axes = splitAxes(a.get("--axes"));
   if (a.has("--max-rate")) tb.maxRate = a.real("--max-rate", 0) * units::kDeg;
@@ -68,7 +70,8 @@ int cmdDesign(const std::vector<std::string>& args) {
   if (tb.maxAccel) std::snprintf(accel, sizeof accel, ", %.3g deg/s^2", *tb.maxAccel / units::kDeg);
   std::printf("design for %s: %s table (axes %s, %.3g deg/s%s, settle %.0f s, at most %.0f s)\n", sc.name.c_str(),
               tableKindName(tb.kind), axes.c_str(), tb.maxRate / units::kDeg, accel, tb.settle, tb.maxDuration);
-  std::printf("search: %d predictions in %.2f s\n", r.evaluations, r.searchSeconds);
+  std::printf("search: %d predictions in %.2f s; designed for the target less a %.0f %% margin\n", r.evaluations,
+              r.searchSeconds, 100.0 * r.margin);
   if (r.reached)
     std::printf("REACHED: a %.0f s plan (the paper plan takes %.0f s)\n", r.duration, r.paperDuration);
   else

@@ -54,7 +54,7 @@ const char* kUsage =
     "                                            catalogue stars seen during each dwell\n"
     "  design (--preset NAME | --scenario FILE) --target alpha=1,1,3[,eps=...,nabla=...]\n"
     "      [--table two-axis|three-axis|manual] [--axes z,y] [--max-rate DEG_S] [--max-accel DEG_S2]\n"
-    "      [--settle S] [--max-duration S] [--json FILE] [--quiet]\n"
+    "      [--settle S] [--max-duration S] [--margin F] [--json FILE] [--quiet]\n"
     "                                            the shortest plan that reaches the targets (exit 6: none)\n"
     "  live --listen URL [--preset NAME | --scenario FILE] [--plan FILE] [--record FILE]\n"
     "      [--duration S] [--idle S] [--json FILE] [--seed N] [--max-bridge N] [--reorder-ms MS]\n"

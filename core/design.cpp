@@ -304,9 +304,14 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
   const TableLimits& tb = opt.table;
   validateTable(tb);
   if ((opt.target.array() <= 0).all()) throw InputError("--target: no target given");
+  if (!(opt.margin >= 0.0 && opt.margin < 0.9)) throw InputError("--margin: expected a fraction in [0, 0.9)");
   DesignResult res;
   res.table = tb;
   res.target = opt.target;
+  res.margin = opt.margin;
+  // What the search aims at: the target less the design margin (docs/design.md, "The margin").
+  const StateVec aim = opt.target * (1.0 - opt.margin);
+  res.designTarget = aim;
   Evaluator eval{scIn};
   const bool randomStars = scIn.star.mode != StarMode::Catalog;
   eval.seeds = randomStars ? kSearchSeeds : 1;
@@ -338,7 +343,7 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
     Cand c;
     c.stages = st;
     c.duration = planDuration(st, tb);
-    c.score = worstRatio(eval(buildPlan(initial, st, tb)).finalSigma, opt.target);
+    c.score = worstRatio(eval(buildPlan(initial, st, tb)).finalSigma, aim);
     return c;
   };
   std::vector<Cand> beam = {score({Stage{-1, 0.0, quantum}})};
@@ -446,7 +451,7 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
     // The final check over more star sequences; a plan that misses by a little there gets its
     // last dwell lengthened (bisection on whole seconds) until it reaches, within the limits.
     auto ratioOf = [&](const std::vector<Stage>& st) {
-      return worstRatio(eval(buildPlan(initial, st, tb), false, finalSeeds).finalSigma, opt.target);
+      return worstRatio(eval(buildPlan(initial, st, tb), false, finalSeeds).finalSigma, aim);
     };
     if (ratioOf(best) > 1.0) {
       const double room = tb.maxDuration - planDuration(best, tb);
@@ -473,7 +478,7 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
   res.sigma = rep.finalSigma;
   res.duration = rep.duration;
   res.worstRatio = worstRatio(res.sigma, opt.target);
-  res.reached = res.reached && res.worstRatio <= 1.0;
+  res.reached = res.reached && worstRatio(res.sigma, aim) <= 1.0;
   StateVec before = rep.segments.empty() ? res.sigma : res.sigma;
   {
     Scenario s0 = eval.sc;
@@ -513,7 +518,7 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
     before = so.sigma;
   }
   for (int i = 0; i < kNumStates; ++i)
-    if (opt.target[i] > 0 && res.sigma[i] > opt.target[i]) res.unreached.push_back(i);
+    if (aim[i] > 0 && res.sigma[i] > aim[i]) res.unreached.push_back(i);
   if (!res.unreached.empty()) {
     // Why: the analysis' checks on the best plan that name the state.
     Scenario s = eval.sc;
@@ -538,6 +543,7 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
       if (turnCount(best) >= tb.maxTurns)
         why += " The table allows at most " + std::to_string(tb.maxTurns) + " turns.";
       const std::string r = stateName(k) + ": best " + display(k, res.sigma[k]) + " (target " + display(k, opt.target[k]) +
+                            (opt.margin > 0 ? ", designed for " + display(k, aim[k]) + " with the " + fmt("%.0f", 100 * opt.margin) + " % margin" : std::string()) +
                             ") within " + fmt("%.0f", tb.maxDuration) + " s on a " + tableKindName(tb.kind) + " table. " + why;
       res.reasons.push_back(r);
       refusal += (refusal.empty() ? "" : "\n") + r;
@@ -561,6 +567,9 @@ json designJson(const DesignResult& r) {
   json tgt = json::object();
   for (int i = 0; i < kNumStates; ++i)
     if (r.target[i] > 0) tgt[stateName(i)] = r.target[i] * stateScale(i);
+  json dtgt = json::object();
+  for (int i = 0; i < kNumStates; ++i)
+    if (r.designTarget[i] > 0) dtgt[stateName(i)] = r.designTarget[i] * stateScale(i);
   json notes = json::array();
   for (const auto& n : r.notes)
     notes.push_back({{"segment", n.segment}, {"end_s", n.end}, {"worst_ratio", n.worstRatioAfter}, {"stars", n.stars}, {"why", n.text}});
@@ -591,6 +600,8 @@ json designJson(const DesignResult& r) {
             {"max_duration_s", r.table.maxDuration},
             {"max_turns", r.table.maxTurns}}},
           {"target", tgt},
+          {"margin", r.margin},
+          {"design_target", dtgt},
           {"plan", r.plan.toJson()},
           {"duration_s", r.duration},
           {"predicted_sigma", states(r.sigma)},

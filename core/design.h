@@ -61,6 +61,11 @@ struct DesignOptions {
   StateVec target = StateVec::Zero();  ///< SI, 0 = no target
   TableLimits table = defaultTable(TableKind::TwoAxis);
   int beamWidth = 3;
+  /// The predicted sigma must reach target * (1 - margin): a Monte Carlo std of the designed plan
+  /// scatters about the prediction (a 100-run std by about 7 %, 1/sqrt(2 (n - 1))), and a plan
+  /// designed to touch the target misses it about half the time. 0.15 keeps a 100-run std under
+  /// the target unless it lands 2 of its own standard errors above the prediction (docs/design.md).
+  double margin = 0.15;
   /// Progress in [0, 1] with a short text; may be empty. Called from the searching thread.
   std::function<void(double, const std::string&)> progress{};
   const std::atomic<bool>* cancel = nullptr;
@@ -82,6 +87,8 @@ struct DesignResult {
   double duration = 0.0;           ///< s
   StateVec sigma = StateVec::Zero();  ///< predicted final 1-sigma, SI
   StateVec target = StateVec::Zero();
+  double margin = 0.0;             ///< DesignOptions::margin used
+  StateVec designTarget = StateVec::Zero();  ///< target * (1 - margin): what the search reached for
   double worstRatio = 0.0;         ///< max_i sigma_i / target_i
   std::vector<DesignSegmentNote> notes;
   std::vector<int> unreached;      ///< states whose target the best plan misses

@@ -99,6 +99,9 @@ class TstCliDesign : public QObject {
     const Out r = cli({"design", "--preset", "paper-group1", "--target", "alpha=1", "--max-rate", "-3"});
     QCOMPARE(r.code, 2);
     QVERIFY2(r.err.contains("--max-rate"), qPrintable(r.err));
+    const Out m = cli({"design", "--preset", "paper-group1", "--target", "alpha=1", "--margin", "-0.1"});
+    QCOMPARE(m.code, 2);
+    QVERIFY2(m.err.contains("--margin"), qPrintable(m.err));
   }
   void replayNextBestManeuver() {
     // A hold-only recording: the summary suggests a turn, within the default two-axis table.

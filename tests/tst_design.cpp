@@ -80,9 +80,16 @@ class TstDesign : public QObject {
     Scenario d = sc;
     d.plan = r.plan;
     const ObservabilityReport check = analyzeObservability(d, o);
-    for (int k = kAlpha; k < kAlpha + 3; ++k) QVERIFY(check.finalSigma[k] <= opt.target[k] * (1 + 1e-9));
+    // With the default margin the prediction reaches the target less the margin, not just the target.
+    QCOMPARE(r.margin, 0.15);
+    for (int k = kAlpha; k < kAlpha + 3; ++k) {
+      QVERIFY(std::abs(r.designTarget[k] - 0.85 * opt.target[k]) <= 1e-15);
+      QVERIFY(check.finalSigma[k] <= r.designTarget[k] * (1 + 1e-9));
+    }
     const nlohmann::json j = designJson(r);
     QCOMPARE(j["reached"].get<bool>(), true);
+    QCOMPARE(j["margin"].get<double>(), 0.15);
+    QVERIFY(std::abs(j["design_target"]["alpha_z"].get<double>() - 0.85 * opt.target[kAlpha + 2] * stateScale(kAlpha + 2)) < 1e-12);
     QVERIFY(Plan::fromJson(j["plan"]).segments.size() == r.plan.segments.size());
     QCOMPARE(j["segments"].size(), r.plan.segments.size());
   }

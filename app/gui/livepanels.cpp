@@ -486,6 +486,10 @@ ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
   messages_ = new QListWidget(this);
   messages_->setObjectName(QStringLiteral("procedure-messages"));
   messages_->setWordWrap(true);
+  nextBestLabel_ = new QLabel(this);
+  nextBestLabel_->setObjectName(QStringLiteral("procedure-next-best"));
+  nextBestLabel_->setWordWrap(true);
+  nextBestLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   for (QListWidget* l : {checks_, obs_, messages_}) l->setMinimumHeight(48);
   later_ = new QTimer(this);
   later_->setSingleShot(true);
@@ -504,6 +508,8 @@ ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
   lay->addWidget(checks_, 2);
   lay->addWidget(new QLabel(tr("<b>Observability now</b>"), this));
   lay->addWidget(obs_, 2);
+  lay->addWidget(new QLabel(tr("<b>Next best maneuver</b> (from the covariance now)"), this));
+  lay->addWidget(nextBestLabel_);
   lay->addWidget(new QLabel(tr("<b>Messages</b>"), this));
   lay->addWidget(messages_, 2);
   clear();
@@ -519,6 +525,9 @@ void ProcedurePanel::clear() {
   messages_->clear();
   highest_ = -1;
   checksShown_ = 0;
+  nextBest_.reset();
+  nextBestTime_ = -1.0;
+  nextBestLabel_->setText(tr("None yet: it follows the session's covariance, every %1 s of session time.").arg(kNextBestInterval));
   clock_.invalidate();
   later_->stop();
   pending_.reset();
@@ -527,6 +536,10 @@ void ProcedurePanel::clear() {
 void ProcedurePanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
   if (!sp) return;
   const LiveSnapshot& s = *sp;
+  if (s.simulationOnly) {  // a simulation: no guidance, only the suggestion
+    showNextBest(s);
+    return;
+  }
   // Messages and checks are never dropped; the labels follow at most 10 times a second.
   for (const live::StatusEvent& m : s.messages) {
     auto* it = new QListWidgetItem(QStringLiteral("[%1 s] %2").arg(m.t, 0, 'f', 1).arg(QString::fromStdString(m.text)), messages_);
@@ -664,7 +677,42 @@ QString ProcedurePanel::observabilityText(const live::ObservabilityStatus& o) {
   return tr("%1 not observable yet: %2").arg(name, hint);
 }
 
+QString ProcedurePanel::nextBestText(const ManeuverSuggestion& m, double t) {
+  const double deg = 1.0 / units::kDeg;
+  const QString state = m.worstState >= 0 ? QString::fromLatin1(kStateNames[m.worstState].data(), static_cast<int>(kStateNames[m.worstState].size())) : QStringLiteral("?");
+  QStringList lines;
+  lines << tr("At %1 s: turn %2 %3 deg at %4 deg/s, then hold %5 s.")
+               .arg(t, 0, 'f', 0)
+               .arg(QString::fromStdString(m.axis))
+               .arg(QString::asprintf("%+.0f", m.angle * deg))
+               .arg(m.rate * deg, 0, 'f', 0)
+               .arg(m.dwell, 0, 'f', 0);
+  lines << tr("Predicted worst %1 sigma / initial sigma: %2 now, %3 after it (following the plan: %4, holding: %5).")
+               .arg(state)
+               .arg(m.worstRatioNow, 0, 'g', 3)
+               .arg(m.worstRatioAfter, 0, 'g', 3)
+               .arg(m.worstRatioPlan, 0, 'g', 3)
+               .arg(m.worstRatioHold, 0, 'g', 3);
+  if (!m.valid) lines << tr("No turn beats holding now: keep to the plan.");
+  else if (m.confirmed) lines << tr("Checked against the plan: the prediction after it is at least as good as following the plan.");
+  else lines << tr("Following the plan does better over the same time: keep to the plan.");
+  const TableLimits tb = defaultTable(TableKind::TwoAxis);
+  QStringList axes;
+  for (const std::string& a : tb.axes) axes << QString::fromStdString(a);
+  lines << tr("Table limits: axes %1, at most %2 deg/s.").arg(axes.join(QStringLiteral(", "))).arg(tb.maxRate * deg, 0, 'f', 0);
+  return lines.join(QLatin1Char('\n'));
+}
+
+void ProcedurePanel::showNextBest(const LiveSnapshot& s) {
+  if (!s.nextBest || (nextBest_ == s.nextBest && nextBestTime_ == s.nextBestTime)) return;
+  nextBest_ = s.nextBest;
+  nextBestTime_ = s.nextBestTime;
+  nextBestLabel_->setText(nextBestText(*nextBest_, nextBestTime_));
+  nextBestLabel_->setToolTip(QString::fromStdString(nextBest_->text));
+}
+
 void ProcedurePanel::apply(const LiveSnapshot& s) {
+  showNextBest(s);
   if (!s.hasGuidance || s.guidance.stepCount == 0) {
     step_->setText(tr("No guidance (the plan has no steps)"));
   } else {

@@ -128,6 +128,13 @@ class ProcedurePanel : public QWidget {
   QListWidget* messages() const { return messages_; }
   /// Highest step index shown so far in this session (-1 none).
   int highestStep() const { return highest_; }
+  /// The next best maneuver shown (null: none yet), its session time, and its label.
+  const ManeuverSuggestion* nextBest() const { return nextBest_.get(); }
+  double nextBestTime() const { return nextBestTime_; }
+  QLabel* nextBestLabel() const { return nextBestLabel_; }
+  /// The suggestion worded in the UI's language: the turn, the predicted gain, the check against
+  /// the plan and the table limits it respects.
+  static QString nextBestText(const ManeuverSuggestion& m, double t);
 
  public:
   /// The instruction, step check and observability line of the core, worded in the UI's language
@@ -138,7 +145,10 @@ class ProcedurePanel : public QWidget {
 
  private:
   void apply(const LiveSnapshot& s);
-  QLabel *step_, *countdown_, *instruction_, *next_;
+  void showNextBest(const LiveSnapshot& s);
+  QLabel *step_, *countdown_, *instruction_, *next_, *nextBestLabel_;
+  std::shared_ptr<const ManeuverSuggestion> nextBest_;
+  double nextBestTime_ = -1.0;
   QListWidget *checks_, *obs_, *messages_;
   QElapsedTimer clock_;
   QTimer* later_;

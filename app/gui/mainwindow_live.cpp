@@ -79,7 +79,7 @@ void MainWindow::buildLiveDocks() {
   });
   connect(session_, &SessionController::batchReady, this, &MainWindow::onBatch);
   connect(session_, &SessionController::snapshotReady, this, [this](LiveSnapshotPtr s) {
-    healthPanel_->setSnapshot(s);
+    if (!s->simulationOnly) healthPanel_->setSnapshot(s);  // a simulation has no link
     procedurePanel_->setSnapshot(s);
   });
   connect(session_, &SessionController::progress, this, [this](double f, double t, double left) {

@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 #endif
+#include <cmath>
 #include <thread>
 
 #include <QDir>
@@ -18,6 +19,7 @@
 #include "live_link.h"
 #include "live_pipeline.h"
 #include "recording.h"
+#include "simulator.h"
 #include "transports.h"
 
 namespace starcal::gui {
@@ -45,6 +47,27 @@ struct SessionWorker::Session {
   std::vector<live::StatusEvent> messages;
   QElapsedTimer wall, sincePublish;
   bool dirty = true, truncated = false;
+  // The next best maneuver, recomputed at most every kNextBestInterval s of session time.
+  std::shared_ptr<const ManeuverSuggestion> nextBest;
+  double nextBestTime = 0.0;  ///< the first one after kNextBestInterval s
+  QElapsedTimer nextBestWall;
+  /// Recomputes the suggestion from the engine at session time t when it is due (or forced);
+  /// true when a new one was made. started: the engine runs (aligned).
+  bool refreshNextBest(const Scenario& sc, const CalibrationEngine& e, double t, bool started, bool force) {
+    if (!started || t <= 0.0) return false;
+    if (!force && (t - nextBestTime < kNextBestInterval || (nextBestWall.isValid() && nextBestWall.elapsed() < kNextBestWallMs)))
+      return false;
+    if (force && nextBest && std::abs(t - nextBestTime) < 1e-9) return false;  // nothing new
+    nextBestWall.start();
+    nextBestTime = t;
+    try {
+      nextBest = std::make_shared<const ManeuverSuggestion>(nextBestManeuver(
+          sc, t, e.attitude(), e.covariance(), StateVec::Zero(), defaultTable(TableKind::TwoAxis), &sc.plan));
+    } catch (const std::exception&) {
+      nextBest.reset();  // e.g. a plan the prediction cannot take; the panel says none
+    }
+    return true;
+  }
 };
 
 SessionWorker::SessionWorker() = default;
@@ -111,6 +134,7 @@ void SessionWorker::runSimulation(const SessionRequest& req) {
   const double duration = run.duration();
   emit prepared(std::make_shared<const Scenario>(req.scenario), s.where);
   s.sincePublish.start();
+  const Scenario& simSc = run.simulator().scenario();
   auto flush = [&](bool force) {
     if (!force && s.sincePublish.elapsed() < batchIntervalMs) return;
     s.sincePublish.restart();
@@ -118,6 +142,16 @@ void SessionWorker::runSimulation(const SessionRequest& req) {
     s.pending->fraction = duration > 0 ? run.time() / duration : 1.0;
     emit batch(s.pending);
     s.pending = std::make_shared<RunBatch>();
+    // The procedure panel's next best maneuver: a snapshot only when a new one is ready.
+    if (s.refreshNextBest(simSc, run.engine(), run.time(), run.engine().time() > 0.0, force)) {
+      auto sn = std::make_shared<LiveSnapshot>();
+      sn->simulationOnly = true;
+      sn->engineTime = run.time();
+      sn->duration = duration;
+      sn->nextBest = s.nextBest;
+      sn->nextBestTime = s.nextBestTime;
+      emit snapshot(sn);
+    }
   };
   // The loop of runSimulation (core/session.cpp), 16 samples a step so that it can pace, pause
   // and cancel.
@@ -271,6 +305,9 @@ void SessionWorker::publish(Session& s, bool force) {
     sn->checks = g->checks();
   }
   sn->stepWarnings = p.feeder().stepWarnings();
+  s.refreshNextBest(p.scenario(), p.feeder().engine(), sn->engineTime, p.feeder().aligned(), force);
+  sn->nextBest = s.nextBest;
+  sn->nextBestTime = s.nextBestTime;
   sn->observability = live::observabilityStatus(p.sigma0(), p.feeder().engine().estimate().sigma);
   if (s.messages.size() > kMaxMessagesPerSnapshot)
     s.messages.erase(s.messages.begin(), s.messages.end() - static_cast<std::ptrdiff_t>(kMaxMessagesPerSnapshot));

@@ -22,6 +22,7 @@
 #include <QString>
 #include <QThread>
 
+#include "design.h"
 #include "guidance.h"
 #include "link_health.h"
 #include "live_events.h"
@@ -81,7 +82,20 @@ struct LiveSnapshot {
   std::vector<live::ObservabilityStatus> observability;
   /// Operator messages since the previous snapshot (status events, step checks, observability).
   std::vector<live::StatusEvent> messages;
+  /// The next best maneuver (core/design.h, on the default two-axis table, checked against the
+  /// session's plan) from the engine's covariance at session time nextBestTime, computed on the
+  /// worker at most every kNextBestInterval s of session time (and at the end); null before the
+  /// engine has started (aligned).
+  std::shared_ptr<const ManeuverSuggestion> nextBest;
+  double nextBestTime = -1.0;
+  /// A simulation's snapshot: only engineTime, duration and nextBest are filled (a simulation has
+  /// no link and no guidance; its snapshots are sent when a new suggestion is ready).
+  bool simulationOnly = false;
 };
+/// s of session time between two next-best-maneuver computations (each is about 20 short
+/// covariance predictions, a few ms of the worker's time), and at least this many ms of wall time.
+inline constexpr double kNextBestInterval = 10.0;
+inline constexpr int kNextBestWallMs = 500;
 using LiveSnapshotPtr = std::shared_ptr<const LiveSnapshot>;
 
 /// How a session ended.

@@ -2072,6 +2072,38 @@ state      target    designed  paper plan
         <source> (now pitch %1, roll %2, heading %3 deg: heading %4 deg to go)</source>
         <translation> (now pitch %1, roll %2, heading %3 deg: heading %4 deg to go)</translation>
     </message>
+    <message>
+        <source>&lt;b&gt;Next best maneuver&lt;/b&gt; (from the covariance now)</source>
+        <translation>&lt;b&gt;Next best maneuver&lt;/b&gt; (from the covariance now)</translation>
+    </message>
+    <message>
+        <source>None yet: it follows the session's covariance, every %1 s of session time.</source>
+        <translation>None yet: it follows the session's covariance, every %1 s of session time.</translation>
+    </message>
+    <message>
+        <source>At %1 s: turn %2 %3 deg at %4 deg/s, then hold %5 s.</source>
+        <translation>At %1 s: turn %2 %3 deg at %4 deg/s, then hold %5 s.</translation>
+    </message>
+    <message>
+        <source>Predicted worst %1 sigma / initial sigma: %2 now, %3 after it (following the plan: %4, holding: %5).</source>
+        <translation>Predicted worst %1 sigma / initial sigma: %2 now, %3 after it (following the plan: %4, holding: %5).</translation>
+    </message>
+    <message>
+        <source>No turn beats holding now: keep to the plan.</source>
+        <translation>No turn beats holding now: keep to the plan.</translation>
+    </message>
+    <message>
+        <source>Checked against the plan: the prediction after it is at least as good as following the plan.</source>
+        <translation>Checked against the plan: the prediction after it is at least as good as following the plan.</translation>
+    </message>
+    <message>
+        <source>Following the plan does better over the same time: keep to the plan.</source>
+        <translation>Following the plan does better over the same time: keep to the plan.</translation>
+    </message>
+    <message>
+        <source>Table limits: axes %1, at most %2 deg/s.</source>
+        <translation>Table limits: axes %1, at most %2 deg/s.</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ResultBanner</name>

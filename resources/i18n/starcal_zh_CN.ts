@@ -2065,6 +2065,38 @@ state      target    designed  paper plan
         <source> (now pitch %1, roll %2, heading %3 deg: heading %4 deg to go)</source>
         <translation>(当前俯仰 %1°、横滚 %2°、航向 %3°:航向还需转动 %4°)</translation>
     </message>
+    <message>
+        <source>&lt;b&gt;Next best maneuver&lt;/b&gt; (from the covariance now)</source>
+        <translation>&lt;b&gt;下一步最佳机动&lt;/b&gt;(依据当前协方差)</translation>
+    </message>
+    <message>
+        <source>None yet: it follows the session's covariance, every %1 s of session time.</source>
+        <translation>暂无:依据会话的协方差计算,每 %1 s 会话时间更新一次。</translation>
+    </message>
+    <message>
+        <source>At %1 s: turn %2 %3 deg at %4 deg/s, then hold %5 s.</source>
+        <translation>%1 s 时:以 %4°/s 绕 %2 转动 %3°,然后静止 %5 s。</translation>
+    </message>
+    <message>
+        <source>Predicted worst %1 sigma / initial sigma: %2 now, %3 after it (following the plan: %4, holding: %5).</source>
+        <translation>预测最差的 %1 σ/初始 σ:当前 %2,机动后 %3(按计划:%4,保持静止:%5)。</translation>
+    </message>
+    <message>
+        <source>No turn beats holding now: keep to the plan.</source>
+        <translation>目前没有优于保持静止的转动:请按计划进行。</translation>
+    </message>
+    <message>
+        <source>Checked against the plan: the prediction after it is at least as good as following the plan.</source>
+        <translation>已与计划核对:机动后的预测不劣于按计划进行。</translation>
+    </message>
+    <message>
+        <source>Following the plan does better over the same time: keep to the plan.</source>
+        <translation>在相同时间内按计划进行效果更好:请按计划进行。</translation>
+    </message>
+    <message>
+        <source>Table limits: axes %1, at most %2 deg/s.</source>
+        <translation>转台限制:转轴 %1,最大 %2°/s。</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ResultBanner</name>

@@ -641,6 +641,15 @@ ZH = {
     "Reached": "已达到",
     "Not reached": "未达到",
     "&Design plan…": "设计计划(&D)…",
+    # The next best maneuver in the procedure panel (issue 14).
+    "<b>Next best maneuver</b> (from the covariance now)": "<b>下一步最佳机动</b>(依据当前协方差)",
+    "None yet: it follows the session's covariance, every %1 s of session time.": "暂无:依据会话的协方差计算,每 %1 s 会话时间更新一次。",
+    "At %1 s: turn %2 %3 deg at %4 deg/s, then hold %5 s.": "%1 s 时:以 %4°/s 绕 %2 转动 %3°,然后静止 %5 s。",
+    "Predicted worst %1 sigma / initial sigma: %2 now, %3 after it (following the plan: %4, holding: %5).": "预测最差的 %1 σ/初始 σ:当前 %2,机动后 %3(按计划:%4,保持静止:%5)。",
+    "No turn beats holding now: keep to the plan.": "目前没有优于保持静止的转动:请按计划进行。",
+    "Checked against the plan: the prediction after it is at least as good as following the plan.": "已与计划核对:机动后的预测不劣于按计划进行。",
+    "Following the plan does better over the same time: keep to the plan.": "在相同时间内按计划进行效果更好:请按计划进行。",
+    "Table limits: axes %1, at most %2 deg/s.": "转台限制:转轴 %1,最大 %2°/s。",
 }
 
 
