@@ -117,6 +117,7 @@ int cmdRun(const std::vector<std::string>& args) {
   const Scenario sc = loadScenarioArgs(a);
   VerdictOptions vo;
   vo.target = cli::sigmaTargetsArg(a);
+  if (!a.has("--target")) vo.target = sc.sigmaTarget;  // the scenario's targets unless given here
   RunOptions opt;
   opt.historyInterval = a.real("--decimate", 1.0);
   if (!(opt.historyInterval > 0)) throw UsageError("--decimate: expected a positive interval in s");

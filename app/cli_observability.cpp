@@ -22,6 +22,7 @@ int cmdObservability(const std::vector<std::string>& args) {
   ObservabilityOptions opt;
   // --target NAME=VALUE[,NAME=VALUE...] in reporting units, e.g. alpha_z=0.5
   opt.target = sigmaTargetsArg(a);
+  if (!a.has("--target")) opt.target = sc.sigmaTarget;  // the scenario's targets unless given here
   const auto t0 = std::chrono::steady_clock::now();
   const ObservabilityReport r = analyzeObservability(sc, opt);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -61,12 +61,15 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
       const bool same = comp[0].second * comp[1].second > 0;
       w.text = name(comp[0].first) + " and " + name(comp[1].first) + " move together: only their " +
                (same ? "sum" : "difference") + " is seen";
+      w.args = {same ? "sum" : "difference"};
     } else {
       std::string list;
       for (std::size_t i = 0; i < comp.size(); ++i)
         list += (i == 0 ? "" : i + 1 == comp.size() ? " and " : ", ") + name(comp[i].first);
       w.text = list + " move together: only a combination of them is seen";
+      w.args = {"combination"};
     }
+    w.args.push_back(fmt("%.3g", mu));
     w.text += " (correlation eigenvalue " + fmt("%.3g", mu) + ")";
     out.push_back(w);
   }
@@ -79,6 +82,7 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
     w.vector[i] = 1.0;
     w.states = {i};
     w.text = name(i) + " is weakly observable: its uncertainty falls only by a factor " + fmt("%.2f", degree);
+    w.args = {"weak", fmt("%.2f", degree)};
     out.push_back(w);
   }
   return out;
@@ -279,8 +283,13 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   if (!opt.runChecks) return rep;
 
   // ---- Plan checks, derived from what the analysis found. ----
-  auto check = [&](std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states, int seg = -1) {
-    rep.checks.push_back({std::move(code), std::move(sev), std::move(msg), std::move(fix), std::move(states), seg});
+  auto check = [&](std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states, int seg = -1,
+                   std::vector<std::string> args = {}) {
+    rep.checks.push_back({std::move(code), std::move(sev), std::move(msg), std::move(fix), std::move(states), seg, std::move(args)});
+  };
+  auto withWeak = [](std::vector<std::string> a, const WeakDirection& w) {
+    a.insert(a.end(), w.args.begin(), w.args.end());
+    return a;
   };
   // Rotation axes in n (the geometry behind a phi-alpha coupling).
   std::vector<Vec3> axesN;
@@ -305,7 +314,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
                 fmt("%.1f", meanOffBoresight / units::kArcsec) +
                 " arcsec from the boresight on average, so a turn about the boresight hardly moves them.",
             "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.",
-            {kAlpha + 2});
+            {kAlpha + 2}, -1,
+            {fmt("%.0f", ratio), fmt("%.3g", rep.finalSigma[kAlpha + 2] / units::kArcsec), fmt("%.1f", meanOffBoresight / units::kArcsec)});
     }
   }
   for (const WeakDirection& w : rep.finalWeak) {
@@ -314,23 +324,28 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     if (phiAlpha && axesN.size() < 2) {
       check("single_rotation_axis", "error",
             std::string(axesN.empty() ? "The plan has no rotation" : "Every rotation turns about one axis") + ": " + w.text + ".",
-            "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.", w.states);
+            "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.", w.states, -1,
+            withWeak({axesN.empty() ? "none" : "one"}, w));
     } else if (static_cast<int>(starIds.size()) < 3) {
       check("few_star_sightings", "error",
             "Only " + std::to_string(starIds.size()) + " distinct star(s) seen: " + w.text + ".",
-            "Sight at least three different stars, at different attitudes.", w.states);
+            "Sight at least three different stars, at different attitudes.", w.states, -1,
+            withWeak({std::to_string(starIds.size())}, w));
     } else if (w.states.size() == 1) {
       check("weakly_observable_state", "info", w.text + " over this plan.",
-            "Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T).", w.states);
+            "Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T).", w.states, -1,
+            withWeak({}, w));
     } else {
       check("weak_direction", "warning", w.text + ".",
-            "Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis.", w.states);
+            "Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis.", w.states, -1,
+            withWeak({}, w));
     }
   }
   if (static_cast<int>(starIds.size()) < 3 &&
       std::none_of(rep.checks.begin(), rep.checks.end(), [](const PlanCheck& c) { return c.code == "few_star_sightings"; }))
     check("few_star_sightings", "error", "Only " + std::to_string(starIds.size()) + " distinct star(s) seen in the whole plan.",
-          "Sight at least three different stars, at different attitudes.", {kAlpha, kAlpha + 1, kAlpha + 2});
+          "Sight at least three different stars, at different attitudes.", {kAlpha, kAlpha + 1, kAlpha + 2}, -1,
+          {std::to_string(starIds.size())});
   // Dwells that add no information: no phi/eps/nabla/alpha sigma drops by 1 % over the dwell.
   for (std::size_t i = 0; i < spans.size(); ++i) {
     const auto& sp = spans[i];
@@ -347,7 +362,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
       check("dwell_no_information", "info",
             "The dwell of segment " + std::to_string(i + 1) + " (" + fmt("%.0f", sp.end - sp.start) +
                 " s) reduces no uncertainty by even 1 %.",
-            "Shorten it, or move it to an attitude reached by a rotation about a new axis.", {}, static_cast<int>(i));
+            "Shorten it, or move it to an attitude reached by a rotation about a new axis.", {}, static_cast<int>(i),
+            {std::to_string(i + 1), fmt("%.0f", sp.end - sp.start)});
   }
   // Rotations fast enough to lose the star between two frames: the boresight sweeps the sky at
   // the rate component perpendicular to it.
@@ -365,7 +381,9 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
                 " s, faster than the " + fmt("%.1f", starPeriod) + " s frame period, so no star is tracked during the turn.",
             "Turn slower than " + fmt("%.2f", field / starPeriod / units::kDeg) +
                 " deg/s to keep tracking, or accept re-acquisition after the turn.",
-            {}, static_cast<int>(i));
+            {}, static_cast<int>(i),
+            {std::to_string(i + 1), fmt("%.1f", sweep / units::kDeg), fmt("%.1f", field / units::kDeg), fmt("%.2f", crossing),
+             fmt("%.1f", starPeriod), fmt("%.2f", field / starPeriod / units::kDeg)});
   }
   // Catalogue stars: a field too small for the catalogue's density.
   if (sc.star.mode == StarMode::Catalog) {
@@ -381,7 +399,9 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
               " (1 sigma), not the requested " + fmt("%.3g", opt.target[k] * stateScale(k)) + ".",
           "For a noise-limited state, about " + fmt("%.0f", T * factor) + " s of plan would be needed (" +
               fmt("%.1f", factor) + "x longer), or better stars/sensors.",
-          {k});
+          {k}, -1,
+          {name(k), fmt("%.3g", rep.finalSigma[k] * stateScale(k)), std::string(stateUnit(k)), fmt("%.3g", opt.target[k] * stateScale(k)),
+           fmt("%.0f", T * factor), fmt("%.1f", factor)});
   }
   // States the plan does not improve at all.
   for (int k = 0; k < kNumStates; ++k) {
@@ -392,7 +412,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         }))
       check("state_not_improved", "warning", name(k) + " ends with almost its initial uncertainty (degree " +
                                                  fmt("%.2f", rep.finalDegree[k]) + ").",
-            "See the weak directions: the plan does not excite this state.", {k});
+            "See the weak directions: the plan does not excite this state.", {k}, -1, {name(k), fmt("%.2f", rep.finalDegree[k])});
   }
   return rep;
 }

@@ -45,6 +45,9 @@ struct WeakDirection {
   StateVec vector = StateVec::Zero();
   std::string text;                  ///< e.g. "phi_U and alpha_z move together: only their sum is seen"
   std::vector<int> states;           ///< the states that make up the direction (|component| > 0.3)
+  /// text's form and number, for a user interface's own language: {"sum" | "difference" |
+  /// "combination", eigenvalue} for a coupling of states, {"weak", degree} for a single state.
+  std::vector<std::string> args;
 };
 
 struct SegmentObservability {
@@ -65,6 +68,9 @@ struct PlanCheck {
   std::string fix;
   std::vector<int> states;
   int segment = -1;      ///< the segment it points at, or -1
+  /// The numbers and names of message and fix, in order, for a user interface's own language
+  /// (by code; a weak direction's args end the list). Not part of the JSON.
+  std::vector<std::string> args;
 };
 
 struct ObservabilityPoint {

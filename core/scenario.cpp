@@ -91,6 +91,8 @@ void Scenario::validate() const {
   if (star.starsPerFrame < 1 || star.starsPerFrame > 50) bad("star_sensor.stars_per_frame", "expected 1 to 50");
   if (!(alphaTolerance > 0 && alphaTolerance <= 3600 * kArcsec))
     bad("verdict.alpha_tolerance_arcsec", "expected a tolerance (U, k = 2) in (0, 3600] arcsec");
+  if (!sigmaTarget.allFinite() || (sigmaTarget.array() < 0).any())
+    bad("verdict.sigma_targets", "expected 1-sigma targets >= 0");
   if (!misalignment.allFinite() || misalignment.cwiseAbs().maxCoeff() > 5 * kDeg)
     bad("initial_misalignment_deg", "expected angles below 5 deg (the error model is linear)");
   if (!(zeroVelocityInterval > 0 && zeroVelocityInterval <= 3600)) bad("zero_velocity.interval_s", "expected an interval in (0, 3600] s");
@@ -345,8 +347,21 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
     const std::string p = w + ".verdict";
     const json& o = j.at("verdict");
     object(o, p);
-    onlyKeys(o, {"alpha_tolerance_arcsec"}, p);
+    onlyKeys(o, {"alpha_tolerance_arcsec", "sigma_targets"}, p);
     s.alphaTolerance = numberOr(o, "alpha_tolerance_arcsec", p, s.alphaTolerance / kArcsec) * kArcsec;
+    if (has(o, "sigma_targets")) {
+      const std::string pt = p + ".sigma_targets";
+      const json& t = o.at("sigma_targets");
+      object(t, pt);
+      for (auto it = t.begin(); it != t.end(); ++it) {
+        const int k = stateIndex(it.key());
+        if (k < 0) throw InputError(pt + "." + it.key() + ": unknown state (expected a name such as alpha_z or eps_x)");
+        const double v = numberOr(t, it.key().c_str(), pt, 0.0);
+        if (!(v >= 0) || !std::isfinite(v))
+          throw InputError(pt + "." + it.key() + ": expected a 1-sigma target >= 0 in " + std::string(stateUnit(k)));
+        s.sigmaTarget[k] = v / stateScale(k);
+      }
+    }
   }
   s.validate();
   return s;
@@ -421,6 +436,12 @@ json Scenario::toJson() const {
   if (lsqBaseline) j["lsq_baseline"] = true;
   // Like the other optional keys, the default stays out of the JSON.
   if (alphaTolerance != kDefaultAlphaToleranceArcsec * kArcsec) j["verdict"] = {{"alpha_tolerance_arcsec", alphaTolerance / kArcsec}};
+  if ((sigmaTarget.array() > 0).any()) {
+    json t = json::object();
+    for (int k = 0; k < kNumStates; ++k)
+      if (sigmaTarget[k] > 0) t[std::string(kStateNames[k])] = sigmaTarget[k] * stateScale(k);
+    j["verdict"]["sigma_targets"] = t;
+  }
   return j;
 }
 

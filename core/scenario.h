@@ -128,6 +128,10 @@ struct Scenario {
   /// axis; otherwise the verdict is INCONCLUSIVE (tolerance_not_met, docs/verdict.md).
   double alphaTolerance = kDefaultAlphaToleranceArcsec * units::kArcsec;
   static constexpr double kDefaultAlphaToleranceArcsec = 10.0;
+  /// JSON "verdict": {"sigma_targets": {"alpha_z": 3, "eps_x": 0.01, ...}}: the requested final
+  /// 1-sigma per state (reporting units in JSON, SI here; 0 = no target). The observability
+  /// analysis checks the plan against them (plan_too_short) and the verdict (target_not_reached).
+  StateVec sigmaTarget = StateVec::Zero();
 
   void validate() const;  ///< throws InputError naming the field
   static Scenario fromJson(const nlohmann::json& j, const std::string& where = "scenario",

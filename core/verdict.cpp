@@ -187,18 +187,23 @@ std::pair<double, double> StarUpdateStats::interval(double p) const {
 Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   const VerdictThresholds& th = opt.thresholds;
   Verdict v;
-  auto add = [&](const std::string& code, VerdictReason::Severity s, const std::string& msg, std::vector<std::string> states = {}) {
-    v.reasons.push_back(VerdictReason{code, s, msg, std::move(states)});
+  auto add = [&](const std::string& code, VerdictReason::Severity s, const std::string& msg, std::vector<std::string> states = {},
+                 std::vector<std::string> args = {}) {
+    v.reasons.push_back(VerdictReason{code, s, msg, std::move(states), std::move(args)});
   };
+  using Args = std::vector<std::string>;
+  auto u = [](std::uint64_t n) { return std::to_string(n); };
   using S = VerdictReason::Severity;
 
   // Stopped or incomplete.
   if (r.cancelled || !opt.stopReason.empty())
     add("run_stopped", S::Inconclusive,
-        "the run was stopped before its end" + (opt.stopReason.empty() ? std::string() : " (" + opt.stopReason + ")"));
+        "the run was stopped before its end" + (opt.stopReason.empty() ? std::string() : " (" + opt.stopReason + ")"), {},
+        Args{opt.stopReason});
   const double planEnd = opt.planDuration > 0 ? opt.planDuration : (r.spans.empty() ? 0.0 : r.spans.back().end);
   if (planEnd > 0 && r.endTime < planEnd - th.planEndTolerance)
-    add("plan_incomplete", S::Inconclusive, fmt("the data end at %.1f s, the plan at %.1f s", r.endTime, planEnd));
+    add("plan_incomplete", S::Inconclusive, fmt("the data end at %.1f s, the plan at %.1f s", r.endTime, planEnd), {},
+        Args{fmt("%.1f", r.endTime), fmt("%.1f", planEnd)});
 
   // Stars used and rejected.
   // Attitude measurements (STAR_ATTITUDE) count as star updates.
@@ -207,15 +212,18 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   if (used == 0) {
     add("no_stars_used", S::Fail,
         rej == 0 ? std::string("no star update was made: nothing calibrated alpha")
-                 : fmt("all %llu star updates were rejected by the innovation gate", static_cast<unsigned long long>(rej)));
+                 : fmt("all %llu star updates were rejected by the innovation gate", static_cast<unsigned long long>(rej)),
+        {}, rej == 0 ? Args{} : Args{u(rej)});
   } else {
     const double fr = static_cast<double>(rej) / static_cast<double>(used + rej);
     const std::string msg = fmt("%.1f %% of the star updates rejected (%llu of %llu)", 100.0 * fr,
                                 static_cast<unsigned long long>(rej), static_cast<unsigned long long>(used + rej));
+    const Args a{fmt("%.1f", 100.0 * fr), u(rej), u(used + rej)};
     if (1.0 - fr < th.minUsedFraction)
-      add("stars_used_fraction_low", S::Fail, msg + fmt(": fewer than %.0f %% used", 100.0 * th.minUsedFraction));
+      add("stars_used_fraction_low", S::Fail, msg + fmt(": fewer than %.0f %% used", 100.0 * th.minUsedFraction), {},
+          Args{a[0], a[1], a[2], fmt("%.0f", 100.0 * th.minUsedFraction)});
     else if (rej > 0)
-      add("stars_rejected", fr >= th.rejectedWarnFraction ? S::Warning : S::Info, msg);
+      add("stars_rejected", fr >= th.rejectedWarnFraction ? S::Warning : S::Info, msg, {}, a);
   }
 
   // NIS consistency and runs of rejected stars.
@@ -225,7 +233,8 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
       add("nis_not_tested", S::Info,
           fmt("%llu accepted star updates after the first %llu star frames: too few for a NIS test (at least %llu)",
               static_cast<unsigned long long>(st.updates()), static_cast<unsigned long long>(st.burnInFrames()),
-              static_cast<unsigned long long>(th.minNisUpdates)));
+              static_cast<unsigned long long>(th.minNisUpdates)),
+          {}, Args{u(st.updates()), u(st.burnInFrames()), u(th.minNisUpdates)});
   } else {
     const auto [lo, hi] = st.interval(th.nisProbability);
     const double k = st.dofSum();
@@ -236,20 +245,28 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     if (st.burnInUpdates() > 0)
       msg += fmt("; the %llu updates of the first %llu star frames left out (filter start-up)",
                  static_cast<unsigned long long>(st.burnInUpdates()), static_cast<unsigned long long>(st.burnInFrames()));
+    // mean, updates, probability %, interval, gate ("" = none), start-up updates and frames ("" = none)
+    const Args a{fmt("%.3f", mean), u(st.updates()), fmt("%.0f", 100.0 * th.nisProbability), fmt("%.3f", lo / k),
+                 fmt("%.3f", hi / k), st.gate() > 0 ? fmt("%.3g", st.gate()) : std::string(),
+                 st.burnInUpdates() > 0 ? u(st.burnInUpdates()) : std::string(), u(st.burnInFrames())};
     if (st.nisSum() > hi)
-      add("nis_too_large", S::Fail, msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)");
+      add("nis_too_large", S::Fail, msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)",
+          {}, a);
     else if (st.nisSum() < lo)
       // Conservative, not wrong: the estimate is at least as good as its sigma says.
       add("nis_too_small", S::Warning, msg + ": the innovations are smaller than the filter expects (R too large or "
-                                             "covariance inflated: the sigmas are pessimistic)");
+                                             "covariance inflated: the sigmas are pessimistic)",
+          {}, a);
     else
-      add("nis_consistent", S::Info, msg);
+      add("nis_consistent", S::Info, msg, {}, a);
   }
   if (st.longestRejectedRunFrames() > th.maxRejectedRunFrames)
     add("rejected_run_long", S::Fail,
         fmt("%llu consecutive star updates rejected over %llu star frames from t = %.1f s (limit %llu frames)",
             static_cast<unsigned long long>(st.longestRejectedRun()), static_cast<unsigned long long>(st.longestRejectedRunFrames()),
-            st.longestRejectedRunStart(), static_cast<unsigned long long>(th.maxRejectedRunFrames)));
+            st.longestRejectedRunStart(), static_cast<unsigned long long>(th.maxRejectedRunFrames)),
+        {}, Args{u(st.longestRejectedRun()), u(st.longestRejectedRunFrames()), fmt("%.1f", st.longestRejectedRunStart()),
+                 u(th.maxRejectedRunFrames)});
 
   // Targets, or the default observability rule.
   std::optional<StateVec> sigma0 = opt.sigma0;
@@ -266,7 +283,7 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
       }
     }
     if (!missed.empty())
-      add("target_not_reached", S::Inconclusive, "final sigma above the target: " + detail, missed);
+      add("target_not_reached", S::Inconclusive, "final sigma above the target: " + detail, missed, Args{detail});
     else
       add("targets_reached", S::Info, "every requested sigma target was reached");
   } else if (!sigma0) {
@@ -280,7 +297,7 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     // eps and nabla not shrinking observabilityFactor-fold is a warning: with the paper's noise
     // the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md).
     std::vector<std::string> weakAlpha, weakOther;
-    std::string detailAlpha, detailOther;
+    std::string detailAlpha, detailOther, argAlpha, argOther;  // arg*: "alpha_z 8.5" (without "-fold")
     for (const live::ObservabilityStatus& s : live::observabilityStatus(*sigma0, r.finalSigma, th.observabilityFactor)) {
       if (s.state < kEps) continue;
       const std::string name(kStateNames[s.state]);
@@ -288,9 +305,11 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
         if (s.degree >= th.alphaObservabilityFactor) continue;
         weakAlpha.push_back(name);
         detailAlpha += fmt("%s%s %.3g-fold", detailAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
+        argAlpha += fmt("%s%s %.3g", argAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
       } else if (!s.observable) {
         weakOther.push_back(name);
         detailOther += fmt("%s%s %.2f-fold", detailOther.empty() ? "" : ", ", name.c_str(), s.degree);
+        argOther += fmt("%s%s %.2f", argOther.empty() ? "" : ", ", name.c_str(), s.degree);
       }
     }
     if (!weakAlpha.empty())
@@ -298,14 +317,16 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
           "the installation error is not determined: sigma shrank only " + detailAlpha +
               fmt(" from its initial value (at least %.3g-fold expected; the plan or the star data did not make these "
                   "states observable)", th.alphaObservabilityFactor),
-          weakAlpha);
+          weakAlpha, Args{argAlpha, fmt("%.3g", th.alphaObservabilityFactor)});
     if (!weakOther.empty())
       add("weakly_observable", S::Warning,
-          fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther, weakOther);
+          fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther, weakOther,
+          Args{fmt("%.3g", th.observabilityFactor), argOther});
     if (weakAlpha.empty() && weakOther.empty())
       add("observable", S::Info,
           fmt("every alpha sigma shrank at least %.3g-fold, every eps and nabla sigma at least %.3g-fold",
-              th.alphaObservabilityFactor, th.observabilityFactor));
+              th.alphaObservabilityFactor, th.observabilityFactor),
+          {}, Args{fmt("%.3g", th.alphaObservabilityFactor), fmt("%.3g", th.observabilityFactor)});
   }
 
   // The operator's tolerance on alpha: U = k sigma on every axis.
@@ -321,18 +342,21 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     if (!over.empty())
       add("tolerance_not_met", S::Inconclusive,
           "alpha has not converged to the tolerance U <= " + fmt("%.4g\" (k = 2): ", opt.alphaTolerance / units::kArcsec) + detail,
-          over);
+          over, Args{fmt("%.4g", opt.alphaTolerance / units::kArcsec), detail});
     else
-      add("tolerance_met", S::Info, fmt("every alpha axis converged to U <= %.4g\" (k = 2)", opt.alphaTolerance / units::kArcsec));
+      add("tolerance_met", S::Info, fmt("every alpha axis converged to U <= %.4g\" (k = 2)", opt.alphaTolerance / units::kArcsec),
+          {}, Args{fmt("%.4g", opt.alphaTolerance / units::kArcsec)});
   }
 
   // Clock fits of a live link.
   for (const ClockResidual& c : opt.clock) {
     const std::string msg = fmt("clock fit of %s: rms residual %.3g us", c.source.c_str(), c.residualRmsNs * 1e-3);
     if (c.residualRmsNs > th.clockFailNs)
-      add("clock_residual_high", S::Fail, msg + fmt(" above %.3g us: star times are not trustworthy", th.clockFailNs * 1e-3));
+      add("clock_residual_high", S::Fail, msg + fmt(" above %.3g us: star times are not trustworthy", th.clockFailNs * 1e-3), {},
+          Args{c.source, fmt("%.3g", c.residualRmsNs * 1e-3), fmt("%.3g", th.clockFailNs * 1e-3), "fail"});
     else if (c.residualRmsNs > th.clockWarnNs)
-      add("clock_residual_high", S::Warning, msg + fmt(" above %.3g us", th.clockWarnNs * 1e-3));
+      add("clock_residual_high", S::Warning, msg + fmt(" above %.3g us", th.clockWarnNs * 1e-3), {},
+          Args{c.source, fmt("%.3g", c.residualRmsNs * 1e-3), fmt("%.3g", th.clockWarnNs * 1e-3), "warning"});
   }
 
   std::stable_sort(v.reasons.begin(), v.reasons.end(),

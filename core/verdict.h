@@ -25,6 +25,10 @@ struct VerdictReason {
   Severity severity = Severity::Info;
   std::string message;              ///< one sentence with the numbers
   std::vector<std::string> states;  ///< state names (states.h) the reason is about, often none
+  /// The numbers and names in message, in order, formatted as there (state names as in states.h),
+  /// so that a user interface can say the sentence in its own language (by code; docs/verdict.md).
+  /// Not part of the JSON.
+  std::vector<std::string> args;
 };
 
 struct Verdict {

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "innovationplot.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -50,6 +53,10 @@ InnovationPlot::InnovationPlot(QWidget* parent) : QWidget(parent) {
   iy_->setName(tr("y (accepted)"));
   iy_->setLineStyle(QCPGraph::lsNone);
   iy_->setScatterStyle(dots(axisColor(2)));
+  clipped_ = plot_->addGraph(top->axis(QCPAxis::atBottom), top->axis(QCPAxis::atLeft));
+  clipped_->setName(tr("beyond the range"));
+  clipped_->setLineStyle(QCPGraph::lsNone);
+  clipped_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QColor(200, 60, 0), QColor(200, 60, 0), 6));
   nisOk_ = plot_->addGraph(nisRect_->axis(QCPAxis::atBottom), nisRect_->axis(QCPAxis::atLeft));
   nisOk_->setName(tr("NIS accepted"));
   nisOk_->setLineStyle(QCPGraph::lsNone);
@@ -123,9 +130,11 @@ void InnovationPlot::setTimeRange(double t0, double t1) {
 }
 
 void InnovationPlot::clear() {
-  for (QCPGraph* g : {ix_, iy_, nisOk_, nisBad_}) g->data()->clear();
+  for (QCPGraph* g : {ix_, iy_, nisOk_, nisBad_, clipped_}) g->data()->clear();
   maxNis_ = 1.0;
   maxInnov_ = maxEarly_ = 0.0;
+  range_ = 1.0;
+  late_.clear();
   replot_->request();
 }
 
@@ -143,7 +152,13 @@ void InnovationPlot::appendInnovations(const std::vector<InnovationRow>& rows) {
       no << nis;
       // The first frames carry the whole installation error (up to degrees): scale to the rest.
       double& m = r.t > 10.0 ? maxInnov_ : maxEarly_;
-      if (std::isfinite(x.back()) && std::isfinite(y.back())) m = std::max({m, std::abs(x.back()), std::abs(y.back())});
+      if (std::isfinite(x.back()) && std::isfinite(y.back())) {
+        m = std::max({m, std::abs(x.back()), std::abs(y.back())});
+        if (r.t > 10.0) {
+          late_.push_back({r.t, x.back()});
+          late_.push_back({r.t, y.back()});
+        }
+      }
     } else {
       tb << r.t;
       nb << nis;
@@ -155,8 +170,7 @@ void InnovationPlot::appendInnovations(const std::vector<InnovationRow>& rows) {
   nisOk_->addData(to, no, true);
   nisBad_->addData(tb, nb, true);
   if (rows.back().t > plot_->xAxis->range().upper) plot_->xAxis->setRangeUpper(rows.back().t);
-  const double m = maxInnov_ > 0.0 ? maxInnov_ : std::max(1.0, maxEarly_);
-  plot_->yAxis->setRange(-1.1 * m, 1.1 * m);
+  updateInnovationRange();
   const double g = gate_->visible() ? gate_->point1->value() : 0.0;
   double up = std::max(10.0, 1.1 * maxNis_);
   if (g > 0) up = std::max(10.0, std::min(up, 2.0 * g));
@@ -169,6 +183,37 @@ void InnovationPlot::setInnovations(const std::vector<InnovationRow>& rows) {
   appendInnovations(rows);
   if (!rows.empty()) plot_->xAxis->setRange(0, std::max(1.0, rows.back().t));
 }
+
+void InnovationPlot::updateInnovationRange() {
+  double m = 0.0;
+  if (late_.size() >= 20) {
+    // 1.5 x the 99th percentile of |component|: a consistent filter's innovations (2.6 sigma at
+    // 99 %) fill the plot, a single 72" outlier among 1" ones does not.
+    scratch_.resize(late_.size());
+    for (std::size_t i = 0; i < late_.size(); ++i) scratch_[i] = std::abs(late_[i].v);
+    const auto k = static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(scratch_.size() - 1));
+    std::nth_element(scratch_.begin(), scratch_.begin() + k, scratch_.end());
+    m = std::min(maxInnov_, 1.5 * scratch_[static_cast<std::size_t>(k)]);
+  } else {
+    m = maxInnov_ > 0.0 ? maxInnov_ : std::max(1.0, maxEarly_);
+  }
+  if (!(m > 0.0)) m = 1.0;
+  range_ = 1.1 * m;
+  plot_->yAxis->setRange(-range_, range_);
+  // Points beyond the range: drawn at its edge as triangles.
+  QVector<double> ct, cv;
+  const double edge = 0.97 * range_;
+  for (const Point& p : late_)
+    if (std::abs(p.v) > range_) {
+      ct << p.t;
+      cv << (p.v > 0 ? edge : -edge);
+    }
+  clipped_->setData(ct, cv, true);
+}
+
+double InnovationPlot::innovationRange() const { return range_; }
+
+int InnovationPlot::clippedCount() const { return clipped_->data()->size(); }
 
 int InnovationPlot::pointCount() const { return nisOk_->data()->size() + nisBad_->data()->size(); }
 

@@ -30,15 +30,26 @@ class InnovationPlot : public QWidget {
   void setSpans(const std::vector<SegmentSpan>& spans);
   void setTimeRange(double t0, double t1);
   int pointCount() const;
+  /// Accepted innovation components drawn at the edge of the y range (beyond it).
+  int clippedCount() const;
+  /// Half the y range of the innovations, arcsec: 1.5 times the 99th percentile of the accepted
+  /// components after the first 10 s, so that a single outlier does not scale the plot.
+  double innovationRange() const;
   QCustomPlot* plot() const { return plot_; }
 
  private:
   QCustomPlot* plot_;
   ReplotCoalescer* replot_;
   QCPAxisRect* nisRect_;
-  QCPGraph *ix_, *iy_, *nisOk_, *nisBad_;
+  void updateInnovationRange();
+  QCPGraph *ix_, *iy_, *nisOk_, *nisBad_, *clipped_;
   QCPItemStraightLine *bound_, *gate_;
-  double maxNis_ = 1.0, maxInnov_ = 0.0, maxEarly_ = 0.0;
+  double maxNis_ = 1.0, maxInnov_ = 0.0, maxEarly_ = 0.0, range_ = 1.0;
+  struct Point {
+    double t, v;
+  };
+  std::vector<Point> late_;    ///< accepted components after the first 10 s, arcsec
+  std::vector<double> scratch_;
 };
 
 }  // namespace starcal::gui

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "planmodel.h"
 
+#include "sky/star_names.h"
+
 #include <cmath>
 
 #include <QBrush>
@@ -148,8 +150,10 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const {
         if (role == Qt::ToolTipRole && static_cast<int>(r) != errorRow_)
           return tr("Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally \", roll 30\" for a "
                     "turn about the boresight in deg");
-        text = s.roll ? tr("→ star %1, roll %2°").arg(QString::fromStdString(s.star), num(*s.roll / kDeg, 4))
-                      : tr("→ star %1").arg(QString::fromStdString(s.star));
+        // The name the operator knows it by: "Vega (α Lyr, HR 7001)", not "HR7001".
+        const std::string byName = sky::idOfProperName(s.star);
+        const QString star = QString::fromStdString(sky::starDisplayName(byName.empty() ? s.star : byName));
+        text = s.roll ? tr("→ star %1, roll %2°").arg(star, num(*s.roll / kDeg, 4)) : tr("→ star %1").arg(star);
         if (span) {
           const Euler& a = span->endAttitude;
           text += QStringLiteral(" (%1, %2, %3)").arg(num(a.pitch / kDeg, 4), num(a.roll / kDeg, 4), num(a.yaw / kDeg, 4));
@@ -375,9 +379,14 @@ void PlanModel::revalidate() {
     spans_ = traj.spans();
   } catch (const std::exception& e) {
     error_ = QString::fromStdString(e.what());
-    static const QRegularExpression re(QStringLiteral("segments\\[(\\d+)\\]"));
+    static const QRegularExpression re(QStringLiteral("(?:plan\\.)?segments\\[(\\d+)\\]( \\([a-z_]+\\))?(\\.?)"));
     const auto m = re.match(error_);
-    if (m.hasMatch()) errorRow_ = m.captured(1).toInt();
+    if (m.hasMatch()) {
+      errorRow_ = m.captured(1).toInt();
+      // The operator sees rows numbered from 1, not the file's 0-based segments[i].
+      error_.replace(m.capturedStart(0), m.capturedLength(0),
+                     tr("row %1").arg(errorRow_ + 1) + m.captured(2) + (m.captured(3).isEmpty() ? QString() : QStringLiteral(", ")));
+    }
   }
 }
 

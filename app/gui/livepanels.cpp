@@ -334,7 +334,7 @@ HealthPanel::HealthPanel(QWidget* parent) : QWidget(parent) {
   streams_ = new QTableWidget(0, 7, this);
   streams_->setObjectName(QStringLiteral("live-streams"));
   streams_->setHorizontalHeaderLabels({tr("Stream"), tr("Frames"), tr("Hz"), tr("Lost"), tr("Late"), tr("Dup."), tr("Clock")});
-  streams_->horizontalHeaderItem(2)->setToolTip(tr("Receive rate over the last second"));
+  streams_->horizontalHeaderItem(2)->setToolTip(tr("Frame rate in the device's time over the last second"));
   streams_->horizontalHeaderItem(3)->setToolTip(tr("Frames missing now (gaps minus late arrivals)"));
   streams_->horizontalHeaderItem(6)->setToolTip(tr("Clock steps: backwards, jumps, announced discontinuities, time-base changes"));
   compact(streams_);

@@ -71,7 +71,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   connect(obs_, &ObservabilityController::computing, obsPanel_, &ObservabilityPanel::setComputing);
   connect(obs_, &ObservabilityController::failed, obsPanel_, &ObservabilityPanel::setFailed);
+  connect(obs_, &ObservabilityController::requested, obsPanel_, &ObservabilityPanel::analyzeWhatIf);
+  connect(obsPanel_, &ObservabilityPanel::targetsChanged, this, &MainWindow::scenarioEdited);
   connect(obs_, &ObservabilityController::reportReady, this, [this](ObservabilityPtr r) {
+    obsPanel_->setAlphaTolerance(form_->scenario().alphaTolerance);
     obsPanel_->setReport(*r, planEditor_->model()->spans());
     const std::vector<PlanCheck> checks = sortedChecks(r->checks);
     if (checks.empty()) planEditor_->setWorstCheck(QString(), QString());
@@ -397,6 +400,7 @@ bool MainWindow::maybeSave() {
 Scenario MainWindow::scenario() const {
   Scenario sc = form_->scenario();
   sc.plan = planEditor_->plan();
+  sc.sigmaTarget = obsPanel_->targets();
   return sc;
 }
 
@@ -420,6 +424,7 @@ void MainWindow::setScenario(const Scenario& sc) {
   markSkyDirty();
   form_->setScenario(sc);
   planEditor_->setPlan(sc.plan);
+  obsPanel_->setTargets(sc.sigmaTarget);
   runPanel_->setSeed(sc.seed);
   if (mc_) mc_->setScenario(sc);
   modified_ = false;
@@ -544,6 +549,7 @@ void MainWindow::scenarioEdited() {
 void MainWindow::updateTitle() {
   const QString name = currentFile_.isEmpty() ? QString::fromStdString(form_->scenario().name) : QFileInfo(currentFile_).fileName();
   setWindowTitle(QStringLiteral("%1%2 — StarCal").arg(name, modified_ ? QStringLiteral(" *") : QString()));
+  if (!modified_) obsPanel_->setSavedFile(currentFile_);  // just saved or loaded: what-if's "saved version"
 }
 
 void MainWindow::addRecent(const QString& path) {

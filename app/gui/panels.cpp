@@ -2,11 +2,15 @@
 #include "panels.h"
 
 #include <algorithm>
+#include <fstream>
+#include <limits>
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QFontMetrics>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -20,6 +24,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "error.h"
 #include "observabilityplot.h"
 #include "units.h"
 #include "plotstyle.h"
@@ -51,38 +56,337 @@ void compactTable(QTableWidget* t) {
 
 ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
   plot_ = new ObservabilityPlot(this);
-  table_ = new QTableWidget(kNumStates, 4, this);
+  table_ = new QTableWidget(kNumStates, ColCount, this);
   table_->setObjectName(QStringLiteral("predicted-sigma"));
-  table_->setHorizontalHeaderLabels({tr("State"), tr("Unit"), tr("Predicted σ"), tr("Degree")});
+  table_->setHorizontalHeaderLabels(
+      {tr("State"), tr("Unit"), tr("Predicted σ"), tr("Degree"), tr("Target σ"), tr("Meets"), tr("What-if σ")});
   compactTable(table_);
+  table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                          QAbstractItemView::AnyKeyPressed);
+  table_->horizontalHeaderItem(ColTarget)->setToolTip(
+      tr("Your 1σ target for the state (double click to edit, empty = none); kept in the scenario"));
   for (int i = 0; i < kNumStates; ++i) {
-    table_->setItem(i, 0, cell(stateLabel(i), false));
-    table_->setItem(i, 1, cell(stateUnitLabel(i), false));
-    table_->setItem(i, 2, cell(QStringLiteral("—")));
-    table_->setItem(i, 3, cell(QStringLiteral("—")));
+    table_->setItem(i, ColState, cell(stateLabel(i), false));
+    table_->setItem(i, ColUnit, cell(stateUnitLabel(i), false));
+    for (int c = ColSigma; c < ColCount; ++c) table_->setItem(i, c, cell(QStringLiteral("—")));
+    table_->item(i, ColTarget)->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable);
   }
   table_->resizeColumnsToContents();
+  connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* it) {
+    if (updating_ || it->column() != ColTarget) return;
+    const int i = it->row();
+    const QString text = it->text().trimmed().replace(QChar(0x2212), QLatin1Char('-'));
+    bool ok = true;
+    const double v = text.isEmpty() || text == QStringLiteral("—") ? 0.0 : text.toDouble(&ok);
+    if (!ok || !(v >= 0) || !std::isfinite(v)) {
+      whatIfStatus_->setText(tr("<span style='color:#b00000'>Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”</span>")
+                                 .arg(stateLabel(i), stateUnitLabel(i), text.toHtmlEscaped()));
+    } else {
+      targets_[i] = v / stateScale(i);
+      emit targetsChanged();
+    }
+    refreshTargets();
+  });
   checks_ = new QListWidget(this);
   checks_->setObjectName(QStringLiteral("plan-checks"));
   checks_->setWordWrap(true);
   status_ = new QLabel(this);
   status_->setWordWrap(true);
-  auto* right = new QWidget(this);
-  auto* rl = new QVBoxLayout(right);
-  rl->setContentsMargins(0, 0, 0, 0);
-  rl->addWidget(new QLabel(tr("<b>Predicted final σ</b> (covariance only)"), right));
-  rl->addWidget(table_, 3);
-  rl->addWidget(new QLabel(tr("<b>Plan checks</b>"), right));
-  rl->addWidget(checks_, 2);
+
+  // What-if: the final sigma with each segment removed, or with another plan.
+  whatIf_ = new WhatIfController(this);
+  compare_ = new QComboBox(this);
+  compare_->setObjectName(QStringLiteral("whatif-compare"));
+  compare_->addItem(tr("nothing"));
+  compare_->addItem(tr("without the selected segment"));
+  compare_->addItem(tr("the saved version"));
+  compare_->addItem(tr("a plan file…"));
+  compare_->setToolTip(tr("What the What-if σ column shows"));
+  segments_ = new QTableWidget(0, 4, this);
+  segments_->setObjectName(QStringLiteral("whatif-segments"));
+  segments_->setHorizontalHeaderLabels({tr("#"), tr("Segment"), tr("Time"), tr("Without it")});
+  segments_->horizontalHeaderItem(3)->setToolTip(
+      tr("The state whose predicted final σ grows most when the segment is left out (ε, ∇, α), and by how much"));
+  compactTable(segments_);
+  segments_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  segments_->setSelectionMode(QAbstractItemView::SingleSelection);
+  connect(segments_, &QTableWidget::itemSelectionChanged, this, [this] {
+    const auto sel = segments_->selectionModel()->selectedRows();
+    if (!sel.isEmpty() && !updating_) compareWithoutSegment(sel.first().row());
+  });
+  connect(compare_, &QComboBox::activated, this, [this](int idx) {
+    if (idx == CompareFile) {
+      const QString f = QFileDialog::getOpenFileName(this, tr("Compare with a plan"), QString(),
+                                                     tr("Plans and scenarios (*.json);;All files (*)"));
+      QString err;
+      if (f.isEmpty() || !setCompareFile(f, &err)) {
+        if (!err.isEmpty()) whatIfStatus_->setText(tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
+        compare_->setCurrentIndex(comparePlan_ ? CompareFile : CompareNone);
+      }
+      return;
+    }
+    if (idx == CompareSaved) {
+      QString err;
+      if (savedFile_.isEmpty() || !setCompareFile(savedFile_, &err)) {
+        whatIfStatus_->setText(savedFile_.isEmpty() ? tr("The scenario has not been saved yet: nothing to compare with.")
+                                                    : tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
+        compare_->setCurrentIndex(CompareNone);
+        refreshWhatIf();
+        return;
+      }
+      compare_->setCurrentIndex(CompareSaved);
+      return;
+    }
+    if (idx == CompareSegment && compareSegment_ < 0 && segments_->rowCount() > 0) {
+      compareWithoutSegment(0);
+      return;
+    }
+    refreshWhatIf();
+  });
+  connect(whatIf_, &WhatIfController::ready, this, [this](WhatIfPtr) { refreshWhatIf(); });
+  connect(whatIf_, &WhatIfController::failed, this, [this](const QString& m) {
+    whatIfStatus_->setText(tr("<span style='color:#b00000'>What-if: %1</span>").arg(m.toHtmlEscaped()));
+  });
+  whatIfStatus_ = new QLabel(this);
+  whatIfStatus_->setObjectName(QStringLiteral("whatif-status"));
+  whatIfStatus_->setWordWrap(true);
+
+  auto* top = new QWidget(this);
+  auto* tl = new QVBoxLayout(top);
+  tl->setContentsMargins(0, 0, 0, 0);
+  tl->addWidget(new QLabel(tr("<b>Predicted final σ</b> (covariance only)"), top));
+  tl->addWidget(table_, 1);
+  auto* mid = new QWidget(this);
+  auto* ml = new QVBoxLayout(mid);
+  ml->setContentsMargins(0, 0, 0, 0);
+  auto* row = new QHBoxLayout;
+  row->addWidget(new QLabel(tr("<b>What-if</b>: compare with"), mid));
+  row->addWidget(compare_, 1);
+  ml->addLayout(row);
+  ml->addWidget(whatIfStatus_);
+  ml->addWidget(segments_, 1);
+  auto* bottom = new QWidget(this);
+  auto* bl = new QVBoxLayout(bottom);
+  bl->setContentsMargins(0, 0, 0, 0);
+  bl->addWidget(new QLabel(tr("<b>Plan checks</b>"), bottom));
+  bl->addWidget(checks_, 1);
+  auto* right = new QSplitter(Qt::Vertical, this);
+  right->setChildrenCollapsible(false);
+  right->addWidget(top);
+  right->addWidget(mid);
+  right->addWidget(bottom);
+  right->setStretchFactor(0, 3);
+  right->setStretchFactor(1, 2);
+  right->setStretchFactor(2, 2);
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(plot_);
   split->addWidget(right);
-  split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 2);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
   auto* lay = new QVBoxLayout(this);
   lay->addWidget(status_);
   lay->addWidget(split, 1);
   setFailed(tr("No analysis yet."));
+  refreshTargets();
+}
+
+void ObservabilityPanel::setTargets(const StateVec& t) {
+  targets_ = t;
+  refreshTargets();
+}
+
+void ObservabilityPanel::setAlphaTolerance(double rad) {
+  alphaTolerance_ = rad;
+  refreshTargets();
+}
+
+double ObservabilityPanel::effectiveTarget(int i) const {
+  if (targets_[i] > 0) return targets_[i];
+  if (i >= kAlpha && alphaTolerance_ > 0) return alphaTolerance_ / 2.0;
+  return 0.0;
+}
+
+void ObservabilityPanel::refreshTargets() {
+  updating_ = true;
+  const QColor text = palette().color(QPalette::Text);
+  for (int i = 0; i < kNumStates; ++i) {
+    QTableWidgetItem* t = table_->item(i, ColTarget);
+    const double eff = effectiveTarget(i);
+    if (targets_[i] > 0) {
+      t->setText(fmt(targets_[i] * stateScale(i)));
+      t->setForeground(text);
+      t->setToolTip(tr("Your target (double click to edit, empty = none)"));
+    } else if (eff > 0) {
+      t->setText(fmt(eff * stateScale(i)));
+      t->setForeground(QColor(120, 120, 120));
+      t->setToolTip(tr("From the tolerance: U = 2σ ≤ %1″ (double click to set a target of its own)")
+                        .arg(alphaTolerance_ / units::kArcsec, 0, 'g', 4));
+    } else {
+      t->setText(QString());
+      t->setToolTip(tr("No target (double click to set one)"));
+    }
+    QTableWidgetItem* m = table_->item(i, ColMeets);
+    if (eff > 0 && predicted_[i] > 0) {
+      const bool ok = predicted_[i] <= eff;
+      m->setText(ok ? tr("✓ yes") : tr("✗ %1× over").arg(predicted_[i] / eff, 0, 'f', predicted_[i] / eff < 10 ? 1 : 0));
+      m->setForeground(ok ? QColor(0, 120, 0) : QColor(190, 0, 0));
+    } else {
+      m->setText(QString());
+    }
+  }
+  updating_ = false;
+}
+
+bool ObservabilityPanel::setCompareFile(const QString& path, QString* error) {
+  try {
+    std::ifstream in(path.toStdString());
+    if (!in) throw InputError(path.toStdString() + ": cannot be opened");
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      throw InputError(path.toStdString() + ": not JSON (" + e.what() + ")");
+    }
+    // A scenario carries its plan under "plan" (or names a plan_file); a plan file has "segments".
+    Plan p = j.is_object() && j.contains("segments") ? Plan::fromJson(j, path.toStdString())
+                                                     : Scenario::load(path.toStdString()).plan;
+    comparePlan_ = p;
+    compareFile_ = path;
+    compare_->setCurrentIndex(path == savedFile_ ? CompareSaved : CompareFile);
+    requestWhatIf();
+    refreshWhatIf();
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+void ObservabilityPanel::setSavedFile(const QString& path) {
+  savedFile_ = path;
+  compare_->setItemData(CompareSaved, path.isEmpty() ? tr("The scenario has not been saved yet") : path, Qt::ToolTipRole);
+  // The saved version changed under the comparison: read it again.
+  if (compare_->currentIndex() == CompareSaved && !path.isEmpty()) setCompareFile(path);
+}
+
+void ObservabilityPanel::compareWithoutSegment(int row) {
+  compareSegment_ = row;
+  compare_->setCurrentIndex(CompareSegment);
+  if (row >= 0 && row < segments_->rowCount() && segments_->currentRow() != row) {
+    updating_ = true;
+    segments_->selectRow(row);
+    updating_ = false;
+  }
+  refreshWhatIf();
+}
+
+void ObservabilityPanel::analyzeWhatIf(const Scenario& sc) {
+  scenario_ = sc;
+  haveScenario_ = true;
+  requestWhatIf();
+}
+
+void ObservabilityPanel::requestWhatIf() {
+  if (!haveScenario_) return;
+  whatIfStatus_->setText(tr("Predicting the plan without each segment…"));
+  const bool other = comparePlan_ && (compare_->currentIndex() == CompareSaved || compare_->currentIndex() == CompareFile);
+  whatIf_->request(scenario_, other ? comparePlan_ : std::nullopt,
+                   QFileInfo(compareFile_).fileName().toStdString());
+}
+
+namespace {
+QString segmentSummary(const Segment& s) {
+  if (!s.label.empty()) return QString::fromStdString(s.label);
+  switch (s.type) {
+    case SegmentType::Hold: return QObject::tr("hold");
+    case SegmentType::Rotate: {
+      const double ang = s.angle ? *s.angle : (s.duration ? *s.duration * s.rate : 0.0);
+      return QObject::tr("rotate %1 %2°").arg(QString::fromStdString(s.axisName)).arg(ang / units::kDeg, 0, 'f', 0);
+    }
+    case SegmentType::RotateTo: return QObject::tr("rotate to attitude");
+    case SegmentType::PointAt: return QObject::tr("point at %1").arg(QString::fromStdString(s.star));
+  }
+  return QString();
+}
+}  // namespace
+
+void ObservabilityPanel::refreshWhatIf() {
+  const WhatIfPtr w = whatIf_->last();
+  updating_ = true;
+  const int keepRow = compareSegment_;
+  if (!w) {
+    segments_->setRowCount(0);
+  } else {
+    const Plan plan = haveScenario_ ? scenario_.plan : Plan();
+    segments_->setRowCount(static_cast<int>(w->without.size()));
+    for (int k = 0; k < static_cast<int>(w->without.size()); ++k) {
+      const WhatIfReport::Removal& r = w->without[static_cast<std::size_t>(k)];
+      segments_->setItem(k, 0, cell(QString::number(k + 1)));
+      segments_->setItem(k, 1, cell(k < static_cast<int>(plan.segments.size()) ? segmentSummary(plan.segments[k]) : QString(), false));
+      segments_->setItem(k, 2, cell(tr("%1 s").arg(r.duration, 0, 'f', 0)));
+      QTableWidgetItem* g = cell(QString(), false);
+      if (!r.valid) {
+        g->setText(tr("not a plan: %1").arg(QString::fromStdString(r.error)));
+      } else {
+        double ratio = 0.0;
+        const int worst = worstGrowth(w->base, r.sigma, &ratio);
+        if (worst >= 0) {
+          g->setText(tr("%1 σ ×%2").arg(stateLabel(worst)).arg(ratio, 0, 'f', ratio < 10 ? 2 : 0));
+          // A segment that earns its time makes something worse when removed.
+          g->setForeground(ratio > 1.5 ? QColor(190, 0, 0) : ratio > 1.1 ? QColor(160, 100, 0) : QColor(110, 110, 110));
+        }
+        int missed = 0;
+        for (int i = 0; i < kNumStates; ++i)
+          if (effectiveTarget(i) > 0 && predicted_[i] <= effectiveTarget(i) && r.sigma[i] > effectiveTarget(i)) ++missed;
+        if (missed) g->setText(g->text() + tr(", misses %n target(s)", "", missed));
+      }
+      segments_->setItem(k, 3, g);
+    }
+    segments_->resizeColumnsToContents();
+    if (keepRow >= 0 && keepRow < segments_->rowCount() && compare_->currentIndex() == CompareSegment) segments_->selectRow(keepRow);
+  }
+  // The What-if column.
+  const int mode = compare_->currentIndex();
+  StateVec other = StateVec::Constant(std::numeric_limits<double>::quiet_NaN());
+  QString header = tr("What-if σ"), status;
+  if (!w) {
+    status = haveScenario_ ? tr("Predicting the plan without each segment…") : QString();
+  } else if (mode == CompareSegment && keepRow >= 0 && keepRow < static_cast<int>(w->without.size())) {
+    const WhatIfReport::Removal& r = w->without[static_cast<std::size_t>(keepRow)];
+    header = tr("σ without seg. %1").arg(keepRow + 1);
+    if (r.valid) other = r.sigma;
+    status = r.valid ? tr("Without segment %1 the plan is %2 s shorter (%3 s).")
+                           .arg(keepRow + 1).arg(r.duration, 0, 'f', 0).arg(w->baseDuration - r.duration, 0, 'f', 0)
+                     : tr("Without segment %1: %2").arg(keepRow + 1).arg(QString::fromStdString(r.error));
+  } else if ((mode == CompareSaved || mode == CompareFile) && w->hasOther) {
+    header = mode == CompareSaved ? tr("σ saved version") : tr("σ %1").arg(QString::fromStdString(w->otherName));
+    if (w->otherError.empty()) {
+      other = w->other;
+      status = tr("%1: %2 s, this plan %3 s.")
+                   .arg(QString::fromStdString(w->otherName)).arg(w->otherDuration, 0, 'f', 0).arg(w->baseDuration, 0, 'f', 0);
+    } else {
+      status = tr("<span style='color:#b00000'>%1</span>").arg(QString::fromStdString(w->otherError).toHtmlEscaped());
+    }
+  } else if (mode == CompareSaved || mode == CompareFile) {
+    status = tr("Predicting the other plan…");
+  } else {
+    status = tr("Select a segment to see every state without it; red: the plan loses most without the segment.");
+  }
+  table_->horizontalHeaderItem(ColCompare)->setText(header);
+  for (int i = 0; i < kNumStates; ++i) {
+    QTableWidgetItem* c = table_->item(i, ColCompare);
+    if (!std::isfinite(other[i]) || !(w && w->base[i] > 0)) {
+      c->setText(QStringLiteral("—"));
+      c->setForeground(palette().color(QPalette::Text));
+      continue;
+    }
+    const double ratio = other[i] / w->base[i];
+    c->setText(tr("%1 (×%2)").arg(fmt(other[i] * stateScale(i))).arg(ratio, 0, 'f', ratio < 10 ? 2 : 0));
+    c->setForeground(ratio > 1.1 ? QColor(190, 0, 0) : ratio < 0.9 ? QColor(0, 120, 0) : palette().color(QPalette::Text));
+  }
+  table_->resizeColumnsToContents();
+  whatIfStatus_->setText(status);
+  updating_ = false;
 }
 
 void ObservabilityPanel::setComputing() { status_->setText(tr("Analysing the plan…")); }
@@ -103,20 +407,115 @@ QString withStateSymbols(QString text) {
   return text;
 }
 
+namespace {
+
+/// The sentence of a core message in the UI language: src (a QT_TRANSLATE_NOOP template of the
+/// English sentence with %1.. for args) translated and filled in; empty when the UI speaks the
+/// source language (the core's own sentence is then shown) or args are too few.
+QString localized(const char* ctx, const char* src, const std::vector<std::string>& args, std::size_t first = 0,
+                  std::size_t count = std::string::npos) {
+  const QString t = QCoreApplication::translate(ctx, src);
+  if (t == QLatin1String(src)) return QString();
+  int needed = 0;
+  for (int k = 1; k <= 9; ++k)
+    if (t.contains(QStringLiteral("%%1").arg(k))) needed = k;
+  const std::size_t have = std::min(count, args.size() > first ? args.size() - first : 0);
+  if (static_cast<std::size_t>(needed) > have) return QString();
+  QString out = t;
+  for (int k = 0; k < needed; ++k) out = out.arg(QString::fromStdString(args[first + static_cast<std::size_t>(k)]));
+  return withStateSymbols(out);
+}
+
+/// A weak direction (WeakDirection::args at args[first..]) in the UI language.
+QString localizedWeak(const std::vector<int>& states, const std::vector<std::string>& args, std::size_t first) {
+  if (args.size() < first + 2 || states.empty()) return QString();
+  const std::string& kind = args[first];
+  const QString sep = QCoreApplication::translate("PlanCheck", ", ");
+  QStringList names;
+  for (int st : states) names << stateLabel(st);
+  QString t;
+  if (kind == "weak") t = QCoreApplication::translate("PlanCheck", "%1 is weakly observable: its uncertainty falls only by a factor %2");
+  else if (kind == "sum" && names.size() == 2) t = QCoreApplication::translate("PlanCheck", "%1 and %2 move together: only their sum is seen (correlation eigenvalue %3)");
+  else if (kind == "difference" && names.size() == 2) t = QCoreApplication::translate("PlanCheck", "%1 and %2 move together: only their difference is seen (correlation eigenvalue %3)");
+  else t = QCoreApplication::translate("PlanCheck", "%1 move together: only a combination of them is seen (correlation eigenvalue %2)");
+  if (kind == "weak") return t.arg(names.front(), QString::fromStdString(args[first + 1]));
+  if (names.size() == 2 && (kind == "sum" || kind == "difference")) return t.arg(names[0], names[1], QString::fromStdString(args[first + 1]));
+  return t.arg(names.join(sep), QString::fromStdString(args[first + 1]));
+}
+
+/// A check's message and fix in the UI language; false when the UI speaks English or the check is
+/// not known here (the core's sentences are then shown).
+bool localizedCheck(const PlanCheck& c, QString* message, QString* fix) {
+  const auto& a = c.args;
+  QString m, f;
+  auto fixOf = [&](const char* src) { return localized("PlanCheck", src, a); };
+  const std::string& k = c.code;
+  if (k == "star_on_boresight" || k == "stars_near_boresight") {
+    m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie %3 arcsec from the boresight on average, so a turn about the boresight hardly moves them."), a);
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field."));
+  } else if (k == "single_rotation_axis" && !a.empty()) {
+    const QString w = localizedWeak(c.states, a, 1);
+    const QString lead = a[0] == "none" ? QCoreApplication::translate("PlanCheck", "The plan has no rotation")
+                                        : QCoreApplication::translate("PlanCheck", "Every rotation turns about one axis");
+    if (!w.isEmpty()) m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1: %2."), {lead.toStdString(), w.toStdString()});
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one."));
+  } else if (k == "few_star_sightings" && !a.empty()) {
+    const QString w = a.size() > 1 ? localizedWeak(c.states, a, 1) : QString();
+    m = a.size() > 1 ? localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Only %1 distinct star(s) seen: %2."), {a[0], w.toStdString()})
+                     : localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Only %1 distinct star(s) seen in the whole plan."), a);
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Sight at least three different stars, at different attitudes."));
+  } else if (k == "weakly_observable_state") {
+    const QString w = localizedWeak(c.states, a, 0);
+    if (!w.isEmpty()) m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1 over this plan."), {w.toStdString()});
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T)."));
+  } else if (k == "weak_direction") {
+    const QString w = localizedWeak(c.states, a, 0);
+    if (!w.isEmpty()) m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1."), {w.toStdString()});
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis."));
+  } else if (k == "dwell_no_information") {
+    m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "The dwell of segment %1 (%2 s) reduces no uncertainty by even 1 %."), a);
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Shorten it, or move it to an attitude reached by a rotation about a new axis."));
+  } else if (k == "rotation_loses_star") {
+    m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Segment %1 sweeps the boresight at %2 deg/s: a star crosses the %3 deg field in %4 s, faster than the %5 s frame period, so no star is tracked during the turn."), a);
+    f = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Turn slower than %1 deg/s to keep tracking, or accept re-acquisition after the turn."), a, 5);
+  } else if (k == "plan_too_short") {
+    m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1 reaches %2 %3 (1 sigma), not the requested %4."), a);
+    f = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "For a noise-limited state, about %1 s of plan would be needed (%2x longer), or better stars/sensors."), a, 4);
+  } else if (k == "state_not_improved") {
+    m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1 ends with almost its initial uncertainty (degree %2)."), a);
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "See the weak directions: the plan does not excite this state."));
+  }
+  if (m.isEmpty()) return false;
+  *message = m;
+  *fix = f.isEmpty() ? withStateSymbols(QString::fromStdString(c.fix)) : f;
+  return true;
+}
+
+}  // namespace
+
 QString checkDisplayText(const PlanCheck& c) {
-  QString text = withStateSymbols(QString::fromStdString(c.message));
-  if (!c.fix.empty()) text += QStringLiteral("\n→ ") + withStateSymbols(QString::fromStdString(c.fix));
+  QString message, fix;
+  if (!localizedCheck(c, &message, &fix)) {
+    message = withStateSymbols(QString::fromStdString(c.message));
+    fix = withStateSymbols(QString::fromStdString(c.fix));
+  }
+  QString text = message;
+  if (!fix.isEmpty()) text += QStringLiteral("\n→ ") + fix;
   if (c.segment >= 0) text = QObject::tr("Segment %1: ").arg(c.segment + 1) + text;
   return text;
 }
 
 void ObservabilityPanel::setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans) {
   plot_->setReport(r, spans);
+  updating_ = true;
   for (int i = 0; i < kNumStates; ++i) {
     const double sig = r.finalSigma[i] * stateScale(i);
-    table_->item(i, 2)->setText(r.finalSigma[i] > 0 ? fmt(sig) : QStringLiteral("—"));
-    table_->item(i, 3)->setText(r.finalDegree[i] > 0 ? fmt(r.finalDegree[i], 3) : QStringLiteral("—"));
+    table_->item(i, ColSigma)->setText(r.finalSigma[i] > 0 ? fmt(sig) : QStringLiteral("—"));
+    table_->item(i, ColDegree)->setText(r.finalDegree[i] > 0 ? fmt(r.finalDegree[i], 3) : QStringLiteral("—"));
   }
+  updating_ = false;
+  predicted_ = r.finalSigma;
+  refreshTargets();
   table_->resizeColumnsToContents();
   checks_->clear();
   // Worst first: what to change comes before what is merely noted.
@@ -321,7 +720,48 @@ QString verdictReasonText(const VerdictReason& r) {
   QString title = QString::fromStdString(r.code);
   for (const auto& t : kTitles)
     if (r.code == t[0]) title = QCoreApplication::translate("Verdict", t[1]);
-  return title + QStringLiteral(": ") + withStateSymbols(QString::fromStdString(r.message));
+  const QString msg = verdictMessageText(r);
+  return title + QCoreApplication::translate("Verdict", ": ") + msg;
+}
+
+QString verdictMessageText(const VerdictReason& r) {
+  const auto& a = r.args;
+  const std::string& k = r.code;
+  auto L = [&](const char* src, std::size_t first = 0, std::size_t count = std::string::npos) {
+    return localized("Verdict", src, a, first, count);
+  };
+  QString m;
+  if (k == "run_stopped" && !a.empty())
+    m = a[0].empty() ? L(QT_TRANSLATE_NOOP("Verdict", "the run was stopped before its end"))
+                     : L(QT_TRANSLATE_NOOP("Verdict", "the run was stopped before its end (%1)"));
+  else if (k == "plan_incomplete") m = L(QT_TRANSLATE_NOOP("Verdict", "the data end at %1 s, the plan at %2 s"));
+  else if (k == "no_stars_used")
+    m = a.empty() ? L(QT_TRANSLATE_NOOP("Verdict", "no star update was made: nothing calibrated alpha"))
+                  : L(QT_TRANSLATE_NOOP("Verdict", "all %1 star updates were rejected by the innovation gate"));
+  else if (k == "stars_used_fraction_low") m = L(QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3): fewer than %4 % used"));
+  else if (k == "stars_rejected") m = L(QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3)"));
+  else if (k == "nis_not_tested") m = L(QT_TRANSLATE_NOOP("Verdict", "%1 accepted star updates after the first %2 star frames: too few for a NIS test (at least %3)"));
+  else if ((k == "nis_too_large" || k == "nis_too_small" || k == "nis_consistent") && a.size() >= 8) {
+    m = L(QT_TRANSLATE_NOOP("Verdict", "NIS mean %1 per degree of freedom over %2 accepted star updates, %3 % interval [%4, %5]"), 0, 5);
+    if (!m.isEmpty()) {
+      if (!a[5].empty()) m += L(QT_TRANSLATE_NOOP("Verdict", " (chi-square truncated at the gate %1)"), 5, 1);
+      if (!a[6].empty()) m += L(QT_TRANSLATE_NOOP("Verdict", "; the %1 updates of the first %2 star frames left out (filter start-up)"), 6, 2);
+      if (k == "nis_too_large") m += L(QT_TRANSLATE_NOOP("Verdict", ": the innovations are larger than the filter expects (R or Q too small, or a model error)"));
+      if (k == "nis_too_small") m += L(QT_TRANSLATE_NOOP("Verdict", ": the innovations are smaller than the filter expects (R too large or covariance inflated: the sigmas are pessimistic)"));
+    }
+  } else if (k == "rejected_run_long") m = L(QT_TRANSLATE_NOOP("Verdict", "%1 consecutive star updates rejected over %2 star frames from t = %3 s (limit %4 frames)"));
+  else if (k == "target_not_reached") m = L(QT_TRANSLATE_NOOP("Verdict", "final sigma above the target: %1"));
+  else if (k == "targets_reached") m = L(QT_TRANSLATE_NOOP("Verdict", "every requested sigma target was reached"));
+  else if (k == "observability_not_checked") m = L(QT_TRANSLATE_NOOP("Verdict", "no initial sigma: the shrinking of the sigmas was not checked"));
+  else if (k == "not_observable") m = L(QT_TRANSLATE_NOOP("Verdict", "the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)"));
+  else if (k == "weakly_observable") m = L(QT_TRANSLATE_NOOP("Verdict", "sigma shrank less than %1-fold from its initial value: %2"));
+  else if (k == "observable") m = L(QT_TRANSLATE_NOOP("Verdict", "every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold"));
+  else if (k == "tolerance_not_met") m = L(QT_TRANSLATE_NOOP("Verdict", "alpha has not converged to the tolerance U <= %1\" (k = 2): %2"));
+  else if (k == "tolerance_met") m = L(QT_TRANSLATE_NOOP("Verdict", "every alpha axis converged to U <= %1\" (k = 2)"));
+  else if (k == "clock_residual_high" && a.size() >= 4)
+    m = a[3] == "fail" ? L(QT_TRANSLATE_NOOP("Verdict", "clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy"))
+                       : L(QT_TRANSLATE_NOOP("Verdict", "clock fit of %1: rms residual %2 us above %3 us"));
+  return m.isEmpty() ? withStateSymbols(QString::fromStdString(r.message)) : m;
 }
 
 namespace {

@@ -59,6 +59,9 @@ RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohm
 QString verdictStatusText(Verdict::Status s);
 /// A reason in the UI language: its title for the code, then the core's message (numbers).
 QString verdictReasonText(const VerdictReason& r);
+/// The reason's sentence alone in the UI language (from its code and args; the core's English
+/// sentence when the UI speaks English or the code is not known here).
+QString verdictMessageText(const VerdictReason& r);
 /// The banner's three alpha lines ("αx = −26.4″ (−0.440′) ± 3.1″"), the tolerance line and the
 /// verdict line with its first reason, in the UI language; the same numbers as the CLI's banner
 /// (resultBannerLines).
@@ -81,9 +84,16 @@ class ResultBanner : public QFrame {
   QLabel *status_, *alpha_[3], *tolerance_, *reason_;
 };
 
+/// The Observability tab: the degree plot; per state the predicted final sigma, the operator's
+/// target (editable, kept in the scenario) and whether the plan meets it, and a what-if column;
+/// the what-if of every segment (the final sigma without it); and the plan checks.
 class ObservabilityPanel : public QWidget {
   Q_OBJECT
  public:
+  /// Columns of table().
+  enum Column { ColState, ColUnit, ColSigma, ColDegree, ColTarget, ColMeets, ColCompare, ColCount };
+  /// Items of compareBox().
+  enum Compare { CompareNone, CompareSegment, CompareSaved, CompareFile };
   explicit ObservabilityPanel(QWidget* parent = nullptr);
   void setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans);
   void setComputing();
@@ -91,12 +101,55 @@ class ObservabilityPanel : public QWidget {
   ObservabilityPlot* plot() const { return plot_; }
   QTableWidget* table() const { return table_; }
   QListWidget* checks() const { return checks_; }
+  /// One row per plan segment: its time and what the plan loses without it.
+  QTableWidget* whatIfTable() const { return segments_; }
+  QComboBox* compareBox() const { return compare_; }
+  QLabel* whatIfStatus() const { return whatIfStatus_; }
+  WhatIfController* whatIf() const { return whatIf_; }
+
+  /// The operator's 1-sigma targets, SI (0 = none), as the scenario keeps them.
+  StateVec targets() const { return targets_; }
+  void setTargets(const StateVec& t);
+  /// alpha without a target of its own is held to the tolerance: sigma <= U / 2 (k = 2).
+  void setAlphaTolerance(double rad);
+  /// The target the Meets column uses for state i (the implied alpha one included), SI.
+  double effectiveTarget(int i) const;
+  /// The file "Saved version" compares with (a scenario or plan JSON), "" = none.
+  void setSavedFile(const QString& path);
+  /// Compare with a plan (a plan or scenario JSON file); false with error when it cannot be read.
+  bool setCompareFile(const QString& path, QString* error = nullptr);
+  /// Compare with the plan without segment row (0-based).
+  void compareWithoutSegment(int row);
+
+ public slots:
+  /// The scenario being analysed (runnable): the what-if follows it.
+  void analyzeWhatIf(const starcal::Scenario& sc);
+
+ signals:
+  /// The operator edited a target.
+  void targetsChanged();
 
  private:
+  void refreshTargets();
+  void refreshWhatIf();
+  void requestWhatIf();
   ObservabilityPlot* plot_;
   QTableWidget* table_;
   QListWidget* checks_;
+  QTableWidget* segments_;
+  QComboBox* compare_;
   QLabel* status_;
+  QLabel* whatIfStatus_;
+  WhatIfController* whatIf_;
+  StateVec targets_ = StateVec::Zero();
+  StateVec predicted_ = StateVec::Zero();
+  double alphaTolerance_ = 0.0;
+  bool updating_ = false;
+  Scenario scenario_;
+  bool haveScenario_ = false;
+  QString savedFile_, compareFile_;
+  std::optional<Plan> comparePlan_;
+  int compareSegment_ = -1;
 };
 
 /// Final estimate, truth, error and sigma per state, in reporting units.

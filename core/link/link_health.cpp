@@ -29,17 +29,24 @@ void LinkHealth::baseline(State& s, std::uint32_t seq, std::uint8_t time_base, s
   s.stats.period_s = 0.0;
 }
 
-void LinkHealth::countRate(State& s, std::int64_t rx_ns) const {
-  if (s.stats.frames == 1) {
-    s.window_start_ns = rx_ns;
+void LinkHealth::countRate(State& s, std::int64_t rx_ns, std::int64_t tov_ns) const {
+  // The frame rate in the device's time (time of validity), so that a replay fed faster than real
+  // time, or a burst after a stall, still shows the device's rate (100 Hz, not the 988 Hz the
+  // frames arrived at). A stream without times (tov 0) falls back to the receipt time; a tov
+  // going backwards (a restart) starts a new window.
+  const bool useTov = tov_ns > 0;
+  const std::int64_t now = useTov ? tov_ns : rx_ns;
+  if (s.stats.frames == 1 || useTov != s.window_tov || now < s.window_start_ns) {
+    s.window_start_ns = now;
     s.window_count = 0;
+    s.window_tov = useTov;
     return;
   }
   ++s.window_count;
-  const std::int64_t span = rx_ns - s.window_start_ns;
+  const std::int64_t span = now - s.window_start_ns;
   if (span >= opts_.rate_window_ns && span > 0) {
     s.stats.rate_hz = static_cast<double>(s.window_count) * 1e9 / static_cast<double>(span);
-    s.window_start_ns = rx_ns;
+    s.window_start_ns = now;
     s.window_count = 0;
   }
 }
@@ -60,7 +67,7 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
   StreamStats& st = s.stats;
   ++st.frames;
   st.last_rx_ns = rx_ns;
-  countRate(s, rx_ns);
+  countRate(s, rx_ns, tov_ns);
   if (flags & flag::kDegraded) ++st.degraded;
   const bool rebooted = (flags & flag::kRebooted) != 0;
 

@@ -83,7 +83,7 @@ struct StreamStats {
   std::uint64_t time_discontinuities = 0;  ///< frames with TIME_DISCONTINUITY
   std::uint64_t time_base_changes = 0;
   std::uint64_t degraded = 0;    ///< frames with DEGRADED
-  double rate_hz = 0.0;          ///< receive rate over the last completed window
+  double rate_hz = 0.0;          ///< frame rate in device time (tov; receipt time without tov) over the last completed window
   double period_s = 0.0;         ///< estimated tov interval per sequence step, 0 = unknown
   std::uint32_t last_sequence = 0;
   std::int64_t last_tov_ns = 0;
@@ -151,9 +151,10 @@ class LinkHealth {
     int period_intervals = 0;
     std::int64_t window_start_ns = 0;
     std::uint64_t window_count = 0;
+    bool window_tov = false;  // the window counts in tov (device time), not receipt time
   };
   void baseline(State& s, std::uint32_t seq, std::uint8_t time_base, std::int64_t tov);
-  void countRate(State& s, std::int64_t rx_ns) const;
+  void countRate(State& s, std::int64_t rx_ns, std::int64_t tov_ns) const;
 
   Options opts_;
   std::map<StreamKey, State> streams_;

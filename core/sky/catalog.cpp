@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sky/catalog.h"
+#include "sky/star_names.h"
 
 #include <algorithm>
 #include <cctype>
@@ -88,6 +89,11 @@ const CatalogStar* StarCatalog::find(std::string_view idOrName) const {
         std::isdigit(static_cast<unsigned char>(n[n.size() - key.size() - 1])))
       return &s;
   }
+  // An IAU proper name ("Vega") of a bright star that the catalogue lists by its BSC id.
+  const std::string id = idOfProperName(idOrName);
+  if (!id.empty())
+    for (const auto& s : stars)
+      if (normalizeKey(s.id) == normalizeKey(id)) return &s;
   return nullptr;
 }
 

@@ -8,6 +8,7 @@ target_sources(starcal_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/sky/observe.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sky/observe.h
   ${CMAKE_CURRENT_SOURCE_DIR}/sky/pointing.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sky/pointing.h
   ${CMAKE_CURRENT_SOURCE_DIR}/sky/visibility.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sky/visibility.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/sky/star_names.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sky/star_names.h
   ${CMAKE_CURRENT_SOURCE_DIR}/sky/text_fields.h
 )
 # Where sky::resolveCatalogPath finds the bundled catalogue of the source tree this library was

@@ -2,6 +2,113 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>PlanCheck</name>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>%1 is weakly observable: its uncertainty falls only by a factor %2</source>
+        <translation>%1 is weakly observable: its uncertainty falls only by a factor %2</translation>
+    </message>
+    <message>
+        <source>%1 and %2 move together: only their sum is seen (correlation eigenvalue %3)</source>
+        <translation>%1 and %2 move together: only their sum is seen (correlation eigenvalue %3)</translation>
+    </message>
+    <message>
+        <source>%1 and %2 move together: only their difference is seen (correlation eigenvalue %3)</source>
+        <translation>%1 and %2 move together: only their difference is seen (correlation eigenvalue %3)</translation>
+    </message>
+    <message>
+        <source>%1 move together: only a combination of them is seen (correlation eigenvalue %2)</source>
+        <translation>%1 move together: only a combination of them is seen (correlation eigenvalue %2)</translation>
+    </message>
+    <message>
+        <source>alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie %3 arcsec from the boresight on average, so a turn about the boresight hardly moves them.</source>
+        <translation>alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie %3 arcsec from the boresight on average, so a turn about the boresight hardly moves them.</translation>
+    </message>
+    <message>
+        <source>Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.</source>
+        <translation>Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.</translation>
+    </message>
+    <message>
+        <source>The plan has no rotation</source>
+        <translation>The plan has no rotation</translation>
+    </message>
+    <message>
+        <source>Every rotation turns about one axis</source>
+        <translation>Every rotation turns about one axis</translation>
+    </message>
+    <message>
+        <source>%1: %2.</source>
+        <translation>%1: %2.</translation>
+    </message>
+    <message>
+        <source>Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.</source>
+        <translation>Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.</translation>
+    </message>
+    <message>
+        <source>Only %1 distinct star(s) seen: %2.</source>
+        <translation>Only %1 distinct stars seen: %2.</translation>
+    </message>
+    <message>
+        <source>Only %1 distinct star(s) seen in the whole plan.</source>
+        <translation>Only %1 distinct stars seen in the whole plan.</translation>
+    </message>
+    <message>
+        <source>Sight at least three different stars, at different attitudes.</source>
+        <translation>Sight at least three different stars, at different attitudes.</translation>
+    </message>
+    <message>
+        <source>%1 over this plan.</source>
+        <translation>%1 over this plan.</translation>
+    </message>
+    <message>
+        <source>Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T).</source>
+        <translation>Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T).</translation>
+    </message>
+    <message>
+        <source>%1.</source>
+        <translation>%1.</translation>
+    </message>
+    <message>
+        <source>Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis.</source>
+        <translation>Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis.</translation>
+    </message>
+    <message>
+        <source>The dwell of segment %1 (%2 s) reduces no uncertainty by even 1 %.</source>
+        <translation>The dwell of segment %1 (%2 s) reduces no uncertainty by even 1 %.</translation>
+    </message>
+    <message>
+        <source>Shorten it, or move it to an attitude reached by a rotation about a new axis.</source>
+        <translation>Shorten it, or move it to an attitude reached by a rotation about a new axis.</translation>
+    </message>
+    <message>
+        <source>Segment %1 sweeps the boresight at %2 deg/s: a star crosses the %3 deg field in %4 s, faster than the %5 s frame period, so no star is tracked during the turn.</source>
+        <translation>Segment %1 sweeps the boresight at %2 deg/s: a star crosses the %3 deg field in %4 s, faster than the %5 s frame period, so no star is tracked during the turn.</translation>
+    </message>
+    <message>
+        <source>Turn slower than %1 deg/s to keep tracking, or accept re-acquisition after the turn.</source>
+        <translation>Turn slower than %1 deg/s to keep tracking, or accept re-acquisition after the turn.</translation>
+    </message>
+    <message>
+        <source>%1 reaches %2 %3 (1 sigma), not the requested %4.</source>
+        <translation>%1 reaches %2 %3 (1 sigma), not the requested %4.</translation>
+    </message>
+    <message>
+        <source>For a noise-limited state, about %1 s of plan would be needed (%2x longer), or better stars/sensors.</source>
+        <translation>For a noise-limited state, about %1 s of plan would be needed (%2x longer), or better stars/sensors.</translation>
+    </message>
+    <message>
+        <source>%1 ends with almost its initial uncertainty (degree %2).</source>
+        <translation>%1 ends with almost its initial uncertainty (degree %2).</translation>
+    </message>
+    <message>
+        <source>See the weak directions: the plan does not excite this state.</source>
+        <translation>See the weak directions: the plan does not excite this state.</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Attitude error φ</source>
@@ -419,6 +526,22 @@
         <source>Star attitude</source>
         <translation>Star attitude</translation>
     </message>
+    <message>
+        <source>hold</source>
+        <translation>hold</translation>
+    </message>
+    <message>
+        <source>rotate %1 %2°</source>
+        <translation>rotate %1 %2°</translation>
+    </message>
+    <message>
+        <source>rotate to attitude</source>
+        <translation>rotate to attitude</translation>
+    </message>
+    <message>
+        <source>point at %1</source>
+        <translation>point at %1</translation>
+    </message>
 </context>
 <context>
     <name>SessionController</name>
@@ -524,6 +647,106 @@
     <message>
         <source>Tolerance met</source>
         <translation>Tolerance met</translation>
+    </message>
+    <message>
+        <source>: </source>
+        <translation>: </translation>
+    </message>
+    <message>
+        <source>the run was stopped before its end</source>
+        <translation>the run was stopped before its end</translation>
+    </message>
+    <message>
+        <source>the run was stopped before its end (%1)</source>
+        <translation>the run was stopped before its end (%1)</translation>
+    </message>
+    <message>
+        <source>the data end at %1 s, the plan at %2 s</source>
+        <translation>the data end at %1 s, the plan at %2 s</translation>
+    </message>
+    <message>
+        <source>no star update was made: nothing calibrated alpha</source>
+        <translation>no star update was made: nothing calibrated alpha</translation>
+    </message>
+    <message>
+        <source>all %1 star updates were rejected by the innovation gate</source>
+        <translation>all %1 star updates were rejected by the innovation gate</translation>
+    </message>
+    <message>
+        <source>%1 % of the star updates rejected (%2 of %3): fewer than %4 % used</source>
+        <translation>%1 % of the star updates rejected (%2 of %3): fewer than %4 % used</translation>
+    </message>
+    <message>
+        <source>%1 % of the star updates rejected (%2 of %3)</source>
+        <translation>%1 % of the star updates rejected (%2 of %3)</translation>
+    </message>
+    <message>
+        <source>%1 accepted star updates after the first %2 star frames: too few for a NIS test (at least %3)</source>
+        <translation>%1 accepted star updates after the first %2 star frames: too few for a NIS test (at least %3)</translation>
+    </message>
+    <message>
+        <source>NIS mean %1 per degree of freedom over %2 accepted star updates, %3 % interval [%4, %5]</source>
+        <translation>NIS mean %1 per degree of freedom over %2 accepted star updates, %3 % interval [%4, %5]</translation>
+    </message>
+    <message>
+        <source> (chi-square truncated at the gate %1)</source>
+        <translation> (chi-square truncated at the gate %1)</translation>
+    </message>
+    <message>
+        <source>; the %1 updates of the first %2 star frames left out (filter start-up)</source>
+        <translation>; the %1 updates of the first %2 star frames left out (filter start-up)</translation>
+    </message>
+    <message>
+        <source>: the innovations are larger than the filter expects (R or Q too small, or a model error)</source>
+        <translation>: the innovations are larger than the filter expects (R or Q too small, or a model error)</translation>
+    </message>
+    <message>
+        <source>: the innovations are smaller than the filter expects (R too large or covariance inflated: the sigmas are pessimistic)</source>
+        <translation>: the innovations are smaller than the filter expects (R too large or covariance inflated: the sigmas are pessimistic)</translation>
+    </message>
+    <message>
+        <source>%1 consecutive star updates rejected over %2 star frames from t = %3 s (limit %4 frames)</source>
+        <translation>%1 consecutive star updates rejected over %2 star frames from t = %3 s (limit %4 frames)</translation>
+    </message>
+    <message>
+        <source>final sigma above the target: %1</source>
+        <translation>final sigma above the target: %1</translation>
+    </message>
+    <message>
+        <source>every requested sigma target was reached</source>
+        <translation>every requested sigma target was reached</translation>
+    </message>
+    <message>
+        <source>no initial sigma: the shrinking of the sigmas was not checked</source>
+        <translation>no initial sigma: the shrinking of the sigmas was not checked</translation>
+    </message>
+    <message>
+        <source>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
+        <translation>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</translation>
+    </message>
+    <message>
+        <source>sigma shrank less than %1-fold from its initial value: %2</source>
+        <translation>sigma shrank less than %1-fold from its initial value: %2</translation>
+    </message>
+    <message>
+        <source>every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold</source>
+        <translation>every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold</translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2): %2</source>
+        <translation>alpha has not converged to the tolerance U &lt;= %1" (k = 2): %2</translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2)</source>
+        <translation>every alpha axis converged to U &lt;= %1" (k = 2)</translation>
+    </message>
+    <message>
+        <source>clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy</source>
+        <translation>clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy</translation>
+    </message>
+    <message>
+        <source>clock fit of %1: rms residual %2 us above %3 us</source>
+        <translation>clock fit of %1: rms residual %2 us above %3 us</translation>
     </message>
 </context>
 <context>
@@ -812,10 +1035,6 @@ state      target    designed  paper plan
         <translation>Clock</translation>
     </message>
     <message>
-        <source>Receive rate over the last second</source>
-        <translation>Receive rate over the last second</translation>
-    </message>
-    <message>
         <source>Frames missing now (gaps minus late arrivals)</source>
         <translation>Frames missing now (gaps minus late arrivals)</translation>
     </message>
@@ -871,6 +1090,10 @@ state      target    designed  paper plan
         <source>%n gap(s)</source>
         <translation><numerusform>%n gap</numerusform><numerusform>%n gaps</numerusform></translation>
     </message>
+    <message>
+        <source>Frame rate in the device's time over the last second</source>
+        <translation>Frame rate in the device's time over the last second</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::InnovationPlot</name>
@@ -905,6 +1128,10 @@ state      target    designed  paper plan
     <message>
         <source>NIS rejected</source>
         <translation>NIS rejected</translation>
+    </message>
+    <message>
+        <source>beyond the range</source>
+        <translation>beyond the range</translation>
     </message>
 </context>
 <context>
@@ -1538,6 +1765,170 @@ state      target    designed  paper plan
         <source>Rank %1 of 15 at the end of the plan (%2 s), %3 weak direction(s).</source>
         <translation>Rank %1 of 15 at the end of the plan (%2 s), %3 weak directions.</translation>
     </message>
+    <message>
+        <source>Target σ</source>
+        <translation>Target σ</translation>
+    </message>
+    <message>
+        <source>Meets</source>
+        <translation>Meets</translation>
+    </message>
+    <message>
+        <source>What-if σ</source>
+        <translation>What-if σ</translation>
+    </message>
+    <message>
+        <source>Your 1σ target for the state (double click to edit, empty = none); kept in the scenario</source>
+        <translation>Your 1σ target for the state (double click to edit, empty = none); kept in the scenario</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nothing</translation>
+    </message>
+    <message>
+        <source>without the selected segment</source>
+        <translation>without the selected segment</translation>
+    </message>
+    <message>
+        <source>the saved version</source>
+        <translation>the saved version</translation>
+    </message>
+    <message>
+        <source>a plan file…</source>
+        <translation>a plan file…</translation>
+    </message>
+    <message>
+        <source>What the What-if σ column shows</source>
+        <translation>What the What-if σ column shows</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Segment</source>
+        <translation>Segment</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Time</translation>
+    </message>
+    <message>
+        <source>Without it</source>
+        <translation>Without it</translation>
+    </message>
+    <message>
+        <source>The state whose predicted final σ grows most when the segment is left out (ε, ∇, α), and by how much</source>
+        <translation>The state whose predicted final σ grows most when the segment is left out (ε, ∇, α), and by how much</translation>
+    </message>
+    <message>
+        <source>Compare with a plan</source>
+        <translation>Compare with a plan</translation>
+    </message>
+    <message>
+        <source>Plans and scenarios (*.json);;All files (*)</source>
+        <translation>Plans and scenarios (*.json);;All files (*)</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;%1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>The scenario has not been saved yet: nothing to compare with.</source>
+        <translation>The scenario has not been saved yet: nothing to compare with.</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;What-if: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;What-if: %1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;What-if&lt;/b&gt;: compare with</source>
+        <translation>&lt;b&gt;What-if&lt;/b&gt;: compare with</translation>
+    </message>
+    <message>
+        <source>Your target (double click to edit, empty = none)</source>
+        <translation>Your target (double click to edit, empty = none)</translation>
+    </message>
+    <message>
+        <source>From the tolerance: U = 2σ ≤ %1″ (double click to set a target of its own)</source>
+        <translation>From the tolerance: U = 2σ ≤ %1″ (double click to set a target of its own)</translation>
+    </message>
+    <message>
+        <source>No target (double click to set one)</source>
+        <translation>No target (double click to set one)</translation>
+    </message>
+    <message>
+        <source>✓ yes</source>
+        <translation>✓ yes</translation>
+    </message>
+    <message>
+        <source>✗ %1× over</source>
+        <translation>✗ %1× over</translation>
+    </message>
+    <message>
+        <source>The scenario has not been saved yet</source>
+        <translation>The scenario has not been saved yet</translation>
+    </message>
+    <message>
+        <source>Predicting the plan without each segment…</source>
+        <translation>Predicting the plan without each segment…</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>not a plan: %1</source>
+        <translation>not a plan: %1</translation>
+    </message>
+    <message>
+        <source>%1 σ ×%2</source>
+        <translation>%1 σ ×%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>, misses %n target(s)</source>
+        <translation><numerusform>, misses %n target</numerusform><numerusform>, misses %n targets</numerusform></translation>
+    </message>
+    <message>
+        <source>σ without seg. %1</source>
+        <translation>σ without seg. %1</translation>
+    </message>
+    <message>
+        <source>Without segment %1 the plan is %2 s shorter (%3 s).</source>
+        <translation>Without segment %1 the plan is %2 s shorter (%3 s).</translation>
+    </message>
+    <message>
+        <source>Without segment %1: %2</source>
+        <translation>Without segment %1: %2</translation>
+    </message>
+    <message>
+        <source>σ saved version</source>
+        <translation>σ saved version</translation>
+    </message>
+    <message>
+        <source>σ %1</source>
+        <translation>σ %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 s, this plan %3 s.</source>
+        <translation>%1: %2 s, this plan %3 s.</translation>
+    </message>
+    <message>
+        <source>Predicting the other plan…</source>
+        <translation>Predicting the other plan…</translation>
+    </message>
+    <message>
+        <source>Select a segment to see every state without it; red: the plan loses most without the segment.</source>
+        <translation>Select a segment to see every state without it; red: the plan loses most without the segment.</translation>
+    </message>
+    <message>
+        <source>%1 (×%2)</source>
+        <translation>%1 (×%2)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ObservabilityPlot</name>
@@ -1857,6 +2248,10 @@ state      target    designed  paper plan
     <message>
         <source>Change target star</source>
         <translation>Change target star</translation>
+    </message>
+    <message>
+        <source>row %1</source>
+        <translation>row %1</translation>
     </message>
 </context>
 <context>

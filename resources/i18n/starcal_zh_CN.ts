@@ -2,6 +2,113 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>PlanCheck</name>
+    <message>
+        <source>, </source>
+        <translation>、</translation>
+    </message>
+    <message>
+        <source>%1 is weakly observable: its uncertainty falls only by a factor %2</source>
+        <translation>%1 弱可观:其不确定度仅减小为 1/%2</translation>
+    </message>
+    <message>
+        <source>%1 and %2 move together: only their sum is seen (correlation eigenvalue %3)</source>
+        <translation>%1 与 %2 一起变化:只能观测到两者之和(相关特征值 %3)</translation>
+    </message>
+    <message>
+        <source>%1 and %2 move together: only their difference is seen (correlation eigenvalue %3)</source>
+        <translation>%1 与 %2 一起变化:只能观测到两者之差(相关特征值 %3)</translation>
+    </message>
+    <message>
+        <source>%1 move together: only a combination of them is seen (correlation eigenvalue %2)</source>
+        <translation>%1 一起变化:只能观测到它们的某种组合(相关特征值 %2)</translation>
+    </message>
+    <message>
+        <source>alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie %3 arcsec from the boresight on average, so a turn about the boresight hardly moves them.</source>
+        <translation>αz 最终的不确定度是 αx/αy 的 %1 倍(%2″):恒星平均距视轴 %3″,绕视轴转动几乎不移动它们。</translation>
+    </message>
+    <message>
+        <source>Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.</source>
+        <translation>选择远离视轴的恒星(视场的十分之几或更远),或使用更大的视场。</translation>
+    </message>
+    <message>
+        <source>The plan has no rotation</source>
+        <translation>计划中没有转动</translation>
+    </message>
+    <message>
+        <source>Every rotation turns about one axis</source>
+        <translation>所有转动都绕同一个轴</translation>
+    </message>
+    <message>
+        <source>%1: %2.</source>
+        <translation>%1:%2。</translation>
+    </message>
+    <message>
+        <source>Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.</source>
+        <translation>在第一次转动之后加入绕第二个轴的转动(例如以 15°/s 横滚 45°)。</translation>
+    </message>
+    <message>
+        <source>Only %1 distinct star(s) seen: %2.</source>
+        <translation>只观测到 %1 颗不同的恒星:%2。</translation>
+    </message>
+    <message>
+        <source>Only %1 distinct star(s) seen in the whole plan.</source>
+        <translation>整个计划中只观测到 %1 颗不同的恒星。</translation>
+    </message>
+    <message>
+        <source>Sight at least three different stars, at different attitudes.</source>
+        <translation>在不同姿态下观测至少三颗不同的恒星。</translation>
+    </message>
+    <message>
+        <source>%1 over this plan.</source>
+        <translation>%1(在本计划中)。</translation>
+    </message>
+    <message>
+        <source>Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T).</source>
+        <translation>在角随机游走下陀螺漂移属正常现象(见文档);更长的计划按 1/sqrt(T) 减小它。</translation>
+    </message>
+    <message>
+        <source>%1.</source>
+        <translation>%1。</translation>
+    </message>
+    <message>
+        <source>Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis.</source>
+        <translation>延长计划,或绕另一个轴转动到新姿态后停留。</translation>
+    </message>
+    <message>
+        <source>The dwell of segment %1 (%2 s) reduces no uncertainty by even 1 %.</source>
+        <translation>第 %1 段的停留(%2 s)没有使任何不确定度减小哪怕 1 %。</translation>
+    </message>
+    <message>
+        <source>Shorten it, or move it to an attitude reached by a rotation about a new axis.</source>
+        <translation>缩短它,或将其移到绕新轴转动后到达的姿态。</translation>
+    </message>
+    <message>
+        <source>Segment %1 sweeps the boresight at %2 deg/s: a star crosses the %3 deg field in %4 s, faster than the %5 s frame period, so no star is tracked during the turn.</source>
+        <translation>第 %1 段使视轴以 %2°/s 扫过天空:恒星在 %4 s 内穿过 %3° 视场,快于 %5 s 的帧周期,因此转动期间无法跟踪恒星。</translation>
+    </message>
+    <message>
+        <source>Turn slower than %1 deg/s to keep tracking, or accept re-acquisition after the turn.</source>
+        <translation>转速低于 %1°/s 以保持跟踪,或接受转动后重新捕获。</translation>
+    </message>
+    <message>
+        <source>%1 reaches %2 %3 (1 sigma), not the requested %4.</source>
+        <translation>%1 达到 %2 %3(1σ),未达到要求的 %4。</translation>
+    </message>
+    <message>
+        <source>For a noise-limited state, about %1 s of plan would be needed (%2x longer), or better stars/sensors.</source>
+        <translation>对于受噪声限制的状态,约需 %1 s 的计划(延长 %2 倍),或更好的星/传感器。</translation>
+    </message>
+    <message>
+        <source>%1 ends with almost its initial uncertainty (degree %2).</source>
+        <translation>%1 结束时几乎仍为初始不确定度(可观度 %2)。</translation>
+    </message>
+    <message>
+        <source>See the weak directions: the plan does not excite this state.</source>
+        <translation>见弱方向:该计划未激励此状态。</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Attitude error φ</source>
@@ -419,6 +526,22 @@
         <source>Star attitude</source>
         <translation>星敏姿态</translation>
     </message>
+    <message>
+        <source>hold</source>
+        <translation>静止</translation>
+    </message>
+    <message>
+        <source>rotate %1 %2°</source>
+        <translation>绕 %1 转 %2°</translation>
+    </message>
+    <message>
+        <source>rotate to attitude</source>
+        <translation>转到姿态</translation>
+    </message>
+    <message>
+        <source>point at %1</source>
+        <translation>指向 %1</translation>
+    </message>
 </context>
 <context>
     <name>SessionController</name>
@@ -524,6 +647,106 @@
     <message>
         <source>Tolerance met</source>
         <translation>满足容差</translation>
+    </message>
+    <message>
+        <source>: </source>
+        <translation>:</translation>
+    </message>
+    <message>
+        <source>the run was stopped before its end</source>
+        <translation>运行在结束前被停止</translation>
+    </message>
+    <message>
+        <source>the run was stopped before its end (%1)</source>
+        <translation>运行在结束前被停止(%1)</translation>
+    </message>
+    <message>
+        <source>the data end at %1 s, the plan at %2 s</source>
+        <translation>数据在 %1 s 结束,计划在 %2 s 结束</translation>
+    </message>
+    <message>
+        <source>no star update was made: nothing calibrated alpha</source>
+        <translation>没有进行任何星更新:α 未被标定</translation>
+    </message>
+    <message>
+        <source>all %1 star updates were rejected by the innovation gate</source>
+        <translation>全部 %1 次星更新都被新息门限拒绝</translation>
+    </message>
+    <message>
+        <source>%1 % of the star updates rejected (%2 of %3): fewer than %4 % used</source>
+        <translation>%1 % 的星更新被拒绝(%3 次中 %2 次):使用率低于 %4 %</translation>
+    </message>
+    <message>
+        <source>%1 % of the star updates rejected (%2 of %3)</source>
+        <translation>%1 % 的星更新被拒绝(%3 次中 %2 次)</translation>
+    </message>
+    <message>
+        <source>%1 accepted star updates after the first %2 star frames: too few for a NIS test (at least %3)</source>
+        <translation>前 %2 帧星图之后仅接受了 %1 次星更新:不足以进行 NIS 检验(至少需要 %3 次)</translation>
+    </message>
+    <message>
+        <source>NIS mean %1 per degree of freedom over %2 accepted star updates, %3 % interval [%4, %5]</source>
+        <translation>%2 次被接受的星更新的 NIS 均值为每自由度 %1,%3 % 区间 [%4, %5]</translation>
+    </message>
+    <message>
+        <source> (chi-square truncated at the gate %1)</source>
+        <translation>(卡方分布在门限 %1 处截断)</translation>
+    </message>
+    <message>
+        <source>; the %1 updates of the first %2 star frames left out (filter start-up)</source>
+        <translation>;前 %2 帧星图的 %1 次更新未计入(滤波器启动阶段)</translation>
+    </message>
+    <message>
+        <source>: the innovations are larger than the filter expects (R or Q too small, or a model error)</source>
+        <translation>:新息大于滤波器的预期(R 或 Q 过小,或模型有误)</translation>
+    </message>
+    <message>
+        <source>: the innovations are smaller than the filter expects (R too large or covariance inflated: the sigmas are pessimistic)</source>
+        <translation>:新息小于滤波器的预期(R 过大或协方差膨胀:σ 偏保守)</translation>
+    </message>
+    <message>
+        <source>%1 consecutive star updates rejected over %2 star frames from t = %3 s (limit %4 frames)</source>
+        <translation>自 t = %3 s 起连续 %1 次星更新被拒绝,跨 %2 帧星图(限值 %4 帧)</translation>
+    </message>
+    <message>
+        <source>final sigma above the target: %1</source>
+        <translation>最终 σ 高于目标:%1</translation>
+    </message>
+    <message>
+        <source>every requested sigma target was reached</source>
+        <translation>所有要求的 σ 目标均已达到</translation>
+    </message>
+    <message>
+        <source>no initial sigma: the shrinking of the sigmas was not checked</source>
+        <translation>无初始 σ:未检查 σ 的缩小</translation>
+    </message>
+    <message>
+        <source>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
+        <translation>安装误差未确定:σ 相对初值仅缩小 %1 倍(至少应缩小 %2 倍;计划或星数据未使这些状态可观)</translation>
+    </message>
+    <message>
+        <source>sigma shrank less than %1-fold from its initial value: %2</source>
+        <translation>σ 相对初值缩小不足 %1 倍:%2</translation>
+    </message>
+    <message>
+        <source>every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold</source>
+        <translation>α 的 σ 均至少缩小 %1 倍,ε 和 ∇ 的 σ 均至少缩小 %2 倍</translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2): %2</source>
+        <translation>α 未收敛到容差 U ≤ %1″(k = 2):%2</translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2)</source>
+        <translation>α 各轴均已收敛到 U ≤ %1″(k = 2)</translation>
+    </message>
+    <message>
+        <source>clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy</source>
+        <translation>%1 的时钟拟合:均方根残差 %2 µs,超过 %3 µs:星时间不可信</translation>
+    </message>
+    <message>
+        <source>clock fit of %1: rms residual %2 us above %3 us</source>
+        <translation>%1 的时钟拟合:均方根残差 %2 µs,超过 %3 µs</translation>
     </message>
 </context>
 <context>
@@ -805,10 +1028,6 @@ state      target    designed  paper plan
         <translation>时钟</translation>
     </message>
     <message>
-        <source>Receive rate over the last second</source>
-        <translation>最近一秒的接收速率</translation>
-    </message>
-    <message>
         <source>Frames missing now (gaps minus late arrivals)</source>
         <translation>当前缺失的帧(间断减去迟到帧)</translation>
     </message>
@@ -864,6 +1083,10 @@ state      target    designed  paper plan
         <source>%n gap(s)</source>
         <translation><numerusform>%n 处间断</numerusform></translation>
     </message>
+    <message>
+        <source>Frame rate in the device's time over the last second</source>
+        <translation>按设备时间计的最近一秒帧率</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::InnovationPlot</name>
@@ -898,6 +1121,10 @@ state      target    designed  paper plan
     <message>
         <source>NIS rejected</source>
         <translation>NIS 剔除</translation>
+    </message>
+    <message>
+        <source>beyond the range</source>
+        <translation>超出范围</translation>
     </message>
 </context>
 <context>
@@ -1531,6 +1758,170 @@ state      target    designed  paper plan
         <source>Rank %1 of 15 at the end of the plan (%2 s), %3 weak direction(s).</source>
         <translation>方案结束时 (%2 秒) 秩为 %1 / 15,弱可观方向 %3 个。</translation>
     </message>
+    <message>
+        <source>Target σ</source>
+        <translation>目标 σ</translation>
+    </message>
+    <message>
+        <source>Meets</source>
+        <translation>是否满足</translation>
+    </message>
+    <message>
+        <source>What-if σ</source>
+        <translation>假设 σ</translation>
+    </message>
+    <message>
+        <source>Your 1σ target for the state (double click to edit, empty = none); kept in the scenario</source>
+        <translation>该状态的 1σ 目标(双击编辑,留空 = 无);保存在场景中</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;%1 的目标:应为以 %2 为单位、≥ 0 的 1σ 值,实际为“%3”&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>without the selected segment</source>
+        <translation>去掉所选段</translation>
+    </message>
+    <message>
+        <source>the saved version</source>
+        <translation>已保存的版本</translation>
+    </message>
+    <message>
+        <source>a plan file…</source>
+        <translation>计划文件…</translation>
+    </message>
+    <message>
+        <source>What the What-if σ column shows</source>
+        <translation>“假设 σ”列显示的内容</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Segment</source>
+        <translation>段</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>时长</translation>
+    </message>
+    <message>
+        <source>Without it</source>
+        <translation>去掉后</translation>
+    </message>
+    <message>
+        <source>The state whose predicted final σ grows most when the segment is left out (ε, ∇, α), and by how much</source>
+        <translation>去掉该段时预测最终 σ 增长最多的状态(ε、∇、α)及其倍数</translation>
+    </message>
+    <message>
+        <source>Compare with a plan</source>
+        <translation>与计划比较</translation>
+    </message>
+    <message>
+        <source>Plans and scenarios (*.json);;All files (*)</source>
+        <translation>计划和场景 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;%1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>The scenario has not been saved yet: nothing to compare with.</source>
+        <translation>场景尚未保存:没有可比较的对象。</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00000'&gt;What-if: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;假设分析:%1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;What-if&lt;/b&gt;: compare with</source>
+        <translation>&lt;b&gt;假设分析&lt;/b&gt;:比较对象</translation>
+    </message>
+    <message>
+        <source>Your target (double click to edit, empty = none)</source>
+        <translation>您的目标(双击编辑,留空 = 无)</translation>
+    </message>
+    <message>
+        <source>From the tolerance: U = 2σ ≤ %1″ (double click to set a target of its own)</source>
+        <translation>来自容差:U = 2σ ≤ %1″(双击可单独设定目标)</translation>
+    </message>
+    <message>
+        <source>No target (double click to set one)</source>
+        <translation>无目标(双击设定)</translation>
+    </message>
+    <message>
+        <source>✓ yes</source>
+        <translation>✓ 是</translation>
+    </message>
+    <message>
+        <source>✗ %1× over</source>
+        <translation>✗ 超出 %1 倍</translation>
+    </message>
+    <message>
+        <source>The scenario has not been saved yet</source>
+        <translation>场景尚未保存</translation>
+    </message>
+    <message>
+        <source>Predicting the plan without each segment…</source>
+        <translation>正在预测去掉各段后的计划…</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>not a plan: %1</source>
+        <translation>不是有效计划:%1</translation>
+    </message>
+    <message>
+        <source>%1 σ ×%2</source>
+        <translation>%1 σ ×%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>, misses %n target(s)</source>
+        <translation><numerusform>,有 %n 个目标未达到</numerusform></translation>
+    </message>
+    <message>
+        <source>σ without seg. %1</source>
+        <translation>σ 去掉第 %1 段</translation>
+    </message>
+    <message>
+        <source>Without segment %1 the plan is %2 s shorter (%3 s).</source>
+        <translation>去掉第 %1 段后计划缩短 %2 s(%3 s)。</translation>
+    </message>
+    <message>
+        <source>Without segment %1: %2</source>
+        <translation>去掉第 %1 段:%2</translation>
+    </message>
+    <message>
+        <source>σ saved version</source>
+        <translation>σ 已保存版本</translation>
+    </message>
+    <message>
+        <source>σ %1</source>
+        <translation>σ %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 s, this plan %3 s.</source>
+        <translation>%1:%2 s,本计划 %3 s。</translation>
+    </message>
+    <message>
+        <source>Predicting the other plan…</source>
+        <translation>正在预测另一个计划…</translation>
+    </message>
+    <message>
+        <source>Select a segment to see every state without it; red: the plan loses most without the segment.</source>
+        <translation>选择一段以查看去掉它后各状态的 σ;红色:去掉该段损失最大。</translation>
+    </message>
+    <message>
+        <source>%1 (×%2)</source>
+        <translation>%1(×%2)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ObservabilityPlot</name>
@@ -1850,6 +2241,10 @@ state      target    designed  paper plan
     <message>
         <source>Change target star</source>
         <translation>更改目标恒星</translation>
+    </message>
+    <message>
+        <source>row %1</source>
+        <translation>第 %1 行</translation>
     </message>
 </context>
 <context>

@@ -2,7 +2,7 @@
 if(NOT STARCAL_BUILD_GUI OR NOT TARGET Qt6::Widgets)
   return()
 endif()
-foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guicertificate)
+foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guicertificate tst_guiwhatif)
   add_executable(${_t} ${CMAKE_CURRENT_SOURCE_DIR}/gui/${_t}.cpp)
   target_link_libraries(${_t} PRIVATE starcal_gui starcal_widgets starcal_core starcal_flags Qt6::Test)
   set_target_properties(${_t} PROPERTIES AUTOMOC ON)

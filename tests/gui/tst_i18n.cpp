@@ -5,12 +5,37 @@
 #include <nlohmann/json.hpp>
 #include <QtTest>
 
+#include <QListWidget>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include "gui_test_util.h"
 #include "i18n.h"
 #include "livepanels.h"
 #include "mainwindow.h"
+#include "observability.h"
+#include "panels.h"
 #include "scenario.h"
+#include "verdict.h"
 
 using starcal::Scenario;
+using namespace starcal;
+
+namespace {
+bool hasChinese(const QString& s) {
+  for (QChar c : s)
+    if (c.unicode() >= 0x4E00 && c.unicode() <= 0x9FFF) return true;
+  return false;
+}
+QString pdfPage1(const QString& pdf) {
+  QProcess p;
+  p.start(QStringLiteral("pdftotext"), {QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"), QStringLiteral("1"),
+                                         QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
+  if (!p.waitForFinished(60000) || p.exitCode() != 0) return QStringLiteral("pdftotext failed");
+  return QString::fromUtf8(p.readAllStandardOutput());
+}
+}  // namespace
 
 using namespace starcal::gui;
 
@@ -80,6 +105,83 @@ class TstI18n : public QObject {
     QCOMPARE(rebuilt->menuBar()->actions().first()->text(), QString("&File"));
     QVERIFY(std::abs(rebuilt->scenario().site.lat - sc.site.lat) < 1e-12);
     delete rebuilt;
+  }
+
+  void coreSentencesInChinese() {
+    // Every check of a hold-only plan and of a one-turn plan, and every reason of a run without a
+    // star update, in zh_CN: not the core's English sentences (issue 12).
+    Scenario a = Scenario::preset("paper-group1");
+    a.plan.segments.resize(1);
+    a.plan.segments[0].until = 1000.0;
+    std::vector<PlanCheck> checks = analyzeObservability(a).checks;
+    const auto more = analyzeObservability(starcal::gui::test::shortScenario()).checks;
+    checks.insert(checks.end(), more.begin(), more.end());
+    QVERIFY(checks.size() >= 2);
+    RunResult r;
+    r.scenario = Scenario::preset("paper-group1");
+    r.finalSigma = StateVec::Constant(1e-3);
+    VerdictOptions vo;
+    vo.alphaTolerance = 10 * units::kArcsec;
+    vo.target[kEps] = 1e-9;
+    vo.stopReason = "operator";
+    const Verdict v = computeVerdict(r, vo);
+    QVERIFY(v.reasons.size() >= 3);
+    QVERIFY(installLanguage("zh_CN"));
+    for (const PlanCheck& c : checks) {
+      const QString t = checkDisplayText(c);
+      QVERIFY2(hasChinese(t), qPrintable(t));
+      QVERIFY2(!t.contains(withStateSymbols(QString::fromStdString(c.message))), qPrintable(t));
+      QVERIFY2(!t.contains(withStateSymbols(QString::fromStdString(c.fix))), qPrintable(t));
+    }
+    for (const VerdictReason& x : v.reasons) {
+      const QString t = verdictReasonText(x);
+      QVERIFY2(hasChinese(verdictMessageText(x)), qPrintable(t));
+      QVERIFY2(!t.contains(withStateSymbols(QString::fromStdString(x.message))), qPrintable(t));
+    }
+    // English: the core's sentences, word for word.
+    QVERIFY(installLanguage("en"));
+    for (const PlanCheck& c : checks) QVERIFY(checkDisplayText(c).contains(withStateSymbols(QString::fromStdString(c.message))));
+    for (const VerdictReason& x : v.reasons) QCOMPARE(verdictMessageText(x), withStateSymbols(QString::fromStdString(x.message)));
+  }
+
+  void chineseWindowAndCertificate() {
+    // A zh_CN run: the banner's reason, the Observability tab's checks and page 1 of the
+    // certificate are in Chinese.
+    QVERIFY(installLanguage("zh_CN"));
+    QTemporaryDir dir;
+    {
+      MainWindow w;
+      w.setQuiet(true);
+      w.resize(1366, 740);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      w.setScenario(starcal::gui::test::shortScenario());
+      w.setRunSpeed(0.0);
+      QSignalSpy finished(&w, &MainWindow::runFinished);
+      w.startRun();
+      QVERIFY(finished.wait(120000));
+      QTRY_VERIFY_WITH_TIMEOUT(w.observability()->last() && !w.observability()->busy(), 30000);
+      const RunOutcome& o = w.lastOutcome();
+      const VerdictReason* first = firstVerdictReason(o.verdict);
+      QVERIFY(first);
+      const QString banner = w.resultBanner()->text();
+      QVERIFY2(!banner.contains(QString::fromStdString(first->message).left(20)), qPrintable(banner));
+      QVERIFY2(hasChinese(banner.section(QLatin1Char('\n'), -1)), qPrintable(banner));
+      QListWidget* checks = w.observabilityPanel()->checks();
+      QVERIFY(checks->count() >= 1);
+      const ObservabilityPtr obs = w.observability()->last();
+      QVERIFY(!obs->checks.empty());
+      for (int i = 0; i < checks->count(); ++i) QVERIFY2(hasChinese(checks->item(i)->text()), qPrintable(checks->item(i)->text()));
+      const QString pdf = dir.filePath(QStringLiteral("zh.pdf"));
+      QString err;
+      QVERIFY2(w.exportReport(pdf, &err), qPrintable(err));
+      const QString page1 = pdfPage1(pdf);
+      QVERIFY2(hasChinese(page1), qPrintable(page1));
+      for (const VerdictReason& x : o.verdict.reasons)
+        QVERIFY2(!page1.contains(QString::fromStdString(x.message).left(24)), qPrintable(QString::fromStdString(x.message) + "\n" + page1));
+      QVERIFY2(page1.contains(verdictMessageText(*first).left(6)), qPrintable(page1));
+    }
+    QVERIFY(installLanguage("en"));
   }
 
   void savedChoice() {

@@ -95,6 +95,9 @@ class TstPlanEditor : public QObject {
     QVERIFY(!m.isValid());
     QCOMPARE(m.errorRow(), 2);
     QVERIFY2(m.validationError().contains(QStringLiteral("until_s")), qPrintable(m.validationError()));
+    // Rows as the operator counts them (issue 12), not the file's segments[2].
+    QVERIFY2(m.validationError().startsWith(QStringLiteral("row 3 (hold), until_s")), qPrintable(m.validationError()));
+    QVERIFY(!m.validationError().contains(QStringLiteral("segments[")));
     QCOMPARE(m.data(m.index(2, 0), Qt::ToolTipRole).toString(), m.validationError());
     QVERIFY(m.spans().empty());
     m.undoStack()->undo();
@@ -188,7 +191,9 @@ class TstPlanEditor : public QObject {
     });
     QVERIFY2(m.isValid(), qPrintable(m.validationError()));
     QVERIFY(m.spans()[2].end > m.spans()[2].start);
-    QVERIFY(m.data(m.index(2, PlanModel::ColAttitude)).toString().startsWith(QStringLiteral("→ star HR7001 (")));
+    // Named as the operator knows the star (issue 12).
+    QVERIFY2(m.data(m.index(2, PlanModel::ColAttitude)).toString().startsWith(QString::fromUtf8("→ star Vega (α Lyr, HR 7001) (")),
+             qPrintable(m.data(m.index(2, PlanModel::ColAttitude)).toString()));
     // An unknown star is named by the plan status.
     QVERIFY(m.setData(m.index(2, PlanModel::ColAttitude), QStringLiteral("HR99999")));
     QVERIFY(!m.isValid());

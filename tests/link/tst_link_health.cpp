@@ -212,6 +212,16 @@ class TstLinkHealth : public QObject {
     h.reset();
     QCOMPARE(h.totals().stream_count, std::size_t(0));
   }
+  void rateIsInDeviceTime() {
+    // A replay fed ten times faster than real time: frames 10 ms apart in tov arrive 1 ms apart.
+    LinkHealth h;
+    for (std::uint32_t q = 0; q < 3001; ++q) h.onFrame(kImu, q, 0, 0, (std::int64_t(q) + 1) * 10 * kMs, std::int64_t(q) * kMs);
+    QVERIFY2(std::abs(h.stream(kImu)->rate_hz - 100.0) < 1e-9, qPrintable(QString::number(h.stream(kImu)->rate_hz)));
+    // Without times of validity the receipt time is all there is.
+    LinkHealth n;
+    for (std::uint32_t q = 0; q < 3001; ++q) n.onFrame(kImu, q, 0, 0, 0, std::int64_t(q) * kMs);
+    QVERIFY(std::abs(n.stream(kImu)->rate_hz - 1000.0) < 1e-9);
+  }
   void streamCountIsBounded() {
     LinkHealth::Options o;
     o.max_streams = 2;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sky/catalog.h"
+#include "sky/star_names.h"
 #include "sky_test_util.h"
 
 using namespace starcal::sky;
@@ -137,6 +138,29 @@ class TestSkyCatalog : public QObject {
     QVERIFY2(worstPm < 1e-6 * kMas, qPrintable(QString::number(worstPm / kMas) + " mas/yr"));
   }
 
+  void properNames() {
+    // Every proper-named star of the table is in the bundled catalogue under its id, with the
+    // BSC name the table writes in Greek (a wrong id in the table fails here).
+    const StarCatalog c = loadBundledCatalog(bundledPath());
+    int named = 0;
+    for (const CatalogStar& s : c.stars) {
+      const std::string p = properName(s.id);
+      if (p.empty()) continue;
+      ++named;
+      QCOMPARE(idOfProperName(p), s.id);
+      QCOMPARE(QString::fromStdString(starDisplayName(s.id)), QString::fromStdString(starDisplayName(s.id, s.name)));
+      QVERIFY2(s.vmag < 2.25, s.id.c_str());
+      QCOMPARE(c.find(p), &s);
+    }
+    QCOMPARE(named, 64);
+    QCOMPARE(QString::fromStdString(starDisplayName("HR7001")), QString::fromUtf8("Vega (α Lyr, HR 7001)"));
+    QCOMPARE(QString::fromStdString(starDisplayName("HR5340")), QString::fromUtf8("Arcturus (α Boo, HR 5340)"));
+    QCOMPARE(QString::fromStdString(starDisplayName("HR5459")), QString::fromUtf8("Rigil Kentaurus (α¹ Cen, HR 5459)"));
+    QCOMPARE(QString::fromStdString(starDisplayName("HR3", "33 Psc")), QString::fromUtf8("33 Psc (HR 3)"));
+    QCOMPARE(QString::fromStdString(starDisplayName("HR2")), QString::fromUtf8("HR 2"));
+    QCOMPARE(QString::fromStdString(starDisplayName("KS5")), QString::fromUtf8("KS5"));
+    QCOMPARE(c.find("arcturus")->id, std::string("HR5340"));
+  }
   void csvReads() {
     std::istringstream in("# my stars\n\n" + kCsvHeader +
                           "  # indented comment\n"
