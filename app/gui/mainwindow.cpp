@@ -118,9 +118,10 @@ void MainWindow::buildCentral() {
   convergedBox_ = new QCheckBox(tr("Converged view"), est);
   convergedBox_->setObjectName(QStringLiteral("plot-converged"));
   convergedBox_->setToolTip(tr("The last part of the run, from where every σ came within 1.5 times its final value"));
-  viewHint_ = new QLabel(tr("Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · "
-                            "click a legend entry: hide it"),
-                         est);
+  // Short enough for a 1366 px window; the whole sentence is the tooltip.
+  viewHint_ = new QLabel(tr("Wheel: zoom t · Ctrl+wheel: zoom y · Shift+drag: box · double click: fit · click legend: hide"), est);
+  viewHint_->setToolTip(tr("Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · "
+                           "click a legend entry: hide it"));
   viewHint_->setStyleSheet(QStringLiteral("color:palette(mid)"));
   viewHint_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   viewRow->addWidget(new QLabel(tr("View:"), est));

@@ -71,6 +71,8 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
     for (int c = ColSigma; c < ColCount; ++c) table_->setItem(i, c, cell(QStringLiteral("—")));
     table_->item(i, ColTarget)->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable);
   }
+  // The velocity errors are navigation states nobody sets a target for: hidden, so that α fits.
+  for (int i = kDv; i < kDv + 3; ++i) table_->setRowHidden(i, true);
   table_->resizeColumnsToContents();
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* it) {
     if (updating_ || it->column() != ColTarget) return;
@@ -170,6 +172,11 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
   bl->setContentsMargins(0, 0, 0, 0);
   bl->addWidget(new QLabel(tr("<b>Plan checks</b>"), bottom));
   bl->addWidget(checks_, 1);
+  // Small minimum heights: the tab must fit a 1366x740 window with the docks beside it.
+  for (QAbstractScrollArea* a : {static_cast<QAbstractScrollArea*>(table_), static_cast<QAbstractScrollArea*>(segments_),
+                                 static_cast<QAbstractScrollArea*>(checks_)})
+    a->setMinimumHeight(3 * fontMetrics().height());
+  whatIfStatus_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   auto* right = new QSplitter(Qt::Vertical, this);
   right->setChildrenCollapsible(false);
   right->addWidget(top);
@@ -501,7 +508,9 @@ QString checkDisplayText(const PlanCheck& c) {
   }
   QString text = message;
   if (!fix.isEmpty()) text += QStringLiteral("\n→ ") + fix;
-  if (c.segment >= 0) text = QObject::tr("Segment %1: ").arg(c.segment + 1) + text;
+  // Checks whose sentence names the segment itself need no prefix.
+  if (c.segment >= 0 && c.code != "rotation_loses_star" && c.code != "dwell_no_information")
+    text = QObject::tr("Segment %1: ").arg(c.segment + 1) + text;
   return text;
 }
 
@@ -647,6 +656,7 @@ RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohm
   o.alphaTolerance = r.scenario.alphaTolerance;
   VerdictOptions vo;
   vo.alphaTolerance = o.alphaTolerance;
+  vo.target = r.scenario.sigmaTarget;  // the operator's targets, as starcal-cli run takes them from the scenario
   vo.stars = StarUpdateStats::of(r.innovations, r.scenario.filter.gateChi2);
   if (summary.is_object()) {
     o.hasTruth = summary.contains("truth_time_s");

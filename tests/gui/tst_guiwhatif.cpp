@@ -11,6 +11,7 @@
 #include <QtTest>
 #include <qcustomplot.h>
 
+#include "i18n.h"
 #include "innovationplot.h"
 #include "mainwindow.h"
 #include "observability.h"
@@ -115,6 +116,7 @@ class TstGuiWhatIf : public QObject {
 
   void panelShowsWhatIfAndTargets() {
     if (!ObservabilityController::available()) QSKIP("core built without the observability analysis");
+    if (qEnvironmentVariableIsSet("STARCAL_SHOTS_LANG")) installLanguage(qEnvironmentVariable("STARCAL_SHOTS_LANG"));
     MainWindow win;
     win.setQuiet(true);
     win.resize(1600, 1000);
@@ -127,6 +129,18 @@ class TstGuiWhatIf : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(win.observability()->last() && !win.observability()->busy(), 30000);
     const WhatIfPtr w = p->whatIf()->last();
     QVERIFY(w);
+
+    // Screenshots on demand (STARCAL_SHOTS=dir, STARCAL_SHOTS_LANG=zh_CN): the what-if of the turn.
+    if (qEnvironmentVariableIsSet("STARCAL_SHOTS")) {
+      p->compareWithoutSegment(1);
+      win.tabs()->setCurrentWidget(p);
+      for (QSize sz : {QSize(1600, 1000), QSize(1366, 740)}) {
+        win.resize(sz);
+        QTest::qWait(300);
+        win.grab().save(QStringLiteral("%1/whatif-%2-%3x%4.png").arg(qEnvironmentVariable("STARCAL_SHOTS"),
+                        qEnvironmentVariable("STARCAL_SHOTS_LANG", QStringLiteral("en"))).arg(sz.width()).arg(sz.height()));
+      }
+    }
     QTableWidget* seg = p->whatIfTable();
     QCOMPARE(seg->rowCount(), 7);
     double r1 = 0;
