@@ -71,7 +71,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   connect(obs_, &ObservabilityController::computing, obsPanel_, &ObservabilityPanel::setComputing);
   connect(obs_, &ObservabilityController::failed, obsPanel_, &ObservabilityPanel::setFailed);
+  connect(obs_, &ObservabilityController::requested, obsPanel_, &ObservabilityPanel::analyzeWhatIf);
+  connect(obsPanel_, &ObservabilityPanel::targetsChanged, this, &MainWindow::scenarioEdited);
   connect(obs_, &ObservabilityController::reportReady, this, [this](ObservabilityPtr r) {
+    obsPanel_->setAlphaTolerance(form_->scenario().alphaTolerance);
     obsPanel_->setReport(*r, planEditor_->model()->spans());
     const std::vector<PlanCheck> checks = sortedChecks(r->checks);
     if (checks.empty()) planEditor_->setWorstCheck(QString(), QString());
@@ -115,9 +118,10 @@ void MainWindow::buildCentral() {
   convergedBox_ = new QCheckBox(tr("Converged view"), est);
   convergedBox_->setObjectName(QStringLiteral("plot-converged"));
   convergedBox_->setToolTip(tr("The last part of the run, from where every σ came within 1.5 times its final value"));
-  viewHint_ = new QLabel(tr("Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · "
-                            "click a legend entry: hide it"),
-                         est);
+  // Short enough for a 1366 px window; the whole sentence is the tooltip.
+  viewHint_ = new QLabel(tr("Wheel: zoom t · Ctrl+wheel: zoom y · Shift+drag: box · double click: fit · click legend: hide"), est);
+  viewHint_->setToolTip(tr("Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · "
+                           "click a legend entry: hide it"));
   viewHint_->setStyleSheet(QStringLiteral("color:palette(mid)"));
   viewHint_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   viewRow->addWidget(new QLabel(tr("View:"), est));
@@ -399,6 +403,7 @@ bool MainWindow::maybeSave() {
 Scenario MainWindow::scenario() const {
   Scenario sc = form_->scenario();
   sc.plan = planEditor_->plan();
+  sc.sigmaTarget = obsPanel_->targets();
   return sc;
 }
 
@@ -422,6 +427,7 @@ void MainWindow::setScenario(const Scenario& sc) {
   markSkyDirty();
   form_->setScenario(sc);
   planEditor_->setPlan(sc.plan);
+  obsPanel_->setTargets(sc.sigmaTarget);
   runPanel_->setSeed(sc.seed);
   if (mc_) mc_->setScenario(sc);
   modified_ = false;
@@ -546,6 +552,7 @@ void MainWindow::scenarioEdited() {
 void MainWindow::updateTitle() {
   const QString name = currentFile_.isEmpty() ? QString::fromStdString(form_->scenario().name) : QFileInfo(currentFile_).fileName();
   setWindowTitle(QStringLiteral("%1%2 — StarCal").arg(name, modified_ ? QStringLiteral(" *") : QString()));
+  if (!modified_) obsPanel_->setSavedFile(currentFile_);  // just saved or loaded: what-if's "saved version"
 }
 
 void MainWindow::addRecent(const QString& path) {
