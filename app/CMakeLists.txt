@@ -1,6 +1,6 @@
 # starcal-cli: the headless entry point.
 add_executable(starcal-cli
-  cli_main.cpp cli_args.h cli_commands.h cli_scenario.h cli_observability.cpp cli_stars.cpp
+  cli_main.cpp cli_args.h cli_commands.h cli_progress.h cli_scenario.h cli_observability.cpp cli_stars.cpp
   cli_import.cpp cli_import.h
 )
 target_link_libraries(starcal-cli PRIVATE starcal_core starcal_flags)

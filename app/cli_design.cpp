@@ -8,6 +8,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_progress.h"
 #include "cli_scenario.h"
 #include "design.h"
 #include "json_util.h"
@@ -50,15 +51,8 @@ int cmdDesign(const std::vector<std::string>& args) {
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }
-  const bool quiet = a.has("--quiet");
-  if (!quiet)
-    opt.progress = [last = -1.0](double f, const std::string& what) mutable {
-      if (f < 1.0 && f - last < 0.05) return;
-      last = f;
-      std::fprintf(stderr, "\r%5.1f %% %-40s", 100.0 * f, what.c_str());
-      if (f >= 1.0) std::fprintf(stderr, "\n");
-      std::fflush(stderr);
-    };
+  cli::ProgressLine prog(a.has("--quiet"));
+  opt.progress = [&prog](double f, const std::string& what) { prog(f, what); };
   const DesignResult r = designPlan(sc, opt);
   if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), designJson(r).dump(2) + "\n");
 

@@ -18,6 +18,7 @@
 #include "cli_commands.h"
 #include "cli_exit.h"
 #include "cli_import.h"
+#include "cli_progress.h"
 #include "cli_scenario.h"
 #include "cli_live.h"
 #include "cli_sky.h"
@@ -79,26 +80,6 @@ using cli::loadScenarioArgs;
 
 void writeText(const std::string& path, const std::string& text) { jsonu::writeFileAtomic(path, text); }
 
-/// "\r 42.0 %" on a terminal; nothing when stderr is a file or a pipe (a log would collect
-/// every update on one line: " 1.0 %100.0 %").
-class Progress {
- public:
-  explicit Progress(bool quiet) : quiet_(quiet || !isatty(fileno(stderr))) {}
-  void operator()(double frac) {
-    if (quiet_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (frac < 1.0 && now - last_ < std::chrono::milliseconds(200)) return;
-    last_ = now;
-    std::fprintf(stderr, "\r%5.1f %%", 100.0 * frac);
-    if (frac >= 1.0) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  bool quiet_;
-  std::chrono::steady_clock::time_point last_{};
-};
-
 int cmdPresets() {
   for (const auto& n : Scenario::presetNames()) std::printf("%-14s %s\n", n.c_str(), Scenario::presetDescription(n).c_str());
   return 0;
@@ -120,7 +101,7 @@ int cmdRun(const std::vector<std::string>& args) {
   RunOptions opt;
   opt.historyInterval = a.real("--decimate", 1.0);
   if (!(opt.historyInterval > 0)) throw UsageError("--decimate: expected a positive interval in s");
-  Progress prog(a.has("--quiet"));
+  cli::ProgressLine prog(a.has("--quiet"));
   opt.progress = [&](double f) { prog(f); };
   // Every star update into the verdict's statistics (the kept innovation rows may be decimated).
   StarUpdateStats stars(sc.filter.gateChi2);
@@ -182,16 +163,9 @@ int cmdMonteCarlo(const std::vector<std::string>& args) {
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   opt.threads = static_cast<int>(a.integer("--threads", hw, 1, 256));
   opt.seed = sc.seed;
-  const bool quiet = a.has("--quiet") || !isatty(fileno(stderr));  // no "\r" updates into a log
-  auto last = std::chrono::steady_clock::now();
+  cli::ProgressLine prog(a.has("--quiet"));
   opt.progress = [&](int done, int total) {
-    if (quiet) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (done < total && now - last < std::chrono::milliseconds(200)) return;
-    last = now;
-    std::fprintf(stderr, "\r%d / %d runs", done, total);
-    if (done == total) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
+    prog(total > 0 ? static_cast<double>(done) / total : 1.0, std::to_string(done) + " / " + std::to_string(total) + " runs");
   };
   const MonteCarloResult r = runMonteCarlo(sc, opt);
   if (a.has("--json")) writeText(a.get("--json"), monteCarloJson(r).dump(2) + "\n");

@@ -4,6 +4,7 @@
 // job's output carries no progress garbage when stderr is not a terminal.
 #include <QtTest>
 #include <QProcess>
+#include <QStandardPaths>
 #include <QTcpSocket>
 #include <QTemporaryDir>
 
@@ -209,11 +210,31 @@ class TstHostileCli : public QObject {
     QVERIFY2(o.out.contains("json") && !o.out.contains("rc=1"), qPrintable(o.out + o.err));
   }
 
-  void progressIsSilentWhenNotATerminal() {
-    // stderr of QProcess is a pipe: before, "\r  1.0 %...\r100.0 %" went into it.
+  void progressIsWholeLinesWhenNotATerminal() {
+    // stderr of QProcess is a pipe: before, "\r  1.0 %...\r100.0 %" went into it on one line.
+    // Now: whole lines, one per 10 %, rising, the last 100 %; no carriage return.
     const Out o = cli({"run", "--preset", "paper-group1"});
     QCOMPARE(o.code, 0);
-    QVERIFY2(!o.err.contains("%"), qPrintable(o.err.left(200)));
+    QVERIFY2(!o.err.contains('\r'), qPrintable(o.err.left(200)));
+    QStringList pct;
+    for (const QString& l : o.err.split('\n', Qt::SkipEmptyParts))
+      if (l.contains('%')) pct << l.trimmed();
+    QCOMPARE(pct.size(), 10);
+    for (int k = 0; k < 10; ++k) QCOMPARE(pct[k], QString("%1 %").arg(10.0 * (k + 1), 0, 'f', 1));
+    const Out m = cli({"montecarlo", "--preset", "paper-group1", "--runs", "2", "--threads", "1"});
+    QCOMPARE(m.code, 0);
+    QVERIFY2(!m.err.contains('\r'), qPrintable(m.err.left(200)));
+    QVERIFY2(m.err.contains("100.0 % 2 / 2 runs\n"), qPrintable(m.err.left(400)));
+    const Out q = cli({"run", "--preset", "paper-group1", "--quiet"});
+    QVERIFY2(!q.err.contains('%'), qPrintable(q.err.left(200)));
+  }
+
+  void progressRewritesOneLineOnATerminal() {
+    if (QStandardPaths::findExecutable("script").isEmpty()) QSKIP("no script(1) to give the CLI a terminal");
+    const Out o = sh(QString("script -qec \"'%1' run --preset paper-group1\" /dev/null").arg(kCli));
+    QCOMPARE(o.code, 0);
+    QVERIFY2(o.out.contains("\r100.0 %"), qPrintable(o.out.left(400)));
+    QVERIFY2(!o.out.contains("\n 10.0 %"), qPrintable(o.out.left(400)));  // not the whole-line form
   }
 };
 

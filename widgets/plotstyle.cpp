@@ -43,7 +43,27 @@ QString groupTitle(int first) {
   return QString();
 }
 
+namespace {
+
+/// QCustomPlot::resizeEvent replots at once into paint buffers of the new size; at zero width or
+/// height those are null pixmaps and every layer prints "QPainter::begin: Paint device returned
+/// engine == 0" and "QCPLayer::drawToPaintBuffer() paint buffer returned inactive painter". That
+/// happens when QWidget::grab() sends the pending resize of a tab page that was never shown (a
+/// QStackedLayout sizes only the current page, so the page is still 100x30 and its splitter gives
+/// the plot 0 px) and when a splitter pane is collapsed. An empty plot has nothing to draw: the
+/// resize is not passed on, and the next resize to a real size sets the viewport and replots.
+class EmptyResizeGuard : public QObject {
+ public:
+  explicit EmptyResizeGuard(QCustomPlot* plot) : QObject(plot) { plot->installEventFilter(this); }
+  bool eventFilter(QObject* o, QEvent* e) override {
+    return o == parent() && e->type() == QEvent::Resize && static_cast<QResizeEvent*>(e)->size().isEmpty();
+  }
+};
+
+}  // namespace
+
 void stylePlot(QCustomPlot* plot) {
+  new EmptyResizeGuard(plot);
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot->axisRect()->setRangeDrag(Qt::Horizontal | Qt::Vertical);
   plot->axisRect()->setRangeZoom(Qt::Horizontal);

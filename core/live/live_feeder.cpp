@@ -148,7 +148,6 @@ void EngineFeeder::onEvent(const Event& evIn) {
                 c.text);
         const GuidanceState g = guidance_->state(im->sample.t);
         if (!g.next.empty() || g.step + 1 < g.stepCount) {
-          const GuidanceStep& nx = guidance_->steps()[static_cast<std::size_t>(std::min(c.step + 1, g.stepCount - 1))];
           if (c.step + 1 < g.stepCount) {
             char buf[64];
             std::snprintf(buf, sizeof buf, "step %d/%d in %.0f s: ", c.step + 2, g.stepCount,

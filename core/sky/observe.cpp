@@ -4,9 +4,9 @@
 #include <erfa.h>
 #include <erfam.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <regex>
 
 #include "error.h"
 #include "units.h"
@@ -63,17 +63,87 @@ UtcTime utcFromCalendar(int year, int month, int day, int hour, int minute, doub
   return t;
 }
 
+namespace {
+
+/// The pieces of YYYY-MM-DD[(T| )hh:mm[:ss[.s...]]][Z|z|+00:00|-00:00|+0000|-0000], blanks allowed around
+/// it and before the zone. A hand parser (no <regex>: GCC 12 with -fsanitize=address reports
+/// -Wmaybe-uninitialized inside std::regex's own code, and a regex engine is more than this needs).
+struct IsoParts {
+  int y = 0, mo = 0, d = 0, h = 0, mi = 0;
+  double s = 0.0;
+};
+
+bool isoBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool isoDigit(char c) { return c >= '0' && c <= '9'; }
+
+/// Reads exactly n digits at text[i] into v; false (i unchanged) when there are not n digits.
+bool isoDigits(const std::string& text, std::size_t& i, int n, int& v) {
+  if (i + static_cast<std::size_t>(n) > text.size()) return false;
+  int r = 0;
+  for (int k = 0; k < n; ++k) {
+    const char c = text[i + static_cast<std::size_t>(k)];
+    if (!isoDigit(c)) return false;
+    r = r * 10 + (c - '0');
+  }
+  v = r;
+  i += static_cast<std::size_t>(n);
+  return true;
+}
+
+bool isoParse(const std::string& text, IsoParts& p) {
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  auto at = [&](std::size_t k) { return k < n ? text[k] : '\0'; };
+  while (i < n && isoBlank(text[i])) ++i;
+  if (!isoDigits(text, i, 4, p.y) || at(i) != '-') return false;
+  ++i;
+  if (!isoDigits(text, i, 2, p.mo) || at(i) != '-') return false;
+  ++i;
+  if (!isoDigits(text, i, 2, p.d)) return false;
+  // The time: only when [T ] is followed by hh:mm (a blank before the zone is not a time).
+  if ((at(i) == 'T' || at(i) == ' ') && isoDigit(at(i + 1)) && isoDigit(at(i + 2)) && at(i + 3) == ':') {
+    ++i;
+    isoDigits(text, i, 2, p.h);
+    ++i;  // ':'
+    if (!isoDigits(text, i, 2, p.mi)) return false;
+    if (at(i) == ':') {
+      ++i;
+      const std::size_t s0 = i;
+      int whole = 0;
+      if (!isoDigits(text, i, 2, whole)) return false;
+      if (at(i) == '.') {
+        ++i;
+        if (!isoDigit(at(i))) return false;
+        while (isoDigit(at(i))) ++i;
+      }
+      // ss[.s...] to the nearest double, independent of the C locale (the GUI sets it from the user's).
+      const auto r = std::from_chars(text.data() + s0, text.data() + i, p.s);
+      if (r.ec != std::errc() || r.ptr != text.data() + i) return false;
+    }
+  }
+  while (i < n && isoBlank(text[i])) ++i;
+  if (at(i) == 'Z' || at(i) == 'z') {
+    ++i;
+  } else if (at(i) == '+' || at(i) == '-') {
+    ++i;
+    int zh = -1, zm = -1;
+    if (!isoDigits(text, i, 2, zh)) return false;
+    if (at(i) == ':') ++i;
+    if (!isoDigits(text, i, 2, zm) || zh != 0 || zm != 0) return false;
+  }
+  while (i < n && isoBlank(text[i])) ++i;
+  return i == n;
+}
+
+}  // namespace
+
 UtcTime parseUtcIso8601(const std::string& text) {
-  static const std::regex re(
-      R"(^\s*(\d{4})-(\d{2})-(\d{2})(?:[T ](\d{2}):(\d{2})(?::(\d{2}(?:\.\d+)?))?)?\s*(Z|z|[+-]00:?00)?\s*$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, re))
+  IsoParts p;
+  if (!isoParse(text, p))
     throw InputError("UTC '" + text +
                      "': expected ISO 8601 UTC such as 2025-06-15T14:00:00Z (YYYY-MM-DD[Thh:mm[:ss[.sss]]][Z])");
-  const int y = std::stoi(m[1]), mo = std::stoi(m[2]), d = std::stoi(m[3]);
-  const int h = m[4].matched ? std::stoi(m[4]) : 0;
-  const int mi = m[5].matched ? std::stoi(m[5]) : 0;
-  const double s = m[6].matched ? std::stod(m[6]) : 0.0;
+  const int y = p.y, mo = p.mo, d = p.d, h = p.h, mi = p.mi;
+  const double s = p.s;
   // UTC as ERFA defines it starts in 1960; far-future dates have no leap-second table.
   if (y < 1960 || y > 2199) throw InputError("UTC '" + text + "': expected a year from 1960 to 2199");
   try {

@@ -22,3 +22,11 @@ target_link_libraries(tst_designdialog PRIVATE starcal_gui starcal_widgets starc
 set_target_properties(tst_designdialog PROPERTIES AUTOMOC ON)
 add_test(NAME tst_designdialog COMMAND tst_designdialog)
 set_tests_properties(tst_designdialog PROPERTIES LABELS widget TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# The main job prints nothing alarming (issue 13 item 6): runs scripts/setup.sh's "run" commands.
+add_executable(tst_mainjob ${CMAKE_CURRENT_SOURCE_DIR}/gui/tst_mainjob.cpp)
+target_link_libraries(tst_mainjob PRIVATE starcal_widgets starcal_core starcal_flags Qt6::Test Qt6::Widgets)
+target_compile_definitions(tst_mainjob PRIVATE STARCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+set_target_properties(tst_mainjob PROPERTIES AUTOMOC ON)
+add_dependencies(tst_mainjob starcal starcal-cli)
+add_test(NAME tst_mainjob COMMAND tst_mainjob)
+set_tests_properties(tst_mainjob PROPERTIES LABELS "widget;e2e" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

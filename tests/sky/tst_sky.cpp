@@ -54,8 +54,27 @@ class TestSky : public QObject {
     QCOMPARE(formatUtcIso8601(c, 3), std::string("2025-06-15T14:00:00.250Z"));
     QCOMPARE(formatUtcIso8601(parseUtcIso8601("2016-12-31T23:59:60Z"), 0), std::string("2016-12-31T23:59:60Z"));
     QCOMPARE_LE(std::abs(parseUtcIso8601("2025-06-15").mjd() - 60841.0), 1e-9);
+    // The hand parser accepts what the former regex accepted: a blank before the zone, +0000, -00:00,
+    // a date alone with a zone, any number of fraction digits (read as strtod would in the C locale).
+    for (const char* s : {"2025-06-15T14:00 Z", "2025-06-15T14:00:00+0000", "2025-06-15T14:00:00-00:00",
+                          "\t2025-06-15 14:00\n"}) {
+      const UtcTime b = parseUtcIso8601(s);
+      QVERIFY2(std::abs((b.jd1 + b.jd2) - (u1 + u2)) < 1e-9, s);
+    }
+    QCOMPARE_LE(std::abs(parseUtcIso8601("2025-06-15 Z").mjd() - 60841.0), 1e-9);
+    {
+      const UtcTime f = parseUtcIso8601("2025-06-15T14:00:07.123456789Z");
+      double f1 = 0, f2 = 0;
+      eraDtf2d("UTC", 2025, 6, 15, 14, 0, 7.123456789, &f1, &f2);
+      QCOMPARE(f.jd1, f1);
+      QCOMPARE(f.jd2, f2);
+    }
     for (const char* bad : {"2025-13-01T00:00:00Z", "2025-02-30T00:00:00Z", "2025-06-15T25:00:00Z", "yesterday",
-                            "2025-06-15T14:00:00+08:00", "2025-06-15T14:00:61Z"}) {
+                            "2025-06-15T14:00:00+08:00", "2025-06-15T14:00:61Z", "", "   ", "2025-06-15T14",
+                            "2025-06-15T14:", "2025-06-15T14:00:", "2025-06-15T14:00:00.", "2025-06-15T14:00:0",
+                            "2025-6-15", "25-06-15", "2025-06-15T14:00:00+00:0", "2025-06-15T14:00:00+01",
+                            "2025-06-15T14:00:00ZZ", "2025-06-15x", "2025-06-15T14:00:00 Z junk",
+                            "2025-06-15T14:00:00.5e3Z", "1959-12-31", "2200-01-01"}) {
       const QString e = inputErrorOf([&] { parseUtcIso8601(bad); });
       QVERIFY2(e.contains(bad) || e.contains("expected"), qPrintable(QString(bad) + " -> " + e));
       QVERIFY2(!e.isEmpty(), bad);
