@@ -141,9 +141,8 @@ std::optional<AlignmentResult> CoarseAligner::finish(double t, Heading how) {
     const double hs = 1e-6;
     for (std::size_t k = 0; k < in.pairs.size(); ++k) {
       const Vec3 u = in.pairs[k].u_s;
-      Vec3 e1 = (std::abs(u.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(u).normalized();
-      const Vec3 e2 = u.cross(e1);
-      for (const Vec3& e : {e1, e2}) {
+      const Eigen::Matrix<double, 2, 3> E = tangentBasis(u);
+      for (const Vec3 e : {Vec3(E.row(0).transpose()), Vec3(E.row(1).transpose())}) {
         Inputs p = in, m = in;
         p.pairs[k].u_s = (u - hs * e).normalized();  // true u = measured - noise
         m.pairs[k].u_s = (u + hs * e).normalized();

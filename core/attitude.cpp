@@ -6,6 +6,17 @@
 
 namespace starcal {
 
+Eigen::Matrix<double, 2, 3> tangentBasis(const Vec3& rIn) {
+  const Vec3 r = rIn.normalized();
+  Vec3 e1 = Vec3::UnitX() - r.x() * r;
+  if (e1.norm() < 1e-6) e1 = Vec3::UnitY() - r.y() * r;
+  e1.normalize();
+  Eigen::Matrix<double, 2, 3> E;
+  E.row(0) = e1.transpose();
+  E.row(1) = r.cross(e1).transpose();
+  return E;
+}
+
 Mat3 skew(const Vec3& a) {
   Mat3 m;
   m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;

@@ -68,6 +68,14 @@ Mat3 installationTransposeJacobian(const Vec3& alpha, const Vec3& u);
 /// [phi x] ~ I - C_p_m C_n_m^T, extracted exactly as a rotation vector.
 Vec3 attitudeError(const Mat3& C_p_m, const Mat3& C_n_m);
 
+/// The tangent plane of a star direction r in the sensor frame (r need not be unit: it is
+/// normalised): the rows e1, e2 of an orthonormal basis of the plane normal to r. e1 is the sensor
+/// x axis projected on the plane (the y axis when r is within 1e-6 rad of +-x), e2 = r x e1: the
+/// axes of a star sensor's sigma_x and sigma_y. The one basis of the simulated star noise, the
+/// filter's and the engine's star updates, the observability predictor, the star identifier and
+/// the alignment's noise model.
+Eigen::Matrix<double, 2, 3> tangentBasis(const Vec3& r);
+
 /// Angle wrapped to (-pi, pi].
 double wrapPi(double a);
 

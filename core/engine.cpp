@@ -185,12 +185,7 @@ UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double 
     Eigen::Matrix<double, 3, kNumStates> H3;
     filter_.starModel(m.r_n, Ci, al, rp, H3);
     if (!haveE) {
-      const Vec3 r = rp.normalized();
-      Vec3 e1 = Vec3::UnitX() - r.x() * r;
-      if (e1.norm() < 1e-6) e1 = Vec3::UnitY() - r.y() * r;
-      e1.normalize();
-      E.row(0) = e1.transpose();
-      E.row(1) = r.cross(e1).transpose();
+      E = tangentBasis(rp);
       haveE = true;
     }
     Vec3 drdd;

@@ -147,16 +147,9 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
   Vec3 rp;
   Eigen::Matrix<double, 3, kNumStates> H3;
   starModel(r_n, C_n_m, alphaNom, rp, H3);
-  // Tangent-plane basis at the predicted direction: e1 along the sensor x axis projected,
-  // e2 = r x e1. The along-star component of r_s - rp is second order and carries no information.
-  const Vec3 r = rp.normalized();
-  Vec3 e1 = Vec3::UnitX() - r.x() * r;
-  if (e1.norm() < 1e-6) e1 = Vec3::UnitY() - r.y() * r;
-  e1.normalize();
-  const Vec3 e2 = r.cross(e1);
-  Eigen::Matrix<double, 2, 3> E;
-  E.row(0) = e1.transpose();
-  E.row(1) = e2.transpose();
+  // Tangent-plane basis at the predicted direction (e1 along the sensor x axis projected). The
+  // along-star component of r_s - rp is second order and carries no information.
+  const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);
   Eigen::Matrix2d R = Eigen::Matrix2d::Zero();
   R(0, 0) = sigmaX * sigmaX;
   R(1, 1) = sigmaY * sigmaY;

@@ -231,23 +231,13 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         Vec3 rp;
         Eigen::Matrix<double, 3, kNumStates> H3;
         filter.starModel(st.r_n, C_n_m, truth.installation, rp, H3);
-        Vec3 e1 = Vec3::UnitX() - rp.x() * rp;
-        e1.normalize();
-        const Vec3 e2 = rp.cross(e1);
+        const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);  // the filter's update basis
+        const Eigen::Matrix<double, 2, kNumStates> Hu = E * H3;
         Eigen::Matrix<double, 2, kNumStates> H;
-        H.row(0) = e1.transpose() * H3 / starNoiseX;
-        H.row(1) = e2.transpose() * H3 / starNoiseY;
+        H.row(0) = Hu.row(0) / starNoiseX;
+        H.row(1) = Hu.row(1) / starNoiseY;
         const Eigen::Matrix<double, 2, kNumStates> HPsi = H.lazyProduct(Psi);
         J.noalias() += HPsi.transpose().lazyProduct(HPsi);
-        // The filter's update basis (updateStar: rp normalised, e1 from the sensor x axis).
-        const Vec3 r = rp.normalized();
-        Vec3 f1 = Vec3::UnitX() - r.x() * r;
-        if (f1.norm() < 1e-6) f1 = Vec3::UnitY() - r.y() * r;
-        f1.normalize();
-        const Vec3 f2 = r.cross(f1);
-        Eigen::Matrix<double, 2, kNumStates> Hu;
-        Hu.row(0) = f1.transpose() * H3;
-        Hu.row(1) = f2.transpose() * H3;
         predictStarUpdate(P, Hu, starNoiseX, starNoiseY);
         starIds.insert(st.id);
         ++sightings;

@@ -118,12 +118,13 @@ StarFrame Simulator::starFrame() {
   for (const SkyStar& s : sky_) {
     const Vec3 r = C_s_n * s.r_n;
     if (!inField(r, sc_.star.fieldX, sc_.star.fieldY)) continue;
-    Vec3 e1 = Vec3::UnitX() - r.x() * r;
-    e1.normalize();
-    const Vec3 e2 = r.cross(e1);
+    const Eigen::Matrix<double, 2, 3> E = tangentBasis(r);  // the filter's sigma_x, sigma_y axes
     StarMeasurement m;
     m.id = s.id;
-    m.r_s = (r + sx * rngStar_.normal() * e1 + sy * rngStar_.normal() * e2).normalized();
+    // The draw order of main before the basis had one home (GCC evaluated the e2 term first).
+    const double ny = sy * rngStar_.normal();
+    const double nx = sx * rngStar_.normal();
+    m.r_s = (r + nx * E.row(0).transpose() + ny * E.row(1).transpose()).normalized();
     m.r_n = s.r_n;
     m.sigmaX = sx;
     m.sigmaY = sy;

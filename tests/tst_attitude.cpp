@@ -73,6 +73,28 @@ class TstAttitude : public QObject {
     const Vec3 a(1, 2, 3), b(-0.5, 0.1, 4);
     QVERIFY((skew(a) * b - a.cross(b)).norm() < 1e-15);
   }
+  void tangentBasisIsTheSensorsXY() {
+    // Orthonormal, normal to r, e2 = r x e1, e1 the sensor x axis projected (positive along x);
+    // at r = +-x the y axis projected. A non-unit r gives the basis of r normalised.
+    std::vector<Vec3> dirs = {Vec3::UnitZ(), Vec3(0.1, -0.2, 1.0), Vec3(-0.3, 0.05, 0.9), Vec3::UnitX(), -Vec3::UnitX(),
+                              Vec3(1.0, 1e-9, 0.0), Vec3(0.0, 1.0, 0.0), Vec3(0.2, 0.3, -0.9)};
+    for (const Vec3& d : dirs) {
+      const Vec3 r = d.normalized();
+      const Eigen::Matrix<double, 2, 3> E = tangentBasis(d);
+      const Vec3 e1 = E.row(0).transpose(), e2 = E.row(1).transpose();
+      QVERIFY((E * E.transpose() - Eigen::Matrix2d::Identity()).norm() < 1e-14);
+      QVERIFY(std::abs(e1.dot(r)) < 1e-14 && std::abs(e2.dot(r)) < 1e-14);
+      QVERIFY((r.cross(e1) - e2).norm() < 1e-14);
+      const Vec3 axis = std::abs(std::abs(r.x()) - 1.0) < 1e-12 ? Vec3::UnitY() : Vec3::UnitX();
+      const Vec3 proj = (axis - axis.dot(r) * r).normalized();
+      QVERIFY2((e1 - proj).norm() < 1e-12, "e1 is not the sensor axis projected");
+      QVERIFY((tangentBasis(3.7 * d) - E).norm() < 1e-15);
+    }
+    // At the boresight the basis is the sensor's x and y: sigma_x and sigma_y act along them.
+    const Eigen::Matrix<double, 2, 3> B = tangentBasis(Vec3::UnitZ());
+    QVERIFY((B.row(0).transpose() - Vec3::UnitX()).norm() < 1e-15);
+    QVERIFY((B.row(1).transpose() - Vec3::UnitY()).norm() < 1e-15);
+  }
   void installationMatrixIsEq1() {
     // Eq. (1) written out element by element.
     const double ax = 0.01, ay = -0.02, az = 0.03;

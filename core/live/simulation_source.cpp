@@ -64,7 +64,7 @@ bool SimulationSource::nextSample(std::vector<Event>& out) {
     StarFrame f = sim_.starFrame();
     if (sim_.scenario().filter.starNoise)
       for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sim_.scenario().filter.starNoise;
-    out.emplace_back(std::in_place_type<StarEvent>, StarEvent{std::move(f)});
+    out.emplace_back(std::in_place_type<StarEvent>, StarEvent{std::move(f), {}, std::nullopt});
     out.emplace_back(truthNow());
   }
   if (sim_.velocityDue())

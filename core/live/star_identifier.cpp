@@ -21,12 +21,6 @@ using nlohmann::json;
 namespace {
 double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
-/// Orthonormal basis of the plane normal to r.
-void tangentBasis(const Vec3& r, Vec3& e1, Vec3& e2) {
-  const Vec3 a = std::abs(r.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  e1 = (a - a.dot(r) * r).normalized();
-  e2 = r.cross(e1);
-}
 }  // namespace
 
 Eigen::Matrix<double, 3, kNumStates> starRotationJacobian(const Mat3& C_n_m, const Vec3& alpha) {
@@ -173,11 +167,7 @@ StarIdentifier::Result StarIdentifier::track(double t, const std::vector<Spot>& 
   const double g2 = opt_.trackGateSigma * opt_.trackGateSigma;
   for (std::size_t j = 0; j < field.size(); ++j) {
     const Vec3 rp = C_s_n * field[j].r_n;
-    Vec3 e1, e2;
-    tangentBasis(rp, e1, e2);
-    Eigen::Matrix<double, 2, 3> E;
-    E.row(0) = e1.transpose();
-    E.row(1) = e2.transpose();
+    const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);
     const Mat3 X = skew(rp);
     const Eigen::Matrix2d Sa = E * X * prior.P_delta * X.transpose() * E.transpose();
     for (std::size_t i = 0; i < n; ++i) {
