@@ -260,32 +260,20 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         Vec3 rp;
         Eigen::Matrix<double, 3, kNumStates> H3;
         filter.starModel(st.r_n, C_n_m, truth.installation, rp, H3);
-        Vec3 e1 = Vec3::UnitX() - rp.x() * rp;
-        e1.normalize();
-        const Vec3 e2 = rp.cross(e1);
+        const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);  // the filter's update basis
         if (details) {
           // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
-          Eigen::Matrix<double, 2, 3> Hp, Ha;
-          Hp.row(0) = e1.transpose() * H3.middleCols<3>(kPhi) / starNoiseX;
-          Hp.row(1) = e2.transpose() * H3.middleCols<3>(kPhi) / starNoiseY;
-          Ha.row(0) = e1.transpose() * H3.middleCols<3>(kAlpha) / starNoiseX;
-          Ha.row(1) = e2.transpose() * H3.middleCols<3>(kAlpha) / starNoiseY;
+          Eigen::Matrix<double, 2, 3> Hp = E * H3.middleCols<3>(kPhi), Ha = E * H3.middleCols<3>(kAlpha);
+          Hp.row(0) /= starNoiseX;
+          Hp.row(1) /= starNoiseY;
+          Ha.row(0) /= starNoiseX;
+          Ha.row(1) /= starNoiseY;
           Eigen::Matrix<double, 2, kNumStates> HPsi;
           HPsi.leftCols<12>() = Hp.lazyProduct(A.topRows<3>());
           HPsi.rightCols<3>() = Ha;
           J.noalias() += HPsi.transpose().lazyProduct(HPsi);
         }
-        // The filter's update basis (updateStar: rp normalised, e1 from the sensor x axis).
-        const Vec3 r = rp.normalized();
-        Vec3 f1 = Vec3::UnitX() - r.x() * r;
-        if (f1.norm() < 1e-6) f1 = Vec3::UnitY() - r.y() * r;
-        f1.normalize();
-        const Vec3 f2 = r.cross(f1);
-        Eigen::Matrix<double, 2, 3> Hup, Hua;
-        Hup.row(0) = f1.transpose() * H3.middleCols<3>(kPhi);
-        Hup.row(1) = f2.transpose() * H3.middleCols<3>(kPhi);
-        Hua.row(0) = f1.transpose() * H3.middleCols<3>(kAlpha);
-        Hua.row(1) = f2.transpose() * H3.middleCols<3>(kAlpha);
+        const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
         predictStarUpdate(P, Hup, Hua, starNoiseX, starNoiseY);
         starIds.insert(st.id);
         ++sightings;
