@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <utility>
 
 #include "cli_args.h"
 #include "error.h"
@@ -25,21 +26,28 @@ enum ExitCode : int {
 };
 
 /// Runs body() and maps what it throws: UsageError -> 2 (the message, then usage), InputError
-/// -> 3, any other exception -> 1. prog names the program in the messages.
-template <class F>
-int runMapped(const char* prog, const char* usage, F&& body) {
+/// -> 3, any other exception -> 1. prog names the program in the messages; print(text) writes
+/// them (whole lines).
+template <class Print, class F>
+int runMappedTo(Print&& print, const char* prog, const char* usage, F&& body) {
   try {
     return body();
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "%s: %s\n%s", prog, jsonu::printable(e.what(), 4096).c_str(), usage);
+    print(std::string(prog) + ": " + jsonu::printable(e.what(), 4096) + "\n" + usage);
     return kExitUsage;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "%s: error: %s\n", prog, jsonu::printable(e.what(), 4096).c_str());
+    print(std::string(prog) + ": error: " + jsonu::printable(e.what(), 4096) + "\n");
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: internal error: %s\n", prog, jsonu::printable(e.what(), 4096).c_str());
+    print(std::string(prog) + ": internal error: " + jsonu::printable(e.what(), 4096) + "\n");
     return kExitInternal;
   }
+}
+
+/// runMappedTo with the messages on stderr.
+template <class F>
+int runMapped(const char* prog, const char* usage, F&& body) {
+  return runMappedTo([](const std::string& s) { std::fputs(s.c_str(), stderr); }, prog, usage, std::forward<F>(body));
 }
 
 }  // namespace starcal::cli

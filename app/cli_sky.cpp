@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_exit.h"
 #include "error.h"
 #include "json_util.h"
 #include "sky/catalog.h"
@@ -301,18 +302,8 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
 
 int runSkyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                   const std::string& defaultCatalogPath) {
-  try {
-    return run(args, out, err, defaultCatalogPath);
-  } catch (const UsageError& e) {
-    err << "starcal-cli sky: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const InputError& e) {
-    err << "starcal-cli sky: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    err << "starcal-cli sky: internal error: " << e.what() << "\n";
-    return 1;
-  }
+  return runMappedTo([&err](const std::string& s) { err << s; }, "starcal-cli sky", kUsage,
+                     [&] { return run(args, out, err, defaultCatalogPath); });
 }
 
 std::string defaultSkyCatalogPath() {

@@ -142,7 +142,7 @@ std::optional<AlignmentResult> CoarseAligner::finish(double t, Heading how) {
     for (std::size_t k = 0; k < in.pairs.size(); ++k) {
       const Vec3 u = in.pairs[k].u_s;
       const Eigen::Matrix<double, 2, 3> E = tangentBasis(u);
-      for (const Vec3 e : {Vec3(E.row(0).transpose()), Vec3(E.row(1).transpose())}) {
+      for (const Vec3& e : {Vec3(E.row(0).transpose()), Vec3(E.row(1).transpose())}) {
         Inputs p = in, m = in;
         p.pairs[k].u_s = (u - hs * e).normalized();  // true u = measured - noise
         m.pairs[k].u_s = (u + hs * e).normalized();

@@ -21,6 +21,7 @@
 #include <QTimer>
 #include <qcustomplot.h>
 
+#include "../cli_exit.h"  // the exit codes of every StarCal program (README "Exit codes")
 #include "i18n.h"
 #include "sessioncontroller.h"
 #include "livepanels.h"
@@ -30,6 +31,9 @@
 #include "planeditor.h"
 
 using namespace starcal::gui;
+using starcal::cli::kExitBadInput;
+using starcal::cli::kExitInternal;
+using starcal::cli::kExitUsage;
 
 namespace {
 
@@ -93,7 +97,7 @@ int main(int argc, char** argv) {
   QCommandLineOption replayOpt("replay", "Source: replay the recording FILE (.scr) instead of simulating.", "FILE");
   QCommandLineOption listenOpt("listen", "Source: a live session on the link URL (udp://HOST:PORT, tcp://HOST:PORT[?listen=1], "
                                "serial://DEVICE?baud=N) with the scenario and seed given.", "URL");
-  QCommandLineOption idleOpt("idle", "Live: end after S seconds without data (default 10).", "S");
+  QCommandLineOption idleOpt("idle", QStringLiteral("Live: end after S seconds without data (default %1).").arg(starcal::app::kDefaultIdleTimeoutS), "S");
   QCommandLineOption recordOpt("record", "Live: record the session to FILE (scripted default: no recording).", "FILE");
   QCommandLineOption sizeOpt("size", "Scripted mode: the window size WxH (default 1600x1000).", "WxH");
   QCommandLineOption operatorOpt("operator", "The operator named on the certificate (saved in the settings).", "NAME");
@@ -130,7 +134,7 @@ int main(int argc, char** argv) {
       const int sw = wh.value(0).toInt(), sh = wh.value(1).toInt();
       if (wh.size() != 2 || sw < 200 || sh < 200) {
         std::fprintf(stderr, "starcal: --size: expected WxH such as 1366x740, got \"%s\"\n", qPrintable(cl.value(sizeOpt)));
-        return 2;
+        return kExitUsage;
       }
       size = QSize(sw, sh);
     }
@@ -140,13 +144,13 @@ int main(int argc, char** argv) {
   QString err;
   if (cl.isSet(preset) && !w.loadPreset(cl.value(preset), &err)) {
     std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
-    return 3;
+    return kExitBadInput;
   }
   QString file = cl.value(scenarioOpt);
   if (file.isEmpty() && !cl.positionalArguments().isEmpty()) file = cl.positionalArguments().first();
   if (!file.isEmpty() && !w.openFile(file, &err)) {
     std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
-    if (scripted) return 3;
+    if (scripted) return kExitBadInput;
   }
   if (cl.isSet(seedOpt)) {
     starcal::Scenario sc = w.scenario();
@@ -155,7 +159,7 @@ int main(int argc, char** argv) {
   }
   if (cl.isSet(replayOpt) && cl.isSet(listenOpt)) {
     std::fprintf(stderr, "starcal: give --replay or --listen, not both\n");
-    return 2;
+    return kExitUsage;
   }
   if (cl.isSet(replayOpt)) {
     w.sourceSelector()->setSource(SourceSelector::Source::Replay);
@@ -165,7 +169,7 @@ int main(int argc, char** argv) {
     w.sourceSelector()->setSource(SourceSelector::Source::Live);
     if (!w.linkSettings()->setUrl(cl.value(listenOpt))) {
       std::fprintf(stderr, "starcal: %s\n", qPrintable(w.linkSettings()->errorLabel()->text()));
-      return 3;
+      return kExitBadInput;
     }
     w.linkSettings()->setRecording(cl.isSet(recordOpt) || !scripted);
     if (cl.isSet(recordOpt)) w.linkSettings()->setRecordPath(cl.value(recordOpt));
@@ -189,7 +193,7 @@ int main(int argc, char** argv) {
       wait->stop();
       delete started;
       replotAll(w);
-      if (!shotPath.isEmpty() && !saveShot(&w, shotPath)) exitCode = 1;
+      if (!shotPath.isEmpty() && !saveShot(&w, shotPath)) exitCode = kExitInternal;
       if (!shotPath.isEmpty() && cl.isSet(allTabs)) {
         const QFileInfo fi(shotPath);
         for (int t = 1; t < w.tabs()->count(); ++t) {
@@ -197,31 +201,31 @@ int main(int argc, char** argv) {
           QCoreApplication::processEvents();
           replotAll(w);
           const QString p = fi.dir().filePath(QStringLiteral("%1-tab%2.%3").arg(fi.completeBaseName()).arg(t + 1).arg(fi.suffix()));
-          if (!saveShot(&w, p)) exitCode = 1;
+          if (!saveShot(&w, p)) exitCode = kExitInternal;
         }
         w.tabs()->setCurrentIndex(0);
       }
       if (cl.isSet(planShot)) {
         w.planEditor()->resize(1100, 560);
-        if (!saveShot(w.planEditor(), cl.value(planShot))) exitCode = 1;
+        if (!saveShot(w.planEditor(), cl.value(planShot))) exitCode = kExitInternal;
       }
       if (cl.isSet(formShot)) {
         // The form's contents at their full height, as if the dock were tall enough.
         QWidget* inner = w.scenarioForm()->findChild<QScrollArea*>()->widget();
         const QSize keep = inner->size();
         inner->resize(std::max(keep.width(), 460), inner->sizeHint().height());
-        if (!saveShot(inner, cl.value(formShot))) exitCode = 1;
+        if (!saveShot(inner, cl.value(formShot))) exitCode = kExitInternal;
         inner->resize(keep);
       }
       if (cl.isSet(csvOpt) && !w.exportTimeseries(cl.value(csvOpt), &err)) {
         std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
-        exitCode = 1;
+        exitCode = kExitInternal;
       }
       if (cl.isSet(reportOpt)) {
         if (w.exportReport(cl.value(reportOpt), &err)) std::fprintf(stderr, "starcal: saved %s\n", qPrintable(cl.value(reportOpt)));
         else {
           std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
-          exitCode = 1;
+          exitCode = kExitInternal;
         }
       }
       if (cl.isSet(mcShot)) {
@@ -231,7 +235,7 @@ int main(int argc, char** argv) {
         QObject::connect(mc, &MonteCarloWindow::finished, &w, [&, mc] {
           QTimer::singleShot(200, &w, [&, mc] {
             mc->histogram()->replot(QCustomPlot::rpImmediateRefresh);
-            if (!saveShot(mc, cl.value(mcShot))) exitCode = 1;
+            if (!saveShot(mc, cl.value(mcShot))) exitCode = kExitInternal;
             if (quitAfter) QApplication::exit(exitCode);
           });
         });
@@ -247,7 +251,7 @@ int main(int argc, char** argv) {
     w.setRunSpeed(cl.isSet(speedOpt) ? cl.value(speedOpt).toDouble() : 0.0);
     QObject::connect(w.sessionController(), &SessionController::failed, &w, [](const QString& m) {
       std::fprintf(stderr, "starcal: the session could not start: %s\n", qPrintable(m));
-      QApplication::exit(3);
+      QApplication::exit(kExitBadInput);
     });
     QObject::connect(w.sessionController(), &SessionController::started, &w, [&w](std::shared_ptr<const starcal::Scenario>, const QString& where) {
       if (w.sessionController()->mode() != SessionController::Mode::Simulation) std::fprintf(stderr, "starcal: %s\n", qPrintable(where));
@@ -259,12 +263,12 @@ int main(int argc, char** argv) {
         // A moment for the snapshot that follows this batch and the throttled labels to land.
         QTimer::singleShot(400, &w, [&] {
           replotAll(w);
-          if (!saveShot(&w, cl.value(midShot))) exitCode = 1;
+          if (!saveShot(&w, cl.value(midShot))) exitCode = kExitInternal;
           if (w.sourceSelector()->source() == SourceSelector::Source::Simulation) return;
           w.liveDocks().value(2)->raise();  // Link health
           QCoreApplication::processEvents();
           const QFileInfo fi(cl.value(midShot));
-          if (!saveShot(&w, fi.dir().filePath(fi.completeBaseName() + QStringLiteral("-health.") + fi.suffix()))) exitCode = 1;
+          if (!saveShot(&w, fi.dir().filePath(fi.completeBaseName() + QStringLiteral("-health.") + fi.suffix()))) exitCode = kExitInternal;
           w.liveDocks().value(1)->raise();  // Procedure
         });
       };
@@ -274,7 +278,7 @@ int main(int argc, char** argv) {
       w.startRun();
       if (!w.busy()) {  // refused
         std::fprintf(stderr, "starcal: the run could not start\n");
-        QApplication::exit(3);
+        QApplication::exit(kExitBadInput);
       }
     });
   } else {

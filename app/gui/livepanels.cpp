@@ -25,7 +25,9 @@
 
 #include "link_protocol.h"
 #include "link_url.h"
+#include "live_link.h"
 #include "plotstyle.h"
+#include "uithrottle.h"
 #include "states.h"
 #include "units.h"
 
@@ -161,7 +163,7 @@ LinkSettingsPanel::LinkSettingsPanel(QWidget* parent) : QWidget(parent) {
   idle_->setObjectName(QStringLiteral("link-idle"));
   idle_->setRange(0, 86400);
   idle_->setDecimals(1);
-  idle_->setValue(10.0);
+  idle_->setValue(app::kDefaultIdleTimeoutS);
   idle_->setSuffix(tr(" s"));
   idle_->setSpecialValueText(tr("never"));
   idle_->setToolTip(tr("The session ends after this long without data (counted from the first data)"));
@@ -341,11 +343,6 @@ HealthPanel::HealthPanel(QWidget* parent) : QWidget(parent) {
   streams_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setMinimumHeight(60);
   streams_->setMinimumHeight(60);
-  later_ = new QTimer(this);
-  later_->setSingleShot(true);
-  connect(later_, &QTimer::timeout, this, [this] {
-    if (pending_) setSnapshot(LiveSnapshotPtr(std::move(pending_)), true);
-  });
   auto* lay = new QVBoxLayout(this);
   lay->addWidget(caption_);
   lay->addWidget(table_, 3);
@@ -362,9 +359,7 @@ void HealthPanel::clear() {
   }
   streams_->setRowCount(0);
   caption_->setText(tr("No live session yet"));
-  clock_.invalidate();
-  later_->stop();
-  pending_.reset();
+  throttle_.reset();
 }
 
 void HealthPanel::setRow(const QString& key, const QString& value, int level) {
@@ -389,15 +384,11 @@ void HealthPanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
   if (!sp) return;
   // At most 4 updates a second: 40 cell texts per update are not free (see FinalTable). A
   // throttled snapshot is shown when the interval is over, so the table never stays behind.
-  if (!force && clock_.isValid() && clock_.elapsed() < 250) {
-    pending_ = sp;
-    if (!later_->isActive()) later_->start(static_cast<int>(std::max<qint64>(1, 250 - clock_.elapsed())));
-    return;
-  }
-  clock_.start();
-  later_->stop();
-  pending_.reset();
-  apply(*sp);
+  const auto show = [this, sp] { apply(*sp); };
+  if (force)
+    throttle_.now(show);
+  else
+    throttle_.call(show);
 }
 
 void HealthPanel::apply(const LiveSnapshot& s) {
@@ -487,14 +478,6 @@ ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
   messages_->setObjectName(QStringLiteral("procedure-messages"));
   messages_->setWordWrap(true);
   for (QListWidget* l : {checks_, obs_, messages_}) l->setMinimumHeight(48);
-  later_ = new QTimer(this);
-  later_->setSingleShot(true);
-  connect(later_, &QTimer::timeout, this, [this] {
-    if (!pending_) return;
-    const LiveSnapshotPtr s = std::move(pending_);
-    clock_.start();
-    apply(*s);
-  });
   auto* lay = new QVBoxLayout(this);
   lay->addWidget(step_);
   lay->addWidget(countdown_);
@@ -519,9 +502,7 @@ void ProcedurePanel::clear() {
   messages_->clear();
   highest_ = -1;
   checksShown_ = 0;
-  clock_.invalidate();
-  later_->stop();
-  pending_.reset();
+  throttle_.reset();
 }
 
 void ProcedurePanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
@@ -545,15 +526,11 @@ void ProcedurePanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
     if (!c.ok) it->setBackground(kWarnBg);
     checks_->scrollToBottom();
   }
-  if (!force && clock_.isValid() && clock_.elapsed() < 100) {
-    pending_ = sp;
-    if (!later_->isActive()) later_->start(static_cast<int>(std::max<qint64>(1, 100 - clock_.elapsed())));
-    return;
-  }
-  clock_.start();
-  later_->stop();
-  pending_.reset();
-  apply(s);
+  const auto show = [this, sp] { apply(*sp); };
+  if (force)
+    throttle_.now(show);
+  else
+    throttle_.call(show);
 }
 
 QString ProcedurePanel::instructionText(const live::GuidanceStep& st) {

@@ -9,6 +9,7 @@
 #include <QWidget>
 
 #include "sessioncontroller.h"
+#include "uithrottle.h"
 
 class QComboBox;
 class QLineEdit;
@@ -105,9 +106,7 @@ class HealthPanel : public QWidget {
   QTableWidget* table_;
   QTableWidget* streams_;
   QLabel* caption_;
-  QElapsedTimer clock_;
-  QTimer* later_;
-  LiveSnapshotPtr pending_;
+  UiThrottle throttle_{250, this};  ///< at most 4 updates a second: 40 cell texts per update are not free
 };
 
 /// Step N of M, countdown, instruction, next step, finished step checks, observability, messages.
@@ -140,9 +139,7 @@ class ProcedurePanel : public QWidget {
   void apply(const LiveSnapshot& s);
   QLabel *step_, *countdown_, *instruction_, *next_;
   QListWidget *checks_, *obs_, *messages_;
-  QElapsedTimer clock_;
-  QTimer* later_;
-  LiveSnapshotPtr pending_;
+  UiThrottle throttle_{100, this};  ///< the labels follow at most 10 times a second
   int highest_ = -1;
   std::size_t checksShown_ = 0;
 };

@@ -199,7 +199,7 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *stopAct_ = nullptr, *estimateAct_ = nullptr;
   QLabel* statusRun_ = nullptr;
-  QElapsedTimer statusThrottle_;  ///< the status-bar progress text changes at most 4 times a second
+  UiThrottle statusThrottle_{250, this};  ///< the status-bar progress text changes at most 4 times a second
   QString currentFile_;
   bool modified_ = false, quiet_ = false;
 };

@@ -84,11 +84,15 @@ void MainWindow::buildLiveDocks() {
   });
   connect(session_, &SessionController::progress, this, [this](double f, double t, double left) {
     runPanel_->setProgress(f, t, session_->planDuration(), left);
-    if (statusThrottle_.isValid() && statusThrottle_.elapsed() < 250 && f < 1.0) return;
-    statusThrottle_.start();
-    if (session_->state() == SessionController::State::Running)
-      statusRun_->setText(left >= 0 ? tr("Running: %1 %, %2 s left").arg(std::lround(100 * f)).arg(left, 0, 'f', 0)
-                                    : tr("Running: %1 %").arg(std::lround(100 * f)));
+    const auto show = [this, f, left] {
+      if (session_->state() == SessionController::State::Running)
+        statusRun_->setText(left >= 0 ? tr("Running: %1 %, %2 s left").arg(std::lround(100 * f)).arg(left, 0, 'f', 0)
+                                      : tr("Running: %1 %").arg(std::lround(100 * f)));
+    };
+    if (f < 1.0)
+      statusThrottle_.call(show);
+    else
+      statusThrottle_.now(show);
   });
   connect(session_, &SessionController::stateChanged, this, &MainWindow::onRunState);
   connect(session_, &SessionController::failed, this, [this](const QString& m) {

@@ -185,10 +185,9 @@ void FinalTable::resizeEvent(QResizeEvent* e) {
 }
 
 void FinalTable::setRow(const HistoryRow& row) {
-  // Live updates at most 4 times a second: 60 cell texts per update are not free.
-  if (live_.isValid() && live_.elapsed() < 250) return;
-  live_.start();
-  apply(row);
+  // Live updates at most 4 times a second: 60 cell texts per update are not free. The last row
+  // asked for is shown when the interval is over; setResult() and clear() drop it.
+  live_.call([this, row] { apply(row); });
 }
 
 void FinalTable::apply(const HistoryRow& row) {
@@ -228,14 +227,15 @@ void FinalTable::setResult(const RunResult& r) {
   row.est = r.finalEst;
   row.truth = r.finalTruth;
   row.sigma = r.finalSigma;
+  live_.reset();
   apply(row);
-  live_.invalidate();
   table_->resizeColumnsToContents();
   caption_->setText(r.cancelled ? tr("<b>Estimates when stopped at t = %1 s</b>").arg(r.endTime, 0, 'f', 0)
                                 : tr("<b>Final estimates (t = %1 s)</b>").arg(r.endTime, 0, 'f', 0));
 }
 
 void FinalTable::clear() {
+  live_.reset();
   for (int i = 0; i < kNumStates; ++i)
     for (int c = 1; c < 5; ++c) table_->item(rowOf(i), c)->setText(QString());
   caption_->setText(tr("<b>Final estimates</b>"));
@@ -527,12 +527,16 @@ void RunPanel::setRunning(bool running, bool paused) {
 void RunPanel::setProgress(double fraction, double simTime, double duration, double secondsLeft) {
   // Value and text at most 4 times a second, and always at the end: QProgressBar::setValue
   // repaints synchronously, and under load one such repaint was seen to hold the event loop 65 ms.
-  if (fraction < 1.0 && textClock_.isValid() && textClock_.elapsed() < 250) return;
-  textClock_.start();
-  bar_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000)));
-  QString left = secondsLeft < 0 ? tr("—") : secondsLeft < 1 ? tr("< 1 s") : tr("%1 s").arg(secondsLeft, 0, 'f', 0);
-  // In the bar's format (repaints only), not a label (a label's new text re-lays out the window).
-  bar_->setFormat(tr("%p % — t = %1 / %2 s, time left %3").arg(simTime, 0, 'f', 0).arg(duration, 0, 'f', 0).arg(left));
+  const auto show = [=, this] {
+    bar_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000)));
+    QString left = secondsLeft < 0 ? tr("—") : secondsLeft < 1 ? tr("< 1 s") : tr("%1 s").arg(secondsLeft, 0, 'f', 0);
+    // In the bar's format (repaints only), not a label (a label's new text re-lays out the window).
+    bar_->setFormat(tr("%p % — t = %1 / %2 s, time left %3").arg(simTime, 0, 'f', 0).arg(duration, 0, 'f', 0).arg(left));
+  };
+  if (fraction < 1.0)
+    textClock_.call(show);
+  else
+    textClock_.now(show);
 }
 
 }  // namespace starcal::gui

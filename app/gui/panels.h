@@ -11,6 +11,7 @@
 
 #include "observabilitycontroller.h"
 #include "session.h"
+#include "uithrottle.h"
 #include "verdict.h"
 
 class QTableWidget;
@@ -120,7 +121,7 @@ class FinalTable : public QWidget {
   QTableWidget* table_;
   QCheckBox* nav_;
   QLabel* caption_;
-  QElapsedTimer live_;
+  UiThrottle live_{250, this};  ///< live rows at most 4 times a second
 };
 
 /// Start / pause / resume / stop, speed, seed, progress with time left.
@@ -156,7 +157,7 @@ class RunPanel : public QWidget {
   QSpinBox* seed_;
   QProgressBar* bar_;
   QLabel* info_;
-  QElapsedTimer textClock_;
+  UiThrottle textClock_{250, this};  ///< the bar's value and text at most 4 times a second
   QFormLayout* form_ = nullptr;
   bool pauseAvailable_ = true, running_ = false;
 };

@@ -25,6 +25,7 @@
 #include "guidance.h"
 #include "link_health.h"
 #include "live_events.h"
+#include "live_link.h"
 #include "live_session.h"
 #include "scenario.h"
 #include "session.h"
@@ -50,7 +51,7 @@ struct SessionRequest {
   QString url;              ///< live: link address (docs/protocol.md, "Link addresses")
   QString recordPath;       ///< live: .scr file to create; empty = no recording
   QString replayPath;       ///< replay: the recording
-  double idleTimeout = 5.0; ///< live: s without data (after the first) that end the session; 0 = never
+  double idleTimeout = app::kDefaultIdleTimeoutS;  ///< live: s without data that end the session; 0 = never
   double speed = -1.0;      ///< simulation, replay: x real time (engine time); 0 = as fast as possible; < 0 = setSpeed()'s
   int maxBridgeSamples = 50;
 };

@@ -182,7 +182,7 @@ int runLiveCommand(const std::vector<std::string>& args) {
   const double duration = a.real("--duration", 0.0);
   if (!(duration >= 0 && duration <= 1e7))
     throw UsageError("--duration: expected 0 (no limit) to 1e7 s, got " + a.get("--duration"));
-  const double idle = a.real("--idle", 0.0);
+  const double idle = a.real("--idle", app::kDefaultIdleTimeoutS);
   if (!(idle >= 0 && idle <= 1e6)) throw UsageError("--idle: expected 0 (no limit) to 1e6 s, got " + a.get("--idle"));
   lo.validate("live options");
   const bool quiet = a.has("--quiet");

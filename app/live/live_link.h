@@ -22,11 +22,16 @@ namespace starcal::app {
 
 class LinkReceiver;
 
+/// The one default idle timeout of a live session, s without data (counted from opening the
+/// link, a TCP connection or the last data) that end it: `starcal-cli live --idle`, `starcal
+/// --listen --idle`, the Link dock and LiveLinkRun::Options. 0 means no limit.
+inline constexpr double kDefaultIdleTimeoutS = 10.0;
+
 class LiveLinkRun {
  public:
   struct Options {
     double duration = 0.0;  ///< s of wall time; 0 = no limit
-    double idle = 0.0;      ///< s without data (counted from open, a connection or the last data); 0 = no limit
+    double idle = kDefaultIdleTimeoutS;  ///< s without data (counted from open, a connection or the last data); 0 = no limit
     int tickMs = 10;
     int recordFlushMs = 500;
   };
