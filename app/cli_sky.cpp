@@ -30,9 +30,7 @@ using nlohmann::json;
 using starcal::units::kDeg;
 namespace sky = starcal::sky;
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using starcal::cli::UsageError;  // cli_args.h: the one usage error, mapped to exit 2 by cli_exit.h
 
 const char* kUsage =
     "usage: starcal-cli sky --site LON,LAT,H --utc ISO8601 [--catalog FILE] [--star ID]\n"

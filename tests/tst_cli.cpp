@@ -62,7 +62,7 @@ class TstCli : public QObject {
     const Out o = cli({"run", "--preset", "paper-group1", "--seed", "5", "--out", dir.path(), "--json", dir.filePath("s.json"),
                        "--decimate", "10"});
     QCOMPARE(o.code, 0);
-    QVERIFY(!o.err.contains("%"));  // no progress when stderr is not a terminal (issue 13)
+    QVERIFY(!o.err.contains('\r'));  // progress in whole lines when stderr is not a terminal (issue 13)
     const json s = readJson(dir.filePath("s.json"));
     for (const char* n : kStates) {
       QVERIFY2(s["final"].contains(n), n);
