@@ -9,6 +9,7 @@
 #include <QWidget>
 
 #include "sessioncontroller.h"
+#include "uithrottle.h"
 
 class QComboBox;
 class QDialog;
@@ -125,9 +126,7 @@ class HealthPanel : public QWidget {
   QTableWidget* table_;
   QTableWidget* streams_;
   QLabel* caption_;
-  QElapsedTimer clock_;
-  QTimer* later_;
-  LiveSnapshotPtr pending_;
+  UiThrottle throttle_{250, this};  ///< at most 4 updates a second: 40 cell texts per update are not free
 };
 
 /// Step N of M, countdown, instruction, next step, finished step checks, observability, messages.
@@ -170,9 +169,7 @@ class ProcedurePanel : public QWidget {
   std::shared_ptr<const ManeuverSuggestion> nextBest_;
   double nextBestTime_ = -1.0;
   QListWidget *checks_, *obs_, *messages_;
-  QElapsedTimer clock_;
-  QTimer* later_;
-  LiveSnapshotPtr pending_;
+  UiThrottle throttle_{100, this};  ///< the labels follow at most 10 times a second
   int highest_ = -1;
   std::size_t checksShown_ = 0;
 };
