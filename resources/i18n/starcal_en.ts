@@ -542,6 +542,18 @@
         <source>point at %1</source>
         <translation>point at %1</translation>
     </message>
+    <message>
+        <source>&lt;p class='small'&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>device logs, imported into a recording</source>
+        <translation>device logs, imported into a recording</translation>
+    </message>
+    <message>
+        <source>Logs</source>
+        <translation>Logs</translation>
+    </message>
 </context>
 <context>
     <name>SessionController</name>
@@ -1582,6 +1594,30 @@ state      target    designed  paper plan
     <message>
         <source>Design plan</source>
         <translation>Design plan</translation>
+    </message>
+    <message>
+        <source>Wheel: zoom t · Ctrl+wheel: zoom y · Shift+drag: box · double click: fit · click legend: hide</source>
+        <translation>Wheel: zoom t · Ctrl+wheel: zoom y · Shift+drag: box · double click: fit · click legend: hide</translation>
+    </message>
+    <message>
+        <source>Device log: choose the IMU log and the star log</source>
+        <translation>Device log: choose the IMU log and the star log</translation>
+    </message>
+    <message>
+        <source>IMU log %1, star log %2%3 (%4 IMU samples, %5 star frames, %6 attitude records)</source>
+        <translation>IMU log %1, star log %2%3 (%4 IMU samples, %5 star frames, %6 attitude records)</translation>
+    </message>
+    <message>
+        <source>, clock pairs %1</source>
+        <translation>, clock pairs %1</translation>
+    </message>
+    <message>
+        <source>Device log: %1</source>
+        <translation>Device log: %1</translation>
+    </message>
+    <message>
+        <source>Device logs imported: %1</source>
+        <translation>Device logs imported: %1</translation>
     </message>
 </context>
 <context>
@@ -3054,10 +3090,6 @@ state      target    designed  paper plan
         <translation>Live link</translation>
     </message>
     <message>
-        <source>What the Start button runs: the scenario's simulation, a recorded session (.scr) or a device on the link set in the Link dock</source>
-        <translation>What the Start button runs: the scenario's simulation, a recorded session (.scr) or a device on the link set in the Link dock</translation>
-    </message>
-    <message>
         <source>recording.scr</source>
         <translation>recording.scr</translation>
     </message>
@@ -3072,6 +3104,108 @@ state      target    designed  paper plan
     <message>
         <source>StarCal recordings (*.scr);;All files (*)</source>
         <translation>StarCal recordings (*.scr);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Device log…</source>
+        <translation>Device log…</translation>
+    </message>
+    <message>
+        <source>What the Start button runs: the scenario's simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</source>
+        <translation>What the Start button runs: the scenario's simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</translation>
+    </message>
+    <message>
+        <source>Logs…</source>
+        <translation>Logs…</translation>
+    </message>
+    <message>
+        <source>Device logs</source>
+        <translation>Device logs</translation>
+    </message>
+    <message>
+        <source>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, "Device logs"), with optional clock pairs. They are imported into a recording, which then runs like a replay.</source>
+        <translation>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, "Device logs"), with optional clock pairs. They are imported into a recording, which then runs like a replay.</translation>
+    </message>
+    <message>
+        <source>Logs (*.txt *.csv *.log *.dat);;All files (*)</source>
+        <translation>Logs (*.txt *.csv *.log *.dat);;All files (*)</translation>
+    </message>
+    <message>
+        <source>IMU log</source>
+        <translation>IMU log</translation>
+    </message>
+    <message>
+        <source>imu.txt</source>
+        <translation>imu.txt</translation>
+    </message>
+    <message>
+        <source>Star log</source>
+        <translation>Star log</translation>
+    </message>
+    <message>
+        <source>stars.txt (stars, spots or attitudes)</source>
+        <translation>stars.txt (stars, spots or attitudes)</translation>
+    </message>
+    <message>
+        <source>Clock pairs</source>
+        <translation>Clock pairs</translation>
+    </message>
+    <message>
+        <source>optional</source>
+        <translation>optional</translation>
+    </message>
+    <message>
+        <source>auto: the file's header line, else a 7-column KF-GINS or PSINS file</source>
+        <translation>auto: the file's header line, else a 7-column KF-GINS or PSINS file</translation>
+    </message>
+    <message>
+        <source>IMU format</source>
+        <translation>IMU format</translation>
+    </message>
+    <message>
+        <source>the layout's own (KF-GINS: frd)</source>
+        <translation>the layout's own (KF-GINS: frd)</translation>
+    </message>
+    <message>
+        <source>From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</source>
+        <translation>From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</translation>
+    </message>
+    <message>
+        <source>IMU axes</source>
+        <translation>IMU axes</translation>
+    </message>
+    <message>
+        <source>rfu (as the sensor frame s)</source>
+        <translation>rfu (as the sensor frame s)</translation>
+    </message>
+    <message>
+        <source>From the star sensor's axes to StarCal's s, as for the IMU</source>
+        <translation>From the star sensor's axes to StarCal's s, as for the IMU</translation>
+    </message>
+    <message>
+        <source>Star axes</source>
+        <translation>Star axes</translation>
+    </message>
+    <message>
+        <source>no logs chosen</source>
+        <translation>no logs chosen</translation>
+    </message>
+    <message>
+        <source>IMU log %1
+Star log %2
+Clock pairs %3
+IMU format %4, IMU axes %5, star axes %6</source>
+        <translation>IMU log %1
+Star log %2
+Clock pairs %3
+IMU format %4, IMU axes %5, star axes %6</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <source>the layout's</source>
+        <translation>the layout's</translation>
     </message>
 </context>
 <context>

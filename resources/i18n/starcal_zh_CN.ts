@@ -542,6 +542,18 @@
         <source>point at %1</source>
         <translation>指向 %1</translation>
     </message>
+    <message>
+        <source>&lt;p class='small'&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;星敏感器姿态:采用 %1,剔除 %2。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>device logs, imported into a recording</source>
+        <translation>设备日志(已导入为录制文件)</translation>
+    </message>
+    <message>
+        <source>Logs</source>
+        <translation>日志</translation>
+    </message>
 </context>
 <context>
     <name>SessionController</name>
@@ -837,25 +849,32 @@
     <message>
         <source>Search cancelled.
 </source>
-        <translation type="unfinished" />
+        <translation>搜索已取消。
+</translation>
     </message>
     <message>
         <source>Reached: a %1 s plan (the paper plan takes %2 s), %3 predictions in %4 s.
 </source>
-        <translation type="unfinished" />
+        <translation>已达到:%1 s 的计划(论文计划需 %2 s),%4 s 内进行了 %3 次预测。
+</translation>
     </message>
     <message>
         <source>Not reached within the limits:
 %1
 Best plan found: %2 s.
 </source>
-        <translation type="unfinished" />
+        <translation>在限制范围内未达到:
+%1
+找到的最佳计划:%2 s。
+</translation>
     </message>
     <message>
         <source>
 state      target    designed  paper plan
 </source>
-        <translation type="unfinished" />
+        <translation>
+状态       目标      设计计划  论文计划
+</translation>
     </message>
     <message>
         <source>Reached</source>
@@ -1575,6 +1594,30 @@ state      target    designed  paper plan
     <message>
         <source>Design plan</source>
         <translation>设计计划</translation>
+    </message>
+    <message>
+        <source>Wheel: zoom t · Ctrl+wheel: zoom y · Shift+drag: box · double click: fit · click legend: hide</source>
+        <translation>滚轮:缩放 t · Ctrl+滚轮:缩放 y · Shift+拖动:框选 · 双击:适应 · 点击图例:隐藏</translation>
+    </message>
+    <message>
+        <source>Device log: choose the IMU log and the star log</source>
+        <translation>设备日志:请选择 IMU 日志和星敏感器日志</translation>
+    </message>
+    <message>
+        <source>IMU log %1, star log %2%3 (%4 IMU samples, %5 star frames, %6 attitude records)</source>
+        <translation>IMU 日志 %1,星敏感器日志 %2%3(%4 个 IMU 采样,%5 帧星图,%6 条姿态记录)</translation>
+    </message>
+    <message>
+        <source>, clock pairs %1</source>
+        <translation>,时钟对 %1</translation>
+    </message>
+    <message>
+        <source>Device log: %1</source>
+        <translation>设备日志:%1</translation>
+    </message>
+    <message>
+        <source>Device logs imported: %1</source>
+        <translation>已导入设备日志:%1</translation>
     </message>
 </context>
 <context>
@@ -3047,10 +3090,6 @@ state      target    designed  paper plan
         <translation>实时链路</translation>
     </message>
     <message>
-        <source>What the Start button runs: the scenario's simulation, a recorded session (.scr) or a device on the link set in the Link dock</source>
-        <translation>开始按钮运行的内容:场景仿真、已记录的会话 (.scr) 或链路面板中设置的设备</translation>
-    </message>
-    <message>
         <source>recording.scr</source>
         <translation>recording.scr</translation>
     </message>
@@ -3065,6 +3104,108 @@ state      target    designed  paper plan
     <message>
         <source>StarCal recordings (*.scr);;All files (*)</source>
         <translation>StarCal 记录 (*.scr);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Device log…</source>
+        <translation>设备日志…</translation>
+    </message>
+    <message>
+        <source>What the Start button runs: the scenario's simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</source>
+        <translation>“开始”按钮运行的内容:场景的仿真、录制的会话(.scr)、“链路”面板所设链路上的设备,或文件中的 IMU 日志与星敏感器日志</translation>
+    </message>
+    <message>
+        <source>Logs…</source>
+        <translation>日志…</translation>
+    </message>
+    <message>
+        <source>Device logs</source>
+        <translation>设备日志</translation>
+    </message>
+    <message>
+        <source>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, "Device logs"), with optional clock pairs. They are imported into a recording, which then runs like a replay.</source>
+        <translation>IMU 日志与星敏感器日志(星、未识别光点或星敏感器姿态),均为文本表格(docs/formats.md,“Device logs”),时钟对可选。它们先导入为录制文件,再像回放一样运行。</translation>
+    </message>
+    <message>
+        <source>Logs (*.txt *.csv *.log *.dat);;All files (*)</source>
+        <translation>日志 (*.txt *.csv *.log *.dat);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>IMU log</source>
+        <translation>IMU 日志</translation>
+    </message>
+    <message>
+        <source>imu.txt</source>
+        <translation>imu.txt</translation>
+    </message>
+    <message>
+        <source>Star log</source>
+        <translation>星敏感器日志</translation>
+    </message>
+    <message>
+        <source>stars.txt (stars, spots or attitudes)</source>
+        <translation>stars.txt(星、光点或姿态)</translation>
+    </message>
+    <message>
+        <source>Clock pairs</source>
+        <translation>时钟对</translation>
+    </message>
+    <message>
+        <source>optional</source>
+        <translation>可选</translation>
+    </message>
+    <message>
+        <source>auto: the file's header line, else a 7-column KF-GINS or PSINS file</source>
+        <translation>auto:按文件表头,否则为 7 列的 KF-GINS 或 PSINS 文件</translation>
+    </message>
+    <message>
+        <source>IMU format</source>
+        <translation>IMU 格式</translation>
+    </message>
+    <message>
+        <source>the layout's own (KF-GINS: frd)</source>
+        <translation>按布局自身(KF-GINS:frd)</translation>
+    </message>
+    <message>
+        <source>From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</source>
+        <translation>从 IMU 自身轴到 StarCal 的 m 系(右-前-上):rfu、frd、ned、flu、带符号的置换(如 y,x,-z)或九个数</translation>
+    </message>
+    <message>
+        <source>IMU axes</source>
+        <translation>IMU 轴向</translation>
+    </message>
+    <message>
+        <source>rfu (as the sensor frame s)</source>
+        <translation>rfu(即敏感器坐标系 s)</translation>
+    </message>
+    <message>
+        <source>From the star sensor's axes to StarCal's s, as for the IMU</source>
+        <translation>从星敏感器自身轴到 StarCal 的 s 系,写法同 IMU</translation>
+    </message>
+    <message>
+        <source>Star axes</source>
+        <translation>星敏感器轴向</translation>
+    </message>
+    <message>
+        <source>no logs chosen</source>
+        <translation>未选择日志</translation>
+    </message>
+    <message>
+        <source>IMU log %1
+Star log %2
+Clock pairs %3
+IMU format %4, IMU axes %5, star axes %6</source>
+        <translation>IMU 日志 %1
+星敏感器日志 %2
+时钟对 %3
+IMU 格式 %4,IMU 轴向 %5,星敏感器轴向 %6</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>the layout's</source>
+        <translation>按布局</translation>
     </message>
 </context>
 <context>

@@ -747,6 +747,11 @@ ZH = {
     "σ without seg. %1": "σ 去掉第 %1 段",
     "✓ yes": "✓ 是",
     "✗ %1× over": "✗ 超出 %1 倍",
+    "Search cancelled.\n": "搜索已取消。\n",
+    "Reached: a %1 s plan (the paper plan takes %2 s), %3 predictions in %4 s.\n": "已达到:%1 s 的计划(论文计划需 %2 s),%4 s 内进行了 %3 次预测。\n",
+    "Not reached within the limits:\n%1\nBest plan found: %2 s.\n": "在限制范围内未达到:\n%1\n找到的最佳计划:%2 s。\n",
+    "\nstate      target    designed  paper plan\n": "\n状态       目标      设计计划  论文计划\n",
+    "Wheel: zoom t · Ctrl+wheel: zoom y · Shift+drag: box · double click: fit · click legend: hide": "滚轮:缩放 t · Ctrl+滚轮:缩放 y · Shift+拖动:框选 · 双击:适应 · 点击图例:隐藏",
     # The device-log source (issue 11).
     "Device log…": "设备日志…",
     "What the Start button runs: the scenario's simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files": "“开始”按钮运行的内容:场景的仿真、录制的会话(.scr)、“链路”面板所设链路上的设备,或文件中的 IMU 日志与星敏感器日志",
