@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
 
   MainWindow w;
   w.setQuiet(scripted);
+  QSize requestedSize(1600, 1000);
   if (scripted) {
     QSize size(1600, 1000);
     if (cl.isSet(sizeOpt)) {
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
       size = QSize(sw, sh);
     }
     w.resize(size);
+    requestedSize = size;
   }
   if (cl.isSet(operatorOpt)) QSettings().setValue(QStringLiteral("report/operator"), cl.value(operatorOpt));
   QString err;
@@ -196,6 +198,10 @@ int main(int argc, char** argv) {
     if (cl.isSet(idleOpt)) w.linkSettings()->setIdleTimeout(cl.value(idleOpt).toDouble());
   }
   w.show();
+  if (scripted) {  // the window's first layout may have grown it (MainWindow::showEvent): the size asked for
+    QCoreApplication::processEvents();
+    w.resize(requestedSize);
+  }
   if (!scripted) {
     followLanguageChanges(&w);  // Settings > Language rebuilds the window in that language
     return app.exec();

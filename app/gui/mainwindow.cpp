@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mainwindow.h"
 
+#include <QShowEvent>
+
+#include <QScreen>
+
 #include "json_util.h"
 
 #include <algorithm>
@@ -205,7 +209,7 @@ void MainWindow::buildDocks() {
   planDock_->setWidget(planEditor_);
   addDockWidget(Qt::BottomDockWidgetArea, planDock_);
   attachPlotMenu(planEditor_->timeline()->plot());
-  resizeDocks({runDock_, scenarioDock_}, {200, 600}, Qt::Vertical);
+  resizeDocks({runDock_, scenarioDock_}, {200, 300}, Qt::Vertical);
   resizeDocks({runDock_}, {430}, Qt::Horizontal);
   resizeDocks({planDock_}, {250}, Qt::Vertical);
 }
@@ -577,6 +581,19 @@ void MainWindow::report(const QString& message, bool error) {
   statusBar()->showMessage(message, error ? 15000 : 5000);
   if (error && quiet_) qWarning("starcal: %s", qPrintable(message));
   else if (error && isVisible()) QMessageBox::warning(this, tr("StarCal"), message);
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  if (shownOnce_) return;
+  shownOnce_ = true;
+  const int h = screen() ? std::min(height(), screen()->availableGeometry().height()) : height();
+  if (h < 900 && !planDock_->isHidden() && !planDock_->isFloating()) {
+    resizeDocks({planDock_}, {planDock_->minimumSizeHint().height()}, Qt::Vertical);
+    // The layout set the window's minimum from the docks' sizes at show (784 px at 1366x740,
+    // more than the screen): take the layout's minimum now that the Plan dock is small.
+    QTimer::singleShot(0, this, [this] { setMinimumSize(layout()->minimumSize()); });
+  }
 }
 
 void MainWindow::startRun() {

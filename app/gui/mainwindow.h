@@ -138,6 +138,9 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  /// First show on a short window (below 900 px): the Plan dock starts at its minimum height, so
+  /// the window fits a laptop screen (1366x740) and the plots keep the rest.
+  void showEvent(QShowEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
@@ -199,6 +202,7 @@ class MainWindow : public QMainWindow {
   QString importedLogs_;  ///< the device logs the replay was imported from ("" = a recording)
   /// The plan dock folds away while a run goes (the plots keep their height on a laptop screen).
   bool planDockFolded_ = false;
+  bool shownOnce_ = false;
   QMenu* recentMenu_ = nullptr;
   QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *stopAct_ = nullptr, *estimateAct_ = nullptr;
   QLabel* statusRun_ = nullptr;
