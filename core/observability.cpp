@@ -412,7 +412,11 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   // Catalogue stars: a field too small for the catalogue's density.
   if (sc.star.mode == StarMode::Catalog) {
     const sky::StarAvailability av = sky::assessStarAvailability(sim.scenario());
-    if (av.few) check("few_catalog_stars", av.emptyDwells > 0 ? "warning" : "info", av.message, av.suggestion, {});
+    if (av.few)
+      check("few_catalog_stars", av.emptyDwells > 0 ? "warning" : "info", av.message, av.suggestion, {}, -1,
+            {fmt("%g", sc.star.fieldX / units::kDeg) + "x" + fmt("%g", sc.star.fieldY / units::kDeg), fmt("%.2f", av.expectedInField),
+             fmt("%.1f", sc.star.magnitudeLimit), std::to_string(av.catalogStars), fmt("%.3f", av.perSquareDegree),
+             std::to_string(av.emptyDwells), std::to_string(av.dwells), av.emptySegments});
   }
   // Requested accuracy.
   for (int k = 0; k < kNumStates; ++k) {

@@ -488,6 +488,11 @@ bool localizedCheck(const PlanCheck& c, QString* message, QString* fix) {
   } else if (k == "plan_too_short") {
     m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1 reaches %2 %3 (1 sigma), not the requested %4."), a);
     f = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "For a noise-limited state, about %1 s of plan would be needed (%2x longer), or better stars/sensors."), a, 4);
+  } else if (k == "few_catalog_stars") {
+    m = a.size() >= 8 && a[5] != "0"
+            ? localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; %6 of %7 dwells see no star (segment %8)."), a)
+            : localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; every dwell of the plan sees at least one star."), a, 0, 5);
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars."));
   } else if (k == "state_not_improved") {
     m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1 ends with almost its initial uncertainty (degree %2)."), a);
     f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "See the weak directions: the plan does not excite this state."));

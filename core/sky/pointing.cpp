@@ -189,6 +189,7 @@ StarAvailability assessStarAvailability(const Scenario& sc) {
     emptyList += (emptyList.empty() ? "" : ", ") + std::to_string(d.segment + 1);
   }
   a.ok = !a.few && a.emptyDwells == 0;
+  a.emptySegments = emptyList;
   const std::string field = fmt("%g", sc.star.fieldX / kDeg) + "x" + fmt("%g", sc.star.fieldY / kDeg) + " deg field";
   a.message = "The " + field + " holds " + fmt("%.2f", a.expectedInField) + " stars brighter than V " +
               fmt("%.1f", sc.star.magnitudeLimit) + " on average with " + cat->source + " (" +

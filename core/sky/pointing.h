@@ -60,6 +60,7 @@ struct StarAvailability {
   std::size_t catalogStars = 0;///< stars within the magnitude limit
   double perSquareDegree = 0.0;
   std::size_t dwells = 0, emptyDwells = 0;
+  std::string emptySegments;   ///< 1-based segments of the dwells that see no star, "3, 5"
   std::string message;         ///< what was found
   std::string suggestion;      ///< what to do (empty when ok)
 };

@@ -107,6 +107,18 @@
         <source>See the weak directions: the plan does not excite this state.</source>
         <translation>See the weak directions: the plan does not excite this state.</translation>
     </message>
+    <message>
+        <source>The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; %6 of %7 dwells see no star (segment %8).</source>
+        <translation>The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; %6 of %7 dwells see no star (segment %8).</translation>
+    </message>
+    <message>
+        <source>The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; every dwell of the plan sees at least one star.</source>
+        <translation>The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; every dwell of the plan sees at least one star.</translation>
+    </message>
+    <message>
+        <source>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</source>
+        <translation>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -107,6 +107,18 @@
         <source>See the weak directions: the plan does not excite this state.</source>
         <translation>见弱方向:该计划未激励此状态。</translation>
     </message>
+    <message>
+        <source>The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; %6 of %7 dwells see no star (segment %8).</source>
+        <translation>%1° 视场内平均只有 %2 颗亮于 %3 等的星(星表共 %4 颗,每平方度 %5 颗):多数指向看不到星;%7 个驻留中有 %6 个看不到星(第 %8 段)。</translation>
+    </message>
+    <message>
+        <source>The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; every dwell of the plan sees at least one star.</source>
+        <translation>%1° 视场内平均只有 %2 颗亮于 %3 等的星(星表共 %4 颗,每平方度 %5 颗):多数指向看不到星;计划的每个驻留都至少能看到一颗星。</translation>
+    </message>
+    <message>
+        <source>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</source>
+        <translation>使用更深的星表(kstars-data 的 stars.dat,约 126,000 颗星至 9 等,或 stellarium-data 的 Hipparcos/Tycho 文件)并设相应的星等限,或用 point_at 段将视轴对准亮星。</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

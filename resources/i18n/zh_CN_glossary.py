@@ -752,6 +752,9 @@ ZH = {
     "Not reached within the limits:\n%1\nBest plan found: %2 s.\n": "在限制范围内未达到:\n%1\n找到的最佳计划:%2 s。\n",
     "\nstate      target    designed  paper plan\n": "\n状态       目标      设计计划  论文计划\n",
     "Wheel: zoom t · Ctrl+wheel: zoom y · Shift+drag: box · double click: fit · click legend: hide": "滚轮:缩放 t · Ctrl+滚轮:缩放 y · Shift+拖动:框选 · 双击:适应 · 点击图例:隐藏",
+    "The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; %6 of %7 dwells see no star (segment %8).": "%1° 视场内平均只有 %2 颗亮于 %3 等的星(星表共 %4 颗,每平方度 %5 颗):多数指向看不到星;%7 个驻留中有 %6 个看不到星(第 %8 段)。",
+    "The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; every dwell of the plan sees at least one star.": "%1° 视场内平均只有 %2 颗亮于 %3 等的星(星表共 %4 颗,每平方度 %5 颗):多数指向看不到星;计划的每个驻留都至少能看到一颗星。",
+    "Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.": "使用更深的星表(kstars-data 的 stars.dat,约 126,000 颗星至 9 等,或 stellarium-data 的 Hipparcos/Tycho 文件)并设相应的星等限,或用 point_at 段将视轴对准亮星。",
     # The device-log source (issue 11).
     "Device log…": "设备日志…",
     "What the Start button runs: the scenario's simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files": "“开始”按钮运行的内容:场景的仿真、录制的会话(.scr)、“链路”面板所设链路上的设备,或文件中的 IMU 日志与星敏感器日志",

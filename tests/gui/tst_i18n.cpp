@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <QtTest>
 
+#include <algorithm>
+
 #include <QListWidget>
 #include <QProcess>
 #include <QSignalSpy>
@@ -116,6 +118,10 @@ class TstI18n : public QObject {
     std::vector<PlanCheck> checks = analyzeObservability(a).checks;
     const auto more = analyzeObservability(starcal::gui::test::shortScenario()).checks;
     checks.insert(checks.end(), more.begin(), more.end());
+    // The 1x1 deg field with the bundled catalogue: the sky module's few_catalog_stars check too.
+    const auto narrow = analyzeObservability(Scenario::preset("sky-narrow")).checks;
+    QVERIFY(std::any_of(narrow.begin(), narrow.end(), [](const PlanCheck& c) { return c.code == "few_catalog_stars"; }));
+    checks.insert(checks.end(), narrow.begin(), narrow.end());
     QVERIFY(checks.size() >= 2);
     RunResult r;
     r.scenario = Scenario::preset("paper-group1");
