@@ -317,6 +317,14 @@ def load_catalogue():
 NEAREST = {}
 
 
+def c_n_e():
+    """ECEF to the site's ENU frame n."""
+    E = [-math.sin(lon), math.cos(lon), 0.0]
+    Nn = [-math.sin(lat) * math.cos(lon), -math.sin(lat) * math.sin(lon), math.cos(lat)]
+    U = [math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat)]
+    return [E, Nn, U]
+
+
 def write_stars(path):
     stars = load_catalogue()
     # nearest neighbour of every star (for "resolvable": no other catalogue star within 60")
@@ -338,10 +346,7 @@ def write_stars(path):
     for (sid, vmag, u, plx) in stars:
         p = norm([u[i] - plx * eb[i] for i in range(3)])
         tod.append((sid, vmag, mv(NPB, p)))
-    E = [-math.sin(lon), math.cos(lon), 0.0]
-    Nn = [-math.sin(lat) * math.cos(lon), -math.sin(lat) * math.sin(lon), math.cos(lat)]
-    U = [math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat)]
-    C_n_e = [E, Nn, U]
+    C_n_e = c_n_e()
     half = math.tan(5 * DEG)
     lines = ["# written by tests/live/device_logs.py: unidentified spots, 1\" noise, 2 false spots per frame\n",
              "t[s] code id u_x u_y u_z sigma[arcsec] mag\n"]
@@ -434,10 +439,7 @@ A_S_DEV = [[0, 1, 0], [1, 0, 0], [0, 0, -1]]  # v_s = A v_dev: the tracker's x f
 def write_attitudes(path):
     """An attitude-output tracker: C_c_s (c = GCRS) per second, in the tracker's own axes."""
     NPB, _ = sky_model(T_END / 2)
-    E = [-math.sin(lon), math.cos(lon), 0.0]
-    Nn = [-math.sin(lat) * math.cos(lon), -math.sin(lat) * math.sin(lon), math.cos(lat)]
-    U = [math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat)]
-    C_n_e = [E, Nn, U]
+    C_n_e = c_n_e()
     _, gast0 = sky_model(0.0)
     cov_s = [[ATT_SIGMA[i] ** 2 if i == j else 0.0 for j in range(3)] for i in range(3)]
     cov_dev = mm(mm(tr(A_S_DEV), cov_s), A_S_DEV)  # e_s = A e_dev
