@@ -66,7 +66,8 @@ class Args {
       pos = 0;
     }
     if (pos != v.size() || v.empty()) throw UsageError(n + ": expected an integer, got \"" + v + "\"");
-    if (x < lo || x > hi) throw UsageError(n + ": expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + v);
+    if (x < lo || x > hi)
+      throw UsageError(n + ": expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + v);
     return x;
   }
   double real(const std::string& n, double dflt) const {

@@ -41,7 +41,8 @@ int cmdDesign(const std::vector<std::string>& args) {
     throw UsageError(e.what());
   }
   if (a.has("--margin")) opt.margin = a.real("--margin", 0);
-  if (!(opt.margin >= 0.0 && opt.margin < 0.9)) throw UsageError("--margin: expected a fraction in [0, 0.9), e.g. 0.15");
+  if (!(opt.margin >= 0.0 && opt.margin < 0.9))
+    throw UsageError("--margin: expected a fraction in [0, 0.9), e.g. 0.15");
   TableLimits& tb = opt.table;
   if (a.has("--axes")) tb.axes = splitAxes(a.get("--axes"));
   if (a.has("--max-rate")) tb.maxRate = a.real("--max-rate", 0) * units::kDeg;
@@ -72,7 +73,8 @@ int cmdDesign(const std::vector<std::string>& args) {
     std::printf("NOT REACHED within the limits:\n%s\nbest plan found (%.0f s) below.\n", r.refusal.c_str(), r.duration);
   std::printf("plan:\n");
   for (const DesignSegmentNote& n : r.notes)
-    std::printf("  %2d  end %7.1f s  worst sigma/target %7.3g  %s\n", n.segment + 1, n.end, n.worstRatioAfter, n.text.c_str());
+    std::printf("  %2d  end %7.1f s  worst sigma/target %7.3g  %s\n", n.segment + 1, n.end, n.worstRatioAfter,
+                n.text.c_str());
   std::printf("%-9s %12s %12s %12s %8s  %s\n", "state", "target", "designed", "paper plan", "ratio", "unit");
   for (int i = 0; i < kNumStates; ++i) {
     if (i >= kDv && i < kEps) continue;

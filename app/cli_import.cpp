@@ -21,9 +21,10 @@ namespace starcal::cli {
 namespace {
 using nlohmann::json;
 
-const std::set<std::string> kLogOptions = {"--imu",          "--stars",      "--sync",       "--preset",     "--scenario",
-                                           "--plan",         "--imu-format", "--imu-columns", "--imu-axes", "--star-columns",
-                                           "--star-axes",    "--star-offset-ms", "--out",     "--json",       "--target"};
+const std::set<std::string> kLogOptions = {"--imu",      "--stars",        "--sync",       "--preset",
+                                           "--scenario", "--plan",         "--imu-format", "--imu-columns",
+                                           "--imu-axes", "--star-columns", "--star-axes",  "--star-offset-ms",
+                                           "--out",      "--json",         "--target"};
 
 live::ImportOptions importOptions(const Args& a, const char* cmd) {
   if (!a.has("--imu") || !a.has("--stars"))
@@ -92,7 +93,8 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   auto print = [&] {
     for (const auto& m : pipe.feeder().takeMessages()) {
       if (quiet && m.severity == live::StatusEvent::Severity::Info) continue;
-      if (++shown[m.code] <= 10) std::fprintf(stderr, "[%9.2f s] %s: %s\n", m.t, live::severityName(m.severity), m.text.c_str());
+      if (++shown[m.code] <= 10)
+        std::fprintf(stderr, "[%9.2f s] %s: %s\n", m.t, live::severityName(m.severity), m.text.c_str());
     }
   };
   for (const live::Record& r : imp.records) {
@@ -118,27 +120,30 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   s["verdict"] = verdictJson(verdict);
   if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), s.dump(2) + "\n");
   if (!quiet) {
-    std::printf("scenario %s, %.1f s of IMU data, %llu star frames, %llu stars used, %llu rejected", pipe.scenario().name.c_str(),
-                r.endTime, static_cast<unsigned long long>(r.counters.starFrames),
-                static_cast<unsigned long long>(r.counters.starsUsed), static_cast<unsigned long long>(r.counters.starsRejected));
+    std::printf("scenario %s, %.1f s of IMU data, %llu star frames, %llu stars used, %llu rejected",
+                pipe.scenario().name.c_str(), r.endTime, static_cast<unsigned long long>(r.counters.starFrames),
+                static_cast<unsigned long long>(r.counters.starsUsed),
+                static_cast<unsigned long long>(r.counters.starsRejected));
     if (r.counters.attitudesUsed + r.counters.attitudesRejected > 0)
       std::printf(", %llu attitudes used, %llu rejected", static_cast<unsigned long long>(r.counters.attitudesUsed),
                   static_cast<unsigned long long>(r.counters.attitudesRejected));
     std::printf("\n");
     if (const auto* id = pipe.feeder().identifier()) {
       const auto& c = id->counters();
-      std::printf("spots: %llu in %llu frames: %llu identified, %llu unmatched, %llu ambiguous, %llu rejected; "
-                  "lost in space %llu times (%llu solved)\n",
-                  static_cast<unsigned long long>(c.spots), static_cast<unsigned long long>(c.frames),
-                  static_cast<unsigned long long>(c.identified), static_cast<unsigned long long>(c.unmatched),
-                  static_cast<unsigned long long>(c.ambiguous), static_cast<unsigned long long>(c.rejected),
-                  static_cast<unsigned long long>(c.lost_in_space_frames), static_cast<unsigned long long>(c.lost_in_space_solved));
+      std::printf(
+          "spots: %llu in %llu frames: %llu identified, %llu unmatched, %llu ambiguous, %llu rejected; "
+          "lost in space %llu times (%llu solved)\n",
+          static_cast<unsigned long long>(c.spots), static_cast<unsigned long long>(c.frames),
+          static_cast<unsigned long long>(c.identified), static_cast<unsigned long long>(c.unmatched),
+          static_cast<unsigned long long>(c.ambiguous), static_cast<unsigned long long>(c.rejected),
+          static_cast<unsigned long long>(c.lost_in_space_frames),
+          static_cast<unsigned long long>(c.lost_in_space_solved));
     }
     std::printf("%-9s %14s %12s  %s\n", "state", "estimate", "sigma", "unit");
     for (int i = 0; i < kNumStates; ++i) {
       const double k = stateScale(i);
-      std::printf("%-9s %14.6g %12.4g  %s\n", std::string(kStateNames[i]).c_str(), r.finalEst[i] * k, r.finalSigma[i] * k,
-                  std::string(stateUnit(i)).c_str());
+      std::printf("%-9s %14.6g %12.4g  %s\n", std::string(kStateNames[i]).c_str(), r.finalEst[i] * k,
+                  r.finalSigma[i] * k, std::string(stateUnit(i)).c_str());
     }
   }
   std::printf("%s\n", verdictLine(verdict).c_str());

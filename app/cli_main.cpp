@@ -18,9 +18,9 @@
 #include "cli_commands.h"
 #include "cli_exit.h"
 #include "cli_import.h"
+#include "cli_live.h"
 #include "cli_progress.h"
 #include "cli_scenario.h"
-#include "cli_live.h"
 #include "cli_sky.h"
 #include "error.h"
 #include "json_util.h"
@@ -81,20 +81,24 @@ using cli::loadScenarioArgs;
 void writeText(const std::string& path, const std::string& text) { jsonu::writeFileAtomic(path, text); }
 
 int cmdPresets() {
-  for (const auto& n : Scenario::presetNames()) std::printf("%-14s %s\n", n.c_str(), Scenario::presetDescription(n).c_str());
+  for (const auto& n : Scenario::presetNames())
+    std::printf("%-14s %s\n", n.c_str(), Scenario::presetDescription(n).c_str());
   return 0;
 }
 
 int cmdScenario(const std::vector<std::string>& args) {
   Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out"}, {});
   const Scenario sc = loadScenarioArgs(a);
-  if (a.has("--out")) sc.save(a.get("--out"));
-  else std::printf("%s\n", sc.toJson().dump(2).c_str());
+  if (a.has("--out"))
+    sc.save(a.get("--out"));
+  else
+    std::printf("%s\n", sc.toJson().dump(2).c_str());
   return 0;
 }
 
 int cmdRun(const std::vector<std::string>& args) {
-  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out", "--json", "--decimate", "--target"}, {"--quiet"});
+  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out", "--json", "--decimate", "--target"},
+         {"--quiet"});
   const Scenario sc = loadScenarioArgs(a);
   VerdictOptions vo;
   vo.target = cli::sigmaTargetsArg(a);
@@ -139,7 +143,8 @@ int cmdRun(const std::vector<std::string>& args) {
                 std::string(stateUnit(i)).c_str());
   }
   std::printf("stars used %llu, rejected %llu, velocity updates %llu\n",
-              static_cast<unsigned long long>(r.counters.starsUsed), static_cast<unsigned long long>(r.counters.starsRejected),
+              static_cast<unsigned long long>(r.counters.starsUsed),
+              static_cast<unsigned long long>(r.counters.starsRejected),
               static_cast<unsigned long long>(r.counters.velocityUpdates));
   if (r.lsq) {
     std::printf("least squares alpha (free SINS attitude), error arcsec: %.3f %.3f %.3f\n",
@@ -166,13 +171,15 @@ int cmdMonteCarlo(const std::vector<std::string>& args) {
   opt.seed = sc.seed;
   cli::ProgressLine prog(a.has("--quiet"));
   opt.progress = [&](int done, int total) {
-    prog(total > 0 ? static_cast<double>(done) / total : 1.0, std::to_string(done) + " / " + std::to_string(total) + " runs");
+    prog(total > 0 ? static_cast<double>(done) / total : 1.0,
+         std::to_string(done) + " / " + std::to_string(total) + " runs");
   };
   const MonteCarloResult r = runMonteCarlo(sc, opt);
   if (a.has("--json")) writeText(a.get("--json"), monteCarloJson(r).dump(2) + "\n");
   if (a.has("--csv")) {
     std::string csv = "run";
-    for (int i = 0; i < kNumStates; ++i) csv += "," + std::string(kStateNames[i]) + "_error," + std::string(kStateNames[i]) + "_sigma";
+    for (int i = 0; i < kNumStates; ++i)
+      csv += "," + std::string(kStateNames[i]) + "_error," + std::string(kStateNames[i]) + "_sigma";
     csv += "\n";
     char buf[64];
     for (std::size_t k = 0; k < r.errors.size(); ++k) {

@@ -15,9 +15,10 @@
 
 namespace starcal::cli {
 
-
 int cmdObservability(const std::vector<std::string>& args) {
-  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--json", "--target", "--compare-plan", "--without-segment"}, {});
+  Args a(args,
+         {"--preset", "--scenario", "--plan", "--seed", "--json", "--target", "--compare-plan", "--without-segment"},
+         {});
   const Scenario sc = loadScenarioArgs(a);
   ObservabilityOptions opt;
   // --target NAME=VALUE[,NAME=VALUE...] in reporting units, e.g. alpha_z=0.5
@@ -29,8 +30,8 @@ int cmdObservability(const std::vector<std::string>& args) {
   if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), observabilityJson(r).dump(2) + "\n");
 
   std::printf("observability of %s (%.0f s plan), predicted in %.1f ms\n", sc.name.c_str(), r.duration, ms);
-  const int order[] = {kPhi, kPhi + 1, kPhi + 2, kEps, kEps + 1, kEps + 2, kNabla, kNabla + 1, kNabla + 2,
-                       kAlpha, kAlpha + 1, kAlpha + 2};
+  const int order[] = {kPhi,   kPhi + 1,   kPhi + 2,   kEps,   kEps + 1,   kEps + 2,
+                       kNabla, kNabla + 1, kNabla + 2, kAlpha, kAlpha + 1, kAlpha + 2};
   std::printf("predicted 1-sigma at the end of each segment (degree sqrt(P0/P) in brackets)\n");
   std::printf("%-4s %7s %4s", "seg", "end_s", "rank");
   for (int i : order) std::printf(" %15s", std::string(kStateNames[i]).c_str());
@@ -68,13 +69,15 @@ int cmdObservability(const std::vector<std::string>& args) {
     std::printf("  %-9s %12s %12s %8s  %s\n", "state", "this plan", "what-if", "ratio", "unit");
     for (const WhatIfRow& w : compareObservability(r, b)) {
       if (w.state >= kDv && w.state < kEps) continue;
-      std::printf("  %-9s %12.4g %12.4g %8.3f  %s\n", std::string(kStateNames[w.state]).c_str(), w.sigmaA * stateScale(w.state),
-                  w.sigmaB * stateScale(w.state), w.ratio, std::string(stateUnit(w.state)).c_str());
+      std::printf("  %-9s %12.4g %12.4g %8.3f  %s\n", std::string(kStateNames[w.state]).c_str(),
+                  w.sigmaA * stateScale(w.state), w.sigmaB * stateScale(w.state), w.ratio,
+                  std::string(stateUnit(w.state)).c_str());
     }
   }
   std::printf("checks:\n");
   if (r.checks.empty()) std::printf("  none: every state is observable with this plan\n");
-  for (const auto& c : r.checks) std::printf("  [%s] %s: %s\n      fix: %s\n", c.severity.c_str(), c.code.c_str(), c.message.c_str(), c.fix.c_str());
+  for (const auto& c : r.checks)
+    std::printf("  [%s] %s: %s\n      fix: %s\n", c.severity.c_str(), c.code.c_str(), c.message.c_str(), c.fix.c_str());
   return 0;
 }
 

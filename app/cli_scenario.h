@@ -11,7 +11,8 @@ namespace starcal::cli {
 
 /// The scenario the options name, validated; UsageError or InputError (naming the file and field).
 inline Scenario loadScenarioArgs(const Args& a) {
-  if (a.has("--preset") == a.has("--scenario")) throw UsageError("give exactly one of --preset NAME or --scenario FILE");
+  if (a.has("--preset") == a.has("--scenario"))
+    throw UsageError("give exactly one of --preset NAME or --scenario FILE");
   Scenario sc = a.has("--preset") ? Scenario::preset(a.get("--preset")) : Scenario::load(a.get("--scenario"));
   if (a.has("--plan")) sc.plan = Plan::load(a.get("--plan"));
   if (a.has("--seed")) sc.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, (1LL << 62)));

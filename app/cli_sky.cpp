@@ -43,9 +43,10 @@ const char* kUsage =
     "  Without --pressure there is no refraction. Exit: 0 ok, 2 usage error, 3 bad input.\n";
 
 const std::set<std::string> kValueOptions = {
-    "--site", "--utc", "--catalog", "--star", "--pressure", "--temperature", "--humidity", "--wavelength",
-    "--dut1", "--polar-motion", "--eop", "--field-deg", "--boresight", "--roll", "--mag-limit",
-    "--elevation-mask", "--sun-exclusion", "--moon-exclusion", "--count", "--min-stars", "--json"};
+    "--site",      "--utc",        "--catalog",   "--star",           "--pressure",      "--temperature",
+    "--humidity",  "--wavelength", "--dut1",      "--polar-motion",   "--eop",           "--field-deg",
+    "--boresight", "--roll",       "--mag-limit", "--elevation-mask", "--sun-exclusion", "--moon-exclusion",
+    "--count",     "--min-stars",  "--json"};
 
 double parseDouble(const std::string& opt, const std::string& text) {
   const char* b = text.data();
@@ -73,7 +74,8 @@ std::vector<double> parseList(const std::string& opt, const std::string& text, s
 
 std::size_t parseCount(const std::string& opt, const std::string& text) {
   const double v = parseDouble(opt, text);
-  if (v < 1 || v > 1e6 || v != std::floor(v)) throw UsageError(opt + ": expected a whole number >= 1, got '" + text + "'");
+  if (v < 1 || v > 1e6 || v != std::floor(v))
+    throw UsageError(opt + ": expected a whole number >= 1, got '" + text + "'");
   return static_cast<std::size_t>(v);
 }
 
@@ -119,7 +121,8 @@ void writeJson(const std::string& path, const json& j, std::ostream& out) {
     jsonu::writeFileAtomic(path, j.dump(2) + "\n");
 }
 
-int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream& err, const std::string& defaultCatalog) {
+int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream& err,
+        const std::string& defaultCatalog) {
   std::vector<std::string> args = argsIn;
   if (!args.empty() && args.front() == "sky") args.erase(args.begin());
   std::map<std::string, std::string> o;
@@ -163,7 +166,8 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
     const auto row = table.at(utc.mjd());
     eo = row.eo;
     eopNote = "Bulletin A " + std::string(row.predicted ? "(predicted) " : "") + "UT1-UTC " + f("%.4f", eo.dut1) +
-              " s, polar motion " + f("%.4f", eo.xp / units::kArcsec) + ", " + f("%.4f", eo.yp / units::kArcsec) + " arcsec";
+              " s, polar motion " + f("%.4f", eo.xp / units::kArcsec) + ", " + f("%.4f", eo.yp / units::kArcsec) +
+              " arcsec";
   } else {
     if (has("--dut1")) eo.dut1 = parseDouble("--dut1", o["--dut1"]);
     if (has("--polar-motion")) {
@@ -207,11 +211,10 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
   double sunAz = 0, sunEl = 0, moonAz = 0, moonEl = 0;
   sky::azElFromEnu(ctx.sunEnu(), sunAz, sunEl);
   sky::azElFromEnu(ctx.moonEnu(), moonAz, moonEl);
-  const std::string refrNote = ctx.refraction() ? "refraction " + f("%.1f", weather.pressureHpa) + " hPa, " +
-                                                      f("%.1f", weather.temperatureC) + " C, RH " +
-                                                      f("%.2f", weather.humidity) + ", " +
-                                                      f("%.2f", weather.wavelengthUm) + " um"
-                                                : std::string("no refraction");
+  const std::string refrNote =
+      ctx.refraction() ? "refraction " + f("%.1f", weather.pressureHpa) + " hPa, " + f("%.1f", weather.temperatureC) +
+                             " C, RH " + f("%.2f", weather.humidity) + ", " + f("%.2f", weather.wavelengthUm) + " um"
+                       : std::string("no refraction");
   out << "UTC " << sky::formatUtcIso8601(utc) << ", site " << f("%.6f", site3[0]) << " E " << f("%.6f", site3[1])
       << " N " << f("%.1f", site3[2]) << " m; " << refrNote << "; " << eopNote << "\n";
   out << "catalogue " << cat.source << " (" << cat.format << ", " << cat.size() << " stars)\n";
@@ -236,8 +239,9 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
   const sky::CatalogStar* star = nullptr;
   if (has("--star")) {
     star = cat.find(o["--star"]);
-    if (!star) throw InputError("--star: no star '" + o["--star"] + "' in " + cat.source + " (ids look like " +
-                                (cat.stars.empty() ? std::string("HR7001") : cat.stars.front().id) + ")");
+    if (!star)
+      throw InputError("--star: no star '" + o["--star"] + "' in " + cat.source + " (ids look like " +
+                       (cat.stars.empty() ? std::string("HR7001") : cat.stars.front().id) + ")");
   }
 
   if (!fieldMode && star) {
@@ -272,7 +276,8 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
     j["field_deg"] = json::array({(*fieldDeg)[0], (*fieldDeg)[1]});
     j["boresight_deg"] = json::array({deg(az), deg(el)});
     j["roll_deg"] = rollDeg;
-    j["C_n_s"] = json::array({vec(C_n_s.row(0).transpose()), vec(C_n_s.row(1).transpose()), vec(C_n_s.row(2).transpose())});
+    j["C_n_s"] =
+        json::array({vec(C_n_s.row(0).transpose()), vec(C_n_s.row(1).transpose()), vec(C_n_s.row(2).transpose())});
     if (star) j["star"] = star->id;
     j["magnitude_limit"] = lim.magnitudeLimit;
     j["ok"] = r.ok;

@@ -15,22 +15,24 @@
 
 namespace starcal::cli {
 
-
 int cmdStars(const std::vector<std::string>& args) {
   Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--json"}, {});
   const Scenario sc = loadScenarioArgs(a);
   const std::vector<sky::DwellStars> dwells = sky::starsPerDwell(sc);
   const sky::StarAvailability av = sky::assessStarAvailability(sc);
   nlohmann::json jd = nlohmann::json::array();
-  std::printf("stars per dwell of %s (field %.1f x %.1f deg, boresight m-z)\n", sc.name.c_str(), sc.star.fieldX / units::kDeg,
-              sc.star.fieldY / units::kDeg);
+  std::printf("stars per dwell of %s (field %.1f x %.1f deg, boresight m-z)\n", sc.name.c_str(),
+              sc.star.fieldX / units::kDeg, sc.star.fieldY / units::kDeg);
   for (const auto& d : dwells) {
     std::printf("segment %d, %.0f-%.0f s: %zu star(s)\n", d.segment + 1, d.start, d.end, d.stars.size());
     nlohmann::json js = nlohmann::json::array();
     for (const auto& s : d.stars) {
-      std::printf("  %-10s %-12s V %5.2f  %6.3f deg off boresight  in view %3.0f %%\n", s.id.c_str(), s.name.c_str(), s.vmag,
-                  s.offset / units::kDeg, 100 * s.visibleFraction);
-      js.push_back({{"id", s.id}, {"name", s.name}, {"vmag", s.vmag}, {"offset_deg", s.offset / units::kDeg},
+      std::printf("  %-10s %-12s V %5.2f  %6.3f deg off boresight  in view %3.0f %%\n", s.id.c_str(), s.name.c_str(),
+                  s.vmag, s.offset / units::kDeg, 100 * s.visibleFraction);
+      js.push_back({{"id", s.id},
+                    {"name", s.name},
+                    {"vmag", s.vmag},
+                    {"offset_deg", s.offset / units::kDeg},
                     {"visible_fraction", s.visibleFraction}});
     }
     jd.push_back({{"segment", d.segment}, {"start_s", d.start}, {"end_s", d.end}, {"stars", js}});
@@ -44,9 +46,14 @@ int cmdStars(const std::vector<std::string>& args) {
                         {"scenario", sc.name},
                         {"dwells", jd},
                         {"availability",
-                         {{"ok", av.ok}, {"few", av.few}, {"expected_in_field", av.expectedInField},
-                          {"catalog_stars", av.catalogStars}, {"per_square_degree", av.perSquareDegree},
-                          {"empty_dwells", av.emptyDwells}, {"message", av.message}, {"suggestion", av.suggestion}}}};
+                         {{"ok", av.ok},
+                          {"few", av.few},
+                          {"expected_in_field", av.expectedInField},
+                          {"catalog_stars", av.catalogStars},
+                          {"per_square_degree", av.perSquareDegree},
+                          {"empty_dwells", av.emptyDwells},
+                          {"message", av.message},
+                          {"suggestion", av.suggestion}}}};
     jsonu::writeFileAtomic(a.get("--json"), j.dump(2) + "\n");
   }
   return 0;

@@ -79,8 +79,10 @@ int main(int argc, char** argv) {
       const Scenario sc = Scenario::preset(name);
       const ObservabilityReport r = analyzeObservability(sc);
       for (const auto& seg : r.segments)
-        for (int i = 0; i < kNumStates; ++i) std::printf("pred %s seg %d %d %.17g\n", name, seg.segment, i, seg.sigma[i]);
-      for (int i = 0; i < kNumStates; ++i) std::printf("pred %s eig %d %.17g\n", name, i, r.segments.back().eigenvalues[i]);
+        for (int i = 0; i < kNumStates; ++i)
+          std::printf("pred %s seg %d %d %.17g\n", name, seg.segment, i, seg.sigma[i]);
+      for (int i = 0; i < kNumStates; ++i)
+        std::printf("pred %s eig %d %.17g\n", name, i, r.segments.back().eigenvalues[i]);
       for (const auto& c : r.checks) std::printf("pred %s check %s\n", name, c.code.c_str());
       const RunResult rr = runSimulation(sc, 3);
       for (int i = 0; i < kNumStates; ++i)
@@ -91,24 +93,26 @@ int main(int argc, char** argv) {
     mo.threads = 2;
     const MonteCarloResult mc = runMonteCarlo(g1, mo);
     for (int i = 0; i < kNumStates; ++i)
-      std::printf("mc %d mean %.17g std %.17g rms %.17g sigma %.17g nees %.17g\n", i, mc.states[i].mean, mc.states[i].std,
-                  mc.states[i].rms, mc.states[i].meanSigma, mc.states[i].nees);
+      std::printf("mc %d mean %.17g std %.17g rms %.17g sigma %.17g nees %.17g\n", i, mc.states[i].mean,
+                  mc.states[i].std, mc.states[i].rms, mc.states[i].meanSigma, mc.states[i].nees);
     return 0;
   }
   if (argc == 3) {
     const std::string what = argv[1];
     const int n = std::atoi(argv[2]);
     for (int i = 0; i < n; ++i) {
-      if (what == "run") runSimulation(g1, 1);
-      else if (what == "predict") analyzeObservability(g1);
+      if (what == "run")
+        runSimulation(g1, 1);
+      else if (what == "predict")
+        analyzeObservability(g1);
       else if (what == "sigma") {  // what a design search asks: sigma only
         ObservabilityOptions o;
         o.historyInterval = 0;
         o.runChecks = false;
         o.segmentDetails = false;
         analyzeObservability(g1, o);
-      }
-      else return 2;
+      } else
+        return 2;
     }
     return 0;
   }
@@ -120,15 +124,17 @@ int main(int argc, char** argv) {
   const double tRun = medianCpuMs(21, [&] { runSimulation(g1, 1); });
   const double tBare = medianCpuMs(21, [&] { runSimulation(g1, 1, noHist); });
   const double tWall = medianMs(21, [&] { runSimulation(g1, 1); });
-  std::printf("1. paper-group1, 1000 s: %.2f ms CPU with 1 s history (wall %.2f ms), %.2f ms CPU without history "
-              "(target <= 8 ms on one core: %s; issue 2's 20 ms: %s)\n", tRun, tWall, tBare, tRun <= 8.0 ? "met" : "MISSED",
-              tRun <= 20.0 ? "met" : "MISSED");
+  std::printf(
+      "1. paper-group1, 1000 s: %.2f ms CPU with 1 s history (wall %.2f ms), %.2f ms CPU without history "
+      "(target <= 8 ms on one core: %s; issue 2's 20 ms: %s)\n",
+      tRun, tWall, tBare, tRun <= 8.0 ? "met" : "MISSED", tRun <= 20.0 ? "met" : "MISSED");
   ok = ok && tRun <= 20.0;
 
   const double tObs = medianCpuMs(21, [&] { analyzeObservability(g1); });
-  std::printf("4. observability prediction, paper plan: %.2f ms CPU (wall %.2f ms) (target <= 1 ms: %s; issue 3's 10 ms: %s)\n",
-              tObs, medianMs(11, [&] { analyzeObservability(g1); }), tObs <= 1.0 ? "met" : "MISSED",
-              tObs <= 10.0 ? "met" : "MISSED");
+  std::printf(
+      "4. observability prediction, paper plan: %.2f ms CPU (wall %.2f ms) (target <= 1 ms: %s; issue 3's 10 ms: %s)\n",
+      tObs, medianMs(11, [&] { analyzeObservability(g1); }), tObs <= 1.0 ? "met" : "MISSED",
+      tObs <= 10.0 ? "met" : "MISSED");
   ok = ok && tObs <= 10.0;
 
   {
@@ -141,10 +147,11 @@ int main(int argc, char** argv) {
     const double c0 = threadCpuMs();
     const DesignResult dr = designPlan(g1, dopt);
     const double tDesign = (threadCpuMs() - c0) / 1000.0;
-    std::printf("5. design search, two-axis table, paper-group1 to the paper plan's alpha sigma: %.2f s CPU (wall %.2f s), "
-                "%d predictions, %s a %.0f s plan (target <= 10 s: %s)\n",
-                tDesign, dr.searchSeconds, dr.evaluations, dr.reached ? "reached with" : "NOT reached, best", dr.duration,
-                tDesign <= 10.0 ? "met" : "MISSED");
+    std::printf(
+        "5. design search, two-axis table, paper-group1 to the paper plan's alpha sigma: %.2f s CPU (wall %.2f s), "
+        "%d predictions, %s a %.0f s plan (target <= 10 s: %s)\n",
+        tDesign, dr.searchSeconds, dr.evaluations, dr.reached ? "reached with" : "NOT reached, best", dr.duration,
+        tDesign <= 10.0 ? "met" : "MISSED");
     ok = ok && dr.reached;
   }
 
@@ -161,8 +168,9 @@ int main(int argc, char** argv) {
     std::fclose(f);
   }
   const bool busy = load > 0.75 * hw;
-  std::printf("2. Monte Carlo 40 runs: %.0f ms on 1 thread, %.0f ms on %d threads (speed-up %.2f of %d; load average %.1f%s)\n",
-              t1, tk, hw, t1 / tk, hw, load, busy ? ": machine busy, scaling not judged" : "");
+  std::printf(
+      "2. Monte Carlo 40 runs: %.0f ms on 1 thread, %.0f ms on %d threads (speed-up %.2f of %d; load average %.1f%s)\n",
+      t1, tk, hw, t1 / tk, hw, load, busy ? ": machine busy, scaling not judged" : "");
   if (hw > 1 && !busy) ok = ok && t1 / tk > 0.6 * hw;
 
   // 10 hours: the paper plan's motions repeated, holds stretched.
@@ -179,10 +187,11 @@ int main(int argc, char** argv) {
   const RunResult lr = runSimulation(longSc, 1, lo);
   const double tLong = ms(a, Clock::now());
   const long rss1 = maxRssKb();
-  std::printf("3. 10-hour session: %.2f s, %zu history rows (interval %.0f s, bound 20000), %zu innovation rows, "
-              "peak RSS %ld -> %ld kB (+%ld kB)\n",
-              tLong / 1000, lr.history.size(), lr.history.size() > 1 ? lr.history[1].t - lr.history[0].t : 0.0,
-              lr.innovations.size(), rss0, rss1, rss1 - rss0);
+  std::printf(
+      "3. 10-hour session: %.2f s, %zu history rows (interval %.0f s, bound 20000), %zu innovation rows, "
+      "peak RSS %ld -> %ld kB (+%ld kB)\n",
+      tLong / 1000, lr.history.size(), lr.history.size() > 1 ? lr.history[1].t - lr.history[0].t : 0.0,
+      lr.innovations.size(), rss0, rss1, rss1 - rss0);
   ok = ok && lr.history.size() <= 20000 && lr.innovations.size() <= 20000 && (rss1 - rss0) < 200000;
   std::printf("%s\n", ok ? "all engine targets met" : "TARGET MISSED");
   return ok ? 0 : 1;

@@ -7,21 +7,21 @@
 //     (rpImmediateRefresh) 15 times; pass: the median of the slowest plot <= 20 ms.
 // Exit code 0 when both pass, 1 otherwise. Usage: bench_gui [--runs N]
 #include <algorithm>
-#include <memory>
 #include <cstdio>
 #include <ctime>
+#include <memory>
 #include <vector>
 
+#include <qcustomplot.h>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QMap>
+#include <QPaintEvent>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QThread>
 #include <QTimer>
-#include <QEventLoop>
-#include <QPaintEvent>
-#include <QMap>
-#include <qcustomplot.h>
 
 #include "mainwindow.h"
 #include "planeditor.h"
@@ -100,12 +100,16 @@ class TimingApp : public QApplication {
     if (depth == 0 && ms > maxDeliveryMs) {
       maxDeliveryMs = ms;
       maxDeliveryCpuMs = threadCpuMs() - cpu0;
-      maxDeliveryWhat = QStringLiteral("type %1 to %2/%3").arg(type).arg(QString::fromLatin1(r->metaObject()->className()), r->objectName());
+      maxDeliveryWhat = QStringLiteral("type %1 to %2/%3")
+                            .arg(type)
+                            .arg(QString::fromLatin1(r->metaObject()->className()), r->objectName());
     }
     if (logging && depth == 0 && ms > 0.5 && log.size() < 200000)
-      log.push_back({startNs, ms, threadCpuMs() - cpu0, type, QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
+      log.push_back({startNs, ms, threadCpuMs() - cpu0, type,
+                     QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
     if (ms > 8.0 && slow.size() < 2000)
-      slow.push_back({ms, threadCpuMs() - cpu0, type, depth, QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
+      slow.push_back({ms, threadCpuMs() - cpu0, type, depth,
+                      QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
     return res;
   }
 };
@@ -114,7 +118,7 @@ struct Probe {
   QElapsedTimer clock;
   qint64 last = 0, maxGapNs = 0;
   double lastCpu = 0, maxGapCpuMs = 0;  ///< GUI-thread CPU time spent inside the longest gap
-  double maxGapAtMs = 0;                 ///< when the longest gap ended (bench clock, ms)
+  double maxGapAtMs = 0;                ///< when the longest gap ended (bench clock, ms)
   qint64 maxGapEndNs = 0;
   qint64 maxBusyGapNs = 0;  ///< longest gap in which the GUI thread was on the CPU at least half the time (our work)
   QTimer timer;
@@ -206,8 +210,8 @@ int main(int argc, char** argv) {
 
   if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE"))
     for (QCustomPlot* p : w.allPlots())
-      std::printf("  %s: opaque paint %d, autofill %d\n", qPrintable(p->objectName()), p->testAttribute(Qt::WA_OpaquePaintEvent),
-                  p->autoFillBackground());
+      std::printf("  %s: opaque paint %d, autofill %d\n", qPrintable(p->objectName()),
+                  p->testAttribute(Qt::WA_OpaquePaintEvent), p->autoFillBackground());
   // Slow replots (CPU ms of the GUI thread), to attribute stalls to a plot.
   struct SlowReplot {
     QString plot;
@@ -219,8 +223,10 @@ int main(int argc, char** argv) {
   auto countPoints = [](QCustomPlot* p) {
     int points = 0;
     for (int g = 0; g < p->plottableCount(); ++g) {
-      if (auto* gr = qobject_cast<QCPGraph*>(p->plottable(g))) points += gr->dataCount();
-      else if (auto* c = qobject_cast<QCPCurve*>(p->plottable(g))) points += c->dataCount();
+      if (auto* gr = qobject_cast<QCPGraph*>(p->plottable(g)))
+        points += gr->dataCount();
+      else if (auto* c = qobject_cast<QCPCurve*>(p->plottable(g)))
+        points += c->dataCount();
     }
     return points;
   };
@@ -276,8 +282,7 @@ int main(int argc, char** argv) {
       if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE"))  // nests of slow events, innermost first
         for (std::size_t i = traced; i < app.slow.size(); ++i)
           std::printf("  trace: %*s%.1f ms (%.1f ms CPU) type %d %s\n", 2 * app.slow[i].depth, "", app.slow[i].ms,
-                      app.slow[i].cpuMs, app.slow[i].type,
-                      qPrintable(app.slow[i].receiver));
+                      app.slow[i].cpuMs, app.slow[i].type, qPrintable(app.slow[i].receiver));
       traced = app.slow.size();
       if (qEnvironmentVariableIsSet("STARCAL_BENCH_TRACE"))
         for (auto it = app.layoutRequests.cbegin(); it != app.layoutRequests.cend(); ++it)
@@ -287,21 +292,21 @@ int main(int argc, char** argv) {
         for (auto it = app.paints.cbegin(); it != app.paints.cend(); ++it)
           std::printf("  paints: %d to %s\n", it.value(), qPrintable(it.key()));
       app.paints.clear();
-      std::printf("stall probe: paper-group1 at %s, run %d: wall %.0f ms, max event-loop stall %.1f ms "
-                  "(GUI thread on CPU %.1f ms of it)\n",
-                  speed == 0.0 ? "full speed" : "x1000", k + 1, wallMs, stall, cpuMs);
+      std::printf(
+          "stall probe: paper-group1 at %s, run %d: wall %.0f ms, max event-loop stall %.1f ms "
+          "(GUI thread on CPU %.1f ms of it)\n",
+          speed == 0.0 ? "full speed" : "x1000", k + 1, wallMs, stall, cpuMs);
     }
   }
   std::sort(app.slow.begin(), app.slow.end(), [](const auto& a, const auto& b) { return a.ms > b.ms; });
   for (std::size_t i = 0; i < std::min<std::size_t>(6, app.slow.size()); ++i)
     std::printf("  slow GUI-thread event: %.1f ms (%.1f ms CPU), type %d, depth %d, to %s\n", app.slow[i].ms,
-                app.slow[i].cpuMs, app.slow[i].type,
-                app.slow[i].depth, qPrintable(app.slow[i].receiver));
+                app.slow[i].cpuMs, app.slow[i].type, app.slow[i].depth, qPrintable(app.slow[i].receiver));
 
   std::sort(slowReplots.begin(), slowReplots.end(), [](const auto& a, const auto& b) { return a.cpuMs > b.cpuMs; });
   for (std::size_t i = 0; i < std::min<std::size_t>(6, slowReplots.size()); ++i)
-    std::printf("  slow replot: %s, %.1f ms CPU, %d points, %s\n", qPrintable(slowReplots[i].plot), slowReplots[i].cpuMs,
-                slowReplots[i].points, qPrintable(slowReplots[i].ranges));
+    std::printf("  slow replot: %s, %.1f ms CPU, %d points, %s\n", qPrintable(slowReplots[i].plot),
+                slowReplots[i].cpuMs, slowReplots[i].points, qPrintable(slowReplots[i].ranges));
   // Verdict. The probe's wall-clock stall is the measure. Where it exceeds the limit, the stall is
   // the GUI's unless both hold: no single GUI-thread event delivery (our code) took over 50 ms,
   // and the idle control stalled over 50 ms as well (the machine does it to an idle loop).
@@ -312,11 +317,16 @@ int main(int argc, char** argv) {
   const bool stallOk = worst <= 50.0;
   const bool machine = !stallOk && ownMs <= 50.0 && control > 50.0;
   ok = ok && (stallOk || machine);
-  if (stallOk) std::printf("event-loop stall %.1f ms (limit 50 ms): PASS\n", worst);
+  if (stallOk)
+    std::printf("event-loop stall %.1f ms (limit 50 ms): PASS\n", worst);
   else if (machine)
-    std::printf("event-loop stall %.1f ms (limit 50 ms): over the limit, but not the GUI's: its longest event took %.1f ms, and "
-                "an idle loop on this machine stalled %.1f ms. PASS (machine)\n", worst, ownMs, control);
-  else std::printf("event-loop stall %.1f ms (limit 50 ms): FAIL\n", worst);
+    std::printf(
+        "event-loop stall %.1f ms (limit 50 ms): over the limit, but not the GUI's: its longest event took %.1f ms, "
+        "and "
+        "an idle loop on this machine stalled %.1f ms. PASS (machine)\n",
+        worst, ownMs, control);
+  else
+    std::printf("event-loop stall %.1f ms (limit 50 ms): FAIL\n", worst);
 
   // Replot with the full history, each plot shown (tabs switched so it has its real size).
   double slowest = 0;
@@ -336,11 +346,13 @@ int main(int argc, char** argv) {
     std::sort(ms.begin(), ms.end());
     int points = 0;
     for (int g = 0; g < p->plottableCount(); ++g) {
-      if (auto* gr = qobject_cast<QCPGraph*>(p->plottable(g))) points += gr->dataCount();
-      else if (auto* c = qobject_cast<QCPCurve*>(p->plottable(g))) points += c->dataCount();
+      if (auto* gr = qobject_cast<QCPGraph*>(p->plottable(g)))
+        points += gr->dataCount();
+      else if (auto* c = qobject_cast<QCPCurve*>(p->plottable(g)))
+        points += c->dataCount();
     }
-    std::printf("replot %-22s %4dx%-4d %6d points: median %.2f ms, max %.2f ms\n", qPrintable(p->objectName()), p->width(),
-                p->height(), points, ms[ms.size() / 2], ms.back());
+    std::printf("replot %-22s %4dx%-4d %6d points: median %.2f ms, max %.2f ms\n", qPrintable(p->objectName()),
+                p->width(), p->height(), points, ms[ms.size() / 2], ms.back());
     slowest = std::max(slowest, ms[ms.size() / 2]);
   }
   tabs->setCurrentIndex(0);

@@ -41,8 +41,8 @@ int main() {
   const std::size_t pairs = id.indexPairs();
   const double buildMs = cpuMs() - t0;
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> uaz(0, 360), uel(17.5, 90), uroll(0, 360), uf(-std::tan(5 * kD), std::tan(5 * kD)),
-      um(3, 7);
+  std::uniform_real_distribution<double> uaz(0, 360), uel(17.5, 90), uroll(0, 360),
+      uf(-std::tan(5 * kD), std::tan(5 * kD)), um(3, 7);
   std::normal_distribution<double> g;
   std::vector<double> lis, trk;
   int solved = 0, frames = 0;
@@ -69,9 +69,14 @@ int main() {
     trk.push_back(cpuMs() - t0);
   }
   std::printf("index: %zu pairs (field diagonal 14.1 deg), built in %.1f ms\n", pairs, buildMs);
-  std::printf("lost in space, %d frames (%d solved): mean %.2f ms, p50 %.2f, p99 %.2f, max %.2f ms per frame\n", frames, solved,
-              [&] { double s = 0; for (double x : lis) s += x; return s / lis.size(); }(), quantile(lis, 0.5), quantile(lis, 0.99),
-              *std::max_element(lis.begin(), lis.end()));
+  std::printf(
+      "lost in space, %d frames (%d solved): mean %.2f ms, p50 %.2f, p99 %.2f, max %.2f ms per frame\n", frames, solved,
+      [&] {
+        double s = 0;
+        for (double x : lis) s += x;
+        return s / lis.size();
+      }(),
+      quantile(lis, 0.5), quantile(lis, 0.99), *std::max_element(lis.begin(), lis.end()));
   std::printf("tracking: p50 %.2f, p99 %.2f, max %.2f ms per frame\n", quantile(trk, 0.5), quantile(trk, 0.99),
               *std::max_element(trk.begin(), trk.end()));
   const bool ok = quantile(lis, 0.99) <= 50.0;

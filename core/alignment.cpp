@@ -55,7 +55,8 @@ std::string CoarseAligner::waitingFor() const {
   std::set<std::int64_t> ids;
   for (const Pair& p : pairs_) ids.insert(p.id);
   char buf[200];
-  std::snprintf(buf, sizeof buf, "aligning: %.1f s static, %zu star(s) in %d frame(s) (need %d well-separated stars, or one for %.0f s)",
+  std::snprintf(buf, sizeof buf,
+                "aligning: %.1f s static, %zu star(s) in %d frame(s) (need %d well-separated stars, or one for %.0f s)",
                 staticT_, ids.size(), frames_, opt_.minStars, opt_.singleStarWait);
   return buf;
 }
@@ -195,14 +196,15 @@ std::optional<AlignmentResult> CoarseAligner::finish(double t, Heading how) {
   r.outliers = outliers_;
   const Euler e = dcmToEuler(*C0);
   char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "aligned from %s at t = %.2f s (%.1f s static%s%s): pitch %.4f, roll %.4f, heading %.4f deg; "
-                "1-sigma E %.1f\", N %.1f\", U %.1f\"",
-                r.method.c_str(), t, staticT_,
-                useStars ? (", " + std::to_string(r.stars) + " stars in " + std::to_string(r.frames) + " frames").c_str() : "",
-                outliers_ ? (", " + std::to_string(outliers_) + " outlying star(s) left out").c_str() : "",
-                e.pitch / units::kDeg, e.roll / units::kDeg, e.yaw / units::kDeg, r.sigmaPhi.x() / units::kArcsec,
-                r.sigmaPhi.y() / units::kArcsec, r.sigmaPhi.z() / units::kArcsec);
+  std::snprintf(
+      buf, sizeof buf,
+      "aligned from %s at t = %.2f s (%.1f s static%s%s): pitch %.4f, roll %.4f, heading %.4f deg; "
+      "1-sigma E %.1f\", N %.1f\", U %.1f\"",
+      r.method.c_str(), t, staticT_,
+      useStars ? (", " + std::to_string(r.stars) + " stars in " + std::to_string(r.frames) + " frames").c_str() : "",
+      outliers_ ? (", " + std::to_string(outliers_) + " outlying star(s) left out").c_str() : "", e.pitch / units::kDeg,
+      e.roll / units::kDeg, e.yaw / units::kDeg, r.sigmaPhi.x() / units::kArcsec, r.sigmaPhi.y() / units::kArcsec,
+      r.sigmaPhi.z() / units::kArcsec);
   r.text = buf;
   return r;
 }

@@ -37,44 +37,45 @@
 namespace starcal {
 
 struct AlignmentOptions {
-  double staticRate = 0.3 * 0.017453292519943295;  ///< rad/s: a sample turning faster is motion
-  double staticAccel = 0.2;                        ///< m/s^2: | |f| - g | above this is motion
-  double minStatic = 1.0;            ///< s of static data before the level is trusted
-  int minStars = 2;                  ///< distinct stars for a heading from stars
+  double staticRate = 0.3 * 0.017453292519943295;      ///< rad/s: a sample turning faster is motion
+  double staticAccel = 0.2;                            ///< m/s^2: | |f| - g | above this is motion
+  double minStatic = 1.0;                              ///< s of static data before the level is trusted
+  int minStars = 2;                                    ///< distinct stars for a heading from stars
   double maxNoiseSigma = 0.02 * 0.017453292519943295;  ///< rad: accept when the noise part of phi is below
-  double singleStarWait = 20.0;      ///< s of static data with one star only: heading from the level and that star
-  int minSingleStarFrames = 3;       ///< frames of that star before it is used alone
-  double maxSingleStarSigma = 0.1 * 0.017453292519943295;  ///< rad: refused when the heading sigma from all but the
-                                     ///< installation (which the filter undoes) is above: a star near the zenith
-                                     ///< carries the level's error divided by its zenith distance
-  double maxStarWait = 120.0;        ///< s of static data without a usable star geometry: gyrocompass
+  double singleStarWait = 20.0;  ///< s of static data with one star only: heading from the level and that star
+  int minSingleStarFrames = 3;   ///< frames of that star before it is used alone
+  double maxSingleStarSigma =
+      0.1 * 0.017453292519943295;  ///< rad: refused when the heading sigma from all but the
+                                   ///< installation (which the filter undoes) is above: a star near the zenith
+                                   ///< carries the level's error divided by its zenith distance
+  double maxStarWait = 120.0;      ///< s of static data without a usable star geometry: gyrocompass
   double maxGyrocompassSigma = 2.0 * 0.017453292519943295;  ///< rad: a worse heading is refused (keep waiting)
-  double outlierSigma = 6.0;         ///< a star pair off the common C_n_s by more sigmas is left out (misidentified)
+  double outlierSigma = 6.0;  ///< a star pair off the common C_n_s by more sigmas is left out (misidentified)
 };
 
 /// Priors of the error states the alignment depends on (1-sigma, SI) and the installation
 /// nominal: from the scenario's P0 (initialSigma) and noise densities.
 struct AlignmentPriors {
-  Vec3 alpha0 = Vec3::Zero();       ///< installation prior (nominal), rad
-  Vec3 sigmaAlpha = Vec3::Zero();   ///< rad
-  Vec3 sigmaNabla = Vec3::Zero();   ///< m/s^2
-  Vec3 sigmaEps = Vec3::Zero();     ///< rad/s
-  Vec3 arw = Vec3::Zero();          ///< rad/sqrt(s)
-  Vec3 vrw = Vec3::Zero();          ///< m/s/sqrt(s)
+  Vec3 alpha0 = Vec3::Zero();          ///< installation prior (nominal), rad
+  Vec3 sigmaAlpha = Vec3::Zero();      ///< rad
+  Vec3 sigmaNabla = Vec3::Zero();      ///< m/s^2
+  Vec3 sigmaEps = Vec3::Zero();        ///< rad/s
+  Vec3 arw = Vec3::Zero();             ///< rad/sqrt(s)
+  Vec3 vrw = Vec3::Zero();             ///< m/s/sqrt(s)
   StateVec sigma0 = StateVec::Ones();  ///< the diagonal P0 the covariance starts from (dV, eps, nabla, alpha)
 };
 
 struct AlignmentResult {
-  double t = 0.0;                 ///< s, time of validity: the engine starts here
-  Mat3 C_n_m = Mat3::Identity();  ///< aligned attitude
+  double t = 0.0;                      ///< s, time of validity: the engine starts here
+  Mat3 C_n_m = Mat3::Identity();       ///< aligned attitude
   StateMat P0 = StateMat::Identity();  ///< full initial covariance (phi blocks from the alignment)
-  std::string method;             ///< "stars", "level_and_star" or "gyrocompass"
-  int stars = 0;                  ///< distinct stars used
-  int frames = 0;                 ///< star frames used
-  double staticSeconds = 0.0;     ///< length of the static window used
-  int outliers = 0;               ///< star pairs left out as misidentified
-  Vec3 sigmaPhi = Vec3::Zero();   ///< rad, sqrt(diag(P0_phi))
-  std::string text;               ///< one line for the operator
+  std::string method;                  ///< "stars", "level_and_star" or "gyrocompass"
+  int stars = 0;                       ///< distinct stars used
+  int frames = 0;                      ///< star frames used
+  double staticSeconds = 0.0;          ///< length of the static window used
+  int outliers = 0;                    ///< star pairs left out as misidentified
+  Vec3 sigmaPhi = Vec3::Zero();        ///< rad, sqrt(diag(P0_phi))
+  std::string text;                    ///< one line for the operator
 };
 
 /// Feed it the events of a session from its start, in order. It keeps the current static

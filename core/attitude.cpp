@@ -105,9 +105,7 @@ Vec3 quatToRotvec(const Quat& qin) {
 
 Vec3 dcmToRotvec(const Mat3& C) { return quatToRotvec(Quat(C)); }
 
-Mat3 installationDcm(const Vec3& alpha) {
-  return rotZ(alpha.z()) * rotX(alpha.x()) * rotY(alpha.y());
-}
+Mat3 installationDcm(const Vec3& alpha) { return rotZ(alpha.z()) * rotX(alpha.x()) * rotY(alpha.y()); }
 
 Vec3 installationAngles(const Mat3& C_m_s) {
   const Euler e = dcmToEuler(C_m_s);

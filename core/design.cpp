@@ -262,7 +262,11 @@ StateVec parseDesignTargets(const std::string& spec, const std::string& field) {
     if (filled == 1)
       for (int k = 1; k < 3; ++k) t[group + k] = t[group];
     else if (filled != 3)
-      throw InputError(field + ": " + std::string(group == kAlpha ? "alpha" : group == kEps ? "eps" : group == kNabla ? "nabla" : "phi") +
+      throw InputError(field + ": " +
+                       std::string(group == kAlpha   ? "alpha"
+                                   : group == kEps   ? "eps"
+                                   : group == kNabla ? "nabla"
+                                                     : "phi") +
                        " takes 1 or 3 values (x, y, z), got " + std::to_string(filled));
     group = -1;
   };
@@ -278,10 +282,14 @@ StateVec parseDesignTargets(const std::string& spec, const std::string& field) {
     closeGroup();
     const std::string name = it.substr(0, eq), val = it.substr(eq + 1);
     int g = -1;
-    if (name == "alpha") g = kAlpha;
-    else if (name == "eps") g = kEps;
-    else if (name == "nabla") g = kNabla;
-    else if (name == "phi") g = kPhi;
+    if (name == "alpha")
+      g = kAlpha;
+    else if (name == "eps")
+      g = kEps;
+    else if (name == "nabla")
+      g = kNabla;
+    else if (name == "phi")
+      g = kPhi;
     if (g >= 0) {
       group = g;
       filled = 0;
@@ -291,7 +299,8 @@ StateVec parseDesignTargets(const std::string& spec, const std::string& field) {
     }
     const int k = stateIndex(name);
     if (k < 0 || (k >= kDv && k < kEps))
-      throw InputError(field + ": unknown state \"" + name + "\" (expected alpha, eps, nabla, phi or a state such as alpha_z)");
+      throw InputError(field + ": unknown state \"" + name +
+                       "\" (expected alpha, eps, nabla, phi or a state such as alpha_z)");
     t[k] = number(val, it) / stateScale(k);
   }
   closeGroup();
@@ -395,7 +404,8 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
       return x.score != y.score ? x.score < y.score : x.duration < y.duration;
     });
     if (bestReach)
-      next.erase(std::remove_if(next.begin(), next.end(), [&](const Cand& c) { return c.duration + quantum >= bestReach->duration; }),
+      next.erase(std::remove_if(next.begin(), next.end(),
+                                [&](const Cand& c) { return c.duration + quantum >= bestReach->duration; }),
                  next.end());
     if (static_cast<int>(next.size()) > opt.beamWidth) next.resize(static_cast<std::size_t>(opt.beamWidth));
     beam = std::move(next);
@@ -430,8 +440,10 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
         while (hi - lo > 1.0) {
           const double mid = std::floor(0.5 * (lo + hi));
           s[k].dwell = mid;
-          if (reaches(s)) hi = mid;
-          else lo = mid;
+          if (reaches(s))
+            hi = mid;
+          else
+            lo = mid;
           if (mid <= lo && mid >= hi) break;
         }
         best[k].dwell = hi;
@@ -466,8 +478,10 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
           const double mid = std::floor(0.5 * (lo + hi));
           if (mid <= lo) break;
           s.back().dwell = mid;
-          if (ratioOf(s) <= 1.0) hi = mid;
-          else lo = mid;
+          if (ratioOf(s) <= 1.0)
+            hi = mid;
+          else
+            lo = mid;
         }
         best.back().dwell = hi;
       }
@@ -505,15 +519,18 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
     for (int k = 0; k < 3 && k < static_cast<int>(gains.size()); ++k) {
       const int i = gains[static_cast<std::size_t>(k)].second;
       if (gains[static_cast<std::size_t>(k)].first < 0.01) break;
-      what += (what.empty() ? "" : ", ") + stateName(i) + " " + display(i, before[i]) + " -> " + display(i, so.sigma[i]);
+      what +=
+          (what.empty() ? "" : ", ") + stateName(i) + " " + display(i, before[i]) + " -> " + display(i, so.sigma[i]);
     }
     if (seg.type == SegmentType::Hold)
-      n.text = "dwell " + fmt("%.0f", *seg.duration) + " s, " + std::to_string(n.stars) + " star sightings: " +
-               (what.empty() ? "adds little (kept for the settle)" : what);
+      n.text = "dwell " + fmt("%.0f", *seg.duration) + " s, " + std::to_string(n.stars) +
+               " star sightings: " + (what.empty() ? "adds little (kept for the settle)" : what);
     else
-      n.text = seg.label + " (" + fmt("%.1f", so.end - (so.segment > 0 ? rep.segments[static_cast<std::size_t>(so.segment - 1)].end : 0.0)) +
-               " s): new attitude for the stars" + (what.empty() ? "" : ": " + what) +
-               "; it separates the states the next dwell then reduces";
+      n.text =
+          seg.label + " (" +
+          fmt("%.1f", so.end - (so.segment > 0 ? rep.segments[static_cast<std::size_t>(so.segment - 1)].end : 0.0)) +
+          " s): new attitude for the stars" + (what.empty() ? "" : ": " + what) +
+          "; it separates the states the next dwell then reduces";
     res.notes.push_back(n);
     before = so.sigma;
   }
@@ -536,15 +553,19 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
         why += (why.empty() ? "" : " ") + c.message;
         if (c.code == "plan_too_short") why += " " + c.fix;
       }
-      if (k == kAlpha + 2 && std::min(s.star.fieldX, s.star.fieldY) <= 2.0 * kDeg && why.find("boresight") == std::string::npos)
-        why = "alpha_z needs a star off the boresight: a " + fmt("%.1f", std::min(s.star.fieldX, s.star.fieldY) / kDeg) +
-              " deg field keeps every star within " + fmt("%.2f", 0.5 * std::min(s.star.fieldX, s.star.fieldY) / kDeg) +
+      if (k == kAlpha + 2 && std::min(s.star.fieldX, s.star.fieldY) <= 2.0 * kDeg &&
+          why.find("boresight") == std::string::npos)
+        why = "alpha_z needs a star off the boresight: a " +
+              fmt("%.1f", std::min(s.star.fieldX, s.star.fieldY) / kDeg) + " deg field keeps every star within " +
+              fmt("%.2f", 0.5 * std::min(s.star.fieldX, s.star.fieldY) / kDeg) +
               " deg of it, so a turn about the boresight hardly moves the star. " + why;
-      if (turnCount(best) >= tb.maxTurns)
-        why += " The table allows at most " + std::to_string(tb.maxTurns) + " turns.";
-      const std::string r = stateName(k) + ": best " + display(k, res.sigma[k]) + " (target " + display(k, opt.target[k]) +
-                            (opt.margin > 0 ? ", designed for " + display(k, aim[k]) + " with the " + fmt("%.0f", 100 * opt.margin) + " % margin" : std::string()) +
-                            ") within " + fmt("%.0f", tb.maxDuration) + " s on a " + tableKindName(tb.kind) + " table. " + why;
+      if (turnCount(best) >= tb.maxTurns) why += " The table allows at most " + std::to_string(tb.maxTurns) + " turns.";
+      const std::string r =
+          stateName(k) + ": best " + display(k, res.sigma[k]) + " (target " + display(k, opt.target[k]) +
+          (opt.margin > 0
+               ? ", designed for " + display(k, aim[k]) + " with the " + fmt("%.0f", 100 * opt.margin) + " % margin"
+               : std::string()) +
+          ") within " + fmt("%.0f", tb.maxDuration) + " s on a " + tableKindName(tb.kind) + " table. " + why;
       res.reasons.push_back(r);
       refusal += (refusal.empty() ? "" : "\n") + r;
     }
@@ -572,7 +593,11 @@ json designJson(const DesignResult& r) {
     if (r.designTarget[i] > 0) dtgt[stateName(i)] = r.designTarget[i] * stateScale(i);
   json notes = json::array();
   for (const auto& n : r.notes)
-    notes.push_back({{"segment", n.segment}, {"end_s", n.end}, {"worst_ratio", n.worstRatioAfter}, {"stars", n.stars}, {"why", n.text}});
+    notes.push_back({{"segment", n.segment},
+                     {"end_s", n.end},
+                     {"worst_ratio", n.worstRatioAfter},
+                     {"stars", n.stars},
+                     {"why", n.text}});
   json cmp = json::array();
   for (int i = 0; i < kNumStates; ++i) {
     if (i >= kDv && i < kEps) continue;
@@ -632,9 +657,12 @@ Plan planWindow(const Plan& plan, double t, double horizon, const Euler& start) 
   for (const Segment& s : p.segments) {
     if (left <= 1e-9) break;
     double d = 0.0;
-    if (s.type == SegmentType::Hold) d = *s.duration;
-    else if (s.type == SegmentType::Rotate) d = s.duration ? *s.duration : *s.angle / s.rate;
-    else d = 0.0;  // rotate_to: kept whole below
+    if (s.type == SegmentType::Hold)
+      d = *s.duration;
+    else if (s.type == SegmentType::Rotate)
+      d = s.duration ? *s.duration : *s.angle / s.rate;
+    else
+      d = 0.0;  // rotate_to: kept whole below
     const double a = std::max(t0, t), b = t0 + d;
     if (s.type == SegmentType::RotateTo) {
       if (t0 >= t) out.segments.push_back(s);
@@ -724,9 +752,9 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
   best.text = "next best maneuver: turn " + best.axis + " " + fmt("%+.0f", best.angle / kDeg) + " deg at " +
               fmt("%.0f", best.rate / kDeg) + " deg/s, then dwell " + fmt("%.0f", dwell) + " s: worst " +
               (w >= 0 ? stateName(w) : std::string("state")) + (rel ? " sigma/sigma0 " : " sigma/target ") +
-              fmt("%.3g", best.worstRatioNow) + " -> " + fmt("%.3g", best.worstRatioAfter) + " (following the plan: " +
-              fmt("%.3g", best.worstRatioPlan) + ", holding: " + fmt("%.3g", best.worstRatioHold) + ")" +
-              (best.valid ? "" : "; no turn beats holding");
+              fmt("%.3g", best.worstRatioNow) + " -> " + fmt("%.3g", best.worstRatioAfter) +
+              " (following the plan: " + fmt("%.3g", best.worstRatioPlan) +
+              ", holding: " + fmt("%.3g", best.worstRatioHold) + ")" + (best.valid ? "" : "; no turn beats holding");
   return best;
 }
 

@@ -33,13 +33,13 @@ enum class TableKind { TwoAxis, ThreeAxis, Manual };
 /// What the table (or the person) can do.
 struct TableLimits {
   TableKind kind = TableKind::TwoAxis;
-  std::vector<std::string> axes;      ///< body axes "x", "y", "z" the table turns about
-  double maxRate = 0.0;               ///< rad/s (> 0)
-  std::optional<double> maxAccel;     ///< rad/s^2; unset = rate steps
-  double settle = 0.0;                ///< s, hold after each turn before the next one starts
-  double maxDuration = 0.0;           ///< s, longest plan allowed
-  int maxTurns = 0;                   ///< most turns in a plan
-  std::vector<double> angles;         ///< candidate turn angles, rad (positive; both signs tried)
+  std::vector<std::string> axes;   ///< body axes "x", "y", "z" the table turns about
+  double maxRate = 0.0;            ///< rad/s (> 0)
+  std::optional<double> maxAccel;  ///< rad/s^2; unset = rate steps
+  double settle = 0.0;             ///< s, hold after each turn before the next one starts
+  double maxDuration = 0.0;        ///< s, longest plan allowed
+  int maxTurns = 0;                ///< most turns in a plan
+  std::vector<double> angles;      ///< candidate turn angles, rad (positive; both signs tried)
 };
 
 /// Defaults for a table kind: two-axis z,y (heading and roll, like the paper's table), 15 deg/s;
@@ -83,20 +83,20 @@ struct DesignSegmentNote {
 struct DesignResult {
   bool reached = false;
   bool cancelled = false;
-  Plan plan;                       ///< the designed plan (the best one when not reached)
-  double duration = 0.0;           ///< s
+  Plan plan;                          ///< the designed plan (the best one when not reached)
+  double duration = 0.0;              ///< s
   StateVec sigma = StateVec::Zero();  ///< predicted final 1-sigma, SI
   StateVec target = StateVec::Zero();
-  double margin = 0.0;             ///< DesignOptions::margin used
+  double margin = 0.0;                       ///< DesignOptions::margin used
   StateVec designTarget = StateVec::Zero();  ///< target * (1 - margin): what the search reached for
-  double worstRatio = 0.0;         ///< max_i sigma_i / target_i
+  double worstRatio = 0.0;                   ///< max_i sigma_i / target_i
   std::vector<DesignSegmentNote> notes;
-  std::vector<int> unreached;      ///< states whose target the best plan misses
-  std::string refusal;             ///< empty when reached: which target and why
-  std::vector<std::string> reasons;  ///< one per unreached state
+  std::vector<int> unreached;              ///< states whose target the best plan misses
+  std::string refusal;                     ///< empty when reached: which target and why
+  std::vector<std::string> reasons;        ///< one per unreached state
   StateVec paperSigma = StateVec::Zero();  ///< the paper plan in the same scenario
   double paperDuration = 0.0;
-  int evaluations = 0;             ///< predictions run
+  int evaluations = 0;  ///< predictions run
   double searchSeconds = 0.0;
   TableLimits table;
 };
@@ -110,21 +110,21 @@ nlohmann::json designJson(const DesignResult& r);
 
 /// The rotation that would now most reduce the worst sigma against its target.
 struct ManeuverSuggestion {
-  bool valid = false;          ///< a rotation was found that beats the plan and holding
-  std::string axis;            ///< "x", "y" or "z" (body)
-  double angle = 0.0;          ///< rad, signed
-  double rate = 0.0;           ///< rad/s used (the table's limit)
-  double dwell = 0.0;          ///< s held after the turn in the prediction
-  double horizon = 0.0;        ///< s compared (turn + dwell)
-  int worstState = -1;         ///< state with the worst sigma / target now
+  bool valid = false;    ///< a rotation was found that beats the plan and holding
+  std::string axis;      ///< "x", "y" or "z" (body)
+  double angle = 0.0;    ///< rad, signed
+  double rate = 0.0;     ///< rad/s used (the table's limit)
+  double dwell = 0.0;    ///< s held after the turn in the prediction
+  double horizon = 0.0;  ///< s compared (turn + dwell)
+  int worstState = -1;   ///< state with the worst sigma / target now
   double worstRatioNow = 0.0;
-  double worstRatioAfter = 0.0;    ///< after the suggestion (predicted)
-  double worstRatioPlan = 0.0;     ///< after following the plan (or holding) for the same time
-  double worstRatioHold = 0.0;     ///< after holding for the same time
-  bool confirmed = false;      ///< predicted worst ratio after <= after the plan
+  double worstRatioAfter = 0.0;  ///< after the suggestion (predicted)
+  double worstRatioPlan = 0.0;   ///< after following the plan (or holding) for the same time
+  double worstRatioHold = 0.0;   ///< after holding for the same time
+  bool confirmed = false;        ///< predicted worst ratio after <= after the plan
   StateVec sigmaAfter = StateVec::Zero();
   StateVec sigmaPlan = StateVec::Zero();
-  std::string text;            ///< one line for the operator
+  std::string text;  ///< one line for the operator
 };
 
 /// From the live covariance P (SI) at session time t with the computed attitude C_n_m: tries

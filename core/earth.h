@@ -7,11 +7,11 @@
 namespace starcal {
 
 namespace wgs84 {
-inline constexpr double kA = 6378137.0;                ///< semi-major axis, m
-inline constexpr double kF = 1.0 / 298.257223563;      ///< flattening
-inline constexpr double kE2 = kF * (2.0 - kF);         ///< first eccentricity squared
-inline constexpr double kWie = 7.2921150e-5;           ///< Earth rotation rate, rad/s
-inline constexpr double kGM = 3.986004418e14;          ///< m^3/s^2
+inline constexpr double kA = 6378137.0;            ///< semi-major axis, m
+inline constexpr double kF = 1.0 / 298.257223563;  ///< flattening
+inline constexpr double kE2 = kF * (2.0 - kF);     ///< first eccentricity squared
+inline constexpr double kWie = 7.2921150e-5;       ///< Earth rotation rate, rad/s
+inline constexpr double kGM = 3.986004418e14;      ///< m^3/s^2
 }  // namespace wgs84
 
 /// Geodetic site: longitude east-positive and latitude in rad, height above the ellipsoid in m.

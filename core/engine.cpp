@@ -69,7 +69,8 @@ const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
 
 UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sigma) {
   flushPropagation();
-  const UpdateInfo info = offset_ ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
+  const UpdateInfo info =
+      offset_ ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
   if (info.accepted) {
     ++counters_.velocityUpdates;
     feedback();
@@ -214,7 +215,8 @@ UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double 
     A.block<3, 3>(0, kPhi) = C_s_m * rotvecToDcm(w * d0) * C.transpose();
     A.block<3, 3>(0, kAlpha) = installationRightJacobian(alphaNom);
     const Vec3 ad = C_s_m * w;
-    const double tr = (A * P * A.transpose()).trace() + 2.0 * ad.dot(A * offset_->cross) + ad.squaredNorm() * offset_->var;
+    const double tr =
+        (A * P * A.transpose()).trace() + 2.0 * ad.dot(A * offset_->cross) + ad.squaredNorm() * offset_->var;
     R.diagonal().array() += 0.25 * tr * tr;
   }
   return augmentedUpdate<2>(filter_, &*offset_, model, R, cfg_.filter.gateChi2, relin ? 10 : 1);

@@ -17,8 +17,8 @@ namespace starcal {
 
 /// One IMU sample: increments over (t - dt, t].
 struct ImuSample {
-  double t = 0.0;          ///< s, end of the integration interval
-  double dt = 0.01;        ///< s
+  double t = 0.0;              ///< s, end of the integration interval
+  double dt = 0.01;            ///< s
   Vec3 dtheta = Vec3::Zero();  ///< rad, in m
   Vec3 dvel = Vec3::Zero();    ///< m/s, in m
 };
@@ -66,11 +66,11 @@ struct EngineConfig {
 /// Total-state estimate and its uncertainty, SI.
 struct Estimate {
   double t = 0.0;
-  StateVec x = StateVec::Zero();      ///< phi and dV: error-state estimate (0 after feedback); eps, nabla, alpha: totals
+  StateVec x = StateVec::Zero();  ///< phi and dV: error-state estimate (0 after feedback); eps, nabla, alpha: totals
   StateVec sigma = StateVec::Zero();  ///< 1-sigma
-  bool hasTimeOffset = false;   ///< the time-offset state is on
-  double timeOffset = 0.0;      ///< s, star time minus IMU time
-  double timeOffsetSigma = 0.0; ///< s
+  bool hasTimeOffset = false;         ///< the time-offset state is on
+  double timeOffset = 0.0;            ///< s, star time minus IMU time
+  double timeOffsetSigma = 0.0;       ///< s
 };
 
 struct EngineCounters {
@@ -114,8 +114,8 @@ class CalibrationEngine {
   /// propagation carries it forward as Phi D Phi^T, once. The propagation grid restarts at
   /// time() (as after a star or velocity update).
   void inflateCovariance(const StateVec& addedVariance);
-  /// Full form: P += Q (a separate name: Zero() expressions would make an overload ambiguous). Q must be symmetric (to 1e-12 relative) and positive semi-definite
-  /// (throws InputError otherwise); same epoch rule as the diagonal form.
+  /// Full form: P += Q (a separate name: Zero() expressions would make an overload ambiguous). Q must be symmetric (to
+  /// 1e-12 relative) and positive semi-definite (throws InputError otherwise); same epoch rule as the diagonal form.
   void inflateCovarianceMatrix(const StateMat& addedCovariance);
 
   double time() const { return t_; }

@@ -13,7 +13,12 @@ CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) 
   rm_ = radiusMeridian(site.lat) + site.height;
   rn_ = radiusPrimeVertical(site.lat) + site.height;
   tanLat_ = std::tan(site.lat);
-  sC_.setZero(); sCt_.setZero(); sQg_.setZero(); sQa_.setZero(); sF_.setZero(); sV_.setZero();
+  sC_.setZero();
+  sCt_.setZero();
+  sQg_.setZero();
+  sQa_.setZero();
+  sF_.setZero();
+  sV_.setZero();
 }
 
 void CalibrationFilter::accumulate(const Mat3& C, const Vec3& f_n, const Vec3& v_n, double dt) {
@@ -80,7 +85,12 @@ void CalibrationFilter::transition(Eigen::Matrix<double, 6, kNumStates>& phiTop,
   Qd.block<3, 3>(kDv, kPhi) = Qd.block<3, 3>(kPhi, kDv).transpose();
   phiTop = Phi_.topRows<6>();
   T_ = 0.0;
-  sC_.setZero(); sCt_.setZero(); sQg_.setZero(); sQa_.setZero(); sF_.setZero(); sV_.setZero();
+  sC_.setZero();
+  sCt_.setZero();
+  sQg_.setZero();
+  sQa_.setZero();
+  sF_.setZero();
+  sV_.setZero();
 }
 
 void CalibrationFilter::propagate() {
@@ -116,15 +126,16 @@ void CalibrationFilter::starModel(const Vec3& r_n, const Mat3& C_n_m, const Vec3
     H.block<3, 3>(0, kPhi) = C_s_m * C_m_n * skew(r_n);
     H.block<3, 3>(0, kAlpha) = installationTransposeJacobian(alphaNom, u);
   } else {
-    rsPred = u;  // ideal sensor, C_m_sp = I (eq. 7)
-    H.block<3, 3>(0, kPhi) = C_m_n * skew(r_n);                               // M2, eq. (8)
+    rsPred = u;                                                                   // ideal sensor, C_m_sp = I (eq. 7)
+    H.block<3, 3>(0, kPhi) = C_m_n * skew(r_n);                                   // M2, eq. (8)
     H.block<3, 3>(0, kAlpha) = (cfg_.paperPrintedM1Sign ? -1.0 : 1.0) * skew(u);  // M1
   }
 }
 
 template <int M>
-UpdateInfo CalibrationFilter::update(const Eigen::Matrix<double, M, kNumStates>& H, const Eigen::Matrix<double, M, 1>& z,
-                                     const Eigen::Matrix<double, M, M>& R, bool gate) {
+UpdateInfo CalibrationFilter::update(const Eigen::Matrix<double, M, kNumStates>& H,
+                                     const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<double, M, M>& R,
+                                     bool gate) {
   using MatMN = Eigen::Matrix<double, M, kNumStates>;
   using MatNM = Eigen::Matrix<double, kNumStates, M>;
   UpdateInfo info;
@@ -202,7 +213,8 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
     const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(HP0).transpose();
     const StateVec xn = x0 + K * nu;
     // Converged when the attitude and installation parts move by less than 1e-9 rad (0.2 mas).
-    const double step = std::max((xn - xi).segment<3>(kPhi).cwiseAbs().maxCoeff(), (xn - xi).segment<3>(kAlpha).cwiseAbs().maxCoeff());
+    const double step =
+        std::max((xn - xi).segment<3>(kPhi).cwiseAbs().maxCoeff(), (xn - xi).segment<3>(kAlpha).cwiseAbs().maxCoeff());
     xi = xn;
     if (step < 1e-9) break;
     // Relinearise at x_i: true C_n_m = Rot(phi_i) Chat, alpha = alphaNom + dalpha_i.

@@ -32,21 +32,21 @@ enum class MeasurementModel {
 
 struct FilterConfig {
   MeasurementModel model = MeasurementModel::Relinearized;
-  bool paperPrintedM1Sign = false;  ///< only with PaperLinear: use the printed sign of M1
+  bool paperPrintedM1Sign = false;      ///< only with PaperLinear: use the printed sign of M1
   StateVec p0Sigma = StateVec::Ones();  ///< initial 1-sigma, SI
   /// Full initial covariance (SI), when set it replaces diag(p0Sigma^2): a coarse alignment
   /// correlates phi with alpha, nabla and eps (core/alignment.h).
   std::optional<StateMat> p0;
-  Vec3 arw = Vec3::Zero();              ///< gyro angle random walk, rad/sqrt(s), per axis
-  Vec3 vrw = Vec3::Zero();              ///< accelerometer velocity random walk, m/s/sqrt(s)
-  double gateChi2 = 0.0;                ///< reject a star when its NIS exceeds this (0 = off)
+  Vec3 arw = Vec3::Zero();  ///< gyro angle random walk, rad/sqrt(s), per axis
+  Vec3 vrw = Vec3::Zero();  ///< accelerometer velocity random walk, m/s/sqrt(s)
+  double gateChi2 = 0.0;    ///< reject a star when its NIS exceeds this (0 = off)
 };
 
 /// Result of one measurement update.
 struct UpdateInfo {
   bool accepted = false;
-  double nis = 0.0;       ///< normalised innovation squared
-  int dof = 0;            ///< measurement dimension
+  double nis = 0.0;                                      ///< normalised innovation squared
+  int dof = 0;                                           ///< measurement dimension
   Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  ///< innovation (first dof entries), rad or m/s
 };
 
@@ -71,7 +71,10 @@ class CalibrationFilter {
   const StateMat& P() const { return P_; }
   void setP(const StateMat& P) { P_ = P; }
   /// Replaces x and P (updates computed outside, tracker_updates.h).
-  void setState(const StateVec& x, const StateMat& P) { x_ = x; P_ = P; }
+  void setState(const StateVec& x, const StateMat& P) {
+    x_ = x;
+    P_ = P;
+  }
 
   /// Accumulates one IMU step into the pending covariance propagation: C_n_m at the middle
   /// of the step, specific force in n, and the step dt.
@@ -90,8 +93,8 @@ class CalibrationFilter {
   /// Star update. r_s: measured unit vector in s; r_n: reference direction in n;
   /// C_n_m: computed attitude; alphaNominal: the installation estimate the prediction uses
   /// (zero in PaperLinear). sigmaX, sigmaY: 1-sigma noise about the two cross axes, rad.
-  UpdateInfo updateStar(const Vec3& r_s, const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNominal,
-                        double sigmaX, double sigmaY);
+  UpdateInfo updateStar(const Vec3& r_s, const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNominal, double sigmaX,
+                        double sigmaY);
   /// Zero-velocity update: v_n computed, v_ref reference, sigma 1-sigma m/s per axis.
   UpdateInfo updateVelocity(const Vec3& v_n, const Vec3& v_ref, double sigma);
 

@@ -133,9 +133,12 @@ std::size_t tooDeepAt(const std::string& text, int depth) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (str) {
-      if (esc) esc = false;
-      else if (c == '\\') esc = true;
-      else if (c == '"') str = false;
+      if (esc)
+        esc = false;
+      else if (c == '\\')
+        esc = true;
+      else if (c == '"')
+        str = false;
     } else if (c == '"') {
       str = true;
     } else if (c == '[' || c == '{') {
@@ -264,13 +267,18 @@ std::string printable(const std::string& s, std::size_t maxLen) {
     // A well-formed UTF-8 sequence (no overlongs, no surrogates, at most U+10FFFF), else \xNN.
     int len = 0;
     std::uint32_t cp = 0;
-    if ((c & 0xe0) == 0xc0) len = 2, cp = c & 0x1f;
-    else if ((c & 0xf0) == 0xe0) len = 3, cp = c & 0x0f;
-    else if ((c & 0xf8) == 0xf0) len = 4, cp = c & 0x07;
+    if ((c & 0xe0) == 0xc0)
+      len = 2, cp = c & 0x1f;
+    else if ((c & 0xf0) == 0xe0)
+      len = 3, cp = c & 0x0f;
+    else if ((c & 0xf8) == 0xf0)
+      len = 4, cp = c & 0x07;
     bool ok = len > 0 && i + static_cast<std::size_t>(len) <= n;
     for (int k = 1; ok && k < len; ++k) {
-      if ((p[i + k] & 0xc0) != 0x80) ok = false;
-      else cp = (cp << 6) | (p[i + k] & 0x3f);
+      if ((p[i + k] & 0xc0) != 0x80)
+        ok = false;
+      else
+        cp = (cp << 6) | (p[i + k] & 0x3f);
     }
     if (ok) {
       const std::uint32_t minCp = len == 2 ? 0x80 : len == 3 ? 0x800 : 0x10000;

@@ -108,7 +108,10 @@ MonteCarloResult runMonteCarlo(const Scenario& sc, const MonteCarloOptions& opt)
     for (int k = 0; k < 3; ++k) {
       std::vector<double> e, s;
       for (int i = 0; i < opt.runs; ++i)
-        if (done[i]) { e.push_back(lsqErr[i][k]); s.push_back(0.0); }
+        if (done[i]) {
+          e.push_back(lsqErr[i][k]);
+          s.push_back(0.0);
+        }
       l[k] = stats(e, s);
     }
     r.lsq = l;
@@ -122,18 +125,25 @@ json monteCarloJson(const MonteCarloResult& r) {
   for (int i = 0; i < kNumStates; ++i) {
     const double k = stateScale(i);
     const StateStats& s = r.states[i];
-    st[std::string(kStateNames[i])] = {{"mean", s.mean * k},          {"std", s.std * k},   {"rms", s.rms * k},
-                                       {"mean_sigma", s.meanSigma * k}, {"nees", s.nees},     {"within_3sigma", s.within3Sigma},
+    st[std::string(kStateNames[i])] = {{"mean", s.mean * k},
+                                       {"std", s.std * k},
+                                       {"rms", s.rms * k},
+                                       {"mean_sigma", s.meanSigma * k},
+                                       {"nees", s.nees},
+                                       {"within_3sigma", s.within3Sigma},
                                        {"unit", std::string(stateUnit(i))}};
   }
-  json j = {{"schema_version", 1}, {"scenario", r.scenario}, {"runs", r.runs}, {"threads", r.threads},
-            {"seed", r.seed},      {"cancelled", r.cancelled}, {"states", st}, {"wall_s", r.wallSeconds}};
+  json j = {{"schema_version", 1}, {"scenario", r.scenario},   {"runs", r.runs}, {"threads", r.threads},
+            {"seed", r.seed},      {"cancelled", r.cancelled}, {"states", st},   {"wall_s", r.wallSeconds}};
   if (r.lsq) {
     json l = json::object();
     const char* names[3] = {"alpha_x", "alpha_y", "alpha_z"};
     for (int i = 0; i < 3; ++i) {
       const double k = 1.0 / units::kArcsec;
-      l[names[i]] = {{"mean", (*r.lsq)[i].mean * k}, {"std", (*r.lsq)[i].std * k}, {"rms", (*r.lsq)[i].rms * k}, {"unit", "arcsec"}};
+      l[names[i]] = {{"mean", (*r.lsq)[i].mean * k},
+                     {"std", (*r.lsq)[i].std * k},
+                     {"rms", (*r.lsq)[i].rms * k},
+                     {"unit", "arcsec"}};
     }
     j["lsq"] = l;
   } else {
@@ -144,8 +154,8 @@ json monteCarloJson(const MonteCarloResult& r) {
 
 std::string monteCarloTable(const MonteCarloResult& r) {
   // Columns as in Table 2: alpha (arcsec), eps (deg/h), nabla (ug); then phi (arcsec) as an extra.
-  const int order[] = {kAlpha, kAlpha + 1, kAlpha + 2, kEps, kEps + 1, kEps + 2, kNabla, kNabla + 1, kNabla + 2,
-                       kPhi, kPhi + 1, kPhi + 2};
+  const int order[] = {kAlpha, kAlpha + 1, kAlpha + 2, kEps, kEps + 1, kEps + 2,
+                       kNabla, kNabla + 1, kNabla + 2, kPhi, kPhi + 1, kPhi + 2};
   std::string out;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s: %d runs (seed %llu)\n", r.scenario.c_str(), r.runs,
@@ -181,8 +191,9 @@ std::string monteCarloTable(const MonteCarloResult& r) {
   row("in 3 sigma", [&](int i) { return r.states[i].within3Sigma; });
   if (r.lsq) {
     std::snprintf(buf, sizeof buf, "least squares (alpha only, arcsec): mean %.3g %.3g %.3g, std %.3g %.3g %.3g\n",
-                  (*r.lsq)[0].mean / units::kArcsec, (*r.lsq)[1].mean / units::kArcsec, (*r.lsq)[2].mean / units::kArcsec,
-                  (*r.lsq)[0].std / units::kArcsec, (*r.lsq)[1].std / units::kArcsec, (*r.lsq)[2].std / units::kArcsec);
+                  (*r.lsq)[0].mean / units::kArcsec, (*r.lsq)[1].mean / units::kArcsec,
+                  (*r.lsq)[2].mean / units::kArcsec, (*r.lsq)[0].std / units::kArcsec, (*r.lsq)[1].std / units::kArcsec,
+                  (*r.lsq)[2].std / units::kArcsec);
     out += buf;
   }
   return out;

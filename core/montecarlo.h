@@ -46,7 +46,8 @@ struct MonteCarloOptions {
 
 MonteCarloResult runMonteCarlo(const Scenario& sc, const MonteCarloOptions& opt);
 
-/// {"runs", "threads", "seed", "scenario", "states": {NAME: {"mean","std","rms","mean_sigma","nees","within_3sigma","unit"}}, "lsq"}
+/// {"runs", "threads", "seed", "scenario", "states": {NAME:
+/// {"mean","std","rms","mean_sigma","nees","within_3sigma","unit"}}, "lsq"}
 nlohmann::json monteCarloJson(const MonteCarloResult& r);
 /// A text table laid out like Table 2 of the paper (mean and standard deviation per state,
 /// plus the filter's mean sigma and NEES).

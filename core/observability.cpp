@@ -129,7 +129,6 @@ int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
   return r;
 }
 
-
 }  // namespace
 
 ObservabilityReport analyzeObservability(const Scenario& sc, const ObservabilityOptions& opt) {
@@ -162,8 +161,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   const bool details = opt.segmentDetails;
   Eigen::Matrix<double, 6, 12> A = Eigen::Matrix<double, 6, 12>::Zero();
   A.leftCols<6>().setIdentity();
-  StateMat J = StateMat::Zero();        // information about x(0)
-  StateMat P = filter.P();              // the predicted covariance; the filter builds the transitions
+  StateMat J = StateMat::Zero();  // information about x(0)
+  StateMat P = filter.P();        // the predicted covariance; the filter builds the transitions
   symmetrize(P);
   Eigen::Matrix<double, 6, kNumStates> phiTop;
   Eigen::Matrix<double, 6, 6> Qd;
@@ -217,7 +216,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     while (a < tNext - 1e-12) {
       const MotionPiece* piece = nullptr;
       for (const auto& p : traj.pieces())
-        if (a >= p.t0 - 1e-12 && a < p.t1 - 1e-12) { piece = &p; break; }
+        if (a >= p.t0 - 1e-12 && a < p.t1 - 1e-12) {
+          piece = &p;
+          break;
+        }
       const double b = piece ? std::min(tNext, piece->t1) : tNext;
       if (!piece || (piece->rate0 == 0.0 && piece->accel == 0.0)) {
         filter.accumulate(traj.attitude(a), f_n, Vec3::Zero(), b - a);
@@ -307,9 +309,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   if (!opt.runChecks) return rep;
 
   // ---- Plan checks, derived from what the analysis found. ----
-  auto check = [&](std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states, int seg = -1,
-                   std::vector<std::string> args = {}) {
-    rep.checks.push_back({std::move(code), std::move(sev), std::move(msg), std::move(fix), std::move(states), seg, std::move(args)});
+  auto check = [&](std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states,
+                   int seg = -1, std::vector<std::string> args = {}) {
+    rep.checks.push_back(
+        {std::move(code), std::move(sev), std::move(msg), std::move(fix), std::move(states), seg, std::move(args)});
   };
   auto withWeak = [](std::vector<std::string> a, const WeakDirection& w) {
     a.insert(a.end(), w.args.begin(), w.args.end());
@@ -339,7 +342,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
                 " arcsec from the boresight on average, so a turn about the boresight hardly moves them.",
             "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.",
             {kAlpha + 2}, -1,
-            {fmt("%.0f", ratio), fmt("%.3g", rep.finalSigma[kAlpha + 2] / units::kArcsec), fmt("%.1f", meanOffBoresight / units::kArcsec)});
+            {fmt("%.0f", ratio), fmt("%.3g", rep.finalSigma[kAlpha + 2] / units::kArcsec),
+             fmt("%.1f", meanOffBoresight / units::kArcsec)});
     }
   }
   for (const WeakDirection& w : rep.finalWeak) {
@@ -347,9 +351,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
                           std::any_of(w.states.begin(), w.states.end(), [](int s) { return s >= kAlpha; });
     if (phiAlpha && axesN.size() < 2) {
       check("single_rotation_axis", "error",
-            std::string(axesN.empty() ? "The plan has no rotation" : "Every rotation turns about one axis") + ": " + w.text + ".",
-            "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.", w.states, -1,
-            withWeak({axesN.empty() ? "none" : "one"}, w));
+            std::string(axesN.empty() ? "The plan has no rotation" : "Every rotation turns about one axis") + ": " +
+                w.text + ".",
+            "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.", w.states,
+            -1, withWeak({axesN.empty() ? "none" : "one"}, w));
     } else if (static_cast<int>(starIds.size()) < 3) {
       check("few_star_sightings", "error",
             "Only " + std::to_string(starIds.size()) + " distinct star(s) seen: " + w.text + ".",
@@ -357,8 +362,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
             withWeak({std::to_string(starIds.size())}, w));
     } else if (w.states.size() == 1) {
       check("weakly_observable_state", "info", w.text + " over this plan.",
-            "Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T).", w.states, -1,
-            withWeak({}, w));
+            "Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T).",
+            w.states, -1, withWeak({}, w));
     } else {
       check("weak_direction", "warning", w.text + ".",
             "Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis.", w.states, -1,
@@ -366,8 +371,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     }
   }
   if (static_cast<int>(starIds.size()) < 3 &&
-      std::none_of(rep.checks.begin(), rep.checks.end(), [](const PlanCheck& c) { return c.code == "few_star_sightings"; }))
-    check("few_star_sightings", "error", "Only " + std::to_string(starIds.size()) + " distinct star(s) seen in the whole plan.",
+      std::none_of(rep.checks.begin(), rep.checks.end(),
+                   [](const PlanCheck& c) { return c.code == "few_star_sightings"; }))
+    check("few_star_sightings", "error",
+          "Only " + std::to_string(starIds.size()) + " distinct star(s) seen in the whole plan.",
           "Sight at least three different stars, at different attitudes.", {kAlpha, kAlpha + 1, kAlpha + 2}, -1,
           {std::to_string(starIds.size())});
   // Dwells that add no information: no phi/eps/nabla/alpha sigma drops by 1 % over the dwell.
@@ -401,22 +408,24 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     if (crossing < starPeriod)
       check("rotation_loses_star", "warning",
             "Segment " + std::to_string(i + 1) + " sweeps the boresight at " + fmt("%.1f", sweep / units::kDeg) +
-                " deg/s: a star crosses the " + fmt("%.1f", field / units::kDeg) + " deg field in " + fmt("%.2f", crossing) +
-                " s, faster than the " + fmt("%.1f", starPeriod) + " s frame period, so no star is tracked during the turn.",
+                " deg/s: a star crosses the " + fmt("%.1f", field / units::kDeg) + " deg field in " +
+                fmt("%.2f", crossing) + " s, faster than the " + fmt("%.1f", starPeriod) +
+                " s frame period, so no star is tracked during the turn.",
             "Turn slower than " + fmt("%.2f", field / starPeriod / units::kDeg) +
                 " deg/s to keep tracking, or accept re-acquisition after the turn.",
             {}, static_cast<int>(i),
-            {std::to_string(i + 1), fmt("%.1f", sweep / units::kDeg), fmt("%.1f", field / units::kDeg), fmt("%.2f", crossing),
-             fmt("%.1f", starPeriod), fmt("%.2f", field / starPeriod / units::kDeg)});
+            {std::to_string(i + 1), fmt("%.1f", sweep / units::kDeg), fmt("%.1f", field / units::kDeg),
+             fmt("%.2f", crossing), fmt("%.1f", starPeriod), fmt("%.2f", field / starPeriod / units::kDeg)});
   }
   // Catalogue stars: a field too small for the catalogue's density.
   if (sc.star.mode == StarMode::Catalog) {
     const sky::StarAvailability av = sky::assessStarAvailability(sim.scenario());
     if (av.few)
       check("few_catalog_stars", av.emptyDwells > 0 ? "warning" : "info", av.message, av.suggestion, {}, -1,
-            {fmt("%g", sc.star.fieldX / units::kDeg) + "x" + fmt("%g", sc.star.fieldY / units::kDeg), fmt("%.2f", av.expectedInField),
-             fmt("%.1f", sc.star.magnitudeLimit), std::to_string(av.catalogStars), fmt("%.3f", av.perSquareDegree),
-             std::to_string(av.emptyDwells), std::to_string(av.dwells), av.emptySegments});
+            {fmt("%g", sc.star.fieldX / units::kDeg) + "x" + fmt("%g", sc.star.fieldY / units::kDeg),
+             fmt("%.2f", av.expectedInField), fmt("%.1f", sc.star.magnitudeLimit), std::to_string(av.catalogStars),
+             fmt("%.3f", av.perSquareDegree), std::to_string(av.emptyDwells), std::to_string(av.dwells),
+             av.emptySegments});
   }
   // Requested accuracy.
   for (int k = 0; k < kNumStates; ++k) {
@@ -428,19 +437,19 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
           "For a noise-limited state, about " + fmt("%.0f", T * factor) + " s of plan would be needed (" +
               fmt("%.1f", factor) + "x longer), or better stars/sensors.",
           {k}, -1,
-          {name(k), fmt("%.3g", rep.finalSigma[k] * stateScale(k)), std::string(stateUnit(k)), fmt("%.3g", opt.target[k] * stateScale(k)),
-           fmt("%.0f", T * factor), fmt("%.1f", factor)});
+          {name(k), fmt("%.3g", rep.finalSigma[k] * stateScale(k)), std::string(stateUnit(k)),
+           fmt("%.3g", opt.target[k] * stateScale(k)), fmt("%.0f", T * factor), fmt("%.1f", factor)});
   }
   // States the plan does not improve at all.
   for (int k = 0; k < kNumStates; ++k) {
     if (k >= kDv && k < kEps) continue;
-    if (rep.finalDegree[k] < 1.05 &&
-        std::none_of(rep.checks.begin(), rep.checks.end(), [&](const PlanCheck& c) {
+    if (rep.finalDegree[k] < 1.05 && std::none_of(rep.checks.begin(), rep.checks.end(), [&](const PlanCheck& c) {
           return std::find(c.states.begin(), c.states.end(), k) != c.states.end();
         }))
-      check("state_not_improved", "warning", name(k) + " ends with almost its initial uncertainty (degree " +
-                                                 fmt("%.2f", rep.finalDegree[k]) + ").",
-            "See the weak directions: the plan does not excite this state.", {k}, -1, {name(k), fmt("%.2f", rep.finalDegree[k])});
+      check("state_not_improved", "warning",
+            name(k) + " ends with almost its initial uncertainty (degree " + fmt("%.2f", rep.finalDegree[k]) + ").",
+            "See the weak directions: the plan does not excite this state.", {k}, -1,
+            {name(k), fmt("%.2f", rep.finalDegree[k])});
   }
   return rep;
 }
@@ -448,7 +457,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
 std::vector<WhatIfRow> compareObservability(const ObservabilityReport& a, const ObservabilityReport& b) {
   std::vector<WhatIfRow> rows;
   for (int k = 0; k < kNumStates; ++k)
-    rows.push_back({k, a.finalSigma[k], b.finalSigma[k], a.finalSigma[k] > 0 ? b.finalSigma[k] / a.finalSigma[k] : 0.0});
+    rows.push_back(
+        {k, a.finalSigma[k], b.finalSigma[k], a.finalSigma[k] > 0 ? b.finalSigma[k] / a.finalSigma[k] : 0.0});
   return rows;
 }
 
@@ -462,8 +472,13 @@ json observabilityJson(const ObservabilityReport& r) {
   for (const auto& s : r.segments) {
     json w = json::array();
     for (const auto& d : s.weak) w.push_back(d.text);
-    segs.push_back({{"segment", s.segment}, {"end_s", s.end}, {"rank", s.rank}, {"sigma", states(s.sigma, true)},
-                    {"degree", states(s.degree, false)}, {"weak_directions", w}, {"star_sightings", s.starSightings}});
+    segs.push_back({{"segment", s.segment},
+                    {"end_s", s.end},
+                    {"rank", s.rank},
+                    {"sigma", states(s.sigma, true)},
+                    {"degree", states(s.degree, false)},
+                    {"weak_directions", w},
+                    {"star_sightings", s.starSightings}});
   }
   json checks = json::array();
   for (const auto& c : r.checks) {
@@ -477,7 +492,8 @@ json observabilityJson(const ObservabilityReport& r) {
   for (int i = 0; i < kNumStates; ++i) units[name(i)] = std::string(stateUnit(i));
   return {{"schema_version", 1},
           {"segments", segs},
-          {"final", {{"sigma", states(r.finalSigma, true)}, {"degree", states(r.finalDegree, false)}, {"rank", r.finalRank}}},
+          {"final",
+           {{"sigma", states(r.finalSigma, true)}, {"degree", states(r.finalDegree, false)}, {"rank", r.finalRank}}},
           {"checks", checks},
           {"units", units},
           {"degree_definition", "sqrt(P0_ii / P_ii(t))"}};

@@ -41,10 +41,10 @@ struct ObservabilityOptions {
 /// A weak direction: states only a combination of which is known (a small eigenvalue of the
 /// posterior correlation matrix), or a single state the plan barely improves.
 struct WeakDirection {
-  double information = 0.0;          ///< correlation eigenvalue (coupling) or degree (single state)
+  double information = 0.0;  ///< correlation eigenvalue (coupling) or degree (single state)
   StateVec vector = StateVec::Zero();
-  std::string text;                  ///< e.g. "phi_U and alpha_z move together: only their sum is seen"
-  std::vector<int> states;           ///< the states that make up the direction (|component| > 0.3)
+  std::string text;         ///< e.g. "phi_U and alpha_z move together: only their sum is seen"
+  std::vector<int> states;  ///< the states that make up the direction (|component| > 0.3)
   /// text's form and number, for a user interface's own language: {"sum" | "difference" |
   /// "combination", eigenvalue} for a coupling of states, {"weak", degree} for a single state.
   std::vector<std::string> args;
@@ -52,13 +52,13 @@ struct WeakDirection {
 
 struct SegmentObservability {
   int segment = 0;
-  double end = 0.0;                  ///< s
+  double end = 0.0;  ///< s
   int rank = 0;
-  StateVec sigma = StateVec::Zero(); ///< predicted 1-sigma at the segment end, SI
+  StateVec sigma = StateVec::Zero();  ///< predicted 1-sigma at the segment end, SI
   StateVec degree = StateVec::Zero();
   Eigen::Matrix<double, kNumStates, 1> eigenvalues = Eigen::Matrix<double, kNumStates, 1>::Zero();
   std::vector<WeakDirection> weak;
-  int starSightings = 0;             ///< star measurements so far
+  int starSightings = 0;  ///< star measurements so far
 };
 
 struct PlanCheck {
@@ -67,7 +67,7 @@ struct PlanCheck {
   std::string message;
   std::string fix;
   std::vector<int> states;
-  int segment = -1;      ///< the segment it points at, or -1
+  int segment = -1;  ///< the segment it points at, or -1
   /// The numbers and names of message and fix, in order, for a user interface's own language
   /// (by code; a weak direction's args end the list). Not part of the JSON.
   std::vector<std::string> args;

@@ -35,12 +35,9 @@ Plan Plan::paperDefault() {
     s.label = label;
     return s;
   };
-  p.segments = {hold(300.0),
-                rot("z", Vec3::UnitZ(), 15.0, 6.0, "heading +90 deg"),
-                hold(500.0),
-                rot("y", Vec3::UnitY(), 15.0, 3.0, "roll +45 deg"),
-                hold(800.0),
-                rot("y", Vec3::UnitY(), -15.0, 3.0, "roll -45 deg"),
+  p.segments = {hold(300.0), rot("z", Vec3::UnitZ(), 15.0, 6.0, "heading +90 deg"),
+                hold(500.0), rot("y", Vec3::UnitY(), 15.0, 3.0, "roll +45 deg"),
+                hold(800.0), rot("y", Vec3::UnitY(), -15.0, 3.0, "roll -45 deg"),
                 hold(1000.0)};
   return p;
 }
@@ -110,10 +107,12 @@ void Plan::validate() const {
         if (!s.duration && !s.angle) throw InputError(p + ".duration_s: expected a duration in s (or angle_deg)");
         double d = 0;
         if (s.duration) {
-          if (!finitePos(*s.duration)) throw InputError(p + ".duration_s: expected a positive duration of at least 0.001 s");
+          if (!finitePos(*s.duration))
+            throw InputError(p + ".duration_s: expected a positive duration of at least 0.001 s");
           d = *s.duration;
         } else {
-          if (!std::isfinite(*s.angle) || *s.angle == 0.0) throw InputError(p + ".angle_deg: expected a non-zero angle");
+          if (!std::isfinite(*s.angle) || *s.angle == 0.0)
+            throw InputError(p + ".angle_deg: expected a non-zero angle");
           if ((*s.angle > 0) != (s.rate > 0))
             throw InputError(p + ".angle_deg: the angle and rate_deg_s have opposite signs");
           d = *s.angle / s.rate;
@@ -123,23 +122,28 @@ void Plan::validate() const {
         break;
       }
       case SegmentType::RotateTo: {
-        if (!rateOk(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a positive rate from 0.001 to 1000 deg/s");
+        if (!rateOk(s.maxRate))
+          throw InputError(p + ".max_rate_deg_s: expected a positive rate from 0.001 to 1000 deg/s");
         if (s.maxAccel && !accelOk(*s.maxAccel))
           throw InputError(p + ".max_accel_deg_s2: expected an angular acceleration from 0.001 to 10000 deg/s^2");
         if (!std::isfinite(s.target.pitch) || !std::isfinite(s.target.roll) || !std::isfinite(s.target.yaw))
           throw InputError(p + ".attitude_deg: expected finite angles");
         if (std::abs(s.target.pitch) > M_PI / 2 + 1e-12)
           throw InputError(p + ".attitude_deg: pitch must lie in [-90, 90] deg");
-        if (std::abs(s.target.roll) > M_PI + 1e-12) throw InputError(p + ".attitude_deg: roll must lie in [-180, 180] deg");
-        if (std::abs(s.target.yaw) > 2 * M_PI + 1e-12) throw InputError(p + ".attitude_deg: yaw must lie in [-360, 360] deg");
+        if (std::abs(s.target.roll) > M_PI + 1e-12)
+          throw InputError(p + ".attitude_deg: roll must lie in [-180, 180] deg");
+        if (std::abs(s.target.yaw) > 2 * M_PI + 1e-12)
+          throw InputError(p + ".attitude_deg: yaw must lie in [-360, 360] deg");
         break;
       }
       case SegmentType::PointAt: {
         if (s.star.empty()) throw InputError(p + ".star: expected a catalogue id or name such as \"HR7001\"");
-        if (!rateOk(s.maxRate)) throw InputError(p + ".max_rate_deg_s: expected a positive rate from 0.001 to 1000 deg/s");
+        if (!rateOk(s.maxRate))
+          throw InputError(p + ".max_rate_deg_s: expected a positive rate from 0.001 to 1000 deg/s");
         if (s.maxAccel && !accelOk(*s.maxAccel))
           throw InputError(p + ".max_accel_deg_s2: expected an angular acceleration from 0.001 to 10000 deg/s^2");
-        if (s.roll && !(std::abs(*s.roll) <= 2 * M_PI + 1e-12)) throw InputError(p + ".roll_deg: expected an angle in [-360, 360] deg");
+        if (s.roll && !(std::abs(*s.roll) <= 2 * M_PI + 1e-12))
+          throw InputError(p + ".roll_deg: expected an angle in [-360, 360] deg");
         break;
       }
     }
@@ -166,8 +170,10 @@ Plan Plan::withDurations() const {
     }
     // Only holds carry absolute times; the others' durations follow from the segment alone, so
     // the running time is needed only up to the next until_s.
-    if (s.type == SegmentType::Hold) t += *s.duration;
-    else if (s.type == SegmentType::Rotate) t += s.duration ? *s.duration : *s.angle / s.rate;
+    if (s.type == SegmentType::Hold)
+      t += *s.duration;
+    else if (s.type == SegmentType::Rotate)
+      t += s.duration ? *s.duration : *s.angle / s.rate;
     else if (s.type == SegmentType::PointAt)
       throw InputError("plan: resolve point_at segments (sky::resolvePointing) before converting holds to durations");
     else {
@@ -186,7 +192,8 @@ Plan Plan::fromJson(const json& j, const std::string& where) {
   const auto ver = jsonu::uintOr(j, "schema_version", where, 1);
   if (ver != 1) throw InputError(where + ".schema_version: expected 1, got " + std::to_string(ver));
   Plan p;
-  if (jsonu::has(j, "initial_attitude_deg")) p.initialAttitude = eulerFromJson(j.at("initial_attitude_deg"), where + ".initial_attitude_deg");
+  if (jsonu::has(j, "initial_attitude_deg"))
+    p.initialAttitude = eulerFromJson(j.at("initial_attitude_deg"), where + ".initial_attitude_deg");
   if (!jsonu::has(j, "segments") || !j.at("segments").is_array())
     jsonu::fail(where + ".segments", "an array of segments", jsonu::has(j, "segments") ? &j.at("segments") : nullptr);
   const json& segs = j.at("segments");
@@ -208,10 +215,14 @@ Plan Plan::fromJson(const json& j, const std::string& where) {
       const json& ax = o.at("axis");
       if (ax.is_string()) {
         const std::string a = ax.get<std::string>();
-        if (a == "x") s.axis = Vec3::UnitX();
-        else if (a == "y") s.axis = Vec3::UnitY();
-        else if (a == "z") s.axis = Vec3::UnitZ();
-        else jsonu::fail(sp + ".axis", "\"x\", \"y\", \"z\" or [x, y, z]", &ax);
+        if (a == "x")
+          s.axis = Vec3::UnitX();
+        else if (a == "y")
+          s.axis = Vec3::UnitY();
+        else if (a == "z")
+          s.axis = Vec3::UnitZ();
+        else
+          jsonu::fail(sp + ".axis", "\"x\", \"y\", \"z\" or [x, y, z]", &ax);
         s.axisName = a;
       } else {
         const auto v = jsonu::vec3(o, "axis", sp);
@@ -226,7 +237,8 @@ Plan Plan::fromJson(const json& j, const std::string& where) {
     } else if (type == "rotate_to") {
       s.type = SegmentType::RotateTo;
       jsonu::onlyKeys(o, {"type", "label", "attitude_deg", "max_rate_deg_s", "max_accel_deg_s2"}, sp);
-      if (!jsonu::has(o, "attitude_deg")) jsonu::fail(sp + ".attitude_deg", "[pitch, roll, yaw] in degrees (field is missing)");
+      if (!jsonu::has(o, "attitude_deg"))
+        jsonu::fail(sp + ".attitude_deg", "[pitch, roll, yaw] in degrees (field is missing)");
       s.target = eulerFromJson(o.at("attitude_deg"), sp + ".attitude_deg");
       s.maxRate = jsonu::number(o, "max_rate_deg_s", sp) * kDeg;
       if (auto a = jsonu::optNumber(o, "max_accel_deg_s2", sp)) s.maxAccel = *a * kDeg;
@@ -264,8 +276,10 @@ json Plan::toJson() const {
         if (s.duration) o["duration_s"] = *s.duration;
         break;
       case SegmentType::Rotate:
-        if (s.axisName == "x" || s.axisName == "y" || s.axisName == "z") o["axis"] = s.axisName;
-        else o["axis"] = json::array({s.axis.x(), s.axis.y(), s.axis.z()});
+        if (s.axisName == "x" || s.axisName == "y" || s.axisName == "z")
+          o["axis"] = s.axisName;
+        else
+          o["axis"] = json::array({s.axis.x(), s.axis.y(), s.axis.z()});
         o["rate_deg_s"] = s.rate / kDeg;
         if (s.duration) o["duration_s"] = *s.duration;
         if (s.angle) o["angle_deg"] = *s.angle / kDeg;
@@ -381,8 +395,9 @@ Trajectory::Trajectory(const Plan& plan) {
   duration_ = t;
   if (pieces_.empty()) throw InputError("plan: the segments add up to zero duration");
   if (!(t <= Plan::kMaxDuration))
-    throw InputError("plan: the segments (with their turns) add up to " + std::to_string(t) + " s, more than the limit of " +
-                     std::to_string(static_cast<int>(Plan::kMaxDuration)) + " s (1 day)");
+    throw InputError("plan: the segments (with their turns) add up to " + std::to_string(t) +
+                     " s, more than the limit of " + std::to_string(static_cast<int>(Plan::kMaxDuration)) +
+                     " s (1 day)");
 }
 
 const MotionPiece& Trajectory::pieceAt(double t) const {
@@ -390,9 +405,16 @@ const MotionPiece& Trajectory::pieceAt(double t) const {
   if (cursor_ >= n) cursor_ = 0;
   if (t >= pieces_[cursor_].t0 && t < pieces_[cursor_].t1) return pieces_[cursor_];
   if (cursor_ + 1 < n && t >= pieces_[cursor_ + 1].t0 && t < pieces_[cursor_ + 1].t1) return pieces_[++cursor_];
-  if (t <= pieces_.front().t0) { cursor_ = 0; return pieces_.front(); }
-  if (t >= pieces_.back().t1) { cursor_ = n - 1; return pieces_.back(); }
-  auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double v, const MotionPiece& p) { return v < p.t1; });
+  if (t <= pieces_.front().t0) {
+    cursor_ = 0;
+    return pieces_.front();
+  }
+  if (t >= pieces_.back().t1) {
+    cursor_ = n - 1;
+    return pieces_.back();
+  }
+  auto it =
+      std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double v, const MotionPiece& p) { return v < p.t1; });
   cursor_ = static_cast<std::size_t>(it - pieces_.begin());
   if (cursor_ >= n) cursor_ = n - 1;
   return pieces_[cursor_];

@@ -26,34 +26,37 @@ enum class SegmentType { Hold, Rotate, RotateTo, PointAt };
 
 struct Segment {
   SegmentType type = SegmentType::Hold;
-  std::string label;                    ///< optional, shown to the operator
+  std::string label;  ///< optional, shown to the operator
   // hold
-  std::optional<double> duration;       ///< s (hold, rotate)
-  std::optional<double> until;          ///< s, absolute end time (hold only)
+  std::optional<double> duration;  ///< s (hold, rotate)
+  std::optional<double> until;     ///< s, absolute end time (hold only)
   // rotate
-  Vec3 axis = Vec3::UnitZ();            ///< body axis, unit vector
-  std::string axisName = "z";           ///< "x", "y", "z" or "vector"
-  double rate = 0.0;                    ///< rad/s, signed (rotate)
-  std::optional<double> angle;          ///< rad, signed (rotate): duration = angle / rate
+  Vec3 axis = Vec3::UnitZ();    ///< body axis, unit vector
+  std::string axisName = "z";   ///< "x", "y", "z" or "vector"
+  double rate = 0.0;            ///< rad/s, signed (rotate)
+  std::optional<double> angle;  ///< rad, signed (rotate): duration = angle / rate
   // rotate_to
-  Euler target;                         ///< target attitude (rotate_to; point_at once resolved)
-  double maxRate = 0.0;                 ///< rad/s (rotate_to, point_at), > 0
-  std::optional<double> maxAccel;       ///< rad/s^2 (rotate_to, point_at), optional
+  Euler target;                    ///< target attitude (rotate_to; point_at once resolved)
+  double maxRate = 0.0;            ///< rad/s (rotate_to, point_at), > 0
+  std::optional<double> maxAccel;  ///< rad/s^2 (rotate_to, point_at), optional
   // point_at (maxRate and maxAccel as for rotate_to)
-  std::string star;                     ///< catalogue id or name, e.g. "HR7001" (point_at; kept when resolved)
-  std::optional<double> roll;           ///< rad, turn about the boresight (point_at); unset = smallest turn
+  std::string star;            ///< catalogue id or name, e.g. "HR7001" (point_at; kept when resolved)
+  std::optional<double> roll;  ///< rad, turn about the boresight (point_at); unset = smallest turn
 };
 
 /// One piece of motion with a quadratic angle profile about a fixed body axis.
 struct MotionPiece {
-  double t0 = 0.0, t1 = 0.0;  ///< s
-  Mat3 C0 = Mat3::Identity(); ///< C_n_m at t0
-  Vec3 axis = Vec3::UnitZ();  ///< body axis
-  double theta0 = 0.0;        ///< angle at t0 relative to C0 (always 0)
-  double rate0 = 0.0;         ///< rad/s at t0
-  double accel = 0.0;         ///< rad/s^2
-  int segment = 0;            ///< index of the plan segment it belongs to
-  double angleAt(double t) const { const double tau = t - t0; return rate0 * tau + 0.5 * accel * tau * tau; }
+  double t0 = 0.0, t1 = 0.0;   ///< s
+  Mat3 C0 = Mat3::Identity();  ///< C_n_m at t0
+  Vec3 axis = Vec3::UnitZ();   ///< body axis
+  double theta0 = 0.0;         ///< angle at t0 relative to C0 (always 0)
+  double rate0 = 0.0;          ///< rad/s at t0
+  double accel = 0.0;          ///< rad/s^2
+  int segment = 0;             ///< index of the plan segment it belongs to
+  double angleAt(double t) const {
+    const double tau = t - t0;
+    return rate0 * tau + 0.5 * accel * tau * tau;
+  }
   double rateAt(double t) const { return rate0 + accel * (t - t0); }
 };
 
@@ -61,9 +64,9 @@ struct MotionPiece {
 struct SegmentSpan {
   double start = 0.0, end = 0.0;  ///< s
   Euler startAttitude, endAttitude;
-  Vec3 axis = Vec3::UnitZ();      ///< body axis of the motion (hold: none, left at z)
-  double angle = 0.0;             ///< rad turned (signed)
-  double peakRate = 0.0;          ///< rad/s
+  Vec3 axis = Vec3::UnitZ();  ///< body axis of the motion (hold: none, left at z)
+  double angle = 0.0;         ///< rad turned (signed)
+  double peakRate = 0.0;      ///< rad/s
 };
 
 class Plan {

@@ -17,10 +17,10 @@ std::uint64_t splitmix(std::uint64_t& x) {
 // Ziggurat tables for the normal density f(x) = exp(-x^2/2), 128 layers.
 struct Ziggurat {
   static constexpr int kN = 128;
-  static constexpr double kR = 3.442619855899;        // start of the tail
-  static constexpr double kV = 9.91256303526217e-3;   // area of each layer
-  std::array<double, kN + 1> x{};                     // layer edges, x[0] = V/f(R) (base), x[kN] = 0
-  std::array<double, kN + 1> f{};                     // f(x[i])
+  static constexpr double kR = 3.442619855899;       // start of the tail
+  static constexpr double kV = 9.91256303526217e-3;  // area of each layer
+  std::array<double, kN + 1> x{};                    // layer edges, x[0] = V/f(R) (base), x[kN] = 0
+  std::array<double, kN + 1> f{};                    // f(x[i])
   Ziggurat() {
     const double fr = std::exp(-0.5 * kR * kR);
     x[0] = kV / fr;
@@ -50,11 +50,11 @@ double Rng::normalSlow(std::uint64_t first) {
   const Ziggurat& z = zig();
   for (bool again = false;; again = true) {
     const std::uint64_t bits = again ? next() : first;
-    const int i = static_cast<int>(bits & 0x7f);             // layer
+    const int i = static_cast<int>(bits & 0x7f);  // layer
     const double sign = (bits & 0x80) ? -1.0 : 1.0;
     const double u = static_cast<double>(bits >> 11) * 0x1.0p-53;  // [0,1)
     const double xx = u * z.x[i];
-    if (xx < z.x[i + 1]) return sign * xx;                   // inside the rectangle core
+    if (xx < z.x[i + 1]) return sign * xx;  // inside the rectangle core
     if (i == 0) {
       // Tail beyond R (Marsaglia 1964).
       double a, b;

@@ -9,7 +9,6 @@
 
 namespace starcal {
 
-
 class Rng {
  public:
   explicit Rng(std::uint64_t seed = 1) { reseed(seed); }

@@ -31,7 +31,9 @@ const char* modeName(StarMode m) {
   }
   return "?";
 }
-const char* modelName(MeasurementModel m) { return m == MeasurementModel::Relinearized ? "relinearized" : "paper_linear"; }
+const char* modelName(MeasurementModel m) {
+  return m == MeasurementModel::Relinearized ? "relinearized" : "paper_linear";
+}
 
 }  // namespace
 
@@ -64,8 +66,10 @@ void Scenario::validate() const {
   };
   if (!(site.lat >= -M_PI / 2 && site.lat <= M_PI / 2)) bad("site.lat_deg", "expected a latitude in [-90, 90] deg");
   if (std::abs(site.lat) > 89.0 * kDeg) bad("site.lat_deg", "the ENU mechanization needs |latitude| <= 89 deg");
-  if (!(site.lon >= -360 * kDeg && site.lon <= 360 * kDeg)) bad("site.lon_deg", "expected a longitude in [-360, 360] deg");
-  if (!(site.height > -1000 && site.height < 20000)) bad("site.height_m", "expected a height between -1000 and 20000 m");
+  if (!(site.lon >= -360 * kDeg && site.lon <= 360 * kDeg))
+    bad("site.lon_deg", "expected a longitude in [-360, 360] deg");
+  if (!(site.height > -1000 && site.height < 20000))
+    bad("site.height_m", "expected a height between -1000 and 20000 m");
   if (!(imu.rateHz >= 1 && imu.rateHz <= 10000)) bad("imu.rate_hz", "expected 1 to 10000 Hz");
   nonneg(imu.arw, "imu.arw_deg_sqrt_h");
   nonneg(imu.vrw, "imu.vrw_ug_sqrt_hz");
@@ -77,16 +81,20 @@ void Scenario::validate() const {
   atMost(imu.arw, 10 * kDegPerSqrtHour, "imu.arw_deg_sqrt_h", "10 deg/sqrt(h)");
   atMost(imu.accelBias, 1e5 * kMicroG, "imu.accel_bias_ug", "+-1e5 ug (0.1 g)");
   atMost(imu.vrw, 1e5 * kMicroGPerSqrtHz, "imu.vrw_ug_sqrt_hz", "1e5 ug/sqrt(Hz)");
-  if (!(star.fieldX >= 0.01 * kDeg && star.fieldX < 60 * kDeg)) bad("star_sensor.field_deg", "expected a width in [0.01, 60) deg");
-  if (!(star.fieldY >= 0.01 * kDeg && star.fieldY < 60 * kDeg)) bad("star_sensor.field_deg", "expected a height in [0.01, 60) deg");
+  if (!(star.fieldX >= 0.01 * kDeg && star.fieldX < 60 * kDeg))
+    bad("star_sensor.field_deg", "expected a width in [0.01, 60) deg");
+  if (!(star.fieldY >= 0.01 * kDeg && star.fieldY < 60 * kDeg))
+    bad("star_sensor.field_deg", "expected a height in [0.01, 60) deg");
   if (!(star.rateHz >= 0.001 && star.rateHz <= imu.rateHz))
     bad("star_sensor.rate_hz", "expected a rate in [0.001, imu.rate_hz] Hz");
-  if (!(star.changeInterval > 0 && star.changeInterval <= 1e6)) bad("star_sensor.change_interval_s", "expected an interval in (0, 1e6] s");
+  if (!(star.changeInterval > 0 && star.changeInterval <= 1e6))
+    bad("star_sensor.change_interval_s", "expected an interval in (0, 1e6] s");
   if (!(star.noiseX > 0 && star.noiseY > 0 && star.noiseX < 3600 * kArcsec && star.noiseY < 3600 * kArcsec))
     bad("star_sensor.noise_arcsec_3sigma", "expected a positive noise below 3600 arcsec");
   if (star.installation.cwiseAbs().maxCoeff() > 20 * kDeg || !star.installation.allFinite())
     bad("star_sensor.installation_error_arcmin", "expected angles below 1200 arcmin (20 deg)");
-  if (star.mode == StarMode::Boresight && !(star.boresightRadius >= 0 && star.boresightRadius < 0.5 * std::min(star.fieldX, star.fieldY)))
+  if (star.mode == StarMode::Boresight &&
+      !(star.boresightRadius >= 0 && star.boresightRadius < 0.5 * std::min(star.fieldX, star.fieldY)))
     bad("star_sensor.boresight_radius_arcsec", "expected a radius inside the field");
   if (star.starsPerFrame < 1 || star.starsPerFrame > 50) bad("star_sensor.stars_per_frame", "expected 1 to 50");
   if (!(alphaTolerance > 0 && alphaTolerance <= 3600 * kArcsec))
@@ -95,15 +103,19 @@ void Scenario::validate() const {
     bad("verdict.sigma_targets", "expected 1-sigma targets >= 0");
   if (!misalignment.allFinite() || misalignment.cwiseAbs().maxCoeff() > 5 * kDeg)
     bad("initial_misalignment_deg", "expected angles below 5 deg (the error model is linear)");
-  if (!(zeroVelocityInterval > 0 && zeroVelocityInterval <= 3600)) bad("zero_velocity.interval_s", "expected an interval in (0, 3600] s");
-  if (!(zeroVelocitySigma > 0 && zeroVelocitySigma <= 10)) bad("zero_velocity.sigma_m_s", "expected a sigma in (0, 10] m/s");
+  if (!(zeroVelocityInterval > 0 && zeroVelocityInterval <= 3600))
+    bad("zero_velocity.interval_s", "expected an interval in (0, 3600] s");
+  if (!(zeroVelocitySigma > 0 && zeroVelocitySigma <= 10))
+    bad("zero_velocity.sigma_m_s", "expected a sigma in (0, 10] m/s");
   if (!(filter.covarianceInterval > 0 && filter.covarianceInterval <= 10))
     bad("filter.covariance_interval_s", "expected an interval in (0, 10] s");
-  if (!(filter.gateChi2 >= 0 && filter.gateChi2 <= 1e6)) bad("filter.gate_chi2", "expected 0 (off) or a threshold up to 1e6");
+  if (!(filter.gateChi2 >= 0 && filter.gateChi2 <= 1e6))
+    bad("filter.gate_chi2", "expected 0 (off) or a threshold up to 1e6");
   if (!(filter.timeOffsetSigma > 0 && filter.timeOffsetSigma <= 10))
     bad("filter.time_offset_sigma_ms", "expected a 1-sigma in (0, 10000] ms");
   auto positive = [&](const std::optional<Vec3>& v, double hi, const char* f, const char* range) {
-    if (v && !(v->allFinite() && v->minCoeff() > 0)) bad(f, "expected positive 1-sigma values (a zero sigma would fix the state)");
+    if (v && !(v->allFinite() && v->minCoeff() > 0))
+      bad(f, "expected positive 1-sigma values (a zero sigma would fix the state)");
     if (v && v->maxCoeff() > hi) bad(f, std::string("expected 1-sigma values up to ") + range);
   };
   positive(filter.p0Phi, 36000 * kArcsec, "filter.p0.phi_arcsec", "36000 arcsec (10 deg)");
@@ -124,7 +136,8 @@ void Scenario::validate() const {
   if (!(sky.elevationMask >= -10 * kDeg && sky.elevationMask <= 89 * kDeg))
     bad("sky.elevation_mask_deg", "expected -10 to 89 deg");
   if (!(sky.sunExclusion >= 0 && sky.sunExclusion <= 180 * kDeg)) bad("sky.sun_exclusion_deg", "expected 0 to 180 deg");
-  if (!(sky.moonExclusion >= 0 && sky.moonExclusion <= 180 * kDeg)) bad("sky.moon_exclusion_deg", "expected 0 to 180 deg");
+  if (!(sky.moonExclusion >= 0 && sky.moonExclusion <= 180 * kDeg))
+    bad("sky.moon_exclusion_deg", "expected 0 to 180 deg");
   if (sky.sunMaxElevation && !(std::abs(*sky.sunMaxElevation) <= 90 * kDeg))
     bad("sky.sun_max_elevation_deg", "expected -90 to 90 deg");
   if (!(sky.pressureHpa == 0 || (sky.pressureHpa >= 500 && sky.pressureHpa <= 1100)))
@@ -151,9 +164,27 @@ void Scenario::validate() const {
 Scenario Scenario::fromJson(const json& j, const std::string& w, const std::string& baseDir) {
   using namespace jsonu;
   object(j, w);
-  onlyKeys(j, {"schema_version", "name", "description", "preset", "site", "epoch_utc", "seed", "truth_mode", "imu",
-               "star_sensor", "initial_misalignment_deg", "zero_velocity", "filter", "plan", "plan_file", "sky", "lsq_baseline",
-               "alignment", "device", "verdict"},
+  onlyKeys(j,
+           {"schema_version",
+            "name",
+            "description",
+            "preset",
+            "site",
+            "epoch_utc",
+            "seed",
+            "truth_mode",
+            "imu",
+            "star_sensor",
+            "initial_misalignment_deg",
+            "zero_velocity",
+            "filter",
+            "plan",
+            "plan_file",
+            "sky",
+            "lsq_baseline",
+            "alignment",
+            "device",
+            "verdict"},
            w);
   const auto ver = uintOr(j, "schema_version", w, 1);
   if (ver != 1) throw InputError(w + ".schema_version: expected 1, got " + std::to_string(ver));
@@ -178,9 +209,12 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   s.seed = uintOr(j, "seed", w, s.seed);
   if (has(j, "truth_mode")) {
     const std::string m = string(j, "truth_mode", w);
-    if (m == "fixed") s.truth = TruthMode::Fixed;
-    else if (m == "drawn") s.truth = TruthMode::Drawn;
-    else fail(w + ".truth_mode", "\"fixed\" or \"drawn\"", &j.at("truth_mode"));
+    if (m == "fixed")
+      s.truth = TruthMode::Fixed;
+    else if (m == "drawn")
+      s.truth = TruthMode::Drawn;
+    else
+      fail(w + ".truth_mode", "\"fixed\" or \"drawn\"", &j.at("truth_mode"));
   }
   if (has(j, "imu")) {
     const std::string p = w + ".imu";
@@ -195,34 +229,43 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   if (has(j, "star_sensor")) {
     const std::string p = w + ".star_sensor";
     const json& o = object(j.at("star_sensor"), p);
-    onlyKeys(o, {"field_deg", "rate_hz", "change_interval_s", "installation_error_arcmin", "noise_arcsec_3sigma",
-                 "mode", "boresight_radius_arcsec", "stars_per_frame", "catalog", "magnitude_limit"},
+    onlyKeys(o,
+             {"field_deg", "rate_hz", "change_interval_s", "installation_error_arcmin", "noise_arcsec_3sigma", "mode",
+              "boresight_radius_arcsec", "stars_per_frame", "catalog", "magnitude_limit"},
              p);
     if (has(o, "field_deg")) {
       const json& f = o.at("field_deg");
-      if (f.is_number()) s.star.fieldX = s.star.fieldY = number(o, "field_deg", p) * kDeg;
+      if (f.is_number())
+        s.star.fieldX = s.star.fieldY = number(o, "field_deg", p) * kDeg;
       else if (f.is_array() && f.size() == 2 && f[0].is_number() && f[1].is_number()) {
         s.star.fieldX = f[0].get<double>() * kDeg;
         s.star.fieldY = f[1].get<double>() * kDeg;
-      } else fail(p + ".field_deg", "a number or [width, height] in deg", &f);
+      } else
+        fail(p + ".field_deg", "a number or [width, height] in deg", &f);
     }
     s.star.rateHz = numberOr(o, "rate_hz", p, s.star.rateHz);
     s.star.changeInterval = numberOr(o, "change_interval_s", p, s.star.changeInterval);
     s.star.installation = vec(vec3Or(o, "installation_error_arcmin", p, arr(s.star.installation, kArcmin)), kArcmin);
     if (has(o, "noise_arcsec_3sigma")) {
       const json& f = o.at("noise_arcsec_3sigma");
-      if (f.is_number()) s.star.noiseX = s.star.noiseY = number(o, "noise_arcsec_3sigma", p) / 3.0 * kArcsec;
+      if (f.is_number())
+        s.star.noiseX = s.star.noiseY = number(o, "noise_arcsec_3sigma", p) / 3.0 * kArcsec;
       else if (f.is_array() && f.size() == 2 && f[0].is_number() && f[1].is_number()) {
         s.star.noiseX = f[0].get<double>() / 3.0 * kArcsec;
         s.star.noiseY = f[1].get<double>() / 3.0 * kArcsec;
-      } else fail(p + ".noise_arcsec_3sigma", "a number or [x, y] in arcsec (3 sigma)", &f);
+      } else
+        fail(p + ".noise_arcsec_3sigma", "a number or [x, y] in arcsec (3 sigma)", &f);
     }
     if (has(o, "mode")) {
       const std::string m = string(o, "mode", p);
-      if (m == "synthetic") s.star.mode = StarMode::Synthetic;
-      else if (m == "boresight") s.star.mode = StarMode::Boresight;
-      else if (m == "catalog") s.star.mode = StarMode::Catalog;
-      else fail(p + ".mode", "\"synthetic\", \"boresight\" or \"catalog\"", &o.at("mode"));
+      if (m == "synthetic")
+        s.star.mode = StarMode::Synthetic;
+      else if (m == "boresight")
+        s.star.mode = StarMode::Boresight;
+      else if (m == "catalog")
+        s.star.mode = StarMode::Catalog;
+      else
+        fail(p + ".mode", "\"synthetic\", \"boresight\" or \"catalog\"", &o.at("mode"));
     }
     s.star.boresightRadius = numberOr(o, "boresight_radius_arcsec", p, s.star.boresightRadius / kArcsec) * kArcsec;
     const std::uint64_t spf = uintOr(o, "stars_per_frame", p, static_cast<std::uint64_t>(s.star.starsPerFrame));
@@ -239,9 +282,12 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   }
   if (has(j, "alignment")) {
     const std::string a = string(j, "alignment", w);
-    if (a == "given") s.alignment = AlignmentMode::Given;
-    else if (a == "from_data") s.alignment = AlignmentMode::FromData;
-    else fail(w + ".alignment", "\"given\" or \"from_data\"", &j.at("alignment"));
+    if (a == "given")
+      s.alignment = AlignmentMode::Given;
+    else if (a == "from_data")
+      s.alignment = AlignmentMode::FromData;
+    else
+      fail(w + ".alignment", "\"given\" or \"from_data\"", &j.at("alignment"));
   }
   if (has(j, "device")) {
     const std::string p = w + ".device";
@@ -249,14 +295,17 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
     onlyKeys(o, {"star_vectors"}, p);
     if (has(o, "star_vectors")) {
       const std::string v = string(o, "star_vectors", p);
-      if (v == "observed") s.starVectors = StarVectors::Observed;
-      else if (v == "astrometric") s.starVectors = StarVectors::Astrometric;
-      else if (v == "geometric") s.starVectors = StarVectors::Geometric;
-      else fail(p + ".star_vectors", "\"observed\", \"astrometric\" or \"geometric\"", &o.at("star_vectors"));
+      if (v == "observed")
+        s.starVectors = StarVectors::Observed;
+      else if (v == "astrometric")
+        s.starVectors = StarVectors::Astrometric;
+      else if (v == "geometric")
+        s.starVectors = StarVectors::Geometric;
+      else
+        fail(p + ".star_vectors", "\"observed\", \"astrometric\" or \"geometric\"", &o.at("star_vectors"));
     }
   }
-  if (has(j, "initial_misalignment_deg"))
-    s.misalignment = vec(vec3(j, "initial_misalignment_deg", w), kDeg);
+  if (has(j, "initial_misalignment_deg")) s.misalignment = vec(vec3(j, "initial_misalignment_deg", w), kDeg);
   if (has(j, "zero_velocity")) {
     const std::string p = w + ".zero_velocity";
     const json& o = object(j.at("zero_velocity"), p);
@@ -267,13 +316,18 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   if (has(j, "filter")) {
     const std::string p = w + ".filter";
     const json& o = object(j.at("filter"), p);
-    onlyKeys(o, {"measurement_model", "paper_printed_m1_sign", "p0", "q", "r", "covariance_interval_s", "gate_chi2",
-                 "time_offset_state", "time_offset_sigma_ms"}, p);
+    onlyKeys(o,
+             {"measurement_model", "paper_printed_m1_sign", "p0", "q", "r", "covariance_interval_s", "gate_chi2",
+              "time_offset_state", "time_offset_sigma_ms"},
+             p);
     if (has(o, "measurement_model")) {
       const std::string m = string(o, "measurement_model", p);
-      if (m == "relinearized") s.filter.model = MeasurementModel::Relinearized;
-      else if (m == "paper_linear") s.filter.model = MeasurementModel::PaperLinear;
-      else fail(p + ".measurement_model", "\"relinearized\" or \"paper_linear\"", &o.at("measurement_model"));
+      if (m == "relinearized")
+        s.filter.model = MeasurementModel::Relinearized;
+      else if (m == "paper_linear")
+        s.filter.model = MeasurementModel::PaperLinear;
+      else
+        fail(p + ".measurement_model", "\"relinearized\" or \"paper_linear\"", &o.at("measurement_model"));
     }
     s.filter.paperPrintedM1Sign = boolOr(o, "paper_printed_m1_sign", p, s.filter.paperPrintedM1Sign);
     s.filter.covarianceInterval = numberOr(o, "covariance_interval_s", p, s.filter.covarianceInterval);
@@ -301,7 +355,8 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
       const std::string pp = p + ".r";
       const json& q = object(o.at("r"), pp);
       onlyKeys(q, {"star_noise_arcsec_3sigma"}, pp);
-      if (has(q, "star_noise_arcsec_3sigma")) s.filter.starNoise = number(q, "star_noise_arcsec_3sigma", pp) / 3.0 * kArcsec;
+      if (has(q, "star_noise_arcsec_3sigma"))
+        s.filter.starNoise = number(q, "star_noise_arcsec_3sigma", pp) / 3.0 * kArcsec;
     }
   }
   if (has(j, "plan") && has(j, "plan_file")) throw InputError(w + ": give plan or plan_file, not both");
@@ -314,9 +369,10 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
   if (has(j, "sky")) {
     const std::string p = w + ".sky";
     const json& o = object(j.at("sky"), p);
-    onlyKeys(o, {"elevation_mask_deg", "sun_exclusion_deg", "moon_exclusion_deg", "sun_max_elevation_deg", "pressure_hpa",
-                 "temperature_c", "humidity", "wavelength_um", "ut1_utc_s", "polar_motion_arcsec", "eop_file",
-                 "refresh_interval_s"},
+    onlyKeys(o,
+             {"elevation_mask_deg", "sun_exclusion_deg", "moon_exclusion_deg", "sun_max_elevation_deg", "pressure_hpa",
+              "temperature_c", "humidity", "wavelength_um", "ut1_utc_s", "polar_motion_arcsec", "eop_file",
+              "refresh_interval_s"},
              p);
     SkyConfig& k = s.sky;
     k.elevationMask = numberOr(o, "elevation_mask_deg", p, k.elevationMask / kDeg) * kDeg;
@@ -423,10 +479,14 @@ json Scenario::toJson() const {
                                     [](const Segment& g) { return g.type == SegmentType::PointAt; });
   if (star.mode == StarMode::Catalog || pointing) {
     if (star.mode != StarMode::Catalog) j["star_sensor"]["catalog"] = star.catalog;
-    json k = {{"elevation_mask_deg", sky.elevationMask / kDeg}, {"sun_exclusion_deg", sky.sunExclusion / kDeg},
-              {"moon_exclusion_deg", sky.moonExclusion / kDeg},   {"pressure_hpa", sky.pressureHpa},
-              {"temperature_c", sky.temperatureC},                {"humidity", sky.humidity},
-              {"wavelength_um", sky.wavelengthUm},                {"ut1_utc_s", sky.ut1MinusUtc},
+    json k = {{"elevation_mask_deg", sky.elevationMask / kDeg},
+              {"sun_exclusion_deg", sky.sunExclusion / kDeg},
+              {"moon_exclusion_deg", sky.moonExclusion / kDeg},
+              {"pressure_hpa", sky.pressureHpa},
+              {"temperature_c", sky.temperatureC},
+              {"humidity", sky.humidity},
+              {"wavelength_um", sky.wavelengthUm},
+              {"ut1_utc_s", sky.ut1MinusUtc},
               {"polar_motion_arcsec", {sky.polarX / kArcsec, sky.polarY / kArcsec}},
               {"refresh_interval_s", sky.refreshInterval}};
     if (sky.sunMaxElevation) k["sun_max_elevation_deg"] = *sky.sunMaxElevation / kDeg;
@@ -435,7 +495,8 @@ json Scenario::toJson() const {
   }
   if (lsqBaseline) j["lsq_baseline"] = true;
   // Like the other optional keys, the default stays out of the JSON.
-  if (alphaTolerance != kDefaultAlphaToleranceArcsec * kArcsec) j["verdict"] = {{"alpha_tolerance_arcsec", alphaTolerance / kArcsec}};
+  if (alphaTolerance != kDefaultAlphaToleranceArcsec * kArcsec)
+    j["verdict"] = {{"alpha_tolerance_arcsec", alphaTolerance / kArcsec}};
   if ((sigmaTarget.array() > 0).any()) {
     json t = json::object();
     for (int k = 0; k < kNumStates; ++k)
@@ -460,8 +521,8 @@ Scenario Scenario::load(const std::string& path) {
 void Scenario::save(const std::string& path) const { jsonu::writeFileAtomic(path, toJson().dump(2) + "\n"); }
 
 std::vector<std::string> Scenario::presetNames() {
-  return {"paper-group1", "paper-group2", "paper-group3", "paper-group4", "paper-group5", "paper-group6",
-          "sky-wide",     "sky-narrow"};
+  return {"paper-group1", "paper-group2", "paper-group3", "paper-group4",
+          "paper-group5", "paper-group6", "sky-wide",     "sky-narrow"};
 }
 
 std::string Scenario::presetDescription(const std::string& n) {
@@ -475,7 +536,8 @@ std::string Scenario::presetDescription(const std::string& n) {
     return "real sky: bundled V<=6.5 catalogue, 10x10 deg field, 3 brightest stars per frame, 2025-06-15 14:00 UTC at "
            "the paper site, dwells pointed at Vega, Arcturus, Alioth and Rasalhague";
   if (n == "sky-narrow")
-    return "real sky: bundled V<=6.5 catalogue, 1x1 deg field, brightest star in the field, 2025-06-15 14:00 UTC at the "
+    return "real sky: bundled V<=6.5 catalogue, 1x1 deg field, brightest star in the field, 2025-06-15 14:00 UTC at "
+           "the "
            "paper site, 60 s dwells pointed at bright stars (a zenith dwell first: empty frames)";
   return "";
 }
@@ -550,17 +612,15 @@ Scenario Scenario::preset(const std::string& n) {
       // the 17 deg turn to Arcturus leaves 3 of 30 Monte Carlo runs with an 80" phi_U/alpha_z
       // error at a 5" sigma: the filter's multi-star update after a small first turn; see
       // docs/astrometry.md.)
-      p.segments = {hold(100.0),
-                    point("HR7001", 5.0, 2.0), hold(200.0),
-                    point("HR5340", 5.0, 2.0), hold(200.0),
-                    point("HR4905", 5.0, 2.0), hold(200.0),
-                    point("HR6556", 5.0, 2.0), hold(200.0)};
+      p.segments = {hold(100.0), point("HR7001", 5.0, 2.0), hold(200.0), point("HR5340", 5.0, 2.0),
+                    hold(200.0), point("HR4905", 5.0, 2.0), hold(200.0), point("HR6556", 5.0, 2.0),
+                    hold(200.0)};
     } else {
       // A narrow field loses its star within a minute or two as the sky turns (15"/s), so the
       // plan re-points every 60 s.
       p.segments = {hold(60.0)};
-      for (const char* star : {"HR5340", "HR7001", "HR4905", "HR6556", "HR5191", "HR5793", "HR5340", "HR7001",
-                               "HR4905", "HR6556", "HR5191", "HR5793"}) {
+      for (const char* star : {"HR5340", "HR7001", "HR4905", "HR6556", "HR5191", "HR5793", "HR5340", "HR7001", "HR4905",
+                               "HR6556", "HR5191", "HR5793"}) {
         p.segments.push_back(point(star, 5.0, 2.0));
         p.segments.push_back(hold(60.0));
       }

@@ -42,14 +42,14 @@ struct StarSensorConfig {
   double fieldX = 10.0 * 0.017453292519943295;  ///< full field width about s-x, rad
   double fieldY = 10.0 * 0.017453292519943295;  ///< full field height, rad
   double rateHz = 1.0;
-  double changeInterval = 15.0;   ///< s, a new star at least this often
-  Vec3 installation = Vec3::Zero();  ///< alpha, rad (eq. (1))
+  double changeInterval = 15.0;       ///< s, a new star at least this often
+  Vec3 installation = Vec3::Zero();   ///< alpha, rad (eq. (1))
   double noiseX = 0.0, noiseY = 0.0;  ///< 1-sigma about the cross axes, rad
   StarMode mode = StarMode::Synthetic;
-  double boresightRadius = 0.0;   ///< rad (Boresight mode)
+  double boresightRadius = 0.0;  ///< rad (Boresight mode)
   int starsPerFrame = 1;
-  std::string catalog;            ///< catalogue file, or kBundledCatalog / empty (Catalog mode, point_at)
-  double magnitudeLimit = 6.5;    ///< faintest V the sensor detects (Catalog mode)
+  std::string catalog;          ///< catalogue file, or kBundledCatalog / empty (Catalog mode, point_at)
+  double magnitudeLimit = 6.5;  ///< faintest V the sensor detects (Catalog mode)
 };
 
 /// Where the catalogue of StarMode::Catalog (and of point_at segments) comes from. The value
@@ -64,14 +64,14 @@ struct SkyConfig {
   double sunExclusion = 30.0 * 0.017453292519943295;   ///< rad, minimum star-Sun angle
   double moonExclusion = 10.0 * 0.017453292519943295;  ///< rad, minimum star-Moon angle
   std::optional<double> sunMaxElevation;               ///< rad; unset = the sensor sees by day
-  double pressureHpa = 0.0;     ///< hPa; 0 = no refraction
-  double temperatureC = 15.0;   ///< deg C
-  double humidity = 0.5;        ///< 0..1
-  double wavelengthUm = 0.55;   ///< micrometres
-  double ut1MinusUtc = 0.0;     ///< s (ignored when eopFile is set)
-  double polarX = 0.0, polarY = 0.0;  ///< rad (ignored when eopFile is set)
-  std::string eopFile;          ///< IERS finals2000A file; empty = the values above
-  double refreshInterval = 5.0; ///< s of simulated time between full ERFA contexts (eraApco13); <= 45 s
+  double pressureHpa = 0.0;                            ///< hPa; 0 = no refraction
+  double temperatureC = 15.0;                          ///< deg C
+  double humidity = 0.5;                               ///< 0..1
+  double wavelengthUm = 0.55;                          ///< micrometres
+  double ut1MinusUtc = 0.0;                            ///< s (ignored when eopFile is set)
+  double polarX = 0.0, polarY = 0.0;                   ///< rad (ignored when eopFile is set)
+  std::string eopFile;                                 ///< IERS finals2000A file; empty = the values above
+  double refreshInterval = 5.0;  ///< s of simulated time between full ERFA contexts (eraApco13); <= 45 s
 };
 
 struct FilterTuning {
@@ -79,15 +79,15 @@ struct FilterTuning {
   bool paperPrintedM1Sign = false;
   // 1-sigma of P0; unset = matched to the truth configuration.
   std::optional<Vec3> p0Phi, p0Dv, p0Eps, p0Nabla, p0Alpha;
-  std::optional<Vec3> arw, vrw;            ///< Q; unset = the simulated IMU noise
-  std::optional<double> starNoise;         ///< R, 1-sigma rad; unset = the simulated sensor noise
-  double covarianceInterval = 1.0;         ///< s
-  double gateChi2 = 25.0;                  ///< star innovation gate (2 dof); 0 = off
+  std::optional<Vec3> arw, vrw;     ///< Q; unset = the simulated IMU noise
+  std::optional<double> starNoise;  ///< R, 1-sigma rad; unset = the simulated sensor noise
+  double covarianceInterval = 1.0;  ///< s
+  double gateChi2 = 25.0;           ///< star innovation gate (2 dof); 0 = off
   /// The time-offset state (star time minus IMU time, docs/algorithm.md): JSON
   /// filter.time_offset_state true | false; unset = on for receivers of real data (live, replay,
   /// files: EngineFeeder::receiver) and off for simulations (the paper presets).
   std::optional<bool> timeOffsetState;
-  double timeOffsetSigma = 0.05;           ///< s, its initial 1-sigma (JSON filter.time_offset_sigma_ms)
+  double timeOffsetSigma = 0.05;  ///< s, its initial 1-sigma (JSON filter.time_offset_sigma_ms)
 };
 
 /// Where a simulated run's initial attitude comes from (live, replay and file sessions always
@@ -114,14 +114,14 @@ struct Scenario {
   TruthMode truth = TruthMode::Fixed;
   ImuConfig imu;
   StarSensorConfig star;
-  Vec3 misalignment = Vec3::Zero();  ///< initial attitude error phi (E, N, U), rad
-  double zeroVelocityInterval = 1.0; ///< s
-  double zeroVelocitySigma = 1e-3;   ///< m/s, reference noise (simulated and assumed)
+  Vec3 misalignment = Vec3::Zero();   ///< initial attitude error phi (E, N, U), rad
+  double zeroVelocityInterval = 1.0;  ///< s
+  double zeroVelocitySigma = 1e-3;    ///< m/s, reference noise (simulated and assumed)
   FilterTuning filter;
   Plan plan = Plan::paperDefault();
-  SkyConfig sky;                     ///< the real sky (Catalog mode and point_at)
-  bool lsqBaseline = false;          ///< also run the least-squares estimate of alpha (group 6)
-  AlignmentMode alignment = AlignmentMode::Given;  ///< JSON "alignment": "given" | "from_data"
+  SkyConfig sky;                                    ///< the real sky (Catalog mode and point_at)
+  bool lsqBaseline = false;                         ///< also run the least-squares estimate of alpha (group 6)
+  AlignmentMode alignment = AlignmentMode::Given;   ///< JSON "alignment": "given" | "from_data"
   StarVectors starVectors = StarVectors::Observed;  ///< JSON "device": {"star_vectors": ...}
   /// JSON "verdict": {"alpha_tolerance_arcsec": ...}: the operator's tolerance on the result, rad.
   /// alpha has converged when its expanded uncertainty U = 2 sigma (k = 2) is at most this on every

@@ -184,7 +184,8 @@ json alignmentJson(const std::optional<AlignmentResult>& a) {
           {"frames", a->frames},
           {"outliers", a->outliers},
           {"attitude_deg", {e.pitch / units::kDeg, e.roll / units::kDeg, e.yaw / units::kDeg}},
-          {"sigma_phi_arcsec", {a->sigmaPhi.x() / units::kArcsec, a->sigmaPhi.y() / units::kArcsec, a->sigmaPhi.z() / units::kArcsec}},
+          {"sigma_phi_arcsec",
+           {a->sigmaPhi.x() / units::kArcsec, a->sigmaPhi.y() / units::kArcsec, a->sigmaPhi.z() / units::kArcsec}},
           {"text", a->text}};
 }
 
@@ -205,9 +206,12 @@ json runSummaryJson(const RunResult& r) {
   j["end_s"] = r.endTime;
   j["cancelled"] = r.cancelled;
   j["final"] = fin;
-  j["counters"] = {{"imu_samples", r.counters.imuSamples},   {"star_frames", r.counters.starFrames},
-                   {"stars_used", r.counters.starsUsed},     {"stars_rejected", r.counters.starsRejected},
-                   {"velocity_updates", r.counters.velocityUpdates}, {"empty_star_frames", r.emptyStarFrames}};
+  j["counters"] = {{"imu_samples", r.counters.imuSamples},
+                   {"star_frames", r.counters.starFrames},
+                   {"stars_used", r.counters.starsUsed},
+                   {"stars_rejected", r.counters.starsRejected},
+                   {"velocity_updates", r.counters.velocityUpdates},
+                   {"empty_star_frames", r.emptyStarFrames}};
   j["alignment"] = alignmentJson(r.alignment);
   if (r.lsq) {
     json l = json::object();
@@ -215,11 +219,14 @@ json runSummaryJson(const RunResult& r) {
     for (int i = 0; i < 3; ++i) {
       const double k = 1.0 / units::kArcsec;
       const double truth = r.finalTruth[kAlpha + i];
-      l[names[i]] = {{"estimate", r.lsq->alpha[i] * k}, {"truth", truth * k}, {"error", (r.lsq->alpha[i] - truth) * k},
+      l[names[i]] = {{"estimate", r.lsq->alpha[i] * k},
+                     {"truth", truth * k},
+                     {"error", (r.lsq->alpha[i] - truth) * k},
                      {"unit", "arcsec"}};
     }
     j["lsq"] = {{"attitude", "free-running SINS from the same misaligned initial attitude"},
-                {"stars", r.lsq->stars}, {"final", l}};
+                {"stars", r.lsq->stars},
+                {"final", l}};
   } else {
     j["lsq"] = nullptr;
   }

@@ -81,7 +81,8 @@ class DecimatedHistory {
 class RunRecorder {
  public:
   RunRecorder(double historyInterval, std::size_t maxRows, bool keepInnovations,
-              std::function<void(const HistoryRow&)> onRow = {}, std::function<void(const InnovationRow&)> onInnovation = {})
+              std::function<void(const HistoryRow&)> onRow = {},
+              std::function<void(const InnovationRow&)> onInnovation = {})
       : hist_(historyInterval > 0 ? historyInterval : 1e300, maxRows),
         innov_(0.0, maxRows),
         keepRows_(historyInterval > 0),
@@ -126,7 +127,7 @@ class RunRecorder {
 };
 
 struct RunOptions {
-  double historyInterval = 1.0;        ///< s between stored history rows (0 = none kept)
+  double historyInterval = 1.0;  ///< s between stored history rows (0 = none kept)
   std::size_t maxHistoryRows = 20000;
   bool keepInnovations = true;
   /// Called about every 1 % of the run with the fraction done; may be empty.

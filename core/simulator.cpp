@@ -71,7 +71,9 @@ Simulator::Simulator(const Scenario& scIn, std::uint64_t seed, std::unique_ptr<S
     truth_.installation = sc.star.installation;
     truth_.misalignment = sc.misalignment;
   } else {
-    auto draw = [&](const Vec3& s) { return Vec3(s.x() * rngTruth.normal(), s.y() * rngTruth.normal(), s.z() * rngTruth.normal()); };
+    auto draw = [&](const Vec3& s) {
+      return Vec3(s.x() * rngTruth.normal(), s.y() * rngTruth.normal(), s.z() * rngTruth.normal());
+    };
     truth_.gyroBias = draw(sc.imu.gyroBias);
     truth_.accelBias = draw(sc.imu.accelBias);
     truth_.installation = draw(sc.star.installation);

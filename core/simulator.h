@@ -74,10 +74,10 @@ EngineConfig engineConfigFor(const Scenario& sc, const AlignmentResult& a);
 
 /// Constant truth of one run.
 struct RunTruth {
-  Vec3 gyroBias = Vec3::Zero();    ///< rad/s
-  Vec3 accelBias = Vec3::Zero();   ///< m/s^2
-  Vec3 installation = Vec3::Zero();///< alpha, rad
-  Vec3 misalignment = Vec3::Zero();///< initial phi, rad
+  Vec3 gyroBias = Vec3::Zero();      ///< rad/s
+  Vec3 accelBias = Vec3::Zero();     ///< m/s^2
+  Vec3 installation = Vec3::Zero();  ///< alpha, rad
+  Vec3 misalignment = Vec3::Zero();  ///< initial phi, rad
 };
 
 class Simulator {

@@ -18,8 +18,8 @@ enum StateBlock : int { kPhi = 0, kDv = 3, kEps = 6, kNabla = 9, kAlpha = 12 };
 
 /// State names as they appear in every file: phi_E ... alpha_z.
 inline constexpr std::array<std::string_view, kNumStates> kStateNames = {
-    "phi_E", "phi_N", "phi_U", "dV_E", "dV_N", "dV_U", "eps_x", "eps_y", "eps_z",
-    "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"};
+    "phi_E", "phi_N",   "phi_U",   "dV_E",    "dV_N",    "dV_U",    "eps_x",  "eps_y",
+    "eps_z", "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"};
 
 /// Reporting unit of state i ("arcsec", "m/s", "deg/h", "ug").
 std::string_view stateUnit(int i);

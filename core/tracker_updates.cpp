@@ -77,7 +77,8 @@ UpdateInfo augmentedUpdate(CalibrationFilter& f, TimeOffsetState* d, const AugMo
     const MatNM K = llt.solve(HP).transpose();
     const VecN xn = x0 + K * nu;
     const VecN dx = xn - xi;
-    const double step = std::max(dx.template segment<3>(kPhi).cwiseAbs().maxCoeff(), dx.template segment<3>(kAlpha).cwiseAbs().maxCoeff());
+    const double step = std::max(dx.template segment<3>(kPhi).cwiseAbs().maxCoeff(),
+                                 dx.template segment<3>(kAlpha).cwiseAbs().maxCoeff());
     xi = xn;
     if (it + 1 >= maxIter || step < 1e-9) break;
     model(xi, y, H);

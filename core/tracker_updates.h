@@ -41,11 +41,11 @@ Vec3 delayedStar(const Vec3& r_n, const Mat3& C_n_m, const Vec3& alpha, const Ve
 
 /// The time-offset augmentation (state 16).
 struct TimeOffsetState {
-  double nominal = 0.0;  ///< fed-back estimate, s
-  double x = 0.0;        ///< error-state part (zero after feedback), s
-  double var = 0.0;      ///< variance, s^2
+  double nominal = 0.0;               ///< fed-back estimate, s
+  double x = 0.0;                     ///< error-state part (zero after feedback), s
+  double var = 0.0;                   ///< variance, s^2
   StateVec cross = StateVec::Zero();  ///< cross-covariance with the 15 states
-  double randomWalk = 0.0;  ///< s/sqrt(s)
+  double randomWalk = 0.0;            ///< s/sqrt(s)
 
   /// After the 15-state filter propagated over T with transition Phi.
   void propagated(const StateMat& Phi, double T) {

@@ -88,21 +88,25 @@ double chi2Cdf(double x, double dof) { return regularizedGammaP(0.5 * dof, 0.5 *
 
 double normalQuantile(double p) {
   // Acklam's rational approximation (relative error < 1.2e-9), one Halley step on erfc.
-  if (!(p > 0 && p < 1)) return p <= 0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+  if (!(p > 0 && p < 1))
+    return p <= 0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
                              1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                             6.680131188771972e+01,  -1.328068155288572e+01};
+                             6.680131188771972e+01, -1.328068155288572e+01};
   static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
                              -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
-  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00, 3.754408661907416e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                             3.754408661907416e+00};
   double x;
   if (p < 0.02425) {
     const double q = std::sqrt(-2 * std::log(p));
-    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
   } else if (p > 1 - 0.02425) {
     const double q = std::sqrt(-2 * std::log(1 - p));
-    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
   } else {
     const double q = p - 0.5, r = q * q;
     x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
@@ -187,8 +191,8 @@ std::pair<double, double> StarUpdateStats::interval(double p) const {
 Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   const VerdictThresholds& th = opt.thresholds;
   Verdict v;
-  auto add = [&](const std::string& code, VerdictReason::Severity s, const std::string& msg, std::vector<std::string> states = {},
-                 std::vector<std::string> args = {}) {
+  auto add = [&](const std::string& code, VerdictReason::Severity s, const std::string& msg,
+                 std::vector<std::string> states = {}, std::vector<std::string> args = {}) {
     v.reasons.push_back(VerdictReason{code, s, msg, std::move(states), std::move(args)});
   };
   using Args = std::vector<std::string>;
@@ -198,8 +202,8 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   // Stopped or incomplete.
   if (r.cancelled || !opt.stopReason.empty())
     add("run_stopped", S::Inconclusive,
-        "the run was stopped before its end" + (opt.stopReason.empty() ? std::string() : " (" + opt.stopReason + ")"), {},
-        Args{opt.stopReason});
+        "the run was stopped before its end" + (opt.stopReason.empty() ? std::string() : " (" + opt.stopReason + ")"),
+        {}, Args{opt.stopReason});
   const double planEnd = opt.planDuration > 0 ? opt.planDuration : (r.spans.empty() ? 0.0 : r.spans.back().end);
   if (planEnd > 0 && r.endTime < planEnd - th.planEndTolerance)
     add("plan_incomplete", S::Inconclusive, fmt("the data end at %.1f s, the plan at %.1f s", r.endTime, planEnd), {},
@@ -211,8 +215,9 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
                       rej = r.counters.starsRejected + r.counters.attitudesRejected;
   if (used == 0) {
     add("no_stars_used", S::Fail,
-        rej == 0 ? std::string("no star update was made: nothing calibrated alpha")
-                 : fmt("all %llu star updates were rejected by the innovation gate", static_cast<unsigned long long>(rej)),
+        rej == 0
+            ? std::string("no star update was made: nothing calibrated alpha")
+            : fmt("all %llu star updates were rejected by the innovation gate", static_cast<unsigned long long>(rej)),
         {}, rej == 0 ? Args{} : Args{u(rej)});
   } else {
     const double fr = static_cast<double>(rej) / static_cast<double>(used + rej);
@@ -239,23 +244,32 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     const auto [lo, hi] = st.interval(th.nisProbability);
     const double k = st.dofSum();
     const double mean = st.nisSum() / k;
-    std::string msg = fmt("NIS mean %.3f per degree of freedom over %llu accepted star updates, %.0f %% interval [%.3f, %.3f]",
-                          mean, static_cast<unsigned long long>(st.updates()), 100.0 * th.nisProbability, lo / k, hi / k);
+    std::string msg =
+        fmt("NIS mean %.3f per degree of freedom over %llu accepted star updates, %.0f %% interval [%.3f, %.3f]", mean,
+            static_cast<unsigned long long>(st.updates()), 100.0 * th.nisProbability, lo / k, hi / k);
     if (st.gate() > 0) msg += fmt(" (chi-square truncated at the gate %.3g)", st.gate());
     if (st.burnInUpdates() > 0)
-      msg += fmt("; the %llu updates of the first %llu star frames left out (filter start-up)",
-                 static_cast<unsigned long long>(st.burnInUpdates()), static_cast<unsigned long long>(st.burnInFrames()));
+      msg +=
+          fmt("; the %llu updates of the first %llu star frames left out (filter start-up)",
+              static_cast<unsigned long long>(st.burnInUpdates()), static_cast<unsigned long long>(st.burnInFrames()));
     // mean, updates, probability %, interval, gate ("" = none), start-up updates and frames ("" = none)
-    const Args a{fmt("%.3f", mean), u(st.updates()), fmt("%.0f", 100.0 * th.nisProbability), fmt("%.3f", lo / k),
-                 fmt("%.3f", hi / k), st.gate() > 0 ? fmt("%.3g", st.gate()) : std::string(),
-                 st.burnInUpdates() > 0 ? u(st.burnInUpdates()) : std::string(), u(st.burnInFrames())};
+    const Args a{fmt("%.3f", mean),
+                 u(st.updates()),
+                 fmt("%.0f", 100.0 * th.nisProbability),
+                 fmt("%.3f", lo / k),
+                 fmt("%.3f", hi / k),
+                 st.gate() > 0 ? fmt("%.3g", st.gate()) : std::string(),
+                 st.burnInUpdates() > 0 ? u(st.burnInUpdates()) : std::string(),
+                 u(st.burnInFrames())};
     if (st.nisSum() > hi)
-      add("nis_too_large", S::Fail, msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)",
-          {}, a);
+      add("nis_too_large", S::Fail,
+          msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)", {}, a);
     else if (st.nisSum() < lo)
       // Conservative, not wrong: the estimate is at least as good as its sigma says.
-      add("nis_too_small", S::Warning, msg + ": the innovations are smaller than the filter expects (R too large or "
-                                             "covariance inflated: the sigmas are pessimistic)",
+      add("nis_too_small", S::Warning,
+          msg +
+              ": the innovations are smaller than the filter expects (R too large or "
+              "covariance inflated: the sigmas are pessimistic)",
           {}, a);
     else
       add("nis_consistent", S::Info, msg, {}, a);
@@ -263,10 +277,12 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   if (st.longestRejectedRunFrames() > th.maxRejectedRunFrames)
     add("rejected_run_long", S::Fail,
         fmt("%llu consecutive star updates rejected over %llu star frames from t = %.1f s (limit %llu frames)",
-            static_cast<unsigned long long>(st.longestRejectedRun()), static_cast<unsigned long long>(st.longestRejectedRunFrames()),
-            st.longestRejectedRunStart(), static_cast<unsigned long long>(th.maxRejectedRunFrames)),
-        {}, Args{u(st.longestRejectedRun()), u(st.longestRejectedRunFrames()), fmt("%.1f", st.longestRejectedRunStart()),
-                 u(th.maxRejectedRunFrames)});
+            static_cast<unsigned long long>(st.longestRejectedRun()),
+            static_cast<unsigned long long>(st.longestRejectedRunFrames()), st.longestRejectedRunStart(),
+            static_cast<unsigned long long>(th.maxRejectedRunFrames)),
+        {},
+        Args{u(st.longestRejectedRun()), u(st.longestRejectedRunFrames()), fmt("%.1f", st.longestRejectedRunStart()),
+             u(th.maxRejectedRunFrames)});
 
   // Targets, or the default observability rule.
   std::optional<StateVec> sigma0 = opt.sigma0;
@@ -278,8 +294,9 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
       if (!(opt.target[i] > 0)) continue;
       if (!(r.finalSigma[i] <= opt.target[i])) {
         missed.emplace_back(kStateNames[i]);
-        detail += fmt("%s%s %.4g > %.4g %s", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
-                      r.finalSigma[i] * stateScale(i), opt.target[i] * stateScale(i), std::string(stateUnit(i)).c_str());
+        detail +=
+            fmt("%s%s %.4g > %.4g %s", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
+                r.finalSigma[i] * stateScale(i), opt.target[i] * stateScale(i), std::string(stateUnit(i)).c_str());
       }
     }
     if (!missed.empty())
@@ -298,7 +315,8 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     // the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md).
     std::vector<std::string> weakAlpha, weakOther;
     std::string detailAlpha, detailOther, argAlpha, argOther;  // arg*: "alpha_z 8.5" (without "-fold")
-    for (const live::ObservabilityStatus& s : live::observabilityStatus(*sigma0, r.finalSigma, th.observabilityFactor)) {
+    for (const live::ObservabilityStatus& s :
+         live::observabilityStatus(*sigma0, r.finalSigma, th.observabilityFactor)) {
       if (s.state < kEps) continue;
       const std::string name(kStateNames[s.state]);
       if (s.state >= kAlpha) {
@@ -316,12 +334,13 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
       add("not_observable", S::Inconclusive,
           "the installation error is not determined: sigma shrank only " + detailAlpha +
               fmt(" from its initial value (at least %.3g-fold expected; the plan or the star data did not make these "
-                  "states observable)", th.alphaObservabilityFactor),
+                  "states observable)",
+                  th.alphaObservabilityFactor),
           weakAlpha, Args{argAlpha, fmt("%.3g", th.alphaObservabilityFactor)});
     if (!weakOther.empty())
       add("weakly_observable", S::Warning,
-          fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther, weakOther,
-          Args{fmt("%.3g", th.observabilityFactor), argOther});
+          fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther,
+          weakOther, Args{fmt("%.3g", th.observabilityFactor), argOther});
     if (weakAlpha.empty() && weakOther.empty())
       add("observable", S::Info,
           fmt("every alpha sigma shrank at least %.3g-fold, every eps and nabla sigma at least %.3g-fold",
@@ -337,22 +356,26 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
       const double U = kCoverageFactor * r.finalSigma[i];
       if (U <= opt.alphaTolerance) continue;
       over.emplace_back(kStateNames[i]);
-      detail += fmt("%s%s U = %.4g\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), U / units::kArcsec);
+      detail +=
+          fmt("%s%s U = %.4g\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), U / units::kArcsec);
     }
     if (!over.empty())
       add("tolerance_not_met", S::Inconclusive,
-          "alpha has not converged to the tolerance U <= " + fmt("%.4g\" (k = 2): ", opt.alphaTolerance / units::kArcsec) + detail,
+          "alpha has not converged to the tolerance U <= " +
+              fmt("%.4g\" (k = 2): ", opt.alphaTolerance / units::kArcsec) + detail,
           over, Args{fmt("%.4g", opt.alphaTolerance / units::kArcsec), detail});
     else
-      add("tolerance_met", S::Info, fmt("every alpha axis converged to U <= %.4g\" (k = 2)", opt.alphaTolerance / units::kArcsec),
-          {}, Args{fmt("%.4g", opt.alphaTolerance / units::kArcsec)});
+      add("tolerance_met", S::Info,
+          fmt("every alpha axis converged to U <= %.4g\" (k = 2)", opt.alphaTolerance / units::kArcsec), {},
+          Args{fmt("%.4g", opt.alphaTolerance / units::kArcsec)});
   }
 
   // Clock fits of a live link.
   for (const ClockResidual& c : opt.clock) {
     const std::string msg = fmt("clock fit of %s: rms residual %.3g us", c.source.c_str(), c.residualRmsNs * 1e-3);
     if (c.residualRmsNs > th.clockFailNs)
-      add("clock_residual_high", S::Fail, msg + fmt(" above %.3g us: star times are not trustworthy", th.clockFailNs * 1e-3), {},
+      add("clock_residual_high", S::Fail,
+          msg + fmt(" above %.3g us: star times are not trustworthy", th.clockFailNs * 1e-3), {},
           Args{c.source, fmt("%.3g", c.residualRmsNs * 1e-3), fmt("%.3g", th.clockFailNs * 1e-3), "fail"});
     else if (c.residualRmsNs > th.clockWarnNs)
       add("clock_residual_high", S::Warning, msg + fmt(" above %.3g us", th.clockWarnNs * 1e-3), {},
@@ -363,8 +386,10 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
                    [](const VerdictReason& a, const VerdictReason& b) { return rank(a.severity) < rank(b.severity); });
   v.status = Verdict::Status::Pass;
   for (const auto& x : v.reasons) {
-    if (x.severity == S::Fail) v.status = Verdict::Status::Fail;
-    else if (x.severity == S::Inconclusive && v.status == Verdict::Status::Pass) v.status = Verdict::Status::Inconclusive;
+    if (x.severity == S::Fail)
+      v.status = Verdict::Status::Fail;
+    else if (x.severity == S::Inconclusive && v.status == Verdict::Status::Pass)
+      v.status = Verdict::Status::Inconclusive;
   }
   return v;
 }
@@ -391,7 +416,10 @@ const char* verdictSeverityName(VerdictReason::Severity s) {
 json verdictJson(const Verdict& v) {
   json reasons = json::array();
   for (const auto& r : v.reasons)
-    reasons.push_back({{"code", r.code}, {"severity", verdictSeverityName(r.severity)}, {"message", r.message}, {"states", r.states}});
+    reasons.push_back({{"code", r.code},
+                       {"severity", verdictSeverityName(r.severity)},
+                       {"message", r.message},
+                       {"states", r.states}});
   return {{"status", verdictStatusName(v.status)}, {"reasons", reasons}};
 }
 
@@ -426,8 +454,11 @@ nlohmann::json resultJson(const RunResult& r, double alphaTolerance) {
     u.push_back(kCoverageFactor * r.finalSigma[i] / units::kArcsec);
     converged = converged && kCoverageFactor * r.finalSigma[i] <= alphaTolerance;
   }
-  return {{"alpha_arcsec", a}, {"u_arcsec", u}, {"coverage_factor", kCoverageFactor},
-          {"alpha_tolerance_arcsec", alphaTolerance / units::kArcsec}, {"converged", converged}};
+  return {{"alpha_arcsec", a},
+          {"u_arcsec", u},
+          {"coverage_factor", kCoverageFactor},
+          {"alpha_tolerance_arcsec", alphaTolerance / units::kArcsec},
+          {"converged", converged}};
 }
 
 const VerdictReason* firstVerdictReason(const Verdict& v) {

@@ -21,7 +21,7 @@ namespace starcal {
 
 struct VerdictReason {
   enum class Severity { Info, Warning, Fail, Inconclusive };
-  std::string code;                 ///< e.g. "nis_too_large"
+  std::string code;  ///< e.g. "nis_too_large"
   Severity severity = Severity::Info;
   std::string message;              ///< one sentence with the numbers
   std::vector<std::string> states;  ///< state names (states.h) the reason is about, often none
@@ -68,15 +68,15 @@ class StarUpdateStats {
 
   double gate() const { return gate_; }
   std::uint64_t burnInFrames() const { return burnIn_; }
-  std::uint64_t frames() const { return frames_; }            ///< star frames seen (distinct times)
-  std::uint64_t burnInUpdates() const { return burnInN_; }    ///< updates left out of the NIS sums
-  std::uint64_t updates() const { return n_; }                ///< accepted updates in the NIS sums
-  std::uint64_t rejected() const { return rejected_; }  ///< all rejected updates, start-up included
+  std::uint64_t frames() const { return frames_; }                     ///< star frames seen (distinct times)
+  std::uint64_t burnInUpdates() const { return burnInN_; }             ///< updates left out of the NIS sums
+  std::uint64_t updates() const { return n_; }                         ///< accepted updates in the NIS sums
+  std::uint64_t rejected() const { return rejected_; }                 ///< all rejected updates, start-up included
   std::uint64_t rejectedAfterBurnIn() const { return rejectedLate_; }  ///< rejected, not in the sums
   double dofSum() const { return dof_; }
-  double nisSum() const { return nis_; }            ///< sum of the NIS of the accepted updates
-  double expectedSum() const { return expSum_; }    ///< its expectation for a consistent filter
-  double expectedVar() const { return expVar_; }    ///< its variance
+  double nisSum() const { return nis_; }          ///< sum of the NIS of the accepted updates
+  double expectedSum() const { return expSum_; }  ///< its expectation for a consistent filter
+  double expectedVar() const { return expVar_; }  ///< its variance
   /// Central interval of the NIS sum holding probability p for a consistent filter.
   std::pair<double, double> interval(double p) const;
   /// Longest run of consecutive rejected updates: its length in updates and in star frames
@@ -106,16 +106,17 @@ struct ClockResidual {
 
 /// Thresholds of the verdict (docs/verdict.md says why each is what it is).
 struct VerdictThresholds {
-  double minUsedFraction = 0.8;        ///< FAIL below: used / (used + rejected)
-  double rejectedWarnFraction = 0.01;  ///< Warning at or above this rejected fraction, Info below
-  double nisProbability = 0.99;        ///< two-sided interval of the NIS mean
-  std::uint64_t minNisUpdates = 10;    ///< fewer star updates: no NIS test (Info)
+  double minUsedFraction = 0.8;             ///< FAIL below: used / (used + rejected)
+  double rejectedWarnFraction = 0.01;       ///< Warning at or above this rejected fraction, Info below
+  double nisProbability = 0.99;             ///< two-sided interval of the NIS mean
+  std::uint64_t minNisUpdates = 10;         ///< fewer star updates: no NIS test (Info)
   std::uint64_t maxRejectedRunFrames = 10;  ///< FAIL when a run of rejected stars spans more frames
-  double observabilityFactor = 2.0;    ///< default rule: sigma must shrink by this factor
-  double alphaObservabilityFactor = 20.0;  ///< default rule for alpha (INCONCLUSIVE below); eps, nabla: observabilityFactor (warning)
-  double clockWarnNs = 1.0e5;          ///< clock-fit rms residual: Warning above (100 us)
-  double clockFailNs = 1.0e6;          ///< FAIL above (1 ms)
-  double planEndTolerance = 1.0;       ///< s: a run ending earlier than the plan is incomplete
+  double observabilityFactor = 2.0;         ///< default rule: sigma must shrink by this factor
+  double alphaObservabilityFactor =
+      20.0;  ///< default rule for alpha (INCONCLUSIVE below); eps, nabla: observabilityFactor (warning)
+  double clockWarnNs = 1.0e5;     ///< clock-fit rms residual: Warning above (100 us)
+  double clockFailNs = 1.0e6;     ///< FAIL above (1 ms)
+  double planEndTolerance = 1.0;  ///< s: a run ending earlier than the plan is incomplete
 };
 
 struct VerdictOptions {

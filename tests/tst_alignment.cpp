@@ -101,7 +101,11 @@ class TestAlignment : public QObject {
         for (int i = 0; i < 3; ++i) {
           const double sig = std::sqrt(r.P0(kPhi + i, kPhi + i));
           QVERIFY2(std::abs(phi[i]) < 4 * sig, qPrintable(QString("yaw %1 tilt %2 axis %3: phi %4\" sigma %5\"")
-                                                               .arg(yaw).arg(tilt).arg(i).arg(phi[i] / kArcsec).arg(sig / kArcsec)));
+                                                              .arg(yaw)
+                                                              .arg(tilt)
+                                                              .arg(i)
+                                                              .arg(phi[i] / kArcsec)
+                                                              .arg(sig / kArcsec)));
         }
         // Well under the filter's linear range (REAL-DEVICES: 0.2 deg calibrates, 1 deg diverges).
         QVERIFY(phi.norm() < 0.5 * kDeg);
@@ -145,7 +149,12 @@ class TestAlignment : public QObject {
       for (int j = 0; j < 3; ++j) {
         const double scale = std::sqrt(P0(kPhi + i, kPhi + i) * P0(kAlpha + j, kAlpha + j));
         QVERIFY2(std::abs(cross(i, j) - expect(i, j)) < 0.15 * scale,
-                 qPrintable(QString("cov(phi_%1, alpha_%2): sample %3, P0 %4 (scale %5)").arg(i).arg(j).arg(cross(i, j)).arg(expect(i, j)).arg(scale)));
+                 qPrintable(QString("cov(phi_%1, alpha_%2): sample %3, P0 %4 (scale %5)")
+                                .arg(i)
+                                .arg(j)
+                                .arg(cross(i, j))
+                                .arg(expect(i, j))
+                                .arg(scale)));
       }
   }
 
@@ -191,7 +200,8 @@ class TestAlignment : public QObject {
     const std::vector<Vec3> one = {{0.002, -0.003, 1}};  // 1x1 deg field, near the boresight
     const Draw small{Vec3(3, -4, 8) * kArcmin, Vec3(50, -30, 20) * kMicroG, Vec3::Constant(0.01 * kDegPerHour)};
     {
-      const AlignmentResult r = alignOnce(site, eulerToDcm(Euler{0, 0, 40 * kDeg}), small, pri, one, 1 * kArcsec, rng, 200);
+      const AlignmentResult r =
+          alignOnce(site, eulerToDcm(Euler{0, 0, 40 * kDeg}), small, pri, one, 1 * kArcsec, rng, 200);
       QCOMPARE(r.method, std::string("gyrocompass"));
     }
     pri.alpha0 = Vec3(30 * kDeg, 0, 0);  // the sensor looks 30 deg off the zenith
@@ -208,7 +218,11 @@ class TestAlignment : public QObject {
         for (int i = 0; i < 3; ++i) {
           const double sig = std::sqrt(r.P0(kPhi + i, kPhi + i));
           QVERIFY2(std::abs(phi[i]) < 4 * sig, qPrintable(QString("yaw %1 tilt %2 axis %3: phi %4\" sigma %5\"")
-                                                               .arg(yaw).arg(tilt).arg(i).arg(phi[i] / kArcsec).arg(sig / kArcsec)));
+                                                              .arg(yaw)
+                                                              .arg(tilt)
+                                                              .arg(i)
+                                                              .arg(phi[i] / kArcsec)
+                                                              .arg(sig / kArcsec)));
         }
         QVERIFY(phi.norm() < 0.5 * kDeg);
         if (yaw == 137.0 && tilt == 10.0) qInfo("%s", r.text.c_str());
@@ -281,7 +295,8 @@ class TestAlignment : public QObject {
     const AlignmentResult r = alignOnce(site, C, d, pri, {}, 1 * kArcsec, rng, 0, false);
     QCOMPARE(r.method, std::string("gyrocompass"));
     const Vec3 phi = attitudeError(r.C_n_m, C);
-    QVERIFY2(std::abs(phi.z()) < 3 * r.sigmaPhi.z(), qPrintable(QString("phi_U %1' sigma %2'").arg(phi.z() / kArcmin).arg(r.sigmaPhi.z() / kArcmin)));
+    QVERIFY2(std::abs(phi.z()) < 3 * r.sigmaPhi.z(),
+             qPrintable(QString("phi_U %1' sigma %2'").arg(phi.z() / kArcmin).arg(r.sigmaPhi.z() / kArcmin)));
     QVERIFY(r.sigmaPhi.z() > 1 * kArcmin);  // 0.01 deg/h at 34 deg: about 2.8'
   }
 
@@ -295,12 +310,13 @@ class TestAlignment : public QObject {
     QVERIFY(r.alignment.has_value());
     qInfo("%s", r.alignment->text.c_str());
     for (int i = kAlpha; i < kAlpha + 3; ++i)
-      qInfo("alpha %d: error %.2f\" sigma %.2f\" (given: sigma %.2f\")", i - kAlpha, (r.finalEst[i] - r.finalTruth[i]) / kArcsec,
-            r.finalSigma[i] / kArcsec, given.finalSigma[i] / kArcsec);
+      qInfo("alpha %d: error %.2f\" sigma %.2f\" (given: sigma %.2f\")", i - kAlpha,
+            (r.finalEst[i] - r.finalTruth[i]) / kArcsec, r.finalSigma[i] / kArcsec, given.finalSigma[i] / kArcsec);
     QVERIFY2(r.alignment->t < 60.0, qPrintable(QString::fromStdString(r.alignment->text)));
     for (int i = kEps; i < kNumStates; ++i) {
       const double err = r.finalEst[i] - r.finalTruth[i];
-      QVERIFY2(std::abs(err) < 3.5 * r.finalSigma[i], qPrintable(QString("state %1: error %2 sigma %3").arg(i).arg(err).arg(r.finalSigma[i])));
+      QVERIFY2(std::abs(err) < 3.5 * r.finalSigma[i],
+               qPrintable(QString("state %1: error %2 sigma %3").arg(i).arg(err).arg(r.finalSigma[i])));
     }
     for (int i = kAlpha; i < kAlpha + 3; ++i)
       QVERIFY2(std::abs(r.finalSigma[i] / given.finalSigma[i] - 1.0) < 0.10,
@@ -323,7 +339,9 @@ class TestAlignment : public QObject {
     QString line;
     for (int i = 0; i < kNumStates; ++i) {
       if (i >= kDv && i < kEps) continue;
-      line += QString("%1 %2  ").arg(QString::fromUtf8(kStateNames[i].data(), int(kStateNames[i].size()))).arg(r.states[i].nees, 0, 'f', 2);
+      line += QString("%1 %2  ")
+                  .arg(QString::fromUtf8(kStateNames[i].data(), int(kStateNames[i].size())))
+                  .arg(r.states[i].nees, 0, 'f', 2);
     }
     qInfo("NEES: %s", qPrintable(line));
     for (int i = 0; i < kNumStates; ++i) {

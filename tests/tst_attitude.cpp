@@ -76,8 +76,8 @@ class TstAttitude : public QObject {
   void tangentBasisIsTheSensorsXY() {
     // Orthonormal, normal to r, e2 = r x e1, e1 the sensor x axis projected (positive along x);
     // at r = +-x the y axis projected. A non-unit r gives the basis of r normalised.
-    std::vector<Vec3> dirs = {Vec3::UnitZ(), Vec3(0.1, -0.2, 1.0), Vec3(-0.3, 0.05, 0.9), Vec3::UnitX(), -Vec3::UnitX(),
-                              Vec3(1.0, 1e-9, 0.0), Vec3(0.0, 1.0, 0.0), Vec3(0.2, 0.3, -0.9)};
+    std::vector<Vec3> dirs = {Vec3::UnitZ(),  Vec3(0.1, -0.2, 1.0), Vec3(-0.3, 0.05, 0.9), Vec3::UnitX(),
+                              -Vec3::UnitX(), Vec3(1.0, 1e-9, 0.0), Vec3(0.0, 1.0, 0.0),   Vec3(0.2, 0.3, -0.9)};
     for (const Vec3& d : dirs) {
       const Vec3 r = d.normalized();
       const Eigen::Matrix<double, 2, 3> E = tangentBasis(d);
@@ -141,7 +141,8 @@ class TstAttitude : public QObject {
     QVERIFY((earthRateN(s) - wgs84::kWie * (C * Vec3::UnitZ())).norm() < 1e-18);
     // Normal gravity at the paper's site: 9.7966 m/s^2 within 1 mm/s^2 (Somigliana at 34.2 N
     // is 9.79667, minus 3.086e-6/m x 400 m).
-    QVERIFY2(std::abs(normalGravity(s) - (9.796673 - 0.001234)) < 2e-4, qPrintable(QString::number(normalGravity(s), 'f', 6)));
+    QVERIFY2(std::abs(normalGravity(s) - (9.796673 - 0.001234)) < 2e-4,
+             qPrintable(QString::number(normalGravity(s), 'f', 6)));
   }
   void normalGeneratorMoments() {
     Rng rng(42);
@@ -155,7 +156,9 @@ class TstAttitude : public QObject {
       m4 += x * x * x * x;
       tail += std::abs(x) > 3.0;
     }
-    m1 /= n; m2 /= n; m4 /= n;
+    m1 /= n;
+    m2 /= n;
+    m4 /= n;
     QVERIFY2(std::abs(m1) < 0.003, qPrintable(QString::number(m1)));
     QVERIFY2(std::abs(m2 - 1) < 0.005, qPrintable(QString::number(m2)));
     QVERIFY2(std::abs(m4 - 3) < 0.03, qPrintable(QString::number(m4)));

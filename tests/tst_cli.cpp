@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // starcal-cli end to end: exit codes, files, JSON layouts, error messages.
-#include <QtTest>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <nlohmann/json.hpp>
 
@@ -35,18 +35,20 @@ json readJson(const QString& f) {
 void writeRecording(const QString& path, const char* scenarioJson) {
   const starcal::Scenario sc = starcal::Scenario::fromJson(json::parse(scenarioJson), "test");
   const starcal::live::LiveOptions lo = starcal::live::LivePipeline::optionsFor(sc);
-  starcal::live::RecordingWriter w(path.toStdString(), starcal::live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
+  starcal::live::RecordingWriter w(path.toStdString(),
+                                   starcal::live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
   starcal::live::SimDevice dev(sc, sc.seed);
   std::vector<starcal::live::OutFrame> frames;
   std::int64_t rx = 1'000'000'000;
   while (dev.next(frames)) {
-    for (const auto& f : frames) w.append(starcal::live::RecordKind::Datagram, rx += 100'000, f.bytes.data(), f.bytes.size());
+    for (const auto& f : frames)
+      w.append(starcal::live::RecordKind::Datagram, rx += 100'000, f.bytes.data(), f.bytes.size());
     frames.clear();
   }
   w.flush();
 }
-const char* kStates[] = {"phi_E", "phi_N", "phi_U", "dV_E", "dV_N", "dV_U", "eps_x", "eps_y", "eps_z",
-                         "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"};
+const char* kStates[] = {"phi_E", "phi_N",   "phi_U",   "dV_E",    "dV_N",    "dV_U",    "eps_x",  "eps_y",
+                         "eps_z", "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"};
 }  // namespace
 
 class TstCli : public QObject {
@@ -59,8 +61,8 @@ class TstCli : public QObject {
   }
   void runWritesTimeseriesAndSummary() {
     QTemporaryDir dir;
-    const Out o = cli({"run", "--preset", "paper-group1", "--seed", "5", "--out", dir.path(), "--json", dir.filePath("s.json"),
-                       "--decimate", "10"});
+    const Out o = cli({"run", "--preset", "paper-group1", "--seed", "5", "--out", dir.path(), "--json",
+                       dir.filePath("s.json"), "--decimate", "10"});
     QCOMPARE(o.code, 0);
     QVERIFY(!o.err.contains('\r'));  // progress in whole lines when stderr is not a terminal (issue 13)
     const json s = readJson(dir.filePath("s.json"));
@@ -79,7 +81,8 @@ class TstCli : public QObject {
     QCOMPARE(lines[1].split(',').size(), 2 + 45);
     QVERIFY(QFile::exists(dir.filePath("summary.json")));
     // Same seed, same numbers.
-    const Out o2 = cli({"run", "--preset", "paper-group1", "--seed", "5", "--json", dir.filePath("s2.json"), "--quiet"});
+    const Out o2 =
+        cli({"run", "--preset", "paper-group1", "--seed", "5", "--json", dir.filePath("s2.json"), "--quiet"});
     QCOMPARE(o2.code, 0);
     QCOMPARE(readJson(dir.filePath("s2.json"))["final"].dump(), s["final"].dump());
   }
@@ -104,7 +107,8 @@ class TstCli : public QObject {
     QVERIFY2(o.out.contains("tolerance U <= 10\" (k = 2): met"), qPrintable(o.out));
     for (int i = 0; i < 3; ++i) {
       const double a = res["alpha_arcsec"][i].get<double>(), u = res["u_arcsec"][i].get<double>();
-      const QString line = QString::fromStdString(std::string("alpha_") + "xyz"[i] + " = " + starcal::roundedToUncertainty(a, u) + "\"");
+      const QString line =
+          QString::fromStdString(std::string("alpha_") + "xyz"[i] + " = " + starcal::roundedToUncertainty(a, u) + "\"");
       QVERIFY2(o.out.contains(line), qPrintable(line + "\n" + o.out));
       QVERIFY2(u > 0.1 && u < 10, qPrintable(QString::number(u)));
     }
@@ -123,9 +127,11 @@ class TstCli : public QObject {
                        dir.filePath("t.json"), "--quiet"});
     QCOMPARE(t.code, 0);
     QVERIFY2(t.out.contains("verdict: PASS"), qPrintable(t.out));
-    QCOMPARE(QString::fromStdString(readJson(dir.filePath("t.json"))["verdict"]["status"].get<std::string>()), QString("PASS"));
+    QCOMPARE(QString::fromStdString(readJson(dir.filePath("t.json"))["verdict"]["status"].get<std::string>()),
+             QString("PASS"));
     // A target not reached: INCONCLUSIVE naming the state, still exit 0.
-    const Out n = cli({"run", "--preset", "paper-group1", "--target", "alpha_z=0.1", "--json", dir.filePath("n.json"), "--quiet"});
+    const Out n = cli(
+        {"run", "--preset", "paper-group1", "--target", "alpha_z=0.1", "--json", dir.filePath("n.json"), "--quiet"});
     QCOMPARE(n.code, 0);
     const json nv = readJson(dir.filePath("n.json"))["verdict"];
     QCOMPARE(QString::fromStdString(nv["reasons"][0]["code"].get<std::string>()), QString("target_not_reached"));
@@ -140,7 +146,8 @@ class TstCli : public QObject {
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write(R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}})");
     f.close();
-    const Out o = cli({"run", "--scenario", dir.filePath("understated.json"), "--json", dir.filePath("f.json"), "--quiet"});
+    const Out o =
+        cli({"run", "--scenario", dir.filePath("understated.json"), "--json", dir.filePath("f.json"), "--quiet"});
     QCOMPARE(o.code, 5);
     QVERIFY2(o.out.contains("verdict: FAIL") && o.out.contains("nis_too_large"), qPrintable(o.out));
     const json v = readJson(dir.filePath("f.json"))["verdict"];
@@ -153,7 +160,8 @@ class TstCli : public QObject {
     const char* shortPlan = R"("plan": {"segments": [{"type": "hold", "duration_s": 40}, {"type": "rotate", "axis": "z",
                               "rate_deg_s": 15, "duration_s": 6}, {"type": "hold", "until_s": 120}]})";
     writeRecording(dir.filePath("ok.scr"), (std::string(R"({"preset": "paper-group1", )") + shortPlan + "}").c_str());
-    const Out o = cli({"replay", dir.filePath("ok.scr"), "--json", dir.filePath("ok.json"), "--target", "alpha_z=0.01", "--quiet"});
+    const Out o = cli(
+        {"replay", dir.filePath("ok.scr"), "--json", dir.filePath("ok.json"), "--target", "alpha_z=0.01", "--quiet"});
     QCOMPARE(o.code, 0);
     QVERIFY2(o.out.contains("verdict: INCONCLUSIVE - target_not_reached"), qPrintable(o.out));
     const json v = readJson(dir.filePath("ok.json"))["verdict"];
@@ -167,22 +175,25 @@ class TstCli : public QObject {
     // The receiver assumes 0.3 arcsec star noise (3 sigma) for a 3 arcsec sensor: FAIL, exit 5.
     // The paper's plan: over a short plan the installation is still uncertain (the filter's
     // second-order R term dominates), so the understated R shows only once alpha converges.
-    writeRecording(dir.filePath("bad.scr"), R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}})");
+    writeRecording(dir.filePath("bad.scr"),
+                   R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}})");
     const Out b = cli({"replay", dir.filePath("bad.scr"), "--json", dir.filePath("bad.json"), "--quiet"});
     QCOMPARE(b.code, 5);
     QVERIFY2(b.out.contains("verdict: FAIL"), qPrintable(b.out));
-    QCOMPARE(QString::fromStdString(readJson(dir.filePath("bad.json"))["verdict"]["status"].get<std::string>()), QString("FAIL"));
+    QCOMPARE(QString::fromStdString(readJson(dir.filePath("bad.json"))["verdict"]["status"].get<std::string>()),
+             QString("FAIL"));
   }
   void monteCarloJson() {
     QTemporaryDir dir;
-    const Out o = cli({"montecarlo", "--preset", "paper-group4", "--runs", "8", "--threads", "2", "--json", dir.filePath("m.json"),
-                       "--csv", dir.filePath("m.csv")});
+    const Out o = cli({"montecarlo", "--preset", "paper-group4", "--runs", "8", "--threads", "2", "--json",
+                       dir.filePath("m.json"), "--csv", dir.filePath("m.csv")});
     QCOMPARE(o.code, 0);
     QVERIFY(o.out.contains("mean") && o.out.contains("std") && o.out.contains("NEES"));
     const json m = readJson(dir.filePath("m.json"));
     QCOMPARE(m["runs"].get<int>(), 8);
     for (const char* n : kStates)
-      for (const char* k : {"mean", "std", "rms", "mean_sigma", "nees", "within_3sigma", "unit"}) QVERIFY(m["states"][n].contains(k));
+      for (const char* k : {"mean", "std", "rms", "mean_sigma", "nees", "within_3sigma", "unit"})
+        QVERIFY(m["states"][n].contains(k));
   }
   void observabilityJson() {
     QTemporaryDir dir;

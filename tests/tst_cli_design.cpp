@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // starcal-cli design end to end (exit codes, JSON, refusal text, usage errors naming the option),
 // and the next best maneuver in a replay's summary and printout.
-#include <QtTest>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <nlohmann/json.hpp>
 
@@ -34,12 +34,14 @@ json readJson(const QString& f) {
 void writeRecording(const QString& path, const char* scenarioJson) {
   const starcal::Scenario sc = starcal::Scenario::fromJson(json::parse(scenarioJson), "test");
   const starcal::live::LiveOptions lo = starcal::live::LivePipeline::optionsFor(sc);
-  starcal::live::RecordingWriter w(path.toStdString(), starcal::live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
+  starcal::live::RecordingWriter w(path.toStdString(),
+                                   starcal::live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
   starcal::live::SimDevice dev(sc, sc.seed);
   std::vector<starcal::live::OutFrame> frames;
   std::int64_t rx = 1'000'000'000;
   while (dev.next(frames)) {
-    for (const auto& f : frames) w.append(starcal::live::RecordKind::Datagram, rx += 100'000, f.bytes.data(), f.bytes.size());
+    for (const auto& f : frames)
+      w.append(starcal::live::RecordKind::Datagram, rx += 100'000, f.bytes.data(), f.bytes.size());
     frames.clear();
   }
   w.flush();
@@ -51,8 +53,9 @@ class TstCliDesign : public QObject {
  private slots:
   void designReaches() {
     QTemporaryDir dir;
-    const Out o = cli({"design", "--preset", "paper-group1", "--target", "alpha=3,3,6", "--table", "manual", "--max-rate", "4",
-                       "--settle", "30", "--max-duration", "600", "--json", dir.filePath("d.json"), "--quiet"});
+    const Out o =
+        cli({"design", "--preset", "paper-group1", "--target", "alpha=3,3,6", "--table", "manual", "--max-rate", "4",
+             "--settle", "30", "--max-duration", "600", "--json", dir.filePath("d.json"), "--quiet"});
     QCOMPARE(o.code, 0);
     QVERIFY2(o.out.contains("REACHED"), qPrintable(o.out));
     const json j = readJson(dir.filePath("d.json"));
@@ -62,7 +65,8 @@ class TstCliDesign : public QObject {
     QCOMPARE(j["table"]["max_rate_deg_s"].get<double>(), 4.0);
     for (const auto& s : j["plan"]["segments"])
       if (s["type"] == "rotate") QVERIFY(std::abs(s["rate_deg_s"].get<double>()) <= 4.0);
-    for (const char* k : {"predicted_sigma", "segments", "paper_plan", "comparison", "evaluations"}) QVERIFY2(j.contains(k), k);
+    for (const char* k : {"predicted_sigma", "segments", "paper_plan", "comparison", "evaluations"})
+      QVERIFY2(j.contains(k), k);
     QVERIFY(j["predicted_sigma"]["alpha_z"].get<double>() <= 6.0);
     // The plan part is a plan file the other commands take.
     QFile f(dir.filePath("plan.json"));
@@ -74,10 +78,11 @@ class TstCliDesign : public QObject {
   }
   void designRefuses() {
     QTemporaryDir dir;
-    const Out o = cli({"design", "--preset", "paper-group3", "--target", "alpha_z=3", "--table", "two-axis", "--max-duration",
-                       "300", "--json", dir.filePath("r.json"), "--quiet"});
+    const Out o = cli({"design", "--preset", "paper-group3", "--target", "alpha_z=3", "--table", "two-axis",
+                       "--max-duration", "300", "--json", dir.filePath("r.json"), "--quiet"});
     QCOMPARE(o.code, 6);
-    QVERIFY2(o.out.contains("NOT REACHED") && o.out.contains("alpha_z: best") && o.out.contains("boresight"), qPrintable(o.out));
+    QVERIFY2(o.out.contains("NOT REACHED") && o.out.contains("alpha_z: best") && o.out.contains("boresight"),
+             qPrintable(o.out));
     const json j = readJson(dir.filePath("r.json"));
     QCOMPARE(j["reached"].get<bool>(), false);
     QCOMPARE(j["unreached"][0].get<std::string>(), std::string("alpha_z"));

@@ -89,7 +89,8 @@ class TstDesign : public QObject {
     const nlohmann::json j = designJson(r);
     QCOMPARE(j["reached"].get<bool>(), true);
     QCOMPARE(j["margin"].get<double>(), 0.15);
-    QVERIFY(std::abs(j["design_target"]["alpha_z"].get<double>() - 0.85 * opt.target[kAlpha + 2] * stateScale(kAlpha + 2)) < 1e-12);
+    QVERIFY(std::abs(j["design_target"]["alpha_z"].get<double>() -
+                     0.85 * opt.target[kAlpha + 2] * stateScale(kAlpha + 2)) < 1e-12);
     QVERIFY(Plan::fromJson(j["plan"]).segments.size() == r.plan.segments.size());
     QCOMPARE(j["segments"].size(), r.plan.segments.size());
   }

@@ -74,8 +74,10 @@ class TstFilter : public QObject {
         StateVec d = StateVec::Zero();
         d[k] = h;
         const Vec3 fd = (trueStar(r_n, Chat, alphaNom, d) - trueStar(r_n, Chat, alphaNom, -d)) / (2 * h);
-        QVERIFY2((fd - H.col(k)).norm() < 1e-9, qPrintable(QString("trial %1 state %2: fd %3 vs H %4").arg(trial).arg(k)
-                                                             .arg(fd.norm()).arg(H.col(k).norm())));
+        QVERIFY2(
+            (fd - H.col(k)).norm() < 1e-9,
+            qPrintable(
+                QString("trial %1 state %2: fd %3 vs H %4").arg(trial).arg(k).arg(fd.norm()).arg(H.col(k).norm())));
       }
     }
   }
@@ -167,9 +169,16 @@ class TstFilter : public QObject {
       for (int blk : {kPhi, kDv}) {
         const Vec3 a = dx.segment<3>(blk), b = pred.segment<3>(blk);
         const double tol = 0.02 * a.norm() + (blk == kPhi ? 1e-3 * kArcsec : 2e-6);
-        QVERIFY2((a - b).norm() < tol, qPrintable(QString("perturbing %1: block %2 actual (%3 %4 %5) predicted (%6 %7 %8)")
-                                                       .arg(QString::fromLatin1(kStateNames[k].data(), int(kStateNames[k].size())))
-                                                       .arg(blk).arg(a.x()).arg(a.y()).arg(a.z()).arg(b.x()).arg(b.y()).arg(b.z())));
+        QVERIFY2((a - b).norm() < tol,
+                 qPrintable(QString("perturbing %1: block %2 actual (%3 %4 %5) predicted (%6 %7 %8)")
+                                .arg(QString::fromLatin1(kStateNames[k].data(), int(kStateNames[k].size())))
+                                .arg(blk)
+                                .arg(a.x())
+                                .arg(a.y())
+                                .arg(a.z())
+                                .arg(b.x())
+                                .arg(b.y())
+                                .arg(b.z())));
       }
     }
   }
@@ -179,7 +188,10 @@ class TstFilter : public QObject {
     for (int k = 0; k < kNumStates; ++k) {
       const double e = r.finalEst[k] - r.finalTruth[k];
       QVERIFY2(std::abs(e) < 4 * r.finalSigma[k],
-               qPrintable(QString("%1: error %2 sigma %3").arg(QString::fromLatin1(kStateNames[k].data(), int(kStateNames[k].size()))).arg(e).arg(r.finalSigma[k])));
+               qPrintable(QString("%1: error %2 sigma %3")
+                              .arg(QString::fromLatin1(kStateNames[k].data(), int(kStateNames[k].size())))
+                              .arg(e)
+                              .arg(r.finalSigma[k])));
     }
     // Installation error 10' 10' 20' is found to a few arcsec within 140 s.
     for (int k = kAlpha; k < kAlpha + 3; ++k) QVERIFY(r.finalSigma[k] < 10 * kArcsec);
@@ -247,7 +259,8 @@ class TstFilter : public QObject {
       for (int j = 0; j < kNumStates; ++j) {
         const double expect = i == j ? q[i] : 0.0;
         const double tol = 1e-14 * std::sqrt(a.covariance()(i, i) * a.covariance()(j, j));
-        QVERIFY2(std::abs(d0(i, j) - expect) <= tol, qPrintable(QString("P(%1,%2): %3 vs %4").arg(i).arg(j).arg(d0(i, j)).arg(expect)));
+        QVERIFY2(std::abs(d0(i, j) - expect) <= tol,
+                 qPrintable(QString("P(%1,%2): %3 vs %4").arg(i).arg(j).arg(d0(i, j)).arg(expect)));
       }
     // Two halves are one whole (nothing is double-counted by the flush).
     CalibrationEngine c = b;
@@ -299,7 +312,10 @@ class TstFilter : public QObject {
     for (std::size_t i = 1; i < fine.history.size(); ++i)
       for (int k = 0; k < kNumStates; ++k) {
         const double d = std::abs(coarse.history[i].sigma[k] / fine.history[i].sigma[k] - 1.0);
-        if (d > worst) { worst = d; worstState = k; }
+        if (d > worst) {
+          worst = d;
+          worstState = k;
+        }
       }
     qInfo("largest relative sigma change over the run: %.3g %% (%s)", 100 * worst, kStateNames[worstState].data());
     QVERIFY2(worst < 1e-3, qPrintable(QString::number(worst)));

@@ -2,8 +2,8 @@
 // Hostile input (issue 13): every bad scenario, plan, recording and live frame of the robustness
 // audit ends in an InputError naming the file, line or field, or is refused, counted and said by
 // the receiver. Never a crash, never a silent result. Each case failed before its fix.
-#include <QtTest>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <cmath>
 #include <cstring>
@@ -106,7 +106,8 @@ class TestHostile : public QObject {
     bool ok = !m.isEmpty();
     for (const QString& w : expect) ok = ok && m.contains(w);
     if (ok) ++handled_;
-    QVERIFY2(ok, qPrintable(QString("%1: expected an InputError naming %2, got \"%3\"").arg(cls, expect.join(", "), m)));
+    QVERIFY2(ok,
+             qPrintable(QString("%1: expected an InputError naming %2, got \"%3\"").arg(cls, expect.join(", "), m)));
   }
 
  private slots:
@@ -129,7 +130,8 @@ class TestHostile : public QObject {
   void numberBeyondDoubleNamesFileAndLine() {
     QTemporaryDir d;
     const std::string path = writeText(d, "big.json", "{\n  \"seed\": 1,\n  \"site\": {\"lon_deg\": 1e309}\n}\n");
-    refused("scenario", [&] { Scenario::load(path); }, {QString::fromStdString(path) + ":3:", "1e309", "range of a double"});
+    refused("scenario", [&] { Scenario::load(path); },
+            {QString::fromStdString(path) + ":3:", "1e309", "range of a double"});
   }
 
   void duplicateKeysAndDirectories() {
@@ -178,11 +180,16 @@ class TestHostile : public QObject {
         {R"({"plan": {"segments": [{"type": "hold", "duration_s": 1e308}]}})", "plan"},
         {R"({"plan": {"segments": [{"type": "hold", "duration_s": 1e-300}]}})", "segments[0]"},
         {R"({"plan": {"segments": [{"type": "hold", "duration_s": 1e9}]}})", "plan"},
-        {R"({"plan": {"segments": [{"type": "rotate", "axis": "z", "rate_deg_s": 1e-300, "angle_deg": 90}]}})", "rate_deg_s"},
-        {R"({"plan": {"segments": [{"type": "rotate", "axis": "z", "rate_deg_s": 1e-300, "duration_s": 10}]}})", "rate_deg_s"},
-        {R"({"plan": {"segments": [{"type": "rotate_to", "attitude_deg": [0, 0, 90], "max_rate_deg_s": 1e-300}]}})", "max_rate_deg_s"},
-        {R"({"plan": {"segments": [{"type": "rotate_to", "attitude_deg": [0, 400, 0], "max_rate_deg_s": 5}]}})", "roll"},
-        {R"({"plan": {"segments": [{"type": "rotate_to", "attitude_deg": [0, 0, 1000], "max_rate_deg_s": 5}]}})", "yaw"},
+        {R"({"plan": {"segments": [{"type": "rotate", "axis": "z", "rate_deg_s": 1e-300, "angle_deg": 90}]}})",
+         "rate_deg_s"},
+        {R"({"plan": {"segments": [{"type": "rotate", "axis": "z", "rate_deg_s": 1e-300, "duration_s": 10}]}})",
+         "rate_deg_s"},
+        {R"({"plan": {"segments": [{"type": "rotate_to", "attitude_deg": [0, 0, 90], "max_rate_deg_s": 1e-300}]}})",
+         "max_rate_deg_s"},
+        {R"({"plan": {"segments": [{"type": "rotate_to", "attitude_deg": [0, 400, 0], "max_rate_deg_s": 5}]}})",
+         "roll"},
+        {R"({"plan": {"segments": [{"type": "rotate_to", "attitude_deg": [0, 0, 1000], "max_rate_deg_s": 5}]}})",
+         "yaw"},
         {R"({"plan": {"initial_attitude_deg": [0, 0, 1e6], "segments": [{"type": "hold", "duration_s": 10}]}})", "yaw"},
     };
     for (const auto& r : rows) QTest::newRow(r[1]) << QString(r[0]) << QString(r[1]);
@@ -230,7 +237,11 @@ class TestHostile : public QObject {
 
   void recordingHeaderWithoutScenarioOrWrongTypes() {
     refused("recording header", [] { LivePipeline p(json::object()); }, {"scenario"});
-    refused("recording header", [] { LivePipeline p(json{{"scenario", 5}}); }, {"recording.scenario", "expected an object"});
+    refused("recording header",
+            [] {
+              LivePipeline p(json{{"scenario", 5}});
+            },
+            {"recording.scenario", "expected an object"});
     refused("recording header", [] { LivePipeline p(json::array()); }, {"recording header"});
     const Scenario sc = Scenario::preset("paper-group1");
     json h = LivePipeline::header(sc, LiveOptions{}, "test");
@@ -311,11 +322,13 @@ class TestHostile : public QObject {
   // --- Live traffic ------------------------------------------------------------------------
   void nanImuSampleIsRejectedNotPoisoning() {
     // One NaN in one IMU sample made every estimate null (and the run "observable").
-    auto pipe = playMutated([](lk::Frame& f, std::size_t) {
-      static int imuFrames = 0;
-      if (auto* b = std::get_if<lk::ImuBatch>(&f.message); b && ++imuFrames == 500 && !b->samples.empty())
-        b->samples[0].dtheta_m.x() = std::numeric_limits<double>::quiet_NaN();
-    }, 120.0);
+    auto pipe = playMutated(
+        [](lk::Frame& f, std::size_t) {
+          static int imuFrames = 0;
+          if (auto* b = std::get_if<lk::ImuBatch>(&f.message); b && ++imuFrames == 500 && !b->samples.empty())
+            b->samples[0].dtheta_m.x() = std::numeric_limits<double>::quiet_NaN();
+        },
+        120.0);
     const auto& c = pipe->session().counters();
     QCOMPARE(c.imu_samples_rejected, std::uint64_t(1));
     QCOMPARE(c.imu_gaps_bridged, std::uint64_t(1));  // the sample is then missing: bridged
@@ -330,13 +343,16 @@ class TestHostile : public QObject {
   void absurdTimestampsAreRejectedWithoutOverflow() {
     // INT64 extremes in headers, samples and TIME_SYNC (undefined behaviour before: the
     // sanitizer build aborted, the normal build wrapped).
-    auto pipe = playMutated([](lk::Frame& f, std::size_t i) {
-      if (i % 97 == 5) f.header.tov_ns = std::numeric_limits<std::int64_t>::max();
-      if (i % 89 == 7) f.header.tov_ns = std::numeric_limits<std::int64_t>::min();
-      if (auto* b = std::get_if<lk::ImuBatch>(&f.message); b && i % 101 == 3 && !b->samples.empty())
-        b->samples.back().tov_ns = std::numeric_limits<std::int64_t>::min() + 1;
-      if (auto* t = std::get_if<lk::TimeSync>(&f.message); t && i % 3 == 0) t->tai_ns = std::numeric_limits<std::int64_t>::max();
-    }, 60.0);
+    auto pipe = playMutated(
+        [](lk::Frame& f, std::size_t i) {
+          if (i % 97 == 5) f.header.tov_ns = std::numeric_limits<std::int64_t>::max();
+          if (i % 89 == 7) f.header.tov_ns = std::numeric_limits<std::int64_t>::min();
+          if (auto* b = std::get_if<lk::ImuBatch>(&f.message); b && i % 101 == 3 && !b->samples.empty())
+            b->samples.back().tov_ns = std::numeric_limits<std::int64_t>::min() + 1;
+          if (auto* t = std::get_if<lk::TimeSync>(&f.message); t && i % 3 == 0)
+            t->tai_ns = std::numeric_limits<std::int64_t>::max();
+        },
+        60.0);
     const auto& c = pipe->session().counters();
     QVERIFY(c.frames_rejected > 0);
     QVERIFY(c.imu_samples_rejected > 0);
@@ -364,12 +380,14 @@ class TestHostile : public QObject {
   void deviceInfoNotUtf8IsEscaped() {
     // The session ended in "internal error" (the summary JSON could not be written) and the raw
     // bytes, ESC sequences included, went to the terminal.
-    auto pipe = playMutated([](lk::Frame& f, std::size_t) {
-      if (auto* di = std::get_if<lk::DeviceInfo>(&f.message)) {
-        di->name = "cam\x1b[31m\xff\xfe";
-        di->firmware_version = "\xc3(";
-      }
-    }, 20.0);
+    auto pipe = playMutated(
+        [](lk::Frame& f, std::size_t) {
+          if (auto* di = std::get_if<lk::DeviceInfo>(&f.message)) {
+            di->name = "cam\x1b[31m\xff\xfe";
+            di->firmware_version = "\xc3(";
+          }
+        },
+        20.0);
     QCOMPARE(pipe->session().deviceName(), std::string("cam\\x1b[31m\\xff\\xfe"));
     QCOMPARE(pipe->session().deviceFirmware(), std::string("\\xc3("));
     const std::string dump = pipe->session().linkJson().dump();  // threw type_error 316 before
@@ -377,13 +395,17 @@ class TestHostile : public QObject {
   }
 
   void badStarsAreDroppedAndCounted() {
-    auto pipe = playMutated([](lk::Frame& f, std::size_t) {
-      if (auto* l = std::get_if<lk::StarList>(&f.message); l && !l->stars.empty()) {
-        static int n = 0;
-        if (++n % 5 == 0) l->stars[0].u_s = Vec3(std::nan(""), 0, 1);
-        else if (n % 7 == 0) l->stars[0].sigma_rad = std::numeric_limits<float>::infinity();
-      }
-    }, 120.0);
+    auto pipe = playMutated(
+        [](lk::Frame& f, std::size_t) {
+          if (auto* l = std::get_if<lk::StarList>(&f.message); l && !l->stars.empty()) {
+            static int n = 0;
+            if (++n % 5 == 0)
+              l->stars[0].u_s = Vec3(std::nan(""), 0, 1);
+            else if (n % 7 == 0)
+              l->stars[0].sigma_rad = std::numeric_limits<float>::infinity();
+          }
+        },
+        120.0);
     const auto& c = pipe->session().counters();
     QVERIFY(c.stars_rejected >= 20);
     QVERIFY(allFinite(pipe->feeder().result().finalEst));

@@ -2,11 +2,11 @@
 // Hostile input through starcal-cli (issue 13): exit 2 for bad options, 3 for bad files naming
 // file:line or the record and byte offset, never 1 ("internal error"), never a hang; the main
 // job's output carries no progress garbage when stderr is not a terminal.
-#include <QtTest>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTcpSocket>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <fstream>
 
@@ -51,7 +51,9 @@ Out sh(const QString& script) {
   return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
           QString::fromUtf8(p.readAllStandardError())};
 }
-void writeFile(const QString& path, const std::string& text) { std::ofstream(path.toStdString(), std::ios::binary) << text; }
+void writeFile(const QString& path, const std::string& text) {
+  std::ofstream(path.toStdString(), std::ios::binary) << text;
+}
 
 /// A recording of paper-group1 with a plan of `seconds`; mutate may change each frame.
 void writeRecording(const QString& path, double seconds, const std::function<void(lk::Frame&)>& mutate = {}) {
@@ -62,7 +64,8 @@ void writeRecording(const QString& path, double seconds, const std::function<voi
   h.duration = seconds;
   p.segments = {h};
   sc.plan = p;
-  live::RecordingWriter w(path.toStdString(), live::LivePipeline::header(sc, live::LivePipeline::optionsFor(sc), "udp://127.0.0.1:0"));
+  live::RecordingWriter w(path.toStdString(),
+                          live::LivePipeline::header(sc, live::LivePipeline::optionsFor(sc), "udp://127.0.0.1:0"));
   live::SimDevice dev(sc, sc.seed);
   std::vector<live::OutFrame> frames;
   lk::FrameDecoder dec;
@@ -97,7 +100,11 @@ class TstHostileCli : public QObject {
     for (const QString& w : words) ok = ok && o.err.contains(w);
     if (ok) ++handled_;
     QVERIFY2(ok, qPrintable(QString("%1: expected exit %2 naming %3; got %4: %5")
-                                .arg(what).arg(code).arg(words.join(", ")).arg(o.code).arg(o.err.left(600))));
+                                .arg(what)
+                                .arg(code)
+                                .arg(words.join(", "))
+                                .arg(o.code)
+                                .arg(o.err.left(600))));
   }
 
  private slots:
@@ -205,7 +212,8 @@ class TstHostileCli : public QObject {
     QVERIFY(QFile::exists(d.filePath("info.json")));
     // A --record path that is not UTF-8: the session summary is written, exit is not 1.
     const Out o = sh(QString("cd '%1' && '%2' live --listen udp://127.0.0.1:0 --preset paper-group1 --idle 1 --quiet "
-                             "--record \"$(printf 'r\\377.rec')\" --json out.json; echo \"rc=$?\"; test -f out.json && echo json; rm -f r*.rec")
+                             "--record \"$(printf 'r\\377.rec')\" --json out.json; echo \"rc=$?\"; test -f out.json && "
+                             "echo json; rm -f r*.rec")
                          .arg(d.path(), kCli));
     QVERIFY2(o.out.contains("json") && !o.out.contains("rc=1"), qPrintable(o.out + o.err));
   }

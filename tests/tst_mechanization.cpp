@@ -48,8 +48,8 @@ class TstMechanization : public QObject {
   void errorFreePaperPlan() {
     // Issue 2: attitude error below 0.001 arcsec and velocity below 1e-5 m/s at 1000 s.
     const Errors e = runFree(errorFree(Plan::paperDefault()));
-    qInfo("paper plan, error-free IMU: attitude %.3g arcsec (max %.3g), velocity %.3g m/s (max %.3g)",
-          e.att / kArcsec, e.maxAtt / kArcsec, e.vel, e.maxVel);
+    qInfo("paper plan, error-free IMU: attitude %.3g arcsec (max %.3g), velocity %.3g m/s (max %.3g)", e.att / kArcsec,
+          e.maxAtt / kArcsec, e.vel, e.maxVel);
     QVERIFY2(e.att < 0.001 * kArcsec, qPrintable(QString::number(e.att / kArcsec)));
     QVERIFY2(e.vel < 1e-5, qPrintable(QString::number(e.vel)));
     // And at every sample on the way, not only at the end.
@@ -128,7 +128,8 @@ class TstMechanization : public QObject {
     while (sim.next(s)) mech.update(s.dtheta, s.dvel, s.dt);
     const Vec3 phi = attitudeError(mech.C_n_m(), sim.trueAttitude());
     const Vec3 phiRef = -C * sc.imu.gyroBias * 10.0;
-    QVERIFY2((phi - phiRef).norm() < 0.01 * phiRef.norm(), qPrintable(QString("%1").arg((phi - phiRef).norm() / phiRef.norm())));
+    QVERIFY2((phi - phiRef).norm() < 0.01 * phiRef.norm(),
+             qPrintable(QString("%1").arg((phi - phiRef).norm() / phiRef.norm())));
     // Velocity without gyro bias: dV = C_n_m nabla t.
     sc.imu.gyroBias.setZero();
     sc.imu.accelBias = Vec3(100, 200, -300) * units::kMicroG;
@@ -136,7 +137,8 @@ class TstMechanization : public QObject {
     Mechanization mech2(sc.site, C, Vec3::Zero());
     while (sim2.next(s)) mech2.update(s.dtheta, s.dvel, s.dt);
     const Vec3 vRef = C * sc.imu.accelBias * 10.0;
-    QVERIFY2((mech2.v_n() - vRef).norm() < 0.01 * vRef.norm(), qPrintable(QString("%1").arg((mech2.v_n() - vRef).norm() / vRef.norm())));
+    QVERIFY2((mech2.v_n() - vRef).norm() < 0.01 * vRef.norm(),
+             qPrintable(QString("%1").arg((mech2.v_n() - vRef).norm() / vRef.norm())));
   }
 };
 

@@ -33,7 +33,8 @@ class TstMonteCarlo : public QObject {
       if (k >= kDv && k < kEps) continue;  // the issue asks for phi, eps, nabla, alpha
       const StateStats& s = r.states[k];
       QVERIFY2(s.nees > 0.6 && s.nees < 1.4, qPrintable(QString("%1 NEES %2").arg(kStateNames[k].data()).arg(s.nees)));
-      QVERIFY2(s.within3Sigma >= 0.95, qPrintable(QString("%1 within 3 sigma %2").arg(kStateNames[k].data()).arg(s.within3Sigma)));
+      QVERIFY2(s.within3Sigma >= 0.95,
+               qPrintable(QString("%1 within 3 sigma %2").arg(kStateNames[k].data()).arg(s.within3Sigma)));
     }
   }
   void threeStarsPerFrameConsistent() {
@@ -53,7 +54,8 @@ class TstMonteCarlo : public QObject {
       if (k >= kDv && k < kEps) continue;
       const StateStats& s = r.states[k];
       qInfo("%s NEES %.3f", kStateNames[k].data(), s.nees);
-      QVERIFY2(s.nees > 0.75 && s.nees < 1.25, qPrintable(QString("%1 NEES %2").arg(kStateNames[k].data()).arg(s.nees)));
+      QVERIFY2(s.nees > 0.75 && s.nees < 1.25,
+               qPrintable(QString("%1 NEES %2").arg(kStateNames[k].data()).arg(s.nees)));
     }
   }
   void threadsDoNotChangeResults() {

@@ -60,7 +60,8 @@ class TstObservability : public QObject {
     const ObservabilityReport ra = analyzeObservability(a);
     QVERIFY2(weakCouples(ra, kPhiU, kAlphaZ), "phi_U and alpha_z should form a weak direction");
     bool sumText = false;
-    for (const auto& w : ra.finalWeak) sumText = sumText || QString::fromStdString(w.text).contains("only their sum is seen");
+    for (const auto& w : ra.finalWeak)
+      sumText = sumText || QString::fromStdString(w.text).contains("only their sum is seen");
     QVERIFY(sumText);
     QVERIFY(hasCheck(ra, "single_rotation_axis"));
     // The first rotation about a second axis separates them.
@@ -68,8 +69,9 @@ class TstObservability : public QObject {
     const ObservabilityReport rb = analyzeObservability(b);
     QVERIFY(!weakCouples(rb, kPhiU, kAlphaZ));
     QVERIFY(!hasCheck(rb, "single_rotation_axis"));
-    qInfo("alpha_z sigma: heading only %.1f\", with a roll %.2f\"; phi_U %.1f\" -> %.2f\"", ra.finalSigma[kAlphaZ] / kArcsec,
-          rb.finalSigma[kAlphaZ] / kArcsec, ra.finalSigma[kPhiU] / kArcsec, rb.finalSigma[kPhiU] / kArcsec);
+    qInfo("alpha_z sigma: heading only %.1f\", with a roll %.2f\"; phi_U %.1f\" -> %.2f\"",
+          ra.finalSigma[kAlphaZ] / kArcsec, rb.finalSigma[kAlphaZ] / kArcsec, ra.finalSigma[kPhiU] / kArcsec,
+          rb.finalSigma[kPhiU] / kArcsec);
     QVERIFY(rb.finalSigma[kAlphaZ] < 0.05 * ra.finalSigma[kAlphaZ]);
     // In the paper plan itself the separation appears in the segment of the first roll (index 3).
     const ObservabilityReport rp = analyzeObservability(Scenario::preset("paper-group1"));
@@ -96,7 +98,10 @@ class TstObservability : public QObject {
       int phiAlpha = 0;
       for (const auto& w : r.finalWeak) {
         bool p = false, a = false;
-        for (int s : w.states) { p = p || s < 3; a = a || s >= kAlpha; }
+        for (int s : w.states) {
+          p = p || s < 3;
+          a = a || s >= kAlpha;
+        }
         phiAlpha += p && a;
       }
       qInfo("fixed attitude (%.0f, %.0f, %.0f) deg: %d weak phi-alpha directions, alpha sigma %.1f %.1f %.1f\"",
@@ -114,13 +119,14 @@ class TstObservability : public QObject {
       to.type = SegmentType::RotateTo;
       to.target = dwell;
       to.maxRate = 15 * kDeg;
-      return withPlan("paper-group1", {hold(300), rot("z", 15, 6), hold(194), rot("y", 15, 3), hold(100), to, hold(300)});
+      return withPlan("paper-group1",
+                      {hold(300), rot("z", 15, 6), hold(194), rot("y", 15, 3), hold(100), to, hold(300)});
     };
     const ObservabilityReport r90 = analyzeObservability(plan(Euler{0, 90 * kDeg, 90 * kDeg}));
     const ObservabilityReport rt = analyzeObservability(plan(Euler{0, 30 * kDeg, 60 * kDeg}));
     for (int k : {0, 1, 2, 12, 13, 14, 6, 7, 8}) {
-      qInfo("%s: dwell at (0, 90, 90) %.4g, tilted (0, 30, 60) %.4g %s", kStateNames[k].data(), r90.finalSigma[k] * stateScale(k),
-            rt.finalSigma[k] * stateScale(k), stateUnit(k).data());
+      qInfo("%s: dwell at (0, 90, 90) %.4g, tilted (0, 30, 60) %.4g %s", kStateNames[k].data(),
+            r90.finalSigma[k] * stateScale(k), rt.finalSigma[k] * stateScale(k), stateUnit(k).data());
       const double ratio = r90.finalSigma[k] / rt.finalSigma[k];
       QVERIFY(ratio > 0.5 && ratio < 2.0);
     }
@@ -133,10 +139,12 @@ class TstObservability : public QObject {
       return s;
     };
     const ObservabilityReport two = analyzeObservability(sc({hold(300), rot("z", 15, 6), hold(300)}));
-    const ObservabilityReport three = analyzeObservability(sc({hold(300), rot("z", 15, 6), hold(300), rot("y", 15, 3), hold(300)}));
+    const ObservabilityReport three =
+        analyzeObservability(sc({hold(300), rot("z", 15, 6), hold(300), rot("y", 15, 3), hold(300)}));
     QVERIFY(weakCouples(two, kPhiU, kAlphaZ));
     QVERIFY(!weakCouples(three, kPhiU, kAlphaZ));
-    for (int k = kAlpha; k < kAlpha + 3; ++k) QVERIFY2(three.finalDegree[k] > 50, qPrintable(QString::number(three.finalDegree[k])));
+    for (int k = kAlpha; k < kAlpha + 3; ++k)
+      QVERIFY2(three.finalDegree[k] > 50, qPrintable(QString::number(three.finalDegree[k])));
   }
   void fewStarsAreReported() {
     // A turn about the boresight keeps the star in a wide field: one star in the whole plan.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <QtTest>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <nlohmann/json.hpp>
 
@@ -90,19 +90,25 @@ class TstPlan : public QObject {
   void errorsNameSegmentAndField_data() {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("expected");
-    QTest::newRow("type") << R"({"segments":[{"type":"spin"}]})" << "plan.segments[0].type: expected \"hold\"";
-    QTest::newRow("rate") << R"({"segments":[{"type":"hold","duration_s":5},{"type":"rotate","axis":"z","rate_deg_s":"fast","duration_s":3}]})"
-                          << "plan.segments[1].rate_deg_s: expected a number";
+    QTest::newRow("type") << R"({"segments":[{"type":"spin"}]})"
+                          << "plan.segments[0].type: expected \"hold\"";
+    QTest::newRow("rate")
+        << R"({"segments":[{"type":"hold","duration_s":5},{"type":"rotate","axis":"z","rate_deg_s":"fast","duration_s":3}]})"
+        << "plan.segments[1].rate_deg_s: expected a number";
     QTest::newRow("axis") << R"({"segments":[{"type":"rotate","axis":"w","rate_deg_s":1,"duration_s":3}]})"
                           << "plan.segments[0].axis: expected";
-    QTest::newRow("neg") << R"({"segments":[{"type":"hold","duration_s":-1}]})" << "plan.segments[0] (hold).duration_s: expected a positive";
+    QTest::newRow("neg") << R"({"segments":[{"type":"hold","duration_s":-1}]})"
+                         << "plan.segments[0] (hold).duration_s: expected a positive";
     QTest::newRow("until") << R"({"segments":[{"type":"hold","until_s":100},{"type":"hold","until_s":50}]})"
                            << "plan.segments[1] (hold).until_s: expected a time after";
-    QTest::newRow("typo") << R"({"segments":[{"type":"hold","duraton_s":5}]})" << "plan.segments[0].duraton_s: unknown field";
+    QTest::newRow("typo") << R"({"segments":[{"type":"hold","duraton_s":5}]})"
+                          << "plan.segments[0].duraton_s: unknown field";
     QTest::newRow("sign") << R"({"segments":[{"type":"rotate","axis":"x","rate_deg_s":5,"angle_deg":-90}]})"
                           << "opposite signs";
-    QTest::newRow("version") << R"({"schema_version":7,"segments":[]})" << "plan.schema_version: expected 1";
-    QTest::newRow("empty") << R"({"segments":[]})" << "at least one segment";
+    QTest::newRow("version") << R"({"schema_version":7,"segments":[]})"
+                             << "plan.schema_version: expected 1";
+    QTest::newRow("empty") << R"({"segments":[]})"
+                           << "at least one segment";
     QTest::newRow("rotto") << R"({"segments":[{"type":"rotate_to","attitude_deg":[0,0,90],"max_rate_deg_s":0}]})"
                            << "max_rate_deg_s: expected a positive";
   }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <QtTest>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <nlohmann/json.hpp>
 
@@ -114,7 +114,9 @@ class TstScenario : public QObject {
     a.save(f);
     const Scenario b = Scenario::load(f);
     auto near = [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::max(1.0, std::abs(y)); };
-    auto near3 = [&](const Vec3& x, const Vec3& y) { return near(x.x(), y.x()) && near(x.y(), y.y()) && near(x.z(), y.z()); };
+    auto near3 = [&](const Vec3& x, const Vec3& y) {
+      return near(x.x(), y.x()) && near(x.y(), y.y()) && near(x.z(), y.z());
+    };
     auto near3o = [&](const std::optional<Vec3>& x, const std::optional<Vec3>& y) { return x && y && near3(*x, *y); };
     QCOMPARE(b.name, a.name);
     QCOMPARE(b.description, a.description);
@@ -142,7 +144,8 @@ class TstScenario : public QObject {
     QVERIFY(near3o(b.filter.p0Alpha, a.filter.p0Alpha));
     QVERIFY(near3o(b.filter.arw, a.filter.arw) && near3o(b.filter.vrw, a.filter.vrw));
     QVERIFY(b.filter.starNoise && near(*b.filter.starNoise, *a.filter.starNoise));
-    QVERIFY(near(b.filter.covarianceInterval, a.filter.covarianceInterval) && near(b.filter.gateChi2, a.filter.gateChi2));
+    QVERIFY(near(b.filter.covarianceInterval, a.filter.covarianceInterval) &&
+            near(b.filter.gateChi2, a.filter.gateChi2));
     QCOMPARE(b.plan.segments.size(), std::size_t(1));
     QVERIFY(b.plan.segments[0].duration && near(*b.plan.segments[0].duration, 42));
     QVERIFY(near(b.plan.initialAttitude.pitch, a.plan.initialAttitude.pitch) &&
@@ -166,7 +169,8 @@ class TstScenario : public QObject {
     QVERIFY(near(Scenario::fromJson(c.toJson()).star.boresightRadius, c.star.boresightRadius));
   }
   void alignmentAndDeviceKeysRoundTrip() {
-    const Scenario s = Scenario::fromJson(json::parse(R"({"preset":"sky-wide","alignment":"from_data","device":{"star_vectors":"geometric"}})"));
+    const Scenario s = Scenario::fromJson(
+        json::parse(R"({"preset":"sky-wide","alignment":"from_data","device":{"star_vectors":"geometric"}})"));
     QVERIFY(s.alignment == AlignmentMode::FromData);
     QVERIFY(s.starVectors == StarVectors::Geometric);
     const Scenario b = Scenario::fromJson(s.toJson());
@@ -181,7 +185,8 @@ class TstScenario : public QObject {
     const Scenario d = Scenario::preset("paper-group1");
     QCOMPARE(d.alphaTolerance / units::kArcsec, Scenario::kDefaultAlphaToleranceArcsec);
     QVERIFY(!d.toJson().contains("verdict"));
-    const Scenario s = Scenario::fromJson(json::parse(R"({"preset":"paper-group1","verdict":{"alpha_tolerance_arcsec":2.5}})"));
+    const Scenario s =
+        Scenario::fromJson(json::parse(R"({"preset":"paper-group1","verdict":{"alpha_tolerance_arcsec":2.5}})"));
     QVERIFY(std::abs(s.alphaTolerance / units::kArcsec - 2.5) < 1e-12);
     const json j = s.toJson();
     QCOMPARE(j["verdict"]["alpha_tolerance_arcsec"].get<double>(), 2.5);
@@ -192,7 +197,8 @@ class TstScenario : public QObject {
     QVERIFY(std::abs(Scenario::load(f).alphaTolerance - s.alphaTolerance) < 1e-18);
   }
   void presetOverride() {
-    const Scenario s = Scenario::fromJson(json::parse(R"({"preset":"paper-group1","seed":42,"imu":{"gyro_bias_deg_h":[0.02,0,0]}})"));
+    const Scenario s =
+        Scenario::fromJson(json::parse(R"({"preset":"paper-group1","seed":42,"imu":{"gyro_bias_deg_h":[0.02,0,0]}})"));
     QCOMPARE(s.seed, std::uint64_t(42));
     QVERIFY(std::abs(s.imu.gyroBias.x() / units::kDegPerHour - 0.02) < 1e-15);
     QVERIFY(std::abs(s.imu.accelBias.x() / units::kMicroG - 50) < 1e-12);
@@ -200,24 +206,42 @@ class TstScenario : public QObject {
   void errorsNameField_data() {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("expected");
-    QTest::newRow("lat") << R"({"site":{"lat_deg":95}})" << "scenario.site.lat_deg";
-    QTest::newRow("unit") << R"({"imu":{"gyro_bias_deg_h":"0.01"}})" << "scenario.imu.gyro_bias_deg_h: expected a number or an array";
-    QTest::newRow("typo") << R"({"imu":{"gyro_bias":0.01}})" << "scenario.imu.gyro_bias: unknown field";
-    QTest::newRow("noise") << R"({"star_sensor":{"noise_arcsec_3sigma":0}})" << "scenario.star_sensor.noise_arcsec_3sigma";
-    QTest::newRow("mode") << R"({"star_sensor":{"mode":"random"}})" << "scenario.star_sensor.mode: expected";
-    QTest::newRow("epoch") << R"({"epoch_utc":"yesterday"})" << "scenario.epoch_utc: expected a UTC time";
-    QTest::newRow("model") << R"({"filter":{"measurement_model":"ukf"}})" << "scenario.filter.measurement_model";
-    QTest::newRow("plan") << R"({"plan":{"segments":[{"type":"hold"}]}})" << "scenario.plan.segments[0] (hold).duration_s";
-    QTest::newRow("field") << R"({"star_sensor":{"field_deg":[10]}})" << "scenario.star_sensor.field_deg";
-    QTest::newRow("seed") << R"({"seed":-3})" << "scenario.seed: expected a non-negative integer";
-    QTest::newRow("p0 zero") << R"({"filter":{"p0":{"alpha_arcsec":[10,0,10]}}})" << "scenario.filter.p0.alpha_arcsec: expected positive";
-    QTest::newRow("q negative") << R"({"filter":{"q":{"arw_deg_sqrt_h":[-1,0,0]}}})" << "scenario.filter.q.arw_deg_sqrt_h: expected non-negative";
-    QTest::newRow("r zero") << R"({"filter":{"r":{"star_noise_arcsec_3sigma":0}}})" << "scenario.filter.r.star_noise_arcsec_3sigma";
-    QTest::newRow("alignment") << R"({"alignment":"truth"})" << "scenario.alignment: expected \"given\" or \"from_data\"";
-    QTest::newRow("star vectors") << R"({"device":{"star_vectors":"apparent"}})" << "scenario.device.star_vectors: expected";
-    QTest::newRow("device key") << R"({"device":{"vectors":"observed"}})" << "scenario.device.vectors: unknown field";
-    QTest::newRow("tolerance") << R"({"verdict":{"alpha_tolerance_arcsec":0}})" << "scenario.verdict.alpha_tolerance_arcsec: expected a tolerance";
-    QTest::newRow("tolerance key") << R"({"verdict":{"tolerance":5}})" << "scenario.verdict.tolerance: unknown field";
+    QTest::newRow("lat") << R"({"site":{"lat_deg":95}})"
+                         << "scenario.site.lat_deg";
+    QTest::newRow("unit") << R"({"imu":{"gyro_bias_deg_h":"0.01"}})"
+                          << "scenario.imu.gyro_bias_deg_h: expected a number or an array";
+    QTest::newRow("typo") << R"({"imu":{"gyro_bias":0.01}})"
+                          << "scenario.imu.gyro_bias: unknown field";
+    QTest::newRow("noise") << R"({"star_sensor":{"noise_arcsec_3sigma":0}})"
+                           << "scenario.star_sensor.noise_arcsec_3sigma";
+    QTest::newRow("mode") << R"({"star_sensor":{"mode":"random"}})"
+                          << "scenario.star_sensor.mode: expected";
+    QTest::newRow("epoch") << R"({"epoch_utc":"yesterday"})"
+                           << "scenario.epoch_utc: expected a UTC time";
+    QTest::newRow("model") << R"({"filter":{"measurement_model":"ukf"}})"
+                           << "scenario.filter.measurement_model";
+    QTest::newRow("plan") << R"({"plan":{"segments":[{"type":"hold"}]}})"
+                          << "scenario.plan.segments[0] (hold).duration_s";
+    QTest::newRow("field") << R"({"star_sensor":{"field_deg":[10]}})"
+                           << "scenario.star_sensor.field_deg";
+    QTest::newRow("seed") << R"({"seed":-3})"
+                          << "scenario.seed: expected a non-negative integer";
+    QTest::newRow("p0 zero") << R"({"filter":{"p0":{"alpha_arcsec":[10,0,10]}}})"
+                             << "scenario.filter.p0.alpha_arcsec: expected positive";
+    QTest::newRow("q negative") << R"({"filter":{"q":{"arw_deg_sqrt_h":[-1,0,0]}}})"
+                                << "scenario.filter.q.arw_deg_sqrt_h: expected non-negative";
+    QTest::newRow("r zero") << R"({"filter":{"r":{"star_noise_arcsec_3sigma":0}}})"
+                            << "scenario.filter.r.star_noise_arcsec_3sigma";
+    QTest::newRow("alignment") << R"({"alignment":"truth"})"
+                               << "scenario.alignment: expected \"given\" or \"from_data\"";
+    QTest::newRow("star vectors") << R"({"device":{"star_vectors":"apparent"}})"
+                                  << "scenario.device.star_vectors: expected";
+    QTest::newRow("device key") << R"({"device":{"vectors":"observed"}})"
+                                << "scenario.device.vectors: unknown field";
+    QTest::newRow("tolerance") << R"({"verdict":{"alpha_tolerance_arcsec":0}})"
+                               << "scenario.verdict.alpha_tolerance_arcsec: expected a tolerance";
+    QTest::newRow("tolerance key") << R"({"verdict":{"tolerance":5}})"
+                                   << "scenario.verdict.tolerance: unknown field";
   }
   void errorsNameField() {
     QFETCH(QString, text);

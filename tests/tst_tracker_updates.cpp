@@ -56,8 +56,10 @@ Vec3 attitudeRun(std::uint64_t seed, const Vec3& stated, Vec3* sigmaOut = nullpt
   Vec3 z;
   for (int i = 0; i < 3; ++i) z[i] = (est.x[kAlpha + i] - sim.truth().installation[i]) / est.sigma[kAlpha + i];
   if (sigmaOut) *sigmaOut = est.sigma.segment<3>(kAlpha);
-  if (keep) *keep = eng;
-  else delete eng;
+  if (keep)
+    *keep = eng;
+  else
+    delete eng;
   return z;
 }
 
@@ -78,8 +80,10 @@ class TstTrackerUpdates : public QObject {
         m[j] -= h;
         // C_m_s(a + d) = C_m_s(a) Exp(G d): the column is log(C(a)^T C(a +- h e_j)) / (2h).
         const Vec3 col = (dcmToRotvec(installationDcm(a).transpose() * installationDcm(p)) -
-                          dcmToRotvec(installationDcm(a).transpose() * installationDcm(m))) / (2 * h);
-        QVERIFY2((col - G.col(j)).norm() < 1e-8, qPrintable(QString("k %1 column %2: %3").arg(k).arg(j).arg((col - G.col(j)).norm())));
+                          dcmToRotvec(installationDcm(a).transpose() * installationDcm(m))) /
+                         (2 * h);
+        QVERIFY2((col - G.col(j)).norm() < 1e-8,
+                 qPrintable(QString("k %1 column %2: %3").arg(k).arg(j).arg((col - G.col(j)).norm())));
       }
     }
   }
@@ -96,7 +100,8 @@ class TstTrackerUpdates : public QObject {
       const double d0 = 0.02;
       auto measured = [&](const Eigen::Matrix<double, 16, 1>& x) {
         const Mat3 C = rotvecToDcm(x.segment<3>(kPhi)) * Chat;
-        const Mat3 C_s_n = installationDcm(ahat + x.segment<3>(kAlpha)).transpose() * rotvecToDcm(w * (d0 + x[15])) * C.transpose();
+        const Mat3 C_s_n =
+            installationDcm(ahat + x.segment<3>(kAlpha)).transpose() * rotvecToDcm(w * (d0 + x[15])) * C.transpose();
         return Mat3(C_s_n.transpose());
       };
       Vec3 z0;
@@ -118,8 +123,15 @@ class TstTrackerUpdates : public QObject {
         const Vec3 fd = (zp - zm) / (2 * hj);
         const Vec3 an = j == 15 ? hd : Vec3(H.col(j));
         QVERIFY2((fd - an).norm() < 1e-7 * std::max(1.0, an.norm()),
-                 qPrintable(QString("k %1 state %2: fd (%3 %4 %5) H (%6 %7 %8)").arg(k).arg(j).arg(fd.x()).arg(fd.y()).arg(fd.z())
-                                .arg(an.x()).arg(an.y()).arg(an.z())));
+                 qPrintable(QString("k %1 state %2: fd (%3 %4 %5) H (%6 %7 %8)")
+                                .arg(k)
+                                .arg(j)
+                                .arg(fd.x())
+                                .arg(fd.y())
+                                .arg(fd.z())
+                                .arg(an.x())
+                                .arg(an.y())
+                                .arg(an.z())));
       }
       QVERIFY((H.block<3, 9>(0, kDv).isZero()));
     }
@@ -179,7 +191,10 @@ class TstTrackerUpdates : public QObject {
     for (int i = kAlpha; i < kAlpha + 3; ++i) {
       const double err = e.x[i] - sim.truth().installation[i - kAlpha];
       QVERIFY2(std::abs(err) < 3.0 * e.sigma[i] && e.sigma[i] < 10.0 * units::kArcsec,
-               qPrintable(QString("alpha %1: error %2\" sigma %3\"").arg(i - kAlpha).arg(err / units::kArcsec).arg(e.sigma[i] / units::kArcsec)));
+               qPrintable(QString("alpha %1: error %2\" sigma %3\"")
+                              .arg(i - kAlpha)
+                              .arg(err / units::kArcsec)
+                              .arg(e.sigma[i] / units::kArcsec)));
     }
     QVERIFY(eng.counters().attitudesUsed > 900);
     QCOMPARE(eng.counters().attitudesRejected, std::uint64_t(0));
@@ -201,11 +216,11 @@ class TstTrackerUpdates : public QObject {
     }
     honest /= n;
     iso /= n;
-    qInfo("alpha NEES over %d runs: true covariance (%.2f %.2f %.2f), isotropic 2\" (%.2f %.2f %.2f)", n, honest.x(), honest.y(),
-          honest.z(), iso.x(), iso.y(), iso.z());
-    qInfo("alpha mean sigma: true covariance (%.3f %.3f %.3f)\", isotropic (%.3f %.3f %.3f)\"", sh.x() / n / units::kArcsec,
-          sh.y() / n / units::kArcsec, sh.z() / n / units::kArcsec, si.x() / n / units::kArcsec, si.y() / n / units::kArcsec,
-          si.z() / n / units::kArcsec);
+    qInfo("alpha NEES over %d runs: true covariance (%.2f %.2f %.2f), isotropic 2\" (%.2f %.2f %.2f)", n, honest.x(),
+          honest.y(), honest.z(), iso.x(), iso.y(), iso.z());
+    qInfo("alpha mean sigma: true covariance (%.3f %.3f %.3f)\", isotropic (%.3f %.3f %.3f)\"",
+          sh.x() / n / units::kArcsec, sh.y() / n / units::kArcsec, sh.z() / n / units::kArcsec,
+          si.x() / n / units::kArcsec, si.y() / n / units::kArcsec, si.z() / n / units::kArcsec);
     for (int i = 0; i < 3; ++i) QVERIFY2(honest[i] > 0.4 && honest[i] < 2.0, qPrintable(QString::number(honest[i])));
     QVERIFY2(iso.maxCoeff() > 3.0, qPrintable(QString::number(iso.maxCoeff())));
   }
@@ -217,9 +232,10 @@ class TstTrackerUpdates : public QObject {
       const Vec3 inst = Vec3(1.0, -1.0, 2.0) * deg * units::kDeg;
       Vec3 sig;
       const Vec3 z = attitudeRun(77, Vec3(2.0, 2.0, 20.0), &sig, nullptr, &inst);
-      qInfo("installation (%g, %g, %g) deg: alpha error/sigma (%.2f %.2f %.2f), sigma (%.2f %.2f %.2f)\"", deg, -deg, 2 * deg, z.x(),
-            z.y(), z.z(), sig.x() / units::kArcsec, sig.y() / units::kArcsec, sig.z() / units::kArcsec);
-      QVERIFY2(z.cwiseAbs().maxCoeff() < 3.0 && sig.maxCoeff() < 5.0 * units::kArcsec, qPrintable(QString::number(deg)));
+      qInfo("installation (%g, %g, %g) deg: alpha error/sigma (%.2f %.2f %.2f), sigma (%.2f %.2f %.2f)\"", deg, -deg,
+            2 * deg, z.x(), z.y(), z.z(), sig.x() / units::kArcsec, sig.y() / units::kArcsec, sig.z() / units::kArcsec);
+      QVERIFY2(z.cwiseAbs().maxCoeff() < 3.0 && sig.maxCoeff() < 5.0 * units::kArcsec,
+               qPrintable(QString::number(deg)));
     }
   }
 
@@ -324,7 +340,8 @@ class TstTrackerUpdates : public QObject {
     // covariance of the sensor-to-sky rotation instead of the separate phi and alpha traces
     // (engine.cpp, offsetStarUpdate), which differs while phi_U and alpha_z are still one.
     for (int i = 0; i < kNumStates; ++i)
-      QVERIFY2(std::abs(s3v[i] / s1v[i] - 1.0) < 1e-2, qPrintable(QString("%1: %2 vs %3").arg(i).arg(s1v[i]).arg(s3v[i])));
+      QVERIFY2(std::abs(s3v[i] / s1v[i] - 1.0) < 1e-2,
+               qPrintable(QString("%1: %2 vs %3").arg(i).arg(s1v[i]).arg(s3v[i])));
     QVERIFY(e3.estimate().hasTimeOffset);
     QVERIFY(std::abs(e3.estimate().timeOffset) < 1e-6);
   }

@@ -35,8 +35,10 @@ RunResult synthetic(int n, double scale, int rejFrom = 0, int rejCount = 0, std:
     ir.dof = 2;
     ir.nis = scale * chi(g);
     ir.accepted = !(i >= rejFrom && i < rejFrom + rejCount) && ir.nis <= 25.0;
-    if (ir.accepted) ++r.counters.starsUsed;
-    else ++r.counters.starsRejected;
+    if (ir.accepted)
+      ++r.counters.starsUsed;
+    else
+      ++r.counters.starsRejected;
     r.innovations.push_back(ir);
   }
   return r;
@@ -49,7 +51,8 @@ VerdictOptions withSigma0() {
 }
 
 bool hasCode(const Verdict& v, const std::string& code, VerdictReason::Severity s) {
-  return std::any_of(v.reasons.begin(), v.reasons.end(), [&](const VerdictReason& r) { return r.code == code && r.severity == s; });
+  return std::any_of(v.reasons.begin(), v.reasons.end(),
+                     [&](const VerdictReason& r) { return r.code == code && r.severity == s; });
 }
 const VerdictReason* reason(const Verdict& v, const std::string& code) {
   for (const auto& r : v.reasons)
@@ -121,8 +124,10 @@ class TstVerdict : public QObject {
     r.counters = {};
     for (std::size_t i = 0; i < r.innovations.size(); ++i) {
       if (i % 33 == 5) r.innovations[i].nis = 1e5, r.innovations[i].accepted = false;
-      if (r.innovations[i].accepted) ++r.counters.starsUsed;
-      else ++r.counters.starsRejected;
+      if (r.innovations[i].accepted)
+        ++r.counters.starsUsed;
+      else
+        ++r.counters.starsRejected;
     }
     const Verdict v = computeVerdict(r, withSigma0());
     QVERIFY2(v.status == Verdict::Status::Pass, qPrintable(describe(v)));
@@ -140,8 +145,10 @@ class TstVerdict : public QObject {
     r.counters = {};
     for (std::size_t i = 0; i < r.innovations.size(); ++i) {
       r.innovations[i].accepted = (i % 10) >= 3;
-      if (r.innovations[i].accepted) ++r.counters.starsUsed;
-      else ++r.counters.starsRejected;
+      if (r.innovations[i].accepted)
+        ++r.counters.starsUsed;
+      else
+        ++r.counters.starsRejected;
     }
     const Verdict v = computeVerdict(r, withSigma0());
     QVERIFY2(v.status == Verdict::Status::Fail, qPrintable(describe(v)));
@@ -166,7 +173,8 @@ class TstVerdict : public QObject {
     QVERIFY2(v.status == Verdict::Status::Fail, qPrintable(describe(v)));
     QVERIFY(hasCode(v, "nis_too_large", VerdictReason::Severity::Fail));
     // A NIS 20 % too large over 3000 updates is still well outside the 99 % interval.
-    QVERIFY(hasCode(computeVerdict(synthetic(3000, 1.2), withSigma0()), "nis_too_large", VerdictReason::Severity::Fail));
+    QVERIFY(
+        hasCode(computeVerdict(synthetic(3000, 1.2), withSigma0()), "nis_too_large", VerdictReason::Severity::Fail));
   }
   void nisTooSmallWarns() {
     // Pessimistic sigmas are not a wrong result: a warning, the run still PASSes.
@@ -205,14 +213,15 @@ class TstVerdict : public QObject {
     RunResult r = synthetic(3000, 1.0);
     r.finalSigma[kAlpha + 2] = 0.08;  // sigma0 = 1: shrank 12.5-fold (alpha must shrink 20-fold)
     r.finalSigma[kNabla] = 0.6;
-    r.finalSigma[kPhi + 2] = 0.9;    // phi is not in the rule
+    r.finalSigma[kPhi + 2] = 0.9;  // phi is not in the rule
     const Verdict v = computeVerdict(r, withSigma0());
     QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(describe(v)));
     QCOMPARE(reason(v, "not_observable")->states, (std::vector<std::string>{"alpha_z"}));
     QCOMPARE(reason(v, "weakly_observable")->states, (std::vector<std::string>{"nabla_x"}));
     // nabla alone not shrinking is a warning, not a missing calibration.
     r.finalSigma[kAlpha + 2] = 0.04;
-    QVERIFY2(computeVerdict(r, withSigma0()).status == Verdict::Status::Pass, qPrintable(describe(computeVerdict(r, withSigma0()))));
+    QVERIFY2(computeVerdict(r, withSigma0()).status == Verdict::Status::Pass,
+             qPrintable(describe(computeVerdict(r, withSigma0()))));
   }
   void noStarsFails() {
     RunResult r;
@@ -253,7 +262,8 @@ class TstVerdict : public QObject {
   void holdOnlyPlanIsInconclusive() {
     // A single 1000 s hold: no rotation. The horizontal accelerometer biases stay inseparable from
     // the tilt and the drifts barely move: INCONCLUSIVE naming them.
-    const Scenario sc = scenarioFrom(R"({"preset": "paper-group1", "plan": {"segments": [{"type": "hold", "duration_s": 1000}]}})");
+    const Scenario sc =
+        scenarioFrom(R"({"preset": "paper-group1", "plan": {"segments": [{"type": "hold", "duration_s": 1000}]}})");
     json j;
     const Verdict v = simulate(sc, StateVec::Zero(), &j);
     QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(QString::fromStdString(j.dump(1))));
@@ -294,14 +304,16 @@ class TstVerdict : public QObject {
     VerdictOptions o = withSigma0();
     o.alphaTolerance = 5000 * units::kArcsec;
     Verdict v = computeVerdict(r, o);
-    QVERIFY2(v.status == Verdict::Status::Pass && hasCode(v, "tolerance_met", VerdictReason::Severity::Info), qPrintable(describe(v)));
+    QVERIFY2(v.status == Verdict::Status::Pass && hasCode(v, "tolerance_met", VerdictReason::Severity::Info),
+             qPrintable(describe(v)));
     r.finalSigma[kAlpha + 1] = 2500 * units::kArcsec;  // U = 5000": exactly at the tolerance, met
     QVERIFY(computeVerdict(r, o).status == Verdict::Status::Pass);
     o.alphaTolerance = 4000 * units::kArcsec;
     v = computeVerdict(r, o);
     QVERIFY2(v.status == Verdict::Status::Inconclusive, qPrintable(describe(v)));
     QCOMPARE(reason(v, "tolerance_not_met")->states, (std::vector<std::string>{"alpha_x", "alpha_y", "alpha_z"}));
-    QVERIFY2(reason(v, "tolerance_not_met")->message.find("alpha_y U = 5000\"") != std::string::npos, reason(v, "tolerance_not_met")->message.c_str());
+    QVERIFY2(reason(v, "tolerance_not_met")->message.find("alpha_y U = 5000\"") != std::string::npos,
+             reason(v, "tolerance_not_met")->message.c_str());
     // Not judged without a tolerance.
     QVERIFY(!reason(computeVerdict(r, withSigma0()), "tolerance_not_met"));
   }
@@ -339,7 +351,8 @@ class TstVerdict : public QObject {
   }
   void starNoiseUnderstatedFails() {
     // The filter assumes 0.3 arcsec (3 sigma) where the sensor has 3: NIS about 100 times too large.
-    const Scenario sc = scenarioFrom(R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}})");
+    const Scenario sc =
+        scenarioFrom(R"({"preset": "paper-group1", "filter": {"r": {"star_noise_arcsec_3sigma": 0.3}}})");
     json j;
     const Verdict v = simulate(sc, StateVec::Zero(), &j);
     QVERIFY2(v.status == Verdict::Status::Fail, qPrintable(QString::fromStdString(j.dump(1))));

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <QVBoxLayout>
 #include <qcustomplot.h>
+#include <QVBoxLayout>
 
 #include "plotstyle.h"
 #include "units.h"
@@ -21,8 +21,8 @@ InnovationPlot::InnovationPlot(QWidget* parent) : QWidget(parent) {
   stylePlot(plot_);
   replot_ = new ReplotCoalescer(plot_);
   plot_->plotLayout()->insertRow(0);
-  plot_->plotLayout()->addElement(0, 0, new QCPTextElement(plot_, tr("Star innovations"),
-                                                           QFont(font().family(), font().pointSize(), QFont::Bold)));
+  plot_->plotLayout()->addElement(
+      0, 0, new QCPTextElement(plot_, tr("Star innovations"), QFont(font().family(), font().pointSize(), QFont::Bold)));
   QCPAxisRect* top = plot_->axisRect();
   top->axis(QCPAxis::atLeft)->setLabel(tr("innovation [arcsec]"));
   nisRect_ = new QCPAxisRect(plot_);
@@ -85,13 +85,15 @@ InnovationPlot::InnovationPlot(QWidget* parent) : QWidget(parent) {
 
   bound_ = new QCPItemStraightLine(plot_);
   bound_->setClipAxisRect(nisRect_);
-  for (auto* p : {bound_->point1, bound_->point2}) p->setAxes(nisRect_->axis(QCPAxis::atBottom), nisRect_->axis(QCPAxis::atLeft));
+  for (auto* p : {bound_->point1, bound_->point2})
+    p->setAxes(nisRect_->axis(QCPAxis::atBottom), nisRect_->axis(QCPAxis::atLeft));
   bound_->point1->setCoords(0, 5.991);  // chi-square 95 %, 2 dof
   bound_->point2->setCoords(1, 5.991);
   bound_->setPen(QPen(QColor(40, 120, 40), 1, Qt::DashLine));
   gate_ = new QCPItemStraightLine(plot_);
   gate_->setClipAxisRect(nisRect_);
-  for (auto* p : {gate_->point1, gate_->point2}) p->setAxes(nisRect_->axis(QCPAxis::atBottom), nisRect_->axis(QCPAxis::atLeft));
+  for (auto* p : {gate_->point1, gate_->point2})
+    p->setAxes(nisRect_->axis(QCPAxis::atBottom), nisRect_->axis(QCPAxis::atLeft));
   gate_->setPen(QPen(QColor(220, 30, 30), 1, Qt::DashLine));
   setGate(25.0);
   nisRect_->axis(QCPAxis::atLeft)->setRange(0, 10);
@@ -117,7 +119,8 @@ void InnovationPlot::setSpans(const std::vector<SegmentSpan>& spans) {
     line->setObjectName(QStringLiteral("segment-boundary"));
     line->setPen(pen);
     line->setClipAxisRect(nisRect_);
-    for (auto* p : {line->point1, line->point2}) p->setAxes(nisRect_->axis(QCPAxis::atBottom), nisRect_->axis(QCPAxis::atLeft));
+    for (auto* p : {line->point1, line->point2})
+      p->setAxes(nisRect_->axis(QCPAxis::atBottom), nisRect_->axis(QCPAxis::atLeft));
     line->point1->setCoords(spans[k].end, 0);
     line->point2->setCoords(spans[k].end, 1);
   }

@@ -48,7 +48,7 @@ class InnovationPlot : public QWidget {
   struct Point {
     double t, v;
   };
-  std::vector<Point> late_;    ///< accepted components after the first 10 s, arcsec
+  std::vector<Point> late_;  ///< accepted components after the first 10 s, arcsec
   std::vector<double> scratch_;
 };
 

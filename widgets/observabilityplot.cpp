@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "observabilityplot.h"
 
+#include <qcustomplot.h>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 #include "plotstyle.h"
 
@@ -28,8 +28,9 @@ ObservabilityPlot::ObservabilityPlot(QWidget* parent) : QWidget(parent) {
   stylePlot(plot_);
   replot_ = new ReplotCoalescer(plot_);
   plot_->plotLayout()->insertRow(0);
-  plot_->plotLayout()->addElement(0, 0, new QCPTextElement(plot_, tr("Predicted observability degree"),
-                                                           QFont(font().family(), font().pointSize(), QFont::Bold)));
+  plot_->plotLayout()->addElement(0, 0,
+                                  new QCPTextElement(plot_, tr("Predicted observability degree"),
+                                                     QFont(font().family(), font().pointSize(), QFont::Bold)));
   plot_->xAxis->setLabel(tr("time [s]"));
   plot_->yAxis->setLabel(tr("degree √(P0/P) [-]"));
   plot_->yAxis->setScaleType(QCPAxis::stLogarithmic);

@@ -26,7 +26,8 @@ PlanEditor::PlanEditor(QWidget* parent) : QWidget(parent) {
   model_ = new PlanModel(this);
   auto* bar = new QToolBar(this);
   bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
-  bar->addAction(tr("+ Hold"), this, [this] { addSegment(0); })->setToolTip(tr("Add a hold after the selected segment"));
+  bar->addAction(tr("+ Hold"), this, [this] { addSegment(0); })
+      ->setToolTip(tr("Add a hold after the selected segment"));
   bar->addAction(tr("+ Rotate"), this, [this] { addSegment(1); })->setToolTip(tr("Add a rotation about a body axis"));
   bar->addAction(tr("+ Rotate to"), this, [this] { addSegment(2); })->setToolTip(tr("Add a slew to a target attitude"));
   bar->addAction(tr("+ Point at"), this, [this] { addSegment(3); })
@@ -38,16 +39,20 @@ PlanEditor::PlanEditor(QWidget* parent) : QWidget(parent) {
   QAction* rem = bar->addAction(tr("Remove"), this, [this] { model_->removeSegment(currentRow()); });
   rem->setShortcut(QKeySequence::Delete);
   rem->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-  bar->addAction(tr("Up"), this, [this] {
-    const int r = currentRow();
-    model_->moveSegment(r, -1);
-    if (r > 0) view_->selectRow(r - 1);
-  })->setToolTip(tr("Move the selected segment up"));
-  bar->addAction(tr("Down"), this, [this] {
-    const int r = currentRow();
-    model_->moveSegment(r, +1);
-    if (r + 1 < model_->rowCount()) view_->selectRow(r + 1);
-  })->setToolTip(tr("Move the selected segment down"));
+  bar->addAction(tr("Up"), this,
+                 [this] {
+                   const int r = currentRow();
+                   model_->moveSegment(r, -1);
+                   if (r > 0) view_->selectRow(r - 1);
+                 })
+      ->setToolTip(tr("Move the selected segment up"));
+  bar->addAction(tr("Down"), this,
+                 [this] {
+                   const int r = currentRow();
+                   model_->moveSegment(r, +1);
+                   if (r + 1 < model_->rowCount()) view_->selectRow(r + 1);
+                 })
+      ->setToolTip(tr("Move the selected segment down"));
   bar->addSeparator();
   undoAct_ = model_->undoStack()->createUndoAction(this, tr("Undo"));
   redoAct_ = model_->undoStack()->createRedoAction(this, tr("Redo"));
@@ -127,7 +132,8 @@ void PlanEditor::resizeEvent(QResizeEvent* e) {
   const Qt::Orientation o = width() > 2.2 * height() ? Qt::Horizontal : Qt::Vertical;
   if (split_->orientation() != o) {
     split_->setOrientation(o);
-    split_->setSizes(o == Qt::Horizontal ? QList<int>{width() * 3 / 5, width() * 2 / 5} : QList<int>{height() * 3 / 5, height() * 2 / 5});
+    split_->setSizes(o == Qt::Horizontal ? QList<int>{width() * 3 / 5, width() * 2 / 5}
+                                         : QList<int>{height() * 3 / 5, height() * 2 / 5});
   }
 }
 
@@ -185,10 +191,12 @@ void PlanEditor::setWorstCheck(const QString& severity, const QString& text) {
 
 void PlanEditor::showStatus() {
   if (!model_->isValid()) {
-    status_->setText(tr("<span style='color:#b00000'>Invalid plan: %1</span>").arg(model_->validationError().toHtmlEscaped()));
+    status_->setText(
+        tr("<span style='color:#b00000'>Invalid plan: %1</span>").arg(model_->validationError().toHtmlEscaped()));
     return;
   }
-  const QString valid = tr("Valid plan: %n segment(s), %1 s.", nullptr, model_->rowCount()).arg(model_->duration(), 0, 'f', 1);
+  const QString valid =
+      tr("Valid plan: %n segment(s), %1 s.", nullptr, model_->rowCount()).arg(model_->duration(), 0, 'f', 1);
   // Green only when no error or warning check stands.
   const bool error = worstSeverity_ == QLatin1String("error"), warning = worstSeverity_ == QLatin1String("warning");
   const char* colour = error ? "#b00000" : warning ? "#8a5a00" : "#006000";

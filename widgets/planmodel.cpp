@@ -33,7 +33,8 @@ class PlanCommand : public QUndoCommand {
 
 // Types offered in the editor, in the order of SegmentType.
 constexpr int kTypeCount = 4;
-const SegmentType kTypes[kTypeCount] = {SegmentType::Hold, SegmentType::Rotate, SegmentType::RotateTo, SegmentType::PointAt};
+const SegmentType kTypes[kTypeCount] = {SegmentType::Hold, SegmentType::Rotate, SegmentType::RotateTo,
+                                        SegmentType::PointAt};
 const char* const kTypeKeys[4] = {"hold", "rotate", "rotate_to", "point_at"};
 
 QString num(double v, int prec = 6) { return QString::number(v, 'g', prec); }
@@ -90,8 +91,10 @@ Qt::ItemFlags PlanModel::flags(const QModelIndex& index) const {
   const Segment& s = plan_.segments[static_cast<std::size_t>(index.row())];
   bool editable = false;
   switch (index.column()) {
-    case ColType: case ColLabel: editable = true; break;
-    case ColAxis: case ColAngle: editable = s.type == SegmentType::Rotate; break;
+    case ColType:
+    case ColLabel: editable = true; break;
+    case ColAxis:
+    case ColAngle: editable = s.type == SegmentType::Rotate; break;
     case ColRate: editable = s.type != SegmentType::Hold; break;
     case ColDuration: editable = s.type == SegmentType::Hold || s.type == SegmentType::Rotate; break;
     case ColUntil: editable = s.type == SegmentType::Hold; break;
@@ -119,44 +122,66 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const {
       if (s.type == SegmentType::Rotate) text = QString::fromStdString(s.axisName);
       break;
     case ColRate:
-      if (s.type == SegmentType::Rotate) text = num(s.rate / kDeg);
-      else text = s.type == SegmentType::Hold ? QString() : tr("max %1").arg(num(s.maxRate / kDeg));
+      if (s.type == SegmentType::Rotate)
+        text = num(s.rate / kDeg);
+      else
+        text = s.type == SegmentType::Hold ? QString() : tr("max %1").arg(num(s.maxRate / kDeg));
       if (role == Qt::EditRole) return num((s.type == SegmentType::Rotate ? s.rate : s.maxRate) / kDeg, 10);
       break;
     case ColDuration:
-      if (s.duration) text = num(*s.duration);
-      else if (span) { text = num(span->end - span->start); derived = true; }
+      if (s.duration)
+        text = num(*s.duration);
+      else if (span) {
+        text = num(span->end - span->start);
+        derived = true;
+      }
       break;
     case ColAngle:
       if (s.type != SegmentType::Hold) {
-        if (s.angle) text = num(*s.angle / kDeg);
-        else if (span) { text = num(span->angle / kDeg); derived = true; }
+        if (s.angle)
+          text = num(*s.angle / kDeg);
+        else if (span) {
+          text = num(span->angle / kDeg);
+          derived = true;
+        }
       }
       break;
     case ColUntil:
       if (s.type == SegmentType::Hold) {
-        if (s.until) text = num(*s.until);
-        else if (span) { text = num(span->end); derived = true; }
+        if (s.until)
+          text = num(*s.until);
+        else if (span) {
+          text = num(span->end);
+          derived = true;
+        }
       }
       break;
     case ColLabel: text = QString::fromStdString(s.label); break;
-    case ColStart: if (span) text = num(span->start); derived = true; break;
-    case ColEnd: if (span) text = num(span->end); derived = true; break;
+    case ColStart:
+      if (span) text = num(span->start);
+      derived = true;
+      break;
+    case ColEnd:
+      if (span) text = num(span->end);
+      derived = true;
+      break;
     case ColAttitude: {
       if (s.type == SegmentType::PointAt) {
         if (role == Qt::EditRole)
           return s.roll ? QStringLiteral("%1, roll %2").arg(QString::fromStdString(s.star), num(*s.roll / kDeg, 10))
                         : QString::fromStdString(s.star);
         if (role == Qt::ToolTipRole && static_cast<int>(r) != errorRow_)
-          return tr("Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally \", roll 30\" for a "
-                    "turn about the boresight in deg");
+          return tr(
+              "Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally \", roll 30\" for a "
+              "turn about the boresight in deg");
         // The name the operator knows it by: "Vega (α Lyr, HR 7001)", not "HR7001".
         const std::string byName = sky::idOfProperName(s.star);
         const QString star = QString::fromStdString(sky::starDisplayName(byName.empty() ? s.star : byName));
         text = s.roll ? tr("→ star %1, roll %2°").arg(star, num(*s.roll / kDeg, 4)) : tr("→ star %1").arg(star);
         if (span) {
           const Euler& a = span->endAttitude;
-          text += QStringLiteral(" (%1, %2, %3)").arg(num(a.pitch / kDeg, 4), num(a.roll / kDeg, 4), num(a.yaw / kDeg, 4));
+          text +=
+              QStringLiteral(" (%1, %2, %3)").arg(num(a.pitch / kDeg, 4), num(a.roll / kDeg, 4), num(a.yaw / kDeg, 4));
         }
         break;
       }
@@ -215,13 +240,19 @@ bool PlanModel::setData(const QModelIndex& index, const QVariant& value, int rol
       if (t < 0) return refuse(tr("type: expected hold, rotate, rotate_to or point_at"));
       if (kTypes[t] == s.type) return false;
       const double dur = spans_.size() > static_cast<std::size_t>(index.row())
-                             ? spans_[index.row()].end - spans_[index.row()].start : 10.0;
+                             ? spans_[index.row()].end - spans_[index.row()].start
+                             : 10.0;
       Segment n;
       n.type = kTypes[t];
       n.label = s.label;
       if (n.type == SegmentType::Hold) n.duration = dur > 0 ? dur : 10.0;
-      if (n.type == SegmentType::Rotate) { n.rate = 15 * kDeg; n.duration = 6.0; }
-      if (n.type == SegmentType::RotateTo) { n.maxRate = 10 * kDeg; }
+      if (n.type == SegmentType::Rotate) {
+        n.rate = 15 * kDeg;
+        n.duration = 6.0;
+      }
+      if (n.type == SegmentType::RotateTo) {
+        n.maxRate = 10 * kDeg;
+      }
       if (n.type == SegmentType::PointAt) {
         n.maxRate = 10 * kDeg;
         n.maxAccel = 5 * kDeg;
@@ -279,11 +310,13 @@ bool PlanModel::setData(const QModelIndex& index, const QVariant& value, int rol
     case ColAttitude: {
       if (s.type == SegmentType::PointAt) {
         // "HR7001", "Vega", "HR7001, roll 30", "Vega roll -15"
-        static const QRegularExpression re(QStringLiteral("^(.*?)(?:\\s*,?\\s*\\broll\\b\\s*([^\\s,]+)|\\s*,\\s*([^\\s,]+))?\\s*$"),
-                                           QRegularExpression::CaseInsensitiveOption);
+        static const QRegularExpression re(
+            QStringLiteral("^(.*?)(?:\\s*,?\\s*\\broll\\b\\s*([^\\s,]+)|\\s*,\\s*([^\\s,]+))?\\s*$"),
+            QRegularExpression::CaseInsensitiveOption);
         const auto m = re.match(str);
         const QString star = m.captured(1).trimmed();
-        if (star.isEmpty()) return refuse(tr("star: expected a catalogue id or name such as HR7001, optionally \", roll 30\""));
+        if (star.isEmpty())
+          return refuse(tr("star: expected a catalogue id or name such as HR7001, optionally \", roll 30\""));
         const QString rollText = m.captured(2).isEmpty() ? m.captured(3) : m.captured(2);
         if (!rollText.isEmpty()) {
           if (!parseNumber(rollText, v)) return refuse(tr("roll: expected an angle in deg after the star"));
@@ -297,7 +330,8 @@ bool PlanModel::setData(const QModelIndex& index, const QVariant& value, int rol
       }
       const QStringList parts = str.split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts);
       double e[3];
-      if (parts.size() != 3 || !parseNumber(parts[0], e[0]) || !parseNumber(parts[1], e[1]) || !parseNumber(parts[2], e[2]))
+      if (parts.size() != 3 || !parseNumber(parts[0], e[0]) || !parseNumber(parts[1], e[1]) ||
+          !parseNumber(parts[2], e[2]))
         return refuse(tr("attitude: expected pitch, roll, yaw in deg"));
       s.target = Euler{e[0] * kDeg, e[1] * kDeg, e[2] * kDeg};
       what = tr("Change target attitude");
@@ -385,12 +419,14 @@ void PlanModel::revalidate() {
       errorRow_ = m.captured(1).toInt();
       // The operator sees rows numbered from 1, not the file's 0-based segments[i].
       error_.replace(m.capturedStart(0), m.capturedLength(0),
-                     tr("row %1").arg(errorRow_ + 1) + m.captured(2) + (m.captured(3).isEmpty() ? QString() : QStringLiteral(", ")));
+                     tr("row %1").arg(errorRow_ + 1) + m.captured(2) +
+                         (m.captured(3).isEmpty() ? QString() : QStringLiteral(", ")));
     }
   }
 }
 
-QWidget* PlanDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem& option, const QModelIndex& index) const {
+QWidget* PlanDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem& option,
+                                    const QModelIndex& index) const {
   if (index.column() == PlanModel::ColType) {
     auto* box = new QComboBox(parent);
     for (int k = 0; k < kTypeCount; ++k) box->addItem(segmentTypeLabel(kTypes[k]), QString::fromLatin1(kTypeKeys[k]));

@@ -20,7 +20,19 @@ namespace starcal::gui {
 class PlanModel : public QAbstractTableModel {
   Q_OBJECT
  public:
-  enum Column { ColType, ColAxis, ColRate, ColDuration, ColAngle, ColUntil, ColLabel, ColStart, ColEnd, ColAttitude, ColCount };
+  enum Column {
+    ColType,
+    ColAxis,
+    ColRate,
+    ColDuration,
+    ColAngle,
+    ColUntil,
+    ColLabel,
+    ColStart,
+    ColEnd,
+    ColAttitude,
+    ColCount
+  };
 
   explicit PlanModel(QObject* parent = nullptr);
 

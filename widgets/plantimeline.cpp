@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include <QVBoxLayout>
 #include <qcustomplot.h>
+#include <QVBoxLayout>
 
 #include "plotstyle.h"
 #include "units.h"

@@ -3,10 +3,10 @@
 
 #include <deque>
 
+#include <qcustomplot.h>
 #include <QFileInfo>
 #include <QPainter>
 #include <QSvgGenerator>
-#include <qcustomplot.h>
 
 #include "plan.h"
 #include "states.h"
@@ -118,7 +118,7 @@ class ReplotScheduler : public QObject {
         QPointer<QCustomPlot> p = queue_.front();
         queue_.pop_front();
         if (!p || p->width() <= 0 || p->height() <= 0) continue;  // resizing replots it anyway
-        p->replot(QCustomPlot::rpQueuedRefresh);  // draws now, blits with the next paint
+        p->replot(QCustomPlot::rpQueuedRefresh);                  // draws now, blits with the next paint
         break;
       }
       if (!queue_.empty()) timer_.start();

@@ -48,7 +48,8 @@ class NumberBox : public QDoubleSpinBox {
     QString s = text;
     if (!suffix().isEmpty() && s.endsWith(suffix())) s.chop(suffix().size());
     s = s.trimmed();
-    if (s.isEmpty() || s == "-" || s == "+" || s.endsWith('e') || s.endsWith("e-") || s == ".") return QValidator::Intermediate;
+    if (s.isEmpty() || s == "-" || s == "+" || s.endsWith('e') || s.endsWith("e-") || s == ".")
+      return QValidator::Intermediate;
     bool ok = false;
     s.toDouble(&ok);
     return ok ? QValidator::Acceptable : QValidator::Invalid;
@@ -78,22 +79,25 @@ QWidget* ScenarioForm::number(const QString& key, double min, double max, const 
   return box;
 }
 
-QWidget* ScenarioForm::vec3(const QString& key, const QString& unit, std::function<Vec3&(Scenario&)> field, double scale,
-                            const QStringList& names) {
+QWidget* ScenarioForm::vec3(const QString& key, const QString& unit, std::function<Vec3&(Scenario&)> field,
+                            double scale, const QStringList& names) {
   auto* w = new QWidget(this);
   auto* h = new QHBoxLayout(w);
   h->setContentsMargins(0, 0, 0, 0);
   h->setSpacing(3);
   for (int k = 0; k < 3; ++k) {
     h->addWidget(new QLabel(names[k], w));
-    h->addWidget(number(key + "." + names[k], -1e12, 1e12, unit, [field, k](Scenario& s) -> double& { return field(s)[k]; },
-                        scale), 1);
+    h->addWidget(
+        number(
+            key + "." + names[k], -1e12, 1e12, unit, [field, k](Scenario& s) -> double& { return field(s)[k]; }, scale),
+        1);
   }
   return w;
 }
 
-QWidget* ScenarioForm::optionalRow(const QString& key, const QStringList& names, double min, double max, const QString& unit,
-                                   const QString& unsetText, std::function<void(Scenario&, const std::vector<double>*)> read,
+QWidget* ScenarioForm::optionalRow(const QString& key, const QStringList& names, double min, double max,
+                                   const QString& unit, const QString& unsetText,
+                                   std::function<void(Scenario&, const std::vector<double>*)> read,
                                    std::function<bool(const Scenario&, std::vector<double>&)> write) {
   auto* w = new QWidget(this);
   auto* h = new QHBoxLayout(w);
@@ -139,13 +143,15 @@ QWidget* ScenarioForm::optionalRow(const QString& key, const QStringList& names,
 
 QWidget* ScenarioForm::optionalVec3(const QString& key, const QString& unit,
                                     std::function<std::optional<Vec3>&(Scenario&)> field,
-                                    std::function<Vec3(const Scenario&)> fallback, double scale, const QString& unsetText,
-                                    const QStringList& names) {
+                                    std::function<Vec3(const Scenario&)> fallback, double scale,
+                                    const QString& unsetText, const QStringList& names) {
   return optionalRow(
       key, names, -1e12, 1e12, unit, unsetText,
       [=](Scenario& s, const std::vector<double>* v) {
-        if (v) field(s) = Vec3((*v)[0], (*v)[1], (*v)[2]) * scale;
-        else field(s).reset();
+        if (v)
+          field(s) = Vec3((*v)[0], (*v)[1], (*v)[2]) * scale;
+        else
+          field(s).reset();
       },
       [=](const Scenario& s, std::vector<double>& v) {
         const auto& f = field(const_cast<Scenario&>(s));
@@ -162,8 +168,10 @@ QWidget* ScenarioForm::optionalNumber(const QString& key, double min, double max
   return optionalRow(
       key, {}, min, max, unit, unsetText,
       [=](Scenario& s, const std::vector<double>* v) {
-        if (v) field(s) = (*v)[0] * scale;
-        else field(s).reset();
+        if (v)
+          field(s) = (*v)[0] * scale;
+        else
+          field(s).reset();
       },
       [=](const Scenario& s, std::vector<double>& v) {
         const auto& f = field(const_cast<Scenario&>(s));
@@ -219,8 +227,9 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   seed->setRange(0, std::numeric_limits<int>::max());
   seed->setKeyboardTracking(false);
   f->addRow(tr("Seed"), seed);
-  bindings_.push_back({[=](Scenario& s) { s.seed = static_cast<std::uint64_t>(seed->value()); },
-                       [=](const Scenario& s) { seed->setValue(static_cast<int>(std::min<std::uint64_t>(s.seed, INT32_MAX))); }});
+  bindings_.push_back(
+      {[=](Scenario& s) { s.seed = static_cast<std::uint64_t>(seed->value()); },
+       [=](const Scenario& s) { seed->setValue(static_cast<int>(std::min<std::uint64_t>(s.seed, INT32_MAX))); }});
   connect(seed, &QSpinBox::valueChanged, this, &ScenarioForm::commit);
   auto* truth = new QComboBox(inner);
   truth->setObjectName("truth_mode");
@@ -233,28 +242,57 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
 
   // Site
   v->addWidget(group(tr("Site"), f, inner));
-  f->addRow(tr("Longitude"), number("site.lon_deg", -big, big, "°", [](Scenario& s) -> double& { return s.site.lon; }, kDeg, tr("east positive")));
-  f->addRow(tr("Latitude"), number("site.lat_deg", -big, big, "°", [](Scenario& s) -> double& { return s.site.lat; }, kDeg));
-  f->addRow(tr("Height"), number("site.height_m", -big, big, "m", [](Scenario& s) -> double& { return s.site.height; }, 1.0, tr("above the ellipsoid")));
+  f->addRow(tr("Longitude"), number(
+                                 "site.lon_deg", -big, big, "°", [](Scenario& s) -> double& { return s.site.lon; },
+                                 kDeg, tr("east positive")));
+  f->addRow(tr("Latitude"),
+            number(
+                "site.lat_deg", -big, big, "°", [](Scenario& s) -> double& { return s.site.lat; }, kDeg));
+  f->addRow(tr("Height"), number(
+                              "site.height_m", -big, big, "m", [](Scenario& s) -> double& { return s.site.height; },
+                              1.0, tr("above the ellipsoid")));
 
   // IMU
   v->addWidget(group(tr("IMU"), f, inner));
-  f->addRow(tr("Rate"), number("imu.rate_hz", -big, big, "Hz", [](Scenario& s) -> double& { return s.imu.rateHz; }, 1.0));
-  f->addRow(tr("Gyro bias ε"), vec3("imu.gyro_bias_deg_h", "°/h", [](Scenario& s) -> Vec3& { return s.imu.gyroBias; }, kDegPerHour));
-  f->addRow(tr("Gyro ARW"), vec3("imu.arw_deg_sqrt_h", "°/√h", [](Scenario& s) -> Vec3& { return s.imu.arw; }, kDegPerSqrtHour));
-  f->addRow(tr("Accel bias ∇"), vec3("imu.accel_bias_ug", "µg", [](Scenario& s) -> Vec3& { return s.imu.accelBias; }, kMicroG));
-  f->addRow(tr("Accel VRW"), vec3("imu.vrw_ug_sqrt_hz", "µg/√Hz", [](Scenario& s) -> Vec3& { return s.imu.vrw; }, kMicroGPerSqrtHz));
+  f->addRow(tr("Rate"), number(
+                            "imu.rate_hz", -big, big, "Hz", [](Scenario& s) -> double& { return s.imu.rateHz; }, 1.0));
+  f->addRow(tr("Gyro bias ε"),
+            vec3(
+                "imu.gyro_bias_deg_h", "°/h", [](Scenario& s) -> Vec3& { return s.imu.gyroBias; }, kDegPerHour));
+  f->addRow(tr("Gyro ARW"),
+            vec3(
+                "imu.arw_deg_sqrt_h", "°/√h", [](Scenario& s) -> Vec3& { return s.imu.arw; }, kDegPerSqrtHour));
+  f->addRow(tr("Accel bias ∇"),
+            vec3(
+                "imu.accel_bias_ug", "µg", [](Scenario& s) -> Vec3& { return s.imu.accelBias; }, kMicroG));
+  f->addRow(tr("Accel VRW"),
+            vec3(
+                "imu.vrw_ug_sqrt_hz", "µg/√Hz", [](Scenario& s) -> Vec3& { return s.imu.vrw; }, kMicroGPerSqrtHz));
 
   // Star sensor
   v->addWidget(group(tr("Star sensor"), f, inner));
-  f->addRow(tr("Field width"), number("star_sensor.field_deg.x", -big, big, "°", [](Scenario& s) -> double& { return s.star.fieldX; }, kDeg));
-  f->addRow(tr("Field height"), number("star_sensor.field_deg.y", -big, big, "°", [](Scenario& s) -> double& { return s.star.fieldY; }, kDeg));
-  f->addRow(tr("Frame rate"), number("star_sensor.rate_hz", -big, big, "Hz", [](Scenario& s) -> double& { return s.star.rateHz; }, 1.0));
-  f->addRow(tr("New star every"), number("star_sensor.change_interval_s", -big, big, "s", [](Scenario& s) -> double& { return s.star.changeInterval; }, 1.0));
-  f->addRow(tr("Installation α"), vec3("star_sensor.installation_error_arcmin", "′", [](Scenario& s) -> Vec3& { return s.star.installation; }, kArcmin));
+  f->addRow(tr("Field width"),
+            number(
+                "star_sensor.field_deg.x", -big, big, "°", [](Scenario& s) -> double& { return s.star.fieldX; }, kDeg));
+  f->addRow(tr("Field height"),
+            number(
+                "star_sensor.field_deg.y", -big, big, "°", [](Scenario& s) -> double& { return s.star.fieldY; }, kDeg));
+  f->addRow(tr("Frame rate"),
+            number(
+                "star_sensor.rate_hz", -big, big, "Hz", [](Scenario& s) -> double& { return s.star.rateHz; }, 1.0));
+  f->addRow(tr("New star every"), number(
+                                      "star_sensor.change_interval_s", -big, big, "s",
+                                      [](Scenario& s) -> double& { return s.star.changeInterval; }, 1.0));
+  f->addRow(tr("Installation α"), vec3(
+                                      "star_sensor.installation_error_arcmin", "′",
+                                      [](Scenario& s) -> Vec3& { return s.star.installation; }, kArcmin));
   // Noise is stated as 3 sigma in files; the core keeps 1 sigma.
-  f->addRow(tr("Noise x (3σ)"), number("star_sensor.noise_arcsec_3sigma.x", -big, big, "″", [](Scenario& s) -> double& { return s.star.noiseX; }, kArcsec / 3.0));
-  f->addRow(tr("Noise y (3σ)"), number("star_sensor.noise_arcsec_3sigma.y", -big, big, "″", [](Scenario& s) -> double& { return s.star.noiseY; }, kArcsec / 3.0));
+  f->addRow(tr("Noise x (3σ)"), number(
+                                    "star_sensor.noise_arcsec_3sigma.x", -big, big, "″",
+                                    [](Scenario& s) -> double& { return s.star.noiseX; }, kArcsec / 3.0));
+  f->addRow(tr("Noise y (3σ)"), number(
+                                    "star_sensor.noise_arcsec_3sigma.y", -big, big, "″",
+                                    [](Scenario& s) -> double& { return s.star.noiseY; }, kArcsec / 3.0));
   auto* mode = new QComboBox(inner);
   mode->setObjectName("star_sensor.mode");
   mode->addItems({tr("synthetic (random in the field)"), tr("boresight (near the centre)"), tr("catalogue stars")});
@@ -262,7 +300,9 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   bindings_.push_back({[=](Scenario& s) { s.star.mode = static_cast<StarMode>(mode->currentIndex()); },
                        [=](const Scenario& s) { mode->setCurrentIndex(static_cast<int>(s.star.mode)); }});
   connect(mode, &QComboBox::currentIndexChanged, this, &ScenarioForm::commit);
-  f->addRow(tr("Boresight radius"), number("star_sensor.boresight_radius_arcsec", -big, big, "″", [](Scenario& s) -> double& { return s.star.boresightRadius; }, kArcsec));
+  f->addRow(tr("Boresight radius"), number(
+                                        "star_sensor.boresight_radius_arcsec", -big, big, "″",
+                                        [](Scenario& s) -> double& { return s.star.boresightRadius; }, kArcsec));
   auto* spf = new QSpinBox(inner);
   spf->setObjectName("star_sensor.stars_per_frame");
   spf->setRange(-1000, 1000);
@@ -277,14 +317,21 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   bindings_.push_back({[=](Scenario& s) { s.star.catalog = cat->text().toStdString(); },
                        [=](const Scenario& s) { cat->setText(QString::fromStdString(s.star.catalog)); }});
   connect(cat, &QLineEdit::editingFinished, this, &ScenarioForm::commit);
-  f->addRow(tr("Magnitude limit"), number("star_sensor.magnitude_limit", -big, big, tr("mag"), [](Scenario& s) -> double& { return s.star.magnitudeLimit; }, 1.0));
+  f->addRow(tr("Magnitude limit"), number(
+                                       "star_sensor.magnitude_limit", -big, big, tr("mag"),
+                                       [](Scenario& s) -> double& { return s.star.magnitudeLimit; }, 1.0));
 
   // Initial state and references
   v->addWidget(group(tr("Initial misalignment and references"), f, inner));
-  f->addRow(tr("Misalignment φ"), vec3("initial_misalignment_deg", "°", [](Scenario& s) -> Vec3& { return s.misalignment; }, kDeg,
-                                       {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
-  f->addRow(tr("Zero-velocity interval"), number("zero_velocity.interval_s", -big, big, "s", [](Scenario& s) -> double& { return s.zeroVelocityInterval; }, 1.0));
-  f->addRow(tr("Zero-velocity σ"), number("zero_velocity.sigma_m_s", -big, big, "m/s", [](Scenario& s) -> double& { return s.zeroVelocitySigma; }, 1.0));
+  f->addRow(tr("Misalignment φ"),
+            vec3("initial_misalignment_deg", "°", [](Scenario& s) -> Vec3& { return s.misalignment; }, kDeg,
+                 {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
+  f->addRow(tr("Zero-velocity interval"), number(
+                                              "zero_velocity.interval_s", -big, big, "s",
+                                              [](Scenario& s) -> double& { return s.zeroVelocityInterval; }, 1.0));
+  f->addRow(tr("Zero-velocity σ"), number(
+                                       "zero_velocity.sigma_m_s", -big, big, "m/s",
+                                       [](Scenario& s) -> double& { return s.zeroVelocitySigma; }, 1.0));
 
   // Filter
   v->addWidget(group(tr("Filter"), f, inner));
@@ -292,8 +339,11 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   model->setObjectName("filter.measurement_model");
   model->addItems({tr("relinearized (exact installation)"), tr("paper linear (eqs. 8-10)")});
   f->addRow(tr("Star model"), model);
-  bindings_.push_back({[=](Scenario& s) { s.filter.model = model->currentIndex() == 0 ? MeasurementModel::Relinearized : MeasurementModel::PaperLinear; },
-                       [=](const Scenario& s) { model->setCurrentIndex(s.filter.model == MeasurementModel::Relinearized ? 0 : 1); }});
+  bindings_.push_back(
+      {[=](Scenario& s) {
+         s.filter.model = model->currentIndex() == 0 ? MeasurementModel::Relinearized : MeasurementModel::PaperLinear;
+       },
+       [=](const Scenario& s) { model->setCurrentIndex(s.filter.model == MeasurementModel::Relinearized ? 0 : 1); }});
   connect(model, &QComboBox::currentIndexChanged, this, &ScenarioForm::commit);
   auto* m1 = new QCheckBox(tr("printed sign of M1"), inner);
   m1->setObjectName("filter.paper_printed_m1_sign");
@@ -301,8 +351,12 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   bindings_.push_back({[=](Scenario& s) { s.filter.paperPrintedM1Sign = m1->isChecked(); },
                        [=](const Scenario& s) { m1->setChecked(s.filter.paperPrintedM1Sign); }});
   connect(m1, &QCheckBox::toggled, this, &ScenarioForm::commit);
-  f->addRow(tr("Covariance interval"), number("filter.covariance_interval_s", -big, big, "s", [](Scenario& s) -> double& { return s.filter.covarianceInterval; }, 1.0));
-  f->addRow(tr("Innovation gate"), number("filter.gate_chi2", -big, big, tr("χ² (0 = off)"), [](Scenario& s) -> double& { return s.filter.gateChi2; }, 1.0));
+  f->addRow(tr("Covariance interval"), number(
+                                           "filter.covariance_interval_s", -big, big, "s",
+                                           [](Scenario& s) -> double& { return s.filter.covarianceInterval; }, 1.0));
+  f->addRow(tr("Innovation gate"), number(
+                                       "filter.gate_chi2", -big, big, tr("χ² (0 = off)"),
+                                       [](Scenario& s) -> double& { return s.filter.gateChi2; }, 1.0));
   // Tuning: P0, Q and R. Unset, each follows the simulated truth (what a matched filter assumes).
   auto p0 = [](int first) {
     return [first](const Scenario& s) -> Vec3 {
@@ -316,22 +370,39 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
     };
   };
   const QString matched = tr("matched to the stated errors");
-  f->addRow(tr("P0 σ φ"), optionalVec3("filter.p0.phi_arcsec", "″", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Phi; }, p0(kPhi), kArcsec, matched,
-                                       {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
-  f->addRow(tr("P0 σ δV"), optionalVec3("filter.p0.dv_m_s", "m/s", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Dv; }, p0(kDv), 1.0, matched,
-                                        {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
-  f->addRow(tr("P0 σ ε"), optionalVec3("filter.p0.eps_deg_h", "°/h", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Eps; }, p0(kEps), kDegPerHour, matched));
-  f->addRow(tr("P0 σ ∇"), optionalVec3("filter.p0.nabla_ug", "µg", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Nabla; }, p0(kNabla), kMicroG, matched));
-  f->addRow(tr("P0 σ α"), optionalVec3("filter.p0.alpha_arcsec", "″", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Alpha; }, p0(kAlpha), kArcsec, matched));
+  f->addRow(
+      tr("P0 σ φ"),
+      optionalVec3("filter.p0.phi_arcsec", "″", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Phi; },
+                   p0(kPhi), kArcsec, matched, {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
+  f->addRow(tr("P0 σ δV"),
+            optionalVec3("filter.p0.dv_m_s", "m/s", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Dv; },
+                         p0(kDv), 1.0, matched, {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
+  f->addRow(tr("P0 σ ε"),
+            optionalVec3(
+                "filter.p0.eps_deg_h", "°/h", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Eps; },
+                p0(kEps), kDegPerHour, matched));
+  f->addRow(tr("P0 σ ∇"),
+            optionalVec3(
+                "filter.p0.nabla_ug", "µg", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Nabla; },
+                p0(kNabla), kMicroG, matched));
+  f->addRow(tr("P0 σ α"),
+            optionalVec3(
+                "filter.p0.alpha_arcsec", "″", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Alpha; },
+                p0(kAlpha), kArcsec, matched));
   const QString simulated = tr("the simulated noise");
-  f->addRow(tr("Q: gyro ARW"), optionalVec3("filter.q.arw_deg_sqrt_h", "°/√h", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.arw; },
-                                            [](const Scenario& s) { return s.imu.arw; }, kDegPerSqrtHour, simulated));
-  f->addRow(tr("Q: accel VRW"), optionalVec3("filter.q.vrw_ug_sqrt_hz", "µg/√Hz", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.vrw; },
-                                             [](const Scenario& s) { return s.imu.vrw; }, kMicroGPerSqrtHz, simulated));
-  f->addRow(tr("R: star noise (3σ)"), optionalNumber("filter.r.star_noise_arcsec_3sigma", -big, big, "″",
-                                                   [](Scenario& s) -> std::optional<double>& { return s.filter.starNoise; },
-                                                   [](const Scenario& s) { return std::max(s.star.noiseX, s.star.noiseY); }, kArcsec / 3.0,
-                                                   tr("the sensor noise of each axis")));
+  f->addRow(tr("Q: gyro ARW"),
+            optionalVec3(
+                "filter.q.arw_deg_sqrt_h", "°/√h", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.arw; },
+                [](const Scenario& s) { return s.imu.arw; }, kDegPerSqrtHour, simulated));
+  f->addRow(tr("Q: accel VRW"),
+            optionalVec3(
+                "filter.q.vrw_ug_sqrt_hz", "µg/√Hz", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.vrw; },
+                [](const Scenario& s) { return s.imu.vrw; }, kMicroGPerSqrtHz, simulated));
+  f->addRow(tr("R: star noise (3σ)"), optionalNumber(
+                                          "filter.r.star_noise_arcsec_3sigma", -big, big, "″",
+                                          [](Scenario& s) -> std::optional<double>& { return s.filter.starNoise; },
+                                          [](const Scenario& s) { return std::max(s.star.noiseX, s.star.noiseY); },
+                                          kArcsec / 3.0, tr("the sensor noise of each axis")));
   auto* lsq = new QCheckBox(tr("also run the least-squares α baseline"), inner);
   lsq->setObjectName("lsq_baseline");
   f->addRow(QString(), lsq);
@@ -341,24 +412,56 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
 
   // The verdict: the operator's tolerance on the result (scenario verdict.alpha_tolerance_arcsec).
   v->addWidget(group(tr("Verdict"), f, inner));
-  f->addRow(tr("α tolerance U (k = 2)"),
-            number("verdict.alpha_tolerance_arcsec", -big, big, "″", [](Scenario& s) -> double& { return s.alphaTolerance; }, kArcsec,
-                   tr("α has converged when its expanded uncertainty U = 2σ is at most this on every axis")));
+  f->addRow(
+      tr("α tolerance U (k = 2)"),
+      number(
+          "verdict.alpha_tolerance_arcsec", -big, big, "″", [](Scenario& s) -> double& { return s.alphaTolerance; },
+          kArcsec, tr("α has converged when its expanded uncertainty U = 2σ is at most this on every axis")));
 
   // The real sky (catalogue stars and point_at segments)
   v->addWidget(group(tr("Sky (catalogue stars, point_at)"), f, inner));
-  f->addRow(tr("Elevation mask"), number("sky.elevation_mask_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.elevationMask; }, kDeg, tr("stars below are not seen")));
-  f->addRow(tr("Sun exclusion"), number("sky.sun_exclusion_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.sunExclusion; }, kDeg, tr("minimum star-Sun angle")));
-  f->addRow(tr("Moon exclusion"), number("sky.moon_exclusion_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.moonExclusion; }, kDeg, tr("minimum star-Moon angle")));
-  f->addRow(tr("Sun below"), optionalNumber("sky.sun_max_elevation_deg", -big, big, "°", [](Scenario& s) -> std::optional<double>& { return s.sky.sunMaxElevation; },
-                                            [](const Scenario&) { return -18.0 * kDeg; }, kDeg, tr("the sensor also sees by day")));
-  f->addRow(tr("Pressure"), number("sky.pressure_hpa", -big, big, "hPa", [](Scenario& s) -> double& { return s.sky.pressureHpa; }, 1.0, tr("0 = no refraction")));
-  f->addRow(tr("Temperature"), number("sky.temperature_c", -big, big, "°C", [](Scenario& s) -> double& { return s.sky.temperatureC; }, 1.0));
-  f->addRow(tr("Relative humidity"), number("sky.humidity", -big, big, tr("(0-1)"), [](Scenario& s) -> double& { return s.sky.humidity; }, 1.0));
-  f->addRow(tr("Wavelength"), number("sky.wavelength_um", -big, big, "µm", [](Scenario& s) -> double& { return s.sky.wavelengthUm; }, 1.0));
-  f->addRow(tr("UT1 − UTC"), number("sky.ut1_utc_s", -big, big, "s", [](Scenario& s) -> double& { return s.sky.ut1MinusUtc; }, 1.0, tr("ignored with an EOP file")));
-  f->addRow(tr("Polar motion xp"), number("sky.polar_motion_arcsec.x", -big, big, "″", [](Scenario& s) -> double& { return s.sky.polarX; }, kArcsec, tr("ignored with an EOP file")));
-  f->addRow(tr("Polar motion yp"), number("sky.polar_motion_arcsec.y", -big, big, "″", [](Scenario& s) -> double& { return s.sky.polarY; }, kArcsec, tr("ignored with an EOP file")));
+  f->addRow(tr("Elevation mask"),
+            number(
+                "sky.elevation_mask_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.elevationMask; },
+                kDeg, tr("stars below are not seen")));
+  f->addRow(tr("Sun exclusion"),
+            number(
+                "sky.sun_exclusion_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.sunExclusion; },
+                kDeg, tr("minimum star-Sun angle")));
+  f->addRow(tr("Moon exclusion"),
+            number(
+                "sky.moon_exclusion_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.moonExclusion; },
+                kDeg, tr("minimum star-Moon angle")));
+  f->addRow(tr("Sun below"),
+            optionalNumber(
+                "sky.sun_max_elevation_deg", -big, big, "°",
+                [](Scenario& s) -> std::optional<double>& { return s.sky.sunMaxElevation; },
+                [](const Scenario&) { return -18.0 * kDeg; }, kDeg, tr("the sensor also sees by day")));
+  f->addRow(tr("Pressure"),
+            number(
+                "sky.pressure_hpa", -big, big, "hPa", [](Scenario& s) -> double& { return s.sky.pressureHpa; }, 1.0,
+                tr("0 = no refraction")));
+  f->addRow(tr("Temperature"),
+            number(
+                "sky.temperature_c", -big, big, "°C", [](Scenario& s) -> double& { return s.sky.temperatureC; }, 1.0));
+  f->addRow(tr("Relative humidity"),
+            number(
+                "sky.humidity", -big, big, tr("(0-1)"), [](Scenario& s) -> double& { return s.sky.humidity; }, 1.0));
+  f->addRow(tr("Wavelength"),
+            number(
+                "sky.wavelength_um", -big, big, "µm", [](Scenario& s) -> double& { return s.sky.wavelengthUm; }, 1.0));
+  f->addRow(tr("UT1 − UTC"),
+            number(
+                "sky.ut1_utc_s", -big, big, "s", [](Scenario& s) -> double& { return s.sky.ut1MinusUtc; }, 1.0,
+                tr("ignored with an EOP file")));
+  f->addRow(tr("Polar motion xp"),
+            number(
+                "sky.polar_motion_arcsec.x", -big, big, "″", [](Scenario& s) -> double& { return s.sky.polarX; },
+                kArcsec, tr("ignored with an EOP file")));
+  f->addRow(tr("Polar motion yp"),
+            number(
+                "sky.polar_motion_arcsec.y", -big, big, "″", [](Scenario& s) -> double& { return s.sky.polarY; },
+                kArcsec, tr("ignored with an EOP file")));
   auto* eop = new QLineEdit(inner);
   eop->setObjectName("sky.eop_file");
   eop->setPlaceholderText(tr("IERS finals2000A file (optional)"));
@@ -366,7 +469,10 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   bindings_.push_back({[=](Scenario& s) { s.sky.eopFile = eop->text().trimmed().toStdString(); },
                        [=](const Scenario& s) { eop->setText(QString::fromStdString(s.sky.eopFile)); }});
   connect(eop, &QLineEdit::editingFinished, this, &ScenarioForm::commit);
-  f->addRow(tr("ERFA refresh"), number("sky.refresh_interval_s", -big, big, "s", [](Scenario& s) -> double& { return s.sky.refreshInterval; }, 1.0, tr("simulated time between full ERFA contexts")));
+  f->addRow(tr("ERFA refresh"),
+            number(
+                "sky.refresh_interval_s", -big, big, "s", [](Scenario& s) -> double& { return s.sky.refreshInterval; },
+                1.0, tr("simulated time between full ERFA contexts")));
   v->addStretch(1);
 
   auto* scroll = new QScrollArea(this);

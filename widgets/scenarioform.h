@@ -38,7 +38,7 @@ class ScenarioForm : public QWidget {
 
  private:
   struct Binding {
-    std::function<void(Scenario&)> read;       // widget -> scenario
+    std::function<void(Scenario&)> read;         // widget -> scenario
     std::function<void(const Scenario&)> write;  // scenario -> widget
   };
   void commit();

@@ -14,12 +14,30 @@ SkyView::SkyView(QWidget* parent) : QWidget(parent) {
   setAutoFillBackground(true);
 }
 
-void SkyView::setStars(std::vector<SkyMark> stars) { stars_ = std::move(stars); update(); }
-void SkyView::setFootprints(std::vector<SkyFootprint> f) { footprints_ = std::move(f); update(); }
-void SkyView::setSun(std::optional<SkyMark> s) { sun_ = std::move(s); update(); }
-void SkyView::setMoon(std::optional<SkyMark> m) { moon_ = std::move(m); update(); }
-void SkyView::setElevationMask(double rad) { mask_ = rad; update(); }
-void SkyView::setCaption(const QString& t) { caption_ = t; update(); }
+void SkyView::setStars(std::vector<SkyMark> stars) {
+  stars_ = std::move(stars);
+  update();
+}
+void SkyView::setFootprints(std::vector<SkyFootprint> f) {
+  footprints_ = std::move(f);
+  update();
+}
+void SkyView::setSun(std::optional<SkyMark> s) {
+  sun_ = std::move(s);
+  update();
+}
+void SkyView::setMoon(std::optional<SkyMark> m) {
+  moon_ = std::move(m);
+  update();
+}
+void SkyView::setElevationMask(double rad) {
+  mask_ = rad;
+  update();
+}
+void SkyView::setCaption(const QString& t) {
+  caption_ = t;
+  update();
+}
 
 QPointF SkyView::project(double az, double el, QPointF c, double R) {
   const double r = R * (M_PI / 2 - el) / (M_PI / 2);
@@ -58,7 +76,10 @@ void SkyView::paintEvent(QPaintEvent*) {
   QFont f = font();
   f.setBold(true);
   p.setFont(f);
-  const struct { const char* n; double az; } card[] = {{"N", 0}, {"E", 90}, {"S", 180}, {"W", 270}};
+  const struct {
+    const char* n;
+    double az;
+  } card[] = {{"N", 0}, {"E", 90}, {"S", 180}, {"W", 270}};
   for (const auto& k : card) {
     const QPointF q = project(k.az * M_PI / 180, -0.09, c, R);
     p.drawText(QRectF(q.x() - 10, q.y() - 9, 20, 18), Qt::AlignCenter, QString::fromLatin1(k.n));
@@ -79,8 +100,10 @@ void SkyView::paintEvent(QPaintEvent*) {
     QPainterPath path;
     for (std::size_t i = 0; i < fp.corners.size(); ++i) {
       const QPointF q = project(fp.corners[i].azimuth, fp.corners[i].elevation, c, R);
-      if (i == 0) path.moveTo(q);
-      else path.lineTo(q);
+      if (i == 0)
+        path.moveTo(q);
+      else
+        path.lineTo(q);
     }
     path.closeSubpath();
     p.setPen(QPen(col, 1.6));

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include <QVBoxLayout>
 #include <qcustomplot.h>
+#include <QVBoxLayout>
 
 #include "plotstyle.h"
 #include "units.h"
@@ -21,8 +21,9 @@ StarFieldView::StarFieldView(QWidget* parent) : QWidget(parent) {
   plot_->axisRect()->setRangeZoom(Qt::Horizontal | Qt::Vertical);
   replot_ = new ReplotCoalescer(plot_);
   plot_->plotLayout()->insertRow(0);
-  plot_->plotLayout()->addElement(0, 0, new QCPTextElement(plot_, tr("Star sensor field"),
-                                                           QFont(font().family(), font().pointSize(), QFont::Bold)));
+  plot_->plotLayout()->addElement(
+      0, 0,
+      new QCPTextElement(plot_, tr("Star sensor field"), QFont(font().family(), font().pointSize(), QFont::Bold)));
   plot_->xAxis->setLabel(tr("s-x angle [deg]"));
   plot_->yAxis->setLabel(tr("s-y angle [deg]"));
   fieldRect_ = new QCPItemRect(plot_);
@@ -55,8 +56,10 @@ void StarFieldView::fitAspect() {
   if (r.width() > 10 && r.height() > 10) {
     // Equal scales: widen whichever axis has room to spare.
     const double sx = r.width() / (2 * mx), sy = r.height() / (2 * my);
-    if (sx > sy) plot_->xAxis->setScaleRatio(plot_->yAxis, 1.0);
-    else plot_->yAxis->setScaleRatio(plot_->xAxis, 1.0);
+    if (sx > sy)
+      plot_->xAxis->setScaleRatio(plot_->yAxis, 1.0);
+    else
+      plot_->yAxis->setScaleRatio(plot_->xAxis, 1.0);
   }
 }
 
@@ -77,8 +80,9 @@ void StarFieldView::clear() {
 
 void StarFieldView::appendInnovations(const std::vector<InnovationRow>& rows) {
   if (rows.empty()) return;
-  static const QColor palette[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(214, 39, 40),
-                                   QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(23, 190, 207)};
+  static const QColor palette[] = {QColor(31, 119, 180),  QColor(255, 127, 14),  QColor(44, 160, 44),
+                                   QColor(214, 39, 40),   QColor(148, 103, 189), QColor(140, 86, 75),
+                                   QColor(227, 119, 194), QColor(23, 190, 207)};
   const double tLast = rows.back().t;
   for (const InnovationRow& r : rows) {
     if (!(r.r_s.z() > 0)) continue;
@@ -112,7 +116,8 @@ void StarFieldView::appendInnovations(const std::vector<InnovationRow>& rows) {
   newest_->data()->clear();
   for (auto r = rows.rbegin(); r != rows.rend() && r->t == tLast; ++r)
     if (r->r_s.z() > 0)
-      newest_->addData(std::atan2(r->r_s.x(), r->r_s.z()) / units::kDeg, std::atan2(r->r_s.y(), r->r_s.z()) / units::kDeg);
+      newest_->addData(std::atan2(r->r_s.x(), r->r_s.z()) / units::kDeg,
+                       std::atan2(r->r_s.y(), r->r_s.z()) / units::kDeg);
   replot_->request();
 }
 

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "timeplot.h"
 
+#include <qcustomplot.h>
 #include <QEvent>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 #include "plotstyle.h"
 #include "states.h"
@@ -109,7 +109,8 @@ TimePlot::TimePlot(int firstState, QWidget* parent) : QWidget(parent), first_(fi
     rescaleValues();
     replot_->request();
   });
-  connect(plot_, &QCustomPlot::legendClick, this, [this](QCPLegend*, QCPAbstractLegendItem* item, QMouseEvent*) { legendClicked(item); });
+  connect(plot_, &QCustomPlot::legendClick, this,
+          [this](QCPLegend*, QCPAbstractLegendItem* item, QMouseEvent*) { legendClicked(item); });
   // The values refit to the visible time range (a pan, a zoom, a linked plot) until zoomed by hand.
   connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this] {
     if (!userY_ && !settingRange_) rescaleValues();
@@ -133,11 +134,23 @@ void TimePlot::applyMode() {
   for (int k = 0; k < 3; ++k) {
     const QString name = stateLabel(first_ + k);
     switch (m) {
-      case Mode::Error: main_[k]->setName(tr("%1 error").arg(name)); up_[k]->setName(tr("±3σ %1").arg(name)); break;
+      case Mode::Error:
+        main_[k]->setName(tr("%1 error").arg(name));
+        up_[k]->setName(tr("±3σ %1").arg(name));
+        break;
       case Mode::EstimateTruth: main_[k]->setName(tr("%1 estimate").arg(name)); break;
-      case Mode::Normalized: main_[k]->setName(tr("%1 error/σ").arg(name)); up_[k]->setName(tr("±3 (%1)").arg(name)); break;
-      case Mode::LogError: main_[k]->setName(tr("|%1 error|").arg(name)); up_[k]->setName(tr("3σ %1").arg(name)); break;
-      case Mode::Estimate: main_[k]->setName(tr("%1 estimate").arg(name)); up_[k]->setName(tr("±3σ %1").arg(name)); break;
+      case Mode::Normalized:
+        main_[k]->setName(tr("%1 error/σ").arg(name));
+        up_[k]->setName(tr("±3 (%1)").arg(name));
+        break;
+      case Mode::LogError:
+        main_[k]->setName(tr("|%1 error|").arg(name));
+        up_[k]->setName(tr("3σ %1").arg(name));
+        break;
+      case Mode::Estimate:
+        main_[k]->setName(tr("%1 estimate").arg(name));
+        up_[k]->setName(tr("±3σ %1").arg(name));
+        break;
     }
     tru_[k]->setName(tr("%1 truth").arg(name));
   }
@@ -154,16 +167,20 @@ void TimePlot::applyMode() {
   const bool log = m == Mode::LogError;
   if (log != (plot_->yAxis->scaleType() == QCPAxis::stLogarithmic)) {
     plot_->yAxis->setScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
-    if (log) plot_->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
-    else plot_->yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+    if (log)
+      plot_->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    else
+      plot_->yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
   }
   for (int k = 0; k < 3; ++k)
     for (QCPGraph* g : {main_[k], up_[k], lo_[k], tru_[k]}) g->data()->clear();
   fillGraphs(rows_, 0);
   updateVisibility();
   userY_ = false;
-  if (converged_) applyConvergedRange();
-  else rescaleValues();
+  if (converged_)
+    applyConvergedRange();
+  else
+    rescaleValues();
   replot_->flush();
 }
 
@@ -186,8 +203,10 @@ void TimePlot::legendClicked(QCPAbstractLegendItem* item) {
   auto* pi = qobject_cast<QCPPlottableLegendItem*>(item);
   if (!pi) return;
   for (int k = 0; k < 3; ++k) {
-    if (pi->plottable() == main_[k]) hiddenMain_[k] = !hiddenMain_[k];
-    else if (pi->plottable() == up_[k] || pi->plottable() == tru_[k]) hiddenEnv_[k] = !hiddenEnv_[k];
+    if (pi->plottable() == main_[k])
+      hiddenMain_[k] = !hiddenMain_[k];
+    else if (pi->plottable() == up_[k] || pi->plottable() == tru_[k])
+      hiddenEnv_[k] = !hiddenEnv_[k];
   }
   updateVisibility();
   if (!userY_) rescaleValues();
@@ -196,7 +215,8 @@ void TimePlot::legendClicked(QCPAbstractLegendItem* item) {
 
 void TimePlot::setConvergedView(bool on) {
   converged_ = on;
-  if (on) applyConvergedRange();
+  if (on)
+    applyConvergedRange();
   else if (!rows_.empty()) {
     userZoomed_ = userY_ = false;
     settingRange_ = true;
@@ -281,7 +301,8 @@ void TimePlot::fillGraphs(const std::vector<HistoryRow>& rows, std::size_t from)
         fill(tru_[k], [&](const HistoryRow& r) { return r.truth[s] * sc; });
         break;
       case Mode::Normalized:
-        fill(main_[k], [&](const HistoryRow& r) { return r.sigma[s] > 0 ? (r.est[s] - r.truth[s]) / r.sigma[s] : NAN; });
+        fill(main_[k],
+             [&](const HistoryRow& r) { return r.sigma[s] > 0 ? (r.est[s] - r.truth[s]) / r.sigma[s] : NAN; });
         fill(up_[k], [](const HistoryRow&) { return 3.0; });
         fill(lo_[k], [](const HistoryRow&) { return -3.0; });
         break;
@@ -379,8 +400,10 @@ void TimePlot::rescaleValues() {
     return;
   }
   const double pad = std::max(1e-12, 0.08 * (hi - lo));
-  if (hi - lo < 1e-12) plot_->yAxis->setRange(lo - 1, hi + 1);
-  else plot_->yAxis->setRange(lo - pad, hi + pad);
+  if (hi - lo < 1e-12)
+    plot_->yAxis->setRange(lo - 1, hi + 1);
+  else
+    plot_->yAxis->setRange(lo - pad, hi + pad);
 }
 
 double TimePlot::bandFraction(int k) const {
@@ -410,7 +433,8 @@ void TimePlot::updateReadout(double t) {
     if (it == main_[k]->data()->constEnd()) continue;
     QString line = QStringLiteral("   %1 %2").arg(stateLabel(first_ + k)).arg(it->value, 0, 'g', 4);
     if (m == Mode::Error || m == Mode::Estimate || m == Mode::LogError) {
-      auto s = std::lower_bound(rows_.begin(), rows_.end(), it->key, [](const HistoryRow& r, double x) { return r.t < x; });
+      auto s =
+          std::lower_bound(rows_.begin(), rows_.end(), it->key, [](const HistoryRow& r, double x) { return r.t < x; });
       if (s != rows_.end())
         line += QStringLiteral(" (3σ %1)").arg(3.0 * s->sigma[first_ + k] * stateScale(first_ + k), 0, 'g', 3);
     } else if (m == Mode::EstimateTruth) {

@@ -5,7 +5,8 @@
 
 namespace starcal::gui {
 
-UiThrottle::UiThrottle(int intervalMs, QObject* owner) : intervalMs_(std::max(0, intervalMs)), later_(new QTimer(owner)) {
+UiThrottle::UiThrottle(int intervalMs, QObject* owner)
+    : intervalMs_(std::max(0, intervalMs)), later_(new QTimer(owner)) {
   later_->setObjectName(QStringLiteral("ui-throttle"));
   later_->setSingleShot(true);
   QObject::connect(later_, &QTimer::timeout, owner, [this] {

@@ -99,10 +99,13 @@ void DesignDialog::startDesign() {
     opt.target = parseDesignTargets(target_->text().toStdString());
     opt.table = defaultTable(parseTableKind(table_->currentText().toStdString()));
     opt.table.axes.clear();
-    for (const QString& a : axes_->text().split(',', Qt::SkipEmptyParts)) opt.table.axes.push_back(a.trimmed().toStdString());
+    for (const QString& a : axes_->text().split(',', Qt::SkipEmptyParts))
+      opt.table.axes.push_back(a.trimmed().toStdString());
     opt.table.maxRate = rate_->value() * units::kDeg;
-    if (accel_->value() > 0) opt.table.maxAccel = accel_->value() * units::kDeg;
-    else opt.table.maxAccel.reset();
+    if (accel_->value() > 0)
+      opt.table.maxAccel = accel_->value() * units::kDeg;
+    else
+      opt.table.maxAccel.reset();
     opt.table.settle = settle_->value();
     opt.table.maxDuration = duration_->value();
     validateTable(opt.table);
@@ -137,7 +140,8 @@ void DesignDialog::startDesign() {
     } catch (const std::exception& e) {
       err = QString::fromStdString(e.what());
     }
-    QMetaObject::invokeMethod(this, [this, r, err] { done(r, err); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, r, err] { done(r, err); }, Qt::QueuedConnection);
   });
 }
 
@@ -164,7 +168,10 @@ void DesignDialog::done(std::shared_ptr<DesignResult> r, QString error) {
              .arg(QString::fromStdString(r->refusal))
              .arg(r->duration, 0, 'f', 0);
   for (const DesignSegmentNote& n : r->notes)
-    t += QStringLiteral("%1  end %2 s  %3\n").arg(n.segment + 1, 2).arg(n.end, 7, 'f', 1).arg(QString::fromStdString(n.text));
+    t += QStringLiteral("%1  end %2 s  %3\n")
+             .arg(n.segment + 1, 2)
+             .arg(n.end, 7, 'f', 1)
+             .arg(QString::fromStdString(n.text));
   t += tr("\nstate      target    designed  paper plan\n");
   for (int i = 0; i < kNumStates; ++i) {
     if (i >= kDv && i < kEps) continue;

@@ -3,18 +3,18 @@
 
 #include <cstdio>
 
-#include <QDateTime>
+#include <qcustomplot.h>
 #include <QAbstractTextDocumentLayout>
-#include <QLibraryInfo>
+#include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
+#include <QLibraryInfo>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSaveFile>
 #include <QTextDocument>
-#include <qcustomplot.h>
 
 #include "planmodel.h"
 #include "plotstyle.h"
@@ -59,7 +59,9 @@ namespace {
 
 QString n(double v, int p = 5) { return std::isfinite(v) ? QString::number(v, 'g', p) : QStringLiteral("—"); }
 QString esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
-QString v3(const Vec3& v, double scale) { return QStringLiteral("%1, %2, %3").arg(n(v.x() / scale), n(v.y() / scale), n(v.z() / scale)); }
+QString v3(const Vec3& v, double scale) {
+  return QStringLiteral("%1, %2, %3").arg(n(v.x() / scale), n(v.y() / scale), n(v.z() / scale));
+}
 /// v to the decimal place of sigma/10 (issue 12: the table shows what sigma allows).
 QString toSigma(double v, double sigma) {
   if (!std::isfinite(v)) return QStringLiteral("—");
@@ -75,7 +77,8 @@ QString minus(std::string s) {
 
 const char* kStyle =
     "<style>body{font-family:sans-serif;font-size:9pt} td,th{padding:2px 6px} th{background:#e8e8f0;text-align:left}"
-    " h1{font-size:17pt;margin-bottom:0} h2{font-size:12pt;margin-top:12px;margin-bottom:4px} .small{font-size:8pt;color:#444}"
+    " h1{font-size:17pt;margin-bottom:0} h2{font-size:12pt;margin-top:12px;margin-bottom:4px} "
+    ".small{font-size:8pt;color:#444}"
     " .pass{color:#1e7b34} .fail{color:#b3261e} .inconclusive{color:#a05a00}</style>";
 
 RunOutcome outcomeFor(const ReportInput& in) {
@@ -84,7 +87,9 @@ RunOutcome outcomeFor(const ReportInput& in) {
 }
 
 QString verdictClass(Verdict::Status s) {
-  return s == Verdict::Status::Pass ? QStringLiteral("pass") : s == Verdict::Status::Fail ? QStringLiteral("fail") : QStringLiteral("inconclusive");
+  return s == Verdict::Status::Pass   ? QStringLiteral("pass")
+         : s == Verdict::Status::Fail ? QStringLiteral("fail")
+                                      : QStringLiteral("inconclusive");
 }
 
 QString severityText(VerdictReason::Severity s) {
@@ -120,27 +125,35 @@ QString certificateHtml(const ReportInput& in) {
   const bool sim = o.source == RunOutcome::Source::Simulation;
   QString h;
   h += QStringLiteral("<html><head>") + QLatin1String(kStyle) + QStringLiteral("</head><body>");
-  h += QObject::tr("<h1>Calibration certificate</h1><p class='small'>StarCal calibration report: installation of a star sensor "
-                   "on a strapdown inertial navigation system (SINS)</p>");
+  h += QObject::tr(
+      "<h1>Calibration certificate</h1><p class='small'>StarCal calibration report: installation of a star sensor "
+      "on a strapdown inertial navigation system (SINS)</p>");
   h += QStringLiteral("<table border='1' cellspacing='0' width='100%'>");
-  auto row = [&](const QString& k, const QString& v) { h += QStringLiteral("<tr><th width='28%'>%1</th><td>%2</td></tr>").arg(k, v); };
+  auto row = [&](const QString& k, const QString& v) {
+    h += QStringLiteral("<tr><th width='28%'>%1</th><td>%2</td></tr>").arg(k, v);
+  };
   QString item;
   if (sim) {
     item = QObject::tr("Simulation (scenario %1)").arg(esc(s.name));
   } else {
-    const QString name = o.deviceName.isEmpty() ? QObject::tr("device not identified (no DEVICE_INFO)") : o.deviceName.toHtmlEscaped();
+    const QString name =
+        o.deviceName.isEmpty() ? QObject::tr("device not identified (no DEVICE_INFO)") : o.deviceName.toHtmlEscaped();
     item = QObject::tr("%1; serial: %2; firmware: %3%4")
-               .arg(name, QObject::tr("not sent"), o.deviceFirmware.isEmpty() ? QObject::tr("not sent") : o.deviceFirmware.toHtmlEscaped(),
+               .arg(name, QObject::tr("not sent"),
+                    o.deviceFirmware.isEmpty() ? QObject::tr("not sent") : o.deviceFirmware.toHtmlEscaped(),
                     o.deviceSimulated ? QObject::tr(" (a simulated device)") : QString());
   }
   row(QObject::tr("Item calibrated"), item);
-  row(QObject::tr("Quantity"), QObject::tr("installation error α of the star sensor (body frame), with the gyro drifts and "
-                                           "accelerometer biases of the IMU"));
-  row(QObject::tr("Date"), QObject::tr("report %1; data epoch %2")
-                               .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")), esc(s.epochUtc)));
-  row(QObject::tr("Place"), QObject::tr("longitude %1°, latitude %2°, height %3 m")
-                                .arg(QString::number(s.site.lon / kDeg, 'f', 4), QString::number(s.site.lat / kDeg, 'f', 4),
-                                     QString::number(s.site.height, 'f', 0)));
+  row(QObject::tr("Quantity"),
+      QObject::tr("installation error α of the star sensor (body frame), with the gyro drifts and "
+                  "accelerometer biases of the IMU"));
+  row(QObject::tr("Date"),
+      QObject::tr("report %1; data epoch %2")
+          .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")), esc(s.epochUtc)));
+  row(QObject::tr("Place"),
+      QObject::tr("longitude %1°, latitude %2°, height %3 m")
+          .arg(QString::number(s.site.lon / kDeg, 'f', 4), QString::number(s.site.lat / kDeg, 'f', 4),
+               QString::number(s.site.height, 'f', 0)));
   row(QObject::tr("Operator"), in.operatorName.isEmpty() ? QObject::tr("not given") : in.operatorName.toHtmlEscaped());
   h += QStringLiteral("</table>");
 
@@ -148,18 +161,24 @@ QString certificateHtml(const ReportInput& in) {
     h += QObject::tr("<h2>Result</h2><p>No run yet.</p>");
   } else {
     const RunResult& r = *in.run;
-    h += QObject::tr("<h2>Result (t = %1 s%2)</h2>").arg(n(r.endTime)).arg(r.cancelled ? QObject::tr(", stopped") : QString());
+    h += QObject::tr("<h2>Result (t = %1 s%2)</h2>")
+             .arg(n(r.endTime))
+             .arg(r.cancelled ? QObject::tr(", stopped") : QString());
     h += QStringLiteral("<table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th></tr>")
-             .arg(QObject::tr("State"), QObject::tr("Estimate [arcsec]"), QObject::tr("Estimate [arcmin]"), QObject::tr("U (k = 2) [arcsec]"));
+             .arg(QObject::tr("State"), QObject::tr("Estimate [arcsec]"), QObject::tr("Estimate [arcmin]"),
+                  QObject::tr("U (k = 2) [arcsec]"));
     for (int i = kAlpha; i < kAlpha + 3; ++i) {
       const double est = r.finalEst[i] / kArcsec, U = kCoverageFactor * r.finalSigma[i] / kArcsec;
-      h += QStringLiteral("<tr><td><b>%1</b></td><td align='right'><b>%2″</b></td><td align='right'>%3′</td><td align='right'><b>± %4″</b></td></tr>")
-               .arg(stateLabel(i), minus(roundedToUncertainty(est, U)), minus(roundedToUncertainty(est / 60.0, U / 60.0)),
-                    QString::number(U, 'f', uncertaintyDecimals(U)));
+      h += QStringLiteral(
+               "<tr><td><b>%1</b></td><td align='right'><b>%2″</b></td><td align='right'>%3′</td><td "
+               "align='right'><b>± %4″</b></td></tr>")
+               .arg(stateLabel(i), minus(roundedToUncertainty(est, U)),
+                    minus(roundedToUncertainty(est / 60.0, U / 60.0)), QString::number(U, 'f', uncertaintyDecimals(U)));
     }
     h += QStringLiteral("</table>");
-    h += QObject::tr("<p class='small'>U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's "
-                     "covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.</p>");
+    h += QObject::tr(
+        "<p class='small'>U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's "
+        "covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.</p>");
     const QStringList banner = resultBannerTexts(r, o);
     h += QStringLiteral("<p><b>%1</b></p>").arg(banner.value(3).toHtmlEscaped());
     h += QStringLiteral("<h2>%1 <span class='%2'>%3</span></h2>")
@@ -173,24 +192,29 @@ QString certificateHtml(const ReportInput& in) {
     }
     h += QStringLiteral("</ul>");
     h += QObject::tr("<p class='small'>Stars used %1, rejected %2; velocity updates %3.</p>")
-             .arg(r.counters.starsUsed).arg(r.counters.starsRejected).arg(r.counters.velocityUpdates);
+             .arg(r.counters.starsUsed)
+             .arg(r.counters.starsRejected)
+             .arg(r.counters.velocityUpdates);
     if (r.counters.attitudesUsed + r.counters.attitudesRejected > 0)
       h += QObject::tr("<p class='small'>Tracker attitudes used %1, rejected %2.</p>")
-               .arg(r.counters.attitudesUsed).arg(r.counters.attitudesRejected);
+               .arg(r.counters.attitudesUsed)
+               .arg(r.counters.attitudesRejected);
   }
 
   h += QObject::tr("<h2>Data source</h2>");
   h += QStringLiteral("<table border='1' cellspacing='0' width='100%'>");
   switch (o.source) {
     case RunOutcome::Source::Simulation:
-      row(QObject::tr("Source"), QObject::tr("simulation, seed %1 (settings in the appendix)").arg(in.run ? in.run->seed : s.seed));
+      row(QObject::tr("Source"),
+          QObject::tr("simulation, seed %1 (settings in the appendix)").arg(in.run ? in.run->seed : s.seed));
       break;
     case RunOutcome::Source::Replay:
       row(QObject::tr("Source"), o.importedFrom.isEmpty() ? QObject::tr("replay of a recording")
                                                           : QObject::tr("device logs, imported into a recording"));
       if (!o.importedFrom.isEmpty()) row(QObject::tr("Logs"), o.importedFrom.toHtmlEscaped());
       row(QObject::tr("File"), o.sourceFile.toHtmlEscaped());
-      row(QObject::tr("SHA-256"), QStringLiteral("<span style='font-family:monospace'>%1</span>").arg(o.sourceSha256.isEmpty() ? QObject::tr("not computed") : o.sourceSha256));
+      row(QObject::tr("SHA-256"), QStringLiteral("<span style='font-family:monospace'>%1</span>")
+                                      .arg(o.sourceSha256.isEmpty() ? QObject::tr("not computed") : o.sourceSha256));
       break;
     case RunOutcome::Source::Live:
       row(QObject::tr("Source"), QObject::tr("live link %1").arg(o.linkUrl.toHtmlEscaped()));
@@ -199,9 +223,11 @@ QString certificateHtml(const ReportInput& in) {
   if (!sim) {
     row(QObject::tr("Link"), o.linkFaults.isEmpty() ? QObject::tr("no link counters") : o.linkFaults.toHtmlEscaped());
     if (!o.endReason.isEmpty()) row(QObject::tr("End"), o.endReason.toHtmlEscaped());
-    row(QObject::tr("Truth"), o.hasTruth ? QObject::tr("sent by the device (errors in the tables)") : QObject::tr("unknown (real data)"));
+    row(QObject::tr("Truth"),
+        o.hasTruth ? QObject::tr("sent by the device (errors in the tables)") : QObject::tr("unknown (real data)"));
   }
-  row(QObject::tr("Software"), QObject::tr("StarCal %1, Qt %2").arg(softwareVersion(), QString::fromLatin1(qVersion())));
+  row(QObject::tr("Software"),
+      QObject::tr("StarCal %1, Qt %2").arg(softwareVersion(), QString::fromLatin1(qVersion())));
   h += QStringLiteral("</table></body></html>");
   return h;
 }
@@ -218,7 +244,8 @@ QString detailsHtml(const ReportInput& in) {
     const RunResult& r = *in.run;
     const bool truth = sim || o.hasTruth;
     h += QObject::tr("<h2>Every state (t = %1 s)</h2>").arg(n(r.endTime));
-    h += QStringLiteral("<table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th>").arg(QObject::tr("State"), QObject::tr("Estimate"));
+    h += QStringLiteral("<table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th>")
+             .arg(QObject::tr("State"), QObject::tr("Estimate"));
     if (truth) h += QStringLiteral("<th>%1</th><th>%2</th>").arg(QObject::tr("Truth"), QObject::tr("Error"));
     h += QStringLiteral("<th>%1</th><th>%2</th></tr>").arg(QObject::tr("σ"), QObject::tr("Unit"));
     // alpha first: the result; phi and dV are navigation errors, listed last.
@@ -230,15 +257,19 @@ QString detailsHtml(const ReportInput& in) {
       const double k = stateScale(i), sg = r.finalSigma[i] * k;
       const double err = r.finalEst[i] - r.finalTruth[i];
       const bool bad = truth && std::abs(err) > 3 * r.finalSigma[i];
-      h += QStringLiteral("<tr><td>%1</td><td align='right'>%2</td>").arg(stateLabel(i), toSigma(r.finalEst[i] * k, sg));
+      h +=
+          QStringLiteral("<tr><td>%1</td><td align='right'>%2</td>").arg(stateLabel(i), toSigma(r.finalEst[i] * k, sg));
       if (truth)
         h += QStringLiteral("<td align='right'>%1</td><td align='right'%3>%2</td>")
-                 .arg(toSigma(r.finalTruth[i] * k, sg), toSigma(err * k, sg), bad ? QStringLiteral(" style='color:#b00000'") : QString());
+                 .arg(toSigma(r.finalTruth[i] * k, sg), toSigma(err * k, sg),
+                      bad ? QStringLiteral(" style='color:#b00000'") : QString());
       h += QStringLiteral("<td align='right'>%1</td><td>%2</td></tr>").arg(n(sg, 2), stateUnitLabel(i));
     }
     h += QStringLiteral("</table>");
     if (r.lsq)
-      h += QObject::tr("<p>Least-squares α baseline: %1 arcsec (%2 stars).</p>").arg(v3(r.lsq->alpha, kArcsec)).arg(r.lsq->stars);
+      h += QObject::tr("<p>Least-squares α baseline: %1 arcsec (%2 stars).</p>")
+               .arg(v3(r.lsq->alpha, kArcsec))
+               .arg(r.lsq->stars);
   }
 
   h += QObject::tr("<h2>Plan checks</h2>");
@@ -249,14 +280,19 @@ QString detailsHtml(const ReportInput& in) {
   } else {
     h += QStringLiteral("<ul>");
     for (const PlanCheck& c : sortedChecks(in.observability->checks)) {
-      const QString sev = c.severity == "error" ? QObject::tr("error") : c.severity == "warning" ? QObject::tr("warning") : QObject::tr("info");
-      h += QStringLiteral("<li><b>%1</b>: %2</li>").arg(sev, checkDisplayText(c).toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral(" ")));
+      const QString sev = c.severity == "error"     ? QObject::tr("error")
+                          : c.severity == "warning" ? QObject::tr("warning")
+                                                    : QObject::tr("info");
+      h += QStringLiteral("<li><b>%1</b>: %2</li>")
+               .arg(sev, checkDisplayText(c).toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral(" ")));
     }
     h += QStringLiteral("</ul>");
   }
 
   h += QObject::tr("<h2>Plan</h2>");
-  h += QStringLiteral("<table border='1' cellspacing='0'><tr><th>#</th><th>%1</th><th>%2</th><th>%3</th><th>%4</th><th>%5</th><th>%6</th></tr>")
+  h += QStringLiteral(
+           "<table border='1' "
+           "cellspacing='0'><tr><th>#</th><th>%1</th><th>%2</th><th>%3</th><th>%4</th><th>%5</th><th>%6</th></tr>")
            .arg(QObject::tr("Type"), QObject::tr("Axis"), QObject::tr("Rate [°/s]"), QObject::tr("Start [s]"),
                 QObject::tr("End [s]"), QObject::tr("Label"));
   std::vector<SegmentSpan> spans;
@@ -270,7 +306,9 @@ QString detailsHtml(const ReportInput& in) {
     h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td><td>%7</td></tr>")
              .arg(i + 1)
              .arg(segmentTypeLabel(g.type), g.type == SegmentType::Rotate ? esc(g.axisName) : QString(),
-                  g.type == SegmentType::Rotate ? n(g.rate / kDeg) : g.type == SegmentType::RotateTo ? n(g.maxRate / kDeg) : QString(),
+                  g.type == SegmentType::Rotate     ? n(g.rate / kDeg)
+                  : g.type == SegmentType::RotateTo ? n(g.maxRate / kDeg)
+                                                    : QString(),
                   hasSpan ? n(spans[i].start, 6) : QString(), hasSpan ? n(spans[i].end, 6) : QString(), esc(g.label));
   }
   h += QStringLiteral("</table>");
@@ -278,7 +316,9 @@ QString detailsHtml(const ReportInput& in) {
   if (sim) {
     h += QObject::tr("<h2>Appendix: simulation settings</h2>");
     h += QStringLiteral("<table border='1' cellspacing='0'>");
-    auto row = [&](const QString& k, const QString& v) { h += QStringLiteral("<tr><td>%1</td><td>%2</td></tr>").arg(k, v); };
+    auto row = [&](const QString& k, const QString& v) {
+      h += QStringLiteral("<tr><td>%1</td><td>%2</td></tr>").arg(k, v);
+    };
     row(QObject::tr("Scenario"), esc(s.name) + QStringLiteral(" — ") + esc(s.description));
     row(QObject::tr("Seed"), QString::number(in.run ? in.run->seed : s.seed));
     row(QObject::tr("IMU rate"), QStringLiteral("%1 Hz").arg(n(s.imu.rateHz)));
@@ -286,8 +326,10 @@ QString detailsHtml(const ReportInput& in) {
     row(QObject::tr("Gyro ARW"), v3(s.imu.arw, kDegPerSqrtHour) + QStringLiteral(" °/√h"));
     row(QObject::tr("Accelerometer bias"), v3(s.imu.accelBias, kMicroG) + QStringLiteral(" µg"));
     row(QObject::tr("Accelerometer VRW"), v3(s.imu.vrw, kMicroGPerSqrtHz) + QStringLiteral(" µg/√Hz"));
-    row(QObject::tr("Star sensor field"), QStringLiteral("%1° × %2°, %3 Hz").arg(n(s.star.fieldX / kDeg), n(s.star.fieldY / kDeg), n(s.star.rateHz)));
-    row(QObject::tr("Star noise (3σ)"), QStringLiteral("%1″, %2″").arg(n(3 * s.star.noiseX / kArcsec), n(3 * s.star.noiseY / kArcsec)));
+    row(QObject::tr("Star sensor field"),
+        QStringLiteral("%1° × %2°, %3 Hz").arg(n(s.star.fieldX / kDeg), n(s.star.fieldY / kDeg), n(s.star.rateHz)));
+    row(QObject::tr("Star noise (3σ)"),
+        QStringLiteral("%1″, %2″").arg(n(3 * s.star.noiseX / kArcsec), n(3 * s.star.noiseY / kArcsec)));
     row(QObject::tr("Installation error α (truth)"), v3(s.star.installation, kArcmin) + QStringLiteral(" ′"));
     row(QObject::tr("Initial misalignment"), v3(s.misalignment, kDeg) + QStringLiteral(" °"));
     h += QStringLiteral("</table>");
@@ -384,7 +426,8 @@ bool writeReportPdf(const QString& path, const ReportInput& in, QString* error) 
     drawPaged(p, pdf, details, page, true);
     p.end();
   }
-  if (QFileInfo(tmp).size() == 0 || std::rename(QFile::encodeName(tmp).constData(), QFile::encodeName(path).constData()) != 0) {
+  if (QFileInfo(tmp).size() == 0 ||
+      std::rename(QFile::encodeName(tmp).constData(), QFile::encodeName(path).constData()) != 0) {
     QFile::remove(tmp);
     if (error) *error = QObject::tr("%1: could not write the report").arg(path);
     return false;

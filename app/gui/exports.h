@@ -22,11 +22,11 @@ bool writeMonteCarloCsv(const QString& path, const MonteCarloResult& r, QString*
 
 struct ReportInput {
   Scenario scenario;
-  const RunResult* run = nullptr;                  ///< may be null (no run yet)
-  const RunOutcome* outcome = nullptr;             ///< verdict and source of run; null: computed as for a simulation
+  const RunResult* run = nullptr;       ///< may be null (no run yet)
+  const RunOutcome* outcome = nullptr;  ///< verdict and source of run; null: computed as for a simulation
   const ObservabilityReport* observability = nullptr;
-  QList<QCustomPlot*> plots;                       ///< rendered into the report
-  QString operatorName;                            ///< who ran the calibration ("" = not given)
+  QList<QCustomPlot*> plots;  ///< rendered into the report
+  QString operatorName;       ///< who ran the calibration ("" = not given)
 };
 /// The calibration certificate (docs/gui.md, "The certificate"): page 1 holds what was
 /// calibrated, when, where and by whom, alpha +- U (k = 2) rounded to U, the tolerance, the

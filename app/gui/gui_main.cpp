@@ -9,26 +9,26 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <qcustomplot.h>
 #include <QApplication>
-#include <QDockWidget>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileInfo>
-#include <QTabWidget>
 #include <QScrollArea>
 #include <QSettings>
+#include <QTabWidget>
 #include <QTimer>
-#include <qcustomplot.h>
 
 #include "../cli_exit.h"  // the exit codes of every StarCal program (README "Exit codes")
 #include "i18n.h"
-#include "sessioncontroller.h"
 #include "livepanels.h"
-#include "scenarioform.h"
 #include "mainwindow.h"
 #include "montecarlowindow.h"
 #include "planeditor.h"
+#include "scenarioform.h"
+#include "sessioncontroller.h"
 
 using namespace starcal::gui;
 using starcal::cli::kExitBadInput;
@@ -47,7 +47,8 @@ bool hasEnv(const char* n) {
 bool noDisplay(int argc, char** argv) {
   if (hasEnv("DISPLAY") || hasEnv("WAYLAND_DISPLAY") || hasEnv("QT_QPA_PLATFORM")) return false;
   for (int i = 1; i < argc; ++i)
-    if (!std::strcmp(argv[i], "-platform") || !std::strcmp(argv[i], "--platform") || !std::strncmp(argv[i], "-platform=", 10))
+    if (!std::strcmp(argv[i], "-platform") || !std::strcmp(argv[i], "--platform") ||
+        !std::strncmp(argv[i], "-platform=", 10))
       return false;
   return true;
 }
@@ -95,22 +96,32 @@ int main(int argc, char** argv) {
   QCommandLineOption allTabs("all-tabs", "With --screenshot, also save FILE-tab2.png ... for the other tabs.");
   QCommandLineOption mcRuns("montecarlo-runs", "Runs for --montecarlo-screenshot (default 50).", "N");
   QCommandLineOption replayOpt("replay", "Source: replay the recording FILE (.scr) instead of simulating.", "FILE");
-  QCommandLineOption listenOpt("listen", "Source: a live session on the link URL (udp://HOST:PORT, tcp://HOST:PORT[?listen=1], "
-                               "serial://DEVICE?baud=N) with the scenario and seed given.", "URL");
-  QCommandLineOption idleOpt("idle", QStringLiteral("Live: end after S seconds without data (default %1).").arg(starcal::app::kDefaultIdleTimeoutS), "S");
+  QCommandLineOption listenOpt("listen",
+                               "Source: a live session on the link URL (udp://HOST:PORT, tcp://HOST:PORT[?listen=1], "
+                               "serial://DEVICE?baud=N) with the scenario and seed given.",
+                               "URL");
+  QCommandLineOption idleOpt(
+      "idle",
+      QStringLiteral("Live: end after S seconds without data (default %1).").arg(starcal::app::kDefaultIdleTimeoutS),
+      "S");
   QCommandLineOption recordOpt("record", "Live: record the session to FILE (scripted default: no recording).", "FILE");
   QCommandLineOption sizeOpt("size", "Scripted mode: the window size WxH (default 1600x1000).", "WxH");
   QCommandLineOption operatorOpt("operator", "The operator named on the certificate (saved in the settings).", "NAME");
-  QCommandLineOption midShot("midrun-screenshot", "Also save a PNG of the window when the run is half done "
-                             "(with a replay or live source also FILE-health.png with the Link-health dock raised).", "FILE");
-  QCommandLineOption imuLogOpt("imu-log", "Source: device logs (docs/formats.md), the IMU log FILE; with --star-log.", "FILE");
-  QCommandLineOption starLogOpt("star-log", "Device logs: the star log FILE (stars, spots or attitude records).", "FILE");
+  QCommandLineOption midShot("midrun-screenshot",
+                             "Also save a PNG of the window when the run is half done "
+                             "(with a replay or live source also FILE-health.png with the Link-health dock raised).",
+                             "FILE");
+  QCommandLineOption imuLogOpt("imu-log", "Source: device logs (docs/formats.md), the IMU log FILE; with --star-log.",
+                               "FILE");
+  QCommandLineOption starLogOpt("star-log", "Device logs: the star log FILE (stars, spots or attitude records).",
+                                "FILE");
   QCommandLineOption syncLogOpt("sync-log", "Device logs: the clock pairs FILE (optional).", "FILE");
   QCommandLineOption imuAxesOpt("imu-axes", "Device logs: the IMU's axis map (rfu, frd, y,x,-z, ...).", "MAP");
   QCommandLineOption starAxesOpt("star-axes", "Device logs: the star sensor's axis map.", "MAP");
-  cl.addOptions({preset, scenarioOpt, runOpt, shot, reportOpt, csvOpt, quitOpt, speedOpt, seedOpt, langOpt, planShot, formShot, mcShot,
-                 mcRuns, allTabs, replayOpt, listenOpt, idleOpt, recordOpt, midShot, sizeOpt, operatorOpt, imuLogOpt, starLogOpt,
-                 syncLogOpt, imuAxesOpt, starAxesOpt});
+  cl.addOptions({preset,      scenarioOpt, runOpt,     shot,       reportOpt,  csvOpt,     quitOpt,
+                 speedOpt,    seedOpt,     langOpt,    planShot,   formShot,   mcShot,     mcRuns,
+                 allTabs,     replayOpt,   listenOpt,  idleOpt,    recordOpt,  midShot,    sizeOpt,
+                 operatorOpt, imuLogOpt,   starLogOpt, syncLogOpt, imuAxesOpt, starAxesOpt});
   cl.addPositionalArgument("file", "Scenario or plan JSON file to open.", "[file]");
   cl.process(app);
 
@@ -118,13 +129,15 @@ int main(int argc, char** argv) {
   if (!installLanguage(lang) && lang != QLatin1String("en"))
     std::fprintf(stderr, "starcal: no translation for \"%s\"\n", qPrintable(lang));
 
-  bool scripted = cl.isSet(runOpt) || cl.isSet(shot) || cl.isSet(formShot) || cl.isSet(planShot) || cl.isSet(reportOpt) || cl.isSet(quitOpt) || cl.isSet(csvOpt);
+  bool scripted = cl.isSet(runOpt) || cl.isSet(shot) || cl.isSet(formShot) || cl.isSet(planShot) ||
+                  cl.isSet(reportOpt) || cl.isSet(quitOpt) || cl.isSet(csvOpt);
   QString shotPath = cl.value(shot);
   if (headless) {
     // No display: do what the scripted mode would do with defaults, then exit.
     scripted = true;
     if (shotPath.isEmpty()) shotPath = QStringLiteral("starcal-screenshot.png");
-    std::fprintf(stderr, "starcal: no display (DISPLAY/WAYLAND_DISPLAY unset): running %s headless on the offscreen "
+    std::fprintf(stderr,
+                 "starcal: no display (DISPLAY/WAYLAND_DISPLAY unset): running %s headless on the offscreen "
                  "platform, screenshot %s\n",
                  cl.isSet(preset) ? qPrintable(cl.value(preset)) : "paper-group1", qPrintable(shotPath));
   }
@@ -140,7 +153,8 @@ int main(int argc, char** argv) {
       const QStringList wh = cl.value(sizeOpt).split(QLatin1Char('x'));
       const int sw = wh.value(0).toInt(), sh = wh.value(1).toInt();
       if (wh.size() != 2 || sw < 200 || sh < 200) {
-        std::fprintf(stderr, "starcal: --size: expected WxH such as 1366x740, got \"%s\"\n", qPrintable(cl.value(sizeOpt)));
+        std::fprintf(stderr, "starcal: --size: expected WxH such as 1366x740, got \"%s\"\n",
+                     qPrintable(cl.value(sizeOpt)));
         return kExitUsage;
       }
       size = QSize(sw, sh);
@@ -226,7 +240,8 @@ int main(int argc, char** argv) {
           w.tabs()->setCurrentIndex(t);
           QCoreApplication::processEvents();
           replotAll(w);
-          const QString p = fi.dir().filePath(QStringLiteral("%1-tab%2.%3").arg(fi.completeBaseName()).arg(t + 1).arg(fi.suffix()));
+          const QString p =
+              fi.dir().filePath(QStringLiteral("%1-tab%2.%3").arg(fi.completeBaseName()).arg(t + 1).arg(fi.suffix()));
           if (!saveShot(&w, p)) exitCode = kExitInternal;
         }
         w.tabs()->setCurrentIndex(0);
@@ -248,7 +263,8 @@ int main(int argc, char** argv) {
         exitCode = kExitInternal;
       }
       if (cl.isSet(reportOpt)) {
-        if (w.exportReport(cl.value(reportOpt), &err)) std::fprintf(stderr, "starcal: saved %s\n", qPrintable(cl.value(reportOpt)));
+        if (w.exportReport(cl.value(reportOpt), &err))
+          std::fprintf(stderr, "starcal: saved %s\n", qPrintable(cl.value(reportOpt)));
         else {
           std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
           exitCode = kExitInternal;
@@ -279,9 +295,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "starcal: the session could not start: %s\n", qPrintable(m));
       QApplication::exit(kExitBadInput);
     });
-    QObject::connect(w.sessionController(), &SessionController::started, &w, [&w](std::shared_ptr<const starcal::Scenario>, const QString& where) {
-      if (w.sessionController()->mode() != SessionController::Mode::Simulation) std::fprintf(stderr, "starcal: %s\n", qPrintable(where));
-    });
+    QObject::connect(w.sessionController(), &SessionController::started, &w,
+                     [&w](std::shared_ptr<const starcal::Scenario>, const QString& where) {
+                       if (w.sessionController()->mode() != SessionController::Mode::Simulation)
+                         std::fprintf(stderr, "starcal: %s\n", qPrintable(where));
+                     });
     if (cl.isSet(midShot)) {
       auto midrun = [&, done = std::make_shared<bool>(false)](double fraction, double, double) {
         if (*done || fraction < 0.5) return;
@@ -294,7 +312,8 @@ int main(int argc, char** argv) {
           w.liveDocks().value(2)->raise();  // Link health
           QCoreApplication::processEvents();
           const QFileInfo fi(cl.value(midShot));
-          if (!saveShot(&w, fi.dir().filePath(fi.completeBaseName() + QStringLiteral("-health.") + fi.suffix()))) exitCode = kExitInternal;
+          if (!saveShot(&w, fi.dir().filePath(fi.completeBaseName() + QStringLiteral("-health.") + fi.suffix())))
+            exitCode = kExitInternal;
           w.liveDocks().value(1)->raise();  // Procedure
         });
       };

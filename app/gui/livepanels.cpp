@@ -6,8 +6,8 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
-#include <QDialogButtonBox>
 #include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -29,8 +29,8 @@
 #include "link_url.h"
 #include "live_link.h"
 #include "plotstyle.h"
-#include "uithrottle.h"
 #include "states.h"
+#include "uithrottle.h"
 #include "units.h"
 
 namespace starcal::gui {
@@ -96,8 +96,9 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   combo_->addItem(tr("Replay of a recording"));
   combo_->addItem(tr("Live link"));
   combo_->addItem(tr("Device log…"));
-  combo_->setToolTip(tr("What the Start button runs: the scenario's simulation, a recorded session (.scr), "
-                        "a device on the link set in the Link dock, or an IMU log and a star log from files"));
+  combo_->setToolTip(
+      tr("What the Start button runs: the scenario's simulation, a recorded session (.scr), "
+         "a device on the link set in the Link dock, or an IMU log and a star log from files"));
   replayRow_ = new QWidget(this);
   file_ = new QLineEdit(replayRow_);
   file_->setObjectName(QStringLiteral("replay-file"));
@@ -168,8 +169,9 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   imuAxes_ = new QLineEdit(logDialog_);
   imuAxes_->setObjectName(QStringLiteral("log-imu-axes"));
   imuAxes_->setPlaceholderText(tr("the layout's own (KF-GINS: frd)"));
-  imuAxes_->setToolTip(tr("From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed "
-                          "permutation such as y,x,-z, or nine numbers"));
+  imuAxes_->setToolTip(
+      tr("From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed "
+         "permutation such as y,x,-z, or nine numbers"));
   form->addRow(tr("IMU axes"), imuAxes_);
   starAxes_ = new QLineEdit(logDialog_);
   starAxes_->setObjectName(QStringLiteral("log-star-axes"));
@@ -260,8 +262,9 @@ LinkSettingsPanel::LinkSettingsPanel(QWidget* parent) : QWidget(parent) {
   transport_->addItem(tr("Serial port"));
   host_ = new QLineEdit(QStringLiteral("127.0.0.1"), this);
   host_->setObjectName(QStringLiteral("link-host"));
-  host_->setToolTip(tr("UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; "
-                       "0.0.0.0 accepts every network). TCP client: the device's address."));
+  host_->setToolTip(
+      tr("UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; "
+         "0.0.0.0 accepts every network). TCP client: the device's address."));
   port_ = new QLineEdit(QStringLiteral("5600"), this);
   port_->setObjectName(QStringLiteral("link-port"));
   port_->setToolTip(tr("0..65535; 0 lets a listener pick a free port (shown once it listens)"));
@@ -277,10 +280,13 @@ LinkSettingsPanel::LinkSettingsPanel(QWidget* parent) : QWidget(parent) {
   recordOn_->setChecked(true);
   record_ = new QLineEdit(this);
   record_->setObjectName(QStringLiteral("link-record"));
-  record_->setPlaceholderText(tr("a new timestamped file under %1").arg(QDir::toNativeSeparators(
-      QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recordings"))));
-  record_->setToolTip(tr("A new file (an existing one is never overwritten); empty = a timestamped file in the "
-                         "application's recordings folder"));
+  record_->setPlaceholderText(
+      tr("a new timestamped file under %1")
+          .arg(QDir::toNativeSeparators(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                                        QStringLiteral("/recordings"))));
+  record_->setToolTip(
+      tr("A new file (an existing one is never overwritten); empty = a timestamped file in the "
+         "application's recordings folder"));
   auto* browse = new QPushButton(tr("…"), this);
   browse->setToolTip(tr("Choose the recording file"));
   idle_ = new QDoubleSpinBox(this);
@@ -326,8 +332,9 @@ LinkSettingsPanel::LinkSettingsPanel(QWidget* parent) : QWidget(parent) {
   lay->addStretch(1);
 
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Record the session to"), recordPath(),
-                                                   tr("StarCal recordings (*.scr)"), nullptr, QFileDialog::DontConfirmOverwrite);
+    const QString p =
+        QFileDialog::getSaveFileName(this, tr("Record the session to"), recordPath(), tr("StarCal recordings (*.scr)"),
+                                     nullptr, QFileDialog::DontConfirmOverwrite);
     if (!p.isEmpty()) record_->setText(p);
   });
   auto edited = [this] {
@@ -348,11 +355,14 @@ LinkSettingsPanel::LinkSettingsPanel(QWidget* parent) : QWidget(parent) {
 
 QString LinkSettingsPanel::url() const {
   const auto t = static_cast<Transport>(transport_->currentIndex());
-  if (t == Transport::Serial) return QStringLiteral("serial://%1?baud=%2").arg(device_->text().trimmed(), baud_->currentText().trimmed());
+  if (t == Transport::Serial)
+    return QStringLiteral("serial://%1?baud=%2").arg(device_->text().trimmed(), baud_->currentText().trimmed());
   QString host = host_->text().trimmed();
-  if (host.contains(QLatin1Char(':')) && !host.startsWith(QLatin1Char('['))) host = QLatin1Char('[') + host + QLatin1Char(']');
-  const QString u = QStringLiteral("%1://%2:%3").arg(t == Transport::Udp ? QStringLiteral("udp") : QStringLiteral("tcp"), host,
-                                                     port_->text().trimmed());
+  if (host.contains(QLatin1Char(':')) && !host.startsWith(QLatin1Char('[')))
+    host = QLatin1Char('[') + host + QLatin1Char(']');
+  const QString u =
+      QStringLiteral("%1://%2:%3")
+          .arg(t == Transport::Udp ? QStringLiteral("udp") : QStringLiteral("tcp"), host, port_->text().trimmed());
   return t == Transport::TcpListen ? u + QStringLiteral("?listen=1") : u;
 }
 
@@ -383,8 +393,10 @@ bool LinkSettingsPanel::setUrl(const QString& text) {
 
 QString LinkSettingsPanel::validationError() const {
   // (The default recording path is always new; the scenario is checked when the session starts.)
-  QString err = SessionController::validateLink(url(), idleTimeout(), recordOn_->isChecked() ? record_->text().trimmed() : QString());
-  if (err.isEmpty() && static_cast<Transport>(transport_->currentIndex()) != Transport::Serial && host_->text().trimmed().isEmpty())
+  QString err = SessionController::validateLink(url(), idleTimeout(),
+                                                recordOn_->isChecked() ? record_->text().trimmed() : QString());
+  if (err.isEmpty() && static_cast<Transport>(transport_->currentIndex()) != Transport::Serial &&
+      host_->text().trimmed().isEmpty())
     err = tr("give a host address");
   return err;
 }
@@ -418,7 +430,8 @@ void LinkSettingsPanel::setIdleTimeout(double s) { idle_->setValue(s); }
 
 QString LinkSettingsPanel::defaultRecordPath() {
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recordings");
-  return dir + QStringLiteral("/session-%1.scr").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+  return dir + QStringLiteral("/session-%1.scr")
+                   .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -459,10 +472,12 @@ HealthPanel::HealthPanel(QWidget* parent) : QWidget(parent) {
   table_->resizeColumnToContents(0);
   streams_ = new QTableWidget(0, 7, this);
   streams_->setObjectName(QStringLiteral("live-streams"));
-  streams_->setHorizontalHeaderLabels({tr("Stream"), tr("Frames"), tr("Hz"), tr("Lost"), tr("Late"), tr("Dup."), tr("Clock")});
+  streams_->setHorizontalHeaderLabels(
+      {tr("Stream"), tr("Frames"), tr("Hz"), tr("Lost"), tr("Late"), tr("Dup."), tr("Clock")});
   streams_->horizontalHeaderItem(2)->setToolTip(tr("Frame rate in the device's time over the last second"));
   streams_->horizontalHeaderItem(3)->setToolTip(tr("Frames missing now (gaps minus late arrivals)"));
-  streams_->horizontalHeaderItem(6)->setToolTip(tr("Clock steps: backwards, jumps, announced discontinuities, time-base changes"));
+  streams_->horizontalHeaderItem(6)->setToolTip(
+      tr("Clock steps: backwards, jumps, announced discontinuities, time-base changes"));
   compact(streams_);
   streams_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setMinimumHeight(60);
@@ -524,7 +539,8 @@ void HealthPanel::apply(const LiveSnapshot& s) {
     gaps += st.gaps;
   }
   table_->setUpdatesEnabled(false);
-  caption_->setText(s.replay ? tr("Replay, t = %1 s").arg(s.engineTime, 0, 'f', 1) : tr("Live, t = %1 s").arg(s.engineTime, 0, 'f', 1));
+  caption_->setText(s.replay ? tr("Replay, t = %1 s").arg(s.engineTime, 0, 'f', 1)
+                             : tr("Live, t = %1 s").arg(s.engineTime, 0, 'f', 1));
   setRow(QStringLiteral("link"), s.where);
   QString dev = s.device.empty() ? tr("(no DEVICE_INFO yet)") : QString::fromStdString(s.device);
   if (!s.firmware.empty()) dev += QStringLiteral(" ") + QString::fromStdString(s.firmware);
@@ -532,15 +548,19 @@ void HealthPanel::apply(const LiveSnapshot& s) {
   setRow(QStringLiteral("device"), dev);
   setRow(QStringLiteral("frames"), u64(c.frames));
   setRow(QStringLiteral("imu"), QStringLiteral("%1 / %2").arg(u64(c.imu_frames), u64(c.imu_samples)));
-  setRow(QStringLiteral("stars"), QStringLiteral("%1 / %2 / %3").arg(u64(c.star_frames), u64(c.star_frames_used), u64(c.star_frames_stale)),
+  setRow(QStringLiteral("stars"),
+         QStringLiteral("%1 / %2 / %3").arg(u64(c.star_frames), u64(c.star_frames_used), u64(c.star_frames_stale)),
          c.star_frames_stale ? 1 : 0);
-  setRow(QStringLiteral("stars_used"), QStringLiteral("%1 / %2").arg(u64(s.engine.starsUsed), u64(s.engine.starsRejected)),
+  setRow(QStringLiteral("stars_used"),
+         QStringLiteral("%1 / %2").arg(u64(s.engine.starsUsed), u64(s.engine.starsRejected)),
          s.engine.starsRejected ? 1 : 0);
   setRow(QStringLiteral("truth"), u64(c.truth_frames));
   setRow(QStringLiteral("lost"), QStringLiteral("%1 (%2)").arg(u64(lost), u64(gaps)), lost ? 2 : gaps ? 1 : 0);
   setRow(QStringLiteral("duplicates"), u64(c.duplicates_dropped), c.duplicates_dropped ? 1 : 0);
   setRow(QStringLiteral("late"), QStringLiteral("%1 / %2").arg(u64(c.imu_late_used), u64(c.imu_late_discarded)),
-         c.imu_late_discarded ? 2 : c.imu_late_used ? 1 : 0);
+         c.imu_late_discarded ? 2
+         : c.imu_late_used    ? 1
+                              : 0);
   setRow(QStringLiteral("crc"), QStringLiteral("%1 / %2").arg(u64(d.bad_header_crc), u64(d.bad_payload_crc)),
          d.crcFailures() ? 2 : 0);
   setRow(QStringLiteral("skipped"), u64(d.bytes_skipped), d.bytes_skipped ? 1 : 0);
@@ -548,15 +568,21 @@ void HealthPanel::apply(const LiveSnapshot& s) {
   setRow(QStringLiteral("bridged"), QStringLiteral("%1 (%2)").arg(u64(c.imu_gaps_bridged), u64(c.imu_samples_bridged)),
          c.imu_gaps_bridged ? 1 : 0);
   setRow(QStringLiteral("faults"), u64(c.imu_device_faults), c.imu_device_faults ? 1 : 0);
-  setRow(QStringLiteral("latency"), s.replay || s.chunks == 0 ? QStringLiteral("—")
-                                                             : tr("%1 / %2 / %3 ms").arg(s.latencyP50Ms, 0, 'f', 2)
-                                                                   .arg(s.latencyP99Ms, 0, 'f', 2).arg(s.latencyMaxMs, 0, 'f', 1),
+  setRow(QStringLiteral("latency"),
+         s.replay || s.chunks == 0 ? QStringLiteral("—")
+                                   : tr("%1 / %2 / %3 ms")
+                                         .arg(s.latencyP50Ms, 0, 'f', 2)
+                                         .arg(s.latencyP99Ms, 0, 'f', 2)
+                                         .arg(s.latencyMaxMs, 0, 'f', 1),
          s.latencyP99Ms > 20 ? 1 : 0);
-  setRow(QStringLiteral("last_data"), s.lastDataAge < 0 ? QStringLiteral("—") : tr("%1 s ago").arg(s.lastDataAge, 0, 'f', 1),
+  setRow(QStringLiteral("last_data"),
+         s.lastDataAge < 0 ? QStringLiteral("—") : tr("%1 s ago").arg(s.lastDataAge, 0, 'f', 1),
          s.lastDataAge > 2 ? 1 : 0);
-  setRow(QStringLiteral("recording"), s.recordedRecords ? tr("%1 records, %2 MB").arg(u64(s.recordedRecords))
-                                                               .arg(static_cast<double>(s.recordedBytes) / 1e6, 0, 'f', 2)
-                                                         : QStringLiteral("—"));
+  setRow(QStringLiteral("recording"), s.recordedRecords
+                                          ? tr("%1 records, %2 MB")
+                                                .arg(u64(s.recordedRecords))
+                                                .arg(static_cast<double>(s.recordedBytes) / 1e6, 0, 'f', 2)
+                                          : QStringLiteral("—"));
   table_->setUpdatesEnabled(true);
 
   streams_->setUpdatesEnabled(false);
@@ -564,17 +590,24 @@ void HealthPanel::apply(const LiveSnapshot& s) {
   int r = 0;
   for (const auto& [k, st] : s.streams) {
     const std::uint64_t clock = st.clock_backwards + st.clock_jumps + st.time_discontinuities + st.time_base_changes;
-    const QString vals[7] = {streamName(k.type) + (k.source_id != 1 ? QStringLiteral(" #%1").arg(k.source_id) : QString()),
-                             u64(st.frames), QString::number(st.rate_hz, 'f', 1), u64(st.lost),
-                             u64(st.late), u64(st.duplicates), u64(clock)};
-    const int levels[7] = {0, 0, 0, st.lost ? 2 : st.gaps ? 1 : 0, st.late ? 1 : 0, st.duplicates ? 1 : 0, clock ? 2 : 0};
+    const QString vals[7] = {
+        streamName(k.type) + (k.source_id != 1 ? QStringLiteral(" #%1").arg(k.source_id) : QString()),
+        u64(st.frames),
+        QString::number(st.rate_hz, 'f', 1),
+        u64(st.lost),
+        u64(st.late),
+        u64(st.duplicates),
+        u64(clock)};
+    const int levels[7] = {
+        0, 0, 0, st.lost ? 2 : st.gaps ? 1 : 0, st.late ? 1 : 0, st.duplicates ? 1 : 0, clock ? 2 : 0};
     for (int col = 0; col < 7; ++col) {
       QTableWidgetItem* it = streams_->item(r, col);
       if (!it) streams_->setItem(r, col, it = cell(QString(), col > 0));
       it->setText(vals[col]);
       it->setBackground(levels[col] >= 2 ? QBrush(kErrorBg) : levels[col] == 1 ? QBrush(kWarnBg) : QBrush());
     }
-    streams_->item(r, 3)->setToolTip(tr("%n gap(s)", nullptr, static_cast<int>(std::min<std::uint64_t>(st.gaps, INT32_MAX))));
+    streams_->item(r, 3)->setToolTip(
+        tr("%n gap(s)", nullptr, static_cast<int>(std::min<std::uint64_t>(st.gaps, INT32_MAX))));
     ++r;
   }
   streams_->setUpdatesEnabled(true);
@@ -634,7 +667,8 @@ void ProcedurePanel::clear() {
   checksShown_ = 0;
   nextBest_.reset();
   nextBestTime_ = -1.0;
-  nextBestLabel_->setText(tr("None yet: it follows the session's covariance, every %1 s of session time.").arg(kNextBestInterval));
+  nextBestLabel_->setText(
+      tr("None yet: it follows the session's covariance, every %1 s of session time.").arg(kNextBestInterval));
   throttle_.reset();
 }
 
@@ -647,7 +681,8 @@ void ProcedurePanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
   }
   // Messages and checks are never dropped; the labels follow at most 10 times a second.
   for (const live::StatusEvent& m : s.messages) {
-    auto* it = new QListWidgetItem(QStringLiteral("[%1 s] %2").arg(m.t, 0, 'f', 1).arg(QString::fromStdString(m.text)), messages_);
+    auto* it = new QListWidgetItem(QStringLiteral("[%1 s] %2").arg(m.t, 0, 'f', 1).arg(QString::fromStdString(m.text)),
+                                   messages_);
     it->setToolTip(QString::fromStdString(m.code));
     if (m.severity == live::StatusEvent::Severity::Warning) it->setBackground(kWarnBg);
     if (m.severity == live::StatusEvent::Severity::Error) it->setBackground(kErrorBg);
@@ -656,7 +691,8 @@ void ProcedurePanel::setSnapshot(const LiveSnapshotPtr& sp, bool force) {
   if (!s.messages.empty()) messages_->scrollToBottom();
   for (; checksShown_ < s.checks.size(); ++checksShown_) {
     const live::StepCheck& c = s.checks[checksShown_];
-    const live::GuidanceStep* st = c.step >= 0 && c.step < static_cast<int>(s.steps.size()) ? &s.steps[c.step] : nullptr;
+    const live::GuidanceStep* st =
+        c.step >= 0 && c.step < static_cast<int>(s.steps.size()) ? &s.steps[c.step] : nullptr;
     auto* it = new QListWidgetItem(checkText(c, st), checks_);
     it->setToolTip(QString::fromStdString(c.text));
     it->setIcon(style()->standardIcon(c.ok ? QStyle::SP_DialogApplyButton : QStyle::SP_MessageBoxWarning));
@@ -680,8 +716,8 @@ QString ProcedurePanel::instructionText(const live::GuidanceStep& st) {
                            : st.axisName == "y" ? tr("roll")
                            : st.axisName == "x" ? tr("pitch")
                                                 : tr("the plan axis");
-      const QString what = !label.isEmpty() ? label
-                                            : tr("%1 %2 deg").arg(axis).arg(QString::asprintf("%+.0f", st.angle * deg));
+      const QString what =
+          !label.isEmpty() ? label : tr("%1 %2 deg").arg(axis).arg(QString::asprintf("%+.0f", st.angle * deg));
       return tr("rotate %1 at %2 deg/s now").arg(what).arg(std::abs(st.rate) * deg, 0, 'f', 0);
     }
     case live::GuidanceStep::Kind::Slew: {
@@ -734,10 +770,12 @@ QString ProcedurePanel::checkText(const live::StepCheck& c, const live::Guidance
                .arg(u.y(), 0, 'f', 2)
                .arg(u.z(), 0, 'f', 2)
                .arg(c.peakRate * deg, 0, 'f', 1) +
-           tr(" - WARNING: it matches no step of the plan; expected: %1").arg(st->rotation ? what(*st) : tr("hold still"));
+           tr(" - WARNING: it matches no step of the plan; expected: %1")
+               .arg(st->rotation ? what(*st) : tr("hold still"));
   }
   if (c.skipped) {
-    if (!st->rotation) return tr("step %1 (hold): skipped (the turn seen matches step %2)").arg(c.step + 1).arg(c.seenStep + 1);
+    if (!st->rotation)
+      return tr("step %1 (hold): skipped (the turn seen matches step %2)").arg(c.step + 1).arg(c.seenStep + 1);
     return tr("step %1 (rotation): not seen").arg(c.step + 1) +
            tr(" - WARNING: skipped: expected %1; the turn seen (%2 deg) matches step %3")
                .arg(what(*st))
@@ -755,13 +793,22 @@ QString ProcedurePanel::checkText(const live::StepCheck& c, const live::Guidance
                   .arg(c.axisErrorAngle * deg, 0, 'f', 1)
                   .arg(c.peakRate * deg, 0, 'f', 1);
   // When it started against when it was due (from the detected progress, not the plan's clock).
-  if (std::abs(c.timingOffset) < 0.05) t += tr(", started on time");
-  else if (c.timingOffset > 0) t += tr(", started %1 s late").arg(c.timingOffset, 0, 'f', 1);
-  else t += tr(", started %1 s early").arg(-c.timingOffset, 0, 'f', 1);
+  if (std::abs(c.timingOffset) < 0.05)
+    t += tr(", started on time");
+  else if (c.timingOffset > 0)
+    t += tr(", started %1 s late").arg(c.timingOffset, 0, 'f', 1);
+  else
+    t += tr(", started %1 s early").arg(-c.timingOffset, 0, 'f', 1);
   QStringList warn;
-  if (c.angleOff) warn << tr("angle %1 deg instead of %2 deg").arg(c.angleMeasured * deg, 0, 'f', 2).arg(c.anglePlanned * deg, 0, 'f', 2);
+  if (c.angleOff)
+    warn << tr("angle %1 deg instead of %2 deg")
+                .arg(c.angleMeasured * deg, 0, 'f', 2)
+                .arg(c.anglePlanned * deg, 0, 'f', 2);
   if (c.axisOff) warn << tr("axis off by %1 deg (or the wrong sense)").arg(c.axisErrorAngle * deg, 0, 'f', 1);
-  if (c.rateOff) warn << tr("peak rate %1 deg/s instead of %2 deg/s").arg(c.peakRate * deg, 0, 'f', 1).arg(c.ratePlanned * deg, 0, 'f', 1);
+  if (c.rateOff)
+    warn << tr("peak rate %1 deg/s instead of %2 deg/s")
+                .arg(c.peakRate * deg, 0, 'f', 1)
+                .arg(c.ratePlanned * deg, 0, 'f', 1);
   if (!warn.isEmpty()) t += tr(" - WARNING: not done as planned: %1").arg(warn.join(QStringLiteral("; ")));
   return t;
 }
@@ -770,17 +817,24 @@ QString ProcedurePanel::observabilityText(const live::ObservabilityStatus& o) {
   const QString name = stateLabel(o.state);
   if (o.observable) return tr("%1 observable (sigma reduced %2-fold)").arg(name).arg(o.degree, 0, 'f', 1);
   QString hint;
-  if (o.state == kAlpha + 2 || o.state == kPhi + 2) hint = tr("rotate about a second axis");
-  else if (o.state >= kAlpha) hint = tr("wait for more star frames");
-  else if (o.state >= kEps && o.state < kNabla) hint = tr("hold still longer, then rotate heading");
-  else if (o.state >= kNabla && o.state < kAlpha) hint = tr("tilt (roll) the IMU to separate it from the attitude error");
-  else hint = tr("keep the session running");
+  if (o.state == kAlpha + 2 || o.state == kPhi + 2)
+    hint = tr("rotate about a second axis");
+  else if (o.state >= kAlpha)
+    hint = tr("wait for more star frames");
+  else if (o.state >= kEps && o.state < kNabla)
+    hint = tr("hold still longer, then rotate heading");
+  else if (o.state >= kNabla && o.state < kAlpha)
+    hint = tr("tilt (roll) the IMU to separate it from the attitude error");
+  else
+    hint = tr("keep the session running");
   return tr("%1 not observable yet: %2").arg(name, hint);
 }
 
 QString ProcedurePanel::nextBestText(const ManeuverSuggestion& m, double t) {
   const double deg = 1.0 / units::kDeg;
-  const QString state = m.worstState >= 0 ? QString::fromLatin1(kStateNames[m.worstState].data(), static_cast<int>(kStateNames[m.worstState].size())) : QStringLiteral("?");
+  const QString state = m.worstState >= 0 ? QString::fromLatin1(kStateNames[m.worstState].data(),
+                                                                static_cast<int>(kStateNames[m.worstState].size()))
+                                          : QStringLiteral("?");
   QStringList lines;
   lines << tr("At %1 s: turn %2 %3 deg at %4 deg/s, then hold %5 s.")
                .arg(t, 0, 'f', 0)
@@ -794,13 +848,18 @@ QString ProcedurePanel::nextBestText(const ManeuverSuggestion& m, double t) {
                .arg(m.worstRatioAfter, 0, 'g', 3)
                .arg(m.worstRatioPlan, 0, 'g', 3)
                .arg(m.worstRatioHold, 0, 'g', 3);
-  if (!m.valid) lines << tr("No turn beats holding now: keep to the plan.");
-  else if (m.confirmed) lines << tr("Checked against the plan: the prediction after it is at least as good as following the plan.");
-  else lines << tr("Following the plan does better over the same time: keep to the plan.");
+  if (!m.valid)
+    lines << tr("No turn beats holding now: keep to the plan.");
+  else if (m.confirmed)
+    lines << tr("Checked against the plan: the prediction after it is at least as good as following the plan.");
+  else
+    lines << tr("Following the plan does better over the same time: keep to the plan.");
   const TableLimits tb = defaultTable(TableKind::TwoAxis);
   QStringList axes;
   for (const std::string& a : tb.axes) axes << QString::fromStdString(a);
-  lines << tr("Table limits: axes %1, at most %2 deg/s.").arg(axes.join(QStringLiteral(", "))).arg(tb.maxRate * deg, 0, 'f', 0);
+  lines << tr("Table limits: axes %1, at most %2 deg/s.")
+               .arg(axes.join(QStringLiteral(", ")))
+               .arg(tb.maxRate * deg, 0, 'f', 0);
   return lines.join(QLatin1Char('\n'));
 }
 
@@ -835,7 +894,8 @@ void ProcedurePanel::apply(const LiveSnapshot& s) {
                                                                : QString::fromStdString(g.instruction);
       // A slew's target is absolute (the plan's, or the sky's for point_at); the table stands at
       // whatever heading the room gives: say where the IMU stands now and what is left to turn.
-      if (g.hasAttitude && g.step < static_cast<int>(s.steps.size()) && s.steps[g.step].kind == live::GuidanceStep::Kind::Slew) {
+      if (g.hasAttitude && g.step < static_cast<int>(s.steps.size()) &&
+          s.steps[g.step].kind == live::GuidanceStep::Kind::Slew) {
         const double deg = 1.0 / units::kDeg;
         const double dyaw = std::remainder(s.steps[g.step].endAttitude.yaw - g.attitude.yaw, 2.0 * units::kPi);
         text += tr(" (now pitch %1, roll %2, heading %3 deg: heading %4 deg to go)")

@@ -32,9 +32,9 @@ class SourceSelector : public QWidget {
   enum class Source { Simulation = 0, Replay = 1, Live = 2, DeviceLog = 3 };
   /// The files and layout options of a device-log source (as `starcal-cli import`).
   struct DeviceLogs {
-    QString imu, stars, sync;  ///< sync: clock pairs, may be empty
+    QString imu, stars, sync;                    ///< sync: clock pairs, may be empty
     QString imuFormat = QStringLiteral("auto");  ///< auto | starcal | kf-gins | psins
-    QString imuAxes, starAxes;  ///< axis maps ("" = the layout's own / identity)
+    QString imuAxes, starAxes;                   ///< axis maps ("" = the layout's own / identity)
   };
   explicit SourceSelector(QWidget* parent = nullptr);
   Source source() const;

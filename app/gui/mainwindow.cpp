@@ -7,52 +7,52 @@
 
 #include "json_util.h"
 
-#include <algorithm>
 #include <QTimer>
+#include <algorithm>
 
+#include <qcustomplot.h>
 #include <QActionGroup>
-#include <QMetaMethod>
 #include <QApplication>
+#include <QCheckBox>
 #include <QCloseEvent>
+#include <QComboBox>
+#include <QCryptographicHash>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMetaMethod>
 #include <QMimeData>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
-#include <QCheckBox>
-#include <QComboBox>
-#include <QHBoxLayout>
-#include <QSignalBlocker>
-#include <QVBoxLayout>
-#include <QCryptographicHash>
 #include <QToolBar>
+#include <QVBoxLayout>
 #include <nlohmann/json.hpp>
-#include <qcustomplot.h>
 
+#include "designdialog.h"
 #include "exports.h"
-#include "livepanels.h"
-#include "sky/pointing.h"
 #include "i18n.h"
 #include "innovationplot.h"
-#include "designdialog.h"
+#include "livepanels.h"
 #include "montecarlowindow.h"
 #include "observabilityplot.h"
 #include "panels.h"
-#include "skypanel.h"
 #include "planeditor.h"
 #include "planmodel.h"
 #include "plantimeline.h"
 #include "plotstyle.h"
 #include "scenarioform.h"
+#include "sky/pointing.h"
+#include "skypanel.h"
 #include "starfieldview.h"
 #include "timeplot.h"
 
@@ -81,12 +81,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     obsPanel_->setAlphaTolerance(form_->scenario().alphaTolerance);
     obsPanel_->setReport(*r, planEditor_->model()->spans());
     const std::vector<PlanCheck> checks = sortedChecks(r->checks);
-    if (checks.empty()) planEditor_->setWorstCheck(QString(), QString());
-    else planEditor_->setWorstCheck(QString::fromStdString(checks.front().severity), checkDisplayText(checks.front()).replace(QLatin1Char('\n'), QLatin1Char(' ')));
+    if (checks.empty())
+      planEditor_->setWorstCheck(QString(), QString());
+    else
+      planEditor_->setWorstCheck(QString::fromStdString(checks.front().severity),
+                                 checkDisplayText(checks.front()).replace(QLatin1Char('\n'), QLatin1Char(' ')));
   });
   connect(planEditor_, &PlanEditor::planEdited, this, &MainWindow::scenarioEdited);
   connect(form_, &ScenarioForm::scenarioChanged, this, &MainWindow::scenarioEdited);
-  connect(form_, &ScenarioForm::changeRefused, this, [this](const QString& m) { report(tr("Refused: %1").arg(m), true); });
+  connect(form_, &ScenarioForm::changeRefused, this,
+          [this](const QString& m) { report(tr("Refused: %1").arg(m), true); });
   connect(form_, &ScenarioForm::presetRequested, this, [this](const QString& name) {
     if (maybeSave()) loadPreset(name);
   });
@@ -123,9 +127,11 @@ void MainWindow::buildCentral() {
   convergedBox_->setObjectName(QStringLiteral("plot-converged"));
   convergedBox_->setToolTip(tr("The last part of the run, from where every σ came within 1.5 times its final value"));
   // Short enough for a 1366 px window; the whole sentence is the tooltip.
-  viewHint_ = new QLabel(tr("Wheel: zoom t · Ctrl+wheel: zoom y · Shift+drag: box · double click: fit · click legend: hide"), est);
-  viewHint_->setToolTip(tr("Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · "
-                           "click a legend entry: hide it"));
+  viewHint_ = new QLabel(
+      tr("Wheel: zoom t · Ctrl+wheel: zoom y · Shift+drag: box · double click: fit · click legend: hide"), est);
+  viewHint_->setToolTip(
+      tr("Wheel: time zoom · Ctrl+wheel: value zoom · Shift+drag: box zoom · double click: fit · "
+         "click a legend entry: hide it"));
   viewHint_->setStyleSheet(QStringLiteral("color:palette(mid)"));
   viewHint_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   viewRow->addWidget(new QLabel(tr("View:"), est));
@@ -233,7 +239,8 @@ void MainWindow::buildMenus() {
   recentMenu_ = file->addMenu(tr("Open &recent"));
   file->addAction(tr("&Save scenario"), QKeySequence::Save, this, [this] {
     if (currentFile_.isEmpty()) {
-      const QString p = QFileDialog::getSaveFileName(this, tr("Save scenario"), QStringLiteral("scenario.json"), tr("JSON files (*.json)"));
+      const QString p = QFileDialog::getSaveFileName(this, tr("Save scenario"), QStringLiteral("scenario.json"),
+                                                     tr("JSON files (*.json)"));
       if (!p.isEmpty()) saveScenario(p);
     } else {
       saveScenario(currentFile_);
@@ -244,18 +251,21 @@ void MainWindow::buildMenus() {
     if (!p.isEmpty()) saveScenario(p);
   });
   file->addAction(tr("Save &plan as…"), this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save plan"), QStringLiteral("plan.json"), tr("JSON files (*.json)"));
+    const QString p =
+        QFileDialog::getSaveFileName(this, tr("Save plan"), QStringLiteral("plan.json"), tr("JSON files (*.json)"));
     if (!p.isEmpty()) savePlan(p);
   });
   file->addSeparator();
   QMenu* exp = file->addMenu(tr("&Export"));
   exp->addAction(tr("Calibration &report (PDF)…"), QKeySequence::Print, this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Calibration report"), QStringLiteral("report.pdf"), tr("PDF files (*.pdf)"));
+    const QString p = QFileDialog::getSaveFileName(this, tr("Calibration report"), QStringLiteral("report.pdf"),
+                                                   tr("PDF files (*.pdf)"));
     QString err;
     if (!p.isEmpty() && !exportReport(p, &err)) report(err, true);
   });
   exp->addAction(tr("Time series (&CSV)…"), this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Time series"), QStringLiteral("timeseries.csv"), tr("CSV files (*.csv)"));
+    const QString p = QFileDialog::getSaveFileName(this, tr("Time series"), QStringLiteral("timeseries.csv"),
+                                                   tr("CSV files (*.csv)"));
     QString err;
     if (!p.isEmpty() && !exportTimeseries(p, &err)) report(err, true);
   });
@@ -282,7 +292,8 @@ void MainWindow::buildMenus() {
   runMenu->addAction(tr("&Monte Carlo…"), QKeySequence(Qt::CTRL | Qt::Key_M), this, &MainWindow::showMonteCarlo);
   runMenu->addAction(tr("&Design plan…"), this, [this] {
     // The plan optimizer (docs/design.md); its plan replaces the editor's as one undoable step.
-    auto* d = new DesignDialog(scenario(), [this](const Plan& p) { planEditor_->model()->changePlan(p, tr("Design plan")); }, this);
+    auto* d = new DesignDialog(
+        scenario(), [this](const Plan& p) { planEditor_->model()->changePlan(p, tr("Design plan")); }, this);
     d->setAttribute(Qt::WA_DeleteOnClose);
     d->show();
   });
@@ -319,7 +330,8 @@ void MainWindow::buildMenus() {
       if (!isSignalConnected(QMetaMethod::fromSignal(&MainWindow::languageChangeRequested)))
         report(tr("The language changes at the next start."), false);
       else if (busy())
-        report(tr("The language changes when this run has ended and the window is rebuilt, or at the next start."), false);
+        report(tr("The language changes when this run has ended and the window is rebuilt, or at the next start."),
+               false);
       else
         emit languageChangeRequested(code);  // the window is rebuilt in the new language
     });
@@ -375,7 +387,13 @@ void MainWindow::saveSettings() {
 }
 
 MainWindow::Handover MainWindow::handover() const {
-  return Handover{scenario(), currentFile_, modified_, lastRun_, outcome_, static_cast<int>(source_->source()), source_->replayFile(),
+  return Handover{scenario(),
+                  currentFile_,
+                  modified_,
+                  lastRun_,
+                  outcome_,
+                  static_cast<int>(source_->source()),
+                  source_->replayFile(),
                   source_->deviceLogs()};
 }
 
@@ -549,12 +567,13 @@ void MainWindow::scenarioEdited() {
     } catch (const std::exception& e) {
       obsPanel_->setFailed(QString::fromStdString(e.what()));
     }
-  }
-  else obsPanel_->setFailed(tr("the plan is invalid: %1").arg(planEditor_->model()->validationError()));
+  } else
+    obsPanel_->setFailed(tr("the plan is invalid: %1").arg(planEditor_->model()->validationError()));
 }
 
 void MainWindow::updateTitle() {
-  const QString name = currentFile_.isEmpty() ? QString::fromStdString(form_->scenario().name) : QFileInfo(currentFile_).fileName();
+  const QString name =
+      currentFile_.isEmpty() ? QString::fromStdString(form_->scenario().name) : QFileInfo(currentFile_).fileName();
   setWindowTitle(QStringLiteral("%1%2 — StarCal").arg(name, modified_ ? QStringLiteral(" *") : QString()));
   if (!modified_) obsPanel_->setSavedFile(currentFile_);  // just saved or loaded: what-if's "saved version"
 }
@@ -573,14 +592,17 @@ void MainWindow::addRecent(const QString& path) {
 void MainWindow::updateRecentMenu() {
   recentMenu_->clear();
   const QStringList r = QSettings().value("files/recent").toStringList();
-  for (const QString& p : r) recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openFile(p); })->setToolTip(p);
+  for (const QString& p : r)
+    recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openFile(p); })->setToolTip(p);
   recentMenu_->setEnabled(!r.isEmpty());
 }
 
 void MainWindow::report(const QString& message, bool error) {
   statusBar()->showMessage(message, error ? 15000 : 5000);
-  if (error && quiet_) qWarning("starcal: %s", qPrintable(message));
-  else if (error && isVisible()) QMessageBox::warning(this, tr("StarCal"), message);
+  if (error && quiet_)
+    qWarning("starcal: %s", qPrintable(message));
+  else if (error && isVisible())
+    QMessageBox::warning(this, tr("StarCal"), message);
 }
 
 void MainWindow::showEvent(QShowEvent* e) {
@@ -629,13 +651,13 @@ void MainWindow::resetPlots(const Scenario& sc) {
 }
 
 void MainWindow::togglePause() {
-  if (session_->state() == SessionController::State::Running) session_->pause();
-  else if (session_->state() == SessionController::State::Paused) session_->resume();
+  if (session_->state() == SessionController::State::Running)
+    session_->pause();
+  else if (session_->state() == SessionController::State::Paused)
+    session_->resume();
 }
 
-void MainWindow::stopRun() {
-  session_->stop();
-}
+void MainWindow::stopRun() { session_->stop(); }
 
 void MainWindow::applyPlotView() {
   const auto m = static_cast<TimePlot::Mode>(viewBox_->currentData().toInt());
@@ -683,13 +705,17 @@ void MainWindow::onFinished(const SessionEndPtr& e) {
     } catch (const std::exception&) {
     }
   }
-  outcome_ = runOutcome(*r, sim ? RunOutcome::Source::Simulation : replay ? RunOutcome::Source::Replay : RunOutcome::Source::Live,
+  outcome_ = runOutcome(*r,
+                        sim      ? RunOutcome::Source::Simulation
+                        : replay ? RunOutcome::Source::Replay
+                                 : RunOutcome::Source::Live,
                         summary);
   if (replay) {
     outcome_.sourceFile = QFileInfo(source_->replayFile()).absoluteFilePath();
     QFile f(outcome_.sourceFile);
     QCryptographicHash sha(QCryptographicHash::Sha256);
-    if (f.open(QIODevice::ReadOnly) && sha.addData(&f)) outcome_.sourceSha256 = QString::fromLatin1(sha.result().toHex());
+    if (f.open(QIODevice::ReadOnly) && sha.addData(&f))
+      outcome_.sourceSha256 = QString::fromLatin1(sha.result().toHex());
     outcome_.importedFrom = importedLogs_;
   } else if (!sim) {
     outcome_.linkUrl = linkPanel_->url();
@@ -706,7 +732,8 @@ void MainWindow::onFinished(const SessionEndPtr& e) {
                               .arg(r->counters.starsRejected)
                               .arg(verdict);
   else
-    what = (e->sessionStopped ? tr("Session stopped: %1") : tr("Session ended: %1")).arg(e->reason) + QStringLiteral(": ") + verdict;
+    what = (e->sessionStopped ? tr("Session stopped: %1") : tr("Session ended: %1")).arg(e->reason) +
+           QStringLiteral(": ") + verdict;
   report(what, e->sessionStopped);  // the banner shows a FAIL; no message box
   emit runFinished();
 }
@@ -729,7 +756,9 @@ void MainWindow::onRunState() {
   startAct_->setEnabled(!running);
   pauseAct_->setEnabled(running);
   stopAct_->setEnabled(running);
-  statusRun_->setText(s == SessionController::State::Idle ? tr("Idle") : s == SessionController::State::Paused ? tr("Paused") : tr("Running"));
+  statusRun_->setText(s == SessionController::State::Idle     ? tr("Idle")
+                      : s == SessionController::State::Paused ? tr("Paused")
+                                                              : tr("Running"));
   updateLiveControls();
 }
 
@@ -813,8 +842,10 @@ QStringList MainWindow::exportAllPlots(const QString& dir, QString* error) {
     for (const char* ext : {"png", "pdf", "svg"}) {
       const QString f = QDir(dir).filePath(p->objectName() + QLatin1Char('.') + QLatin1String(ext));
       const int w = p->width() > 50 ? p->width() : 900, h = p->height() > 50 ? p->height() : 500;
-      if (exportPlot(p, f, w, h, error)) out << f;
-      else return out;
+      if (exportPlot(p, f, w, h, error))
+        out << f;
+      else
+        return out;
     }
   }
   return out;
@@ -831,7 +862,8 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
 void MainWindow::dropEvent(QDropEvent* e) {
   QStringList files;
   for (const QUrl& u : e->mimeData()->urls())
-    if (u.isLocalFile() && u.toLocalFile().endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) files << u.toLocalFile();
+    if (u.isLocalFile() && u.toLocalFile().endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
+      files << u.toLocalFile();
   if (files.isEmpty()) return;
   e->acceptProposedAction();
   // Dropped files replace the scenario or its plan: unsaved edits are asked about first. A

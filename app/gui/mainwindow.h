@@ -15,8 +15,8 @@
 #include "livepanels.h"
 #include "observabilitycontroller.h"
 #include "panels.h"
-#include "sessioncontroller.h"
 #include "scenario.h"
+#include "sessioncontroller.h"
 
 class QCustomPlot;
 class QMenu;
@@ -123,9 +123,9 @@ class MainWindow : public QMainWindow {
     QString file;
     bool modified = false;
     RunResultPtr lastRun;
-    RunOutcome outcome;  ///< of lastRun
-    int source = 0;      ///< SourceSelector::Source of the run panel
-    QString replayFile;  ///< the replay source's file
+    RunOutcome outcome;               ///< of lastRun
+    int source = 0;                   ///< SourceSelector::Source of the run panel
+    QString replayFile;               ///< the replay source's file
     SourceSelector::DeviceLogs logs;  ///< the device-log source's files and options
   };
   Handover handover() const;

@@ -4,21 +4,21 @@
 // (simulation, replay, live link). The rest of the window (plots, final table, progress) does not
 // care which source runs: the controller sends the same RunBatch and SessionEnd for all.
 #include <QAction>
-#include <QFileInfo>
-#include <QDir>
-#include <QDateTime>
 #include <QApplication>
 #include <QComboBox>
+#include <QDateTime>
+#include <QDir>
 #include <QDockWidget>
-#include <QStatusBar>
+#include <QFileInfo>
 #include <QLabel>
 #include <QScrollArea>
+#include <QStatusBar>
 
 #include "live/log_reader.h"
-#include "sessioncontroller.h"
 #include "livepanels.h"
 #include "mainwindow.h"
 #include "panels.h"
+#include "sessioncontroller.h"
 
 namespace starcal::gui {
 
@@ -35,9 +35,7 @@ QScrollArea* scrolled(QWidget* panel, QWidget* parent) {
 }
 }  // namespace
 
-bool MainWindow::busy() const {
-  return session_->state() != SessionController::State::Idle;
-}
+bool MainWindow::busy() const { return session_->state() != SessionController::State::Idle; }
 
 void MainWindow::buildLiveDocks() {
   source_ = new SourceSelector(this);
@@ -69,19 +67,23 @@ void MainWindow::buildLiveDocks() {
   liveDocks_ = {linkDock, procDock, healthDock};
 
   connect(source_, &SourceSelector::sourceChanged, this, [this, linkDock, procDock](SourceSelector::Source s) {
-    if (s == SourceSelector::Source::Live) linkDock->raise();
-    else if (s == SourceSelector::Source::Replay || s == SourceSelector::Source::DeviceLog) procDock->raise();
-    else scenarioDock_->raise();
+    if (s == SourceSelector::Source::Live)
+      linkDock->raise();
+    else if (s == SourceSelector::Source::Replay || s == SourceSelector::Source::DeviceLog)
+      procDock->raise();
+    else
+      scenarioDock_->raise();
     updateLiveControls();
   });
-  connect(session_, &SessionController::started, this, [this, procDock](std::shared_ptr<const Scenario> sc, const QString& where) {
-    resetPlots(*sc);
-    if (session_->mode() == SessionController::Mode::Simulation) return;
-    procDock->raise();
-    report(session_->isReplay() ? tr("Replaying %1 (scenario %2)").arg(where, QString::fromStdString(sc->name))
-                                : tr("Listening on %1").arg(where),
-           false);
-  });
+  connect(session_, &SessionController::started, this,
+          [this, procDock](std::shared_ptr<const Scenario> sc, const QString& where) {
+            resetPlots(*sc);
+            if (session_->mode() == SessionController::Mode::Simulation) return;
+            procDock->raise();
+            report(session_->isReplay() ? tr("Replaying %1 (scenario %2)").arg(where, QString::fromStdString(sc->name))
+                                        : tr("Listening on %1").arg(where),
+                   false);
+          });
   connect(session_, &SessionController::batchReady, this, &MainWindow::onBatch);
   connect(session_, &SessionController::snapshotReady, this, [this](LiveSnapshotPtr s) {
     if (!s->simulationOnly) healthPanel_->setSnapshot(s);  // a simulation has no link

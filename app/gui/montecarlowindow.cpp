@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "montecarlowindow.h"
 
+#include <qcustomplot.h>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFileDialog>
@@ -16,7 +17,6 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <mutex>
-#include <qcustomplot.h>
 
 #include "exports.h"
 #include "plotstyle.h"
@@ -96,8 +96,8 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
 
   table_ = new QTableWidget(kNumStates, 8, this);
   table_->setObjectName(QStringLiteral("mc-table"));
-  table_->setHorizontalHeaderLabels({tr("State"), tr("Unit"), tr("Mean error"), tr("Std"), tr("RMS"), tr("Filter σ"),
-                                     tr("NEES"), tr("Within 3σ")});
+  table_->setHorizontalHeaderLabels(
+      {tr("State"), tr("Unit"), tr("Mean error"), tr("Std"), tr("RMS"), tr("Filter σ"), tr("NEES"), tr("Within 3σ")});
   table_->verticalHeader()->setVisible(false);
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -112,7 +112,8 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
   table_->setToolTip(tr("NEES: mean of error²/σ² over the runs (1 when the filter's σ is right)."));
 
   histState_ = new QComboBox(this);
-  for (int i = 0; i < kNumStates; ++i) histState_->addItem(QStringLiteral("%1 [%2]").arg(stateLabel(i), stateUnitLabel(i)), i);
+  for (int i = 0; i < kNumStates; ++i)
+    histState_->addItem(QStringLiteral("%1 [%2]").arg(stateLabel(i), stateUnitLabel(i)), i);
   histState_->setCurrentIndex(12);
   hist_ = new QCustomPlot(this);
   hist_->setObjectName(QStringLiteral("mc-histogram"));
@@ -143,7 +144,8 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
   connect(start_, &QPushButton::clicked, this, &MonteCarloWindow::start);
   connect(cancel_, &QPushButton::clicked, this, &MonteCarloWindow::cancel);
   connect(export_, &QPushButton::clicked, this, &MonteCarloWindow::exportCsv);
-  connect(histState_, &QComboBox::currentIndexChanged, this, [this](int i) { showHistogram(histState_->itemData(i).toInt()); });
+  connect(histState_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { showHistogram(histState_->itemData(i).toInt()); });
   connect(worker_, &MonteCarloWorker::progress, this, [this](int done, int total) {
     bar_->setMaximum(total);
     bar_->setValue(done);
@@ -179,7 +181,8 @@ MonteCarloWindow::~MonteCarloWindow() {
 
 void MonteCarloWindow::setScenario(const Scenario& sc) {
   sc_ = sc;
-  scenarioLabel_->setText(QStringLiteral("%1 — %2").arg(QString::fromStdString(sc.name), QString::fromStdString(sc.description)));
+  scenarioLabel_->setText(
+      QStringLiteral("%1 — %2").arg(QString::fromStdString(sc.name), QString::fromStdString(sc.description)));
   seed_->setValue(static_cast<int>(std::min<std::uint64_t>(sc.seed, INT32_MAX)));
 }
 
@@ -200,7 +203,8 @@ void MonteCarloWindow::start() {
   const Scenario sc = sc_;
   const int runs = runs_->value(), threads = threads_->value();
   const quint64 seed = static_cast<quint64>(seed_->value());
-  QMetaObject::invokeMethod(w, [w, sc, runs, threads, seed] { w->run(sc, runs, threads, seed); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      w, [w, sc, runs, threads, seed] { w->run(sc, runs, threads, seed); }, Qt::QueuedConnection);
 }
 
 void MonteCarloWindow::cancel() { worker_->cancel = true; }
@@ -225,13 +229,18 @@ void MonteCarloWindow::showResult(const MonteCarloResult& r) {
     const bool off = n >= 2 && (s.nees > bandHi || s.nees < bandLo);
     outside += off ? 1 : 0;
     table_->item(i, 6)->setForeground(off ? QColor(190, 0, 0) : palette().color(QPalette::Text));
-    table_->item(i, 6)->setToolTip(off ? tr("outside the 95 % band [%1, %2] for %3 runs").arg(bandLo, 0, 'f', 2).arg(bandHi, 0, 'f', 2).arg(n)
-                                       : QString());
+    table_->item(i, 6)->setToolTip(
+        off ? tr("outside the 95 % band [%1, %2] for %3 runs").arg(bandLo, 0, 'f', 2).arg(bandHi, 0, 'f', 2).arg(n)
+            : QString());
   }
-  table_->horizontalHeaderItem(6)->setText(n >= 2 ? tr("NEES [%1, %2]").arg(bandLo, 0, 'f', 2).arg(bandHi, 0, 'f', 2) : tr("NEES"));
+  table_->horizontalHeaderItem(6)->setText(n >= 2 ? tr("NEES [%1, %2]").arg(bandLo, 0, 'f', 2).arg(bandHi, 0, 'f', 2)
+                                                  : tr("NEES"));
   status_->setText((r.cancelled ? tr("Cancelled after %1 runs") : tr("%1 runs")).arg(r.errors.size()) +
                    tr(", %1 thread(s), %2 s").arg(r.threads).arg(r.wallSeconds, 0, 'f', 1) +
-                   (n >= 2 ? tr("; NEES 95 % band [%1, %2]: %3 state(s) outside").arg(bandLo, 0, 'f', 2).arg(bandHi, 0, 'f', 2).arg(outside)
+                   (n >= 2 ? tr("; NEES 95 % band [%1, %2]: %3 state(s) outside")
+                                 .arg(bandLo, 0, 'f', 2)
+                                 .arg(bandHi, 0, 'f', 2)
+                                 .arg(outside)
                            : QString()));
   showHistogram(histState_->currentData().toInt());
 }
@@ -291,8 +300,8 @@ void MonteCarloWindow::showHistogram(int state) {
 
 void MonteCarloWindow::exportCsv() {
   if (!result_) return;
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export Monte Carlo runs"), QStringLiteral("montecarlo.csv"),
-                                                    tr("CSV files (*.csv)"));
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export Monte Carlo runs"),
+                                                    QStringLiteral("montecarlo.csv"), tr("CSV files (*.csv)"));
   if (path.isEmpty()) return;
   QString err;
   if (!writeMonteCarloCsv(path, *result_, &err)) QMessageBox::warning(this, tr("Export failed"), err);

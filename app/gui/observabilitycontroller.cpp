@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "observabilitycontroller.h"
 
-
 #include <cmath>
 
 #include "error.h"
@@ -125,18 +124,21 @@ void WhatIfController::launch() {
         } catch (const std::exception& e) {
           err = QString::fromStdString(e.what());
         }
-        QMetaObject::invokeMethod(ctl, [ctl, gen, r, err] {
-          ctl->running_ = false;
-          if (gen == ctl->generation_ && !ctl->havePending_) {
-            if (r) {
-              ctl->last_ = r;
-              emit ctl->ready(r);
-            } else {
-              emit ctl->failed(err);
-            }
-          }
-          if (ctl->havePending_ && !ctl->debounce_.isActive()) ctl->launch();
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            ctl,
+            [ctl, gen, r, err] {
+              ctl->running_ = false;
+              if (gen == ctl->generation_ && !ctl->havePending_) {
+                if (r) {
+                  ctl->last_ = r;
+                  emit ctl->ready(r);
+                } else {
+                  emit ctl->failed(err);
+                }
+              }
+              if (ctl->havePending_ && !ctl->debounce_.isActive()) ctl->launch();
+            },
+            Qt::QueuedConnection);
       },
       Qt::QueuedConnection);
 }
@@ -212,7 +214,8 @@ void ObservabilityController::launch() {
   emit computing();
   ObservabilityWorker* w = worker_;
   const Scenario sc = pending_;
-  QMetaObject::invokeMethod(w, [w, gen, sc] { w->analyze(gen, sc); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      w, [w, gen, sc] { w->analyze(gen, sc); }, Qt::QueuedConnection);
 }
 
 }  // namespace starcal::gui

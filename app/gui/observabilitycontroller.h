@@ -26,9 +26,9 @@ struct WhatIfReport {
   StateVec base = StateVec::Zero();  ///< SI
   double baseDuration = 0.0;         ///< s
   struct Removal {
-    int segment = 0;                 ///< 0-based index in the plan
-    double duration = 0.0;           ///< s the segment takes
-    bool valid = false;              ///< false: the plan without it is not a plan (error says why)
+    int segment = 0;        ///< 0-based index in the plan
+    double duration = 0.0;  ///< s the segment takes
+    bool valid = false;     ///< false: the plan without it is not a plan (error says why)
     std::string error;
     StateVec sigma = StateVec::Zero();
   };

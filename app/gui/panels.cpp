@@ -8,9 +8,9 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
-#include <QFontMetrics>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -26,9 +26,9 @@
 
 #include "error.h"
 #include "observabilityplot.h"
-#include "units.h"
 #include "plotstyle.h"
 #include "states.h"
+#include "units.h"
 
 namespace starcal::gui {
 
@@ -81,8 +81,9 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
     bool ok = true;
     const double v = text.isEmpty() || text == QStringLiteral("—") ? 0.0 : text.toDouble(&ok);
     if (!ok || !(v >= 0) || !std::isfinite(v)) {
-      whatIfStatus_->setText(tr("<span style='color:#b00000'>Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”</span>")
-                                 .arg(stateLabel(i), stateUnitLabel(i), text.toHtmlEscaped()));
+      whatIfStatus_->setText(
+          tr("<span style='color:#b00000'>Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”</span>")
+              .arg(stateLabel(i), stateUnitLabel(i), text.toHtmlEscaped()));
     } else {
       targets_[i] = v / stateScale(i);
       emit targetsChanged();
@@ -122,7 +123,8 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
                                                      tr("Plans and scenarios (*.json);;All files (*)"));
       QString err;
       if (f.isEmpty() || !setCompareFile(f, &err)) {
-        if (!err.isEmpty()) whatIfStatus_->setText(tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
+        if (!err.isEmpty())
+          whatIfStatus_->setText(tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
         compare_->setCurrentIndex(comparePlan_ ? CompareFile : CompareNone);
       }
       return;
@@ -130,8 +132,9 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
     if (idx == CompareSaved) {
       QString err;
       if (savedFile_.isEmpty() || !setCompareFile(savedFile_, &err)) {
-        whatIfStatus_->setText(savedFile_.isEmpty() ? tr("The scenario has not been saved yet: nothing to compare with.")
-                                                    : tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
+        whatIfStatus_->setText(savedFile_.isEmpty()
+                                   ? tr("The scenario has not been saved yet: nothing to compare with.")
+                                   : tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
         compare_->setCurrentIndex(CompareNone);
         refreshWhatIf();
         return;
@@ -173,8 +176,9 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
   bl->addWidget(new QLabel(tr("<b>Plan checks</b>"), bottom));
   bl->addWidget(checks_, 1);
   // Small minimum heights: the tab must fit a 1366x740 window with the docks beside it.
-  for (QAbstractScrollArea* a : {static_cast<QAbstractScrollArea*>(table_), static_cast<QAbstractScrollArea*>(segments_),
-                                 static_cast<QAbstractScrollArea*>(checks_)})
+  for (QAbstractScrollArea* a :
+       {static_cast<QAbstractScrollArea*>(table_), static_cast<QAbstractScrollArea*>(segments_),
+        static_cast<QAbstractScrollArea*>(checks_)})
     a->setMinimumHeight(3 * fontMetrics().height());
   whatIfStatus_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   auto* right = new QSplitter(Qt::Vertical, this);
@@ -235,7 +239,8 @@ void ObservabilityPanel::refreshTargets() {
     QTableWidgetItem* m = table_->item(i, ColMeets);
     if (eff > 0 && predicted_[i] > 0) {
       const bool ok = predicted_[i] <= eff;
-      m->setText(ok ? tr("✓ yes") : tr("✗ %1× over").arg(predicted_[i] / eff, 0, 'f', predicted_[i] / eff < 10 ? 1 : 0));
+      m->setText(ok ? tr("✓ yes")
+                    : tr("✗ %1× over").arg(predicted_[i] / eff, 0, 'f', predicted_[i] / eff < 10 ? 1 : 0));
       m->setForeground(ok ? QColor(0, 120, 0) : QColor(190, 0, 0));
     } else {
       m->setText(QString());
@@ -271,7 +276,8 @@ bool ObservabilityPanel::setCompareFile(const QString& path, QString* error) {
 
 void ObservabilityPanel::setSavedFile(const QString& path) {
   savedFile_ = path;
-  compare_->setItemData(CompareSaved, path.isEmpty() ? tr("The scenario has not been saved yet") : path, Qt::ToolTipRole);
+  compare_->setItemData(CompareSaved, path.isEmpty() ? tr("The scenario has not been saved yet") : path,
+                        Qt::ToolTipRole);
   // The saved version changed under the comparison: read it again.
   if (compare_->currentIndex() == CompareSaved && !path.isEmpty()) setCompareFile(path);
 }
@@ -296,9 +302,9 @@ void ObservabilityPanel::analyzeWhatIf(const Scenario& sc) {
 void ObservabilityPanel::requestWhatIf() {
   if (!haveScenario_) return;
   whatIfStatus_->setText(tr("Predicting the plan without each segment…"));
-  const bool other = comparePlan_ && (compare_->currentIndex() == CompareSaved || compare_->currentIndex() == CompareFile);
-  whatIf_->request(scenario_, other ? comparePlan_ : std::nullopt,
-                   QFileInfo(compareFile_).fileName().toStdString());
+  const bool other =
+      comparePlan_ && (compare_->currentIndex() == CompareSaved || compare_->currentIndex() == CompareFile);
+  whatIf_->request(scenario_, other ? comparePlan_ : std::nullopt, QFileInfo(compareFile_).fileName().toStdString());
 }
 
 namespace {
@@ -329,7 +335,8 @@ void ObservabilityPanel::refreshWhatIf() {
     for (int k = 0; k < static_cast<int>(w->without.size()); ++k) {
       const WhatIfReport::Removal& r = w->without[static_cast<std::size_t>(k)];
       segments_->setItem(k, 0, cell(QString::number(k + 1)));
-      segments_->setItem(k, 1, cell(k < static_cast<int>(plan.segments.size()) ? segmentSummary(plan.segments[k]) : QString(), false));
+      segments_->setItem(
+          k, 1, cell(k < static_cast<int>(plan.segments.size()) ? segmentSummary(plan.segments[k]) : QString(), false));
       segments_->setItem(k, 2, cell(tr("%1 s").arg(r.duration, 0, 'f', 0)));
       QTableWidgetItem* g = cell(QString(), false);
       if (!r.valid) {
@@ -344,13 +351,15 @@ void ObservabilityPanel::refreshWhatIf() {
         }
         int missed = 0;
         for (int i = 0; i < kNumStates; ++i)
-          if (effectiveTarget(i) > 0 && predicted_[i] <= effectiveTarget(i) && r.sigma[i] > effectiveTarget(i)) ++missed;
+          if (effectiveTarget(i) > 0 && predicted_[i] <= effectiveTarget(i) && r.sigma[i] > effectiveTarget(i))
+            ++missed;
         if (missed) g->setText(g->text() + tr(", misses %n target(s)", "", missed));
       }
       segments_->setItem(k, 3, g);
     }
     segments_->resizeColumnsToContents();
-    if (keepRow >= 0 && keepRow < segments_->rowCount() && compare_->currentIndex() == CompareSegment) segments_->selectRow(keepRow);
+    if (keepRow >= 0 && keepRow < segments_->rowCount() && compare_->currentIndex() == CompareSegment)
+      segments_->selectRow(keepRow);
   }
   // The What-if column.
   const int mode = compare_->currentIndex();
@@ -363,14 +372,18 @@ void ObservabilityPanel::refreshWhatIf() {
     header = tr("σ without seg. %1").arg(keepRow + 1);
     if (r.valid) other = r.sigma;
     status = r.valid ? tr("Without segment %1 the plan is %2 s shorter (%3 s).")
-                           .arg(keepRow + 1).arg(r.duration, 0, 'f', 0).arg(w->baseDuration - r.duration, 0, 'f', 0)
+                           .arg(keepRow + 1)
+                           .arg(r.duration, 0, 'f', 0)
+                           .arg(w->baseDuration - r.duration, 0, 'f', 0)
                      : tr("Without segment %1: %2").arg(keepRow + 1).arg(QString::fromStdString(r.error));
   } else if ((mode == CompareSaved || mode == CompareFile) && w->hasOther) {
     header = mode == CompareSaved ? tr("σ saved version") : tr("σ %1").arg(QString::fromStdString(w->otherName));
     if (w->otherError.empty()) {
       other = w->other;
       status = tr("%1: %2 s, this plan %3 s.")
-                   .arg(QString::fromStdString(w->otherName)).arg(w->otherDuration, 0, 'f', 0).arg(w->baseDuration, 0, 'f', 0);
+                   .arg(QString::fromStdString(w->otherName))
+                   .arg(w->otherDuration, 0, 'f', 0)
+                   .arg(w->baseDuration, 0, 'f', 0);
     } else {
       status = tr("<span style='color:#b00000'>%1</span>").arg(QString::fromStdString(w->otherError).toHtmlEscaped());
     }
@@ -389,7 +402,9 @@ void ObservabilityPanel::refreshWhatIf() {
     }
     const double ratio = other[i] / w->base[i];
     c->setText(tr("%1 (×%2)").arg(fmt(other[i] * stateScale(i))).arg(ratio, 0, 'f', ratio < 10 ? 2 : 0));
-    c->setForeground(ratio > 1.1 ? QColor(190, 0, 0) : ratio < 0.9 ? QColor(0, 120, 0) : palette().color(QPalette::Text));
+    c->setForeground(ratio > 1.1   ? QColor(190, 0, 0)
+                     : ratio < 0.9 ? QColor(0, 120, 0)
+                                   : palette().color(QPalette::Text));
   }
   table_->resizeColumnsToContents();
   whatIfStatus_->setText(status);
@@ -441,12 +456,20 @@ QString localizedWeak(const std::vector<int>& states, const std::vector<std::str
   QStringList names;
   for (int st : states) names << stateLabel(st);
   QString t;
-  if (kind == "weak") t = QCoreApplication::translate("PlanCheck", "%1 is weakly observable: its uncertainty falls only by a factor %2");
-  else if (kind == "sum" && names.size() == 2) t = QCoreApplication::translate("PlanCheck", "%1 and %2 move together: only their sum is seen (correlation eigenvalue %3)");
-  else if (kind == "difference" && names.size() == 2) t = QCoreApplication::translate("PlanCheck", "%1 and %2 move together: only their difference is seen (correlation eigenvalue %3)");
-  else t = QCoreApplication::translate("PlanCheck", "%1 move together: only a combination of them is seen (correlation eigenvalue %2)");
+  if (kind == "weak")
+    t = QCoreApplication::translate("PlanCheck", "%1 is weakly observable: its uncertainty falls only by a factor %2");
+  else if (kind == "sum" && names.size() == 2)
+    t = QCoreApplication::translate("PlanCheck",
+                                    "%1 and %2 move together: only their sum is seen (correlation eigenvalue %3)");
+  else if (kind == "difference" && names.size() == 2)
+    t = QCoreApplication::translate(
+        "PlanCheck", "%1 and %2 move together: only their difference is seen (correlation eigenvalue %3)");
+  else
+    t = QCoreApplication::translate("PlanCheck",
+                                    "%1 move together: only a combination of them is seen (correlation eigenvalue %2)");
   if (kind == "weak") return t.arg(names.front(), QString::fromStdString(args[first + 1]));
-  if (names.size() == 2 && (kind == "sum" || kind == "difference")) return t.arg(names[0], names[1], QString::fromStdString(args[first + 1]));
+  if (names.size() == 2 && (kind == "sum" || kind == "difference"))
+    return t.arg(names[0], names[1], QString::fromStdString(args[first + 1]));
   return t.arg(names.join(sep), QString::fromStdString(args[first + 1]));
 }
 
@@ -458,43 +481,89 @@ bool localizedCheck(const PlanCheck& c, QString* message, QString* fix) {
   auto fixOf = [&](const char* src) { return localized("PlanCheck", src, a); };
   const std::string& k = c.code;
   if (k == "star_on_boresight" || k == "stars_near_boresight") {
-    m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie %3 arcsec from the boresight on average, so a turn about the boresight hardly moves them."), a);
-    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field."));
+    m = localized(
+        "PlanCheck",
+        QT_TRANSLATE_NOOP("PlanCheck",
+                          "alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie %3 "
+                          "arcsec from the boresight on average, so a turn about the boresight hardly moves them."),
+        a);
+    f = fixOf(QT_TRANSLATE_NOOP(
+        "PlanCheck", "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field."));
   } else if (k == "single_rotation_axis" && !a.empty()) {
     const QString w = localizedWeak(c.states, a, 1);
-    const QString lead = a[0] == "none" ? QCoreApplication::translate("PlanCheck", "The plan has no rotation")
-                                        : QCoreApplication::translate("PlanCheck", "Every rotation turns about one axis");
-    if (!w.isEmpty()) m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1: %2."), {lead.toStdString(), w.toStdString()});
-    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one."));
+    const QString lead = a[0] == "none"
+                             ? QCoreApplication::translate("PlanCheck", "The plan has no rotation")
+                             : QCoreApplication::translate("PlanCheck", "Every rotation turns about one axis");
+    if (!w.isEmpty())
+      m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1: %2."), {lead.toStdString(), w.toStdString()});
+    f = fixOf(QT_TRANSLATE_NOOP(
+        "PlanCheck", "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one."));
   } else if (k == "few_star_sightings" && !a.empty()) {
     const QString w = a.size() > 1 ? localizedWeak(c.states, a, 1) : QString();
-    m = a.size() > 1 ? localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Only %1 distinct star(s) seen: %2."), {a[0], w.toStdString()})
-                     : localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Only %1 distinct star(s) seen in the whole plan."), a);
+    m = a.size() > 1 ? localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Only %1 distinct star(s) seen: %2."),
+                                 {a[0], w.toStdString()})
+                     : localized("PlanCheck",
+                                 QT_TRANSLATE_NOOP("PlanCheck", "Only %1 distinct star(s) seen in the whole plan."), a);
     f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Sight at least three different stars, at different attitudes."));
   } else if (k == "weakly_observable_state") {
     const QString w = localizedWeak(c.states, a, 0);
-    if (!w.isEmpty()) m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1 over this plan."), {w.toStdString()});
-    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T)."));
+    if (!w.isEmpty())
+      m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1 over this plan."), {w.toStdString()});
+    f = fixOf(QT_TRANSLATE_NOOP(
+        "PlanCheck",
+        "Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T)."));
   } else if (k == "weak_direction") {
     const QString w = localizedWeak(c.states, a, 0);
     if (!w.isEmpty()) m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1."), {w.toStdString()});
-    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis."));
+    f = fixOf(QT_TRANSLATE_NOOP(
+        "PlanCheck", "Lengthen the plan, or dwell at a new attitude reached by a rotation about another axis."));
   } else if (k == "dwell_no_information") {
-    m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "The dwell of segment %1 (%2 s) reduces no uncertainty by even 1 %."), a);
-    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Shorten it, or move it to an attitude reached by a rotation about a new axis."));
+    m = localized("PlanCheck",
+                  QT_TRANSLATE_NOOP("PlanCheck", "The dwell of segment %1 (%2 s) reduces no uncertainty by even 1 %."),
+                  a);
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck",
+                                "Shorten it, or move it to an attitude reached by a rotation about a new axis."));
   } else if (k == "rotation_loses_star") {
-    m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Segment %1 sweeps the boresight at %2 deg/s: a star crosses the %3 deg field in %4 s, faster than the %5 s frame period, so no star is tracked during the turn."), a);
-    f = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Turn slower than %1 deg/s to keep tracking, or accept re-acquisition after the turn."), a, 5);
+    m = localized("PlanCheck",
+                  QT_TRANSLATE_NOOP("PlanCheck",
+                                    "Segment %1 sweeps the boresight at %2 deg/s: a star crosses the %3 deg field in "
+                                    "%4 s, faster than the %5 s frame period, so no star is tracked during the turn."),
+                  a);
+    f = localized(
+        "PlanCheck",
+        QT_TRANSLATE_NOOP("PlanCheck",
+                          "Turn slower than %1 deg/s to keep tracking, or accept re-acquisition after the turn."),
+        a, 5);
   } else if (k == "plan_too_short") {
     m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1 reaches %2 %3 (1 sigma), not the requested %4."), a);
-    f = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "For a noise-limited state, about %1 s of plan would be needed (%2x longer), or better stars/sensors."), a, 4);
+    f = localized(
+        "PlanCheck",
+        QT_TRANSLATE_NOOP(
+            "PlanCheck",
+            "For a noise-limited state, about %1 s of plan would be needed (%2x longer), or better stars/sensors."),
+        a, 4);
   } else if (k == "few_catalog_stars") {
     m = a.size() >= 8 && a[5] != "0"
-            ? localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; %6 of %7 dwells see no star (segment %8)."), a)
-            : localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; every dwell of the plan sees at least one star."), a, 0, 5);
-    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars."));
+            ? localized("PlanCheck",
+                        QT_TRANSLATE_NOOP(
+                            "PlanCheck",
+                            "The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per "
+                            "square degree): most pointings see no star; %6 of %7 dwells see no star (segment %8)."),
+                        a)
+            : localized(
+                  "PlanCheck",
+                  QT_TRANSLATE_NOOP(
+                      "PlanCheck",
+                      "The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per "
+                      "square degree): most pointings see no star; every dwell of the plan sees at least one star."),
+                  a, 0, 5);
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck",
+                                "Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or "
+                                "stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at "
+                                "segments that aim the boresight at bright stars."));
   } else if (k == "state_not_improved") {
-    m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1 ends with almost its initial uncertainty (degree %2)."), a);
+    m = localized("PlanCheck",
+                  QT_TRANSLATE_NOOP("PlanCheck", "%1 ends with almost its initial uncertainty (degree %2)."), a);
     f = fixOf(QT_TRANSLATE_NOOP("PlanCheck", "See the weak directions: the plan does not excite this state."));
   }
   if (m.isEmpty()) return false;
@@ -627,7 +696,8 @@ void FinalTable::apply(const HistoryRow& row) {
     table_->item(r, 3)->setText(val(err * k));
     table_->item(r, 4)->setText(sg > 0 && std::isfinite(sg) ? QString::number(sg, 'f', d) : QStringLiteral("—"));
     // Errors beyond 3 sigma stand out.
-    table_->item(r, 3)->setForeground(std::abs(err) > 3 * row.sigma[i] ? QColor(190, 0, 0) : palette().color(QPalette::Text));
+    table_->item(r, 3)->setForeground(std::abs(err) > 3 * row.sigma[i] ? QColor(190, 0, 0)
+                                                                       : palette().color(QPalette::Text));
   }
   // The time goes into the caption (fixed height, so a new text never moves the table), not the
   // header: a header text of another width resizes the section and repaints the whole table.
@@ -679,9 +749,12 @@ RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohm
     }
     if (link.contains("totals") && link["totals"].is_object()) {
       const json& t = link["totals"];
-      auto c = [&](const char* k) { return QString::number(t.value(k, json(0)).is_number() ? t.value(k, 0.0) : 0.0, 'f', 0); };
-      o.linkFaults = QObject::tr("%1 frames; %2 CRC failures, %3 gaps, %4 lost, %5 late, %6 duplicates, %7 clock jumps")
-                         .arg(c("frames"), c("crc_failures"), c("gaps"), c("lost"), c("late"), c("duplicates"), c("clock_jumps"));
+      auto c = [&](const char* k) {
+        return QString::number(t.value(k, json(0)).is_number() ? t.value(k, 0.0) : 0.0, 'f', 0);
+      };
+      o.linkFaults =
+          QObject::tr("%1 frames; %2 CRC failures, %3 gaps, %4 lost, %5 late, %6 duplicates, %7 clock jumps")
+              .arg(c("frames"), c("crc_failures"), c("gaps"), c("lost"), c("late"), c("duplicates"), c("clock_jumps"));
     }
     o.endReason = QString::fromStdString(summary.value("end_reason", std::string()));
     // The initial sigma of a session starts at its alignment, not at t = 0: the summary's
@@ -691,8 +764,10 @@ RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohm
       bool all = true;
       for (int i = 0; i < kNumStates; ++i) {
         const json& e = summary["observability"].value(std::string(kStateNames[i]), json());
-        if (!e.is_object() || !e.contains("degree") || !e["degree"].is_number()) all = false;
-        else s0[i] = e["degree"].get<double>() * r.finalSigma[i];
+        if (!e.is_object() || !e.contains("degree") || !e["degree"].is_number())
+          all = false;
+        else
+          s0[i] = e["degree"].get<double>() * r.finalSigma[i];
       }
       if (all) vo.sigma0 = s0;
     }
@@ -749,33 +824,63 @@ QString verdictMessageText(const VerdictReason& r) {
   if (k == "run_stopped" && !a.empty())
     m = a[0].empty() ? L(QT_TRANSLATE_NOOP("Verdict", "the run was stopped before its end"))
                      : L(QT_TRANSLATE_NOOP("Verdict", "the run was stopped before its end (%1)"));
-  else if (k == "plan_incomplete") m = L(QT_TRANSLATE_NOOP("Verdict", "the data end at %1 s, the plan at %2 s"));
+  else if (k == "plan_incomplete")
+    m = L(QT_TRANSLATE_NOOP("Verdict", "the data end at %1 s, the plan at %2 s"));
   else if (k == "no_stars_used")
     m = a.empty() ? L(QT_TRANSLATE_NOOP("Verdict", "no star update was made: nothing calibrated alpha"))
                   : L(QT_TRANSLATE_NOOP("Verdict", "all %1 star updates were rejected by the innovation gate"));
-  else if (k == "stars_used_fraction_low") m = L(QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3): fewer than %4 % used"));
-  else if (k == "stars_rejected") m = L(QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3)"));
-  else if (k == "nis_not_tested") m = L(QT_TRANSLATE_NOOP("Verdict", "%1 accepted star updates after the first %2 star frames: too few for a NIS test (at least %3)"));
+  else if (k == "stars_used_fraction_low")
+    m = L(QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3): fewer than %4 % used"));
+  else if (k == "stars_rejected")
+    m = L(QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3)"));
+  else if (k == "nis_not_tested")
+    m = L(QT_TRANSLATE_NOOP(
+        "Verdict", "%1 accepted star updates after the first %2 star frames: too few for a NIS test (at least %3)"));
   else if ((k == "nis_too_large" || k == "nis_too_small" || k == "nis_consistent") && a.size() >= 8) {
-    m = L(QT_TRANSLATE_NOOP("Verdict", "NIS mean %1 per degree of freedom over %2 accepted star updates, %3 % interval [%4, %5]"), 0, 5);
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "NIS mean %1 per degree of freedom over %2 accepted star updates, %3 % interval [%4, %5]"),
+          0, 5);
     if (!m.isEmpty()) {
       if (!a[5].empty()) m += L(QT_TRANSLATE_NOOP("Verdict", " (chi-square truncated at the gate %1)"), 5, 1);
-      if (!a[6].empty()) m += L(QT_TRANSLATE_NOOP("Verdict", "; the %1 updates of the first %2 star frames left out (filter start-up)"), 6, 2);
-      if (k == "nis_too_large") m += L(QT_TRANSLATE_NOOP("Verdict", ": the innovations are larger than the filter expects (R or Q too small, or a model error)"));
-      if (k == "nis_too_small") m += L(QT_TRANSLATE_NOOP("Verdict", ": the innovations are smaller than the filter expects (R too large or covariance inflated: the sigmas are pessimistic)"));
+      if (!a[6].empty())
+        m += L(QT_TRANSLATE_NOOP("Verdict", "; the %1 updates of the first %2 star frames left out (filter start-up)"),
+               6, 2);
+      if (k == "nis_too_large")
+        m += L(QT_TRANSLATE_NOOP(
+            "Verdict", ": the innovations are larger than the filter expects (R or Q too small, or a model error)"));
+      if (k == "nis_too_small")
+        m += L(QT_TRANSLATE_NOOP("Verdict",
+                                 ": the innovations are smaller than the filter expects (R too large or covariance "
+                                 "inflated: the sigmas are pessimistic)"));
     }
-  } else if (k == "rejected_run_long") m = L(QT_TRANSLATE_NOOP("Verdict", "%1 consecutive star updates rejected over %2 star frames from t = %3 s (limit %4 frames)"));
-  else if (k == "target_not_reached") m = L(QT_TRANSLATE_NOOP("Verdict", "final sigma above the target: %1"));
-  else if (k == "targets_reached") m = L(QT_TRANSLATE_NOOP("Verdict", "every requested sigma target was reached"));
-  else if (k == "observability_not_checked") m = L(QT_TRANSLATE_NOOP("Verdict", "no initial sigma: the shrinking of the sigmas was not checked"));
-  else if (k == "not_observable") m = L(QT_TRANSLATE_NOOP("Verdict", "the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)"));
-  else if (k == "weakly_observable") m = L(QT_TRANSLATE_NOOP("Verdict", "sigma shrank less than %1-fold from its initial value: %2"));
-  else if (k == "observable") m = L(QT_TRANSLATE_NOOP("Verdict", "every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold"));
-  else if (k == "tolerance_not_met") m = L(QT_TRANSLATE_NOOP("Verdict", "alpha has not converged to the tolerance U <= %1\" (k = 2): %2"));
-  else if (k == "tolerance_met") m = L(QT_TRANSLATE_NOOP("Verdict", "every alpha axis converged to U <= %1\" (k = 2)"));
+  } else if (k == "rejected_run_long")
+    m = L(QT_TRANSLATE_NOOP(
+        "Verdict", "%1 consecutive star updates rejected over %2 star frames from t = %3 s (limit %4 frames)"));
+  else if (k == "target_not_reached")
+    m = L(QT_TRANSLATE_NOOP("Verdict", "final sigma above the target: %1"));
+  else if (k == "targets_reached")
+    m = L(QT_TRANSLATE_NOOP("Verdict", "every requested sigma target was reached"));
+  else if (k == "observability_not_checked")
+    m = L(QT_TRANSLATE_NOOP("Verdict", "no initial sigma: the shrinking of the sigmas was not checked"));
+  else if (k == "not_observable")
+    m = L(QT_TRANSLATE_NOOP(
+        "Verdict",
+        "the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold "
+        "expected; the plan or the star data did not make these states observable)"));
+  else if (k == "weakly_observable")
+    m = L(QT_TRANSLATE_NOOP("Verdict", "sigma shrank less than %1-fold from its initial value: %2"));
+  else if (k == "observable")
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold"));
+  else if (k == "tolerance_not_met")
+    m = L(QT_TRANSLATE_NOOP("Verdict", "alpha has not converged to the tolerance U <= %1\" (k = 2): %2"));
+  else if (k == "tolerance_met")
+    m = L(QT_TRANSLATE_NOOP("Verdict", "every alpha axis converged to U <= %1\" (k = 2)"));
   else if (k == "clock_residual_high" && a.size() >= 4)
-    m = a[3] == "fail" ? L(QT_TRANSLATE_NOOP("Verdict", "clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy"))
-                       : L(QT_TRANSLATE_NOOP("Verdict", "clock fit of %1: rms residual %2 us above %3 us"));
+    m = a[3] == "fail"
+            ? L(QT_TRANSLATE_NOOP("Verdict",
+                                  "clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy"))
+            : L(QT_TRANSLATE_NOOP("Verdict", "clock fit of %1: rms residual %2 us above %3 us"));
   return m.isEmpty() ? withStateSymbols(QString::fromStdString(r.message)) : m;
 }
 
@@ -795,16 +900,18 @@ QStringList resultBannerTexts(const RunResult& r, const RunOutcome& o) {
     const double est = r.finalEst[k] / units::kArcsec, U = kCoverageFactor * r.finalSigma[k] / units::kArcsec;
     const int d = uncertaintyDecimals(U);
     out << QStringLiteral("%1 = %2″ (%3′) ± %4″")
-               .arg(stateLabel(k), signedText(roundedToUncertainty(est, U)), signedText(roundedToUncertainty(est / 60.0, U / 60.0)),
-                    QString::number(U, 'f', d));
+               .arg(stateLabel(k), signedText(roundedToUncertainty(est, U)),
+                    signedText(roundedToUncertainty(est / 60.0, U / 60.0)), QString::number(U, 'f', d));
     if (o.alphaTolerance > 0 && !(U * units::kArcsec <= o.alphaTolerance))
       over << QStringLiteral("%1 U = %2″").arg(stateLabel(k), QString::number(U, 'f', d));
   }
   const QString tol = QString::number(o.alphaTolerance / units::kArcsec, 'g', 4);
-  out << (over.isEmpty() ? QObject::tr("Tolerance U ≤ %1″ (k = 2): met").arg(tol)
-                         : QObject::tr("Tolerance U ≤ %1″ (k = 2): not met (%2)").arg(tol, over.join(QStringLiteral(", "))));
+  out << (over.isEmpty()
+              ? QObject::tr("Tolerance U ≤ %1″ (k = 2): met").arg(tol)
+              : QObject::tr("Tolerance U ≤ %1″ (k = 2): not met (%2)").arg(tol, over.join(QStringLiteral(", "))));
   QString v = QObject::tr("Verdict: %1").arg(verdictStatusText(o.verdict.status));
-  if (const VerdictReason* first = firstVerdictReason(o.verdict)) v += QStringLiteral(" — ") + verdictReasonText(*first);
+  if (const VerdictReason* first = firstVerdictReason(o.verdict))
+    v += QStringLiteral(" — ") + verdictReasonText(*first);
   out << v;
   return out;
 }
@@ -866,7 +973,8 @@ void ResultBanner::setOutcome(const RunResult& r, const RunOutcome& o) {
   const char* bg = o.verdict.status == Verdict::Status::Pass   ? "#1e7b34"
                    : o.verdict.status == Verdict::Status::Fail ? "#b3261e"
                                                                : "#a05a00";
-  status_->setStyleSheet(QStringLiteral("QLabel{background:%1;color:white;border-radius:4px;padding:2px 8px;}").arg(QLatin1String(bg)));
+  status_->setStyleSheet(
+      QStringLiteral("QLabel{background:%1;color:white;border-radius:4px;padding:2px 8px;}").arg(QLatin1String(bg)));
   for (int i = 0; i < 3; ++i) alpha_[i]->setText(t[i] + (i == 0 ? tr("   (U, k = 2)") : QString()));
   tolerance_->setText(t[3]);
   const VerdictReason* first = firstVerdictReason(o.verdict);
@@ -881,7 +989,8 @@ void ResultBanner::setOutcome(const RunResult& r, const RunOutcome& o) {
 }
 
 QString ResultBanner::text() const {
-  return QStringList{status_->text(), alpha_[0]->text(), alpha_[1]->text(), alpha_[2]->text(), tolerance_->text(), reason_->text()}
+  return QStringList{status_->text(),   alpha_[0]->text(),  alpha_[1]->text(),
+                     alpha_[2]->text(), tolerance_->text(), reason_->text()}
       .join(QLatin1Char('\n'));
 }
 
@@ -892,7 +1001,8 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
   stop_ = new QPushButton(style()->standardIcon(QStyle::SP_MediaStop), tr("Stop"), this);
   speed_ = new QComboBox(this);
   speed_->setObjectName(QStringLiteral("run-speed"));
-  for (double x : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0}) speed_->addItem(QStringLiteral("×%1").arg(x), x);
+  for (double x : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0})
+    speed_->addItem(QStringLiteral("×%1").arg(x), x);
   speed_->addItem(tr("as fast as possible"), 0.0);
   speed_->setCurrentIndex(speed_->count() - 1);
   seed_ = new QSpinBox(this);
@@ -903,8 +1013,9 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
   bar_->setFormat(QStringLiteral("%p %"));
   // A flat chunk: the Fusion style draws the chunk's stripes with many lines, which Qt's raster
   // engine splits across its thread pool; on a busy machine each hand-off can hold the event loop.
-  bar_->setStyleSheet(QStringLiteral("QProgressBar { border: 1px solid palette(mid); border-radius: 3px; text-align: center; }"
-                                     "QProgressBar::chunk { background-color: palette(highlight); border-radius: 2px; }"));
+  bar_->setStyleSheet(
+      QStringLiteral("QProgressBar { border: 1px solid palette(mid); border-radius: 3px; text-align: center; }"
+                     "QProgressBar::chunk { background-color: palette(highlight); border-radius: 2px; }"));
   info_ = new QLabel(tr("Idle"), this);
   info_->setWordWrap(true);
   auto* buttons = new QHBoxLayout;
@@ -923,7 +1034,8 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
   lay->addStretch(1);
   // Texts that change with the run state must not change size hints: a new hint re-lays out the
   // window, resizes every plot and so redraws them all at once.
-  const int w = std::max(pause_->fontMetrics().horizontalAdvance(tr("Resume")), pause_->fontMetrics().horizontalAdvance(tr("Pause")));
+  const int w = std::max(pause_->fontMetrics().horizontalAdvance(tr("Resume")),
+                         pause_->fontMetrics().horizontalAdvance(tr("Pause")));
   pause_->setMinimumWidth(w + pause_->iconSize().width() + 24);
   info_->setWordWrap(false);
   {
@@ -986,7 +1098,8 @@ void RunPanel::setProgress(double fraction, double simTime, double duration, dou
     bar_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000)));
     QString left = secondsLeft < 0 ? tr("—") : secondsLeft < 1 ? tr("< 1 s") : tr("%1 s").arg(secondsLeft, 0, 'f', 0);
     // In the bar's format (repaints only), not a label (a label's new text re-lays out the window).
-    bar_->setFormat(tr("%p % — t = %1 / %2 s, time left %3").arg(simTime, 0, 'f', 0).arg(duration, 0, 'f', 0).arg(left));
+    bar_->setFormat(
+        tr("%p % — t = %1 / %2 s, time left %3").arg(simTime, 0, 'f', 0).arg(duration, 0, 'f', 0).arg(left));
   };
   if (fraction < 1.0)
     textClock_.call(show);

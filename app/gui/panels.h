@@ -41,16 +41,16 @@ struct RunOutcome {
   enum class Source { Simulation, Replay, Live };
   Source source = Source::Simulation;
   Verdict verdict;
-  double alphaTolerance = 0.0;  ///< rad, U (k = 2); the scenario's verdict.alpha_tolerance_arcsec
-  bool hasTruth = true;         ///< simulation, or a replay/live feed that sent the truth
-  QString sourceFile;           ///< replay: the recording
-  QString importedFrom;         ///< replay of device logs: the logs it was imported from ("" = a recording)
-  QString sourceSha256;         ///< replay: SHA-256 of the recording (hex)
-  QString linkUrl;              ///< live: the link
+  double alphaTolerance = 0.0;         ///< rad, U (k = 2); the scenario's verdict.alpha_tolerance_arcsec
+  bool hasTruth = true;                ///< simulation, or a replay/live feed that sent the truth
+  QString sourceFile;                  ///< replay: the recording
+  QString importedFrom;                ///< replay of device logs: the logs it was imported from ("" = a recording)
+  QString sourceSha256;                ///< replay: SHA-256 of the recording (hex)
+  QString linkUrl;                     ///< live: the link
   QString deviceName, deviceFirmware;  ///< DEVICE_INFO ("" when none)
   bool deviceSimulated = false;        ///< DEVICE_INFO says a simulated device
-  QString linkFaults;           ///< one line of link counters (replay, live)
-  QString endReason;            ///< why a replay or live session ended
+  QString linkFaults;                  ///< one line of link counters (replay, live)
+  QString endReason;                   ///< why a replay or live session ended
 };
 
 /// The verdict of r as starcal-cli computes it: star statistics from r's innovation rows, the

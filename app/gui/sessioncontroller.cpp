@@ -55,7 +55,8 @@ struct SessionWorker::Session {
   /// true when a new one was made. started: the engine runs (aligned).
   bool refreshNextBest(const Scenario& sc, const CalibrationEngine& e, double t, bool started, bool force) {
     if (!started || t <= 0.0) return false;
-    if (!force && (t - nextBestTime < kNextBestInterval || (nextBestWall.isValid() && nextBestWall.elapsed() < kNextBestWallMs)))
+    if (!force &&
+        (t - nextBestTime < kNextBestInterval || (nextBestWall.isValid() && nextBestWall.elapsed() < kNextBestWallMs)))
       return false;
     if (force && nextBest && std::abs(t - nextBestTime) < 1e-9) return false;  // nothing new
     nextBestWall.start();
@@ -199,8 +200,9 @@ void SessionWorker::runReplay(const SessionRequest& req) {
       },
       [&] { return s.pipe->session().imuTime(); }, [&](bool force) { publish(s, force); });
   s.truncated = rd.truncated();
-  QString reason = cancelled ? tr("stopped by the operator")
-                   : s.truncated ? tr("end of the recording (it ends in a partial record)") : tr("end of the recording");
+  QString reason = cancelled     ? tr("stopped by the operator")
+                   : s.truncated ? tr("end of the recording (it ends in a partial record)")
+                                 : tr("end of the recording");
   if (!cancelled && s.pipe->session().stopped())
     reason = tr("session stopped: %1").arg(QString::fromStdString(s.pipe->session().stopReason()));
   endSession(reason, cancelled);
@@ -216,7 +218,8 @@ void SessionWorker::startLive(const SessionRequest& req) {
   s_ = std::make_unique<Session>();
   Session& s = *s_;
   s.mode = req.mode;
-  s.pipe = std::make_unique<live::LivePipeline>(live::LivePipeline::header(sc, lo, url.toString()), pipelineOptions(&s.pending));
+  s.pipe = std::make_unique<live::LivePipeline>(live::LivePipeline::header(sc, lo, url.toString()),
+                                                pipelineOptions(&s.pending));
   if (!req.recordPath.isEmpty()) {
     QDir().mkpath(QFileInfo(req.recordPath).absolutePath());
     s.pipe->record(req.recordPath.toStdString());
@@ -230,7 +233,7 @@ void SessionWorker::startLive(const SessionRequest& req) {
   s.link->stopRequested = [this] { return cancel.load() ? std::string("stopped by the operator") : std::string(); };
   s.link->onEnd = [this](const std::string& why) {
     const bool operatorStop = cancel.load();
-    QString reason = operatorStop ? tr("stopped by the operator")
+    QString reason = operatorStop                         ? tr("stopped by the operator")
                      : why == "no data for the idle time" ? tr("no data for the idle time")
                                                           : QString::fromStdString(why);
     if (s_ && s_->pipe->session().stopped())
@@ -278,7 +281,8 @@ void SessionWorker::publish(Session& s, bool force) {
   sn->engineTime = ses.imuTime();
   sn->duration = p.duration();
   sn->wallSeconds = static_cast<double>(s.wall.nsecsElapsed()) * 1e-9;
-  if (s.link && s.link->gotData()) sn->lastDataAge = static_cast<double>(app::monotonicNs() - s.link->lastDataNs()) * 1e-9;
+  if (s.link && s.link->gotData())
+    sn->lastDataAge = static_cast<double>(app::monotonicNs() - s.link->lastDataNs()) * 1e-9;
   sn->device = ses.deviceName();
   sn->firmware = ses.deviceFirmware();
   sn->simulated = ses.simulated();
@@ -335,8 +339,7 @@ void SessionWorker::endSession(const QString& reason, bool cancelled) {
   nlohmann::json j = s.pipe->feeder().summaryJson(s.pipe->session().linkJson());
   j["end_reason"] = reason.toStdString();
   if (s.link) j["chunk_latency_ms"] = s.link->latency().toJson();
-  if (const auto* rec = s.pipe->recording())
-    j["recording"] = {{"records", rec->records()}, {"bytes", rec->bytes()}};
+  if (const auto* rec = s.pipe->recording()) j["recording"] = {{"records", rec->records()}, {"bytes", rec->bytes()}};
   e->summaryJson = QString::fromStdString(j.dump(2));
   emit ended(e);
 }
@@ -464,7 +467,8 @@ void SessionController::start(const SessionRequest& req) {
   wall_.start();
   setState(State::Running);
   SessionWorker* w = worker_;
-  QMetaObject::invokeMethod(w, [w, req] { w->run(req); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      w, [w, req] { w->run(req); }, Qt::QueuedConnection);
 }
 
 void SessionController::pause() {

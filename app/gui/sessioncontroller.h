@@ -47,13 +47,13 @@ using RunResultPtr = std::shared_ptr<const RunResult>;
 struct SessionRequest {
   enum class Mode { Simulation, Replay, Live };
   Mode mode = Mode::Simulation;
-  Scenario scenario;        ///< simulation: what to simulate; live: the plan and star references of the session
-  quint64 seed = 1;         ///< simulation only (a replay or live session has no seed)
-  QString url;              ///< live: link address (docs/protocol.md, "Link addresses")
-  QString recordPath;       ///< live: .scr file to create; empty = no recording
-  QString replayPath;       ///< replay: the recording
+  Scenario scenario;   ///< simulation: what to simulate; live: the plan and star references of the session
+  quint64 seed = 1;    ///< simulation only (a replay or live session has no seed)
+  QString url;         ///< live: link address (docs/protocol.md, "Link addresses")
+  QString recordPath;  ///< live: .scr file to create; empty = no recording
+  QString replayPath;  ///< replay: the recording
   double idleTimeout = app::kDefaultIdleTimeoutS;  ///< live: s without data that end the session; 0 = never
-  double speed = -1.0;      ///< simulation, replay: x real time (engine time); 0 = as fast as possible; < 0 = setSpeed()'s
+  double speed = -1.0;  ///< simulation, replay: x real time (engine time); 0 = as fast as possible; < 0 = setSpeed()'s
   int maxBridgeSamples = 50;
 };
 
@@ -106,7 +106,7 @@ struct SessionEnd {
   QString reason;               ///< "end of the plan", "no data for the idle time", "stopped by the operator", ...
   bool sessionStopped = false;  ///< the session stopped itself (e.g. a gap beyond the bridge limit)
   bool truncated = false;       ///< replay: the recording ends in a partial record
-  QString summaryJson;          ///< the summary as the CLI writes it (run: runSummaryJson; replay/live: with the link section)
+  QString summaryJson;  ///< the summary as the CLI writes it (run: runSummaryJson; replay/live: with the link section)
 };
 using SessionEndPtr = std::shared_ptr<const SessionEnd>;
 

@@ -29,7 +29,8 @@ SkyPanel::SkyPanel(QWidget* parent) : QWidget(parent) {
   message_ = new QLabel(right);
   message_->setWordWrap(true);
   table_ = new QTableWidget(0, 5, right);
-  table_->setHorizontalHeaderLabels({tr("Dwell"), tr("Star"), tr("V [mag]"), tr("Off boresight [°]"), tr("In view [%]")});
+  table_->setHorizontalHeaderLabels(
+      {tr("Dwell"), tr("Star"), tr("V [mag]"), tr("Off boresight [°]"), tr("In view [%]")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -81,7 +82,8 @@ void SkyPanel::showScenario(const Scenario& input) {
         // Densify the edges so that a wide field's outline follows the projection.
         for (int j = 0; j < 8; ++j) {
           const double f = j / 8.0;
-          const Vec3 r_s = Vec3(cx[k] + f * (cx[(k + 1) % 4] - cx[k]), cy[k] + f * (cy[(k + 1) % 4] - cy[k]), 1.0).normalized();
+          const Vec3 r_s =
+              Vec3(cx[k] + f * (cx[(k + 1) % 4] - cx[k]), cy[k] + f * (cy[(k + 1) % 4] - cy[k]), 1.0).normalized();
           double az = 0, el = 0;
           sky::azElFromEnu(C * r_s, az, el);
           fp.corners.push_back({az, el, 0.0, {}});
@@ -110,7 +112,8 @@ void SkyPanel::showScenario(const Scenario& input) {
         const int r = table_->rowCount();
         table_->insertRow(r);
         table_->setItem(r, 0, new QTableWidgetItem(QString::number(d.segment + 1)));
-        table_->setItem(r, 1, new QTableWidgetItem(QString::fromStdString(s.id + (s.name.empty() ? "" : " " + s.name))));
+        table_->setItem(r, 1,
+                        new QTableWidgetItem(QString::fromStdString(s.id + (s.name.empty() ? "" : " " + s.name))));
         table_->setItem(r, 2, new QTableWidgetItem(QString::number(s.vmag, 'f', 2)));
         table_->setItem(r, 3, new QTableWidgetItem(QString::number(s.offset / units::kDeg, 'f', 3)));
         table_->setItem(r, 4, new QTableWidgetItem(QString::number(100 * s.visibleFraction, 'f', 0)));
@@ -120,8 +123,10 @@ void SkyPanel::showScenario(const Scenario& input) {
     QString msg = QString::fromStdString(av.message);
     if (input.star.mode != StarMode::Catalog)
       msg = tr("This scenario simulates synthetic stars; shown here is the real sky it would see with the bundled "
-               "catalogue. ") + msg;
-    if (!av.suggestion.empty()) msg += QStringLiteral("\n") + tr("Suggestion: ") + QString::fromStdString(av.suggestion);
+               "catalogue. ") +
+            msg;
+    if (!av.suggestion.empty())
+      msg += QStringLiteral("\n") + tr("Suggestion: ") + QString::fromStdString(av.suggestion);
     message_->setText(msg);
   } catch (const std::exception& e) {
     message_->setText(tr("Sky not available: %1").arg(QString::fromStdString(e.what())));

@@ -16,27 +16,27 @@
 #include "../cli_args.h"
 #include "../cli_exit.h"
 #include "../cli_scenario.h"
-#include "error.h"
 #include "design.h"
+#include "error.h"
 #include "json_util.h"
 #include "link_url.h"
 #include "live_feeder.h"
+#include "live_link.h"
 #include "live_pipeline.h"
 #include "live_session.h"
 #include "recording.h"
 #include "simulator.h"
 #include "star_reference.h"
-#include "live_link.h"
 #include "transports.h"
 #include "verdict.h"
 
 namespace starcal::cli {
 
 namespace {
-using nlohmann::json;
 using live::EngineFeeder;
 using live::LivePipeline;
 using live::LiveSession;
+using nlohmann::json;
 
 std::atomic<bool> gInterrupted{false};
 extern "C" void onSignal(int) { gInterrupted.store(true); }
@@ -122,13 +122,13 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
       nextBest = std::string("next best maneuver: not computed (") + ex.what() + ")";
     }
   }
-  if (!jsonPath.empty())
-    jsonu::writeFileAtomic(jsonPath, s.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+  if (!jsonPath.empty()) jsonu::writeFileAtomic(jsonPath, s.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   const bool truth = p.feeder().hasTruth();
   if (!quiet) {
-    std::printf("scenario %s, %.1f s of IMU data, %llu star frames, %llu stars used, %llu rejected\n", p.scenario().name.c_str(),
-                r.endTime, static_cast<unsigned long long>(r.counters.starFrames),
-                static_cast<unsigned long long>(r.counters.starsUsed), static_cast<unsigned long long>(r.counters.starsRejected));
+    std::printf("scenario %s, %.1f s of IMU data, %llu star frames, %llu stars used, %llu rejected\n",
+                p.scenario().name.c_str(), r.endTime, static_cast<unsigned long long>(r.counters.starFrames),
+                static_cast<unsigned long long>(r.counters.starsUsed),
+                static_cast<unsigned long long>(r.counters.starsRejected));
     std::printf("%-9s %14s %14s %12s %12s  %s\n", "state", "estimate", "truth", "error", "sigma", "unit");
     for (int i = 0; i < kNumStates; ++i) {
       const double k = stateScale(i);
@@ -137,17 +137,18 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
                     r.finalTruth[i] * k, (r.finalEst[i] - r.finalTruth[i]) * k, r.finalSigma[i] * k,
                     std::string(stateUnit(i)).c_str());
       else
-        std::printf("%-9s %14.6g %14s %12s %12.4g  %s\n", std::string(kStateNames[i]).c_str(), r.finalEst[i] * k, "-", "-",
-                    r.finalSigma[i] * k, std::string(stateUnit(i)).c_str());
+        std::printf("%-9s %14.6g %14s %12s %12.4g  %s\n", std::string(kStateNames[i]).c_str(), r.finalEst[i] * k, "-",
+                    "-", r.finalSigma[i] * k, std::string(stateUnit(i)).c_str());
     }
     const auto& c = p.session().counters();
     const auto& d = p.session().decoderCounters();
-    std::printf("link: %llu frames, %llu CRC failures, %llu duplicates dropped, %llu IMU gaps bridged (%llu samples), "
-                "%llu late frames used, %llu time-base splits\n",
-                static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(d.crcFailures()),
-                static_cast<unsigned long long>(c.duplicates_dropped), static_cast<unsigned long long>(c.imu_gaps_bridged),
-                static_cast<unsigned long long>(c.imu_samples_bridged), static_cast<unsigned long long>(c.imu_late_used),
-                static_cast<unsigned long long>(c.time_base_splits));
+    std::printf(
+        "link: %llu frames, %llu CRC failures, %llu duplicates dropped, %llu IMU gaps bridged (%llu samples), "
+        "%llu late frames used, %llu time-base splits\n",
+        static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(d.crcFailures()),
+        static_cast<unsigned long long>(c.duplicates_dropped), static_cast<unsigned long long>(c.imu_gaps_bridged),
+        static_cast<unsigned long long>(c.imu_samples_bridged), static_cast<unsigned long long>(c.imu_late_used),
+        static_cast<unsigned long long>(c.time_base_splits));
   }
   if (!quiet) {
     const std::vector<std::string> banner = resultBannerLines(r, verdict, vo.alphaTolerance);
@@ -170,13 +171,15 @@ int runLiveCommand(const std::vector<std::string>& args) {
          {"--listen", "--preset", "--scenario", "--plan", "--seed", "--record", "--duration", "--idle", "--json",
           "--max-bridge", "--reorder-ms", "--target"},
          {"--quiet", "--no-star-time-mapping"});
-  if (!a.has("--listen")) throw UsageError("live: --listen URL is required (udp://:5600, tcp://HOST:PORT[?listen=1], serial:///dev/ttyUSB0)");
+  if (!a.has("--listen"))
+    throw UsageError("live: --listen URL is required (udp://:5600, tcp://HOST:PORT[?listen=1], serial:///dev/ttyUSB0)");
   const link::LinkUrl url = link::parseLinkUrl(a.get("--listen"));
   const Scenario sc = loadScenarioArgs(a);
   live::LiveOptions lo = LivePipeline::optionsFor(sc);
   lo.maxBridgeSamples = static_cast<int>(a.integer("--max-bridge", lo.maxBridgeSamples, 0, 1000000));
   const double reorderMs = a.real("--reorder-ms", 50.0);
-  if (!(reorderMs >= 0 && reorderMs <= 10000)) throw UsageError("--reorder-ms: expected 0 to 10000 ms, got " + a.get("--reorder-ms"));
+  if (!(reorderMs >= 0 && reorderMs <= 10000))
+    throw UsageError("--reorder-ms: expected 0 to 10000 ms, got " + a.get("--reorder-ms"));
   lo.reorderWindowNs = static_cast<std::int64_t>(reorderMs * 1e6);
   lo.mapStarTimes = !a.has("--no-star-time-mapping");
   const double duration = a.real("--duration", 0.0);
@@ -219,9 +222,11 @@ int runLiveCommand(const std::vector<std::string>& args) {
   const live::LatencyHistogram& latency = run.latency();
   if (!quiet) std::fprintf(stderr, "live session ended: %s\n", endReason.c_str());
   // Latency from a chunk's arrival (its receipt stamp) to the end of its processing by the filter.
-  json extra = {{"end_reason", endReason}, {"max_chunk_latency_ms", latency.max()}, {"chunk_latency_ms", latency.toJson()}};
+  json extra = {
+      {"end_reason", endReason}, {"max_chunk_latency_ms", latency.max()}, {"chunk_latency_ms", latency.toJson()}};
   if (const auto* rec = pipe.recording())
-    extra["recording"] = {{"file", jsonu::printable(a.get("--record"), 4096)}, {"records", rec->records()}, {"bytes", rec->bytes()}};
+    extra["recording"] = {
+        {"file", jsonu::printable(a.get("--record"), 4096)}, {"records", rec->records()}, {"bytes", rec->bytes()}};
   // Cancelled by the user (an early end by --duration or by the idle time shows as plan_incomplete).
   if (endReason == "interrupted") vc.stopReason = endReason;
   return finishAndReport(pipe, pr, a.get("--json"), extra, quiet, vc);
@@ -244,12 +249,16 @@ int runReplayCommand(const std::vector<std::string>& args) {
   std::size_t corrupt = 0;
   while (rd.next(r)) {
     for (; corrupt < rd.corruptions().size(); ++corrupt)
-      if (corrupt < 10) std::fprintf(stderr, "starcal-cli: error: %s\n", jsonu::printable(rd.describe(rd.corruptions()[corrupt]), 4096).c_str());
+      if (corrupt < 10)
+        std::fprintf(stderr, "starcal-cli: error: %s\n",
+                     jsonu::printable(rd.describe(rd.corruptions()[corrupt]), 4096).c_str());
     pipe.apply(r);
     pr.print(pipe.feeder().takeMessages());
   }
   for (; corrupt < rd.corruptions().size(); ++corrupt)
-    if (corrupt < 10) std::fprintf(stderr, "starcal-cli: error: %s\n", jsonu::printable(rd.describe(rd.corruptions()[corrupt]), 4096).c_str());
+    if (corrupt < 10)
+      std::fprintf(stderr, "starcal-cli: error: %s\n",
+                   jsonu::printable(rd.describe(rd.corruptions()[corrupt]), 4096).c_str());
   const std::string file = jsonu::printable(a.positional()[0], 4096);
   if (rd.truncated())
     std::fprintf(stderr,

@@ -12,8 +12,9 @@
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  const char* usage = "usage: starcal-live live --listen URL (--preset NAME | --scenario FILE) [...]\n"
-                      "       starcal-live replay FILE [--json FILE]\n";
+  const char* usage =
+      "usage: starcal-live live --listen URL (--preset NAME | --scenario FILE) [...]\n"
+      "       starcal-live replay FILE [--json FILE]\n";
   if (args.empty()) {
     std::fputs(usage, stderr);
     return 2;

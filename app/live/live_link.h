@@ -31,7 +31,8 @@ class LiveLinkRun {
  public:
   struct Options {
     double duration = 0.0;  ///< s of wall time; 0 = no limit
-    double idle = kDefaultIdleTimeoutS;  ///< s without data (counted from open, a connection or the last data); 0 = no limit
+    double idle =
+        kDefaultIdleTimeoutS;  ///< s without data (counted from open, a connection or the last data); 0 = no limit
     int tickMs = 10;
     int recordFlushMs = 500;
   };

@@ -23,8 +23,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -53,7 +53,8 @@ namespace {
 
 const char* kUsage =
     "usage: starcal-simdevice (--preset NAME | --scenario FILE) --to URL [--plan FILE] [--speed N] [--seed N]\n"
-    "       [--drop P] [--duplicate P] [--reorder P] [--corrupt P] [--clock-jump SECONDS] [--bad-stars P] [--mirror-axis x|y|z]\n"
+    "       [--drop P] [--duplicate P] [--reorder P] [--corrupt P] [--clock-jump SECONDS] [--bad-stars P] "
+    "[--mirror-axis x|y|z]\n"
     "       [--batch N] [--fault-seed N] [--no-truth] [--report FILE]\n"
     "       [--star-clock-offset SECONDS] [--star-clock-drift PPM] [--star-source ID] [--no-time-sync]\n"
     "       [--attitude-offset P,R,Y] [--plan-jitter DEG,S] [--star-latency MS] [--imu-clock-ppm PPM]\n"
@@ -120,7 +121,8 @@ Sink openSink(const std::string& to) {
   if (to == "serial://pty") {
     int master = -1, slave = -1;
     char name[256] = {};
-    if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) throw InputError(std::string("openpty: ") + std::strerror(errno));
+    if (::openpty(&master, &slave, name, nullptr, nullptr) != 0)
+      throw InputError(std::string("openpty: ") + std::strerror(errno));
     termios t{};
     ::tcgetattr(slave, &t);
     ::cfmakeraw(&t);
@@ -167,7 +169,8 @@ Sink openSink(const std::string& to) {
         s.fd = ::socket(a.ss_family, SOCK_STREAM, 0);
         if (::connect(s.fd, reinterpret_cast<sockaddr*>(&a), len) == 0) break;
         ::close(s.fd);
-        if (std::chrono::steady_clock::now() > deadline) throw InputError(to + ": cannot connect: " + std::strerror(errno));
+        if (std::chrono::steady_clock::now() > deadline)
+          throw InputError(to + ": cannot connect: " + std::strerror(errno));
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
     }
@@ -189,10 +192,32 @@ Sink openSink(const std::string& to) {
 
 int run(const std::vector<std::string>& args) {
   Args a(args,
-         {"--preset", "--scenario", "--plan", "--to", "--speed", "--seed", "--drop", "--duplicate", "--reorder", "--corrupt",
-          "--clock-jump", "--bad-stars", "--mirror-axis", "--batch", "--fault-seed", "--report", "--star-clock-offset", "--star-clock-drift",
-          "--star-source", "--attitude-offset", "--plan-jitter", "--star-latency", "--imu-clock-ppm", "--start-utc",
-          "--star-output", "--star-time-offset"},
+         {"--preset",
+          "--scenario",
+          "--plan",
+          "--to",
+          "--speed",
+          "--seed",
+          "--drop",
+          "--duplicate",
+          "--reorder",
+          "--corrupt",
+          "--clock-jump",
+          "--bad-stars",
+          "--mirror-axis",
+          "--batch",
+          "--fault-seed",
+          "--report",
+          "--star-clock-offset",
+          "--star-clock-drift",
+          "--star-source",
+          "--attitude-offset",
+          "--plan-jitter",
+          "--star-latency",
+          "--imu-clock-ppm",
+          "--start-utc",
+          "--star-output",
+          "--star-time-offset"},
          {"--no-truth", "--no-time-sync"});
   if (!a.has("--to")) throw UsageError("--to URL is required");
   // Comma-separated reals, exactly n of them.
@@ -236,10 +261,14 @@ int run(const std::vector<std::string>& args) {
   o.faults.badStars = prob("--bad-stars");
   if (a.has("--mirror-axis")) {
     const std::string ax = a.get("--mirror-axis");
-    if (ax == "x" || ax == "X") o.faults.mirrorAxis = 0;
-    else if (ax == "y" || ax == "Y") o.faults.mirrorAxis = 1;
-    else if (ax == "z" || ax == "Z") o.faults.mirrorAxis = 2;
-    else throw UsageError("--mirror-axis: expected x, y or z, got \"" + ax + "\"");
+    if (ax == "x" || ax == "X")
+      o.faults.mirrorAxis = 0;
+    else if (ax == "y" || ax == "Y")
+      o.faults.mirrorAxis = 1;
+    else if (ax == "z" || ax == "Z")
+      o.faults.mirrorAxis = 2;
+    else
+      throw UsageError("--mirror-axis: expected x, y or z, got \"" + ax + "\"");
   }
   if (a.has("--clock-jump")) o.faults.clockJump = a.real("--clock-jump", 0.0);
   o.faults.seed = static_cast<std::uint64_t>(a.integer("--fault-seed", 7, 0, (1LL << 62)));
@@ -251,7 +280,8 @@ int run(const std::vector<std::string>& args) {
     o.starClock.starSourceId = static_cast<std::uint8_t>(a.integer("--star-source", 2, 0, 255));
     if (!(std::abs(o.starClock.offset) <= 1e6)) throw UsageError("--star-clock-offset: expected |SECONDS| <= 1e6");
     if (!(std::abs(o.starClock.driftPpm) <= 1e4)) throw UsageError("--star-clock-drift: expected |PPM| <= 10000");
-    if (o.starClock.starSourceId == o.sourceId) throw UsageError("--star-source: must differ from the IMU's source id 1");
+    if (o.starClock.starSourceId == o.sourceId)
+      throw UsageError("--star-source: must differ from the IMU's source id 1");
   }
   if (a.has("--attitude-offset")) {
     const auto v = reals("--attitude-offset", 3, "P,R,Y: pitch, roll and yaw offsets in degrees, e.g. 0.1,-0.05,0.3");
@@ -260,7 +290,8 @@ int run(const std::vector<std::string>& args) {
     o.rig.attitudeOffset = Euler{v[0] * units::kDeg, v[1] * units::kDeg, v[2] * units::kDeg};
   }
   if (a.has("--plan-jitter")) {
-    const auto v = reals("--plan-jitter", 2, "DEG,S: the largest angle error in degrees and start error in seconds, e.g. 0.5,2");
+    const auto v =
+        reals("--plan-jitter", 2, "DEG,S: the largest angle error in degrees and start error in seconds, e.g. 0.5,2");
     if (!(v[0] >= 0.0 && v[0] <= 180.0)) throw UsageError("--plan-jitter: expected DEG in 0..180");
     if (!(v[1] >= 0.0 && v[1] <= 1e5)) throw UsageError("--plan-jitter: expected S in 0..100000 seconds");
     o.rig.jitterAngle = v[0] * units::kDeg;
@@ -273,9 +304,12 @@ int run(const std::vector<std::string>& args) {
   }
   if (a.has("--star-output")) {
     const std::string v = a.get("--star-output");
-    if (v == "vectors") o.starOutput = live::StarOutput::Vectors;
-    else if (v == "attitude") o.starOutput = live::StarOutput::Attitude;
-    else throw UsageError("--star-output: expected vectors or attitude, got \"" + v + "\"");
+    if (v == "vectors")
+      o.starOutput = live::StarOutput::Vectors;
+    else if (v == "attitude")
+      o.starOutput = live::StarOutput::Attitude;
+    else
+      throw UsageError("--star-output: expected vectors or attitude, got \"" + v + "\"");
   }
   if (a.has("--star-time-offset")) {
     const double ms = a.real("--star-time-offset", 0.0);
@@ -292,7 +326,7 @@ int run(const std::vector<std::string>& args) {
       double u1 = 0, u2 = 0;
       parseUtc(utc, u1, u2, "--start-utc");
     } catch (const InputError& e) {
-      throw UsageError(e.what());  // "--start-utc: expected a UTC time YYYY-MM-DDTHH:MM:SS[.fff]Z, got ..." 
+      throw UsageError(e.what());  // "--start-utc: expected a UTC time YYYY-MM-DDTHH:MM:SS[.fff]Z, got ..."
     }
     o.rig.startUtc = utc;
   }
@@ -332,9 +366,8 @@ int run(const std::vector<std::string>& args) {
   if (!sink.datagram) ::shutdown(sink.fd, SHUT_WR);
   ::close(sink.fd);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  nlohmann::json rep = {{"to", sink.describe},          {"scenario", sc.name},
-                        {"seed", deviceSeed},               {"simulated_s", dev.duration()},
-                        {"wall_s", wall},                   {"injected", dev.injected().toJson()},
+  nlohmann::json rep = {{"to", sink.describe},           {"scenario", sc.name}, {"seed", deviceSeed},
+                        {"simulated_s", dev.duration()}, {"wall_s", wall},      {"injected", dev.injected().toJson()},
                         {"truth", dev.truthJson()}};
   if (a.has("--report")) jsonu::writeFileAtomic(a.get("--report"), rep.dump(2) + "\n");
   std::printf("%s\n", rep.dump().c_str());

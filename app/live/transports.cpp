@@ -54,8 +54,10 @@ QString LinkReceiver::open() {
   if (url_.scheme == S::Udp) {
     udp_ = new QUdpSocket(ctx_.get());
     QHostAddress addr;
-    if (!resolve(host, addr)) return "udp: \"" + host + "\" is not an address or a host name of this machine to bind to";
-    if (!udp_->bind(addr, url_.port)) return "udp: cannot bind " + host + ":" + QString::number(url_.port) + ": " + udp_->errorString();
+    if (!resolve(host, addr))
+      return "udp: \"" + host + "\" is not an address or a host name of this machine to bind to";
+    if (!udp_->bind(addr, url_.port))
+      return "udp: cannot bind " + host + ":" + QString::number(url_.port) + ": " + udp_->errorString();
     udp_->setSocketOption(QAbstractSocket::ReceiveBufferSizeSocketOption, 8 << 20);
     QObject::connect(udp_, &QUdpSocket::readyRead, ctx_.get(), [this] {
       while (udp_->hasPendingDatagrams()) {
@@ -82,8 +84,10 @@ QString LinkReceiver::open() {
     if (url_.listen) {
       server_ = new QTcpServer(ctx_.get());
       QHostAddress addr;
-      if (!resolve(host, addr)) return "tcp: \"" + host + "\" is not an address or a host name of this machine to listen on";
-      if (!server_->listen(addr, url_.port)) return "tcp: cannot listen on " + host + ":" + QString::number(url_.port) + ": " + server_->errorString();
+      if (!resolve(host, addr))
+        return "tcp: \"" + host + "\" is not an address or a host name of this machine to listen on";
+      if (!server_->listen(addr, url_.port))
+        return "tcp: cannot listen on " + host + ":" + QString::number(url_.port) + ": " + server_->errorString();
       QObject::connect(server_, &QTcpServer::newConnection, ctx_.get(), [this, wire] {
         QTcpSocket* s = server_->nextPendingConnection();
         if (tcp_) {  // one device at a time
@@ -103,10 +107,13 @@ QString LinkReceiver::open() {
     return {};
   }
   serial_ = new QSerialPort(QString::fromStdString(url_.device), ctx_.get());
-  if (!serial_->open(QIODevice::ReadOnly)) return "serial: cannot open " + serial_->portName() + ": " + serial_->errorString();
+  if (!serial_->open(QIODevice::ReadOnly))
+    return "serial: cannot open " + serial_->portName() + ": " + serial_->errorString();
   serial_->setBaudRate(static_cast<qint32>(url_.baud));
   serial_->setDataBits(static_cast<QSerialPort::DataBits>(url_.data_bits));
-  serial_->setParity(url_.parity == 'E' ? QSerialPort::EvenParity : url_.parity == 'O' ? QSerialPort::OddParity : QSerialPort::NoParity);
+  serial_->setParity(url_.parity == 'E'   ? QSerialPort::EvenParity
+                     : url_.parity == 'O' ? QSerialPort::OddParity
+                                          : QSerialPort::NoParity);
   serial_->setStopBits(url_.stop_bits == 2 ? QSerialPort::TwoStop : QSerialPort::OneStop);
   serial_->setFlowControl(url_.rts_cts ? QSerialPort::HardwareControl : QSerialPort::NoFlowControl);
   QObject::connect(serial_, &QSerialPort::readyRead, ctx_.get(), [this] {
@@ -130,7 +137,8 @@ void LinkReceiver::readTcp() {
 
 QString LinkReceiver::where() const {
   if (udp_) return QString("udp://%1:%2").arg(udp_->localAddress().toString()).arg(udp_->localPort());
-  if (server_) return QString("tcp://%1:%2?listen=1").arg(server_->serverAddress().toString()).arg(server_->serverPort());
+  if (server_)
+    return QString("tcp://%1:%2?listen=1").arg(server_->serverAddress().toString()).arg(server_->serverPort());
   if (tcp_) return QString::fromStdString(url_.toString());
   if (serial_) return "serial://" + serial_->portName();
   return {};

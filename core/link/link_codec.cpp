@@ -48,8 +48,10 @@ class Reader {
   std::size_t pos() const { return pos_; }
   std::size_t remaining() const { return ok_ ? n_ - pos_ : 0; }
   bool seek(std::size_t pos) {
-    if (pos > n_) ok_ = false;
-    else pos_ = pos;
+    if (pos > n_)
+      ok_ = false;
+    else
+      pos_ = pos;
     return ok_;
   }
   std::uint8_t u8() { return static_cast<std::uint8_t>(get(1)); }
@@ -338,8 +340,8 @@ PayloadResult decodeAs(const FrameHeader& h, const std::uint8_t* p, std::size_t 
 }  // namespace
 
 MsgType messageType(const Message& m) {
-  static constexpr MsgType kTypes[] = {MsgType::ImuIncrements, MsgType::StarList,   MsgType::TimeSync,
-                                       MsgType::DeviceStatus,  MsgType::DeviceInfo, MsgType::SimTruth,
+  static constexpr MsgType kTypes[] = {MsgType::ImuIncrements, MsgType::StarList,    MsgType::TimeSync,
+                                       MsgType::DeviceStatus,  MsgType::DeviceInfo,  MsgType::SimTruth,
                                        MsgType::StarDefine,    MsgType::StarAttitude};
   static_assert(std::variant_size_v<Message> == std::size(kTypes));
   return kTypes[m.index()];
@@ -395,12 +397,9 @@ bool headerCrcOk(const std::uint8_t p[kHeaderSize]) {
   return crc16CcittFalse(p, kHeaderCrcOffset) == static_cast<std::uint16_t>(le(p + kHeaderCrcOffset, 2));
 }
 
-std::vector<std::uint8_t> encodePayload(const Message& m) {
-  return encodePayloadAt(m, impliedTov(m).value_or(0));
-}
+std::vector<std::uint8_t> encodePayload(const Message& m) { return encodePayloadAt(m, impliedTov(m).value_or(0)); }
 
-void appendRawFrame(std::vector<std::uint8_t>& out, FrameHeader h, const std::uint8_t* payload,
-                    std::size_t n) {
+void appendRawFrame(std::vector<std::uint8_t>& out, FrameHeader h, const std::uint8_t* payload, std::size_t n) {
   if (n > kMaxPayload)
     throw InputError("link: payload of " + std::to_string(n) + " bytes exceeds the limit of " +
                      std::to_string(kMaxPayload));

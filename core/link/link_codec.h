@@ -22,16 +22,15 @@ FrameHeader readHeader(const std::uint8_t p[kHeaderSize]);
 /// True when bytes 24..25 hold the CRC-16/CCITT-FALSE of bytes 0..23.
 bool headerCrcOk(const std::uint8_t p[kHeaderSize]);
 
-/// Serialises the v1.1 payload of m (this implementation's layout: 1.0 plus STAR_DEFINE). IMU sample offsets (ImuTimeMode::OffsetFromHeader) are
-/// taken relative to impliedTov(m), the tov a frame carrying this payload must have. Throws InputError when m cannot be represented
-/// (IMU batch with 0 or more than 50 samples, more than 65535 stars, a string longer than
-/// 255 bytes, a payload larger than kMaxPayload).
+/// Serialises the v1.1 payload of m (this implementation's layout: 1.0 plus STAR_DEFINE). IMU sample offsets
+/// (ImuTimeMode::OffsetFromHeader) are taken relative to impliedTov(m), the tov a frame carrying this payload must
+/// have. Throws InputError when m cannot be represented (IMU batch with 0 or more than 50 samples, more than 65535
+/// stars, a string longer than 255 bytes, a payload larger than kMaxPayload).
 std::vector<std::uint8_t> encodePayload(const Message& m);
 
 /// Appends a whole frame to out: header h with payload_length = n (type as given in h),
 /// header CRC, the n payload bytes, CRC-32. Throws InputError when n > kMaxPayload.
-void appendRawFrame(std::vector<std::uint8_t>& out, FrameHeader h, const std::uint8_t* payload,
-                    std::size_t n);
+void appendRawFrame(std::vector<std::uint8_t>& out, FrameHeader h, const std::uint8_t* payload, std::size_t n);
 
 /// Appends the frame carrying m; h.type and h.payload_length are set from m.
 void appendFrame(std::vector<std::uint8_t>& out, FrameHeader h, const Message& m);
@@ -58,8 +57,7 @@ PayloadResult decodePayload(const FrameHeader& h, const std::uint8_t* p, std::si
 /// Model for device firmware and for the StarCal simulator.
 class FrameEncoder {
  public:
-  explicit FrameEncoder(std::uint8_t source_id, std::uint8_t time_base = time_base::kDevice,
-                        std::uint8_t flags = 0);
+  explicit FrameEncoder(std::uint8_t source_id, std::uint8_t time_base = time_base::kDevice, std::uint8_t flags = 0);
 
   /// Appends m as the next frame of its type. tov_ns defaults to impliedTov(m); a message
   /// without an implied time needs it (InputError otherwise). extra_flags are OR-ed into the

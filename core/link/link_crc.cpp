@@ -46,10 +46,10 @@ std::uint32_t crc32Ieee(const std::uint8_t* data, std::size_t n, std::uint32_t c
   crc = ~crc;
   // Byte-wise assembly of the 32-bit words keeps this independent of host endianness.
   while (n >= 8) {
-    const std::uint32_t a = crc ^ (std::uint32_t(data[0]) | std::uint32_t(data[1]) << 8 |
-                                   std::uint32_t(data[2]) << 16 | std::uint32_t(data[3]) << 24);
-    crc = T[7][a & 0xFF] ^ T[6][(a >> 8) & 0xFF] ^ T[5][(a >> 16) & 0xFF] ^ T[4][a >> 24] ^
-          T[3][data[4]] ^ T[2][data[5]] ^ T[1][data[6]] ^ T[0][data[7]];
+    const std::uint32_t a = crc ^ (std::uint32_t(data[0]) | std::uint32_t(data[1]) << 8 | std::uint32_t(data[2]) << 16 |
+                                   std::uint32_t(data[3]) << 24);
+    crc = T[7][a & 0xFF] ^ T[6][(a >> 8) & 0xFF] ^ T[5][(a >> 16) & 0xFF] ^ T[4][a >> 24] ^ T[3][data[4]] ^
+          T[2][data[5]] ^ T[1][data[6]] ^ T[0][data[7]];
     data += 8;
     n -= 8;
   }

@@ -25,20 +25,20 @@ namespace starcal::link {
 
 /// What the decoder has seen. All counters only grow (until reset()).
 struct DecoderCounters {
-  std::uint64_t bytes_fed = 0;        ///< all bytes given to feed()
-  std::uint64_t bytes_in_frames = 0;  ///< bytes of frames whose two CRCs were good
-  std::uint64_t bytes_skipped = 0;    ///< bytes discarded: garbage, rejected frames, truncated tails
-  std::uint64_t frames_ok = 0;        ///< frames decoded; delivered unless in queue_overflow
-  std::uint64_t bad_header_crc = 0;   ///< sync word found, header CRC-16 wrong
-  std::uint64_t bad_payload_crc = 0;  ///< header good, CRC-32 over header+payload wrong
-  std::uint64_t oversize = 0;         ///< header good, payload_length above the limit
-  std::uint64_t unknown_type = 0;     ///< good frame of a type v1 does not define: skipped
+  std::uint64_t bytes_fed = 0;          ///< all bytes given to feed()
+  std::uint64_t bytes_in_frames = 0;    ///< bytes of frames whose two CRCs were good
+  std::uint64_t bytes_skipped = 0;      ///< bytes discarded: garbage, rejected frames, truncated tails
+  std::uint64_t frames_ok = 0;          ///< frames decoded; delivered unless in queue_overflow
+  std::uint64_t bad_header_crc = 0;     ///< sync word found, header CRC-16 wrong
+  std::uint64_t bad_payload_crc = 0;    ///< header good, CRC-32 over header+payload wrong
+  std::uint64_t oversize = 0;           ///< header good, payload_length above the limit
+  std::uint64_t unknown_type = 0;       ///< good frame of a type v1 does not define: skipped
   std::uint64_t unsupported_major = 0;  ///< good frame of another major version: skipped
-  std::uint64_t malformed = 0;        ///< good CRCs, known type, payload fields invalid: skipped
-  std::uint64_t newer_minor = 0;      ///< frames of a later minor version than kVersionMinor (decoded as this one)
-  std::uint64_t resyncs = 0;          ///< times the decoder lost frame lock and hunted again
-  std::uint64_t truncated = 0;        ///< incomplete frames discarded by finish()
-  std::uint64_t queue_overflow = 0;   ///< decoded frames dropped because nobody polled
+  std::uint64_t malformed = 0;          ///< good CRCs, known type, payload fields invalid: skipped
+  std::uint64_t newer_minor = 0;        ///< frames of a later minor version than kVersionMinor (decoded as this one)
+  std::uint64_t resyncs = 0;            ///< times the decoder lost frame lock and hunted again
+  std::uint64_t truncated = 0;          ///< incomplete frames discarded by finish()
+  std::uint64_t queue_overflow = 0;     ///< decoded frames dropped because nobody polled
 
   /// Checksum failures of either kind.
   std::uint64_t crcFailures() const { return bad_header_crc + bad_payload_crc; }
@@ -97,10 +97,10 @@ class FrameDecoder {
   DecoderOptions opts_;
   std::vector<std::uint8_t> buf_;  // capacity fixed at construction
   std::size_t cap_;
-  std::size_t pos_ = 0;             // start of unconsumed bytes
-  bool header_ok_ = false;          // the candidate at pos_ passed the header checks
-  FrameHeader header_;              // valid when header_ok_
-  bool skipping_ = false;           // inside a run of skipped bytes (for resync counting)
+  std::size_t pos_ = 0;     // start of unconsumed bytes
+  bool header_ok_ = false;  // the candidate at pos_ passed the header checks
+  FrameHeader header_;      // valid when header_ok_
+  bool skipping_ = false;   // inside a run of skipped bytes (for resync counting)
   std::deque<Frame> queue_;
   std::size_t queued_payload_ = 0;
   Callback callback_;

@@ -101,9 +101,7 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
   }
 
   switch (v.seq) {
-    case SeqEvent::Duplicate:
-      ++st.duplicates;
-      return v;
+    case SeqEvent::Duplicate: ++st.duplicates; return v;
     case SeqEvent::Late:
       ++st.late;
       if (st.lost > 0) --st.lost;
@@ -116,8 +114,7 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
       baseline(s, seq, time_base, tov_ns);
       s.last_rebooted = rebooted;
       return v;
-    default:
-      break;
+    default: break;
   }
 
   // In order or a gap: advance the window, then check the clock.

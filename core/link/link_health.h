@@ -23,9 +23,7 @@ namespace starcal::link {
 
 /// Wrap-aware difference of two 32-bit sequence counters: the signed distance from prev to
 /// now, in (-2^31, 2^31]. seqDelta(0, 0xFFFFFFFF) == 1.
-inline std::int32_t seqDelta(std::uint32_t now, std::uint32_t prev) {
-  return static_cast<std::int32_t>(now - prev);
-}
+inline std::int32_t seqDelta(std::uint32_t now, std::uint32_t prev) { return static_cast<std::int32_t>(now - prev); }
 
 enum class SeqEvent : std::uint8_t {
   First,      ///< first frame of this stream
@@ -39,7 +37,7 @@ enum class SeqEvent : std::uint8_t {
 };
 
 enum class ClockEvent : std::uint8_t {
-  None,             ///< not checked (first, late, duplicate, new session)
+  None,  ///< not checked (first, late, duplicate, new session)
   Ok,
   Backwards,        ///< time of validity lower than the previous frame's
   Jump,             ///< interval differs from sequence-step x period by more than the tolerance
@@ -50,15 +48,14 @@ enum class ClockEvent : std::uint8_t {
 struct Verdict {
   SeqEvent seq = SeqEvent::First;
   ClockEvent clock = ClockEvent::None;
-  std::uint32_t lost = 0;      ///< for Gap: frames missing between the previous and this one
+  std::uint32_t lost = 0;        ///< for Gap: frames missing between the previous and this one
   std::int64_t tov_step_ns = 0;  ///< tov minus the previous frame's tov (when checked)
   /// True when the frame must not be used: it is a duplicate of one already delivered.
   bool drop() const { return seq == SeqEvent::Duplicate; }
   /// True when this frame starts a new time-base segment for the stream.
   bool splitsTimeBase() const {
     return seq == SeqEvent::Reboot || seq == SeqEvent::Restart || clock == ClockEvent::Backwards ||
-           clock == ClockEvent::Jump || clock == ClockEvent::Announced ||
-           clock == ClockEvent::TimeBaseChanged;
+           clock == ClockEvent::Jump || clock == ClockEvent::Announced || clock == ClockEvent::TimeBaseChanged;
   }
 };
 
@@ -70,11 +67,11 @@ struct StreamKey {
 
 /// Counters of one stream. Monotonic except rate_hz, lost and the last_* fields.
 struct StreamStats {
-  std::uint64_t frames = 0;      ///< every frame offered, duplicates included
+  std::uint64_t frames = 0;  ///< every frame offered, duplicates included
   std::uint64_t in_order = 0;
-  std::uint64_t gaps = 0;        ///< gap events
-  std::uint64_t lost = 0;        ///< frames missing now: gap sizes minus late arrivals
-  std::uint64_t late = 0;        ///< reordered frames that filled a gap
+  std::uint64_t gaps = 0;  ///< gap events
+  std::uint64_t lost = 0;  ///< frames missing now: gap sizes minus late arrivals
+  std::uint64_t late = 0;  ///< reordered frames that filled a gap
   std::uint64_t duplicates = 0;
   std::uint64_t reboots = 0;
   std::uint64_t restarts = 0;
@@ -82,9 +79,9 @@ struct StreamStats {
   std::uint64_t clock_jumps = 0;
   std::uint64_t time_discontinuities = 0;  ///< frames with TIME_DISCONTINUITY
   std::uint64_t time_base_changes = 0;
-  std::uint64_t degraded = 0;    ///< frames with DEGRADED
-  double rate_hz = 0.0;          ///< frame rate in device time (tov; receipt time without tov) over the last completed window
-  double period_s = 0.0;         ///< estimated tov interval per sequence step, 0 = unknown
+  std::uint64_t degraded = 0;  ///< frames with DEGRADED
+  double rate_hz = 0.0;   ///< frame rate in device time (tov; receipt time without tov) over the last completed window
+  double period_s = 0.0;  ///< estimated tov interval per sequence step, 0 = unknown
   std::uint32_t last_sequence = 0;
   std::int64_t last_tov_ns = 0;
   std::int64_t last_rx_ns = 0;
@@ -145,7 +142,7 @@ class LinkHealth {
     bool started = false;
     bool last_rebooted = false;
     std::uint8_t time_base = 0;
-    std::uint64_t seen = 0;  // bit k: sequence last_sequence - k was received
+    std::uint64_t seen = 0;                   // bit k: sequence last_sequence - k was received
     std::array<std::int64_t, 64> tov_ring{};  // tov by sequence & 63, for the duplicate test
     double period_ns = 0.0;
     int period_intervals = 0;

@@ -41,7 +41,7 @@ enum class MsgType : std::uint8_t {
   DeviceInfo = 0x05,
   SimTruth = 0x06,
   StarAttitude = 0x07,  ///< since 1.1
-  StarDefine = 0x08,  ///< since 1.1
+  StarDefine = 0x08,    ///< since 1.1
 };
 
 /// Time-base codes (header byte 6). Any other value is passed through as "unknown": such
@@ -55,11 +55,11 @@ inline constexpr std::uint8_t kSimulation = 3;  ///< simulation time, ns since s
 
 /// Header flag bits (header byte 7). Bits 5..7 are reserved: sent as 0, ignored on receipt.
 namespace flag {
-inline constexpr std::uint8_t kSimulated = 1u << 0;       ///< data come from a simulator
-inline constexpr std::uint8_t kPpsLocked = 1u << 1;       ///< device clock disciplined by PPS
+inline constexpr std::uint8_t kSimulated = 1u << 0;          ///< data come from a simulator
+inline constexpr std::uint8_t kPpsLocked = 1u << 1;          ///< device clock disciplined by PPS
 inline constexpr std::uint8_t kTimeDiscontinuity = 1u << 2;  ///< clock stepped before this frame
-inline constexpr std::uint8_t kRebooted = 1u << 3;        ///< sent during the first second after boot
-inline constexpr std::uint8_t kDegraded = 1u << 4;        ///< data valid but of reduced quality
+inline constexpr std::uint8_t kRebooted = 1u << 3;           ///< sent during the first second after boot
+inline constexpr std::uint8_t kDegraded = 1u << 4;           ///< data valid but of reduced quality
 inline constexpr std::uint8_t kDefinedMask = 0x1F;
 }  // namespace flag
 
@@ -95,7 +95,7 @@ inline constexpr std::uint32_t kBuiltInTestFail = 1u << 6;
 
 /// One IMU sample: angle and velocity increments integrated over (previous sample, tov_ns].
 struct ImuSample {
-  std::int64_t tov_ns = 0;  ///< end of the integration interval, absolute, header time base
+  std::int64_t tov_ns = 0;       ///< end of the integration interval, absolute, header time base
   Vec3 dtheta_m = Vec3::Zero();  ///< angle increment, rad, IMU frame m
   Vec3 dvel_m = Vec3::Zero();    ///< velocity increment (specific force integral), m/s, frame m
   std::uint32_t status = 0;      ///< imu_status bits
@@ -133,8 +133,8 @@ namespace star_flag {
 inline constexpr std::uint8_t kIdentified = 1u << 0;
 inline constexpr std::uint8_t kSaturated = 1u << 1;
 inline constexpr std::uint8_t kNearEdge = 1u << 2;
-inline constexpr std::uint8_t kBlended = 1u << 3;   ///< double star or overlapping spots
-inline constexpr std::uint8_t kSuspect = 1u << 4;   ///< moving object, hot pixel, low SNR
+inline constexpr std::uint8_t kBlended = 1u << 3;  ///< double star or overlapping spots
+inline constexpr std::uint8_t kSuspect = 1u << 4;  ///< moving object, hot pixel, low SNR
 inline constexpr std::uint8_t kUsedInSolution = 1u << 5;
 }  // namespace star_flag
 
@@ -153,7 +153,7 @@ inline constexpr std::size_t kStarRecordSize = 38;
 
 /// Message 0x02: the stars of one exposure. Header tov = exposure_mid_ns.
 struct StarList {
-  std::uint32_t frame_counter = 0;  ///< the sensor's own exposure counter
+  std::uint32_t frame_counter = 0;   ///< the sensor's own exposure counter
   std::int64_t exposure_mid_ns = 0;  ///< mid-exposure time, header time base
   std::uint32_t exposure_ns = 0;     ///< exposure duration, 0 = unknown
   std::vector<StarObs> stars;        ///< 0..65535 (bounded by the payload size)
@@ -165,8 +165,8 @@ struct TimeSync {
   std::int64_t tai_ns = 0;     ///< TAI at the same edge, ns since 1970-01-01T00:00:00 TAI
   std::uint32_t pps_counter = 0;
   std::uint32_t accuracy_ns = 0xFFFFFFFFu;  ///< 1-sigma accuracy of tai_ns, 0xFFFFFFFF unknown
-  std::uint8_t reference = 0;  ///< 0 none/free-running, 1 GNSS, 2 PTP, 3 manual
-  std::int8_t tai_minus_utc_s = 0;  ///< leap seconds the device believes in, 0 = unknown
+  std::uint8_t reference = 0;               ///< 0 none/free-running, 1 GNSS, 2 PTP, 3 manual
+  std::int8_t tai_minus_utc_s = 0;          ///< leap seconds the device believes in, 0 = unknown
 };
 inline constexpr std::size_t kTimeSyncSize = 26;
 
@@ -186,8 +186,8 @@ inline constexpr std::uint32_t kCalibrationInvalid = 1u << 9;
 
 /// Message 0x04: device status, text-free. Header tov = time of generation.
 struct DeviceStatus {
-  std::uint32_t health = 0;      ///< health bits
-  std::uint32_t error_code = 0;  ///< device-specific numeric code, 0 = none
+  std::uint32_t health = 0;       ///< health bits
+  std::uint32_t error_code = 0;   ///< device-specific numeric code, 0 = none
   float temperature_degC = 0.0f;  ///< main sensor temperature, degC; NaN = unknown
   std::uint32_t uptime_s = 0;
   std::uint32_t frames_dropped = 0;  ///< frames the device failed to send since boot
@@ -215,9 +215,9 @@ struct DeviceInfo {
 
 /// Message 0x06: simulation truth (only from simulated sources). Header tov = time it holds.
 struct SimTruth {
-  Quat q_n_m = Quat::Identity();  ///< true attitude C_n_m; wire order w, x, y, z
-  Vec3 gyro_bias_m = Vec3::Zero();   ///< rad/s, frame m
-  Vec3 accel_bias_m = Vec3::Zero();  ///< m/s^2, frame m
+  Quat q_n_m = Quat::Identity();      ///< true attitude C_n_m; wire order w, x, y, z
+  Vec3 gyro_bias_m = Vec3::Zero();    ///< rad/s, frame m
+  Vec3 accel_bias_m = Vec3::Zero();   ///< m/s^2, frame m
   Vec3 install_alpha = Vec3::Zero();  ///< installation angles of C_m_s, rad (installationDcm)
 };
 inline constexpr std::size_t kSimTruthSize = 104;
@@ -260,20 +260,21 @@ inline constexpr std::size_t kStarAttitudeSize = 100;  ///< v1.1 payload bytes
 /// Message 0x07 (since 1.1): the attitude of a star tracker that outputs attitude instead of
 /// star vectors. Header tov = exposure_mid_ns.
 struct StarAttitude {
-  std::uint32_t frame_counter = 0;   ///< the sensor's own exposure counter
-  std::int64_t exposure_mid_ns = 0;  ///< mid-exposure time, header time base
-  std::uint32_t exposure_ns = 0;     ///< 0 = unknown
+  std::uint32_t frame_counter = 0;             ///< the sensor's own exposure counter
+  std::int64_t exposure_mid_ns = 0;            ///< mid-exposure time, header time base
+  std::uint32_t exposure_ns = 0;               ///< 0 = unknown
   std::uint8_t frame = attitude_frame::kGcrs;  ///< reference frame c (attitude_frame)
-  std::uint8_t flags = 0;            ///< attitude_flag bits
-  std::uint16_t stars_used = 0;      ///< stars in the solution, 0 = unknown
-  Quat q_c_s = Quat::Identity();     ///< C_c_s (v_c = q v_s q*), unit; wire order w, x, y, z
+  std::uint8_t flags = 0;                      ///< attitude_flag bits
+  std::uint16_t stars_used = 0;                ///< stars in the solution, 0 = unknown
+  Quat q_c_s = Quat::Identity();               ///< C_c_s (v_c = q v_s q*), unit; wire order w, x, y, z
   /// Covariance of the attitude error e, rad^2, in s: C_s_c(measured) = Exp([e x]) C_s_c(true).
   /// Upper triangle xx, xy, xz, yy, yz, zz. A sender with sigmas per axis sends the diagonal.
   std::array<double, 6> cov{};
 };
 
 /// Any v1 message.
-using Message = std::variant<ImuBatch, StarList, TimeSync, DeviceStatus, DeviceInfo, SimTruth, StarDefine, StarAttitude>;
+using Message =
+    std::variant<ImuBatch, StarList, TimeSync, DeviceStatus, DeviceInfo, SimTruth, StarDefine, StarAttitude>;
 
 /// The type code of a message.
 MsgType messageType(const Message& m);

@@ -74,9 +74,12 @@ LinkUrl parseLinkUrl(std::string_view text) {
     std::uint64_t n = 0;
     const bool serial = u.scheme == LinkUrl::Scheme::Serial;
     if (key == "listen" && u.scheme == LinkUrl::Scheme::Tcp) {
-      if (val == "1" || val == "true" || eq == std::string_view::npos) u.listen = true;
-      else if (val == "0" || val == "false") u.listen = false;
-      else fail(text, "listen must be 1 or 0");
+      if (val == "1" || val == "true" || eq == std::string_view::npos)
+        u.listen = true;
+      else if (val == "0" || val == "false")
+        u.listen = false;
+      else
+        fail(text, "listen must be 1 or 0");
     } else if (key == "baud" && serial) {
       if (!parseUint(val, 100'000'000, n) || n == 0) fail(text, "baud must be a positive integer");
       u.baud = static_cast<std::uint32_t>(n);
@@ -87,14 +90,21 @@ LinkUrl parseLinkUrl(std::string_view text) {
       if (val != "1" && val != "2") fail(text, "stop must be 1 or 2");
       u.stop_bits = val == "1" ? 1 : 2;
     } else if (key == "parity" && serial) {
-      if (val == "none") u.parity = 'N';
-      else if (val == "even") u.parity = 'E';
-      else if (val == "odd") u.parity = 'O';
-      else fail(text, "parity must be none, even or odd");
+      if (val == "none")
+        u.parity = 'N';
+      else if (val == "even")
+        u.parity = 'E';
+      else if (val == "odd")
+        u.parity = 'O';
+      else
+        fail(text, "parity must be none, even or odd");
     } else if (key == "flow" && serial) {
-      if (val == "none") u.rts_cts = false;
-      else if (val == "rtscts") u.rts_cts = true;
-      else fail(text, "flow must be none or rtscts");
+      if (val == "none")
+        u.rts_cts = false;
+      else if (val == "rtscts")
+        u.rts_cts = true;
+      else
+        fail(text, "flow must be none or rtscts");
     } else {
       fail(text, "unknown option '" + std::string(key) + "'");
     }
@@ -112,8 +122,8 @@ std::string LinkUrl::toString() const {
     return s;
   }
   const bool v6 = host.find(':') != std::string::npos;
-  std::string s = std::string(scheme == Scheme::Udp ? "udp://" : "tcp://") + (v6 ? "[" + host + "]" : host) +
-                  ":" + std::to_string(port);
+  std::string s = std::string(scheme == Scheme::Udp ? "udp://" : "tcp://") + (v6 ? "[" + host + "]" : host) + ":" +
+                  std::to_string(port);
   if (listen) s += "?listen=1";
   return s;
 }

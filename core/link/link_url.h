@@ -22,12 +22,12 @@ struct LinkUrl {
   std::uint16_t port = 0;          ///< 0 = any free port (listeners only)
   bool listen = false;             ///< tcp: accept instead of connect (udp always binds)
   // serial
-  std::string device;              ///< e.g. /dev/ttyUSB0 or COM3
+  std::string device;  ///< e.g. /dev/ttyUSB0 or COM3
   std::uint32_t baud = 921600;
-  int data_bits = 8;               ///< 5..8
-  char parity = 'N';               ///< 'N', 'E' or 'O'
-  int stop_bits = 1;               ///< 1 or 2
-  bool rts_cts = false;            ///< hardware flow control
+  int data_bits = 8;     ///< 5..8
+  char parity = 'N';     ///< 'N', 'E' or 'O'
+  int stop_bits = 1;     ///< 1 or 2
+  bool rts_cts = false;  ///< hardware flow control
 
   /// Canonical text form; parseLinkUrl(u.toString()) == u.
   std::string toString() const;

@@ -24,7 +24,7 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
 }
 constexpr double kPi = 3.141592653589793;
 constexpr std::size_t kMaxProfile = 360000;  ///< samples of a turn's angle profile (1 h at 100 Hz)
-constexpr double kEdge = 0.1 * units::kDeg;   ///< rad: a turn's start and end, from its angle profile
+constexpr double kEdge = 0.1 * units::kDeg;  ///< rad: a turn's start and end, from its angle profile
 constexpr double kCreep = 10.0;  ///< s: motion that is not a turn (minTurn) by then is motion during the hold
 /// What a step does, for the check texts: "heading +90 deg" (or its label), "turn to ...".
 std::string whatText(const GuidanceStep& st) {
@@ -33,12 +33,15 @@ std::string whatText(const GuidanceStep& st) {
     case GuidanceStep::Kind::Hold: return "hold still";
     case GuidanceStep::Kind::Rotate: {
       if (!st.label.empty()) return st.label;
-      const std::string axis = st.axisName == "z" ? "heading" : st.axisName == "y" ? "roll" : st.axisName == "x" ? "pitch" : "the plan axis";
+      const std::string axis = st.axisName == "z"   ? "heading"
+                               : st.axisName == "y" ? "roll"
+                               : st.axisName == "x" ? "pitch"
+                                                    : "the plan axis";
       return axis + fmt(" %+.0f deg", st.angle * deg);
     }
     case GuidanceStep::Kind::Slew: {
-      std::string t = fmt("turn to pitch %.1f, roll %.1f, heading %.1f deg", st.endAttitude.pitch * deg, st.endAttitude.roll * deg,
-                          st.endAttitude.yaw * deg);
+      std::string t = fmt("turn to pitch %.1f, roll %.1f, heading %.1f deg", st.endAttitude.pitch * deg,
+                          st.endAttitude.roll * deg, st.endAttitude.yaw * deg);
       if (!st.label.empty()) t += " (" + st.label + ")";
       return t;
     }
@@ -65,8 +68,9 @@ Guidance::Guidance(const Plan& plan, Tolerances tol) : tol_(tol) {
     st.start = sp.start;
     st.end = sp.end;
     st.rotation = seg.type != SegmentType::Hold && std::abs(sp.angle) > 1e-9;
-    st.kind = !st.rotation ? GuidanceStep::Kind::Hold
-                           : seg.type == SegmentType::Rotate ? GuidanceStep::Kind::Rotate : GuidanceStep::Kind::Slew;
+    st.kind = !st.rotation                      ? GuidanceStep::Kind::Hold
+              : seg.type == SegmentType::Rotate ? GuidanceStep::Kind::Rotate
+                                                : GuidanceStep::Kind::Slew;
     st.label = seg.label;
     st.axisName = seg.axisName;
     st.endAttitude = sp.endAttitude;
@@ -77,8 +81,7 @@ Guidance::Guidance(const Plan& plan, Tolerances tol) : tol_(tol) {
     if (!st.rotation) {
       st.instruction = fmt("hold still for %.0f s", sp.end - sp.start);
     } else if (seg.type == SegmentType::Rotate) {
-      const std::string what = !seg.label.empty() ? seg.label
-                                                  : axisWord(seg) + fmt(" %+.0f deg", sp.angle * deg);
+      const std::string what = !seg.label.empty() ? seg.label : axisWord(seg) + fmt(" %+.0f deg", sp.angle * deg);
       st.instruction = "rotate " + what + fmt(" at %.0f deg/s now", std::abs(sp.peakRate) * deg);
     } else {
       st.instruction = fmt("turn to pitch %.1f, roll %.1f, heading %.1f deg", sp.endAttitude.pitch * deg,
@@ -140,8 +143,10 @@ double edgeOffset(const std::vector<double>& tau, const std::vector<double>& the
   const double g = (t4 - t1) * r1 / delta;
   double lo = 1.0, hi = 4.0;
   auto f = [](double p) { return (std::pow(4.0, 1.0 / p) - 1.0) * p; };
-  if (g >= f(lo)) hi = lo;
-  else if (g <= f(hi)) lo = hi;
+  if (g >= f(lo))
+    hi = lo;
+  else if (g <= f(hi))
+    lo = hi;
   for (int it = 0; it < 40 && hi - lo > 1e-4; ++it) {
     const double m = 0.5 * (lo + hi);
     (f(m) > g ? lo : hi) = m;
@@ -281,7 +286,8 @@ std::vector<StepCheck> Guidance::onImu(double t, const Vec3& dtheta, double dt) 
       // back-to-back rotations for a window and put the change late.
       const Vec3 rv = turn_.rotvec();
       const bool axisKnown = rv.norm() >= 1.0 * units::kDeg && s.raw > tol_.startRate;
-      const bool deviates = axisKnown && std::acos(std::clamp(s.d.dot(rv) / (s.d.norm() * rv.norm()), -1.0, 1.0)) > tol_.axisSplit;
+      const bool deviates =
+          axisKnown && std::acos(std::clamp(s.d.dot(rv) / (s.d.norm() * rv.norm()), -1.0, 1.0)) > tol_.axisSplit;
       if (deviates) {
         split_.add(s, tol_.startRate, false);
         split_.above += dt;
@@ -522,8 +528,9 @@ StepCheck Guidance::rotationCheck(std::size_t i, const Motion& m, double due) co
   c.anglePlanned = std::abs(s.angle);
   c.ratePlanned = std::abs(s.rate);
   const Vec3 planned = s.axis * s.angle;
-  c.axisErrorAngle = c.angleMeasured > 0 ? std::acos(std::clamp(rv.dot(planned) / (c.angleMeasured * std::abs(s.angle)), -1.0, 1.0))
-                                         : kPi;
+  c.axisErrorAngle = c.angleMeasured > 0
+                         ? std::acos(std::clamp(rv.dot(planned) / (c.angleMeasured * std::abs(s.angle)), -1.0, 1.0))
+                         : kPi;
   const double angErr = c.angleMeasured - std::abs(s.angle);
   const double rateErr = c.peakRate - std::abs(s.rate);
   std::string warn;
@@ -534,7 +541,8 @@ StepCheck Guidance::rotationCheck(std::size_t i, const Motion& m, double due) co
   if (c.axisOff) warn += fmt(" axis off by %.1f deg (or the wrong sense);", c.axisErrorAngle * deg);
   if (c.rateOff) warn += fmt(" peak rate %.1f deg/s instead of %.1f deg/s;", c.peakRate * deg, std::abs(s.rate) * deg);
   c.ok = warn.empty();
-  c.text = fmt("step %.0f (rotation): %.2f deg, axis error %.1f deg", i + 1.0, c.angleMeasured * deg, c.axisErrorAngle * deg) +
+  c.text = fmt("step %.0f (rotation): %.2f deg, axis error %.1f deg", i + 1.0, c.angleMeasured * deg,
+               c.axisErrorAngle * deg) +
            fmt(", peak %.1f deg/s", c.peakRate * deg) + timingText(c.timingOffset);
   if (!c.ok) c.text += " - WARNING: not done as planned:" + warn.substr(0, warn.size() - 1);
   return c;
@@ -590,8 +598,8 @@ std::string Guidance::instructionNow(std::size_t i) const {
   const Euler now = dcmToEuler(C_now_);
   const double dyaw = std::remainder(st.endAttitude.yaw - now.yaw, 2.0 * units::kPi);
   char buf[128];
-  std::snprintf(buf, sizeof buf, " (now pitch %.1f, roll %.1f, heading %.1f deg: heading %+.1f deg to go)", now.pitch * deg,
-                now.roll * deg, now.yaw * deg, dyaw * deg);
+  std::snprintf(buf, sizeof buf, " (now pitch %.1f, roll %.1f, heading %.1f deg: heading %+.1f deg to go)",
+                now.pitch * deg, now.roll * deg, now.yaw * deg, dyaw * deg);
   return st.instruction + buf;
 }
 
@@ -599,7 +607,8 @@ double Guidance::startsIn(int step, double t) const {
   const GuidanceState g = state(t);
   if (step <= g.step || step >= g.stepCount) return 0.0;
   double in = g.remaining;
-  for (int i = g.step + 1; i < step; ++i) in += steps_[static_cast<std::size_t>(i)].end - steps_[static_cast<std::size_t>(i)].start;
+  for (int i = g.step + 1; i < step; ++i)
+    in += steps_[static_cast<std::size_t>(i)].end - steps_[static_cast<std::size_t>(i)].start;
   return in;
 }
 
@@ -613,11 +622,16 @@ std::vector<ObservabilityStatus> observabilityStatus(const StateVec& sigma0, con
     const std::string name(kStateNames[i]);
     if (!s.observable) {
       std::string hint;
-      if (name == "alpha_z" || name == "phi_U") hint = "rotate about a second axis";
-      else if (name.rfind("alpha", 0) == 0) hint = "wait for more star frames";
-      else if (name.rfind("eps", 0) == 0) hint = "hold still longer, then rotate heading";
-      else if (name.rfind("nabla", 0) == 0) hint = "tilt (roll) the IMU to separate it from the attitude error";
-      else hint = "keep the session running";
+      if (name == "alpha_z" || name == "phi_U")
+        hint = "rotate about a second axis";
+      else if (name.rfind("alpha", 0) == 0)
+        hint = "wait for more star frames";
+      else if (name.rfind("eps", 0) == 0)
+        hint = "hold still longer, then rotate heading";
+      else if (name.rfind("nabla", 0) == 0)
+        hint = "tilt (roll) the IMU to separate it from the attitude error";
+      else
+        hint = "keep the session running";
       s.text = name + " not observable yet: " + hint;
     } else {
       s.text = name + fmt(" observable (sigma reduced %.1f-fold)", s.degree);

@@ -26,14 +26,14 @@ struct GuidanceStep {
   int segment = 0;
   double start = 0.0, end = 0.0;  ///< s, engine time
   Kind kind = Kind::Hold;
-  std::string label;              ///< the segment's label, "" when none
-  std::string axisName;           ///< Rotate: "x", "y", "z" or "vector"
-  Euler endAttitude;              ///< attitude when the step ends
+  std::string label;     ///< the segment's label, "" when none
+  std::string axisName;  ///< Rotate: "x", "y", "z" or "vector"
+  Euler endAttitude;     ///< attitude when the step ends
   bool rotation = false;
-  Vec3 axis = Vec3::UnitZ();      ///< body axis (rotations)
-  double angle = 0.0;             ///< rad, signed
-  double rate = 0.0;              ///< rad/s, peak planned
-  std::string instruction;        ///< "rotate heading +90 deg at 15 deg/s now" / "hold still"
+  Vec3 axis = Vec3::UnitZ();  ///< body axis (rotations)
+  double angle = 0.0;         ///< rad, signed
+  double rate = 0.0;          ///< rad/s, peak planned
+  std::string instruction;    ///< "rotate heading +90 deg at 15 deg/s now" / "hold still"
 };
 
 /// Result of checking one finished step against the gyros.
@@ -44,29 +44,29 @@ struct StepCheck {
   double axisErrorAngle = 0.0;  ///< rad between measured and planned axis (rotations)
   double peakRate = 0.0;        ///< rad/s measured
   // What failed (all false when ok), with the planned values and the hold limit, so a GUI can word it.
-  bool moved = false;           ///< a hold turned more than holdLimit
+  bool moved = false;  ///< a hold turned more than holdLimit
   bool angleOff = false, axisOff = false, rateOff = false;
   double anglePlanned = 0.0, ratePlanned = 0.0, holdLimit = 0.0;  ///< rad, rad/s, rad
-  std::string text;             ///< what was found, and the warning when not ok
+  std::string text;                                               ///< what was found, and the warning when not ok
   // From the detected turns (docs/live.md, section 3).
-  bool skipped = false;         ///< not seen: a turn matching a later step (seenStep) came instead
-  bool unexpected = false;      ///< a turn matching no step of the plan (step: the one expected)
-  int seenStep = -1;            ///< skipped: the step the turn seen matched
+  bool skipped = false;           ///< not seen: a turn matching a later step (seenStep) came instead
+  bool unexpected = false;        ///< a turn matching no step of the plan (step: the one expected)
+  int seenStep = -1;              ///< skipped: the step the turn seen matched
   double start = 0.0, end = 0.0;  ///< s: the detected turn, or the part of a hold checked
-  double timingOffset = 0.0;    ///< s, rotations: detected start minus when it was due (+ late)
-  double planOffset = 0.0;      ///< s, rotations: detected start minus the plan's nominal start
-  Vec3 rotation = Vec3::Zero(); ///< rad, measured rotation vector (body axes), rotations
+  double timingOffset = 0.0;      ///< s, rotations: detected start minus when it was due (+ late)
+  double planOffset = 0.0;        ///< s, rotations: detected start minus the plan's nominal start
+  Vec3 rotation = Vec3::Zero();   ///< rad, measured rotation vector (body axes), rotations
 };
 
 struct GuidanceState {
-  int step = -1;          ///< index into steps(), -1 before the first
+  int step = -1;  ///< index into steps(), -1 before the first
   int stepCount = 0;
-  double remaining = 0.0; ///< s until the current step ends
+  double remaining = 0.0;  ///< s until the current step ends
   std::string instruction;
-  std::string next;       ///< the next step's instruction, "" at the last step
-  bool turning = false;   ///< a turn is being detected now (step: the rotation expected)
-  bool due = false;       ///< step is a rotation whose hold is over and no turn has started yet
-  double overdue = 0.0;   ///< s since that rotation became due (0 unless due)
+  std::string next;      ///< the next step's instruction, "" at the last step
+  bool turning = false;  ///< a turn is being detected now (step: the rotation expected)
+  bool due = false;      ///< step is a rotation whose hold is over and no turn has started yet
+  double overdue = 0.0;  ///< s since that rotation became due (0 unless due)
   /// The attitude now, from the engine (setAttitude); unset before the alignment. A slew's
   /// instruction then also says where the IMU stands and the heading change that is left: the
   /// plan's targets are absolute (a point_at target comes from the sky), and the table stands at
@@ -80,21 +80,21 @@ class Guidance {
   struct Tolerances {
     double angleAbs = 5.0 * 0.017453292519943295;  ///< rad: an operator or a turntable is a few deg off
     double angleRel = 0.1;
-    double axis = 5.0 * 0.017453292519943295;      ///< rad
+    double axis = 5.0 * 0.017453292519943295;  ///< rad
     double rateRel = 0.2;
     double holdMotion = 0.5 * 0.017453292519943295;  ///< rad turned during a hold
-    double margin = 1.0;                           ///< s around a detected turn left out of the holds
+    double margin = 1.0;                             ///< s around a detected turn left out of the holds
     // Turn detection, on the rate averaged over `smoothing` s (Earth rate removed by the caller).
-    double startRate = 0.5 * 0.017453292519943295;  ///< rad/s: a turn starts above this ...
-    double startPersist = 0.2;                     ///< s ... once it has been above it this long
-    double stopRate = 0.2 * 0.017453292519943295;   ///< rad/s: a turn ends when the rate averaged
-    double settle = 1.0;                           ///< over the last settle s is below stopRate
-                                                   ///< (and the moving average below startRate)
-    double smoothing = 0.1;                        ///< s, moving average of the rate
-    double minTurn = 5.0 * 0.017453292519943295;    ///< rad: a shorter turn is motion during a hold
-                                                   ///< (at most half the smallest planned rotation)
-    double axisSplit = 20.0 * 0.017453292519943295; ///< rad: the rate axis turning this far for
-                                                   ///< startPersist s starts a new turn (back-to-back rotations)
+    double startRate = 0.5 * 0.017453292519943295;   ///< rad/s: a turn starts above this ...
+    double startPersist = 0.2;                       ///< s ... once it has been above it this long
+    double stopRate = 0.2 * 0.017453292519943295;    ///< rad/s: a turn ends when the rate averaged
+    double settle = 1.0;                             ///< over the last settle s is below stopRate
+                                                     ///< (and the moving average below startRate)
+    double smoothing = 0.1;                          ///< s, moving average of the rate
+    double minTurn = 5.0 * 0.017453292519943295;     ///< rad: a shorter turn is motion during a hold
+                                                     ///< (at most half the smallest planned rotation)
+    double axisSplit = 20.0 * 0.017453292519943295;  ///< rad: the rate axis turning this far for
+                                                     ///< startPersist s starts a new turn (back-to-back rotations)
   };
   explicit Guidance(const Plan& resolvedPlan);
   Guidance(const Plan& resolvedPlan, Tolerances tol);
@@ -162,7 +162,7 @@ class Guidance {
   StepCheck holdCheck(std::size_t i) const;
   StepCheck rotationCheck(std::size_t i, const Motion& m, double due) const;
   std::size_t nextRotation(std::size_t from) const;
-  double dueTime(std::size_t i) const;   ///< when step i is due from the detected progress
+  double dueTime(std::size_t i) const;  ///< when step i is due from the detected progress
   double planEnd() const;
   bool matches(std::size_t i, const Vec3& rv, bool& axisOk, bool& angleOk) const;
 
@@ -173,9 +173,9 @@ class Guidance {
   std::deque<Sample> window_;
   Mode mode_ = Mode::Idle;
   Motion cand_, turn_, split_;
-  std::deque<Sample> tail_;  ///< after the turn's last sample above startRate
+  std::deque<Sample> tail_;     ///< after the turn's last sample above startRate
   double creptUntil_ = -1e300;  ///< s, slow motion in the tail taken into the turn up to here
-  bool committed_ = false;  ///< turn_ has reached minTurn
+  bool committed_ = false;      ///< turn_ has reached minTurn
   // progress
   std::size_t nextRot_ = npos;  ///< the rotation step expected next
   long lastRot_ = -1;           ///< the last rotation step done (or skipped past)

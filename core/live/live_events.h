@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <vector>
 #include <variant>
+#include <vector>
 
 #include "engine.h"
 
@@ -22,13 +22,13 @@ namespace starcal::live {
 
 /// ImuEvent::flags bits.
 namespace imu_flag {
-inline constexpr std::uint32_t kBridged = 1u << 0;        ///< made up over a gap (rates interpolated across it)
+inline constexpr std::uint32_t kBridged = 1u << 0;          ///< made up over a gap (rates interpolated across it)
 inline constexpr std::uint32_t kAssumedInterval = 1u << 1;  ///< dt is the nominal period (first sample, after a split)
-inline constexpr std::uint32_t kDeviceFault = 1u << 2;    ///< the device flagged the sample (status bits)
+inline constexpr std::uint32_t kDeviceFault = 1u << 2;      ///< the device flagged the sample (status bits)
 }  // namespace imu_flag
 
 struct ImuEvent {
-  ImuSample sample;        ///< t, dt in s; increments in rad and m/s, frame m
+  ImuSample sample;         ///< t, dt in s; increments in rad and m/s, frame m
   std::uint32_t flags = 0;  ///< imu_flag bits
   /// kBridged samples: 1-sigma of the made-up rate as a vector in m, rad/s (the rate change
   /// across the gap over sqrt(12)): the error lies along the change (a turn starting or ending
@@ -44,21 +44,21 @@ struct Spot {
   std::int64_t track = 0;    ///< the sender's track id (its catalogue_id field), 0 = none
 };
 struct StarEvent {
-  StarFrame frame;  ///< measured r_s with their reference directions r_n at frame.t
+  StarFrame frame;                    ///< measured r_s with their reference directions r_n at frame.t
   std::vector<Spot> spots;            ///< unidentified spots of the same exposure
   std::optional<std::int64_t> taiNs;  ///< TAI of frame.t when the source's clock is related to TAI
 };
 struct VelocityEvent {
-  double t = 0.0;           ///< s
+  double t = 0.0;             ///< s
   Vec3 v_ref = Vec3::Zero();  ///< m/s, n frame (zero on a static base)
-  double sigma = 1e-3;      ///< m/s, 1-sigma per axis
+  double sigma = 1e-3;        ///< m/s, 1-sigma per axis
 };
 /// Simulation truth (only from simulated sources).
 struct TruthEvent {
   double t = 0.0;
-  Mat3 C_n_m = Mat3::Identity();   ///< true attitude at t
-  Vec3 gyroBias = Vec3::Zero();    ///< rad/s
-  Vec3 accelBias = Vec3::Zero();   ///< m/s^2
+  Mat3 C_n_m = Mat3::Identity();     ///< true attitude at t
+  Vec3 gyroBias = Vec3::Zero();      ///< rad/s
+  Vec3 accelBias = Vec3::Zero();     ///< m/s^2
   Vec3 installation = Vec3::Zero();  ///< alpha, rad
 };
 /// Something the operator should see: gaps, splits, warnings, the stop reason.

@@ -74,7 +74,8 @@ void EngineFeeder::inflateForGap() {
   const double fl = opt_.bridgeRateSigma * bridgedTime_;
   const Mat3 Se = v_n * v_n.transpose() + Mat3::Identity() * (fl * fl);
   StateMat q = StateMat::Zero();
-  q.topLeftCorner<6, 6>() = bridgedGapCovariance(Se, bridgedTime_, -gravityN(engine_->config().site));  // f: up g, static base
+  q.topLeftCorner<6, 6>() =
+      bridgedGapCovariance(Se, bridgedTime_, -gravityN(engine_->config().site));  // f: up g, static base
   engine_->inflateCovarianceMatrix(q);
   bridgedTime_ = 0.0;
   bridgedAngle_.setZero();
@@ -88,7 +89,8 @@ bool EngineFeeder::aligning(const Event& ev) {
       const Vec3 dth = im->sample.dtheta - aligner_->staticRate() * im->sample.dt;
       for (const StepCheck& c : guidance_->onImu(im->sample.t, dth, im->sample.dt)) {
         if (!c.ok) ++stepWarnings_;
-        message(c.ok ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning, c.ok ? "step_ok" : "step_not_as_planned", c.text);
+        message(c.ok ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning,
+                c.ok ? "step_ok" : "step_not_as_planned", c.text);
       }
     }
     std::optional<AlignmentResult> r = aligner_->fallback();
@@ -133,7 +135,8 @@ StarEvent EngineFeeder::identifySpots(const StarEvent& st) {
     prior = p;
   }
   StarEvent out = st;
-  const StarIdentifier::Result r = identifier_->identify(FrameTime{st.frame.t, st.taiNs}, st.spots, prior ? &*prior : nullptr);
+  const StarIdentifier::Result r =
+      identifier_->identify(FrameTime{st.frame.t, st.taiNs}, st.spots, prior ? &*prior : nullptr);
   out.frame.stars.insert(out.frame.stars.end(), r.stars.begin(), r.stars.end());
   out.spots.clear();
   return out;
@@ -159,18 +162,20 @@ void EngineFeeder::onEvent(const Event& evIn) {
     if (guidance_) {
       guidance_->setAttitude(engine_->attitude());
       // The gyros also see the Earth's rotation (15 deg/h): take it out before checking the plan.
-      const Vec3 dth = im->sample.dtheta - engine_->attitude().transpose() * earthRateN(engine_->config().site) * im->sample.dt;
+      const Vec3 dth =
+          im->sample.dtheta - engine_->attitude().transpose() * earthRateN(engine_->config().site) * im->sample.dt;
       for (const StepCheck& c : guidance_->onImu(im->sample.t, dth, im->sample.dt)) {
         if (!c.ok) ++stepWarnings_;
-        message(c.ok ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning, c.ok ? "step_ok" : "step_not_as_planned",
-                c.text);
+        message(c.ok ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning,
+                c.ok ? "step_ok" : "step_not_as_planned", c.text);
         const GuidanceState g = guidance_->state(im->sample.t);
         if (!g.next.empty() || g.step + 1 < g.stepCount) {
           if (c.step + 1 < g.stepCount) {
             char buf[64];
             std::snprintf(buf, sizeof buf, "step %d/%d in %.0f s: ", c.step + 2, g.stepCount,
                           guidance_->startsIn(c.step + 1, im->sample.t));
-            message(StatusEvent::Severity::Info, "next_step", buf + guidance_->instructionNow(static_cast<std::size_t>(c.step + 1)));
+            message(StatusEvent::Severity::Info, "next_step",
+                    buf + guidance_->instructionNow(static_cast<std::size_t>(c.step + 1)));
           }
         }
       }
@@ -240,9 +245,10 @@ json EngineFeeder::summaryJson(const json& link) const {
   j["observability"] = o;
   j["bridged_imu_samples"] = bridged_;
   const Estimate e = engine_->estimate();
-  j["time_offset"] = e.hasTimeOffset ? json{{"estimated", true}, {"star_minus_imu_ms", e.timeOffset * 1e3},
-                                            {"sigma_ms", e.timeOffsetSigma * 1e3}}
-                                     : json{{"estimated", false}};
+  j["time_offset"] =
+      e.hasTimeOffset
+          ? json{{"estimated", true}, {"star_minus_imu_ms", e.timeOffset * 1e3}, {"sigma_ms", e.timeOffsetSigma * 1e3}}
+          : json{{"estimated", false}};
   j["attitude_updates"] = {{"used", r.counters.attitudesUsed}, {"rejected", r.counters.attitudesRejected}};
   j["identification"] = identifier_ ? identifier_->toJson() : json(nullptr);
   return j;

@@ -35,7 +35,7 @@ struct FeederOptions {
   /// engine starts at the star frame that completes the alignment; events before it only align.
   bool alignFromData = false;
   AlignmentOptions alignment{};
-  std::size_t maxMessages = 10000;      ///< messages kept for takeMessages()
+  std::size_t maxMessages = 10000;  ///< messages kept for takeMessages()
   /// Called after every star update with the frame and the engine's answer per star (the
   /// innovations a live plot shows); may be empty.
   std::function<void(const StarFrame&, const std::vector<UpdateInfo>&)> onStarUpdate{};

@@ -42,7 +42,8 @@ json LatencyHistogram::toJson() const {
 class LivePipeline::Sink : public EventSink {
  public:
   Sink(LivePipeline& p)
-      : p_(p), rec_(p.opt_.historyInterval, p.opt_.maxHistoryRows, p.opt_.keepInnovations, p.opt_.onRow, p.opt_.onInnovation),
+      : p_(p),
+        rec_(p.opt_.historyInterval, p.opt_.maxHistoryRows, p.opt_.keepInnovations, p.opt_.onRow, p.opt_.onInnovation),
         traj_(p.sc_.plan) {}
 
   void onEvent(const Event& e) override {
@@ -114,13 +115,13 @@ json LivePipeline::header(const Scenario& sc, const LiveOptions& lo, const std::
 
 LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(header), opt_(std::move(opt)) {
   jsonu::object(header, "recording header");
-  if (!jsonu::has(header, "scenario")) throw InputError("recording header.scenario: expected the scenario object (field is missing)");
+  if (!jsonu::has(header, "scenario"))
+    throw InputError("recording header.scenario: expected the scenario object (field is missing)");
   const Scenario sc = Scenario::fromJson(header.at("scenario"), "recording.scenario");
   // The header's seed (older recordings) is kept for the record only: nothing here simulates.
   seed_ = header.contains("seed") && header["seed"].is_number_unsigned() ? header["seed"].get<std::uint64_t>() : 0;
-  const LiveOptions lo =
-      LiveOptions::fromJson(jsonu::has(header, "live_options") ? header.at("live_options") : json(json::object()),
-                            "recording.live_options");
+  const LiveOptions lo = LiveOptions::fromJson(
+      jsonu::has(header, "live_options") ? header.at("live_options") : json(json::object()), "recording.live_options");
   sc_ = sky::resolvedPointing(sc);  // the plan as the guidance follows it
   FeederOptions fo = opt_.feeder;
   fo.onStarUpdate = [this](const StarFrame& f, const std::vector<UpdateInfo>& infos) {

@@ -32,7 +32,7 @@ struct PipelineOptions {
   /// Called for every history row / innovation as it is produced; may be empty.
   std::function<void(const HistoryRow&)> onRow;
   std::function<void(const InnovationRow&)> onInnovation;
-  FeederOptions feeder;                ///< its onStarUpdate is taken by the pipeline
+  FeederOptions feeder;  ///< its onStarUpdate is taken by the pipeline
 };
 
 /// Chunk latency (arrival to the end of its processing) in 0.01 ms bins up to 100 ms.

@@ -39,19 +39,21 @@ json LiveOptions::toJson() const {
 LiveOptions LiveOptions::fromJson(const json& j, const std::string& w) {
   using namespace jsonu;
   object(j, w);
-  onlyKeys(j, {"max_bridge_samples", "reorder_window_ms", "reorder_max_frames", "zero_velocity_interval_s",
-               "zero_velocity_sigma_m_s", "fallback_star_sigma_rad", "max_star_lag_s", "max_star_latency_s",
-               "map_star_times", "time_sync_window", "time_sync_outlier_sigma", "time_sync_outlier_floor_ns",
-               "time_sync_unknown_accuracy_ns", "time_sync_restart_after_outliers", "time_sync_prior_drift_ppm",
-               "star_noise_rad"},
-           w);
+  onlyKeys(
+      j,
+      {"max_bridge_samples", "reorder_window_ms", "reorder_max_frames", "zero_velocity_interval_s",
+       "zero_velocity_sigma_m_s", "fallback_star_sigma_rad", "max_star_lag_s", "max_star_latency_s", "map_star_times",
+       "time_sync_window", "time_sync_outlier_sigma", "time_sync_outlier_floor_ns", "time_sync_unknown_accuracy_ns",
+       "time_sync_restart_after_outliers", "time_sync_prior_drift_ppm", "star_noise_rad"},
+      w);
   LiveOptions o;
   auto integer = [&](const char* k, std::uint64_t dflt, std::uint64_t hi) {
     const std::uint64_t v = uintOr(j, k, w, dflt);
     if (v > hi) fail(w + "." + k, "an integer from 0 to " + std::to_string(hi), &j.at(k));
     return v;
   };
-  o.maxBridgeSamples = static_cast<int>(integer("max_bridge_samples", static_cast<std::uint64_t>(o.maxBridgeSamples), 1000000));
+  o.maxBridgeSamples =
+      static_cast<int>(integer("max_bridge_samples", static_cast<std::uint64_t>(o.maxBridgeSamples), 1000000));
   o.reorderWindowNs = static_cast<std::int64_t>(std::llround(
       std::clamp(numberOr(j, "reorder_window_ms", w, static_cast<double>(o.reorderWindowNs) * 1e-6), -1.0, 1e7) * 1e6));
   o.reorderMaxFrames = static_cast<std::size_t>(integer("reorder_max_frames", o.reorderMaxFrames, 1000000));
@@ -78,14 +80,17 @@ void LiveOptions::validate(const std::string& w) const {
   if (!(maxBridgeSamples >= 0 && maxBridgeSamples <= 1000000)) bad("max_bridge_samples", "0 to 1000000 samples");
   if (!(reorderWindowNs >= 0 && reorderWindowNs <= 10'000'000'000LL)) bad("reorder_window_ms", "0 to 10000 ms");
   if (!(reorderMaxFrames >= 1 && reorderMaxFrames <= 100000)) bad("reorder_max_frames", "1 to 100000 frames");
-  if (!(zeroVelocityInterval >= 0 && zeroVelocityInterval <= 3600)) bad("zero_velocity_interval_s", "0 (none) to 3600 s");
+  if (!(zeroVelocityInterval >= 0 && zeroVelocityInterval <= 3600))
+    bad("zero_velocity_interval_s", "0 (none) to 3600 s");
   if (!(zeroVelocitySigma > 0 && zeroVelocitySigma <= 10)) bad("zero_velocity_sigma_m_s", "a sigma in (0, 10] m/s");
   if (!(fallbackStarSigma > 0 && fallbackStarSigma <= 0.1)) bad("fallback_star_sigma_rad", "a sigma in (0, 0.1] rad");
   if (!(maxStarLag > 0 && maxStarLag <= 3600)) bad("max_star_lag_s", "a lag in (0, 3600] s");
   if (!(maxStarLatency >= 0 && maxStarLatency <= 60)) bad("max_star_latency_s", "a latency from 0 to 60 s");
   if (!(timeSync.window >= 1 && timeSync.window <= 100000)) bad("time_sync_window", "1 to 100000 pairs");
-  if (!(timeSync.outlierSigma > 0 && timeSync.outlierSigma <= 1000)) bad("time_sync_outlier_sigma", "a factor in (0, 1000]");
-  if (!(timeSync.outlierFloorNs >= 0 && timeSync.outlierFloorNs <= 1e12)) bad("time_sync_outlier_floor_ns", "0 to 1e12 ns");
+  if (!(timeSync.outlierSigma > 0 && timeSync.outlierSigma <= 1000))
+    bad("time_sync_outlier_sigma", "a factor in (0, 1000]");
+  if (!(timeSync.outlierFloorNs >= 0 && timeSync.outlierFloorNs <= 1e12))
+    bad("time_sync_outlier_floor_ns", "0 to 1e12 ns");
   if (!(timeSync.unknownAccuracyNs > 0 && timeSync.unknownAccuracyNs <= 1e12))
     bad("time_sync_unknown_accuracy_ns", "a sigma in (0, 1e12] ns");
   if (!(timeSync.restartAfterOutliers >= 1 && timeSync.restartAfterOutliers <= 1000))
@@ -223,7 +228,8 @@ std::string LiveSession::screen(lk::Frame& f) {
   if (dropped > 0) {
     ++c_.frames_with_rejected_values;
     if (c_.frames_with_rejected_values <= 10) {
-      std::snprintf(buf, sizeof buf, "%s frame %u: %zu ", lk::messageTypeName(f.header.type), f.header.sequence, dropped);
+      std::snprintf(buf, sizeof buf, "%s frame %u: %zu ", lk::messageTypeName(f.header.type), f.header.sequence,
+                    dropped);
       status(StatusEvent::Severity::Warning, "values_rejected",
              buf + what + (c_.frames_with_rejected_values == 10 ? " (further ones are only counted)" : ""));
     }
@@ -267,8 +273,7 @@ void LiveSession::onFrame(lk::Frame& f) {
       imuSource_ = h.source_id;
       imuTimeBase_ = h.time_base;
       const bool restart = v.seq == lk::SeqEvent::First || v.seq == lk::SeqEvent::Reboot ||
-                           v.seq == lk::SeqEvent::Restart || v.seq == lk::SeqEvent::Ignored ||
-                           v.splitsTimeBase();
+                           v.seq == lk::SeqEvent::Restart || v.seq == lk::SeqEvent::Ignored || v.splitsTimeBase();
       if (restart || !imuStarted_) {
         releaseHeld(rx_, true);
         if (stopped_) return;
@@ -295,8 +300,10 @@ void LiveSession::onFrame(lk::Frame& f) {
       // An attitude frame takes the star list's path (clock mapping, latency, staleness) with no stars.
       const auto* att = std::get_if<lk::StarAttitude>(&f.message);
       static const lk::StarList kNoStars;
-      if (att) ++c_.attitude_frames;
-      else ++c_.star_frames;
+      if (att)
+        ++c_.attitude_frames;
+      else
+        ++c_.star_frames;
       const lk::StarList& sl = att ? kNoStars : std::get<lk::StarList>(f.message);
       c_.stars_received += sl.stars.size();
       if (!haveSample_ && h.time_base != lk::time_base::kSimulation) {
@@ -315,9 +322,11 @@ void LiveSession::onFrame(lk::Frame& f) {
       if (haveSample_ && t < tsub(releasedEng_, periodNs_ / 2)) {
         ++c_.star_frames_stale;
         char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "%s frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
-                      att ? "attitude" : "star", att ? att->frame_counter : sl.frame_counter, static_cast<double>(tsub(lastEng_, t)) * 1e-9, opt_.maxStarLatency);
+        std::snprintf(
+            buf, sizeof buf,
+            "%s frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
+            att ? "attitude" : "star", att ? att->frame_counter : sl.frame_counter,
+            static_cast<double>(tsub(lastEng_, t)) * 1e-9, opt_.maxStarLatency);
         status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
         break;
       }
@@ -374,7 +383,8 @@ void LiveSession::onFrame(lk::Frame& f) {
       if (di.name != deviceName_ || di.firmware_version != deviceFw_) {
         deviceName_ = di.name;
         deviceFw_ = di.firmware_version;
-        status(StatusEvent::Severity::Info, "device_info", "device \"" + deviceName_ + "\", firmware \"" + deviceFw_ + "\"");
+        status(StatusEvent::Severity::Info, "device_info",
+               "device \"" + deviceName_ + "\", firmware \"" + deviceFw_ + "\"");
       }
       break;
     }
@@ -385,7 +395,8 @@ void LiveSession::onFrame(lk::Frame& f) {
     default: break;
   }
   // Remember the settled period of regular streams for the next split.
-  if (const lk::StreamStats* st = health_.stream(key); st && st->period_s > 0) clocks_[key].period_ns = st->period_s * 1e9;
+  if (const lk::StreamStats* st = health_.stream(key); st && st->period_s > 0)
+    clocks_[key].period_ns = st->period_s * 1e9;
 }
 
 std::int64_t LiveSession::mapTime(const lk::FrameHeader& h, const lk::Verdict& v) {
@@ -402,8 +413,9 @@ std::int64_t LiveSession::mapTime(const lk::FrameHeader& h, const lk::Verdict& v
       sc.offset_ns = imuOffset_;
     }
     char buf[160];
-    std::snprintf(buf, sizeof buf, "clock step on stream %s/%u: %.6f s; later times shifted", lk::messageTypeName(h.type),
-                  h.source_id, static_cast<double>(v.tov_step_ns) * 1e-9 - d * sc.period_ns * 1e-9);
+    std::snprintf(buf, sizeof buf, "clock step on stream %s/%u: %.6f s; later times shifted",
+                  lk::messageTypeName(h.type), h.source_id,
+                  static_cast<double>(v.tov_step_ns) * 1e-9 - d * sc.period_ns * 1e-9);
     status(StatusEvent::Severity::Warning, "clock_step", buf);
   }
   return tsub(h.tov_ns, sc.offset_ns);
@@ -421,12 +433,13 @@ void LiveSession::onTimeSync(const lk::FrameHeader& h, const lk::Verdict& v, con
   if (!inserted && v.splitsTimeBase() && v.seq != lk::SeqEvent::First && s.fit.ready()) {
     s.fit.reset();
     ++s.resets;
-    std::snprintf(buf, sizeof buf, "source %u: clock relation to TAI reset (%s); re-established from the next TIME_SYNC pairs",
+    std::snprintf(buf, sizeof buf,
+                  "source %u: clock relation to TAI reset (%s); re-established from the next TIME_SYNC pairs",
                   h.source_id,
-                  v.seq == lk::SeqEvent::Reboot                   ? "device reboot"
-                  : v.seq == lk::SeqEvent::Restart                ? "counter restart"
-                  : v.clock == lk::ClockEvent::TimeBaseChanged    ? "time-base change"
-                                                                  : "clock step");
+                  v.seq == lk::SeqEvent::Reboot                ? "device reboot"
+                  : v.seq == lk::SeqEvent::Restart             ? "counter restart"
+                  : v.clock == lk::ClockEvent::TimeBaseChanged ? "time-base change"
+                                                               : "clock step");
     syncWarning(s, "time_sync_reset", buf);
   }
   s.timeBase = h.time_base;
@@ -438,17 +451,19 @@ void LiveSession::onTimeSync(const lk::FrameHeader& h, const lk::Verdict& v, con
   const PairResult r = s.fit.add(ts);
   if (r.kind == PairResult::Kind::Outlier) {
     ++s.outliers;
-    std::snprintf(buf, sizeof buf,
-                  "source %u: TIME_SYNC pair (PPS %u) disagrees with the clock fit by %.3f us (tolerance %.3f us): not used",
-                  h.source_id, ts.pps_counter, r.residualNs * 1e-3, r.toleranceNs * 1e-3);
+    std::snprintf(
+        buf, sizeof buf,
+        "source %u: TIME_SYNC pair (PPS %u) disagrees with the clock fit by %.3f us (tolerance %.3f us): not used",
+        h.source_id, ts.pps_counter, r.residualNs * 1e-3, r.toleranceNs * 1e-3);
     syncWarning(s, "time_sync_outlier", buf);
   } else if (r.kind == PairResult::Kind::Restarted) {
     ++s.outliers;
     ++s.restarts;
-    std::snprintf(buf, sizeof buf,
-                  "source %u: %d consecutive TIME_SYNC pairs agree with each other but not with the clock fit (by %.6f s): "
-                  "the clock relation changed without an announced step; fit restarted from them",
-                  h.source_id, opt_.timeSync.restartAfterOutliers, r.residualNs * 1e-9);
+    std::snprintf(
+        buf, sizeof buf,
+        "source %u: %d consecutive TIME_SYNC pairs agree with each other but not with the clock fit (by %.6f s): "
+        "the clock relation changed without an announced step; fit restarted from them",
+        h.source_id, opt_.timeSync.restartAfterOutliers, r.residualNs * 1e-9);
     syncWarning(s, "time_sync_reset", buf);
   }
   if (r.leapMismatch) {
@@ -456,7 +471,8 @@ void LiveSession::onTimeSync(const lk::FrameHeader& h, const lk::Verdict& v, con
     if (!s.leapWarned || s.leapWarnedValue != ts.tai_minus_utc_s) {
       s.leapWarned = true;
       s.leapWarnedValue = ts.tai_minus_utc_s;
-      std::snprintf(buf, sizeof buf, "source %u: device says TAI-UTC = %d s, the leap-second table (ERFA) says %d s at that date",
+      std::snprintf(buf, sizeof buf,
+                    "source %u: device says TAI-UTC = %d s, the leap-second table (ERFA) says %d s at that date",
                     h.source_id, ts.tai_minus_utc_s, r.tableTaiMinusUtc);
       syncWarning(s, "leap_seconds", buf);
     }
@@ -541,20 +557,22 @@ bool LiveSession::mapStarTime(const lk::FrameHeader& h, std::int64_t& t, bool& u
     unsynced = true;
     if (!starOutageWarned_[src]) {
       starOutageWarned_[src] = true;
-      std::snprintf(buf, sizeof buf,
-                    "star frames of source %u not used until its clock and the IMU's (source %u) are related to TAI again",
-                    src, imuSource_);
+      std::snprintf(
+          buf, sizeof buf,
+          "star frames of source %u not used until its clock and the IMU's (source %u) are related to TAI again", src,
+          imuSource_);
       status(StatusEvent::Severity::Warning, "star_time_unsynced", buf);
     }
     return false;
   }
   if (!sharedClockWarned_[src]) {
     sharedClockWarned_[src] = true;
-    std::snprintf(buf, sizeof buf,
-                  "star source %u and IMU source %u are different devices, but their clocks are not both related to TAI "
-                  "(TIME_SYNC): star times are taken on the IMU clock as if shared; an offset between the clocks biases "
-                  "the calibration (the sky moves 15\"/s)",
-                  src, imuSource_);
+    std::snprintf(
+        buf, sizeof buf,
+        "star source %u and IMU source %u are different devices, but their clocks are not both related to TAI "
+        "(TIME_SYNC): star times are taken on the IMU clock as if shared; an offset between the clocks biases "
+        "the calibration (the sky moves 15\"/s)",
+        src, imuSource_);
     status(StatusEvent::Severity::Warning, "shared_clock", buf);
   }
   return false;
@@ -583,7 +601,8 @@ json LiveSession::timeSyncJson() const {
     sources.push_back(e);
   }
   std::string mode = "one_source";
-  if (!starSourceMapped_.empty() || !sharedClockWarned_.empty()) mode = c_.star_frames_mapped > 0 ? "tai" : "shared_clock";
+  if (!starSourceMapped_.empty() || !sharedClockWarned_.empty())
+    mode = c_.star_frames_mapped > 0 ? "tai" : "shared_clock";
   json j = {{"mode", mode},
             {"map_star_times", opt_.mapStarTimes},
             {"star_frames_mapped", c_.star_frames_mapped},
@@ -597,7 +616,8 @@ void LiveSession::releaseHeld(std::int64_t now, bool all) {
   while (!held_.empty() && !stopped_) {
     auto first = held_.begin();
     const bool inOrder = first->first == imuNextU_;
-    if (!inOrder && !all && tsub(now, first->second.rx_ns) < opt_.reorderWindowNs && held_.size() <= opt_.reorderMaxFrames)
+    if (!inOrder && !all && tsub(now, first->second.rx_ns) < opt_.reorderWindowNs &&
+        held_.size() <= opt_.reorderMaxFrames)
       break;
     Held h = std::move(first->second);
     const std::int64_t u = first->first;
@@ -639,7 +659,8 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
       imuOffset_ = tsub(w.tov_ns, eng);
       flags |= imu_flag::kAssumedInterval;
       char buf[160];
-      std::snprintf(buf, sizeof buf, "IMU time base split (%s): step %.6f s; the interval across it is taken as %.3f ms",
+      std::snprintf(buf, sizeof buf,
+                    "IMU time base split (%s): step %.6f s; the interval across it is taken as %.3f ms",
                     v.seq == lk::SeqEvent::Reboot    ? "device reboot"
                     : v.seq == lk::SeqEvent::Restart ? "counter restart"
                                                      : "clock step",
@@ -801,7 +822,8 @@ void LiveSession::emitStars(const PendingStars& p) {
                              static_cast<std::int64_t>(o.catalogue_id)});
       continue;
     }
-    const std::optional<Vec3> r_n = refs_ ? refs_->direction(o.catalogue, o.catalogue_id, FrameTime{f.t, tai}) : std::nullopt;
+    const std::optional<Vec3> r_n =
+        refs_ ? refs_->direction(o.catalogue, o.catalogue_id, FrameTime{f.t, tai}) : std::nullopt;
     if (!r_n) {
       ++c_.stars_no_reference;
       const std::pair<int, std::int64_t> key{o.catalogue, o.catalogue_id};
@@ -819,7 +841,8 @@ void LiveSession::emitStars(const PendingStars& p) {
     const double nrm = o.u_s.norm();
     m.r_s = std::abs(nrm - 1.0) < 1e-9 ? o.u_s : Vec3(o.u_s / nrm);
     m.r_n = *r_n;
-    const double sig = opt_.starNoise ? *opt_.starNoise : (o.sigma_rad > 0 ? static_cast<double>(o.sigma_rad) : opt_.fallbackStarSigma);
+    const double sig = opt_.starNoise ? *opt_.starNoise
+                                      : (o.sigma_rad > 0 ? static_cast<double>(o.sigma_rad) : opt_.fallbackStarSigma);
     m.sigmaX = m.sigmaY = sig;
     f.stars.push_back(m);
   }
@@ -829,20 +852,22 @@ void LiveSession::emitStars(const PendingStars& p) {
     cov << a.cov[0], a.cov[1], a.cov[2], a.cov[1], a.cov[3], a.cov[4], a.cov[2], a.cov[4], a.cov[5];
     const double qn = a.q_c_s.coeffs().norm();
     const Eigen::LLT<Mat3> llt(cov);
-    if (!(std::abs(qn - 1.0) < 1e-6) || !cov.allFinite() || llt.info() != Eigen::Success || !(cov.diagonal().minCoeff() > 0)) {
+    if (!(std::abs(qn - 1.0) < 1e-6) || !cov.allFinite() || llt.info() != Eigen::Success ||
+        !(cov.diagonal().minCoeff() > 0)) {
       if (c_.attitude_invalid++ == 0)
-        status(StatusEvent::Severity::Warning, "attitude_invalid",
-               "attitude frame " + std::to_string(a.frame_counter) +
-                   ": the quaternion is not of unit norm or the covariance is not finite and positive definite: not used "
-                   "(further ones are only counted: attitude_invalid)");
+        status(
+            StatusEvent::Severity::Warning, "attitude_invalid",
+            "attitude frame " + std::to_string(a.frame_counter) +
+                ": the quaternion is not of unit norm or the covariance is not finite and positive definite: not used "
+                "(further ones are only counted: attitude_invalid)");
       return;
     }
     const std::optional<Mat3> C_n_c = refs_ ? refs_->celestialToN(a.frame, FrameTime{f.t, tai}) : std::nullopt;
     if (!C_n_c) {
       if (c_.attitude_no_reference++ == 0)
         status(StatusEvent::Severity::Warning, "attitude_unknown_frame",
-               "attitude frame " + std::to_string(a.frame_counter) + ": reference frame code " + std::to_string(a.frame) +
-                   " is not known (0 simple-model inertial, 1 GCRS): not used");
+               "attitude frame " + std::to_string(a.frame_counter) + ": reference frame code " +
+                   std::to_string(a.frame) + " is not known (0 simple-model inertial, 1 GCRS): not used");
       return;
     }
     AttitudeMeasurement am;
@@ -857,30 +882,52 @@ void LiveSession::emitStars(const PendingStars& p) {
 
 json LiveSession::linkJson() const {
   const lk::DecoderCounters& d = dec_.counters();
-  json dec = {{"bytes_fed", d.bytes_fed},         {"bytes_in_frames", d.bytes_in_frames},
-              {"bytes_skipped", d.bytes_skipped}, {"frames_ok", d.frames_ok},
-              {"bad_header_crc", d.bad_header_crc}, {"bad_payload_crc", d.bad_payload_crc},
-              {"crc_failures", d.crcFailures()},  {"oversize", d.oversize},
-              {"unknown_type", d.unknown_type},   {"unsupported_major", d.unsupported_major},
-              {"malformed", d.malformed},         {"newer_minor", d.newer_minor},
-              {"resyncs", d.resyncs},             {"truncated", d.truncated},
+  json dec = {{"bytes_fed", d.bytes_fed},
+              {"bytes_in_frames", d.bytes_in_frames},
+              {"bytes_skipped", d.bytes_skipped},
+              {"frames_ok", d.frames_ok},
+              {"bad_header_crc", d.bad_header_crc},
+              {"bad_payload_crc", d.bad_payload_crc},
+              {"crc_failures", d.crcFailures()},
+              {"oversize", d.oversize},
+              {"unknown_type", d.unknown_type},
+              {"unsupported_major", d.unsupported_major},
+              {"malformed", d.malformed},
+              {"newer_minor", d.newer_minor},
+              {"resyncs", d.resyncs},
+              {"truncated", d.truncated},
               {"queue_overflow", d.queue_overflow}};
   json streams = json::array();
   lk::StreamStats sum;
   for (const auto& [k, s] : health_.streams()) {
-    streams.push_back({{"source", k.source_id}, {"type", lk::messageTypeName(k.type)}, {"frames", s.frames},
-                       {"in_order", s.in_order}, {"gaps", s.gaps}, {"lost", s.lost}, {"late", s.late},
-                       {"duplicates", s.duplicates}, {"reboots", s.reboots}, {"restarts", s.restarts},
-                       {"clock_backwards", s.clock_backwards}, {"clock_jumps", s.clock_jumps},
-                       {"time_discontinuities", s.time_discontinuities}, {"time_base_changes", s.time_base_changes},
-                       {"degraded", s.degraded}, {"period_s", s.period_s}});
+    streams.push_back({{"source", k.source_id},
+                       {"type", lk::messageTypeName(k.type)},
+                       {"frames", s.frames},
+                       {"in_order", s.in_order},
+                       {"gaps", s.gaps},
+                       {"lost", s.lost},
+                       {"late", s.late},
+                       {"duplicates", s.duplicates},
+                       {"reboots", s.reboots},
+                       {"restarts", s.restarts},
+                       {"clock_backwards", s.clock_backwards},
+                       {"clock_jumps", s.clock_jumps},
+                       {"time_discontinuities", s.time_discontinuities},
+                       {"time_base_changes", s.time_base_changes},
+                       {"degraded", s.degraded},
+                       {"period_s", s.period_s}});
   }
   const lk::LinkTotals t = health_.totals();
-  json totals = {{"frames", t.streams.frames},         {"gaps", t.streams.gaps},
-                 {"lost", t.streams.lost},             {"late", t.streams.late},
-                 {"duplicates", t.streams.duplicates}, {"reboots", t.streams.reboots},
-                 {"restarts", t.streams.restarts},     {"clock_backwards", t.streams.clock_backwards},
-                 {"clock_jumps", t.streams.clock_jumps}, {"time_discontinuities", t.streams.time_discontinuities},
+  json totals = {{"frames", t.streams.frames},
+                 {"gaps", t.streams.gaps},
+                 {"lost", t.streams.lost},
+                 {"late", t.streams.late},
+                 {"duplicates", t.streams.duplicates},
+                 {"reboots", t.streams.reboots},
+                 {"restarts", t.streams.restarts},
+                 {"clock_backwards", t.streams.clock_backwards},
+                 {"clock_jumps", t.streams.clock_jumps},
+                 {"time_discontinuities", t.streams.time_discontinuities},
                  {"crc_failures", d.crcFailures()}};
   json ses = {{"frames", c_.frames},
               {"duplicates_dropped", c_.duplicates_dropped},
@@ -920,7 +967,8 @@ json LiveSession::linkJson() const {
               {"frames_with_rejected_values", c_.frames_with_rejected_values},
               {"imu_samples_rejected", c_.imu_samples_rejected},
               {"stars_rejected", c_.stars_rejected}};
-  json j = {{"decoder", dec}, {"streams", streams}, {"totals", totals}, {"session", ses}, {"time_sync", timeSyncJson()}};
+  json j = {
+      {"decoder", dec}, {"streams", streams}, {"totals", totals}, {"session", ses}, {"time_sync", timeSyncJson()}};
   j["device"] = {{"name", deviceName_}, {"firmware", deviceFw_}, {"simulated", simulated_}};
   j["stopped"] = stopped_ ? json(stopReason_) : json(nullptr);
   return j;

@@ -27,9 +27,9 @@
 #include <deque>
 #include <limits>
 #include <map>
-#include <set>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,14 +44,14 @@
 namespace starcal::live {
 
 struct LiveOptions {
-  int maxBridgeSamples = 50;                 ///< longest IMU gap bridged, samples; longer stops the session
-  std::int64_t reorderWindowNs = 50'000'000; ///< receive time a frame waits for a missing earlier IMU frame
-  std::size_t reorderMaxFrames = 64;         ///< ... or this many frames held
-  double zeroVelocityInterval = 1.0;         ///< s of engine time between zero-velocity references; 0 = none
-  double zeroVelocitySigma = 1e-3;           ///< m/s
-  std::optional<double> starNoise;           ///< R override, rad 1-sigma (else the star's sigma_rad)
-  double fallbackStarSigma = 1e-5;           ///< rad, when the device sends sigma 0
-  double maxStarLag = 10.0;                  ///< s: star frames this far ahead of the IMU are kept waiting
+  int maxBridgeSamples = 50;                  ///< longest IMU gap bridged, samples; longer stops the session
+  std::int64_t reorderWindowNs = 50'000'000;  ///< receive time a frame waits for a missing earlier IMU frame
+  std::size_t reorderMaxFrames = 64;          ///< ... or this many frames held
+  double zeroVelocityInterval = 1.0;          ///< s of engine time between zero-velocity references; 0 = none
+  double zeroVelocitySigma = 1e-3;            ///< m/s
+  std::optional<double> starNoise;            ///< R override, rad 1-sigma (else the star's sigma_rad)
+  double fallbackStarSigma = 1e-5;            ///< rad, when the device sends sigma 0
+  double maxStarLag = 10.0;                   ///< s: star frames this far ahead of the IMU are kept waiting
   /// s: latency budget of star lists (and star definitions). IMU samples are held back until the
   /// IMU is this far past them, so a list up to this late is used at its time of validity; a
   /// later one is stale (counted, not used). Default 1.5 s: trackers deliver 50-500 ms late, and a
@@ -61,7 +61,7 @@ struct LiveOptions {
   /// source and both clocks are related to TAI (TIME_SYNC, or TAI/GPS time bases). false: take
   /// them as one clock (the behaviour without TIME_SYNC).
   bool mapStarTimes = true;
-  ClockFitOptions timeSync;                  ///< the per-source clock fit
+  ClockFitOptions timeSync;  ///< the per-source clock fit
 
   nlohmann::json toJson() const;
   /// Reads what toJson wrote (every key optional, older recordings lack some); InputError naming
@@ -72,19 +72,19 @@ struct LiveOptions {
 };
 
 struct LiveCounters {
-  std::uint64_t frames = 0;            ///< good frames decoded
+  std::uint64_t frames = 0;  ///< good frames decoded
   std::uint64_t duplicates_dropped = 0;
   std::uint64_t imu_frames = 0;
-  std::uint64_t imu_samples = 0;       ///< real samples passed to the engine
-  std::uint64_t imu_late_used = 0;     ///< reordered IMU frames put back in order
-  std::uint64_t imu_late_discarded = 0;  ///< arrived after their slot was released
+  std::uint64_t imu_samples = 0;               ///< real samples passed to the engine
+  std::uint64_t imu_late_used = 0;             ///< reordered IMU frames put back in order
+  std::uint64_t imu_late_discarded = 0;        ///< arrived after their slot was released
   std::uint64_t imu_out_of_order_samples = 0;  ///< samples not after the previous one: skipped
   std::uint64_t imu_gaps_bridged = 0;
   std::uint64_t imu_samples_bridged = 0;
   std::uint64_t imu_device_faults = 0;  ///< samples with status bits set
   std::uint64_t time_base_splits = 0;   ///< all streams
-  std::uint64_t star_frames = 0;       ///< star lists received
-  std::uint64_t star_frames_used = 0;  ///< passed to the engine
+  std::uint64_t star_frames = 0;        ///< star lists received
+  std::uint64_t star_frames_used = 0;   ///< passed to the engine
   std::uint64_t star_frames_stale = 0;  ///< their time had passed already
   std::uint64_t stars_received = 0;
   std::uint64_t stars_unidentified = 0;  ///< not flagged identified, or no catalogue
@@ -99,16 +99,18 @@ struct LiveCounters {
   std::uint64_t star_defines = 0;          ///< STAR_DEFINE frames (protocol 1.1)
   std::uint64_t stars_defined = 0;         ///< star definitions in them
   std::uint64_t imu_samples_tai_rate = 0;  ///< samples whose dt was put on the TAI scale by the clock fit
-  std::uint64_t star_frames_tai_held = 0;  ///< star frames timed through the last engine-to-TAI offset (relation being re-established)
+  std::uint64_t star_frames_tai_held =
+      0;  ///< star frames timed through the last engine-to-TAI offset (relation being re-established)
   // Hostile or broken input (docs/live.md "What the receiver refuses"): counted and said, never used.
   std::uint64_t frames_rejected = 0;              ///< whole frames refused (time out of range, non-finite truth)
   std::uint64_t frames_with_rejected_values = 0;  ///< frames of which some samples or stars were refused
   std::uint64_t imu_samples_rejected = 0;         ///< non-finite or absurd IMU samples (then bridged as missing)
   std::uint64_t stars_rejected = 0;               ///< non-unit directions, bad sigmas
   std::uint64_t star_frames_dropped_memory = 0;   ///< oldest waiting star lists dropped: kMaxPendingStars held
-  std::uint64_t attitude_frames = 0;       ///< STAR_ATTITUDE frames received (protocol 1.1); the used ones count in star_frames_used
-  std::uint64_t attitude_invalid = 0;      ///< not used: quaternion not unit, covariance not finite and positive definite
-  std::uint64_t attitude_no_reference = 0; ///< not used: a reference frame the sky reference does not know
+  std::uint64_t attitude_frames =
+      0;  ///< STAR_ATTITUDE frames received (protocol 1.1); the used ones count in star_frames_used
+  std::uint64_t attitude_invalid = 0;  ///< not used: quaternion not unit, covariance not finite and positive definite
+  std::uint64_t attitude_no_reference = 0;  ///< not used: a reference frame the sky reference does not know
 };
 
 class LiveSession : public DataSource {
@@ -154,7 +156,7 @@ class LiveSession : public DataSource {
   struct PendingStars {
     std::int64_t t_ns;  // engine ns
     link::StarList list;
-    std::optional<std::int64_t> taiNs;  // TAI of the time of validity, when the source's clock is related
+    std::optional<std::int64_t> taiNs;           // TAI of the time of validity, when the source's clock is related
     std::optional<link::StarAttitude> attitude;  // a STAR_ATTITUDE frame instead of a star list
   };
   struct PendingTruth {
@@ -165,11 +167,11 @@ class LiveSession : public DataSource {
   struct SourceSync {
     ClockFit fit;
     std::uint64_t pairs = 0, outliers = 0, restarts = 0, resets = 0, leapMismatches = 0, warnings = 0;
-    std::uint8_t timeBase = 0;       // header time base of its TIME_SYNC frames (the clock device_ns is on)
+    std::uint8_t timeBase = 0;  // header time base of its TIME_SYNC frames (the clock device_ns is on)
     std::uint8_t reference = 0;
     std::uint32_t accuracyNs = 0xFFFFFFFFu;
     std::int8_t taiMinusUtc = 0;
-    bool suspended = false;          // a data stream of the source split: wait for the next pair
+    bool suspended = false;  // a data stream of the source split: wait for the next pair
     bool leapWarned = false, dubiousWarned = false;
     std::int8_t leapWarnedValue = 0;
   };
@@ -211,15 +213,15 @@ class LiveSession : public DataSource {
   std::int64_t rx_ = 0;
   // IMU ordering
   bool imuStarted_ = false;
-  std::uint32_t imuNext_ = 0;     // wire sequence expected next
-  std::int64_t imuNextU_ = 0;     // the same, unwrapped (keys of held_)
+  std::uint32_t imuNext_ = 0;  // wire sequence expected next
+  std::int64_t imuNextU_ = 0;  // the same, unwrapped (keys of held_)
   std::map<std::int64_t, Held> held_;
   std::int64_t periodNs_ = 10'000'000;  // nominal IMU sample period
   // IMU state
   bool haveSample_ = false;
-  std::int64_t lastTov_ = 0;   // device ns of the last sample
-  std::int64_t lastEng_ = 0;   // engine ns of the last sample
-  std::int64_t imuOffset_ = 0; // engine = tov - imuOffset_
+  std::int64_t lastTov_ = 0;    // device ns of the last sample
+  std::int64_t lastEng_ = 0;    // engine ns of the last sample
+  std::int64_t imuOffset_ = 0;  // engine = tov - imuOffset_
   bool pendingSplit_ = false;
   Vec3 lastRateTheta_ = Vec3::Zero(), lastRateVel_ = Vec3::Zero();  // per second
   double lastT_ = 0.0;
@@ -232,9 +234,9 @@ class LiveSession : public DataSource {
   std::map<std::uint8_t, bool> sharedClockWarned_;  // star source -> the "shared clock" message was given
   std::map<std::uint8_t, bool> starOutageWarned_;   // star source -> "not used until related again" given
   std::deque<PendingStars> stars_;
-  std::size_t starsPending_ = 0;  // stars in stars_
+  std::size_t starsPending_ = 0;                           // stars in stars_
   static constexpr std::size_t kMaxPendingStars = 100000;  // ~10 MB of star lists waiting for the IMU
-  std::deque<ImuEvent> imuDelay_;        // samples waiting for their star lists (maxStarLatency)
+  std::deque<ImuEvent> imuDelay_;                          // samples waiting for their star lists (maxStarLatency)
   std::int64_t releasedEng_ = std::numeric_limits<std::int64_t>::min() / 4;  // engine ns of the last sample released
   std::optional<std::int64_t> engToTai_;  // TAI - engine ns of the last star frame with TAI
   std::deque<PendingTruth> truth_;

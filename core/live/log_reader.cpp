@@ -8,8 +8,8 @@
 #include <limits>
 #include <map>
 
-#include <Eigen/Cholesky>
 #include <erfa.h>
+#include <Eigen/Cholesky>
 
 #include "error.h"
 #include "link_codec.h"
@@ -154,46 +154,74 @@ std::vector<Column> parseHeader(const std::vector<Field>& fs, const std::string&
 /// Time units: ns per unit and the clock.
 bool timeUnit(const std::string& u, std::int64_t& scale, LogClock& clock) {
   clock = LogClock::Device;
-  if (u == "s") scale = 1'000'000'000;
-  else if (u == "ms") scale = 1'000'000;
-  else if (u == "us") scale = 1'000;
-  else if (u == "ns") scale = 1;
-  else if (u == "gps_s") { scale = 1'000'000'000; clock = LogClock::Gps; }
-  else if (u == "tai_s") { scale = 1'000'000'000; clock = LogClock::Tai; }
-  else return false;
+  if (u == "s")
+    scale = 1'000'000'000;
+  else if (u == "ms")
+    scale = 1'000'000;
+  else if (u == "us")
+    scale = 1'000;
+  else if (u == "ns")
+    scale = 1;
+  else if (u == "gps_s") {
+    scale = 1'000'000'000;
+    clock = LogClock::Gps;
+  } else if (u == "tai_s") {
+    scale = 1'000'000'000;
+    clock = LogClock::Tai;
+  } else
+    return false;
   return true;
 }
 constexpr const char* kTimeUnits = "s, ms, us, ns, gps_s or tai_s";
 
 bool angleUnit(const std::string& u, double& k) {
-  if (u == "rad") k = 1.0;
-  else if (u == "mrad") k = 1e-3;
-  else if (u == "urad") k = 1e-6;
-  else if (u == "deg") k = kDegR;
-  else if (u == "arcsec") k = kArcsecR;
-  else return false;
+  if (u == "rad")
+    k = 1.0;
+  else if (u == "mrad")
+    k = 1e-3;
+  else if (u == "urad")
+    k = 1e-6;
+  else if (u == "deg")
+    k = kDegR;
+  else if (u == "arcsec")
+    k = kArcsecR;
+  else
+    return false;
   return true;
 }
 bool rateUnit(const std::string& u, double& k) {
-  if (u == "rad/s") k = 1.0;
-  else if (u == "deg/s") k = kDegR;
-  else if (u == "deg/h") k = kDegR / 3600.0;
-  else if (u == "arcsec/s") k = kArcsecR;
-  else return false;
+  if (u == "rad/s")
+    k = 1.0;
+  else if (u == "deg/s")
+    k = kDegR;
+  else if (u == "deg/h")
+    k = kDegR / 3600.0;
+  else if (u == "arcsec/s")
+    k = kArcsecR;
+  else
+    return false;
   return true;
 }
 bool velUnit(const std::string& u, double& k) {
-  if (u == "m/s") k = 1.0;
-  else if (u == "mm/s") k = 1e-3;
-  else return false;
+  if (u == "m/s")
+    k = 1.0;
+  else if (u == "mm/s")
+    k = 1e-3;
+  else
+    return false;
   return true;
 }
 bool accUnit(const std::string& u, double& k) {
-  if (u == "m/s^2" || u == "m/s2") k = 1.0;
-  else if (u == "g") k = kG0;
-  else if (u == "mg") k = kG0 * 1e-3;
-  else if (u == "ug") k = kG0 * 1e-6;
-  else return false;
+  if (u == "m/s^2" || u == "m/s2")
+    k = 1.0;
+  else if (u == "g")
+    k = kG0;
+  else if (u == "mg")
+    k = kG0 * 1e-3;
+  else if (u == "ug")
+    k = kG0 * 1e-6;
+  else
+    return false;
   return true;
 }
 
@@ -220,7 +248,8 @@ Mat3 parseAxisMap(const std::string& specIn, const std::string& what) {
   if (spec == "flu") spec = "-y,x,z";
   std::vector<Field> fs = split(spec);
   const std::string expected =
-      "expected rfu, frd, ned, flu, a signed permutation such as \"y,x,-z\" (m axes from device axes) or 9 numbers (C row by row)";
+      "expected rfu, frd, ned, flu, a signed permutation such as \"y,x,-z\" (m axes from device axes) or 9 numbers (C "
+      "row by row)";
   if (fs.size() == 3) {
     for (int r = 0; r < 3; ++r) {
       std::string t = fs[r].text;
@@ -235,7 +264,8 @@ Mat3 parseAxisMap(const std::string& specIn, const std::string& what) {
   } else if (fs.size() == 9) {
     for (int k = 0; k < 9; ++k) {
       double v;
-      if (!parseDouble(fs[k].text, v)) throw InputError(what + ": element " + std::to_string(k + 1) + " '" + fs[k].text + "': " + expected);
+      if (!parseDouble(fs[k].text, v))
+        throw InputError(what + ": element " + std::to_string(k + 1) + " '" + fs[k].text + "': " + expected);
       C(k / 3, k % 3) = v;
     }
   } else {
@@ -244,7 +274,8 @@ Mat3 parseAxisMap(const std::string& specIn, const std::string& what) {
   if ((C * C.transpose() - Mat3::Identity()).cwiseAbs().maxCoeff() > 1e-6)
     throw InputError(what + ": '" + specIn + "' is not a rotation (rows not orthonormal to 1e-6)");
   if (C.determinant() < 0)
-    throw InputError(what + ": '" + specIn + "' is a mirror (determinant -1): a right-handed device frame cannot map onto it");
+    throw InputError(what + ": '" + specIn +
+                     "' is a mirror (determinant -1): a right-handed device frame cannot map onto it");
   return C;
 }
 
@@ -273,41 +304,54 @@ ImuColumns imuColumns(const std::vector<Column>& cols, const std::string& file, 
     const Column& k = cols[i];
     const int ii = static_cast<int>(i);
     auto axis = [&](const std::string& prefix) -> int {
-      if (k.name.size() == prefix.size() + 1 && k.name.compare(0, prefix.size(), prefix) == 0) return axisIndex(k.name.back());
+      if (k.name.size() == prefix.size() + 1 && k.name.compare(0, prefix.size(), prefix) == 0)
+        return axisIndex(k.name.back());
       return -1;
     };
     if (k.name == "t" || k.name == "time") {
-      if (!timeUnit(k.unit, c.tScale, c.clock)) fail(file, line, k.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + k.unit + "'");
+      if (!timeUnit(k.unit, c.tScale, c.clock))
+        fail(file, line, k.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + k.unit + "'");
       c.t = ii;
     } else if (int a = axis("dtheta_"); a >= 0) {
-      if (!angleUnit(k.unit, c.kInc[a])) fail(file, line, k.col, "expected an angle unit (rad, mrad, urad, deg, arcsec) for " + k.name + ", got '" + k.unit + "'");
+      if (!angleUnit(k.unit, c.kInc[a]))
+        fail(file, line, k.col,
+             "expected an angle unit (rad, mrad, urad, deg, arcsec) for " + k.name + ", got '" + k.unit + "'");
       c.inc[a] = ii;
     } else if (int b = axis("dv_"); b >= 0) {
-      if (!velUnit(k.unit, c.kInc[3 + b])) fail(file, line, k.col, "expected a velocity unit (m/s, mm/s) for " + k.name + ", got '" + k.unit + "'");
+      if (!velUnit(k.unit, c.kInc[3 + b]))
+        fail(file, line, k.col, "expected a velocity unit (m/s, mm/s) for " + k.name + ", got '" + k.unit + "'");
       c.inc[3 + b] = ii;
     } else if (int g = axis("gyro_"); g >= 0) {
-      if (!rateUnit(k.unit, c.kRate[g])) fail(file, line, k.col, "expected a rate unit (rad/s, deg/s, deg/h, arcsec/s) for " + k.name + ", got '" + k.unit + "'");
+      if (!rateUnit(k.unit, c.kRate[g]))
+        fail(file, line, k.col,
+             "expected a rate unit (rad/s, deg/s, deg/h, arcsec/s) for " + k.name + ", got '" + k.unit + "'");
       c.rate[g] = ii;
     } else if (int f = axis("accel_"); f >= 0) {
-      if (!accUnit(k.unit, c.kRate[3 + f])) fail(file, line, k.col, "expected a specific-force unit (m/s^2, g, mg, ug) for " + k.name + ", got '" + k.unit + "'");
+      if (!accUnit(k.unit, c.kRate[3 + f]))
+        fail(file, line, k.col,
+             "expected a specific-force unit (m/s^2, g, mg, ug) for " + k.name + ", got '" + k.unit + "'");
       c.rate[3 + f] = ii;
     } else if (k.name == "status") {
       c.status = ii;
     } else if (k.name != "skip") {
-      fail(file, line, k.col,
-           "expected a column t, dtheta_x|y|z, dv_x|y|z, gyro_x|y|z, accel_x|y|z, status or skip, got '" + k.name + "'");
+      fail(
+          file, line, k.col,
+          "expected a column t, dtheta_x|y|z, dv_x|y|z, gyro_x|y|z, accel_x|y|z, status or skip, got '" + k.name + "'");
     }
   }
   if (c.t < 0) fail(file, line, 1, "expected a time column t[unit] in the header");
   const bool anyInc = std::any_of(std::begin(c.inc), std::end(c.inc), [](int v) { return v >= 0; });
   const bool anyRate = std::any_of(std::begin(c.rate), std::end(c.rate), [](int v) { return v >= 0; });
-  if (anyInc && anyRate) fail(file, line, 1, "expected either increments (dtheta_*, dv_*) or rates (gyro_*, accel_*), not both");
-  if (!anyInc && !anyRate) fail(file, line, 1, "expected increments dtheta_x|y|z and dv_x|y|z, or rates gyro_x|y|z and accel_x|y|z");
+  if (anyInc && anyRate)
+    fail(file, line, 1, "expected either increments (dtheta_*, dv_*) or rates (gyro_*, accel_*), not both");
+  if (!anyInc && !anyRate)
+    fail(file, line, 1, "expected increments dtheta_x|y|z and dv_x|y|z, or rates gyro_x|y|z and accel_x|y|z");
   c.rates = anyRate;
   static const char* names[2][6] = {{"dtheta_x", "dtheta_y", "dtheta_z", "dv_x", "dv_y", "dv_z"},
                                     {"gyro_x", "gyro_y", "gyro_z", "accel_x", "accel_y", "accel_z"}};
   for (int a = 0; a < 6; ++a)
-    if ((c.rates ? c.rate[a] : c.inc[a]) < 0) fail(file, line, 1, std::string("expected a column ") + names[c.rates][a] + " in the header");
+    if ((c.rates ? c.rate[a] : c.inc[a]) < 0)
+      fail(file, line, 1, std::string("expected a column ") + names[c.rates][a] + " in the header");
   return c;
 }
 
@@ -348,7 +392,9 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
   if (!opt.columns.empty()) {
     layout = opt.columns;
     format = "columns";
-    while (i < lines.size() && (isComment(lines[i]) || (!split(lines[i]).empty() && !isNumber(split(lines[i])[0].text)))) ++i;
+    while (i < lines.size() &&
+           (isComment(lines[i]) || (!split(lines[i]).empty() && !isNumber(split(lines[i])[0].text))))
+      ++i;
     headerLine = 0;
   } else if (format == "kf-gins" || format == "psins") {
     layout = format == "kf-gins" ? kKfGinsLayout : kPsinsLayout;
@@ -356,7 +402,8 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     if (header) ++i;
     headerLine = 0;
   } else if (format == "starcal" || (format == "auto" && header)) {
-    if (!header) fail(path, i + 1, 1, "expected a header line of name[unit] columns, e.g. " + std::string(kKfGinsLayout));
+    if (!header)
+      fail(path, i + 1, 1, "expected a header line of name[unit] columns, e.g. " + std::string(kKfGinsLayout));
     layout = lines[i];
     format = "starcal";
     ++i;
@@ -366,7 +413,10 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     for (std::size_t k = i; k < lines.size() && rows.size() < 50; ++k) {
       if (isComment(lines[k])) continue;
       const std::vector<Field> fs = split(lines[k]);
-      if (fs.size() != 7) fail(path, k + 1, 1, "expected a header line, or the 7 columns of a KF-GINS or PSINS file, got " + std::to_string(fs.size()) + " fields");
+      if (fs.size() != 7)
+        fail(path, k + 1, 1,
+             "expected a header line, or the 7 columns of a KF-GINS or PSINS file, got " + std::to_string(fs.size()) +
+                 " fields");
       std::vector<double> r(7);
       for (int c = 0; c < 7; ++c)
         if (!parseDouble(fs[c].text, r[c])) fail(path, k + 1, fs[c].col, "expected a number, got '" + fs[c].text + "'");
@@ -374,7 +424,8 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     }
     const int t0 = steadyTimeColumn(rows, 0), t6 = steadyTimeColumn(rows, 6);
     if (t0 == t6)
-      fail(path, i + 1, 1, "cannot tell a KF-GINS file (time first) from a PSINS file (time last): give --imu-format or --imu-columns");
+      fail(path, i + 1, 1,
+           "cannot tell a KF-GINS file (time first) from a PSINS file (time last): give --imu-format or --imu-columns");
     format = t0 ? "kf-gins" : "psins";
     layout = t0 ? kKfGinsLayout : kPsinsLayout;
     if (t0) layoutAxes = parseAxisMap("frd", "kf-gins");
@@ -383,7 +434,8 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     throw InputError("IMU format '" + format + "': expected auto, starcal, kf-gins or psins");
   }
   const std::string where = headerLine ? path : std::string(format == "columns" ? "--imu-columns" : format.c_str());
-  const ImuColumns c = imuColumns(parseHeader(split(layout), where, headerLine ? headerLine : 1), where, headerLine ? headerLine : 1);
+  const ImuColumns c =
+      imuColumns(parseHeader(split(layout), where, headerLine ? headerLine : 1), where, headerLine ? headerLine : 1);
   log.layout = layout;
   log.format = format;
   log.clock = c.clock;
@@ -394,21 +446,26 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     if (isComment(lines[i])) continue;
     const std::vector<Field> fs = split(lines[i]);
     if (fs.size() != c.n)
-      fail(path, i + 1, fs.empty() ? 1 : fs.back().col, "expected " + std::to_string(c.n) + " fields (" + layout + "), got " + std::to_string(fs.size()));
+      fail(path, i + 1, fs.empty() ? 1 : fs.back().col,
+           "expected " + std::to_string(c.n) + " fields (" + layout + "), got " + std::to_string(fs.size()));
     ImuLog::Sample s;
-    if (!parseTimeNs(fs[c.t].text, c.tScale, s.t_ns)) fail(path, i + 1, fs[c.t].col, "expected the time t (a number), got '" + fs[c.t].text + "'");
+    if (!parseTimeNs(fs[c.t].text, c.tScale, s.t_ns))
+      fail(path, i + 1, fs[c.t].col, "expected the time t (a number), got '" + fs[c.t].text + "'");
     if (!log.samples.empty() && s.t_ns <= log.samples.back().t_ns)
       fail(path, i + 1, fs[c.t].col, "expected a time after the previous sample's, got '" + fs[c.t].text + "'");
     double v[6];
     for (int a = 0; a < 6; ++a) {
       const int col = c.rates ? c.rate[a] : c.inc[a];
-      if (!parseDouble(fs[col].text, v[a])) fail(path, i + 1, fs[col].col, "expected a number (column " + std::to_string(col + 1) + "), got '" + fs[col].text + "'");
+      if (!parseDouble(fs[col].text, v[a]))
+        fail(path, i + 1, fs[col].col,
+             "expected a number (column " + std::to_string(col + 1) + "), got '" + fs[col].text + "'");
       v[a] *= c.rates ? c.kRate[a] : c.kInc[a];
     }
     if (c.status >= 0) {
       double st;
       if (!parseDouble(fs[c.status].text, st) || st < 0 || st != std::floor(st) || st > 4294967295.0)
-        fail(path, i + 1, fs[c.status].col, "expected the status as an unsigned integer, got '" + fs[c.status].text + "'");
+        fail(path, i + 1, fs[c.status].col,
+             "expected the status as an unsigned integer, got '" + fs[c.status].text + "'");
       s.status = static_cast<std::uint32_t>(st);
     }
     const Vec3 a(v[0], v[1], v[2]), b(v[3], v[4], v[5]);
@@ -462,44 +519,68 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
     const int kk = static_cast<int>(k);
     bool known = false;
     if (col.name == "t" || col.name == "time") {
-      if (!timeUnit(col.unit, tScale, log.clock)) fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
+      if (!timeUnit(col.unit, tScale, log.clock))
+        fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
       ct = kk;
       known = true;
     }
     for (int a = 0; a < 4; ++a)
       if (col.name == std::string("q_") + "wxyz"[a]) {
-        if (!col.unit.empty() && col.unit != "1") fail(where, hl, col.col, "expected a quaternion component without a unit, got '[" + col.unit + "]'");
+        if (!col.unit.empty() && col.unit != "1")
+          fail(where, hl, col.col, "expected a quaternion component without a unit, got '[" + col.unit + "]'");
         cq[a] = kk;
         known = true;
       }
     for (int a = 0; a < 6; ++a)
       if (col.name == kCov[a]) {
-        if (col.unit == "rad2" || col.unit == "rad^2") kCovU[a] = 1.0;
-        else if (col.unit == "arcsec2" || col.unit == "arcsec^2") kCovU[a] = kArcsecR * kArcsecR;
-        else if (col.unit == "urad2" || col.unit == "urad^2") kCovU[a] = 1e-12;
-        else fail(where, hl, col.col, std::string("expected the covariance unit rad2, urad2 or arcsec2 for ") + kCov[a] + ", got '" + col.unit + "'");
+        if (col.unit == "rad2" || col.unit == "rad^2")
+          kCovU[a] = 1.0;
+        else if (col.unit == "arcsec2" || col.unit == "arcsec^2")
+          kCovU[a] = kArcsecR * kArcsecR;
+        else if (col.unit == "urad2" || col.unit == "urad^2")
+          kCovU[a] = 1e-12;
+        else
+          fail(where, hl, col.col,
+               std::string("expected the covariance unit rad2, urad2 or arcsec2 for ") + kCov[a] + ", got '" +
+                   col.unit + "'");
         cc[a] = kk;
         known = true;
       }
     for (int a = 0; a < 3; ++a)
       if (col.name == kSig[a]) {
-        if (!angleUnit(col.unit, kSigU[a])) fail(where, hl, col.col, std::string("expected an angle unit for ") + kSig[a] + " (rad, mrad, urad, deg, arcsec), got '" + col.unit + "'");
+        if (!angleUnit(col.unit, kSigU[a]))
+          fail(where, hl, col.col,
+               std::string("expected an angle unit for ") + kSig[a] + " (rad, mrad, urad, deg, arcsec), got '" +
+                   col.unit + "'");
         csg[a] = kk;
         known = true;
       }
-    if (col.name == "frame") { cf = kk; known = true; }
-    if (col.name == "stars") { cn = kk; known = true; }
+    if (col.name == "frame") {
+      cf = kk;
+      known = true;
+    }
+    if (col.name == "stars") {
+      cn = kk;
+      known = true;
+    }
     if (col.name == "skip") known = true;
     if (!known)
-      fail(where, hl, col.col, "expected an attitude column t, q_w, q_x, q_y, q_z, c_xx ... c_zz, sigma_x|y|z, frame, stars or skip, got '" + col.name + "'");
+      fail(
+          where, hl, col.col,
+          "expected an attitude column t, q_w, q_x, q_y, q_z, c_xx ... c_zz, sigma_x|y|z, frame, stars or skip, got '" +
+              col.name + "'");
   }
   if (ct < 0) fail(where, hl, 1, "expected a time column t[unit]");
   for (int a = 0; a < 4; ++a)
-    if (cq[a] < 0) fail(where, hl, 1, std::string("expected the quaternion column q_") + "wxyz"[a] + " (C_c_s, scalar first)");
+    if (cq[a] < 0)
+      fail(where, hl, 1, std::string("expected the quaternion column q_") + "wxyz"[a] + " (C_c_s, scalar first)");
   const bool anyCov = cc[0] >= 0 || cc[1] >= 0 || cc[2] >= 0 || cc[3] >= 0 || cc[4] >= 0 || cc[5] >= 0;
   const bool anySig = csg[0] >= 0 || csg[1] >= 0 || csg[2] >= 0;
-  if (anyCov && anySig) fail(where, hl, 1, "expected either the covariance c_xx ... c_zz or the sigmas sigma_x|y|z, got both");
-  if (!anyCov && !anySig) fail(where, hl, 1, "expected the attitude's covariance (c_xx c_xy c_xz c_yy c_yz c_zz) or its sigmas (sigma_x sigma_y sigma_z)");
+  if (anyCov && anySig)
+    fail(where, hl, 1, "expected either the covariance c_xx ... c_zz or the sigmas sigma_x|y|z, got both");
+  if (!anyCov && !anySig)
+    fail(where, hl, 1,
+         "expected the attitude's covariance (c_xx c_xy c_xz c_yy c_yz c_zz) or its sigmas (sigma_x sigma_y sigma_z)");
   for (int a = 0; a < 6 && anyCov; ++a)
     if (cc[a] < 0) fail(where, hl, 1, std::string("expected the covariance column ") + kCov[a]);
   for (int a = 0; a < 3 && anySig; ++a)
@@ -509,25 +590,34 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
     if (isComment(lines[i])) continue;
     const std::vector<Field> fs = split(lines[i]);
     if (fs.size() != cols.size())
-      fail(path, i + 1, fs.empty() ? 1 : fs.back().col, "expected " + std::to_string(cols.size()) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
+      fail(
+          path, i + 1, fs.empty() ? 1 : fs.back().col,
+          "expected " + std::to_string(cols.size()) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
     LogAttitude a;
-    if (!parseTimeNs(fs[ct].text, tScale, a.t_ns)) fail(path, i + 1, fs[ct].col, "expected the time t (a number), got '" + fs[ct].text + "'");
+    if (!parseTimeNs(fs[ct].text, tScale, a.t_ns))
+      fail(path, i + 1, fs[ct].col, "expected the time t (a number), got '" + fs[ct].text + "'");
     if (!log.attitudes.empty() && a.t_ns <= log.attitudes.back().t_ns)
-      fail(path, i + 1, fs[ct].col, "expected a time after the previous record's (one attitude per time, in time order), got '" + fs[ct].text + "'");
+      fail(path, i + 1, fs[ct].col,
+           "expected a time after the previous record's (one attitude per time, in time order), got '" + fs[ct].text +
+               "'");
     double q[4];
     for (int k = 0; k < 4; ++k)
-      if (!parseDouble(fs[cq[k]].text, q[k])) fail(path, i + 1, fs[cq[k]].col, std::string("expected q_") + "wxyz"[k] + " (a number), got '" + fs[cq[k]].text + "'");
+      if (!parseDouble(fs[cq[k]].text, q[k]))
+        fail(path, i + 1, fs[cq[k]].col,
+             std::string("expected q_") + "wxyz"[k] + " (a number), got '" + fs[cq[k]].text + "'");
     const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (!(std::abs(qn - 1.0) <= 1e-6))
       fail(path, i + 1, fs[cq[0]].col, "expected a unit quaternion (|q| = 1 to 1e-6), got |q| = " + std::to_string(qn));
     const Quat qdev(q[0] / qn, q[1] / qn, q[2] / qn, q[3] / qn);  // C_c_dev
-    a.q_c_s = (qdev * qAxes).normalized();                          // C_c_s = C_c_dev C_dev_s
+    a.q_c_s = (qdev * qAxes).normalized();                        // C_c_s = C_c_dev C_dev_s
     Mat3 c = Mat3::Zero();
     if (anyCov) {
       const int ij[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
       for (int k = 0; k < 6; ++k) {
         double v;
-        if (!parseDouble(fs[cc[k]].text, v)) fail(path, i + 1, fs[cc[k]].col, std::string("expected ") + kCov[k] + " (a number), got '" + fs[cc[k]].text + "'");
+        if (!parseDouble(fs[cc[k]].text, v))
+          fail(path, i + 1, fs[cc[k]].col,
+               std::string("expected ") + kCov[k] + " (a number), got '" + fs[cc[k]].text + "'");
         c(ij[k][0], ij[k][1]) = c(ij[k][1], ij[k][0]) = v * kCovU[k];
       }
     } else {
@@ -540,16 +630,20 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
     }
     const Eigen::LLT<Mat3> llt(c);
     if (llt.info() != Eigen::Success || !(c.diagonal().minCoeff() > 0))
-      fail(path, i + 1, fs[anyCov ? cc[0] : csg[0]].col, "expected a positive-definite covariance of the attitude error");
+      fail(path, i + 1, fs[anyCov ? cc[0] : csg[0]].col,
+           "expected a positive-definite covariance of the attitude error");
     if (!(c.diagonal().maxCoeff() < 1.0))
       fail(path, i + 1, fs[anyCov ? cc[0] : csg[0]].col, "expected an attitude sigma below 1 rad (is the unit right?)");
     a.cov = log.axes * c * log.axes.transpose();
     if (cf >= 0) {
       std::string f = fs[cf].text;
       std::transform(f.begin(), f.end(), f.begin(), [](unsigned char ch) { return std::tolower(ch); });
-      if (f == "gcrs" || f == "icrs" || f == "1") a.frame = lk::attitude_frame::kGcrs;
-      else if (f == "simple-inertial" || f == "0") a.frame = lk::attitude_frame::kSimpleInertial;
-      else fail(path, i + 1, fs[cf].col, "expected the frame gcrs (1) or simple-inertial (0), got '" + fs[cf].text + "'");
+      if (f == "gcrs" || f == "icrs" || f == "1")
+        a.frame = lk::attitude_frame::kGcrs;
+      else if (f == "simple-inertial" || f == "0")
+        a.frame = lk::attitude_frame::kSimpleInertial;
+      else
+        fail(path, i + 1, fs[cf].col, "expected the frame gcrs (1) or simple-inertial (0), got '" + fs[cf].text + "'");
     }
     if (cn >= 0) {
       double v;
@@ -577,13 +671,16 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
   if (layout.empty()) {
     const std::vector<Field> fs = split(lines[i]);
     if (fs.empty() || isNumber(fs[0].text))
-      fail(path, i + 1, 1, "expected a header line, e.g. t[s] code id u_x u_y u_z sigma[arcsec] mag (or give --star-columns)");
+      fail(path, i + 1, 1,
+           "expected a header line, e.g. t[s] code id u_x u_y u_z sigma[arcsec] mag (or give --star-columns)");
     layout = lines[i];
     hl = i + 1;
     where = path;
     ++i;
   } else {
-    while (i < lines.size() && (isComment(lines[i]) || (!split(lines[i]).empty() && !isNumber(split(lines[i])[0].text)))) ++i;
+    while (i < lines.size() &&
+           (isComment(lines[i]) || (!split(lines[i]).empty() && !isNumber(split(lines[i])[0].text))))
+      ++i;
   }
   log.layout = layout;
   const std::vector<Column> cols = parseHeader(split(layout), where, hl);
@@ -599,7 +696,8 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
     const Column& col = cols[k];
     const int kk = static_cast<int>(k);
     if (col.name == "t" || col.name == "time") {
-      if (!timeUnit(col.unit, tScale, log.clock)) fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
+      if (!timeUnit(col.unit, tScale, log.clock))
+        fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
       ct = kk;
     } else if (col.name == "code" || col.name == "catalogue" || col.name == "catalog") {
       cc = kk;
@@ -608,27 +706,36 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
     } else if (col.name.size() == 3 && col.name.compare(0, 2, "u_") == 0 && axisIndex(col.name[2]) >= 0) {
       cu[axisIndex(col.name[2])] = kk;
     } else if (col.name == "sigma") {
-      if (!angleUnit(col.unit, kSigma)) fail(where, hl, col.col, "expected an angle unit for sigma (rad, mrad, urad, deg, arcsec), got '" + col.unit + "'");
+      if (!angleUnit(col.unit, kSigma))
+        fail(where, hl, col.col,
+             "expected an angle unit for sigma (rad, mrad, urad, deg, arcsec), got '" + col.unit + "'");
       cs = kk;
     } else if (col.name == "mag" || col.name == "magnitude") {
       cm = kk;
     } else if (col.name != "skip") {
-      fail(where, hl, col.col, "expected a column t, code, id, u_x, u_y, u_z, sigma, mag or skip, got '" + col.name + "'");
+      fail(where, hl, col.col,
+           "expected a column t, code, id, u_x, u_y, u_z, sigma, mag or skip, got '" + col.name + "'");
     }
   }
   if (ct < 0) fail(where, hl, 1, "expected a time column t[unit]");
   for (int a = 0; a < 3; ++a)
-    if (cu[a] < 0) fail(where, hl, 1, std::string("expected a column u_") + "xyz"[a] + " (the unit vector in the star-sensor frame)");
-  if (ci >= 0 && cc < 0) fail(where, hl, cols[ci].col, "expected a code column with the id column (0 none, 1 HIP, 2 HR, 3 TYC, 255 row)");
+    if (cu[a] < 0)
+      fail(where, hl, 1,
+           std::string("expected a column u_") + "xyz"[a] + " (the unit vector in the star-sensor frame)");
+  if (ci >= 0 && cc < 0)
+    fail(where, hl, cols[ci].col, "expected a code column with the id column (0 none, 1 HIP, 2 HR, 3 TYC, 255 row)");
   for (; i < lines.size(); ++i) {
     if (isComment(lines[i])) continue;
     const std::vector<Field> fs = split(lines[i]);
     if (fs.size() != cols.size())
-      fail(path, i + 1, fs.empty() ? 1 : fs.back().col, "expected " + std::to_string(cols.size()) + " fields (" + layout + "), got " + std::to_string(fs.size()));
+      fail(path, i + 1, fs.empty() ? 1 : fs.back().col,
+           "expected " + std::to_string(cols.size()) + " fields (" + layout + "), got " + std::to_string(fs.size()));
     std::int64_t t = 0;
-    if (!parseTimeNs(fs[ct].text, tScale, t)) fail(path, i + 1, fs[ct].col, "expected the time t (a number), got '" + fs[ct].text + "'");
+    if (!parseTimeNs(fs[ct].text, tScale, t))
+      fail(path, i + 1, fs[ct].col, "expected the time t (a number), got '" + fs[ct].text + "'");
     if (!log.frames.empty() && t < log.frames.back().t_ns)
-      fail(path, i + 1, fs[ct].col, "expected a time at or after the previous line's (frames in time order), got '" + fs[ct].text + "'");
+      fail(path, i + 1, fs[ct].col,
+           "expected a time at or after the previous line's (frames in time order), got '" + fs[ct].text + "'");
     if (log.frames.empty() || log.frames.back().t_ns != t) log.frames.push_back({t, {}});
     if (fs[cu[0]].text == "-") continue;  // a frame with no star
     LogStar s;
@@ -636,13 +743,21 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
       std::string code = fs[cc].text;
       std::transform(code.begin(), code.end(), code.begin(), [](unsigned char ch) { return std::tolower(ch); });
       double v;
-      if (code == "none" || code == "-") s.code = 0;
-      else if (code == "hip") s.code = 1;
-      else if (code == "hr") s.code = 2;
-      else if (code == "tyc") s.code = 3;
-      else if (code == "row") s.code = 255;
-      else if (parseDouble(code, v) && (v == 0 || v == 1 || v == 2 || v == 3 || v == 255)) s.code = static_cast<std::uint8_t>(v);
-      else fail(path, i + 1, fs[cc].col, "expected the catalogue code 0 (none), 1 (HIP), 2 (HR), 3 (TYC) or 255 (row), got '" + fs[cc].text + "'");
+      if (code == "none" || code == "-")
+        s.code = 0;
+      else if (code == "hip")
+        s.code = 1;
+      else if (code == "hr")
+        s.code = 2;
+      else if (code == "tyc")
+        s.code = 3;
+      else if (code == "row")
+        s.code = 255;
+      else if (parseDouble(code, v) && (v == 0 || v == 1 || v == 2 || v == 3 || v == 255))
+        s.code = static_cast<std::uint8_t>(v);
+      else
+        fail(path, i + 1, fs[cc].col,
+             "expected the catalogue code 0 (none), 1 (HIP), 2 (HR), 3 (TYC) or 255 (row), got '" + fs[cc].text + "'");
     }
     if (ci >= 0 && s.code != 0) {
       const std::string& id = fs[ci].text;
@@ -651,8 +766,9 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
       if (s.code == 3 && d1 != std::string::npos && d1 > 0) {
         const auto d2 = id.find('-', d1 + 1);
         double a, b, cnum;
-        if (d2 == std::string::npos || !parseDouble(id.substr(0, d1), a) || !parseDouble(id.substr(d1 + 1, d2 - d1 - 1), b) ||
-            !parseDouble(id.substr(d2 + 1), cnum) || a < 0 || a > 9999 || b < 0 || b > 99999 || cnum < 0 || cnum > 9)
+        if (d2 == std::string::npos || !parseDouble(id.substr(0, d1), a) ||
+            !parseDouble(id.substr(d1 + 1, d2 - d1 - 1), b) || !parseDouble(id.substr(d2 + 1), cnum) || a < 0 ||
+            a > 9999 || b < 0 || b > 99999 || cnum < 0 || cnum > 9)
           fail(path, i + 1, fs[ci].col, "expected a Tycho-2 id TYC1-TYC2-TYC3, got '" + id + "'");
         s.id = static_cast<std::uint32_t>(a * 100000 + b * 10 + cnum);
       } else if (parseDouble(id, v) && v >= 0 && v <= 4294967295.0 && v == std::floor(v)) {
@@ -664,24 +780,30 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
     Vec3 u;
     for (int a = 0; a < 3; ++a)
       if (!parseDouble(fs[cu[a]].text, u[a]))
-        fail(path, i + 1, fs[cu[a]].col, std::string("expected u_") + "xyz"[a] + " (a number), got '" + fs[cu[a]].text + "'");
+        fail(path, i + 1, fs[cu[a]].col,
+             std::string("expected u_") + "xyz"[a] + " (a number), got '" + fs[cu[a]].text + "'");
     const double n = u.norm();
     if (!(std::abs(n - 1.0) < 1e-3))
-      fail(path, i + 1, fs[cu[0]].col, "expected a unit vector u_x u_y u_z (|u| = 1 to 1e-3), got |u| = " + std::to_string(n));
+      fail(path, i + 1, fs[cu[0]].col,
+           "expected a unit vector u_x u_y u_z (|u| = 1 to 1e-3), got |u| = " + std::to_string(n));
     s.u_s = log.axes * (u / n);
     if (cs >= 0) {
       double v;
-      if (!parseDouble(fs[cs].text, v) || v < 0) fail(path, i + 1, fs[cs].col, "expected sigma >= 0, got '" + fs[cs].text + "'");
+      if (!parseDouble(fs[cs].text, v) || v < 0)
+        fail(path, i + 1, fs[cs].col, "expected sigma >= 0, got '" + fs[cs].text + "'");
       s.sigma = v * kSigma;
     }
     s.magnitude = std::numeric_limits<double>::quiet_NaN();
     if (cm >= 0 && fs[cm].text != "-") {
       double v;
-      if (!parseDouble(fs[cm].text, v)) fail(path, i + 1, fs[cm].col, "expected the magnitude (a number or -), got '" + fs[cm].text + "'");
+      if (!parseDouble(fs[cm].text, v))
+        fail(path, i + 1, fs[cm].col, "expected the magnitude (a number or -), got '" + fs[cm].text + "'");
       s.magnitude = v;
     }
-    if (s.code == 0) ++log.spots;
-    else ++log.stars;
+    if (s.code == 0)
+      ++log.spots;
+    else
+      ++log.stars;
     log.frames.back().stars.push_back(s);
   }
   if (log.frames.empty()) throw InputError(path + ": the star log has no frames");
@@ -699,7 +821,8 @@ ClockLog readClockLog(const std::string& path) {
   while (i < lines.size() && isComment(lines[i])) ++i;
   if (i >= lines.size()) throw InputError(path + ": the clock log has no data");
   const std::vector<Field> hf = split(lines[i]);
-  if (hf.empty() || isNumber(hf[0].text)) fail(path, i + 1, 1, "expected a header line, e.g. device[s] tai[s] accuracy[ns]");
+  if (hf.empty() || isNumber(hf[0].text))
+    fail(path, i + 1, 1, "expected a header line, e.g. device[s] tai[s] accuracy[ns]");
   log.layout = lines[i];
   const std::size_t hl = i + 1;
   const std::vector<Column> cols = parseHeader(hf, path, hl);
@@ -711,7 +834,8 @@ ClockLog readClockLog(const std::string& path) {
     const int kk = static_cast<int>(k);
     LogClock clk;
     if (c.name == "device") {
-      if (!timeUnit(c.unit, dScale, clk) || clk != LogClock::Device) fail(path, hl, c.col, "expected the device time unit s, ms, us or ns, got '" + c.unit + "'");
+      if (!timeUnit(c.unit, dScale, clk) || clk != LogClock::Device)
+        fail(path, hl, c.col, "expected the device time unit s, ms, us or ns, got '" + c.unit + "'");
       cd = kk;
     } else if (c.name == "tai" || c.name == "gps" || c.name == "utc") {
       if (cref >= 0) fail(path, hl, c.col, "expected one reference column (tai, gps or utc), got a second");
@@ -720,7 +844,8 @@ ClockLog readClockLog(const std::string& path) {
       cref = kk;
       ref = c.name;
     } else if (c.name == "accuracy") {
-      if (!timeUnit(c.unit, aScale, clk) || clk != LogClock::Device) fail(path, hl, c.col, "expected the accuracy unit s, ms, us or ns, got '" + c.unit + "'");
+      if (!timeUnit(c.unit, aScale, clk) || clk != LogClock::Device)
+        fail(path, hl, c.col, "expected the accuracy unit s, ms, us or ns, got '" + c.unit + "'");
       ca = kk;
     } else if (c.name == "clock") {
       cc = kk;
@@ -734,9 +859,12 @@ ClockLog readClockLog(const std::string& path) {
     if (isComment(lines[i])) continue;
     const std::vector<Field> fs = split(lines[i]);
     if (fs.size() != cols.size())
-      fail(path, i + 1, fs.empty() ? 1 : fs.back().col, "expected " + std::to_string(cols.size()) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
+      fail(
+          path, i + 1, fs.empty() ? 1 : fs.back().col,
+          "expected " + std::to_string(cols.size()) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
     ClockPair p;
-    if (!parseTimeNs(fs[cd].text, dScale, p.device_ns)) fail(path, i + 1, fs[cd].col, "expected the device time (a number), got '" + fs[cd].text + "'");
+    if (!parseTimeNs(fs[cd].text, dScale, p.device_ns))
+      fail(path, i + 1, fs[cd].col, "expected the device time (a number), got '" + fs[cd].text + "'");
     const Field& rf = fs[cref];
     if (ref == "utc") {
       sky::UtcTime u;
@@ -746,7 +874,7 @@ ClockLog readClockLog(const std::string& path) {
         fail(path, i + 1, rf.col, std::string("expected a UTC time in ISO 8601: ") + e.what());
       }
       // TAI = UTC + (TAI - UTC) from ERFA's table; whole days and the day's fraction apart.
-      const double days = std::floor(u.jd1 - 2440587.5) ;
+      const double days = std::floor(u.jd1 - 2440587.5);
       const double frac = (u.jd1 - 2440587.5 - days) + u.jd2;
       const std::int64_t utcNs = static_cast<std::int64_t>(days) * 86'400'000'000'000LL + std::llround(frac * 86400e9);
       int iy, im, id;
@@ -767,10 +895,14 @@ ClockLog readClockLog(const std::string& path) {
     }
     if (cc >= 0) {
       const std::string& c = fs[cc].text;
-      if (c == "imu") p.clock = ClockPair::Clock::Imu;
-      else if (c == "stars") p.clock = ClockPair::Clock::Stars;
-      else if (c == "both") p.clock = ClockPair::Clock::Both;
-      else fail(path, i + 1, fs[cc].col, "expected the clock imu, stars or both, got '" + c + "'");
+      if (c == "imu")
+        p.clock = ClockPair::Clock::Imu;
+      else if (c == "stars")
+        p.clock = ClockPair::Clock::Stars;
+      else if (c == "both")
+        p.clock = ClockPair::Clock::Both;
+      else
+        fail(path, i + 1, fs[cc].col, "expected the clock imu, stars or both, got '" + c + "'");
     }
     log.pairs.push_back(p);
   }
@@ -786,10 +918,22 @@ json ImportSummary::toJson() const {
     for (int r = 0; r < 3; ++r) a.push_back({m(r, 0), m(r, 1), m(r, 2)});
     return a;
   };
-  return {{"imu_samples", imuSamples}, {"imu_format", imuFormat}, {"imu_layout", imuLayout}, {"imu_rates", imuRates},
-          {"imu_period_s", imuPeriodS}, {"imu_axes", mat(imuAxes)}, {"star_frames", starFrames}, {"stars", stars},
-          {"spots", spots},           {"attitudes", attitudes},   {"star_layout", starLayout}, {"star_axes", mat(starAxes)},
-          {"clock_pairs", clockPairs}, {"clock_layout", clockLayout}, {"frames", frames}, {"duration_s", durationS}};
+  return {{"imu_samples", imuSamples},
+          {"imu_format", imuFormat},
+          {"imu_layout", imuLayout},
+          {"imu_rates", imuRates},
+          {"imu_period_s", imuPeriodS},
+          {"imu_axes", mat(imuAxes)},
+          {"star_frames", starFrames},
+          {"stars", stars},
+          {"spots", spots},
+          {"attitudes", attitudes},
+          {"star_layout", starLayout},
+          {"star_axes", mat(starAxes)},
+          {"clock_pairs", clockPairs},
+          {"clock_layout", clockLayout},
+          {"frames", frames},
+          {"duration_s", durationS}};
 }
 
 namespace {
@@ -814,8 +958,12 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
   bool starOwnClock = false;
   for (const ClockPair& p : clock.pairs) starOwnClock |= p.clock == ClockPair::Clock::Stars;
   if (!starOwnClock && stars.clock != imu.clock)
-    throw InputError(opt.starFile + ": its times are on another clock (" + std::string(stars.clock == LogClock::Device ? "device" : stars.clock == LogClock::Gps ? "gps_s" : "tai_s") +
-                     ") than the IMU log's; give clock pairs for the star clock (clock column 'stars') or use one time scale");
+    throw InputError(
+        opt.starFile + ": its times are on another clock (" +
+        std::string(stars.clock == LogClock::Device ? "device"
+                    : stars.clock == LogClock::Gps  ? "gps_s"
+                                                    : "tai_s") +
+        ") than the IMU log's; give clock pairs for the star clock (clock column 'stars') or use one time scale");
   // Star times on the IMU clock for ordering the frames (the receiver maps them exactly).
   Ordering ord;
   if (starOwnClock) {
@@ -827,7 +975,8 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
     if (!si.empty() && !ii.empty()) {
       // tai = s.tai + (t - s.dev); imu dev = i.dev + (tai - i.tai)
       ord.ok = true;
-      ord.a = static_cast<double>(si.front()->tai_ns - si.front()->device_ns) - static_cast<double>(ii.front()->tai_ns - ii.front()->device_ns);
+      ord.a = static_cast<double>(si.front()->tai_ns - si.front()->device_ns) -
+              static_cast<double>(ii.front()->tai_ns - ii.front()->device_ns);
     }
   }
   auto starKey = [&](std::int64_t t) { return ord.ok ? t + static_cast<std::int64_t>(ord.a) : t; };
@@ -886,9 +1035,11 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
     ts.accuracy_ns = p.accuracy_ns;
     ts.reference = 0;
     if (p.clock != ClockPair::Clock::Stars) outs.push_back({p.device_ns, -1, imuEnc.encode(ts)});
-    if (starOwnClock && p.clock != ClockPair::Clock::Imu) outs.push_back({starKey(p.device_ns), -1, starEnc.encode(ts)});
+    if (starOwnClock && p.clock != ClockPair::Clock::Imu)
+      outs.push_back({starKey(p.device_ns), -1, starEnc.encode(ts)});
   }
-  std::stable_sort(outs.begin(), outs.end(), [](const Out& a, const Out& b) { return a.key != b.key ? a.key < b.key : a.order < b.order; });
+  std::stable_sort(outs.begin(), outs.end(),
+                   [](const Out& a, const Out& b) { return a.key != b.key ? a.key < b.key : a.order < b.order; });
 
   ImportedSession s;
   const LiveOptions lo = LivePipeline::optionsFor(sc);

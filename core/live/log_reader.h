@@ -60,7 +60,7 @@ struct ImuLog {
   Mat3 axes = Mat3::Identity();
   std::int64_t periodNs = 0;  ///< median sample interval
   struct Sample {
-    std::int64_t t_ns = 0;  ///< end of the interval, on the log's clock
+    std::int64_t t_ns = 0;       ///< end of the interval, on the log's clock
     Vec3 dtheta = Vec3::Zero();  ///< rad, frame m (axis map applied)
     Vec3 dvel = Vec3::Zero();    ///< m/s, frame m
     std::uint32_t status = 0;
@@ -71,11 +71,11 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt = {});
 
 /// One star (or unidentified spot) of a star frame.
 struct LogStar {
-  std::uint8_t code = 0;   ///< protocol catalogue code: 0 none (a spot), 1 HIP, 2 HR, 3 TYC, 255 row
-  std::uint32_t id = 0;    ///< catalogue number (code 0: a track id or 0)
+  std::uint8_t code = 0;     ///< protocol catalogue code: 0 none (a spot), 1 HIP, 2 HR, 3 TYC, 255 row
+  std::uint32_t id = 0;      ///< catalogue number (code 0: a track id or 0)
   Vec3 u_s = Vec3::UnitZ();  ///< unit, frame s (axis map applied)
-  double sigma = 0.0;      ///< rad, 1-sigma per axis (0: the session's fallback)
-  double magnitude = 0.0;  ///< NaN when the log has none
+  double sigma = 0.0;        ///< rad, 1-sigma per axis (0: the session's fallback)
+  double magnitude = 0.0;    ///< NaN when the log has none
 };
 struct LogStarFrame {
   std::int64_t t_ns = 0;  ///< mid-exposure, on the log's clock
@@ -83,15 +83,15 @@ struct LogStarFrame {
 };
 /// One attitude record of a tracker that outputs attitude (the log-line STAR_ATTITUDE).
 struct LogAttitude {
-  std::int64_t t_ns = 0;         ///< mid-exposure, on the log's clock
-  Quat q_c_s = Quat::Identity(); ///< C_c_s (axis map applied: s is StarCal's sensor frame)
-  Mat3 cov = Mat3::Zero();       ///< rad^2, attitude error e in s (C_s_c(meas) = Exp([e x]) C_s_c(true))
-  std::uint8_t frame = 1;        ///< reference frame c: 0 simple-inertial, 1 GCRS (link attitude_frame)
-  std::uint16_t stars = 0;       ///< stars in the solution, 0 = unknown
+  std::int64_t t_ns = 0;          ///< mid-exposure, on the log's clock
+  Quat q_c_s = Quat::Identity();  ///< C_c_s (axis map applied: s is StarCal's sensor frame)
+  Mat3 cov = Mat3::Zero();        ///< rad^2, attitude error e in s (C_s_c(meas) = Exp([e x]) C_s_c(true))
+  std::uint8_t frame = 1;         ///< reference frame c: 0 simple-inertial, 1 GCRS (link attitude_frame)
+  std::uint16_t stars = 0;        ///< stars in the solution, 0 = unknown
 };
 struct StarLogOptions {
-  std::string columns;            ///< column map, as for the IMU
-  std::optional<Mat3> axes;       ///< C_s_dev; unset: identity
+  std::string columns;       ///< column map, as for the IMU
+  std::optional<Mat3> axes;  ///< C_s_dev; unset: identity
 };
 struct StarLog {
   std::string file, layout;

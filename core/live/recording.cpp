@@ -43,7 +43,8 @@ void applyRecord(LiveSession& s, const Record& r) {
 
 RecordingWriter::RecordingWriter(const std::string& path, const nlohmann::json& header) : path_(path) {
   std::error_code ec;
-  if (std::filesystem::exists(path, ec)) throw InputError(path + ": recording exists already; refusing to overwrite it");
+  if (std::filesystem::exists(path, ec))
+    throw InputError(path + ": recording exists already; refusing to overwrite it");
   f_ = std::fopen(path.c_str(), "wb");
   if (!f_) throw InputError(path + ": cannot create the recording (" + std::strerror(errno) + ")");
   // Invalid UTF-8 (a path or device string) is replaced, never thrown on.
@@ -114,7 +115,8 @@ void RecordingReader::readHeader() {
   offset_ = 16 + hl;
   std::fseek(f_, 0, SEEK_END);
   size_ = static_cast<std::uint64_t>(std::ftell(f_));
-  if (!header_.is_object()) throw InputError(path + ": recording header: expected a JSON object, got " + jsonu::brief(header_));
+  if (!header_.is_object())
+    throw InputError(path + ": recording header: expected a JSON object, got " + jsonu::brief(header_));
 }
 
 RecordingReader::~RecordingReader() {
@@ -205,9 +207,9 @@ bool RecordingReader::next(Record& r) {
 std::string RecordingReader::describe(const Corruption& c) const {
   return path_ + ": record " + std::to_string(c.record) + " at byte offset " + std::to_string(c.offset) + ": " + c.why +
          "; " + std::to_string(c.skipped) + " bytes skipped" +
-         (c.offset + c.skipped >= size_ ? " to the end of the file (no good record after it)"
-                                        : ", resumed at the next good record (byte offset " +
-                                              std::to_string(c.offset + c.skipped) + ")");
+         (c.offset + c.skipped >= size_
+              ? " to the end of the file (no good record after it)"
+              : ", resumed at the next good record (byte offset " + std::to_string(c.offset + c.skipped) + ")");
 }
 
 }  // namespace starcal::live

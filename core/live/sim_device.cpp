@@ -21,11 +21,19 @@ namespace lk = starcal::link;
 using nlohmann::json;
 
 json InjectedFaults::toJson() const {
-  return {{"frames", frames},         {"sent", sent},           {"dropped", dropped},
-          {"duplicated", duplicated}, {"reordered", reordered}, {"corrupted", corrupted},
-          {"bad_stars", badStars},    {"clock_jumps", clockJumps}, {"imu_dropped", imuDropped},
-          {"imu_corrupted", imuCorrupted}, {"star_definitions", starDefinitions},
-          {"attitude_frames", attitudeFrames}, {"attitude_skipped", attitudeSkipped}};
+  return {{"frames", frames},
+          {"sent", sent},
+          {"dropped", dropped},
+          {"duplicated", duplicated},
+          {"reordered", reordered},
+          {"corrupted", corrupted},
+          {"bad_stars", badStars},
+          {"clock_jumps", clockJumps},
+          {"imu_dropped", imuDropped},
+          {"imu_corrupted", imuCorrupted},
+          {"star_definitions", starDefinitions},
+          {"attitude_frames", attitudeFrames},
+          {"attitude_skipped", attitudeSkipped}};
 }
 
 bool RigOptions::any() const {
@@ -48,7 +56,8 @@ Scenario rigScenario(const Scenario& scIn, const RigOptions& rig, std::uint64_t 
   const Euler& off = rig.attitudeOffset;
   if (!std::isfinite(off.pitch) || !std::isfinite(off.roll) || !std::isfinite(off.yaw))
     throw InputError("simdevice: the attitude offset must be finite");
-  if (!(rig.jitterAngle >= 0.0 && rig.jitterAngle <= units::kPi) || !(rig.jitterStart >= 0.0 && std::isfinite(rig.jitterStart)))
+  if (!(rig.jitterAngle >= 0.0 && rig.jitterAngle <= units::kPi) ||
+      !(rig.jitterStart >= 0.0 && std::isfinite(rig.jitterStart)))
     throw InputError("simdevice: plan jitter must be 0..180 deg and a finite time >= 0");
   Scenario sc = scIn;
   if (rig.startUtc) {
@@ -137,7 +146,8 @@ SimDevice::SimDevice(const Scenario& scIn, std::uint64_t seed, SimDeviceOptions 
     : seed_(seed),
       sim_(rigScenario(scIn, opt.rig, seed), seed),
       opt_(opt),
-      enc_(opt.sourceId, opt.imuClockPpm != 0.0 ? lk::time_base::kDevice : lk::time_base::kSimulation, lk::flag::kSimulated),
+      enc_(opt.sourceId, opt.imuClockPpm != 0.0 ? lk::time_base::kDevice : lk::time_base::kSimulation,
+           lk::flag::kSimulated),
       starEnc_(opt.starClock.starSourceId, lk::time_base::kDevice, lk::flag::kSimulated),
       rng_(Rng::deriveSeed(opt.faults.seed, 99)),
       syncRng_(Rng::deriveSeed(opt.faults.seed, 98)),
@@ -145,10 +155,13 @@ SimDevice::SimDevice(const Scenario& scIn, std::uint64_t seed, SimDeviceOptions 
   if (opt_.batch < 1 || opt_.batch > 50) throw InputError("simdevice: batch must be 1..50 samples");
   if (opt_.starClock.separate && opt_.starClock.starSourceId == opt_.sourceId)
     throw InputError("simdevice: the star sensor's source id must differ from the IMU's");
-  if (!std::isfinite(opt_.starClock.offset) || !std::isfinite(opt_.starClock.driftPpm) || std::abs(opt_.starClock.driftPpm) > 1e4)
+  if (!std::isfinite(opt_.starClock.offset) || !std::isfinite(opt_.starClock.driftPpm) ||
+      std::abs(opt_.starClock.driftPpm) > 1e4)
     throw InputError("simdevice: star clock offset and drift must be finite, |drift| <= 10000 ppm");
-  if (!(std::abs(opt_.imuClockPpm) <= 1e4)) throw InputError("simdevice: the IMU clock rate error must be |ppm| <= 10000");
-  if (!(opt_.starLatency >= 0.0 && opt_.starLatency <= 60.0)) throw InputError("simdevice: star latency must be 0..60 s");
+  if (!(std::abs(opt_.imuClockPpm) <= 1e4))
+    throw InputError("simdevice: the IMU clock rate error must be |ppm| <= 10000");
+  if (!(opt_.starLatency >= 0.0 && opt_.starLatency <= 60.0))
+    throw InputError("simdevice: star latency must be 0..60 s");
   const Scenario& sc = sim_.scenario();
   {
     double u1 = 0, u2 = 0;
@@ -184,7 +197,8 @@ std::pair<std::uint8_t, std::uint32_t> SimDevice::starCode(std::int64_t skyId) {
     if (id.size() > 2 && id.size() <= 12 && id[0] == 'H' && id[1] == 'R' &&
         std::all_of(id.begin() + 2, id.end(), [](char c) { return c >= '0' && c <= '9'; })) {
       const unsigned long long hr = std::stoull(id.substr(2));
-      if (hr > 0 && hr <= std::numeric_limits<std::uint32_t>::max()) code = {lk::catalogue::kBsc, static_cast<std::uint32_t>(hr)};
+      if (hr > 0 && hr <= std::numeric_limits<std::uint32_t>::max())
+        code = {lk::catalogue::kBsc, static_cast<std::uint32_t>(hr)};
     }
   }
   codes_.emplace(skyId, code);
@@ -233,7 +247,8 @@ std::int64_t SimDevice::starTov(double t) const {
   if (!opt_.starClock.separate) return tov(t);
   const StarClockOptions& c = opt_.starClock;
   // offset + (1 + drift) t in ns, the drift term separately so t * 1e9 stays exact.
-  return static_cast<std::int64_t>(std::llround(t * 1e9)) + std::llround((c.offset + c.driftPpm * 1e-6 * t) * 1e9) + shift_;
+  return static_cast<std::int64_t>(std::llround(t * 1e9)) + std::llround((c.offset + c.driftPpm * 1e-6 * t) * 1e9) +
+         shift_;
 }
 
 void SimDevice::sendTimeSyncs(std::vector<OutFrame>& out, double tEdge) {
@@ -331,7 +346,8 @@ void SimDevice::sendFrame(std::vector<OutFrame>& out, double t, const lk::Messag
     ++inj_.corrupted;
     if (type == 0x01) ++inj_.imuCorrupted;
     const std::size_t pos = 2 + static_cast<std::size_t>(rng.uniform() * static_cast<double>(f.bytes.size() - 2));
-    f.bytes[std::min(pos, f.bytes.size() - 1)] ^= static_cast<std::uint8_t>(1u << static_cast<int>(rng.uniform() * 8.0));
+    f.bytes[std::min(pos, f.bytes.size() - 1)] ^=
+        static_cast<std::uint8_t>(1u << static_cast<int>(rng.uniform() * 8.0));
   }
   put(std::move(f), arrives);
 }
@@ -427,7 +443,8 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
       const bool redefine = synthetic_ && f.t >= nextRedefine_ - 0.5 * sim_.dt();
       if (redefine) nextRedefine_ += 10.0;
       const bool bad = !f.stars.empty() && faultsAllowed(s.t) && rng_.uniform() < opt_.faults.badStars;
-      const std::size_t badIdx = bad ? static_cast<std::size_t>(rng_.uniform() * static_cast<double>(f.stars.size())) % f.stars.size() : 0;
+      const std::size_t badIdx =
+          bad ? static_cast<std::size_t>(rng_.uniform() * static_cast<double>(f.stars.size())) % f.stars.size() : 0;
       for (std::size_t i = 0; i < f.stars.size(); ++i) {
         const StarMeasurement& m = f.stars[i];
         lk::StarObs o;
@@ -443,7 +460,8 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
           }
         }
         o.u_s = m.r_s;
-        if (opt_.faults.mirrorAxis >= 0 && opt_.faults.mirrorAxis < 3) o.u_s[opt_.faults.mirrorAxis] = -o.u_s[opt_.faults.mirrorAxis];
+        if (opt_.faults.mirrorAxis >= 0 && opt_.faults.mirrorAxis < 3)
+          o.u_s[opt_.faults.mirrorAxis] = -o.u_s[opt_.faults.mirrorAxis];
         if (bad && i == badIdx) {
           Vec3 perp = m.r_s.cross(Vec3::UnitX());
           if (perp.norm() < 1e-3) perp = m.r_s.cross(Vec3::UnitY());
@@ -493,7 +511,7 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
       } else {
         pendingStars_.push_back(std::move(ps));
       }
-      releaseStars(out, s.t);  // now, without latency
+      releaseStars(out, s.t);                       // now, without latency
       if (opt_.sendTruth) nextTruth_ = s.t - 1e-9;  // a truth with every star frame
     }
     if (opt_.sendTruth && s.t >= nextTruth_ - 0.5 * sim_.dt()) {

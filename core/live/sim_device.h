@@ -28,7 +28,7 @@ struct FaultOptions {
   double reorder = 0.0;    ///< ... of sending it after the next frame of its stream
   double corrupt = 0.0;    ///< ... of flipping one bit (never in the sync word)
   double badStars = 0.0;   ///< probability per star frame that one star's u_s is 0.5 deg off (misidentified)
-  int mirrorAxis = -1;     ///< 0, 1, 2: every u_s has that axis mirrored (a wiring or sign slip in the tracker); -1 none
+  int mirrorAxis = -1;  ///< 0, 1, 2: every u_s has that axis mirrored (a wiring or sign slip in the tracker); -1 none
   std::optional<double> clockJump;  ///< s: step the device clock once, at clockJumpAt
   double clockJumpAt = -1.0;        ///< s of simulation time; < 0 = the middle of the run
   std::uint64_t seed = 7;
@@ -38,10 +38,10 @@ struct FaultOptions {
 /// The star sensor as a device of its own, on its own free-running clock:
 /// star_device = offset + (1 + drift) * simulation time (+ the clock jump, when one is injected).
 struct StarClockOptions {
-  bool separate = false;           ///< star lists from starSourceId on time base DEVICE (else from sourceId, simulation time)
+  bool separate = false;  ///< star lists from starSourceId on time base DEVICE (else from sourceId, simulation time)
   std::uint8_t starSourceId = 2;
-  double offset = 0.0;             ///< s, star clock minus simulation time at t = 0
-  double driftPpm = 0.0;           ///< ppm, rate error of the star clock
+  double offset = 0.0;    ///< s, star clock minus simulation time at t = 0
+  double driftPpm = 0.0;  ///< ppm, rate error of the star clock
 };
 
 /// The device's seed when none is given (starcal-simdevice without --seed): a fixed value of
@@ -87,19 +87,19 @@ enum class StarOutput {
 };
 
 struct SimDeviceOptions {
-  int batch = 10;                 ///< IMU samples per frame (1..50)
+  int batch = 10;  ///< IMU samples per frame (1..50)
   std::uint8_t sourceId = 1;
   /// TIME_SYNC at every PPS edge (each whole TAI second; TAI = the scenario's UTC epoch in TAI
   /// + simulation time), one per source: the IMU source's device_ns is its simulation clock
   /// (header time base SIMULATION), the star source's its own clock (DEVICE).
   bool sendTimeSync = true;
-  double timeSyncJitterNs = 20.0;        ///< 1-sigma noise of the latched device time, ns
+  double timeSyncJitterNs = 20.0;         ///< 1-sigma noise of the latched device time, ns
   std::uint32_t timeSyncAccuracyNs = 50;  ///< accuracy_ns sent
   StarClockOptions starClock;
-  double truthInterval = 1.0;     ///< s between SIM_TRUTH frames (also one at every star frame and at the end)
+  double truthInterval = 1.0;  ///< s between SIM_TRUTH frames (also one at every star frame and at the end)
   bool sendTruth = true;
   FaultOptions faults;
-  RigOptions rig;                 ///< the rig's imperfections (applied by the SimDevice constructor)
+  RigOptions rig;  ///< the rig's imperfections (applied by the SimDevice constructor)
   /// s of simulation time between a star list's time of validity and the moment it goes on the
   /// wire: it follows the IMU frame holding the sample at tov + starLatency (tov unchanged).
   double starLatency = 0.0;
@@ -121,9 +121,9 @@ struct InjectedFaults {
   /// back behind one that is then dropped or corrupted arrives in order and is not counted).
   std::uint64_t dropped = 0, duplicated = 0, reordered = 0, corrupted = 0, badStars = 0, clockJumps = 0;
   std::uint64_t imuDropped = 0, imuCorrupted = 0;  ///< the IMU part of dropped and corrupted
-  std::uint64_t starDefinitions = 0;  ///< synthetic stars defined (first definitions; repeats not counted)
-  std::uint64_t attitudeFrames = 0;   ///< STAR_ATTITUDE frames made (StarOutput::Attitude)
-  std::uint64_t attitudeSkipped = 0;  ///< star frames with fewer than 2 stars: no attitude
+  std::uint64_t starDefinitions = 0;               ///< synthetic stars defined (first definitions; repeats not counted)
+  std::uint64_t attitudeFrames = 0;                ///< STAR_ATTITUDE frames made (StarOutput::Attitude)
+  std::uint64_t attitudeSkipped = 0;               ///< star frames with fewer than 2 stars: no attitude
   nlohmann::json toJson() const;
 };
 
@@ -155,8 +155,8 @@ class SimDevice {
   std::pair<std::uint8_t, std::uint32_t> starCode(std::int64_t skyId);
 
  private:
-  void sendFrame(std::vector<OutFrame>& out, double t, const link::Message& m, std::optional<std::int64_t> tov = std::nullopt,
-                 bool fromStar = false);
+  void sendFrame(std::vector<OutFrame>& out, double t, const link::Message& m,
+                 std::optional<std::int64_t> tov = std::nullopt, bool fromStar = false);
   void sendTimeSyncs(std::vector<OutFrame>& out, double tEdge);
   void flushBatch(std::vector<OutFrame>& out);
   void releaseStars(std::vector<OutFrame>& out, double upTo);
@@ -183,14 +183,14 @@ class SimDevice {
   struct PendingStars {
     double release;  // simulation time it goes on the wire
     link::StarList list;
-    link::StarDefine defs;  // synthetic stars it uses for the first time
+    link::StarDefine defs;                       // synthetic stars it uses for the first time
     std::optional<link::StarAttitude> attitude;  // StarOutput::Attitude: sent instead of the list
   };
   std::vector<PendingStars> pendingStars_;
   std::uint32_t starFrameCounter_ = 0;
   std::map<std::int64_t, std::pair<std::uint8_t, std::uint32_t>> codes_;  // SkyStar id -> (code, id)
-  std::set<std::int64_t> defined_;  // synthetic ids already defined
-  double nextRedefine_ = 10.0;      // next star list whose defined stars are announced again
+  std::set<std::int64_t> defined_;                                        // synthetic ids already defined
+  double nextRedefine_ = 10.0;  // next star list whose defined stars are announced again
   bool synthetic_ = false;
   double lastT_ = 0.0, lastTruthT_ = -1.0, nextTruth_ = 0.0, nextStatus_ = 0.0, nextInfo_ = 0.0;
   InjectedFaults inj_;

@@ -30,7 +30,8 @@ bool SimulationSource::next(Event& out) {
         q_.push_back(StarEvent{std::move(f), {}, std::nullopt});
         q_.push_back(truthNow());
       }
-      if (sim_.velocityDue()) q_.push_back(VelocityEvent{s.t, sim_.velocityReference(), sim_.scenario().zeroVelocitySigma});
+      if (sim_.velocityDue())
+        q_.push_back(VelocityEvent{s.t, sim_.velocityReference(), sim_.scenario().zeroVelocitySigma});
     }
   }
   if (q_.empty()) return false;

@@ -6,8 +6,8 @@
 #include <numeric>
 #include <unordered_map>
 
-#include <Eigen/Eigenvalues>
 #include <erfa.h>
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "alignment.h"
@@ -112,7 +112,8 @@ std::size_t StarIdentifier::indexPairs() {
   return pairAngle_.size();
 }
 
-int StarIdentifier::matchTight(double t, const std::vector<Spot>& spots, const Mat3& C_n_s, Result& r, std::vector<int>* rejected) {
+int StarIdentifier::matchTight(double t, const std::vector<Spot>& spots, const Mat3& C_n_s, Result& r,
+                               std::vector<int>* rejected) {
   // Every predicted star against every spot, within the spot's tight gate; unique both ways.
   const std::vector<sky::FieldStar> field = sky_->starsInField(t, C_n_s);
   const Mat3 C_s_n = C_n_s.transpose();
@@ -155,8 +156,8 @@ int StarIdentifier::matchTight(double t, const std::vector<Spot>& spots, const M
   return matched;
 }
 
-StarIdentifier::Result StarIdentifier::track(double t, const std::vector<Spot>& spots, const AttitudePrior& prior, int& ambiguous,
-                                             int& rejected) {
+StarIdentifier::Result StarIdentifier::track(double t, const std::vector<Spot>& spots, const AttitudePrior& prior,
+                                             int& ambiguous, int& rejected) {
   Result r;
   const std::size_t n = spots.size();
   const std::vector<sky::FieldStar> field = sky_->starsInField(t, prior.C_n_s);
@@ -215,8 +216,10 @@ StarIdentifier::Result StarIdentifier::track(double t, const std::vector<Spot>& 
   }
   std::vector<int> flag(n, 0);
   for (std::size_t i = 0; i < n; ++i)
-    if (cand[i].size() > 1) flag[i] = 2;
-    else if (cand[i].size() == 1) flag[i] = 1;  // tentative
+    if (cand[i].size() > 1)
+      flag[i] = 2;
+    else if (cand[i].size() == 1)
+      flag[i] = 1;  // tentative
   if (b.size() >= 2) {
     r.solved = true;
     r.C_n_s = C;
@@ -231,7 +234,8 @@ StarIdentifier::Result StarIdentifier::track(double t, const std::vector<Spot>& 
     r.star.assign(n, -1);
     const std::size_t i = static_cast<std::size_t>(used[0]);
     const sky::FieldStar& f = field[static_cast<std::size_t>(cand[i][0])];
-    const double blend = opt_.blendFactor * (opt_.tightGateSigma * spotSigma(spots[i]) * std::sqrt(2.0) + opt_.tightGateFloor);
+    const double blend =
+        opt_.blendFactor * (opt_.tightGateSigma * spotSigma(spots[i]) * std::sqrt(2.0) + opt_.tightGateFloor);
     bool alone = true;
     for (const sky::FieldStar& o : field)
       if (&o != &f && angleBetween(o.r_n, f.r_n) < blend) alone = false;
@@ -252,8 +256,10 @@ StarIdentifier::Result StarIdentifier::track(double t, const std::vector<Spot>& 
   ambiguous = rejected = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (r.star[i] >= 0) continue;
-    if (flag[i] == 2) ++ambiguous;
-    else if (flag[i] == 1) ++rejected;
+    if (flag[i] == 2)
+      ++ambiguous;
+    else if (flag[i] == 1)
+      ++rejected;
   }
   return r;
 }
@@ -293,7 +299,8 @@ StarIdentifier::Result StarIdentifier::lostInSpace(const FrameTime& ft, const st
   auto range = [&](double a, double e) {
     const auto lo = std::lower_bound(pairAngle_.begin(), pairAngle_.end(), a - e);
     const auto hi = std::upper_bound(lo, pairAngle_.end(), a + e);
-    return std::make_pair(static_cast<std::size_t>(lo - pairAngle_.begin()), static_cast<std::size_t>(hi - pairAngle_.begin()));
+    return std::make_pair(static_cast<std::size_t>(lo - pairAngle_.begin()),
+                          static_cast<std::size_t>(hi - pairAngle_.begin()));
   };
   const sky::StarCatalog& cat = sky_->catalog();
   const sky::ObservingContext ctx = sky_->contextAt(t);
@@ -306,7 +313,8 @@ StarIdentifier::Result StarIdentifier::lostInSpace(const FrameTime& ft, const st
   for (int k = 2; k < K; ++k) {
     for (int j = 1; j < k; ++j) {
       for (int i = 0; i < j; ++i) {
-        const int si = order[static_cast<std::size_t>(i)], sj = order[static_cast<std::size_t>(j)], sk = order[static_cast<std::size_t>(k)];
+        const int si = order[static_cast<std::size_t>(i)], sj = order[static_cast<std::size_t>(j)],
+                  sk = order[static_cast<std::size_t>(k)];
         const Vec3 &ui = spots[static_cast<std::size_t>(si)].u_s, &uj = spots[static_cast<std::size_t>(sj)].u_s,
                    &uk = spots[static_cast<std::size_t>(sk)].u_s;
         const double tij = angleBetween(ui, uj), tik = angleBetween(ui, uk), tjk = angleBetween(uj, uk);
@@ -349,7 +357,9 @@ StarIdentifier::Result StarIdentifier::lostInSpace(const FrameTime& ft, const st
           for (std::uint32_t q : h) rr.push_back(ctx.observe(cat.stars[catRow_[q]], cfg.contents).enu);
           const Mat3 C = wahba(b, rr, {1.0, 1.0, 1.0});
           bool ok = true;
-          for (int q = 0; q < 3 && ok; ++q) ok = angleBetween(b[static_cast<std::size_t>(q)], C.transpose() * rr[static_cast<std::size_t>(q)]) < 3.0 * tol(si, sj, 0.0);
+          for (int q = 0; q < 3 && ok; ++q)
+            ok = angleBetween(b[static_cast<std::size_t>(q)], C.transpose() * rr[static_cast<std::size_t>(q)]) <
+                 3.0 * tol(si, sj, 0.0);
           if (!ok) continue;
           Result r;
           int m = matchTight(t, spots, C, r, nullptr);
@@ -376,11 +386,17 @@ StarIdentifier::Result StarIdentifier::lostInSpace(const FrameTime& ft, const st
           if (!same) sols.push_back(Sol{m, C2, r2});
         }
         // A solution confirmed by most of the spots, and no other, ends the search early.
-        if (sols.size() == 1 && sols[0].m >= std::max(opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(n))))) break;
+        if (sols.size() == 1 &&
+            sols[0].m >= std::max(opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(n)))))
+          break;
       }
-      if (sols.size() == 1 && sols[0].m >= std::max(opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(n))))) break;
+      if (sols.size() == 1 &&
+          sols[0].m >= std::max(opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(n)))))
+        break;
     }
-    if (sols.size() == 1 && sols[0].m >= std::max(opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(n))))) break;
+    if (sols.size() == 1 &&
+        sols[0].m >= std::max(opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(n)))))
+      break;
   }
   // The only attitude that other stars confirm; two are ambiguous: no solution.
   if (sols.size() == 1) {
@@ -395,7 +411,8 @@ StarIdentifier::Result StarIdentifier::lostInSpace(const FrameTime& ft, const st
   return none;
 }
 
-StarIdentifier::Result StarIdentifier::identify(const FrameTime& ft, const std::vector<Spot>& spots, const AttitudePrior* prior) {
+StarIdentifier::Result StarIdentifier::identify(const FrameTime& ft, const std::vector<Spot>& spots,
+                                                const AttitudePrior* prior) {
   Result r;
   if (spots.empty()) return r;
   ++c_.frames;

@@ -27,10 +27,10 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "engine.h"
-#include "states.h"
 #include "live_events.h"
 #include "scenario.h"
 #include "star_reference.h"
+#include "states.h"
 
 namespace starcal::sky {
 class CatalogStarSource;
@@ -39,32 +39,32 @@ class CatalogStarSource;
 namespace starcal::live {
 
 struct IdentifierOptions {
-  double trackGateSigma = 5.0;    ///< tracking gate, sigma (chi-square of 2 dof below its square)
-  double tightGateSigma = 5.0;    ///< after the frame's rotation fit: spot sigma times this ...
+  double trackGateSigma = 5.0;                        ///< tracking gate, sigma (chi-square of 2 dof below its square)
+  double tightGateSigma = 5.0;                        ///< after the frame's rotation fit: spot sigma times this ...
   double tightGateFloor = 2.0 * 4.84813681109536e-6;  ///< ... plus this, rad
   /// A spot with a second catalogue star within this many tight gates is ambiguous: it may be
   /// the blend of the two (a double star the sensor does not resolve).
   double blendFactor = 3.0;
-  int lisSpots = 10;              ///< brightest spots tried in triangles
-  int lisMinVerified = 4;         ///< stars a lost-in-space solution must match (3 of the pattern + 1)
-  int trackMinStars = 3;          ///< fewer identified in tracking (of at least 3 spots): lost
+  int lisSpots = 10;       ///< brightest spots tried in triangles
+  int lisMinVerified = 4;  ///< stars a lost-in-space solution must match (3 of the pattern + 1)
+  int trackMinStars = 3;   ///< fewer identified in tracking (of at least 3 spots): lost
   double fieldMargin = 1.0 * 0.017453292519943295;  ///< rad, predicted field widened by this on each side
-  int maxHypothesesPerTriangle = 50;  ///< a triangle with more candidates does not discriminate: next one
-  double fallbackSigma = 1e-5;    ///< rad, a spot with sigma 0
+  int maxHypothesesPerTriangle = 50;                ///< a triangle with more candidates does not discriminate: next one
+  double fallbackSigma = 1e-5;                      ///< rad, a spot with sigma 0
 };
 
 struct IdentificationCounters {
-  std::uint64_t frames = 0;        ///< frames with spots
+  std::uint64_t frames = 0;  ///< frames with spots
   std::uint64_t spots = 0;
-  std::uint64_t identified = 0;    ///< spots matched to a catalogue star
-  std::uint64_t unmatched = 0;     ///< no catalogue star within the gate (false spots, stars not in the catalogue)
-  std::uint64_t ambiguous = 0;     ///< two or more candidates (or a candidate claimed by two spots)
-  std::uint64_t rejected = 0;      ///< a tentative match that failed the tight gate after the frame's fit
+  std::uint64_t identified = 0;  ///< spots matched to a catalogue star
+  std::uint64_t unmatched = 0;   ///< no catalogue star within the gate (false spots, stars not in the catalogue)
+  std::uint64_t ambiguous = 0;   ///< two or more candidates (or a candidate claimed by two spots)
+  std::uint64_t rejected = 0;    ///< a tentative match that failed the tight gate after the frame's fit
   std::uint64_t tracked_frames = 0;
   std::uint64_t lost_in_space_frames = 0;  ///< frames that ran lost in space
   std::uint64_t lost_in_space_solved = 0;
   std::uint64_t lost_in_space_failed = 0;
-  std::uint64_t losses = 0;        ///< tracking found too few stars: lost in space instead
+  std::uint64_t losses = 0;            ///< tracking found too few stars: lost in space instead
   std::uint64_t untracked_frames = 0;  ///< the estimate too uncertain for tracking (gate beyond the field margin)
 };
 
@@ -90,10 +90,10 @@ class StarIdentifier {
   ~StarIdentifier();
 
   struct Result {
-    bool solved = false;             ///< an attitude was found (tracking or lost in space)
-    bool lostInSpace = false;        ///< it came from lost in space
-    Mat3 C_n_s = Mat3::Identity();   ///< the frame's fitted attitude when solved
-    std::vector<int> star;           ///< per spot: catalogue row (0-based) or -1
+    bool solved = false;                 ///< an attitude was found (tracking or lost in space)
+    bool lostInSpace = false;            ///< it came from lost in space
+    Mat3 C_n_s = Mat3::Identity();       ///< the frame's fitted attitude when solved
+    std::vector<int> star;               ///< per spot: catalogue row (0-based) or -1
     std::vector<StarMeasurement> stars;  ///< the identified spots, with r_n of the frame time
   };
   /// Identifies the spots of one frame. With a prior, tracking first (lost in space after a
@@ -114,7 +114,8 @@ class StarIdentifier {
   double spotSigma(const Spot& s) const;
   void buildIndex();
   /// Matches spots to the stars predicted at C_n_s within gates; fills r.
-  int matchTight(double t, const std::vector<Spot>& spots, const Mat3& C_n_s, Result& r, std::vector<int>* rejected = nullptr);
+  int matchTight(double t, const std::vector<Spot>& spots, const Mat3& C_n_s, Result& r,
+                 std::vector<int>* rejected = nullptr);
   Result track(double t, const std::vector<Spot>& spots, const AttitudePrior& prior, int& ambiguous, int& rejected);
   Scenario sc_;
   IdentifierOptions opt_;
@@ -122,9 +123,9 @@ class StarIdentifier {
   double epochTai1_ = 0.0, epochTai2_ = 0.0;
   double maxSep_ = 0.0;
   bool indexBuilt_ = false;
-  std::vector<Vec3> cat_;                 // catalogue unit vectors (ICRS at the epoch), usable stars only
-  std::vector<std::uint32_t> catRow_;     // row in the catalogue of cat_[k]
-  std::vector<double> pairAngle_;         // sorted
+  std::vector<Vec3> cat_;                     // catalogue unit vectors (ICRS at the epoch), usable stars only
+  std::vector<std::uint32_t> catRow_;         // row in the catalogue of cat_[k]
+  std::vector<double> pairAngle_;             // sorted
   std::vector<std::uint32_t> pairA_, pairB_;  // indices into cat_
   IdentificationCounters c_;
 };

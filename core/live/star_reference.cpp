@@ -8,8 +8,8 @@
 
 #include "earth.h"
 #include "error.h"
-#include "live_events.h"
 #include "link_protocol.h"
+#include "live_events.h"
 #include "sky/catalog_source.h"
 #include "sky/eop.h"
 

@@ -29,8 +29,8 @@ namespace starcal::live {
 
 /// The time of a star frame: engine time, and TAI when the source's clock is related to TAI.
 struct FrameTime {
-  double t = 0.0;                      ///< s, engine time
-  std::optional<std::int64_t> taiNs;   ///< ns since 1970-01-01T00:00:00 TAI
+  double t = 0.0;                     ///< s, engine time
+  std::optional<std::int64_t> taiNs;  ///< ns since 1970-01-01T00:00:00 TAI
 };
 
 class StarReferenceProvider {
@@ -43,7 +43,10 @@ class StarReferenceProvider {
   virtual void define(std::int64_t id, const Vec3& r_i) { (void)id, (void)r_i; }
   /// C_n_c at the frame time for the reference frame c of a STAR_ATTITUDE (link::attitude_frame:
   /// 0 the simple model's inertial frame, 1 GCRS); nothing for a frame it does not know.
-  virtual std::optional<Mat3> celestialToN(std::uint8_t frame, const FrameTime& t) { (void)frame, (void)t; return std::nullopt; }
+  virtual std::optional<Mat3> celestialToN(std::uint8_t frame, const FrameTime& t) {
+    (void)frame, (void)t;
+    return std::nullopt;
+  }
 };
 
 /// C_n_gcrs at TAI elapsed tSinceEpoch s after the scenario's epoch: the ERFA celestial-to-

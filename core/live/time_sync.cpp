@@ -23,9 +23,7 @@ double ClockFit::sigmaOf(const link::TimeSync& ts) const {
   return ts.accuracy_ns == 0xFFFFFFFFu ? opt_.unknownAccuracyNs : static_cast<double>(ts.accuracy_ns);
 }
 
-double ClockFit::predictDelta(std::int64_t dev) const {
-  return c0_ + c1_ * static_cast<double>(tsub(dev, refDev_));
-}
+double ClockFit::predictDelta(std::int64_t dev) const { return c0_ + c1_ * static_cast<double>(tsub(dev, refDev_)); }
 
 std::int64_t ClockFit::toTai(std::int64_t dev) const {
   const std::int64_t dx = tsub(dev, refDev_);
@@ -135,8 +133,8 @@ PairResult ClockFit::add(const link::TimeSync& ts) {
     }
   }
   outliers_.clear();
-  pairs_.insert(std::upper_bound(pairs_.begin(), pairs_.end(), p, [](const Pair& a, const Pair& b) { return a.dev < b.dev; }),
-                p);
+  pairs_.insert(
+      std::upper_bound(pairs_.begin(), pairs_.end(), p, [](const Pair& a, const Pair& b) { return a.dev < b.dev; }), p);
   while (pairs_.size() > opt_.window) pairs_.erase(pairs_.begin());
   refit();
   return r;

@@ -52,11 +52,11 @@ inline std::int64_t roundNs(double x) {
 }
 
 struct ClockFitOptions {
-  std::size_t window = 60;             ///< pairs in the fit (the most recent by device time)
-  double outlierSigma = 5.0;           ///< a pair is an outlier beyond outlierSigma x sigma + floor
-  double outlierFloorNs = 1000.0;      ///< ns, the floor of that tolerance
-  double unknownAccuracyNs = 1.0e6;    ///< ns, 1-sigma assumed when the device sends 0xFFFFFFFF
-  int restartAfterOutliers = 3;        ///< consecutive, mutually consistent outliers that restart the fit
+  std::size_t window = 60;           ///< pairs in the fit (the most recent by device time)
+  double outlierSigma = 5.0;         ///< a pair is an outlier beyond outlierSigma x sigma + floor
+  double outlierFloorNs = 1000.0;    ///< ns, the floor of that tolerance
+  double unknownAccuracyNs = 1.0e6;  ///< ns, 1-sigma assumed when the device sends 0xFFFFFFFF
+  int restartAfterOutliers = 3;      ///< consecutive, mutually consistent outliers that restart the fit
   /// ppm, 1-sigma rate error assumed while the fit has a single pair (a free-running crystal is
   /// good to ~100 ppm): the tolerance for the second pair grows with its distance from the first.
   double priorDriftPpm = 200.0;
@@ -71,10 +71,10 @@ struct PairResult {
     Ignored,    ///< same device time as a pair already in the fit (a repeat): not used
   };
   Kind kind = Kind::Accepted;
-  double residualNs = 0.0;    ///< tai_ns minus the fit before this pair (0 for the first pair)
-  double toleranceNs = 0.0;   ///< the outlier tolerance it was compared with
-  int tableTaiMinusUtc = 0;   ///< TAI - UTC from ERFA at the pair's date, s (0 = not checked)
-  bool leapMismatch = false;  ///< the device's tai_minus_utc_s (non-zero) differs from the table
+  double residualNs = 0.0;        ///< tai_ns minus the fit before this pair (0 for the first pair)
+  double toleranceNs = 0.0;       ///< the outlier tolerance it was compared with
+  int tableTaiMinusUtc = 0;       ///< TAI - UTC from ERFA at the pair's date, s (0 = not checked)
+  bool leapMismatch = false;      ///< the device's tai_minus_utc_s (non-zero) differs from the table
   bool leapTableDubious = false;  ///< ERFA flags the date as past its table's validity (eraDat +1)
 };
 
@@ -116,15 +116,15 @@ class ClockFit {
     double sigma;  // ns
   };
   double sigmaOf(const link::TimeSync& ts) const;
-  double predictDelta(std::int64_t device_ns) const;  // (tai - taiRef) - (dev - devRef) per the fit, ns
+  double predictDelta(std::int64_t device_ns) const;     // (tai - taiRef) - (dev - devRef) per the fit, ns
   double predictionSigma(std::int64_t device_ns) const;  // 1-sigma of toTai(device_ns), ns
   void refit();
 
   ClockFitOptions opt_;
-  std::vector<Pair> pairs_;      // sorted by device time, at most window
-  std::vector<Pair> outliers_;   // consecutive outliers since the last accepted pair
+  std::vector<Pair> pairs_;               // sorted by device time, at most window
+  std::vector<Pair> outliers_;            // consecutive outliers since the last accepted pair
   std::int64_t refDev_ = 0, refTai_ = 0;  // the newest pair
-  double c0_ = 0.0, c1_ = 0.0;   // (tai - refTai) - (dev - refDev) = c0 + c1 (dev - refDev)
+  double c0_ = 0.0, c1_ = 0.0;            // (tai - refTai) - (dev - refDev) = c0 + c1 (dev - refDev)
   double rms_ = 0.0;
   double xm_ = 0.0, sxx_ = 0.0, sPair_ = 0.0;  // centre and spread of the device times, rms stated sigma
 };

@@ -18,8 +18,8 @@
 namespace starcal::sky {
 
 using detail::cols;
-using detail::FieldRef;
 using detail::fieldError;
+using detail::FieldRef;
 using detail::trim;
 
 namespace {
@@ -148,7 +148,8 @@ StarCatalog readBsc5(std::istream& in, const std::string& src) {
       fieldError(F("Dec degrees", 85, 90), "a declination within +-90 deg", cols(l, 84, 90));
 
     s.vmag = detail::requireNumber(cols(l, 103, 107), F("V magnitude", 103, 107), "a magnitude (F5.2)");
-    const double pmra = detail::numberOr(cols(l, 149, 154), F("pmRA*cos(Dec)", 149, 154), "arcsec/yr (F6.3) or blank", 0.0);
+    const double pmra =
+        detail::numberOr(cols(l, 149, 154), F("pmRA*cos(Dec)", 149, 154), "arcsec/yr (F6.3) or blank", 0.0);
     const double pmde = detail::numberOr(cols(l, 155, 160), F("pmDec", 155, 160), "arcsec/yr (F6.3) or blank", 0.0);
     const double plx = detail::numberOr(cols(l, 162, 166), F("parallax", 162, 166), "arcsec (F5.3) or blank", 0.0);
     s.rv = detail::numberOr(cols(l, 167, 170), F("radial velocity", 167, 170), "km/s (I4) or blank", 0.0);
@@ -171,8 +172,8 @@ StarCatalog readBsc5(const std::string& path) {
 
 namespace {
 
-const std::vector<std::string> kCsvColumns = {"id",           "ra_deg",  "dec_deg", "pmra_mas_yr", "pmdec_mas_yr",
-                                              "parallax_mas", "rv_km_s", "vmag"};
+const std::vector<std::string> kCsvColumns = {"id",           "ra_deg",       "dec_deg", "pmra_mas_yr",
+                                              "pmdec_mas_yr", "parallax_mas", "rv_km_s", "vmag"};
 
 std::vector<std::string_view> splitComma(std::string_view s) {
   std::vector<std::string_view> out;
@@ -292,7 +293,8 @@ StarCatalog readKstarsStars(std::istream& in, const std::string& src) {
     if (sign != "+" && sign != "-") fieldError(F("Dec sign", 11, 11), "'+' or '-'", sign);
     const double ded = checkedInt(cols(l, 12, 13), F("Dec degrees", 12, 13), "an integer 0-90", 0, 90);
     const double dem = checkedInt(cols(l, 14, 15), F("Dec arcminutes", 14, 15), "an integer 0-59", 0, 59);
-    const double des = checkedRange(cols(l, 16, 19), F("Dec arcseconds", 16, 19), "a number 0 <= s <= 60 (ss.s)", 0, 60.0001);
+    const double des =
+        checkedRange(cols(l, 16, 19), F("Dec arcseconds", 16, 19), "a number 0 <= s <= 60 (ss.s)", 0, 60.0001);
     s.ra = (rah + ram / 60.0 + ras / 3600.0) * 15.0 * units::kDeg;
     s.dec = (sign == "-" ? -1.0 : 1.0) * (ded + dem / 60.0 + des / 3600.0) * units::kDeg;
     if (std::abs(s.dec) > 90.0 * units::kDeg + 1e-12)
@@ -323,8 +325,9 @@ StarCatalog readKstarsStars(std::istream& in, const std::string& src) {
 StarCatalog readKstarsStars(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw InputError(path + ": cannot open the KStars catalogue (install the Debian package kstars-data, "
-                            "or pass another catalogue)");
+    throw InputError(path +
+                     ": cannot open the KStars catalogue (install the Debian package kstars-data, "
+                     "or pass another catalogue)");
   return readKstarsStars(in, path);
 }
 
@@ -358,8 +361,9 @@ std::string bundledCatalogPath(const std::string& sourceDir) {
 StarCatalog loadBundledCatalog(const std::string& path) {
   std::ifstream probe(path);
   if (!probe)
-    throw InputError(path + ": bundled star catalogue not found (regenerate it with "
-                            "python3 tools/make_bsc5_csv.py bsc5.dat resources/catalog/bsc5.csv, or pass --catalog)");
+    throw InputError(path +
+                     ": bundled star catalogue not found (regenerate it with "
+                     "python3 tools/make_bsc5_csv.py bsc5.dat resources/catalog/bsc5.csv, or pass --catalog)");
   return readStarCsv(probe, path);
 }
 

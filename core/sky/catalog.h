@@ -66,8 +66,8 @@ StarCatalog readBsc5(std::istream& in, const std::string& sourceName);
 ///   id,ra_deg,dec_deg,pmra_mas_yr,pmdec_mas_yr,parallax_mas,rv_km_s,vmag
 /// optionally followed by ",name". Lines starting with '#' (after blanks) and blank lines are
 /// comments. ra_deg in [0, 360), dec_deg in [-90, 90], pmra_mas_yr is pmRA*cos(Dec) in mas/yr,
-/// parallax in mas (negative values are read as 0). pmra, pmdec, parallax and rv may be empty (= 0); id, ra, dec and vmag
-/// are required; ids must be unique. Fields are trimmed; no quoting (names hold no commas).
+/// parallax in mas (negative values are read as 0). pmra, pmdec, parallax and rv may be empty (= 0); id, ra, dec and
+/// vmag are required; ids must be unique. Fields are trimmed; no quoting (names hold no commas).
 StarCatalog readStarCsv(const std::string& path);
 StarCatalog readStarCsv(std::istream& in, const std::string& sourceName);
 /// Writes the CSV format above (with the name column); each line of headerComment is written

@@ -59,15 +59,15 @@ std::shared_ptr<const StarCatalog> sharedCatalog(const std::string& name);
 
 /// Everything a CatalogStarSource needs.
 struct CatalogSourceConfig {
-  UtcTime epoch;                          ///< UTC at t = 0
+  UtcTime epoch;  ///< UTC at t = 0
   Site site;
-  EarthOrientation eo;                    ///< used when eop is null
-  std::shared_ptr<const EopTable> eop;    ///< Bulletin A; interpolated at each refresh
+  EarthOrientation eo;                  ///< used when eop is null
+  std::shared_ptr<const EopTable> eop;  ///< Bulletin A; interpolated at each refresh
   Weather weather;
-  VisibilityLimits limits;                ///< elevation mask, Sun/Moon exclusion, magnitude limit
-  SensorField field;                      ///< full width (about s-x) and height, rad
-  int maxStars = 1;                       ///< stars reported per frame, brightest first
-  double refreshInterval = 5.0;           ///< s, grid of the full ERFA context
+  VisibilityLimits limits;       ///< elevation mask, Sun/Moon exclusion, magnitude limit
+  SensorField field;             ///< full width (about s-x) and height, rad
+  int maxStars = 1;              ///< stars reported per frame, brightest first
+  double refreshInterval = 5.0;  ///< s, grid of the full ERFA context
   /// What the reported directions contain (the device's u_s; scenario device.star_vectors).
   ObservingContext::Contents contents = ObservingContext::Contents::Observed;
 };
@@ -89,11 +89,11 @@ struct CatalogSourceStats {
 
 /// A catalogue star in a sensor's field at one instant.
 struct FieldStar {
-  std::int64_t id = 0;        ///< SkyStar id: index in the catalogue + 1
+  std::int64_t id = 0;  ///< SkyStar id: index in the catalogue + 1
   const CatalogStar* star = nullptr;
-  Vec3 r_n = Vec3::UnitZ();   ///< observed direction in n (ENU)
-  Vec3 r_s = Vec3::UnitZ();   ///< the same in s
-  double elevation = 0.0;     ///< rad
+  Vec3 r_n = Vec3::UnitZ();  ///< observed direction in n (ENU)
+  Vec3 r_s = Vec3::UnitZ();  ///< the same in s
+  double elevation = 0.0;    ///< rad
 };
 
 class CatalogStarSource : public StarSource {

@@ -16,8 +16,8 @@
 namespace starcal::sky {
 
 using detail::cols;
-using detail::FieldRef;
 using detail::fieldError;
+using detail::FieldRef;
 using detail::trim;
 
 namespace {
@@ -95,8 +95,9 @@ EopTable EopTable::parseFinals2000A(std::istream& in, const std::string& src) {
   }
   if (in.bad()) throw InputError(src + ": read error");
   if (t.rows_.empty())
-    throw InputError(src + ": no rows with Bulletin A polar motion and UT1-UTC (expected the IERS finals2000A "
-                           "fixed-column format)");
+    throw InputError(src +
+                     ": no rows with Bulletin A polar motion and UT1-UTC (expected the IERS finals2000A "
+                     "fixed-column format)");
   return t;
 }
 

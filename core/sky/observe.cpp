@@ -15,7 +15,7 @@ namespace starcal::sky {
 
 struct ObservingContext::Erfa {
   eraASTROM astrom{};
-  double eo = 0.0;  ///< equation of the origins, rad
+  double eo = 0.0;                                         ///< equation of the origins, rad
   double sunGcrs[3] = {0, 0, 0}, moonGcrs[3] = {0, 0, 0};  ///< topocentric directions in GCRS, AU
   /// ERFA 2.0 declares its "given" arguments non-const; eraAtciq, eraAtciqz, eraAtioq and eraRxp
   /// only read them, so sharing one immutable state between copies and threads is safe.
@@ -159,8 +159,8 @@ std::string formatUtcIso8601(const UtcTime& t, int decimals) {
   if (eraD2dtf("UTC", decimals, t.jd1, t.jd2, &y, &mo, &d, hmsf) < 0) return "(invalid date)";
   char buf[80];
   if (decimals > 0)
-    std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%0*dZ", y, mo, d, hmsf[0], hmsf[1], hmsf[2],
-                  decimals, hmsf[3]);
+    std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%0*dZ", y, mo, d, hmsf[0], hmsf[1], hmsf[2], decimals,
+                  hmsf[3]);
   else
     std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02dZ", y, mo, d, hmsf[0], hmsf[1], hmsf[2]);
   return buf;
@@ -170,7 +170,8 @@ std::string formatUtcIso8601(const UtcTime& t, int decimals) {
 
 void Weather::validate() const {
   auto bad = [](const std::string& what) { throw InputError("weather: " + what); };
-  if (!std::isfinite(pressureHpa) || pressureHpa < 0.0 || (pressureHpa > 0.0 && (pressureHpa < 500.0 || pressureHpa > 1100.0)))
+  if (!std::isfinite(pressureHpa) || pressureHpa < 0.0 ||
+      (pressureHpa > 0.0 && (pressureHpa < 500.0 || pressureHpa > 1100.0)))
     bad("pressure_hpa: expected 0 (no refraction) or 500-1100 hPa, got " + std::to_string(pressureHpa));
   if (pressureHpa == 0.0) return;
   if (!std::isfinite(temperatureC) || temperatureC < -60.0 || temperatureC > 60.0)
@@ -305,7 +306,7 @@ ObservedPlace ObservingContext::observe(const CatalogStar& s, Contents contents)
   eraASTROM a = erfa_->astrom;
   a.v[0] = a.v[1] = a.v[2] = 0.0;  // no annual aberration (eraAb with v = 0, bm1 = 1)
   a.bm1 = 1.0;
-  a.diurab = 0.0;                  // no diurnal aberration (eraAtioq)
+  a.diurab = 0.0;                                              // no diurnal aberration (eraAtioq)
   if (contents == Contents::Geometric) a.refa = a.refb = 0.0;  // no refraction
   double ri = 0.0, di = 0.0;
   eraAtciq(s.ra, s.dec, s.pmRa, s.pmDec, s.parallax, s.rv, &a, &ri, &di);

@@ -40,24 +40,24 @@ std::string formatUtcIso8601(const UtcTime& t, int secondDecimals = 3);
 /// Atmosphere for refraction. pressureHpa = 0 turns refraction off (the other fields are then
 /// ignored).
 struct Weather {
-  double pressureHpa = 0.0;   ///< hPa; 0 = no refraction
-  double temperatureC = 15.0; ///< deg C
-  double humidity = 0.5;      ///< relative humidity 0..1
-  double wavelengthUm = 0.55; ///< effective wavelength, micrometres (star sensors: 0.5-0.9)
+  double pressureHpa = 0.0;    ///< hPa; 0 = no refraction
+  double temperatureC = 15.0;  ///< deg C
+  double humidity = 0.5;       ///< relative humidity 0..1
+  double wavelengthUm = 0.55;  ///< effective wavelength, micrometres (star sensors: 0.5-0.9)
   /// Throws InputError naming the bad field (pressure 0 or 500-1100 hPa, -60..60 C, 0..1, 0.3-20 um).
   void validate() const;
 };
 
 /// Observed place of one star.
 struct ObservedPlace {
-  double azimuth = 0.0;    ///< rad, north = 0, east = pi/2, [0, 2 pi)
-  double zenith = 0.0;     ///< observed zenith distance, rad (refracted when refraction is on)
-  double elevation = 0.0;  ///< pi/2 - zenith, rad
-  Vec3 enu = Vec3::Zero(); ///< unit vector in n (East, North, Up)
-  double hourAngle = 0.0;  ///< observed hour angle, rad
-  double decObs = 0.0;     ///< observed declination, rad
-  double raCirs = 0.0;     ///< CIRS right ascension (before Earth rotation), rad
-  double decCirs = 0.0;    ///< CIRS declination, rad
+  double azimuth = 0.0;     ///< rad, north = 0, east = pi/2, [0, 2 pi)
+  double zenith = 0.0;      ///< observed zenith distance, rad (refracted when refraction is on)
+  double elevation = 0.0;   ///< pi/2 - zenith, rad
+  Vec3 enu = Vec3::Zero();  ///< unit vector in n (East, North, Up)
+  double hourAngle = 0.0;   ///< observed hour angle, rad
+  double decObs = 0.0;      ///< observed declination, rad
+  double raCirs = 0.0;      ///< CIRS right ascension (before Earth rotation), rad
+  double decCirs = 0.0;     ///< CIRS declination, rad
 };
 
 /// Everything that depends on the epoch and site, computed once (eraApco13). Cheap to copy

@@ -112,8 +112,8 @@ void resolvePointing(Scenario& sc) {
       dur = turnDuration(C0, s, dcmToEuler(C));
     }
     if (p.elevation < mask)
-      throw InputError(segName(i, s) + ": the star is at " + fmt("%.1f", p.elevation / kDeg) + " deg elevation at t = " +
-                       fmt("%.1f", t0 + dur) + " s, below the " + fmt("%.1f", mask / kDeg) +
+      throw InputError(segName(i, s) + ": the star is at " + fmt("%.1f", p.elevation / kDeg) +
+                       " deg elevation at t = " + fmt("%.1f", t0 + dur) + " s, below the " + fmt("%.1f", mask / kDeg) +
                        " deg elevation mask (sky.elevation_mask_deg): pick a star higher in the sky at that time");
     if (s.label.empty()) s.label = "point at " + star->id + (star->name.empty() ? "" : " (" + star->name + ")");
     s.type = SegmentType::RotateTo;
@@ -159,9 +159,8 @@ std::vector<DwellStars> starsPerDwell(const Scenario& sc0) {
     }
     for (const auto& [id, a] : seen)
       d.stars.push_back({a.star->id, a.star->name, a.star->vmag, a.offset, static_cast<double>(a.count) / n});
-    std::sort(d.stars.begin(), d.stars.end(), [](const DwellStar& a, const DwellStar& b) {
-      return a.vmag != b.vmag ? a.vmag < b.vmag : a.id < b.id;
-    });
+    std::sort(d.stars.begin(), d.stars.end(),
+              [](const DwellStar& a, const DwellStar& b) { return a.vmag != b.vmag ? a.vmag < b.vmag : a.id < b.id; });
     out.push_back(std::move(d));
   }
   return out;
@@ -204,10 +203,11 @@ StarAvailability assessStarAvailability(const Scenario& sc) {
   }
   a.message += ".";
   if (!a.ok) {
-    a.suggestion = "Use a deeper catalogue (star_sensor.catalog = /usr/share/kstars/stars.dat from the Debian package "
-                   "kstars-data: about 126,000 stars to V 9, about 3 per square degree; or stellarium-data's "
-                   "Hipparcos/Tycho files) with a matching star_sensor.magnitude_limit, or a plan whose point_at "
-                   "segments aim the boresight at bright stars";
+    a.suggestion =
+        "Use a deeper catalogue (star_sensor.catalog = /usr/share/kstars/stars.dat from the Debian package "
+        "kstars-data: about 126,000 stars to V 9, about 3 per square degree; or stellarium-data's "
+        "Hipparcos/Tycho files) with a matching star_sensor.magnitude_limit, or a plan whose point_at "
+        "segments aim the boresight at bright stars";
     if (a.emptyDwells > 0) a.suggestion += " before the dwells that see none";
     a.suggestion += ".";
   }

@@ -31,16 +31,16 @@ Scenario resolvedPointing(const Scenario& sc);
 
 /// A star seen during one dwell.
 struct DwellStar {
-  std::string id;             ///< catalogue id, e.g. "HR7001"
+  std::string id;  ///< catalogue id, e.g. "HR7001"
   std::string name;
   double vmag = 0.0;
-  double offset = 0.0;        ///< rad, angle from the boresight when first seen
+  double offset = 0.0;           ///< rad, angle from the boresight when first seen
   double visibleFraction = 0.0;  ///< share of the dwell's sample times it is in the field
 };
 
 /// The stars of one dwell (a hold segment), brightest first.
 struct DwellStars {
-  int segment = 0;            ///< plan segment index
+  int segment = 0;                ///< plan segment index
   double start = 0.0, end = 0.0;  ///< s
   std::vector<DwellStar> stars;
 };
@@ -53,16 +53,16 @@ std::vector<DwellStars> starsPerDwell(const Scenario& sc);
 
 /// Whether the scenario's catalogue can feed its sensor field, SkyQueryResult-style.
 struct StarAvailability {
-  bool catalogMode = false;    ///< false: synthetic stars, nothing to assess (ok = true)
-  bool ok = true;              ///< expectedInField >= 1 and no dwell without a star
-  bool few = false;            ///< expectedInField < 1
-  double expectedInField = 0.0;///< catalogue stars to the magnitude limit per field solid angle
-  std::size_t catalogStars = 0;///< stars within the magnitude limit
+  bool catalogMode = false;      ///< false: synthetic stars, nothing to assess (ok = true)
+  bool ok = true;                ///< expectedInField >= 1 and no dwell without a star
+  bool few = false;              ///< expectedInField < 1
+  double expectedInField = 0.0;  ///< catalogue stars to the magnitude limit per field solid angle
+  std::size_t catalogStars = 0;  ///< stars within the magnitude limit
   double perSquareDegree = 0.0;
   std::size_t dwells = 0, emptyDwells = 0;
-  std::string emptySegments;   ///< 1-based segments of the dwells that see no star, "3, 5"
-  std::string message;         ///< what was found
-  std::string suggestion;      ///< what to do (empty when ok)
+  std::string emptySegments;  ///< 1-based segments of the dwells that see no star, "3, 5"
+  std::string message;        ///< what was found
+  std::string suggestion;     ///< what to do (empty when ok)
 };
 
 /// Expected stars in the field from the catalogue's density, and how many dwells of the plan

@@ -116,18 +116,19 @@ SkyQueryResult visibleStars(const ObservingContext& ctx, const StarCatalog& cat,
   }
   sortBrightestFirst(r.stars);
   r.ok = r.stars.size() >= needed;
-  r.message = plural(r.stars.size(), "star", "stars") + " of " + cat.source + " visible (V <= " +
-              fmt("%.1f", lim.magnitudeLimit) + ", elevation >= " + fmt("%.1f", lim.elevationMask / kDeg) +
-              " deg, Sun >= " + fmt("%.0f", lim.sunExclusion / kDeg) + " deg, Moon >= " +
-              fmt("%.0f", lim.moonExclusion / kDeg) + " deg away)";
+  r.message = plural(r.stars.size(), "star", "stars") + " of " + cat.source +
+              " visible (V <= " + fmt("%.1f", lim.magnitudeLimit) +
+              ", elevation >= " + fmt("%.1f", lim.elevationMask / kDeg) +
+              " deg, Sun >= " + fmt("%.0f", lim.sunExclusion / kDeg) +
+              " deg, Moon >= " + fmt("%.0f", lim.moonExclusion / kDeg) + " deg away)";
   if (!r.ok) {
     r.message += "; needed " + std::to_string(needed);
     if (t.sunTooHigh)
       r.suggestion = "the Sun is at " + fmt("%.1f", sunElevation(r) / kDeg) + " deg elevation, above the " +
                      fmt("%.1f", *lim.sunMaxElevation / kDeg) + " deg limit: observe later at night";
     else
-      r.suggestion = "lower the elevation mask or the exclusion angles, raise the magnitude limit, or " +
-                     deeperCatalogueAdvice();
+      r.suggestion =
+          "lower the elevation mask or the exclusion angles, raise the magnitude limit, or " + deeperCatalogueAdvice();
   }
   return r;
 }
@@ -187,9 +188,9 @@ SkyQueryResult starsInField(const ObservingContext& ctx, const StarCatalog& cat,
   if (r.expectedInField < 3.0 * static_cast<double>(needed)) {
     const double perSqDeg = static_cast<double>(brighter) / kSkySquareDegrees;
     std::string s = "the catalogue (" + plural(brighter, "star", "stars") + " to V " +
-                    fmt("%.1f", std::min(lim.magnitudeLimit, cat.faintestMagnitude())) + ", " +
-                    fmt("%.3f", perSqDeg) + " per square degree) is too shallow for a " + fmt("%g", field.width / kDeg) +
-                    "x" + fmt("%g", field.height / kDeg) + " deg field: ";
+                    fmt("%.1f", std::min(lim.magnitudeLimit, cat.faintestMagnitude())) + ", " + fmt("%.3f", perSqDeg) +
+                    " per square degree) is too shallow for a " + fmt("%g", field.width / kDeg) + "x" +
+                    fmt("%g", field.height / kDeg) + " deg field: ";
     if (lim.magnitudeLimit < cat.faintestMagnitude())
       s += "raise the magnitude limit (now V " + fmt("%.1f", lim.magnitudeLimit) +
            ") if the sensor sees fainter stars, or ";
@@ -207,8 +208,8 @@ SkyQueryResult brightest(const SkyQueryResult& in, std::size_t n) {
   r.needed = n;
   r.ok = r.stars.size() >= n;
   if (!r.ok && r.suggestion.empty())
-    r.suggestion = "only " + std::to_string(r.stars.size()) + " of the " + std::to_string(n) + " stars asked for: " +
-                   deeperCatalogueAdvice();
+    r.suggestion = "only " + std::to_string(r.stars.size()) + " of the " + std::to_string(n) +
+                   " stars asked for: " + deeperCatalogueAdvice();
   return r;
 }
 

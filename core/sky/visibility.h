@@ -21,10 +21,10 @@ namespace starcal::sky {
 
 /// Limits applied to every star. Angles in rad.
 struct VisibilityLimits {
-  double elevationMask = 10.0 * units::kDeg; ///< minimum observed elevation
-  double sunExclusion = 30.0 * units::kDeg;  ///< minimum angle star-Sun
-  double moonExclusion = 10.0 * units::kDeg; ///< minimum angle star-Moon
-  double magnitudeLimit = 6.5;                                    ///< faintest V accepted
+  double elevationMask = 10.0 * units::kDeg;  ///< minimum observed elevation
+  double sunExclusion = 30.0 * units::kDeg;   ///< minimum angle star-Sun
+  double moonExclusion = 10.0 * units::kDeg;  ///< minimum angle star-Moon
+  double magnitudeLimit = 6.5;                ///< faintest V accepted
   /// If set, no star is visible while the Sun is higher than this (e.g. -12 deg for nautical
   /// twilight with a sensor that cannot see by day). Unset: daytime observation allowed.
   std::optional<double> sunMaxElevation;
@@ -44,12 +44,12 @@ struct VisibleStar {
   std::string id;
   std::string name;
   double vmag = 0.0;
-  double azimuth = 0.0;      ///< rad, north = 0, east = pi/2
-  double elevation = 0.0;    ///< rad (observed)
-  Vec3 enu = Vec3::Zero();   ///< unit vector in n
-  Vec3 sensor = Vec3::Zero();///< unit vector in s (zero for sky-wide queries)
-  double sunAngle = 0.0;     ///< rad, angle to the Sun
-  double moonAngle = 0.0;    ///< rad, angle to the Moon
+  double azimuth = 0.0;        ///< rad, north = 0, east = pi/2
+  double elevation = 0.0;      ///< rad (observed)
+  Vec3 enu = Vec3::Zero();     ///< unit vector in n
+  Vec3 sensor = Vec3::Zero();  ///< unit vector in s (zero for sky-wide queries)
+  double sunAngle = 0.0;       ///< rad, angle to the Sun
+  double moonAngle = 0.0;      ///< rad, angle to the Moon
 };
 
 /// Result of a query, with a plain-language diagnosis when it found fewer stars than needed.
@@ -62,7 +62,7 @@ struct SkyQueryResult {
   /// How many catalogue stars each test removed (a star is counted at the first test it fails,
   /// in this order: magnitude, elevation, Sun, Moon, field).
   std::size_t rejectedMagnitude = 0, rejectedElevation = 0, rejectedSun = 0, rejectedMoon = 0, rejectedField = 0;
-  double expectedInField = 0.0;    ///< catalogue density to the magnitude limit times the field's solid angle
+  double expectedInField = 0.0;  ///< catalogue density to the magnitude limit times the field's solid angle
   Vec3 sunEnu = Vec3::Zero();
   Vec3 moonEnu = Vec3::Zero();
 };

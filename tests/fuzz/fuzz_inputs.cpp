@@ -16,6 +16,8 @@
 // directories, then mutates random corpus entries (bit flips, byte edits, cuts, splices,
 // repeats, extreme numbers in JSON) until the time is up; fuzz_<target> FILE... replays files.
 // On a crash the input is written to fuzz_<target>_crash.bin in the working directory.
+#include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -23,9 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <algorithm>
 #include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <random>
 #include <string>
@@ -98,7 +98,8 @@ void runOne(const std::uint8_t* data, std::size_t size) {
 const char* kName = "fuzz_recording";
 void runOne(const std::uint8_t* data, std::size_t size) {
   static const std::string path =
-      (std::filesystem::temp_directory_path() / ("starcal_fuzz_recording_" + std::to_string(::getpid()) + ".rec")).string();
+      (std::filesystem::temp_directory_path() / ("starcal_fuzz_recording_" + std::to_string(::getpid()) + ".rec"))
+          .string();
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
@@ -151,7 +152,8 @@ struct Checker : live::EventSink {
     } else if (const auto* s = std::get_if<live::StarEvent>(&ev)) {
       FUZZ_CHECK(std::isfinite(s->frame.t), "star time not finite");
       for (const auto& m : s->frame.stars)
-        FUZZ_CHECK(m.r_s.allFinite() && m.r_n.allFinite() && std::isfinite(m.sigmaX) && m.sigmaX > 0, "star not finite");
+        FUZZ_CHECK(m.r_s.allFinite() && m.r_n.allFinite() && std::isfinite(m.sigmaX) && m.sigmaX > 0,
+                   "star not finite");
     }
     feeder->onEvent(ev);
   }
@@ -171,12 +173,15 @@ void runOne(const std::uint8_t* data, std::size_t size) {
   std::size_t at = size > 0 ? 1 : 0;
   std::int64_t rx = 1'000'000'000;
   while (at < size) {
-    const std::size_t want = at + 3 <= size ? (static_cast<std::size_t>(data[at]) | (data[at + 1] << 8)) % 4096 + 1 : size - at;
+    const std::size_t want =
+        at + 3 <= size ? (static_cast<std::size_t>(data[at]) | (data[at + 1] << 8)) % 4096 + 1 : size - at;
     rx += (at + 2 < size ? data[at + 2] : 1) * 1'000'000LL;
     at = std::min(size, at + 3);
     const std::size_t n = std::min(want, size - at);
-    if (datagrams) session.feedDatagram(data + at, n, rx);
-    else session.feedStream(data + at, n, rx);
+    if (datagrams)
+      session.feedDatagram(data + at, n, rx);
+    else
+      session.feedStream(data + at, n, rx);
     at += n;
     session.tick(rx + 20'000'000);
     live::drain(session, chk);
@@ -216,7 +221,8 @@ void writeCorpus(const std::string& dir) {
   for (const auto& n : Scenario::presetNames()) put(n + ".json", Scenario::preset(n).toJson().dump(1));
   put("short-hold.json", sc.toJson().dump(1));
   put("plan-only.json", Plan::paperDefault().toJson().dump(1));
-  put("overrides.json", R"({"preset": "paper-group2", "imu": {"gyro_bias_deg_h": [0.01, 0.02, 0.03]}, "filter": {"p0": {"phi_arcsec": 60}, "r": {"star_noise_arcsec_3sigma": 6}}, "sky": {"pressure_hpa": 900}, "epoch_utc": "2025-06-15T14:00Z"})");
+  put("overrides.json",
+      R"({"preset": "paper-group2", "imu": {"gyro_bias_deg_h": [0.01, 0.02, 0.03]}, "filter": {"p0": {"phi_arcsec": 60}, "r": {"star_noise_arcsec_3sigma": 6}}, "sky": {"pressure_hpa": 900}, "epoch_utc": "2025-06-15T14:00Z"})");
 #else
   live::SimDevice dev(sc, sc.seed);
   std::vector<live::OutFrame> frames;
@@ -224,7 +230,8 @@ void writeCorpus(const std::string& dir) {
   (void)put;
   const std::string path = (std::filesystem::path(dir) / "short-hold.rec").string();
   std::filesystem::remove(path);
-  live::RecordingWriter w(path, live::LivePipeline::header(sc, live::LivePipeline::optionsFor(sc), "udp://127.0.0.1:0"));
+  live::RecordingWriter w(path,
+                          live::LivePipeline::header(sc, live::LivePipeline::optionsFor(sc), "udp://127.0.0.1:0"));
   std::int64_t rx = 1'000'000'000;
   while (dev.next(frames)) {
     for (const auto& f : frames) w.append(live::RecordKind::Datagram, rx += 1'000'000, f.bytes.data(), f.bytes.size());
@@ -270,17 +277,20 @@ std::vector<std::uint8_t> readBytes(const std::filesystem::path& p) {
 }
 
 /// One mutation of buf (the corpus gives the structure, these break it).
-void mutate(std::mt19937_64& rng, std::vector<std::uint8_t>& buf, const std::vector<std::vector<std::uint8_t>>& corpus) {
+void mutate(std::mt19937_64& rng, std::vector<std::uint8_t>& buf,
+            const std::vector<std::vector<std::uint8_t>>& corpus) {
   auto below = [&](std::size_t n) { return n == 0 ? std::size_t(0) : static_cast<std::size_t>(rng() % n); };
-  static const char* extremes[] = {"1e309", "-1e309", "1e308", "-1e308", "1e-300", "0", "-0", "4294967297",
-                                   "18446744073709551616", "-1", "null", "true", "\"\"", "[]", "{}", "nan",
-                                   "9223372036854775807", "\"\\u0000\"", "\"\\ud800\""};
+  static const char* extremes[] = {
+      "1e309",      "-1e309", "1e308", "-1e308", "1e-300", "0",  "-0",  "4294967297",          "18446744073709551616",
+      "-1",         "null",   "true",  "\"\"",   "[]",     "{}", "nan", "9223372036854775807", "\"\\u0000\"",
+      "\"\\ud800\""};
   switch (below(8)) {
     case 0:  // bit flips
       for (std::size_t k = 0, n = 1 + below(4); k < n && !buf.empty(); ++k) buf[below(buf.size())] ^= 1u << below(8);
       break;
     case 1:  // random bytes overwrite
-      for (std::size_t k = 0, n = 1 + below(8); k < n && !buf.empty(); ++k) buf[below(buf.size())] = static_cast<std::uint8_t>(rng());
+      for (std::size_t k = 0, n = 1 + below(8); k < n && !buf.empty(); ++k)
+        buf[below(buf.size())] = static_cast<std::uint8_t>(rng());
       break;
     case 2:  // cut
       if (!buf.empty()) buf.resize(below(buf.size()));
@@ -294,7 +304,8 @@ void mutate(std::mt19937_64& rng, std::vector<std::uint8_t>& buf, const std::vec
     case 4: {  // repeat a range
       if (buf.empty()) break;
       const std::size_t a = below(buf.size()), n = std::min(buf.size() - a, 1 + below(256));
-      std::vector<std::uint8_t> r(buf.begin() + static_cast<std::ptrdiff_t>(a), buf.begin() + static_cast<std::ptrdiff_t>(a + n));
+      std::vector<std::uint8_t> r(buf.begin() + static_cast<std::ptrdiff_t>(a),
+                                  buf.begin() + static_cast<std::ptrdiff_t>(a + n));
       buf.insert(buf.begin() + static_cast<std::ptrdiff_t>(a), r.begin(), r.end());
       break;
     }
@@ -309,11 +320,13 @@ void mutate(std::mt19937_64& rng, std::vector<std::uint8_t>& buf, const std::vec
     case 6: {  // replace a number (or a JSON token) by an extreme value
       std::vector<std::size_t> digits;
       for (std::size_t i = 0; i < buf.size(); ++i)
-        if (buf[i] >= '0' && buf[i] <= '9' && (i == 0 || !(buf[i - 1] >= '0' && buf[i - 1] <= '9'))) digits.push_back(i);
+        if (buf[i] >= '0' && buf[i] <= '9' && (i == 0 || !(buf[i - 1] >= '0' && buf[i - 1] <= '9')))
+          digits.push_back(i);
       if (digits.empty()) break;
       const std::size_t a = digits[below(digits.size())];
       std::size_t e = a;
-      while (e < buf.size() && ((buf[e] >= '0' && buf[e] <= '9') || buf[e] == '.' || buf[e] == 'e' || buf[e] == '-')) ++e;
+      while (e < buf.size() && ((buf[e] >= '0' && buf[e] <= '9') || buf[e] == '.' || buf[e] == 'e' || buf[e] == '-'))
+        ++e;
       const std::string x = extremes[below(std::size(extremes))];
       buf.erase(buf.begin() + static_cast<std::ptrdiff_t>(a), buf.begin() + static_cast<std::ptrdiff_t>(e));
       buf.insert(buf.begin() + static_cast<std::ptrdiff_t>(a), x.begin(), x.end());
@@ -337,15 +350,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> paths;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--seconds" && i + 1 < argc) seconds = std::atof(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
+    if (a == "--seconds" && i + 1 < argc)
+      seconds = std::atof(argv[++i]);
+    else if (a == "--seed" && i + 1 < argc)
+      seed = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--write-corpus" && i + 1 < argc) {
       writeCorpus(argv[++i]);
       return 0;
     } else if (a.rfind("--", 0) == 0) {
       std::fprintf(stderr, "usage: %s [--seconds S] [--seed N] CORPUS_DIR... | FILE... | --write-corpus DIR\n", kName);
       return 2;
-    } else paths.push_back(a);
+    } else
+      paths.push_back(a);
   }
   std::signal(SIGABRT, onCrash);
   std::signal(SIGSEGV, onCrash);
@@ -387,7 +403,8 @@ int main(int argc, char** argv) {
   }
   const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
   std::printf("%s: seed %llu, %zu corpus files, %llu inputs in %.1f s (%.0f inputs/s), all checks passed\n", kName,
-              static_cast<unsigned long long>(seed), corpus.size(), static_cast<unsigned long long>(iters), dt, iters / dt);
+              static_cast<unsigned long long>(seed), corpus.size(), static_cast<unsigned long long>(iters), dt,
+              iters / dt);
   return 0;
 }
 #endif

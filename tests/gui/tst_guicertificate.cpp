@@ -7,12 +7,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <qcustomplot.h>
 #include "exports.h"
 #include "mainwindow.h"
 #include "panels.h"
 #include "plotstyle.h"
 #include "timeplot.h"
-#include <qcustomplot.h>
 #include "units.h"
 
 using namespace starcal;
@@ -28,11 +28,14 @@ QString minus(const std::string& s) {
 
 QString pdfPageText(const QString& pdf, int page) {
   QProcess p;
-  p.start(QStringLiteral("pdftotext"), {QStringLiteral("-f"), QString::number(page), QStringLiteral("-l"), QString::number(page),
-                                         QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
+  p.start(QStringLiteral("pdftotext"),
+          {QStringLiteral("-f"), QString::number(page), QStringLiteral("-l"), QString::number(page),
+           QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
   if (!p.waitForFinished(60000) || p.exitCode() != 0) return QStringLiteral("pdftotext failed: ") + p.errorString();
   // The PDF's text uses typographic ligatures (fi, fl); compare plain letters.
-  return QString::fromUtf8(p.readAllStandardOutput()).replace(QChar(0xFB01), QStringLiteral("fi")).replace(QChar(0xFB02), QStringLiteral("fl"));
+  return QString::fromUtf8(p.readAllStandardOutput())
+      .replace(QChar(0xFB01), QStringLiteral("fi"))
+      .replace(QChar(0xFB02), QStringLiteral("fl"));
 }
 
 }  // namespace
@@ -60,7 +63,8 @@ class TstGuiCertificate : public QObject {
     const RunOutcome& o = w.lastOutcome();
     // The verdict of the CLI for this run: PASS (docs/verdict.md), the tolerance met.
     QCOMPARE(verdictStatusText(o.verdict.status), QStringLiteral("PASS"));
-    QVERIFY(std::any_of(o.verdict.reasons.begin(), o.verdict.reasons.end(), [](const VerdictReason& x) { return x.code == "tolerance_met"; }));
+    QVERIFY(std::any_of(o.verdict.reasons.begin(), o.verdict.reasons.end(),
+                        [](const VerdictReason& x) { return x.code == "tolerance_met"; }));
     QCOMPARE(o.alphaTolerance, r->scenario.alphaTolerance);
 
     // Expected texts: alpha rounded to U, and U.
@@ -88,7 +92,8 @@ class TstGuiCertificate : public QObject {
     QVERIFY2(page1.contains(QStringLiteral("k = 2")), qPrintable(page1));
     for (int i = 0; i < 3; ++i) {
       QVERIFY2(page1.contains(values[i] + QStringLiteral("″")), qPrintable(values[i] + QStringLiteral("\n") + page1));
-      QVERIFY2(page1.contains(QStringLiteral("± ") + us[i] + QStringLiteral("″")), qPrintable(us[i] + QStringLiteral("\n") + page1));
+      QVERIFY2(page1.contains(QStringLiteral("± ") + us[i] + QStringLiteral("″")),
+               qPrintable(us[i] + QStringLiteral("\n") + page1));
     }
     // A simulation: the data source says so, with its seed; the settings are in the appendix, not on page 1.
     QVERIFY2(page1.contains(QStringLiteral("simulation, seed")), qPrintable(page1));
@@ -105,7 +110,8 @@ class TstGuiCertificate : public QObject {
     w.convergedBox()->setChecked(true);
     QCoreApplication::processEvents();
     QVERIFY(alpha->convergedView());
-    QVERIFY2(alpha->plot()->xAxis->range().lower > 50.0, qPrintable(QString::number(alpha->plot()->xAxis->range().lower)));
+    QVERIFY2(alpha->plot()->xAxis->range().lower > 50.0,
+             qPrintable(QString::number(alpha->plot()->xAxis->range().lower)));
     QVERIFY(std::abs(alpha->plot()->xAxis->range().upper - r->endTime) < 1.0);
     double convMax = 0;
     QString fr;
@@ -113,8 +119,8 @@ class TstGuiCertificate : public QObject {
       convMax = std::max(convMax, alpha->bandFraction(k));
       fr += QStringLiteral(" %1").arg(alpha->bandFraction(k), 0, 'f', 3);
     }
-    qInfo("alpha band fraction of the plot height: full view max %.3f, converged view%s (from t = %.0f s)", fullMax, qPrintable(fr),
-          alpha->plot()->xAxis->range().lower);
+    qInfo("alpha band fraction of the plot height: full view max %.3f, converged view%s (from t = %.0f s)", fullMax,
+          qPrintable(fr), alpha->plot()->xAxis->range().lower);
     QVERIFY2(convMax >= 0.30, qPrintable(fr));
     // The band is drawn inside the value range (not clipped).
     QVERIFY(alpha->plot()->yAxis->range().size() >= 6.0 * r->finalSigma[kAlpha + 2] / units::kArcsec);
@@ -142,7 +148,8 @@ class TstGuiCertificate : public QObject {
     for (int i = 0; i < pl->legend->itemCount(); ++i) {
       auto* it = qobject_cast<QCPPlottableLegendItem*>(pl->legend->item(i));
       QVERIFY(it);
-      QVERIFY2(!it->plottable()->name().contains(QStringLiteral("truth")) && !it->plottable()->name().contains(QStringLiteral("error")),
+      QVERIFY2(!it->plottable()->name().contains(QStringLiteral("truth")) &&
+                   !it->plottable()->name().contains(QStringLiteral("error")),
                qPrintable(it->plottable()->name()));
     }
     QVERIFY(pl->yAxis->label().startsWith(QStringLiteral("estimate")));

@@ -1,20 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Exports: every plot to a loadable PNG and non-empty PDF and SVG; time series CSV; the
 // calibration report PDF; Monte Carlo table, histogram and CSV.
+#include <qcustomplot.h>
 #include <QFile>
 #include <QImage>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <qcustomplot.h>
 
 #include "exports.h"
 #include "mainwindow.h"
 #include "montecarlowindow.h"
-#include "verdict.h"
 #include "plotstyle.h"
 #include "timeplot.h"
+#include "verdict.h"
 
 using namespace starcal;
 using namespace starcal::gui;
@@ -116,7 +116,8 @@ class TstGuiExport : public QObject {
       if (est.startsWith(QLatin1Char('-'))) est.replace(0, 1, QChar(0x2212));
       const QString sig = QString::number(sg, 'g', 2);
       const int e = html.indexOf(">" + est + "<", at);
-      QVERIFY2(e > at, qPrintable(QString("state %1: estimate %2 not in the report after offset %3").arg(i).arg(est).arg(at)));
+      QVERIFY2(e > at,
+               qPrintable(QString("state %1: estimate %2 not in the report after offset %3").arg(i).arg(est).arg(at)));
       const int g = html.indexOf(">" + sig + "<", e);
       QVERIFY2(g > e, qPrintable(QString("state %1: sigma %2 not after its estimate").arg(i).arg(sig)));
       at = g;

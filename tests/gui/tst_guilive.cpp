@@ -7,6 +7,7 @@
 //      step, the plots fill;
 //  (c) bad link settings (port, TCP client without a port, a host that is no address, a port
 //      in use) show the reason and start nothing.
+#include <qcustomplot.h>
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -18,7 +19,6 @@
 #include <QTemporaryDir>
 #include <QUdpSocket>
 #include <QtTest>
-#include <qcustomplot.h>
 
 #include <fstream>
 #include <set>
@@ -26,23 +26,23 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_live.h"
-#include "innovationplot.h"
-#include "link_protocol.h"
-#include "live_pipeline.h"
-#include "log_reader.h"
-#include "simulator.h"
-#include "sessioncontroller.h"
-#include "livepanels.h"
-#include "mainwindow.h"
-#include "panels.h"
-#include "recording.h"
-#include "sim_device.h"
-#include "timeplot.h"
 #include "gui_test_util.h"
 #include "guidance.h"
 #include "i18n.h"
+#include "innovationplot.h"
+#include "link_protocol.h"
+#include "live_pipeline.h"
+#include "livepanels.h"
+#include "log_reader.h"
+#include "mainwindow.h"
+#include "panels.h"
 #include "plotstyle.h"
+#include "recording.h"
+#include "sessioncontroller.h"
+#include "sim_device.h"
+#include "simulator.h"
 #include "states.h"
+#include "timeplot.h"
 #include "units.h"
 
 using namespace starcal;
@@ -241,8 +241,8 @@ class TstGuiLive : public QObject {
     clock.start();
     while (dev.next(frames)) {
       for (const auto& f : frames) {
-        QCOMPARE(tx.writeDatagram(reinterpret_cast<const char*>(f.bytes.data()), qint64(f.bytes.size()), QHostAddress::LocalHost,
-                                  quint16(port)),
+        QCOMPARE(tx.writeDatagram(reinterpret_cast<const char*>(f.bytes.data()), qint64(f.bytes.size()),
+                                  QHostAddress::LocalHost, quint16(port)),
                  qint64(f.bytes.size()));
         ++sentByType[f.type];
         ++sent;
@@ -335,13 +335,15 @@ class TstGuiLive : public QObject {
     for (const live::ObservabilityStatus& o : live::observabilityStatus(s0, s1)) {
       // the same words; the GUI names the state with its symbol (phi_E -> φE)
       QString core = QString::fromStdString(o.text);
-      core.replace(QString::fromUtf8(kStateNames[o.state].data(), static_cast<int>(kStateNames[o.state].size())), stateLabel(o.state));
+      core.replace(QString::fromUtf8(kStateNames[o.state].data(), static_cast<int>(kStateNames[o.state].size())),
+                   stateLabel(o.state));
       QCOMPARE(ProcedurePanel::observabilityText(o), core);
     }
     // Chinese
     QVERIFY(installLanguage("zh_CN"));
     const QString hold = ProcedurePanel::instructionText(g.steps()[0]);
-    QVERIFY2(hold.contains(QStringLiteral("300")) && hold != QString::fromStdString(g.steps()[0].instruction), qPrintable(hold));
+    QVERIFY2(hold.contains(QStringLiteral("300")) && hold != QString::fromStdString(g.steps()[0].instruction),
+             qPrintable(hold));
     const QString rot = ProcedurePanel::instructionText(g.steps()[8]);
     QVERIFY2(rot.contains(QStringLiteral("-30")) && !rot.contains(QStringLiteral("rotate")), qPrintable(rot));
     QVERIFY(!g.checks()[3].ok);  // the roll done at half rate
@@ -369,8 +371,8 @@ class TstGuiLive : public QObject {
     char buf[256];
     int frames = 0;
     while (sim.next(smp)) {
-      std::snprintf(buf, sizeof buf, "%.2f %.17g %.17g %.17g %.17g %.17g %.17g\n", smp.t, smp.dtheta.x(), smp.dtheta.y(),
-                    smp.dtheta.z(), smp.dvel.x(), smp.dvel.y(), smp.dvel.z());
+      std::snprintf(buf, sizeof buf, "%.2f %.17g %.17g %.17g %.17g %.17g %.17g\n", smp.t, smp.dtheta.x(),
+                    smp.dtheta.y(), smp.dtheta.z(), smp.dvel.x(), smp.dvel.y(), smp.dvel.z());
       imu += buf;
       if (!sim.starFrameDue()) continue;
       const StarFrame f = sim.starFrame();
@@ -451,7 +453,8 @@ class TstGuiLive : public QObject {
     ls->setRecording(false);
     ls->transport()->setCurrentIndex(int(LinkSettingsPanel::Transport::Udp));
     ls->portEdit()->setText("70000");
-    QVERIFY2(ls->errorLabel()->text().contains("port must be an integer 0..65535"), qPrintable(ls->errorLabel()->text()));
+    QVERIFY2(ls->errorLabel()->text().contains("port must be an integer 0..65535"),
+             qPrintable(ls->errorLabel()->text()));
     w.startRun();
     QCOMPARE(w.sessionController()->state(), SessionController::State::Idle);
 

@@ -41,9 +41,10 @@ Scenario holdOnly() {
 /// The suggestion respects the two-axis table: an allowed axis, an allowed angle, its rate.
 QString limitsViolation(const ManeuverSuggestion& m) {
   const TableLimits tb = defaultTable(TableKind::TwoAxis);
-  if (std::find(tb.axes.begin(), tb.axes.end(), m.axis) == tb.axes.end()) return "axis " + QString::fromStdString(m.axis);
-  const bool angleOk = std::any_of(tb.angles.begin(), tb.angles.end(),
-                                   [&](double a) { return std::abs(std::abs(m.angle) - a) < 1e-9; });
+  if (std::find(tb.axes.begin(), tb.axes.end(), m.axis) == tb.axes.end())
+    return "axis " + QString::fromStdString(m.axis);
+  const bool angleOk =
+      std::any_of(tb.angles.begin(), tb.angles.end(), [&](double a) { return std::abs(std::abs(m.angle) - a) < 1e-9; });
   if (!angleOk) return QString("angle %1 deg").arg(m.angle / units::kDeg);
   if (!(m.rate > 0 && m.rate <= tb.maxRate + 1e-12)) return QString("rate %1 deg/s").arg(m.rate / units::kDeg);
   return {};

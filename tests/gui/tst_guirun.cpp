@@ -2,15 +2,16 @@
 // A short plan run end to end through the main window (worker thread, batches, plots), waited
 // for with QSignalSpy; pause/resume/stop at a paced speed; the observability panel updating
 // after a plan edit.
+#include <qcustomplot.h>
 #include <QMimeData>
 #include <QSignalSpy>
 #include <QStatusBar>
-#include <QTemporaryDir>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QtTest>
-#include <qcustomplot.h>
 #include <nlohmann/json.hpp>
 
+#include "gui_test_util.h"
 #include "innovationplot.h"
 #include "mainwindow.h"
 #include "observabilityplot.h"
@@ -19,7 +20,6 @@
 #include "planmodel.h"
 #include "starfieldview.h"
 #include "timeplot.h"
-#include "gui_test_util.h"
 #include "units.h"
 
 using namespace starcal;
@@ -65,7 +65,7 @@ class TstGuiRun : public QObject {
       QVERIFY2(std::abs(shown - expect) <= 1e-9 * std::max(1.0, std::abs(expect)), qPrintable(p->title()));
     }
     QCOMPARE(w.innovationPlot()->pointCount(), static_cast<int>(r->innovations.size()));
-    QVERIFY(r->innovations.size() >= 55);  // 1 Hz star frames
+    QVERIFY(r->innovations.size() >= 55);       // 1 Hz star frames
     QVERIFY(w.starField()->trackCount() >= 4);  // a new star at least every 15 s
     QVERIFY(w.starField()->pointCount() > 0);
     auto* table = w.findChild<QTableWidget*>(QStringLiteral("final-estimates"));

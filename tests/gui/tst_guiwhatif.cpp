@@ -3,13 +3,13 @@
 // paper-group1 without each segment against an independent prediction of the same plan written
 // out by hand; the heading turn earns its time, the last hold hardly does; targets are kept in the
 // scenario and judged; a plan file is compared.
+#include <qcustomplot.h>
 #include <QComboBox>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <qcustomplot.h>
 
 #include "i18n.h"
 #include "innovationplot.h"
@@ -73,7 +73,8 @@ class TstGuiWhatIf : public QObject {
     QVERIFY(w.without[1].valid);
     QCOMPARE(w.without[1].duration, 6.0);
     for (int k = 0; k < kNumStates; ++k)
-      QVERIFY2(std::abs(w.without[1].sigma[k] / a[k] - 1) < 1e-9, qPrintable(QStringLiteral("%1: %2 vs %3").arg(k).arg(w.without[1].sigma[k]).arg(a[k])));
+      QVERIFY2(std::abs(w.without[1].sigma[k] / a[k] - 1) < 1e-9,
+               qPrintable(QStringLiteral("%1: %2 vs %3").arg(k).arg(w.without[1].sigma[k]).arg(a[k])));
     // Without the last hold (197 s): the plan ends at 803 s.
     Scenario noLast = sc;
     noLast.plan.segments = {hold(300), turn("z", 15, 6), hold(194), turn("y", 15, 3), hold(297), turn("y", -15, 3)};
@@ -84,7 +85,8 @@ class TstGuiWhatIf : public QObject {
     double turnRatio = 0, holdRatio = 0;
     const int worstTurn = worstGrowth(w.base, w.without[1].sigma, &turnRatio);
     worstGrowth(w.base, w.without[6].sigma, &holdRatio);
-    qInfo("without the heading turn: %s x%.3f; without the last hold: x%.3f", kStateNames[worstTurn].data(), turnRatio, holdRatio);
+    qInfo("without the heading turn: %s x%.3f; without the last hold: x%.3f", kStateNames[worstTurn].data(), turnRatio,
+          holdRatio);
     QVERIFY(turnRatio > 3.0);
     QVERIFY(w.without[1].sigma[kAlpha] > 3.0 * w.base[kAlpha]);
     for (int k = kAlpha; k < kNumStates; ++k) QVERIFY(w.without[6].sigma[k] < 1.34 * w.base[k]);
@@ -137,8 +139,11 @@ class TstGuiWhatIf : public QObject {
       for (QSize sz : {QSize(1600, 1000), QSize(1366, 740)}) {
         win.resize(sz);
         QTest::qWait(300);
-        win.grab().save(QStringLiteral("%1/whatif-%2-%3x%4.png").arg(qEnvironmentVariable("STARCAL_SHOTS"),
-                        qEnvironmentVariable("STARCAL_SHOTS_LANG", QStringLiteral("en"))).arg(sz.width()).arg(sz.height()));
+        win.grab().save(QStringLiteral("%1/whatif-%2-%3x%4.png")
+                            .arg(qEnvironmentVariable("STARCAL_SHOTS"),
+                                 qEnvironmentVariable("STARCAL_SHOTS_LANG", QStringLiteral("en")))
+                            .arg(sz.width())
+                            .arg(sz.height()));
       }
     }
     QTableWidget* seg = p->whatIfTable();
@@ -171,7 +176,8 @@ class TstGuiWhatIf : public QObject {
     // ... and the analysis checks the plan against it.
     QVERIFY(again.wait(30000));
     const ObservabilityPtr o = win.observability()->last();
-    QVERIFY(std::any_of(o->checks.begin(), o->checks.end(), [](const PlanCheck& c) { return c.code == "plan_too_short"; }));
+    QVERIFY(
+        std::any_of(o->checks.begin(), o->checks.end(), [](const PlanCheck& c) { return c.code == "plan_too_short"; }));
     // A bad target is refused with its reason, the target kept.
     t->item(kAlpha + 2, ObservabilityPanel::ColTarget)->setText(QStringLiteral("abc"));
     QVERIFY(p->whatIfStatus()->text().contains(QStringLiteral("abc")));
@@ -191,8 +197,9 @@ class TstGuiWhatIf : public QObject {
     QVERIFY(w2->hasOther && w2->otherError.empty());
     QVERIFY(w2->other[kAlpha + 2] > 20 * w2->base[kAlpha + 2]);
     QVERIFY(t->horizontalHeaderItem(ObservabilityPanel::ColCompare)->text().contains(QStringLiteral("hold.json")));
-    QVERIFY(t->item(kAlpha + 2, ObservabilityPanel::ColCompare)->text().startsWith(
-        QString::number(w2->other[kAlpha + 2] * stateScale(kAlpha + 2), 'g', 4)));
+    QVERIFY(t->item(kAlpha + 2, ObservabilityPanel::ColCompare)
+                ->text()
+                .startsWith(QString::number(w2->other[kAlpha + 2] * stateScale(kAlpha + 2), 'g', 4)));
     // A file that is not a plan is named in the error.
     const QString bad = dir.filePath(QStringLiteral("bad.json"));
     QFile b(bad);

@@ -2,8 +2,8 @@
 // Both compiled-in languages load and translate the window; switching back restores English.
 #include <QMenuBar>
 #include <QPointer>
-#include <nlohmann/json.hpp>
 #include <QtTest>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 
@@ -32,8 +32,9 @@ bool hasChinese(const QString& s) {
 }
 QString pdfPage1(const QString& pdf) {
   QProcess p;
-  p.start(QStringLiteral("pdftotext"), {QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"), QStringLiteral("1"),
-                                         QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
+  p.start(QStringLiteral("pdftotext"),
+          {QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"), QStringLiteral("1"), QStringLiteral("-enc"),
+           QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
   if (!p.waitForFinished(60000) || p.exitCode() != 0) return QStringLiteral("pdftotext failed");
   return QString::fromUtf8(p.readAllStandardOutput());
 }
@@ -120,7 +121,8 @@ class TstI18n : public QObject {
     checks.insert(checks.end(), more.begin(), more.end());
     // The 1x1 deg field with the bundled catalogue: the sky module's few_catalog_stars check too.
     const auto narrow = analyzeObservability(Scenario::preset("sky-narrow")).checks;
-    QVERIFY(std::any_of(narrow.begin(), narrow.end(), [](const PlanCheck& c) { return c.code == "few_catalog_stars"; }));
+    QVERIFY(
+        std::any_of(narrow.begin(), narrow.end(), [](const PlanCheck& c) { return c.code == "few_catalog_stars"; }));
     checks.insert(checks.end(), narrow.begin(), narrow.end());
     QVERIFY(checks.size() >= 2);
     RunResult r;
@@ -146,8 +148,10 @@ class TstI18n : public QObject {
     }
     // English: the core's sentences, word for word.
     QVERIFY(installLanguage("en"));
-    for (const PlanCheck& c : checks) QVERIFY(checkDisplayText(c).contains(withStateSymbols(QString::fromStdString(c.message))));
-    for (const VerdictReason& x : v.reasons) QCOMPARE(verdictMessageText(x), withStateSymbols(QString::fromStdString(x.message)));
+    for (const PlanCheck& c : checks)
+      QVERIFY(checkDisplayText(c).contains(withStateSymbols(QString::fromStdString(c.message))));
+    for (const VerdictReason& x : v.reasons)
+      QCOMPARE(verdictMessageText(x), withStateSymbols(QString::fromStdString(x.message)));
   }
 
   void chineseWindowAndCertificate() {
@@ -177,14 +181,16 @@ class TstI18n : public QObject {
       QVERIFY(checks->count() >= 1);
       const ObservabilityPtr obs = w.observability()->last();
       QVERIFY(!obs->checks.empty());
-      for (int i = 0; i < checks->count(); ++i) QVERIFY2(hasChinese(checks->item(i)->text()), qPrintable(checks->item(i)->text()));
+      for (int i = 0; i < checks->count(); ++i)
+        QVERIFY2(hasChinese(checks->item(i)->text()), qPrintable(checks->item(i)->text()));
       const QString pdf = dir.filePath(QStringLiteral("zh.pdf"));
       QString err;
       QVERIFY2(w.exportReport(pdf, &err), qPrintable(err));
       const QString page1 = pdfPage1(pdf);
       QVERIFY2(hasChinese(page1), qPrintable(page1));
       for (const VerdictReason& x : o.verdict.reasons)
-        QVERIFY2(!page1.contains(QString::fromStdString(x.message).left(24)), qPrintable(QString::fromStdString(x.message) + "\n" + page1));
+        QVERIFY2(!page1.contains(QString::fromStdString(x.message).left(24)),
+                 qPrintable(QString::fromStdString(x.message) + "\n" + page1));
       QVERIFY2(page1.contains(verdictMessageText(*first).left(6)), qPrintable(page1));
     }
     QVERIFY(installLanguage("en"));

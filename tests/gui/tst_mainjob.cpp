@@ -2,11 +2,11 @@
 // The main job (README, `bash scripts/setup.sh run` without a display) prints nothing alarming:
 // no QPainter or QCPLayer warnings from plots drawn at zero size, no progress updates run
 // together on one line. Runs the same two commands as scripts/setup.sh ("run", no display).
-#include <QtTest>
+#include <qcustomplot.h>
 #include <QProcess>
 #include <QSplitter>
 #include <QTemporaryDir>
-#include <qcustomplot.h>
+#include <QtTest>
 
 #include "plotstyle.h"
 
@@ -18,7 +18,8 @@ const QString kBin = QStringLiteral(STARCAL_BINARY_DIR "/app");
 QStringList alarming(const QString& err) {
   QStringList bad;
   for (const QString& l : err.split('\n'))
-    if (l.contains("QPainter") || l.contains("QCPLayer") || l.contains("QObject::") || l.contains("QWidget::")) bad << l;
+    if (l.contains("QPainter") || l.contains("QCPLayer") || l.contains("QObject::") || l.contains("QWidget::"))
+      bad << l;
   return bad;
 }
 

@@ -2,19 +2,19 @@
 // Plan table edits through the model with undo/redo, inline validation, and the scenario form
 // refusing invalid values with Scenario::validate()'s reason.
 #include <QAbstractSpinBox>
-#include <QDoubleSpinBox>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QUndoStack>
 #include <QtTest>
 
+#include <nlohmann/json.hpp>
 #include "planeditor.h"
 #include "planmodel.h"
 #include "plantimeline.h"
 #include "scenarioform.h"
 #include "sky/pointing.h"
-#include <nlohmann/json.hpp>
 #include "units.h"
 
 using namespace starcal;
@@ -192,7 +192,9 @@ class TstPlanEditor : public QObject {
     QVERIFY2(m.isValid(), qPrintable(m.validationError()));
     QVERIFY(m.spans()[2].end > m.spans()[2].start);
     // Named as the operator knows the star (issue 12).
-    QVERIFY2(m.data(m.index(2, PlanModel::ColAttitude)).toString().startsWith(QString::fromUtf8("→ star Vega (α Lyr, HR 7001) (")),
+    QVERIFY2(m.data(m.index(2, PlanModel::ColAttitude))
+                 .toString()
+                 .startsWith(QString::fromUtf8("→ star Vega (α Lyr, HR 7001) (")),
              qPrintable(m.data(m.index(2, PlanModel::ColAttitude)).toString()));
     // An unknown star is named by the plan status.
     QVERIFY(m.setData(m.index(2, PlanModel::ColAttitude), QStringLiteral("HR99999")));
@@ -216,7 +218,8 @@ class TstPlanEditor : public QObject {
     QVERIFY(set && az);
     QVERIFY(!set->isChecked());
     QVERIFY(!az->isEnabled());
-    QVERIFY2(std::abs(az->value() - f.scenario().star.installation.z() / units::kArcsec) < 1e-6, qPrintable(az->text()));
+    QVERIFY2(std::abs(az->value() - f.scenario().star.installation.z() / units::kArcsec) < 1e-6,
+             qPrintable(az->text()));
     QVERIFY(!f.scenario().filter.p0Alpha);
     set->setChecked(true);  // now set, to the value shown
     QVERIFY(az->isEnabled());

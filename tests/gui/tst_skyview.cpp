@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The sky view: projection, drawing, and the Sky tab on a pointing plan (issue 6).
-#include <QtTest>
 #include <QImage>
 #include <QTableWidget>
+#include <QtTest>
 
 #include "skypanel.h"
 #include "skyview.h"
@@ -17,7 +17,7 @@ class TstSkyView : public QObject {
     const QPointF c(100, 100);
     const double R = 90;
     QCOMPARE(SkyView::project(0.3, M_PI / 2, c, R), c);  // zenith at the centre
-    const QPointF n = SkyView::project(0, 0, c, R);       // north on the rim, up
+    const QPointF n = SkyView::project(0, 0, c, R);      // north on the rim, up
     QVERIFY(std::abs(n.x() - 100) < 1e-9 && std::abs(n.y() - 10) < 1e-9);
     const QPointF e = SkyView::project(M_PI / 2, 0, c, R);  // east to the left (looking up)
     QVERIFY(std::abs(e.x() - 10) < 1e-9 && std::abs(e.y() - 100) < 1e-9);
@@ -56,14 +56,22 @@ class TstSkyView : public QObject {
           }
       return n > 0 ? QPointF(sx / n, sy / n) : QPointF(-1e9, -1e9);
     };
-    const QPointF c = where(0.0, M_PI / 2), north = where(0.0, 0.02), east = where(M_PI / 2, 0.02), south45 = where(M_PI, M_PI / 4);
+    const QPointF c = where(0.0, M_PI / 2), north = where(0.0, 0.02), east = where(M_PI / 2, 0.02),
+                  south45 = where(M_PI, M_PI / 4);
     const double R = c.y() - north.y();
-    QVERIFY2(R > 100, qPrintable(QString("zenith (%1, %2), north (%3, %4)").arg(c.x()).arg(c.y()).arg(north.x()).arg(north.y())));
+    QVERIFY2(
+        R > 100,
+        qPrintable(QString("zenith (%1, %2), north (%3, %4)").arg(c.x()).arg(c.y()).arg(north.x()).arg(north.y())));
     // Each projected relative to the zenith with the measured radius (0.02 rad above the horizon).
     auto check = [&](const QPointF& got, double az, double el, const char* what) {
-      const QPointF want = SkyView::project(az, el, c, R / (SkyView::project(0.0, 0.02, QPointF(0, 0), 1.0).y() * -1.0));
-      QVERIFY2(QLineF(got, want).length() < 2.5,
-               qPrintable(QString("%1 at (%2, %3), projection says (%4, %5)").arg(what).arg(got.x()).arg(got.y()).arg(want.x()).arg(want.y())));
+      const QPointF want =
+          SkyView::project(az, el, c, R / (SkyView::project(0.0, 0.02, QPointF(0, 0), 1.0).y() * -1.0));
+      QVERIFY2(QLineF(got, want).length() < 2.5, qPrintable(QString("%1 at (%2, %3), projection says (%4, %5)")
+                                                                .arg(what)
+                                                                .arg(got.x())
+                                                                .arg(got.y())
+                                                                .arg(want.x())
+                                                                .arg(want.y())));
     };
     check(north, 0.0, 0.02, "north");
     check(east, M_PI / 2, 0.02, "east");

@@ -59,7 +59,7 @@ void run(const char* name, const std::vector<std::uint8_t>& bytes, std::size_t f
 
 int main() {
   std::size_t n1 = 0, n10 = 0;
-  const auto single = traffic(1, 200, &n1);   // 20 000 IMU frames + 200 star frames
+  const auto single = traffic(1, 200, &n1);     // 20 000 IMU frames + 200 star frames
   const auto batched = traffic(10, 200, &n10);  // 2 000 IMU frames + 200 star frames
   run("IMU 1 sample/frame + stars", single, n1, 1400, 20);
   run("IMU 10 samples/frame + stars", batched, n10, 1400, 20);

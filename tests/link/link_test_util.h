@@ -150,7 +150,9 @@ inline Message randomMessage(Rng& r, std::size_t k, std::size_t max_items = 50) 
 
 inline bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 inline bool same(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b); }
-inline bool same(const Vec3& a, const Vec3& b) { return same(a.x(), b.x()) && same(a.y(), b.y()) && same(a.z(), b.z()); }
+inline bool same(const Vec3& a, const Vec3& b) {
+  return same(a.x(), b.x()) && same(a.y(), b.y()) && same(a.z(), b.z());
+}
 
 /// Field-by-field, bit-exact equality (NaN payloads and signed zeros included).
 inline bool sameMessage(const Message& a, const Message& b) {
@@ -214,11 +216,13 @@ inline bool sameMessage(const Message& a, const Message& b) {
   const auto& x = std::get<SimTruth>(a);
   const auto& y = std::get<SimTruth>(b);
   return same(x.q_n_m.w(), y.q_n_m.w()) && same(x.q_n_m.x(), y.q_n_m.x()) && same(x.q_n_m.y(), y.q_n_m.y()) &&
-         same(x.q_n_m.z(), y.q_n_m.z()) && same(x.gyro_bias_m, y.gyro_bias_m) &&
-         same(x.accel_bias_m, y.accel_bias_m) && same(x.install_alpha, y.install_alpha);
+         same(x.q_n_m.z(), y.q_n_m.z()) && same(x.gyro_bias_m, y.gyro_bias_m) && same(x.accel_bias_m, y.accel_bias_m) &&
+         same(x.install_alpha, y.install_alpha);
 }
 
-inline bool sameFrame(const Frame& a, const Frame& b) { return a.header == b.header && sameMessage(a.message, b.message); }
+inline bool sameFrame(const Frame& a, const Frame& b) {
+  return a.header == b.header && sameMessage(a.message, b.message);
+}
 
 /// A random valid frame appended to out; returns the frame as the decoder should deliver it.
 inline Frame appendRandomFrame(Rng& r, std::vector<std::uint8_t>& out, std::size_t max_items = 12) {
@@ -301,13 +305,16 @@ inline void mutate(Rng& r, std::vector<std::uint8_t>& b, const std::vector<std::
         const std::size_t len = std::min<std::size_t>(sz - at, 1 + below(r, 200));
         std::vector<std::uint8_t> c(b.begin() + static_cast<std::ptrdiff_t>(at),
                                     b.begin() + static_cast<std::ptrdiff_t>(at + len));
-        b.insert(b.begin() + static_cast<std::ptrdiff_t>(below(r, static_cast<std::uint32_t>(sz + 1))), c.begin(), c.end());
+        b.insert(b.begin() + static_cast<std::ptrdiff_t>(below(r, static_cast<std::uint32_t>(sz + 1))), c.begin(),
+                 c.end());
         break;
       }
       case 5:  // truncate
         b.resize(below(r, static_cast<std::uint32_t>(sz + 1)));
         break;
-      case 6: case 7: case 8: {  // mutate a frame's header/payload fields, then repair its CRCs
+      case 6:
+      case 7:
+      case 8: {  // mutate a frame's header/payload fields, then repair its CRCs
         if (starts.empty()) break;
         const std::size_t at = starts[below(r, static_cast<std::uint32_t>(starts.size()))];
         if (at + kHeaderSize > b.size()) break;
@@ -347,7 +354,8 @@ inline void mutate(Rng& r, std::vector<std::uint8_t>& b, const std::vector<std::
 inline std::vector<std::uint8_t> randomBytes(Rng& r, std::size_t n) {
   std::vector<std::uint8_t> g(n);
   const bool syncy = below(r, 2) == 0;
-  for (auto& x : g) x = syncy && below(r, 4) == 0 ? (below(r, 2) ? kSync0 : kSync1) : static_cast<std::uint8_t>(r.next());
+  for (auto& x : g)
+    x = syncy && below(r, 4) == 0 ? (below(r, 2) ? kSync0 : kSync1) : static_cast<std::uint8_t>(r.next());
   return g;
 }
 

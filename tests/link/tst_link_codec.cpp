@@ -453,8 +453,7 @@ class TstLinkCodec : public QObject {
     p.pop_back();
     check(0x05, p, PayloadResult::Malformed, "info firmware short");
 
-    const std::pair<std::uint8_t, Message> fixed[] = {
-        {0x03, TimeSync{}}, {0x04, DeviceStatus{}}, {0x06, SimTruth{}}};
+    const std::pair<std::uint8_t, Message> fixed[] = {{0x03, TimeSync{}}, {0x04, DeviceStatus{}}, {0x06, SimTruth{}}};
     for (const auto& [type, msg] : fixed) {
       auto q = encodePayload(msg);
       check(type, q, PayloadResult::Ok, "fixed ok");

@@ -406,13 +406,14 @@ class TstLinkDecoder : public QObject {
       sum.oversize += r.c.oversize;
       sum.truncated += r.c.truncated;
     }
-    qInfo("200k buffers, %.1f MB, %llu frames, %llu chunking checks in %lld ms; header CRC %llu, payload "
-          "CRC %llu, malformed %llu, unknown %llu, major %llu, oversize %llu, truncated %llu",
-          total_bytes / 1e6, static_cast<unsigned long long>(frames), static_cast<unsigned long long>(chunk_checks),
-          static_cast<long long>(t.elapsed()), static_cast<unsigned long long>(sum.bad_header_crc),
-          static_cast<unsigned long long>(sum.bad_payload_crc), static_cast<unsigned long long>(sum.malformed),
-          static_cast<unsigned long long>(sum.unknown_type), static_cast<unsigned long long>(sum.unsupported_major),
-          static_cast<unsigned long long>(sum.oversize), static_cast<unsigned long long>(sum.truncated));
+    qInfo(
+        "200k buffers, %.1f MB, %llu frames, %llu chunking checks in %lld ms; header CRC %llu, payload "
+        "CRC %llu, malformed %llu, unknown %llu, major %llu, oversize %llu, truncated %llu",
+        total_bytes / 1e6, static_cast<unsigned long long>(frames), static_cast<unsigned long long>(chunk_checks),
+        static_cast<long long>(t.elapsed()), static_cast<unsigned long long>(sum.bad_header_crc),
+        static_cast<unsigned long long>(sum.bad_payload_crc), static_cast<unsigned long long>(sum.malformed),
+        static_cast<unsigned long long>(sum.unknown_type), static_cast<unsigned long long>(sum.unsupported_major),
+        static_cast<unsigned long long>(sum.oversize), static_cast<unsigned long long>(sum.truncated));
     // The mutations must actually reach every rejection path.
     QVERIFY(sum.bad_header_crc > 0 && sum.bad_payload_crc > 0 && sum.malformed > 0 && sum.unknown_type > 0 &&
             sum.unsupported_major > 0 && sum.oversize > 0 && sum.truncated > 0);

@@ -215,7 +215,8 @@ class TstLinkHealth : public QObject {
   void rateIsInDeviceTime() {
     // A replay fed ten times faster than real time: frames 10 ms apart in tov arrive 1 ms apart.
     LinkHealth h;
-    for (std::uint32_t q = 0; q < 3001; ++q) h.onFrame(kImu, q, 0, 0, (std::int64_t(q) + 1) * 10 * kMs, std::int64_t(q) * kMs);
+    for (std::uint32_t q = 0; q < 3001; ++q)
+      h.onFrame(kImu, q, 0, 0, (std::int64_t(q) + 1) * 10 * kMs, std::int64_t(q) * kMs);
     QVERIFY2(std::abs(h.stream(kImu)->rate_hz - 100.0) < 1e-9, qPrintable(QString::number(h.stream(kImu)->rate_hz)));
     // Without times of validity the receipt time is all there is.
     LinkHealth n;

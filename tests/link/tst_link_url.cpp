@@ -47,9 +47,9 @@ class TstLinkUrl : public QObject {
     QCOMPARE(u.baud, 921600u);
   }
   void roundTrips() {
-    for (const char* s : {"udp://127.0.0.1:5600", "udp://[fe80::1]:1", "tcp://10.0.0.2:65535",
-                          "tcp://0.0.0.0:4000?listen=1", "serial:///dev/ttyUSB0?baud=921600",
-                          "serial:///dev/ttyACM0?baud=9600&parity=odd"}) {
+    for (const char* s :
+         {"udp://127.0.0.1:5600", "udp://[fe80::1]:1", "tcp://10.0.0.2:65535", "tcp://0.0.0.0:4000?listen=1",
+          "serial:///dev/ttyUSB0?baud=921600", "serial:///dev/ttyACM0?baud=9600&parity=odd"}) {
       const LinkUrl u = parseLinkUrl(s);
       QCOMPARE(QString::fromStdString(u.toString()), QString(s));
     }

@@ -6,8 +6,8 @@
 //
 // STARCAL_MC_RUNS=N sets the Monte Carlo size of the NEES tests (default small for CI; the
 // docs/results.md figures use 200 for attitude mode and 50 for the time offset).
-#include <QtTest>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <cmath>
 #include <cstdlib>
@@ -101,7 +101,10 @@ class TstAttitudeOutput : public QObject {
     QVERIFY(a.r.counters.attitudesUsed > 900);
     for (int i = kEps; i < kNumStates; ++i) {
       const double err = std::abs(a.r.finalEst[i] - a.r.finalTruth[i]);
-      QVERIFY2(err <= 3.0 * a.r.finalSigma[i], qPrintable(QString("%1: error %2 sigma %3").arg(i).arg(err * stateScale(i)).arg(a.r.finalSigma[i] * stateScale(i))));
+      QVERIFY2(
+          err <= 3.0 * a.r.finalSigma[i],
+          qPrintable(
+              QString("%1: error %2 sigma %3").arg(i).arg(err * stateScale(i)).arg(a.r.finalSigma[i] * stateScale(i))));
     }
     // Replay of the recording: the same numbers bit for bit.
     RecordingReader rr(path);
@@ -145,8 +148,8 @@ class TstAttitudeOutput : public QObject {
     qInfo("runs %d: NEES per state (attitude mode) %s", n, qPrintable(per));
     qInfo("mean NEES of eps, nabla, alpha: attitude %.3f, vectors %.3f", neesAtt, neesVec);
     for (int i = kAlpha; i < kNumStates; ++i)
-      qInfo("%s mean sigma: attitude %.3f\", vectors %.3f\" (ratio %.3f)", kStateNames[i].data(), sigAtt[i] / n / units::kArcsec,
-            sigVec[i] / n / units::kArcsec, sigAtt[i] / sigVec[i]);
+      qInfo("%s mean sigma: attitude %.3f\", vectors %.3f\" (ratio %.3f)", kStateNames[i].data(),
+            sigAtt[i] / n / units::kArcsec, sigVec[i] / n / units::kArcsec, sigAtt[i] / sigVec[i]);
     QVERIFY2(neesAtt > 0.5 && neesAtt < 1.6, qPrintable(QString::number(neesAtt)));
     QVERIFY2(neesVec > 0.5 && neesVec < 1.6, qPrintable(QString::number(neesVec)));
     // Full covariance: the attitude carries the frame's information; alpha sigma within 10 %.
@@ -169,16 +172,20 @@ class TstAttitudeOutput : public QObject {
       const Outcome a = run(sc, sc, seed0 + k, o);
       QVERIFY(a.e.hasTimeOffset);
       const double err = a.e.timeOffset - truth;
-      qInfo("seed %d: offset %.4f ms, sigma %.4f ms; alpha error (%.2f %.2f %.2f)\" sigma (%.2f %.2f %.2f)\"", seed0 + k,
-            a.e.timeOffset * 1e3, a.e.timeOffsetSigma * 1e3, (a.r.finalEst[12] - a.r.finalTruth[12]) / units::kArcsec,
-            (a.r.finalEst[13] - a.r.finalTruth[13]) / units::kArcsec, (a.r.finalEst[14] - a.r.finalTruth[14]) / units::kArcsec,
-            a.r.finalSigma[12] / units::kArcsec, a.r.finalSigma[13] / units::kArcsec, a.r.finalSigma[14] / units::kArcsec);
+      qInfo("seed %d: offset %.4f ms, sigma %.4f ms; alpha error (%.2f %.2f %.2f)\" sigma (%.2f %.2f %.2f)\"",
+            seed0 + k, a.e.timeOffset * 1e3, a.e.timeOffsetSigma * 1e3,
+            (a.r.finalEst[12] - a.r.finalTruth[12]) / units::kArcsec,
+            (a.r.finalEst[13] - a.r.finalTruth[13]) / units::kArcsec,
+            (a.r.finalEst[14] - a.r.finalTruth[14]) / units::kArcsec, a.r.finalSigma[12] / units::kArcsec,
+            a.r.finalSigma[13] / units::kArcsec, a.r.finalSigma[14] / units::kArcsec);
       QVERIFY2(std::abs(err) < 1e-3, qPrintable(QString::number(err * 1e3)));
       QVERIFY2(a.e.timeOffsetSigma < 1e-3, qPrintable(QString::number(a.e.timeOffsetSigma * 1e3)));
-      QVERIFY2(std::abs(err) < 3.5 * a.e.timeOffsetSigma, qPrintable(QString("%1 ms vs sigma %2 ms").arg(err * 1e3).arg(a.e.timeOffsetSigma * 1e3)));
+      QVERIFY2(std::abs(err) < 3.5 * a.e.timeOffsetSigma,
+               qPrintable(QString("%1 ms vs sigma %2 ms").arg(err * 1e3).arg(a.e.timeOffsetSigma * 1e3)));
       QString why;
       for (const auto& r : a.v.reasons)
-        if (r.severity != VerdictReason::Severity::Info) why += QString::fromStdString(r.code + ": " + r.message + "; ");
+        if (r.severity != VerdictReason::Severity::Info)
+          why += QString::fromStdString(r.code + ": " + r.message + "; ");
       QVERIFY2(a.v.status == Verdict::Status::Pass, qPrintable(why));
       nees += err * err / (a.e.timeOffsetSigma * a.e.timeOffsetSigma);
     }

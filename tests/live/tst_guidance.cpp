@@ -24,7 +24,7 @@ namespace {
 struct Move {
   double start = 0.0;
   Vec3 axis = Vec3::UnitZ();
-  double angle = 0.0;  ///< rad, signed
+  double angle = 0.0;       ///< rad, signed
   double rate = 15 * kDeg;  ///< rad/s, > 0
   double duration() const { return std::abs(angle) / rate; }
   double end() const { return start + duration(); }
@@ -37,8 +37,8 @@ constexpr double kArw = 0.005 * units::kDegPerSqrtHour;
 /// Feeds the gyro increments of the moves (exact for constant rates, plus white angle noise of
 /// arw) at 100 Hz up to tEnd; probe(t) after every sample.
 struct Vibration {
-  double amplitude = 0.0;  ///< rad/s
-  double frequency = 20.0; ///< Hz
+  double amplitude = 0.0;   ///< rad/s
+  double frequency = 20.0;  ///< Hz
   Vec3 axis = Vec3(1, -2, 3).normalized();
 };
 
@@ -157,9 +157,14 @@ class TstGuidance : public QObject {
         const Move& m = mv[static_cast<std::size_t>(k)];
         QVERIFY2(std::abs(cs[i].planOffset - (m.start - g.steps()[i].start)) < 0.1, qPrintable(dump(cs)));
         QVERIFY2(std::abs(cs[i].start - m.start) < 0.02 && std::abs(cs[i].end - m.end()) < 0.02,
-                 qPrintable(QString("start %1 (%2), end %3 (%4)").arg(cs[i].start, 0, 'f', 3).arg(m.start, 0, 'f', 3).arg(cs[i].end, 0, 'f', 3).arg(m.end(), 0, 'f', 3)));
+                 qPrintable(QString("start %1 (%2), end %3 (%4)")
+                                .arg(cs[i].start, 0, 'f', 3)
+                                .arg(m.start, 0, 'f', 3)
+                                .arg(cs[i].end, 0, 'f', 3)
+                                .arg(m.end(), 0, 'f', 3)));
         QVERIFY2(std::abs(cs[i].angleMeasured - std::abs(m.angle)) < 0.05 * kDeg, qPrintable(dump(cs)));
-        const QString want = QString::asprintf(late[k] > 0 ? "started %.1f s late" : "started %.1f s early", std::abs(late[k]));
+        const QString want =
+            QString::asprintf(late[k] > 0 ? "started %.1f s late" : "started %.1f s early", std::abs(late[k]));
         QVERIFY2(QString::fromStdString(cs[i].text).contains(want), cs[i].text.c_str());
         planLate = cs[i].planOffset;
       }
@@ -238,8 +243,8 @@ class TstGuidance : public QObject {
     QCOMPARE(int(cs.size()), 7);
     QVERIFY2(cs[0].ok && cs[0].step == 0, qPrintable(dump(cs)));
     QVERIFY(!cs[1].ok && cs[1].skipped && cs[1].step == 1 && cs[1].seenStep == 3);
-    QCOMPARE(QString::fromStdString(cs[1].text),
-             QString("step 2 (rotation): not seen - WARNING: skipped: expected heading +90 deg; the turn seen (45.00 deg) matches step 4"));
+    QCOMPARE(QString::fromStdString(cs[1].text), QString("step 2 (rotation): not seen - WARNING: skipped: expected "
+                                                         "heading +90 deg; the turn seen (45.00 deg) matches step 4"));
     QVERIFY(cs[2].ok && cs[2].skipped && cs[2].step == 2);
     for (int i = 3; i < 7; ++i) QVERIFY2(cs[i].ok && cs[i].step == i && !cs[i].skipped, qPrintable(dump(cs)));
     QVERIFY(std::abs(cs[3].timingOffset) < 0.05);  // due at the plan's 500 s: nothing detected before
@@ -265,7 +270,8 @@ class TstGuidance : public QObject {
     Guidance g(Plan::paperDefault());
     const auto cs = drive(g, mv, 1001.0);
     QCOMPARE(int(cs.size()), 7);
-    QVERIFY2(!cs[1].ok && cs[1].axisOff && std::abs(cs[1].axisErrorAngle - 180 * kDeg) < 0.1 * kDeg, qPrintable(dump(cs)));
+    QVERIFY2(!cs[1].ok && cs[1].axisOff && std::abs(cs[1].axisErrorAngle - 180 * kDeg) < 0.1 * kDeg,
+             qPrintable(dump(cs)));
   }
 
   void unplannedTurnReportedAndStepStaysDue() {
@@ -348,8 +354,14 @@ class TstGuidance : public QObject {
     for (int i = 0; i < 9; ++i) QVERIFY2(cs[i].ok && cs[i].step == i, qPrintable(dump(cs)));
     QVERIFY2(std::abs(cs[1].timingOffset - 3.0) < 0.05, qPrintable(dump(cs)));
     QVERIFY2(std::abs(cs[7].timingOffset) < 0.02 && std::abs(cs[7].planOffset - 3.0) < 0.02,
-             qPrintable(QString("start %1 end %2 (plan %3 %4) %5").arg(cs[7].start, 0, 'f', 3).arg(cs[7].end, 0, 'f', 3).arg(g.steps()[7].start, 0, 'f', 3).arg(g.steps()[7].end, 0, 'f', 3).arg(dump(cs))));
-    QVERIFY2(std::abs(cs[7].end - (g.steps()[7].end + 3.0)) < 0.02, qPrintable(QString::number(cs[7].end - g.steps()[7].end)));
+             qPrintable(QString("start %1 end %2 (plan %3 %4) %5")
+                            .arg(cs[7].start, 0, 'f', 3)
+                            .arg(cs[7].end, 0, 'f', 3)
+                            .arg(g.steps()[7].start, 0, 'f', 3)
+                            .arg(g.steps()[7].end, 0, 'f', 3)
+                            .arg(dump(cs))));
+    QVERIFY2(std::abs(cs[7].end - (g.steps()[7].end + 3.0)) < 0.02,
+             qPrintable(QString::number(cs[7].end - g.steps()[7].end)));
   }
 
   void slewInstructionFromTheAttitudeNow() {

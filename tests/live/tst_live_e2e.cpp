@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End to end over loopback (127.0.0.1 only): starcal-simdevice -> `live` (TCP, UDP, a serial
 // pseudo-terminal), recordings replayed bit for bit, a receiver killed mid-session.
-#include <QtTest>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <csignal>
 
@@ -88,8 +88,9 @@ class TstLiveE2e : public QObject {
   void tcpLiveConvergesAndReplaysBitForBit() {
     QTemporaryDir d;
     QProcess live;
-    const QString url = startLive(live, {"--listen", "tcp://127.0.0.1:0?listen=1", "--preset", "paper-group1", "--record",
-                                         d.filePath("r.scr"), "--json", d.filePath("live.json"), "--quiet"});
+    const QString url =
+        startLive(live, {"--listen", "tcp://127.0.0.1:0?listen=1", "--preset", "paper-group1", "--record",
+                         d.filePath("r.scr"), "--json", d.filePath("live.json"), "--quiet"});
     QVERIFY(!url.isEmpty());
     const json rep = simdevice({"--preset", "paper-group1", "--to", "tcp://127.0.0.1:" + port(url), "--speed", "0"});
     QCOMPARE(rep["injected"]["dropped"].get<int>(), 0);
@@ -123,9 +124,11 @@ class TstLiveE2e : public QObject {
     QCOMPARE(L["totals"]["late"].get<int>(), in["reordered"].get<int>());
     QCOMPARE(L["totals"]["lost"].get<int>(), in["dropped"].get<int>() + in["corrupted"].get<int>());
     QVERIFY(L["decoder"]["crc_failures"].get<int>() >= in["corrupted"].get<int>());
-    QCOMPARE(L["totals"]["time_discontinuities"].get<int>(), 7);  // imu, stars, truth, status, info, time sync, star define
+    QCOMPARE(L["totals"]["time_discontinuities"].get<int>(),
+             7);  // imu, stars, truth, status, info, time sync, star define
     // Bad stars before the engine starts are left out by the alignment (its outliers).
-    QVERIFY(s["counters"]["stars_rejected"].get<int>() + s["alignment"]["outliers"].get<int>() + 2 >= in["bad_stars"].get<int>());
+    QVERIFY(s["counters"]["stars_rejected"].get<int>() + s["alignment"]["outliers"].get<int>() + 2 >=
+            in["bad_stars"].get<int>());
     QVERIFY2(within3Sigma(s).isEmpty(), qPrintable(within3Sigma(s)));
   }
 
@@ -137,8 +140,8 @@ class TstLiveE2e : public QObject {
     const QString url = startLive(live, {"--listen", "tcp://127.0.0.1:0?listen=1", "--preset", "paper-group1", "--json",
                                          d.filePath("live.json"), "--quiet"});
     QVERIFY(!url.isEmpty());
-    simdevice({"--preset", "paper-group1", "--to", "tcp://127.0.0.1:" + port(url), "--speed", "0", "--star-clock-offset",
-               "0.5", "--star-clock-drift", "20"});
+    simdevice({"--preset", "paper-group1", "--to", "tcp://127.0.0.1:" + port(url), "--speed", "0",
+               "--star-clock-offset", "0.5", "--star-clock-drift", "20"});
     QCOMPARE(finish(live), 0);
     const json s = readJson(d.filePath("live.json"));
     const json& ts = s["link"]["time_sync"];
@@ -151,11 +154,12 @@ class TstLiveE2e : public QObject {
   void killedReceiverReplaysUpToTheKill() {
     QTemporaryDir d;
     QProcess live;
-    const QString url = startLive(live, {"--listen", "tcp://127.0.0.1:0?listen=1", "--preset", "paper-group1", "--record",
-                                         d.filePath("r.scr"), "--quiet"});
+    const QString url = startLive(live, {"--listen", "tcp://127.0.0.1:0?listen=1", "--preset", "paper-group1",
+                                         "--record", d.filePath("r.scr"), "--quiet"});
     QVERIFY(!url.isEmpty());
     QProcess dev;
-    dev.start(kBin + "starcal-simdevice", {"--preset", "paper-group1", "--to", "tcp://127.0.0.1:" + port(url), "--speed", "300"});
+    dev.start(kBin + "starcal-simdevice",
+              {"--preset", "paper-group1", "--to", "tcp://127.0.0.1:" + port(url), "--speed", "300"});
     QTest::qWait(1800);
     ::kill(static_cast<pid_t>(live.processId()), SIGKILL);
     live.waitForFinished(5000);
@@ -177,8 +181,8 @@ class TstLiveE2e : public QObject {
     QVERIFY2(line.startsWith("pty /dev/"), qPrintable(line));
     const QString tty = line.mid(4);
     QProcess live;
-    QVERIFY(!startLive(live, {"--listen", "serial://" + tty + "?baud=921600", "--preset", "paper-group1", "--idle", "1.0",
-                              "--json", d.filePath("live.json"), "--quiet"})
+    QVERIFY(!startLive(live, {"--listen", "serial://" + tty + "?baud=921600", "--preset", "paper-group1", "--idle",
+                              "1.0", "--json", d.filePath("live.json"), "--quiet"})
                  .isEmpty());
     dev.waitForFinished(60000);
     finish(live);

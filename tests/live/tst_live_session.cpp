@@ -2,8 +2,8 @@
 // LiveSession in process: simulated device frames -> session -> engine. Convergence, every
 // fault type counted, gap limit, recordings (bit-for-bit replay, cut files), guidance, and the
 // simulation data source against runSimulation.
-#include <QtTest>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <cmath>
 #include <cstring>
@@ -13,15 +13,15 @@
 
 #include "live_feeder.h"
 #include "live_pipeline.h"
-#include "sky/catalog_source.h"
-#include "sky/pointing.h"
-#include "verdict.h"
 #include "live_session.h"
-#include "star_reference.h"
 #include "recording.h"
+#include "session.h"
 #include "sim_device.h"
 #include "simulation_source.h"
-#include "session.h"
+#include "sky/catalog_source.h"
+#include "sky/pointing.h"
+#include "star_reference.h"
+#include "verdict.h"
 
 using namespace starcal;
 using namespace starcal::live;
@@ -79,8 +79,10 @@ QString within3Sigma(const RunResult& r) {
     if (i >= kDv && i < kEps) continue;  // dV is fed back to 0; its truth is the computed velocity
     const double e = std::abs(r.finalEst[i] - r.finalTruth[i]);
     if (!(e <= 3.0 * r.finalSigma[i]))
-      bad += QString("%1: |error| %2 > 3 sigma %3; ").arg(QString::fromUtf8(kStateNames[i].data(), int(kStateNames[i].size())))
-                 .arg(e * stateScale(i)).arg(3 * r.finalSigma[i] * stateScale(i));
+      bad += QString("%1: |error| %2 > 3 sigma %3; ")
+                 .arg(QString::fromUtf8(kStateNames[i].data(), int(kStateNames[i].size())))
+                 .arg(e * stateScale(i))
+                 .arg(3 * r.finalSigma[i] * stateScale(i));
   }
   return bad;
 }
@@ -175,19 +177,22 @@ class TstLiveSession : public QObject {
     S /= N;
     const Vec3 v = dr * T / std::sqrt(12.0);
     const Eigen::Matrix<double, 6, 6> Q = bridgedGapCovariance(v * v.transpose(), T, f);
-    const double scaleE = Q.topLeftCorner<3, 3>().cwiseAbs().maxCoeff(), scaleV = Q.bottomRightCorner<3, 3>().cwiseAbs().maxCoeff();
+    const double scaleE = Q.topLeftCorner<3, 3>().cwiseAbs().maxCoeff(),
+                 scaleV = Q.bottomRightCorner<3, 3>().cwiseAbs().maxCoeff();
     const double scaleX = std::sqrt(scaleE * scaleV);
     const double dE = (S - Q).topLeftCorner<3, 3>().cwiseAbs().maxCoeff() / scaleE;
     const double dX = (S - Q).topRightCorner<3, 3>().cwiseAbs().maxCoeff() / scaleX;
     const double dV = (S - Q).bottomRightCorner<3, 3>().cwiseAbs().maxCoeff() / scaleV;
-    QVERIFY2(dE < 0.03 && dX < 0.03 && dV < 0.03, qPrintable(QString("relative differences e %1, e-dv %2, dv %3").arg(dE).arg(dX).arg(dV)));
+    QVERIFY2(dE < 0.03 && dX < 0.03 && dV < 0.03,
+             qPrintable(QString("relative differences e %1, e-dv %2, dv %3").arg(dE).arg(dX).arg(dV)));
     // The velocity part matters: about T/2 g e, a few mm/s for a 0.75 deg error (the ZUPT sigma is 1 mm/s).
     QVERIFY(std::sqrt(scaleV) > 1e-3);
   }
 
   void eachFaultAloneCountedAndConverges_data() {
     QTest::addColumn<QString>("fault");
-    for (const char* f : {"drop", "duplicate", "reorder", "corrupt", "bad-stars", "clock-jump", "all"}) QTest::newRow(f) << f;
+    for (const char* f : {"drop", "duplicate", "reorder", "corrupt", "bad-stars", "clock-jump", "all"})
+      QTest::newRow(f) << f;
   }
   void eachFaultAloneCountedAndConverges() {
     QFETCH(QString, fault);
@@ -217,11 +222,13 @@ class TstLiveSession : public QObject {
     // A bad star before the engine starts is the aligner's: left out as an outlier there, or lost
     // with a static window that restarts; at most one per 10 frames of the 16 s alignment.
     const std::uint64_t caught = res.counters.starsRejected + (res.alignment ? res.alignment->outliers : 0);
-    QVERIFY2(caught + 2 >= in.badStars, qPrintable(QString("rejected %1 + alignment outliers, bad stars %2").arg(caught).arg(in.badStars)));
+    QVERIFY2(caught + 2 >= in.badStars,
+             qPrintable(QString("rejected %1 + alignment outliers, bad stars %2").arg(caught).arg(in.badStars)));
     QVERIFY2(res.counters.starsRejected <= in.badStars + 12,  // the clean run rejects a few by chance
              qPrintable(QString("rejected %1, bad stars %2").arg(res.counters.starsRejected).arg(in.badStars)));
     if (in.clockJumps) {
-      QCOMPARE(t.streams.time_discontinuities, std::uint64_t(7));  // imu, stars, truth, status, info, time sync, star define
+      QCOMPARE(t.streams.time_discontinuities,
+               std::uint64_t(7));  // imu, stars, truth, status, info, time sync, star define
       QCOMPARE(std::abs(r->session->imuTime() - 1000.0) < 1e-6, true);  // engine time kept continuous
     }
     if (fault != "all") {
@@ -255,7 +262,8 @@ class TstLiveSession : public QObject {
     QTemporaryDir dir;
     auto cat = sky::sharedCatalog(kBundledCatalog);
     sky::StarCatalog shifted = *cat;
-    for (std::size_t i = 0; i < shifted.stars.size(); ++i) shifted.stars[i].id = cat->stars[(i + 1) % cat->stars.size()].id;
+    for (std::size_t i = 0; i < shifted.stars.size(); ++i)
+      shifted.stars[i].id = cat->stars[(i + 1) % cat->stars.size()].id;
     const std::string path = dir.filePath("shifted.csv").toStdString();
     {
       std::ofstream out(path);
@@ -285,7 +293,8 @@ class TstLiveSession : public QObject {
     Verdict v;
     RunResult r = pipelineRun(device, device, SimDeviceOptions{}, v);
     double worst = 0.0;
-    for (int i = kAlpha; i < kAlpha + 3; ++i) worst = std::max(worst, std::abs(r.finalEst[i] - r.finalTruth[i]) / r.finalSigma[i]);
+    for (int i = kAlpha; i < kAlpha + 3; ++i)
+      worst = std::max(worst, std::abs(r.finalEst[i] - r.finalTruth[i]) / r.finalSigma[i]);
     qInfo("astrometric u_s, astrometric reference: %s; worst alpha error %.2f sigma", verdictLine(v).c_str(), worst);
     QVERIFY2(worst < 3.0, qPrintable(QString::number(worst)));
     QVERIFY(v.status == Verdict::Status::Pass);
@@ -293,7 +302,8 @@ class TstLiveSession : public QObject {
     rx.starVectors = StarVectors::Observed;
     r = pipelineRun(rx, device, SimDeviceOptions{}, v);
     worst = 0.0;
-    for (int i = kAlpha; i < kAlpha + 3; ++i) worst = std::max(worst, std::abs(r.finalEst[i] - r.finalTruth[i]) / r.finalSigma[i]);
+    for (int i = kAlpha; i < kAlpha + 3; ++i)
+      worst = std::max(worst, std::abs(r.finalEst[i] - r.finalTruth[i]) / r.finalSigma[i]);
     qInfo("astrometric u_s, observed reference: %s; worst alpha error %.2f sigma", verdictLine(v).c_str(), worst);
     QVERIFY2(worst > 5.0, qPrintable(QString::number(worst)));
     QVERIFY2(v.status == Verdict::Status::Fail, verdictLine(v).c_str());
@@ -394,7 +404,8 @@ class TstLiveSession : public QObject {
     ImuSample smp;
     std::vector<StepCheck> checks;
     while (sim.next(smp) && smp.t < 320.0)
-      for (const auto& c : g.onImu(smp.t, smp.dtheta - sim.trueAttitude().transpose() * earthRateN(sc.site) * smp.dt, smp.dt))
+      for (const auto& c :
+           g.onImu(smp.t, smp.dtheta - sim.trueAttitude().transpose() * earthRateN(sc.site) * smp.dt, smp.dt))
         checks.push_back(c);
     QCOMPARE(int(checks.size()), 2);
     QVERIFY(checks[0].ok);
@@ -404,7 +415,8 @@ class TstLiveSession : public QObject {
     StateVec s0 = StateVec::Ones(), s1 = StateVec::Ones();
     s1[kAlpha + 2] = 0.9;
     const auto st = observabilityStatus(s0, s1);
-    QCOMPARE(QString::fromStdString(st[kAlpha + 2].text), QString("alpha_z not observable yet: rotate about a second axis"));
+    QCOMPARE(QString::fromStdString(st[kAlpha + 2].text),
+             QString("alpha_z not observable yet: rotate about a second axis"));
   }
 
   void simulationSourceMatchesRunSimulation() {

@@ -2,8 +2,8 @@
 // Device logs (issue 11, item 1): the documented text formats, the KF-GINS and PSINS files with no
 // editing, rates integrated to increments, the column map, axis maps, clock pairs, errors that
 // name file:line:column and the field, and logs -> recording -> the same pipeline as replay.
-#include <QtTest>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <cmath>
 #include <fstream>
@@ -81,12 +81,13 @@ void TstLogReader::psinsCsvWithoutEditing() {
 
 void TstLogReader::headerRatesAndUnits() {
   QTemporaryDir d;
-  const std::string p = write(d, "imu.txt",
-                              "# a comment\n"
-                              "t[ms] gyro_x[deg/s] gyro_y[deg/s] gyro_z[deg/s] accel_x[g] accel_y[g] accel_z[g] status\n"
-                              "10 1 0 0 0 0 1 0\n"
-                              "20 3 0 0 0 0 1 0\n"
-                              "30 3 0 0 0 0 1 4\n");
+  const std::string p =
+      write(d, "imu.txt",
+            "# a comment\n"
+            "t[ms] gyro_x[deg/s] gyro_y[deg/s] gyro_z[deg/s] accel_x[g] accel_y[g] accel_z[g] status\n"
+            "10 1 0 0 0 0 1 0\n"
+            "20 3 0 0 0 0 1 0\n"
+            "30 3 0 0 0 0 1 4\n");
   const ImuLog log = readImuLog(p);
   QVERIFY(log.rates);
   const double kD = 0.017453292519943295;
@@ -154,7 +155,8 @@ void TstLogReader::attitudeLog() {
   char buf[600];
   std::snprintf(buf, sizeof buf,
                 "# an attitude-output tracker\n"
-                "t[ms] q_w q_x q_y q_z c_xx[arcsec2] c_xy[arcsec2] c_xz[arcsec2] c_yy[arcsec2] c_yz[arcsec2] c_zz[arcsec2] frame stars\n"
+                "t[ms] q_w q_x q_y q_z c_xx[arcsec2] c_xy[arcsec2] c_xz[arcsec2] c_yy[arcsec2] c_yz[arcsec2] "
+                "c_zz[arcsec2] frame stars\n"
                 "1000 %.12f 0 0 %.12f 1 0.5 0 4 0 100 gcrs 7\n"
                 "2000 %.12f 0 0 %.12f 1 0.5 0 4 0 100 simple-inertial 0\n",
                 h, h, h, h);
@@ -179,23 +181,33 @@ void TstLogReader::attitudeLog() {
   QVERIFY((a.cov - A * (cdev * as2) * A.transpose()).norm() < 1e-6 * as2);
   QVERIFY(std::abs(a.cov(0, 0) - 4 * as2) < 1e-9 * as2);  // s_x = dev_y
   // Sigmas per axis instead of a covariance.
-  const StarLog s2 = readStarLog(write(d, "att2.txt", "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec]\n1 1 0 0 0 1 2 20\n"));
+  const StarLog s2 = readStarLog(
+      write(d, "att2.txt", "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec]\n1 1 0 0 0 1 2 20\n"));
   QVERIFY(std::abs(s2.attitudes[0].cov(2, 2) - 400 * as2) < 1e-9 * as2);
   QCOMPARE(s2.attitudes[0].frame, std::uint8_t(1));  // GCRS by default
   // Errors name file:line:column and what was expected.
   const std::string hdr = "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec]\n";
   const std::string e1 = errorOf([&] { readStarLog(write(d, "e1.txt", hdr + "1 1 0 0 0.01 1 1 1\n")); });
   QVERIFY2(e1.find("e1.txt:2:3: expected a unit quaternion") != std::string::npos, e1.c_str());
-  const std::string e2 = errorOf([&] { readStarLog(write(d, "e2.txt", "t[s] q_w q_x q_y q_z c_xx[rad2] c_xy[rad2] c_xz[rad2] c_yy[rad2] c_yz[rad2] c_zz[rad2]\n1 1 0 0 0 1e-10 2e-10 0 1e-10 0 1e-10\n")); });
+  const std::string e2 = errorOf([&] {
+    readStarLog(write(d, "e2.txt",
+                      "t[s] q_w q_x q_y q_z c_xx[rad2] c_xy[rad2] c_xz[rad2] c_yy[rad2] c_yz[rad2] c_zz[rad2]\n1 1 0 0 "
+                      "0 1e-10 2e-10 0 1e-10 0 1e-10\n"));
+  });
   QVERIFY2(e2.find("e2.txt:2:") != std::string::npos && e2.find("positive-definite") != std::string::npos, e2.c_str());
   const std::string e3 = errorOf([&] { readStarLog(write(d, "e3.txt", "t[s] q_w q_x q_y q_z\n1 1 0 0 0\n")); });
   QVERIFY2(e3.find("e3.txt:1:1: expected the attitude's covariance") != std::string::npos, e3.c_str());
   const std::string e4 = errorOf([&] { readStarLog(write(d, "e4.txt", hdr + "2 1 0 0 0 1 1 1\n1 1 0 0 0 1 1 1\n")); });
   QVERIFY2(e4.find("e4.txt:3:1: expected a time after the previous record's") != std::string::npos, e4.c_str());
-  const std::string e5 = errorOf([&] { readStarLog(write(d, "e5.txt", hdr.substr(0, hdr.size() - 1) + " frame\n1 1 0 0 0 1 1 1 itrs\n")); });
-  QVERIFY2(e5.find("e5.txt:2:") != std::string::npos && e5.find("expected the frame gcrs") != std::string::npos, e5.c_str());
-  const std::string e6 = errorOf([&] { readStarLog(write(d, "e6.txt", "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec] u_x\n")); });
-  QVERIFY2(e6.find("e6.txt:1:") != std::string::npos && e6.find("expected an attitude column") != std::string::npos, e6.c_str());
+  const std::string e5 = errorOf(
+      [&] { readStarLog(write(d, "e5.txt", hdr.substr(0, hdr.size() - 1) + " frame\n1 1 0 0 0 1 1 1 itrs\n")); });
+  QVERIFY2(e5.find("e5.txt:2:") != std::string::npos && e5.find("expected the frame gcrs") != std::string::npos,
+           e5.c_str());
+  const std::string e6 = errorOf([&] {
+    readStarLog(write(d, "e6.txt", "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec] u_x\n"));
+  });
+  QVERIFY2(e6.find("e6.txt:1:") != std::string::npos && e6.find("expected an attitude column") != std::string::npos,
+           e6.c_str());
 }
 
 void TstLogReader::clockLog() {
@@ -222,7 +234,8 @@ void TstLogReader::errorsNameFileLineColumn() {
                               "0.02 0 0 x 0 0 0\n");
   const std::string e = errorOf([&] { readImuLog(p); });
   QVERIFY2(e.find(p + ":3:10: expected a number") != std::string::npos, e.c_str());
-  const std::string u = write(d, "unit.txt", "t[min] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n");
+  const std::string u =
+      write(d, "unit.txt", "t[min] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n");
   QVERIFY(errorOf([&] { readImuLog(u); }).find(u + ":1:1: expected the time unit") != std::string::npos);
   const std::string b = write(d, "back.txt",
                               "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n"
@@ -246,12 +259,13 @@ void TstLogReader::importReplays() {
   const double g = 9.79, wie = 7.292115e-5, lat = 34.2 * 0.017453292519943295;
   char buf[200];
   for (int k = 1; k <= 3000; ++k) {
-    std::snprintf(buf, sizeof buf, "%.2f 0 %.12e %.12e 0 0 %.9f\n", k * 0.01, wie * std::cos(lat) * 0.01, wie * std::sin(lat) * 0.01,
-                  g * 0.01);
+    std::snprintf(buf, sizeof buf, "%.2f 0 %.12e %.12e 0 0 %.9f\n", k * 0.01, wie * std::cos(lat) * 0.01,
+                  wie * std::sin(lat) * 0.01, g * 0.01);
     imu += buf;
   }
   const std::string ip = write(d, "imu.txt", imu);
-  const std::string sp = write(d, "stars.txt", "t[s] code id u_x u_y u_z sigma[arcsec] mag\n1.0 0 0 0 0 1 1 4\n2.0 0 0 0 0.01 0.99995 1 4\n");
+  const std::string sp = write(
+      d, "stars.txt", "t[s] code id u_x u_y u_z sigma[arcsec] mag\n1.0 0 0 0 0 1 1 4\n2.0 0 0 0 0.01 0.99995 1 4\n");
   const std::string cp = write(d, "sync.txt", "device[s] tai[s]\n0 1750000000\n10 1750000010\n20 1750000020\n");
   ImportOptions o;
   o.imuFile = ip;
@@ -276,9 +290,12 @@ void TstLogReader::importReplays() {
   QCOMPARE(a.session().counters().imu_samples, 3000u);
   QCOMPARE(a.session().counters().stars_unidentified, 2u);
   QCOMPARE(a.session().counters().time_sync_frames, 3u);
-  QCOMPARE(a.feeder().summaryJson(a.session().linkJson()).dump(), b.feeder().summaryJson(b.session().linkJson()).dump());
+  QCOMPARE(a.feeder().summaryJson(a.session().linkJson()).dump(),
+           b.feeder().summaryJson(b.session().linkJson()).dump());
   // An attitude log imports to STAR_ATTITUDE frames: every record reaches the receiver.
-  o.starFile = write(d, "att.txt", "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec]\n1 1 0 0 0 1 1 10\n2 1 0 0 0 1 1 10\n3 1 0 0 0 1 1 10\n");
+  o.starFile = write(d, "att.txt",
+                     "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec]\n1 1 0 0 0 1 1 10\n2 1 0 0 "
+                     "0 1 1 10\n3 1 0 0 0 1 1 10\n");
   const ImportedSession sa = importLogs(o, sc);
   QCOMPARE(sa.summary.attitudes, 3u);
   QCOMPARE(sa.summary.starFrames, 0u);

@@ -3,8 +3,8 @@
 // offset, plan jitter, star latency, a drifting IMU clock, another start UTC, its own seed, and
 // what a receiver needs without a shared seed: HR numbers for catalogue stars, STAR_DEFINE for
 // synthetic ones.
-#include <QtTest>
 #include <QTemporaryDir>
+#include <QtTest>
 
 #include <cmath>
 #include <fstream>
@@ -187,7 +187,8 @@ class TstSimDevice : public QObject {
         continue;
       }
       const double dAngle = std::abs(a[i].angle) - std::abs(n.angle);
-      QVERIFY2(std::abs(dAngle) <= rig.jitterAngle + 1e-9, qPrintable(QString("segment %1: %2 deg").arg(i).arg(dAngle / units::kDeg)));
+      QVERIFY2(std::abs(dAngle) <= rig.jitterAngle + 1e-9,
+               qPrintable(QString("segment %1: %2 deg").arg(i).arg(dAngle / units::kDeg)));
       QVERIFY2(std::abs(a[i].start - n.start) <= rig.jitterStart + 1e-9, qPrintable(QString("segment %1").arg(i)));
       QVERIFY(a[i].angle * n.angle > 0);  // same direction
       changedAngle += std::abs(dAngle) > 1e-6;
@@ -298,7 +299,10 @@ class TstSimDevice : public QObject {
     QCOMPARE(b0.samples.size(), b1.samples.size());
     for (std::size_t k = 0; k < b0.samples.size(); ++k)
       QVERIFY2(b0.samples[k].dtheta_m == b1.samples[k].dtheta_m && b0.samples[k].dvel_m == b1.samples[k].dvel_m,
-               qPrintable(QString("sample %1: %2 %3").arg(k).arg(b0.samples[k].dtheta_m.x(), 0, 'g', 17).arg(b1.samples[k].dtheta_m.x(), 0, 'g', 17)));
+               qPrintable(QString("sample %1: %2 %3")
+                              .arg(k)
+                              .arg(b0.samples[k].dtheta_m.x(), 0, 'g', 17)
+                              .arg(b1.samples[k].dtheta_m.x(), 0, 'g', 17)));
     for (const auto& f : p.frames)
       if (f.header.source_id == 1) QCOMPARE(f.header.time_base, lk::time_base::kSimulation);
   }
@@ -432,7 +436,8 @@ class TstSimDevice : public QObject {
             QVERIFY2(defined.count(ob.catalogue_id), "star used before its STAR_DEFINE");
             QCOMPARE(std::int64_t(ob.catalogue_id), tf.stars[k].id);
             const Vec3 r_n = mirror.C_n_i(tf.t) * defined[ob.catalogue_id];
-            QVERIFY2((r_n - tf.stars[k].r_n).norm() < 1e-12, qPrintable(QString::number((r_n - tf.stars[k].r_n).norm())));
+            QVERIFY2((r_n - tf.stars[k].r_n).norm() < 1e-12,
+                     qPrintable(QString::number((r_n - tf.stars[k].r_n).norm())));
           }
         }
       }

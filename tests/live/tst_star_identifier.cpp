@@ -46,7 +46,8 @@ std::vector<double> nearestNeighbour(const sky::StarCatalog& cat, double vmax) {
   std::sort(byDec.begin(), byDec.end());
   for (std::size_t a = 0; a < byDec.size(); ++a)
     for (std::size_t b = a + 1; b < byDec.size() && byDec[b].first - byDec[a].first < 120 * kAs; ++b) {
-      const double d = std::atan2(u[byDec[a].second].cross(u[byDec[b].second]).norm(), u[byDec[a].second].dot(u[byDec[b].second]));
+      const double d =
+          std::atan2(u[byDec[a].second].cross(u[byDec[b].second]).norm(), u[byDec[a].second].dot(u[byDec[b].second]));
       nn[byDec[a].second] = std::min(nn[byDec[a].second], d);
       nn[byDec[b].second] = std::min(nn[byDec[b].second], d);
     }
@@ -55,8 +56,8 @@ std::vector<double> nearestNeighbour(const sky::StarCatalog& cat, double vmax) {
 
 /// A frame as a spot-only tracker reports it: every catalogue star of the field, stars closer
 /// than 30" to each other blended into one spot, 1" noise, two false spots.
-Frame makeFrame(sky::CatalogStarSource& src, const std::vector<double>& nn, double t, const Mat3& C_n_s, std::mt19937_64& rng,
-                double fieldHalfTan) {
+Frame makeFrame(sky::CatalogStarSource& src, const std::vector<double>& nn, double t, const Mat3& C_n_s,
+                std::mt19937_64& rng, double fieldHalfTan) {
   Frame f;
   f.t = t;
   f.C_n_s = C_n_s;
@@ -117,10 +118,10 @@ void score(const Frame& f, const StarIdentifier::Result& r, Tally& t) {
     if (r.star[i] < 0) continue;
     if (r.star[i] != f.truth[i]) {
       ++t.wrong;
-      qInfo("wrong: spot %zu truth %d identified as row %d (mag %.2f, %zu spots)", i, f.truth[i], r.star[i], f.spots[i].magnitude,
-            f.spots.size());
-    }
-    else if (f.res[i]) ++t.identified;
+      qInfo("wrong: spot %zu truth %d identified as row %d (mag %.2f, %zu spots)", i, f.truth[i], r.star[i],
+            f.spots[i].magnitude, f.spots.size());
+    } else if (f.res[i])
+      ++t.identified;
   }
 }
 
@@ -149,14 +150,17 @@ void TstStarIdentifier::rotationJacobianMatchesFiniteDifferences() {
     for (int k : {int(kPhi), int(kPhi) + 1, int(kPhi) + 2, int(kAlpha), int(kAlpha) + 1, int(kAlpha) + 2}) {
       const double h = 1e-7;
       Vec3 phi = Vec3::Zero(), da = Vec3::Zero();
-      if (k < kPhi + 3) phi[k - kPhi] = h;
-      else da[k - kAlpha] = h;
+      if (k < kPhi + 3)
+        phi[k - kPhi] = h;
+      else
+        da[k - kAlpha] = h;
       auto model = [&](const Vec3& ph, const Vec3& a) {
         return Vec3(installationDcm(alpha + a).transpose() * C_n_m.transpose() * (Mat3::Identity() - skew(ph)) * r_n);
       };
       const Vec3 fd = (model(phi, da) - model(-phi, -da)) / (2 * h);
       const Vec3 lin = rp.cross(J.col(k));
-      QVERIFY2((fd - lin).norm() < 1e-7, qPrintable(QString("state %1: fd %2 vs J %3").arg(k).arg(fd.norm()).arg(lin.norm())));
+      QVERIFY2((fd - lin).norm() < 1e-7,
+               qPrintable(QString("state %1: fd %2 vs J %3").arg(k).arg(fd.norm()).arg(lin.norm())));
     }
   }
 }
@@ -186,10 +190,10 @@ void TstStarIdentifier::lostInSpaceAndTracking1000Frames() {
     score(f, id.identify(FrameTime{t, std::nullopt}, f.spots, &p), trk);
   }
   const double rl = double(lis.identified) / lis.resolvable, rt = double(trk.identified) / trk.resolvable;
-  qInfo("lost in space: %d frames, %d solved, %d of %d resolvable stars identified (%.2f %%), %d misidentified", lis.frames,
-        lis.solved, lis.identified, lis.resolvable, 100 * rl, lis.wrong);
-  qInfo("tracking (30\" off): %d of %d identified (%.2f %%), %d misidentified; counters: %s", trk.identified, trk.resolvable,
-        100 * rt, trk.wrong, id.toJson().dump().c_str());
+  qInfo("lost in space: %d frames, %d solved, %d of %d resolvable stars identified (%.2f %%), %d misidentified",
+        lis.frames, lis.solved, lis.identified, lis.resolvable, 100 * rl, lis.wrong);
+  qInfo("tracking (30\" off): %d of %d identified (%.2f %%), %d misidentified; counters: %s", trk.identified,
+        trk.resolvable, 100 * rt, trk.wrong, id.toJson().dump().c_str());
   qInfo("index: %zu pairs", id.indexPairs());
   QCOMPARE(lis.wrong, 0);
   QCOMPARE(trk.wrong, 0);
@@ -226,8 +230,10 @@ void TstStarIdentifier::narrowField() {
     pr.P_delta = Mat3::Identity() * (20 * kAs) * (20 * kAs);
     score(f, id.identify(FrameTime{0.0, std::nullopt}, f.spots, &pr), trk);
   }
-  qInfo("1x1 deg: %d frames, %d resolvable stars; lost in space solved %d, identified %d; tracking (20\") identified %d, %d wrong",
-        frames, lis.resolvable, lis.solved, lis.identified, trk.identified, trk.wrong);
+  qInfo(
+      "1x1 deg: %d frames, %d resolvable stars; lost in space solved %d, identified %d; tracking (20\") identified %d, "
+      "%d wrong",
+      frames, lis.resolvable, lis.solved, lis.identified, trk.identified, trk.wrong);
   QCOMPARE(lis.wrong, 0);
   QCOMPARE(trk.wrong, 0);
   QVERIFY(trk.identified >= 0.95 * trk.resolvable);

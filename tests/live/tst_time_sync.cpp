@@ -13,11 +13,11 @@
 #include "link_codec.h"
 #include "live_feeder.h"
 #include "live_session.h"
-#include "sky/pointing.h"
-#include "star_reference.h"
 #include "random.h"
 #include "scenario.h"
 #include "sim_device.h"
+#include "sky/pointing.h"
+#include "star_reference.h"
 #include "time_sync.h"
 #include "units.h"
 
@@ -126,7 +126,8 @@ class TstTimeSync : public QObject {
     for (int k = 0; k < 200; ++k) {
       const std::int64_t dev = dev0 + k * 1'000'000'000LL + 1357;  // a device whose PPS edges are not on its whole ns
       const PairResult r = fit.add(pair(dev, truth(dev) + std::llround(sigma * rng.normal())));
-      QVERIFY2(r.kind == PairResult::Kind::Accepted, qPrintable(QString("pair %1: residual %2 ns").arg(k).arg(r.residualNs)));
+      QVERIFY2(r.kind == PairResult::Kind::Accepted,
+               qPrintable(QString("pair %1: residual %2 ns").arg(k).arg(r.residualNs)));
       QVERIFY(!r.leapMismatch);
     }
     QCOMPARE(fit.size(), std::size_t(60));
@@ -145,7 +146,8 @@ class TstTimeSync : public QObject {
     const std::int64_t later = devNow + 600'000'000'000LL;
     QVERIFY(std::abs(static_cast<double>(fit.toTai(later) - truth(later))) < 1000.0);
     // toDevice inverts toTai to the ns.
-    for (const std::int64_t d : std::vector<std::int64_t>{devNow, later, dev0, dev0 - std::int64_t(3'600'000'000'000LL)})
+    for (const std::int64_t d :
+         std::vector<std::int64_t>{devNow, later, dev0, dev0 - std::int64_t(3'600'000'000'000LL)})
       QVERIFY(std::abs(fit.toDevice(fit.toTai(d)) - d) <= 1);
   }
 
@@ -225,9 +227,11 @@ class TstTimeSync : public QObject {
       s.feedStream(buf.data(), buf.size(), rx);
     };
     const std::int64_t off = 5'000'000'000'000LL;
-    for (int k = 0; k < 20; ++k) send(pair(k * 1'000'000'000LL, kTai2025 + off + k * 1'000'000'000LL + k * 20'000));  // 20 ppm
-    send(pair(20 * 1'000'000'000LL, kTai2025 + off + 20 * 1'000'000'000LL + 20 * 20'000 + 50'000));               // 50 us off
-    for (int k = 21; k < 25; ++k) send(pair(k * 1'000'000'000LL, kTai2025 + off + k * 1'000'000'000LL + k * 20'000, 50, 36));
+    for (int k = 0; k < 20; ++k)
+      send(pair(k * 1'000'000'000LL, kTai2025 + off + k * 1'000'000'000LL + k * 20'000));            // 20 ppm
+    send(pair(20 * 1'000'000'000LL, kTai2025 + off + 20 * 1'000'000'000LL + 20 * 20'000 + 50'000));  // 50 us off
+    for (int k = 21; k < 25; ++k)
+      send(pair(k * 1'000'000'000LL, kTai2025 + off + k * 1'000'000'000LL + k * 20'000, 50, 36));
     nlohmann::json j = s.linkJson()["time_sync"]["sources"][0];
     QCOMPARE(j["source"].get<int>(), 5);
     QCOMPARE(j["pairs"].get<int>(), 25);
@@ -328,7 +332,8 @@ class TstTimeSync : public QObject {
     QVERIFY2(!r->session->stopped(), r->session->stopReason().c_str());
     for (const auto& src : ts["sources"]) QCOMPARE(src["resets"].get<int>(), 1);
     qInfo("star frames %llu, mapped %llu, unsynced %llu, stale %llu", static_cast<unsigned long long>(c.star_frames),
-          static_cast<unsigned long long>(c.star_frames_mapped), static_cast<unsigned long long>(c.star_frames_unsynced),
+          static_cast<unsigned long long>(c.star_frames_mapped),
+          static_cast<unsigned long long>(c.star_frames_unsynced),
           static_cast<unsigned long long>(c.star_frames_stale));
     QVERIFY(c.star_frames_unsynced <= 2);
     QCOMPARE(c.star_frames_mapped + c.star_frames_unsynced, c.star_frames);
@@ -349,7 +354,8 @@ class TstTimeSync : public QObject {
     auto without = play(o, LiveOptions{});
     const Estimate a = with->feeder->engine().estimate(), b = without->feeder->engine().estimate();
     for (int i = 0; i < kNumStates; ++i)
-      QVERIFY2(std::abs(a.x[i] - b.x[i]) < 0.01 * a.sigma[i], qPrintable(QString("state %1: %2 vs %3").arg(i).arg(a.x[i]).arg(b.x[i])));
+      QVERIFY2(std::abs(a.x[i] - b.x[i]) < 0.01 * a.sigma[i],
+               qPrintable(QString("state %1: %2 vs %3").arg(i).arg(a.x[i]).arg(b.x[i])));
     QCOMPARE(countCode(without->messages, "sky_time_from_epoch"), 1);
     QCOMPARE(countCode(with->messages, "sky_time_from_epoch"), 0);
     const nlohmann::json ts = with->session->linkJson()["time_sync"];

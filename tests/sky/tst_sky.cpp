@@ -45,7 +45,8 @@ class TestSky : public QObject {
     double u1 = 0, u2 = 0;
     eraDtf2d("UTC", 2025, 6, 15, 14, 0, 0.0, &u1, &u2);
     QCOMPARE(a.jd1 + a.jd2, u1 + u2);
-    for (const char* s : {"2025-06-15 14:00:00", "2025-06-15T14:00Z", "2025-06-15T14:00:00.000+00:00", " 2025-06-15T14:00:00z "}) {
+    for (const char* s :
+         {"2025-06-15 14:00:00", "2025-06-15T14:00Z", "2025-06-15T14:00:00.000+00:00", " 2025-06-15T14:00:00z "}) {
       const UtcTime b = parseUtcIso8601(s);
       QVERIFY2(std::abs((b.jd1 + b.jd2) - (u1 + u2)) < 1e-9, s);
     }
@@ -56,8 +57,8 @@ class TestSky : public QObject {
     QCOMPARE_LE(std::abs(parseUtcIso8601("2025-06-15").mjd() - 60841.0), 1e-9);
     // The hand parser accepts what the former regex accepted: a blank before the zone, +0000, -00:00,
     // a date alone with a zone, any number of fraction digits (read as strtod would in the C locale).
-    for (const char* s : {"2025-06-15T14:00 Z", "2025-06-15T14:00:00+0000", "2025-06-15T14:00:00-00:00",
-                          "\t2025-06-15 14:00\n"}) {
+    for (const char* s :
+         {"2025-06-15T14:00 Z", "2025-06-15T14:00:00+0000", "2025-06-15T14:00:00-00:00", "\t2025-06-15 14:00\n"}) {
       const UtcTime b = parseUtcIso8601(s);
       QVERIFY2(std::abs((b.jd1 + b.jd2) - (u1 + u2)) < 1e-9, s);
     }
@@ -69,12 +70,29 @@ class TestSky : public QObject {
       QCOMPARE(f.jd1, f1);
       QCOMPARE(f.jd2, f2);
     }
-    for (const char* bad : {"2025-13-01T00:00:00Z", "2025-02-30T00:00:00Z", "2025-06-15T25:00:00Z", "yesterday",
-                            "2025-06-15T14:00:00+08:00", "2025-06-15T14:00:61Z", "", "   ", "2025-06-15T14",
-                            "2025-06-15T14:", "2025-06-15T14:00:", "2025-06-15T14:00:00.", "2025-06-15T14:00:0",
-                            "2025-6-15", "25-06-15", "2025-06-15T14:00:00+00:0", "2025-06-15T14:00:00+01",
-                            "2025-06-15T14:00:00ZZ", "2025-06-15x", "2025-06-15T14:00:00 Z junk",
-                            "2025-06-15T14:00:00.5e3Z", "1959-12-31", "2200-01-01"}) {
+    for (const char* bad : {"2025-13-01T00:00:00Z",
+                            "2025-02-30T00:00:00Z",
+                            "2025-06-15T25:00:00Z",
+                            "yesterday",
+                            "2025-06-15T14:00:00+08:00",
+                            "2025-06-15T14:00:61Z",
+                            "",
+                            "   ",
+                            "2025-06-15T14",
+                            "2025-06-15T14:",
+                            "2025-06-15T14:00:",
+                            "2025-06-15T14:00:00.",
+                            "2025-06-15T14:00:0",
+                            "2025-6-15",
+                            "25-06-15",
+                            "2025-06-15T14:00:00+00:0",
+                            "2025-06-15T14:00:00+01",
+                            "2025-06-15T14:00:00ZZ",
+                            "2025-06-15x",
+                            "2025-06-15T14:00:00 Z junk",
+                            "2025-06-15T14:00:00.5e3Z",
+                            "1959-12-31",
+                            "2200-01-01"}) {
       const QString e = inputErrorOf([&] { parseUtcIso8601(bad); });
       QVERIFY2(e.contains(bad) || e.contains("expected"), qPrintable(QString(bad) + " -> " + e));
       QVERIFY2(!e.isEmpty(), bad);
@@ -93,7 +111,8 @@ class TestSky : public QObject {
     const ObservedPlace p = dry.observe(*vega);
     QCOMPARE_LE(std::abs(p.azimuth / kDeg - 66.9584), 1e-4);
     QCOMPARE_LE(std::abs(p.elevation / kDeg - 45.1088), 1e-4);
-    const Vec3 enu(std::sin(p.zenith) * std::sin(p.azimuth), std::sin(p.zenith) * std::cos(p.azimuth), std::cos(p.zenith));
+    const Vec3 enu(std::sin(p.zenith) * std::sin(p.azimuth), std::sin(p.zenith) * std::cos(p.azimuth),
+                   std::cos(p.zenith));
     QCOMPARE_LE((p.enu - enu).norm(), 1e-15);
     QCOMPARE_LE(std::abs(p.enu.norm() - 1.0), 1e-15);
     const ObservingContext wet(t, kXian, EarthOrientation{}, Weather{966.0, 20.0, 0.5, 0.7});
@@ -109,8 +128,8 @@ class TestSky : public QObject {
     // the whole sky, three sites, four epochs, with and without refraction and EOP.
     std::vector<CatalogStar> stars;
     for (std::size_t i = 0; i < bundled().size(); i += 61) stars.push_back(bundled().stars[i]);
-    CatalogStar fast{"FAST", "", 269.45 * kDeg, 4.69 * kDeg, -0.798 * kArcsec / std::cos(4.69 * kDeg),
-                     10.33 * kArcsec, 0.548, -110.5, 9.5};  // Barnard's star-like: 10"/yr, 0.55" parallax
+    CatalogStar fast{"FAST",          "",    269.45 * kDeg, 4.69 * kDeg, -0.798 * kArcsec / std::cos(4.69 * kDeg),
+                     10.33 * kArcsec, 0.548, -110.5,        9.5};  // Barnard's star-like: 10"/yr, 0.55" parallax
     CatalogStar polar{"POLE", "", 37.95 * kDeg, 89.264 * kDeg, 0.0, 0.0, 0.0, 0.0, 2.0};
     stars.push_back(fast);
     stars.push_back(polar);
@@ -135,7 +154,8 @@ class TestSky : public QObject {
             const double d = angle(p.enu, enuFromAzZenith(aob, zob));
             worst = std::max(worst, d);
             ++n;
-            QVERIFY2(d < 1.0 * kMas, qPrintable(QString::fromStdString(s.id + " " + ep) + " " + QString::number(d / kMas)));
+            QVERIFY2(d < 1.0 * kMas,
+                     qPrintable(QString::fromStdString(s.id + " " + ep) + " " + QString::number(d / kMas)));
           }
         }
     qInfo("two-step vs eraAtco13: %zu cases, worst %.3g mas", n, worst / kMas);
@@ -200,9 +220,11 @@ class TestSky : public QObject {
   void bulletinARealLineAndLeapSecond() {
     // A line of the IERS finals file (1992-01-01) as published; PM 0.182987", 0.168775", UT1-UTC -0.1251659 s.
     std::istringstream real(
-        "92 1 1 48622.00 I  0.182987 0.000672  0.168775 0.000345  I-0.1251659 0.0000207  1.8335 0.0201  I   -10.437     .507"
+        "92 1 1 48622.00 I  0.182987 0.000672  0.168775 0.000345  I-0.1251659 0.0000207  1.8335 0.0201  I   -10.437    "
+        " .507"
         "   -16.125     .507\n"
-        "92 1 2 48623.00 I  0.180592 0.000672  0.168928 0.000345  I-0.1269796 0.0000207  1.7976 0.0201  I   -10.516     .507"
+        "92 1 2 48623.00 I  0.180592 0.000672  0.168928 0.000345  I-0.1269796 0.0000207  1.7976 0.0201  I   -10.516    "
+        " .507"
         "   -16.123     .507\n");
     const EopTable r = EopTable::parseFinals2000A(real, "finals.data");
     QCOMPARE_LE(std::abs(r.rows()[0].eo.xp / kArcsec - 0.182987), 1e-12);
@@ -313,8 +335,8 @@ class TestSky : public QObject {
     azElFromEnu(day.sunEnu(), saz, sel);
     lim.sunMaxElevation.reset();
     lim.sunExclusion = 30.0 * kDeg;
-    const SkyQueryResult f = starsInField(day, bundled(), boresightAttitude(saz, sel - 10.0 * kDeg),
-                                          SensorField{20 * kDeg, 20 * kDeg}, lim);
+    const SkyQueryResult f =
+        starsInField(day, bundled(), boresightAttitude(saz, sel - 10.0 * kDeg), SensorField{20 * kDeg, 20 * kDeg}, lim);
     for (const auto& s : f.stars) QVERIFY(angle(s.enu, day.sunEnu()) >= 30.0 * kDeg);
     QVERIFY(f.rejectedSun > 0);
     if (!f.ok) QVERIFY2(f.suggestion.find("from the Sun") != std::string::npos, f.suggestion.c_str());
@@ -343,7 +365,7 @@ class TestSky : public QObject {
       }
     const Mat3 C = boresightAttitude(0.0, 30.0 * kDeg);
     QCOMPARE_LE((Vec3(C.col(0)) - Vec3(1, 0, 0)).norm(), 1e-15);  // x_s east when looking north
-    QVERIFY(C.col(1).z() < 0.0);                                   // y_s towards the lower edge
+    QVERIFY(C.col(1).z() < 0.0);                                  // y_s towards the lower edge
     // In-field test at the edges.
     const SensorField f{2.0 * kDeg, 1.0 * kDeg};
     QVERIFY(inField(Vec3(0, 0, 1), f));
@@ -375,7 +397,8 @@ class TestSky : public QObject {
     int empty = 0, big = 0;
     for (int i = 0; i < n; ++i) {
       const double az = 2.0 * units::kPi * uniform(g);
-      const double el = std::asin(std::sin(25.0 * kDeg) + (1.0 - std::sin(25.0 * kDeg)) * uniform(g));  // uniform on the cap
+      const double el =
+          std::asin(std::sin(25.0 * kDeg) + (1.0 - std::sin(25.0 * kDeg)) * uniform(g));  // uniform on the cap
       const Mat3 C = boresightAttitude(az, el);
       const SkyQueryResult r = starsInField(ctx, bundled(), C, SensorField{1 * kDeg, 1 * kDeg}, VisibilityLimits{});
       if (!r.ok) {

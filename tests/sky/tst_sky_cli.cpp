@@ -30,7 +30,8 @@ Run sky(std::vector<std::string> args) {
   return r;
 }
 
-const std::vector<std::string> kVega = {"--site", "108.9,34.2,400", "--utc", "2025-06-15T14:00:00Z", "--star", "HR7001"};
+const std::vector<std::string> kVega = {"--site", "108.9,34.2,400", "--utc", "2025-06-15T14:00:00Z",
+                                        "--star", "HR7001"};
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -142,7 +143,8 @@ class TestSkyCli : public QObject {
     const json j = json::parse(r.out.substr(r.out.find('{')));
     QVERIFY(j["ok"].get<bool>());
     QCOMPARE(j["stars"][0]["star"].get<std::string>(), std::string("HR7001"));
-    for (const char* k : {"azimuth_deg", "elevation_deg", "enu", "sensor", "vmag"}) QVERIFY2(j["stars"][0].contains(k), k);
+    for (const char* k : {"azimuth_deg", "elevation_deg", "enu", "sensor", "vmag"})
+      QVERIFY2(j["stars"][0].contains(k), k);
     QCOMPARE_LE(std::abs(j["stars"][0]["sensor"][2].get<double>() - 1.0), 1e-12);
   }
 

@@ -100,8 +100,9 @@ class TestSkyModels : public QObject {
         dPolar.push_back(angle(ctxPolar.observe(s).enu, full.enu) / kArcsec);
       }
     }
-    qInfo("Bundled catalogue (V <= 6.5), site 108.9 E 34.2 N 400 m, stars above 20 deg, epochs 2025-06-15 14h, 18h, "
-          "2025-12-15 12h UTC; angle to the full ERFA model (no refraction):");
+    qInfo(
+        "Bundled catalogue (V <= 6.5), site 108.9 E 34.2 N 400 m, stars above 20 deg, epochs 2025-06-15 14h, 18h, "
+        "2025-12-15 12h UTC; angle to the full ERFA model (no refraction):");
     const Stats sGast = stats(dGast), sPn = stats(dPn), sEra = stats(dEra);
     report("paper model, J2000 vector, A = GAST (eraGst06a)", sGast);
     report("paper model, J2000 vector, A = GMST (eraGmst06)", stats(dGmst));

@@ -35,12 +35,18 @@ void compare(const MonteCarloResult& cat, const char* what, double minWithin = 0
   for (int k : {0, 1, 2, 12, 13, 14}) {
     const StateStats& c = cat.states[static_cast<std::size_t>(k)];
     const StateStats& g = ref.states[static_cast<std::size_t>(k)];
-    qInfo("%s %-7s catalogue: rms %.3f\" sigma %.3f\" NEES %.2f within 3 sigma %.0f %% | group 1: rms %.3f\" sigma %.3f\" %.0f %%",
-          what, std::string(kStateNames[k]).c_str(), c.rms / kArcsec, c.meanSigma / kArcsec, c.nees, 100 * c.within3Sigma,
-          g.rms / kArcsec, g.meanSigma / kArcsec, 100 * g.within3Sigma);
-    QVERIFY2(c.within3Sigma >= minWithin, qPrintable(QString("%1 %2: %3 within 3 sigma").arg(what).arg(kStateNames[k].data()).arg(c.within3Sigma)));
-    QVERIFY2(c.meanSigma <= 1.5 * g.meanSigma,
-             qPrintable(QString("%1 %2: sigma %3 vs %4").arg(what).arg(kStateNames[k].data()).arg(c.meanSigma / kArcsec).arg(g.meanSigma / kArcsec)));
+    qInfo(
+        "%s %-7s catalogue: rms %.3f\" sigma %.3f\" NEES %.2f within 3 sigma %.0f %% | group 1: rms %.3f\" sigma "
+        "%.3f\" %.0f %%",
+        what, std::string(kStateNames[k]).c_str(), c.rms / kArcsec, c.meanSigma / kArcsec, c.nees, 100 * c.within3Sigma,
+        g.rms / kArcsec, g.meanSigma / kArcsec, 100 * g.within3Sigma);
+    QVERIFY2(c.within3Sigma >= minWithin,
+             qPrintable(QString("%1 %2: %3 within 3 sigma").arg(what).arg(kStateNames[k].data()).arg(c.within3Sigma)));
+    QVERIFY2(c.meanSigma <= 1.5 * g.meanSigma, qPrintable(QString("%1 %2: sigma %3 vs %4")
+                                                              .arg(what)
+                                                              .arg(kStateNames[k].data())
+                                                              .arg(c.meanSigma / kArcsec)
+                                                              .arg(g.meanSigma / kArcsec)));
     // Errors consistent with sigma: the mean of (error / sigma)^2 over the runs (NEES of one
     // state) is chi^2 with 30 degrees of freedom over 30 for a consistent filter: 0.3 to 2.2
     // holds with probability 0.9995 (the old bound, rms <= 3 sigma, let NEES reach 9, an
@@ -56,8 +62,7 @@ class TestSkyMonteCarlo : public QObject {
   Q_OBJECT
  private slots:
   void group1Consistent() {
-    for (int k : {0, 1, 2, 12, 13, 14})
-      QVERIFY(group1().states[static_cast<std::size_t>(k)].within3Sigma >= 0.95);
+    for (int k : {0, 1, 2, 12, 13, 14}) QVERIFY(group1().states[static_cast<std::size_t>(k)].within3Sigma >= 0.95);
   }
   void skyWideAsGoodAsGroup1() { compare(mc(Scenario::preset("sky-wide")), "sky-wide"); }
   void group1PlanWithCatalogueStars() {

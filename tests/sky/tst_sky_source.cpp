@@ -232,7 +232,7 @@ void TestSkySource::pointAtAimsBoresight() {
   Scenario sc = catalogScenario(10.0, 3);
   sc.sky.pressureHpa = 966.0;
   sc.plan = Plan();
-  sc.plan.segments = {hold(20.0), pointAt("HR7001", 5.0), hold(30.0), pointAt("alp boo", 3.0, std::nullopt),
+  sc.plan.segments = {hold(20.0), pointAt("HR7001", 5.0),       hold(30.0), pointAt("alp boo", 3.0, std::nullopt),
                       hold(30.0), pointAt("hr 4905", 4.0, 1.0), hold(10.0)};
   const Scenario r = resolvedPointing(sc);
   QCOMPARE(r.plan.segments.size(), sc.plan.segments.size());
@@ -407,8 +407,7 @@ void TestSkySource::presetsFromFreshClone() {
       QVERIFY2(!d.stars.empty(), qPrintable(QString("%1 dwell %2 sees no star").arg(n).arg(d.segment)));
       const std::string& target = r.plan.segments[static_cast<std::size_t>(d.segment - 1)].star;
       QVERIFY(std::any_of(d.stars.begin(), d.stars.end(), [&](const DwellStar& x) { return x.id == target; }));
-      const ObservedPlace p =
-          scenarioContext(s, d.start).observe(*sharedCatalog(kBundledCatalog)->find(target));
+      const ObservedPlace p = scenarioContext(s, d.start).observe(*sharedCatalog(kBundledCatalog)->find(target));
       QVERIFY2(p.elevation > 40.0 * kDeg, target.c_str());
     }
   }
