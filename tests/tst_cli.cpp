@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_test_util.h"
 #include "live_pipeline.h"
 #include "recording.h"
 #include "scenario.h"
@@ -15,38 +16,10 @@
 using nlohmann::json;
 
 namespace {
-struct Out {
-  int code = -1;
-  QString out, err;
-};
-Out cli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(STARCAL_BINARY_DIR "/app/starcal-cli"), args);
-  p.waitForFinished(600000);
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
-}
-json readJson(const QString& f) {
-  QFile file(f);
-  if (!file.open(QIODevice::ReadOnly)) return json();
-  return json::parse(file.readAll().toStdString());
-}
-/// A recording of the simulated device playing scenario JSON text (one datagram per frame).
-void writeRecording(const QString& path, const char* scenarioJson) {
-  const starcal::Scenario sc = starcal::Scenario::fromJson(json::parse(scenarioJson), "test");
-  const starcal::live::LiveOptions lo = starcal::live::LivePipeline::optionsFor(sc);
-  starcal::live::RecordingWriter w(path.toStdString(),
-                                   starcal::live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
-  starcal::live::SimDevice dev(sc, sc.seed);
-  std::vector<starcal::live::OutFrame> frames;
-  std::int64_t rx = 1'000'000'000;
-  while (dev.next(frames)) {
-    for (const auto& f : frames)
-      w.append(starcal::live::RecordKind::Datagram, rx += 100'000, f.bytes.data(), f.bytes.size());
-    frames.clear();
-  }
-  w.flush();
-}
+using starcal::testutil::cli;
+using starcal::testutil::Out;
+using starcal::testutil::readJson;
+using starcal::testutil::writeRecording;
 const char* kStates[] = {"phi_E", "phi_N",   "phi_U",   "dV_E",    "dV_N",    "dV_U",    "eps_x",  "eps_y",
                          "eps_z", "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"};
 }  // namespace

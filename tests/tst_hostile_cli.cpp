@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_test_util.h"
 #include "link_codec.h"
 #include "link_decoder.h"
 #include "live_pipeline.h"
@@ -24,26 +25,11 @@ using namespace starcal;
 namespace lk = starcal::link;
 
 namespace {
-struct Out {
-  int code = -1;
-  QString out, err;
-  qint64 ms = 0;
-};
-const QString kCli = QStringLiteral(STARCAL_BINARY_DIR "/app/starcal-cli");
+using testutil::Out;
+const QString kCli = testutil::cliPath();
+/// Hostile input must be handled quickly: 2 min before it counts as a hang.
+Out cli(const QStringList& args, int timeoutMs = 120000) { return testutil::cli(args, timeoutMs); }
 
-Out cli(const QStringList& args, int timeoutMs = 120000) {
-  QProcess p;
-  QElapsedTimer t;
-  t.start();
-  p.start(kCli, args);
-  if (!p.waitForFinished(timeoutMs)) {
-    p.kill();
-    p.waitForFinished();
-    return {-2, {}, "timed out", t.elapsed()};
-  }
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError()), t.elapsed()};
-}
 Out sh(const QString& script) {
   QProcess p;
   p.start("/bin/sh", {"-c", script});
