@@ -6,7 +6,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
-#include <QDateTime>
+#include <QCryptographicHash>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -14,6 +14,12 @@
 #include <QScrollArea>
 #include <QStatusBar>
 
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "error.h"
+#include "json_util.h"
 #include "live/log_reader.h"
 #include "livepanels.h"
 #include "mainwindow.h"
@@ -134,32 +140,75 @@ bool MainWindow::sessionRequest(SessionRequest* req, QString* error) {
       o.starFile = d.stars.toStdString();
       o.syncFile = d.sync.toStdString();
       o.imu.format = d.imuFormat.toStdString();
-      const QString out = QFileInfo(LinkSettingsPanel::defaultRecordPath()).absolutePath() +
-                          QStringLiteral("/import-%1-%2.scr")
-                              .arg(QFileInfo(d.imu).completeBaseName(),
-                                   QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
       try {
         if (!d.imuAxes.isEmpty()) o.imu.axes = live::parseAxisMap(d.imuAxes.toStdString(), "IMU axes");
         if (!d.starAxes.isEmpty()) o.stars.axes = live::parseAxisMap(d.starAxes.toStdString(), "Star axes");
         const Scenario sc = runnableScenario();
-        QDir().mkpath(QFileInfo(out).absolutePath());
-        QApplication::setOverrideCursor(Qt::WaitCursor);
-        const live::ImportSummary m = live::importLogsToRecording(o, sc, out.toStdString());
-        QApplication::restoreOverrideCursor();
+        // The recording is named by a SHA-256 of everything that goes into it (the three files'
+        // bytes, the layout and axis options, the receiver's scenario and this program's version):
+        // the same logs started again replay the recording made the first time, so a repeated Start
+        // neither waits for the import nor writes another copy. A sidecar "<recording>.json", written
+        // after the recording is complete, holds the import's counts and marks it usable.
+        QCryptographicHash h(QCryptographicHash::Sha256);
+        for (const QString& f : {d.imu, d.stars, d.sync}) {
+          h.addData(f.isEmpty() ? QByteArray("-") : QByteArray("+"));
+          if (f.isEmpty()) continue;
+          QFile file(f);
+          if (!file.open(QIODevice::ReadOnly) || !h.addData(&file))
+            throw InputError(f.toStdString() + ": cannot be read");
+          h.addData(QByteArray::number(file.size()));
+        }
+        for (const QString& t : {d.imuFormat, d.imuAxes, d.starAxes, QCoreApplication::applicationVersion()})
+          h.addData((t + QChar(0)).toUtf8());
+        h.addData(QByteArray::fromStdString(sc.toJson().dump()));
+        const QString out =
+            QFileInfo(LinkSettingsPanel::defaultRecordPath()).absolutePath() +
+            QStringLiteral("/import-%1-%2.scr")
+                .arg(QFileInfo(d.imu).completeBaseName(), QString::fromLatin1(h.result().toHex().left(16)));
+        const QString sidecar = out + QStringLiteral(".json");
+        std::optional<live::ImportSummary> m;
+        if (QFileInfo::exists(out) && QFileInfo::exists(sidecar)) {
+          try {
+            const nlohmann::json j = jsonu::readFile(sidecar.toStdString());
+            live::ImportSummary r;
+            r.imuSamples = j.at("imu_samples").get<std::uint64_t>();
+            r.starFrames = j.at("star_frames").get<std::uint64_t>();
+            r.attitudes = j.at("attitudes").get<std::uint64_t>();
+            m = r;
+          } catch (const std::exception&) {
+            m.reset();  // a damaged sidecar: import again
+          }
+        }
+        const bool reused = m.has_value();
+        if (!reused) {
+          QDir().mkpath(QFileInfo(out).absolutePath());
+          QFile::remove(sidecar);
+          QFile::remove(out);  // an import that did not finish
+          QApplication::setOverrideCursor(Qt::WaitCursor);
+          m = live::importLogsToRecording(o, sc, out.toStdString());
+          QApplication::restoreOverrideCursor();
+          const nlohmann::json j = {{"imu_samples", m->imuSamples},      {"star_frames", m->starFrames},
+                                    {"attitudes", m->attitudes},         {"imu_log", d.imu.toStdString()},
+                                    {"star_log", d.stars.toStdString()}, {"sync_log", d.sync.toStdString()}};
+          jsonu::writeFileAtomic(sidecar.toStdString(), j.dump(2) + "\n");
+        }
         importedLogs_ = tr("IMU log %1, star log %2%3 (%4 IMU samples, %5 star frames, %6 attitude records)")
                             .arg(d.imu, d.stars, d.sync.isEmpty() ? QString() : tr(", clock pairs %1").arg(d.sync))
-                            .arg(m.imuSamples)
-                            .arg(m.starFrames)
-                            .arg(m.attitudes);
+                            .arg(m->imuSamples)
+                            .arg(m->starFrames)
+                            .arg(m->attitudes);
+        source_->setReplayFile(out);
+        req->mode = SessionRequest::Mode::Replay;
+        req->replayPath = out;
+        report(reused ? tr("Device logs unchanged since their import: replaying %1 (%2)")
+                            .arg(QFileInfo(out).fileName(), importedLogs_)
+                      : tr("Device logs imported: %1").arg(importedLogs_),
+               false);
       } catch (const std::exception& e) {
         QApplication::restoreOverrideCursor();
         *error = tr("Device log: %1").arg(QString::fromStdString(e.what()));
         return false;
       }
-      source_->setReplayFile(out);
-      req->mode = SessionRequest::Mode::Replay;
-      req->replayPath = out;
-      report(tr("Device logs imported: %1").arg(importedLogs_), false);
       return true;
     }
     case SourceSelector::Source::Replay:

@@ -388,6 +388,10 @@ class TstGuiLive : public QObject {
     std::ofstream(sp.toStdString()) << stars;
     std::ofstream(bad.toStdString()) << "t[s] code id u_x u_y u_z sigma[arcsec]\n1.0 0 0 0 0 x 1\n";
 
+    // Imports of earlier runs of this test (the same logs: the simulation is seeded) would be reused.
+    QDir earlier(QFileInfo(LinkSettingsPanel::defaultRecordPath()).absolutePath());
+    for (const QString& f : earlier.entryList({QStringLiteral("import-imu-*")}, QDir::Files)) earlier.remove(f);
+
     MainWindow w;
     w.setQuiet(true);
     w.setScenario(sc);
@@ -440,6 +444,31 @@ class TstGuiLive : public QObject {
     QVERIFY(!w.lastOutcome().sourceSha256.isEmpty());
     QVERIFY(QFileInfo::exists(src->replayFile()));
     QCOMPARE(src->source(), SourceSelector::Source::DeviceLog);
+    // Started again with the same logs: the recording made the first time replays (no second
+    // import, no second copy on disk) and gives the same final estimate.
+    const QString first = src->replayFile();
+    const QDir imports = QFileInfo(first).absoluteDir();
+    const QStringList filter{QStringLiteral("import-imu-*.scr")};
+    const qsizetype copies = imports.entryList(filter, QDir::Files).size();
+    const QDateTime written = QFileInfo(first).lastModified();
+    w.startRun();
+    QCOMPARE(w.sessionController()->state(), SessionController::State::Running);
+    QVERIFY2(w.statusBar()->currentMessage().contains("unchanged since their import"),
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(src->replayFile(), first);
+    QCOMPARE(imports.entryList(filter, QDir::Files).size(), copies);
+    QCOMPARE(QFileInfo(first).lastModified(), written);
+    const nlohmann::json again = nlohmann::json::parse(w.sessionController()->lastEnd()->summaryJson.toStdString());
+    QCOMPARE(again.at("final").dump(), gui.at("final").dump());
+    // A changed log is imported anew, into a recording of its own.
+    std::ofstream(sp.toStdString()) << stars.substr(0, stars.rfind('\n', stars.size() - 2) + 1);
+    w.startRun();
+    QVERIFY2(w.statusBar()->currentMessage().contains("Device logs imported"),
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(finished.wait(60000));
+    QVERIFY(src->replayFile() != first);
+    QCOMPARE(imports.entryList(filter, QDir::Files).size(), copies + 1);
   }
 
   void badLinkSettingsRefused() {
