@@ -3,6 +3,7 @@
 
 #include <qcustomplot.h>
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
@@ -41,6 +42,7 @@ ObservabilityPlot::ObservabilityPlot(QWidget* parent) : QWidget(parent) {
   plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
   plot_->legend->setWrap(5);
   plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  plot_->installEventFilter(this);
   connect(groupBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
     group_ = groupBox_->itemData(i).toInt();
     rebuild();
@@ -83,7 +85,25 @@ void ObservabilityPlot::rebuild() {
   QCPRange yr = plot_->yAxis->range();
   plot_->yAxis->setRange(std::max(0.5, yr.lower * 0.8), std::max(10.0, yr.upper * 1.5));
   if (n == 0) plot_->xAxis->setRange(0, std::max(1.0, report_.duration));
+  fitLegend();
   replot_->flush();
+}
+
+bool ObservabilityPlot::eventFilter(QObject* o, QEvent* e) {
+  if (o == plot_ && e->type() == QEvent::Resize) fitLegend();  // the plot replots itself after this
+  return QWidget::eventFilter(o, e);
+}
+
+void ObservabilityPlot::fitLegend() {
+  // The axis rect's width as the plot lays it out: the widget less the axis margins of the last
+  // layout (they change little with the width).
+  const QMargins m = plot_->axisRect()->margins();
+  const int avail = plot_->width() - m.left() - m.right() - 8;
+  for (const int columns : {5, 3, 1}) {
+    plot_->legend->setWrap(columns);
+    plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+    if (plot_->legend->minimumOuterSizeHint().width() <= avail) break;
+  }
 }
 
 }  // namespace starcal::gui

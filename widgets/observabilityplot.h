@@ -25,8 +25,14 @@ class ObservabilityPlot : public QWidget {
   int pointCount() const;
   QCustomPlot* plot() const { return plot_; }
 
+ protected:
+  bool eventFilter(QObject* o, QEvent* e) override;
+
  private:
   void rebuild();
+  /// Columns of the legend: 5 (three rows), or 3 (a row per group of x, y, z) or 1 when the plot
+  /// is too narrow for the legend (a laptop-size window).
+  void fitLegend();
   QCustomPlot* plot_;
   QComboBox* groupBox_;
   ReplotCoalescer* replot_;

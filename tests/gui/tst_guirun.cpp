@@ -180,6 +180,29 @@ class TstGuiRun : public QObject {
     QVERIFY(table);
     QVERIFY(table->item(12, 2)->text() != QStringLiteral("—"));
   }
+
+  void observabilityLegendFitsTheWidth() {
+    // All fifteen states: five columns (three rows) where they fit, otherwise a row per group of
+    // x, y, z (a laptop-size window gives the plot about 330 px); the legend stays inside the axes.
+    if (!ObservabilityController::available()) QSKIP("core built without the observability analysis");
+    ObservabilityPlot p;
+    p.setReport(analyzeObservability(Scenario::preset("paper-group1")));
+    for (const auto& [width, rows] : {std::pair{1000, 3}, std::pair{330, 5}, std::pair{1000, 3}}) {
+      p.resize(width, 470);
+      p.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&p));
+      p.plot()->replot();
+      const QRect legend = p.plot()->legend->outerRect(), axes = p.plot()->axisRect()->rect();
+      QCOMPARE(p.plot()->legend->rowCount(), rows);
+      QVERIFY2(legend.left() >= axes.left() && legend.right() <= axes.right(),
+               qPrintable(QString("width %1: legend x %2..%3, axes x %4..%5")
+                              .arg(width)
+                              .arg(legend.left())
+                              .arg(legend.right())
+                              .arg(axes.left())
+                              .arg(axes.right())));
+    }
+  }
 };
 
 QTEST_MAIN(TstGuiRun)
