@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Fuzz targets for the parsers beyond the frame decoder (issue 13, item 4). One source, three
+// Fuzz targets for the parsers beyond the frame decoder (issue 13, item 4). One source, four
 // targets chosen at compile time (STARCAL_FUZZ_TARGET):
 //   1 scenario   bytes -> jsonu::parse -> Scenario::fromJson and Plan::fromJson; a scenario that
 //                loads must round-trip (toJson -> fromJson gives the same JSON).
@@ -8,6 +8,10 @@
 //   3 session    bytes -> LiveSession as stream chunks and datagrams (sizes and receive times
 //                taken from the input) -> EngineFeeder; every event the session emits must be
 //                finite, its engine time must not go backwards, and the estimate must stay finite.
+//   4 logs       bytes -> three device-log files (IMU, star, clock pairs: the parts between lines
+//                "%%%%") -> importLogs with the IMU format and star axis map the first byte chooses;
+//                a session that imports must have its counts right, records in time order, and
+//                replay through a LivePipeline from its header to a finite estimate.
 // Allowed failures: InputError (bad input, named). Anything else (another exception, a crash, a
 // sanitizer report, a failed check) is a finding.
 //
@@ -38,10 +42,12 @@
 #include "live_feeder.h"
 #include "live_pipeline.h"
 #include "live_session.h"
+#include "log_reader.h"
 #include "plan.h"
 #include "recording.h"
 #include "scenario.h"
 #include "sim_device.h"
+#include "simulator.h"
 #include "sky/pointing.h"
 #include "star_reference.h"
 
@@ -137,6 +143,79 @@ void runOne(const std::uint8_t* data, std::size_t size) {
     (void)pipe->session().linkJson().dump();
   }
 }
+#elif STARCAL_FUZZ_TARGET == 4
+const char* kName = "fuzz_logs";
+/// The scenario the corpus was written for: sky-wide (catalogue stars, identification of spots)
+/// with a 4 s hold.
+Scenario logsScenario() {
+  Scenario sc = Scenario::preset("sky-wide");
+  Plan p;
+  Segment h;
+  h.type = SegmentType::Hold;
+  h.duration = 4.0;
+  p.segments = {h};
+  sc.plan = p;
+  sc.star.starsPerFrame = 8;
+  return sc;
+}
+void runOne(const std::uint8_t* data, std::size_t size) {
+  static const Scenario sc = logsScenario();
+  static const std::string base =
+      (std::filesystem::temp_directory_path() / ("starcal_fuzz_logs_" + std::to_string(::getpid()))).string();
+  static const char* formats[] = {"auto", "starcal", "kf-gins", "psins"};
+  static const char* axes[] = {"", "frd", "y,x,-z"};
+  const std::uint8_t sel = size > 0 ? data[0] : 0;
+  const std::string text(reinterpret_cast<const char*>(data) + (size > 0 ? 1 : 0), size > 0 ? size - 1 : 0);
+  std::vector<std::string> parts;
+  for (std::size_t at = 0;;) {
+    const std::size_t cut = text.find("\n%%%%\n", at);
+    parts.push_back(text.substr(at, cut == std::string::npos ? std::string::npos : cut + 1 - at));
+    if (cut == std::string::npos || parts.size() == 3) break;
+    at = cut + 6;
+  }
+  live::ImportOptions o;
+  const char* names[] = {"imu.txt", "stars.txt", "sync.txt"};
+  std::string* files[] = {&o.imuFile, &o.starFile, &o.syncFile};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (i >= parts.size()) break;
+    *files[i] = base + "_" + names[i];
+    std::ofstream(*files[i], std::ios::binary | std::ios::trunc) << parts[i];
+  }
+  o.imu.format = formats[sel % 4];
+  try {
+    if (const char* a = axes[(sel / 4) % 3]; *a) o.stars.axes = live::parseAxisMap(a, "star axes");
+  } catch (const InputError&) {
+    failed("a valid axis map refused");
+  }
+  live::ImportedSession is;
+  try {
+    is = live::importLogs(o, sc);
+  } catch (const InputError& e) {
+    if (std::getenv("STARCAL_FUZZ_VERBOSE")) std::fprintf(stderr, "fuzz: refused: %s\n", e.what());
+    return;
+  }
+  if (std::getenv("STARCAL_FUZZ_VERBOSE"))
+    std::fprintf(stderr, "fuzz: imported %llu IMU samples, %llu star frames, %llu attitudes\n",
+                 static_cast<unsigned long long>(is.summary.imuSamples),
+                 static_cast<unsigned long long>(is.summary.starFrames),
+                 static_cast<unsigned long long>(is.summary.attitudes));
+  FUZZ_CHECK(is.summary.imuSamples > 0, "a session without IMU samples imported");
+  FUZZ_CHECK(is.summary.frames >= is.records.size(), "more records than frames");
+  for (std::size_t i = 1; i < is.records.size(); ++i)
+    FUZZ_CHECK(is.records[i].rx_ns >= is.records[i - 1].rx_ns, "records out of time order");
+  std::unique_ptr<live::LivePipeline> pipe;
+  try {
+    pipe = std::make_unique<live::LivePipeline>(is.header);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "fuzz: an imported session's header is refused: %s\n", e.what());
+    failed("imported header");
+  }
+  for (const live::Record& r : is.records) pipe->apply(r);
+  pipe->finish();
+  const RunResult res = pipe->feeder().result();
+  for (int i = 0; i < kNumStates; ++i) FUZZ_CHECK(std::isfinite(res.finalEst[i]), "estimate not finite");
+  (void)pipe->session().linkJson().dump();
+}
 #else
 const char* kName = "fuzz_session";
 struct Checker : live::EventSink {
@@ -223,6 +302,50 @@ void writeCorpus(const std::string& dir) {
   put("plan-only.json", Plan::paperDefault().toJson().dump(1));
   put("overrides.json",
       R"({"preset": "paper-group2", "imu": {"gyro_bias_deg_h": [0.01, 0.02, 0.03]}, "filter": {"p0": {"phi_arcsec": 60}, "r": {"star_noise_arcsec_3sigma": 6}}, "sky": {"pressure_hpa": 900}, "epoch_utc": "2025-06-15T14:00Z"})");
+#elif STARCAL_FUZZ_TARGET == 4
+  // A short sky-wide session as logs (the formats of docs/formats.md): increments with a header,
+  // the same as rates, KF-GINS without a header, spots and identified stars, attitude records,
+  // clock pairs. First byte: IMU format (low 2 bits) and star axis map (next).
+  (void)sc;
+  const Scenario ls = logsScenario();
+  Simulator sim(ls, 3);
+  std::string inc = "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n";
+  std::string rates = "t[ms] gyro_x[deg/s] gyro_y[deg/s] gyro_z[deg/s] accel_x[m/s^2] accel_y[m/s^2] accel_z[m/s^2]\n";
+  std::string kf, spots = "t[s] code id u_x u_y u_z sigma[arcsec]\n",
+                  att = "t[s] q_w q_x q_y q_z sigma_x[arcsec] sigma_y[arcsec] sigma_z[arcsec] frame stars\n";
+  std::string sync = "device[s] tai[s] accuracy[ns] clock\n";
+  ImuSample smp;
+  char buf[320];
+  while (sim.next(smp)) {
+    std::snprintf(buf, sizeof buf, "%.2f %.12g %.12g %.12g %.12g %.12g %.12g\n", smp.t, smp.dtheta.x(), smp.dtheta.y(),
+                  smp.dtheta.z(), smp.dvel.x(), smp.dvel.y(), smp.dvel.z());
+    inc += buf;
+    const double k = 1.0 / smp.dt, d = 180.0 / 3.141592653589793;
+    std::snprintf(buf, sizeof buf, "%.0f %.9g %.9g %.9g %.9g %.9g %.9g\n", smp.t * 1e3, smp.dtheta.x() * k * d,
+                  smp.dtheta.y() * k * d, smp.dtheta.z() * k * d, smp.dvel.x() * k, smp.dvel.y() * k, smp.dvel.z() * k);
+    rates += buf;
+    std::snprintf(buf, sizeof buf, "%.2f %.12g %.12g %.12g %.12g %.12g %.12g\n", 200000.0 + smp.t, smp.dtheta.y(),
+                  smp.dtheta.x(), -smp.dtheta.z(), smp.dvel.y(), smp.dvel.x(), -smp.dvel.z());
+    kf += buf;
+    if (!sim.starFrameDue()) continue;
+    const StarFrame f = sim.starFrame();
+    for (const StarMeasurement& m : f.stars) {
+      std::snprintf(buf, sizeof buf, "%.2f 0 0 %.12g %.12g %.12g 1\n", f.t, m.r_s.x(), m.r_s.y(), m.r_s.z());
+      spots += buf;
+    }
+    std::snprintf(buf, sizeof buf, "%.2f 0.5 0.5 0.5 0.5 1 1 8 gcrs %zu\n", f.t, f.stars.size());
+    att += buf;
+    std::snprintf(buf, sizeof buf, "%.2f %.3f 1000 both\n", f.t, 1.75e9 + f.t);
+    sync += buf;
+  }
+  const std::string sep = "%%%%\n";
+  put("increments-spots.txt", std::string(1, '\0') + inc + sep + spots);
+  put("increments-spots-sync.txt", std::string(1, '\0') + inc + sep + spots + sep + sync);
+  put("rates-spots.txt", std::string(1, '\1') + rates + sep + spots);
+  put("kfgins-spots.txt", std::string(1, '\2') + kf + sep + spots);
+  put("increments-attitude-frd.txt", std::string(1, '\4') + inc + sep + att);
+  put("increments-stars-columns.txt",
+      std::string(1, '\0') + inc + sep + "t[s] code id u_x u_y u_z sigma[arcsec] mag\n1.00 2 7001 0 0 1 1 0.03\n");
 #else
   live::SimDevice dev(sc, sc.seed);
   std::vector<live::OutFrame> frames;

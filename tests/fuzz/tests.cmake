@@ -1,9 +1,9 @@
 # Fuzz targets of the parsers (tests/fuzz/fuzz_inputs.cpp): scenario and plan JSON, recordings,
-# the live session fed with frames. Standalone drivers (g++): CTest replays the corpus and
+# the live session fed with frames, the device-log readers and their import. Standalone drivers (g++): CTest replays the corpus and
 # mutates it for a bounded time; .ci/run runs them again under the sanitizers.
 set(_fuzz_dir ${CMAKE_CURRENT_LIST_DIR})
-set(_fuzz_targets scenario recording session)
-foreach(_i RANGE 0 2)
+set(_fuzz_targets scenario recording session logs)
+foreach(_i RANGE 0 3)
   list(GET _fuzz_targets ${_i} _name)
   math(EXPR _code "${_i} + 1")
   add_executable(fuzz_${_name} ${_fuzz_dir}/fuzz_inputs.cpp)
