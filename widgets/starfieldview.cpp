@@ -97,12 +97,24 @@ void StarFieldView::appendInnovations(const std::vector<InnovationRow>& rows) {
       c->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, col, col, 2.5));
       c->removeFromLegend();
       it = tracks_.emplace(r.star, c).first;
+      // Too many tracks: the one seen longest ago goes, never the one just made (tracks_ is
+      // ordered by star key, so its first entry can be the new star: evicting it crashed).
       while (static_cast<int>(tracks_.size()) > kMaxTracks) {
-        plot_->removePlottable(tracks_.begin()->second);
-        last_.erase(tracks_.begin()->first);
-        tracks_.erase(tracks_.begin());
+        auto oldest = tracks_.end();
+        double oldestT = std::numeric_limits<double>::infinity();
+        for (auto t = tracks_.begin(); t != tracks_.end(); ++t) {
+          if (t->first == r.star) continue;
+          const auto l = last_.find(t->first);
+          const double seen = l == last_.end() ? -std::numeric_limits<double>::infinity() : l->second.t;
+          if (oldest == tracks_.end() || seen < oldestT) {
+            oldest = t;
+            oldestT = seen;
+          }
+        }
+        plot_->removePlottable(oldest->second);
+        last_.erase(oldest->first);
+        tracks_.erase(oldest);
       }
-      it = tracks_.find(r.star);
     }
     if (auto l = last_.find(r.star); l != last_.end()) {
       const double jump = std::hypot(x - l->second.x, y - l->second.y);

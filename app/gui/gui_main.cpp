@@ -295,6 +295,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "starcal: the session could not start: %s\n", qPrintable(m));
       QApplication::exit(kExitBadInput);
     });
+    QObject::connect(&w, &MainWindow::startRefused, &w, [](const QString& m) {
+      std::fprintf(stderr, "starcal: the run could not start: %s\n", qPrintable(m));
+      QApplication::exit(kExitBadInput);
+    });
     QObject::connect(w.sessionController(), &SessionController::started, &w,
                      [&w](std::shared_ptr<const starcal::Scenario>, const QString& where) {
                        if (w.sessionController()->mode() != SessionController::Mode::Simulation)

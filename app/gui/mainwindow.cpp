@@ -2,6 +2,7 @@
 #include "mainwindow.h"
 
 #include <QShowEvent>
+#include <QThread>
 
 #include <QScreen>
 
@@ -105,7 +106,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   restoreSettings();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // A device-log import cannot be cancelled: the window waits for it (it only writes its files).
+  if (importThread_) importThread_->wait();
+}
 
 void MainWindow::buildCentral() {
   tabs_ = new QTabWidget(this);
@@ -623,6 +627,7 @@ void MainWindow::startRun() {
   SessionRequest req;
   QString err;
   if (!sessionRequest(&req, &err)) {
+    if (err.isEmpty()) return;  // a device-log import runs first; the start follows it
     if (source_->source() == SourceSelector::Source::Live) linkPanel_->showError(err);
     report(tr("Cannot start: %1").arg(err), true);
     return;
@@ -740,7 +745,7 @@ void MainWindow::onFinished(const SessionEndPtr& e) {
 
 void MainWindow::onRunState() {
   const auto s = session_->state();
-  const bool running = s != SessionController::State::Idle;
+  const bool running = busy();  // a session, or the device-log import that precedes one
   runPanel_->setRunning(running, s == SessionController::State::Paused);
   // The plan dock folds away during a run so that the plots keep their height (1366x740: the
   // dock took half of it); it comes back when the run ends.
@@ -756,7 +761,8 @@ void MainWindow::onRunState() {
   startAct_->setEnabled(!running);
   pauseAct_->setEnabled(running);
   stopAct_->setEnabled(running);
-  statusRun_->setText(s == SessionController::State::Idle     ? tr("Idle")
+  statusRun_->setText(importThread_                           ? tr("Importing")
+                      : s == SessionController::State::Idle   ? tr("Idle")
                       : s == SessionController::State::Paused ? tr("Paused")
                                                               : tr("Running"));
   updateLiveControls();

@@ -26,6 +26,7 @@ class QDockWidget;
 class QLabel;
 class QComboBox;
 class QCheckBox;
+class QThread;
 
 namespace starcal::gui {
 
@@ -110,6 +111,9 @@ class MainWindow : public QMainWindow {
 
  signals:
   void runFinished();
+  /// Start was refused after the fact: the device-log import on its worker failed (the status
+  /// line has the message too). Refusals found at once leave busy() false instead.
+  void startRefused(const QString& why);
   /// The operator chose another language in Settings (saved already). The application answers by
   /// rebuilding the window in that language (gui_main.cpp); with nobody connected it applies at
   /// the next start.
@@ -198,8 +202,10 @@ class MainWindow : public QMainWindow {
   QCheckBox* convergedBox_ = nullptr;
   QLabel* viewHint_ = nullptr;
   void applyPlotView();
-  RunOutcome outcome_;    ///< of lastRun_: verdict, tolerance, source (banner, certificate)
-  QString importedLogs_;  ///< the device logs the replay was imported from ("" = a recording)
+  RunOutcome outcome_;               ///< of lastRun_: verdict, tolerance, source (banner, certificate)
+  QString importedLogs_;             ///< the device logs the replay was imported from ("" = a recording)
+  QThread* importThread_ = nullptr;  ///< a device-log import in progress (busy() while it runs)
+  bool justImported_ = false;        ///< the Start that follows an import (its status line)
   /// The plan dock folds away while a run goes (the plots keep their height on a laptop screen).
   bool planDockFolded_ = false;
   bool shownOnce_ = false;

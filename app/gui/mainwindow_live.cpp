@@ -13,7 +13,9 @@
 #include <QLabel>
 #include <QScrollArea>
 #include <QStatusBar>
+#include <QThread>
 
+#include <memory>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -41,7 +43,7 @@ QScrollArea* scrolled(QWidget* panel, QWidget* parent) {
 }
 }  // namespace
 
-bool MainWindow::busy() const { return session_->state() != SessionController::State::Idle; }
+bool MainWindow::busy() const { return importThread_ || session_->state() != SessionController::State::Idle; }
 
 void MainWindow::buildLiveDocks() {
   source_ = new SourceSelector(this);
@@ -179,18 +181,47 @@ bool MainWindow::sessionRequest(SessionRequest* req, QString* error) {
             m.reset();  // a damaged sidecar: import again
           }
         }
-        const bool reused = m.has_value();
-        if (!reused) {
+        if (!m) {
+          // The import runs on a worker thread (an hour of 100 Hz IMU rows takes seconds): the
+          // window stays live and says so; when the recording and its sidecar are written, Start
+          // runs again and finds them. A failure comes back as a refusal naming file:line:column.
           QDir().mkpath(QFileInfo(out).absolutePath());
           QFile::remove(sidecar);
           QFile::remove(out);  // an import that did not finish
-          QApplication::setOverrideCursor(Qt::WaitCursor);
-          m = live::importLogsToRecording(o, sc, out.toStdString());
-          QApplication::restoreOverrideCursor();
-          const nlohmann::json j = {{"imu_samples", m->imuSamples},      {"star_frames", m->starFrames},
-                                    {"attitudes", m->attitudes},         {"imu_log", d.imu.toStdString()},
-                                    {"star_log", d.stars.toStdString()}, {"sync_log", d.sync.toStdString()}};
-          jsonu::writeFileAtomic(sidecar.toStdString(), j.dump(2) + "\n");
+          auto failure = std::make_shared<QString>();
+          importThread_ = QThread::create([o, sc, out, sidecar, d, failure] {
+            try {
+              const live::ImportSummary r = live::importLogsToRecording(o, sc, out.toStdString());
+              const nlohmann::json j = {{"imu_samples", r.imuSamples},       {"star_frames", r.starFrames},
+                                        {"attitudes", r.attitudes},          {"imu_log", d.imu.toStdString()},
+                                        {"star_log", d.stars.toStdString()}, {"sync_log", d.sync.toStdString()}};
+              jsonu::writeFileAtomic(sidecar.toStdString(), j.dump(2) + "\n");
+            } catch (const std::exception& e) {
+              *failure = QString::fromStdString(e.what());
+              QFile::remove(out);
+              QFile::remove(sidecar);
+            }
+          });
+          connect(importThread_, &QThread::finished, this, [this, failure] {
+            importThread_->deleteLater();
+            importThread_ = nullptr;
+            onRunState();
+            if (!failure->isEmpty()) {
+              const QString why = tr("Device log: %1").arg(*failure);
+              report(tr("Cannot start: %1").arg(why), true);
+              emit startRefused(why);
+              return;
+            }
+            justImported_ = true;
+            startRun();
+            justImported_ = false;
+          });
+          importThread_->start();
+          onRunState();
+          report(tr("Importing the device logs %1 and %2…")
+                     .arg(QFileInfo(d.imu).fileName(), QFileInfo(d.stars).fileName()),
+                 false);
+          return false;  // with no error: the start follows the import
         }
         importedLogs_ = tr("IMU log %1, star log %2%3 (%4 IMU samples, %5 star frames, %6 attitude records)")
                             .arg(d.imu, d.stars, d.sync.isEmpty() ? QString() : tr(", clock pairs %1").arg(d.sync))
@@ -200,12 +231,11 @@ bool MainWindow::sessionRequest(SessionRequest* req, QString* error) {
         source_->setReplayFile(out);
         req->mode = SessionRequest::Mode::Replay;
         req->replayPath = out;
-        report(reused ? tr("Device logs unchanged since their import: replaying %1 (%2)")
-                            .arg(QFileInfo(out).fileName(), importedLogs_)
-                      : tr("Device logs imported: %1").arg(importedLogs_),
+        report(justImported_ ? tr("Device logs imported: %1").arg(importedLogs_)
+                             : tr("Device logs unchanged since their import: replaying %1 (%2)")
+                                   .arg(QFileInfo(out).fileName(), importedLogs_),
                false);
       } catch (const std::exception& e) {
-        QApplication::restoreOverrideCursor();
         *error = tr("Device log: %1").arg(QString::fromStdString(e.what()));
         return false;
       }

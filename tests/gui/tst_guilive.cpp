@@ -404,11 +404,19 @@ class TstGuiLive : public QObject {
     QCOMPARE(src->logSummary()->text(), QString("no logs chosen"));
     // A bad star log: refused, naming file:line:column; nothing starts.
     QSignalSpy finished(&w, &MainWindow::runFinished);
+    QSignalSpy refused(&w, &MainWindow::startRefused);
     src->setDeviceLogs({ip, bad, {}, QStringLiteral("auto"), {}, {}});
     w.startRun();
+    // The import runs on a worker: the window is busy (Start disabled) until it fails.
+    QVERIFY(w.busy());
+    QVERIFY(refused.wait(30000));
+    QVERIFY(!w.busy());
     QCOMPARE(w.sessionController()->state(), SessionController::State::Idle);
+    QVERIFY2(refused.at(0).at(0).toString().contains("bad.txt:2:13: expected u_z"),
+             qPrintable(refused.at(0).at(0).toString()));
     const QString msg = w.statusBar()->currentMessage();
     QVERIFY2(msg.contains("bad.txt:2:13: expected u_z"), qPrintable(msg));
+    QCOMPARE(finished.count(), 0);
     // The good logs run to the end.
     src->setDeviceLogs({ip, sp, {}, QStringLiteral("auto"), {}, {}});
     QCOMPARE(src->logSummary()->text(), QString("imu.txt + stars.txt"));
@@ -420,8 +428,11 @@ class TstGuiLive : public QObject {
     }
     w.sessionController()->setSpeed(0.0);
     w.startRun();
-    QCOMPARE(w.sessionController()->state(), SessionController::State::Running);
+    QVERIFY(w.busy());
+    QVERIFY2(w.statusBar()->currentMessage().contains("Importing the device logs imu.txt and stars.txt"),
+             qPrintable(w.statusBar()->currentMessage()));
     QVERIFY(finished.wait(60000));
+    QCOMPARE(refused.count(), 1);
     const SessionEndPtr e = w.sessionController()->lastEnd();
     QVERIFY(e && e->result);
     QCOMPARE(e->reason, QString("end of the recording"));
@@ -463,10 +474,14 @@ class TstGuiLive : public QObject {
     QCOMPARE(again.at("final").dump(), gui.at("final").dump());
     // A changed log is imported anew, into a recording of its own.
     std::ofstream(sp.toStdString()) << stars.substr(0, stars.rfind('\n', stars.size() - 2) + 1);
+    QSignalSpy messages(w.statusBar(), &QStatusBar::messageChanged);
     w.startRun();
-    QVERIFY2(w.statusBar()->currentMessage().contains("Device logs imported"),
-             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(w.busy());
     QVERIFY(finished.wait(60000));
+    bool imported = false;
+    for (const QList<QVariant>& m : messages)
+      imported = imported || m.at(0).toString().contains("Device logs imported");
+    QVERIFY(imported);
     QVERIFY(src->replayFile() != first);
     QCOMPARE(imports.entryList(filter, QDir::Files).size(), copies + 1);
   }

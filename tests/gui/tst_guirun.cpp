@@ -181,6 +181,35 @@ class TstGuiRun : public QObject {
     QVERIFY(table->item(12, 2)->text() != QStringLiteral("—"));
   }
 
+  void starFieldKeepsTheNewestTracks() {
+    // Lost-in-space sessions see many stars: beyond kMaxTracks the track seen longest ago goes.
+    // Stars arriving in falling key order made the new track the map's first entry, which was
+    // evicted at once and then dereferenced (a crash replaying device logs with spots).
+    StarFieldView v;
+    std::vector<InnovationRow> rows;
+    const int n = StarFieldView::kMaxTracks + 40;
+    for (int i = 0; i < n; ++i) {
+      InnovationRow r;
+      r.t = i;
+      r.star = n - i;  // falling keys
+      r.r_s = Vec3(0.01 * (i % 7), -0.01 * (i % 5), 1.0).normalized();
+      rows.push_back(r);
+      if (rows.size() == 8 || i == n - 1) {
+        v.appendInnovations(rows);
+        rows.clear();
+      }
+    }
+    QCOMPARE(v.trackCount(), StarFieldView::kMaxTracks);
+    QCOMPARE(v.pointCount(), StarFieldView::kMaxTracks);
+    // A star seen again keeps its track; the others age out first.
+    InnovationRow again;
+    again.t = n;
+    again.star = 1;  // the last one added
+    v.appendInnovations({again});
+    QCOMPARE(v.trackCount(), StarFieldView::kMaxTracks);
+    QCOMPARE(v.pointCount(), StarFieldView::kMaxTracks + 1);
+  }
+
   void observabilityLegendFitsTheWidth() {
     // All fifteen states: five columns (three rows) where they fit, otherwise a row per group of
     // x, y, z (a laptop-size window gives the plot about 330 px); the legend stays inside the axes.
