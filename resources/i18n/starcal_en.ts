@@ -1631,6 +1631,18 @@ state      target    designed  paper plan
         <source>Device logs imported: %1</source>
         <translation>Device logs imported: %1</translation>
     </message>
+    <message>
+        <source>Importing</source>
+        <translation>Importing</translation>
+    </message>
+    <message>
+        <source>Importing the device logs %1 and %2…</source>
+        <translation>Importing the device logs %1 and %2…</translation>
+    </message>
+    <message>
+        <source>Device logs unchanged since their import: replaying %1 (%2)</source>
+        <translation>Device logs unchanged since their import: replaying %1 (%2)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>

@@ -1631,6 +1631,18 @@ state      target    designed  paper plan
         <source>Device logs imported: %1</source>
         <translation>已导入设备日志:%1</translation>
     </message>
+    <message>
+        <source>Importing</source>
+        <translation>正在导入</translation>
+    </message>
+    <message>
+        <source>Importing the device logs %1 and %2…</source>
+        <translation>正在导入设备日志 %1 和 %2…</translation>
+    </message>
+    <message>
+        <source>Device logs unchanged since their import: replaying %1 (%2)</source>
+        <translation>设备日志自导入以来未变:回放 %1(%2)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
