@@ -4,6 +4,7 @@ target_sources(starcal_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/guidance.cpp ${CMAKE_CURRENT_LIST_DIR}/guidance.h
   ${CMAKE_CURRENT_LIST_DIR}/live_events.h
   ${CMAKE_CURRENT_LIST_DIR}/live_feeder.cpp ${CMAKE_CURRENT_LIST_DIR}/live_feeder.h
+  ${CMAKE_CURRENT_LIST_DIR}/live_options.cpp ${CMAKE_CURRENT_LIST_DIR}/live_options.h
   ${CMAKE_CURRENT_LIST_DIR}/live_pipeline.cpp ${CMAKE_CURRENT_LIST_DIR}/live_pipeline.h
   ${CMAKE_CURRENT_LIST_DIR}/live_session.cpp ${CMAKE_CURRENT_LIST_DIR}/live_session.h
   ${CMAKE_CURRENT_LIST_DIR}/log_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/log_reader.h
