@@ -9,6 +9,7 @@
 #include <erfa.h>
 
 #include "json_util.h"
+#include "options.h"
 #include "sky/observe.h"
 #include "units.h"
 
@@ -16,26 +17,6 @@ namespace starcal {
 
 using nlohmann::json;
 using namespace units;
-
-namespace {
-
-std::array<double, 3> arr(const Vec3& v, double scale) { return {v.x() / scale, v.y() / scale, v.z() / scale}; }
-Vec3 vec(const std::array<double, 3>& a, double scale) { return Vec3(a[0], a[1], a[2]) * scale; }
-
-const char* truthName(TruthMode m) { return m == TruthMode::Fixed ? "fixed" : "drawn"; }
-const char* modeName(StarMode m) {
-  switch (m) {
-    case StarMode::Synthetic: return "synthetic";
-    case StarMode::Boresight: return "boresight";
-    case StarMode::Catalog: return "catalog";
-  }
-  return "?";
-}
-const char* modelName(MeasurementModel m) {
-  return m == MeasurementModel::Relinearized ? "relinearized" : "paper_linear";
-}
-
-}  // namespace
 
 void parseUtc(const std::string& iso, double& jd1, double& jd2, const std::string& field) {
   // One UTC parser for the whole program (sky::parseUtcIso8601): the scenario, the sky command
@@ -58,100 +39,309 @@ double earthAngleAtEpoch(const std::string& epochUtc) {
   return eraGst06a(u1, u2, t1, t2);
 }
 
+namespace {
+
+using Schema = opt::Schema<Scenario>;
+#define SC_REF(T, member) [](Scenario& s) -> T& { return s.member; }
+
+bool writesSky(const Scenario& s) {
+  return s.star.mode == StarMode::Catalog ||
+         std::any_of(s.plan.segments.begin(), s.plan.segments.end(),
+                     [](const Segment& g) { return g.type == SegmentType::PointAt; });
+}
+
+Scenario defaults() {
+  Scenario s = Scenario::preset("paper-group1");
+  s.name = "custom";
+  s.description.clear();
+  return s;
+}
+
+Schema declare() {
+  using opt::closed;
+  using opt::open;
+  using opt::openHi;
+  using opt::openLo;
+  using opt::Unit;
+  const Unit deg{"deg", kDeg}, arcsec{"arcsec", kArcsec}, arcmin{"arcmin", kArcmin}, s_{"s"}, none{""};
+  const Unit arcsec3{"arcsec (3 sigma)", kArcsec, 3.0};
+  Schema d(defaults);
+  // Declared in the order of the format (unknown-key messages list the keys in this order).
+  d.extraKey("schema_version");
+  d.string("name", SC_REF(std::string, name), "scenario name");
+  d.string("description", SC_REF(std::string, description), "one-line description").writtenIf([](const Scenario& s) {
+    return !s.description.empty();
+  });
+  d.extraKey("preset");
+  d.number("site.lon_deg", SC_REF(double, site.lon), deg, closed(-360, 360), "site longitude, east positive")
+      .why("a longitude in [-360, 360] deg");
+  d.number("site.lat_deg", SC_REF(double, site.lat), deg, closed(-90, 90), "site latitude (|lat| <= 89 deg)")
+      .why("a latitude in [-90, 90] deg")
+      .also([](const Scenario& s) {
+        return std::abs(s.site.lat) > 89.0 * kDeg ? "the ENU mechanization needs |latitude| <= 89 deg" : "";
+      })
+      .testBad({95.0, 89.5, "x"});
+  d.number("site.height_m", SC_REF(double, site.height), Unit{"m"}, open(-1000, 20000), "site height")
+      .why("a height between -1000 and 20000 m");
+  d.string("epoch_utc", SC_REF(std::string, epochUtc), "UTC at t = 0, ISO 8601")
+      .testValue("2024-03-01T12:30:00Z")
+      .testBad({"2025-13-40T99:00:00Z", 5});
+  d.integer<std::uint64_t>("seed", SC_REF(std::uint64_t, seed), opt::atLeast(0), "", "random seed");
+  d.enumeration<TruthMode>("truth_mode", SC_REF(TruthMode, truth),
+                           {{TruthMode::Fixed, "fixed"}, {TruthMode::Drawn, "drawn"}},
+                           "constant errors exactly as stated, or drawn per run");
+  d.number("imu.rate_hz", SC_REF(double, imu.rateHz), Unit{"Hz"}, closed(1, 10000), "IMU sample rate")
+      .why("1 to 10000 Hz");
+  d.vec3("imu.gyro_bias_deg_h", SC_REF(Vec3, imu.gyroBias), Unit{"deg/h", kDegPerHour}, closed(-3600, 3600),
+         "gyro bias (b frame)")
+      .why("values within +-3600 deg/h (1 deg/s)");
+  d.vec3("imu.arw_deg_sqrt_h", SC_REF(Vec3, imu.arw), Unit{"deg/sqrt(h)", kDegPerSqrtHour}, closed(0, 10),
+         "gyro angle random walk")
+      .why("values within 10 deg/sqrt(h)")
+      .whyLow("non-negative values");
+  d.vec3("imu.accel_bias_ug", SC_REF(Vec3, imu.accelBias), Unit{"ug", kMicroG}, closed(-1e5, 1e5),
+         "accelerometer bias (b frame)")
+      .why("values within +-1e5 ug (0.1 g)");
+  d.vec3("imu.vrw_ug_sqrt_hz", SC_REF(Vec3, imu.vrw), Unit{"ug/sqrt(Hz)", kMicroGPerSqrtHz}, closed(0, 1e5),
+         "accelerometer velocity random walk")
+      .why("values within 1e5 ug/sqrt(Hz)")
+      .whyLow("non-negative values");
+  {
+    auto& f = d.pair("star_sensor.field_deg", SC_REF(double, star.fieldX), SC_REF(double, star.fieldY), deg,
+                     openHi(0.01, 60), "a number or [width, height] in deg", "full field, width and height");
+    f.check = nullptr;  // width and height have their own messages
+    f.also([](const Scenario& s) -> std::string {
+      if (!(s.star.fieldX >= 0.01 * kDeg && s.star.fieldX < 60 * kDeg)) return "expected a width in [0.01, 60) deg";
+      if (!(s.star.fieldY >= 0.01 * kDeg && s.star.fieldY < 60 * kDeg)) return "expected a height in [0.01, 60) deg";
+      return "";
+    });
+  }
+  {
+    auto& f = d.number("star_sensor.rate_hz", SC_REF(double, star.rateHz), Unit{"Hz"}, closed(0.001, 10000),
+                       "star sensor frame rate (at most imu.rate_hz)");
+    f.check = nullptr;  // the upper bound is the IMU rate
+    f.also([](const Scenario& s) {
+      return !(s.star.rateHz >= 0.001 && s.star.rateHz <= s.imu.rateHz) ? "expected a rate in [0.001, imu.rate_hz] Hz"
+                                                                        : "";
+    });
+  }
+  d.number("star_sensor.change_interval_s", SC_REF(double, star.changeInterval), s_, openLo(0, 1e6),
+           "a new synthetic star at least this often")
+      .why("an interval in (0, 1e6] s");
+  d.vec3("star_sensor.installation_error_arcmin", SC_REF(Vec3, star.installation), arcmin, closed(-1200, 1200),
+         "installation error alpha (eq. (1))")
+      .why("angles below 1200 arcmin (20 deg)");
+  d.pair("star_sensor.noise_arcsec_3sigma", SC_REF(double, star.noiseX), SC_REF(double, star.noiseY), arcsec3,
+         open(0, 10800), "a number or [x, y] in arcsec (3 sigma)", "star sensor noise about the cross axes")
+      .why("a positive noise below 3600 arcsec");
+  d.enumeration<StarMode>(
+      "star_sensor.mode", SC_REF(StarMode, star.mode),
+      {{StarMode::Synthetic, "synthetic"}, {StarMode::Boresight, "boresight"}, {StarMode::Catalog, "catalog"}},
+      "synthetic stars, stars near the boresight, or catalogue stars");
+  {
+    auto& f = d.number("star_sensor.boresight_radius_arcsec", SC_REF(double, star.boresightRadius), arcsec,
+                       openHi(0, 108000), "boresight mode: stars within this radius (inside the field)");
+    f.check = nullptr;  // checked in boresight mode only, against the field
+    f.also([](const Scenario& s) {
+       return s.star.mode == StarMode::Boresight &&
+                      !(s.star.boresightRadius >= 0 &&
+                        s.star.boresightRadius < 0.5 * std::min(s.star.fieldX, s.star.fieldY))
+                  ? "expected a radius inside the field"
+                  : "";
+     }).writtenIf([](const Scenario& s) { return s.star.mode == StarMode::Boresight; });
+    f.testValue(3600.0);
+  }
+  d.integer<int>("star_sensor.stars_per_frame", SC_REF(int, star.starsPerFrame), closed(1, 50), "",
+                 "stars reported per frame")
+      .why("1 to 50");
+  d.string("star_sensor.catalog", SC_REF(std::string, star.catalog),
+           "catalogue file (relative to the scenario file), or \"bundled\"")
+      .writtenIf(writesSky)
+      .testValue(kBundledCatalog);
+  {
+    auto& f = d.number("star_sensor.magnitude_limit", SC_REF(double, star.magnitudeLimit), Unit{"V mag"},
+                       opt::below(30), "catalog mode: faintest V the sensor detects");
+    f.check = nullptr;  // catalog mode only
+    f.also([](const Scenario& s) {
+       return s.star.mode == StarMode::Catalog && !(std::isfinite(s.star.magnitudeLimit) && s.star.magnitudeLimit < 30)
+                  ? "expected a finite V magnitude"
+                  : "";
+     }).writtenIf([](const Scenario& s) { return s.star.mode == StarMode::Catalog; });
+  }
+  d.vec3("initial_misalignment_deg", SC_REF(Vec3, misalignment), deg, closed(-5, 5),
+         "initial attitude error phi (E, N, U)")
+      .why("angles below 5 deg (the error model is linear)");
+  d.number("zero_velocity.interval_s", SC_REF(double, zeroVelocityInterval), s_, openLo(0, 3600),
+           "time between zero-velocity references")
+      .why("an interval in (0, 3600] s");
+  d.number("zero_velocity.sigma_m_s", SC_REF(double, zeroVelocitySigma), Unit{"m/s"}, openLo(0, 10),
+           "zero-velocity reference noise (simulated and assumed)")
+      .why("a sigma in (0, 10] m/s");
+  d.enumeration<MeasurementModel>(
+      "filter.measurement_model", SC_REF(MeasurementModel, filter.model),
+      {{MeasurementModel::Relinearized, "relinearized"}, {MeasurementModel::PaperLinear, "paper_linear"}},
+      "star measurement model");
+  d.boolean("filter.paper_printed_m1_sign", SC_REF(bool, filter.paperPrintedM1Sign),
+            "use the sign of M1 as printed in the paper")
+      .writtenIf([](const Scenario& s) { return s.filter.paperPrintedM1Sign; });
+  const char* pos = "positive 1-sigma values (a zero sigma would fix the state)";
+  d.optVec3("filter.p0.phi_arcsec", SC_REF(std::optional<Vec3>, filter.p0Phi), arcsec, openLo(0, 36000),
+            "P0 1-sigma of phi; unset = matched to the truth")
+      .why("1-sigma values up to 36000 arcsec (10 deg)")
+      .whyLow(pos);
+  d.optVec3("filter.p0.dv_m_s", SC_REF(std::optional<Vec3>, filter.p0Dv), Unit{"m/s"}, openLo(0, 100),
+            "P0 1-sigma of dv; unset = matched to the truth")
+      .why("1-sigma values up to 100 m/s")
+      .whyLow(pos);
+  d.optVec3("filter.p0.eps_deg_h", SC_REF(std::optional<Vec3>, filter.p0Eps), Unit{"deg/h", kDegPerHour},
+            openLo(0, 3600), "P0 1-sigma of the gyro bias; unset = matched to the truth")
+      .why("1-sigma values up to 3600 deg/h")
+      .whyLow(pos);
+  d.optVec3("filter.p0.nabla_ug", SC_REF(std::optional<Vec3>, filter.p0Nabla), Unit{"ug", kMicroG}, openLo(0, 1e5),
+            "P0 1-sigma of the accelerometer bias; unset = matched to the truth")
+      .why("1-sigma values up to 1e5 ug")
+      .whyLow(pos);
+  d.optVec3("filter.p0.alpha_arcsec", SC_REF(std::optional<Vec3>, filter.p0Alpha), arcsec, openLo(0, 72000),
+            "P0 1-sigma of alpha; unset = matched to the truth")
+      .why("1-sigma values up to 72000 arcsec (20 deg)")
+      .whyLow(pos);
+  d.optVec3("filter.q.arw_deg_sqrt_h", SC_REF(std::optional<Vec3>, filter.arw), Unit{"deg/sqrt(h)", kDegPerSqrtHour},
+            closed(0, 10), "Q: gyro ARW; unset = the simulated IMU noise")
+      .why("values within 10 deg/sqrt(h)")
+      .whyLow("non-negative values");
+  d.optVec3("filter.q.vrw_ug_sqrt_hz", SC_REF(std::optional<Vec3>, filter.vrw), Unit{"ug/sqrt(Hz)", kMicroGPerSqrtHz},
+            closed(0, 1e5), "Q: accelerometer VRW; unset = the simulated IMU noise")
+      .why("values within 1e5 ug/sqrt(Hz)")
+      .whyLow("non-negative values");
+  d.optNumber("filter.r.star_noise_arcsec_3sigma", SC_REF(std::optional<double>, filter.starNoise), arcsec3,
+              open(0, 10800), "R: star noise; unset = the simulated sensor noise")
+      .why("a positive noise below 3600 arcsec");
+  d.number("filter.covariance_interval_s", SC_REF(double, filter.covarianceInterval), s_, openLo(0, 10),
+           "interval of the recorded covariance")
+      .why("an interval in (0, 10] s");
+  d.number("filter.gate_chi2", SC_REF(double, filter.gateChi2), none, closed(0, 1e6),
+           "star innovation gate (2 dof); 0 = off")
+      .why("0 (off) or a threshold up to 1e6");
+  d.optBoolean("filter.time_offset_state", SC_REF(std::optional<bool>, filter.timeOffsetState),
+               "the star-time offset state; unset = on for real data, off for simulations");
+  d.number("filter.time_offset_sigma_ms", SC_REF(double, filter.timeOffsetSigma), Unit{"ms", 1e-3, 1.0, 1e3},
+           openLo(0, 10000), "initial 1-sigma of the time offset")
+      .why("a 1-sigma in (0, 10000] ms")
+      .writtenIf([](const Scenario& s) { return s.filter.timeOffsetSigma != 0.05; });
+  d.extraKey("plan");
+  d.extraKey("plan_file");
+  d.number("sky.elevation_mask_deg", SC_REF(double, sky.elevationMask), deg, closed(-10, 89),
+           "minimum observed elevation")
+      .why("-10 to 89 deg")
+      .writtenIf(writesSky);
+  d.number("sky.sun_exclusion_deg", SC_REF(double, sky.sunExclusion), deg, closed(0, 180), "minimum star-Sun angle")
+      .why("0 to 180 deg")
+      .writtenIf(writesSky);
+  d.number("sky.moon_exclusion_deg", SC_REF(double, sky.moonExclusion), deg, closed(0, 180), "minimum star-Moon angle")
+      .why("0 to 180 deg")
+      .writtenIf(writesSky);
+  d.optNumber("sky.sun_max_elevation_deg", SC_REF(std::optional<double>, sky.sunMaxElevation), deg, closed(-90, 90),
+              "no stars while the Sun is above this; unset = the sensor sees by day")
+      .why("-90 to 90 deg")
+      .writtenIf(writesSky);
+  {
+    auto& f = d.number("sky.pressure_hpa", SC_REF(double, sky.pressureHpa), Unit{"hPa"}, closed(0, 1100),
+                       "pressure for refraction; 0 = no refraction");
+    f.check = nullptr;  // 0, or 500 to 1100
+    f.also([](const Scenario& s) {
+       return !(s.sky.pressureHpa == 0 || (s.sky.pressureHpa >= 500 && s.sky.pressureHpa <= 1100))
+                  ? "expected 0 (no refraction) or 500 to 1100 hPa"
+                  : "";
+     }).writtenIf(writesSky);
+    f.testValue(800.0).testBad({1200.0, 300.0, -1.0, "x"});
+  }
+  d.number("sky.temperature_c", SC_REF(double, sky.temperatureC), Unit{"C"}, closed(-60, 60), "air temperature")
+      .why("-60 to 60 C")
+      .writtenIf(writesSky);
+  d.number("sky.humidity", SC_REF(double, sky.humidity), none, closed(0, 1), "relative humidity")
+      .why("a fraction 0 to 1")
+      .writtenIf(writesSky);
+  d.number("sky.wavelength_um", SC_REF(double, sky.wavelengthUm), Unit{"um"}, closed(0.3, 20),
+           "effective wavelength for refraction")
+      .why("0.3 to 20 um")
+      .writtenIf(writesSky);
+  d.number("sky.ut1_utc_s", SC_REF(double, sky.ut1MinusUtc), s_, closed(-0.9, 0.9), "UT1 - UTC (ignored with eop_file)")
+      .why("-0.9 to 0.9 s")
+      .writtenIf(writesSky);
+  d.pair("sky.polar_motion_arcsec", SC_REF(double, sky.polarX), SC_REF(double, sky.polarY), arcsec, closed(-2, 2),
+         "[xp, yp] in arcsec", "polar motion [xp, yp] (ignored with eop_file)", false)
+      .why("values within 2 arcsec")
+      .writtenIf(writesSky);
+  d.string("sky.eop_file", SC_REF(std::string, sky.eopFile),
+           "IERS finals2000A file (relative to the scenario file); empty = the values above")
+      .writtenIf([](const Scenario& s) { return writesSky(s) && !s.sky.eopFile.empty(); })
+      .testValue("/nonexistent/finals2000A.data");
+  d.number("sky.refresh_interval_s", SC_REF(double, sky.refreshInterval), s_, openLo(0, 45),
+           "simulated time between full ERFA contexts")
+      .why("an interval in (0, 45] s (star directions then stay within 1 mas)")
+      .writtenIf(writesSky);
+  d.boolean("lsq_baseline", SC_REF(bool, lsqBaseline), "also run the least-squares estimate of alpha (group 6)")
+      .writtenIf([](const Scenario& s) { return s.lsqBaseline; });
+  d.enumeration<AlignmentMode>("alignment", SC_REF(AlignmentMode, alignment),
+                               {{AlignmentMode::Given, "given"}, {AlignmentMode::FromData, "from_data"}},
+                               "initial attitude: the truth perturbed by phi0, or coarse alignment from the data")
+      .writtenIf([](const Scenario& s) { return s.alignment == AlignmentMode::FromData; });
+  d.enumeration<StarVectors>("device.star_vectors", SC_REF(StarVectors, starVectors),
+                             {{StarVectors::Observed, "observed"},
+                              {StarVectors::Astrometric, "astrometric"},
+                              {StarVectors::Geometric, "geometric"}},
+                             "what the tracker's u_s already contains")
+      .writtenIf([](const Scenario& s) { return s.starVectors != StarVectors::Observed; });
+  d.number("verdict.alpha_tolerance_arcsec", SC_REF(double, alphaTolerance), arcsec, openLo(0, 3600),
+           "tolerance on alpha: converged when U = 2 sigma is at most this on every axis")
+      .why("a tolerance (U, k = 2) in (0, 3600] arcsec")
+      .writtenIf(
+          [](const Scenario& s) { return s.alphaTolerance != Scenario::kDefaultAlphaToleranceArcsec * kArcsec; });
+  d.custom(
+       "verdict.sigma_targets", opt::Kind::Custom,
+       "requested final 1-sigma per state, reporting units ({\"alpha_z\": 3, ...}); 0 = none",
+       [](Scenario& s, const json& o, const std::string& leaf, const std::string& p, const opt::Field<Scenario>&) {
+         const std::string pt = p + "." + leaf;
+         const json& t = jsonu::object(o.at(leaf), pt);
+         for (auto it = t.begin(); it != t.end(); ++it) {
+           const int k = stateIndex(it.key());
+           if (k < 0)
+             throw InputError(pt + "." + it.key() + ": unknown state (expected a name such as alpha_z or eps_x)");
+           const double v = jsonu::numberOr(t, it.key().c_str(), pt, 0.0);
+           if (!(v >= 0) || !std::isfinite(v))
+             throw InputError(pt + "." + it.key() + ": expected a 1-sigma target >= 0 in " + std::string(stateUnit(k)));
+           s.sigmaTarget[k] = v / stateScale(k);
+         }
+       },
+       [](const Scenario& s) -> std::optional<json> {
+         if (!(s.sigmaTarget.array() > 0).any()) return std::nullopt;
+         json t = json::object();
+         for (int k = 0; k < kNumStates; ++k)
+           if (s.sigmaTarget[k] > 0) t[std::string(kStateNames[k])] = s.sigmaTarget[k] * stateScale(k);
+         return t;
+       },
+       [](const Scenario& a, const Scenario& b) {
+         for (int k = 0; k < kNumStates; ++k)
+           if (std::abs(a.sigmaTarget[k] - b.sigmaTarget[k]) > 1e-15 * std::abs(a.sigmaTarget[k])) return false;
+         return true;
+       })
+      .testValue(json{{"alpha_z", 3.0}, {"eps_x", 0.01}})
+      .testBad({json{{"alpha_z", -1.0}}, json{{"alpha_q", 1.0}}, json{{"alpha_z", "x"}}, 5});
+  return d;
+}
+#undef SC_REF
+
+}  // namespace
+
+const opt::Schema<Scenario>& Scenario::schema() {
+  static const Schema s = declare();
+  return s;
+}
+
+std::string Scenario::print() const { return schema().print(*this, "scenario"); }
+
 void Scenario::validate() const {
-  auto bad = [](const std::string& f, const std::string& why) { throw InputError("scenario." + f + ": " + why); };
-  auto nonneg = [&](const Vec3& v, const char* f) {
-    for (int i = 0; i < 3; ++i)
-      if (!std::isfinite(v[i]) || v[i] < 0) bad(f, "expected non-negative values");
-  };
-  if (!(site.lat >= -M_PI / 2 && site.lat <= M_PI / 2)) bad("site.lat_deg", "expected a latitude in [-90, 90] deg");
-  if (std::abs(site.lat) > 89.0 * kDeg) bad("site.lat_deg", "the ENU mechanization needs |latitude| <= 89 deg");
-  if (!(site.lon >= -360 * kDeg && site.lon <= 360 * kDeg))
-    bad("site.lon_deg", "expected a longitude in [-360, 360] deg");
-  if (!(site.height > -1000 && site.height < 20000))
-    bad("site.height_m", "expected a height between -1000 and 20000 m");
-  if (!(imu.rateHz >= 1 && imu.rateHz <= 10000)) bad("imu.rate_hz", "expected 1 to 10000 Hz");
-  nonneg(imu.arw, "imu.arw_deg_sqrt_h");
-  nonneg(imu.vrw, "imu.vrw_ug_sqrt_hz");
-  // Upper bounds: beyond them no IMU, and the filter's arithmetic overflows to NaN tables.
-  auto atMost = [&](const Vec3& v, double hi, const char* f, const char* range) {
-    if (!v.allFinite() || v.cwiseAbs().maxCoeff() > hi) bad(f, std::string("expected values within ") + range);
-  };
-  atMost(imu.gyroBias, 3600 * kDegPerHour, "imu.gyro_bias_deg_h", "+-3600 deg/h (1 deg/s)");
-  atMost(imu.arw, 10 * kDegPerSqrtHour, "imu.arw_deg_sqrt_h", "10 deg/sqrt(h)");
-  atMost(imu.accelBias, 1e5 * kMicroG, "imu.accel_bias_ug", "+-1e5 ug (0.1 g)");
-  atMost(imu.vrw, 1e5 * kMicroGPerSqrtHz, "imu.vrw_ug_sqrt_hz", "1e5 ug/sqrt(Hz)");
-  if (!(star.fieldX >= 0.01 * kDeg && star.fieldX < 60 * kDeg))
-    bad("star_sensor.field_deg", "expected a width in [0.01, 60) deg");
-  if (!(star.fieldY >= 0.01 * kDeg && star.fieldY < 60 * kDeg))
-    bad("star_sensor.field_deg", "expected a height in [0.01, 60) deg");
-  if (!(star.rateHz >= 0.001 && star.rateHz <= imu.rateHz))
-    bad("star_sensor.rate_hz", "expected a rate in [0.001, imu.rate_hz] Hz");
-  if (!(star.changeInterval > 0 && star.changeInterval <= 1e6))
-    bad("star_sensor.change_interval_s", "expected an interval in (0, 1e6] s");
-  if (!(star.noiseX > 0 && star.noiseY > 0 && star.noiseX < 3600 * kArcsec && star.noiseY < 3600 * kArcsec))
-    bad("star_sensor.noise_arcsec_3sigma", "expected a positive noise below 3600 arcsec");
-  if (star.installation.cwiseAbs().maxCoeff() > 20 * kDeg || !star.installation.allFinite())
-    bad("star_sensor.installation_error_arcmin", "expected angles below 1200 arcmin (20 deg)");
-  if (star.mode == StarMode::Boresight &&
-      !(star.boresightRadius >= 0 && star.boresightRadius < 0.5 * std::min(star.fieldX, star.fieldY)))
-    bad("star_sensor.boresight_radius_arcsec", "expected a radius inside the field");
-  if (star.starsPerFrame < 1 || star.starsPerFrame > 50) bad("star_sensor.stars_per_frame", "expected 1 to 50");
-  if (!(alphaTolerance > 0 && alphaTolerance <= 3600 * kArcsec))
-    bad("verdict.alpha_tolerance_arcsec", "expected a tolerance (U, k = 2) in (0, 3600] arcsec");
-  if (!sigmaTarget.allFinite() || (sigmaTarget.array() < 0).any())
-    bad("verdict.sigma_targets", "expected 1-sigma targets >= 0");
-  if (!misalignment.allFinite() || misalignment.cwiseAbs().maxCoeff() > 5 * kDeg)
-    bad("initial_misalignment_deg", "expected angles below 5 deg (the error model is linear)");
-  if (!(zeroVelocityInterval > 0 && zeroVelocityInterval <= 3600))
-    bad("zero_velocity.interval_s", "expected an interval in (0, 3600] s");
-  if (!(zeroVelocitySigma > 0 && zeroVelocitySigma <= 10))
-    bad("zero_velocity.sigma_m_s", "expected a sigma in (0, 10] m/s");
-  if (!(filter.covarianceInterval > 0 && filter.covarianceInterval <= 10))
-    bad("filter.covariance_interval_s", "expected an interval in (0, 10] s");
-  if (!(filter.gateChi2 >= 0 && filter.gateChi2 <= 1e6))
-    bad("filter.gate_chi2", "expected 0 (off) or a threshold up to 1e6");
-  if (!(filter.timeOffsetSigma > 0 && filter.timeOffsetSigma <= 10))
-    bad("filter.time_offset_sigma_ms", "expected a 1-sigma in (0, 10000] ms");
-  auto positive = [&](const std::optional<Vec3>& v, double hi, const char* f, const char* range) {
-    if (v && !(v->allFinite() && v->minCoeff() > 0))
-      bad(f, "expected positive 1-sigma values (a zero sigma would fix the state)");
-    if (v && v->maxCoeff() > hi) bad(f, std::string("expected 1-sigma values up to ") + range);
-  };
-  positive(filter.p0Phi, 36000 * kArcsec, "filter.p0.phi_arcsec", "36000 arcsec (10 deg)");
-  positive(filter.p0Dv, 100.0, "filter.p0.dv_m_s", "100 m/s");
-  positive(filter.p0Eps, 3600 * kDegPerHour, "filter.p0.eps_deg_h", "3600 deg/h");
-  positive(filter.p0Nabla, 1e5 * kMicroG, "filter.p0.nabla_ug", "1e5 ug");
-  positive(filter.p0Alpha, 72000 * kArcsec, "filter.p0.alpha_arcsec", "72000 arcsec (20 deg)");
-  if (filter.arw) {
-    nonneg(*filter.arw, "filter.q.arw_deg_sqrt_h");
-    atMost(*filter.arw, 10 * kDegPerSqrtHour, "filter.q.arw_deg_sqrt_h", "10 deg/sqrt(h)");
-  }
-  if (filter.vrw) {
-    nonneg(*filter.vrw, "filter.q.vrw_ug_sqrt_hz");
-    atMost(*filter.vrw, 1e5 * kMicroGPerSqrtHz, "filter.q.vrw_ug_sqrt_hz", "1e5 ug/sqrt(Hz)");
-  }
-  if (filter.starNoise && !(*filter.starNoise > 0 && *filter.starNoise < 3600 * kArcsec))
-    bad("filter.r.star_noise_arcsec_3sigma", "expected a positive noise below 3600 arcsec");
-  if (!(sky.elevationMask >= -10 * kDeg && sky.elevationMask <= 89 * kDeg))
-    bad("sky.elevation_mask_deg", "expected -10 to 89 deg");
-  if (!(sky.sunExclusion >= 0 && sky.sunExclusion <= 180 * kDeg)) bad("sky.sun_exclusion_deg", "expected 0 to 180 deg");
-  if (!(sky.moonExclusion >= 0 && sky.moonExclusion <= 180 * kDeg))
-    bad("sky.moon_exclusion_deg", "expected 0 to 180 deg");
-  if (sky.sunMaxElevation && !(std::abs(*sky.sunMaxElevation) <= 90 * kDeg))
-    bad("sky.sun_max_elevation_deg", "expected -90 to 90 deg");
-  if (!(sky.pressureHpa == 0 || (sky.pressureHpa >= 500 && sky.pressureHpa <= 1100)))
-    bad("sky.pressure_hpa", "expected 0 (no refraction) or 500 to 1100 hPa");
-  if (!(sky.temperatureC >= -60 && sky.temperatureC <= 60)) bad("sky.temperature_c", "expected -60 to 60 C");
-  if (!(sky.humidity >= 0 && sky.humidity <= 1)) bad("sky.humidity", "expected a fraction 0 to 1");
-  if (!(sky.wavelengthUm >= 0.3 && sky.wavelengthUm <= 20)) bad("sky.wavelength_um", "expected 0.3 to 20 um");
-  if (!(std::abs(sky.ut1MinusUtc) <= 0.9)) bad("sky.ut1_utc_s", "expected -0.9 to 0.9 s");
-  if (!(std::abs(sky.polarX) <= 2 * kArcsec && std::abs(sky.polarY) <= 2 * kArcsec))
-    bad("sky.polar_motion_arcsec", "expected values within 2 arcsec");
-  if (!(sky.refreshInterval > 0 && sky.refreshInterval <= 45))
-    bad("sky.refresh_interval_s", "expected an interval in (0, 45] s (star directions then stay within 1 mas)");
-  if (star.mode == StarMode::Catalog && !(std::isfinite(star.magnitudeLimit) && star.magnitudeLimit < 30))
-    bad("star_sensor.magnitude_limit", "expected a finite V magnitude");
+  schema().validate(*this, "scenario");
   double u1, u2;
   parseUtc(epochUtc, u1, u2, "scenario.epoch_utc");
   try {
@@ -164,200 +354,23 @@ void Scenario::validate() const {
 Scenario Scenario::fromJson(const json& j, const std::string& w, const std::string& baseDir) {
   using namespace jsonu;
   object(j, w);
-  onlyKeys(j,
-           {"schema_version",
-            "name",
-            "description",
-            "preset",
-            "site",
-            "epoch_utc",
-            "seed",
-            "truth_mode",
-            "imu",
-            "star_sensor",
-            "initial_misalignment_deg",
-            "zero_velocity",
-            "filter",
-            "plan",
-            "plan_file",
-            "sky",
-            "lsq_baseline",
-            "alignment",
-            "device",
-            "verdict"},
-           w);
   const auto ver = uintOr(j, "schema_version", w, 1);
   if (ver != 1) throw InputError(w + ".schema_version: expected 1, got " + std::to_string(ver));
   // A scenario may start from a preset and override fields; without one, missing fields take
   // the values of paper-group1.
-  Scenario s = preset(has(j, "preset") ? string(j, "preset", w) : std::string("paper-group1"));
-  if (!has(j, "preset")) {
-    s.name = "custom";
-    s.description.clear();
+  Scenario s = has(j, "preset") ? preset(string(j, "preset", w)) : defaults();
+  // Every declared key (core/options.h, declare() above).
+  schema().read(s, j, w);
+  // Paths relative to the scenario file, like plan_file.
+  if (has(j, "star_sensor") && has(j.at("star_sensor"), "catalog")) {
+    const std::string c = s.star.catalog;
+    if (!c.empty() && c != kBundledCatalog && std::filesystem::path(c).is_relative())
+      s.star.catalog = (std::filesystem::path(baseDir) / c).lexically_normal().string();
   }
-  s.name = stringOr(j, "name", w, s.name);
-  s.description = stringOr(j, "description", w, s.description);
-  if (has(j, "site")) {
-    const json& o = object(j.at("site"), w + ".site");
-    const std::string p = w + ".site";
-    onlyKeys(o, {"lon_deg", "lat_deg", "height_m"}, p);
-    s.site.lon = numberOr(o, "lon_deg", p, s.site.lon / kDeg) * kDeg;
-    s.site.lat = numberOr(o, "lat_deg", p, s.site.lat / kDeg) * kDeg;
-    s.site.height = numberOr(o, "height_m", p, s.site.height);
-  }
-  s.epochUtc = stringOr(j, "epoch_utc", w, s.epochUtc);
-  s.seed = uintOr(j, "seed", w, s.seed);
-  if (has(j, "truth_mode")) {
-    const std::string m = string(j, "truth_mode", w);
-    if (m == "fixed")
-      s.truth = TruthMode::Fixed;
-    else if (m == "drawn")
-      s.truth = TruthMode::Drawn;
-    else
-      fail(w + ".truth_mode", "\"fixed\" or \"drawn\"", &j.at("truth_mode"));
-  }
-  if (has(j, "imu")) {
-    const std::string p = w + ".imu";
-    const json& o = object(j.at("imu"), p);
-    onlyKeys(o, {"rate_hz", "gyro_bias_deg_h", "arw_deg_sqrt_h", "accel_bias_ug", "vrw_ug_sqrt_hz"}, p);
-    s.imu.rateHz = numberOr(o, "rate_hz", p, s.imu.rateHz);
-    s.imu.gyroBias = vec(vec3Or(o, "gyro_bias_deg_h", p, arr(s.imu.gyroBias, kDegPerHour)), kDegPerHour);
-    s.imu.arw = vec(vec3Or(o, "arw_deg_sqrt_h", p, arr(s.imu.arw, kDegPerSqrtHour)), kDegPerSqrtHour);
-    s.imu.accelBias = vec(vec3Or(o, "accel_bias_ug", p, arr(s.imu.accelBias, kMicroG)), kMicroG);
-    s.imu.vrw = vec(vec3Or(o, "vrw_ug_sqrt_hz", p, arr(s.imu.vrw, kMicroGPerSqrtHz)), kMicroGPerSqrtHz);
-  }
-  if (has(j, "star_sensor")) {
-    const std::string p = w + ".star_sensor";
-    const json& o = object(j.at("star_sensor"), p);
-    onlyKeys(o,
-             {"field_deg", "rate_hz", "change_interval_s", "installation_error_arcmin", "noise_arcsec_3sigma", "mode",
-              "boresight_radius_arcsec", "stars_per_frame", "catalog", "magnitude_limit"},
-             p);
-    if (has(o, "field_deg")) {
-      const json& f = o.at("field_deg");
-      if (f.is_number())
-        s.star.fieldX = s.star.fieldY = number(o, "field_deg", p) * kDeg;
-      else if (f.is_array() && f.size() == 2 && f[0].is_number() && f[1].is_number()) {
-        s.star.fieldX = f[0].get<double>() * kDeg;
-        s.star.fieldY = f[1].get<double>() * kDeg;
-      } else
-        fail(p + ".field_deg", "a number or [width, height] in deg", &f);
-    }
-    s.star.rateHz = numberOr(o, "rate_hz", p, s.star.rateHz);
-    s.star.changeInterval = numberOr(o, "change_interval_s", p, s.star.changeInterval);
-    s.star.installation = vec(vec3Or(o, "installation_error_arcmin", p, arr(s.star.installation, kArcmin)), kArcmin);
-    if (has(o, "noise_arcsec_3sigma")) {
-      const json& f = o.at("noise_arcsec_3sigma");
-      if (f.is_number())
-        s.star.noiseX = s.star.noiseY = number(o, "noise_arcsec_3sigma", p) / 3.0 * kArcsec;
-      else if (f.is_array() && f.size() == 2 && f[0].is_number() && f[1].is_number()) {
-        s.star.noiseX = f[0].get<double>() / 3.0 * kArcsec;
-        s.star.noiseY = f[1].get<double>() / 3.0 * kArcsec;
-      } else
-        fail(p + ".noise_arcsec_3sigma", "a number or [x, y] in arcsec (3 sigma)", &f);
-    }
-    if (has(o, "mode")) {
-      const std::string m = string(o, "mode", p);
-      if (m == "synthetic")
-        s.star.mode = StarMode::Synthetic;
-      else if (m == "boresight")
-        s.star.mode = StarMode::Boresight;
-      else if (m == "catalog")
-        s.star.mode = StarMode::Catalog;
-      else
-        fail(p + ".mode", "\"synthetic\", \"boresight\" or \"catalog\"", &o.at("mode"));
-    }
-    s.star.boresightRadius = numberOr(o, "boresight_radius_arcsec", p, s.star.boresightRadius / kArcsec) * kArcsec;
-    const std::uint64_t spf = uintOr(o, "stars_per_frame", p, static_cast<std::uint64_t>(s.star.starsPerFrame));
-    if (spf < 1 || spf > 50) fail(p + ".stars_per_frame", "1 to 50", &o.at("stars_per_frame"));
-    s.star.starsPerFrame = static_cast<int>(spf);
-    if (has(o, "catalog")) {
-      // A relative catalogue path is relative to the scenario file, like plan_file.
-      std::string c = string(o, "catalog", p);
-      if (!c.empty() && c != kBundledCatalog && std::filesystem::path(c).is_relative())
-        c = (std::filesystem::path(baseDir) / c).lexically_normal().string();
-      s.star.catalog = c;
-    }
-    s.star.magnitudeLimit = numberOr(o, "magnitude_limit", p, s.star.magnitudeLimit);
-  }
-  if (has(j, "alignment")) {
-    const std::string a = string(j, "alignment", w);
-    if (a == "given")
-      s.alignment = AlignmentMode::Given;
-    else if (a == "from_data")
-      s.alignment = AlignmentMode::FromData;
-    else
-      fail(w + ".alignment", "\"given\" or \"from_data\"", &j.at("alignment"));
-  }
-  if (has(j, "device")) {
-    const std::string p = w + ".device";
-    const json& o = object(j.at("device"), p);
-    onlyKeys(o, {"star_vectors"}, p);
-    if (has(o, "star_vectors")) {
-      const std::string v = string(o, "star_vectors", p);
-      if (v == "observed")
-        s.starVectors = StarVectors::Observed;
-      else if (v == "astrometric")
-        s.starVectors = StarVectors::Astrometric;
-      else if (v == "geometric")
-        s.starVectors = StarVectors::Geometric;
-      else
-        fail(p + ".star_vectors", "\"observed\", \"astrometric\" or \"geometric\"", &o.at("star_vectors"));
-    }
-  }
-  if (has(j, "initial_misalignment_deg")) s.misalignment = vec(vec3(j, "initial_misalignment_deg", w), kDeg);
-  if (has(j, "zero_velocity")) {
-    const std::string p = w + ".zero_velocity";
-    const json& o = object(j.at("zero_velocity"), p);
-    onlyKeys(o, {"interval_s", "sigma_m_s"}, p);
-    s.zeroVelocityInterval = numberOr(o, "interval_s", p, s.zeroVelocityInterval);
-    s.zeroVelocitySigma = numberOr(o, "sigma_m_s", p, s.zeroVelocitySigma);
-  }
-  if (has(j, "filter")) {
-    const std::string p = w + ".filter";
-    const json& o = object(j.at("filter"), p);
-    onlyKeys(o,
-             {"measurement_model", "paper_printed_m1_sign", "p0", "q", "r", "covariance_interval_s", "gate_chi2",
-              "time_offset_state", "time_offset_sigma_ms"},
-             p);
-    if (has(o, "measurement_model")) {
-      const std::string m = string(o, "measurement_model", p);
-      if (m == "relinearized")
-        s.filter.model = MeasurementModel::Relinearized;
-      else if (m == "paper_linear")
-        s.filter.model = MeasurementModel::PaperLinear;
-      else
-        fail(p + ".measurement_model", "\"relinearized\" or \"paper_linear\"", &o.at("measurement_model"));
-    }
-    s.filter.paperPrintedM1Sign = boolOr(o, "paper_printed_m1_sign", p, s.filter.paperPrintedM1Sign);
-    s.filter.covarianceInterval = numberOr(o, "covariance_interval_s", p, s.filter.covarianceInterval);
-    s.filter.gateChi2 = numberOr(o, "gate_chi2", p, s.filter.gateChi2);
-    if (has(o, "time_offset_state")) s.filter.timeOffsetState = boolOr(o, "time_offset_state", p, false);
-    s.filter.timeOffsetSigma = numberOr(o, "time_offset_sigma_ms", p, s.filter.timeOffsetSigma * 1e3) * 1e-3;
-    if (has(o, "p0")) {
-      const std::string pp = p + ".p0";
-      const json& q = object(o.at("p0"), pp);
-      onlyKeys(q, {"phi_arcsec", "dv_m_s", "eps_deg_h", "nabla_ug", "alpha_arcsec"}, pp);
-      if (has(q, "phi_arcsec")) s.filter.p0Phi = vec(vec3(q, "phi_arcsec", pp), kArcsec);
-      if (has(q, "dv_m_s")) s.filter.p0Dv = vec(vec3(q, "dv_m_s", pp), 1.0);
-      if (has(q, "eps_deg_h")) s.filter.p0Eps = vec(vec3(q, "eps_deg_h", pp), kDegPerHour);
-      if (has(q, "nabla_ug")) s.filter.p0Nabla = vec(vec3(q, "nabla_ug", pp), kMicroG);
-      if (has(q, "alpha_arcsec")) s.filter.p0Alpha = vec(vec3(q, "alpha_arcsec", pp), kArcsec);
-    }
-    if (has(o, "q")) {
-      const std::string pp = p + ".q";
-      const json& q = object(o.at("q"), pp);
-      onlyKeys(q, {"arw_deg_sqrt_h", "vrw_ug_sqrt_hz"}, pp);
-      if (has(q, "arw_deg_sqrt_h")) s.filter.arw = vec(vec3(q, "arw_deg_sqrt_h", pp), kDegPerSqrtHour);
-      if (has(q, "vrw_ug_sqrt_hz")) s.filter.vrw = vec(vec3(q, "vrw_ug_sqrt_hz", pp), kMicroGPerSqrtHz);
-    }
-    if (has(o, "r")) {
-      const std::string pp = p + ".r";
-      const json& q = object(o.at("r"), pp);
-      onlyKeys(q, {"star_noise_arcsec_3sigma"}, pp);
-      if (has(q, "star_noise_arcsec_3sigma"))
-        s.filter.starNoise = number(q, "star_noise_arcsec_3sigma", pp) / 3.0 * kArcsec;
-    }
+  if (has(j, "sky") && has(j.at("sky"), "eop_file")) {
+    std::filesystem::path ef = s.sky.eopFile;
+    if (!ef.empty() && ef.is_relative()) ef = std::filesystem::path(baseDir) / ef;
+    s.sky.eopFile = ef.lexically_normal().string();
   }
   if (has(j, "plan") && has(j, "plan_file")) throw InputError(w + ": give plan or plan_file, not both");
   if (has(j, "plan")) s.plan = Plan::fromJson(j.at("plan"), w + ".plan");
@@ -366,143 +379,14 @@ Scenario Scenario::fromJson(const json& j, const std::string& w, const std::stri
     if (pf.is_relative()) pf = std::filesystem::path(baseDir) / pf;
     s.plan = Plan::load(pf.string());
   }
-  if (has(j, "sky")) {
-    const std::string p = w + ".sky";
-    const json& o = object(j.at("sky"), p);
-    onlyKeys(o,
-             {"elevation_mask_deg", "sun_exclusion_deg", "moon_exclusion_deg", "sun_max_elevation_deg", "pressure_hpa",
-              "temperature_c", "humidity", "wavelength_um", "ut1_utc_s", "polar_motion_arcsec", "eop_file",
-              "refresh_interval_s"},
-             p);
-    SkyConfig& k = s.sky;
-    k.elevationMask = numberOr(o, "elevation_mask_deg", p, k.elevationMask / kDeg) * kDeg;
-    k.sunExclusion = numberOr(o, "sun_exclusion_deg", p, k.sunExclusion / kDeg) * kDeg;
-    k.moonExclusion = numberOr(o, "moon_exclusion_deg", p, k.moonExclusion / kDeg) * kDeg;
-    if (auto v = optNumber(o, "sun_max_elevation_deg", p)) k.sunMaxElevation = *v * kDeg;
-    k.pressureHpa = numberOr(o, "pressure_hpa", p, k.pressureHpa);
-    k.temperatureC = numberOr(o, "temperature_c", p, k.temperatureC);
-    k.humidity = numberOr(o, "humidity", p, k.humidity);
-    k.wavelengthUm = numberOr(o, "wavelength_um", p, k.wavelengthUm);
-    k.ut1MinusUtc = numberOr(o, "ut1_utc_s", p, k.ut1MinusUtc);
-    if (has(o, "polar_motion_arcsec")) {
-      const json& pm = o.at("polar_motion_arcsec");
-      if (!(pm.is_array() && pm.size() == 2 && pm[0].is_number() && pm[1].is_number()))
-        fail(p + ".polar_motion_arcsec", "[xp, yp] in arcsec", &pm);
-      k.polarX = pm[0].get<double>() * kArcsec;
-      k.polarY = pm[1].get<double>() * kArcsec;
-    }
-    if (has(o, "eop_file")) {
-      std::filesystem::path ef = string(o, "eop_file", p);
-      if (!ef.empty() && ef.is_relative()) ef = std::filesystem::path(baseDir) / ef;
-      k.eopFile = ef.lexically_normal().string();
-    }
-    k.refreshInterval = numberOr(o, "refresh_interval_s", p, k.refreshInterval);
-  }
-  s.lsqBaseline = boolOr(j, "lsq_baseline", w, s.lsqBaseline);
-  if (has(j, "verdict")) {
-    const std::string p = w + ".verdict";
-    const json& o = j.at("verdict");
-    object(o, p);
-    onlyKeys(o, {"alpha_tolerance_arcsec", "sigma_targets"}, p);
-    s.alphaTolerance = numberOr(o, "alpha_tolerance_arcsec", p, s.alphaTolerance / kArcsec) * kArcsec;
-    if (has(o, "sigma_targets")) {
-      const std::string pt = p + ".sigma_targets";
-      const json& t = o.at("sigma_targets");
-      object(t, pt);
-      for (auto it = t.begin(); it != t.end(); ++it) {
-        const int k = stateIndex(it.key());
-        if (k < 0) throw InputError(pt + "." + it.key() + ": unknown state (expected a name such as alpha_z or eps_x)");
-        const double v = numberOr(t, it.key().c_str(), pt, 0.0);
-        if (!(v >= 0) || !std::isfinite(v))
-          throw InputError(pt + "." + it.key() + ": expected a 1-sigma target >= 0 in " + std::string(stateUnit(k)));
-        s.sigmaTarget[k] = v / stateScale(k);
-      }
-    }
-  }
   s.validate();
   return s;
 }
 
 json Scenario::toJson() const {
-  json j;
+  json j = schema().write(*this);
   j["schema_version"] = 1;
-  j["name"] = name;
-  if (!description.empty()) j["description"] = description;
-  j["site"] = {{"lon_deg", site.lon / kDeg}, {"lat_deg", site.lat / kDeg}, {"height_m", site.height}};
-  j["epoch_utc"] = epochUtc;
-  j["seed"] = seed;
-  j["truth_mode"] = truthName(truth);
-  j["imu"] = {{"rate_hz", imu.rateHz},
-              {"gyro_bias_deg_h", arr(imu.gyroBias, kDegPerHour)},
-              {"arw_deg_sqrt_h", arr(imu.arw, kDegPerSqrtHour)},
-              {"accel_bias_ug", arr(imu.accelBias, kMicroG)},
-              {"vrw_ug_sqrt_hz", arr(imu.vrw, kMicroGPerSqrtHz)}};
-  json st = {{"field_deg", {star.fieldX / kDeg, star.fieldY / kDeg}},
-             {"rate_hz", star.rateHz},
-             {"change_interval_s", star.changeInterval},
-             {"installation_error_arcmin", arr(star.installation, kArcmin)},
-             {"noise_arcsec_3sigma", {3.0 * star.noiseX / kArcsec, 3.0 * star.noiseY / kArcsec}},
-             {"mode", modeName(star.mode)},
-             {"stars_per_frame", star.starsPerFrame}};
-  if (star.mode == StarMode::Boresight) st["boresight_radius_arcsec"] = star.boresightRadius / kArcsec;
-  if (star.mode == StarMode::Catalog) {
-    st["catalog"] = star.catalog;
-    st["magnitude_limit"] = star.magnitudeLimit;
-  }
-  j["star_sensor"] = st;
-  j["initial_misalignment_deg"] = arr(misalignment, kDeg);
-  if (alignment == AlignmentMode::FromData) j["alignment"] = "from_data";
-  if (starVectors != StarVectors::Observed)
-    j["device"] = {{"star_vectors", starVectors == StarVectors::Geometric ? "geometric" : "astrometric"}};
-  j["zero_velocity"] = {{"interval_s", zeroVelocityInterval}, {"sigma_m_s", zeroVelocitySigma}};
-  json f = {{"measurement_model", modelName(filter.model)},
-            {"covariance_interval_s", filter.covarianceInterval},
-            {"gate_chi2", filter.gateChi2}};
-  if (filter.paperPrintedM1Sign) f["paper_printed_m1_sign"] = true;
-  if (filter.timeOffsetState) f["time_offset_state"] = *filter.timeOffsetState;
-  if (filter.timeOffsetSigma != 0.05) f["time_offset_sigma_ms"] = filter.timeOffsetSigma * 1e3;
-  json p0 = json::object();
-  if (filter.p0Phi) p0["phi_arcsec"] = arr(*filter.p0Phi, kArcsec);
-  if (filter.p0Dv) p0["dv_m_s"] = arr(*filter.p0Dv, 1.0);
-  if (filter.p0Eps) p0["eps_deg_h"] = arr(*filter.p0Eps, kDegPerHour);
-  if (filter.p0Nabla) p0["nabla_ug"] = arr(*filter.p0Nabla, kMicroG);
-  if (filter.p0Alpha) p0["alpha_arcsec"] = arr(*filter.p0Alpha, kArcsec);
-  if (!p0.empty()) f["p0"] = p0;
-  json q = json::object();
-  if (filter.arw) q["arw_deg_sqrt_h"] = arr(*filter.arw, kDegPerSqrtHour);
-  if (filter.vrw) q["vrw_ug_sqrt_hz"] = arr(*filter.vrw, kMicroGPerSqrtHz);
-  if (!q.empty()) f["q"] = q;
-  if (filter.starNoise) f["r"] = {{"star_noise_arcsec_3sigma", 3.0 * *filter.starNoise / kArcsec}};
-  j["filter"] = f;
   j["plan"] = plan.toJson();
-  const bool pointing = std::any_of(plan.segments.begin(), plan.segments.end(),
-                                    [](const Segment& g) { return g.type == SegmentType::PointAt; });
-  if (star.mode == StarMode::Catalog || pointing) {
-    if (star.mode != StarMode::Catalog) j["star_sensor"]["catalog"] = star.catalog;
-    json k = {{"elevation_mask_deg", sky.elevationMask / kDeg},
-              {"sun_exclusion_deg", sky.sunExclusion / kDeg},
-              {"moon_exclusion_deg", sky.moonExclusion / kDeg},
-              {"pressure_hpa", sky.pressureHpa},
-              {"temperature_c", sky.temperatureC},
-              {"humidity", sky.humidity},
-              {"wavelength_um", sky.wavelengthUm},
-              {"ut1_utc_s", sky.ut1MinusUtc},
-              {"polar_motion_arcsec", {sky.polarX / kArcsec, sky.polarY / kArcsec}},
-              {"refresh_interval_s", sky.refreshInterval}};
-    if (sky.sunMaxElevation) k["sun_max_elevation_deg"] = *sky.sunMaxElevation / kDeg;
-    if (!sky.eopFile.empty()) k["eop_file"] = sky.eopFile;
-    j["sky"] = k;
-  }
-  if (lsqBaseline) j["lsq_baseline"] = true;
-  // Like the other optional keys, the default stays out of the JSON.
-  if (alphaTolerance != kDefaultAlphaToleranceArcsec * kArcsec)
-    j["verdict"] = {{"alpha_tolerance_arcsec", alphaTolerance / kArcsec}};
-  if ((sigmaTarget.array() > 0).any()) {
-    json t = json::object();
-    for (int k = 0; k < kNumStates; ++k)
-      if (sigmaTarget[k] > 0) t[std::string(kStateNames[k])] = sigmaTarget[k] * stateScale(k);
-    j["verdict"]["sigma_targets"] = t;
-  }
   return j;
 }
 

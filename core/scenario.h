@@ -18,6 +18,11 @@
 
 namespace starcal {
 
+namespace opt {
+template <class S>
+class Schema;
+}
+
 /// How the constant errors of a run are chosen.
 enum class TruthMode {
   Fixed,  ///< exactly the stated values (gyro and accelerometer bias, misalignment, installation error)
@@ -134,6 +139,11 @@ struct Scenario {
   StateVec sigmaTarget = StateVec::Zero();
 
   void validate() const;  ///< throws InputError naming the field
+  /// The declaration of every key (core/options.h): key, unit, range, default, description;
+  /// validate, fromJson and toJson come from it (the plan has its own format, core/plan.h).
+  static const opt::Schema<Scenario>& schema();
+  /// The listing of every key with its unit, range, default (paper-group1) and the value here.
+  std::string print() const;
   static Scenario fromJson(const nlohmann::json& j, const std::string& where = "scenario",
                            const std::string& baseDir = ".");
   nlohmann::json toJson() const;

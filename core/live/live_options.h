@@ -12,6 +12,11 @@
 
 #include "time_sync.h"
 
+namespace starcal::opt {
+template <class S>
+class Schema;
+}
+
 namespace starcal::live {
 
 struct LiveOptions {
@@ -40,6 +45,10 @@ struct LiveOptions {
   static LiveOptions fromJson(const nlohmann::json& j, const std::string& where = "live_options");
   /// InputError naming where.key and the range when a value is out of range or not finite.
   void validate(const std::string& where = "live_options") const;
+  /// The declaration of every key (core/options.h): key, unit, range, default, description.
+  static const opt::Schema<LiveOptions>& schema();
+  /// The listing of every key with its unit, range, default and the value here.
+  std::string print(const std::string& where = "live_options") const;
 };
 
 }  // namespace starcal::live
