@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Minimal option parsing for starcal-cli: --name VALUE and --flag, with usage errors that
-// name the option.
+// Option parsing for starcal-cli: --name VALUE and --flag, with usage errors that name the
+// option. Each command declares its options once (OptionSpec: name, value kind, unit, range,
+// default, help line); parsing, the range checks and the command's --help text come from that.
+#include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -13,14 +17,186 @@
 
 namespace starcal::cli {
 
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `starcal-cli CMD --help`: thrown by Args with the command's option listing (runMapped prints
+/// it on stdout and exits 0).
+struct HelpRequested {
+  std::string text;
+};
+
+/// One option of a command, declared once.
+struct OptionSpec {
+  enum class Kind { Flag, Text, Integer, Real };
+  std::string name;  ///< "--runs"
+  Kind kind = Kind::Text;
+  std::string metavar;  ///< "N", "FILE", "S"
+  std::string unit;     ///< "s", "ms", "" (none)
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool hiOpen = false;
+  std::string expected;  ///< the "expected ..." text of a range error; "" = "lo to hi unit"
+  std::string dflt;      ///< the default, as shown in the help ("" = none)
+  std::string help;
+
+  static std::string num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.10g", v);
+    return b;
+  }
+  std::string expectedText() const {
+    if (!expected.empty()) return expected;
+    auto num = [this](double v) {
+      if (kind != Kind::Integer) return OptionSpec::num(v);
+      char b[32];
+      std::snprintf(b, sizeof b, "%.0f", v);
+      return std::string(b);
+    };
+    std::string t;
+    if (std::isfinite(lo) && std::isfinite(hi))
+      t = hiOpen ? "[" + num(lo) + ", " + num(hi) + ")" : num(lo) + " to " + num(hi);
+    else if (std::isfinite(lo))
+      t = "at least " + num(lo);
+    else if (std::isfinite(hi))
+      t = (hiOpen ? "below " : "at most ") + num(hi);
+    else
+      return std::string(kind == Kind::Integer ? "an integer" : "a finite number") +
+             (unit.empty() ? "" : " in " + unit);
+    return unit.empty() ? t : t + " " + unit;
+  }
+};
+using OptionSpecs = std::vector<OptionSpec>;
+
+inline OptionSpec flagOpt(std::string name, std::string help) {
+  OptionSpec o;
+  o.name = std::move(name);
+  o.kind = OptionSpec::Kind::Flag;
+  o.help = std::move(help);
+  return o;
+}
+inline OptionSpec textOpt(std::string name, std::string metavar, std::string help, std::string dflt = "") {
+  OptionSpec o;
+  o.name = std::move(name);
+  o.metavar = std::move(metavar);
+  o.help = std::move(help);
+  o.dflt = std::move(dflt);
+  return o;
+}
+inline OptionSpec intOpt(std::string name, std::string metavar, double lo, double hi, std::string dflt,
+                         std::string help) {
+  OptionSpec o;
+  o.name = std::move(name);
+  o.kind = OptionSpec::Kind::Integer;
+  o.metavar = std::move(metavar);
+  o.lo = lo;
+  o.hi = hi;
+  o.dflt = std::move(dflt);
+  o.help = std::move(help);
+  return o;
+}
+/// A number in unit; lo..hi inclusive (NaN never passes); expected: the range error's text.
+inline OptionSpec realOpt(std::string name, std::string metavar, std::string unit, double lo, double hi,
+                          std::string dflt, std::string help, std::string expected = "") {
+  OptionSpec o;
+  o.name = std::move(name);
+  o.kind = OptionSpec::Kind::Real;
+  o.metavar = std::move(metavar);
+  o.unit = std::move(unit);
+  o.lo = lo;
+  o.hi = hi;
+  o.dflt = std::move(dflt);
+  o.help = std::move(help);
+  o.expected = std::move(expected);
+  return o;
+}
+inline OptionSpecs operator+(OptionSpecs a, const OptionSpecs& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+/// The --help text of a command: usage line, then one line per option (unit, range, default).
+inline std::string optionsHelp(const std::string& usage, const OptionSpecs& specs) {
+  std::string out = usage + "\noptions:\n";
+  std::size_t w = 0;
+  std::vector<std::string> heads;
+  for (const auto& o : specs) {
+    heads.push_back(o.name + (o.metavar.empty() ? "" : " " + o.metavar));
+    w = std::max(w, heads.back().size());
+  }
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const OptionSpec& o = specs[i];
+    std::string line = "  " + heads[i] + std::string(w - heads[i].size() + 2, ' ') + o.help;
+    std::string extra;
+    if (o.kind == OptionSpec::Kind::Integer || o.kind == OptionSpec::Kind::Real) extra = o.expectedText();
+    if (!o.dflt.empty()) extra += (extra.empty() ? "" : "; ") + std::string("default ") + o.dflt;
+    if (!extra.empty()) line += " (" + extra + ")";
+    out += line + "\n";
+  }
+  out += "  --help" + std::string(w > 4 ? w - 4 : 2, ' ') + "this text\n";
+  return out;
+}
+
 class Args {
  public:
+  /// specs: the command's declared options (the value kinds and ranges are checked here, for
+  /// every option given); usage: the first line of its --help text.
+  Args(const std::vector<std::string>& argv, const OptionSpecs& specs, const std::string& usage = "") : specs_(specs) {
+    std::set<std::string> valued, flags;
+    for (const auto& o : specs) (o.kind == OptionSpec::Kind::Flag ? flags : valued).insert(o.name);
+    for (const auto& a : argv)
+      if (a == "--help") throw HelpRequested{optionsHelp(usage, specs)};
+    parse(argv, valued, flags);
+    for (const auto& o : specs) {
+      if (!values_.count(o.name)) continue;
+      if (o.kind == OptionSpec::Kind::Integer) integer(o.name, 0);
+      if (o.kind == OptionSpec::Kind::Real) real(o.name, 0.0);
+    }
+  }
+  /// The declared option name, or nullptr.
+  const OptionSpec* spec(const std::string& n) const {
+    for (const auto& o : specs_)
+      if (o.name == n) return &o;
+    return nullptr;
+  }
+  /// The value of a declared integer option, range-checked (its default when not given).
+  long long integer(const std::string& n, long long dflt) const {
+    const OptionSpec* o = spec(n);
+    if (!o) return integer(n, dflt, std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
+    const long long lo = std::isfinite(o->lo) ? static_cast<long long>(o->lo) : std::numeric_limits<long long>::min();
+    const long long hi = std::isfinite(o->hi) ? static_cast<long long>(o->hi) : std::numeric_limits<long long>::max();
+    if (!values_.count(n)) return dflt;
+    const long long x = integer(n, dflt, std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
+    if (x < lo || x > hi) {
+      if (o->expected.empty() && o->unit.empty())
+        throw UsageError(n + ": expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                         values_.at(n));
+      throw UsageError(n + ": expected " + o->expectedText() + ", got " + values_.at(n));
+    }
+    return x;
+  }
+  /// The value of a declared number option, range-checked (NaN never passes); dflt when not given.
+  double real(const std::string& n, double dflt) const {
+    const double x = parseReal(n, dflt);
+    const OptionSpec* o = spec(n);
+    if (!o || !values_.count(n)) return x;
+    const bool ok = std::isfinite(x) && !(std::isfinite(o->lo) && x < o->lo) &&
+                    !(std::isfinite(o->hi) && (o->hiOpen ? x >= o->hi : x > o->hi));
+    if (!ok) throw UsageError(n + ": expected " + o->expectedText() + ", got " + values_.at(n));
+    return x;
+  }
+
   /// valued: options that take a value; flags: options without. positional: the rest.
   Args(const std::vector<std::string>& argv, const std::set<std::string>& valued, const std::set<std::string>& flags) {
+    parse(argv, valued, flags);
+  }
+
+ private:
+  void parse(const std::vector<std::string>& argv, const std::set<std::string>& valued,
+             const std::set<std::string>& flags) {
     for (std::size_t i = 0; i < argv.size(); ++i) {
       const std::string& a = argv[i];
       if (a.rfind("--", 0) == 0) {
@@ -50,6 +226,8 @@ class Args {
       }
     }
   }
+
+ public:
   bool has(const std::string& n) const { return values_.count(n) || flags_.count(n); }
   std::string get(const std::string& n, const std::string& dflt = "") const {
     auto it = values_.find(n);
@@ -70,7 +248,7 @@ class Args {
       throw UsageError(n + ": expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + v);
     return x;
   }
-  double real(const std::string& n, double dflt) const {
+  double parseReal(const std::string& n, double dflt) const {
     if (!values_.count(n)) return dflt;
     const std::string& v = values_.at(n);
     std::size_t pos = 0;
@@ -86,6 +264,7 @@ class Args {
   const std::vector<std::string>& positional() const { return positional_; }
 
  private:
+  OptionSpecs specs_;
   std::map<std::string, std::string> values_;
   std::set<std::string> flags_;
   std::vector<std::string> positional_;

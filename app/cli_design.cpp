@@ -8,6 +8,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_options.h"
 #include "cli_progress.h"
 #include "cli_scenario.h"
 #include "design.h"
@@ -27,10 +28,7 @@ std::vector<std::string> splitAxes(const std::string& s) {
 }  // namespace
 
 int cmdDesign(const std::vector<std::string>& args) {
-  Args a(args,
-         {"--preset", "--scenario", "--plan", "--seed", "--json", "--target", "--table", "--axes", "--max-rate",
-          "--max-accel", "--settle", "--max-duration", "--margin"},
-         {"--quiet"});
+  const Args a = argsFor(designCommand(), args);
   const Scenario sc = loadScenarioArgs(a);
   if (!a.has("--target")) throw UsageError("--target: expected the sigma to reach, e.g. --target alpha=1,1,3");
   DesignOptions opt;

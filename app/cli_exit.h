@@ -32,6 +32,9 @@ template <class Print, class F>
 int runMappedTo(Print&& print, const char* prog, const char* usage, F&& body) {
   try {
     return body();
+  } catch (const HelpRequested& h) {
+    std::fputs(h.text.c_str(), stdout);
+    return kExitOk;
   } catch (const UsageError& e) {
     print(std::string(prog) + ": " + jsonu::printable(e.what(), 4096) + "\n" + usage);
     return kExitUsage;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
+#include "cli_options.h"
 #include "cli_scenario.h"
 #include "error.h"
 #include "json_util.h"
@@ -20,11 +21,6 @@ namespace starcal::cli {
 
 namespace {
 using nlohmann::json;
-
-const std::set<std::string> kLogOptions = {"--imu",      "--stars",        "--sync",       "--preset",
-                                           "--scenario", "--plan",         "--imu-format", "--imu-columns",
-                                           "--imu-axes", "--star-columns", "--star-axes",  "--star-offset-ms",
-                                           "--out",      "--json",         "--target"};
 
 live::ImportOptions importOptions(const Args& a, const char* cmd) {
   if (!a.has("--imu") || !a.has("--stars"))
@@ -65,7 +61,7 @@ std::vector<ClockResidual> clockResiduals(const json& link) {
 }  // namespace
 
 int cmdImport(const std::vector<std::string>& args) {
-  Args a(args, kLogOptions, {"--quiet"});
+  const Args a = argsFor(importCommand(), args);
   if (!a.has("--out")) throw UsageError("import: --out session.scr is required");
   const Scenario sc = loadScenarioArgs(a);
   const live::ImportSummary s = live::importLogsToRecording(importOptions(a, "import"), sc, a.get("--out"));
@@ -76,7 +72,7 @@ int cmdImport(const std::vector<std::string>& args) {
 }
 
 int cmdCalibrate(const std::vector<std::string>& args) {
-  Args a(args, kLogOptions, {"--quiet"});
+  const Args a = argsFor(calibrateCommand(), args);
   const bool quiet = a.has("--quiet");
   const Scenario sc = loadScenarioArgs(a);
   live::ImportedSession imp = live::importLogs(importOptions(a, "calibrate"), sc);

@@ -19,11 +19,13 @@
 #include "cli_exit.h"
 #include "cli_import.h"
 #include "cli_live.h"
+#include "cli_options.h"
 #include "cli_progress.h"
 #include "cli_scenario.h"
 #include "cli_sky.h"
 #include "error.h"
 #include "json_util.h"
+#include "live_pipeline.h"
 #include "montecarlo.h"
 #include "scenario.h"
 #include "session.h"
@@ -49,8 +51,9 @@ const char* kUsage =
     "  observability (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
     "      [--target NAME=VALUE,...] [--compare-plan FILE | --without-segment N]\n"
     "                                            predicted sigma, rank, weak directions, checks, what-if\n"
-    "  scenario (--preset NAME | --scenario FILE) [--plan FILE] [--out FILE]\n"
-    "                                            print or save the resolved scenario JSON\n"
+    "  scenario (--preset NAME | --scenario FILE) [--plan FILE] [--out FILE] [--print-options]\n"
+    "                                            print or save the resolved scenario JSON; --print-options:\n"
+    "                                            every scenario and live option key, unit, range, default, value\n"
     "  stars (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
     "                                            catalogue stars seen during each dwell\n"
     "  design (--preset NAME | --scenario FILE) --target alpha=1,1,3[,eps=...,nabla=...]\n"
@@ -70,6 +73,7 @@ const char* kUsage =
     "  calibrate --imu F --stars F [--sync F] (--scenario F | --preset NAME) [--out F] [--json FILE]\n"
     "      [layout options as import] [--target NAME=VALUE,...] [--quiet]\n"
     "                                            calibrate from device logs directly\n"
+    "starcal-cli CMD --help: the options of CMD with their units, ranges and defaults\n"
     "run, live, replay and calibrate end with a verdict (PASS, FAIL, INCONCLUSIVE); FAIL exits 5\n"
     "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
 
@@ -87,8 +91,14 @@ int cmdPresets() {
 }
 
 int cmdScenario(const std::vector<std::string>& args) {
-  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out"}, {});
+  const Args a = cli::argsFor(cli::scenarioCommand(), args);
   const Scenario sc = loadScenarioArgs(a);
+  if (a.has("--print-options")) {
+    // Every declared key (core/options.h) with unit, range, default and the resolved value; the
+    // live options are those live and replay derive from this scenario.
+    std::printf("%s\n%s", sc.print().c_str(), live::LivePipeline::optionsFor(sc).print().c_str());
+    return 0;
+  }
   if (a.has("--out"))
     sc.save(a.get("--out"));
   else
@@ -97,8 +107,7 @@ int cmdScenario(const std::vector<std::string>& args) {
 }
 
 int cmdRun(const std::vector<std::string>& args) {
-  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--out", "--json", "--decimate", "--target"},
-         {"--quiet"});
+  const Args a = cli::argsFor(cli::runCommand(), args);
   const Scenario sc = loadScenarioArgs(a);
   VerdictOptions vo;
   vo.target = cli::sigmaTargetsArg(a);
@@ -161,13 +170,13 @@ int cmdRun(const std::vector<std::string>& args) {
 }
 
 int cmdMonteCarlo(const std::vector<std::string>& args) {
-  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--runs", "--threads", "--json", "--csv"}, {"--quiet"});
+  const Args a = cli::argsFor(cli::monteCarloCommand(), args);
   if (!a.has("--runs")) throw UsageError("montecarlo: --runs N is required");
   const Scenario sc = loadScenarioArgs(a);
   MonteCarloOptions opt;
-  opt.runs = static_cast<int>(a.integer("--runs", 100, 1, 1000000));
+  opt.runs = static_cast<int>(a.integer("--runs", 100));
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  opt.threads = static_cast<int>(a.integer("--threads", hw, 1, 256));
+  opt.threads = static_cast<int>(a.integer("--threads", hw));
   opt.seed = sc.seed;
   cli::ProgressLine prog(a.has("--quiet"));
   opt.progress = [&](int done, int total) {

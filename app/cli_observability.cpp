@@ -7,6 +7,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_options.h"
 #include "cli_scenario.h"
 #include "json_util.h"
 #include "observability.h"
@@ -16,9 +17,7 @@
 namespace starcal::cli {
 
 int cmdObservability(const std::vector<std::string>& args) {
-  Args a(args,
-         {"--preset", "--scenario", "--plan", "--seed", "--json", "--target", "--compare-plan", "--without-segment"},
-         {});
+  const Args a = argsFor(observabilityCommand(), args);
   const Scenario sc = loadScenarioArgs(a);
   ObservabilityOptions opt;
   // --target NAME=VALUE[,NAME=VALUE...] in reporting units, e.g. alpha_z=0.5

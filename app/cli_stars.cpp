@@ -7,6 +7,7 @@
 
 #include "cli_args.h"
 #include "cli_commands.h"
+#include "cli_options.h"
 #include "cli_scenario.h"
 #include "json_util.h"
 #include "scenario.h"
@@ -16,7 +17,7 @@
 namespace starcal::cli {
 
 int cmdStars(const std::vector<std::string>& args) {
-  Args a(args, {"--preset", "--scenario", "--plan", "--seed", "--json"}, {});
+  const Args a = argsFor(starsCommand(), args);
   const Scenario sc = loadScenarioArgs(a);
   const std::vector<sky::DwellStars> dwells = sky::starsPerDwell(sc);
   const sky::StarAvailability av = sky::assessStarAvailability(sc);

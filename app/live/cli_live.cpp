@@ -15,6 +15,7 @@
 
 #include "../cli_args.h"
 #include "../cli_exit.h"
+#include "../cli_options.h"
 #include "../cli_scenario.h"
 #include "design.h"
 #include "error.h"
@@ -167,26 +168,19 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
 }  // namespace
 
 int runLiveCommand(const std::vector<std::string>& args) {
-  Args a(args,
-         {"--listen", "--preset", "--scenario", "--plan", "--seed", "--record", "--duration", "--idle", "--json",
-          "--max-bridge", "--reorder-ms", "--target"},
-         {"--quiet", "--no-star-time-mapping"});
+  const Args a = argsFor(liveCommand(), args);
   if (!a.has("--listen"))
     throw UsageError("live: --listen URL is required (udp://:5600, tcp://HOST:PORT[?listen=1], serial:///dev/ttyUSB0)");
   const link::LinkUrl url = link::parseLinkUrl(a.get("--listen"));
   const Scenario sc = loadScenarioArgs(a);
   live::LiveOptions lo = LivePipeline::optionsFor(sc);
-  lo.maxBridgeSamples = static_cast<int>(a.integer("--max-bridge", lo.maxBridgeSamples, 0, 1000000));
-  const double reorderMs = a.real("--reorder-ms", 50.0);
-  if (!(reorderMs >= 0 && reorderMs <= 10000))
-    throw UsageError("--reorder-ms: expected 0 to 10000 ms, got " + a.get("--reorder-ms"));
+  // Ranges and defaults: liveCommand() (cli_options.h) and LiveOptions.
+  lo.maxBridgeSamples = static_cast<int>(a.integer("--max-bridge", lo.maxBridgeSamples));
+  const double reorderMs = a.real("--reorder-ms", static_cast<double>(lo.reorderWindowNs) * 1e-6);
   lo.reorderWindowNs = static_cast<std::int64_t>(reorderMs * 1e6);
   lo.mapStarTimes = !a.has("--no-star-time-mapping");
   const double duration = a.real("--duration", 0.0);
-  if (!(duration >= 0 && duration <= 1e7))
-    throw UsageError("--duration: expected 0 (no limit) to 1e7 s, got " + a.get("--duration"));
   const double idle = a.real("--idle", app::kDefaultIdleTimeoutS);
-  if (!(idle >= 0 && idle <= 1e6)) throw UsageError("--idle: expected 0 (no limit) to 1e6 s, got " + a.get("--idle"));
   lo.validate("live options");
   const bool quiet = a.has("--quiet");
   VerdictContext vc;
@@ -233,7 +227,7 @@ int runLiveCommand(const std::vector<std::string>& args) {
 }
 
 int runReplayCommand(const std::vector<std::string>& args) {
-  Args a(args, {"--json", "--target"}, {"--quiet"});
+  const Args a = argsFor(replayCommand(), args);
   if (a.positional().size() != 1) throw UsageError("replay: expected one recording FILE");
   VerdictContext vc;
   vc.target = sigmaTargetsArg(a);
