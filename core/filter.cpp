@@ -7,6 +7,18 @@
 
 namespace starcal {
 
+namespace {
+/// S^-1 of a symmetric positive definite 2x2 S in closed form; false when S is not positive
+/// definite. (Eigen's LLT solve of a 2x15 right-hand side goes through its blocked triangular
+/// solver, which costs more than the whole update around it.)
+inline bool inverse2(const Eigen::Matrix2d& S, Eigen::Matrix2d& Si) {
+  const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
+  if (!(S(0, 0) > 0.0) || !(det > 0.0)) return false;
+  Si << S(1, 1) / det, -S(0, 1) / det, -S(1, 0) / det, S(0, 0) / det;
+  return true;
+}
+}  // namespace
+
 CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) : site_(site), cfg_(cfg) {
   P_ = cfg.p0 ? *cfg.p0 : StateMat(cfg.p0Sigma.cwiseProduct(cfg.p0Sigma).asDiagonal());
   w_ie_n_ = earthRateN(site);
@@ -65,7 +77,11 @@ void CalibrationFilter::transition(Eigen::Matrix<double, 6, kNumStates>& phiTop,
   // Phi_'s rows 6-14 stay the identity's (set in the constructor): only the top rows are built.
   Phi_.topRows<6>().setIdentity();
   Phi_.topRows<6>() += G;
-  Phi_.topRows<6>().noalias() += 0.5 * G.leftCols<6>().lazyProduct(G);
+  // The second-order term G^2 / 2 only where it is kept: the phi and dV columns and the phi <- nabla
+  // block (G[phi, dV] G[dV, nabla]); the eps columns and the dV <- nabla block are replaced below
+  // and the alpha columns are zero.
+  Phi_.topLeftCorner<6, 6>().noalias() += 0.5 * G.leftCols<6>().lazyProduct(G.leftCols<6>());
+  Phi_.block<3, 3>(kPhi, kNabla).noalias() += 0.5 * G.block<3, 3>(kPhi, kDv).lazyProduct(G.block<3, 3>(kDv, kNabla));
   // The attitude-dependent blocks from exact sums over the IMU steps rather than the mean
   // attitude: phi <- eps is -int C dt, dV <- nabla is int C dt, dV <- eps is
   // -[f x] int (T - t) C dt (to second order).
@@ -200,17 +216,17 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
   for (int it = 0; it < 10; ++it) {
     const Mat2N HP0 = H.lazyProduct(P0);
     const Eigen::Matrix2d S = HP0.lazyProduct(H.transpose()) + R;
-    const Eigen::LLT<Eigen::Matrix2d> llt(S);
-    if (llt.info() != Eigen::Success) return info;
+    Eigen::Matrix2d Si;
+    if (!inverse2(S, Si)) return info;
     // Innovation about x_i: z_i = E (r_s - h(x_i)), linear term H (x0 - x_i).
     const Eigen::Vector2d nu = z - H * (x0 - xi);
     if (it == 0) {
       info.dof = 2;
-      info.nis = nu.dot(llt.solve(nu));
+      info.nis = nu.dot(Si * nu);
       info.innovation.head<2>() = nu;
       if (cfg_.gateChi2 > 0.0 && info.nis > cfg_.gateChi2) return info;
     }
-    const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(HP0).transpose();
+    const Eigen::Matrix<double, kNumStates, 2> K = HP0.transpose().lazyProduct(Si);  // S symmetric
     const StateVec xn = x0 + K * nu;
     // Converged when the attitude and installation parts move by less than 1e-9 rad (0.2 mas).
     const double step =
@@ -223,15 +239,15 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
     H = E * H3;
     z = E * (r_s - rp);
   }
-  // Covariance with the final linearisation (Joseph form).
+  // Covariance with the final linearisation (Joseph form, P+ = A - (A H^T - K R) K^T).
   const Mat2N HP0 = H.lazyProduct(P0);
   const Eigen::Matrix2d S = HP0.lazyProduct(H.transpose()) + R;
-  const Eigen::LLT<Eigen::Matrix2d> llt(S);
-  const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(HP0).transpose();
+  Eigen::Matrix2d Si;
+  if (!inverse2(S, Si)) return info;
+  const Eigen::Matrix<double, kNumStates, 2> K = HP0.transpose().lazyProduct(Si);
   const StateMat A = P0 - K.lazyProduct(HP0);
-  const Eigen::Matrix<double, kNumStates, 2> AHt = A.lazyProduct(H.transpose());
-  const Eigen::Matrix<double, kNumStates, 2> KR = K.lazyProduct(R);
-  P_ = A - AHt.lazyProduct(K.transpose()) + KR.lazyProduct(K.transpose());
+  const Eigen::Matrix<double, kNumStates, 2> B = A.lazyProduct(H.transpose()) - K.lazyProduct(R);
+  P_ = A - B.lazyProduct(K.transpose());
   symmetrize(P_);
   x_ = xi;
   info.accepted = true;
@@ -246,15 +262,18 @@ UpdateInfo CalibrationFilter::updateVelocity(const Vec3& v_n, const Vec3& v_ref,
   const Mat3 R = Mat3::Identity() * sigma * sigma;
   const Eigen::Matrix<double, 3, kNumStates> HP = P_.middleRows<3>(kDv);
   const Mat3 S = HP.middleCols<3>(kDv) + R;
+  // S is 3x3 symmetric: its closed-form inverse (the LLT checks it is positive definite).
   const Eigen::LLT<Mat3> llt(S);
   if (llt.info() != Eigen::Success) return info;
-  info.nis = nu.dot(llt.solve(nu));
+  const Mat3 Si = S.inverse();
+  info.nis = nu.dot(Si * nu);
   info.innovation = nu;
-  const Eigen::Matrix<double, kNumStates, 3> K = llt.solve(HP).transpose();
+  const Eigen::Matrix<double, kNumStates, 3> K = HP.transpose().lazyProduct(Si);
   x_ += K * nu;
+  // Joseph form with H = [0 I 0 0 0]: A = P - K HP, P+ = A - A H^T K^T + s^2 K K^T.
   const StateMat A = P_ - K.lazyProduct(HP);
-  const Eigen::Matrix<double, kNumStates, 3> AHt = A.middleCols<3>(kDv);
-  P_ = A - AHt.lazyProduct(K.transpose()) + (sigma * sigma) * K.lazyProduct(K.transpose());
+  const Eigen::Matrix<double, kNumStates, 3> B = A.middleCols<3>(kDv) - (sigma * sigma) * K;
+  P_ = A - B.lazyProduct(K.transpose());
   symmetrize(P_);
   info.accepted = true;
   return info;

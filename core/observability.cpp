@@ -88,12 +88,39 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
   return out;
 }
 
+/// P <- P - HP^T W over the lower triangle, mirrored: P stays exactly symmetric (the step needs
+/// no symmetrisation) and the product costs about half the full one.
+template <int M>
+inline void subtractSymmetric(StateMat& P, const Eigen::Matrix<double, M, kNumStates>& HP,
+                              const Eigen::Matrix<double, M, kNumStates>& W) {
+  for (int j = 0; j < kNumStates; ++j)
+    for (int i = j; i < kNumStates; ++i) {
+      double s = HP(0, i) * W(0, j);
+      for (int k = 1; k < M; ++k) s += HP(k, i) * W(k, j);
+      const double v = P(i, j) - s;
+      P(i, j) = v;
+      P(j, i) = v;
+    }
+}
+
+/// J <- J + A^T A on the lower triangle of J's leading N x N block (the eigen-analysis reads
+/// only the lower triangle, segmentReport mirrors it).
+template <int M, int N>
+inline void addGramLower(StateMat& J, const Eigen::Matrix<double, M, N>& A) {
+  for (int j = 0; j < N; ++j)
+    for (int i = j; i < N; ++i) {
+      double s = A(0, i) * A(0, j);
+      for (int k = 1; k < M; ++k) s += A(k, i) * A(k, j);
+      J(i, j) += s;
+    }
+}
+
 /// Covariance-only measurement updates for the prediction: the filter's updates (updateStar,
 /// Relinearized, and updateVelocity) at a zero error state, where the measurement equals its
 /// prediction, the Gauss-Newton loop stops after its first pass and x stays zero. What is left
 /// is P+ = P - (HP)^T S^-1 (HP) with the filter's R (star noise plus the second-order term);
 /// the filter's Joseph form gives the same P up to rounding (tst_observability checks 1e-9).
-/// The caller symmetrises P once per step.
+/// P is symmetric on entry and stays exactly symmetric (subtractSymmetric).
 /// H is non-zero only in its phi and alpha columns (Hphi, Ha), and the products use that.
 void predictStarUpdate(StateMat& P, const Eigen::Matrix<double, 2, 3>& Hphi, const Eigen::Matrix<double, 2, 3>& Ha,
                        double sx, double sy) {
@@ -112,14 +139,14 @@ void predictStarUpdate(StateMat& P, const Eigen::Matrix<double, 2, 3>& Hphi, con
   Si << S(1, 1), -S(0, 1), -S(1, 0), S(0, 0);
   Si /= det;
   const Eigen::Matrix<double, 2, kNumStates> W = Si * HP;
-  P.noalias() -= HP.transpose().lazyProduct(W);
+  subtractSymmetric<2>(P, HP, W);
 }
 
 void predictVelocityUpdate(StateMat& P, double sigma) {
   const Eigen::Matrix<double, 3, kNumStates> HP = P.middleRows<3>(kDv);
   const Mat3 S = HP.middleCols<3>(kDv) + Mat3::Identity() * sigma * sigma;
   const Eigen::Matrix<double, 3, kNumStates> W = S.inverse() * HP;
-  P.noalias() -= HP.transpose().lazyProduct(W);
+  subtractSymmetric<3>(P, HP, W);
 }
 
 int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
@@ -199,7 +226,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     s.degree = sigma0.cwiseQuotient(s.sigma);
     s.starSightings = sightings;
     if (!opt.segmentDetails) return s;
-    const StateMat Jn = D * J * D;
+    const StateMat Js = J.selfadjointView<Eigen::Lower>();  // J is kept as its lower triangle
+    const StateMat Jn = D * Js * D;
     Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()));
     s.eigenvalues = es.eigenvalues();
     s.rank = rankOf(es, opt.rankTolerance);
@@ -273,7 +301,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
           Eigen::Matrix<double, 2, kNumStates> HPsi;
           HPsi.leftCols<12>() = Hp.lazyProduct(A.topRows<3>());
           HPsi.rightCols<3>() = Ha;
-          J.noalias() += HPsi.transpose().lazyProduct(HPsi);
+          addGramLower<2, kNumStates>(J, HPsi);
         }
         const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
         predictStarUpdate(P, Hup, Hua, starNoiseX, starNoiseY);
@@ -286,11 +314,12 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
       nextVel += sc.zeroVelocityInterval;
       if (details) {
         const Eigen::Matrix<double, 3, 12> HPsi = A.middleRows<3>(kDv) / sc.zeroVelocitySigma;
-        J.topLeftCorner<12, 12>().noalias() += HPsi.transpose().lazyProduct(HPsi);
+        addGramLower<3, 12>(J, HPsi);
       }
       predictVelocityUpdate(P, sc.zeroVelocitySigma);
     }
-    symmetrize(P);
+    // P is exactly symmetric here: the propagation mirrors its blocks and the updates their
+    // lower triangles.
     if (opt.historyInterval > 0 && t >= nextCurve - 1e-9) pushCurve(t);
     while (segIdx < spans.size() && spans[segIdx].end <= t + 1e-9) {
       rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));

@@ -64,6 +64,9 @@ Simulator::Simulator(const Scenario& scIn, std::uint64_t seed, std::unique_ptr<S
   f_n_ = -gravityN(sc.site);
   C_n_e_ = dcmNE(sc.site);
   A0_ = earthAngleAtEpoch(sc.epochUtc);
+  // sigma sqrt(dt) per axis, the factor of each sample's normal (the same product as before).
+  arwScale_ = sc.imu.arw * std::sqrt(dt_);
+  vrwScale_ = sc.imu.vrw * std::sqrt(dt_);
   Rng rngTruth(Rng::deriveSeed(seed, 0));
   if (sc.truth == TruthMode::Fixed) {
     truth_.gyroBias = sc.imu.gyroBias;
@@ -88,18 +91,34 @@ bool Simulator::next(ImuSample& s) {
   const double ta = static_cast<double>(k_) * dt_;
   ++k_;
   t_ = static_cast<double>(k_) * dt_;
-  Mat3 M;
-  Vec3 rot;
-  traj_.integrate(ta, t_, M, rot);
-  const ImuConfig& imu = sc_.imu;
-  const double sq = std::sqrt(dt_);
   s.t = t_;
   s.dt = dt_;
-  s.dtheta = rot + M * w_ie_n_ + truth_.gyroBias * dt_;
-  s.dvel = M * f_n_ + truth_.accelBias * dt_;
+  // A sample inside a hold: M = h C0^T and no rotation, so the increments are h C0^T w_ie and
+  // h C0^T f with those two vectors taken once per hold (the general path below multiplies M).
+  const auto& pieces = traj_.pieces();
+  while (holdPiece_ < pieces.size() && ta >= pieces[holdPiece_].t1) ++holdPiece_;
+  const MotionPiece* hp = holdPiece_ < pieces.size() ? &pieces[holdPiece_] : nullptr;
+  if (hp && hp->rate0 == 0.0 && hp->accel == 0.0 && ta >= hp->t0 && t_ <= hp->t1) {
+    if (holdCached_ != holdPiece_) {
+      holdCached_ = holdPiece_;
+      holdW_ = hp->C0.transpose() * w_ie_n_;
+      holdF_ = hp->C0.transpose() * f_n_;
+    }
+    const double h = t_ - ta;
+    s.dtheta = h * holdW_ + truth_.gyroBias * dt_;
+    s.dvel = h * holdF_ + truth_.accelBias * dt_;
+  } else {
+    Mat3 M;
+    Vec3 rot;
+    traj_.integrate(ta, t_, M, rot);
+    s.dtheta = rot + M * w_ie_n_ + truth_.gyroBias * dt_;
+    s.dvel = M * f_n_ + truth_.accelBias * dt_;
+  }
+  // Noise in the draw order of one gyro and one accelerometer axis at a time; axes without
+  // noise draw nothing.
   for (int i = 0; i < 3; ++i) {
-    if (imu.arw[i] > 0) s.dtheta[i] += imu.arw[i] * sq * rngImu_.normal();
-    if (imu.vrw[i] > 0) s.dvel[i] += imu.vrw[i] * sq * rngImu_.normal();
+    if (arwScale_[i] > 0) s.dtheta[i] += arwScale_[i] * rngImu_.normal();
+    if (vrwScale_[i] > 0) s.dvel[i] += vrwScale_[i] * rngImu_.normal();
   }
   starDue_ = t_ >= nextStar_ - 0.5 * dt_;
   if (starDue_) nextStar_ += 1.0 / sc_.star.rateHz;

@@ -130,6 +130,10 @@ class Simulator {
   double nextStar_, nextVel_;
   bool starDue_ = false, velDue_ = false;
   Vec3 w_ie_n_, f_n_;
+  Vec3 arwScale_, vrwScale_;  ///< sigma sqrt(dt) of the IMU noise per axis
+  // The hold the samples are in: its piece index and C0^T w_ie, C0^T f (taken once per hold).
+  std::size_t holdPiece_ = 0, holdCached_ = static_cast<std::size_t>(-1);
+  Vec3 holdW_, holdF_;
   Mat3 C_n_e_;
   double A0_;
   std::vector<SkyStar> sky_;
