@@ -22,9 +22,8 @@ CalibrationEngine::CalibrationEngine(const EngineConfig& cfg)
 void CalibrationEngine::addImu(const ImuSample& s) {
   mech_.update(s.dtheta - eps_ * s.dt, s.dvel - nabla_ * s.dt, s.dt);
   // Mid-step attitude for the covariance sums (average of the two ends, orthogonal to 2nd order).
-  const Mat3 C1 = mech_.C_n_m();
-  const Mat3 Cmid = 0.5 * (prevC_ + C1);
-  prevC_ = C1;
+  const Mat3 Cmid = 0.5 * (prevC_ + mech_.C_n_m());
+  prevC_ = mech_.C_n_m();
   filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), s.dt);
   t_ = s.t;
   ++counters_.imuSamples;

@@ -17,6 +17,21 @@ inline bool inverse2(const Eigen::Matrix2d& S, Eigen::Matrix2d& Si) {
   Si << S(1, 1) / det, -S(0, 1) / det, -S(1, 0) / det, S(0, 0) / det;
   return true;
 }
+/// H P and H P H^T for a star row pair: H (starModel's rows projected) is zero outside its phi
+/// and alpha columns, so only those 6 columns enter.
+inline Eigen::Matrix<double, 2, kNumStates> starHP(const Eigen::Matrix<double, 2, kNumStates>& H, const StateMat& P) {
+  Eigen::Matrix<double, 2, kNumStates> HP = H.middleCols<3>(kPhi).lazyProduct(P.middleRows<3>(kPhi));
+  HP.noalias() += H.middleCols<3>(kAlpha).lazyProduct(P.middleRows<3>(kAlpha));
+  return HP;
+}
+template <typename Derived>
+inline Eigen::Matrix<double, Derived::RowsAtCompileTime, 2> timesStarHt(const Eigen::MatrixBase<Derived>& A,
+                                                                        const Eigen::Matrix<double, 2, kNumStates>& H) {
+  Eigen::Matrix<double, Derived::RowsAtCompileTime, 2> B =
+      A.template middleCols<3>(kPhi).lazyProduct(H.middleCols<3>(kPhi).transpose());
+  B.noalias() += A.template middleCols<3>(kAlpha).lazyProduct(H.middleCols<3>(kAlpha).transpose());
+  return B;
+}
 }  // namespace
 
 CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) : site_(site), cfg_(cfg) {
@@ -31,23 +46,29 @@ CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) 
   sQa_.setZero();
   sF_.setZero();
   sV_.setZero();
+  isoG_ = cfg.arw.x() == cfg.arw.y() && cfg.arw.y() == cfg.arw.z();
+  isoA_ = cfg.vrw.x() == cfg.vrw.y() && cfg.vrw.y() == cfg.vrw.z();
+  qg_ = cfg.arw.x() * cfg.arw.x();
+  qa_ = cfg.vrw.x() * cfg.vrw.x();
 }
 
 void CalibrationFilter::accumulate(const Mat3& C, const Vec3& f_n, const Vec3& v_n, double dt) {
   const double tMid = T_ + 0.5 * dt;
   sC_ += C * dt;
   sCt_ += C * (tMid * dt);
-  // C Q C^T: with equal noise on the three axes it is q I whatever the attitude.
+  // C Q C^T: with equal noise on the three axes it is q I whatever the attitude (isoG_, isoA_).
   auto addRotated = [&](Mat3& acc, const Vec3& sigma) {
-    if (sigma.x() == sigma.y() && sigma.y() == sigma.z()) {
-      acc.diagonal().array() += sigma.x() * sigma.x() * dt;
-    } else {
-      const Mat3 CQ = C * sigma.cwiseProduct(sigma).asDiagonal();
-      acc.noalias() += (CQ * C.transpose()) * dt;
-    }
+    const Mat3 CQ = C * sigma.cwiseProduct(sigma).asDiagonal();
+    acc.noalias() += (CQ * C.transpose()) * dt;
   };
-  addRotated(sQg_, cfg_.arw);
-  addRotated(sQa_, cfg_.vrw);
+  if (isoG_)
+    sQg_.diagonal().array() += qg_ * dt;
+  else
+    addRotated(sQg_, cfg_.arw);
+  if (isoA_)
+    sQa_.diagonal().array() += qa_ * dt;
+  else
+    addRotated(sQa_, cfg_.vrw);
   sF_ += f_n * dt;
   sV_ += v_n * dt;
   T_ += dt;
@@ -214,8 +235,8 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
   const StateMat P0 = P_;
   UpdateInfo info;
   for (int it = 0; it < 10; ++it) {
-    const Mat2N HP0 = H.lazyProduct(P0);
-    const Eigen::Matrix2d S = HP0.lazyProduct(H.transpose()) + R;
+    const Mat2N HP0 = starHP(H, P0);
+    const Eigen::Matrix2d S = timesStarHt(HP0, H) + R;
     Eigen::Matrix2d Si;
     if (!inverse2(S, Si)) return info;
     // Innovation about x_i: z_i = E (r_s - h(x_i)), linear term H (x0 - x_i).
@@ -240,13 +261,13 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
     z = E * (r_s - rp);
   }
   // Covariance with the final linearisation (Joseph form, P+ = A - (A H^T - K R) K^T).
-  const Mat2N HP0 = H.lazyProduct(P0);
-  const Eigen::Matrix2d S = HP0.lazyProduct(H.transpose()) + R;
+  const Mat2N HP0 = starHP(H, P0);
+  const Eigen::Matrix2d S = timesStarHt(HP0, H) + R;
   Eigen::Matrix2d Si;
   if (!inverse2(S, Si)) return info;
   const Eigen::Matrix<double, kNumStates, 2> K = HP0.transpose().lazyProduct(Si);
   const StateMat A = P0 - K.lazyProduct(HP0);
-  const Eigen::Matrix<double, kNumStates, 2> B = A.lazyProduct(H.transpose()) - K.lazyProduct(R);
+  const Eigen::Matrix<double, kNumStates, 2> B = timesStarHt(A, H) - K.lazyProduct(R);
   P_ = A - B.lazyProduct(K.transpose());
   symmetrize(P_);
   x_ = xi;

@@ -124,6 +124,8 @@ class CalibrationFilter {
   double T_ = 0.0;
   Mat3 sC_, sCt_, sQg_, sQa_;
   Vec3 sF_, sV_;
+  bool isoG_ = false, isoA_ = false;  ///< the same ARW (VRW) on every axis: C Q C^T = q I
+  double qg_ = 0.0, qa_ = 0.0;        ///< that q, per second
 };
 
 }  // namespace starcal

@@ -93,14 +93,18 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
 template <int M>
 inline void subtractSymmetric(StateMat& P, const Eigen::Matrix<double, M, kNumStates>& HP,
                               const Eigen::Matrix<double, M, kNumStates>& W) {
-  for (int j = 0; j < kNumStates; ++j)
-    for (int i = j; i < kNumStates; ++i) {
-      double s = HP(0, i) * W(0, j);
-      for (int k = 1; k < M; ++k) s += HP(k, i) * W(k, j);
-      const double v = P(i, j) - s;
-      P(i, j) = v;
-      P(j, i) = v;
+  // Column by column as axpys over contiguous memory (HP transposed once), then the mirror.
+  const Eigen::Matrix<double, kNumStates, M> HPt = HP.transpose();
+  for (int j = 0; j < kNumStates; ++j) {
+    double* pj = &P(0, j);
+    for (int k = 0; k < M; ++k) {
+      const double w = W(k, j);
+      const double* h = &HPt(0, k);
+      for (int i = j; i < kNumStates; ++i) pj[i] -= h[i] * w;
     }
+  }
+  for (int j = 0; j < kNumStates; ++j)
+    for (int i = j + 1; i < kNumStates; ++i) P(j, i) = P(i, j);
 }
 
 /// J <- J + A^T A on the lower triangle of J's leading N x N block (the eigen-analysis reads
