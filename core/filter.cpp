@@ -7,6 +7,33 @@
 
 namespace starcal {
 
+namespace {
+/// S^-1 of a symmetric positive definite 2x2 S in closed form; false when S is not positive
+/// definite. (Eigen's LLT solve of a 2x15 right-hand side goes through its blocked triangular
+/// solver, which costs more than the whole update around it.)
+inline bool inverse2(const Eigen::Matrix2d& S, Eigen::Matrix2d& Si) {
+  const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
+  if (!(S(0, 0) > 0.0) || !(det > 0.0)) return false;
+  Si << S(1, 1) / det, -S(0, 1) / det, -S(1, 0) / det, S(0, 0) / det;
+  return true;
+}
+/// H P and H P H^T for a star row pair: H (starModel's rows projected) is zero outside its phi
+/// and alpha columns, so only those 6 columns enter.
+inline Eigen::Matrix<double, 2, kNumStates> starHP(const Eigen::Matrix<double, 2, kNumStates>& H, const StateMat& P) {
+  Eigen::Matrix<double, 2, kNumStates> HP = H.middleCols<3>(kPhi).lazyProduct(P.middleRows<3>(kPhi));
+  HP.noalias() += H.middleCols<3>(kAlpha).lazyProduct(P.middleRows<3>(kAlpha));
+  return HP;
+}
+template <typename Derived>
+inline Eigen::Matrix<double, Derived::RowsAtCompileTime, 2> timesStarHt(const Eigen::MatrixBase<Derived>& A,
+                                                                        const Eigen::Matrix<double, 2, kNumStates>& H) {
+  Eigen::Matrix<double, Derived::RowsAtCompileTime, 2> B =
+      A.template middleCols<3>(kPhi).lazyProduct(H.middleCols<3>(kPhi).transpose());
+  B.noalias() += A.template middleCols<3>(kAlpha).lazyProduct(H.middleCols<3>(kAlpha).transpose());
+  return B;
+}
+}  // namespace
+
 CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) : site_(site), cfg_(cfg) {
   P_ = cfg.p0 ? *cfg.p0 : StateMat(cfg.p0Sigma.cwiseProduct(cfg.p0Sigma).asDiagonal());
   w_ie_n_ = earthRateN(site);
@@ -19,23 +46,29 @@ CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) 
   sQa_.setZero();
   sF_.setZero();
   sV_.setZero();
+  isoG_ = cfg.arw.x() == cfg.arw.y() && cfg.arw.y() == cfg.arw.z();
+  isoA_ = cfg.vrw.x() == cfg.vrw.y() && cfg.vrw.y() == cfg.vrw.z();
+  qg_ = cfg.arw.x() * cfg.arw.x();
+  qa_ = cfg.vrw.x() * cfg.vrw.x();
 }
 
 void CalibrationFilter::accumulate(const Mat3& C, const Vec3& f_n, const Vec3& v_n, double dt) {
   const double tMid = T_ + 0.5 * dt;
   sC_ += C * dt;
   sCt_ += C * (tMid * dt);
-  // C Q C^T: with equal noise on the three axes it is q I whatever the attitude.
+  // C Q C^T: with equal noise on the three axes it is q I whatever the attitude (isoG_, isoA_).
   auto addRotated = [&](Mat3& acc, const Vec3& sigma) {
-    if (sigma.x() == sigma.y() && sigma.y() == sigma.z()) {
-      acc.diagonal().array() += sigma.x() * sigma.x() * dt;
-    } else {
-      const Mat3 CQ = C * sigma.cwiseProduct(sigma).asDiagonal();
-      acc.noalias() += (CQ * C.transpose()) * dt;
-    }
+    const Mat3 CQ = C * sigma.cwiseProduct(sigma).asDiagonal();
+    acc.noalias() += (CQ * C.transpose()) * dt;
   };
-  addRotated(sQg_, cfg_.arw);
-  addRotated(sQa_, cfg_.vrw);
+  if (isoG_)
+    sQg_.diagonal().array() += qg_ * dt;
+  else
+    addRotated(sQg_, cfg_.arw);
+  if (isoA_)
+    sQa_.diagonal().array() += qa_ * dt;
+  else
+    addRotated(sQa_, cfg_.vrw);
   sF_ += f_n * dt;
   sV_ += v_n * dt;
   T_ += dt;
@@ -65,7 +98,11 @@ void CalibrationFilter::transition(Eigen::Matrix<double, 6, kNumStates>& phiTop,
   // Phi_'s rows 6-14 stay the identity's (set in the constructor): only the top rows are built.
   Phi_.topRows<6>().setIdentity();
   Phi_.topRows<6>() += G;
-  Phi_.topRows<6>().noalias() += 0.5 * G.leftCols<6>().lazyProduct(G);
+  // The second-order term G^2 / 2 only where it is kept: the phi and dV columns and the phi <- nabla
+  // block (G[phi, dV] G[dV, nabla]); the eps columns and the dV <- nabla block are replaced below
+  // and the alpha columns are zero.
+  Phi_.topLeftCorner<6, 6>().noalias() += 0.5 * G.leftCols<6>().lazyProduct(G.leftCols<6>());
+  Phi_.block<3, 3>(kPhi, kNabla).noalias() += 0.5 * G.block<3, 3>(kPhi, kDv).lazyProduct(G.block<3, 3>(kDv, kNabla));
   // The attitude-dependent blocks from exact sums over the IMU steps rather than the mean
   // attitude: phi <- eps is -int C dt, dV <- nabla is int C dt, dV <- eps is
   // -[f x] int (T - t) C dt (to second order).
@@ -198,19 +235,19 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
   const StateMat P0 = P_;
   UpdateInfo info;
   for (int it = 0; it < 10; ++it) {
-    const Mat2N HP0 = H.lazyProduct(P0);
-    const Eigen::Matrix2d S = HP0.lazyProduct(H.transpose()) + R;
-    const Eigen::LLT<Eigen::Matrix2d> llt(S);
-    if (llt.info() != Eigen::Success) return info;
+    const Mat2N HP0 = starHP(H, P0);
+    const Eigen::Matrix2d S = timesStarHt(HP0, H) + R;
+    Eigen::Matrix2d Si;
+    if (!inverse2(S, Si)) return info;
     // Innovation about x_i: z_i = E (r_s - h(x_i)), linear term H (x0 - x_i).
     const Eigen::Vector2d nu = z - H * (x0 - xi);
     if (it == 0) {
       info.dof = 2;
-      info.nis = nu.dot(llt.solve(nu));
+      info.nis = nu.dot(Si * nu);
       info.innovation.head<2>() = nu;
       if (cfg_.gateChi2 > 0.0 && info.nis > cfg_.gateChi2) return info;
     }
-    const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(HP0).transpose();
+    const Eigen::Matrix<double, kNumStates, 2> K = HP0.transpose().lazyProduct(Si);  // S symmetric
     const StateVec xn = x0 + K * nu;
     // Converged when the attitude and installation parts move by less than 1e-9 rad (0.2 mas).
     const double step =
@@ -223,15 +260,15 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
     H = E * H3;
     z = E * (r_s - rp);
   }
-  // Covariance with the final linearisation (Joseph form).
-  const Mat2N HP0 = H.lazyProduct(P0);
-  const Eigen::Matrix2d S = HP0.lazyProduct(H.transpose()) + R;
-  const Eigen::LLT<Eigen::Matrix2d> llt(S);
-  const Eigen::Matrix<double, kNumStates, 2> K = llt.solve(HP0).transpose();
+  // Covariance with the final linearisation (Joseph form, P+ = A - (A H^T - K R) K^T).
+  const Mat2N HP0 = starHP(H, P0);
+  const Eigen::Matrix2d S = timesStarHt(HP0, H) + R;
+  Eigen::Matrix2d Si;
+  if (!inverse2(S, Si)) return info;
+  const Eigen::Matrix<double, kNumStates, 2> K = HP0.transpose().lazyProduct(Si);
   const StateMat A = P0 - K.lazyProduct(HP0);
-  const Eigen::Matrix<double, kNumStates, 2> AHt = A.lazyProduct(H.transpose());
-  const Eigen::Matrix<double, kNumStates, 2> KR = K.lazyProduct(R);
-  P_ = A - AHt.lazyProduct(K.transpose()) + KR.lazyProduct(K.transpose());
+  const Eigen::Matrix<double, kNumStates, 2> B = timesStarHt(A, H) - K.lazyProduct(R);
+  P_ = A - B.lazyProduct(K.transpose());
   symmetrize(P_);
   x_ = xi;
   info.accepted = true;
@@ -246,15 +283,18 @@ UpdateInfo CalibrationFilter::updateVelocity(const Vec3& v_n, const Vec3& v_ref,
   const Mat3 R = Mat3::Identity() * sigma * sigma;
   const Eigen::Matrix<double, 3, kNumStates> HP = P_.middleRows<3>(kDv);
   const Mat3 S = HP.middleCols<3>(kDv) + R;
+  // S is 3x3 symmetric: its closed-form inverse (the LLT checks it is positive definite).
   const Eigen::LLT<Mat3> llt(S);
   if (llt.info() != Eigen::Success) return info;
-  info.nis = nu.dot(llt.solve(nu));
+  const Mat3 Si = S.inverse();
+  info.nis = nu.dot(Si * nu);
   info.innovation = nu;
-  const Eigen::Matrix<double, kNumStates, 3> K = llt.solve(HP).transpose();
+  const Eigen::Matrix<double, kNumStates, 3> K = HP.transpose().lazyProduct(Si);
   x_ += K * nu;
+  // Joseph form with H = [0 I 0 0 0]: A = P - K HP, P+ = A - A H^T K^T + s^2 K K^T.
   const StateMat A = P_ - K.lazyProduct(HP);
-  const Eigen::Matrix<double, kNumStates, 3> AHt = A.middleCols<3>(kDv);
-  P_ = A - AHt.lazyProduct(K.transpose()) + (sigma * sigma) * K.lazyProduct(K.transpose());
+  const Eigen::Matrix<double, kNumStates, 3> B = A.middleCols<3>(kDv) - (sigma * sigma) * K;
+  P_ = A - B.lazyProduct(K.transpose());
   symmetrize(P_);
   info.accepted = true;
   return info;
