@@ -100,7 +100,11 @@ void LiveOptions::validate(const std::string& w) const {
 }
 
 LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs)
-    : opt_(opt), refs_(std::move(refs)) {
+    : opt_(opt),
+      refs_(std::move(refs)),
+      sources_(opt.timeSync, [this](StatusEvent::Severity sev, const std::string& code, const std::string& text) {
+        status(sev, code, text);
+      }) {
   dec_.setCallback([this](const lk::Frame& f) { decoded_.push_back(f); });
   nextVel_ = opt_.zeroVelocityInterval;
 }
@@ -263,8 +267,7 @@ void LiveSession::onFrame(lk::Frame& f) {
     ++c_.time_base_splits;
     // The source's clock restarted or stepped: its relation to TAI holds again only from the
     // next TIME_SYNC pair (a split of the TIME_SYNC stream itself resets the fit, onTimeSync).
-    if (h.type != static_cast<std::uint8_t>(lk::MsgType::TimeSync))
-      if (auto it = syncs_.find(h.source_id); it != syncs_.end() && it->second.fit.ready()) it->second.suspended = true;
+    if (h.type != static_cast<std::uint8_t>(lk::MsgType::TimeSync)) sources_.suspend(h.source_id);
   }
 
   switch (static_cast<lk::MsgType>(h.type)) {
@@ -333,7 +336,7 @@ void LiveSession::onFrame(lk::Frame& f) {
       PendingStars ps{t, sl, std::nullopt, std::nullopt};
       if (att) ps.attitude = *att;
       std::int64_t tai = 0;
-      if (toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
+      if (sources_.toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
       auto it = std::upper_bound(stars_.begin(), stars_.end(), t,
                                  [](std::int64_t a, const PendingStars& b) { return a < b.t_ns; });
       starsPending_ += ps.list.stars.size();
@@ -390,7 +393,7 @@ void LiveSession::onFrame(lk::Frame& f) {
     }
     case lk::MsgType::TimeSync:
       ++c_.time_sync_frames;
-      onTimeSync(h, v, std::get<lk::TimeSync>(f.message));
+      sources_.onTimeSync(h, v, std::get<lk::TimeSync>(f.message));
       break;
     default: break;
   }
@@ -421,112 +424,6 @@ std::int64_t LiveSession::mapTime(const lk::FrameHeader& h, const lk::Verdict& v
   return tsub(h.tov_ns, sc.offset_ns);
 }
 
-void LiveSession::syncWarning(SourceSync& s, const std::string& code, const std::string& text) {
-  ++s.warnings;
-  status(StatusEvent::Severity::Warning, code, text);
-}
-
-void LiveSession::onTimeSync(const lk::FrameHeader& h, const lk::Verdict& v, const lk::TimeSync& ts) {
-  auto [it, inserted] = syncs_.try_emplace(h.source_id, SourceSync{ClockFit(opt_.timeSync)});
-  SourceSync& s = it->second;
-  char buf[256];
-  if (!inserted && v.splitsTimeBase() && v.seq != lk::SeqEvent::First && s.fit.ready()) {
-    s.fit.reset();
-    ++s.resets;
-    std::snprintf(buf, sizeof buf,
-                  "source %u: clock relation to TAI reset (%s); re-established from the next TIME_SYNC pairs",
-                  h.source_id,
-                  v.seq == lk::SeqEvent::Reboot                ? "device reboot"
-                  : v.seq == lk::SeqEvent::Restart             ? "counter restart"
-                  : v.clock == lk::ClockEvent::TimeBaseChanged ? "time-base change"
-                                                               : "clock step");
-    syncWarning(s, "time_sync_reset", buf);
-  }
-  s.timeBase = h.time_base;
-  s.reference = ts.reference;
-  s.accuracyNs = ts.accuracy_ns;
-  s.taiMinusUtc = ts.tai_minus_utc_s;
-  s.suspended = false;
-  ++s.pairs;
-  const PairResult r = s.fit.add(ts);
-  if (r.kind == PairResult::Kind::Outlier) {
-    ++s.outliers;
-    std::snprintf(
-        buf, sizeof buf,
-        "source %u: TIME_SYNC pair (PPS %u) disagrees with the clock fit by %.3f us (tolerance %.3f us): not used",
-        h.source_id, ts.pps_counter, r.residualNs * 1e-3, r.toleranceNs * 1e-3);
-    syncWarning(s, "time_sync_outlier", buf);
-  } else if (r.kind == PairResult::Kind::Restarted) {
-    ++s.outliers;
-    ++s.restarts;
-    std::snprintf(
-        buf, sizeof buf,
-        "source %u: %d consecutive TIME_SYNC pairs agree with each other but not with the clock fit (by %.6f s): "
-        "the clock relation changed without an announced step; fit restarted from them",
-        h.source_id, opt_.timeSync.restartAfterOutliers, r.residualNs * 1e-9);
-    syncWarning(s, "time_sync_reset", buf);
-  }
-  if (r.leapMismatch) {
-    ++s.leapMismatches;
-    if (!s.leapWarned || s.leapWarnedValue != ts.tai_minus_utc_s) {
-      s.leapWarned = true;
-      s.leapWarnedValue = ts.tai_minus_utc_s;
-      std::snprintf(buf, sizeof buf,
-                    "source %u: device says TAI-UTC = %d s, the leap-second table (ERFA) says %d s at that date",
-                    h.source_id, ts.tai_minus_utc_s, r.tableTaiMinusUtc);
-      syncWarning(s, "leap_seconds", buf);
-    }
-  }
-  if (r.leapTableDubious && !s.dubiousWarned) {
-    s.dubiousWarned = true;
-    std::snprintf(buf, sizeof buf,
-                  "source %u: the date of its TIME_SYNC is past the reliable range of ERFA's leap-second table: "
-                  "check that no leap second was announced since",
-                  h.source_id);
-    status(StatusEvent::Severity::Info, "leap_second_table", buf);
-  }
-}
-
-const LiveSession::SourceSync* LiveSession::usableSync(std::uint8_t source, std::uint8_t timeBase) const {
-  const auto it = syncs_.find(source);
-  if (it == syncs_.end()) return nullptr;
-  const SourceSync& s = it->second;
-  // The pairs relate the clock of their header's time base; a disagreeing newest pair or a
-  // split data stream pauses the relation until the next pair settles it.
-  if (!s.fit.ready() || s.suspended || s.fit.pendingOutliers() > 0 || s.timeBase != timeBase) return nullptr;
-  return &s;
-}
-
-bool LiveSession::toTai(std::uint8_t source, std::uint8_t tb, std::int64_t tov, std::int64_t& tai) const {
-  if (tb == lk::time_base::kTai) {
-    tai = tov;
-    return true;
-  }
-  if (tb == lk::time_base::kGps) {
-    tai = tov + kGpsToTaiNs;
-    return true;
-  }
-  const SourceSync* s = usableSync(source, tb);
-  if (!s) return false;
-  tai = s->fit.toTai(tov);
-  return true;
-}
-
-bool LiveSession::fromTai(std::uint8_t source, std::uint8_t tb, std::int64_t tai, std::int64_t& tov) const {
-  if (tb == lk::time_base::kTai) {
-    tov = tai;
-    return true;
-  }
-  if (tb == lk::time_base::kGps) {
-    tov = tai - kGpsToTaiNs;
-    return true;
-  }
-  const SourceSync* s = usableSync(source, tb);
-  if (!s) return false;
-  tov = s->fit.toDevice(tai);
-  return true;
-}
-
 bool LiveSession::mapStarTime(const lk::FrameHeader& h, std::int64_t& t, bool& unsynced) {
   unsynced = false;
   if (!haveImuSource_ || h.source_id == imuSource_) return false;  // one device, one clock
@@ -544,7 +441,8 @@ bool LiveSession::mapStarTime(const lk::FrameHeader& h, std::int64_t& t, bool& u
     return false;
   }
   std::int64_t tai = 0, imuTov = 0;
-  if (haveSample_ && toTai(src, h.time_base, h.tov_ns, tai) && fromTai(imuSource_, imuTimeBase_, tai, imuTov)) {
+  if (haveSample_ && sources_.toTai(src, h.time_base, h.tov_ns, tai) &&
+      sources_.fromTai(imuSource_, imuTimeBase_, tai, imuTov)) {
     t = tsub(imuTov, imuOffset_);
     starSourceMapped_[src] = true;
     starOutageWarned_[src] = false;
@@ -579,27 +477,6 @@ bool LiveSession::mapStarTime(const lk::FrameHeader& h, std::int64_t& t, bool& u
 }
 
 json LiveSession::timeSyncJson() const {
-  json sources = json::array();
-  for (const auto& [id, s] : syncs_) {
-    json e = {{"source", id},
-              {"time_base", s.timeBase},
-              {"pairs", s.pairs},
-              {"pairs_in_fit", s.fit.size()},
-              {"fitted", s.fit.ready()},
-              {"drift_ppm", s.fit.rateErrorPpm()},
-              {"residual_rms_ns", s.fit.residualRmsNs()},
-              {"reference", timeReferenceName(s.reference)},
-              {"tai_minus_utc_s", s.taiMinusUtc},
-              {"outliers", s.outliers},
-              {"restarts", s.restarts},
-              {"resets", s.resets},
-              {"leap_second_mismatches", s.leapMismatches},
-              {"warnings", s.warnings}};
-    e["a_ns"] = s.fit.ready() ? json(s.fit.offsetNs()) : json(nullptr);
-    e["at_device_ns"] = s.fit.ready() ? json(s.fit.referenceDeviceNs()) : json(nullptr);
-    e["accuracy_ns"] = s.accuracyNs == 0xFFFFFFFFu ? json(nullptr) : json(s.accuracyNs);
-    sources.push_back(e);
-  }
   std::string mode = "one_source";
   if (!starSourceMapped_.empty() || !sharedClockWarned_.empty())
     mode = c_.star_frames_mapped > 0 ? "tai" : "shared_clock";
@@ -607,7 +484,7 @@ json LiveSession::timeSyncJson() const {
             {"map_star_times", opt_.mapStarTimes},
             {"star_frames_mapped", c_.star_frames_mapped},
             {"star_frames_unsynced", c_.star_frames_unsynced},
-            {"sources", sources}};
+            {"sources", sources_.sourcesJson()}};
   j["imu_source"] = haveImuSource_ ? json(imuSource_) : json(nullptr);
   return j;
 }
@@ -720,8 +597,8 @@ void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
     // dt on the TAI scale when the IMU clock is fitted to TAI (a clock r ppm fast counts r ppm
     // too many ns); engine time stays on the device clock, as star times are mapped onto it.
     double dt = static_cast<double>(eng - lastEng_) * 1e-9;
-    if (const SourceSync* ss = haveImuSource_ ? usableSync(imuSource_, imuTimeBase_) : nullptr) {
-      dt /= 1.0 + ss->fit.rateErrorPpm() * 1e-6;
+    if (const ClockFit* fit = haveImuSource_ ? sources_.usable(imuSource_, imuTimeBase_) : nullptr) {
+      dt /= 1.0 + fit->rateErrorPpm() * 1e-6;
       ++c_.imu_samples_tai_rate;
     }
     ImuSample s{static_cast<double>(eng) * 1e-9, dt, w.dtheta_m, w.dvel_m};

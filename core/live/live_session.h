@@ -39,6 +39,7 @@
 #include "link_health.h"
 #include "live_counters.h"
 #include "live_events.h"
+#include "source_clocks.h"
 #include "star_reference.h"
 #include "time_sync.h"
 
@@ -122,18 +123,7 @@ class LiveSession : public DataSource {
     std::int64_t t_ns;
     link::SimTruth truth;
   };
-  /// One source's clock against TAI.
-  struct SourceSync {
-    ClockFit fit;
-    std::uint64_t pairs = 0, outliers = 0, restarts = 0, resets = 0, leapMismatches = 0, warnings = 0;
-    std::uint8_t timeBase = 0;  // header time base of its TIME_SYNC frames (the clock device_ns is on)
-    std::uint8_t reference = 0;
-    std::uint32_t accuracyNs = 0xFFFFFFFFu;
-    std::int8_t taiMinusUtc = 0;
-    bool suspended = false;  // a data stream of the source split: wait for the next pair
-    bool leapWarned = false, dubiousWarned = false;
-    std::int8_t leapWarnedValue = 0;
-  };
+
   struct StreamClock {
     std::int64_t offset_ns = 0;  // engine ns = tov - offset
     double period_ns = 0.0;      // last settled period before a split
@@ -153,12 +143,6 @@ class LiveSession : public DataSource {
   void status(StatusEvent::Severity sev, const std::string& code, const std::string& text);
   void stop(const std::string& reason);
   std::int64_t mapTime(const link::FrameHeader& h, const link::Verdict& v);
-  void onTimeSync(const link::FrameHeader& h, const link::Verdict& v, const link::TimeSync& ts);
-  void syncWarning(SourceSync& s, const std::string& code, const std::string& text);
-  /// TAI of time tov on the clock of (source, time base); false when not related to TAI.
-  bool toTai(std::uint8_t source, std::uint8_t timeBase, std::int64_t tov, std::int64_t& tai) const;
-  bool fromTai(std::uint8_t source, std::uint8_t timeBase, std::int64_t tai, std::int64_t& tov) const;
-  const SourceSync* usableSync(std::uint8_t source, std::uint8_t timeBase) const;
   /// How star frames of source src get their engine time: true when through TAI (t set), false
   /// when the caller uses the shared-clock mapping; unsynced set when the frame must be dropped.
   bool mapStarTime(const link::FrameHeader& h, std::int64_t& t, bool& unsynced);
@@ -166,6 +150,7 @@ class LiveSession : public DataSource {
 
   LiveOptions opt_;
   std::unique_ptr<StarReferenceProvider> refs_;
+  SourceClocks sources_;  // each source's clock against TAI
   link::FrameDecoder dec_;
   link::LinkHealth health_;
   std::vector<link::Frame> decoded_;
@@ -186,7 +171,6 @@ class LiveSession : public DataSource {
   double lastT_ = 0.0;
   double nextVel_ = 0.0;
   std::map<link::StreamKey, StreamClock> clocks_;
-  std::map<std::uint8_t, SourceSync> syncs_;
   bool haveImuSource_ = false;
   std::uint8_t imuSource_ = 0, imuTimeBase_ = 0;
   std::map<std::uint8_t, bool> starSourceMapped_;   // star source -> has been mapped through TAI
