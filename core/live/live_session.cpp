@@ -102,7 +102,9 @@ void LiveOptions::validate(const std::string& w) const {
 LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs)
     : opt_(opt),
       refs_(std::move(refs)),
-      sources_(opt.timeSync, [this](StatusEvent::Severity sev, const std::string& code, const std::string& text) {
+      sources_(opt.timeSync, [this](StatusEvent::Severity sev, const std::string& code,
+                                    const std::string& text) { status(sev, code, text); }),
+      streams_(opt.mapStarTimes, [this](StatusEvent::Severity sev, const std::string& code, const std::string& text) {
         status(sev, code, text);
       }) {
   dec_.setCallback([this](const lk::Frame& f) { decoded_.push_back(f); });
@@ -147,6 +149,8 @@ void LiveSession::finish() {
   releaseImu(true);
   finished_ = true;
 }
+
+ImuClock LiveSession::imuClock() const { return {haveImuSource_, imuSource_, imuTimeBase_, haveSample_, imuOffset_}; }
 
 bool LiveSession::next(Event& out) {
   if (out_.empty()) return false;
@@ -313,12 +317,13 @@ void LiveSession::onFrame(lk::Frame& f) {
         ++c_.star_frames_stale;  // no IMU time to relate it to yet
         break;
       }
-      std::int64_t t = mapTime(h, v);
-      bool unsynced = false;
+      std::int64_t t = streams_.mapTime(h, v, imuOffset_);
       std::int64_t viaTai = 0;
-      if (mapStarTime(h, viaTai, unsynced)) {
+      const StreamClocks::StarTime how = streams_.mapStarTime(h, imuClock(), sources_, viaTai);
+      if (how == StreamClocks::StarTime::ViaTai) {
         t = viaTai;
-      } else if (unsynced) {
+        ++c_.star_frames_mapped;
+      } else if (how == StreamClocks::StarTime::Unsynced) {
         ++c_.star_frames_unsynced;
         break;
       }
@@ -362,7 +367,7 @@ void LiveSession::onFrame(lk::Frame& f) {
     case lk::MsgType::SimTruth: {
       ++c_.truth_frames;
       if (!haveSample_ && h.time_base != lk::time_base::kSimulation) break;
-      const std::int64_t t = mapTime(h, v);
+      const std::int64_t t = streams_.mapTime(h, v, imuOffset_);
       auto it = std::upper_bound(truth_.begin(), truth_.end(), t,
                                  [](std::int64_t a, const PendingTruth& b) { return a < b.t_ns; });
       truth_.insert(it, PendingTruth{t, std::get<lk::SimTruth>(f.message)});
@@ -398,88 +403,12 @@ void LiveSession::onFrame(lk::Frame& f) {
     default: break;
   }
   // Remember the settled period of regular streams for the next split.
-  if (const lk::StreamStats* st = health_.stream(key); st && st->period_s > 0)
-    clocks_[key].period_ns = st->period_s * 1e9;
-}
-
-std::int64_t LiveSession::mapTime(const lk::FrameHeader& h, const lk::Verdict& v) {
-  const lk::StreamKey key{h.source_id, h.type};
-  auto [it, inserted] = clocks_.try_emplace(key);
-  StreamClock& sc = it->second;
-  if (inserted || v.seq == lk::SeqEvent::First || v.seq == lk::SeqEvent::Reboot || v.seq == lk::SeqEvent::Restart) {
-    sc.offset_ns = imuOffset_;  // one clock for the device: start from the IMU's mapping
-  } else if (v.splitsTimeBase()) {
-    const double d = v.seq == lk::SeqEvent::Gap ? static_cast<double>(v.lost) + 1.0 : 1.0;
-    if (sc.period_ns > 0) {
-      sc.offset_ns = tadd(sc.offset_ns, tsub(v.tov_step_ns, roundNs(d * sc.period_ns)));
-    } else {
-      sc.offset_ns = imuOffset_;
-    }
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "clock step on stream %s/%u: %.6f s; later times shifted",
-                  lk::messageTypeName(h.type), h.source_id,
-                  static_cast<double>(v.tov_step_ns) * 1e-9 - d * sc.period_ns * 1e-9);
-    status(StatusEvent::Severity::Warning, "clock_step", buf);
-  }
-  return tsub(h.tov_ns, sc.offset_ns);
-}
-
-bool LiveSession::mapStarTime(const lk::FrameHeader& h, std::int64_t& t, bool& unsynced) {
-  unsynced = false;
-  if (!haveImuSource_ || h.source_id == imuSource_) return false;  // one device, one clock
-  const std::uint8_t src = h.source_id;
-  char buf[320];
-  if (!opt_.mapStarTimes) {
-    if (!sharedClockWarned_[src]) {
-      sharedClockWarned_[src] = true;
-      std::snprintf(buf, sizeof buf,
-                    "star source %u differs from IMU source %u, and mapping through TAI is off: star times are taken "
-                    "on the IMU clock as if shared",
-                    src, imuSource_);
-      status(StatusEvent::Severity::Warning, "shared_clock", buf);
-    }
-    return false;
-  }
-  std::int64_t tai = 0, imuTov = 0;
-  if (haveSample_ && sources_.toTai(src, h.time_base, h.tov_ns, tai) &&
-      sources_.fromTai(imuSource_, imuTimeBase_, tai, imuTov)) {
-    t = tsub(imuTov, imuOffset_);
-    starSourceMapped_[src] = true;
-    starOutageWarned_[src] = false;
-    ++c_.star_frames_mapped;
-    return true;
-  }
-  if (starSourceMapped_[src]) {
-    // Mapped before: the relation is being re-established (reboot, step, outlier). A frame on
-    // the wrong clock would bias the estimate, so it is not used.
-    unsynced = true;
-    if (!starOutageWarned_[src]) {
-      starOutageWarned_[src] = true;
-      std::snprintf(
-          buf, sizeof buf,
-          "star frames of source %u not used until its clock and the IMU's (source %u) are related to TAI again", src,
-          imuSource_);
-      status(StatusEvent::Severity::Warning, "star_time_unsynced", buf);
-    }
-    return false;
-  }
-  if (!sharedClockWarned_[src]) {
-    sharedClockWarned_[src] = true;
-    std::snprintf(
-        buf, sizeof buf,
-        "star source %u and IMU source %u are different devices, but their clocks are not both related to TAI "
-        "(TIME_SYNC): star times are taken on the IMU clock as if shared; an offset between the clocks biases "
-        "the calibration (the sky moves 15\"/s)",
-        src, imuSource_);
-    status(StatusEvent::Severity::Warning, "shared_clock", buf);
-  }
-  return false;
+  if (const lk::StreamStats* st = health_.stream(key); st && st->period_s > 0) streams_.notePeriod(key, st->period_s);
 }
 
 json LiveSession::timeSyncJson() const {
   std::string mode = "one_source";
-  if (!starSourceMapped_.empty() || !sharedClockWarned_.empty())
-    mode = c_.star_frames_mapped > 0 ? "tai" : "shared_clock";
+  if (streams_.otherStarSource()) mode = c_.star_frames_mapped > 0 ? "tai" : "shared_clock";
   json j = {{"mode", mode},
             {"map_star_times", opt_.mapStarTimes},
             {"star_frames_mapped", c_.star_frames_mapped},

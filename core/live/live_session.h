@@ -41,6 +41,7 @@
 #include "live_events.h"
 #include "source_clocks.h"
 #include "star_reference.h"
+#include "stream_clocks.h"
 #include "time_sync.h"
 
 namespace starcal::live {
@@ -124,11 +125,6 @@ class LiveSession : public DataSource {
     link::SimTruth truth;
   };
 
-  struct StreamClock {
-    std::int64_t offset_ns = 0;  // engine ns = tov - offset
-    double period_ns = 0.0;      // last settled period before a split
-  };
-
   void onFrame(link::Frame& f);
   /// Refuses what no device sends (times beyond +-126 years, non-finite or absurd values): a
   /// reason to drop the whole frame, or "" after removing the bad samples or stars (counted).
@@ -142,15 +138,13 @@ class LiveSession : public DataSource {
   void emitStars(const PendingStars& p);
   void status(StatusEvent::Severity sev, const std::string& code, const std::string& text);
   void stop(const std::string& reason);
-  std::int64_t mapTime(const link::FrameHeader& h, const link::Verdict& v);
-  /// How star frames of source src get their engine time: true when through TAI (t set), false
-  /// when the caller uses the shared-clock mapping; unsynced set when the frame must be dropped.
-  bool mapStarTime(const link::FrameHeader& h, std::int64_t& t, bool& unsynced);
+  ImuClock imuClock() const;
   nlohmann::json timeSyncJson() const;
 
   LiveOptions opt_;
   std::unique_ptr<StarReferenceProvider> refs_;
   SourceClocks sources_;  // each source's clock against TAI
+  StreamClocks streams_;  // engine time of each stream
   link::FrameDecoder dec_;
   link::LinkHealth health_;
   std::vector<link::Frame> decoded_;
@@ -170,12 +164,8 @@ class LiveSession : public DataSource {
   Vec3 lastRateTheta_ = Vec3::Zero(), lastRateVel_ = Vec3::Zero();  // per second
   double lastT_ = 0.0;
   double nextVel_ = 0.0;
-  std::map<link::StreamKey, StreamClock> clocks_;
   bool haveImuSource_ = false;
   std::uint8_t imuSource_ = 0, imuTimeBase_ = 0;
-  std::map<std::uint8_t, bool> starSourceMapped_;   // star source -> has been mapped through TAI
-  std::map<std::uint8_t, bool> sharedClockWarned_;  // star source -> the "shared clock" message was given
-  std::map<std::uint8_t, bool> starOutageWarned_;   // star source -> "not used until related again" given
   std::deque<PendingStars> stars_;
   std::size_t starsPending_ = 0;                           // stars in stars_
   static constexpr std::size_t kMaxPendingStars = 100000;  // ~10 MB of star lists waiting for the IMU
