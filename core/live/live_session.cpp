@@ -327,7 +327,7 @@ void LiveSession::onFrame(lk::Frame& f) {
         ++c_.star_frames_unsynced;
         break;
       }
-      if (haveSample_ && t < tsub(releasedEng_, periodNs_ / 2)) {
+      if (haveSample_ && queue_.late(t, periodNs_)) {
         ++c_.star_frames_stale;
         char buf[200];
         std::snprintf(
@@ -338,22 +338,14 @@ void LiveSession::onFrame(lk::Frame& f) {
         status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
         break;
       }
-      PendingStars ps{t, sl, std::nullopt, std::nullopt};
+      StarQueue::Stars ps{t, sl, std::nullopt, std::nullopt};
       if (att) ps.attitude = *att;
       std::int64_t tai = 0;
       if (sources_.toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
-      auto it = std::upper_bound(stars_.begin(), stars_.end(), t,
-                                 [](std::int64_t a, const PendingStars& b) { return a < b.t_ns; });
-      starsPending_ += ps.list.stars.size();
-      stars_.insert(it, std::move(ps));
-      // Bounded by frames and by stars (bytes): future-stamped 1724-star lists pinned 355 MB.
-      while (stars_.size() > 4096 || starsPending_ > kMaxPendingStars) {
-        starsPending_ -= stars_.front().list.stars.size();
-        stars_.pop_front();
-        ++c_.star_frames_stale;
-        ++c_.star_frames_dropped_memory;
-      }
-      if (haveSample_) releaseDue(releasedEng_);
+      const std::size_t dropped = queue_.push(std::move(ps));  // the oldest ones, beyond the memory cap
+      c_.star_frames_stale += dropped;
+      c_.star_frames_dropped_memory += dropped;
+      if (haveSample_) releaseDue(queue_.released());
       break;
     }
     case lk::MsgType::StarDefine: {
@@ -368,11 +360,8 @@ void LiveSession::onFrame(lk::Frame& f) {
       ++c_.truth_frames;
       if (!haveSample_ && h.time_base != lk::time_base::kSimulation) break;
       const std::int64_t t = streams_.mapTime(h, v, imuOffset_);
-      auto it = std::upper_bound(truth_.begin(), truth_.end(), t,
-                                 [](std::int64_t a, const PendingTruth& b) { return a < b.t_ns; });
-      truth_.insert(it, PendingTruth{t, std::get<lk::SimTruth>(f.message)});
-      while (truth_.size() > 4096) truth_.pop_front();
-      if (haveSample_) releaseDue(releasedEng_);
+      queue_.push(StarQueue::Truth{t, std::get<lk::SimTruth>(f.message)});
+      if (haveSample_) releaseDue(queue_.released());
       break;
     }
     case lk::MsgType::DeviceStatus: {
@@ -577,28 +566,20 @@ void LiveSession::releaseSample(const ImuEvent& ev) {
 }
 
 void LiveSession::releaseDue(std::int64_t upTo) {
-  const std::int64_t lim = upTo + periodNs_ / 2;
-  releasedEng_ = upTo;
-  while (!stars_.empty() && stars_.front().t_ns <= lim) {
-    PendingStars p = std::move(stars_.front());
-    stars_.pop_front();
-    starsPending_ -= p.list.stars.size();
-    emitStars(p);
-  }
-  while (!truth_.empty() && truth_.front().t_ns <= lim) {
-    const PendingTruth& p = truth_.front();
-    TruthEvent te;
-    te.t = static_cast<double>(p.t_ns) * 1e-9;
-    te.C_n_m = p.truth.q_n_m.normalized().toRotationMatrix();
-    te.gyroBias = p.truth.gyro_bias_m;
-    te.accelBias = p.truth.accel_bias_m;
-    te.installation = p.truth.install_alpha;
-    out_.push_back(te);
-    truth_.pop_front();
-  }
+  queue_.release(
+      upTo, periodNs_, [this](StarQueue::Stars&& p) { emitStars(p); },
+      [this](const StarQueue::Truth& p) {
+        TruthEvent te;
+        te.t = static_cast<double>(p.t_ns) * 1e-9;
+        te.C_n_m = p.truth.q_n_m.normalized().toRotationMatrix();
+        te.gyroBias = p.truth.gyro_bias_m;
+        te.accelBias = p.truth.accel_bias_m;
+        te.installation = p.truth.install_alpha;
+        out_.push_back(te);
+      });
 }
 
-void LiveSession::emitStars(const PendingStars& p) {
+void LiveSession::emitStars(const StarQueue::Stars& p) {
   // TAI of the frame: its own source's, else through the last engine-to-TAI offset seen (engine
   // time is continuous across clock steps, so an outage of the relation does not move the sky).
   std::optional<std::int64_t> tai = p.taiNs;
@@ -687,7 +668,7 @@ void LiveSession::emitStars(const PendingStars& p) {
 }
 
 json LiveSession::linkJson() const {
-  json j = linkCountersJson(dec_.counters(), health_, c_, stars_.size());
+  json j = linkCountersJson(dec_.counters(), health_, c_, queue_.waiting());
   j["time_sync"] = timeSyncJson();
   j["device"] = {{"name", deviceName_}, {"firmware", deviceFw_}, {"simulated", simulated_}};
   j["stopped"] = stopped_ ? json(stopReason_) : json(nullptr);

@@ -40,6 +40,7 @@
 #include "live_counters.h"
 #include "live_events.h"
 #include "source_clocks.h"
+#include "star_queue.h"
 #include "star_reference.h"
 #include "stream_clocks.h"
 #include "time_sync.h"
@@ -114,16 +115,6 @@ class LiveSession : public DataSource {
     link::Verdict verdict;
     std::int64_t rx_ns;
   };
-  struct PendingStars {
-    std::int64_t t_ns;  // engine ns
-    link::StarList list;
-    std::optional<std::int64_t> taiNs;           // TAI of the time of validity, when the source's clock is related
-    std::optional<link::StarAttitude> attitude;  // a STAR_ATTITUDE frame instead of a star list
-  };
-  struct PendingTruth {
-    std::int64_t t_ns;
-    link::SimTruth truth;
-  };
 
   void onFrame(link::Frame& f);
   /// Refuses what no device sends (times beyond +-126 years, non-finite or absurd values): a
@@ -135,7 +126,7 @@ class LiveSession : public DataSource {
   void releaseImu(bool all);
   void releaseSample(const ImuEvent& e);
   void releaseDue(std::int64_t upTo_ns);
-  void emitStars(const PendingStars& p);
+  void emitStars(const StarQueue::Stars& p);
   void status(StatusEvent::Severity sev, const std::string& code, const std::string& text);
   void stop(const std::string& reason);
   ImuClock imuClock() const;
@@ -166,13 +157,9 @@ class LiveSession : public DataSource {
   double nextVel_ = 0.0;
   bool haveImuSource_ = false;
   std::uint8_t imuSource_ = 0, imuTimeBase_ = 0;
-  std::deque<PendingStars> stars_;
-  std::size_t starsPending_ = 0;                           // stars in stars_
-  static constexpr std::size_t kMaxPendingStars = 100000;  // ~10 MB of star lists waiting for the IMU
-  std::deque<ImuEvent> imuDelay_;                          // samples waiting for their star lists (maxStarLatency)
-  std::int64_t releasedEng_ = std::numeric_limits<std::int64_t>::min() / 4;  // engine ns of the last sample released
+  std::deque<ImuEvent> imuDelay_;         // samples waiting for their star lists (maxStarLatency)
   std::optional<std::int64_t> engToTai_;  // TAI - engine ns of the last star frame with TAI
-  std::deque<PendingTruth> truth_;
+  StarQueue queue_;                       // star frames and truth waiting for the IMU
   std::deque<Event> out_;
   LiveCounters c_;
   std::set<std::pair<int, std::int64_t>> unknownNamed_;  // unknown (code, id) already named

@@ -14,6 +14,7 @@ target_sources(starcal_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/source_clocks.cpp ${CMAKE_CURRENT_LIST_DIR}/source_clocks.h
   ${CMAKE_CURRENT_LIST_DIR}/simulation_source.cpp ${CMAKE_CURRENT_LIST_DIR}/simulation_source.h
   ${CMAKE_CURRENT_LIST_DIR}/stream_clocks.cpp ${CMAKE_CURRENT_LIST_DIR}/stream_clocks.h
+  ${CMAKE_CURRENT_LIST_DIR}/star_queue.cpp ${CMAKE_CURRENT_LIST_DIR}/star_queue.h
   ${CMAKE_CURRENT_LIST_DIR}/star_reference.cpp ${CMAKE_CURRENT_LIST_DIR}/star_reference.h
   ${CMAKE_CURRENT_LIST_DIR}/time_sync.cpp ${CMAKE_CURRENT_LIST_DIR}/time_sync.h
 )
