@@ -104,11 +104,22 @@ LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferencePr
       refs_(std::move(refs)),
       sources_(opt.timeSync, [this](StatusEvent::Severity sev, const std::string& code,
                                     const std::string& text) { status(sev, code, text); }),
-      streams_(opt.mapStarTimes, [this](StatusEvent::Severity sev, const std::string& code, const std::string& text) {
-        status(sev, code, text);
-      }) {
+      streams_(opt.mapStarTimes, [this](StatusEvent::Severity sev, const std::string& code,
+                                        const std::string& text) { status(sev, code, text); }),
+      seq_({opt.maxBridgeSamples, opt.reorderWindowNs, opt.reorderMaxFrames, opt.maxStarLatency}, c_, imuHooks()) {
   dec_.setCallback([this](const lk::Frame& f) { decoded_.push_back(f); });
   nextVel_ = opt_.zeroVelocityInterval;
+}
+
+ImuSequencer::Hooks LiveSession::imuHooks() {
+  ImuSequencer::Hooks k;
+  k.status = [this](StatusEvent::Severity sev, const std::string& code, const std::string& text) {
+    status(sev, code, text);
+  };
+  k.release = [this](const ImuEvent& e) { releaseSample(e); };
+  k.stopped = [this](const std::string& reason) { status(StatusEvent::Severity::Error, "stopped", reason); };
+  k.taiClock = [this](std::uint8_t source, std::uint8_t timeBase) { return sources_.usable(source, timeBase); };
+  return k;
 }
 
 void LiveSession::feedStream(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns) {
@@ -116,7 +127,7 @@ void LiveSession::feedStream(const std::uint8_t* p, std::size_t n, std::int64_t 
   dec_.feed(p, n);
   for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
-  releaseHeld(rx_, false);
+  seq_.releaseHeld(rx_, false);
 }
 
 void LiveSession::feedDatagram(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns) {
@@ -125,7 +136,7 @@ void LiveSession::feedDatagram(const std::uint8_t* p, std::size_t n, std::int64_
   dec_.finish();
   for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
-  releaseHeld(rx_, false);
+  seq_.releaseHeld(rx_, false);
 }
 
 void LiveSession::endOfStream(std::int64_t rx_ns) {
@@ -137,7 +148,7 @@ void LiveSession::endOfStream(std::int64_t rx_ns) {
 
 void LiveSession::tick(std::int64_t rx_ns) {
   rx_ = clampTime(rx_ns);
-  releaseHeld(rx_, false);
+  seq_.releaseHeld(rx_, false);
 }
 
 void LiveSession::finish() {
@@ -145,12 +156,10 @@ void LiveSession::finish() {
   dec_.finish();
   for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
-  releaseHeld(rx_, true);
-  releaseImu(true);
+  seq_.releaseHeld(rx_, true);
+  seq_.releaseDelayed(true);
   finished_ = true;
 }
-
-ImuClock LiveSession::imuClock() const { return {haveImuSource_, imuSource_, imuTimeBase_, haveSample_, imuOffset_}; }
 
 bool LiveSession::next(Event& out) {
   if (out_.empty()) return false;
@@ -160,16 +169,7 @@ bool LiveSession::next(Event& out) {
 }
 
 void LiveSession::status(StatusEvent::Severity sev, const std::string& code, const std::string& text) {
-  out_.push_back(StatusEvent{lastT_, sev, code, text});
-}
-
-void LiveSession::stop(const std::string& reason) {
-  if (stopped_) return;
-  stopped_ = true;
-  stopReason_ = reason;
-  held_.clear();
-  releaseImu(true);  // what came before the fault is good data
-  status(StatusEvent::Severity::Error, "stopped", reason);
+  out_.push_back(StatusEvent{seq_.lastT(), sev, code, text});
 }
 
 std::string LiveSession::screen(lk::Frame& f) {
@@ -265,7 +265,7 @@ void LiveSession::onFrame(lk::Frame& f) {
     ++c_.duplicates_dropped;
     return;
   }
-  if (stopped_) return;
+  if (seq_.stopped()) return;
   const lk::StreamKey key{h.source_id, h.type};
   if (v.splitsTimeBase() && v.seq != lk::SeqEvent::First) {
     ++c_.time_base_splits;
@@ -275,33 +275,7 @@ void LiveSession::onFrame(lk::Frame& f) {
   }
 
   switch (static_cast<lk::MsgType>(h.type)) {
-    case lk::MsgType::ImuIncrements: {
-      haveImuSource_ = true;
-      imuSource_ = h.source_id;
-      imuTimeBase_ = h.time_base;
-      const bool restart = v.seq == lk::SeqEvent::First || v.seq == lk::SeqEvent::Reboot ||
-                           v.seq == lk::SeqEvent::Restart || v.seq == lk::SeqEvent::Ignored || v.splitsTimeBase();
-      if (restart || !imuStarted_) {
-        releaseHeld(rx_, true);
-        if (stopped_) return;
-        imuStarted_ = true;
-        imuNext_ = h.sequence;
-        held_.emplace(imuNextU_, Held{f, v, rx_});
-        releaseHeld(rx_, false);
-        return;
-      }
-      const std::int64_t u = imuNextU_ + lk::seqDelta(h.sequence, imuNext_);
-      if (u < imuNextU_) {
-        ++c_.imu_late_discarded;
-        status(StatusEvent::Severity::Warning, "imu_late_discarded",
-               "IMU frame " + std::to_string(h.sequence) + " arrived after its slot was released: not used");
-        return;
-      }
-      if (v.seq == lk::SeqEvent::Late) ++c_.imu_late_used;
-      held_.emplace(u, Held{f, v, rx_});
-      releaseHeld(rx_, false);
-      return;
-    }
+    case lk::MsgType::ImuIncrements: seq_.onFrame(f, v, rx_); return;
     case lk::MsgType::StarList:
     case lk::MsgType::StarAttitude: {
       // An attitude frame takes the star list's path (clock mapping, latency, staleness) with no stars.
@@ -313,13 +287,13 @@ void LiveSession::onFrame(lk::Frame& f) {
         ++c_.star_frames;
       const lk::StarList& sl = att ? kNoStars : std::get<lk::StarList>(f.message);
       c_.stars_received += sl.stars.size();
-      if (!haveSample_ && h.time_base != lk::time_base::kSimulation) {
+      if (!seq_.started() && h.time_base != lk::time_base::kSimulation) {
         ++c_.star_frames_stale;  // no IMU time to relate it to yet
         break;
       }
-      std::int64_t t = streams_.mapTime(h, v, imuOffset_);
+      std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
       std::int64_t viaTai = 0;
-      const StreamClocks::StarTime how = streams_.mapStarTime(h, imuClock(), sources_, viaTai);
+      const StreamClocks::StarTime how = streams_.mapStarTime(h, seq_.clock(), sources_, viaTai);
       if (how == StreamClocks::StarTime::ViaTai) {
         t = viaTai;
         ++c_.star_frames_mapped;
@@ -327,14 +301,14 @@ void LiveSession::onFrame(lk::Frame& f) {
         ++c_.star_frames_unsynced;
         break;
       }
-      if (haveSample_ && queue_.late(t, periodNs_)) {
+      if (seq_.started() && queue_.late(t, seq_.periodNs())) {
         ++c_.star_frames_stale;
         char buf[200];
         std::snprintf(
             buf, sizeof buf,
             "%s frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
             att ? "attitude" : "star", att ? att->frame_counter : sl.frame_counter,
-            static_cast<double>(tsub(lastEng_, t)) * 1e-9, opt_.maxStarLatency);
+            static_cast<double>(tsub(seq_.lastEngineNs(), t)) * 1e-9, opt_.maxStarLatency);
         status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
         break;
       }
@@ -345,7 +319,7 @@ void LiveSession::onFrame(lk::Frame& f) {
       const std::size_t dropped = queue_.push(std::move(ps));  // the oldest ones, beyond the memory cap
       c_.star_frames_stale += dropped;
       c_.star_frames_dropped_memory += dropped;
-      if (haveSample_) releaseDue(queue_.released());
+      if (seq_.started()) releaseDue(queue_.released());
       break;
     }
     case lk::MsgType::StarDefine: {
@@ -358,10 +332,10 @@ void LiveSession::onFrame(lk::Frame& f) {
     }
     case lk::MsgType::SimTruth: {
       ++c_.truth_frames;
-      if (!haveSample_ && h.time_base != lk::time_base::kSimulation) break;
-      const std::int64_t t = streams_.mapTime(h, v, imuOffset_);
+      if (!seq_.started() && h.time_base != lk::time_base::kSimulation) break;
+      const std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
       queue_.push(StarQueue::Truth{t, std::get<lk::SimTruth>(f.message)});
-      if (haveSample_) releaseDue(queue_.released());
+      if (seq_.started()) releaseDue(queue_.released());
       break;
     }
     case lk::MsgType::DeviceStatus: {
@@ -403,154 +377,8 @@ json LiveSession::timeSyncJson() const {
             {"star_frames_mapped", c_.star_frames_mapped},
             {"star_frames_unsynced", c_.star_frames_unsynced},
             {"sources", sources_.sourcesJson()}};
-  j["imu_source"] = haveImuSource_ ? json(imuSource_) : json(nullptr);
+  j["imu_source"] = seq_.clock().known ? json(seq_.clock().source) : json(nullptr);
   return j;
-}
-
-void LiveSession::releaseHeld(std::int64_t now, bool all) {
-  while (!held_.empty() && !stopped_) {
-    auto first = held_.begin();
-    const bool inOrder = first->first == imuNextU_;
-    if (!inOrder && !all && tsub(now, first->second.rx_ns) < opt_.reorderWindowNs &&
-        held_.size() <= opt_.reorderMaxFrames)
-      break;
-    Held h = std::move(first->second);
-    const std::int64_t u = first->first;
-    held_.erase(first);
-    imuNextU_ = u + 1;
-    imuNext_ = h.frame.header.sequence + 1;
-    processImu(h.frame, h.verdict);
-  }
-}
-
-void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
-  ++c_.imu_frames;
-  const auto& b = std::get<lk::ImuBatch>(f.message);
-  if (b.sample_period_ns > 0) periodNs_ = b.sample_period_ns;
-  const bool split = v.splitsTimeBase() && v.seq != lk::SeqEvent::First;
-  const double period = static_cast<double>(periodNs_);
-  for (std::size_t i = 0; i < b.samples.size() && !stopped_; ++i) {
-    const lk::ImuSample& w = b.samples[i];
-    std::uint32_t flags = 0;
-    if (w.status != 0) {
-      flags |= imu_flag::kDeviceFault;
-      ++c_.imu_device_faults;
-    }
-    std::int64_t eng;
-    if (!haveSample_) {
-      imuOffset_ = f.header.time_base == lk::time_base::kSimulation ? 0 : tsub(w.tov_ns, periodNs_);
-      eng = tsub(w.tov_ns, imuOffset_);
-      flags |= imu_flag::kAssumedInterval;
-      ImuSample s{static_cast<double>(eng) * 1e-9, period * 1e-9, w.dtheta_m, w.dvel_m};
-      haveSample_ = true;
-      lastTov_ = w.tov_ns;
-      emitSample(s, flags);
-      lastEng_ = eng;
-      continue;
-    }
-    if (i == 0 && split) {
-      eng = tadd(lastEng_, periodNs_);
-      const std::int64_t step = tsub(tsub(w.tov_ns, lastTov_), periodNs_);
-      imuOffset_ = tsub(w.tov_ns, eng);
-      flags |= imu_flag::kAssumedInterval;
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "IMU time base split (%s): step %.6f s; the interval across it is taken as %.3f ms",
-                    v.seq == lk::SeqEvent::Reboot    ? "device reboot"
-                    : v.seq == lk::SeqEvent::Restart ? "counter restart"
-                                                     : "clock step",
-                    static_cast<double>(step) * 1e-9, period * 1e-6);
-      status(StatusEvent::Severity::Warning, "imu_time_split", buf);
-      ImuSample s{static_cast<double>(eng) * 1e-9, period * 1e-9, w.dtheta_m, w.dvel_m};
-      lastTov_ = w.tov_ns;
-      emitSample(s, flags);
-      lastEng_ = eng;
-      continue;
-    }
-    const std::int64_t delta = tsub(w.tov_ns, lastTov_);
-    if (delta <= 0) {
-      ++c_.imu_out_of_order_samples;
-      continue;
-    }
-    const std::int64_t missing = static_cast<std::int64_t>(std::llround(static_cast<double>(delta) / period)) - 1;
-    if (missing >= 1) {
-      if (missing > opt_.maxBridgeSamples) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "IMU gap of %lld samples (%.3f s) after t = %.3f s exceeds the bridge limit of %d samples",
-                      static_cast<long long>(missing), static_cast<double>(missing) * period * 1e-9, lastT_,
-                      opt_.maxBridgeSamples);
-        stop(buf);
-        return;
-      }
-      // The sample after the gap is here: interpolate the rates linearly between the last one
-      // before and this one (a constant rate or a ramp is then exact), and say how uncertain
-      // that is: for a rate step at a uniformly random point of the gap (a turn starting) the
-      // interpolated angle is off by a uniform error of +-half the change times the gap, whose
-      // sigma is the change times the gap over sqrt(12).
-      const double dtAfter = period * 1e-9;
-      const Vec3 rateThetaAfter = w.dtheta_m / dtAfter, rateVelAfter = w.dvel_m / dtAfter;
-      const Vec3 rate0 = lastRateTheta_, vel0 = lastRateVel_;
-      const Vec3 rateSigma = (rateThetaAfter - rate0) / std::sqrt(12.0);
-      for (std::int64_t k = 0; k < missing; ++k) {
-        const std::int64_t e = tadd(lastEng_, periodNs_);
-        const double dt = period * 1e-9;
-        const double fr = static_cast<double>(k + 1) / static_cast<double>(missing + 1);
-        const Vec3 rt = rate0 + fr * (rateThetaAfter - rate0), rv = vel0 + fr * (rateVelAfter - vel0);
-        ImuSample s{static_cast<double>(e) * 1e-9, dt, rt * dt, rv * dt};
-        emitSample(s, imu_flag::kBridged, rateSigma);
-        lastRateTheta_ = rate0;
-        lastRateVel_ = vel0;
-        lastEng_ = e;
-        lastTov_ += periodNs_;
-        ++c_.imu_samples_bridged;
-      }
-      ++c_.imu_gaps_bridged;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "IMU gap of %lld samples (%.3f s) bridged by interpolating the rates",
-                    static_cast<long long>(missing), static_cast<double>(missing) * period * 1e-9);
-      status(StatusEvent::Severity::Warning, "imu_gap_bridged", buf);
-    }
-    eng = tadd(lastEng_, tsub(w.tov_ns, lastTov_));
-    // dt on the TAI scale when the IMU clock is fitted to TAI (a clock r ppm fast counts r ppm
-    // too many ns); engine time stays on the device clock, as star times are mapped onto it.
-    double dt = static_cast<double>(eng - lastEng_) * 1e-9;
-    if (const ClockFit* fit = haveImuSource_ ? sources_.usable(imuSource_, imuTimeBase_) : nullptr) {
-      dt /= 1.0 + fit->rateErrorPpm() * 1e-6;
-      ++c_.imu_samples_tai_rate;
-    }
-    ImuSample s{static_cast<double>(eng) * 1e-9, dt, w.dtheta_m, w.dvel_m};
-    lastTov_ = w.tov_ns;
-    emitSample(s, flags);
-    lastEng_ = eng;
-  }
-}
-
-void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags, const Vec3& rateSigma) {
-  if (!(flags & imu_flag::kBridged)) ++c_.imu_samples;
-  if (s.dt > 0) {
-    lastRateTheta_ = s.dtheta / s.dt;
-    lastRateVel_ = s.dvel / s.dt;
-  }
-  lastT_ = s.t;
-  imuDelay_.push_back(ImuEvent{s, flags, rateSigma});
-  releaseImu(false);
-}
-
-void LiveSession::releaseImu(bool all) {
-  // A sample waits until the IMU is maxStarLatency past it: every star list (and STAR_DEFINE)
-  // of its time that is at most that late has come by then, whatever the order of arrival, and
-  // is applied exactly at its time of validity. The price: the engine runs maxStarLatency behind
-  // the link. (Releasing earlier when a later star list has come fails for reordered lists.)
-  const std::int64_t budget = static_cast<std::int64_t>(std::llround(opt_.maxStarLatency * 1e9));
-  const std::int64_t newest = static_cast<std::int64_t>(std::llround(lastT_ * 1e9));
-  while (!imuDelay_.empty()) {
-    const std::int64_t t = static_cast<std::int64_t>(std::llround(imuDelay_.front().sample.t * 1e9));
-    if (!all && tsub(newest, t) < budget) break;
-    const ImuEvent e = imuDelay_.front();
-    imuDelay_.pop_front();
-    releaseSample(e);
-  }
 }
 
 void LiveSession::releaseSample(const ImuEvent& ev) {
@@ -567,7 +395,7 @@ void LiveSession::releaseSample(const ImuEvent& ev) {
 
 void LiveSession::releaseDue(std::int64_t upTo) {
   queue_.release(
-      upTo, periodNs_, [this](StarQueue::Stars&& p) { emitStars(p); },
+      upTo, seq_.periodNs(), [this](StarQueue::Stars&& p) { emitStars(p); },
       [this](const StarQueue::Truth& p) {
         TruthEvent te;
         te.t = static_cast<double>(p.t_ns) * 1e-9;
@@ -671,7 +499,7 @@ json LiveSession::linkJson() const {
   json j = linkCountersJson(dec_.counters(), health_, c_, queue_.waiting());
   j["time_sync"] = timeSyncJson();
   j["device"] = {{"name", deviceName_}, {"firmware", deviceFw_}, {"simulated", simulated_}};
-  j["stopped"] = stopped_ ? json(stopReason_) : json(nullptr);
+  j["stopped"] = seq_.stopped() ? json(seq_.stopReason()) : json(nullptr);
   return j;
 }
 

@@ -20,6 +20,11 @@
 ///  - clock steps, reboots and restarts split the time base: the first sample after a split is
 ///    taken one nominal period after the last one, and later times of that stream are shifted
 ///    by the measured step so engine time stays continuous.
+/// The jobs live in their own classes, which LiveSession wires (decoder -> health -> screen ->
+/// the jobs -> events): ImuSequencer (reorder buffer, sample times, gap bridging, the latency
+/// delay), SourceClocks (TIME_SYNC fits), StreamClocks (per-stream engine time, star times through
+/// TAI), StarQueue (star frames and truth waiting for the IMU) and live_counters.h (LiveCounters,
+/// the counter JSON).
 /// Deterministic: the output depends only on the sequence of calls and their rx_ns arguments,
 /// so a recording replayed through the same calls gives the same events bit for bit.
 /// No Qt, no I/O; the app does the sockets and the clock.
@@ -35,6 +40,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "imu_sequencer.h"
 #include "link_decoder.h"
 #include "link_health.h"
 #include "live_counters.h"
@@ -88,17 +94,17 @@ class LiveSession : public DataSource {
   /// Time passes without data: releases IMU frames held longer than the reorder window.
   void tick(std::int64_t rx_ns);
   /// True when tick() could change something (frames are held for reordering).
-  bool holding() const { return !held_.empty(); }
+  bool holding() const { return seq_.holding(); }
   /// End of the session: releases everything held and the star frames the IMU has reached.
   void finish();
 
   bool next(Event& out) override;
   bool ended() const override { return finished_ && out_.empty(); }
 
-  bool stopped() const { return stopped_; }
-  const std::string& stopReason() const { return stopReason_; }
+  bool stopped() const { return seq_.stopped(); }
+  const std::string& stopReason() const { return seq_.stopReason(); }
   /// Engine time of the last IMU sample emitted, s.
-  double imuTime() const { return lastT_; }
+  double imuTime() const { return seq_.lastT(); }
   const LiveCounters& counters() const { return c_; }
   const link::DecoderCounters& decoderCounters() const { return dec_.counters(); }
   const link::LinkHealth& health() const { return health_; }
@@ -110,26 +116,15 @@ class LiveSession : public DataSource {
   nlohmann::json linkJson() const;
 
  private:
-  struct Held {
-    link::Frame frame;
-    link::Verdict verdict;
-    std::int64_t rx_ns;
-  };
-
+  ImuSequencer::Hooks imuHooks();
   void onFrame(link::Frame& f);
   /// Refuses what no device sends (times beyond +-126 years, non-finite or absurd values): a
   /// reason to drop the whole frame, or "" after removing the bad samples or stars (counted).
   std::string screen(link::Frame& f);
-  void releaseHeld(std::int64_t now_ns, bool all);
-  void processImu(const link::Frame& f, const link::Verdict& v);
-  void emitSample(const ImuSample& s, std::uint32_t flags, const Vec3& rateSigma = Vec3::Zero());
-  void releaseImu(bool all);
   void releaseSample(const ImuEvent& e);
   void releaseDue(std::int64_t upTo_ns);
   void emitStars(const StarQueue::Stars& p);
   void status(StatusEvent::Severity sev, const std::string& code, const std::string& text);
-  void stop(const std::string& reason);
-  ImuClock imuClock() const;
   nlohmann::json timeSyncJson() const;
 
   LiveOptions opt_;
@@ -140,32 +135,16 @@ class LiveSession : public DataSource {
   link::LinkHealth health_;
   std::vector<link::Frame> decoded_;
   std::int64_t rx_ = 0;
-  // IMU ordering
-  bool imuStarted_ = false;
-  std::uint32_t imuNext_ = 0;  // wire sequence expected next
-  std::int64_t imuNextU_ = 0;  // the same, unwrapped (keys of held_)
-  std::map<std::int64_t, Held> held_;
-  std::int64_t periodNs_ = 10'000'000;  // nominal IMU sample period
-  // IMU state
-  bool haveSample_ = false;
-  std::int64_t lastTov_ = 0;    // device ns of the last sample
-  std::int64_t lastEng_ = 0;    // engine ns of the last sample
-  std::int64_t imuOffset_ = 0;  // engine = tov - imuOffset_
-  bool pendingSplit_ = false;
-  Vec3 lastRateTheta_ = Vec3::Zero(), lastRateVel_ = Vec3::Zero();  // per second
-  double lastT_ = 0.0;
   double nextVel_ = 0.0;
-  bool haveImuSource_ = false;
-  std::uint8_t imuSource_ = 0, imuTimeBase_ = 0;
-  std::deque<ImuEvent> imuDelay_;         // samples waiting for their star lists (maxStarLatency)
   std::optional<std::int64_t> engToTai_;  // TAI - engine ns of the last star frame with TAI
   StarQueue queue_;                       // star frames and truth waiting for the IMU
   std::deque<Event> out_;
   LiveCounters c_;
+  ImuSequencer seq_;  // IMU reorder buffer, sample times, gap bridging, the latency delay
   std::set<std::pair<int, std::int64_t>> unknownNamed_;  // unknown (code, id) already named
   bool noTaiWarned_ = false;
-  bool stopped_ = false, finished_ = false, simulated_ = false;
-  std::string stopReason_, deviceName_, deviceFw_;
+  bool finished_ = false, simulated_ = false;
+  std::string deviceName_, deviceFw_;
 };
 
 }  // namespace starcal::live

@@ -2,6 +2,7 @@
 # recordings, the simulated device. Included from core/link/sources.cmake; plain C++20, no Qt.
 target_sources(starcal_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/guidance.cpp ${CMAKE_CURRENT_LIST_DIR}/guidance.h
+  ${CMAKE_CURRENT_LIST_DIR}/imu_sequencer.cpp ${CMAKE_CURRENT_LIST_DIR}/imu_sequencer.h
   ${CMAKE_CURRENT_LIST_DIR}/live_counters.cpp ${CMAKE_CURRENT_LIST_DIR}/live_counters.h
   ${CMAKE_CURRENT_LIST_DIR}/live_events.h
   ${CMAKE_CURRENT_LIST_DIR}/live_feeder.cpp ${CMAKE_CURRENT_LIST_DIR}/live_feeder.h
