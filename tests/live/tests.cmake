@@ -37,3 +37,8 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME tst_device_logs_attitude COMMAND ${Python3_EXECUTABLE} ${STARCAL_LIVE_TEST_DIR}/device_logs.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} --attitude)
   set_tests_properties(tst_device_logs_attitude PROPERTIES LABELS "e2e" TIMEOUT 600)
 endif()
+# The parts of LiveSession on their own (issue 13): IMU sequencer, source clocks, stream clocks, star queue.
+add_executable(tst_live_parts ${STARCAL_LIVE_TEST_DIR}/tst_live_parts.cpp)
+target_link_libraries(tst_live_parts PRIVATE starcal_core starcal_flags Qt6::Test Qt6::Core)
+add_test(NAME tst_live_parts COMMAND tst_live_parts)
+set_tests_properties(tst_live_parts PROPERTIES LABELS "unit" TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
