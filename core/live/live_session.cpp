@@ -17,9 +17,26 @@ using nlohmann::json;
 namespace lk = starcal::link;
 
 LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs)
-    : opt_(opt), refs_(std::move(refs)) {
+    : opt_(opt),
+      refs_(std::move(refs)),
+      sources_(opt.timeSync, [this](StatusEvent::Severity sev, const std::string& code,
+                                    const std::string& text) { status(sev, code, text); }),
+      streams_(opt.mapStarTimes, [this](StatusEvent::Severity sev, const std::string& code,
+                                        const std::string& text) { status(sev, code, text); }),
+      seq_({opt.maxBridgeSamples, opt.reorderWindowNs, opt.reorderMaxFrames, opt.maxStarLatency}, c_, imuHooks()) {
   dec_.setCallback([this](const lk::Frame& f) { decoded_.push_back(f); });
   nextVel_ = opt_.zeroVelocityInterval;
+}
+
+ImuSequencer::Hooks LiveSession::imuHooks() {
+  ImuSequencer::Hooks k;
+  k.status = [this](StatusEvent::Severity sev, const std::string& code, const std::string& text) {
+    status(sev, code, text);
+  };
+  k.release = [this](const ImuEvent& e) { releaseSample(e); };
+  k.stopped = [this](const std::string& reason) { status(StatusEvent::Severity::Error, "stopped", reason); };
+  k.taiClock = [this](std::uint8_t source, std::uint8_t timeBase) { return sources_.usable(source, timeBase); };
+  return k;
 }
 
 void LiveSession::feedStream(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns) {
@@ -27,7 +44,7 @@ void LiveSession::feedStream(const std::uint8_t* p, std::size_t n, std::int64_t 
   dec_.feed(p, n);
   for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
-  releaseHeld(rx_, false);
+  seq_.releaseHeld(rx_, false);
 }
 
 void LiveSession::feedDatagram(const std::uint8_t* p, std::size_t n, std::int64_t rx_ns) {
@@ -36,7 +53,7 @@ void LiveSession::feedDatagram(const std::uint8_t* p, std::size_t n, std::int64_
   dec_.finish();
   for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
-  releaseHeld(rx_, false);
+  seq_.releaseHeld(rx_, false);
 }
 
 void LiveSession::endOfStream(std::int64_t rx_ns) {
@@ -48,7 +65,7 @@ void LiveSession::endOfStream(std::int64_t rx_ns) {
 
 void LiveSession::tick(std::int64_t rx_ns) {
   rx_ = clampTime(rx_ns);
-  releaseHeld(rx_, false);
+  seq_.releaseHeld(rx_, false);
 }
 
 void LiveSession::finish() {
@@ -56,8 +73,8 @@ void LiveSession::finish() {
   dec_.finish();
   for (lk::Frame& f : decoded_) onFrame(f);
   decoded_.clear();
-  releaseHeld(rx_, true);
-  releaseImu(true);
+  seq_.releaseHeld(rx_, true);
+  seq_.releaseDelayed(true);
   finished_ = true;
 }
 
@@ -69,16 +86,7 @@ bool LiveSession::next(Event& out) {
 }
 
 void LiveSession::status(StatusEvent::Severity sev, const std::string& code, const std::string& text) {
-  out_.push_back(StatusEvent{lastT_, sev, code, text});
-}
-
-void LiveSession::stop(const std::string& reason) {
-  if (stopped_) return;
-  stopped_ = true;
-  stopReason_ = reason;
-  held_.clear();
-  releaseImu(true);  // what came before the fault is good data
-  status(StatusEvent::Severity::Error, "stopped", reason);
+  out_.push_back(StatusEvent{seq_.lastT(), sev, code, text});
 }
 
 std::string LiveSession::screen(lk::Frame& f) {
@@ -174,44 +182,17 @@ void LiveSession::onFrame(lk::Frame& f) {
     ++c_.duplicates_dropped;
     return;
   }
-  if (stopped_) return;
+  if (seq_.stopped()) return;
   const lk::StreamKey key{h.source_id, h.type};
   if (v.splitsTimeBase() && v.seq != lk::SeqEvent::First) {
     ++c_.time_base_splits;
     // The source's clock restarted or stepped: its relation to TAI holds again only from the
     // next TIME_SYNC pair (a split of the TIME_SYNC stream itself resets the fit, onTimeSync).
-    if (h.type != static_cast<std::uint8_t>(lk::MsgType::TimeSync))
-      if (auto it = syncs_.find(h.source_id); it != syncs_.end() && it->second.fit.ready()) it->second.suspended = true;
+    if (h.type != static_cast<std::uint8_t>(lk::MsgType::TimeSync)) sources_.suspend(h.source_id);
   }
 
   switch (static_cast<lk::MsgType>(h.type)) {
-    case lk::MsgType::ImuIncrements: {
-      haveImuSource_ = true;
-      imuSource_ = h.source_id;
-      imuTimeBase_ = h.time_base;
-      const bool restart = v.seq == lk::SeqEvent::First || v.seq == lk::SeqEvent::Reboot ||
-                           v.seq == lk::SeqEvent::Restart || v.seq == lk::SeqEvent::Ignored || v.splitsTimeBase();
-      if (restart || !imuStarted_) {
-        releaseHeld(rx_, true);
-        if (stopped_) return;
-        imuStarted_ = true;
-        imuNext_ = h.sequence;
-        held_.emplace(imuNextU_, Held{f, v, rx_});
-        releaseHeld(rx_, false);
-        return;
-      }
-      const std::int64_t u = imuNextU_ + lk::seqDelta(h.sequence, imuNext_);
-      if (u < imuNextU_) {
-        ++c_.imu_late_discarded;
-        status(StatusEvent::Severity::Warning, "imu_late_discarded",
-               "IMU frame " + std::to_string(h.sequence) + " arrived after its slot was released: not used");
-        return;
-      }
-      if (v.seq == lk::SeqEvent::Late) ++c_.imu_late_used;
-      held_.emplace(u, Held{f, v, rx_});
-      releaseHeld(rx_, false);
-      return;
-    }
+    case lk::MsgType::ImuIncrements: seq_.onFrame(f, v, rx_); return;
     case lk::MsgType::StarList:
     case lk::MsgType::StarAttitude: {
       // An attitude frame takes the star list's path (clock mapping, latency, staleness) with no stars.
@@ -223,46 +204,39 @@ void LiveSession::onFrame(lk::Frame& f) {
         ++c_.star_frames;
       const lk::StarList& sl = att ? kNoStars : std::get<lk::StarList>(f.message);
       c_.stars_received += sl.stars.size();
-      if (!haveSample_ && h.time_base != lk::time_base::kSimulation) {
+      if (!seq_.started() && h.time_base != lk::time_base::kSimulation) {
         ++c_.star_frames_stale;  // no IMU time to relate it to yet
         break;
       }
-      std::int64_t t = mapTime(h, v);
-      bool unsynced = false;
+      std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
       std::int64_t viaTai = 0;
-      if (mapStarTime(h, viaTai, unsynced)) {
+      const StreamClocks::StarTime how = streams_.mapStarTime(h, seq_.clock(), sources_, viaTai);
+      if (how == StreamClocks::StarTime::ViaTai) {
         t = viaTai;
-      } else if (unsynced) {
+        ++c_.star_frames_mapped;
+      } else if (how == StreamClocks::StarTime::Unsynced) {
         ++c_.star_frames_unsynced;
         break;
       }
-      if (haveSample_ && t < tsub(releasedEng_, periodNs_ / 2)) {
+      if (seq_.started() && queue_.late(t, seq_.periodNs())) {
         ++c_.star_frames_stale;
         char buf[200];
         std::snprintf(
             buf, sizeof buf,
             "%s frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
             att ? "attitude" : "star", att ? att->frame_counter : sl.frame_counter,
-            static_cast<double>(tsub(lastEng_, t)) * 1e-9, opt_.maxStarLatency);
+            static_cast<double>(tsub(seq_.lastEngineNs(), t)) * 1e-9, opt_.maxStarLatency);
         status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
         break;
       }
-      PendingStars ps{t, sl, std::nullopt, std::nullopt};
+      StarQueue::Stars ps{t, sl, std::nullopt, std::nullopt};
       if (att) ps.attitude = *att;
       std::int64_t tai = 0;
-      if (toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
-      auto it = std::upper_bound(stars_.begin(), stars_.end(), t,
-                                 [](std::int64_t a, const PendingStars& b) { return a < b.t_ns; });
-      starsPending_ += ps.list.stars.size();
-      stars_.insert(it, std::move(ps));
-      // Bounded by frames and by stars (bytes): future-stamped 1724-star lists pinned 355 MB.
-      while (stars_.size() > 4096 || starsPending_ > kMaxPendingStars) {
-        starsPending_ -= stars_.front().list.stars.size();
-        stars_.pop_front();
-        ++c_.star_frames_stale;
-        ++c_.star_frames_dropped_memory;
-      }
-      if (haveSample_) releaseDue(releasedEng_);
+      if (sources_.toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
+      const std::size_t dropped = queue_.push(std::move(ps));  // the oldest ones, beyond the memory cap
+      c_.star_frames_stale += dropped;
+      c_.star_frames_dropped_memory += dropped;
+      if (seq_.started()) releaseDue(queue_.released());
       break;
     }
     case lk::MsgType::StarDefine: {
@@ -275,13 +249,10 @@ void LiveSession::onFrame(lk::Frame& f) {
     }
     case lk::MsgType::SimTruth: {
       ++c_.truth_frames;
-      if (!haveSample_ && h.time_base != lk::time_base::kSimulation) break;
-      const std::int64_t t = mapTime(h, v);
-      auto it = std::upper_bound(truth_.begin(), truth_.end(), t,
-                                 [](std::int64_t a, const PendingTruth& b) { return a < b.t_ns; });
-      truth_.insert(it, PendingTruth{t, std::get<lk::SimTruth>(f.message)});
-      while (truth_.size() > 4096) truth_.pop_front();
-      if (haveSample_) releaseDue(releasedEng_);
+      if (!seq_.started() && h.time_base != lk::time_base::kSimulation) break;
+      const std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
+      queue_.push(StarQueue::Truth{t, std::get<lk::SimTruth>(f.message)});
+      if (seq_.started()) releaseDue(queue_.released());
       break;
     }
     case lk::MsgType::DeviceStatus: {
@@ -307,372 +278,24 @@ void LiveSession::onFrame(lk::Frame& f) {
     }
     case lk::MsgType::TimeSync:
       ++c_.time_sync_frames;
-      onTimeSync(h, v, std::get<lk::TimeSync>(f.message));
+      sources_.onTimeSync(h, v, std::get<lk::TimeSync>(f.message));
       break;
     default: break;
   }
   // Remember the settled period of regular streams for the next split.
-  if (const lk::StreamStats* st = health_.stream(key); st && st->period_s > 0)
-    clocks_[key].period_ns = st->period_s * 1e9;
-}
-
-std::int64_t LiveSession::mapTime(const lk::FrameHeader& h, const lk::Verdict& v) {
-  const lk::StreamKey key{h.source_id, h.type};
-  auto [it, inserted] = clocks_.try_emplace(key);
-  StreamClock& sc = it->second;
-  if (inserted || v.seq == lk::SeqEvent::First || v.seq == lk::SeqEvent::Reboot || v.seq == lk::SeqEvent::Restart) {
-    sc.offset_ns = imuOffset_;  // one clock for the device: start from the IMU's mapping
-  } else if (v.splitsTimeBase()) {
-    const double d = v.seq == lk::SeqEvent::Gap ? static_cast<double>(v.lost) + 1.0 : 1.0;
-    if (sc.period_ns > 0) {
-      sc.offset_ns = tadd(sc.offset_ns, tsub(v.tov_step_ns, roundNs(d * sc.period_ns)));
-    } else {
-      sc.offset_ns = imuOffset_;
-    }
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "clock step on stream %s/%u: %.6f s; later times shifted",
-                  lk::messageTypeName(h.type), h.source_id,
-                  static_cast<double>(v.tov_step_ns) * 1e-9 - d * sc.period_ns * 1e-9);
-    status(StatusEvent::Severity::Warning, "clock_step", buf);
-  }
-  return tsub(h.tov_ns, sc.offset_ns);
-}
-
-void LiveSession::syncWarning(SourceSync& s, const std::string& code, const std::string& text) {
-  ++s.warnings;
-  status(StatusEvent::Severity::Warning, code, text);
-}
-
-void LiveSession::onTimeSync(const lk::FrameHeader& h, const lk::Verdict& v, const lk::TimeSync& ts) {
-  auto [it, inserted] = syncs_.try_emplace(h.source_id, SourceSync{ClockFit(opt_.timeSync)});
-  SourceSync& s = it->second;
-  char buf[256];
-  if (!inserted && v.splitsTimeBase() && v.seq != lk::SeqEvent::First && s.fit.ready()) {
-    s.fit.reset();
-    ++s.resets;
-    std::snprintf(buf, sizeof buf,
-                  "source %u: clock relation to TAI reset (%s); re-established from the next TIME_SYNC pairs",
-                  h.source_id,
-                  v.seq == lk::SeqEvent::Reboot                ? "device reboot"
-                  : v.seq == lk::SeqEvent::Restart             ? "counter restart"
-                  : v.clock == lk::ClockEvent::TimeBaseChanged ? "time-base change"
-                                                               : "clock step");
-    syncWarning(s, "time_sync_reset", buf);
-  }
-  s.timeBase = h.time_base;
-  s.reference = ts.reference;
-  s.accuracyNs = ts.accuracy_ns;
-  s.taiMinusUtc = ts.tai_minus_utc_s;
-  s.suspended = false;
-  ++s.pairs;
-  const PairResult r = s.fit.add(ts);
-  if (r.kind == PairResult::Kind::Outlier) {
-    ++s.outliers;
-    std::snprintf(
-        buf, sizeof buf,
-        "source %u: TIME_SYNC pair (PPS %u) disagrees with the clock fit by %.3f us (tolerance %.3f us): not used",
-        h.source_id, ts.pps_counter, r.residualNs * 1e-3, r.toleranceNs * 1e-3);
-    syncWarning(s, "time_sync_outlier", buf);
-  } else if (r.kind == PairResult::Kind::Restarted) {
-    ++s.outliers;
-    ++s.restarts;
-    std::snprintf(
-        buf, sizeof buf,
-        "source %u: %d consecutive TIME_SYNC pairs agree with each other but not with the clock fit (by %.6f s): "
-        "the clock relation changed without an announced step; fit restarted from them",
-        h.source_id, opt_.timeSync.restartAfterOutliers, r.residualNs * 1e-9);
-    syncWarning(s, "time_sync_reset", buf);
-  }
-  if (r.leapMismatch) {
-    ++s.leapMismatches;
-    if (!s.leapWarned || s.leapWarnedValue != ts.tai_minus_utc_s) {
-      s.leapWarned = true;
-      s.leapWarnedValue = ts.tai_minus_utc_s;
-      std::snprintf(buf, sizeof buf,
-                    "source %u: device says TAI-UTC = %d s, the leap-second table (ERFA) says %d s at that date",
-                    h.source_id, ts.tai_minus_utc_s, r.tableTaiMinusUtc);
-      syncWarning(s, "leap_seconds", buf);
-    }
-  }
-  if (r.leapTableDubious && !s.dubiousWarned) {
-    s.dubiousWarned = true;
-    std::snprintf(buf, sizeof buf,
-                  "source %u: the date of its TIME_SYNC is past the reliable range of ERFA's leap-second table: "
-                  "check that no leap second was announced since",
-                  h.source_id);
-    status(StatusEvent::Severity::Info, "leap_second_table", buf);
-  }
-}
-
-const LiveSession::SourceSync* LiveSession::usableSync(std::uint8_t source, std::uint8_t timeBase) const {
-  const auto it = syncs_.find(source);
-  if (it == syncs_.end()) return nullptr;
-  const SourceSync& s = it->second;
-  // The pairs relate the clock of their header's time base; a disagreeing newest pair or a
-  // split data stream pauses the relation until the next pair settles it.
-  if (!s.fit.ready() || s.suspended || s.fit.pendingOutliers() > 0 || s.timeBase != timeBase) return nullptr;
-  return &s;
-}
-
-bool LiveSession::toTai(std::uint8_t source, std::uint8_t tb, std::int64_t tov, std::int64_t& tai) const {
-  if (tb == lk::time_base::kTai) {
-    tai = tov;
-    return true;
-  }
-  if (tb == lk::time_base::kGps) {
-    tai = tov + kGpsToTaiNs;
-    return true;
-  }
-  const SourceSync* s = usableSync(source, tb);
-  if (!s) return false;
-  tai = s->fit.toTai(tov);
-  return true;
-}
-
-bool LiveSession::fromTai(std::uint8_t source, std::uint8_t tb, std::int64_t tai, std::int64_t& tov) const {
-  if (tb == lk::time_base::kTai) {
-    tov = tai;
-    return true;
-  }
-  if (tb == lk::time_base::kGps) {
-    tov = tai - kGpsToTaiNs;
-    return true;
-  }
-  const SourceSync* s = usableSync(source, tb);
-  if (!s) return false;
-  tov = s->fit.toDevice(tai);
-  return true;
-}
-
-bool LiveSession::mapStarTime(const lk::FrameHeader& h, std::int64_t& t, bool& unsynced) {
-  unsynced = false;
-  if (!haveImuSource_ || h.source_id == imuSource_) return false;  // one device, one clock
-  const std::uint8_t src = h.source_id;
-  char buf[320];
-  if (!opt_.mapStarTimes) {
-    if (!sharedClockWarned_[src]) {
-      sharedClockWarned_[src] = true;
-      std::snprintf(buf, sizeof buf,
-                    "star source %u differs from IMU source %u, and mapping through TAI is off: star times are taken "
-                    "on the IMU clock as if shared",
-                    src, imuSource_);
-      status(StatusEvent::Severity::Warning, "shared_clock", buf);
-    }
-    return false;
-  }
-  std::int64_t tai = 0, imuTov = 0;
-  if (haveSample_ && toTai(src, h.time_base, h.tov_ns, tai) && fromTai(imuSource_, imuTimeBase_, tai, imuTov)) {
-    t = tsub(imuTov, imuOffset_);
-    starSourceMapped_[src] = true;
-    starOutageWarned_[src] = false;
-    ++c_.star_frames_mapped;
-    return true;
-  }
-  if (starSourceMapped_[src]) {
-    // Mapped before: the relation is being re-established (reboot, step, outlier). A frame on
-    // the wrong clock would bias the estimate, so it is not used.
-    unsynced = true;
-    if (!starOutageWarned_[src]) {
-      starOutageWarned_[src] = true;
-      std::snprintf(
-          buf, sizeof buf,
-          "star frames of source %u not used until its clock and the IMU's (source %u) are related to TAI again", src,
-          imuSource_);
-      status(StatusEvent::Severity::Warning, "star_time_unsynced", buf);
-    }
-    return false;
-  }
-  if (!sharedClockWarned_[src]) {
-    sharedClockWarned_[src] = true;
-    std::snprintf(
-        buf, sizeof buf,
-        "star source %u and IMU source %u are different devices, but their clocks are not both related to TAI "
-        "(TIME_SYNC): star times are taken on the IMU clock as if shared; an offset between the clocks biases "
-        "the calibration (the sky moves 15\"/s)",
-        src, imuSource_);
-    status(StatusEvent::Severity::Warning, "shared_clock", buf);
-  }
-  return false;
+  if (const lk::StreamStats* st = health_.stream(key); st && st->period_s > 0) streams_.notePeriod(key, st->period_s);
 }
 
 json LiveSession::timeSyncJson() const {
-  json sources = json::array();
-  for (const auto& [id, s] : syncs_) {
-    json e = {{"source", id},
-              {"time_base", s.timeBase},
-              {"pairs", s.pairs},
-              {"pairs_in_fit", s.fit.size()},
-              {"fitted", s.fit.ready()},
-              {"drift_ppm", s.fit.rateErrorPpm()},
-              {"residual_rms_ns", s.fit.residualRmsNs()},
-              {"reference", timeReferenceName(s.reference)},
-              {"tai_minus_utc_s", s.taiMinusUtc},
-              {"outliers", s.outliers},
-              {"restarts", s.restarts},
-              {"resets", s.resets},
-              {"leap_second_mismatches", s.leapMismatches},
-              {"warnings", s.warnings}};
-    e["a_ns"] = s.fit.ready() ? json(s.fit.offsetNs()) : json(nullptr);
-    e["at_device_ns"] = s.fit.ready() ? json(s.fit.referenceDeviceNs()) : json(nullptr);
-    e["accuracy_ns"] = s.accuracyNs == 0xFFFFFFFFu ? json(nullptr) : json(s.accuracyNs);
-    sources.push_back(e);
-  }
   std::string mode = "one_source";
-  if (!starSourceMapped_.empty() || !sharedClockWarned_.empty())
-    mode = c_.star_frames_mapped > 0 ? "tai" : "shared_clock";
+  if (streams_.otherStarSource()) mode = c_.star_frames_mapped > 0 ? "tai" : "shared_clock";
   json j = {{"mode", mode},
             {"map_star_times", opt_.mapStarTimes},
             {"star_frames_mapped", c_.star_frames_mapped},
             {"star_frames_unsynced", c_.star_frames_unsynced},
-            {"sources", sources}};
-  j["imu_source"] = haveImuSource_ ? json(imuSource_) : json(nullptr);
+            {"sources", sources_.sourcesJson()}};
+  j["imu_source"] = seq_.clock().known ? json(seq_.clock().source) : json(nullptr);
   return j;
-}
-
-void LiveSession::releaseHeld(std::int64_t now, bool all) {
-  while (!held_.empty() && !stopped_) {
-    auto first = held_.begin();
-    const bool inOrder = first->first == imuNextU_;
-    if (!inOrder && !all && tsub(now, first->second.rx_ns) < opt_.reorderWindowNs &&
-        held_.size() <= opt_.reorderMaxFrames)
-      break;
-    Held h = std::move(first->second);
-    const std::int64_t u = first->first;
-    held_.erase(first);
-    imuNextU_ = u + 1;
-    imuNext_ = h.frame.header.sequence + 1;
-    processImu(h.frame, h.verdict);
-  }
-}
-
-void LiveSession::processImu(const lk::Frame& f, const lk::Verdict& v) {
-  ++c_.imu_frames;
-  const auto& b = std::get<lk::ImuBatch>(f.message);
-  if (b.sample_period_ns > 0) periodNs_ = b.sample_period_ns;
-  const bool split = v.splitsTimeBase() && v.seq != lk::SeqEvent::First;
-  const double period = static_cast<double>(periodNs_);
-  for (std::size_t i = 0; i < b.samples.size() && !stopped_; ++i) {
-    const lk::ImuSample& w = b.samples[i];
-    std::uint32_t flags = 0;
-    if (w.status != 0) {
-      flags |= imu_flag::kDeviceFault;
-      ++c_.imu_device_faults;
-    }
-    std::int64_t eng;
-    if (!haveSample_) {
-      imuOffset_ = f.header.time_base == lk::time_base::kSimulation ? 0 : tsub(w.tov_ns, periodNs_);
-      eng = tsub(w.tov_ns, imuOffset_);
-      flags |= imu_flag::kAssumedInterval;
-      ImuSample s{static_cast<double>(eng) * 1e-9, period * 1e-9, w.dtheta_m, w.dvel_m};
-      haveSample_ = true;
-      lastTov_ = w.tov_ns;
-      emitSample(s, flags);
-      lastEng_ = eng;
-      continue;
-    }
-    if (i == 0 && split) {
-      eng = tadd(lastEng_, periodNs_);
-      const std::int64_t step = tsub(tsub(w.tov_ns, lastTov_), periodNs_);
-      imuOffset_ = tsub(w.tov_ns, eng);
-      flags |= imu_flag::kAssumedInterval;
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "IMU time base split (%s): step %.6f s; the interval across it is taken as %.3f ms",
-                    v.seq == lk::SeqEvent::Reboot    ? "device reboot"
-                    : v.seq == lk::SeqEvent::Restart ? "counter restart"
-                                                     : "clock step",
-                    static_cast<double>(step) * 1e-9, period * 1e-6);
-      status(StatusEvent::Severity::Warning, "imu_time_split", buf);
-      ImuSample s{static_cast<double>(eng) * 1e-9, period * 1e-9, w.dtheta_m, w.dvel_m};
-      lastTov_ = w.tov_ns;
-      emitSample(s, flags);
-      lastEng_ = eng;
-      continue;
-    }
-    const std::int64_t delta = tsub(w.tov_ns, lastTov_);
-    if (delta <= 0) {
-      ++c_.imu_out_of_order_samples;
-      continue;
-    }
-    const std::int64_t missing = static_cast<std::int64_t>(std::llround(static_cast<double>(delta) / period)) - 1;
-    if (missing >= 1) {
-      if (missing > opt_.maxBridgeSamples) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "IMU gap of %lld samples (%.3f s) after t = %.3f s exceeds the bridge limit of %d samples",
-                      static_cast<long long>(missing), static_cast<double>(missing) * period * 1e-9, lastT_,
-                      opt_.maxBridgeSamples);
-        stop(buf);
-        return;
-      }
-      // The sample after the gap is here: interpolate the rates linearly between the last one
-      // before and this one (a constant rate or a ramp is then exact), and say how uncertain
-      // that is: for a rate step at a uniformly random point of the gap (a turn starting) the
-      // interpolated angle is off by a uniform error of +-half the change times the gap, whose
-      // sigma is the change times the gap over sqrt(12).
-      const double dtAfter = period * 1e-9;
-      const Vec3 rateThetaAfter = w.dtheta_m / dtAfter, rateVelAfter = w.dvel_m / dtAfter;
-      const Vec3 rate0 = lastRateTheta_, vel0 = lastRateVel_;
-      const Vec3 rateSigma = (rateThetaAfter - rate0) / std::sqrt(12.0);
-      for (std::int64_t k = 0; k < missing; ++k) {
-        const std::int64_t e = tadd(lastEng_, periodNs_);
-        const double dt = period * 1e-9;
-        const double fr = static_cast<double>(k + 1) / static_cast<double>(missing + 1);
-        const Vec3 rt = rate0 + fr * (rateThetaAfter - rate0), rv = vel0 + fr * (rateVelAfter - vel0);
-        ImuSample s{static_cast<double>(e) * 1e-9, dt, rt * dt, rv * dt};
-        emitSample(s, imu_flag::kBridged, rateSigma);
-        lastRateTheta_ = rate0;
-        lastRateVel_ = vel0;
-        lastEng_ = e;
-        lastTov_ += periodNs_;
-        ++c_.imu_samples_bridged;
-      }
-      ++c_.imu_gaps_bridged;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "IMU gap of %lld samples (%.3f s) bridged by interpolating the rates",
-                    static_cast<long long>(missing), static_cast<double>(missing) * period * 1e-9);
-      status(StatusEvent::Severity::Warning, "imu_gap_bridged", buf);
-    }
-    eng = tadd(lastEng_, tsub(w.tov_ns, lastTov_));
-    // dt on the TAI scale when the IMU clock is fitted to TAI (a clock r ppm fast counts r ppm
-    // too many ns); engine time stays on the device clock, as star times are mapped onto it.
-    double dt = static_cast<double>(eng - lastEng_) * 1e-9;
-    if (const SourceSync* ss = haveImuSource_ ? usableSync(imuSource_, imuTimeBase_) : nullptr) {
-      dt /= 1.0 + ss->fit.rateErrorPpm() * 1e-6;
-      ++c_.imu_samples_tai_rate;
-    }
-    ImuSample s{static_cast<double>(eng) * 1e-9, dt, w.dtheta_m, w.dvel_m};
-    lastTov_ = w.tov_ns;
-    emitSample(s, flags);
-    lastEng_ = eng;
-  }
-}
-
-void LiveSession::emitSample(const ImuSample& s, std::uint32_t flags, const Vec3& rateSigma) {
-  if (!(flags & imu_flag::kBridged)) ++c_.imu_samples;
-  if (s.dt > 0) {
-    lastRateTheta_ = s.dtheta / s.dt;
-    lastRateVel_ = s.dvel / s.dt;
-  }
-  lastT_ = s.t;
-  imuDelay_.push_back(ImuEvent{s, flags, rateSigma});
-  releaseImu(false);
-}
-
-void LiveSession::releaseImu(bool all) {
-  // A sample waits until the IMU is maxStarLatency past it: every star list (and STAR_DEFINE)
-  // of its time that is at most that late has come by then, whatever the order of arrival, and
-  // is applied exactly at its time of validity. The price: the engine runs maxStarLatency behind
-  // the link. (Releasing earlier when a later star list has come fails for reordered lists.)
-  const std::int64_t budget = static_cast<std::int64_t>(std::llround(opt_.maxStarLatency * 1e9));
-  const std::int64_t newest = static_cast<std::int64_t>(std::llround(lastT_ * 1e9));
-  while (!imuDelay_.empty()) {
-    const std::int64_t t = static_cast<std::int64_t>(std::llround(imuDelay_.front().sample.t * 1e9));
-    if (!all && tsub(newest, t) < budget) break;
-    const ImuEvent e = imuDelay_.front();
-    imuDelay_.pop_front();
-    releaseSample(e);
-  }
 }
 
 void LiveSession::releaseSample(const ImuEvent& ev) {
@@ -688,28 +311,20 @@ void LiveSession::releaseSample(const ImuEvent& ev) {
 }
 
 void LiveSession::releaseDue(std::int64_t upTo) {
-  const std::int64_t lim = upTo + periodNs_ / 2;
-  releasedEng_ = upTo;
-  while (!stars_.empty() && stars_.front().t_ns <= lim) {
-    PendingStars p = std::move(stars_.front());
-    stars_.pop_front();
-    starsPending_ -= p.list.stars.size();
-    emitStars(p);
-  }
-  while (!truth_.empty() && truth_.front().t_ns <= lim) {
-    const PendingTruth& p = truth_.front();
-    TruthEvent te;
-    te.t = static_cast<double>(p.t_ns) * 1e-9;
-    te.C_n_m = p.truth.q_n_m.normalized().toRotationMatrix();
-    te.gyroBias = p.truth.gyro_bias_m;
-    te.accelBias = p.truth.accel_bias_m;
-    te.installation = p.truth.install_alpha;
-    out_.push_back(te);
-    truth_.pop_front();
-  }
+  queue_.release(
+      upTo, seq_.periodNs(), [this](StarQueue::Stars&& p) { emitStars(p); },
+      [this](const StarQueue::Truth& p) {
+        TruthEvent te;
+        te.t = static_cast<double>(p.t_ns) * 1e-9;
+        te.C_n_m = p.truth.q_n_m.normalized().toRotationMatrix();
+        te.gyroBias = p.truth.gyro_bias_m;
+        te.accelBias = p.truth.accel_bias_m;
+        te.installation = p.truth.install_alpha;
+        out_.push_back(te);
+      });
 }
 
-void LiveSession::emitStars(const PendingStars& p) {
+void LiveSession::emitStars(const StarQueue::Stars& p) {
   // TAI of the frame: its own source's, else through the last engine-to-TAI offset seen (engine
   // time is continuous across clock steps, so an outage of the relation does not move the sky).
   std::optional<std::int64_t> tai = p.taiNs;
@@ -798,96 +413,10 @@ void LiveSession::emitStars(const PendingStars& p) {
 }
 
 json LiveSession::linkJson() const {
-  const lk::DecoderCounters& d = dec_.counters();
-  json dec = {{"bytes_fed", d.bytes_fed},
-              {"bytes_in_frames", d.bytes_in_frames},
-              {"bytes_skipped", d.bytes_skipped},
-              {"frames_ok", d.frames_ok},
-              {"bad_header_crc", d.bad_header_crc},
-              {"bad_payload_crc", d.bad_payload_crc},
-              {"crc_failures", d.crcFailures()},
-              {"oversize", d.oversize},
-              {"unknown_type", d.unknown_type},
-              {"unsupported_major", d.unsupported_major},
-              {"malformed", d.malformed},
-              {"newer_minor", d.newer_minor},
-              {"resyncs", d.resyncs},
-              {"truncated", d.truncated},
-              {"queue_overflow", d.queue_overflow}};
-  json streams = json::array();
-  lk::StreamStats sum;
-  for (const auto& [k, s] : health_.streams()) {
-    streams.push_back({{"source", k.source_id},
-                       {"type", lk::messageTypeName(k.type)},
-                       {"frames", s.frames},
-                       {"in_order", s.in_order},
-                       {"gaps", s.gaps},
-                       {"lost", s.lost},
-                       {"late", s.late},
-                       {"duplicates", s.duplicates},
-                       {"reboots", s.reboots},
-                       {"restarts", s.restarts},
-                       {"clock_backwards", s.clock_backwards},
-                       {"clock_jumps", s.clock_jumps},
-                       {"time_discontinuities", s.time_discontinuities},
-                       {"time_base_changes", s.time_base_changes},
-                       {"degraded", s.degraded},
-                       {"period_s", s.period_s}});
-  }
-  const lk::LinkTotals t = health_.totals();
-  json totals = {{"frames", t.streams.frames},
-                 {"gaps", t.streams.gaps},
-                 {"lost", t.streams.lost},
-                 {"late", t.streams.late},
-                 {"duplicates", t.streams.duplicates},
-                 {"reboots", t.streams.reboots},
-                 {"restarts", t.streams.restarts},
-                 {"clock_backwards", t.streams.clock_backwards},
-                 {"clock_jumps", t.streams.clock_jumps},
-                 {"time_discontinuities", t.streams.time_discontinuities},
-                 {"crc_failures", d.crcFailures()}};
-  json ses = {{"frames", c_.frames},
-              {"duplicates_dropped", c_.duplicates_dropped},
-              {"imu_frames", c_.imu_frames},
-              {"imu_samples", c_.imu_samples},
-              {"imu_late_used", c_.imu_late_used},
-              {"imu_late_discarded", c_.imu_late_discarded},
-              {"imu_out_of_order_samples", c_.imu_out_of_order_samples},
-              {"imu_gaps_bridged", c_.imu_gaps_bridged},
-              {"imu_samples_bridged", c_.imu_samples_bridged},
-              {"imu_device_faults", c_.imu_device_faults},
-              {"time_base_splits", c_.time_base_splits},
-              {"star_frames", c_.star_frames},
-              {"star_frames_used", c_.star_frames_used},
-              {"star_frames_stale", c_.star_frames_stale},
-              {"stars_received", c_.stars_received},
-              {"stars_unidentified", c_.stars_unidentified},
-              {"stars_no_reference", c_.stars_no_reference},
-              {"stars_unknown_id", c_.stars_no_reference},
-              {"star_defines", c_.star_defines},
-              {"stars_defined", c_.stars_defined},
-              {"imu_samples_tai_rate", c_.imu_samples_tai_rate},
-              {"star_frames_tai_held", c_.star_frames_tai_held},
-              {"attitude_frames", c_.attitude_frames},
-              {"attitude_invalid", c_.attitude_invalid},
-              {"attitude_no_reference", c_.attitude_no_reference},
-              {"truth_frames", c_.truth_frames},
-              {"status_frames", c_.status_frames},
-              {"info_frames", c_.info_frames},
-              {"time_sync_frames", c_.time_sync_frames},
-              {"star_frames_mapped", c_.star_frames_mapped},
-              {"star_frames_unsynced", c_.star_frames_unsynced},
-              {"velocity_references", c_.velocity_references},
-              {"star_frames_waiting", stars_.size()},
-              {"frames_rejected", c_.frames_rejected},
-              {"star_frames_dropped_memory", c_.star_frames_dropped_memory},
-              {"frames_with_rejected_values", c_.frames_with_rejected_values},
-              {"imu_samples_rejected", c_.imu_samples_rejected},
-              {"stars_rejected", c_.stars_rejected}};
-  json j = {
-      {"decoder", dec}, {"streams", streams}, {"totals", totals}, {"session", ses}, {"time_sync", timeSyncJson()}};
+  json j = linkCountersJson(dec_.counters(), health_, c_, queue_.waiting());
+  j["time_sync"] = timeSyncJson();
   j["device"] = {{"name", deviceName_}, {"firmware", deviceFw_}, {"simulated", simulated_}};
-  j["stopped"] = stopped_ ? json(stopReason_) : json(nullptr);
+  j["stopped"] = seq_.stopped() ? json(seq_.stopReason()) : json(nullptr);
   return j;
 }
 
