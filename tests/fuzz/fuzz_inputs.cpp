@@ -69,6 +69,18 @@ namespace {
     if (!(cond)) failed(what); \
   } while (0)
 
+/// A preset with its plan replaced by one 4 s hold: the seed corpora's short sessions.
+[[maybe_unused]] Scenario shortHold(const char* preset) {
+  Scenario sc = Scenario::preset(preset);
+  Segment h;
+  h.type = SegmentType::Hold;
+  h.duration = 4.0;
+  Plan p;
+  p.segments = {h};
+  sc.plan = p;
+  return sc;
+}
+
 #if STARCAL_FUZZ_TARGET == 1
 const char* kName = "fuzz_scenario";
 void runOne(const std::uint8_t* data, std::size_t size) {
@@ -148,13 +160,7 @@ const char* kName = "fuzz_logs";
 /// The scenario the corpus was written for: sky-wide (catalogue stars, identification of spots)
 /// with a 4 s hold.
 Scenario logsScenario() {
-  Scenario sc = Scenario::preset("sky-wide");
-  Plan p;
-  Segment h;
-  h.type = SegmentType::Hold;
-  h.duration = 4.0;
-  p.segments = {h};
-  sc.plan = p;
+  Scenario sc = shortHold("sky-wide");
   sc.star.starsPerFrame = 8;
   return sc;
 }
@@ -289,13 +295,7 @@ void writeCorpus(const std::string& dir) {
   auto put = [&](const std::string& name, const std::string& bytes) {
     std::ofstream(std::filesystem::path(dir) / name, std::ios::binary) << bytes;
   };
-  Scenario sc = Scenario::preset("paper-group1");
-  Plan p;
-  Segment h;
-  h.type = SegmentType::Hold;
-  h.duration = 4.0;
-  p.segments = {h};
-  sc.plan = p;
+  Scenario sc = shortHold("paper-group1");
 #if STARCAL_FUZZ_TARGET == 1
   for (const auto& n : Scenario::presetNames()) put(n + ".json", Scenario::preset(n).toJson().dump(1));
   put("short-hold.json", sc.toJson().dump(1));
