@@ -49,15 +49,6 @@ void printSummary(const live::ImportSummary& s, const std::string& what) {
                static_cast<unsigned long long>(s.clockPairs), static_cast<unsigned long long>(s.frames));
 }
 
-std::vector<ClockResidual> clockResiduals(const json& link) {
-  std::vector<ClockResidual> out;
-  if (!link.contains("time_sync") || !link["time_sync"].contains("sources")) return out;
-  for (const json& e : link["time_sync"]["sources"]) {
-    if (!e.value("fitted", false) || e.value("pairs_in_fit", 0) < 3 || !e.contains("residual_rms_ns")) continue;
-    out.push_back({"source " + e.value("source", json(0)).dump(), e["residual_rms_ns"].get<double>()});
-  }
-  return out;
-}
 }  // namespace
 
 int cmdImport(const std::vector<std::string>& args) {
@@ -109,7 +100,7 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   vo.target = sigmaTargetsArg(a);
   vo.sigma0 = pipe.sigma0();
   vo.stars = stars;
-  vo.clock = clockResiduals(s["link"]);
+  addLinkVerdictInputs(vo, s["link"]);
   vo.planDuration = pipe.duration();
   vo.stopReason = pipe.session().stopped() ? pipe.session().stopReason() : std::string();
   const Verdict verdict = computeVerdict(r, vo);

@@ -188,6 +188,43 @@ std::pair<double, double> StarUpdateStats::interval(double p) const {
 
 // ---- the verdict ----
 
+double ImuClockRate::biasBound() const {
+  if (samples == 0 || samplesOnTai >= samples) return 0.0;
+  const double share = 1.0 - static_cast<double>(samplesOnTai) / static_cast<double>(samples);
+  return std::abs(driftPpm) * 1e-6 * units::kG0 * share;
+}
+
+void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link) {
+  using nlohmann::json;
+  if (!link.is_object()) return;
+  const json* ts = link.contains("time_sync") && link["time_sync"].is_object() ? &link["time_sync"] : nullptr;
+  const json* src = ts && ts->contains("sources") && (*ts)["sources"].is_array() ? &(*ts)["sources"] : nullptr;
+  if (!src) return;
+  const auto number = [](const json& o, const char* k) { return o.contains(k) && o[k].is_number(); };
+  for (const json& e : *src) {
+    if (!e.is_object() || !e.value("fitted", false) || !number(e, "pairs_in_fit") ||
+        e["pairs_in_fit"].get<double>() < 3 || !number(e, "residual_rms_ns"))
+      continue;
+    opt.clock.push_back({"source " + e.value("source", json(0)).dump(), e["residual_rms_ns"].get<double>()});
+  }
+  // The IMU's source: its fitted rate, and how many samples were put on TAI.
+  const json* sess = link.contains("session") && link["session"].is_object() ? &link["session"] : nullptr;
+  if (!sess || !number(*ts, "imu_source") || !number(*sess, "imu_samples") || !number(*sess, "imu_samples_tai_rate"))
+    return;
+  for (const json& e : *src) {
+    if (!e.is_object() || !number(e, "source") || e["source"] != (*ts)["imu_source"] || !e.value("fitted", false) ||
+        !number(e, "drift_ppm"))
+      continue;
+    // Pairs on another clock than the IMU data's (IMU on TAI or GPS time needs no rate).
+    if (ts->contains("imu_time_base") && e.contains("time_base") && e["time_base"] != (*ts)["imu_time_base"]) continue;
+    ImuClockRate c;
+    c.driftPpm = e["drift_ppm"].get<double>();
+    c.samples = (*sess)["imu_samples"].get<std::uint64_t>();
+    c.samplesOnTai = (*sess)["imu_samples_tai_rate"].get<std::uint64_t>();
+    opt.imuClock = c;
+  }
+}
+
 Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   const VerdictThresholds& th = opt.thresholds;
   Verdict v;
@@ -380,6 +417,28 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     else if (c.residualRmsNs > th.clockWarnNs)
       add("clock_residual_high", S::Warning, msg + fmt(" above %.3g us", th.clockWarnNs * 1e-3), {},
           Args{c.source, fmt("%.3g", c.residualRmsNs * 1e-3), fmt("%.3g", th.clockWarnNs * 1e-3), "warning"});
+  }
+
+  // The IMU clock's rate: samples whose interval was not put on the TAI scale.
+  if (opt.imuClock && opt.imuClock->samples > 0) {
+    const ImuClockRate& c = *opt.imuClock;
+    double sigma = std::numeric_limits<double>::infinity();
+    for (int i = kNabla; i < kNabla + 3; ++i) sigma = std::min(sigma, r.finalSigma[i]);
+    const double bound = c.biasBound();
+    const double share = 1.0 - static_cast<double>(c.samplesOnTai) / static_cast<double>(c.samples);
+    const std::string msg =
+        fmt("%.1f %% of the IMU samples kept their interval on the IMU clock, which runs %+.3g ppm against TAI: "
+            "the accelerometer bias may be off by up to %.3g ug",
+            100.0 * share, c.driftPpm, bound / units::kMicroG);
+    for (const bool fail : {true, false}) {
+      const double k = fail ? th.imuClockFailSigma : th.imuClockWarnSigma;
+      if (!(std::isfinite(sigma) && bound > k * sigma)) continue;
+      add("imu_clock_rate_partial", fail ? S::Fail : S::Warning,
+          msg + fmt(", more than %.3g sigma (%.3g ug)", k, sigma / units::kMicroG), {"nabla_x", "nabla_y", "nabla_z"},
+          Args{fmt("%.1f", 100.0 * share), fmt("%+.3g", c.driftPpm), fmt("%.3g", bound / units::kMicroG),
+               fmt("%.3g", k), fmt("%.3g", sigma / units::kMicroG)});
+      break;
+    }
   }
 
   std::stable_sort(v.reasons.begin(), v.reasons.end(),

@@ -104,6 +104,18 @@ struct ClockResidual {
   double residualRmsNs = 0;  ///< rms residual of the fit, ns
 };
 
+/// The IMU clock's rate against TAI (live links; link.time_sync.sources[] of the IMU's source and
+/// link.session's imu_samples, imu_samples_tai_rate). A sample whose interval stays on a clock
+/// r ppm off integrates r 1e-6 of the specific force too much or too little: on a static base
+/// the accelerometer bias absorbs up to r 1e-6 g times the share of such samples.
+struct ImuClockRate {
+  double driftPpm = 0.0;           ///< the IMU clock's fitted rate error
+  std::uint64_t samples = 0;       ///< IMU samples received (not bridged)
+  std::uint64_t samplesOnTai = 0;  ///< of them, with their interval put on the TAI scale
+  /// Bound on the accelerometer bias left by the samples not on TAI, m/s^2.
+  double biasBound() const;
+};
+
 /// Thresholds of the verdict (docs/verdict.md says why each is what it is).
 struct VerdictThresholds {
   double minUsedFraction = 0.8;             ///< FAIL below: used / (used + rejected)
@@ -114,8 +126,11 @@ struct VerdictThresholds {
   double observabilityFactor = 2.0;         ///< default rule: sigma must shrink by this factor
   double alphaObservabilityFactor =
       20.0;  ///< default rule for alpha (INCONCLUSIVE below); eps, nabla: observabilityFactor (warning)
-  double clockWarnNs = 1.0e5;     ///< clock-fit rms residual: Warning above (100 us)
-  double clockFailNs = 1.0e6;     ///< FAIL above (1 ms)
+  double clockWarnNs = 1.0e5;  ///< clock-fit rms residual: Warning above (100 us)
+  double clockFailNs = 1.0e6;  ///< FAIL above (1 ms)
+  /// ImuClockRate::biasBound against the smallest final nabla sigma: Warning above, FAIL above.
+  double imuClockWarnSigma = 0.5;
+  double imuClockFailSigma = 2.0;
   double planEndTolerance = 1.0;  ///< s: a run ending earlier than the plan is incomplete
 };
 
@@ -128,6 +143,8 @@ struct VerdictOptions {
   /// Star update statistics; unset: from the run's innovation rows (complete unless decimated).
   std::optional<StarUpdateStats> stars;
   std::vector<ClockResidual> clock;
+  /// The IMU clock's rate (live links with a fit of the IMU's clock to TAI); unset: not checked.
+  std::optional<ImuClockRate> imuClock;
   /// s; 0: the end of the run's last segment span (none: not checked).
   double planDuration = 0.0;
   /// Why the run stopped early ("" = it did not; RunResult::cancelled also counts).
@@ -138,6 +155,11 @@ struct VerdictOptions {
   double alphaTolerance = 0.0;
   VerdictThresholds thresholds;
 };
+
+/// Fills the verdict inputs that a live session's link summary carries (the "link" object of
+/// its JSON, LiveSession::linkJson): the clock fits with 3 pairs or more (clock) and the IMU
+/// clock's rate (imuClock). Missing or ill-typed members are left out.
+void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link);
 
 /// The verdict of a run.
 Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt = {});

@@ -248,6 +248,61 @@ class TstVerdict : public QObject {
     v = computeVerdict(synthetic(3000, 1.0), o);
     QVERIFY(v.status == Verdict::Status::Fail && hasCode(v, "clock_residual_high", VerdictReason::Severity::Fail));
   }
+  /// The IMU clock's rate left off some samples: the accelerometer bias it can leave, against
+  /// nabla's smallest sigma (0.1 m/s^2 in synthetic(): a huge 10^4 ug, so the rates are scaled).
+  void imuClockRatePartial() {
+    RunResult r = synthetic(3000, 1.0);
+    r.finalSigma.segment<3>(kNabla).setConstant(0.35 * units::kMicroG);  // sky-wide's nabla_z
+    VerdictOptions o = withSigma0();
+    // Every sample on TAI (the first 100 before the first pair are not): nothing to say.
+    o.imuClock = ImuClockRate{-35.0, 100000, 99900};
+    QCOMPARE(o.imuClock->biasBound(), 35e-6 * units::kG0 * 1e-3);
+    Verdict v = computeVerdict(r, o);
+    QVERIFY(!reason(v, "imu_clock_rate_partial"));
+    // The case found in the field: 41173 of 94426 samples on TAI at -35 ppm (19.7 ug; 17.2 ug was seen on nabla_z): FAIL.
+    o.imuClock = ImuClockRate{-35.0, 94426, 41173};
+    v = computeVerdict(r, o);
+    QVERIFY(v.status == Verdict::Status::Fail && hasCode(v, "imu_clock_rate_partial", VerdictReason::Severity::Fail));
+    const VerdictReason* x = reason(v, "imu_clock_rate_partial");
+    QVERIFY2(x->message.find("56.4 %") != std::string::npos && x->message.find("19.7 ug") != std::string::npos,
+             x->message.c_str());
+    QCOMPARE(x->states, (std::vector<std::string>{"nabla_x", "nabla_y", "nabla_z"}));
+    // 0.5 % off at 35 ppm: 0.17 ug, between 0.5 and 2 sigma: a warning, still PASS.
+    o.imuClock = ImuClockRate{35.0, 100000, 99500};
+    v = computeVerdict(r, o);
+    QVERIFY(v.status == Verdict::Status::Pass &&
+            hasCode(v, "imu_clock_rate_partial", VerdictReason::Severity::Warning));
+  }
+  /// The link summary's members the verdict reads (one home for the CLI, import and the GUI).
+  void linkVerdictInputs() {
+    const json link = json::parse(R"({
+      "session": {"imu_samples": 1000, "imu_samples_tai_rate": 400},
+      "time_sync": {"imu_source": 1, "imu_time_base": 0, "sources": [
+        {"source": 1, "time_base": 0, "fitted": true, "pairs_in_fit": 60, "residual_rms_ns": 21.0, "drift_ppm": -35.0},
+        {"source": 2, "time_base": 0, "fitted": true, "pairs_in_fit": 2, "residual_rms_ns": 5e6, "drift_ppm": 1.0},
+        {"source": 3, "time_base": 0, "fitted": true, "pairs_in_fit": "x", "residual_rms_ns": 5e6}]}})");
+    VerdictOptions o;
+    addLinkVerdictInputs(o, link);
+    QCOMPARE(int(o.clock.size()), 1);  // source 2: fewer than 3 pairs; source 3: ill-typed
+    QCOMPARE(QString::fromStdString(o.clock[0].source), QString("source 1"));
+    QVERIFY(o.imuClock.has_value());
+    QCOMPARE(o.imuClock->driftPpm, -35.0);
+    QCOMPARE(o.imuClock->samples, std::uint64_t(1000));
+    QCOMPARE(o.imuClock->samplesOnTai, std::uint64_t(400));
+    // IMU data on another time base than the pairs (TAI): no rate to apply.
+    json other = link;
+    other["time_sync"]["imu_time_base"] = 1;
+    VerdictOptions o2;
+    addLinkVerdictInputs(o2, other);
+    QVERIFY(!o2.imuClock.has_value());
+    // Anything else: nothing read, no throw.
+    for (const char* bad : {R"(null)", R"([])", R"({"time_sync": 3})", R"({"time_sync": {"sources": {}}})",
+                            R"({"time_sync": {"sources": [1, null]}, "session": []})"}) {
+      VerdictOptions ob;
+      addLinkVerdictInputs(ob, json::parse(bad));
+      QVERIFY2(ob.clock.empty() && !ob.imuClock, bad);
+    }
+  }
   void jsonLayout() {
     RunResult r = synthetic(3000, 1.0);
     r.finalSigma[kAlpha + 2] = 0.8;

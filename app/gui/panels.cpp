@@ -736,11 +736,7 @@ RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohm
   if (summary.is_object()) {
     o.hasTruth = summary.contains("truth_time_s");
     const json link = summary.value("link", json::object());
-    if (link.contains("time_sync") && link["time_sync"].contains("sources") && link["time_sync"]["sources"].is_array())
-      for (const json& e : link["time_sync"]["sources"]) {
-        if (!e.value("fitted", false) || e.value("pairs_in_fit", 0) < 3 || !e.contains("residual_rms_ns")) continue;
-        vo.clock.push_back({"source " + e.value("source", json(0)).dump(), e["residual_rms_ns"].get<double>()});
-      }
+    addLinkVerdictInputs(vo, link);
     if (link.contains("stopped") && link["stopped"].is_string()) vo.stopReason = link["stopped"].get<std::string>();
     if (link.contains("device") && link["device"].is_object()) {
       o.deviceName = QString::fromStdString(link["device"].value("name", std::string()));
@@ -802,6 +798,7 @@ QString verdictReasonText(const VerdictReason& r) {
       {"observable", QT_TRANSLATE_NOOP("Verdict", "Every calibrated state observable")},
       {"observability_not_checked", QT_TRANSLATE_NOOP("Verdict", "Observability not checked")},
       {"clock_residual_high", QT_TRANSLATE_NOOP("Verdict", "Clock fit residual high")},
+      {"imu_clock_rate_partial", QT_TRANSLATE_NOOP("Verdict", "IMU clock rate not applied to every sample")},
       {"run_stopped", QT_TRANSLATE_NOOP("Verdict", "Run stopped")},
       {"plan_incomplete", QT_TRANSLATE_NOOP("Verdict", "Plan incomplete")},
       {"tolerance_not_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance not met")},
@@ -881,6 +878,10 @@ QString verdictMessageText(const VerdictReason& r) {
             ? L(QT_TRANSLATE_NOOP("Verdict",
                                   "clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy"))
             : L(QT_TRANSLATE_NOOP("Verdict", "clock fit of %1: rms residual %2 us above %3 us"));
+  else if (k == "imu_clock_rate_partial" && a.size() >= 5)
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against "
+                            "TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)"));
   return m.isEmpty() ? withStateSymbols(QString::fromStdString(r.message)) : m;
 }
 

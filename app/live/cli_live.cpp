@@ -68,19 +68,6 @@ class MessagePrinter {
   std::map<std::string, int> count_;
 };
 
-/// The clock fits of the link summary (link.time_sync.sources[]) with a residual (3 pairs or more).
-std::vector<ClockResidual> clockResiduals(const json& link) {
-  std::vector<ClockResidual> out;
-  const json* src = nullptr;
-  if (link.contains("time_sync") && link["time_sync"].contains("sources")) src = &link["time_sync"]["sources"];
-  if (!src || !src->is_array()) return out;
-  for (const json& e : *src) {
-    if (!e.value("fitted", false) || e.value("pairs_in_fit", 0) < 3 || !e.contains("residual_rms_ns")) continue;
-    out.push_back({"source " + e.value("source", json(0)).dump(), e["residual_rms_ns"].get<double>()});
-  }
-  return out;
-}
-
 /// What the verdict needs beyond the pipeline: the star statistics fed by the pipeline's
 /// onInnovation, the --target spec, and why the session ended early ("" = it did not).
 struct VerdictContext {
@@ -101,7 +88,7 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   vo.target = vc.target;
   vo.sigma0 = p.sigma0();
   vo.stars = vc.stars;
-  vo.clock = clockResiduals(s["link"]);
+  addLinkVerdictInputs(vo, s["link"]);
   vo.planDuration = p.duration();
   vo.stopReason = p.session().stopped() ? p.session().stopReason() : vc.stopReason;
   vo.alphaTolerance = p.scenario().alphaTolerance;

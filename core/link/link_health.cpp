@@ -17,7 +17,23 @@ Verdict LinkHealth::onFrame(const FrameHeader& h, std::int64_t rx_ns) {
   return onFrame({h.source_id, h.type}, h.sequence, h.flags, h.time_base, h.tov_ns, rx_ns);
 }
 
-void LinkHealth::baseline(State& s, std::uint32_t seq, std::uint8_t time_base, std::int64_t tov) {
+Verdict LinkHealth::onFrame(const Frame& f, std::int64_t rx_ns) {
+  const FrameHeader& h = f.header;
+  Span span;
+  if (const auto* b = std::get_if<ImuBatch>(&f.message); b && !b->samples.empty()) {
+    span.first_tov_ns = b->samples.front().tov_ns;
+    span.last_tov_ns = b->samples.back().tov_ns;
+    span.count = static_cast<std::uint32_t>(b->samples.size());
+  }
+  return onFrame({h.source_id, h.type}, h.sequence, h.flags, h.time_base, h.tov_ns, rx_ns, span);
+}
+
+Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags, std::uint8_t time_base,
+                            std::int64_t tov_ns, std::int64_t rx_ns) {
+  return onFrame(key, seq, flags, time_base, tov_ns, rx_ns, Span{});
+}
+
+void LinkHealth::baseline(State& s, std::uint32_t seq, std::uint8_t time_base, std::int64_t tov, const Span& span) {
   s.started = true;
   s.stats.last_sequence = seq;
   s.stats.last_tov_ns = tov;
@@ -27,6 +43,52 @@ void LinkHealth::baseline(State& s, std::uint32_t seq, std::uint8_t time_base, s
   s.period_ns = 0.0;
   s.period_intervals = 0;
   s.stats.period_s = 0.0;
+  s.spanned = span.count > 0;
+  s.last_sample_tov = span.last_tov_ns;
+  s.sample_period_ns = 0.0;
+  s.sample_intervals = 0;
+  s.max_count = span.count;
+  if (span.count > 1) {
+    // the frame's own samples give the first estimate of the sample period
+    s.sample_period_ns = static_cast<double>(static_cast<std::uint64_t>(span.last_tov_ns) -
+                                             static_cast<std::uint64_t>(span.first_tov_ns)) /
+                         static_cast<double>(span.count - 1);
+    s.sample_intervals = static_cast<int>(span.count - 1);
+  }
+}
+
+ClockEvent LinkHealth::checkSpan(State& s, std::int64_t d, const Span& span) const {
+  // The first sample of this frame against the last one of the previous in-order frame: one
+  // sample period when no frame is missing; with d - 1 frames lost, between d periods (a sample
+  // in each lost frame) and (d - 1) x the largest batch seen + 1 periods.
+  const auto diff = [](std::int64_t a, std::int64_t b) {
+    return static_cast<std::int64_t>(static_cast<std::uint64_t>(a) - static_cast<std::uint64_t>(b));
+  };
+  const std::int64_t gap = diff(span.first_tov_ns, s.last_sample_tov);
+  ClockEvent ev = ClockEvent::Ok;
+  if (gap <= 0 || diff(span.last_tov_ns, span.first_tov_ns) < 0) {
+    ev = ClockEvent::Backwards;
+  } else if (s.sample_intervals >= opts_.period_settle_intervals && s.sample_period_ns > 0.0) {
+    const double p = s.sample_period_ns;
+    const double lo = static_cast<double>(d) * p;
+    const double hi = (static_cast<double>(d - 1) * std::max(s.max_count, span.count) + 1.0) * p;
+    const double g = static_cast<double>(gap);
+    const double tolLo = static_cast<double>(opts_.clock_tolerance_ns) + opts_.clock_tolerance_frac * lo;
+    const double tolHi = static_cast<double>(opts_.clock_tolerance_ns) + opts_.clock_tolerance_frac * hi;
+    if (g < lo - tolLo || g > hi + tolHi) ev = ClockEvent::Jump;
+  }
+  if (ev == ClockEvent::Ok) {
+    // The sample period: the frame's samples and, without a loss, the step into it.
+    const std::int64_t span_ns = diff(span.last_tov_ns, d == 1 ? s.last_sample_tov : span.first_tov_ns);
+    const int steps = static_cast<int>(span.count) - (d == 1 ? 0 : 1);
+    if (steps > 0) {
+      const double per = static_cast<double>(span_ns) / steps;
+      const int n = std::min(s.sample_intervals + steps, 16 * steps);
+      s.sample_period_ns += (per - s.sample_period_ns) * steps / std::max(n, 1);
+      s.sample_intervals += steps;
+    }
+  }
+  return ev;
 }
 
 void LinkHealth::countRate(State& s, std::int64_t rx_ns, std::int64_t tov_ns) const {
@@ -52,7 +114,7 @@ void LinkHealth::countRate(State& s, std::int64_t rx_ns, std::int64_t tov_ns) co
 }
 
 Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags, std::uint8_t time_base,
-                            std::int64_t tov_ns, std::int64_t rx_ns) {
+                            std::int64_t tov_ns, std::int64_t rx_ns, const Span& span) {
   Verdict v;
   auto it = streams_.find(key);
   if (it == streams_.end()) {
@@ -73,7 +135,7 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
 
   if (!s.started) {
     v.seq = SeqEvent::First;
-    baseline(s, seq, time_base, tov_ns);
+    baseline(s, seq, time_base, tov_ns, span);
     s.last_rebooted = rebooted;
     return v;
   }
@@ -111,7 +173,7 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
     case SeqEvent::Reboot:
     case SeqEvent::Restart:
       ++(v.seq == SeqEvent::Reboot ? st.reboots : st.restarts);
-      baseline(s, seq, time_base, tov_ns);
+      baseline(s, seq, time_base, tov_ns, span);
       s.last_rebooted = rebooted;
       return v;
     default: break;
@@ -147,6 +209,22 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
     v.clock = ClockEvent::Backwards;
     ++st.clock_backwards;
     reset_period = true;
+  } else if (span.count > 0 && s.spanned) {
+    // A frame of samples: its clock is checked sample to sample (checkSpan); the frame period
+    // is still averaged for the stream's statistics.
+    v.clock = checkSpan(s, d, span);
+    if (v.clock == ClockEvent::Jump) {
+      ++st.clock_jumps;
+      reset_period = true;
+    } else if (v.clock == ClockEvent::Backwards) {
+      ++st.clock_backwards;
+      reset_period = true;
+    } else {
+      const int n = std::min(s.period_intervals + 1, 16);
+      s.period_ns += (static_cast<double>(dt) / static_cast<double>(d) - s.period_ns) / n;
+      ++s.period_intervals;
+      st.period_s = s.period_ns * 1e-9;
+    }
   } else {
     v.clock = ClockEvent::Ok;
     const double per_step = static_cast<double>(dt) / static_cast<double>(d);
@@ -172,6 +250,13 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
     s.period_ns = 0.0;
     s.period_intervals = 0;
     st.period_s = 0.0;
+  }
+  if (span.count > 0) {
+    // The sample clock goes on from this frame's last sample (after a split too: the IMU's
+    // sample period does not change with its clock's offset).
+    s.spanned = true;
+    s.last_sample_tov = span.last_tov_ns;
+    s.max_count = std::max(s.max_count, span.count);
   }
   return v;
 }

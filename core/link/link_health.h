@@ -40,7 +40,8 @@ enum class ClockEvent : std::uint8_t {
   None,  ///< not checked (first, late, duplicate, new session)
   Ok,
   Backwards,        ///< time of validity lower than the previous frame's
-  Jump,             ///< interval differs from sequence-step x period by more than the tolerance
+  Jump,             ///< interval differs from sequence-step x period by more than the tolerance (for a
+                    ///< frame of samples: the first sample's time from the previous frame's last)
   Announced,        ///< TIME_DISCONTINUITY flag set: a step the device told us about
   TimeBaseChanged,  ///< time-base code differs from the previous frame's
 };
@@ -122,10 +123,25 @@ class LinkHealth {
   LinkHealth();
   explicit LinkHealth(Options opts);
 
+  /// The samples a frame carries (an IMU batch): the first and the last sample's time of validity
+  /// and their number. A device may batch a varying number of samples (our simulator cuts a batch
+  /// where a star list goes out), so such a stream's clock is checked sample to sample: the first
+  /// sample of a frame must follow the previous frame's last one by one sample period (plus the
+  /// samples of any lost frames), not by a frame period.
+  struct Span {
+    std::int64_t first_tov_ns = 0;
+    std::int64_t last_tov_ns = 0;
+    std::uint32_t count = 0;  ///< 0: the frame carries no samples (checked by its header time)
+  };
+
   /// Classifies a good frame and updates the counters. rx_ns: receipt time, monotonic ns.
   Verdict onFrame(const FrameHeader& h, std::int64_t rx_ns);
+  /// The same, with an IMU batch's samples as its Span (every other message: the header only).
+  Verdict onFrame(const Frame& f, std::int64_t rx_ns);
   Verdict onFrame(StreamKey key, std::uint32_t sequence, std::uint8_t flags, std::uint8_t time_base,
                   std::int64_t tov_ns, std::int64_t rx_ns);
+  Verdict onFrame(StreamKey key, std::uint32_t sequence, std::uint8_t flags, std::uint8_t time_base,
+                  std::int64_t tov_ns, std::int64_t rx_ns, const Span& span);
 
   /// Records the decoder's counters (checksum failures, skipped bytes) for totals().
   void setDecoderCounters(const DecoderCounters& c) { decoder_ = c; }
@@ -146,11 +162,19 @@ class LinkHealth {
     std::array<std::int64_t, 64> tov_ring{};  // tov by sequence & 63, for the duplicate test
     double period_ns = 0.0;
     int period_intervals = 0;
+    // frames with samples (Span): the last in-order frame's last sample, the sample period
+    // estimate and the largest batch seen
+    bool spanned = false;
+    std::int64_t last_sample_tov = 0;
+    double sample_period_ns = 0.0;
+    int sample_intervals = 0;
+    std::uint32_t max_count = 0;
     std::int64_t window_start_ns = 0;
     std::uint64_t window_count = 0;
     bool window_tov = false;  // the window counts in tov (device time), not receipt time
   };
-  void baseline(State& s, std::uint32_t seq, std::uint8_t time_base, std::int64_t tov);
+  void baseline(State& s, std::uint32_t seq, std::uint8_t time_base, std::int64_t tov, const Span& span);
+  ClockEvent checkSpan(State& s, std::int64_t d, const Span& span) const;
   void countRate(State& s, std::int64_t rx_ns, std::int64_t tov_ns) const;
 
   Options opts_;

@@ -176,7 +176,7 @@ void LiveSession::onFrame(lk::Frame& f) {
   }
   const lk::FrameHeader& h = f.header;
   if (h.flags & lk::flag::kSimulated) simulated_ = true;
-  const lk::Verdict v = health_.onFrame(h, rx_);
+  const lk::Verdict v = health_.onFrame(f, rx_);
   health_.setDecoderCounters(dec_.counters());
   if (v.drop()) {
     ++c_.duplicates_dropped;
@@ -295,6 +295,7 @@ json LiveSession::timeSyncJson() const {
             {"star_frames_unsynced", c_.star_frames_unsynced},
             {"sources", sources_.sourcesJson()}};
   j["imu_source"] = seq_.clock().known ? json(seq_.clock().source) : json(nullptr);
+  j["imu_time_base"] = seq_.clock().known ? json(seq_.clock().timeBase) : json(nullptr);
   return j;
 }
 

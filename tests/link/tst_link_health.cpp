@@ -233,6 +233,90 @@ class TstLinkHealth : public QObject {
     QVERIFY(h.onFrame({1, 1}, 1, 0, 0, 10, 10).seq == SeqEvent::InOrder);
     QCOMPARE(h.totals().untracked_frames, std::uint64_t(1));
   }
+  /// An IMU whose batches carry a varying number of samples (cut where a star list goes out,
+  /// 1 to 10 samples, 100 Hz): the frame period varies from 10 to 100 ms, which the header
+  /// times took for ~1 clock jump a second (a live session split its IMU time base 934 times in
+  /// 952 s and paused the IMU clock's TAI rate for half the samples: nabla_z 48 sigma off). The
+  /// batch frames are checked sample to sample: no jump; a real step, a step hidden behind a lost
+  /// frame and a sample going backwards still are.
+  void variableBatchesAreCheckedSampleToSample() {
+    LinkHealth h;
+    constexpr std::int64_t kP = 9'999'650;  // a 35 ppm slow clock's 10 ms
+    std::int64_t next = 123 * kMs;          // the next sample's time of validity
+    std::uint32_t seq = 0;
+    std::int64_t offset = 0;  // clock steps added to every later sample
+    auto frame = [&](int n, std::uint8_t flags = 0) {
+      Frame f;
+      f.header.source_id = kImu.source_id;
+      f.header.type = kImu.type;
+      f.header.sequence = seq++;
+      f.header.flags = flags;
+      ImuBatch b;
+      b.sample_period_ns = 10'000'000;
+      for (int i = 0; i < n; ++i, next += kP) {
+        ImuSample s;
+        s.tov_ns = next + offset;
+        b.samples.push_back(s);
+      }
+      f.header.tov_ns = b.samples.back().tov_ns;
+      f.message = b;
+      return f;
+    };
+    const int sizes[] = {10, 10, 10, 10, 2, 8, 10, 10, 10, 10, 10, 10, 1, 9, 10, 10, 3, 7};
+    std::uint64_t jumps = 0;
+    for (int round = 0; round < 20; ++round)
+      for (int n : sizes) {
+        const Frame f = frame(n);
+        const Verdict v = h.onFrame(f, f.header.tov_ns);
+        if (v.clock == ClockEvent::Jump || v.clock == ClockEvent::Backwards) ++jumps;
+      }
+    QCOMPARE(jumps, std::uint64_t(0));
+    QCOMPARE(h.stream(kImu)->clock_jumps, std::uint64_t(0));
+    // The header-only check (the old path) calls the same frames jumps: the case is real.
+    {
+      LinkHealth old;
+      std::int64_t t = 0;
+      std::uint64_t oldJumps = 0;
+      std::uint32_t q = 0;
+      for (int round = 0; round < 20; ++round)
+        for (int n : sizes) {
+          t += n * kP;
+          if (old.onFrame(kImu, q++, 0, 0, t, t).clock == ClockEvent::Jump) ++oldJumps;
+        }
+      QVERIFY2(oldJumps >= 20, qPrintable(QString::number(oldJumps)));
+    }
+    // A real step of +1 s: a jump (and the next frames are fine again).
+    offset += 1000 * kMs;
+    Frame f = frame(10);
+    QVERIFY(h.onFrame(f, 0).clock == ClockEvent::Jump);
+    for (int i = 0; i < 5; ++i) {
+      f = frame(i % 2 ? 3 : 10);
+      QVERIFY(h.onFrame(f, 0).clock == ClockEvent::Ok);
+    }
+    // Two frames lost (up to 10 samples each), then a frame: not a jump...
+    frame(10);
+    frame(4);
+    f = frame(10);
+    Verdict v = h.onFrame(f, 0);
+    QVERIFY(v.seq == SeqEvent::Gap && v.clock == ClockEvent::Ok);
+    // ...but a lost frame and a 0.5 s step: more than the lost frame's samples can explain.
+    frame(10);
+    offset += 500 * kMs;
+    f = frame(10);
+    v = h.onFrame(f, 0);
+    QVERIFY(v.seq == SeqEvent::Gap && v.clock == ClockEvent::Jump);
+    // A step back of 100 ms (first sample before the previous frame's last): backwards.
+    offset -= 100 * kMs;
+    f = frame(10);
+    QVERIFY(h.onFrame(f, 0).clock == ClockEvent::Backwards);
+    QVERIFY(h.onFrame(frame(10), 0).clock == ClockEvent::Ok);
+    // A forward step of 30 ms is within the tolerance (50 ms + 25 %), as for other streams.
+    offset += 30 * kMs;
+    QVERIFY(h.onFrame(frame(10), 0).clock == ClockEvent::Ok);
+    const StreamStats* s = h.stream(kImu);
+    QCOMPARE(s->clock_jumps, std::uint64_t(2));
+    QCOMPARE(s->clock_backwards, std::uint64_t(1));
+  }
   void headerOverload() {
     LinkHealth h;
     FrameHeader fh;

@@ -4,7 +4,8 @@
 
 starcal-simdevice plays a rig that shares nothing with the receiver but the scenario file: its
 own seed, a table 4/-3/137 deg off the scenario's attitude, every turn up to 3 deg and 2 s off,
-star lists 300 ms late, an IMU clock 20 ppm fast, 2 % of the frames dropped and 2 % duplicated.
+star lists 300 ms late, an IMU clock 20 ppm fast, 2 % of the frames dropped and 2 % duplicated
+(and one case with lists 420 ms late and the IMU clock 35 ppm slow).
 `starcal-cli live` receives it over UDP with no seed. For the paper-group1 and sky-wide
 geometries, with synthetic and with catalogue stars, it checks that
   - every alpha, eps and nabla is within 3 sigma of the device's truth,
@@ -35,6 +36,12 @@ CASES = [
     ("issue case 1: paper-group1, device seed 5, 2 % drops and duplicates", {"preset": "paper-group1"},
      ["--seed", "5", "--drop", "0.02", "--duplicate", "0.02"]),
     ("issue case 2: sky-wide, table heading 20 deg off", {"preset": "sky-wide"}, ["--attitude-offset", "0,0,20"]),
+    # Star lists 420 ms late cut the IMU batches off the 100 ms grid (2 + 8 samples): the frame
+    # period varies, which was taken for a clock jump a second, so the IMU clock's rate to TAI was
+    # paused for half the samples and nabla_z came out 48 sigma off under a PASS.
+    ("sky-wide, star lists 420 ms late, IMU clock 35 ppm slow", {"preset": "sky-wide"},
+     ["--seed", "4242", "--attitude-offset", "1.5,-2,-131", "--plan-jitter", "2,1.5", "--star-latency", "420",
+      "--imu-clock-ppm", "-35", "--star-time-offset", "6", "--drop", "0.01"]),
 ]
 if os.environ.get("STARCAL_RIG"):  # experiments: other rig options, one case
     RIG = os.environ["STARCAL_RIG"].split()

@@ -243,6 +243,31 @@ class TstLiveSession : public QObject {
     QVERIFY2(bad.isEmpty(), qPrintable(bad));
   }
 
+  /// Star lists 420 ms late cut the IMU batches at 0.42 s past each second (2 + 8 samples
+  /// instead of 10), and the IMU clock runs 35 ppm slow. The IMU stream is not split (the batch
+  /// frames were taken for clock jumps ~once a second, which paused the IMU clock's TAI rate
+  /// for half the samples: the accelerometer bias absorbed half of 35 ppm of g), every sample
+  /// after the first TIME_SYNC pair gets its dt on the TAI scale, and every state is within 3
+  /// sigma of the truth.
+  void lateStarsAndImuClockRate() {
+    SimDeviceOptions o;
+    o.starLatency = 0.42;
+    o.imuClockPpm = -35.0;
+    o.starTimeOffset = 0.006;
+    auto r = play(o);
+    const auto& c = r->session->counters();
+    QVERIFY2(!r->session->stopped(), r->session->stopReason().c_str());
+    QCOMPARE(c.time_base_splits, std::uint64_t(0));
+    QCOMPARE(r->session->health().stream({1, 0x01})->clock_jumps, std::uint64_t(0));
+    QCOMPARE(c.imu_samples, std::uint64_t(100000));
+    // The first pair comes at the first whole TAI second: at most 100 samples before it.
+    QVERIFY2(c.imu_samples_tai_rate + 101 >= c.imu_samples,
+             qPrintable(QString("%1 of %2").arg(c.imu_samples_tai_rate).arg(c.imu_samples)));
+    const RunResult res = r->feeder->result();
+    const QString bad = within3Sigma(res);
+    QVERIFY2(bad.isEmpty(), qPrintable(bad));
+  }
+
   /// A tracker whose u_s has its x axis mirrored (a sign slip): the geometry of two stars can
   /// still be rotated onto the sky, so the alignment succeeds, but the turns expose it: FAIL.
   void mirroredAxisFails() {
