@@ -259,7 +259,8 @@ class TstVerdict : public QObject {
     QCOMPARE(o.imuClock->biasBound(), 35e-6 * units::kG0 * 1e-3);
     Verdict v = computeVerdict(r, o);
     QVERIFY(!reason(v, "imu_clock_rate_partial"));
-    // The case found in the field: 41173 of 94426 samples on TAI at -35 ppm (19.7 ug; 17.2 ug was seen on nabla_z): FAIL.
+    // The case found in the field: 41173 of 94426 samples on TAI at -35 ppm (19.7 ug; 17.2 ug was seen on nabla_z):
+    // FAIL.
     o.imuClock = ImuClockRate{-35.0, 94426, 41173};
     v = computeVerdict(r, o);
     QVERIFY(v.status == Verdict::Status::Fail && hasCode(v, "imu_clock_rate_partial", VerdictReason::Severity::Fail));

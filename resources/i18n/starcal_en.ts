@@ -772,6 +772,14 @@
         <source>clock fit of %1: rms residual %2 us above %3 us</source>
         <translation>clock fit of %1: rms residual %2 us above %3 us</translation>
     </message>
+    <message>
+        <source>IMU clock rate not applied to every sample</source>
+        <translation>IMU clock rate not applied to every sample</translation>
+    </message>
+    <message>
+        <source>%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)</source>
+        <translation>%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>

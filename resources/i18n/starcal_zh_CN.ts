@@ -772,6 +772,14 @@
         <source>clock fit of %1: rms residual %2 us above %3 us</source>
         <translation>%1 的时钟拟合:均方根残差 %2 µs,超过 %3 µs</translation>
     </message>
+    <message>
+        <source>IMU clock rate not applied to every sample</source>
+        <translation>IMU 时钟速率未用于全部采样</translation>
+    </message>
+    <message>
+        <source>%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)</source>
+        <translation>%1 % 的 IMU 采样间隔仍按 IMU 时钟计(该时钟相对 TAI 偏 %2 ppm):加速度计零偏可能偏差达 %3 µg,超过 %4 sigma(%5 µg)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>

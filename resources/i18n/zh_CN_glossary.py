@@ -566,6 +566,8 @@ ZH = {
     "Every calibrated state observable": "全部标定状态可观",
     "Observability not checked": "未检查可观性",
     "Clock fit residual high": "时钟拟合残差大",
+    "IMU clock rate not applied to every sample": "IMU 时钟速率未用于全部采样",
+    "%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)": "%1 % 的 IMU 采样间隔仍按 IMU 时钟计(该时钟相对 TAI 偏 %2 ppm):加速度计零偏可能偏差达 %3 µg,超过 %4 sigma(%5 µg)",
     "Run stopped": "运行已停止",
     "Plan incomplete": "计划未完成",
     "Tolerance not met": "未满足容差",
