@@ -110,6 +110,10 @@ inline CommandSpec liveCommand() {
                           realOpt("--reorder-ms", "MS", "ms", 0, 10000,
                                   OptionSpec::num(static_cast<double>(live::LiveOptions().reorderWindowNs) * 1e-6),
                                   "IMU reorder window (live_options.reorder_window_ms)"),
+                          realOpt("--imu-clock-ppm", "PPM", "ppm", -10000, 10000, "unknown",
+                                  "the IMU clock's known rate error, + = fast, used without TIME_SYNC "
+                                  "(live_options.imu_clock_ppm)",
+                                  "-10000 to 10000 ppm"),
                           targetOption(), quietOption(),
                           flagOpt("--no-star-time-mapping",
                                   "take star and IMU times as one clock (live_options.map_star_times false)")}};

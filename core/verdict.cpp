@@ -189,9 +189,11 @@ std::pair<double, double> StarUpdateStats::interval(double p) const {
 // ---- the verdict ----
 
 double ImuClockRate::biasBound() const {
-  if (samples == 0 || samplesOnTai >= samples) return 0.0;
-  const double share = 1.0 - static_cast<double>(samplesOnTai) / static_cast<double>(samples);
-  return std::abs(driftPpm) * 1e-6 * units::kG0 * share;
+  if (!fitted || samples == 0 || samplesOnTai >= samples) return 0.0;
+  const double n = static_cast<double>(samples);
+  const double stated = static_cast<double>(std::min(samplesStated, samples - samplesOnTai)) / n;
+  const double left = 1.0 - static_cast<double>(samplesOnTai) / n - stated;
+  return (std::abs(driftPpm) * left + std::abs(driftPpm - statedPpm.value_or(0.0)) * stated) * 1e-6 * units::kG0;
 }
 
 void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link) {
@@ -207,22 +209,27 @@ void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link) {
       continue;
     opt.clock.push_back({"source " + e.value("source", json(0)).dump(), e["residual_rms_ns"].get<double>()});
   }
-  // The IMU's source: its fitted rate, and how many samples were put on TAI.
+  // The IMU's clock: on which time base, its fitted or stated rate, the samples put on TAI.
   const json* sess = link.contains("session") && link["session"].is_object() ? &link["session"] : nullptr;
-  if (!sess || !number(*ts, "imu_source") || !number(*sess, "imu_samples") || !number(*sess, "imu_samples_tai_rate"))
+  if (!sess || !number(*ts, "imu_source") || !number(*ts, "imu_time_base") || !number(*sess, "imu_samples") ||
+      !number(*sess, "imu_samples_tai_rate"))
     return;
+  ImuClockRate c;
+  c.deviceClock = (*ts)["imu_time_base"] == 0;
+  c.samples = (*sess)["imu_samples"].get<std::uint64_t>();
+  c.samplesOnTai = (*sess)["imu_samples_tai_rate"].get<std::uint64_t>();
+  if (number(*sess, "imu_samples_stated_rate"))
+    c.samplesStated = (*sess)["imu_samples_stated_rate"].get<std::uint64_t>();
+  if (number(*ts, "imu_clock_ppm_stated")) c.statedPpm = (*ts)["imu_clock_ppm_stated"].get<double>();
   for (const json& e : *src) {
+    // A fit of the IMU's source on the clock its data use (pairs of another clock relate nothing).
     if (!e.is_object() || !number(e, "source") || e["source"] != (*ts)["imu_source"] || !e.value("fitted", false) ||
-        !number(e, "drift_ppm"))
+        !number(e, "drift_ppm") || !number(e, "time_base") || e["time_base"] != (*ts)["imu_time_base"])
       continue;
-    // Pairs on another clock than the IMU data's (IMU on TAI or GPS time needs no rate).
-    if (ts->contains("imu_time_base") && e.contains("time_base") && e["time_base"] != (*ts)["imu_time_base"]) continue;
-    ImuClockRate c;
+    c.fitted = true;
     c.driftPpm = e["drift_ppm"].get<double>();
-    c.samples = (*sess)["imu_samples"].get<std::uint64_t>();
-    c.samplesOnTai = (*sess)["imu_samples_tai_rate"].get<std::uint64_t>();
-    opt.imuClock = c;
   }
+  opt.imuClock = c;
 }
 
 Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
@@ -424,20 +431,41 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     const ImuClockRate& c = *opt.imuClock;
     double sigma = std::numeric_limits<double>::infinity();
     for (int i = kNabla; i < kNabla + 3; ++i) sigma = std::min(sigma, r.finalSigma[i]);
-    const double bound = c.biasBound();
-    const double share = 1.0 - static_cast<double>(c.samplesOnTai) / static_cast<double>(c.samples);
-    const std::string msg =
-        fmt("%.1f %% of the IMU samples kept their interval on the IMU clock, which runs %+.3g ppm against TAI: "
-            "the accelerometer bias may be off by up to %.3g ug",
-            100.0 * share, c.driftPpm, bound / units::kMicroG);
-    for (const bool fail : {true, false}) {
-      const double k = fail ? th.imuClockFailSigma : th.imuClockWarnSigma;
-      if (!(std::isfinite(sigma) && bound > k * sigma)) continue;
-      add("imu_clock_rate_partial", fail ? S::Fail : S::Warning,
-          msg + fmt(", more than %.3g sigma (%.3g ug)", k, sigma / units::kMicroG), {"nabla_x", "nabla_y", "nabla_z"},
-          Args{fmt("%.1f", 100.0 * share), fmt("%+.3g", c.driftPpm), fmt("%.3g", bound / units::kMicroG),
-               fmt("%.3g", k), fmt("%.3g", sigma / units::kMicroG)});
-      break;
+    const std::vector<std::string> nabla{"nabla_x", "nabla_y", "nabla_z"};
+    if (c.fitted) {
+      const double bound = c.biasBound();
+      const double share = 1.0 - static_cast<double>(c.samplesOnTai) / static_cast<double>(c.samples);
+      const std::string msg =
+          fmt("%.1f %% of the IMU samples kept their interval on the IMU clock, which runs %+.3g ppm against TAI: "
+              "the accelerometer bias may be off by up to %.3g ug",
+              100.0 * share, c.driftPpm, bound / units::kMicroG);
+      for (const bool fail : {true, false}) {
+        const double k = fail ? th.imuClockFailSigma : th.imuClockWarnSigma;
+        if (!(std::isfinite(sigma) && bound > k * sigma)) continue;
+        add("imu_clock_rate_partial", fail ? S::Fail : S::Warning,
+            msg + fmt(", more than %.3g sigma (%.3g ug)", k, sigma / units::kMicroG), nabla,
+            Args{fmt("%.1f", 100.0 * share), fmt("%+.3g", c.driftPpm), fmt("%.3g", bound / units::kMicroG),
+                 fmt("%.3g", k), fmt("%.3g", sigma / units::kMicroG)});
+        break;
+      }
+    } else if (c.deviceClock && c.statedPpm) {
+      add("imu_clock_rate_stated", S::Info,
+          fmt("the IMU sample intervals were corrected by the stated clock rate of %+.3g ppm (no TIME_SYNC: not "
+              "measured)",
+              *c.statedPpm),
+          {}, Args{fmt("%+.3g", *c.statedPpm)});
+    } else if (c.deviceClock) {
+      const double perPpm = 1e-6 * units::kG0;
+      if (std::isfinite(sigma) && th.imuClockAssumedPpm * perPpm > th.imuClockWarnSigma * sigma)
+        add("imu_clock_rate_unknown", S::Warning,
+            fmt("the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes "
+                "the clock's rate error, %.3g ug per ppm (a %.3g ppm crystal: %.3g ug; nabla sigma %.3g ug). A "
+                "PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it",
+                perPpm / units::kMicroG, th.imuClockAssumedPpm, th.imuClockAssumedPpm * perPpm / units::kMicroG,
+                sigma / units::kMicroG),
+            nabla,
+            Args{fmt("%.3g", perPpm / units::kMicroG), fmt("%.3g", th.imuClockAssumedPpm),
+                 fmt("%.3g", th.imuClockAssumedPpm * perPpm / units::kMicroG), fmt("%.3g", sigma / units::kMicroG)});
     }
   }
 

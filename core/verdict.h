@@ -104,15 +104,20 @@ struct ClockResidual {
   double residualRmsNs = 0;  ///< rms residual of the fit, ns
 };
 
-/// The IMU clock's rate against TAI (live links; link.time_sync.sources[] of the IMU's source and
-/// link.session's imu_samples, imu_samples_tai_rate). A sample whose interval stays on a clock
-/// r ppm off integrates r 1e-6 of the specific force too much or too little: on a static base
-/// the accelerometer bias absorbs up to r 1e-6 g times the share of such samples.
+/// The IMU clock's rate against TAI (live links; link.time_sync and link.session). A sample whose
+/// interval stays on a clock r ppm off integrates r 1e-6 of the specific force too much or too
+/// little: on a static base the accelerometer bias absorbs up to r 1e-6 g times the share of
+/// such samples.
 struct ImuClockRate {
-  double driftPpm = 0.0;           ///< the IMU clock's fitted rate error
-  std::uint64_t samples = 0;       ///< IMU samples received (not bridged)
-  std::uint64_t samplesOnTai = 0;  ///< of them, with their interval put on the TAI scale
-  /// Bound on the accelerometer bias left by the samples not on TAI, m/s^2.
+  bool deviceClock = false;         ///< the IMU's times are on a free-running DEVICE clock
+  bool fitted = false;              ///< that clock has a TIME_SYNC fit to TAI
+  double driftPpm = 0.0;            ///< the fitted rate error (fitted)
+  std::optional<double> statedPpm;  ///< the rate the operator stated (LiveOptions::imuClockPpm)
+  std::uint64_t samples = 0;        ///< IMU samples received (not bridged)
+  std::uint64_t samplesOnTai = 0;   ///< of them, with their interval put on the TAI scale by the fit
+  std::uint64_t samplesStated = 0;  ///< ... by the stated rate
+  /// Bound on the accelerometer bias left by the samples not on TAI (fitted), m/s^2: the fitted
+  /// rate on the samples left on the device clock, the fitted minus the stated on the stated ones.
   double biasBound() const;
 };
 
@@ -131,6 +136,9 @@ struct VerdictThresholds {
   /// ImuClockRate::biasBound against the smallest final nabla sigma: Warning above, FAIL above.
   double imuClockWarnSigma = 0.5;
   double imuClockFailSigma = 2.0;
+  /// ppm: the rate error assumed for a DEVICE clock with neither a fit nor a stated rate (a
+  /// common crystal's tolerance); Warning when it could move nabla by imuClockWarnSigma.
+  double imuClockAssumedPpm = 20.0;
   double planEndTolerance = 1.0;  ///< s: a run ending earlier than the plan is incomplete
 };
 

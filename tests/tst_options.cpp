@@ -234,9 +234,13 @@ class TestOptions : public QObject {
   void liveOptionsWireFormat() {
     // The keys and units of a recording header stay those of recordings written before.
     const json j = live::LiveOptions().toJson();
-    QCOMPARE(j.size(), std::size_t(16));
+    QCOMPARE(j.size(), std::size_t(17));
     QCOMPARE(j.at("reorder_window_ms").get<double>(), 50.0);
     QVERIFY(j.at("star_noise_rad").is_null());
+    QVERIFY(j.at("imu_clock_ppm").is_null());  // session 7; older headers lack it: unknown
+    json older = j;
+    older.erase("imu_clock_ppm");
+    QVERIFY(!live::LiveOptions::fromJson(older).imuClockPpm);
     QCOMPARE(j.at("time_sync_window").get<int>(), 60);
     live::LiveOptions o;
     o.reorderWindowNs = 12'345'678;

@@ -255,13 +255,13 @@ class TstVerdict : public QObject {
     r.finalSigma.segment<3>(kNabla).setConstant(0.35 * units::kMicroG);  // sky-wide's nabla_z
     VerdictOptions o = withSigma0();
     // Every sample on TAI (the first 100 before the first pair are not): nothing to say.
-    o.imuClock = ImuClockRate{-35.0, 100000, 99900};
+    o.imuClock = ImuClockRate{true, true, -35.0, std::nullopt, 100000, 99900, 0};
     QCOMPARE(o.imuClock->biasBound(), 35e-6 * units::kG0 * 1e-3);
     Verdict v = computeVerdict(r, o);
     QVERIFY(!reason(v, "imu_clock_rate_partial"));
     // The case found in the field: 41173 of 94426 samples on TAI at -35 ppm (19.7 ug; 17.2 ug was seen on nabla_z):
     // FAIL.
-    o.imuClock = ImuClockRate{-35.0, 94426, 41173};
+    o.imuClock = ImuClockRate{true, true, -35.0, std::nullopt, 94426, 41173, 0};
     v = computeVerdict(r, o);
     QVERIFY(v.status == Verdict::Status::Fail && hasCode(v, "imu_clock_rate_partial", VerdictReason::Severity::Fail));
     const VerdictReason* x = reason(v, "imu_clock_rate_partial");
@@ -269,10 +269,28 @@ class TstVerdict : public QObject {
              x->message.c_str());
     QCOMPARE(x->states, (std::vector<std::string>{"nabla_x", "nabla_y", "nabla_z"}));
     // 0.5 % off at 35 ppm: 0.17 ug, between 0.5 and 2 sigma: a warning, still PASS.
-    o.imuClock = ImuClockRate{35.0, 100000, 99500};
+    o.imuClock = ImuClockRate{true, true, 35.0, std::nullopt, 100000, 99500, 0};
     v = computeVerdict(r, o);
     QVERIFY(v.status == Verdict::Status::Pass &&
             hasCode(v, "imu_clock_rate_partial", VerdictReason::Severity::Warning));
+    // The samples left off TAI had the stated rate: only its difference from the fit counts.
+    o.imuClock = ImuClockRate{true, true, -35.0, -30.0, 94426, 41173, 53253};
+    QVERIFY(std::abs(o.imuClock->biasBound() / units::kMicroG - 5.0 * 53253.0 / 94426.0 * units::kG0 / 9.80665) < 1e-9);
+    // No fit on a device clock: unknown rate, a warning naming nabla; stated: an info.
+    o.imuClock = ImuClockRate{true, false, 0.0, std::nullopt, 100000, 0, 0};
+    v = computeVerdict(r, o);
+    QVERIFY(v.status == Verdict::Status::Pass &&
+            hasCode(v, "imu_clock_rate_unknown", VerdictReason::Severity::Warning));
+    QCOMPARE(reason(v, "imu_clock_rate_unknown")->states, (std::vector<std::string>{"nabla_x", "nabla_y", "nabla_z"}));
+    o.imuClock->statedPpm = 20.0;
+    v = computeVerdict(r, o);
+    QVERIFY(!reason(v, "imu_clock_rate_unknown") && hasCode(v, "imu_clock_rate_stated", VerdictReason::Severity::Info));
+    // TAI, GPS or simulation time: nothing to say. And a nabla sigma of 100 ug: 20 ppm is noise.
+    o.imuClock = ImuClockRate{false, false, 0.0, std::nullopt, 100000, 0, 0};
+    QVERIFY(!reason(computeVerdict(r, o), "imu_clock_rate_unknown"));
+    o.imuClock = ImuClockRate{true, false, 0.0, std::nullopt, 100000, 0, 0};
+    r.finalSigma.segment<3>(kNabla).setConstant(100 * units::kMicroG);
+    QVERIFY(!reason(computeVerdict(r, o), "imu_clock_rate_unknown"));
   }
   /// The link summary's members the verdict reads (one home for the CLI, import and the GUI).
   void linkVerdictInputs() {
@@ -287,15 +305,26 @@ class TstVerdict : public QObject {
     QCOMPARE(int(o.clock.size()), 1);  // source 2: fewer than 3 pairs; source 3: ill-typed
     QCOMPARE(QString::fromStdString(o.clock[0].source), QString("source 1"));
     QVERIFY(o.imuClock.has_value());
+    QVERIFY(o.imuClock->fitted && o.imuClock->deviceClock && !o.imuClock->statedPpm);
     QCOMPARE(o.imuClock->driftPpm, -35.0);
     QCOMPARE(o.imuClock->samples, std::uint64_t(1000));
     QCOMPARE(o.imuClock->samplesOnTai, std::uint64_t(400));
-    // IMU data on another time base than the pairs (TAI): no rate to apply.
+    // IMU data on another time base than the pairs (TAI): not fitted, not a device clock.
     json other = link;
     other["time_sync"]["imu_time_base"] = 1;
     VerdictOptions o2;
     addLinkVerdictInputs(o2, other);
-    QVERIFY(!o2.imuClock.has_value());
+    QVERIFY(o2.imuClock.has_value() && !o2.imuClock->fitted && !o2.imuClock->deviceClock);
+    // No TIME_SYNC of the IMU's source, a stated rate.
+    json none = link;
+    none["time_sync"]["imu_source"] = 7;
+    none["time_sync"]["imu_clock_ppm_stated"] = 12.5;
+    none["session"]["imu_samples_stated_rate"] = 990;
+    VerdictOptions o3;
+    addLinkVerdictInputs(o3, none);
+    QVERIFY(o3.imuClock && !o3.imuClock->fitted && o3.imuClock->deviceClock);
+    QCOMPARE(*o3.imuClock->statedPpm, 12.5);
+    QCOMPARE(o3.imuClock->samplesStated, std::uint64_t(990));
     // Anything else: nothing read, no throw.
     for (const char* bad : {R"(null)", R"([])", R"({"time_sync": 3})", R"({"time_sync": {"sources": {}}})",
                             R"({"time_sync": {"sources": [1, null]}, "session": []})"}) {

@@ -799,6 +799,8 @@ QString verdictReasonText(const VerdictReason& r) {
       {"observability_not_checked", QT_TRANSLATE_NOOP("Verdict", "Observability not checked")},
       {"clock_residual_high", QT_TRANSLATE_NOOP("Verdict", "Clock fit residual high")},
       {"imu_clock_rate_partial", QT_TRANSLATE_NOOP("Verdict", "IMU clock rate not applied to every sample")},
+      {"imu_clock_rate_unknown", QT_TRANSLATE_NOOP("Verdict", "IMU clock rate unknown")},
+      {"imu_clock_rate_stated", QT_TRANSLATE_NOOP("Verdict", "IMU clock rate as stated")},
       {"run_stopped", QT_TRANSLATE_NOOP("Verdict", "Run stopped")},
       {"plan_incomplete", QT_TRANSLATE_NOOP("Verdict", "Plan incomplete")},
       {"tolerance_not_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance not met")},
@@ -882,6 +884,15 @@ QString verdictMessageText(const VerdictReason& r) {
     m = L(QT_TRANSLATE_NOOP("Verdict",
                             "%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against "
                             "TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)"));
+  else if (k == "imu_clock_rate_unknown" && a.size() >= 4)
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla "
+                            "includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 "
+                            "ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it"));
+  else if (k == "imu_clock_rate_stated" && !a.empty())
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "the IMU sample intervals were corrected by the stated clock rate of %1 ppm "
+                            "(no TIME_SYNC: not measured)"));
   return m.isEmpty() ? withStateSymbols(QString::fromStdString(r.message)) : m;
 }
 

@@ -166,6 +166,7 @@ int runLiveCommand(const std::vector<std::string>& args) {
   const double reorderMs = a.real("--reorder-ms", static_cast<double>(lo.reorderWindowNs) * 1e-6);
   lo.reorderWindowNs = static_cast<std::int64_t>(reorderMs * 1e6);
   lo.mapStarTimes = !a.has("--no-star-time-mapping");
+  if (a.has("--imu-clock-ppm")) lo.imuClockPpm = a.real("--imu-clock-ppm", 0.0);
   const double duration = a.real("--duration", 0.0);
   const double idle = a.real("--idle", app::kDefaultIdleTimeoutS);
   lo.validate("live options");

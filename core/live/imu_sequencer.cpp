@@ -155,6 +155,10 @@ void ImuSequencer::process(const lk::Frame& f, const lk::Verdict& v) {
     if (const ClockFit* fit = haveSource_ && hooks_.taiClock ? hooks_.taiClock(source_, timeBase_) : nullptr) {
       dt /= 1.0 + fit->rateErrorPpm() * 1e-6;
       ++c_.imu_samples_tai_rate;
+    } else if (opt_.imuClockPpm && timeBase_ == lk::time_base::kDevice) {
+      // No fit (no TIME_SYNC, or it is being re-established): the rate the operator stated.
+      dt /= 1.0 + *opt_.imuClockPpm * 1e-6;
+      ++c_.imu_samples_stated_rate;
     }
     ImuSample s{static_cast<double>(eng) * 1e-9, dt, w.dtheta_m, w.dvel_m};
     lastTov_ = w.tov_ns;

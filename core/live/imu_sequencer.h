@@ -18,6 +18,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "link_health.h"
@@ -37,6 +38,7 @@ class ImuSequencer {
     std::int64_t reorderWindowNs = 50'000'000;  ///< LiveOptions::reorderWindowNs
     std::size_t reorderMaxFrames = 64;          ///< LiveOptions::reorderMaxFrames
     double maxStarLatency = 1.5;                ///< s, LiveOptions::maxStarLatency: the delay of every sample
+    std::optional<double> imuClockPpm;          ///< LiveOptions::imuClockPpm: the rate without a fit
   };
   struct Hooks {
     StatusFn status;                                  ///< warnings: imu_late_discarded, imu_time_split, imu_gap_bridged
@@ -47,7 +49,7 @@ class ImuSequencer {
   };
   /// c: the session's counters; the sequencer counts imu_frames, imu_samples, imu_late_used,
   /// imu_late_discarded, imu_out_of_order_samples, imu_gaps_bridged, imu_samples_bridged,
-  /// imu_device_faults and imu_samples_tai_rate.
+  /// imu_device_faults, imu_samples_tai_rate and imu_samples_stated_rate.
   ImuSequencer(const Options& opt, LiveCounters& c, Hooks hooks);
 
   /// An IMU_INCREMENTS frame (not a duplicate) with its health verdict, received at rx_ns.

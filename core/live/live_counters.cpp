@@ -77,6 +77,7 @@ json linkCountersJson(const lk::DecoderCounters& d, const lk::LinkHealth& health
               {"star_defines", c.star_defines},
               {"stars_defined", c.stars_defined},
               {"imu_samples_tai_rate", c.imu_samples_tai_rate},
+              {"imu_samples_stated_rate", c.imu_samples_stated_rate},
               {"star_frames_tai_held", c.star_frames_tai_held},
               {"attitude_frames", c.attitude_frames},
               {"attitude_invalid", c.attitude_invalid},

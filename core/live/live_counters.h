@@ -39,9 +39,10 @@ struct LiveCounters {
   std::uint64_t star_frames_mapped = 0;    ///< star times mapped onto the IMU clock through TAI
   std::uint64_t star_frames_unsynced = 0;  ///< not used: their clock relation was being re-established
   std::uint64_t velocity_references = 0;
-  std::uint64_t star_defines = 0;          ///< STAR_DEFINE frames (protocol 1.1)
-  std::uint64_t stars_defined = 0;         ///< star definitions in them
-  std::uint64_t imu_samples_tai_rate = 0;  ///< samples whose dt was put on the TAI scale by the clock fit
+  std::uint64_t star_defines = 0;             ///< STAR_DEFINE frames (protocol 1.1)
+  std::uint64_t stars_defined = 0;            ///< star definitions in them
+  std::uint64_t imu_samples_tai_rate = 0;     ///< samples whose dt was put on the TAI scale by the clock fit
+  std::uint64_t imu_samples_stated_rate = 0;  ///< ... by the stated rate (LiveOptions::imuClockPpm), no fit
   std::uint64_t star_frames_tai_held =
       0;  ///< star frames timed through the last engine-to-TAI offset (relation being re-established)
   // Hostile or broken input (docs/live.md "What the receiver refuses"): counted and said, never used.

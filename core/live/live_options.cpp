@@ -65,6 +65,9 @@ Schema declare() {
   s.optNumber("star_noise_rad", LIVE_REF(std::optional<double>, starNoise), opt::Unit{"rad"}, openLo(0, 0.1),
               "R override, 1-sigma; null = each star's sigma_rad", true)
       .why("null or a sigma in (0, 0.1] rad");
+  s.optNumber("imu_clock_ppm", LIVE_REF(std::optional<double>, imuClockPpm), opt::Unit{"ppm"}, closed(-10000, 10000),
+              "the IMU clock's known rate error (+ = fast), applied without a TIME_SYNC fit; null = unknown", true)
+      .why("null or a rate error from -10000 to 10000 ppm");
   return s;
 }
 #undef LIVE_REF

@@ -38,6 +38,10 @@ struct LiveOptions {
   /// them as one clock (the behaviour without TIME_SYNC).
   bool mapStarTimes = true;
   ClockFitOptions timeSync;  ///< the per-source clock fit
+  /// ppm, + = fast: the IMU clock's rate error as the operator knows it (a calibrated crystal),
+  /// applied to the IMU's sample intervals when its clock is a free-running DEVICE clock with no
+  /// TIME_SYNC fit. Unset: unknown (the verdict says what that can leave in nabla).
+  std::optional<double> imuClockPpm;
 
   nlohmann::json toJson() const;
   /// Reads what toJson wrote (every key optional, older recordings lack some); InputError naming

@@ -23,7 +23,8 @@ LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferencePr
                                     const std::string& text) { status(sev, code, text); }),
       streams_(opt.mapStarTimes, [this](StatusEvent::Severity sev, const std::string& code,
                                         const std::string& text) { status(sev, code, text); }),
-      seq_({opt.maxBridgeSamples, opt.reorderWindowNs, opt.reorderMaxFrames, opt.maxStarLatency}, c_, imuHooks()) {
+      seq_({opt.maxBridgeSamples, opt.reorderWindowNs, opt.reorderMaxFrames, opt.maxStarLatency, opt.imuClockPpm}, c_,
+           imuHooks()) {
   dec_.setCallback([this](const lk::Frame& f) { decoded_.push_back(f); });
   nextVel_ = opt_.zeroVelocityInterval;
 }
@@ -296,6 +297,7 @@ json LiveSession::timeSyncJson() const {
             {"sources", sources_.sourcesJson()}};
   j["imu_source"] = seq_.clock().known ? json(seq_.clock().source) : json(nullptr);
   j["imu_time_base"] = seq_.clock().known ? json(seq_.clock().timeBase) : json(nullptr);
+  j["imu_clock_ppm_stated"] = opt_.imuClockPpm ? json(*opt_.imuClockPpm) : json(nullptr);
   return j;
 }
 

@@ -780,6 +780,22 @@
         <source>%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)</source>
         <translation>%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)</translation>
     </message>
+    <message>
+        <source>IMU clock rate unknown</source>
+        <translation>IMU clock rate unknown</translation>
+    </message>
+    <message>
+        <source>IMU clock rate as stated</source>
+        <translation>IMU clock rate as stated</translation>
+    </message>
+    <message>
+        <source>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</source>
+        <translation>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</translation>
+    </message>
+    <message>
+        <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
+        <translation>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>

@@ -780,6 +780,22 @@
         <source>%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)</source>
         <translation>%1 % 的 IMU 采样间隔仍按 IMU 时钟计(该时钟相对 TAI 偏 %2 ppm):加速度计零偏可能偏差达 %3 µg,超过 %4 sigma(%5 µg)</translation>
     </message>
+    <message>
+        <source>IMU clock rate unknown</source>
+        <translation>IMU 时钟速率未知</translation>
+    </message>
+    <message>
+        <source>IMU clock rate as stated</source>
+        <translation>IMU 时钟速率按给定值</translation>
+    </message>
+    <message>
+        <source>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</source>
+        <translation>IMU 时钟未与 TAI 关联(无 TIME_SYNC),也未给定其速率:nabla 含时钟速率误差,每 ppm %1 µg(%2 ppm 晶振:%3 µg;nabla sigma %4 µg)。PPS/TIME_SYNC 链路或给定速率(--imu-clock-ppm)可消除</translation>
+    </message>
+    <message>
+        <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
+        <translation>IMU 采样间隔已按给定的时钟速率 %1 ppm 修正(无 TIME_SYNC:未实测)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>

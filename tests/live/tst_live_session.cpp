@@ -50,9 +50,9 @@ std::unique_ptr<Run> makeRun(const Scenario& sc, std::uint64_t /*seed: the recei
 /// Plays the device into the session as a TCP-like stream, chunks of every frame batch, 1 ms
 /// of receive time per chunk. rec: also recorded. skip: frames to withhold (by index).
 std::unique_ptr<Run> play(const SimDeviceOptions& o, RecordingWriter* rec = nullptr,
-                          std::function<bool(const OutFrame&)> skip = {}) {
+                          std::function<bool(const OutFrame&)> skip = {}, const LiveOptions& lo = {}) {
   const Scenario sc = group1();
-  auto r = makeRun(sc, sc.seed);
+  auto r = makeRun(sc, sc.seed, lo);
   SimDevice dev(sc, sc.seed, o);
   std::vector<OutFrame> frames;
   std::vector<std::uint8_t> buf;
@@ -266,6 +266,34 @@ class TstLiveSession : public QObject {
     const RunResult res = r->feeder->result();
     const QString bad = within3Sigma(res);
     QVERIFY2(bad.isEmpty(), qPrintable(bad));
+  }
+
+  /// No TIME_SYNC and the IMU clock 35 ppm slow: the rate cannot be measured. Left unknown, the
+  /// accelerometers absorb 35 ppm of g (nabla_z far beyond 3 sigma: what the verdict's
+  /// imu_clock_rate_unknown warns of); stated (LiveOptions::imuClockPpm), every sample gets it and
+  /// every state is within 3 sigma.
+  void statedImuClockRateWithoutTimeSync() {
+    SimDeviceOptions o;
+    o.imuClockPpm = -35.0;
+    o.sendTimeSync = false;
+    auto unknown = play(o);
+    QCOMPARE(unknown->session->counters().imu_samples_tai_rate, std::uint64_t(0));
+    QCOMPARE(unknown->session->counters().imu_samples_stated_rate, std::uint64_t(0));
+    const RunResult u = unknown->feeder->result();
+    const double ez = (u.finalEst[kNabla + 2] - u.finalTruth[kNabla + 2]) / u.finalSigma[kNabla + 2];
+    QVERIFY2(std::abs(ez) > 3.0, qPrintable(QString::number(ez)));
+    LiveOptions lo;
+    lo.imuClockPpm = -35.0;
+    auto stated = play(o, nullptr, {}, lo);
+    const auto& c = stated->session->counters();
+    QCOMPARE(c.imu_samples_tai_rate, std::uint64_t(0));
+    QVERIFY2(c.imu_samples_stated_rate + 1 >= c.imu_samples,  // all but the first sample
+             qPrintable(QString("%1 of %2").arg(c.imu_samples_stated_rate).arg(c.imu_samples)));
+    const QString bad = within3Sigma(stated->feeder->result());
+    QVERIFY2(bad.isEmpty(), qPrintable(bad));
+    const nlohmann::json ts = stated->session->linkJson()["time_sync"];
+    QCOMPARE(ts["imu_clock_ppm_stated"].get<double>(), -35.0);
+    QCOMPARE(ts["imu_time_base"].get<int>(), 0);
   }
 
   /// A tracker whose u_s has its x axis mirrored (a sign slip): the geometry of two stars can
