@@ -31,25 +31,31 @@ struct HelpRequested {
 
 /// One option of a command, declared once.
 struct OptionSpec {
-  enum class Kind { Flag, Text, Integer, Real };
-  std::string name;  ///< "--runs"
+  /// Reals: comma-separated numbers ("--site LON,LAT,H"), each declared in parts.
+  enum class Kind { Flag, Text, Integer, Real, Reals };
+  std::string name;  ///< "--runs"; a part of Reals: its label ("latitude")
   Kind kind = Kind::Text;
   std::string metavar;  ///< "N", "FILE", "S"
   std::string unit;     ///< "s", "ms", "" (none)
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
-  bool hiOpen = false;
-  std::string expected;  ///< the "expected ..." text of a range error; "" = "lo to hi unit"
-  std::string dflt;      ///< the default, as shown in the help ("" = none)
+  bool loOpen = false, hiOpen = false;
+  /// The "expected ..." text of a range error (Reals: of a wrong shape); "" = generated.
+  std::string expected;
+  std::string dflt;  ///< the default, as shown in the help ("" = none)
   std::string help;
+  std::vector<OptionSpec> parts;  ///< Reals: the numbers in order (each a Real)
+  /// A number outside its range is bad input (InputError, exit 3) rather than a usage error
+  /// (exit 2): the sky command's physical values. Not a number is always a usage error.
+  bool rangeIsBadInput = false;
 
   static std::string num(double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%.10g", v);
     return b;
   }
-  std::string expectedText() const {
-    if (!expected.empty()) return expected;
+  /// The accepted range from lo, hi and unit: "0 to 1e7 s", "[0.01, 60) deg", "at least 1".
+  std::string rangeText() const {
     auto num = [this](double v) {
       if (kind != Kind::Integer) return OptionSpec::num(v);
       char b[32];
@@ -58,15 +64,31 @@ struct OptionSpec {
     };
     std::string t;
     if (std::isfinite(lo) && std::isfinite(hi))
-      t = hiOpen ? "[" + num(lo) + ", " + num(hi) + ")" : num(lo) + " to " + num(hi);
+      t = loOpen || hiOpen ? std::string(loOpen ? "(" : "[") + num(lo) + ", " + num(hi) + (hiOpen ? ")" : "]")
+                           : num(lo) + " to " + num(hi);
     else if (std::isfinite(lo))
-      t = "at least " + num(lo);
+      t = (loOpen ? "above " : "at least ") + num(lo);
     else if (std::isfinite(hi))
       t = (hiOpen ? "below " : "at most ") + num(hi);
     else
       return std::string(kind == Kind::Integer ? "an integer" : "a finite number") +
              (unit.empty() ? "" : " in " + unit);
     return unit.empty() ? t : t + " " + unit;
+  }
+  /// What a range error says is expected (Reals: the shape, "LON,LAT,H (deg, deg, m)").
+  std::string expectedText() const {
+    if (!expected.empty()) return expected;
+    if (kind == Kind::Reals) {
+      std::string units;
+      for (const auto& p : parts) units += (units.empty() ? "" : ", ") + (p.unit.empty() ? "number" : p.unit);
+      return metavar + " (" + units + ")";
+    }
+    return rangeText();
+  }
+  /// In range (NaN and infinities never are).
+  bool contains(double x) const {
+    return std::isfinite(x) && !(std::isfinite(lo) && (loOpen ? x <= lo : x < lo)) &&
+           !(std::isfinite(hi) && (hiOpen ? x >= hi : x > hi));
   }
 };
 using OptionSpecs = std::vector<OptionSpec>;
@@ -113,6 +135,40 @@ inline OptionSpec realOpt(std::string name, std::string metavar, std::string uni
   o.expected = std::move(expected);
   return o;
 }
+/// One number of a Reals option: label ("latitude"), unit, range lo..hi (inclusive unless open).
+inline OptionSpec part(std::string label, std::string unit, double lo, double hi, bool loOpen = false,
+                       bool hiOpen = false) {
+  OptionSpec o;
+  o.name = std::move(label);
+  o.kind = OptionSpec::Kind::Real;
+  o.unit = std::move(unit);
+  o.lo = lo;
+  o.hi = hi;
+  o.loOpen = loOpen;
+  o.hiOpen = hiOpen;
+  o.expected = o.name + " " + o.rangeText();
+  return o;
+}
+/// Comma-separated numbers, exactly parts.size() of them ("--site LON,LAT,H"); shape: the text
+/// of a wrong shape ("" = metavar and units).
+inline OptionSpec realsOpt(std::string name, std::string metavar, std::vector<OptionSpec> parts, std::string dflt,
+                           std::string help, std::string shape = "") {
+  OptionSpec o;
+  o.name = std::move(name);
+  o.kind = OptionSpec::Kind::Reals;
+  o.metavar = std::move(metavar);
+  o.parts = std::move(parts);
+  o.dflt = std::move(dflt);
+  o.help = std::move(help);
+  o.expected = std::move(shape);
+  return o;
+}
+/// o, with a finite value out of its range refused as bad input (exit 3) instead of a usage error.
+inline OptionSpec rangeIsBadInput(OptionSpec o) {
+  o.rangeIsBadInput = true;
+  for (auto& p : o.parts) p.rangeIsBadInput = true;
+  return o;
+}
 inline OptionSpecs operator+(OptionSpecs a, const OptionSpecs& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
@@ -132,6 +188,7 @@ inline std::string optionsHelp(const std::string& usage, const OptionSpecs& spec
     std::string line = "  " + heads[i] + std::string(w - heads[i].size() + 2, ' ') + o.help;
     std::string extra;
     if (o.kind == OptionSpec::Kind::Integer || o.kind == OptionSpec::Kind::Real) extra = o.expectedText();
+    for (const auto& p : o.parts) extra += (extra.empty() ? "" : "; ") + p.expectedText();
     if (!o.dflt.empty()) extra += (extra.empty() ? "" : "; ") + std::string("default ") + o.dflt;
     if (!extra.empty()) line += " (" + extra + ")";
     out += line + "\n";
@@ -154,6 +211,7 @@ class Args {
       if (!values_.count(o.name)) continue;
       if (o.kind == OptionSpec::Kind::Integer) integer(o.name, 0);
       if (o.kind == OptionSpec::Kind::Real) real(o.name, 0.0);
+      if (o.kind == OptionSpec::Kind::Reals) reals(o.name);
     }
   }
   /// The declared option name, or nullptr.
@@ -183,10 +241,35 @@ class Args {
     const double x = parseReal(n, dflt);
     const OptionSpec* o = spec(n);
     if (!o || !values_.count(n)) return x;
-    const bool ok = std::isfinite(x) && !(std::isfinite(o->lo) && x < o->lo) &&
-                    !(std::isfinite(o->hi) && (o->hiOpen ? x >= o->hi : x > o->hi));
-    if (!ok) throw UsageError(n + ": expected " + o->expectedText() + ", got " + values_.at(n));
+    checkRange(n, *o, x, values_.at(n));
     return x;
+  }
+  /// The numbers of a declared Reals option, each range-checked (empty when not given). A wrong
+  /// count or a non-number: "NAME: expected LON,LAT,H (deg, deg, m), got '...'".
+  std::vector<double> reals(const std::string& n) const {
+    std::vector<double> out;
+    const OptionSpec* o = spec(n);
+    if (!o || !values_.count(n)) return out;
+    const std::string& v = values_.at(n);
+    const auto shape = [&] { return UsageError(n + ": expected " + o->expectedText() + ", got '" + v + "'"); };
+    std::vector<std::string> items;
+    for (std::size_t start = 0;;) {
+      const auto c = v.find(',', start);
+      items.push_back(v.substr(start, c == std::string::npos ? std::string::npos : c - start));
+      if (c == std::string::npos) break;
+      start = c + 1;
+    }
+    if (items.size() != o->parts.size()) throw shape();
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      std::string t = items[k];
+      while (!t.empty() && t.back() == ' ') t.pop_back();
+      while (!t.empty() && t.front() == ' ') t.erase(t.begin());
+      double x = 0;
+      if (!parseNumber(t, x) || !std::isfinite(x)) throw shape();
+      checkRange(n, o->parts[k], x, t);
+      out.push_back(x);
+    }
+    return out;
   }
 
   /// valued: options that take a value; flags: options without. positional: the rest.
@@ -251,24 +334,51 @@ class Args {
   double parseReal(const std::string& n, double dflt) const {
     if (!values_.count(n)) return dflt;
     const std::string& v = values_.at(n);
-    std::size_t pos = 0;
     double x = 0;
-    try {
-      x = std::stod(v, &pos);
-    } catch (...) {
-      pos = 0;
-    }
-    if (pos != v.size() || v.empty()) throw UsageError(n + ": expected a number, got \"" + v + "\"");
+    if (!parseNumber(v, x)) throw UsageError(n + ": expected a number, got \"" + v + "\"");
     return x;
   }
   const std::vector<std::string>& positional() const { return positional_; }
 
  private:
+  /// The whole of v is one number (std::stod: may be nan or inf; beyond double range it is not).
+  static bool parseNumber(const std::string& v, double& x) {
+    std::size_t pos = 0;
+    try {
+      x = std::stod(v, &pos);
+    } catch (...) {
+      return false;
+    }
+    return !v.empty() && pos == v.size();
+  }
+  /// x (given as text) within o's range, else "NAME: expected <range>, got text": a usage
+  /// error, or bad input for o.rangeIsBadInput (a non-finite value is always a usage error).
+  static void checkRange(const std::string& n, const OptionSpec& o, double x, const std::string& text) {
+    if (o.contains(x)) return;
+    const std::string m = n + ": expected " + o.expectedText() + ", got " + text;
+    if (o.rangeIsBadInput && std::isfinite(x)) throw InputError(m);
+    throw UsageError(m);
+  }
+
   OptionSpecs specs_;
   std::map<std::string, std::string> values_;
   std::set<std::string> flags_;
   std::vector<std::string> positional_;
 };
+
+/// A command (or a program) and its options, declared once: `CMD --help`, the parsing and the
+/// program's list of commands come from it.
+struct CommandSpec {
+  std::string name;     ///< "run"
+  std::string summary;  ///< one line for the program's list of commands
+  std::string usage;    ///< the first line(s) of `CMD --help` and of a usage error
+  OptionSpecs options;
+};
+
+/// Args for a declared command.
+inline Args argsFor(const CommandSpec& c, const std::vector<std::string>& argv) {
+  return Args(argv, c.options, c.usage);
+}
 
 /// --target NAME=VALUE[,NAME=VALUE...] in reporting units (observability, run, live, replay):
 /// SI sigma targets, 0 where none; a bad spec is a usage error.

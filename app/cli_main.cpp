@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <map>
 #include <thread>
 
 #include <unistd.h>
@@ -38,53 +40,12 @@ using cli::UsageError;
 using nlohmann::json;
 
 namespace {
-
-const char* kUsage =
-    "usage: starcal-cli <command> [options]\n"
-    "commands:\n"
-    "  presets                                   list the built-in scenarios\n"
-    "  run (--preset NAME | --scenario FILE) [--plan FILE] [--seed N] [--out DIR]\n"
-    "      [--decimate S] [--json FILE] [--target NAME=VALUE,...] [--quiet]\n"
-    "                                            one simulated calibration, with its verdict\n"
-    "  montecarlo (--preset NAME | --scenario FILE) --runs N [--plan FILE] [--seed N]\n"
-    "      [--threads K] [--json FILE] [--csv FILE] [--quiet]  Table 2 statistics\n"
-    "  observability (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
-    "      [--target NAME=VALUE,...] [--compare-plan FILE | --without-segment N]\n"
-    "                                            predicted sigma, rank, weak directions, checks, what-if\n"
-    "  scenario (--preset NAME | --scenario FILE) [--plan FILE] [--out FILE] [--print-options]\n"
-    "                                            print or save the resolved scenario JSON; --print-options:\n"
-    "                                            every scenario and live option key, unit, range, default, value\n"
-    "  stars (--preset NAME | --scenario FILE) [--plan FILE] [--json FILE]\n"
-    "                                            catalogue stars seen during each dwell\n"
-    "  design (--preset NAME | --scenario FILE) --target alpha=1,1,3[,eps=...,nabla=...]\n"
-    "      [--table two-axis|three-axis|manual] [--axes z,y] [--max-rate DEG_S] [--max-accel DEG_S2]\n"
-    "      [--settle S] [--max-duration S] [--margin F] [--json FILE] [--quiet]\n"
-    "                                            the shortest plan that reaches the targets (exit 6: none)\n"
-    "  live --listen URL [--preset NAME | --scenario FILE] [--plan FILE] [--record FILE]\n"
-    "      [--duration S] [--idle S] [--json FILE] [--seed N] [--max-bridge N] [--reorder-ms MS]\n"
-    "      [--no-star-time-mapping] [--target NAME=VALUE,...] [--quiet]\n"
-    "                                            calibrate from a live link (udp://, tcp://, serial://)\n"
-    "  replay FILE [--json FILE] [--target NAME=VALUE,...] [--quiet]\n"
-    "                                            replay a recording through the same pipeline\n"
-    "  import --imu F --stars F [--sync F] (--scenario F | --preset NAME) --out session.scr\n"
-    "      [--imu-format auto|starcal|kf-gins|psins] [--imu-columns MAP] [--imu-axes MAP]\n"
-    "      [--star-columns MAP] [--star-axes MAP] [--star-offset-ms MS]\n"
-    "                                            device logs to a recording (docs/formats.md)\n"
-    "  calibrate --imu F --stars F [--sync F] (--scenario F | --preset NAME) [--out F] [--json FILE]\n"
-    "      [layout options as import] [--target NAME=VALUE,...] [--quiet]\n"
-    "                                            calibrate from device logs directly\n"
-    "starcal-cli CMD --help: the options of CMD with their units, ranges and defaults\n"
-    "run, live, replay and calibrate end with a verdict (PASS, FAIL, INCONCLUSIVE); FAIL exits 5\n"
-    "  sky --site LON,LAT,H --utc ISO8601 [...]  observed star places (see starcal-cli sky --help)\n";
-
-}  // namespace
-
-namespace {
 using cli::loadScenarioArgs;
 
 void writeText(const std::string& path, const std::string& text) { jsonu::writeFileAtomic(path, text); }
 
-int cmdPresets() {
+int cmdPresets(const std::vector<std::string>& args) {
+  cli::argsFor(cli::presetsCommand(), args);  // no options: --help, or an unknown option refused
   for (const auto& n : Scenario::presetNames())
     std::printf("%-14s %s\n", n.c_str(), Scenario::presetDescription(n).c_str());
   return 0;
@@ -209,26 +170,36 @@ int cmdMonteCarlo(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const std::string usage = cli::programUsage();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    std::fputs(usage.c_str(), args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
-  return cli::runMapped("starcal-cli", kUsage, [&]() -> int {
-    if (cmd == "presets") return cmdPresets();
-    if (cmd == "run") return cmdRun(args);
-    if (cmd == "montecarlo") return cmdMonteCarlo(args);
-    if (cmd == "scenario") return cmdScenario(args);
-    if (cmd == "observability") return cli::cmdObservability(args);
-    if (cmd == "stars") return cli::cmdStars(args);
-    if (cmd == "design") return cli::cmdDesign(args);
-    if (cmd == "live") return cli::runLiveCommand(args);
-    if (cmd == "replay") return cli::runReplayCommand(args);
-    if (cmd == "import") return cli::cmdImport(args);
-    if (cmd == "calibrate") return cli::cmdCalibrate(args);
-    if (cmd == "sky") return cli::runSkyCommand(args, std::cout, std::cerr, cli::defaultSkyCatalogPath());
+  // The commands that run: only those declared (cli::allCommands(), which the usage lists).
+  using Run = std::function<int(const std::vector<std::string>&)>;
+  const std::map<std::string, Run> run = {
+      {"presets", cmdPresets},
+      {"run", cmdRun},
+      {"montecarlo", cmdMonteCarlo},
+      {"scenario", cmdScenario},
+      {"observability", cli::cmdObservability},
+      {"stars", cli::cmdStars},
+      {"design", cli::cmdDesign},
+      {"live", cli::runLiveCommand},
+      {"replay", cli::runReplayCommand},
+      {"import", cli::cmdImport},
+      {"calibrate", cli::cmdCalibrate},
+      {"sky",
+       [](const std::vector<std::string>& a) {
+         return cli::runSkyCommand(a, std::cout, std::cerr, cli::defaultSkyCatalogPath());
+       }},
+  };
+  return cli::runMapped("starcal-cli", usage.c_str(), [&]() -> int {
+    for (const cli::CommandSpec& c : cli::allCommands())
+      if (c.name == cmd) return run.at(cmd)(args);  // a declared command without code: internal error
     throw UsageError("unknown command \"" + cmd + "\"");
   });
 }

@@ -1,26 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file cli_options.h
-/// The options of every starcal-cli command except sky (which has its own parser and --help),
-/// declared once: name, value kind, unit, range, default and help line (OptionSpec, cli_args.h).
-/// Args parses and range-checks from these lists, and `starcal-cli CMD --help` prints them.
+/// The commands of starcal-cli and their options, declared once: name, one-line summary, usage,
+/// and per option its value kind, unit, range, default and help line (OptionSpec, cli_args.h).
+/// Args parses and range-checks from these lists, `starcal-cli CMD --help` prints them, and the
+/// program's usage lists allCommands(). The sky command's list is in cli_sky_options.h (its
+/// library has no Qt), its ranges read from the scenario's declaration.
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "cli_args.h"
+#include "cli_scenario.h"
+#include "cli_sky_options.h"
 #include "live_link.h"
 #include "live_options.h"
 
 namespace starcal::cli {
 
-/// (--preset NAME | --scenario FILE) [--plan FILE] [--seed N]: loadScenarioArgs (cli_scenario.h).
-inline OptionSpecs scenarioOptionSpecs(bool seed = true) {
-  OptionSpecs o = {textOpt("--preset", "NAME", "a built-in scenario (starcal-cli presets)"),
-                   textOpt("--scenario", "FILE", "a scenario JSON file (docs/formats.md)"),
-                   textOpt("--plan", "FILE", "replace the scenario's plan by this plan JSON file")};
-  if (seed) o.push_back(intOpt("--seed", "N", 0, 4611686018427387904.0, "the scenario's", "random seed"));
-  return o;
-}
 inline OptionSpec targetOption() {
   return textOpt("--target", "NAME=VALUE,...",
                  "requested final 1-sigma per state in reporting units (alpha_z=3,eps_x=0.01)",
@@ -28,14 +25,10 @@ inline OptionSpec targetOption() {
 }
 inline OptionSpec quietOption() { return flagOpt("--quiet", "no progress line"); }
 
-struct CommandSpec {
-  std::string name, usage;
-  OptionSpecs options;
-};
-
 inline CommandSpec scenarioCommand() {
   return {
-      "scenario", "usage: starcal-cli scenario (--preset NAME | --scenario FILE) [options]",
+      "scenario", "print or save the resolved scenario JSON; --print-options: every option key",
+      "usage: starcal-cli scenario (--preset NAME | --scenario FILE) [options]",
       scenarioOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "save the resolved scenario JSON there", "print it"),
                                           flagOpt("--print-options",
                                                   "list every scenario and live option key: unit, range, "
@@ -43,7 +36,8 @@ inline CommandSpec scenarioCommand() {
 }
 
 inline CommandSpec runCommand() {
-  return {"run", "usage: starcal-cli run (--preset NAME | --scenario FILE) [options]",
+  return {"run", "one simulated calibration, with its verdict",
+          "usage: starcal-cli run (--preset NAME | --scenario FILE) [options]",
           scenarioOptionSpecs() + OptionSpecs{textOpt("--out", "DIR", "write DIR/timeseries.csv and DIR/summary.json"),
                                               textOpt("--json", "FILE", "write the run summary JSON"),
                                               realOpt("--decimate", "S", "s", 0, kInfinity, "1", "time series interval",
@@ -53,7 +47,8 @@ inline CommandSpec runCommand() {
 
 inline CommandSpec monteCarloCommand() {
   return {
-      "montecarlo", "usage: starcal-cli montecarlo (--preset NAME | --scenario FILE) --runs N [options]",
+      "montecarlo", "Monte Carlo runs: the statistics of Table 2",
+      "usage: starcal-cli montecarlo (--preset NAME | --scenario FILE) --runs N [options]",
       scenarioOptionSpecs() + OptionSpecs{intOpt("--runs", "N", 1, 1000000, "", "number of runs (required)"),
                                           intOpt("--threads", "K", 1, 256, "hardware threads", "worker threads"),
                                           textOpt("--json", "FILE", "write the statistics JSON"),
@@ -61,7 +56,8 @@ inline CommandSpec monteCarloCommand() {
 }
 
 inline CommandSpec observabilityCommand() {
-  return {"observability", "usage: starcal-cli observability (--preset NAME | --scenario FILE) [options]",
+  return {"observability", "predicted sigma, rank, weak directions, checks, what-if",
+          "usage: starcal-cli observability (--preset NAME | --scenario FILE) [options]",
           scenarioOptionSpecs() +
               OptionSpecs{textOpt("--json", "FILE", "write the report JSON"), targetOption(),
                           textOpt("--compare-plan", "FILE", "what-if: the same scenario with this plan"),
@@ -70,12 +66,14 @@ inline CommandSpec observabilityCommand() {
 }
 
 inline CommandSpec starsCommand() {
-  return {"stars", "usage: starcal-cli stars (--preset NAME | --scenario FILE) [options]",
+  return {"stars", "catalogue stars seen during each dwell",
+          "usage: starcal-cli stars (--preset NAME | --scenario FILE) [options]",
           scenarioOptionSpecs() + OptionSpecs{textOpt("--json", "FILE", "write the stars per dwell JSON")}};
 }
 
 inline CommandSpec designCommand() {
-  return {"design", "usage: starcal-cli design (--preset NAME | --scenario FILE) --target alpha=1,1,3 [options]",
+  return {"design", "the shortest plan that reaches the targets (exit 6: none)",
+          "usage: starcal-cli design (--preset NAME | --scenario FILE) --target alpha=1,1,3 [options]",
           scenarioOptionSpecs() +
               OptionSpecs{
                   textOpt("--json", "FILE", "write the design JSON"),
@@ -94,7 +92,8 @@ inline CommandSpec designCommand() {
 }
 
 inline CommandSpec liveCommand() {
-  return {"live", "usage: starcal-cli live --listen URL [--preset NAME | --scenario FILE] [options]",
+  return {"live", "calibrate from a live link (udp://, tcp://, serial://)",
+          "usage: starcal-cli live --listen URL [--preset NAME | --scenario FILE] [options]",
           OptionSpecs{textOpt("--listen", "URL",
                               "udp://:5600, tcp://HOST:PORT[?listen=1], serial:///dev/ttyUSB0 "
                               "(required)")} +
@@ -116,7 +115,7 @@ inline CommandSpec liveCommand() {
 }
 
 inline CommandSpec replayCommand() {
-  return {"replay", "usage: starcal-cli replay FILE [options]",
+  return {"replay", "replay a recording through the same pipeline", "usage: starcal-cli replay FILE [options]",
           OptionSpecs{textOpt("--json", "FILE", "write the session summary JSON"), targetOption(), quietOption()}};
 }
 
@@ -137,23 +136,40 @@ inline OptionSpecs logOptionSpecs() {
                      quietOption()};
 }
 inline CommandSpec importCommand() {
-  return {"import", "usage: starcal-cli import --imu F --stars F (--scenario F | --preset NAME) --out session.scr",
+  return {"import", "device logs to a recording (docs/formats.md)",
+          "usage: starcal-cli import --imu F --stars F (--scenario F | --preset NAME) --out session.scr",
           logOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "the recording to write (required)")}};
 }
 inline CommandSpec calibrateCommand() {
-  return {"calibrate", "usage: starcal-cli calibrate --imu F --stars F (--scenario F | --preset NAME) [options]",
+  return {"calibrate", "calibrate from device logs directly",
+          "usage: starcal-cli calibrate --imu F --stars F (--scenario F | --preset NAME) [options]",
           logOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "also write the recording")}};
 }
 
-/// Every declared command (tests walk them).
-inline std::vector<CommandSpec> allCommands() {
-  return {scenarioCommand(), runCommand(),  monteCarloCommand(), observabilityCommand(), starsCommand(),
-          designCommand(),   liveCommand(), replayCommand(),     importCommand(),        calibrateCommand()};
+inline CommandSpec presetsCommand() {
+  return {"presets", "list the built-in scenarios", "usage: starcal-cli presets", {}};
 }
 
-/// Args for a declared command.
-inline Args argsFor(const CommandSpec& c, const std::vector<std::string>& argv) {
-  return Args(argv, c.options, c.usage);
+/// Every command, in the order of the program's usage; starcal-cli runs only the commands
+/// listed here (cli_main.cpp), so none can be missing from its usage (tests walk them too).
+inline std::vector<CommandSpec> allCommands() {
+  return {presetsCommand(),  runCommand(),    monteCarloCommand(), observabilityCommand(),
+          scenarioCommand(), starsCommand(),  designCommand(),     liveCommand(),
+          replayCommand(),   importCommand(), calibrateCommand(),  skyCommand()};
+}
+
+/// `starcal-cli` (no command) and `starcal-cli --help`: every command with its one line.
+inline std::string programUsage() {
+  std::string out = "usage: starcal-cli <command> [options]\ncommands:\n";
+  std::size_t w = 0;
+  for (const auto& c : allCommands()) w = std::max(w, c.name.size());
+  for (const auto& c : allCommands()) out += "  " + c.name + std::string(w - c.name.size() + 2, ' ') + c.summary + "\n";
+  out +=
+      "starcal-cli CMD --help: the options of CMD with their units, ranges and defaults\n"
+      "run, live, replay and calibrate end with a verdict (PASS, FAIL, INCONCLUSIVE); FAIL exits 5\n"
+      "exit codes: 0 success, 1 internal error, 2 usage error, 3 bad input, 4 live session stopped, 5 verdict "
+      "FAIL\n";
+  return out;
 }
 
 }  // namespace starcal::cli

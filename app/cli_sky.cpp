@@ -1,18 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_sky.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <limits>
-#include <map>
 #include <optional>
-#include <set>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_exit.h"
+#include "cli_sky_options.h"
 #include "error.h"
 #include "json_util.h"
 #include "sky/catalog.h"
@@ -31,53 +28,6 @@ using starcal::units::kDeg;
 namespace sky = starcal::sky;
 
 using starcal::cli::UsageError;  // cli_args.h: the one usage error, mapped to exit 2 by cli_exit.h
-
-const char* kUsage =
-    "usage: starcal-cli sky --site LON,LAT,H --utc ISO8601 [--catalog FILE] [--star ID]\n"
-    "         [--pressure HPA --temperature C [--humidity FRACTION] [--wavelength UM]]\n"
-    "         [--dut1 S] [--polar-motion XP,YP] [--eop FINALS2000A_FILE]\n"
-    "         [--field-deg W,H (--boresight AZ,EL | --star ID) [--roll DEG] [--min-stars N]]\n"
-    "         [--mag-limit V] [--elevation-mask DEG] [--sun-exclusion DEG] [--moon-exclusion DEG]\n"
-    "         [--count N] [--json FILE|-]\n"
-    "  LON east-positive deg, LAT geodetic deg, H m above the ellipsoid; AZ from north to east, deg.\n"
-    "  Without --pressure there is no refraction. Exit: 0 ok, 2 usage error, 3 bad input.\n";
-
-const std::set<std::string> kValueOptions = {
-    "--site",      "--utc",        "--catalog",   "--star",           "--pressure",      "--temperature",
-    "--humidity",  "--wavelength", "--dut1",      "--polar-motion",   "--eop",           "--field-deg",
-    "--boresight", "--roll",       "--mag-limit", "--elevation-mask", "--sun-exclusion", "--moon-exclusion",
-    "--count",     "--min-stars",  "--json"};
-
-double parseDouble(const std::string& opt, const std::string& text) {
-  const char* b = text.data();
-  const char* e = b + text.size();
-  if (b != e && *b == '+') ++b;
-  double v = 0.0;
-  const auto [p, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || p != e || b == e || !std::isfinite(v))
-    throw UsageError(opt + ": expected a number, got '" + text + "'");
-  return v;
-}
-
-std::vector<double> parseList(const std::string& opt, const std::string& text, std::size_t n, const char* form) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  for (;;) {
-    const auto c = text.find(',', start);
-    out.push_back(parseDouble(opt, text.substr(start, c == std::string::npos ? std::string::npos : c - start)));
-    if (c == std::string::npos) break;
-    start = c + 1;
-  }
-  if (out.size() != n) throw UsageError(opt + ": expected " + form + ", got '" + text + "'");
-  return out;
-}
-
-std::size_t parseCount(const std::string& opt, const std::string& text) {
-  const double v = parseDouble(opt, text);
-  if (v < 1 || v > 1e6 || v != std::floor(v))
-    throw UsageError(opt + ": expected a whole number >= 1, got '" + text + "'");
-  return static_cast<std::size_t>(v);
-}
 
 std::string f(const char* fmt, double v) {
   char buf[64];
@@ -125,53 +75,44 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
         const std::string& defaultCatalog) {
   std::vector<std::string> args = argsIn;
   if (!args.empty() && args.front() == "sky") args.erase(args.begin());
-  std::map<std::string, std::string> o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      out << kUsage;
-      return 0;
-    }
-    if (!kValueOptions.count(a)) throw UsageError("unknown option '" + a + "'");
-    if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
-    if (o.count(a)) throw UsageError(a + ": given twice");
-    o[a] = args[++i];
-  }
-  auto has = [&](const char* k) { return o.count(k) > 0; };
+  for (auto& x : args)
+    if (x == "-h") x = "--help";
+  // The declared options (cli_sky_options.h): their kinds, shapes and ranges are checked here.
+  const Args a = argsFor(skyCommand(), args);
+  if (!a.positional().empty()) throw UsageError("unexpected argument '" + a.positional().front() + "'");
+  auto has = [&](const char* k) { return a.has(k); };
   if (!has("--site")) throw UsageError("--site LON,LAT,H is required");
   if (!has("--utc")) throw UsageError("--utc ISO8601 is required");
 
-  const auto site3 = parseList("--site", o["--site"], 3, "LON,LAT,H (deg, deg, m)");
+  const auto site3 = a.reals("--site");
   Site site{site3[0] * kDeg, site3[1] * kDeg, site3[2]};
-  if (std::abs(site3[1]) > 90.0) throw InputError("--site: latitude must be within +-90 deg, got " + f("%g", site3[1]));
 
   sky::Weather weather;
   if (has("--pressure")) {
     if (!has("--temperature")) throw UsageError("--pressure needs --temperature C (and optionally --humidity)");
-    weather.pressureHpa = parseDouble("--pressure", o["--pressure"]);
-    weather.temperatureC = parseDouble("--temperature", o["--temperature"]);
-    if (has("--humidity")) weather.humidity = parseDouble("--humidity", o["--humidity"]);
-    if (has("--wavelength")) weather.wavelengthUm = parseDouble("--wavelength", o["--wavelength"]);
-    if (weather.pressureHpa <= 0.0) throw InputError("--pressure: expected 500-1100 hPa (omit it for no refraction)");
+    weather.pressureHpa = a.real("--pressure", weather.pressureHpa);
+    weather.temperatureC = a.real("--temperature", weather.temperatureC);
+    weather.humidity = a.real("--humidity", weather.humidity);
+    weather.wavelengthUm = a.real("--wavelength", weather.wavelengthUm);
   } else if (has("--temperature") || has("--humidity") || has("--wavelength")) {
     throw UsageError("--temperature, --humidity and --wavelength only act with --pressure (refraction)");
   }
 
-  const sky::UtcTime utc = sky::parseUtcIso8601(o["--utc"]);
+  const sky::UtcTime utc = sky::parseUtcIso8601(a.get("--utc"));
   sky::EarthOrientation eo;
   std::string eopNote = "UT1-UTC 0 s, polar motion 0 (give --dut1/--polar-motion or --eop)";
   if (has("--eop")) {
     if (has("--dut1") || has("--polar-motion")) throw UsageError("--eop and --dut1/--polar-motion exclude each other");
-    const auto table = sky::EopTable::readFinals2000A(o["--eop"]);
+    const auto table = sky::EopTable::readFinals2000A(a.get("--eop"));
     const auto row = table.at(utc.mjd());
     eo = row.eo;
     eopNote = "Bulletin A " + std::string(row.predicted ? "(predicted) " : "") + "UT1-UTC " + f("%.4f", eo.dut1) +
               " s, polar motion " + f("%.4f", eo.xp / units::kArcsec) + ", " + f("%.4f", eo.yp / units::kArcsec) +
               " arcsec";
   } else {
-    if (has("--dut1")) eo.dut1 = parseDouble("--dut1", o["--dut1"]);
+    eo.dut1 = a.real("--dut1", eo.dut1);
     if (has("--polar-motion")) {
-      const auto pm = parseList("--polar-motion", o["--polar-motion"], 2, "XP,YP (arcsec)");
+      const auto pm = a.reals("--polar-motion");
       eo.xp = pm[0] * units::kArcsec;
       eo.yp = pm[1] * units::kArcsec;
     }
@@ -181,9 +122,9 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
   }
 
   sky::VisibilityLimits lim;
-  if (has("--elevation-mask")) lim.elevationMask = parseDouble("--elevation-mask", o["--elevation-mask"]) * kDeg;
-  if (has("--sun-exclusion")) lim.sunExclusion = parseDouble("--sun-exclusion", o["--sun-exclusion"]) * kDeg;
-  if (has("--moon-exclusion")) lim.moonExclusion = parseDouble("--moon-exclusion", o["--moon-exclusion"]) * kDeg;
+  if (has("--elevation-mask")) lim.elevationMask = a.real("--elevation-mask", 0.0) * kDeg;
+  if (has("--sun-exclusion")) lim.sunExclusion = a.real("--sun-exclusion", 0.0) * kDeg;
+  if (has("--moon-exclusion")) lim.moonExclusion = a.real("--moon-exclusion", 0.0) * kDeg;
 
   const bool fieldMode = has("--field-deg");
   if (has("--boresight") && !fieldMode) throw UsageError("--boresight needs --field-deg W,H");
@@ -194,16 +135,16 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
   if (fieldMode && has("--boresight") && has("--star"))
     throw UsageError("give either --boresight or --star as the field's centre, not both");
   std::optional<std::vector<double>> fieldDeg, boreDeg;
-  if (fieldMode) fieldDeg = parseList("--field-deg", o["--field-deg"], 2, "W,H (deg)");
-  if (has("--boresight")) boreDeg = parseList("--boresight", o["--boresight"], 2, "AZ,EL (deg)");
-  const double rollDeg = has("--roll") ? parseDouble("--roll", o["--roll"]) : 0.0;
-  const std::size_t count = has("--count") ? parseCount("--count", o["--count"]) : 10;
-  const std::size_t minStars = has("--min-stars") ? parseCount("--min-stars", o["--min-stars"]) : 1;
+  if (fieldMode) fieldDeg = a.reals("--field-deg");
+  if (has("--boresight")) boreDeg = a.reals("--boresight");
+  const double rollDeg = a.real("--roll", 0.0);
+  const auto count = static_cast<std::size_t>(a.integer("--count", 10));
+  const auto minStars = static_cast<std::size_t>(a.integer("--min-stars", 1));
   const bool haveMagLimit = has("--mag-limit");
-  const double magLimit = haveMagLimit ? parseDouble("--mag-limit", o["--mag-limit"]) : 0.0;
+  const double magLimit = a.real("--mag-limit", 0.0);
 
   // Inputs parsed: from here on, problems are bad input (exit 3).
-  const std::string catPath = has("--catalog") ? o["--catalog"] : defaultCatalog;
+  const std::string catPath = has("--catalog") ? a.get("--catalog") : defaultCatalog;
   const sky::StarCatalog cat = has("--catalog") ? sky::readCatalog(catPath) : sky::loadBundledCatalog(catPath);
   lim.magnitudeLimit = haveMagLimit ? magLimit : cat.faintestMagnitude();
   const sky::ObservingContext ctx(utc, site, eo, weather);
@@ -238,9 +179,9 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
 
   const sky::CatalogStar* star = nullptr;
   if (has("--star")) {
-    star = cat.find(o["--star"]);
+    star = cat.find(a.get("--star"));
     if (!star)
-      throw InputError("--star: no star '" + o["--star"] + "' in " + cat.source + " (ids look like " +
+      throw InputError("--star: no star '" + a.get("--star") + "' in " + cat.source + " (ids look like " +
                        (cat.stars.empty() ? std::string("HR7001") : cat.stars.front().id) + ")");
   }
 
@@ -264,7 +205,6 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
     if (boreDeg) {
       az = (*boreDeg)[0] * kDeg;
       el = (*boreDeg)[1] * kDeg;
-      if (std::abs((*boreDeg)[1]) > 90.0) throw InputError("--boresight: elevation must be within +-90 deg");
     } else {
       sky::azElFromEnu(ctx.observe(*star).enu, az, el);
     }
@@ -297,7 +237,7 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
     j["stars"] = json::array();
     for (const auto& v : r.stars) j["stars"].push_back(starJson(v, false));
   }
-  if (has("--json")) writeJson(o["--json"], j, out);
+  if (has("--json")) writeJson(a.get("--json"), j, out);
   return 0;
 }
 
@@ -305,8 +245,17 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
 
 int runSkyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                   const std::string& defaultCatalogPath) {
-  return runMappedTo([&err](const std::string& s) { err << s; }, "starcal-cli sky", kUsage,
-                     [&] { return run(args, out, err, defaultCatalogPath); });
+  static const std::string usage =
+      skyCommand().usage + "\nstarcal-cli sky --help: every option, its unit, range and default\n";
+  return runMappedTo([&err](const std::string& s) { err << s; }, "starcal-cli sky", usage.c_str(),
+                     [&] {
+                       try {
+                         return run(args, out, err, defaultCatalogPath);
+                       } catch (const HelpRequested& h) {  // the generated --help, to out
+                         out << h.text;
+                         return static_cast<int>(kExitOk);
+                       }
+                     });
 }
 
 std::string defaultSkyCatalogPath() {

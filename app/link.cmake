@@ -17,6 +17,7 @@ add_executable(starcal-live ${CMAKE_CURRENT_SOURCE_DIR}/live/live_cli_main.cpp)
 target_link_libraries(starcal-live PRIVATE starcal_live_transport starcal_flags)
 set_target_properties(starcal-live PROPERTIES AUTOMOC OFF)
 
-add_executable(starcal-simdevice ${CMAKE_CURRENT_SOURCE_DIR}/live/simdevice_main.cpp)
+add_executable(starcal-simdevice ${CMAKE_CURRENT_SOURCE_DIR}/live/simdevice_main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/live/simdevice_options.h)
 target_link_libraries(starcal-simdevice PRIVATE starcal_core starcal_flags util)
 set_target_properties(starcal-simdevice PROPERTIES AUTOMOC OFF)

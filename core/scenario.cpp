@@ -245,13 +245,16 @@ Schema declare() {
       .why("-90 to 90 deg")
       .writtenIf(writesSky);
   {
-    auto& f = d.number("sky.pressure_hpa", SC_REF(double, sky.pressureHpa), Unit{"hPa"}, closed(0, 1100),
+    // The range of a pressure that refracts (starcal-cli sky --pressure reads it from here).
+    const opt::Range refracting = closed(500, 1100);
+    auto& f = d.number("sky.pressure_hpa", SC_REF(double, sky.pressureHpa), Unit{"hPa"}, refracting,
                        "pressure for refraction; 0 = no refraction");
-    f.check = nullptr;  // 0, or 500 to 1100
-    f.also([](const Scenario& s) {
-       return !(s.sky.pressureHpa == 0 || (s.sky.pressureHpa >= 500 && s.sky.pressureHpa <= 1100))
-                  ? "expected 0 (no refraction) or 500 to 1100 hPa"
-                  : "";
+    f.check = nullptr;  // 0, or the range
+    f.also([refracting](const Scenario& s) {
+       const double p = s.sky.pressureHpa;
+       return !(p == 0 || (p >= refracting.lo && p <= refracting.hi))
+                  ? "expected 0 (no refraction) or " + opt::rangeText(refracting) + " hPa"
+                  : std::string();
      }).writtenIf(writesSky);
     f.testValue(800.0).testBad({1200.0, 300.0, -1.0, "x"});
   }

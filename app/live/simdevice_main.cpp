@@ -28,7 +28,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -42,6 +41,7 @@
 #include "json_util.h"
 #include "link_url.h"
 #include "sim_device.h"
+#include "simdevice_options.h"
 #include "units.h"
 
 using namespace starcal;
@@ -50,30 +50,6 @@ using cli::loadScenarioArgs;
 using cli::UsageError;
 
 namespace {
-
-const char* kUsage =
-    "usage: starcal-simdevice (--preset NAME | --scenario FILE) --to URL [--plan FILE] [--speed N] [--seed N]\n"
-    "       [--drop P] [--duplicate P] [--reorder P] [--corrupt P] [--clock-jump SECONDS] [--bad-stars P] "
-    "[--mirror-axis x|y|z]\n"
-    "       [--batch N] [--fault-seed N] [--no-truth] [--report FILE]\n"
-    "       [--star-clock-offset SECONDS] [--star-clock-drift PPM] [--star-source ID] [--no-time-sync]\n"
-    "       [--attitude-offset P,R,Y] [--plan-jitter DEG,S] [--star-latency MS] [--imu-clock-ppm PPM]\n"
-    "       [--start-utc ISO] [--star-output vectors|attitude] [--star-time-offset MS]\n"
-    "  --speed N: N times real time; 0 (default) = as fast as the link allows\n"
-    "  --seed N: the device's own seed (truth draws, noise, stars, jitter); default 20260415, never the\n"
-    "    receiver's\n"
-    "  --attitude-offset P,R,Y: true initial attitude = the plan's + pitch, roll, yaw (deg)\n"
-    "  --plan-jitter DEG,S: each rotation turns up to DEG deg more or less and starts up to S s early or late\n"
-    "  --star-latency MS: star lists go on the wire MS ms (simulation time) after their time of validity\n"
-    "  --imu-clock-ppm PPM: the IMU source's clock runs PPM ppm fast (time base DEVICE when not 0)\n"
-    "  --start-utc ISO: the device's sky and TAI run from this UTC (YYYY-MM-DDTHH:MM:SS[.fff]Z)\n"
-    "  --star-output vectors|attitude: star lists (default) or STAR_ATTITUDE frames, the attitude solved from\n"
-    "    the frame's stars (frames with fewer than 2 stars send nothing)\n"
-    "  --star-time-offset MS: star times of validity read MS ms (may be negative) later than the instant the\n"
-    "    stars were seen, on the IMU's clock (an unmeasured tracker-IMU offset)\n"
-    "  --star-clock-offset/--star-clock-drift/--star-source: the star sensor becomes its own source (id 2 by\n"
-    "    default) on a free-running clock: offset + (1 + drift) x simulation time\n"
-    "  --no-time-sync: no TIME_SYNC frames (default: one per source at every whole TAI second)\n";
 
 struct Sink {
   int fd = -1, listenFd = -1, ptySlave = -1;
@@ -191,74 +167,21 @@ Sink openSink(const std::string& to) {
 }
 
 int run(const std::vector<std::string>& args) {
-  Args a(args,
-         {"--preset",
-          "--scenario",
-          "--plan",
-          "--to",
-          "--speed",
-          "--seed",
-          "--drop",
-          "--duplicate",
-          "--reorder",
-          "--corrupt",
-          "--clock-jump",
-          "--bad-stars",
-          "--mirror-axis",
-          "--batch",
-          "--fault-seed",
-          "--report",
-          "--star-clock-offset",
-          "--star-clock-drift",
-          "--star-source",
-          "--attitude-offset",
-          "--plan-jitter",
-          "--star-latency",
-          "--imu-clock-ppm",
-          "--start-utc",
-          "--star-output",
-          "--star-time-offset"},
-         {"--no-truth", "--no-time-sync"});
+  // The declared options (simdevice_options.h): kinds, shapes and ranges are checked here.
+  const Args a = cli::argsFor(cli::simDeviceCommand(), args);
+  if (!a.positional().empty()) throw UsageError("unexpected argument \"" + a.positional().front() + "\"");
   if (!a.has("--to")) throw UsageError("--to URL is required");
-  // Comma-separated reals, exactly n of them.
-  auto reals = [&](const char* name, std::size_t n, const char* expected) {
-    const std::string v = a.get(name);
-    std::vector<double> out;
-    std::stringstream ss(v);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      std::size_t pos = 0;
-      double x = 0;
-      try {
-        x = std::stod(item, &pos);
-      } catch (const std::exception&) {
-        pos = 0;
-      }
-      while (pos < item.size() && item[pos] == ' ') ++pos;
-      if (item.empty() || pos != item.size() || !std::isfinite(x))
-        throw UsageError(std::string(name) + ": expected " + expected + ", got \"" + v + "\"");
-      out.push_back(x);
-    }
-    if (out.size() != n || (!v.empty() && v.back() == ','))
-      throw UsageError(std::string(name) + ": expected " + expected + ", got \"" + v + "\"");
-    return out;
-  };
   Scenario sc = loadScenarioArgs(a);
   // The receiver rebuilds the scenario from its JSON; do the same so both simulate the same numbers.
   sc = Scenario::fromJson(sc.toJson(), "scenario");
-  auto prob = [&](const char* n) {
-    const double p = a.real(n, 0.0);
-    if (!(p >= 0.0 && p <= 1.0)) throw UsageError(std::string(n) + ": expected a probability 0..1");
-    return p;
-  };
   live::SimDeviceOptions o;
-  o.batch = static_cast<int>(a.integer("--batch", 10, 1, 50));
+  o.batch = static_cast<int>(a.integer("--batch", o.batch));
   o.sendTruth = !a.has("--no-truth");
-  o.faults.drop = prob("--drop");
-  o.faults.duplicate = prob("--duplicate");
-  o.faults.reorder = prob("--reorder");
-  o.faults.corrupt = prob("--corrupt");
-  o.faults.badStars = prob("--bad-stars");
+  o.faults.drop = a.real("--drop", 0.0);
+  o.faults.duplicate = a.real("--duplicate", 0.0);
+  o.faults.reorder = a.real("--reorder", 0.0);
+  o.faults.corrupt = a.real("--corrupt", 0.0);
+  o.faults.badStars = a.real("--bad-stars", 0.0);
   if (a.has("--mirror-axis")) {
     const std::string ax = a.get("--mirror-axis");
     if (ax == "x" || ax == "X")
@@ -271,37 +194,26 @@ int run(const std::vector<std::string>& args) {
       throw UsageError("--mirror-axis: expected x, y or z, got \"" + ax + "\"");
   }
   if (a.has("--clock-jump")) o.faults.clockJump = a.real("--clock-jump", 0.0);
-  o.faults.seed = static_cast<std::uint64_t>(a.integer("--fault-seed", 7, 0, (1LL << 62)));
+  o.faults.seed = static_cast<std::uint64_t>(a.integer("--fault-seed", static_cast<long long>(o.faults.seed)));
   o.sendTimeSync = !a.has("--no-time-sync");
   if (a.has("--star-clock-offset") || a.has("--star-clock-drift") || a.has("--star-source")) {
     o.starClock.separate = true;
     o.starClock.offset = a.real("--star-clock-offset", 0.0);
     o.starClock.driftPpm = a.real("--star-clock-drift", 0.0);
-    o.starClock.starSourceId = static_cast<std::uint8_t>(a.integer("--star-source", 2, 0, 255));
-    if (!(std::abs(o.starClock.offset) <= 1e6)) throw UsageError("--star-clock-offset: expected |SECONDS| <= 1e6");
-    if (!(std::abs(o.starClock.driftPpm) <= 1e4)) throw UsageError("--star-clock-drift: expected |PPM| <= 10000");
+    o.starClock.starSourceId = static_cast<std::uint8_t>(a.integer("--star-source", o.starClock.starSourceId));
     if (o.starClock.starSourceId == o.sourceId)
       throw UsageError("--star-source: must differ from the IMU's source id 1");
   }
   if (a.has("--attitude-offset")) {
-    const auto v = reals("--attitude-offset", 3, "P,R,Y: pitch, roll and yaw offsets in degrees, e.g. 0.1,-0.05,0.3");
-    for (double x : v)
-      if (!(std::abs(x) <= 180.0)) throw UsageError("--attitude-offset: expected each angle within +-180 deg");
+    const auto v = a.reals("--attitude-offset");
     o.rig.attitudeOffset = Euler{v[0] * units::kDeg, v[1] * units::kDeg, v[2] * units::kDeg};
   }
   if (a.has("--plan-jitter")) {
-    const auto v =
-        reals("--plan-jitter", 2, "DEG,S: the largest angle error in degrees and start error in seconds, e.g. 0.5,2");
-    if (!(v[0] >= 0.0 && v[0] <= 180.0)) throw UsageError("--plan-jitter: expected DEG in 0..180");
-    if (!(v[1] >= 0.0 && v[1] <= 1e5)) throw UsageError("--plan-jitter: expected S in 0..100000 seconds");
+    const auto v = a.reals("--plan-jitter");
     o.rig.jitterAngle = v[0] * units::kDeg;
     o.rig.jitterStart = v[1];
   }
-  if (a.has("--star-latency")) {
-    const double ms = a.real("--star-latency", 0.0);
-    if (!(ms >= 0.0 && ms <= 60000.0)) throw UsageError("--star-latency: expected MS in 0..60000 milliseconds");
-    o.starLatency = ms * 1e-3;
-  }
+  if (a.has("--star-latency")) o.starLatency = a.real("--star-latency", 0.0) * 1e-3;
   if (a.has("--star-output")) {
     const std::string v = a.get("--star-output");
     if (v == "vectors")
@@ -311,15 +223,8 @@ int run(const std::vector<std::string>& args) {
     else
       throw UsageError("--star-output: expected vectors or attitude, got \"" + v + "\"");
   }
-  if (a.has("--star-time-offset")) {
-    const double ms = a.real("--star-time-offset", 0.0);
-    if (!(std::abs(ms) <= 10000.0)) throw UsageError("--star-time-offset: expected MS in -10000..10000 milliseconds");
-    o.starTimeOffset = ms * 1e-3;
-  }
-  if (a.has("--imu-clock-ppm")) {
-    o.imuClockPpm = a.real("--imu-clock-ppm", 0.0);
-    if (!(std::abs(o.imuClockPpm) <= 1e4)) throw UsageError("--imu-clock-ppm: expected |PPM| <= 10000");
-  }
+  if (a.has("--star-time-offset")) o.starTimeOffset = a.real("--star-time-offset", 0.0) * 1e-3;
+  if (a.has("--imu-clock-ppm")) o.imuClockPpm = a.real("--imu-clock-ppm", 0.0);
   if (a.has("--start-utc")) {
     const std::string utc = a.get("--start-utc");
     try {
@@ -333,7 +238,6 @@ int run(const std::vector<std::string>& args) {
   // The device's own seed: --seed N, else a fixed default of the device (never the receiver's).
   const std::uint64_t deviceSeed = a.has("--seed") ? sc.seed : live::kDefaultDeviceSeed;
   const double speed = a.real("--speed", 0.0);
-  if (!(speed >= 0)) throw UsageError("--speed: expected N >= 0");
   std::signal(SIGPIPE, SIG_IGN);
   live::SimDevice dev(sc, deviceSeed, o);
   Sink sink = openSink(a.get("--to"));
@@ -378,9 +282,11 @@ int run(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
+  const cli::CommandSpec spec = cli::simDeviceCommand();
+  const std::string usage = spec.usage + "\nstarcal-simdevice --help: every option, its unit, range and default\n";
+  if (args.empty() || args[0] == "-h") {  // the generated help (cli_args.h)
+    std::fputs(cli::optionsHelp(spec.usage, spec.options).c_str(), args.empty() ? stderr : stdout);
+    return args.empty() ? cli::kExitUsage : cli::kExitOk;
   }
-  return starcal::cli::runMapped("starcal-simdevice", kUsage, [&] { return run(args); });
+  return starcal::cli::runMapped("starcal-simdevice", usage.c_str(), [&] { return run(args); });
 }
