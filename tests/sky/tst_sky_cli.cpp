@@ -3,12 +3,16 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <array>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_sky.h"
+#include "error.h"
+#include "scenario.h"
 #include "sky_test_util.h"
 
 using nlohmann::json;
@@ -159,6 +163,61 @@ class TestSkyCli : public QObject {
     QCOMPARE(j["needed"].get<int>(), 3);
     QVERIFY(j["suggestion"].get<std::string>().find("kstars-data") != std::string::npos);
     QVERIFY2(r.out.find("suggestion:") != std::string::npos, r.out.c_str());
+  }
+
+  void scenarioAndSkyAgreeOnSiteAndTime() {
+    // The sky command's site and UTC ranges are the scenario's (cli_sky_options.h reads the
+    // declared ranges of site.lon_deg, site.lat_deg and site.height_m; both parse UTC with
+    // sky::parseUtcIso8601): each value is accepted by both or refused by both, and a refusal
+    // names the option or the key. Before, sky accepted heights of -1000 m and 20000 to 1e5 m.
+    // The one intended difference: the scenario also needs |latitude| <= 89 deg for its ENU
+    // mechanization; the sky command observes from any latitude.
+    auto scenarioRefusal = [](const json& patch) -> std::string {
+      try {
+        starcal::Scenario::fromJson(patch).validate();
+        return "";
+      } catch (const starcal::InputError& e) {
+        return e.what();
+      }
+    };
+    int cases = 0, refused = 0;
+    auto agree = [&](const json& patch, const std::vector<std::string>& skyArgs, const std::string& key,
+                     const std::string& option) {
+      const std::string sc = scenarioRefusal(patch);
+      const Run r = sky(skyArgs);
+      const std::string what = patch.dump() + ": scenario " + (sc.empty() ? "accepts" : sc) + "; sky exit " +
+                               std::to_string(r.code) + " " + r.err;
+      QVERIFY2((r.code == 0) == sc.empty(), what.c_str());
+      if (!sc.empty()) {
+        QVERIFY2(r.code == 3 && r.err.find(option) != std::string::npos, what.c_str());
+        QVERIFY2(sc.find(key) != std::string::npos, what.c_str());
+        ++refused;
+      }
+      ++cases;
+    };
+    const std::string utc = "2025-06-15T14:00:00Z";
+    const std::vector<std::array<double, 3>> sites = {
+        {108.9, 34.2, 400},    {-360, 34.2, 400},    {360, -60, 400},      {-360.001, 34.2, 400},
+        {360.5, 34.2, 400},    {1e308, 34.2, 400},   {-1e308, 34.2, 400},  {108.9, 89, 400},
+        {108.9, -89, 400},     {108.9, 90.5, 400},   {108.9, 95, 400},     {108.9, -1e308, 400},
+        {108.9, 34.2, -999.9}, {108.9, 34.2, 19999}, {108.9, 34.2, -1000}, {108.9, 34.2, 20000},
+        {108.9, 34.2, 50000},  {108.9, 34.2, 1e5},   {108.9, 34.2, 1e308}, {108.9, 34.2, -1e308}};
+    for (const auto& s : sites) {
+      char site[128];
+      std::snprintf(site, sizeof site, "%.17g,%.17g,%.17g", s[0], s[1], s[2]);
+      agree(json{{"site", {{"lon_deg", s[0]}, {"lat_deg", s[1]}, {"height_m", s[2]}}}},
+            {"--site", site, "--utc", utc, "--star", "HR7001"}, "scenario.site.", "--site");
+    }
+    for (const char* t :
+         {"2025-06-15T14:00:00Z", "2025-06-15T14:00Z", "2025-06-15", "1960-01-01T00:00:00Z", "2199-12-31T23:59:59Z",
+          "1959-12-31T23:59:59Z", "2200-01-01T00:00:00Z", "1000-01-01T00:00:00Z", "9999-01-01T00:00:00Z",
+          "2025-13-40T00:00:00Z", "2025-06-15T14:00:00+01:00"})
+      agree(json{{"epoch_utc", t}}, {"--site", "108.9,34.2,400", "--utc", t, "--star", "HR7001"}, "scenario.epoch_utc",
+            std::string("UTC '") + t + "'");
+    qInfo("%d site and UTC values: %d refused by both, %d accepted by both", cases, refused, cases - refused);
+    // The intended difference: a polar site.
+    QVERIFY(scenarioRefusal(json{{"site", {{"lat_deg", 89.5}}}}).find("mechanization") != std::string::npos);
+    QCOMPARE(sky({"--site", "108.9,89.5,400", "--utc", utc, "--star", "HR7001"}).code, 0);
   }
 
   void skyWideList() {
