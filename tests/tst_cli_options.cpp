@@ -82,6 +82,7 @@ class TstCliOptions : public QObject {
   void rangesAndKindsFromTheDeclaration() {
     int tried = 0, usage = 0, badInput = 0;
     for (const Prog& p : programs()) {
+      const int before = tried;
       // What a bad value must give: the exit code, and the option named in the message.
       auto refused = [&](const OptionSpec& s, const QString& v, int code) {
         const Out o = p.run({q(s.name), v});
@@ -133,6 +134,7 @@ class TstCliOptions : public QObject {
       QVERIFY2(u.code == 2 && u.err.contains("unknown option --no-such-option"), qPrintable(p.label() + u.err));
       ++tried;
       ++usage;
+      qInfo("%s: %d bad values", qPrintable(p.label()), tried - before);
     }
     qInfo("%d bad option values refused naming the option: %d usage errors (exit 2), %d bad input (exit 3)", tried,
           usage, badInput);
