@@ -138,12 +138,7 @@ inline OptionSpec realOpt(std::string name, std::string metavar, std::string uni
 /// One number of a Reals option: label ("latitude"), unit, range lo..hi (inclusive unless open).
 inline OptionSpec part(std::string label, std::string unit, double lo, double hi, bool loOpen = false,
                        bool hiOpen = false) {
-  OptionSpec o;
-  o.name = std::move(label);
-  o.kind = OptionSpec::Kind::Real;
-  o.unit = std::move(unit);
-  o.lo = lo;
-  o.hi = hi;
+  OptionSpec o = realOpt(std::move(label), "", std::move(unit), lo, hi, "", "");
   o.loOpen = loOpen;
   o.hiOpen = hiOpen;
   o.expected = o.name + " " + o.rangeText();
