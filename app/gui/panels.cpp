@@ -990,10 +990,15 @@ void ResultBanner::setOutcome(const RunResult& r, const RunOutcome& o) {
   for (int i = 0; i < 3; ++i) alpha_[i]->setText(t[i] + (i == 0 ? tr("   (U, k = 2)") : QString()));
   tolerance_->setText(t[3]);
   const VerdictReason* first = firstVerdictReason(o.verdict);
-  // Two lines at most: the whole reason and every other one are in the tooltip.
+  // Two lines at most: the whole reason and every other one are in the tooltip; how many other
+  // warnings (or worse) there are is said, so that a second one is not hidden behind the first.
   QString why = first ? verdictReasonText(*first) : QString();
-  const int room = std::max(200, 2 * reason_->width() - 40);
-  why = reason_->fontMetrics().elidedText(why, Qt::ElideRight, room);
+  int more = 0;
+  for (const auto& x : o.verdict.reasons)
+    if (&x != first && x.severity != VerdictReason::Severity::Info) ++more;
+  const QString suffix = more > 0 ? tr(" (+%n more, in the tooltip)", nullptr, more) : QString();
+  const int room = std::max(200, 2 * reason_->width() - 40 - reason_->fontMetrics().horizontalAdvance(suffix));
+  why = reason_->fontMetrics().elidedText(why, Qt::ElideRight, room) + suffix;
   reason_->setText(why);
   QStringList all;
   for (const auto& x : o.verdict.reasons) all << QStringLiteral("• ") + verdictReasonText(x);

@@ -2606,6 +2606,10 @@ state      target    designed  paper plan
         <source>   (U, k = 2)</source>
         <translation>   (U,k = 2)</translation>
     </message>
+    <message numerus="yes">
+        <source> (+%n more, in the tooltip)</source>
+        <translation><numerusform>(另有 %n 条,见提示)</numerusform></translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::RunPanel</name>

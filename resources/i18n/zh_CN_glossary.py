@@ -568,6 +568,7 @@ ZH = {
     "Clock fit residual high": "时钟拟合残差大",
     "IMU clock rate not applied to every sample": "IMU 时钟速率未用于全部采样",
     "IMU clock rate unknown": "IMU 时钟速率未知",
+    " (+%n more, in the tooltip)": "(另有 %n 条,见提示)",
     "IMU clock rate as stated": "IMU 时钟速率按给定值",
     "the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it": "IMU 时钟未与 TAI 关联(无 TIME_SYNC),也未给定其速率:nabla 含时钟速率误差,每 ppm %1 µg(%2 ppm 晶振:%3 µg;nabla sigma %4 µg)。PPS/TIME_SYNC 链路或给定速率(--imu-clock-ppm)可消除",
     "the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)": "IMU 采样间隔已按给定的时钟速率 %1 ppm 修正(无 TIME_SYNC:未实测)",

@@ -43,6 +43,29 @@ QString pdfPageText(const QString& pdf, int page) {
 class TstGuiCertificate : public QObject {
   Q_OBJECT
  private slots:
+  /// The banner has room for one reason: it says how many other warnings (or worse) the tooltip
+  /// holds, so that a second one (an unknown IMU clock rate behind "weakly observable") is seen.
+  void bannerCountsTheOtherWarnings() {
+    ResultBanner b;
+    b.resize(900, b.height());
+    RunResult r;
+    r.finalSigma = StateVec::Constant(1e-6);
+    RunOutcome o;
+    o.verdict.status = Verdict::Status::Pass;
+    using S = VerdictReason::Severity;
+    o.verdict.reasons = {VerdictReason{"first_warning", S::Warning, "the first one", {}, {}},
+                         VerdictReason{"note", S::Info, "an info", {}, {}}};
+    b.setOutcome(r, o);
+    QVERIFY2(b.text().contains(QStringLiteral("the first one")) && !b.text().contains(QStringLiteral("more")),
+             qPrintable(b.text()));
+    o.verdict.reasons.push_back(VerdictReason{"second_warning", S::Warning, "the second one", {}, {}});
+    b.setOutcome(r, o);
+    QVERIFY2(b.text().contains(QStringLiteral("(+1 more, in the tooltip)")), qPrintable(b.text()));
+    QVERIFY(b.findChildren<QLabel*>().size() > 0);
+    bool tip = false;
+    for (QLabel* l : b.findChildren<QLabel*>()) tip = tip || l->toolTip().contains(QStringLiteral("the second one"));
+    QVERIFY(tip);
+  }
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
   void paperGroup1BannerAndCertificate() {
