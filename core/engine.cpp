@@ -36,6 +36,25 @@ void CalibrationEngine::addImu(const ImuSample& s) {
   }
 }
 
+void CalibrationEngine::addImuPair(const ImuSample& a, const ImuSample& b) {
+  if (offset_ || filter_.pending() + a.dt >= cfg_.covarianceInterval - 1e-9) {
+    addImu(a);
+    addImu(b);
+    return;
+  }
+  const double T = a.dt + b.dt;
+  mech_.update2(a.dtheta - eps_ * a.dt, a.dvel - nabla_ * a.dt, b.dtheta - eps_ * b.dt, b.dvel - nabla_ * b.dt, T);
+  const Mat3 Cmid = 0.5 * (prevC_ + mech_.C_n_m());
+  prevC_ = mech_.C_n_m();
+  filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), T);
+  t_ = b.t;
+  counters_.imuSamples += 2;
+  if (filter_.pending() >= cfg_.covarianceInterval - 1e-9) {
+    filter_.propagate();
+    ++counters_.propagations;
+  }
+}
+
 const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
   lastInfo_.clear();
   flushPropagation();

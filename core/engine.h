@@ -91,6 +91,12 @@ class CalibrationEngine {
   /// Mechanizes one sample (compensated by the estimated biases) and accumulates the
   /// covariance propagation.
   void addImu(const ImuSample& s);
+  /// Two consecutive samples, a then b: what addImu(a); addImu(b) does, except that the
+  /// mechanization takes both in one two-subsample step (Mechanization::update2) and the covariance
+  /// sums one step of a.dt + b.dt (docs/algorithm.md, "Sample pairs"). Falls back to the two
+  /// addImu calls when a ends a covariance interval (the propagation grid stays that of single
+  /// samples) and with the time-offset state on.
+  void addImuPair(const ImuSample& a, const ImuSample& b);
   /// Star update at the current IMU time (the caller feeds a frame once the IMU has reached
   /// its time of validity). Returns one UpdateInfo per star, then one for the frame's attitude
   /// measurement when it has one (dof 3).

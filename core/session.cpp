@@ -90,11 +90,10 @@ struct SimulationRun::Impl {
     row.segment = segment;
     return row;
   }
-  bool stepOne() {
-    if (!src.nextSample(events)) return false;
-    bool imu = false;
-    double t = 0.0, dt = 0.0;
-    for (const live::Event& e : events) {
+  /// Hands one sample's events (from index `from`) to the feeder and the free-running SINS.
+  void handle(const std::vector<live::Event>& evs, std::size_t from, bool& imu, double& t, double& dt) {
+    for (std::size_t k = from; k < evs.size(); ++k) {
+      const live::Event& e = evs[k];
       feeder.onEvent(e);
       if (const auto* im = std::get_if<live::ImuEvent>(&e)) {
         imu = true;
@@ -106,16 +105,44 @@ struct SimulationRun::Impl {
         for (const auto& m : st->frame.stars) lsq.add(m.r_s, C_m_n * m.r_n);
       }
     }
-    if (!imu) return false;  // only the final truth was left
+  }
+  /// One sample, or two when the first (an odd one) has nothing after it and no history row
+  /// falls on it: the pair goes to the engine in one step. Returns the samples taken.
+  int stepOne() {
+    if (!src.nextSample(events)) return 0;
+    bool imu = false;
+    double t = 0.0, dt = 0.0;
+    int taken = 1;
+    const auto* a = events.size() == 1 ? std::get_if<live::ImuEvent>(&events[0]) : nullptr;
+    if (a && opt.pairSamples && done % 2 == 0 && feeder.aligned() && !rec.due(a->sample.t) && src.nextSample(second)) {
+      if (const auto* b = std::get_if<live::ImuEvent>(&second[0])) {
+        feeder.onImuPair(*a, *b);
+        if (freeIns) {
+          freeIns->update(a->sample.dtheta, a->sample.dvel, a->sample.dt);
+          freeIns->update(b->sample.dtheta, b->sample.dvel, b->sample.dt);
+        }
+        imu = true;
+        t = b->sample.t;
+        dt = b->sample.dt;
+        handle(second, 1, imu, t, dt);
+        taken = 2;
+      } else {
+        handle(events, 0, imu, t, dt);
+        handle(second, 0, imu, t, dt);  // the final truth
+      }
+    } else {
+      handle(events, 0, imu, t, dt);
+    }
+    if (!imu) return 0;  // only the final truth was left
     if (feeder.aligned() && rec.due(t)) rec.row(snapshot(src.simulator().trajectory().segmentAt(t - 0.5 * dt)));
-    return true;
+    return taken;
   }
   RunOptions opt;
   RunResult res;
   live::SimulationSource src;
   live::EngineFeeder feeder;
   RunRecorder rec;
-  std::vector<live::Event> events;
+  std::vector<live::Event> events, second;
   std::optional<Mechanization> freeIns;
   InstallationLsq lsq;
   std::int64_t done = 0;
@@ -126,9 +153,11 @@ SimulationRun::SimulationRun(const Scenario& sc, std::uint64_t seed, const RunOp
 SimulationRun::~SimulationRun() = default;
 
 bool SimulationRun::step(std::int64_t n) {
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (!d_->stepOne()) return false;
-    ++d_->done;
+  for (std::int64_t i = 0; i < n;) {
+    const int taken = d_->stepOne();
+    if (taken == 0) return false;
+    d_->done += taken;
+    i += taken;
   }
   return d_->done < d_->src.simulator().sampleCount();
 }

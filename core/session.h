@@ -137,6 +137,10 @@ struct RunOptions {
   /// Called for every star update as it is made; may be empty.
   std::function<void(const InnovationRow&)> onInnovation;
   const std::atomic<bool>* cancel = nullptr;
+  /// Mechanize the samples two at a time where nothing comes between them (the 1st and 2nd, 3rd
+  /// and 4th, ... sample: EngineFeeder::onImuPair, docs/algorithm.md "Sample pairs"). Off: one
+  /// at a time, as a receiver of the same events does (the same numbers bit for bit).
+  bool pairSamples = true;
 };
 
 struct LsqResult {
@@ -175,6 +179,8 @@ class SimulationRun {
   SimulationRun(const SimulationRun&) = delete;
   SimulationRun& operator=(const SimulationRun&) = delete;
   /// Advances by up to n IMU samples; returns false once the plan is over.
+  /// Advances n samples (one more when the n-th is the first of a pair, RunOptions::pairSamples);
+  /// false at the end.
   bool step(std::int64_t n);
   double time() const;      ///< s, time of the last sample
   double duration() const;  ///< s, length of the plan

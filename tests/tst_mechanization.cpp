@@ -26,13 +26,17 @@ struct Errors {
   double att = 0, vel = 0, maxAtt = 0, maxVel = 0;
 };
 
-Errors runFree(const Scenario& sc) {
+/// pairs: two samples at a time (Mechanization::update2, as a simulated run feeds the engine).
+Errors runFree(const Scenario& sc, bool pairs = false) {
   Simulator sim(sc, 1);
   Mechanization mech(sc.site, sim.trueAttitude(), Vec3::Zero());
-  ImuSample s;
+  ImuSample s, s2;
   Errors e;
   while (sim.next(s)) {
-    mech.update(s.dtheta, s.dvel, s.dt);
+    if (pairs && sim.next(s2))
+      mech.update2(s.dtheta, s.dvel, s2.dtheta, s2.dvel, s.dt + s2.dt);
+    else
+      mech.update(s.dtheta, s.dvel, s.dt);
     e.att = attitudeError(mech.C_n_m(), sim.trueAttitude()).norm();
     e.vel = mech.v_n().norm();
     e.maxAtt = std::max(e.maxAtt, e.att);
@@ -54,6 +58,12 @@ class TstMechanization : public QObject {
     QVERIFY2(e.vel < 1e-5, qPrintable(QString::number(e.vel)));
     // And at every sample on the way, not only at the end.
     QVERIFY2(e.maxVel < 1e-5, qPrintable(QString::number(e.maxVel)));
+    // The same bounds two samples at a time (the two-subsample algorithm).
+    const Errors p = runFree(errorFree(Plan::paperDefault()), true);
+    qInfo("paper plan, error-free IMU, sample pairs: attitude %.3g arcsec (max %.3g), velocity %.3g m/s (max %.3g)",
+          p.att / kArcsec, p.maxAtt / kArcsec, p.vel, p.maxVel);
+    QVERIFY2(p.att < 0.001 * kArcsec, qPrintable(QString::number(p.att / kArcsec)));
+    QVERIFY2(p.maxVel < 1e-5, qPrintable(QString::number(p.maxVel)));
   }
   void errorFreeTumblingPlan() {
     // A harder plan: rotate_to with acceleration limits about skew axes, fast rotations.
@@ -81,6 +91,12 @@ class TstMechanization : public QObject {
     // During accelerating rotations the one-sample velocity algorithm is not exact (measured
     // peak 1.7e-5 m/s here); it returns to the truth once the rate is constant again.
     QVERIFY(e.maxVel < 5e-5);
+    const Errors q = runFree(errorFree(p), true);
+    qInfo("tumbling plan, sample pairs: attitude %.3g arcsec (max %.3g), velocity %.3g m/s (max %.3g)", q.att / kArcsec,
+          q.maxAtt / kArcsec, q.vel, q.maxVel);
+    QVERIFY(q.att < 0.001 * kArcsec);
+    QVERIFY(q.vel < 1e-5);
+    QVERIFY(q.maxVel < 5e-5);
   }
   void oneFastRollSampleIsExact() {
     // One sample of a fast roll (0.1 rad in 10 ms about x) on a static, level base, with the

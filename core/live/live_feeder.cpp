@@ -202,6 +202,16 @@ void EngineFeeder::onEvent(const Event& evIn) {
   }
 }
 
+void EngineFeeder::onImuPair(const ImuEvent& a, const ImuEvent& b) {
+  if (aligner_ || guidance_ || opt_.observabilityInterval > 0 || a.flags != 0 || b.flags != 0 || bridgedTime_ > 0) {
+    onEvent(Event(a));
+    onEvent(Event(b));
+    return;
+  }
+  lastT_ = b.sample.t;
+  engine_->addImuPair(a.sample, b.sample);
+}
+
 RunResult EngineFeeder::result() const {
   RunResult r;
   r.scenario = sc_;

@@ -61,6 +61,10 @@ class EngineFeeder : public EventSink {
   static std::unique_ptr<EngineFeeder> receiver(const Scenario& sc, FeederOptions opt = {});
 
   void onEvent(const Event& e) override;
+  /// Two consecutive IMU samples with nothing between them: CalibrationEngine::addImuPair when
+  /// the engine runs (aligned) with no guidance, no observability messages and no bridged
+  /// samples; otherwise onEvent(a) then onEvent(b).
+  void onImuPair(const ImuEvent& a, const ImuEvent& b);
 
   const CalibrationEngine& engine() const { return *engine_; }
   /// False while a data alignment waits for its static data and stars.

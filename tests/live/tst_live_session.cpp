@@ -423,7 +423,10 @@ class TstLiveSession : public QObject {
     const Scenario sc = Scenario::preset("paper-group1");
     RunOptions ro;
     ro.historyInterval = 0;
+    ro.pairSamples = false;  // one sample at a time, as the feeder gets them here
     const RunResult ref = runSimulation(sc, 3, ro);
+    ro.pairSamples = true;  // the default: samples two at a time (Mechanization::update2)
+    const RunResult paired = runSimulation(sc, 3, ro);
     SimulationSource src(sc, 3);
     EngineFeeder f(src.simulator().engineConfig(), src.simulator().scenario(), 3, FeederOptions{0.0, 0.0, false});
     drain(src, f);
@@ -431,6 +434,16 @@ class TstLiveSession : public QObject {
     const RunResult r = f.result();
     QVERIFY(std::memcmp(r.finalEst.data(), ref.finalEst.data(), sizeof(double) * kNumStates) == 0);
     QVERIFY(std::memcmp(r.finalTruth.data(), ref.finalTruth.data(), sizeof(double) * kNumStates) == 0);
+    // Pairs change the arithmetic, not the result (docs/results.md, issue 14 fourth session: 7e-6
+    // sigma on the five presets); the bound here is 1e-4 sigma, and the pair run is not identical.
+    double worst = 0.0;
+    for (int i = 0; i < kNumStates; ++i)
+      worst = std::max(worst, std::abs(paired.finalEst[i] - ref.finalEst[i]) / ref.finalSigma[i]);
+    qInfo("paired against single samples: %.3g sigma at most", worst);
+    QVERIFY2(worst < 1e-4, qPrintable(QString::number(worst)));
+    QVERIFY(worst > 0.0);
+    QCOMPARE(paired.counters.imuSamples, ref.counters.imuSamples);
+    QCOMPARE(paired.counters.propagations, ref.counters.propagations);
   }
 };
 
