@@ -112,11 +112,21 @@ Vec3 installationAngles(const Mat3& C_m_s) {
   return Vec3(e.pitch, e.roll, e.yaw);
 }
 
+InstallationRotations::InstallationRotations(const Vec3& alpha)
+    : RxT(rotX(alpha.x()).transpose()), RyT(rotY(alpha.y()).transpose()), RzT(rotZ(alpha.z()).transpose()) {
+  // installationDcm's product in its order (the transposes are exact): the same numbers.
+  C_s_m = (RzT.transpose() * RxT.transpose() * RyT.transpose()).transpose();
+}
+
 Mat3 installationTransposeJacobian(const Vec3& alpha, const Vec3& u) {
+  return installationTransposeJacobian(InstallationRotations(alpha), u);
+}
+
+Mat3 installationTransposeJacobian(const InstallationRotations& r, const Vec3& u) {
   // h(alpha) = Ry(ay)^T Rx(ax)^T Rz(az)^T u, with d/da Rk(a)^T = -[e_k x] Rk(a)^T.
-  const Mat3 RxT = rotX(alpha.x()).transpose();
-  const Mat3 RyT = rotY(alpha.y()).transpose();
-  const Mat3 RzT = rotZ(alpha.z()).transpose();
+  const Mat3& RxT = r.RxT;
+  const Mat3& RyT = r.RyT;
+  const Mat3& RzT = r.RzT;
   const Vec3 w1 = RzT * u;   // after Rz^T
   const Vec3 w2 = RxT * w1;  // after Rx^T
   const Vec3 ex = Vec3::UnitX(), ey = Vec3::UnitY(), ez = Vec3::UnitZ();

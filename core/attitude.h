@@ -63,6 +63,16 @@ Mat3 installationDcm(const Vec3& alpha);
 Vec3 installationAngles(const Mat3& C_m_s);
 /// d/d alpha of (C_m_s(alpha)^T u): 3x3, column j is the derivative with respect to alpha_j.
 Mat3 installationTransposeJacobian(const Vec3& alpha, const Vec3& u);
+/// The rotations of one installation alpha, for callers that take many vectors through the same
+/// alpha (the prediction, at the truth): built once, they save the six sines and cosines of
+/// installationDcm and installationTransposeJacobian per vector, with the same numbers.
+struct InstallationRotations {
+  explicit InstallationRotations(const Vec3& alpha);
+  Mat3 RxT, RyT, RzT;  ///< Rx(alpha_x)^T, Ry(alpha_y)^T, Rz(alpha_z)^T
+  Mat3 C_s_m;          ///< installationDcm(alpha)^T
+};
+/// installationTransposeJacobian(alpha, u) from alpha's rotations.
+Mat3 installationTransposeJacobian(const InstallationRotations& r, const Vec3& u);
 
 /// Attitude error between an estimated and a true C_n_m, as phi with C_p_m = (I - [phi x]) C_n_m:
 /// [phi x] ~ I - C_p_m C_n_m^T, extracted exactly as a rotation vector.

@@ -153,20 +153,27 @@ void CalibrationFilter::propagate() {
 
 void CalibrationFilter::starModel(const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNom, Vec3& rsPred,
                                   Eigen::Matrix<double, 3, kNumStates>& H) const {
+  if (cfg_.model == MeasurementModel::Relinearized) {
+    starModel(r_n, C_n_m, InstallationRotations(alphaNom), rsPred, H);
+    return;
+  }
+  H.setZero();
+  const Mat3 C_m_n = C_n_m.transpose();
+  const Vec3 u = C_m_n * r_n;                                                   // star in m as the SINS sees it
+  rsPred = u;                                                                   // ideal sensor, C_m_sp = I (eq. 7)
+  H.block<3, 3>(0, kPhi) = C_m_n * skew(r_n);                                   // M2, eq. (8)
+  H.block<3, 3>(0, kAlpha) = (cfg_.paperPrintedM1Sign ? -1.0 : 1.0) * skew(u);  // M1
+}
+
+void CalibrationFilter::starModel(const Vec3& r_n, const Mat3& C_n_m, const InstallationRotations& inst, Vec3& rsPred,
+                                  Eigen::Matrix<double, 3, kNumStates>& H) {
   H.setZero();
   const Mat3 C_m_n = C_n_m.transpose();
   const Vec3 u = C_m_n * r_n;  // star in m as the SINS sees it
-  if (cfg_.model == MeasurementModel::Relinearized) {
-    const Mat3 C_s_m = installationDcm(alphaNom).transpose();
-    rsPred = C_s_m * u;
-    // True r_s = C_s_m(alpha) C_m_n (I - [phi x]) r_n = C_s_m(alpha) C_m_n (r_n + r_n x phi).
-    H.block<3, 3>(0, kPhi) = C_s_m * C_m_n * skew(r_n);
-    H.block<3, 3>(0, kAlpha) = installationTransposeJacobian(alphaNom, u);
-  } else {
-    rsPred = u;                                                                   // ideal sensor, C_m_sp = I (eq. 7)
-    H.block<3, 3>(0, kPhi) = C_m_n * skew(r_n);                                   // M2, eq. (8)
-    H.block<3, 3>(0, kAlpha) = (cfg_.paperPrintedM1Sign ? -1.0 : 1.0) * skew(u);  // M1
-  }
+  rsPred = inst.C_s_m * u;
+  // True r_s = C_s_m(alpha) C_m_n (I - [phi x]) r_n = C_s_m(alpha) C_m_n (r_n + r_n x phi).
+  H.block<3, 3>(0, kPhi) = inst.C_s_m * C_m_n * skew(r_n);
+  H.block<3, 3>(0, kAlpha) = installationTransposeJacobian(inst, u);
 }
 
 template <int M>

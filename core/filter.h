@@ -102,6 +102,10 @@ class CalibrationFilter {
   /// r_s with respect to the error state at x = 0 (or at x_alpha for PaperLinear).
   void starModel(const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNominal, Vec3& rsPred,
                  Eigen::Matrix<double, 3, kNumStates>& H) const;
+  /// The Relinearized model at an installation given by its rotations (whatever config().model
+  /// says): the same numbers as starModel with that alpha, for many stars at one alpha.
+  static void starModel(const Vec3& r_n, const Mat3& C_n_m, const InstallationRotations& installation, Vec3& rsPred,
+                        Eigen::Matrix<double, 3, kNumStates>& H);
   /// Discrete transition matrix of the last propagation (for tests).
   const StateMat& lastPhi() const { return Phi_; }
 

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <set>
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
@@ -178,6 +177,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   const StateVec sigma0 = opt.sigma0 ? *opt.sigma0 : fcfg.p0Sigma;
   const RunTruth truth = sim.truth();
   const Mat3 C_m_s = installationDcm(truth.installation);
+  const InstallationRotations trueInstallation(truth.installation);  // the star model's, once
   const Vec3 f_n = -gravityN(sc.site);
   const double dtImu = 1.0 / sc.imu.rateHz;
   const double starNoiseX = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseX;
@@ -203,7 +203,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   const double starPeriod = 1.0 / sc.star.rateHz;
   double nextStar = starPeriod, nextVel = sc.zeroVelocityInterval;
   const double step = std::min({opt.stepInterval, starPeriod, sc.zeroVelocityInterval});
-  std::set<std::int64_t> starIds;
+  std::vector<std::int64_t> starIds;  // every sighting's id; sorted and made unique at the end
   int sightings = 0;
   double offBoresightSum = 0.0;
   std::size_t segIdx = 0;
@@ -293,7 +293,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         // Information: H at the truth, projected on the tangent plane like the filter does.
         Vec3 rp;
         Eigen::Matrix<double, 3, kNumStates> H3;
-        filter.starModel(st.r_n, C_n_m, truth.installation, rp, H3);
+        CalibrationFilter::starModel(st.r_n, C_n_m, trueInstallation, rp, H3);
         const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);  // the filter's update basis
         if (details) {
           // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
@@ -309,7 +309,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         }
         const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
         predictStarUpdate(P, Hup, Hua, starNoiseX, starNoiseY);
-        starIds.insert(st.id);
+        starIds.push_back(st.id);
         ++sightings;
         offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
       }
@@ -334,6 +334,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
     ++segIdx;
   }
+  std::sort(starIds.begin(), starIds.end());
+  starIds.erase(std::unique(starIds.begin(), starIds.end()), starIds.end());
   const SegmentObservability& last = rep.segments.back();
   rep.finalSigma = last.sigma;
   rep.finalDegree = last.degree;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "simulator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sky/catalog_source.h"
@@ -17,13 +18,14 @@ bool inField(const Vec3& r, double fx, double fy) {
 void SyntheticStarSource::observe(double t, const Mat3& C_n_s, const Mat3& C_n_i, Rng& rng, std::vector<SkyStar>& out) {
   out.clear();
   const Mat3 C_s_n = C_n_s.transpose();
-  // Keep the stars still in the field and younger than the change interval.
-  std::vector<Tracked> keep;
-  for (const Tracked& s : tracked_) {
-    const Vec3 r_n = C_n_i * s.r_i;
-    if (t - s.born < cfg_.changeInterval - 1e-9 && inField(C_s_n * r_n, cfg_.fieldX, cfg_.fieldY)) keep.push_back(s);
-  }
-  tracked_.swap(keep);
+  // Keep the stars still in the field and younger than the change interval (in place, in order).
+  tracked_.erase(std::remove_if(tracked_.begin(), tracked_.end(),
+                                [&](const Tracked& s) {
+                                  const Vec3 r_n = C_n_i * s.r_i;
+                                  return !(t - s.born < cfg_.changeInterval - 1e-9 &&
+                                           inField(C_s_n * r_n, cfg_.fieldX, cfg_.fieldY));
+                                }),
+                 tracked_.end());
   while (static_cast<int>(tracked_.size()) < cfg_.starsPerFrame) {
     double x, y;
     if (cfg_.mode == StarMode::Boresight) {
