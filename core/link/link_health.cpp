@@ -6,6 +6,13 @@
 
 namespace starcal::link {
 
+namespace {
+/// a - b of two times of validity, mod 2^64 (no signed overflow).
+std::int64_t wrapDiff(std::int64_t a, std::int64_t b) {
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(a) - static_cast<std::uint64_t>(b));
+}
+}  // namespace
+
 LinkHealth::LinkHealth() : LinkHealth(Options{}) {}
 
 LinkHealth::LinkHealth(Options opts) : opts_(opts) {
@@ -43,16 +50,14 @@ void LinkHealth::baseline(State& s, std::uint32_t seq, std::uint8_t time_base, s
   s.period_ns = 0.0;
   s.period_intervals = 0;
   s.stats.period_s = 0.0;
-  s.spanned = span.count > 0;
   s.last_sample_tov = span.last_tov_ns;
   s.sample_period_ns = 0.0;
   s.sample_intervals = 0;
   s.max_count = span.count;
   if (span.count > 1) {
     // the frame's own samples give the first estimate of the sample period
-    s.sample_period_ns = static_cast<double>(static_cast<std::uint64_t>(span.last_tov_ns) -
-                                             static_cast<std::uint64_t>(span.first_tov_ns)) /
-                         static_cast<double>(span.count - 1);
+    s.sample_period_ns =
+        static_cast<double>(wrapDiff(span.last_tov_ns, span.first_tov_ns)) / static_cast<double>(span.count - 1);
     s.sample_intervals = static_cast<int>(span.count - 1);
   }
 }
@@ -61,12 +66,9 @@ ClockEvent LinkHealth::checkSpan(State& s, std::int64_t d, const Span& span) con
   // The first sample of this frame against the last one of the previous in-order frame: one
   // sample period when no frame is missing; with d - 1 frames lost, between d periods (a sample
   // in each lost frame) and (d - 1) x the largest batch seen + 1 periods.
-  const auto diff = [](std::int64_t a, std::int64_t b) {
-    return static_cast<std::int64_t>(static_cast<std::uint64_t>(a) - static_cast<std::uint64_t>(b));
-  };
-  const std::int64_t gap = diff(span.first_tov_ns, s.last_sample_tov);
+  const std::int64_t gap = wrapDiff(span.first_tov_ns, s.last_sample_tov);
   ClockEvent ev = ClockEvent::Ok;
-  if (gap <= 0 || diff(span.last_tov_ns, span.first_tov_ns) < 0) {
+  if (gap <= 0 || wrapDiff(span.last_tov_ns, span.first_tov_ns) < 0) {
     ev = ClockEvent::Backwards;
   } else if (s.sample_intervals >= opts_.period_settle_intervals && s.sample_period_ns > 0.0) {
     const double p = s.sample_period_ns;
@@ -79,7 +81,7 @@ ClockEvent LinkHealth::checkSpan(State& s, std::int64_t d, const Span& span) con
   }
   if (ev == ClockEvent::Ok) {
     // The sample period: the frame's samples and, without a loss, the step into it.
-    const std::int64_t span_ns = diff(span.last_tov_ns, d == 1 ? s.last_sample_tov : span.first_tov_ns);
+    const std::int64_t span_ns = wrapDiff(span.last_tov_ns, d == 1 ? s.last_sample_tov : span.first_tov_ns);
     const int steps = static_cast<int>(span.count) - (d == 1 ? 0 : 1);
     if (steps > 0) {
       const double per = static_cast<double>(span_ns) / steps;
@@ -190,8 +192,7 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
   s.tov_ring[seq & 63u] = tov_ns;
   s.last_rebooted = rebooted;
   st.last_sequence = seq;
-  const std::int64_t dt =
-      static_cast<std::int64_t>(static_cast<std::uint64_t>(tov_ns) - static_cast<std::uint64_t>(st.last_tov_ns));
+  const std::int64_t dt = wrapDiff(tov_ns, st.last_tov_ns);
   st.last_tov_ns = tov_ns;
   v.tov_step_ns = dt;
 
@@ -209,7 +210,7 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
     v.clock = ClockEvent::Backwards;
     ++st.clock_backwards;
     reset_period = true;
-  } else if (span.count > 0 && s.spanned) {
+  } else if (span.count > 0 && s.max_count > 0) {
     // A frame of samples: its clock is checked sample to sample (checkSpan); the frame period
     // is still averaged for the stream's statistics.
     v.clock = checkSpan(s, d, span);
@@ -254,7 +255,6 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
   if (span.count > 0) {
     // The sample clock goes on from this frame's last sample (after a split too: the IMU's
     // sample period does not change with its clock's offset).
-    s.spanned = true;
     s.last_sample_tov = span.last_tov_ns;
     s.max_count = std::max(s.max_count, span.count);
   }

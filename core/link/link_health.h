@@ -163,8 +163,7 @@ class LinkHealth {
     double period_ns = 0.0;
     int period_intervals = 0;
     // frames with samples (Span): the last in-order frame's last sample, the sample period
-    // estimate and the largest batch seen
-    bool spanned = false;
+    // estimate and the largest batch seen (0: no frame with samples yet)
     std::int64_t last_sample_tov = 0;
     double sample_period_ns = 0.0;
     int sample_intervals = 0;
