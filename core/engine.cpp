@@ -55,6 +55,49 @@ void CalibrationEngine::addImuPair(const ImuSample& a, const ImuSample& b) {
   }
 }
 
+void CalibrationEngine::addImuBlock(const ImuSample* s, std::size_t n) {
+  if (offset_) {
+    for (std::size_t i = 0; i < n; ++i) addImu(s[i]);
+    return;
+  }
+  const double interval = cfg_.covarianceInterval - 1e-9;
+  std::size_t i = 0;
+  while (i < n) {
+    // The longest block from i: equal sample lengths, the rotation bound, and ending with the
+    // sample that completes a covariance interval.
+    SampleBlock b = mech_.beginBlock(s[i].dt);
+    const Vec3 epsDt = eps_ * b.dt, nablaDt = nabla_ * b.dt;
+    double pending = filter_.pending();
+    std::size_t j = i;
+    while (j < n && s[j].dt == b.dt && b.add(s[j].dtheta - epsDt, s[j].dvel - nablaDt, kBlockMaxAngle)) {
+      pending += b.dt;
+      ++j;
+      if (pending >= interval) break;
+    }
+    if (j - i < 3) {  // a turn (or the end of an interval): pairs and single samples
+      if (i + 1 < n && s[i + 1].dt == s[i].dt) {
+        addImuPair(s[i], s[i + 1]);
+        i += 2;
+      } else {
+        addImu(s[i]);
+        ++i;
+      }
+      continue;
+    }
+    mech_.applyBlock(b);
+    const Mat3 Cmid = 0.5 * (prevC_ + mech_.C_n_m());
+    prevC_ = mech_.C_n_m();
+    filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), b.n * b.dt);
+    t_ = s[j - 1].t;
+    counters_.imuSamples += static_cast<std::uint64_t>(b.n);
+    if (filter_.pending() >= interval) {
+      filter_.propagate();
+      ++counters_.propagations;
+    }
+    i = j;
+  }
+}
+
 const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
   lastInfo_.clear();
   flushPropagation();

@@ -97,6 +97,15 @@ class CalibrationEngine {
   /// addImu calls when a ends a covariance interval (the propagation grid stays that of single
   /// samples) and with the time-offset state on.
   void addImuPair(const ImuSample& a, const ImuSample& b);
+  /// Consecutive samples s[0..n): what addImu on each does, except that runs of samples of equal
+  /// length whose body rotation stays within kBlockMaxAngle are mechanized as one block
+  /// (Mechanization::applyBlock) with one covariance-sum step, and the samples of faster turns two
+  /// at a time (addImuPair). A block never straddles a covariance propagation; with the
+  /// time-offset state on, the samples go one by one (docs/algorithm.md, "Sample blocks").
+  void addImuBlock(const ImuSample* s, std::size_t n);
+  /// The body rotation a block may span, rad: its error is third order in it (below 1e-12 rad
+  /// and 2e-11 m/s a block at this bound).
+  static constexpr double kBlockMaxAngle = 2e-4;
   /// Star update at the current IMU time (the caller feeds a frame once the IMU has reached
   /// its time of validity). Returns one UpdateInfo per star, then one for the frame's attitude
   /// measurement when it has one (dof 3).

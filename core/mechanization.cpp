@@ -88,6 +88,39 @@ void Mechanization::update2(const Vec3& th1, const Vec3& dv1, const Vec3& th2, c
   C_n_m_ = q_n_m_.toRotationMatrix();
 }
 
+void Mechanization::applyBlock(const SampleBlock& b) {
+  const double h = b.dt;
+  const double N = b.n;
+  const double T = N * h;
+  const Vec3 a0 = C_n_m_ * b.u0, a1 = C_n_m_ * b.u1, a2 = C_n_m_ * b.u2;
+  // The sum of the velocities at the samples' starts, sum_{k=1..N} v_{k-1} = N v_0 + sum_j (N - j)
+  // (dvn_j + g h), with dvn_j = C0 w_j - (j - 1/2) W C0 w_j to first order in W = (w h x) (the
+  // navigation-frame rotation cancels most of the body's, and is kept: in a hold the increments sum
+  // to g N h; the Coriolis term inside the sum is second order and dropped). W is taken with the
+  // block's starting w_en here. w_en is linear in v: its mean over the block is that of this sum.
+  const Vec3 w_en0(-v_n_.y() / rm_, v_n_.x() / rn_, v_n_.x() * tanLat_ / rn_);
+  const Vec3 wh0 = (w_ie_n_ + w_en0) * h;
+  const Vec3 sumV = N * v_n_ + (N - 0.5) * a0 - a1 - wh0.cross((N - 0.5) * a1 - a2) + (0.5 * N * (N - 1.0) * h) * g_n_;
+  const Vec3 vMean = sumV / N;
+  const Vec3 w_en_n(-vMean.y() / rm_, vMean.x() / rn_, vMean.x() * tanLat_ / rn_);
+  const Vec3 w_in_n = w_ie_n_ + w_en_n;
+  const Vec3 wh = w_in_n * h;
+  // Sample k in update(): [I - (w h x)/2] C_n_m(k-1) u_k, with C_n_m(k-1) = Rot(-(k-1) w h) C0
+  // Rot(Theta_{k-1}); to second order in w h that is [I - (k-1/2) W + ((k-1/2)^2 - 1/4) W^2 / 2] C0 w_k.
+  const Vec3 wa2 = wh.cross(a2 - 0.25 * a0);
+  const Vec3 dvn = a0 - wh.cross(a1) + 0.5 * wh.cross(wa2);
+  // v_N = v_0 + sum dvn_k + N g h - h sum_k cor x v_{k-1}.
+  const Vec3 cor = 2.0 * w_ie_n_ + w_en_n;
+  v_n_ += dvn + g_n_ * T - cor.cross(sumV) * h;
+  f_n_ = dvn / T;
+
+  // Attitude: the N navigation-frame rotations (about w_in, nearly constant) add.
+  q_n_m_ = stepQuat(-w_in_n * T) * q_n_m_ * stepQuat(b.theta);
+  q_n_m_.normalize();
+  C_n_m_ = q_n_m_.toRotationMatrix();
+  prevDtheta_ = b.prev;
+}
+
 void Mechanization::correct(const Vec3& phi, const Vec3& dv) {
   q_n_m_ = rotvecToQuat(phi) * q_n_m_;
   q_n_m_.normalize();

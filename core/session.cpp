@@ -108,7 +108,33 @@ struct SimulationRun::Impl {
   }
   /// One sample, or two when the first (an odd one) has nothing after it and no history row
   /// falls on it: the pair goes to the engine in one step. Returns the samples taken.
+  /// The samples up to the next star frame, velocity reference or history row, as one run
+  /// (RunOptions::blockSamples); then the events after it and the history row.
+  int stepBlock() {
+    events.clear();
+    // Generated in place into a buffer sized once.
+    std::size_t n = 0;
+    while (n < kMaxBlock && src.nextImu(block[n], events)) {
+      const double t = block[n++].t;
+      if (!events.empty() || rec.due(t)) break;
+    }
+    if (n == 0) {
+      bool imu = false;
+      double t = 0.0, dt = 0.0;
+      handle(events, 0, imu, t, dt);  // the final truth
+      return 0;
+    }
+    feeder.onImuBlock(block.data(), n);
+    if (freeIns)
+      for (std::size_t k = 0; k < n; ++k) freeIns->update(block[k].dtheta, block[k].dvel, block[k].dt);
+    bool imu = true;
+    double t = block[n - 1].t, dt = block[n - 1].dt;
+    handle(events, 0, imu, t, dt);
+    if (rec.due(t)) rec.row(snapshot(src.simulator().trajectory().segmentAt(t - 0.5 * dt)));
+    return static_cast<int>(n);
+  }
   int stepOne() {
+    if (opt.pairSamples && opt.blockSamples && feeder.aligned()) return stepBlock();
     if (!src.nextSample(events)) return 0;
     bool imu = false;
     double t = 0.0, dt = 0.0;
@@ -143,6 +169,8 @@ struct SimulationRun::Impl {
   live::EngineFeeder feeder;
   RunRecorder rec;
   std::vector<live::Event> events, second;
+  static constexpr std::size_t kMaxBlock = 1000;
+  std::vector<ImuSample> block = std::vector<ImuSample>(kMaxBlock);
   std::optional<Mechanization> freeIns;
   InstallationLsq lsq;
   std::int64_t done = 0;

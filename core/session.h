@@ -141,6 +141,12 @@ struct RunOptions {
   /// and 4th, ... sample: EngineFeeder::onImuPair, docs/algorithm.md "Sample pairs"). Off: one
   /// at a time, as a receiver of the same events does (the same numbers bit for bit).
   bool pairSamples = true;
+  /// With pairSamples: the samples between two events (a star frame, a velocity reference, a
+  /// history row) go to the engine as one run (EngineFeeder::onImuBlock): blocks in the holds,
+  /// pairs in the turns (CalibrationEngine::addImuBlock, docs/algorithm.md "Sample blocks"). Off:
+  /// pairs only. Block boundaries depend on the data and the history interval only, not on how
+  /// the run is stepped.
+  bool blockSamples = true;
 };
 
 struct LsqResult {
@@ -178,9 +184,9 @@ class SimulationRun {
   ~SimulationRun();
   SimulationRun(const SimulationRun&) = delete;
   SimulationRun& operator=(const SimulationRun&) = delete;
-  /// Advances by up to n IMU samples; returns false once the plan is over.
-  /// Advances n samples (one more when the n-th is the first of a pair, RunOptions::pairSamples);
-  /// false at the end.
+  /// Advances by at least n IMU samples, or to the end: more when the n-th is inside a pair or a
+  /// block (RunOptions::pairSamples, blockSamples: up to the next star frame, velocity reference or
+  /// history row). False once the plan is over.
   bool step(std::int64_t n);
   double time() const;      ///< s, time of the last sample
   double duration() const;  ///< s, length of the plan

@@ -2,6 +2,7 @@
 // The strapdown mechanization against the exact truth of the simulator.
 #include <QtTest>
 
+#include "engine.h"
 #include "mechanization.h"
 #include "simulator.h"
 #include "units.h"
@@ -27,13 +28,32 @@ struct Errors {
 };
 
 /// pairs: two samples at a time (Mechanization::update2, as a simulated run feeds the engine).
-Errors runFree(const Scenario& sc, bool pairs = false) {
+/// blocks: as a simulated run's holds do, 1 s of samples at a time, in blocks while the rotation
+/// stays within CalibrationEngine::kBlockMaxAngle (Mechanization::applyBlock), single steps
+/// otherwise; the errors are then taken once a second.
+Errors runFree(const Scenario& sc, bool pairs = false, bool blocks = false) {
   Simulator sim(sc, 1);
   Mechanization mech(sc.site, sim.trueAttitude(), Vec3::Zero());
   ImuSample s, s2;
   Errors e;
+  std::vector<ImuSample> buf;
   while (sim.next(s)) {
-    if (pairs && sim.next(s2))
+    if (blocks) {
+      buf.assign(1, s);
+      while (buf.size() < 100 && sim.next(s)) buf.push_back(s);
+      for (std::size_t i = 0; i < buf.size();) {
+        SampleBlock b = mech.beginBlock(buf[i].dt);
+        std::size_t j = i;
+        while (j < buf.size() && b.add(buf[j].dtheta, buf[j].dvel, CalibrationEngine::kBlockMaxAngle)) ++j;
+        if (j - i >= 3) {
+          mech.applyBlock(b);
+          i = j;
+        } else {
+          mech.update(buf[i].dtheta, buf[i].dvel, buf[i].dt);
+          ++i;
+        }
+      }
+    } else if (pairs && sim.next(s2))
       mech.update2(s.dtheta, s.dvel, s2.dtheta, s2.dvel, s.dt + s2.dt);
     else
       mech.update(s.dtheta, s.dvel, s.dt);
@@ -64,6 +84,57 @@ class TstMechanization : public QObject {
           p.att / kArcsec, p.maxAtt / kArcsec, p.vel, p.maxVel);
     QVERIFY2(p.att < 0.001 * kArcsec, qPrintable(QString::number(p.att / kArcsec)));
     QVERIFY2(p.maxVel < 1e-5, qPrintable(QString::number(p.maxVel)));
+  }
+  void blocksMatchSingleSteps() {
+    // Blocks of up to 100 samples (Mechanization::applyBlock, as a simulated run's holds feed the
+    // engine), single steps where the rotation bound cuts a block short, against single steps
+    // over the same noisy samples (paper-group1's IMU noise; the biases and the velocity are taken
+    // out every second, as the filter's feedback does, so that both see the velocities of a run).
+    Scenario sc = Scenario::preset("paper-group1");
+    sc.imu.gyroBias.setZero();
+    sc.imu.accelBias.setZero();
+    Simulator sim(sc, 1);
+    Mechanization one(sc.site, sim.trueAttitude(), Vec3::Zero()), blk = one;
+    std::vector<ImuSample> buf;
+    ImuSample s;
+    double worstAtt = 0, worstVel = 0;
+    long blocks = 0;
+    bool more = true;
+    while (more) {
+      buf.clear();
+      while (buf.size() < 100 && (more = sim.next(s))) buf.push_back(s);
+      for (const ImuSample& x : buf) one.update(x.dtheta, x.dvel, x.dt);
+      std::size_t i = 0;
+      while (i < buf.size()) {
+        SampleBlock b = blk.beginBlock(buf[i].dt);
+        std::size_t j = i;
+        while (j < buf.size() && b.add(buf[j].dtheta, buf[j].dvel, CalibrationEngine::kBlockMaxAngle)) ++j;
+        if (j - i >= 3) {
+          blk.applyBlock(b);
+          ++blocks;
+        } else {
+          blk.update(buf[i].dtheta, buf[i].dvel, buf[i].dt);
+          j = i + 1;
+        }
+        i = j;
+      }
+      worstAtt = std::max(worstAtt, attitudeError(blk.C_n_m(), one.C_n_m()).norm());
+      worstVel = std::max(worstVel, (blk.v_n() - one.v_n()).norm());
+      one.correct(Vec3::Zero(), one.v_n());
+      blk.correct(Vec3::Zero(), blk.v_n());
+    }
+    qInfo(
+        "blocks against single steps over the paper plan: %ld blocks, attitude %.3g arcsec, velocity %.3g m/s at most",
+        blocks, worstAtt / kArcsec, worstVel);
+    QVERIFY(blocks > 900);
+    QVERIFY2(worstAtt < 1e-6 * kArcsec, qPrintable(QString::number(worstAtt / kArcsec)));
+    QVERIFY2(worstVel < 1e-9, qPrintable(QString::number(worstVel)));
+    // The same blocks with an error-free IMU against the truth: the single steps' bounds (taken once a second).
+    const Errors e = runFree(errorFree(Plan::paperDefault()), false, true);
+    qInfo("paper plan, error-free IMU, sample blocks: attitude %.3g arcsec (max %.3g), velocity %.3g m/s (max %.3g)",
+          e.att / kArcsec, e.maxAtt / kArcsec, e.vel, e.maxVel);
+    QVERIFY2(e.att < 0.001 * kArcsec, qPrintable(QString::number(e.att / kArcsec)));
+    QVERIFY2(e.maxVel < 1e-5, qPrintable(QString::number(e.maxVel)));
   }
   void errorFreeTumblingPlan() {
     // A harder plan: rotate_to with acceleration limits about skew axes, fast rotations.
@@ -97,6 +168,12 @@ class TstMechanization : public QObject {
     QVERIFY(q.att < 0.001 * kArcsec);
     QVERIFY(q.vel < 1e-5);
     QVERIFY(q.maxVel < 5e-5);
+    const Errors b = runFree(errorFree(p), false, true);
+    qInfo("tumbling plan, sample blocks: attitude %.3g arcsec (max %.3g), velocity %.3g m/s (max %.3g)",
+          b.att / kArcsec, b.maxAtt / kArcsec, b.vel, b.maxVel);
+    QVERIFY(b.att < 0.001 * kArcsec);
+    QVERIFY(b.vel < 1e-5);
+    QVERIFY(b.maxVel < 5e-5);
   }
   void oneFastRollSampleIsExact() {
     // One sample of a fast roll (0.1 rad in 10 ms about x) on a static, level base, with the

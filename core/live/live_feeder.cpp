@@ -142,6 +142,16 @@ StarEvent EngineFeeder::identifySpots(const StarEvent& st) {
   return out;
 }
 
+void EngineFeeder::onImuBlock(const ImuSample* s, std::size_t n) {
+  if (n == 0) return;
+  if (aligner_ || guidance_ || opt_.observabilityInterval > 0 || bridgedTime_ > 0) {
+    for (std::size_t i = 0; i < n; ++i) onEvent(Event(ImuEvent{s[i], 0}));
+    return;
+  }
+  lastT_ = s[n - 1].t;
+  engine_->addImuBlock(s, n);
+}
+
 void EngineFeeder::onEvent(const Event& evIn) {
   // Spots first become stars (or stay unmatched); the rest sees an ordinary star frame.
   Event identified;

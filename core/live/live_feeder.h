@@ -65,6 +65,10 @@ class EngineFeeder : public EventSink {
   /// the engine runs (aligned) with no guidance, no observability messages and no bridged
   /// samples; otherwise onEvent(a) then onEvent(b).
   void onImuPair(const ImuEvent& a, const ImuEvent& b);
+  /// Consecutive IMU samples with nothing between them (unflagged: straight from a simulation):
+  /// CalibrationEngine::addImuBlock when nothing needs them one at a time (the coarse alignment,
+  /// guidance, observability messages, a bridged gap), otherwise onEvent for each.
+  void onImuBlock(const ImuSample* s, std::size_t n);
 
   const CalibrationEngine& engine() const { return *engine_; }
   /// False while a data alignment waits for its static data and stars.

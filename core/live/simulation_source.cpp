@@ -74,4 +74,24 @@ bool SimulationSource::nextSample(std::vector<Event>& out) {
   return true;
 }
 
+bool SimulationSource::nextImu(ImuSample& s, std::vector<Event>& after) {
+  if (done_) return false;
+  if (!sim_.next(s)) {
+    done_ = true;
+    after.emplace_back(truthNow());
+    return false;
+  }
+  if (sim_.starFrameDue()) {
+    StarFrame f = sim_.starFrame();
+    if (sim_.scenario().filter.starNoise)
+      for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sim_.scenario().filter.starNoise;
+    after.emplace_back(std::in_place_type<StarEvent>, StarEvent{std::move(f), {}, std::nullopt});
+    after.emplace_back(truthNow());
+  }
+  if (sim_.velocityDue())
+    after.emplace_back(std::in_place_type<VelocityEvent>,
+                       VelocityEvent{s.t, sim_.velocityReference(), sim_.scenario().zeroVelocitySigma});
+  return true;
+}
+
 }  // namespace starcal::live

@@ -19,6 +19,10 @@ class SimulationSource : public DataSource {
   /// Every event of the next sample (the sample first, then its star frame, truth and velocity
   /// reference), or the final truth alone; false when nothing is left.
   bool nextSample(std::vector<Event>& out);
+  /// The next IMU sample alone, with the events that follow it (its star frame, truth and
+  /// velocity reference, as nextSample orders them) appended to `after`; at the end, false and the
+  /// final truth appended once. Not to be mixed with next() while next() holds queued events.
+  bool nextImu(ImuSample& s, std::vector<Event>& after);
   Simulator& simulator() { return sim_; }
   const Simulator& simulator() const { return sim_; }
 

@@ -478,8 +478,10 @@ class TstLiveSession : public QObject {
     ro.historyInterval = 0;
     ro.pairSamples = false;  // one sample at a time, as the feeder gets them here
     const RunResult ref = runSimulation(sc, 3, ro);
-    ro.pairSamples = true;  // the default: samples two at a time (Mechanization::update2)
+    ro.pairSamples = true;  // the default: blocks in the holds, pairs in the turns
     const RunResult paired = runSimulation(sc, 3, ro);
+    ro.blockSamples = false;  // pairs only (Mechanization::update2)
+    const RunResult pairsOnly = runSimulation(sc, 3, ro);
     SimulationSource src(sc, 3);
     EngineFeeder f(src.simulator().engineConfig(), src.simulator().scenario(), 3, FeederOptions{0.0, 0.0, false});
     drain(src, f);
@@ -487,16 +489,31 @@ class TstLiveSession : public QObject {
     const RunResult r = f.result();
     QVERIFY(std::memcmp(r.finalEst.data(), ref.finalEst.data(), sizeof(double) * kNumStates) == 0);
     QVERIFY(std::memcmp(r.finalTruth.data(), ref.finalTruth.data(), sizeof(double) * kNumStates) == 0);
-    // Pairs change the arithmetic, not the result (docs/results.md, issue 14 fourth session: 7e-6
-    // sigma on the five presets); the bound here is 1e-4 sigma, and the pair run is not identical.
-    double worst = 0.0;
-    for (int i = 0; i < kNumStates; ++i)
-      worst = std::max(worst, std::abs(paired.finalEst[i] - ref.finalEst[i]) / ref.finalSigma[i]);
-    qInfo("paired against single samples: %.3g sigma at most", worst);
-    QVERIFY2(worst < 1e-4, qPrintable(QString::number(worst)));
-    QVERIFY(worst > 0.0);
-    QCOMPARE(paired.counters.imuSamples, ref.counters.imuSamples);
-    QCOMPARE(paired.counters.propagations, ref.counters.propagations);
+    // Blocks and pairs change the arithmetic, not the result (docs/results.md, issue 14 fourth and
+    // fifth sessions: 7e-6 sigma on the five presets); the bound here is 1e-4 sigma, and neither
+    // run is identical to the single samples.
+    for (const RunResult* g : {&paired, &pairsOnly}) {
+      double worst = 0.0;
+      for (int i = 0; i < kNumStates; ++i)
+        worst = std::max(worst, std::abs(g->finalEst[i] - ref.finalEst[i]) / ref.finalSigma[i]);
+      qInfo("%s against single samples: %.3g sigma at most", g == &paired ? "blocks" : "pairs", worst);
+      QVERIFY2(worst < 1e-4, qPrintable(QString::number(worst)));
+      QVERIFY(worst > 0.0);
+      QCOMPARE(g->counters.imuSamples, ref.counters.imuSamples);
+      QCOMPARE(g->counters.propagations, ref.counters.propagations);
+    }
+    QVERIFY(std::memcmp(paired.finalEst.data(), pairsOnly.finalEst.data(), sizeof(double) * kNumStates) != 0);
+    // Block boundaries come from the data, not from how the run is stepped: a run advanced 16
+    // samples at a time (as the GUI paces it) ends bit for bit where runSimulation does.
+    RunOptions h1;  // the default 1 s history, so history rows cut the blocks too
+    const RunResult whole = runSimulation(sc, 3, h1);
+    SimulationRun stepped(sc, 3, h1);
+    while (stepped.step(16)) {
+    }
+    const RunResult sr = stepped.finish(false);
+    QVERIFY(std::memcmp(sr.finalEst.data(), whole.finalEst.data(), sizeof(double) * kNumStates) == 0);
+    QCOMPARE(sr.history.size(), whole.history.size());
+    QCOMPARE(sr.counters.imuSamples, whole.counters.imuSamples);
   }
 };
 
