@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Engine benchmarks (issue 2, 3 and 14 targets). Run on demand: ctest -L bench -V, or directly.
-//   1. one 1000 s paper-group1 run (simulation, mechanization, filter): <= 8 ms on one core (issue 14;
-//      issue 2 asked for 20 ms)
+//   1. one 1000 s paper-group1 run (simulation, mechanization, filter): issue 2 asked for 20 ms
+//      (issue 14's 8 ms: bench/speed_ratio.sh)
 //   2. Monte Carlo scales with --threads (ratio of wall times measured in the same process)
 //   3. a 10-hour session runs in bounded memory (history decimated to a fixed number of rows)
-//   4. covariance-only observability prediction of the paper's plan: <= 1 ms (issue 14; issue 3: 10 ms)
+//   4. covariance-only observability prediction of the paper's plan: issue 3 asked for 10 ms (issue
+//      14's 1 ms: bench/speed_ratio.sh)
 //   5. a design search for a two-axis table (paper-group1, the paper plan's alpha sigma): <= 10 s
-// The issue-14 targets are reported as met or missed; the exit code judges the older ones (the
-// machine is shared: compare with the previous code by running its bench in the same session,
-// docs/results.md).
+// The issue-14 run and prediction targets are ratios to the code of the day the issue was filed:
+// bench/speed_ratio.sh measures them (both builds alternately, same session). The exit code judges
+// the older absolute targets and the design search's 10 s.
 // Exits 1 when a target is missed. Timings are medians; the machine is shared, so compare ratios.
 #include <sys/resource.h>
 #include <time.h>
@@ -126,15 +127,15 @@ int main(int argc, char** argv) {
   const double tWall = medianMs(21, [&] { runSimulation(g1, 1); });
   std::printf(
       "1. paper-group1, 1000 s: %.2f ms CPU with 1 s history (wall %.2f ms), %.2f ms CPU without history "
-      "(target <= 8 ms on one core: %s; issue 2's 20 ms: %s)\n",
-      tRun, tWall, tBare, tRun <= 8.0 ? "met" : "MISSED", tRun <= 20.0 ? "met" : "MISSED");
+      "(issue 2's 20 ms: %s; issue 14's 8 ms is a ratio to the code of its day: bench/speed_ratio.sh)\n",
+      tRun, tWall, tBare, tRun <= 20.0 ? "met" : "MISSED");
   ok = ok && tRun <= 20.0;
 
   const double tObs = medianCpuMs(21, [&] { analyzeObservability(g1); });
   std::printf(
-      "4. observability prediction, paper plan: %.2f ms CPU (wall %.2f ms) (target <= 1 ms: %s; issue 3's 10 ms: %s)\n",
-      tObs, medianMs(11, [&] { analyzeObservability(g1); }), tObs <= 1.0 ? "met" : "MISSED",
-      tObs <= 10.0 ? "met" : "MISSED");
+      "4. observability prediction, paper plan: %.2f ms CPU (wall %.2f ms) (issue 3's 10 ms: %s; issue 14's 1 ms: "
+      "bench/speed_ratio.sh)\n",
+      tObs, medianMs(11, [&] { analyzeObservability(g1); }), tObs <= 10.0 ? "met" : "MISSED");
   ok = ok && tObs <= 10.0;
 
   {
@@ -152,7 +153,7 @@ int main(int argc, char** argv) {
         "%d predictions, %s a %.0f s plan (target <= 10 s: %s)\n",
         tDesign, dr.searchSeconds, dr.evaluations, dr.reached ? "reached with" : "NOT reached, best", dr.duration,
         tDesign <= 10.0 ? "met" : "MISSED");
-    ok = ok && dr.reached;
+    ok = ok && dr.reached && tDesign <= 10.0;
   }
 
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
