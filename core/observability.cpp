@@ -87,35 +87,67 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
   return out;
 }
 
-/// P <- P - HP^T W over the lower triangle, mirrored: P stays exactly symmetric (the step needs
-/// no symmetrisation) and the product costs about half the full one.
-template <int M>
-inline void subtractSymmetric(StateMat& P, const Eigen::Matrix<double, M, kNumStates>& HP,
-                              const Eigen::Matrix<double, M, kNumStates>& W) {
-  // Column by column as axpys over contiguous memory (HP transposed once), then the mirror.
-  const Eigen::Matrix<double, kNumStates, M> HPt = HP.transpose();
-  for (int j = 0; j < kNumStates; ++j) {
-    double* pj = &P(0, j);
-    for (int k = 0; k < M; ++k) {
-      const double w = W(k, j);
-      const double* h = &HPt(0, k);
-      for (int i = j; i < kNumStates; ++i) pj[i] -= h[i] * w;
+/// Column by column over the lower triangle, with each column's length known at compile time so
+/// that the segment is fully unrolled and vectorised (a runtime length of 1 to 15 is not):
+/// for every column j, X(j:N, j) += sign * B(j:N, :) c(:, j).
+template <int N, int M, int J, int Sign, typename Mat>
+inline void lowerColumns(Mat& X, const Eigen::Matrix<double, N, M>& B, const Eigen::Matrix<double, M, N>& C) {
+  if constexpr (J < N) {
+    constexpr int L = N - J;
+    auto x = X.col(J).template segment<L>(J);
+    if constexpr (M == 2) {
+      if constexpr (Sign > 0)
+        x += B.col(0).template tail<L>() * C(0, J) + B.col(1).template tail<L>() * C(1, J);
+      else
+        x -= B.col(0).template tail<L>() * C(0, J) + B.col(1).template tail<L>() * C(1, J);
+    } else {
+      static_assert(M == 3);
+      if constexpr (Sign > 0)
+        x += B.col(0).template tail<L>() * C(0, J) + B.col(1).template tail<L>() * C(1, J) +
+             B.col(2).template tail<L>() * C(2, J);
+      else
+        x -= B.col(0).template tail<L>() * C(0, J) + B.col(1).template tail<L>() * C(1, J) +
+             B.col(2).template tail<L>() * C(2, J);
     }
+    lowerColumns<N, M, J + 1, Sign>(X, B, C);
   }
-  for (int j = 0; j < kNumStates; ++j)
-    for (int i = j + 1; i < kNumStates; ++i) P(j, i) = P(i, j);
+}
+
+/// The upper triangle of P from its lower one.
+template <int J = 0>
+inline void mirrorLower(StateMat& P) {
+  if constexpr (J < kNumStates - 1) {
+    constexpr int L = kNumStates - 1 - J;
+    P.row(J).template segment<L>(J + 1) = P.col(J).template segment<L>(J + 1).transpose();
+    mirrorLower<J + 1>(P);
+  }
+}
+
+/// P <- P - HP^T W on the lower triangle only (the caller mirrors it once a step, mirrorLower).
+template <int M>
+inline void subtractLower(StateMat& P, const Eigen::Matrix<double, M, kNumStates>& HP,
+                          const Eigen::Matrix<double, M, kNumStates>& W) {
+  const Eigen::Matrix<double, kNumStates, M> HPt = HP.transpose();
+  lowerColumns<kNumStates, M, 0, -1>(P, HPt, W);
 }
 
 /// J <- J + A^T A on the lower triangle of J's leading N x N block (the eigen-analysis reads
 /// only the lower triangle, segmentReport mirrors it).
 template <int M, int N>
 inline void addGramLower(StateMat& J, const Eigen::Matrix<double, M, N>& A) {
-  for (int j = 0; j < N; ++j)
-    for (int i = j; i < N; ++i) {
-      double s = A(0, i) * A(0, j);
-      for (int k = 1; k < M; ++k) s += A(k, i) * A(k, j);
-      J(i, j) += s;
-    }
+  const Eigen::Matrix<double, N, M> At = A.transpose();
+  lowerColumns<N, M, 0, 1>(J, At, A);
+}
+
+/// Rows R0 to R0+2 of the symmetric P from its lower triangle (the upper one may be stale).
+template <int R0>
+inline Eigen::Matrix<double, 3, kNumStates> rowsFromLower(const StateMat& P) {
+  Eigen::Matrix<double, 3, kNumStates> R;
+  if constexpr (R0 > 0) R.leftCols<R0>() = P.block<3, R0>(R0, 0);
+  R.middleCols<3>(R0) = P.block<3, 3>(R0, R0).selfadjointView<Eigen::Lower>();
+  constexpr int Rest = kNumStates - R0 - 3;
+  if constexpr (Rest > 0) R.rightCols<Rest>() = P.block<Rest, 3>(R0 + 3, R0).transpose();
+  return R;
 }
 
 /// Covariance-only measurement updates for the prediction: the filter's updates (updateStar,
@@ -123,15 +155,15 @@ inline void addGramLower(StateMat& J, const Eigen::Matrix<double, M, N>& A) {
 /// prediction, the Gauss-Newton loop stops after its first pass and x stays zero. What is left
 /// is P+ = P - (HP)^T S^-1 (HP) with the filter's R (star noise plus the second-order term);
 /// the filter's Joseph form gives the same P up to rounding (tst_observability checks 1e-9).
-/// P is symmetric on entry and stays exactly symmetric (subtractSymmetric).
+/// Both read and write only P's lower triangle; the caller mirrors it before the propagation.
 /// H is non-zero only in its phi and alpha columns (Hphi, Ha), and the products use that.
 void predictStarUpdate(StateMat& P, const Eigen::Matrix<double, 2, 3>& Hphi, const Eigen::Matrix<double, 2, 3>& Ha,
                        double sx, double sy) {
   // R as CalibrationFilter::updateStar builds it, second-order term included.
   const double trTheta = P.block<3, 3>(kAlpha, kAlpha).trace() + P.block<3, 3>(kPhi, kPhi).trace();
   const double var2 = 0.25 * trTheta * trTheta;
-  Eigen::Matrix<double, 2, kNumStates> HP = Hphi.lazyProduct(P.middleRows<3>(kPhi));
-  HP.noalias() += Ha.lazyProduct(P.middleRows<3>(kAlpha));
+  Eigen::Matrix<double, 2, kNumStates> HP = Hphi.lazyProduct(rowsFromLower<kPhi>(P));
+  HP.noalias() += Ha.lazyProduct(rowsFromLower<kAlpha>(P));
   Eigen::Matrix2d S = HP.middleCols<3>(kPhi).lazyProduct(Hphi.transpose());
   S.noalias() += HP.middleCols<3>(kAlpha).lazyProduct(Ha.transpose());
   S(0, 0) += sx * sx + var2;
@@ -142,14 +174,14 @@ void predictStarUpdate(StateMat& P, const Eigen::Matrix<double, 2, 3>& Hphi, con
   Si << S(1, 1), -S(0, 1), -S(1, 0), S(0, 0);
   Si /= det;
   const Eigen::Matrix<double, 2, kNumStates> W = Si * HP;
-  subtractSymmetric<2>(P, HP, W);
+  subtractLower<2>(P, HP, W);
 }
 
 void predictVelocityUpdate(StateMat& P, double sigma) {
-  const Eigen::Matrix<double, 3, kNumStates> HP = P.middleRows<3>(kDv);
+  const Eigen::Matrix<double, 3, kNumStates> HP = rowsFromLower<kDv>(P);
   const Mat3 S = HP.middleCols<3>(kDv) + Mat3::Identity() * sigma * sigma;
   const Eigen::Matrix<double, 3, kNumStates> W = S.inverse() * HP;
-  subtractSymmetric<3>(P, HP, W);
+  subtractLower<3>(P, HP, W);
 }
 
 int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
@@ -201,6 +233,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   const double T = traj.duration();
   rep.duration = T;
   const double starPeriod = 1.0 / sc.star.rateHz;
+  const double tanHalfX = std::tan(0.5 * sc.star.fieldX), tanHalfY = std::tan(0.5 * sc.star.fieldY);
   double nextStar = starPeriod, nextVel = sc.zeroVelocityInterval;
   const double step = std::min({opt.stepInterval, starPeriod, sc.zeroVelocityInterval});
   std::vector<std::int64_t> starIds;  // every sighting's id; sorted and made unique at the end
@@ -208,6 +241,12 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   double offBoresightSum = 0.0;
   std::size_t segIdx = 0;
   const auto& spans = traj.spans();
+  const auto& pieces = traj.pieces();
+  std::size_t pieceIdx = 0;
+  // The last transition, when its step was one accumulate call at attitude cachedC.
+  bool haveCached = false;
+  Mat3 cachedC = Mat3::Zero();
+  double cachedDt = 0.0;
   double nextCurve = 0.0;
   auto sigmaNow = [&]() { return StateVec(P.diagonal().cwiseMax(0.0).cwiseSqrt()); };
   auto pushCurve = [&](double t) {
@@ -232,7 +271,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     if (!opt.segmentDetails) return s;
     const StateMat Js = J.selfadjointView<Eigen::Lower>();  // J is kept as its lower triangle
     const StateMat Jn = D * Js * D;
-    Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()));
+    // Only the eigenvalues are reported (and ranked): no eigenvectors to accumulate.
+    Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()), Eigen::EigenvaluesOnly);
     s.eigenvalues = es.eigenvalues();
     s.rank = rankOf(es, opt.rankTolerance);
     s.weak = weakDirections(P, sigma0, opt.couplingThreshold);
@@ -243,18 +283,29 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   while (t < T - 1e-9) {
     const double tNext = std::min(T, t + step);
     // Accumulate the covariance sums over [t, tNext] from the exact motion: one call per
-    // constant-attitude piece, IMU-rate sub-steps inside rotations.
+    // constant-attitude piece, IMU-rate sub-steps inside rotations. The pieces are in time
+    // order and a only grows, so the search resumes where it stopped (the same piece as a
+    // search from the first one).
     double a = t;
+    bool single = false;  // the step is one accumulate call: (C1, dt1) below
+    Mat3 C1 = Mat3::Zero();
+    double dt1 = 0.0;
     while (a < tNext - 1e-12) {
-      const MotionPiece* piece = nullptr;
-      for (const auto& p : traj.pieces())
-        if (a >= p.t0 - 1e-12 && a < p.t1 - 1e-12) {
-          piece = &p;
-          break;
-        }
+      while (pieceIdx < pieces.size() && !(a < pieces[pieceIdx].t1 - 1e-12)) ++pieceIdx;
+      const MotionPiece* piece =
+          pieceIdx < pieces.size() && a >= pieces[pieceIdx].t0 - 1e-12 ? &pieces[pieceIdx] : nullptr;
       const double b = piece ? std::min(tNext, piece->t1) : tNext;
       if (!piece || (piece->rate0 == 0.0 && piece->accel == 0.0)) {
-        filter.accumulate(traj.attitude(a), f_n, Vec3::Zero(), b - a);
+        const Mat3 C = traj.attitude(a);
+        if (a == t && !(b < tNext - 1e-12)) {
+          // The whole step at one attitude. Its transition depends only on C and the step
+          // length (the filter's sums start from zero): a hold repeats the previous step's.
+          single = true;
+          C1 = C;
+          dt1 = b - a;
+          if (haveCached && dt1 == cachedDt && C1 == cachedC) break;
+        }
+        filter.accumulate(C, f_n, Vec3::Zero(), b - a);
       } else {
         for (double u = a; u < b - 1e-12; u += dtImu) {
           const double h = std::min(dtImu, b - u);
@@ -263,8 +314,16 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
       }
       a = b;
     }
-    if (filter.pending() > 0.0) {
-      filter.transition(phiTop, Qd);
+    const bool cached = single && haveCached && dt1 == cachedDt && C1 == cachedC;
+    if (cached || filter.pending() > 0.0) {
+      if (!cached) {
+        filter.transition(phiTop, Qd);
+        haveCached = single;
+        if (single) {
+          cachedC = C1;
+          cachedDt = dt1;
+        }
+      }
       // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it. P is symmetric here, and
       // so are the blocks outside the top-left 6x6, which is symmetrised.
       const Eigen::Matrix<double, 6, 12> Pt = phiTop.leftCols<12>();
@@ -289,7 +348,9 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
       source->observe(t, C_n_s, sim.C_n_i(t), rng, sky);
       for (const SkyStar& st : sky) {
         const Vec3 r_s = C_n_s.transpose() * st.r_n;
-        if (!inField(r_s, sc.star.fieldX, sc.star.fieldY)) continue;
+        // inField(r_s, fieldX, fieldY) with its two tangents taken once.
+        if (!(r_s.z() > 0.0) || !(std::abs(r_s.x() / r_s.z()) <= tanHalfX && std::abs(r_s.y() / r_s.z()) <= tanHalfY))
+          continue;
         // Information: H at the truth, projected on the tangent plane like the filter does.
         Vec3 rp;
         Eigen::Matrix<double, 3, kNumStates> H3;
@@ -322,8 +383,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
       }
       predictVelocityUpdate(P, sc.zeroVelocitySigma);
     }
-    // P is exactly symmetric here: the propagation mirrors its blocks and the updates their
-    // lower triangles.
+    // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
+    mirrorLower(P);
     if (opt.historyInterval > 0 && t >= nextCurve - 1e-9) pushCurve(t);
     while (segIdx < spans.size() && spans[segIdx].end <= t + 1e-9) {
       rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
