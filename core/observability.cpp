@@ -131,11 +131,11 @@ inline void subtractLower(StateMat& P, const Eigen::Matrix<double, M, kNumStates
   lowerColumns<kNumStates, M, 0, -1>(P, HPt, W);
 }
 
-/// J <- J + A^T A on the lower triangle of J's leading N x N block (the eigen-analysis reads
-/// only the lower triangle, segmentReport mirrors it).
+/// J <- J + A^T A on the lower triangle of J's leading N x N block, from At = A^T (the
+/// eigen-analysis reads only the lower triangle, segmentReport mirrors it).
 template <int M, int N>
-inline void addGramLower(StateMat& J, const Eigen::Matrix<double, M, N>& A) {
-  const Eigen::Matrix<double, N, M> At = A.transpose();
+inline void addGramLower(StateMat& J, const Eigen::Matrix<double, N, M>& At) {
+  const Eigen::Matrix<double, M, N> A = At.transpose();
   lowerColumns<N, M, 0, 1>(J, At, A);
 }
 
@@ -222,8 +222,9 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   // are zero, so only A (those rows, columns phi to nabla) changes. Kept with J only when the
   // segment details ask for it.
   const bool details = opt.segmentDetails;
-  Eigen::Matrix<double, 6, 12> A = Eigen::Matrix<double, 6, 12>::Zero();
-  A.leftCols<6>().setIdentity();
+  // A is kept transposed (At = A^T, 12 x 6): its products then run down 12-long columns.
+  Eigen::Matrix<double, 12, 6> At = Eigen::Matrix<double, 12, 6>::Zero();
+  At.topRows<6>().setIdentity();
   StateMat J = StateMat::Zero();  // information about x(0)
   StateMat P = filter.P();        // the predicted covariance; the filter builds the transitions
   symmetrize(P);
@@ -324,20 +325,21 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
           cachedDt = dt1;
         }
       }
-      // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it. P is symmetric here, and
-      // so are the blocks outside the top-left 6x6, which is symmetrised.
+      // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it, on P's lower triangle
+      // (the step ends by mirroring it). With Pt = Phi's top rows, phi to nabla columns (the
+      // alpha ones are zero): M = Pt P[0:12, :] gives the new rows 0-5 right of the first 6
+      // columns, and the new top-left block is Qd + M[:, 0:12] Pt^T (its lower triangle is kept).
       const Eigen::Matrix<double, 6, 12> Pt = phiTop.leftCols<12>();
       const Eigen::Matrix<double, 6, kNumStates> M = Pt.lazyProduct(P.topRows<12>());
-      Eigen::Matrix<double, 6, 6> Ptl = M.leftCols<12>().lazyProduct(Pt.transpose());
-      Ptl += Qd;
-      P.topLeftCorner<6, 6>() = 0.5 * (Ptl + Ptl.transpose());
-      P.topRightCorner<6, 9>() = M.rightCols<9>();
+      const Eigen::Matrix<double, 6, 6> Ptl = M.leftCols<12>().lazyProduct(Pt.transpose());
+      P.topLeftCorner<6, 6>() = Ptl + Qd;
       P.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
       if (details) {
-        // [A 0] <- Phi_top [A 0; 0 I]: A <- Phi_top[:, 0:6] A + [0, Phi_top[:, 6:12]].
-        Eigen::Matrix<double, 6, 12> An = phiTop.leftCols<6>().lazyProduct(A);
-        An.rightCols<6>() += phiTop.middleCols<6>(6);
-        A = An;
+        // [A 0] <- Phi_top [A 0; 0 I]: A <- Phi_top[:, 0:6] A + [0, Phi_top[:, 6:12]], i.e.
+        // At <- At Phi_top[:, 0:6]^T + [0; Phi_top[:, 6:12]^T].
+        Eigen::Matrix<double, 12, 6> An = At.lazyProduct(phiTop.leftCols<6>().transpose());
+        An.bottomRows<6>() += phiTop.middleCols<6>(6).transpose();
+        At = An;
       }
     }
     t = tNext;
@@ -363,10 +365,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
           Hp.row(1) /= starNoiseY;
           Ha.row(0) /= starNoiseX;
           Ha.row(1) /= starNoiseY;
-          Eigen::Matrix<double, 2, kNumStates> HPsi;
-          HPsi.leftCols<12>() = Hp.lazyProduct(A.topRows<3>());
-          HPsi.rightCols<3>() = Ha;
-          addGramLower<2, kNumStates>(J, HPsi);
+          Eigen::Matrix<double, kNumStates, 2> HPsiT;  // (H Phi(t, 0))^T
+          HPsiT.topRows<12>() = At.leftCols<3>().lazyProduct(Hp.transpose());
+          HPsiT.bottomRows<3>() = Ha.transpose();
+          addGramLower<2, kNumStates>(J, HPsiT);
         }
         const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
         predictStarUpdate(P, Hup, Hua, starNoiseX, starNoiseY);
@@ -378,8 +380,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     if (t >= nextVel - 1e-9) {
       nextVel += sc.zeroVelocityInterval;
       if (details) {
-        const Eigen::Matrix<double, 3, 12> HPsi = A.middleRows<3>(kDv) / sc.zeroVelocitySigma;
-        addGramLower<3, 12>(J, HPsi);
+        const Eigen::Matrix<double, 12, 3> HPsiT = At.middleCols<3>(kDv) / sc.zeroVelocitySigma;
+        addGramLower<3, 12>(J, HPsiT);
       }
       predictVelocityUpdate(P, sc.zeroVelocitySigma);
     }

@@ -31,12 +31,22 @@ void parseUtc(const std::string& iso, double& jd1, double& jd2, const std::strin
 }
 
 double earthAngleAtEpoch(const std::string& epochUtc) {
+  // A pure function of the string, and its IAU 2006/2000A nutation series costs more than a
+  // third of a million instructions: every simulator (each prediction of a design search, each
+  // Monte Carlo run) asks it for the same epoch, so the last answer is kept (per thread).
+  thread_local std::string lastEpoch;
+  thread_local double lastAngle = 0.0;
+  thread_local bool haveLast = false;
+  if (haveLast && epochUtc == lastEpoch) return lastAngle;
   double u1, u2;
   parseUtc(epochUtc, u1, u2, "scenario.epoch_utc");
   double a1, a2, t1, t2;
   eraUtctai(u1, u2, &a1, &a2);
   eraTaitt(a1, a2, &t1, &t2);
-  return eraGst06a(u1, u2, t1, t2);
+  lastAngle = eraGst06a(u1, u2, t1, t2);
+  lastEpoch = epochUtc;
+  haveLast = true;
+  return lastAngle;
 }
 
 namespace {
