@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
@@ -87,29 +88,25 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
   return out;
 }
 
-/// Column by column over the lower triangle, with each column's length known at compile time so
-/// that the segment is fully unrolled and vectorised (a runtime length of 1 to 15 is not):
-/// for every column j, X(j:N, j) += sign * B(j:N, :) c(:, j).
-template <int N, int M, int J, int Sign, typename Mat>
-inline void lowerColumns(Mat& X, const Eigen::Matrix<double, N, M>& B, const Eigen::Matrix<double, M, N>& C) {
+/// sum_k B(J:N, k) B(J, k): column J of the lower triangle of B B^T, as one expression.
+template <int L, int J, typename BM, std::size_t... Ks>
+inline auto gramColumn(const BM& B, std::index_sequence<Ks...>) {
+  return ((B.col(Ks).template tail<L>() * B(J, Ks)) + ...);
+}
+
+/// X <- X + Sign * B B^T on the lower triangle of X's leading N x N block, column by column, with
+/// each column's length known at compile time so that the segment is fully unrolled and
+/// vectorised (a runtime length of 1 to 15 is not).
+template <int N, int M, int Sign, int J = 0, typename Mat>
+inline void addGramColumns(Mat& X, const Eigen::Matrix<double, N, M>& B) {
   if constexpr (J < N) {
     constexpr int L = N - J;
     auto x = X.col(J).template segment<L>(J);
-    if constexpr (M == 2) {
-      if constexpr (Sign > 0)
-        x += B.col(0).template tail<L>() * C(0, J) + B.col(1).template tail<L>() * C(1, J);
-      else
-        x -= B.col(0).template tail<L>() * C(0, J) + B.col(1).template tail<L>() * C(1, J);
-    } else {
-      static_assert(M == 3);
-      if constexpr (Sign > 0)
-        x += B.col(0).template tail<L>() * C(0, J) + B.col(1).template tail<L>() * C(1, J) +
-             B.col(2).template tail<L>() * C(2, J);
-      else
-        x -= B.col(0).template tail<L>() * C(0, J) + B.col(1).template tail<L>() * C(1, J) +
-             B.col(2).template tail<L>() * C(2, J);
-    }
-    lowerColumns<N, M, J + 1, Sign>(X, B, C);
+    if constexpr (Sign > 0)
+      x += gramColumn<L, J>(B, std::make_index_sequence<M>{});
+    else
+      x -= gramColumn<L, J>(B, std::make_index_sequence<M>{});
+    addGramColumns<N, M, Sign, J + 1>(X, B);
   }
 }
 
@@ -123,20 +120,11 @@ inline void mirrorLower(StateMat& P) {
   }
 }
 
-/// P <- P - HP^T W on the lower triangle only (the caller mirrors it once a step, mirrorLower).
-template <int M>
-inline void subtractLower(StateMat& P, const Eigen::Matrix<double, M, kNumStates>& HP,
-                          const Eigen::Matrix<double, M, kNumStates>& W) {
-  const Eigen::Matrix<double, kNumStates, M> HPt = HP.transpose();
-  lowerColumns<kNumStates, M, 0, -1>(P, HPt, W);
-}
-
 /// J <- J + A^T A on the lower triangle of J's leading N x N block, from At = A^T (the
 /// eigen-analysis reads only the lower triangle, segmentReport mirrors it).
 template <int M, int N>
 inline void addGramLower(StateMat& J, const Eigen::Matrix<double, N, M>& At) {
-  const Eigen::Matrix<double, M, N> A = At.transpose();
-  lowerColumns<N, M, 0, 1>(J, At, A);
+  addGramColumns<N, M, 1>(J, At);
 }
 
 /// Rows R0 to R0+2 of the symmetric P from its lower triangle (the upper one may be stale).
@@ -150,39 +138,95 @@ inline Eigen::Matrix<double, 3, kNumStates> rowsFromLower(const StateMat& P) {
   return R;
 }
 
+/// Columns C0 to C0+2 of the symmetric P from its lower triangle.
+template <int C0>
+inline Eigen::Matrix<double, kNumStates, 3> colsFromLower(const StateMat& P) {
+  Eigen::Matrix<double, kNumStates, 3> R;
+  if constexpr (C0 > 0) R.topRows<C0>() = P.block<3, C0>(C0, 0).transpose();
+  R.middleRows<3>(C0) = P.block<3, 3>(C0, C0).selfadjointView<Eigen::Lower>();
+  constexpr int Rest = kNumStates - C0 - 3;
+  if constexpr (Rest > 0) R.bottomRows<Rest>() = P.block<Rest, 3>(C0 + 3, C0);
+  return R;
+}
+
 /// Covariance-only measurement updates for the prediction: the filter's updates (updateStar,
 /// Relinearized, and updateVelocity) at a zero error state, where the measurement equals its
 /// prediction, the Gauss-Newton loop stops after its first pass and x stays zero. What is left
 /// is P+ = P - (HP)^T S^-1 (HP) with the filter's R (star noise plus the second-order term);
 /// the filter's Joseph form gives the same P up to rounding (tst_observability checks 1e-9).
-/// Both read and write only P's lower triangle; the caller mirrors it before the propagation.
-/// H is non-zero only in its phi and alpha columns (Hphi, Ha), and the products use that.
-void predictStarUpdate(StateMat& P, const Eigen::Matrix<double, 2, 3>& Hphi, const Eigen::Matrix<double, 2, 3>& Ha,
-                       double sx, double sy) {
-  // R as CalibrationFilter::updateStar builds it, second-order term included.
-  const double trTheta = P.block<3, 3>(kAlpha, kAlpha).trace() + P.block<3, 3>(kPhi, kPhi).trace();
-  const double var2 = 0.25 * trTheta * trTheta;
-  Eigen::Matrix<double, 2, kNumStates> HP = Hphi.lazyProduct(rowsFromLower<kPhi>(P));
-  HP.noalias() += Ha.lazyProduct(rowsFromLower<kAlpha>(P));
-  Eigen::Matrix2d S = HP.middleCols<3>(kPhi).lazyProduct(Hphi.transpose());
-  S.noalias() += HP.middleCols<3>(kAlpha).lazyProduct(Ha.transpose());
-  S(0, 0) += sx * sx + var2;
-  S(1, 1) += sy * sy + var2;
-  const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
-  if (!(det > 0.0)) return;
-  Eigen::Matrix2d Si;
-  Si << S(1, 1), -S(0, 1), -S(1, 0), S(0, 0);
-  Si /= det;
-  const Eigen::Matrix<double, 2, kNumStates> W = Si * HP;
-  subtractLower<2>(P, HP, W);
-}
+/// The downdate is kept factored, (HP)^T S^-1 (HP) = U^T U with U = L^-1 HP and S = L L^T, as
+/// Ut = U^T (15 x rows). The updates read and write only P's lower triangle (the step mirrors it
+/// before the propagation). A star's factor is kept pending until the next update of the step: the
+/// velocity update then reads its rows of P - U^T U from the pending factor and both downdates
+/// go into P in one pass (the same P as one after the other, up to rounding).
+struct StepUpdates {
+  Eigen::Matrix<double, kNumStates, 2> starUt;
+  bool starPending = false;
 
-void predictVelocityUpdate(StateMat& P, double sigma) {
-  const Eigen::Matrix<double, 3, kNumStates> HP = rowsFromLower<kDv>(P);
-  const Mat3 S = HP.middleCols<3>(kDv) + Mat3::Identity() * sigma * sigma;
-  const Eigen::Matrix<double, 3, kNumStates> W = S.inverse() * HP;
-  subtractLower<3>(P, HP, W);
-}
+  /// H is non-zero only in its phi and alpha columns (Hphi, Ha), and the products use that.
+  void star(StateMat& P, const Eigen::Matrix<double, 2, 3>& Hphi, const Eigen::Matrix<double, 2, 3>& Ha, double sx,
+            double sy) {
+    flush(P);
+    // R as CalibrationFilter::updateStar builds it, second-order term included.
+    const double trTheta = P.block<3, 3>(kAlpha, kAlpha).trace() + P.block<3, 3>(kPhi, kPhi).trace();
+    const double var2 = 0.25 * trTheta * trTheta;
+    Eigen::Matrix<double, 2, kNumStates> HP = Hphi.lazyProduct(rowsFromLower<kPhi>(P));
+    HP.noalias() += Ha.lazyProduct(rowsFromLower<kAlpha>(P));
+    Eigen::Matrix2d S = HP.middleCols<3>(kPhi).lazyProduct(Hphi.transpose());
+    S.noalias() += HP.middleCols<3>(kAlpha).lazyProduct(Ha.transpose());
+    S(0, 0) += sx * sx + var2;
+    S(1, 1) += sy * sy + var2;
+    if (!(S(0, 0) > 0.0)) return;
+    const double l00 = std::sqrt(S(0, 0));
+    const double l10 = S(1, 0) / l00;
+    const double d1 = S(1, 1) - l10 * l10;
+    if (!(d1 > 0.0)) return;  // S not positive definite: no update, like the filter's
+    const double l11 = std::sqrt(d1);
+    Eigen::Matrix2d Li;  // L^-1
+    Li << 1.0 / l00, 0.0, -l10 / (l00 * l11), 1.0 / l11;
+    starUt = Li.lazyProduct(HP).transpose();
+    starPending = true;
+  }
+
+  void velocity(StateMat& P, double sigma) {
+    // H = [0 I 0 0 0]: H P is P's dV rows, here as columns (P - U^T U with a pending star).
+    Eigen::Matrix<double, kNumStates, 3> HPt = colsFromLower<kDv>(P);
+    if (starPending)
+      for (int c = 0; c < 3; ++c) HPt.col(c) -= starUt.col(0) * starUt(kDv + c, 0) + starUt.col(1) * starUt(kDv + c, 1);
+    const double q = sigma * sigma;
+    const auto S = HPt.middleRows<3>(kDv);  // lower triangle used
+    const double s00 = S(0, 0) + q;
+    if (!(s00 > 0.0)) return flush(P);
+    const double l00 = std::sqrt(s00), l10 = S(1, 0) / l00, l20 = S(2, 0) / l00;
+    const double d1 = S(1, 1) + q - l10 * l10;
+    if (!(d1 > 0.0)) return flush(P);
+    const double l11 = std::sqrt(d1), l21 = (S(2, 1) - l20 * l10) / l11;
+    const double d2 = S(2, 2) + q - l20 * l20 - l21 * l21;
+    if (!(d2 > 0.0)) return flush(P);
+    const double l22 = std::sqrt(d2);
+    // U^T = (HP)^T L^-T, column by column (forward substitution).
+    Eigen::Matrix<double, kNumStates, 5> Ut;
+    auto u = Ut.rightCols<3>();
+    u.col(0) = HPt.col(0) / l00;
+    u.col(1) = (HPt.col(1) - l10 * u.col(0)) / l11;
+    u.col(2) = (HPt.col(2) - l20 * u.col(0) - l21 * u.col(1)) / l22;
+    if (starPending) {
+      Ut.leftCols<2>() = starUt;
+      addGramColumns<kNumStates, 5, -1>(P, Ut);
+      starPending = false;
+    } else {
+      const Eigen::Matrix<double, kNumStates, 3> U3 = u;
+      addGramColumns<kNumStates, 3, -1>(P, U3);
+    }
+  }
+
+  /// Applies a pending star downdate.
+  void flush(StateMat& P) {
+    if (!starPending) return;
+    addGramColumns<kNumStates, 2, -1>(P, starUt);
+    starPending = false;
+  }
+};
 
 int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
   const double mx = es.eigenvalues().maxCoeff();
@@ -280,6 +324,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     return s;
   };
 
+  StepUpdates updates;
   double t = 0.0;
   while (t < T - 1e-9) {
     const double tNext = std::min(T, t + step);
@@ -371,7 +416,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
           addGramLower<2, kNumStates>(J, HPsiT);
         }
         const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
-        predictStarUpdate(P, Hup, Hua, starNoiseX, starNoiseY);
+        updates.star(P, Hup, Hua, starNoiseX, starNoiseY);
         starIds.push_back(st.id);
         ++sightings;
         offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
@@ -383,8 +428,9 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         const Eigen::Matrix<double, 12, 3> HPsiT = At.middleCols<3>(kDv) / sc.zeroVelocitySigma;
         addGramLower<3, 12>(J, HPsiT);
       }
-      predictVelocityUpdate(P, sc.zeroVelocitySigma);
+      updates.velocity(P, sc.zeroVelocitySigma);
     }
+    updates.flush(P);
     // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
     mirrorLower(P);
     if (opt.historyInterval > 0 && t >= nextCurve - 1e-9) pushCurve(t);
