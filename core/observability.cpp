@@ -283,7 +283,9 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   const double step = std::min({opt.stepInterval, starPeriod, sc.zeroVelocityInterval});
   std::vector<std::int64_t> starIds;  // every sighting's id; sorted and made unique at the end
   int sightings = 0;
-  double offBoresightSum = 0.0;
+  // Each sighting's direction in s, for the boresight check (its mean off-boresight angle is
+  // taken only when that check needs it).
+  std::vector<Vec3> sightedRs;
   std::size_t segIdx = 0;
   const auto& spans = traj.spans();
   const auto& pieces = traj.pieces();
@@ -353,9 +355,23 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         }
         filter.accumulate(C, f_n, Vec3::Zero(), b - a);
       } else {
+        // At a constant rate the attitude of the next full sub-step is this one's turned by
+        // rate * dtImu about the same body axis: one matrix product instead of a Rodrigues
+        // rotation (the same attitudes to rounding, about 1e-14 rad over a turn).
+        const bool constantRate = piece->accel == 0.0;
+        const Mat3 Rd = constantRate ? axisAngle(piece->axis, piece->rate0 * dtImu) : Mat3::Identity();
+        Mat3 C;
+        bool haveC = false;  // C is the previous full sub-step's attitude at a constant rate
         for (double u = a; u < b - 1e-12; u += dtImu) {
           const double h = std::min(dtImu, b - u);
-          filter.accumulate(traj.attitude(u + 0.5 * h), f_n, Vec3::Zero(), h);
+          if (haveC && h == dtImu) {
+            const Mat3 Cn = C * Rd;
+            C = Cn;
+          } else {
+            C = traj.attitude(u + 0.5 * h);
+            haveC = constantRate && h == dtImu;
+          }
+          filter.accumulate(C, f_n, Vec3::Zero(), h);
         }
       }
       a = b;
@@ -403,9 +419,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         Eigen::Matrix<double, 3, kNumStates> H3;
         CalibrationFilter::starModel(st.r_n, C_n_m, trueInstallation, rp, H3);
         const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);  // the filter's update basis
+        const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
         if (details) {
           // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
-          Eigen::Matrix<double, 2, 3> Hp = E * H3.middleCols<3>(kPhi), Ha = E * H3.middleCols<3>(kAlpha);
+          Eigen::Matrix<double, 2, 3> Hp = Hup, Ha = Hua;
           Hp.row(0) /= starNoiseX;
           Hp.row(1) /= starNoiseY;
           Ha.row(0) /= starNoiseX;
@@ -415,11 +432,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
           HPsiT.bottomRows<3>() = Ha.transpose();
           addGramLower<2, kNumStates>(J, HPsiT);
         }
-        const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
         updates.star(P, Hup, Hua, starNoiseX, starNoiseY);
         starIds.push_back(st.id);
         ++sightings;
-        offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
+        if (opt.runChecks) sightedRs.push_back(r_s);
       }
     }
     if (t >= nextVel - 1e-9) {
@@ -471,13 +487,15 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     for (const Vec3& a2 : axesN) dup = dup || a2.cross(e).norm() < std::sin(5 * units::kDeg);
     if (!dup) axesN.push_back(e);
   }
-  const double meanOffBoresight = sightings ? offBoresightSum / sightings : 0.0;
   const double field = std::min(sc.star.fieldX, sc.star.fieldY);
   // alpha_z against the cross-boresight installation angles: a star on the boresight gives no
   // lever arm for a turn about it.
   {
     const double ratio = rep.finalSigma[kAlpha + 2] / std::max(rep.finalSigma[kAlpha], rep.finalSigma[kAlpha + 1]);
     if (ratio > 20.0 && sightings > 0) {
+      double offBoresightSum = 0.0;
+      for (const Vec3& r_s : sightedRs) offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
+      const double meanOffBoresight = offBoresightSum / sightings;
       const bool onAxis = ratio > 50.0;
       check(onAxis ? "star_on_boresight" : "stars_near_boresight", onAxis ? "error" : "warning",
             "alpha_z ends " + fmt("%.0f", ratio) + " times less certain than alpha_x/alpha_y (" +
