@@ -278,6 +278,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   const double T = traj.duration();
   rep.duration = T;
   const double starPeriod = 1.0 / sc.star.rateHz;
+  // Reciprocals for the information's R^-1/2 H (a multiplication a sighting instead of a division).
+  const double invNoiseX = 1.0 / starNoiseX, invNoiseY = 1.0 / starNoiseY, invVelSigma = 1.0 / sc.zeroVelocitySigma;
   const double tanHalfX = std::tan(0.5 * sc.star.fieldX), tanHalfY = std::tan(0.5 * sc.star.fieldY);
   double nextStar = starPeriod, nextVel = sc.zeroVelocityInterval;
   const double step = std::min({opt.stepInterval, starPeriod, sc.zeroVelocityInterval});
@@ -423,10 +425,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
         if (details) {
           // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
           Eigen::Matrix<double, 2, 3> Hp = Hup, Ha = Hua;
-          Hp.row(0) /= starNoiseX;
-          Hp.row(1) /= starNoiseY;
-          Ha.row(0) /= starNoiseX;
-          Ha.row(1) /= starNoiseY;
+          Hp.row(0) *= invNoiseX;  // R^-1/2 H
+          Hp.row(1) *= invNoiseY;
+          Ha.row(0) *= invNoiseX;
+          Ha.row(1) *= invNoiseY;
           Eigen::Matrix<double, kNumStates, 2> HPsiT;  // (H Phi(t, 0))^T
           HPsiT.topRows<12>() = At.leftCols<3>().lazyProduct(Hp.transpose());
           HPsiT.bottomRows<3>() = Ha.transpose();
@@ -441,7 +443,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     if (t >= nextVel - 1e-9) {
       nextVel += sc.zeroVelocityInterval;
       if (details) {
-        const Eigen::Matrix<double, 12, 3> HPsiT = At.middleCols<3>(kDv) / sc.zeroVelocitySigma;
+        const Eigen::Matrix<double, 12, 3> HPsiT = At.middleCols<3>(kDv) * invVelSigma;
         addGramLower<3, 12>(J, HPsiT);
       }
       updates.velocity(P, sc.zeroVelocitySigma);
