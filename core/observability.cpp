@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
@@ -87,35 +88,65 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
   return out;
 }
 
-/// P <- P - HP^T W over the lower triangle, mirrored: P stays exactly symmetric (the step needs
-/// no symmetrisation) and the product costs about half the full one.
-template <int M>
-inline void subtractSymmetric(StateMat& P, const Eigen::Matrix<double, M, kNumStates>& HP,
-                              const Eigen::Matrix<double, M, kNumStates>& W) {
-  // Column by column as axpys over contiguous memory (HP transposed once), then the mirror.
-  const Eigen::Matrix<double, kNumStates, M> HPt = HP.transpose();
-  for (int j = 0; j < kNumStates; ++j) {
-    double* pj = &P(0, j);
-    for (int k = 0; k < M; ++k) {
-      const double w = W(k, j);
-      const double* h = &HPt(0, k);
-      for (int i = j; i < kNumStates; ++i) pj[i] -= h[i] * w;
-    }
-  }
-  for (int j = 0; j < kNumStates; ++j)
-    for (int i = j + 1; i < kNumStates; ++i) P(j, i) = P(i, j);
+/// sum_k B(J:N, k) B(J, k): column J of the lower triangle of B B^T, as one expression.
+template <int L, int J, typename BM, std::size_t... Ks>
+inline auto gramColumn(const BM& B, std::index_sequence<Ks...>) {
+  return ((B.col(Ks).template tail<L>() * B(J, Ks)) + ...);
 }
 
-/// J <- J + A^T A on the lower triangle of J's leading N x N block (the eigen-analysis reads
-/// only the lower triangle, segmentReport mirrors it).
+/// X <- X + Sign * B B^T on the lower triangle of X's leading N x N block, column by column, with
+/// each column's length known at compile time so that the segment is fully unrolled and
+/// vectorised (a runtime length of 1 to 15 is not).
+template <int N, int M, int Sign, int J = 0, typename Mat>
+inline void addGramColumns(Mat& X, const Eigen::Matrix<double, N, M>& B) {
+  if constexpr (J < N) {
+    constexpr int L = N - J;
+    auto x = X.col(J).template segment<L>(J);
+    if constexpr (Sign > 0)
+      x += gramColumn<L, J>(B, std::make_index_sequence<M>{});
+    else
+      x -= gramColumn<L, J>(B, std::make_index_sequence<M>{});
+    addGramColumns<N, M, Sign, J + 1>(X, B);
+  }
+}
+
+/// The upper triangle of P from its lower one.
+template <int J = 0>
+inline void mirrorLower(StateMat& P) {
+  if constexpr (J < kNumStates - 1) {
+    constexpr int L = kNumStates - 1 - J;
+    P.row(J).template segment<L>(J + 1) = P.col(J).template segment<L>(J + 1).transpose();
+    mirrorLower<J + 1>(P);
+  }
+}
+
+/// J <- J + A^T A on the lower triangle of J's leading N x N block, from At = A^T (the
+/// eigen-analysis reads only the lower triangle, segmentReport mirrors it).
 template <int M, int N>
-inline void addGramLower(StateMat& J, const Eigen::Matrix<double, M, N>& A) {
-  for (int j = 0; j < N; ++j)
-    for (int i = j; i < N; ++i) {
-      double s = A(0, i) * A(0, j);
-      for (int k = 1; k < M; ++k) s += A(k, i) * A(k, j);
-      J(i, j) += s;
-    }
+inline void addGramLower(StateMat& J, const Eigen::Matrix<double, N, M>& At) {
+  addGramColumns<N, M, 1>(J, At);
+}
+
+/// Rows R0 to R0+2 of the symmetric P from its lower triangle (the upper one may be stale).
+template <int R0>
+inline Eigen::Matrix<double, 3, kNumStates> rowsFromLower(const StateMat& P) {
+  Eigen::Matrix<double, 3, kNumStates> R;
+  if constexpr (R0 > 0) R.leftCols<R0>() = P.block<3, R0>(R0, 0);
+  R.middleCols<3>(R0) = P.block<3, 3>(R0, R0).selfadjointView<Eigen::Lower>();
+  constexpr int Rest = kNumStates - R0 - 3;
+  if constexpr (Rest > 0) R.rightCols<Rest>() = P.block<Rest, 3>(R0 + 3, R0).transpose();
+  return R;
+}
+
+/// Columns C0 to C0+2 of the symmetric P from its lower triangle.
+template <int C0>
+inline Eigen::Matrix<double, kNumStates, 3> colsFromLower(const StateMat& P) {
+  Eigen::Matrix<double, kNumStates, 3> R;
+  if constexpr (C0 > 0) R.topRows<C0>() = P.block<3, C0>(C0, 0).transpose();
+  R.middleRows<3>(C0) = P.block<3, 3>(C0, C0).selfadjointView<Eigen::Lower>();
+  constexpr int Rest = kNumStates - C0 - 3;
+  if constexpr (Rest > 0) R.bottomRows<Rest>() = P.block<Rest, 3>(C0 + 3, C0);
+  return R;
 }
 
 /// Covariance-only measurement updates for the prediction: the filter's updates (updateStar,
@@ -123,34 +154,79 @@ inline void addGramLower(StateMat& J, const Eigen::Matrix<double, M, N>& A) {
 /// prediction, the Gauss-Newton loop stops after its first pass and x stays zero. What is left
 /// is P+ = P - (HP)^T S^-1 (HP) with the filter's R (star noise plus the second-order term);
 /// the filter's Joseph form gives the same P up to rounding (tst_observability checks 1e-9).
-/// P is symmetric on entry and stays exactly symmetric (subtractSymmetric).
-/// H is non-zero only in its phi and alpha columns (Hphi, Ha), and the products use that.
-void predictStarUpdate(StateMat& P, const Eigen::Matrix<double, 2, 3>& Hphi, const Eigen::Matrix<double, 2, 3>& Ha,
-                       double sx, double sy) {
-  // R as CalibrationFilter::updateStar builds it, second-order term included.
-  const double trTheta = P.block<3, 3>(kAlpha, kAlpha).trace() + P.block<3, 3>(kPhi, kPhi).trace();
-  const double var2 = 0.25 * trTheta * trTheta;
-  Eigen::Matrix<double, 2, kNumStates> HP = Hphi.lazyProduct(P.middleRows<3>(kPhi));
-  HP.noalias() += Ha.lazyProduct(P.middleRows<3>(kAlpha));
-  Eigen::Matrix2d S = HP.middleCols<3>(kPhi).lazyProduct(Hphi.transpose());
-  S.noalias() += HP.middleCols<3>(kAlpha).lazyProduct(Ha.transpose());
-  S(0, 0) += sx * sx + var2;
-  S(1, 1) += sy * sy + var2;
-  const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
-  if (!(det > 0.0)) return;
-  Eigen::Matrix2d Si;
-  Si << S(1, 1), -S(0, 1), -S(1, 0), S(0, 0);
-  Si /= det;
-  const Eigen::Matrix<double, 2, kNumStates> W = Si * HP;
-  subtractSymmetric<2>(P, HP, W);
-}
+/// The downdate is kept factored, (HP)^T S^-1 (HP) = U^T U with U = L^-1 HP and S = L L^T, as
+/// Ut = U^T (15 x rows). The updates read and write only P's lower triangle (the step mirrors it
+/// before the propagation). A star's factor is kept pending until the next update of the step: the
+/// velocity update then reads its rows of P - U^T U from the pending factor and both downdates
+/// go into P in one pass (the same P as one after the other, up to rounding).
+struct StepUpdates {
+  Eigen::Matrix<double, kNumStates, 2> starUt;
+  bool starPending = false;
 
-void predictVelocityUpdate(StateMat& P, double sigma) {
-  const Eigen::Matrix<double, 3, kNumStates> HP = P.middleRows<3>(kDv);
-  const Mat3 S = HP.middleCols<3>(kDv) + Mat3::Identity() * sigma * sigma;
-  const Eigen::Matrix<double, 3, kNumStates> W = S.inverse() * HP;
-  subtractSymmetric<3>(P, HP, W);
-}
+  /// H is non-zero only in its phi and alpha columns (Hphi, Ha), and the products use that.
+  void star(StateMat& P, const Eigen::Matrix<double, 2, 3>& Hphi, const Eigen::Matrix<double, 2, 3>& Ha, double sx,
+            double sy) {
+    flush(P);
+    // R as CalibrationFilter::updateStar builds it, second-order term included.
+    const double trTheta = P.block<3, 3>(kAlpha, kAlpha).trace() + P.block<3, 3>(kPhi, kPhi).trace();
+    const double var2 = 0.25 * trTheta * trTheta;
+    Eigen::Matrix<double, 2, kNumStates> HP = Hphi.lazyProduct(rowsFromLower<kPhi>(P));
+    HP.noalias() += Ha.lazyProduct(rowsFromLower<kAlpha>(P));
+    Eigen::Matrix2d S = HP.middleCols<3>(kPhi).lazyProduct(Hphi.transpose());
+    S.noalias() += HP.middleCols<3>(kAlpha).lazyProduct(Ha.transpose());
+    S(0, 0) += sx * sx + var2;
+    S(1, 1) += sy * sy + var2;
+    if (!(S(0, 0) > 0.0)) return;
+    const double l00 = std::sqrt(S(0, 0));
+    const double l10 = S(1, 0) / l00;
+    const double d1 = S(1, 1) - l10 * l10;
+    if (!(d1 > 0.0)) return;  // S not positive definite: no update, like the filter's
+    const double l11 = std::sqrt(d1);
+    Eigen::Matrix2d Li;  // L^-1
+    Li << 1.0 / l00, 0.0, -l10 / (l00 * l11), 1.0 / l11;
+    starUt = Li.lazyProduct(HP).transpose();
+    starPending = true;
+  }
+
+  void velocity(StateMat& P, double sigma) {
+    // H = [0 I 0 0 0]: H P is P's dV rows, here as columns (P - U^T U with a pending star).
+    Eigen::Matrix<double, kNumStates, 3> HPt = colsFromLower<kDv>(P);
+    if (starPending)
+      for (int c = 0; c < 3; ++c) HPt.col(c) -= starUt.col(0) * starUt(kDv + c, 0) + starUt.col(1) * starUt(kDv + c, 1);
+    const double q = sigma * sigma;
+    const auto S = HPt.middleRows<3>(kDv);  // lower triangle used
+    const double s00 = S(0, 0) + q;
+    if (!(s00 > 0.0)) return flush(P);
+    const double l00 = std::sqrt(s00), l10 = S(1, 0) / l00, l20 = S(2, 0) / l00;
+    const double d1 = S(1, 1) + q - l10 * l10;
+    if (!(d1 > 0.0)) return flush(P);
+    const double l11 = std::sqrt(d1), l21 = (S(2, 1) - l20 * l10) / l11;
+    const double d2 = S(2, 2) + q - l20 * l20 - l21 * l21;
+    if (!(d2 > 0.0)) return flush(P);
+    const double l22 = std::sqrt(d2);
+    // U^T = (HP)^T L^-T, column by column (forward substitution).
+    Eigen::Matrix<double, kNumStates, 5> Ut;
+    auto u = Ut.rightCols<3>();
+    u.col(0) = HPt.col(0) / l00;
+    u.col(1) = (HPt.col(1) - l10 * u.col(0)) / l11;
+    u.col(2) = (HPt.col(2) - l20 * u.col(0) - l21 * u.col(1)) / l22;
+    if (starPending) {
+      Ut.leftCols<2>() = starUt;
+      addGramColumns<kNumStates, 5, -1>(P, Ut);
+      starPending = false;
+    } else {
+      const Eigen::Matrix<double, kNumStates, 3> U3 = u;
+      addGramColumns<kNumStates, 3, -1>(P, U3);
+    }
+  }
+
+  /// Applies a pending star downdate.
+  void flush(StateMat& P) {
+    if (!starPending) return;
+    addGramColumns<kNumStates, 2, -1>(P, starUt);
+    starPending = false;
+  }
+};
 
 int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
   const double mx = es.eigenvalues().maxCoeff();
@@ -190,8 +266,9 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   // are zero, so only A (those rows, columns phi to nabla) changes. Kept with J only when the
   // segment details ask for it.
   const bool details = opt.segmentDetails;
-  Eigen::Matrix<double, 6, 12> A = Eigen::Matrix<double, 6, 12>::Zero();
-  A.leftCols<6>().setIdentity();
+  // A is kept transposed (At = A^T, 12 x 6): its products then run down 12-long columns.
+  Eigen::Matrix<double, 12, 6> At = Eigen::Matrix<double, 12, 6>::Zero();
+  At.topRows<6>().setIdentity();
   StateMat J = StateMat::Zero();  // information about x(0)
   StateMat P = filter.P();        // the predicted covariance; the filter builds the transitions
   symmetrize(P);
@@ -201,13 +278,24 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   const double T = traj.duration();
   rep.duration = T;
   const double starPeriod = 1.0 / sc.star.rateHz;
+  // Reciprocals for the information's R^-1/2 H (a multiplication a sighting instead of a division).
+  const double invNoiseX = 1.0 / starNoiseX, invNoiseY = 1.0 / starNoiseY, invVelSigma = 1.0 / sc.zeroVelocitySigma;
+  const double tanHalfX = std::tan(0.5 * sc.star.fieldX), tanHalfY = std::tan(0.5 * sc.star.fieldY);
   double nextStar = starPeriod, nextVel = sc.zeroVelocityInterval;
   const double step = std::min({opt.stepInterval, starPeriod, sc.zeroVelocityInterval});
   std::vector<std::int64_t> starIds;  // every sighting's id; sorted and made unique at the end
   int sightings = 0;
-  double offBoresightSum = 0.0;
+  // Each sighting's direction in s, for the boresight check (its mean off-boresight angle is
+  // taken only when that check needs it).
+  std::vector<Vec3> sightedRs;
   std::size_t segIdx = 0;
   const auto& spans = traj.spans();
+  const auto& pieces = traj.pieces();
+  std::size_t pieceIdx = 0;
+  // The last transition, when its step was one accumulate call at attitude cachedC.
+  bool haveCached = false;
+  Mat3 cachedC = Mat3::Zero();
+  double cachedDt = 0.0;
   double nextCurve = 0.0;
   auto sigmaNow = [&]() { return StateVec(P.diagonal().cwiseMax(0.0).cwiseSqrt()); };
   auto pushCurve = [&](double t) {
@@ -232,53 +320,89 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     if (!opt.segmentDetails) return s;
     const StateMat Js = J.selfadjointView<Eigen::Lower>();  // J is kept as its lower triangle
     const StateMat Jn = D * Js * D;
-    Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()));
+    // Only the eigenvalues are reported (and ranked): no eigenvectors to accumulate.
+    Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()), Eigen::EigenvaluesOnly);
     s.eigenvalues = es.eigenvalues();
     s.rank = rankOf(es, opt.rankTolerance);
     s.weak = weakDirections(P, sigma0, opt.couplingThreshold);
     return s;
   };
 
+  StepUpdates updates;
   double t = 0.0;
   while (t < T - 1e-9) {
     const double tNext = std::min(T, t + step);
     // Accumulate the covariance sums over [t, tNext] from the exact motion: one call per
-    // constant-attitude piece, IMU-rate sub-steps inside rotations.
+    // constant-attitude piece, IMU-rate sub-steps inside rotations. The pieces are in time
+    // order and a only grows, so the search resumes where it stopped (the same piece as a
+    // search from the first one).
     double a = t;
+    bool single = false;  // the step is one accumulate call: (C1, dt1) below
+    Mat3 C1 = Mat3::Zero();
+    double dt1 = 0.0;
     while (a < tNext - 1e-12) {
-      const MotionPiece* piece = nullptr;
-      for (const auto& p : traj.pieces())
-        if (a >= p.t0 - 1e-12 && a < p.t1 - 1e-12) {
-          piece = &p;
-          break;
-        }
+      while (pieceIdx < pieces.size() && !(a < pieces[pieceIdx].t1 - 1e-12)) ++pieceIdx;
+      const MotionPiece* piece =
+          pieceIdx < pieces.size() && a >= pieces[pieceIdx].t0 - 1e-12 ? &pieces[pieceIdx] : nullptr;
       const double b = piece ? std::min(tNext, piece->t1) : tNext;
       if (!piece || (piece->rate0 == 0.0 && piece->accel == 0.0)) {
-        filter.accumulate(traj.attitude(a), f_n, Vec3::Zero(), b - a);
+        const Mat3 C = traj.attitude(a);
+        if (a == t && !(b < tNext - 1e-12)) {
+          // The whole step at one attitude. Its transition depends only on C and the step
+          // length (the filter's sums start from zero): a hold repeats the previous step's.
+          single = true;
+          C1 = C;
+          dt1 = b - a;
+          if (haveCached && dt1 == cachedDt && C1 == cachedC) break;
+        }
+        filter.accumulate(C, f_n, Vec3::Zero(), b - a);
       } else {
+        // At a constant rate the attitude of the next full sub-step is this one's turned by
+        // rate * dtImu about the same body axis: one matrix product instead of a Rodrigues
+        // rotation (the same attitudes to rounding, about 1e-14 rad over a turn).
+        const bool constantRate = piece->accel == 0.0;
+        const Mat3 Rd = constantRate ? axisAngle(piece->axis, piece->rate0 * dtImu) : Mat3::Identity();
+        Mat3 C;
+        bool haveC = false;  // C is the previous full sub-step's attitude at a constant rate
         for (double u = a; u < b - 1e-12; u += dtImu) {
           const double h = std::min(dtImu, b - u);
-          filter.accumulate(traj.attitude(u + 0.5 * h), f_n, Vec3::Zero(), h);
+          if (haveC && h == dtImu) {
+            const Mat3 Cn = C * Rd;
+            C = Cn;
+          } else {
+            C = traj.attitude(u + 0.5 * h);
+            haveC = constantRate && h == dtImu;
+          }
+          filter.accumulate(C, f_n, Vec3::Zero(), h);
         }
       }
       a = b;
     }
-    if (filter.pending() > 0.0) {
-      filter.transition(phiTop, Qd);
-      // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it. P is symmetric here, and
-      // so are the blocks outside the top-left 6x6, which is symmetrised.
+    const bool cached = single && haveCached && dt1 == cachedDt && C1 == cachedC;
+    if (cached || filter.pending() > 0.0) {
+      if (!cached) {
+        filter.transition(phiTop, Qd);
+        haveCached = single;
+        if (single) {
+          cachedC = C1;
+          cachedDt = dt1;
+        }
+      }
+      // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it, on P's lower triangle
+      // (the step ends by mirroring it). With Pt = Phi's top rows, phi to nabla columns (the
+      // alpha ones are zero): M = Pt P[0:12, :] gives the new rows 0-5 right of the first 6
+      // columns, and the new top-left block is Qd + M[:, 0:12] Pt^T (its lower triangle is kept).
       const Eigen::Matrix<double, 6, 12> Pt = phiTop.leftCols<12>();
       const Eigen::Matrix<double, 6, kNumStates> M = Pt.lazyProduct(P.topRows<12>());
-      Eigen::Matrix<double, 6, 6> Ptl = M.leftCols<12>().lazyProduct(Pt.transpose());
-      Ptl += Qd;
-      P.topLeftCorner<6, 6>() = 0.5 * (Ptl + Ptl.transpose());
-      P.topRightCorner<6, 9>() = M.rightCols<9>();
+      const Eigen::Matrix<double, 6, 6> Ptl = M.leftCols<12>().lazyProduct(Pt.transpose());
+      P.topLeftCorner<6, 6>() = Ptl + Qd;
       P.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
       if (details) {
-        // [A 0] <- Phi_top [A 0; 0 I]: A <- Phi_top[:, 0:6] A + [0, Phi_top[:, 6:12]].
-        Eigen::Matrix<double, 6, 12> An = phiTop.leftCols<6>().lazyProduct(A);
-        An.rightCols<6>() += phiTop.middleCols<6>(6);
-        A = An;
+        // [A 0] <- Phi_top [A 0; 0 I]: A <- Phi_top[:, 0:6] A + [0, Phi_top[:, 6:12]], i.e.
+        // At <- At Phi_top[:, 0:6]^T + [0; Phi_top[:, 6:12]^T].
+        Eigen::Matrix<double, 12, 6> An = At.lazyProduct(phiTop.leftCols<6>().transpose());
+        An.bottomRows<6>() += phiTop.middleCols<6>(6).transpose();
+        At = An;
       }
     }
     t = tNext;
@@ -289,41 +413,44 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
       source->observe(t, C_n_s, sim.C_n_i(t), rng, sky);
       for (const SkyStar& st : sky) {
         const Vec3 r_s = C_n_s.transpose() * st.r_n;
-        if (!inField(r_s, sc.star.fieldX, sc.star.fieldY)) continue;
+        // inField(r_s, fieldX, fieldY) with its two tangents taken once.
+        if (!(r_s.z() > 0.0) || !(std::abs(r_s.x() / r_s.z()) <= tanHalfX && std::abs(r_s.y() / r_s.z()) <= tanHalfY))
+          continue;
         // Information: H at the truth, projected on the tangent plane like the filter does.
         Vec3 rp;
         Eigen::Matrix<double, 3, kNumStates> H3;
         CalibrationFilter::starModel(st.r_n, C_n_m, trueInstallation, rp, H3);
         const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);  // the filter's update basis
+        const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
         if (details) {
           // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
-          Eigen::Matrix<double, 2, 3> Hp = E * H3.middleCols<3>(kPhi), Ha = E * H3.middleCols<3>(kAlpha);
-          Hp.row(0) /= starNoiseX;
-          Hp.row(1) /= starNoiseY;
-          Ha.row(0) /= starNoiseX;
-          Ha.row(1) /= starNoiseY;
-          Eigen::Matrix<double, 2, kNumStates> HPsi;
-          HPsi.leftCols<12>() = Hp.lazyProduct(A.topRows<3>());
-          HPsi.rightCols<3>() = Ha;
-          addGramLower<2, kNumStates>(J, HPsi);
+          Eigen::Matrix<double, 2, 3> Hp = Hup, Ha = Hua;
+          Hp.row(0) *= invNoiseX;  // R^-1/2 H
+          Hp.row(1) *= invNoiseY;
+          Ha.row(0) *= invNoiseX;
+          Ha.row(1) *= invNoiseY;
+          Eigen::Matrix<double, kNumStates, 2> HPsiT;  // (H Phi(t, 0))^T
+          HPsiT.topRows<12>() = At.leftCols<3>().lazyProduct(Hp.transpose());
+          HPsiT.bottomRows<3>() = Ha.transpose();
+          addGramLower<2, kNumStates>(J, HPsiT);
         }
-        const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
-        predictStarUpdate(P, Hup, Hua, starNoiseX, starNoiseY);
+        updates.star(P, Hup, Hua, starNoiseX, starNoiseY);
         starIds.push_back(st.id);
         ++sightings;
-        offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
+        if (opt.runChecks) sightedRs.push_back(r_s);
       }
     }
     if (t >= nextVel - 1e-9) {
       nextVel += sc.zeroVelocityInterval;
       if (details) {
-        const Eigen::Matrix<double, 3, 12> HPsi = A.middleRows<3>(kDv) / sc.zeroVelocitySigma;
-        addGramLower<3, 12>(J, HPsi);
+        const Eigen::Matrix<double, 12, 3> HPsiT = At.middleCols<3>(kDv) * invVelSigma;
+        addGramLower<3, 12>(J, HPsiT);
       }
-      predictVelocityUpdate(P, sc.zeroVelocitySigma);
+      updates.velocity(P, sc.zeroVelocitySigma);
     }
-    // P is exactly symmetric here: the propagation mirrors its blocks and the updates their
-    // lower triangles.
+    updates.flush(P);
+    // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
+    mirrorLower(P);
     if (opt.historyInterval > 0 && t >= nextCurve - 1e-9) pushCurve(t);
     while (segIdx < spans.size() && spans[segIdx].end <= t + 1e-9) {
       rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
@@ -362,13 +489,15 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     for (const Vec3& a2 : axesN) dup = dup || a2.cross(e).norm() < std::sin(5 * units::kDeg);
     if (!dup) axesN.push_back(e);
   }
-  const double meanOffBoresight = sightings ? offBoresightSum / sightings : 0.0;
   const double field = std::min(sc.star.fieldX, sc.star.fieldY);
   // alpha_z against the cross-boresight installation angles: a star on the boresight gives no
   // lever arm for a turn about it.
   {
     const double ratio = rep.finalSigma[kAlpha + 2] / std::max(rep.finalSigma[kAlpha], rep.finalSigma[kAlpha + 1]);
     if (ratio > 20.0 && sightings > 0) {
+      double offBoresightSum = 0.0;
+      for (const Vec3& r_s : sightedRs) offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
+      const double meanOffBoresight = offBoresightSum / sightings;
       const bool onAxis = ratio > 50.0;
       check(onAxis ? "star_on_boresight" : "stars_near_boresight", onAxis ? "error" : "warning",
             "alpha_z ends " + fmt("%.0f", ratio) + " times less certain than alpha_x/alpha_y (" +
