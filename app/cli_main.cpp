@@ -197,7 +197,11 @@ int main(int argc, char** argv) {
          return cli::runSkyCommand(a, std::cout, std::cerr, cli::defaultSkyCatalogPath());
        }},
   };
-  return cli::runMapped("starcal-cli", usage.c_str(), [&]() -> int {
+  // A usage error inside a command shows that command's usage line, not the whole program's.
+  std::string cmdUsage = usage;
+  for (const cli::CommandSpec& c : cli::allCommands())
+    if (c.name == cmd) cmdUsage = c.usage + "\n(starcal-cli " + cmd + " --help lists its options)\n";
+  return cli::runMapped("starcal-cli", cmdUsage.c_str(), [&]() -> int {
     for (const cli::CommandSpec& c : cli::allCommands())
       if (c.name == cmd) return run.at(cmd)(args);  // a declared command without code: internal error
     throw UsageError("unknown command \"" + cmd + "\"");

@@ -132,6 +132,8 @@ class TstCliOptions : public QObject {
       }
       const Out u = p.run({"--no-such-option"});
       QVERIFY2(u.code == 2 && u.err.contains("unknown option --no-such-option"), qPrintable(p.label() + u.err));
+      // The usage shown is the command's own, not the program's list of commands.
+      QVERIFY2(u.err.contains(q(p.spec.usage)) && !u.err.contains("commands:"), qPrintable(p.label() + u.err));
       ++tried;
       ++usage;
       qInfo("%s: %d bad values", qPrintable(p.label()), tried - before);
