@@ -23,15 +23,9 @@ bool SimulationSource::next(Event& out) {
       q_.push_back(truthNow());
     } else {
       q_.push_back(ImuEvent{s, 0});
-      if (sim_.starFrameDue()) {
-        StarFrame f = sim_.starFrame();
-        if (sim_.scenario().filter.starNoise)
-          for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sim_.scenario().filter.starNoise;
-        q_.push_back(StarEvent{std::move(f), {}, std::nullopt});
-        q_.push_back(truthNow());
-      }
-      if (sim_.velocityDue())
-        q_.push_back(VelocityEvent{s.t, sim_.velocityReference(), sim_.scenario().zeroVelocitySigma});
+      std::vector<Event> after;  // empty (no allocation) for most samples
+      eventsAfter(s, after);
+      for (Event& e : after) q_.push_back(std::move(e));
     }
   }
   if (q_.empty()) return false;
@@ -61,6 +55,11 @@ bool SimulationSource::nextSample(std::vector<Event>& out) {
     return true;
   }
   out.emplace_back(std::in_place_type<ImuEvent>, ImuEvent{s, 0});
+  eventsAfter(s, out);
+  return true;
+}
+
+void SimulationSource::eventsAfter(const ImuSample& s, std::vector<Event>& out) {
   if (sim_.starFrameDue()) {
     StarFrame f = sim_.starFrame();
     if (sim_.scenario().filter.starNoise)
@@ -71,7 +70,6 @@ bool SimulationSource::nextSample(std::vector<Event>& out) {
   if (sim_.velocityDue())
     out.emplace_back(std::in_place_type<VelocityEvent>,
                      VelocityEvent{s.t, sim_.velocityReference(), sim_.scenario().zeroVelocitySigma});
-  return true;
 }
 
 bool SimulationSource::nextImu(ImuSample& s, std::vector<Event>& after) {
@@ -81,16 +79,7 @@ bool SimulationSource::nextImu(ImuSample& s, std::vector<Event>& after) {
     after.emplace_back(truthNow());
     return false;
   }
-  if (sim_.starFrameDue()) {
-    StarFrame f = sim_.starFrame();
-    if (sim_.scenario().filter.starNoise)
-      for (auto& m : f.stars) m.sigmaX = m.sigmaY = *sim_.scenario().filter.starNoise;
-    after.emplace_back(std::in_place_type<StarEvent>, StarEvent{std::move(f), {}, std::nullopt});
-    after.emplace_back(truthNow());
-  }
-  if (sim_.velocityDue())
-    after.emplace_back(std::in_place_type<VelocityEvent>,
-                       VelocityEvent{s.t, sim_.velocityReference(), sim_.scenario().zeroVelocitySigma});
+  eventsAfter(s, after);
   return true;
 }
 

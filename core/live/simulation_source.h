@@ -28,6 +28,8 @@ class SimulationSource : public DataSource {
 
  private:
   TruthEvent truthNow() const;
+  /// The events that follow sample s (its star frame and truth, its velocity reference).
+  void eventsAfter(const ImuSample& s, std::vector<Event>& out);
   Simulator sim_;
   std::deque<Event> q_;
   bool done_ = false;
