@@ -106,8 +106,6 @@ struct SimulationRun::Impl {
       }
     }
   }
-  /// One sample, or two when the first (an odd one) has nothing after it and no history row
-  /// falls on it: the pair goes to the engine in one step. Returns the samples taken.
   /// The samples up to the next star frame, velocity reference or history row, as one run
   /// (RunOptions::blockSamples); then the events after it and the history row.
   int stepBlock() {
@@ -133,6 +131,9 @@ struct SimulationRun::Impl {
     if (rec.due(t)) rec.row(snapshot(src.simulator().trajectory().segmentAt(t - 0.5 * dt)));
     return static_cast<int>(n);
   }
+  /// Blocks (stepBlock) once aligned; otherwise one sample, or two when the first (an odd one)
+  /// has nothing after it and no history row falls on it: the pair goes to the engine in one
+  /// step. Returns the samples taken.
   int stepOne() {
     if (opt.pairSamples && opt.blockSamples && feeder.aligned()) return stepBlock();
     if (!src.nextSample(events)) return 0;
