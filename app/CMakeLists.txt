@@ -6,6 +6,7 @@
 add_library(starcal_live_transport STATIC
   live/transports.cpp live/transports.h
   live/live_link.cpp live/live_link.h
+  live/table_link.cpp live/table_link.h
 )
 target_include_directories(starcal_live_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(starcal_live_transport

@@ -49,9 +49,17 @@ target_sources(starcal_core PRIVATE
 target_sources(starcal_core PRIVATE
   guidance/guidance.cpp guidance/guidance.h guidance/guidance_observer.cpp guidance/guidance_observer.h
 )
-# simdevice/: the simulated device of starcal-simdevice
+# simdevice/: the simulated device of starcal-simdevice, and its simulated motion table
 target_sources(starcal_core PRIVATE
-  simdevice/sim_device.cpp simdevice/sim_device.h
+  simdevice/sim_device.cpp simdevice/sim_device.h simdevice/sim_table.cpp simdevice/sim_table.h
+)
+# table/: the motion table (docs/table.md): requests and readings, the ACUTROL-style codec, the
+# driver's session, the scenario's table, a plan on the table, its executor and recorded stream
+target_sources(starcal_core PRIVATE
+  table/acutrol_codec.cpp table/acutrol_codec.h table/plan_executor.cpp table/plan_executor.h table/table.cpp
+  table/table.h table/table_config.cpp table/table_config.h table/table_program.cpp table/table_program.h
+  table/table_record.cpp table/table_record.h table/table_run.cpp table/table_run.h table/table_session.cpp
+  table/table_session.h table/table_track.cpp table/table_track.h
 )
 target_include_directories(starcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(starcal_core

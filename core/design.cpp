@@ -12,6 +12,7 @@
 #include "error.h"
 #include "simulator.h"
 #include "sky/pointing.h"
+#include "table/table_program.h"
 #include "units.h"
 
 namespace starcal {
@@ -231,6 +232,24 @@ void validateTable(const TableLimits& t) {
   if (t.angles.empty()) throw InputError("table: no candidate turn angle");
 }
 
+TableLimits tableLimitsFor(const table::TableConfig& t, const std::vector<double>& angles) {
+  t.validate("table");
+  const auto ex = table::executableAxes(t, angles);
+  if (ex.empty()) throw InputError("table: no axis of the table turns the IMU about a body axis x, y or z there");
+  TableLimits l = defaultTable(t.axes.size() >= 3 ? TableKind::ThreeAxis : TableKind::TwoAxis);
+  l.axes.clear();
+  l.maxRate = 0.0;
+  for (const auto& [name, k] : ex) {
+    l.axes.push_back(name);
+    l.maxRate = l.maxRate > 0 ? std::min(l.maxRate, t.axes[k].maxRate) : t.axes[k].maxRate;
+  }
+  if (l.kind == TableKind::TwoAxis && l.axes.size() > 2) l.kind = TableKind::ThreeAxis;
+  l.maxAccel.reset();
+  l.settle = t.settle;
+  l.geometry = t;
+  return l;
+}
+
 StateVec parseDesignTargets(const std::string& spec, const std::string& field) {
   StateVec t = StateVec::Zero();
   // Split at commas; an item NAME=V starts a group (alpha, eps, nabla, phi: up to 3 values x y z)
@@ -420,6 +439,7 @@ void PlanSearch::beamSearch() {
         // ground, so keep the boresight 10 deg above the horizon. A catalogue's real sky applies
         // its own elevation mask (no star below it is ever in the field).
         if (!catalog_ && boresightElevation(initial_, s, tb_) < 10.0 * kDeg) continue;
+        if (tb_.geometry && !table::tableRefusal(buildPlan(initial_, s, tb_), *tb_.geometry).empty()) continue;
         std::vector<double> key;
         for (const Stage& x : s) key.insert(key.end(), {double(x.axis), x.angle, x.dwell});
         if (!seen.insert(key).second) continue;
@@ -449,6 +469,7 @@ void PlanSearch::beamSearch() {
 std::vector<Stage> PlanSearch::refine(std::vector<Stage> best) {
   auto reaches = [&](const std::vector<Stage>& s) {
     if (!catalog_ && boresightElevation(initial_, s, tb_) < 10.0 * kDeg) return false;
+    if (tb_.geometry && !table::tableRefusal(buildPlan(initial_, s, tb_), *tb_.geometry).empty()) return false;
     return score(s).score <= 1.0;
   };
   for (int pass = 0; pass < 2 && !cancelled(); ++pass) {

@@ -25,6 +25,7 @@
 #include "plan.h"
 #include "scenario.h"
 #include "states.h"
+#include "table/table_config.h"
 
 namespace starcal {
 
@@ -40,6 +41,10 @@ struct TableLimits {
   double maxDuration = 0.0;        ///< s, longest plan allowed
   int maxTurns = 0;                ///< most turns in a plan
   std::vector<double> angles;      ///< candidate turn angles, rad (positive; both signs tried)
+  /// The motion table itself (the scenario's table section): set, a plan is kept only when it runs
+  /// on it (table::compileTablePlan: each turn about an axis the gimbal turns at that point, within
+  /// the position range).
+  std::optional<table::TableConfig> geometry;
 };
 
 /// Defaults for a table kind: two-axis z,y (heading and roll, like the paper's table), 15 deg/s;
@@ -51,6 +56,12 @@ TableKind parseTableKind(const std::string& s, const std::string& field = "--tab
 const char* tableKindName(TableKind k);
 /// Checks the limits; InputError naming the option otherwise.
 void validateTable(const TableLimits& t);
+/// The limits of a motion table (a scenario's table section) with its axes at these angles (empty:
+/// home): two-axis or three-axis by its axes, the body axes its axes turn the IMU about there, the
+/// smallest rate limit of those axes, no acceleration limit (turns at the rate; the table ramps at
+/// its own acceleration), its settle time, the kind's turn count and angles, and the geometry.
+/// InputError when no table axis turns the IMU about a body axis there.
+TableLimits tableLimitsFor(const table::TableConfig& t, const std::vector<double>& angles = {});
 
 /// Sigma targets in display units: "alpha=1,1,3[,eps=a,b,c,nabla=...]" (a group takes 1 or 3
 /// values, x y z), or single states "alpha_z=3" (starcal-cli observability's form). SI result,

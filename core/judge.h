@@ -44,6 +44,9 @@ struct SessionEnd {
     StateMat P = StateMat::Identity();
   };
   std::optional<FilterState> filter;
+  /// The motion table the session ran on (its limits where it stands at the end): the next best
+  /// maneuver is one it can perform. Unset: the default two-axis table.
+  std::optional<TableLimits> table;
 };
 
 /// The judgement of a session.

@@ -435,6 +435,23 @@ Vec3 Trajectory::bodyRate(double t) const {
 
 int Trajectory::segmentAt(double t) const { return pieceAt(t).segment; }
 
+void Trajectory::append(const MotionPiece& pIn) {
+  if (!(pIn.t1 > pIn.t0) || std::abs(pIn.t0 - duration_) > 1e-9)
+    throw InputError("trajectory: appended motion must start at the end (" + std::to_string(duration_) + " s)");
+  MotionPiece p = pIn;
+  p.t0 = duration_;
+  p.segment = pieces_.empty() ? 0 : pieces_.back().segment;
+  MotionPiece& last = pieces_.back();
+  const bool hold = p.rate0 == 0.0 && p.accel == 0.0;
+  if (hold && last.rate0 == 0.0 && last.accel == 0.0 && (last.C0 - p.C0).cwiseAbs().maxCoeff() < 1e-15) {
+    last.t1 = p.t1;
+  } else {
+    pieces_.push_back(p);
+  }
+  duration_ = p.t1;
+  if (!spans_.empty()) spans_.back().end = duration_;
+}
+
 void Trajectory::integrate(double ta, double tb, Mat3& M, Vec3& rot) const {
   M.setZero();
   rot.setZero();

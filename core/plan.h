@@ -112,6 +112,10 @@ class Trajectory {
   void integrate(double ta, double tb, Mat3& M, Vec3& rot) const;
   /// Index of the segment active at t.
   int segmentAt(double t) const;
+  /// Motion after the end, as a simulated table performs it (simdevice/sim_table.h): p.t0 must be
+  /// the current end (InputError otherwise). A hold right after a hold at the same attitude
+  /// extends it. The pieces belong to the last segment, whose span grows.
+  void append(const MotionPiece& p);
 
  private:
   const MotionPiece& pieceAt(double t) const;

@@ -339,6 +339,25 @@ Schema declare() {
        })
       .testValue(json{{"alpha_z", 3.0}, {"eps_x", 0.01}})
       .testBad({json{{"alpha_z", -1.0}}, json{{"alpha_q", 1.0}}, json{{"alpha_z", "x"}}, 5});
+  d.custom(
+       "table", opt::Kind::Custom,
+       "the motion table: axes (outermost first: imu_axis, channel, name), max_rate_deg_s, max_accel_deg_s2, "
+       "position_range_deg, settle_s, accuracy_arcsec (docs/table.md)",
+       [](Scenario& s, const json& o, const std::string& leaf, const std::string& p, const opt::Field<Scenario>&) {
+         s.table = table::TableConfig::fromJson(o.at(leaf), p + "." + leaf);
+       },
+       [](const Scenario& s) -> std::optional<json> {
+         if (!s.table) return std::nullopt;
+         return s.table->toJson();
+       },
+       [](const Scenario& a, const Scenario& b) {
+         return a.table.has_value() == b.table.has_value() && (!a.table || *a.table == *b.table);
+       })
+      .testValue(json{{"axes", json::array({json{{"imu_axis", "z"}, {"name", "outer"}}, json{{"imu_axis", "-x"}}})},
+                      {"max_rate_deg_s", 12.5},
+                      {"settle_s", 1.5}})
+      .testBad({json{{"axes", json::array()}}, json{{"settle_s", -1.0}}, json{{"bogus", 1}},
+                json{{"axes", json::array({json{{"imu_axis", "q"}}})}}, 5});
   return d;
 }
 #undef SC_REF

@@ -14,6 +14,7 @@
 #include "earth.h"
 #include "filter.h"
 #include "plan.h"
+#include "table/table_config.h"
 #include "units.h"
 
 namespace starcal {
@@ -137,6 +138,10 @@ struct Scenario {
   /// 1-sigma per state (reporting units in JSON, SI here; 0 = no target). The observability
   /// analysis checks the plan against them (plan_too_short) and the verdict (target_not_reached).
   StateVec sigmaTarget = StateVec::Zero();
+  /// JSON "table": the motion table the plan runs on (table/table_config.h, docs/table.md): its axes
+  /// and their IMU axes, rate, acceleration, position range, settle time and accuracy. Unset: none
+  /// stated (a table run then assumes table::TableConfig::defaults(); design its --table kind).
+  std::optional<table::TableConfig> table;
 
   void validate() const;  ///< throws InputError naming the field
   /// The declaration of every key (core/options.h): key, unit, range, default, description;

@@ -86,6 +86,11 @@ Simulator::Simulator(const Scenario& scIn, std::uint64_t seed, std::unique_ptr<S
   }
 }
 
+void Simulator::appendMotion(const std::vector<MotionPiece>& pieces) {
+  for (const MotionPiece& p : pieces) traj_.append(p);
+  nSamples_ = static_cast<std::int64_t>(std::floor(traj_.duration() * sc_.imu.rateHz + 1e-6));
+}
+
 Mat3 Simulator::C_n_i(double t) const { return C_n_e_ * dcmEI(A0_ + wgs84::kWie * t); }
 
 bool Simulator::next(ImuSample& s) {

@@ -84,6 +84,9 @@ class Simulator {
 
   /// The next IMU sample; false past the end of the plan.
   bool next(ImuSample& out);
+  /// Motion after the plan's end (a simulated table's, simdevice/sim_table.h): the trajectory
+  /// grows (Trajectory::append) and the samples run on to its new end.
+  void appendMotion(const std::vector<MotionPiece>& pieces);
   /// True attitude C_n_m at the current time.
   Mat3 trueAttitude() const { return traj_.attitude(t_); }
   /// Whether a star frame, or a velocity reference, falls on the current sample.

@@ -34,7 +34,10 @@ int cmdDesign(const std::vector<std::string>& args) {
   DesignOptions opt;
   try {
     opt.target = parseDesignTargets(a.get("--target"));
-    opt.table = defaultTable(parseTableKind(a.get("--table", "two-axis")));
+    // The scenario's table section is the default table (its axes, limits, settle and geometry);
+    // --table KIND takes a kind's defaults instead.
+    opt.table = sc.table && !a.has("--table") ? tableLimitsFor(*sc.table)
+                                              : defaultTable(parseTableKind(a.get("--table", "two-axis")));
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }

@@ -10,6 +10,8 @@
 #include <memory>
 
 #include <QCoreApplication>
+#include <QSocketNotifier>
+#include <QTimer>
 
 #include <nlohmann/json.hpp>
 
@@ -22,13 +24,18 @@
 #include "json_util.h"
 #include "link/link_url.h"
 #include "live/live_link.h"
+#include "live/table_link.h"
 #include "live/transports.h"
 #include "pipeline/engine_feeder.h"
 #include "receiver/live_pipeline.h"
 #include "receiver/live_session.h"
 #include "receiver/recording.h"
 #include "simulator.h"
+#include "sky/pointing.h"
 #include "stars/star_reference.h"
+#include "table/acutrol_codec.h"
+#include "table/table_run.h"
+#include "units.h"
 #include "verdict.h"
 
 namespace starcal::cli {
@@ -85,7 +92,7 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   end.summary["messages"] = pr.counts();
   end.stars = vc.stars;
   end.target = vc.target;
-  end.operatorStopReason = vc.stopReason;
+  if (!vc.stopReason.empty()) end.operatorStopReason = vc.stopReason;
   const RunResult r = end.result;
   const SessionJudgement jd = judgeSession(std::move(end));
   const Verdict& verdict = jd.verdict;
@@ -131,6 +138,144 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   return exitCodeFor(jd);
 }
 
+Vec3 bodyAxisVector(const std::string& a) {
+  if (a == "x") return Vec3::UnitX();
+  if (a == "y") return Vec3::UnitY();
+  return Vec3::UnitZ();
+}
+
+/// The plan on the motion table in a `live` session (docs/table.md): the driver and executor
+/// (table::TableRun) over a TableLink, the end of the session when the plan is done or the table
+/// stopped, the stop on a lost device link or SIGINT, and the next best maneuver once confirmed.
+class CliTableRun {
+ public:
+  CliTableRun(LivePipeline& pipe, app::LiveLinkRun& run, const Args& a, const table::TableConfig& cfg,
+              table::TableProgram prog, const StateVec& target, bool quiet)
+      : pipe_(pipe), run_(run), cfg_(cfg), target_(target), quiet_(quiet) {
+    table::ExecutorOptions xo;
+    xo.closeInterlock = a.has("--close-interlock");
+    table::SessionOptions so;
+    so.pollPeriodNs = static_cast<std::int64_t>(a.real("--table-poll-ms", 50.0) * 1e6);
+    stallNs_ = static_cast<std::int64_t>(a.real("--table-stall", 0.5) * 1e9);
+    nextBest_ = a.get("--next-best", "no");
+    trun_ = std::make_unique<table::TableRun>(pipe, std::make_unique<table::AcutrolCodec>(), cfg, std::move(prog), xo,
+                                              so);
+    app::TableLink::Hooks h;
+    h.bytes = [this](const char* p, std::size_t n, std::int64_t rx) { trun_->feed(p, n, rx); };
+    h.tick = [this](std::int64_t now) { trun_->tick(now); };
+    h.output = [this] { return trun_->takeOutput(); };
+    h.closed = [this](std::int64_t now, const std::string& why) { trun_->linkClosed(now, why); };
+    h.opened = [this](std::int64_t now) { trun_->linkOpened(now); };
+    link_ = std::make_unique<app::TableLink>(app::parseTableUrl(a.get("--table")), h);
+  }
+  QString open() { return link_->open(); }
+  QString where() const { return link_->where(); }
+
+  /// Polled with the device link's tick: a reason ends the session.
+  std::string poll() {
+    const std::int64_t now = app::monotonicNs();
+    const table::PlanExecutor& x = trun_->executor();
+    if (!x.finished() && !x.stopped() && run_.gotData() && now - run_.lastDataNs() > stallNs_)
+      trun_->stop(now, "device link lost: no data for " + std::to_string(stallNs_ / 1000000) + " ms", false);
+    if (asking_ || !x.finished()) return "";
+    if (x.state() == table::PlanExecutor::State::Stopped) return "table stopped: " + x.stopCause();
+    if (offerNextBest()) return "";
+    return "plan done on the table";
+  }
+
+  /// The device link ended (or SIGINT): the table stops, then `then` runs (at most 3 s later).
+  void endThen(const std::string& reason, std::function<void()> then) {
+    const std::int64_t now = app::monotonicNs();
+    if (!trun_->finished()) {
+      if (reason == "interrupted")
+        trun_->stop(now, "interrupted", true);
+      else
+        trun_->stop(now, "device link lost (" + reason + ")", false);
+    }
+    auto* t = new QTimer(QCoreApplication::instance());
+    t->setInterval(10);
+    QObject::connect(t, &QTimer::timeout, [this, t, then, now] {
+      if (trun_->finished() || app::monotonicNs() - now > 3'000'000'000LL) {
+        t->stop();
+        t->deleteLater();
+        link_->close();
+        then();
+      }
+    });
+    t->start();
+  }
+
+ private:
+  /// After the plan: the next best maneuver on the table, once confirmed. True while one runs or
+  /// waits for the operator.
+  bool offerNextBest() {
+    if (nextBest_ == "no" || offered_) return false;
+    offered_ = true;
+    const SessionEnd e = pipe_.end();
+    if (!e.filter) {
+      std::fprintf(stderr, "next best maneuver: none (the session never aligned)
+");
+      return false;
+    }
+    const table::PlanExecutor& x = trun_->executor();
+    try {
+      const TableLimits lim = tableLimitsFor(cfg_, x.angles());
+      const StateVec tgt = !target_.isZero() ? target_ : pipe_.scenario().sigmaTarget;
+      m_ = nextBestManeuver(pipe_.scenario(), e.filter->t, e.filter->C_n_m, e.filter->P, tgt, lim,
+                            &pipe_.scenario().plan);
+    } catch (const InputError& ex) {
+      std::fprintf(stderr, "next best maneuver: not computed (%s)
+", ex.what());
+      return false;
+    }
+    std::fprintf(stderr, "next best maneuver on the table: %s
+", m_.text.c_str());
+    if (!m_.valid) return false;
+    if (nextBest_ == "yes") return runManeuver();
+    std::fprintf(stderr, "Run it on the table? [y/N] ");
+    std::fflush(stderr);
+    asking_ = true;
+    // Read the answer without blocking: the table keeps being polled (its watchdog) meanwhile.
+    notifier_ = std::make_unique<QSocketNotifier>(0, QSocketNotifier::Read);
+    QObject::connect(notifier_.get(), &QSocketNotifier::activated, [this] {
+      char line[64] = {};
+      const bool yes = std::fgets(line, sizeof line, stdin) && (line[0] == 'y' || line[0] == 'Y');
+      notifier_->setEnabled(false);
+      asking_ = false;
+      if (!yes || !runManeuver()) std::fprintf(stderr, "next best maneuver: not run
+");
+    });
+    return true;
+  }
+  bool runManeuver() {
+    char label[96];
+    std::snprintf(label, sizeof label, "next best: turn %s %+.0f deg", m_.axis.c_str(), m_.angle / units::kDeg);
+    try {
+      trun_->appendTurn(bodyAxisVector(m_.axis), m_.angle, m_.rate, m_.dwell, label, app::monotonicNs());
+    } catch (const InputError& ex) {
+      std::fprintf(stderr, "next best maneuver: the table cannot perform it (%s)
+", ex.what());
+      return false;
+    }
+    if (!quiet_) std::fprintf(stderr, "next best maneuver: running on the table (%s)
+", label);
+    return true;
+  }
+
+  LivePipeline& pipe_;
+  app::LiveLinkRun& run_;
+  table::TableConfig cfg_;
+  StateVec target_;
+  bool quiet_;
+  std::unique_ptr<table::TableRun> trun_;
+  std::unique_ptr<app::TableLink> link_;
+  std::int64_t stallNs_ = 500'000'000;
+  std::string nextBest_ = "no";
+  bool offered_ = false, asking_ = false;
+  ManeuverSuggestion m_;
+  std::unique_ptr<QSocketNotifier> notifier_;
+};
+
 }  // namespace
 
 int runLiveCommand(const std::vector<std::string>& args) {
@@ -153,12 +298,32 @@ int runLiveCommand(const std::vector<std::string>& args) {
   VerdictContext vc;
   vc.target = sigmaTargetsArg(a);
 
+  // The plan on a motion table: checked against the table before anything opens.
+  const bool withTable = a.has("--table");
+  for (const char* o : {"--close-interlock", "--next-best", "--table-poll-ms", "--table-stall"})
+    if (!withTable && a.has(o)) throw UsageError(std::string(o) + " needs --table URL");
+  const std::string nb = a.get("--next-best", "no");
+  if (nb != "ask" && nb != "yes" && nb != "no")
+    throw UsageError("--next-best: expected ask, yes or no, got \"" + nb + "\"");
+  table::TableConfig tcfg = sc.table ? *sc.table : table::TableConfig::defaults();
+  table::TableProgram tprog;
+  if (withTable) {
+    app::parseTableUrl(a.get("--table"));
+    if (!sc.table && !quiet)
+      std::fprintf(stderr,
+                   "table: the scenario has no table section: the default two-axis table (axis 1 about z, axis 2 "
+                   "about y, 20 deg/s, 20 deg/s^2, -360..360 deg, settle 2 s, accuracy 2\") is assumed\n");
+    tprog = table::compileTablePlan(sky::resolvedPointing(sc).plan, tcfg);
+  }
+
   live::PipelineOptions po;
   po.historyInterval = 0.0;  // the command line keeps no history
   po.keepInnovations = false;
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   // From the header: the replay builds exactly this.
-  LivePipeline pipe(LivePipeline::header(sc, lo, url.toString()), po);
+  json header = LivePipeline::header(sc, lo, url.toString());
+  if (withTable) header["table"] = a.get("--table");
+  LivePipeline pipe(header, po);
   vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
   if (a.has("--record")) pipe.record(a.get("--record"));
 
@@ -170,12 +335,28 @@ int runLiveCommand(const std::vector<std::string>& args) {
   std::signal(SIGTERM, onSignal);
   MessagePrinter pr(quiet);
   app::LiveLinkRun run(pipe, url, {duration, idle});
+  std::unique_ptr<CliTableRun> tr;
+  if (withTable) tr = std::make_unique<CliTableRun>(pipe, run, a, tcfg, tprog, vc.target, quiet);
   run.onProcessed = [&] { pr.print(pipe.takeMessages()); };
-  run.stopRequested = [] { return gInterrupted.load() ? std::string("interrupted") : std::string(); };
-  run.onEnd = [](const std::string&) { QCoreApplication::quit(); };
+  run.stopRequested = [&tr] {
+    if (gInterrupted.load()) return std::string("interrupted");
+    return tr ? tr->poll() : std::string();
+  };
+  run.onEnd = [&tr, &pr, &pipe](const std::string& reason) {
+    if (!tr) return QCoreApplication::quit();
+    tr->endThen(reason, [&pr, &pipe] {
+      pr.print(pipe.takeMessages());
+      QCoreApplication::quit();
+    });
+  };
   const QString err = run.open();
   if (!err.isEmpty()) throw InputError(err.toStdString());
   std::fprintf(stderr, "listening on %s\n", run.where().toStdString().c_str());
+  if (tr) {
+    const QString terr = tr->open();
+    if (!terr.isEmpty()) throw InputError(terr.toStdString());
+    std::fprintf(stderr, "table on %s\n", tr->where().toStdString().c_str());
+  }
   std::fflush(stderr);
   app.exec();
   pipe.flushRecording();

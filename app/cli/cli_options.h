@@ -91,7 +91,8 @@ inline CommandSpec designCommand() {
                   textOpt("--json", "FILE", "write the design JSON"),
                   textOpt("--target", "GROUP=S,...",
                           "1-sigma to reach: alpha, eps, nabla, phi in display units (required)"),
-                  textOpt("--table", "KIND", "two-axis | three-axis | manual", "two-axis"),
+                  textOpt("--table", "KIND", "two-axis | three-axis | manual",
+                          "the scenario's table section, else two-axis"),
                   textOpt("--axes", "LIST", "turn axes, e.g. z,y", "the table's"),
                   realOpt("--max-rate", "DEG_S", "deg/s", -kInfinity, kInfinity, "the table's", "turn rate limit"),
                   realOpt("--max-accel", "DEG_S2", "deg/s^2", -kInfinity, kInfinity, "the table's",
@@ -127,7 +128,21 @@ inline CommandSpec liveCommand() {
                                   "-10000 to 10000 ppm"),
                           targetOption(), quietOption(),
                           flagOpt("--no-star-time-mapping",
-                                  "take star and IMU times as one clock (live_options.map_star_times false)")}};
+                                  "take star and IMU times as one clock (live_options.map_star_times false)"),
+                          textOpt("--table", "URL",
+                                  "run the plan on the motion table there: tcp://HOST:PORT (ACUTROL: 9888) or "
+                                  "serial:///dev/ttyS0 (docs/table.md)"),
+                          flagOpt("--close-interlock",
+                                  "with --table: let the driver close (and reset) open interlocks before the run"),
+                          textOpt("--next-best", "ask|yes|no",
+                                  "with --table: after the plan, run the next best maneuver on the table: ask "
+                                  "(confirm on the terminal), yes (confirmed now), no",
+                                  "no"),
+                          realOpt("--table-poll-ms", "MS", "ms", 5, 1000, "50",
+                                  "with --table: readings every MS ms (they also feed the table's watchdog)"),
+                          realOpt("--table-stall", "S", "s", 0.05, 60, "0.5",
+                                  "with --table: the device link counts as lost after S s without data while "
+                                  "the table runs")}};
 }
 
 inline CommandSpec replayCommand() {

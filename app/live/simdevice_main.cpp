@@ -41,6 +41,7 @@
 #include "json_util.h"
 #include "link/link_url.h"
 #include "simdevice/sim_device.h"
+#include "simdevice/sim_table.h"
 #include "simdevice_options.h"
 #include "units.h"
 
@@ -166,6 +167,249 @@ Sink openSink(const std::string& to) {
   return s;
 }
 
+std::int64_t wallNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+/// The simulated table's end of its link: a TCP listener taking one host at a time, or a
+/// pseudo-terminal; non-blocking, serviced between the device's frames.
+struct TableServer {
+  int listenFd = -1, fd = -1, ptySlave = -1;
+  bool pty = false, everConnected = false, dropped = false;
+  std::int64_t goneAt = 0;
+  std::string in, describe;
+
+  void open(const std::string& url) {
+    if (url == "serial://pty") {
+      int master = -1, slave = -1;
+      char name[256] = {};
+      if (::openpty(&master, &slave, name, nullptr, nullptr) != 0)
+        throw InputError(std::string("--table-listen: openpty: ") + std::strerror(errno));
+      termios t{};
+      ::tcgetattr(slave, &t);
+      ::cfmakeraw(&t);
+      ::tcsetattr(slave, TCSANOW, &t);
+      ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+      fd = master;
+      ptySlave = slave;
+      pty = true;
+      describe = name;
+      std::fprintf(stderr, "table pty %s\n", name);
+      std::fflush(stderr);
+      return;
+    }
+    const link::LinkUrl u = link::parseLinkUrl(url);
+    if (u.scheme != link::LinkUrl::Scheme::Tcp)
+      throw UsageError("--table-listen: expected tcp://HOST:PORT or serial://pty, got \"" + url + "\"");
+    sockaddr_storage a{};
+    socklen_t len = 0;
+    if (!resolve(u.host.empty() ? "127.0.0.1" : u.host, u.port, SOCK_STREAM, a, len))
+      throw InputError(url + ": cannot resolve " + u.host);
+    listenFd = ::socket(a.ss_family, SOCK_STREAM, 0);
+    int one = 1;
+    ::setsockopt(listenFd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    if (::bind(listenFd, reinterpret_cast<sockaddr*>(&a), len) != 0 || ::listen(listenFd, 1) != 0)
+      throw InputError("--table-listen " + url + ": cannot listen: " + std::strerror(errno));
+    ::fcntl(listenFd, F_SETFL, ::fcntl(listenFd, F_GETFL) | O_NONBLOCK);
+    sockaddr_storage b{};
+    socklen_t bl = sizeof b;
+    ::getsockname(listenFd, reinterpret_cast<sockaddr*>(&b), &bl);
+    const int port = ntohs(reinterpret_cast<sockaddr_in*>(&b)->sin_port);
+    describe = "tcp://" + (u.host.empty() ? std::string("127.0.0.1") : u.host) + ":" + std::to_string(port);
+    std::fprintf(stderr, "table serving on %s\n", describe.c_str());
+    std::fflush(stderr);
+  }
+
+  bool connected() const { return fd >= 0 && !dropped; }
+
+  void closeClient(live::SimTable& t, std::int64_t now) {
+    if (fd >= 0 && !pty) ::close(fd);
+    if (!pty) fd = -1;
+    goneAt = now;
+    t.clientGone(now);
+  }
+
+  /// Accepts, reads the command lines and answers them.
+  void service(live::SimTable& t) {
+    const std::int64_t now = wallNs();
+    if (dropped) return;
+    if (t.dropLink()) {  // the injected fault: the link goes and stays gone
+      dropped = true;
+      if (fd >= 0) ::close(fd);
+      if (listenFd >= 0) ::close(listenFd);
+      fd = listenFd = -1;
+      if (ptySlave >= 0) ::close(ptySlave);
+      ptySlave = -1;
+      goneAt = now;
+      t.clientGone(now);
+      return;
+    }
+    if (fd < 0 && listenFd >= 0) {
+      const int c = ::accept(listenFd, nullptr, nullptr);
+      if (c >= 0) {
+        ::fcntl(c, F_SETFL, ::fcntl(c, F_GETFL) | O_NONBLOCK);
+        int one = 1;
+        ::setsockopt(c, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+        fd = c;
+        everConnected = true;
+        in.clear();
+        t.clientConnected(now);
+      }
+    }
+    if (fd < 0) return;
+    char buf[4096];
+    while (true) {
+      const ssize_t r = ::read(fd, buf, sizeof buf);
+      if (r > 0) {
+        if (pty && !everConnected) {
+          everConnected = true;
+          t.clientConnected(now);
+        }
+        for (ssize_t i = 0; i < r; ++i) {
+          if (buf[i] == '\n') {
+            std::string line = in;
+            in.clear();
+            if (!line.empty() && line.back() == '\r') line.pop_back();
+            const std::string reply = t.command(line, wallNs()) + "\n";
+            std::size_t off = 0;
+            while (off < reply.size()) {
+              const ssize_t w = ::write(fd, reply.data() + off, reply.size() - off);
+              if (w < 0 && (errno == EAGAIN || errno == EINTR)) {
+                std::this_thread::sleep_for(std::chrono::microseconds(100));
+                continue;
+              }
+              if (w <= 0) break;
+              off += static_cast<std::size_t>(w);
+            }
+          } else if (in.size() < 4096) {
+            in += buf[i];
+          }
+        }
+        continue;
+      }
+      if (r == 0 || (errno != EAGAIN && errno != EINTR)) {
+        if (!pty) closeClient(t, now);  // the host closed the link (a pty's EIO: no host on it yet)
+      }
+      break;
+    }
+  }
+};
+
+/// starcal-simdevice --table-listen: the device follows the simulated table; frames are paced at
+/// --speed (default real time), the table's link is serviced between them.
+int runWithTable(const Args& a, const Scenario& sc, live::SimDeviceOptions o, std::uint64_t deviceSeed) {
+  live::SimTableOptions to;
+  to.cfg = sc.table ? *sc.table : table::TableConfig::defaults();
+  to.readNoise = a.real("--table-noise", 0.2) * units::kArcsec;
+  to.watchdog = a.real("--table-watchdog", 500.0) * 1e-3;
+  to.interlockClosed = a.has("--table-interlock-closed");
+  to.seed = Rng::deriveSeed(deviceSeed, 301);
+  if (a.has("--table-fault")) {
+    std::string spec = a.get("--table-fault");
+    std::size_t pos = 0;
+    while (pos <= spec.size()) {
+      const std::size_t c = spec.find(',', pos);
+      const std::string item = spec.substr(pos, c == std::string::npos ? std::string::npos : c - pos);
+      try {
+        to.faults.push_back(live::parseSimTableFault(item));
+      } catch (const InputError& e) {
+        throw UsageError(e.what());
+      }
+      if (c == std::string::npos) break;
+      pos = c + 1;
+    }
+  }
+  const double speed = a.has("--speed") && a.real("--speed", 0.0) > 0 ? a.real("--speed", 1.0) : 1.0;
+  const double maxSim = a.real("--duration", 0.0);
+  live::SimTable table(to);
+  o.motion = &table;
+  live::SimDevice dev(sc, deviceSeed, o);
+  TableServer srv;
+  srv.open(a.get("--table-listen"));
+  Sink sink = openSink(a.get("--to"));
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<live::OutFrame> frames;
+  std::vector<std::uint8_t> buf;
+  bool deviceUp = true, deviceDropped = false;
+  std::int64_t deviceDropWall = 0, deviceGoneWall = 0;
+  std::string end = "";
+  auto printLog = [&] {
+    for (const auto& l : table.takeLog()) std::fprintf(stderr, "simtable: %s\n", l.c_str());
+    std::fflush(stderr);
+  };
+  while (end.empty()) {
+    srv.service(table);
+    table.poll(wallNs());
+    table.setWall(wallNs());
+    if (!dev.next(frames)) break;
+    if (!frames.empty()) {
+      const auto due = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(frames.front().t / speed));
+      while (std::chrono::steady_clock::now() < due) {
+        srv.service(table);
+        table.poll(wallNs());
+        std::this_thread::sleep_for(std::chrono::microseconds(300));
+      }
+    }
+    printLog();
+    if (deviceUp && table.dropDeviceLink() && !deviceDropped) {
+      deviceDropped = true;
+      deviceUp = false;
+      deviceDropWall = wallNs();
+      if (!sink.datagram) ::shutdown(sink.fd, SHUT_RDWR);
+      ::close(sink.fd);
+      std::fprintf(stderr, "simdevice: device link dropped (injected) at %.3f s\n", table.time());
+    }
+    if (deviceUp) {
+      try {
+        if (sink.datagram) {
+          for (const auto& f : frames) sink.write(f.bytes.data(), f.bytes.size());
+        } else {
+          buf.clear();
+          for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
+          sink.write(buf.data(), buf.size());
+        }
+      } catch (const InputError&) {
+        deviceUp = false;  // the receiver went away
+        deviceGoneWall = wallNs();
+        std::fprintf(stderr, "simdevice: the receiver went away at %.3f s\n", table.time());
+      }
+    }
+    frames.clear();
+    const std::int64_t now = wallNs();
+    // The end: the host gone from both links (or from the table's for 2 s after it had been there),
+    // or the simulated duration.
+    const bool tableGone = !srv.connected() && (srv.everConnected || srv.dropped) && srv.goneAt > 0;
+    if (maxSim > 0 && table.time() >= maxSim) end = "duration reached";
+    else if (!deviceUp && (tableGone || !srv.everConnected) && now - std::max(deviceGoneWall, deviceDropWall) > 300'000'000)
+      end = "the receiver is gone";
+    else if (tableGone && now - srv.goneAt > 2'000'000'000LL && (!srv.dropped || !deviceUp)) end = "the table's host is gone";
+  }
+  printLog();
+  if (deviceUp) {
+    if (!sink.datagram) ::shutdown(sink.fd, SHUT_WR);
+    ::close(sink.fd);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json rep = {{"to", sink.describe},
+                        {"scenario", sc.name},
+                        {"seed", deviceSeed},
+                        {"simulated_s", table.time()},
+                        {"wall_s", wall},
+                        {"speed", speed},
+                        {"end", end},
+                        {"injected", dev.injected().toJson()},
+                        {"truth", dev.truthJson()},
+                        {"table_listen", srv.describe},
+                        {"device_link", {{"dropped_wall_ns", deviceDropped ? nlohmann::json(deviceDropWall) : nlohmann::json(nullptr)},
+                                         {"receiver_gone_wall_ns", deviceGoneWall ? nlohmann::json(deviceGoneWall) : nlohmann::json(nullptr)}}},
+                        {"table", table.report()}};
+  if (a.has("--report")) jsonu::writeFileAtomic(a.get("--report"), rep.dump(2) + "\n");
+  std::printf("%s\n", rep.dump().c_str());
+  return 0;
+}
+
 int run(const std::vector<std::string>& args) {
   // The declared options (simdevice_options.h): kinds, shapes and ranges are checked here.
   const Args a = cli::argsFor(cli::simDeviceCommand(), args);
@@ -239,6 +483,9 @@ int run(const std::vector<std::string>& args) {
   const std::uint64_t deviceSeed = a.has("--seed") ? sc.seed : live::kDefaultDeviceSeed;
   const double speed = a.real("--speed", 0.0);
   std::signal(SIGPIPE, SIG_IGN);
+  if (a.has("--table-listen")) return runWithTable(a, sc, o, deviceSeed);
+  for (const char* opt : {"--table-fault", "--table-noise", "--table-watchdog", "--table-interlock-closed", "--duration"})
+    if (a.has(opt)) throw UsageError(std::string(opt) + " needs --table-listen URL");
   live::SimDevice dev(sc, deviceSeed, o);
   Sink sink = openSink(a.get("--to"));
   const auto t0 = std::chrono::steady_clock::now();

@@ -65,7 +65,20 @@ inline CommandSpec simDeviceCommand() {
                       "star lists, or STAR_ATTITUDE frames solved from the frame's stars (fewer than 2: none)",
                       "vectors"),
               realOpt("--star-time-offset", "MS", "ms", -10000, 10000, "0",
-                      "star times of validity read MS ms later than the stars were seen (IMU clock)")}};
+                      "star times of validity read MS ms later than the stars were seen (IMU clock)"),
+              textOpt("--table-listen", "URL",
+                      "also simulate the motion table (docs/table.md), serving its ACUTROL-style command language "
+                      "at tcp://HOST:PORT or serial://pty; the rig then follows the table, not the plan"),
+              textOpt("--table-fault", "KIND@WHEN[,...]",
+                      "table-run faults: interlock, refuse, drop, overshoot, device-link; WHEN = moveN (halfway "
+                      "through the table's N-th move) or SECONDS of simulation time"),
+              realOpt("--table-noise", "ARCSEC", "arcsec", 0, 3600, "0.2", "1-sigma noise of a table position reading"),
+              realOpt("--table-watchdog", "MS", "ms", 0, 60000, "500",
+                      "the table stops by itself after MS ms without a command or query (0 = no watchdog)"),
+              flagOpt("--table-interlock-closed",
+                      "the table's interlocks are closed at power-on (default: open, the operator closes them)"),
+              realOpt("--duration", "S", "s", 0, 1e7, "0",
+                      "with --table-listen: end after S s of simulation time (0 = once the host is gone)")}};
 }
 
 }  // namespace starcal::cli

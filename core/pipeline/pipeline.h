@@ -69,6 +69,8 @@ class Pipeline {
   /// The estimate now, with the truth when it is known for this time (else NaN).
   HistoryRow row() const;
   const RunRecorder& recorder() const { return rec_; }
+  /// Time of the last IMU sample fed, s (0 before the first).
+  double lastTime() const { return lastT_; }
   const Trajectory& trajectory() const { return traj_; }
   const EngineFeeder& feeder() const { return feeder_; }
   /// The last truth seen (TruthEvent, or the truth source's at the last row), none without truth.

@@ -86,6 +86,7 @@ LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(he
     obsMessages_ = std::make_unique<ObservabilityMessenger>(opt_.observabilityInterval, *log_);
     pipe_->addObserver(*obsMessages_);
   }
+  table_ = std::make_unique<table::TableTrack>(sc_.table ? *sc_.table : table::TableConfig::defaults());
 }
 
 LivePipeline::~LivePipeline() = default;
@@ -94,6 +95,10 @@ void LivePipeline::record(const std::string& path) { rec_ = std::make_unique<Rec
 
 void LivePipeline::apply(RecordKind kind, std::int64_t rx_ns, const std::uint8_t* p, std::size_t n) {
   if (rec_) rec_->append(kind, rx_ns, p, n);
+  if (kind == RecordKind::Table) {
+    table_->apply(p, n, rx_ns, *feeder_, dataTime(), log_.get());
+    return;
+  }
   Record r{kind, rx_ns, {}};
   if (n) r.bytes.assign(p, p + n);
   applyRecord(*session_, r);
@@ -102,6 +107,10 @@ void LivePipeline::apply(RecordKind kind, std::int64_t rx_ns, const std::uint8_t
 
 void LivePipeline::apply(const Record& r) {
   if (rec_) rec_->append(r.kind, r.rx_ns, r.bytes.data(), r.bytes.size());
+  if (r.kind == RecordKind::Table) {
+    table_->apply(r.bytes.data(), r.bytes.size(), r.rx_ns, *feeder_, dataTime(), log_.get());
+    return;
+  }
   applyRecord(*session_, r);
   pipe_->pump(*session_);
 }
@@ -177,6 +186,7 @@ json LivePipeline::summaryJson() const {
           : json{{"estimated", false}};
   j["attitude_updates"] = {{"used", r.counters.attitudesUsed}, {"rejected", r.counters.attitudesRejected}};
   j["identification"] = identifier() ? identifier()->toJson() : json(nullptr);
+  if (table_->active()) j["table"] = table_->toJson();
   return j;
 }
 
@@ -188,9 +198,27 @@ SessionEnd LivePipeline::end() const {
   e.planDuration = duration();
   if (session_->stopped())
     e.sourceStopReason = session_->stopReason().empty() ? std::string("stopped") : session_->stopReason();
+  // The table's stop: a fault stops the session (the source's reason), the operator's Stop is his.
+  if (e.sourceStopReason.empty() && table_->stopped()) {
+    if (table_->stoppedByOperator())
+      e.operatorStopReason = table_->stopCause();
+    else
+      e.sourceStopReason = "table: " + table_->stopCause();
+  } else if (e.sourceStopReason.empty() && table_->planStarted() && !table_->done()) {
+    e.sourceStopReason = "table: the recording ends while the table ran the plan (the receiver was killed?)";
+  }
   if (feeder_->aligned()) {
     const CalibrationEngine& eng = feeder_->engine();
     e.filter = SessionEnd::FilterState{e.result.endTime, eng.attitude(), eng.covariance()};
+  }
+  if (table_->active() && table_->latest()) {
+    std::vector<double> at;
+    for (const table::AxisReading& a : table_->latest()->axes) at.push_back(a.position);
+    try {
+      e.table = tableLimitsFor(table_->config(), at);
+    } catch (const InputError&) {
+      // no axis turns the IMU about a body axis where the table stands: the default table's suggestion
+    }
   }
   return e;
 }

@@ -25,6 +25,7 @@
 #include "receiver/recording.h"
 #include "run_result.h"
 #include "stars/star_reference.h"
+#include "table/table_track.h"
 
 namespace starcal::live {
 
@@ -114,6 +115,10 @@ class LivePipeline {
   const StateVec& sigma0() const { return feeder_->sigma0(); }
   /// Plan duration, s.
   double duration() const;
+  /// The latest IMU time of the session (engine time of the last sample fed), s; 0 before any.
+  double dataTime() const { return pipe_->lastTime(); }
+  /// The table's stream (RecordKind::Table): readings, executed-step checks, the stop.
+  const table::TableTrack& table() const { return *table_; }
 
   /// The estimate now, with the truth when the latest truth is for this time (else NaN).
   HistoryRow current() const;
@@ -139,6 +144,7 @@ class LivePipeline {
   std::unique_ptr<GuidanceObserver> guidance_;
   std::unique_ptr<ObservabilityMessenger> obsMessages_;
   std::unique_ptr<RecordingWriter> rec_;
+  std::unique_ptr<table::TableTrack> table_;
 };
 
 }  // namespace starcal::live

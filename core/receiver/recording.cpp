@@ -38,6 +38,7 @@ void applyRecord(LiveSession& s, const Record& r) {
     case RecordKind::Datagram: s.feedDatagram(r.bytes.data(), r.bytes.size(), r.rx_ns); break;
     case RecordKind::Tick: s.tick(r.rx_ns); break;
     case RecordKind::EndOfStream: s.endOfStream(r.rx_ns); break;
+    case RecordKind::Table: break;  // the pipeline's TableTrack takes it (LivePipeline::apply)
   }
 }
 
@@ -131,7 +132,7 @@ const char* RecordingReader::readAt(std::uint64_t off, Record& r, bool& cut) {
     return "cut short";
   }
   if (std::fseek(f_, static_cast<long>(off), SEEK_SET) != 0 || std::fread(head, 1, 16, f_) != 16) return "read failed";
-  if (head[0] < 1 || head[0] > 4 || head[1] || head[2] || head[3]) return "bad record head (unknown kind)";
+  if (head[0] < 1 || head[0] > 5 || head[1] || head[2] || head[3]) return "bad record head (unknown kind)";
   const std::uint32_t n = get32(head + 4);
   if (n > (1u << 24)) return "bad record head (length beyond 16 MiB)";
   if (off + 16 + n + 4 > size_) {
@@ -163,7 +164,7 @@ bool RecordingReader::next(Record& r) {
     return true;
   }
   // Corruption: scan on for the next offset whose head and CRC are good. The head test (kind
-  // 1..4, three zero bytes) passes random bytes about once in 2^26, so the CRC is rarely computed.
+  // 1..5, three zero bytes) passes random bytes about once in 2^26, so the CRC is rarely computed.
   Corruption c{records_ + 1, offset_, 0, why};
   std::vector<std::uint8_t> buf(1 << 16);
   std::uint64_t pos = offset_ + 1;
@@ -174,7 +175,7 @@ bool RecordingReader::next(Record& r) {
     if (got < 16) break;
     std::size_t i = 0;
     for (; i + 4 <= got; ++i) {
-      if (buf[i] < 1 || buf[i] > 4 || buf[i + 1] || buf[i + 2] || buf[i + 3]) continue;
+      if (buf[i] < 1 || buf[i] > 5 || buf[i + 1] || buf[i + 2] || buf[i + 3]) continue;
       bool c2 = false;
       if (!readAt(pos + i, r, c2)) {
         found = true;

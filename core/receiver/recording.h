@@ -8,7 +8,9 @@
 ///   H bytes of UTF-8 JSON (schema_version, scenario, seed, live options, link URL, ...),
 ///   then records: u8 kind, u8[3] zero, u32 length L, i64 rx_ns, L bytes, u32 CRC-32 (of the
 ///   16-byte record head and the L bytes).
-/// kind: 1 stream bytes, 2 one datagram, 3 tick (L = 0), 4 end of stream (L = 0).
+/// kind: 1 stream bytes, 2 one datagram, 3 tick (L = 0), 4 end of stream (L = 0), 5 the table's
+/// stream (readings, commands, events: table/table_record.h; the LiveSession ignores it, the
+/// LivePipeline's TableTrack takes it). Recordings without kind 5 read as before.
 /// A file cut anywhere (receiver killed) replays up to its last complete record (truncated()).
 /// A damaged record (bad head or CRC) in the middle is corruption: the reader names it (its
 /// index and byte offset), scans on for the next record whose head and CRC are good, and
@@ -22,7 +24,7 @@
 
 namespace starcal::live {
 
-enum class RecordKind : std::uint8_t { Stream = 1, Datagram = 2, Tick = 3, EndOfStream = 4 };
+enum class RecordKind : std::uint8_t { Stream = 1, Datagram = 2, Tick = 3, EndOfStream = 4, Table = 5 };
 
 struct Record {
   RecordKind kind = RecordKind::Stream;

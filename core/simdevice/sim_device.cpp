@@ -143,9 +143,31 @@ Scenario rigScenario(const Scenario& scIn, const RigOptions& rig, std::uint64_t 
   return sc;
 }
 
+namespace {
+
+/// The scenario the device simulates: the rig's; following a table, its plan is one sample's hold at
+/// the rig's initial attitude (the table's home), and the table's motion is appended to it.
+Scenario deviceScenario(const Scenario& sc, const SimDeviceOptions& o, std::uint64_t seed) {
+  if (!o.motion) return rigScenario(sc, o.rig, seed);
+  Scenario s = sc;
+  Plan p;
+  p.initialAttitude = sc.plan.initialAttitude;
+  Segment h;
+  h.type = SegmentType::Hold;
+  h.duration = 1.0 / sc.imu.rateHz;
+  h.label = "table";
+  p.segments = {h};
+  s.plan = p;
+  RigOptions r = o.rig;
+  r.jitterAngle = r.jitterStart = 0.0;  // the table moves the rig, not the plan
+  return rigScenario(s, r, seed);
+}
+
+}  // namespace
+
 SimDevice::SimDevice(const Scenario& scIn, std::uint64_t seed, SimDeviceOptions opt)
     : seed_(seed),
-      sim_(rigScenario(scIn, opt.rig, seed), seed),
+      sim_(deviceScenario(scIn, opt, seed), seed),
       opt_(opt),
       enc_(opt.sourceId, opt.imuClockPpm != 0.0 ? lk::time_base::kDevice : lk::time_base::kSimulation,
            lk::flag::kSimulated),
@@ -172,6 +194,10 @@ SimDevice::SimDevice(const Scenario& scIn, std::uint64_t seed, SimDeviceOptions 
     nextSync_ = sub == 0 ? 0.0 : static_cast<double>(1'000'000'000 - sub) * 1e-9;
   }
   duration_ = static_cast<double>(sim_.sampleCount()) * sim_.dt();
+  if (opt_.motion) {
+    duration_ = std::numeric_limits<double>::infinity();
+    opt_.motion->begin(sim_.trajectory().attitude(0.0), sim_.trajectory().duration());
+  }
   jumpAt_ = opt_.faults.clockJumpAt >= 0 ? opt_.faults.clockJumpAt : 0.5 * duration_;
   synthetic_ = sc.star.mode != StarMode::Catalog;
   batch_.sample_period_ns = static_cast<std::uint32_t>(std::llround(sim_.dt() * 1e9));
@@ -234,7 +260,7 @@ json SimDevice::truthJson() const {
           {"initial_q_n_m", json::array({q0.w(), q0.x(), q0.y(), q0.z()})},
           {"epoch_utc", sc.epochUtc},
           {"scenario", sc.toJson()},  // the true motion and errors, loadable by starcal-cli run --scenario
-          {"duration_s", duration_},
+          {"duration_s", opt_.motion ? sim_.time() : duration_},
           {"imu_clock_ppm", opt_.imuClockPpm},
           {"star_latency_s", opt_.starLatency},
           {"star_output", opt_.starOutput == StarOutput::Attitude ? "attitude" : "vectors"},
@@ -376,6 +402,16 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
   if (done_) return false;
   ImuSample s;
   while (true) {
+    if (opt_.motion) {
+      // The table's motion up to the end of the next sample.
+      const double dt = sim_.dt();
+      const double tEnd = static_cast<double>(std::llround(sim_.time() / dt) + 1) * dt;
+      if (sim_.trajectory().duration() < tEnd - 1e-9) {
+        motionBuf_.clear();
+        opt_.motion->advanceTo(tEnd, motionBuf_);
+        sim_.appendMotion(motionBuf_);
+      }
+    }
     if (!sim_.next(s)) {
       flushBatch(out);
       releaseStars(out, std::numeric_limits<double>::infinity());

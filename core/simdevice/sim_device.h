@@ -86,6 +86,18 @@ enum class StarOutput {
   Attitude,  ///< STAR_ATTITUDE: the attitude solved from the frame's stars (Wahba), with its covariance
 };
 
+/// Motion that the device follows instead of its plan (a simulated table, sim_table.h): before
+/// each IMU sample the device asks it for the motion up to the sample's end.
+class MotionFeed {
+ public:
+  virtual ~MotionFeed() = default;
+  /// Once, before the first sample: the true attitude with every axis at 0, and the time the
+  /// motion starts at (the device's first piece of motion ends there).
+  virtual void begin(const Mat3& C_home, double t0) = 0;
+  /// Appends the motion pieces from the end of the last call (or t0) to t.
+  virtual void advanceTo(double t, std::vector<MotionPiece>& out) = 0;
+};
+
 struct SimDeviceOptions {
   int batch = 10;  ///< IMU samples per frame (1..50)
   std::uint8_t sourceId = 1;
@@ -112,6 +124,10 @@ struct SimDeviceOptions {
   /// s: star times of validity (lists and attitudes) read this much later than the instant the
   /// stars were seen (star time minus IMU time; --star-time-offset).
   double starTimeOffset = 0.0;
+  /// Set: the rig follows this motion (a simulated table) instead of the scenario's plan, for as
+  /// long as next() is called; the plan's initial attitude (plus the rig's offset) is the table's
+  /// home. Not owned.
+  MotionFeed* motion = nullptr;
 };
 
 struct InjectedFaults {
@@ -143,6 +159,7 @@ class SimDevice {
   bool next(std::vector<OutFrame>& out);
   const InjectedFaults& injected() const { return inj_; }
   const Simulator& simulator() const { return sim_; }
+  /// The plan's length; infinite when following a MotionFeed.
   double duration() const { return duration_; }
   std::uint64_t seed() const { return seed_; }
   /// The device's truth for an operator to compare a receiver's result with: gyro and
@@ -194,6 +211,7 @@ class SimDevice {
   bool synthetic_ = false;
   double lastT_ = 0.0, lastTruthT_ = -1.0, nextTruth_ = 0.0, nextStatus_ = 0.0, nextInfo_ = 0.0;
   InjectedFaults inj_;
+  std::vector<MotionPiece> motionBuf_;
 };
 
 }  // namespace starcal::live
