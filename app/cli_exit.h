@@ -3,9 +3,11 @@
 /// @file cli_exit.h
 /// The one mapping from errors to exit codes of the command-line programs (starcal-cli,
 /// starcal-live, starcal-simdevice; README "Exit codes"): 0 success, 1 internal error, 2 usage
-/// error, 3 bad input, 4 live session stopped, 5 verdict FAIL (the last two are returned by the
+/// error, 3 bad input (also: an output that could not be written), 4 live session stopped, 5
+/// verdict FAIL, 130 interrupted by SIGINT, SIGTERM or SIGHUP (the last three are returned by the
 /// commands themselves). Messages are made printable: they may quote a path or a device string.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <utility>
@@ -13,6 +15,7 @@
 #include "cli_args.h"
 #include "error.h"
 #include "json_util.h"
+#include "output_file.h"
 
 namespace starcal::cli {
 
@@ -23,13 +26,27 @@ enum ExitCode : int {
   kExitBadInput = 3,
   kExitStopped = 4,
   kExitVerdictFail = 5,
+  kExitInterrupted = 130,  ///< SIGINT, SIGTERM or SIGHUP (128 + SIGINT, what a shell shows for Ctrl-C)
 };
+
+/// The disk-full test seam (core/output_file.h): STARCAL_TEST_WRITE_LIMIT=N[:TEXT] makes every
+/// output of the program (whose path contains TEXT) fail like a full disk once N bytes were
+/// written. For the tests only (docs/README.md).
+inline void applyTestWriteLimit() {
+  const char* v = std::getenv("STARCAL_TEST_WRITE_LIMIT");
+  if (!v || !*v) return;
+  const std::string s(v);
+  const auto colon = s.find(':');
+  io::failWritesAfter(std::atoll(s.substr(0, colon).c_str()),
+                      colon == std::string::npos ? std::string() : s.substr(colon + 1));
+}
 
 /// Runs body() and maps what it throws: UsageError -> 2 (the message, then usage), InputError
 /// -> 3, any other exception -> 1. prog names the program in the messages; print(text) writes
 /// them (whole lines).
 template <class Print, class F>
 int runMappedTo(Print&& print, const char* prog, const char* usage, F&& body) {
+  applyTestWriteLimit();
   try {
     return body();
   } catch (const HelpRequested& h) {

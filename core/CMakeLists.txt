@@ -8,6 +8,7 @@ add_library(starcal_core STATIC
   mechanization.cpp mechanization.h
   montecarlo.cpp montecarlo.h
   observability.cpp observability.h
+  output_file.cpp output_file.h
   error.h
   json_util.cpp json_util.h
   plan.cpp plan.h

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "output_file.h"
+
 namespace starcal::jsonu {
 
 std::string typeName(const json& j) { return j.type_name(); }
@@ -223,10 +225,18 @@ json readFile(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  // Read at most the limit (and one byte more to tell): a huge or endless file is refused, not held.
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes)
+      throw InputError(path + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
+                       " MiB, the limit of a scenario or plan file (docs/formats.md, \"Limits\")");
+  }
   if (in.bad()) throw InputError(path + ": read failed");
-  return parse(ss.str(), path);
+  return parse(text, path);
 }
 
 std::string brief(const json& j, std::size_t maxLen) {
@@ -296,19 +306,6 @@ std::string printable(const std::string& s, std::size_t maxLen) {
   return out;
 }
 
-void writeFileAtomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp~";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw InputError(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot replace file (rename failed)");
-  }
-}
+void writeFileAtomic(const std::string& path, const std::string& text) { io::writeFileAtomic(path, text); }
 
 }  // namespace starcal::jsonu

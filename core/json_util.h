@@ -38,7 +38,10 @@ inline constexpr int kMaxDepth = 64;
 /// Parses text as JSON, refusing nesting deeper than kMaxDepth, duplicate keys and numbers
 /// beyond double range; every error is an InputError naming where (a file name), line and column.
 json parse(const std::string& text, const std::string& where);
-/// Reads and parses a JSON file (parse()); errors name the file, line and column.
+/// Largest JSON file readFile() reads (a scenario with a plan of Plan::kMaxSegments is about 1 MiB).
+inline constexpr std::size_t kMaxFileBytes = std::size_t(16) << 20;
+/// Reads and parses a JSON file (parse()); errors name the file, line and column. Refuses a file
+/// larger than kMaxFileBytes (naming it) without holding more than that.
 json readFile(const std::string& path);
 /// A short, printable description of a value for an error message: at most maxLen characters,
 /// nested values summarised (never a recursive dump of untrusted input).
@@ -46,7 +49,8 @@ std::string brief(const json& j, std::size_t maxLen = 40);
 /// Text from outside (a device, a path) made safe for a terminal and for JSON: valid UTF-8 is
 /// kept, control characters and invalid bytes become \xNN, at most maxLen bytes.
 std::string printable(const std::string& s, std::size_t maxLen = 256);
-/// Writes atomically (temporary file, then rename).
+/// Writes atomically (temporary file, then rename); a device or FIFO in place, a symlink's target
+/// replaced, never the link (io::writeFileAtomic, output_file.h).
 void writeFileAtomic(const std::string& path, const std::string& text);
 
 }  // namespace starcal::jsonu

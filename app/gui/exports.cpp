@@ -5,6 +5,7 @@
 
 #include <qcustomplot.h>
 #include <QAbstractTextDocumentLayout>
+#include <QBuffer>
 #include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
@@ -16,6 +17,8 @@
 #include <QSaveFile>
 #include <QTextDocument>
 
+#include "error.h"
+#include "output_file.h"
 #include "planmodel.h"
 #include "plotstyle.h"
 #include "states.h"
@@ -24,9 +27,12 @@
 namespace starcal::gui {
 
 bool saveFileAtomic(const QString& path, const QByteArray& data, QString* error) {
-  QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly) || f.write(data) != data.size() || !f.commit()) {
-    if (error) *error = QObject::tr("%1: %2").arg(path, f.errorString());
+  // The core's writer (core/output_file.h): every write checked, a device or FIFO written in
+  // place, a symlink's target replaced, never the link, the old file kept on any failure.
+  try {
+    io::writeFileAtomic(QFile::encodeName(path).toStdString(), data.toStdString());
+  } catch (const InputError& e) {
+    if (error) *error = QString::fromLocal8Bit(e.what());
     return false;
   }
   return true;
@@ -376,10 +382,12 @@ void drawPaged(QPainter& p, QPdfWriter& pdf, QTextDocument& doc, const QRectF& p
 }  // namespace
 
 bool writeReportPdf(const QString& path, const ReportInput& in, QString* error) {
-  // QPdfWriter writes straight to the path; write to a temporary then rename (atomic).
-  const QString tmp = path + QStringLiteral(".part");
+  // Rendered into memory, then written by the checked atomic writer (saveFileAtomic): a full
+  // disk or a device path never leaves a truncated PDF behind a "saved".
+  QBuffer out;
+  out.open(QIODevice::WriteOnly);
   {
-    QPdfWriter pdf(tmp);
+    QPdfWriter pdf(&out);
     pdf.setPageSize(QPageSize(QPageSize::A4));
     pdf.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
     pdf.setResolution(300);
@@ -426,13 +434,11 @@ bool writeReportPdf(const QString& path, const ReportInput& in, QString* error) 
     drawPaged(p, pdf, details, page, true);
     p.end();
   }
-  if (QFileInfo(tmp).size() == 0 ||
-      std::rename(QFile::encodeName(tmp).constData(), QFile::encodeName(path).constData()) != 0) {
-    QFile::remove(tmp);
+  if (out.data().isEmpty()) {
     if (error) *error = QObject::tr("%1: could not write the report").arg(path);
     return false;
   }
-  return true;
+  return saveFileAtomic(path, out.data(), error);
 }
 
 }  // namespace starcal::gui

@@ -11,6 +11,7 @@
 
 #include <qcustomplot.h>
 #include <QApplication>
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QDockWidget>
@@ -22,6 +23,7 @@
 #include <QTimer>
 
 #include "../cli_exit.h"  // the exit codes of every StarCal program (README "Exit codes")
+#include "exports.h"
 #include "i18n.h"
 #include "livepanels.h"
 #include "mainwindow.h"
@@ -61,14 +63,27 @@ void replotAll(MainWindow& w) {
 bool saveShot(QWidget* w, const QString& path) {
   const QString dir = QFileInfo(path).absolutePath();
   QDir().mkpath(dir);
-  const bool ok = w->grab().save(path);
-  std::fprintf(stderr, "starcal: %s %s\n", ok ? "saved" : "could not save", qPrintable(path));
+  // Encoded in memory (the format from the suffix, PNG without one), then written by the checked
+  // atomic writer: a full disk or a device path is said, never a truncated image behind "saved".
+  QByteArray png;
+  QBuffer buf(&png);
+  buf.open(QIODevice::WriteOnly);
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  QString err;
+  bool ok = w->grab().save(&buf, suffix.isEmpty() ? "PNG" : suffix.toLatin1().constData());
+  if (!ok) err = QStringLiteral("%1: cannot encode the image as \"%2\"").arg(path, suffix);
+  ok = ok && saveFileAtomic(path, png, &err);
+  if (ok)
+    std::fprintf(stderr, "starcal: saved %s\n", qPrintable(path));
+  else
+    std::fprintf(stderr, "starcal: could not save %s: %s\n", qPrintable(path), qPrintable(err));
   return ok;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  starcal::cli::applyTestWriteLimit();  // the disk-full test seam (core/output_file.h)
   const bool headless = noDisplay(argc, argv);
   if (headless) qputenv("QT_QPA_PLATFORM", "offscreen");
   QApplication app(argc, argv);
@@ -233,7 +248,7 @@ int main(int argc, char** argv) {
       wait->stop();
       delete started;
       replotAll(w);
-      if (!shotPath.isEmpty() && !saveShot(&w, shotPath)) exitCode = kExitInternal;
+      if (!shotPath.isEmpty() && !saveShot(&w, shotPath)) exitCode = kExitBadInput;
       if (!shotPath.isEmpty() && cl.isSet(allTabs)) {
         const QFileInfo fi(shotPath);
         for (int t = 1; t < w.tabs()->count(); ++t) {
@@ -242,32 +257,32 @@ int main(int argc, char** argv) {
           replotAll(w);
           const QString p =
               fi.dir().filePath(QStringLiteral("%1-tab%2.%3").arg(fi.completeBaseName()).arg(t + 1).arg(fi.suffix()));
-          if (!saveShot(&w, p)) exitCode = kExitInternal;
+          if (!saveShot(&w, p)) exitCode = kExitBadInput;
         }
         w.tabs()->setCurrentIndex(0);
       }
       if (cl.isSet(planShot)) {
         w.planEditor()->resize(1100, 560);
-        if (!saveShot(w.planEditor(), cl.value(planShot))) exitCode = kExitInternal;
+        if (!saveShot(w.planEditor(), cl.value(planShot))) exitCode = kExitBadInput;
       }
       if (cl.isSet(formShot)) {
         // The form's contents at their full height, as if the dock were tall enough.
         QWidget* inner = w.scenarioForm()->findChild<QScrollArea*>()->widget();
         const QSize keep = inner->size();
         inner->resize(std::max(keep.width(), 460), inner->sizeHint().height());
-        if (!saveShot(inner, cl.value(formShot))) exitCode = kExitInternal;
+        if (!saveShot(inner, cl.value(formShot))) exitCode = kExitBadInput;
         inner->resize(keep);
       }
       if (cl.isSet(csvOpt) && !w.exportTimeseries(cl.value(csvOpt), &err)) {
         std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
-        exitCode = kExitInternal;
+        exitCode = kExitBadInput;
       }
       if (cl.isSet(reportOpt)) {
         if (w.exportReport(cl.value(reportOpt), &err))
           std::fprintf(stderr, "starcal: saved %s\n", qPrintable(cl.value(reportOpt)));
         else {
           std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
-          exitCode = kExitInternal;
+          exitCode = kExitBadInput;
         }
       }
       if (cl.isSet(mcShot)) {
@@ -277,7 +292,7 @@ int main(int argc, char** argv) {
         QObject::connect(mc, &MonteCarloWindow::finished, &w, [&, mc] {
           QTimer::singleShot(200, &w, [&, mc] {
             mc->histogram()->replot(QCustomPlot::rpImmediateRefresh);
-            if (!saveShot(mc, cl.value(mcShot))) exitCode = kExitInternal;
+            if (!saveShot(mc, cl.value(mcShot))) exitCode = kExitBadInput;
             if (quitAfter) QApplication::exit(exitCode);
           });
         });
@@ -311,13 +326,13 @@ int main(int argc, char** argv) {
         // A moment for the snapshot that follows this batch and the throttled labels to land.
         QTimer::singleShot(400, &w, [&] {
           replotAll(w);
-          if (!saveShot(&w, cl.value(midShot))) exitCode = kExitInternal;
+          if (!saveShot(&w, cl.value(midShot))) exitCode = kExitBadInput;
           if (w.sourceSelector()->source() == SourceSelector::Source::Simulation) return;
           w.liveDocks().value(2)->raise();  // Link health
           QCoreApplication::processEvents();
           const QFileInfo fi(cl.value(midShot));
           if (!saveShot(&w, fi.dir().filePath(fi.completeBaseName() + QStringLiteral("-health.") + fi.suffix())))
-            exitCode = kExitInternal;
+            exitCode = kExitBadInput;
           w.liveDocks().value(1)->raise();  // Procedure
         });
       };
