@@ -23,6 +23,7 @@ QString LiveLinkRun::open() {
         gotData_ = true;
         if (onProcessed) onProcessed();
         if (pipe_.session().stopped()) end("session stopped");
+        if (pipe_.recordingStopped()) end("recording failed");
       },
       [this, alive = alive_](const QString& why) {
         if (*alive && !ended_) end(why.toStdString());
@@ -45,6 +46,7 @@ QString LiveLinkRun::open() {
     if (ended_) return;
     const qint64 now = monotonicNs();
     if (pipe_.tick(now) && onProcessed) onProcessed();
+    if (pipe_.recordingStopped()) return end("recording failed");
     if (stopRequested) {
       const std::string why = stopRequested();
       if (!why.empty()) return end(why);
@@ -58,7 +60,10 @@ QString LiveLinkRun::open() {
   tick_->start();
   flush_ = std::make_unique<QTimer>();
   flush_->setInterval(opt_.recordFlushMs);
-  QObject::connect(flush_.get(), &QTimer::timeout, [this] { pipe_.flushRecording(); });
+  QObject::connect(flush_.get(), &QTimer::timeout, [this] {
+    pipe_.flushRecording();
+    if (!ended_ && pipe_.recordingStopped()) end("recording failed");
+  });
   flush_->start();
   return {};
 }

@@ -2,8 +2,9 @@
 #pragma once
 /// @file live_link.h
 /// LiveLinkRun: a LinkReceiver feeding a core LivePipeline, with the end conditions of a live
-/// session (docs/live.md, section 5): the link closing, the session stopping, no data for the
-/// idle time, a wall-clock duration, or a stop request polled every tick. It also ticks the
+/// session (docs/live.md, section 5): the link closing, the session stopping, its recording
+/// failing (LivePipeline::recordingStopped), no data for the idle time, a wall-clock duration, or
+/// a stop request polled every tick. It also ticks the
 /// session's reorder window (10 ms), flushes the recording (500 ms) and measures the chunk
 /// latency. `starcal-cli live` and the workbench's SessionController both run sessions through it.
 /// Must live on a thread with a Qt event loop (the transports need one).

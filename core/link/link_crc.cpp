@@ -57,6 +57,44 @@ std::uint32_t crc32Ieee(const std::uint8_t* data, std::size_t n, std::uint32_t c
   return ~crc;
 }
 
+namespace {
+// GF(2) polynomials mod P in the reflected layout of the CRC register: bit 31 holds x^0, bit 0
+// x^31. Processing one zero bit multiplies the register by x: a right shift, reduced by P.
+std::uint32_t timesX(std::uint32_t v) { return (v >> 1) ^ ((v & 1u) ? 0xEDB88320u : 0u); }
+std::uint32_t gfMul(std::uint32_t a, std::uint32_t b) {
+  std::uint32_t r = 0;
+  for (int k = 0; k < 32 && a; ++k) {
+    if (a & (0x80000000u >> k)) {
+      r ^= b;
+      a &= ~(0x80000000u >> k);
+    }
+    b = timesX(b);
+  }
+  return r;
+}
+// x^(8 * 2^j) mod P for j = 0..63: squaring the previous one.
+struct ZeroBytePowers {
+  std::array<std::uint32_t, 64> p{};
+  ZeroBytePowers() {
+    std::uint32_t x8 = 0x80000000u;  // x^0
+    for (int k = 0; k < 8; ++k) x8 = timesX(x8);
+    p[0] = x8;
+    for (int j = 1; j < 64; ++j) p[j] = gfMul(p[j - 1], p[j - 1]);
+  }
+};
+}  // namespace
+
+std::uint32_t crc32Combine(std::uint32_t crcA, std::uint32_t crcB, std::uint64_t lenB) {
+  // The register after A, run through the lenB bytes of B, is Z(~crcA) ^ raw(B) with Z = times
+  // x^(8 lenB) and raw(B) the register B gives from 0; crcB = ~(Z(~0) ^ raw(B)). Eliminating
+  // raw(B): CRC(A B) = Z(~crcA) ^ Z(~0) ^ crcB = Z(crcA) ^ crcB (Z is linear).
+  static const ZeroBytePowers pw;
+  std::uint32_t z = 0x80000000u;  // x^0
+  for (int j = 0; lenB; ++j, lenB >>= 1)
+    if (lenB & 1u) z = gfMul(z, pw.p[static_cast<std::size_t>(j)]);
+  return gfMul(z, crcA) ^ crcB;
+}
+
 std::uint16_t crc16CcittFalseBitwise(const std::uint8_t* data, std::size_t n) {
   std::uint16_t crc = 0xFFFF;
   for (std::size_t i = 0; i < n; ++i) {

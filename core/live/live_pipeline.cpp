@@ -115,6 +115,13 @@ json LivePipeline::header(const Scenario& sc, const LiveOptions& lo, const std::
 
 LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(header), opt_(std::move(opt)) {
   jsonu::object(header, "recording header");
+  // A key no writer puts there, or another format, is not this program's recording.
+  jsonu::onlyKeys(header, {"schema_version", "format", "scenario", "live_options", "listen", "seed", "import"},
+                  "recording header");
+  if (header.contains("format") && header["format"] != "starcal-live-recording")
+    jsonu::fail("recording header.format", "\"starcal-live-recording\"", &header["format"]);
+  if (header.contains("schema_version") && header["schema_version"] != 1)
+    jsonu::fail("recording header.schema_version", "1", &header["schema_version"]);
   if (!jsonu::has(header, "scenario"))
     throw InputError("recording header.scenario: expected the scenario object (field is missing)");
   const Scenario sc = Scenario::fromJson(header.at("scenario"), "recording.scenario");
@@ -136,12 +143,30 @@ LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(he
 
 LivePipeline::~LivePipeline() = default;
 
-void LivePipeline::record(const std::string& path) { rec_ = std::make_unique<RecordingWriter>(path, header_); }
+void LivePipeline::record(const std::string& path) {
+  rec_ = std::make_unique<RecordingWriter>(path, header_);
+  checkRecording();
+}
+
+void LivePipeline::discardRecording() {
+  if (rec_) rec_->removeFile();
+}
+
+std::string LivePipeline::recordingError() const { return rec_ ? rec_->error() : std::string(); }
+
+void LivePipeline::checkRecording() {
+  if (rec_ && rec_->failed() && !opt_.continueWithoutRecording) recordingStopped_ = true;
+}
 
 void LivePipeline::drain() { live::drain(*session_, *sink_); }
 
 void LivePipeline::apply(RecordKind kind, std::int64_t rx_ns, const std::uint8_t* p, std::size_t n) {
-  if (rec_) rec_->append(kind, rx_ns, p, n);
+  if (recordingStopped_) return;  // the session ended where its recording failed
+  if (rec_) {
+    rec_->append(kind, rx_ns, p, n);
+    checkRecording();
+    if (recordingStopped_) return;
+  }
   Record r{kind, rx_ns, {}};
   if (n) r.bytes.assign(p, p + n);
   applyRecord(*session_, r);
@@ -149,14 +174,23 @@ void LivePipeline::apply(RecordKind kind, std::int64_t rx_ns, const std::uint8_t
 }
 
 void LivePipeline::apply(const Record& r) {
-  if (rec_) rec_->append(r.kind, r.rx_ns, r.bytes.data(), r.bytes.size());
+  if (recordingStopped_) return;
+  if (rec_) {
+    rec_->append(r.kind, r.rx_ns, r.bytes.data(), r.bytes.size());
+    checkRecording();
+    if (recordingStopped_) return;
+  }
   applyRecord(*session_, r);
   drain();
 }
 
 bool LivePipeline::tick(std::int64_t now_ns) {
-  if (!session_->holding()) return false;
-  if (rec_) rec_->append(RecordKind::Tick, now_ns, nullptr, 0);
+  if (!session_->holding() || recordingStopped_) return false;
+  if (rec_) {
+    rec_->append(RecordKind::Tick, now_ns, nullptr, 0);
+    checkRecording();
+    if (recordingStopped_) return false;
+  }
   session_->tick(now_ns);
   drain();
   return true;
@@ -166,11 +200,17 @@ void LivePipeline::finish() {
   session_->finish();
   drain();
   sink_->flush();
-  if (rec_) rec_->flush();
+  if (rec_) {
+    rec_->close();
+    checkRecording();
+  }
 }
 
 void LivePipeline::flushRecording() {
-  if (rec_) rec_->flush();
+  if (rec_) {
+    rec_->flush();
+    checkRecording();
+  }
 }
 
 double LivePipeline::duration() const { return sink_->traj_.duration(); }

@@ -33,6 +33,10 @@ struct PipelineOptions {
   std::function<void(const HistoryRow&)> onRow;
   std::function<void(const InnovationRow&)> onInnovation;
   FeederOptions feeder;  ///< its onStarUpdate is taken by the pipeline
+  /// When a write of the recording fails (a full disk): false (the default) stops the session
+  /// there (recordingStopped(), nothing more is applied); true goes on calibrating without the
+  /// recording (the operator asked for it: `live --continue-without-recording`).
+  bool continueWithoutRecording = false;
 };
 
 /// Chunk latency (arrival to the end of its processing) in 0.01 ms bins up to 100 ms.
@@ -67,6 +71,14 @@ class LivePipeline {
 
   /// Records every chunk applied from now on into a new file (InputError when it exists).
   void record(const std::string& path);
+  /// The recording's failure ("FILE: recording write failed (...) after K bytes were kept"), ""
+  /// while it is well or when there is none.
+  std::string recordingError() const;
+  /// The recording failed and the session stopped there (continueWithoutRecording false).
+  bool recordingStopped() const { return recordingStopped_; }
+  /// Removes the recording file it created (a derived file whose writing failed: `calibrate
+  /// --out`, whose logs remain); nothing more is recorded.
+  void discardRecording();
   /// A chunk as received (or as read back from a recording): recorded when recording, handed
   /// to the session (applyRecord), and the events drained into the feeder.
   void apply(RecordKind kind, std::int64_t rx_ns, const std::uint8_t* p, std::size_t n);
@@ -74,7 +86,7 @@ class LivePipeline {
   /// Time passes without data. When the session holds frames for reordering, records a Tick
   /// and applies it; returns whether it did.
   bool tick(std::int64_t now_ns);
-  /// End of the session: releases what is held, drains, flushes the recording.
+  /// End of the session: releases what is held, drains, closes the recording (its end record).
   void finish();
   void flushRecording();
 
@@ -108,6 +120,9 @@ class LivePipeline {
   std::unique_ptr<EngineFeeder> feeder_;
   std::unique_ptr<Sink> sink_;
   std::unique_ptr<RecordingWriter> rec_;
+  bool recordingStopped_ = false;
+  /// After a write of the recording: on a failure, stops the session unless told to go on.
+  void checkRecording();
 };
 
 }  // namespace starcal::live
