@@ -25,6 +25,9 @@ struct LiveCounters {
   std::uint64_t imu_gaps_bridged = 0;
   std::uint64_t imu_samples_bridged = 0;
   std::uint64_t imu_device_faults = 0;  ///< samples with status bits set
+  /// Of them, samples flagged GYRO_FAULT, ACCEL_FAULT, GYRO_SATURATED or ACCEL_SATURATED: a value the
+  /// sensor says is wrong (the verdict warns, and FAILs above 0.1 %: imu_samples_faulty).
+  std::uint64_t imu_samples_faulty = 0;
   std::uint64_t time_base_splits = 0;   ///< all streams
   std::uint64_t star_frames = 0;        ///< star lists received
   std::uint64_t star_frames_used = 0;   ///< passed to the engine
@@ -55,6 +58,11 @@ struct LiveCounters {
       0;  ///< STAR_ATTITUDE frames received (protocol 1.1); the used ones count in star_frames_used
   std::uint64_t attitude_invalid = 0;  ///< not used: quaternion not unit, covariance not finite and positive definite
   std::uint64_t attitude_no_reference = 0;  ///< not used: a reference frame the sky reference does not know
+  /// Not used: a covariance axis outside [kMinMeasurementSigma, kMaxMeasurementSigma] (live_session.h).
+  std::uint64_t attitude_cov_out_of_range = 0;
+  /// Stars not used: sigma_rad neither 0 (unknown) nor within [kMinMeasurementSigma, kMaxMeasurementSigma]
+  /// (also counted in stars_rejected).
+  std::uint64_t star_sigma_out_of_range = 0;
 };
 
 /// {"decoder": {...}, "streams": [...], "totals": {...}, "session": {...}} of LiveSession::linkJson:

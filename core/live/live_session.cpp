@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "error.h"
@@ -15,6 +16,15 @@ namespace starcal::live {
 
 using nlohmann::json;
 namespace lk = starcal::link;
+
+bool attitudeCovarianceInRange(const Mat3& cov) {
+  if (!cov.allFinite()) return false;
+  const Eigen::SelfAdjointEigenSolver<Mat3> es(cov, Eigen::EigenvaluesOnly);
+  if (es.info() != Eigen::Success) return false;
+  const Vec3 ev = es.eigenvalues();
+  return ev.minCoeff() >= kMinMeasurementSigma * kMinMeasurementSigma &&
+         ev.maxCoeff() <= kMaxMeasurementSigma * kMaxMeasurementSigma;
+}
 
 LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs)
     : opt_(opt),
@@ -117,14 +127,17 @@ std::string LiveSession::screen(lk::Frame& f) {
   } else if (auto* l = std::get_if<lk::StarList>(&f.message)) {
     auto bad = [&](const lk::StarObs& o) {
       const double n = o.u_s.norm();
-      return !finite(o.u_s) || !(n > 0.5 && n < 1.5) || !std::isfinite(o.sigma_rad) || o.sigma_rad < 0 ||
-             o.sigma_rad > 0.1f;
+      const float sg = o.sigma_rad;  // compared as sent (0.1f is 0.1 rad)
+      const bool sigmaOk = sg == 0.0f || (sg >= static_cast<float>(kMinMeasurementSigma) &&
+                                          sg <= static_cast<float>(kMaxMeasurementSigma));
+      if (!sigmaOk) ++c_.star_sigma_out_of_range;
+      return !finite(o.u_s) || !(n > 0.5 && n < 1.5) || !sigmaOk;
     };
     const std::size_t n0 = l->stars.size();
     l->stars.erase(std::remove_if(l->stars.begin(), l->stars.end(), bad), l->stars.end());
     dropped = n0 - l->stars.size();
     c_.stars_rejected += dropped;
-    what = "stars (direction not a unit vector, or sigma not in [0, 0.1] rad): not used";
+    what = "stars (direction not a unit vector, or sigma neither 0 nor in [1e-8, 0.1] rad): not used";
   } else if (auto* d = std::get_if<lk::StarDefine>(&f.message)) {
     const std::size_t n0 = d->stars.size();
     d->stars.erase(std::remove_if(d->stars.begin(), d->stars.end(),
@@ -395,6 +408,17 @@ void LiveSession::emitStars(const StarQueue::Stars& p) {
             "attitude frame " + std::to_string(a.frame_counter) +
                 ": the quaternion is not of unit norm or the covariance is not finite and positive definite: not used "
                 "(further ones are only counted: attitude_invalid)");
+      return;
+    }
+    if (!attitudeCovarianceInRange(cov)) {
+      if (c_.attitude_cov_out_of_range++ == 0) {
+        char buf[320];
+        std::snprintf(buf, sizeof buf,
+                      "attitude frame %u: a covariance axis outside [%.3g, %.3g] rad (1-sigma; largest variance "
+                      "%.3g rad2): not used (further ones are only counted: attitude_cov_out_of_range)",
+                      a.frame_counter, kMinMeasurementSigma, kMaxMeasurementSigma, cov.diagonal().maxCoeff());
+        status(StatusEvent::Severity::Warning, "attitude_cov_out_of_range", buf);
+      }
       return;
     }
     const std::optional<Mat3> C_n_c = refs_ ? refs_->celestialToN(a.frame, FrameTime{f.t, tai}) : std::nullopt;

@@ -54,6 +54,19 @@
 
 namespace starcal::live {
 
+/// The range of a measurement's 1-sigma that a device may send (docs/live.md, "What the receiver
+/// refuses"): a star vector's sigma_rad (0 = unknown, the fallback) and every axis of a
+/// STAR_ATTITUDE covariance (each eigenvalue in [kMinMeasurementSigma^2, kMaxMeasurementSigma^2]).
+/// Inside it the filter stays well conditioned: a measurement is neither taken as exact (below
+/// 2 mas, 50 times finer than the best tracker) nor so loose that its variance overflows the
+/// update (1e308 was finite and positive definite, and made 9 of 15 estimates null). Outside it,
+/// the star or the attitude frame is not used and is counted (star_sigma_out_of_range,
+/// attitude_cov_out_of_range).
+inline constexpr double kMinMeasurementSigma = 1e-8;  ///< rad, 2 mas
+inline constexpr double kMaxMeasurementSigma = 0.1;   ///< rad, 5.7 deg
+/// Whether an attitude covariance (rad^2, symmetric) has every eigenvalue within the range above.
+bool attitudeCovarianceInRange(const Mat3& cov);
+
 class LiveSession : public DataSource {
  public:
   LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs);
