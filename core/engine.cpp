@@ -134,6 +134,7 @@ UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sig
       offset_ ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
   if (info.accepted) {
     ++counters_.velocityUpdates;
+    counters_.velocityNisSum += info.nis;
     feedback();
   }
   return info;

@@ -79,6 +79,7 @@ struct EngineCounters {
   std::uint64_t starsUsed = 0;
   std::uint64_t starsRejected = 0;  ///< by innovation gating
   std::uint64_t velocityUpdates = 0;
+  double velocityNisSum = 0.0;  ///< sum of the NIS of the velocity updates (3 dof each): the verdict's test
   std::uint64_t propagations = 0;
   std::uint64_t attitudesUsed = 0;      ///< attitude measurements (STAR_ATTITUDE) accepted
   std::uint64_t attitudesRejected = 0;  ///< ... rejected by innovation gating

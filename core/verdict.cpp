@@ -199,6 +199,14 @@ double ImuClockRate::biasBound() const {
 void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link) {
   using nlohmann::json;
   if (!link.is_object()) return;
+  if (link.contains("session") && link["session"].is_object()) {
+    const json& ss = link["session"];
+    if (ss.contains("imu_samples") && ss["imu_samples"].is_number_unsigned() && ss.contains("imu_samples_faulty") &&
+        ss["imu_samples_faulty"].is_number_unsigned()) {
+      opt.imuSamples = ss["imu_samples"].get<std::uint64_t>();
+      opt.imuSamplesFaulty = ss["imu_samples_faulty"].get<std::uint64_t>();
+    }
+  }
   const json* ts = link.contains("time_sync") && link["time_sync"].is_object() ? &link["time_sync"] : nullptr;
   const json* src = ts && ts->contains("sources") && (*ts)["sources"].is_array() ? &(*ts)["sources"] : nullptr;
   if (!src) return;
@@ -327,6 +335,60 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
         {},
         Args{u(st.longestRejectedRun()), u(st.longestRejectedRunFrames()), fmt("%.1f", st.longestRejectedRunStart()),
              u(th.maxRejectedRunFrames)});
+
+  // The zero-velocity updates, judged as the stars are: their NIS sum over N updates of 3 dof is
+  // chi-square with 3N dof for a consistent filter (no gate). Too large FAILs: the velocity
+  // residuals are larger than the model allows (an accelerometer scale error the bias cannot
+  // absorb, a moving base, a wrong gravity or site). Too small is only said: the reference is
+  // exact on a static base and zero_velocity.sigma_m_s is an upper bound, so a live session has
+  // a small NIS by design (docs/verdict.md).
+  const std::uint64_t nv = r.counters.velocityUpdates;
+  if (nv > 0 && nv < th.minNisUpdates) {
+    add("velocity_nis_not_tested", S::Info,
+        fmt("%llu zero-velocity updates: too few for a NIS test (at least %llu)", static_cast<unsigned long long>(nv),
+            static_cast<unsigned long long>(th.minNisUpdates)),
+        {}, Args{u(nv), u(th.minNisUpdates)});
+  } else if (nv > 0) {
+    const double k = 3.0 * static_cast<double>(nv), sum = r.counters.velocityNisSum;
+    const double lo = chi2Quantile(0.5 * (1.0 - th.nisProbability), k),
+                 hi = chi2Quantile(1.0 - 0.5 * (1.0 - th.nisProbability), k);
+    const std::string msg =
+        fmt("zero-velocity NIS mean %.3f per degree of freedom over %llu updates, %.0f %% interval [%.3f, %.3f]",
+            sum / k, static_cast<unsigned long long>(nv), 100.0 * th.nisProbability, lo / k, hi / k);
+    const Args a{fmt("%.3f", sum / k), u(nv), fmt("%.0f", 100.0 * th.nisProbability), fmt("%.3f", lo / k),
+                 fmt("%.3f", hi / k)};
+    if (!(sum <= hi))  // NaN too: a poisoned velocity update is never consistent
+      add("velocity_nis_too_large", S::Fail,
+          msg +
+              ": the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, "
+              "a moving base, or zero_velocity.sigma_m_s too small)",
+          {}, a);
+    else if (sum < lo)
+      add("velocity_nis_small", S::Info,
+          msg +
+              ": smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static "
+              "base)",
+          {}, a);
+    else
+      add("velocity_nis_consistent", S::Info, msg, {}, a);
+  }
+
+  // IMU samples the sensor itself flagged wrong (GYRO_FAULT, ACCEL_FAULT, saturated): they were
+  // integrated like the others, so any is a warning, and more than th.imuFaultFailShare a FAIL.
+  if (opt.imuSamplesFaulty > 0) {
+    const double share = static_cast<double>(opt.imuSamplesFaulty) /
+                         static_cast<double>(std::max<std::uint64_t>(opt.imuSamples, opt.imuSamplesFaulty));
+    const bool fail = share > th.imuFaultFailShare;
+    add("imu_samples_faulty", fail ? S::Fail : S::Warning,
+        fmt("%llu of %llu IMU samples (%.3g %%) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor were used",
+            static_cast<unsigned long long>(opt.imuSamplesFaulty), static_cast<unsigned long long>(opt.imuSamples),
+            100.0 * share) +
+            (fail ? fmt(": more than %.3g %%, the estimate cannot be trusted", 100.0 * th.imuFaultFailShare)
+                  : std::string()),
+        {},
+        Args{u(opt.imuSamplesFaulty), u(opt.imuSamples), fmt("%.3g", 100.0 * share),
+             fmt("%.3g", 100.0 * th.imuFaultFailShare), fail ? "fail" : "warning"});
+  }
 
   // Targets, or the default observability rule.
   std::optional<StateVec> sigma0 = opt.sigma0;

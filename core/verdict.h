@@ -140,6 +140,8 @@ struct VerdictThresholds {
   /// common crystal's tolerance); Warning when it could move nabla by imuClockWarnSigma.
   double imuClockAssumedPpm = 20.0;
   double planEndTolerance = 1.0;  ///< s: a run ending earlier than the plan is incomplete
+  /// IMU samples the sensor flagged wrong (imu_samples_faulty): Warning from the first, FAIL above this share.
+  double imuFaultFailShare = 0.001;
 };
 
 struct VerdictOptions {
@@ -161,12 +163,15 @@ struct VerdictOptions {
   /// uncertainty U = 2 sigma (k = 2) must be at most this, else INCONCLUSIVE (tolerance_not_met).
   /// 0 = not judged.
   double alphaTolerance = 0.0;
+  /// IMU samples received and, of them, those flagged GYRO_FAULT, ACCEL_FAULT or saturated (live
+  /// links: link.session.imu_samples, imu_samples_faulty); 0 = not known.
+  std::uint64_t imuSamples = 0, imuSamplesFaulty = 0;
   VerdictThresholds thresholds;
 };
 
 /// Fills the verdict inputs that a live session's link summary carries (the "link" object of
-/// its JSON, LiveSession::linkJson): the clock fits with 3 pairs or more (clock) and the IMU
-/// clock's rate (imuClock). Missing or ill-typed members are left out.
+/// its JSON, LiveSession::linkJson): the clock fits with 3 pairs or more (clock), the IMU
+/// clock's rate (imuClock) and the faulty IMU samples. Missing or ill-typed members are left out.
 void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link);
 
 /// The verdict of a run.

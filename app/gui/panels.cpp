@@ -805,6 +805,11 @@ QString verdictReasonText(const VerdictReason& r) {
       {"plan_incomplete", QT_TRANSLATE_NOOP("Verdict", "Plan incomplete")},
       {"tolerance_not_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance not met")},
       {"tolerance_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance met")},
+      {"velocity_nis_too_large", QT_TRANSLATE_NOOP("Verdict", "Velocity residuals too large (zero-velocity NIS)")},
+      {"velocity_nis_small", QT_TRANSLATE_NOOP("Verdict", "Velocity residuals small (zero-velocity NIS)")},
+      {"velocity_nis_consistent", QT_TRANSLATE_NOOP("Verdict", "Velocity residuals consistent (zero-velocity NIS)")},
+      {"velocity_nis_not_tested", QT_TRANSLATE_NOOP("Verdict", "Zero-velocity NIS not tested")},
+      {"imu_samples_faulty", QT_TRANSLATE_NOOP("Verdict", "IMU samples flagged faulty")},
   };
   QString title = QString::fromStdString(r.code);
   for (const auto& t : kTitles)
@@ -889,7 +894,28 @@ QString verdictMessageText(const VerdictReason& r) {
                             "the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla "
                             "includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 "
                             "ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it"));
-  else if (k == "imu_clock_rate_stated" && !a.empty())
+  else if (k == "velocity_nis_not_tested" && a.size() >= 2)
+    m = L(QT_TRANSLATE_NOOP("Verdict", "%1 zero-velocity updates: too few for a NIS test (at least %2)"));
+  else if ((k == "velocity_nis_too_large" || k == "velocity_nis_small" || k == "velocity_nis_consistent") &&
+           a.size() >= 5) {
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]"));
+    if (!m.isEmpty() && k == "velocity_nis_too_large")
+      m += L(QT_TRANSLATE_NOOP("Verdict",
+                               ": the velocity residuals are larger than the filter expects (an accelerometer scale or "
+                               "axis error, a moving base, or zero_velocity.sigma_m_s too small)"));
+    if (!m.isEmpty() && k == "velocity_nis_small")
+      m += L(QT_TRANSLATE_NOOP("Verdict",
+                               ": smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact "
+                               "on a static base)"));
+  } else if (k == "imu_samples_faulty" && a.size() >= 5) {
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "%1 of %2 IMU samples (%3 %) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor "
+                            "were used"),
+          0, 3);
+    if (!m.isEmpty() && a[4] == "fail")
+      m += L(QT_TRANSLATE_NOOP("Verdict", ": more than %1 %, the estimate cannot be trusted"), 3, 1);
+  } else if (k == "imu_clock_rate_stated" && !a.empty())
     m = L(QT_TRANSLATE_NOOP("Verdict",
                             "the IMU sample intervals were corrected by the stated clock rate of %1 ppm "
                             "(no TIME_SYNC: not measured)"));

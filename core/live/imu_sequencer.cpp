@@ -72,6 +72,10 @@ void ImuSequencer::process(const lk::Frame& f, const lk::Verdict& v) {
     if (w.status != 0) {
       flags |= imu_flag::kDeviceFault;
       ++c_.imu_device_faults;
+      // The sensor says the value is wrong: judged by the verdict (imu_samples_faulty).
+      constexpr std::uint32_t kWrong = lk::imu_status::kGyroFault | lk::imu_status::kAccelFault |
+                                       lk::imu_status::kGyroSaturated | lk::imu_status::kAccelSaturated;
+      if (w.status & kWrong) ++c_.imu_samples_faulty;
     }
     std::int64_t eng;
     if (!haveSample_) {

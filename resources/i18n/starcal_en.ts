@@ -151,10 +151,6 @@
         <translation>%1: could not write the file</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
         <source>Seed</source>
         <translation>Seed</translation>
     </message>
@@ -795,6 +791,50 @@
     <message>
         <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
         <translation>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</translation>
+    </message>
+    <message>
+        <source>Velocity residuals too large (zero-velocity NIS)</source>
+        <translation>Velocity residuals too large (zero-velocity NIS)</translation>
+    </message>
+    <message>
+        <source>Velocity residuals small (zero-velocity NIS)</source>
+        <translation>Velocity residuals small (zero-velocity NIS)</translation>
+    </message>
+    <message>
+        <source>Velocity residuals consistent (zero-velocity NIS)</source>
+        <translation>Velocity residuals consistent (zero-velocity NIS)</translation>
+    </message>
+    <message>
+        <source>Zero-velocity NIS not tested</source>
+        <translation>Zero-velocity NIS not tested</translation>
+    </message>
+    <message>
+        <source>IMU samples flagged faulty</source>
+        <translation>IMU samples flagged faulty</translation>
+    </message>
+    <message>
+        <source>%1 zero-velocity updates: too few for a NIS test (at least %2)</source>
+        <translation>%1 zero-velocity updates: too few for a NIS test (at least %2)</translation>
+    </message>
+    <message>
+        <source>zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]</source>
+        <translation>zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]</translation>
+    </message>
+    <message>
+        <source>: the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving base, or zero_velocity.sigma_m_s too small)</source>
+        <translation>: the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving base, or zero_velocity.sigma_m_s too small)</translation>
+    </message>
+    <message>
+        <source>: smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static base)</source>
+        <translation>: smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static base)</translation>
+    </message>
+    <message>
+        <source>%1 of %2 IMU samples (%3 %) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor were used</source>
+        <translation>%1 of %2 IMU samples (%3 %) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor were used</translation>
+    </message>
+    <message>
+        <source>: more than %1 %, the estimate cannot be trusted</source>
+        <translation>: more than %1 %, the estimate cannot be trusted</translation>
     </message>
 </context>
 <context>

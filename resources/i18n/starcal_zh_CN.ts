@@ -151,10 +151,6 @@
         <translation>%1: 无法写入文件</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
         <source>Seed</source>
         <translation>随机种子</translation>
     </message>
@@ -795,6 +791,50 @@
     <message>
         <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
         <translation>IMU 采样间隔已按给定的时钟速率 %1 ppm 修正(无 TIME_SYNC:未实测)</translation>
+    </message>
+    <message>
+        <source>Velocity residuals too large (zero-velocity NIS)</source>
+        <translation>速度残差过大(零速 NIS)</translation>
+    </message>
+    <message>
+        <source>Velocity residuals small (zero-velocity NIS)</source>
+        <translation>速度残差偏小(零速 NIS)</translation>
+    </message>
+    <message>
+        <source>Velocity residuals consistent (zero-velocity NIS)</source>
+        <translation>速度残差一致(零速 NIS)</translation>
+    </message>
+    <message>
+        <source>Zero-velocity NIS not tested</source>
+        <translation>未检验零速 NIS</translation>
+    </message>
+    <message>
+        <source>IMU samples flagged faulty</source>
+        <translation>IMU 采样被标记为故障</translation>
+    </message>
+    <message>
+        <source>%1 zero-velocity updates: too few for a NIS test (at least %2)</source>
+        <translation>%1 次零速更新:次数太少,无法进行 NIS 检验(至少 %2 次)</translation>
+    </message>
+    <message>
+        <source>zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]</source>
+        <translation>%2 次零速更新的 NIS 均值为每自由度 %1,%3 % 区间 [%4, %5]</translation>
+    </message>
+    <message>
+        <source>: the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving base, or zero_velocity.sigma_m_s too small)</source>
+        <translation>:速度残差大于滤波器的预期(加速度计标度或轴向误差、基座在运动,或 zero_velocity.sigma_m_s 过小)</translation>
+    </message>
+    <message>
+        <source>: smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static base)</source>
+        <translation>:小于 zero_velocity.sigma_m_s 所对应的值(该值是上限:静止基座上的零速参考是精确的)</translation>
+    </message>
+    <message>
+        <source>%1 of %2 IMU samples (%3 %) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor were used</source>
+        <translation>已使用 %2 个 IMU 采样中被传感器标记为 GYRO_FAULT、ACCEL_FAULT 或饱和的 %1 个(%3 %)</translation>
+    </message>
+    <message>
+        <source>: more than %1 %, the estimate cannot be trusted</source>
+        <translation>:超过 %1 %,估计结果不可信</translation>
     </message>
 </context>
 <context>
