@@ -77,6 +77,9 @@ json eulerToJson(const Euler& e) { return json::array({e.pitch / kDeg, e.roll / 
 
 void Plan::validate() const {
   if (segments.empty()) throw InputError("plan.segments: expected at least one segment, got none");
+  if (segments.size() > kMaxSegments)
+    throw InputError("plan.segments: expected at most " + std::to_string(kMaxSegments) + " segments, got " +
+                     std::to_string(segments.size()));
   double t = 0.0;
   // A duration below 1 ms is shorter than a sample at any supported IMU rate; plans longer than
   // kMaxDuration would overflow sample counts and memory (docs/formats.md).
@@ -197,6 +200,9 @@ Plan Plan::fromJson(const json& j, const std::string& where) {
   if (!jsonu::has(j, "segments") || !j.at("segments").is_array())
     jsonu::fail(where + ".segments", "an array of segments", jsonu::has(j, "segments") ? &j.at("segments") : nullptr);
   const json& segs = j.at("segments");
+  if (segs.size() > kMaxSegments)
+    throw InputError(where + ".segments: expected at most " + std::to_string(kMaxSegments) + " segments, got " +
+                     std::to_string(segs.size()) + " (docs/formats.md, \"Limits\")");
   for (std::size_t i = 0; i < segs.size(); ++i) {
     const std::string sp = where + ".segments[" + std::to_string(i) + "]";
     const json& o = jsonu::object(segs[i], sp);

@@ -73,6 +73,11 @@ class Plan {
  public:
   /// Longest plan accepted, s (1 day): sample counts and histories stay bounded.
   static constexpr double kMaxDuration = 86400.0;
+  /// Most segments accepted (docs/formats.md, "Limits"): a day with a segment every 8.6 s; the
+  /// paper's and the designed plans have fewer than 50. Every use of a plan is linear in its
+  /// segments (measured: run 0.7 s, observability 3.9 s at 10 000); a plan of 1.5 M segments took
+  /// 477 s and 2.6 GB before it was refused.
+  static constexpr std::size_t kMaxSegments = 10000;
   Euler initialAttitude;
   std::vector<Segment> segments;
 

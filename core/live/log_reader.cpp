@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <deque>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -76,52 +79,70 @@ bool isNumber(const std::string& s) {
   return parseDouble(s, v);
 }
 
-/// Decimal text in unit `scale` ns per unit to integer ns, exactly for plain decimals (an
-/// exponent goes through long double).
-bool parseTimeNs(const std::string& s, std::int64_t scale, std::int64_t& out) {
-  if (s.empty()) return false;
+/// What parseTimeNs found.
+enum class TimeParse { Ok, Bad, Range };
+
+/// Decimal text "[+-]digits[.digits][e[+-]digits]" (nothing else: "999e" and "1e0junk" are not
+/// numbers) in unit `scale` ns per unit to integer ns: exact for plain decimals (rounded to the
+/// nearest ns), through double with an exponent. Range: beyond +-kMaxAbsTimeNs (126 years), so
+/// that every difference and every sum with an offset of two log times fits an int64 (a 30-digit
+/// time or one near 2^63 was signed overflow before).
+TimeParse parseTimeNs(const std::string& s, std::int64_t scale, std::int64_t& out) {
   std::size_t i = 0;
+  const std::size_t n = s.size();
   bool neg = false;
-  if (s[i] == '+' || s[i] == '-') neg = s[i++] == '-';
-  i128 mant = 0;
-  int frac = 0, digits = 0;
-  bool dot = false;
-  for (; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c >= '0' && c <= '9') {
-      if (digits < 30) {
-        mant = mant * 10 + (c - '0');
-        ++digits;
-        if (dot) ++frac;
-      } else if (!dot) {
-        return false;
-      }
-    } else if (c == '.' && !dot) {
-      dot = true;
-    } else if (c == 'e' || c == 'E') {
-      long double v = 0;
-      try {
-        v = std::stold(s);
-      } catch (...) {
-        return false;
-      }
-      const long double ns = v * static_cast<long double>(scale);
-      if (!(std::fabs(ns) < 9.2e18L)) return false;
-      out = static_cast<std::int64_t>(std::llround(static_cast<double>(ns)));
-      return true;
-    } else {
-      return false;
-    }
+  if (i < n && (s[i] == '+' || s[i] == '-')) neg = s[i++] == '-';
+  i128 whole = 0, frac = 0, p10 = 1;
+  int digits = 0, fracDigits = 0;
+  bool big = false;
+  for (; i < n && s[i] >= '0' && s[i] <= '9'; ++i, ++digits) {
+    whole = whole * 10 + (s[i] - '0');
+    if (whole > static_cast<i128>(1'000'000'000'000'000'000LL) * 100) big = true, whole /= 10;  // saturate
   }
-  if (digits == 0) return false;
-  i128 p10 = 1;
-  for (int k = 0; k < frac; ++k) p10 *= 10;
-  const i128 num = mant * scale;
-  i128 q = num / p10;
-  if ((num % p10) * 2 >= p10) ++q;
-  if (q > static_cast<i128>(std::numeric_limits<std::int64_t>::max())) return false;
+  if (i < n && s[i] == '.') {
+    for (++i; i < n && s[i] >= '0' && s[i] <= '9'; ++i, ++digits)
+      if (fracDigits < 24) {
+        frac = frac * 10 + (s[i] - '0');
+        p10 *= 10;
+        ++fracDigits;
+      }
+  }
+  if (digits == 0) return TimeParse::Bad;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    std::size_t j = i + 1;
+    if (j < n && (s[j] == '+' || s[j] == '-')) ++j;
+    const std::size_t expStart = j;
+    while (j < n && s[j] >= '0' && s[j] <= '9') ++j;
+    if (j == expStart || j != n) return TimeParse::Bad;
+    double v = 0;
+    const char* b = s.data() + (s[0] == '+' ? 1 : 0);
+    const auto r = std::from_chars(b, s.data() + n, v);
+    if (r.ptr != s.data() + n) return TimeParse::Bad;
+    if (r.ec != std::errc() || !std::isfinite(v)) return TimeParse::Range;
+    const double ns = v * static_cast<double>(scale);
+    if (!(std::fabs(ns) <= static_cast<double>(kMaxAbsTimeNs))) return TimeParse::Range;
+    out = static_cast<std::int64_t>(std::llround(ns));
+    return TimeParse::Ok;
+  }
+  if (i != n) return TimeParse::Bad;
+  if (big) return TimeParse::Range;
+  // whole < 1e20, scale <= 1e9, frac < 1e24: every product below fits an i128 (1.7e38).
+  i128 q = whole * scale;
+  if (fracDigits > 0) {
+    const i128 num = frac * scale;
+    i128 f = num / p10;
+    if ((num % p10) * 2 >= p10) ++f;
+    q += f;
+  }
+  if (q > static_cast<i128>(kMaxAbsTimeNs)) return TimeParse::Range;
   out = static_cast<std::int64_t>(neg ? -q : q);
-  return true;
+  return TimeParse::Ok;
+}
+
+/// The message of a time that parseTimeNs refused.
+std::string timeError(TimeParse r, const char* what, const std::string& text) {
+  return r == TimeParse::Range ? std::string(what) + " '" + text + "' is beyond +-126 years (expected |t| <= 4e9 s)"
+                               : std::string("expected ") + what + " (a number), got '" + text + "'";
 }
 
 /// One header token: name[unit].
@@ -225,15 +246,90 @@ bool accUnit(const std::string& u, double& k) {
   return true;
 }
 
-/// Reads the lines of a file (InputError naming it when it cannot be opened).
-std::vector<std::string> readLines(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(std::string(what) + " " + path + ": cannot open the file");
-  std::vector<std::string> lines;
-  std::string l;
-  while (std::getline(in, l)) lines.push_back(l);
-  return lines;
-}
+/// The lines of a log, read as they are needed with bounded memory: a line longer than
+/// kMaxLogLineBytes, a directory or a file that cannot be opened is an InputError naming the file
+/// (and the line). A UTF-8 byte order mark at the start is skipped (editors write one). Comment
+/// and blank lines are skipped by nextContent(); lines read ahead can be put back.
+class LogLines {
+ public:
+  LogLines(const std::string& path, const char* what) : path_(path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw InputError(std::string(what) + " " + path + ": is a directory, expected a log file");
+    f_ = std::fopen(path.c_str(), "rb");
+    if (!f_) throw InputError(std::string(what) + " " + path + ": cannot open the file (" + std::strerror(errno) + ")");
+    buf_.resize(1 << 16);
+  }
+  ~LogLines() {
+    if (f_) std::fclose(f_);
+  }
+  LogLines(const LogLines&) = delete;
+  LogLines& operator=(const LogLines&) = delete;
+
+  /// The next line that is not a comment or blank; false at the end. no() is its number.
+  bool nextContent(std::string& line) {
+    if (!ahead_.empty()) {
+      no_ = ahead_.front().first;
+      line = std::move(ahead_.front().second);
+      ahead_.pop_front();
+      return true;
+    }
+    while (raw(line))
+      if (!isComment(line)) return true;
+    return false;
+  }
+  /// Delivers line (number no) again, after the others put back, before reading on.
+  void putBack(std::size_t no, std::string line) { ahead_.emplace_back(no, std::move(line)); }
+  std::size_t no() const { return no_; }
+
+ private:
+  /// The next physical line, without its end of line.
+  bool raw(std::string& line) {
+    line.clear();
+    for (;;) {
+      if (pos_ == end_) {
+        if (eof_) {
+          if (line.empty() && !partial_) return false;
+          partial_ = false;
+          no_ = ++lines_;
+          return true;
+        }
+        end_ = std::fread(buf_.data(), 1, buf_.size(), f_);
+        pos_ = 0;
+        if (end_ == 0) {
+          if (std::ferror(f_)) throw InputError(path_ + ":" + std::to_string(lines_ + 1) + ": read failed");
+          eof_ = true;
+          continue;
+        }
+        if (lines_ == 0 && !partial_ && line.empty() && end_ >= 3 && buf_[0] == '\xEF' && buf_[1] == '\xBB' &&
+            buf_[2] == '\xBF')
+          pos_ = 3;  // the UTF-8 byte order mark
+      }
+      const char* b = buf_.data() + pos_;
+      const void* nl = std::memchr(b, '\n', end_ - pos_);
+      const std::size_t take = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - b) : end_ - pos_;
+      if (line.size() + take > kMaxLogLineBytes)
+        throw InputError(path_ + ":" + std::to_string(lines_ + 1) + ": a line longer than " +
+                         std::to_string(kMaxLogLineBytes) + " bytes: not a text log (or a binary or damaged file)");
+      line.append(b, take);
+      pos_ += take;
+      partial_ = true;
+      if (nl) {
+        ++pos_;
+        partial_ = false;
+        no_ = ++lines_;
+        return true;
+      }
+    }
+  }
+
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  std::vector<char> buf_;
+  std::size_t pos_ = 0, end_ = 0, lines_ = 0, no_ = 0;
+  bool eof_ = false, partial_ = false;
+  std::deque<std::pair<std::size_t, std::string>> ahead_;
+};
 
 int axisIndex(char c) { return c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1; }
 
@@ -373,58 +469,62 @@ int steadyTimeColumn(const std::vector<std::vector<double>>& rows, int col) {
 }  // namespace
 
 ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
-  const std::vector<std::string> lines = readLines(path, "IMU log");
+  LogLines in(path, "IMU log");
   ImuLog log;
   log.file = path;
-  std::size_t i = 0;
-  auto nextContent = [&](std::size_t from) {
-    while (from < lines.size() && isComment(lines[from])) ++from;
-    return from;
-  };
-  i = nextContent(0);
-  if (i >= lines.size()) throw InputError(path + ": the IMU log has no data");
-  std::vector<Field> first = split(lines[i]);
+  std::string line;
+  if (!in.nextContent(line)) throw InputError(path + ": the IMU log has no data");
+  std::size_t no = in.no();
+  std::vector<Field> first = split(line);
   const bool header = !first.empty() && !isNumber(first[0].text);
+  auto numericLine = [](const std::string& l) {
+    const std::vector<Field> f = split(l);
+    return f.empty() || isNumber(f[0].text);
+  };
   std::string layout;
-  std::size_t headerLine = i + 1;
+  std::size_t headerLine = no;
   Mat3 layoutAxes = Mat3::Identity();
   std::string format = opt.format;
   if (!opt.columns.empty()) {
     layout = opt.columns;
     format = "columns";
-    while (i < lines.size() &&
-           (isComment(lines[i]) || (!split(lines[i]).empty() && !isNumber(split(lines[i])[0].text))))
-      ++i;
+    // The file's own header lines (not StarCal's) are skipped.
+    bool more = true;
+    while (more && !numericLine(line)) more = in.nextContent(line);
+    if (more) in.putBack(in.no(), line);
     headerLine = 0;
   } else if (format == "kf-gins" || format == "psins") {
     layout = format == "kf-gins" ? kKfGinsLayout : kPsinsLayout;
     if (format == "kf-gins") layoutAxes = parseAxisMap("frd", "kf-gins");
-    if (header) ++i;
+    if (!header) in.putBack(no, line);
     headerLine = 0;
   } else if (format == "starcal" || (format == "auto" && header)) {
-    if (!header)
-      fail(path, i + 1, 1, "expected a header line of name[unit] columns, e.g. " + std::string(kKfGinsLayout));
-    layout = lines[i];
+    if (!header) fail(path, no, 1, "expected a header line of name[unit] columns, e.g. " + std::string(kKfGinsLayout));
+    layout = line;
     format = "starcal";
-    ++i;
   } else if (format == "auto") {
-    // Headerless: KF-GINS (time first) or PSINS [wm vm t] (time last).
+    // Headerless: KF-GINS (time first) or PSINS [wm vm t] (time last), told apart on the first 50 lines.
     std::vector<std::vector<double>> rows;
-    for (std::size_t k = i; k < lines.size() && rows.size() < 50; ++k) {
-      if (isComment(lines[k])) continue;
-      const std::vector<Field> fs = split(lines[k]);
+    std::vector<std::pair<std::size_t, std::string>> seen;
+    bool more = true;
+    while (more && rows.size() < 50) {
+      const std::vector<Field> fs = split(line);
       if (fs.size() != 7)
-        fail(path, k + 1, 1,
+        fail(path, in.no(), 1,
              "expected a header line, or the 7 columns of a KF-GINS or PSINS file, got " + std::to_string(fs.size()) +
                  " fields");
       std::vector<double> r(7);
       for (int c = 0; c < 7; ++c)
-        if (!parseDouble(fs[c].text, r[c])) fail(path, k + 1, fs[c].col, "expected a number, got '" + fs[c].text + "'");
+        if (!parseDouble(fs[c].text, r[c]))
+          fail(path, in.no(), fs[c].col, "expected a number, got '" + fs[c].text + "'");
       rows.push_back(r);
+      seen.emplace_back(in.no(), line);
+      if (rows.size() < 50) more = in.nextContent(line);
     }
+    for (auto& [n, l] : seen) in.putBack(n, std::move(l));
     const int t0 = steadyTimeColumn(rows, 0), t6 = steadyTimeColumn(rows, 6);
     if (t0 == t6)
-      fail(path, i + 1, 1,
+      fail(path, no, 1,
            "cannot tell a KF-GINS file (time first) from a PSINS file (time last): give --imu-format or --imu-columns");
     format = t0 ? "kf-gins" : "psins";
     layout = t0 ? kKfGinsLayout : kPsinsLayout;
@@ -442,30 +542,38 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
   log.rates = c.rates;
   log.axes = opt.axes ? *opt.axes : layoutAxes;
   std::vector<Vec3> rateW, rateF;  // rates (when rates), before integration
-  for (; i < lines.size(); ++i) {
-    if (isComment(lines[i])) continue;
-    const std::vector<Field> fs = split(lines[i]);
+  while (in.nextContent(line)) {
+    no = in.no();
+    const std::vector<Field> fs = split(line);
     if (fs.size() != c.n)
-      fail(path, i + 1, fs.empty() ? 1 : fs.back().col,
+      fail(path, no, fs.empty() ? 1 : fs.back().col,
            "expected " + std::to_string(c.n) + " fields (" + layout + "), got " + std::to_string(fs.size()));
+    if (log.samples.size() >= kMaxImuLogSamples)
+      fail(path, no, 1,
+           "more than " + std::to_string(kMaxImuLogSamples) +
+               " IMU samples: the limit of one import (docs/formats.md, \"Limits\"); split the log");
     ImuLog::Sample s;
-    if (!parseTimeNs(fs[c.t].text, c.tScale, s.t_ns))
-      fail(path, i + 1, fs[c.t].col, "expected the time t (a number), got '" + fs[c.t].text + "'");
+    if (const TimeParse tp = parseTimeNs(fs[c.t].text, c.tScale, s.t_ns); tp != TimeParse::Ok)
+      fail(path, no, fs[c.t].col, timeError(tp, "the time t", fs[c.t].text));
     if (!log.samples.empty() && s.t_ns <= log.samples.back().t_ns)
-      fail(path, i + 1, fs[c.t].col, "expected a time after the previous sample's, got '" + fs[c.t].text + "'");
+      fail(path, no, fs[c.t].col, "expected a time after the previous sample's, got '" + fs[c.t].text + "'");
     double v[6];
     for (int a = 0; a < 6; ++a) {
       const int col = c.rates ? c.rate[a] : c.inc[a];
       if (!parseDouble(fs[col].text, v[a]))
-        fail(path, i + 1, fs[col].col,
+        fail(path, no, fs[col].col,
              "expected a number (column " + std::to_string(col + 1) + "), got '" + fs[col].text + "'");
       v[a] *= c.rates ? c.kRate[a] : c.kInc[a];
+      // No sensor reads 1e6 rad/s or 1e6 m/s^2 (100 000 g); beyond, the unit scaling could reach inf.
+      if (!(std::abs(v[a]) <= kMaxImuLogValue))
+        fail(path, no, fs[col].col,
+             "expected a sensor value (at most 1e6 in SI units: rad, m/s, rad/s, m/s^2), got '" + fs[col].text +
+                 "' in the column's unit");
     }
     if (c.status >= 0) {
       double st;
       if (!parseDouble(fs[c.status].text, st) || st < 0 || st != std::floor(st) || st > 4294967295.0)
-        fail(path, i + 1, fs[c.status].col,
-             "expected the status as an unsigned integer, got '" + fs[c.status].text + "'");
+        fail(path, no, fs[c.status].col, "expected the status as an unsigned integer, got '" + fs[c.status].text + "'");
       s.status = static_cast<std::uint32_t>(st);
     }
     const Vec3 a(v[0], v[1], v[2]), b(v[3], v[4], v[5]);
@@ -479,10 +587,14 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     log.samples.push_back(s);
   }
   if (log.samples.size() < 2) throw InputError(path + ": the IMU log has fewer than 2 samples");
-  std::vector<std::int64_t> d;
-  for (std::size_t k = 1; k < log.samples.size(); ++k) d.push_back(log.samples[k].t_ns - log.samples[k - 1].t_ns);
-  std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-  log.periodNs = d[d.size() / 2];
+  {
+    // Times within +-kMaxAbsTimeNs: every difference fits.
+    std::vector<std::int64_t> d;
+    d.reserve(log.samples.size() - 1);
+    for (std::size_t k = 1; k < log.samples.size(); ++k) d.push_back(log.samples[k].t_ns - log.samples[k - 1].t_ns);
+    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+    log.periodNs = d[d.size() / 2];
+  }
   if (c.rates) {
     // Rates are instantaneous: the increment over (t_{k-1}, t_k] by the trapezoid rule; the
     // first sample over one median period at its own rate.
@@ -506,9 +618,9 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
 
 namespace {
 /// The attitude table of a tracker that outputs attitude (docs/formats.md, "Attitude records").
-/// lines[i] is the first line after the header; cols the parsed header.
-void readAttitudeTable(const std::string& path, const std::vector<std::string>& lines, std::size_t i,
-                       const std::vector<Column>& cols, const std::string& where, std::size_t hl, StarLog& log) {
+/// in is at the first line after the header; cols the parsed header.
+void readAttitudeTable(const std::string& path, LogLines& in, const std::vector<Column>& cols, const std::string& where,
+                       std::size_t hl, StarLog& log) {
   static const char* kCov[6] = {"c_xx", "c_xy", "c_xz", "c_yy", "c_yz", "c_zz"};
   static const char* kSig[3] = {"sigma_x", "sigma_y", "sigma_z"};
   int ct = -1, cq[4] = {-1, -1, -1, -1}, cc[6] = {-1, -1, -1, -1, -1, -1}, csg[3] = {-1, -1, -1}, cf = -1, cn = -1;
@@ -586,28 +698,34 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
   for (int a = 0; a < 3 && anySig; ++a)
     if (csg[a] < 0) fail(where, hl, 1, std::string("expected the sigma column ") + kSig[a]);
   const Quat qAxes(log.axes.transpose());  // C_dev_s (v_s = axes v_dev)
-  for (; i < lines.size(); ++i) {
-    if (isComment(lines[i])) continue;
-    const std::vector<Field> fs = split(lines[i]);
+  std::string line;
+  while (in.nextContent(line)) {
+    const std::size_t no = in.no();
+    const std::vector<Field> fs = split(line);
+    if (log.attitudes.size() >= kMaxStarLogLines)
+      fail(path, no, 1,
+           "more than " + std::to_string(kMaxStarLogLines) +
+               " attitude records: the limit of one import (docs/formats.md, \"Limits\"); split the log");
     if (fs.size() != cols.size())
       fail(
-          path, i + 1, fs.empty() ? 1 : fs.back().col,
+          path, no, fs.empty() ? 1 : fs.back().col,
           "expected " + std::to_string(cols.size()) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
     LogAttitude a;
-    if (!parseTimeNs(fs[ct].text, tScale, a.t_ns))
-      fail(path, i + 1, fs[ct].col, "expected the time t (a number), got '" + fs[ct].text + "'");
+    a.line = no;
+    if (const TimeParse tp = parseTimeNs(fs[ct].text, tScale, a.t_ns); tp != TimeParse::Ok)
+      fail(path, no, fs[ct].col, timeError(tp, "the time t", fs[ct].text));
     if (!log.attitudes.empty() && a.t_ns <= log.attitudes.back().t_ns)
-      fail(path, i + 1, fs[ct].col,
+      fail(path, no, fs[ct].col,
            "expected a time after the previous record's (one attitude per time, in time order), got '" + fs[ct].text +
                "'");
     double q[4];
     for (int k = 0; k < 4; ++k)
       if (!parseDouble(fs[cq[k]].text, q[k]))
-        fail(path, i + 1, fs[cq[k]].col,
+        fail(path, no, fs[cq[k]].col,
              std::string("expected q_") + "wxyz"[k] + " (a number), got '" + fs[cq[k]].text + "'");
     const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (!(std::abs(qn - 1.0) <= 1e-6))
-      fail(path, i + 1, fs[cq[0]].col, "expected a unit quaternion (|q| = 1 to 1e-6), got |q| = " + std::to_string(qn));
+      fail(path, no, fs[cq[0]].col, "expected a unit quaternion (|q| = 1 to 1e-6), got |q| = " + std::to_string(qn));
     const Quat qdev(q[0] / qn, q[1] / qn, q[2] / qn, q[3] / qn);  // C_c_dev
     a.q_c_s = (qdev * qAxes).normalized();                        // C_c_s = C_c_dev C_dev_s
     Mat3 c = Mat3::Zero();
@@ -616,7 +734,7 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
       for (int k = 0; k < 6; ++k) {
         double v;
         if (!parseDouble(fs[cc[k]].text, v))
-          fail(path, i + 1, fs[cc[k]].col,
+          fail(path, no, fs[cc[k]].col,
                std::string("expected ") + kCov[k] + " (a number), got '" + fs[cc[k]].text + "'");
         c(ij[k][0], ij[k][1]) = c(ij[k][1], ij[k][0]) = v * kCovU[k];
       }
@@ -624,16 +742,16 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
       for (int k = 0; k < 3; ++k) {
         double v;
         if (!parseDouble(fs[csg[k]].text, v) || !(v > 0))
-          fail(path, i + 1, fs[csg[k]].col, std::string("expected ") + kSig[k] + " > 0, got '" + fs[csg[k]].text + "'");
+          fail(path, no, fs[csg[k]].col, std::string("expected ") + kSig[k] + " > 0, got '" + fs[csg[k]].text + "'");
         c(k, k) = v * kSigU[k] * v * kSigU[k];
       }
     }
     const Eigen::LLT<Mat3> llt(c);
     if (llt.info() != Eigen::Success || !(c.diagonal().minCoeff() > 0))
-      fail(path, i + 1, fs[anyCov ? cc[0] : csg[0]].col,
-           "expected a positive-definite covariance of the attitude error");
-    if (!(c.diagonal().maxCoeff() < 1.0))
-      fail(path, i + 1, fs[anyCov ? cc[0] : csg[0]].col, "expected an attitude sigma below 1 rad (is the unit right?)");
+      fail(path, no, fs[anyCov ? cc[0] : csg[0]].col, "expected a positive-definite covariance of the attitude error");
+    if (!attitudeCovarianceInRange(c))
+      fail(path, no, fs[anyCov ? cc[0] : csg[0]].col,
+           "expected every axis of the attitude covariance between 1e-8 and 0.1 rad (1-sigma; is the unit right?)");
     a.cov = log.axes * c * log.axes.transpose();
     if (cf >= 0) {
       std::string f = fs[cf].text;
@@ -643,12 +761,12 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
       else if (f == "simple-inertial" || f == "0")
         a.frame = lk::attitude_frame::kSimpleInertial;
       else
-        fail(path, i + 1, fs[cf].col, "expected the frame gcrs (1) or simple-inertial (0), got '" + fs[cf].text + "'");
+        fail(path, no, fs[cf].col, "expected the frame gcrs (1) or simple-inertial (0), got '" + fs[cf].text + "'");
     }
     if (cn >= 0) {
       double v;
       if (!parseDouble(fs[cn].text, v) || v < 0 || v > 65535 || v != std::floor(v))
-        fail(path, i + 1, fs[cn].col, "expected the number of stars used (0 to 65535), got '" + fs[cn].text + "'");
+        fail(path, no, fs[cn].col, "expected the number of stars used (0 to 65535), got '" + fs[cn].text + "'");
       a.stars = static_cast<std::uint16_t>(v);
     }
     log.attitudes.push_back(a);
@@ -658,35 +776,34 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
 }  // namespace
 
 StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
-  const std::vector<std::string> lines = readLines(path, "star log");
+  LogLines in(path, "star log");
   StarLog log;
   log.file = path;
   log.axes = opt.axes ? *opt.axes : Mat3::Identity();
-  std::size_t i = 0;
-  while (i < lines.size() && isComment(lines[i])) ++i;
-  if (i >= lines.size()) throw InputError(path + ": the star log has no data");
+  std::string line;
+  if (!in.nextContent(line)) throw InputError(path + ": the star log has no data");
   std::string layout = opt.columns;
   std::size_t hl = 1;
   std::string where = "--star-columns";
   if (layout.empty()) {
-    const std::vector<Field> fs = split(lines[i]);
+    const std::vector<Field> fs = split(line);
     if (fs.empty() || isNumber(fs[0].text))
-      fail(path, i + 1, 1,
+      fail(path, in.no(), 1,
            "expected a header line, e.g. t[s] code id u_x u_y u_z sigma[arcsec] mag (or give --star-columns)");
-    layout = lines[i];
-    hl = i + 1;
+    layout = line;
+    hl = in.no();
     where = path;
-    ++i;
   } else {
-    while (i < lines.size() &&
-           (isComment(lines[i]) || (!split(lines[i]).empty() && !isNumber(split(lines[i])[0].text))))
-      ++i;
+    // The file's own header lines (not StarCal's) are skipped.
+    bool more = true;
+    while (more && !split(line).empty() && !isNumber(split(line)[0].text)) more = in.nextContent(line);
+    if (more) in.putBack(in.no(), line);
   }
   log.layout = layout;
   const std::vector<Column> cols = parseHeader(split(layout), where, hl);
   for (const Column& col : cols)
     if (col.name == "q_w" || col.name == "q_x" || col.name == "q_y" || col.name == "q_z") {
-      readAttitudeTable(path, lines, i, cols, where, hl, log);
+      readAttitudeTable(path, in, cols, where, hl, log);
       return log;
     }
   int ct = -1, cc = -1, ci = -1, cu[3] = {-1, -1, -1}, cs = -1, cm = -1;
@@ -724,20 +841,30 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
            std::string("expected a column u_") + "xyz"[a] + " (the unit vector in the star-sensor frame)");
   if (ci >= 0 && cc < 0)
     fail(where, hl, cols[ci].col, "expected a code column with the id column (0 none, 1 HIP, 2 HR, 3 TYC, 255 row)");
-  for (; i < lines.size(); ++i) {
-    if (isComment(lines[i])) continue;
-    const std::vector<Field> fs = split(lines[i]);
+  std::size_t starLines = 0;
+  while (in.nextContent(line)) {
+    const std::size_t no = in.no();
+    const std::vector<Field> fs = split(line);
+    if (++starLines > kMaxStarLogLines)
+      fail(path, no, 1,
+           "more than " + std::to_string(kMaxStarLogLines) +
+               " star lines: the limit of one import (docs/formats.md, \"Limits\"); split the log");
     if (fs.size() != cols.size())
-      fail(path, i + 1, fs.empty() ? 1 : fs.back().col,
+      fail(path, no, fs.empty() ? 1 : fs.back().col,
            "expected " + std::to_string(cols.size()) + " fields (" + layout + "), got " + std::to_string(fs.size()));
     std::int64_t t = 0;
-    if (!parseTimeNs(fs[ct].text, tScale, t))
-      fail(path, i + 1, fs[ct].col, "expected the time t (a number), got '" + fs[ct].text + "'");
+    if (const TimeParse tp = parseTimeNs(fs[ct].text, tScale, t); tp != TimeParse::Ok)
+      fail(path, no, fs[ct].col, timeError(tp, "the time t", fs[ct].text));
     if (!log.frames.empty() && t < log.frames.back().t_ns)
-      fail(path, i + 1, fs[ct].col,
+      fail(path, no, fs[ct].col,
            "expected a time at or after the previous line's (frames in time order), got '" + fs[ct].text + "'");
-    if (log.frames.empty() || log.frames.back().t_ns != t) log.frames.push_back({t, {}});
+    if (log.frames.empty() || log.frames.back().t_ns != t) log.frames.push_back({t, {}, no});
     if (fs[cu[0]].text == "-") continue;  // a frame with no star
+    if (log.frames.back().stars.size() >= kMaxStarsPerLogFrame)
+      fail(path, no, fs[ct].col,
+           "more than " + std::to_string(kMaxStarsPerLogFrame) + " stars in the frame at t = '" + fs[ct].text +
+               "' (from line " + std::to_string(log.frames.back().line) +
+               "): one star frame carries at most that many (docs/protocol.md)");
     LogStar s;
     if (cc >= 0) {
       std::string code = fs[cc].text;
@@ -756,7 +883,7 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
       else if (parseDouble(code, v) && (v == 0 || v == 1 || v == 2 || v == 3 || v == 255))
         s.code = static_cast<std::uint8_t>(v);
       else
-        fail(path, i + 1, fs[cc].col,
+        fail(path, no, fs[cc].col,
              "expected the catalogue code 0 (none), 1 (HIP), 2 (HR), 3 (TYC) or 255 (row), got '" + fs[cc].text + "'");
     }
     if (ci >= 0 && s.code != 0) {
@@ -769,35 +896,39 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
         if (d2 == std::string::npos || !parseDouble(id.substr(0, d1), a) ||
             !parseDouble(id.substr(d1 + 1, d2 - d1 - 1), b) || !parseDouble(id.substr(d2 + 1), cnum) || a < 0 ||
             a > 9999 || b < 0 || b > 99999 || cnum < 0 || cnum > 9)
-          fail(path, i + 1, fs[ci].col, "expected a Tycho-2 id TYC1-TYC2-TYC3, got '" + id + "'");
+          fail(path, no, fs[ci].col, "expected a Tycho-2 id TYC1-TYC2-TYC3, got '" + id + "'");
         s.id = static_cast<std::uint32_t>(a * 100000 + b * 10 + cnum);
       } else if (parseDouble(id, v) && v >= 0 && v <= 4294967295.0 && v == std::floor(v)) {
         s.id = static_cast<std::uint32_t>(v);
       } else {
-        fail(path, i + 1, fs[ci].col, "expected the catalogue id (an unsigned integer), got '" + id + "'");
+        fail(path, no, fs[ci].col, "expected the catalogue id (an unsigned integer), got '" + id + "'");
       }
     }
     Vec3 u;
     for (int a = 0; a < 3; ++a)
       if (!parseDouble(fs[cu[a]].text, u[a]))
-        fail(path, i + 1, fs[cu[a]].col,
+        fail(path, no, fs[cu[a]].col,
              std::string("expected u_") + "xyz"[a] + " (a number), got '" + fs[cu[a]].text + "'");
     const double n = u.norm();
     if (!(std::abs(n - 1.0) < 1e-3))
-      fail(path, i + 1, fs[cu[0]].col,
+      fail(path, no, fs[cu[0]].col,
            "expected a unit vector u_x u_y u_z (|u| = 1 to 1e-3), got |u| = " + std::to_string(n));
     s.u_s = log.axes * (u / n);
     if (cs >= 0) {
       double v;
       if (!parseDouble(fs[cs].text, v) || v < 0)
-        fail(path, i + 1, fs[cs].col, "expected sigma >= 0, got '" + fs[cs].text + "'");
+        fail(path, no, fs[cs].col, "expected sigma >= 0, got '" + fs[cs].text + "'");
       s.sigma = v * kSigma;
+      if (s.sigma != 0 && !(s.sigma >= kMinMeasurementSigma && s.sigma <= kMaxMeasurementSigma))
+        fail(path, no, fs[cs].col,
+             "expected sigma 0 (unknown) or between 1e-8 and 0.1 rad (2 mas to 5.7 deg), got '" + fs[cs].text +
+                 "' in the column's unit");
     }
     s.magnitude = std::numeric_limits<double>::quiet_NaN();
     if (cm >= 0 && fs[cm].text != "-") {
       double v;
       if (!parseDouble(fs[cm].text, v))
-        fail(path, i + 1, fs[cm].col, "expected the magnitude (a number or -), got '" + fs[cm].text + "'");
+        fail(path, no, fs[cm].col, "expected the magnitude (a number or -), got '" + fs[cm].text + "'");
       s.magnitude = v;
     }
     if (s.code == 0)
@@ -814,17 +945,16 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
 // Clock pairs
 
 ClockLog readClockLog(const std::string& path) {
-  const std::vector<std::string> lines = readLines(path, "clock log");
+  LogLines in(path, "clock log");
   ClockLog log;
   log.file = path;
-  std::size_t i = 0;
-  while (i < lines.size() && isComment(lines[i])) ++i;
-  if (i >= lines.size()) throw InputError(path + ": the clock log has no data");
-  const std::vector<Field> hf = split(lines[i]);
+  std::string line;
+  if (!in.nextContent(line)) throw InputError(path + ": the clock log has no data");
+  const std::vector<Field> hf = split(line);
   if (hf.empty() || isNumber(hf[0].text))
-    fail(path, i + 1, 1, "expected a header line, e.g. device[s] tai[s] accuracy[ns]");
-  log.layout = lines[i];
-  const std::size_t hl = i + 1;
+    fail(path, in.no(), 1, "expected a header line, e.g. device[s] tai[s] accuracy[ns]");
+  log.layout = line;
+  const std::size_t hl = in.no();
   const std::vector<Column> cols = parseHeader(hf, path, hl);
   int cd = -1, cref = -1, ca = -1, cc = -1;
   std::string ref;
@@ -855,23 +985,27 @@ ClockLog readClockLog(const std::string& path) {
   }
   if (cd < 0) fail(path, hl, 1, "expected a column device[unit]");
   if (cref < 0) fail(path, hl, 1, "expected a reference column tai[s], gps[s] or utc[iso]");
-  for (++i; i < lines.size(); ++i) {
-    if (isComment(lines[i])) continue;
-    const std::vector<Field> fs = split(lines[i]);
+  while (in.nextContent(line)) {
+    const std::size_t no = in.no();
+    const std::vector<Field> fs = split(line);
+    if (log.pairs.size() >= kMaxClockLogPairs)
+      fail(path, no, 1,
+           "more than " + std::to_string(kMaxClockLogPairs) +
+               " clock pairs: the limit of one import (docs/formats.md, \"Limits\"); split the log");
     if (fs.size() != cols.size())
       fail(
-          path, i + 1, fs.empty() ? 1 : fs.back().col,
+          path, no, fs.empty() ? 1 : fs.back().col,
           "expected " + std::to_string(cols.size()) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
     ClockPair p;
-    if (!parseTimeNs(fs[cd].text, dScale, p.device_ns))
-      fail(path, i + 1, fs[cd].col, "expected the device time (a number), got '" + fs[cd].text + "'");
+    if (const TimeParse tp = parseTimeNs(fs[cd].text, dScale, p.device_ns); tp != TimeParse::Ok)
+      fail(path, no, fs[cd].col, timeError(tp, "the device time", fs[cd].text));
     const Field& rf = fs[cref];
     if (ref == "utc") {
       sky::UtcTime u;
       try {
         u = sky::parseUtcIso8601(rf.text);
       } catch (const InputError& e) {
-        fail(path, i + 1, rf.col, std::string("expected a UTC time in ISO 8601: ") + e.what());
+        fail(path, no, rf.col, std::string("expected a UTC time in ISO 8601: ") + e.what());
       }
       // TAI = UTC + (TAI - UTC) from ERFA's table; whole days and the day's fraction apart.
       const double days = std::floor(u.jd1 - 2440587.5);
@@ -880,17 +1014,21 @@ ClockLog readClockLog(const std::string& path) {
       int iy, im, id;
       double fd, dat = 0.0;
       if (eraJd2cal(u.jd1, u.jd2, &iy, &im, &id, &fd) != 0 || eraDat(iy, im, id, fd, &dat) < 0)
-        fail(path, i + 1, rf.col, "expected a UTC date ERFA's leap-second table covers, got '" + rf.text + "'");
+        fail(path, no, rf.col, "expected a UTC date ERFA's leap-second table covers, got '" + rf.text + "'");
       p.tai_ns = utcNs + static_cast<std::int64_t>(std::llround(dat * 1e9));
-    } else if (!parseTimeNs(rf.text, 1'000'000'000, p.tai_ns)) {
-      fail(path, i + 1, rf.col, "expected the " + ref + " time in s (a number), got '" + rf.text + "'");
+      if (p.tai_ns > kMaxAbsTimeNs || p.tai_ns < -kMaxAbsTimeNs)
+        fail(path, no, rf.col, "the UTC time '" + rf.text + "' is beyond +-126 years from 1970");
+    } else if (const TimeParse tp = parseTimeNs(rf.text, 1'000'000'000, p.tai_ns); tp != TimeParse::Ok) {
+      fail(path, no, rf.col, timeError(tp, ("the " + ref + " time in s").c_str(), rf.text));
     } else if (ref == "gps") {
-      p.tai_ns += kGpsToTaiNs;
+      p.tai_ns += kGpsToTaiNs;  // both within +-126 years: no overflow
+      if (p.tai_ns > kMaxAbsTimeNs)
+        fail(path, no, rf.col, "the gps time '" + rf.text + "' is beyond +-126 years as TAI");
     }
     if (ca >= 0) {
       std::int64_t a = 0;
-      if (!parseTimeNs(fs[ca].text, aScale, a) || a < 0 || a >= 0xFFFFFFFFLL)
-        fail(path, i + 1, fs[ca].col, "expected the accuracy (>= 0, below 4.29 s), got '" + fs[ca].text + "'");
+      if (parseTimeNs(fs[ca].text, aScale, a) != TimeParse::Ok || a < 0 || a >= 0xFFFFFFFFLL)
+        fail(path, no, fs[ca].col, "expected the accuracy (>= 0, below 4.29 s), got '" + fs[ca].text + "'");
       p.accuracy_ns = static_cast<std::uint32_t>(a);
     }
     if (cc >= 0) {
@@ -902,7 +1040,7 @@ ClockLog readClockLog(const std::string& path) {
       else if (c == "both")
         p.clock = ClockPair::Clock::Both;
       else
-        fail(path, i + 1, fs[cc].col, "expected the clock imu, stars or both, got '" + c + "'");
+        fail(path, no, fs[cc].col, "expected the clock imu, stars or both, got '" + c + "'");
     }
     log.pairs.push_back(p);
   }
@@ -948,12 +1086,20 @@ struct Ordering {
 }  // namespace
 
 ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
-  const ImuLog imu = readImuLog(opt.imuFile, opt.imu);
+  ImuLog imu = readImuLog(opt.imuFile, opt.imu);
   StarLog stars = readStarLog(opt.starFile, opt.stars);
   ClockLog clock;
   if (!opt.syncFile.empty()) clock = readClockLog(opt.syncFile);
-  for (LogStarFrame& f : stars.frames) f.t_ns += opt.starOffsetNs;
-  for (LogAttitude& a : stars.attitudes) a.t_ns += opt.starOffsetNs;
+  // Times are within +-kMaxAbsTimeNs and the offset within +-1e9 ms: the sums fit, and must stay in range.
+  auto shifted = [&](std::int64_t& t, std::size_t line) {
+    t += opt.starOffsetNs;
+    if (t < -kMaxAbsTimeNs || t > kMaxAbsTimeNs)
+      fail(opt.starFile, line, 1,
+           "the star time plus --star-offset-ms (" + std::to_string(static_cast<double>(opt.starOffsetNs) * 1e-6) +
+               " ms) is beyond +-126 years");
+  };
+  for (LogStarFrame& f : stars.frames) shifted(f.t_ns, f.line);
+  for (LogAttitude& a : stars.attitudes) shifted(a.t_ns, a.line);
 
   bool starOwnClock = false;
   for (const ClockPair& p : clock.pairs) starOwnClock |= p.clock == ClockPair::Clock::Stars;
@@ -979,7 +1125,10 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
               static_cast<double>(ii.front()->tai_ns - ii.front()->device_ns);
     }
   }
-  auto starKey = [&](std::int64_t t) { return ord.ok ? t + static_cast<std::int64_t>(ord.a) : t; };
+  // For ordering only: the offset clamped to the time range, the key saturated (tadd) like every time.
+  const std::int64_t ordOffset = static_cast<std::int64_t>(
+      std::clamp(ord.a, -static_cast<double>(kMaxAbsTimeNs), static_cast<double>(kMaxAbsTimeNs)));
+  auto starKey = [&](std::int64_t t) { return ord.ok ? tadd(t, ordOffset) : t; };
 
   struct Out {
     std::int64_t key;
@@ -999,6 +1148,10 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
     }
     outs.push_back({b.samples.back().tov_ns, 0, imuEnc.encode(b)});
   }
+  // What is held is bounded: the samples are in the frames now.
+  const std::size_t imuSamples = imu.samples.size();
+  const double imuDuration = static_cast<double>(imu.samples.back().t_ns - imu.samples.front().t_ns) * 1e-9;
+  std::vector<ImuLog::Sample>().swap(imu.samples);
   std::uint32_t counter = 0;
   for (const LogStarFrame& f : stars.frames) {
     lk::StarList sl;
@@ -1049,10 +1202,11 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
   std::int64_t rx = 0;
   Record cur;
   int inCur = 0;
-  for (const Out& o : outs) {
+  for (Out& o : outs) {
     rx = std::max(rx, o.key - key0);
     if (inCur == 0) cur = Record{RecordKind::Stream, rx, {}};
     cur.bytes.insert(cur.bytes.end(), o.bytes.begin(), o.bytes.end());
+    std::vector<std::uint8_t>().swap(o.bytes);  // one copy of the frames at a time
     if (++inCur == 16) {
       s.records.push_back(std::move(cur));
       inCur = 0;
@@ -1062,7 +1216,7 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
   s.records.push_back(Record{RecordKind::EndOfStream, rx, {}});
 
   ImportSummary& m = s.summary;
-  m.imuSamples = imu.samples.size();
+  m.imuSamples = imuSamples;
   m.imuFormat = imu.format;
   m.imuLayout = imu.layout;
   m.imuRates = imu.rates;
@@ -1077,7 +1231,7 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
   m.clockPairs = clock.pairs.size();
   m.clockLayout = clock.layout;
   m.frames = outs.size();
-  m.durationS = static_cast<double>(imu.samples.back().t_ns - imu.samples.front().t_ns) * 1e-9;
+  m.durationS = imuDuration;
   s.header["import"] = m.toJson();
   s.header["import"]["files"] = {{"imu", opt.imuFile}, {"stars", opt.starFile}, {"sync", opt.syncFile}};
   return s;
@@ -1086,8 +1240,17 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
 ImportSummary importLogsToRecording(const ImportOptions& opt, const Scenario& sc, const std::string& out) {
   ImportedSession s = importLogs(opt, sc);
   RecordingWriter w(out, s.header);
-  for (const Record& r : s.records) w.append(r.kind, r.rx_ns, r.bytes.data(), r.bytes.size());
-  w.flush();
+  bool ok = !w.failed();
+  for (std::size_t k = 0; k < s.records.size() && ok; ++k)
+    ok = w.append(s.records[k].kind, s.records[k].rx_ns, s.records[k].bytes.data(), s.records[k].bytes.size());
+  ok = w.close() && ok;
+  if (!ok) {
+    // The logs are still there: no partial recording is left to be mistaken for a cut session.
+    const std::string why = w.error();
+    w.removeFile();
+    throw InputError(why + " (" + std::to_string(w.keptRecords()) + " of " + std::to_string(s.records.size()) +
+                     " records); the incomplete recording was removed");
+  }
   return s.summary;
 }
 

@@ -24,6 +24,16 @@
 
 namespace starcal::live {
 
+/// Limits of a log import (docs/formats.md, "Limits"): the logs are read line by line and what is
+/// held is bounded; reaching a limit is an InputError naming the file and the line.
+inline constexpr std::size_t kMaxLogLineBytes = 65536;      ///< one line of any log
+inline constexpr std::size_t kMaxImuLogSamples = 1u << 24;  ///< 16.8 M: a day at 194 Hz
+inline constexpr std::size_t kMaxStarLogLines = 1u << 24;   ///< star, spot or attitude lines
+inline constexpr std::size_t kMaxClockLogPairs = 1u << 22;  ///< 4.2 M: 48 days at 1 Hz
+inline constexpr double kMaxImuLogValue = 1e6;              ///< |value| in SI units (rad, m/s, rad/s, m/s^2)
+/// Stars of one frame: what one STAR_LIST frame carries (docs/protocol.md).
+inline constexpr std::size_t kMaxStarsPerLogFrame = 1724;
+
 /// The clock a log's times are on, from the unit of its time column.
 enum class LogClock : std::uint8_t {
   Device,  ///< s, ms, us, ns of the device's own clock (any epoch)
@@ -80,6 +90,7 @@ struct LogStar {
 struct LogStarFrame {
   std::int64_t t_ns = 0;  ///< mid-exposure, on the log's clock
   std::vector<LogStar> stars;
+  std::size_t line = 0;  ///< its first line in the file (for messages)
 };
 /// One attitude record of a tracker that outputs attitude (the log-line STAR_ATTITUDE).
 struct LogAttitude {
@@ -88,6 +99,7 @@ struct LogAttitude {
   Mat3 cov = Mat3::Zero();        ///< rad^2, attitude error e in s (C_s_c(meas) = Exp([e x]) C_s_c(true))
   std::uint8_t frame = 1;         ///< reference frame c: 0 simple-inertial, 1 GCRS (link attitude_frame)
   std::uint16_t stars = 0;        ///< stars in the solution, 0 = unknown
+  std::size_t line = 0;           ///< its line in the file (for messages)
 };
 struct StarLogOptions {
   std::string columns;       ///< column map, as for the IMU
