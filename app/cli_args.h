@@ -368,11 +368,15 @@ struct CommandSpec {
   std::string summary;  ///< one line for the program's list of commands
   std::string usage;    ///< the first line(s) of `CMD --help` and of a usage error
   OptionSpecs options;
+  std::size_t maxPositional = 0;  ///< arguments that are not options (replay: its FILE); more is a usage error
 };
 
-/// Args for a declared command.
+/// Args for a declared command; a stray argument (beyond maxPositional) is a usage error.
 inline Args argsFor(const CommandSpec& c, const std::vector<std::string>& argv) {
-  return Args(argv, c.options, c.usage);
+  Args a(argv, c.options, c.usage);
+  if (a.positional().size() > c.maxPositional)
+    throw UsageError(c.name + ": unexpected argument '" + a.positional()[c.maxPositional] + "'");
+  return a;
 }
 
 /// --target NAME=VALUE[,NAME=VALUE...] in reporting units (observability, run, live, replay):

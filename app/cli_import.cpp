@@ -65,6 +65,7 @@ int cmdImport(const std::vector<std::string>& args) {
 int cmdCalibrate(const std::vector<std::string>& args) {
   const Args a = argsFor(calibrateCommand(), args);
   const bool quiet = a.has("--quiet");
+  const StateVec target = sigmaTargetsArg(a);  // a bad --target is refused before the calibration runs
   const Scenario sc = loadScenarioArgs(a);
   live::ImportedSession imp = live::importLogs(importOptions(a, "calibrate"), sc);
   if (!quiet) printSummary(imp.summary, "calibrate");
@@ -96,8 +97,21 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   for (const auto& [k, v] : shown) counts[k] = v;
   s["messages"] = counts;
   const RunResult r = pipe.feeder().result();
+  const live::RecordingWriter* rec = pipe.recording();
+  if (rec)
+    s["recording"] = {{"file", jsonu::printable(a.get("--out"), 4096)},
+                      {"records", rec->records()},
+                      {"kept_records", rec->keptRecords()},
+                      {"error", rec->failed() ? json(jsonu::printable(rec->error(), 4096)) : json(nullptr)}};
+  if (rec && rec->failed()) {
+    // The logs remain: the partial recording is removed, the calibration stopped where it failed.
+    const std::string why = rec->error();
+    pipe.discardRecording();
+    if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), s.dump(2) + "\n");
+    throw InputError(why + "; the calibration stopped there and the incomplete recording was removed");
+  }
   VerdictOptions vo;
-  vo.target = sigmaTargetsArg(a);
+  vo.target = target;
   vo.sigma0 = pipe.sigma0();
   vo.stars = stars;
   addLinkVerdictInputs(vo, s["link"]);

@@ -115,12 +115,15 @@ inline CommandSpec liveCommand() {
                                   "-10000 to 10000 ppm"),
                           targetOption(), quietOption(),
                           flagOpt("--no-star-time-mapping",
-                                  "take star and IMU times as one clock (live_options.map_star_times false)")}};
+                                  "take star and IMU times as one clock (live_options.map_star_times false)"),
+                          flagOpt("--continue-without-recording",
+                                  "when a write of --record fails (a full disk), go on calibrating without it "
+                                  "(default: the session stops there, exit 3)")}};
 }
 
 inline CommandSpec replayCommand() {
   return {"replay", "replay a recording through the same pipeline", "usage: starcal-cli replay FILE [options]",
-          OptionSpecs{textOpt("--json", "FILE", "write the session summary JSON"), targetOption(), quietOption()}};
+          OptionSpecs{textOpt("--json", "FILE", "write the session summary JSON"), targetOption(), quietOption()}, 1};
 }
 
 /// import and calibrate: device logs (docs/formats.md "Device logs").

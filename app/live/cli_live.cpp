@@ -39,8 +39,9 @@ using live::LivePipeline;
 using live::LiveSession;
 using nlohmann::json;
 
-std::atomic<bool> gInterrupted{false};
-extern "C" void onSignal(int) { gInterrupted.store(true); }
+std::atomic<int> gSignal{0};  // the signal that asked the session to end, 0 = none
+extern "C" void onSignal(int sig) { gSignal.store(sig); }
+const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP"; }
 
 /// Prints operator messages; floods of one kind are cut after 10 lines.
 class MessagePrinter {
@@ -76,9 +77,22 @@ struct VerdictContext {
   std::string stopReason;
 };
 
-int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& jsonPath, const json& extra, bool quiet,
-                    VerdictContext& vc) {
+/// What the summary says about a recording being written: appended, kept on disk, its error.
+json recordingJson(const LivePipeline& p, const std::string& file) {
+  const live::RecordingWriter* rec = p.recording();
+  if (!rec) return nullptr;
+  return {{"file", jsonu::printable(file, 4096)},
+          {"records", rec->records()},
+          {"bytes", rec->bytes()},
+          {"kept_records", rec->keptRecords()},
+          {"kept_file_bytes", rec->keptBytes()},
+          {"error", rec->failed() ? json(jsonu::printable(rec->error(), 4096)) : json(nullptr)}};
+}
+
+int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& jsonPath, json extra, bool quiet,
+                    VerdictContext& vc, const std::string& recordPath = std::string()) {
   p.finish();
+  if (p.recording()) extra["recording"] = recordingJson(p, recordPath);  // after its close: what was kept
   pr.print(p.feeder().takeMessages());
   json s = p.feeder().summaryJson(p.session().linkJson());
   for (auto& [k, v] : extra.items()) s[k] = v;
@@ -145,6 +159,18 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   }
   if (!quiet && !nextBest.empty()) std::printf("%s\n", nextBest.c_str());
   std::printf("%s\n", verdictLine(verdict).c_str());
+  if (p.recording() && p.recording()->failed()) {
+    std::fprintf(stderr, "starcal-cli: error: %s (%llu of %llu records kept)%s\n",
+                 jsonu::printable(p.recording()->error(), 4096).c_str(),
+                 static_cast<unsigned long long>(p.recording()->keptRecords()),
+                 static_cast<unsigned long long>(p.recording()->records()),
+                 p.recordingStopped() ? "; the session stopped there" : "; the calibration went on without it");
+    if (p.recordingStopped()) return kExitBadInput;
+  }
+  if (gSignal.load() != 0) {
+    std::fprintf(stderr, "starcal-cli: interrupted by %s\n", signalName(gSignal.load()));
+    return kExitInterrupted;
+  }
   if (p.session().stopped()) {
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", p.session().stopReason().c_str());
     return kExitStopped;
@@ -178,6 +204,7 @@ int runLiveCommand(const std::vector<std::string>& args) {
   po.historyInterval = 0.0;  // the command line keeps no history
   po.keepInnovations = false;
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
+  po.continueWithoutRecording = a.has("--continue-without-recording");
   // From the header: the replay builds exactly this.
   LivePipeline pipe(LivePipeline::header(sc, lo, url.toString()), po);
   vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
@@ -187,12 +214,24 @@ int runLiveCommand(const std::vector<std::string>& args) {
   static char name[] = "starcal-cli";
   static char* argv[] = {name, nullptr};
   QCoreApplication app(argc, argv);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  // SIGINT, SIGTERM and SIGHUP (a closed terminal) end the session the same way: the recording
+  // is closed at a record boundary, the summary written, exit 130.
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
   MessagePrinter pr(quiet);
   app::LiveLinkRun run(pipe, url, {duration, idle});
-  run.onProcessed = [&] { pr.print(pipe.feeder().takeMessages()); };
-  run.stopRequested = [] { return gInterrupted.load() ? std::string("interrupted") : std::string(); };
+  bool recordWarned = false;
+  run.onProcessed = [&] {
+    pr.print(pipe.feeder().takeMessages());
+    if (!recordWarned && pipe.recording() && pipe.recording()->failed() && !pipe.recordingStopped()) {
+      recordWarned = true;  // the operator asked to go on: said once, and in the summary
+      std::fprintf(stderr, "starcal-cli: warning: %s: calibrating on without the recording\n",
+                   jsonu::printable(pipe.recordingError(), 4096).c_str());
+    }
+  };
+  run.stopRequested = [] { return gSignal.load() ? std::string("interrupted") : std::string(); };
   run.onEnd = [](const std::string&) { QCoreApplication::quit(); };
   const QString err = run.open();
   if (!err.isEmpty()) throw InputError(err.toStdString());
@@ -206,12 +245,11 @@ int runLiveCommand(const std::vector<std::string>& args) {
   // Latency from a chunk's arrival (its receipt stamp) to the end of its processing by the filter.
   json extra = {
       {"end_reason", endReason}, {"max_chunk_latency_ms", latency.max()}, {"chunk_latency_ms", latency.toJson()}};
-  if (const auto* rec = pipe.recording())
-    extra["recording"] = {
-        {"file", jsonu::printable(a.get("--record"), 4096)}, {"records", rec->records()}, {"bytes", rec->bytes()}};
+  extra["signal"] = gSignal.load() ? json(signalName(gSignal.load())) : json(nullptr);
   // Cancelled by the user (an early end by --duration or by the idle time shows as plan_incomplete).
-  if (endReason == "interrupted") vc.stopReason = endReason;
-  return finishAndReport(pipe, pr, a.get("--json"), extra, quiet, vc);
+  if (endReason == "interrupted") vc.stopReason = endReason + " (" + signalName(gSignal.load()) + ")";
+  if (pipe.recordingStopped()) vc.stopReason = "recording failed";
+  return finishAndReport(pipe, pr, a.get("--json"), extra, quiet, vc, a.get("--record"));
 }
 
 int runReplayCommand(const std::vector<std::string>& args) {
@@ -250,9 +288,27 @@ int runReplayCommand(const std::vector<std::string>& args) {
   json bad = json::array();
   for (const auto& c : rd.corruptions())
     bad.push_back({{"record", c.record}, {"offset", c.offset}, {"skipped_bytes", c.skipped}, {"why", c.why}});
+  // Version 2 ends with the writer's end record: without it the writer did not close the file.
+  const bool v2 = rd.formatVersion() >= 2;
+  const bool unclosed = v2 && !rd.closed();
+  const double rxSpan = static_cast<double>(rd.lastRxNs() - rd.firstRxNs()) * 1e-9;
   json extra = {{"recording",
-                 {{"file", file}, {"records", rd.records()}, {"truncated", rd.truncated()}, {"corrupt_records", bad}}}};
+                 {{"file", file},
+                  {"records", rd.records()},
+                  {"truncated", rd.truncated()},
+                  {"corrupt_records", bad},
+                  {"format_version", rd.formatVersion()},
+                  {"closed", v2 ? json(rd.closed()) : json(nullptr)},
+                  {"receipt_span_s", rxSpan},
+                  {"notes", rd.notes()}}}};
+  for (const std::string& n : rd.notes())
+    std::fprintf(stderr, "starcal-cli: note: %s: %s\n", file.c_str(), jsonu::printable(n, 4096).c_str());
   const int rc = finishAndReport(pipe, pr, a.get("--json"), extra, a.has("--quiet"), vc);
+  if (unclosed || rd.truncated())
+    std::fprintf(stderr,
+                 "starcal-cli: warning: %s: the recording is incomplete: its writer did not close it (receiver "
+                 "killed?); it covers %.1f s of IMU data (%.1f s of receipt time, %llu records)\n",
+                 file.c_str(), pipe.session().imuTime(), rxSpan, static_cast<unsigned long long>(rd.records()));
   if (!rd.corruptions().empty()) {
     // Corruption is bad input: the replay went on past it, but the result is not the recording's.
     std::fprintf(stderr, "starcal-cli: error: %s: %zu corrupt record(s) skipped; the result above lacks their data\n",
