@@ -256,7 +256,7 @@ class TestHostile : public QObject {
     std::vector<std::uint64_t> offsets;  // byte offset of each record
     {
       RecordingWriter w(path, json{{"x", 1}});
-      std::uint64_t off = 16 + json{{"x", 1}}.dump().size();
+      std::uint64_t off = 16 + json{{"x", 1}}.dump().size() + 4;  // + the header's CRC (format version 2)
       for (int i = 0; i < 20; ++i) {
         std::vector<std::uint8_t> b(100 + i, static_cast<std::uint8_t>(i));
         offsets.push_back(off);

@@ -1,14 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Hostile input through starcal-cli (issue 13): exit 2 for bad options, 3 for bad files naming
 // file:line or the record and byte offset, never 1 ("internal error"), never a hang; the main
-// job's output carries no progress garbage when stderr is not a terminal.
+// job's output carries no progress garbage when stderr is not a terminal. Issue 23: a full disk
+// is an error for every output option (exit 3, what was kept said), no output path replaces a
+// device, a FIFO or a symlink, signals end a live session with exit 130 and its summary.
+#include <QDir>
 #include <QProcess>
+#include <QProcessEnvironment>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTcpSocket>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <csignal>
 #include <fstream>
+
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -29,6 +39,62 @@ using testutil::Out;
 const QString kCli = testutil::cliPath();
 /// Hostile input must be handled quickly: 2 min before it counts as a hang.
 Out cli(const QStringList& args, int timeoutMs = 120000) { return testutil::cli(args, timeoutMs); }
+
+/// starcal-cli with extra environment variables ("NAME=value").
+Out cliEnv(const QStringList& args, const QStringList& env, int timeoutMs = 120000) {
+  QProcess p;
+  QProcessEnvironment e = QProcessEnvironment::systemEnvironment();
+  for (const QString& kv : env) e.insert(kv.section('=', 0, 0), kv.section('=', 1));
+  p.setProcessEnvironment(e);
+  p.start(kCli, args);
+  if (!p.waitForFinished(timeoutMs)) {
+    p.kill();
+    p.waitForFinished();
+    return {-2, {}, QStringLiteral("timed out")};
+  }
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+          QString::fromUtf8(p.readAllStandardError())};
+}
+
+const QString kSimDevice = QStringLiteral(STARCAL_BINARY_DIR "/app/starcal-simdevice");
+
+/// Starts `starcal-cli live` (on an ephemeral UDP port) and returns the URL it listens on.
+QString startLive(QProcess& p, const QStringList& args, const QStringList& env = {}) {
+  QProcessEnvironment e = QProcessEnvironment::systemEnvironment();
+  for (const QString& kv : env) e.insert(kv.section('=', 0, 0), kv.section('=', 1));
+  p.setProcessEnvironment(e);
+  p.start(kCli, QStringList{"live", "--listen", "udp://127.0.0.1:0", "--preset", "paper-group1"} + args);
+  QString err;
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < 20000) {
+    p.waitForReadyRead(200);
+    err += QString::fromUtf8(p.readAllStandardError());
+    const auto m = QRegularExpression("listening on (\\S+)").match(err);
+    if (m.hasMatch()) return m.captured(1);
+    if (p.state() == QProcess::NotRunning) break;
+  }
+  return {};
+}
+void feed(const QString& url, const QString& speed = "200", int timeoutMs = 120000) {
+  QProcess dev;
+  dev.start(kSimDevice, {"--preset", "paper-group1", "--to", url, "--speed", speed});
+  dev.waitForFinished(timeoutMs);
+}
+
+/// Whether path is still what it was: a symlink, a character device or a FIFO.
+bool isLink(const QString& p) {
+  struct stat st {};
+  return ::lstat(p.toLocal8Bit().constData(), &st) == 0 && S_ISLNK(st.st_mode);
+}
+bool isCharDevice(const QString& p) {
+  struct stat st {};
+  return ::lstat(p.toLocal8Bit().constData(), &st) == 0 && S_ISCHR(st.st_mode);
+}
+bool isFifo(const QString& p) {
+  struct stat st {};
+  return ::lstat(p.toLocal8Bit().constData(), &st) == 0 && S_ISFIFO(st.st_mode);
+}
 
 Out sh(const QString& script) {
   QProcess p;
@@ -202,6 +268,267 @@ class TstHostileCli : public QObject {
                              "echo json; rm -f r*.rec")
                          .arg(d.path(), kCli));
     QVERIFY2(o.out.contains("json") && !o.out.contains("rc=1"), qPrintable(o.out + o.err));
+  }
+
+  // --- Issue 23, item 1: a full disk ----------------------------------------------------------
+  void fullDiskIsAnErrorForEveryOutputOption() {
+    // Before: `import --out` and `calibrate --out` exited 0 with 256 KB of 6.8 MB written, `live
+    // --record` with PASS and a summary claiming every byte. Now every write is checked: exit 3,
+    // the file and "No space left on device" named, no partial file where the inputs remain.
+    // The full disk is injected (STARCAL_TEST_WRITE_LIMIT, core/output_file.h): 2000 bytes fit.
+    QTemporaryDir d;
+    const QString rec = d.filePath("in.rec");
+    writeRecording(rec, 30.0);
+    const QString logs = d.filePath("logs");
+    QDir().mkpath(logs);
+    {
+      // Device logs of the same 30 s (import of the recording's frames is not needed: replay a
+      // recording written to logs by the simulator would be long; the fuzz corpus logs are short).
+      QFile::copy(STARCAL_SOURCE_DIR "/tests/fuzz/corpus/logs/increments-spots-sync.txt", d.filePath("src.txt"));
+      std::ifstream in(d.filePath("src.txt").toStdString(), std::ios::binary);
+      std::string all((std::istreambuf_iterator<char>(in)), {});
+      all.erase(0, 1);  // the fuzz target's selector byte
+      const auto a = all.find("%%%%\n"), b = all.find("%%%%\n", a + 5);
+      writeFile(logs + "/imu.txt", all.substr(0, a));
+      writeFile(logs + "/stars.txt", all.substr(a + 5, b - a - 5));
+      writeFile(logs + "/sync.txt", all.substr(b + 5));
+    }
+    const QStringList logArgs = {"--imu",  logs + "/imu.txt",  "--stars",  logs + "/stars.txt",
+                                 "--sync", logs + "/sync.txt", "--preset", "sky-wide",
+                                 "--quiet"};
+    const QStringList full = {"STARCAL_TEST_WRITE_LIMIT=2000"};
+    struct Case {
+      const char* what;
+      QStringList args;
+      QString file;  // the output that must not be left half-written
+    };
+    const QList<Case> cases = {
+        {"run --json",
+         {"run", "--preset", "paper-group1", "--quiet", "--json", d.filePath("r.json")},
+         d.filePath("r.json")},
+        {"run --out",
+         {"run", "--preset", "paper-group1", "--quiet", "--out", d.filePath("o")},
+         d.filePath("o/timeseries.csv")},
+        {"scenario --out",
+         {"scenario", "--preset", "paper-group1", "--out", d.filePath("s.json")},
+         d.filePath("s.json")},
+        {"montecarlo --csv",
+         {"montecarlo", "--preset", "paper-group1", "--runs", "1", "--quiet", "--csv", d.filePath("m.csv"), "--json",
+          d.filePath("m.json")},
+         d.filePath("m.json")},
+        {"replay --json", {"replay", rec, "--quiet", "--json", d.filePath("rp.json")}, d.filePath("rp.json")},
+        {"import --out", QStringList{"import", "--out", d.filePath("i.scr")} + logArgs, d.filePath("i.scr")},
+        {"calibrate --out", QStringList{"calibrate", "--out", d.filePath("c.scr")} + logArgs, d.filePath("c.scr")},
+        {"calibrate --json", QStringList{"calibrate", "--json", d.filePath("c.json")} + logArgs, d.filePath("c.json")},
+    };
+    for (const Case& c : cases) {
+      const Out o = cliEnv(c.args, full);
+      expect(o, 3, {"No space left on device"}, c.what);
+      QVERIFY2(!QFileInfo::exists(c.file), qPrintable(QString("%1: %2 left behind").arg(c.what, c.file)));
+      QVERIFY2(QDir(QFileInfo(c.file).absolutePath()).entryList({"*.tmp~"}, QDir::Files).isEmpty(), c.what);
+    }
+    // live --record: stops where the disk filled up, exit 3, the summary says what was kept.
+    {
+      QProcess live;
+      const QString url =
+          startLive(live, {"--record", d.filePath("l.scr"), "--json", d.filePath("l.json"), "--idle", "3", "--quiet"},
+                    {"STARCAL_TEST_WRITE_LIMIT=300000:l.scr"});
+      QVERIFY(!url.isEmpty());
+      feed(url);
+      QVERIFY(live.waitForFinished(60000));
+      const QString err = QString::fromUtf8(live.readAllStandardError());
+      expect({live.exitCode(), {}, err}, 3, {"l.scr", "No space left on device", "records kept"}, "live --record");
+      const json s = testutil::readJson(d.filePath("l.json"));
+      QVERIFY2(s["recording"]["error"].is_string(), s.dump().c_str());
+      QVERIFY(s["recording"]["kept_file_bytes"].get<double>() <= 300000);
+      QVERIFY(s["recording"]["kept_records"].get<double>() < s["recording"]["records"].get<double>() + 1);
+      QCOMPARE(QString::fromStdString(s["verdict"]["status"].get<std::string>()), QString("INCONCLUSIVE"));
+      // What was kept replays (a cut recording, said).
+      const Out r = cli({"replay", d.filePath("l.scr"), "--quiet"});
+      QVERIFY2(r.code == 0 || r.code == 5, qPrintable(r.err));
+      QVERIFY2(r.err.contains("incomplete"), qPrintable(r.err));
+    }
+    // ... and goes on only when asked to, saying so.
+    {
+      QProcess live;
+      const QString url = startLive(live,
+                                    {"--record", d.filePath("l2.scr"), "--json", d.filePath("l2.json"), "--idle", "3",
+                                     "--quiet", "--continue-without-recording"},
+                                    {"STARCAL_TEST_WRITE_LIMIT=300000:l2.scr"});
+      QVERIFY(!url.isEmpty());
+      feed(url);
+      QVERIFY(live.waitForFinished(60000));
+      const QString err = QString::fromUtf8(live.readAllStandardError());
+      QVERIFY2(live.exitCode() == 0 || live.exitCode() == 5, qPrintable(err));
+      QVERIFY2(err.contains("calibrating on without the recording"), qPrintable(err));
+      const json s = testutil::readJson(d.filePath("l2.json"));
+      QVERIFY(s["recording"]["error"].is_string());
+      QVERIFY(s["end_s"].get<double>() > 999.0);
+    }
+    // /dev/full where it exists, and a real small file system where the machine allows one.
+    if (QFileInfo::exists("/dev/full")) {
+      expect(cli(QStringList{"import", "--out", "/dev/full"} + logArgs), 3, {"/dev/full", "No space left"},
+             "import --out /dev/full");
+      QVERIFY(isCharDevice("/dev/full"));
+    }
+    QDir().mkpath(d.filePath("tmpfs"));
+    const Out tmpfs = sh(QString("command -v unshare >/dev/null && unshare -rm sh -c 'mount -t tmpfs -o size=8k "
+                                 "tmpfs %1 && %2 import --out %1/t.scr %3; echo rc=$?; ls %1'")
+                             .arg(d.filePath("tmpfs"), kCli, logArgs.join(' ')));
+    if (tmpfs.out.contains("rc=")) {
+      QVERIFY2(tmpfs.out.contains("rc=3") && tmpfs.err.contains("No space left on device"),
+               qPrintable(tmpfs.out + tmpfs.err));
+      QVERIFY2(!tmpfs.out.contains("t.scr"), qPrintable(tmpfs.out));  // removed, not left half-written
+    } else {
+      qInfo("no private tmpfs here (unshare -rm refused): the injected full disk above covers it");
+    }
+  }
+
+  // --- Issue 23, item 2: devices, FIFOs, symlinks ---------------------------------------------
+  void outputPathsNeverReplaceDevicesFifosOrSymlinks() {
+    // As root, `run --json /dev/full` replaced /dev/full with a JSON file. Here on private nodes:
+    // a character device (made when root may, else /dev/null), a FIFO (with a reader) and a
+    // symlink, for every output option of starcal-cli and starcal-simdevice.
+    QTemporaryDir d;
+    QString dev = "/dev/null";
+    if (::geteuid() == 0) {
+      dev = d.filePath("null");
+      QVERIFY(::mknod(dev.toLocal8Bit().constData(), S_IFCHR | 0666, makedev(1, 3)) == 0);
+    }
+    const QString rec = d.filePath("in.rec");
+    writeRecording(rec, 20.0);
+    struct Option {
+      const char* what;
+      std::function<QStringList(const QString&)> args;
+    };
+    const QList<Option> options = {
+        {"run --json",
+         [](const QString& f) { return QStringList{"run", "--preset", "paper-group1", "--quiet", "--json", f}; }},
+        {"scenario --out",
+         [](const QString& f) {
+           return QStringList{"scenario", "--preset", "paper-group1", "--out", f};
+         }},
+        {"montecarlo --csv",
+         [](const QString& f) {
+           return QStringList{"montecarlo", "--preset", "paper-group1", "--runs", "1", "--quiet", "--csv", f};
+         }},
+        {"observability --json",
+         [](const QString& f) {
+           return QStringList{"observability", "--preset", "paper-group1", "--json", f};
+         }},
+        {"replay --json",
+         [&](const QString& f) {
+           return QStringList{"replay", rec, "--quiet", "--json", f};
+         }},
+    };
+    for (const Option& o : options) {
+      // Character device: written in place, still a device.
+      const Out a = cli(o.args(dev));
+      QVERIFY2(a.code == 0 && isCharDevice(dev), qPrintable(QString("%1 %2: %3").arg(o.what, dev, a.err)));
+      // Symlink to a file: the target is replaced, the link stays.
+      const QString target = d.filePath(QString("target-%1").arg(o.what).replace(' ', '_'));
+      writeFile(target, "old");
+      const QString link = target + ".link";
+      QVERIFY(::symlink(target.toLocal8Bit().constData(), link.toLocal8Bit().constData()) == 0);
+      const Out b = cli(o.args(link));
+      QVERIFY2(b.code == 0 && isLink(link) && QFileInfo(target).size() > 3,
+               qPrintable(QString("%1 %2: %3").arg(o.what, link, b.err)));
+      // FIFO: written in place (a reader copies it), still a FIFO.
+      const QString fifo = target + ".fifo";
+      QVERIFY(::mkfifo(fifo.toLocal8Bit().constData(), 0600) == 0);
+      QProcess reader;
+      reader.start("/bin/sh", {"-c", QString("cat '%1' > '%1.copy'").arg(fifo)});
+      QVERIFY(reader.waitForStarted());
+      const Out c = cli(o.args(fifo));
+      reader.waitForFinished(30000);
+      QVERIFY2(c.code == 0 && isFifo(fifo) && QFileInfo(fifo + ".copy").size() > 3,
+               qPrintable(QString("%1 %2: %3").arg(o.what, fifo, c.err)));
+    }
+    // A directory, a socket-like non-file: refused naming it.
+    expect(cli({"run", "--preset", "paper-group1", "--quiet", "--json", d.path()}), 3, {"is a directory"},
+           "--json DIR");
+    // --record and import --out: a symlink to a new file creates it; a device is written in place.
+    const QString recLink = d.filePath("rec.link");
+    QVERIFY(::symlink(d.filePath("rec-target.scr").toLocal8Bit().constData(), recLink.toLocal8Bit().constData()) == 0);
+    QProcess live;
+    const QString url = startLive(live, {"--record", recLink, "--idle", "2", "--quiet"});
+    QVERIFY(!url.isEmpty());
+    feed(url);
+    QVERIFY(live.waitForFinished(60000));
+    QVERIFY2(live.exitCode() == 0 || live.exitCode() == 5, live.readAllStandardError().constData());
+    QVERIFY(isLink(recLink) && QFileInfo(d.filePath("rec-target.scr")).size() > 100000);
+    QProcess live2;
+    const QString url2 = startLive(live2, {"--record", dev, "--idle", "2", "--quiet"});
+    QVERIFY(!url2.isEmpty());
+    feed(url2);
+    QVERIFY(live2.waitForFinished(60000));
+    QVERIFY2(isCharDevice(dev), "live --record replaced the device");
+    // starcal-simdevice --report.
+    QProcess sd;
+    sd.start(kSimDevice, {"--preset", "paper-group1", "--to", "udp://127.0.0.1:9", "--report", dev});
+    QVERIFY(sd.waitForFinished(60000));
+    QVERIFY2(sd.exitCode() == 0 && isCharDevice(dev), sd.readAllStandardError().constData());
+  }
+
+  // --- Issue 23, low items ------------------------------------------------------------------------
+  void signalsEndALiveSessionWithItsSummaryAndExit130() {
+    // SIGINT and SIGTERM exited 0; SIGHUP left no summary and a recording ending in a partial record.
+    for (const int sig : {SIGHUP, SIGTERM, SIGINT}) {
+      QTemporaryDir d;
+      QProcess live;
+      const QString url =
+          startLive(live, {"--record", d.filePath("s.scr"), "--json", d.filePath("s.json"), "--idle", "30", "--quiet"});
+      QVERIFY(!url.isEmpty());
+      QProcess dev;
+      dev.start(kSimDevice, {"--preset", "paper-group1", "--to", url, "--speed", "100"});
+      QTest::qWait(2500);
+      ::kill(static_cast<pid_t>(live.processId()), sig);
+      QVERIFY(live.waitForFinished(30000));
+      dev.kill();
+      dev.waitForFinished();
+      const QString err = QString::fromUtf8(live.readAllStandardError());
+      const char* name = sig == SIGHUP ? "SIGHUP" : sig == SIGTERM ? "SIGTERM" : "SIGINT";
+      expect({live.exitStatus() == QProcess::NormalExit ? live.exitCode() : -1, {}, err}, 130, {name}, name);
+      const json s = testutil::readJson(d.filePath("s.json"));
+      QCOMPARE(QString::fromStdString(s.value("signal", "")), QString(name));
+      QCOMPARE(QString::fromStdString(s["verdict"]["status"].get<std::string>()), QString("INCONCLUSIVE"));
+      const Out r = cli({"replay", d.filePath("s.scr"), "--quiet", "--json", d.filePath("r.json")});
+      QVERIFY2(r.code == 0 || r.code == 5, qPrintable(r.err));
+      QVERIFY2(!r.err.contains("partial record") && !r.err.contains("incomplete"), qPrintable(r.err));
+      QCOMPARE(testutil::readJson(d.filePath("r.json"))["recording"]["closed"].get<bool>(), true);
+    }
+  }
+
+  void killedRecordingReplaysWithAWarningAndItsTime() {
+    QTemporaryDir d;
+    QProcess live;
+    const QString url = startLive(live, {"--record", d.filePath("k.scr"), "--idle", "30", "--quiet"});
+    QVERIFY(!url.isEmpty());
+    QProcess dev;
+    dev.start(kSimDevice, {"--preset", "paper-group1", "--to", url, "--speed", "100"});
+    QTest::qWait(2500);
+    ::kill(static_cast<pid_t>(live.processId()), SIGKILL);
+    live.waitForFinished(10000);
+    dev.kill();
+    dev.waitForFinished();
+    const Out r = cli({"replay", d.filePath("k.scr"), "--quiet", "--json", d.filePath("k.json")});
+    QVERIFY2(r.code == 0 || r.code == 5, qPrintable(r.err));
+    QVERIFY2(r.err.contains("incomplete") && r.err.contains("s of IMU data"), qPrintable(r.err));
+    QCOMPARE(testutil::readJson(d.filePath("k.json"))["recording"]["closed"].get<bool>(), false);
+  }
+
+  void commandLineOddsAreRefusedEarly() {
+    QTemporaryDir d;
+    // A stray argument was accepted.
+    expect(cli({"run", "--preset", "paper-group1", "extra"}), 2, {"unexpected argument 'extra'"}, "run extra");
+    // A bad --target of calibrate was checked only after the whole calibration.
+    expect(cli({"calibrate", "--imu", d.filePath("none.txt"), "--stars", d.filePath("none.txt"), "--preset",
+                "paper-group1", "--target", "bogus=1"}),
+           2, {"--target"}, "calibrate --target bogus");
+    // A directory as a log was "has no data".
+    expect(cli({"import", "--imu", d.path(), "--stars", d.path(), "--preset", "paper-group1", "--out",
+                d.filePath("x.scr")}),
+           3, {"is a directory"}, "directory as log");
   }
 
   void progressIsWholeLinesWhenNotATerminal() {

@@ -116,6 +116,22 @@ class TstLinkCodec : public QObject {
                crc16CcittFalse(buf.data(), n));
     }
   }
+  void crc32CombineGivesTheCrcOfAConcatenationAndOfARange() {
+    // CRC(A B) from CRC(A), CRC(B) and |B|; the CRC of a range [a, b) from the running CRCs of
+    // a prefix (what the recording reader's corruption scan uses), against the direct CRC.
+    Rng rng(12);
+    std::vector<std::uint8_t> buf(70000);
+    for (auto& b : buf) b = static_cast<std::uint8_t>(rng.next());
+    for (int i = 0; i < 300; ++i) {
+      const std::size_t n = i < 5 ? static_cast<std::size_t>(i) : below(rng, 70000);
+      const std::size_t cut = below(rng, static_cast<std::uint32_t>(n + 1));
+      QCOMPARE(crc32Combine(crc32Ieee(buf.data(), cut), crc32Ieee(buf.data() + cut, n - cut), n - cut),
+               crc32Ieee(buf.data(), n));
+      const std::uint32_t cA = crc32Ieee(buf.data(), cut), cB = crc32Ieee(buf.data(), n);
+      QCOMPARE(cB ^ crc32Combine(cA, 0, n - cut), crc32Ieee(buf.data() + cut, n - cut));
+    }
+    QCOMPARE(crc32Combine(0x12345678u, 0x9abcdef0u, 0), 0x12345678u ^ 0x9abcdef0u);
+  }
   void statusFrameMatchesIndependentEncoding() {
     const auto golden = fromHex(kStatusFrameHex);
     QCOMPARE(golden.size(), std::size_t(50));
