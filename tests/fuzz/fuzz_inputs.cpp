@@ -5,9 +5,14 @@
 //                loads must round-trip (toJson -> fromJson gives the same JSON).
 //   2 recording  bytes -> a file -> RecordingReader (every record, corruption accounting) ->
 //                LivePipeline from its header (when the header is a valid one) fed the records.
+//                A version-2 file whose header CRC fails is also tried with the CRC repaired, so
+//                that mutations of the header JSON reach the header's checks (issue 23).
 //   3 session    bytes -> LiveSession as stream chunks and datagrams (sizes and receive times
 //                taken from the input) -> EngineFeeder; every event the session emits must be
 //                finite, its engine time must not go backwards, and the estimate must stay finite.
+//                Bit 1 of the first byte repairs the CRCs of every frame found first, so that
+//                mutated bodies (extreme STAR_ATTITUDE covariances and quaternions, issue 23)
+//                reach the session instead of the decoder's CRC check.
 //   4 logs       bytes -> three device-log files (IMU, star, clock pairs: the parts between lines
 //                "%%%%") -> importLogs with the IMU format and star axis map the first byte chooses;
 //                a session that imports must have its counts right, records in time order, and
@@ -39,6 +44,8 @@
 
 #include "error.h"
 #include "json_util.h"
+#include "link_crc.h"
+#include "link_protocol.h"
 #include "live_feeder.h"
 #include "live_pipeline.h"
 #include "live_session.h"
@@ -114,7 +121,23 @@ void runOne(const std::uint8_t* data, std::size_t size) {
 }
 #elif STARCAL_FUZZ_TARGET == 2
 const char* kName = "fuzz_recording";
+void runFile(const std::uint8_t* data, std::size_t size);
+std::uint32_t le32(const std::uint8_t* p) {
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+}
 void runOne(const std::uint8_t* data, std::size_t size) {
+  runFile(data, size);
+  // A version-2 header protects its JSON with a CRC: repaired, the mutated JSON reaches the checks.
+  if (size < 20 || std::memcmp(data, "STARCALR", 8) != 0 || le32(data + 8) != 2) return;
+  const std::uint64_t hl = le32(data + 12);
+  if (16 + hl + 4 > size) return;
+  std::vector<std::uint8_t> fixed(data, data + size);
+  const std::uint32_t crc = link::crc32Ieee(fixed.data() + 16, hl, link::crc32Ieee(fixed.data(), 16));
+  if (crc == le32(data + 16 + hl)) return;
+  for (int i = 0; i < 4; ++i) fixed[16 + hl + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+  runFile(fixed.data(), fixed.size());
+}
+void runFile(const std::uint8_t* data, std::size_t size) {
   static const std::string path =
       (std::filesystem::temp_directory_path() / ("starcal_fuzz_recording_" + std::to_string(::getpid()) + ".rec"))
           .string();
@@ -243,6 +266,22 @@ struct Checker : live::EventSink {
     feeder->onEvent(ev);
   }
 };
+/// Every place that starts with the sync word and a header gets its header CRC and, when its
+/// payload fits, its payload CRC recomputed (what a device would send with those bytes).
+void repairFrameCrcs(std::vector<std::uint8_t>& b) {
+  for (std::size_t at = 0; at + link::kHeaderSize <= b.size(); ++at) {
+    if (b[at] != link::kSync0 || b[at + 1] != link::kSync1) continue;
+    const std::uint16_t c16 = link::crc16CcittFalse(b.data() + at, link::kHeaderCrcOffset);
+    b[at + 24] = static_cast<std::uint8_t>(c16);
+    b[at + 25] = static_cast<std::uint8_t>(c16 >> 8);
+    const std::uint32_t len = std::uint32_t(b[at + 12]) | std::uint32_t(b[at + 13]) << 8 |
+                              std::uint32_t(b[at + 14]) << 16 | std::uint32_t(b[at + 15]) << 24;
+    const std::size_t body = link::kHeaderSize + len;
+    if (len > link::kMaxPayload || at + body + 4 > b.size()) continue;
+    const std::uint32_t c32 = link::crc32Ieee(b.data() + at, body);
+    for (int i = 0; i < 4; ++i) b[at + body + i] = static_cast<std::uint8_t>(c32 >> (8 * i));
+  }
+}
 void runOne(const std::uint8_t* data, std::size_t size) {
   static const Scenario sc = [] {
     Scenario s = sky::resolvedPointing(Scenario::preset("paper-group1"));
@@ -253,8 +292,15 @@ void runOne(const std::uint8_t* data, std::size_t size) {
   live::LiveSession session(lo, std::make_unique<live::SkyReference>(sc));
   Checker chk;
   chk.feeder = feeder.get();
-  // The first byte chooses datagrams or a stream; then chunks: u16 length, u8 rx step (ms).
+  // The first byte chooses datagrams or a stream, and (bit 1) repairing every frame's CRCs; then
+  // chunks: u16 length, u8 rx step (ms).
   const bool datagrams = size > 0 && (data[0] & 1);
+  std::vector<std::uint8_t> repaired;
+  if (size > 0 && (data[0] & 2)) {
+    repaired.assign(data, data + size);
+    repairFrameCrcs(repaired);
+    data = repaired.data();
+  }
   std::size_t at = size > 0 ? 1 : 0;
   std::int64_t rx = 1'000'000'000;
   while (at < size) {
@@ -350,8 +396,10 @@ void writeCorpus(const std::string& dir) {
   live::SimDevice dev(sc, sc.seed);
   std::vector<live::OutFrame> frames;
 #if STARCAL_FUZZ_TARGET == 2
+  // short-hold.rec is the version-1 recording written before issue 23 (kept: it must still
+  // replay); this writes the current version.
   (void)put;
-  const std::string path = (std::filesystem::path(dir) / "short-hold.rec").string();
+  const std::string path = (std::filesystem::path(dir) / "short-hold-v2.rec").string();
   std::filesystem::remove(path);
   live::RecordingWriter w(path,
                           live::LivePipeline::header(sc, live::LivePipeline::optionsFor(sc), "udp://127.0.0.1:0"));
@@ -377,6 +425,36 @@ void writeCorpus(const std::string& dir) {
   }
   put("short-hold-stream.bin", stream);
   put("short-hold-datagrams.bin", grams);
+  // Attitude output (STAR_ATTITUDE), with CRC repair on (bit 1), once as sent and once with
+  // extreme covariances and quaternions in some frames (issue 23: one such frame poisoned the run).
+  live::SimDeviceOptions ao;
+  ao.starOutput = live::StarOutput::Attitude;
+  Scenario asc = sc;
+  asc.star.starsPerFrame = 3;  // an attitude needs two stars or more
+  live::SimDevice adev(asc, asc.seed, ao);
+  std::string att(1, '\2'), extreme(1, '\2');
+  const double kExtreme[] = {1e308, -1e308, 1e-308, 4.9e-324, 0.0, 1.7976931348623157e308, 1e154, -0.0};
+  int na = 0;
+  while (adev.next(frames)) {
+    for (const auto& f : frames) {
+      std::vector<std::uint8_t> b = f.bytes;
+      for (std::string* o : {&att, &extreme}) {
+        if (o == &extreme && b.size() > 26 && b[4] == static_cast<std::uint8_t>(link::MsgType::StarAttitude)) {
+          // Payload: counter u32, exposure i64, exposure u32, frame u8, flags u8, stars u16, q 4 f64, cov 6 f64.
+          const double v = kExtreme[na++ % 8];
+          const std::size_t field = 20 + 8 * static_cast<std::size_t>(na % 10);
+          if (26 + field + 8 <= b.size() - 4) std::memcpy(b.data() + 26 + field, &v, 8);
+        }
+        const std::size_t n = std::min<std::size_t>(b.size(), 4096);
+        const char head[3] = {static_cast<char>((n - 1) & 0xff), static_cast<char>((n - 1) >> 8), 1};
+        o->append(head, 3);
+        o->append(reinterpret_cast<const char*>(b.data()), n);
+      }
+    }
+    frames.clear();
+  }
+  put("short-hold-attitude-repair.bin", att);
+  put("short-hold-attitude-extreme.bin", extreme);
 #endif
 #endif
 }
@@ -407,7 +485,21 @@ void mutate(std::mt19937_64& rng, std::vector<std::uint8_t>& buf,
       "1e309",      "-1e309", "1e308", "-1e308", "1e-300", "0",  "-0",  "4294967297",          "18446744073709551616",
       "-1",         "null",   "true",  "\"\"",   "[]",     "{}", "nan", "9223372036854775807", "\"\\u0000\"",
       "\"\\ud800\""};
-  switch (below(8)) {
+  switch (below(9)) {
+    case 7: {  // an extreme binary number (little-endian f64 or f32) at any offset
+      if (buf.size() < 8) break;
+      static const double xd[] = {1e308, -1e308, 1.7976931348623157e308, 1e-308, 4.9e-324, -0.0, 1e154, -1e154};
+      static const float xf[] = {3.4028235e38f, -3.4028235e38f, 1.1754944e-38f, 1.4e-45f, -0.0f, 1e19f};
+      const std::size_t at = below(buf.size() - 7);
+      if (below(2)) {
+        const double v = xd[below(std::size(xd))];
+        std::memcpy(buf.data() + at, &v, 8);
+      } else {
+        const float v = xf[below(std::size(xf))];
+        std::memcpy(buf.data() + at, &v, 4);
+      }
+      break;
+    }
     case 0:  // bit flips
       for (std::size_t k = 0, n = 1 + below(4); k < n && !buf.empty(); ++k) buf[below(buf.size())] ^= 1u << below(8);
       break;

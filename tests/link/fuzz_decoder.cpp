@@ -13,8 +13,10 @@
 //   * libFuzzer (clang): cmake -DCMAKE_CXX_COMPILER=clang++ -DSTARCAL_LINK_LIBFUZZER=ON, then
 //     ./fuzz_decoder_libfuzzer -max_total_time=600 corpus/
 //   * standalone (g++, what CTest runs): ./fuzz_decoder --seconds 10 --seed 1
-//     generates valid frames of every type, mutates them (bit flips, garbage, cuts, repeats,
-//     CRC-repaired field edits, lying length fields) and calls the same entry point.
+//     generates valid frames of every type (STAR_ATTITUDE half the time with extreme but finite
+//     covariances and quaternions: 1e308, denormals, 1e154; issue 23), mutates them (bit flips,
+//     garbage, cuts, repeats, CRC-repaired field edits, lying length fields) and calls the same
+//     entry point.
 //     ./fuzz_decoder FILE... replays inputs (e.g. a saved crash). On a crash the standalone
 //     driver writes the input to fuzz_decoder_crash.bin in the working directory.
 #include <cstdint>

@@ -42,6 +42,22 @@ inline float anyFloat(Rng& r) {
   }
 }
 inline Vec3 anyVec3(Rng& r) { return {anyDouble(r), anyDouble(r), anyDouble(r)}; }
+/// An extreme but finite double (issue 23: a STAR_ATTITUDE covariance of 1e308 is finite and
+/// positive definite), or any double now and then.
+inline double extremeDouble(Rng& r) {
+  static const double x[] = {1e308,
+                             -1e308,
+                             std::numeric_limits<double>::max(),
+                             -std::numeric_limits<double>::max(),
+                             1e-308,
+                             std::numeric_limits<double>::denorm_min(),
+                             1e154,
+                             -1e154,
+                             1e-154,
+                             0.0,
+                             -0.0};
+  return below(r, 8) == 0 ? anyDouble(r) : x[below(r, static_cast<std::uint32_t>(std::size(x)))];
+}
 inline std::int64_t anyI64(Rng& r) {
   switch (below(r, 6)) {
     case 0: return std::numeric_limits<std::int64_t>::min();
@@ -141,8 +157,11 @@ inline Message randomMessage(Rng& r, std::size_t k, std::size_t max_items = 50) 
       m.frame = static_cast<std::uint8_t>(r.next());
       m.flags = static_cast<std::uint8_t>(r.next());
       m.stars_used = static_cast<std::uint16_t>(r.next());
-      m.q_c_s = Quat(anyDouble(r), anyDouble(r), anyDouble(r), anyDouble(r));
-      for (double& c : m.cov) c = anyDouble(r);
+      // Half the time extreme but finite values (the receiver must bound, not just check finiteness).
+      const bool extreme = below(r, 2) == 0;
+      auto pick = [&] { return extreme ? extremeDouble(r) : anyDouble(r); };
+      m.q_c_s = Quat(pick(), pick(), pick(), pick());
+      for (double& c : m.cov) c = pick();
       return m;
     }
   }
