@@ -135,6 +135,18 @@ UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sig
   if (info.accepted) {
     ++counters_.velocityUpdates;
     counters_.velocityNisSum += info.nis;
+    if (vWinN_++ == 0) vWinStart_ = t_;
+    vWinSum_ += info.nis;
+    if (vWinN_ == kVelocityNisWindow) {
+      ++counters_.velocityNisWindows;
+      if (!(vWinSum_ <= counters_.velocityNisWindowMax)) {  // NaN too
+        counters_.velocityNisWindowMax = vWinSum_;
+        counters_.velocityNisWindowMaxStart = vWinStart_;
+        counters_.velocityNisWindowMaxEnd = t_;
+      }
+      vWinSum_ = 0.0;
+      vWinN_ = 0;
+    }
     feedback();
   }
   return info;

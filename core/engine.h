@@ -80,10 +80,19 @@ struct EngineCounters {
   std::uint64_t starsRejected = 0;  ///< by innovation gating
   std::uint64_t velocityUpdates = 0;
   double velocityNisSum = 0.0;  ///< sum of the NIS of the velocity updates (3 dof each): the verdict's test
+  /// The velocity updates in consecutive windows of kVelocityNisWindow: how many windows were
+  /// complete, the largest NIS sum of one, and the times of its first and last update. A model
+  /// error that shows only after a turn (an accelerometer scale error) hides in the run's mean
+  /// when zero_velocity.sigma_m_s is pessimistic; a window shows it (docs/verdict.md).
+  std::uint64_t velocityNisWindows = 0;
+  double velocityNisWindowMax = 0.0, velocityNisWindowMaxStart = 0.0, velocityNisWindowMaxEnd = 0.0;
   std::uint64_t propagations = 0;
   std::uint64_t attitudesUsed = 0;      ///< attitude measurements (STAR_ATTITUDE) accepted
   std::uint64_t attitudesRejected = 0;  ///< ... rejected by innovation gating
 };
+
+/// Velocity updates per window of EngineCounters::velocityNisWindow*.
+inline constexpr std::uint64_t kVelocityNisWindow = 100;
 
 class CalibrationEngine {
  public:
@@ -163,7 +172,9 @@ class CalibrationEngine {
   std::vector<UpdateInfo> lastInfo_;
   Mat3 prevC_;
   std::optional<TimeOffsetState> offset_;
-  Vec3 rate_ = Vec3::Zero();  // compensated body rate of the last IMU sample (w_im in m), rad/s
+  Vec3 rate_ = Vec3::Zero();                // compensated body rate of the last IMU sample (w_im in m), rad/s
+  double vWinSum_ = 0.0, vWinStart_ = 0.0;  // the velocity-update window being filled
+  std::uint64_t vWinN_ = 0;
 };
 
 }  // namespace starcal

@@ -357,13 +357,33 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
             sum / k, static_cast<unsigned long long>(nv), 100.0 * th.nisProbability, lo / k, hi / k);
     const Args a{fmt("%.3f", sum / k), u(nv), fmt("%.0f", 100.0 * th.nisProbability), fmt("%.3f", lo / k),
                  fmt("%.3f", hi / k)};
-    if (!(sum <= hi))  // NaN too: a poisoned velocity update is never consistent
+    static const char* kLarge =
+        ": the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving "
+        "base, or zero_velocity.sigma_m_s too small)";
+    // The same test on each window of kVelocityNisWindow updates, against the upper bound that
+    // holds for all of them together (Bonferroni): measured, 300 ppm of z scale error gave 1.006
+    // per dof over the run (inside [0.934, 1.068], the clean run 0.051) but 5.20 over the 100 s
+    // after the roll at 500 s.
+    const std::uint64_t nw = r.counters.velocityNisWindows;
+    const double kw = 3.0 * static_cast<double>(kVelocityNisWindow);
+    const double hiW = nw >= 2 ? chi2Quantile(1.0 - 0.5 * (1.0 - th.nisProbability) / static_cast<double>(nw), kw) : 0;
+    const double mx = r.counters.velocityNisWindowMax;
+    if (!(sum <= hi)) {  // NaN too: a poisoned velocity update is never consistent
+      add("velocity_nis_too_large", S::Fail, msg + kLarge, {}, a);
+    } else if (nw >= 2 && !(mx <= hiW)) {
       add("velocity_nis_too_large", S::Fail,
-          msg +
-              ": the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, "
-              "a moving base, or zero_velocity.sigma_m_s too small)",
-          {}, a);
-    else if (sum < lo)
+          fmt("zero-velocity NIS mean %.3f per degree of freedom over the %llu updates from t = %.1f s to %.1f s, "
+              "above "
+              "%.3f (the %.0f %% bound over %llu windows of %llu updates)",
+              mx / kw, static_cast<unsigned long long>(kVelocityNisWindow), r.counters.velocityNisWindowMaxStart,
+              r.counters.velocityNisWindowMaxEnd, hiW / kw, 100.0 * th.nisProbability,
+              static_cast<unsigned long long>(nw), static_cast<unsigned long long>(kVelocityNisWindow)) +
+              kLarge,
+          {},
+          Args{fmt("%.3f", mx / kw), u(kVelocityNisWindow), fmt("%.1f", r.counters.velocityNisWindowMaxStart),
+               fmt("%.1f", r.counters.velocityNisWindowMaxEnd), fmt("%.3f", hiW / kw),
+               fmt("%.0f", 100.0 * th.nisProbability), u(nw)});
+    } else if (sum < lo)
       add("velocity_nis_small", S::Info,
           msg +
               ": smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static "

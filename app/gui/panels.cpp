@@ -896,8 +896,17 @@ QString verdictMessageText(const VerdictReason& r) {
                             "ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it"));
   else if (k == "velocity_nis_not_tested" && a.size() >= 2)
     m = L(QT_TRANSLATE_NOOP("Verdict", "%1 zero-velocity updates: too few for a NIS test (at least %2)"));
-  else if ((k == "velocity_nis_too_large" || k == "velocity_nis_small" || k == "velocity_nis_consistent") &&
-           a.size() >= 5) {
+  else if (k == "velocity_nis_too_large" && a.size() >= 7) {
+    m = L(
+        QT_TRANSLATE_NOOP("Verdict",
+                          "zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, "
+                          "above %5 (the %6 % bound over %7 windows of %2 updates)"));
+    if (!m.isEmpty())
+      m += L(QT_TRANSLATE_NOOP("Verdict",
+                               ": the velocity residuals are larger than the filter expects (an accelerometer scale or "
+                               "axis error, a moving base, or zero_velocity.sigma_m_s too small)"));
+  } else if ((k == "velocity_nis_too_large" || k == "velocity_nis_small" || k == "velocity_nis_consistent") &&
+             a.size() >= 5) {
     m = L(QT_TRANSLATE_NOOP("Verdict",
                             "zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]"));
     if (!m.isEmpty() && k == "velocity_nis_too_large")

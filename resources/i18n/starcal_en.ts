@@ -836,6 +836,10 @@
         <source>: more than %1 %, the estimate cannot be trusted</source>
         <translation>: more than %1 %, the estimate cannot be trusted</translation>
     </message>
+    <message>
+        <source>zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, above %5 (the %6 % bound over %7 windows of %2 updates)</source>
+        <translation>zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, above %5 (the %6 % bound over %7 windows of %2 updates)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>

@@ -836,6 +836,10 @@
         <source>: more than %1 %, the estimate cannot be trusted</source>
         <translation>:超过 %1 %,估计结果不可信</translation>
     </message>
+    <message>
+        <source>zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, above %5 (the %6 % bound over %7 windows of %2 updates)</source>
+        <translation>从 t = %3 s 到 %4 s 的 %2 次零速更新的 NIS 均值为每自由度 %1,高于 %5(%7 个各含 %2 次更新的窗口合计的 %6 % 界限)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>

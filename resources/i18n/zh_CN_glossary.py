@@ -582,6 +582,7 @@ ZH = {
     "Velocity residuals consistent (zero-velocity NIS)": "速度残差一致(零速 NIS)",
     "Zero-velocity NIS not tested": "未检验零速 NIS",
     "IMU samples flagged faulty": "IMU 采样被标记为故障",
+    "zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, above %5 (the %6 % bound over %7 windows of %2 updates)": "从 t = %3 s 到 %4 s 的 %2 次零速更新的 NIS 均值为每自由度 %1,高于 %5(%7 个各含 %2 次更新的窗口合计的 %6 % 界限)",
     "%1 zero-velocity updates: too few for a NIS test (at least %2)": "%1 次零速更新:次数太少,无法进行 NIS 检验(至少 %2 次)",
     "zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]": "%2 次零速更新的 NIS 均值为每自由度 %1,%3 % 区间 [%4, %5]",
     ": the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving base, or zero_velocity.sigma_m_s too small)": ":速度残差大于滤波器的预期(加速度计标度或轴向误差、基座在运动,或 zero_velocity.sigma_m_s 过小)",
