@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 #include "output_file.h"
 
@@ -154,39 +155,53 @@ std::size_t tooDeepAt(const std::string& text, int depth) {
 
 }  // namespace
 
-json parse(const std::string& text, const std::string& where) {
-  // The callback sees every start, key and end: it bounds the depth (the library's dump, copy
-  // and comparison recurse, so a 100k-deep value would overflow the stack) and refuses a key
-  // given twice in one object (the library keeps the last silently).
-  std::vector<std::vector<std::string>> keys;  // per open object (arrays: an empty marker)
+/// The checks of parse() as a SAX pass that builds nothing: the depth, and a key given twice in one
+/// object (a hash set per open object). The library's callback parser, which made these checks
+/// before, scans the parent of every closed object for discarded values: quadratic in the length
+/// of an array of objects (a plan of 80 000 segments took 9 s to parse, 450 000 would take minutes).
+struct Checker {
+  std::vector<std::unordered_set<std::string>> keys;  // per open object or array
   int depth = 0;
-  auto cb = [&](int, json::parse_event_t ev, json& parsed) -> bool {
-    switch (ev) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        if (++depth > kMaxDepth)
-          throw Refused{"values nested deeper than " + std::to_string(kMaxDepth) + " levels", ""};
-        keys.emplace_back();
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        --depth;
-        if (!keys.empty()) keys.pop_back();
-        break;
-      case json::parse_event_t::key:
-        if (!keys.empty() && parsed.is_string()) {
-          const std::string& k = parsed.get_ref<const std::string&>();
-          for (const auto& seen : keys.back())
-            if (seen == k) throw Refused{"key \"" + printable(k, 40) + "\" given twice in one object", k};
-          keys.back().push_back(k);
-        }
-        break;
-      case json::parse_event_t::value: break;
-    }
+  bool null() { return true; }
+  bool boolean(bool) { return true; }
+  bool number_integer(json::number_integer_t) { return true; }
+  bool number_unsigned(json::number_unsigned_t) { return true; }
+  bool number_float(json::number_float_t, const json::string_t&) { return true; }
+  bool string(json::string_t&) { return true; }
+  bool binary(json::binary_t&) { return true; }
+  bool start_object(std::size_t) { return open(); }
+  bool end_object() { return close(); }
+  bool start_array(std::size_t) { return open(); }
+  bool end_array() { return close(); }
+  bool key(json::string_t& k) {
+    if (!keys.empty() && !keys.back().insert(k).second)
+      throw Refused{"key \"" + printable(k, 40) + "\" given twice in one object", k};
     return true;
-  };
+  }
+  template <class Exception>
+  bool parse_error(std::size_t, const std::string&, const Exception& ex) {
+    throw ex;  // handled as the DOM parser's errors are (below)
+  }
+  bool open() {
+    if (++depth > kMaxDepth) throw Refused{"values nested deeper than " + std::to_string(kMaxDepth) + " levels", ""};
+    keys.emplace_back();
+    return true;
+  }
+  bool close() {
+    --depth;
+    if (!keys.empty()) keys.pop_back();
+    return true;
+  }
+};
+
+json parse(const std::string& text, const std::string& where) {
+  // First the checks (depth: the library's dump, copy and comparison recurse, so a 100k-deep
+  // value would overflow the stack; a key given twice: the library keeps the last silently), in
+  // one linear pass; then the value.
   try {
-    return json::parse(text, cb);
+    Checker checker;
+    json::sax_parse(text, &checker);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     const auto pos = what.find("syntax error");
