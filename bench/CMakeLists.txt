@@ -15,3 +15,8 @@ add_executable(bench_identify bench_identify.cpp)
 target_link_libraries(bench_identify PRIVATE starcal_core starcal_flags)
 add_test(NAME bench_identify COMMAND bench_identify)
 set_tests_properties(bench_identify PROPERTIES LABELS bench TIMEOUT 600)
+# The recording's corruption scan on crafted 4 and 32 MB bodies (issue 23, item 7): linear.
+add_executable(bench_recording_scan bench_recording_scan.cpp)
+target_link_libraries(bench_recording_scan PRIVATE starcal_core starcal_flags)
+add_test(NAME bench_recording_scan COMMAND bench_recording_scan)
+set_tests_properties(bench_recording_scan PROPERTIES LABELS bench TIMEOUT 600)

@@ -89,10 +89,17 @@ std::uint32_t crc32Combine(std::uint32_t crcA, std::uint32_t crcB, std::uint64_t
   // x^(8 lenB) and raw(B) the register B gives from 0; crcB = ~(Z(~0) ^ raw(B)). Eliminating
   // raw(B): CRC(A B) = Z(~crcA) ^ Z(~0) ^ crcB = Z(crcA) ^ crcB (Z is linear).
   static const ZeroBytePowers pw;
-  std::uint32_t z = 0x80000000u;  // x^0
-  for (int j = 0; lenB; ++j, lenB >>= 1)
-    if (lenB & 1u) z = gfMul(z, pw.p[static_cast<std::size_t>(j)]);
-  return gfMul(z, crcA) ^ crcB;
+  // The power of the last length is kept: a scan meets the same length many times.
+  thread_local std::uint64_t lastLen = ~std::uint64_t{0};
+  thread_local std::uint32_t lastZ = 0;
+  if (lenB != lastLen) {
+    lastLen = lenB;
+    std::uint32_t z = 0x80000000u;  // x^0
+    for (int j = 0; lenB; ++j, lenB >>= 1)
+      if (lenB & 1u) z = gfMul(z, pw.p[static_cast<std::size_t>(j)]);
+    lastZ = z;
+  }
+  return gfMul(lastZ, crcA) ^ crcB;
 }
 
 std::uint16_t crc16CcittFalseBitwise(const std::uint8_t* data, std::size_t n) {
