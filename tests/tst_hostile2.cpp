@@ -6,7 +6,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -36,6 +38,7 @@
 #include "recording.h"
 #include "scenario.h"
 #include "sim_device.h"
+#include "units.h"
 #include "verdict.h"
 
 using namespace starcal;
@@ -165,6 +168,33 @@ std::uint64_t bytesRead() {
     if (k == "rchar:") return v;
   return 0;
 }
+
+/// Reads a FIFO to its end on a thread; joined when destroyed, even if nobody wrote (the writer
+/// then failed): the FIFO is then opened for writing once the reader waits in its open (a
+/// non-blocking open for writing succeeds only then), which lets it return and read the end.
+struct FifoReader {
+  std::string path, got;
+  std::atomic<bool> done{false};
+  std::thread t;
+  explicit FifoReader(std::string p)
+      : path(std::move(p)), t([this] {
+          got = readAll(path);
+          done = true;
+        }) {}
+  ~FifoReader() { finish(); }
+  const std::string& finish() {
+    for (int k = 0; k < 500 && !done; ++k) {
+      const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd >= 0) {
+        ::close(fd);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (t.joinable()) t.join();
+    return got;
+  }
+};
 
 /// A 20 s IMU log (increments, 100 Hz) of a static IMU; lines replaced by edit(line index, text).
 std::string imuLog(int samples = 2000, const std::function<std::string(int, std::string)>& edit = {}) {
@@ -300,11 +330,11 @@ class TestHostile2 : public QObject {
     // A FIFO is written in place (a reader on the other end), never replaced by a file.
     const std::string fifo = d.filePath("pipe").toStdString();
     QVERIFY(::mkfifo(fifo.c_str(), 0600) == 0);
-    std::string got;
-    std::thread reader([&] { got = readAll(fifo); });
-    jsonu::writeFileAtomic(fifo, "through the pipe\n");
-    reader.join();
-    QCOMPARE(got, std::string("through the pipe\n"));
+    {
+      FifoReader reader(fifo);
+      jsonu::writeFileAtomic(fifo, "through the pipe\n");
+      QCOMPARE(reader.finish(), std::string("through the pipe\n"));
+    }
     QVERIFY(::lstat(fifo.c_str(), &st) == 0 && S_ISFIFO(st.st_mode));
     // A character device (a private /dev/null when root may make one, else /dev/null itself).
     std::string dev = "/dev/null";
@@ -332,11 +362,16 @@ class TestHostile2 : public QObject {
     refused("recording over a file", [&] { RecordingWriter w(link, json::object()); }, {"exists already"});
     const std::string fifo = d.filePath("rec-pipe").toStdString();
     QVERIFY(::mkfifo(fifo.c_str(), 0600) == 0);
-    std::string got;
-    std::thread reader([&] { got = readAll(fifo); });
-    { RecordingWriter w(fifo, json{{"schema_version", 1}}); }
-    reader.join();
-    QVERIFY(got.size() > 16 && got.compare(0, 8, "STARCALR") == 0);
+    {
+      FifoReader reader(fifo);
+      try {
+        RecordingWriter w(fifo, json{{"schema_version", 1}});
+      } catch (const InputError& e) {
+        QFAIL(e.what());
+      }
+      const std::string got = reader.finish();
+      QVERIFY(got.size() > 16 && got.compare(0, 8, "STARCALR") == 0);
+    }
     QVERIFY(::lstat(fifo.c_str(), &st) == 0 && S_ISFIFO(st.st_mode));
   }
 
@@ -370,7 +405,7 @@ class TestHostile2 : public QObject {
         l->stars[0].sigma_rad = n % 20 == 0 ? 1e-30f : 3e38f;
     });
     const json j = pipe->session().linkJson();
-    QVERIFY(j["session"]["star_sigma_out_of_range"].get<int>() >= 10);
+    QVERIFY2(j["session"].value("star_sigma_out_of_range", 0) >= 10, j["session"].dump().c_str());
     QVERIFY(allFinite(pipe->feeder().result().finalEst));
   }
 
@@ -557,12 +592,33 @@ class TestHostile2 : public QObject {
         sc, frames,
         [](lk::Frame& f, std::size_t) {
           if (auto* b = std::get_if<lk::ImuBatch>(&f.message))
-            for (auto& s : b->samples) s.dvel_m *= 1.0 + 300e-6;
+            for (auto& s : b->samples) s.dvel_m.z() *= 1.0 + 300e-6;  // the z accelerometer's scale
         },
         &stars);
     const Verdict vb = verdictOf(*bad, stars);
+    const RunResult rb = bad->feeder().result();
+    qInfo("300 ppm on z: nabla_z %.1f ug against a truth of %.1f ug, sigma %.2f ug; %s",
+          rb.finalEst[kNabla + 2] / units::kMicroG, rb.finalTruth[kNabla + 2] / units::kMicroG,
+          rb.finalSigma[kNabla + 2] / units::kMicroG, verdictLine(vb).c_str());
+    for (const auto& x : vb.reasons) qInfo("  %s: %s", x.code.c_str(), x.message.c_str());
     QCOMPARE(vb.status, Verdict::Status::Fail);
     QVERIFY2(reason(vb, "velocity_nis_too_large"), verdictLine(vb).c_str());
+    // The sensitivity, measured (docs/results.md): the largest window's NIS per dof by scale error on z.
+    for (const double ppm : {30.0, 100.0, 200.0}) {
+      StarUpdateStats st;
+      auto p = replayFrames(
+          sc, frames,
+          [ppm](lk::Frame& f, std::size_t) {
+            if (auto* b = std::get_if<lk::ImuBatch>(&f.message))
+              for (auto& s : b->samples) s.dvel_m.z() *= 1.0 + ppm * 1e-6;
+          },
+          &st);
+      const RunResult rp = p->feeder().result();
+      qInfo("%.0f ppm on z: largest window NIS %.3f per dof, run %.3f; nabla_z %.1f ug (truth %.1f); %s", ppm,
+            rp.counters.velocityNisWindowMax / (3.0 * kVelocityNisWindow),
+            rp.counters.velocityNisSum / (3.0 * rp.counters.velocityUpdates), rp.finalEst[kNabla + 2] / units::kMicroG,
+            rp.finalTruth[kNabla + 2] / units::kMicroG, verdictStatusName(verdictOf(*p, st).status));
+    }
     qInfo("good: %s", reason(vg, "velocity_nis_small")        ? reason(vg, "velocity_nis_small")->message.c_str()
                       : reason(vg, "velocity_nis_consistent") ? reason(vg, "velocity_nis_consistent")->message.c_str()
                                                               : "-");
@@ -572,7 +628,7 @@ class TestHostile2 : public QObject {
   void faultFlaggedImuSamplesWarnThenFail() {
     const Scenario sc = shortScenario(120.0);
     const std::vector<lk::Frame> frames = deviceFrames(sc);
-    for (const int every : {1000, 1}) {  // 12 of 12 000 samples (0.1 %), then all
+    for (const int every : {2000, 1}) {  // 6 of 12 000 samples (0.05 %), then all
       StarUpdateStats stars;
       int n = 0;
       auto pipe = replayFrames(
@@ -595,8 +651,8 @@ class TestHostile2 : public QObject {
   void logTimesBeyondTheRangeAreNamedNotWrapped() {
     QTemporaryDir d;
     const Scenario sc = shortScenario(20.0);
-    auto import = [&](const std::string& imu, const std::string& stars, const std::string& sync = {},
-                      std::int64_t offsetNs = 0) {
+    auto importLogsOf = [&](const std::string& imu, const std::string& stars, const std::string& sync = {},
+                            std::int64_t offsetNs = 0) {
       ImportOptions o;
       o.imuFile = writeText(d, "imu.txt", imu);
       o.starFile = writeText(d, "stars.txt", stars);
@@ -607,236 +663,242 @@ class TestHostile2 : public QObject {
     // A 30-digit time (the i128 product overflowed).
     refused("30-digit time",
             [&] {
-              import(imuLog(2000, [](int k, std::string l) { return k == 7 ? "123456789012345678901234567890" + l.substr(7) : l; }),
-                     starLog());
-  },
+              importLogsOf(imuLog(2000,
+                                  [](int k, std::string l) {
+                                    return k == 7 ? "123456789012345678901234567890" + l.substr(7) : l;
+                                  }),
+                           starLog());
+            },
             {"imu.txt:8:", "beyond"});
-  // Samples spanning more than the int64 range (their difference overflowed).
+    // Samples spanning more than the int64 range (their difference overflowed).
     refused("samples spanning 2^64 ns",
             [&] {
-              import(imuLog(2000, [](int k, std::string l) { return k == 1 ? "-9000000000" + l.substr(7) : l; }),
-                     starLog());
+              importLogsOf(imuLog(2000, [](int k, std::string l) { return k == 1 ? "-9000000000" + l.substr(7) : l; }),
+                           starLog());
             },
             {"imu.txt:2:", "beyond"});
-            // gps[s] near 2^63 (plus the GPS-TAI offset overflowed).
-            refused("gps near 2^63",
-                    [&] { import(imuLog(), starLog(), "device[s] gps[s]\n1001 9223372036\n1002 9223372037\n"); },
-                    {"sync.txt:2:", "beyond"});
-            // A star time plus --star-offset-ms beyond the range.
-            refused("star time + offset",
-                    [&] {
-                      import(imuLog(), "t[s] code id u_x u_y u_z sigma[arcsec]\n3999999999 0 0 0 0 1 3\n", {},
-                             1'000'000'000'000'000LL);
-                    },
-                    {"stars.txt:2", "--star-offset-ms"});
-            // Extreme clock pairs of a star clock of its own: ordering keys saturate, no overflow.
-            const QString m = inputErrorOf([&] {
-              import(
-                  imuLog(), starLog(20, -3'999'999'000.0),
-                  "device[s] tai[s] clock\n-3999999999 3999999999 stars\n1001 3999999990 imu\n1002 3999999991 imu\n");
-            });
-            ++tried_;
-            ++handled_;  // imports or refuses: either is fine, an overflow is not (the sanitizer build aborts on one)
-            Q_UNUSED(m);
-            // Lax numbers: "999e" and "1001.01e0junk" were accepted as times.
-    refused("999e", [&] { import(imuLog(2000, [](int k, std::string l) { return k == 3 ? "999e" + l.substr(7) : l; }), starLog());
-    },
+    // gps[s] near 2^63 (plus the GPS-TAI offset overflowed).
+    refused("gps near 2^63",
+            [&] { importLogsOf(imuLog(), starLog(), "device[s] gps[s]\n1001 9223372036\n1002 9223372037\n"); },
+            {"sync.txt:2:", "beyond"});
+    // A star time plus --star-offset-ms beyond the range.
+    refused("star time + offset",
+            [&] {
+              importLogsOf(imuLog(), "t[s] code id u_x u_y u_z sigma[arcsec]\n3999999999 0 0 0 0 1 3\n", {},
+                           1'000'000'000'000'000LL);
+            },
+            {"stars.txt:2", "--star-offset-ms"});
+    // Extreme clock pairs of a star clock of its own: ordering keys saturate, no overflow.
+    const QString m = inputErrorOf([&] {
+      importLogsOf(imuLog(), starLog(20, -3'999'999'000.0),
+                   "device[s] tai[s] clock\n-3999999999 3999999999 stars\n1001 3999999990 imu\n1002 3999999991 imu\n");
+    });
+    ++tried_;
+    ++handled_;  // imports or refuses: either is fine, an overflow is not (the sanitizer build aborts on one)
+    Q_UNUSED(m);
+    // Lax numbers: "999e" and "1001.01e0junk" were accepted as times.
+    refused("999e",
+            [&] {
+              importLogsOf(imuLog(2000, [](int k, std::string l) { return k == 3 ? "999e" + l.substr(7) : l; }),
+                           starLog());
+            },
             {"imu.txt:4:", "999e"});
     refused("1e0junk",
             [&] {
-              import(imuLog(2000, [](int k, std::string l) { return k == 3 ? "1001.01e0junk" + l.substr(7) : l; }),
-                     starLog());
-    },
+              importLogsOf(
+                  imuLog(2000, [](int k, std::string l) { return k == 3 ? "1001.01e0junk" + l.substr(7) : l; }),
+                  starLog());
+            },
             {"imu.txt:4:", "junk"});
     // An accelerometer of 1e308 g became inf after the unit scaling and was imported.
     refused("1e308 g",
             [&] {
-              import(
+              importLogsOf(
                   "t[s] gyro_x[rad/s] gyro_y[rad/s] gyro_z[rad/s] accel_x[g] accel_y[g] accel_z[g]\n1000.01 0 0 0 "
                   "0 0 1\n1000.02 0 0 0 0 0 1e308\n1000.03 0 0 0 0 0 1\n",
                   starLog());
             },
             {"imu.txt:3:", "1e308"});
-    }
+  }
 
-    // --- 6. The recording header is protected -------------------------------------------------------
-    void recordingHeaderIsProtectedAndChecked() {
-      QTemporaryDir d;
-      const Scenario sc = shortScenario(10.0);
-      const std::string path = d.filePath("h.rec").toStdString();
-      {
-        RecordingWriter w(path, LivePipeline::header(sc, LivePipeline::optionsFor(sc), "test"));
-        std::vector<std::uint8_t> b(50, 1);
-        w.append(RecordKind::Stream, 1000, b.data(), b.size());
-      }
-      const std::string bytes = readAll(path);
-      // One digit of the header changed (the epoch, a noise value): refused, not replayed with
-      // another scenario (8 of 25 such flips gave exit 0, PASS and another result).
-      const std::size_t at = bytes.find("zero_velocity");
-      QVERIFY(at != std::string::npos);
-      std::string flipped = bytes;
-      const std::size_t digit = flipped.find_first_of("0123456789", at);
-      flipped[digit] = flipped[digit] == '9' ? '8' : static_cast<char>(flipped[digit] + 1);
-      const std::string bad = writeText(d, "flip.rec", flipped);
-      refused("header digit", [&] { RecordingReader r(bad); }, {"flip.rec", "header", "CRC"});
-      // An unknown header key, a wrong format string.
-      json h = LivePipeline::header(sc, LivePipeline::optionsFor(sc), "test");
-      h["secret_override"] = 1;
-      refused("unknown header key", [&] { LivePipeline p(h); }, {"recording header.secret_override"});
-      h.erase("secret_override");
-      h["format"] = "something-else";
-      refused("wrong format", [&] { LivePipeline p(h); }, {"recording header.format"});
-      // The previous version (no header CRC) still replays, with a note.
-      RecordingReader v1(STARCAL_SOURCE_DIR "/tests/fuzz/corpus/recording/short-hold.rec");
-      QCOMPARE(v1.formatVersion(), std::uint32_t(1));
-      QVERIFY(!v1.notes().empty() && v1.notes()[0].find("version 1") != std::string::npos);
-      LivePipeline p(v1.header());
-      Record r;
-      std::uint64_t n = 0;
-      while (v1.next(r)) {
-        p.apply(r);
-        ++n;
-      }
-      p.finish();
-      QVERIFY2(n > 20 && p.session().imuTime() > 3.0,
-               qPrintable(QString("%1 records, %2 s").arg(n).arg(p.session().imuTime())));
+  // --- 6. The recording header is protected -------------------------------------------------------
+  void recordingHeaderIsProtectedAndChecked() {
+    QTemporaryDir d;
+    const Scenario sc = shortScenario(10.0);
+    const std::string path = d.filePath("h.rec").toStdString();
+    {
+      RecordingWriter w(path, LivePipeline::header(sc, LivePipeline::optionsFor(sc), "test"));
+      std::vector<std::uint8_t> b(50, 1);
+      w.append(RecordKind::Stream, 1000, b.data(), b.size());
     }
+    const std::string bytes = readAll(path);
+    // One digit of the header changed (the epoch, a noise value): refused, not replayed with
+    // another scenario (8 of 25 such flips gave exit 0, PASS and another result).
+    const std::size_t at = bytes.find("zero_velocity");
+    QVERIFY(at != std::string::npos);
+    std::string flipped = bytes;
+    const std::size_t digit = flipped.find_first_of("0123456789", at);
+    flipped[digit] = flipped[digit] == '9' ? '8' : static_cast<char>(flipped[digit] + 1);
+    const std::string bad = writeText(d, "flip.rec", flipped);
+    refused("header digit", [&] { RecordingReader r(bad); }, {"flip.rec", "header", "CRC"});
+    // An unknown header key, a wrong format string.
+    json h = LivePipeline::header(sc, LivePipeline::optionsFor(sc), "test");
+    h["secret_override"] = 1;
+    refused("unknown header key", [&] { LivePipeline p(h); }, {"recording header.secret_override"});
+    h.erase("secret_override");
+    h["format"] = "something-else";
+    refused("wrong format", [&] { LivePipeline p(h); }, {"recording header.format"});
+    // The previous version (no header CRC) still replays, with a note.
+    RecordingReader v1(STARCAL_SOURCE_DIR "/tests/fuzz/corpus/recording/short-hold.rec");
+    QCOMPARE(v1.formatVersion(), std::uint32_t(1));
+    QVERIFY(!v1.notes().empty() && v1.notes()[0].find("version 1") != std::string::npos);
+    LivePipeline p(v1.header());
+    Record r;
+    std::uint64_t n = 0;
+    while (v1.next(r)) {
+      p.apply(r);
+      ++n;
+    }
+    p.finish();
+    QVERIFY2(n > 20 && p.session().imuTime() > 3.0,
+             qPrintable(QString("%1 records, %2 s").arg(n).arg(p.session().imuTime())));
+  }
 
-    void recordingSaysWhetherItWasClosed() {
-      QTemporaryDir d;
-      const std::string path = d.filePath("c.rec").toStdString();
-      {
-        RecordingWriter w(path, json{{"schema_version", 1}});
-        std::vector<std::uint8_t> b(30, 2);
-        for (int i = 0; i < 5; ++i) w.append(RecordKind::Stream, 1'000'000'000LL * (i + 1), b.data(), b.size());
-      }
-      {
-        RecordingReader rd(path);
-        Record r;
-        int n = 0;
-        while (rd.next(r)) ++n;
-        QCOMPARE(n, 5);
-        QVERIFY(rd.closed() && !rd.truncated());
-        QCOMPARE(rd.lastRxNs() - rd.firstRxNs(), std::int64_t(4'000'000'000));
-      }
-      // Killed (no end record, the last record whole): replays, and says it is not closed.
-      const std::string bytes = readAll(path);
-      const std::string killed = writeText(d, "killed.rec", bytes.substr(0, bytes.size() - 20));
-      RecordingReader rd(killed);
+  void recordingSaysWhetherItWasClosed() {
+    QTemporaryDir d;
+    const std::string path = d.filePath("c.rec").toStdString();
+    {
+      RecordingWriter w(path, json{{"schema_version", 1}});
+      std::vector<std::uint8_t> b(30, 2);
+      for (int i = 0; i < 5; ++i) w.append(RecordKind::Stream, 1'000'000'000LL * (i + 1), b.data(), b.size());
+    }
+    {
+      RecordingReader rd(path);
       Record r;
       int n = 0;
       while (rd.next(r)) ++n;
       QCOMPARE(n, 5);
-      QVERIFY(!rd.closed() && !rd.truncated() && rd.corruptions().empty());
+      QVERIFY(rd.closed() && !rd.truncated());
+      QCOMPARE(rd.lastRxNs() - rd.firstRxNs(), std::int64_t(4'000'000'000));
     }
+    // Killed (no end record, the last record whole): replays, and says it is not closed.
+    const std::string bytes = readAll(path);
+    const std::string killed = writeText(d, "killed.rec", bytes.substr(0, bytes.size() - 20));
+    RecordingReader rd(killed);
+    Record r;
+    int n = 0;
+    while (rd.next(r)) ++n;
+    QCOMPARE(n, 5);
+    QVERIFY(!rd.closed() && !rd.truncated() && rd.corruptions().empty());
+  }
 
-    // --- 7. The corruption scanner is linear --------------------------------------------------------
-    void corruptionScanReadsEachByteABoundedNumberOfTimes() {
-      // A body of many good-looking heads with long lengths: the scanner read each one's L bytes
-      // (a 32 MB body took over 180 s). Now one pass: bytes read stay a small multiple of the file.
-      if (bytesRead() == 0) QSKIP("no /proc/self/io");
-      QTemporaryDir d;
-      const std::string path = d.filePath("crafted.rec").toStdString();
-      { RecordingWriter w(path, json{{"schema_version", 1}}); }
-      std::string body;
-      const std::size_t size = 2 << 20;
-      body.reserve(size);
-      while (body.size() < size) {
-        const std::uint32_t len = 1u << 20;  // 1 MiB records that never check out
-        const char head[8] = {1,
-                              0,
-                              0,
-                              0,
-                              static_cast<char>(len & 0xff),
-                              static_cast<char>((len >> 8) & 0xff),
-                              static_cast<char>((len >> 16) & 0xff),
-                              0};
-        body.append(head, 8);
-        body.append(56, '\x55');
-      }
-      std::string file = readAll(path);
-      // The body follows the header (16 bytes, the JSON, its CRC from version 2), not the end record.
-      auto le32 = [&](std::size_t at) {
-        std::uint32_t v = 0;
-        for (int i = 0; i < 4; ++i) v |= std::uint32_t(static_cast<std::uint8_t>(file[at + i])) << (8 * i);
-        return v;
-      };
-      file.resize(16 + le32(12) + (le32(8) >= 2 ? 4 : 0));
-      file += body;
-      writeText(d, "crafted.rec", file);
-      const std::uint64_t before = bytesRead();
-      RecordingReader rd(path);
-      Record r;
-      while (rd.next(r)) {
-      }
-      const std::uint64_t read = bytesRead() - before;
-      QCOMPARE(rd.corruptions().size(), std::size_t(1));
-      QVERIFY2(read < 4 * file.size(),
-               qPrintable(QString("%1 bytes read for a file of %2").arg(read).arg(file.size())));
+  // --- 7. The corruption scanner is linear --------------------------------------------------------
+  void corruptionScanReadsEachByteABoundedNumberOfTimes() {
+    // A body of many good-looking heads with long lengths: the scanner read each one's L bytes
+    // (a 32 MB body took over 180 s). Now one pass: bytes read stay a small multiple of the file.
+    if (bytesRead() == 0) QSKIP("no /proc/self/io");
+    QTemporaryDir d;
+    const std::string path = d.filePath("crafted.rec").toStdString();
+    { RecordingWriter w(path, json{{"schema_version", 1}}); }
+    std::string body;
+    const std::size_t size = 2 << 20;
+    body.reserve(size);
+    while (body.size() < size) {
+      const std::uint32_t len = 1u << 20;  // 1 MiB records that never check out
+      const char head[8] = {1,
+                            0,
+                            0,
+                            0,
+                            static_cast<char>(len & 0xff),
+                            static_cast<char>((len >> 8) & 0xff),
+                            static_cast<char>((len >> 16) & 0xff),
+                            0};
+      body.append(head, 8);
+      body.append(56, '\x55');
     }
+    std::string file = readAll(path);
+    // The body follows the header (16 bytes, the JSON, its CRC from version 2), not the end record.
+    auto le32 = [&](std::size_t at) {
+      std::uint32_t v = 0;
+      for (int i = 0; i < 4; ++i) v |= std::uint32_t(static_cast<std::uint8_t>(file[at + i])) << (8 * i);
+      return v;
+    };
+    file.resize(16 + le32(12) + (le32(8) >= 2 ? 4 : 0));
+    file += body;
+    writeText(d, "crafted.rec", file);
+    const std::uint64_t before = bytesRead();
+    RecordingReader rd(path);
+    Record r;
+    while (rd.next(r)) {
+    }
+    const std::uint64_t read = bytesRead() - before;
+    QCOMPARE(rd.corruptions().size(), std::size_t(1));
+    QVERIFY2(read < 4 * file.size(), qPrintable(QString("%1 bytes read for a file of %2").arg(read).arg(file.size())));
+  }
 
-    // --- 8. Memory on big or endless logs -----------------------------------------------------------
-    void hugeLineIsRefusedNamingTheLineWithoutHoldingIt() {
-      // A 2 GB sparse file took 2 min 16 s and 16.8 GB before "has no data"; this one is 256 MB.
-      QTemporaryDir d;
-      const std::string big = d.filePath("sparse.txt").toStdString();
-      {
-        const int fd = ::open(big.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        QVERIFY(fd >= 0 && ::ftruncate(fd, 256ll << 20) == 0);
-        ::close(fd);
-      }
-      const std::uint64_t rss0 = peakRssKb();
-      ImportOptions o;
-      o.imuFile = big;
-      o.starFile = writeText(d, "stars.txt", starLog());
-      refused("sparse IMU log", [&] { (void)importLogs(o, shortScenario(20.0)); }, {"sparse.txt:1:", "longer than"});
-      const std::uint64_t grew = peakRssKb() - rss0;
-      QVERIFY2(grew < 64 * 1024, qPrintable(QString("peak RSS grew by %1 kB").arg(grew)));
+  // --- 8. Memory on big or endless logs -----------------------------------------------------------
+  void hugeLineIsRefusedNamingTheLineWithoutHoldingIt() {
+    // A 2 GB sparse file took 2 min 16 s and 16.8 GB before "has no data"; this one is 256 MB.
+    QTemporaryDir d;
+    const std::string big = d.filePath("sparse.txt").toStdString();
+    {
+      const int fd = ::open(big.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      QVERIFY(fd >= 0 && ::ftruncate(fd, 256ll << 20) == 0);
+      ::close(fd);
     }
+    const std::uint64_t rss0 = peakRssKb();
+    ImportOptions o;
+    o.imuFile = big;
+    o.starFile = writeText(d, "stars.txt", starLog());
+    refused("sparse IMU log", [&] { (void)importLogs(o, shortScenario(20.0)); }, {"sparse.txt:1:", "longer than"});
+    const std::uint64_t grew = peakRssKb() - rss0;
+    QVERIFY2(grew < 64 * 1024, qPrintable(QString("peak RSS grew by %1 kB").arg(grew)));
+  }
 
-    void endlessRandomStarLogIsRefusedNamingTheLine() {
-      // /dev/urandom as the star log ended in "internal error: std::bad_alloc".
-      if (!QFileInfo::exists("/dev/urandom")) QSKIP("no /dev/urandom");
-      QTemporaryDir d;
-      ImportOptions o;
-      o.imuFile = writeText(d, "imu.txt", imuLog());
-      o.starFile = "/dev/urandom";
-      const QString m = inputErrorOf([&] { (void)importLogs(o, shortScenario(20.0)); });
-      ++tried_;
-      const bool ok = m.contains("/dev/urandom:");
-      handled_ += ok;
-      QVERIFY2(ok, qPrintable(m));
-    }
+  void endlessRandomStarLogIsRefusedNamingTheLine() {
+    // /dev/urandom as the star log ended in "internal error: std::bad_alloc".
+    if (!QFileInfo::exists("/dev/urandom")) QSKIP("no /dev/urandom");
+    QTemporaryDir d;
+    ImportOptions o;
+    o.imuFile = writeText(d, "imu.txt", imuLog());
+    o.starFile = "/dev/urandom";
+    const QString m = inputErrorOf([&] { (void)importLogs(o, shortScenario(20.0)); });
+    ++tried_;
+    const bool ok = m.contains("/dev/urandom:");
+    handled_ += ok;
+    QVERIFY2(ok, qPrintable(m));
+  }
 
-    void logLimitsAndOddFilesAreNamed() {
-      QTemporaryDir d;
-      ImportOptions o;
-      o.imuFile = writeText(d, "imu.txt", imuLog());
-      // A directory as a log was "has no data".
-      o.starFile = d.path().toStdString();
-      refused("directory as log", [&] { (void)importLogs(o, shortScenario(20.0)); }, {"is a directory"});
-      // More than 1724 stars in one frame: named with the file and line.
-      std::string many = "t[s] code id u_x u_y u_z sigma[arcsec]\n";
-      for (int k = 0; k < 1800; ++k) many += "1001.00 0 0 0 0 1 3\n";
-      o.starFile = writeText(d, "many.txt", many);
-      refused("1725 stars", [&] { (void)importLogs(o, shortScenario(20.0)); }, {"many.txt:1726:", "1724"});
-      // A UTF-8 BOM is accepted (editors write one).
-      o.starFile = writeText(d, "bom.txt", "\xEF\xBB\xBF" + starLog());
-      const ImportedSession s = importLogs(o, shortScenario(20.0));
-      QCOMPARE(s.summary.starFrames, std::uint64_t(20));
-    }
+  void logLimitsAndOddFilesAreNamed() {
+    QTemporaryDir d;
+    ImportOptions o;
+    o.imuFile = writeText(d, "imu.txt", imuLog());
+    // A directory as a log was "has no data".
+    o.starFile = d.path().toStdString();
+    refused("directory as log", [&] { (void)importLogs(o, shortScenario(20.0)); }, {"is a directory"});
+    // More than 1724 stars in one frame: named with the file and line.
+    std::string many = "t[s] code id u_x u_y u_z sigma[arcsec]\n";
+    for (int k = 0; k < 1800; ++k) many += "1001.00 0 0 0 0 1 3\n";
+    o.starFile = writeText(d, "many.txt", many);
+    refused("1725 stars", [&] { (void)importLogs(o, shortScenario(20.0)); }, {"many.txt:1726:", "1724"});
+    // A UTF-8 BOM is accepted (editors write one).
+    o.starFile = writeText(d, "bom.txt", "\xEF\xBB\xBF" + starLog());
+    ImportedSession s;
+    const QString bom = inputErrorOf([&] { s = importLogs(o, shortScenario(20.0)); });
+    QVERIFY2(bom.isEmpty(), qPrintable(bom));
+    QCOMPARE(s.summary.starFrames, std::uint64_t(20));
+  }
 
-    // --- 9. The plan size is bounded ----------------------------------------------------------------
-    void planSizeIsBounded() {
-      // A plan of 1.5 M segments (50 MB) took 477 s and 2.6 GB.
-      json segs = json::array();
-      for (std::size_t k = 0; k <= Plan::kMaxSegments; ++k) segs.push_back({{"type", "hold"}, {"duration_s", 0.01}});
-      const json j = {{"segments", segs}};
-      refused("too many segments", [&] { (void)Plan::fromJson(j, "plan"); },
-              {"plan.segments", QString::number(Plan::kMaxSegments)});
-    }
-    }
-    ;
+  // --- 9. The plan size is bounded ----------------------------------------------------------------
+  void planSizeIsBounded() {
+    // A plan of 1.5 M segments (50 MB) took 477 s and 2.6 GB.
+    json segs = json::array();
+    for (std::size_t k = 0; k <= Plan::kMaxSegments; ++k) segs.push_back({{"type", "hold"}, {"duration_s", 0.01}});
+    const json j = {{"segments", segs}};
+    refused("too many segments", [&] { (void)Plan::fromJson(j, "plan"); },
+            {"plan.segments", QString::number(Plan::kMaxSegments)});
+  }
+};
 
-    QTEST_GUILESS_MAIN(TestHostile2)
+QTEST_GUILESS_MAIN(TestHostile2)
 #include "tst_hostile2.moc"

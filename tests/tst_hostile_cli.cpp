@@ -339,7 +339,7 @@ class TstHostileCli : public QObject {
       const QString err = QString::fromUtf8(live.readAllStandardError());
       expect({live.exitCode(), {}, err}, 3, {"l.scr", "No space left on device", "records kept"}, "live --record");
       const json s = testutil::readJson(d.filePath("l.json"));
-      QVERIFY2(s["recording"]["error"].is_string(), s.dump().c_str());
+      QVERIFY2(s.is_object() && s["recording"]["error"].is_string(), s.dump().c_str());
       QVERIFY(s["recording"]["kept_file_bytes"].get<double>() <= 300000);
       QVERIFY(s["recording"]["kept_records"].get<double>() < s["recording"]["records"].get<double>() + 1);
       QCOMPARE(QString::fromStdString(s["verdict"]["status"].get<std::string>()), QString("INCONCLUSIVE"));
@@ -362,7 +362,7 @@ class TstHostileCli : public QObject {
       QVERIFY2(live.exitCode() == 0 || live.exitCode() == 5, qPrintable(err));
       QVERIFY2(err.contains("calibrating on without the recording"), qPrintable(err));
       const json s = testutil::readJson(d.filePath("l2.json"));
-      QVERIFY(s["recording"]["error"].is_string());
+      QVERIFY2(s.is_object() && s["recording"]["error"].is_string(), s.dump().c_str());
       QVERIFY(s["end_s"].get<double>() > 999.0);
     }
     // /dev/full where it exists, and a real small file system where the machine allows one.
@@ -490,12 +490,13 @@ class TstHostileCli : public QObject {
       const char* name = sig == SIGHUP ? "SIGHUP" : sig == SIGTERM ? "SIGTERM" : "SIGINT";
       expect({live.exitStatus() == QProcess::NormalExit ? live.exitCode() : -1, {}, err}, 130, {name}, name);
       const json s = testutil::readJson(d.filePath("s.json"));
+      QVERIFY2(s.is_object(), "no summary written");
       QCOMPARE(QString::fromStdString(s.value("signal", "")), QString(name));
-      QCOMPARE(QString::fromStdString(s["verdict"]["status"].get<std::string>()), QString("INCONCLUSIVE"));
+      QCOMPARE(QString::fromStdString(s["verdict"].value("status", "")), QString("INCONCLUSIVE"));
       const Out r = cli({"replay", d.filePath("s.scr"), "--quiet", "--json", d.filePath("r.json")});
       QVERIFY2(r.code == 0 || r.code == 5, qPrintable(r.err));
       QVERIFY2(!r.err.contains("partial record") && !r.err.contains("incomplete"), qPrintable(r.err));
-      QCOMPARE(testutil::readJson(d.filePath("r.json"))["recording"]["closed"].get<bool>(), true);
+      QCOMPARE(testutil::readJson(d.filePath("r.json"))["recording"].value("closed", false), true);
     }
   }
 
@@ -514,7 +515,7 @@ class TstHostileCli : public QObject {
     const Out r = cli({"replay", d.filePath("k.scr"), "--quiet", "--json", d.filePath("k.json")});
     QVERIFY2(r.code == 0 || r.code == 5, qPrintable(r.err));
     QVERIFY2(r.err.contains("incomplete") && r.err.contains("s of IMU data"), qPrintable(r.err));
-    QCOMPARE(testutil::readJson(d.filePath("k.json"))["recording"]["closed"].get<bool>(), false);
+    QCOMPARE(testutil::readJson(d.filePath("k.json"))["recording"].value("closed", true), false);
   }
 
   void commandLineOddsAreRefusedEarly() {
