@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "error.h"
+#include "hostile_test_util.h"
 #include "json_util.h"
 #include "link_codec.h"
 #include "link_decoder.h"
@@ -33,35 +34,15 @@ namespace lk = starcal::link;
 
 namespace {
 
-/// The message of the InputError f throws, or "" (no InputError; other exceptions propagate).
-QString inputErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return QString::fromStdString(e.what());
-  }
-  return {};
-}
-
-std::string writeText(const QTemporaryDir& d, const char* name, const std::string& text) {
-  const std::string p = d.filePath(name).toStdString();
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
+using testutil::allFinite;
+using testutil::inputErrorOf;
+using testutil::writeText;
 
 /// Plays paper-group1's simulated device into a LivePipeline, every frame passed through
 /// mutate (which may change its header and message) and re-encoded. Returns the pipeline, finished.
 std::unique_ptr<LivePipeline> playMutated(const std::function<void(lk::Frame&, std::size_t)>& mutate,
                                           double planSeconds = 0.0) {
-  Scenario sc = Scenario::preset("paper-group1");
-  if (planSeconds > 0) {
-    Plan p;
-    Segment h;
-    h.type = SegmentType::Hold;
-    h.duration = planSeconds;
-    p.segments = {h};
-    sc.plan = p;
-  }
+  const Scenario sc = testutil::holdScenario(planSeconds);
   auto pipe = std::make_unique<LivePipeline>(LivePipeline::header(sc, LivePipeline::optionsFor(sc), "test"));
   SimDevice dev(sc, sc.seed, SimDeviceOptions{});
   std::vector<OutFrame> frames;
@@ -87,11 +68,6 @@ std::unique_ptr<LivePipeline> playMutated(const std::function<void(lk::Frame&, s
   return pipe;
 }
 
-bool allFinite(const StateVec& v) {
-  for (int i = 0; i < kNumStates; ++i)
-    if (!std::isfinite(v[i])) return false;
-  return true;
-}
 
 }  // namespace
 

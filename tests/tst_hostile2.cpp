@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "error.h"
+#include "hostile_test_util.h"
 #include "json_util.h"
 #include "link_codec.h"
 #include "link_crc.h"
@@ -48,44 +49,11 @@ namespace lk = starcal::link;
 
 namespace {
 
-QString inputErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return QString::fromStdString(e.what());
-  }
-  return {};
-}
-
-std::string writeText(const QTemporaryDir& d, const char* name, const std::string& text) {
-  const std::string p = d.filePath(name).toStdString();
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
-
-std::string readAll(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-bool allFinite(const StateVec& v) {
-  for (int i = 0; i < kNumStates; ++i)
-    if (!std::isfinite(v[i])) return false;
-  return true;
-}
-
-Scenario shortScenario(double seconds) {
-  Scenario sc = Scenario::preset("paper-group1");
-  if (seconds > 0) {
-    Plan p;
-    Segment h;
-    h.type = SegmentType::Hold;
-    h.duration = seconds;
-    p.segments = {h};
-    sc.plan = p;
-  }
-  return sc;
-}
+using testutil::allFinite;
+using testutil::inputErrorOf;
+using testutil::readAll;
+using testutil::writeText;
+Scenario shortScenario(double seconds) { return testutil::holdScenario(seconds); }
 
 /// Every frame the simulated device sends for sc, decoded.
 std::vector<lk::Frame> deviceFrames(const Scenario& sc, const SimDeviceOptions& o = {}) {

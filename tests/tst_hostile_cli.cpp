@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
+#include "hostile_test_util.h"
 #include "link_codec.h"
 #include "link_decoder.h"
 #include "live_pipeline.h"
@@ -109,13 +110,7 @@ void writeFile(const QString& path, const std::string& text) {
 
 /// A recording of paper-group1 with a plan of `seconds`; mutate may change each frame.
 void writeRecording(const QString& path, double seconds, const std::function<void(lk::Frame&)>& mutate = {}) {
-  Scenario sc = Scenario::preset("paper-group1");
-  Plan p;
-  Segment h;
-  h.type = SegmentType::Hold;
-  h.duration = seconds;
-  p.segments = {h};
-  sc.plan = p;
+  const Scenario sc = testutil::holdScenario(seconds);
   live::RecordingWriter w(path.toStdString(),
                           live::LivePipeline::header(sc, live::LivePipeline::optionsFor(sc), "udp://127.0.0.1:0"));
   live::SimDevice dev(sc, sc.seed);
@@ -516,6 +511,61 @@ class TstHostileCli : public QObject {
     QVERIFY2(r.code == 0 || r.code == 5, qPrintable(r.err));
     QVERIFY2(r.err.contains("incomplete") && r.err.contains("s of IMU data"), qPrintable(r.err));
     QCOMPARE(testutil::readJson(d.filePath("k.json"))["recording"].value("closed", true), false);
+  }
+
+  void workbenchOutputsOnAFullDiskDevicesAndSymlinks() {
+    // The workbench's --screenshot, --report and --csv (scripted, offscreen): a truncated PDF on a
+    // full disk was "saved" with exit 0; the PNG writer gave exit 1. Now the checked writer of
+    // every output: exit 3 and nothing left on a full disk, devices written in place, links kept.
+    const QString gui = QStringLiteral(STARCAL_BINARY_DIR "/app/starcal");
+    if (!QFileInfo::exists(gui)) QSKIP("the workbench is not built here (STARCAL_BUILD_GUI=OFF)");
+    QTemporaryDir d;
+    auto runGui = [&](const QString& shot, const QString& report, const QString& csv, const QStringList& env) {
+      QProcess p;
+      QProcessEnvironment e = QProcessEnvironment::systemEnvironment();
+      e.insert("QT_QPA_PLATFORM", "offscreen");
+      for (const QString& kv : env) e.insert(kv.section('=', 0, 0), kv.section('=', 1));
+      p.setProcessEnvironment(e);
+      p.start(gui,
+              {"--preset", "paper-group1", "--run", "--screenshot", shot, "--report", report, "--csv", csv, "--quit"});
+      if (!p.waitForFinished(300000)) {
+        p.kill();
+        p.waitForFinished();
+        return Out{-2, {}, "timed out"};
+      }
+      return Out{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+                 QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+    };
+    // A full disk (injected, for the files under full/).
+    QDir().mkpath(d.filePath("full"));
+    const Out f = runGui(d.filePath("full/s.png"), d.filePath("full/r.pdf"), d.filePath("full/t.csv"),
+                         {"STARCAL_TEST_WRITE_LIMIT=1000:/full/"});
+    expect(f, 3, {"No space left on device"}, "starcal on a full disk");
+    QVERIFY2(QDir(d.filePath("full")).entryList(QDir::Files).isEmpty(),
+             qPrintable(QDir(d.filePath("full")).entryList(QDir::Files).join(", ")));
+    // Symlinks: the targets are written, the links stay.
+    QStringList links;
+    for (const char* n : {"s.png", "r.pdf", "t.csv"}) {
+      writeFile(d.filePath(QString("target-") + n), "old");
+      const QString l = d.filePath(QString("link-") + n);
+      QVERIFY(::symlink(d.filePath(QString("target-") + n).toLocal8Bit().constData(), l.toLocal8Bit().constData()) ==
+              0);
+      links << l;
+    }
+    const Out l = runGui(links[0], links[1], links[2], {});
+    QVERIFY2(l.code == 0 || l.code == 5, qPrintable(l.err.right(600)));
+    for (int k = 0; k < 3; ++k) {
+      QVERIFY(isLink(links[k]));
+      QVERIFY(QFileInfo(QFileInfo(links[k]).symLinkTarget()).size() > 100);
+    }
+    // A character device: written in place.
+    QString dev = "/dev/null";
+    if (::geteuid() == 0) {
+      dev = d.filePath("null");
+      QVERIFY(::mknod(dev.toLocal8Bit().constData(), S_IFCHR | 0666, makedev(1, 3)) == 0);
+    }
+    const Out c = runGui(dev, dev, dev, {});
+    QVERIFY2((c.code == 0 || c.code == 5) && isCharDevice(dev), qPrintable(c.err.right(600)));
   }
 
   void commandLineOddsAreRefusedEarly() {

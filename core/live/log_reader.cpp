@@ -66,6 +66,14 @@ bool isComment(const std::string& line) {
   throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + what);
 }
 
+/// Refuses line once `held` items reached the limit `max` of one import (docs/formats.md, "Limits").
+void checkLimit(std::size_t held, std::size_t max, const std::string& file, std::size_t line, const char* what) {
+  if (held >= max)
+    fail(file, line, 1,
+         "more than " + std::to_string(max) + " " + what +
+             ": the limit of one import (docs/formats.md, \"Limits\"); split the log");
+}
+
 bool parseDouble(const std::string& s, double& v) {
   const char* b = s.data();
   const char* e = b + s.size();
@@ -548,10 +556,7 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     if (fs.size() != c.n)
       fail(path, no, fs.empty() ? 1 : fs.back().col,
            "expected " + std::to_string(c.n) + " fields (" + layout + "), got " + std::to_string(fs.size()));
-    if (log.samples.size() >= kMaxImuLogSamples)
-      fail(path, no, 1,
-           "more than " + std::to_string(kMaxImuLogSamples) +
-               " IMU samples: the limit of one import (docs/formats.md, \"Limits\"); split the log");
+    checkLimit(log.samples.size(), kMaxImuLogSamples, path, no, "IMU samples");
     ImuLog::Sample s;
     if (const TimeParse tp = parseTimeNs(fs[c.t].text, c.tScale, s.t_ns); tp != TimeParse::Ok)
       fail(path, no, fs[c.t].col, timeError(tp, "the time t", fs[c.t].text));
@@ -702,10 +707,7 @@ void readAttitudeTable(const std::string& path, LogLines& in, const std::vector<
   while (in.nextContent(line)) {
     const std::size_t no = in.no();
     const std::vector<Field> fs = split(line);
-    if (log.attitudes.size() >= kMaxStarLogLines)
-      fail(path, no, 1,
-           "more than " + std::to_string(kMaxStarLogLines) +
-               " attitude records: the limit of one import (docs/formats.md, \"Limits\"); split the log");
+    checkLimit(log.attitudes.size(), kMaxStarLogLines, path, no, "attitude records");
     if (fs.size() != cols.size())
       fail(
           path, no, fs.empty() ? 1 : fs.back().col,
@@ -845,10 +847,7 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
   while (in.nextContent(line)) {
     const std::size_t no = in.no();
     const std::vector<Field> fs = split(line);
-    if (++starLines > kMaxStarLogLines)
-      fail(path, no, 1,
-           "more than " + std::to_string(kMaxStarLogLines) +
-               " star lines: the limit of one import (docs/formats.md, \"Limits\"); split the log");
+    checkLimit(starLines++, kMaxStarLogLines, path, no, "star lines");
     if (fs.size() != cols.size())
       fail(path, no, fs.empty() ? 1 : fs.back().col,
            "expected " + std::to_string(cols.size()) + " fields (" + layout + "), got " + std::to_string(fs.size()));
@@ -988,10 +987,7 @@ ClockLog readClockLog(const std::string& path) {
   while (in.nextContent(line)) {
     const std::size_t no = in.no();
     const std::vector<Field> fs = split(line);
-    if (log.pairs.size() >= kMaxClockLogPairs)
-      fail(path, no, 1,
-           "more than " + std::to_string(kMaxClockLogPairs) +
-               " clock pairs: the limit of one import (docs/formats.md, \"Limits\"); split the log");
+    checkLimit(log.pairs.size(), kMaxClockLogPairs, path, no, "clock pairs");
     if (fs.size() != cols.size())
       fail(
           path, no, fs.empty() ? 1 : fs.back().col,
