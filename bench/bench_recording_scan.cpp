@@ -8,8 +8,8 @@
 // every 8 bytes claiming 16 MiB - 1 (the most candidates open at once, 2 M: the new scan's worst
 // case in memory; only the 32 MB body has candidates that fit). Sizes 4 and 32 MB.
 // Reports the wall time to read the whole file, the bytes read (Linux /proc/self/io) and the
-// peak RSS; exits 1 when a 32 MB body takes more than twice 8 x its 4 MB one plus 1 s, or reads
-// more than 4 x its size. Run: ctest -L bench -V -R bench_recording_scan, or directly.
+// peak RSS; exits 1 when a 32 MB body takes more than twice 8 x its 4 MB one plus 1 s (spaced,
+// dense), or reads more than 4 x its size. Run: ctest -L bench -V -R bench_recording_scan, or directly.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -108,7 +108,9 @@ int main() {
                   static_cast<double>(r.read) / 1e6, static_cast<double>(r.read) / static_cast<double>(r.size),
                   peakRssKb());
     }
-    if (big.seconds > 2.0 * 8.0 * small.seconds + 1.0 || (big.read > 0 && big.read > 4 * big.size)) {
+    // dense-long's 4 MB body has no candidate that fits (each claims 16 MiB): no ratio for it.
+    const bool ratio = std::string(name) != "dense-long";
+    if ((ratio && big.seconds > 2.0 * 8.0 * small.seconds + 1.0) || (big.read > 0 && big.read > 4 * big.size)) {
       std::printf("%s: not linear\n", name);
       ok = false;
     }
