@@ -7,6 +7,8 @@ starcal_add_test(bench_engine LABELS bench TIMEOUT 900)
 starcal_add_test(bench_speed_ratio COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_ratio.sh LABELS bench TIMEOUT 3600)
 # Lost-in-space identification speed (issue 11): <= 50 ms per frame.
 starcal_add_test(bench_identify LABELS bench TIMEOUT 600)
+# The recording's corruption scan on crafted 4 and 32 MB bodies (issue 23, item 7): linear.
+starcal_add_test(bench_recording_scan LABELS bench TIMEOUT 600)
 # Decode throughput of the link decoder.
 starcal_add_test(bench_link_decoder INCLUDES ${PROJECT_SOURCE_DIR}/tests/link LABELS bench TIMEOUT 300)
 # Live-link benchmark (docs/live.md): 2,000 IMU frames/s + 10 star frames/s on UDP loopback.

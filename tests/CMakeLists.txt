@@ -15,6 +15,7 @@ starcal_add_test(tst_scenario)
 starcal_add_test(tst_options)
 starcal_add_test(tst_verdict)
 starcal_add_test(tst_hostile)
+starcal_add_test(tst_hostile2)
 starcal_add_test(tst_montecarlo LABELS unit slow)
 
 # The real sky (core/sky) and `starcal-cli sky`. ERFA is linked directly: the tests use eraAtco13
@@ -50,7 +51,10 @@ starcal_add_test(tst_device_logs_attitude DIR live SCRIPT device_logs.py
 
 # starcal-cli end to end.
 starcal_add_test(tst_cli LABELS e2e DEPENDS starcal-cli)
-starcal_add_test(tst_hostile_cli LABELS e2e LIBS Qt6::Network TIMEOUT 300 DEPENDS starcal-cli)
+starcal_add_test(tst_hostile_cli LABELS e2e LIBS Qt6::Network TIMEOUT 900 DEPENDS starcal-cli starcal-simdevice)
+if(TARGET starcal)
+  add_dependencies(tst_hostile_cli starcal)  # its workbench case runs the scripted window
+endif()
 starcal_add_test(tst_cli_design LABELS e2e DEPENDS starcal-cli)
 starcal_add_test(tst_cli_options LABELS e2e LIBS starcal_cli DEPENDS starcal-cli starcal-simdevice)
 
