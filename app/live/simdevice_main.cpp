@@ -224,6 +224,7 @@ int run(const std::vector<std::string>& args) {
       throw UsageError("--star-output: expected vectors or attitude, got \"" + v + "\"");
   }
   if (a.has("--star-time-offset")) o.starTimeOffset = a.real("--star-time-offset", 0.0) * 1e-3;
+  if (a.has("--star-max-rate")) o.starMaxRate = a.real("--star-max-rate", 0.0) * units::kDeg;
   if (a.has("--imu-clock-ppm")) o.imuClockPpm = a.real("--imu-clock-ppm", 0.0);
   if (a.has("--start-utc")) {
     const std::string utc = a.get("--start-utc");

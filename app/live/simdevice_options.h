@@ -65,7 +65,10 @@ inline CommandSpec simDeviceCommand() {
                       "star lists, or STAR_ATTITUDE frames solved from the frame's stars (fewer than 2: none)",
                       "vectors"),
               realOpt("--star-time-offset", "MS", "ms", -10000, 10000, "0",
-                      "star times of validity read MS ms later than the stars were seen (IMU clock)")}};
+                      "star times of validity read MS ms later than the stars were seen (IMU clock)"),
+              realOpt("--star-max-rate", "DEG_S", "deg/s", 0, 1000, "0",
+                      "star lists with no star while the body turns faster than this (the tracker loses its "
+                      "smeared stars); 0 = no limit")}};
 }
 
 }  // namespace starcal::cli

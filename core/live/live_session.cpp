@@ -397,8 +397,11 @@ void LiveSession::emitStars(const StarQueue::Stars& p) {
                 "(further ones are only counted: attitude_invalid)");
       return;
     }
-    const std::optional<Mat3> C_n_c = refs_ ? refs_->celestialToN(a.frame, FrameTime{f.t, tai}) : std::nullopt;
-    if (!C_n_c) {
+    const std::optional<AttitudeReference> ref =
+        refs_ ? refs_->attitudeToN(a.frame, Quat(a.q_c_s.coeffs() / qn).toRotationMatrix(), cov, a.stars_used,
+                                   FrameTime{f.t, tai})
+              : std::nullopt;
+    if (!ref) {
       if (c_.attitude_no_reference++ == 0)
         status(StatusEvent::Severity::Warning, "attitude_unknown_frame",
                "attitude frame " + std::to_string(a.frame_counter) + ": reference frame code " +
@@ -406,8 +409,8 @@ void LiveSession::emitStars(const StarQueue::Stars& p) {
       return;
     }
     AttitudeMeasurement am;
-    am.C_n_s = *C_n_c * Quat(a.q_c_s.coeffs() / qn).toRotationMatrix();
-    am.cov = cov;
+    am.C_n_s = ref->C_n_s;
+    am.cov = cov + ref->addedCov;
     am.stars = a.stars_used;
     f.attitude = am;
   }

@@ -33,7 +33,8 @@ json InjectedFaults::toJson() const {
           {"imu_corrupted", imuCorrupted},
           {"star_definitions", starDefinitions},
           {"attitude_frames", attitudeFrames},
-          {"attitude_skipped", attitudeSkipped}};
+          {"attitude_skipped", attitudeSkipped},
+          {"star_frames_smeared", starFramesSmeared}};
 }
 
 bool RigOptions::any() const {
@@ -433,7 +434,15 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
     if (sim_.starFrameDue()) {
       flushBatch(out);
       flushed = true;
-      const StarFrame f = sim_.starFrame();
+      StarFrame f = sim_.starFrame();
+      // Turning too fast, the tracker loses its smeared stars: it sends a list with none (also in
+      // attitude mode: no solution). Not nothing: a star stream that stops would look like a clock
+      // step to the receiver (protocol.md 9.5).
+      const bool smeared = opt_.starMaxRate > 0.0 && sim_.trajectory().bodyRate(f.t).norm() > opt_.starMaxRate;
+      if (smeared) {
+        f.stars.clear();
+        ++inj_.starFramesSmeared;
+      }
       PendingStars ps;
       ps.release = f.t + opt_.starLatency;
       lk::StarList& sl = ps.list;
@@ -473,7 +482,7 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
         o.flags = lk::star_flag::kIdentified;
         sl.stars.push_back(o);
       }
-      if (opt_.starOutput == StarOutput::Attitude) {
+      if (opt_.starOutput == StarOutput::Attitude && !smeared) {
         // The tracker solves its attitude from the frame's stars (Wahba, weights 1/sigma^2) and
         // sends C_c_s with the covariance of that solution, (sum w (I - u u^T))^-1 in s. Synthetic
         // stars: c = the simple model's inertial frame; catalogue stars: c = GCRS (ERFA).
@@ -481,18 +490,28 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
         if (sl.stars.size() < 2) {
           ++inj_.attitudeSkipped;
         } else {
+          // A catalogue-star tracker solves against its catalogue, the stars' astrometric places
+          // on the GCRS axes (proper motion to the date, no aberration): its attitude then holds
+          // whatever its u_s hold of aberration and refraction (the scenario's
+          // device.star_vectors; protocol.md 5.8). Synthetic stars: their directions in the
+          // simple model's inertial frame.
+          const auto* cat = synthetic_ ? nullptr : dynamic_cast<const sky::CatalogStarSource*>(&sim_.starSource());
+          if (cat && !astroCtx_)
+            astroCtx_ = std::make_shared<const sky::ObservingContext>(sky::scenarioContext(sim_.scenario(), 0.0));
+          const Mat3 C_i_n = sim_.C_n_i(f.t).transpose();
           std::vector<Vec3> b, r;
           std::vector<double> w;
           Mat3 info = Mat3::Zero();
           for (std::size_t i = 0; i < sl.stars.size(); ++i) {
             const Vec3 u = sl.stars[i].u_s.normalized();
             const double sg = std::max(1e-9, f.stars[i].sigmaX);
+            const sky::CatalogStar* cs = cat ? cat->star(f.stars[i].id) : nullptr;
             b.push_back(u);
-            r.push_back(f.stars[i].r_n);
+            r.push_back(cs ? astroCtx_->astrometricDirection(*cs) : Vec3(C_i_n * f.stars[i].r_n));
             w.push_back(1.0 / (sg * sg));
             info += (Mat3::Identity() - u * u.transpose()) / (sg * sg);
           }
-          const Mat3 C_n_s = wahba(b, r, w);
+          const Mat3 C_c_s = wahba(b, r, w);
           const Mat3 cov = info.inverse();
           lk::StarAttitude a;
           a.frame_counter = sl.frame_counter;
@@ -500,8 +519,7 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
           a.exposure_ns = sl.exposure_ns;
           a.frame = synthetic_ ? lk::attitude_frame::kSimpleInertial : lk::attitude_frame::kGcrs;
           a.stars_used = static_cast<std::uint16_t>(sl.stars.size());
-          const Mat3 C_n_c = synthetic_ ? sim_.C_n_i(f.t) : gcrsToEnu(sim_.scenario(), f.t);
-          a.q_c_s = Quat(Mat3(C_n_c.transpose() * C_n_s)).normalized();
+          a.q_c_s = Quat(C_c_s).normalized();
           a.cov = {cov(0, 0), cov(0, 1), cov(0, 2), cov(1, 1), cov(1, 2), cov(2, 2)};
           if (sl.stars.size() < 3) a.flags |= lk::attitude_flag::kDegraded;
           ps.attitude = a;

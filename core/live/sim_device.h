@@ -10,6 +10,7 @@
 /// or a pseudo-terminal.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -19,6 +20,10 @@
 
 #include "link_codec.h"
 #include "simulator.h"
+
+namespace starcal::sky {
+class ObservingContext;
+}
 
 namespace starcal::live {
 
@@ -112,6 +117,9 @@ struct SimDeviceOptions {
   /// s: star times of validity (lists and attitudes) read this much later than the instant the
   /// stars were seen (star time minus IMU time; --star-time-offset).
   double starTimeOffset = 0.0;
+  /// rad/s: while the body turns faster than this the tracker loses its smeared stars and sends
+  /// star lists with none (--star-max-rate); 0 = no limit.
+  double starMaxRate = 0.0;
 };
 
 struct InjectedFaults {
@@ -124,6 +132,7 @@ struct InjectedFaults {
   std::uint64_t starDefinitions = 0;               ///< synthetic stars defined (first definitions; repeats not counted)
   std::uint64_t attitudeFrames = 0;                ///< STAR_ATTITUDE frames made (StarOutput::Attitude)
   std::uint64_t attitudeSkipped = 0;               ///< star frames with fewer than 2 stars: no attitude
+  std::uint64_t starFramesSmeared = 0;             ///< star frames sent empty: the body turned faster than starMaxRate
   nlohmann::json toJson() const;
 };
 
@@ -192,6 +201,7 @@ class SimDevice {
   std::set<std::int64_t> defined_;                                        // synthetic ids already defined
   double nextRedefine_ = 10.0;  // next star list whose defined stars are announced again
   bool synthetic_ = false;
+  std::shared_ptr<const sky::ObservingContext> astroCtx_;  // catalogue places for StarOutput::Attitude
   double lastT_ = 0.0, lastTruthT_ = -1.0, nextTruth_ = 0.0, nextStatus_ = 0.0, nextInfo_ = 0.0;
   InjectedFaults inj_;
 };

@@ -6,6 +6,7 @@
 
 #include <erfa.h>
 
+#include "alignment.h"
 #include "earth.h"
 #include "error.h"
 #include "link_protocol.h"
@@ -108,6 +109,111 @@ std::optional<Mat3> SkyReference::celestialToN(std::uint8_t frame, const FrameTi
   if (frame == lk::attitude_frame::kSimpleInertial) return Mat3(C_n_e_ * dcmEI(simpleAngle(t)));
   if (frame == lk::attitude_frame::kGcrs) return gcrsToEnu(sc_, t);
   return std::nullopt;
+}
+
+std::optional<AttitudeReference> StarReferenceProvider::attitudeToN(std::uint8_t frame, const Mat3& C_c_s,
+                                                                    const Mat3& cov, int starsUsed,
+                                                                    const FrameTime& t) {
+  (void)cov, (void)starsUsed;
+  const std::optional<Mat3> C_n_c = celestialToN(frame, t);
+  if (!C_n_c) return std::nullopt;
+  return AttitudeReference{Mat3(*C_n_c * C_c_s), Mat3::Zero()};
+}
+
+sky::ObservingContext SkyReference::attitudeContext(double t) {
+  const double step = sc_.sky.refreshInterval > 0 ? sc_.sky.refreshInterval : 5.0;
+  const double tr = std::floor(t / step) * step;
+  if (!actx_ || tr != actxT_) {
+    actx_ = std::make_unique<sky::ObservingContext>(sky::scenarioContext(sc_, tr));
+    actxT_ = tr;
+  }
+  return actx_->advancedBy(t - actxT_);
+}
+
+std::optional<AttitudeReference> SkyReference::attitudeToN(std::uint8_t frame, const Mat3& C_c_s, const Mat3& cov,
+                                                           int starsUsed, const FrameTime& ft) {
+  if (frame != lk::attitude_frame::kGcrs || sc_.starVectors == StarVectors::Geometric)
+    return StarReferenceProvider::attitudeToN(frame, C_c_s, cov, starsUsed, ft);
+  // The tracker solved C_c_s from its stars' directions u_s (with aberration, and refraction
+  // when the scenario's weather refracts) against their catalogue places r_c: for a star at u in
+  // the field, C_c_s u is the catalogue place of the direction the sensor sees at u. Those places
+  // seen as the tracker's u_s contain (observe with the scenario's contents) give n.
+  const sky::ObservingContext ctx = attitudeContext(secondsSinceEpoch(ft));
+  const auto contents = sc_.starVectors == StarVectors::Astrometric ? sky::ObservingContext::Contents::Astrometric
+                                                                    : sky::ObservingContext::Contents::Observed;
+  const double hx = std::tan(0.5 * sc_.star.fieldX), hy = std::tan(0.5 * sc_.star.fieldY);
+  // The boresight, the middles of the edges, then the corners (for the map's curvature only).
+  const double grid[9][2] = {{0, 0}, {hx, 0}, {-hx, 0}, {0, hy}, {0, -hy}, {hx, hy}, {hx, -hy}, {-hx, hy}, {-hx, -hy}};
+  std::vector<Vec3> b, r;
+  for (const auto& g : grid) {
+    const Vec3 p = Vec3(g[0], g[1], 1.0).normalized();
+    const Vec3 rc = C_c_s * p;
+    double v[3] = {rc.x(), rc.y(), rc.z()}, ra = 0.0, dec = 0.0;
+    eraC2s(v, &ra, &dec);
+    b.push_back(p);
+    r.push_back(ctx.observeDirection(ra, dec, contents).enu);
+  }
+  const Mat3 R = wahba({b.begin(), b.begin() + 5}, {r.begin(), r.begin() + 5}, std::vector<double>(5, 1.0));
+  // What is left of the map after that rotation, in the gnomonic coordinates p of s: the
+  // displacement D(p) = D0 + S p + T(p, p) / 2 (annual aberration: an isotropic scale S of up to
+  // 1e-4; refraction: A sec^2 z along the vertical and A sec z across it, and a curvature of
+  // 2 A sec^2 z tan z that moves a 10 deg field's stars by 0.5"). The tracker's own solution fits
+  // its stars p_k (weights w): the small rotation omega minimising sum w |D_k - (omega_y - omega_z
+  // y_k, omega_z x_k - omega_x)|^2 has the roll omega_z = sum w (q x S q) / sum w |q|^2 about the
+  // weighted centroid c (q = p - c), and (-omega_x, omega_y) = (Dbar_y, Dbar_x) - omega_z (x_c,
+  // y_c)... that is (omega_x, omega_y) = M Dbar + omega_z c with Dbar = D0 + S c + T : m / 2 the
+  // stars' mean displacement (m their second moments) and M the turn of a displacement at the
+  // boresight into a rotation, (-d_y, d_x). C_n_s(true) = R Exp(omega).
+  auto gn = [](const Vec3& q) { return Eigen::Vector2d(q.x() / q.z(), q.y() / q.z()); };
+  Eigen::Vector2d d[9];
+  for (int k = 0; k < 9; ++k) d[k] = gn(R.transpose() * r[k]) - gn(b[k]);
+  Eigen::Matrix2d S;
+  S.col(0) = (d[1] - d[2]) / (2.0 * hx);
+  S.col(1) = (d[3] - d[4]) / (2.0 * hy);
+  const Eigen::Vector2d Txx = (d[1] + d[2] - 2.0 * d[0]) / (hx * hx), Tyy = (d[3] + d[4] - 2.0 * d[0]) / (hy * hy);
+  const Eigen::Vector2d Txy = (d[5] - d[6] - d[7] + d[8]) / (4.0 * hx * hy);
+  auto meanDisplacement = [&](const Eigen::Vector2d& c, double mxx, double mxy, double myy) {
+    return Eigen::Vector2d(d[0] + S * c + 0.5 * (Txx * mxx + 2.0 * Txy * mxy + Tyy * myy));
+  };
+  Eigen::Matrix2d M;
+  M << 0, -1, 1, 0;
+  const double sxy = 0.5 * (S(0, 1) + S(1, 0)), delta = S(1, 1) - S(0, 0);
+  AttitudeReference out;
+  // The stars' weighted moments from the information matrix of a Wahba solution, sum w (I - u u^T)
+  // with u = (x, y, 1) / |.|: to leading order in the field, I_xx = W - sum w x^2, I_yy = W -
+  // sum w y^2, I_xy = -sum w x y, I_xz = -sum w x, I_yz = -sum w y, I_zz = sum w (x^2 + y^2).
+  const Eigen::LDLT<Mat3> ldlt(0.5 * (cov + cov.transpose()));
+  const Mat3 info = ldlt.solve(Mat3::Identity());
+  const double W = 0.5 * (info(0, 0) + info(1, 1) + info(2, 2));  // sum w (to second order)
+  const bool moments = ldlt.info() == Eigen::Success && W > 0 &&
+                       (info(0, 2) != 0.0 || info(1, 2) != 0.0 || info(0, 1) != 0.0) && info.allFinite();
+  if (moments) {
+    // Moments about the boresight, mean x^2, x y, y^2, then about the centroid.
+    const Eigen::Vector2d c(-info(0, 2) / W, -info(1, 2) / W);
+    const double s2 = info(2, 2) / W, dxy = (info(1, 1) - info(0, 0)) / W;
+    const double mxx = 0.5 * (s2 + dxy), myy = 0.5 * (s2 - dxy), mxy = -info(0, 1) / W;
+    const double qxx = mxx - c.x() * c.x(), qyy = myy - c.y() * c.y(), qxy = mxy - c.x() * c.y();
+    Vec3 omega;
+    omega.z() = qxx + qyy > 0 ? (sxy * (qxx - qyy) + delta * qxy) / (qxx + qyy) : 0.0;
+    omega.head<2>() = M * meanDisplacement(c, mxx, mxy, myy) + omega.z() * c;
+    out.C_n_s = R * rotvecToDcm(omega);
+    return out;
+  }
+  // Stars unknown: n of them uniform in the field (mean displacement at the expected moments
+  // hx^2 / 3, hy^2 / 3), c with covariance diag(hx^2, hy^2) / (3 n), and the roll's variance from
+  // those of sum(x^2 - y^2) and sum(x y) over the mean of sum(x^2 + y^2).
+  Vec3 expected = Vec3::Zero();
+  expected.head<2>() = M * meanDisplacement(Eigen::Vector2d::Zero(), hx * hx / 3.0, 0.0, hy * hy / 3.0);
+  out.C_n_s = R * rotvecToDcm(expected);
+  const double n = starsUsed > 0 ? starsUsed : 2;
+  const Eigen::Matrix2d Cc = Eigen::Vector2d(hx * hx, hy * hy).asDiagonal() * (1.0 / (3.0 * n));
+  out.addedCov.topLeftCorner<2, 2>() = M * S * Cc * S.transpose() * M.transpose();
+  const double h2 = hx * hx + hy * hy;
+  out.addedCov(2, 2) =
+      (sxy * sxy * 4.0 * (hx * hx * hx * hx + hy * hy * hy * hy) / 45.0 + delta * delta * hx * hx * hy * hy / 9.0) /
+      (n * h2 * h2 / 9.0);
+  out.addedCov.topLeftCorner<2, 2>() += out.addedCov(2, 2) * Cc;  // omega_z c
+  return out;
 }
 
 Mat3 gcrsToEnu(const Scenario& sc, double t) {

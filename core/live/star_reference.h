@@ -23,7 +23,8 @@
 
 namespace starcal::sky {
 class CatalogStarSource;
-}
+class ObservingContext;
+}  // namespace starcal::sky
 
 namespace starcal::live {
 
@@ -31,6 +32,13 @@ namespace starcal::live {
 struct FrameTime {
   double t = 0.0;                     ///< s, engine time
   std::optional<std::int64_t> taiNs;  ///< ns since 1970-01-01T00:00:00 TAI
+};
+
+/// A STAR_ATTITUDE brought to n: the attitude, and the covariance (rad^2, in s, added to the
+/// tracker's own) of what the conversion cannot know: where in the field the tracker's stars were.
+struct AttitudeReference {
+  Mat3 C_n_s = Mat3::Identity();
+  Mat3 addedCov = Mat3::Zero();
 };
 
 class StarReferenceProvider {
@@ -47,6 +55,11 @@ class StarReferenceProvider {
     (void)frame, (void)t;
     return std::nullopt;
   }
+  /// A tracker's attitude C_c_s (frame code as celestialToN) as C_n_s at the frame time, with its
+  /// covariance cov (rad^2, in s) and starsUsed stars in its solution (0 = unknown). Here C_n_c
+  /// C_c_s and nothing added; nothing for a frame it does not know.
+  virtual std::optional<AttitudeReference> attitudeToN(std::uint8_t frame, const Mat3& C_c_s, const Mat3& cov,
+                                                       int starsUsed, const FrameTime& t);
 };
 
 /// C_n_gcrs at TAI elapsed tSinceEpoch s after the scenario's epoch: the ERFA celestial-to-
@@ -68,6 +81,19 @@ class SkyReference : public StarReferenceProvider {
   std::optional<Vec3> direction(std::uint8_t catalogue, std::int64_t id, const FrameTime& t) override;
   void define(std::int64_t id, const Vec3& r_i) override;
   std::optional<Mat3> celestialToN(std::uint8_t frame, const FrameTime& t) override;
+  /// A GCRS attitude solved against catalogue places from star directions that contain what the
+  /// scenario's device.star_vectors says (docs/protocol.md 5.8): for `geometric` C_n_gcrs C_c_s;
+  /// for `observed` and `astrometric` the attitude holds the aberration (and the refraction) of
+  /// its field. C_n_s is then the rotation that takes five points of the field (the boresight and
+  /// the middles of the edges) from s through C_c_s to their places in n with that content
+  /// (Wahba), corrected by what the rest of that map (a scale and shear S: differential
+  /// aberration, refraction) does to the tracker's own solution at its stars: their weighted
+  /// centroid and second moments, which the information matrix cov^-1 of a Wahba solution holds.
+  /// A covariance without them (a diagonal one: sigmas per axis) leaves the stars' positions
+  /// unknown: addedCov is then what S does to stars uniform in the field (docs/algorithm.md,
+  /// "Attitude-output trackers").
+  std::optional<AttitudeReference> attitudeToN(std::uint8_t frame, const Mat3& C_c_s, const Mat3& cov, int starsUsed,
+                                               const FrameTime& t) override;
 
   /// The session counts and names unknown ids (stars_unknown_id) and frames without TAI.
   /// Seconds since the scenario epoch (TAI elapsed) of a frame time.
@@ -75,7 +101,8 @@ class SkyReference : public StarReferenceProvider {
 
  private:
   void loadCatalogue();
-  double simpleAngle(double t);  ///< the simple model's Earth angle at t s since the epoch
+  sky::ObservingContext attitudeContext(double t);  ///< cached per sc.sky.refreshInterval
+  double simpleAngle(double t);                     ///< the simple model's Earth angle at t s since the epoch
   Scenario sc_;
   std::unique_ptr<sky::CatalogStarSource> cat_;
   bool catTried_ = false;
@@ -87,6 +114,8 @@ class SkyReference : public StarReferenceProvider {
   std::optional<double> anchorT_;  // s since epoch, where the simple model's angle is taken
   double anchorA_ = 0.0;
   Mat3 C_n_e_;
+  std::unique_ptr<sky::ObservingContext> actx_;
+  double actxT_ = 0.0;
 };
 
 }  // namespace starcal::live

@@ -301,13 +301,21 @@ ObservedPlace ObservingContext::observe(const CatalogStar& s) const {
   return fromCirs(ri, di);
 }
 
-ObservedPlace ObservingContext::observe(const CatalogStar& s, Contents contents) const {
-  if (contents == Contents::Observed) return observe(s);
-  eraASTROM a = erfa_->astrom;
+namespace {
+/// The ERFA state with what `contents` leaves out taken out.
+eraASTROM astromWithout(const eraASTROM& full, ObservingContext::Contents contents) {
+  eraASTROM a = full;
   a.v[0] = a.v[1] = a.v[2] = 0.0;  // no annual aberration (eraAb with v = 0, bm1 = 1)
   a.bm1 = 1.0;
-  a.diurab = 0.0;                                              // no diurnal aberration (eraAtioq)
-  if (contents == Contents::Geometric) a.refa = a.refb = 0.0;  // no refraction
+  a.diurab = 0.0;                                                                // no diurnal aberration (eraAtioq)
+  if (contents == ObservingContext::Contents::Geometric) a.refa = a.refb = 0.0;  // no refraction
+  return a;
+}
+}  // namespace
+
+ObservedPlace ObservingContext::observe(const CatalogStar& s, Contents contents) const {
+  if (contents == Contents::Observed) return observe(s);
+  eraASTROM a = astromWithout(erfa_->astrom, contents);
   double ri = 0.0, di = 0.0;
   eraAtciq(s.ra, s.dec, s.pmRa, s.pmDec, s.parallax, s.rv, &a, &ri, &di);
   return placeOfCirs(ri, di, &a);
@@ -317,6 +325,20 @@ ObservedPlace ObservingContext::observeDirection(double ra, double dec) const {
   double ri = 0.0, di = 0.0;
   eraAtciqz(ra, dec, erfa_->given(), &ri, &di);
   return fromCirs(ri, di);
+}
+
+ObservedPlace ObservingContext::observeDirection(double ra, double dec, Contents contents) const {
+  if (contents == Contents::Observed) return observeDirection(ra, dec);
+  eraASTROM a = astromWithout(erfa_->astrom, contents);
+  double ri = 0.0, di = 0.0;
+  eraAtciqz(ra, dec, &a, &ri, &di);
+  return placeOfCirs(ri, di, &a);
+}
+
+Vec3 ObservingContext::astrometricDirection(const CatalogStar& s) const {
+  double ra = 0.0, da = 0.0;
+  eraAtccq(s.ra, s.dec, s.pmRa, s.pmDec, s.parallax, s.rv, erfa_->given(), &ra, &da);
+  return Vec3(std::cos(da) * std::cos(ra), std::cos(da) * std::sin(ra), std::sin(da));
 }
 
 }  // namespace starcal::sky

@@ -97,6 +97,12 @@ class ObservingContext {
   /// Observed place of an ICRS astrometric direction with no proper motion or parallax
   /// (a quasar-like source): eraAtciqz + eraAtioq.
   ObservedPlace observeDirection(double ra, double dec) const;
+  /// The same with aberration and/or refraction left out, as observe(star, contents).
+  ObservedPlace observeDirection(double ra, double dec, Contents contents) const;
+  /// The astrometric place of a catalogue star at this epoch (proper motion and parallax to the
+  /// date, eraAtccq; no light deflection, aberration or refraction) as a unit vector on the ICRS
+  /// (GCRS) axes: the catalogue place a star tracker solves its attitude against.
+  Vec3 astrometricDirection(const CatalogStar& star) const;
   /// Unit vector in n of the Sun and of the Moon (topocentric, observed, with refraction as
   /// set). Accurate to well under an arcminute: meant for exclusion angles.
   Vec3 sunEnu() const { return sunEnu_; }
