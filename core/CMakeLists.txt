@@ -16,6 +16,7 @@ add_library(starcal_core STATIC
   session.cpp session.h
   simulator.cpp simulator.h
   states.cpp states.h
+  time_offset_search.cpp time_offset_search.h
   tracker_updates.cpp tracker_updates.h
   units.h
   verdict.cpp verdict.h

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -27,7 +28,16 @@ void CalibrationEngine::addImu(const ImuSample& s) {
   filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), s.dt);
   t_ = s.t;
   ++counters_.imuSamples;
-  if (offset_ && s.dt > 0) rate_ = s.dtheta / s.dt - eps_;
+  if (offset_ && s.dt > 0) {
+    OffsetSample o;
+    o.t = s.t;
+    o.dt = s.dt;
+    o.dtheta = s.dtheta - eps_ * s.dt;
+    o.rel = o.dtheta / s.dt - mech_.C_n_m().transpose() * mech_.w_ie_n();
+    history_.push_back(o);
+    const double keep = std::max(kOffsetHistory, std::abs(offset_->nominal) + 1.5);
+    while (history_.size() > 1 && (history_.front().t < s.t - keep || history_.size() > 400000)) history_.pop_front();
+  }
   if (filter_.pending() >= cfg_.covarianceInterval - 1e-9) {
     const double T = filter_.pending();
     filter_.propagate();
@@ -190,6 +200,64 @@ void CalibrationEngine::feedback() {
 
 Vec3 CalibrationEngine::installation() const { return alpha_ + filter_.x().segment<3>(kAlpha); }
 
+void CalibrationEngine::resetTimeOffset(double value, double sigma) {
+  if (!offset_) return;
+  offset_->nominal = value;
+  offset_->x = 0.0;
+  offset_->var = sigma * sigma;
+  offset_->cross.setZero();
+}
+
+Vec3 CalibrationEngine::relativeRateAt(double te) const {
+  auto after = [](const OffsetSample& o, double t) { return o.t < t; };
+  // The sample whose interval (t - dt, t] holds te (the first or the last beyond them).
+  auto k = std::lower_bound(history_.begin(), history_.end(), te, after);
+  if (k == history_.end()) --k;
+  // Is the base still around te? The mean relative rate of the samples within kStillWindow / 2
+  // (the last or first kStillWindow of them beyond the ends) against the gyro noise of that mean
+  // (the filter's ARW; a floor for a noise-free IMU).
+  const double w0 =
+      std::clamp(te - 0.5 * kStillWindow, history_.front().t - history_.front().dt, history_.back().t - kStillWindow);
+  Vec3 sum = Vec3::Zero();
+  double T = 0.0;
+  for (auto it = std::lower_bound(history_.begin(), history_.end(), w0, after);
+       it != history_.end() && it->t - it->dt < w0 + kStillWindow; ++it) {
+    sum += it->rel * it->dt;
+    T += it->dt;
+  }
+  if (T <= 0.0) return k->rel;
+  const Vec3 mean = sum / T;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(mean[i]) > kStillSigmas * std::max(cfg_.filter.arw[i], 1e-12) / std::sqrt(T)) return k->rel;
+  return Vec3::Zero();
+}
+
+Mat3 CalibrationEngine::delayRotation(double d) const {
+  if (!offset_ || history_.empty()) return Mat3::Identity();
+  if (d <= 0.0) return rotvecToDcm(exposureRate(0.0) * d);  // ahead of the samples: the present rate on
+  // C_m(t-d)_m(t) = Exp(dtheta_1) ... Exp(dtheta_N), the earliest first, the earliest in part.
+  Mat3 R = Mat3::Identity();
+  double left = d;
+  for (auto it = history_.rbegin(); it != history_.rend() && left > 0.0; ++it) {
+    if (left < it->dt) {
+      R = rotvecToDcm(it->dtheta * (left / it->dt)) * R;
+      left = 0.0;
+    } else {
+      R = rotvecToDcm(it->dtheta) * R;
+      left -= it->dt;
+    }
+  }
+  if (left > 0.0) R = rotvecToDcm(history_.front().dtheta * (left / history_.front().dt)) * R;
+  return R;
+}
+
+Vec3 CalibrationEngine::exposureRate(double d) const {
+  if (!offset_ || history_.empty()) return Vec3::Zero();
+  const Vec3 earth_m = mech_.C_n_m().transpose() * mech_.w_ie_n();
+  if (d <= 0.0) return earth_m + relativeRateAt(t_);  // the present rate, also ahead of the samples
+  return delayRotation(d) * earth_m + relativeRateAt(t_ - d);
+}
+
 Estimate CalibrationEngine::estimate() const {
   Estimate e;
   e.t = t_;
@@ -225,11 +293,15 @@ UpdateInfo CalibrationEngine::offsetVelocityUpdate(const Vec3& v_ref, double sig
 UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double frameT) {
   // The star was seen at IMU time frameT - dt: the sensor then pointed Rot(w (t - frameT + dt))
   // back along the body rate w. Predicted with C_n_m Rot(-w d), as filter.starModel takes it.
+  // r_n is the star's direction at the frame's stamp; at the engine time the sky has turned by
+  // the Earth's rate over t - frameT (dr_n/dt = -w_in x r_n). The body then turned by the
+  // increments between the exposure (IMU time frameT - dt) and t: delayRotation(d).
   const bool relin = cfg_.filter.model == MeasurementModel::Relinearized;
   const Vec3 alphaNom = relin ? alpha_ : Vec3::Zero();
   const Mat3 C = mech_.C_n_m();
-  const double d0 = (t_ - frameT) + offset_->nominal;
-  const Vec3 w = rate_;
+  const double tau = t_ - frameT;
+  const double d0 = tau + offset_->nominal;
+  const Vec3 r_n = rotvecToDcm(-mech_.w_ie_n() * tau) * m.r_n;
   Eigen::Matrix<double, 2, 3> E;
   bool haveE = false;
   Eigen::Vector2d zLin = Eigen::Vector2d::Zero();
@@ -241,17 +313,17 @@ UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double 
       return;
     }
     const double di = d0 + (relin ? xi[kNumStates] : 0.0);
-    const Mat3 Ci = (relin ? rotvecToDcm(xi.segment<3>(kPhi)) * C : C) * rotvecToDcm(-w * di);
+    const Mat3 Ci = (relin ? rotvecToDcm(xi.segment<3>(kPhi)) * C : C) * delayRotation(di).transpose();
     const Vec3 al = relin ? Vec3(alphaNom + xi.segment<3>(kAlpha)) : alphaNom;
     Vec3 rp;
     Eigen::Matrix<double, 3, kNumStates> H3;
-    filter_.starModel(m.r_n, Ci, al, rp, H3);
+    filter_.starModel(r_n, Ci, al, rp, H3);
     if (!haveE) {
       E = tangentBasis(rp);
       haveE = true;
     }
     Vec3 drdd;
-    delayedStar(m.r_n, Ci, relin ? al : Vec3::Zero(), w, 0.0, &drdd);  // Ci already holds Rot(-w d)
+    delayedStar(r_n, Ci, relin ? al : Vec3::Zero(), exposureRate(di), 0.0, &drdd);  // Ci holds the delay
     H.leftCols<kNumStates>() = E * H3;
     H.col(kNumStates) = E * drdd;
     y = E * (m.r_s - rp);
@@ -273,9 +345,9 @@ UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double 
     const StateMat& P = filter_.P();
     const Mat3 C_s_m = installationDcm(alphaNom).transpose();
     Eigen::Matrix<double, 3, kNumStates> A = Eigen::Matrix<double, 3, kNumStates>::Zero();
-    A.block<3, 3>(0, kPhi) = C_s_m * rotvecToDcm(w * d0) * C.transpose();
+    A.block<3, 3>(0, kPhi) = C_s_m * delayRotation(d0) * C.transpose();
     A.block<3, 3>(0, kAlpha) = installationRightJacobian(alphaNom);
-    const Vec3 ad = C_s_m * w;
+    const Vec3 ad = C_s_m * exposureRate(d0);
     const double tr =
         (A * P * A.transpose()).trace() + 2.0 * ad.dot(A * offset_->cross) + ad.squaredNorm() * offset_->var;
     R.diagonal().array() += 0.25 * tr * tr;
@@ -285,17 +357,21 @@ UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double 
 
 UpdateInfo CalibrationEngine::attitudeUpdate(const AttitudeMeasurement& a, double frameT) {
   // Always relinearised (the model is exact); alpha_ is zero in PaperLinear, where x holds alpha.
+  // With the time-offset state: C_n_s is the tracker's attitude at its exposure (IMU time
+  // frameT - dt) brought to n at the stamp frameT; predicted C_s_m R(d) C_m_n(t) Rot(-w_in tau)
+  // with R(d) = delayRotation(d) and the sky's turn over tau = t - frameT (as for stars).
   const Vec3 alphaNom = cfg_.filter.model == MeasurementModel::Relinearized ? alpha_ : Vec3::Zero();
-  const Mat3 C = mech_.C_n_m();
-  const double d0 = offset_ ? (t_ - frameT) + offset_->nominal : 0.0;
-  const Vec3 w = rate_;
+  const double tau = offset_ ? t_ - frameT : 0.0;
+  const Mat3 C = offset_ ? Mat3(rotvecToDcm(mech_.w_ie_n() * tau) * mech_.C_n_m()) : mech_.C_n_m();
+  const double d0 = offset_ ? tau + offset_->nominal : 0.0;
   const AugModel<3> model = [&](const Vec16& xi, Eigen::Vector3d& y, Eigen::Matrix<double, 3, kNumStates + 1>& H) {
     const Vec3 al = alphaNom + xi.segment<3>(kAlpha);
-    const Vec3 dth = offset_ ? Vec3(w * (d0 + xi[kNumStates])) : Vec3::Zero();
+    const double di = d0 + (offset_ ? xi[kNumStates] : 0.0);
+    const Vec3 dth = offset_ ? dcmToRotvec(delayRotation(di)) : Vec3::Zero();
     Eigen::Matrix<double, 3, kNumStates> H3;
     attitudeModel(a.C_n_s, rotvecToDcm(xi.segment<3>(kPhi)) * C, al, dth, y, H3);
     H.leftCols<kNumStates>() = H3;
-    H.col(kNumStates) = offset_ ? Vec3(installationDcm(al).transpose() * w) : Vec3::Zero();
+    H.col(kNumStates) = offset_ ? Vec3(installationDcm(al).transpose() * exposureRate(di)) : Vec3::Zero();
   };
   Mat3 R = 0.5 * (a.cov + a.cov.transpose());
   {
@@ -309,7 +385,7 @@ UpdateInfo CalibrationEngine::attitudeUpdate(const AttitudeMeasurement& a, doubl
     A.block<3, 3>(0, kAlpha) = installationRightJacobian(alphaNom);
     double tr = (A * P * A.transpose()).trace();
     if (offset_) {
-      const Vec3 ad = installationDcm(alphaNom).transpose() * w;
+      const Vec3 ad = installationDcm(alphaNom).transpose() * exposureRate(d0);
       tr += 2.0 * ad.dot(A * offset_->cross) + ad.squaredNorm() * offset_->var;
     }
     R.diagonal().array() += 0.25 * tr * tr;

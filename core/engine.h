@@ -6,6 +6,7 @@
 /// time. It does not own a loop, a clock or a thread; the caller (simulation, replay or live
 /// link) drives it. Memory does not grow with time.
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -145,11 +146,31 @@ class CalibrationEngine {
   const CalibrationFilter& filter() const { return filter_; }
   /// The time-offset augmentation, null when the state is off.
   const TimeOffsetState* timeOffset() const { return offset_ ? &*offset_ : nullptr; }
+  /// Restarts the time-offset state at `value` with 1-sigma `sigma` (s) and no correlation with
+  /// the 15 states: what a search for an offset beyond the state's prior does when it finds one
+  /// (live::TimeOffsetSearch). No effect with the state off.
+  void resetTimeOffset(double value, double sigma);
+  /// With the time-offset state, from the recent IMU samples it keeps (docs/algorithm.md, "Time
+  /// offset"; identity and zero without it):
+  /// the body rotation from IMU time time() - d to time(), C_m(t-d)_m(t) = product of the
+  /// compensated increments in between (the sample at the far end in part, the oldest sample's
+  /// rate beyond the samples kept; for d < 0, ahead of the samples, Exp(exposureRate(0) d): the
+  /// present rate without the gyro noise of a still base, which over 100 ms is 0.3");
+  Mat3 delayRotation(double d) const;
+  /// and the body's inertial rate at IMU time time() - d in m at that time, the derivative of the
+  /// delay rotation (the time-offset column of a star or attitude update): the Earth's rate seen
+  /// from the computed attitude, plus the body's rate relative to n from the sample that holds
+  /// that instant, or zero when the base is still there (the mean relative rate of the samples
+  /// within 50 ms of it within 5 sigma of the gyro noise). Not the last sample's rate: on a
+  /// static base its gyro noise (20 % of the Earth rate in paper-group1) made the offset look
+  /// observable without stars in the turns (issue 22).
+  Vec3 exposureRate(double d) const;
   const EngineConfig& config() const { return cfg_; }
 
  private:
   void feedback();
   void flushPropagation();
+  Vec3 relativeRateAt(double te) const;  ///< exposureRate's rate relative to n at IMU time te (0: still)
   UpdateInfo offsetStarUpdate(const StarMeasurement& m, double frameT);
   UpdateInfo attitudeUpdate(const AttitudeMeasurement& a, double frameT);
   UpdateInfo offsetVelocityUpdate(const Vec3& v_ref, double sigma);
@@ -162,7 +183,17 @@ class CalibrationEngine {
   std::vector<UpdateInfo> lastInfo_;
   Mat3 prevC_;
   std::optional<TimeOffsetState> offset_;
-  Vec3 rate_ = Vec3::Zero();  // compensated body rate of the last IMU sample (w_im in m), rad/s
+  /// With the time-offset state: the compensated samples of the last kOffsetHistory s (or more
+  /// while the offset is larger), their rate relative to n (C_m_n w_in taken out).
+  struct OffsetSample {
+    double t = 0.0, dt = 0.0;
+    Vec3 dtheta = Vec3::Zero();  ///< compensated increment, rad in m
+    Vec3 rel = Vec3::Zero();     ///< rate relative to n, rad/s in m
+  };
+  std::deque<OffsetSample> history_;
+  static constexpr double kOffsetHistory = 2.5;  ///< s
+  static constexpr double kStillWindow = 0.1;    ///< s: the window of the still-base test
+  static constexpr double kStillSigmas = 5.0;
 };
 
 }  // namespace starcal

@@ -15,6 +15,7 @@
 #include "alignment.h"
 #include "engine.h"
 #include "scenario.h"
+#include "time_offset_search.h"
 
 namespace starcal {
 
@@ -168,6 +169,9 @@ struct RunResult {
   std::vector<SegmentSpan> spans;
   /// The coarse alignment the engine started from (none: the given, paper-style phi0).
   std::optional<AlignmentResult> alignment;
+  /// With the time-offset state (receivers): its final value and the searches for an offset
+  /// beyond its prior (core/time_offset_search.h).
+  std::optional<TimeOffsetReport> timeOffset;
 };
 
 class CalibrationEngine;

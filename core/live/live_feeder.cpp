@@ -16,6 +16,7 @@ EngineFeeder::EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uin
     : engine_(std::in_place, cfg), sc_(sc), seed_(seed), opt_(opt) {
   sigma0_ = engine_->estimate().sigma;
   if (opt_.alignFromData) aligner_.emplace(cfg.site, alignmentPriors(sc_), opt_.alignment);
+  if (cfg.timeOffset.enabled) offsetSearch_.emplace(cfg);
   if (opt_.guidance) {
     try {
       guidance_.emplace(sc_.plan);
@@ -114,6 +115,7 @@ bool EngineFeeder::aligning(const Event& ev) {
   // Aligned: the engine starts here, from the alignment's attitude and covariance.
   engine_.emplace(engineConfigFor(sc_, *alignment_));
   sigma0_ = engine_->estimate().sigma;
+  if (engine_->config().timeOffset.enabled) offsetSearch_.emplace(engine_->config());
   aligner_.reset();
   message(alignment_->method == "stars" ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning, "aligned",
           alignment_->text);
@@ -142,9 +144,34 @@ StarEvent EngineFeeder::identifySpots(const StarEvent& st) {
   return out;
 }
 
+void EngineFeeder::searchTimeOffset(const ImuSample& s) {
+  std::optional<TimeOffsetFinding> f = offsetSearch_->addImu(s, *engine_);
+  if (!f) return;
+  char buf[400];
+  if (f->excluded && !f->atEdge) {
+    const double sigma = std::max(3.0 * f->sigma, offsetSearch_->options().minResetSigma);
+    engine_->resetTimeOffset(f->best, sigma);
+    f->reset = true;
+    std::snprintf(buf, sizeof buf,
+                  "the star frames of the turn at t = %.1f-%.1f s say the star times are %+.1f ms off the IMU's "
+                  "(sigma %.2f ms), not the %+.1f +- %.1f ms the time-offset state held (chi-square %.0f): the state "
+                  "restarts at %+.1f +- %.1f ms",
+                  f->turnStart, f->turnEnd, f->best * 1e3, f->sigma * 1e3, f->held * 1e3, f->heldSigma * 1e3, f->chi2,
+                  f->best * 1e3, sigma * 1e3);
+    message(StatusEvent::Severity::Warning, "time_offset_found", buf);
+  } else if (f->excluded) {
+    std::snprintf(buf, sizeof buf,
+                  "the star frames of the turn at t = %.1f-%.1f s fit best with star times %+.0f ms off the IMU's, the "
+                  "end of the range searched (+-%.0f ms): the offset may lie beyond it",
+                  f->turnStart, f->turnEnd, f->best * 1e3, offsetSearch_->options().maxOffset * 1e3);
+    message(StatusEvent::Severity::Warning, "time_offset_out_of_range", buf);
+  }
+  offsetFindings_.push_back(*f);
+}
+
 void EngineFeeder::onImuBlock(const ImuSample* s, std::size_t n) {
   if (n == 0) return;
-  if (aligner_ || guidance_ || opt_.observabilityInterval > 0 || bridgedTime_ > 0) {
+  if (aligner_ || guidance_ || opt_.observabilityInterval > 0 || bridgedTime_ > 0 || offsetSearch_) {
     for (std::size_t i = 0; i < n; ++i) onEvent(Event(ImuEvent{s[i], 0}));
     return;
   }
@@ -158,6 +185,9 @@ void EngineFeeder::onEvent(const Event& evIn) {
   const auto* spotted = std::get_if<StarEvent>(&evIn);
   if (spotted && !spotted->spots.empty()) identified = identifySpots(*spotted);
   const Event& ev = spotted && !spotted->spots.empty() ? identified : evIn;
+  // A frame that came with no star at all (a line of '-' in a star log, an empty list): counted
+  // as the simulator counts its empty frames (summary counters.empty_star_frames).
+  if (spotted && spotted->frame.stars.empty() && spotted->spots.empty() && !spotted->frame.attitude) ++emptyStarFrames_;
   if (const auto* im = std::get_if<ImuEvent>(&ev)) lastT_ = im->sample.t;  // messages carry the data's time
   if (aligner_ && aligning(ev)) return;
   if (const auto* im = std::get_if<ImuEvent>(&ev)) {
@@ -169,6 +199,7 @@ void EngineFeeder::onEvent(const Event& evIn) {
       inflateForGap();
     }
     engine_->addImu(im->sample);
+    if (offsetSearch_) searchTimeOffset(im->sample);
     if (guidance_) {
       guidance_->setAttitude(engine_->attitude());
       // The gyros also see the Earth's rotation (15 deg/h): take it out before checking the plan.
@@ -200,6 +231,7 @@ void EngineFeeder::onEvent(const Event& evIn) {
   } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
     inflateForGap();
     const std::vector<UpdateInfo>& infos = engine_->addStars(st->frame);
+    if (offsetSearch_) offsetSearch_->addStars(st->frame);
     if (opt_.onStarUpdate) opt_.onStarUpdate(st->frame, infos);
   } else if (const auto* v = std::get_if<VelocityEvent>(&ev)) {
     inflateForGap();
@@ -213,7 +245,8 @@ void EngineFeeder::onEvent(const Event& evIn) {
 }
 
 void EngineFeeder::onImuPair(const ImuEvent& a, const ImuEvent& b) {
-  if (aligner_ || guidance_ || opt_.observabilityInterval > 0 || a.flags != 0 || b.flags != 0 || bridgedTime_ > 0) {
+  if (aligner_ || guidance_ || opt_.observabilityInterval > 0 || a.flags != 0 || b.flags != 0 || bridgedTime_ > 0 ||
+      offsetSearch_) {
     onEvent(Event(a));
     onEvent(Event(b));
     return;
@@ -235,7 +268,17 @@ RunResult EngineFeeder::result() const {
                                truth_->accelBias, truth_->installation);
   }
   r.counters = engine_->counters();
+  r.emptyStarFrames = emptyStarFrames_;
   r.alignment = alignment_;
+  if (e.hasTimeOffset) {
+    TimeOffsetReport t;
+    t.estimate = e.timeOffset;
+    t.sigma = e.timeOffsetSigma;
+    t.prior = engine_->config().timeOffset.sigma0;
+    t.maxOffset = offsetSearch_ ? offsetSearch_->options().maxOffset : 0.0;
+    t.findings = offsetFindings_;
+    r.timeOffset = std::move(t);
+  }
   return r;
 }
 
@@ -269,6 +312,25 @@ json EngineFeeder::summaryJson(const json& link) const {
       e.hasTimeOffset
           ? json{{"estimated", true}, {"star_minus_imu_ms", e.timeOffset * 1e3}, {"sigma_ms", e.timeOffsetSigma * 1e3}}
           : json{{"estimated", false}};
+  if (e.hasTimeOffset) {
+    json s = json::array();
+    for (const TimeOffsetFinding& f : offsetFindings_)
+      s.push_back({{"t_s", f.t},
+                   {"turn_s", {f.turnStart, f.turnEnd}},
+                   {"frames", f.frames},
+                   {"pairs", f.pairs},
+                   {"outliers", f.outliers},
+                   {"best_ms", f.best * 1e3},
+                   {"sigma_ms", f.sigma * 1e3},
+                   {"held_ms", f.held * 1e3},
+                   {"held_sigma_ms", f.heldSigma * 1e3},
+                   {"chi2", f.chi2},
+                   {"excluded", f.excluded},
+                   {"at_edge", f.atEdge},
+                   {"reset", f.reset}});
+    j["time_offset"]["prior_sigma_ms"] = engine_->config().timeOffset.sigma0 * 1e3;
+    j["time_offset"]["searches"] = s;
+  }
   j["attitude_updates"] = {{"used", r.counters.attitudesUsed}, {"rejected", r.counters.attitudesRejected}};
   j["identification"] = identifier_ ? identifier_->toJson() : json(nullptr);
   return j;

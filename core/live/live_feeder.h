@@ -20,6 +20,7 @@
 #include "scenario.h"
 #include "session.h"
 #include "star_identifier.h"
+#include "time_offset_search.h"
 
 namespace starcal::live {
 
@@ -100,8 +101,12 @@ class EngineFeeder : public EventSink {
   bool aligning(const Event& ev);
   /// The star event with its spots identified and added to its stars.
   StarEvent identifySpots(const StarEvent& st);
+  /// With the time-offset state: the search for an offset beyond its prior after every turn.
+  void searchTimeOffset(const ImuSample& s);
   std::unique_ptr<StarIdentifier> identifier_;
   std::optional<CalibrationEngine> engine_;
+  std::optional<TimeOffsetSearch> offsetSearch_;
+  std::vector<TimeOffsetFinding> offsetFindings_;
   std::optional<CoarseAligner> aligner_;
   std::optional<AlignmentResult> alignment_;
   double lastWaitMessage_ = -1e300;
@@ -116,6 +121,7 @@ class EngineFeeder : public EventSink {
   double bridgedTime_ = 0.0;
   Vec3 bridgedAngle_ = Vec3::Zero();  // rad in m, 1-sigma of the gap's made-up rotation (along the rate change)
   std::uint64_t bridged_ = 0, stepWarnings_ = 0;
+  std::uint64_t emptyStarFrames_ = 0;  // star frames with no star, spot or attitude
   double nextObs_ = 0.0;
 };
 

@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "time_offset_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
+
+#include "earth.h"
+
+namespace starcal {
+
+namespace {
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+}  // namespace
+
+TimeOffsetSearch::TimeOffsetSearch(const EngineConfig& cfg, TimeOffsetSearchOptions opt) : cfg_(cfg), opt_(opt) {}
+
+void TimeOffsetSearch::addStars(const StarFrame& f) {
+  for (const StarMeasurement& m : f.stars) {
+    if (!m.r_s.allFinite() || !m.r_n.allFinite()) continue;
+    const double s = std::max(1e-7, std::hypot(m.sigmaX, m.sigmaY) / std::sqrt(2.0));
+    pairs_.push_back({f.t, m.r_s.normalized(), m.r_n.normalized(), 1.0 / (s * s)});
+  }
+  if (f.attitude && f.attitude->C_n_s.allFinite() && f.attitude->cov.allFinite()) {
+    // The three pseudo-stars of the coarse alignment (core/alignment.cpp): along the principal
+    // axes v_k of the covariance, weights w_k = (sum_j 1/lambda_j) / 2 - 1/lambda_k, so that the
+    // information about axis j is 1 / lambda_j.
+    const Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (f.attitude->cov + f.attitude->cov.transpose()));
+    const Vec3 inv = es.eigenvalues().cwiseMax(1e-18).cwiseInverse();
+    const double half = 0.5 * inv.sum();
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 v = es.eigenvectors().col(k).normalized();
+      pairs_.push_back({f.t, v, (f.attitude->C_n_s * v).normalized(), std::max(half - inv[k], 1e-3 * inv.maxCoeff())});
+    }
+  }
+  while (pairs_.size() > 200000) pairs_.pop_front();
+}
+
+void TimeOffsetSearch::prune(double t) {
+  const double keepSamples = 2.0 * opt_.maxOffset + opt_.margin + 0.5;
+  const double keepPairs = opt_.maxOffset + opt_.margin + 0.5;
+  while (!samples_.empty() && samples_.front().t < t - keepSamples) samples_.pop_front();
+  while (!pairs_.empty() && pairs_.front().t < t - keepPairs) pairs_.pop_front();
+}
+
+std::optional<TimeOffsetFinding> TimeOffsetSearch::addImu(const ImuSample& s, const CalibrationEngine& e) {
+  if (!(s.dt > 0)) return std::nullopt;
+  const Vec3 dth = s.dtheta - e.gyroBias() * s.dt;
+  samples_.push_back({s.t, s.dt, dth});
+  if (samples_.size() > 2000000) samples_.pop_front();
+  const Vec3 rel = dth / s.dt - e.attitude().transpose() * earthRateN(cfg_.site);
+  // A turn: faster than turnRate and than 10 times the per-sample gyro noise, ARW / sqrt(dt).
+  const bool turning = rel.norm() > std::max(opt_.turnRate, 10.0 * cfg_.filter.arw.maxCoeff() / std::sqrt(s.dt));
+  if (turning) {
+    if (!inTurn_) {
+      inTurn_ = true;
+      searched_ = false;
+      turnStart_ = s.t - s.dt;
+    }
+    lastTurning_ = s.t;
+  }
+  std::optional<TimeOffsetFinding> out;
+  const double lag = 2.0 * opt_.maxOffset + opt_.margin;
+  if (inTurn_ && !searched_) {
+    const double end = std::min(lastTurning_, turnStart_ + opt_.maxTurn);
+    if (s.t >= end + lag) {
+      out = search(turnStart_, end, e);
+      searched_ = true;
+    }
+  }
+  if (inTurn_ && !turning && s.t - lastTurning_ > lag) inTurn_ = false;
+  if (!inTurn_ || searched_) prune(s.t);
+  return out;
+}
+
+TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const CalibrationEngine& e) {
+  TimeOffsetFinding f;
+  f.t = samples_.back().t;
+  f.turnStart = t0;
+  f.turnEnd = t1;
+  const Estimate est = e.estimate();
+  f.held = est.timeOffset;
+  f.heldSigma = est.timeOffsetSigma;
+  curve_.clear();
+
+  // The attitude at the end of every kept sample, backwards from the engine's present one:
+  // C_k = Rot(-w_in dt) C_{k-1} Exp(dtheta_k), so C_{k-1} = Rot(w_in dt) C_k Exp(-dtheta_k).
+  const Vec3 w_in = earthRateN(cfg_.site);
+  const std::size_t n = samples_.size();
+  std::vector<Mat3> C(n);
+  C[n - 1] = e.attitude();
+  for (std::size_t k = n - 1; k > 0; --k)
+    C[k - 1] = rotvecToDcm(w_in * samples_[k].dt) * C[k] * rotvecToDcm(-samples_[k].dtheta);
+  auto attitudeAt = [&](double t) -> Mat3 {
+    auto it = std::lower_bound(samples_.begin(), samples_.end(), t, [](const Sample& a, double v) { return a.t < v; });
+    if (it == samples_.end()) {  // after the newest: its rate onwards
+      const Sample& b = samples_.back();
+      const double tau = t - b.t;
+      return rotvecToDcm(-w_in * tau) * C[n - 1] * rotvecToDcm(b.dtheta * (tau / b.dt));
+    }
+    const std::size_t k = static_cast<std::size_t>(it - samples_.begin());
+    const double tau = it->t - t;  // back from the end of sample k (beyond the oldest: its rate)
+    return rotvecToDcm(w_in * tau) * C[k] * rotvecToDcm(-it->dtheta * (tau / it->dt));
+  };
+
+  // The window's pairs.
+  std::vector<Pair*> win;
+  const double a = t0 - opt_.maxOffset - opt_.margin, b = t1 + opt_.maxOffset + opt_.margin;
+  double lastT = -1e300;
+  for (Pair& p : pairs_)
+    if (p.t >= a && p.t <= b) {
+      p.use = true;
+      win.push_back(&p);
+      if (p.t != lastT) ++f.frames;
+      lastT = p.t;
+    }
+  const Mat3 C_s_m = installationDcm(e.installation()).transpose();
+  const double lam0 = 1.0 / (opt_.priorAngle * opt_.priorAngle);
+
+  // J(d), and the fitted (a, phi) at d.
+  auto cost = [&](double d, Vec6* xOut) {
+    Mat6 N = Mat6::Identity() * lam0;
+    Vec6 g = Vec6::Zero();
+    double c = 0.0;
+    const Mat3 turnBack = rotvecToDcm(w_in * d);  // r_n(t - d) = Exp([w_in x] d) r_n(t)
+    for (const Pair* p : win) {
+      if (!p->use) continue;
+      const Mat3 C_s_n = C_s_m * attitudeAt(p->t - d).transpose();
+      const Vec3 rn = turnBack * p->r_n;
+      const Vec3 rhat = C_s_n * rn;
+      const Eigen::Matrix<double, 2, 3> E = tangentBasis(rhat);
+      Eigen::Matrix<double, 2, 6> J;
+      J.leftCols<3>() = -E * skew(rhat);
+      J.rightCols<3>() = E * C_s_n * skew(rn);
+      const Eigen::Vector2d y = E * (p->u - rhat);
+      N += p->w * J.transpose() * J;
+      g += p->w * J.transpose() * y;
+      c += p->w * y.squaredNorm();
+    }
+    const Eigen::LDLT<Mat6> ldlt(N);
+    const Vec6 x = ldlt.solve(g);
+    if (xOut) *xOut = x;
+    return c - g.dot(x);
+  };
+  auto minimise = [&](double& best, double& jBest) {
+    curve_.clear();
+    best = 0.0;
+    jBest = std::numeric_limits<double>::infinity();
+    const int m = static_cast<int>(std::lround(opt_.maxOffset / opt_.step));
+    for (int i = -m; i <= m; ++i) {
+      const double d = i * opt_.step;
+      const double j = cost(d, nullptr);
+      curve_.emplace_back(d, j);
+      if (j < jBest) {
+        jBest = j;
+        best = d;
+      }
+    }
+    // Golden section within one grid step on each side.
+    double lo = best - opt_.step, hi = best + opt_.step;
+    const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+    double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
+    double j1 = cost(x1, nullptr), j2 = cost(x2, nullptr);
+    while (hi - lo > 1e-6) {
+      if (j1 < j2) {
+        hi = x2;
+        x2 = x1;
+        j2 = j1;
+        x1 = hi - r * (hi - lo);
+        j1 = cost(x1, nullptr);
+      } else {
+        lo = x1;
+        x1 = x2;
+        j1 = j2;
+        x2 = lo + r * (hi - lo);
+        j2 = cost(x2, nullptr);
+      }
+    }
+    const double xm = 0.5 * (lo + hi), jm = cost(xm, nullptr);
+    if (jm < jBest) {
+      best = xm;
+      jBest = jm;
+    }
+  };
+  double best = 0.0, jBest = 0.0;
+  minimise(best, jBest);
+  // Outliers of the fit at the best offset (a misidentified star): out, and once more.
+  Vec6 x;
+  cost(best, &x);
+  {
+    const Mat3 turnBack = rotvecToDcm(w_in * best);
+    const Mat3 Ca = rotvecToDcm(x.head<3>());
+    for (Pair* p : win) {
+      const Mat3 C_m_n = attitudeAt(p->t - best).transpose();
+      const Vec3 rn = turnBack * p->r_n;
+      const Vec3 rhat = Ca * C_s_m * C_m_n * rotvecToDcm(-x.tail<3>()) * rn;
+      const Eigen::Vector2d y = tangentBasis(rhat) * (p->u - rhat);
+      if (p->w * y.squaredNorm() > 36.0) {
+        p->use = false;
+        ++f.outliers;
+      }
+    }
+  }
+  if (f.outliers > 0 && 2 * f.outliers < static_cast<int>(win.size())) {
+    minimise(best, jBest);
+  } else if (f.outliers > 0) {
+    for (Pair* p : win) p->use = true;  // half of them or more: keep every pair (nothing to call an outlier)
+    f.outliers = 0;
+  }
+  f.pairs = static_cast<int>(win.size()) - f.outliers;
+  f.chi2Best = jBest;
+  // What the data allow: the offsets with J within 1 of its minimum, [lo, hi] (a quadratic
+  // minimum gives best +- sigma; stars seen only before and after a turn give a one-sided, flat
+  // range: any offset that keeps every exposure out of the turn fits), and the curvature's sigma.
+  const double h = std::max(1e-5, 0.1 * opt_.step);
+  const double curv = (cost(best + h, nullptr) - 2.0 * jBest + cost(best - h, nullptr)) / (h * h);
+  const double sigmaCurv = curv > 0 ? std::sqrt(2.0 / curv) : std::numeric_limits<double>::infinity();
+  double lo = best, hi = best;
+  for (const auto& [d, j] : curve_)
+    if (j <= jBest + 1.0) {
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+  // The held offset is excluded when no offset within 3 sigma of it fits: the smallest J there
+  // against the smallest anywhere.
+  const double pa = f.held - 3.0 * f.heldSigma, pb = f.held + 3.0 * f.heldSigma;
+  auto at = [&](double d) { return cost(std::clamp(d, -2.0 * opt_.maxOffset, 2.0 * opt_.maxOffset), nullptr); };
+  double jPrior = std::min(at(f.held), std::min(at(pa), at(pb)));
+  if (best >= pa && best <= pb) jPrior = jBest;
+  for (const auto& [d, j] : curve_)
+    if (d >= pa && d <= pb) jPrior = std::min(jPrior, j);
+  f.chi2 = jPrior - jBest;
+  f.excluded = f.chi2 > opt_.rejectChi2;
+  // Where the data put it: the middle of the range that fits, with half its width (or the
+  // curvature's sigma of a sharp minimum) as sigma.
+  f.best = f.excluded ? 0.5 * (lo + hi) : best;
+  f.sigma = std::max(0.5 * (hi - lo), sigmaCurv);
+  f.atEdge = std::max(std::abs(lo), std::abs(hi)) > opt_.maxOffset - 1.5 * opt_.step;
+  return f;
+}
+
+}  // namespace starcal
