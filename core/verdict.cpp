@@ -10,6 +10,7 @@
 
 #include "error.h"
 #include "live/guidance.h"
+#include "plan.h"
 #include "units.h"
 
 namespace starcal {
@@ -45,6 +46,118 @@ std::pair<double, double> truncatedChi2Moments(int k, double g) {
   const double m1 = kk * chi2Cdf(g, kk + 2) / inside;
   const double m2 = kk * (kk + 2) * chi2Cdf(g, kk + 4) / inside;
   return {m1, std::max(0.0, m2 - m1 * m1)};
+}
+
+using S = VerdictReason::Severity;
+using Args = std::vector<std::string>;
+
+/// What the data cannot show but the scenario can: a consistent mis-mapping of the axes (an frd IMU
+/// and its tracker read as rfu) calibrates to a consistent wrong answer (docs/verdict.md, "Axis
+/// maps"). (a) The coarse alignment's vertical in m against the one of the attitude the plan
+/// states for that time; (b) the installation estimate against its prior (centre 0, the initial
+/// sigma).
+void axisMapReasons(const RunResult& r, const std::optional<StateVec>& sigma0, const VerdictThresholds& th,
+                    std::vector<VerdictReason>& out) {
+  const std::string maps = "the axis maps (--imu-axes, --star-axes) are the likely cause";
+  if (r.alignment) {
+    Mat3 stated = eulerToDcm(r.scenario.plan.initialAttitude);
+    try {
+      stated = Trajectory(r.scenario.plan).attitude(r.alignment->t);
+    } catch (const std::exception&) {  // a plan that cannot be compiled here: its initial attitude
+    }
+    const Vec3 upStated = stated.transpose() * Vec3::UnitZ(), upFound = r.alignment->C_n_m.transpose() * Vec3::UnitZ();
+    const double tilt = std::atan2(upStated.cross(upFound).norm(), upStated.dot(upFound));
+    if (tilt > th.maxAlignmentTilt) {
+      const Euler es = dcmToEuler(stated), ef = dcmToEuler(r.alignment->C_n_m);
+      const double d = units::kDeg;
+      out.push_back(VerdictReason{
+          "alignment_tilt_far",
+          S::Fail,
+          fmt("the alignment found the IMU %.1f deg from the vertical the scenario states (pitch %.1f, roll %.1f deg "
+              "stated; pitch %.1f, roll %.1f deg found; limit %.0f deg): ",
+              tilt / d, es.pitch / d, es.roll / d, ef.pitch / d, ef.roll / d, th.maxAlignmentTilt / d) +
+              maps + ", or the scenario's initial attitude",
+          {},
+          Args{fmt("%.1f", tilt / d), fmt("%.1f", es.pitch / d), fmt("%.1f", es.roll / d), fmt("%.1f", ef.pitch / d),
+               fmt("%.1f", ef.roll / d), fmt("%.0f", th.maxAlignmentTilt / d)}});
+    }
+  }
+  if (sigma0 && th.maxInstallationPriorSigmas > 0) {
+    std::vector<std::string> far;
+    std::string detail;
+    for (int i = kAlpha; i < kAlpha + 3; ++i) {
+      const double p = (*sigma0)[i];
+      if (!(p > 0) || !(std::abs(r.finalEst[i]) > th.maxInstallationPriorSigmas * p)) continue;
+      far.emplace_back(kStateNames[i]);
+      detail += fmt("%s%s %+.5g\" = %.3g x %.4g\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
+                    r.finalEst[i] / units::kArcsec, std::abs(r.finalEst[i]) / p, p / units::kArcsec);
+    }
+    if (!far.empty())
+      out.push_back(VerdictReason{"installation_outside_prior", S::Fail,
+                                  fmt("the installation estimate is far outside its stated prior (more than %.3g "
+                                      "sigma): ",
+                                      th.maxInstallationPriorSigmas) +
+                                      detail + ": " + maps + ", or the stated installation prior is too small",
+                                  far, Args{fmt("%.3g", th.maxInstallationPriorSigmas), detail}});
+  }
+}
+
+/// The time-offset state and its searches (core/time_offset_search.h).
+void timeOffsetReasons(const RunResult& r, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
+  if (!r.timeOffset) return;
+  const TimeOffsetReport& t = *r.timeOffset;
+  const TimeOffsetFinding* reset = nullptr;
+  for (const TimeOffsetFinding& f : t.findings) {
+    if (f.excluded && f.atEdge) {
+      out.push_back(VerdictReason{
+          "time_offset_beyond_prior",
+          S::Fail,
+          fmt("the star frames of the turn at t = %.1f-%.1f s fit best with star times %+.0f ms off the IMU's, the end "
+              "of the range searched (+-%.0f ms): the star-IMU time offset lies beyond it and was not found; relate "
+              "the "
+              "clocks (TIME_SYNC, or the star log's --star-offset-ms)",
+              f.turnStart, f.turnEnd, f.best * 1e3, t.maxOffset * 1e3),
+          {},
+          Args{"edge", fmt("%.1f", f.turnStart), fmt("%.1f", f.turnEnd), fmt("%+.0f", f.best * 1e3),
+               fmt("%.0f", t.maxOffset * 1e3)}});
+      return;
+    }
+    if (f.reset) reset = &f;
+  }
+  if (reset) {
+    const double dev = std::abs(t.estimate - reset->best);
+    const double tol = th.timeOffsetAgreeSigmas * std::hypot(reset->sigma, t.sigma);
+    const bool agree = dev <= tol;
+    const Args a{agree ? "found" : "disagree", fmt("%+.1f", reset->best * 1e3), fmt("%.1f", reset->turnStart),
+                 fmt("%.1f", reset->turnEnd),  fmt("%.0f", t.prior * 1e3),      fmt("%+.2f", t.estimate * 1e3),
+                 fmt("%.2f", t.sigma * 1e3)};
+    std::string msg =
+        fmt("the star times are %+.1f ms off the IMU's (search after the turn at t = %.1f-%.1f s), "
+            "beyond the time-offset state's prior of %.0f ms; ",
+            reset->best * 1e3, reset->turnStart, reset->turnEnd, t.prior * 1e3);
+    if (agree)
+      msg +=
+          fmt("the state restarted there and ended at %+.2f +- %.2f ms (the stars of that turn were lost: relate "
+              "the clocks, TIME_SYNC or the star log's --star-offset-ms)",
+              t.estimate * 1e3, t.sigma * 1e3);
+    else
+      msg +=
+          fmt("the state restarted there but ended at %+.2f +- %.2f ms, which disagrees: the star times are not "
+              "trustworthy",
+              t.estimate * 1e3, t.sigma * 1e3);
+    out.push_back(VerdictReason{"time_offset_beyond_prior", agree ? S::Warning : S::Fail, msg, {}, a});
+    return;
+  }
+  if (t.prior > 0 && t.sigma > th.timeOffsetUndeterminedFraction * t.prior)
+    out.push_back(
+        VerdictReason{"time_offset_not_checked",
+                      S::Warning,
+                      fmt("the star-IMU time offset was not determined (%+.1f +- %.1f ms against a prior of %.0f ms): "
+                          "no star was seen "
+                          "while the body turned, so an offset beyond the prior would go unseen",
+                          t.estimate * 1e3, t.sigma * 1e3, t.prior * 1e3),
+                      {},
+                      Args{fmt("%+.1f", t.estimate * 1e3), fmt("%.1f", t.sigma * 1e3), fmt("%.0f", t.prior * 1e3)}});
 }
 
 }  // namespace
@@ -468,6 +581,10 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
                  fmt("%.3g", th.imuClockAssumedPpm * perPpm / units::kMicroG), fmt("%.3g", sigma / units::kMicroG)});
     }
   }
+
+  // Axis maps and the time offset (issue 22).
+  axisMapReasons(r, sigma0, th, v.reasons);
+  timeOffsetReasons(r, th, v.reasons);
 
   std::stable_sort(v.reasons.begin(), v.reasons.end(),
                    [](const VerdictReason& a, const VerdictReason& b) { return rank(a.severity) < rank(b.severity); });

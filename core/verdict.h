@@ -140,6 +140,17 @@ struct VerdictThresholds {
   /// common crystal's tolerance); Warning when it could move nabla by imuClockWarnSigma.
   double imuClockAssumedPpm = 20.0;
   double planEndTolerance = 1.0;  ///< s: a run ending earlier than the plan is incomplete
+  /// rad: FAIL (alignment_tilt_far) when the coarse alignment's vertical in m is further than this
+  /// from the vertical of the attitude the scenario's plan states for that time.
+  double maxAlignmentTilt = 20.0 * 0.017453292519943295;
+  /// FAIL (installation_outside_prior) when an alpha axis's estimate is further than this many
+  /// of its prior sigmas (the initial sigma) from the prior's centre, 0.
+  double maxInstallationPriorSigmas = 5.0;
+  /// time_offset_beyond_prior: the final time offset must agree with the search that restarted
+  /// it within this many combined sigma (else FAIL).
+  double timeOffsetAgreeSigmas = 5.0;
+  /// time_offset_not_checked (warning): the offset's final sigma above this fraction of its prior.
+  double timeOffsetUndeterminedFraction = 0.5;
 };
 
 struct VerdictOptions {

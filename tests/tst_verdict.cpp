@@ -230,6 +230,98 @@ class TstVerdict : public QObject {
     QVERIFY(v.status == Verdict::Status::Fail);
     QVERIFY(hasCode(v, "no_stars_used", VerdictReason::Severity::Fail));
   }
+  void axisMapsNamedByAlignmentTilt() {
+    // Issue 22, item 3 (a): a consistent mis-mapping of the axes (an frd IMU and tracker read as
+    // rfu) calibrates consistently; only the scenario shows it: the alignment finds the IMU upside
+    // down against the stated level attitude. The limit is 20 deg (VerdictThresholds).
+    using units::kDeg;
+    for (const double rollDeg : {-179.6, 90.0, 21.0, 19.0, 4.0}) {
+      RunResult r = synthetic(600, 1.0);
+      AlignmentResult a;
+      a.t = 20.0;
+      a.method = "stars";
+      a.C_n_m = eulerToDcm(Euler{0.0, rollDeg * kDeg, 137.0 * kDeg});  // any heading: not judged
+      r.alignment = a;
+      const Verdict v = computeVerdict(r, withSigma0());
+      const VerdictReason* x = reason(v, "alignment_tilt_far");
+      if (std::abs(rollDeg) > 20.0) {
+        QVERIFY2(x && x->severity == VerdictReason::Severity::Fail && v.status == Verdict::Status::Fail,
+                 qPrintable(describe(v)));
+        QVERIFY2(x->message.find("axis maps") != std::string::npos, x->message.c_str());
+        QCOMPARE(x->args.size(), std::size_t(6));
+      } else {
+        QVERIFY2(!x && v.status == Verdict::Status::Pass, qPrintable(describe(v)));
+      }
+    }
+    // Against the attitude the plan states at the alignment time (here: pitched up 90 deg).
+    RunResult r = synthetic(600, 1.0);
+    r.scenario.plan.initialAttitude = Euler{90.0 * kDeg, 0.0, 0.0};
+    AlignmentResult a;
+    a.t = 20.0;
+    a.C_n_m = eulerToDcm(Euler{88.0 * kDeg, 0.0, 10.0 * kDeg});
+    r.alignment = a;
+    QVERIFY2(!reason(computeVerdict(r, withSigma0()), "alignment_tilt_far"), "stated 90 deg pitch, found 88");
+  }
+
+  void axisMapsNamedByInstallationOutsideItsPrior() {
+    // Issue 22, item 3 (b): the installation estimate against its stated prior (centre 0, the
+    // initial sigma): more than 5 sigma fails naming the axis and the axis maps.
+    using units::kArcsec;
+    VerdictOptions o = withSigma0();
+    o.sigma0->segment<3>(kAlpha) = Vec3(600, 600, 1200) * kArcsec;
+    RunResult r = synthetic(600, 1.0);
+    r.finalEst.segment<3>(kAlpha) = Vec3(2900, -1000, 6100) * kArcsec;  // 4.8, 1.7, 5.1 sigma
+    const Verdict v = computeVerdict(r, o);
+    const VerdictReason* x = reason(v, "installation_outside_prior");
+    QVERIFY2(x && x->severity == VerdictReason::Severity::Fail, qPrintable(describe(v)));
+    QCOMPARE(x->states, std::vector<std::string>{"alpha_z"});
+    QVERIFY2(
+        x->message.find("axis maps") != std::string::npos && x->message.find("alpha_z +6100\"") != std::string::npos,
+        x->message.c_str());
+    r.finalEst[kAlpha + 2] = 5900 * kArcsec;  // 4.9 sigma
+    QVERIFY2(!reason(computeVerdict(r, o), "installation_outside_prior"), "4.9 sigma is inside");
+  }
+
+  void timeOffsetSearchReasons() {
+    // Issue 22, item 2: the time-offset state's searches (core/time_offset_search.h) in the verdict.
+    RunResult r = synthetic(600, 1.0);
+    TimeOffsetReport t;
+    t.prior = 0.05;
+    t.maxOffset = 1.0;
+    t.estimate = 0.49999;
+    t.sigma = 1e-5;
+    TimeOffsetFinding f;
+    f.turnStart = 300;
+    f.turnEnd = 306;
+    f.best = 0.5;
+    f.sigma = 2e-5;
+    f.excluded = f.reset = true;
+    t.findings = {f};
+    r.timeOffset = t;
+    Verdict v = computeVerdict(r, withSigma0());
+    QVERIFY2(
+        hasCode(v, "time_offset_beyond_prior", VerdictReason::Severity::Warning) && v.status == Verdict::Status::Pass,
+        qPrintable(describe(v)));
+    QVERIFY(reason(v, "time_offset_beyond_prior")->message.find("+500.0 ms") != std::string::npos);
+    r.timeOffset->estimate = 0.48;  // the state moved away from what the search found
+    QVERIFY(hasCode(computeVerdict(r, withSigma0()), "time_offset_beyond_prior", VerdictReason::Severity::Fail));
+    r.timeOffset->findings[0].reset = false;
+    r.timeOffset->findings[0].atEdge = true;
+    r.timeOffset->findings[0].best = 1.0;
+    v = computeVerdict(r, withSigma0());
+    QVERIFY2(hasCode(v, "time_offset_beyond_prior", VerdictReason::Severity::Fail) && v.status == Verdict::Status::Fail,
+             qPrintable(describe(v)));
+    QVERIFY(reason(v, "time_offset_beyond_prior")->message.find("end of the range searched") != std::string::npos);
+    // No search told anything and the state kept its prior: a warning that a large offset would go unseen.
+    r.timeOffset->findings.clear();
+    r.timeOffset->estimate = 0.001;
+    r.timeOffset->sigma = 0.045;
+    QVERIFY(hasCode(computeVerdict(r, withSigma0()), "time_offset_not_checked", VerdictReason::Severity::Warning));
+    r.timeOffset->sigma = 0.002;
+    v = computeVerdict(r, withSigma0());
+    QVERIFY(!reason(v, "time_offset_not_checked") && !reason(v, "time_offset_beyond_prior"));
+  }
+
   void stoppedIsInconclusive() {
     RunResult r = synthetic(3000, 1.0);
     r.cancelled = true;

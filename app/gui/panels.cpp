@@ -805,6 +805,10 @@ QString verdictReasonText(const VerdictReason& r) {
       {"plan_incomplete", QT_TRANSLATE_NOOP("Verdict", "Plan incomplete")},
       {"tolerance_not_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance not met")},
       {"tolerance_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance met")},
+      {"alignment_tilt_far", QT_TRANSLATE_NOOP("Verdict", "IMU tilt far from the stated attitude")},
+      {"installation_outside_prior", QT_TRANSLATE_NOOP("Verdict", "Installation far outside its prior")},
+      {"time_offset_beyond_prior", QT_TRANSLATE_NOOP("Verdict", "Star-IMU time offset beyond its prior")},
+      {"time_offset_not_checked", QT_TRANSLATE_NOOP("Verdict", "Star-IMU time offset not determined")},
   };
   QString title = QString::fromStdString(r.code);
   for (const auto& t : kTitles)
@@ -889,6 +893,44 @@ QString verdictMessageText(const VerdictReason& r) {
                             "the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla "
                             "includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 "
                             "ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it"));
+  else if (k == "alignment_tilt_far")
+    m = L(
+        QT_TRANSLATE_NOOP("Verdict",
+                          "the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 "
+                          "deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, "
+                          "--star-axes) are the likely cause, or the scenario's initial attitude"));
+  else if (k == "installation_outside_prior")
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "the installation estimate is far outside its stated prior (more than %1 sigma): %2: the "
+                            "axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation "
+                            "prior is too small"));
+  else if (k == "time_offset_beyond_prior" && !a.empty())
+    m = a[0] == "edge" ? L(QT_TRANSLATE_NOOP(
+                               "Verdict",
+                               "the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the "
+                               "IMU's, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond "
+                               "it and was not found; relate the clocks (TIME_SYNC, or the star log's "
+                               "--star-offset-ms)"),
+                           1)
+        : a[0] == "found"
+            ? L(QT_TRANSLATE_NOOP(
+                    "Verdict",
+                    "the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond "
+                    "the time-offset state's prior of %4 ms; the state restarted there and ended at %5 +- "
+                    "%6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star "
+                    "log's --star-offset-ms)"),
+                1)
+            : L(QT_TRANSLATE_NOOP(
+                    "Verdict",
+                    "the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond "
+                    "the time-offset state's prior of %4 ms; the state restarted there but ended at %5 +- "
+                    "%6 ms, which disagrees: the star times are not trustworthy"),
+                1);
+  else if (k == "time_offset_not_checked")
+    m = L(
+        QT_TRANSLATE_NOOP("Verdict",
+                          "the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star "
+                          "was seen while the body turned, so an offset beyond the prior would go unseen"));
   else if (k == "imu_clock_rate_stated" && !a.empty())
     m = L(QT_TRANSLATE_NOOP("Verdict",
                             "the IMU sample intervals were corrected by the stated clock rate of %1 ppm "

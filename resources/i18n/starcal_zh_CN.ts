@@ -796,6 +796,46 @@
         <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
         <translation>IMU 采样间隔已按给定的时钟速率 %1 ppm 修正(无 TIME_SYNC:未实测)</translation>
     </message>
+    <message>
+        <source>IMU tilt far from the stated attitude</source>
+        <translation>IMU 倾斜与给定姿态相差过大</translation>
+    </message>
+    <message>
+        <source>Installation far outside its prior</source>
+        <translation>安装误差远超其先验</translation>
+    </message>
+    <message>
+        <source>Star-IMU time offset beyond its prior</source>
+        <translation>星敏-IMU 时间偏差超出其先验</translation>
+    </message>
+    <message>
+        <source>Star-IMU time offset not determined</source>
+        <translation>星敏-IMU 时间偏差未确定</translation>
+    </message>
+    <message>
+        <source>the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, --star-axes) are the likely cause, or the scenario's initial attitude</source>
+        <translation>对准得到的 IMU 垂线与场景给定的相差 %1°(给定俯仰 %2°、横滚 %3°;求得俯仰 %4°、横滚 %5°;限值 %6°):很可能是轴映射(--imu-axes、--star-axes)有误,或场景的初始姿态有误</translation>
+    </message>
+    <message>
+        <source>the installation estimate is far outside its stated prior (more than %1 sigma): %2: the axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation prior is too small</source>
+        <translation>安装误差估计远超给定先验(超过 %1 sigma):%2:很可能是轴映射(--imu-axes、--star-axes)有误,或给定的安装误差先验过小</translation>
+    </message>
+    <message>
+        <source>the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the IMU's, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond it and was not found; relate the clocks (TIME_SYNC, or the star log's --star-offset-ms)</source>
+        <translation>t = %1-%2 s 转动中的星图帧在星时间相对 IMU 偏 %3 ms 时最吻合,已到搜索范围的边界(±%4 ms):星敏-IMU 时间偏差超出该范围,未能找到;请关联两时钟(TIME_SYNC,或星图日志的 --star-offset-ms)</translation>
+    </message>
+    <message>
+        <source>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there and ended at %5 +- %6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star log's --star-offset-ms)</source>
+        <translation>星时间相对 IMU 偏 %1 ms(t = %2-%3 s 转动后的搜索),超出时间偏差状态的先验 %4 ms;该状态已从此处重新开始,最终为 %5 ± %6 ms(该次转动中的星已丢失:请关联两时钟,TIME_SYNC 或星图日志的 --star-offset-ms)</translation>
+    </message>
+    <message>
+        <source>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there but ended at %5 +- %6 ms, which disagrees: the star times are not trustworthy</source>
+        <translation>星时间相对 IMU 偏 %1 ms(t = %2-%3 s 转动后的搜索),超出时间偏差状态的先验 %4 ms;该状态已从此处重新开始,但最终为 %5 ± %6 ms,与之不符:星时间不可信</translation>
+    </message>
+    <message>
+        <source>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</source>
+        <translation>星敏-IMU 时间偏差未能确定(%1 ± %2 ms,先验 %3 ms):转动期间未见到星,超出先验的偏差将无法发现</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>

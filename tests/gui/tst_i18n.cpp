@@ -132,8 +132,44 @@ class TstI18n : public QObject {
     vo.alphaTolerance = 10 * units::kArcsec;
     vo.target[kEps] = 1e-9;
     vo.stopReason = "operator";
-    const Verdict v = computeVerdict(r, vo);
+    Verdict v = computeVerdict(r, vo);
     QVERIFY(v.reasons.size() >= 3);
+    {
+      // Issue 22's reasons: the axis maps (alignment tilt, installation outside its prior) and the
+      // time offset's searches (found, beyond the range, not determined).
+      RunResult q = r;
+      AlignmentResult al;
+      al.t = 20;
+      al.C_n_m = eulerToDcm(Euler{0.0, 3.1, 0.5});
+      q.alignment = al;
+      q.finalEst[kAlpha] = 0.1;
+      TimeOffsetReport to;
+      to.prior = 0.05;
+      to.maxOffset = 1.0;
+      to.estimate = 0.5;
+      to.sigma = 1e-5;
+      TimeOffsetFinding f;
+      f.best = 0.5;
+      f.sigma = 1e-5;
+      f.excluded = f.reset = true;
+      to.findings = {f};
+      q.timeOffset = to;
+      VerdictOptions qo;
+      qo.sigma0 = StateVec::Constant(1e-3);
+      for (int k = 0; k < 3; ++k) {
+        if (k == 1) q.timeOffset->estimate = 0.4;             // disagrees
+        if (k == 2) q.timeOffset->findings[0].atEdge = true;  // beyond the range
+        for (const VerdictReason& x : computeVerdict(q, qo).reasons) v.reasons.push_back(x);
+      }
+      q.timeOffset->findings.clear();
+      q.timeOffset->sigma = 0.05;  // not determined
+      for (const VerdictReason& x : computeVerdict(q, qo).reasons) v.reasons.push_back(x);
+      for (const char* code :
+           {"alignment_tilt_far", "installation_outside_prior", "time_offset_beyond_prior", "time_offset_not_checked"})
+        QVERIFY2(
+            std::any_of(v.reasons.begin(), v.reasons.end(), [&](const VerdictReason& x) { return x.code == code; }),
+            code);
+    }
     QVERIFY(installLanguage("zh_CN"));
     for (const PlanCheck& c : checks) {
       const QString t = checkDisplayText(c);

@@ -26,7 +26,11 @@ second its C_c_s against the GCRS (the script's own sky model), with an error of
 boresight) drawn from the covariance it writes, in its own axes (x forward, y right, z down against
 StarCal's sensor frame: the axis map --star-axes frd). Checked: the same, with at least 99 % of the
 attitude records used instead of the identification counts.
-usage: device_logs.py BINARY_DIR SOURCE_DIR [--keep DIR] [--table] [--attitude]
+With --attitude --no-axis-maps (issue 22, item 3) the same attitude logs are read without their axis maps
+(--imu-axes rfu over the KF-GINS layout's implied frd, no --star-axes frd): a consistent mis-mapping that the data
+cannot show. Checked: `calibrate` ends FAIL (exit 5) naming the axis maps (alignment_tilt_far: the alignment finds
+the IMU upside down against the scenario's stated level attitude).
+usage: device_logs.py BINARY_DIR SOURCE_DIR [--keep DIR] [--table] [--attitude [--no-axis-maps]]
 """
 import calendar
 import csv
@@ -43,6 +47,7 @@ SRC = sys.argv[2]
 KEEP = sys.argv[sys.argv.index("--keep") + 1] if "--keep" in sys.argv else None
 TABLE = "--table" in sys.argv
 ATTITUDE = "--attitude" in sys.argv
+NO_AXIS_MAPS = "--no-axis-maps" in sys.argv
 
 AS = math.pi / 180 / 3600
 DEG = math.pi / 180
@@ -516,6 +521,34 @@ def main():
     rec = os.path.join(d, "session.scr")
     if os.path.exists(rec):
         os.remove(rec)
+    if NO_AXIS_MAPS:
+        # The IMU's frd and the tracker's frd both read as StarCal's own axes.
+        bare = ["--imu", imu, "--stars", st, "--sync", sy, "--scenario", sc, "--imu-axes", "rfu"]
+        out = os.path.join(d, "calibrate-no-maps.json")
+        r = subprocess.run([BIN, "calibrate"] + bare + ["--json", out, "--quiet"], capture_output=True, text=True)
+        print(r.stdout)
+        if r.returncode not in (0, 5):
+            raise SystemExit(f"calibrate failed ({r.returncode}): {r.stderr[-3000:]}")
+        j = json.load(open(out))
+        codes = {x["code"]: x for x in j["verdict"]["reasons"]}
+        al = j.get("alignment") or {}
+        print("alignment:", al.get("text"))
+        for k in ("alpha_x", "alpha_y", "alpha_z"):
+            f = j["final"][k]
+            v = TRUTH["alpha_arcsec"]["xyz".index(k[-1])]
+            print(f"{k}: estimate {f['estimate']:.1f} truth {v:.1f} error {f['estimate'] - v:.1f} sigma {f['sigma']:.2f}")
+        fails = []
+        if r.returncode != 5 or j["verdict"]["status"] != "FAIL":
+            fails.append(f"exit {r.returncode}, verdict {j['verdict']['status']} (expected FAIL, exit 5)")
+        if "alignment_tilt_far" not in codes or codes["alignment_tilt_far"]["severity"] != "fail":
+            fails.append(f"no fail reason alignment_tilt_far: {j['verdict']['reasons']}")
+        elif "axis maps" not in codes["alignment_tilt_far"]["message"]:
+            fails.append(f"alignment_tilt_far does not name the axis maps: {codes['alignment_tilt_far']['message']}")
+        if fails:
+            print("FAIL:\n  " + "\n  ".join(fails))
+            sys.exit(1)
+        print("PASS: " + codes["alignment_tilt_far"]["message"])
+        return
     common = ["--imu", imu, "--stars", st, "--sync", sy, "--scenario", sc] + (["--star-axes", "frd"] if ATTITUDE else [])
     r = subprocess.run([BIN, "import"] + common + ["--out", rec], capture_output=True, text=True)
     if r.returncode != 0:
