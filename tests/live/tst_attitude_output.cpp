@@ -12,7 +12,12 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <cstdio>
+#include <fstream>
+
+#include "link_decoder.h"
 #include "live_pipeline.h"
+#include "log_reader.h"
 #include "recording.h"
 #include "sim_device.h"
 #include "units.h"
@@ -67,6 +72,112 @@ Outcome run(const Scenario& rx, const Scenario& device, std::uint64_t seed, cons
   out.c = p.session().counters();
   out.alignMethod = out.r.alignment ? out.r.alignment->method : "";
   return out;
+}
+
+/// The device's frames, one chunk per call of SimDevice::next.
+std::vector<std::vector<std::uint8_t>> deviceChunks(const Scenario& device, std::uint64_t seed,
+                                                    const SimDeviceOptions& o, RunTruth* truth = nullptr) {
+  SimDevice dev(device, seed, o);
+  if (truth) *truth = dev.simulator().truth();
+  std::vector<std::vector<std::uint8_t>> chunks;
+  std::vector<OutFrame> frames;
+  while (dev.next(frames)) {
+    std::vector<std::uint8_t> buf;
+    for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
+    frames.clear();
+    chunks.push_back(std::move(buf));
+  }
+  return chunks;
+}
+
+/// The verdict as `starcal-cli calibrate` and `replay` compute it (link inputs, plan duration).
+Verdict verdictOf(LivePipeline& p, const RunResult& r) {
+  VerdictOptions vo;
+  vo.sigma0 = p.sigma0();
+  addLinkVerdictInputs(vo, p.session().linkJson());
+  vo.planDuration = p.duration();
+  return computeVerdict(r, vo);
+}
+
+/// The outcome of a finished pipeline, judged as `starcal-cli calibrate` and `replay` judge it.
+Outcome outcomeOf(LivePipeline& p) {
+  Outcome out;
+  out.r = p.result(false);
+  out.e = p.feeder().engine().estimate();
+  out.v = verdictOf(p, out.r);
+  out.c = p.session().counters();
+  out.alignMethod = out.r.alignment ? out.r.alignment->method : "";
+  return out;
+}
+
+Outcome runChunks(const Scenario& rx, const std::vector<std::vector<std::uint8_t>>& chunks) {
+  LivePipeline p(LivePipeline::header(rx, LivePipeline::optionsFor(rx), "test"));
+  std::int64_t rxNs = 0;
+  for (const auto& c : chunks) p.apply(RecordKind::Stream, rxNs += 1'000'000, c.data(), c.size());
+  p.finish();
+  return outcomeOf(p);
+}
+
+/// The device's frames written as the device logs of docs/formats.md: IMU increments (t[ns] on
+/// the device's clock), the tracker's attitude records (c = GCRS or the simple frame) and the
+/// clock pairs of its TIME_SYNC frames.
+ImportOptions writeLogs(const std::vector<std::vector<std::uint8_t>>& chunks, const QTemporaryDir& dir) {
+  ImportOptions io;
+  io.imuFile = dir.filePath("imu.txt").toStdString();
+  io.starFile = dir.filePath("attitude.txt").toStdString();
+  io.syncFile = dir.filePath("sync.txt").toStdString();
+  std::FILE* imu = std::fopen(io.imuFile.c_str(), "w");
+  std::FILE* att = std::fopen(io.starFile.c_str(), "w");
+  std::FILE* syn = std::fopen(io.syncFile.c_str(), "w");
+  std::fprintf(imu, "t[ns] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n");
+  std::fprintf(att,
+               "t[ns] q_w q_x q_y q_z c_xx[rad2] c_xy[rad2] c_xz[rad2] c_yy[rad2] c_yz[rad2] c_zz[rad2] frame stars\n");
+  std::fprintf(syn, "device[ns] tai[s] accuracy[ns] clock\n");
+  link::FrameDecoder d;
+  link::Frame fr;
+  for (const auto& c : chunks) {
+    d.feed(c.data(), c.size());
+    while (d.poll(fr)) {
+      if (const auto* b = std::get_if<link::ImuBatch>(&fr.message)) {
+        for (const auto& x : b->samples)
+          std::fprintf(imu, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(x.tov_ns),
+                       x.dtheta_m.x(), x.dtheta_m.y(), x.dtheta_m.z(), x.dvel_m.x(), x.dvel_m.y(), x.dvel_m.z());
+      } else if (const auto* a = std::get_if<link::StarAttitude>(&fr.message)) {
+        std::fprintf(att, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %s %d\n",
+                     static_cast<long long>(a->exposure_mid_ns), a->q_c_s.w(), a->q_c_s.x(), a->q_c_s.y(), a->q_c_s.z(),
+                     a->cov[0], a->cov[1], a->cov[2], a->cov[3], a->cov[4], a->cov[5],
+                     a->frame == link::attitude_frame::kGcrs ? "gcrs" : "simple-inertial", int(a->stars_used));
+      } else if (const auto* t = std::get_if<link::TimeSync>(&fr.message)) {
+        std::fprintf(syn, "%lld %lld.%09lld 50 both\n", static_cast<long long>(t->device_ns),
+                     static_cast<long long>(t->tai_ns / 1'000'000'000),
+                     static_cast<long long>(t->tai_ns % 1'000'000'000));
+      }
+    }
+  }
+  std::fclose(imu);
+  std::fclose(att);
+  std::fclose(syn);
+  return io;
+}
+
+/// Imports the logs for receiver rx and calibrates them as `starcal-cli calibrate` does.
+Outcome calibrateLogs(const Scenario& rx, const ImportOptions& io) {
+  ImportedSession imp = importLogs(io, rx);
+  LivePipeline p(imp.header);
+  for (const Record& rec : imp.records) p.apply(rec);
+  p.finish();
+  return outcomeOf(p);
+}
+
+QString reasonsText(const Verdict& v) {
+  QString why;
+  for (const auto& r : v.reasons)
+    if (r.severity != VerdictReason::Severity::Info) why += QString::fromStdString(r.code + ": " + r.message + "; ");
+  return why;
+}
+
+const char* starVectorsName(StarVectors v) {
+  return v == StarVectors::Observed ? "observed" : v == StarVectors::Astrometric ? "astrometric" : "geometric";
 }
 
 /// Normalised squared errors of alpha, eps, nabla (the calibrated states).
@@ -240,6 +351,216 @@ class TstAttitudeOutput : public QObject {
       QVERIFY2(worstOn < 3.5, qPrintable(line));
       QVERIFY2(std::abs(on.e.timeOffset - ms * 1e-3) < 3.5 * on.e.timeOffsetSigma, qPrintable(line));
       if (ms >= 10.0) QVERIFY2(off.r.counters.starsRejected >= 6, qPrintable(line));  // the turn's stars are gated
+    }
+  }
+
+  /// Issue 22, item 1: an attitude-output tracker that keeps the aberration (its star vectors
+  /// hold it, device star_vectors "observed", and it solves against catalogue places), sky-wide,
+  /// sent live and written as an attitude log. The receiver with each star_vectors setting: PASS
+  /// within 3 sigma where the setting matches the tracker, FAIL where it does not.
+  void attitudeTrackerKeepingAberration() {
+    Scenario dev = Scenario::fromJson(Scenario::preset("sky-wide").toJson(), "scenario");
+    dev.starVectors = StarVectors::Observed;
+    SimDeviceOptions o;
+    o.starOutput = StarOutput::Attitude;
+    RunTruth truth;
+    const auto chunks = deviceChunks(dev, 31, o, &truth);
+    QTemporaryDir dir;
+    const ImportOptions io = writeLogs(chunks, dir);
+    for (StarVectors sv : {StarVectors::Observed, StarVectors::Astrometric, StarVectors::Geometric}) {
+      Scenario rx = dev;
+      rx.starVectors = sv;
+      for (const bool fromLog : {false, true}) {
+        const Outcome a = fromLog ? calibrateLogs(rx, io) : runChunks(rx, chunks);
+        QString line = QString("%1, receiver %2: verdict %3, attitudes used %4 rejected %5; ")
+                           .arg(fromLog ? "attitude log" : "live stream")
+                           .arg(starVectorsName(sv))
+                           .arg(verdictStatusName(a.v.status))
+                           .arg(a.r.counters.attitudesUsed)
+                           .arg(a.r.counters.attitudesRejected);
+        double worst = 0;
+        for (int i = kEps; i < kNumStates; ++i) {
+          const double t = i < kNabla   ? truth.gyroBias[i - kEps]
+                           : i < kAlpha ? truth.accelBias[i - kNabla]
+                                        : truth.installation[i - kAlpha];
+          const double z = (a.r.finalEst[i] - t) / a.r.finalSigma[i];
+          worst = std::max(worst, std::abs(z));
+          if (i >= kAlpha)
+            line += QString("%1 %2\" (%3 sigma) ")
+                        .arg(QString::fromUtf8(kStateNames[i].data()))
+                        .arg((a.r.finalEst[i] - t) / units::kArcsec, 0, 'f', 2)
+                        .arg(z, 0, 'f', 1);
+        }
+        line += QString("worst %1 sigma; %2").arg(worst, 0, 'f', 2).arg(reasonsText(a.v));
+        qInfo("%s", qPrintable(line));
+        QVERIFY2(a.r.counters.attitudesUsed > 500, qPrintable(line));
+        if (sv == StarVectors::Observed) {
+          QVERIFY2(a.v.status == Verdict::Status::Pass, qPrintable(line));
+          QVERIFY2(worst <= 3.0, qPrintable(line));
+        } else {
+          QVERIFY2(a.v.status == Verdict::Status::Fail, qPrintable(line));
+        }
+      }
+    }
+  }
+
+  /// Issue 22, item 2: the time-offset column is the body's inertial rate at the exposure. Against
+  /// the truth (finite differences of the true inertial attitude): in a hold the last sample's rate,
+  /// which the column took before, is off by its gyro noise, 20 % of the Earth rate on
+  /// paper-group1; the rate now is the Earth's through the computed attitude. In the turn both are
+  /// the turn rate. With a noise-free IMU the column is the derivative of the delay rotation
+  /// (finite differences of delayRotation), in the hold and in the turn.
+  void timeOffsetColumnIsTheRateAtTheExposure() {
+    for (const bool noisy : {true, false}) {
+      Scenario sc = Scenario::fromJson(Scenario::preset("paper-group1").toJson(), "scenario");
+      if (!noisy) {
+        sc.imu.arw = sc.imu.vrw = Vec3::Zero();
+        sc.imu.gyroBias = Vec3::Zero();
+      }
+      Simulator sim(sc, 5);
+      EngineConfig cfg = sim.engineConfig();
+      cfg.timeOffset.enabled = true;
+      CalibrationEngine eng(cfg);
+      auto trueCim = [&](double t) { return Mat3(sim.C_n_i(t).transpose() * sim.trajectory().attitude(t)); };
+      const double wie = wgs84::kWie;
+      double worstOldHold = 0, worstNewHold = 0, worstOldTurn = 0, worstNewTurn = 0, worstFd = 0;
+      ImuSample s;
+      while (sim.next(s)) {
+        eng.addImu(s);
+        const bool probe = std::abs(s.t - std::round(s.t * 4) / 4) < 1e-9 && s.t > 2.0 &&
+                           ((s.t > 290 && s.t < 310) || (s.t > 100 && s.t < 104));
+        if (!probe) continue;
+        const Vec3 oldRate = s.dtheta / s.dt - eng.gyroBias();
+        for (double d : {0.0, 0.004, 0.05}) {
+          const double te = s.t - d, h = 1e-4;
+          // The exposure inside the heading turn (300-306 s) or in a hold, away from the rate steps.
+          const bool turn = te > 300.06 && te < 305.94, hold = te < 299.94 || te > 306.06;
+          const Vec3 truth = dcmToRotvec(trueCim(te - h).transpose() * trueCim(te + h)) / (2 * h);
+          const Vec3 now = eng.exposureRate(d);
+          const double scale = turn ? truth.norm() : wie;
+          const double eOld = (oldRate - truth).norm() / scale, eNew = (now - truth).norm() / scale;
+          if (turn) {
+            worstOldTurn = std::max(worstOldTurn, eOld);
+            worstNewTurn = std::max(worstNewTurn, eNew);
+          } else if (hold) {
+            worstOldHold = std::max(worstOldHold, eOld);
+            worstNewHold = std::max(worstNewHold, eNew);
+          }
+          if (!noisy && d > 0.0) {
+            // The column against the derivative of the prediction: d/dd Rot(d) v = w(t - d) x Rot(d) v.
+            const Vec3 v(0.3, -0.5, 0.81);
+            const Vec3 fd = (eng.delayRotation(d + h) * v - eng.delayRotation(d - h) * v) / (2 * h);
+            const Vec3 col = now.cross(eng.delayRotation(d) * v);
+            worstFd = std::max(worstFd, (fd - col).norm() / std::max(col.norm(), wie));
+          }
+        }
+        if (s.t > 310) break;
+      }
+      qInfo(
+          "%s IMU: rate error / Earth rate in the hold: last sample %.4f, at the exposure %.2e; / turn rate in "
+          "the turn: %.2e, %.2e; column against finite differences of the delay rotation %.2e",
+          noisy ? "noisy" : "noise-free", worstOldHold, worstNewHold, worstOldTurn, worstNewTurn, worstFd);
+      QVERIFY(worstNewHold < 0.01);
+      QVERIFY(worstNewTurn < 1e-3);
+      if (noisy) QVERIFY2(worstOldHold > 0.1, "the old column's noise is what the test is about");
+      if (!noisy) QVERIFY2(worstFd < 1e-6, qPrintable(QString::number(worstFd)));
+    }
+  }
+
+  /// Issue 22, item 2: NEES of the time offset with stars in the turns and without (the tracker
+  /// loses its stars above 1 deg/s), the true offset drawn from the state's prior N(0, 50 ms) per
+  /// run (without turn stars only the frames stamped inside a turn, or whose exposure the offset
+  /// moves into one, tell the offset; the rest keep the prior, and only a truth drawn from it tests
+  /// that). 200 runs (STARCAL_MC_RUNS=200, ctest tst_time_offset_nees, label slow) must give
+  /// 0.6-1.4; the default 20 catch an overconfident state (before the fix: sigma 4 ms, errors 5
+  /// times that).
+  void timeOffsetNees() {
+    const Scenario sc = [] {
+      Scenario s = Scenario::fromJson(Scenario::preset("paper-group1").toJson(), "scenario");
+      s.filter.timeOffsetState = true;
+      return s;
+    }();
+    const int n = mcRuns(20);
+    for (const bool turnStars : {true, false}) {
+      Rng draw(2200 + (turnStars ? 0 : 1));
+      double nees = 0, mean = 0, sig = 0, worst = 0;
+      int passes = 0;
+      for (int k = 0; k < n; ++k) {
+        SimDeviceOptions o;
+        if (!turnStars) o.starMaxRate = 1.0 * units::kDeg;
+        o.starTimeOffset = sc.filter.timeOffsetSigma * draw.normal();
+        const Outcome a = run(sc, sc, 500 + k, o);
+        const double err = a.e.timeOffset - o.starTimeOffset, z = err / a.e.timeOffsetSigma;
+        nees += z * z;
+        mean += err;
+        sig += a.e.timeOffsetSigma;
+        worst = std::max(worst, std::abs(z));
+        passes += a.v.status == Verdict::Status::Pass;
+        if (n <= 10 || std::abs(z) > 3.0 || a.v.status != Verdict::Status::Pass)
+          qInfo("  seed %d: truth %+.3f ms, estimate %+.3f +- %.3f ms; stars used %llu rejected %llu, frames %llu (%s)",
+                500 + k, o.starTimeOffset * 1e3, a.e.timeOffset * 1e3, a.e.timeOffsetSigma * 1e3,
+                static_cast<unsigned long long>(a.r.counters.starsUsed),
+                static_cast<unsigned long long>(a.r.counters.starsRejected),
+                static_cast<unsigned long long>(a.c.star_frames), qPrintable(reasonsText(a.v)));
+        if (std::getenv("STARCAL_DEBUG_SEARCH") && a.r.timeOffset)
+          for (const TimeOffsetFinding& f : a.r.timeOffset->findings)
+            qInfo(
+                "    search at %.1f: turn %.1f-%.1f frames %d pairs %d best %+.3f +- %.3f ms held %+.3f +- %.3f chi2 "
+                "%.1f "
+                "(J %.1f) %s%s",
+                f.t, f.turnStart, f.turnEnd, f.frames, f.pairs, f.best * 1e3, f.sigma * 1e3, f.held * 1e3,
+                f.heldSigma * 1e3, f.chi2, f.chi2Best, f.excluded ? "excluded " : "", f.reset ? "reset" : "");
+      }
+      nees /= n;
+      qInfo(
+          "time offset, %s stars in the turns, %d runs: NEES %.3f, mean error %.4f ms, mean sigma %.4f ms, worst "
+          "%.2f sigma, %d PASS",
+          turnStars ? "with" : "without", n, nees, mean / n * 1e3, sig / n * 1e3, worst, passes);
+      if (n >= 100) {
+        QVERIFY2(nees > 0.6 && nees < 1.4, qPrintable(QString::number(nees)));
+      } else {
+        QVERIFY2(nees < 2.5, qPrintable(QString::number(nees)));  // chi-square(20) / 20: 99.9 % below 2.27
+      }
+    }
+  }
+
+  /// Issue 22, item 2: star times 500 ms late, ten times the state's prior: the search after the
+  /// first turn finds it, the state restarts there, and the run ends within 3 sigma (a warning says
+  /// so). 1.5 s late, beyond the range searched: FAIL naming it.
+  void timeOffsetBeyondThePrior() {
+    Scenario sc = Scenario::fromJson(Scenario::preset("paper-group1").toJson(), "scenario");
+    sc.filter.timeOffsetState = true;
+    for (const double late : {0.5, 1.5}) {
+      SimDeviceOptions o;
+      o.starTimeOffset = late;
+      const Outcome a = run(sc, sc, 77, o);
+      QString line = QString("%1 ms late: estimate %2 +- %3 ms, verdict %4; ")
+                         .arg(late * 1e3)
+                         .arg(a.e.timeOffset * 1e3, 0, 'f', 3)
+                         .arg(a.e.timeOffsetSigma * 1e3, 0, 'f', 3)
+                         .arg(verdictStatusName(a.v.status));
+      double worst = 0;
+      for (int i = kEps; i < kNumStates; ++i)
+        worst = std::max(worst, std::abs(a.r.finalEst[i] - a.r.finalTruth[i]) / a.r.finalSigma[i]);
+      line += QString("worst calibrated state %1 sigma; rejected %2 of %3; %4")
+                  .arg(worst, 0, 'f', 2)
+                  .arg(a.r.counters.starsRejected)
+                  .arg(a.r.counters.starsRejected + a.r.counters.starsUsed)
+                  .arg(reasonsText(a.v));
+      qInfo("%s", qPrintable(line));
+      const VerdictReason* why = nullptr;
+      for (const auto& r : a.v.reasons)
+        if (r.code == "time_offset_beyond_prior") why = &r;
+      QVERIFY2(why, qPrintable(line));
+      if (late < 1.0) {
+        QVERIFY2(std::abs(a.e.timeOffset - late) < 3.0 * a.e.timeOffsetSigma, qPrintable(line));
+        QVERIFY2(worst <= 3.0, qPrintable(line));
+        QVERIFY2(a.v.status == Verdict::Status::Pass, qPrintable(line));
+        QCOMPARE(why->severity, VerdictReason::Severity::Warning);
+      } else {
+        QVERIFY2(a.v.status == Verdict::Status::Fail, qPrintable(line));
+        QCOMPARE(why->severity, VerdictReason::Severity::Fail);
+      }
     }
   }
 };
