@@ -56,6 +56,7 @@ int cmdDesign(const std::vector<std::string>& args) {
   opt.progress = [&prog](double f, const std::string& what) { prog(f, what); };
   const DesignResult r = designPlan(sc, opt);
   if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), designJson(r).dump(2) + "\n");
+  if (a.has("--out")) r.plan.save(a.get("--out"));
 
   std::string axes;
   for (const auto& x : tb.axes) axes += (axes.empty() ? "" : ",") + x;

@@ -77,6 +77,9 @@ inline CommandSpec designCommand() {
           scenarioOptionSpecs() +
               OptionSpecs{
                   textOpt("--json", "FILE", "write the design JSON"),
+                  textOpt("--out", "PLAN.json",
+                          "write the plan file (run, observability, live --plan and the workbench take it; the best "
+                          "plan found when none reaches the target)"),
                   textOpt("--target", "GROUP=S,...",
                           "1-sigma to reach: alpha, eps, nabla, phi in display units (required)"),
                   textOpt("--table", "KIND", "two-axis | three-axis | manual", "two-axis"),
@@ -136,7 +139,6 @@ inline OptionSpecs logOptionSpecs() {
                      textOpt("--star-axes", "MAP", "star axis map"),
                      realOpt("--star-offset-ms", "MS", "ms", -1e9, 1e9, "0", "added to the star times"),
                      textOpt("--json", "FILE", "write the summary JSON"),
-                     targetOption(),
                      quietOption()};
 }
 inline CommandSpec importCommand() {
@@ -147,7 +149,7 @@ inline CommandSpec importCommand() {
 inline CommandSpec calibrateCommand() {
   return {"calibrate", "calibrate from device logs directly",
           "usage: starcal-cli calibrate --imu F --stars F (--scenario F | --preset NAME) [options]",
-          logOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "also write the recording")}};
+          logOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "also write the recording"), targetOption()}};
 }
 
 inline CommandSpec presetsCommand() {

@@ -49,6 +49,15 @@ class TstCliDesign : public QObject {
     f.close();
     const Out r = cli({"observability", "--preset", "paper-group1", "--plan", dir.filePath("plan.json")});
     QCOMPARE(r.code, 0);
+    // --out writes that plan file itself (issue 22): the same plan, taken by run --plan.
+    const Out w =
+        cli({"design", "--preset", "paper-group1", "--target", "alpha=3,3,6", "--table", "manual", "--max-rate", "4",
+             "--settle", "30", "--max-duration", "600", "--out", dir.filePath("designed.plan.json"), "--quiet"});
+    QCOMPARE(w.code, 0);
+    const json p = readJson(dir.filePath("designed.plan.json"));
+    QCOMPARE(p, j["plan"]);
+    const Out o2 = cli({"observability", "--preset", "paper-group1", "--plan", dir.filePath("designed.plan.json")});
+    QCOMPARE(o2.code, 0);
   }
   void designRefuses() {
     QTemporaryDir dir;

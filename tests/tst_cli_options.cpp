@@ -159,6 +159,17 @@ class TstCliOptions : public QObject {
     const Out bad = exec(bin, {"no-such-command"});
     QVERIFY2(bad.code == 2 && bad.err.contains("unknown command \"no-such-command\""), qPrintable(bad.err));
   }
+
+  void everyOptionIsUsed() {
+    // import writes a recording and judges nothing: no --target (issue 22; calibrate has it).
+    const QString bin = QStringLiteral(STARCAL_BINARY_DIR "/app/starcal-cli");
+    const Out imp = exec(bin, {"import", "--help"}), cal = exec(bin, {"calibrate", "--help"});
+    QVERIFY2(!imp.out.contains("--target"), qPrintable(imp.out));
+    QVERIFY2(cal.out.contains("  --target NAME=VALUE,..."), qPrintable(cal.out));
+    const Out t = exec(bin, {"import", "--imu", "a", "--stars", "b", "--preset", "paper-group1", "--out", "c.scr",
+                             "--target", "alpha_z=1"});
+    QVERIFY2(t.code == 2 && t.err.contains("--target"), qPrintable(t.err));
+  }
 };
 
 QTEST_GUILESS_MAIN(TstCliOptions)
