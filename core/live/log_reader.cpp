@@ -283,6 +283,24 @@ Mat3 parseAxisMap(const std::string& specIn, const std::string& what) {
 // IMU
 
 namespace {
+/// A device clock that counts seconds of the GPS week (KF-GINS's time column) falls back by a
+/// week at the rollover (Saturday/Sunday midnight GPS). A time more than half a week before the
+/// previous one is taken as that: it and every later time go on a week later.
+struct WeekUnwrap {
+  static constexpr std::int64_t kWeekNs = 604800LL * 1'000'000'000LL;
+  std::int64_t offset = 0;
+  int rollovers = 0;
+  void apply(bool deviceClock, bool first, std::int64_t prev, std::int64_t& t) {
+    if (!deviceClock) return;
+    t += offset;
+    if (!first && t < prev - kWeekNs / 2) {
+      offset += kWeekNs;
+      t += kWeekNs;
+      ++rollovers;
+    }
+  }
+};
+
 constexpr const char* kKfGinsLayout = "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]";
 constexpr const char* kPsinsLayout = "dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s] t[s]";
 
@@ -442,6 +460,7 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
   log.rates = c.rates;
   log.axes = opt.axes ? *opt.axes : layoutAxes;
   std::vector<Vec3> rateW, rateF;  // rates (when rates), before integration
+  WeekUnwrap week;
   for (; i < lines.size(); ++i) {
     if (isComment(lines[i])) continue;
     const std::vector<Field> fs = split(lines[i]);
@@ -451,6 +470,8 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     ImuLog::Sample s;
     if (!parseTimeNs(fs[c.t].text, c.tScale, s.t_ns))
       fail(path, i + 1, fs[c.t].col, "expected the time t (a number), got '" + fs[c.t].text + "'");
+    week.apply(log.clock == LogClock::Device, log.samples.empty(), log.samples.empty() ? 0 : log.samples.back().t_ns,
+               s.t_ns);
     if (!log.samples.empty() && s.t_ns <= log.samples.back().t_ns)
       fail(path, i + 1, fs[c.t].col, "expected a time after the previous sample's, got '" + fs[c.t].text + "'");
     double v[6];
@@ -478,6 +499,7 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     }
     log.samples.push_back(s);
   }
+  log.weekRollovers = week.rollovers;
   if (log.samples.size() < 2) throw InputError(path + ": the IMU log has fewer than 2 samples");
   std::vector<std::int64_t> d;
   for (std::size_t k = 1; k < log.samples.size(); ++k) d.push_back(log.samples[k].t_ns - log.samples[k - 1].t_ns);
@@ -586,6 +608,7 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
   for (int a = 0; a < 3 && anySig; ++a)
     if (csg[a] < 0) fail(where, hl, 1, std::string("expected the sigma column ") + kSig[a]);
   const Quat qAxes(log.axes.transpose());  // C_dev_s (v_s = axes v_dev)
+  WeekUnwrap week;
   for (; i < lines.size(); ++i) {
     if (isComment(lines[i])) continue;
     const std::vector<Field> fs = split(lines[i]);
@@ -596,6 +619,8 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
     LogAttitude a;
     if (!parseTimeNs(fs[ct].text, tScale, a.t_ns))
       fail(path, i + 1, fs[ct].col, "expected the time t (a number), got '" + fs[ct].text + "'");
+    week.apply(log.clock == LogClock::Device, log.attitudes.empty(),
+               log.attitudes.empty() ? 0 : log.attitudes.back().t_ns, a.t_ns);
     if (!log.attitudes.empty() && a.t_ns <= log.attitudes.back().t_ns)
       fail(path, i + 1, fs[ct].col,
            "expected a time after the previous record's (one attitude per time, in time order), got '" + fs[ct].text +
@@ -653,6 +678,7 @@ void readAttitudeTable(const std::string& path, const std::vector<std::string>& 
     }
     log.attitudes.push_back(a);
   }
+  log.weekRollovers = week.rollovers;
   if (log.attitudes.empty()) throw InputError(path + ": the attitude log has no records");
 }
 }  // namespace
@@ -724,6 +750,7 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
            std::string("expected a column u_") + "xyz"[a] + " (the unit vector in the star-sensor frame)");
   if (ci >= 0 && cc < 0)
     fail(where, hl, cols[ci].col, "expected a code column with the id column (0 none, 1 HIP, 2 HR, 3 TYC, 255 row)");
+  WeekUnwrap week;
   for (; i < lines.size(); ++i) {
     if (isComment(lines[i])) continue;
     const std::vector<Field> fs = split(lines[i]);
@@ -733,6 +760,7 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
     std::int64_t t = 0;
     if (!parseTimeNs(fs[ct].text, tScale, t))
       fail(path, i + 1, fs[ct].col, "expected the time t (a number), got '" + fs[ct].text + "'");
+    week.apply(log.clock == LogClock::Device, log.frames.empty(), log.frames.empty() ? 0 : log.frames.back().t_ns, t);
     if (!log.frames.empty() && t < log.frames.back().t_ns)
       fail(path, i + 1, fs[ct].col,
            "expected a time at or after the previous line's (frames in time order), got '" + fs[ct].text + "'");
@@ -806,6 +834,7 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
       ++log.stars;
     log.frames.back().stars.push_back(s);
   }
+  log.weekRollovers = week.rollovers;
   if (log.frames.empty()) throw InputError(path + ": the star log has no frames");
   return log;
 }
@@ -855,6 +884,7 @@ ClockLog readClockLog(const std::string& path) {
   }
   if (cd < 0) fail(path, hl, 1, "expected a column device[unit]");
   if (cref < 0) fail(path, hl, 1, "expected a reference column tai[s], gps[s] or utc[iso]");
+  WeekUnwrap week;
   for (++i; i < lines.size(); ++i) {
     if (isComment(lines[i])) continue;
     const std::vector<Field> fs = split(lines[i]);
@@ -865,6 +895,7 @@ ClockLog readClockLog(const std::string& path) {
     ClockPair p;
     if (!parseTimeNs(fs[cd].text, dScale, p.device_ns))
       fail(path, i + 1, fs[cd].col, "expected the device time (a number), got '" + fs[cd].text + "'");
+    week.apply(true, log.pairs.empty(), log.pairs.empty() ? 0 : log.pairs.back().device_ns, p.device_ns);
     const Field& rf = fs[cref];
     if (ref == "utc") {
       sky::UtcTime u;
@@ -906,6 +937,7 @@ ClockLog readClockLog(const std::string& path) {
     }
     log.pairs.push_back(p);
   }
+  log.weekRollovers = week.rollovers;
   return log;
 }
 
@@ -933,6 +965,7 @@ json ImportSummary::toJson() const {
           {"clock_pairs", clockPairs},
           {"clock_layout", clockLayout},
           {"frames", frames},
+          {"week_rollovers", weekRollovers},
           {"duration_s", durationS}};
 }
 
@@ -1070,6 +1103,7 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
   m.imuAxes = imu.axes;
   m.starFrames = stars.frames.size();
   m.attitudes = stars.attitudes.size();
+  m.weekRollovers = imu.weekRollovers + stars.weekRollovers + clock.weekRollovers;
   m.stars = stars.stars;
   m.spots = stars.spots;
   m.starLayout = stars.layout;

@@ -59,6 +59,7 @@ struct ImuLog {
   bool rates = false;  ///< the file had rates and specific force (converted to increments)
   Mat3 axes = Mat3::Identity();
   std::int64_t periodNs = 0;  ///< median sample interval
+  int weekRollovers = 0;      ///< device times that fell back by a GPS week (seconds of week, KF-GINS): unwrapped
   struct Sample {
     std::int64_t t_ns = 0;       ///< end of the interval, on the log's clock
     Vec3 dtheta = Vec3::Zero();  ///< rad, frame m (axis map applied)
@@ -101,6 +102,7 @@ struct StarLog {
   std::uint64_t stars = 0, spots = 0;  ///< identified stars and unidentified spots
   /// Attitude records instead of star frames (a header with q_w q_x q_y q_z): then frames is empty.
   std::vector<LogAttitude> attitudes;
+  int weekRollovers = 0;  ///< as ImuLog::weekRollovers
 };
 /// Star frames: lines with the same time form one frame (times must not decrease). A file whose
 /// header has q_w q_x q_y q_z instead of code/id/u_* holds attitude records (docs/formats.md,
@@ -120,6 +122,7 @@ struct ClockPair {
 struct ClockLog {
   std::string file, layout;
   std::vector<ClockPair> pairs;
+  int weekRollovers = 0;  ///< as ImuLog::weekRollovers (the device column)
 };
 ClockLog readClockLog(const std::string& path);
 
@@ -133,6 +136,7 @@ struct ImportOptions {
 struct ImportSummary {
   std::uint64_t imuSamples = 0, starFrames = 0, stars = 0, spots = 0, clockPairs = 0, frames = 0;
   std::uint64_t attitudes = 0;  ///< attitude records (a tracker that outputs attitude)
+  int weekRollovers = 0;        ///< GPS week rollovers unwrapped, all logs (docs/formats.md)
   std::string imuFormat, imuLayout, starLayout, clockLayout;
   bool imuRates = false;
   double imuPeriodS = 0.0, durationS = 0.0;

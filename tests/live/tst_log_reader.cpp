@@ -48,6 +48,7 @@ class TstLogReader : public QObject {
   void clockLog();
   void errorsNameFileLineColumn();
   void importReplays();
+  void weekRolloverAndEmptyFrames();
 };
 
 void TstLogReader::kfGinsWithoutEditing() {
@@ -304,6 +305,48 @@ void TstLogReader::importReplays() {
   for (const Record& rr : sa.records) c.apply(rr);
   c.finish();
   QCOMPARE(c.session().counters().attitude_frames, 3u);
+}
+
+void TstLogReader::weekRolloverAndEmptyFrames() {
+  // Issue 22: a KF-GINS file counts GPS seconds of the week; at Saturday/Sunday midnight GPS it
+  // falls back from 604799.99 to 0. The samples go on a week later (before: "expected a time after
+  // the previous sample's"), and so do the star and clock logs on that clock.
+  QTemporaryDir d;
+  std::string imu;
+  char buf[200];
+  for (int k = -300; k < 300; ++k) {
+    const long long c = (604800LL * 100 + k) % (604800LL * 100);  // centiseconds of the week
+    std::snprintf(buf, sizeof buf, "%lld.%02lld 0 0 0 0 0 -0.0979\n", c / 100, c % 100);
+    imu += buf;
+  }
+  const ImuLog log = readImuLog(write(d, "kf.txt", imu));
+  QCOMPARE(log.format, std::string("kf-gins"));
+  QCOMPARE(log.weekRollovers, 1);
+  QCOMPARE(log.samples.front().t_ns, 604797LL * 1'000'000'000LL);
+  QCOMPARE(log.samples.back().t_ns, 604802990LL * 1'000'000LL);
+  for (std::size_t k = 1; k < log.samples.size(); ++k)
+    QCOMPARE(log.samples[k].t_ns - log.samples[k - 1].t_ns, 10'000'000LL);
+  const StarLog st =
+      readStarLog(write(d, "st.txt", "t[s] code id u_x u_y u_z\n604799.0 - - - - -\n0.0 - - - - -\n1.0 0 0 0 0 1\n"));
+  QCOMPARE(st.weekRollovers, 1);
+  QCOMPARE(st.frames.back().t_ns, 604801LL * 1'000'000'000LL);
+  const ClockLog cl = readClockLog(write(d, "sy.txt", "device[s] gps[s]\n604799 1433116799\n0 1433116800\n"));
+  QCOMPARE(cl.weekRollovers, 1);
+  QCOMPARE(cl.pairs.back().device_ns, 604800LL * 1'000'000'000LL);
+  // Frames of '-' lines are counted as empty star frames (summary counters.empty_star_frames; it
+  // stayed 0 for a receiver before).
+  ImportOptions o;
+  o.imuFile = write(d, "imu.txt", imu);
+  o.starFile = write(d, "st2.txt",
+                     "t[s] code id u_x u_y u_z\n604798.5 - - - - -\n604799.5 - - - - -\n0.5 - - - - -\n1.5 0 0 "
+                     "0.01 0 0.99995\n");
+  const ImportedSession s = importLogs(o, Scenario::preset("sky-wide"));
+  QCOMPARE(s.summary.weekRollovers, 2);
+  LivePipeline p(s.header);
+  for (const Record& r : s.records) p.apply(r);
+  p.finish();
+  QCOMPARE(p.feeder().result().emptyStarFrames, std::uint64_t(3));
+  QCOMPARE(p.feeder().summaryJson(p.session().linkJson())["counters"]["empty_star_frames"].get<int>(), 3);
 }
 
 QTEST_GUILESS_MAIN(TstLogReader)
