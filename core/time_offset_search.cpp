@@ -106,6 +106,24 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
     return rotvecToDcm(w_in * tau) * C[k] * rotvecToDcm(-it->dtheta * (tau / it->dt));
   };
 
+  // Which samples turn, for the pairs whose exposure no offset in the range can move into a turn
+  // (their prediction does not depend on the offset: outliers among them are found first).
+  std::vector<int> turned(n + 1, 0);  // turning samples among the first k
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 rel = samples_[k].dtheta / samples_[k].dt - C[k].transpose() * w_in;
+    const bool turning =
+        rel.norm() > std::max(opt_.turnRate, 10.0 * cfg_.filter.arw.maxCoeff() / std::sqrt(samples_[k].dt));
+    turned[k + 1] = turned[k] + (turning ? 1 : 0);
+  }
+  auto turnsWithin = [&](double ta, double tb) {
+    auto at = [&](double t) {
+      return static_cast<std::size_t>(
+          std::lower_bound(samples_.begin(), samples_.end(), t, [](const Sample& s, double v) { return s.t < v; }) -
+          samples_.begin());
+    };
+    return turned[std::min(n, at(tb) + 1)] - turned[at(ta)] > 0;
+  };
+
   // The window's pairs.
   std::vector<Pair*> win;
   const double a = t0 - opt_.maxOffset - opt_.margin, b = t1 + opt_.maxOffset + opt_.margin;
@@ -113,6 +131,7 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
   for (Pair& p : pairs_)
     if (p.t >= a && p.t <= b) {
       p.use = true;
+      p.still = !turnsWithin(p.t - opt_.maxOffset - 0.05, p.t + opt_.maxOffset + 0.05);
       win.push_back(&p);
       if (p.t != lastT) ++f.frames;
       lastT = p.t;
@@ -121,13 +140,13 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
   const double lam0 = 1.0 / (opt_.priorAngle * opt_.priorAngle);
 
   // J(d), and the fitted (a, phi) at d.
-  auto cost = [&](double d, Vec6* xOut) {
+  auto cost = [&](double d, Vec6* xOut, bool stillOnly = false) {
     Mat6 N = Mat6::Identity() * lam0;
     Vec6 g = Vec6::Zero();
     double c = 0.0;
     const Mat3 turnBack = rotvecToDcm(w_in * d);  // r_n(t - d) = Exp([w_in x] d) r_n(t)
     for (const Pair* p : win) {
-      if (!p->use) continue;
+      if (!p->use || (stillOnly && !p->still)) continue;
       const Mat3 C_s_n = C_s_m * attitudeAt(p->t - d).transpose();
       const Vec3 rn = turnBack * p->r_n;
       const Vec3 rhat = C_s_n * rn;
@@ -185,31 +204,44 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
       jBest = jm;
     }
   };
-  double best = 0.0, jBest = 0.0;
-  minimise(best, jBest);
-  // Outliers of the fit at the best offset (a misidentified star): out, and once more.
-  Vec6 x;
-  cost(best, &x);
-  {
-    const Mat3 turnBack = rotvecToDcm(w_in * best);
-    const Mat3 Ca = rotvecToDcm(x.head<3>());
-    for (Pair* p : win) {
-      const Mat3 C_m_n = attitudeAt(p->t - best).transpose();
-      const Vec3 rn = turnBack * p->r_n;
-      const Vec3 rhat = Ca * C_s_m * C_m_n * rotvecToDcm(-x.tail<3>()) * rn;
-      const Eigen::Vector2d y = tangentBasis(rhat) * (p->u - rhat);
-      if (p->w * y.squaredNorm() > 36.0) {
-        p->use = false;
-        ++f.outliers;
-      }
+  // Outliers (a misidentified star), one at a time, the largest beyond 6 sigma first, refitting
+  // after each (as the coarse alignment drops them): first among the pairs no offset can move (their
+  // fit does not depend on it), then, after the search, among all at the best offset, and the
+  // search repeated. (Dropped all at once from a fit with the loose prior, one bad star spread over
+  // every pair and took the turn's stars with it.)
+  auto normalised = [&](const Pair* p, double d, const Vec6& x) {
+    const Vec3 rn = rotvecToDcm(w_in * d) * p->r_n;
+    const Vec3 rhat =
+        rotvecToDcm(x.head<3>()) * C_s_m * attitudeAt(p->t - d).transpose() * rotvecToDcm(-x.tail<3>()) * rn;
+    return p->w * (tangentBasis(rhat) * (p->u - rhat)).squaredNorm();
+  };
+  auto dropOutliers = [&](double d, bool stillOnly) {
+    int dropped = 0;
+    while (2 * (f.outliers + 1) < static_cast<int>(win.size())) {
+      Vec6 x;
+      cost(d, &x, stillOnly);
+      Pair* worst = nullptr;
+      double wn = 36.0;
+      for (Pair* p : win)
+        if (p->use && (!stillOnly || p->still)) {
+          const double e = normalised(p, d, x);
+          if (e > wn) {
+            wn = e;
+            worst = p;
+          }
+        }
+      if (!worst) break;
+      worst->use = false;
+      ++f.outliers;
+      ++dropped;
     }
-  }
-  if (f.outliers > 0 && 2 * f.outliers < static_cast<int>(win.size())) {
-    minimise(best, jBest);
-  } else if (f.outliers > 0) {
-    for (Pair* p : win) p->use = true;  // half of them or more: keep every pair (nothing to call an outlier)
-    f.outliers = 0;
-  }
+    return dropped;
+  };
+  double best = 0.0, jBest = 0.0;
+  dropOutliers(0.0, true);
+  minimise(best, jBest);
+  for (int round = 0; round < 2; ++round)
+    if (dropOutliers(best, false) > 0) minimise(best, jBest);
   f.pairs = static_cast<int>(win.size()) - f.outliers;
   f.chi2Best = jBest;
   // What the data allow: the offsets with J within 1 of its minimum, [lo, hi] (a quadratic

@@ -94,6 +94,7 @@ class TimeOffsetSearch {
     Vec3 u, r_n;
     double w;
     bool use = true;
+    bool still = false;  // no offset in the range moves its exposure into a turn
   };
   TimeOffsetFinding search(double turnStart, double turnEnd, const CalibrationEngine& e);
   void prune(double t);

@@ -122,6 +122,19 @@ void timeOffsetReasons(const RunResult& r, const VerdictThresholds& th, std::vec
                fmt("%.0f", t.maxOffset * 1e3)}});
       return;
     }
+    if (f.excluded && !f.reset) {
+      out.push_back(VerdictReason{
+          "time_offset_beyond_prior",
+          S::Fail,
+          fmt("the star frames of the turn at t = %.1f-%.1f s say the star times are %+.1f ms off the IMU's, but the "
+              "time-offset state had settled at %+.2f +- %.2f ms: the offset changed (a star clock drifting against "
+              "the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)",
+              f.turnStart, f.turnEnd, f.best * 1e3, f.held * 1e3, f.heldSigma * 1e3),
+          {},
+          Args{"changed", fmt("%.1f", f.turnStart), fmt("%.1f", f.turnEnd), fmt("%+.1f", f.best * 1e3),
+               fmt("%+.2f", f.held * 1e3), fmt("%.2f", f.heldSigma * 1e3)}});
+      return;
+    }
     if (f.reset) reset = &f;
   }
   if (reset) {

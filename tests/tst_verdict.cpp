@@ -305,7 +305,12 @@ class TstVerdict : public QObject {
     QVERIFY(reason(v, "time_offset_beyond_prior")->message.find("+500.0 ms") != std::string::npos);
     r.timeOffset->estimate = 0.48;  // the state moved away from what the search found
     QVERIFY(hasCode(computeVerdict(r, withSigma0()), "time_offset_beyond_prior", VerdictReason::Severity::Fail));
+    // A later turn excluded a state the turns had settled (no restart): the offset changed.
     r.timeOffset->findings[0].reset = false;
+    v = computeVerdict(r, withSigma0());
+    QVERIFY2(hasCode(v, "time_offset_beyond_prior", VerdictReason::Severity::Fail) &&
+                 reason(v, "time_offset_beyond_prior")->message.find("the offset changed") != std::string::npos,
+             qPrintable(describe(v)));
     r.timeOffset->findings[0].atEdge = true;
     r.timeOffset->findings[0].best = 1.0;
     v = computeVerdict(r, withSigma0());

@@ -904,6 +904,14 @@ QString verdictMessageText(const VerdictReason& r) {
                             "the installation estimate is far outside its stated prior (more than %1 sigma): %2: the "
                             "axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation "
                             "prior is too small"));
+  else if (k == "time_offset_beyond_prior" && !a.empty() && a[0] == "changed")
+    m = L(
+        QT_TRANSLATE_NOOP("Verdict",
+                          "the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but "
+                          "the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock "
+                          "drifting against the IMU's?), the star times are not trustworthy; relate the clocks "
+                          "(TIME_SYNC)"),
+        1);
   else if (k == "time_offset_beyond_prior" && !a.empty())
     m = a[0] == "edge" ? L(QT_TRANSLATE_NOOP(
                                "Verdict",

@@ -148,7 +148,17 @@ void EngineFeeder::searchTimeOffset(const ImuSample& s) {
   std::optional<TimeOffsetFinding> f = offsetSearch_->addImu(s, *engine_);
   if (!f) return;
   char buf[400];
-  if (f->excluded && !f->atEdge) {
+  // Restart only a state that still rests on its prior: a state the turns had settled that a later
+  // turn excludes means the offset changed (a drifting star clock), which no restart mends.
+  const double prior = engine_->config().timeOffset.sigma0;
+  if (f->excluded && !f->atEdge && f->heldSigma < 0.5 * prior) {
+    std::snprintf(buf, sizeof buf,
+                  "the star frames of the turn at t = %.1f-%.1f s say the star times are %+.1f ms off the IMU's "
+                  "(sigma %.2f ms), but the time-offset state had settled at %+.2f +- %.2f ms: the offset changed "
+                  "(a star clock drifting against the IMU's?)",
+                  f->turnStart, f->turnEnd, f->best * 1e3, f->sigma * 1e3, f->held * 1e3, f->heldSigma * 1e3);
+    message(StatusEvent::Severity::Warning, "time_offset_changed", buf);
+  } else if (f->excluded && !f->atEdge) {
     const double sigma = std::max(3.0 * f->sigma, offsetSearch_->options().minResetSigma);
     engine_->resetTimeOffset(f->best, sigma);
     f->reset = true;

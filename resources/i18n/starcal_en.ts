@@ -836,6 +836,10 @@
         <source>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</source>
         <translation>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</translation>
     </message>
+    <message>
+        <source>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</source>
+        <translation>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>

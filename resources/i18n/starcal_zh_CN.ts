@@ -836,6 +836,10 @@
         <source>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</source>
         <translation>星敏-IMU 时间偏差未能确定(%1 ± %2 ms,先验 %3 ms):转动期间未见到星,超出先验的偏差将无法发现</translation>
     </message>
+    <message>
+        <source>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</source>
+        <translation>t = %1-%2 s 转动中的星图帧表明星时间相对 IMU 偏 %3 ms,但时间偏差状态已稳定在 %4 ± %5 ms:偏差发生了变化(星敏时钟相对 IMU 时钟漂移?),星时间不可信;请关联两时钟(TIME_SYNC)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>

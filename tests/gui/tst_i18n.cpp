@@ -156,9 +156,10 @@ class TstI18n : public QObject {
       q.timeOffset = to;
       VerdictOptions qo;
       qo.sigma0 = StateVec::Constant(1e-3);
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 4; ++k) {
         if (k == 1) q.timeOffset->estimate = 0.4;             // disagrees
-        if (k == 2) q.timeOffset->findings[0].atEdge = true;  // beyond the range
+        if (k == 2) q.timeOffset->findings[0].reset = false;  // changed
+        if (k == 3) q.timeOffset->findings[0].atEdge = true;  // beyond the range
         for (const VerdictReason& x : computeVerdict(q, qo).reasons) v.reasons.push_back(x);
       }
       q.timeOffset->findings.clear();

@@ -20,6 +20,7 @@
 #include "star_reference.h"
 #include "time_sync.h"
 #include "units.h"
+#include "verdict.h"
 
 using namespace starcal;
 using namespace starcal::live;
@@ -303,8 +304,24 @@ class TstTimeSync : public QObject {
     // Before the sky reference used TAI this was alpha_y 5.96 sigma (the sky taken at the wrong
     // time). Now each star frame's sky comes from its own source's TAI even when its engine time
     // is taken on the IMU clock, so on the static holds the 0.5 s offset costs nothing and only
-    // the turns see the wrong attitude: the warning remains, the result is still usable.
-    QVERIFY2(allMax <= 4.0, qPrintable(text2));
+    // the turns see the wrong attitude. Until issue 22 the turns' stars were all rejected and the
+    // static frames gave every state within 4 sigma. Now the time-offset search finds the 0.5 s
+    // after the first turn and restarts the state there, and the later turns show the offset
+    // moving with the star clock's 20 ppm (+504, +510, +516 ms): a constant state cannot follow it,
+    // the second turn's stars pass the gate at the first turn's offset and the estimate suffers
+    // (phi_N 7.9 sigma, nabla_y 5.7 sigma). So the verdict must FAIL, naming the changing offset.
+    QCOMPARE(countCode(shared->messages, "time_offset_found"), 1);
+    QVERIFY(countCode(shared->messages, "time_offset_changed") >= 1);
+    VerdictOptions vo;
+    vo.sigma0 = shared->feeder->sigma0();
+    addLinkVerdictInputs(vo, shared->session->linkJson());
+    const Verdict v = computeVerdict(shared->feeder->result(), vo);
+    const auto changed = std::find_if(v.reasons.begin(), v.reasons.end(), [](const VerdictReason& x) {
+      return x.code == "time_offset_beyond_prior" && x.severity == VerdictReason::Severity::Fail &&
+             x.message.find("the offset changed") != std::string::npos;
+    });
+    QVERIFY2(v.status == Verdict::Status::Fail && changed != v.reasons.end(), qPrintable(text2));
+    qInfo("not mapped: %s", changed->message.c_str());
 
     // TIME_SYNC frames lost on the way: the session says so once and falls back to one clock.
     auto noSync = play(o, LiveOptions{}, true);
@@ -313,8 +330,21 @@ class TstTimeSync : public QObject {
     QString text3;
     errorsInSigma(noSync->feeder->result(), aMax, allMax, text3);
     qInfo("TIME_SYNC dropped: alpha max %.2f sigma, all max %.2f sigma", aMax, allMax);
-    // Measured: alpha_y 4.5 sigma, alpha_z 4.4 sigma: the 0.5 s between the clocks is 7.5" of sky.
-    QVERIFY2(aMax > 3.5, qPrintable(text3));
+    // Until issue 22: alpha_y 4.5 sigma, alpha_z 4.4 sigma: the 0.5 s between the clocks is 7.5" of
+    // sky. Now the time-offset search finds the 0.5 s after the first turn (the sky is taken at the
+    // frames' stamps, which is what the state models) and the estimate ends within 2 sigma; but the
+    // star clock's 20 ppm moves the offset from +510 to +516 ms between the second and third turns,
+    // which a constant offset cannot be: the verdict FAILs naming it.
+    VerdictOptions vo3;
+    vo3.sigma0 = noSync->feeder->sigma0();
+    const Verdict v3 = computeVerdict(noSync->feeder->result(), vo3);
+    QVERIFY2(v3.status == Verdict::Status::Fail && std::any_of(v3.reasons.begin(), v3.reasons.end(),
+                                                               [](const VerdictReason& x) {
+                                                                 return x.code == "time_offset_beyond_prior" &&
+                                                                        x.message.find("the offset changed") !=
+                                                                            std::string::npos;
+                                                               }),
+             qPrintable(text3));
   }
 
   void clockStepOnBothDevicesReestablishesTheRelation() {
