@@ -8,7 +8,7 @@ target_sources(starcal_core PRIVATE
   error.h filter.cpp filter.h json_util.cpp json_util.h judge.cpp judge.h mechanization.cpp mechanization.h montecarlo.cpp
   montecarlo.h observability.cpp observability.h options.h output_file.cpp output_file.h plan.cpp plan.h random.cpp random.h run_result.cpp
   run_result.h scenario.cpp scenario.h simulator.cpp simulator.h star_source.h states.cpp states.h
-  tracker_updates.cpp tracker_updates.h units.h verdict.cpp verdict.h
+  time_offset_search.cpp time_offset_search.h tracker_updates.cpp tracker_updates.h units.h verdict.cpp verdict.h
 )
 # sky/: the real sky: catalogues, IERS Bulletin A, ERFA observed places, visibility, pointing plans
 target_sources(starcal_core PRIVATE

@@ -15,6 +15,7 @@
 #include "engine.h"
 #include "plan.h"
 #include "scenario.h"
+#include "time_offset_search.h"
 
 namespace starcal {
 
@@ -67,6 +68,9 @@ struct RunResult {
   std::vector<SegmentSpan> spans;
   /// The coarse alignment the engine started from (none: the given, paper-style phi0).
   std::optional<AlignmentResult> alignment;
+  /// With the time-offset state (receivers): its final value and the searches for an offset
+  /// beyond its prior (core/time_offset_search.h).
+  std::optional<TimeOffsetReport> timeOffset;
 };
 
 /// Truth in state layout: phi from the computed and true attitude, dV = v computed (true v = 0).

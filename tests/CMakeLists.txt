@@ -38,6 +38,9 @@ foreach(_t tst_live_session tst_time_sync tst_guidance tst_sim_device tst_attitu
   starcal_add_test(${_t} DIR live TIMEOUT 300)
 endforeach()
 starcal_add_test(tst_live_parts DIR live TIMEOUT 120)
+# The time-offset state's NEES over 200 runs each with and without stars in the turns (issue 22): 0.6-1.4.
+starcal_add_test(tst_time_offset_nees COMMAND $<TARGET_FILE:tst_attitude_output> timeOffsetNees LABELS slow TIMEOUT 900)
+set_property(TEST tst_time_offset_nees APPEND PROPERTY ENVIRONMENT "STARCAL_MC_RUNS=200")
 starcal_add_test(tst_live_e2e DIR live LABELS e2e TIMEOUT 300 DEPENDS starcal-live starcal-simdevice)
 # An imperfect rig (attitude offset, plan jitter, late stars, a drifting IMU clock, drops and
 # duplicates, its own seed) calibrates over UDP for four geometries.
@@ -48,6 +51,9 @@ starcal_add_test(tst_device_logs DIR live SCRIPT device_logs.py ARGS ${PROJECT_B
                  LABELS e2e)
 starcal_add_test(tst_device_logs_attitude DIR live SCRIPT device_logs.py
                  ARGS ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} --attitude LABELS e2e)
+# The same logs read without their axis maps: FAIL naming them (issue 22, item 3).
+starcal_add_test(tst_device_logs_no_axis_maps DIR live SCRIPT device_logs.py
+                 ARGS ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} --attitude --no-axis-maps LABELS e2e)
 
 # starcal-cli end to end.
 starcal_add_test(tst_cli LABELS e2e DEPENDS starcal-cli)

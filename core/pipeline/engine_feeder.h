@@ -16,6 +16,7 @@
 #include "pipeline/events.h"
 #include "run_result.h"
 #include "scenario.h"
+#include "time_offset_search.h"
 
 namespace starcal::live {
 
@@ -83,7 +84,11 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   void inflateForGap();
   /// While aligning: feeds the aligner; true when the event is consumed.
   bool aligning(const Event& ev);
+  /// With the time-offset state: the search for an offset beyond its prior after every turn.
+  void searchTimeOffset(const ImuSample& s);
   std::optional<CalibrationEngine> engine_;
+  std::optional<TimeOffsetSearch> offsetSearch_;
+  std::vector<TimeOffsetFinding> offsetFindings_;
   std::optional<CoarseAligner> aligner_;
   std::optional<AlignmentResult> alignment_;
   std::optional<Vec3> aligningRate_;
@@ -100,6 +105,7 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   bool tookStars_ = false;
   const std::vector<UpdateInfo>* lastInfos_ = &kNoInfos;
   static const std::vector<UpdateInfo> kNoInfos;
+  std::uint64_t emptyStarFrames_ = 0;  // star frames with no star, spot or attitude
 };
 
 }  // namespace starcal::live

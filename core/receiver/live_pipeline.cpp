@@ -215,6 +215,25 @@ json LivePipeline::summaryJson() const {
       e.hasTimeOffset
           ? json{{"estimated", true}, {"star_minus_imu_ms", e.timeOffset * 1e3}, {"sigma_ms", e.timeOffsetSigma * 1e3}}
           : json{{"estimated", false}};
+  if (e.hasTimeOffset && r.timeOffset) {
+    json s = json::array();
+    for (const TimeOffsetFinding& f : r.timeOffset->findings)
+      s.push_back({{"t_s", f.t},
+                   {"turn_s", {f.turnStart, f.turnEnd}},
+                   {"frames", f.frames},
+                   {"pairs", f.pairs},
+                   {"outliers", f.outliers},
+                   {"best_ms", f.best * 1e3},
+                   {"sigma_ms", f.sigma * 1e3},
+                   {"held_ms", f.held * 1e3},
+                   {"held_sigma_ms", f.heldSigma * 1e3},
+                   {"chi2", f.chi2},
+                   {"excluded", f.excluded},
+                   {"at_edge", f.atEdge},
+                   {"reset", f.reset}});
+    j["time_offset"]["prior_sigma_ms"] = r.timeOffset->prior * 1e3;
+    j["time_offset"]["searches"] = s;
+  }
   j["attitude_updates"] = {{"used", r.counters.attitudesUsed}, {"rejected", r.counters.attitudesRejected}};
   j["identification"] = identifier() ? identifier()->toJson() : json(nullptr);
   return j;
