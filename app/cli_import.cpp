@@ -5,10 +5,12 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
+#include "cli_budget.h"
 #include "cli_options.h"
 #include "cli_scenario.h"
 #include "error.h"
@@ -71,7 +73,7 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   StarUpdateStats stars;
   live::PipelineOptions po;
   po.historyInterval = 0.0;
-  po.keepInnovations = false;
+  po.keepInnovations = true;  // the uncertainty budget's twin sees the session's own stars
   po.onInnovation = [&stars](const InnovationRow& ir) { stars.add(ir); };
   live::LivePipeline pipe(imp.header, po);
   stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
@@ -103,8 +105,15 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   addLinkVerdictInputs(vo, s["link"]);
   vo.planDuration = pipe.duration();
   vo.stopReason = pipe.session().stopped() ? pipe.session().stopReason() : std::string();
+  vo.alphaTolerance = pipe.scenario().alphaTolerance;
+  const BudgetInputs bi = receiverBudgetInputs(pipe);
+  const std::optional<UncertaintyBudget> budget = budgetFor(a, r, bi, quiet);
+  s["traceability"] = traceabilityJson(pipe.scenario(), s["link"], bi.catalogueStars);
+  vo.budget = budget ? &*budget : nullptr;
   const Verdict verdict = computeVerdict(r, vo);
   s["verdict"] = verdictJson(verdict);
+  s["result"] = resultJson(r, vo.alphaTolerance, vo.budget);
+  s["uncertainty_budget"] = budgetJson(budget);
   if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), s.dump(2) + "\n");
   if (!quiet) {
     std::printf("scenario %s, %.1f s of IMU data, %llu star frames, %llu stars used, %llu rejected",
@@ -133,7 +142,15 @@ int cmdCalibrate(const std::vector<std::string>& args) {
                   r.finalSigma[i] * k, std::string(stateUnit(i)).c_str());
     }
   }
+  if (!quiet) {
+    if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
+    const std::vector<std::string> banner = resultBannerLines(r, verdict, vo.alphaTolerance, vo.budget);
+    std::printf("result:\n");
+    for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
+  }
   std::printf("%s\n", verdictLine(verdict).c_str());
+  if (!quiet)
+    for (const std::string& l : resultBannerNotes(verdict)) std::printf("%s\n", l.c_str());
   if (pipe.session().stopped()) {
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", pipe.session().stopReason().c_str());
     return 4;

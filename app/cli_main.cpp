@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
+#include "cli_budget.h"
 #include "cli_commands.h"
 #include "cli_exit.h"
 #include "cli_import.h"
@@ -25,12 +26,14 @@
 #include "cli_progress.h"
 #include "cli_scenario.h"
 #include "cli_sky.h"
+#include "design.h"
 #include "error.h"
 #include "json_util.h"
 #include "live_pipeline.h"
 #include "montecarlo.h"
 #include "scenario.h"
 #include "session.h"
+#include "simulator.h"
 #include "units.h"
 #include "verdict.h"
 
@@ -83,15 +86,43 @@ int cmdRun(const std::vector<std::string>& args) {
   opt.onInnovation = [&](const InnovationRow& ir) { stars.add(ir); };
   opt.keepInnovations = false;
   const auto t0 = std::chrono::steady_clock::now();
-  const RunResult r = runSimulation(sc, sc.seed, opt);
+  // runSimulation's loop, keeping the run's engine for the next step of an INCONCLUSIVE verdict.
+  SimulationRun run(sc, sc.seed, opt);
+  {
+    const std::int64_t n = run.sampleCount();
+    const std::int64_t step = std::max<std::int64_t>(1, n / 100);
+    for (bool more = n > 0; more;) {
+      more = run.step(step);
+      prog(static_cast<double>(run.samplesDone()) / static_cast<double>(n));
+    }
+  }
+  const RunResult r = run.finish(false);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json summary = runSummaryJson(r);
   summary["wall_s"] = wall;
   vo.stars = stars;
   vo.alphaTolerance = sc.alphaTolerance;
+  const std::optional<UncertaintyBudget> budget = cli::budgetFor(a, r, BudgetInputs{}, a.has("--quiet"));
+  vo.budget = budget ? &*budget : nullptr;
   const Verdict verdict = computeVerdict(r, vo);
   summary["verdict"] = verdictJson(verdict);
-  summary["result"] = resultJson(r, sc.alphaTolerance);
+  summary["result"] = resultJson(r, sc.alphaTolerance, vo.budget);
+  summary["uncertainty_budget"] = cli::budgetJson(budget);
+  summary["traceability"] = traceabilityJson(r.scenario, nullptr, std::nullopt);
+  // The next step of an INCONCLUSIVE run: the rotation that now most reduces the worst sigma.
+  std::string nextStep;
+  if (verdict.status == Verdict::Status::Inconclusive) {
+    try {
+      const CalibrationEngine& e = run.engine();
+      const ManeuverSuggestion nb =
+          nextBestManeuver(run.simulator().scenario(), r.endTime, e.attitude(), e.covariance(), vo.target,
+                           defaultTable(TableKind::TwoAxis), &run.simulator().scenario().plan);
+      summary["next_best_maneuver"] = maneuverJson(nb);
+      nextStep = nb.text;
+    } catch (const std::exception& ex) {
+      nextStep = std::string("not computed (") + ex.what() + ")";
+    }
+  }
   if (a.has("--out")) {
     const std::filesystem::path dir = a.get("--out");
     std::error_code ec;
@@ -123,10 +154,12 @@ int cmdRun(const std::vector<std::string>& args) {
                 (r.lsq->alpha.z() - r.finalTruth[kAlpha + 2]) / units::kArcsec);
   }
   // The result banner (the window's and the report's), then the full verdict line.
-  const std::vector<std::string> banner = resultBannerLines(r, verdict, sc.alphaTolerance);
+  const std::vector<std::string> banner = resultBannerLines(r, verdict, sc.alphaTolerance, vo.budget);
+  if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
   std::printf("result:\n");
   for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
   std::printf("%s\n", verdictLine(verdict).c_str());
+  for (const std::string& l : resultBannerNotes(verdict, nextStep)) std::printf("%s\n", l.c_str());
   return verdict.status == Verdict::Status::Fail ? cli::kExitVerdictFail : cli::kExitOk;
 }
 

@@ -24,6 +24,14 @@ inline OptionSpec targetOption() {
                  "the scenario's verdict.sigma_targets");
 }
 inline OptionSpec quietOption() { return flagOpt("--quiet", "no progress line"); }
+/// The uncertainty budget of a calibration (core/uncertainty_budget.h; docs/algorithm.md).
+inline OptionSpecs budgetOptionSpecs() {
+  return OptionSpecs{flagOpt("--no-budget",
+                             "skip the uncertainty budget (its twin runs and Monte Carlo check); the tolerance is "
+                             "then judged on the filter's 2 sigma"),
+                     intOpt("--budget-runs", "N", 0, 100000, "50",
+                            "Monte Carlo runs of the budget's check of the filter's sigma; 0 = no check")};
+}
 
 inline CommandSpec scenarioCommand() {
   return {
@@ -38,11 +46,13 @@ inline CommandSpec scenarioCommand() {
 inline CommandSpec runCommand() {
   return {"run", "one simulated calibration, with its verdict",
           "usage: starcal-cli run (--preset NAME | --scenario FILE) [options]",
-          scenarioOptionSpecs() + OptionSpecs{textOpt("--out", "DIR", "write DIR/timeseries.csv and DIR/summary.json"),
-                                              textOpt("--json", "FILE", "write the run summary JSON"),
-                                              realOpt("--decimate", "S", "s", 0, kInfinity, "1", "time series interval",
-                                                      "a positive interval in s"),
-                                              targetOption(), quietOption()}};
+          scenarioOptionSpecs() +
+              OptionSpecs{textOpt("--out", "DIR", "write DIR/timeseries.csv and DIR/summary.json"),
+                          textOpt("--json", "FILE", "write the run summary JSON"),
+                          realOpt("--decimate", "S", "s", 0, kInfinity, "1", "time series interval",
+                                  "a positive interval in s"),
+                          targetOption(), quietOption()} +
+              budgetOptionSpecs()};
 }
 
 inline CommandSpec monteCarloCommand() {
@@ -115,12 +125,14 @@ inline CommandSpec liveCommand() {
                                   "-10000 to 10000 ppm"),
                           targetOption(), quietOption(),
                           flagOpt("--no-star-time-mapping",
-                                  "take star and IMU times as one clock (live_options.map_star_times false)")}};
+                                  "take star and IMU times as one clock (live_options.map_star_times false)")} +
+              budgetOptionSpecs()};
 }
 
 inline CommandSpec replayCommand() {
   return {"replay", "replay a recording through the same pipeline", "usage: starcal-cli replay FILE [options]",
-          OptionSpecs{textOpt("--json", "FILE", "write the session summary JSON"), targetOption(), quietOption()}};
+          OptionSpecs{textOpt("--json", "FILE", "write the session summary JSON"), targetOption(), quietOption()} +
+              budgetOptionSpecs()};
 }
 
 /// import and calibrate: device logs (docs/formats.md "Device logs").
@@ -147,7 +159,7 @@ inline CommandSpec importCommand() {
 inline CommandSpec calibrateCommand() {
   return {"calibrate", "calibrate from device logs directly",
           "usage: starcal-cli calibrate --imu F --stars F (--scenario F | --preset NAME) [options]",
-          logOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "also write the recording")}};
+          logOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "also write the recording")} + budgetOptionSpecs()};
 }
 
 inline CommandSpec presetsCommand() {

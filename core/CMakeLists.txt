@@ -17,6 +17,7 @@ add_library(starcal_core STATIC
   simulator.cpp simulator.h
   states.cpp states.h
   tracker_updates.cpp tracker_updates.h
+  uncertainty_budget.cpp uncertainty_budget.h
   units.h
   verdict.cpp verdict.h
 )

@@ -340,6 +340,73 @@ Schema declare() {
        })
       .testValue(json{{"alpha_z", 3.0}, {"eps_x", 0.01}})
       .testBad({json{{"alpha_z", -1.0}}, json{{"alpha_q", 1.0}}, json{{"alpha_z", "x"}}, 5});
+  d.enumeration<DecisionRule>(
+       "verdict.decision_rule", SC_REF(DecisionRule, decisionRule),
+       {{DecisionRule::SimpleAcceptance, "simple_acceptance"}, {DecisionRule::GuardBand, "guard_band"}},
+       "how the tolerance is decided on the budget's U (ILAC-G8)")
+      .writtenIf([](const Scenario& s) { return s.decisionRule != DecisionRule::SimpleAcceptance; });
+  d.number("verdict.guard_band_arcsec", SC_REF(double, guardBand), arcsec, openHi(0, 3600),
+           "guard band: with guard_band, U must be at most the tolerance minus this")
+      .why("a guard band in [0, 3600) arcsec, below the tolerance")
+      .also([](const Scenario& s) {
+        return s.decisionRule == DecisionRule::GuardBand && !(s.guardBand < s.alphaTolerance)
+                   ? "expected a guard band below verdict.alpha_tolerance_arcsec"
+                   : "";
+      })
+      .writtenIf([](const Scenario& s) { return s.guardBand != 0.0; })
+      .testValue(5.0);
+  // What was calibrated, as the certificate names it.
+  const auto item = [&d](const char* key, CalibrationItem Scenario::*m, const char* what) {
+    const std::string k(key);
+    d.string(
+         k + ".model", [m](Scenario& s) -> std::string& { return (s.*m).model; }, std::string("model of the ") + what)
+        .writtenIf([m](const Scenario& s) { return !(s.*m).model.empty(); });
+    d.string(
+         k + ".serial", [m](Scenario& s) -> std::string& { return (s.*m).serial; },
+         std::string("serial number of the ") + what)
+        .writtenIf([m](const Scenario& s) { return !(s.*m).serial.empty(); });
+  };
+  item("items.imu", &Scenario::imuItem, "IMU");
+  item("items.star_sensor", &Scenario::starSensorItem, "star sensor");
+  item("items.table", &Scenario::tableItem, "turntable");
+  // The uncertainty budget's inputs (core/uncertainty_budget.h).
+  const InputUncertainties u0;
+  d.optNumber("uncertainty.catalog_position_arcsec", SC_REF(std::optional<double>, uncertainty.catalogPosition), arcsec,
+              closed(0, 3600),
+              "catalogue position of each star, 1-sigma per axis; unset = 0 for synthetic stars, 0.4 for a catalogue")
+      .why("a 1-sigma in [0, 3600] arcsec");
+  d.number("uncertainty.time_offset_ms", SC_REF(double, uncertainty.timeOffset), Unit{"ms", 1e-3, 1.0, 1e3},
+           closed(0, 10000), "star minus IMU time, 1-sigma, when the time-offset state is off")
+      .why("a 1-sigma in [0, 10000] ms")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.timeOffset != u0.timeOffset; });
+  d.number("uncertainty.time_reference_ms", SC_REF(double, uncertainty.timeReference), Unit{"ms", 1e-3, 1.0, 1e3},
+           closed(0, 10000), "the time reference of the time tags, 1-sigma")
+      .why("a 1-sigma in [0, 10000] ms")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.timeReference != u0.timeReference; });
+  d.number("uncertainty.refraction_fraction", SC_REF(double, uncertainty.refraction), none, closed(0, 1),
+           "relative 1-sigma of the refraction the model applies")
+      .why("a fraction 0 to 1")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.refraction != u0.refraction; });
+  d.number("uncertainty.sensor_scale_ppm", SC_REF(double, uncertainty.sensorScale), Unit{"ppm", 1e-6, 1.0, 1e6},
+           closed(0, 1e5), "star sensor plate scale (focal length), relative 1-sigma")
+      .why("a 1-sigma in [0, 1e5] ppm")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.sensorScale != u0.sensorScale; });
+  d.number("uncertainty.latitude_arcsec", SC_REF(double, uncertainty.latitude), arcsec, closed(0, 3600),
+           "site latitude with the deflection of the vertical, 1-sigma")
+      .why("a 1-sigma in [0, 3600] arcsec")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.latitude != u0.latitude; });
+  d.number("uncertainty.longitude_arcsec", SC_REF(double, uncertainty.longitude), arcsec, closed(0, 3600),
+           "site longitude with the deflection of the vertical, 1-sigma")
+      .why("a 1-sigma in [0, 3600] arcsec")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.longitude != u0.longitude; });
+  d.number("uncertainty.height_m", SC_REF(double, uncertainty.height), Unit{"m"}, closed(0, 10000),
+           "site height, 1-sigma")
+      .why("a 1-sigma in [0, 10000] m")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.height != u0.height; });
+  d.number("uncertainty.gravity_ug", SC_REF(double, uncertainty.gravity), Unit{"ug", kMicroG}, closed(0, 1e5),
+           "local gravity against the normal gravity the filter uses, 1-sigma")
+      .why("a 1-sigma in [0, 1e5] ug")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.gravity != u0.gravity; });
   return d;
 }
 #undef SC_REF

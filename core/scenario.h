@@ -110,6 +110,37 @@ enum class StarVectors {
   Geometric,    ///< "geometric": aberration and refraction removed
 };
 
+/// An item calibrated (scenario "items", docs/formats.md): its model and serial number as the
+/// certificate names it; "" = not stated (a live device's DEVICE_INFO may name it instead).
+struct CalibrationItem {
+  std::string model;
+  std::string serial;
+};
+
+/// How the statement on the tolerance is decided (ILAC-G8:09/2019; docs/verdict.md): JSON
+/// verdict.decision_rule.
+enum class DecisionRule {
+  SimpleAcceptance,  ///< "simple_acceptance": met when U <= the tolerance (shared risk)
+  GuardBand,         ///< "guard_band": met when U <= the tolerance minus verdict.guard_band_arcsec
+};
+
+/// Standard uncertainties of the inputs the filter takes as exact (scenario "uncertainty"; the
+/// uncertainty budget, core/uncertainty_budget.h). SI.
+struct InputUncertainties {
+  /// rad per axis, each star's catalogue position; unset: 0 for synthetic stars (their directions
+  /// are exact), kCatalogPositionArcsec for catalogue stars.
+  std::optional<double> catalogPosition;
+  static constexpr double kCatalogPositionArcsec = 0.4;  ///< the bundled BSC5: RA to 0.1 s, Dec to 1"
+  double timeOffset = 1e-3;                 ///< s: star time minus IMU time, when the time-offset state is off
+  double timeReference = 1e-4;              ///< s: the time tags' reference itself (PPS, the tracker's clock)
+  double refraction = 0.02;                 ///< relative error of the refraction the model applies
+  double sensorScale = 20e-6;               ///< relative error of the star sensor's plate scale (focal length)
+  double latitude = 1.0 * units::kArcsec;   ///< rad: the site's, with the deflection of the vertical
+  double longitude = 1.0 * units::kArcsec;  ///< rad
+  double height = 1.0;                      ///< m
+  double gravity = 20.0 * units::kMicroG;   ///< m/s^2: local gravity against the normal gravity used
+};
+
 struct Scenario {
   std::string name = "custom";
   std::string description;
@@ -137,6 +168,14 @@ struct Scenario {
   /// 1-sigma per state (reporting units in JSON, SI here; 0 = no target). The observability
   /// analysis checks the plan against them (plan_too_short) and the verdict (target_not_reached).
   StateVec sigmaTarget = StateVec::Zero();
+  /// JSON "verdict": {"decision_rule": ..., "guard_band_arcsec": ...}: how the tolerance is
+  /// decided on the budget's U (docs/verdict.md); the guard band in rad.
+  DecisionRule decisionRule = DecisionRule::SimpleAcceptance;
+  double guardBand = 0.0;
+  /// JSON "items": {"imu": {"model", "serial"}, "star_sensor": {...}, "table": {...}}.
+  CalibrationItem imuItem, starSensorItem, tableItem;
+  /// JSON "uncertainty": the inputs' standard uncertainties for the budget.
+  InputUncertainties uncertainty;
 
   void validate() const;  ///< throws InputError naming the field
   /// The declaration of every key (core/options.h): key, unit, range, default, description;

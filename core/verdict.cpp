@@ -10,6 +10,7 @@
 
 #include "error.h"
 #include "live/guidance.h"
+#include "uncertainty_budget.h"
 #include "units.h"
 
 namespace starcal {
@@ -376,7 +377,7 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     }
     if (!weakAlpha.empty())
       add("not_observable", S::Inconclusive,
-          "the installation error is not determined: sigma shrank only " + detailAlpha +
+          "sigma shrank only " + detailAlpha +
               fmt(" from its initial value (at least %.3g-fold expected; the plan or the star data did not make these "
                   "states observable)",
                   th.alphaObservabilityFactor),
@@ -392,26 +393,62 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
           {}, Args{fmt("%.3g", th.alphaObservabilityFactor), fmt("%.3g", th.observabilityFactor)});
   }
 
-  // The operator's tolerance on alpha: U = k sigma on every axis.
+  // The operator's tolerance on alpha: U = k sigma on every axis, or the budget's U with its
+  // decision rule.
+  const UncertaintyBudget* budget = opt.budget && opt.budget->computed ? opt.budget : nullptr;
+  if (opt.budget && !opt.budget->computed)
+    add("budget_not_computed", S::Warning,
+        "the uncertainty budget could not be computed (" + opt.budget->error +
+            "): U is the filter's 2 sigma alone, without the inputs it takes as exact",
+        {}, Args{opt.budget->error});
   if (opt.alphaTolerance > 0) {
     std::vector<std::string> over;
     std::string detail;
+    const double accept =
+        budget ? std::min(opt.alphaTolerance, budget->acceptance) : opt.alphaTolerance;  // the largest U accepted
     for (int i = kAlpha; i < kAlpha + 3; ++i) {
-      const double U = kCoverageFactor * r.finalSigma[i];
-      if (U <= opt.alphaTolerance) continue;
+      const double U = budget ? budget->expanded[i] : kCoverageFactor * r.finalSigma[i];
+      if (U <= accept) continue;
       over.emplace_back(kStateNames[i]);
       detail +=
           fmt("%s%s U = %.4g\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), U / units::kArcsec);
     }
+    // With a budget: which U and which rule ("" without one).
+    std::string how;
+    if (budget)
+      how = budget->rule == DecisionRule::GuardBand ? fmt(", uncertainty budget, guard band %.4g\": U <= %.4g\"",
+                                                          budget->guardBand / units::kArcsec, accept / units::kArcsec)
+                                                    : std::string(", uncertainty budget, simple acceptance");
+    const std::string tol = fmt("%.4g", opt.alphaTolerance / units::kArcsec);
+    // args: the tolerance, [the axes over it,] the guard band and the largest U accepted (arcsec),
+    // then the rule ("" without a budget, "simple_acceptance", "guard_band").
+    const std::string rule = !budget                                   ? ""
+                             : budget->rule == DecisionRule::GuardBand ? "guard_band"
+                                                                       : "simple_acceptance";
+    const std::string gb = budget ? fmt("%.4g", budget->guardBand / units::kArcsec) : std::string();
+    const std::string ac = fmt("%.4g", accept / units::kArcsec);
     if (!over.empty())
       add("tolerance_not_met", S::Inconclusive,
-          "alpha has not converged to the tolerance U <= " +
-              fmt("%.4g\" (k = 2): ", opt.alphaTolerance / units::kArcsec) + detail,
-          over, Args{fmt("%.4g", opt.alphaTolerance / units::kArcsec), detail});
+          "alpha has not converged to the tolerance U <= " + tol + "\" (k = 2" + how + "): " + detail, over,
+          Args{tol, detail, gb, ac, rule});
     else
-      add("tolerance_met", S::Info,
-          fmt("every alpha axis converged to U <= %.4g\" (k = 2)", opt.alphaTolerance / units::kArcsec), {},
-          Args{fmt("%.4g", opt.alphaTolerance / units::kArcsec)});
+      add("tolerance_met", S::Info, "every alpha axis converged to U <= " + tol + "\" (k = 2" + how + ")", {},
+          Args{tol, gb, ac, rule});
+  }
+  if (budget && budget->monteCarloRuns > 0) {
+    std::vector<std::string> low;
+    std::string detail;
+    for (int i = kEps; i < kNumStates; ++i) {
+      if (budget->neesConsistent[i]) continue;
+      low.emplace_back(kStateNames[i]);
+      detail += fmt("%s%s %.3g", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), budget->nees[i]);
+    }
+    if (!low.empty())
+      add("filter_sigma_too_small", S::Warning,
+          fmt("the Monte Carlo check of this plan (%d runs) found the filter's sigma too small: NEES ",
+              budget->monteCarloRuns) +
+              detail + fmt(" above %.3g (95 %% band); the budget scales those sigmas by sqrt(NEES)", budget->neesHigh),
+          low, Args{fmt("%d", budget->monteCarloRuns), detail, fmt("%.3g", budget->neesHigh)});
   }
 
   // Clock fits of a live link.
@@ -533,19 +570,51 @@ std::string roundedToUncertainty(double v, double U) {
   return s;
 }
 
-nlohmann::json resultJson(const RunResult& r, double alphaTolerance) {
-  nlohmann::json a = nlohmann::json::array(), u = nlohmann::json::array();
+double expandedUncertainty(const RunResult& r, int i, const UncertaintyBudget* budget) {
+  return budget && budget->computed ? budget->expanded[i] : kCoverageFactor * r.finalSigma[i];
+}
+
+namespace {
+/// The largest U the tolerance accepts: the tolerance, less the budget's guard band.
+double acceptedU(double alphaTolerance, const UncertaintyBudget* budget) {
+  return budget && budget->computed ? std::min(alphaTolerance, budget->acceptance) : alphaTolerance;
+}
+}  // namespace
+
+nlohmann::json resultJson(const RunResult& r, double alphaTolerance, const UncertaintyBudget* budget) {
+  nlohmann::json a = nlohmann::json::array(), u = nlohmann::json::array(), uf = nlohmann::json::array();
   bool converged = true;
+  const double accept = acceptedU(alphaTolerance, budget);
   for (int i = kAlpha; i < kAlpha + 3; ++i) {
     a.push_back(r.finalEst[i] / units::kArcsec);
-    u.push_back(kCoverageFactor * r.finalSigma[i] / units::kArcsec);
-    converged = converged && kCoverageFactor * r.finalSigma[i] <= alphaTolerance;
+    const double U = expandedUncertainty(r, i, budget);
+    u.push_back(U / units::kArcsec);
+    uf.push_back(kCoverageFactor * r.finalSigma[i] / units::kArcsec);
+    converged = converged && U <= accept;
   }
   return {{"alpha_arcsec", a},
           {"u_arcsec", u},
+          {"u_filter_arcsec", uf},
+          {"u_from", budget && budget->computed ? "uncertainty_budget" : "filter"},
           {"coverage_factor", kCoverageFactor},
           {"alpha_tolerance_arcsec", alphaTolerance / units::kArcsec},
           {"converged", converged}};
+}
+
+std::vector<std::string> resultBannerNotes(const Verdict& v, const std::string& nextStep) {
+  std::vector<std::string> out;
+  if (v.status == Verdict::Status::Pass) {
+    for (const VerdictReason& r : v.reasons)
+      if (r.code == "weakly_observable" && r.args.size() >= 2) {
+        std::string names;
+        for (const std::string& st : r.states) names += (names.empty() ? "" : ", ") + st;
+        out.push_back("not calibrated by this run: " + names + ": sigma shrank less than " + r.args[0] + "-fold (" +
+                      r.args[1] + ")");
+      }
+  } else if (v.status == Verdict::Status::Inconclusive && !nextStep.empty()) {
+    out.push_back("next step: " + nextStep);
+  }
+  return out;
 }
 
 const VerdictReason* firstVerdictReason(const Verdict& v) {
@@ -554,20 +623,25 @@ const VerdictReason* firstVerdictReason(const Verdict& v) {
   return v.reasons.empty() ? nullptr : &v.reasons.front();
 }
 
-std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance) {
+std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance,
+                                           const UncertaintyBudget* budget) {
   std::vector<std::string> out;
   std::string over;
+  const double accept = acceptedU(alphaTolerance, budget);
   for (int i = kAlpha; i < kAlpha + 3; ++i) {
-    const double est = r.finalEst[i] / units::kArcsec, U = kCoverageFactor * r.finalSigma[i] / units::kArcsec;
+    const double est = r.finalEst[i] / units::kArcsec, U = expandedUncertainty(r, i, budget) / units::kArcsec;
     const std::string name(kStateNames[i]);
     out.push_back(name + " = " + roundedToUncertainty(est, U) + "\" = " + roundedToUncertainty(est / 60.0, U / 60.0) +
                   "' +- " + fmt("%.*f", uncertaintyDecimals(U), U) + "\" (U, k = 2)");
-    if (alphaTolerance > 0 && !(U * units::kArcsec <= alphaTolerance))
+    if (alphaTolerance > 0 && !(U * units::kArcsec <= accept))
       over += (over.empty() ? "" : ", ") + name + " U = " + fmt("%.*f", uncertaintyDecimals(U), U) + "\"";
   }
   if (alphaTolerance > 0)
-    out.push_back(fmt("tolerance U <= %g\" (k = 2): ", alphaTolerance / units::kArcsec) +
-                  (over.empty() ? std::string("met") : "not met: " + over));
+    out.push_back(fmt("tolerance U <= %g\" (k = 2", alphaTolerance / units::kArcsec) +
+                  (accept < alphaTolerance ? fmt(", guard band %g\": U <= %g\"",
+                                                 (alphaTolerance - accept) / units::kArcsec, accept / units::kArcsec)
+                                           : std::string()) +
+                  "): " + (over.empty() ? std::string("met") : "not met: " + over));
   std::string line = std::string("verdict: ") + verdictStatusName(v.status);
   if (const VerdictReason* first = firstVerdictReason(v)) line += " - " + first->code + ": " + first->message;
   out.push_back(line);

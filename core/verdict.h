@@ -19,6 +19,8 @@
 
 namespace starcal {
 
+struct UncertaintyBudget;
+
 struct VerdictReason {
   enum class Severity { Info, Warning, Fail, Inconclusive };
   std::string code;  ///< e.g. "nis_too_large"
@@ -161,6 +163,12 @@ struct VerdictOptions {
   /// uncertainty U = 2 sigma (k = 2) must be at most this, else INCONCLUSIVE (tolerance_not_met).
   /// 0 = not judged.
   double alphaTolerance = 0.0;
+  /// The run's uncertainty budget (core/uncertainty_budget.h), or null. When it was computed, the
+  /// tolerance is judged on its U (every term, k = 2) with its decision rule instead of the
+  /// filter's 2 sigma (tolerance_met / tolerance_not_met say so), and a Monte Carlo check that
+  /// found the filter's sigma too small is a warning (filter_sigma_too_small); when it could not
+  /// be computed, a warning says why (budget_not_computed). Not owned; must outlive the call.
+  const UncertaintyBudget* budget = nullptr;
   VerdictThresholds thresholds;
 };
 
@@ -192,13 +200,25 @@ std::string roundedToUncertainty(double v, double U);
 ///   alpha_x = -26.4" = -0.440' +- 3.1" (U, k = 2)        (one line per axis)
 ///   tolerance U <= 10" (k = 2): met | not met: alpha_z U = 194"
 ///   verdict: PASS - weakly_observable: <first reason's message>
-/// With truth unknown (replay, live) nothing changes: the banner never shows the truth.
-std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance);
+/// With truth unknown (replay, live) nothing changes: the banner never shows the truth. With a
+/// computed uncertainty budget, U is the budget's (every term, k = 2) and the tolerance line
+/// applies its decision rule (a guard band is named); otherwise U = 2 sigma of the filter.
+std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance,
+                                           const UncertaintyBudget* budget = nullptr);
 /// The banner's numbers for the summary JSON: {"alpha_arcsec": [x, y, z], "u_arcsec": [...],
-/// "coverage_factor": 2, "alpha_tolerance_arcsec": T, "converged": bool}.
-nlohmann::json resultJson(const RunResult& r, double alphaTolerance);
+/// "u_filter_arcsec": [...], "u_from": "uncertainty_budget" | "filter", "coverage_factor": 2,
+/// "alpha_tolerance_arcsec": T, "converged": bool}.
+nlohmann::json resultJson(const RunResult& r, double alphaTolerance, const UncertaintyBudget* budget = nullptr);
+/// U (k = 2) of state i as the banner states it: the budget's when computed, else 2 sigma.
+double expandedUncertainty(const RunResult& r, int i, const UncertaintyBudget* budget = nullptr);
 /// The reason the banner shows: the first one that is not Info, else the first one (null if none).
 const VerdictReason* firstVerdictReason(const Verdict& v);
+/// What the banner adds under its verdict line (the window and the certificate list every reason
+/// besides; the CLI prints verdictLine):
+///   on PASS: "not calibrated by this run: eps_x 1.44-fold, ... (sigma shrank less than 2-fold)"
+///     when the weakly_observable reason names states;
+///   on INCONCLUSIVE: "next step: <nextStep>" when nextStep is not empty.
+std::vector<std::string> resultBannerNotes(const Verdict& v, const std::string& nextStep = std::string());
 
 /// Per-state sigma targets "NAME=VALUE[,NAME=VALUE...]" in reporting units (stateUnit), e.g.
 /// "alpha_z=0.5,eps_x=0.01"; returns SI, 0 where not given. InputError for a bad spec.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <QCoreApplication>
 
@@ -29,6 +30,7 @@
 #include "simulator.h"
 #include "star_reference.h"
 #include "transports.h"
+#include "uncertainty_budget.h"
 #include "verdict.h"
 
 namespace starcal::cli {
@@ -74,7 +76,15 @@ struct VerdictContext {
   StarUpdateStats stars;
   StateVec target = StateVec::Zero();
   std::string stopReason;
+  /// The uncertainty budget's Monte Carlo runs; unset: no budget (--no-budget).
+  std::optional<int> budgetRuns;
 };
+
+/// --no-budget / --budget-runs into vc.
+void budgetArgs(const Args& a, VerdictContext& vc) {
+  if (!a.has("--no-budget"))
+    vc.budgetRuns = static_cast<int>(a.integer("--budget-runs", BudgetOptions{}.monteCarloRuns));
+}
 
 int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& jsonPath, const json& extra, bool quiet,
                     VerdictContext& vc) {
@@ -92,9 +102,22 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   vo.planDuration = p.duration();
   vo.stopReason = p.session().stopped() ? p.session().stopReason() : vc.stopReason;
   vo.alphaTolerance = p.scenario().alphaTolerance;
+  std::optional<UncertaintyBudget> budget;
+  const BudgetInputs bi = receiverBudgetInputs(p);
+  if (vc.budgetRuns) {
+    if (!quiet)
+      std::fprintf(stderr, "uncertainty budget: twin runs of the plan and %d Monte Carlo runs...\n", *vc.budgetRuns);
+    BudgetOptions bo;
+    bo.monteCarloRuns = *vc.budgetRuns;
+    budget = computeUncertaintyBudget(r, bi, bo);
+  }
+  s["traceability"] = traceabilityJson(p.scenario(), s["link"], bi.catalogueStars);
+  vo.budget = budget ? &*budget : nullptr;
   const Verdict verdict = computeVerdict(r, vo);
   s["verdict"] = verdictJson(verdict);
-  s["result"] = resultJson(r, vo.alphaTolerance);
+  s["result"] = resultJson(r, vo.alphaTolerance, vo.budget);
+  s["uncertainty_budget"] =
+      budget ? uncertaintyBudgetJson(*budget) : json{{"computed", false}, {"error", "skipped (--no-budget)"}};
   // The rotation that would now most reduce the worst sigma against its target (core/design.h),
   // from the session's final covariance, on the default two-axis table.
   std::string nextBest;
@@ -139,12 +162,16 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
         static_cast<unsigned long long>(c.time_base_splits));
   }
   if (!quiet) {
-    const std::vector<std::string> banner = resultBannerLines(r, verdict, vo.alphaTolerance);
+    if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
+    const std::vector<std::string> banner = resultBannerLines(r, verdict, vo.alphaTolerance, vo.budget);
     std::printf("result:\n");
     for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
   }
   if (!quiet && !nextBest.empty()) std::printf("%s\n", nextBest.c_str());
   std::printf("%s\n", verdictLine(verdict).c_str());
+  // What a PASS did not calibrate (the next step of an INCONCLUSIVE one is the line above).
+  if (!quiet)
+    for (const std::string& l : resultBannerNotes(verdict)) std::printf("%s\n", l.c_str());
   if (p.session().stopped()) {
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", p.session().stopReason().c_str());
     return kExitStopped;
@@ -173,10 +200,11 @@ int runLiveCommand(const std::vector<std::string>& args) {
   const bool quiet = a.has("--quiet");
   VerdictContext vc;
   vc.target = sigmaTargetsArg(a);
+  budgetArgs(a, vc);
 
   live::PipelineOptions po;
-  po.historyInterval = 0.0;  // the command line keeps no history
-  po.keepInnovations = false;
+  po.historyInterval = 0.0;   // the command line keeps no history
+  po.keepInnovations = true;  // the uncertainty budget's twin sees the session's own stars
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   // From the header: the replay builds exactly this.
   LivePipeline pipe(LivePipeline::header(sc, lo, url.toString()), po);
@@ -219,10 +247,11 @@ int runReplayCommand(const std::vector<std::string>& args) {
   if (a.positional().size() != 1) throw UsageError("replay: expected one recording FILE");
   VerdictContext vc;
   vc.target = sigmaTargetsArg(a);
+  budgetArgs(a, vc);
   live::RecordingReader rd(a.positional()[0]);
   live::PipelineOptions po;
   po.historyInterval = 0.0;
-  po.keepInnovations = false;
+  po.keepInnovations = true;  // the uncertainty budget's twin sees the session's own stars
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   LivePipeline pipe(rd.header(), po);
   vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);

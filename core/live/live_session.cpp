@@ -259,6 +259,15 @@ void LiveSession::onFrame(lk::Frame& f) {
     case lk::MsgType::DeviceStatus: {
       ++c_.status_frames;
       const auto& st = std::get<lk::DeviceStatus>(f.message);
+      Device& d = devices_[h.source_id];
+      d.source = h.source_id;
+      const double tc = st.temperature_degC;
+      if (std::isfinite(tc) && tc > -273.15 && tc < 1000.0) {
+        d.temperatureMin = d.temperatures ? std::min(d.temperatureMin, tc) : tc;
+        d.temperatureMax = d.temperatures ? std::max(d.temperatureMax, tc) : tc;
+        d.temperatureSum += tc;
+        ++d.temperatures;
+      }
       if (st.health != 0) {
         char buf[96];
         std::snprintf(buf, sizeof buf, "device health bits 0x%08x, error code %u", st.health, st.error_code);
@@ -269,6 +278,13 @@ void LiveSession::onFrame(lk::Frame& f) {
     case lk::MsgType::DeviceInfo: {
       ++c_.info_frames;
       const auto& di = std::get<lk::DeviceInfo>(f.message);
+      Device& d = devices_[h.source_id];
+      d.source = h.source_id;
+      d.kind = di.kind;
+      d.serial = di.serial_number;
+      d.name = di.name;
+      d.firmware = di.firmware_version;
+      d.info = true;
       if (di.name != deviceName_ || di.firmware_version != deviceFw_) {
         deviceName_ = di.name;
         deviceFw_ = di.firmware_version;
@@ -419,6 +435,22 @@ json LiveSession::linkJson() const {
   json j = linkCountersJson(dec_.counters(), health_, c_, queue_.waiting());
   j["time_sync"] = timeSyncJson();
   j["device"] = {{"name", deviceName_}, {"firmware", deviceFw_}, {"simulated", simulated_}};
+  json devs = json::array();
+  for (const auto& [id, d] : devices_) {
+    static const char* const kKinds[] = {"unknown", "imu", "star_sensor", "combined", "simulator"};
+    json e = {{"source", id},
+              {"kind", d.kind < 5 ? kKinds[d.kind] : "unknown"},
+              {"serial", d.info ? json(d.serial) : json(nullptr)},
+              {"name", d.info ? json(d.name) : json(nullptr)},
+              {"firmware", d.info ? json(d.firmware) : json(nullptr)}};
+    e["temperature_c"] = d.temperatures ? json{{"min", d.temperatureMin},
+                                               {"max", d.temperatureMax},
+                                               {"mean", d.temperatureSum / static_cast<double>(d.temperatures)},
+                                               {"reports", d.temperatures}}
+                                        : json(nullptr);
+    devs.push_back(e);
+  }
+  j["devices"] = devs;
   j["stopped"] = seq_.stopped() ? json(seq_.stopReason()) : json(nullptr);
   return j;
 }

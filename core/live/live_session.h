@@ -85,7 +85,22 @@ class LiveSession : public DataSource {
   const std::string& deviceName() const { return deviceName_; }
   const std::string& deviceFirmware() const { return deviceFw_; }
   bool simulated() const { return simulated_; }
-  /// {"decoder": {...}, "streams": [...], "session": {...}, "time_sync": {...}, "stopped": reason|null}
+  /// A device as its DEVICE_INFO names it (the last one of its source), with the temperatures
+  /// its DEVICE_STATUS frames reported (NaN = unknown left out).
+  struct Device {
+    std::uint8_t source = 0;
+    std::uint8_t kind = 0;  ///< link::device_kind
+    std::uint32_t serial = 0;
+    std::string name, firmware;  ///< printable (screen())
+    bool info = false;           ///< a DEVICE_INFO came (else only status)
+    std::uint64_t temperatures = 0;
+    double temperatureMin = 0.0, temperatureMax = 0.0, temperatureSum = 0.0;  ///< degC
+  };
+  /// Every source that sent DEVICE_INFO or DEVICE_STATUS, by source id.
+  const std::map<std::uint8_t, Device>& devices() const { return devices_; }
+  /// {"decoder": {...}, "streams": [...], "session": {...}, "time_sync": {...}, "device": {...},
+  /// "devices": [{"source", "kind", "serial", "name", "firmware", "temperature_c": {"min", "max",
+  /// "mean", "reports"} | null}], "stopped": reason|null}
   nlohmann::json linkJson() const;
 
  private:
@@ -118,6 +133,7 @@ class LiveSession : public DataSource {
   bool noTaiWarned_ = false;
   bool finished_ = false, simulated_ = false;
   std::string deviceName_, deviceFw_;
+  std::map<std::uint8_t, Device> devices_;
 };
 
 }  // namespace starcal::live

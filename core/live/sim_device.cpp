@@ -413,10 +413,20 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
     if (s.t >= nextInfo_ - 0.5 * sim_.dt()) {
       nextInfo_ += 10.0;
       lk::DeviceInfo di;
-      di.kind = lk::device_kind::kSimulator;
-      di.name = "starcal-simdevice";
-      di.firmware_version = "scenario=" + sim_.scenario().name;
+      di.kind = opt_.identity.kind;
+      di.serial_number = opt_.identity.serial;
+      di.name = opt_.identity.name;
+      di.firmware_version =
+          opt_.identity.firmware.empty() ? "scenario=" + sim_.scenario().name : opt_.identity.firmware;
       sendFrame(out, s.t, di, tov(s.t));
+      if (opt_.starIdentity) {
+        lk::DeviceInfo ds;
+        ds.kind = opt_.starIdentity->kind;
+        ds.serial_number = opt_.starIdentity->serial;
+        ds.name = opt_.starIdentity->name;
+        ds.firmware_version = opt_.starIdentity->firmware;
+        sendFrame(out, s.t, ds, starTov(s.t), true);
+      }
     }
     lk::ImuSample w;
     w.tov_ns = tov(s.t);

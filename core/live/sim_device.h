@@ -86,8 +86,21 @@ enum class StarOutput {
   Attitude,  ///< STAR_ATTITUDE: the attitude solved from the frame's stars (Wahba), with its covariance
 };
 
+/// What a DEVICE_INFO frame says of a device.
+struct DeviceIdentity {
+  std::uint8_t kind = 4;  ///< link::device_kind (4 simulator)
+  std::uint32_t serial = 0;
+  std::string name = "starcal-simdevice";
+  std::string firmware;  ///< "" = "scenario=<name>"
+};
+
 struct SimDeviceOptions {
   int batch = 10;  ///< IMU samples per frame (1..50)
+  /// The DEVICE_INFO of the IMU's source (sourceId), every 10 s.
+  DeviceIdentity identity;
+  /// A second DEVICE_INFO for the star sensor, from starClock.starSourceId (also when the star
+  /// lists share the IMU's source: the tracker is then named by a source of its own).
+  std::optional<DeviceIdentity> starIdentity;
   std::uint8_t sourceId = 1;
   /// TIME_SYNC at every PPS edge (each whole TAI second; TAI = the scenario's UTC epoch in TAI
   /// + simulation time), one per source: the IMU source's device_ns is its simulation clock

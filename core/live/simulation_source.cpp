@@ -3,7 +3,8 @@
 
 namespace starcal::live {
 
-SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed) : sim_(sc, seed) {}
+SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed, std::unique_ptr<StarSource> source)
+    : sim_(sc, seed, std::move(source)) {}
 
 TruthEvent SimulationSource::truthNow() const {
   TruthEvent t;

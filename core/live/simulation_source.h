@@ -4,6 +4,7 @@
 /// A simulation as a DataSource: the same events runSimulation feeds the engine (IMU samples,
 /// star frames, velocity references), plus the truth at every star frame and at the end.
 #include <deque>
+#include <memory>
 #include <vector>
 
 #include "live_events.h"
@@ -13,7 +14,8 @@ namespace starcal::live {
 
 class SimulationSource : public DataSource {
  public:
-  SimulationSource(const Scenario& sc, std::uint64_t seed);
+  /// source: where the simulator's stars come from (null: the scenario's, makeStarSource).
+  SimulationSource(const Scenario& sc, std::uint64_t seed, std::unique_ptr<StarSource> source = nullptr);
   bool next(Event& out) override;
   bool ended() const override { return done_ && q_.empty(); }
   /// Every event of the next sample (the sample first, then its star frame, truth and velocity
