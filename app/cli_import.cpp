@@ -73,7 +73,8 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   StarUpdateStats stars;
   live::PipelineOptions po;
   po.historyInterval = 0.0;
-  po.keepInnovations = true;  // the uncertainty budget's twin sees the session's own stars
+  po.keepInnovations = true;   // the uncertainty budget's twin sees the session's own stars
+  po.maxHistoryRows = 200000;  // (innovation rows: up to an hour of 50 stars a second)
   po.onInnovation = [&stars](const InnovationRow& ir) { stars.add(ir); };
   live::LivePipeline pipe(imp.header, po);
   stars = StarUpdateStats(pipe.scenario().filter.gateChi2);

@@ -379,10 +379,11 @@ Schema declare() {
            closed(0, 10000), "star minus IMU time, 1-sigma, when the time-offset state is off")
       .why("a 1-sigma in [0, 10000] ms")
       .writtenIf([u0](const Scenario& s) { return s.uncertainty.timeOffset != u0.timeOffset; });
-  d.number("uncertainty.time_reference_ms", SC_REF(double, uncertainty.timeReference), Unit{"ms", 1e-3, 1.0, 1e3},
-           closed(0, 10000), "the time reference of the time tags, 1-sigma")
-      .why("a 1-sigma in [0, 10000] ms")
-      .writtenIf([u0](const Scenario& s) { return s.uncertainty.timeReference != u0.timeReference; });
+  d.optNumber("uncertainty.time_reference_ms", SC_REF(std::optional<double>, uncertainty.timeReference),
+              Unit{"ms", 1e-3, 1.0, 1e3}, closed(0, 1e6),
+              "absolute time of the data (UTC), 1-sigma; unset = TIME_SYNC's stated accuracy, 1000 without it, 1 for a "
+              "simulation")
+      .why("a 1-sigma in [0, 1e6] ms");
   d.number("uncertainty.refraction_fraction", SC_REF(double, uncertainty.refraction), none, closed(0, 1),
            "relative 1-sigma of the refraction the model applies")
       .why("a fraction 0 to 1")

@@ -131,8 +131,11 @@ struct InputUncertainties {
   /// are exact), kCatalogPositionArcsec for catalogue stars.
   std::optional<double> catalogPosition;
   static constexpr double kCatalogPositionArcsec = 0.4;  ///< the bundled BSC5: RA to 0.1 s, Dec to 1"
-  double timeOffset = 1e-3;                 ///< s: star time minus IMU time, when the time-offset state is off
-  double timeReference = 1e-4;              ///< s: the time tags' reference itself (PPS, the tracker's clock)
+  double timeOffset = 1e-3;  ///< s: star time minus IMU time, when the time-offset state is off
+  /// s: the absolute time of the data (their UTC against the sky); unset: the stated accuracy of
+  /// the link's TIME_SYNC sources (1 us when they state none), 1 s for a receiver without
+  /// TIME_SYNC (its time is the scenario's epoch_utc, set by hand), 1 ms for a simulation.
+  std::optional<double> timeReference;
   double refraction = 0.02;                 ///< relative error of the refraction the model applies
   double sensorScale = 20e-6;               ///< relative error of the star sensor's plate scale (focal length)
   double latitude = 1.0 * units::kArcsec;   ///< rad: the site's, with the deflection of the vertical

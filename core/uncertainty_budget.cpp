@@ -39,7 +39,20 @@ std::string fmt(const char* f, A... a) {
 }
 
 /// The inputs a twin can be given off.
-enum class Input { None, Latitude, Longitude, Height, Gravity, Refraction, Scale, Timing, Rounding, Catalogue };
+enum class Input {
+  None,
+  Latitude,
+  Longitude,
+  Height,
+  Gravity,
+  Refraction,
+  Scale,
+  Timing,    ///< star time minus IMU time, constant
+  Rounding,  ///< each frame's time rounded to the IMU sample: uniform over h per frame
+  Jitter,    ///< each frame's time off by N(0, h^2) (clock-fit residuals)
+  Clock,     ///< the absolute time of the data: the sky turned by the Earth rate times h
+  Catalogue
+};
 
 /// The stars of the run itself: at each twin frame, the stars the run updated with since the
 /// previous frame, where the run's sensor saw them (r_s), placed in the twin's sky from the twin's
@@ -112,8 +125,12 @@ struct Twin {
     fo.guidance = false;
     fo.alignFromData = fromData;
     live::EngineFeeder feeder(cfg, rx, 1, fo);
-    // The receiver's n frame: its references are the Earth-fixed directions in its own ENU.
-    const Mat3 R_site = dcmNE(site) * dcmNE(sim.scenario().site).transpose();
+    // The receiver's n frame: its references are the Earth-fixed directions in its own ENU. A
+    // clock off by h sees the sky the Earth has turned by w_ie h: the references of a site that
+    // far east.
+    Site turned = site;
+    if (in == Input::Clock) turned.lon += wgs84::kWie * h;
+    const Mat3 R_site = dcmNE(turned) * dcmNE(sim.scenario().site).transpose();
     const Mat3 C_s_m = installationDcm(sim.truth().installation).transpose();
     constexpr std::size_t kMax = 1000;
     std::vector<ImuSample> block(kMax);
@@ -139,17 +156,18 @@ struct Twin {
       for (live::Event& e : after) {
         if (auto* st = std::get_if<live::StarEvent>(&e)) {
           double hf = h;
-          if (in == Input::Rounding) {
-            // The frame's instant rounded to the nearest IMU sample: off by U(-h/2, h/2), its own
-            // draw per frame (h: the IMU period).
-            Rng g(Rng::deriveSeed(Rng::deriveSeed(seed, 2000 + draw),
+          if (in == Input::Rounding || in == Input::Jitter) {
+            // The frame's instant off by its own draw: rounded to the nearest IMU sample, U(-h/2,
+            // h/2) (h: the IMU period), or a clock fit's residual, N(0, h^2).
+            Rng g(Rng::deriveSeed(Rng::deriveSeed(seed, (in == Input::Rounding ? 2000 : 3000) + draw),
                                   static_cast<std::uint64_t>(std::llround(st->frame.t * 1e3))));
-            hf = h * (g.uniform() - 0.5);
+            hf = in == Input::Rounding ? h * (g.uniform() - 0.5) : h * g.normal();
           }
+          const bool timing = in == Input::Rounding || in == Input::Jitter;
           for (StarMeasurement& m : st->frame.stars) {
             m.sigmaX = sigmaX;
             m.sigmaY = sigmaY;
-            perturb(in == Input::Rounding ? Input::Timing : in, hf, draw, m, R_site, C_s_m, rate);
+            perturb(timing ? Input::Timing : in, hf, draw, m, R_site, C_s_m, rate);
           }
         } else if (auto* v = std::get_if<live::VelocityEvent>(&e)) {
           v->v_ref = Vec3::Zero();  // the static base, without the reference's noise
@@ -169,7 +187,8 @@ struct Twin {
                const Vec3& rate) const {
     switch (in) {
       case Input::Latitude:
-      case Input::Longitude: m.r_n = (R_site * m.r_n).normalized(); break;
+      case Input::Longitude:
+      case Input::Clock: m.r_n = (R_site * m.r_n).normalized(); break;
       case Input::Refraction: {
         // The model's refraction off by the fraction h: the reference is raised by h R(z) more
         // (R = A tan z + B tan^3 z, eraRefco's constants for the scenario's weather).
@@ -442,18 +461,49 @@ UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInput
       }
     }
     {
-      double v = u.timeReference * u.timeReference;
-      std::string src = fmt("scenario uncertainty.time_reference_ms %.3g ms", u.timeReference * 1e3);
+      // The absolute time of the data (their UTC against the sky): the stated one, else the
+      // accuracy TIME_SYNC states, else a receiver's hand-set epoch or a simulation's clock.
+      double acc = 0.0;
+      bool stated = false;
+      for (const BudgetInputs::Clock& c : in.clocks)
+        if (c.accuracy) {
+          acc = std::max(acc, *c.accuracy);
+          stated = true;
+        }
+      double uu = 0.0;
+      std::string src;
+      if (u.timeReference) {
+        uu = *u.timeReference;
+        src = "scenario uncertainty.time_reference_ms";
+      } else if (!in.clocks.empty()) {
+        uu = stated ? acc : 1e-6;
+        src = stated ? "the accuracy TIME_SYNC states" : "TIME_SYNC without a stated accuracy: 1 us assumed";
+      } else if (in.receiver) {
+        uu = 1.0;
+        src = "no TIME_SYNC: the scenario's epoch_utc, set by hand (1 s assumed)";
+      } else {
+        uu = 1e-3;
+        src = "a simulation: a rig's computer clock (1 ms assumed)";
+      }
+      BudgetTerm& t =
+          term("time_reference", "time reference (UTC of the data)", uu, fmt("%.3g ms", uu * 1e3), src, Input::Clock);
+      t.method = uu > 0 ? "central difference" : "not applicable";
+      t.note = "the sky turned by the Earth rate times the error (15\" per second)";
+    }
+    {
+      // The clock fits map each source's times onto TAI; their residuals are a time error of
+      // every frame of its own (a constant error is the time offset's or the reference's).
+      double v = 0.0;
+      std::string src;
       for (const BudgetInputs::Clock& c : in.clocks) {
-        v += c.residualRms * c.residualRms + (c.accuracy ? *c.accuracy * *c.accuracy : 0.0);
-        src += fmt("; clock fit of %s: rms %.3g us", c.source.c_str(), c.residualRms * 1e6);
-        if (c.accuracy) src += fmt(", stated accuracy %.3g us", *c.accuracy * 1e6);
+        v += c.residualRms * c.residualRms;
+        src += fmt("%sclock fit of %s: rms %.3g us", src.empty() ? "" : "; ", c.source.c_str(), c.residualRms * 1e6);
         if (!c.reference.empty()) src += " (" + c.reference + ")";
       }
       const double uu = std::sqrt(v);
-      BudgetTerm& t =
-          term("time_reference", "time reference of the time tags", uu, fmt("%.3g ms", uu * 1e3), src, Input::Timing);
-      t.method = uu > 0 ? "central difference" : "not applicable";
+      BudgetTerm& t = term("clock_fits", "clock fits of the time tags", uu, fmt("%.3g ms", uu * 1e3),
+                           src.empty() ? std::string("no clock fit (no TIME_SYNC)") : src, Input::Jitter);
+      t.method = uu > 0 ? fmt("%d draws", std::max(1, opt.catalogDraws)) : "not applicable";
     }
     {
       // Without the time-offset state the engine takes a star frame at the IMU sample nearest to
@@ -522,7 +572,7 @@ UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInput
     for (std::size_t k = 0; k < b.terms.size(); ++k) {
       const Plan p = plans[k];
       if (!(p.h > 0)) continue;
-      if (p.input == Input::Catalogue || p.input == Input::Rounding) {
+      if (p.input == Input::Catalogue || p.input == Input::Rounding || p.input == Input::Jitter) {
         draws[k].resize(static_cast<std::size_t>(std::max(1, opt.catalogDraws)));
         for (std::size_t d = 0; d < draws[k].size(); ++d)
           jobs.push_back([&, k, d, p] { draws[k][d] = tw.run(p.input, p.h, d); });
@@ -538,7 +588,7 @@ UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInput
       const Plan p = plans[k];
       if (!(p.h > 0)) continue;
       t.evaluated = true;
-      if (p.input == Input::Catalogue || p.input == Input::Rounding) {
+      if (p.input == Input::Catalogue || p.input == Input::Rounding || p.input == Input::Jitter) {
         StateVec ss = StateVec::Zero();
         for (const Twin::Out& o : draws[k]) ss += (o.x - base.x).cwiseAbs2();
         t.contribution = (ss / static_cast<double>(draws[k].size())).cwiseSqrt();

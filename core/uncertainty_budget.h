@@ -4,9 +4,10 @@
 /// The uncertainty budget of a calibration (docs/algorithm.md, "Uncertainty budget"): what the
 /// filter's covariance does not hold. The filter's sigma covers the noise it models (IMU noise,
 /// star noise, its priors); it assumes the inputs it is given are exact: the star catalogue, the
-/// star time tags, the refraction model, the star sensor's own calibration, the site's position
-/// and its gravity. Each of those inputs has a standard uncertainty (scenario "uncertainty",
-/// docs/formats.md; the link's clock fits add theirs), and each moves the estimate.
+/// star time tags (their offset from the IMU's, their rounding to the IMU samples, the clock fits,
+/// and the absolute time of the data, which turns the sky), the refraction model, the star
+/// sensor's own calibration, the site's position and its gravity. Each of those inputs has a standard uncertainty
+/// (scenario "uncertainty", docs/formats.md; the link's clock fits add theirs), and each moves the estimate.
 ///
 /// Sensitivity: one-at-a-time perturbation of a noise-free twin of the run. The twin simulates
 /// the run's plan (its site, epoch, star sensor and filter tuning, the run's alignment mode and

@@ -410,8 +410,9 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
       const double U = budget ? budget->expanded[i] : kCoverageFactor * r.finalSigma[i];
       if (U <= accept) continue;
       over.emplace_back(kStateNames[i]);
-      detail +=
-          fmt("%s%s U = %.4g\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), U / units::kArcsec);
+      const double Ua = U / units::kArcsec;  // two significant digits, as the banner shows it
+      detail += fmt("%s%s U = %.*f\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
+                    uncertaintyDecimals(Ua), Ua);
     }
     // With a budget: which U and which rule ("" without one).
     std::string how;

@@ -187,6 +187,47 @@ class TstUncertaintyBudget : public QObject {
     QCOMPARE(QString::fromStdString(term(held, "time_offset")->method), QString("held by the filter"));
   }
 
+  /// A receiver whose clock is 1 s off (no TIME_SYNC: its time is the scenario's epoch): the sky
+  /// it computes has turned by 15", as the budget's time-reference term says.
+  void absoluteTimeAsAReceiverSeesIt() {
+    Scenario sc = shortPlan();
+    sc.uncertainty.timeReference = 1.0;
+    SimDeviceOptions o;
+    o.sendTimeSync = false;
+    const Received a = receive(sc, sc, o);
+    Scenario late = sc;
+    late.epochUtc = "2025-06-15T14:00:01Z";
+    QCOMPARE(sc.epochUtc, std::string("2025-06-15T14:00:00Z"));
+    const Received b = receive(late, sc, o);
+    const UncertaintyBudget bud = computeUncertaintyBudget(a.r, receiverBudgetInputs(*a.p), {0, 4, 2});
+    QVERIFY2(bud.computed, bud.error.c_str());
+    const BudgetTerm* t = term(bud, "time_reference");
+    QVERIFY(t && t->evaluated);
+    QCOMPARE(t->u, 1.0);
+    int most = kAlpha;
+    for (int i = kEps; i < kNumStates; ++i) {
+      const double actual = b.r.finalEst[i] - a.r.finalEst[i], twin = t->shiftPlus[i];
+      qInfo("%s: a clock 1 s late moved %+.4g, the twin %+.4g (sigma %.4g) %s", std::string(kStateNames[i]).c_str(),
+            actual * stateScale(i), twin * stateScale(i), a.r.finalSigma[i] * stateScale(i),
+            std::string(stateUnit(i)).c_str());
+      QVERIFY2(near(twin, actual, 0.15, 0.5 * a.r.finalSigma[i]),
+               qPrintable(QString("%1: %2 %3").arg(i).arg(actual * stateScale(i)).arg(twin * stateScale(i))));
+      if (i >= kAlpha && std::abs(actual) / a.r.finalSigma[i] >
+                             std::abs(b.r.finalEst[most] - a.r.finalEst[most]) / a.r.finalSigma[most])
+        most = i;
+    }
+    const double actualMost = b.r.finalEst[most] - a.r.finalEst[most];
+    QVERIFY2(near(t->shiftPlus[most], actualMost, 0.1, 0.0),
+             qPrintable(QString("%1 %2").arg(actualMost / kArcsec).arg(t->shiftPlus[most] / kArcsec)));
+    QVERIFY(std::abs(actualMost) > 3.0 * a.r.finalSigma[most]);
+    // Without TIME_SYNC and no stated value, a receiver's clock is the hand-set epoch: 1 s.
+    RunResult r = a.r;
+    r.scenario.uncertainty.timeReference.reset();
+    const UncertaintyBudget d = computeUncertaintyBudget(r, receiverBudgetInputs(*a.p), {0, 2, 2});
+    QCOMPARE(term(d, "time_reference")->u, 1.0);
+    QVERIFY(!term(d, "clock_fits")->evaluated);
+  }
+
   /// A height off by 30 m: the normal gravity off by 30 m x dg/dh goes into nabla_z (the issue:
   /// 25 sigma on paper-group1), and a gravity anomaly of the same size does the same.
   void heightAndGravityGoToNablaZ() {

@@ -203,8 +203,9 @@ int runLiveCommand(const std::vector<std::string>& args) {
   budgetArgs(a, vc);
 
   live::PipelineOptions po;
-  po.historyInterval = 0.0;   // the command line keeps no history
-  po.keepInnovations = true;  // the uncertainty budget's twin sees the session's own stars
+  po.historyInterval = 0.0;    // the command line keeps no history
+  po.keepInnovations = true;   // the uncertainty budget's twin sees the session's own stars
+  po.maxHistoryRows = 200000;  // (innovation rows: up to an hour of 50 stars a second)
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   // From the header: the replay builds exactly this.
   LivePipeline pipe(LivePipeline::header(sc, lo, url.toString()), po);
@@ -251,7 +252,8 @@ int runReplayCommand(const std::vector<std::string>& args) {
   live::RecordingReader rd(a.positional()[0]);
   live::PipelineOptions po;
   po.historyInterval = 0.0;
-  po.keepInnovations = true;  // the uncertainty budget's twin sees the session's own stars
+  po.keepInnovations = true;   // the uncertainty budget's twin sees the session's own stars
+  po.maxHistoryRows = 200000;  // (innovation rows: up to an hour of 50 stars a second)
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   LivePipeline pipe(rd.header(), po);
   vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
