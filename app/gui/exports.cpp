@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "exports.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include <qcustomplot.h>
 #include <QAbstractTextDocumentLayout>
+#include <QCoreApplication>
+#include <QCryptographicHash>
 #include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
@@ -62,23 +65,37 @@ QString esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscap
 QString v3(const Vec3& v, double scale) {
   return QStringLiteral("%1, %2, %3").arg(n(v.x() / scale), n(v.y() / scale), n(v.z() / scale));
 }
-/// v to the decimal place of sigma/10 (issue 12: the table shows what sigma allows).
-QString toSigma(double v, double sigma) {
-  if (!std::isfinite(v)) return QStringLiteral("—");
-  QString s = QString::number(v, 'f', uncertaintyDecimals(sigma));
-  if (s.startsWith(QLatin1Char('-'))) s.replace(0, 1, QChar(0x2212));
-  return s;
-}
 QString minus(std::string s) {
   QString q = QString::fromStdString(s);
   if (q.startsWith(QLatin1Char('-'))) q.replace(0, 1, QChar(0x2212));
   return q;
 }
+/// v to the decimal place of sigma/10 (issue 12: the table shows what sigma allows).
+QString toSigma(double v, double sigma) {
+  if (!std::isfinite(v)) return QStringLiteral("—");
+  if (v == 0.0) return QStringLiteral("0");  // exactly (phi and dV after feedback), not "0.00000"
+  QString s = QString::number(v, 'f', uncertaintyDecimals(sigma));
+  if (s.startsWith(QLatin1Char('-'))) s.replace(0, 1, QChar(0x2212));
+  return s;
+}
+/// An uncertainty to two significant digits, trailing zeros kept (3.0, 0.031, 194).
+QString unc(double U) {
+  if (!std::isfinite(U)) return QStringLiteral("—");
+  return QString::number(U, 'f', uncertaintyDecimals(U));
+}
+/// A budget entry to the decimals of its column's u_c: "< 0.01" below what they show (never
+/// "0.00000").
+QString part(double x, double uc) {
+  const int d = uncertaintyDecimals(uc);
+  const double least = 0.5 * std::pow(10.0, -d);
+  if (!(x >= least)) return QStringLiteral("< ") + QString::number(std::pow(10.0, -d), 'f', d);
+  return QString::number(x, 'f', d);
+}
 
 const char* kStyle =
-    "<style>body{font-family:sans-serif;font-size:9pt} td,th{padding:2px 6px} th{background:#e8e8f0;text-align:left}"
-    " h1{font-size:17pt;margin-bottom:0} h2{font-size:12pt;margin-top:12px;margin-bottom:4px} "
-    ".small{font-size:8pt;color:#444}"
+    "<style>body{font-family:sans-serif;font-size:9pt} td,th{padding:2px 5px} th{background:#e8e8f0;text-align:left}"
+    " h1{font-size:16pt;margin-bottom:0} h2{font-size:11pt;margin-top:10px;margin-bottom:3px} "
+    ".small{font-size:8pt;color:#444} .sim{color:#b3261e;font-weight:bold}"
     " .pass{color:#1e7b34} .fail{color:#b3261e} .inconclusive{color:#a05a00}</style>";
 
 RunOutcome outcomeFor(const ReportInput& in) {
@@ -102,6 +119,106 @@ QString severityText(VerdictReason::Severity s) {
   return {};
 }
 
+/// A budget term's name and method in the UI language (by code; the core's English otherwise).
+QString termName(const BudgetTerm& t) {
+  static const char* const kNames[][2] = {
+      {"catalog_position", QT_TRANSLATE_NOOP("Budget", "catalogue position of the stars")},
+      {"time_offset", QT_TRANSLATE_NOOP("Budget", "time offset star minus IMU")},
+      {"time_reference", QT_TRANSLATE_NOOP("Budget", "time reference (UTC of the data)")},
+      {"clock_fits", QT_TRANSLATE_NOOP("Budget", "clock fits of the time tags")},
+      {"time_rounding", QT_TRANSLATE_NOOP("Budget", "star time rounded to the IMU sample")},
+      {"refraction", QT_TRANSLATE_NOOP("Budget", "refraction model")},
+      {"sensor_scale", QT_TRANSLATE_NOOP("Budget", "star sensor calibration (plate scale)")},
+      {"latitude", QT_TRANSLATE_NOOP("Budget", "site latitude")},
+      {"longitude", QT_TRANSLATE_NOOP("Budget", "site longitude")},
+      {"height", QT_TRANSLATE_NOOP("Budget", "site height")},
+      {"gravity", QT_TRANSLATE_NOOP("Budget", "local gravity")},
+  };
+  for (const auto& n : kNames)
+    if (t.code == n[0]) return QCoreApplication::translate("Budget", n[1]).toHtmlEscaped();
+  return QString::fromStdString(t.name).toHtmlEscaped();
+}
+QString termMethod(const BudgetTerm& t) {
+  if (t.method == "held by the filter") return QCoreApplication::translate("Budget", "held by the filter");
+  if (t.method == "not applicable") return QCoreApplication::translate("Budget", "not applicable");
+  if (t.method == "central difference") return QCoreApplication::translate("Budget", "central difference");
+  return QString::fromStdString(t.method).toHtmlEscaped();
+}
+
+using nlohmann::json;
+
+/// The link section of the run's summary (null: none).
+json linkOf(const RunOutcome& o) {
+  return o.summary.is_object() && o.summary.contains("link") && o.summary["link"].is_object() ? o.summary["link"]
+                                                                                              : json();
+}
+
+QString jstr(const json& o, const char* k) {
+  return o.is_object() && o.contains(k) && o[k].is_string() ? QString::fromStdString(o[k].get<std::string>())
+                                                            : QString();
+}
+
+/// "IMU", "star sensor", ... of a DEVICE_INFO kind.
+bool kindIs(const json& d, bool starSensor) {
+  const std::string k = d.value("kind", std::string());
+  return k == "combined" || k == "simulator" || (starSensor ? k == "star_sensor" : k == "imu");
+}
+
+/// An item calibrated: from DEVICE_INFO when a device of that kind named itself, else from the
+/// scenario's items, with where each came from.
+QString itemText(const RunOutcome& o, const CalibrationItem& fromScenario, const char* scenarioKey, int which) {
+  const bool sim = o.source == RunOutcome::Source::Simulation;
+  QStringList parts;
+  const json link = linkOf(o);
+  if (which < 2 && link.contains("devices") && link["devices"].is_array()) {
+    for (const json& d : link["devices"]) {
+      if (!d.is_object() || d.value("name", json()).is_null() || !kindIs(d, which == 1)) continue;
+      const QString serial = d["serial"].is_number() ? QString::number(d["serial"].get<std::uint64_t>()) : QString();
+      QString where = o.source == RunOutcome::Source::Replay
+                          ? QObject::tr("DEVICE_INFO of source %1 in the recording").arg(d.value("source", 0))
+                          : QObject::tr("DEVICE_INFO of source %1 on the link").arg(d.value("source", 0));
+      parts << QObject::tr("%1, serial %2, firmware %3 (%4)")
+                   .arg(jstr(d, "name").toHtmlEscaped(),
+                        serial.isEmpty() || serial == QLatin1String("0") ? QObject::tr("0 (not set)") : serial,
+                        jstr(d, "firmware").isEmpty() ? QObject::tr("not sent") : jstr(d, "firmware").toHtmlEscaped(),
+                        where);
+      if (!fromScenario.serial.empty() && QString::fromStdString(fromScenario.serial) != serial)
+        parts << QObject::tr("<b>the scenario's %1.serial says %2</b>")
+                     .arg(QLatin1String(scenarioKey), esc(fromScenario.serial));
+    }
+  }
+  if (parts.isEmpty() && (!fromScenario.model.empty() || !fromScenario.serial.empty()))
+    parts << QObject::tr("%1, serial %2 (scenario %3)")
+                 .arg(fromScenario.model.empty() ? QObject::tr("model not stated") : esc(fromScenario.model),
+                      fromScenario.serial.empty() ? QObject::tr("not stated") : esc(fromScenario.serial),
+                      QLatin1String(scenarioKey));
+  if (parts.isEmpty())
+    parts << (sim ? QObject::tr("simulated")
+                  : QObject::tr("not identified (no DEVICE_INFO, no scenario %1)").arg(QLatin1String(scenarioKey)));
+  else if (sim)
+    parts.prepend(QObject::tr("simulated:"));
+  return parts.join(QStringLiteral("; "));
+}
+
+QString temperatureText(const RunOutcome& o) {
+  if (o.source == RunOutcome::Source::Simulation) return QObject::tr("not applicable (simulation)");
+  const json link = linkOf(o);
+  QStringList t;
+  if (link.contains("devices") && link["devices"].is_array())
+    for (const json& d : link["devices"]) {
+      if (!d.is_object() || !d.contains("temperature_c") || !d["temperature_c"].is_object()) continue;
+      const json& c = d["temperature_c"];
+      const QString who = jstr(d, "name").isEmpty() ? QObject::tr("source %1").arg(d.value("source", 0))
+                                                    : jstr(d, "name").toHtmlEscaped();
+      t << QObject::tr("%1: mean %2 °C (%3 to %4 °C, %5 reports)")
+               .arg(who, QString::number(c.value("mean", 0.0), 'f', 1), QString::number(c.value("min", 0.0), 'f', 1),
+                    QString::number(c.value("max", 0.0), 'f', 1))
+               .arg(c.value("reports", 0));
+    }
+  return t.isEmpty() ? QObject::tr("not reported by the device (no DEVICE_STATUS temperature)")
+                     : t.join(QStringLiteral("; "));
+}
+
 }  // namespace
 
 QString softwareVersion() {
@@ -118,78 +235,141 @@ QString softwareVersion() {
   return c.isEmpty() ? v : QObject::tr("%1 (commit %2)").arg(v, c);
 }
 
-QString certificateHtml(const ReportInput& in) {
+QString certificateNumber(const ReportInput& in) {
+  const QDateTime at = in.issued.isValid() ? in.issued : QDateTime::currentDateTimeUtc();
+  const RunOutcome o = outcomeFor(in);
+  QCryptographicHash h(QCryptographicHash::Sha256);
+  h.addData(QByteArray::fromStdString(in.scenario.toJson().dump()));
+  if (in.run)
+    h.addData(QByteArray(reinterpret_cast<const char*>(in.run->finalEst.data()),
+                         static_cast<qsizetype>(sizeof(double) * kNumStates)));
+  h.addData(o.sourceSha256.toUtf8() + o.linkUrl.toUtf8());
+  h.addData(at.toUTC().toString(Qt::ISODateWithMs).toUtf8());
+  const bool sim = o.source == RunOutcome::Source::Simulation || o.deviceSimulated;
+  return QStringLiteral("%1-%2-%3")
+      .arg(sim ? QStringLiteral("SIM") : QStringLiteral("SC"), at.toUTC().toString(QStringLiteral("yyyyMMdd")),
+           QString::fromLatin1(h.result().toHex().left(8)).toUpper());
+}
+
+namespace {
+
+/// The certificate's body; number: its certificate number.
+QString certificateBody(const ReportInput& in, const QString& number) {
   using namespace units;
   const Scenario& s = in.scenario;
   const RunOutcome o = outcomeFor(in);
   const bool sim = o.source == RunOutcome::Source::Simulation;
+  const UncertaintyBudget* b = o.budget && o.budget->computed ? o.budget.get() : nullptr;
+  const QDateTime issued = in.issued.isValid() ? in.issued : QDateTime::currentDateTimeUtc();
   QString h;
   h += QStringLiteral("<html><head>") + QLatin1String(kStyle) + QStringLiteral("</head><body>");
+  if (sim)
+    h += QObject::tr(
+        "<h1>Simulation report</h1><p class='sim'>SIMULATION: the data were simulated by StarCal. This is not a "
+        "calibration certificate; it shows what the plan and the stated uncertainties give.</p>");
+  else if (o.deviceSimulated)
+    h += QObject::tr(
+        "<h1>Simulation report</h1><p class='sim'>SIMULATION: the device marks its data as simulated (the SIMULATED "
+        "flag of its frames). This is not a calibration certificate.</p>");
+  else
+    h += QObject::tr("<h1>Calibration certificate</h1>");
   h += QObject::tr(
-      "<h1>Calibration certificate</h1><p class='small'>StarCal calibration report: installation of a star sensor "
-      "on a strapdown inertial navigation system (SINS)</p>");
-  h += QStringLiteral("<table border='1' cellspacing='0' width='100%'>");
-  auto row = [&](const QString& k, const QString& v) {
-    h += QStringLiteral("<tr><th width='28%'>%1</th><td>%2</td></tr>").arg(k, v);
+      "<p class='small'>StarCal: installation error of a star sensor on a strapdown inertial navigation system "
+      "(SINS), with the gyro drifts and accelerometer biases of its IMU</p>");
+  auto table = [&h] { h += QStringLiteral("<table border='1' cellspacing='0' width='100%'>"); };
+  auto row = [&h](const QString& k, const QString& v) {
+    h += QStringLiteral("<tr><th width='26%'>%1</th><td>%2</td></tr>").arg(k, v);
   };
-  QString item;
-  if (sim) {
-    item = QObject::tr("Simulation (scenario %1)").arg(esc(s.name));
-  } else {
-    const QString name =
-        o.deviceName.isEmpty() ? QObject::tr("device not identified (no DEVICE_INFO)") : o.deviceName.toHtmlEscaped();
-    item = QObject::tr("%1; serial: %2; firmware: %3%4")
-               .arg(name, QObject::tr("not sent"),
-                    o.deviceFirmware.isEmpty() ? QObject::tr("not sent") : o.deviceFirmware.toHtmlEscaped(),
-                    o.deviceSimulated ? QObject::tr(" (a simulated device)") : QString());
-  }
-  row(QObject::tr("Item calibrated"), item);
-  row(QObject::tr("Quantity"),
-      QObject::tr("installation error α of the star sensor (body frame), with the gyro drifts and "
-                  "accelerometer biases of the IMU"));
-  row(QObject::tr("Date"),
-      QObject::tr("report %1; data epoch %2")
-          .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")), esc(s.epochUtc)));
-  row(QObject::tr("Place"),
-      QObject::tr("longitude %1°, latitude %2°, height %3 m")
-          .arg(QString::number(s.site.lon / kDeg, 'f', 4), QString::number(s.site.lat / kDeg, 'f', 4),
-               QString::number(s.site.height, 'f', 0)));
-  row(QObject::tr("Operator"), in.operatorName.isEmpty() ? QObject::tr("not given") : in.operatorName.toHtmlEscaped());
+  table();
+  row(sim || o.deviceSimulated ? QObject::tr("Report No.") : QObject::tr("Certificate No."),
+      QStringLiteral("<b>%1</b>").arg(number));
+  row(QObject::tr("Date of issue"), issued.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")));
   h += QStringLiteral("</table>");
 
+  // 1 Items calibrated.
+  h += QObject::tr("<h2>1 Items calibrated</h2>");
+  table();
+  row(QObject::tr("IMU"), itemText(o, s.imuItem, "items.imu", 0));
+  row(QObject::tr("Star sensor"), itemText(o, s.starSensorItem, "items.star_sensor", 1));
+  row(QObject::tr("Turntable"), itemText(o, s.tableItem, "items.table", 2));
+  row(QObject::tr("Quantity"),
+      QObject::tr("installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and "
+                  "accelerometer biases ∇ of the IMU"));
+  h += QStringLiteral("</table>");
+
+  // 2 Results, first.
   if (!in.run) {
-    h += QObject::tr("<h2>Result</h2><p>No run yet.</p>");
+    h += QObject::tr("<h2>2 Results</h2><p>No run yet.</p>");
   } else {
     const RunResult& r = *in.run;
-    h += QObject::tr("<h2>Result (t = %1 s%2)</h2>")
-             .arg(n(r.endTime))
+    h += QObject::tr("<h2>2 Results (t = %1 s%2)</h2>")
+             .arg(QString::number(r.endTime, 'f', 1))
              .arg(r.cancelled ? QObject::tr(", stopped") : QString());
-    h += QStringLiteral("<table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th></tr>")
+    h += QStringLiteral(
+             "<table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th><th>%5</th></tr>")
              .arg(QObject::tr("State"), QObject::tr("Estimate [arcsec]"), QObject::tr("Estimate [arcmin]"),
-                  QObject::tr("U (k = 2) [arcsec]"));
+                  b ? QObject::tr("U (k = 2), budget [arcsec]") : QObject::tr("U (k = 2) [arcsec]"),
+                  QObject::tr("filter's 2σ [arcsec]"));
     for (int i = kAlpha; i < kAlpha + 3; ++i) {
-      const double est = r.finalEst[i] / kArcsec, U = kCoverageFactor * r.finalSigma[i] / kArcsec;
+      const double est = r.finalEst[i] / kArcsec, U = expandedUncertainty(r, i, b) / kArcsec;
+      const double Uf = kCoverageFactor * r.finalSigma[i] / kArcsec;
       h += QStringLiteral(
                "<tr><td><b>%1</b></td><td align='right'><b>%2″</b></td><td align='right'>%3′</td><td "
-               "align='right'><b>± %4″</b></td></tr>")
+               "align='right'><b>± %4″</b></td><td align='right'>%5″</td></tr>")
                .arg(stateLabel(i), minus(roundedToUncertainty(est, U)),
-                    minus(roundedToUncertainty(est / 60.0, U / 60.0)), QString::number(U, 'f', uncertaintyDecimals(U)));
+                    minus(roundedToUncertainty(est / 60.0, U / 60.0)), unc(U), unc(Uf));
     }
     h += QStringLiteral("</table>");
-    h += QObject::tr(
-        "<p class='small'>U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's "
-        "covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.</p>");
+    // eps and nabla: U, or not calibrated by this run.
+    h +=
+        QStringLiteral("<p></p><table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th></tr>")
+            .arg(QObject::tr("State"), QObject::tr("Estimate"), QObject::tr("U (k = 2)"), QObject::tr("Unit"));
+    for (int i = kEps; i < kAlpha; ++i) {
+      const double k = stateScale(i);
+      const double U = expandedUncertainty(r, i, b) * k;
+      const bool cal = b ? b->calibrated[i] : true;
+      const double degree = b ? b->degree[i] : 0.0;
+      h += QStringLiteral("<tr><td>%1</td>").arg(stateLabel(i));
+      if (cal)
+        h += QStringLiteral("<td align='right'>%1</td><td align='right'>± %2</td>")
+                 .arg(minus(roundedToUncertainty(r.finalEst[i] * k, U)), unc(U));
+      else
+        h += QObject::tr(
+                 "<td colspan='2'>not calibrated by this run (σ shrank only %1-fold, at least 2-fold "
+                 "expected)</td>")
+                 .arg(QString::number(degree, 'f', 2));
+      h += QStringLiteral("<td>%1</td></tr>").arg(stateUnitLabel(i));
+    }
+    h += QStringLiteral("</table>");
+    h += b ? QObject::tr(
+                 "<p class='small'>U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a "
+                 "normal error), from the uncertainty budget of section 5: the filter's σ and every input it "
+                 "takes as exact. Each value is rounded to the last digit of its U.</p>")
+           : QObject::tr(
+                 "<p class='small'>U = 2σ of the filter's covariance (k = 2): <b>the uncertainty budget was not "
+                 "computed</b> (%1), so U leaves out the inputs the filter takes as exact.</p>")
+                 .arg(o.budget ? QString::fromStdString(o.budget->error).toHtmlEscaped()
+                               : QObject::tr("the session was stopped or the budget skipped"));
+    // Statement on the tolerance, with its decision rule.
     const QStringList banner = resultBannerTexts(r, o);
-    h += QStringLiteral("<p><b>%1</b></p>").arg(banner.value(3).toHtmlEscaped());
+    QString rule;
+    if (!b)
+      rule = QObject::tr("on the filter's 2σ (no budget)");
+    else if (b->rule == DecisionRule::GuardBand)
+      rule = QObject::tr("guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″")
+                 .arg(QString::number(b->tolerance / kArcsec, 'g', 4), QString::number(b->guardBand / kArcsec, 'g', 4),
+                      QString::number(b->acceptance / kArcsec, 'g', 4));
+    else
+      rule = QObject::tr("simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″")
+                 .arg(QString::number(s.alphaTolerance / kArcsec, 'g', 4));
+    h += QObject::tr("<p><b>%1</b><br>Decision rule: %2 (scenario verdict.decision_rule).</p>")
+             .arg(banner.value(3).toHtmlEscaped(), rule);
     h += QStringLiteral("<h2>%1 <span class='%2'>%3</span></h2>")
              .arg(QObject::tr("Verdict:"), verdictClass(o.verdict.status), verdictStatusText(o.verdict.status));
     h += QStringLiteral("<ul>");
-    int shown = 0;
-    for (const VerdictReason& x : o.verdict.reasons) {
-      if (x.severity == VerdictReason::Severity::Info && shown > 0) continue;
+    for (const VerdictReason& x : o.verdict.reasons)
       h += QStringLiteral("<li>[%1] %2</li>").arg(severityText(x.severity), verdictReasonText(x).toHtmlEscaped());
-      ++shown;
-    }
+    for (const QString& note : resultNoteTexts(o)) h += QStringLiteral("<li><b>%1</b></li>").arg(note.toHtmlEscaped());
     h += QStringLiteral("</ul>");
     h += QObject::tr("<p class='small'>Stars used %1, rejected %2; velocity updates %3.</p>")
              .arg(r.counters.starsUsed)
@@ -201,20 +381,199 @@ QString certificateHtml(const ReportInput& in) {
                .arg(r.counters.attitudesRejected);
   }
 
-  h += QObject::tr("<h2>Data source</h2>");
-  h += QStringLiteral("<table border='1' cellspacing='0' width='100%'>");
+  // 3 Conditions.
+  h += QObject::tr("<h2>3 Conditions</h2>");
+  table();
+  row(QObject::tr("Place"),
+      QObject::tr("longitude %1°, latitude %2°, height %3 m (WGS-84)")
+          .arg(QString::number(s.site.lon / kDeg, 'f', 5), QString::number(s.site.lat / kDeg, 'f', 5),
+               QString::number(s.site.height, 'f', 1)));
+  row(QObject::tr("Time"),
+      QObject::tr("data from %1 (scenario epoch_utc), %2 s of data")
+          .arg(esc(s.epochUtc), in.run ? QString::number(in.run->endTime, 'f', 1) : QStringLiteral("—")));
+  row(QObject::tr("Temperature"), temperatureText(o));
+  row(QObject::tr("Atmosphere (model)"),
+      s.sky.pressureHpa > 0
+          ? QObject::tr("%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)")
+                .arg(QString::number(s.sky.pressureHpa, 'f', 1), QString::number(s.sky.temperatureC, 'f', 1),
+                     QString::number(s.sky.humidity, 'f', 2), QString::number(s.sky.wavelengthUm, 'f', 2))
+          : QObject::tr("no refraction modelled (sky.pressure_hpa 0)"));
+  row(QObject::tr("Operator"), in.operatorName.isEmpty() ? QObject::tr("not given") : in.operatorName.toHtmlEscaped());
+  h += QStringLiteral("</table>");
+
+  // 4 Method.
+  h += QObject::tr("<h2>4 Method</h2>");
+  std::vector<SegmentSpan> spans;
+  try {
+    spans = Trajectory(s.plan).spans();
+  } catch (const std::exception&) {
+  }
+  h += QObject::tr(
+           "<p>Kalman-filter calibration on a static base after Xu Zhihao et al., \"SINS/CNS fast calibration method "
+           "based on global observability analysis\", Infrared and Laser Engineering, 2022: the SINS attitude and "
+           "velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are "
+           "estimated from the star vectors of the star sensor and zero-velocity references while the table holds and "
+           "turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper "
+           "(docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation "
+           "has two components in the plane normal to the star and the update is relinearised and iterated; the star "
+           "references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); "
+           "%3; %4.</p>")
+           .arg(s.plan.segments.size())
+           .arg(spans.empty() ? QStringLiteral("—") : QString::number(spans.back().end, 'f', 0))
+           .arg(sim && s.alignment == AlignmentMode::Given ? QObject::tr("the initial attitude is the paper's φ0")
+                                                           : QObject::tr("the initial attitude comes from a coarse "
+                                                                         "alignment of the data"))
+           .arg(b && std::any_of(b->terms.begin(), b->terms.end(),
+                                 [](const BudgetTerm& t) {
+                                   return t.code == "time_offset" && t.method == "held by the filter";
+                                 })
+                    ? QObject::tr("a 16th state estimates the time offset between the star sensor and the IMU")
+                    : QObject::tr("the time offset between the star sensor and the IMU is not estimated (it is a "
+                                  "term of the budget)"));
+
+  // 5 Uncertainty budget.
+  h += QObject::tr("<h2>5 Uncertainty budget (standard uncertainties, arcsec)</h2>");
+  if (!b) {
+    h += QObject::tr("<p><b>Not computed</b>: %1.</p>")
+             .arg(o.budget ? QString::fromStdString(o.budget->error).toHtmlEscaped()
+                           : QObject::tr("the session was stopped, or the budget was not asked for"));
+  } else {
+    h += QStringLiteral(
+             "<table border='1' cellspacing='0' width='100%'><tr><th width='24%'>%1</th><th width='9%'>%2</th>"
+             "<th width='8%'>%3</th><th width='8%'>%4</th><th width='8%'>%5</th><th>%6</th></tr>")
+             .arg(QObject::tr("Term"), QObject::tr("u"), stateLabel(kAlpha), stateLabel(kAlpha + 1),
+                  stateLabel(kAlpha + 2), QObject::tr("Source of u, notes"));
+    auto brow = [&](const QString& name, const QString& u, const QString& src, const StateVec& v, bool bold = false) {
+      QString cells;
+      for (int a = kAlpha; a < kAlpha + 3; ++a) {
+        const QString x = part(v[a] / kArcsec, b->combined[a] / kArcsec).toHtmlEscaped();
+        cells += QStringLiteral("<td align='right'>%1</td>").arg(bold ? QStringLiteral("<b>%1</b>").arg(x) : x);
+      }
+      h += QStringLiteral("<tr><td>%1</td><td>%2</td>%3<td class='small'>%4</td></tr>").arg(name, u, cells, src);
+    };
+    bool scaled = false;
+    for (int a = kEps; a < kNumStates; ++a) scaled = scaled || !b->neesConsistent[a];
+    brow(QObject::tr("filter (its σ)"), QString(),
+         scaled ? QObject::tr("the run's covariance, scaled by √NEES where the Monte Carlo check found it too small")
+                : QObject::tr("the run's covariance"),
+         b->filterU1);
+    for (const BudgetTerm& t : b->terms) {
+      const QString src = esc(t.source + (t.note.empty() ? std::string() : "; " + t.note));
+      if (!t.evaluated) {
+        h += QStringLiteral(
+                 "<tr><td>%1</td><td>%2</td><td colspan='3' align='center'>—</td><td class='small'>%3</td></tr>")
+                 .arg(termName(t), esc(t.uText),
+                      termMethod(t) + (t.note.empty() ? QString() : QStringLiteral(": ") + esc(t.note)));
+        continue;
+      }
+      brow(termName(t) + (t.nonlinear ? QObject::tr(" (nonlinear)") : QString()), esc(t.uText), src, t.contribution);
+    }
+    brow(QObject::tr("<b>combined u<sub>c</sub></b>"), QString(), QObject::tr("root sum of squares"), b->combined,
+         true);
+    brow(QObject::tr("<b>U (k = 2)</b>"), QString(), QString(), b->expanded, true);
+    h += QStringLiteral("</table>");
+    h += QObject::tr(
+             "<p class='small'>Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of "
+             "this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to "
+             "t = %2 s; a term's contribution is half the difference of the two final estimates (a central "
+             "difference). Random inputs (catalogue positions, the rounding of star times) by random draws. "
+             "Uncorrelated terms, combined as the root sum of squares (GUM).</p>")
+             .arg(esc(b->twinStars), QString::number(b->twinEndTime, 'f', 0));
+    if (b->monteCarloRuns > 0) {
+      bool ok = true;
+      for (int a = kEps; a < kNumStates; ++a) ok = ok && b->neesConsistent[a];
+      h += QObject::tr(
+               "<p>Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is "
+               "right; band [%8, %9] for the nine calibrated states together): <b>%10</b>.</p>")
+               .arg(b->monteCarloRuns)
+               .arg(stateLabel(kAlpha), QString::number(b->nees[kAlpha], 'f', 2), stateLabel(kAlpha + 1),
+                    QString::number(b->nees[kAlpha + 1], 'f', 2), stateLabel(kAlpha + 2),
+                    QString::number(b->nees[kAlpha + 2], 'f', 2), QString::number(b->neesLow, 'f', 2),
+                    QString::number(b->neesHigh, 'f', 2))
+               .arg(ok ? QObject::tr("consistent") : QObject::tr("σ too small for some states (scaled above)"));
+    }
+  }
+
+  // 6 Traceability.
+  h += QObject::tr("<h2>6 Traceability</h2>");
+  const json tr = o.summary.is_object() && o.summary.contains("traceability")
+                      ? o.summary["traceability"]
+                      : traceabilityJson(s, linkOf(o), std::nullopt);
+  table();
+  {
+    const json& sr = tr.value("star_references", json::object());
+    QString refs = jstr(sr, "source");
+    if (sr.contains("catalogue") && sr["catalogue"].is_object()) {
+      const json& c = sr["catalogue"];
+      refs = QObject::tr("catalogue: %1 (%2 stars; file %3)")
+                 .arg(jstr(c, "description").toHtmlEscaped(), QString::number(c.value("stars", 0)),
+                      jstr(c, "file").toHtmlEscaped());
+      if (c.contains("error")) refs += QStringLiteral(" — ") + jstr(c, "error").toHtmlEscaped();
+    } else if (refs == QLatin1String("synthetic")) {
+      refs = QObject::tr("synthetic stars of the simulation (exact directions)");
+    }
+    row(QObject::tr("Star references"),
+        refs + QObject::tr("; tracker vectors %1 (device.star_vectors)").arg(jstr(sr, "star_vectors")));
+  }
+  row(QObject::tr("Astrometry"), QObject::tr("ERFA %1 (IAU SOFA algorithms)").arg(jstr(tr, "erfa")));
+  {
+    const json& e = tr.value("eop", json::object());
+    row(QObject::tr("Earth orientation"),
+        e.contains("file")
+            ? QObject::tr("IERS file %1").arg(jstr(e, "file").toHtmlEscaped())
+            : QObject::tr("UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)")
+                  .arg(
+                      QString::number(e.value("ut1_utc_s", 0.0), 'f', 4),
+                      QString::number(e.value("polar_motion_arcsec", json::array({0.0, 0.0}))[0].get<double>(), 'f', 3),
+                      QString::number(e.value("polar_motion_arcsec", json::array({0.0, 0.0}))[1].get<double>(), 'f',
+                                      3)));
+  }
+  {
+    QString time;
+    const json t = tr.value("time", json());
+    if (sim) {
+      time = QObject::tr("simulation time (exact)");
+    } else if (!t.is_object() || !t.contains("sources") || t["sources"].empty()) {
+      time = QObject::tr("no TIME_SYNC: star and IMU times taken as one clock");
+    } else {
+      QStringList l;
+      for (const json& c : t["sources"]) {
+        const QString ref = c.value("reference", json()).is_string() ? jstr(c, "reference") : QObject::tr("unknown");
+        if (!c.value("fitted", false)) {
+          l << QObject::tr("source %1: %2, not fitted").arg(c.value("source", json(0)).dump().c_str(), ref);
+          continue;
+        }
+        l << QObject::tr("source %1: %2, fit of %3 pairs, rms residual %4 µs%5")
+                 .arg(QString::fromStdString(c.value("source", json(0)).dump()), ref,
+                      QString::fromStdString(c.value("pairs_in_fit", json(0)).dump()),
+                      QString::number(c.value("residual_rms_ns", 0.0) * 1e-3, 'g', 3),
+                      c.value("accuracy_ns", json()).is_number()
+                          ? QObject::tr(", stated accuracy %1 µs")
+                                .arg(QString::number(c["accuracy_ns"].get<double>() * 1e-3, 'g', 3))
+                          : QString());
+      }
+      time = QObject::tr("TIME_SYNC to TAI (%1): %2").arg(jstr(t, "mode"), l.join(QStringLiteral("; ")));
+    }
+    row(QObject::tr("Time source"), time);
+  }
+  h += QStringLiteral("</table>");
+
+  // 7 Data.
+  h += QObject::tr("<h2>7 Data</h2>");
+  table();
   switch (o.source) {
     case RunOutcome::Source::Simulation:
       row(QObject::tr("Source"),
-          QObject::tr("simulation, seed %1 (settings in the appendix)").arg(in.run ? in.run->seed : s.seed));
+          QObject::tr("simulation, seed %1 (settings in appendix C)").arg(in.run ? in.run->seed : s.seed));
       break;
     case RunOutcome::Source::Replay:
       row(QObject::tr("Source"), o.importedFrom.isEmpty() ? QObject::tr("replay of a recording")
                                                           : QObject::tr("device logs, imported into a recording"));
       if (!o.importedFrom.isEmpty()) row(QObject::tr("Logs"), o.importedFrom.toHtmlEscaped());
       row(QObject::tr("File"), o.sourceFile.toHtmlEscaped());
-      row(QObject::tr("SHA-256"), QStringLiteral("<span style='font-family:monospace'>%1</span>")
-                                      .arg(o.sourceSha256.isEmpty() ? QObject::tr("not computed") : o.sourceSha256));
+      row(QObject::tr("SHA-256"),
+          QStringLiteral("<span style='font-family:monospace;font-size:7pt;white-space:nowrap'>%1</span>")
+              .arg(o.sourceSha256.isEmpty() ? QObject::tr("not computed") : o.sourceSha256));
       break;
     case RunOutcome::Source::Live:
       row(QObject::tr("Source"), QObject::tr("live link %1").arg(o.linkUrl.toHtmlEscaped()));
@@ -224,15 +583,25 @@ QString certificateHtml(const ReportInput& in) {
     row(QObject::tr("Link"), o.linkFaults.isEmpty() ? QObject::tr("no link counters") : o.linkFaults.toHtmlEscaped());
     if (!o.endReason.isEmpty()) row(QObject::tr("End"), o.endReason.toHtmlEscaped());
     row(QObject::tr("Truth"),
-        o.hasTruth ? QObject::tr("sent by the device (errors in the tables)") : QObject::tr("unknown (real data)"));
+        o.hasTruth ? QObject::tr("sent by the device (errors in appendix B)") : QObject::tr("unknown (real data)"));
   }
-  row(QObject::tr("Software"),
-      QObject::tr("StarCal %1, Qt %2").arg(softwareVersion(), QString::fromLatin1(qVersion())));
-  h += QStringLiteral("</table></body></html>");
+  row(QObject::tr("Software"), QObject::tr("StarCal %1, Qt %2, ERFA %3")
+                                   .arg(softwareVersion(), QString::fromLatin1(qVersion()), jstr(tr, "erfa")));
+  h += QStringLiteral("</table>");
+
+  // 8 Signatures.
+  h += QObject::tr("<h2>8 Signatures</h2>");
+  h += QStringLiteral("<table cellspacing='0' width='100%'><tr><td width='50%'>%1</td><td>%2</td></tr>")
+           .arg(QObject::tr("Performed by: %1")
+                    .arg(in.operatorName.isEmpty() ? QString() : in.operatorName.toHtmlEscaped()),
+                QObject::tr("Approved by:"));
+  h += QStringLiteral(
+           "<tr><td><br><br>________________________________<br>%1</td><td><br><br>________________________________"
+           "<br>%1</td></tr></table>")
+           .arg(QObject::tr("signature and date"));
+  h += QStringLiteral("</body></html>");
   return h;
 }
-
-namespace {
 
 QString detailsHtml(const ReportInput& in) {
   using namespace units;
@@ -240,19 +609,13 @@ QString detailsHtml(const ReportInput& in) {
   const RunOutcome o = outcomeFor(in);
   const bool sim = o.source == RunOutcome::Source::Simulation;
   QString h = QStringLiteral("<html><head>") + QLatin1String(kStyle) + QStringLiteral("</head><body>");
-  if (in.run) {
+  const bool truth = in.run && (sim || o.hasTruth);
+  auto stateTable = [&](const std::vector<int>& order) {
     const RunResult& r = *in.run;
-    const bool truth = sim || o.hasTruth;
-    h += QObject::tr("<h2>Every state (t = %1 s)</h2>").arg(n(r.endTime));
     h += QStringLiteral("<table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th>")
              .arg(QObject::tr("State"), QObject::tr("Estimate"));
     if (truth) h += QStringLiteral("<th>%1</th><th>%2</th>").arg(QObject::tr("Truth"), QObject::tr("Error"));
     h += QStringLiteral("<th>%1</th><th>%2</th></tr>").arg(QObject::tr("σ"), QObject::tr("Unit"));
-    // alpha first: the result; phi and dV are navigation errors, listed last.
-    std::vector<int> order;
-    for (int i = kAlpha; i < kAlpha + 3; ++i) order.push_back(i);
-    for (int i = kEps; i < kAlpha; ++i) order.push_back(i);
-    for (int i = 0; i < kEps; ++i) order.push_back(i);
     for (int i : order) {
       const double k = stateScale(i), sg = r.finalSigma[i] * k;
       const double err = r.finalEst[i] - r.finalTruth[i];
@@ -263,18 +626,27 @@ QString detailsHtml(const ReportInput& in) {
         h += QStringLiteral("<td align='right'>%1</td><td align='right'%3>%2</td>")
                  .arg(toSigma(r.finalTruth[i] * k, sg), toSigma(err * k, sg),
                       bad ? QStringLiteral(" style='color:#b00000'") : QString());
-      h += QStringLiteral("<td align='right'>%1</td><td>%2</td></tr>").arg(n(sg, 2), stateUnitLabel(i));
+      h += QStringLiteral("<td align='right'>%1</td><td>%2</td></tr>").arg(unc(sg), stateUnitLabel(i));
     }
     h += QStringLiteral("</table>");
-    if (r.lsq)
+  };
+  if (in.run) {
+    h += QObject::tr("<h2>Every state (t = %1 s)</h2>").arg(QString::number(in.run->endTime, 'f', 1));
+    std::vector<int> order;
+    for (int i = kAlpha; i < kAlpha + 3; ++i) order.push_back(i);
+    for (int i = kEps; i < kAlpha; ++i) order.push_back(i);
+    stateTable(order);
+    if (in.run->lsq)
       h += QObject::tr("<p>Least-squares α baseline: %1 arcsec (%2 stars).</p>")
-               .arg(v3(r.lsq->alpha, kArcsec))
-               .arg(r.lsq->stars);
+               .arg(v3(in.run->lsq->alpha, kArcsec))
+               .arg(in.run->lsq->stars);
   }
 
-  h += QObject::tr("<h2>Plan checks</h2>");
+  h += QObject::tr("<h2>Appendix A: plan checks and plan</h2>");
   if (!in.observability) {
-    h += QObject::tr("<p>No observability analysis available.</p>");
+    h += QObject::tr("<p>No observability analysis: %1.</p>")
+             .arg(in.observabilityError.isEmpty() ? QObject::tr("none was computed")
+                                                  : in.observabilityError.toHtmlEscaped());
   } else if (in.observability->checks.empty()) {
     h += QObject::tr("<p>No findings. Final rank %1 of 15.</p>").arg(in.observability->finalRank);
   } else {
@@ -288,8 +660,6 @@ QString detailsHtml(const ReportInput& in) {
     }
     h += QStringLiteral("</ul>");
   }
-
-  h += QObject::tr("<h2>Plan</h2>");
   h += QStringLiteral(
            "<table border='1' "
            "cellspacing='0'><tr><th>#</th><th>%1</th><th>%2</th><th>%3</th><th>%4</th><th>%5</th><th>%6</th></tr>")
@@ -309,12 +679,20 @@ QString detailsHtml(const ReportInput& in) {
                   g.type == SegmentType::Rotate     ? n(g.rate / kDeg)
                   : g.type == SegmentType::RotateTo ? n(g.maxRate / kDeg)
                                                     : QString(),
-                  hasSpan ? n(spans[i].start, 6) : QString(), hasSpan ? n(spans[i].end, 6) : QString(), esc(g.label));
+                  hasSpan ? QString::number(spans[i].start, 'f', 2) : QString(),
+                  hasSpan ? QString::number(spans[i].end, 'f', 2) : QString(), esc(g.label));
   }
   h += QStringLiteral("</table>");
 
+  if (in.run) {
+    h += QObject::tr("<h2>Appendix B: navigation errors φ and δV</h2>");
+    std::vector<int> order;
+    for (int i = 0; i < kEps; ++i) order.push_back(i);
+    stateTable(order);
+  }
+
   if (sim) {
-    h += QObject::tr("<h2>Appendix: simulation settings</h2>");
+    h += QObject::tr("<h2>Appendix C: simulation settings</h2>");
     h += QStringLiteral("<table border='1' cellspacing='0'>");
     auto row = [&](const QString& k, const QString& v) {
       h += QStringLiteral("<tr><td>%1</td><td>%2</td></tr>").arg(k, v);
@@ -345,6 +723,8 @@ QString plotCaption(int i, QCustomPlot* p) {
 
 }  // namespace
 
+QString certificateHtml(const ReportInput& in) { return certificateBody(in, certificateNumber(in)); }
+
 QString reportHtml(const ReportInput& in) {
   QString h = certificateHtml(in);
   h.chop(QStringLiteral("</body></html>").size());
@@ -359,31 +739,78 @@ QString reportHtml(const ReportInput& in) {
 
 namespace {
 
-/// Draws doc over as many pages as it needs, starting on the current page.
-void drawPaged(QPainter& p, QPdfWriter& pdf, QTextDocument& doc, const QRectF& page, bool newPageFirst) {
-  doc.documentLayout()->setPaintDevice(&pdf);
-  doc.setPageSize(page.size());
+/// The band at the top and the bottom of every page: the number, "page n of N" and, for a
+/// simulation, SIMULATION.
+struct PageFrame {
+  QString number;
+  bool simulation = false;
+  int total = 1;
+  double band = 0;  ///< device units, the height of each band
+  void draw(QPainter& p, const QRectF& full, int page) const {
+    p.save();
+    QFont f = p.font();
+    f.setPointSizeF(8);
+    p.setFont(f);
+    p.setPen(QColor(0x44, 0x44, 0x44));
+    const QRectF top(full.left(), full.top(), full.width(), band * 0.8);
+    const QRectF bottom(full.left(), full.bottom() - band * 0.8, full.width(), band * 0.8);
+    const QString kind = simulation ? QObject::tr("Simulation report No. %1").arg(number)
+                                    : QObject::tr("Calibration certificate No. %1").arg(number);
+    p.drawText(top, Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("StarCal — ") + kind);
+    p.drawText(bottom, Qt::AlignLeft | Qt::AlignVCenter, kind);
+    p.drawText(bottom, Qt::AlignRight | Qt::AlignVCenter, QObject::tr("Page %1 of %2").arg(page).arg(total));
+    if (simulation) {
+      QFont b = f;
+      b.setBold(true);
+      b.setPointSizeF(10);
+      p.setFont(b);
+      p.setPen(QColor(0xb3, 0x26, 0x1e));
+      p.drawText(top, Qt::AlignRight | Qt::AlignVCenter, QObject::tr("SIMULATION"));
+      p.drawText(bottom, Qt::AlignHCenter | Qt::AlignVCenter, QObject::tr("SIMULATION"));
+    }
+    p.setPen(QColor(0xaa, 0xaa, 0xaa));
+    p.drawLine(QPointF(top.left(), top.bottom()), QPointF(top.right(), top.bottom()));
+    p.drawLine(QPointF(bottom.left(), bottom.top()), QPointF(bottom.right(), bottom.top()));
+    p.restore();
+  }
+};
+
+/// Draws doc over its pages, starting on the current page (a new one first when newPageFirst),
+/// each page framed; page: the number of the page drawn last, advanced.
+void drawPaged(QPainter& p, QPdfWriter& pdf, QTextDocument& doc, const QRectF& full, const QRectF& body,
+               const PageFrame& frame, int& page, bool newPageFirst) {
   const int pages = doc.pageCount();
   for (int k = 0; k < pages; ++k) {
     if (newPageFirst || k > 0) pdf.newPage();
+    ++page;
+    frame.draw(p, full, page);
     p.save();
-    p.translate(0, -k * page.height());
-    doc.drawContents(&p, QRectF(0, k * page.height(), page.width(), page.height()));
+    p.translate(body.left(), body.top() - k * body.height());
+    // The layout keeps every line on one page; a line that ends on the page's edge would still be
+    // drawn (clipped) on the next page and read twice from the PDF: the clip stays 2 px inside.
+    doc.drawContents(&p, QRectF(0, k * body.height() + 2, body.width(), body.height() - 4));
     p.restore();
   }
 }
 
 }  // namespace
 
-bool writeReportPdf(const QString& path, const ReportInput& in, QString* error) {
+bool writeReportPdf(const QString& path, const ReportInput& inIn, QString* error) {
+  ReportInput in = inIn;
+  if (!in.issued.isValid()) in.issued = QDateTime::currentDateTimeUtc();
+  const RunOutcome o = outcomeFor(in);
+  PageFrame frame;
+  frame.number = certificateNumber(in);
+  frame.simulation = o.source == RunOutcome::Source::Simulation || o.deviceSimulated;
   // QPdfWriter writes straight to the path; write to a temporary then rename (atomic).
   const QString tmp = path + QStringLiteral(".part");
   {
     QPdfWriter pdf(tmp);
     pdf.setPageSize(QPageSize(QPageSize::A4));
-    pdf.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
+    pdf.setPageMargins(QMarginsF(15, 12, 15, 12), QPageLayout::Millimeter);
     pdf.setResolution(300);
-    pdf.setTitle(QObject::tr("StarCal calibration certificate"));
+    pdf.setTitle(frame.simulation ? QObject::tr("StarCal simulation report %1").arg(frame.number)
+                                  : QObject::tr("StarCal calibration certificate %1").arg(frame.number));
     pdf.setCreator(QStringLiteral("StarCal ") + softwareVersion());
     QPainter p;
     if (!p.begin(&pdf)) {
@@ -391,12 +818,21 @@ bool writeReportPdf(const QString& path, const ReportInput& in, QString* error) 
       return false;
     }
     p.setRenderHint(QPainter::SmoothPixmapTransform);
-    const QRectF page(QPointF(0, 0), QSizeF(pdf.width(), pdf.height()));
+    const QRectF full(QPointF(0, 0), QSizeF(pdf.width(), pdf.height()));
+    frame.band = pdf.resolution() * 7.0 / 25.4;  // 7 mm
+    const QRectF body(0, frame.band, full.width(), full.height() - 2 * frame.band);
 
-    // Page 1: the certificate.
-    QTextDocument cert;
-    cert.setHtml(certificateHtml(in));
-    drawPaged(p, pdf, cert, page, false);
+    QTextDocument cert, details;
+    for (QTextDocument* d : {&cert, &details}) {
+      d->documentLayout()->setPaintDevice(&pdf);
+      d->setPageSize(body.size());
+    }
+    cert.setHtml(certificateBody(in, frame.number));
+    details.setHtml(detailsHtml(in));
+    const int plotPages = (static_cast<int>(in.plots.size()) + 1) / 2;
+    frame.total = cert.pageCount() + plotPages + details.pageCount();
+    int page = 0;
+    drawPaged(p, pdf, cert, full, body, frame, page, false);
 
     // The plots, two to a page, scaled to the text width and rendered at print resolution: each
     // is laid out at kPlotW x kPlotH logical pixels (the fonts and margins QCustomPlot computes
@@ -404,26 +840,27 @@ bool writeReportPdf(const QString& path, const ReportInput& in, QString* error) 
     // 370 dpi at the 180 mm text width, where its 8 pt screen text prints at about 7 pt.
     constexpr int kPlotW = 760, kPlotH = 420;
     constexpr double kScale = 3.5;
-    const double gap = page.height() * 0.02, capH = page.height() * 0.03;
-    const double slotH = (page.height() - gap) / 2.0;
-    const double drawW = std::min(page.width(), (slotH - capH) * kPlotW / kPlotH), drawH = drawW * kPlotH / kPlotW;
+    const double gap = body.height() * 0.02, capH = body.height() * 0.03;
+    const double slotH = (body.height() - gap) / 2.0;
+    const double drawW = std::min(body.width(), (slotH - capH) * kPlotW / kPlotH), drawH = drawW * kPlotH / kPlotW;
     QFont capFont = p.font();
     capFont.setPointSizeF(9);
     for (int i = 0; i < in.plots.size(); ++i) {
       QCustomPlot* plot = in.plots[i];
-      if (i % 2 == 0) pdf.newPage();
-      const double y0 = (i % 2) * (slotH + gap);
+      if (i % 2 == 0) {
+        pdf.newPage();
+        frame.draw(p, full, ++page);
+      }
+      const double y0 = body.top() + (i % 2) * (slotH + gap);
       p.setFont(capFont);
       p.setPen(Qt::black);
-      p.drawText(QRectF(0, y0, page.width(), capH), Qt::AlignLeft | Qt::AlignVCenter, plotCaption(i, plot));
+      p.drawText(QRectF(0, y0, body.width(), capH), Qt::AlignLeft | Qt::AlignVCenter, plotCaption(i, plot));
       const QImage img = plot->toPixmap(kPlotW, kPlotH, kScale).toImage();
       p.drawImage(QRectF(0, y0 + capH, drawW, drawH), img);
     }
 
-    // Every state, plan checks, plan; the simulation appendix.
-    QTextDocument details;
-    details.setHtml(detailsHtml(in));
-    drawPaged(p, pdf, details, page, true);
+    // Every state, the appendices.
+    drawPaged(p, pdf, details, full, body, frame, page, true);
     p.end();
   }
   if (QFileInfo(tmp).size() == 0 ||

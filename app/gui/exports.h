@@ -3,6 +3,7 @@
 /// @file exports.h
 /// Files the workbench writes: time series CSV, Monte Carlo CSV and the calibration report
 /// PDF. Written atomically (QSaveFile); a failure returns false with the reason.
+#include <QDateTime>
 #include <QList>
 #include <QString>
 
@@ -24,18 +25,30 @@ struct ReportInput {
   Scenario scenario;
   const RunResult* run = nullptr;       ///< may be null (no run yet)
   const RunOutcome* outcome = nullptr;  ///< verdict and source of run; null: computed as for a simulation
+  /// The observability analysis of `scenario` (the certificate's plan checks and Figure 7).
   const ObservabilityReport* observability = nullptr;
-  QList<QCustomPlot*> plots;  ///< rendered into the report
-  QString operatorName;       ///< who ran the calibration ("" = not given)
+  QString observabilityError;  ///< why there is none ("" = not computed)
+  QList<QCustomPlot*> plots;   ///< rendered into the report
+  QString operatorName;        ///< who ran the calibration ("" = not given)
+  QDateTime issued;            ///< date of issue (invalid: now)
 };
-/// The calibration certificate (docs/gui.md, "The certificate"): page 1 holds what was
-/// calibrated, when, where and by whom, alpha +- U (k = 2) rounded to U, the tolerance, the
-/// verdict with its reasons, the data source (file and SHA-256 for a replay, link faults) and
-/// the software version and commit. The plots follow, two to a page, drawn as vectors at the
-/// text width; then every state, the plan checks and, for simulations only, an appendix with
-/// the simulation settings.
+/// The certificate number: "SC-yyyyMMdd-XXXXXXXX" (a simulation: "SIM-..."), the date of issue
+/// and the first 8 hex digits of a SHA-256 over the scenario, the result, the source and the time
+/// of issue: two certificates of different runs or issued at different times never share one.
+QString certificateNumber(const ReportInput& in);
+/// The calibration certificate (docs/gui.md, "The certificate"), modelled on ISO/IEC 17025 7.8:
+/// its number and "page n of N" on every page (a simulation: marked SIMULATION on every page and
+/// titled a simulation report, not a certificate); the items calibrated (model and serial from
+/// DEVICE_INFO or the scenario, and where they came from), the results first (alpha +- U (k = 2)
+/// from the uncertainty budget, eps and nabla with U or "not calibrated by this run"), the
+/// statement on the tolerance with its decision rule, the verdict with every reason; the
+/// conditions (place, time, duration, temperature), the method (Xu et al. 2022 and StarCal's
+/// departures), the uncertainty budget with its Monte Carlo check, the traceability (catalogue,
+/// ERFA, EOP, time source and clock fits), the data (the recording's SHA-256 on one line),
+/// signature lines. Then the plots, two to a page; then the appendices: plan checks and plan,
+/// phi and dV, and for simulations the simulation settings. Values to the digit of their U.
 bool writeReportPdf(const QString& path, const ReportInput& in, QString* error);
-/// The certificate's page 1 as HTML.
+/// The certificate's first part (up to the signatures) as HTML.
 QString certificateHtml(const ReportInput& in);
 /// The report as HTML (what the PDF shows; plot images referenced as plotN.png).
 QString reportHtml(const ReportInput& in);

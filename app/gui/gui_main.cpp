@@ -197,7 +197,8 @@ int main(int argc, char** argv) {
     w.sourceSelector()->setDeviceLogs(d);
     w.sourceSelector()->setSource(SourceSelector::Source::DeviceLog);
   }
-  if (cl.isSet(replayOpt)) {
+  if (cl.isSet(replayOpt) && !w.openRecording(cl.value(replayOpt), &err)) {
+    // Not a recording: the replay's start names the problem (SessionController::validate).
     w.sourceSelector()->setSource(SourceSelector::Source::Replay);
     w.sourceSelector()->setReplayFile(cl.value(replayOpt));
   }

@@ -194,7 +194,15 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
     const QString dir = file_->text().isEmpty() ? LinkSettingsPanel::defaultRecordPath() : file_->text();
     const QString p = QFileDialog::getOpenFileName(this, tr("Replay a recording"), QFileInfo(dir).absolutePath(),
                                                    tr("StarCal recordings (*.scr);;All files (*)"));
-    if (!p.isEmpty()) file_->setText(p);
+    if (p.isEmpty()) return;
+    file_->setText(p);
+    emit recordingChosen(p);
+  });
+  connect(file_, &QLineEdit::editingFinished, this, [this] {
+    if (file_->isModified() && !replayFile().isEmpty()) {
+      file_->setModified(false);
+      emit recordingChosen(replayFile());
+    }
   });
   connect(combo_, &QComboBox::currentIndexChanged, this, [this](int i) {
     replayRow_->setVisible(i == static_cast<int>(Source::Replay));

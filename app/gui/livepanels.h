@@ -52,6 +52,9 @@ class SourceSelector : public QWidget {
 
  signals:
   void sourceChanged(starcal::gui::SourceSelector::Source s);
+  /// The operator chose a recording to replay (Browse, or the file name edited): the window loads
+  /// the scenario in its header (MainWindow::openRecording).
+  void recordingChosen(const QString& path);
 
  private:
   QComboBox* combo_;

@@ -7,6 +7,7 @@
 #include <QScreen>
 
 #include "json_util.h"
+#include "live/recording.h"
 
 #include <QTimer>
 #include <algorithm>
@@ -40,6 +41,7 @@
 #include <nlohmann/json.hpp>
 
 #include "designdialog.h"
+#include "error.h"
 #include "exports.h"
 #include "i18n.h"
 #include "innovationplot.h"
@@ -237,7 +239,8 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
     const QString dir = QSettings().value("files/lastDir").toString();
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open scenario or plan"), dir, tr("JSON files (*.json)"));
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open scenario or plan"), dir,
+                                                   tr("JSON files (*.json);;StarCal recordings (*.scr)"));
     if (!p.isEmpty()) openFile(p);
   });
   recentMenu_ = file->addMenu(tr("Open &recent"));
@@ -485,7 +488,41 @@ bool isPlanJson(const nlohmann::json& j) {
 }
 }  // namespace
 
+bool MainWindow::openRecording(const QString& path, QString* error) {
+  Scenario sc;
+  try {
+    const live::RecordingReader rd(path.toStdString());
+    const nlohmann::json& h = rd.header();
+    if (!h.is_object() || !h.contains("scenario"))
+      throw InputError(path.toStdString() + ": the recording header holds no scenario");
+    sc = Scenario::fromJson(h.at("scenario"), path.toStdString() + ": header.scenario");
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    report(QString::fromStdString(e.what()), true);
+    return false;
+  }
+  recordingOpened_ = QFileInfo(path).absoluteFilePath();
+  source_->setSource(SourceSelector::Source::Replay);
+  source_->setReplayFile(path);
+  addRecent(path);
+  if (!maybeSave()) {
+    report(tr("%1: the scenario being edited is kept; the replay runs the recording's own scenario (%2)")
+               .arg(QFileInfo(path).fileName(), QString::fromStdString(sc.name)),
+           false);
+    return true;
+  }
+  setScenario(sc);
+  currentFile_.clear();
+  updateTitle();
+  report(tr("Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor", nullptr,
+            static_cast<int>(sc.plan.segments.size()))
+             .arg(QFileInfo(path).fileName(), QString::fromStdString(sc.name)),
+         false);
+  return true;
+}
+
 bool MainWindow::openFile(const QString& path, QString* error) {
+  if (path.endsWith(QLatin1String(".scr"), Qt::CaseInsensitive)) return openRecording(path, error);
   try {
     // The core's reader: its errors name the file, line and column.
     const nlohmann::json j = jsonu::readFile(path.toStdString());
@@ -714,7 +751,8 @@ void MainWindow::onFinished(const SessionEndPtr& e) {
                         sim      ? RunOutcome::Source::Simulation
                         : replay ? RunOutcome::Source::Replay
                                  : RunOutcome::Source::Live,
-                        summary);
+                        summary, e->budget);
+  if (e->nextBest) outcome_.nextStep = nextStepText(*e->nextBest);
   if (replay) {
     outcome_.sourceFile = QFileInfo(source_->replayFile()).absoluteFilePath();
     QFile f(outcome_.sourceFile);
@@ -834,11 +872,35 @@ bool MainWindow::exportReport(const QString& path, QString* error) {
   // The operator: Settings "report/operator", else the login name.
   in.operatorName = QSettings().value(QStringLiteral("report/operator")).toString();
   if (in.operatorName.isEmpty()) in.operatorName = QString::fromLocal8Bit(qgetenv("USER"));
-  const ObservabilityPtr o = obs_->last();
+  // The observability analysis of the scenario the certificate is about (the run's), never of
+  // another one: the last one when it is of that scenario, else computed here and now (it is not
+  // left out because the background analysis has not finished; issue 22, item 5). Figure 7 is
+  // drawn from the same analysis.
+  ObservabilityPtr o = obs_->lastFor(in.scenario);
+  if (!o) {
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    try {
+      o = ObservabilityController::analyzeNow(in.scenario);
+    } catch (const std::exception& e) {
+      in.observabilityError = QString::fromStdString(e.what());
+    }
+    QApplication::restoreOverrideCursor();
+  }
   in.observability = o.get();
   for (TimePlot* p : timePlots_) in.plots << p->plot();
   in.plots << innov_->plot();
-  if (o) in.plots << obsPanel_->plot()->plot();
+  ObservabilityPlot figure;
+  if (o) {
+    figure.resize(obsPanel_->plot()->size().expandedTo(QSize(760, 420)));
+    figure.setGroup(obsPanel_->plot()->group());
+    std::vector<SegmentSpan> spans;
+    try {
+      spans = Trajectory(in.scenario.plan).spans();
+    } catch (const std::exception&) {
+    }
+    figure.setReport(*o, spans);
+    in.plots << figure.plot();
+  }
   return writeReportPdf(path, in, error);
 }
 

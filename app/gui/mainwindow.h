@@ -61,8 +61,13 @@ class MainWindow : public QMainWindow {
   Scenario bestScenario() const;
   /// Loads a preset by name; false (and *error) for an unknown name.
   bool loadPreset(const QString& name, QString* error = nullptr);
-  /// Opens a scenario or plan JSON file (told apart by their keys).
+  /// Opens a scenario or plan JSON file (told apart by their keys), or a recording (.scr: openRecording).
   bool openFile(const QString& path, QString* error = nullptr);
+  /// Opens a recording for replay: the source becomes that replay, and the scenario in the
+  /// recording's header replaces the one being edited (after asking about unsaved edits), so that
+  /// the plan editor, the Observability tab, the plan checks and the Sky tab show the session's
+  /// plan. False (and *error) when the file is not a recording; a declined question keeps the edits.
+  bool openRecording(const QString& path, QString* error = nullptr);
   bool saveScenario(const QString& path, QString* error = nullptr);
   bool savePlan(const QString& path, QString* error = nullptr);
 
@@ -204,6 +209,7 @@ class MainWindow : public QMainWindow {
   void applyPlotView();
   RunOutcome outcome_;               ///< of lastRun_: verdict, tolerance, source (banner, certificate)
   QString importedLogs_;             ///< the device logs the replay was imported from ("" = a recording)
+  QString recordingOpened_;          ///< the recording whose scenario openRecording last offered (absolute)
   QThread* importThread_ = nullptr;  ///< a device-log import in progress (busy() while it runs)
   bool justImported_ = false;        ///< the Start that follows an import (its status line)
   /// The plan dock folds away while a run goes (the plots keep their height on a laptop screen).

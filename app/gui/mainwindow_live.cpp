@@ -92,6 +92,7 @@ void MainWindow::buildLiveDocks() {
                                         : tr("Listening on %1").arg(where),
                    false);
           });
+  connect(source_, &SourceSelector::recordingChosen, this, [this](const QString& p) { openRecording(p); });
   connect(session_, &SessionController::batchReady, this, &MainWindow::onBatch);
   connect(session_, &SessionController::snapshotReady, this, [this](LiveSnapshotPtr s) {
     if (!s->simulationOnly) healthPanel_->setSnapshot(s);  // a simulation has no link
@@ -110,6 +111,11 @@ void MainWindow::buildLiveDocks() {
       statusThrottle_.now(show);
   });
   connect(session_, &SessionController::stateChanged, this, &MainWindow::onRunState);
+  connect(session_, &SessionController::budgetStarted, this, [this] {
+    statusRun_->setText(tr("Uncertainty budget…"));
+    report(tr("The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…"),
+           false);
+  });
   connect(session_, &SessionController::failed, this, [this](const QString& m) {
     // mode() is still the previous session's when the request was refused before it started.
     if (source_->source() == SourceSelector::Source::Live) linkPanel_->showError(m);
@@ -242,6 +248,10 @@ bool MainWindow::sessionRequest(SessionRequest* req, QString* error) {
       return true;
     }
     case SourceSelector::Source::Replay:
+      // A recording typed in or set from outside: its scenario is offered once, as when opened.
+      if (!source_->replayFile().isEmpty() && QFileInfo(source_->replayFile()).absoluteFilePath() != recordingOpened_ &&
+          QFileInfo::exists(source_->replayFile()))
+        openRecording(source_->replayFile());
       req->mode = SessionRequest::Mode::Replay;
       req->replayPath = source_->replayFile();  // at the run panel's speed (SessionController::setSpeed)
       return true;

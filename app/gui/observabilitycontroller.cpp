@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "error.h"
 #include "sky/pointing.h"
 
@@ -143,21 +145,29 @@ void WhatIfController::launch() {
       Qt::QueuedConnection);
 }
 
-void ObservabilityWorker::analyze(int generation, const Scenario& sc) {
+ObservabilityPtr ObservabilityController::analyzeNow(const Scenario& sc) {
 #ifdef STARCAL_HAVE_OBSERVABILITY
+  ObservabilityOptions opt;
+  opt.stepInterval = sc.filter.covarianceInterval;
+  opt.target = sc.sigmaTarget;
+  return std::make_shared<ObservabilityReport>(analyzeObservability(sc, opt));
+#else
+  (void)sc;
+  throw InputError("the observability analysis is not part of this build of the core");
+#endif
+}
+
+ObservabilityPtr ObservabilityController::lastFor(const Scenario& sc) const {
+  if (!last_ || lastJson_.empty()) return nullptr;
+  return sc.toJson().dump() == lastJson_ ? last_ : nullptr;
+}
+
+void ObservabilityWorker::analyze(int generation, const Scenario& sc) {
   try {
-    ObservabilityOptions opt;
-    opt.stepInterval = sc.filter.covarianceInterval;
-    opt.target = sc.sigmaTarget;
-    auto r = std::make_shared<ObservabilityReport>(analyzeObservability(sc, opt));
-    emit done(generation, r);
+    emit done(generation, ObservabilityController::analyzeNow(sc));
   } catch (const std::exception& e) {
     emit failed(generation, QString::fromStdString(e.what()));
   }
-#else
-  (void)sc;
-  emit failed(generation, tr("the observability analysis is not part of this build of the core"));
-#endif
 }
 
 bool ObservabilityController::available() {
@@ -181,6 +191,7 @@ ObservabilityController::ObservabilityController(QObject* parent, int debounceMs
     running_ = false;
     if (gen == generation_ && !havePending_) {
       last_ = r;
+      lastJson_ = runningJson_;
       emit reportReady(r);
     }
     if (havePending_ && !debounce_.isActive()) launch();
@@ -214,6 +225,7 @@ void ObservabilityController::launch() {
   emit computing();
   ObservabilityWorker* w = worker_;
   const Scenario sc = pending_;
+  runningJson_ = sc.toJson().dump();
   QMetaObject::invokeMethod(
       w, [w, gen, sc] { w->analyze(gen, sc); }, Qt::QueuedConnection);
 }

@@ -90,8 +90,14 @@ class ObservabilityController : public QObject {
   ~ObservabilityController() override;
   /// True when the core was built with the analysis.
   static bool available();
-  bool busy() const { return running_; }
+  /// An analysis runs, or a request waits for its debounce.
+  bool busy() const { return running_ || havePending_; }
   ObservabilityPtr last() const { return last_; }
+  /// The last report when it is of sc (the same scenario JSON), else null.
+  ObservabilityPtr lastFor(const Scenario& sc) const;
+  /// The analysis of sc as the worker computes it, here and now (a certificate waits for it).
+  /// Throws what analyzeObservability throws.
+  static ObservabilityPtr analyzeNow(const Scenario& sc);
 
  public slots:
   /// Schedules an analysis of sc (the newest request wins).
@@ -113,6 +119,7 @@ class ObservabilityController : public QObject {
   bool havePending_ = false, running_ = false;
   int generation_ = 0;
   ObservabilityPtr last_;
+  std::string runningJson_, lastJson_;  ///< the scenarios (JSON) of the running and the last analysis
 };
 
 }  // namespace starcal::gui

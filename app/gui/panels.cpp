@@ -724,11 +724,14 @@ void FinalTable::clear() {
   caption_->setText(tr("<b>Final estimates</b>"));
 }
 
-RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohmann::json& summary) {
+RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohmann::json& summary,
+                      std::shared_ptr<const UncertaintyBudget> budget) {
   using nlohmann::json;
   RunOutcome o;
   o.source = source;
   o.alphaTolerance = r.scenario.alphaTolerance;
+  o.budget = std::move(budget);
+  o.summary = summary;
   VerdictOptions vo;
   vo.alphaTolerance = o.alphaTolerance;
   vo.target = r.scenario.sigmaTarget;  // the operator's targets, as starcal-cli run takes them from the scenario
@@ -768,6 +771,7 @@ RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohm
       if (all) vo.sigma0 = s0;
     }
   }
+  vo.budget = o.budget.get();
   o.verdict = computeVerdict(r, vo);
   return o;
 }
@@ -805,6 +809,8 @@ QString verdictReasonText(const VerdictReason& r) {
       {"plan_incomplete", QT_TRANSLATE_NOOP("Verdict", "Plan incomplete")},
       {"tolerance_not_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance not met")},
       {"tolerance_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance met")},
+      {"budget_not_computed", QT_TRANSLATE_NOOP("Verdict", "Uncertainty budget not computed")},
+      {"filter_sigma_too_small", QT_TRANSLATE_NOOP("Verdict", "Filter sigma too small (Monte Carlo check)")},
   };
   QString title = QString::fromStdString(r.code);
   for (const auto& t : kTitles)
@@ -862,19 +868,43 @@ QString verdictMessageText(const VerdictReason& r) {
   else if (k == "observability_not_checked")
     m = L(QT_TRANSLATE_NOOP("Verdict", "no initial sigma: the shrinking of the sigmas was not checked"));
   else if (k == "not_observable")
-    m = L(QT_TRANSLATE_NOOP(
-        "Verdict",
-        "the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold "
-        "expected; the plan or the star data did not make these states observable)"));
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or "
+                            "the star data did not make these states observable)"));
   else if (k == "weakly_observable")
     m = L(QT_TRANSLATE_NOOP("Verdict", "sigma shrank less than %1-fold from its initial value: %2"));
   else if (k == "observable")
     m = L(QT_TRANSLATE_NOOP("Verdict",
                             "every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold"));
-  else if (k == "tolerance_not_met")
-    m = L(QT_TRANSLATE_NOOP("Verdict", "alpha has not converged to the tolerance U <= %1\" (k = 2): %2"));
-  else if (k == "tolerance_met")
-    m = L(QT_TRANSLATE_NOOP("Verdict", "every alpha axis converged to U <= %1\" (k = 2)"));
+  else if (k == "tolerance_not_met") {
+    const std::string rule = a.size() >= 5 ? a[4] : std::string();
+    m = rule == "guard_band"
+            ? L(QT_TRANSLATE_NOOP("Verdict",
+                                  "alpha has not converged to the tolerance U <= %1\" (k = 2, uncertainty budget, "
+                                  "guard band %3\": U <= %4\"): %2"))
+        : rule == "simple_acceptance"
+            ? L(QT_TRANSLATE_NOOP("Verdict",
+                                  "alpha has not converged to the tolerance U <= %1\" (k = 2, uncertainty budget, "
+                                  "simple acceptance): %2"))
+            : L(QT_TRANSLATE_NOOP("Verdict", "alpha has not converged to the tolerance U <= %1\" (k = 2): %2"), 0, 2);
+  } else if (k == "tolerance_met") {
+    const std::string rule = a.size() >= 4 ? a[3] : std::string();
+    m = rule == "guard_band"
+            ? L(QT_TRANSLATE_NOOP("Verdict",
+                                  "every alpha axis converged to U <= %1\" (k = 2, uncertainty budget, guard band "
+                                  "%2\": U <= %3\")"))
+        : rule == "simple_acceptance"
+            ? L(QT_TRANSLATE_NOOP(
+                  "Verdict", "every alpha axis converged to U <= %1\" (k = 2, uncertainty budget, simple acceptance)"))
+            : L(QT_TRANSLATE_NOOP("Verdict", "every alpha axis converged to U <= %1\" (k = 2)"), 0, 1);
+  } else if (k == "budget_not_computed" && !a.empty())
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, "
+                            "without the inputs it takes as exact"));
+  else if (k == "filter_sigma_too_small" && a.size() >= 3)
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 "
+                            "above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)"));
   else if (k == "clock_residual_high" && a.size() >= 4)
     m = a[3] == "fail"
             ? L(QT_TRANSLATE_NOOP("Verdict",
@@ -907,20 +937,27 @@ QString signedText(const std::string& s) {
 QStringList resultBannerTexts(const RunResult& r, const RunOutcome& o) {
   QStringList out;
   QStringList over;
+  const UncertaintyBudget* b = o.budget && o.budget->computed ? o.budget.get() : nullptr;
+  const double accept = b ? std::min(o.alphaTolerance, b->acceptance) : o.alphaTolerance;
   for (int i = 0; i < 3; ++i) {
     const int k = kAlpha + i;
-    const double est = r.finalEst[k] / units::kArcsec, U = kCoverageFactor * r.finalSigma[k] / units::kArcsec;
+    const double est = r.finalEst[k] / units::kArcsec, U = expandedUncertainty(r, k, b) / units::kArcsec;
     const int d = uncertaintyDecimals(U);
     out << QStringLiteral("%1 = %2″ (%3′) ± %4″")
                .arg(stateLabel(k), signedText(roundedToUncertainty(est, U)),
                     signedText(roundedToUncertainty(est / 60.0, U / 60.0)), QString::number(U, 'f', d));
-    if (o.alphaTolerance > 0 && !(U * units::kArcsec <= o.alphaTolerance))
+    if (o.alphaTolerance > 0 && !(U * units::kArcsec <= accept))
       over << QStringLiteral("%1 U = %2″").arg(stateLabel(k), QString::number(U, 'f', d));
   }
   const QString tol = QString::number(o.alphaTolerance / units::kArcsec, 'g', 4);
-  out << (over.isEmpty()
-              ? QObject::tr("Tolerance U ≤ %1″ (k = 2): met").arg(tol)
-              : QObject::tr("Tolerance U ≤ %1″ (k = 2): not met (%2)").arg(tol, over.join(QStringLiteral(", "))));
+  QString rule;
+  if (b && b->rule == DecisionRule::GuardBand)
+    rule = QObject::tr(", guard band %1″: U ≤ %2″")
+               .arg(QString::number(b->guardBand / units::kArcsec, 'g', 4),
+                    QString::number(accept / units::kArcsec, 'g', 4));
+  out << (over.isEmpty() ? QObject::tr("Tolerance U ≤ %1″ (k = 2%2): met").arg(tol, rule)
+                         : QObject::tr("Tolerance U ≤ %1″ (k = 2%2): not met (%3)")
+                               .arg(tol, rule, over.join(QStringLiteral(", "))));
   QString v = QObject::tr("Verdict: %1").arg(verdictStatusText(o.verdict.status));
   if (const VerdictReason* first = firstVerdictReason(o.verdict))
     v += QStringLiteral(" — ") + verdictReasonText(*first);
@@ -928,12 +965,51 @@ QStringList resultBannerTexts(const RunResult& r, const RunOutcome& o) {
   return out;
 }
 
+QStringList resultNoteTexts(const RunOutcome& o) {
+  QStringList out;
+  if (o.verdict.status == Verdict::Status::Pass) {
+    for (const VerdictReason& x : o.verdict.reasons)
+      if (x.code == "weakly_observable" && x.args.size() >= 2) {
+        QStringList names;
+        for (const std::string& st : x.states) names << stateLabel(stateIndex(st));
+        out << QObject::tr("Not calibrated by this run: %1: σ shrank less than %2-fold (%3)")
+                   .arg(names.join(QStringLiteral(", ")), QString::fromStdString(x.args[0]),
+                        withStateSymbols(QString::fromStdString(x.args[1])));
+      }
+  } else if (o.verdict.status == Verdict::Status::Inconclusive && !o.nextStep.isEmpty()) {
+    out << QObject::tr("Next step: %1").arg(o.nextStep);
+  }
+  return out;
+}
+
+QString nextStepText(const ManeuverSuggestion& m) {
+  const QString worst = m.worstState >= 0 ? stateLabel(m.worstState) : QObject::tr("state");
+  if (!m.valid)
+    return QObject::tr("no turn beats holding now (worst %1 σ/σ0 %2): extend the holds or the plan")
+        .arg(worst, QString::number(m.worstRatioNow, 'g', 3));
+  return QObject::tr("turn about %1 by %2° at %3°/s, then hold %4 s: worst %5 σ/σ0 %6 → %7")
+      .arg(QString::fromStdString(m.axis), QString::asprintf("%+.0f", m.angle / units::kDeg),
+           QString::number(m.rate / units::kDeg, 'f', 0), QString::number(m.dwell, 'f', 0), worst,
+           QString::number(m.worstRatioNow, 'g', 3), QString::number(m.worstRatioAfter, 'g', 3));
+}
+
+QStringList resultReasonTexts(const RunOutcome& o) {
+  QStringList out;
+  for (const VerdictReason& x : o.verdict.reasons) out << verdictReasonText(x);
+  return out + resultNoteTexts(o);
+}
+
 ResultBanner::ResultBanner(QWidget* parent) : QFrame(parent) {
   setObjectName(QStringLiteral("result-banner"));
   setFrameShape(QFrame::StyledPanel);
-  auto* h = new QHBoxLayout(this);
-  h->setContentsMargins(6, 3, 6, 3);
+  // Top row: the verdict, alpha +- U, the tolerance; under it, across the whole width, every
+  // reason (a laptop screen keeps them to a line or two each).
+  auto* v = new QVBoxLayout(this);
+  v->setContentsMargins(6, 3, 6, 3);
+  v->setSpacing(2);
+  auto* h = new QHBoxLayout;
   h->setSpacing(12);
+  v->addLayout(h);
   status_ = new QLabel(this);
   status_->setObjectName(QStringLiteral("result-verdict"));
   status_->setAlignment(Qt::AlignCenter);
@@ -954,17 +1030,23 @@ ResultBanner::ResultBanner(QWidget* parent) : QFrame(parent) {
     alphaBox->addWidget(a);
   }
   h->addLayout(alphaBox);
-  auto* right = new QVBoxLayout;
-  right->setSpacing(0);
   tolerance_ = new QLabel(this);
+  tolerance_->setWordWrap(true);
+  tolerance_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  tolerance_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  h->addWidget(tolerance_, 1);
+  // Every reason, each on its own wrapped line: the whole verdict is readable on a screenshot.
   reason_ = new QLabel(this);
+  reason_->setObjectName(QStringLiteral("result-reasons"));
+  reason_->setTextFormat(Qt::PlainText);
   reason_->setWordWrap(true);
   reason_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
   reason_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  right->addWidget(tolerance_);
-  right->addWidget(reason_, 1);
-  h->addLayout(right, 1);
-  setFixedHeight(3 * fontMetrics().lineSpacing() + 14);
+  reason_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  reason_->setVisible(false);
+  v->addWidget(reason_);
+  minHeight_ = 3 * fontMetrics().lineSpacing() + 14;
+  setFixedHeight(minHeight_);
   clear();
 }
 
@@ -976,7 +1058,8 @@ void ResultBanner::clear(bool running) {
   alpha_[2]->clear();
   tolerance_->clear();
   reason_->clear();
-  reason_->setToolTip(QString());
+  reason_->setVisible(false);
+  setFixedHeight(minHeight_);
 }
 
 void ResultBanner::setOutcome(const RunResult& r, const RunOutcome& o) {
@@ -987,22 +1070,40 @@ void ResultBanner::setOutcome(const RunResult& r, const RunOutcome& o) {
                                                                : "#a05a00";
   status_->setStyleSheet(
       QStringLiteral("QLabel{background:%1;color:white;border-radius:4px;padding:2px 8px;}").arg(QLatin1String(bg)));
-  for (int i = 0; i < 3; ++i) alpha_[i]->setText(t[i] + (i == 0 ? tr("   (U, k = 2)") : QString()));
+  const bool budget = o.budget && o.budget->computed;
+  for (int i = 0; i < 3; ++i)
+    alpha_[i]->setText(t[i] +
+                       (i == 0 ? (budget ? tr("   (U, k = 2, uncertainty budget)") : tr("   (U, k = 2)")) : QString()));
   tolerance_->setText(t[3]);
-  const VerdictReason* first = firstVerdictReason(o.verdict);
-  // Two lines at most: the whole reason and every other one are in the tooltip; how many other
-  // warnings (or worse) there are is said, so that a second one is not hidden behind the first.
-  QString why = first ? verdictReasonText(*first) : QString();
-  int more = 0;
-  for (const auto& x : o.verdict.reasons)
-    if (&x != first && x.severity != VerdictReason::Severity::Info) ++more;
-  const QString suffix = more > 0 ? tr(" (+%n more, in the tooltip)", nullptr, more) : QString();
-  const int room = std::max(200, 2 * reason_->width() - 40 - reason_->fontMetrics().horizontalAdvance(suffix));
-  why = reason_->fontMetrics().elidedText(why, Qt::ElideRight, room) + suffix;
-  reason_->setText(why);
-  QStringList all;
-  for (const auto& x : o.verdict.reasons) all << QStringLiteral("• ") + verdictReasonText(x);
-  reason_->setToolTip(all.join(QLatin1Char('\n')));
+  // Every reason in full (worst first), the Info ones by their title; then what a PASS did not
+  // calibrate or the next step of an INCONCLUSIVE run. Nothing is left to a tooltip.
+  QStringList lines, infos;
+  for (const VerdictReason& x : o.verdict.reasons) {
+    if (x.severity == VerdictReason::Severity::Info)
+      infos << verdictReasonText(x).section(QCoreApplication::translate("Verdict", ": "), 0, 0);
+    else
+      lines << QStringLiteral("• ") + verdictReasonText(x);
+  }
+  for (const QString& n : resultNoteTexts(o)) lines << QStringLiteral("→ ") + n;
+  if (!infos.isEmpty()) lines << tr("Also: %1").arg(infos.join(QStringLiteral(" · ")));
+  reason_->setText(lines.join(QLatin1Char('\n')));
+  reason_->setVisible(true);
+  fitHeight();
+}
+
+void ResultBanner::fitHeight() {
+  // The reasons wrap at the banner's width: the banner is as tall as they need under its top row,
+  // set once per result and on a resize, never while a run goes.
+  if (!reason_->isVisible() && reason_->text().isEmpty()) return;
+  const int w = std::max(200, width() - 14);
+  const int top = std::max(3 * alpha_[0]->fontMetrics().lineSpacing(), status_->sizeHint().height());
+  const int h = std::max(minHeight_, top + reason_->heightForWidth(w) + 14);
+  if (h != height()) setFixedHeight(h);
+}
+
+void ResultBanner::resizeEvent(QResizeEvent* e) {
+  QFrame::resizeEvent(e);
+  if (!reason_->text().isEmpty()) fitHeight();
 }
 
 QString ResultBanner::text() const {

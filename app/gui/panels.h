@@ -3,15 +3,19 @@
 /// @file panels.h
 /// Small compositions for the main window: the observability panel (degree plot, predicted
 /// sigma per state, plan checks), the final-estimates table and the run-control panel.
+#include <memory>
+
 #include <QElapsedTimer>
 #include <QFrame>
 #include <QWidget>
 
 #include <nlohmann/json.hpp>
 
+#include "design.h"
 #include "observabilitycontroller.h"
 #include "session.h"
 #include "uithrottle.h"
+#include "uncertainty_budget.h"
 #include "verdict.h"
 
 class QTableWidget;
@@ -51,12 +55,20 @@ struct RunOutcome {
   bool deviceSimulated = false;        ///< DEVICE_INFO says a simulated device
   QString linkFaults;                  ///< one line of link counters (replay, live)
   QString endReason;                   ///< why a replay or live session ended
+  /// The uncertainty budget the verdict and the banner's U use (null: the filter's 2 sigma).
+  std::shared_ptr<const UncertaintyBudget> budget;
+  /// The next step of an INCONCLUSIVE run: the next best maneuver's sentence ("" = none).
+  QString nextStep;
+  /// The session's summary JSON (SessionEnd::summaryJson): its link section (devices, clock fits,
+  /// temperatures) and traceability go on the certificate. Null before a run.
+  nlohmann::json summary;
 };
 
 /// The verdict of r as starcal-cli computes it: star statistics from r's innovation rows, the
 /// tolerance from r.scenario, and, from a live or replay summary JSON (SessionEnd::summaryJson), the
-/// clock fits' residuals and the stop reason.
-RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohmann::json& summary = nlohmann::json());
+/// clock fits' residuals and the stop reason; with the budget, its U and decision rule.
+RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohmann::json& summary = nlohmann::json(),
+                      std::shared_ptr<const UncertaintyBudget> budget = nullptr);
 /// "PASS", "FAIL", "INCONCLUSIVE" in the UI language.
 QString verdictStatusText(Verdict::Status s);
 /// A reason in the UI language: its title for the code, then the core's message (numbers).
@@ -66,11 +78,24 @@ QString verdictReasonText(const VerdictReason& r);
 QString verdictMessageText(const VerdictReason& r);
 /// The banner's three alpha lines ("αx = −26.4″ (−0.440′) ± 3.1″"), the tolerance line and the
 /// verdict line with its first reason, in the UI language; the same numbers as the CLI's banner
-/// (resultBannerLines).
+/// (resultBannerLines, the budget's U when there is one).
 QStringList resultBannerTexts(const RunResult& r, const RunOutcome& o);
+/// Every reason of the verdict in the UI language, worst first, one entry each (the window and
+/// the certificate show all of them), then on PASS what the run did not calibrate and on
+/// INCONCLUSIVE the next step (resultBannerNotes).
+QStringList resultReasonTexts(const RunOutcome& o);
+/// The banner's note lines alone (not calibrated / next step), in the UI language.
+QStringList resultNoteTexts(const RunOutcome& o);
+/// The next best maneuver as the banner's next step, in the UI language ("turn about z by +90°
+/// at 15°/s, then hold 60 s: worst αz σ/σ0 0.61 → 0.040"; without a turn that beats holding:
+/// keep holding or extend the plan).
+QString nextStepText(const ManeuverSuggestion& m);
 
 /// The result at a glance, above the tabs: the verdict, alpha +- U (k = 2) in arcsec and arcmin,
-/// the tolerance and the verdict's first reason. Fixed height (it never re-lays out the window).
+/// the tolerance, every reason of the verdict and, on PASS, what was not calibrated or, on
+/// INCONCLUSIVE, the next step: all of it readable in the window and on a screenshot (no
+/// tooltip). Its height follows its text when a result is set or the window is resized, never
+/// during a run.
 class ResultBanner : public QFrame {
   Q_OBJECT
  public:
@@ -82,8 +107,13 @@ class ResultBanner : public QFrame {
   /// Every line as plain text (tests).
   QString text() const;
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
+  void fitHeight();
   QLabel *status_, *alpha_[3], *tolerance_, *reason_;
+  int minHeight_ = 0;
 };
 
 /// The Observability tab: the degree plot; per state the predicted final sigma, the operator's

@@ -162,10 +162,27 @@ void SessionWorker::runSimulation(const SessionRequest& req) {
   e->reason = cancelled ? tr("stopped by the operator") : tr("end of the plan");
   auto res = std::make_shared<RunResult>(run.finish(cancelled));
   e->result = res;
-  e->summaryJson = QString::fromStdString(runSummaryJson(*res).dump(2));
   flush(true);
+  e->nextBest = s.nextBest;
+  nlohmann::json summary = runSummaryJson(*res);
+  summary["traceability"] = traceabilityJson(res->scenario, nullptr, std::nullopt);
+  addBudget(*e, BudgetInputs{}, summary, cancelled);
+  e->summaryJson = QString::fromStdString(summary.dump(2));
   s_.reset();
   emit ended(e);
+}
+
+void SessionWorker::addBudget(SessionEnd& e, const BudgetInputs& in, nlohmann::json& summary, bool cancelled) {
+  if (cancelled || cancel.load()) {
+    summary["uncertainty_budget"] = {{"computed", false}, {"error", "the session was stopped by the operator"}};
+    return;
+  }
+  emit budgetStarted();
+  BudgetOptions bo;
+  bo.cancel = &cancel;
+  auto b = std::make_shared<UncertaintyBudget>(computeUncertaintyBudget(*e.result, in, bo));
+  summary["uncertainty_budget"] = uncertaintyBudgetJson(*b);
+  if (!cancel.load()) e.budget = b;
 }
 
 namespace {
@@ -340,6 +357,10 @@ void SessionWorker::endSession(const QString& reason, bool cancelled) {
   j["end_reason"] = reason.toStdString();
   if (s.link) j["chunk_latency_ms"] = s.link->latency().toJson();
   if (const auto* rec = s.pipe->recording()) j["recording"] = {{"records", rec->records()}, {"bytes", rec->bytes()}};
+  e->nextBest = s.nextBest;
+  const BudgetInputs in = receiverBudgetInputs(*s.pipe);
+  j["traceability"] = traceabilityJson(s.pipe->scenario(), j["link"], in.catalogueStars);
+  addBudget(*e, in, j, cancelled);
   e->summaryJson = QString::fromStdString(j.dump(2));
   emit ended(e);
 }
@@ -389,6 +410,7 @@ SessionController::SessionController(QObject* parent) : QObject(parent), worker_
     setState(State::Idle);
     emit finished(e);
   });
+  connect(worker_, &SessionWorker::budgetStarted, this, &SessionController::budgetStarted);
   connect(worker_, &SessionWorker::failed, this, [this](const QString& m) {
     setState(State::Idle);
     emit failed(m);

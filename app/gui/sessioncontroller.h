@@ -22,6 +22,8 @@
 #include <QString>
 #include <QThread>
 
+#include <nlohmann/json.hpp>
+
 #include "design.h"
 #include "guidance.h"
 #include "link_health.h"
@@ -30,6 +32,7 @@
 #include "live_session.h"
 #include "scenario.h"
 #include "session.h"
+#include "uncertainty_budget.h"
 
 namespace starcal::gui {
 
@@ -107,6 +110,11 @@ struct SessionEnd {
   bool sessionStopped = false;  ///< the session stopped itself (e.g. a gap beyond the bridge limit)
   bool truncated = false;       ///< replay: the recording ends in a partial record
   QString summaryJson;  ///< the summary as the CLI writes it (run: runSummaryJson; replay/live: with the link section)
+  /// The run's uncertainty budget (core/uncertainty_budget.h), computed on the worker after the
+  /// data ended; null when the session was stopped by the operator.
+  std::shared_ptr<const UncertaintyBudget> budget;
+  /// The next best maneuver from the final covariance (null when the engine never started).
+  std::shared_ptr<const ManeuverSuggestion> nextBest;
 };
 using SessionEndPtr = std::shared_ptr<const SessionEnd>;
 
@@ -129,9 +137,13 @@ class SessionWorker : public QObject {
   void snapshot(starcal::gui::LiveSnapshotPtr s);
   void ended(starcal::gui::SessionEndPtr e);
   void failed(const QString& message);
+  /// The data ended; the uncertainty budget's twin runs and Monte Carlo check follow.
+  void budgetStarted();
 
  private:
   struct Session;
+  /// The budget of a finished session into e (and its JSON into the summary); not when cancelled.
+  void addBudget(SessionEnd& e, const BudgetInputs& in, nlohmann::json& summary, bool cancelled);
   void runSimulation(const SessionRequest& req);
   void runReplay(const SessionRequest& req);
   void startLive(const SessionRequest& req);
@@ -193,6 +205,8 @@ class SessionController : public QObject {
   void finished(starcal::gui::SessionEndPtr e);
   void failed(const QString& message);
   void stateChanged(starcal::gui::SessionController::State s);
+  /// The data ended and the uncertainty budget is being computed (finished() follows).
+  void budgetStarted();
 
  private:
   void setState(State s);

@@ -2,6 +2,65 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>Budget</name>
+    <message>
+        <source>catalogue position of the stars</source>
+        <translation>catalogue position of the stars</translation>
+    </message>
+    <message>
+        <source>time offset star minus IMU</source>
+        <translation>time offset star minus IMU</translation>
+    </message>
+    <message>
+        <source>star time rounded to the IMU sample</source>
+        <translation>star time rounded to the IMU sample</translation>
+    </message>
+    <message>
+        <source>refraction model</source>
+        <translation>refraction model</translation>
+    </message>
+    <message>
+        <source>star sensor calibration (plate scale)</source>
+        <translation>star sensor calibration (plate scale)</translation>
+    </message>
+    <message>
+        <source>site latitude</source>
+        <translation>site latitude</translation>
+    </message>
+    <message>
+        <source>site longitude</source>
+        <translation>site longitude</translation>
+    </message>
+    <message>
+        <source>site height</source>
+        <translation>site height</translation>
+    </message>
+    <message>
+        <source>local gravity</source>
+        <translation>local gravity</translation>
+    </message>
+    <message>
+        <source>held by the filter</source>
+        <translation>held by the filter</translation>
+    </message>
+    <message>
+        <source>not applicable</source>
+        <translation>not applicable</translation>
+    </message>
+    <message>
+        <source>central difference</source>
+        <translation>central difference</translation>
+    </message>
+    <message>
+        <source>time reference (UTC of the data)</source>
+        <translation>time reference (UTC of the data)</translation>
+    </message>
+    <message>
+        <source>clock fits of the time tags</source>
+        <translation>clock fits of the time tags</translation>
+    </message>
+</context>
+<context>
     <name>PlanCheck</name>
     <message>
         <source>, </source>
@@ -191,10 +250,6 @@
         <translation>Initial misalignment</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Plan&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Plan&lt;/h2&gt;</translation>
-    </message>
-    <message>
         <source>Type</source>
         <translation>Type</translation>
     </message>
@@ -249,14 +304,6 @@
     <message>
         <source>&lt;p&gt;Least-squares α baseline: %1 arcsec (%2 stars).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Least-squares α baseline: %1 arcsec (%2 stars).&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Plan checks&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Plan checks&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;p&gt;No observability analysis available.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;No observability analysis available.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;No findings. Final rank %1 of 15.&lt;/p&gt;</source>
@@ -315,56 +362,16 @@
         <translation>%1 (commit %2)</translation>
     </message>
     <message>
-        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Simulation (scenario %1)</source>
-        <translation>Simulation (scenario %1)</translation>
-    </message>
-    <message>
-        <source>device not identified (no DEVICE_INFO)</source>
-        <translation>device not identified (no DEVICE_INFO)</translation>
-    </message>
-    <message>
-        <source>%1; serial: %2; firmware: %3%4</source>
-        <translation>%1; serial: %2; firmware: %3%4</translation>
-    </message>
-    <message>
         <source>not sent</source>
         <translation>not sent</translation>
-    </message>
-    <message>
-        <source> (a simulated device)</source>
-        <translation> (a simulated device)</translation>
-    </message>
-    <message>
-        <source>Item calibrated</source>
-        <translation>Item calibrated</translation>
     </message>
     <message>
         <source>Quantity</source>
         <translation>Quantity</translation>
     </message>
     <message>
-        <source>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</source>
-        <translation>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</translation>
-    </message>
-    <message>
-        <source>Date</source>
-        <translation>Date</translation>
-    </message>
-    <message>
-        <source>report %1; data epoch %2</source>
-        <translation>report %1; data epoch %2</translation>
-    </message>
-    <message>
         <source>Place</source>
         <translation>Place</translation>
-    </message>
-    <message>
-        <source>longitude %1°, latitude %2°, height %3 m</source>
-        <translation>longitude %1°, latitude %2°, height %3 m</translation>
     </message>
     <message>
         <source>Operator</source>
@@ -373,14 +380,6 @@
     <message>
         <source>not given</source>
         <translation>not given</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Estimate [arcsec]</source>
@@ -395,10 +394,6 @@
         <translation>U (k = 2) [arcsec]</translation>
     </message>
     <message>
-        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</source>
-        <translation>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>Verdict:</source>
         <translation>Verdict:</translation>
     </message>
@@ -407,16 +402,8 @@
         <translation>&lt;p class='small'&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Data source&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Data source&lt;/h2&gt;</translation>
-    </message>
-    <message>
         <source>Source</source>
         <translation>Source</translation>
-    </message>
-    <message>
-        <source>simulation, seed %1 (settings in the appendix)</source>
-        <translation>simulation, seed %1 (settings in the appendix)</translation>
     </message>
     <message>
         <source>replay of a recording</source>
@@ -451,10 +438,6 @@
         <translation>End</translation>
     </message>
     <message>
-        <source>sent by the device (errors in the tables)</source>
-        <translation>sent by the device (errors in the tables)</translation>
-    </message>
-    <message>
         <source>unknown (real data)</source>
         <translation>unknown (real data)</translation>
     </message>
@@ -463,16 +446,8 @@
         <translation>Software</translation>
     </message>
     <message>
-        <source>StarCal %1, Qt %2</source>
-        <translation>StarCal %1, Qt %2</translation>
-    </message>
-    <message>
         <source>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Scenario</source>
@@ -489,10 +464,6 @@
     <message>
         <source>Figure %1: %2</source>
         <translation>Figure %1: %2</translation>
-    </message>
-    <message>
-        <source>StarCal calibration certificate</source>
-        <translation>StarCal calibration certificate</translation>
     </message>
     <message>
         <source>Star definitions</source>
@@ -513,14 +484,6 @@
     <message>
         <source>INCONCLUSIVE</source>
         <translation>INCONCLUSIVE</translation>
-    </message>
-    <message>
-        <source>Tolerance U ≤ %1″ (k = 2): met</source>
-        <translation>Tolerance U ≤ %1″ (k = 2): met</translation>
-    </message>
-    <message>
-        <source>Tolerance U ≤ %1″ (k = 2): not met (%2)</source>
-        <translation>Tolerance U ≤ %1″ (k = 2): not met (%2)</translation>
     </message>
     <message>
         <source>Verdict: %1</source>
@@ -565,6 +528,466 @@
     <message>
         <source>Logs</source>
         <translation>Logs</translation>
+    </message>
+    <message>
+        <source>DEVICE_INFO of source %1 in the recording</source>
+        <translation>DEVICE_INFO of source %1 in the recording</translation>
+    </message>
+    <message>
+        <source>DEVICE_INFO of source %1 on the link</source>
+        <translation>DEVICE_INFO of source %1 on the link</translation>
+    </message>
+    <message>
+        <source>%1, serial %2, firmware %3 (%4)</source>
+        <translation>%1, serial %2, firmware %3 (%4)</translation>
+    </message>
+    <message>
+        <source>0 (not set)</source>
+        <translation>0 (not set)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;the scenario's %1.serial says %2&lt;/b&gt;</source>
+        <translation>&lt;b&gt;the scenario's %1.serial says %2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>%1, serial %2 (scenario %3)</source>
+        <translation>%1, serial %2 (scenario %3)</translation>
+    </message>
+    <message>
+        <source>model not stated</source>
+        <translation>model not stated</translation>
+    </message>
+    <message>
+        <source>not stated</source>
+        <translation>not stated</translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation>simulated</translation>
+    </message>
+    <message>
+        <source>not identified (no DEVICE_INFO, no scenario %1)</source>
+        <translation>not identified (no DEVICE_INFO, no scenario %1)</translation>
+    </message>
+    <message>
+        <source>simulated:</source>
+        <translation>simulated:</translation>
+    </message>
+    <message>
+        <source>not applicable (simulation)</source>
+        <translation>not applicable (simulation)</translation>
+    </message>
+    <message>
+        <source>source %1</source>
+        <translation>source %1</translation>
+    </message>
+    <message>
+        <source>%1: mean %2 °C (%3 to %4 °C, %5 reports)</source>
+        <translation>%1: mean %2 °C (%3 to %4 °C, %5 reports)</translation>
+    </message>
+    <message>
+        <source>not reported by the device (no DEVICE_STATUS temperature)</source>
+        <translation>not reported by the device (no DEVICE_STATUS temperature)</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the data were simulated by StarCal. This is not a calibration certificate; it shows what the plan and the stated uncertainties give.&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the data were simulated by StarCal. This is not a calibration certificate; it shows what the plan and the stated uncertainties give.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the device marks its data as simulated (the SIMULATED flag of its frames). This is not a calibration certificate.&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the device marks its data as simulated (the SIMULATED flag of its frames). This is not a calibration certificate.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;</source>
+        <translation>&lt;h1&gt;Calibration certificate&lt;/h1&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;StarCal: installation error of a star sensor on a strapdown inertial navigation system (SINS), with the gyro drifts and accelerometer biases of its IMU&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;StarCal: installation error of a star sensor on a strapdown inertial navigation system (SINS), with the gyro drifts and accelerometer biases of its IMU&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Report No.</source>
+        <translation>Report No.</translation>
+    </message>
+    <message>
+        <source>Certificate No.</source>
+        <translation>Certificate No.</translation>
+    </message>
+    <message>
+        <source>Date of issue</source>
+        <translation>Date of issue</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;1 Items calibrated&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;1 Items calibrated&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Star sensor</source>
+        <translation>Star sensor</translation>
+    </message>
+    <message>
+        <source>Turntable</source>
+        <translation>Turntable</translation>
+    </message>
+    <message>
+        <source>installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and accelerometer biases ∇ of the IMU</source>
+        <translation>installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and accelerometer biases ∇ of the IMU</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;2 Results&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;2 Results&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;2 Results (t = %1 s%2)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;2 Results (t = %1 s%2)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>U (k = 2), budget [arcsec]</source>
+        <translation>U (k = 2), budget [arcsec]</translation>
+    </message>
+    <message>
+        <source>filter's 2σ [arcsec]</source>
+        <translation>filter's 2σ [arcsec]</translation>
+    </message>
+    <message>
+        <source>U (k = 2)</source>
+        <translation>U (k = 2)</translation>
+    </message>
+    <message>
+        <source>&lt;td colspan='2'&gt;not calibrated by this run (σ shrank only %1-fold, at least 2-fold expected)&lt;/td&gt;</source>
+        <translation>&lt;td colspan='2'&gt;not calibrated by this run (σ shrank only %1-fold, at least 2-fold expected)&lt;/td&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a normal error), from the uncertainty budget of section 5: the filter's σ and every input it takes as exact. Each value is rounded to the last digit of its U.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a normal error), from the uncertainty budget of section 5: the filter's σ and every input it takes as exact. Each value is rounded to the last digit of its U.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;U = 2σ of the filter's covariance (k = 2): &lt;b&gt;the uncertainty budget was not computed&lt;/b&gt; (%1), so U leaves out the inputs the filter takes as exact.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U = 2σ of the filter's covariance (k = 2): &lt;b&gt;the uncertainty budget was not computed&lt;/b&gt; (%1), so U leaves out the inputs the filter takes as exact.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>the session was stopped or the budget skipped</source>
+        <translation>the session was stopped or the budget skipped</translation>
+    </message>
+    <message>
+        <source>on the filter's 2σ (no budget)</source>
+        <translation>on the filter's 2σ (no budget)</translation>
+    </message>
+    <message>
+        <source>guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″</source>
+        <translation>guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″</translation>
+    </message>
+    <message>
+        <source>simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″</source>
+        <translation>simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Decision rule: %2 (scenario verdict.decision_rule).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Decision rule: %2 (scenario verdict.decision_rule).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;3 Conditions&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;3 Conditions&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>longitude %1°, latitude %2°, height %3 m (WGS-84)</source>
+        <translation>longitude %1°, latitude %2°, height %3 m (WGS-84)</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Time</translation>
+    </message>
+    <message>
+        <source>data from %1 (scenario epoch_utc), %2 s of data</source>
+        <translation>data from %1 (scenario epoch_utc), %2 s of data</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>Temperature</translation>
+    </message>
+    <message>
+        <source>Atmosphere (model)</source>
+        <translation>Atmosphere (model)</translation>
+    </message>
+    <message>
+        <source>%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)</source>
+        <translation>%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)</translation>
+    </message>
+    <message>
+        <source>no refraction modelled (sky.pressure_hpa 0)</source>
+        <translation>no refraction modelled (sky.pressure_hpa 0)</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;4 Method&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;4 Method&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Kalman-filter calibration on a static base after Xu Zhihao et al., "SINS/CNS fast calibration method based on global observability analysis", Infrared and Laser Engineering, 2022: the SINS attitude and velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are estimated from the star vectors of the star sensor and zero-velocity references while the table holds and turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper (docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation has two components in the plane normal to the star and the update is relinearised and iterated; the star references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); %3; %4.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Kalman-filter calibration on a static base after Xu Zhihao et al., "SINS/CNS fast calibration method based on global observability analysis", Infrared and Laser Engineering, 2022: the SINS attitude and velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are estimated from the star vectors of the star sensor and zero-velocity references while the table holds and turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper (docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation has two components in the plane normal to the star and the update is relinearised and iterated; the star references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); %3; %4.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>the initial attitude is the paper's φ0</source>
+        <translation>the initial attitude is the paper's φ0</translation>
+    </message>
+    <message>
+        <source>the initial attitude comes from a coarse alignment of the data</source>
+        <translation>the initial attitude comes from a coarse alignment of the data</translation>
+    </message>
+    <message>
+        <source>a 16th state estimates the time offset between the star sensor and the IMU</source>
+        <translation>a 16th state estimates the time offset between the star sensor and the IMU</translation>
+    </message>
+    <message>
+        <source>the time offset between the star sensor and the IMU is not estimated (it is a term of the budget)</source>
+        <translation>the time offset between the star sensor and the IMU is not estimated (it is a term of the budget)</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;5 Uncertainty budget (standard uncertainties, arcsec)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;5 Uncertainty budget (standard uncertainties, arcsec)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Not computed&lt;/b&gt;: %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Not computed&lt;/b&gt;: %1.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>the session was stopped, or the budget was not asked for</source>
+        <translation>the session was stopped, or the budget was not asked for</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>Term</translation>
+    </message>
+    <message>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <source>Source of u, notes</source>
+        <translation>Source of u, notes</translation>
+    </message>
+    <message>
+        <source>filter (its σ)</source>
+        <translation>filter (its σ)</translation>
+    </message>
+    <message>
+        <source>the run's covariance, scaled by √NEES where the Monte Carlo check found it too small</source>
+        <translation>the run's covariance, scaled by √NEES where the Monte Carlo check found it too small</translation>
+    </message>
+    <message>
+        <source>the run's covariance</source>
+        <translation>the run's covariance</translation>
+    </message>
+    <message>
+        <source> (nonlinear)</source>
+        <translation> (nonlinear)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;combined u&lt;sub&gt;c&lt;/sub&gt;&lt;/b&gt;</source>
+        <translation>&lt;b&gt;combined u&lt;sub&gt;c&lt;/sub&gt;&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>root sum of squares</source>
+        <translation>root sum of squares</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;U (k = 2)&lt;/b&gt;</source>
+        <translation>&lt;b&gt;U (k = 2)&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to t = %2 s; a term's contribution is half the difference of the two final estimates (a central difference). Random inputs (catalogue positions, the rounding of star times) by random draws. Uncorrelated terms, combined as the root sum of squares (GUM).&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to t = %2 s; a term's contribution is half the difference of the two final estimates (a central difference). Random inputs (catalogue positions, the rounding of star times) by random draws. Uncorrelated terms, combined as the root sum of squares (GUM).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is right; band [%8, %9] for the nine calibrated states together): &lt;b&gt;%10&lt;/b&gt;.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is right; band [%8, %9] for the nine calibrated states together): &lt;b&gt;%10&lt;/b&gt;.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>consistent</source>
+        <translation>consistent</translation>
+    </message>
+    <message>
+        <source>σ too small for some states (scaled above)</source>
+        <translation>σ too small for some states (scaled above)</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;6 Traceability&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;6 Traceability&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>catalogue: %1 (%2 stars; file %3)</source>
+        <translation>catalogue: %1 (%2 stars; file %3)</translation>
+    </message>
+    <message>
+        <source>synthetic stars of the simulation (exact directions)</source>
+        <translation>synthetic stars of the simulation (exact directions)</translation>
+    </message>
+    <message>
+        <source>Star references</source>
+        <translation>Star references</translation>
+    </message>
+    <message>
+        <source>; tracker vectors %1 (device.star_vectors)</source>
+        <translation>; tracker vectors %1 (device.star_vectors)</translation>
+    </message>
+    <message>
+        <source>Astrometry</source>
+        <translation>Astrometry</translation>
+    </message>
+    <message>
+        <source>ERFA %1 (IAU SOFA algorithms)</source>
+        <translation>ERFA %1 (IAU SOFA algorithms)</translation>
+    </message>
+    <message>
+        <source>Earth orientation</source>
+        <translation>Earth orientation</translation>
+    </message>
+    <message>
+        <source>IERS file %1</source>
+        <translation>IERS file %1</translation>
+    </message>
+    <message>
+        <source>UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)</source>
+        <translation>UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)</translation>
+    </message>
+    <message>
+        <source>simulation time (exact)</source>
+        <translation>simulation time (exact)</translation>
+    </message>
+    <message>
+        <source>no TIME_SYNC: star and IMU times taken as one clock</source>
+        <translation>no TIME_SYNC: star and IMU times taken as one clock</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unknown</translation>
+    </message>
+    <message>
+        <source>source %1: %2, not fitted</source>
+        <translation>source %1: %2, not fitted</translation>
+    </message>
+    <message>
+        <source>source %1: %2, fit of %3 pairs, rms residual %4 µs%5</source>
+        <translation>source %1: %2, fit of %3 pairs, rms residual %4 µs%5</translation>
+    </message>
+    <message>
+        <source>, stated accuracy %1 µs</source>
+        <translation>, stated accuracy %1 µs</translation>
+    </message>
+    <message>
+        <source>TIME_SYNC to TAI (%1): %2</source>
+        <translation>TIME_SYNC to TAI (%1): %2</translation>
+    </message>
+    <message>
+        <source>Time source</source>
+        <translation>Time source</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;7 Data&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;7 Data&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>simulation, seed %1 (settings in appendix C)</source>
+        <translation>simulation, seed %1 (settings in appendix C)</translation>
+    </message>
+    <message>
+        <source>sent by the device (errors in appendix B)</source>
+        <translation>sent by the device (errors in appendix B)</translation>
+    </message>
+    <message>
+        <source>StarCal %1, Qt %2, ERFA %3</source>
+        <translation>StarCal %1, Qt %2, ERFA %3</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;8 Signatures&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;8 Signatures&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Performed by: %1</source>
+        <translation>Performed by: %1</translation>
+    </message>
+    <message>
+        <source>Approved by:</source>
+        <translation>Approved by:</translation>
+    </message>
+    <message>
+        <source>signature and date</source>
+        <translation>signature and date</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix A: plan checks and plan&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Appendix A: plan checks and plan&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;No observability analysis: %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;No observability analysis: %1.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>none was computed</source>
+        <translation>none was computed</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix B: navigation errors φ and δV&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Appendix B: navigation errors φ and δV&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix C: simulation settings&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Appendix C: simulation settings&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Simulation report No. %1</source>
+        <translation>Simulation report No. %1</translation>
+    </message>
+    <message>
+        <source>Calibration certificate No. %1</source>
+        <translation>Calibration certificate No. %1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Page %1 of %2</translation>
+    </message>
+    <message>
+        <source>SIMULATION</source>
+        <translation>SIMULATION</translation>
+    </message>
+    <message>
+        <source>StarCal simulation report %1</source>
+        <translation>StarCal simulation report %1</translation>
+    </message>
+    <message>
+        <source>StarCal calibration certificate %1</source>
+        <translation>StarCal calibration certificate %1</translation>
+    </message>
+    <message>
+        <source>, guard band %1″: U ≤ %2″</source>
+        <translation>, guard band %1″: U ≤ %2″</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2%2): met</source>
+        <translation>Tolerance U ≤ %1″ (k = 2%2): met</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2%2): not met (%3)</source>
+        <translation>Tolerance U ≤ %1″ (k = 2%2): not met (%3)</translation>
+    </message>
+    <message>
+        <source>Not calibrated by this run: %1: σ shrank less than %2-fold (%3)</source>
+        <translation>Not calibrated by this run: %1: σ shrank less than %2-fold (%3)</translation>
+    </message>
+    <message>
+        <source>Next step: %1</source>
+        <translation>Next step: %1</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>state</translation>
+    </message>
+    <message>
+        <source>no turn beats holding now (worst %1 σ/σ0 %2): extend the holds or the plan</source>
+        <translation>no turn beats holding now (worst %1 σ/σ0 %2): extend the holds or the plan</translation>
+    </message>
+    <message>
+        <source>turn about %1 by %2° at %3°/s, then hold %4 s: worst %5 σ/σ0 %6 → %7</source>
+        <translation>turn about %1 by %2° at %3°/s, then hold %4 s: worst %5 σ/σ0 %6 → %7</translation>
     </message>
 </context>
 <context>
@@ -745,10 +1168,6 @@
         <translation>no initial sigma: the shrinking of the sigmas was not checked</translation>
     </message>
     <message>
-        <source>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
-        <translation>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</translation>
-    </message>
-    <message>
         <source>sigma shrank less than %1-fold from its initial value: %2</source>
         <translation>sigma shrank less than %1-fold from its initial value: %2</translation>
     </message>
@@ -795,6 +1214,42 @@
     <message>
         <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
         <translation>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</translation>
+    </message>
+    <message>
+        <source>Uncertainty budget not computed</source>
+        <translation>Uncertainty budget not computed</translation>
+    </message>
+    <message>
+        <source>Filter sigma too small (Monte Carlo check)</source>
+        <translation>Filter sigma too small (Monte Carlo check)</translation>
+    </message>
+    <message>
+        <source>sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
+        <translation>sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, guard band %3": U &lt;= %4"): %2</source>
+        <translation>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, guard band %3": U &lt;= %4"): %2</translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, simple acceptance): %2</source>
+        <translation>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, simple acceptance): %2</translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, guard band %2": U &lt;= %3")</source>
+        <translation>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, guard band %2": U &lt;= %3")</translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, simple acceptance)</source>
+        <translation>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, simple acceptance)</translation>
+    </message>
+    <message>
+        <source>the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, without the inputs it takes as exact</source>
+        <translation>the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, without the inputs it takes as exact</translation>
+    </message>
+    <message>
+        <source>the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)</source>
+        <translation>the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)</translation>
     </message>
 </context>
 <context>
@@ -1667,6 +2122,26 @@ state      target    designed  paper plan
         <source>Device logs unchanged since their import: replaying %1 (%2)</source>
         <translation>Device logs unchanged since their import: replaying %1 (%2)</translation>
     </message>
+    <message>
+        <source>JSON files (*.json);;StarCal recordings (*.scr)</source>
+        <translation>JSON files (*.json);;StarCal recordings (*.scr)</translation>
+    </message>
+    <message>
+        <source>%1: the scenario being edited is kept; the replay runs the recording's own scenario (%2)</source>
+        <translation>%1: the scenario being edited is kept; the replay runs the recording's own scenario (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</source>
+        <translation><numerusform>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</numerusform><numerusform>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</numerusform></translation>
+    </message>
+    <message>
+        <source>Uncertainty budget…</source>
+        <translation>Uncertainty budget…</translation>
+    </message>
+    <message>
+        <source>The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…</source>
+        <translation>The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -2035,13 +2510,6 @@ state      target    designed  paper plan
     <message>
         <source>degree √(P0/P) [-]</source>
         <translation>degree √(P0/P) [-]</translation>
-    </message>
-</context>
-<context>
-    <name>starcal::gui::ObservabilityWorker</name>
-    <message>
-        <source>the observability analysis is not part of this build of the core</source>
-        <translation>the observability analysis is not part of this build of the core</translation>
     </message>
 </context>
 <context>
@@ -2606,9 +3074,13 @@ state      target    designed  paper plan
         <source>   (U, k = 2)</source>
         <translation>   (U, k = 2)</translation>
     </message>
-    <message numerus="yes">
-        <source> (+%n more, in the tooltip)</source>
-        <translation><numerusform> (+%n more, in the tooltip)</numerusform><numerusform> (+%n more, in the tooltip)</numerusform></translation>
+    <message>
+        <source>   (U, k = 2, uncertainty budget)</source>
+        <translation>   (U, k = 2, uncertainty budget)</translation>
+    </message>
+    <message>
+        <source>Also: %1</source>
+        <translation>Also: %1</translation>
     </message>
 </context>
 <context>

@@ -2,7 +2,7 @@
 if(NOT STARCAL_BUILD_GUI OR NOT TARGET Qt6::Widgets)
   return()
 endif()
-foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guicertificate tst_guiwhatif)
+foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guicertificate tst_guiwhatif tst_guireplayplan)
   add_executable(${_t} ${CMAKE_CURRENT_SOURCE_DIR}/gui/${_t}.cpp)
   target_link_libraries(${_t} PRIVATE starcal_gui starcal_widgets starcal_core starcal_flags Qt6::Test)
   set_target_properties(${_t} PROPERTIES AUTOMOC ON)
@@ -42,3 +42,8 @@ target_link_libraries(tst_uithrottle PRIVATE starcal_widgets starcal_flags Qt6::
 set_target_properties(tst_uithrottle PROPERTIES AUTOMOC ON)
 add_test(NAME tst_uithrottle COMMAND tst_uithrottle)
 set_tests_properties(tst_uithrottle PROPERTIES LABELS "widget" TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# The certificate of a live session (issue 22): a simulated device on a TCP loopback.
+target_link_libraries(tst_guicertificate PRIVATE Qt6::Network)
+# The scripted replay's certificate (issue 22, item 4) runs the starcal binary.
+target_compile_definitions(tst_guireplayplan PRIVATE STARCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(tst_guireplayplan starcal)

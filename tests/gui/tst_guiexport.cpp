@@ -101,7 +101,8 @@ class TstGuiExport : public QObject {
     const QString html = reportHtml(in);
     QVERIFY(html.contains("arcsec"));
     // The "Every state" table carries this run's numbers: each state's estimate (to the decimal
-    // place of sigma/10) and sigma (2 significant digits), alpha first, then eps, nabla, phi, dV.
+    // place of sigma/10) and sigma (2 significant digits, trailing zeros kept: "3.0", never "3" for
+    // 3.02), alpha first, then eps, nabla, and phi, dV in their appendix.
     // A report of another run, of the truth, or with the columns swapped fails.
     const RunResult& r = *in.run;
     int at = html.indexOf(QStringLiteral("<h2>Every state"));
@@ -112,9 +113,11 @@ class TstGuiExport : public QObject {
     for (int i = 0; i < kEps; ++i) order.push_back(i);
     for (int i : order) {
       const double k = stateScale(i), sg = r.finalSigma[i] * k;
-      QString est = QString::number(r.finalEst[i] * k, 'f', uncertaintyDecimals(sg));
+      // An exact zero (phi and dV after feedback) is "0", not "0.00000".
+      QString est =
+          r.finalEst[i] == 0.0 ? QStringLiteral("0") : QString::number(r.finalEst[i] * k, 'f', uncertaintyDecimals(sg));
       if (est.startsWith(QLatin1Char('-'))) est.replace(0, 1, QChar(0x2212));
-      const QString sig = QString::number(sg, 'g', 2);
+      const QString sig = QString::number(sg, 'f', uncertaintyDecimals(sg));
       const int e = html.indexOf(">" + est + "<", at);
       QVERIFY2(e > at,
                qPrintable(QString("state %1: estimate %2 not in the report after offset %3").arg(i).arg(est).arg(at)));
