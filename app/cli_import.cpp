@@ -98,7 +98,8 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   json counts = json::object();
   for (const auto& [k, v] : shown) counts[k] = v;
   s["messages"] = counts;
-  const RunResult r = pipe.feeder().result();
+  RunResult r = pipe.feeder().result();
+  r.innovations = pipe.result(false).innovations;  // the star updates the pipeline kept: the budget's twin sees them
   VerdictOptions vo;
   vo.target = sigmaTargetsArg(a);
   vo.sigma0 = pipe.sigma0();

@@ -84,7 +84,8 @@ int cmdRun(const std::vector<std::string>& args) {
   // Every star update into the verdict's statistics (the kept innovation rows may be decimated).
   StarUpdateStats stars(sc.filter.gateChi2);
   opt.onInnovation = [&](const InnovationRow& ir) { stars.add(ir); };
-  opt.keepInnovations = false;
+  opt.keepInnovations = true;  // the uncertainty budget's twin sees the run's own stars
+  opt.maxHistoryRows = 200000;
   const auto t0 = std::chrono::steady_clock::now();
   // runSimulation's loop, keeping the run's engine for the next step of an INCONCLUSIVE verdict.
   SimulationRun run(sc, sc.seed, opt);

@@ -17,7 +17,6 @@
 #include "live/live_feeder.h"
 #include "live/live_pipeline.h"
 #include "live/simulation_source.h"
-#include "montecarlo.h"
 #include "simulator.h"
 #include "sky/catalog.h"
 #include "sky/catalog_source.h"
@@ -88,15 +87,20 @@ struct Twin {
   /// The run's star updates when complete (the twin sees the run's stars), else null.
   std::shared_ptr<const std::vector<InnovationRow>> stars;
 
+  Scenario noisy;  ///< the run's scenario with its noise: the Monte Carlo check's world
+
   struct Out {
     StateVec x = StateVec::Zero();
+    StateVec sigma = StateVec::Zero(), truth = StateVec::Zero();  ///< (Monte Carlo runs)
     std::uint64_t rejected = 0, used = 0;
   };
 
   /// The twin's final estimate with input `in` off by h (its unit: rad, m, m/s^2, s, a fraction)
-  /// on the receiver's side; draw: the catalogue draw.
-  Out run(Input in, double h, std::uint64_t draw) const {
-    live::SimulationSource src(world, worldSeed,
+  /// on the receiver's side; draw: the catalogue draw. mcSeed > 0: a Monte Carlo run instead, the
+  /// run's scenario with its noise (seed mcSeed), nothing off.
+  Out run(Input in, double h, std::uint64_t draw, std::uint64_t mcSeed = 0) const {
+    const bool mc = mcSeed > 0;
+    live::SimulationSource src(mc ? noisy : world, mc ? mcSeed : worldSeed,
                                stars ? std::make_unique<RecordedStars>(stars, 0.25 / world.star.rateHz) : nullptr);
     const Simulator& sim = src.simulator();
     Scenario rx = sim.scenario();
@@ -154,6 +158,10 @@ struct Twin {
         rate = block[n - 1].dtheta / block[n - 1].dt;
       }
       for (live::Event& e : after) {
+        if (mc) {
+          feeder.onEvent(e);  // the simulated noise and sigmas as the run had them
+          continue;
+        }
         if (auto* st = std::get_if<live::StarEvent>(&e)) {
           double hf = h;
           if (in == Input::Rounding || in == Input::Jitter) {
@@ -177,7 +185,12 @@ struct Twin {
       if (n == 0 || past) break;
     }
     Out o;
-    o.x = feeder.engine().estimate().x;
+    const Estimate e = feeder.engine().estimate();
+    o.x = e.x;
+    o.sigma = e.sigma;
+    o.truth.segment<3>(kEps) = sim.truth().gyroBias;
+    o.truth.segment<3>(kNabla) = sim.truth().accelBias;
+    o.truth.segment<3>(kAlpha) = sim.truth().installation;
     o.rejected = feeder.engine().counters().starsRejected;
     o.used = feeder.engine().counters().starsUsed;
     return o;
@@ -383,6 +396,7 @@ UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInput
         in.receiver ? sc.filter.timeOffsetState.value_or(true) : sc.filter.timeOffsetState.value_or(false);
     if (in.receiver) mc.alignment = AlignmentMode::FromData;
     Twin tw;
+    tw.noisy = mc;
     tw.world = mc;
     tw.world.imu.arw = Vec3::Zero();
     tw.world.imu.vrw = Vec3::Zero();
@@ -408,7 +422,8 @@ UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInput
       tw.worldSeed = r.seed;
       b.twinStars = fmt("the simulation's stars (seed %llu)", static_cast<unsigned long long>(r.seed));
     } else {
-      b.twinStars = "the scenario's star model (the run's star updates were not kept)";
+      b.twinStars = fmt("the scenario's star model (%llu of the run's %llu star updates were kept)",
+                        static_cast<unsigned long long>(rows), static_cast<unsigned long long>(updates));
     }
     if (sc.sky.pressureHpa > 0)
       eraRefco(sc.sky.pressureHpa, sc.sky.temperatureC, sc.sky.humidity, sc.sky.wavelengthUm, &tw.refA, &tw.refB);
@@ -618,21 +633,26 @@ UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInput
     b.filterU1 = r.finalSigma;
     for (auto& c : b.neesConsistent) c = true;
     if (b.monteCarloRuns > 0) {
-      MonteCarloOptions mo;
-      mo.runs = b.monteCarloRuns;
-      mo.threads = threads;
-      mo.seed = opt.seed;
-      mo.cancel = opt.cancel;
-      const MonteCarloResult m = runMonteCarlo(mc, mo);
-      if (m.cancelled) throw std::runtime_error("cancelled");
+      // The twin with the run's noise, its stars and alignment, one seed a run; the NEES of the
+      // calibrated states (their truth is constant: eps, nabla, alpha).
+      std::vector<Twin::Out> runs(static_cast<std::size_t>(b.monteCarloRuns));
+      std::vector<std::function<void()>> mcJobs;
+      for (std::size_t k = 0; k < runs.size(); ++k)
+        mcJobs.push_back([&, k] { runs[k] = tw.run(Input::None, 0.0, 0, Rng::deriveSeed(opt.seed, 500 + k) | 1u); });
+      parallel(mcJobs, threads, opt.cancel);
+      if (opt.cancel && opt.cancel->load()) throw std::runtime_error("cancelled");
+      StateVec neesSum = StateVec::Zero();
+      for (const Twin::Out& o : runs)
+        for (int i = kEps; i < kNumStates; ++i)
+          if (o.sigma[i] > 0) neesSum[i] += std::pow((o.x[i] - o.truth[i]) / o.sigma[i], 2);
       // The band holds the NEES of all nine calibrated states with 95 % together (Bonferroni:
       // 0.05 / 9 per state, two-sided): a per-state 95 % band flags one of nine consistent states
       // about one run in three.
       const double n = b.monteCarloRuns, tail = 0.05 / 9.0 / 2.0;
       b.neesLow = chi2Quantile(tail, n) / n;
       b.neesHigh = chi2Quantile(1.0 - tail, n) / n;
-      for (int i = 0; i < kNumStates; ++i) {
-        b.nees[i] = m.states[i].nees;
+      for (int i = kEps; i < kNumStates; ++i) {
+        b.nees[i] = neesSum[i] / n;
         b.neesConsistent[i] = b.nees[i] <= b.neesHigh;
         if (!b.neesConsistent[i]) b.filterU1[i] = r.finalSigma[i] * std::sqrt(b.nees[i]);
       }

@@ -93,7 +93,8 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   json s = p.feeder().summaryJson(p.session().linkJson());
   for (auto& [k, v] : extra.items()) s[k] = v;
   s["messages"] = pr.counts();
-  const RunResult r = p.feeder().result();
+  RunResult r = p.feeder().result();
+  r.innovations = p.result(false).innovations;  // the star updates the pipeline kept: the budget's twin sees them
   VerdictOptions vo;
   vo.target = vc.target;
   vo.sigma0 = p.sigma0();

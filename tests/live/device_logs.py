@@ -522,8 +522,10 @@ def main():
         raise SystemExit(f"import failed ({r.returncode}): {r.stderr}")
     print(r.stderr.strip())
     rep, cal = os.path.join(d, "replay.json"), os.path.join(d, "calibrate.json")
-    r1 = subprocess.run([BIN, "replay", rec, "--json", rep, "--quiet"], capture_output=True, text=True)
-    r2 = subprocess.run([BIN, "calibrate"] + common + ["--json", cal], capture_output=True, text=True)
+    # The uncertainty budget once, with a small Monte Carlo check (tst_uncertainty_budget tests it).
+    r1 = subprocess.run([BIN, "replay", rec, "--json", rep, "--quiet", "--no-budget"], capture_output=True, text=True)
+    r2 = subprocess.run([BIN, "calibrate"] + common + ["--json", cal, "--budget-runs", "10"], capture_output=True,
+                        text=True)
     print(r2.stdout)
     fails = []
     for name, rr in (("replay", r1), ("calibrate", r2)):

@@ -49,13 +49,20 @@ if os.environ.get("STARCAL_RIG"):  # experiments: other rig options, one case
 STATES = ["eps_x", "eps_y", "eps_z", "nabla_x", "nabla_y", "nabla_z", "alpha_x", "alpha_y", "alpha_z"]
 
 
+# The uncertainty budget of live and replay (their verdicts are compared) with a small Monte Carlo
+# check: this test is about the rig, and 50 runs per geometry cost minutes (tst_uncertainty_budget
+# tests the budget).
+BUDGET = ["--budget-runs", "5"]
+
+
 def run_case(d, i, name, scenario, rig):
     sc = os.path.join(d, f"sc{i}.json")
     json.dump(scenario, open(sc, "w"))
     live_json, rep_json, sim_json = (os.path.join(d, f"{k}{i}.json") for k in ("live", "rep", "sim"))
     rec = os.path.join(d, f"s{i}.scr")
     live = subprocess.Popen([os.path.join(B, "starcal-cli"), "live", "--listen", "udp://127.0.0.1:0", "--scenario", sc,
-                             "--idle", "2", "--record", rec, "--json", live_json, "--quiet"], stderr=subprocess.PIPE,
+                             "--idle", "2", "--record", rec, "--json", live_json, "--quiet"] + BUDGET,
+                            stderr=subprocess.PIPE,
                             text=True)
     line = live.stderr.readline()  # "listening on udp://127.0.0.1:PORT"
     if "listening on" not in line:
@@ -72,12 +79,13 @@ def run_case(d, i, name, scenario, rig):
     true_sc = os.path.join(d, f"true{i}.json")
     json.dump(rep["truth"]["scenario"], open(true_sc, "w"))
     subprocess.run([os.path.join(B, "starcal-cli"), "run", "--scenario", true_sc, "--seed", str(rep["truth"]["seed"]),
-                    "--json", sim_json, "--quiet"],
+                    "--json", sim_json, "--quiet", "--no-budget"],
                    capture_output=True, check=False)
     sim = json.load(open(sim_json))
     # The replay of the recording is the live session, bit for bit.
     rep_out = os.path.join(d, f"replay{i}.json")
-    subprocess.run([os.path.join(B, "starcal-cli"), "replay", rec, "--json", rep_out, "--quiet"], capture_output=True)
+    subprocess.run([os.path.join(B, "starcal-cli"), "replay", rec, "--json", rep_out, "--quiet"] + BUDGET,
+                   capture_output=True)
     replay = json.load(open(rep_out))
     same = all(json.dumps(replay[k], sort_keys=True) == json.dumps(s[k], sort_keys=True)
                for k in ("final", "counters", "verdict", "alignment"))
