@@ -81,6 +81,33 @@ const BudgetTerm* term(const UncertaintyBudget& b, const std::string& code) {
 /// |a - b| within rel of |b| plus abs.
 bool near(double a, double b, double rel, double abs) { return std::abs(a - b) <= rel * std::abs(b) + abs; }
 
+/// The twin's response to its input off by +u (t.shiftPlus) against what a receiver did when that
+/// input was off (b - a, the same device and noise): every calibrated state within 15 % plus half
+/// its sigma (the twin's and the session's stars agree, its alignment and gate are the run's), and
+/// the alpha axis that moved most (in sigma) within mostRel. what: the input, for the log. Returns
+/// the failures ("" = none) and that axis.
+std::pair<QString, int> compare(const Received& a, const Received& b, const BudgetTerm& t, const char* what,
+                                double mostRel) {
+  QString fail;
+  int most = kAlpha;
+  const auto moved = [&](int i) { return b.r.finalEst[i] - a.r.finalEst[i]; };
+  for (int i = kEps; i < kNumStates; ++i) {
+    const double actual = moved(i), twin = t.shiftPlus[i];
+    qInfo("%s: %s moved %+.4g, the twin %+.4g (sigma %.4g) %s", std::string(kStateNames[i]).c_str(), what,
+          actual * stateScale(i), twin * stateScale(i), a.r.finalSigma[i] * stateScale(i),
+          std::string(stateUnit(i)).c_str());
+    if (!near(twin, actual, 0.15, 0.5 * a.r.finalSigma[i]))
+      fail += QString("%1: receiver %2, twin %3; ").arg(i).arg(actual * stateScale(i)).arg(twin * stateScale(i));
+    if (i >= kAlpha && std::abs(actual) / a.r.finalSigma[i] > std::abs(moved(most)) / a.r.finalSigma[most]) most = i;
+  }
+  if (!near(t.shiftPlus[most], moved(most), mostRel, 0.0))
+    fail += QString("the most moved, %1: receiver %2\", twin %3\"")
+                .arg(most)
+                .arg(moved(most) / kArcsec)
+                .arg(t.shiftPlus[most] / kArcsec);
+  return {fail, most};
+}
+
 }  // namespace
 
 class TstUncertaintyBudget : public QObject {
@@ -98,24 +125,9 @@ class TstUncertaintyBudget : public QObject {
     QVERIFY2(bud.computed, bud.error.c_str());
     const BudgetTerm* t = term(bud, "latitude");
     QVERIFY(t && t->evaluated);
-    // The device's noise is the same in both receptions: the difference is the latitude's. The
-    // twin's stars are its own (not the device's), so the response of an axis the plan barely
-    // determines differs by a part of its sigma; the axis that moves most agrees closely.
-    int most = -1;
-    for (int i = kEps; i < kNumStates; ++i) {
-      const double actual = b.r.finalEst[i] - a.r.finalEst[i], twin = t->shiftPlus[i];
-      qInfo("%s: receiver off by 0.001 deg moved %+.4g, the twin %+.4g (sigma %.4g) %s",
-            std::string(kStateNames[i]).c_str(), actual * stateScale(i), twin * stateScale(i),
-            a.r.finalSigma[i] * stateScale(i), std::string(stateUnit(i)).c_str());
-      QVERIFY2(near(twin, actual, 0.15, 0.5 * a.r.finalSigma[i]),
-               qPrintable(QString("%1: %2 %3").arg(i).arg(actual * stateScale(i)).arg(twin * stateScale(i))));
-      if (i >= kAlpha && (most < 0 || std::abs(actual) / a.r.finalSigma[i] >
-                                          std::abs(b.r.finalEst[most] - a.r.finalEst[most]) / a.r.finalSigma[most]))
-        most = i;
-    }
+    const auto [fail, most] = compare(a, b, *t, "a receiver off by 0.001 deg", 0.1);
+    QVERIFY2(fail.isEmpty(), qPrintable(fail));
     const double actualMost = b.r.finalEst[most] - a.r.finalEst[most];
-    QVERIFY2(near(t->shiftPlus[most], actualMost, 0.1, 0.0),
-             qPrintable(QString("%1 %2").arg(actualMost / kArcsec).arg(t->shiftPlus[most] / kArcsec)));
     // The move is not small against sigma (the issue: 6 sigma on alpha_x for its rig).
     QVERIFY2(std::abs(actualMost) > 3.0 * a.r.finalSigma[most], qPrintable(QString::number(actualMost / kArcsec)));
   }
@@ -156,21 +168,9 @@ class TstUncertaintyBudget : public QObject {
     const BudgetTerm* t = term(bud, "time_offset");
     QVERIFY(t && t->evaluated);
     QVERIFY2(!t->nonlinear, t->note.c_str());
-    int most = kAlpha;
-    for (int i = kEps; i < kNumStates; ++i) {
-      const double actual = b.r.finalEst[i] - a.r.finalEst[i], twin = t->shiftPlus[i];
-      qInfo("%s: star times 20 ms late moved %+.4g, the twin %+.4g (sigma %.4g) %s",
-            std::string(kStateNames[i]).c_str(), actual * stateScale(i), twin * stateScale(i),
-            a.r.finalSigma[i] * stateScale(i), std::string(stateUnit(i)).c_str());
-      QVERIFY2(near(twin, actual, 0.15, 0.5 * a.r.finalSigma[i]),
-               qPrintable(QString("%1: %2 %3").arg(i).arg(actual * stateScale(i)).arg(twin * stateScale(i))));
-      if (i >= kAlpha && std::abs(actual) / a.r.finalSigma[i] >
-                             std::abs(b.r.finalEst[most] - a.r.finalEst[most]) / a.r.finalSigma[most])
-        most = i;
-    }
+    const auto [fail, most] = compare(a, b, *t, "star times 20 ms late", 0.15);
+    QVERIFY2(fail.isEmpty(), qPrintable(fail));
     const double actualMost = b.r.finalEst[most] - a.r.finalEst[most];
-    QVERIFY2(near(t->shiftPlus[most], actualMost, 0.15, 0.0),
-             qPrintable(QString("%1 %2").arg(actualMost / kArcsec).arg(t->shiftPlus[most] / kArcsec)));
     QVERIFY(std::abs(actualMost) > a.r.finalSigma[most]);
     // Without the state, each frame's instant is also rounded to the IMU sample: drawn per frame.
     const BudgetTerm* rnd = term(bud, "time_rounding");
@@ -204,21 +204,9 @@ class TstUncertaintyBudget : public QObject {
     const BudgetTerm* t = term(bud, "time_reference");
     QVERIFY(t && t->evaluated);
     QCOMPARE(t->u, 1.0);
-    int most = kAlpha;
-    for (int i = kEps; i < kNumStates; ++i) {
-      const double actual = b.r.finalEst[i] - a.r.finalEst[i], twin = t->shiftPlus[i];
-      qInfo("%s: a clock 1 s late moved %+.4g, the twin %+.4g (sigma %.4g) %s", std::string(kStateNames[i]).c_str(),
-            actual * stateScale(i), twin * stateScale(i), a.r.finalSigma[i] * stateScale(i),
-            std::string(stateUnit(i)).c_str());
-      QVERIFY2(near(twin, actual, 0.15, 0.5 * a.r.finalSigma[i]),
-               qPrintable(QString("%1: %2 %3").arg(i).arg(actual * stateScale(i)).arg(twin * stateScale(i))));
-      if (i >= kAlpha && std::abs(actual) / a.r.finalSigma[i] >
-                             std::abs(b.r.finalEst[most] - a.r.finalEst[most]) / a.r.finalSigma[most])
-        most = i;
-    }
+    const auto [fail, most] = compare(a, b, *t, "a clock 1 s late", 0.1);
+    QVERIFY2(fail.isEmpty(), qPrintable(fail));
     const double actualMost = b.r.finalEst[most] - a.r.finalEst[most];
-    QVERIFY2(near(t->shiftPlus[most], actualMost, 0.1, 0.0),
-             qPrintable(QString("%1 %2").arg(actualMost / kArcsec).arg(t->shiftPlus[most] / kArcsec)));
     QVERIFY(std::abs(actualMost) > 3.0 * a.r.finalSigma[most]);
     // Without TIME_SYNC and no stated value, a receiver's clock is the hand-set epoch: 1 s.
     RunResult r = a.r;

@@ -17,6 +17,7 @@
 
 #include <set>
 
+#include "../cli_test_util.h"
 #include "gui_test_util.h"
 #include "live_pipeline.h"
 #include "livepanels.h"
@@ -53,17 +54,9 @@ Scenario recordedScenario() {
   return Scenario::fromJson(sc.toJson(), "scenario");
 }
 
+/// The recording of the simulated device playing sc (testutil::writeRecording, tests/cli_test_util.h).
 void writeRecording(const QString& path, const Scenario& sc) {
-  const live::LiveOptions lo = live::LivePipeline::optionsFor(sc);
-  live::RecordingWriter w(path.toStdString(), live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
-  live::SimDevice dev(sc, 3);
-  std::vector<live::OutFrame> frames;
-  std::int64_t rx = 1'000'000'000;
-  while (dev.next(frames)) {
-    for (const auto& f : frames) w.append(live::RecordKind::Datagram, rx += 100'000, f.bytes.data(), f.bytes.size());
-    frames.clear();
-  }
-  w.flush();
+  testutil::writeRecording(path, sc.toJson().dump().c_str());
 }
 
 QString pdfText(const QString& pdf) {
