@@ -18,6 +18,8 @@
 
 namespace starcal {
 
+struct UncertaintyBudget;  // core/uncertainty_budget.h
+
 /// What a session leaves at its end, whatever its source.
 struct SessionEnd {
   RunResult result;  ///< final estimate and sigma, the truth (NaN or 0 when none), counters, spans
@@ -44,6 +46,9 @@ struct SessionEnd {
     StateMat P = StateMat::Identity();
   };
   std::optional<FilterState> filter;
+  /// The session's uncertainty budget (core/uncertainty_budget.h), or null: when set, the tolerance
+  /// is judged on its U and the result's numbers carry it (VerdictOptions::budget). Not owned.
+  const UncertaintyBudget* budget = nullptr;
 };
 
 /// The judgement of a session.

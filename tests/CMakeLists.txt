@@ -16,6 +16,7 @@ starcal_add_test(tst_options)
 starcal_add_test(tst_verdict)
 starcal_add_test(tst_hostile)
 starcal_add_test(tst_hostile2)
+starcal_add_test(tst_uncertainty_budget)
 starcal_add_test(tst_montecarlo LABELS unit slow)
 
 # The real sky (core/sky) and `starcal-cli sky`. ERFA is linked directly: the tests use eraAtco13
@@ -109,10 +110,15 @@ starcal_add_test(tst_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/ts
 
 # The workbench (QTEST_MAIN, offscreen).
 if(STARCAL_BUILD_GUI)
-  foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guicertificate tst_guiwhatif
-             tst_designdialog tst_guinextbest)
+  foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guiwhatif tst_designdialog
+             tst_guinextbest)
     starcal_add_test(${_t} DIR gui LIBS starcal_gui starcal_widgets LABELS widget TIMEOUT 300)
   endforeach()
+  # The certificate of a live session (issue 22): a simulated device on a TCP loopback.
+  starcal_add_test(tst_guicertificate DIR gui LIBS starcal_gui starcal_widgets Qt6::Network LABELS widget TIMEOUT 300)
+  # The scripted replay's certificate (issue 22, item 4) runs the starcal binary.
+  starcal_add_test(tst_guireplayplan DIR gui LIBS starcal_gui starcal_widgets LABELS widget TIMEOUT 300
+                   DEPENDS starcal)
   # Live calibration in the workbench: replay, UDP loopback, link settings.
   starcal_add_test(tst_guilive DIR gui LIBS starcal_gui starcal_widgets Qt6::Network LABELS widget live TIMEOUT 120)
   # The main job prints nothing alarming: runs scripts/setup.sh's "run" commands.

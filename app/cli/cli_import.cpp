@@ -5,11 +5,13 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
 #include "cli_exit.h"
+#include "cli_budget.h"
 #include "cli_options.h"
 #include "cli_scenario.h"
 #include "error.h"
@@ -73,7 +75,8 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   StarUpdateStats stars;
   live::PipelineOptions po;
   po.historyInterval = 0.0;
-  po.keepInnovations = false;
+  po.keepInnovations = true;   // the uncertainty budget's twin sees the session's own stars
+  po.maxHistoryRows = 200000;  // (innovation rows: up to an hour of 50 stars a second)
   po.onInnovation = [&stars](const InnovationRow& ir) { stars.add(ir); };
   live::LivePipeline pipe(imp.header, po);
   stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
@@ -112,6 +115,14 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   }
   end.stars = stars;
   end.target = target;
+  // The budget's twin sees the star updates the pipeline kept.
+  RunResult forBudget = end.result;
+  forBudget.innovations = pipe.result(false).innovations;
+  const BudgetInputs bi = receiverBudgetInputs(pipe);
+  const std::optional<UncertaintyBudget> budget = budgetFor(a, forBudget, bi, quiet);
+  end.summary["traceability"] = traceabilityJson(pipe.scenario(), end.summary["link"], bi.catalogueStars);
+  end.summary["uncertainty_budget"] = budgetJson(budget);
+  end.budget = budget ? &*budget : nullptr;
   const RunResult r = end.result;
   const SessionJudgement jd = judgeSession(std::move(end));
   const Verdict& verdict = jd.verdict;
@@ -145,12 +156,15 @@ int cmdCalibrate(const std::vector<std::string>& args) {
     }
   }
   if (!quiet) {
-    const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance);
+    if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
+    const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance, budget ? &*budget : nullptr);
     std::printf("result:\n");
     for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
     if (jd.nextBest) std::printf("%s\n", jd.nextBest->text.c_str());
   }
   std::printf("%s\n", verdictLine(verdict).c_str());
+  if (!quiet)
+    for (const std::string& l : resultBannerNotes(verdict)) std::printf("%s\n", l.c_str());
   if (jd.outcome == SessionJudgement::Outcome::Stopped)
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", jd.stopReason.c_str());
   return exitCodeFor(jd);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <QCoreApplication>
 
@@ -29,6 +30,7 @@
 #include "receiver/recording.h"
 #include "simulator.h"
 #include "stars/star_reference.h"
+#include "uncertainty_budget.h"
 #include "verdict.h"
 
 namespace starcal::cli {
@@ -75,6 +77,8 @@ struct VerdictContext {
   StarUpdateStats stars;
   StateVec target = StateVec::Zero();
   std::string stopReason;
+  /// The uncertainty budget's Monte Carlo runs; unset: no budget (--no-budget).
+  std::optional<int> budgetRuns;
 };
 
 /// What the summary says about a recording being written: appended, kept on disk, its error.
@@ -89,6 +93,12 @@ json recordingJson(const LivePipeline& p, const std::string& file) {
           {"error", rec->failed() ? json(jsonu::printable(rec->error(), 4096)) : json(nullptr)}};
 }
 
+/// --no-budget / --budget-runs into vc.
+void budgetArgs(const Args& a, VerdictContext& vc) {
+  if (!a.has("--no-budget"))
+    vc.budgetRuns = static_cast<int>(a.integer("--budget-runs", BudgetOptions{}.monteCarloRuns));
+}
+
 int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& jsonPath, json extra, bool quiet,
                     VerdictContext& vc, const std::string& recordPath = std::string()) {
   p.finish();
@@ -100,6 +110,22 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   end.stars = vc.stars;
   end.target = vc.target;
   end.operatorStopReason = vc.stopReason;
+  std::optional<UncertaintyBudget> budget;
+  const BudgetInputs bi = receiverBudgetInputs(p);
+  if (vc.budgetRuns) {
+    if (!quiet)
+      std::fprintf(stderr, "uncertainty budget: twin runs of the plan and %d Monte Carlo runs...\n", *vc.budgetRuns);
+    BudgetOptions bo;
+    bo.monteCarloRuns = *vc.budgetRuns;
+    // The budget's twin sees the star updates the pipeline kept.
+    RunResult forBudget = end.result;
+    forBudget.innovations = p.result(false).innovations;
+    budget = computeUncertaintyBudget(forBudget, bi, bo);
+  }
+  end.summary["traceability"] = traceabilityJson(p.scenario(), end.summary["link"], bi.catalogueStars);
+  end.summary["uncertainty_budget"] =
+      budget ? uncertaintyBudgetJson(*budget) : json{{"computed", false}, {"error", "skipped (--no-budget)"}};
+  end.budget = budget ? &*budget : nullptr;
   const RunResult r = end.result;
   const SessionJudgement jd = judgeSession(std::move(end));
   const Verdict& verdict = jd.verdict;
@@ -134,12 +160,16 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
         static_cast<unsigned long long>(c.time_base_splits));
   }
   if (!quiet) {
-    const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance);
+    if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
+    const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance, budget ? &*budget : nullptr);
     std::printf("result:\n");
     for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
   }
   if (!quiet && !nextBest.empty()) std::printf("%s\n", nextBest.c_str());
   std::printf("%s\n", verdictLine(verdict).c_str());
+  // What a PASS did not calibrate (the next step of an INCONCLUSIVE one is the line above).
+  if (!quiet)
+    for (const std::string& l : resultBannerNotes(verdict)) std::printf("%s\n", l.c_str());
   if (p.recording() && p.recording()->failed()) {
     std::fprintf(stderr, "starcal-cli: error: %s (%llu of %llu records kept)%s\n",
                  jsonu::printable(p.recording()->error(), 4096).c_str(),
@@ -178,10 +208,12 @@ int runLiveCommand(const std::vector<std::string>& args) {
   const bool quiet = a.has("--quiet");
   VerdictContext vc;
   vc.target = sigmaTargetsArg(a);
+  budgetArgs(a, vc);
 
   live::PipelineOptions po;
-  po.historyInterval = 0.0;  // the command line keeps no history
-  po.keepInnovations = false;
+  po.historyInterval = 0.0;    // the command line keeps no history
+  po.keepInnovations = true;   // the uncertainty budget's twin sees the session's own stars
+  po.maxHistoryRows = 200000;  // (innovation rows: up to an hour of 50 stars a second)
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   po.continueWithoutRecording = a.has("--continue-without-recording");
   // From the header: the replay builds exactly this.
@@ -236,10 +268,12 @@ int runReplayCommand(const std::vector<std::string>& args) {
   if (a.positional().size() != 1) throw UsageError("replay: expected one recording FILE");
   VerdictContext vc;
   vc.target = sigmaTargetsArg(a);
+  budgetArgs(a, vc);
   live::RecordingReader rd(a.positional()[0]);
   live::PipelineOptions po;
   po.historyInterval = 0.0;
-  po.keepInnovations = false;
+  po.keepInnovations = true;   // the uncertainty budget's twin sees the session's own stars
+  po.maxHistoryRows = 200000;  // (innovation rows: up to an hour of 50 stars a second)
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   LivePipeline pipe(rd.header(), po);
   vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);

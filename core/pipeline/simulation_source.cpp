@@ -3,8 +3,9 @@
 
 namespace starcal::live {
 
-SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping)
-    : sim_(sc, seed), grouping_(grouping) {}
+SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping,
+                                   std::unique_ptr<StarSource> source)
+    : sim_(sc, seed, std::move(source)), grouping_(grouping) {}
 
 TruthEvent SimulationSource::truthNow() const {
   TruthEvent t;
