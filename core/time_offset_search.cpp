@@ -46,10 +46,11 @@ void TimeOffsetSearch::prune(double t) {
   while (!pairs_.empty() && pairs_.front().t < t - keepPairs) pairs_.pop_front();
 }
 
-std::optional<TimeOffsetFinding> TimeOffsetSearch::addImu(const ImuSample& s, const CalibrationEngine& e) {
+std::optional<TimeOffsetFinding> TimeOffsetSearch::addImu(const ImuSample& s, const CalibrationEngine& e,
+                                                         bool bridged) {
   if (!(s.dt > 0)) return std::nullopt;
   const Vec3 dth = s.dtheta - e.gyroBias() * s.dt;
-  samples_.push_back({s.t, s.dt, dth});
+  samples_.push_back({s.t, s.dt, dth, bridged});
   if (samples_.size() > 2000000) samples_.pop_front();
   const Vec3 rel = dth / s.dt - e.attitude().transpose() * earthRateN(cfg_.site);
   // A turn: faster than turnRate and than 10 times the per-sample gyro noise, ARW / sqrt(dt).
@@ -265,7 +266,14 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
   for (const auto& [d, j] : curve_)
     if (d >= pa && d <= pb) jPrior = std::min(jPrior, j);
   f.chi2 = jPrior - jBest;
-  f.excluded = f.chi2 > opt_.rejectChi2;
+  // A gap bridged by made-up rates within the turn (or as far around it as an offset reaches)
+  // shifts the reconstructed attitude like an offset does, and a fit that had to leave out more
+  // than a quarter of its pairs rests on what remains: neither is judged (measured: a gap in a
+  // 3 s turn of a link dropping 2 % of its frames read as -39 ms with 6 of 14 pairs left out).
+  for (const Sample& sm : samples_)
+    if (sm.bridged && sm.t >= t0 - opt_.maxOffset && sm.t <= t1 + opt_.maxOffset) ++f.bridgedSamples;
+  f.unreliable = f.bridgedSamples > 0 || 4 * f.outliers > static_cast<int>(win.size());
+  f.excluded = !f.unreliable && f.chi2 > opt_.rejectChi2;
   // Where the data put it: the middle of the range that fits, with half its width (or the
   // curvature's sigma of a sharp minimum) as sigma.
   f.best = f.excluded ? 0.5 * (lo + hi) : best;

@@ -62,6 +62,10 @@ struct TimeOffsetFinding {
   bool atEdge = false;                    ///< the offsets that fit reach the end of the range: maybe beyond
   bool excluded = false;                  ///< the held offset is excluded (chi2 > rejectChi2)
   bool reset = false;                     ///< the state was restarted at best
+  /// Not judged (excluded stays false): an IMU gap was bridged within the turn (its attitude is
+  /// made up there, which looks like an offset), or more than a quarter of the pairs were outliers.
+  bool unreliable = false;
+  int bridgedSamples = 0;  ///< IMU samples bridged within the turn and maxOffset around it
 };
 
 /// The state at the end of a run (RunResult::timeOffset): estimate, sigma, prior and searches.
@@ -77,7 +81,8 @@ class TimeOffsetSearch {
   /// After the engine took IMU sample s. Returns a finding when a search was made at this sample
   /// (finding.excluded and not atEdge: the caller restarts the state, CalibrationEngine::
   /// resetTimeOffset(best, max(3 sigma, minResetSigma)), and sets reset).
-  std::optional<TimeOffsetFinding> addImu(const ImuSample& s, const CalibrationEngine& e);
+  /// bridged: the sample was made up across a gap (ImuEvent flag kBridged).
+  std::optional<TimeOffsetFinding> addImu(const ImuSample& s, const CalibrationEngine& e, bool bridged = false);
   /// A star frame the engine was given (identified stars with r_n, or an attitude).
   void addStars(const StarFrame& f);
   const TimeOffsetSearchOptions& options() const { return opt_; }
@@ -88,6 +93,7 @@ class TimeOffsetSearch {
   struct Sample {
     double t, dt;
     Vec3 dtheta;  // compensated, rad in m
+    bool bridged;
   };
   struct Pair {
     double t;  // frame stamp

@@ -100,7 +100,7 @@ struct Twin {
   /// run's scenario with its noise (seed mcSeed), nothing off.
   Out run(Input in, double h, std::uint64_t draw, std::uint64_t mcSeed = 0) const {
     const bool mc = mcSeed > 0;
-    live::SimulationSource src(mc ? noisy : world, mc ? mcSeed : worldSeed,
+    live::SimulationSource src(mc ? noisy : world, mc ? mcSeed : worldSeed, live::SampleGrouping::Single,
                                stars ? std::make_unique<RecordedStars>(stars, 0.25 / world.star.rateHz) : nullptr);
     const Simulator& sim = src.simulator();
     Scenario rx = sim.scenario();

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "earth.h"
+#include "pipeline/simulation_run.h"
 #include "receiver/live_pipeline.h"
 #include "run_result.h"
 #include "simdevice/sim_device.h"

@@ -114,8 +114,8 @@ std::optional<AttitudePrior> EngineFeeder::attitudePrior() const {
   return p;
 }
 
-void EngineFeeder::searchTimeOffset(const ImuSample& s) {
-  std::optional<TimeOffsetFinding> f = offsetSearch_->addImu(s, *engine_);
+void EngineFeeder::searchTimeOffset(const ImuSample& s, bool bridged) {
+  std::optional<TimeOffsetFinding> f = offsetSearch_->addImu(s, *engine_, bridged);
   if (!f) return;
   char buf[400];
   // Restart only a state that still rests on its prior: a state the turns had settled that a later
@@ -188,7 +188,7 @@ void EngineFeeder::onEvent(const Event& ev) {
       inflateForGap();
     }
     engine_->addImu(im->sample);
-    if (offsetSearch_) searchTimeOffset(im->sample);
+    if (offsetSearch_) searchTimeOffset(im->sample, (im->flags & imu_flag::kBridged) != 0);
   } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
     inflateForGap();
     lastInfos_ = &engine_->addStars(st->frame);

@@ -85,7 +85,7 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   /// While aligning: feeds the aligner; true when the event is consumed.
   bool aligning(const Event& ev);
   /// With the time-offset state: the search for an offset beyond its prior after every turn.
-  void searchTimeOffset(const ImuSample& s);
+  void searchTimeOffset(const ImuSample& s, bool bridged);
   std::optional<CalibrationEngine> engine_;
   std::optional<TimeOffsetSearch> offsetSearch_;
   std::vector<TimeOffsetFinding> offsetFindings_;

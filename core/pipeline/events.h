@@ -48,7 +48,7 @@ struct Spot {
 };
 struct StarEvent {
   StarFrame frame;                    ///< measured r_s with their reference directions r_n at frame.t
-  std::vector<Spot> spots;            ///< unidentified spots of the same exposure
+  std::vector<Spot> spots;            ///< unidentified spots of the same exposure (kept once identified)
   std::optional<std::int64_t> taiNs;  ///< TAI of frame.t when the source's clock is related to TAI
 };
 struct VelocityEvent {

@@ -230,7 +230,9 @@ json LivePipeline::summaryJson() const {
                    {"chi2", f.chi2},
                    {"excluded", f.excluded},
                    {"at_edge", f.atEdge},
-                   {"reset", f.reset}});
+                   {"reset", f.reset},
+                   {"unreliable", f.unreliable},
+                   {"bridged_samples", f.bridgedSamples}});
     j["time_offset"]["prior_sigma_ms"] = r.timeOffset->prior * 1e3;
     j["time_offset"]["searches"] = s;
   }

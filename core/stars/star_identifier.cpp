@@ -472,7 +472,6 @@ void SpotIdentification::identify(StarEvent& st) {
   const std::optional<AttitudePrior> prior = prior_ ? prior_->attitudePrior() : std::nullopt;
   const StarIdentifier::Result r = id_->identify(FrameTime{st.frame.t, st.taiNs}, st.spots, prior ? &*prior : nullptr);
   st.frame.stars.insert(st.frame.stars.end(), r.stars.begin(), r.stars.end());
-  st.spots.clear();
 }
 
 }  // namespace starcal::live

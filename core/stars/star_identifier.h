@@ -137,7 +137,8 @@ class SpotIdentification {
   SpotIdentification(const Scenario& sc, const sky::SkyClock& clock, IdentifierOptions opt,
                      const AttitudePriorSource* prior)
       : sc_(sc), clock_(clock), opt_(opt), prior_(prior) {}
-  /// The identified spots join the event's stars; its spots are cleared.
+  /// The identified spots join the event's stars; its spots stay as they came (what the tracker saw:
+  /// a frame of spots is not an empty frame, EngineFeeder's empty_star_frames).
   void identify(StarEvent& st);
   /// Null before the first frame with spots.
   const StarIdentifier* identifier() const { return id_.get(); }

@@ -1,6 +1,65 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
+<context>
+    <name>Budget</name>
+    <message>
+        <source>catalogue position of the stars</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time offset star minus IMU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time reference (UTC of the data)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>clock fits of the time tags</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>star time rounded to the IMU sample</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>refraction model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>star sensor calibration (plate scale)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>site latitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>site longitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>site height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>local gravity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>held by the filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not applicable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>central difference</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
 <context>
     <name>PlanCheck</name>
     <message>
@@ -116,8 +175,8 @@
         <translation>The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; every dwell of the plan sees at least one star.</translation>
     </message>
     <message>
-        <source>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</source>
-        <translation>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</translation>
+        <source>Use a deeper catalogue (kstars-data&apos;s stars.dat, about 126,000 stars to V 9, or stellarium-data&apos;s Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</source>
+        <translation>Use a deeper catalogue (kstars-data&apos;s stars.dat, about 126,000 stars to V 9, or stellarium-data&apos;s Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</translation>
     </message>
 </context>
 <context>
@@ -143,8 +202,8 @@
         <translation>Installation error α</translation>
     </message>
     <message>
-        <source>%1: unknown format "%2" (expected png, pdf or svg)</source>
-        <translation>%1: unknown format "%2" (expected png, pdf or svg)</translation>
+        <source>%1: unknown format &quot;%2&quot; (expected png, pdf or svg)</source>
+        <translation>%1: unknown format &quot;%2&quot; (expected png, pdf or svg)</translation>
     </message>
     <message>
         <source>%1: could not write the file</source>
@@ -185,10 +244,6 @@
     <message>
         <source>Initial misalignment</source>
         <translation>Initial misalignment</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Plan&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Plan&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Type</source>
@@ -247,14 +302,6 @@
         <translation>&lt;p&gt;Least-squares α baseline: %1 arcsec (%2 stars).&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Plan checks&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Plan checks&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;p&gt;No observability analysis available.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;No observability analysis available.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>&lt;p&gt;No findings. Final rank %1 of 15.&lt;/p&gt;</source>
         <translation>&lt;p&gt;No findings. Final rank %1 of 15.&lt;/p&gt;</translation>
     </message>
@@ -311,56 +358,16 @@
         <translation>%1 (commit %2)</translation>
     </message>
     <message>
-        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Simulation (scenario %1)</source>
-        <translation>Simulation (scenario %1)</translation>
-    </message>
-    <message>
-        <source>device not identified (no DEVICE_INFO)</source>
-        <translation>device not identified (no DEVICE_INFO)</translation>
-    </message>
-    <message>
-        <source>%1; serial: %2; firmware: %3%4</source>
-        <translation>%1; serial: %2; firmware: %3%4</translation>
-    </message>
-    <message>
         <source>not sent</source>
         <translation>not sent</translation>
-    </message>
-    <message>
-        <source> (a simulated device)</source>
-        <translation> (a simulated device)</translation>
-    </message>
-    <message>
-        <source>Item calibrated</source>
-        <translation>Item calibrated</translation>
     </message>
     <message>
         <source>Quantity</source>
         <translation>Quantity</translation>
     </message>
     <message>
-        <source>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</source>
-        <translation>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</translation>
-    </message>
-    <message>
-        <source>Date</source>
-        <translation>Date</translation>
-    </message>
-    <message>
-        <source>report %1; data epoch %2</source>
-        <translation>report %1; data epoch %2</translation>
-    </message>
-    <message>
         <source>Place</source>
         <translation>Place</translation>
-    </message>
-    <message>
-        <source>longitude %1°, latitude %2°, height %3 m</source>
-        <translation>longitude %1°, latitude %2°, height %3 m</translation>
     </message>
     <message>
         <source>Operator</source>
@@ -369,14 +376,6 @@
     <message>
         <source>not given</source>
         <translation>not given</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Estimate [arcsec]</source>
@@ -391,28 +390,16 @@
         <translation>U (k = 2) [arcsec]</translation>
     </message>
     <message>
-        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</source>
-        <translation>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>Verdict:</source>
         <translation>Verdict:</translation>
     </message>
     <message>
-        <source>&lt;p class='small'&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</source>
-        <translation>&lt;p class='small'&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Data source&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Data source&lt;/h2&gt;</translation>
+        <source>&lt;p class=&apos;small&apos;&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</source>
+        <translation>&lt;p class=&apos;small&apos;&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Source</source>
         <translation>Source</translation>
-    </message>
-    <message>
-        <source>simulation, seed %1 (settings in the appendix)</source>
-        <translation>simulation, seed %1 (settings in the appendix)</translation>
     </message>
     <message>
         <source>replay of a recording</source>
@@ -447,10 +434,6 @@
         <translation>End</translation>
     </message>
     <message>
-        <source>sent by the device (errors in the tables)</source>
-        <translation>sent by the device (errors in the tables)</translation>
-    </message>
-    <message>
         <source>unknown (real data)</source>
         <translation>unknown (real data)</translation>
     </message>
@@ -459,16 +442,8 @@
         <translation>Software</translation>
     </message>
     <message>
-        <source>StarCal %1, Qt %2</source>
-        <translation>StarCal %1, Qt %2</translation>
-    </message>
-    <message>
         <source>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Scenario</source>
@@ -485,10 +460,6 @@
     <message>
         <source>Figure %1: %2</source>
         <translation>Figure %1: %2</translation>
-    </message>
-    <message>
-        <source>StarCal calibration certificate</source>
-        <translation>StarCal calibration certificate</translation>
     </message>
     <message>
         <source>Star definitions</source>
@@ -509,14 +480,6 @@
     <message>
         <source>INCONCLUSIVE</source>
         <translation>INCONCLUSIVE</translation>
-    </message>
-    <message>
-        <source>Tolerance U ≤ %1″ (k = 2): met</source>
-        <translation>Tolerance U ≤ %1″ (k = 2): met</translation>
-    </message>
-    <message>
-        <source>Tolerance U ≤ %1″ (k = 2): not met (%2)</source>
-        <translation>Tolerance U ≤ %1″ (k = 2): not met (%2)</translation>
     </message>
     <message>
         <source>Verdict: %1</source>
@@ -551,8 +514,8 @@
         <translation>point at %1</translation>
     </message>
     <message>
-        <source>&lt;p class='small'&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</source>
-        <translation>&lt;p class='small'&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</translation>
+        <source>&lt;p class=&apos;small&apos;&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</source>
+        <translation>&lt;p class=&apos;small&apos;&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>device logs, imported into a recording</source>
@@ -561,6 +524,466 @@
     <message>
         <source>Logs</source>
         <translation>Logs</translation>
+    </message>
+    <message>
+        <source>DEVICE_INFO of source %1 in the recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>DEVICE_INFO of source %1 on the link</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, serial %2, firmware %3 (%4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>0 (not set)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;the scenario&apos;s %1.serial says %2&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, serial %2 (scenario %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>model not stated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not stated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not identified (no DEVICE_INFO, no scenario %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulated:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not applicable (simulation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>source %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: mean %2 °C (%3 to %4 °C, %5 reports)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not reported by the device (no DEVICE_STATUS temperature)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class=&apos;sim&apos;&gt;SIMULATION: the data were simulated by StarCal. This is not a calibration certificate; it shows what the plan and the stated uncertainties give.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class=&apos;sim&apos;&gt;SIMULATION: the device marks its data as simulated (the SIMULATED flag of its frames). This is not a calibration certificate.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p class=&apos;small&apos;&gt;StarCal: installation error of a star sensor on a strapdown inertial navigation system (SINS), with the gyro drifts and accelerometer biases of its IMU&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report No.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Certificate No.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date of issue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;1 Items calibrated&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Star sensor</source>
+        <translation type="unfinished">Star sensor</translation>
+    </message>
+    <message>
+        <source>Turntable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and accelerometer biases ∇ of the IMU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;2 Results&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;2 Results (t = %1 s%2)&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>U (k = 2), budget [arcsec]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>filter&apos;s 2σ [arcsec]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>U (k = 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;td colspan=&apos;2&apos;&gt;not calibrated by this run (σ shrank only %1-fold, at least 2-fold expected)&lt;/td&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p class=&apos;small&apos;&gt;U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a normal error), from the uncertainty budget of section 5: the filter&apos;s σ and every input it takes as exact. Each value is rounded to the last digit of its U.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p class=&apos;small&apos;&gt;U = 2σ of the filter&apos;s covariance (k = 2): &lt;b&gt;the uncertainty budget was not computed&lt;/b&gt; (%1), so U leaves out the inputs the filter takes as exact.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the session was stopped or the budget skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>on the filter&apos;s 2σ (no budget)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Decision rule: %2 (scenario verdict.decision_rule).&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;3 Conditions&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>longitude %1°, latitude %2°, height %3 m (WGS-84)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation type="unfinished">Time</translation>
+    </message>
+    <message>
+        <source>data from %1 (scenario epoch_utc), %2 s of data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation type="unfinished">Temperature</translation>
+    </message>
+    <message>
+        <source>Atmosphere (model)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no refraction modelled (sky.pressure_hpa 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;4 Method&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Kalman-filter calibration on a static base after Xu Zhihao et al., &quot;SINS/CNS fast calibration method based on global observability analysis&quot;, Infrared and Laser Engineering, 2022: the SINS attitude and velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are estimated from the star vectors of the star sensor and zero-velocity references while the table holds and turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal&apos;s departures from the paper (docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation has two components in the plane normal to the star and the update is relinearised and iterated; the star references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper&apos;s eq. (6); %3; %4.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the initial attitude is the paper&apos;s φ0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the initial attitude comes from a coarse alignment of the data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a 16th state estimates the time offset between the star sensor and the IMU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the time offset between the star sensor and the IMU is not estimated (it is a term of the budget)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;5 Uncertainty budget (standard uncertainties, arcsec)&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Not computed&lt;/b&gt;: %1.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the session was stopped, or the budget was not asked for</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>u</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source of u, notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>filter (its σ)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the run&apos;s covariance, scaled by √NEES where the Monte Carlo check found it too small</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the run&apos;s covariance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (nonlinear)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;combined u&lt;sub&gt;c&lt;/sub&gt;&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>root sum of squares</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;U (k = 2)&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p class=&apos;small&apos;&gt;Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to t = %2 s; a term&apos;s contribution is half the difference of the two final estimates (a central difference). Random inputs (catalogue positions, the rounding of star times) by random draws. Uncorrelated terms, combined as the root sum of squares (GUM).&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Check of the filter&apos;s σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is right; band [%8, %9] for the nine calibrated states together): &lt;b&gt;%10&lt;/b&gt;.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>consistent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>σ too small for some states (scaled above)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;6 Traceability&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>catalogue: %1 (%2 stars; file %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>synthetic stars of the simulation (exact directions)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Star references</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; tracker vectors %1 (device.star_vectors)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Astrometry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ERFA %1 (IAU SOFA algorithms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Earth orientation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>IERS file %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulation time (exact)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no TIME_SYNC: star and IMU times taken as one clock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>source %1: %2, not fitted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>source %1: %2, fit of %3 pairs, rms residual %4 µs%5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, stated accuracy %1 µs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TIME_SYNC to TAI (%1): %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;7 Data&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulation, seed %1 (settings in appendix C)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sent by the device (errors in appendix B)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>StarCal %1, Qt %2, ERFA %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;8 Signatures&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Performed by: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Approved by:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>signature and date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix A: plan checks and plan&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;No observability analysis: %1.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none was computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix B: navigation errors φ and δV&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix C: simulation settings&lt;/h2&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulation report No. %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration certificate No. %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SIMULATION</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>StarCal simulation report %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>StarCal calibration certificate %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, guard band %1″: U ≤ %2″</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2%2): met</source>
+        <translation type="unfinished">Tolerance U ≤ %1″ (k = 2): met {1″?} {2%2)?}</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2%2): not met (%3)</source>
+        <translation type="unfinished">Tolerance U ≤ %1″ (k = 2): not met (%2) {1″?} {2%2)?} {3)?} {2%2) or 3)?}</translation>
+    </message>
+    <message>
+        <source>Not calibrated by this run: %1: σ shrank less than %2-fold (%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next step: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no turn beats holding now (worst %1 σ/σ0 %2): extend the holds or the plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turn about %1 by %2° at %3°/s, then hold %4 s: worst %5 σ/σ0 %6 → %7</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -578,8 +1001,8 @@
         <translation>the recording %1 cannot be read</translation>
     </message>
     <message>
-        <source>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</source>
-        <translation>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</translation>
+        <source>a TCP client needs the device&apos;s port (1..65535); port 0 only makes sense for a listener</source>
+        <translation>a TCP client needs the device&apos;s port (1..65535); port 0 only makes sense for a listener</translation>
     </message>
     <message>
         <source>the idle timeout must be 0 (never) or a positive number of seconds</source>
@@ -741,10 +1164,6 @@
         <translation>no initial sigma: the shrinking of the sigmas was not checked</translation>
     </message>
     <message>
-        <source>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
-        <translation>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</translation>
-    </message>
-    <message>
         <source>sigma shrank less than %1-fold from its initial value: %2</source>
         <translation>sigma shrank less than %1-fold from its initial value: %2</translation>
     </message>
@@ -753,12 +1172,12 @@
         <translation>every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold</translation>
     </message>
     <message>
-        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2): %2</source>
-        <translation>alpha has not converged to the tolerance U &lt;= %1" (k = 2): %2</translation>
+        <source>alpha has not converged to the tolerance U &lt;= %1&quot; (k = 2): %2</source>
+        <translation>alpha has not converged to the tolerance U &lt;= %1&quot; (k = 2): %2</translation>
     </message>
     <message>
-        <source>every alpha axis converged to U &lt;= %1" (k = 2)</source>
-        <translation>every alpha axis converged to U &lt;= %1" (k = 2)</translation>
+        <source>every alpha axis converged to U &lt;= %1&quot; (k = 2)</source>
+        <translation>every alpha axis converged to U &lt;= %1&quot; (k = 2)</translation>
     </message>
     <message>
         <source>clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy</source>
@@ -785,8 +1204,8 @@
         <translation>IMU clock rate as stated</translation>
     </message>
     <message>
-        <source>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</source>
-        <translation>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</translation>
+        <source>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock&apos;s rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</source>
+        <translation>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock&apos;s rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</translation>
     </message>
     <message>
         <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
@@ -839,6 +1258,86 @@
     <message>
         <source>zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, above %5 (the %6 % bound over %7 windows of %2 updates)</source>
         <translation>zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, above %5 (the %6 % bound over %7 windows of %2 updates)</translation>
+    </message>
+    <message>
+        <source>IMU tilt far from the stated attitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Installation far outside its prior</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Star-IMU time offset beyond its prior</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Star-IMU time offset not determined</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uncertainty budget not computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter sigma too small (Monte Carlo check)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1&quot; (k = 2, uncertainty budget, guard band %3&quot;: U &lt;= %4&quot;): %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1&quot; (k = 2, uncertainty budget, simple acceptance): %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1&quot; (k = 2, uncertainty budget, guard band %2&quot;: U &lt;= %3&quot;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1&quot; (k = 2, uncertainty budget, simple acceptance)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the uncertainty budget could not be computed (%1): U is the filter&apos;s 2 sigma alone, without the inputs it takes as exact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the Monte Carlo check of this plan (%1 runs) found the filter&apos;s sigma too small: NEES %2 above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, --star-axes) are the likely cause, or the scenario&apos;s initial attitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the installation estimate is far outside its stated prior (more than %1 sigma): %2: the axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation prior is too small</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU&apos;s, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU&apos;s?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the IMU&apos;s, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond it and was not found; relate the clocks (TIME_SYNC, or the star log&apos;s --star-offset-ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the star times are %1 ms off the IMU&apos;s (search after the turn at t = %2-%3 s), beyond the time-offset state&apos;s prior of %4 ms; the state restarted there and ended at %5 +- %6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star log&apos;s --star-offset-ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the star times are %1 ms off the IMU&apos;s (search after the turn at t = %2-%3 s), beyond the time-offset state&apos;s prior of %4 ms; the state restarted there but ended at %5 +- %6 ms, which disagrees: the star times are not trustworthy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1180,11 +1679,14 @@ state      target    designed  paper plan
     </message>
     <message numerus="yes">
         <source>%n gap(s)</source>
-        <translation><numerusform>%n gap</numerusform><numerusform>%n gaps</numerusform></translation>
+        <translation>
+            <numerusform>%n gap</numerusform>
+            <numerusform>%n gaps</numerusform>
+        </translation>
     </message>
     <message>
-        <source>Frame rate in the device's time over the last second</source>
-        <translation>Frame rate in the device's time over the last second</translation>
+        <source>Frame rate in the device&apos;s time over the last second</source>
+        <translation>Frame rate in the device&apos;s time over the last second</translation>
     </message>
 </context>
 <context>
@@ -1245,8 +1747,8 @@ state      target    designed  paper plan
         <translation>Serial port</translation>
     </message>
     <message>
-        <source>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device's address.</source>
-        <translation>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device's address.</translation>
+        <source>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device&apos;s address.</source>
+        <translation>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device&apos;s address.</translation>
     </message>
     <message>
         <source>0..65535; 0 lets a listener pick a free port (shown once it listens)</source>
@@ -1261,8 +1763,8 @@ state      target    designed  paper plan
         <translation>a new timestamped file under %1</translation>
     </message>
     <message>
-        <source>A new file (an existing one is never overwritten); empty = a timestamped file in the application's recordings folder</source>
-        <translation>A new file (an existing one is never overwritten); empty = a timestamped file in the application's recordings folder</translation>
+        <source>A new file (an existing one is never overwritten); empty = a timestamped file in the application&apos;s recordings folder</source>
+        <translation>A new file (an existing one is never overwritten); empty = a timestamped file in the application&apos;s recordings folder</translation>
     </message>
     <message>
         <source>…</source>
@@ -1441,7 +1943,10 @@ state      target    designed  paper plan
     </message>
     <message numerus="yes">
         <source>%n file(s) written to %1</source>
-        <translation><numerusform>%n file written to %1</numerusform><numerusform>%n files written to %1</numerusform></translation>
+        <translation>
+            <numerusform>%n file written to %1</numerusform>
+            <numerusform>%n files written to %1</numerusform>
+        </translation>
     </message>
     <message>
         <source>&amp;Quit</source>
@@ -1612,8 +2117,8 @@ state      target    designed  paper plan
         <translation>A live device does not wait: pause is not available for a live link (Stop ends the session)</translation>
     </message>
     <message>
-        <source>A live session runs at the device's pace</source>
-        <translation>A live session runs at the device's pace</translation>
+        <source>A live session runs at the device&apos;s pace</source>
+        <translation>A live session runs at the device&apos;s pace</translation>
     </message>
     <message>
         <source>The language changes when this run has ended and the window is rebuilt, or at the next start.</source>
@@ -1711,6 +2216,29 @@ state      target    designed  paper plan
         <source>Device logs unchanged since their import: replaying %1 (%2)</source>
         <translation>Device logs unchanged since their import: replaying %1 (%2)</translation>
     </message>
+    <message>
+        <source>JSON files (*.json);;StarCal recordings (*.scr)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the scenario being edited is kept; the replay runs the recording&apos;s own scenario (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Uncertainty budget…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -1779,8 +2307,8 @@ state      target    designed  paper plan
         <translation>Within 3σ</translation>
     </message>
     <message>
-        <source>NEES: mean of error²/σ² over the runs (1 when the filter's σ is right).</source>
-        <translation>NEES: mean of error²/σ² over the runs (1 when the filter's σ is right).</translation>
+        <source>NEES: mean of error²/σ² over the runs (1 when the filter&apos;s σ is right).</source>
+        <translation>NEES: mean of error²/σ² over the runs (1 when the filter&apos;s σ is right).</translation>
     </message>
     <message>
         <source>Histogram of the final error of</source>
@@ -1791,8 +2319,8 @@ state      target    designed  paper plan
         <translation>%1 of %2 runs</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00000'&gt;Failed: %1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00000'&gt;Failed: %1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Failed: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Failed: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Running…</source>
@@ -1882,8 +2410,8 @@ state      target    designed  paper plan
         <translation>Analysing the plan…</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00000'&gt;Observability: %1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00000'&gt;Observability: %1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Observability: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Observability: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>No findings.</source>
@@ -1910,8 +2438,8 @@ state      target    designed  paper plan
         <translation>Your 1σ target for the state (double click to edit, empty = none); kept in the scenario</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00000'&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00000'&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</translation>
     </message>
     <message>
         <source>nothing</source>
@@ -1962,16 +2490,16 @@ state      target    designed  paper plan
         <translation>Plans and scenarios (*.json);;All files (*)</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00000'&gt;%1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00000'&gt;%1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00000&apos;&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;%1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>The scenario has not been saved yet: nothing to compare with.</source>
         <translation>The scenario has not been saved yet: nothing to compare with.</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00000'&gt;What-if: %1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00000'&gt;What-if: %1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00000&apos;&gt;What-if: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;What-if: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;What-if&lt;/b&gt;: compare with</source>
@@ -2019,7 +2547,10 @@ state      target    designed  paper plan
     </message>
     <message numerus="yes">
         <source>, misses %n target(s)</source>
-        <translation><numerusform>, misses %n target</numerusform><numerusform>, misses %n targets</numerusform></translation>
+        <translation>
+            <numerusform>, misses %n target</numerusform>
+            <numerusform>, misses %n targets</numerusform>
+        </translation>
     </message>
     <message>
         <source>σ without seg. %1</source>
@@ -2079,13 +2610,6 @@ state      target    designed  paper plan
     <message>
         <source>degree √(P0/P) [-]</source>
         <translation>degree √(P0/P) [-]</translation>
-    </message>
-</context>
-<context>
-    <name>starcal::gui::ObservabilityWorker</name>
-    <message>
-        <source>the observability analysis is not part of this build of the core</source>
-        <translation>the observability analysis is not part of this build of the core</translation>
     </message>
 </context>
 <context>
@@ -2163,12 +2687,12 @@ state      target    designed  paper plan
         <translation>yaw</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00000'&gt;Refused: %1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00000'&gt;Refused: %1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Refused: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Refused: %1&lt;/span&gt;</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Invalid plan: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Invalid plan: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>+ Point at</source>
@@ -2180,7 +2704,10 @@ state      target    designed  paper plan
     </message>
     <message numerus="yes">
         <source>Valid plan: %n segment(s), %1 s.</source>
-        <translation><numerusform>Valid plan: %n segment, %1 s.</numerusform><numerusform>Valid plan: %n segments, %1 s.</numerusform></translation>
+        <translation>
+            <numerusform>Valid plan: %n segment, %1 s.</numerusform>
+            <numerusform>Valid plan: %n segments, %1 s.</numerusform>
+        </translation>
     </message>
     <message>
         <source>Error:</source>
@@ -2354,8 +2881,8 @@ state      target    designed  paper plan
         <translation>→ star %1</translation>
     </message>
     <message>
-        <source>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally ", roll 30" for a turn about the boresight in deg</source>
-        <translation>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally ", roll 30" for a turn about the boresight in deg</translation>
+        <source>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally &quot;, roll 30&quot; for a turn about the boresight in deg</source>
+        <translation>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally &quot;, roll 30&quot; for a turn about the boresight in deg</translation>
     </message>
     <message>
         <source>→ star %1, roll %2°</source>
@@ -2366,8 +2893,8 @@ state      target    designed  paper plan
         <translation>type: expected hold, rotate, rotate_to or point_at</translation>
     </message>
     <message>
-        <source>star: expected a catalogue id or name such as HR7001, optionally ", roll 30"</source>
-        <translation>star: expected a catalogue id or name such as HR7001, optionally ", roll 30"</translation>
+        <source>star: expected a catalogue id or name such as HR7001, optionally &quot;, roll 30&quot;</source>
+        <translation>star: expected a catalogue id or name such as HR7001, optionally &quot;, roll 30&quot;</translation>
     </message>
     <message>
         <source>roll: expected an angle in deg after the star</source>
@@ -2600,8 +3127,8 @@ state      target    designed  paper plan
         <translation>&lt;b&gt;Next best maneuver&lt;/b&gt; (from the covariance now)</translation>
     </message>
     <message>
-        <source>None yet: it follows the session's covariance, every %1 s of session time.</source>
-        <translation>None yet: it follows the session's covariance, every %1 s of session time.</translation>
+        <source>None yet: it follows the session&apos;s covariance, every %1 s of session time.</source>
+        <translation>None yet: it follows the session&apos;s covariance, every %1 s of session time.</translation>
     </message>
     <message>
         <source>At %1 s: turn %2 %3 deg at %4 deg/s, then hold %5 s.</source>
@@ -2650,9 +3177,13 @@ state      target    designed  paper plan
         <source>   (U, k = 2)</source>
         <translation>   (U, k = 2)</translation>
     </message>
-    <message numerus="yes">
-        <source> (+%n more, in the tooltip)</source>
-        <translation><numerusform> (+%n more, in the tooltip)</numerusform><numerusform> (+%n more, in the tooltip)</numerusform></translation>
+    <message>
+        <source>   (U, k = 2, uncertainty budget)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Also: %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3206,8 +3737,8 @@ state      target    designed  paper plan
         <translation>Device log…</translation>
     </message>
     <message>
-        <source>What the Start button runs: the scenario's simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</source>
-        <translation>What the Start button runs: the scenario's simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</translation>
+        <source>What the Start button runs: the scenario&apos;s simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</source>
+        <translation>What the Start button runs: the scenario&apos;s simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</translation>
     </message>
     <message>
         <source>Logs…</source>
@@ -3218,8 +3749,8 @@ state      target    designed  paper plan
         <translation>Device logs</translation>
     </message>
     <message>
-        <source>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, "Device logs"), with optional clock pairs. They are imported into a recording, which then runs like a replay.</source>
-        <translation>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, "Device logs"), with optional clock pairs. They are imported into a recording, which then runs like a replay.</translation>
+        <source>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, &quot;Device logs&quot;), with optional clock pairs. They are imported into a recording, which then runs like a replay.</source>
+        <translation>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, &quot;Device logs&quot;), with optional clock pairs. They are imported into a recording, which then runs like a replay.</translation>
     </message>
     <message>
         <source>Logs (*.txt *.csv *.log *.dat);;All files (*)</source>
@@ -3250,20 +3781,20 @@ state      target    designed  paper plan
         <translation>optional</translation>
     </message>
     <message>
-        <source>auto: the file's header line, else a 7-column KF-GINS or PSINS file</source>
-        <translation>auto: the file's header line, else a 7-column KF-GINS or PSINS file</translation>
+        <source>auto: the file&apos;s header line, else a 7-column KF-GINS or PSINS file</source>
+        <translation>auto: the file&apos;s header line, else a 7-column KF-GINS or PSINS file</translation>
     </message>
     <message>
         <source>IMU format</source>
         <translation>IMU format</translation>
     </message>
     <message>
-        <source>the layout's own (KF-GINS: frd)</source>
-        <translation>the layout's own (KF-GINS: frd)</translation>
+        <source>the layout&apos;s own (KF-GINS: frd)</source>
+        <translation>the layout&apos;s own (KF-GINS: frd)</translation>
     </message>
     <message>
-        <source>From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</source>
-        <translation>From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</translation>
+        <source>From the IMU&apos;s axes to StarCal&apos;s m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</source>
+        <translation>From the IMU&apos;s axes to StarCal&apos;s m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</translation>
     </message>
     <message>
         <source>IMU axes</source>
@@ -3274,8 +3805,8 @@ state      target    designed  paper plan
         <translation>rfu (as the sensor frame s)</translation>
     </message>
     <message>
-        <source>From the star sensor's axes to StarCal's s, as for the IMU</source>
-        <translation>From the star sensor's axes to StarCal's s, as for the IMU</translation>
+        <source>From the star sensor&apos;s axes to StarCal&apos;s s, as for the IMU</source>
+        <translation>From the star sensor&apos;s axes to StarCal&apos;s s, as for the IMU</translation>
     </message>
     <message>
         <source>Star axes</source>
@@ -3300,8 +3831,8 @@ IMU format %4, IMU axes %5, star axes %6</translation>
         <translation>none</translation>
     </message>
     <message>
-        <source>the layout's</source>
-        <translation>the layout's</translation>
+        <source>the layout&apos;s</source>
+        <translation>the layout&apos;s</translation>
     </message>
 </context>
 <context>

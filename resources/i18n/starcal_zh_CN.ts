@@ -2,6 +2,65 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>Budget</name>
+    <message>
+        <source>catalogue position of the stars</source>
+        <translation>恒星的星表位置</translation>
+    </message>
+    <message>
+        <source>time offset star minus IMU</source>
+        <translation>星时间减 IMU 时间的偏差</translation>
+    </message>
+    <message>
+        <source>time reference (UTC of the data)</source>
+        <translation>时间基准(数据的 UTC)</translation>
+    </message>
+    <message>
+        <source>clock fits of the time tags</source>
+        <translation>时间标签的时钟拟合</translation>
+    </message>
+    <message>
+        <source>star time rounded to the IMU sample</source>
+        <translation>星时间取整到 IMU 采样</translation>
+    </message>
+    <message>
+        <source>refraction model</source>
+        <translation>折射模型</translation>
+    </message>
+    <message>
+        <source>star sensor calibration (plate scale)</source>
+        <translation>星敏感器标定(像面比例)</translation>
+    </message>
+    <message>
+        <source>site latitude</source>
+        <translation>站点纬度</translation>
+    </message>
+    <message>
+        <source>site longitude</source>
+        <translation>站点经度</translation>
+    </message>
+    <message>
+        <source>site height</source>
+        <translation>站点高度</translation>
+    </message>
+    <message>
+        <source>local gravity</source>
+        <translation>当地重力</translation>
+    </message>
+    <message>
+        <source>held by the filter</source>
+        <translation>由滤波器处理</translation>
+    </message>
+    <message>
+        <source>not applicable</source>
+        <translation>不适用</translation>
+    </message>
+    <message>
+        <source>central difference</source>
+        <translation>中心差分</translation>
+    </message>
+</context>
+<context>
     <name>PlanCheck</name>
     <message>
         <source>, </source>
@@ -187,10 +246,6 @@
         <translation>初始失准角</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Plan&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;转位方案&lt;/h2&gt;</translation>
-    </message>
-    <message>
         <source>Type</source>
         <translation>类型</translation>
     </message>
@@ -245,14 +300,6 @@
     <message>
         <source>&lt;p&gt;Least-squares α baseline: %1 arcsec (%2 stars).&lt;/p&gt;</source>
         <translation>&lt;p&gt;最小二乘 α 基准:%1 角秒(%2 颗星)。&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Plan checks&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;方案检查&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;p&gt;No observability analysis available.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;无可观测性分析结果。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;No findings. Final rank %1 of 15.&lt;/p&gt;</source>
@@ -311,56 +358,16 @@
         <translation>%1(提交 %2)</translation>
     </message>
     <message>
-        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;标定证书&lt;/h1&gt;&lt;p class='small'&gt;StarCal 标定报告:星敏感器在捷联惯导系统(SINS)上的安装误差&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Simulation (scenario %1)</source>
-        <translation>仿真(场景 %1)</translation>
-    </message>
-    <message>
-        <source>device not identified (no DEVICE_INFO)</source>
-        <translation>设备未识别(无 DEVICE_INFO)</translation>
-    </message>
-    <message>
-        <source>%1; serial: %2; firmware: %3%4</source>
-        <translation>%1;序列号:%2;固件:%3%4</translation>
-    </message>
-    <message>
         <source>not sent</source>
         <translation>未发送</translation>
-    </message>
-    <message>
-        <source> (a simulated device)</source>
-        <translation>(仿真设备)</translation>
-    </message>
-    <message>
-        <source>Item calibrated</source>
-        <translation>被标定对象</translation>
     </message>
     <message>
         <source>Quantity</source>
         <translation>被测量</translation>
     </message>
     <message>
-        <source>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</source>
-        <translation>星敏感器安装误差 α(载体系),以及 IMU 的陀螺漂移和加速度计零偏</translation>
-    </message>
-    <message>
-        <source>Date</source>
-        <translation>日期</translation>
-    </message>
-    <message>
-        <source>report %1; data epoch %2</source>
-        <translation>报告 %1;数据历元 %2</translation>
-    </message>
-    <message>
         <source>Place</source>
         <translation>地点</translation>
-    </message>
-    <message>
-        <source>longitude %1°, latitude %2°, height %3 m</source>
-        <translation>经度 %1°,纬度 %2°,高度 %3 m</translation>
     </message>
     <message>
         <source>Operator</source>
@@ -369,14 +376,6 @@
     <message>
         <source>not given</source>
         <translation>未填写</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;结果&lt;/h2&gt;&lt;p&gt;尚未运行。&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;结果(t = %1 s%2)&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Estimate [arcsec]</source>
@@ -391,10 +390,6 @@
         <translation>U(k = 2)[角秒]</translation>
     </message>
     <message>
-        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</source>
-        <translation>&lt;p class='small'&gt;U 为包含因子 k = 2 的扩展不确定度(U = 滤波协方差的 2σ,正态误差约 95 %);各值修约到其 U 的末位。&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>Verdict:</source>
         <translation>判定:</translation>
     </message>
@@ -403,16 +398,8 @@
         <translation>&lt;p class='small'&gt;使用星 %1,拒绝 %2;速度更新 %3。&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Data source&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;数据来源&lt;/h2&gt;</translation>
-    </message>
-    <message>
         <source>Source</source>
         <translation>数据源</translation>
-    </message>
-    <message>
-        <source>simulation, seed %1 (settings in the appendix)</source>
-        <translation>仿真,种子 %1(设置见附录)</translation>
     </message>
     <message>
         <source>replay of a recording</source>
@@ -447,10 +434,6 @@
         <translation>结束</translation>
     </message>
     <message>
-        <source>sent by the device (errors in the tables)</source>
-        <translation>由设备发送(误差见表)</translation>
-    </message>
-    <message>
         <source>unknown (real data)</source>
         <translation>未知(实测数据)</translation>
     </message>
@@ -459,16 +442,8 @@
         <translation>软件</translation>
     </message>
     <message>
-        <source>StarCal %1, Qt %2</source>
-        <translation>StarCal %1,Qt %2</translation>
-    </message>
-    <message>
         <source>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;全部状态(t = %1 s)&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;附录:仿真设置&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Scenario</source>
@@ -485,10 +460,6 @@
     <message>
         <source>Figure %1: %2</source>
         <translation>图 %1:%2</translation>
-    </message>
-    <message>
-        <source>StarCal calibration certificate</source>
-        <translation>StarCal 标定证书</translation>
     </message>
     <message>
         <source>Star definitions</source>
@@ -509,14 +480,6 @@
     <message>
         <source>INCONCLUSIVE</source>
         <translation>无定论</translation>
-    </message>
-    <message>
-        <source>Tolerance U ≤ %1″ (k = 2): met</source>
-        <translation>容差 U ≤ %1″(k = 2):满足</translation>
-    </message>
-    <message>
-        <source>Tolerance U ≤ %1″ (k = 2): not met (%2)</source>
-        <translation>容差 U ≤ %1″(k = 2):不满足(%2)</translation>
     </message>
     <message>
         <source>Verdict: %1</source>
@@ -561,6 +524,466 @@
     <message>
         <source>Logs</source>
         <translation>日志</translation>
+    </message>
+    <message>
+        <source>DEVICE_INFO of source %1 in the recording</source>
+        <translation>录制文件中源 %1 的 DEVICE_INFO</translation>
+    </message>
+    <message>
+        <source>DEVICE_INFO of source %1 on the link</source>
+        <translation>链路上源 %1 的 DEVICE_INFO</translation>
+    </message>
+    <message>
+        <source>%1, serial %2, firmware %3 (%4)</source>
+        <translation>%1,序列号 %2,固件 %3(%4)</translation>
+    </message>
+    <message>
+        <source>0 (not set)</source>
+        <translation>0(未设置)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;the scenario's %1.serial says %2&lt;/b&gt;</source>
+        <translation>&lt;b&gt;场景的 %1.serial 为 %2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>%1, serial %2 (scenario %3)</source>
+        <translation>%1,序列号 %2(场景 %3)</translation>
+    </message>
+    <message>
+        <source>model not stated</source>
+        <translation>型号未说明</translation>
+    </message>
+    <message>
+        <source>not stated</source>
+        <translation>未说明</translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation>仿真</translation>
+    </message>
+    <message>
+        <source>not identified (no DEVICE_INFO, no scenario %1)</source>
+        <translation>未识别(无 DEVICE_INFO,场景无 %1)</translation>
+    </message>
+    <message>
+        <source>simulated:</source>
+        <translation>仿真:</translation>
+    </message>
+    <message>
+        <source>not applicable (simulation)</source>
+        <translation>不适用(仿真)</translation>
+    </message>
+    <message>
+        <source>source %1</source>
+        <translation>源 %1</translation>
+    </message>
+    <message>
+        <source>%1: mean %2 °C (%3 to %4 °C, %5 reports)</source>
+        <translation>%1:平均 %2 °C(%3 至 %4 °C,%5 次报告)</translation>
+    </message>
+    <message>
+        <source>not reported by the device (no DEVICE_STATUS temperature)</source>
+        <translation>设备未报告(DEVICE_STATUS 无温度)</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the data were simulated by StarCal. This is not a calibration certificate; it shows what the plan and the stated uncertainties give.&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;仿真报告&lt;/h1&gt;&lt;p class='sim'&gt;仿真:数据由 StarCal 仿真生成。本报告不是标定证书;它给出该计划及所述不确定度可达到的结果。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the device marks its data as simulated (the SIMULATED flag of its frames). This is not a calibration certificate.&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;仿真报告&lt;/h1&gt;&lt;p class='sim'&gt;仿真:设备将其数据标记为仿真数据(帧的 SIMULATED 标志)。本报告不是标定证书。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;</source>
+        <translation>&lt;h1&gt;标定证书&lt;/h1&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;StarCal: installation error of a star sensor on a strapdown inertial navigation system (SINS), with the gyro drifts and accelerometer biases of its IMU&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;StarCal:捷联惯导系统(SINS)上星敏感器的安装误差,以及其 IMU 的陀螺漂移和加速度计零偏&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Report No.</source>
+        <translation>报告编号</translation>
+    </message>
+    <message>
+        <source>Certificate No.</source>
+        <translation>证书编号</translation>
+    </message>
+    <message>
+        <source>Date of issue</source>
+        <translation>签发日期</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;1 Items calibrated&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;1 被标定对象&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Star sensor</source>
+        <translation>星敏感器</translation>
+    </message>
+    <message>
+        <source>Turntable</source>
+        <translation>转台</translation>
+    </message>
+    <message>
+        <source>installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and accelerometer biases ∇ of the IMU</source>
+        <translation>星敏感器安装误差 α(载体系,方法中的式 (1));IMU 的陀螺漂移 ε 和加速度计零偏 ∇</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;2 Results&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;2 结果&lt;/h2&gt;&lt;p&gt;尚未运行。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;2 Results (t = %1 s%2)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;2 结果(t = %1 s%2)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>U (k = 2), budget [arcsec]</source>
+        <translation>U(k = 2,不确定度评定)[角秒]</translation>
+    </message>
+    <message>
+        <source>filter's 2σ [arcsec]</source>
+        <translation>滤波器 2σ [角秒]</translation>
+    </message>
+    <message>
+        <source>U (k = 2)</source>
+        <translation>U(k = 2)</translation>
+    </message>
+    <message>
+        <source>&lt;td colspan='2'&gt;not calibrated by this run (σ shrank only %1-fold, at least 2-fold expected)&lt;/td&gt;</source>
+        <translation>&lt;td colspan='2'&gt;本次未标定(σ 仅缩小 %1 倍,至少应缩小 2 倍)&lt;/td&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a normal error), from the uncertainty budget of section 5: the filter's σ and every input it takes as exact. Each value is rounded to the last digit of its U.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U 为包含因子 k = 2 的扩展不确定度(正态误差约 95 %),取自第 5 节的不确定度评定:包括滤波器的 σ 以及滤波器视为精确的每项输入。各数值均修约到其 U 的末位。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;U = 2σ of the filter's covariance (k = 2): &lt;b&gt;the uncertainty budget was not computed&lt;/b&gt; (%1), so U leaves out the inputs the filter takes as exact.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U = 滤波器协方差的 2σ(k = 2):&lt;b&gt;未计算不确定度评定&lt;/b&gt;(%1),因此 U 未包含滤波器视为精确的输入。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>the session was stopped or the budget skipped</source>
+        <translation>会话被停止或跳过了不确定度评定</translation>
+    </message>
+    <message>
+        <source>on the filter's 2σ (no budget)</source>
+        <translation>按滤波器 2σ(无不确定度评定)</translation>
+    </message>
+    <message>
+        <source>guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″</source>
+        <translation>保护带(ILAC-G8:09/2019 4.2.2):U ≤ %1″ − %2″ = %3″ 时接受</translation>
+    </message>
+    <message>
+        <source>simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″</source>
+        <translation>简单接受(ILAC-G8:09/2019 4.2.1,风险共担):U ≤ %1″ 时接受</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Decision rule: %2 (scenario verdict.decision_rule).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;判定规则:%2(场景 verdict.decision_rule)。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;3 Conditions&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;3 条件&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>longitude %1°, latitude %2°, height %3 m (WGS-84)</source>
+        <translation>经度 %1°,纬度 %2°,高度 %3 m(WGS-84)</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>时长</translation>
+    </message>
+    <message>
+        <source>data from %1 (scenario epoch_utc), %2 s of data</source>
+        <translation>数据起于 %1(场景 epoch_utc),共 %2 s</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>Atmosphere (model)</source>
+        <translation>大气(模型)</translation>
+    </message>
+    <message>
+        <source>%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)</source>
+        <translation>%1 hPa,%2 °C,相对湿度 %3,%4 µm(折射)</translation>
+    </message>
+    <message>
+        <source>no refraction modelled (sky.pressure_hpa 0)</source>
+        <translation>未建模折射(sky.pressure_hpa 0)</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;4 Method&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;4 方法&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Kalman-filter calibration on a static base after Xu Zhihao et al., "SINS/CNS fast calibration method based on global observability analysis", Infrared and Laser Engineering, 2022: the SINS attitude and velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are estimated from the star vectors of the star sensor and zero-velocity references while the table holds and turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper (docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation has two components in the plane normal to the star and the update is relinearised and iterated; the star references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); %3; %4.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;静基座卡尔曼滤波标定,依据徐志浩等《全局可观测性分析的 SINS/CNS 快速标定方法》(红外与激光工程,2022):在转台按计划静止与转动期间(%1 段,%2 s;计划见附录 A),由星敏感器的星矢量和零速参考估计 SINS 姿态与速度误差、陀螺漂移、加速度计零偏和安装误差 α(15 个状态)。StarCal 与论文的差异(docs/algorithm.md):M1 的符号依式 (1)(论文印刷的符号收敛到 −α);星新息取星方向法平面内的两个分量,更新为重线性化迭代;星参考方向为星表的观测位置(ERFA,IAU 2006/2000A),而非论文式 (6);%3;%4。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>the initial attitude is the paper's φ0</source>
+        <translation>初始姿态为论文的 φ0</translation>
+    </message>
+    <message>
+        <source>the initial attitude comes from a coarse alignment of the data</source>
+        <translation>初始姿态来自数据的粗对准</translation>
+    </message>
+    <message>
+        <source>a 16th state estimates the time offset between the star sensor and the IMU</source>
+        <translation>第 16 个状态估计星敏感器与 IMU 之间的时间偏差</translation>
+    </message>
+    <message>
+        <source>the time offset between the star sensor and the IMU is not estimated (it is a term of the budget)</source>
+        <translation>未估计星敏感器与 IMU 之间的时间偏差(它是不确定度评定中的一项)</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;5 Uncertainty budget (standard uncertainties, arcsec)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;5 不确定度评定(标准不确定度,角秒)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Not computed&lt;/b&gt;: %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;未计算&lt;/b&gt;:%1。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>the session was stopped, or the budget was not asked for</source>
+        <translation>会话被停止,或未要求不确定度评定</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>分量</translation>
+    </message>
+    <message>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <source>Source of u, notes</source>
+        <translation>u 的来源与说明</translation>
+    </message>
+    <message>
+        <source>filter (its σ)</source>
+        <translation>滤波器(其 σ)</translation>
+    </message>
+    <message>
+        <source>the run's covariance, scaled by √NEES where the Monte Carlo check found it too small</source>
+        <translation>本次运行的协方差,蒙特卡洛检验发现偏小之处按 √NEES 放大</translation>
+    </message>
+    <message>
+        <source>the run's covariance</source>
+        <translation>本次运行的协方差</translation>
+    </message>
+    <message>
+        <source> (nonlinear)</source>
+        <translation>(非线性)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;combined u&lt;sub&gt;c&lt;/sub&gt;&lt;/b&gt;</source>
+        <translation>&lt;b&gt;合成 u&lt;sub&gt;c&lt;/sub&gt;&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>root sum of squares</source>
+        <translation>方和根</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;U (k = 2)&lt;/b&gt;</source>
+        <translation>&lt;b&gt;U(k = 2)&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to t = %2 s; a term's contribution is half the difference of the two final estimates (a central difference). Random inputs (catalogue positions, the rounding of star times) by random draws. Uncorrelated terms, combined as the root sum of squares (GUM).&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;灵敏度:在本次运行的无噪声孪生仿真(相同的计划、站点、历元、星敏感器、滤波参数和对准方式;星:%1)的接收端,将每项输入分别偏移 −u 和 +u,滤波器重新运行至 t = %2 s;该分量的贡献为两次最终估计之差的一半(中心差分)。随机输入(星表位置、星时间的取整)按随机抽样。各分量不相关,按方和根合成(GUM)。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is right; band [%8, %9] for the nine calibrated states together): &lt;b&gt;%10&lt;/b&gt;.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;本计划下滤波器 σ 的检验:%1 次蒙特卡洛运行,NEES %2 %3,%4 %5,%6 %7(σ 正确时为 1;九个标定状态共同的区间 [%8, %9]):&lt;b&gt;%10&lt;/b&gt;。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>consistent</source>
+        <translation>一致</translation>
+    </message>
+    <message>
+        <source>σ too small for some states (scaled above)</source>
+        <translation>部分状态的 σ 偏小(已在上表放大)</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;6 Traceability&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;6 溯源性&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>catalogue: %1 (%2 stars; file %3)</source>
+        <translation>星表:%1(%2 颗星;文件 %3)</translation>
+    </message>
+    <message>
+        <source>synthetic stars of the simulation (exact directions)</source>
+        <translation>仿真的合成星(方向精确)</translation>
+    </message>
+    <message>
+        <source>Star references</source>
+        <translation>星参考</translation>
+    </message>
+    <message>
+        <source>; tracker vectors %1 (device.star_vectors)</source>
+        <translation>;星敏感器矢量为 %1(device.star_vectors)</translation>
+    </message>
+    <message>
+        <source>Astrometry</source>
+        <translation>天体测量</translation>
+    </message>
+    <message>
+        <source>ERFA %1 (IAU SOFA algorithms)</source>
+        <translation>ERFA %1(IAU SOFA 算法)</translation>
+    </message>
+    <message>
+        <source>Earth orientation</source>
+        <translation>地球定向</translation>
+    </message>
+    <message>
+        <source>IERS file %1</source>
+        <translation>IERS 文件 %1</translation>
+    </message>
+    <message>
+        <source>UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)</source>
+        <translation>UT1 − UTC %1 s,极移 %2″、%3″(给定值,无 IERS 文件)</translation>
+    </message>
+    <message>
+        <source>simulation time (exact)</source>
+        <translation>仿真时间(精确)</translation>
+    </message>
+    <message>
+        <source>no TIME_SYNC: star and IMU times taken as one clock</source>
+        <translation>无 TIME_SYNC:星时间与 IMU 时间视为同一时钟</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>source %1: %2, not fitted</source>
+        <translation>源 %1:%2,未拟合</translation>
+    </message>
+    <message>
+        <source>source %1: %2, fit of %3 pairs, rms residual %4 µs%5</source>
+        <translation>源 %1:%2,%3 对拟合,残差均方根 %4 µs%5</translation>
+    </message>
+    <message>
+        <source>, stated accuracy %1 µs</source>
+        <translation>,标称精度 %1 µs</translation>
+    </message>
+    <message>
+        <source>TIME_SYNC to TAI (%1): %2</source>
+        <translation>TIME_SYNC 至 TAI(%1):%2</translation>
+    </message>
+    <message>
+        <source>Time source</source>
+        <translation>时间源</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;7 Data&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;7 数据&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>simulation, seed %1 (settings in appendix C)</source>
+        <translation>仿真,种子 %1(设置见附录 C)</translation>
+    </message>
+    <message>
+        <source>sent by the device (errors in appendix B)</source>
+        <translation>由设备发送(误差见附录 B)</translation>
+    </message>
+    <message>
+        <source>StarCal %1, Qt %2, ERFA %3</source>
+        <translation>StarCal %1,Qt %2,ERFA %3</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;8 Signatures&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;8 签名&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Performed by: %1</source>
+        <translation>执行人:%1</translation>
+    </message>
+    <message>
+        <source>Approved by:</source>
+        <translation>批准人:</translation>
+    </message>
+    <message>
+        <source>signature and date</source>
+        <translation>签名与日期</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix A: plan checks and plan&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;附录 A:计划检查与计划&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;No observability analysis: %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;无可观测性分析:%1。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>none was computed</source>
+        <translation>未计算</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix B: navigation errors φ and δV&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;附录 B:导航误差 φ 与 δV&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix C: simulation settings&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;附录 C:仿真设置&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Simulation report No. %1</source>
+        <translation>仿真报告编号 %1</translation>
+    </message>
+    <message>
+        <source>Calibration certificate No. %1</source>
+        <translation>标定证书编号 %1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>第 %1 页,共 %2 页</translation>
+    </message>
+    <message>
+        <source>SIMULATION</source>
+        <translation>仿真</translation>
+    </message>
+    <message>
+        <source>StarCal simulation report %1</source>
+        <translation>StarCal 仿真报告 %1</translation>
+    </message>
+    <message>
+        <source>StarCal calibration certificate %1</source>
+        <translation>StarCal 标定证书 %1</translation>
+    </message>
+    <message>
+        <source>, guard band %1″: U ≤ %2″</source>
+        <translation>,保护带 %1″:U ≤ %2″</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2%2): met</source>
+        <translation>容差 U ≤ %1″(k = 2%2):满足</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2%2): not met (%3)</source>
+        <translation>容差 U ≤ %1″(k = 2%2):未满足(%3)</translation>
+    </message>
+    <message>
+        <source>Not calibrated by this run: %1: σ shrank less than %2-fold (%3)</source>
+        <translation>本次未标定:%1:σ 缩小不足 %2 倍(%3)</translation>
+    </message>
+    <message>
+        <source>Next step: %1</source>
+        <translation>下一步:%1</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>no turn beats holding now (worst %1 σ/σ0 %2): extend the holds or the plan</source>
+        <translation>目前任何转动都不优于保持静止(最差 %1 σ/σ0 %2):请延长静止段或计划</translation>
+    </message>
+    <message>
+        <source>turn about %1 by %2° at %3°/s, then hold %4 s: worst %5 σ/σ0 %6 → %7</source>
+        <translation>绕 %1 以 %3°/s 转动 %2°,然后静止 %4 s:最差 %5 σ/σ0 %6 → %7</translation>
     </message>
 </context>
 <context>
@@ -741,10 +1164,6 @@
         <translation>无初始 σ:未检查 σ 的缩小</translation>
     </message>
     <message>
-        <source>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
-        <translation>安装误差未确定:σ 相对初值仅缩小 %1 倍(至少应缩小 %2 倍;计划或星数据未使这些状态可观)</translation>
-    </message>
-    <message>
         <source>sigma shrank less than %1-fold from its initial value: %2</source>
         <translation>σ 相对初值缩小不足 %1 倍:%2</translation>
     </message>
@@ -839,6 +1258,86 @@
     <message>
         <source>zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, above %5 (the %6 % bound over %7 windows of %2 updates)</source>
         <translation>从 t = %3 s 到 %4 s 的 %2 次零速更新的 NIS 均值为每自由度 %1,高于 %5(%7 个各含 %2 次更新的窗口合计的 %6 % 界限)</translation>
+    </message>
+    <message>
+        <source>IMU tilt far from the stated attitude</source>
+        <translation>IMU 倾斜与给定姿态相差过大</translation>
+    </message>
+    <message>
+        <source>Installation far outside its prior</source>
+        <translation>安装误差远超其先验</translation>
+    </message>
+    <message>
+        <source>Star-IMU time offset beyond its prior</source>
+        <translation>星敏-IMU 时间偏差超出其先验</translation>
+    </message>
+    <message>
+        <source>Star-IMU time offset not determined</source>
+        <translation>星敏-IMU 时间偏差未确定</translation>
+    </message>
+    <message>
+        <source>Uncertainty budget not computed</source>
+        <translation>未计算不确定度评定</translation>
+    </message>
+    <message>
+        <source>Filter sigma too small (Monte Carlo check)</source>
+        <translation>滤波器 σ 偏小(蒙特卡洛检验)</translation>
+    </message>
+    <message>
+        <source>sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
+        <translation>σ 相对初值仅缩小 %1 倍(至少应缩小 %2 倍;计划或星数据未使这些状态可观)</translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, guard band %3": U &lt;= %4"): %2</source>
+        <translation>α 未收敛到容差 U ≤ %1″(k = 2,不确定度评定,保护带 %3″:U ≤ %4″):%2</translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, simple acceptance): %2</source>
+        <translation>α 未收敛到容差 U ≤ %1″(k = 2,不确定度评定,简单接受):%2</translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, guard band %2": U &lt;= %3")</source>
+        <translation>α 各轴均收敛到 U ≤ %1″(k = 2,不确定度评定,保护带 %2″:U ≤ %3″)</translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, simple acceptance)</source>
+        <translation>α 各轴均收敛到 U ≤ %1″(k = 2,不确定度评定,简单接受)</translation>
+    </message>
+    <message>
+        <source>the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, without the inputs it takes as exact</source>
+        <translation>无法计算不确定度评定(%1):U 仅为滤波器的 2σ,未包含滤波器视为精确的输入</translation>
+    </message>
+    <message>
+        <source>the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)</source>
+        <translation>本计划的蒙特卡洛检验(%1 次)发现滤波器 σ 偏小:NEES %2 高于 %3(九个状态的区间);不确定度评定按 √NEES 放大这些 σ</translation>
+    </message>
+    <message>
+        <source>the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, --star-axes) are the likely cause, or the scenario's initial attitude</source>
+        <translation>对准得到的 IMU 垂线与场景给定的相差 %1°(给定俯仰 %2°、横滚 %3°;求得俯仰 %4°、横滚 %5°;限值 %6°):很可能是轴映射(--imu-axes、--star-axes)有误,或场景的初始姿态有误</translation>
+    </message>
+    <message>
+        <source>the installation estimate is far outside its stated prior (more than %1 sigma): %2: the axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation prior is too small</source>
+        <translation>安装误差估计远超给定先验(超过 %1 sigma):%2:很可能是轴映射(--imu-axes、--star-axes)有误,或给定的安装误差先验过小</translation>
+    </message>
+    <message>
+        <source>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</source>
+        <translation>t = %1-%2 s 转动中的星图帧表明星时间相对 IMU 偏 %3 ms,但时间偏差状态已稳定在 %4 ± %5 ms:偏差发生了变化(星敏时钟相对 IMU 时钟漂移?),星时间不可信;请关联两时钟(TIME_SYNC)</translation>
+    </message>
+    <message>
+        <source>the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the IMU's, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond it and was not found; relate the clocks (TIME_SYNC, or the star log's --star-offset-ms)</source>
+        <translation>t = %1-%2 s 转动中的星图帧在星时间相对 IMU 偏 %3 ms 时最吻合,已到搜索范围的边界(±%4 ms):星敏-IMU 时间偏差超出该范围,未能找到;请关联两时钟(TIME_SYNC,或星图日志的 --star-offset-ms)</translation>
+    </message>
+    <message>
+        <source>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there and ended at %5 +- %6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star log's --star-offset-ms)</source>
+        <translation>星时间相对 IMU 偏 %1 ms(t = %2-%3 s 转动后的搜索),超出时间偏差状态的先验 %4 ms;该状态已从此处重新开始,最终为 %5 ± %6 ms(该次转动中的星已丢失:请关联两时钟,TIME_SYNC 或星图日志的 --star-offset-ms)</translation>
+    </message>
+    <message>
+        <source>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there but ended at %5 +- %6 ms, which disagrees: the star times are not trustworthy</source>
+        <translation>星时间相对 IMU 偏 %1 ms(t = %2-%3 s 转动后的搜索),超出时间偏差状态的先验 %4 ms;该状态已从此处重新开始,但最终为 %5 ± %6 ms,与之不符:星时间不可信</translation>
+    </message>
+    <message>
+        <source>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</source>
+        <translation>星敏-IMU 时间偏差未能确定(%1 ± %2 ms,先验 %3 ms):转动期间未见到星,超出先验的偏差将无法发现</translation>
     </message>
 </context>
 <context>
@@ -1711,6 +2210,26 @@ state      target    designed  paper plan
         <source>Device logs unchanged since their import: replaying %1 (%2)</source>
         <translation>设备日志自导入以来未变:回放 %1(%2)</translation>
     </message>
+    <message>
+        <source>JSON files (*.json);;StarCal recordings (*.scr)</source>
+        <translation>JSON 文件 (*.json);;StarCal 录制文件 (*.scr)</translation>
+    </message>
+    <message>
+        <source>%1: the scenario being edited is kept; the replay runs the recording's own scenario (%2)</source>
+        <translation>%1:保留正在编辑的场景;回放使用录制文件自身的场景(%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</source>
+        <translation><numerusform>已打开录制文件 %1:其场景 %2(计划 %n 段)已载入计划编辑器</numerusform></translation>
+    </message>
+    <message>
+        <source>Uncertainty budget…</source>
+        <translation>不确定度评定…</translation>
+    </message>
+    <message>
+        <source>The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…</source>
+        <translation>数据结束:正在计算不确定度评定(计划的孪生运行与蒙特卡洛检验)…</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -2079,13 +2598,6 @@ state      target    designed  paper plan
     <message>
         <source>degree √(P0/P) [-]</source>
         <translation>可观测度 √(P0/P) [-]</translation>
-    </message>
-</context>
-<context>
-    <name>starcal::gui::ObservabilityWorker</name>
-    <message>
-        <source>the observability analysis is not part of this build of the core</source>
-        <translation>此版本的核心库不含可观测性分析</translation>
     </message>
 </context>
 <context>
@@ -2650,9 +3162,13 @@ state      target    designed  paper plan
         <source>   (U, k = 2)</source>
         <translation>   (U,k = 2)</translation>
     </message>
-    <message numerus="yes">
-        <source> (+%n more, in the tooltip)</source>
-        <translation><numerusform>(另有 %n 条,见提示)</numerusform></translation>
+    <message>
+        <source>   (U, k = 2, uncertainty budget)</source>
+        <translation>   (U,k = 2,不确定度评定)</translation>
+    </message>
+    <message>
+        <source>Also: %1</source>
+        <translation>另外:%1</translation>
     </message>
 </context>
 <context>

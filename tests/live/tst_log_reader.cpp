@@ -345,7 +345,7 @@ void TstLogReader::weekRolloverAndEmptyFrames() {
   for (const Record& r : s.records) p.apply(r);
   p.finish();
   QCOMPARE(p.feeder().result().emptyStarFrames, std::uint64_t(3));
-  QCOMPARE(p.feeder().summaryJson(p.session().linkJson())["counters"]["empty_star_frames"].get<int>(), 3);
+  QCOMPARE(p.summaryJson()["counters"]["empty_star_frames"].get<int>(), 3);
 }
 
 QTEST_GUILESS_MAIN(TstLogReader)
