@@ -267,12 +267,11 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
     if (d >= pa && d <= pb) jPrior = std::min(jPrior, j);
   f.chi2 = jPrior - jBest;
   // A gap bridged by made-up rates within the turn (or as far around it as an offset reaches)
-  // shifts the reconstructed attitude like an offset does, and a fit that had to leave out more
-  // than a quarter of its pairs rests on what remains: neither is judged (measured: a gap in a
-  // 3 s turn of a link dropping 2 % of its frames read as -39 ms with 6 of 14 pairs left out).
+  // shifts the reconstructed attitude like an offset does: not judged (measured: a gap in a 3 s
+  // turn of a link dropping 2 % of its frames read as -39 ms with 6 of 14 pairs left out).
   for (const Sample& sm : samples_)
     if (sm.bridged && sm.t >= t0 - opt_.maxOffset && sm.t <= t1 + opt_.maxOffset) ++f.bridgedSamples;
-  f.unreliable = f.bridgedSamples > 0 || 4 * f.outliers > static_cast<int>(win.size());
+  f.unreliable = f.bridgedSamples > 0;
   f.excluded = !f.unreliable && f.chi2 > opt_.rejectChi2;
   // Where the data put it: the middle of the range that fits, with half its width (or the
   // curvature's sigma of a sharp minimum) as sigma.

@@ -63,7 +63,7 @@ struct TimeOffsetFinding {
   bool excluded = false;                  ///< the held offset is excluded (chi2 > rejectChi2)
   bool reset = false;                     ///< the state was restarted at best
   /// Not judged (excluded stays false): an IMU gap was bridged within the turn (its attitude is
-  /// made up there, which looks like an offset), or more than a quarter of the pairs were outliers.
+  /// made up there, which looks like an offset).
   bool unreliable = false;
   int bridgedSamples = 0;  ///< IMU samples bridged within the turn and maxOffset around it
 };

@@ -254,7 +254,7 @@ void TstStarIdentifier::sourceIdentifiesSpots() {
   ev.frame.t = 10.0;
   ev.spots = f.spots;
   spots.identify(ev);
-  QVERIFY(ev.spots.empty());
+  QCOMPARE(ev.spots.size(), f.spots.size());  // what the tracker saw stays (a frame of spots is not empty)
   QVERIFY(ev.frame.stars.size() >= static_cast<std::size_t>(f.resolvable));
   QVERIFY(spots.identifier());
   const auto& c = spots.identifier()->counters();
