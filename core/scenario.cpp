@@ -116,6 +116,40 @@ Schema declare() {
          "accelerometer velocity random walk")
       .why("values within 1e5 ug/sqrt(Hz)")
       .whyLow("non-negative values");
+  // Bias instability and rate random walk (issue 25): simulated only, off (0) by default, and
+  // written only when on, so that the presets' JSON and their runs stay as they were.
+  auto nonZero = [](const Vec3& v) { return (v.array() != 0.0).any(); };
+  d.vec3("imu.gyro_bias_instability_deg_h", SC_REF(Vec3, imu.gyroBiasInstability), Unit{"deg/h", kDegPerHour},
+         closed(0, 3600), "gyro bias instability B (Allan floor 0.664 B), simulated")
+      .why("values within 3600 deg/h")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.gyroBiasInstability); });
+  d.vec3("imu.accel_bias_instability_ug", SC_REF(Vec3, imu.accelBiasInstability), Unit{"ug", kMicroG}, closed(0, 1e5),
+         "accelerometer bias instability B (Allan floor 0.664 B), simulated")
+      .why("values within 1e5 ug")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.accelBiasInstability); });
+  d.vec3("imu.gyro_rrw_deg_h_sqrt_h", SC_REF(Vec3, imu.gyroRrw), Unit{"deg/h/sqrt(h)", kDegPerHour / 60.0},
+         closed(0, 1e4), "gyro rate random walk K (Allan +1/2 line at tau = 3 s), simulated")
+      .why("values within 1e4 deg/h/sqrt(h)")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.gyroRrw); });
+  d.vec3("imu.accel_rrw_ug_sqrt_h", SC_REF(Vec3, imu.accelRrw), Unit{"ug/sqrt(h)", kMicroG / 60.0}, closed(0, 1e6),
+         "accelerometer bias random walk K (Allan +1/2 line at tau = 3 s), simulated")
+      .why("values within 1e6 ug/sqrt(h)")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.accelRrw); });
+  {
+    auto& f = d.pair("imu.bias_instability_tau_s", SC_REF(double, imu.biasInstabilityTauMin),
+                     SC_REF(double, imu.biasInstabilityTauMax), s_, open(0, 1e7), "[min, max] in s",
+                     "correlation times of the Gauss-Markov processes of the bias instability", false);
+    f.why("times in (0, 1e7) s");
+    f.also([](const Scenario& s) {
+       return s.imu.biasInstabilityTauMin < s.imu.biasInstabilityTauMax ? ""
+                                                                        : "expected min < max (the floor spans them)";
+     }).writtenIf([](const Scenario& s) { return s.imu.coloredNoise(); });
+    f.testValue(json::array({2.0, 5000.0}));
+  }
   {
     auto& f = d.pair("star_sensor.field_deg", SC_REF(double, star.fieldX), SC_REF(double, star.fieldY), deg,
                      openHi(0.01, 60), "a number or [width, height] in deg", "full field, width and height");

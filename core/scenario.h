@@ -35,6 +35,21 @@ struct ImuConfig {
   Vec3 arw = Vec3::Zero();        ///< rad/sqrt(s)
   Vec3 accelBias = Vec3::Zero();  ///< m/s^2
   Vec3 vrw = Vec3::Zero();        ///< m/s/sqrt(s)
+  /// Bias instability B of IEEE Std 952 (the flat Allan floor is 0.664 B), simulated as a sum of
+  /// first-order Gauss-Markov processes with correlation times from biasInstabilityTauMin to
+  /// biasInstabilityTauMax (docs/algorithm.md, "Simulated bias instability and rate random
+  /// walk"). Zero: none, and no random numbers drawn for it.
+  Vec3 gyroBiasInstability = Vec3::Zero();   ///< rad/s
+  Vec3 accelBiasInstability = Vec3::Zero();  ///< m/s^2
+  Vec3 gyroRrw = Vec3::Zero();               ///< rate random walk, rad/s/sqrt(s)
+  Vec3 accelRrw = Vec3::Zero();              ///< accelerometer bias random walk, m/s^2/sqrt(s)
+  double biasInstabilityTauMin = 0.01;       ///< s (processes below 2 samples are left out)
+  double biasInstabilityTauMax = 10000.0;    ///< s
+  /// Whether any of the four is on (the simulator then draws them from a stream of their own).
+  bool coloredNoise() const {
+    auto on = [](const Vec3& v) { return (v.array() != 0.0).any(); };
+    return on(gyroBiasInstability) || on(accelBiasInstability) || on(gyroRrw) || on(accelRrw);
+  }
 };
 
 enum class StarMode {

@@ -85,8 +85,8 @@ struct SimulationRun::Impl {
     row.t = e.t;
     row.est = e.x;
     row.sigma = e.sigma;
-    row.truth = truthVector(engine.attitude(), sim.trueAttitude(), engine.velocity(), tr.gyroBias, tr.accelBias,
-                            tr.installation);
+    row.truth = truthVector(engine.attitude(), sim.trueAttitude(), engine.velocity(), sim.gyroBiasNow(),
+                            sim.accelBiasNow(), tr.installation);
     row.segment = segment;
     return row;
   }

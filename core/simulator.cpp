@@ -69,6 +69,39 @@ Simulator::Simulator(const Scenario& scIn, std::uint64_t seed, std::unique_ptr<S
   // sigma sqrt(dt) per axis, the factor of each sample's normal (the same product as before).
   arwScale_ = sc.imu.arw * std::sqrt(dt_);
   vrwScale_ = sc.imu.vrw * std::sqrt(dt_);
+  colored_ = sc.imu.coloredNoise();
+  if (colored_) {
+    // Bias instability: a sum of first-order Gauss-Markov processes with correlation times
+    // log-spaced over [tauMin, tauMax], 3 per decade, equal variance per unit of ln T (half at
+    // the two ends): the sum's PSD is B^2 / (2 pi f) between 1 / (2 pi tauMax) and
+    // 1 / (2 pi tauMin), flicker noise, whose Allan deviation is 0.664 B (docs/algorithm.md).
+    rngColored_.reseed(Rng::deriveSeed(seed, 4));
+    const double t0 = sc.imu.biasInstabilityTauMin, t1 = sc.imu.biasInstabilityTauMax;
+    const int n = std::max(2, static_cast<int>(std::ceil(3.0 * std::log10(t1 / t0))) + 1);
+    const double du = std::log(t1 / t0) / (n - 1);
+    std::vector<double> var(static_cast<std::size_t>(n));
+    // Processes faster than two samples are left out: the trapezoid rule below needs T >> dt, and
+    // their power lies where the white noise dominates.
+    for (int i = 0; i < n; ++i) {
+      const double T = t0 * std::pow(t1 / t0, static_cast<double>(i) / (n - 1));
+      if (T < 2.0 * dt_) continue;
+      gmPhi_.push_back(std::exp(-dt_ / T));
+      var[gmPhi_.size() - 1] = du * ((i == 0 || i == n - 1) ? 0.5 : 1.0) / units::kPi;  // per B^2
+    }
+    for (int c = 0; c < 6; ++c) {
+      const double B = c < 3 ? sc.imu.gyroBiasInstability[c] : sc.imu.accelBiasInstability[c - 3];
+      const double K = c < 3 ? sc.imu.gyroRrw[c] : sc.imu.accelRrw[c - 3];
+      rrwScale_[c] = K * std::sqrt(dt_);
+      if (B <= 0) continue;
+      for (std::size_t i = 0; i < gmPhi_.size(); ++i) {
+        const double sig = B * std::sqrt(var[i]);
+        const double phi = gmPhi_[i];
+        gmScale_[c].push_back(sig * std::sqrt(1.0 - phi * phi));
+        gmState_[c].push_back(sig * rngColored_.normal());  // stationary from the start
+        drift_[c] += gmState_[c].back();
+      }
+    }
+  }
   Rng rngTruth(Rng::deriveSeed(seed, 0));
   if (sc.truth == TruthMode::Fixed) {
     truth_.gyroBias = sc.imu.gyroBias;
@@ -122,11 +155,45 @@ bool Simulator::next(ImuSample& s) {
     if (arwScale_[i] > 0) s.dtheta[i] += arwScale_[i] * rngImu_.normal();
     if (vrwScale_[i] > 0) s.dvel[i] += vrwScale_[i] * rngImu_.normal();
   }
+  if (colored_) addColoredNoise(s);
   starDue_ = t_ >= nextStar_ - 0.5 * dt_;
   if (starDue_) nextStar_ += 1.0 / sc_.star.rateHz;
   velDue_ = t_ >= nextVel_ - 0.5 * dt_;
   if (velDue_) nextVel_ += sc_.zeroVelocityInterval;
   return true;
+}
+
+void Simulator::addColoredNoise(ImuSample& s) {
+  // Each channel's drift b(t) integrated over the sample by the trapezoid rule (the processes
+  // change little within a sample: their correlation times are >> dt).
+  for (int c = 0; c < 6; ++c) {
+    const double before = drift_[c];
+    double now = 0.0;
+    std::vector<double>& x = gmState_[c];
+    const std::vector<double>& q = gmScale_[c];
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      x[i] = gmPhi_[i] * x[i] + q[i] * rngColored_.normal();
+      now += x[i];
+    }
+    if (rrwScale_[c] > 0) rrwState_[c] += rrwScale_[c] * rngColored_.normal();
+    now += rrwState_[c];
+    drift_[c] = now;
+    const double inc = 0.5 * (before + now) * dt_;
+    if (c < 3)
+      s.dtheta[c] += inc;
+    else
+      s.dvel[c - 3] += inc;
+  }
+}
+
+Vec3 Simulator::gyroBiasNow() const {
+  if (!colored_) return truth_.gyroBias;
+  return truth_.gyroBias + Vec3(drift_[0], drift_[1], drift_[2]);
+}
+
+Vec3 Simulator::accelBiasNow() const {
+  if (!colored_) return truth_.accelBias;
+  return truth_.accelBias + Vec3(drift_[3], drift_[4], drift_[5]);
 }
 
 StarFrame Simulator::starFrame() {

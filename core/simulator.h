@@ -5,6 +5,7 @@
 /// IMU increments with the sensor error model, star frames from a star source, and the
 /// zero-velocity reference. Seeded and reproducible: the truth draws, the IMU noise, the stars
 /// and the velocity reference use independent streams derived from one seed.
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -109,6 +110,10 @@ class Simulator {
   std::uint64_t emptyStarFrames() const { return emptyStarFrames_; }
   /// The star source in use.
   StarSource& starSource() { return *source_; }
+  /// The true gyro and accelerometer bias now: the constant of truth() plus, when the scenario
+  /// simulates bias instability or rate random walk (ImuConfig::coloredNoise), their drift.
+  Vec3 gyroBiasNow() const;
+  Vec3 accelBiasNow() const;
   /// Zero-velocity reference with its simulated noise, m/s.
   Vec3 velocityReference();
   /// Inertial-to-navigation rotation at time t (simple model of eq. (6)).
@@ -131,6 +136,16 @@ class Simulator {
   bool starDue_ = false, velDue_ = false;
   Vec3 w_ie_n_, f_n_;
   Vec3 arwScale_, vrwScale_;  ///< sigma sqrt(dt) of the IMU noise per axis
+  /// Bias instability and rate random walk (off unless ImuConfig::coloredNoise()): per channel
+  /// (gyro x y z, accelerometer x y z) the states of its Gauss-Markov processes and its random
+  /// walk, drawn from a stream of their own so that the white noise stays as it was.
+  void addColoredNoise(ImuSample& s);
+  bool colored_ = false;
+  Rng rngColored_;
+  std::vector<double> gmPhi_;                   ///< exp(-dt / T_i) per process
+  std::array<std::vector<double>, 6> gmScale_;  ///< sqrt(1 - phi_i^2) sigma_i per channel and process
+  std::array<std::vector<double>, 6> gmState_;  ///< the processes' values, rad/s or m/s^2
+  std::array<double, 6> rrwScale_{}, rrwState_{}, drift_{};
   // The hold the samples are in: its piece index and C0^T w_ie, C0^T f (taken once per hold).
   std::size_t holdPiece_ = 0, holdCached_ = static_cast<std::size_t>(-1);
   Vec3 holdW_, holdF_;

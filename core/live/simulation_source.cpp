@@ -9,8 +9,8 @@ TruthEvent SimulationSource::truthNow() const {
   TruthEvent t;
   t.t = sim_.time();
   t.C_n_m = sim_.trueAttitude();
-  t.gyroBias = sim_.truth().gyroBias;
-  t.accelBias = sim_.truth().accelBias;
+  t.gyroBias = sim_.gyroBiasNow();
+  t.accelBias = sim_.accelBiasNow();
   t.installation = sim_.truth().installation;
   return t;
 }
