@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <string_view>
 
 #include <erfa.h>
 #include <Eigen/Cholesky>
@@ -36,9 +39,15 @@ struct Field {
   int col = 0;  // 1-based
 };
 
-/// Splits a line at blanks, tabs, commas and semicolons, remembering where each field starts.
-std::vector<Field> split(const std::string& line) {
-  std::vector<Field> out;
+/// A field of a line without a copy: the text and its 1-based column.
+struct FieldView {
+  std::string_view text;
+  int col = 0;
+};
+/// Splits a line at blanks, tabs, commas and semicolons, remembering where each field starts
+/// (out is reused: no allocation per line once it has grown).
+void splitViews(std::string_view line, std::vector<FieldView>& out) {
+  out.clear();
   std::size_t i = 0;
   const auto sep = [](char c) { return c == ' ' || c == '\t' || c == ',' || c == ';' || c == '\r'; };
   while (i < line.size()) {
@@ -48,10 +57,19 @@ std::vector<Field> split(const std::string& line) {
     while (i < line.size() && !sep(line[i])) ++i;
     out.push_back({line.substr(s, i - s), static_cast<int>(s) + 1});
   }
+}
+
+/// splitViews with the fields copied.
+std::vector<Field> split(const std::string& line) {
+  std::vector<FieldView> v;
+  splitViews(line, v);
+  std::vector<Field> out;
+  out.reserve(v.size());
+  for (const FieldView& f : v) out.push_back({std::string(f.text), f.col});
   return out;
 }
 
-bool isComment(const std::string& line) {
+bool isComment(std::string_view line) {
   for (char c : line) {
     if (c == ' ' || c == '\t' || c == '\r') continue;
     return c == '#' || c == '%';
@@ -63,7 +81,7 @@ bool isComment(const std::string& line) {
   throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + what);
 }
 
-bool parseDouble(const std::string& s, double& v) {
+bool parseDouble(std::string_view s, double& v) {
   const char* b = s.data();
   const char* e = b + s.size();
   if (b != e && *b == '+') ++b;
@@ -71,14 +89,14 @@ bool parseDouble(const std::string& s, double& v) {
   return r.ec == std::errc() && r.ptr == e && std::isfinite(v);
 }
 
-bool isNumber(const std::string& s) {
+bool isNumber(std::string_view s) {
   double v;
   return parseDouble(s, v);
 }
 
 /// Decimal text in unit `scale` ns per unit to integer ns, exactly for plain decimals (an
 /// exponent goes through long double).
-bool parseTimeNs(const std::string& s, std::int64_t scale, std::int64_t& out) {
+bool parseTimeNs(std::string_view s, std::int64_t scale, std::int64_t& out) {
   if (s.empty()) return false;
   std::size_t i = 0;
   bool neg = false;
@@ -101,7 +119,7 @@ bool parseTimeNs(const std::string& s, std::int64_t scale, std::int64_t& out) {
     } else if (c == 'e' || c == 'E') {
       long double v = 0;
       try {
-        v = std::stold(s);
+        v = std::stold(std::string(s));
       } catch (...) {
         return false;
       }
@@ -372,9 +390,102 @@ int steadyTimeColumn(const std::vector<std::vector<double>>& rows, int col) {
 }
 }  // namespace
 
-ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
-  const std::vector<std::string> lines = readLines(path, "IMU log");
-  ImuLog log;
+struct ImuLogStream::Impl {
+  std::string path;
+  std::FILE* f = nullptr;
+  std::uint64_t size = 0, consumed = 0;
+  bool requireIncreasing = true;
+  // The first lines (read whole, for the layout), then the file in chunks.
+  std::vector<std::string> head;
+  std::size_t headNext = 0;
+  std::vector<char> buf;
+  std::size_t bufPos = 0, bufEnd = 0;
+  bool eof = false;
+  std::string carry;  // a line cut by the end of a chunk
+  std::size_t lineNo = 0;
+  bool skipNonNumeric = false;
+  ImuColumns c;
+  ImuLog info;
+  std::vector<FieldView> fs;
+  std::int64_t lastT = 0;
+  bool haveLast = false;
+
+  ~Impl() {
+    if (f) std::fclose(f);
+  }
+  /// The next physical line of the file (after the head lines); false at its end.
+  bool fileLine(std::string_view& out) {
+    for (;;) {
+      if (bufPos < bufEnd) {
+        const char* b = buf.data() + bufPos;
+        const void* nl = std::memchr(b, '\n', bufEnd - bufPos);
+        if (nl) {
+          const std::size_t n = static_cast<std::size_t>(static_cast<const char*>(nl) - b);
+          bufPos += n + 1;
+          consumed += n + 1;
+          if (carry.empty()) {
+            out = std::string_view(b, n);
+          } else {
+            carry.append(b, n);
+            tmp.swap(carry);
+            carry.clear();
+            out = tmp;
+          }
+          return true;
+        }
+        carry.append(b, bufEnd - bufPos);
+        consumed += bufEnd - bufPos;
+        bufPos = bufEnd;
+      }
+      if (eof) {
+        if (carry.empty()) return false;
+        tmp.swap(carry);
+        carry.clear();
+        out = tmp;
+        return true;
+      }
+      bufEnd = std::fread(buf.data(), 1, buf.size(), f);
+      bufPos = 0;
+      if (bufEnd < buf.size()) eof = true;
+    }
+  }
+  std::string tmp;
+  bool nextLine(std::string_view& out) {
+    if (headNext < head.size()) {
+      out = head[headNext++];
+      ++lineNo;
+      return true;
+    }
+    if (!fileLine(out)) return false;
+    ++lineNo;
+    return true;
+  }
+};
+
+ImuLogStream::ImuLogStream(const std::string& path, const ImuLogOptions& opt, bool requireIncreasingTimes)
+    : d_(std::make_unique<Impl>()) {
+  Impl& d = *d_;
+  d.path = path;
+  d.requireIncreasing = requireIncreasingTimes;
+  d.f = std::fopen(path.c_str(), "rb");
+  if (!d.f) throw InputError("IMU log " + path + ": cannot open the file");
+  if (std::fseek(d.f, 0, SEEK_END) == 0) {
+    const long sz = std::ftell(d.f);
+    d.size = sz > 0 ? static_cast<std::uint64_t>(sz) : 0;
+    std::fseek(d.f, 0, SEEK_SET);
+  }
+  d.buf.resize(std::size_t(1) << 20);
+  // The head: every line up to the 60th content line (the layout looks at no more than 50).
+  {
+    std::string_view l;
+    std::size_t content = 0;
+    while (content < 60 && d.fileLine(l)) {
+      d.head.emplace_back(l);
+      if (!isComment(d.head.back())) ++content;
+    }
+  }
+  const std::vector<std::string>& lines = d.head;
+  ImuLog& log = d.info;
   log.file = path;
   std::size_t i = 0;
   auto nextContent = [&](std::size_t from) {
@@ -395,6 +506,7 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     while (i < lines.size() &&
            (isComment(lines[i]) || (!split(lines[i]).empty() && !isNumber(split(lines[i])[0].text))))
       ++i;
+    d.skipNonNumeric = i >= lines.size();  // the skipping goes on past the head
     headerLine = 0;
   } else if (format == "kf-gins" || format == "psins") {
     layout = format == "kf-gins" ? kKfGinsLayout : kPsinsLayout;
@@ -434,47 +546,108 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     throw InputError("IMU format '" + format + "': expected auto, starcal, kf-gins or psins");
   }
   const std::string where = headerLine ? path : std::string(format == "columns" ? "--imu-columns" : format.c_str());
-  const ImuColumns c =
-      imuColumns(parseHeader(split(layout), where, headerLine ? headerLine : 1), where, headerLine ? headerLine : 1);
+  d.c = imuColumns(parseHeader(split(layout), where, headerLine ? headerLine : 1), where, headerLine ? headerLine : 1);
   log.layout = layout;
   log.format = format;
-  log.clock = c.clock;
-  log.rates = c.rates;
+  log.clock = d.c.clock;
+  log.rates = d.c.rates;
   log.axes = opt.axes ? *opt.axes : layoutAxes;
+  d.headNext = i;
+  d.lineNo = i;
+}
+
+ImuLogStream::~ImuLogStream() = default;
+
+const ImuLog& ImuLogStream::info() const { return d_->info; }
+std::uint64_t ImuLogStream::bytesRead() const {
+  const Impl& d = *d_;
+  std::uint64_t headBytes = 0;
+  for (std::size_t k = d.headNext; k < d.head.size(); ++k) headBytes += d.head[k].size() + 1;
+  return d.consumed > headBytes ? d.consumed - headBytes : 0;
+}
+std::uint64_t ImuLogStream::fileSize() const { return d_->size; }
+
+std::uint64_t ImuLogStream::maxSamples() const {
+  // The lines of the file: a pass of its own (memchr over 1 MB chunks).
+  std::FILE* f = std::fopen(d_->path.c_str(), "rb");
+  if (!f) throw InputError("IMU log " + d_->path + ": cannot open the file");
+  std::vector<char> b(std::size_t(1) << 20);
+  std::uint64_t n = 0;
+  char last = '\n';
+  for (;;) {
+    const std::size_t got = std::fread(b.data(), 1, b.size(), f);
+    if (got == 0) break;
+    for (const char* p = b.data(); (p = static_cast<const char*>(std::memchr(p, '\n', b.data() + got - p))); ++p) ++n;
+    last = b[got - 1];
+  }
+  std::fclose(f);
+  return n + (last != '\n' ? 1 : 0);
+}
+
+bool ImuLogStream::next(Sample& s) {
+  Impl& d = *d_;
+  const ImuColumns& c = d.c;
+  const ImuLog& log = d.info;
+  const std::string& path = d.path;
+  std::string_view line;
+  for (;;) {
+    if (!d.nextLine(line)) return false;
+    if (isComment(line)) continue;
+    splitViews(line, d.fs);
+    if (d.skipNonNumeric) {
+      if (!d.fs.empty() && !isNumber(d.fs[0].text)) continue;
+      d.skipNonNumeric = false;
+    }
+    break;
+  }
+  const std::vector<FieldView>& fs = d.fs;
+  const std::size_t ln = d.lineNo;
+  if (fs.size() != c.n)
+    fail(path, ln, fs.empty() ? 1 : fs.back().col,
+         "expected " + std::to_string(c.n) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
+  s.line = ln;
+  s.status = 0;
+  if (!parseTimeNs(fs[c.t].text, c.tScale, s.t_ns))
+    fail(path, ln, fs[c.t].col, "expected the time t (a number), got '" + std::string(fs[c.t].text) + "'");
+  if (d.requireIncreasing && d.haveLast && s.t_ns <= d.lastT)
+    fail(path, ln, fs[c.t].col, "expected a time after the previous sample's, got '" + std::string(fs[c.t].text) + "'");
+  d.lastT = s.t_ns;
+  d.haveLast = true;
+  double v[6];
+  for (int a = 0; a < 6; ++a) {
+    const int col = c.rates ? c.rate[a] : c.inc[a];
+    if (!parseDouble(fs[col].text, v[a]))
+      fail(path, ln, fs[col].col,
+           "expected a number (column " + std::to_string(col + 1) + "), got '" + std::string(fs[col].text) + "'");
+    v[a] *= c.rates ? c.kRate[a] : c.kInc[a];
+  }
+  if (c.status >= 0) {
+    double st;
+    if (!parseDouble(fs[c.status].text, st) || st < 0 || st != std::floor(st) || st > 4294967295.0)
+      fail(path, ln, fs[c.status].col,
+           "expected the status as an unsigned integer, got '" + std::string(fs[c.status].text) + "'");
+    s.status = static_cast<std::uint32_t>(st);
+  }
+  s.a = log.axes * Vec3(v[0], v[1], v[2]);
+  s.b = log.axes * Vec3(v[3], v[4], v[5]);
+  return true;
+}
+
+ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
+  ImuLogStream st(path, opt);
+  ImuLog log = st.info();
   std::vector<Vec3> rateW, rateF;  // rates (when rates), before integration
-  for (; i < lines.size(); ++i) {
-    if (isComment(lines[i])) continue;
-    const std::vector<Field> fs = split(lines[i]);
-    if (fs.size() != c.n)
-      fail(path, i + 1, fs.empty() ? 1 : fs.back().col,
-           "expected " + std::to_string(c.n) + " fields (" + layout + "), got " + std::to_string(fs.size()));
+  ImuLogStream::Sample r;
+  while (st.next(r)) {
     ImuLog::Sample s;
-    if (!parseTimeNs(fs[c.t].text, c.tScale, s.t_ns))
-      fail(path, i + 1, fs[c.t].col, "expected the time t (a number), got '" + fs[c.t].text + "'");
-    if (!log.samples.empty() && s.t_ns <= log.samples.back().t_ns)
-      fail(path, i + 1, fs[c.t].col, "expected a time after the previous sample's, got '" + fs[c.t].text + "'");
-    double v[6];
-    for (int a = 0; a < 6; ++a) {
-      const int col = c.rates ? c.rate[a] : c.inc[a];
-      if (!parseDouble(fs[col].text, v[a]))
-        fail(path, i + 1, fs[col].col,
-             "expected a number (column " + std::to_string(col + 1) + "), got '" + fs[col].text + "'");
-      v[a] *= c.rates ? c.kRate[a] : c.kInc[a];
-    }
-    if (c.status >= 0) {
-      double st;
-      if (!parseDouble(fs[c.status].text, st) || st < 0 || st != std::floor(st) || st > 4294967295.0)
-        fail(path, i + 1, fs[c.status].col,
-             "expected the status as an unsigned integer, got '" + fs[c.status].text + "'");
-      s.status = static_cast<std::uint32_t>(st);
-    }
-    const Vec3 a(v[0], v[1], v[2]), b(v[3], v[4], v[5]);
-    if (c.rates) {
-      rateW.push_back(log.axes * a);
-      rateF.push_back(log.axes * b);
+    s.t_ns = r.t_ns;
+    s.status = r.status;
+    if (log.rates) {
+      rateW.push_back(r.a);
+      rateF.push_back(r.b);
     } else {
-      s.dtheta = log.axes * a;
-      s.dvel = log.axes * b;
+      s.dtheta = r.a;
+      s.dvel = r.b;
     }
     log.samples.push_back(s);
   }
@@ -483,7 +656,7 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
   for (std::size_t k = 1; k < log.samples.size(); ++k) d.push_back(log.samples[k].t_ns - log.samples[k - 1].t_ns);
   std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
   log.periodNs = d[d.size() / 2];
-  if (c.rates) {
+  if (log.rates) {
     // Rates are instantaneous: the increment over (t_{k-1}, t_k] by the trapezoid rule; the
     // first sample over one median period at its own rate.
     for (std::size_t k = 0; k < log.samples.size(); ++k) {

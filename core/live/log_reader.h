@@ -12,6 +12,7 @@
 /// Errors are InputError "FILE:LINE:COLUMN: expected FIELD ..., got '...'".
 /// Plain C++20, no Qt.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,6 +69,39 @@ struct ImuLog {
   std::vector<Sample> samples;
 };
 ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt = {});
+
+/// An IMU log read sample by sample, for logs too long to hold (starcal-cli noise: 8 h at
+/// 200 Hz). The same layouts, axis maps and errors as readImuLog (which reads through it); the
+/// file is read in 1 MB chunks. info() is the log without samples (periodNs 0).
+class ImuLogStream {
+ public:
+  /// Opens the file and resolves its layout. requireIncreasingTimes: a time at or before the
+  /// previous sample's is an error (readImuLog); false: it is delivered (noise analysis reports
+  /// clock jumps itself).
+  explicit ImuLogStream(const std::string& path, const ImuLogOptions& opt = {}, bool requireIncreasingTimes = true);
+  ~ImuLogStream();
+  ImuLogStream(const ImuLogStream&) = delete;
+  ImuLogStream& operator=(const ImuLogStream&) = delete;
+  struct Sample {
+    std::int64_t t_ns = 0;  ///< on the log's clock
+    /// Frame m (axis map applied): increments dtheta (rad) and dv (m/s), or, when info().rates,
+    /// the rates (rad/s) and specific force (m/s^2) as the file has them.
+    Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+    std::uint32_t status = 0;
+    std::size_t line = 0;  ///< 1-based line in the file
+  };
+  /// The next sample; false at the end of the file. InputError for a bad line.
+  bool next(Sample& s);
+  const ImuLog& info() const;
+  std::uint64_t bytesRead() const;  ///< of the file, for progress
+  std::uint64_t fileSize() const;
+  /// An upper bound on the samples: the lines of the file (a pass over it of its own).
+  std::uint64_t maxSamples() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> d_;
+};
 
 /// One star (or unidentified spot) of a star frame.
 struct LogStar {
