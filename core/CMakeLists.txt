@@ -28,3 +28,4 @@ target_link_libraries(starcal_core
 include(${CMAKE_CURRENT_SOURCE_DIR}/sky/sources.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/link/sources.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/design.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/noise/sources.cmake)

@@ -215,6 +215,7 @@ RunResult SimulationRun::finish(bool cancelled) {
   res.emptyStarFrames = d_->src.simulator().emptyStarFrames();
   if (d_->freeIns && d_->lsq.ready()) res.lsq = d_->lsq.solve();
   res.alignment = d_->feeder.alignment();
+  res.noise = d_->feeder.noiseEvidence();
   return res;
 }
 

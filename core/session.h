@@ -14,6 +14,7 @@
 
 #include "alignment.h"
 #include "engine.h"
+#include "noise/noise_check.h"
 #include "scenario.h"
 
 namespace starcal {
@@ -168,6 +169,8 @@ struct RunResult {
   std::vector<SegmentSpan> spans;
   /// The coarse alignment the engine started from (none: the given, paper-style phi0).
   std::optional<AlignmentResult> alignment;
+  /// What the run's static data show of its noise, for the verdict's noise check (docs/verdict.md).
+  std::optional<noise::NoiseEvidence> noise;
 };
 
 class CalibrationEngine;

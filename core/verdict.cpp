@@ -469,6 +469,9 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     }
   }
 
+  // The noise the data show against the scenario's (core/noise/noise_check.h).
+  if (r.noise) noise::appendNoiseReasons(*r.noise, th.noiseFactor, v.reasons);
+
   std::stable_sort(v.reasons.begin(), v.reasons.end(),
                    [](const VerdictReason& a, const VerdictReason& b) { return rank(a.severity) < rank(b.severity); });
   v.status = Verdict::Status::Pass;

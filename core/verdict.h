@@ -140,6 +140,9 @@ struct VerdictThresholds {
   /// common crystal's tolerance); Warning when it could move nabla by imuClockWarnSigma.
   double imuClockAssumedPpm = 20.0;
   double planEndTolerance = 1.0;  ///< s: a run ending earlier than the plan is incomplete
+  /// Noise check (RunResult::noise): a term the scenario states more than this factor off what
+  /// the static data show is a reason (too small: FAIL, too large: warning).
+  double noiseFactor = 2.0;
 };
 
 struct VerdictOptions {

@@ -13,7 +13,7 @@ namespace starcal::live {
 using nlohmann::json;
 
 EngineFeeder::EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uint64_t seed, FeederOptions opt)
-    : engine_(std::in_place, cfg), sc_(sc), seed_(seed), opt_(opt) {
+    : engine_(std::in_place, cfg), sc_(sc), seed_(seed), opt_(opt), noise_(sc) {
   sigma0_ = engine_->estimate().sigma;
   if (opt_.alignFromData) aligner_.emplace(cfg.site, alignmentPriors(sc_), opt_.alignment);
   if (opt_.guidance) {
@@ -149,6 +149,7 @@ void EngineFeeder::onImuBlock(const ImuSample* s, std::size_t n) {
     return;
   }
   lastT_ = s[n - 1].t;
+  noise_.addImuBlock(s, n);
   engine_->addImuBlock(s, n);
 }
 
@@ -158,7 +159,10 @@ void EngineFeeder::onEvent(const Event& evIn) {
   const auto* spotted = std::get_if<StarEvent>(&evIn);
   if (spotted && !spotted->spots.empty()) identified = identifySpots(*spotted);
   const Event& ev = spotted && !spotted->spots.empty() ? identified : evIn;
-  if (const auto* im = std::get_if<ImuEvent>(&ev)) lastT_ = im->sample.t;  // messages carry the data's time
+  if (const auto* im = std::get_if<ImuEvent>(&ev)) {
+    lastT_ = im->sample.t;  // messages carry the data's time
+    noise_.addImu(im->sample, (im->flags & imu_flag::kBridged) != 0);
+  }
   if (aligner_ && aligning(ev)) return;
   if (const auto* im = std::get_if<ImuEvent>(&ev)) {
     if (im->flags & imu_flag::kBridged) {
@@ -200,10 +204,13 @@ void EngineFeeder::onEvent(const Event& evIn) {
   } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
     inflateForGap();
     const std::vector<UpdateInfo>& infos = engine_->addStars(st->frame);
+    noise_.addStars(st->frame, infos);
     if (opt_.onStarUpdate) opt_.onStarUpdate(st->frame, infos);
   } else if (const auto* v = std::get_if<VelocityEvent>(&ev)) {
     inflateForGap();
+    const Vec3 before = engine_->velocity();
     engine_->addVelocityReference(v->v_ref, v->sigma);
+    noise_.addVelocityUpdate(engine_->time(), before, engine_->velocity(), engine_->attitude());
   } else if (const auto* t = std::get_if<TruthEvent>(&ev)) {
     truth_ = *t;
   } else if (const auto* s = std::get_if<StatusEvent>(&ev)) {
@@ -219,6 +226,8 @@ void EngineFeeder::onImuPair(const ImuEvent& a, const ImuEvent& b) {
     return;
   }
   lastT_ = b.sample.t;
+  noise_.addImu(a.sample);
+  noise_.addImu(b.sample);
   engine_->addImuPair(a.sample, b.sample);
 }
 
@@ -236,6 +245,7 @@ RunResult EngineFeeder::result() const {
   }
   r.counters = engine_->counters();
   r.alignment = alignment_;
+  r.noise = noise_.evidence();
   return r;
 }
 

@@ -17,6 +17,7 @@
 #include "engine.h"
 #include "guidance.h"
 #include "live_events.h"
+#include "noise/noise_check.h"
 #include "scenario.h"
 #include "session.h"
 #include "star_identifier.h"
@@ -86,6 +87,9 @@ class EngineFeeder : public EventSink {
   std::uint64_t stepWarnings() const { return stepWarnings_; }
   /// The spot identifier, once a frame with spots came (nullptr before).
   const StarIdentifier* identifier() const { return identifier_.get(); }
+  /// What the data so far show of the noise (every sample, star and velocity update goes to a
+  /// noise::NoiseMonitor; RunResult::noise, the verdict's noise check).
+  noise::NoiseEvidence noiseEvidence() const { return noise_.evidence(); }
 
   /// Final estimate against the truth (truth zero when there was none).
   RunResult result() const;
@@ -117,6 +121,7 @@ class EngineFeeder : public EventSink {
   Vec3 bridgedAngle_ = Vec3::Zero();  // rad in m, 1-sigma of the gap's made-up rotation (along the rate change)
   std::uint64_t bridged_ = 0, stepWarnings_ = 0;
   double nextObs_ = 0.0;
+  noise::NoiseMonitor noise_;
 };
 
 }  // namespace starcal::live
