@@ -7,5 +7,6 @@ namespace starcal::cli {
 int cmdObservability(const std::vector<std::string>& args);
 int cmdStars(const std::vector<std::string>& args);
 int cmdDesign(const std::vector<std::string>& args);
+int cmdNoise(const std::vector<std::string>& args);
 
 }  // namespace starcal::cli

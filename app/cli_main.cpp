@@ -192,6 +192,7 @@ int main(int argc, char** argv) {
       {"replay", cli::runReplayCommand},
       {"import", cli::cmdImport},
       {"calibrate", cli::cmdCalibrate},
+      {"noise", cli::cmdNoise},
       {"sky",
        [](const std::vector<std::string>& a) {
          return cli::runSkyCommand(a, std::cout, std::cerr, cli::defaultSkyCatalogPath());

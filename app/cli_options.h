@@ -150,6 +150,23 @@ inline CommandSpec calibrateCommand() {
           logOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "also write the recording")}};
 }
 
+/// noise: the IMU's noise from a static log (docs/formats.md "IMU noise").
+inline CommandSpec noiseCommand() {
+  return {
+      "noise", "the IMU's noise from a static log: Allan deviation and fitted terms",
+      "usage: starcal-cli noise FILE [--imu-format FMT] [--imu-axes MAP] [--json F] [--csv F] "
+      "[--write-scenario F]",
+      OptionSpecs{textOpt("--imu-format", "FMT", "auto | starcal | kf-gins | psins (a text log)", "auto"),
+                  textOpt("--imu-columns", "MAP", "IMU column layout"), textOpt("--imu-axes", "MAP", "IMU axis map"),
+                  intOpt("--per-decade", "N", 1, 100, "10", "averaging times per decade"),
+                  textOpt("--json", "FILE", "write the curves, terms and warnings as JSON"),
+                  textOpt("--csv", "FILE", "write the Allan deviation curves"),
+                  textOpt("--write-scenario", "FILE",
+                          "put the fitted figures into this scenario's IMU noise keys (created from the "
+                          "defaults, or from --preset / --scenario, when it does not exist)")} +
+          scenarioOptionSpecs(false) + OptionSpecs{quietOption()}};
+}
+
 inline CommandSpec presetsCommand() {
   return {"presets", "list the built-in scenarios", "usage: starcal-cli presets", {}};
 }
@@ -157,9 +174,9 @@ inline CommandSpec presetsCommand() {
 /// Every command, in the order of the program's usage; starcal-cli runs only the commands
 /// listed here (cli_main.cpp), so none can be missing from its usage (tests walk them too).
 inline std::vector<CommandSpec> allCommands() {
-  return {presetsCommand(),  runCommand(),    monteCarloCommand(), observabilityCommand(),
-          scenarioCommand(), starsCommand(),  designCommand(),     liveCommand(),
-          replayCommand(),   importCommand(), calibrateCommand(),  skyCommand()};
+  return {presetsCommand(),   runCommand(),    monteCarloCommand(), observabilityCommand(), scenarioCommand(),
+          starsCommand(),     designCommand(), liveCommand(),       replayCommand(),        importCommand(),
+          calibrateCommand(), noiseCommand(),  skyCommand()};
 }
 
 /// `starcal-cli` (no command) and `starcal-cli --help`: every command with its one line.
