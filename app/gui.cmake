@@ -13,6 +13,7 @@ add_library(starcal_gui STATIC
   ${_gui}/livepanels.cpp ${_gui}/livepanels.h
   ${_gui}/mainwindow.cpp ${_gui}/mainwindow.h ${_gui}/mainwindow_live.cpp
   ${_gui}/montecarlowindow.cpp ${_gui}/montecarlowindow.h
+  ${_gui}/noisedialog.cpp ${_gui}/noisedialog.h
   ${_gui}/observabilitycontroller.cpp ${_gui}/observabilitycontroller.h
   ${_gui}/panels.cpp ${_gui}/panels.h
   ${_gui}/skypanel.cpp ${_gui}/skypanel.h

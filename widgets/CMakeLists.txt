@@ -12,6 +12,7 @@ add_library(starcal_widgets STATIC
   plantimeline.cpp plantimeline.h
   scenarioform.cpp scenarioform.h
   skyview.cpp skyview.h
+  allanplot.cpp allanplot.h
 )
 set_target_properties(starcal_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(starcal_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -268,6 +268,29 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   f->addRow(tr("Accel VRW"),
             vec3(
                 "imu.vrw_ug_sqrt_hz", "µg/√Hz", [](Scenario& s) -> Vec3& { return s.imu.vrw; }, kMicroGPerSqrtHz));
+  // Simulated only (the filter has no state for them): Run > IMU noise... measures them.
+  f->addRow(tr("Gyro bias instability"),
+            vec3(
+                "imu.gyro_bias_instability_deg_h", "°/h",
+                [](Scenario& s) -> Vec3& { return s.imu.gyroBiasInstability; }, kDegPerHour));
+  f->addRow(tr("Gyro rate random walk"), vec3(
+                                             "imu.gyro_rrw_deg_h_sqrt_h", "°/h/√h",
+                                             [](Scenario& s) -> Vec3& { return s.imu.gyroRrw; }, kDegPerHour / 60.0));
+  f->addRow(tr("Accel bias instability"),
+            vec3(
+                "imu.accel_bias_instability_ug", "µg", [](Scenario& s) -> Vec3& { return s.imu.accelBiasInstability; },
+                kMicroG));
+  f->addRow(tr("Accel bias random walk"), vec3(
+                                              "imu.accel_rrw_ug_sqrt_h", "µg/√h",
+                                              [](Scenario& s) -> Vec3& { return s.imu.accelRrw; }, kMicroG / 60.0));
+  f->addRow(tr("Bias instability τ from"), number(
+                                               "imu.bias_instability_tau_s.min", -big, big, "s",
+                                               [](Scenario& s) -> double& { return s.imu.biasInstabilityTauMin; }, 1.0,
+                                               tr("shortest correlation time of the simulated bias instability")));
+  f->addRow(tr("Bias instability τ to"), number(
+                                             "imu.bias_instability_tau_s.max", -big, big, "s",
+                                             [](Scenario& s) -> double& { return s.imu.biasInstabilityTauMax; }, 1.0,
+                                             tr("longest correlation time of the simulated bias instability")));
 
   // Star sensor
   v->addWidget(group(tr("Star sensor"), f, inner));

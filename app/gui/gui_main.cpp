@@ -22,10 +22,12 @@
 #include <QTimer>
 
 #include "../cli_exit.h"  // the exit codes of every StarCal program (README "Exit codes")
+#include "allanplot.h"
 #include "i18n.h"
 #include "livepanels.h"
 #include "mainwindow.h"
 #include "montecarlowindow.h"
+#include "noisedialog.h"
 #include "planeditor.h"
 #include "scenarioform.h"
 #include "sessioncontroller.h"
@@ -118,10 +120,13 @@ int main(int argc, char** argv) {
   QCommandLineOption syncLogOpt("sync-log", "Device logs: the clock pairs FILE (optional).", "FILE");
   QCommandLineOption imuAxesOpt("imu-axes", "Device logs: the IMU's axis map (rfu, frd, y,x,-z, ...).", "MAP");
   QCommandLineOption starAxesOpt("star-axes", "Device logs: the star sensor's axis map.", "MAP");
-  cl.addOptions({preset,      scenarioOpt, runOpt,     shot,       reportOpt,  csvOpt,     quitOpt,
-                 speedOpt,    seedOpt,     langOpt,    planShot,   formShot,   mcShot,     mcRuns,
-                 allTabs,     replayOpt,   listenOpt,  idleOpt,    recordOpt,  midShot,    sizeOpt,
-                 operatorOpt, imuLogOpt,   starLogOpt, syncLogOpt, imuAxesOpt, starAxesOpt});
+  QCommandLineOption noiseLogOpt("noise-log", "Open Run > IMU noise... on the static log FILE and analyse it.", "FILE");
+  QCommandLineOption noiseShot("noise-screenshot", "With --noise-log: save a PNG of the IMU noise dialog (at --size).",
+                               "FILE");
+  cl.addOptions({preset,     scenarioOpt, runOpt,      shot,        reportOpt, csvOpt,      quitOpt,   speedOpt,
+                 seedOpt,    langOpt,     planShot,    formShot,    mcShot,    mcRuns,      allTabs,   replayOpt,
+                 listenOpt,  idleOpt,     recordOpt,   midShot,     sizeOpt,   operatorOpt, imuLogOpt, starLogOpt,
+                 syncLogOpt, imuAxesOpt,  starAxesOpt, noiseLogOpt, noiseShot});
   cl.addPositionalArgument("file", "Scenario or plan JSON file to open.", "[file]");
   cl.process(app);
 
@@ -130,7 +135,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "starcal: no translation for \"%s\"\n", qPrintable(lang));
 
   bool scripted = cl.isSet(runOpt) || cl.isSet(shot) || cl.isSet(formShot) || cl.isSet(planShot) ||
-                  cl.isSet(reportOpt) || cl.isSet(quitOpt) || cl.isSet(csvOpt);
+                  cl.isSet(reportOpt) || cl.isSet(quitOpt) || cl.isSet(csvOpt) || cl.isSet(noiseShot);
   QString shotPath = cl.value(shot);
   if (headless) {
     // No display: do what the scripted mode would do with defaults, then exit.
@@ -269,6 +274,28 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
           exitCode = kExitInternal;
         }
+      }
+      if (cl.isSet(noiseLogOpt)) {
+        // The IMU noise dialog at the window's size, on its log; saved once its analysis is done.
+        NoiseDialog* d = w.showNoiseDialog();
+        d->resize(requestedSize);
+        d->setFile(cl.value(noiseLogOpt));
+        QObject::connect(d, &NoiseDialog::finished, &w, [&, d](bool ok) {
+          if (!ok) {
+            std::fprintf(stderr, "starcal: the IMU noise analysis failed\n");
+            exitCode = kExitBadInput;
+          }
+          QTimer::singleShot(300, &w, [&, d] {
+            d->resize(requestedSize);
+            QCoreApplication::processEvents();
+            d->gyroPlot()->plot()->replot(QCustomPlot::rpImmediateRefresh);
+            d->accelPlot()->plot()->replot(QCustomPlot::rpImmediateRefresh);
+            if (cl.isSet(noiseShot) && !saveShot(d, cl.value(noiseShot))) exitCode = kExitInternal;
+            if (quitAfter) QApplication::exit(exitCode);
+          });
+        });
+        d->start();
+        return;
       }
       if (cl.isSet(mcShot)) {
         MonteCarloWindow* mc = w.monteCarloWindow();

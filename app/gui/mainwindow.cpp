@@ -45,6 +45,7 @@
 #include "innovationplot.h"
 #include "livepanels.h"
 #include "montecarlowindow.h"
+#include "noisedialog.h"
 #include "observabilityplot.h"
 #include "panels.h"
 #include "planeditor.h"
@@ -301,6 +302,7 @@ void MainWindow::buildMenus() {
     d->setAttribute(Qt::WA_DeleteOnClose);
     d->show();
   });
+  runMenu->addAction(tr("&IMU noise…"), this, [this] { showNoiseDialog(); });
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   estimateAct_ = view->addAction(tr("&Estimate vs truth (instead of error ±3σ)"));
@@ -766,6 +768,18 @@ void MainWindow::onRunState() {
                       : s == SessionController::State::Paused ? tr("Paused")
                                                               : tr("Running"));
   updateLiveControls();
+}
+
+NoiseDialog* MainWindow::showNoiseDialog() {
+  auto* d = new NoiseDialog([this] { return scenario(); },
+                            [this](const Scenario& fitted) {
+                              planEditor_->model()->undoStack()->push(new UseNoiseCommand(
+                                  form_, fitted.imu, [this] { scenarioEdited(); }, tr("Use IMU noise figures")));
+                            },
+                            this);
+  d->setAttribute(Qt::WA_DeleteOnClose);
+  d->show();
+  return d;
 }
 
 MonteCarloWindow* MainWindow::monteCarloWindow() {

@@ -38,6 +38,7 @@ class ScenarioForm;
 class ObservabilityPanel;
 class SkyPanel;
 class FinalTable;
+class NoiseDialog;
 class RunPanel;
 class ResultBanner;
 class MonteCarloWindow;
@@ -82,6 +83,9 @@ class MainWindow : public QMainWindow {
   ObservabilityPanel* observabilityPanel() const { return obsPanel_; }
   SkyPanel* skyPanel() const { return skyPanel_; }
   MonteCarloWindow* monteCarloWindow();
+  /// Run > IMU noise...: opens the dialog (deleted when closed); "Use in scenario" there is one
+  /// step of the Edit menu's undo history.
+  NoiseDialog* showNoiseDialog();
   /// The result banner above the tabs, and what it shows (valid after a run).
   ResultBanner* resultBanner() const { return banner_; }
   /// The Estimation tab's view selector (TimePlot::Mode order) and converged-view switch.
