@@ -22,6 +22,12 @@ target_link_libraries(tst_designdialog PRIVATE starcal_gui starcal_widgets starc
 set_target_properties(tst_designdialog PROPERTIES AUTOMOC ON)
 add_test(NAME tst_designdialog COMMAND tst_designdialog)
 set_tests_properties(tst_designdialog PROPERTIES LABELS widget TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# The "IMU noise..." dialog (issue 25).
+add_executable(tst_noisedialog ${CMAKE_CURRENT_SOURCE_DIR}/gui/tst_noisedialog.cpp)
+target_link_libraries(tst_noisedialog PRIVATE starcal_gui starcal_widgets starcal_core starcal_flags Qt6::Test)
+set_target_properties(tst_noisedialog PROPERTIES AUTOMOC ON)
+add_test(NAME tst_noisedialog COMMAND tst_noisedialog)
+set_tests_properties(tst_noisedialog PROPERTIES LABELS widget TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 # The next best maneuver in the procedure panel (issue 14): simulation and replay of a hold-only session.
 add_executable(tst_guinextbest ${CMAKE_CURRENT_SOURCE_DIR}/gui/tst_guinextbest.cpp)
 target_link_libraries(tst_guinextbest PRIVATE starcal_gui starcal_widgets starcal_core starcal_flags Qt6::Test)
