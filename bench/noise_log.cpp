@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "noise/imu_noise.h"
 #include "scenario.h"
 #include "simulator.h"
 #include "units.h"
@@ -59,13 +60,7 @@ int main(int argc, char** argv) {
     else
       return usage();
   }
-  Scenario sc = Scenario::preset("paper-group1");
-  sc.imu.rateHz = rate;
-  sc.star.rateHz = 0.01;
-  Segment h;
-  h.type = SegmentType::Hold;
-  h.duration = hours * 3600.0;
-  sc.plan.segments = {h};
+  Scenario sc = noise::staticLogScenario(Scenario::preset("paper-group1"), hours * 3600.0, rate);
   if (imu == "mems") {
     sc.imu.arw = Vec3(0.07, 0.084, 0.105) * kDegPerSqrtHour;
     sc.imu.gyroBiasInstability = Vec3(2.0, 2.4, 3.0) * kDegPerHour;

@@ -14,15 +14,15 @@
 #include <nlohmann/json.hpp>
 
 #include "error.h"
-#include "link_codec.h"
-#include "live/log_reader.h"
-#include "live/recording.h"
+#include "link/link_codec.h"
+#include "logs/log_reader.h"
 #include "noise/allan.h"
 #include "noise/imu_noise.h"
 #include "noise/noise_fit.h"
+#include "pipeline/simulation_run.h"
 #include "random.h"
+#include "receiver/recording.h"
 #include "scenario.h"
-#include "session.h"
 #include "simulator.h"
 #include "units.h"
 #include "verdict.h"
@@ -48,14 +48,22 @@ std::vector<double> channel(std::size_t n, double tau0, double N, double K, doub
 
 /// A static 1-hold scenario of the given length and rate, with no stars to speak of.
 Scenario staticScenario(double seconds, double rateHz) {
-  Scenario sc = Scenario::preset("paper-group1");
-  sc.imu.rateHz = rateHz;
-  sc.star.rateHz = 0.01;
-  Segment h;
-  h.type = SegmentType::Hold;
-  h.duration = seconds;
-  sc.plan.segments = {h};
-  return sc;
+  return staticLogScenario(Scenario::preset("paper-group1"), seconds, rateHz);
+}
+
+/// One channel streamed and fitted.
+ChannelCurve fitChannel(const std::vector<double>& v, double tau0) {
+  const std::vector<std::int64_t> ms = tauGrid(static_cast<std::int64_t>(v.size() / 10));
+  AllanAccumulator acc(1, ms, {v[0]});
+  for (double x : v) acc.add(&x);
+  acc.flush();
+  std::vector<double> av;
+  std::vector<std::uint64_t> terms;
+  for (std::size_t j = 0; j < ms.size(); ++j) {
+    av.push_back(acc.avar(j, 0, tau0));
+    terms.push_back(acc.terms(j));
+  }
+  return fitCurve(ms, av, terms, acc.pieceLengths(), tau0);
 }
 
 /// Every sample of the simulator into the analyzer.
@@ -197,18 +205,7 @@ void TestNoise::fitRecoversWhiteAndRandomWalk() {
   // 3 of its sigma and the stated bounds; the terms that are not there are not seen.
   const double tau0 = 0.01, N = 3e-5, K = 4e-6;
   const std::size_t n = 400000;
-  const std::vector<double> v = channel(n, tau0, N, K, 5e-5, 42);
-  const std::vector<std::int64_t> ms = tauGrid(static_cast<std::int64_t>(n / 10));
-  AllanAccumulator acc(1, ms, {v[0]});
-  for (double x : v) acc.add(&x);
-  acc.flush();
-  std::vector<double> av;
-  std::vector<std::uint64_t> terms;
-  for (std::size_t j = 0; j < ms.size(); ++j) {
-    av.push_back(acc.avar(j, 0, tau0));
-    terms.push_back(acc.terms(j));
-  }
-  const ChannelCurve cc = fitCurve(ms, av, terms, acc.pieceLengths(), tau0);
+  const ChannelCurve cc = fitChannel(channel(n, tau0, N, K, 5e-5, 42), tau0);
   const TermFit& w = cc.fit.terms[static_cast<int>(Term::White)];
   const TermFit& k = cc.fit.terms[static_cast<int>(Term::RateRandomWalk)];
   qInfo("white %.4g +- %.2g (true %.4g), rrw %.4g +- %.2g (true %.4g), chi2 %.1f / %d", w.value, w.sigma, N, k.value,
@@ -231,18 +228,7 @@ void TestNoise::fitNotSeenRule() {
   // would indeed not have shown.
   const double tau0 = 0.01, N = 1e-4;
   const std::size_t n = 100000;
-  const std::vector<double> v = channel(n, tau0, N, 0, 0, 5);
-  const std::vector<std::int64_t> ms = tauGrid(static_cast<std::int64_t>(n / 10));
-  AllanAccumulator acc(1, ms, {0.0});
-  for (double x : v) acc.add(&x);
-  acc.flush();
-  std::vector<double> av;
-  std::vector<std::uint64_t> terms;
-  for (std::size_t j = 0; j < ms.size(); ++j) {
-    av.push_back(acc.avar(j, 0, tau0));
-    terms.push_back(acc.terms(j));
-  }
-  const ChannelCurve cc = fitCurve(ms, av, terms, acc.pieceLengths(), tau0);
+  const ChannelCurve cc = fitChannel(channel(n, tau0, N, 0, 0, 5), tau0);
   for (const TermFit& t : cc.fit.terms) {
     if (t.term == Term::White) {
       QVERIFY(t.seen);
@@ -254,7 +240,7 @@ void TestNoise::fitNotSeenRule() {
   }
   // The bias instability bound: at the longest tau the white ADEV is N / sqrt(tau_max); a floor
   // must lie below about that (its 95 % upper end), divided by 0.664.
-  const double tauMax = static_cast<double>(ms.back()) * tau0;
+  const double tauMax = cc.points.back().tau;
   const double bi = cc.fit.terms[static_cast<int>(Term::BiasInstability)].bound;
   QVERIFY(bi > 0.5 * N / std::sqrt(tauMax) / 0.664 && bi < 3.0 * N / std::sqrt(tauMax) / 0.664);
 }
@@ -487,8 +473,8 @@ void TestNoise::verdictNamesTheNoiseTerm() {
        VerdictReason::Severity::Fail, arw},
       {"VRW 1/3", [](Scenario& s) { s.filter.vrw = s.imu.vrw / 3.0; }, "noise_understated", "VRW",
        VerdictReason::Severity::Fail, vrw},
-      {"star noise 3x", [](Scenario& s) { s.filter.starNoise = 3.0 * s.star.noiseX; }, "noise_overstated",
-       "star noise", VerdictReason::Severity::Warning, 3.0},
+      {"star noise 3x", [](Scenario& s) { s.filter.starNoise = 3.0 * s.star.noiseX; }, "noise_overstated", "star noise",
+       VerdictReason::Severity::Warning, 3.0},
   };
   for (const Case& c : cases) {
     Scenario sc = Scenario::preset("paper-group1");

@@ -21,8 +21,8 @@
 #include <QTabWidget>
 #include <QTimer>
 
-#include "../cli_exit.h"  // the exit codes of every StarCal program (README "Exit codes")
 #include "allanplot.h"
+#include "cli/cli_exit.h"  // the exit codes of every StarCal program (README "Exit codes")
 #include "i18n.h"
 #include "livepanels.h"
 #include "mainwindow.h"

@@ -26,7 +26,7 @@
 
 #include "allanplot.h"
 #include "error.h"
-#include "log_reader.h"
+#include "logs/log_reader.h"
 #include "scenarioform.h"
 #include "units.h"
 
@@ -189,13 +189,12 @@ NoiseDialog::NoiseDialog(std::function<Scenario()> current, std::function<void(c
   table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
   warnings_ = new QPlainTextEdit;
   warnings_->setReadOnly(true);
-  warnings_->setMaximumHeight(90);
+  warnings_->setMaximumHeight(4 * fontMetrics().lineSpacing() + 12);
   warnings_->setPlaceholderText(tr("Warnings about the log appear here."));
-  auto* bottom = new QSplitter(Qt::Vertical);
-  bottom->addWidget(plots);
-  bottom->addWidget(table_);
-  bottom->setStretchFactor(0, 3);
-  bottom->setStretchFactor(1, 1);
+  for (int c = 0; c < noise::kChannels; ++c)
+    for (int j = 0; j < noise::kTerms; ++j) table_->setItem(c, j, new QTableWidgetItem(QStringLiteral("-")));
+  table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   auto* buttons = new QDialogButtonBox;
   useBtn_ = buttons->addButton(tr("&Use in scenario"), QDialogButtonBox::ActionRole);
   useBtn_->setToolTip(
@@ -209,7 +208,8 @@ NoiseDialog::NoiseDialog(std::function<Scenario()> current, std::function<void(c
   lay->addLayout(top);
   lay->addWidget(progress_);
   lay->addWidget(status_);
-  lay->addWidget(bottom, 1);
+  lay->addWidget(plots, 1);
+  lay->addWidget(table_);
   lay->addWidget(warnings_);
   lay->addWidget(buttons);
 
@@ -247,7 +247,15 @@ NoiseDialog::NoiseDialog(std::function<Scenario()> current, std::function<void(c
       status_->setText(tr("Could not write %1: %2").arg(p, f.errorString()));
   });
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  fitTable();
   resize(1200, 760);
+}
+
+void NoiseDialog::fitTable() {
+  // Six rows, no more: the plots take the rest of the height.
+  table_->resizeRowsToContents();
+  table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() + table_->verticalHeader()->length() +
+                         2 * table_->frameWidth());
 }
 
 NoiseDialog::~NoiseDialog() {
@@ -348,6 +356,7 @@ void NoiseDialog::showReport() {
   } catch (const std::exception&) {
     seenAll = 0;
   }
+  fitTable();
   useBtn_->setEnabled(seenAll > 0 && use_);
   saveBtn_->setEnabled(true);
   QString w;

@@ -94,6 +94,7 @@ class NoiseDialog : public QDialog {
  private:
   void done(NoiseReportPtr r, const QString& error);
   void showReport();
+  void fitTable();
   QLineEdit *file_, *columns_, *axes_;
   QComboBox* format_;
   QProgressBar* progress_;

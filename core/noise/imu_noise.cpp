@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "error.h"
-#include "link_decoder.h"
-#include "recording.h"
+#include "link/link_decoder.h"
+#include "receiver/recording.h"
 #include "units.h"
 
 namespace starcal::noise {
@@ -641,6 +641,17 @@ std::string noiseCsv(const NoiseReport& r) {
     }
   }
   return out;
+}
+
+Scenario staticLogScenario(const Scenario& sc, double seconds, double rateHz) {
+  Scenario s = sc;
+  s.imu.rateHz = rateHz;
+  s.star.rateHz = 0.01;
+  Segment h;
+  h.type = SegmentType::Hold;
+  h.duration = seconds;
+  s.plan.segments = {h};
+  return s;
 }
 
 Scenario withFittedNoise(const Scenario& base, const NoiseReport& r, std::vector<std::string>* notes) {

@@ -17,7 +17,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "attitude.h"
-#include "log_reader.h"
+#include "logs/log_reader.h"
 #include "noise/noise_fit.h"
 #include "scenario.h"
 
@@ -107,6 +107,10 @@ nlohmann::json noiseJson(const NoiseReport& r);
 std::string noiseTable(const NoiseReport& r);
 /// The curves: channel, tau_s, m, adev, lo, hi, edf, dominant term, model adev.
 std::string noiseCsv(const NoiseReport& r);
+
+/// The scenario that simulates a static log of sc's IMU (its noise, biases, site and seed): one hold of
+/// the given length at rateHz, and next to no stars (0.01 Hz). For the benchmark's logs and tests.
+Scenario staticLogScenario(const Scenario& sc, double seconds, double rateHz);
 
 /// The scenario keys the fit fills, per sensor: white noise imu.arw_deg_sqrt_h /
 /// imu.vrw_ug_sqrt_hz, bias instability imu.gyro_bias_instability_deg_h /

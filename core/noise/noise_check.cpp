@@ -219,37 +219,27 @@ NoiseEvidence NoiseMonitor::evidence() const {
   ev.staticSeconds = staticSeconds_;
   const double T = static_cast<double>(M_) * dt_;
   auto judge = [](NoiseTermCheck& c) { c.measured = c.count >= 30 && c.relSigma <= 0.15; };
-  {
+  // ARW and VRW: Var(difference) = 2 N^2 T of the block sums (T = 1 s) or of the velocity
+  // innovations (T = the update interval); N in the key's unit (scale: SI per unit).
+  auto white = [&](const char* term, const std::string& key, const char* unit, const char* source, const Vec3& stated,
+                   const std::vector<Vec3>& d2, double interval, double scale) {
     NoiseTermCheck c;
-    c.term = "arw";
-    c.key = arwKey_;
-    c.unit = "deg/sqrt(h)";
-    c.source = "the gyro increments (1-s blocks)";
-    c.stated = statedArw_ / kDegPerSqrtHour;
-    const RobustMean m = robustMean(gyroD2_);
-    // Var(block difference) = 2 N^2 T.
-    if (m.kept && T > 0) c.data = (m.mean / (2.0 * T)).cwiseSqrt() / kDegPerSqrtHour;
+    c.term = term;
+    c.key = key;
+    c.unit = unit;
+    c.source = source;
+    c.stated = stated / scale;
+    const RobustMean m = robustMean(d2);
+    if (m.kept && interval > 0) c.data = (m.mean / (2.0 * interval)).cwiseSqrt() / scale;
     c.count = m.kept;
     c.outliers = m.outliers;
     c.relSigma = m.kept ? 0.5 * std::sqrt(3.0 / static_cast<double>(m.kept)) : 1.0;
     judge(c);
     ev.terms.push_back(c);
-  }
-  {
-    NoiseTermCheck c;
-    c.term = "vrw";
-    c.key = vrwKey_;
-    c.unit = "ug/sqrt(Hz)";
-    c.source = "the velocity innovations (between zero-velocity updates)";
-    c.stated = statedVrw_ / kMicroGPerSqrtHz;
-    const RobustMean m = robustMean(velE2_);
-    if (m.kept && velInterval_ > 0) c.data = (m.mean / (2.0 * velInterval_)).cwiseSqrt() / kMicroGPerSqrtHz;
-    c.count = m.kept;
-    c.outliers = m.outliers;
-    c.relSigma = m.kept ? 0.5 * std::sqrt(3.0 / static_cast<double>(m.kept)) : 1.0;
-    judge(c);
-    ev.terms.push_back(c);
-  }
+  };
+  white("arw", arwKey_, "deg/sqrt(h)", "the gyro increments (1-s blocks)", statedArw_, gyroD2_, T, kDegPerSqrtHour);
+  white("vrw", vrwKey_, "ug/sqrt(Hz)", "the velocity innovations (between zero-velocity updates)", statedVrw_, velE2_,
+        velInterval_, kMicroGPerSqrtHz);
   {
     NoiseTermCheck c;
     c.term = "star_noise";
@@ -307,7 +297,7 @@ void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<Verd
                          " s of static segments: the filter's sigmas are too small; set " + c.key +
                          " to the data's value",
                      {},
-                     {name, c.key, stated, data + axes, ratio, c.unit, c.source, from}});
+                     {name, c.key, stated, data, axes, ratio, c.unit, c.source, from}});
     } else if (hi > factor) {
       const std::string ratio = fmt("%.2g", hi);
       out.push_back({"noise_overstated",
@@ -317,7 +307,7 @@ void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<Verd
                          " s of static segments: the filter's sigmas are pessimistic; set " + c.key +
                          " to the data's value",
                      {},
-                     {name, c.key, stated, data + axes, ratio, c.unit, c.source, from}});
+                     {name, c.key, stated, data, axes, ratio, c.unit, c.source, from}});
     } else {
       fine += (fine.empty() ? "" : ", ") + name + " " + fmt("%.2g", std::sqrt(hi * lo)) + "x";
     }

@@ -107,7 +107,10 @@ class NoiseMonitor {
 /// The verdict's reasons from the evidence (computeVerdict calls it; docs/verdict.md): per
 /// measured term, noise_understated (Fail) when the scenario states less than 1/factor of what the
 /// data show on an axis, noise_overstated (Warning) when more than factor times; noise_consistent
-/// (Info) for the others; noise_not_checked (Info) for terms with too little static data.
+/// (Info) for the others; noise_not_checked (Info) for terms with too little static data. The
+/// args of the first two: term ("ARW", "VRW", "star noise"), key, stated, data (per axis), " (x, y,
+/// z)" or "", ratio, unit, source, static seconds; of noise_consistent: factor, the ratios; of
+/// noise_not_checked: the terms, static seconds.
 void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<VerdictReason>& out);
 
 }  // namespace starcal::noise

@@ -15,6 +15,7 @@
 
 #include "allanplot.h"
 #include "mainwindow.h"
+#include "noise/imu_noise.h"
 #include "noisedialog.h"
 #include "planeditor.h"
 #include "planmodel.h"
@@ -28,13 +29,7 @@ using namespace starcal::units;
 namespace {
 /// A static log written from the simulator: white noise, and a gyro rate random walk.
 QString writeLog(const QTemporaryDir& dir, double seconds, double rateHz) {
-  Scenario sc = Scenario::preset("paper-group1");
-  sc.imu.rateHz = rateHz;
-  sc.star.rateHz = 0.01;
-  Segment h;
-  h.type = SegmentType::Hold;
-  h.duration = seconds;
-  sc.plan.segments = {h};
+  Scenario sc = noise::staticLogScenario(Scenario::preset("paper-group1"), seconds, rateHz);
   sc.imu.arw = Vec3(0.02, 0.03, 0.04) * kDegPerSqrtHour;
   sc.imu.vrw = Vec3(20, 25, 30) * kMicroGPerSqrtHz;
   sc.imu.gyroRrw = Vec3::Constant(60.0 * kDegPerHour / 60.0);
