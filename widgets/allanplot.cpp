@@ -28,6 +28,7 @@ AllanPlot::AllanPlot(QWidget* parent) : QWidget(parent) {
   }
   plot_->xAxis->setLabel(tr("τ [s]"));
   plot_->legend->setVisible(true);
+  plot_->legend->setRowSpacing(3);  // CJK names are taller than the legend font's line
   plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
   // Both axes zoom and pan (stylePlot sets the time axis only).
   plot_->axisRect()->setRangeDrag(Qt::Horizontal | Qt::Vertical);

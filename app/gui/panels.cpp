@@ -805,6 +805,10 @@ QString verdictReasonText(const VerdictReason& r) {
       {"plan_incomplete", QT_TRANSLATE_NOOP("Verdict", "Plan incomplete")},
       {"tolerance_not_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance not met")},
       {"tolerance_met", QT_TRANSLATE_NOOP("Verdict", "Tolerance met")},
+      {"noise_understated", QT_TRANSLATE_NOOP("Verdict", "Noise understated: sigmas too small")},
+      {"noise_overstated", QT_TRANSLATE_NOOP("Verdict", "Noise overstated: sigmas pessimistic")},
+      {"noise_consistent", QT_TRANSLATE_NOOP("Verdict", "Noise as stated")},
+      {"noise_not_checked", QT_TRANSLATE_NOOP("Verdict", "Noise not checked")},
   };
   QString title = QString::fromStdString(r.code);
   for (const auto& t : kTitles)
@@ -893,6 +897,40 @@ QString verdictMessageText(const VerdictReason& r) {
     m = L(QT_TRANSLATE_NOOP("Verdict",
                             "the IMU sample intervals were corrected by the stated clock rate of %1 ppm "
                             "(no TIME_SYNC: not measured)"));
+  else if ((k == "noise_understated" || k == "noise_overstated") && a.size() >= 9) {
+    // The noise check (core/noise/noise_check.h): term, key, stated, data, axes, ratio, unit, source, seconds.
+    std::vector<std::string> t = a;
+    if (t[0] == "star noise") t[0] = QCoreApplication::translate("Verdict", "star noise").toStdString();
+    if (t[4] == " (x, y, z)") t[4] = QCoreApplication::translate("Verdict", " (x, y, z)").toStdString();
+    if (t[7].rfind("the gyro increments", 0) == 0)
+      t[7] = QCoreApplication::translate("Verdict", "the gyro increments (1-s blocks)").toStdString();
+    else if (t[7].rfind("the velocity innovations", 0) == 0)
+      t[7] = QCoreApplication::translate("Verdict", "the velocity innovations (between zero-velocity updates)")
+                 .toStdString();
+    else if (t[7].rfind("the star residuals", 0) == 0)
+      t[7] = QCoreApplication::translate("Verdict",
+                                         "the star residuals (about each static stretch's best-fitting "
+                                         "attitude)")
+                 .toStdString();
+    m = k == "noise_understated"
+            ? localized("Verdict",
+                        QT_TRANSLATE_NOOP("Verdict",
+                                          "%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from "
+                                          "%8 of %9 s of static segments: the filter's sigmas are too small; set %2 "
+                                          "to the data's value"),
+                        t)
+            : localized("Verdict",
+                        QT_TRANSLATE_NOOP("Verdict",
+                                          "%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from "
+                                          "%8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 "
+                                          "to the data's value"),
+                        t);
+  } else if (k == "noise_consistent" && a.size() >= 2)
+    m = L(QT_TRANSLATE_NOOP("Verdict",
+                            "the scenario's noise is within %1x of what the static data show: %2 (stated / "
+                            "data)"));
+  else if (k == "noise_not_checked" && a.size() >= 2)
+    m = L(QT_TRANSLATE_NOOP("Verdict", "too little static data to check %1 (%2 s of static IMU data)"));
   return m.isEmpty() ? withStateSymbols(QString::fromStdString(r.message)) : m;
 }
 

@@ -796,6 +796,58 @@
         <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
         <translation>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</translation>
     </message>
+    <message>
+        <source>Noise understated: sigmas too small</source>
+        <translation>Noise understated: sigmas too small</translation>
+    </message>
+    <message>
+        <source>Noise overstated: sigmas pessimistic</source>
+        <translation>Noise overstated: sigmas pessimistic</translation>
+    </message>
+    <message>
+        <source>Noise as stated</source>
+        <translation>Noise as stated</translation>
+    </message>
+    <message>
+        <source>Noise not checked</source>
+        <translation>Noise not checked</translation>
+    </message>
+    <message>
+        <source>star noise</source>
+        <translation>star noise</translation>
+    </message>
+    <message>
+        <source> (x, y, z)</source>
+        <translation> (x, y, z)</translation>
+    </message>
+    <message>
+        <source>the gyro increments (1-s blocks)</source>
+        <translation>the gyro increments (1-s blocks)</translation>
+    </message>
+    <message>
+        <source>the velocity innovations (between zero-velocity updates)</source>
+        <translation>the velocity innovations (between zero-velocity updates)</translation>
+    </message>
+    <message>
+        <source>the star residuals (about each static stretch's best-fitting attitude)</source>
+        <translation>the star residuals (about each static stretch's best-fitting attitude)</translation>
+    </message>
+    <message>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from %8 of %9 s of static segments: the filter's sigmas are too small; set %2 to the data's value</source>
+        <translation>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from %8 of %9 s of static segments: the filter's sigmas are too small; set %2 to the data's value</translation>
+    </message>
+    <message>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from %8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 to the data's value</source>
+        <translation>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from %8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 to the data's value</translation>
+    </message>
+    <message>
+        <source>the scenario's noise is within %1x of what the static data show: %2 (stated / data)</source>
+        <translation>the scenario's noise is within %1x of what the static data show: %2 (stated / data)</translation>
+    </message>
+    <message>
+        <source>too little static data to check %1 (%2 s of static IMU data)</source>
+        <translation>too little static data to check %1 (%2 s of static IMU data)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>
@@ -810,6 +862,17 @@
     <message>
         <source>Moon</source>
         <translation>Moon</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::AllanPlot</name>
+    <message>
+        <source>τ [s]</source>
+        <translation>τ [s]</translation>
+    </message>
+    <message>
+        <source>Allan deviation [%1]</source>
+        <translation>Allan deviation [%1]</translation>
     </message>
 </context>
 <context>
@@ -1667,6 +1730,14 @@ state      target    designed  paper plan
         <source>Device logs unchanged since their import: replaying %1 (%2)</source>
         <translation>Device logs unchanged since their import: replaying %1 (%2)</translation>
     </message>
+    <message>
+        <source>&amp;IMU noise…</source>
+        <translation>&amp;IMU noise…</translation>
+    </message>
+    <message>
+        <source>Use IMU noise figures</source>
+        <translation>Use IMU noise figures</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -1801,6 +1872,237 @@ state      target    designed  paper plan
     <message>
         <source>; NEES 95 % band [%1, %2]: %3 state(s) outside</source>
         <translation>; NEES 95 % band [%1, %2]: %3 states outside</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::NoiseDialog</name>
+    <message>
+        <source>Quantization</source>
+        <translation>Quantization</translation>
+    </message>
+    <message>
+        <source>White noise (ARW / VRW)</source>
+        <translation>White noise (ARW / VRW)</translation>
+    </message>
+    <message>
+        <source>Bias instability</source>
+        <translation>Bias instability</translation>
+    </message>
+    <message>
+        <source>Rate random walk</source>
+        <translation>Rate random walk</translation>
+    </message>
+    <message>
+        <source>Rate ramp</source>
+        <translation>Rate ramp</translation>
+    </message>
+    <message>
+        <source>gyro %1</source>
+        <translation>gyro %1</translation>
+    </message>
+    <message>
+        <source>accel %1</source>
+        <translation>accel %1</translation>
+    </message>
+    <message>
+        <source>never the largest term</source>
+        <translation>never the largest term</translation>
+    </message>
+    <message>
+        <source>not in the fit (its best value is 0)</source>
+        <translation>not in the fit (its best value is 0)</translation>
+    </message>
+    <message>
+        <source>the largest term at one τ only</source>
+        <translation>the largest term at one τ only</translation>
+    </message>
+    <message>
+        <source>only %1 σ above 0</source>
+        <translation>only %1 σ above 0</translation>
+    </message>
+    <message>
+        <source>too few points to fit</source>
+        <translation>too few points to fit</translation>
+    </message>
+    <message>
+        <source>Too short for the bias instability</source>
+        <translation>Too short for the bias instability</translation>
+    </message>
+    <message>
+        <source>Not static</source>
+        <translation>Not static</translation>
+    </message>
+    <message>
+        <source>Vibration</source>
+        <translation>Vibration</translation>
+    </message>
+    <message>
+        <source>Gaps</source>
+        <translation>Gaps</translation>
+    </message>
+    <message>
+        <source>Clock jumps</source>
+        <translation>Clock jumps</translation>
+    </message>
+    <message>
+        <source>Other IMU sources</source>
+        <translation>Other IMU sources</translation>
+    </message>
+    <message>
+        <source>Damaged recording</source>
+        <translation>Damaged recording</translation>
+    </message>
+    <message>
+        <source>IMU noise</source>
+        <translation>IMU noise</translation>
+    </message>
+    <message>
+        <source>a static IMU log (text, any layout import reads) or a recording (.scr)</source>
+        <translation>a static IMU log (text, any layout import reads) or a recording (.scr)</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Browse…</translation>
+    </message>
+    <message>
+        <source>the layout's</source>
+        <translation>the layout's</translation>
+    </message>
+    <message>
+        <source>axis map: rfu, frd, flu, a signed permutation such as y,x,-z, or 9 numbers</source>
+        <translation>axis map: rfu, frd, flu, a signed permutation such as y,x,-z, or 9 numbers</translation>
+    </message>
+    <message>
+        <source>the file's header</source>
+        <translation>the file's header</translation>
+    </message>
+    <message>
+        <source>column map: a header line for a file without one, e.g. t[s] gyro_x[deg/s] ...</source>
+        <translation>column map: a header line for a file without one, e.g. t[s] gyro_x[deg/s] ...</translation>
+    </message>
+    <message>
+        <source>&amp;Analyse</source>
+        <translation>&amp;Analyse</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancel</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Log</translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation>Format</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Axes</translation>
+    </message>
+    <message>
+        <source>Columns</source>
+        <translation>Columns</translation>
+    </message>
+    <message>
+        <source>Open a static log: at least an hour for the white noise, several for the bias instability.</source>
+        <translation>Open a static log: at least an hour for the white noise, several for the bias instability.</translation>
+    </message>
+    <message>
+        <source>Warnings about the log appear here.</source>
+        <translation>Warnings about the log appear here.</translation>
+    </message>
+    <message>
+        <source>&amp;Use in scenario</source>
+        <translation>&amp;Use in scenario</translation>
+    </message>
+    <message>
+        <source>put the terms seen on all three axes into the scenario's IMU noise keys (Edit &gt; Undo takes them back)</source>
+        <translation>put the terms seen on all three axes into the scenario's IMU noise keys (Edit &gt; Undo takes them back)</translation>
+    </message>
+    <message>
+        <source>&amp;Save JSON…</source>
+        <translation>&amp;Save JSON…</translation>
+    </message>
+    <message>
+        <source>Static IMU log</source>
+        <translation>Static IMU log</translation>
+    </message>
+    <message>
+        <source>IMU logs and recordings (*.txt *.csv *.dat *.imu *.scr);;All files (*)</source>
+        <translation>IMU logs and recordings (*.txt *.csv *.dat *.imu *.scr);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Save the noise report</source>
+        <translation>Save the noise report</translation>
+    </message>
+    <message>
+        <source>JSON files (*.json)</source>
+        <translation>JSON files (*.json)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>Could not write %1: %2</translation>
+    </message>
+    <message>
+        <source>Choose a log first.</source>
+        <translation>Choose a log first.</translation>
+    </message>
+    <message>
+        <source>Reading and analysing %1…</source>
+        <translation>Reading and analysing %1…</translation>
+    </message>
+    <message>
+        <source>The log could not be analysed: %1</source>
+        <translation>The log could not be analysed: %1</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelled.</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples at %3 ms over %4 h (%5), τ from %6 s to %7 s</source>
+        <translation>%1: %2 samples at %3 ms over %4 h (%5), τ from %6 s to %7 s</translation>
+    </message>
+    <message>
+        <source>Gyroscopes</source>
+        <translation>Gyroscopes</translation>
+    </message>
+    <message>
+        <source>Accelerometers</source>
+        <translation>Accelerometers</translation>
+    </message>
+    <message>
+        <source>%1 %2 (SI); the largest term for τ from %3 s to %4 s</source>
+        <translation>%1 %2 (SI); the largest term for τ from %3 s to %4 s</translation>
+    </message>
+    <message>
+        <source>; %1 m/s/√h</source>
+        <translation>; %1 m/s/√h</translation>
+    </message>
+    <message>
+        <source>not seen (&lt; %1 %2)</source>
+        <translation>not seen (&lt; %1 %2)</translation>
+    </message>
+    <message>
+        <source>not seen</source>
+        <translation>not seen</translation>
+    </message>
+    <message>
+        <source>: </source>
+        <translation>: </translation>
+    </message>
+    <message>
+        <source>No warnings: the log looks static, without gaps or clock jumps.</source>
+        <translation>No warnings: the log looks static, without gaps or clock jumps.</translation>
+    </message>
+    <message>
+        <source>Not used: %1</source>
+        <translation>Not used: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n scenario key(s) set from the fit (Edit &gt; Undo takes them back).</source>
+        <translation><numerusform>%n scenario key set from the fit (Edit &gt; Undo takes them back).</numerusform><numerusform>%n scenario keys set from the fit (Edit &gt; Undo takes them back).</numerusform></translation>
     </message>
 </context>
 <context>
@@ -2035,13 +2337,6 @@ state      target    designed  paper plan
     <message>
         <source>degree √(P0/P) [-]</source>
         <translation>degree √(P0/P) [-]</translation>
-    </message>
-</context>
-<context>
-    <name>starcal::gui::ObservabilityWorker</name>
-    <message>
-        <source>the observability analysis is not part of this build of the core</source>
-        <translation>the observability analysis is not part of this build of the core</translation>
     </message>
 </context>
 <context>
@@ -3043,6 +3338,38 @@ state      target    designed  paper plan
     <message>
         <source>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</source>
         <translation>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</translation>
+    </message>
+    <message>
+        <source>Gyro bias instability</source>
+        <translation>Gyro bias instability</translation>
+    </message>
+    <message>
+        <source>Gyro rate random walk</source>
+        <translation>Gyro rate random walk</translation>
+    </message>
+    <message>
+        <source>Accel bias instability</source>
+        <translation>Accel bias instability</translation>
+    </message>
+    <message>
+        <source>Accel bias random walk</source>
+        <translation>Accel bias random walk</translation>
+    </message>
+    <message>
+        <source>Bias instability τ from</source>
+        <translation>Bias instability τ from</translation>
+    </message>
+    <message>
+        <source>shortest correlation time of the simulated bias instability</source>
+        <translation>shortest correlation time of the simulated bias instability</translation>
+    </message>
+    <message>
+        <source>Bias instability τ to</source>
+        <translation>Bias instability τ to</translation>
+    </message>
+    <message>
+        <source>longest correlation time of the simulated bias instability</source>
+        <translation>longest correlation time of the simulated bias instability</translation>
     </message>
 </context>
 <context>

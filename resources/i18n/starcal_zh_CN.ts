@@ -796,6 +796,58 @@
         <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
         <translation>IMU 采样间隔已按给定的时钟速率 %1 ppm 修正(无 TIME_SYNC:未实测)</translation>
     </message>
+    <message>
+        <source>Noise understated: sigmas too small</source>
+        <translation>噪声设定偏小:σ 过小</translation>
+    </message>
+    <message>
+        <source>Noise overstated: sigmas pessimistic</source>
+        <translation>噪声设定偏大:σ 偏保守</translation>
+    </message>
+    <message>
+        <source>Noise as stated</source>
+        <translation>噪声与设定一致</translation>
+    </message>
+    <message>
+        <source>Noise not checked</source>
+        <translation>未检查噪声</translation>
+    </message>
+    <message>
+        <source>star noise</source>
+        <translation>星点噪声</translation>
+    </message>
+    <message>
+        <source> (x, y, z)</source>
+        <translation>(x、y、z)</translation>
+    </message>
+    <message>
+        <source>the gyro increments (1-s blocks)</source>
+        <translation>陀螺增量(1 s 数据块)</translation>
+    </message>
+    <message>
+        <source>the velocity innovations (between zero-velocity updates)</source>
+        <translation>速度新息(零速更新之间)</translation>
+    </message>
+    <message>
+        <source>the star residuals (about each static stretch's best-fitting attitude)</source>
+        <translation>星点残差(相对每段静止数据的最佳拟合姿态)</translation>
+    </message>
+    <message>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from %8 of %9 s of static segments: the filter's sigmas are too small; set %2 to the data's value</source>
+        <translation>%1(%2):场景给定 %3 %7,数据显示 %4 %7%5,大 %6 倍,依据 %9 s 静止段的%8:滤波器的 σ 过小;请将 %2 设为数据给出的值</translation>
+    </message>
+    <message>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from %8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 to the data's value</source>
+        <translation>%1(%2):场景给定 %3 %7,数据显示 %4 %7%5,小 %6 倍,依据 %9 s 静止段的%8:滤波器的 σ 偏保守;请将 %2 设为数据给出的值</translation>
+    </message>
+    <message>
+        <source>the scenario's noise is within %1x of what the static data show: %2 (stated / data)</source>
+        <translation>场景噪声与静止数据所示相差在 %1 倍以内:%2(给定 / 数据)</translation>
+    </message>
+    <message>
+        <source>too little static data to check %1 (%2 s of static IMU data)</source>
+        <translation>静止数据太少,无法检查 %1(静止 IMU 数据 %2 s)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>
@@ -810,6 +862,17 @@
     <message>
         <source>Moon</source>
         <translation>月亮</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::AllanPlot</name>
+    <message>
+        <source>τ [s]</source>
+        <translation>τ [s]</translation>
+    </message>
+    <message>
+        <source>Allan deviation [%1]</source>
+        <translation>Allan 标准差 [%1]</translation>
     </message>
 </context>
 <context>
@@ -1667,6 +1730,14 @@ state      target    designed  paper plan
         <source>Device logs unchanged since their import: replaying %1 (%2)</source>
         <translation>设备日志自导入以来未变:回放 %1(%2)</translation>
     </message>
+    <message>
+        <source>&amp;IMU noise…</source>
+        <translation>IMU 噪声(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Use IMU noise figures</source>
+        <translation>使用 IMU 噪声参数</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -1801,6 +1872,237 @@ state      target    designed  paper plan
     <message>
         <source>; NEES 95 % band [%1, %2]: %3 state(s) outside</source>
         <translation>;NEES 95 % 区间 [%1, %2]:%3 个状态超出</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::NoiseDialog</name>
+    <message>
+        <source>Quantization</source>
+        <translation>量化噪声</translation>
+    </message>
+    <message>
+        <source>White noise (ARW / VRW)</source>
+        <translation>白噪声(ARW / VRW)</translation>
+    </message>
+    <message>
+        <source>Bias instability</source>
+        <translation>零偏不稳定性</translation>
+    </message>
+    <message>
+        <source>Rate random walk</source>
+        <translation>速率随机游走</translation>
+    </message>
+    <message>
+        <source>Rate ramp</source>
+        <translation>速率斜坡</translation>
+    </message>
+    <message>
+        <source>gyro %1</source>
+        <translation>陀螺 %1</translation>
+    </message>
+    <message>
+        <source>accel %1</source>
+        <translation>加速度计 %1</translation>
+    </message>
+    <message>
+        <source>never the largest term</source>
+        <translation>在任何 τ 处都不是最大项</translation>
+    </message>
+    <message>
+        <source>not in the fit (its best value is 0)</source>
+        <translation>未进入拟合(最佳值为 0)</translation>
+    </message>
+    <message>
+        <source>the largest term at one τ only</source>
+        <translation>仅在一个 τ 处为最大项</translation>
+    </message>
+    <message>
+        <source>only %1 σ above 0</source>
+        <translation>仅比 0 大 %1 σ</translation>
+    </message>
+    <message>
+        <source>too few points to fit</source>
+        <translation>点数太少,无法拟合</translation>
+    </message>
+    <message>
+        <source>Too short for the bias instability</source>
+        <translation>日志太短,无法得到零偏不稳定性</translation>
+    </message>
+    <message>
+        <source>Not static</source>
+        <translation>非静态</translation>
+    </message>
+    <message>
+        <source>Vibration</source>
+        <translation>振动</translation>
+    </message>
+    <message>
+        <source>Gaps</source>
+        <translation>数据缺口</translation>
+    </message>
+    <message>
+        <source>Clock jumps</source>
+        <translation>时钟跳变</translation>
+    </message>
+    <message>
+        <source>Other IMU sources</source>
+        <translation>其他 IMU 数据源</translation>
+    </message>
+    <message>
+        <source>Damaged recording</source>
+        <translation>录制文件损坏</translation>
+    </message>
+    <message>
+        <source>IMU noise</source>
+        <translation>IMU 噪声</translation>
+    </message>
+    <message>
+        <source>a static IMU log (text, any layout import reads) or a recording (.scr)</source>
+        <translation>静态 IMU 日志(文本,import 可读取的任意格式)或录制文件(.scr)</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>浏览(&amp;B)…</translation>
+    </message>
+    <message>
+        <source>the layout's</source>
+        <translation>按布局</translation>
+    </message>
+    <message>
+        <source>axis map: rfu, frd, flu, a signed permutation such as y,x,-z, or 9 numbers</source>
+        <translation>轴映射:rfu、frd、flu,带符号的轴置换(如 y,x,-z),或 9 个数</translation>
+    </message>
+    <message>
+        <source>the file's header</source>
+        <translation>文件自身的表头</translation>
+    </message>
+    <message>
+        <source>column map: a header line for a file without one, e.g. t[s] gyro_x[deg/s] ...</source>
+        <translation>列映射:为没有表头的文件给出表头行,例如 t[s] gyro_x[deg/s] ...</translation>
+    </message>
+    <message>
+        <source>&amp;Analyse</source>
+        <translation>分析(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>取消(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation>格式</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>轴</translation>
+    </message>
+    <message>
+        <source>Columns</source>
+        <translation>列映射</translation>
+    </message>
+    <message>
+        <source>Open a static log: at least an hour for the white noise, several for the bias instability.</source>
+        <translation>打开一个静态日志:白噪声至少需要一小时,零偏不稳定性需要数小时。</translation>
+    </message>
+    <message>
+        <source>Warnings about the log appear here.</source>
+        <translation>日志的警告显示在此处。</translation>
+    </message>
+    <message>
+        <source>&amp;Use in scenario</source>
+        <translation>用于场景(&amp;U)</translation>
+    </message>
+    <message>
+        <source>put the terms seen on all three axes into the scenario's IMU noise keys (Edit &gt; Undo takes them back)</source>
+        <translation>将三个轴上都观测到的噪声项写入场景的 IMU 噪声参数(编辑 &gt; 撤销可恢复)</translation>
+    </message>
+    <message>
+        <source>&amp;Save JSON…</source>
+        <translation>保存 JSON(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>Static IMU log</source>
+        <translation>静态 IMU 日志</translation>
+    </message>
+    <message>
+        <source>IMU logs and recordings (*.txt *.csv *.dat *.imu *.scr);;All files (*)</source>
+        <translation>IMU 日志和录制文件 (*.txt *.csv *.dat *.imu *.scr);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Save the noise report</source>
+        <translation>保存噪声报告</translation>
+    </message>
+    <message>
+        <source>JSON files (*.json)</source>
+        <translation>JSON 文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>无法写入 %1:%2</translation>
+    </message>
+    <message>
+        <source>Choose a log first.</source>
+        <translation>请先选择日志文件。</translation>
+    </message>
+    <message>
+        <source>Reading and analysing %1…</source>
+        <translation>正在读取并分析 %1…</translation>
+    </message>
+    <message>
+        <source>The log could not be analysed: %1</source>
+        <translation>无法分析该日志:%1</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>已取消。</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples at %3 ms over %4 h (%5), τ from %6 s to %7 s</source>
+        <translation>%1:%2 个样本,间隔 %3 ms,共 %4 h(%5),τ 从 %6 s 到 %7 s</translation>
+    </message>
+    <message>
+        <source>Gyroscopes</source>
+        <translation>陀螺仪</translation>
+    </message>
+    <message>
+        <source>Accelerometers</source>
+        <translation>加速度计</translation>
+    </message>
+    <message>
+        <source>%1 %2 (SI); the largest term for τ from %3 s to %4 s</source>
+        <translation>%1 %2(SI);在 τ 从 %3 s 到 %4 s 时为最大项</translation>
+    </message>
+    <message>
+        <source>; %1 m/s/√h</source>
+        <translation>;%1 m/s/√h</translation>
+    </message>
+    <message>
+        <source>not seen (&lt; %1 %2)</source>
+        <translation>未观测到(&lt; %1 %2)</translation>
+    </message>
+    <message>
+        <source>not seen</source>
+        <translation>未观测到</translation>
+    </message>
+    <message>
+        <source>: </source>
+        <translation>:</translation>
+    </message>
+    <message>
+        <source>No warnings: the log looks static, without gaps or clock jumps.</source>
+        <translation>无警告:日志为静态,无数据缺口和时钟跳变。</translation>
+    </message>
+    <message>
+        <source>Not used: %1</source>
+        <translation>未使用:%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n scenario key(s) set from the fit (Edit &gt; Undo takes them back).</source>
+        <translation><numerusform>已按拟合结果设置 %n 个场景参数(编辑 &gt; 撤销可恢复)。</numerusform></translation>
     </message>
 </context>
 <context>
@@ -2035,13 +2337,6 @@ state      target    designed  paper plan
     <message>
         <source>degree √(P0/P) [-]</source>
         <translation>可观测度 √(P0/P) [-]</translation>
-    </message>
-</context>
-<context>
-    <name>starcal::gui::ObservabilityWorker</name>
-    <message>
-        <source>the observability analysis is not part of this build of the core</source>
-        <translation>此版本的核心库不含可观测性分析</translation>
     </message>
 </context>
 <context>
@@ -3043,6 +3338,38 @@ state      target    designed  paper plan
     <message>
         <source>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</source>
         <translation>当各轴扩展不确定度 U = 2σ 均不大于此值时,α 视为已收敛</translation>
+    </message>
+    <message>
+        <source>Gyro bias instability</source>
+        <translation>陀螺零偏不稳定性</translation>
+    </message>
+    <message>
+        <source>Gyro rate random walk</source>
+        <translation>陀螺速率随机游走</translation>
+    </message>
+    <message>
+        <source>Accel bias instability</source>
+        <translation>加速度计零偏不稳定性</translation>
+    </message>
+    <message>
+        <source>Accel bias random walk</source>
+        <translation>加速度计零偏随机游走</translation>
+    </message>
+    <message>
+        <source>Bias instability τ from</source>
+        <translation>零偏不稳定性 τ 自</translation>
+    </message>
+    <message>
+        <source>shortest correlation time of the simulated bias instability</source>
+        <translation>仿真零偏不稳定性的最短相关时间</translation>
+    </message>
+    <message>
+        <source>Bias instability τ to</source>
+        <translation>零偏不稳定性 τ 至</translation>
+    </message>
+    <message>
+        <source>longest correlation time of the simulated bias instability</source>
+        <translation>仿真零偏不稳定性的最长相关时间</translation>
     </message>
 </context>
 <context>
