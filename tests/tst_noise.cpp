@@ -390,6 +390,20 @@ void TestNoise::logFrontEndAndAxisMap() {
     threw = std::string(e.what()).find("bad.txt") != std::string::npos;
   }
   QVERIFY(threw);
+  // Times that never advance: the analysis says so, naming the file.
+  const QString still = dir.filePath("still.txt");
+  {
+    std::ofstream o(still.toStdString());
+    o << "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n";
+    for (int i = 0; i < 2500; ++i) o << "1.0 0 0 0 0 0 0.098\n";
+  }
+  std::string msg;
+  try {
+    analyzeImuFile(still.toStdString(), {});
+  } catch (const InputError& e) {
+    msg = e.what();
+  }
+  QVERIFY2(msg.find("still.txt") != std::string::npos && msg.find("do not advance") != std::string::npos, msg.c_str());
 }
 
 void TestNoise::recordingFrontEnd() {

@@ -407,7 +407,11 @@ NoiseReport analyzeImuLog(const std::string& path, const live::ImuLogOptions& op
   double last = 0.0;
   bool stop = false;
   while (st.next(s)) {
-    an.add(s.t_ns, s.a, s.b);
+    try {
+      an.add(s.t_ns, s.a, s.b);
+    } catch (const InputError& e) {  // the analyzer's own complaint (times that do not advance)
+      throw InputError(path + ": " + e.what());
+    }
     if ((an.samples() & 4095) == 0) {
       progressEvery(no, st.bytesRead(), st.fileSize(), last);
       if (cancelled(no)) {
@@ -454,7 +458,11 @@ NoiseReport analyzeRecording(const std::string& path, const NoiseOptions& no) {
       otherSources |= 1ull << (f.header.source_id & 63);
       return;
     }
-    for (const link::ImuSample& s : b->samples) an.add(s.tov_ns, s.dtheta_m, s.dvel_m);
+    try {
+      for (const link::ImuSample& s : b->samples) an.add(s.tov_ns, s.dtheta_m, s.dvel_m);
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + e.what());
+    }
   });
   live::Record rec;
   std::uint64_t bytes = 0;
