@@ -2,8 +2,9 @@
 #pragma once
 /// @file noise_check.h
 /// The noise a calibration run's data show, against the noise its filter assumed (docs/verdict.md,
-/// "Noise check"). The engine feeder hands every IMU sample, star update and velocity update to
-/// a NoiseMonitor; its evidence goes with the run (RunResult::noise) into the verdict:
+/// "Noise check"). A NoiseObserver (noise_observer.h) hands every IMU sample, star update and
+/// velocity update of the session's pipeline to a NoiseMonitor; its evidence goes with the run
+/// (RunResult::noise) into the verdict:
 ///   - ARW: the gyro increments of the static segments, summed over 1-s blocks; the difference of
 ///     two consecutive blocks has variance 2 N^2 T (the Allan variance at tau = T = 1 s);
 ///   - VRW: the static segments' velocity innovations: between two zero-velocity updates the
