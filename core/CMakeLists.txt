@@ -54,7 +54,7 @@ target_sources(starcal_core PRIVATE
 # (a NoiseMonitor, observing the pipeline's events)
 target_sources(starcal_core PRIVATE
   noise/allan.cpp noise/allan.h noise/imu_noise.cpp noise/imu_noise.h noise/noise_check.cpp noise/noise_check.h
-  noise/noise_fit.cpp noise/noise_fit.h noise/noise_observer.cpp noise/noise_observer.h
+  noise/noise_evidence.h noise/noise_fit.cpp noise/noise_fit.h noise/noise_observer.cpp noise/noise_observer.h
 )
 # simdevice/: the simulated device of starcal-simdevice
 target_sources(starcal_core PRIVATE

@@ -13,7 +13,7 @@
 
 #include "alignment.h"
 #include "engine.h"
-#include "noise/noise_check.h"
+#include "noise/noise_evidence.h"
 #include "plan.h"
 #include "scenario.h"
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "error.h"
+#include "noise/noise_check.h"
 #include "observability.h"
 #include "units.h"
 
@@ -469,7 +470,17 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
   }
 
   // The noise the data show against the scenario's (core/noise/noise_check.h).
-  if (r.noise) noise::appendNoiseReasons(*r.noise, th.noiseFactor, v.reasons);
+  if (r.noise) {
+    std::vector<noise::NoiseReason> noiseReasons;
+    noise::appendNoiseReasons(*r.noise, th.noiseFactor, noiseReasons);
+    using NS = noise::NoiseReason::Severity;
+    for (noise::NoiseReason& n : noiseReasons) {
+      const VerdictReason::Severity s = n.severity == NS::Fail      ? VerdictReason::Severity::Fail
+                                        : n.severity == NS::Warning ? VerdictReason::Severity::Warning
+                                                                    : VerdictReason::Severity::Info;
+      v.reasons.push_back({std::move(n.code), s, std::move(n.message), {}, std::move(n.args)});
+    }
+  }
 
   std::stable_sort(v.reasons.begin(), v.reasons.end(),
                    [](const VerdictReason& a, const VerdictReason& b) { return rank(a.severity) < rank(b.severity); });

@@ -10,7 +10,6 @@
 
 #include "attitude.h"
 #include "units.h"
-#include "verdict.h"
 
 namespace starcal::noise {
 
@@ -263,8 +262,8 @@ NoiseEvidence NoiseMonitor::evidence() const {
   return ev;
 }
 
-void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<VerdictReason>& out) {
-  using S = VerdictReason::Severity;
+void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<NoiseReason>& out) {
+  using S = NoiseReason::Severity;
   auto list = [](const Vec3& v, int axes) {
     std::string s;
     for (int a = 0; a < axes; ++a) s += (a ? ", " : "") + fmt("%.3g", v[a]);
@@ -296,7 +295,6 @@ void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<Verd
                          data + " " + c.unit + axes + ", " + ratio + "x more, from " + c.source + " of " + from +
                          " s of static segments: the filter's sigmas are too small; set " + c.key +
                          " to the data's value",
-                     {},
                      {name, c.key, stated, data, axes, ratio, c.unit, c.source, from}});
     } else if (hi > factor) {
       const std::string ratio = fmt("%.2g", hi);
@@ -306,7 +304,6 @@ void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<Verd
                          data + " " + c.unit + axes + ", " + ratio + "x less, from " + c.source + " of " + from +
                          " s of static segments: the filter's sigmas are pessimistic; set " + c.key +
                          " to the data's value",
-                     {},
                      {name, c.key, stated, data, axes, ratio, c.unit, c.source, from}});
     } else {
       fine += (fine.empty() ? "" : ", ") + name + " " + fmt("%.2g", std::sqrt(hi * lo)) + "x";
@@ -317,14 +314,12 @@ void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<Verd
                    S::Info,
                    "the scenario's noise is within " + fmt("%.3g", factor) + "x of what the static data show: " + fine +
                        " (stated / data)",
-                   {},
                    {fmt("%.3g", factor), fine}});
   if (!unchecked.empty())
     out.push_back({"noise_not_checked",
                    S::Info,
                    "too little static data to check " + unchecked + " (" + fmt("%.0f", ev.staticSeconds) +
                        " s of static IMU data)",
-                   {},
                    {unchecked, fmt("%.0f", ev.staticSeconds)}});
 }
 

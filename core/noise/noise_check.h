@@ -22,33 +22,10 @@
 #include <vector>
 
 #include "engine.h"
+#include "noise/noise_evidence.h"
 #include "scenario.h"
 
-namespace starcal {
-struct VerdictReason;
-}
-
 namespace starcal::noise {
-
-/// One noise term: what the scenario states and what the data show.
-struct NoiseTermCheck {
-  std::string term;            ///< "arw", "vrw", "star_noise"
-  std::string key;             ///< the scenario key the filter took it from, e.g. "imu.arw_deg_sqrt_h"
-  std::string unit;            ///< the key's unit ("deg/sqrt(h)", "ug/sqrt(Hz)", "arcsec (3 sigma)")
-  std::string source;          ///< what the data value comes from (one phrase)
-  int axes = 3;                ///< 3: x y z of m; 1: one value (the star noise, in x)
-  Vec3 stated = Vec3::Zero();  ///< in unit
-  Vec3 data = Vec3::Zero();    ///< in unit
-  double relSigma = 0.0;       ///< relative 1-sigma of data (each axis about the same)
-  std::uint64_t count = 0;     ///< differences or residuals used
-  std::uint64_t outliers = 0;  ///< left out
-  bool measured = false;       ///< enough data to judge (count >= 30, relSigma <= 0.15)
-};
-
-struct NoiseEvidence {
-  double staticSeconds = 0.0;  ///< IMU data in static segments
-  std::vector<NoiseTermCheck> terms;
-};
 
 class NoiseMonitor {
  public:
@@ -105,6 +82,17 @@ class NoiseMonitor {
   std::uint64_t statedStarN_ = 0;
 };
 
+/// One reason of the noise check: computeVerdict makes it a VerdictReason (same code, severity,
+/// message and args; no states). Its own type so that this module does not include the verdict
+/// (verdict.h includes run_result.h, which holds the evidence: an include cycle).
+struct NoiseReason {
+  enum class Severity { Info, Warning, Fail };
+  std::string code;
+  Severity severity = Severity::Info;
+  std::string message;
+  std::vector<std::string> args;
+};
+
 /// The verdict's reasons from the evidence (computeVerdict calls it; docs/verdict.md): per
 /// measured term, noise_understated (Fail) when the scenario states less than 1/factor of what the
 /// data show on an axis, noise_overstated (Warning) when more than factor times; noise_consistent
@@ -112,6 +100,6 @@ class NoiseMonitor {
 /// args of the first two: term ("ARW", "VRW", "star noise"), key, stated, data (per axis), " (x, y,
 /// z)" or "", ratio, unit, source, static seconds; of noise_consistent: factor, the ratios; of
 /// noise_not_checked: the terms, static seconds.
-void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<VerdictReason>& out);
+void appendNoiseReasons(const NoiseEvidence& ev, double factor, std::vector<NoiseReason>& out);
 
 }  // namespace starcal::noise
