@@ -19,6 +19,7 @@ add_library(starcal_cli STATIC
   cli/cli_design.cpp
   cli/cli_import.cpp cli/cli_import.h
   cli/cli_live.cpp cli/cli_live.h
+  cli/cli_noise.cpp
   cli/cli_observability.cpp
   cli/cli_sky.cpp cli/cli_sky.h cli/cli_sky_options.h
   cli/cli_stars.cpp
@@ -60,6 +61,7 @@ add_library(starcal_gui STATIC
   gui/livepanels.cpp gui/livepanels.h
   gui/mainwindow.cpp gui/mainwindow.h gui/mainwindow_live.cpp
   gui/montecarlowindow.cpp gui/montecarlowindow.h
+  gui/noisedialog.cpp gui/noisedialog.h
   gui/observabilitycontroller.cpp gui/observabilitycontroller.h
   gui/panels.cpp gui/panels.h
   gui/skypanel.cpp gui/skypanel.h

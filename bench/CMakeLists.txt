@@ -19,3 +19,12 @@ starcal_add_test(bench_live COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_bench.sh ${
 if(STARCAL_BUILD_GUI)
   starcal_add_test(bench_gui LIBS starcal_gui starcal_widgets LABELS bench TIMEOUT 600)
 endif()
+# IMU noise (issue 25): an 8 h, 200 Hz static log read and analysed by `starcal-cli noise` in at
+# most 10 s on one core and 300 MB, each term recovered (noise_bench.sh); the verdict's noise check
+# and the NEES with the fitted scenario over 100 runs (noise_nees.sh). noise_log writes the logs.
+add_executable(noise_log noise_log.cpp)
+target_link_libraries(noise_log PRIVATE starcal_core starcal_flags)
+starcal_add_test(bench_noise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/noise_bench.sh ${PROJECT_BINARY_DIR}
+                 LABELS bench TIMEOUT 900)
+starcal_add_test(bench_noise_nees COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/noise_nees.sh ${PROJECT_BINARY_DIR}
+                 LABELS bench TIMEOUT 1800)

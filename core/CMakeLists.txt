@@ -49,6 +49,13 @@ target_sources(starcal_core PRIVATE
 target_sources(starcal_core PRIVATE
   guidance/guidance.cpp guidance/guidance.h guidance/guidance_observer.cpp guidance/guidance_observer.h
 )
+# noise/: the IMU's noise from its own data (docs/algorithm.md "IMU noise from its own data"): the
+# streamed Allan variance, the five-term fit, the static log analysis, the verdict's noise check
+# (a NoiseMonitor, observing the pipeline's events)
+target_sources(starcal_core PRIVATE
+  noise/allan.cpp noise/allan.h noise/imu_noise.cpp noise/imu_noise.h noise/noise_check.cpp noise/noise_check.h
+  noise/noise_evidence.h noise/noise_fit.cpp noise/noise_fit.h noise/noise_observer.cpp noise/noise_observer.h
+)
 # simdevice/: the simulated device of starcal-simdevice
 target_sources(starcal_core PRIVATE
   simdevice/sim_device.cpp simdevice/sim_device.h

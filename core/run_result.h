@@ -13,6 +13,7 @@
 
 #include "alignment.h"
 #include "engine.h"
+#include "noise/noise_evidence.h"
 #include "plan.h"
 #include "scenario.h"
 #include "time_offset_search.h"
@@ -71,6 +72,8 @@ struct RunResult {
   /// With the time-offset state (receivers): its final value and the searches for an offset
   /// beyond its prior (core/time_offset_search.h).
   std::optional<TimeOffsetReport> timeOffset;
+  /// What the run's static data show of its noise, for the verdict's noise check (docs/verdict.md).
+  std::optional<noise::NoiseEvidence> noise;
 };
 
 /// Truth in state layout: phi from the computed and true attitude, dV = v computed (true v = 0).

@@ -155,6 +155,9 @@ struct VerdictThresholds {
   double timeOffsetAgreeSigmas = 5.0;
   /// time_offset_not_checked (warning): the offset's final sigma above this fraction of its prior.
   double timeOffsetUndeterminedFraction = 0.5;
+  /// Noise check (RunResult::noise): a term the scenario states more than this factor off what
+  /// the static data show is a reason (too small: FAIL, too large: warning).
+  double noiseFactor = 2.0;
 };
 
 struct VerdictOptions {

@@ -14,6 +14,8 @@ starcal_add_test(tst_design)
 starcal_add_test(tst_scenario)
 starcal_add_test(tst_options)
 starcal_add_test(tst_verdict)
+# The IMU noise from its own data (issue 25).
+starcal_add_test(tst_noise)
 starcal_add_test(tst_hostile)
 starcal_add_test(tst_hostile2)
 starcal_add_test(tst_uncertainty_budget)
@@ -111,7 +113,7 @@ starcal_add_test(tst_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/ts
 # The workbench (QTEST_MAIN, offscreen).
 if(STARCAL_BUILD_GUI)
   foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guiwhatif tst_designdialog
-             tst_guinextbest)
+             tst_guinextbest tst_noisedialog)
     starcal_add_test(${_t} DIR gui LIBS starcal_gui starcal_widgets LABELS widget TIMEOUT 300)
   endforeach()
   # The certificate of a live session (issue 22): a simulated device on a TCP loopback.

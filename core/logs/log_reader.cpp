@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <filesystem>
@@ -289,6 +290,7 @@ class LogLines {
   /// Delivers line (number no) again, after the others put back, before reading on.
   void putBack(std::size_t no, std::string line) { ahead_.emplace_back(no, std::move(line)); }
   std::size_t no() const { return no_; }
+  std::uint64_t bytesRead() const { return bytes_; }  ///< of the file so far
 
  private:
   /// The next physical line, without its end of line.
@@ -303,6 +305,7 @@ class LogLines {
           return true;
         }
         end_ = std::fread(buf_.data(), 1, buf_.size(), f_);
+        bytes_ += end_;
         pos_ = 0;
         if (end_ == 0) {
           if (std::ferror(f_)) throw InputError(path_ + ":" + std::to_string(lines_ + 1) + ": read failed");
@@ -335,6 +338,7 @@ class LogLines {
   std::FILE* f_ = nullptr;
   std::vector<char> buf_;
   std::size_t pos_ = 0, end_ = 0, lines_ = 0, no_ = 0;
+  std::uint64_t bytes_ = 0;
   bool eof_ = false, partial_ = false;
   std::deque<std::pair<std::size_t, std::string>> ahead_;
 };
@@ -494,9 +498,25 @@ int steadyTimeColumn(const std::vector<std::vector<double>>& rows, int col) {
 }
 }  // namespace
 
-ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
-  LogLines in(path, "IMU log");
-  ImuLog log;
+struct ImuLogStream::Impl {
+  explicit Impl(const std::string& p) : path(p), in(p, "IMU log") {}
+  std::string path;
+  LogLines in;
+  ImuLog log;  // without samples
+  ImuColumns c;
+  std::string layout;
+  WeekUnwrap week;
+  bool requireIncreasing = true;
+  bool haveLast = false;
+  std::int64_t lastT = 0;
+  std::string line;
+};
+
+ImuLogStream::ImuLogStream(const std::string& path, const ImuLogOptions& opt, bool requireIncreasingTimes)
+    : d_(std::make_unique<Impl>(path)) {
+  d_->requireIncreasing = requireIncreasingTimes;
+  LogLines& in = d_->in;
+  ImuLog& log = d_->log;
   log.file = path;
   std::string line;
   if (!in.nextContent(line)) throw InputError(path + ": the IMU log has no data");
@@ -567,52 +587,97 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
   log.clock = c.clock;
   log.rates = c.rates;
   log.axes = opt.axes ? *opt.axes : layoutAxes;
+  d_->c = c;
+  d_->layout = layout;
+}
+
+ImuLogStream::~ImuLogStream() = default;
+
+bool ImuLogStream::next(Sample& s) {
+  Impl& d = *d_;
+  const ImuColumns& c = d.c;
+  const std::string& path = d.path;
+  if (!d.in.nextContent(d.line)) return false;
+  const std::size_t no = d.in.no();
+  const std::vector<Field> fs = split(d.line);
+  if (fs.size() != c.n)
+    fail(path, no, fs.empty() ? 1 : fs.back().col,
+         "expected " + std::to_string(c.n) + " fields (" + d.layout + "), got " + std::to_string(fs.size()));
+  s = Sample{};
+  s.line = no;
+  if (const TimeParse tp = parseTimeNs(fs[c.t].text, c.tScale, s.t_ns); tp != TimeParse::Ok)
+    fail(path, no, fs[c.t].col, timeError(tp, "the time t", fs[c.t].text));
+  d.week.apply(d.log.clock == LogClock::Device, !d.haveLast, d.haveLast ? d.lastT : 0, s.t_ns);
+  d.log.weekRollovers = d.week.rollovers;
+  if (d.requireIncreasing && d.haveLast && s.t_ns <= d.lastT)
+    fail(path, no, fs[c.t].col, "expected a time after the previous sample's, got '" + fs[c.t].text + "'");
+  double v[6];
+  for (int a = 0; a < 6; ++a) {
+    const int col = c.rates ? c.rate[a] : c.inc[a];
+    if (!parseDouble(fs[col].text, v[a]))
+      fail(path, no, fs[col].col, "expected a number (column " + std::to_string(col + 1) + "), got '" + fs[col].text + "'");
+    v[a] *= c.rates ? c.kRate[a] : c.kInc[a];
+    // No sensor reads 1e6 rad/s or 1e6 m/s^2 (100 000 g); beyond, the unit scaling could reach inf.
+    if (!(std::abs(v[a]) <= kMaxImuLogValue))
+      fail(path, no, fs[col].col,
+           "expected a sensor value (at most 1e6 in SI units: rad, m/s, rad/s, m/s^2), got '" + fs[col].text +
+               "' in the column's unit");
+  }
+  if (c.status >= 0) {
+    double st;
+    if (!parseDouble(fs[c.status].text, st) || st < 0 || st != std::floor(st) || st > 4294967295.0)
+      fail(path, no, fs[c.status].col, "expected the status as an unsigned integer, got '" + fs[c.status].text + "'");
+    s.status = static_cast<std::uint32_t>(st);
+  }
+  s.a = d.log.axes * Vec3(v[0], v[1], v[2]);
+  s.b = d.log.axes * Vec3(v[3], v[4], v[5]);
+  d.lastT = s.t_ns;
+  d.haveLast = true;
+  return true;
+}
+
+const ImuLog& ImuLogStream::info() const { return d_->log; }
+
+std::uint64_t ImuLogStream::bytesRead() const { return d_->in.bytesRead(); }
+
+std::uint64_t ImuLogStream::fileSize() const {
+  std::error_code ec;
+  const auto n = std::filesystem::file_size(d_->path, ec);
+  return ec ? 0 : static_cast<std::uint64_t>(n);
+}
+
+std::uint64_t ImuLogStream::maxSamples() const {
+  std::FILE* f = std::fopen(d_->path.c_str(), "rb");
+  if (!f) return 0;
+  std::vector<char> buf(1 << 20);
+  std::uint64_t lines = 1;
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), f)) > 0;)
+    lines += static_cast<std::uint64_t>(std::count(buf.data(), buf.data() + n, '\n'));
+  std::fclose(f);
+  return lines;
+}
+
+ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
+  ImuLogStream st(path, opt, true);
+  ImuLog log = st.info();
   std::vector<Vec3> rateW, rateF;  // rates (when rates), before integration
-  WeekUnwrap week;
-  while (in.nextContent(line)) {
-    no = in.no();
-    const std::vector<Field> fs = split(line);
-    if (fs.size() != c.n)
-      fail(path, no, fs.empty() ? 1 : fs.back().col,
-           "expected " + std::to_string(c.n) + " fields (" + layout + "), got " + std::to_string(fs.size()));
-    checkLimit(log.samples.size(), kMaxImuLogSamples, path, no, "IMU samples");
+  ImuLogStream::Sample x;
+  while (true) {
+    if (!st.next(x)) break;
+    checkLimit(log.samples.size(), kMaxImuLogSamples, path, x.line, "IMU samples");
     ImuLog::Sample s;
-    if (const TimeParse tp = parseTimeNs(fs[c.t].text, c.tScale, s.t_ns); tp != TimeParse::Ok)
-      fail(path, no, fs[c.t].col, timeError(tp, "the time t", fs[c.t].text));
-    week.apply(log.clock == LogClock::Device, log.samples.empty(), log.samples.empty() ? 0 : log.samples.back().t_ns,
-               s.t_ns);
-    if (!log.samples.empty() && s.t_ns <= log.samples.back().t_ns)
-      fail(path, no, fs[c.t].col, "expected a time after the previous sample's, got '" + fs[c.t].text + "'");
-    double v[6];
-    for (int a = 0; a < 6; ++a) {
-      const int col = c.rates ? c.rate[a] : c.inc[a];
-      if (!parseDouble(fs[col].text, v[a]))
-        fail(path, no, fs[col].col,
-             "expected a number (column " + std::to_string(col + 1) + "), got '" + fs[col].text + "'");
-      v[a] *= c.rates ? c.kRate[a] : c.kInc[a];
-      // No sensor reads 1e6 rad/s or 1e6 m/s^2 (100 000 g); beyond, the unit scaling could reach inf.
-      if (!(std::abs(v[a]) <= kMaxImuLogValue))
-        fail(path, no, fs[col].col,
-             "expected a sensor value (at most 1e6 in SI units: rad, m/s, rad/s, m/s^2), got '" + fs[col].text +
-                 "' in the column's unit");
-    }
-    if (c.status >= 0) {
-      double st;
-      if (!parseDouble(fs[c.status].text, st) || st < 0 || st != std::floor(st) || st > 4294967295.0)
-        fail(path, no, fs[c.status].col, "expected the status as an unsigned integer, got '" + fs[c.status].text + "'");
-      s.status = static_cast<std::uint32_t>(st);
-    }
-    const Vec3 a(v[0], v[1], v[2]), b(v[3], v[4], v[5]);
-    if (c.rates) {
-      rateW.push_back(log.axes * a);
-      rateF.push_back(log.axes * b);
+    s.t_ns = x.t_ns;
+    s.status = x.status;
+    if (log.rates) {
+      rateW.push_back(x.a);
+      rateF.push_back(x.b);
     } else {
-      s.dtheta = log.axes * a;
-      s.dvel = log.axes * b;
+      s.dtheta = x.a;
+      s.dvel = x.b;
     }
     log.samples.push_back(s);
   }
-  log.weekRollovers = week.rollovers;
+  log.weekRollovers = st.info().weekRollovers;
   if (log.samples.size() < 2) throw InputError(path + ": the IMU log has fewer than 2 samples");
   {
     // Times within +-kMaxAbsTimeNs: every difference fits.
@@ -622,7 +687,7 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
     std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
     log.periodNs = d[d.size() / 2];
   }
-  if (c.rates) {
+  if (log.rates) {
     // Rates are instantaneous: the increment over (t_{k-1}, t_k] by the trapezoid rule; the
     // first sample over one median period at its own rate.
     for (std::size_t k = 0; k < log.samples.size(); ++k) {

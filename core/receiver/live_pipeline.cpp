@@ -93,6 +93,8 @@ LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(he
     obsMessages_ = std::make_unique<ObservabilityMessenger>(opt_.observabilityInterval, *log_);
     pipe_->addObserver(*obsMessages_);
   }
+  noise_ = std::make_unique<noise::NoiseObserver>(sc_);
+  pipe_->addObserver(*noise_);
 }
 
 LivePipeline::~LivePipeline() = default;
@@ -184,6 +186,7 @@ RunResult LivePipeline::finalResult() const {
     r.finalTruth =
         truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
   }
+  r.noise = noise_->evidence();
   return r;
 }
 
@@ -256,6 +259,10 @@ SessionEnd LivePipeline::end() const {
   return e;
 }
 
-RunResult LivePipeline::result(bool cancelled) const { return pipe_->result(cancelled); }
+RunResult LivePipeline::result(bool cancelled) const {
+  RunResult r = pipe_->result(cancelled);
+  r.noise = noise_->evidence();
+  return r;
+}
 
 }  // namespace starcal::live

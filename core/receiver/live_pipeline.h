@@ -19,6 +19,7 @@
 
 #include "guidance/guidance_observer.h"
 #include "judge.h"
+#include "noise/noise_observer.h"
 #include "pipeline/engine_feeder.h"
 #include "pipeline/pipeline.h"
 #include "receiver/live_session.h"
@@ -134,11 +135,13 @@ class LivePipeline {
   /// filter at the end. The caller adds the star statistics, its targets and an operator's stop.
   SessionEnd end() const;
   /// The session so far in the layout of SimulationRun::finish: final estimate and sigma, the
-  /// truth (NaN when the source sent none), history, innovations, counters, spans.
+  /// truth (NaN when the source sent none), history, innovations, counters, spans, the noise
+  /// evidence.
   RunResult result(bool cancelled) const;
 
  private:
-  /// The feeder's result with the truth of the last TruthEvent (zero when none).
+  /// The feeder's result with the truth of the last TruthEvent (zero when none) and the noise
+  /// evidence.
   RunResult finalResult() const;
   nlohmann::json header_;
   Scenario sc_;
@@ -150,6 +153,7 @@ class LivePipeline {
   std::unique_ptr<Pipeline> pipe_;
   std::unique_ptr<GuidanceObserver> guidance_;
   std::unique_ptr<ObservabilityMessenger> obsMessages_;
+  std::unique_ptr<noise::NoiseObserver> noise_;  // the verdict's noise check (RunResult::noise)
   std::unique_ptr<RecordingWriter> rec_;
   bool recordingStopped_ = false;
   /// After a write of the recording: on a failure, stops the session unless told to go on.

@@ -1339,6 +1339,58 @@
         <source>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Noise understated: sigmas too small</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise overstated: sigmas pessimistic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise as stated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise not checked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>star noise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (x, y, z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the gyro increments (1-s blocks)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the velocity innovations (between zero-velocity updates)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the star residuals (about each static stretch&apos;s best-fitting attitude)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from %8 of %9 s of static segments: the filter&apos;s sigmas are too small; set %2 to the data&apos;s value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from %8 of %9 s of static segments: the filter&apos;s sigmas are pessimistic; set %2 to the data&apos;s value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the scenario&apos;s noise is within %1x of what the static data show: %2 (stated / data)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>too little static data to check %1 (%2 s of static IMU data)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>
@@ -1353,6 +1405,17 @@
     <message>
         <source>Moon</source>
         <translation>Moon</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::AllanPlot</name>
+    <message>
+        <source>τ [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Allan deviation [%1]</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2239,6 +2302,14 @@ state      target    designed  paper plan
         <source>The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;IMU noise…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use IMU noise figures</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -2373,6 +2444,240 @@ state      target    designed  paper plan
     <message>
         <source>; NEES 95 % band [%1, %2]: %3 state(s) outside</source>
         <translation>; NEES 95 % band [%1, %2]: %3 states outside</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::NoiseDialog</name>
+    <message>
+        <source>Quantization</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>White noise (ARW / VRW)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bias instability</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rate random walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rate ramp</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gyro %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>accel %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>never the largest term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not in the fit (its best value is 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the largest term at one τ only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>only %1 σ above 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>too few points to fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Too short for the bias instability</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not static</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gaps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clock jumps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Other IMU sources</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Damaged recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>IMU noise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a static IMU log (text, any layout import reads) or a recording (.scr)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the layout&apos;s</source>
+        <translation type="unfinished">the layout&apos;s</translation>
+    </message>
+    <message>
+        <source>axis map: rfu, frd, flu, a signed permutation such as y,x,-z, or 9 numbers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file&apos;s header</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>column map: a header line for a file without one, e.g. t[s] gyro_x[deg/s] ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Analyse</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation type="unfinished">Axes</translation>
+    </message>
+    <message>
+        <source>Columns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a static log: at least an hour for the white noise, several for the bias instability.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warnings about the log appear here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Use in scenario</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>put the terms seen on all three axes into the scenario&apos;s IMU noise keys (Edit &gt; Undo takes them back)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save JSON…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Static IMU log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>IMU logs and recordings (*.txt *.csv *.dat *.imu *.scr);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the noise report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>JSON files (*.json)</source>
+        <translation type="unfinished">JSON files (*.json)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a log first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading and analysing %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The log could not be analysed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 samples at %3 ms over %4 h (%5), τ from %6 s to %7 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gyroscopes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accelerometers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 (SI); the largest term for τ from %3 s to %4 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; %1 m/s/√h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not seen (&lt; %1 %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not seen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>: </source>
+        <translation type="unfinished">: </translation>
+    </message>
+    <message>
+        <source>No warnings: the log looks static, without gaps or clock jumps.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not used: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n scenario key(s) set from the fit (Edit &gt; Undo takes them back).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3618,6 +3923,38 @@ state      target    designed  paper plan
     <message>
         <source>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</source>
         <translation>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</translation>
+    </message>
+    <message>
+        <source>Gyro bias instability</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gyro rate random walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accel bias instability</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accel bias random walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bias instability τ from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shortest correlation time of the simulated bias instability</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bias instability τ to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>longest correlation time of the simulated bias instability</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
