@@ -4,7 +4,7 @@
 add_library(starcal_core STATIC)
 # core/: the models, the filter and what computes on them
 target_sources(starcal_core PRIVATE
-  alignment.cpp alignment.h attitude.cpp attitude.h design.cpp design.h earth.cpp earth.h engine.cpp engine.h
+  alignment.cpp alignment.h attitude.cpp attitude.h chi2.cpp chi2.h design.cpp design.h earth.cpp earth.h engine.cpp engine.h
   error.h filter.cpp filter.h json_util.cpp json_util.h judge.cpp judge.h mechanization.cpp mechanization.h montecarlo.cpp
   montecarlo.h observability.cpp observability.h options.h output_file.cpp output_file.h plan.cpp plan.h random.cpp random.h run_result.cpp
   run_result.h scenario.cpp scenario.h simulator.cpp simulator.h star_source.h states.cpp states.h

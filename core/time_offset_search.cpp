@@ -47,7 +47,7 @@ void TimeOffsetSearch::prune(double t) {
 }
 
 std::optional<TimeOffsetFinding> TimeOffsetSearch::addImu(const ImuSample& s, const CalibrationEngine& e,
-                                                         bool bridged) {
+                                                          bool bridged) {
   if (!(s.dt > 0)) return std::nullopt;
   const Vec3 dth = s.dtheta - e.gyroBias() * s.dt;
   samples_.push_back({s.t, s.dt, dth, bridged});

@@ -13,15 +13,14 @@
 #include <erfaextra.h>
 #include <nlohmann/json.hpp>
 
+#include "chi2.h"
 #include "earth.h"
 #include "pipeline/engine_feeder.h"
-#include "receiver/live_pipeline.h"
 #include "pipeline/simulation_source.h"
 #include "simulator.h"
 #include "sky/catalog.h"
 #include "sky/catalog_source.h"
 #include "units.h"
-#include "verdict.h"
 
 namespace starcal {
 
@@ -347,24 +346,6 @@ json traceabilityJson(const Scenario& sc, const json& link, std::optional<bool> 
   return j;
 }
 
-BudgetInputs receiverBudgetInputs(const live::LivePipeline& p) {
-  BudgetInputs in;
-  in.receiver = true;
-  in.sigma0 = p.sigma0();
-  const Estimate e = p.feeder().engine().estimate();
-  if (e.hasTimeOffset) {
-    in.timeOffset = e.timeOffset;
-    in.timeOffsetSigma = e.timeOffsetSigma;
-  }
-  const live::LiveCounters& c = p.session().counters();
-  if (c.stars_defined > 0)
-    in.catalogueStars = false;
-  else if (c.stars_received > 0 || c.attitude_frames > 0)
-    in.catalogueStars = true;
-  addLinkBudgetInputs(in, p.session().linkJson());
-  return in;
-}
-
 UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInputs& in, const BudgetOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   UncertaintyBudget b;
@@ -665,7 +646,7 @@ UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInput
       b.combined[i] = std::sqrt(v);
       b.expanded[i] = b.coverageFactor * b.combined[i];
       b.degree[i] = s0 && r.finalSigma[i] > 0 ? (*s0)[i] / r.finalSigma[i] : 0.0;
-      b.calibrated[i] = i >= kAlpha || (i >= kEps && (!s0 || b.degree[i] >= VerdictThresholds{}.observabilityFactor));
+      b.calibrated[i] = i >= kAlpha || (i >= kEps && (!s0 || b.degree[i] >= opt.calibratedFactor));
     }
     b.conforms = b.tolerance > 0;
     for (int a = 0; a < 3; ++a) {

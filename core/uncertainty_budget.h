@@ -38,8 +38,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "scenario.h"
 #include "run_result.h"
+#include "scenario.h"
 #include "states.h"
 
 namespace starcal {
@@ -71,13 +71,7 @@ struct BudgetInputs {
 /// addLinkVerdictInputs does for the verdict.
 void addLinkBudgetInputs(BudgetInputs& in, const nlohmann::json& link);
 
-namespace live {
-class LivePipeline;
-}
-/// The inputs of a receiver (live session, replay, device logs) at its end: receiver, its sigma0,
-/// the time-offset state's estimate, where its star references came from (STAR_DEFINE: exact;
-/// catalogue ids or attitudes: a catalogue) and its clock fits.
-BudgetInputs receiverBudgetInputs(const live::LivePipeline& p);
+// receiverBudgetInputs(const live::LivePipeline&): the inputs of a receiver, receiver/live_pipeline.h.
 
 struct BudgetOptions {
   int monteCarloRuns = 50;  ///< runs of the NEES check (0 = none)
@@ -85,6 +79,9 @@ struct BudgetOptions {
   int threads = 0;          ///< 0 = std::thread::hardware_concurrency()
   std::uint64_t seed = 20260101;
   const std::atomic<bool>* cancel = nullptr;
+  /// eps and nabla count as calibrated when their sigma shrank this much (VerdictThresholds::
+  /// observabilityFactor, the verdict's default rule).
+  double calibratedFactor = 2.0;
 };
 
 /// One input the filter does not estimate.

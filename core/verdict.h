@@ -14,6 +14,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "chi2.h"
 #include "run_result.h"
 #include "states.h"
 
@@ -207,8 +208,7 @@ nlohmann::json verdictJson(const Verdict& v);
 /// One line for a human: "verdict: FAIL - nis_too_large: ...; ..." (Info reasons left out).
 std::string verdictLine(const Verdict& v);
 
-/// Coverage factor of the expanded uncertainty U = k sigma in every result StarCal reports.
-inline constexpr double kCoverageFactor = 2.0;
+// kCoverageFactor, the k of U = k sigma in every result StarCal reports: core/chi2.h.
 
 /// The decimals that show U to two significant digits (never negative): 3.14 -> 1, 0.0314 -> 3, 194 -> 0.
 int uncertaintyDecimals(double U);
@@ -243,11 +243,6 @@ std::vector<std::string> resultBannerNotes(const Verdict& v, const std::string& 
 /// "alpha_z=0.5,eps_x=0.01"; returns SI, 0 where not given. InputError for a bad spec.
 StateVec parseSigmaTargets(std::string_view spec);
 
-/// Chi-square helpers (exposed for tests): the regularized lower incomplete gamma P(a, x),
-/// the chi-square CDF, the standard normal quantile, and the Wilson-Hilferty chi-square quantile.
-double regularizedGammaP(double a, double x);
-double chi2Cdf(double x, double dof);
-double normalQuantile(double p);
-double chi2Quantile(double p, double dof);
+// The chi-square helpers (regularizedGammaP, chi2Cdf, normalQuantile, chi2Quantile): core/chi2.h.
 
 }  // namespace starcal

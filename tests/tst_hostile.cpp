@@ -68,7 +68,6 @@ std::unique_ptr<LivePipeline> playMutated(const std::function<void(lk::Frame&, s
   return pipe;
 }
 
-
 }  // namespace
 
 class TestHostile : public QObject {

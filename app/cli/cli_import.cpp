@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
-#include "cli_exit.h"
 #include "cli_budget.h"
+#include "cli_exit.h"
 #include "cli_options.h"
 #include "cli_scenario.h"
 #include "error.h"
@@ -157,7 +157,8 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   }
   if (!quiet) {
     if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
-    const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance, budget ? &*budget : nullptr);
+    const std::vector<std::string> banner =
+        resultBannerLines(r, verdict, jd.alphaTolerance, budget ? &*budget : nullptr);
     std::printf("result:\n");
     for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
     if (jd.nextBest) std::printf("%s\n", jd.nextBest->text.c_str());

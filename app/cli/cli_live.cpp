@@ -161,7 +161,8 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
   }
   if (!quiet) {
     if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
-    const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance, budget ? &*budget : nullptr);
+    const std::vector<std::string> banner =
+        resultBannerLines(r, verdict, jd.alphaTolerance, budget ? &*budget : nullptr);
     std::printf("result:\n");
     for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
   }

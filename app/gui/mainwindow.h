@@ -219,8 +219,8 @@ class MainWindow : public QMainWindow {
   QCheckBox* convergedBox_ = nullptr;
   QLabel* viewHint_ = nullptr;
   void applyPlotView();
-  RunOutcome outcome_;    ///< of lastRun_: verdict, tolerance, source (banner, certificate)
-  QString importedLogs_;  ///< the device logs the replay was imported from ("" = a recording)
+  RunOutcome outcome_;       ///< of lastRun_: verdict, tolerance, source (banner, certificate)
+  QString importedLogs_;     ///< the device logs the replay was imported from ("" = a recording)
   QString recordingOpened_;  ///< the recording whose scenario openRecording last offered (absolute)
   /// Device-log imports run on importThread_ (started on the first import); importing_ while one runs.
   ImportWorker* importWorker();

@@ -962,8 +962,7 @@ QString verdictMessageText(const VerdictReason& r) {
           0, 3);
     if (!m.isEmpty() && a[4] == "fail")
       m += L(QT_TRANSLATE_NOOP("Verdict", ": more than %1 %, the estimate cannot be trusted"), 3, 1);
-  }
-  else if (k == "alignment_tilt_far")
+  } else if (k == "alignment_tilt_far")
     m = L(
         QT_TRANSLATE_NOOP("Verdict",
                           "the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 "

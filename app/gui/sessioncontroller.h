@@ -32,8 +32,8 @@
 #include "pipeline/run_recorder.h"
 #include "pipeline/simulation_run.h"
 #include "receiver/live_session.h"
-#include "scenario.h"
 #include "run_result.h"
+#include "scenario.h"
 #include "uncertainty_budget.h"
 
 namespace starcal::gui {

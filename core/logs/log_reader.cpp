@@ -615,7 +615,8 @@ bool ImuLogStream::next(Sample& s) {
   for (int a = 0; a < 6; ++a) {
     const int col = c.rates ? c.rate[a] : c.inc[a];
     if (!parseDouble(fs[col].text, v[a]))
-      fail(path, no, fs[col].col, "expected a number (column " + std::to_string(col + 1) + "), got '" + fs[col].text + "'");
+      fail(path, no, fs[col].col,
+           "expected a number (column " + std::to_string(col + 1) + "), got '" + fs[col].text + "'");
     v[a] *= c.rates ? c.kRate[a] : c.kInc[a];
     // No sensor reads 1e6 rad/s or 1e6 m/s^2 (100 000 g); beyond, the unit scaling could reach inf.
     if (!(std::abs(v[a]) <= kMaxImuLogValue))

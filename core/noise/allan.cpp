@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "chi2.h"
 #include "error.h"
-#include "verdict.h"
 
 namespace starcal::noise {
 

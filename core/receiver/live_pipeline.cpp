@@ -266,3 +266,25 @@ RunResult LivePipeline::result(bool cancelled) const {
 }
 
 }  // namespace starcal::live
+
+namespace starcal {
+
+BudgetInputs receiverBudgetInputs(const live::LivePipeline& p) {
+  BudgetInputs in;
+  in.receiver = true;
+  in.sigma0 = p.sigma0();
+  const Estimate e = p.feeder().engine().estimate();
+  if (e.hasTimeOffset) {
+    in.timeOffset = e.timeOffset;
+    in.timeOffsetSigma = e.timeOffsetSigma;
+  }
+  const live::LiveCounters& c = p.session().counters();
+  if (c.stars_defined > 0)
+    in.catalogueStars = false;
+  else if (c.stars_received > 0 || c.attitude_frames > 0)
+    in.catalogueStars = true;
+  addLinkBudgetInputs(in, p.session().linkJson());
+  return in;
+}
+
+}  // namespace starcal

@@ -26,6 +26,7 @@
 #include "receiver/recording.h"
 #include "run_result.h"
 #include "stars/star_reference.h"
+#include "uncertainty_budget.h"
 
 namespace starcal::live {
 
@@ -161,3 +162,11 @@ class LivePipeline {
 };
 
 }  // namespace starcal::live
+
+namespace starcal {
+/// The inputs of a receiver (live session, replay, device logs) at its end for its uncertainty
+/// budget (core/uncertainty_budget.h): receiver, its sigma0, the time-offset state's estimate,
+/// where its star references came from (STAR_DEFINE: exact; catalogue ids or attitudes: a
+/// catalogue) and its clock fits.
+BudgetInputs receiverBudgetInputs(const live::LivePipeline& p);
+}  // namespace starcal

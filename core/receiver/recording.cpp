@@ -9,8 +9,8 @@
 #include "error.h"
 #include "json_util.h"
 #include "link/link_crc.h"
-#include "receiver/live_session.h"
 #include "output_file.h"
+#include "receiver/live_session.h"
 
 namespace starcal::live {
 

@@ -18,18 +18,18 @@
 #include <set>
 
 #include "../cli_test_util.h"
-#include "gui_test_util.h"
-#include "receiver/live_pipeline.h"
 #include "gui/livepanels.h"
 #include "gui/mainwindow.h"
-#include "observability.h"
 #include "gui/panels.h"
+#include "gui/skypanel.h"
+#include "gui_test_util.h"
+#include "observability.h"
 #include "planeditor.h"
+#include "receiver/live_pipeline.h"
 #include "receiver/recording.h"
 #include "scenarioform.h"
 #include "simdevice/sim_device.h"
 #include "sky/pointing.h"
-#include "gui/skypanel.h"
 #include "units.h"
 
 using namespace starcal;
