@@ -619,7 +619,7 @@
     </message>
     <message>
         <source>Star sensor</source>
-        <translation type="unfinished">Star sensor</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Turntable</source>
@@ -691,7 +691,7 @@
     </message>
     <message>
         <source>Time</source>
-        <translation type="unfinished">Time</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>data from %1 (scenario epoch_utc), %2 s of data</source>
@@ -699,7 +699,7 @@
     </message>
     <message>
         <source>Temperature</source>
-        <translation type="unfinished">Temperature</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Atmosphere (model)</source>
@@ -959,11 +959,11 @@
     </message>
     <message>
         <source>Tolerance U ≤ %1″ (k = 2%2): met</source>
-        <translation type="unfinished">Tolerance U ≤ %1″ (k = 2): met {1″?} {2%2)?}</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Tolerance U ≤ %1″ (k = 2%2): not met (%3)</source>
-        <translation type="unfinished">Tolerance U ≤ %1″ (k = 2): not met (%2) {1″?} {2%2)?} {3)?} {2%2) or 3)?}</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Not calibrated by this run: %1: σ shrank less than %2-fold (%3)</source>
@@ -2538,7 +2538,7 @@ state      target    designed  paper plan
     </message>
     <message>
         <source>the layout&apos;s</source>
-        <translation type="unfinished">the layout&apos;s</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>axis map: rfu, frd, flu, a signed permutation such as y,x,-z, or 9 numbers</source>
@@ -2570,7 +2570,7 @@ state      target    designed  paper plan
     </message>
     <message>
         <source>Axes</source>
-        <translation type="unfinished">Axes</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Columns</source>
@@ -2610,7 +2610,7 @@ state      target    designed  paper plan
     </message>
     <message>
         <source>JSON files (*.json)</source>
-        <translation type="unfinished">JSON files (*.json)</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Could not write %1: %2</source>
@@ -2662,7 +2662,7 @@ state      target    designed  paper plan
     </message>
     <message>
         <source>: </source>
-        <translation type="unfinished">: </translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>No warnings: the log looks static, without gaps or clock jumps.</source>

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Both compiled-in languages load and translate the window; switching back restores English.
+#include <QFile>
 #include <QMenuBar>
 #include <QPointer>
+#include <QRegularExpression>
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
@@ -46,6 +48,26 @@ class TstI18n : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  // lupdate's heuristics fill a changed string's translation with the old one and marks such as
+  // "{1?}"; lrelease ships unfinished translations, so they reached the window ("Tolerance U <= 10"
+  // (k = 2): met {1?} {2)?}" after a merge). No translation may carry them, and the English file's
+  // unfinished entries stay empty (the source text is shown).
+  void noHeuristicLeftoversInTranslations() {
+    const QRegularExpression mark(QStringLiteral(R"(<translation[^>]*>[^<]*\{[0-9][^<}]*\?\})"));
+    const QRegularExpression enUnfinished(QStringLiteral(R"(<translation type="unfinished">[^<]+</translation>)"));
+    for (const char* lang : {"en", "zh_CN"}) {
+      QFile f(QStringLiteral(STARCAL_SOURCE_DIR "/resources/i18n/starcal_%1.ts").arg(QLatin1String(lang)));
+      QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(f.fileName()));
+      const QString ts = QString::fromUtf8(f.readAll());
+      const QRegularExpressionMatch m = mark.match(ts);
+      QVERIFY2(!m.hasMatch(), qPrintable(f.fileName() + ": " + m.captured(0)));
+      if (QLatin1String(lang) == QLatin1String("en")) {
+        const QRegularExpressionMatch u = enUnfinished.match(ts);
+        QVERIFY2(!u.hasMatch(), qPrintable(f.fileName() + ": " + u.captured(0)));
+      }
+    }
+  }
 
   void bothLanguagesLoad() {
     QCOMPARE(availableLanguages(), QStringList({"en", "zh_CN"}));
