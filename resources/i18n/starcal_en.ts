@@ -1,63 +1,63 @@
-<?xml version="1.0" encoding="utf-8"?>
+<?xml version='1.0' encoding='utf-8'?>
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
     <name>Budget</name>
     <message>
         <source>catalogue position of the stars</source>
-        <translation type="unfinished"></translation>
+        <translation>catalogue position of the stars</translation>
     </message>
     <message>
         <source>time offset star minus IMU</source>
-        <translation type="unfinished"></translation>
+        <translation>time offset star minus IMU</translation>
     </message>
     <message>
         <source>time reference (UTC of the data)</source>
-        <translation type="unfinished"></translation>
+        <translation>time reference (UTC of the data)</translation>
     </message>
     <message>
         <source>clock fits of the time tags</source>
-        <translation type="unfinished"></translation>
+        <translation>clock fits of the time tags</translation>
     </message>
     <message>
         <source>star time rounded to the IMU sample</source>
-        <translation type="unfinished"></translation>
+        <translation>star time rounded to the IMU sample</translation>
     </message>
     <message>
         <source>refraction model</source>
-        <translation type="unfinished"></translation>
+        <translation>refraction model</translation>
     </message>
     <message>
         <source>star sensor calibration (plate scale)</source>
-        <translation type="unfinished"></translation>
+        <translation>star sensor calibration (plate scale)</translation>
     </message>
     <message>
         <source>site latitude</source>
-        <translation type="unfinished"></translation>
+        <translation>site latitude</translation>
     </message>
     <message>
         <source>site longitude</source>
-        <translation type="unfinished"></translation>
+        <translation>site longitude</translation>
     </message>
     <message>
         <source>site height</source>
-        <translation type="unfinished"></translation>
+        <translation>site height</translation>
     </message>
     <message>
         <source>local gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>local gravity</translation>
     </message>
     <message>
         <source>held by the filter</source>
-        <translation type="unfinished"></translation>
+        <translation>held by the filter</translation>
     </message>
     <message>
         <source>not applicable</source>
-        <translation type="unfinished"></translation>
+        <translation>not applicable</translation>
     </message>
     <message>
         <source>central difference</source>
-        <translation type="unfinished"></translation>
+        <translation>central difference</translation>
     </message>
 </context>
 <context>
@@ -175,8 +175,8 @@
         <translation>The %1 deg field holds %2 stars brighter than V %3 on average (%4 catalogue stars, %5 per square degree): most pointings see no star; every dwell of the plan sees at least one star.</translation>
     </message>
     <message>
-        <source>Use a deeper catalogue (kstars-data&apos;s stars.dat, about 126,000 stars to V 9, or stellarium-data&apos;s Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</source>
-        <translation>Use a deeper catalogue (kstars-data&apos;s stars.dat, about 126,000 stars to V 9, or stellarium-data&apos;s Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</translation>
+        <source>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</source>
+        <translation>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</translation>
     </message>
 </context>
 <context>
@@ -202,8 +202,8 @@
         <translation>Installation error α</translation>
     </message>
     <message>
-        <source>%1: unknown format &quot;%2&quot; (expected png, pdf or svg)</source>
-        <translation>%1: unknown format &quot;%2&quot; (expected png, pdf or svg)</translation>
+        <source>%1: unknown format "%2" (expected png, pdf or svg)</source>
+        <translation>%1: unknown format "%2" (expected png, pdf or svg)</translation>
     </message>
     <message>
         <source>%1: could not write the file</source>
@@ -394,8 +394,8 @@
         <translation>Verdict:</translation>
     </message>
     <message>
-        <source>&lt;p class=&apos;small&apos;&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</source>
-        <translation>&lt;p class=&apos;small&apos;&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</translation>
+        <source>&lt;p class='small'&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Source</source>
@@ -514,8 +514,8 @@
         <translation>point at %1</translation>
     </message>
     <message>
-        <source>&lt;p class=&apos;small&apos;&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</source>
-        <translation>&lt;p class=&apos;small&apos;&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</translation>
+        <source>&lt;p class='small'&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;Tracker attitudes used %1, rejected %2.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>device logs, imported into a recording</source>
@@ -527,463 +527,463 @@
     </message>
     <message>
         <source>DEVICE_INFO of source %1 in the recording</source>
-        <translation type="unfinished"></translation>
+        <translation>DEVICE_INFO of source %1 in the recording</translation>
     </message>
     <message>
         <source>DEVICE_INFO of source %1 on the link</source>
-        <translation type="unfinished"></translation>
+        <translation>DEVICE_INFO of source %1 on the link</translation>
     </message>
     <message>
         <source>%1, serial %2, firmware %3 (%4)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, serial %2, firmware %3 (%4)</translation>
     </message>
     <message>
         <source>0 (not set)</source>
-        <translation type="unfinished"></translation>
+        <translation>0 (not set)</translation>
     </message>
     <message>
-        <source>&lt;b&gt;the scenario&apos;s %1.serial says %2&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;b&gt;the scenario's %1.serial says %2&lt;/b&gt;</source>
+        <translation>&lt;b&gt;the scenario's %1.serial says %2&lt;/b&gt;</translation>
     </message>
     <message>
         <source>%1, serial %2 (scenario %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, serial %2 (scenario %3)</translation>
     </message>
     <message>
         <source>model not stated</source>
-        <translation type="unfinished"></translation>
+        <translation>model not stated</translation>
     </message>
     <message>
         <source>not stated</source>
-        <translation type="unfinished"></translation>
+        <translation>not stated</translation>
     </message>
     <message>
         <source>simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>simulated</translation>
     </message>
     <message>
         <source>not identified (no DEVICE_INFO, no scenario %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>not identified (no DEVICE_INFO, no scenario %1)</translation>
     </message>
     <message>
         <source>simulated:</source>
-        <translation type="unfinished"></translation>
+        <translation>simulated:</translation>
     </message>
     <message>
         <source>not applicable (simulation)</source>
-        <translation type="unfinished"></translation>
+        <translation>not applicable (simulation)</translation>
     </message>
     <message>
         <source>source %1</source>
-        <translation type="unfinished"></translation>
+        <translation>source %1</translation>
     </message>
     <message>
         <source>%1: mean %2 °C (%3 to %4 °C, %5 reports)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: mean %2 °C (%3 to %4 °C, %5 reports)</translation>
     </message>
     <message>
         <source>not reported by the device (no DEVICE_STATUS temperature)</source>
-        <translation type="unfinished"></translation>
+        <translation>not reported by the device (no DEVICE_STATUS temperature)</translation>
     </message>
     <message>
-        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class=&apos;sim&apos;&gt;SIMULATION: the data were simulated by StarCal. This is not a calibration certificate; it shows what the plan and the stated uncertainties give.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the data were simulated by StarCal. This is not a calibration certificate; it shows what the plan and the stated uncertainties give.&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the data were simulated by StarCal. This is not a calibration certificate; it shows what the plan and the stated uncertainties give.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class=&apos;sim&apos;&gt;SIMULATION: the device marks its data as simulated (the SIMULATED flag of its frames). This is not a calibration certificate.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the device marks its data as simulated (the SIMULATED flag of its frames). This is not a calibration certificate.&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the device marks its data as simulated (the SIMULATED flag of its frames). This is not a calibration certificate.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h1&gt;Calibration certificate&lt;/h1&gt;</translation>
     </message>
     <message>
-        <source>&lt;p class=&apos;small&apos;&gt;StarCal: installation error of a star sensor on a strapdown inertial navigation system (SINS), with the gyro drifts and accelerometer biases of its IMU&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;p class='small'&gt;StarCal: installation error of a star sensor on a strapdown inertial navigation system (SINS), with the gyro drifts and accelerometer biases of its IMU&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;StarCal: installation error of a star sensor on a strapdown inertial navigation system (SINS), with the gyro drifts and accelerometer biases of its IMU&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Report No.</source>
-        <translation type="unfinished"></translation>
+        <translation>Report No.</translation>
     </message>
     <message>
         <source>Certificate No.</source>
-        <translation type="unfinished"></translation>
+        <translation>Certificate No.</translation>
     </message>
     <message>
         <source>Date of issue</source>
-        <translation type="unfinished"></translation>
+        <translation>Date of issue</translation>
     </message>
     <message>
         <source>&lt;h2&gt;1 Items calibrated&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;1 Items calibrated&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Star sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Star sensor</translation>
     </message>
     <message>
         <source>Turntable</source>
-        <translation type="unfinished"></translation>
+        <translation>Turntable</translation>
     </message>
     <message>
         <source>installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and accelerometer biases ∇ of the IMU</source>
-        <translation type="unfinished"></translation>
+        <translation>installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and accelerometer biases ∇ of the IMU</translation>
     </message>
     <message>
         <source>&lt;h2&gt;2 Results&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;2 Results&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h2&gt;2 Results (t = %1 s%2)&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;2 Results (t = %1 s%2)&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>U (k = 2), budget [arcsec]</source>
-        <translation type="unfinished"></translation>
+        <translation>U (k = 2), budget [arcsec]</translation>
     </message>
     <message>
-        <source>filter&apos;s 2σ [arcsec]</source>
-        <translation type="unfinished"></translation>
+        <source>filter's 2σ [arcsec]</source>
+        <translation>filter's 2σ [arcsec]</translation>
     </message>
     <message>
         <source>U (k = 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>U (k = 2)</translation>
     </message>
     <message>
-        <source>&lt;td colspan=&apos;2&apos;&gt;not calibrated by this run (σ shrank only %1-fold, at least 2-fold expected)&lt;/td&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;td colspan='2'&gt;not calibrated by this run (σ shrank only %1-fold, at least 2-fold expected)&lt;/td&gt;</source>
+        <translation>&lt;td colspan='2'&gt;not calibrated by this run (σ shrank only %1-fold, at least 2-fold expected)&lt;/td&gt;</translation>
     </message>
     <message>
-        <source>&lt;p class=&apos;small&apos;&gt;U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a normal error), from the uncertainty budget of section 5: the filter&apos;s σ and every input it takes as exact. Each value is rounded to the last digit of its U.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a normal error), from the uncertainty budget of section 5: the filter's σ and every input it takes as exact. Each value is rounded to the last digit of its U.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a normal error), from the uncertainty budget of section 5: the filter's σ and every input it takes as exact. Each value is rounded to the last digit of its U.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;p class=&apos;small&apos;&gt;U = 2σ of the filter&apos;s covariance (k = 2): &lt;b&gt;the uncertainty budget was not computed&lt;/b&gt; (%1), so U leaves out the inputs the filter takes as exact.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;p class='small'&gt;U = 2σ of the filter's covariance (k = 2): &lt;b&gt;the uncertainty budget was not computed&lt;/b&gt; (%1), so U leaves out the inputs the filter takes as exact.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U = 2σ of the filter's covariance (k = 2): &lt;b&gt;the uncertainty budget was not computed&lt;/b&gt; (%1), so U leaves out the inputs the filter takes as exact.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>the session was stopped or the budget skipped</source>
-        <translation type="unfinished"></translation>
+        <translation>the session was stopped or the budget skipped</translation>
     </message>
     <message>
-        <source>on the filter&apos;s 2σ (no budget)</source>
-        <translation type="unfinished"></translation>
+        <source>on the filter's 2σ (no budget)</source>
+        <translation>on the filter's 2σ (no budget)</translation>
     </message>
     <message>
         <source>guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″</source>
-        <translation type="unfinished"></translation>
+        <translation>guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″</translation>
     </message>
     <message>
         <source>simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″</source>
-        <translation type="unfinished"></translation>
+        <translation>simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Decision rule: %2 (scenario verdict.decision_rule).&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Decision rule: %2 (scenario verdict.decision_rule).&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h2&gt;3 Conditions&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;3 Conditions&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>longitude %1°, latitude %2°, height %3 m (WGS-84)</source>
-        <translation type="unfinished"></translation>
+        <translation>longitude %1°, latitude %2°, height %3 m (WGS-84)</translation>
     </message>
     <message>
         <source>Time</source>
-        <translation type="unfinished"></translation>
+        <translation>Time</translation>
     </message>
     <message>
         <source>data from %1 (scenario epoch_utc), %2 s of data</source>
-        <translation type="unfinished"></translation>
+        <translation>data from %1 (scenario epoch_utc), %2 s of data</translation>
     </message>
     <message>
         <source>Temperature</source>
-        <translation type="unfinished"></translation>
+        <translation>Temperature</translation>
     </message>
     <message>
         <source>Atmosphere (model)</source>
-        <translation type="unfinished"></translation>
+        <translation>Atmosphere (model)</translation>
     </message>
     <message>
         <source>%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)</translation>
     </message>
     <message>
         <source>no refraction modelled (sky.pressure_hpa 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>no refraction modelled (sky.pressure_hpa 0)</translation>
     </message>
     <message>
         <source>&lt;h2&gt;4 Method&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;4 Method&lt;/h2&gt;</translation>
     </message>
     <message>
-        <source>&lt;p&gt;Kalman-filter calibration on a static base after Xu Zhihao et al., &quot;SINS/CNS fast calibration method based on global observability analysis&quot;, Infrared and Laser Engineering, 2022: the SINS attitude and velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are estimated from the star vectors of the star sensor and zero-velocity references while the table holds and turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal&apos;s departures from the paper (docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation has two components in the plane normal to the star and the update is relinearised and iterated; the star references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper&apos;s eq. (6); %3; %4.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;p&gt;Kalman-filter calibration on a static base after Xu Zhihao et al., "SINS/CNS fast calibration method based on global observability analysis", Infrared and Laser Engineering, 2022: the SINS attitude and velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are estimated from the star vectors of the star sensor and zero-velocity references while the table holds and turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper (docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation has two components in the plane normal to the star and the update is relinearised and iterated; the star references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); %3; %4.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Kalman-filter calibration on a static base after Xu Zhihao et al., "SINS/CNS fast calibration method based on global observability analysis", Infrared and Laser Engineering, 2022: the SINS attitude and velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are estimated from the star vectors of the star sensor and zero-velocity references while the table holds and turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper (docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation has two components in the plane normal to the star and the update is relinearised and iterated; the star references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); %3; %4.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>the initial attitude is the paper&apos;s φ0</source>
-        <translation type="unfinished"></translation>
+        <source>the initial attitude is the paper's φ0</source>
+        <translation>the initial attitude is the paper's φ0</translation>
     </message>
     <message>
         <source>the initial attitude comes from a coarse alignment of the data</source>
-        <translation type="unfinished"></translation>
+        <translation>the initial attitude comes from a coarse alignment of the data</translation>
     </message>
     <message>
         <source>a 16th state estimates the time offset between the star sensor and the IMU</source>
-        <translation type="unfinished"></translation>
+        <translation>a 16th state estimates the time offset between the star sensor and the IMU</translation>
     </message>
     <message>
         <source>the time offset between the star sensor and the IMU is not estimated (it is a term of the budget)</source>
-        <translation type="unfinished"></translation>
+        <translation>the time offset between the star sensor and the IMU is not estimated (it is a term of the budget)</translation>
     </message>
     <message>
         <source>&lt;h2&gt;5 Uncertainty budget (standard uncertainties, arcsec)&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;5 Uncertainty budget (standard uncertainties, arcsec)&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;Not computed&lt;/b&gt;: %1.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;Not computed&lt;/b&gt;: %1.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>the session was stopped, or the budget was not asked for</source>
-        <translation type="unfinished"></translation>
+        <translation>the session was stopped, or the budget was not asked for</translation>
     </message>
     <message>
         <source>Term</source>
-        <translation type="unfinished"></translation>
+        <translation>Term</translation>
     </message>
     <message>
         <source>u</source>
-        <translation type="unfinished"></translation>
+        <translation>u</translation>
     </message>
     <message>
         <source>Source of u, notes</source>
-        <translation type="unfinished"></translation>
+        <translation>Source of u, notes</translation>
     </message>
     <message>
         <source>filter (its σ)</source>
-        <translation type="unfinished"></translation>
+        <translation>filter (its σ)</translation>
     </message>
     <message>
-        <source>the run&apos;s covariance, scaled by √NEES where the Monte Carlo check found it too small</source>
-        <translation type="unfinished"></translation>
+        <source>the run's covariance, scaled by √NEES where the Monte Carlo check found it too small</source>
+        <translation>the run's covariance, scaled by √NEES where the Monte Carlo check found it too small</translation>
     </message>
     <message>
-        <source>the run&apos;s covariance</source>
-        <translation type="unfinished"></translation>
+        <source>the run's covariance</source>
+        <translation>the run's covariance</translation>
     </message>
     <message>
         <source> (nonlinear)</source>
-        <translation type="unfinished"></translation>
+        <translation> (nonlinear)</translation>
     </message>
     <message>
         <source>&lt;b&gt;combined u&lt;sub&gt;c&lt;/sub&gt;&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;combined u&lt;sub&gt;c&lt;/sub&gt;&lt;/b&gt;</translation>
     </message>
     <message>
         <source>root sum of squares</source>
-        <translation type="unfinished"></translation>
+        <translation>root sum of squares</translation>
     </message>
     <message>
         <source>&lt;b&gt;U (k = 2)&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;U (k = 2)&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>&lt;p class=&apos;small&apos;&gt;Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to t = %2 s; a term&apos;s contribution is half the difference of the two final estimates (a central difference). Random inputs (catalogue positions, the rounding of star times) by random draws. Uncorrelated terms, combined as the root sum of squares (GUM).&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;p class='small'&gt;Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to t = %2 s; a term's contribution is half the difference of the two final estimates (a central difference). Random inputs (catalogue positions, the rounding of star times) by random draws. Uncorrelated terms, combined as the root sum of squares (GUM).&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to t = %2 s; a term's contribution is half the difference of the two final estimates (a central difference). Random inputs (catalogue positions, the rounding of star times) by random draws. Uncorrelated terms, combined as the root sum of squares (GUM).&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;p&gt;Check of the filter&apos;s σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is right; band [%8, %9] for the nine calibrated states together): &lt;b&gt;%10&lt;/b&gt;.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <source>&lt;p&gt;Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is right; band [%8, %9] for the nine calibrated states together): &lt;b&gt;%10&lt;/b&gt;.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is right; band [%8, %9] for the nine calibrated states together): &lt;b&gt;%10&lt;/b&gt;.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>consistent</source>
-        <translation type="unfinished"></translation>
+        <translation>consistent</translation>
     </message>
     <message>
         <source>σ too small for some states (scaled above)</source>
-        <translation type="unfinished"></translation>
+        <translation>σ too small for some states (scaled above)</translation>
     </message>
     <message>
         <source>&lt;h2&gt;6 Traceability&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;6 Traceability&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>catalogue: %1 (%2 stars; file %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>catalogue: %1 (%2 stars; file %3)</translation>
     </message>
     <message>
         <source>synthetic stars of the simulation (exact directions)</source>
-        <translation type="unfinished"></translation>
+        <translation>synthetic stars of the simulation (exact directions)</translation>
     </message>
     <message>
         <source>Star references</source>
-        <translation type="unfinished"></translation>
+        <translation>Star references</translation>
     </message>
     <message>
         <source>; tracker vectors %1 (device.star_vectors)</source>
-        <translation type="unfinished"></translation>
+        <translation>; tracker vectors %1 (device.star_vectors)</translation>
     </message>
     <message>
         <source>Astrometry</source>
-        <translation type="unfinished"></translation>
+        <translation>Astrometry</translation>
     </message>
     <message>
         <source>ERFA %1 (IAU SOFA algorithms)</source>
-        <translation type="unfinished"></translation>
+        <translation>ERFA %1 (IAU SOFA algorithms)</translation>
     </message>
     <message>
         <source>Earth orientation</source>
-        <translation type="unfinished"></translation>
+        <translation>Earth orientation</translation>
     </message>
     <message>
         <source>IERS file %1</source>
-        <translation type="unfinished"></translation>
+        <translation>IERS file %1</translation>
     </message>
     <message>
         <source>UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)</source>
-        <translation type="unfinished"></translation>
+        <translation>UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)</translation>
     </message>
     <message>
         <source>simulation time (exact)</source>
-        <translation type="unfinished"></translation>
+        <translation>simulation time (exact)</translation>
     </message>
     <message>
         <source>no TIME_SYNC: star and IMU times taken as one clock</source>
-        <translation type="unfinished"></translation>
+        <translation>no TIME_SYNC: star and IMU times taken as one clock</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>unknown</translation>
     </message>
     <message>
         <source>source %1: %2, not fitted</source>
-        <translation type="unfinished"></translation>
+        <translation>source %1: %2, not fitted</translation>
     </message>
     <message>
         <source>source %1: %2, fit of %3 pairs, rms residual %4 µs%5</source>
-        <translation type="unfinished"></translation>
+        <translation>source %1: %2, fit of %3 pairs, rms residual %4 µs%5</translation>
     </message>
     <message>
         <source>, stated accuracy %1 µs</source>
-        <translation type="unfinished"></translation>
+        <translation>, stated accuracy %1 µs</translation>
     </message>
     <message>
         <source>TIME_SYNC to TAI (%1): %2</source>
-        <translation type="unfinished"></translation>
+        <translation>TIME_SYNC to TAI (%1): %2</translation>
     </message>
     <message>
         <source>Time source</source>
-        <translation type="unfinished"></translation>
+        <translation>Time source</translation>
     </message>
     <message>
         <source>&lt;h2&gt;7 Data&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;7 Data&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>simulation, seed %1 (settings in appendix C)</source>
-        <translation type="unfinished"></translation>
+        <translation>simulation, seed %1 (settings in appendix C)</translation>
     </message>
     <message>
         <source>sent by the device (errors in appendix B)</source>
-        <translation type="unfinished"></translation>
+        <translation>sent by the device (errors in appendix B)</translation>
     </message>
     <message>
         <source>StarCal %1, Qt %2, ERFA %3</source>
-        <translation type="unfinished"></translation>
+        <translation>StarCal %1, Qt %2, ERFA %3</translation>
     </message>
     <message>
         <source>&lt;h2&gt;8 Signatures&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;8 Signatures&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Performed by: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Performed by: %1</translation>
     </message>
     <message>
         <source>Approved by:</source>
-        <translation type="unfinished"></translation>
+        <translation>Approved by:</translation>
     </message>
     <message>
         <source>signature and date</source>
-        <translation type="unfinished"></translation>
+        <translation>signature and date</translation>
     </message>
     <message>
         <source>&lt;h2&gt;Appendix A: plan checks and plan&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;Appendix A: plan checks and plan&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;No observability analysis: %1.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;No observability analysis: %1.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>none was computed</source>
-        <translation type="unfinished"></translation>
+        <translation>none was computed</translation>
     </message>
     <message>
         <source>&lt;h2&gt;Appendix B: navigation errors φ and δV&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;Appendix B: navigation errors φ and δV&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>&lt;h2&gt;Appendix C: simulation settings&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;Appendix C: simulation settings&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Simulation report No. %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulation report No. %1</translation>
     </message>
     <message>
         <source>Calibration certificate No. %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibration certificate No. %1</translation>
     </message>
     <message>
         <source>Page %1 of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Page %1 of %2</translation>
     </message>
     <message>
         <source>SIMULATION</source>
-        <translation type="unfinished"></translation>
+        <translation>SIMULATION</translation>
     </message>
     <message>
         <source>StarCal simulation report %1</source>
-        <translation type="unfinished"></translation>
+        <translation>StarCal simulation report %1</translation>
     </message>
     <message>
         <source>StarCal calibration certificate %1</source>
-        <translation type="unfinished"></translation>
+        <translation>StarCal calibration certificate %1</translation>
     </message>
     <message>
         <source>, guard band %1″: U ≤ %2″</source>
-        <translation type="unfinished"></translation>
+        <translation>, guard band %1″: U ≤ %2″</translation>
     </message>
     <message>
         <source>Tolerance U ≤ %1″ (k = 2%2): met</source>
-        <translation type="unfinished"></translation>
+        <translation>Tolerance U ≤ %1″ (k = 2%2): met</translation>
     </message>
     <message>
         <source>Tolerance U ≤ %1″ (k = 2%2): not met (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tolerance U ≤ %1″ (k = 2%2): not met (%3)</translation>
     </message>
     <message>
         <source>Not calibrated by this run: %1: σ shrank less than %2-fold (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Not calibrated by this run: %1: σ shrank less than %2-fold (%3)</translation>
     </message>
     <message>
         <source>Next step: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Next step: %1</translation>
     </message>
     <message>
         <source>state</source>
-        <translation type="unfinished"></translation>
+        <translation>state</translation>
     </message>
     <message>
         <source>no turn beats holding now (worst %1 σ/σ0 %2): extend the holds or the plan</source>
-        <translation type="unfinished"></translation>
+        <translation>no turn beats holding now (worst %1 σ/σ0 %2): extend the holds or the plan</translation>
     </message>
     <message>
         <source>turn about %1 by %2° at %3°/s, then hold %4 s: worst %5 σ/σ0 %6 → %7</source>
-        <translation type="unfinished"></translation>
+        <translation>turn about %1 by %2° at %3°/s, then hold %4 s: worst %5 σ/σ0 %6 → %7</translation>
     </message>
 </context>
 <context>
@@ -1001,8 +1001,8 @@
         <translation>the recording %1 cannot be read</translation>
     </message>
     <message>
-        <source>a TCP client needs the device&apos;s port (1..65535); port 0 only makes sense for a listener</source>
-        <translation>a TCP client needs the device&apos;s port (1..65535); port 0 only makes sense for a listener</translation>
+        <source>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</source>
+        <translation>a TCP client needs the device's port (1..65535); port 0 only makes sense for a listener</translation>
     </message>
     <message>
         <source>the idle timeout must be 0 (never) or a positive number of seconds</source>
@@ -1172,12 +1172,12 @@
         <translation>every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold</translation>
     </message>
     <message>
-        <source>alpha has not converged to the tolerance U &lt;= %1&quot; (k = 2): %2</source>
-        <translation>alpha has not converged to the tolerance U &lt;= %1&quot; (k = 2): %2</translation>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2): %2</source>
+        <translation>alpha has not converged to the tolerance U &lt;= %1" (k = 2): %2</translation>
     </message>
     <message>
-        <source>every alpha axis converged to U &lt;= %1&quot; (k = 2)</source>
-        <translation>every alpha axis converged to U &lt;= %1&quot; (k = 2)</translation>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2)</source>
+        <translation>every alpha axis converged to U &lt;= %1" (k = 2)</translation>
     </message>
     <message>
         <source>clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy</source>
@@ -1204,8 +1204,8 @@
         <translation>IMU clock rate as stated</translation>
     </message>
     <message>
-        <source>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock&apos;s rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</source>
-        <translation>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock&apos;s rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</translation>
+        <source>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</source>
+        <translation>the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it</translation>
     </message>
     <message>
         <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
@@ -1261,135 +1261,135 @@
     </message>
     <message>
         <source>IMU tilt far from the stated attitude</source>
-        <translation type="unfinished"></translation>
+        <translation>IMU tilt far from the stated attitude</translation>
     </message>
     <message>
         <source>Installation far outside its prior</source>
-        <translation type="unfinished"></translation>
+        <translation>Installation far outside its prior</translation>
     </message>
     <message>
         <source>Star-IMU time offset beyond its prior</source>
-        <translation type="unfinished"></translation>
+        <translation>Star-IMU time offset beyond its prior</translation>
     </message>
     <message>
         <source>Star-IMU time offset not determined</source>
-        <translation type="unfinished"></translation>
+        <translation>Star-IMU time offset not determined</translation>
     </message>
     <message>
         <source>Uncertainty budget not computed</source>
-        <translation type="unfinished"></translation>
+        <translation>Uncertainty budget not computed</translation>
     </message>
     <message>
         <source>Filter sigma too small (Monte Carlo check)</source>
-        <translation type="unfinished"></translation>
+        <translation>Filter sigma too small (Monte Carlo check)</translation>
     </message>
     <message>
         <source>sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
-        <translation type="unfinished"></translation>
+        <translation>sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</translation>
     </message>
     <message>
-        <source>alpha has not converged to the tolerance U &lt;= %1&quot; (k = 2, uncertainty budget, guard band %3&quot;: U &lt;= %4&quot;): %2</source>
-        <translation type="unfinished"></translation>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, guard band %3": U &lt;= %4"): %2</source>
+        <translation>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, guard band %3": U &lt;= %4"): %2</translation>
     </message>
     <message>
-        <source>alpha has not converged to the tolerance U &lt;= %1&quot; (k = 2, uncertainty budget, simple acceptance): %2</source>
-        <translation type="unfinished"></translation>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, simple acceptance): %2</source>
+        <translation>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, simple acceptance): %2</translation>
     </message>
     <message>
-        <source>every alpha axis converged to U &lt;= %1&quot; (k = 2, uncertainty budget, guard band %2&quot;: U &lt;= %3&quot;)</source>
-        <translation type="unfinished"></translation>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, guard band %2": U &lt;= %3")</source>
+        <translation>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, guard band %2": U &lt;= %3")</translation>
     </message>
     <message>
-        <source>every alpha axis converged to U &lt;= %1&quot; (k = 2, uncertainty budget, simple acceptance)</source>
-        <translation type="unfinished"></translation>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, simple acceptance)</source>
+        <translation>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, simple acceptance)</translation>
     </message>
     <message>
-        <source>the uncertainty budget could not be computed (%1): U is the filter&apos;s 2 sigma alone, without the inputs it takes as exact</source>
-        <translation type="unfinished"></translation>
+        <source>the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, without the inputs it takes as exact</source>
+        <translation>the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, without the inputs it takes as exact</translation>
     </message>
     <message>
-        <source>the Monte Carlo check of this plan (%1 runs) found the filter&apos;s sigma too small: NEES %2 above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)</source>
-        <translation type="unfinished"></translation>
+        <source>the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)</source>
+        <translation>the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)</translation>
     </message>
     <message>
-        <source>the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, --star-axes) are the likely cause, or the scenario&apos;s initial attitude</source>
-        <translation type="unfinished"></translation>
+        <source>the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, --star-axes) are the likely cause, or the scenario's initial attitude</source>
+        <translation>the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, --star-axes) are the likely cause, or the scenario's initial attitude</translation>
     </message>
     <message>
         <source>the installation estimate is far outside its stated prior (more than %1 sigma): %2: the axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation prior is too small</source>
-        <translation type="unfinished"></translation>
+        <translation>the installation estimate is far outside its stated prior (more than %1 sigma): %2: the axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation prior is too small</translation>
     </message>
     <message>
-        <source>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU&apos;s, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU&apos;s?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</source>
-        <translation type="unfinished"></translation>
+        <source>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</source>
+        <translation>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</translation>
     </message>
     <message>
-        <source>the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the IMU&apos;s, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond it and was not found; relate the clocks (TIME_SYNC, or the star log&apos;s --star-offset-ms)</source>
-        <translation type="unfinished"></translation>
+        <source>the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the IMU's, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond it and was not found; relate the clocks (TIME_SYNC, or the star log's --star-offset-ms)</source>
+        <translation>the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the IMU's, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond it and was not found; relate the clocks (TIME_SYNC, or the star log's --star-offset-ms)</translation>
     </message>
     <message>
-        <source>the star times are %1 ms off the IMU&apos;s (search after the turn at t = %2-%3 s), beyond the time-offset state&apos;s prior of %4 ms; the state restarted there and ended at %5 +- %6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star log&apos;s --star-offset-ms)</source>
-        <translation type="unfinished"></translation>
+        <source>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there and ended at %5 +- %6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star log's --star-offset-ms)</source>
+        <translation>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there and ended at %5 +- %6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star log's --star-offset-ms)</translation>
     </message>
     <message>
-        <source>the star times are %1 ms off the IMU&apos;s (search after the turn at t = %2-%3 s), beyond the time-offset state&apos;s prior of %4 ms; the state restarted there but ended at %5 +- %6 ms, which disagrees: the star times are not trustworthy</source>
-        <translation type="unfinished"></translation>
+        <source>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there but ended at %5 +- %6 ms, which disagrees: the star times are not trustworthy</source>
+        <translation>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there but ended at %5 +- %6 ms, which disagrees: the star times are not trustworthy</translation>
     </message>
     <message>
         <source>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</source>
-        <translation type="unfinished"></translation>
+        <translation>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</translation>
     </message>
     <message>
         <source>Noise understated: sigmas too small</source>
-        <translation type="unfinished"></translation>
+        <translation>Noise understated: sigmas too small</translation>
     </message>
     <message>
         <source>Noise overstated: sigmas pessimistic</source>
-        <translation type="unfinished"></translation>
+        <translation>Noise overstated: sigmas pessimistic</translation>
     </message>
     <message>
         <source>Noise as stated</source>
-        <translation type="unfinished"></translation>
+        <translation>Noise as stated</translation>
     </message>
     <message>
         <source>Noise not checked</source>
-        <translation type="unfinished"></translation>
+        <translation>Noise not checked</translation>
     </message>
     <message>
         <source>star noise</source>
-        <translation type="unfinished"></translation>
+        <translation>star noise</translation>
     </message>
     <message>
         <source> (x, y, z)</source>
-        <translation type="unfinished"></translation>
+        <translation> (x, y, z)</translation>
     </message>
     <message>
         <source>the gyro increments (1-s blocks)</source>
-        <translation type="unfinished"></translation>
+        <translation>the gyro increments (1-s blocks)</translation>
     </message>
     <message>
         <source>the velocity innovations (between zero-velocity updates)</source>
-        <translation type="unfinished"></translation>
+        <translation>the velocity innovations (between zero-velocity updates)</translation>
     </message>
     <message>
-        <source>the star residuals (about each static stretch&apos;s best-fitting attitude)</source>
-        <translation type="unfinished"></translation>
+        <source>the star residuals (about each static stretch's best-fitting attitude)</source>
+        <translation>the star residuals (about each static stretch's best-fitting attitude)</translation>
     </message>
     <message>
-        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from %8 of %9 s of static segments: the filter&apos;s sigmas are too small; set %2 to the data&apos;s value</source>
-        <translation type="unfinished"></translation>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from %8 of %9 s of static segments: the filter's sigmas are too small; set %2 to the data's value</source>
+        <translation>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from %8 of %9 s of static segments: the filter's sigmas are too small; set %2 to the data's value</translation>
     </message>
     <message>
-        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from %8 of %9 s of static segments: the filter&apos;s sigmas are pessimistic; set %2 to the data&apos;s value</source>
-        <translation type="unfinished"></translation>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from %8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 to the data's value</source>
+        <translation>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from %8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 to the data's value</translation>
     </message>
     <message>
-        <source>the scenario&apos;s noise is within %1x of what the static data show: %2 (stated / data)</source>
-        <translation type="unfinished"></translation>
+        <source>the scenario's noise is within %1x of what the static data show: %2 (stated / data)</source>
+        <translation>the scenario's noise is within %1x of what the static data show: %2 (stated / data)</translation>
     </message>
     <message>
         <source>too little static data to check %1 (%2 s of static IMU data)</source>
-        <translation type="unfinished"></translation>
+        <translation>too little static data to check %1 (%2 s of static IMU data)</translation>
     </message>
 </context>
 <context>
@@ -1411,11 +1411,11 @@
     <name>starcal::gui::AllanPlot</name>
     <message>
         <source>τ [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>τ [s]</translation>
     </message>
     <message>
         <source>Allan deviation [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>Allan deviation [%1]</translation>
     </message>
 </context>
 <context>
@@ -1742,14 +1742,11 @@ state      target    designed  paper plan
     </message>
     <message numerus="yes">
         <source>%n gap(s)</source>
-        <translation>
-            <numerusform>%n gap</numerusform>
-            <numerusform>%n gaps</numerusform>
-        </translation>
+        <translation><numerusform>%n gap</numerusform><numerusform>%n gaps</numerusform></translation>
     </message>
     <message>
-        <source>Frame rate in the device&apos;s time over the last second</source>
-        <translation>Frame rate in the device&apos;s time over the last second</translation>
+        <source>Frame rate in the device's time over the last second</source>
+        <translation>Frame rate in the device's time over the last second</translation>
     </message>
 </context>
 <context>
@@ -1810,8 +1807,8 @@ state      target    designed  paper plan
         <translation>Serial port</translation>
     </message>
     <message>
-        <source>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device&apos;s address.</source>
-        <translation>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device&apos;s address.</translation>
+        <source>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device's address.</source>
+        <translation>UDP and TCP listen: the local address to bind (127.0.0.1 = this computer only; 0.0.0.0 accepts every network). TCP client: the device's address.</translation>
     </message>
     <message>
         <source>0..65535; 0 lets a listener pick a free port (shown once it listens)</source>
@@ -1826,8 +1823,8 @@ state      target    designed  paper plan
         <translation>a new timestamped file under %1</translation>
     </message>
     <message>
-        <source>A new file (an existing one is never overwritten); empty = a timestamped file in the application&apos;s recordings folder</source>
-        <translation>A new file (an existing one is never overwritten); empty = a timestamped file in the application&apos;s recordings folder</translation>
+        <source>A new file (an existing one is never overwritten); empty = a timestamped file in the application's recordings folder</source>
+        <translation>A new file (an existing one is never overwritten); empty = a timestamped file in the application's recordings folder</translation>
     </message>
     <message>
         <source>…</source>
@@ -2006,10 +2003,7 @@ state      target    designed  paper plan
     </message>
     <message numerus="yes">
         <source>%n file(s) written to %1</source>
-        <translation>
-            <numerusform>%n file written to %1</numerusform>
-            <numerusform>%n files written to %1</numerusform>
-        </translation>
+        <translation><numerusform>%n file written to %1</numerusform><numerusform>%n files written to %1</numerusform></translation>
     </message>
     <message>
         <source>&amp;Quit</source>
@@ -2180,8 +2174,8 @@ state      target    designed  paper plan
         <translation>A live device does not wait: pause is not available for a live link (Stop ends the session)</translation>
     </message>
     <message>
-        <source>A live session runs at the device&apos;s pace</source>
-        <translation>A live session runs at the device&apos;s pace</translation>
+        <source>A live session runs at the device's pace</source>
+        <translation>A live session runs at the device's pace</translation>
     </message>
     <message>
         <source>The language changes when this run has ended and the window is rebuilt, or at the next start.</source>
@@ -2281,34 +2275,31 @@ state      target    designed  paper plan
     </message>
     <message>
         <source>JSON files (*.json);;StarCal recordings (*.scr)</source>
-        <translation type="unfinished"></translation>
+        <translation>JSON files (*.json);;StarCal recordings (*.scr)</translation>
     </message>
     <message>
-        <source>%1: the scenario being edited is kept; the replay runs the recording&apos;s own scenario (%2)</source>
-        <translation type="unfinished"></translation>
+        <source>%1: the scenario being edited is kept; the replay runs the recording's own scenario (%2)</source>
+        <translation>%1: the scenario being edited is kept; the replay runs the recording's own scenario (%2)</translation>
     </message>
     <message numerus="yes">
         <source>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
+        <translation><numerusform>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</numerusform><numerusform>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</numerusform></translation>
     </message>
     <message>
         <source>Uncertainty budget…</source>
-        <translation type="unfinished"></translation>
+        <translation>Uncertainty budget…</translation>
     </message>
     <message>
         <source>The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…</source>
-        <translation type="unfinished"></translation>
+        <translation>The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…</translation>
     </message>
     <message>
         <source>&amp;IMU noise…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;IMU noise…</translation>
     </message>
     <message>
         <source>Use IMU noise figures</source>
-        <translation type="unfinished"></translation>
+        <translation>Use IMU noise figures</translation>
     </message>
 </context>
 <context>
@@ -2378,8 +2369,8 @@ state      target    designed  paper plan
         <translation>Within 3σ</translation>
     </message>
     <message>
-        <source>NEES: mean of error²/σ² over the runs (1 when the filter&apos;s σ is right).</source>
-        <translation>NEES: mean of error²/σ² over the runs (1 when the filter&apos;s σ is right).</translation>
+        <source>NEES: mean of error²/σ² over the runs (1 when the filter's σ is right).</source>
+        <translation>NEES: mean of error²/σ² over the runs (1 when the filter's σ is right).</translation>
     </message>
     <message>
         <source>Histogram of the final error of</source>
@@ -2390,8 +2381,8 @@ state      target    designed  paper plan
         <translation>%1 of %2 runs</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Failed: %1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Failed: %1&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00000'&gt;Failed: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;Failed: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Running…</source>
@@ -2450,234 +2441,231 @@ state      target    designed  paper plan
     <name>starcal::gui::NoiseDialog</name>
     <message>
         <source>Quantization</source>
-        <translation type="unfinished"></translation>
+        <translation>Quantization</translation>
     </message>
     <message>
         <source>White noise (ARW / VRW)</source>
-        <translation type="unfinished"></translation>
+        <translation>White noise (ARW / VRW)</translation>
     </message>
     <message>
         <source>Bias instability</source>
-        <translation type="unfinished"></translation>
+        <translation>Bias instability</translation>
     </message>
     <message>
         <source>Rate random walk</source>
-        <translation type="unfinished"></translation>
+        <translation>Rate random walk</translation>
     </message>
     <message>
         <source>Rate ramp</source>
-        <translation type="unfinished"></translation>
+        <translation>Rate ramp</translation>
     </message>
     <message>
         <source>gyro %1</source>
-        <translation type="unfinished"></translation>
+        <translation>gyro %1</translation>
     </message>
     <message>
         <source>accel %1</source>
-        <translation type="unfinished"></translation>
+        <translation>accel %1</translation>
     </message>
     <message>
         <source>never the largest term</source>
-        <translation type="unfinished"></translation>
+        <translation>never the largest term</translation>
     </message>
     <message>
         <source>not in the fit (its best value is 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>not in the fit (its best value is 0)</translation>
     </message>
     <message>
         <source>the largest term at one τ only</source>
-        <translation type="unfinished"></translation>
+        <translation>the largest term at one τ only</translation>
     </message>
     <message>
         <source>only %1 σ above 0</source>
-        <translation type="unfinished"></translation>
+        <translation>only %1 σ above 0</translation>
     </message>
     <message>
         <source>too few points to fit</source>
-        <translation type="unfinished"></translation>
+        <translation>too few points to fit</translation>
     </message>
     <message>
         <source>Too short for the bias instability</source>
-        <translation type="unfinished"></translation>
+        <translation>Too short for the bias instability</translation>
     </message>
     <message>
         <source>Not static</source>
-        <translation type="unfinished"></translation>
+        <translation>Not static</translation>
     </message>
     <message>
         <source>Vibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Vibration</translation>
     </message>
     <message>
         <source>Gaps</source>
-        <translation type="unfinished"></translation>
+        <translation>Gaps</translation>
     </message>
     <message>
         <source>Clock jumps</source>
-        <translation type="unfinished"></translation>
+        <translation>Clock jumps</translation>
     </message>
     <message>
         <source>Other IMU sources</source>
-        <translation type="unfinished"></translation>
+        <translation>Other IMU sources</translation>
     </message>
     <message>
         <source>Damaged recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Damaged recording</translation>
     </message>
     <message>
         <source>IMU noise</source>
-        <translation type="unfinished"></translation>
+        <translation>IMU noise</translation>
     </message>
     <message>
         <source>a static IMU log (text, any layout import reads) or a recording (.scr)</source>
-        <translation type="unfinished"></translation>
+        <translation>a static IMU log (text, any layout import reads) or a recording (.scr)</translation>
     </message>
     <message>
         <source>&amp;Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Browse…</translation>
     </message>
     <message>
-        <source>the layout&apos;s</source>
-        <translation type="unfinished"></translation>
+        <source>the layout's</source>
+        <translation>the layout's</translation>
     </message>
     <message>
         <source>axis map: rfu, frd, flu, a signed permutation such as y,x,-z, or 9 numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>axis map: rfu, frd, flu, a signed permutation such as y,x,-z, or 9 numbers</translation>
     </message>
     <message>
-        <source>the file&apos;s header</source>
-        <translation type="unfinished"></translation>
+        <source>the file's header</source>
+        <translation>the file's header</translation>
     </message>
     <message>
         <source>column map: a header line for a file without one, e.g. t[s] gyro_x[deg/s] ...</source>
-        <translation type="unfinished"></translation>
+        <translation>column map: a header line for a file without one, e.g. t[s] gyro_x[deg/s] ...</translation>
     </message>
     <message>
         <source>&amp;Analyse</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Analyse</translation>
     </message>
     <message>
         <source>&amp;Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Cancel</translation>
     </message>
     <message>
         <source>Log</source>
-        <translation type="unfinished"></translation>
+        <translation>Log</translation>
     </message>
     <message>
         <source>Format</source>
-        <translation type="unfinished"></translation>
+        <translation>Format</translation>
     </message>
     <message>
         <source>Axes</source>
-        <translation type="unfinished"></translation>
+        <translation>Axes</translation>
     </message>
     <message>
         <source>Columns</source>
-        <translation type="unfinished"></translation>
+        <translation>Columns</translation>
     </message>
     <message>
         <source>Open a static log: at least an hour for the white noise, several for the bias instability.</source>
-        <translation type="unfinished"></translation>
+        <translation>Open a static log: at least an hour for the white noise, several for the bias instability.</translation>
     </message>
     <message>
         <source>Warnings about the log appear here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Warnings about the log appear here.</translation>
     </message>
     <message>
         <source>&amp;Use in scenario</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Use in scenario</translation>
     </message>
     <message>
-        <source>put the terms seen on all three axes into the scenario&apos;s IMU noise keys (Edit &gt; Undo takes them back)</source>
-        <translation type="unfinished"></translation>
+        <source>put the terms seen on all three axes into the scenario's IMU noise keys (Edit &gt; Undo takes them back)</source>
+        <translation>put the terms seen on all three axes into the scenario's IMU noise keys (Edit &gt; Undo takes them back)</translation>
     </message>
     <message>
         <source>&amp;Save JSON…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Save JSON…</translation>
     </message>
     <message>
         <source>Static IMU log</source>
-        <translation type="unfinished"></translation>
+        <translation>Static IMU log</translation>
     </message>
     <message>
         <source>IMU logs and recordings (*.txt *.csv *.dat *.imu *.scr);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>IMU logs and recordings (*.txt *.csv *.dat *.imu *.scr);;All files (*)</translation>
     </message>
     <message>
         <source>Save the noise report</source>
-        <translation type="unfinished"></translation>
+        <translation>Save the noise report</translation>
     </message>
     <message>
         <source>JSON files (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>JSON files (*.json)</translation>
     </message>
     <message>
         <source>Could not write %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Could not write %1: %2</translation>
     </message>
     <message>
         <source>Choose a log first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choose a log first.</translation>
     </message>
     <message>
         <source>Reading and analysing %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Reading and analysing %1…</translation>
     </message>
     <message>
         <source>The log could not be analysed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>The log could not be analysed: %1</translation>
     </message>
     <message>
         <source>Cancelled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cancelled.</translation>
     </message>
     <message>
         <source>%1: %2 samples at %3 ms over %4 h (%5), τ from %6 s to %7 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 samples at %3 ms over %4 h (%5), τ from %6 s to %7 s</translation>
     </message>
     <message>
         <source>Gyroscopes</source>
-        <translation type="unfinished"></translation>
+        <translation>Gyroscopes</translation>
     </message>
     <message>
         <source>Accelerometers</source>
-        <translation type="unfinished"></translation>
+        <translation>Accelerometers</translation>
     </message>
     <message>
         <source>%1 %2 (SI); the largest term for τ from %3 s to %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2 (SI); the largest term for τ from %3 s to %4 s</translation>
     </message>
     <message>
         <source>; %1 m/s/√h</source>
-        <translation type="unfinished"></translation>
+        <translation>; %1 m/s/√h</translation>
     </message>
     <message>
         <source>not seen (&lt; %1 %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>not seen (&lt; %1 %2)</translation>
     </message>
     <message>
         <source>not seen</source>
-        <translation type="unfinished"></translation>
+        <translation>not seen</translation>
     </message>
     <message>
         <source>: </source>
-        <translation type="unfinished"></translation>
+        <translation>: </translation>
     </message>
     <message>
         <source>No warnings: the log looks static, without gaps or clock jumps.</source>
-        <translation type="unfinished"></translation>
+        <translation>No warnings: the log looks static, without gaps or clock jumps.</translation>
     </message>
     <message>
         <source>Not used: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Not used: %1</translation>
     </message>
     <message numerus="yes">
         <source>%n scenario key(s) set from the fit (Edit &gt; Undo takes them back).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
+        <translation><numerusform>%n scenario key set from the fit (Edit &gt; Undo takes them back).</numerusform><numerusform>%n scenario keys set from the fit (Edit &gt; Undo takes them back).</numerusform></translation>
     </message>
 </context>
 <context>
@@ -2715,8 +2703,8 @@ state      target    designed  paper plan
         <translation>Analysing the plan…</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Observability: %1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Observability: %1&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00000'&gt;Observability: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;Observability: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>No findings.</source>
@@ -2743,8 +2731,8 @@ state      target    designed  paper plan
         <translation>Your 1σ target for the state (double click to edit, empty = none); kept in the scenario</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00000'&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”&lt;/span&gt;</translation>
     </message>
     <message>
         <source>nothing</source>
@@ -2795,16 +2783,16 @@ state      target    designed  paper plan
         <translation>Plans and scenarios (*.json);;All files (*)</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00000&apos;&gt;%1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;%1&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00000'&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;%1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>The scenario has not been saved yet: nothing to compare with.</source>
         <translation>The scenario has not been saved yet: nothing to compare with.</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00000&apos;&gt;What-if: %1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;What-if: %1&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00000'&gt;What-if: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;What-if: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;What-if&lt;/b&gt;: compare with</source>
@@ -2852,10 +2840,7 @@ state      target    designed  paper plan
     </message>
     <message numerus="yes">
         <source>, misses %n target(s)</source>
-        <translation>
-            <numerusform>, misses %n target</numerusform>
-            <numerusform>, misses %n targets</numerusform>
-        </translation>
+        <translation><numerusform>, misses %n target</numerusform><numerusform>, misses %n targets</numerusform></translation>
     </message>
     <message>
         <source>σ without seg. %1</source>
@@ -2992,12 +2977,12 @@ state      target    designed  paper plan
         <translation>yaw</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Refused: %1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Refused: %1&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00000'&gt;Refused: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;Refused: %1&lt;/span&gt;</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00000&apos;&gt;Invalid plan: %1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00000&apos;&gt;Invalid plan: %1&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00000'&gt;Invalid plan: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>+ Point at</source>
@@ -3009,10 +2994,7 @@ state      target    designed  paper plan
     </message>
     <message numerus="yes">
         <source>Valid plan: %n segment(s), %1 s.</source>
-        <translation>
-            <numerusform>Valid plan: %n segment, %1 s.</numerusform>
-            <numerusform>Valid plan: %n segments, %1 s.</numerusform>
-        </translation>
+        <translation><numerusform>Valid plan: %n segment, %1 s.</numerusform><numerusform>Valid plan: %n segments, %1 s.</numerusform></translation>
     </message>
     <message>
         <source>Error:</source>
@@ -3186,8 +3168,8 @@ state      target    designed  paper plan
         <translation>→ star %1</translation>
     </message>
     <message>
-        <source>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally &quot;, roll 30&quot; for a turn about the boresight in deg</source>
-        <translation>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally &quot;, roll 30&quot; for a turn about the boresight in deg</translation>
+        <source>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally ", roll 30" for a turn about the boresight in deg</source>
+        <translation>Boresight on a catalogue star: type its id or name (HR7001, Vega), optionally ", roll 30" for a turn about the boresight in deg</translation>
     </message>
     <message>
         <source>→ star %1, roll %2°</source>
@@ -3198,8 +3180,8 @@ state      target    designed  paper plan
         <translation>type: expected hold, rotate, rotate_to or point_at</translation>
     </message>
     <message>
-        <source>star: expected a catalogue id or name such as HR7001, optionally &quot;, roll 30&quot;</source>
-        <translation>star: expected a catalogue id or name such as HR7001, optionally &quot;, roll 30&quot;</translation>
+        <source>star: expected a catalogue id or name such as HR7001, optionally ", roll 30"</source>
+        <translation>star: expected a catalogue id or name such as HR7001, optionally ", roll 30"</translation>
     </message>
     <message>
         <source>roll: expected an angle in deg after the star</source>
@@ -3432,8 +3414,8 @@ state      target    designed  paper plan
         <translation>&lt;b&gt;Next best maneuver&lt;/b&gt; (from the covariance now)</translation>
     </message>
     <message>
-        <source>None yet: it follows the session&apos;s covariance, every %1 s of session time.</source>
-        <translation>None yet: it follows the session&apos;s covariance, every %1 s of session time.</translation>
+        <source>None yet: it follows the session's covariance, every %1 s of session time.</source>
+        <translation>None yet: it follows the session's covariance, every %1 s of session time.</translation>
     </message>
     <message>
         <source>At %1 s: turn %2 %3 deg at %4 deg/s, then hold %5 s.</source>
@@ -3484,11 +3466,11 @@ state      target    designed  paper plan
     </message>
     <message>
         <source>   (U, k = 2, uncertainty budget)</source>
-        <translation type="unfinished"></translation>
+        <translation>   (U, k = 2, uncertainty budget)</translation>
     </message>
     <message>
         <source>Also: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Also: %1</translation>
     </message>
 </context>
 <context>
@@ -3926,35 +3908,35 @@ state      target    designed  paper plan
     </message>
     <message>
         <source>Gyro bias instability</source>
-        <translation type="unfinished"></translation>
+        <translation>Gyro bias instability</translation>
     </message>
     <message>
         <source>Gyro rate random walk</source>
-        <translation type="unfinished"></translation>
+        <translation>Gyro rate random walk</translation>
     </message>
     <message>
         <source>Accel bias instability</source>
-        <translation type="unfinished"></translation>
+        <translation>Accel bias instability</translation>
     </message>
     <message>
         <source>Accel bias random walk</source>
-        <translation type="unfinished"></translation>
+        <translation>Accel bias random walk</translation>
     </message>
     <message>
         <source>Bias instability τ from</source>
-        <translation type="unfinished"></translation>
+        <translation>Bias instability τ from</translation>
     </message>
     <message>
         <source>shortest correlation time of the simulated bias instability</source>
-        <translation type="unfinished"></translation>
+        <translation>shortest correlation time of the simulated bias instability</translation>
     </message>
     <message>
         <source>Bias instability τ to</source>
-        <translation type="unfinished"></translation>
+        <translation>Bias instability τ to</translation>
     </message>
     <message>
         <source>longest correlation time of the simulated bias instability</source>
-        <translation type="unfinished"></translation>
+        <translation>longest correlation time of the simulated bias instability</translation>
     </message>
 </context>
 <context>
@@ -4074,8 +4056,8 @@ state      target    designed  paper plan
         <translation>Device log…</translation>
     </message>
     <message>
-        <source>What the Start button runs: the scenario&apos;s simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</source>
-        <translation>What the Start button runs: the scenario&apos;s simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</translation>
+        <source>What the Start button runs: the scenario's simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</source>
+        <translation>What the Start button runs: the scenario's simulation, a recorded session (.scr), a device on the link set in the Link dock, or an IMU log and a star log from files</translation>
     </message>
     <message>
         <source>Logs…</source>
@@ -4086,8 +4068,8 @@ state      target    designed  paper plan
         <translation>Device logs</translation>
     </message>
     <message>
-        <source>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, &quot;Device logs&quot;), with optional clock pairs. They are imported into a recording, which then runs like a replay.</source>
-        <translation>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, &quot;Device logs&quot;), with optional clock pairs. They are imported into a recording, which then runs like a replay.</translation>
+        <source>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, "Device logs"), with optional clock pairs. They are imported into a recording, which then runs like a replay.</source>
+        <translation>An IMU log and a star log (stars, unidentified spots or tracker attitudes) as text tables (docs/formats.md, "Device logs"), with optional clock pairs. They are imported into a recording, which then runs like a replay.</translation>
     </message>
     <message>
         <source>Logs (*.txt *.csv *.log *.dat);;All files (*)</source>
@@ -4118,20 +4100,20 @@ state      target    designed  paper plan
         <translation>optional</translation>
     </message>
     <message>
-        <source>auto: the file&apos;s header line, else a 7-column KF-GINS or PSINS file</source>
-        <translation>auto: the file&apos;s header line, else a 7-column KF-GINS or PSINS file</translation>
+        <source>auto: the file's header line, else a 7-column KF-GINS or PSINS file</source>
+        <translation>auto: the file's header line, else a 7-column KF-GINS or PSINS file</translation>
     </message>
     <message>
         <source>IMU format</source>
         <translation>IMU format</translation>
     </message>
     <message>
-        <source>the layout&apos;s own (KF-GINS: frd)</source>
-        <translation>the layout&apos;s own (KF-GINS: frd)</translation>
+        <source>the layout's own (KF-GINS: frd)</source>
+        <translation>the layout's own (KF-GINS: frd)</translation>
     </message>
     <message>
-        <source>From the IMU&apos;s axes to StarCal&apos;s m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</source>
-        <translation>From the IMU&apos;s axes to StarCal&apos;s m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</translation>
+        <source>From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</source>
+        <translation>From the IMU's axes to StarCal's m (right-forward-up): rfu, frd, ned, flu, a signed permutation such as y,x,-z, or nine numbers</translation>
     </message>
     <message>
         <source>IMU axes</source>
@@ -4142,8 +4124,8 @@ state      target    designed  paper plan
         <translation>rfu (as the sensor frame s)</translation>
     </message>
     <message>
-        <source>From the star sensor&apos;s axes to StarCal&apos;s s, as for the IMU</source>
-        <translation>From the star sensor&apos;s axes to StarCal&apos;s s, as for the IMU</translation>
+        <source>From the star sensor's axes to StarCal's s, as for the IMU</source>
+        <translation>From the star sensor's axes to StarCal's s, as for the IMU</translation>
     </message>
     <message>
         <source>Star axes</source>
@@ -4168,8 +4150,8 @@ IMU format %4, IMU axes %5, star axes %6</translation>
         <translation>none</translation>
     </message>
     <message>
-        <source>the layout&apos;s</source>
-        <translation>the layout&apos;s</translation>
+        <source>the layout's</source>
+        <translation>the layout's</translation>
     </message>
 </context>
 <context>
