@@ -63,6 +63,33 @@ double inside(const OptionSpec& p) {
 class TstCliOptions : public QObject {
   Q_OBJECT
  private slots:
+  // A command whose usage names an argument (replay FILE, noise FILE, montecarlo merge
+  // SHARD.json...) takes it: the stray-argument check of issue 23 came after them and refused
+  // `noise FILE` and `montecarlo merge` (maxPositional 0) until this test.
+  void commandsTakeTheArgumentsTheirUsageNames() {
+    std::vector<CommandSpec> cs = allCommands();
+    cs.push_back(monteCarloMergeCommand());
+    int named = 0;
+    for (const CommandSpec& c : cs) {
+      const std::string head = "usage: starcal-cli " + c.name + " ";
+      QVERIFY2(c.usage.rfind(head, 0) == 0 || c.usage == "usage: starcal-cli " + c.name, c.usage.c_str());
+      if (c.usage.size() <= head.size()) continue;
+      const char first = c.usage[head.size()];
+      const bool takesArgument = first >= 'A' && first <= 'Z';
+      if (!takesArgument) {
+        QVERIFY2(c.maxPositional == 0, c.name.c_str());
+        continue;
+      }
+      ++named;
+      QVERIFY2(c.maxPositional >= 1, c.name.c_str());
+      try {
+        (void)argsFor(c, {"an-argument"});
+      } catch (const std::exception& e) {
+        QFAIL(qPrintable(QString::fromStdString(c.name + ": " + e.what())));
+      }
+    }
+    QCOMPARE(named, 3);  // replay, noise, montecarlo merge
+  }
   void helpListsEveryOption() {
     for (const Prog& p : programs()) {
       const Out o = p.run({"--help"});

@@ -74,7 +74,8 @@ inline CommandSpec monteCarloMergeCommand() {
   return {"montecarlo merge", "combine Monte Carlo shards into the result of one run",
           "usage: starcal-cli montecarlo merge SHARD.json... [--json FILE] [--csv FILE]",
           OptionSpecs{textOpt("--json", "FILE", "write the statistics JSON"),
-                      textOpt("--csv", "FILE", "write per-run errors and sigmas"), quietOption()}};
+                      textOpt("--csv", "FILE", "write per-run errors and sigmas"), quietOption()},
+          100000};  // the shard files
 }
 
 inline CommandSpec observabilityCommand() {
@@ -195,7 +196,8 @@ inline CommandSpec noiseCommand() {
                   textOpt("--write-scenario", "FILE",
                           "put the fitted figures into this scenario's IMU noise keys (created from the "
                           "defaults, or from --preset / --scenario, when it does not exist)")} +
-          scenarioOptionSpecs(false) + OptionSpecs{quietOption()}};
+          scenarioOptionSpecs(false) + OptionSpecs{quietOption()},
+      1};  // the log or recording FILE
 }
 
 inline CommandSpec presetsCommand() {
