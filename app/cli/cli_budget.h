@@ -5,6 +5,7 @@
 /// unless --no-budget, with --budget-runs Monte Carlo runs; its table printed under the result and
 /// its JSON in the summary ("uncertainty_budget", docs/formats.md).
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -15,10 +16,20 @@
 
 namespace starcal::cli {
 
+/// Whether to skip the budget: --no-budget, or the test seam STARCAL_TEST_NO_BUDGET=1 when no
+/// --budget-runs is given (.ci/run's sanitizer stage sets it: there the budget's twin runs cost
+/// minutes per command; tst_uncertainty_budget and the runs with --budget-runs still compute it).
+/// For the tests only (docs/README.md).
+inline bool budgetSkipped(const Args& a) {
+  if (a.has("--no-budget")) return true;
+  const char* v = std::getenv("STARCAL_TEST_NO_BUDGET");
+  return v && std::string(v) == "1" && !a.has("--budget-runs");
+}
+
 /// The budget of r, or nothing with --no-budget. A line on stderr says what it runs (unless quiet).
 inline std::optional<UncertaintyBudget> budgetFor(const Args& a, const RunResult& r, const BudgetInputs& in,
                                                   bool quiet) {
-  if (a.has("--no-budget")) return std::nullopt;
+  if (budgetSkipped(a)) return std::nullopt;
   BudgetOptions o;
   o.monteCarloRuns = static_cast<int>(a.integer("--budget-runs", o.monteCarloRuns));
   if (!quiet)

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
+#include "cli_budget.h"
 #include "cli_exit.h"
 #include "cli_options.h"
 #include "cli_scenario.h"
@@ -95,8 +96,7 @@ json recordingJson(const LivePipeline& p, const std::string& file) {
 
 /// --no-budget / --budget-runs into vc.
 void budgetArgs(const Args& a, VerdictContext& vc) {
-  if (!a.has("--no-budget"))
-    vc.budgetRuns = static_cast<int>(a.integer("--budget-runs", BudgetOptions{}.monteCarloRuns));
+  if (!budgetSkipped(a)) vc.budgetRuns = static_cast<int>(a.integer("--budget-runs", BudgetOptions{}.monteCarloRuns));
 }
 
 int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& jsonPath, json extra, bool quiet,
