@@ -557,8 +557,9 @@ def main():
     rep, cal = os.path.join(d, "replay.json"), os.path.join(d, "calibrate.json")
     # The uncertainty budget once, with a small Monte Carlo check (tst_uncertainty_budget tests it).
     r1 = subprocess.run([BIN, "replay", rec, "--json", rep, "--quiet", "--no-budget"], capture_output=True, text=True)
-    r2 = subprocess.run([BIN, "calibrate"] + common + ["--json", cal, "--budget-runs", "10"], capture_output=True,
-                        text=True)
+    # (Not in the sanitizer stage, STARCAL_TEST_NO_BUDGET=1: there its twin runs take over 5 min.)
+    budget = ["--no-budget"] if os.environ.get("STARCAL_TEST_NO_BUDGET") == "1" else ["--budget-runs", "10"]
+    r2 = subprocess.run([BIN, "calibrate"] + common + ["--json", cal] + budget, capture_output=True, text=True)
     print(r2.stdout)
     fails = []
     for name, rr in (("replay", r1), ("calibrate", r2)):
