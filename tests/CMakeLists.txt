@@ -36,10 +36,11 @@ foreach(_t tst_link_codec tst_link_decoder tst_link_health tst_link_url)
 endforeach()
 
 # Live sessions, the receiver's parts, device logs and spots (docs/live.md).
-foreach(_t tst_live_session tst_time_sync tst_guidance tst_sim_device tst_attitude_output tst_star_identifier
-           tst_log_reader)
+foreach(_t tst_live_session tst_time_sync tst_guidance tst_sim_device tst_star_identifier tst_log_reader)
   starcal_add_test(${_t} DIR live TIMEOUT 300)
 endforeach()
+# 20 s in Release; 218 s and, on a busier machine, over 300 s under the sanitizers (2026-12-25).
+starcal_add_test(tst_attitude_output DIR live TIMEOUT 900)
 starcal_add_test(tst_live_parts DIR live TIMEOUT 120)
 # The time-offset state's NEES over 200 runs each with and without stars in the turns (issue 22): 0.6-1.4.
 starcal_add_test(tst_time_offset_nees COMMAND $<TARGET_FILE:tst_attitude_output> timeOffsetNees LABELS slow TIMEOUT 900)
