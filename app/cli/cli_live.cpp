@@ -123,8 +123,7 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
     budget = computeUncertaintyBudget(forBudget, bi, bo);
   }
   end.summary["traceability"] = traceabilityJson(p.scenario(), end.summary["link"], bi.catalogueStars);
-  end.summary["uncertainty_budget"] =
-      budget ? uncertaintyBudgetJson(*budget) : json{{"computed", false}, {"error", "skipped (--no-budget)"}};
+  end.summary["uncertainty_budget"] = budgetJson(budget);
   end.budget = budget ? &*budget : nullptr;
   const RunResult r = end.result;
   const SessionJudgement jd = judgeSession(std::move(end));
