@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Hostile input, second audit (issue 23): nothing lost, nothing destroyed, nothing poisoned.
 // One test (or more) per numbered item of the issue; each failed on the code before its fix (the
-// failures are in docs/results.md, "Hostile input, second audit"). The command-line cases (full
+// failures are in docs/history.md, "Issue 23, the second audit"). The command-line cases (full
 // disk per output option, signals, exit codes) are in tst_hostile_cli.cpp.
 #include <QTemporaryDir>
 #include <QtTest>

@@ -511,9 +511,9 @@ class TstLiveSession : public QObject {
     const RunResult r = p.result(false);
     QVERIFY(std::memcmp(r.finalEst.data(), ref.finalEst.data(), sizeof(double) * kNumStates) == 0);
     QVERIFY(std::memcmp(r.finalTruth.data(), ref.finalTruth.data(), sizeof(double) * kNumStates) == 0);
-    // Blocks and pairs change the arithmetic, not the result (docs/results.md, issue 14 fourth and
-    // fifth sessions: 7e-6 sigma on the five presets); the bound here is 1e-4 sigma, and neither
-    // run is identical to the single samples.
+    // Blocks and pairs change the arithmetic, not the result (docs/results.md, "Speed and memory";
+    // docs/history.md, issue 14's fourth and fifth sessions: 7e-6 sigma on the five presets); the
+    // bound here is 1e-4 sigma, and neither run is identical to the single samples.
     for (const RunResult* g : {&paired, &pairsOnly}) {
       double worst = 0.0;
       for (int i = 0; i < kNumStates; ++i)
