@@ -128,4 +128,7 @@ if(STARCAL_BUILD_GUI)
   starcal_add_test(tst_mainjob DIR gui LIBS starcal_widgets Qt6::Widgets LABELS widget e2e TIMEOUT 300
                    DEPENDS starcal starcal-cli)
   starcal_add_test(tst_uithrottle DIR gui LIBS starcal_widgets LABELS widget TIMEOUT 60)
+  # The session judged once (issue 24): live, replay, calibrate, run and the workbench, field by field.
+  starcal_add_test(tst_guijudge DIR gui LIBS starcal_gui starcal_widgets starcal_cli LABELS widget live e2e TIMEOUT 300
+                   DEPENDS starcal-cli starcal-simdevice)
 endif()

@@ -108,22 +108,15 @@ int cmdRun(const std::vector<std::string>& args) {
   end.summary["uncertainty_budget"] = cli::budgetJson(budget);
   end.summary["traceability"] = traceabilityJson(r.scenario, nullptr, std::nullopt);
   end.budget = budget ? &*budget : nullptr;
-  SessionJudgement jd = judgeSession(std::move(end));
+  // The filter at the end, for the next best maneuver (as live, replay and calibrate give it).
+  if (run.engine().time() > 0.0)
+    end.filter = SessionEnd::FilterState{r.endTime, run.engine().attitude(), run.engine().covariance()};
+  const SessionJudgement jd = judgeSession(std::move(end));
   const Verdict& verdict = jd.verdict;
   // The next step of an INCONCLUSIVE run: the rotation that now most reduces the worst sigma.
-  std::string nextStep;
-  if (verdict.status == Verdict::Status::Inconclusive) {
-    try {
-      const CalibrationEngine& e = run.engine();
-      const ManeuverSuggestion nb =
-          nextBestManeuver(run.simulator().scenario(), r.endTime, e.attitude(), e.covariance(), jd.target,
-                           defaultTable(TableKind::TwoAxis), &run.simulator().scenario().plan);
-      jd.summary["next_best_maneuver"] = maneuverJson(nb);
-      nextStep = nb.text;
-    } catch (const std::exception& ex) {
-      nextStep = std::string("not computed (") + ex.what() + ")";
-    }
-  }
+  const std::string nextStep = verdict.status != Verdict::Status::Inconclusive ? std::string()
+                               : jd.nextBest                                   ? jd.nextBest->text
+                                                                               : jd.nextBestNote;
   const json& summary = jd.summary;
   if (a.has("--out")) {
     const std::filesystem::path dir = a.get("--out");

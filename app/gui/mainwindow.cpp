@@ -739,22 +739,13 @@ void MainWindow::onFinished(const SessionEndPtr& e) {
   const RunResultPtr& r = e->result;
   lastRun_ = r;  // a simulation, a replay or a live session: what the exports write
   showResult(*r);
-  // The verdict as the CLI computes it; a replay or live session completes it from its summary
-  // (the starting sigma, the clock fit, the link counters).
+  // The verdict as the CLI gives it: the worker judged the session (core/judge.h).
   const bool sim = e->mode == SessionRequest::Mode::Simulation;
   const bool replay = e->mode == SessionRequest::Mode::Replay;
-  nlohmann::json summary;
-  if (!sim) {
-    try {
-      summary = nlohmann::json::parse(e->summaryJson.toStdString());
-    } catch (const std::exception&) {
-    }
-  }
-  outcome_ = runOutcome(*r,
-                        sim      ? RunOutcome::Source::Simulation
-                        : replay ? RunOutcome::Source::Replay
-                                 : RunOutcome::Source::Live,
-                        summary, e->budget);
+  const RunOutcome::Source source = sim      ? RunOutcome::Source::Simulation
+                                    : replay ? RunOutcome::Source::Replay
+                                             : RunOutcome::Source::Live;
+  outcome_ = e->judgement ? runOutcome(source, *e->judgement, e->budget) : runOutcome(*r, source);
   if (e->nextBest) outcome_.nextStep = nextStepText(*e->nextBest);
   if (replay) {
     outcome_.sourceFile = QFileInfo(source_->replayFile()).absoluteFilePath();

@@ -724,56 +724,41 @@ void FinalTable::clear() {
   caption_->setText(tr("<b>Final estimates</b>"));
 }
 
-RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohmann::json& summary,
+RunOutcome runOutcome(RunOutcome::Source source, const SessionJudgement& j,
                       std::shared_ptr<const UncertaintyBudget> budget) {
   using nlohmann::json;
   RunOutcome o;
   o.source = source;
-  o.alphaTolerance = r.scenario.alphaTolerance;
+  o.verdict = j.verdict;
+  o.alphaTolerance = j.alphaTolerance;
   o.budget = std::move(budget);
-  o.summary = summary;
-  VerdictOptions vo;
-  vo.alphaTolerance = o.alphaTolerance;
-  vo.target = r.scenario.sigmaTarget;  // the operator's targets, as starcal-cli run takes them from the scenario
-  vo.stars = StarUpdateStats::of(r.innovations, r.scenario.filter.gateChi2);
-  if (summary.is_object()) {
-    o.hasTruth = summary.contains("truth_time_s");
-    const json link = summary.value("link", json::object());
-    addLinkVerdictInputs(vo, link);
-    if (link.contains("stopped") && link["stopped"].is_string()) vo.stopReason = link["stopped"].get<std::string>();
-    if (link.contains("device") && link["device"].is_object()) {
-      o.deviceName = QString::fromStdString(link["device"].value("name", std::string()));
-      o.deviceFirmware = QString::fromStdString(link["device"].value("firmware", std::string()));
-      o.deviceSimulated = link["device"].value("simulated", false);
-    }
-    if (link.contains("totals") && link["totals"].is_object()) {
-      const json& t = link["totals"];
-      auto c = [&](const char* k) {
-        return QString::number(t.value(k, json(0)).is_number() ? t.value(k, 0.0) : 0.0, 'f', 0);
-      };
-      o.linkFaults =
-          QObject::tr("%1 frames; %2 CRC failures, %3 gaps, %4 lost, %5 late, %6 duplicates, %7 clock jumps")
-              .arg(c("frames"), c("crc_failures"), c("gaps"), c("lost"), c("late"), c("duplicates"), c("clock_jumps"));
-    }
-    o.endReason = QString::fromStdString(summary.value("end_reason", std::string()));
-    // The initial sigma of a session starts at its alignment, not at t = 0: the summary's
-    // observability degrees are sigma0 / sigma (EngineFeeder::summaryJson), as the CLI judges them.
-    if (summary.contains("observability") && summary["observability"].is_object()) {
-      StateVec s0 = StateVec::Zero();
-      bool all = true;
-      for (int i = 0; i < kNumStates; ++i) {
-        const json& e = summary["observability"].value(std::string(kStateNames[i]), json());
-        if (!e.is_object() || !e.contains("degree") || !e["degree"].is_number())
-          all = false;
-        else
-          s0[i] = e["degree"].get<double>() * r.finalSigma[i];
-      }
-      if (all) vo.sigma0 = s0;
-    }
+  o.summary = j.summary;
+  const json& summary = j.summary;
+  if (!summary.is_object()) return o;
+  o.hasTruth = source == RunOutcome::Source::Simulation || summary.contains("truth_time_s");
+  const json link = summary.value("link", json::object());
+  if (link.contains("device") && link["device"].is_object()) {
+    o.deviceName = QString::fromStdString(link["device"].value("name", std::string()));
+    o.deviceFirmware = QString::fromStdString(link["device"].value("firmware", std::string()));
+    o.deviceSimulated = link["device"].value("simulated", false);
   }
-  vo.budget = o.budget.get();
-  o.verdict = computeVerdict(r, vo);
+  if (link.contains("totals") && link["totals"].is_object()) {
+    const json& t = link["totals"];
+    auto c = [&](const char* k) {
+      return QString::number(t.value(k, json(0)).is_number() ? t.value(k, 0.0) : 0.0, 'f', 0);
+    };
+    o.linkFaults =
+        QObject::tr("%1 frames; %2 CRC failures, %3 gaps, %4 lost, %5 late, %6 duplicates, %7 clock jumps")
+            .arg(c("frames"), c("crc_failures"), c("gaps"), c("lost"), c("late"), c("duplicates"), c("clock_jumps"));
+  }
+  o.endReason = QString::fromStdString(summary.value("end_reason", std::string()));
   return o;
+}
+
+RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source) {
+  SessionEnd end;
+  end.result = r;
+  return runOutcome(source, judgeSession(std::move(end)));
 }
 
 QString verdictStatusText(Verdict::Status s) {
@@ -832,220 +817,292 @@ QString verdictReasonText(const VerdictReason& r) {
   return title + QCoreApplication::translate("Verdict", ": ") + msg;
 }
 
-QString verdictMessageText(const VerdictReason& r) {
-  const auto& a = r.args;
-  const std::string& k = r.code;
-  auto L = [&](const char* src, std::size_t first = 0, std::size_t count = std::string::npos) {
+namespace {
+/// A verdict reason whose sentence is one translated text over its arguments (or a range of them).
+struct VerdictText {
+  const char* code;
+  std::size_t minArgs;  ///< fewer arguments: the core's English sentence
+  const char* text;
+  std::size_t first = 0, count = std::string::npos;
+};
+const VerdictText kVerdictTexts[] = {
+    {"plan_incomplete", 0, QT_TRANSLATE_NOOP("Verdict", "the data end at %1 s, the plan at %2 s")},
+    {"stars_used_fraction_low", 0,
+     QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3): fewer than %4 % used")},
+    {"stars_rejected", 0, QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3)")},
+    {"nis_not_tested", 0,
+     QT_TRANSLATE_NOOP(
+         "Verdict", "%1 accepted star updates after the first %2 star frames: too few for a NIS test (at least %3)")},
+    {"rejected_run_long", 0,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "%1 consecutive star updates rejected over %2 star frames from t = %3 s (limit %4 frames)")},
+    {"target_not_reached", 0, QT_TRANSLATE_NOOP("Verdict", "final sigma above the target: %1")},
+    {"targets_reached", 0, QT_TRANSLATE_NOOP("Verdict", "every requested sigma target was reached")},
+    {"observability_not_checked", 0,
+     QT_TRANSLATE_NOOP("Verdict", "no initial sigma: the shrinking of the sigmas was not checked")},
+    {"not_observable", 0,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or "
+                       "the star data did not make these states observable)")},
+    {"weakly_observable", 0, QT_TRANSLATE_NOOP("Verdict", "sigma shrank less than %1-fold from its initial value: %2")},
+    {"observable", 0,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold")},
+    {"budget_not_computed", 1,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, "
+                       "without the inputs it takes as exact")},
+    {"filter_sigma_too_small", 3,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 "
+                       "above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)")},
+    {"imu_clock_rate_partial", 5,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against "
+                       "TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)")},
+    {"imu_clock_rate_unknown", 4,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla "
+                       "includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 "
+                       "ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it")},
+    {"velocity_nis_not_tested", 2,
+     QT_TRANSLATE_NOOP("Verdict", "%1 zero-velocity updates: too few for a NIS test (at least %2)")},
+    {"alignment_tilt_far", 0,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 "
+                       "deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, "
+                       "--star-axes) are the likely cause, or the scenario's initial attitude")},
+    {"installation_outside_prior", 0,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "the installation estimate is far outside its stated prior (more than %1 sigma): %2: the "
+                       "axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation "
+                       "prior is too small")},
+    {"time_offset_not_checked", 0,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star "
+                       "was seen while the body turned, so an offset beyond the prior would go unseen")},
+    {"imu_clock_rate_stated", 1,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "the IMU sample intervals were corrected by the stated clock rate of %1 ppm "
+                       "(no TIME_SYNC: not measured)")},
+    {"noise_consistent", 2,
+     QT_TRANSLATE_NOOP("Verdict",
+                       "the scenario's noise is within %1x of what the static data show: %2 (stated / "
+                       "data)")},
+    {"noise_not_checked", 2,
+     QT_TRANSLATE_NOOP("Verdict", "too little static data to check %1 (%2 s of static IMU data)")},
+};
+
+/// A verdict reason's arguments in the UI language: L(text, first, count).
+struct VerdictArgs {
+  const std::vector<std::string>& a;
+  QString operator()(const char* src, std::size_t first = 0, std::size_t count = std::string::npos) const {
     return localized("Verdict", src, a, first, count);
-  };
-  QString m;
-  if (k == "run_stopped" && !a.empty())
-    m = a[0].empty() ? L(QT_TRANSLATE_NOOP("Verdict", "the run was stopped before its end"))
-                     : L(QT_TRANSLATE_NOOP("Verdict", "the run was stopped before its end (%1)"));
-  else if (k == "plan_incomplete")
-    m = L(QT_TRANSLATE_NOOP("Verdict", "the data end at %1 s, the plan at %2 s"));
-  else if (k == "no_stars_used")
-    m = a.empty() ? L(QT_TRANSLATE_NOOP("Verdict", "no star update was made: nothing calibrated alpha"))
-                  : L(QT_TRANSLATE_NOOP("Verdict", "all %1 star updates were rejected by the innovation gate"));
-  else if (k == "stars_used_fraction_low")
-    m = L(QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3): fewer than %4 % used"));
-  else if (k == "stars_rejected")
-    m = L(QT_TRANSLATE_NOOP("Verdict", "%1 % of the star updates rejected (%2 of %3)"));
-  else if (k == "nis_not_tested")
-    m = L(QT_TRANSLATE_NOOP(
-        "Verdict", "%1 accepted star updates after the first %2 star frames: too few for a NIS test (at least %3)"));
-  else if ((k == "nis_too_large" || k == "nis_too_small" || k == "nis_consistent") && a.size() >= 8) {
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "NIS mean %1 per degree of freedom over %2 accepted star updates, %3 % interval [%4, %5]"),
-          0, 5);
-    if (!m.isEmpty()) {
-      if (!a[5].empty()) m += L(QT_TRANSLATE_NOOP("Verdict", " (chi-square truncated at the gate %1)"), 5, 1);
-      if (!a[6].empty())
-        m += L(QT_TRANSLATE_NOOP("Verdict", "; the %1 updates of the first %2 star frames left out (filter start-up)"),
-               6, 2);
-      if (k == "nis_too_large")
-        m += L(QT_TRANSLATE_NOOP(
-            "Verdict", ": the innovations are larger than the filter expects (R or Q too small, or a model error)"));
-      if (k == "nis_too_small")
-        m += L(QT_TRANSLATE_NOOP("Verdict",
-                                 ": the innovations are smaller than the filter expects (R too large or covariance "
-                                 "inflated: the sigmas are pessimistic)"));
-    }
-  } else if (k == "rejected_run_long")
-    m = L(QT_TRANSLATE_NOOP(
-        "Verdict", "%1 consecutive star updates rejected over %2 star frames from t = %3 s (limit %4 frames)"));
-  else if (k == "target_not_reached")
-    m = L(QT_TRANSLATE_NOOP("Verdict", "final sigma above the target: %1"));
-  else if (k == "targets_reached")
-    m = L(QT_TRANSLATE_NOOP("Verdict", "every requested sigma target was reached"));
-  else if (k == "observability_not_checked")
-    m = L(QT_TRANSLATE_NOOP("Verdict", "no initial sigma: the shrinking of the sigmas was not checked"));
-  else if (k == "not_observable")
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or "
-                            "the star data did not make these states observable)"));
-  else if (k == "weakly_observable")
-    m = L(QT_TRANSLATE_NOOP("Verdict", "sigma shrank less than %1-fold from its initial value: %2"));
-  else if (k == "observable")
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "every alpha sigma shrank at least %1-fold, every eps and nabla sigma at least %2-fold"));
-  else if (k == "tolerance_not_met") {
+  }
+};
+
+QString runStoppedText(const VerdictArgs& L) {
+  if (L.a.empty()) return {};
+  return L.a[0].empty() ? L(QT_TRANSLATE_NOOP("Verdict", "the run was stopped before its end"))
+                        : L(QT_TRANSLATE_NOOP("Verdict", "the run was stopped before its end (%1)"));
+}
+
+QString noStarsText(const VerdictArgs& L) {
+  return L.a.empty() ? L(QT_TRANSLATE_NOOP("Verdict", "no star update was made: nothing calibrated alpha"))
+                     : L(QT_TRANSLATE_NOOP("Verdict", "all %1 star updates were rejected by the innovation gate"));
+}
+
+/// nis_too_large, nis_too_small, nis_consistent (8 arguments).
+QString starNisText(const std::string& k, const VerdictArgs& L) {
+  const auto& a = L.a;
+  if (a.size() < 8) return {};
+  QString m = L(QT_TRANSLATE_NOOP("Verdict",
+                                  "NIS mean %1 per degree of freedom over %2 accepted star updates, %3 % interval [%4, "
+                                  "%5]"),
+                0, 5);
+  if (m.isEmpty()) return m;
+  if (!a[5].empty()) m += L(QT_TRANSLATE_NOOP("Verdict", " (chi-square truncated at the gate %1)"), 5, 1);
+  if (!a[6].empty())
+    m += L(QT_TRANSLATE_NOOP("Verdict", "; the %1 updates of the first %2 star frames left out (filter start-up)"), 6,
+           2);
+  if (k == "nis_too_large")
+    m += L(QT_TRANSLATE_NOOP(
+        "Verdict", ": the innovations are larger than the filter expects (R or Q too small, or a model error)"));
+  if (k == "nis_too_small")
+    m += L(QT_TRANSLATE_NOOP("Verdict",
+                             ": the innovations are smaller than the filter expects (R too large or covariance "
+                             "inflated: the sigmas are pessimistic)"));
+  return m;
+}
+
+/// tolerance_not_met, tolerance_met: by the decision rule the budget applied.
+QString toleranceText(const std::string& k, const VerdictArgs& L) {
+  const auto& a = L.a;
+  if (k == "tolerance_not_met") {
     const std::string rule = a.size() >= 5 ? a[4] : std::string();
-    m = rule == "guard_band"
-            ? L(QT_TRANSLATE_NOOP("Verdict",
-                                  "alpha has not converged to the tolerance U <= %1\" (k = 2, uncertainty budget, "
-                                  "guard band %3\": U <= %4\"): %2"))
-        : rule == "simple_acceptance"
-            ? L(QT_TRANSLATE_NOOP("Verdict",
-                                  "alpha has not converged to the tolerance U <= %1\" (k = 2, uncertainty budget, "
-                                  "simple acceptance): %2"))
-            : L(QT_TRANSLATE_NOOP("Verdict", "alpha has not converged to the tolerance U <= %1\" (k = 2): %2"), 0, 2);
-  } else if (k == "tolerance_met") {
-    const std::string rule = a.size() >= 4 ? a[3] : std::string();
-    m = rule == "guard_band"
-            ? L(QT_TRANSLATE_NOOP("Verdict",
-                                  "every alpha axis converged to U <= %1\" (k = 2, uncertainty budget, guard band "
-                                  "%2\": U <= %3\")"))
-        : rule == "simple_acceptance"
-            ? L(QT_TRANSLATE_NOOP(
-                  "Verdict", "every alpha axis converged to U <= %1\" (k = 2, uncertainty budget, simple acceptance)"))
-            : L(QT_TRANSLATE_NOOP("Verdict", "every alpha axis converged to U <= %1\" (k = 2)"), 0, 1);
-  } else if (k == "budget_not_computed" && !a.empty())
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, "
-                            "without the inputs it takes as exact"));
-  else if (k == "filter_sigma_too_small" && a.size() >= 3)
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 "
-                            "above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)"));
-  else if (k == "clock_residual_high" && a.size() >= 4)
-    m = a[3] == "fail"
-            ? L(QT_TRANSLATE_NOOP("Verdict",
-                                  "clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy"))
-            : L(QT_TRANSLATE_NOOP("Verdict", "clock fit of %1: rms residual %2 us above %3 us"));
-  else if (k == "imu_clock_rate_partial" && a.size() >= 5)
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "%1 % of the IMU samples kept their interval on the IMU clock, which runs %2 ppm against "
-                            "TAI: the accelerometer bias may be off by up to %3 ug, more than %4 sigma (%5 ug)"));
-  else if (k == "imu_clock_rate_unknown" && a.size() >= 4)
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla "
-                            "includes the clock's rate error, %1 ug per ppm (a %2 ppm crystal: %3 ug; nabla sigma %4 "
-                            "ug). A PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it"));
-  else if (k == "velocity_nis_not_tested" && a.size() >= 2)
-    m = L(QT_TRANSLATE_NOOP("Verdict", "%1 zero-velocity updates: too few for a NIS test (at least %2)"));
-  else if (k == "velocity_nis_too_large" && a.size() >= 7) {
+    return rule == "guard_band"
+               ? L(QT_TRANSLATE_NOOP("Verdict",
+                                     "alpha has not converged to the tolerance U <= %1\" (k = 2, uncertainty budget, "
+                                     "guard band %3\": U <= %4\"): %2"))
+           : rule == "simple_acceptance"
+               ? L(QT_TRANSLATE_NOOP("Verdict",
+                                     "alpha has not converged to the tolerance U <= %1\" (k = 2, uncertainty budget, "
+                                     "simple acceptance): %2"))
+               : L(QT_TRANSLATE_NOOP("Verdict", "alpha has not converged to the tolerance U <= %1\" (k = 2): %2"), 0,
+                   2);
+  }
+  const std::string rule = a.size() >= 4 ? a[3] : std::string();
+  return rule == "guard_band"
+             ? L(QT_TRANSLATE_NOOP("Verdict",
+                                   "every alpha axis converged to U <= %1\" (k = 2, uncertainty budget, guard band "
+                                   "%2\": U <= %3\")"))
+         : rule == "simple_acceptance"
+             ? L(QT_TRANSLATE_NOOP(
+                   "Verdict", "every alpha axis converged to U <= %1\" (k = 2, uncertainty budget, simple acceptance)"))
+             : L(QT_TRANSLATE_NOOP("Verdict", "every alpha axis converged to U <= %1\" (k = 2)"), 0, 1);
+}
+
+QString clockResidualText(const VerdictArgs& L) {
+  if (L.a.size() < 4) return {};
+  return L.a[3] == "fail"
+             ? L(QT_TRANSLATE_NOOP("Verdict",
+                                   "clock fit of %1: rms residual %2 us above %3 us: star times are not trustworthy"))
+             : L(QT_TRANSLATE_NOOP("Verdict", "clock fit of %1: rms residual %2 us above %3 us"));
+}
+
+/// velocity_nis_too_large (per window, 7 arguments, or whole run, 5), velocity_nis_small,
+/// velocity_nis_consistent.
+QString velocityNisText(const std::string& k, const VerdictArgs& L) {
+  const auto& a = L.a;
+  const char* const kLarger = QT_TRANSLATE_NOOP("Verdict",
+                                                ": the velocity residuals are larger than the filter expects (an "
+                                                "accelerometer scale or axis error, a moving base, or "
+                                                "zero_velocity.sigma_m_s too small)");
+  QString m;
+  if (k == "velocity_nis_too_large" && a.size() >= 7) {
     m = L(
         QT_TRANSLATE_NOOP("Verdict",
                           "zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, "
                           "above %5 (the %6 % bound over %7 windows of %2 updates)"));
-    if (!m.isEmpty())
-      m += L(QT_TRANSLATE_NOOP("Verdict",
-                               ": the velocity residuals are larger than the filter expects (an accelerometer scale or "
-                               "axis error, a moving base, or zero_velocity.sigma_m_s too small)"));
-  } else if ((k == "velocity_nis_too_large" || k == "velocity_nis_small" || k == "velocity_nis_consistent") &&
-             a.size() >= 5) {
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]"));
-    if (!m.isEmpty() && k == "velocity_nis_too_large")
-      m += L(QT_TRANSLATE_NOOP("Verdict",
-                               ": the velocity residuals are larger than the filter expects (an accelerometer scale or "
-                               "axis error, a moving base, or zero_velocity.sigma_m_s too small)"));
-    if (!m.isEmpty() && k == "velocity_nis_small")
-      m += L(QT_TRANSLATE_NOOP("Verdict",
-                               ": smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact "
-                               "on a static base)"));
-  } else if (k == "imu_samples_faulty" && a.size() >= 5) {
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "%1 of %2 IMU samples (%3 %) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor "
-                            "were used"),
-          0, 3);
-    if (!m.isEmpty() && a[4] == "fail")
-      m += L(QT_TRANSLATE_NOOP("Verdict", ": more than %1 %, the estimate cannot be trusted"), 3, 1);
-  } else if (k == "alignment_tilt_far")
-    m = L(
-        QT_TRANSLATE_NOOP("Verdict",
-                          "the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 "
-                          "deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, "
-                          "--star-axes) are the likely cause, or the scenario's initial attitude"));
-  else if (k == "installation_outside_prior")
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "the installation estimate is far outside its stated prior (more than %1 sigma): %2: the "
-                            "axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation "
-                            "prior is too small"));
-  else if (k == "time_offset_beyond_prior" && !a.empty() && a[0] == "changed")
-    m = L(
+    if (!m.isEmpty()) m += L(kLarger);
+    return m;
+  }
+  if (a.size() < 5) return m;
+  m = L(QT_TRANSLATE_NOOP("Verdict",
+                          "zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]"));
+  if (!m.isEmpty() && k == "velocity_nis_too_large") m += L(kLarger);
+  if (!m.isEmpty() && k == "velocity_nis_small")
+    m += L(QT_TRANSLATE_NOOP("Verdict",
+                             ": smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact "
+                             "on a static base)"));
+  return m;
+}
+
+QString faultySamplesText(const VerdictArgs& L) {
+  if (L.a.size() < 5) return {};
+  QString m = L(QT_TRANSLATE_NOOP("Verdict",
+                                  "%1 of %2 IMU samples (%3 %) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the "
+                                  "sensor were used"),
+                0, 3);
+  if (!m.isEmpty() && L.a[4] == "fail")
+    m += L(QT_TRANSLATE_NOOP("Verdict", ": more than %1 %, the estimate cannot be trusted"), 3, 1);
+  return m;
+}
+
+/// time_offset_beyond_prior: the offset changed, lay at the search's edge, was found, or disagrees.
+QString timeOffsetText(const VerdictArgs& L) {
+  const auto& a = L.a;
+  if (a.empty()) return {};
+  if (a[0] == "changed")
+    return L(
         QT_TRANSLATE_NOOP("Verdict",
                           "the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but "
                           "the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock "
                           "drifting against the IMU's?), the star times are not trustworthy; relate the clocks "
                           "(TIME_SYNC)"),
         1);
-  else if (k == "time_offset_beyond_prior" && !a.empty())
-    m = a[0] == "edge" ? L(QT_TRANSLATE_NOOP(
-                               "Verdict",
+  if (a[0] == "edge")
+    return L(QT_TRANSLATE_NOOP("Verdict",
                                "the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the "
                                "IMU's, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond "
                                "it and was not found; relate the clocks (TIME_SYNC, or the star log's "
                                "--star-offset-ms)"),
-                           1)
-        : a[0] == "found"
-            ? L(QT_TRANSLATE_NOOP(
-                    "Verdict",
-                    "the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond "
-                    "the time-offset state's prior of %4 ms; the state restarted there and ended at %5 +- "
-                    "%6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star "
-                    "log's --star-offset-ms)"),
-                1)
-            : L(QT_TRANSLATE_NOOP(
-                    "Verdict",
-                    "the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond "
-                    "the time-offset state's prior of %4 ms; the state restarted there but ended at %5 +- "
-                    "%6 ms, which disagrees: the star times are not trustworthy"),
-                1);
-  else if (k == "time_offset_not_checked")
-    m = L(
-        QT_TRANSLATE_NOOP("Verdict",
-                          "the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star "
-                          "was seen while the body turned, so an offset beyond the prior would go unseen"));
-  else if (k == "imu_clock_rate_stated" && !a.empty())
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "the IMU sample intervals were corrected by the stated clock rate of %1 ppm "
-                            "(no TIME_SYNC: not measured)"));
-  else if ((k == "noise_understated" || k == "noise_overstated") && a.size() >= 9) {
-    // The noise check (core/noise/noise_check.h): term, key, stated, data, axes, ratio, unit, source, seconds.
-    std::vector<std::string> t = a;
-    if (t[0] == "star noise") t[0] = QCoreApplication::translate("Verdict", "star noise").toStdString();
-    if (t[4] == " (x, y, z)") t[4] = QCoreApplication::translate("Verdict", " (x, y, z)").toStdString();
-    if (t[7].rfind("the gyro increments", 0) == 0)
-      t[7] = QCoreApplication::translate("Verdict", "the gyro increments (1-s blocks)").toStdString();
-    else if (t[7].rfind("the velocity innovations", 0) == 0)
-      t[7] = QCoreApplication::translate("Verdict", "the velocity innovations (between zero-velocity updates)")
-                 .toStdString();
-    else if (t[7].rfind("the star residuals", 0) == 0)
-      t[7] = QCoreApplication::translate("Verdict",
-                                         "the star residuals (about each static stretch's best-fitting "
-                                         "attitude)")
-                 .toStdString();
-    m = k == "noise_understated"
-            ? localized("Verdict",
-                        QT_TRANSLATE_NOOP("Verdict",
-                                          "%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from "
-                                          "%8 of %9 s of static segments: the filter's sigmas are too small; set %2 "
-                                          "to the data's value"),
-                        t)
-            : localized("Verdict",
-                        QT_TRANSLATE_NOOP("Verdict",
-                                          "%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from "
-                                          "%8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 "
-                                          "to the data's value"),
-                        t);
-  } else if (k == "noise_consistent" && a.size() >= 2)
-    m = L(QT_TRANSLATE_NOOP("Verdict",
-                            "the scenario's noise is within %1x of what the static data show: %2 (stated / "
-                            "data)"));
-  else if (k == "noise_not_checked" && a.size() >= 2)
-    m = L(QT_TRANSLATE_NOOP("Verdict", "too little static data to check %1 (%2 s of static IMU data)"));
+             1);
+  if (a[0] == "found")
+    return L(QT_TRANSLATE_NOOP("Verdict",
+                               "the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond "
+                               "the time-offset state's prior of %4 ms; the state restarted there and ended at %5 +- "
+                               "%6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star "
+                               "log's --star-offset-ms)"),
+             1);
+  return L(QT_TRANSLATE_NOOP("Verdict",
+                             "the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond "
+                             "the time-offset state's prior of %4 ms; the state restarted there but ended at %5 +- "
+                             "%6 ms, which disagrees: the star times are not trustworthy"),
+           1);
+}
+
+/// noise_understated, noise_overstated (core/noise/noise_check.h: term, key, stated, data, axes,
+/// ratio, unit, source, seconds), with the core's words in its arguments translated.
+QString noiseText(const std::string& k, const std::vector<std::string>& a) {
+  if (a.size() < 9) return {};
+  std::vector<std::string> t = a;
+  if (t[0] == "star noise") t[0] = QCoreApplication::translate("Verdict", "star noise").toStdString();
+  if (t[4] == " (x, y, z)") t[4] = QCoreApplication::translate("Verdict", " (x, y, z)").toStdString();
+  if (t[7].rfind("the gyro increments", 0) == 0)
+    t[7] = QCoreApplication::translate("Verdict", "the gyro increments (1-s blocks)").toStdString();
+  else if (t[7].rfind("the velocity innovations", 0) == 0)
+    t[7] = QCoreApplication::translate("Verdict", "the velocity innovations (between zero-velocity updates)")
+               .toStdString();
+  else if (t[7].rfind("the star residuals", 0) == 0)
+    t[7] = QCoreApplication::translate("Verdict",
+                                       "the star residuals (about each static stretch's best-fitting "
+                                       "attitude)")
+               .toStdString();
+  return k == "noise_understated"
+             ? localized("Verdict",
+                         QT_TRANSLATE_NOOP("Verdict",
+                                           "%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from "
+                                           "%8 of %9 s of static segments: the filter's sigmas are too small; set %2 "
+                                           "to the data's value"),
+                         t)
+             : localized("Verdict",
+                         QT_TRANSLATE_NOOP("Verdict",
+                                           "%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from "
+                                           "%8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 "
+                                           "to the data's value"),
+                         t);
+}
+}  // namespace
+
+QString verdictMessageText(const VerdictReason& r) {
+  const std::string& k = r.code;
+  const VerdictArgs L{r.args};
+  QString m;
+  if (k == "run_stopped")
+    m = runStoppedText(L);
+  else if (k == "no_stars_used")
+    m = noStarsText(L);
+  else if (k == "nis_too_large" || k == "nis_too_small" || k == "nis_consistent")
+    m = starNisText(k, L);
+  else if (k == "tolerance_not_met" || k == "tolerance_met")
+    m = toleranceText(k, L);
+  else if (k == "clock_residual_high")
+    m = clockResidualText(L);
+  else if (k == "velocity_nis_too_large" || k == "velocity_nis_small" || k == "velocity_nis_consistent")
+    m = velocityNisText(k, L);
+  else if (k == "imu_samples_faulty")
+    m = faultySamplesText(L);
+  else if (k == "time_offset_beyond_prior")
+    m = timeOffsetText(L);
+  else if (k == "noise_understated" || k == "noise_overstated")
+    m = noiseText(k, r.args);
+  else
+    for (const VerdictText& t : kVerdictTexts)
+      if (k == t.code) {
+        if (r.args.size() >= t.minArgs) m = L(t.text, t.first, t.count);
+        break;
+      }
   return m.isEmpty() ? withStateSymbols(QString::fromStdString(r.message)) : m;
 }
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "design.h"
+#include "judge.h"
 #include "observabilitycontroller.h"
 #include "run_result.h"
 #include "uithrottle.h"
@@ -64,11 +65,13 @@ struct RunOutcome {
   nlohmann::json summary;
 };
 
-/// The verdict of r as starcal-cli computes it: star statistics from r's innovation rows, the
-/// tolerance from r.scenario, and, from a live or replay summary JSON (SessionEnd::summaryJson), the
-/// clock fits' residuals and the stop reason; with the budget, its U and decision rule.
-RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source, const nlohmann::json& summary = nlohmann::json(),
+/// The outcome of a session from its judgement (core/judge.h, SessionEnd::judgement): the typed
+/// verdict and tolerance as judgeSession gave them, and from its summary the device, the link's
+/// counters and the end reason; with the budget the verdict used.
+RunOutcome runOutcome(RunOutcome::Source source, const SessionJudgement& j,
                       std::shared_ptr<const UncertaintyBudget> budget = nullptr);
+/// r judged alone, as `starcal-cli run` judges a simulation (no summary, no budget).
+RunOutcome runOutcome(const RunResult& r, RunOutcome::Source source);
 /// "PASS", "FAIL", "INCONCLUSIVE" in the UI language.
 QString verdictStatusText(Verdict::Status s);
 /// A reason in the UI language: its title for the code, then the core's message (numbers).

@@ -167,9 +167,25 @@ void SessionWorker::runSimulation(const SessionRequest& req) {
   nlohmann::json summary = runSummaryJson(*res);
   summary["traceability"] = traceabilityJson(res->scenario, nullptr, std::nullopt);
   addBudget(*e, BudgetInputs{}, summary, cancelled);
-  e->summaryJson = QString::fromStdString(summary.dump(2));
+  // Judged as `starcal-cli run` judges it: the initial sigma from the first history row, the
+  // scenario's targets, the filter at the end for the next best maneuver.
+  starcal::SessionEnd end;
+  end.result = *res;
+  end.summary = std::move(summary);
+  if (cancelled) end.operatorStopReason = "stopped by the operator";
+  if (run.engine().time() > 0.0)
+    end.filter = starcal::SessionEnd::FilterState{res->endTime, run.engine().attitude(), run.engine().covariance()};
+  end.budget = e->budget.get();
+  judge(*e, std::move(end));
   s_.reset();
   emit ended(e);
+}
+
+void SessionWorker::judge(SessionEnd& e, starcal::SessionEnd end) {
+  auto j = std::make_shared<const SessionJudgement>(judgeSession(std::move(end)));
+  e.summaryJson = QString::fromStdString(j->summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
+  if (j->nextBest) e.nextBest = std::make_shared<const ManeuverSuggestion>(*j->nextBest);
+  e.judgement = std::move(j);
 }
 
 void SessionWorker::addBudget(SessionEnd& e, const BudgetInputs& in, nlohmann::json& summary, bool cancelled) {
@@ -353,7 +369,11 @@ void SessionWorker::endSession(const QString& reason, bool cancelled) {
   e->sessionStopped = s.pipe->session().stopped();
   e->truncated = s.truncated;
   e->result = std::make_shared<RunResult>(s.pipe->result(cancelled || e->sessionStopped));
-  nlohmann::json j = s.pipe->summaryJson();
+  // Judged as `starcal-cli live` and `replay` judge it (LivePipeline::end: the initial sigma after
+  // the alignment, the plan's length, the session's own stop, the filter at the end), with every
+  // star update the session kept and an operator's stop.
+  starcal::SessionEnd end = s.pipe->end();
+  nlohmann::json& j = end.summary;
   j["end_reason"] = reason.toStdString();
   if (s.link) j["chunk_latency_ms"] = s.link->latency().toJson();
   if (const auto* rec = s.pipe->recording()) j["recording"] = {{"records", rec->records()}, {"bytes", rec->bytes()}};
@@ -361,7 +381,10 @@ void SessionWorker::endSession(const QString& reason, bool cancelled) {
   const BudgetInputs in = receiverBudgetInputs(*s.pipe);
   j["traceability"] = traceabilityJson(s.pipe->scenario(), j["link"], in.catalogueStars);
   addBudget(*e, in, j, cancelled);
-  e->summaryJson = QString::fromStdString(j.dump(2));
+  end.stars = StarUpdateStats::of(e->result->innovations, s.pipe->scenario().filter.gateChi2);
+  if (cancelled) end.operatorStopReason = reason.toStdString();
+  end.budget = e->budget.get();
+  judge(*e, std::move(end));
   emit ended(e);
 }
 

@@ -26,6 +26,7 @@
 
 #include "design.h"
 #include "guidance/guidance.h"
+#include "judge.h"
 #include "link/link_health.h"
 #include "live/live_link.h"
 #include "pipeline/events.h"
@@ -117,6 +118,10 @@ struct SessionEnd {
   std::shared_ptr<const UncertaintyBudget> budget;
   /// The next best maneuver from the final covariance (null when the engine never started).
   std::shared_ptr<const ManeuverSuggestion> nextBest;
+  /// The session judged as starcal-cli judges it (core/judge.h): the verdict, the summary with
+  /// "verdict", "result" and "next_best_maneuver" (summaryJson is its text), the targets and the
+  /// tolerance applied. Set on every end the worker sends.
+  std::shared_ptr<const SessionJudgement> judgement;
 };
 using SessionEndPtr = std::shared_ptr<const SessionEnd>;
 
@@ -146,6 +151,9 @@ class SessionWorker : public QObject {
   struct Session;
   /// The budget of a finished session into e (and its JSON into the summary); not when cancelled.
   void addBudget(SessionEnd& e, const BudgetInputs& in, nlohmann::json& summary, bool cancelled);
+  /// Judges the session's end (core/judge.h) into e: its judgement, summaryJson and, when the judge
+  /// computed one, the final next best maneuver.
+  static void judge(SessionEnd& e, starcal::SessionEnd end);
   void runSimulation(const SessionRequest& req);
   void runReplay(const SessionRequest& req);
   void startLive(const SessionRequest& req);
