@@ -367,8 +367,8 @@ class Schema {
   Field<S>& pair(std::string key, Ref<double> a, Ref<double> b, Unit u, Range r, std::string shape, std::string help,
                  bool numberForm = true) {
     Field<S>& f = add(std::move(key), Kind::Pair, u, r, std::move(help));
-    f.read = [a, b, u, shape, numberForm](S& s, const json& o, const std::string& leaf, const std::string& path,
-                                          const Field<S>&) {
+    f.read = [a, b, u, shape = std::move(shape), numberForm](S& s, const json& o, const std::string& leaf,
+                                                             const std::string& path, const Field<S>&) {
       const json& v = o.at(leaf);
       if (numberForm && v.is_number()) {
         a(s) = b(s) = jsonu::number(o, leaf.c_str(), path) / u.div * u.scale;
@@ -491,7 +491,9 @@ class Schema {
   }
 
  private:
-  Field<S>& add(std::string key, Kind k, Unit u, Range r, std::string help) {
+  // key and help are moved into the field (clang-tidy 14 sees the template's uses as copies).
+  Field<S>& add(std::string key, Kind k, Unit u, Range r,  // NOLINT(performance-unnecessary-value-param)
+                std::string help) {                        // NOLINT(performance-unnecessary-value-param)
     Field<S> f;
     f.key = std::move(key);
     f.kind = k;

@@ -49,7 +49,7 @@ inline void applyTestWriteLimit() {
   if (!v || !*v) return;
   const std::string s(v);
   const auto colon = s.find(':');
-  io::failWritesAfter(std::atoll(s.substr(0, colon).c_str()),
+  io::failWritesAfter(std::strtoll(s.substr(0, colon).c_str(), nullptr, 10),
                       colon == std::string::npos ? std::string() : s.substr(colon + 1));
 }
 

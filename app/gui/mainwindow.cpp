@@ -81,7 +81,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(obs_, &ObservabilityController::failed, obsPanel_, &ObservabilityPanel::setFailed);
   connect(obs_, &ObservabilityController::requested, obsPanel_, &ObservabilityPanel::analyzeWhatIf);
   connect(obsPanel_, &ObservabilityPanel::targetsChanged, this, &MainWindow::scenarioEdited);
-  connect(obs_, &ObservabilityController::reportReady, this, [this](ObservabilityPtr r) {
+  connect(obs_, &ObservabilityController::reportReady, this, [this](const ObservabilityPtr& r) {
     obsPanel_->setAlphaTolerance(form_->scenario().alphaTolerance);
     obsPanel_->setReport(*r, planEditor_->model()->spans());
     const std::vector<PlanCheck> checks = sortedChecks(r->checks);
@@ -953,7 +953,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
   for (const QString& f : files) openFile(f);
 }
 
-void followLanguageChanges(MainWindow* w, bool deleteWhenReplaced, std::function<void(MainWindow*)> newWindow) {
+void followLanguageChanges(MainWindow* w, bool deleteWhenReplaced, const std::function<void(MainWindow*)>& newWindow) {
   QObject::connect(w, &MainWindow::languageChangeRequested, w, [w, deleteWhenReplaced, newWindow](const QString& code) {
     // Queued: the old window's menu action is still being delivered.
     QTimer::singleShot(0, qApp, [w, deleteWhenReplaced, newWindow, code] {

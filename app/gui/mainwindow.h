@@ -244,6 +244,6 @@ class MainWindow : public QMainWindow {
 /// when deleteWhenReplaced (a window on the heap). Windows built this way follow in turn.
 /// Returns through newWindow (may be null) each window it builds, for tests.
 void followLanguageChanges(MainWindow* w, bool deleteWhenReplaced = false,
-                           std::function<void(MainWindow*)> newWindow = {});
+                           const std::function<void(MainWindow*)>& newWindow = {});
 
 }  // namespace starcal::gui

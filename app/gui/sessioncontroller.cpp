@@ -398,12 +398,13 @@ SessionController::SessionController(QObject* parent) : QObject(parent), worker_
   qRegisterMetaType<std::shared_ptr<const Scenario>>();
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-  connect(worker_, &SessionWorker::prepared, this, [this](std::shared_ptr<const Scenario> sc, const QString& where) {
-    where_ = where;
-    duration_ = Trajectory(sc->plan).duration();
-    emit started(sc, where);
-  });
-  connect(worker_, &SessionWorker::batch, this, [this](RunBatchPtr b) {
+  connect(worker_, &SessionWorker::prepared, this,
+          [this](const std::shared_ptr<const Scenario>& sc, const QString& where) {
+            where_ = where;
+            duration_ = Trajectory(sc->plan).duration();
+            emit started(sc, where);
+          });
+  connect(worker_, &SessionWorker::batch, this, [this](const RunBatchPtr& b) {
     if (state_ == State::Idle) return;
     const qint64 ms = wall_.elapsed();
     if (ms > lastWallMs_ && b->simTime > lastT_) {
@@ -424,11 +425,11 @@ SessionController::SessionController(QObject* parent) : QObject(parent), worker_
                                                        : -1.0;
     emit progress(b->fraction, b->simTime, secondsLeft);
   });
-  connect(worker_, &SessionWorker::snapshot, this, [this](LiveSnapshotPtr s) {
+  connect(worker_, &SessionWorker::snapshot, this, [this](const LiveSnapshotPtr& s) {
     snap_ = s;
     emit snapshotReady(s);
   });
-  connect(worker_, &SessionWorker::ended, this, [this](SessionEndPtr e) {
+  connect(worker_, &SessionWorker::ended, this, [this](const SessionEndPtr& e) {
     last_ = e;
     setState(State::Idle);
     emit finished(e);
@@ -465,7 +466,7 @@ QString SessionController::validate(const SessionRequest& req) {
     return {};
   }
   if (req.mode == Mode::Live) {
-    const QString err = validateLink(req.url, req.idleTimeout, req.recordPath);
+    QString err = validateLink(req.url, req.idleTimeout, req.recordPath);
     if (!err.isEmpty()) return err;
   }
   try {

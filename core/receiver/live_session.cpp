@@ -21,7 +21,7 @@ bool attitudeCovarianceInRange(const Mat3& cov) {
   if (!cov.allFinite()) return false;
   const Eigen::SelfAdjointEigenSolver<Mat3> es(cov, Eigen::EigenvaluesOnly);
   if (es.info() != Eigen::Success) return false;
-  const Vec3 ev = es.eigenvalues();
+  const Vec3& ev = es.eigenvalues();
   return ev.minCoeff() >= kMinMeasurementSigma * kMinMeasurementSigma &&
          ev.maxCoeff() <= kMaxMeasurementSigma * kMaxMeasurementSigma;
 }
