@@ -293,33 +293,41 @@ void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link) {
   opt.imuClock = c;
 }
 
-Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
-  const VerdictThresholds& th = opt.thresholds;
-  Verdict v;
-  auto add = [&](const std::string& code, VerdictReason::Severity s, const std::string& msg,
-                 std::vector<std::string> states = {}, std::vector<std::string> args = {}) {
-    v.reasons.push_back(VerdictReason{code, s, msg, std::move(states), std::move(args)});
-  };
-  using Args = std::vector<std::string>;
-  auto u = [](std::uint64_t n) { return std::to_string(n); };
-  using S = VerdictReason::Severity;
+namespace {
 
-  // Stopped or incomplete.
+/// Appends one reason to the verdict's list.
+void add(std::vector<VerdictReason>& out, const std::string& code, VerdictReason::Severity s, const std::string& msg,
+         std::vector<std::string> states = {}, std::vector<std::string> args = {}) {
+  out.push_back(VerdictReason{code, s, msg, std::move(states), std::move(args)});
+}
+
+/// A count as a reason's argument.
+std::string u(std::uint64_t n) { return std::to_string(n); }
+
+/// Stopped or incomplete: the run stopped before its end, or its data end before the plan's.
+void completenessReasons(const RunResult& r, const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  const VerdictThresholds& th = opt.thresholds;
   if (r.cancelled || !opt.stopReason.empty())
-    add("run_stopped", S::Inconclusive,
+    add(out, "run_stopped", S::Inconclusive,
         "the run was stopped before its end" + (opt.stopReason.empty() ? std::string() : " (" + opt.stopReason + ")"),
         {}, Args{opt.stopReason});
   const double planEnd = opt.planDuration > 0 ? opt.planDuration : (r.spans.empty() ? 0.0 : r.spans.back().end);
   if (planEnd > 0 && r.endTime < planEnd - th.planEndTolerance)
-    add("plan_incomplete", S::Inconclusive, fmt("the data end at %.1f s, the plan at %.1f s", r.endTime, planEnd), {},
-        Args{fmt("%.1f", r.endTime), fmt("%.1f", planEnd)});
+    add(out, "plan_incomplete", S::Inconclusive, fmt("the data end at %.1f s, the plan at %.1f s", r.endTime, planEnd),
+        {}, Args{fmt("%.1f", r.endTime), fmt("%.1f", planEnd)});
+}
 
-  // Stars used and rejected.
-  // Attitude measurements (STAR_ATTITUDE) count as star updates.
-  const std::uint64_t used = r.counters.starsUsed + r.counters.attitudesUsed,
-                      rej = r.counters.starsRejected + r.counters.attitudesRejected;
+/// The star updates made: used and rejected. Attitude measurements (STAR_ATTITUDE) count as star
+/// updates.
+std::pair<std::uint64_t, std::uint64_t> starUpdatesUsedRejected(const RunResult& r) {
+  return {r.counters.starsUsed + r.counters.attitudesUsed, r.counters.starsRejected + r.counters.attitudesRejected};
+}
+
+/// Stars used and rejected.
+void starsUsedReasons(const RunResult& r, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
+  const auto [used, rej] = starUpdatesUsedRejected(r);
   if (used == 0) {
-    add("no_stars_used", S::Fail,
+    add(out, "no_stars_used", S::Fail,
         rej == 0
             ? std::string("no star update was made: nothing calibrated alpha")
             : fmt("all %llu star updates were rejected by the innovation gate", static_cast<unsigned long long>(rej)),
@@ -330,57 +338,63 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
                                 static_cast<unsigned long long>(rej), static_cast<unsigned long long>(used + rej));
     const Args a{fmt("%.1f", 100.0 * fr), u(rej), u(used + rej)};
     if (1.0 - fr < th.minUsedFraction)
-      add("stars_used_fraction_low", S::Fail, msg + fmt(": fewer than %.0f %% used", 100.0 * th.minUsedFraction), {},
-          Args{a[0], a[1], a[2], fmt("%.0f", 100.0 * th.minUsedFraction)});
+      add(out, "stars_used_fraction_low", S::Fail, msg + fmt(": fewer than %.0f %% used", 100.0 * th.minUsedFraction),
+          {}, Args{a[0], a[1], a[2], fmt("%.0f", 100.0 * th.minUsedFraction)});
     else if (rej > 0)
-      add("stars_rejected", fr >= th.rejectedWarnFraction ? S::Warning : S::Info, msg, {}, a);
+      add(out, "stars_rejected", fr >= th.rejectedWarnFraction ? S::Warning : S::Info, msg, {}, a);
   }
+}
 
-  // NIS consistency and runs of rejected stars.
-  const StarUpdateStats st = opt.stars ? *opt.stars : StarUpdateStats::of(r.innovations, r.scenario.filter.gateChi2);
+/// NIS consistency of the accepted star updates after the filter's start-up.
+void starNisReasons(const RunResult& r, const StarUpdateStats& st, const VerdictThresholds& th,
+                    std::vector<VerdictReason>& out) {
   if (st.updates() < th.minNisUpdates) {
+    const auto [used, rej] = starUpdatesUsedRejected(r);
     if (used + rej > 0)
-      add("nis_not_tested", S::Info,
+      add(out, "nis_not_tested", S::Info,
           fmt("%llu accepted star updates after the first %llu star frames: too few for a NIS test (at least %llu)",
               static_cast<unsigned long long>(st.updates()), static_cast<unsigned long long>(st.burnInFrames()),
               static_cast<unsigned long long>(th.minNisUpdates)),
           {}, Args{u(st.updates()), u(st.burnInFrames()), u(th.minNisUpdates)});
-  } else {
-    const auto [lo, hi] = st.interval(th.nisProbability);
-    const double k = st.dofSum();
-    const double mean = st.nisSum() / k;
-    std::string msg =
-        fmt("NIS mean %.3f per degree of freedom over %llu accepted star updates, %.0f %% interval [%.3f, %.3f]", mean,
-            static_cast<unsigned long long>(st.updates()), 100.0 * th.nisProbability, lo / k, hi / k);
-    if (st.gate() > 0) msg += fmt(" (chi-square truncated at the gate %.3g)", st.gate());
-    if (st.burnInUpdates() > 0)
-      msg +=
-          fmt("; the %llu updates of the first %llu star frames left out (filter start-up)",
-              static_cast<unsigned long long>(st.burnInUpdates()), static_cast<unsigned long long>(st.burnInFrames()));
-    // mean, updates, probability %, interval, gate ("" = none), start-up updates and frames ("" = none)
-    const Args a{fmt("%.3f", mean),
-                 u(st.updates()),
-                 fmt("%.0f", 100.0 * th.nisProbability),
-                 fmt("%.3f", lo / k),
-                 fmt("%.3f", hi / k),
-                 st.gate() > 0 ? fmt("%.3g", st.gate()) : std::string(),
-                 st.burnInUpdates() > 0 ? u(st.burnInUpdates()) : std::string(),
-                 u(st.burnInFrames())};
-    if (st.nisSum() > hi)
-      add("nis_too_large", S::Fail,
-          msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)", {}, a);
-    else if (st.nisSum() < lo)
-      // Conservative, not wrong: the estimate is at least as good as its sigma says.
-      add("nis_too_small", S::Warning,
-          msg +
-              ": the innovations are smaller than the filter expects (R too large or "
-              "covariance inflated: the sigmas are pessimistic)",
-          {}, a);
-    else
-      add("nis_consistent", S::Info, msg, {}, a);
+    return;
   }
+  const auto [lo, hi] = st.interval(th.nisProbability);
+  const double k = st.dofSum();
+  const double mean = st.nisSum() / k;
+  std::string msg =
+      fmt("NIS mean %.3f per degree of freedom over %llu accepted star updates, %.0f %% interval [%.3f, %.3f]", mean,
+          static_cast<unsigned long long>(st.updates()), 100.0 * th.nisProbability, lo / k, hi / k);
+  if (st.gate() > 0) msg += fmt(" (chi-square truncated at the gate %.3g)", st.gate());
+  if (st.burnInUpdates() > 0)
+    msg += fmt("; the %llu updates of the first %llu star frames left out (filter start-up)",
+               static_cast<unsigned long long>(st.burnInUpdates()), static_cast<unsigned long long>(st.burnInFrames()));
+  // mean, updates, probability %, interval, gate ("" = none), start-up updates and frames ("" = none)
+  const Args a{fmt("%.3f", mean),
+               u(st.updates()),
+               fmt("%.0f", 100.0 * th.nisProbability),
+               fmt("%.3f", lo / k),
+               fmt("%.3f", hi / k),
+               st.gate() > 0 ? fmt("%.3g", st.gate()) : std::string(),
+               st.burnInUpdates() > 0 ? u(st.burnInUpdates()) : std::string(),
+               u(st.burnInFrames())};
+  if (st.nisSum() > hi)
+    add(out, "nis_too_large", S::Fail,
+        msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)", {}, a);
+  else if (st.nisSum() < lo)
+    // Conservative, not wrong: the estimate is at least as good as its sigma says.
+    add(out, "nis_too_small", S::Warning,
+        msg +
+            ": the innovations are smaller than the filter expects (R too large or "
+            "covariance inflated: the sigmas are pessimistic)",
+        {}, a);
+  else
+    add(out, "nis_consistent", S::Info, msg, {}, a);
+}
+
+/// The longest run of consecutive rejected star updates.
+void rejectedRunReasons(const StarUpdateStats& st, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
   if (st.longestRejectedRunFrames() > th.maxRejectedRunFrames)
-    add("rejected_run_long", S::Fail,
+    add(out, "rejected_run_long", S::Fail,
         fmt("%llu consecutive star updates rejected over %llu star frames from t = %.1f s (limit %llu frames)",
             static_cast<unsigned long long>(st.longestRejectedRun()),
             static_cast<unsigned long long>(st.longestRejectedRunFrames()), st.longestRejectedRunStart(),
@@ -388,274 +402,313 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
         {},
         Args{u(st.longestRejectedRun()), u(st.longestRejectedRunFrames()), fmt("%.1f", st.longestRejectedRunStart()),
              u(th.maxRejectedRunFrames)});
+}
 
-  // The zero-velocity updates, judged as the stars are: their NIS sum over N updates of 3 dof is
-  // chi-square with 3N dof for a consistent filter (no gate). Too large FAILs: the velocity
-  // residuals are larger than the model allows (an accelerometer scale error the bias cannot
-  // absorb, a moving base, a wrong gravity or site). Too small is only said: the reference is
-  // exact on a static base and zero_velocity.sigma_m_s is an upper bound, so a live session has
-  // a small NIS by design (docs/verdict.md).
+/// The zero-velocity updates, judged as the stars are: their NIS sum over N updates of 3 dof is
+/// chi-square with 3N dof for a consistent filter (no gate). Too large FAILs: the velocity
+/// residuals are larger than the model allows (an accelerometer scale error the bias cannot
+/// absorb, a moving base, a wrong gravity or site). Too small is only said: the reference is
+/// exact on a static base and zero_velocity.sigma_m_s is an upper bound, so a live session has
+/// a small NIS by design (docs/verdict.md).
+void velocityNisReasons(const RunResult& r, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
   const std::uint64_t nv = r.counters.velocityUpdates;
   if (nv > 0 && nv < th.minNisUpdates) {
-    add("velocity_nis_not_tested", S::Info,
+    add(out, "velocity_nis_not_tested", S::Info,
         fmt("%llu zero-velocity updates: too few for a NIS test (at least %llu)", static_cast<unsigned long long>(nv),
             static_cast<unsigned long long>(th.minNisUpdates)),
         {}, Args{u(nv), u(th.minNisUpdates)});
-  } else if (nv > 0) {
-    const double k = 3.0 * static_cast<double>(nv), sum = r.counters.velocityNisSum;
-    const double lo = chi2Quantile(0.5 * (1.0 - th.nisProbability), k),
-                 hi = chi2Quantile(1.0 - 0.5 * (1.0 - th.nisProbability), k);
-    const std::string msg =
-        fmt("zero-velocity NIS mean %.3f per degree of freedom over %llu updates, %.0f %% interval [%.3f, %.3f]",
-            sum / k, static_cast<unsigned long long>(nv), 100.0 * th.nisProbability, lo / k, hi / k);
-    const Args a{fmt("%.3f", sum / k), u(nv), fmt("%.0f", 100.0 * th.nisProbability), fmt("%.3f", lo / k),
-                 fmt("%.3f", hi / k)};
-    static const char* kLarge =
-        ": the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving "
-        "base, or zero_velocity.sigma_m_s too small)";
-    // The same test on each window of kVelocityNisWindow updates, against the upper bound that
-    // holds for all of them together (Bonferroni): measured, 300 ppm of z scale error gave 1.006
-    // per dof over the run (inside [0.934, 1.068], the clean run 0.051) but 5.20 over the 100 s
-    // after the roll at 500 s.
-    const std::uint64_t nw = r.counters.velocityNisWindows;
-    const double kw = 3.0 * static_cast<double>(kVelocityNisWindow);
-    const double hiW = nw >= 2 ? chi2Quantile(1.0 - 0.5 * (1.0 - th.nisProbability) / static_cast<double>(nw), kw) : 0;
-    const double mx = r.counters.velocityNisWindowMax;
-    if (!(sum <= hi)) {  // NaN too: a poisoned velocity update is never consistent
-      add("velocity_nis_too_large", S::Fail, msg + kLarge, {}, a);
-    } else if (nw >= 2 && !(mx <= hiW)) {
-      add("velocity_nis_too_large", S::Fail,
-          fmt("zero-velocity NIS mean %.3f per degree of freedom over the %llu updates from t = %.1f s to %.1f s, "
-              "above "
-              "%.3f (the %.0f %% bound over %llu windows of %llu updates)",
-              mx / kw, static_cast<unsigned long long>(kVelocityNisWindow), r.counters.velocityNisWindowMaxStart,
-              r.counters.velocityNisWindowMaxEnd, hiW / kw, 100.0 * th.nisProbability,
-              static_cast<unsigned long long>(nw), static_cast<unsigned long long>(kVelocityNisWindow)) +
-              kLarge,
-          {},
-          Args{fmt("%.3f", mx / kw), u(kVelocityNisWindow), fmt("%.1f", r.counters.velocityNisWindowMaxStart),
-               fmt("%.1f", r.counters.velocityNisWindowMaxEnd), fmt("%.3f", hiW / kw),
-               fmt("%.0f", 100.0 * th.nisProbability), u(nw)});
-    } else if (sum < lo)
-      add("velocity_nis_small", S::Info,
-          msg +
-              ": smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static "
-              "base)",
-          {}, a);
-    else
-      add("velocity_nis_consistent", S::Info, msg, {}, a);
+    return;
   }
-
-  // IMU samples the sensor itself flagged wrong (GYRO_FAULT, ACCEL_FAULT, saturated): they were
-  // integrated like the others, so any is a warning, and more than th.imuFaultFailShare a FAIL.
-  if (opt.imuSamplesFaulty > 0) {
-    const double share = static_cast<double>(opt.imuSamplesFaulty) /
-                         static_cast<double>(std::max<std::uint64_t>(opt.imuSamples, opt.imuSamplesFaulty));
-    const bool fail = share > th.imuFaultFailShare;
-    add("imu_samples_faulty", fail ? S::Fail : S::Warning,
-        fmt("%llu of %llu IMU samples (%.3g %%) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor were used",
-            static_cast<unsigned long long>(opt.imuSamplesFaulty), static_cast<unsigned long long>(opt.imuSamples),
-            100.0 * share) +
-            (fail ? fmt(": more than %.3g %%, the estimate cannot be trusted", 100.0 * th.imuFaultFailShare)
-                  : std::string()),
+  if (nv == 0) return;
+  const double k = 3.0 * static_cast<double>(nv), sum = r.counters.velocityNisSum;
+  const double lo = chi2Quantile(0.5 * (1.0 - th.nisProbability), k),
+               hi = chi2Quantile(1.0 - 0.5 * (1.0 - th.nisProbability), k);
+  const std::string msg =
+      fmt("zero-velocity NIS mean %.3f per degree of freedom over %llu updates, %.0f %% interval [%.3f, %.3f]", sum / k,
+          static_cast<unsigned long long>(nv), 100.0 * th.nisProbability, lo / k, hi / k);
+  const Args a{fmt("%.3f", sum / k), u(nv), fmt("%.0f", 100.0 * th.nisProbability), fmt("%.3f", lo / k),
+               fmt("%.3f", hi / k)};
+  static const char* kLarge =
+      ": the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving "
+      "base, or zero_velocity.sigma_m_s too small)";
+  // The same test on each window of kVelocityNisWindow updates, against the upper bound that
+  // holds for all of them together (Bonferroni): measured, 300 ppm of z scale error gave 1.006
+  // per dof over the run (inside [0.934, 1.068], the clean run 0.051) but 5.20 over the 100 s
+  // after the roll at 500 s.
+  const std::uint64_t nw = r.counters.velocityNisWindows;
+  const double kw = 3.0 * static_cast<double>(kVelocityNisWindow);
+  const double hiW = nw >= 2 ? chi2Quantile(1.0 - 0.5 * (1.0 - th.nisProbability) / static_cast<double>(nw), kw) : 0;
+  const double mx = r.counters.velocityNisWindowMax;
+  if (!(sum <= hi)) {  // NaN too: a poisoned velocity update is never consistent
+    add(out, "velocity_nis_too_large", S::Fail, msg + kLarge, {}, a);
+  } else if (nw >= 2 && !(mx <= hiW)) {
+    add(out, "velocity_nis_too_large", S::Fail,
+        fmt("zero-velocity NIS mean %.3f per degree of freedom over the %llu updates from t = %.1f s to %.1f s, "
+            "above "
+            "%.3f (the %.0f %% bound over %llu windows of %llu updates)",
+            mx / kw, static_cast<unsigned long long>(kVelocityNisWindow), r.counters.velocityNisWindowMaxStart,
+            r.counters.velocityNisWindowMaxEnd, hiW / kw, 100.0 * th.nisProbability,
+            static_cast<unsigned long long>(nw), static_cast<unsigned long long>(kVelocityNisWindow)) +
+            kLarge,
         {},
-        Args{u(opt.imuSamplesFaulty), u(opt.imuSamples), fmt("%.3g", 100.0 * share),
-             fmt("%.3g", 100.0 * th.imuFaultFailShare), fail ? "fail" : "warning"});
-  }
+        Args{fmt("%.3f", mx / kw), u(kVelocityNisWindow), fmt("%.1f", r.counters.velocityNisWindowMaxStart),
+             fmt("%.1f", r.counters.velocityNisWindowMaxEnd), fmt("%.3f", hiW / kw),
+             fmt("%.0f", 100.0 * th.nisProbability), u(nw)});
+  } else if (sum < lo)
+    add(out, "velocity_nis_small", S::Info,
+        msg +
+            ": smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static "
+            "base)",
+        {}, a);
+  else
+    add(out, "velocity_nis_consistent", S::Info, msg, {}, a);
+}
 
-  // Targets, or the default observability rule.
+/// IMU samples the sensor itself flagged wrong (GYRO_FAULT, ACCEL_FAULT, saturated): they were
+/// integrated like the others, so any is a warning, and more than th.imuFaultFailShare a FAIL.
+void imuFaultReasons(const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  const VerdictThresholds& th = opt.thresholds;
+  if (opt.imuSamplesFaulty == 0) return;
+  const double share = static_cast<double>(opt.imuSamplesFaulty) /
+                       static_cast<double>(std::max<std::uint64_t>(opt.imuSamples, opt.imuSamplesFaulty));
+  const bool fail = share > th.imuFaultFailShare;
+  add(out, "imu_samples_faulty", fail ? S::Fail : S::Warning,
+      fmt("%llu of %llu IMU samples (%.3g %%) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor were used",
+          static_cast<unsigned long long>(opt.imuSamplesFaulty), static_cast<unsigned long long>(opt.imuSamples),
+          100.0 * share) +
+          (fail ? fmt(": more than %.3g %%, the estimate cannot be trusted", 100.0 * th.imuFaultFailShare)
+                : std::string()),
+      {},
+      Args{u(opt.imuSamplesFaulty), u(opt.imuSamples), fmt("%.3g", 100.0 * share),
+           fmt("%.3g", 100.0 * th.imuFaultFailShare), fail ? "fail" : "warning"});
+}
+
+/// The initial sigma: the caller's, else the history's first row when it is at t = 0.
+std::optional<StateVec> initialSigmaOf(const RunResult& r, const VerdictOptions& opt) {
   std::optional<StateVec> sigma0 = opt.sigma0;
   if (!sigma0 && !r.history.empty() && r.history.front().t == 0.0) sigma0 = r.history.front().sigma;
-  if ((opt.target.array() > 0).any()) {
-    std::vector<std::string> missed;
-    std::string detail;
-    for (int i = 0; i < kNumStates; ++i) {
-      if (!(opt.target[i] > 0)) continue;
-      if (!(r.finalSigma[i] <= opt.target[i])) {
-        missed.emplace_back(kStateNames[i]);
-        detail +=
-            fmt("%s%s %.4g > %.4g %s", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
-                r.finalSigma[i] * stateScale(i), opt.target[i] * stateScale(i), std::string(stateUnit(i)).c_str());
-      }
-    }
-    if (!missed.empty())
-      add("target_not_reached", S::Inconclusive, "final sigma above the target: " + detail, missed, Args{detail});
-    else
-      add("targets_reached", S::Info, "every requested sigma target was reached");
-  } else if (!sigma0) {
-    add("observability_not_checked", S::Info, "no initial sigma: the shrinking of the sigmas was not checked");
-  } else {
-    // alpha is what the calibration is for: each axis must shrink alphaObservabilityFactor-fold
-    // (20). A weaker shrink is what a plan that does not observe an axis still gets from the
-    // others: on a hold-only plan alpha_z falls 1200" -> 141" (8.5-fold) only because the sum
-    // phi_U + alpha_z is seen and phi_U's prior is smaller; on the boresight star of group 3
-    // alpha_z falls 12-fold. Determined axes shrink several hundred-fold (paper-group1: 900-fold).
-    // eps and nabla not shrinking observabilityFactor-fold is a warning: with the paper's noise
-    // the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md).
-    std::vector<std::string> weakAlpha, weakOther;
-    std::string detailAlpha, detailOther, argAlpha, argOther;  // arg*: "alpha_z 8.5" (without "-fold")
-    for (const ObservabilityStatus& s : observabilityStatus(*sigma0, r.finalSigma, th.observabilityFactor)) {
-      if (s.state < kEps) continue;
-      const std::string name(kStateNames[s.state]);
-      if (s.state >= kAlpha) {
-        if (s.degree >= th.alphaObservabilityFactor) continue;
-        weakAlpha.push_back(name);
-        detailAlpha += fmt("%s%s %.3g-fold", detailAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
-        argAlpha += fmt("%s%s %.3g", argAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
-      } else if (!s.observable) {
-        weakOther.push_back(name);
-        detailOther += fmt("%s%s %.2f-fold", detailOther.empty() ? "" : ", ", name.c_str(), s.degree);
-        argOther += fmt("%s%s %.2f", argOther.empty() ? "" : ", ", name.c_str(), s.degree);
-      }
-    }
-    if (!weakAlpha.empty())
-      add("not_observable", S::Inconclusive,
-          "sigma shrank only " + detailAlpha +
-              fmt(" from its initial value (at least %.3g-fold expected; the plan or the star data did not make these "
-                  "states observable)",
-                  th.alphaObservabilityFactor),
-          weakAlpha, Args{argAlpha, fmt("%.3g", th.alphaObservabilityFactor)});
-    if (!weakOther.empty())
-      add("weakly_observable", S::Warning,
-          fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther,
-          weakOther, Args{fmt("%.3g", th.observabilityFactor), argOther});
-    if (weakAlpha.empty() && weakOther.empty())
-      add("observable", S::Info,
-          fmt("every alpha sigma shrank at least %.3g-fold, every eps and nabla sigma at least %.3g-fold",
-              th.alphaObservabilityFactor, th.observabilityFactor),
-          {}, Args{fmt("%.3g", th.alphaObservabilityFactor), fmt("%.3g", th.observabilityFactor)});
-  }
+  return sigma0;
+}
 
-  // The operator's tolerance on alpha: U = k sigma on every axis, or the budget's U with its
-  // decision rule.
+/// The requested sigma targets: every state with a target must end at or below it.
+void targetReasons(const RunResult& r, const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  std::vector<std::string> missed;
+  std::string detail;
+  for (int i = 0; i < kNumStates; ++i) {
+    if (!(opt.target[i] > 0)) continue;
+    if (!(r.finalSigma[i] <= opt.target[i])) {
+      missed.emplace_back(kStateNames[i]);
+      detail += fmt("%s%s %.4g > %.4g %s", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
+                    r.finalSigma[i] * stateScale(i), opt.target[i] * stateScale(i), std::string(stateUnit(i)).c_str());
+    }
+  }
+  if (!missed.empty())
+    add(out, "target_not_reached", S::Inconclusive, "final sigma above the target: " + detail, missed, Args{detail});
+  else
+    add(out, "targets_reached", S::Info, "every requested sigma target was reached");
+}
+
+/// The default observability rule, the shrinking of the sigmas from their initial values.
+///
+/// alpha is what the calibration is for: each axis must shrink alphaObservabilityFactor-fold
+/// (20). A weaker shrink is what a plan that does not observe an axis still gets from the
+/// others: on a hold-only plan alpha_z falls 1200" -> 141" (8.5-fold) only because the sum
+/// phi_U + alpha_z is seen and phi_U's prior is smaller; on the boresight star of group 3
+/// alpha_z falls 12-fold. Determined axes shrink several hundred-fold (paper-group1: 900-fold).
+/// eps and nabla not shrinking observabilityFactor-fold is a warning: with the paper's noise
+/// the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md).
+void observabilityReasons(const RunResult& r, const StateVec& sigma0, const VerdictThresholds& th,
+                          std::vector<VerdictReason>& out) {
+  std::vector<std::string> weakAlpha, weakOther;
+  std::string detailAlpha, detailOther, argAlpha, argOther;  // arg*: "alpha_z 8.5" (without "-fold")
+  for (const ObservabilityStatus& s : observabilityStatus(sigma0, r.finalSigma, th.observabilityFactor)) {
+    if (s.state < kEps) continue;
+    const std::string name(kStateNames[s.state]);
+    if (s.state >= kAlpha) {
+      if (s.degree >= th.alphaObservabilityFactor) continue;
+      weakAlpha.push_back(name);
+      detailAlpha += fmt("%s%s %.3g-fold", detailAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
+      argAlpha += fmt("%s%s %.3g", argAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
+    } else if (!s.observable) {
+      weakOther.push_back(name);
+      detailOther += fmt("%s%s %.2f-fold", detailOther.empty() ? "" : ", ", name.c_str(), s.degree);
+      argOther += fmt("%s%s %.2f", argOther.empty() ? "" : ", ", name.c_str(), s.degree);
+    }
+  }
+  if (!weakAlpha.empty())
+    add(out, "not_observable", S::Inconclusive,
+        "sigma shrank only " + detailAlpha +
+            fmt(" from its initial value (at least %.3g-fold expected; the plan or the star data did not make these "
+                "states observable)",
+                th.alphaObservabilityFactor),
+        weakAlpha, Args{argAlpha, fmt("%.3g", th.alphaObservabilityFactor)});
+  if (!weakOther.empty())
+    add(out, "weakly_observable", S::Warning,
+        fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther,
+        weakOther, Args{fmt("%.3g", th.observabilityFactor), argOther});
+  if (weakAlpha.empty() && weakOther.empty())
+    add(out, "observable", S::Info,
+        fmt("every alpha sigma shrank at least %.3g-fold, every eps and nabla sigma at least %.3g-fold",
+            th.alphaObservabilityFactor, th.observabilityFactor),
+        {}, Args{fmt("%.3g", th.alphaObservabilityFactor), fmt("%.3g", th.observabilityFactor)});
+}
+
+/// Targets, or the default observability rule.
+void sigmaShrinkReasons(const RunResult& r, const VerdictOptions& opt, const std::optional<StateVec>& sigma0,
+                        std::vector<VerdictReason>& out) {
+  if ((opt.target.array() > 0).any())
+    targetReasons(r, opt, out);
+  else if (!sigma0)
+    add(out, "observability_not_checked", S::Info, "no initial sigma: the shrinking of the sigmas was not checked");
+  else
+    observabilityReasons(r, *sigma0, opt.thresholds, out);
+}
+
+/// The operator's tolerance on alpha: U = k sigma on every axis, or the budget's U with its
+/// decision rule (budget: the computed budget, else null).
+void alphaToleranceReasons(const RunResult& r, const VerdictOptions& opt, const UncertaintyBudget* budget,
+                           std::vector<VerdictReason>& out) {
+  if (!(opt.alphaTolerance > 0)) return;
+  std::vector<std::string> over;
+  std::string detail;
+  const double accept =
+      budget ? std::min(opt.alphaTolerance, budget->acceptance) : opt.alphaTolerance;  // the largest U accepted
+  for (int i = kAlpha; i < kAlpha + 3; ++i) {
+    const double U = budget ? budget->expanded[i] : kCoverageFactor * r.finalSigma[i];
+    if (U <= accept) continue;
+    over.emplace_back(kStateNames[i]);
+    const double Ua = U / units::kArcsec;  // two significant digits, as the banner shows it
+    detail += fmt("%s%s U = %.*f\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
+                  uncertaintyDecimals(Ua), Ua);
+  }
+  // With a budget: which U and which rule ("" without one).
+  std::string how;
+  if (budget)
+    how = budget->rule == DecisionRule::GuardBand ? fmt(", uncertainty budget, guard band %.4g\": U <= %.4g\"",
+                                                        budget->guardBand / units::kArcsec, accept / units::kArcsec)
+                                                  : std::string(", uncertainty budget, simple acceptance");
+  const std::string tol = fmt("%.4g", opt.alphaTolerance / units::kArcsec);
+  // args: the tolerance, [the axes over it,] the guard band and the largest U accepted (arcsec),
+  // then the rule ("" without a budget, "simple_acceptance", "guard_band").
+  const std::string rule = !budget ? "" : budget->rule == DecisionRule::GuardBand ? "guard_band" : "simple_acceptance";
+  const std::string gb = budget ? fmt("%.4g", budget->guardBand / units::kArcsec) : std::string();
+  const std::string ac = fmt("%.4g", accept / units::kArcsec);
+  if (!over.empty())
+    add(out, "tolerance_not_met", S::Inconclusive,
+        "alpha has not converged to the tolerance U <= " + tol + "\" (k = 2" + how + "): " + detail, over,
+        Args{tol, detail, gb, ac, rule});
+  else
+    add(out, "tolerance_met", S::Info, "every alpha axis converged to U <= " + tol + "\" (k = 2" + how + ")", {},
+        Args{tol, gb, ac, rule});
+}
+
+/// The budget's Monte Carlo check of the filter's sigma: the states whose NEES is above its band.
+void monteCarloNeesReasons(const UncertaintyBudget* budget, std::vector<VerdictReason>& out) {
+  if (!budget || budget->monteCarloRuns <= 0) return;
+  std::vector<std::string> low;
+  std::string detail;
+  for (int i = kEps; i < kNumStates; ++i) {
+    if (budget->neesConsistent[i]) continue;
+    low.emplace_back(kStateNames[i]);
+    detail += fmt("%s%s %.3g", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), budget->nees[i]);
+  }
+  if (!low.empty())
+    add(out, "filter_sigma_too_small", S::Warning,
+        fmt("the Monte Carlo check of this plan (%d runs) found the filter's sigma too small: NEES ",
+            budget->monteCarloRuns) +
+            detail + fmt(" above %.3g (95 %% band); the budget scales those sigmas by sqrt(NEES)", budget->neesHigh),
+        low, Args{fmt("%d", budget->monteCarloRuns), detail, fmt("%.3g", budget->neesHigh)});
+}
+
+/// The uncertainty budget: not computed, the tolerance on alpha, and its Monte Carlo check.
+void budgetReasons(const RunResult& r, const VerdictOptions& opt, std::vector<VerdictReason>& out) {
   const UncertaintyBudget* budget = opt.budget && opt.budget->computed ? opt.budget : nullptr;
   if (opt.budget && !opt.budget->computed)
-    add("budget_not_computed", S::Warning,
+    add(out, "budget_not_computed", S::Warning,
         "the uncertainty budget could not be computed (" + opt.budget->error +
             "): U is the filter's 2 sigma alone, without the inputs it takes as exact",
         {}, Args{opt.budget->error});
-  if (opt.alphaTolerance > 0) {
-    std::vector<std::string> over;
-    std::string detail;
-    const double accept =
-        budget ? std::min(opt.alphaTolerance, budget->acceptance) : opt.alphaTolerance;  // the largest U accepted
-    for (int i = kAlpha; i < kAlpha + 3; ++i) {
-      const double U = budget ? budget->expanded[i] : kCoverageFactor * r.finalSigma[i];
-      if (U <= accept) continue;
-      over.emplace_back(kStateNames[i]);
-      const double Ua = U / units::kArcsec;  // two significant digits, as the banner shows it
-      detail += fmt("%s%s U = %.*f\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
-                    uncertaintyDecimals(Ua), Ua);
-    }
-    // With a budget: which U and which rule ("" without one).
-    std::string how;
-    if (budget)
-      how = budget->rule == DecisionRule::GuardBand ? fmt(", uncertainty budget, guard band %.4g\": U <= %.4g\"",
-                                                          budget->guardBand / units::kArcsec, accept / units::kArcsec)
-                                                    : std::string(", uncertainty budget, simple acceptance");
-    const std::string tol = fmt("%.4g", opt.alphaTolerance / units::kArcsec);
-    // args: the tolerance, [the axes over it,] the guard band and the largest U accepted (arcsec),
-    // then the rule ("" without a budget, "simple_acceptance", "guard_band").
-    const std::string rule = !budget                                   ? ""
-                             : budget->rule == DecisionRule::GuardBand ? "guard_band"
-                                                                       : "simple_acceptance";
-    const std::string gb = budget ? fmt("%.4g", budget->guardBand / units::kArcsec) : std::string();
-    const std::string ac = fmt("%.4g", accept / units::kArcsec);
-    if (!over.empty())
-      add("tolerance_not_met", S::Inconclusive,
-          "alpha has not converged to the tolerance U <= " + tol + "\" (k = 2" + how + "): " + detail, over,
-          Args{tol, detail, gb, ac, rule});
-    else
-      add("tolerance_met", S::Info, "every alpha axis converged to U <= " + tol + "\" (k = 2" + how + ")", {},
-          Args{tol, gb, ac, rule});
-  }
-  if (budget && budget->monteCarloRuns > 0) {
-    std::vector<std::string> low;
-    std::string detail;
-    for (int i = kEps; i < kNumStates; ++i) {
-      if (budget->neesConsistent[i]) continue;
-      low.emplace_back(kStateNames[i]);
-      detail += fmt("%s%s %.3g", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), budget->nees[i]);
-    }
-    if (!low.empty())
-      add("filter_sigma_too_small", S::Warning,
-          fmt("the Monte Carlo check of this plan (%d runs) found the filter's sigma too small: NEES ",
-              budget->monteCarloRuns) +
-              detail + fmt(" above %.3g (95 %% band); the budget scales those sigmas by sqrt(NEES)", budget->neesHigh),
-          low, Args{fmt("%d", budget->monteCarloRuns), detail, fmt("%.3g", budget->neesHigh)});
-  }
+  alphaToleranceReasons(r, opt, budget, out);
+  monteCarloNeesReasons(budget, out);
+}
 
-  // Clock fits of a live link.
+/// Clock fits of a live link.
+void clockFitReasons(const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  const VerdictThresholds& th = opt.thresholds;
   for (const ClockResidual& c : opt.clock) {
     const std::string msg = fmt("clock fit of %s: rms residual %.3g us", c.source.c_str(), c.residualRmsNs * 1e-3);
     if (c.residualRmsNs > th.clockFailNs)
-      add("clock_residual_high", S::Fail,
+      add(out, "clock_residual_high", S::Fail,
           msg + fmt(" above %.3g us: star times are not trustworthy", th.clockFailNs * 1e-3), {},
           Args{c.source, fmt("%.3g", c.residualRmsNs * 1e-3), fmt("%.3g", th.clockFailNs * 1e-3), "fail"});
     else if (c.residualRmsNs > th.clockWarnNs)
-      add("clock_residual_high", S::Warning, msg + fmt(" above %.3g us", th.clockWarnNs * 1e-3), {},
+      add(out, "clock_residual_high", S::Warning, msg + fmt(" above %.3g us", th.clockWarnNs * 1e-3), {},
           Args{c.source, fmt("%.3g", c.residualRmsNs * 1e-3), fmt("%.3g", th.clockWarnNs * 1e-3), "warning"});
   }
+}
 
-  // The IMU clock's rate: samples whose interval was not put on the TAI scale.
-  if (opt.imuClock && opt.imuClock->samples > 0) {
-    const ImuClockRate& c = *opt.imuClock;
-    double sigma = std::numeric_limits<double>::infinity();
-    for (int i = kNabla; i < kNabla + 3; ++i) sigma = std::min(sigma, r.finalSigma[i]);
-    const std::vector<std::string> nabla{"nabla_x", "nabla_y", "nabla_z"};
-    if (c.fitted) {
-      const double bound = c.biasBound();
-      const double share = 1.0 - static_cast<double>(c.samplesOnTai) / static_cast<double>(c.samples);
-      const std::string msg =
-          fmt("%.1f %% of the IMU samples kept their interval on the IMU clock, which runs %+.3g ppm against TAI: "
-              "the accelerometer bias may be off by up to %.3g ug",
-              100.0 * share, c.driftPpm, bound / units::kMicroG);
-      for (const bool fail : {true, false}) {
-        const double k = fail ? th.imuClockFailSigma : th.imuClockWarnSigma;
-        if (!(std::isfinite(sigma) && bound > k * sigma)) continue;
-        add("imu_clock_rate_partial", fail ? S::Fail : S::Warning,
-            msg + fmt(", more than %.3g sigma (%.3g ug)", k, sigma / units::kMicroG), nabla,
-            Args{fmt("%.1f", 100.0 * share), fmt("%+.3g", c.driftPpm), fmt("%.3g", bound / units::kMicroG),
-                 fmt("%.3g", k), fmt("%.3g", sigma / units::kMicroG)});
-        break;
-      }
-    } else if (c.deviceClock && c.statedPpm) {
-      add("imu_clock_rate_stated", S::Info,
-          fmt("the IMU sample intervals were corrected by the stated clock rate of %+.3g ppm (no TIME_SYNC: not "
-              "measured)",
-              *c.statedPpm),
-          {}, Args{fmt("%+.3g", *c.statedPpm)});
-    } else if (c.deviceClock) {
-      const double perPpm = 1e-6 * units::kG0;
-      if (std::isfinite(sigma) && th.imuClockAssumedPpm * perPpm > th.imuClockWarnSigma * sigma)
-        add("imu_clock_rate_unknown", S::Warning,
-            fmt("the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes "
-                "the clock's rate error, %.3g ug per ppm (a %.3g ppm crystal: %.3g ug; nabla sigma %.3g ug). A "
-                "PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it",
-                perPpm / units::kMicroG, th.imuClockAssumedPpm, th.imuClockAssumedPpm * perPpm / units::kMicroG,
-                sigma / units::kMicroG),
-            nabla,
-            Args{fmt("%.3g", perPpm / units::kMicroG), fmt("%.3g", th.imuClockAssumedPpm),
-                 fmt("%.3g", th.imuClockAssumedPpm * perPpm / units::kMicroG), fmt("%.3g", sigma / units::kMicroG)});
+/// The IMU clock's rate: samples whose interval was not put on the TAI scale.
+void imuClockRateReasons(const RunResult& r, const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  const VerdictThresholds& th = opt.thresholds;
+  if (!opt.imuClock || opt.imuClock->samples == 0) return;
+  const ImuClockRate& c = *opt.imuClock;
+  double sigma = std::numeric_limits<double>::infinity();
+  for (int i = kNabla; i < kNabla + 3; ++i) sigma = std::min(sigma, r.finalSigma[i]);
+  const std::vector<std::string> nabla{"nabla_x", "nabla_y", "nabla_z"};
+  if (c.fitted) {
+    const double bound = c.biasBound();
+    const double share = 1.0 - static_cast<double>(c.samplesOnTai) / static_cast<double>(c.samples);
+    const std::string msg =
+        fmt("%.1f %% of the IMU samples kept their interval on the IMU clock, which runs %+.3g ppm against TAI: "
+            "the accelerometer bias may be off by up to %.3g ug",
+            100.0 * share, c.driftPpm, bound / units::kMicroG);
+    for (const bool fail : {true, false}) {
+      const double k = fail ? th.imuClockFailSigma : th.imuClockWarnSigma;
+      if (!(std::isfinite(sigma) && bound > k * sigma)) continue;
+      add(out, "imu_clock_rate_partial", fail ? S::Fail : S::Warning,
+          msg + fmt(", more than %.3g sigma (%.3g ug)", k, sigma / units::kMicroG), nabla,
+          Args{fmt("%.1f", 100.0 * share), fmt("%+.3g", c.driftPpm), fmt("%.3g", bound / units::kMicroG),
+               fmt("%.3g", k), fmt("%.3g", sigma / units::kMicroG)});
+      break;
     }
+  } else if (c.deviceClock && c.statedPpm) {
+    add(out, "imu_clock_rate_stated", S::Info,
+        fmt("the IMU sample intervals were corrected by the stated clock rate of %+.3g ppm (no TIME_SYNC: not "
+            "measured)",
+            *c.statedPpm),
+        {}, Args{fmt("%+.3g", *c.statedPpm)});
+  } else if (c.deviceClock) {
+    const double perPpm = 1e-6 * units::kG0;
+    if (std::isfinite(sigma) && th.imuClockAssumedPpm * perPpm > th.imuClockWarnSigma * sigma)
+      add(out, "imu_clock_rate_unknown", S::Warning,
+          fmt("the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes "
+              "the clock's rate error, %.3g ug per ppm (a %.3g ppm crystal: %.3g ug; nabla sigma %.3g ug). A "
+              "PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it",
+              perPpm / units::kMicroG, th.imuClockAssumedPpm, th.imuClockAssumedPpm * perPpm / units::kMicroG,
+              sigma / units::kMicroG),
+          nabla,
+          Args{fmt("%.3g", perPpm / units::kMicroG), fmt("%.3g", th.imuClockAssumedPpm),
+               fmt("%.3g", th.imuClockAssumedPpm * perPpm / units::kMicroG), fmt("%.3g", sigma / units::kMicroG)});
   }
+}
 
-  // Axis maps and the time offset (issue 22).
-  axisMapReasons(r, sigma0, th, v.reasons);
-  timeOffsetReasons(r, th, v.reasons);
-  // The noise the data show against the scenario's (core/noise/noise_check.h).
-  if (r.noise) {
-    std::vector<noise::NoiseReason> noiseReasons;
-    noise::appendNoiseReasons(*r.noise, th.noiseFactor, noiseReasons);
-    using NS = noise::NoiseReason::Severity;
-    for (noise::NoiseReason& n : noiseReasons) {
-      const VerdictReason::Severity s = n.severity == NS::Fail      ? VerdictReason::Severity::Fail
-                                        : n.severity == NS::Warning ? VerdictReason::Severity::Warning
-                                                                    : VerdictReason::Severity::Info;
-      v.reasons.push_back({std::move(n.code), s, std::move(n.message), {}, std::move(n.args)});
-    }
+/// The noise the data show against the scenario's (core/noise/noise_check.h).
+void noiseCheckReasons(const RunResult& r, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
+  if (!r.noise) return;
+  std::vector<noise::NoiseReason> noiseReasons;
+  noise::appendNoiseReasons(*r.noise, th.noiseFactor, noiseReasons);
+  using NS = noise::NoiseReason::Severity;
+  for (noise::NoiseReason& n : noiseReasons) {
+    const VerdictReason::Severity s = n.severity == NS::Fail      ? VerdictReason::Severity::Fail
+                                      : n.severity == NS::Warning ? VerdictReason::Severity::Warning
+                                                                  : VerdictReason::Severity::Info;
+    out.push_back({std::move(n.code), s, std::move(n.message), {}, std::move(n.args)});
   }
+}
 
+/// The reasons ordered by severity (FAIL first, stable within one), and the status they give: any
+/// FAIL fails, else any INCONCLUSIVE is inconclusive, else PASS.
+void rankAndDecide(Verdict& v) {
   std::stable_sort(v.reasons.begin(), v.reasons.end(),
                    [](const VerdictReason& a, const VerdictReason& b) { return rank(a.severity) < rank(b.severity); });
   v.status = Verdict::Status::Pass;
@@ -665,6 +718,30 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     else if (x.severity == S::Inconclusive && v.status == Verdict::Status::Pass)
       v.status = Verdict::Status::Inconclusive;
   }
+}
+
+}  // namespace
+
+Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
+  const VerdictThresholds& th = opt.thresholds;
+  Verdict v;
+  completenessReasons(r, opt, v.reasons);
+  starsUsedReasons(r, th, v.reasons);
+  const StarUpdateStats st = opt.stars ? *opt.stars : StarUpdateStats::of(r.innovations, r.scenario.filter.gateChi2);
+  starNisReasons(r, st, th, v.reasons);
+  rejectedRunReasons(st, th, v.reasons);
+  velocityNisReasons(r, th, v.reasons);
+  imuFaultReasons(opt, v.reasons);
+  const std::optional<StateVec> sigma0 = initialSigmaOf(r, opt);
+  sigmaShrinkReasons(r, opt, sigma0, v.reasons);
+  budgetReasons(r, opt, v.reasons);
+  clockFitReasons(opt, v.reasons);
+  imuClockRateReasons(r, opt, v.reasons);
+  // Axis maps and the time offset (issue 22).
+  axisMapReasons(r, sigma0, th, v.reasons);
+  timeOffsetReasons(r, th, v.reasons);
+  noiseCheckReasons(r, th, v.reasons);
+  rankAndDecide(v);
   return v;
 }
 
