@@ -346,8 +346,11 @@ json traceabilityJson(const Scenario& sc, const json& link, std::optional<bool> 
   return j;
 }
 
-UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInputs& in, const BudgetOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
+namespace {
+
+/// The budget before any twin: its coverage factor, the run's sigma and the decision rule of the
+/// run's scenario.
+UncertaintyBudget budgetFrame(const RunResult& r) {
   UncertaintyBudget b;
   b.coverageFactor = kCoverageFactor;
   b.filterSigma = r.finalSigma;
@@ -356,303 +359,391 @@ UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInput
   b.tolerance = sc.alphaTolerance;
   b.guardBand = sc.decisionRule == DecisionRule::GuardBand ? sc.guardBand : 0.0;
   b.acceptance = b.tolerance - b.guardBand;
+  return b;
+}
+
+/// The run's filter as it was tuned, stated explicitly so that the twin's world can lose its
+/// noise without the filter noticing.
+Scenario filterAsTuned(const Scenario& sc, const BudgetInputs& in) {
+  Scenario mc = sc;
+  mc.truth = TruthMode::Fixed;
+  const StateVec p0 = initialSigma(sc);
+  mc.filter.p0Phi = p0.segment<3>(kPhi);
+  mc.filter.p0Dv = p0.segment<3>(kDv);
+  mc.filter.p0Eps = p0.segment<3>(kEps);
+  mc.filter.p0Nabla = p0.segment<3>(kNabla);
+  mc.filter.p0Alpha = p0.segment<3>(kAlpha);
+  if (!mc.filter.arw) mc.filter.arw = sc.imu.arw;
+  if (!mc.filter.vrw) mc.filter.vrw = sc.imu.vrw;
+  mc.filter.timeOffsetState =
+      in.receiver ? sc.filter.timeOffsetState.value_or(true) : sc.filter.timeOffsetState.value_or(false);
+  if (in.receiver) mc.alignment = AlignmentMode::FromData;
+  return mc;
+}
+
+/// The noise-free twin of the run, its filter tuned as mc (filterAsTuned), its world mc without
+/// noise.
+Twin makeTwin(const RunResult& r, const Scenario& mc, const BudgetOptions& opt) {
+  const Scenario& sc = r.scenario;
+  Twin tw;
+  tw.noisy = mc;
+  tw.world = mc;
+  tw.world.imu.arw = Vec3::Zero();
+  tw.world.imu.vrw = Vec3::Zero();
+  tw.world.star.noiseX = tw.world.star.noiseY = 1e-12;  // the simulator needs a positive noise
+  tw.fromData = mc.alignment == AlignmentMode::FromData;
+  tw.sigmaX = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseX;
+  tw.sigmaY = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseY;
+  tw.endTime = r.endTime > 0 ? r.endTime : 1e300;
+  tw.seed = opt.seed;
+  if (sc.sky.pressureHpa > 0)
+    eraRefco(sc.sky.pressureHpa, sc.sky.temperatureC, sc.sky.humidity, sc.sky.wavelengthUm, &tw.refA, &tw.refB);
+  return tw;
+}
+
+/// The twin's stars: the run's own when its star updates are all there (a receiver's real
+/// stars, at the places its sensor saw them); a simulation without them replays its seed's.
+/// Returns what the budget says of them (twin_stars).
+std::string chooseTwinStars(const RunResult& r, const BudgetInputs& in, Twin& tw) {
+  std::uint64_t rows = 0, updates = r.counters.starsUsed + r.counters.starsRejected;
+  for (const InnovationRow& ir : r.innovations) rows += ir.star >= 0;
+  if (rows > 0 && rows == updates) {
+    auto v = std::make_shared<std::vector<InnovationRow>>();
+    for (const InnovationRow& ir : r.innovations)
+      if (ir.star >= 0) v->push_back(ir);
+    std::stable_sort(v->begin(), v->end(), [](const InnovationRow& a, const InnovationRow& c) { return a.t < c.t; });
+    tw.stars = v;
+    return fmt("the run's own %llu star updates", static_cast<unsigned long long>(rows));
+  }
+  if (!in.receiver) {
+    tw.worldSeed = r.seed;
+    return fmt("the simulation's stars (seed %llu)", static_cast<unsigned long long>(r.seed));
+  }
+  return fmt("the scenario's star model (%llu of the run's %llu star updates were kept)",
+             static_cast<unsigned long long>(rows), static_cast<unsigned long long>(updates));
+}
+
+/// How a term's twins are run: its input off by h (h = 0: the term is not evaluated).
+struct TermPlan {
+  Input input;
+  double h;
+};
+
+/// The budget's terms, in the order of the table, and the twin runs each asks for.
+struct TermTable {
+  std::vector<BudgetTerm>& terms;
+  std::vector<TermPlan> plans;
+
+  /// Appends a term of standard uncertainty uu, its twins off by uu.
+  BudgetTerm& add(const char* code, const char* name, double uu, std::string uText, std::string source, Input input) {
+    BudgetTerm t;
+    t.code = code;
+    t.name = name;
+    t.u = uu;
+    t.uText = std::move(uText);
+    t.source = std::move(source);
+    terms.push_back(t);
+    plans.push_back({input, uu});
+    return terms.back();
+  }
+};
+
+/// The catalogue position of the stars: the stated one, else the bundled catalogue's, else none
+/// (synthetic stars).
+void catalogPositionTerm(TermTable& table, const InputUncertainties& u, bool catalogue, int catalogDraws) {
+  const double cu =
+      u.catalogPosition ? *u.catalogPosition : (catalogue ? InputUncertainties::kCatalogPositionArcsec * kArcsec : 0.0);
+  BudgetTerm& t = table.add("catalog_position", "catalogue position of the stars", cu, arcsecText(cu) + " per axis",
+                            u.catalogPosition ? "scenario uncertainty.catalog_position_arcsec"
+                            : catalogue       ? "bundled BSC5 (RA to 0.1 s, Dec to 1\")"
+                                              : "synthetic stars (exact directions)",
+                            Input::Catalogue);
+  t.method = cu > 0 ? fmt("%d draws", std::max(1, catalogDraws)) : "not applicable";
+}
+
+/// The time offset star minus IMU: held by the time-offset state when it is on, else the stated
+/// uncertainty.
+void timeOffsetTerm(TermTable& table, const InputUncertainties& u, bool offsetState, const BudgetInputs& in) {
+  BudgetTerm& t =
+      table.add("time_offset", "time offset star minus IMU", offsetState ? 0.0 : u.timeOffset,
+                offsetState ? std::string("estimated") : fmt("%.3g ms", u.timeOffset * 1e3),
+                offsetState ? "the time-offset state" : "scenario uncertainty.time_offset_ms", Input::Timing);
+  if (offsetState) {
+    t.method = "held by the filter";
+    t.note = in.timeOffset && in.timeOffsetSigma
+                 ? fmt("estimated %+.3g ms +- %.3g ms (in the filter's sigma)", *in.timeOffset * 1e3,
+                       *in.timeOffsetSigma * 1e3)
+                 : std::string("estimated by the time-offset state (in the filter's sigma)");
+    table.plans.back().h = 0.0;
+  } else {
+    t.method = "central difference";
+  }
+}
+
+/// The absolute time of the data (their UTC against the sky): the stated one, else the
+/// accuracy TIME_SYNC states, else a receiver's hand-set epoch or a simulation's clock.
+void timeReferenceTerm(TermTable& table, const InputUncertainties& u, const BudgetInputs& in) {
+  double acc = 0.0;
+  bool stated = false;
+  for (const BudgetInputs::Clock& c : in.clocks)
+    if (c.accuracy) {
+      acc = std::max(acc, *c.accuracy);
+      stated = true;
+    }
+  double uu = 0.0;
+  std::string src;
+  if (u.timeReference) {
+    uu = *u.timeReference;
+    src = "scenario uncertainty.time_reference_ms";
+  } else if (!in.clocks.empty()) {
+    uu = stated ? acc : 1e-6;
+    src = stated ? "the accuracy TIME_SYNC states" : "TIME_SYNC without a stated accuracy: 1 us assumed";
+  } else if (in.receiver) {
+    uu = 1.0;
+    src = "no TIME_SYNC: the scenario's epoch_utc, set by hand (1 s assumed)";
+  } else {
+    uu = 1e-3;
+    src = "a simulation: a rig's computer clock (1 ms assumed)";
+  }
+  BudgetTerm& t =
+      table.add("time_reference", "time reference (UTC of the data)", uu, fmt("%.3g ms", uu * 1e3), src, Input::Clock);
+  t.method = uu > 0 ? "central difference" : "not applicable";
+  t.note = "the sky turned by the Earth rate times the error (15\" per second)";
+}
+
+/// The clock fits map each source's times onto TAI; their residuals are a time error of
+/// every frame of its own (a constant error is the time offset's or the reference's).
+void clockFitsTerm(TermTable& table, const BudgetInputs& in, int catalogDraws) {
+  double v = 0.0;
+  std::string src;
+  for (const BudgetInputs::Clock& c : in.clocks) {
+    v += c.residualRms * c.residualRms;
+    src += fmt("%sclock fit of %s: rms %.3g us", src.empty() ? "" : "; ", c.source.c_str(), c.residualRms * 1e6);
+    if (!c.reference.empty()) src += " (" + c.reference + ")";
+  }
+  const double uu = std::sqrt(v);
+  BudgetTerm& t = table.add("clock_fits", "clock fits of the time tags", uu, fmt("%.3g ms", uu * 1e3),
+                            src.empty() ? std::string("no clock fit (no TIME_SYNC)") : src, Input::Jitter);
+  t.method = uu > 0 ? fmt("%d draws", std::max(1, catalogDraws)) : "not applicable";
+}
+
+/// Without the time-offset state the engine takes a star frame at the IMU sample nearest to
+/// its time (StarQueue): the instant is off by up to half a sample period, a uniform error of
+/// its own in every frame (simulated frames lie on the IMU grid; a tracker's do not). With the
+/// state on, the frame's time within the sample is part of the measurement model.
+void timeRoundingTerm(TermTable& table, const Scenario& sc, bool offsetState, int catalogDraws) {
+  const double period = 1.0 / sc.imu.rateHz;
+  BudgetTerm& t = table.add("time_rounding", "star time rounded to the IMU sample", offsetState ? 0.0 : period,
+                            fmt("%.3g ms", period * 1e3 / std::sqrt(12.0)),
+                            fmt("uniform over the IMU period %.3g ms", period * 1e3), Input::Rounding);
+  t.u = period / std::sqrt(12.0);
+  if (offsetState) {
+    t.method = "held by the filter";
+    t.note = "the time-offset model uses the frame's time within the IMU sample";
+  } else {
+    t.method = fmt("%d draws", std::max(1, catalogDraws));
+  }
+}
+
+/// The refraction model off by the stated fraction (not applicable without refraction).
+void refractionTerm(TermTable& table, const Scenario& sc, const Twin& tw) {
+  const InputUncertainties& u = sc.uncertainty;
+  const bool refr = tw.refA != 0.0 || tw.refB != 0.0;
+  BudgetTerm& t =
+      table.add("refraction", "refraction model", refr ? u.refraction : 0.0, fmt("%.3g %%", u.refraction * 100),
+                "scenario uncertainty.refraction_fraction", Input::Refraction);
+  t.method = refr && u.refraction > 0 ? "central difference" : "not applicable";
+  if (refr)
+    t.note = fmt("refraction %.1f\" at 45 deg elevation (%.0f hPa, %.0f C)", tw.refA / kArcsec + tw.refB / kArcsec,
+                 sc.sky.pressureHpa, sc.sky.temperatureC);
+  else
+    t.note =
+        "no refraction in the model (sky.pressure_hpa 0): right only for a sensor outside the atmosphere or data "
+        "corrected for it";
+  if (!refr) table.plans.back().h = 0.0;
+}
+
+/// A term evaluated by a central difference when its stated uncertainty is not 0.
+void centralDifferenceTerm(TermTable& table, const char* code, const char* name, double uu, std::string uText,
+                           std::string source, Input input) {
+  BudgetTerm& t = table.add(code, name, uu, std::move(uText), std::move(source), input);
+  t.method = uu > 0 ? "central difference" : "not applicable";
+}
+
+/// The terms, in the order of the table; returns the twin runs they ask for.
+std::vector<TermPlan> listTerms(std::vector<BudgetTerm>& terms, const Scenario& sc, const BudgetInputs& in,
+                                const BudgetOptions& opt, const Twin& tw, bool offsetState, bool catalogue) {
+  const InputUncertainties& u = sc.uncertainty;
+  TermTable table{terms, {}};
+  catalogPositionTerm(table, u, catalogue, opt.catalogDraws);
+  timeOffsetTerm(table, u, offsetState, in);
+  timeReferenceTerm(table, u, in);
+  clockFitsTerm(table, in, opt.catalogDraws);
+  timeRoundingTerm(table, sc, offsetState, opt.catalogDraws);
+  refractionTerm(table, sc, tw);
+  centralDifferenceTerm(table, "sensor_scale", "star sensor calibration (plate scale)", u.sensorScale,
+                        fmt("%.3g ppm", u.sensorScale * 1e6), "scenario uncertainty.sensor_scale_ppm", Input::Scale);
+  centralDifferenceTerm(table, "latitude", "site latitude", u.latitude, arcsecText(u.latitude),
+                        "scenario uncertainty.latitude_arcsec", Input::Latitude);
+  centralDifferenceTerm(table, "longitude", "site longitude", u.longitude, arcsecText(u.longitude),
+                        "scenario uncertainty.longitude_arcsec", Input::Longitude);
+  centralDifferenceTerm(table, "height", "site height", u.height, fmt("%.3g m", u.height),
+                        "scenario uncertainty.height_m", Input::Height);
+  centralDifferenceTerm(table, "gravity", "local gravity", u.gravity, fmt("%.3g ug", u.gravity / kMicroG),
+                        "scenario uncertainty.gravity_ug", Input::Gravity);
+  return table.plans;
+}
+
+/// A term evaluated by draws (a random error of its own in every frame), not by -u and +u.
+bool drawnTerm(Input input) { return input == Input::Catalogue || input == Input::Rounding || input == Input::Jitter; }
+
+/// The twins of the terms: the unperturbed one, then -u and +u per systematic term, and the
+/// draws of the random ones.
+struct TermTwins {
+  Twin::Out base;
+  std::vector<Twin::Out> minus, plus;
+  std::vector<std::vector<Twin::Out>> draws;
+};
+
+/// Runs the twins the terms ask for on `threads` threads.
+TermTwins runTermTwins(const Twin& tw, const std::vector<TermPlan>& plans, const BudgetOptions& opt, int threads) {
+  TermTwins o;
+  o.minus.resize(plans.size());
+  o.plus.resize(plans.size());
+  o.draws.resize(plans.size());
+  std::vector<std::function<void()>> jobs;
+  jobs.push_back([&] { o.base = tw.run(Input::None, 0.0, 0); });
+  for (std::size_t k = 0; k < plans.size(); ++k) {
+    const TermPlan p = plans[k];
+    if (!(p.h > 0)) continue;
+    if (drawnTerm(p.input)) {
+      o.draws[k].resize(static_cast<std::size_t>(std::max(1, opt.catalogDraws)));
+      for (std::size_t d = 0; d < o.draws[k].size(); ++d)
+        jobs.push_back([&, k, d, p] { o.draws[k][d] = tw.run(p.input, p.h, d); });
+    } else {
+      jobs.push_back([&, k, p] { o.minus[k] = tw.run(p.input, -p.h, 0); });
+      jobs.push_back([&, k, p] { o.plus[k] = tw.run(p.input, p.h, 0); });
+    }
+  }
+  parallel(jobs, threads, opt.cancel);
+  if (opt.cancel && opt.cancel->load()) throw std::runtime_error("cancelled");
+  return o;
+}
+
+/// A drawn term's contribution: the rms of the draws' shifts from the unperturbed twin.
+void drawnContribution(BudgetTerm& t, const std::vector<Twin::Out>& draws, const Twin::Out& base) {
+  StateVec ss = StateVec::Zero();
+  for (const Twin::Out& o : draws) ss += (o.x - base.x).cwiseAbs2();
+  t.contribution = (ss / static_cast<double>(draws.size())).cwiseSqrt();
+  t.note = fmt("rms over %zu draws (this row is known to about +-%.0f %%)", draws.size(),
+               100.0 / std::sqrt(2.0 * static_cast<double>(draws.size())));
+}
+
+/// A systematic term's contribution: half the difference of the responses to +u and -u, and
+/// whether the response is nonlinear (the two differ in size, or more stars were rejected).
+void centralDifferenceContribution(BudgetTerm& t, const Twin::Out& plus, const Twin::Out& minus, const Twin::Out& base,
+                                   const StateVec& finalSigma) {
+  const StateVec dp = plus.x - base.x, dm = minus.x - base.x;
+  t.shiftPlus = dp;
+  t.contribution = (0.5 * (dp - dm)).cwiseAbs();
+  for (int i = kEps; i < kNumStates; ++i) {
+    const double lin = 0.5 * std::abs(dp[i] - dm[i]), bend = 0.5 * std::abs(dp[i] + dm[i]);
+    if (bend > 0.2 * lin && bend > 0.1 * finalSigma[i]) t.nonlinear = true;
+  }
+  const long long extra =
+      static_cast<long long>(std::max(plus.rejected, minus.rejected)) - static_cast<long long>(base.rejected);
+  if (extra > 0) {
+    t.nonlinear = true;
+    t.note += (t.note.empty() ? "" : "; ") + fmt("%lld more stars rejected off by u", extra);
+  }
+  if (t.nonlinear && t.note.find("nonlinear") == std::string::npos)
+    t.note += (t.note.empty() ? "" : "; ") + std::string("nonlinear: the responses to -u and +u differ");
+}
+
+/// Each evaluated term's contribution from its twins.
+void evaluateTerms(std::vector<BudgetTerm>& terms, const std::vector<TermPlan>& plans, const TermTwins& twins,
+                   const StateVec& finalSigma) {
+  for (std::size_t k = 0; k < terms.size(); ++k) {
+    BudgetTerm& t = terms[k];
+    const TermPlan p = plans[k];
+    if (!(p.h > 0)) continue;
+    t.evaluated = true;
+    if (drawnTerm(p.input))
+      drawnContribution(t, twins.draws[k], twins.base);
+    else
+      centralDifferenceContribution(t, twins.plus[k], twins.minus[k], twins.base, finalSigma);
+  }
+}
+
+/// The Monte Carlo check of the filter's sigma for this plan: the twin with the run's noise, its
+/// stars and alignment, one seed a run; the NEES of the calibrated states (their truth is
+/// constant: eps, nabla, alpha). A state above the band has its sigma scaled by sqrt(NEES).
+void monteCarloCheck(UncertaintyBudget& b, const Twin& tw, const RunResult& r, const BudgetOptions& opt, int threads) {
+  b.monteCarloRuns = std::max(0, opt.monteCarloRuns);
+  b.filterU1 = r.finalSigma;
+  for (auto& c : b.neesConsistent) c = true;
+  if (b.monteCarloRuns <= 0) return;
+  std::vector<Twin::Out> runs(static_cast<std::size_t>(b.monteCarloRuns));
+  std::vector<std::function<void()>> mcJobs;
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    mcJobs.push_back([&, k] { runs[k] = tw.run(Input::None, 0.0, 0, Rng::deriveSeed(opt.seed, 500 + k) | 1u); });
+  parallel(mcJobs, threads, opt.cancel);
+  if (opt.cancel && opt.cancel->load()) throw std::runtime_error("cancelled");
+  StateVec neesSum = StateVec::Zero();
+  for (const Twin::Out& o : runs)
+    for (int i = kEps; i < kNumStates; ++i)
+      if (o.sigma[i] > 0) neesSum[i] += std::pow((o.x[i] - o.truth[i]) / o.sigma[i], 2);
+  // The band holds the NEES of all nine calibrated states with 95 % together (Bonferroni:
+  // 0.05 / 9 per state, two-sided): a per-state 95 % band flags one of nine consistent states
+  // about one run in three.
+  const double n = b.monteCarloRuns, tail = 0.05 / 9.0 / 2.0;
+  b.neesLow = chi2Quantile(tail, n) / n;
+  b.neesHigh = chi2Quantile(1.0 - tail, n) / n;
+  for (int i = kEps; i < kNumStates; ++i) {
+    b.nees[i] = neesSum[i] / n;
+    b.neesConsistent[i] = b.nees[i] <= b.neesHigh;
+    if (!b.neesConsistent[i]) b.filterU1[i] = r.finalSigma[i] * std::sqrt(b.nees[i]);
+  }
+}
+
+/// Combination, and what the run calibrated; alpha's conformity to the tolerance.
+void combine(UncertaintyBudget& b, const RunResult& r, const BudgetInputs& in, const BudgetOptions& opt) {
+  std::optional<StateVec> s0 = in.sigma0;
+  if (!s0 && !r.history.empty() && r.history.front().t == 0.0) s0 = r.history.front().sigma;
+  for (int i = 0; i < kNumStates; ++i) {
+    double v = b.filterU1[i] * b.filterU1[i];
+    for (const BudgetTerm& t : b.terms) v += t.contribution[i] * t.contribution[i];
+    b.combined[i] = std::sqrt(v);
+    b.expanded[i] = b.coverageFactor * b.combined[i];
+    b.degree[i] = s0 && r.finalSigma[i] > 0 ? (*s0)[i] / r.finalSigma[i] : 0.0;
+    b.calibrated[i] = i >= kAlpha || (i >= kEps && (!s0 || b.degree[i] >= opt.calibratedFactor));
+  }
+  b.conforms = b.tolerance > 0;
+  for (int a = 0; a < 3; ++a) {
+    b.alphaConforms[a] = b.tolerance > 0 && b.expanded[kAlpha + a] <= b.acceptance;
+    b.conforms = b.conforms && b.alphaConforms[a];
+  }
+}
+
+}  // namespace
+
+UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInputs& in, const BudgetOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  UncertaintyBudget b = budgetFrame(r);
   const int threads =
       opt.threads > 0 ? opt.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   try {
-    // The run's filter as it was tuned, stated explicitly so that the twin's world can lose its
-    // noise without the filter noticing.
-    Scenario mc = sc;
-    mc.truth = TruthMode::Fixed;
-    const StateVec p0 = initialSigma(sc);
-    mc.filter.p0Phi = p0.segment<3>(kPhi);
-    mc.filter.p0Dv = p0.segment<3>(kDv);
-    mc.filter.p0Eps = p0.segment<3>(kEps);
-    mc.filter.p0Nabla = p0.segment<3>(kNabla);
-    mc.filter.p0Alpha = p0.segment<3>(kAlpha);
-    if (!mc.filter.arw) mc.filter.arw = sc.imu.arw;
-    if (!mc.filter.vrw) mc.filter.vrw = sc.imu.vrw;
-    mc.filter.timeOffsetState =
-        in.receiver ? sc.filter.timeOffsetState.value_or(true) : sc.filter.timeOffsetState.value_or(false);
-    if (in.receiver) mc.alignment = AlignmentMode::FromData;
-    Twin tw;
-    tw.noisy = mc;
-    tw.world = mc;
-    tw.world.imu.arw = Vec3::Zero();
-    tw.world.imu.vrw = Vec3::Zero();
-    tw.world.star.noiseX = tw.world.star.noiseY = 1e-12;  // the simulator needs a positive noise
-    tw.fromData = mc.alignment == AlignmentMode::FromData;
-    tw.sigmaX = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseX;
-    tw.sigmaY = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseY;
-    tw.endTime = r.endTime > 0 ? r.endTime : 1e300;
-    tw.seed = opt.seed;
+    const Scenario& sc = r.scenario;
+    const Scenario mc = filterAsTuned(sc, in);
+    Twin tw = makeTwin(r, mc, opt);
     b.twinEndTime = r.endTime;
-    // The twin's stars: the run's own when its star updates are all there (a receiver's real
-    // stars, at the places its sensor saw them); a simulation without them replays its seed's.
-    std::uint64_t rows = 0, updates = r.counters.starsUsed + r.counters.starsRejected;
-    for (const InnovationRow& ir : r.innovations) rows += ir.star >= 0;
-    if (rows > 0 && rows == updates) {
-      auto v = std::make_shared<std::vector<InnovationRow>>();
-      for (const InnovationRow& ir : r.innovations)
-        if (ir.star >= 0) v->push_back(ir);
-      std::stable_sort(v->begin(), v->end(), [](const InnovationRow& a, const InnovationRow& c) { return a.t < c.t; });
-      tw.stars = v;
-      b.twinStars = fmt("the run's own %llu star updates", static_cast<unsigned long long>(rows));
-    } else if (!in.receiver) {
-      tw.worldSeed = r.seed;
-      b.twinStars = fmt("the simulation's stars (seed %llu)", static_cast<unsigned long long>(r.seed));
-    } else {
-      b.twinStars = fmt("the scenario's star model (%llu of the run's %llu star updates were kept)",
-                        static_cast<unsigned long long>(rows), static_cast<unsigned long long>(updates));
-    }
-    if (sc.sky.pressureHpa > 0)
-      eraRefco(sc.sky.pressureHpa, sc.sky.temperatureC, sc.sky.humidity, sc.sky.wavelengthUm, &tw.refA, &tw.refB);
+    b.twinStars = chooseTwinStars(r, in, tw);
     const bool offsetState = *mc.filter.timeOffsetState;
-    const InputUncertainties& u = sc.uncertainty;
     const bool catalogue = in.catalogueStars ? *in.catalogueStars : sc.star.mode == StarMode::Catalog;
-
-    // The terms, in the order of the table.
-    struct Plan {
-      Input input;
-      double h;
-    };
-    std::vector<Plan> plans;
-    auto term = [&](const char* code, const char* name, double uu, std::string uText, std::string source,
-                    Input input) -> BudgetTerm& {
-      BudgetTerm t;
-      t.code = code;
-      t.name = name;
-      t.u = uu;
-      t.uText = std::move(uText);
-      t.source = std::move(source);
-      b.terms.push_back(t);
-      plans.push_back({input, uu});
-      return b.terms.back();
-    };
-    {
-      const double cu = u.catalogPosition ? *u.catalogPosition
-                                          : (catalogue ? InputUncertainties::kCatalogPositionArcsec * kArcsec : 0.0);
-      BudgetTerm& t = term("catalog_position", "catalogue position of the stars", cu, arcsecText(cu) + " per axis",
-                           u.catalogPosition ? "scenario uncertainty.catalog_position_arcsec"
-                           : catalogue       ? "bundled BSC5 (RA to 0.1 s, Dec to 1\")"
-                                             : "synthetic stars (exact directions)",
-                           Input::Catalogue);
-      t.method = cu > 0 ? fmt("%d draws", std::max(1, opt.catalogDraws)) : "not applicable";
-    }
-    {
-      BudgetTerm& t =
-          term("time_offset", "time offset star minus IMU", offsetState ? 0.0 : u.timeOffset,
-               offsetState ? std::string("estimated") : fmt("%.3g ms", u.timeOffset * 1e3),
-               offsetState ? "the time-offset state" : "scenario uncertainty.time_offset_ms", Input::Timing);
-      if (offsetState) {
-        t.method = "held by the filter";
-        t.note = in.timeOffset && in.timeOffsetSigma
-                     ? fmt("estimated %+.3g ms +- %.3g ms (in the filter's sigma)", *in.timeOffset * 1e3,
-                           *in.timeOffsetSigma * 1e3)
-                     : std::string("estimated by the time-offset state (in the filter's sigma)");
-        plans.back().h = 0.0;
-      } else {
-        t.method = "central difference";
-      }
-    }
-    {
-      // The absolute time of the data (their UTC against the sky): the stated one, else the
-      // accuracy TIME_SYNC states, else a receiver's hand-set epoch or a simulation's clock.
-      double acc = 0.0;
-      bool stated = false;
-      for (const BudgetInputs::Clock& c : in.clocks)
-        if (c.accuracy) {
-          acc = std::max(acc, *c.accuracy);
-          stated = true;
-        }
-      double uu = 0.0;
-      std::string src;
-      if (u.timeReference) {
-        uu = *u.timeReference;
-        src = "scenario uncertainty.time_reference_ms";
-      } else if (!in.clocks.empty()) {
-        uu = stated ? acc : 1e-6;
-        src = stated ? "the accuracy TIME_SYNC states" : "TIME_SYNC without a stated accuracy: 1 us assumed";
-      } else if (in.receiver) {
-        uu = 1.0;
-        src = "no TIME_SYNC: the scenario's epoch_utc, set by hand (1 s assumed)";
-      } else {
-        uu = 1e-3;
-        src = "a simulation: a rig's computer clock (1 ms assumed)";
-      }
-      BudgetTerm& t =
-          term("time_reference", "time reference (UTC of the data)", uu, fmt("%.3g ms", uu * 1e3), src, Input::Clock);
-      t.method = uu > 0 ? "central difference" : "not applicable";
-      t.note = "the sky turned by the Earth rate times the error (15\" per second)";
-    }
-    {
-      // The clock fits map each source's times onto TAI; their residuals are a time error of
-      // every frame of its own (a constant error is the time offset's or the reference's).
-      double v = 0.0;
-      std::string src;
-      for (const BudgetInputs::Clock& c : in.clocks) {
-        v += c.residualRms * c.residualRms;
-        src += fmt("%sclock fit of %s: rms %.3g us", src.empty() ? "" : "; ", c.source.c_str(), c.residualRms * 1e6);
-        if (!c.reference.empty()) src += " (" + c.reference + ")";
-      }
-      const double uu = std::sqrt(v);
-      BudgetTerm& t = term("clock_fits", "clock fits of the time tags", uu, fmt("%.3g ms", uu * 1e3),
-                           src.empty() ? std::string("no clock fit (no TIME_SYNC)") : src, Input::Jitter);
-      t.method = uu > 0 ? fmt("%d draws", std::max(1, opt.catalogDraws)) : "not applicable";
-    }
-    {
-      // Without the time-offset state the engine takes a star frame at the IMU sample nearest to
-      // its time (StarQueue): the instant is off by up to half a sample period, a uniform error of
-      // its own in every frame (simulated frames lie on the IMU grid; a tracker's do not). With the
-      // state on, the frame's time within the sample is part of the measurement model.
-      const double period = 1.0 / sc.imu.rateHz;
-      BudgetTerm& t = term("time_rounding", "star time rounded to the IMU sample", offsetState ? 0.0 : period,
-                           fmt("%.3g ms", period * 1e3 / std::sqrt(12.0)),
-                           fmt("uniform over the IMU period %.3g ms", period * 1e3), Input::Rounding);
-      t.u = period / std::sqrt(12.0);
-      if (offsetState) {
-        t.method = "held by the filter";
-        t.note = "the time-offset model uses the frame's time within the IMU sample";
-      } else {
-        t.method = fmt("%d draws", std::max(1, opt.catalogDraws));
-      }
-    }
-    {
-      const bool refr = tw.refA != 0.0 || tw.refB != 0.0;
-      BudgetTerm& t =
-          term("refraction", "refraction model", refr ? u.refraction : 0.0, fmt("%.3g %%", u.refraction * 100),
-               "scenario uncertainty.refraction_fraction", Input::Refraction);
-      t.method = refr && u.refraction > 0 ? "central difference" : "not applicable";
-      if (refr)
-        t.note = fmt("refraction %.1f\" at 45 deg elevation (%.0f hPa, %.0f C)", tw.refA / kArcsec + tw.refB / kArcsec,
-                     sc.sky.pressureHpa, sc.sky.temperatureC);
-      else
-        t.note =
-            "no refraction in the model (sky.pressure_hpa 0): right only for a sensor outside the atmosphere or data "
-            "corrected for it";
-      if (!refr) plans.back().h = 0.0;
-    }
-    {
-      BudgetTerm& t = term("sensor_scale", "star sensor calibration (plate scale)", u.sensorScale,
-                           fmt("%.3g ppm", u.sensorScale * 1e6), "scenario uncertainty.sensor_scale_ppm", Input::Scale);
-      t.method = u.sensorScale > 0 ? "central difference" : "not applicable";
-    }
-    {
-      BudgetTerm& t = term("latitude", "site latitude", u.latitude, arcsecText(u.latitude),
-                           "scenario uncertainty.latitude_arcsec", Input::Latitude);
-      t.method = u.latitude > 0 ? "central difference" : "not applicable";
-    }
-    {
-      BudgetTerm& t = term("longitude", "site longitude", u.longitude, arcsecText(u.longitude),
-                           "scenario uncertainty.longitude_arcsec", Input::Longitude);
-      t.method = u.longitude > 0 ? "central difference" : "not applicable";
-    }
-    {
-      BudgetTerm& t = term("height", "site height", u.height, fmt("%.3g m", u.height), "scenario uncertainty.height_m",
-                           Input::Height);
-      t.method = u.height > 0 ? "central difference" : "not applicable";
-    }
-    {
-      BudgetTerm& t = term("gravity", "local gravity", u.gravity, fmt("%.3g ug", u.gravity / kMicroG),
-                           "scenario uncertainty.gravity_ug", Input::Gravity);
-      t.method = u.gravity > 0 ? "central difference" : "not applicable";
-    }
-
-    // The twins: the unperturbed one, then -u and +u per systematic term, and the catalogue draws.
-    Twin::Out base;
-    std::vector<Twin::Out> minus(b.terms.size()), plus(b.terms.size());
-    std::vector<std::vector<Twin::Out>> draws(b.terms.size());
-    std::vector<std::function<void()>> jobs;
-    jobs.push_back([&] { base = tw.run(Input::None, 0.0, 0); });
-    for (std::size_t k = 0; k < b.terms.size(); ++k) {
-      const Plan p = plans[k];
-      if (!(p.h > 0)) continue;
-      if (p.input == Input::Catalogue || p.input == Input::Rounding || p.input == Input::Jitter) {
-        draws[k].resize(static_cast<std::size_t>(std::max(1, opt.catalogDraws)));
-        for (std::size_t d = 0; d < draws[k].size(); ++d)
-          jobs.push_back([&, k, d, p] { draws[k][d] = tw.run(p.input, p.h, d); });
-      } else {
-        jobs.push_back([&, k, p] { minus[k] = tw.run(p.input, -p.h, 0); });
-        jobs.push_back([&, k, p] { plus[k] = tw.run(p.input, p.h, 0); });
-      }
-    }
-    parallel(jobs, threads, opt.cancel);
-    if (opt.cancel && opt.cancel->load()) throw std::runtime_error("cancelled");
-    for (std::size_t k = 0; k < b.terms.size(); ++k) {
-      BudgetTerm& t = b.terms[k];
-      const Plan p = plans[k];
-      if (!(p.h > 0)) continue;
-      t.evaluated = true;
-      if (p.input == Input::Catalogue || p.input == Input::Rounding || p.input == Input::Jitter) {
-        StateVec ss = StateVec::Zero();
-        for (const Twin::Out& o : draws[k]) ss += (o.x - base.x).cwiseAbs2();
-        t.contribution = (ss / static_cast<double>(draws[k].size())).cwiseSqrt();
-        t.note = fmt("rms over %zu draws (this row is known to about +-%.0f %%)", draws[k].size(),
-                     100.0 / std::sqrt(2.0 * static_cast<double>(draws[k].size())));
-        continue;
-      }
-      const StateVec dp = plus[k].x - base.x, dm = minus[k].x - base.x;
-      t.shiftPlus = dp;
-      t.contribution = (0.5 * (dp - dm)).cwiseAbs();
-      for (int i = kEps; i < kNumStates; ++i) {
-        const double lin = 0.5 * std::abs(dp[i] - dm[i]), bend = 0.5 * std::abs(dp[i] + dm[i]);
-        if (bend > 0.2 * lin && bend > 0.1 * r.finalSigma[i]) t.nonlinear = true;
-      }
-      const long long extra =
-          static_cast<long long>(std::max(plus[k].rejected, minus[k].rejected)) - static_cast<long long>(base.rejected);
-      if (extra > 0) {
-        t.nonlinear = true;
-        t.note += (t.note.empty() ? "" : "; ") + fmt("%lld more stars rejected off by u", extra);
-      }
-      if (t.nonlinear && t.note.find("nonlinear") == std::string::npos)
-        t.note += (t.note.empty() ? "" : "; ") + std::string("nonlinear: the responses to -u and +u differ");
-    }
-
-    // The Monte Carlo check of the filter's sigma for this plan.
-    b.monteCarloRuns = std::max(0, opt.monteCarloRuns);
-    b.filterU1 = r.finalSigma;
-    for (auto& c : b.neesConsistent) c = true;
-    if (b.monteCarloRuns > 0) {
-      // The twin with the run's noise, its stars and alignment, one seed a run; the NEES of the
-      // calibrated states (their truth is constant: eps, nabla, alpha).
-      std::vector<Twin::Out> runs(static_cast<std::size_t>(b.monteCarloRuns));
-      std::vector<std::function<void()>> mcJobs;
-      for (std::size_t k = 0; k < runs.size(); ++k)
-        mcJobs.push_back([&, k] { runs[k] = tw.run(Input::None, 0.0, 0, Rng::deriveSeed(opt.seed, 500 + k) | 1u); });
-      parallel(mcJobs, threads, opt.cancel);
-      if (opt.cancel && opt.cancel->load()) throw std::runtime_error("cancelled");
-      StateVec neesSum = StateVec::Zero();
-      for (const Twin::Out& o : runs)
-        for (int i = kEps; i < kNumStates; ++i)
-          if (o.sigma[i] > 0) neesSum[i] += std::pow((o.x[i] - o.truth[i]) / o.sigma[i], 2);
-      // The band holds the NEES of all nine calibrated states with 95 % together (Bonferroni:
-      // 0.05 / 9 per state, two-sided): a per-state 95 % band flags one of nine consistent states
-      // about one run in three.
-      const double n = b.monteCarloRuns, tail = 0.05 / 9.0 / 2.0;
-      b.neesLow = chi2Quantile(tail, n) / n;
-      b.neesHigh = chi2Quantile(1.0 - tail, n) / n;
-      for (int i = kEps; i < kNumStates; ++i) {
-        b.nees[i] = neesSum[i] / n;
-        b.neesConsistent[i] = b.nees[i] <= b.neesHigh;
-        if (!b.neesConsistent[i]) b.filterU1[i] = r.finalSigma[i] * std::sqrt(b.nees[i]);
-      }
-    }
-
-    // Combination, and what the run calibrated.
-    std::optional<StateVec> s0 = in.sigma0;
-    if (!s0 && !r.history.empty() && r.history.front().t == 0.0) s0 = r.history.front().sigma;
-    for (int i = 0; i < kNumStates; ++i) {
-      double v = b.filterU1[i] * b.filterU1[i];
-      for (const BudgetTerm& t : b.terms) v += t.contribution[i] * t.contribution[i];
-      b.combined[i] = std::sqrt(v);
-      b.expanded[i] = b.coverageFactor * b.combined[i];
-      b.degree[i] = s0 && r.finalSigma[i] > 0 ? (*s0)[i] / r.finalSigma[i] : 0.0;
-      b.calibrated[i] = i >= kAlpha || (i >= kEps && (!s0 || b.degree[i] >= opt.calibratedFactor));
-    }
-    b.conforms = b.tolerance > 0;
-    for (int a = 0; a < 3; ++a) {
-      b.alphaConforms[a] = b.tolerance > 0 && b.expanded[kAlpha + a] <= b.acceptance;
-      b.conforms = b.conforms && b.alphaConforms[a];
-    }
+    const std::vector<TermPlan> plans = listTerms(b.terms, sc, in, opt, tw, offsetState, catalogue);
+    evaluateTerms(b.terms, plans, runTermTwins(tw, plans, opt, threads), r.finalSigma);
+    monteCarloCheck(b, tw, r, opt, threads);
+    combine(b, r, in, opt);
     b.computed = true;
   } catch (const std::exception& e) {
     b.computed = false;
