@@ -77,78 +77,29 @@ std::optional<TimeOffsetFinding> TimeOffsetSearch::addImu(const ImuSample& s, co
   return out;
 }
 
-TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const CalibrationEngine& e) {
-  TimeOffsetFinding f;
-  f.t = samples_.back().t;
-  f.turnStart = t0;
-  f.turnEnd = t1;
-  const Estimate est = e.estimate();
-  f.held = est.timeOffset;
-  f.heldSigma = est.timeOffsetSigma;
-  curve_.clear();
-
-  // The attitude at the end of every kept sample, backwards from the engine's present one:
-  // C_k = Rot(-w_in dt) C_{k-1} Exp(dtheta_k), so C_{k-1} = Rot(w_in dt) C_k Exp(-dtheta_k).
-  const Vec3 w_in = earthRateN(cfg_.site);
-  const std::size_t n = samples_.size();
-  std::vector<Mat3> C(n);
-  C[n - 1] = e.attitude();
-  for (std::size_t k = n - 1; k > 0; --k)
-    C[k - 1] = rotvecToDcm(w_in * samples_[k].dt) * C[k] * rotvecToDcm(-samples_[k].dtheta);
-  auto attitudeAt = [&](double t) -> Mat3 {
-    auto it = std::lower_bound(samples_.begin(), samples_.end(), t, [](const Sample& a, double v) { return a.t < v; });
-    if (it == samples_.end()) {  // after the newest: its rate onwards
-      const Sample& b = samples_.back();
-      const double tau = t - b.t;
-      return rotvecToDcm(-w_in * tau) * C[n - 1] * rotvecToDcm(b.dtheta * (tau / b.dt));
-    }
-    const std::size_t k = static_cast<std::size_t>(it - samples_.begin());
-    const double tau = it->t - t;  // back from the end of sample k (beyond the oldest: its rate)
-    return rotvecToDcm(w_in * tau) * C[k] * rotvecToDcm(-it->dtheta * (tau / it->dt));
-  };
-
-  // Which samples turn, for the pairs whose exposure no offset in the range can move into a turn
-  // (their prediction does not depend on the offset: outliers among them are found first).
-  std::vector<int> turned(n + 1, 0);  // turning samples among the first k
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec3 rel = samples_[k].dtheta / samples_[k].dt - C[k].transpose() * w_in;
-    const bool turning =
-        rel.norm() > std::max(opt_.turnRate, 10.0 * cfg_.filter.arw.maxCoeff() / std::sqrt(samples_[k].dt));
-    turned[k + 1] = turned[k] + (turning ? 1 : 0);
+/// One search's window: the attitude at the end of every kept sample, which samples turn, the star
+/// pairs around the turn, and the fit of the offset to them.
+class TimeOffsetSearch::Window {
+ public:
+  Window(TimeOffsetSearch& s, double t0, double t1, const CalibrationEngine& e) : s_(s) {
+    reconstructAttitudes(e);
+    markTurns();
+    selectPairs(t0, t1);
+    C_s_m_ = installationDcm(e.installation()).transpose();
+    lam0_ = 1.0 / (s_.opt_.priorAngle * s_.opt_.priorAngle);
   }
-  auto turnsWithin = [&](double ta, double tb) {
-    auto at = [&](double t) {
-      return static_cast<std::size_t>(
-          std::lower_bound(samples_.begin(), samples_.end(), t, [](const Sample& s, double v) { return s.t < v; }) -
-          samples_.begin());
-    };
-    return turned[std::min(n, at(tb) + 1)] - turned[at(ta)] > 0;
-  };
+  int frames() const { return frames_; }
+  int pairs() const { return static_cast<int>(win_.size()); }
 
-  // The window's pairs.
-  std::vector<Pair*> win;
-  const double a = t0 - opt_.maxOffset - opt_.margin, b = t1 + opt_.maxOffset + opt_.margin;
-  double lastT = -1e300;
-  for (Pair& p : pairs_)
-    if (p.t >= a && p.t <= b) {
-      p.use = true;
-      p.still = !turnsWithin(p.t - opt_.maxOffset - 0.05, p.t + opt_.maxOffset + 0.05);
-      win.push_back(&p);
-      if (p.t != lastT) ++f.frames;
-      lastT = p.t;
-    }
-  const Mat3 C_s_m = installationDcm(e.installation()).transpose();
-  const double lam0 = 1.0 / (opt_.priorAngle * opt_.priorAngle);
-
-  // J(d), and the fitted (a, phi) at d.
-  auto cost = [&](double d, Vec6* xOut, bool stillOnly = false) {
-    Mat6 N = Mat6::Identity() * lam0;
+  /// J(d), and the fitted (a, phi) at d.
+  double cost(double d, Vec6* xOut, bool stillOnly = false) const {
+    Mat6 N = Mat6::Identity() * lam0_;
     Vec6 g = Vec6::Zero();
     double c = 0.0;
-    const Mat3 turnBack = rotvecToDcm(w_in * d);  // r_n(t - d) = Exp([w_in x] d) r_n(t)
-    for (const Pair* p : win) {
+    const Mat3 turnBack = rotvecToDcm(w_in_ * d);  // r_n(t - d) = Exp([w_in x] d) r_n(t)
+    for (const Pair* p : win_) {
       if (!p->use || (stillOnly && !p->still)) continue;
-      const Mat3 C_s_n = C_s_m * attitudeAt(p->t - d).transpose();
+      const Mat3 C_s_n = C_s_m_ * attitudeAt(p->t - d).transpose();
       const Vec3 rn = turnBack * p->r_n;
       const Vec3 rhat = C_s_n * rn;
       const Eigen::Matrix<double, 2, 3> E = tangentBasis(rhat);
@@ -164,23 +115,28 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
     const Vec6 x = ldlt.solve(g);
     if (xOut) *xOut = x;
     return c - g.dot(x);
-  };
-  auto minimise = [&](double& best, double& jBest) {
-    curve_.clear();
+  }
+
+  /// The offset of least J: the grid over the range (J on it kept as the search's curve), then a
+  /// golden section within one grid step on each side.
+  void minimise(double& best, double& jBest) {
+    std::vector<std::pair<double, double>>& curve = s_.curve_;
+    const TimeOffsetSearchOptions& opt = s_.opt_;
+    curve.clear();
     best = 0.0;
     jBest = std::numeric_limits<double>::infinity();
-    const int m = static_cast<int>(std::lround(opt_.maxOffset / opt_.step));
+    const int m = static_cast<int>(std::lround(opt.maxOffset / opt.step));
     for (int i = -m; i <= m; ++i) {
-      const double d = i * opt_.step;
+      const double d = i * opt.step;
       const double j = cost(d, nullptr);
-      curve_.emplace_back(d, j);
+      curve.emplace_back(d, j);
       if (j < jBest) {
         jBest = j;
         best = d;
       }
     }
     // Golden section within one grid step on each side.
-    double lo = best - opt_.step, hi = best + opt_.step;
+    double lo = best - opt.step, hi = best + opt.step;
     const double r = 0.5 * (std::sqrt(5.0) - 1.0);
     double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
     double j1 = cost(x1, nullptr), j2 = cost(x2, nullptr);
@@ -204,26 +160,19 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
       best = xm;
       jBest = jm;
     }
-  };
-  // Outliers (a misidentified star), one at a time, the largest beyond 6 sigma first, refitting
-  // after each (as the coarse alignment drops them): first among the pairs no offset can move (their
-  // fit does not depend on it), then, after the search, among all at the best offset, and the
-  // search repeated. (Dropped all at once from a fit with the loose prior, one bad star spread over
-  // every pair and took the turn's stars with it.)
-  auto normalised = [&](const Pair* p, double d, const Vec6& x) {
-    const Vec3 rn = rotvecToDcm(w_in * d) * p->r_n;
-    const Vec3 rhat =
-        rotvecToDcm(x.head<3>()) * C_s_m * attitudeAt(p->t - d).transpose() * rotvecToDcm(-x.tail<3>()) * rn;
-    return p->w * (tangentBasis(rhat) * (p->u - rhat)).squaredNorm();
-  };
-  auto dropOutliers = [&](double d, bool stillOnly) {
+  }
+
+  /// Outliers (a misidentified star), one at a time, the largest beyond 6 sigma first, refitting
+  /// after each (as the coarse alignment drops them), at offset d (stillOnly: among the pairs no
+  /// offset can move). outliers: those left out so far, counted on. Returns how many it dropped.
+  int dropOutliers(double d, bool stillOnly, int& outliers) {
     int dropped = 0;
-    while (2 * (f.outliers + 1) < static_cast<int>(win.size())) {
+    while (2 * (outliers + 1) < static_cast<int>(win_.size())) {
       Vec6 x;
       cost(d, &x, stillOnly);
       Pair* worst = nullptr;
       double wn = 36.0;
-      for (Pair* p : win)
+      for (Pair* p : win_)
         if (p->use && (!stillOnly || p->still)) {
           const double e = normalised(p, d, x);
           if (e > wn) {
@@ -233,23 +182,124 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
         }
       if (!worst) break;
       worst->use = false;
-      ++f.outliers;
+      ++outliers;
       ++dropped;
     }
     return dropped;
-  };
+  }
+
+ private:
+  /// The attitude at the end of every kept sample, backwards from the engine's present one:
+  /// C_k = Rot(-w_in dt) C_{k-1} Exp(dtheta_k), so C_{k-1} = Rot(w_in dt) C_k Exp(-dtheta_k).
+  void reconstructAttitudes(const CalibrationEngine& e) {
+    const std::deque<Sample>& samples = s_.samples_;
+    w_in_ = earthRateN(s_.cfg_.site);
+    n_ = samples.size();
+    C_.resize(n_);
+    C_[n_ - 1] = e.attitude();
+    for (std::size_t k = n_ - 1; k > 0; --k)
+      C_[k - 1] = rotvecToDcm(w_in_ * samples[k].dt) * C_[k] * rotvecToDcm(-samples[k].dtheta);
+  }
+
+  Mat3 attitudeAt(double t) const {
+    const std::deque<Sample>& samples = s_.samples_;
+    auto it = std::lower_bound(samples.begin(), samples.end(), t, [](const Sample& a, double v) { return a.t < v; });
+    if (it == samples.end()) {  // after the newest: its rate onwards
+      const Sample& b = samples.back();
+      const double tau = t - b.t;
+      return rotvecToDcm(-w_in_ * tau) * C_[n_ - 1] * rotvecToDcm(b.dtheta * (tau / b.dt));
+    }
+    const std::size_t k = static_cast<std::size_t>(it - samples.begin());
+    const double tau = it->t - t;  // back from the end of sample k (beyond the oldest: its rate)
+    return rotvecToDcm(w_in_ * tau) * C_[k] * rotvecToDcm(-it->dtheta * (tau / it->dt));
+  }
+
+  /// Which samples turn, for the pairs whose exposure no offset in the range can move into a turn
+  /// (their prediction does not depend on the offset: outliers among them are found first).
+  void markTurns() {
+    const std::deque<Sample>& samples = s_.samples_;
+    const TimeOffsetSearchOptions& opt = s_.opt_;
+    turned_.assign(n_ + 1, 0);  // turning samples among the first k
+    for (std::size_t k = 0; k < n_; ++k) {
+      const Vec3 rel = samples[k].dtheta / samples[k].dt - C_[k].transpose() * w_in_;
+      const bool turning =
+          rel.norm() > std::max(opt.turnRate, 10.0 * s_.cfg_.filter.arw.maxCoeff() / std::sqrt(samples[k].dt));
+      turned_[k + 1] = turned_[k] + (turning ? 1 : 0);
+    }
+  }
+
+  bool turnsWithin(double ta, double tb) const {
+    const std::deque<Sample>& samples = s_.samples_;
+    auto at = [&](double t) {
+      return static_cast<std::size_t>(
+          std::lower_bound(samples.begin(), samples.end(), t, [](const Sample& s, double v) { return s.t < v; }) -
+          samples.begin());
+    };
+    return turned_[std::min(n_, at(tb) + 1)] - turned_[at(ta)] > 0;
+  }
+
+  /// The window's pairs: the frames of the turn, widened by the range and the margin.
+  void selectPairs(double t0, double t1) {
+    const TimeOffsetSearchOptions& opt = s_.opt_;
+    const double a = t0 - opt.maxOffset - opt.margin, b = t1 + opt.maxOffset + opt.margin;
+    double lastT = -1e300;
+    for (Pair& p : s_.pairs_)
+      if (p.t >= a && p.t <= b) {
+        p.use = true;
+        p.still = !turnsWithin(p.t - opt.maxOffset - 0.05, p.t + opt.maxOffset + 0.05);
+        win_.push_back(&p);
+        if (p.t != lastT) ++frames_;
+        lastT = p.t;
+      }
+  }
+
+  /// A pair's squared residual in its sigma at offset d, with the fitted (a, phi) x.
+  double normalised(const Pair* p, double d, const Vec6& x) const {
+    const Vec3 rn = rotvecToDcm(w_in_ * d) * p->r_n;
+    const Vec3 rhat =
+        rotvecToDcm(x.head<3>()) * C_s_m_ * attitudeAt(p->t - d).transpose() * rotvecToDcm(-x.tail<3>()) * rn;
+    return p->w * (tangentBasis(rhat) * (p->u - rhat)).squaredNorm();
+  }
+
+  TimeOffsetSearch& s_;
+  Vec3 w_in_ = Vec3::Zero();
+  std::size_t n_ = 0;
+  std::vector<Mat3> C_;
+  std::vector<int> turned_;
+  std::vector<Pair*> win_;
+  int frames_ = 0;
+  Mat3 C_s_m_ = Mat3::Identity();
+  double lam0_ = 0.0;
+};
+
+TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const CalibrationEngine& e) {
+  TimeOffsetFinding f;
+  f.t = samples_.back().t;
+  f.turnStart = t0;
+  f.turnEnd = t1;
+  const Estimate est = e.estimate();
+  f.held = est.timeOffset;
+  f.heldSigma = est.timeOffsetSigma;
+  curve_.clear();
+  Window w(*this, t0, t1, e);
+  f.frames = w.frames();
+
+  // Outliers: first among the pairs no offset can move (their fit does not depend on it), then,
+  // after the search, among all at the best offset, and the search repeated. (Dropped all at once
+  // from a fit with the loose prior, one bad star spread over every pair and took the turn's stars
+  // with it.)
   double best = 0.0, jBest = 0.0;
-  dropOutliers(0.0, true);
-  minimise(best, jBest);
+  w.dropOutliers(0.0, true, f.outliers);
+  w.minimise(best, jBest);
   for (int round = 0; round < 2; ++round)
-    if (dropOutliers(best, false) > 0) minimise(best, jBest);
-  f.pairs = static_cast<int>(win.size()) - f.outliers;
+    if (w.dropOutliers(best, false, f.outliers) > 0) w.minimise(best, jBest);
+  f.pairs = w.pairs() - f.outliers;
   f.chi2Best = jBest;
   // What the data allow: the offsets with J within 1 of its minimum, [lo, hi] (a quadratic
   // minimum gives best +- sigma; stars seen only before and after a turn give a one-sided, flat
   // range: any offset that keeps every exposure out of the turn fits), and the curvature's sigma.
   const double h = std::max(1e-5, 0.1 * opt_.step);
-  const double curv = (cost(best + h, nullptr) - 2.0 * jBest + cost(best - h, nullptr)) / (h * h);
+  const double curv = (w.cost(best + h, nullptr) - 2.0 * jBest + w.cost(best - h, nullptr)) / (h * h);
   const double sigmaCurv = curv > 0 ? std::sqrt(2.0 / curv) : std::numeric_limits<double>::infinity();
   double lo = best, hi = best;
   for (const auto& [d, j] : curve_)
@@ -260,7 +310,7 @@ TimeOffsetFinding TimeOffsetSearch::search(double t0, double t1, const Calibrati
   // The held offset is excluded when no offset within 3 sigma of it fits: the smallest J there
   // against the smallest anywhere.
   const double pa = f.held - 3.0 * f.heldSigma, pb = f.held + 3.0 * f.heldSigma;
-  auto at = [&](double d) { return cost(std::clamp(d, -2.0 * opt_.maxOffset, 2.0 * opt_.maxOffset), nullptr); };
+  auto at = [&](double d) { return w.cost(std::clamp(d, -2.0 * opt_.maxOffset, 2.0 * opt_.maxOffset), nullptr); };
   double jPrior = std::min(at(f.held), std::min(at(pa), at(pb)));
   if (best >= pa && best <= pb) jPrior = jBest;
   for (const auto& [d, j] : curve_)

@@ -102,6 +102,7 @@ class TimeOffsetSearch {
     bool use = true;
     bool still = false;  // no offset in the range moves its exposure into a turn
   };
+  class Window;  ///< one search's window and its fit (time_offset_search.cpp)
   TimeOffsetFinding search(double turnStart, double turnEnd, const CalibrationEngine& e);
   void prune(double t);
   EngineConfig cfg_;
