@@ -373,38 +373,179 @@ void SimDevice::releaseStars(std::vector<OutFrame>& out, double upTo) {
   }
 }
 
+void SimDevice::finish(std::vector<OutFrame>& out) {
+  flushBatch(out);
+  releaseStars(out, std::numeric_limits<double>::infinity());
+  if (opt_.sendTruth && lastT_ > lastTruthT_) sendTruth(out, lastT_);
+  for (auto& h : heldBack_)
+    if (h) {
+      ++inj_.sent;
+      out.push_back(std::move(*h));
+      h.reset();
+    }
+  done_ = true;
+}
+
+void SimDevice::jumpClock(std::vector<OutFrame>& out) {
+  flushBatch(out);
+  releaseStars(out, std::numeric_limits<double>::infinity());  // on the clock they were stamped with
+  jumped_ = true;
+  shift_ += static_cast<std::int64_t>(std::llround(*opt_.faults.clockJump * 1e9));
+  ++inj_.clockJumps;
+  std::fill(discPending_.begin(), discPending_.end(), true);
+}
+
+void SimDevice::sendDeviceInfo(std::vector<OutFrame>& out, double t) {
+  lk::DeviceInfo di;
+  di.kind = opt_.identity.kind;
+  di.serial_number = opt_.identity.serial;
+  di.name = opt_.identity.name;
+  di.firmware_version = opt_.identity.firmware.empty() ? "scenario=" + sim_.scenario().name : opt_.identity.firmware;
+  sendFrame(out, t, di, tov(t));
+  if (opt_.starIdentity) {
+    lk::DeviceInfo ds;
+    ds.kind = opt_.starIdentity->kind;
+    ds.serial_number = opt_.starIdentity->serial;
+    ds.name = opt_.starIdentity->name;
+    ds.firmware_version = opt_.starIdentity->firmware;
+    sendFrame(out, t, ds, starTov(t), true);
+  }
+}
+
+void SimDevice::sendTruth(std::vector<OutFrame>& out, double t) {
+  lk::SimTruth tr;
+  tr.q_n_m = Quat(sim_.trueAttitude());
+  tr.gyro_bias_m = sim_.truth().gyroBias;
+  tr.accel_bias_m = sim_.truth().accelBias;
+  tr.install_alpha = sim_.truth().installation;
+  sendFrame(out, t, tr, tov(t));
+}
+
+void SimDevice::sendStatus(std::vector<OutFrame>& out, double t) {
+  lk::DeviceStatus st;
+  st.temperature_degC = 25.0f;
+  st.uptime_s = static_cast<std::uint32_t>(t);
+  sendFrame(out, t, st, tov(t));
+}
+
+SimDevice::PendingStars SimDevice::starList(const StarFrame& f, double t) {
+  PendingStars ps;
+  ps.release = f.t + opt_.starLatency;
+  lk::StarList& sl = ps.list;
+  sl.frame_counter = starFrameCounter_++;
+  sl.exposure_mid_ns = starTov(f.t) + std::llround(opt_.starTimeOffset * 1e9);
+  sl.exposure_ns = 100'000'000;
+  const bool redefine = synthetic_ && f.t >= nextRedefine_ - 0.5 * sim_.dt();
+  if (redefine) nextRedefine_ += 10.0;
+  const bool bad = !f.stars.empty() && faultsAllowed(t) && rng_.uniform() < opt_.faults.badStars;
+  const std::size_t badIdx =
+      bad ? static_cast<std::size_t>(rng_.uniform() * static_cast<double>(f.stars.size())) % f.stars.size() : 0;
+  for (std::size_t i = 0; i < f.stars.size(); ++i) {
+    const StarMeasurement& m = f.stars[i];
+    lk::StarObs o;
+    std::tie(o.catalogue, o.catalogue_id) = starCode(m.id);
+    if (o.catalogue == lk::catalogue::kDefined && opt_.starOutput == StarOutput::Vectors) {
+      const bool first = defined_.insert(m.id).second;
+      // New stars are defined before their first list; every 10 s the list's stars are
+      // defined again, so a receiver that lost a STAR_DEFINE (or joined late) recovers.
+      if (first || redefine) {
+        // r_n = C_n_i(t) r_i exactly (the synthetic source keeps r_i fixed), so r_i = C_n_i(t)^T r_n.
+        ps.defs.stars.push_back({o.catalogue_id, sim_.C_n_i(f.t).transpose() * m.r_n});
+        if (first) ++inj_.starDefinitions;
+      }
+    }
+    o.u_s = m.r_s;
+    if (opt_.faults.mirrorAxis >= 0 && opt_.faults.mirrorAxis < 3)
+      o.u_s[opt_.faults.mirrorAxis] = -o.u_s[opt_.faults.mirrorAxis];
+    if (bad && i == badIdx) {
+      Vec3 perp = m.r_s.cross(Vec3::UnitX());
+      if (perp.norm() < 1e-3) perp = m.r_s.cross(Vec3::UnitY());
+      o.u_s = (axisAngle(perp.normalized(), 0.5 * units::kDeg) * m.r_s).normalized();
+      ++inj_.badStars;
+    }
+    o.sigma_rad = static_cast<float>(m.sigmaX);
+    o.magnitude = 5.0f;
+    o.flags = lk::star_flag::kIdentified;
+    sl.stars.push_back(o);
+  }
+  return ps;
+}
+
+lk::StarAttitude SimDevice::solveAttitude(const StarFrame& f, const lk::StarList& sl) {
+  // A catalogue-star tracker solves against its catalogue, the stars' astrometric places
+  // on the GCRS axes (proper motion to the date, no aberration): its attitude then holds
+  // whatever its u_s hold of aberration and refraction (the scenario's
+  // device.star_vectors; protocol.md 5.8). Synthetic stars: their directions in the
+  // simple model's inertial frame.
+  const auto* cat = synthetic_ ? nullptr : dynamic_cast<const sky::CatalogStarSource*>(&sim_.starSource());
+  if (cat && !astroCtx_)
+    astroCtx_ = std::make_shared<const sky::ObservingContext>(sky::scenarioContext(sim_.scenario(), 0.0));
+  const Mat3 C_i_n = sim_.C_n_i(f.t).transpose();
+  std::vector<Vec3> b, r;
+  std::vector<double> w;
+  Mat3 info = Mat3::Zero();
+  for (std::size_t i = 0; i < sl.stars.size(); ++i) {
+    const Vec3 u = sl.stars[i].u_s.normalized();
+    const double sg = std::max(1e-9, f.stars[i].sigmaX);
+    const sky::CatalogStar* cs = cat ? cat->star(f.stars[i].id) : nullptr;
+    b.push_back(u);
+    r.push_back(cs ? astroCtx_->astrometricDirection(*cs) : Vec3(C_i_n * f.stars[i].r_n));
+    w.push_back(1.0 / (sg * sg));
+    info += (Mat3::Identity() - u * u.transpose()) / (sg * sg);
+  }
+  const Mat3 C_c_s = wahba(b, r, w);
+  const Mat3 cov = info.inverse();
+  lk::StarAttitude a;
+  a.frame_counter = sl.frame_counter;
+  a.exposure_mid_ns = sl.exposure_mid_ns;
+  a.exposure_ns = sl.exposure_ns;
+  a.frame = synthetic_ ? lk::attitude_frame::kSimpleInertial : lk::attitude_frame::kGcrs;
+  a.stars_used = static_cast<std::uint16_t>(sl.stars.size());
+  a.q_c_s = Quat(C_c_s).normalized();
+  a.cov = {cov(0, 0), cov(0, 1), cov(0, 2), cov(1, 1), cov(1, 2), cov(2, 2)};
+  if (sl.stars.size() < 3) a.flags |= lk::attitude_flag::kDegraded;
+  return a;
+}
+
+void SimDevice::takeStarFrame(std::vector<OutFrame>& out, double t) {
+  StarFrame f = sim_.starFrame();
+  // Turning too fast, the tracker loses its smeared stars: it sends a list with none (also in
+  // attitude mode: no solution). Not nothing: a star stream that stops would look like a clock
+  // step to the receiver (protocol.md 9.5).
+  const bool smeared = opt_.starMaxRate > 0.0 && sim_.trajectory().bodyRate(f.t).norm() > opt_.starMaxRate;
+  if (smeared) {
+    f.stars.clear();
+    ++inj_.starFramesSmeared;
+  }
+  PendingStars ps = starList(f, t);
+  if (opt_.starOutput == StarOutput::Attitude && !smeared) {
+    // The tracker solves its attitude from the frame's stars (Wahba, weights 1/sigma^2) and
+    // sends C_c_s with the covariance of that solution, (sum w (I - u u^T))^-1 in s. Synthetic
+    // stars: c = the simple model's inertial frame; catalogue stars: c = GCRS (ERFA).
+    ps.defs.stars.clear();
+    if (ps.list.stars.size() < 2) {
+      ++inj_.attitudeSkipped;
+    } else {
+      ps.attitude = solveAttitude(f, ps.list);
+      ++inj_.attitudeFrames;
+      pendingStars_.push_back(std::move(ps));
+    }
+  } else {
+    pendingStars_.push_back(std::move(ps));
+  }
+  releaseStars(out, t);                       // now, without latency
+  if (opt_.sendTruth) nextTruth_ = t - 1e-9;  // a truth with every star frame
+}
+
 bool SimDevice::next(std::vector<OutFrame>& out) {
   if (done_) return false;
   ImuSample s;
   while (true) {
     if (!sim_.next(s)) {
-      flushBatch(out);
-      releaseStars(out, std::numeric_limits<double>::infinity());
-      if (opt_.sendTruth && lastT_ > lastTruthT_) {
-        lk::SimTruth tr;
-        tr.q_n_m = Quat(sim_.trueAttitude());
-        tr.gyro_bias_m = sim_.truth().gyroBias;
-        tr.accel_bias_m = sim_.truth().accelBias;
-        tr.install_alpha = sim_.truth().installation;
-        sendFrame(out, lastT_, tr, tov(lastT_));
-      }
-      for (auto& h : heldBack_)
-        if (h) {
-          ++inj_.sent;
-          out.push_back(std::move(*h));
-          h.reset();
-        }
-      done_ = true;
+      finish(out);
       return true;
     }
-    if (opt_.faults.clockJump && !jumped_ && s.t >= jumpAt_ - 0.5 * sim_.dt()) {
-      flushBatch(out);
-      releaseStars(out, std::numeric_limits<double>::infinity());  // on the clock they were stamped with
-      jumped_ = true;
-      shift_ += static_cast<std::int64_t>(std::llround(*opt_.faults.clockJump * 1e9));
-      ++inj_.clockJumps;
-      std::fill(discPending_.begin(), discPending_.end(), true);
-    }
+    if (opt_.faults.clockJump && !jumped_ && s.t >= jumpAt_ - 0.5 * sim_.dt()) jumpClock(out);
     lastT_ = s.t;
     if (opt_.sendTimeSync && s.t >= nextSync_ - 0.5 * sim_.dt()) {
       sendTimeSyncs(out, nextSync_);
@@ -412,21 +553,7 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
     }
     if (s.t >= nextInfo_ - 0.5 * sim_.dt()) {
       nextInfo_ += 10.0;
-      lk::DeviceInfo di;
-      di.kind = opt_.identity.kind;
-      di.serial_number = opt_.identity.serial;
-      di.name = opt_.identity.name;
-      di.firmware_version =
-          opt_.identity.firmware.empty() ? "scenario=" + sim_.scenario().name : opt_.identity.firmware;
-      sendFrame(out, s.t, di, tov(s.t));
-      if (opt_.starIdentity) {
-        lk::DeviceInfo ds;
-        ds.kind = opt_.starIdentity->kind;
-        ds.serial_number = opt_.starIdentity->serial;
-        ds.name = opt_.starIdentity->name;
-        ds.firmware_version = opt_.starIdentity->firmware;
-        sendFrame(out, s.t, ds, starTov(s.t), true);
-      }
+      sendDeviceInfo(out, s.t);
     }
     lk::ImuSample w;
     w.tov_ns = tov(s.t);
@@ -443,122 +570,18 @@ bool SimDevice::next(std::vector<OutFrame>& out) {
     if (sim_.starFrameDue()) {
       flushBatch(out);
       flushed = true;
-      StarFrame f = sim_.starFrame();
-      // Turning too fast, the tracker loses its smeared stars: it sends a list with none (also in
-      // attitude mode: no solution). Not nothing: a star stream that stops would look like a clock
-      // step to the receiver (protocol.md 9.5).
-      const bool smeared = opt_.starMaxRate > 0.0 && sim_.trajectory().bodyRate(f.t).norm() > opt_.starMaxRate;
-      if (smeared) {
-        f.stars.clear();
-        ++inj_.starFramesSmeared;
-      }
-      PendingStars ps;
-      ps.release = f.t + opt_.starLatency;
-      lk::StarList& sl = ps.list;
-      sl.frame_counter = starFrameCounter_++;
-      sl.exposure_mid_ns = starTov(f.t) + std::llround(opt_.starTimeOffset * 1e9);
-      sl.exposure_ns = 100'000'000;
-      const bool redefine = synthetic_ && f.t >= nextRedefine_ - 0.5 * sim_.dt();
-      if (redefine) nextRedefine_ += 10.0;
-      const bool bad = !f.stars.empty() && faultsAllowed(s.t) && rng_.uniform() < opt_.faults.badStars;
-      const std::size_t badIdx =
-          bad ? static_cast<std::size_t>(rng_.uniform() * static_cast<double>(f.stars.size())) % f.stars.size() : 0;
-      for (std::size_t i = 0; i < f.stars.size(); ++i) {
-        const StarMeasurement& m = f.stars[i];
-        lk::StarObs o;
-        std::tie(o.catalogue, o.catalogue_id) = starCode(m.id);
-        if (o.catalogue == lk::catalogue::kDefined && opt_.starOutput == StarOutput::Vectors) {
-          const bool first = defined_.insert(m.id).second;
-          // New stars are defined before their first list; every 10 s the list's stars are
-          // defined again, so a receiver that lost a STAR_DEFINE (or joined late) recovers.
-          if (first || redefine) {
-            // r_n = C_n_i(t) r_i exactly (the synthetic source keeps r_i fixed), so r_i = C_n_i(t)^T r_n.
-            ps.defs.stars.push_back({o.catalogue_id, sim_.C_n_i(f.t).transpose() * m.r_n});
-            if (first) ++inj_.starDefinitions;
-          }
-        }
-        o.u_s = m.r_s;
-        if (opt_.faults.mirrorAxis >= 0 && opt_.faults.mirrorAxis < 3)
-          o.u_s[opt_.faults.mirrorAxis] = -o.u_s[opt_.faults.mirrorAxis];
-        if (bad && i == badIdx) {
-          Vec3 perp = m.r_s.cross(Vec3::UnitX());
-          if (perp.norm() < 1e-3) perp = m.r_s.cross(Vec3::UnitY());
-          o.u_s = (axisAngle(perp.normalized(), 0.5 * units::kDeg) * m.r_s).normalized();
-          ++inj_.badStars;
-        }
-        o.sigma_rad = static_cast<float>(m.sigmaX);
-        o.magnitude = 5.0f;
-        o.flags = lk::star_flag::kIdentified;
-        sl.stars.push_back(o);
-      }
-      if (opt_.starOutput == StarOutput::Attitude && !smeared) {
-        // The tracker solves its attitude from the frame's stars (Wahba, weights 1/sigma^2) and
-        // sends C_c_s with the covariance of that solution, (sum w (I - u u^T))^-1 in s. Synthetic
-        // stars: c = the simple model's inertial frame; catalogue stars: c = GCRS (ERFA).
-        ps.defs.stars.clear();
-        if (sl.stars.size() < 2) {
-          ++inj_.attitudeSkipped;
-        } else {
-          // A catalogue-star tracker solves against its catalogue, the stars' astrometric places
-          // on the GCRS axes (proper motion to the date, no aberration): its attitude then holds
-          // whatever its u_s hold of aberration and refraction (the scenario's
-          // device.star_vectors; protocol.md 5.8). Synthetic stars: their directions in the
-          // simple model's inertial frame.
-          const auto* cat = synthetic_ ? nullptr : dynamic_cast<const sky::CatalogStarSource*>(&sim_.starSource());
-          if (cat && !astroCtx_)
-            astroCtx_ = std::make_shared<const sky::ObservingContext>(sky::scenarioContext(sim_.scenario(), 0.0));
-          const Mat3 C_i_n = sim_.C_n_i(f.t).transpose();
-          std::vector<Vec3> b, r;
-          std::vector<double> w;
-          Mat3 info = Mat3::Zero();
-          for (std::size_t i = 0; i < sl.stars.size(); ++i) {
-            const Vec3 u = sl.stars[i].u_s.normalized();
-            const double sg = std::max(1e-9, f.stars[i].sigmaX);
-            const sky::CatalogStar* cs = cat ? cat->star(f.stars[i].id) : nullptr;
-            b.push_back(u);
-            r.push_back(cs ? astroCtx_->astrometricDirection(*cs) : Vec3(C_i_n * f.stars[i].r_n));
-            w.push_back(1.0 / (sg * sg));
-            info += (Mat3::Identity() - u * u.transpose()) / (sg * sg);
-          }
-          const Mat3 C_c_s = wahba(b, r, w);
-          const Mat3 cov = info.inverse();
-          lk::StarAttitude a;
-          a.frame_counter = sl.frame_counter;
-          a.exposure_mid_ns = sl.exposure_mid_ns;
-          a.exposure_ns = sl.exposure_ns;
-          a.frame = synthetic_ ? lk::attitude_frame::kSimpleInertial : lk::attitude_frame::kGcrs;
-          a.stars_used = static_cast<std::uint16_t>(sl.stars.size());
-          a.q_c_s = Quat(C_c_s).normalized();
-          a.cov = {cov(0, 0), cov(0, 1), cov(0, 2), cov(1, 1), cov(1, 2), cov(2, 2)};
-          if (sl.stars.size() < 3) a.flags |= lk::attitude_flag::kDegraded;
-          ps.attitude = a;
-          ++inj_.attitudeFrames;
-          pendingStars_.push_back(std::move(ps));
-        }
-      } else {
-        pendingStars_.push_back(std::move(ps));
-      }
-      releaseStars(out, s.t);                       // now, without latency
-      if (opt_.sendTruth) nextTruth_ = s.t - 1e-9;  // a truth with every star frame
+      takeStarFrame(out, s.t);
     }
     if (opt_.sendTruth && s.t >= nextTruth_ - 0.5 * sim_.dt()) {
       if (!flushed) flushBatch(out);
       flushed = true;
       nextTruth_ = s.t + opt_.truthInterval;
       lastTruthT_ = s.t;
-      lk::SimTruth tr;
-      tr.q_n_m = Quat(sim_.trueAttitude());
-      tr.gyro_bias_m = sim_.truth().gyroBias;
-      tr.accel_bias_m = sim_.truth().accelBias;
-      tr.install_alpha = sim_.truth().installation;
-      sendFrame(out, s.t, tr, tov(s.t));
+      sendTruth(out, s.t);
     }
     if (s.t >= nextStatus_ - 0.5 * sim_.dt()) {
       nextStatus_ += 1.0;
-      lk::DeviceStatus st;
-      st.temperature_degC = 25.0f;
-      st.uptime_s = static_cast<std::uint32_t>(s.t);
-      sendFrame(out, s.t, st, tov(s.t));
+      sendStatus(out, s.t);
     }
     if (static_cast<int>(batch_.samples.size()) >= opt_.batch) {
       flushBatch(out);

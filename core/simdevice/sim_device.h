@@ -209,6 +209,18 @@ class SimDevice {
     std::optional<link::StarAttitude> attitude;  // StarOutput::Attitude: sent instead of the list
   };
   std::vector<PendingStars> pendingStars_;
+  // The steps of next().
+  void finish(std::vector<OutFrame>& out);                    ///< the data's end: what is left, held back frames
+  void jumpClock(std::vector<OutFrame>& out);                 ///< the clock-jump fault (faults.clockJump)
+  void sendDeviceInfo(std::vector<OutFrame>& out, double t);  ///< DEVICE_INFO of the IMU and the star sensor
+  void sendTruth(std::vector<OutFrame>& out, double t);       ///< SIM_TRUTH now
+  void sendStatus(std::vector<OutFrame>& out, double t);      ///< DEVICE_STATUS
+  /// The star frame's STAR_LIST and the STAR_DEFINEs it needs (faults: bad star, mirrored axis).
+  PendingStars starList(const StarFrame& f, double t);
+  /// The tracker's attitude from the list's stars (StarOutput::Attitude; at least 2 stars).
+  link::StarAttitude solveAttitude(const StarFrame& f, const link::StarList& sl);
+  /// The simulator's star frame due at t: its list or attitude queued, released when due.
+  void takeStarFrame(std::vector<OutFrame>& out, double t);
   std::uint32_t starFrameCounter_ = 0;
   std::map<std::int64_t, std::pair<std::uint8_t, std::uint32_t>> codes_;  // SkyStar id -> (code, id)
   std::set<std::int64_t> defined_;                                        // synthetic ids already defined
