@@ -259,354 +259,476 @@ QString certificateNumber(const ReportInput& in) {
 
 namespace {
 
-/// The certificate's body; number: its certificate number.
-QString certificateBody(const ReportInput& in, const QString& number) {
-  using namespace units;
-  const Scenario& s = in.scenario;
-  const RunOutcome o = outcomeFor(in);
-  const bool sim = o.source == RunOutcome::Source::Simulation;
-  const UncertaintyBudget* b = o.budget && o.budget->computed ? o.budget.get() : nullptr;
-  const QDateTime issued = in.issued.isValid() ? in.issued : QDateTime::currentDateTimeUtc();
-  QString h;
-  h += QStringLiteral("<html><head>") + QLatin1String(kStyle) + QStringLiteral("</head><body>");
-  if (sim)
-    h += QObject::tr(
+/// The certificate's sections, written one after the other into one HTML text (certificateBody):
+/// what every section reads (the scenario, the outcome, the budget when it was computed and the
+/// traceability) is taken once here.
+class CertificateWriter {
+ public:
+  explicit CertificateWriter(const ReportInput& in)
+      : in_(in),
+        s_(in.scenario),
+        o_(outcomeFor(in)),
+        sim_(o_.source == RunOutcome::Source::Simulation),
+        b_(o_.budget && o_.budget->computed ? o_.budget.get() : nullptr),
+        trace_(traceOf(o_, s_)) {}
+
+  /// The title (a simulation says it is not a certificate), the number and the date of issue.
+  void heading(const QString& number);
+  /// 1: the IMU, the star sensor and the turntable, and the quantity measured.
+  void itemsCalibrated();
+  /// 2: alpha +- U, eps and nabla, the statement on the tolerance and the verdict.
+  void results();
+  /// 3: place, time, temperature, atmosphere, operator.
+  void conditions();
+  /// 4: the paper's method and StarCal's departures from it.
+  void method();
+  /// 5: the uncertainty budget and its Monte Carlo check.
+  void uncertaintyBudget();
+  /// 6: star references, astrometry, Earth orientation, time source.
+  void traceability();
+  /// 7: where the data came from, the link, the truth, the software.
+  void data();
+  /// 8: the signature lines; closes the document.
+  void signatures();
+  const QString& html() const { return h_; }
+
+ private:
+  void openTable() { h_ += QStringLiteral("<table border='1' cellspacing='0' width='100%'>"); }
+  void row(const QString& k, const QString& v) {
+    h_ += QStringLiteral("<tr><th width='26%'>%1</th><td>%2</td></tr>").arg(k, v);
+  }
+  void alphaTable(const RunResult& r);
+  void epsNablaTable(const RunResult& r);
+  void uncertaintyNote();
+  void toleranceStatement(const RunResult& r);
+  void verdictAndReasons();
+  void counters(const RunResult& r);
+  /// One row of the budget table: name, u, the three alpha contributions, the source of u.
+  void budgetRow(const QString& name, const QString& u, const QString& src, const StateVec& v, bool bold = false);
+  void budgetTerms();
+  void monteCarloCheck();
+  /// The traceability of the run: the summary's, or the scenario's and the link's.
+  static json traceOf(const RunOutcome& o, const Scenario& s);
+  static QString starReferencesText(const json& trace);
+  static QString earthOrientationText(const json& trace);
+  QString timeSourceText(const json& trace) const;
+
+  const ReportInput& in_;
+  const Scenario& s_;
+  const RunOutcome o_;
+  const bool sim_;
+  const UncertaintyBudget* const b_;  ///< null: not computed
+  const json trace_;
+  QString h_;
+};
+
+void CertificateWriter::heading(const QString& number) {
+  const QDateTime issued = in_.issued.isValid() ? in_.issued : QDateTime::currentDateTimeUtc();
+  h_ += QStringLiteral("<html><head>") + QLatin1String(kStyle) + QStringLiteral("</head><body>");
+  if (sim_)
+    h_ += QObject::tr(
         "<h1>Simulation report</h1><p class='sim'>SIMULATION: the data were simulated by StarCal. This is not a "
         "calibration certificate; it shows what the plan and the stated uncertainties give.</p>");
-  else if (o.deviceSimulated)
-    h += QObject::tr(
+  else if (o_.deviceSimulated)
+    h_ += QObject::tr(
         "<h1>Simulation report</h1><p class='sim'>SIMULATION: the device marks its data as simulated (the SIMULATED "
         "flag of its frames). This is not a calibration certificate.</p>");
   else
-    h += QObject::tr("<h1>Calibration certificate</h1>");
-  h += QObject::tr(
+    h_ += QObject::tr("<h1>Calibration certificate</h1>");
+  h_ += QObject::tr(
       "<p class='small'>StarCal: installation error of a star sensor on a strapdown inertial navigation system "
       "(SINS), with the gyro drifts and accelerometer biases of its IMU</p>");
-  auto table = [&h] { h += QStringLiteral("<table border='1' cellspacing='0' width='100%'>"); };
-  auto row = [&h](const QString& k, const QString& v) {
-    h += QStringLiteral("<tr><th width='26%'>%1</th><td>%2</td></tr>").arg(k, v);
-  };
-  table();
-  row(sim || o.deviceSimulated ? QObject::tr("Report No.") : QObject::tr("Certificate No."),
+  openTable();
+  row(sim_ || o_.deviceSimulated ? QObject::tr("Report No.") : QObject::tr("Certificate No."),
       QStringLiteral("<b>%1</b>").arg(number));
   row(QObject::tr("Date of issue"), issued.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")));
-  h += QStringLiteral("</table>");
+  h_ += QStringLiteral("</table>");
+}
 
-  // 1 Items calibrated.
-  h += QObject::tr("<h2>1 Items calibrated</h2>");
-  table();
-  row(QObject::tr("IMU"), itemText(o, s.imuItem, "items.imu", 0));
-  row(QObject::tr("Star sensor"), itemText(o, s.starSensorItem, "items.star_sensor", 1));
-  row(QObject::tr("Turntable"), itemText(o, s.tableItem, "items.table", 2));
+void CertificateWriter::itemsCalibrated() {
+  h_ += QObject::tr("<h2>1 Items calibrated</h2>");
+  openTable();
+  row(QObject::tr("IMU"), itemText(o_, s_.imuItem, "items.imu", 0));
+  row(QObject::tr("Star sensor"), itemText(o_, s_.starSensorItem, "items.star_sensor", 1));
+  row(QObject::tr("Turntable"), itemText(o_, s_.tableItem, "items.table", 2));
   row(QObject::tr("Quantity"),
       QObject::tr("installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and "
                   "accelerometer biases ∇ of the IMU"));
-  h += QStringLiteral("</table>");
+  h_ += QStringLiteral("</table>");
+}
 
-  // 2 Results, first.
-  if (!in.run) {
-    h += QObject::tr("<h2>2 Results</h2><p>No run yet.</p>");
-  } else {
-    const RunResult& r = *in.run;
-    h += QObject::tr("<h2>2 Results (t = %1 s%2)</h2>")
-             .arg(QString::number(r.endTime, 'f', 1))
-             .arg(r.cancelled ? QObject::tr(", stopped") : QString());
-    h += QStringLiteral(
-             "<table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th><th>%5</th></tr>")
-             .arg(QObject::tr("State"), QObject::tr("Estimate [arcsec]"), QObject::tr("Estimate [arcmin]"),
-                  b ? QObject::tr("U (k = 2), budget [arcsec]") : QObject::tr("U (k = 2) [arcsec]"),
-                  QObject::tr("filter's 2σ [arcsec]"));
-    for (int i = kAlpha; i < kAlpha + 3; ++i) {
-      const double est = r.finalEst[i] / kArcsec, U = expandedUncertainty(r, i, b) / kArcsec;
-      const double Uf = kCoverageFactor * r.finalSigma[i] / kArcsec;
-      h += QStringLiteral(
-               "<tr><td><b>%1</b></td><td align='right'><b>%2″</b></td><td align='right'>%3′</td><td "
-               "align='right'><b>± %4″</b></td><td align='right'>%5″</td></tr>")
-               .arg(stateLabel(i), minus(roundedToUncertainty(est, U)),
-                    minus(roundedToUncertainty(est / 60.0, U / 60.0)), unc(U), unc(Uf));
-    }
-    h += QStringLiteral("</table>");
-    // eps and nabla: U, or not calibrated by this run.
-    h +=
-        QStringLiteral("<p></p><table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th></tr>")
+void CertificateWriter::results() {
+  // Results, first.
+  if (!in_.run) {
+    h_ += QObject::tr("<h2>2 Results</h2><p>No run yet.</p>");
+    return;
+  }
+  const RunResult& r = *in_.run;
+  h_ += QObject::tr("<h2>2 Results (t = %1 s%2)</h2>")
+            .arg(QString::number(r.endTime, 'f', 1))
+            .arg(r.cancelled ? QObject::tr(", stopped") : QString());
+  alphaTable(r);
+  epsNablaTable(r);
+  uncertaintyNote();
+  toleranceStatement(r);
+  verdictAndReasons();
+  counters(r);
+}
+
+/// alpha in arcsec and arcmin with its U (the budget's, else the filter's 2 sigma) and the filter's 2 sigma.
+void CertificateWriter::alphaTable(const RunResult& r) {
+  using namespace units;
+  h_ += QStringLiteral(
+            "<table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th><th>%5</th></tr>")
+            .arg(QObject::tr("State"), QObject::tr("Estimate [arcsec]"), QObject::tr("Estimate [arcmin]"),
+                 b_ ? QObject::tr("U (k = 2), budget [arcsec]") : QObject::tr("U (k = 2) [arcsec]"),
+                 QObject::tr("filter's 2σ [arcsec]"));
+  for (int i = kAlpha; i < kAlpha + 3; ++i) {
+    const double est = r.finalEst[i] / kArcsec, U = expandedUncertainty(r, i, b_) / kArcsec;
+    const double Uf = kCoverageFactor * r.finalSigma[i] / kArcsec;
+    h_ += QStringLiteral(
+              "<tr><td><b>%1</b></td><td align='right'><b>%2″</b></td><td align='right'>%3′</td><td "
+              "align='right'><b>± %4″</b></td><td align='right'>%5″</td></tr>")
+              .arg(stateLabel(i), minus(roundedToUncertainty(est, U)),
+                   minus(roundedToUncertainty(est / 60.0, U / 60.0)), unc(U), unc(Uf));
+  }
+  h_ += QStringLiteral("</table>");
+}
+
+/// eps and nabla: U, or not calibrated by this run.
+void CertificateWriter::epsNablaTable(const RunResult& r) {
+  h_ += QStringLiteral("<p></p><table border='1' cellspacing='0'><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th></tr>")
             .arg(QObject::tr("State"), QObject::tr("Estimate"), QObject::tr("U (k = 2)"), QObject::tr("Unit"));
-    for (int i = kEps; i < kAlpha; ++i) {
-      const double k = stateScale(i);
-      const double U = expandedUncertainty(r, i, b) * k;
-      const bool cal = b ? b->calibrated[i] : true;
-      const double degree = b ? b->degree[i] : 0.0;
-      h += QStringLiteral("<tr><td>%1</td>").arg(stateLabel(i));
-      if (cal)
-        h += QStringLiteral("<td align='right'>%1</td><td align='right'>± %2</td>")
-                 .arg(minus(roundedToUncertainty(r.finalEst[i] * k, U)), unc(U));
-      else
-        h += QObject::tr(
-                 "<td colspan='2'>not calibrated by this run (σ shrank only %1-fold, at least 2-fold "
-                 "expected)</td>")
-                 .arg(QString::number(degree, 'f', 2));
-      h += QStringLiteral("<td>%1</td></tr>").arg(stateUnitLabel(i));
-    }
-    h += QStringLiteral("</table>");
-    h += b ? QObject::tr(
+  for (int i = kEps; i < kAlpha; ++i) {
+    const double k = stateScale(i);
+    const double U = expandedUncertainty(r, i, b_) * k;
+    const bool cal = b_ ? b_->calibrated[i] : true;
+    const double degree = b_ ? b_->degree[i] : 0.0;
+    h_ += QStringLiteral("<tr><td>%1</td>").arg(stateLabel(i));
+    if (cal)
+      h_ += QStringLiteral("<td align='right'>%1</td><td align='right'>± %2</td>")
+                .arg(minus(roundedToUncertainty(r.finalEst[i] * k, U)), unc(U));
+    else
+      h_ += QObject::tr(
+                "<td colspan='2'>not calibrated by this run (σ shrank only %1-fold, at least 2-fold "
+                "expected)</td>")
+                .arg(QString::number(degree, 'f', 2));
+    h_ += QStringLiteral("<td>%1</td></tr>").arg(stateUnitLabel(i));
+  }
+  h_ += QStringLiteral("</table>");
+}
+
+/// What U is: from the budget, or the filter's 2 sigma and why there is no budget.
+void CertificateWriter::uncertaintyNote() {
+  h_ += b_ ? QObject::tr(
                  "<p class='small'>U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a "
                  "normal error), from the uncertainty budget of section 5: the filter's σ and every input it "
                  "takes as exact. Each value is rounded to the last digit of its U.</p>")
            : QObject::tr(
                  "<p class='small'>U = 2σ of the filter's covariance (k = 2): <b>the uncertainty budget was not "
                  "computed</b> (%1), so U leaves out the inputs the filter takes as exact.</p>")
-                 .arg(o.budget ? QString::fromStdString(o.budget->error).toHtmlEscaped()
-                               : QObject::tr("the session was stopped or the budget skipped"));
-    // Statement on the tolerance, with its decision rule.
-    const QStringList banner = resultBannerTexts(r, o);
-    QString rule;
-    if (!b)
-      rule = QObject::tr("on the filter's 2σ (no budget)");
-    else if (b->rule == DecisionRule::GuardBand)
-      rule = QObject::tr("guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″")
-                 .arg(QString::number(b->tolerance / kArcsec, 'g', 4), QString::number(b->guardBand / kArcsec, 'g', 4),
-                      QString::number(b->acceptance / kArcsec, 'g', 4));
-    else
-      rule = QObject::tr("simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″")
-                 .arg(QString::number(s.alphaTolerance / kArcsec, 'g', 4));
-    h += QObject::tr("<p><b>%1</b><br>Decision rule: %2 (scenario verdict.decision_rule).</p>")
-             .arg(banner.value(3).toHtmlEscaped(), rule);
-    h += QStringLiteral("<h2>%1 <span class='%2'>%3</span></h2>")
-             .arg(QObject::tr("Verdict:"), verdictClass(o.verdict.status), verdictStatusText(o.verdict.status));
-    h += QStringLiteral("<ul>");
-    for (const VerdictReason& x : o.verdict.reasons)
-      h += QStringLiteral("<li>[%1] %2</li>").arg(severityText(x.severity), verdictReasonText(x).toHtmlEscaped());
-    for (const QString& note : resultNoteTexts(o)) h += QStringLiteral("<li><b>%1</b></li>").arg(note.toHtmlEscaped());
-    h += QStringLiteral("</ul>");
-    h += QObject::tr("<p class='small'>Stars used %1, rejected %2; velocity updates %3.</p>")
-             .arg(r.counters.starsUsed)
-             .arg(r.counters.starsRejected)
-             .arg(r.counters.velocityUpdates);
-    if (r.counters.attitudesUsed + r.counters.attitudesRejected > 0)
-      h += QObject::tr("<p class='small'>Tracker attitudes used %1, rejected %2.</p>")
-               .arg(r.counters.attitudesUsed)
-               .arg(r.counters.attitudesRejected);
-  }
+                 .arg(o_.budget ? QString::fromStdString(o_.budget->error).toHtmlEscaped()
+                                : QObject::tr("the session was stopped or the budget skipped"));
+}
 
-  // 3 Conditions.
-  h += QObject::tr("<h2>3 Conditions</h2>");
-  table();
+/// Statement on the tolerance, with its decision rule.
+void CertificateWriter::toleranceStatement(const RunResult& r) {
+  using namespace units;
+  const QStringList banner = resultBannerTexts(r, o_);
+  QString rule;
+  if (!b_)
+    rule = QObject::tr("on the filter's 2σ (no budget)");
+  else if (b_->rule == DecisionRule::GuardBand)
+    rule = QObject::tr("guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″")
+               .arg(QString::number(b_->tolerance / kArcsec, 'g', 4), QString::number(b_->guardBand / kArcsec, 'g', 4),
+                    QString::number(b_->acceptance / kArcsec, 'g', 4));
+  else
+    rule = QObject::tr("simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″")
+               .arg(QString::number(s_.alphaTolerance / kArcsec, 'g', 4));
+  h_ += QObject::tr("<p><b>%1</b><br>Decision rule: %2 (scenario verdict.decision_rule).</p>")
+            .arg(banner.value(3).toHtmlEscaped(), rule);
+}
+
+/// The verdict with every reason and the banner's notes.
+void CertificateWriter::verdictAndReasons() {
+  h_ += QStringLiteral("<h2>%1 <span class='%2'>%3</span></h2>")
+            .arg(QObject::tr("Verdict:"), verdictClass(o_.verdict.status), verdictStatusText(o_.verdict.status));
+  h_ += QStringLiteral("<ul>");
+  for (const VerdictReason& x : o_.verdict.reasons)
+    h_ += QStringLiteral("<li>[%1] %2</li>").arg(severityText(x.severity), verdictReasonText(x).toHtmlEscaped());
+  for (const QString& note : resultNoteTexts(o_)) h_ += QStringLiteral("<li><b>%1</b></li>").arg(note.toHtmlEscaped());
+  h_ += QStringLiteral("</ul>");
+}
+
+/// Stars, velocity updates and tracker attitudes used and rejected.
+void CertificateWriter::counters(const RunResult& r) {
+  h_ += QObject::tr("<p class='small'>Stars used %1, rejected %2; velocity updates %3.</p>")
+            .arg(r.counters.starsUsed)
+            .arg(r.counters.starsRejected)
+            .arg(r.counters.velocityUpdates);
+  if (r.counters.attitudesUsed + r.counters.attitudesRejected > 0)
+    h_ += QObject::tr("<p class='small'>Tracker attitudes used %1, rejected %2.</p>")
+              .arg(r.counters.attitudesUsed)
+              .arg(r.counters.attitudesRejected);
+}
+
+void CertificateWriter::conditions() {
+  using namespace units;
+  h_ += QObject::tr("<h2>3 Conditions</h2>");
+  openTable();
   row(QObject::tr("Place"),
       QObject::tr("longitude %1°, latitude %2°, height %3 m (WGS-84)")
-          .arg(QString::number(s.site.lon / kDeg, 'f', 5), QString::number(s.site.lat / kDeg, 'f', 5),
-               QString::number(s.site.height, 'f', 1)));
+          .arg(QString::number(s_.site.lon / kDeg, 'f', 5), QString::number(s_.site.lat / kDeg, 'f', 5),
+               QString::number(s_.site.height, 'f', 1)));
   row(QObject::tr("Time"),
       QObject::tr("data from %1 (scenario epoch_utc), %2 s of data")
-          .arg(esc(s.epochUtc), in.run ? QString::number(in.run->endTime, 'f', 1) : QStringLiteral("—")));
-  row(QObject::tr("Temperature"), temperatureText(o));
+          .arg(esc(s_.epochUtc), in_.run ? QString::number(in_.run->endTime, 'f', 1) : QStringLiteral("—")));
+  row(QObject::tr("Temperature"), temperatureText(o_));
   row(QObject::tr("Atmosphere (model)"),
-      s.sky.pressureHpa > 0
+      s_.sky.pressureHpa > 0
           ? QObject::tr("%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)")
-                .arg(QString::number(s.sky.pressureHpa, 'f', 1), QString::number(s.sky.temperatureC, 'f', 1),
-                     QString::number(s.sky.humidity, 'f', 2), QString::number(s.sky.wavelengthUm, 'f', 2))
+                .arg(QString::number(s_.sky.pressureHpa, 'f', 1), QString::number(s_.sky.temperatureC, 'f', 1),
+                     QString::number(s_.sky.humidity, 'f', 2), QString::number(s_.sky.wavelengthUm, 'f', 2))
           : QObject::tr("no refraction modelled (sky.pressure_hpa 0)"));
-  row(QObject::tr("Operator"), in.operatorName.isEmpty() ? QObject::tr("not given") : in.operatorName.toHtmlEscaped());
-  h += QStringLiteral("</table>");
+  row(QObject::tr("Operator"),
+      in_.operatorName.isEmpty() ? QObject::tr("not given") : in_.operatorName.toHtmlEscaped());
+  h_ += QStringLiteral("</table>");
+}
 
-  // 4 Method.
-  h += QObject::tr("<h2>4 Method</h2>");
+void CertificateWriter::method() {
+  h_ += QObject::tr("<h2>4 Method</h2>");
   std::vector<SegmentSpan> spans;
   try {
-    spans = Trajectory(s.plan).spans();
+    spans = Trajectory(s_.plan).spans();
   } catch (const std::exception&) {
   }
-  h += QObject::tr(
-           "<p>Kalman-filter calibration on a static base after Xu Zhihao et al., \"SINS/CNS fast calibration method "
-           "based on global observability analysis\", Infrared and Laser Engineering, 2022: the SINS attitude and "
-           "velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are "
-           "estimated from the star vectors of the star sensor and zero-velocity references while the table holds and "
-           "turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper "
-           "(docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation "
-           "has two components in the plane normal to the star and the update is relinearised and iterated; the star "
-           "references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); "
-           "%3; %4.</p>")
-           .arg(s.plan.segments.size())
-           .arg(spans.empty() ? QStringLiteral("—") : QString::number(spans.back().end, 'f', 0))
-           .arg(sim && s.alignment == AlignmentMode::Given ? QObject::tr("the initial attitude is the paper's φ0")
-                                                           : QObject::tr("the initial attitude comes from a coarse "
-                                                                         "alignment of the data"))
-           .arg(b && std::any_of(b->terms.begin(), b->terms.end(),
+  h_ +=
+      QObject::tr(
+          "<p>Kalman-filter calibration on a static base after Xu Zhihao et al., \"SINS/CNS fast calibration method "
+          "based on global observability analysis\", Infrared and Laser Engineering, 2022: the SINS attitude and "
+          "velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are "
+          "estimated from the star vectors of the star sensor and zero-velocity references while the table holds and "
+          "turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper "
+          "(docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation "
+          "has two components in the plane normal to the star and the update is relinearised and iterated; the star "
+          "references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); "
+          "%3; %4.</p>")
+          .arg(s_.plan.segments.size())
+          .arg(spans.empty() ? QStringLiteral("—") : QString::number(spans.back().end, 'f', 0))
+          .arg(sim_ && s_.alignment == AlignmentMode::Given ? QObject::tr("the initial attitude is the paper's φ0")
+                                                            : QObject::tr("the initial attitude comes from a coarse "
+                                                                          "alignment of the data"))
+          .arg(b_ && std::any_of(b_->terms.begin(), b_->terms.end(),
                                  [](const BudgetTerm& t) {
                                    return t.code == "time_offset" && t.method == "held by the filter";
                                  })
-                    ? QObject::tr("a 16th state estimates the time offset between the star sensor and the IMU")
-                    : QObject::tr("the time offset between the star sensor and the IMU is not estimated (it is a "
-                                  "term of the budget)"));
+                   ? QObject::tr("a 16th state estimates the time offset between the star sensor and the IMU")
+                   : QObject::tr("the time offset between the star sensor and the IMU is not estimated (it is a "
+                                 "term of the budget)"));
+}
 
-  // 5 Uncertainty budget.
-  h += QObject::tr("<h2>5 Uncertainty budget (standard uncertainties, arcsec)</h2>");
-  if (!b) {
-    h += QObject::tr("<p><b>Not computed</b>: %1.</p>")
-             .arg(o.budget ? QString::fromStdString(o.budget->error).toHtmlEscaped()
-                           : QObject::tr("the session was stopped, or the budget was not asked for"));
-  } else {
-    h += QStringLiteral(
-             "<table border='1' cellspacing='0' width='100%'><tr><th width='24%'>%1</th><th width='9%'>%2</th>"
-             "<th width='8%'>%3</th><th width='8%'>%4</th><th width='8%'>%5</th><th>%6</th></tr>")
-             .arg(QObject::tr("Term"), QObject::tr("u"), stateLabel(kAlpha), stateLabel(kAlpha + 1),
-                  stateLabel(kAlpha + 2), QObject::tr("Source of u, notes"));
-    auto brow = [&](const QString& name, const QString& u, const QString& src, const StateVec& v, bool bold = false) {
-      QString cells;
-      for (int a = kAlpha; a < kAlpha + 3; ++a) {
-        const QString x = part(v[a] / kArcsec, b->combined[a] / kArcsec).toHtmlEscaped();
-        cells += QStringLiteral("<td align='right'>%1</td>").arg(bold ? QStringLiteral("<b>%1</b>").arg(x) : x);
-      }
-      h += QStringLiteral("<tr><td>%1</td><td>%2</td>%3<td class='small'>%4</td></tr>").arg(name, u, cells, src);
-    };
-    bool scaled = false;
-    for (int a = kEps; a < kNumStates; ++a) scaled = scaled || !b->neesConsistent[a];
-    brow(QObject::tr("filter (its σ)"), QString(),
-         scaled ? QObject::tr("the run's covariance, scaled by √NEES where the Monte Carlo check found it too small")
-                : QObject::tr("the run's covariance"),
-         b->filterU1);
-    for (const BudgetTerm& t : b->terms) {
-      const QString src = esc(t.source + (t.note.empty() ? std::string() : "; " + t.note));
-      if (!t.evaluated) {
-        h += QStringLiteral(
-                 "<tr><td>%1</td><td>%2</td><td colspan='3' align='center'>—</td><td class='small'>%3</td></tr>")
-                 .arg(termName(t), esc(t.uText),
-                      termMethod(t) + (t.note.empty() ? QString() : QStringLiteral(": ") + esc(t.note)));
-        continue;
-      }
-      brow(termName(t) + (t.nonlinear ? QObject::tr(" (nonlinear)") : QString()), esc(t.uText), src, t.contribution);
-    }
-    brow(QObject::tr("<b>combined u<sub>c</sub></b>"), QString(), QObject::tr("root sum of squares"), b->combined,
-         true);
-    brow(QObject::tr("<b>U (k = 2)</b>"), QString(), QString(), b->expanded, true);
-    h += QStringLiteral("</table>");
-    h += QObject::tr(
-             "<p class='small'>Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of "
-             "this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to "
-             "t = %2 s; a term's contribution is half the difference of the two final estimates (a central "
-             "difference). Random inputs (catalogue positions, the rounding of star times) by random draws. "
-             "Uncorrelated terms, combined as the root sum of squares (GUM).</p>")
-             .arg(esc(b->twinStars), QString::number(b->twinEndTime, 'f', 0));
-    if (b->monteCarloRuns > 0) {
-      bool ok = true;
-      for (int a = kEps; a < kNumStates; ++a) ok = ok && b->neesConsistent[a];
-      h += QObject::tr(
-               "<p>Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is "
-               "right; band [%8, %9] for the nine calibrated states together): <b>%10</b>.</p>")
-               .arg(b->monteCarloRuns)
-               .arg(stateLabel(kAlpha), QString::number(b->nees[kAlpha], 'f', 2), stateLabel(kAlpha + 1),
-                    QString::number(b->nees[kAlpha + 1], 'f', 2), stateLabel(kAlpha + 2),
-                    QString::number(b->nees[kAlpha + 2], 'f', 2), QString::number(b->neesLow, 'f', 2),
-                    QString::number(b->neesHigh, 'f', 2))
-               .arg(ok ? QObject::tr("consistent") : QObject::tr("σ too small for some states (scaled above)"));
-    }
+void CertificateWriter::uncertaintyBudget() {
+  h_ += QObject::tr("<h2>5 Uncertainty budget (standard uncertainties, arcsec)</h2>");
+  if (!b_) {
+    h_ += QObject::tr("<p><b>Not computed</b>: %1.</p>")
+              .arg(o_.budget ? QString::fromStdString(o_.budget->error).toHtmlEscaped()
+                             : QObject::tr("the session was stopped, or the budget was not asked for"));
+    return;
   }
+  h_ += QStringLiteral(
+            "<table border='1' cellspacing='0' width='100%'><tr><th width='24%'>%1</th><th width='9%'>%2</th>"
+            "<th width='8%'>%3</th><th width='8%'>%4</th><th width='8%'>%5</th><th>%6</th></tr>")
+            .arg(QObject::tr("Term"), QObject::tr("u"), stateLabel(kAlpha), stateLabel(kAlpha + 1),
+                 stateLabel(kAlpha + 2), QObject::tr("Source of u, notes"));
+  budgetTerms();
+  h_ += QStringLiteral("</table>");
+  h_ += QObject::tr(
+            "<p class='small'>Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of "
+            "this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to "
+            "t = %2 s; a term's contribution is half the difference of the two final estimates (a central "
+            "difference). Random inputs (catalogue positions, the rounding of star times) by random draws. "
+            "Uncorrelated terms, combined as the root sum of squares (GUM).</p>")
+            .arg(esc(b_->twinStars), QString::number(b_->twinEndTime, 'f', 0));
+  if (b_->monteCarloRuns > 0) monteCarloCheck();
+}
 
-  // 6 Traceability.
-  h += QObject::tr("<h2>6 Traceability</h2>");
-  const json tr = o.summary.is_object() && o.summary.contains("traceability")
-                      ? o.summary["traceability"]
-                      : traceabilityJson(s, linkOf(o), std::nullopt);
-  table();
-  {
-    const json& sr = tr.value("star_references", json::object());
-    QString refs = jstr(sr, "source");
-    if (sr.contains("catalogue") && sr["catalogue"].is_object()) {
-      const json& c = sr["catalogue"];
-      refs = QObject::tr("catalogue: %1 (%2 stars; file %3)")
-                 .arg(jstr(c, "description").toHtmlEscaped(), QString::number(c.value("stars", 0)),
-                      jstr(c, "file").toHtmlEscaped());
-      if (c.contains("error")) refs += QStringLiteral(" — ") + jstr(c, "error").toHtmlEscaped();
-    } else if (refs == QLatin1String("synthetic")) {
-      refs = QObject::tr("synthetic stars of the simulation (exact directions)");
-    }
-    row(QObject::tr("Star references"),
-        refs + QObject::tr("; tracker vectors %1 (device.star_vectors)").arg(jstr(sr, "star_vectors")));
+void CertificateWriter::budgetRow(const QString& name, const QString& u, const QString& src, const StateVec& v,
+                                  bool bold) {
+  using namespace units;
+  QString cells;
+  for (int a = kAlpha; a < kAlpha + 3; ++a) {
+    const QString x = part(v[a] / kArcsec, b_->combined[a] / kArcsec).toHtmlEscaped();
+    cells += QStringLiteral("<td align='right'>%1</td>").arg(bold ? QStringLiteral("<b>%1</b>").arg(x) : x);
   }
-  row(QObject::tr("Astrometry"), QObject::tr("ERFA %1 (IAU SOFA algorithms)").arg(jstr(tr, "erfa")));
-  {
-    const json& e = tr.value("eop", json::object());
-    row(QObject::tr("Earth orientation"),
-        e.contains("file")
-            ? QObject::tr("IERS file %1").arg(jstr(e, "file").toHtmlEscaped())
-            : QObject::tr("UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)")
-                  .arg(
-                      QString::number(e.value("ut1_utc_s", 0.0), 'f', 4),
-                      QString::number(e.value("polar_motion_arcsec", json::array({0.0, 0.0}))[0].get<double>(), 'f', 3),
-                      QString::number(e.value("polar_motion_arcsec", json::array({0.0, 0.0}))[1].get<double>(), 'f',
-                                      3)));
-  }
-  {
-    QString time;
-    const json t = tr.value("time", json());
-    if (sim) {
-      time = QObject::tr("simulation time (exact)");
-    } else if (!t.is_object() || !t.contains("sources") || t["sources"].empty()) {
-      time = QObject::tr("no TIME_SYNC: star and IMU times taken as one clock");
-    } else {
-      QStringList l;
-      for (const json& c : t["sources"]) {
-        const QString ref = c.value("reference", json()).is_string() ? jstr(c, "reference") : QObject::tr("unknown");
-        if (!c.value("fitted", false)) {
-          l << QObject::tr("source %1: %2, not fitted").arg(c.value("source", json(0)).dump().c_str(), ref);
-          continue;
-        }
-        l << QObject::tr("source %1: %2, fit of %3 pairs, rms residual %4 µs%5")
-                 .arg(QString::fromStdString(c.value("source", json(0)).dump()), ref,
-                      QString::fromStdString(c.value("pairs_in_fit", json(0)).dump()),
-                      QString::number(c.value("residual_rms_ns", 0.0) * 1e-3, 'g', 3),
-                      c.value("accuracy_ns", json()).is_number()
-                          ? QObject::tr(", stated accuracy %1 µs")
-                                .arg(QString::number(c["accuracy_ns"].get<double>() * 1e-3, 'g', 3))
-                          : QString());
-      }
-      time = QObject::tr("TIME_SYNC to TAI (%1): %2").arg(jstr(t, "mode"), l.join(QStringLiteral("; ")));
-    }
-    row(QObject::tr("Time source"), time);
-  }
-  h += QStringLiteral("</table>");
+  h_ += QStringLiteral("<tr><td>%1</td><td>%2</td>%3<td class='small'>%4</td></tr>").arg(name, u, cells, src);
+}
 
-  // 7 Data.
-  h += QObject::tr("<h2>7 Data</h2>");
-  table();
-  switch (o.source) {
+/// The filter's sigma, every term (one not evaluated without numbers), u_c and U.
+void CertificateWriter::budgetTerms() {
+  bool scaled = false;
+  for (int a = kEps; a < kNumStates; ++a) scaled = scaled || !b_->neesConsistent[a];
+  budgetRow(QObject::tr("filter (its σ)"), QString(),
+            scaled ? QObject::tr("the run's covariance, scaled by √NEES where the Monte Carlo check found it too small")
+                   : QObject::tr("the run's covariance"),
+            b_->filterU1);
+  for (const BudgetTerm& t : b_->terms) {
+    const QString src = esc(t.source + (t.note.empty() ? std::string() : "; " + t.note));
+    if (!t.evaluated) {
+      h_ += QStringLiteral(
+                "<tr><td>%1</td><td>%2</td><td colspan='3' align='center'>—</td><td class='small'>%3</td></tr>")
+                .arg(termName(t), esc(t.uText),
+                     termMethod(t) + (t.note.empty() ? QString() : QStringLiteral(": ") + esc(t.note)));
+      continue;
+    }
+    budgetRow(termName(t) + (t.nonlinear ? QObject::tr(" (nonlinear)") : QString()), esc(t.uText), src, t.contribution);
+  }
+  budgetRow(QObject::tr("<b>combined u<sub>c</sub></b>"), QString(), QObject::tr("root sum of squares"), b_->combined,
+            true);
+  budgetRow(QObject::tr("<b>U (k = 2)</b>"), QString(), QString(), b_->expanded, true);
+}
+
+/// The NEES of the Monte Carlo check of the filter's sigma, against its band.
+void CertificateWriter::monteCarloCheck() {
+  bool ok = true;
+  for (int a = kEps; a < kNumStates; ++a) ok = ok && b_->neesConsistent[a];
+  h_ += QObject::tr(
+            "<p>Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is "
+            "right; band [%8, %9] for the nine calibrated states together): <b>%10</b>.</p>")
+            .arg(b_->monteCarloRuns)
+            .arg(stateLabel(kAlpha), QString::number(b_->nees[kAlpha], 'f', 2), stateLabel(kAlpha + 1),
+                 QString::number(b_->nees[kAlpha + 1], 'f', 2), stateLabel(kAlpha + 2),
+                 QString::number(b_->nees[kAlpha + 2], 'f', 2), QString::number(b_->neesLow, 'f', 2),
+                 QString::number(b_->neesHigh, 'f', 2))
+            .arg(ok ? QObject::tr("consistent") : QObject::tr("σ too small for some states (scaled above)"));
+}
+
+json CertificateWriter::traceOf(const RunOutcome& o, const Scenario& s) {
+  return o.summary.is_object() && o.summary.contains("traceability") ? o.summary["traceability"]
+                                                                     : traceabilityJson(s, linkOf(o), std::nullopt);
+}
+
+void CertificateWriter::traceability() {
+  h_ += QObject::tr("<h2>6 Traceability</h2>");
+  openTable();
+  row(QObject::tr("Star references"), starReferencesText(trace_));
+  row(QObject::tr("Astrometry"), QObject::tr("ERFA %1 (IAU SOFA algorithms)").arg(jstr(trace_, "erfa")));
+  row(QObject::tr("Earth orientation"), earthOrientationText(trace_));
+  row(QObject::tr("Time source"), timeSourceText(trace_));
+  h_ += QStringLiteral("</table>");
+}
+
+/// The catalogue (or the synthetic stars) and what the tracker's vectors contain.
+QString CertificateWriter::starReferencesText(const json& trace) {
+  const json& sr = trace.value("star_references", json::object());
+  QString refs = jstr(sr, "source");
+  if (sr.contains("catalogue") && sr["catalogue"].is_object()) {
+    const json& c = sr["catalogue"];
+    refs = QObject::tr("catalogue: %1 (%2 stars; file %3)")
+               .arg(jstr(c, "description").toHtmlEscaped(), QString::number(c.value("stars", 0)),
+                    jstr(c, "file").toHtmlEscaped());
+    if (c.contains("error")) refs += QStringLiteral(" — ") + jstr(c, "error").toHtmlEscaped();
+  } else if (refs == QLatin1String("synthetic")) {
+    refs = QObject::tr("synthetic stars of the simulation (exact directions)");
+  }
+  return refs + QObject::tr("; tracker vectors %1 (device.star_vectors)").arg(jstr(sr, "star_vectors"));
+}
+
+/// The IERS file, or the UT1 - UTC and polar motion stated.
+QString CertificateWriter::earthOrientationText(const json& trace) {
+  const json& e = trace.value("eop", json::object());
+  return e.contains("file")
+             ? QObject::tr("IERS file %1").arg(jstr(e, "file").toHtmlEscaped())
+             : QObject::tr("UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)")
+                   .arg(QString::number(e.value("ut1_utc_s", 0.0), 'f', 4),
+                        QString::number(e.value("polar_motion_arcsec", json::array({0.0, 0.0}))[0].get<double>(), 'f',
+                                        3),
+                        QString::number(e.value("polar_motion_arcsec", json::array({0.0, 0.0}))[1].get<double>(), 'f',
+                                        3));
+}
+
+/// The clock the star and IMU times were put on: the simulation's, one clock, or TIME_SYNC's fits.
+QString CertificateWriter::timeSourceText(const json& trace) const {
+  const json t = trace.value("time", json());
+  if (sim_) return QObject::tr("simulation time (exact)");
+  if (!t.is_object() || !t.contains("sources") || t["sources"].empty())
+    return QObject::tr("no TIME_SYNC: star and IMU times taken as one clock");
+  QStringList l;
+  for (const json& c : t["sources"]) {
+    const QString ref = c.value("reference", json()).is_string() ? jstr(c, "reference") : QObject::tr("unknown");
+    if (!c.value("fitted", false)) {
+      l << QObject::tr("source %1: %2, not fitted").arg(c.value("source", json(0)).dump().c_str(), ref);
+      continue;
+    }
+    l << QObject::tr("source %1: %2, fit of %3 pairs, rms residual %4 µs%5")
+             .arg(QString::fromStdString(c.value("source", json(0)).dump()), ref,
+                  QString::fromStdString(c.value("pairs_in_fit", json(0)).dump()),
+                  QString::number(c.value("residual_rms_ns", 0.0) * 1e-3, 'g', 3),
+                  c.value("accuracy_ns", json()).is_number()
+                      ? QObject::tr(", stated accuracy %1 µs")
+                            .arg(QString::number(c["accuracy_ns"].get<double>() * 1e-3, 'g', 3))
+                      : QString());
+  }
+  return QObject::tr("TIME_SYNC to TAI (%1): %2").arg(jstr(t, "mode"), l.join(QStringLiteral("; ")));
+}
+
+void CertificateWriter::data() {
+  h_ += QObject::tr("<h2>7 Data</h2>");
+  openTable();
+  switch (o_.source) {
     case RunOutcome::Source::Simulation:
       row(QObject::tr("Source"),
-          QObject::tr("simulation, seed %1 (settings in appendix C)").arg(in.run ? in.run->seed : s.seed));
+          QObject::tr("simulation, seed %1 (settings in appendix C)").arg(in_.run ? in_.run->seed : s_.seed));
       break;
     case RunOutcome::Source::Replay:
-      row(QObject::tr("Source"), o.importedFrom.isEmpty() ? QObject::tr("replay of a recording")
-                                                          : QObject::tr("device logs, imported into a recording"));
-      if (!o.importedFrom.isEmpty()) row(QObject::tr("Logs"), o.importedFrom.toHtmlEscaped());
-      row(QObject::tr("File"), o.sourceFile.toHtmlEscaped());
+      row(QObject::tr("Source"), o_.importedFrom.isEmpty() ? QObject::tr("replay of a recording")
+                                                           : QObject::tr("device logs, imported into a recording"));
+      if (!o_.importedFrom.isEmpty()) row(QObject::tr("Logs"), o_.importedFrom.toHtmlEscaped());
+      row(QObject::tr("File"), o_.sourceFile.toHtmlEscaped());
       row(QObject::tr("SHA-256"),
           QStringLiteral("<span style='font-family:monospace;font-size:7pt;white-space:nowrap'>%1</span>")
-              .arg(o.sourceSha256.isEmpty() ? QObject::tr("not computed") : o.sourceSha256));
+              .arg(o_.sourceSha256.isEmpty() ? QObject::tr("not computed") : o_.sourceSha256));
       break;
     case RunOutcome::Source::Live:
-      row(QObject::tr("Source"), QObject::tr("live link %1").arg(o.linkUrl.toHtmlEscaped()));
+      row(QObject::tr("Source"), QObject::tr("live link %1").arg(o_.linkUrl.toHtmlEscaped()));
       break;
   }
-  if (!sim) {
-    row(QObject::tr("Link"), o.linkFaults.isEmpty() ? QObject::tr("no link counters") : o.linkFaults.toHtmlEscaped());
-    if (!o.endReason.isEmpty()) row(QObject::tr("End"), o.endReason.toHtmlEscaped());
+  if (!sim_) {
+    row(QObject::tr("Link"), o_.linkFaults.isEmpty() ? QObject::tr("no link counters") : o_.linkFaults.toHtmlEscaped());
+    if (!o_.endReason.isEmpty()) row(QObject::tr("End"), o_.endReason.toHtmlEscaped());
     row(QObject::tr("Truth"),
-        o.hasTruth ? QObject::tr("sent by the device (errors in appendix B)") : QObject::tr("unknown (real data)"));
+        o_.hasTruth ? QObject::tr("sent by the device (errors in appendix B)") : QObject::tr("unknown (real data)"));
   }
   row(QObject::tr("Software"), QObject::tr("StarCal %1, Qt %2, ERFA %3")
-                                   .arg(softwareVersion(), QString::fromLatin1(qVersion()), jstr(tr, "erfa")));
-  h += QStringLiteral("</table>");
+                                   .arg(softwareVersion(), QString::fromLatin1(qVersion()), jstr(trace_, "erfa")));
+  h_ += QStringLiteral("</table>");
+}
 
-  // 8 Signatures.
-  h += QObject::tr("<h2>8 Signatures</h2>");
-  h += QStringLiteral("<table cellspacing='0' width='100%'><tr><td width='50%'>%1</td><td>%2</td></tr>")
-           .arg(QObject::tr("Performed by: %1")
-                    .arg(in.operatorName.isEmpty() ? QString() : in.operatorName.toHtmlEscaped()),
-                QObject::tr("Approved by:"));
-  h += QStringLiteral(
-           "<tr><td><br><br>________________________________<br>%1</td><td><br><br>________________________________"
-           "<br>%1</td></tr></table>")
-           .arg(QObject::tr("signature and date"));
-  h += QStringLiteral("</body></html>");
-  return h;
+void CertificateWriter::signatures() {
+  h_ += QObject::tr("<h2>8 Signatures</h2>");
+  h_ += QStringLiteral("<table cellspacing='0' width='100%'><tr><td width='50%'>%1</td><td>%2</td></tr>")
+            .arg(QObject::tr("Performed by: %1")
+                     .arg(in_.operatorName.isEmpty() ? QString() : in_.operatorName.toHtmlEscaped()),
+                 QObject::tr("Approved by:"));
+  h_ += QStringLiteral(
+            "<tr><td><br><br>________________________________<br>%1</td><td><br><br>________________________________"
+            "<br>%1</td></tr></table>")
+            .arg(QObject::tr("signature and date"));
+  h_ += QStringLiteral("</body></html>");
+}
+
+/// The certificate's body; number: its certificate number.
+QString certificateBody(const ReportInput& in, const QString& number) {
+  CertificateWriter c(in);
+  c.heading(number);
+  c.itemsCalibrated();
+  c.results();
+  c.conditions();
+  c.method();
+  c.uncertaintyBudget();
+  c.traceability();
+  c.data();
+  c.signatures();
+  return c.html();
 }
 
 QString detailsHtml(const ReportInput& in) {
