@@ -14,10 +14,12 @@
 #include <QVBoxLayout>
 
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
+#include "options.h"
 #include "simulator.h"
 #include "states.h"
 #include "units.h"
@@ -64,13 +66,58 @@ QGroupBox* group(const QString& title, QFormLayout*& form, QWidget* parent) {
   return g;
 }
 
+/// The schema's field of key (Scenario::schema()): the key itself, or for a component of a vector
+/// or a pair ("imu.gyro_bias_deg_h.x", "star_sensor.field_deg.y") the key before its last dot.
+/// A key the schema does not have is a mistake in this file: every form stops at once.
+const opt::Field<Scenario>& schemaField(const QString& key) {
+  const std::string k = key.toStdString();
+  const auto& fields = Scenario::schema().fields();
+  for (const std::string& want : {k, k.substr(0, k.rfind('.'))})
+    for (const auto& f : fields)
+      if (f.key == want) return f;
+  qFatal("ScenarioForm: \"%s\" is not a key of the scenario schema (core/scenario.cpp)", qPrintable(key));
+}
+
+/// The box's suffix for a schema unit: the symbols of the user interface for the ASCII names of
+/// the files ("deg/h" is shown as "°/h").
+QString unitSymbol(const opt::Unit& u) {
+  static const std::pair<const char*, const char*> kSymbols[] = {
+      {"deg", "°"},
+      {"deg/h", "°/h"},
+      {"deg/sqrt(h)", "°/√h"},
+      {"deg/h/sqrt(h)", "°/h/√h"},
+      {"ug", "µg"},
+      {"ug/sqrt(Hz)", "µg/√Hz"},
+      {"ug/sqrt(h)", "µg/√h"},
+      {"arcmin", "′"},
+      {"arcsec", "″"},
+      {"arcsec (3 sigma)", "″"},
+      {"C", "°C"},
+      {"um", "µm"},
+  };
+  for (const auto& [name, symbol] : kSymbols)
+    if (std::strcmp(u.name, name) == 0) return QString::fromUtf8(symbol);
+  return QString::fromUtf8(u.name);
+}
+
+/// A box holds any number: a value out of range is refused by Scenario::validate() with its reason.
+constexpr double kAnyValue = 1e12;
+
+const QStringList kXyz = {QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
+const QStringList kEnu = {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")};
+
 }  // namespace
 
-QWidget* ScenarioForm::number(const QString& key, double min, double max, const QString& unit,
-                              std::function<double&(Scenario&)> field, double scale, const QString& tip) {
+#define SC_FIELD(T, member) [](Scenario& s) -> T& { return s.member; }
+
+QWidget* ScenarioForm::number(const QString& key, std::function<double&(Scenario&)> field, const QString& tip,
+                              const QString& suffix) {
+  const opt::Unit u = schemaField(key).unit;
+  const QString unit = suffix.isEmpty() ? unitSymbol(u) : suffix;
+  const double scale = u.scale / u.div;
   auto* box = new NumberBox(this);
   box->setObjectName(key);
-  box->setRange(min, max);
+  box->setRange(-kAnyValue, kAnyValue);
   if (!unit.isEmpty()) box->setSuffix(QStringLiteral(" ") + unit);
   box->setToolTip(tip.isEmpty() ? key : tip + QStringLiteral(" (") + key + QStringLiteral(")"));
   bindings_.push_back({[=](Scenario& s) { field(s) = box->value() * scale; },
@@ -79,24 +126,20 @@ QWidget* ScenarioForm::number(const QString& key, double min, double max, const 
   return box;
 }
 
-QWidget* ScenarioForm::vec3(const QString& key, const QString& unit, std::function<Vec3&(Scenario&)> field,
-                            double scale, const QStringList& names) {
+QWidget* ScenarioForm::vec3(const QString& key, std::function<Vec3&(Scenario&)> field, const QStringList& names) {
   auto* w = new QWidget(this);
   auto* h = new QHBoxLayout(w);
   h->setContentsMargins(0, 0, 0, 0);
   h->setSpacing(3);
   for (int k = 0; k < 3; ++k) {
     h->addWidget(new QLabel(names[k], w));
-    h->addWidget(
-        number(
-            key + "." + names[k], -1e12, 1e12, unit, [field, k](Scenario& s) -> double& { return field(s)[k]; }, scale),
-        1);
+    h->addWidget(number(key + "." + names[k], [field, k](Scenario& s) -> double& { return field(s)[k]; }), 1);
   }
   return w;
 }
 
-QWidget* ScenarioForm::optionalRow(const QString& key, const QStringList& names, double min, double max,
-                                   const QString& unit, const QString& unsetText,
+QWidget* ScenarioForm::optionalRow(const QString& key, const QStringList& names, const QString& unit,
+                                   const QString& unsetText,
                                    std::function<void(Scenario&, const std::vector<double>*)> read,
                                    std::function<bool(const Scenario&, std::vector<double>&)> write) {
   auto* w = new QWidget(this);
@@ -112,7 +155,7 @@ QWidget* ScenarioForm::optionalRow(const QString& key, const QStringList& names,
     if (!names.isEmpty()) h->addWidget(new QLabel(names[k], w));
     auto* box = new NumberBox(w);
     box->setObjectName(names.isEmpty() ? key : key + "." + names[k]);
-    box->setRange(min, max);
+    box->setRange(-kAnyValue, kAnyValue);
     if (!unit.isEmpty()) box->setSuffix(QStringLiteral(" ") + unit);
     box->setToolTip(box->objectName());
     h->addWidget(box, 1);
@@ -141,12 +184,13 @@ QWidget* ScenarioForm::optionalRow(const QString& key, const QStringList& names,
   return w;
 }
 
-QWidget* ScenarioForm::optionalVec3(const QString& key, const QString& unit,
-                                    std::function<std::optional<Vec3>&(Scenario&)> field,
-                                    std::function<Vec3(const Scenario&)> fallback, double scale,
-                                    const QString& unsetText, const QStringList& names) {
+QWidget* ScenarioForm::optionalVec3(const QString& key, std::function<std::optional<Vec3>&(Scenario&)> field,
+                                    std::function<Vec3(const Scenario&)> fallback, const QString& unsetText,
+                                    const QStringList& names) {
+  const opt::Unit u = schemaField(key).unit;
+  const double scale = u.scale / u.div;
   return optionalRow(
-      key, names, -1e12, 1e12, unit, unsetText,
+      key, names, unitSymbol(u), unsetText,
       [=](Scenario& s, const std::vector<double>* v) {
         if (v)
           field(s) = Vec3((*v)[0], (*v)[1], (*v)[2]) * scale;
@@ -161,12 +205,12 @@ QWidget* ScenarioForm::optionalVec3(const QString& key, const QString& unit,
       });
 }
 
-QWidget* ScenarioForm::optionalNumber(const QString& key, double min, double max, const QString& unit,
-                                      std::function<std::optional<double>&(Scenario&)> field,
-                                      std::function<double(const Scenario&)> fallback, double scale,
-                                      const QString& unsetText) {
+QWidget* ScenarioForm::optionalNumber(const QString& key, std::function<std::optional<double>&(Scenario&)> field,
+                                      std::function<double(const Scenario&)> fallback, const QString& unsetText) {
+  const opt::Unit u = schemaField(key).unit;
+  const double scale = u.scale / u.div;
   return optionalRow(
-      key, {}, min, max, unit, unsetText,
+      key, {}, unitSymbol(u), unsetText,
       [=](Scenario& s, const std::vector<double>* v) {
         if (v)
           field(s) = (*v)[0] * scale;
@@ -180,6 +224,50 @@ QWidget* ScenarioForm::optionalNumber(const QString& key, double min, double max
       });
 }
 
+QLineEdit* ScenarioForm::textField(const QString& key, std::function<std::string&(Scenario&)> field, bool trimmed,
+                                   QWidget* parent) {
+  auto* e = new QLineEdit(parent);
+  e->setObjectName(key);
+  bindings_.push_back(
+      {[=](Scenario& s) { field(s) = (trimmed ? e->text().trimmed() : e->text()).toStdString(); },
+       [=](const Scenario& s) { e->setText(QString::fromStdString(field(const_cast<Scenario&>(s)))); }});
+  connect(e, &QLineEdit::editingFinished, this, &ScenarioForm::commit);
+  return e;
+}
+
+QComboBox* ScenarioForm::choice(const QString& key, const QStringList& items, std::function<void(Scenario&, int)> read,
+                                std::function<int(const Scenario&)> write, QWidget* parent) {
+  auto* c = new QComboBox(parent);
+  c->setObjectName(key);
+  c->addItems(items);
+  bindings_.push_back(
+      {[=](Scenario& s) { read(s, c->currentIndex()); }, [=](const Scenario& s) { c->setCurrentIndex(write(s)); }});
+  connect(c, &QComboBox::currentIndexChanged, this, &ScenarioForm::commit);
+  return c;
+}
+
+QCheckBox* ScenarioForm::check(const QString& key, const QString& text, std::function<bool&(Scenario&)> field,
+                               QWidget* parent) {
+  auto* c = new QCheckBox(text, parent);
+  c->setObjectName(key);
+  bindings_.push_back({[=](Scenario& s) { field(s) = c->isChecked(); },
+                       [=](const Scenario& s) { c->setChecked(field(const_cast<Scenario&>(s))); }});
+  connect(c, &QCheckBox::toggled, this, &ScenarioForm::commit);
+  return c;
+}
+
+QSpinBox* ScenarioForm::integer(const QString& key, int min, int max, std::function<void(Scenario&, int)> read,
+                                std::function<int(const Scenario&)> write, QWidget* parent) {
+  auto* box = new QSpinBox(parent);
+  box->setObjectName(key);
+  box->setRange(min, max);
+  box->setKeyboardTracking(false);
+  bindings_.push_back(
+      {[=](Scenario& s) { read(s, box->value()); }, [=](const Scenario& s) { box->setValue(write(s)); }});
+  connect(box, &QSpinBox::valueChanged, this, &ScenarioForm::commit);
+  return box;
+}
+
 ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("scenario-form"));
   auto* inner = new QWidget;
@@ -190,12 +278,29 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
   errorLabel_->setStyleSheet(QStringLiteral("color:#b00000"));
   errorLabel_->setVisible(false);
   v->addWidget(errorLabel_);
-  QFormLayout* f = nullptr;
-  const double big = 1e12;
+  addGeneralGroup(v, inner);
+  addSiteGroup(v, inner);
+  addImuGroup(v, inner);
+  addStarSensorGroup(v, inner);
+  addReferencesGroup(v, inner);
+  addFilterGroup(v, inner);
+  addVerdictGroup(v, inner);
+  addSkyGroup(v, inner);
+  v->addStretch(1);
 
-  // General
-  v->addWidget(group(tr("General"), f, inner));
-  auto* preset = new QComboBox(inner);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(inner);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(0, 0, 0, 0);
+  lay->addWidget(scroll);
+  sc_ = Scenario::preset("paper-group1");
+  load();
+}
+
+QComboBox* ScenarioForm::presetBox(QWidget* parent) {
+  auto* preset = new QComboBox(parent);
   preset->setObjectName("preset");
   preset->addItem(tr("(choose a preset to start from)"));
   for (const std::string& n : Scenario::presetNames()) {
@@ -203,183 +308,122 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
     preset->setItemData(preset->count() - 1, QString::fromStdString(Scenario::presetDescription(n)), Qt::ToolTipRole);
   }
   preset->setToolTip(tr("Replaces the whole scenario and plan with a built-in preset"));
-  f->addRow(tr("Preset"), preset);
   connect(preset, &QComboBox::activated, this, [this, preset](int i) {
     const QString name = preset->itemData(i).toString();
     preset->setCurrentIndex(0);
     if (!name.isEmpty()) emit presetRequested(name);
   });
-  auto* name = new QLineEdit(inner);
-  name->setObjectName("name");
-  f->addRow(tr("Name"), name);
-  bindings_.push_back({[=](Scenario& s) { s.name = name->text().toStdString(); },
-                       [=](const Scenario& s) { name->setText(QString::fromStdString(s.name)); }});
-  connect(name, &QLineEdit::editingFinished, this, &ScenarioForm::commit);
-  auto* epoch = new QLineEdit(inner);
-  epoch->setObjectName("epoch_utc");
+  return preset;
+}
+
+void ScenarioForm::addGeneralGroup(QVBoxLayout* v, QWidget* inner) {
+  QFormLayout* f = nullptr;
+  v->addWidget(group(tr("General"), f, inner));
+  f->addRow(tr("Preset"), presetBox(inner));
+  f->addRow(tr("Name"), textField("name", SC_FIELD(std::string, name), false, inner));
+  QLineEdit* epoch = textField("epoch_utc", SC_FIELD(std::string, epochUtc), true, inner);
   epoch->setPlaceholderText(QStringLiteral("YYYY-MM-DDTHH:MM:SSZ"));
   f->addRow(tr("Epoch (UTC)"), epoch);
-  bindings_.push_back({[=](Scenario& s) { s.epochUtc = epoch->text().trimmed().toStdString(); },
-                       [=](const Scenario& s) { epoch->setText(QString::fromStdString(s.epochUtc)); }});
-  connect(epoch, &QLineEdit::editingFinished, this, &ScenarioForm::commit);
-  auto* seed = new QSpinBox(inner);
-  seed->setObjectName("seed");
-  seed->setRange(0, std::numeric_limits<int>::max());
-  seed->setKeyboardTracking(false);
-  f->addRow(tr("Seed"), seed);
-  bindings_.push_back(
-      {[=](Scenario& s) { s.seed = static_cast<std::uint64_t>(seed->value()); },
-       [=](const Scenario& s) { seed->setValue(static_cast<int>(std::min<std::uint64_t>(s.seed, INT32_MAX))); }});
-  connect(seed, &QSpinBox::valueChanged, this, &ScenarioForm::commit);
-  auto* truth = new QComboBox(inner);
-  truth->setObjectName("truth_mode");
-  truth->addItem(tr("fixed (the stated errors)"));
-  truth->addItem(tr("drawn per run from N(0, stated²)"));
-  f->addRow(tr("Truth"), truth);
-  bindings_.push_back({[=](Scenario& s) { s.truth = truth->currentIndex() == 0 ? TruthMode::Fixed : TruthMode::Drawn; },
-                       [=](const Scenario& s) { truth->setCurrentIndex(s.truth == TruthMode::Fixed ? 0 : 1); }});
-  connect(truth, &QComboBox::currentIndexChanged, this, &ScenarioForm::commit);
+  f->addRow(tr("Seed"),
+            integer(
+                "seed", 0, std::numeric_limits<int>::max(),
+                [](Scenario& s, int x) { s.seed = static_cast<std::uint64_t>(x); },
+                [](const Scenario& s) { return static_cast<int>(std::min<std::uint64_t>(s.seed, INT32_MAX)); }, inner));
+  f->addRow(tr("Truth"), choice(
+                             "truth_mode", {tr("fixed (the stated errors)"), tr("drawn per run from N(0, stated²)")},
+                             [](Scenario& s, int i) { s.truth = i == 0 ? TruthMode::Fixed : TruthMode::Drawn; },
+                             [](const Scenario& s) { return s.truth == TruthMode::Fixed ? 0 : 1; }, inner));
+}
 
-  // Site
+void ScenarioForm::addSiteGroup(QVBoxLayout* v, QWidget* inner) {
+  QFormLayout* f = nullptr;
   v->addWidget(group(tr("Site"), f, inner));
-  f->addRow(tr("Longitude"), number(
-                                 "site.lon_deg", -big, big, "°", [](Scenario& s) -> double& { return s.site.lon; },
-                                 kDeg, tr("east positive")));
-  f->addRow(tr("Latitude"),
-            number(
-                "site.lat_deg", -big, big, "°", [](Scenario& s) -> double& { return s.site.lat; }, kDeg));
-  f->addRow(tr("Height"), number(
-                              "site.height_m", -big, big, "m", [](Scenario& s) -> double& { return s.site.height; },
-                              1.0, tr("above the ellipsoid")));
+  f->addRow(tr("Longitude"), number("site.lon_deg", SC_FIELD(double, site.lon), tr("east positive")));
+  f->addRow(tr("Latitude"), number("site.lat_deg", SC_FIELD(double, site.lat)));
+  f->addRow(tr("Height"), number("site.height_m", SC_FIELD(double, site.height), tr("above the ellipsoid")));
+}
 
-  // IMU
+void ScenarioForm::addImuGroup(QVBoxLayout* v, QWidget* inner) {
+  QFormLayout* f = nullptr;
   v->addWidget(group(tr("IMU"), f, inner));
-  f->addRow(tr("Rate"), number(
-                            "imu.rate_hz", -big, big, "Hz", [](Scenario& s) -> double& { return s.imu.rateHz; }, 1.0));
-  f->addRow(tr("Gyro bias ε"),
-            vec3(
-                "imu.gyro_bias_deg_h", "°/h", [](Scenario& s) -> Vec3& { return s.imu.gyroBias; }, kDegPerHour));
-  f->addRow(tr("Gyro ARW"),
-            vec3(
-                "imu.arw_deg_sqrt_h", "°/√h", [](Scenario& s) -> Vec3& { return s.imu.arw; }, kDegPerSqrtHour));
-  f->addRow(tr("Accel bias ∇"),
-            vec3(
-                "imu.accel_bias_ug", "µg", [](Scenario& s) -> Vec3& { return s.imu.accelBias; }, kMicroG));
-  f->addRow(tr("Accel VRW"),
-            vec3(
-                "imu.vrw_ug_sqrt_hz", "µg/√Hz", [](Scenario& s) -> Vec3& { return s.imu.vrw; }, kMicroGPerSqrtHz));
+  f->addRow(tr("Rate"), number("imu.rate_hz", SC_FIELD(double, imu.rateHz)));
+  f->addRow(tr("Gyro bias ε"), vec3("imu.gyro_bias_deg_h", SC_FIELD(Vec3, imu.gyroBias)));
+  f->addRow(tr("Gyro ARW"), vec3("imu.arw_deg_sqrt_h", SC_FIELD(Vec3, imu.arw)));
+  f->addRow(tr("Accel bias ∇"), vec3("imu.accel_bias_ug", SC_FIELD(Vec3, imu.accelBias)));
+  f->addRow(tr("Accel VRW"), vec3("imu.vrw_ug_sqrt_hz", SC_FIELD(Vec3, imu.vrw)));
   // Simulated only (the filter has no state for them): Run > IMU noise... measures them.
   f->addRow(tr("Gyro bias instability"),
-            vec3(
-                "imu.gyro_bias_instability_deg_h", "°/h",
-                [](Scenario& s) -> Vec3& { return s.imu.gyroBiasInstability; }, kDegPerHour));
-  f->addRow(tr("Gyro rate random walk"), vec3(
-                                             "imu.gyro_rrw_deg_h_sqrt_h", "°/h/√h",
-                                             [](Scenario& s) -> Vec3& { return s.imu.gyroRrw; }, kDegPerHour / 60.0));
+            vec3("imu.gyro_bias_instability_deg_h", SC_FIELD(Vec3, imu.gyroBiasInstability)));
+  f->addRow(tr("Gyro rate random walk"), vec3("imu.gyro_rrw_deg_h_sqrt_h", SC_FIELD(Vec3, imu.gyroRrw)));
   f->addRow(tr("Accel bias instability"),
-            vec3(
-                "imu.accel_bias_instability_ug", "µg", [](Scenario& s) -> Vec3& { return s.imu.accelBiasInstability; },
-                kMicroG));
-  f->addRow(tr("Accel bias random walk"), vec3(
-                                              "imu.accel_rrw_ug_sqrt_h", "µg/√h",
-                                              [](Scenario& s) -> Vec3& { return s.imu.accelRrw; }, kMicroG / 60.0));
-  f->addRow(tr("Bias instability τ from"), number(
-                                               "imu.bias_instability_tau_s.min", -big, big, "s",
-                                               [](Scenario& s) -> double& { return s.imu.biasInstabilityTauMin; }, 1.0,
-                                               tr("shortest correlation time of the simulated bias instability")));
-  f->addRow(tr("Bias instability τ to"), number(
-                                             "imu.bias_instability_tau_s.max", -big, big, "s",
-                                             [](Scenario& s) -> double& { return s.imu.biasInstabilityTauMax; }, 1.0,
-                                             tr("longest correlation time of the simulated bias instability")));
+            vec3("imu.accel_bias_instability_ug", SC_FIELD(Vec3, imu.accelBiasInstability)));
+  f->addRow(tr("Accel bias random walk"), vec3("imu.accel_rrw_ug_sqrt_h", SC_FIELD(Vec3, imu.accelRrw)));
+  f->addRow(tr("Bias instability τ from"),
+            number("imu.bias_instability_tau_s.min", SC_FIELD(double, imu.biasInstabilityTauMin),
+                   tr("shortest correlation time of the simulated bias instability")));
+  f->addRow(tr("Bias instability τ to"),
+            number("imu.bias_instability_tau_s.max", SC_FIELD(double, imu.biasInstabilityTauMax),
+                   tr("longest correlation time of the simulated bias instability")));
+}
 
-  // Star sensor
+void ScenarioForm::addStarSensorGroup(QVBoxLayout* v, QWidget* inner) {
+  QFormLayout* f = nullptr;
   v->addWidget(group(tr("Star sensor"), f, inner));
-  f->addRow(tr("Field width"),
-            number(
-                "star_sensor.field_deg.x", -big, big, "°", [](Scenario& s) -> double& { return s.star.fieldX; }, kDeg));
-  f->addRow(tr("Field height"),
-            number(
-                "star_sensor.field_deg.y", -big, big, "°", [](Scenario& s) -> double& { return s.star.fieldY; }, kDeg));
-  f->addRow(tr("Frame rate"),
-            number(
-                "star_sensor.rate_hz", -big, big, "Hz", [](Scenario& s) -> double& { return s.star.rateHz; }, 1.0));
-  f->addRow(tr("New star every"), number(
-                                      "star_sensor.change_interval_s", -big, big, "s",
-                                      [](Scenario& s) -> double& { return s.star.changeInterval; }, 1.0));
-  f->addRow(tr("Installation α"), vec3(
-                                      "star_sensor.installation_error_arcmin", "′",
-                                      [](Scenario& s) -> Vec3& { return s.star.installation; }, kArcmin));
-  // Noise is stated as 3 sigma in files; the core keeps 1 sigma.
-  f->addRow(tr("Noise x (3σ)"), number(
-                                    "star_sensor.noise_arcsec_3sigma.x", -big, big, "″",
-                                    [](Scenario& s) -> double& { return s.star.noiseX; }, kArcsec / 3.0));
-  f->addRow(tr("Noise y (3σ)"), number(
-                                    "star_sensor.noise_arcsec_3sigma.y", -big, big, "″",
-                                    [](Scenario& s) -> double& { return s.star.noiseY; }, kArcsec / 3.0));
-  auto* mode = new QComboBox(inner);
-  mode->setObjectName("star_sensor.mode");
-  mode->addItems({tr("synthetic (random in the field)"), tr("boresight (near the centre)"), tr("catalogue stars")});
-  f->addRow(tr("Stars"), mode);
-  bindings_.push_back({[=](Scenario& s) { s.star.mode = static_cast<StarMode>(mode->currentIndex()); },
-                       [=](const Scenario& s) { mode->setCurrentIndex(static_cast<int>(s.star.mode)); }});
-  connect(mode, &QComboBox::currentIndexChanged, this, &ScenarioForm::commit);
-  f->addRow(tr("Boresight radius"), number(
-                                        "star_sensor.boresight_radius_arcsec", -big, big, "″",
-                                        [](Scenario& s) -> double& { return s.star.boresightRadius; }, kArcsec));
-  auto* spf = new QSpinBox(inner);
-  spf->setObjectName("star_sensor.stars_per_frame");
-  spf->setRange(-1000, 1000);
-  spf->setKeyboardTracking(false);
-  f->addRow(tr("Stars per frame"), spf);
-  bindings_.push_back({[=](Scenario& s) { s.star.starsPerFrame = spf->value(); },
-                       [=](const Scenario& s) { spf->setValue(s.star.starsPerFrame); }});
-  connect(spf, &QSpinBox::valueChanged, this, &ScenarioForm::commit);
-  auto* cat = new QLineEdit(inner);
-  cat->setObjectName("star_sensor.catalog");
-  f->addRow(tr("Catalogue file"), cat);
-  bindings_.push_back({[=](Scenario& s) { s.star.catalog = cat->text().toStdString(); },
-                       [=](const Scenario& s) { cat->setText(QString::fromStdString(s.star.catalog)); }});
-  connect(cat, &QLineEdit::editingFinished, this, &ScenarioForm::commit);
-  f->addRow(tr("Magnitude limit"), number(
-                                       "star_sensor.magnitude_limit", -big, big, tr("mag"),
-                                       [](Scenario& s) -> double& { return s.star.magnitudeLimit; }, 1.0));
+  f->addRow(tr("Field width"), number("star_sensor.field_deg.x", SC_FIELD(double, star.fieldX)));
+  f->addRow(tr("Field height"), number("star_sensor.field_deg.y", SC_FIELD(double, star.fieldY)));
+  f->addRow(tr("Frame rate"), number("star_sensor.rate_hz", SC_FIELD(double, star.rateHz)));
+  f->addRow(tr("New star every"), number("star_sensor.change_interval_s", SC_FIELD(double, star.changeInterval)));
+  f->addRow(tr("Installation α"), vec3("star_sensor.installation_error_arcmin", SC_FIELD(Vec3, star.installation)));
+  // Noise is stated as 3 sigma in files; the core keeps 1 sigma (the schema's factor divides by 3).
+  f->addRow(tr("Noise x (3σ)"), number("star_sensor.noise_arcsec_3sigma.x", SC_FIELD(double, star.noiseX)));
+  f->addRow(tr("Noise y (3σ)"), number("star_sensor.noise_arcsec_3sigma.y", SC_FIELD(double, star.noiseY)));
+  f->addRow(tr("Stars"),
+            choice(
+                "star_sensor.mode",
+                {tr("synthetic (random in the field)"), tr("boresight (near the centre)"), tr("catalogue stars")},
+                [](Scenario& s, int i) { s.star.mode = static_cast<StarMode>(i); },
+                [](const Scenario& s) { return static_cast<int>(s.star.mode); }, inner));
+  f->addRow(tr("Boresight radius"),
+            number("star_sensor.boresight_radius_arcsec", SC_FIELD(double, star.boresightRadius)));
+  f->addRow(tr("Stars per frame"),
+            integer(
+                "star_sensor.stars_per_frame", -1000, 1000, [](Scenario& s, int x) { s.star.starsPerFrame = x; },
+                [](const Scenario& s) { return s.star.starsPerFrame; }, inner));
+  f->addRow(tr("Catalogue file"), textField("star_sensor.catalog", SC_FIELD(std::string, star.catalog), false, inner));
+  f->addRow(tr("Magnitude limit"),
+            number("star_sensor.magnitude_limit", SC_FIELD(double, star.magnitudeLimit), QString(), tr("mag")));
+}
 
-  // Initial state and references
+void ScenarioForm::addReferencesGroup(QVBoxLayout* v, QWidget* inner) {
+  QFormLayout* f = nullptr;
   v->addWidget(group(tr("Initial misalignment and references"), f, inner));
-  f->addRow(tr("Misalignment φ"),
-            vec3("initial_misalignment_deg", "°", [](Scenario& s) -> Vec3& { return s.misalignment; }, kDeg,
-                 {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
-  f->addRow(tr("Zero-velocity interval"), number(
-                                              "zero_velocity.interval_s", -big, big, "s",
-                                              [](Scenario& s) -> double& { return s.zeroVelocityInterval; }, 1.0));
-  f->addRow(tr("Zero-velocity σ"), number(
-                                       "zero_velocity.sigma_m_s", -big, big, "m/s",
-                                       [](Scenario& s) -> double& { return s.zeroVelocitySigma; }, 1.0));
+  f->addRow(tr("Misalignment φ"), vec3("initial_misalignment_deg", SC_FIELD(Vec3, misalignment), kEnu));
+  f->addRow(tr("Zero-velocity interval"), number("zero_velocity.interval_s", SC_FIELD(double, zeroVelocityInterval)));
+  f->addRow(tr("Zero-velocity σ"), number("zero_velocity.sigma_m_s", SC_FIELD(double, zeroVelocitySigma)));
+}
 
-  // Filter
+void ScenarioForm::addFilterGroup(QVBoxLayout* v, QWidget* inner) {
+  QFormLayout* f = nullptr;
   v->addWidget(group(tr("Filter"), f, inner));
-  auto* model = new QComboBox(inner);
-  model->setObjectName("filter.measurement_model");
-  model->addItems({tr("relinearized (exact installation)"), tr("paper linear (eqs. 8-10)")});
-  f->addRow(tr("Star model"), model);
-  bindings_.push_back(
-      {[=](Scenario& s) {
-         s.filter.model = model->currentIndex() == 0 ? MeasurementModel::Relinearized : MeasurementModel::PaperLinear;
-       },
-       [=](const Scenario& s) { model->setCurrentIndex(s.filter.model == MeasurementModel::Relinearized ? 0 : 1); }});
-  connect(model, &QComboBox::currentIndexChanged, this, &ScenarioForm::commit);
-  auto* m1 = new QCheckBox(tr("printed sign of M1"), inner);
-  m1->setObjectName("filter.paper_printed_m1_sign");
-  f->addRow(QString(), m1);
-  bindings_.push_back({[=](Scenario& s) { s.filter.paperPrintedM1Sign = m1->isChecked(); },
-                       [=](const Scenario& s) { m1->setChecked(s.filter.paperPrintedM1Sign); }});
-  connect(m1, &QCheckBox::toggled, this, &ScenarioForm::commit);
-  f->addRow(tr("Covariance interval"), number(
-                                           "filter.covariance_interval_s", -big, big, "s",
-                                           [](Scenario& s) -> double& { return s.filter.covarianceInterval; }, 1.0));
-  f->addRow(tr("Innovation gate"), number(
-                                       "filter.gate_chi2", -big, big, tr("χ² (0 = off)"),
-                                       [](Scenario& s) -> double& { return s.filter.gateChi2; }, 1.0));
+  f->addRow(tr("Star model"),
+            choice(
+                "filter.measurement_model", {tr("relinearized (exact installation)"), tr("paper linear (eqs. 8-10)")},
+                [](Scenario& s, int i) {
+                  s.filter.model = i == 0 ? MeasurementModel::Relinearized : MeasurementModel::PaperLinear;
+                },
+                [](const Scenario& s) { return s.filter.model == MeasurementModel::Relinearized ? 0 : 1; }, inner));
+  f->addRow(QString(), check("filter.paper_printed_m1_sign", tr("printed sign of M1"),
+                             SC_FIELD(bool, filter.paperPrintedM1Sign), inner));
+  f->addRow(tr("Covariance interval"),
+            number("filter.covariance_interval_s", SC_FIELD(double, filter.covarianceInterval)));
+  f->addRow(tr("Innovation gate"),
+            number("filter.gate_chi2", SC_FIELD(double, filter.gateChi2), QString(), tr("χ² (0 = off)")));
+  addTuningRows(f);
+  f->addRow(QString(),
+            check("lsq_baseline", tr("also run the least-squares α baseline"), SC_FIELD(bool, lsqBaseline), inner));
+}
+
+void ScenarioForm::addTuningRows(QFormLayout* f) {
   // Tuning: P0, Q and R. Unset, each follows the simulated truth (what a matched filter assumes).
   auto p0 = [](int first) {
     return [first](const Scenario& s) -> Vec3 {
@@ -393,121 +437,70 @@ ScenarioForm::ScenarioForm(QWidget* parent) : QWidget(parent) {
     };
   };
   const QString matched = tr("matched to the stated errors");
-  f->addRow(
-      tr("P0 σ φ"),
-      optionalVec3("filter.p0.phi_arcsec", "″", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Phi; },
-                   p0(kPhi), kArcsec, matched, {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
+  f->addRow(tr("P0 σ φ"),
+            optionalVec3("filter.p0.phi_arcsec", SC_FIELD(std::optional<Vec3>, filter.p0Phi), p0(kPhi), matched, kEnu));
   f->addRow(tr("P0 σ δV"),
-            optionalVec3("filter.p0.dv_m_s", "m/s", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Dv; },
-                         p0(kDv), 1.0, matched, {QStringLiteral("E"), QStringLiteral("N"), QStringLiteral("U")}));
+            optionalVec3("filter.p0.dv_m_s", SC_FIELD(std::optional<Vec3>, filter.p0Dv), p0(kDv), matched, kEnu));
   f->addRow(tr("P0 σ ε"),
-            optionalVec3(
-                "filter.p0.eps_deg_h", "°/h", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Eps; },
-                p0(kEps), kDegPerHour, matched));
+            optionalVec3("filter.p0.eps_deg_h", SC_FIELD(std::optional<Vec3>, filter.p0Eps), p0(kEps), matched));
   f->addRow(tr("P0 σ ∇"),
-            optionalVec3(
-                "filter.p0.nabla_ug", "µg", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Nabla; },
-                p0(kNabla), kMicroG, matched));
+            optionalVec3("filter.p0.nabla_ug", SC_FIELD(std::optional<Vec3>, filter.p0Nabla), p0(kNabla), matched));
   f->addRow(tr("P0 σ α"),
-            optionalVec3(
-                "filter.p0.alpha_arcsec", "″", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.p0Alpha; },
-                p0(kAlpha), kArcsec, matched));
+            optionalVec3("filter.p0.alpha_arcsec", SC_FIELD(std::optional<Vec3>, filter.p0Alpha), p0(kAlpha), matched));
   const QString simulated = tr("the simulated noise");
-  f->addRow(tr("Q: gyro ARW"),
-            optionalVec3(
-                "filter.q.arw_deg_sqrt_h", "°/√h", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.arw; },
-                [](const Scenario& s) { return s.imu.arw; }, kDegPerSqrtHour, simulated));
-  f->addRow(tr("Q: accel VRW"),
-            optionalVec3(
-                "filter.q.vrw_ug_sqrt_hz", "µg/√Hz", [](Scenario& s) -> std::optional<Vec3>& { return s.filter.vrw; },
-                [](const Scenario& s) { return s.imu.vrw; }, kMicroGPerSqrtHz, simulated));
-  f->addRow(tr("R: star noise (3σ)"), optionalNumber(
-                                          "filter.r.star_noise_arcsec_3sigma", -big, big, "″",
-                                          [](Scenario& s) -> std::optional<double>& { return s.filter.starNoise; },
-                                          [](const Scenario& s) { return std::max(s.star.noiseX, s.star.noiseY); },
-                                          kArcsec / 3.0, tr("the sensor noise of each axis")));
-  auto* lsq = new QCheckBox(tr("also run the least-squares α baseline"), inner);
-  lsq->setObjectName("lsq_baseline");
-  f->addRow(QString(), lsq);
-  bindings_.push_back({[=](Scenario& s) { s.lsqBaseline = lsq->isChecked(); },
-                       [=](const Scenario& s) { lsq->setChecked(s.lsqBaseline); }});
-  connect(lsq, &QCheckBox::toggled, this, &ScenarioForm::commit);
+  f->addRow(tr("Q: gyro ARW"), optionalVec3(
+                                   "filter.q.arw_deg_sqrt_h", SC_FIELD(std::optional<Vec3>, filter.arw),
+                                   [](const Scenario& s) { return s.imu.arw; }, simulated));
+  f->addRow(tr("Q: accel VRW"), optionalVec3(
+                                    "filter.q.vrw_ug_sqrt_hz", SC_FIELD(std::optional<Vec3>, filter.vrw),
+                                    [](const Scenario& s) { return s.imu.vrw; }, simulated));
+  f->addRow(tr("R: star noise (3σ)"),
+            optionalNumber(
+                "filter.r.star_noise_arcsec_3sigma", SC_FIELD(std::optional<double>, filter.starNoise),
+                [](const Scenario& s) { return std::max(s.star.noiseX, s.star.noiseY); },
+                tr("the sensor noise of each axis")));
+}
 
+void ScenarioForm::addVerdictGroup(QVBoxLayout* v, QWidget* inner) {
   // The verdict: the operator's tolerance on the result (scenario verdict.alpha_tolerance_arcsec).
+  QFormLayout* f = nullptr;
   v->addWidget(group(tr("Verdict"), f, inner));
-  f->addRow(
-      tr("α tolerance U (k = 2)"),
-      number(
-          "verdict.alpha_tolerance_arcsec", -big, big, "″", [](Scenario& s) -> double& { return s.alphaTolerance; },
-          kArcsec, tr("α has converged when its expanded uncertainty U = 2σ is at most this on every axis")));
+  f->addRow(tr("α tolerance U (k = 2)"),
+            number("verdict.alpha_tolerance_arcsec", SC_FIELD(double, alphaTolerance),
+                   tr("α has converged when its expanded uncertainty U = 2σ is at most this on every axis")));
+}
 
+void ScenarioForm::addSkyGroup(QVBoxLayout* v, QWidget* inner) {
   // The real sky (catalogue stars and point_at segments)
+  QFormLayout* f = nullptr;
   v->addWidget(group(tr("Sky (catalogue stars, point_at)"), f, inner));
   f->addRow(tr("Elevation mask"),
-            number(
-                "sky.elevation_mask_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.elevationMask; },
-                kDeg, tr("stars below are not seen")));
+            number("sky.elevation_mask_deg", SC_FIELD(double, sky.elevationMask), tr("stars below are not seen")));
   f->addRow(tr("Sun exclusion"),
-            number(
-                "sky.sun_exclusion_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.sunExclusion; },
-                kDeg, tr("minimum star-Sun angle")));
+            number("sky.sun_exclusion_deg", SC_FIELD(double, sky.sunExclusion), tr("minimum star-Sun angle")));
   f->addRow(tr("Moon exclusion"),
-            number(
-                "sky.moon_exclusion_deg", -big, big, "°", [](Scenario& s) -> double& { return s.sky.moonExclusion; },
-                kDeg, tr("minimum star-Moon angle")));
-  f->addRow(tr("Sun below"),
-            optionalNumber(
-                "sky.sun_max_elevation_deg", -big, big, "°",
-                [](Scenario& s) -> std::optional<double>& { return s.sky.sunMaxElevation; },
-                [](const Scenario&) { return -18.0 * kDeg; }, kDeg, tr("the sensor also sees by day")));
-  f->addRow(tr("Pressure"),
-            number(
-                "sky.pressure_hpa", -big, big, "hPa", [](Scenario& s) -> double& { return s.sky.pressureHpa; }, 1.0,
-                tr("0 = no refraction")));
-  f->addRow(tr("Temperature"),
-            number(
-                "sky.temperature_c", -big, big, "°C", [](Scenario& s) -> double& { return s.sky.temperatureC; }, 1.0));
-  f->addRow(tr("Relative humidity"),
-            number(
-                "sky.humidity", -big, big, tr("(0-1)"), [](Scenario& s) -> double& { return s.sky.humidity; }, 1.0));
-  f->addRow(tr("Wavelength"),
-            number(
-                "sky.wavelength_um", -big, big, "µm", [](Scenario& s) -> double& { return s.sky.wavelengthUm; }, 1.0));
+            number("sky.moon_exclusion_deg", SC_FIELD(double, sky.moonExclusion), tr("minimum star-Moon angle")));
+  f->addRow(tr("Sun below"), optionalNumber(
+                                 "sky.sun_max_elevation_deg", SC_FIELD(std::optional<double>, sky.sunMaxElevation),
+                                 [](const Scenario&) { return -18.0 * kDeg; }, tr("the sensor also sees by day")));
+  f->addRow(tr("Pressure"), number("sky.pressure_hpa", SC_FIELD(double, sky.pressureHpa), tr("0 = no refraction")));
+  f->addRow(tr("Temperature"), number("sky.temperature_c", SC_FIELD(double, sky.temperatureC)));
+  f->addRow(tr("Relative humidity"), number("sky.humidity", SC_FIELD(double, sky.humidity), QString(), tr("(0-1)")));
+  f->addRow(tr("Wavelength"), number("sky.wavelength_um", SC_FIELD(double, sky.wavelengthUm)));
   f->addRow(tr("UT1 − UTC"),
-            number(
-                "sky.ut1_utc_s", -big, big, "s", [](Scenario& s) -> double& { return s.sky.ut1MinusUtc; }, 1.0,
-                tr("ignored with an EOP file")));
+            number("sky.ut1_utc_s", SC_FIELD(double, sky.ut1MinusUtc), tr("ignored with an EOP file")));
   f->addRow(tr("Polar motion xp"),
-            number(
-                "sky.polar_motion_arcsec.x", -big, big, "″", [](Scenario& s) -> double& { return s.sky.polarX; },
-                kArcsec, tr("ignored with an EOP file")));
+            number("sky.polar_motion_arcsec.x", SC_FIELD(double, sky.polarX), tr("ignored with an EOP file")));
   f->addRow(tr("Polar motion yp"),
-            number(
-                "sky.polar_motion_arcsec.y", -big, big, "″", [](Scenario& s) -> double& { return s.sky.polarY; },
-                kArcsec, tr("ignored with an EOP file")));
-  auto* eop = new QLineEdit(inner);
-  eop->setObjectName("sky.eop_file");
+            number("sky.polar_motion_arcsec.y", SC_FIELD(double, sky.polarY), tr("ignored with an EOP file")));
+  QLineEdit* eop = textField("sky.eop_file", SC_FIELD(std::string, sky.eopFile), true, inner);
   eop->setPlaceholderText(tr("IERS finals2000A file (optional)"));
   f->addRow(tr("EOP file"), eop);
-  bindings_.push_back({[=](Scenario& s) { s.sky.eopFile = eop->text().trimmed().toStdString(); },
-                       [=](const Scenario& s) { eop->setText(QString::fromStdString(s.sky.eopFile)); }});
-  connect(eop, &QLineEdit::editingFinished, this, &ScenarioForm::commit);
-  f->addRow(tr("ERFA refresh"),
-            number(
-                "sky.refresh_interval_s", -big, big, "s", [](Scenario& s) -> double& { return s.sky.refreshInterval; },
-                1.0, tr("simulated time between full ERFA contexts")));
-  v->addStretch(1);
-
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidget(inner);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* lay = new QVBoxLayout(this);
-  lay->setContentsMargins(0, 0, 0, 0);
-  lay->addWidget(scroll);
-  sc_ = Scenario::preset("paper-group1");
-  load();
+  f->addRow(tr("ERFA refresh"), number("sky.refresh_interval_s", SC_FIELD(double, sky.refreshInterval),
+                                       tr("simulated time between full ERFA contexts")));
 }
+
+#undef SC_FIELD
 
 void ScenarioForm::setScenario(const Scenario& s) {
   sc_ = s;
