@@ -83,7 +83,7 @@ add_custom_target(starcal_lupdate
   COMMENT "Updating resources/i18n/*.ts from widgets/ and app/gui/"
   VERBATIM)
 
-add_executable(starcal gui/gui_main.cpp)
+add_executable(starcal gui/gui_main.cpp gui/gui_scripted.cpp gui/gui_scripted.h)
 target_link_libraries(starcal PRIVATE starcal_gui starcal_flags)
 target_compile_definitions(starcal PRIVATE STARCAL_VERSION="${PROJECT_VERSION}")
 
