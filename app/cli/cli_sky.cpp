@@ -71,84 +71,92 @@ void writeJson(const std::string& path, const json& j, std::ostream& out) {
     jsonu::writeFileAtomic(path, j.dump(2) + "\n");
 }
 
-int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream& err,
-        const std::string& defaultCatalog) {
-  std::vector<std::string> args = argsIn;
-  if (!args.empty() && args.front() == "sky") args.erase(args.begin());
-  for (auto& x : args)
-    if (x == "-h") x = "--help";
-  // The declared options (cli_sky_options.h): their kinds, shapes and ranges are checked here.
-  const Args a = argsFor(skyCommand(), args);
-  if (!a.positional().empty()) throw UsageError("unexpected argument '" + a.positional().front() + "'");
-  auto has = [&](const char* k) { return a.has(k); };
-  if (!has("--site")) throw UsageError("--site LON,LAT,H is required");
-  if (!has("--utc")) throw UsageError("--utc ISO8601 is required");
+/// The Earth orientation of the query and how it was given (the first line of the output).
+struct EarthOrientationInput {
+  sky::EarthOrientation eo;
+  std::string note = "UT1-UTC 0 s, polar motion 0 (give --dut1/--polar-motion or --eop)";
+};
 
-  const auto site3 = a.reals("--site");
-  Site site{site3[0] * kDeg, site3[1] * kDeg, site3[2]};
+/// The field of view asked for (--field-deg and its centre), checked against each other.
+struct FieldRequest {
+  bool on = false;  ///< --field-deg: stars in the field, else the sky's brightest
+  std::optional<std::vector<double>> fieldDeg, boreDeg;
+  double rollDeg = 0.0;
+};
 
+/// --pressure with --temperature (and --humidity, --wavelength): refraction.
+sky::Weather weatherOf(const Args& a) {
   sky::Weather weather;
-  if (has("--pressure")) {
-    if (!has("--temperature")) throw UsageError("--pressure needs --temperature C (and optionally --humidity)");
+  if (a.has("--pressure")) {
+    if (!a.has("--temperature")) throw UsageError("--pressure needs --temperature C (and optionally --humidity)");
     weather.pressureHpa = a.real("--pressure", weather.pressureHpa);
     weather.temperatureC = a.real("--temperature", weather.temperatureC);
     weather.humidity = a.real("--humidity", weather.humidity);
     weather.wavelengthUm = a.real("--wavelength", weather.wavelengthUm);
-  } else if (has("--temperature") || has("--humidity") || has("--wavelength")) {
+  } else if (a.has("--temperature") || a.has("--humidity") || a.has("--wavelength")) {
     throw UsageError("--temperature, --humidity and --wavelength only act with --pressure (refraction)");
   }
+  return weather;
+}
 
-  const sky::UtcTime utc = sky::parseUtcIso8601(a.get("--utc"));
-  sky::EarthOrientation eo;
-  std::string eopNote = "UT1-UTC 0 s, polar motion 0 (give --dut1/--polar-motion or --eop)";
-  if (has("--eop")) {
-    if (has("--dut1") || has("--polar-motion")) throw UsageError("--eop and --dut1/--polar-motion exclude each other");
+/// --eop (the Bulletin A row of utc), or --dut1 and --polar-motion, or zeros.
+EarthOrientationInput earthOrientationOf(const Args& a, const sky::UtcTime& utc) {
+  EarthOrientationInput e;
+  sky::EarthOrientation& eo = e.eo;
+  if (a.has("--eop")) {
+    if (a.has("--dut1") || a.has("--polar-motion"))
+      throw UsageError("--eop and --dut1/--polar-motion exclude each other");
     const auto table = sky::EopTable::readFinals2000A(a.get("--eop"));
     const auto row = table.at(utc.mjd());
     eo = row.eo;
-    eopNote = "Bulletin A " + std::string(row.predicted ? "(predicted) " : "") + "UT1-UTC " + f("%.4f", eo.dut1) +
-              " s, polar motion " + f("%.4f", eo.xp / units::kArcsec) + ", " + f("%.4f", eo.yp / units::kArcsec) +
-              " arcsec";
-  } else {
-    eo.dut1 = a.real("--dut1", eo.dut1);
-    if (has("--polar-motion")) {
-      const auto pm = a.reals("--polar-motion");
-      eo.xp = pm[0] * units::kArcsec;
-      eo.yp = pm[1] * units::kArcsec;
-    }
-    if (has("--dut1") || has("--polar-motion"))
-      eopNote = "UT1-UTC " + f("%.4f", eo.dut1) + " s, polar motion " + f("%.4f", eo.xp / units::kArcsec) + ", " +
-                f("%.4f", eo.yp / units::kArcsec) + " arcsec";
+    e.note = "Bulletin A " + std::string(row.predicted ? "(predicted) " : "") + "UT1-UTC " + f("%.4f", eo.dut1) +
+             " s, polar motion " + f("%.4f", eo.xp / units::kArcsec) + ", " + f("%.4f", eo.yp / units::kArcsec) +
+             " arcsec";
+    return e;
   }
+  eo.dut1 = a.real("--dut1", eo.dut1);
+  if (a.has("--polar-motion")) {
+    const auto pm = a.reals("--polar-motion");
+    eo.xp = pm[0] * units::kArcsec;
+    eo.yp = pm[1] * units::kArcsec;
+  }
+  if (a.has("--dut1") || a.has("--polar-motion"))
+    e.note = "UT1-UTC " + f("%.4f", eo.dut1) + " s, polar motion " + f("%.4f", eo.xp / units::kArcsec) + ", " +
+             f("%.4f", eo.yp / units::kArcsec) + " arcsec";
+  return e;
+}
 
+/// The elevation mask and the Sun and Moon exclusions given (the magnitude limit comes later,
+/// from the catalogue).
+sky::VisibilityLimits limitsOf(const Args& a) {
   sky::VisibilityLimits lim;
-  if (has("--elevation-mask")) lim.elevationMask = a.real("--elevation-mask", 0.0) * kDeg;
-  if (has("--sun-exclusion")) lim.sunExclusion = a.real("--sun-exclusion", 0.0) * kDeg;
-  if (has("--moon-exclusion")) lim.moonExclusion = a.real("--moon-exclusion", 0.0) * kDeg;
+  if (a.has("--elevation-mask")) lim.elevationMask = a.real("--elevation-mask", 0.0) * kDeg;
+  if (a.has("--sun-exclusion")) lim.sunExclusion = a.real("--sun-exclusion", 0.0) * kDeg;
+  if (a.has("--moon-exclusion")) lim.moonExclusion = a.real("--moon-exclusion", 0.0) * kDeg;
+  return lim;
+}
 
-  const bool fieldMode = has("--field-deg");
-  if (has("--boresight") && !fieldMode) throw UsageError("--boresight needs --field-deg W,H");
-  if (has("--roll") && !fieldMode) throw UsageError("--roll needs --field-deg W,H");
-  if (has("--min-stars") && !fieldMode) throw UsageError("--min-stars needs --field-deg W,H");
-  if (fieldMode && !has("--boresight") && !has("--star"))
+FieldRequest fieldOf(const Args& a) {
+  FieldRequest r;
+  r.on = a.has("--field-deg");
+  if (a.has("--boresight") && !r.on) throw UsageError("--boresight needs --field-deg W,H");
+  if (a.has("--roll") && !r.on) throw UsageError("--roll needs --field-deg W,H");
+  if (a.has("--min-stars") && !r.on) throw UsageError("--min-stars needs --field-deg W,H");
+  if (r.on && !a.has("--boresight") && !a.has("--star"))
     throw UsageError("--field-deg needs --boresight AZ,EL or --star ID (the field centred on the star)");
-  if (fieldMode && has("--boresight") && has("--star"))
+  if (r.on && a.has("--boresight") && a.has("--star"))
     throw UsageError("give either --boresight or --star as the field's centre, not both");
-  std::optional<std::vector<double>> fieldDeg, boreDeg;
-  if (fieldMode) fieldDeg = a.reals("--field-deg");
-  if (has("--boresight")) boreDeg = a.reals("--boresight");
-  const double rollDeg = a.real("--roll", 0.0);
-  const auto count = static_cast<std::size_t>(a.integer("--count", 10));
-  const auto minStars = static_cast<std::size_t>(a.integer("--min-stars", 1));
-  const bool haveMagLimit = has("--mag-limit");
-  const double magLimit = a.real("--mag-limit", 0.0);
+  if (r.on) r.fieldDeg = a.reals("--field-deg");
+  if (a.has("--boresight")) r.boreDeg = a.reals("--boresight");
+  r.rollDeg = a.real("--roll", 0.0);
+  return r;
+}
 
-  // Inputs parsed: from here on, problems are bad input (exit 3).
-  const std::string catPath = has("--catalog") ? a.get("--catalog") : defaultCatalog;
-  const sky::StarCatalog cat = has("--catalog") ? sky::readCatalog(catPath) : sky::loadBundledCatalog(catPath);
-  lim.magnitudeLimit = haveMagLimit ? magLimit : cat.faintestMagnitude();
-  const sky::ObservingContext ctx(utc, site, eo, weather);
-
+/// The first lines: the time, the site, refraction and Earth orientation, the catalogue, the
+/// Sun and the Moon; the context's warning on err.
+void printContext(std::ostream& out, std::ostream& err, const sky::ObservingContext& ctx, const sky::UtcTime& utc,
+                  const std::vector<double>& site3, const sky::Weather& weather, const std::string& eopNote,
+                  const sky::StarCatalog& cat) {
   double sunAz = 0, sunEl = 0, moonAz = 0, moonEl = 0;
   sky::azElFromEnu(ctx.sunEnu(), sunAz, sunEl);
   sky::azElFromEnu(ctx.moonEnu(), moonAz, moonEl);
@@ -162,7 +170,11 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
   out << "Sun  az " << f("%8.3f", deg(sunAz)) << " el " << f("%7.3f", deg(sunEl)) << " deg; Moon az "
       << f("%8.3f", deg(moonAz)) << " el " << f("%7.3f", deg(moonEl)) << " deg\n";
   if (!ctx.warning().empty()) err << "warning: " << ctx.warning() << "\n";
+}
 
+/// The JSON's context: time, site, refraction and weather, catalogue, UT1-UTC, Sun and Moon.
+json contextJson(const sky::ObservingContext& ctx, const sky::UtcTime& utc, const std::vector<double>& site3,
+                 const sky::Weather& weather, const sky::EarthOrientation& eo, const sky::StarCatalog& cat) {
   json j = {{"utc", sky::formatUtcIso8601(utc)},
             {"site", {{"lon_deg", site3[0]}, {"lat_deg", site3[1]}, {"height_m", site3[2]}}},
             {"refraction", ctx.refraction()},
@@ -176,68 +188,121 @@ int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream&
                     {"humidity", weather.humidity},
                     {"wavelength_um", weather.wavelengthUm}};
   if (!ctx.warning().empty()) j["warning"] = ctx.warning();
+  return j;
+}
 
-  const sky::CatalogStar* star = nullptr;
-  if (has("--star")) {
-    star = cat.find(a.get("--star"));
-    if (!star)
-      throw InputError("--star: no star '" + a.get("--star") + "' in " + cat.source + " (ids look like " +
-                       (cat.stars.empty() ? std::string("HR7001") : cat.stars.front().id) + ")");
-  }
+/// --star ID in the catalogue (null without --star).
+const sky::CatalogStar* starOf(const Args& a, const sky::StarCatalog& cat) {
+  if (!a.has("--star")) return nullptr;
+  const sky::CatalogStar* star = cat.find(a.get("--star"));
+  if (!star)
+    throw InputError("--star: no star '" + a.get("--star") + "' in " + cat.source + " (ids look like " +
+                     (cat.stars.empty() ? std::string("HR7001") : cat.stars.front().id) + ")");
+  return star;
+}
 
-  if (!fieldMode && star) {
-    const sky::ObservedPlace p = ctx.observe(*star);
-    out << star->id << (star->name.empty() ? "" : " (" + star->name + ")") << " V " << f("%.2f", star->vmag) << ":\n"
-        << "  azimuth   " << f("%.6f", deg(p.azimuth)) << " deg\n"
-        << "  elevation " << f("%.6f", deg(p.elevation)) << " deg" << (ctx.refraction() ? " (refracted)" : "")
-        << "\n  enu       " << f("%.9f", p.enu.x()) << " " << f("%.9f", p.enu.y()) << " " << f("%.9f", p.enu.z())
-        << "\n";
-    if (p.elevation < 0.0) out << "  (below the horizon)\n";
-    j["star"] = star->id;
-    j["name"] = star->name;
-    j["vmag"] = star->vmag;
-    j["azimuth_deg"] = deg(p.azimuth);
-    j["elevation_deg"] = deg(p.elevation);
-    j["enu"] = vec(p.enu);
-  } else if (fieldMode) {
-    sky::SensorField field{(*fieldDeg)[0] * kDeg, (*fieldDeg)[1] * kDeg};
-    double az = 0.0, el = 0.0;
-    if (boreDeg) {
-      az = (*boreDeg)[0] * kDeg;
-      el = (*boreDeg)[1] * kDeg;
-    } else {
-      sky::azElFromEnu(ctx.observe(*star).enu, az, el);
-    }
-    const Mat3 C_n_s = sky::boresightAttitude(az, el, rollDeg * kDeg);
-    const sky::SkyQueryResult r = sky::starsInField(ctx, cat, C_n_s, field, lim, minStars);
-    out << r.message << "\n";
-    for (const auto& v : r.stars) printStarRow(out, v, true);
-    if (!r.ok) out << "suggestion: " << r.suggestion << "\n";
-    j["field_deg"] = json::array({(*fieldDeg)[0], (*fieldDeg)[1]});
-    j["boresight_deg"] = json::array({deg(az), deg(el)});
-    j["roll_deg"] = rollDeg;
-    j["C_n_s"] =
-        json::array({vec(C_n_s.row(0).transpose()), vec(C_n_s.row(1).transpose()), vec(C_n_s.row(2).transpose())});
-    if (star) j["star"] = star->id;
-    j["magnitude_limit"] = lim.magnitudeLimit;
-    j["ok"] = r.ok;
-    j["needed"] = r.needed;
-    j["expected_in_field"] = r.expectedInField;
-    j["message"] = r.message;
-    j["suggestion"] = r.suggestion;
-    j["stars"] = json::array();
-    for (const auto& v : r.stars) j["stars"].push_back(starJson(v, true));
+/// One star's observed place.
+void observeStar(std::ostream& out, json& j, const sky::ObservingContext& ctx, const sky::CatalogStar& star) {
+  const sky::ObservedPlace p = ctx.observe(star);
+  out << star.id << (star.name.empty() ? "" : " (" + star.name + ")") << " V " << f("%.2f", star.vmag) << ":\n"
+      << "  azimuth   " << f("%.6f", deg(p.azimuth)) << " deg\n"
+      << "  elevation " << f("%.6f", deg(p.elevation)) << " deg" << (ctx.refraction() ? " (refracted)" : "")
+      << "\n  enu       " << f("%.9f", p.enu.x()) << " " << f("%.9f", p.enu.y()) << " " << f("%.9f", p.enu.z()) << "\n";
+  if (p.elevation < 0.0) out << "  (below the horizon)\n";
+  j["star"] = star.id;
+  j["name"] = star.name;
+  j["vmag"] = star.vmag;
+  j["azimuth_deg"] = deg(p.azimuth);
+  j["elevation_deg"] = deg(p.elevation);
+  j["enu"] = vec(p.enu);
+}
+
+/// The stars in the field at the boresight (or centred on star), at least minStars of them.
+void starsInField(std::ostream& out, json& j, const sky::ObservingContext& ctx, const sky::StarCatalog& cat,
+                  const FieldRequest& fr, const sky::CatalogStar* star, const sky::VisibilityLimits& lim,
+                  std::size_t minStars) {
+  sky::SensorField field{(*fr.fieldDeg)[0] * kDeg, (*fr.fieldDeg)[1] * kDeg};
+  double az = 0.0, el = 0.0;
+  if (fr.boreDeg) {
+    az = (*fr.boreDeg)[0] * kDeg;
+    el = (*fr.boreDeg)[1] * kDeg;
   } else {
-    const sky::SkyQueryResult all = sky::visibleStars(ctx, cat, lim);
-    const sky::SkyQueryResult r = sky::brightest(all, count);
-    out << all.message << "; the " << r.stars.size() << " brightest:\n";
-    for (const auto& v : r.stars) printStarRow(out, v, false);
-    j["visible_count"] = all.stars.size();
-    j["message"] = all.message;
-    j["stars"] = json::array();
-    for (const auto& v : r.stars) j["stars"].push_back(starJson(v, false));
+    sky::azElFromEnu(ctx.observe(*star).enu, az, el);
   }
-  if (has("--json")) writeJson(a.get("--json"), j, out);
+  const Mat3 C_n_s = sky::boresightAttitude(az, el, fr.rollDeg * kDeg);
+  const sky::SkyQueryResult r = sky::starsInField(ctx, cat, C_n_s, field, lim, minStars);
+  out << r.message << "\n";
+  for (const auto& v : r.stars) printStarRow(out, v, true);
+  if (!r.ok) out << "suggestion: " << r.suggestion << "\n";
+  j["field_deg"] = json::array({(*fr.fieldDeg)[0], (*fr.fieldDeg)[1]});
+  j["boresight_deg"] = json::array({deg(az), deg(el)});
+  j["roll_deg"] = fr.rollDeg;
+  j["C_n_s"] =
+      json::array({vec(C_n_s.row(0).transpose()), vec(C_n_s.row(1).transpose()), vec(C_n_s.row(2).transpose())});
+  if (star) j["star"] = star->id;
+  j["magnitude_limit"] = lim.magnitudeLimit;
+  j["ok"] = r.ok;
+  j["needed"] = r.needed;
+  j["expected_in_field"] = r.expectedInField;
+  j["message"] = r.message;
+  j["suggestion"] = r.suggestion;
+  j["stars"] = json::array();
+  for (const auto& v : r.stars) j["stars"].push_back(starJson(v, true));
+}
+
+/// The count brightest of the stars visible in the whole sky.
+void brightestStars(std::ostream& out, json& j, const sky::ObservingContext& ctx, const sky::StarCatalog& cat,
+                    const sky::VisibilityLimits& lim, std::size_t count) {
+  const sky::SkyQueryResult all = sky::visibleStars(ctx, cat, lim);
+  const sky::SkyQueryResult r = sky::brightest(all, count);
+  out << all.message << "; the " << r.stars.size() << " brightest:\n";
+  for (const auto& v : r.stars) printStarRow(out, v, false);
+  j["visible_count"] = all.stars.size();
+  j["message"] = all.message;
+  j["stars"] = json::array();
+  for (const auto& v : r.stars) j["stars"].push_back(starJson(v, false));
+}
+
+int run(const std::vector<std::string>& argsIn, std::ostream& out, std::ostream& err,
+        const std::string& defaultCatalog) {
+  std::vector<std::string> args = argsIn;
+  if (!args.empty() && args.front() == "sky") args.erase(args.begin());
+  for (auto& x : args)
+    if (x == "-h") x = "--help";
+  // The declared options (cli_sky_options.h): their kinds, shapes and ranges are checked here.
+  const Args a = argsFor(skyCommand(), args);
+  if (!a.positional().empty()) throw UsageError("unexpected argument '" + a.positional().front() + "'");
+  if (!a.has("--site")) throw UsageError("--site LON,LAT,H is required");
+  if (!a.has("--utc")) throw UsageError("--utc ISO8601 is required");
+
+  const auto site3 = a.reals("--site");
+  Site site{site3[0] * kDeg, site3[1] * kDeg, site3[2]};
+  const sky::Weather weather = weatherOf(a);
+  const sky::UtcTime utc = sky::parseUtcIso8601(a.get("--utc"));
+  const EarthOrientationInput eo = earthOrientationOf(a, utc);
+  sky::VisibilityLimits lim = limitsOf(a);
+  const FieldRequest field = fieldOf(a);
+  const auto count = static_cast<std::size_t>(a.integer("--count", 10));
+  const auto minStars = static_cast<std::size_t>(a.integer("--min-stars", 1));
+  const bool haveMagLimit = a.has("--mag-limit");
+  const double magLimit = a.real("--mag-limit", 0.0);
+
+  // Inputs parsed: from here on, problems are bad input (exit 3).
+  const std::string catPath = a.has("--catalog") ? a.get("--catalog") : defaultCatalog;
+  const sky::StarCatalog cat = a.has("--catalog") ? sky::readCatalog(catPath) : sky::loadBundledCatalog(catPath);
+  lim.magnitudeLimit = haveMagLimit ? magLimit : cat.faintestMagnitude();
+  const sky::ObservingContext ctx(utc, site, eo.eo, weather);
+  printContext(out, err, ctx, utc, site3, weather, eo.note, cat);
+  json j = contextJson(ctx, utc, site3, weather, eo.eo, cat);
+
+  const sky::CatalogStar* star = starOf(a, cat);
+  if (!field.on && star)
+    observeStar(out, j, ctx, *star);
+  else if (field.on)
+    starsInField(out, j, ctx, cat, field, star, lim, minStars);
+  else
+    brightestStars(out, j, ctx, cat, lim, count);
+  if (a.has("--json")) writeJson(a.get("--json"), j, out);
   return 0;
 }
 
