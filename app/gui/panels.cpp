@@ -56,6 +56,19 @@ void compactTable(QTableWidget* t) {
 
 ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
   plot_ = new ObservabilityPlot(this);
+  buildTargetTable();
+  checks_ = new QListWidget(this);
+  checks_->setObjectName(QStringLiteral("plan-checks"));
+  checks_->setWordWrap(true);
+  status_ = new QLabel(this);
+  status_->setWordWrap(true);
+  buildWhatIf();
+  layOut();
+  setFailed(tr("No analysis yet."));
+  refreshTargets();
+}
+
+void ObservabilityPanel::buildTargetTable() {
   table_ = new QTableWidget(kNumStates, ColCount, this);
   table_->setObjectName(QStringLiteral("predicted-sigma"));
   table_->setHorizontalHeaderLabels(
@@ -74,28 +87,27 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
   // The velocity errors are navigation states nobody sets a target for: hidden, so that α fits.
   for (int i = kDv; i < kDv + 3; ++i) table_->setRowHidden(i, true);
   table_->resizeColumnsToContents();
-  connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* it) {
-    if (updating_ || it->column() != ColTarget) return;
-    const int i = it->row();
-    const QString text = it->text().trimmed().replace(QChar(0x2212), QLatin1Char('-'));
-    bool ok = true;
-    const double v = text.isEmpty() || text == QStringLiteral("—") ? 0.0 : text.toDouble(&ok);
-    if (!ok || !(v >= 0) || !std::isfinite(v)) {
-      whatIfStatus_->setText(
-          tr("<span style='color:#b00000'>Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”</span>")
-              .arg(stateLabel(i), stateUnitLabel(i), text.toHtmlEscaped()));
-    } else {
-      targets_[i] = v / stateScale(i);
-      emit targetsChanged();
-    }
-    refreshTargets();
-  });
-  checks_ = new QListWidget(this);
-  checks_->setObjectName(QStringLiteral("plan-checks"));
-  checks_->setWordWrap(true);
-  status_ = new QLabel(this);
-  status_->setWordWrap(true);
+  connect(table_, &QTableWidget::itemChanged, this, &ObservabilityPanel::editTarget);
+}
 
+void ObservabilityPanel::editTarget(QTableWidgetItem* it) {
+  if (updating_ || it->column() != ColTarget) return;
+  const int i = it->row();
+  const QString text = it->text().trimmed().replace(QChar(0x2212), QLatin1Char('-'));
+  bool ok = true;
+  const double v = text.isEmpty() || text == QStringLiteral("—") ? 0.0 : text.toDouble(&ok);
+  if (!ok || !(v >= 0) || !std::isfinite(v)) {
+    whatIfStatus_->setText(
+        tr("<span style='color:#b00000'>Target of %1: expected a 1σ value ≥ 0 in %2, got “%3”</span>")
+            .arg(stateLabel(i), stateUnitLabel(i), text.toHtmlEscaped()));
+  } else {
+    targets_[i] = v / stateScale(i);
+    emit targetsChanged();
+  }
+  refreshTargets();
+}
+
+void ObservabilityPanel::buildWhatIf() {
   // What-if: the final sigma with each segment removed, or with another plan.
   whatIf_ = new WhatIfController(this);
   compare_ = new QComboBox(this);
@@ -117,37 +129,7 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
     const auto sel = segments_->selectionModel()->selectedRows();
     if (!sel.isEmpty() && !updating_) compareWithoutSegment(sel.first().row());
   });
-  connect(compare_, &QComboBox::activated, this, [this](int idx) {
-    if (idx == CompareFile) {
-      const QString f = QFileDialog::getOpenFileName(this, tr("Compare with a plan"), QString(),
-                                                     tr("Plans and scenarios (*.json);;All files (*)"));
-      QString err;
-      if (f.isEmpty() || !setCompareFile(f, &err)) {
-        if (!err.isEmpty())
-          whatIfStatus_->setText(tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
-        compare_->setCurrentIndex(comparePlan_ ? CompareFile : CompareNone);
-      }
-      return;
-    }
-    if (idx == CompareSaved) {
-      QString err;
-      if (savedFile_.isEmpty() || !setCompareFile(savedFile_, &err)) {
-        whatIfStatus_->setText(savedFile_.isEmpty()
-                                   ? tr("The scenario has not been saved yet: nothing to compare with.")
-                                   : tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
-        compare_->setCurrentIndex(CompareNone);
-        refreshWhatIf();
-        return;
-      }
-      compare_->setCurrentIndex(CompareSaved);
-      return;
-    }
-    if (idx == CompareSegment && compareSegment_ < 0 && segments_->rowCount() > 0) {
-      compareWithoutSegment(0);
-      return;
-    }
-    refreshWhatIf();
-  });
+  connect(compare_, &QComboBox::activated, this, &ObservabilityPanel::chooseComparison);
   connect(whatIf_, &WhatIfController::ready, this, [this](WhatIfPtr) { refreshWhatIf(); });
   connect(whatIf_, &WhatIfController::failed, this, [this](const QString& m) {
     whatIfStatus_->setText(tr("<span style='color:#b00000'>What-if: %1</span>").arg(m.toHtmlEscaped()));
@@ -155,7 +137,40 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
   whatIfStatus_ = new QLabel(this);
   whatIfStatus_->setObjectName(QStringLiteral("whatif-status"));
   whatIfStatus_->setWordWrap(true);
+}
 
+void ObservabilityPanel::chooseComparison(int idx) {
+  if (idx == CompareFile) {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Compare with a plan"), QString(),
+                                                   tr("Plans and scenarios (*.json);;All files (*)"));
+    QString err;
+    if (f.isEmpty() || !setCompareFile(f, &err)) {
+      if (!err.isEmpty()) whatIfStatus_->setText(tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
+      compare_->setCurrentIndex(comparePlan_ ? CompareFile : CompareNone);
+    }
+    return;
+  }
+  if (idx == CompareSaved) {
+    QString err;
+    if (savedFile_.isEmpty() || !setCompareFile(savedFile_, &err)) {
+      whatIfStatus_->setText(savedFile_.isEmpty()
+                                 ? tr("The scenario has not been saved yet: nothing to compare with.")
+                                 : tr("<span style='color:#b00000'>%1</span>").arg(err.toHtmlEscaped()));
+      compare_->setCurrentIndex(CompareNone);
+      refreshWhatIf();
+      return;
+    }
+    compare_->setCurrentIndex(CompareSaved);
+    return;
+  }
+  if (idx == CompareSegment && compareSegment_ < 0 && segments_->rowCount() > 0) {
+    compareWithoutSegment(0);
+    return;
+  }
+  refreshWhatIf();
+}
+
+void ObservabilityPanel::layOut() {
   auto* top = new QWidget(this);
   auto* tl = new QVBoxLayout(top);
   tl->setContentsMargins(0, 0, 0, 0);
@@ -197,8 +212,6 @@ ObservabilityPanel::ObservabilityPanel(QWidget* parent) : QWidget(parent) {
   auto* lay = new QVBoxLayout(this);
   lay->addWidget(status_);
   lay->addWidget(split, 1);
-  setFailed(tr("No analysis yet."));
-  refreshTargets();
 }
 
 void ObservabilityPanel::setTargets(const StateVec& t) {

@@ -19,6 +19,7 @@
 #include "verdict.h"
 
 class QTableWidget;
+class QTableWidgetItem;
 class QCheckBox;
 class QListWidget;
 class QLabel;
@@ -162,6 +163,16 @@ class ObservabilityPanel : public QWidget {
   void targetsChanged();
 
  private:
+  /// The predicted sigma per state with the operator's targets (editable).
+  void buildTargetTable();
+  /// A target edited in the table: kept, or refused with the reason below the what-if box.
+  void editTarget(QTableWidgetItem* it);
+  /// The what-if box, its segment table and their controller.
+  void buildWhatIf();
+  /// The what-if box's choice: nothing, without a segment, the saved version or a plan file.
+  void chooseComparison(int idx);
+  /// The plot on the left; the table, the what-if and the plan checks on the right.
+  void layOut();
   void refreshTargets();
   void refreshWhatIf();
   void requestWhatIf();
