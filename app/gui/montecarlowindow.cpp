@@ -54,11 +54,34 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
   setObjectName(QStringLiteral("monte-carlo"));
   setWindowTitle(tr("StarCal — Monte Carlo"));
   qRegisterMetaType<MonteCarloPtr>();
+  startWorker();
+  const QList<QHBoxLayout*> controls = buildControls();
+  buildTable();
+  QWidget* histBox = buildHistogram();
+  auto* split = new QSplitter(Qt::Vertical, this);
+  split->addWidget(table_);
+  split->addWidget(histBox);
+  split->setStretchFactor(0, 5);
+  split->setStretchFactor(1, 3);
+  auto* lay = new QVBoxLayout(this);
+  for (QHBoxLayout* row : controls) lay->addLayout(row);
+  lay->addWidget(status_);
+  lay->addWidget(split, 1);
+  connectControls();
+  cancel_->setEnabled(false);
+  export_->setEnabled(false);
+  setScenario(Scenario::preset("paper-group1"));
+  resize(920, 820);
+}
+
+void MonteCarloWindow::startWorker() {
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
   thread_.setObjectName(QStringLiteral("starcal-montecarlo"));
   thread_.start();
+}
 
+QList<QHBoxLayout*> MonteCarloWindow::buildControls() {
   scenarioLabel_ = new QLabel(this);
   runs_ = new QSpinBox(this);
   runs_->setRange(2, 100000);
@@ -93,7 +116,10 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
   buttons->addWidget(cancel_);
   buttons->addWidget(export_);
   buttons->addWidget(bar_, 1);
+  return {form, params, buttons};
+}
 
+void MonteCarloWindow::buildTable() {
   table_ = new QTableWidget(kNumStates, 8, this);
   table_->setObjectName(QStringLiteral("mc-table"));
   table_->setHorizontalHeaderLabels(
@@ -110,7 +136,9 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
       table_->setItem(i, c, it);
     }
   table_->setToolTip(tr("NEES: mean of error²/σ² over the runs (1 when the filter's σ is right)."));
+}
 
+QWidget* MonteCarloWindow::buildHistogram() {
   histState_ = new QComboBox(this);
   for (int i = 0; i < kNumStates; ++i)
     histState_->addItem(QStringLiteral("%1 [%2]").arg(stateLabel(i), stateUnitLabel(i)), i);
@@ -128,19 +156,10 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
   hl->setContentsMargins(0, 0, 0, 0);
   hl->addLayout(histTop);
   hl->addWidget(hist_, 1);
+  return histBox;
+}
 
-  auto* split = new QSplitter(Qt::Vertical, this);
-  split->addWidget(table_);
-  split->addWidget(histBox);
-  split->setStretchFactor(0, 5);
-  split->setStretchFactor(1, 3);
-  auto* lay = new QVBoxLayout(this);
-  lay->addLayout(form);
-  lay->addLayout(params);
-  lay->addLayout(buttons);
-  lay->addWidget(status_);
-  lay->addWidget(split, 1);
-
+void MonteCarloWindow::connectControls() {
   connect(start_, &QPushButton::clicked, this, &MonteCarloWindow::start);
   connect(cancel_, &QPushButton::clicked, this, &MonteCarloWindow::cancel);
   connect(export_, &QPushButton::clicked, this, &MonteCarloWindow::exportCsv);
@@ -167,10 +186,6 @@ MonteCarloWindow::MonteCarloWindow(QWidget* parent) : QWidget(parent, Qt::Window
     status_->setText(tr("<span style='color:#b00000'>Failed: %1</span>").arg(m.toHtmlEscaped()));
     emit finished();
   });
-  cancel_->setEnabled(false);
-  export_->setEnabled(false);
-  setScenario(Scenario::preset("paper-group1"));
-  resize(920, 820);
 }
 
 MonteCarloWindow::~MonteCarloWindow() {

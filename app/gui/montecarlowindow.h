@@ -18,6 +18,7 @@ class QPushButton;
 class QProgressBar;
 class QTableWidget;
 class QComboBox;
+class QHBoxLayout;
 class QLabel;
 class QCustomPlot;
 
@@ -59,6 +60,16 @@ class MonteCarloWindow : public QWidget {
   void finished();
 
  private:
+  /// The worker on its own thread.
+  void startWorker();
+  /// The scenario, runs, threads, seed, the buttons and the progress bar: the three rows.
+  QList<QHBoxLayout*> buildControls();
+  /// The statistics per state.
+  void buildTable();
+  /// The histogram of the final error of one state, with its choice of state.
+  QWidget* buildHistogram();
+  /// The buttons, the state of the histogram and the worker's progress, result and failure.
+  void connectControls();
   void showResult(const MonteCarloResult& r);
   void showHistogram(int state);
   QThread thread_;
