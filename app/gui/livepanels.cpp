@@ -90,6 +90,26 @@ QString streamName(std::uint8_t type) {
 
 // ---------------------------------------------------------------------------------------------
 SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
+  buildSourceBox();
+  QPushButton* browse = buildReplayRow();
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(0, 0, 0, 0);
+  lay->addWidget(combo_);
+  lay->addWidget(replayRow_);
+  replayRow_->setVisible(false);
+  // Device logs: the IMU and star logs (and clock pairs), their layout and axis maps, chosen in a
+  // dialog; the run panel shows one line (the dock stays small on a laptop screen).
+  QPushButton* choose = buildLogRow();
+  buildLogDialog();
+  lay->addWidget(logRow_);
+  logRow_->setVisible(false);
+  updateLogSummary();
+  connect(choose, &QPushButton::clicked, this, &SourceSelector::chooseLogs);
+  connectSourceChoice(browse);
+}
+
+/// The sources the Start button runs.
+void SourceSelector::buildSourceBox() {
   combo_ = new QComboBox(this);
   combo_->setObjectName(QStringLiteral("run-source"));
   combo_->addItem(tr("Simulation"));
@@ -99,6 +119,10 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   combo_->setToolTip(
       tr("What the Start button runs: the scenario's simulation, a recorded session (.scr), "
          "a device on the link set in the Link dock, or an IMU log and a star log from files"));
+}
+
+/// The recording's file and its Browse button (returned).
+QPushButton* SourceSelector::buildReplayRow() {
   replayRow_ = new QWidget(this);
   file_ = new QLineEdit(replayRow_);
   file_->setObjectName(QStringLiteral("replay-file"));
@@ -108,13 +132,11 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   rl->setContentsMargins(0, 0, 0, 0);
   rl->addWidget(file_, 1);
   rl->addWidget(browse);
-  auto* lay = new QVBoxLayout(this);
-  lay->setContentsMargins(0, 0, 0, 0);
-  lay->addWidget(combo_);
-  lay->addWidget(replayRow_);
-  replayRow_->setVisible(false);
-  // Device logs: the IMU and star logs (and clock pairs), their layout and axis maps, chosen in a
-  // dialog; the run panel shows one line (the dock stays small on a laptop screen).
+  return browse;
+}
+
+/// The one line of the chosen logs and its Logs... button (returned).
+QPushButton* SourceSelector::buildLogRow() {
   logRow_ = new QWidget(this);
   logSummary_ = new QLabel(logRow_);
   logSummary_->setObjectName(QStringLiteral("log-summary"));
@@ -126,6 +148,11 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   lr->setContentsMargins(0, 0, 0, 0);
   lr->addWidget(logSummary_, 1);
   lr->addWidget(choose);
+  return choose;
+}
+
+/// The dialog of the device logs: the three files, the IMU's format, the two axis maps.
+void SourceSelector::buildLogDialog() {
   logDialog_ = new QDialog(this);
   logDialog_->setObjectName(QStringLiteral("device-log-dialog"));
   logDialog_->setWindowTitle(tr("Device logs"));
@@ -138,29 +165,9 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   dl->addWidget(intro);
   auto* form = new QFormLayout;
   dl->addLayout(form);
-  auto fileRow = [this, form](QLineEdit*& edit, const char* name, const QString& label, const QString& placeholder,
-                              const QString& caption) {
-    auto* row = new QWidget(logDialog_);
-    edit = new QLineEdit(row);
-    edit->setObjectName(QString::fromLatin1(name));
-    edit->setPlaceholderText(placeholder);
-    edit->setMinimumWidth(360);
-    auto* b = new QPushButton(tr("Browse…"), row);
-    auto* h = new QHBoxLayout(row);
-    h->setContentsMargins(0, 0, 0, 0);
-    h->addWidget(edit, 1);
-    h->addWidget(b);
-    form->addRow(label, row);
-    QLineEdit* e = edit;
-    connect(b, &QPushButton::clicked, this, [this, e, caption] {
-      const QString p = QFileDialog::getOpenFileName(logDialog_, caption, QFileInfo(e->text()).absolutePath(),
-                                                     tr("Logs (*.txt *.csv *.log *.dat);;All files (*)"));
-      if (!p.isEmpty()) e->setText(p);
-    });
-  };
-  fileRow(imuLog_, "log-imu", tr("IMU log"), tr("imu.txt"), tr("IMU log"));
-  fileRow(starLog_, "log-stars", tr("Star log"), tr("stars.txt (stars, spots or attitudes)"), tr("Star log"));
-  fileRow(syncLog_, "log-sync", tr("Clock pairs"), tr("optional"), tr("Clock pairs"));
+  addLogFile(form, imuLog_, "log-imu", tr("IMU log"), tr("imu.txt"), tr("IMU log"));
+  addLogFile(form, starLog_, "log-stars", tr("Star log"), tr("stars.txt (stars, spots or attitudes)"), tr("Star log"));
+  addLogFile(form, syncLog_, "log-sync", tr("Clock pairs"), tr("optional"), tr("Clock pairs"));
   imuFormat_ = new QComboBox(logDialog_);
   imuFormat_->setObjectName(QStringLiteral("log-imu-format"));
   for (const char* f : {"auto", "starcal", "kf-gins", "psins"}) imuFormat_->addItem(QString::fromLatin1(f));
@@ -182,10 +189,32 @@ SourceSelector::SourceSelector(QWidget* parent) : QWidget(parent) {
   dl->addWidget(bb);
   connect(bb, &QDialogButtonBox::accepted, logDialog_, &QDialog::accept);
   connect(bb, &QDialogButtonBox::rejected, logDialog_, &QDialog::reject);
-  lay->addWidget(logRow_);
-  logRow_->setVisible(false);
-  updateLogSummary();
-  connect(choose, &QPushButton::clicked, this, &SourceSelector::chooseLogs);
+}
+
+/// A file of the dialog: its line edit (named name) and a Browse button.
+void SourceSelector::addLogFile(QFormLayout* form, QLineEdit*& edit, const char* name, const QString& label,
+                                const QString& placeholder, const QString& caption) {
+  auto* row = new QWidget(logDialog_);
+  edit = new QLineEdit(row);
+  edit->setObjectName(QString::fromLatin1(name));
+  edit->setPlaceholderText(placeholder);
+  edit->setMinimumWidth(360);
+  auto* b = new QPushButton(tr("Browse…"), row);
+  auto* h = new QHBoxLayout(row);
+  h->setContentsMargins(0, 0, 0, 0);
+  h->addWidget(edit, 1);
+  h->addWidget(b);
+  form->addRow(label, row);
+  QLineEdit* e = edit;
+  connect(b, &QPushButton::clicked, this, [this, e, caption] {
+    const QString p = QFileDialog::getOpenFileName(logDialog_, caption, QFileInfo(e->text()).absolutePath(),
+                                                   tr("Logs (*.txt *.csv *.log *.dat);;All files (*)"));
+    if (!p.isEmpty()) e->setText(p);
+  });
+}
+
+/// The choice of a source, of a recording (Browse or typed) and of device logs.
+void SourceSelector::connectSourceChoice(QPushButton* browse) {
   // Choosing "Device log..." by hand with no logs yet opens the dialog (the ellipsis says so).
   connect(combo_, &QComboBox::activated, this, [this](int i) {
     if (i == static_cast<int>(Source::DeviceLog) && imuLog_->text().trimmed().isEmpty()) chooseLogs();

@@ -13,6 +13,7 @@
 
 class QComboBox;
 class QDialog;
+class QFormLayout;
 class QLineEdit;
 class QLabel;
 class QCheckBox;
@@ -57,6 +58,13 @@ class SourceSelector : public QWidget {
   void recordingChosen(const QString& path);
 
  private:
+  void buildSourceBox();
+  QPushButton* buildReplayRow();
+  QPushButton* buildLogRow();
+  void buildLogDialog();
+  void addLogFile(QFormLayout* form, QLineEdit*& edit, const char* name, const QString& label,
+                  const QString& placeholder, const QString& caption);
+  void connectSourceChoice(QPushButton* browse);
   QComboBox* combo_;
   QWidget* replayRow_;
   QLineEdit* file_;
