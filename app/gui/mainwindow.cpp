@@ -229,6 +229,34 @@ void MainWindow::buildDocks() {
 }
 
 void MainWindow::buildMenus() {
+  buildFileMenu();
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(planEditor_->undoAction());
+  edit->addAction(planEditor_->redoAction());
+  buildRunMenu();
+  buildViewMenu();
+  buildSettingsMenu();
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About StarCal"), this, [this] {
+    QMessageBox::about(this, tr("About StarCal"),
+                       tr("<b>StarCal</b> %1<br>Calibration of a strapdown INS with a star sensor: the 15-state "
+                          "Kalman filter of Xu et al. (2022).")
+                           .arg(QCoreApplication::applicationVersion()));
+  });
+
+  auto* tb = addToolBar(tr("Run"));
+  tb->setObjectName(QStringLiteral("toolbar-run"));
+  tb->addAction(startAct_);
+  tb->addAction(pauseAct_);
+  tb->addAction(stopAct_);
+  tb->addSeparator();
+  tb->addAction(estimateAct_);
+  updateRecentMenu();
+  onRunState();
+}
+
+/// New from preset, open, recent, save, export, quit.
+void MainWindow::buildFileMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QMenu* presets = file->addMenu(tr("New from &preset"));
   for (const std::string& n : Scenario::presetNames()) {
@@ -265,6 +293,13 @@ void MainWindow::buildMenus() {
     if (!p.isEmpty()) savePlan(p);
   });
   file->addSeparator();
+  buildExportMenu(file);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+/// File > Export: the report, the time series and every plot.
+void MainWindow::buildExportMenu(QMenu* file) {
   QMenu* exp = file->addMenu(tr("&Export"));
   exp->addAction(tr("Calibration &report (PDF)…"), QKeySequence::Print, this, [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Calibration report"), QStringLiteral("report.pdf"),
@@ -286,13 +321,10 @@ void MainWindow::buildMenus() {
       report(err.isEmpty() ? tr("%n file(s) written to %1", nullptr, files.size()).arg(d) : err, !err.isEmpty());
     }
   });
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
 
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  edit->addAction(planEditor_->undoAction());
-  edit->addAction(planEditor_->redoAction());
-
+/// Start, pause, stop; Monte Carlo, plan design and IMU noise.
+void MainWindow::buildRunMenu() {
   QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
   startAct_ = runMenu->addAction(tr("&Start"), QKeySequence(Qt::Key_F5), this, &MainWindow::startRun);
   pauseAct_ = runMenu->addAction(tr("&Pause / resume"), QKeySequence(Qt::Key_F6), this, &MainWindow::togglePause);
@@ -307,7 +339,10 @@ void MainWindow::buildMenus() {
     d->show();
   });
   runMenu->addAction(tr("&IMU noise…"), this, [this] { showNoiseDialog(); });
+}
 
+/// Estimate vs truth, the converged view, the docks.
+void MainWindow::buildViewMenu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   estimateAct_ = view->addAction(tr("&Estimate vs truth (instead of error ±3σ)"));
   estimateAct_->setCheckable(true);
@@ -324,7 +359,10 @@ void MainWindow::buildMenus() {
   view->addSeparator();
   for (QDockWidget* d : {runDock_, scenarioDock_, planDock_}) view->addAction(d->toggleViewAction());
   for (QDockWidget* d : liveDocks_) view->addAction(d->toggleViewAction());
+}
 
+/// The language, saved for the next start or applied by rebuilding the window.
+void MainWindow::buildSettingsMenu() {
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QMenu* lang = settings->addMenu(tr("&Language"));
   auto* group = new QActionGroup(this);
@@ -346,24 +384,6 @@ void MainWindow::buildMenus() {
         emit languageChangeRequested(code);  // the window is rebuilt in the new language
     });
   }
-
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About StarCal"), this, [this] {
-    QMessageBox::about(this, tr("About StarCal"),
-                       tr("<b>StarCal</b> %1<br>Calibration of a strapdown INS with a star sensor: the 15-state "
-                          "Kalman filter of Xu et al. (2022).")
-                           .arg(QCoreApplication::applicationVersion()));
-  });
-
-  auto* tb = addToolBar(tr("Run"));
-  tb->setObjectName(QStringLiteral("toolbar-run"));
-  tb->addAction(startAct_);
-  tb->addAction(pauseAct_);
-  tb->addAction(stopAct_);
-  tb->addSeparator();
-  tb->addAction(estimateAct_);
-  updateRecentMenu();
-  onRunState();
 }
 
 void MainWindow::restoreSettings() {

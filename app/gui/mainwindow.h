@@ -169,12 +169,19 @@ class MainWindow : public QMainWindow {
   void buildCentral();
   void buildDocks();
   void buildMenus();
+  void buildFileMenu();
+  void buildExportMenu(QMenu* file);
+  void buildRunMenu();
+  void buildViewMenu();
+  void buildSettingsMenu();
   /// Clears the plots and sets their spans and time range for a run of sc.
   void resetPlots(const Scenario& sc);
   // Live calibration (mainwindow_live.cpp): source selector, link, health and procedure docks.
   void buildLiveDocks();
   /// The request for the chosen source (false and *error when it cannot start).
   bool sessionRequest(SessionRequest* req, QString* error);
+  /// Device logs: the recording they were imported into, or (false, no error) its import started.
+  bool deviceLogRequest(SessionRequest* req, QString* error);
   void updateLiveControls();
   void restoreSettings();
   void scenarioEdited();

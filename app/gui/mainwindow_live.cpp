@@ -41,6 +41,76 @@ QScrollArea* scrolled(QWidget* panel, QWidget* parent) {
   a->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   return a;
 }
+/// The import's options: the three files, the IMU log's format and the axis maps (a bad map
+/// throws, named "IMU axes" or "Star axes").
+live::ImportOptions importOptions(const SourceSelector::DeviceLogs& d) {
+  live::ImportOptions o;
+  o.imuFile = d.imu.toStdString();
+  o.starFile = d.stars.toStdString();
+  o.syncFile = d.sync.toStdString();
+  o.imu.format = d.imuFormat.toStdString();
+  if (!d.imuAxes.isEmpty()) o.imu.axes = live::parseAxisMap(d.imuAxes.toStdString(), "IMU axes");
+  if (!d.starAxes.isEmpty()) o.stars.axes = live::parseAxisMap(d.starAxes.toStdString(), "Star axes");
+  return o;
+}
+
+/// The recording the logs are imported into, named by a SHA-256 of everything that goes into it
+/// (the three files' bytes, the layout and axis options, the receiver's scenario sc and this
+/// program's version): the same logs started again replay the recording made the first time, so
+/// a repeated Start neither waits for the import nor writes another copy. A sidecar
+/// "<recording>.json", written after the recording is complete, holds the import's counts and
+/// marks it usable.
+QString importedRecordingPath(const SourceSelector::DeviceLogs& d, const Scenario& sc) {
+  QCryptographicHash h(QCryptographicHash::Sha256);
+  for (const QString& f : {d.imu, d.stars, d.sync}) {
+    h.addData(f.isEmpty() ? QByteArray("-") : QByteArray("+"));
+    if (f.isEmpty()) continue;
+    QFile file(f);
+    if (!file.open(QIODevice::ReadOnly) || !h.addData(&file)) throw InputError(f.toStdString() + ": cannot be read");
+    h.addData(QByteArray::number(file.size()));
+  }
+  for (const QString& t : {d.imuFormat, d.imuAxes, d.starAxes, QCoreApplication::applicationVersion()})
+    h.addData((t + QChar(0)).toUtf8());
+  h.addData(QByteArray::fromStdString(sc.toJson().dump()));
+  return QFileInfo(LinkSettingsPanel::defaultRecordPath()).absolutePath() +
+         QStringLiteral("/import-%1-%2.scr")
+             .arg(QFileInfo(d.imu).completeBaseName(), QString::fromLatin1(h.result().toHex().left(16)));
+}
+
+/// The counts of a finished import from its sidecar; none when the recording or the sidecar is
+/// missing or the sidecar is damaged (then the logs are imported again).
+std::optional<live::ImportSummary> finishedImport(const QString& out, const QString& sidecar) {
+  if (!QFileInfo::exists(out) || !QFileInfo::exists(sidecar)) return std::nullopt;
+  try {
+    const nlohmann::json j = jsonu::readFile(sidecar.toStdString());
+    live::ImportSummary r;
+    r.imuSamples = j.at("imu_samples").get<std::uint64_t>();
+    r.starFrames = j.at("star_frames").get<std::uint64_t>();
+    r.attitudes = j.at("attitudes").get<std::uint64_t>();
+    return r;
+  } catch (const std::exception&) {
+    return std::nullopt;  // a damaged sidecar: import again
+  }
+}
+
+/// The import itself (on the import worker's thread): the recording out, then its sidecar; ""
+/// or why it failed (neither file is left then).
+QString importToRecording(const live::ImportOptions& o, const Scenario& sc, const QString& out, const QString& sidecar,
+                          const SourceSelector::DeviceLogs& d) {
+  try {
+    const live::ImportSummary r = live::importLogsToRecording(o, sc, out.toStdString());
+    const nlohmann::json j = {{"imu_samples", r.imuSamples},       {"star_frames", r.starFrames},
+                              {"attitudes", r.attitudes},          {"imu_log", d.imu.toStdString()},
+                              {"star_log", d.stars.toStdString()}, {"sync_log", d.sync.toStdString()}};
+    jsonu::writeFileAtomic(sidecar.toStdString(), j.dump(2) + "\n");
+    return QString();
+  } catch (const std::exception& e) {
+    QFile::remove(out);
+    QFile::remove(sidecar);
+    return QString::fromStdString(e.what());
+  }
+}
+
 }  // namespace
 
 bool MainWindow::busy() const { return importing_ || session_->state() != SessionController::State::Idle; }
@@ -160,109 +230,7 @@ void MainWindow::buildLiveDocks() {
 bool MainWindow::sessionRequest(SessionRequest* req, QString* error) {
   importedLogs_.clear();
   switch (source_->source()) {
-    case SourceSelector::Source::DeviceLog: {
-      // The logs become a recording (as `starcal-cli import`), which then replays like any other:
-      // one pipeline for every source. The receiver's scenario is the one in the window.
-      const SourceSelector::DeviceLogs d = source_->deviceLogs();
-      if (d.imu.isEmpty() || d.stars.isEmpty()) {
-        *error = tr("Device log: choose the IMU log and the star log");
-        return false;
-      }
-      live::ImportOptions o;
-      o.imuFile = d.imu.toStdString();
-      o.starFile = d.stars.toStdString();
-      o.syncFile = d.sync.toStdString();
-      o.imu.format = d.imuFormat.toStdString();
-      try {
-        if (!d.imuAxes.isEmpty()) o.imu.axes = live::parseAxisMap(d.imuAxes.toStdString(), "IMU axes");
-        if (!d.starAxes.isEmpty()) o.stars.axes = live::parseAxisMap(d.starAxes.toStdString(), "Star axes");
-        const Scenario sc = runnableScenario();
-        // The recording is named by a SHA-256 of everything that goes into it (the three files'
-        // bytes, the layout and axis options, the receiver's scenario and this program's version):
-        // the same logs started again replay the recording made the first time, so a repeated Start
-        // neither waits for the import nor writes another copy. A sidecar "<recording>.json", written
-        // after the recording is complete, holds the import's counts and marks it usable.
-        QCryptographicHash h(QCryptographicHash::Sha256);
-        for (const QString& f : {d.imu, d.stars, d.sync}) {
-          h.addData(f.isEmpty() ? QByteArray("-") : QByteArray("+"));
-          if (f.isEmpty()) continue;
-          QFile file(f);
-          if (!file.open(QIODevice::ReadOnly) || !h.addData(&file))
-            throw InputError(f.toStdString() + ": cannot be read");
-          h.addData(QByteArray::number(file.size()));
-        }
-        for (const QString& t : {d.imuFormat, d.imuAxes, d.starAxes, QCoreApplication::applicationVersion()})
-          h.addData((t + QChar(0)).toUtf8());
-        h.addData(QByteArray::fromStdString(sc.toJson().dump()));
-        const QString out =
-            QFileInfo(LinkSettingsPanel::defaultRecordPath()).absolutePath() +
-            QStringLiteral("/import-%1-%2.scr")
-                .arg(QFileInfo(d.imu).completeBaseName(), QString::fromLatin1(h.result().toHex().left(16)));
-        const QString sidecar = out + QStringLiteral(".json");
-        std::optional<live::ImportSummary> m;
-        if (QFileInfo::exists(out) && QFileInfo::exists(sidecar)) {
-          try {
-            const nlohmann::json j = jsonu::readFile(sidecar.toStdString());
-            live::ImportSummary r;
-            r.imuSamples = j.at("imu_samples").get<std::uint64_t>();
-            r.starFrames = j.at("star_frames").get<std::uint64_t>();
-            r.attitudes = j.at("attitudes").get<std::uint64_t>();
-            m = r;
-          } catch (const std::exception&) {
-            m.reset();  // a damaged sidecar: import again
-          }
-        }
-        if (!m) {
-          // The import runs on a worker thread (an hour of 100 Hz IMU rows takes seconds): the
-          // window stays live and says so; when the recording and its sidecar are written, Start
-          // runs again and finds them. A failure comes back as a refusal naming file:line:column.
-          QDir().mkpath(QFileInfo(out).absolutePath());
-          QFile::remove(sidecar);
-          QFile::remove(out);  // an import that did not finish
-          importing_ = true;
-          ImportWorker* w = importWorker();
-          QMetaObject::invokeMethod(
-              w,
-              [w, o, sc, out, sidecar, d] {
-                QString failure;
-                try {
-                  const live::ImportSummary r = live::importLogsToRecording(o, sc, out.toStdString());
-                  const nlohmann::json j = {{"imu_samples", r.imuSamples},       {"star_frames", r.starFrames},
-                                            {"attitudes", r.attitudes},          {"imu_log", d.imu.toStdString()},
-                                            {"star_log", d.stars.toStdString()}, {"sync_log", d.sync.toStdString()}};
-                  jsonu::writeFileAtomic(sidecar.toStdString(), j.dump(2) + "\n");
-                } catch (const std::exception& e) {
-                  failure = QString::fromStdString(e.what());
-                  QFile::remove(out);
-                  QFile::remove(sidecar);
-                }
-                emit w->finished(failure);
-              },
-              Qt::QueuedConnection);
-          onRunState();
-          report(tr("Importing the device logs %1 and %2…")
-                     .arg(QFileInfo(d.imu).fileName(), QFileInfo(d.stars).fileName()),
-                 false);
-          return false;  // with no error: the start follows the import
-        }
-        importedLogs_ = tr("IMU log %1, star log %2%3 (%4 IMU samples, %5 star frames, %6 attitude records)")
-                            .arg(d.imu, d.stars, d.sync.isEmpty() ? QString() : tr(", clock pairs %1").arg(d.sync))
-                            .arg(m->imuSamples)
-                            .arg(m->starFrames)
-                            .arg(m->attitudes);
-        source_->setReplayFile(out);
-        req->mode = SessionRequest::Mode::Replay;
-        req->replayPath = out;
-        report(justImported_ ? tr("Device logs imported: %1").arg(importedLogs_)
-                             : tr("Device logs unchanged since their import: replaying %1 (%2)")
-                                   .arg(QFileInfo(out).fileName(), importedLogs_),
-               false);
-      } catch (const std::exception& e) {
-        *error = tr("Device log: %1").arg(QString::fromStdString(e.what()));
-        return false;
-      }
-      return true;
-    }
+    case SourceSelector::Source::DeviceLog: return deviceLogRequest(req, error);
     case SourceSelector::Source::Replay:
       // A recording typed in or set from outside: its scenario is offered once, as when opened.
       if (!source_->replayFile().isEmpty() && QFileInfo(source_->replayFile()).absoluteFilePath() != recordingOpened_ &&
@@ -291,6 +259,56 @@ bool MainWindow::sessionRequest(SessionRequest* req, QString* error) {
     req->scenario = runnableScenario();
   } catch (const std::exception& e) {
     *error = QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::deviceLogRequest(SessionRequest* req, QString* error) {
+  // The logs become a recording (as `starcal-cli import`), which then replays like any other:
+  // one pipeline for every source. The receiver's scenario is the one in the window.
+  const SourceSelector::DeviceLogs d = source_->deviceLogs();
+  if (d.imu.isEmpty() || d.stars.isEmpty()) {
+    *error = tr("Device log: choose the IMU log and the star log");
+    return false;
+  }
+  try {
+    const live::ImportOptions o = importOptions(d);
+    const Scenario sc = runnableScenario();
+    const QString out = importedRecordingPath(d, sc);
+    const QString sidecar = out + QStringLiteral(".json");
+    const std::optional<live::ImportSummary> m = finishedImport(out, sidecar);
+    if (!m) {
+      // The import runs on a worker thread (an hour of 100 Hz IMU rows takes seconds): the
+      // window stays live and says so; when the recording and its sidecar are written, Start
+      // runs again and finds them. A failure comes back as a refusal naming file:line:column.
+      QDir().mkpath(QFileInfo(out).absolutePath());
+      QFile::remove(sidecar);
+      QFile::remove(out);  // an import that did not finish
+      importing_ = true;
+      ImportWorker* w = importWorker();
+      QMetaObject::invokeMethod(
+          w, [w, o, sc, out, sidecar, d] { emit w->finished(importToRecording(o, sc, out, sidecar, d)); },
+          Qt::QueuedConnection);
+      onRunState();
+      report(tr("Importing the device logs %1 and %2…").arg(QFileInfo(d.imu).fileName(), QFileInfo(d.stars).fileName()),
+             false);
+      return false;  // with no error: the start follows the import
+    }
+    importedLogs_ = tr("IMU log %1, star log %2%3 (%4 IMU samples, %5 star frames, %6 attitude records)")
+                        .arg(d.imu, d.stars, d.sync.isEmpty() ? QString() : tr(", clock pairs %1").arg(d.sync))
+                        .arg(m->imuSamples)
+                        .arg(m->starFrames)
+                        .arg(m->attitudes);
+    source_->setReplayFile(out);
+    req->mode = SessionRequest::Mode::Replay;
+    req->replayPath = out;
+    report(justImported_ ? tr("Device logs imported: %1").arg(importedLogs_)
+                         : tr("Device logs unchanged since their import: replaying %1 (%2)")
+                               .arg(QFileInfo(out).fileName(), importedLogs_),
+           false);
+  } catch (const std::exception& e) {
+    *error = tr("Device log: %1").arg(QString::fromStdString(e.what()));
     return false;
   }
   return true;
