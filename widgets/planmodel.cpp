@@ -224,123 +224,124 @@ bool PlanModel::setData(const QModelIndex& index, const QVariant& value, int rol
   editError_.clear();
   Plan p = plan_;
   Segment& s = p.segments[static_cast<std::size_t>(index.row())];
-  const QString str = value.toString().trimmed();
+  const QString what = editCell(s, index.row(), index.column(), value.toString().trimmed());
+  if (what.isEmpty()) return false;
+  changePlan(p, what);
+  return true;
+}
+
+QString PlanModel::refuse(const QString& why) {
+  editError_ = why;
+  emit editRefused(why);
+  return QString();
+}
+
+QString PlanModel::editCell(Segment& s, int row, int column, const QString& str) {
   double v = 0;
-  auto refuse = [&](const QString& why) {
-    editError_ = why;
-    emit editRefused(why);
-    return false;
-  };
-  QString what;
-  switch (index.column()) {
-    case ColType: {
-      int t = -1;
-      for (int k = 0; k < kTypeCount; ++k)
-        if (str == QLatin1String(kTypeKeys[k]) || str == segmentTypeLabel(kTypes[k])) t = k;
-      if (t < 0) return refuse(tr("type: expected hold, rotate, rotate_to or point_at"));
-      if (kTypes[t] == s.type) return false;
-      const double dur = spans_.size() > static_cast<std::size_t>(index.row())
-                             ? spans_[index.row()].end - spans_[index.row()].start
-                             : 10.0;
-      Segment n;
-      n.type = kTypes[t];
-      n.label = s.label;
-      if (n.type == SegmentType::Hold) n.duration = dur > 0 ? dur : 10.0;
-      if (n.type == SegmentType::Rotate) {
-        n.rate = 15 * kDeg;
-        n.duration = 6.0;
-      }
-      if (n.type == SegmentType::RotateTo) {
-        n.maxRate = 10 * kDeg;
-      }
-      if (n.type == SegmentType::PointAt) {
-        n.maxRate = 10 * kDeg;
-        n.maxAccel = 5 * kDeg;
-        n.star = "HR7001";
-      }
-      s = n;
-      what = tr("Change segment type");
-      break;
-    }
+  switch (column) {
+    case ColType: return editType(s, row, str);
     case ColAxis: {
       const QString a = str.toLower();
       if (a != "x" && a != "y" && a != "z") return refuse(tr("axis: expected x, y or z"));
       s.axisName = a.toStdString();
       s.axis = a == "x" ? Vec3::UnitX() : a == "y" ? Vec3::UnitY() : Vec3::UnitZ();
-      what = tr("Change axis");
-      break;
+      return tr("Change axis");
     }
-    case ColRate:
-      if (!parseNumber(str.startsWith(tr("max")) ? str.mid(tr("max").size()) : str, v))
-        return refuse(tr("rate: expected a number in deg/s"));
-      if (s.type == SegmentType::Rotate) {
-        if (v == 0) return refuse(tr("rate: expected a non-zero rate in deg/s"));
-        s.rate = v * kDeg;
-        if (s.angle && (*s.angle > 0) != (v > 0)) s.angle = -*s.angle;
-      } else {
-        if (v <= 0) return refuse(tr("max rate: expected a positive rate in deg/s"));
-        s.maxRate = v * kDeg;
-      }
-      what = tr("Change rate");
-      break;
+    case ColRate: return editRate(s, str);
     case ColDuration:
       if (!parseNumber(str, v) || v <= 0) return refuse(tr("duration: expected a positive number of seconds"));
       s.duration = v;
       s.until.reset();
       s.angle.reset();
-      what = tr("Change duration");
-      break;
+      return tr("Change duration");
     case ColAngle:
       if (!parseNumber(str, v) || v == 0) return refuse(tr("angle: expected a non-zero angle in deg"));
       s.angle = v * kDeg;
       s.duration.reset();
       if ((v > 0) != (s.rate > 0)) s.rate = -s.rate;
-      what = tr("Change angle");
-      break;
+      return tr("Change angle");
     case ColUntil:
       if (!parseNumber(str, v)) return refuse(tr("until: expected an end time in s"));
       s.until = v;
       s.duration.reset();
-      what = tr("Change end time");
-      break;
-    case ColLabel:
-      s.label = str.toStdString();
-      what = tr("Change label");
-      break;
-    case ColAttitude: {
-      if (s.type == SegmentType::PointAt) {
-        // "HR7001", "Vega", "HR7001, roll 30", "Vega roll -15"
-        static const QRegularExpression re(
-            QStringLiteral("^(.*?)(?:\\s*,?\\s*\\broll\\b\\s*([^\\s,]+)|\\s*,\\s*([^\\s,]+))?\\s*$"),
-            QRegularExpression::CaseInsensitiveOption);
-        const auto m = re.match(str);
-        const QString star = m.captured(1).trimmed();
-        if (star.isEmpty())
-          return refuse(tr("star: expected a catalogue id or name such as HR7001, optionally \", roll 30\""));
-        const QString rollText = m.captured(2).isEmpty() ? m.captured(3) : m.captured(2);
-        if (!rollText.isEmpty()) {
-          if (!parseNumber(rollText, v)) return refuse(tr("roll: expected an angle in deg after the star"));
-          s.roll = v * kDeg;
-        } else {
-          s.roll.reset();
-        }
-        s.star = star.toStdString();
-        what = tr("Change target star");
-        break;
-      }
-      const QStringList parts = str.split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts);
-      double e[3];
-      if (parts.size() != 3 || !parseNumber(parts[0], e[0]) || !parseNumber(parts[1], e[1]) ||
-          !parseNumber(parts[2], e[2]))
-        return refuse(tr("attitude: expected pitch, roll, yaw in deg"));
-      s.target = Euler{e[0] * kDeg, e[1] * kDeg, e[2] * kDeg};
-      what = tr("Change target attitude");
-      break;
-    }
-    default: return false;
+      return tr("Change end time");
+    case ColLabel: s.label = str.toStdString(); return tr("Change label");
+    case ColAttitude: return s.type == SegmentType::PointAt ? editTargetStar(s, str) : editTargetAttitude(s, str);
+    default: return QString();
   }
-  changePlan(p, what);
-  return true;
+}
+
+QString PlanModel::editType(Segment& s, int row, const QString& str) {
+  int t = -1;
+  for (int k = 0; k < kTypeCount; ++k)
+    if (str == QLatin1String(kTypeKeys[k]) || str == segmentTypeLabel(kTypes[k])) t = k;
+  if (t < 0) return refuse(tr("type: expected hold, rotate, rotate_to or point_at"));
+  if (kTypes[t] == s.type) return QString();
+  const double dur = spans_.size() > static_cast<std::size_t>(row) ? spans_[row].end - spans_[row].start : 10.0;
+  // A segment of the new type with the old label and the defaults of its type.
+  Segment n;
+  n.type = kTypes[t];
+  n.label = s.label;
+  if (n.type == SegmentType::Hold) n.duration = dur > 0 ? dur : 10.0;
+  if (n.type == SegmentType::Rotate) {
+    n.rate = 15 * kDeg;
+    n.duration = 6.0;
+  }
+  if (n.type == SegmentType::RotateTo) {
+    n.maxRate = 10 * kDeg;
+  }
+  if (n.type == SegmentType::PointAt) {
+    n.maxRate = 10 * kDeg;
+    n.maxAccel = 5 * kDeg;
+    n.star = "HR7001";
+  }
+  s = n;
+  return tr("Change segment type");
+}
+
+QString PlanModel::editRate(Segment& s, const QString& str) {
+  double v = 0;
+  if (!parseNumber(str.startsWith(tr("max")) ? str.mid(tr("max").size()) : str, v))
+    return refuse(tr("rate: expected a number in deg/s"));
+  if (s.type == SegmentType::Rotate) {
+    if (v == 0) return refuse(tr("rate: expected a non-zero rate in deg/s"));
+    s.rate = v * kDeg;
+    if (s.angle && (*s.angle > 0) != (v > 0)) s.angle = -*s.angle;
+  } else {
+    if (v <= 0) return refuse(tr("max rate: expected a positive rate in deg/s"));
+    s.maxRate = v * kDeg;
+  }
+  return tr("Change rate");
+}
+
+QString PlanModel::editTargetStar(Segment& s, const QString& str) {
+  // "HR7001", "Vega", "HR7001, roll 30", "Vega roll -15"
+  static const QRegularExpression re(
+      QStringLiteral("^(.*?)(?:\\s*,?\\s*\\broll\\b\\s*([^\\s,]+)|\\s*,\\s*([^\\s,]+))?\\s*$"),
+      QRegularExpression::CaseInsensitiveOption);
+  const auto m = re.match(str);
+  const QString star = m.captured(1).trimmed();
+  if (star.isEmpty())
+    return refuse(tr("star: expected a catalogue id or name such as HR7001, optionally \", roll 30\""));
+  const QString rollText = m.captured(2).isEmpty() ? m.captured(3) : m.captured(2);
+  if (!rollText.isEmpty()) {
+    double v = 0;
+    if (!parseNumber(rollText, v)) return refuse(tr("roll: expected an angle in deg after the star"));
+    s.roll = v * kDeg;
+  } else {
+    s.roll.reset();
+  }
+  s.star = star.toStdString();
+  return tr("Change target star");
+}
+
+QString PlanModel::editTargetAttitude(Segment& s, const QString& str) {
+  const QStringList parts = str.split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts);
+  double e[3];
+  if (parts.size() != 3 || !parseNumber(parts[0], e[0]) || !parseNumber(parts[1], e[1]) || !parseNumber(parts[2], e[2]))
+    return refuse(tr("attitude: expected pitch, roll, yaw in deg"));
+  s.target = Euler{e[0] * kDeg, e[1] * kDeg, e[2] * kDeg};
+  return tr("Change target attitude");
 }
 
 void PlanModel::setPlan(const Plan& p) {

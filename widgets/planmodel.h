@@ -93,6 +93,19 @@ class PlanModel : public QAbstractTableModel {
 
  private:
   void revalidate();
+  /// Says why an edit is refused (lastEditError, editRefused); returns "" (nothing changed).
+  QString refuse(const QString& why);
+  /// The edit of cell (row, column) of segment s from its text: the undo step's name, or ""
+  /// when the edit changes nothing or is refused.
+  QString editCell(Segment& s, int row, int column, const QString& str);
+  /// A new type: a segment of that type with the old label and its type's defaults (a hold
+  /// lasts as long as the row did).
+  QString editType(Segment& s, int row, const QString& str);
+  QString editRate(Segment& s, const QString& str);
+  /// "HR7001", "Vega", "HR7001, roll 30", "Vega roll -15".
+  QString editTargetStar(Segment& s, const QString& str);
+  /// Pitch, roll, yaw in deg.
+  QString editTargetAttitude(Segment& s, const QString& str);
   Plan plan_;
   std::vector<SegmentSpan> spans_;
   QString error_, editError_;
