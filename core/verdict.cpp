@@ -334,8 +334,9 @@ void starsUsedReasons(const RunResult& r, const VerdictThresholds& th, std::vect
         {}, rej == 0 ? Args{} : Args{u(rej)});
   } else {
     const double fr = static_cast<double>(rej) / static_cast<double>(used + rej);
-    const std::string msg = fmt("%.1f %% of the star updates rejected (%llu of %llu)", 100.0 * fr,
-                                static_cast<unsigned long long>(rej), static_cast<unsigned long long>(used + rej));
+    const std::string msg =
+        fmt("%.1f %% of the star updates rejected (%llu of %llu)", 100.0 * fr, static_cast<unsigned long long>(rej),
+            static_cast<unsigned long long>(used) + static_cast<unsigned long long>(rej));
     const Args a{fmt("%.1f", 100.0 * fr), u(rej), u(used + rej)};
     if (1.0 - fr < th.minUsedFraction)
       add(out, "stars_used_fraction_low", S::Fail, msg + fmt(": fewer than %.0f %% used", 100.0 * th.minUsedFraction),

@@ -130,7 +130,7 @@ void ObservabilityPanel::buildWhatIf() {
     if (!sel.isEmpty() && !updating_) compareWithoutSegment(sel.first().row());
   });
   connect(compare_, &QComboBox::activated, this, &ObservabilityPanel::chooseComparison);
-  connect(whatIf_, &WhatIfController::ready, this, [this](WhatIfPtr) { refreshWhatIf(); });
+  connect(whatIf_, &WhatIfController::ready, this, [this](const WhatIfPtr&) { refreshWhatIf(); });
   connect(whatIf_, &WhatIfController::failed, this, [this](const QString& m) {
     whatIfStatus_->setText(tr("<span style='color:#b00000'>What-if: %1</span>").arg(m.toHtmlEscaped()));
   });
