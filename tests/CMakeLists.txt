@@ -102,6 +102,15 @@ if(STARCAL_LINK_LIBFUZZER)
   target_link_libraries(fuzz_decoder_libfuzzer PRIVATE starcal_core starcal_flags)
 endif()
 
+# The house stays walkable (issue 24): no include cycle among core's modules, no function over 120
+# lines outside the scenario's key schema (a table of data).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+starcal_add_test(tst_include_cycles COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/include_cycles.py
+                 ${PROJECT_SOURCE_DIR}/core TIMEOUT 60)
+starcal_add_test(tst_function_lengths COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/function_lengths.py
+                 --top 5 --max 120 --exempt core/scenario.cpp:declare ${PROJECT_SOURCE_DIR}/core
+                 ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/widgets TIMEOUT 60)
+
 # Install into a temporary prefix, move it, run from there.
 if(TARGET starcal)
   set(_gui 1)

@@ -43,6 +43,8 @@ def blank(text):
                 out.append(re.sub(r'[^\n]', ' ', text[i:j])); i = j
             else:
                 out.append(c); i += 1
+        elif c == "'" and i > 0 and text[i - 1].isalnum():
+            out.append(c); i += 1  # a digit separator (1'000'000), not a character literal
         elif c in '"\'':
             j = i + 1
             while j < n and text[j] != c:
