@@ -710,86 +710,174 @@ ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
 // Star frames
 
 namespace {
+constexpr const char* kCov[6] = {"c_xx", "c_xy", "c_xz", "c_yy", "c_yz", "c_zz"};
+constexpr const char* kSig[3] = {"sigma_x", "sigma_y", "sigma_z"};
+
+/// Where an attitude table's columns are (-1: absent) and their units.
+struct AttitudeColumns {
+  int t = -1, q[4] = {-1, -1, -1, -1}, cov[6] = {-1, -1, -1, -1, -1, -1}, sigma[3] = {-1, -1, -1}, frame = -1,
+      stars = -1;
+  std::int64_t tScale = 1;
+  double covUnit[6] = {1, 1, 1, 1, 1, 1}, sigmaUnit[3] = {1, 1, 1};  ///< to rad^2 and rad
+  bool anyCov = false;                                               ///< the covariance, else the sigmas
+};
+
+/// The covariance units: rad^2 per unit; false for another.
+bool covarianceUnit(const std::string& u, double& k) {
+  if (u == "rad2" || u == "rad^2")
+    k = 1.0;
+  else if (u == "arcsec2" || u == "arcsec^2")
+    k = kArcsecR * kArcsecR;
+  else if (u == "urad2" || u == "urad^2")
+    k = 1e-12;
+  else
+    return false;
+  return true;
+}
+
+/// Column k of the header into c, with its unit; false when its name is not an attitude column's.
+bool attitudeColumn(const Column& col, int k, AttitudeColumns& c, const std::string& where, std::size_t hl,
+                    LogClock& clock) {
+  if (col.name == "t" || col.name == "time") {
+    if (!timeUnit(col.unit, c.tScale, clock))
+      fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
+    c.t = k;
+    return true;
+  }
+  for (int a = 0; a < 4; ++a)
+    if (col.name == std::string("q_") + "wxyz"[a]) {
+      if (!col.unit.empty() && col.unit != "1")
+        fail(where, hl, col.col, "expected a quaternion component without a unit, got '[" + col.unit + "]'");
+      c.q[a] = k;
+      return true;
+    }
+  for (int a = 0; a < 6; ++a)
+    if (col.name == kCov[a]) {
+      if (!covarianceUnit(col.unit, c.covUnit[a]))
+        fail(where, hl, col.col,
+             std::string("expected the covariance unit rad2, urad2 or arcsec2 for ") + kCov[a] + ", got '" + col.unit +
+                 "'");
+      c.cov[a] = k;
+      return true;
+    }
+  for (int a = 0; a < 3; ++a)
+    if (col.name == kSig[a]) {
+      if (!angleUnit(col.unit, c.sigmaUnit[a]))
+        fail(where, hl, col.col,
+             std::string("expected an angle unit for ") + kSig[a] + " (rad, mrad, urad, deg, arcsec), got '" +
+                 col.unit + "'");
+      c.sigma[a] = k;
+      return true;
+    }
+  if (col.name == "frame") {
+    c.frame = k;
+    return true;
+  }
+  if (col.name == "stars") {
+    c.stars = k;
+    return true;
+  }
+  return col.name == "skip";
+}
+
+/// The columns of an attitude header (at line hl of where): every column known, the time, the
+/// quaternion and either the covariance or the sigmas complete. The time unit sets clock.
+AttitudeColumns attitudeColumns(const std::vector<Column>& cols, const std::string& where, std::size_t hl,
+                                LogClock& clock) {
+  AttitudeColumns c;
+  for (std::size_t k = 0; k < cols.size(); ++k)
+    if (!attitudeColumn(cols[k], static_cast<int>(k), c, where, hl, clock))
+      fail(
+          where, hl, cols[k].col,
+          "expected an attitude column t, q_w, q_x, q_y, q_z, c_xx ... c_zz, sigma_x|y|z, frame, stars or skip, got '" +
+              cols[k].name + "'");
+  if (c.t < 0) fail(where, hl, 1, "expected a time column t[unit]");
+  for (int a = 0; a < 4; ++a)
+    if (c.q[a] < 0)
+      fail(where, hl, 1, std::string("expected the quaternion column q_") + "wxyz"[a] + " (C_c_s, scalar first)");
+  c.anyCov = std::any_of(std::begin(c.cov), std::end(c.cov), [](int v) { return v >= 0; });
+  const bool anySig = std::any_of(std::begin(c.sigma), std::end(c.sigma), [](int v) { return v >= 0; });
+  if (c.anyCov && anySig)
+    fail(where, hl, 1, "expected either the covariance c_xx ... c_zz or the sigmas sigma_x|y|z, got both");
+  if (!c.anyCov && !anySig)
+    fail(where, hl, 1,
+         "expected the attitude's covariance (c_xx c_xy c_xz c_yy c_yz c_zz) or its sigmas (sigma_x sigma_y sigma_z)");
+  for (int a = 0; a < 6 && c.anyCov; ++a)
+    if (c.cov[a] < 0) fail(where, hl, 1, std::string("expected the covariance column ") + kCov[a]);
+  for (int a = 0; a < 3 && anySig; ++a)
+    if (c.sigma[a] < 0) fail(where, hl, 1, std::string("expected the sigma column ") + kSig[a]);
+  return c;
+}
+
+/// The record's quaternion C_c_dev: a unit quaternion to 1e-6, normalised.
+Quat attitudeQuaternion(const std::vector<Field>& fs, const AttitudeColumns& c, const std::string& path,
+                        std::size_t no) {
+  double q[4];
+  for (int k = 0; k < 4; ++k)
+    if (!parseDouble(fs[c.q[k]].text, q[k]))
+      fail(path, no, fs[c.q[k]].col,
+           std::string("expected q_") + "wxyz"[k] + " (a number), got '" + fs[c.q[k]].text + "'");
+  const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (!(std::abs(qn - 1.0) <= 1e-6))
+    fail(path, no, fs[c.q[0]].col, "expected a unit quaternion (|q| = 1 to 1e-6), got |q| = " + std::to_string(qn));
+  return Quat(q[0] / qn, q[1] / qn, q[2] / qn, q[3] / qn);
+}
+
+/// The record's attitude covariance in the device frame, rad^2: from the six elements or the
+/// three sigmas, positive definite and every axis in range.
+Mat3 attitudeCovariance(const std::vector<Field>& fs, const AttitudeColumns& c, const std::string& path,
+                        std::size_t no) {
+  Mat3 cov = Mat3::Zero();
+  if (c.anyCov) {
+    const int ij[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+    for (int k = 0; k < 6; ++k) {
+      double v;
+      if (!parseDouble(fs[c.cov[k]].text, v))
+        fail(path, no, fs[c.cov[k]].col,
+             std::string("expected ") + kCov[k] + " (a number), got '" + fs[c.cov[k]].text + "'");
+      cov(ij[k][0], ij[k][1]) = cov(ij[k][1], ij[k][0]) = v * c.covUnit[k];
+    }
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      double v;
+      if (!parseDouble(fs[c.sigma[k]].text, v) || !(v > 0))
+        fail(path, no, fs[c.sigma[k]].col,
+             std::string("expected ") + kSig[k] + " > 0, got '" + fs[c.sigma[k]].text + "'");
+      cov(k, k) = v * c.sigmaUnit[k] * v * c.sigmaUnit[k];
+    }
+  }
+  const int at = fs[c.anyCov ? c.cov[0] : c.sigma[0]].col;
+  const Eigen::LLT<Mat3> llt(cov);
+  if (llt.info() != Eigen::Success || !(cov.diagonal().minCoeff() > 0))
+    fail(path, no, at, "expected a positive-definite covariance of the attitude error");
+  if (!attitudeCovarianceInRange(cov))
+    fail(path, no, at,
+         "expected every axis of the attitude covariance between 1e-8 and 0.1 rad (1-sigma; is the unit right?)");
+  return cov;
+}
+
+/// The reference frame of a record: gcrs (1) or simple-inertial (0).
+std::uint8_t attitudeFrame(const Field& f, const std::string& path, std::size_t no) {
+  std::string name = f.text;
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  if (name == "gcrs" || name == "icrs" || name == "1") return lk::attitude_frame::kGcrs;
+  if (name == "simple-inertial" || name == "0") return lk::attitude_frame::kSimpleInertial;
+  fail(path, no, f.col, "expected the frame gcrs (1) or simple-inertial (0), got '" + f.text + "'");
+}
+
+/// The number of stars a record's solution used (0 to 65535).
+std::uint16_t attitudeStars(const Field& f, const std::string& path, std::size_t no) {
+  double v;
+  if (!parseDouble(f.text, v) || v < 0 || v > 65535 || v != std::floor(v))
+    fail(path, no, f.col, "expected the number of stars used (0 to 65535), got '" + f.text + "'");
+  return static_cast<std::uint16_t>(v);
+}
+
 /// The attitude table of a tracker that outputs attitude (docs/formats.md, "Attitude records").
 /// in is at the first line after the header; cols the parsed header.
 void readAttitudeTable(const std::string& path, LogLines& in, const std::vector<Column>& cols, const std::string& where,
                        std::size_t hl, StarLog& log) {
-  static const char* kCov[6] = {"c_xx", "c_xy", "c_xz", "c_yy", "c_yz", "c_zz"};
-  static const char* kSig[3] = {"sigma_x", "sigma_y", "sigma_z"};
-  int ct = -1, cq[4] = {-1, -1, -1, -1}, cc[6] = {-1, -1, -1, -1, -1, -1}, csg[3] = {-1, -1, -1}, cf = -1, cn = -1;
-  std::int64_t tScale = 1;
-  double kCovU[6] = {1, 1, 1, 1, 1, 1}, kSigU[3] = {1, 1, 1};
-  for (std::size_t k = 0; k < cols.size(); ++k) {
-    const Column& col = cols[k];
-    const int kk = static_cast<int>(k);
-    bool known = false;
-    if (col.name == "t" || col.name == "time") {
-      if (!timeUnit(col.unit, tScale, log.clock))
-        fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
-      ct = kk;
-      known = true;
-    }
-    for (int a = 0; a < 4; ++a)
-      if (col.name == std::string("q_") + "wxyz"[a]) {
-        if (!col.unit.empty() && col.unit != "1")
-          fail(where, hl, col.col, "expected a quaternion component without a unit, got '[" + col.unit + "]'");
-        cq[a] = kk;
-        known = true;
-      }
-    for (int a = 0; a < 6; ++a)
-      if (col.name == kCov[a]) {
-        if (col.unit == "rad2" || col.unit == "rad^2")
-          kCovU[a] = 1.0;
-        else if (col.unit == "arcsec2" || col.unit == "arcsec^2")
-          kCovU[a] = kArcsecR * kArcsecR;
-        else if (col.unit == "urad2" || col.unit == "urad^2")
-          kCovU[a] = 1e-12;
-        else
-          fail(where, hl, col.col,
-               std::string("expected the covariance unit rad2, urad2 or arcsec2 for ") + kCov[a] + ", got '" +
-                   col.unit + "'");
-        cc[a] = kk;
-        known = true;
-      }
-    for (int a = 0; a < 3; ++a)
-      if (col.name == kSig[a]) {
-        if (!angleUnit(col.unit, kSigU[a]))
-          fail(where, hl, col.col,
-               std::string("expected an angle unit for ") + kSig[a] + " (rad, mrad, urad, deg, arcsec), got '" +
-                   col.unit + "'");
-        csg[a] = kk;
-        known = true;
-      }
-    if (col.name == "frame") {
-      cf = kk;
-      known = true;
-    }
-    if (col.name == "stars") {
-      cn = kk;
-      known = true;
-    }
-    if (col.name == "skip") known = true;
-    if (!known)
-      fail(
-          where, hl, col.col,
-          "expected an attitude column t, q_w, q_x, q_y, q_z, c_xx ... c_zz, sigma_x|y|z, frame, stars or skip, got '" +
-              col.name + "'");
-  }
-  if (ct < 0) fail(where, hl, 1, "expected a time column t[unit]");
-  for (int a = 0; a < 4; ++a)
-    if (cq[a] < 0)
-      fail(where, hl, 1, std::string("expected the quaternion column q_") + "wxyz"[a] + " (C_c_s, scalar first)");
-  const bool anyCov = cc[0] >= 0 || cc[1] >= 0 || cc[2] >= 0 || cc[3] >= 0 || cc[4] >= 0 || cc[5] >= 0;
-  const bool anySig = csg[0] >= 0 || csg[1] >= 0 || csg[2] >= 0;
-  if (anyCov && anySig)
-    fail(where, hl, 1, "expected either the covariance c_xx ... c_zz or the sigmas sigma_x|y|z, got both");
-  if (!anyCov && !anySig)
-    fail(where, hl, 1,
-         "expected the attitude's covariance (c_xx c_xy c_xz c_yy c_yz c_zz) or its sigmas (sigma_x sigma_y sigma_z)");
-  for (int a = 0; a < 6 && anyCov; ++a)
-    if (cc[a] < 0) fail(where, hl, 1, std::string("expected the covariance column ") + kCov[a]);
-  for (int a = 0; a < 3 && anySig; ++a)
-    if (csg[a] < 0) fail(where, hl, 1, std::string("expected the sigma column ") + kSig[a]);
+  const AttitudeColumns c = attitudeColumns(cols, where, hl, log.clock);
   const Quat qAxes(log.axes.transpose());  // C_dev_s (v_s = axes v_dev)
   WeekUnwrap week;
   std::string line;
@@ -803,69 +891,214 @@ void readAttitudeTable(const std::string& path, LogLines& in, const std::vector<
           "expected " + std::to_string(cols.size()) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
     LogAttitude a;
     a.line = no;
-    if (const TimeParse tp = parseTimeNs(fs[ct].text, tScale, a.t_ns); tp != TimeParse::Ok)
-      fail(path, no, fs[ct].col, timeError(tp, "the time t", fs[ct].text));
+    const Field& ft = fs[c.t];
+    if (const TimeParse tp = parseTimeNs(ft.text, c.tScale, a.t_ns); tp != TimeParse::Ok)
+      fail(path, no, ft.col, timeError(tp, "the time t", ft.text));
     week.apply(log.clock == LogClock::Device, log.attitudes.empty(),
                log.attitudes.empty() ? 0 : log.attitudes.back().t_ns, a.t_ns);
     if (!log.attitudes.empty() && a.t_ns <= log.attitudes.back().t_ns)
-      fail(path, no, fs[ct].col,
-           "expected a time after the previous record's (one attitude per time, in time order), got '" + fs[ct].text +
-               "'");
-    double q[4];
-    for (int k = 0; k < 4; ++k)
-      if (!parseDouble(fs[cq[k]].text, q[k]))
-        fail(path, no, fs[cq[k]].col,
-             std::string("expected q_") + "wxyz"[k] + " (a number), got '" + fs[cq[k]].text + "'");
-    const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (!(std::abs(qn - 1.0) <= 1e-6))
-      fail(path, no, fs[cq[0]].col, "expected a unit quaternion (|q| = 1 to 1e-6), got |q| = " + std::to_string(qn));
-    const Quat qdev(q[0] / qn, q[1] / qn, q[2] / qn, q[3] / qn);  // C_c_dev
-    a.q_c_s = (qdev * qAxes).normalized();                        // C_c_s = C_c_dev C_dev_s
-    Mat3 c = Mat3::Zero();
-    if (anyCov) {
-      const int ij[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
-      for (int k = 0; k < 6; ++k) {
-        double v;
-        if (!parseDouble(fs[cc[k]].text, v))
-          fail(path, no, fs[cc[k]].col,
-               std::string("expected ") + kCov[k] + " (a number), got '" + fs[cc[k]].text + "'");
-        c(ij[k][0], ij[k][1]) = c(ij[k][1], ij[k][0]) = v * kCovU[k];
-      }
-    } else {
-      for (int k = 0; k < 3; ++k) {
-        double v;
-        if (!parseDouble(fs[csg[k]].text, v) || !(v > 0))
-          fail(path, no, fs[csg[k]].col, std::string("expected ") + kSig[k] + " > 0, got '" + fs[csg[k]].text + "'");
-        c(k, k) = v * kSigU[k] * v * kSigU[k];
-      }
-    }
-    const Eigen::LLT<Mat3> llt(c);
-    if (llt.info() != Eigen::Success || !(c.diagonal().minCoeff() > 0))
-      fail(path, no, fs[anyCov ? cc[0] : csg[0]].col, "expected a positive-definite covariance of the attitude error");
-    if (!attitudeCovarianceInRange(c))
-      fail(path, no, fs[anyCov ? cc[0] : csg[0]].col,
-           "expected every axis of the attitude covariance between 1e-8 and 0.1 rad (1-sigma; is the unit right?)");
-    a.cov = log.axes * c * log.axes.transpose();
-    if (cf >= 0) {
-      std::string f = fs[cf].text;
-      std::transform(f.begin(), f.end(), f.begin(), [](unsigned char ch) { return std::tolower(ch); });
-      if (f == "gcrs" || f == "icrs" || f == "1")
-        a.frame = lk::attitude_frame::kGcrs;
-      else if (f == "simple-inertial" || f == "0")
-        a.frame = lk::attitude_frame::kSimpleInertial;
-      else
-        fail(path, no, fs[cf].col, "expected the frame gcrs (1) or simple-inertial (0), got '" + fs[cf].text + "'");
-    }
-    if (cn >= 0) {
-      double v;
-      if (!parseDouble(fs[cn].text, v) || v < 0 || v > 65535 || v != std::floor(v))
-        fail(path, no, fs[cn].col, "expected the number of stars used (0 to 65535), got '" + fs[cn].text + "'");
-      a.stars = static_cast<std::uint16_t>(v);
-    }
+      fail(path, no, ft.col,
+           "expected a time after the previous record's (one attitude per time, in time order), got '" + ft.text + "'");
+    const Quat qdev = attitudeQuaternion(fs, c, path, no);  // C_c_dev
+    a.q_c_s = (qdev * qAxes).normalized();                  // C_c_s = C_c_dev C_dev_s
+    a.cov = log.axes * attitudeCovariance(fs, c, path, no) * log.axes.transpose();
+    if (c.frame >= 0) a.frame = attitudeFrame(fs[c.frame], path, no);
+    if (c.stars >= 0) a.stars = attitudeStars(fs[c.stars], path, no);
     log.attitudes.push_back(a);
   }
   log.weekRollovers = week.rollovers;
   if (log.attitudes.empty()) throw InputError(path + ": the attitude log has no records");
+}
+}  // namespace
+
+namespace {
+/// The header of a star log: its text, and where it was given (for messages).
+struct StarLayout {
+  std::string text;
+  std::string where;
+  std::size_t line = 1;
+};
+
+/// The layout of a star log whose first content line is `line`: the file's header, or
+/// --star-columns (then the file's own header lines, not StarCal's, are skipped and the first
+/// data line is put back).
+StarLayout starLayout(LogLines& in, std::string& line, const StarLogOptions& opt, const std::string& path) {
+  StarLayout lay{opt.columns, "--star-columns", 1};
+  if (lay.text.empty()) {
+    const std::vector<Field> fs = split(line);
+    if (fs.empty() || isNumber(fs[0].text))
+      fail(path, in.no(), 1,
+           "expected a header line, e.g. t[s] code id u_x u_y u_z sigma[arcsec] mag (or give --star-columns)");
+    lay.text = line;
+    lay.line = in.no();
+    lay.where = path;
+  } else {
+    bool more = true;
+    while (more && !split(line).empty() && !isNumber(split(line)[0].text)) more = in.nextContent(line);
+    if (more) in.putBack(in.no(), line);
+  }
+  return lay;
+}
+
+/// A header with a quaternion column is an attitude table.
+bool isAttitudeHeader(const std::vector<Column>& cols) {
+  return std::any_of(cols.begin(), cols.end(), [](const Column& col) {
+    return col.name == "q_w" || col.name == "q_x" || col.name == "q_y" || col.name == "q_z";
+  });
+}
+
+/// Where a star table's columns are (-1: absent) and their units.
+struct StarColumns {
+  int t = -1, code = -1, id = -1, u[3] = {-1, -1, -1}, sigma = -1, mag = -1;
+  std::int64_t tScale = 1;
+  double kSigma = 1.0;  ///< rad per unit of sigma
+};
+
+/// The columns of a star header (at line hl of where): every column known, the time and the
+/// direction complete, no id without a code. The time unit sets clock.
+StarColumns starColumns(const std::vector<Column>& cols, const std::string& where, std::size_t hl, LogClock& clock) {
+  StarColumns c;
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    const Column& col = cols[k];
+    const int kk = static_cast<int>(k);
+    if (col.name == "t" || col.name == "time") {
+      if (!timeUnit(col.unit, c.tScale, clock))
+        fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
+      c.t = kk;
+    } else if (col.name == "code" || col.name == "catalogue" || col.name == "catalog") {
+      c.code = kk;
+    } else if (col.name == "id") {
+      c.id = kk;
+    } else if (col.name.size() == 3 && col.name.compare(0, 2, "u_") == 0 && axisIndex(col.name[2]) >= 0) {
+      c.u[axisIndex(col.name[2])] = kk;
+    } else if (col.name == "sigma") {
+      if (!angleUnit(col.unit, c.kSigma))
+        fail(where, hl, col.col,
+             "expected an angle unit for sigma (rad, mrad, urad, deg, arcsec), got '" + col.unit + "'");
+      c.sigma = kk;
+    } else if (col.name == "mag" || col.name == "magnitude") {
+      c.mag = kk;
+    } else if (col.name != "skip") {
+      fail(where, hl, col.col,
+           "expected a column t, code, id, u_x, u_y, u_z, sigma, mag or skip, got '" + col.name + "'");
+    }
+  }
+  if (c.t < 0) fail(where, hl, 1, "expected a time column t[unit]");
+  for (int a = 0; a < 3; ++a)
+    if (c.u[a] < 0)
+      fail(where, hl, 1,
+           std::string("expected a column u_") + "xyz"[a] + " (the unit vector in the star-sensor frame)");
+  if (c.id >= 0 && c.code < 0)
+    fail(where, hl, cols[c.id].col, "expected a code column with the id column (0 none, 1 HIP, 2 HR, 3 TYC, 255 row)");
+  return c;
+}
+
+/// The protocol's catalogue code of a star line: a name (none, hip, hr, tyc, row) or its number.
+std::uint8_t catalogueCode(const Field& f, const std::string& path, std::size_t no) {
+  std::string code = f.text;
+  std::transform(code.begin(), code.end(), code.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  double v;
+  if (code == "none" || code == "-") return 0;
+  if (code == "hip") return 1;
+  if (code == "hr") return 2;
+  if (code == "tyc") return 3;
+  if (code == "row") return 255;
+  if (parseDouble(code, v) && (v == 0 || v == 1 || v == 2 || v == 3 || v == 255)) return static_cast<std::uint8_t>(v);
+  fail(path, no, f.col,
+       "expected the catalogue code 0 (none), 1 (HIP), 2 (HR), 3 (TYC) or 255 (row), got '" + f.text + "'");
+}
+
+/// The catalogue number of a star line: TYC1-TYC2-TYC3 for Tycho-2 (code 3), else an unsigned integer.
+std::uint32_t catalogueId(const Field& f, std::uint8_t code, const std::string& path, std::size_t no) {
+  const std::string& id = f.text;
+  const auto d1 = id.find('-');
+  double v;
+  if (code == 3 && d1 != std::string::npos && d1 > 0) {
+    const auto d2 = id.find('-', d1 + 1);
+    double a, b, cnum;
+    if (d2 == std::string::npos || !parseDouble(id.substr(0, d1), a) ||
+        !parseDouble(id.substr(d1 + 1, d2 - d1 - 1), b) || !parseDouble(id.substr(d2 + 1), cnum) || a < 0 || a > 9999 ||
+        b < 0 || b > 99999 || cnum < 0 || cnum > 9)
+      fail(path, no, f.col, "expected a Tycho-2 id TYC1-TYC2-TYC3, got '" + id + "'");
+    return static_cast<std::uint32_t>(a * 100000 + b * 10 + cnum);
+  }
+  if (parseDouble(id, v) && v >= 0 && v <= 4294967295.0 && v == std::floor(v)) return static_cast<std::uint32_t>(v);
+  fail(path, no, f.col, "expected the catalogue id (an unsigned integer), got '" + id + "'");
+}
+
+/// One star (or spot) of a star line: code, id, direction in s (axes: C_s_dev), sigma, magnitude.
+LogStar starOfLine(const std::vector<Field>& fs, const StarColumns& c, const Mat3& axes, const std::string& path,
+                   std::size_t no) {
+  LogStar s;
+  if (c.code >= 0) s.code = catalogueCode(fs[c.code], path, no);
+  if (c.id >= 0 && s.code != 0) s.id = catalogueId(fs[c.id], s.code, path, no);
+  Vec3 u;
+  for (int a = 0; a < 3; ++a)
+    if (!parseDouble(fs[c.u[a]].text, u[a]))
+      fail(path, no, fs[c.u[a]].col,
+           std::string("expected u_") + "xyz"[a] + " (a number), got '" + fs[c.u[a]].text + "'");
+  const double n = u.norm();
+  if (!(std::abs(n - 1.0) < 1e-3))
+    fail(path, no, fs[c.u[0]].col,
+         "expected a unit vector u_x u_y u_z (|u| = 1 to 1e-3), got |u| = " + std::to_string(n));
+  s.u_s = axes * (u / n);
+  if (c.sigma >= 0) {
+    const Field& f = fs[c.sigma];
+    double v;
+    if (!parseDouble(f.text, v) || v < 0) fail(path, no, f.col, "expected sigma >= 0, got '" + f.text + "'");
+    s.sigma = v * c.kSigma;
+    if (s.sigma != 0 && !(s.sigma >= kMinMeasurementSigma && s.sigma <= kMaxMeasurementSigma))
+      fail(path, no, f.col,
+           "expected sigma 0 (unknown) or between 1e-8 and 0.1 rad (2 mas to 5.7 deg), got '" + f.text +
+               "' in the column's unit");
+  }
+  s.magnitude = std::numeric_limits<double>::quiet_NaN();
+  if (c.mag >= 0 && fs[c.mag].text != "-") {
+    double v;
+    if (!parseDouble(fs[c.mag].text, v))
+      fail(path, no, fs[c.mag].col, "expected the magnitude (a number or -), got '" + fs[c.mag].text + "'");
+    s.magnitude = v;
+  }
+  return s;
+}
+
+/// The star lines after the header: lines with the same time form one frame, a line with u_x
+/// '-' a frame with no star.
+void readStarTable(const std::string& path, LogLines& in, const StarColumns& c, std::size_t columns, StarLog& log) {
+  WeekUnwrap week;
+  std::size_t starLines = 0;
+  std::string line;
+  while (in.nextContent(line)) {
+    const std::size_t no = in.no();
+    const std::vector<Field> fs = split(line);
+    checkLimit(starLines++, kMaxStarLogLines, path, no, "star lines");
+    if (fs.size() != columns)
+      fail(path, no, fs.empty() ? 1 : fs.back().col,
+           "expected " + std::to_string(columns) + " fields (" + log.layout + "), got " + std::to_string(fs.size()));
+    const Field& ft = fs[c.t];
+    std::int64_t t = 0;
+    if (const TimeParse tp = parseTimeNs(ft.text, c.tScale, t); tp != TimeParse::Ok)
+      fail(path, no, ft.col, timeError(tp, "the time t", ft.text));
+    week.apply(log.clock == LogClock::Device, log.frames.empty(), log.frames.empty() ? 0 : log.frames.back().t_ns, t);
+    if (!log.frames.empty() && t < log.frames.back().t_ns)
+      fail(path, no, ft.col,
+           "expected a time at or after the previous line's (frames in time order), got '" + ft.text + "'");
+    if (log.frames.empty() || log.frames.back().t_ns != t) log.frames.push_back({t, {}, no});
+    if (fs[c.u[0]].text == "-") continue;  // a frame with no star
+    if (log.frames.back().stars.size() >= kMaxStarsPerLogFrame)
+      fail(path, no, ft.col,
+           "more than " + std::to_string(kMaxStarsPerLogFrame) + " stars in the frame at t = '" + ft.text +
+               "' (from line " + std::to_string(log.frames.back().line) +
+               "): one star frame carries at most that many (docs/protocol.md)");
+    const LogStar s = starOfLine(fs, c, log.axes, path, no);
+    if (s.code == 0)
+      ++log.spots;
+    else
+      ++log.stars;
+    log.frames.back().stars.push_back(s);
+  }
+  log.weekRollovers = week.rollovers;
+  if (log.frames.empty()) throw InputError(path + ": the star log has no frames");
 }
 }  // namespace
 
@@ -876,162 +1109,15 @@ StarLog readStarLog(const std::string& path, const StarLogOptions& opt) {
   log.axes = opt.axes ? *opt.axes : Mat3::Identity();
   std::string line;
   if (!in.nextContent(line)) throw InputError(path + ": the star log has no data");
-  std::string layout = opt.columns;
-  std::size_t hl = 1;
-  std::string where = "--star-columns";
-  if (layout.empty()) {
-    const std::vector<Field> fs = split(line);
-    if (fs.empty() || isNumber(fs[0].text))
-      fail(path, in.no(), 1,
-           "expected a header line, e.g. t[s] code id u_x u_y u_z sigma[arcsec] mag (or give --star-columns)");
-    layout = line;
-    hl = in.no();
-    where = path;
-  } else {
-    // The file's own header lines (not StarCal's) are skipped.
-    bool more = true;
-    while (more && !split(line).empty() && !isNumber(split(line)[0].text)) more = in.nextContent(line);
-    if (more) in.putBack(in.no(), line);
+  const StarLayout lay = starLayout(in, line, opt, path);
+  log.layout = lay.text;
+  const std::vector<Column> cols = parseHeader(split(log.layout), lay.where, lay.line);
+  if (isAttitudeHeader(cols)) {
+    readAttitudeTable(path, in, cols, lay.where, lay.line, log);
+    return log;
   }
-  log.layout = layout;
-  const std::vector<Column> cols = parseHeader(split(layout), where, hl);
-  for (const Column& col : cols)
-    if (col.name == "q_w" || col.name == "q_x" || col.name == "q_y" || col.name == "q_z") {
-      readAttitudeTable(path, in, cols, where, hl, log);
-      return log;
-    }
-  int ct = -1, cc = -1, ci = -1, cu[3] = {-1, -1, -1}, cs = -1, cm = -1;
-  std::int64_t tScale = 1;
-  double kSigma = 1.0;
-  for (std::size_t k = 0; k < cols.size(); ++k) {
-    const Column& col = cols[k];
-    const int kk = static_cast<int>(k);
-    if (col.name == "t" || col.name == "time") {
-      if (!timeUnit(col.unit, tScale, log.clock))
-        fail(where, hl, col.col, "expected the time unit " + std::string(kTimeUnits) + ", got '" + col.unit + "'");
-      ct = kk;
-    } else if (col.name == "code" || col.name == "catalogue" || col.name == "catalog") {
-      cc = kk;
-    } else if (col.name == "id") {
-      ci = kk;
-    } else if (col.name.size() == 3 && col.name.compare(0, 2, "u_") == 0 && axisIndex(col.name[2]) >= 0) {
-      cu[axisIndex(col.name[2])] = kk;
-    } else if (col.name == "sigma") {
-      if (!angleUnit(col.unit, kSigma))
-        fail(where, hl, col.col,
-             "expected an angle unit for sigma (rad, mrad, urad, deg, arcsec), got '" + col.unit + "'");
-      cs = kk;
-    } else if (col.name == "mag" || col.name == "magnitude") {
-      cm = kk;
-    } else if (col.name != "skip") {
-      fail(where, hl, col.col,
-           "expected a column t, code, id, u_x, u_y, u_z, sigma, mag or skip, got '" + col.name + "'");
-    }
-  }
-  if (ct < 0) fail(where, hl, 1, "expected a time column t[unit]");
-  for (int a = 0; a < 3; ++a)
-    if (cu[a] < 0)
-      fail(where, hl, 1,
-           std::string("expected a column u_") + "xyz"[a] + " (the unit vector in the star-sensor frame)");
-  if (ci >= 0 && cc < 0)
-    fail(where, hl, cols[ci].col, "expected a code column with the id column (0 none, 1 HIP, 2 HR, 3 TYC, 255 row)");
-  WeekUnwrap week;
-  std::size_t starLines = 0;
-  while (in.nextContent(line)) {
-    const std::size_t no = in.no();
-    const std::vector<Field> fs = split(line);
-    checkLimit(starLines++, kMaxStarLogLines, path, no, "star lines");
-    if (fs.size() != cols.size())
-      fail(path, no, fs.empty() ? 1 : fs.back().col,
-           "expected " + std::to_string(cols.size()) + " fields (" + layout + "), got " + std::to_string(fs.size()));
-    std::int64_t t = 0;
-    if (const TimeParse tp = parseTimeNs(fs[ct].text, tScale, t); tp != TimeParse::Ok)
-      fail(path, no, fs[ct].col, timeError(tp, "the time t", fs[ct].text));
-    week.apply(log.clock == LogClock::Device, log.frames.empty(), log.frames.empty() ? 0 : log.frames.back().t_ns, t);
-    if (!log.frames.empty() && t < log.frames.back().t_ns)
-      fail(path, no, fs[ct].col,
-           "expected a time at or after the previous line's (frames in time order), got '" + fs[ct].text + "'");
-    if (log.frames.empty() || log.frames.back().t_ns != t) log.frames.push_back({t, {}, no});
-    if (fs[cu[0]].text == "-") continue;  // a frame with no star
-    if (log.frames.back().stars.size() >= kMaxStarsPerLogFrame)
-      fail(path, no, fs[ct].col,
-           "more than " + std::to_string(kMaxStarsPerLogFrame) + " stars in the frame at t = '" + fs[ct].text +
-               "' (from line " + std::to_string(log.frames.back().line) +
-               "): one star frame carries at most that many (docs/protocol.md)");
-    LogStar s;
-    if (cc >= 0) {
-      std::string code = fs[cc].text;
-      std::transform(code.begin(), code.end(), code.begin(), [](unsigned char ch) { return std::tolower(ch); });
-      double v;
-      if (code == "none" || code == "-")
-        s.code = 0;
-      else if (code == "hip")
-        s.code = 1;
-      else if (code == "hr")
-        s.code = 2;
-      else if (code == "tyc")
-        s.code = 3;
-      else if (code == "row")
-        s.code = 255;
-      else if (parseDouble(code, v) && (v == 0 || v == 1 || v == 2 || v == 3 || v == 255))
-        s.code = static_cast<std::uint8_t>(v);
-      else
-        fail(path, no, fs[cc].col,
-             "expected the catalogue code 0 (none), 1 (HIP), 2 (HR), 3 (TYC) or 255 (row), got '" + fs[cc].text + "'");
-    }
-    if (ci >= 0 && s.code != 0) {
-      const std::string& id = fs[ci].text;
-      const auto d1 = id.find('-');
-      double v;
-      if (s.code == 3 && d1 != std::string::npos && d1 > 0) {
-        const auto d2 = id.find('-', d1 + 1);
-        double a, b, cnum;
-        if (d2 == std::string::npos || !parseDouble(id.substr(0, d1), a) ||
-            !parseDouble(id.substr(d1 + 1, d2 - d1 - 1), b) || !parseDouble(id.substr(d2 + 1), cnum) || a < 0 ||
-            a > 9999 || b < 0 || b > 99999 || cnum < 0 || cnum > 9)
-          fail(path, no, fs[ci].col, "expected a Tycho-2 id TYC1-TYC2-TYC3, got '" + id + "'");
-        s.id = static_cast<std::uint32_t>(a * 100000 + b * 10 + cnum);
-      } else if (parseDouble(id, v) && v >= 0 && v <= 4294967295.0 && v == std::floor(v)) {
-        s.id = static_cast<std::uint32_t>(v);
-      } else {
-        fail(path, no, fs[ci].col, "expected the catalogue id (an unsigned integer), got '" + id + "'");
-      }
-    }
-    Vec3 u;
-    for (int a = 0; a < 3; ++a)
-      if (!parseDouble(fs[cu[a]].text, u[a]))
-        fail(path, no, fs[cu[a]].col,
-             std::string("expected u_") + "xyz"[a] + " (a number), got '" + fs[cu[a]].text + "'");
-    const double n = u.norm();
-    if (!(std::abs(n - 1.0) < 1e-3))
-      fail(path, no, fs[cu[0]].col,
-           "expected a unit vector u_x u_y u_z (|u| = 1 to 1e-3), got |u| = " + std::to_string(n));
-    s.u_s = log.axes * (u / n);
-    if (cs >= 0) {
-      double v;
-      if (!parseDouble(fs[cs].text, v) || v < 0)
-        fail(path, no, fs[cs].col, "expected sigma >= 0, got '" + fs[cs].text + "'");
-      s.sigma = v * kSigma;
-      if (s.sigma != 0 && !(s.sigma >= kMinMeasurementSigma && s.sigma <= kMaxMeasurementSigma))
-        fail(path, no, fs[cs].col,
-             "expected sigma 0 (unknown) or between 1e-8 and 0.1 rad (2 mas to 5.7 deg), got '" + fs[cs].text +
-                 "' in the column's unit");
-    }
-    s.magnitude = std::numeric_limits<double>::quiet_NaN();
-    if (cm >= 0 && fs[cm].text != "-") {
-      double v;
-      if (!parseDouble(fs[cm].text, v))
-        fail(path, no, fs[cm].col, "expected the magnitude (a number or -), got '" + fs[cm].text + "'");
-      s.magnitude = v;
-    }
-    if (s.code == 0)
-      ++log.spots;
-    else
-      ++log.stars;
-    log.frames.back().stars.push_back(s);
-  }
-  log.weekRollovers = week.rollovers;
-  if (log.frames.empty()) throw InputError(path + ": the star log has no frames");
+  const StarColumns c = starColumns(cols, lay.where, lay.line, log.clock);
+  readStarTable(path, in, c, cols.size(), log);
   return log;
 }
 
