@@ -1264,14 +1264,10 @@ struct Ordering {
   bool ok = false;
   double a = 0, b = 1;  // other = a + b * this
 };
-}  // namespace
 
-ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
-  ImuLog imu = readImuLog(opt.imuFile, opt.imu);
-  StarLog stars = readStarLog(opt.starFile, opt.stars);
-  ClockLog clock;
-  if (!opt.syncFile.empty()) clock = readClockLog(opt.syncFile);
-  // Times are within +-kMaxAbsTimeNs and the offset within +-1e9 ms: the sums fit, and must stay in range.
+/// Adds --star-offset-ms to every star time. Times are within +-kMaxAbsTimeNs and the offset
+/// within +-1e9 ms: the sums fit, and must stay in range.
+void shiftStarTimes(const ImportOptions& opt, StarLog& stars) {
   auto shifted = [&](std::int64_t& t, std::size_t line) {
     t += opt.starOffsetNs;
     if (t < -kMaxAbsTimeNs || t > kMaxAbsTimeNs)
@@ -1281,44 +1277,64 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
   };
   for (LogStarFrame& f : stars.frames) shifted(f.t_ns, f.line);
   for (LogAttitude& a : stars.attitudes) shifted(a.t_ns, a.line);
+}
 
+/// Whether the clock pairs relate a star clock of its own; without, the star log must be on the
+/// IMU log's clock.
+bool starsOnOwnClock(const ClockLog& clock, const StarLog& stars, const ImuLog& imu, const std::string& starFile) {
   bool starOwnClock = false;
   for (const ClockPair& p : clock.pairs) starOwnClock |= p.clock == ClockPair::Clock::Stars;
   if (!starOwnClock && stars.clock != imu.clock)
     throw InputError(
-        opt.starFile + ": its times are on another clock (" +
+        starFile + ": its times are on another clock (" +
         std::string(stars.clock == LogClock::Device ? "device"
                     : stars.clock == LogClock::Gps  ? "gps_s"
                                                     : "tai_s") +
         ") than the IMU log's; give clock pairs for the star clock (clock column 'stars') or use one time scale");
-  // Star times on the IMU clock for ordering the frames (the receiver maps them exactly).
-  Ordering ord;
-  if (starOwnClock) {
-    std::vector<const ClockPair*> si, ii;
-    for (const ClockPair& p : clock.pairs) {
-      if (p.clock != ClockPair::Clock::Imu) si.push_back(&p);
-      if (p.clock != ClockPair::Clock::Stars) ii.push_back(&p);
-    }
-    if (!si.empty() && !ii.empty()) {
-      // tai = s.tai + (t - s.dev); imu dev = i.dev + (tai - i.tai)
-      ord.ok = true;
-      ord.a = static_cast<double>(si.front()->tai_ns - si.front()->device_ns) -
-              static_cast<double>(ii.front()->tai_ns - ii.front()->device_ns);
-    }
-  }
-  // For ordering only: the offset clamped to the time range, the key saturated (tadd) like every time.
-  const std::int64_t ordOffset = static_cast<std::int64_t>(
-      std::clamp(ord.a, -static_cast<double>(kMaxAbsTimeNs), static_cast<double>(kMaxAbsTimeNs)));
-  auto starKey = [&](std::int64_t t) { return ord.ok ? tadd(t, ordOffset) : t; };
+  return starOwnClock;
+}
 
-  struct Out {
-    std::int64_t key;
-    int order;
-    std::vector<std::uint8_t> bytes;
-  };
-  std::vector<Out> outs;
-  lk::FrameEncoder imuEnc(1, timeBaseOf(imu.clock));
-  lk::FrameEncoder starEnc(starOwnClock ? 2 : 1, timeBaseOf(stars.clock));
+/// Star times on the IMU clock for ordering the frames (the receiver maps them exactly): through
+/// the first pairs of each clock when the stars have their own.
+Ordering starOrdering(const ClockLog& clock, bool starOwnClock) {
+  Ordering ord;
+  if (!starOwnClock) return ord;
+  std::vector<const ClockPair*> si, ii;
+  for (const ClockPair& p : clock.pairs) {
+    if (p.clock != ClockPair::Clock::Imu) si.push_back(&p);
+    if (p.clock != ClockPair::Clock::Stars) ii.push_back(&p);
+  }
+  if (!si.empty() && !ii.empty()) {
+    // tai = s.tai + (t - s.dev); imu dev = i.dev + (tai - i.tai)
+    ord.ok = true;
+    ord.a = static_cast<double>(si.front()->tai_ns - si.front()->device_ns) -
+            static_cast<double>(ii.front()->tai_ns - ii.front()->device_ns);
+  }
+  return ord;
+}
+
+/// The ordering key of a star time: for ordering only, the offset clamped to the time range,
+/// the key saturated (tadd) like every time.
+struct StarOrderKey {
+  explicit StarOrderKey(const Ordering& ord)
+      : ok(ord.ok),
+        offset(static_cast<std::int64_t>(
+            std::clamp(ord.a, -static_cast<double>(kMaxAbsTimeNs), static_cast<double>(kMaxAbsTimeNs)))) {}
+  std::int64_t operator()(std::int64_t t) const { return ok ? tadd(t, offset) : t; }
+  bool ok;
+  std::int64_t offset;
+};
+
+/// One encoded frame and its place in the merged stream (key, then order).
+struct ImportFrame {
+  std::int64_t key;
+  int order;
+  std::vector<std::uint8_t> bytes;
+};
+
+/// The IMU samples as IMU_INCREMENTS frames of 10 samples, keyed by their last sample's time.
+/// What is held is bounded: the samples are released once they are in the frames.
+void encodeImuBatches(ImuLog& imu, lk::FrameEncoder& enc, std::vector<ImportFrame>& outs) {
   for (std::size_t k = 0; k < imu.samples.size(); k += 10) {
     lk::ImuBatch b;
     b.time_mode = lk::ImuTimeMode::Absolute;
@@ -1327,13 +1343,14 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
       const ImuLog::Sample& s = imu.samples[j];
       b.samples.push_back({s.t_ns, s.dtheta, s.dvel, s.status});
     }
-    outs.push_back({b.samples.back().tov_ns, 0, imuEnc.encode(b)});
+    outs.push_back({b.samples.back().tov_ns, 0, enc.encode(b)});
   }
-  // What is held is bounded: the samples are in the frames now.
-  const std::size_t imuSamples = imu.samples.size();
-  const double imuDuration = static_cast<double>(imu.samples.back().t_ns - imu.samples.front().t_ns) * 1e-9;
   std::vector<ImuLog::Sample>().swap(imu.samples);
-  std::uint32_t counter = 0;
+}
+
+/// The star frames as STAR_LIST frames, numbered on from counter.
+void encodeStarFrames(const StarLog& stars, const StarOrderKey& starKey, lk::FrameEncoder& enc, std::uint32_t& counter,
+                      std::vector<ImportFrame>& outs) {
   for (const LogStarFrame& f : stars.frames) {
     lk::StarList sl;
     sl.frame_counter = counter++;
@@ -1348,8 +1365,13 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
       o.flags = s.code != 0 ? lk::star_flag::kIdentified : 0;
       sl.stars.push_back(o);
     }
-    outs.push_back({starKey(f.t_ns), 1, starEnc.encode(sl)});
+    outs.push_back({starKey(f.t_ns), 1, enc.encode(sl)});
   }
+}
+
+/// The attitude records as STAR_ATTITUDE frames, numbered on from counter.
+void encodeAttitudes(const StarLog& stars, const StarOrderKey& starKey, lk::FrameEncoder& enc, std::uint32_t& counter,
+                     std::vector<ImportFrame>& outs) {
   for (const LogAttitude& a : stars.attitudes) {
     lk::StarAttitude sa;
     sa.frame_counter = counter++;
@@ -1358,8 +1380,14 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
     sa.stars_used = a.stars;
     sa.q_c_s = a.q_c_s;
     sa.cov = {a.cov(0, 0), a.cov(0, 1), a.cov(0, 2), a.cov(1, 1), a.cov(1, 2), a.cov(2, 2)};
-    outs.push_back({starKey(a.t_ns), 1, starEnc.encode(sa)});
+    outs.push_back({starKey(a.t_ns), 1, enc.encode(sa)});
   }
+}
+
+/// The clock pairs as TIME_SYNC frames: from the IMU's source for the IMU clock, and from the
+/// star source for a star clock of its own.
+void encodeClockPairs(const ClockLog& clock, bool starOwnClock, const StarOrderKey& starKey, lk::FrameEncoder& imuEnc,
+                      lk::FrameEncoder& starEnc, std::vector<ImportFrame>& outs) {
   std::uint32_t pps = 0;
   for (const ClockPair& p : clock.pairs) {
     lk::TimeSync ts;
@@ -1372,31 +1400,35 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
     if (starOwnClock && p.clock != ClockPair::Clock::Imu)
       outs.push_back({starKey(p.device_ns), -1, starEnc.encode(ts)});
   }
-  std::stable_sort(outs.begin(), outs.end(),
-                   [](const Out& a, const Out& b) { return a.key != b.key ? a.key < b.key : a.order < b.order; });
+}
 
-  ImportedSession s;
-  const LiveOptions lo = LivePipeline::optionsFor(sc);
-  s.header = LivePipeline::header(sc, lo, "import:" + opt.imuFile);
-  // Records: up to 16 frames each, receipt time = the frame's time from the first one (monotonic).
+/// Records of up to 16 frames each (in key order), receipt time = the frame's time from the
+/// first one (monotonic), then the end of the stream. The frames' bytes are released as they go.
+std::vector<Record> packRecords(std::vector<ImportFrame>& outs) {
+  std::vector<Record> records;
   const std::int64_t key0 = outs.empty() ? 0 : outs.front().key;
   std::int64_t rx = 0;
   Record cur;
   int inCur = 0;
-  for (Out& o : outs) {
+  for (ImportFrame& o : outs) {
     rx = std::max(rx, o.key - key0);
     if (inCur == 0) cur = Record{RecordKind::Stream, rx, {}};
     cur.bytes.insert(cur.bytes.end(), o.bytes.begin(), o.bytes.end());
     std::vector<std::uint8_t>().swap(o.bytes);  // one copy of the frames at a time
     if (++inCur == 16) {
-      s.records.push_back(std::move(cur));
+      records.push_back(std::move(cur));
       inCur = 0;
     }
   }
-  if (inCur) s.records.push_back(std::move(cur));
-  s.records.push_back(Record{RecordKind::EndOfStream, rx, {}});
+  if (inCur) records.push_back(std::move(cur));
+  records.push_back(Record{RecordKind::EndOfStream, rx, {}});
+  return records;
+}
 
-  ImportSummary& m = s.summary;
+/// What was imported (the IMU samples counted before they were released).
+ImportSummary importSummary(const ImuLog& imu, std::size_t imuSamples, double imuDuration, const StarLog& stars,
+                            const ClockLog& clock, std::size_t frames) {
+  ImportSummary m;
   m.imuSamples = imuSamples;
   m.imuFormat = imu.format;
   m.imuLayout = imu.layout;
@@ -1412,9 +1444,41 @@ ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
   m.starAxes = stars.axes;
   m.clockPairs = clock.pairs.size();
   m.clockLayout = clock.layout;
-  m.frames = outs.size();
+  m.frames = frames;
   m.durationS = imuDuration;
-  s.header["import"] = m.toJson();
+  return m;
+}
+}  // namespace
+
+ImportedSession importLogs(const ImportOptions& opt, const Scenario& sc) {
+  ImuLog imu = readImuLog(opt.imuFile, opt.imu);
+  StarLog stars = readStarLog(opt.starFile, opt.stars);
+  ClockLog clock;
+  if (!opt.syncFile.empty()) clock = readClockLog(opt.syncFile);
+  shiftStarTimes(opt, stars);
+  const bool starOwnClock = starsOnOwnClock(clock, stars, imu, opt.starFile);
+  const StarOrderKey starKey(starOrdering(clock, starOwnClock));
+
+  std::vector<ImportFrame> outs;
+  lk::FrameEncoder imuEnc(1, timeBaseOf(imu.clock));
+  lk::FrameEncoder starEnc(starOwnClock ? 2 : 1, timeBaseOf(stars.clock));
+  const std::size_t imuSamples = imu.samples.size();
+  const double imuDuration = static_cast<double>(imu.samples.back().t_ns - imu.samples.front().t_ns) * 1e-9;
+  encodeImuBatches(imu, imuEnc, outs);
+  std::uint32_t counter = 0;
+  encodeStarFrames(stars, starKey, starEnc, counter, outs);
+  encodeAttitudes(stars, starKey, starEnc, counter, outs);
+  encodeClockPairs(clock, starOwnClock, starKey, imuEnc, starEnc, outs);
+  std::stable_sort(outs.begin(), outs.end(), [](const ImportFrame& a, const ImportFrame& b) {
+    return a.key != b.key ? a.key < b.key : a.order < b.order;
+  });
+
+  ImportedSession s;
+  const LiveOptions lo = LivePipeline::optionsFor(sc);
+  s.header = LivePipeline::header(sc, lo, "import:" + opt.imuFile);
+  s.records = packRecords(outs);
+  s.summary = importSummary(imu, imuSamples, imuDuration, stars, clock, outs.size());
+  s.header["import"] = s.summary.toJson();
   s.header["import"]["files"] = {{"imu", opt.imuFile}, {"stars", opt.starFile}, {"sync", opt.syncFile}};
   return s;
 }
