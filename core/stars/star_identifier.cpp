@@ -259,17 +259,17 @@ StarIdentifier::Result StarIdentifier::track(double t, const std::vector<Spot>& 
   return r;
 }
 
-StarIdentifier::Result StarIdentifier::lostInSpace(const FrameTime& ft, const std::vector<Spot>& spots) {
-  if (!indexBuilt_) buildIndex();
-  const double t = skyTime(ft);
-  const std::size_t n = spots.size();
-  if (n < 3) {
-    Result none;
-    none.star.assign(n, -1);
-    return none;
-  }
-  // Brightest spots first (unknown magnitudes last, in their order).
-  std::vector<int> order(n);
+namespace {
+/// No solution: every spot unidentified.
+StarIdentifier::Result unsolved(std::size_t n) {
+  StarIdentifier::Result none;
+  none.star.assign(n, -1);
+  return none;
+}
+
+/// The spots' indices, brightest first (unknown magnitudes last, in their order).
+std::vector<int> brightestFirst(const std::vector<Spot>& spots) {
+  std::vector<int> order(spots.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     const double ma = spots[static_cast<std::size_t>(a)].magnitude, mb = spots[static_cast<std::size_t>(b)].magnitude;
@@ -277,133 +277,190 @@ StarIdentifier::Result StarIdentifier::lostInSpace(const FrameTime& ft, const st
     if (fa != fb) return fa;
     return fa && ma < mb;
   });
-  const int K = std::min<int>(static_cast<int>(n), opt_.lisSpots);
-  // Tolerance on an inter-star angle theta: the two spots' noise, aberration (it changes angles
-  // by up to v/c theta, 1e-4 theta) and proper motion since J2000 (a few arcsec for the fastest
-  // bright stars over 25 years), and differential refraction when the scenario refracts.
-  const sky::CatalogSourceConfig& cfg = sky_->config();
-  double refr = 0.0;
-  if (cfg.weather.pressureHpa > 0) {
-    const double el = std::max(cfg.limits.elevationMask, 5.0 * 0.017453292519943295);
-    refr = 60.0 * 4.84813681109536e-6 / (std::sin(el) * std::sin(el));  // d(refraction)/d(zenith) bound
-  }
-  auto tol = [&](int i, int j, double theta) {
-    const double si = spotSigma(spots[static_cast<std::size_t>(i)]), sj = spotSigma(spots[static_cast<std::size_t>(j)]);
-    return 5.0 * std::hypot(si, sj) + 1.1e-4 * theta + (refr > 0 ? refr * theta : 0.0) + 3.0 * 4.84813681109536e-6;
-  };
-  auto range = [&](double a, double e) {
-    const auto lo = std::lower_bound(pairAngle_.begin(), pairAngle_.end(), a - e);
-    const auto hi = std::upper_bound(lo, pairAngle_.end(), a + e);
-    return std::make_pair(static_cast<std::size_t>(lo - pairAngle_.begin()),
-                          static_cast<std::size_t>(hi - pairAngle_.begin()));
-  };
-  const sky::StarCatalog& cat = sky_->catalog();
-  const sky::ObservingContext ctx = sky_->contextAt(t);
+  return order;
+}
+}  // namespace
+
+/// One lost-in-space search of a frame: triangles of spots matched against the index of
+/// catalogue pairs, each hypothesis verified by the real sky at the frame time; the distinct
+/// attitudes confirmed by at least lisMinVerified stars are collected in sols.
+struct StarIdentifier::LisSearch {
+  /// A distinct attitude C and its matches r (m stars).
   struct Sol {
     int m;
     Mat3 C;
     Result r;
   };
+  using Hypothesis = std::array<std::uint32_t, 3>;  // cat_ indices of the spots i, j, k
+
+  LisSearch(StarIdentifier& id, double t, const std::vector<Spot>& spots)
+      : id(id),
+        t(t),
+        spots(spots),
+        cfg(id.sky_->config()),
+        refr(refractionBound(cfg)),
+        cat(id.sky_->catalog()),
+        ctx(id.sky_->contextAt(t)) {}
+
+  /// Bound of d(refraction)/d(zenith) when the scenario refracts, else 0.
+  static double refractionBound(const sky::CatalogSourceConfig& cfg) {
+    if (!(cfg.weather.pressureHpa > 0)) return 0.0;
+    const double el = std::max(cfg.limits.elevationMask, 5.0 * 0.017453292519943295);
+    return 60.0 * 4.84813681109536e-6 / (std::sin(el) * std::sin(el));
+  }
+  /// Tolerance on an inter-star angle theta of spots i and j: the two spots' noise, aberration
+  /// (it changes angles by up to v/c theta, 1e-4 theta) and proper motion since J2000 (a few
+  /// arcsec for the fastest bright stars over 25 years), and differential refraction when the
+  /// scenario refracts.
+  double tol(int i, int j, double theta) const {
+    const double si = id.spotSigma(spots[static_cast<std::size_t>(i)]),
+                 sj = id.spotSigma(spots[static_cast<std::size_t>(j)]);
+    return 5.0 * std::hypot(si, sj) + 1.1e-4 * theta + (refr > 0 ? refr * theta : 0.0) + 3.0 * 4.84813681109536e-6;
+  }
+  /// The index pairs [first, second) whose angle is within e of a.
+  std::pair<std::size_t, std::size_t> range(double a, double e) const {
+    const auto lo = std::lower_bound(id.pairAngle_.begin(), id.pairAngle_.end(), a - e);
+    const auto hi = std::upper_bound(lo, id.pairAngle_.end(), a + e);
+    return std::make_pair(static_cast<std::size_t>(lo - id.pairAngle_.begin()),
+                          static_cast<std::size_t>(hi - id.pairAngle_.begin()));
+  }
+  /// A solution confirmed by most of the spots, and no other, ends the search early.
+  bool settled() const {
+    return sols.size() == 1 &&
+           sols[0].m >=
+               std::max(id.opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(spots.size()))));
+  }
+
+  void tryTriangle(int si, int sj, int sk);
+  bool triangleHypotheses(const Vec3& ui, const Vec3& uj, const Vec3& uk, double tjk, double ejk,
+                          std::pair<std::size_t, std::size_t> ij, std::pair<std::size_t, std::size_t> ikr,
+                          std::vector<Hypothesis>& hyp) const;
+  void verify(const Hypothesis& h, int si, int sj, const Vec3& ui, const Vec3& uj, const Vec3& uk);
+  void addSolution(int m, const Mat3& C, const Result& r);
+
+  StarIdentifier& id;
+  const double t;
+  const std::vector<Spot>& spots;
+  const sky::CatalogSourceConfig& cfg;
+  const double refr;
+  const sky::StarCatalog& cat;
+  const sky::ObservingContext ctx;
   std::vector<Sol> sols;  // distinct attitudes confirmed by at least lisMinVerified stars
-  for (int k = 2; k < K; ++k) {
-    for (int j = 1; j < k; ++j) {
-      for (int i = 0; i < j; ++i) {
-        const int si = order[static_cast<std::size_t>(i)], sj = order[static_cast<std::size_t>(j)],
-                  sk = order[static_cast<std::size_t>(k)];
-        const Vec3 &ui = spots[static_cast<std::size_t>(si)].u_s, &uj = spots[static_cast<std::size_t>(sj)].u_s,
-                   &uk = spots[static_cast<std::size_t>(sk)].u_s;
-        const double tij = angleBetween(ui, uj), tik = angleBetween(ui, uk), tjk = angleBetween(uj, uk);
-        if (tij > maxSep_ || tik > maxSep_ || tjk > maxSep_) continue;
-        const double eij = tol(si, sj, tij), eik = tol(si, sk, tik), ejk = tol(sj, sk, tjk);
-        const auto [a0, a1] = range(tij, eij);
-        const auto [b0, b1] = range(tik, eik);
-        if (a0 == a1 || b0 == b1) continue;
-        // Partners of each star along the edge i-k.
-        std::unordered_multimap<std::uint32_t, std::uint32_t> ik;
-        ik.reserve(2 * (b1 - b0));
-        for (std::size_t p = b0; p < b1; ++p) {
-          ik.emplace(pairA_[p], pairB_[p]);
-          ik.emplace(pairB_[p], pairA_[p]);
-        }
-        const double hand = ui.cross(uj).dot(uk);
-        std::vector<std::array<std::uint32_t, 3>> hyp;
-        bool tooMany = false;
-        for (std::size_t p = a0; p < a1 && !tooMany; ++p) {
-          for (int o = 0; o < 2 && !tooMany; ++o) {
-            const std::uint32_t A = o ? pairB_[p] : pairA_[p], B = o ? pairA_[p] : pairB_[p];
-            auto [it, end] = ik.equal_range(A);
-            for (; it != end; ++it) {
-              const std::uint32_t Cc = it->second;
-              if (Cc == B) continue;
-              if (std::abs(angleBetween(cat_[B], cat_[Cc]) - tjk) > ejk) continue;
-              if (cat_[A].cross(cat_[B]).dot(cat_[Cc]) * hand <= 0) continue;  // mirrored triangle
-              hyp.push_back({A, B, Cc});
-              if (static_cast<int>(hyp.size()) > opt_.maxHypothesesPerTriangle) {
-                tooMany = true;
-                break;
-              }
-            }
-          }
-        }
-        if (tooMany || hyp.empty()) continue;
-        for (const auto& h : hyp) {
-          // Attitude from the three stars' places in the real sky at the frame time.
-          std::vector<Vec3> b = {ui, uj, uk}, rr;
-          for (std::uint32_t q : h) rr.push_back(ctx.observe(cat.stars[catRow_[q]], cfg.contents).enu);
-          const Mat3 C = wahba(b, rr, {1.0, 1.0, 1.0});
-          bool ok = true;
-          for (int q = 0; q < 3 && ok; ++q)
-            ok = angleBetween(b[static_cast<std::size_t>(q)], C.transpose() * rr[static_cast<std::size_t>(q)]) <
-                 3.0 * tol(si, sj, 0.0);
-          if (!ok) continue;
-          Result r;
-          int m = matchTight(t, spots, C, r, nullptr);
-          if (m < 3) continue;
-          // Refit with every match, then match again.
-          std::vector<Vec3> bb, rn;
-          std::vector<double> ww;
-          for (const StarMeasurement& s : r.stars) {
-            bb.push_back(s.r_s);
-            rn.push_back(s.r_n);
-            ww.push_back(1.0);
-          }
-          const Mat3 C2 = wahba(bb, rn, ww);
-          Result r2;
-          m = matchTight(t, spots, C2, r2, nullptr);
-          if (m < opt_.lisMinVerified) continue;
-          bool same = false;
-          for (Sol& q : sols) {
-            if (angleBetween(q.C.col(2), C2.col(2)) < 1e-4 && angleBetween(q.C.col(0), C2.col(0)) < 1e-4) {
-              same = true;
-              if (m > q.m) q = Sol{m, C2, r2};
-            }
-          }
-          if (!same) sols.push_back(Sol{m, C2, r2});
-        }
-        // A solution confirmed by most of the spots, and no other, ends the search early.
-        if (sols.size() == 1 &&
-            sols[0].m >= std::max(opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(n)))))
-          break;
+};
+
+/// The triangle of spots si, sj, sk (indices into spots): its catalogue hypotheses, each verified.
+void StarIdentifier::LisSearch::tryTriangle(int si, int sj, int sk) {
+  const Vec3 &ui = spots[static_cast<std::size_t>(si)].u_s, &uj = spots[static_cast<std::size_t>(sj)].u_s,
+             &uk = spots[static_cast<std::size_t>(sk)].u_s;
+  const double tij = angleBetween(ui, uj), tik = angleBetween(ui, uk), tjk = angleBetween(uj, uk);
+  if (tij > id.maxSep_ || tik > id.maxSep_ || tjk > id.maxSep_) return;
+  const double eij = tol(si, sj, tij), eik = tol(si, sk, tik), ejk = tol(sj, sk, tjk);
+  const auto a = range(tij, eij);
+  const auto b = range(tik, eik);
+  if (a.first == a.second || b.first == b.second) return;
+  std::vector<Hypothesis> hyp;
+  if (!triangleHypotheses(ui, uj, uk, tjk, ejk, a, b, hyp)) return;
+  for (const Hypothesis& h : hyp) verify(h, si, sj, ui, uj, uk);
+}
+
+/// The catalogue triangles (A, B, C) that fit the spots' edges i-j (pairs ij), i-k (pairs ikr)
+/// and j-k (tjk within ejk), with the spots' handedness. False when none does, or more than
+/// maxHypothesesPerTriangle (then the triangle does not discriminate).
+bool StarIdentifier::LisSearch::triangleHypotheses(const Vec3& ui, const Vec3& uj, const Vec3& uk, double tjk,
+                                                   double ejk, std::pair<std::size_t, std::size_t> ij,
+                                                   std::pair<std::size_t, std::size_t> ikr,
+                                                   std::vector<Hypothesis>& hyp) const {
+  const auto& pairA = id.pairA_;
+  const auto& pairB = id.pairB_;
+  const std::vector<Vec3>& dirs = id.cat_;  // catalogue unit vectors
+  // Partners of each star along the edge i-k.
+  std::unordered_multimap<std::uint32_t, std::uint32_t> ik;
+  ik.reserve(2 * (ikr.second - ikr.first));
+  for (std::size_t p = ikr.first; p < ikr.second; ++p) {
+    ik.emplace(pairA[p], pairB[p]);
+    ik.emplace(pairB[p], pairA[p]);
+  }
+  const double hand = ui.cross(uj).dot(uk);
+  for (std::size_t p = ij.first; p < ij.second; ++p) {
+    for (int o = 0; o < 2; ++o) {
+      const std::uint32_t A = o ? pairB[p] : pairA[p], B = o ? pairA[p] : pairB[p];
+      auto [it, end] = ik.equal_range(A);
+      for (; it != end; ++it) {
+        const std::uint32_t Cc = it->second;
+        if (Cc == B) continue;
+        if (std::abs(angleBetween(dirs[B], dirs[Cc]) - tjk) > ejk) continue;
+        if (dirs[A].cross(dirs[B]).dot(dirs[Cc]) * hand <= 0) continue;  // mirrored triangle
+        hyp.push_back({A, B, Cc});
+        if (static_cast<int>(hyp.size()) > id.opt_.maxHypothesesPerTriangle) return false;  // too many
       }
-      if (sols.size() == 1 &&
-          sols[0].m >= std::max(opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(n)))))
-        break;
     }
-    if (sols.size() == 1 &&
-        sols[0].m >= std::max(opt_.lisMinVerified, static_cast<int>(std::ceil(0.6 * static_cast<double>(n)))))
-      break;
   }
+  return !hyp.empty();
+}
+
+/// Hypothesis h for the spots ui, uj, uk: the attitude from the three stars' places in the real
+/// sky at the frame time, then every spot matched, refitted with every match and matched again.
+void StarIdentifier::LisSearch::verify(const Hypothesis& h, int si, int sj, const Vec3& ui, const Vec3& uj,
+                                       const Vec3& uk) {
+  std::vector<Vec3> b = {ui, uj, uk}, rr;
+  for (std::uint32_t q : h) rr.push_back(ctx.observe(cat.stars[id.catRow_[q]], cfg.contents).enu);
+  const Mat3 C = wahba(b, rr, {1.0, 1.0, 1.0});
+  bool ok = true;
+  for (int q = 0; q < 3 && ok; ++q)
+    ok = angleBetween(b[static_cast<std::size_t>(q)], C.transpose() * rr[static_cast<std::size_t>(q)]) <
+         3.0 * tol(si, sj, 0.0);
+  if (!ok) return;
+  Result r;
+  int m = id.matchTight(t, spots, C, r, nullptr);
+  if (m < 3) return;
+  // Refit with every match, then match again.
+  std::vector<Vec3> bb, rn;
+  std::vector<double> ww;
+  for (const StarMeasurement& s : r.stars) {
+    bb.push_back(s.r_s);
+    rn.push_back(s.r_n);
+    ww.push_back(1.0);
+  }
+  const Mat3 C2 = wahba(bb, rn, ww);
+  Result r2;
+  m = id.matchTight(t, spots, C2, r2, nullptr);
+  if (m < id.opt_.lisMinVerified) return;
+  addSolution(m, C2, r2);
+}
+
+/// A verified attitude: a new solution, or the same as one found (1e-4 rad), which it replaces
+/// when it matches more stars.
+void StarIdentifier::LisSearch::addSolution(int m, const Mat3& C, const Result& r) {
+  bool same = false;
+  for (Sol& q : sols) {
+    if (angleBetween(q.C.col(2), C.col(2)) < 1e-4 && angleBetween(q.C.col(0), C.col(0)) < 1e-4) {
+      same = true;
+      if (m > q.m) q = Sol{m, C, r};
+    }
+  }
+  if (!same) sols.push_back(Sol{m, C, r});
+}
+
+StarIdentifier::Result StarIdentifier::lostInSpace(const FrameTime& ft, const std::vector<Spot>& spots) {
+  if (!indexBuilt_) buildIndex();
+  const double t = skyTime(ft);
+  const std::size_t n = spots.size();
+  if (n < 3) return unsolved(n);
+  const std::vector<int> order = brightestFirst(spots);
+  const int K = std::min<int>(static_cast<int>(n), opt_.lisSpots);
+  LisSearch q(*this, t, spots);
+  for (int k = 2; k < K && !q.settled(); ++k)
+    for (int j = 1; j < k && !q.settled(); ++j)
+      for (int i = 0; i < j && !q.settled(); ++i)
+        q.tryTriangle(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(j)],
+                      order[static_cast<std::size_t>(k)]);
   // The only attitude that other stars confirm; two are ambiguous: no solution.
-  if (sols.size() == 1) {
-    Result r = sols[0].r;
-    r.solved = true;
-    r.lostInSpace = true;
-    r.C_n_s = sols[0].C;
-    return r;
-  }
-  Result none;
-  none.star.assign(n, -1);
-  return none;
+  if (q.sols.size() != 1) return unsolved(n);
+  Result r = std::move(q.sols[0].r);
+  r.solved = true;
+  r.lostInSpace = true;
+  r.C_n_s = q.sols[0].C;
+  return r;
 }
 
 StarIdentifier::Result StarIdentifier::identify(const FrameTime& ft, const std::vector<Spot>& spots,

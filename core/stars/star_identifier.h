@@ -109,6 +109,7 @@ class StarIdentifier {
 
  private:
   struct FieldCand;
+  struct LisSearch;  ///< one lost-in-space search (star_identifier.cpp)
   double skyTime(const FrameTime& ft) const { return clock_.secondsSinceEpoch(ft.t, ft.taiNs); }
   double spotSigma(const Spot& s) const;
   void buildIndex();
