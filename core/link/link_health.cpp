@@ -115,19 +115,146 @@ void LinkHealth::countRate(State& s, std::int64_t rx_ns, std::int64_t tov_ns) co
   }
 }
 
+LinkHealth::State* LinkHealth::stateOf(StreamKey key) {
+  auto it = streams_.find(key);
+  if (it == streams_.end()) {
+    if (streams_.size() >= opts_.max_streams) return nullptr;
+    it = streams_.emplace(key, State{}).first;
+  }
+  return &it->second;
+}
+
+SeqEvent LinkHealth::sequenceEvent(const State& s, std::uint32_t seq, std::int64_t d, bool rebooted,
+                                   std::int64_t tov_ns) const {
+  if (rebooted && !s.last_rebooted) {
+    // The device sets REBOOTED only during its first second: turning on means it restarted,
+    // whatever the counter says.
+    return SeqEvent::Reboot;
+  }
+  if (d > 0 && d <= std::int64_t(opts_.max_gap)) return d == 1 ? SeqEvent::InOrder : SeqEvent::Gap;
+  if (d <= 0 && -d < std::int64_t(opts_.reorder_window)) {
+    const std::uint64_t bit = 1ull << static_cast<unsigned>(-d);
+    if (!(s.seen & bit)) return SeqEvent::Late;
+    if (s.tov_ring[seq & 63u] == tov_ns) return SeqEvent::Duplicate;
+    // Same sequence number, different time: the counter was reused, not repeated.
+  }
+  return rebooted ? SeqEvent::Reboot : SeqEvent::Restart;
+}
+
+bool LinkHealth::countOutOfOrder(State& s, SeqEvent e, std::uint32_t seq, std::int64_t d, std::uint8_t time_base,
+                                 std::int64_t tov_ns, bool rebooted, const Span& span) {
+  StreamStats& st = s.stats;
+  switch (e) {
+    case SeqEvent::Duplicate: ++st.duplicates; return true;
+    case SeqEvent::Late:
+      ++st.late;
+      if (st.lost > 0) --st.lost;
+      s.seen |= 1ull << static_cast<unsigned>(-d);
+      s.tov_ring[seq & 63u] = tov_ns;
+      return true;
+    case SeqEvent::Reboot:
+    case SeqEvent::Restart:
+      ++(e == SeqEvent::Reboot ? st.reboots : st.restarts);
+      baseline(s, seq, time_base, tov_ns, span);
+      s.last_rebooted = rebooted;
+      return true;
+    default: return false;
+  }
+}
+
+std::int64_t LinkHealth::advance(State& s, const Verdict& v, std::uint32_t seq, std::int64_t d, std::int64_t tov_ns,
+                                 bool rebooted) {
+  StreamStats& st = s.stats;
+  if (v.seq == SeqEvent::Gap) {
+    ++st.gaps;
+    st.lost += v.lost;
+  } else {
+    ++st.in_order;
+  }
+  s.seen = (d >= 64 ? 0 : s.seen << d) | 1u;
+  s.tov_ring[seq & 63u] = tov_ns;
+  s.last_rebooted = rebooted;
+  st.last_sequence = seq;
+  const std::int64_t dt = wrapDiff(tov_ns, st.last_tov_ns);
+  st.last_tov_ns = tov_ns;
+  return dt;
+}
+
+void LinkHealth::averagePeriod(State& s, double per_step) {
+  // Exponential average with a short start-up (plain mean of the first 16 intervals).
+  const int n = std::min(s.period_intervals + 1, 16);
+  s.period_ns += (per_step - s.period_ns) / n;
+  ++s.period_intervals;
+  s.stats.period_s = s.period_ns * 1e-9;
+}
+
+bool LinkHealth::checkSampleClock(State& s, Verdict& v, std::int64_t d, std::int64_t dt, const Span& span) const {
+  StreamStats& st = s.stats;
+  v.clock = checkSpan(s, d, span);
+  if (v.clock == ClockEvent::Jump) {
+    ++st.clock_jumps;
+    return true;
+  }
+  if (v.clock == ClockEvent::Backwards) {
+    ++st.clock_backwards;
+    return true;
+  }
+  averagePeriod(s, static_cast<double>(dt) / static_cast<double>(d));
+  return false;
+}
+
+bool LinkHealth::checkFrameClock(State& s, Verdict& v, StreamKey key, std::int64_t d, std::int64_t dt) const {
+  v.clock = ClockEvent::Ok;
+  const double per_step = static_cast<double>(dt) / static_cast<double>(d);
+  const bool regular = key.type < 64 && ((opts_.regular_type_mask >> key.type) & 1u);
+  if (regular && s.period_intervals >= opts_.period_settle_intervals) {
+    const double expected = static_cast<double>(d) * s.period_ns;
+    const double tol = static_cast<double>(opts_.clock_tolerance_ns) + opts_.clock_tolerance_frac * expected;
+    if (std::abs(static_cast<double>(dt) - expected) > tol) {
+      v.clock = ClockEvent::Jump;
+      ++s.stats.clock_jumps;
+      return true;
+    }
+  }
+  averagePeriod(s, per_step);
+  return false;
+}
+
+bool LinkHealth::checkClock(State& s, Verdict& v, StreamKey key, std::uint8_t flags, std::uint8_t time_base,
+                            std::int64_t d, std::int64_t dt, const Span& span) const {
+  StreamStats& st = s.stats;
+  if (time_base != s.time_base) {
+    v.clock = ClockEvent::TimeBaseChanged;
+    ++st.time_base_changes;
+    s.time_base = time_base;
+    return true;
+  }
+  if (flags & flag::kTimeDiscontinuity) {
+    v.clock = ClockEvent::Announced;
+    ++st.time_discontinuities;
+    return true;
+  }
+  if (dt < 0) {
+    v.clock = ClockEvent::Backwards;
+    ++st.clock_backwards;
+    return true;
+  }
+  // A frame of samples: its clock is checked sample to sample (checkSpan); the frame period
+  // is still averaged for the stream's statistics.
+  if (span.count > 0 && s.max_count > 0) return checkSampleClock(s, v, d, dt, span);
+  return checkFrameClock(s, v, key, d, dt);
+}
+
 Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags, std::uint8_t time_base,
                             std::int64_t tov_ns, std::int64_t rx_ns, const Span& span) {
   Verdict v;
-  auto it = streams_.find(key);
-  if (it == streams_.end()) {
-    if (streams_.size() >= opts_.max_streams) {
-      ++untracked_;
-      v.seq = SeqEvent::Ignored;
-      return v;
-    }
-    it = streams_.emplace(key, State{}).first;
+  State* const known = stateOf(key);
+  if (!known) {
+    ++untracked_;
+    v.seq = SeqEvent::Ignored;
+    return v;
   }
-  State& s = it->second;
+  State& s = *known;
   StreamStats& st = s.stats;
   ++st.frames;
   st.last_rx_ns = rx_ns;
@@ -143,111 +270,14 @@ Verdict LinkHealth::onFrame(StreamKey key, std::uint32_t seq, std::uint8_t flags
   }
 
   const std::int64_t d = seqDelta(seq, st.last_sequence);
-  if (rebooted && !s.last_rebooted) {
-    // The device sets REBOOTED only during its first second: turning on means it restarted,
-    // whatever the counter says.
-    v.seq = SeqEvent::Reboot;
-  } else if (d > 0 && d <= std::int64_t(opts_.max_gap)) {
-    v.seq = d == 1 ? SeqEvent::InOrder : SeqEvent::Gap;
-    v.lost = static_cast<std::uint32_t>(d - 1);
-  } else if (d <= 0 && -d < std::int64_t(opts_.reorder_window)) {
-    const std::uint64_t bit = 1ull << static_cast<unsigned>(-d);
-    if (!(s.seen & bit)) {
-      v.seq = SeqEvent::Late;
-    } else if (s.tov_ring[seq & 63u] == tov_ns) {
-      v.seq = SeqEvent::Duplicate;
-    } else {
-      // Same sequence number, different time: the counter was reused, not repeated.
-      v.seq = rebooted ? SeqEvent::Reboot : SeqEvent::Restart;
-    }
-  } else {
-    v.seq = rebooted ? SeqEvent::Reboot : SeqEvent::Restart;
-  }
-
-  switch (v.seq) {
-    case SeqEvent::Duplicate: ++st.duplicates; return v;
-    case SeqEvent::Late:
-      ++st.late;
-      if (st.lost > 0) --st.lost;
-      s.seen |= 1ull << static_cast<unsigned>(-d);
-      s.tov_ring[seq & 63u] = tov_ns;
-      return v;
-    case SeqEvent::Reboot:
-    case SeqEvent::Restart:
-      ++(v.seq == SeqEvent::Reboot ? st.reboots : st.restarts);
-      baseline(s, seq, time_base, tov_ns, span);
-      s.last_rebooted = rebooted;
-      return v;
-    default: break;
-  }
+  v.seq = sequenceEvent(s, seq, d, rebooted, tov_ns);
+  if (countOutOfOrder(s, v.seq, seq, d, time_base, tov_ns, rebooted, span)) return v;
 
   // In order or a gap: advance the window, then check the clock.
-  if (v.seq == SeqEvent::Gap) {
-    ++st.gaps;
-    st.lost += v.lost;
-  } else {
-    ++st.in_order;
-  }
-  s.seen = (d >= 64 ? 0 : s.seen << d) | 1u;
-  s.tov_ring[seq & 63u] = tov_ns;
-  s.last_rebooted = rebooted;
-  st.last_sequence = seq;
-  const std::int64_t dt = wrapDiff(tov_ns, st.last_tov_ns);
-  st.last_tov_ns = tov_ns;
+  v.lost = static_cast<std::uint32_t>(d - 1);
+  const std::int64_t dt = advance(s, v, seq, d, tov_ns, rebooted);
   v.tov_step_ns = dt;
-
-  bool reset_period = false;
-  if (time_base != s.time_base) {
-    v.clock = ClockEvent::TimeBaseChanged;
-    ++st.time_base_changes;
-    s.time_base = time_base;
-    reset_period = true;
-  } else if (flags & flag::kTimeDiscontinuity) {
-    v.clock = ClockEvent::Announced;
-    ++st.time_discontinuities;
-    reset_period = true;
-  } else if (dt < 0) {
-    v.clock = ClockEvent::Backwards;
-    ++st.clock_backwards;
-    reset_period = true;
-  } else if (span.count > 0 && s.max_count > 0) {
-    // A frame of samples: its clock is checked sample to sample (checkSpan); the frame period
-    // is still averaged for the stream's statistics.
-    v.clock = checkSpan(s, d, span);
-    if (v.clock == ClockEvent::Jump) {
-      ++st.clock_jumps;
-      reset_period = true;
-    } else if (v.clock == ClockEvent::Backwards) {
-      ++st.clock_backwards;
-      reset_period = true;
-    } else {
-      const int n = std::min(s.period_intervals + 1, 16);
-      s.period_ns += (static_cast<double>(dt) / static_cast<double>(d) - s.period_ns) / n;
-      ++s.period_intervals;
-      st.period_s = s.period_ns * 1e-9;
-    }
-  } else {
-    v.clock = ClockEvent::Ok;
-    const double per_step = static_cast<double>(dt) / static_cast<double>(d);
-    const bool regular = key.type < 64 && ((opts_.regular_type_mask >> key.type) & 1u);
-    if (regular && s.period_intervals >= opts_.period_settle_intervals) {
-      const double expected = static_cast<double>(d) * s.period_ns;
-      const double tol = static_cast<double>(opts_.clock_tolerance_ns) + opts_.clock_tolerance_frac * expected;
-      if (std::abs(static_cast<double>(dt) - expected) > tol) {
-        v.clock = ClockEvent::Jump;
-        ++st.clock_jumps;
-        reset_period = true;
-      }
-    }
-    if (v.clock == ClockEvent::Ok) {
-      // Exponential average with a short start-up (plain mean of the first 16 intervals).
-      const int n = std::min(s.period_intervals + 1, 16);
-      s.period_ns += (per_step - s.period_ns) / n;
-      ++s.period_intervals;
-      st.period_s = s.period_ns * 1e-9;
-    }
-  }
-  if (reset_period) {
+  if (checkClock(s, v, key, flags, time_base, d, dt, span)) {
     s.period_ns = 0.0;
     s.period_intervals = 0;
     st.period_s = 0.0;

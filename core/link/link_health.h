@@ -175,6 +175,28 @@ class LinkHealth {
   void baseline(State& s, std::uint32_t seq, std::uint8_t time_base, std::int64_t tov, const Span& span);
   ClockEvent checkSpan(State& s, std::int64_t d, const Span& span) const;
   void countRate(State& s, std::int64_t rx_ns, std::int64_t tov_ns) const;
+  /// The state of stream key, added on its first frame; null beyond max_streams.
+  State* stateOf(StreamKey key);
+  /// What the sequence number of a frame of a started stream says; d: seq - last_sequence.
+  SeqEvent sequenceEvent(const State& s, std::uint32_t seq, std::int64_t d, bool rebooted, std::int64_t tov_ns) const;
+  /// Counts a duplicate, late, reboot or restart frame (the last two start the stream anew):
+  /// true then, false for an in-order frame or one after a gap.
+  bool countOutOfOrder(State& s, SeqEvent e, std::uint32_t seq, std::int64_t d, std::uint8_t time_base,
+                       std::int64_t tov_ns, bool rebooted, const Span& span);
+  /// An in-order frame or one after a gap (v.lost lost) moves the window on: the step of its
+  /// time of validity from the previous frame's.
+  std::int64_t advance(State& s, const Verdict& v, std::uint32_t seq, std::int64_t d, std::int64_t tov_ns,
+                       bool rebooted);
+  /// The frame period's average, with a step of per_step ns per sequence number.
+  static void averagePeriod(State& s, double per_step);
+  /// The clock of a frame that moved the window (v.clock; dt its tov step, d its sequence
+  /// step): true when the period estimate starts anew.
+  bool checkClock(State& s, Verdict& v, StreamKey key, std::uint8_t flags, std::uint8_t time_base, std::int64_t d,
+                  std::int64_t dt, const Span& span) const;
+  /// checkClock of a frame of samples: checked sample to sample (checkSpan).
+  bool checkSampleClock(State& s, Verdict& v, std::int64_t d, std::int64_t dt, const Span& span) const;
+  /// checkClock of a frame without samples: a regular stream's step against its settled period.
+  bool checkFrameClock(State& s, Verdict& v, StreamKey key, std::int64_t d, std::int64_t dt) const;
 
   Options opts_;
   std::map<StreamKey, State> streams_;
