@@ -182,16 +182,118 @@ std::string LiveSession::screen(lk::Frame& f) {
   return {};
 }
 
+void LiveSession::rejectFrame(const lk::Frame& f, const std::string& why) {
+  ++c_.frames_rejected;
+  if (c_.frames_rejected <= 10) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s frame %u rejected: ", lk::messageTypeName(f.header.type), f.header.sequence);
+    status(StatusEvent::Severity::Warning, "frame_rejected",
+           buf + why + (c_.frames_rejected == 10 ? " (further rejected frames are only counted)" : ""));
+  }
+}
+
+void LiveSession::onStarFrame(const lk::Frame& f, const lk::Verdict& v) {
+  const lk::FrameHeader& h = f.header;
+  // An attitude frame takes the star list's path (clock mapping, latency, staleness) with no stars.
+  const auto* att = std::get_if<lk::StarAttitude>(&f.message);
+  static const lk::StarList kNoStars;
+  if (att)
+    ++c_.attitude_frames;
+  else
+    ++c_.star_frames;
+  const lk::StarList& sl = att ? kNoStars : std::get<lk::StarList>(f.message);
+  c_.stars_received += sl.stars.size();
+  if (!seq_.started() && h.time_base != lk::time_base::kSimulation) {
+    ++c_.star_frames_stale;  // no IMU time to relate it to yet
+    return;
+  }
+  std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
+  std::int64_t viaTai = 0;
+  const StreamClocks::StarTime how = streams_.mapStarTime(h, seq_.clock(), sources_, viaTai);
+  if (how == StreamClocks::StarTime::ViaTai) {
+    t = viaTai;
+    ++c_.star_frames_mapped;
+  } else if (how == StreamClocks::StarTime::Unsynced) {
+    ++c_.star_frames_unsynced;
+    return;
+  }
+  if (seq_.started() && queue_.late(t, seq_.periodNs())) {
+    ++c_.star_frames_stale;
+    char buf[200];
+    std::snprintf(
+        buf, sizeof buf,
+        "%s frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
+        att ? "attitude" : "star", att ? att->frame_counter : sl.frame_counter,
+        static_cast<double>(tsub(seq_.lastEngineNs(), t)) * 1e-9, opt_.maxStarLatency);
+    status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
+    return;
+  }
+  StarQueue::Stars ps{t, sl, std::nullopt, std::nullopt};
+  if (att) ps.attitude = *att;
+  std::int64_t tai = 0;
+  if (sources_.toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
+  const std::size_t dropped = queue_.push(std::move(ps));  // the oldest ones, beyond the memory cap
+  c_.star_frames_stale += dropped;
+  c_.star_frames_dropped_memory += dropped;
+  if (seq_.started()) releaseDue(queue_.released());
+}
+
+void LiveSession::onStarDefine(const lk::StarDefine& sd) {
+  ++c_.star_defines;
+  for (const lk::StarDefinition& d : sd.stars) {
+    if (refs_) refs_->define(d.id, d.r_i);
+    ++c_.stars_defined;
+  }
+}
+
+void LiveSession::onTruth(const lk::Frame& f, const lk::Verdict& v) {
+  const lk::FrameHeader& h = f.header;
+  ++c_.truth_frames;
+  if (!seq_.started() && h.time_base != lk::time_base::kSimulation) return;
+  const std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
+  queue_.push(StarQueue::Truth{t, std::get<lk::SimTruth>(f.message)});
+  if (seq_.started()) releaseDue(queue_.released());
+}
+
+void LiveSession::onDeviceStatus(std::uint8_t source, const lk::DeviceStatus& st) {
+  ++c_.status_frames;
+  Device& d = devices_[source];
+  d.source = source;
+  const double tc = st.temperature_degC;
+  if (std::isfinite(tc) && tc > -273.15 && tc < 1000.0) {
+    d.temperatureMin = d.temperatures ? std::min(d.temperatureMin, tc) : tc;
+    d.temperatureMax = d.temperatures ? std::max(d.temperatureMax, tc) : tc;
+    d.temperatureSum += tc;
+    ++d.temperatures;
+  }
+  if (st.health != 0) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "device health bits 0x%08x, error code %u", st.health, st.error_code);
+    status(StatusEvent::Severity::Warning, "device_health", buf);
+  }
+}
+
+void LiveSession::onDeviceInfo(std::uint8_t source, const lk::DeviceInfo& di) {
+  ++c_.info_frames;
+  Device& d = devices_[source];
+  d.source = source;
+  d.kind = di.kind;
+  d.serial = di.serial_number;
+  d.name = di.name;
+  d.firmware = di.firmware_version;
+  d.info = true;
+  if (di.name != deviceName_ || di.firmware_version != deviceFw_) {
+    deviceName_ = di.name;
+    deviceFw_ = di.firmware_version;
+    status(StatusEvent::Severity::Info, "device_info",
+           "device \"" + deviceName_ + "\", firmware \"" + deviceFw_ + "\"");
+  }
+}
+
 void LiveSession::onFrame(lk::Frame& f) {
   ++c_.frames;
   if (const std::string why = screen(f); !why.empty()) {
-    ++c_.frames_rejected;
-    if (c_.frames_rejected <= 10) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%s frame %u rejected: ", lk::messageTypeName(f.header.type), f.header.sequence);
-      status(StatusEvent::Severity::Warning, "frame_rejected",
-             buf + why + (c_.frames_rejected == 10 ? " (further rejected frames are only counted)" : ""));
-    }
+    rejectFrame(f, why);
     return;
   }
   const lk::FrameHeader& h = f.header;
@@ -214,104 +316,11 @@ void LiveSession::onFrame(lk::Frame& f) {
   switch (static_cast<lk::MsgType>(h.type)) {
     case lk::MsgType::ImuIncrements: seq_.onFrame(f, v, rx_); return;
     case lk::MsgType::StarList:
-    case lk::MsgType::StarAttitude: {
-      // An attitude frame takes the star list's path (clock mapping, latency, staleness) with no stars.
-      const auto* att = std::get_if<lk::StarAttitude>(&f.message);
-      static const lk::StarList kNoStars;
-      if (att)
-        ++c_.attitude_frames;
-      else
-        ++c_.star_frames;
-      const lk::StarList& sl = att ? kNoStars : std::get<lk::StarList>(f.message);
-      c_.stars_received += sl.stars.size();
-      if (!seq_.started() && h.time_base != lk::time_base::kSimulation) {
-        ++c_.star_frames_stale;  // no IMU time to relate it to yet
-        break;
-      }
-      std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
-      std::int64_t viaTai = 0;
-      const StreamClocks::StarTime how = streams_.mapStarTime(h, seq_.clock(), sources_, viaTai);
-      if (how == StreamClocks::StarTime::ViaTai) {
-        t = viaTai;
-        ++c_.star_frames_mapped;
-      } else if (how == StreamClocks::StarTime::Unsynced) {
-        ++c_.star_frames_unsynced;
-        break;
-      }
-      if (seq_.started() && queue_.late(t, seq_.periodNs())) {
-        ++c_.star_frames_stale;
-        char buf[200];
-        std::snprintf(
-            buf, sizeof buf,
-            "%s frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
-            att ? "attitude" : "star", att ? att->frame_counter : sl.frame_counter,
-            static_cast<double>(tsub(seq_.lastEngineNs(), t)) * 1e-9, opt_.maxStarLatency);
-        status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
-        break;
-      }
-      StarQueue::Stars ps{t, sl, std::nullopt, std::nullopt};
-      if (att) ps.attitude = *att;
-      std::int64_t tai = 0;
-      if (sources_.toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
-      const std::size_t dropped = queue_.push(std::move(ps));  // the oldest ones, beyond the memory cap
-      c_.star_frames_stale += dropped;
-      c_.star_frames_dropped_memory += dropped;
-      if (seq_.started()) releaseDue(queue_.released());
-      break;
-    }
-    case lk::MsgType::StarDefine: {
-      ++c_.star_defines;
-      for (const lk::StarDefinition& d : std::get<lk::StarDefine>(f.message).stars) {
-        if (refs_) refs_->define(d.id, d.r_i);
-        ++c_.stars_defined;
-      }
-      break;
-    }
-    case lk::MsgType::SimTruth: {
-      ++c_.truth_frames;
-      if (!seq_.started() && h.time_base != lk::time_base::kSimulation) break;
-      const std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
-      queue_.push(StarQueue::Truth{t, std::get<lk::SimTruth>(f.message)});
-      if (seq_.started()) releaseDue(queue_.released());
-      break;
-    }
-    case lk::MsgType::DeviceStatus: {
-      ++c_.status_frames;
-      const auto& st = std::get<lk::DeviceStatus>(f.message);
-      Device& d = devices_[h.source_id];
-      d.source = h.source_id;
-      const double tc = st.temperature_degC;
-      if (std::isfinite(tc) && tc > -273.15 && tc < 1000.0) {
-        d.temperatureMin = d.temperatures ? std::min(d.temperatureMin, tc) : tc;
-        d.temperatureMax = d.temperatures ? std::max(d.temperatureMax, tc) : tc;
-        d.temperatureSum += tc;
-        ++d.temperatures;
-      }
-      if (st.health != 0) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "device health bits 0x%08x, error code %u", st.health, st.error_code);
-        status(StatusEvent::Severity::Warning, "device_health", buf);
-      }
-      break;
-    }
-    case lk::MsgType::DeviceInfo: {
-      ++c_.info_frames;
-      const auto& di = std::get<lk::DeviceInfo>(f.message);
-      Device& d = devices_[h.source_id];
-      d.source = h.source_id;
-      d.kind = di.kind;
-      d.serial = di.serial_number;
-      d.name = di.name;
-      d.firmware = di.firmware_version;
-      d.info = true;
-      if (di.name != deviceName_ || di.firmware_version != deviceFw_) {
-        deviceName_ = di.name;
-        deviceFw_ = di.firmware_version;
-        status(StatusEvent::Severity::Info, "device_info",
-               "device \"" + deviceName_ + "\", firmware \"" + deviceFw_ + "\"");
-      }
-      break;
-    }
+    case lk::MsgType::StarAttitude: onStarFrame(f, v); break;
+    case lk::MsgType::StarDefine: onStarDefine(std::get<lk::StarDefine>(f.message)); break;
+    case lk::MsgType::SimTruth: onTruth(f, v); break;
+    case lk::MsgType::DeviceStatus: onDeviceStatus(h.source_id, std::get<lk::DeviceStatus>(f.message)); break;
+    case lk::MsgType::DeviceInfo: onDeviceInfo(h.source_id, std::get<lk::DeviceInfo>(f.message)); break;
     case lk::MsgType::TimeSync:
       ++c_.time_sync_frames;
       sources_.onTimeSync(h, v, std::get<lk::TimeSync>(f.message));

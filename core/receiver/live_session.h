@@ -129,6 +129,19 @@ class LiveSession : public DataSource {
  private:
   ImuSequencer::Hooks imuHooks();
   void onFrame(link::Frame& f);
+  /// Counts a frame that screen() refused, with a warning for the first ten.
+  void rejectFrame(const link::Frame& f, const std::string& why);
+  /// A STAR_LIST or STAR_ATTITUDE frame: its time on the engine's clock (through TAI for a star
+  /// source of its own), then queued for the IMU, or counted stale or unsynced.
+  void onStarFrame(const link::Frame& f, const link::Verdict& v);
+  /// A STAR_DEFINE frame: its stars to the star references.
+  void onStarDefine(const link::StarDefine& sd);
+  /// A SIM_TRUTH frame, queued for the IMU as the star frames are.
+  void onTruth(const link::Frame& f, const link::Verdict& v);
+  /// A DEVICE_STATUS frame of source: its temperature range, a warning on health bits.
+  void onDeviceStatus(std::uint8_t source, const link::DeviceStatus& st);
+  /// A DEVICE_INFO frame of source: the device's identity, named when it changes.
+  void onDeviceInfo(std::uint8_t source, const link::DeviceInfo& di);
   /// Refuses what no device sends (times beyond +-126 years, non-finite or absurd values): a
   /// reason to drop the whole frame, or "" after removing the bad samples or stars (counted).
   std::string screen(link::Frame& f);
