@@ -84,14 +84,6 @@ json readJson(const QString& f) {
   return in ? json::parse(in) : json();
 }
 
-/// The verdict's status and reason codes, in order.
-QString verdictCodes(const json& s) {
-  QString c = QString::fromStdString(s.at("verdict").at("status").get<std::string>()) + ":";
-  for (const json& r : s.at("verdict").at("reasons"))
-    c += " " + QString::fromStdString(r.at("code").get<std::string>());
-  return c;
-}
-
 /// A plan of 200 s with turns about two axes: every state observable, a verdict that says so.
 Scenario scenario() {
   Scenario sc = Scenario::preset("paper-group1");
@@ -128,6 +120,18 @@ json workbench(MainWindow& w) {
   if (w.lastOutcome().verdict.status != e->judgement->verdict.status) return json();
   // As a file holds it (a NaN is written as null).
   return json::parse(e->judgement->summary.dump());
+}
+
+/// The workbench replaying the recording: its judged summary (null when the window did not come up).
+json replayInWorkbench(const QString& recording) {
+  MainWindow w;
+  w.setQuiet(true);
+  w.resize(1500, 950);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return json();
+  w.sourceSelector()->setSource(SourceSelector::Source::Replay);
+  w.sourceSelector()->setReplayFile(recording);
+  return workbench(w);
 }
 
 int finish(QProcess& p, int ms = 120000) {
@@ -179,14 +183,7 @@ class TstGuiJudge : public QObject {
     QVERIFY(r.at("counters").at("stars_used").get<int>() >= 100);
     QVERIFY2(differences(l, r).isEmpty(), qPrintable("live vs replay:\n" + differences(l, r)));
 
-    MainWindow w;
-    w.setQuiet(true);
-    w.resize(1500, 950);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.sourceSelector()->setSource(SourceSelector::Source::Replay);
-    w.sourceSelector()->setReplayFile(rec);
-    const json g = workbench(w);
+    const json g = replayInWorkbench(rec);
     QVERIFY(g.is_object());
     QVERIFY2(differences(r, g).isEmpty(), qPrintable("replay vs workbench:\n" + differences(r, g)));
     replayLink_ = r;
@@ -201,25 +198,8 @@ class TstGuiJudge : public QObject {
     sc.star.starsPerFrame = 8;
     const QString scFile = dir_.filePath("sky-wide.json");
     std::ofstream(scFile.toStdString()) << sc.toJson().dump(2);
-    Simulator sim(sc, sc.seed);
-    std::string imu = "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n";
-    std::string stars = "t[s] code id u_x u_y u_z sigma[arcsec]\n";
-    ImuSample smp;
-    char buf[256];
-    while (sim.next(smp)) {
-      std::snprintf(buf, sizeof buf, "%.2f %.17g %.17g %.17g %.17g %.17g %.17g\n", smp.t, smp.dtheta.x(),
-                    smp.dtheta.y(), smp.dtheta.z(), smp.dvel.x(), smp.dvel.y(), smp.dvel.z());
-      imu += buf;
-      if (!sim.starFrameDue()) continue;
-      const StarFrame f = sim.starFrame();
-      for (const StarMeasurement& m : f.stars) {
-        std::snprintf(buf, sizeof buf, "%.2f 0 0 %.17g %.17g %.17g 1\n", f.t, m.r_s.x(), m.r_s.y(), m.r_s.z());
-        stars += buf;
-      }
-    }
     const QString ip = dir_.filePath("imu.txt"), sp = dir_.filePath("stars.txt");
-    std::ofstream(ip.toStdString()) << imu;
-    std::ofstream(sp.toStdString()) << stars;
+    QVERIFY(test::writeSimulatedLogs(sc, sc.seed, ip.toStdString(), sp.toStdString()) >= 150);
     const QString rec = dir_.filePath("logs.scr"), cal = dir_.filePath("calibrate.json"),
                   rep = dir_.filePath("replay-logs.json");
     int calExit = -1;
@@ -237,14 +217,7 @@ class TstGuiJudge : public QObject {
     QVERIFY2(c.at("counters").at("stars_used").get<int>() >= 100, qPrintable(QString::fromStdString(c.dump())));
     QVERIFY2(differences(c, r).isEmpty(), qPrintable("calibrate vs replay:\n" + differences(c, r)));
 
-    MainWindow w;
-    w.setQuiet(true);
-    w.resize(1500, 950);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.sourceSelector()->setSource(SourceSelector::Source::Replay);
-    w.sourceSelector()->setReplayFile(rec);
-    const json g = workbench(w);
+    const json g = replayInWorkbench(rec);
     QVERIFY(g.is_object());
     QVERIFY2(differences(r, g).isEmpty(), qPrintable("replay vs workbench:\n" + differences(r, g)));
     replayLogs_ = r;

@@ -55,7 +55,7 @@ using test::shortScenario;
 /// Plays the simulated device into a recording, one datagram per frame, 0.1 ms apart; frames
 /// for which skip() is true are left out.
 live::InjectedFaults writeRecording(const QString& path, const Scenario& sc, const live::SimDeviceOptions& o,
-                                    std::function<bool(const live::OutFrame&)> skip = {}) {
+                                    const std::function<bool(const live::OutFrame&)>& skip = {}) {
   const live::LiveOptions lo = live::LivePipeline::optionsFor(sc);
   live::RecordingWriter w(path.toStdString(), live::LivePipeline::header(sc, lo, "udp://127.0.0.1:0"));
   live::SimDevice dev(sc, sc.seed, o);
@@ -364,28 +364,12 @@ class TstGuiLive : public QObject {
     Scenario sc = Scenario::preset("sky-wide");
     sc.plan = shortScenario().plan;
     sc.star.starsPerFrame = 8;  // lost in space needs a few stars a frame
-    Simulator sim(sc, 7);
-    std::string imu = "t[s] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n";
-    std::string stars = "t[s] code id u_x u_y u_z sigma[arcsec]\n";
-    ImuSample smp;
-    char buf[256];
-    int frames = 0;
-    while (sim.next(smp)) {
-      std::snprintf(buf, sizeof buf, "%.2f %.17g %.17g %.17g %.17g %.17g %.17g\n", smp.t, smp.dtheta.x(),
-                    smp.dtheta.y(), smp.dtheta.z(), smp.dvel.x(), smp.dvel.y(), smp.dvel.z());
-      imu += buf;
-      if (!sim.starFrameDue()) continue;
-      const StarFrame f = sim.starFrame();
-      for (const StarMeasurement& m : f.stars) {
-        std::snprintf(buf, sizeof buf, "%.2f 0 0 %.17g %.17g %.17g 1\n", f.t, m.r_s.x(), m.r_s.y(), m.r_s.z());
-        stars += buf;
-      }
-      ++frames;
-    }
-    QVERIFY(frames >= 50);
     const QString ip = dir.filePath("imu.txt"), sp = dir.filePath("stars.txt"), bad = dir.filePath("bad.txt");
-    std::ofstream(ip.toStdString()) << imu;
-    std::ofstream(sp.toStdString()) << stars;
+    QVERIFY(test::writeSimulatedLogs(sc, 7, ip.toStdString(), sp.toStdString()) >= 50);
+    const std::string stars = [&] {
+      std::ifstream in(sp.toStdString());
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    }();
     std::ofstream(bad.toStdString()) << "t[s] code id u_x u_y u_z sigma[arcsec]\n1.0 0 0 0 0 x 1\n";
 
     // Imports of earlier runs of this test (the same logs: the simulation is seeded) would be reused.
@@ -437,7 +421,7 @@ class TstGuiLive : public QObject {
     QVERIFY(e && e->result);
     QCOMPARE(e->reason, QString("end of the recording"));
     const nlohmann::json gui = nlohmann::json::parse(e->summaryJson.toStdString());
-    QCOMPARE(gui.at("link").at("session").at("imu_samples").get<int>(), int(sim.sampleCount()));
+    QCOMPARE(gui.at("link").at("session").at("imu_samples").get<int>(), int(Simulator(sc, 7).sampleCount()));
     QVERIFY(gui.at("counters").at("stars_used").get<int>() >= 40);
     // The same logs through importLogs and a pipeline here: the same final estimate.
     live::ImportOptions o;
