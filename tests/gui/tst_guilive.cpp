@@ -318,7 +318,9 @@ class TstGuiLive : public QObject {
     // Checks: drive the gyros through the plan, the second rotation only half way, so one fails.
     const double dt = 0.01;
     Trajectory traj(plan);
-    for (double t = dt; t <= traj.duration() + 2.0; t += dt) {
+    const long steps = std::lround((traj.duration() + 2.0) / dt);
+    for (long k = 1; k <= steps; ++k) {
+      const double t = static_cast<double>(k) * dt;
       Vec3 w = traj.bodyRate(std::min(t - 0.5 * dt, traj.duration()));
       if (t > 500 && t < 504) w *= 0.5;
       g.onImu(t, w * dt, dt);
