@@ -28,3 +28,7 @@ starcal_add_test(bench_noise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/noise_benc
                  LABELS bench TIMEOUT 900)
 starcal_add_test(bench_noise_nees COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/noise_nees.sh ${PROJECT_BINARY_DIR}
                  LABELS bench TIMEOUT 1800)
+# NEES of receiver sessions (SimDevice -> LivePipeline, alignment from the data) against the
+# uncertainty budget's twin Monte Carlo of the same plan: bench_receiver_nees [runs] [short|group1]
+# [fixed|drawn]; fails when a receiver NEES is above the 95 % band.
+starcal_add_test(bench_receiver_nees ARGS 50 short fixed LABELS bench TIMEOUT 1800)

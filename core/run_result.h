@@ -69,6 +69,11 @@ struct RunResult {
   std::vector<SegmentSpan> spans;
   /// The coarse alignment the engine started from (none: the given, paper-style phi0).
   std::optional<AlignmentResult> alignment;
+  /// The stars of the frames that coarse alignment took before the engine started (those frames
+  /// are no updates, so no innovation row holds them): time, id and r_s of each (nis, dof,
+  /// innovation zero). The uncertainty budget's twin replays them with the innovations, so that it
+  /// aligns from the stars the run aligned from.
+  std::vector<InnovationRow> alignmentStars;
   /// With the time-offset state (receivers): its final value and the searches for an offset
   /// beyond its prior (core/time_offset_search.h).
   std::optional<TimeOffsetReport> timeOffset;

@@ -387,16 +387,23 @@ UncertaintyBudget computeUncertaintyBudget(const RunResult& r, const BudgetInput
     tw.seed = opt.seed;
     b.twinEndTime = r.endTime;
     // The twin's stars: the run's own when its star updates are all there (a receiver's real
-    // stars, at the places its sensor saw them); a simulation without them replays its seed's.
+    // stars, at the places its sensor saw them), with the stars its coarse alignment took before
+    // the first update (without them the twin aligned later and otherwise: from one star where the
+    // run had two, and the Monte Carlo checked that alignment instead of the run's); a simulation
+    // without them replays its seed's.
     std::uint64_t rows = 0, updates = r.counters.starsUsed + r.counters.starsRejected;
     for (const InnovationRow& ir : r.innovations) rows += ir.star >= 0;
     if (rows > 0 && rows == updates) {
       auto v = std::make_shared<std::vector<InnovationRow>>();
+      for (const InnovationRow& ir : r.alignmentStars)
+        if (ir.star >= 0) v->push_back(ir);
+      const std::size_t aligning = v->size();
       for (const InnovationRow& ir : r.innovations)
         if (ir.star >= 0) v->push_back(ir);
       std::stable_sort(v->begin(), v->end(), [](const InnovationRow& a, const InnovationRow& c) { return a.t < c.t; });
       tw.stars = v;
       b.twinStars = fmt("the run's own %llu star updates", static_cast<unsigned long long>(rows));
+      if (aligning > 0) b.twinStars += fmt(" and the %zu stars its alignment took", aligning);
     } else if (!in.receiver) {
       tw.worldSeed = r.seed;
       b.twinStars = fmt("the simulation's stars (seed %llu)", static_cast<unsigned long long>(r.seed));

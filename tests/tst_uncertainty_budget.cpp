@@ -55,10 +55,10 @@ struct Received {
   RunResult r;
   std::unique_ptr<LivePipeline> p;
 };
-Received receive(const Scenario& rx, const Scenario& device, const SimDeviceOptions& o = {}) {
+Received receive(const Scenario& rx, const Scenario& device, const SimDeviceOptions& o = {}, std::uint64_t seed = 17) {
   Received out;
   out.p = std::make_unique<LivePipeline>(LivePipeline::header(rx, LivePipeline::optionsFor(rx), "test"));
-  SimDevice dev(device, 17, o);
+  SimDevice dev(device, seed, o);
   std::vector<OutFrame> frames;
   std::vector<std::uint8_t> buf;
   std::int64_t rxNs = 0;
@@ -352,6 +352,48 @@ class TstUncertaintyBudget : public QObject {
     const Verdict v = computeVerdict(rb, vo);
     QVERIFY(std::any_of(v.reasons.begin(), v.reasons.end(),
                         [](const VerdictReason& x) { return x.code == "filter_sigma_too_small"; }));
+  }
+
+  /// The Monte Carlo check of a receiver: its twin aligns from the stars the session aligned from.
+  /// paper-group1 shows one star at a time, a new one every 15 s: the session aligns at 16 s from
+  /// the two stars of its first 16 frames. Without those frames (they are no updates) the twin saw
+  /// its first star at 17 s and aligned from that one star at 20 s (level and star), another
+  /// alignment than the session's, whose NEES it reported: alpha_z 373 for device seed 1001 on this
+  /// 177 s plan, where 50 such receiver sessions give 0.66-1.37 (bench_receiver_nees).
+  void monteCarloCheckOfAReceiver() {
+    Scenario sc = Scenario::preset("paper-group1");
+    Plan p;
+    auto hold = [](double d) {
+      Segment g;
+      g.duration = d;
+      return g;
+    };
+    auto turn = [](const char* axis, const Vec3& a) {
+      Segment g;
+      g.type = SegmentType::Rotate;
+      g.axisName = axis;
+      g.axis = a;
+      g.rate = 10 * kDeg;
+      g.duration = 9.0;
+      return g;
+    };
+    p.segments = {hold(30), turn("z", Vec3::UnitZ()), hold(40), turn("x", Vec3::UnitX()),
+                  hold(40), turn("z", Vec3::UnitZ()), hold(40)};
+    sc.plan = p;
+    sc = Scenario::fromJson(sc.toJson(), "scenario");
+    const Received rx = receive(sc, sc, {}, 1001);
+    QVERIFY(rx.r.alignment);
+    QCOMPARE(rx.r.alignment->method, std::string("stars"));
+    QVERIFY(!rx.r.alignmentStars.empty());
+    for (const InnovationRow& a : rx.r.alignmentStars) QVERIFY(a.t <= rx.r.alignment->t);
+    QVERIFY(rx.r.innovations.front().t > rx.r.alignment->t);
+    const UncertaintyBudget b = computeUncertaintyBudget(rx.r, receiverBudgetInputs(*rx.p), {10, 2, 2});
+    QVERIFY2(b.computed, b.error.c_str());
+    qInfo("receiver: NEES eps %.2f %.2f %.2f nabla %.2f %.2f %.2f alpha %.2f %.2f %.2f, band [%.2f, %.2f] (%s)",
+          b.nees[kEps], b.nees[kEps + 1], b.nees[kEps + 2], b.nees[kNabla], b.nees[kNabla + 1], b.nees[kNabla + 2],
+          b.nees[kAlpha], b.nees[kAlpha + 1], b.nees[kAlpha + 2], b.neesLow, b.neesHigh, b.twinStars.c_str());
+    for (int i = kEps; i < kNumStates; ++i) QVERIFY2(b.neesConsistent[i], std::string(kStateNames[i]).c_str());
+    QVERIFY(b.twinStars.find("its alignment took") != std::string::npos);
   }
 
   /// What the run did not calibrate: the paper plan's gyro drifts shrink 1.4-fold; the summary

@@ -83,6 +83,13 @@ bool EngineFeeder::aligning(const Event& ev) {
     }
     alignment_ = std::move(r);
   } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
+    for (const StarMeasurement& m : st->frame.stars) {
+      InnovationRow row;
+      row.t = st->frame.t;
+      row.star = m.id;
+      row.r_s = m.r_s;
+      alignmentStars_.push_back(row);
+    }
     std::optional<AlignmentResult> r = aligner_->addStars(st->frame);
     if (!r) return true;
     alignment_ = std::move(r);
@@ -213,6 +220,7 @@ RunResult EngineFeeder::result() const {
   r.counters = engine_->counters();
   r.emptyStarFrames = emptyStarFrames_;
   r.alignment = alignment_;
+  r.alignmentStars = alignmentStars_;
   if (e.hasTimeOffset) {
     TimeOffsetReport t;
     t.estimate = e.timeOffset;

@@ -91,6 +91,7 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   std::vector<TimeOffsetFinding> offsetFindings_;
   std::optional<CoarseAligner> aligner_;
   std::optional<AlignmentResult> alignment_;
+  std::vector<InnovationRow> alignmentStars_;  // RunResult::alignmentStars
   std::optional<Vec3> aligningRate_;
   double lastWaitMessage_ = -1e300;
   double lastT_ = 0.0;  // s, time of the latest IMU sample seen (aligning or not)
