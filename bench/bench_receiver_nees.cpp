@@ -6,8 +6,11 @@
 // sessions. The budget of the first session then runs its own twin Monte Carlo of N runs.
 //
 //   bench_receiver_nees [runs=50] [plan=short|group1] [truth=fixed|drawn] [seed0=1000]
+//                       [single_star_wait_s=0] [budgets=1]
 //
-// Session k has device seed seed0 + k; the budget is the one of session 0.
+// Session k has device seed seed0 + k; the budgets are those of sessions 0 .. budgets-1.
+// single_star_wait_s > 0 sets the receivers' AlignmentOptions::singleStarWait (10: most sessions
+// align from one star, level_and_star; the twins keep the default).
 //
 // short: paper-group1 with a 177 s plan (hold 30, z 90 deg at 10 deg/s, hold 40, x 90, hold 40,
 // z 90, hold 40). Prints both NEES rows and the band; exits 1 when a receiver NEES is above it.
@@ -58,7 +61,7 @@ Scenario shortPlan() {
 struct Session {
   StateVec x = StateVec::Zero(), sigma = StateVec::Zero(), truth = StateVec::Zero();
   bool aligned = false;
-  std::string method;
+  std::string method, alignText;
   RunResult result;
   BudgetInputs inputs;
 };
@@ -84,6 +87,7 @@ Session play(const Scenario& sc, std::uint64_t seed, bool keep) {
   s.aligned = p.feeder().aligned();
   if (!s.aligned) return s;
   s.method = p.feeder().alignment() ? p.feeder().alignment()->method : "given";
+  if (p.feeder().alignment()) s.alignText = p.feeder().alignment()->text;
   const Estimate e = p.feeder().engine().estimate();
   s.x = e.x;
   s.sigma = e.sigma;
@@ -162,7 +166,7 @@ int main(int argc, char** argv) {
       std::printf(" %8.2f", b.nees[i]);
       worst[i] = std::max(worst[i], b.nees[i]);
     }
-    std::printf("   (%s; aligned from %s)\n", b.twinStars.c_str(), s0.method.c_str());
+    std::printf("   (%s; %s)\n", b.twinStars.c_str(), s0.alignText.c_str());
   }
   if (budgets > 1) {
     std::printf("%-22s", "twin MC, largest");
