@@ -31,4 +31,4 @@ starcal_add_test(bench_noise_nees COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/noise
 # NEES of receiver sessions (SimDevice -> LivePipeline, alignment from the data) against the
 # uncertainty budget's twin Monte Carlo of the same plan: bench_receiver_nees [runs] [short|group1]
 # [fixed|drawn]; fails when a receiver NEES is above the 95 % band.
-starcal_add_test(bench_receiver_nees ARGS 50 short fixed LABELS bench TIMEOUT 1800)
+starcal_add_test(bench_receiver_nees INCLUDES ${PROJECT_SOURCE_DIR}/tests ARGS 50 short fixed LABELS bench TIMEOUT 1800)

@@ -20,13 +20,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "chi2.h"
 #include "receiver/live_pipeline.h"
+#include "receiver_test_util.h"
 #include "simdevice/sim_device.h"
 #include "units.h"
 
@@ -34,29 +34,6 @@ using namespace starcal;
 using namespace starcal::live;
 
 namespace {
-
-Scenario shortPlan() {
-  Scenario sc = Scenario::preset("paper-group1");
-  Plan p;
-  auto hold = [](double d) {
-    Segment s;
-    s.duration = d;
-    return s;
-  };
-  auto turn = [](const char* axis, const Vec3& a) {
-    Segment s;
-    s.type = SegmentType::Rotate;
-    s.axisName = axis;
-    s.axis = a;
-    s.rate = 10 * units::kDeg;
-    s.duration = 9.0;
-    return s;
-  };
-  p.segments = {hold(30), turn("z", Vec3::UnitZ()), hold(40), turn("x", Vec3::UnitX()),
-                hold(40), turn("z", Vec3::UnitZ()), hold(40)};
-  sc.plan = p;
-  return Scenario::fromJson(sc.toJson(), "scenario");
-}
 
 struct Session {
   StateVec x = StateVec::Zero(), sigma = StateVec::Zero(), truth = StateVec::Zero();
@@ -73,16 +50,7 @@ Session play(const Scenario& sc, std::uint64_t seed, bool keep) {
   if (gSingleStarWait > 0) po.feeder.alignment.singleStarWait = gSingleStarWait;
   LivePipeline p(LivePipeline::header(sc, LivePipeline::optionsFor(sc), "bench"), po);
   SimDevice dev(sc, seed);
-  std::vector<OutFrame> frames;
-  std::vector<std::uint8_t> buf;
-  std::int64_t rxNs = 0;
-  while (dev.next(frames)) {
-    buf.clear();
-    for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
-    frames.clear();
-    p.apply(RecordKind::Stream, rxNs += 1'000'000, buf.data(), buf.size());
-  }
-  p.finish();
+  testutil::playInto(dev, p);
   Session s;
   s.aligned = p.feeder().aligned();
   if (!s.aligned) return s;
@@ -108,7 +76,7 @@ int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(2, std::atoi(argv[1])) : 50;
   const std::string plan = argc > 2 ? argv[2] : "short";
   const std::string truth = argc > 3 ? argv[3] : "fixed";
-  Scenario sc = plan == "group1" ? Scenario::preset("paper-group1") : shortPlan();
+  Scenario sc = plan == "group1" ? Scenario::preset("paper-group1") : testutil::turnsPlan177();
   if (truth == "drawn") sc.truth = TruthMode::Drawn;
   const std::uint64_t seed0 = argc > 4 ? std::strtoull(argv[4], nullptr, 10) : 1000;
   if (argc > 5) gSingleStarWait = std::atof(argv[5]);

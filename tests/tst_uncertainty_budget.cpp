@@ -14,6 +14,7 @@
 #include "earth.h"
 #include "pipeline/simulation_run.h"
 #include "receiver/live_pipeline.h"
+#include "receiver_test_util.h"
 #include "run_result.h"
 #include "simdevice/sim_device.h"
 #include "uncertainty_budget.h"
@@ -59,16 +60,7 @@ Received receive(const Scenario& rx, const Scenario& device, const SimDeviceOpti
   Received out;
   out.p = std::make_unique<LivePipeline>(LivePipeline::header(rx, LivePipeline::optionsFor(rx), "test"));
   SimDevice dev(device, seed, o);
-  std::vector<OutFrame> frames;
-  std::vector<std::uint8_t> buf;
-  std::int64_t rxNs = 0;
-  while (dev.next(frames)) {
-    buf.clear();
-    for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
-    frames.clear();
-    out.p->apply(RecordKind::Stream, rxNs += 1'000'000, buf.data(), buf.size());
-  }
-  out.p->finish();
+  testutil::playInto(dev, *out.p);
   out.r = out.p->result(false);
   return out;
 }
@@ -361,26 +353,7 @@ class TstUncertaintyBudget : public QObject {
   /// alignment than the session's, whose NEES it reported: alpha_z 373 for device seed 1001 on this
   /// 177 s plan, where 50 such receiver sessions give 0.66-1.37 (bench_receiver_nees).
   void monteCarloCheckOfAReceiver() {
-    Scenario sc = Scenario::preset("paper-group1");
-    Plan p;
-    auto hold = [](double d) {
-      Segment g;
-      g.duration = d;
-      return g;
-    };
-    auto turn = [](const char* axis, const Vec3& a) {
-      Segment g;
-      g.type = SegmentType::Rotate;
-      g.axisName = axis;
-      g.axis = a;
-      g.rate = 10 * kDeg;
-      g.duration = 9.0;
-      return g;
-    };
-    p.segments = {hold(30), turn("z", Vec3::UnitZ()), hold(40), turn("x", Vec3::UnitX()),
-                  hold(40), turn("z", Vec3::UnitZ()), hold(40)};
-    sc.plan = p;
-    sc = Scenario::fromJson(sc.toJson(), "scenario");
+    const Scenario sc = testutil::turnsPlan177();
     const Received rx = receive(sc, sc, {}, 1001);
     QVERIFY(rx.r.alignment);
     QCOMPARE(rx.r.alignment->method, std::string("stars"));
