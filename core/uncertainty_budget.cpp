@@ -408,12 +408,20 @@ std::string chooseTwinStars(const RunResult& r, const BudgetInputs& in, Twin& tw
   std::uint64_t rows = 0, updates = r.counters.starsUsed + r.counters.starsRejected;
   for (const InnovationRow& ir : r.innovations) rows += ir.star >= 0;
   if (rows > 0 && rows == updates) {
+    // With the stars its coarse alignment took before the first update: without them the twin
+    // aligned later and otherwise (from one star where the run had two), and the Monte Carlo
+    // checked that alignment instead of the run's.
     auto v = std::make_shared<std::vector<InnovationRow>>();
+    for (const InnovationRow& ir : r.alignmentStars)
+      if (ir.star >= 0) v->push_back(ir);
+    const std::size_t aligning = v->size();
     for (const InnovationRow& ir : r.innovations)
       if (ir.star >= 0) v->push_back(ir);
     std::stable_sort(v->begin(), v->end(), [](const InnovationRow& a, const InnovationRow& c) { return a.t < c.t; });
     tw.stars = v;
-    return fmt("the run's own %llu star updates", static_cast<unsigned long long>(rows));
+    std::string text = fmt("the run's own %llu star updates", static_cast<unsigned long long>(rows));
+    if (aligning > 0) text += fmt(" and the %zu stars its alignment took", aligning);
+    return text;
   }
   if (!in.receiver) {
     tw.worldSeed = r.seed;

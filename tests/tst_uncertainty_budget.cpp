@@ -14,6 +14,7 @@
 #include "earth.h"
 #include "pipeline/simulation_run.h"
 #include "receiver/live_pipeline.h"
+#include "receiver_test_util.h"
 #include "run_result.h"
 #include "simdevice/sim_device.h"
 #include "uncertainty_budget.h"
@@ -55,20 +56,11 @@ struct Received {
   RunResult r;
   std::unique_ptr<LivePipeline> p;
 };
-Received receive(const Scenario& rx, const Scenario& device, const SimDeviceOptions& o = {}) {
+Received receive(const Scenario& rx, const Scenario& device, const SimDeviceOptions& o = {}, std::uint64_t seed = 17) {
   Received out;
   out.p = std::make_unique<LivePipeline>(LivePipeline::header(rx, LivePipeline::optionsFor(rx), "test"));
-  SimDevice dev(device, 17, o);
-  std::vector<OutFrame> frames;
-  std::vector<std::uint8_t> buf;
-  std::int64_t rxNs = 0;
-  while (dev.next(frames)) {
-    buf.clear();
-    for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
-    frames.clear();
-    out.p->apply(RecordKind::Stream, rxNs += 1'000'000, buf.data(), buf.size());
-  }
-  out.p->finish();
+  SimDevice dev(device, seed, o);
+  testutil::playInto(dev, *out.p);
   out.r = out.p->result(false);
   return out;
 }
@@ -352,6 +344,29 @@ class TstUncertaintyBudget : public QObject {
     const Verdict v = computeVerdict(rb, vo);
     QVERIFY(std::any_of(v.reasons.begin(), v.reasons.end(),
                         [](const VerdictReason& x) { return x.code == "filter_sigma_too_small"; }));
+  }
+
+  /// The Monte Carlo check of a receiver: its twin aligns from the stars the session aligned from.
+  /// paper-group1 shows one star at a time, a new one every 15 s: the session aligns at 16 s from
+  /// the two stars of its first 16 frames. Without those frames (they are no updates) the twin saw
+  /// its first star at 17 s and aligned from that one star at 20 s (level and star), another
+  /// alignment than the session's, whose NEES it reported: alpha_z 373 for device seed 1001 on this
+  /// 177 s plan, where 50 such receiver sessions give 0.66-1.37 (bench_receiver_nees).
+  void monteCarloCheckOfAReceiver() {
+    const Scenario sc = testutil::turnsPlan177();
+    const Received rx = receive(sc, sc, {}, 1001);
+    QVERIFY(rx.r.alignment);
+    QCOMPARE(rx.r.alignment->method, std::string("stars"));
+    QVERIFY(!rx.r.alignmentStars.empty());
+    for (const InnovationRow& a : rx.r.alignmentStars) QVERIFY(a.t <= rx.r.alignment->t);
+    QVERIFY(rx.r.innovations.front().t > rx.r.alignment->t);
+    const UncertaintyBudget b = computeUncertaintyBudget(rx.r, receiverBudgetInputs(*rx.p), {10, 2, 2});
+    QVERIFY2(b.computed, b.error.c_str());
+    qInfo("receiver: NEES eps %.2f %.2f %.2f nabla %.2f %.2f %.2f alpha %.2f %.2f %.2f, band [%.2f, %.2f] (%s)",
+          b.nees[kEps], b.nees[kEps + 1], b.nees[kEps + 2], b.nees[kNabla], b.nees[kNabla + 1], b.nees[kNabla + 2],
+          b.nees[kAlpha], b.nees[kAlpha + 1], b.nees[kAlpha + 2], b.neesLow, b.neesHigh, b.twinStars.c_str());
+    for (int i = kEps; i < kNumStates; ++i) QVERIFY2(b.neesConsistent[i], std::string(kStateNames[i]).c_str());
+    QVERIFY(b.twinStars.find("its alignment took") != std::string::npos);
   }
 
   /// What the run did not calibrate: the paper plan's gyro drifts shrink 1.4-fold; the summary
