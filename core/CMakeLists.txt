@@ -4,11 +4,11 @@
 add_library(starcal_core STATIC)
 # core/: the models, the filter and what computes on them
 target_sources(starcal_core PRIVATE
-  alignment.cpp alignment.h attitude.cpp attitude.h design.cpp design.h earth.cpp earth.h engine.cpp engine.h
+  alignment.cpp alignment.h attitude.cpp attitude.h chi2.cpp chi2.h design.cpp design.h earth.cpp earth.h engine.cpp engine.h
   error.h filter.cpp filter.h json_util.cpp json_util.h judge.cpp judge.h mechanization.cpp mechanization.h montecarlo.cpp
-  montecarlo.h observability.cpp observability.h options.h plan.cpp plan.h random.cpp random.h run_result.cpp
+  montecarlo.h observability.cpp observability.h options.h output_file.cpp output_file.h plan.cpp plan.h random.cpp random.h run_result.cpp
   run_result.h scenario.cpp scenario.h simulator.cpp simulator.h star_source.h states.cpp states.h
-  tracker_updates.cpp tracker_updates.h units.h verdict.cpp verdict.h
+  time_offset_search.cpp time_offset_search.h tracker_updates.cpp tracker_updates.h uncertainty_budget.cpp uncertainty_budget.h units.h verdict.cpp verdict.h
 )
 # sky/: the real sky: catalogues, IERS Bulletin A, ERFA observed places, visibility, pointing plans
 target_sources(starcal_core PRIVATE
@@ -49,17 +49,22 @@ target_sources(starcal_core PRIVATE
 target_sources(starcal_core PRIVATE
   guidance/guidance.cpp guidance/guidance.h guidance/guidance_observer.cpp guidance/guidance_observer.h
 )
+# noise/: the IMU's noise from its own data (docs/algorithm.md "IMU noise from its own data"): the
+# streamed Allan variance, the five-term fit, the static log analysis, the verdict's noise check
+# (a NoiseMonitor, observing the pipeline's events)
+target_sources(starcal_core PRIVATE
+  noise/allan.cpp noise/allan.h noise/imu_noise.cpp noise/imu_noise.h noise/noise_check.cpp noise/noise_check.h
+  noise/noise_evidence.h noise/noise_fit.cpp noise/noise_fit.h noise/noise_observer.cpp noise/noise_observer.h
+)
 # simdevice/: the simulated device of starcal-simdevice, and its simulated motion table
 target_sources(starcal_core PRIVATE
   simdevice/sim_device.cpp simdevice/sim_device.h simdevice/sim_table.cpp simdevice/sim_table.h
 )
 # table/: the motion table (docs/table.md): requests and readings, the ACUTROL-style codec, the
-# driver's session, the scenario's table, a plan on the table, its executor and recorded stream
+# driver's session, the scenario's table
 target_sources(starcal_core PRIVATE
-  table/acutrol_codec.cpp table/acutrol_codec.h table/plan_executor.cpp table/plan_executor.h table/table.cpp
-  table/table.h table/table_config.cpp table/table_config.h table/table_program.cpp table/table_program.h
-  table/table_record.cpp table/table_record.h table/table_run.cpp table/table_run.h table/table_session.cpp
-  table/table_session.h table/table_track.cpp table/table_track.h
+  table/acutrol_codec.cpp table/acutrol_codec.h table/table.cpp table/table.h table/table_config.cpp
+  table/table_config.h table/table_session.cpp table/table_session.h
 )
 target_include_directories(starcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(starcal_core

@@ -13,8 +13,10 @@
 
 #include "alignment.h"
 #include "engine.h"
+#include "noise/noise_evidence.h"
 #include "plan.h"
 #include "scenario.h"
+#include "time_offset_search.h"
 
 namespace starcal {
 
@@ -67,6 +69,16 @@ struct RunResult {
   std::vector<SegmentSpan> spans;
   /// The coarse alignment the engine started from (none: the given, paper-style phi0).
   std::optional<AlignmentResult> alignment;
+  /// The stars of the frames that coarse alignment took before the engine started (those frames
+  /// are no updates, so no innovation row holds them): time, id and r_s of each (nis, dof,
+  /// innovation zero). The uncertainty budget's twin replays them with the innovations, so that it
+  /// aligns from the stars the run aligned from.
+  std::vector<InnovationRow> alignmentStars;
+  /// With the time-offset state (receivers): its final value and the searches for an offset
+  /// beyond its prior (core/time_offset_search.h).
+  std::optional<TimeOffsetReport> timeOffset;
+  /// What the run's static data show of its noise, for the verdict's noise check (docs/verdict.md).
+  std::optional<noise::NoiseEvidence> noise;
 };
 
 /// Truth in state layout: phi from the computed and true attitude, dV = v computed (true v = 0).

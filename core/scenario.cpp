@@ -115,6 +115,40 @@ Schema declare() {
          "accelerometer velocity random walk")
       .why("values within 1e5 ug/sqrt(Hz)")
       .whyLow("non-negative values");
+  // Bias instability and rate random walk (issue 25): simulated only, off (0) by default, and
+  // written only when on, so that the presets' JSON and their runs stay as they were.
+  auto nonZero = [](const Vec3& v) { return (v.array() != 0.0).any(); };
+  d.vec3("imu.gyro_bias_instability_deg_h", SC_REF(Vec3, imu.gyroBiasInstability), Unit{"deg/h", kDegPerHour},
+         closed(0, 3600), "gyro bias instability B (Allan floor 0.664 B), simulated")
+      .why("values within 3600 deg/h")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.gyroBiasInstability); });
+  d.vec3("imu.accel_bias_instability_ug", SC_REF(Vec3, imu.accelBiasInstability), Unit{"ug", kMicroG}, closed(0, 1e5),
+         "accelerometer bias instability B (Allan floor 0.664 B), simulated")
+      .why("values within 1e5 ug")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.accelBiasInstability); });
+  d.vec3("imu.gyro_rrw_deg_h_sqrt_h", SC_REF(Vec3, imu.gyroRrw), Unit{"deg/h/sqrt(h)", kDegPerHour / 60.0},
+         closed(0, 1e4), "gyro rate random walk K (Allan +1/2 line at tau = 3 s), simulated")
+      .why("values within 1e4 deg/h/sqrt(h)")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.gyroRrw); });
+  d.vec3("imu.accel_rrw_ug_sqrt_h", SC_REF(Vec3, imu.accelRrw), Unit{"ug/sqrt(h)", kMicroG / 60.0}, closed(0, 1e6),
+         "accelerometer bias random walk K (Allan +1/2 line at tau = 3 s), simulated")
+      .why("values within 1e6 ug/sqrt(h)")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.accelRrw); });
+  {
+    auto& f = d.pair("imu.bias_instability_tau_s", SC_REF(double, imu.biasInstabilityTauMin),
+                     SC_REF(double, imu.biasInstabilityTauMax), s_, open(0, 1e7), "[min, max] in s",
+                     "correlation times of the Gauss-Markov processes of the bias instability", false);
+    f.why("times in (0, 1e7) s");
+    f.also([](const Scenario& s) {
+       return s.imu.biasInstabilityTauMin < s.imu.biasInstabilityTauMax ? ""
+                                                                        : "expected min < max (the floor spans them)";
+     }).writtenIf([](const Scenario& s) { return s.imu.coloredNoise(); });
+    f.testValue(json::array({2.0, 5000.0}));
+  }
   {
     auto& f = d.pair("star_sensor.field_deg", SC_REF(double, star.fieldX), SC_REF(double, star.fieldY), deg,
                      openHi(0.01, 60), "a number or [width, height] in deg", "full field, width and height");
@@ -339,6 +373,74 @@ Schema declare() {
        })
       .testValue(json{{"alpha_z", 3.0}, {"eps_x", 0.01}})
       .testBad({json{{"alpha_z", -1.0}}, json{{"alpha_q", 1.0}}, json{{"alpha_z", "x"}}, 5});
+  d.enumeration<DecisionRule>(
+       "verdict.decision_rule", SC_REF(DecisionRule, decisionRule),
+       {{DecisionRule::SimpleAcceptance, "simple_acceptance"}, {DecisionRule::GuardBand, "guard_band"}},
+       "how the tolerance is decided on the budget's U (ILAC-G8)")
+      .writtenIf([](const Scenario& s) { return s.decisionRule != DecisionRule::SimpleAcceptance; });
+  d.number("verdict.guard_band_arcsec", SC_REF(double, guardBand), arcsec, openHi(0, 3600),
+           "guard band: with guard_band, U must be at most the tolerance minus this")
+      .why("a guard band in [0, 3600) arcsec, below the tolerance")
+      .also([](const Scenario& s) {
+        return s.decisionRule == DecisionRule::GuardBand && !(s.guardBand < s.alphaTolerance)
+                   ? "expected a guard band below verdict.alpha_tolerance_arcsec"
+                   : "";
+      })
+      .writtenIf([](const Scenario& s) { return s.guardBand != 0.0; })
+      .testValue(5.0);
+  // What was calibrated, as the certificate names it.
+  const auto item = [&d](const char* key, CalibrationItem Scenario::*m, const char* what) {
+    const std::string k(key);
+    d.string(
+         k + ".model", [m](Scenario& s) -> std::string& { return (s.*m).model; }, std::string("model of the ") + what)
+        .writtenIf([m](const Scenario& s) { return !(s.*m).model.empty(); });
+    d.string(
+         k + ".serial", [m](Scenario& s) -> std::string& { return (s.*m).serial; },
+         std::string("serial number of the ") + what)
+        .writtenIf([m](const Scenario& s) { return !(s.*m).serial.empty(); });
+  };
+  item("items.imu", &Scenario::imuItem, "IMU");
+  item("items.star_sensor", &Scenario::starSensorItem, "star sensor");
+  item("items.table", &Scenario::tableItem, "turntable");
+  // The uncertainty budget's inputs (core/uncertainty_budget.h).
+  const InputUncertainties u0;
+  d.optNumber("uncertainty.catalog_position_arcsec", SC_REF(std::optional<double>, uncertainty.catalogPosition), arcsec,
+              closed(0, 3600),
+              "catalogue position of each star, 1-sigma per axis; unset = 0 for synthetic stars, 0.4 for a catalogue")
+      .why("a 1-sigma in [0, 3600] arcsec");
+  d.number("uncertainty.time_offset_ms", SC_REF(double, uncertainty.timeOffset), Unit{"ms", 1e-3, 1.0, 1e3},
+           closed(0, 10000), "star minus IMU time, 1-sigma, when the time-offset state is off")
+      .why("a 1-sigma in [0, 10000] ms")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.timeOffset != u0.timeOffset; });
+  d.optNumber("uncertainty.time_reference_ms", SC_REF(std::optional<double>, uncertainty.timeReference),
+              Unit{"ms", 1e-3, 1.0, 1e3}, closed(0, 1e6),
+              "absolute time of the data (UTC), 1-sigma; unset = TIME_SYNC's stated accuracy, 1000 without it, 1 for a "
+              "simulation")
+      .why("a 1-sigma in [0, 1e6] ms");
+  d.number("uncertainty.refraction_fraction", SC_REF(double, uncertainty.refraction), none, closed(0, 1),
+           "relative 1-sigma of the refraction the model applies")
+      .why("a fraction 0 to 1")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.refraction != u0.refraction; });
+  d.number("uncertainty.sensor_scale_ppm", SC_REF(double, uncertainty.sensorScale), Unit{"ppm", 1e-6, 1.0, 1e6},
+           closed(0, 1e5), "star sensor plate scale (focal length), relative 1-sigma")
+      .why("a 1-sigma in [0, 1e5] ppm")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.sensorScale != u0.sensorScale; });
+  d.number("uncertainty.latitude_arcsec", SC_REF(double, uncertainty.latitude), arcsec, closed(0, 3600),
+           "site latitude with the deflection of the vertical, 1-sigma")
+      .why("a 1-sigma in [0, 3600] arcsec")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.latitude != u0.latitude; });
+  d.number("uncertainty.longitude_arcsec", SC_REF(double, uncertainty.longitude), arcsec, closed(0, 3600),
+           "site longitude with the deflection of the vertical, 1-sigma")
+      .why("a 1-sigma in [0, 3600] arcsec")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.longitude != u0.longitude; });
+  d.number("uncertainty.height_m", SC_REF(double, uncertainty.height), Unit{"m"}, closed(0, 10000),
+           "site height, 1-sigma")
+      .why("a 1-sigma in [0, 10000] m")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.height != u0.height; });
+  d.number("uncertainty.gravity_ug", SC_REF(double, uncertainty.gravity), Unit{"ug", kMicroG}, closed(0, 1e5),
+           "local gravity against the normal gravity the filter uses, 1-sigma")
+      .why("a 1-sigma in [0, 1e5] ug")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.gravity != u0.gravity; });
   d.custom(
        "table", opt::Kind::Custom,
        "the motion table: axes (outermost first: imu_axis, channel, name), max_rate_deg_s, max_accel_deg_s2, "

@@ -36,6 +36,21 @@ struct ImuConfig {
   Vec3 arw = Vec3::Zero();        ///< rad/sqrt(s)
   Vec3 accelBias = Vec3::Zero();  ///< m/s^2
   Vec3 vrw = Vec3::Zero();        ///< m/s/sqrt(s)
+  /// Bias instability B of IEEE Std 952 (the flat Allan floor is 0.664 B), simulated as a sum of
+  /// first-order Gauss-Markov processes with correlation times from biasInstabilityTauMin to
+  /// biasInstabilityTauMax (docs/algorithm.md, "Simulated bias instability and rate random
+  /// walk"). Zero: none, and no random numbers drawn for it.
+  Vec3 gyroBiasInstability = Vec3::Zero();   ///< rad/s
+  Vec3 accelBiasInstability = Vec3::Zero();  ///< m/s^2
+  Vec3 gyroRrw = Vec3::Zero();               ///< rate random walk, rad/s/sqrt(s)
+  Vec3 accelRrw = Vec3::Zero();              ///< accelerometer bias random walk, m/s^2/sqrt(s)
+  double biasInstabilityTauMin = 0.01;       ///< s (processes below 2 samples are left out)
+  double biasInstabilityTauMax = 10000.0;    ///< s
+  /// Whether any of the four is on (the simulator then draws them from a stream of their own).
+  bool coloredNoise() const {
+    auto on = [](const Vec3& v) { return (v.array() != 0.0).any(); };
+    return on(gyroBiasInstability) || on(accelBiasInstability) || on(gyroRrw) || on(accelRrw);
+  }
 };
 
 enum class StarMode {
@@ -111,6 +126,40 @@ enum class StarVectors {
   Geometric,    ///< "geometric": aberration and refraction removed
 };
 
+/// An item calibrated (scenario "items", docs/formats.md): its model and serial number as the
+/// certificate names it; "" = not stated (a live device's DEVICE_INFO may name it instead).
+struct CalibrationItem {
+  std::string model;
+  std::string serial;
+};
+
+/// How the statement on the tolerance is decided (ILAC-G8:09/2019; docs/verdict.md): JSON
+/// verdict.decision_rule.
+enum class DecisionRule {
+  SimpleAcceptance,  ///< "simple_acceptance": met when U <= the tolerance (shared risk)
+  GuardBand,         ///< "guard_band": met when U <= the tolerance minus verdict.guard_band_arcsec
+};
+
+/// Standard uncertainties of the inputs the filter takes as exact (scenario "uncertainty"; the
+/// uncertainty budget, core/uncertainty_budget.h). SI.
+struct InputUncertainties {
+  /// rad per axis, each star's catalogue position; unset: 0 for synthetic stars (their directions
+  /// are exact), kCatalogPositionArcsec for catalogue stars.
+  std::optional<double> catalogPosition;
+  static constexpr double kCatalogPositionArcsec = 0.4;  ///< the bundled BSC5: RA to 0.1 s, Dec to 1"
+  double timeOffset = 1e-3;  ///< s: star time minus IMU time, when the time-offset state is off
+  /// s: the absolute time of the data (their UTC against the sky); unset: the stated accuracy of
+  /// the link's TIME_SYNC sources (1 us when they state none), 1 s for a receiver without
+  /// TIME_SYNC (its time is the scenario's epoch_utc, set by hand), 1 ms for a simulation.
+  std::optional<double> timeReference;
+  double refraction = 0.02;                 ///< relative error of the refraction the model applies
+  double sensorScale = 20e-6;               ///< relative error of the star sensor's plate scale (focal length)
+  double latitude = 1.0 * units::kArcsec;   ///< rad: the site's, with the deflection of the vertical
+  double longitude = 1.0 * units::kArcsec;  ///< rad
+  double height = 1.0;                      ///< m
+  double gravity = 20.0 * units::kMicroG;   ///< m/s^2: local gravity against the normal gravity used
+};
+
 struct Scenario {
   std::string name = "custom";
   std::string description;
@@ -138,6 +187,14 @@ struct Scenario {
   /// 1-sigma per state (reporting units in JSON, SI here; 0 = no target). The observability
   /// analysis checks the plan against them (plan_too_short) and the verdict (target_not_reached).
   StateVec sigmaTarget = StateVec::Zero();
+  /// JSON "verdict": {"decision_rule": ..., "guard_band_arcsec": ...}: how the tolerance is
+  /// decided on the budget's U (docs/verdict.md); the guard band in rad.
+  DecisionRule decisionRule = DecisionRule::SimpleAcceptance;
+  double guardBand = 0.0;
+  /// JSON "items": {"imu": {"model", "serial"}, "star_sensor": {...}, "table": {...}}.
+  CalibrationItem imuItem, starSensorItem, tableItem;
+  /// JSON "uncertainty": the inputs' standard uncertainties for the budget.
+  InputUncertainties uncertainty;
   /// JSON "table": the motion table the plan runs on (table/table_config.h, docs/table.md): its axes
   /// and their IMU axes, rate, acceleration, position range, settle time and accuracy. Unset: none
   /// stated (a table run then assumes table::TableConfig::defaults(); design its --table kind).

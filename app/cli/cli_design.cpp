@@ -34,10 +34,7 @@ int cmdDesign(const std::vector<std::string>& args) {
   DesignOptions opt;
   try {
     opt.target = parseDesignTargets(a.get("--target"));
-    // The scenario's table section is the default table (its axes, limits, settle and geometry);
-    // --table KIND takes a kind's defaults instead.
-    opt.table = sc.table && !a.has("--table") ? tableLimitsFor(*sc.table)
-                                              : defaultTable(parseTableKind(a.get("--table", "two-axis")));
+    opt.table = defaultTable(parseTableKind(a.get("--table", "two-axis")));
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }
@@ -59,6 +56,7 @@ int cmdDesign(const std::vector<std::string>& args) {
   opt.progress = [&prog](double f, const std::string& what) { prog(f, what); };
   const DesignResult r = designPlan(sc, opt);
   if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), designJson(r).dump(2) + "\n");
+  if (a.has("--out")) r.plan.save(a.get("--out"));
 
   std::string axes;
   for (const auto& x : tb.axes) axes += (axes.empty() ? "" : ",") + x;

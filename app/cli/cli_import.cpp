@@ -5,10 +5,12 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
+#include "cli_budget.h"
 #include "cli_exit.h"
 #include "cli_options.h"
 #include "cli_scenario.h"
@@ -66,13 +68,15 @@ int cmdImport(const std::vector<std::string>& args) {
 int cmdCalibrate(const std::vector<std::string>& args) {
   const Args a = argsFor(calibrateCommand(), args);
   const bool quiet = a.has("--quiet");
+  const StateVec target = sigmaTargetsArg(a);  // a bad --target is refused before the calibration runs
   const Scenario sc = loadScenarioArgs(a);
   live::ImportedSession imp = live::importLogs(importOptions(a, "calibrate"), sc);
   if (!quiet) printSummary(imp.summary, "calibrate");
   StarUpdateStats stars;
   live::PipelineOptions po;
   po.historyInterval = 0.0;
-  po.keepInnovations = false;
+  po.keepInnovations = true;   // the uncertainty budget's twin sees the session's own stars
+  po.maxHistoryRows = 200000;  // (innovation rows: up to an hour of 50 stars a second)
   po.onInnovation = [&stars](const InnovationRow& ir) { stars.add(ir); };
   live::LivePipeline pipe(imp.header, po);
   stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
@@ -96,8 +100,29 @@ int cmdCalibrate(const std::vector<std::string>& args) {
   json counts = json::object();
   for (const auto& [k, v] : shown) counts[k] = v;
   end.summary["messages"] = counts;
+  if (const live::RecordingWriter* rec = pipe.recording()) {
+    end.summary["recording"] = {{"file", jsonu::printable(a.get("--out"), 4096)},
+                                {"records", rec->records()},
+                                {"kept_records", rec->keptRecords()},
+                                {"error", rec->failed() ? json(jsonu::printable(rec->error(), 4096)) : json(nullptr)}};
+    if (rec->failed()) {
+      // The logs remain: the partial recording is removed, the calibration stopped where it failed.
+      const std::string why = rec->error();
+      pipe.discardRecording();
+      if (a.has("--json")) jsonu::writeFileAtomic(a.get("--json"), end.summary.dump(2) + "\n");
+      throw InputError(why + "; the calibration stopped there and the incomplete recording was removed");
+    }
+  }
   end.stars = stars;
-  end.target = sigmaTargetsArg(a);
+  end.target = target;
+  // The budget's twin sees the star updates the pipeline kept.
+  RunResult forBudget = end.result;
+  forBudget.innovations = pipe.result(false).innovations;
+  const BudgetInputs bi = receiverBudgetInputs(pipe);
+  const std::optional<UncertaintyBudget> budget = budgetFor(a, forBudget, bi, quiet);
+  end.summary["traceability"] = traceabilityJson(pipe.scenario(), end.summary["link"], bi.catalogueStars);
+  end.summary["uncertainty_budget"] = budgetJson(budget);
+  end.budget = budget ? &*budget : nullptr;
   const RunResult r = end.result;
   const SessionJudgement jd = judgeSession(std::move(end));
   const Verdict& verdict = jd.verdict;
@@ -131,12 +156,16 @@ int cmdCalibrate(const std::vector<std::string>& args) {
     }
   }
   if (!quiet) {
-    const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance);
+    if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
+    const std::vector<std::string> banner =
+        resultBannerLines(r, verdict, jd.alphaTolerance, budget ? &*budget : nullptr);
     std::printf("result:\n");
     for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
     if (jd.nextBest) std::printf("%s\n", jd.nextBest->text.c_str());
   }
   std::printf("%s\n", verdictLine(verdict).c_str());
+  if (!quiet)
+    for (const std::string& l : resultBannerNotes(verdict)) std::printf("%s\n", l.c_str());
   if (jd.outcome == SessionJudgement::Outcome::Stopped)
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", jd.stopReason.c_str());
   return exitCodeFor(jd);

@@ -8,14 +8,14 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <QCoreApplication>
-#include <QSocketNotifier>
-#include <QTimer>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
+#include "cli_budget.h"
 #include "cli_exit.h"
 #include "cli_options.h"
 #include "cli_scenario.h"
@@ -24,18 +24,14 @@
 #include "json_util.h"
 #include "link/link_url.h"
 #include "live/live_link.h"
-#include "live/table_link.h"
 #include "live/transports.h"
 #include "pipeline/engine_feeder.h"
 #include "receiver/live_pipeline.h"
 #include "receiver/live_session.h"
 #include "receiver/recording.h"
 #include "simulator.h"
-#include "sky/pointing.h"
 #include "stars/star_reference.h"
-#include "table/acutrol_codec.h"
-#include "table/table_run.h"
-#include "units.h"
+#include "uncertainty_budget.h"
 #include "verdict.h"
 
 namespace starcal::cli {
@@ -46,8 +42,9 @@ using live::LivePipeline;
 using live::LiveSession;
 using nlohmann::json;
 
-std::atomic<bool> gInterrupted{false};
-extern "C" void onSignal(int) { gInterrupted.store(true); }
+std::atomic<int> gSignal{0};  // the signal that asked the session to end, 0 = none
+extern "C" void onSignal(int sig) { gSignal.store(sig); }
+const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP"; }
 
 /// Prints operator messages; floods of one kind are cut after 10 lines.
 class MessagePrinter {
@@ -81,18 +78,53 @@ struct VerdictContext {
   StarUpdateStats stars;
   StateVec target = StateVec::Zero();
   std::string stopReason;
+  /// The uncertainty budget's Monte Carlo runs; unset: no budget (--no-budget).
+  std::optional<int> budgetRuns;
 };
 
-int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& jsonPath, const json& extra, bool quiet,
-                    VerdictContext& vc) {
+/// What the summary says about a recording being written: appended, kept on disk, its error.
+json recordingJson(const LivePipeline& p, const std::string& file) {
+  const live::RecordingWriter* rec = p.recording();
+  if (!rec) return nullptr;
+  return {{"file", jsonu::printable(file, 4096)},
+          {"records", rec->records()},
+          {"bytes", rec->bytes()},
+          {"kept_records", rec->keptRecords()},
+          {"kept_file_bytes", rec->keptBytes()},
+          {"error", rec->failed() ? json(jsonu::printable(rec->error(), 4096)) : json(nullptr)}};
+}
+
+/// --no-budget / --budget-runs into vc.
+void budgetArgs(const Args& a, VerdictContext& vc) {
+  if (!budgetSkipped(a)) vc.budgetRuns = static_cast<int>(a.integer("--budget-runs", BudgetOptions{}.monteCarloRuns));
+}
+
+int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& jsonPath, json extra, bool quiet,
+                    VerdictContext& vc, const std::string& recordPath = std::string()) {
   p.finish();
+  if (p.recording()) extra["recording"] = recordingJson(p, recordPath);  // after its close: what was kept
   pr.print(p.takeMessages());
   SessionEnd end = p.end();
   for (auto& [k, v] : extra.items()) end.summary[k] = v;
   end.summary["messages"] = pr.counts();
   end.stars = vc.stars;
   end.target = vc.target;
-  if (!vc.stopReason.empty()) end.operatorStopReason = vc.stopReason;
+  end.operatorStopReason = vc.stopReason;
+  std::optional<UncertaintyBudget> budget;
+  const BudgetInputs bi = receiverBudgetInputs(p);
+  if (vc.budgetRuns) {
+    if (!quiet)
+      std::fprintf(stderr, "uncertainty budget: twin runs of the plan and %d Monte Carlo runs...\n", *vc.budgetRuns);
+    BudgetOptions bo;
+    bo.monteCarloRuns = *vc.budgetRuns;
+    // The budget's twin sees the star updates the pipeline kept.
+    RunResult forBudget = end.result;
+    forBudget.innovations = p.result(false).innovations;
+    budget = computeUncertaintyBudget(forBudget, bi, bo);
+  }
+  end.summary["traceability"] = traceabilityJson(p.scenario(), end.summary["link"], bi.catalogueStars);
+  end.summary["uncertainty_budget"] = budgetJson(budget);
+  end.budget = budget ? &*budget : nullptr;
   const RunResult r = end.result;
   const SessionJudgement jd = judgeSession(std::move(end));
   const Verdict& verdict = jd.verdict;
@@ -127,154 +159,33 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
         static_cast<unsigned long long>(c.time_base_splits));
   }
   if (!quiet) {
-    const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance);
+    if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
+    const std::vector<std::string> banner =
+        resultBannerLines(r, verdict, jd.alphaTolerance, budget ? &*budget : nullptr);
     std::printf("result:\n");
     for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
   }
   if (!quiet && !nextBest.empty()) std::printf("%s\n", nextBest.c_str());
   std::printf("%s\n", verdictLine(verdict).c_str());
+  // What a PASS did not calibrate (the next step of an INCONCLUSIVE one is the line above).
+  if (!quiet)
+    for (const std::string& l : resultBannerNotes(verdict)) std::printf("%s\n", l.c_str());
+  if (p.recording() && p.recording()->failed()) {
+    std::fprintf(stderr, "starcal-cli: error: %s (%llu of %llu records kept)%s\n",
+                 jsonu::printable(p.recording()->error(), 4096).c_str(),
+                 static_cast<unsigned long long>(p.recording()->keptRecords()),
+                 static_cast<unsigned long long>(p.recording()->records()),
+                 p.recordingStopped() ? "; the session stopped there" : "; the calibration went on without it");
+    if (p.recordingStopped()) return kExitBadInput;
+  }
+  if (gSignal.load() != 0) {
+    std::fprintf(stderr, "starcal-cli: interrupted by %s\n", signalName(gSignal.load()));
+    return kExitInterrupted;
+  }
   if (jd.outcome == SessionJudgement::Outcome::Stopped)
     std::fprintf(stderr, "starcal-cli: session stopped: %s\n", jd.stopReason.c_str());
   return exitCodeFor(jd);
 }
-
-Vec3 bodyAxisVector(const std::string& a) {
-  if (a == "x") return Vec3::UnitX();
-  if (a == "y") return Vec3::UnitY();
-  return Vec3::UnitZ();
-}
-
-/// The plan on the motion table in a `live` session (docs/table.md): the driver and executor
-/// (table::TableRun) over a TableLink, the end of the session when the plan is done or the table
-/// stopped, the stop on a lost device link or SIGINT, and the next best maneuver once confirmed.
-class CliTableRun {
- public:
-  CliTableRun(LivePipeline& pipe, app::LiveLinkRun& run, const Args& a, const table::TableConfig& cfg,
-              table::TableProgram prog, const StateVec& target, bool quiet)
-      : pipe_(pipe), run_(run), cfg_(cfg), target_(target), quiet_(quiet) {
-    table::ExecutorOptions xo;
-    xo.closeInterlock = a.has("--close-interlock");
-    table::SessionOptions so;
-    so.pollPeriodNs = static_cast<std::int64_t>(a.real("--table-poll-ms", 50.0) * 1e6);
-    stallNs_ = static_cast<std::int64_t>(a.real("--table-stall", 0.5) * 1e9);
-    nextBest_ = a.get("--next-best", "no");
-    trun_ = std::make_unique<table::TableRun>(pipe, std::make_unique<table::AcutrolCodec>(), cfg, std::move(prog), xo,
-                                              so);
-    app::TableLink::Hooks h;
-    h.bytes = [this](const char* p, std::size_t n, std::int64_t rx) { trun_->feed(p, n, rx); };
-    h.tick = [this](std::int64_t now) { trun_->tick(now); };
-    h.output = [this] { return trun_->takeOutput(); };
-    h.closed = [this](std::int64_t now, const std::string& why) { trun_->linkClosed(now, why); };
-    h.opened = [this](std::int64_t now) { trun_->linkOpened(now); };
-    link_ = std::make_unique<app::TableLink>(app::parseTableUrl(a.get("--table")), h);
-  }
-  QString open() { return link_->open(); }
-  QString where() const { return link_->where(); }
-
-  /// Polled with the device link's tick: a reason ends the session.
-  std::string poll() {
-    const std::int64_t now = app::monotonicNs();
-    const table::PlanExecutor& x = trun_->executor();
-    if (!x.finished() && !x.stopped() && run_.gotData() && now - run_.lastDataNs() > stallNs_)
-      trun_->stop(now, "device link lost: no data for " + std::to_string(stallNs_ / 1000000) + " ms", false);
-    if (asking_ || !x.finished()) return "";
-    if (x.state() == table::PlanExecutor::State::Stopped) return "table stopped: " + x.stopCause();
-    if (offerNextBest()) return "";
-    return "plan done on the table";
-  }
-
-  /// The device link ended (or SIGINT): the table stops, then `then` runs (at most 3 s later).
-  void endThen(const std::string& reason, std::function<void()> then) {
-    const std::int64_t now = app::monotonicNs();
-    if (!trun_->finished()) {
-      if (reason == "interrupted")
-        trun_->stop(now, "interrupted", true);
-      else
-        trun_->stop(now, "device link lost (" + reason + ")", false);
-    }
-    auto* t = new QTimer(QCoreApplication::instance());
-    t->setInterval(10);
-    QObject::connect(t, &QTimer::timeout, [this, t, then, now] {
-      if (trun_->finished() || app::monotonicNs() - now > 3'000'000'000LL) {
-        t->stop();
-        t->deleteLater();
-        link_->close();
-        then();
-      }
-    });
-    t->start();
-  }
-
- private:
-  /// After the plan: the next best maneuver on the table, once confirmed. True while one runs or
-  /// waits for the operator.
-  bool offerNextBest() {
-    if (nextBest_ == "no" || offered_) return false;
-    offered_ = true;
-    const SessionEnd e = pipe_.end();
-    if (!e.filter) {
-      std::fprintf(stderr, "next best maneuver: none (the session never aligned)
-");
-      return false;
-    }
-    const table::PlanExecutor& x = trun_->executor();
-    try {
-      const TableLimits lim = tableLimitsFor(cfg_, x.angles());
-      const StateVec tgt = !target_.isZero() ? target_ : pipe_.scenario().sigmaTarget;
-      m_ = nextBestManeuver(pipe_.scenario(), e.filter->t, e.filter->C_n_m, e.filter->P, tgt, lim,
-                            &pipe_.scenario().plan);
-    } catch (const InputError& ex) {
-      std::fprintf(stderr, "next best maneuver: not computed (%s)
-", ex.what());
-      return false;
-    }
-    std::fprintf(stderr, "next best maneuver on the table: %s
-", m_.text.c_str());
-    if (!m_.valid) return false;
-    if (nextBest_ == "yes") return runManeuver();
-    std::fprintf(stderr, "Run it on the table? [y/N] ");
-    std::fflush(stderr);
-    asking_ = true;
-    // Read the answer without blocking: the table keeps being polled (its watchdog) meanwhile.
-    notifier_ = std::make_unique<QSocketNotifier>(0, QSocketNotifier::Read);
-    QObject::connect(notifier_.get(), &QSocketNotifier::activated, [this] {
-      char line[64] = {};
-      const bool yes = std::fgets(line, sizeof line, stdin) && (line[0] == 'y' || line[0] == 'Y');
-      notifier_->setEnabled(false);
-      asking_ = false;
-      if (!yes || !runManeuver()) std::fprintf(stderr, "next best maneuver: not run
-");
-    });
-    return true;
-  }
-  bool runManeuver() {
-    char label[96];
-    std::snprintf(label, sizeof label, "next best: turn %s %+.0f deg", m_.axis.c_str(), m_.angle / units::kDeg);
-    try {
-      trun_->appendTurn(bodyAxisVector(m_.axis), m_.angle, m_.rate, m_.dwell, label, app::monotonicNs());
-    } catch (const InputError& ex) {
-      std::fprintf(stderr, "next best maneuver: the table cannot perform it (%s)
-", ex.what());
-      return false;
-    }
-    if (!quiet_) std::fprintf(stderr, "next best maneuver: running on the table (%s)
-", label);
-    return true;
-  }
-
-  LivePipeline& pipe_;
-  app::LiveLinkRun& run_;
-  table::TableConfig cfg_;
-  StateVec target_;
-  bool quiet_;
-  std::unique_ptr<table::TableRun> trun_;
-  std::unique_ptr<app::TableLink> link_;
-  std::int64_t stallNs_ = 500'000'000;
-  std::string nextBest_ = "no";
-  bool offered_ = false, asking_ = false;
-  ManeuverSuggestion m_;
-  std::unique_ptr<QSocketNotifier> notifier_;
-};
 
 }  // namespace
 
@@ -297,33 +208,16 @@ int runLiveCommand(const std::vector<std::string>& args) {
   const bool quiet = a.has("--quiet");
   VerdictContext vc;
   vc.target = sigmaTargetsArg(a);
-
-  // The plan on a motion table: checked against the table before anything opens.
-  const bool withTable = a.has("--table");
-  for (const char* o : {"--close-interlock", "--next-best", "--table-poll-ms", "--table-stall"})
-    if (!withTable && a.has(o)) throw UsageError(std::string(o) + " needs --table URL");
-  const std::string nb = a.get("--next-best", "no");
-  if (nb != "ask" && nb != "yes" && nb != "no")
-    throw UsageError("--next-best: expected ask, yes or no, got \"" + nb + "\"");
-  table::TableConfig tcfg = sc.table ? *sc.table : table::TableConfig::defaults();
-  table::TableProgram tprog;
-  if (withTable) {
-    app::parseTableUrl(a.get("--table"));
-    if (!sc.table && !quiet)
-      std::fprintf(stderr,
-                   "table: the scenario has no table section: the default two-axis table (axis 1 about z, axis 2 "
-                   "about y, 20 deg/s, 20 deg/s^2, -360..360 deg, settle 2 s, accuracy 2\") is assumed\n");
-    tprog = table::compileTablePlan(sky::resolvedPointing(sc).plan, tcfg);
-  }
+  budgetArgs(a, vc);
 
   live::PipelineOptions po;
-  po.historyInterval = 0.0;  // the command line keeps no history
-  po.keepInnovations = false;
+  po.historyInterval = 0.0;    // the command line keeps no history
+  po.keepInnovations = true;   // the uncertainty budget's twin sees the session's own stars
+  po.maxHistoryRows = 200000;  // (innovation rows: up to an hour of 50 stars a second)
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
+  po.continueWithoutRecording = a.has("--continue-without-recording");
   // From the header: the replay builds exactly this.
-  json header = LivePipeline::header(sc, lo, url.toString());
-  if (withTable) header["table"] = a.get("--table");
-  LivePipeline pipe(header, po);
+  LivePipeline pipe(LivePipeline::header(sc, lo, url.toString()), po);
   vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
   if (a.has("--record")) pipe.record(a.get("--record"));
 
@@ -331,32 +225,28 @@ int runLiveCommand(const std::vector<std::string>& args) {
   static char name[] = "starcal-cli";
   static char* argv[] = {name, nullptr};
   QCoreApplication app(argc, argv);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  // SIGINT, SIGTERM and SIGHUP (a closed terminal) end the session the same way: the recording
+  // is closed at a record boundary, the summary written, exit 130.
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
   MessagePrinter pr(quiet);
   app::LiveLinkRun run(pipe, url, {duration, idle});
-  std::unique_ptr<CliTableRun> tr;
-  if (withTable) tr = std::make_unique<CliTableRun>(pipe, run, a, tcfg, tprog, vc.target, quiet);
-  run.onProcessed = [&] { pr.print(pipe.takeMessages()); };
-  run.stopRequested = [&tr] {
-    if (gInterrupted.load()) return std::string("interrupted");
-    return tr ? tr->poll() : std::string();
+  bool recordWarned = false;
+  run.onProcessed = [&] {
+    pr.print(pipe.takeMessages());
+    if (!recordWarned && pipe.recording() && pipe.recording()->failed() && !pipe.recordingStopped()) {
+      recordWarned = true;  // the operator asked to go on: said once, and in the summary
+      std::fprintf(stderr, "starcal-cli: warning: %s: calibrating on without the recording\n",
+                   jsonu::printable(pipe.recordingError(), 4096).c_str());
+    }
   };
-  run.onEnd = [&tr, &pr, &pipe](const std::string& reason) {
-    if (!tr) return QCoreApplication::quit();
-    tr->endThen(reason, [&pr, &pipe] {
-      pr.print(pipe.takeMessages());
-      QCoreApplication::quit();
-    });
-  };
+  run.stopRequested = [] { return gSignal.load() ? std::string("interrupted") : std::string(); };
+  run.onEnd = [](const std::string&) { QCoreApplication::quit(); };
   const QString err = run.open();
   if (!err.isEmpty()) throw InputError(err.toStdString());
   std::fprintf(stderr, "listening on %s\n", run.where().toStdString().c_str());
-  if (tr) {
-    const QString terr = tr->open();
-    if (!terr.isEmpty()) throw InputError(terr.toStdString());
-    std::fprintf(stderr, "table on %s\n", tr->where().toStdString().c_str());
-  }
   std::fflush(stderr);
   app.exec();
   pipe.flushRecording();
@@ -366,12 +256,11 @@ int runLiveCommand(const std::vector<std::string>& args) {
   // Latency from a chunk's arrival (its receipt stamp) to the end of its processing by the filter.
   json extra = {
       {"end_reason", endReason}, {"max_chunk_latency_ms", latency.max()}, {"chunk_latency_ms", latency.toJson()}};
-  if (const auto* rec = pipe.recording())
-    extra["recording"] = {
-        {"file", jsonu::printable(a.get("--record"), 4096)}, {"records", rec->records()}, {"bytes", rec->bytes()}};
+  extra["signal"] = gSignal.load() ? json(signalName(gSignal.load())) : json(nullptr);
   // Cancelled by the user (an early end by --duration or by the idle time shows as plan_incomplete).
-  if (endReason == "interrupted") vc.stopReason = endReason;
-  return finishAndReport(pipe, pr, a.get("--json"), extra, quiet, vc);
+  if (endReason == "interrupted") vc.stopReason = endReason + " (" + signalName(gSignal.load()) + ")";
+  if (pipe.recordingStopped()) vc.stopReason = "recording failed";
+  return finishAndReport(pipe, pr, a.get("--json"), extra, quiet, vc, a.get("--record"));
 }
 
 int runReplayCommand(const std::vector<std::string>& args) {
@@ -379,10 +268,12 @@ int runReplayCommand(const std::vector<std::string>& args) {
   if (a.positional().size() != 1) throw UsageError("replay: expected one recording FILE");
   VerdictContext vc;
   vc.target = sigmaTargetsArg(a);
+  budgetArgs(a, vc);
   live::RecordingReader rd(a.positional()[0]);
   live::PipelineOptions po;
   po.historyInterval = 0.0;
-  po.keepInnovations = false;
+  po.keepInnovations = true;   // the uncertainty budget's twin sees the session's own stars
+  po.maxHistoryRows = 200000;  // (innovation rows: up to an hour of 50 stars a second)
   po.onInnovation = [&vc](const InnovationRow& ir) { vc.stars.add(ir); };
   LivePipeline pipe(rd.header(), po);
   vc.stars = StarUpdateStats(pipe.scenario().filter.gateChi2);
@@ -410,9 +301,27 @@ int runReplayCommand(const std::vector<std::string>& args) {
   json bad = json::array();
   for (const auto& c : rd.corruptions())
     bad.push_back({{"record", c.record}, {"offset", c.offset}, {"skipped_bytes", c.skipped}, {"why", c.why}});
+  // Version 2 ends with the writer's end record: without it the writer did not close the file.
+  const bool v2 = rd.formatVersion() >= 2;
+  const bool unclosed = v2 && !rd.closed();
+  const double rxSpan = static_cast<double>(rd.lastRxNs() - rd.firstRxNs()) * 1e-9;
   json extra = {{"recording",
-                 {{"file", file}, {"records", rd.records()}, {"truncated", rd.truncated()}, {"corrupt_records", bad}}}};
+                 {{"file", file},
+                  {"records", rd.records()},
+                  {"truncated", rd.truncated()},
+                  {"corrupt_records", bad},
+                  {"format_version", rd.formatVersion()},
+                  {"closed", v2 ? json(rd.closed()) : json(nullptr)},
+                  {"receipt_span_s", rxSpan},
+                  {"notes", rd.notes()}}}};
+  for (const std::string& n : rd.notes())
+    std::fprintf(stderr, "starcal-cli: note: %s: %s\n", file.c_str(), jsonu::printable(n, 4096).c_str());
   const int rc = finishAndReport(pipe, pr, a.get("--json"), extra, a.has("--quiet"), vc);
+  if (unclosed || rd.truncated())
+    std::fprintf(stderr,
+                 "starcal-cli: warning: %s: the recording is incomplete: its writer did not close it (receiver "
+                 "killed?); it covers %.1f s of IMU data (%.1f s of receipt time, %llu records)\n",
+                 file.c_str(), pipe.session().imuTime(), rxSpan, static_cast<unsigned long long>(rd.records()));
   if (!rd.corruptions().empty()) {
     // Corruption is bad input: the replay went on past it, but the result is not the recording's.
     std::fprintf(stderr, "starcal-cli: error: %s: %zu corrupt record(s) skipped; the result above lacks their data\n",

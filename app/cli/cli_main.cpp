@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
+#include "cli_budget.h"
 #include "cli_commands.h"
 #include "cli_exit.h"
 #include "cli_import.h"
@@ -27,12 +28,14 @@
 #include "cli_progress.h"
 #include "cli_scenario.h"
 #include "cli_sky.h"
+#include "design.h"
 #include "error.h"
 #include "json_util.h"
 #include "montecarlo.h"
 #include "pipeline/simulation_run.h"
 #include "receiver/live_pipeline.h"
 #include "scenario.h"
+#include "simulator.h"
 #include "units.h"
 #include "verdict.h"
 
@@ -80,9 +83,20 @@ int cmdRun(const std::vector<std::string>& args) {
   // Every star update into the verdict's statistics (the kept innovation rows may be decimated).
   StarUpdateStats stars(sc.filter.gateChi2);
   opt.onInnovation = [&](const InnovationRow& ir) { stars.add(ir); };
-  opt.keepInnovations = false;
+  opt.keepInnovations = true;  // the uncertainty budget's twin sees the run's own stars
+  opt.maxHistoryRows = 200000;
   const auto t0 = std::chrono::steady_clock::now();
-  const RunResult r = runSimulation(sc, sc.seed, opt);
+  // runSimulation's loop, keeping the run's engine for the next step of an INCONCLUSIVE verdict.
+  SimulationRun run(sc, sc.seed, opt);
+  {
+    const std::int64_t n = run.sampleCount();
+    const std::int64_t step = std::max<std::int64_t>(1, n / 100);
+    for (bool more = n > 0; more;) {
+      more = run.step(step);
+      prog(static_cast<double>(run.samplesDone()) / static_cast<double>(n));
+    }
+  }
+  const RunResult r = run.finish(false);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   SessionEnd end;
   end.result = r;
@@ -90,8 +104,19 @@ int cmdRun(const std::vector<std::string>& args) {
   end.summary["wall_s"] = wall;
   end.stars = stars;
   if (a.has("--target")) end.target = cli::sigmaTargetsArg(a);  // else the scenario's targets
+  const std::optional<UncertaintyBudget> budget = cli::budgetFor(a, r, BudgetInputs{}, a.has("--quiet"));
+  end.summary["uncertainty_budget"] = cli::budgetJson(budget);
+  end.summary["traceability"] = traceabilityJson(r.scenario, nullptr, std::nullopt);
+  end.budget = budget ? &*budget : nullptr;
+  // The filter at the end, for the next best maneuver (as live, replay and calibrate give it).
+  if (run.engine().time() > 0.0)
+    end.filter = SessionEnd::FilterState{r.endTime, run.engine().attitude(), run.engine().covariance()};
   const SessionJudgement jd = judgeSession(std::move(end));
   const Verdict& verdict = jd.verdict;
+  // The next step of an INCONCLUSIVE run: the rotation that now most reduces the worst sigma.
+  const std::string nextStep = verdict.status != Verdict::Status::Inconclusive ? std::string()
+                               : jd.nextBest                                   ? jd.nextBest->text
+                                                                               : jd.nextBestNote;
   const json& summary = jd.summary;
   if (a.has("--out")) {
     const std::filesystem::path dir = a.get("--out");
@@ -124,10 +149,12 @@ int cmdRun(const std::vector<std::string>& args) {
                 (r.lsq->alpha.z() - r.finalTruth[kAlpha + 2]) / units::kArcsec);
   }
   // The result banner (the window's and the report's), then the full verdict line.
-  const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance);
+  if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());
+  const std::vector<std::string> banner = resultBannerLines(r, verdict, jd.alphaTolerance, budget ? &*budget : nullptr);
   std::printf("result:\n");
   for (std::size_t i = 0; i + 1 < banner.size(); ++i) std::printf("  %s\n", banner[i].c_str());
   std::printf("%s\n", verdictLine(verdict).c_str());
+  for (const std::string& l : resultBannerNotes(verdict, nextStep)) std::printf("%s\n", l.c_str());
   return cli::exitCodeFor(jd);
 }
 
@@ -240,6 +267,7 @@ int main(int argc, char** argv) {
       {"replay", cli::runReplayCommand},
       {"import", cli::cmdImport},
       {"calibrate", cli::cmdCalibrate},
+      {"noise", cli::cmdNoise},
       {"sky",
        [](const std::vector<std::string>& a) {
          return cli::runSkyCommand(a, std::cout, std::cerr, cli::defaultSkyCatalogPath());

@@ -24,6 +24,14 @@ inline OptionSpec targetOption() {
                  "the scenario's verdict.sigma_targets");
 }
 inline OptionSpec quietOption() { return flagOpt("--quiet", "no progress line"); }
+/// The uncertainty budget of a calibration (core/uncertainty_budget.h; docs/algorithm.md).
+inline OptionSpecs budgetOptionSpecs() {
+  return OptionSpecs{flagOpt("--no-budget",
+                             "skip the uncertainty budget (its twin runs and Monte Carlo check); the tolerance is "
+                             "then judged on the filter's 2 sigma"),
+                     intOpt("--budget-runs", "N", 0, 100000, "50",
+                            "Monte Carlo runs of the budget's check of the filter's sigma; 0 = no check")};
+}
 
 inline CommandSpec scenarioCommand() {
   return {
@@ -38,11 +46,13 @@ inline CommandSpec scenarioCommand() {
 inline CommandSpec runCommand() {
   return {"run", "one simulated calibration, with its verdict",
           "usage: starcal-cli run (--preset NAME | --scenario FILE) [options]",
-          scenarioOptionSpecs() + OptionSpecs{textOpt("--out", "DIR", "write DIR/timeseries.csv and DIR/summary.json"),
-                                              textOpt("--json", "FILE", "write the run summary JSON"),
-                                              realOpt("--decimate", "S", "s", 0, kInfinity, "1", "time series interval",
-                                                      "a positive interval in s"),
-                                              targetOption(), quietOption()}};
+          scenarioOptionSpecs() +
+              OptionSpecs{textOpt("--out", "DIR", "write DIR/timeseries.csv and DIR/summary.json"),
+                          textOpt("--json", "FILE", "write the run summary JSON"),
+                          realOpt("--decimate", "S", "s", 0, kInfinity, "1", "time series interval",
+                                  "a positive interval in s"),
+                          targetOption(), quietOption()} +
+              budgetOptionSpecs()};
 }
 
 inline CommandSpec monteCarloCommand() {
@@ -64,7 +74,8 @@ inline CommandSpec monteCarloMergeCommand() {
   return {"montecarlo merge", "combine Monte Carlo shards into the result of one run",
           "usage: starcal-cli montecarlo merge SHARD.json... [--json FILE] [--csv FILE]",
           OptionSpecs{textOpt("--json", "FILE", "write the statistics JSON"),
-                      textOpt("--csv", "FILE", "write per-run errors and sigmas"), quietOption()}};
+                      textOpt("--csv", "FILE", "write per-run errors and sigmas"), quietOption()},
+          100000};  // the shard files
 }
 
 inline CommandSpec observabilityCommand() {
@@ -89,10 +100,12 @@ inline CommandSpec designCommand() {
           scenarioOptionSpecs() +
               OptionSpecs{
                   textOpt("--json", "FILE", "write the design JSON"),
+                  textOpt("--out", "PLAN.json",
+                          "write the plan file (run, observability, live --plan and the workbench take it; the best "
+                          "plan found when none reaches the target)"),
                   textOpt("--target", "GROUP=S,...",
                           "1-sigma to reach: alpha, eps, nabla, phi in display units (required)"),
-                  textOpt("--table", "KIND", "two-axis | three-axis | manual",
-                          "the scenario's table section, else two-axis"),
+                  textOpt("--table", "KIND", "two-axis | three-axis | manual", "two-axis"),
                   textOpt("--axes", "LIST", "turn axes, e.g. z,y", "the table's"),
                   realOpt("--max-rate", "DEG_S", "deg/s", -kInfinity, kInfinity, "the table's", "turn rate limit"),
                   realOpt("--max-accel", "DEG_S2", "deg/s^2", -kInfinity, kInfinity, "the table's",
@@ -129,25 +142,17 @@ inline CommandSpec liveCommand() {
                           targetOption(), quietOption(),
                           flagOpt("--no-star-time-mapping",
                                   "take star and IMU times as one clock (live_options.map_star_times false)"),
-                          textOpt("--table", "URL",
-                                  "run the plan on the motion table there: tcp://HOST:PORT (ACUTROL: 9888) or "
-                                  "serial:///dev/ttyS0 (docs/table.md)"),
-                          flagOpt("--close-interlock",
-                                  "with --table: let the driver close (and reset) open interlocks before the run"),
-                          textOpt("--next-best", "ask|yes|no",
-                                  "with --table: after the plan, run the next best maneuver on the table: ask "
-                                  "(confirm on the terminal), yes (confirmed now), no",
-                                  "no"),
-                          realOpt("--table-poll-ms", "MS", "ms", 5, 1000, "50",
-                                  "with --table: readings every MS ms (they also feed the table's watchdog)"),
-                          realOpt("--table-stall", "S", "s", 0.05, 60, "0.5",
-                                  "with --table: the device link counts as lost after S s without data while "
-                                  "the table runs")}};
+                          flagOpt("--continue-without-recording",
+                                  "when a write of --record fails (a full disk), go on calibrating without it "
+                                  "(default: the session stops there, exit 3)")} +
+              budgetOptionSpecs()};
 }
 
 inline CommandSpec replayCommand() {
   return {"replay", "replay a recording through the same pipeline", "usage: starcal-cli replay FILE [options]",
-          OptionSpecs{textOpt("--json", "FILE", "write the session summary JSON"), targetOption(), quietOption()}};
+          OptionSpecs{textOpt("--json", "FILE", "write the session summary JSON"), targetOption(), quietOption()} +
+              budgetOptionSpecs(),
+          1};
 }
 
 /// import and calibrate: device logs (docs/formats.md "Device logs").
@@ -163,7 +168,6 @@ inline OptionSpecs logOptionSpecs() {
                      textOpt("--star-axes", "MAP", "star axis map"),
                      realOpt("--star-offset-ms", "MS", "ms", -1e9, 1e9, "0", "added to the star times"),
                      textOpt("--json", "FILE", "write the summary JSON"),
-                     targetOption(),
                      quietOption()};
 }
 inline CommandSpec importCommand() {
@@ -174,7 +178,26 @@ inline CommandSpec importCommand() {
 inline CommandSpec calibrateCommand() {
   return {"calibrate", "calibrate from device logs directly",
           "usage: starcal-cli calibrate --imu F --stars F (--scenario F | --preset NAME) [options]",
-          logOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "also write the recording")}};
+          logOptionSpecs() + OptionSpecs{textOpt("--out", "FILE", "also write the recording"), targetOption()} +
+              budgetOptionSpecs()};
+}
+
+/// noise: the IMU's noise from a static log (docs/formats.md "IMU noise").
+inline CommandSpec noiseCommand() {
+  return {
+      "noise", "the IMU's noise from a static log: Allan deviation and fitted terms",
+      "usage: starcal-cli noise FILE [--imu-format FMT] [--imu-axes MAP] [--json F] [--csv F] "
+      "[--write-scenario F]",
+      OptionSpecs{textOpt("--imu-format", "FMT", "auto | starcal | kf-gins | psins (a text log)", "auto"),
+                  textOpt("--imu-columns", "MAP", "IMU column layout"), textOpt("--imu-axes", "MAP", "IMU axis map"),
+                  intOpt("--per-decade", "N", 1, 100, "10", "averaging times per decade"),
+                  textOpt("--json", "FILE", "write the curves, terms and warnings as JSON"),
+                  textOpt("--csv", "FILE", "write the Allan deviation curves"),
+                  textOpt("--write-scenario", "FILE",
+                          "put the fitted figures into this scenario's IMU noise keys (created from the "
+                          "defaults, or from --preset / --scenario, when it does not exist)")} +
+          scenarioOptionSpecs(false) + OptionSpecs{quietOption()},
+      1};  // the log or recording FILE
 }
 
 inline CommandSpec presetsCommand() {
@@ -184,9 +207,9 @@ inline CommandSpec presetsCommand() {
 /// Every command, in the order of the program's usage; starcal-cli runs only the commands
 /// listed here (cli_main.cpp), so none can be missing from its usage (tests walk them too).
 inline std::vector<CommandSpec> allCommands() {
-  return {presetsCommand(),  runCommand(),    monteCarloCommand(), observabilityCommand(),
-          scenarioCommand(), starsCommand(),  designCommand(),     liveCommand(),
-          replayCommand(),   importCommand(), calibrateCommand(),  skyCommand()};
+  return {presetsCommand(),   runCommand(),    monteCarloCommand(), observabilityCommand(), scenarioCommand(),
+          starsCommand(),     designCommand(), liveCommand(),       replayCommand(),        importCommand(),
+          calibrateCommand(), noiseCommand(),  skyCommand()};
 }
 
 /// `starcal-cli` (no command) and `starcal-cli --help`: every command with its one line.

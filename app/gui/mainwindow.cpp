@@ -7,6 +7,7 @@
 #include <QScreen>
 
 #include "json_util.h"
+#include "receiver/recording.h"
 
 #include <QTimer>
 #include <algorithm>
@@ -40,11 +41,13 @@
 #include <nlohmann/json.hpp>
 
 #include "designdialog.h"
+#include "error.h"
 #include "exports.h"
 #include "i18n.h"
 #include "innovationplot.h"
 #include "livepanels.h"
 #include "montecarlowindow.h"
+#include "noisedialog.h"
 #include "observabilityplot.h"
 #include "panels.h"
 #include "planeditor.h"
@@ -78,7 +81,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(obs_, &ObservabilityController::failed, obsPanel_, &ObservabilityPanel::setFailed);
   connect(obs_, &ObservabilityController::requested, obsPanel_, &ObservabilityPanel::analyzeWhatIf);
   connect(obsPanel_, &ObservabilityPanel::targetsChanged, this, &MainWindow::scenarioEdited);
-  connect(obs_, &ObservabilityController::reportReady, this, [this](ObservabilityPtr r) {
+  connect(obs_, &ObservabilityController::reportReady, this, [this](const ObservabilityPtr& r) {
     obsPanel_->setAlphaTolerance(form_->scenario().alphaTolerance);
     obsPanel_->setReport(*r, planEditor_->model()->spans());
     const std::vector<PlanCheck> checks = sortedChecks(r->checks);
@@ -226,6 +229,34 @@ void MainWindow::buildDocks() {
 }
 
 void MainWindow::buildMenus() {
+  buildFileMenu();
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(planEditor_->undoAction());
+  edit->addAction(planEditor_->redoAction());
+  buildRunMenu();
+  buildViewMenu();
+  buildSettingsMenu();
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About StarCal"), this, [this] {
+    QMessageBox::about(this, tr("About StarCal"),
+                       tr("<b>StarCal</b> %1<br>Calibration of a strapdown INS with a star sensor: the 15-state "
+                          "Kalman filter of Xu et al. (2022).")
+                           .arg(QCoreApplication::applicationVersion()));
+  });
+
+  auto* tb = addToolBar(tr("Run"));
+  tb->setObjectName(QStringLiteral("toolbar-run"));
+  tb->addAction(startAct_);
+  tb->addAction(pauseAct_);
+  tb->addAction(stopAct_);
+  tb->addSeparator();
+  tb->addAction(estimateAct_);
+  updateRecentMenu();
+  onRunState();
+}
+
+/// New from preset, open, recent, save, export, quit.
+void MainWindow::buildFileMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QMenu* presets = file->addMenu(tr("New from &preset"));
   for (const std::string& n : Scenario::presetNames()) {
@@ -238,7 +269,8 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
     const QString dir = QSettings().value("files/lastDir").toString();
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open scenario or plan"), dir, tr("JSON files (*.json)"));
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open scenario or plan"), dir,
+                                                   tr("JSON files (*.json);;StarCal recordings (*.scr)"));
     if (!p.isEmpty()) openFile(p);
   });
   recentMenu_ = file->addMenu(tr("Open &recent"));
@@ -261,6 +293,13 @@ void MainWindow::buildMenus() {
     if (!p.isEmpty()) savePlan(p);
   });
   file->addSeparator();
+  buildExportMenu(file);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+/// File > Export: the report, the time series and every plot.
+void MainWindow::buildExportMenu(QMenu* file) {
   QMenu* exp = file->addMenu(tr("&Export"));
   exp->addAction(tr("Calibration &report (PDF)…"), QKeySequence::Print, this, [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Calibration report"), QStringLiteral("report.pdf"),
@@ -282,13 +321,10 @@ void MainWindow::buildMenus() {
       report(err.isEmpty() ? tr("%n file(s) written to %1", nullptr, files.size()).arg(d) : err, !err.isEmpty());
     }
   });
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
 
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  edit->addAction(planEditor_->undoAction());
-  edit->addAction(planEditor_->redoAction());
-
+/// Start, pause, stop; Monte Carlo, plan design and IMU noise.
+void MainWindow::buildRunMenu() {
   QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
   startAct_ = runMenu->addAction(tr("&Start"), QKeySequence(Qt::Key_F5), this, &MainWindow::startRun);
   pauseAct_ = runMenu->addAction(tr("&Pause / resume"), QKeySequence(Qt::Key_F6), this, &MainWindow::togglePause);
@@ -302,7 +338,11 @@ void MainWindow::buildMenus() {
     d->setAttribute(Qt::WA_DeleteOnClose);
     d->show();
   });
+  runMenu->addAction(tr("&IMU noise…"), this, [this] { showNoiseDialog(); });
+}
 
+/// Estimate vs truth, the converged view, the docks.
+void MainWindow::buildViewMenu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   estimateAct_ = view->addAction(tr("&Estimate vs truth (instead of error ±3σ)"));
   estimateAct_->setCheckable(true);
@@ -319,7 +359,10 @@ void MainWindow::buildMenus() {
   view->addSeparator();
   for (QDockWidget* d : {runDock_, scenarioDock_, planDock_}) view->addAction(d->toggleViewAction());
   for (QDockWidget* d : liveDocks_) view->addAction(d->toggleViewAction());
+}
 
+/// The language, saved for the next start or applied by rebuilding the window.
+void MainWindow::buildSettingsMenu() {
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QMenu* lang = settings->addMenu(tr("&Language"));
   auto* group = new QActionGroup(this);
@@ -341,24 +384,6 @@ void MainWindow::buildMenus() {
         emit languageChangeRequested(code);  // the window is rebuilt in the new language
     });
   }
-
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About StarCal"), this, [this] {
-    QMessageBox::about(this, tr("About StarCal"),
-                       tr("<b>StarCal</b> %1<br>Calibration of a strapdown INS with a star sensor: the 15-state "
-                          "Kalman filter of Xu et al. (2022).")
-                           .arg(QCoreApplication::applicationVersion()));
-  });
-
-  auto* tb = addToolBar(tr("Run"));
-  tb->setObjectName(QStringLiteral("toolbar-run"));
-  tb->addAction(startAct_);
-  tb->addAction(pauseAct_);
-  tb->addAction(stopAct_);
-  tb->addSeparator();
-  tb->addAction(estimateAct_);
-  updateRecentMenu();
-  onRunState();
 }
 
 void MainWindow::restoreSettings() {
@@ -486,7 +511,41 @@ bool isPlanJson(const nlohmann::json& j) {
 }
 }  // namespace
 
+bool MainWindow::openRecording(const QString& path, QString* error) {
+  Scenario sc;
+  try {
+    const live::RecordingReader rd(path.toStdString());
+    const nlohmann::json& h = rd.header();
+    if (!h.is_object() || !h.contains("scenario"))
+      throw InputError(path.toStdString() + ": the recording header holds no scenario");
+    sc = Scenario::fromJson(h.at("scenario"), path.toStdString() + ": header.scenario");
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    report(QString::fromStdString(e.what()), true);
+    return false;
+  }
+  recordingOpened_ = QFileInfo(path).absoluteFilePath();
+  source_->setSource(SourceSelector::Source::Replay);
+  source_->setReplayFile(path);
+  addRecent(path);
+  if (!maybeSave()) {
+    report(tr("%1: the scenario being edited is kept; the replay runs the recording's own scenario (%2)")
+               .arg(QFileInfo(path).fileName(), QString::fromStdString(sc.name)),
+           false);
+    return true;
+  }
+  setScenario(sc);
+  currentFile_.clear();
+  updateTitle();
+  report(tr("Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor", nullptr,
+            static_cast<int>(sc.plan.segments.size()))
+             .arg(QFileInfo(path).fileName(), QString::fromStdString(sc.name)),
+         false);
+  return true;
+}
+
 bool MainWindow::openFile(const QString& path, QString* error) {
+  if (path.endsWith(QLatin1String(".scr"), Qt::CaseInsensitive)) return openRecording(path, error);
   try {
     // The core's reader: its errors name the file, line and column.
     const nlohmann::json j = jsonu::readFile(path.toStdString());
@@ -700,22 +759,14 @@ void MainWindow::onFinished(const SessionEndPtr& e) {
   const RunResultPtr& r = e->result;
   lastRun_ = r;  // a simulation, a replay or a live session: what the exports write
   showResult(*r);
-  // The verdict as the CLI computes it; a replay or live session completes it from its summary
-  // (the starting sigma, the clock fit, the link counters).
+  // The verdict as the CLI gives it: the worker judged the session (core/judge.h).
   const bool sim = e->mode == SessionRequest::Mode::Simulation;
   const bool replay = e->mode == SessionRequest::Mode::Replay;
-  nlohmann::json summary;
-  if (!sim) {
-    try {
-      summary = nlohmann::json::parse(e->summaryJson.toStdString());
-    } catch (const std::exception&) {
-    }
-  }
-  outcome_ = runOutcome(*r,
-                        sim      ? RunOutcome::Source::Simulation
-                        : replay ? RunOutcome::Source::Replay
-                                 : RunOutcome::Source::Live,
-                        summary);
+  const RunOutcome::Source source = sim      ? RunOutcome::Source::Simulation
+                                    : replay ? RunOutcome::Source::Replay
+                                             : RunOutcome::Source::Live;
+  outcome_ = e->judgement ? runOutcome(source, *e->judgement, e->budget) : runOutcome(*r, source);
+  if (e->nextBest) outcome_.nextStep = nextStepText(*e->nextBest);
   if (replay) {
     outcome_.sourceFile = QFileInfo(source_->replayFile()).absoluteFilePath();
     QFile f(outcome_.sourceFile);
@@ -767,6 +818,18 @@ void MainWindow::onRunState() {
                       : s == SessionController::State::Paused ? tr("Paused")
                                                               : tr("Running"));
   updateLiveControls();
+}
+
+NoiseDialog* MainWindow::showNoiseDialog() {
+  auto* d = new NoiseDialog([this] { return scenario(); },
+                            [this](const Scenario& fitted) {
+                              planEditor_->model()->undoStack()->push(new UseNoiseCommand(
+                                  form_, fitted.imu, [this] { scenarioEdited(); }, tr("Use IMU noise figures")));
+                            },
+                            this);
+  d->setAttribute(Qt::WA_DeleteOnClose);
+  d->show();
+  return d;
 }
 
 MonteCarloWindow* MainWindow::monteCarloWindow() {
@@ -835,11 +898,35 @@ bool MainWindow::exportReport(const QString& path, QString* error) {
   // The operator: Settings "report/operator", else the login name.
   in.operatorName = QSettings().value(QStringLiteral("report/operator")).toString();
   if (in.operatorName.isEmpty()) in.operatorName = QString::fromLocal8Bit(qgetenv("USER"));
-  const ObservabilityPtr o = obs_->last();
+  // The observability analysis of the scenario the certificate is about (the run's), never of
+  // another one: the last one when it is of that scenario, else computed here and now (it is not
+  // left out because the background analysis has not finished; issue 22, item 5). Figure 7 is
+  // drawn from the same analysis.
+  ObservabilityPtr o = obs_->lastFor(in.scenario);
+  if (!o) {
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    try {
+      o = ObservabilityController::analyzeNow(in.scenario);
+    } catch (const std::exception& e) {
+      in.observabilityError = QString::fromStdString(e.what());
+    }
+    QApplication::restoreOverrideCursor();
+  }
   in.observability = o.get();
   for (TimePlot* p : timePlots_) in.plots << p->plot();
   in.plots << innov_->plot();
-  if (o) in.plots << obsPanel_->plot()->plot();
+  ObservabilityPlot figure;
+  if (o) {
+    figure.resize(obsPanel_->plot()->size().expandedTo(QSize(760, 420)));
+    figure.setGroup(obsPanel_->plot()->group());
+    std::vector<SegmentSpan> spans;
+    try {
+      spans = Trajectory(in.scenario.plan).spans();
+    } catch (const std::exception&) {
+    }
+    figure.setReport(*o, spans);
+    in.plots << figure.plot();
+  }
   return writeReportPdf(path, in, error);
 }
 
@@ -886,7 +973,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
   for (const QString& f : files) openFile(f);
 }
 
-void followLanguageChanges(MainWindow* w, bool deleteWhenReplaced, std::function<void(MainWindow*)> newWindow) {
+void followLanguageChanges(MainWindow* w, bool deleteWhenReplaced, const std::function<void(MainWindow*)>& newWindow) {
   QObject::connect(w, &MainWindow::languageChangeRequested, w, [w, deleteWhenReplaced, newWindow](const QString& code) {
     // Queued: the old window's menu action is still being delivered.
     QTimer::singleShot(0, qApp, [w, deleteWhenReplaced, newWindow, code] {

@@ -46,6 +46,7 @@ class ScenarioForm;
 class ObservabilityPanel;
 class SkyPanel;
 class FinalTable;
+class NoiseDialog;
 class RunPanel;
 class ResultBanner;
 class MonteCarloWindow;
@@ -69,8 +70,13 @@ class MainWindow : public QMainWindow {
   Scenario bestScenario() const;
   /// Loads a preset by name; false (and *error) for an unknown name.
   bool loadPreset(const QString& name, QString* error = nullptr);
-  /// Opens a scenario or plan JSON file (told apart by their keys).
+  /// Opens a scenario or plan JSON file (told apart by their keys), or a recording (.scr: openRecording).
   bool openFile(const QString& path, QString* error = nullptr);
+  /// Opens a recording for replay: the source becomes that replay, and the scenario in the
+  /// recording's header replaces the one being edited (after asking about unsaved edits), so that
+  /// the plan editor, the Observability tab, the plan checks and the Sky tab show the session's
+  /// plan. False (and *error) when the file is not a recording; a declined question keeps the edits.
+  bool openRecording(const QString& path, QString* error = nullptr);
   bool saveScenario(const QString& path, QString* error = nullptr);
   bool savePlan(const QString& path, QString* error = nullptr);
 
@@ -90,6 +96,9 @@ class MainWindow : public QMainWindow {
   ObservabilityPanel* observabilityPanel() const { return obsPanel_; }
   SkyPanel* skyPanel() const { return skyPanel_; }
   MonteCarloWindow* monteCarloWindow();
+  /// Run > IMU noise...: opens the dialog (deleted when closed); "Use in scenario" there is one
+  /// step of the Edit menu's undo history.
+  NoiseDialog* showNoiseDialog();
   /// The result banner above the tabs, and what it shows (valid after a run).
   ResultBanner* resultBanner() const { return banner_; }
   /// The Estimation tab's view selector (TimePlot::Mode order) and converged-view switch.
@@ -160,12 +169,19 @@ class MainWindow : public QMainWindow {
   void buildCentral();
   void buildDocks();
   void buildMenus();
+  void buildFileMenu();
+  void buildExportMenu(QMenu* file);
+  void buildRunMenu();
+  void buildViewMenu();
+  void buildSettingsMenu();
   /// Clears the plots and sets their spans and time range for a run of sc.
   void resetPlots(const Scenario& sc);
   // Live calibration (mainwindow_live.cpp): source selector, link, health and procedure docks.
   void buildLiveDocks();
   /// The request for the chosen source (false and *error when it cannot start).
   bool sessionRequest(SessionRequest* req, QString* error);
+  /// Device logs: the recording they were imported into, or (false, no error) its import started.
+  bool deviceLogRequest(SessionRequest* req, QString* error);
   void updateLiveControls();
   void restoreSettings();
   void scenarioEdited();
@@ -210,8 +226,9 @@ class MainWindow : public QMainWindow {
   QCheckBox* convergedBox_ = nullptr;
   QLabel* viewHint_ = nullptr;
   void applyPlotView();
-  RunOutcome outcome_;    ///< of lastRun_: verdict, tolerance, source (banner, certificate)
-  QString importedLogs_;  ///< the device logs the replay was imported from ("" = a recording)
+  RunOutcome outcome_;       ///< of lastRun_: verdict, tolerance, source (banner, certificate)
+  QString importedLogs_;     ///< the device logs the replay was imported from ("" = a recording)
+  QString recordingOpened_;  ///< the recording whose scenario openRecording last offered (absolute)
   /// Device-log imports run on importThread_ (started on the first import); importing_ while one runs.
   ImportWorker* importWorker();
   QThread importThread_;
@@ -234,6 +251,6 @@ class MainWindow : public QMainWindow {
 /// when deleteWhenReplaced (a window on the heap). Windows built this way follow in turn.
 /// Returns through newWindow (may be null) each window it builds, for tests.
 void followLanguageChanges(MainWindow* w, bool deleteWhenReplaced = false,
-                           std::function<void(MainWindow*)> newWindow = {});
+                           const std::function<void(MainWindow*)>& newWindow = {});
 
 }  // namespace starcal::gui

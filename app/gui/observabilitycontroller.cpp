@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "error.h"
 #include "sky/pointing.h"
 
@@ -136,13 +138,21 @@ void WhatIfController::launch() {
       Qt::QueuedConnection);
 }
 
+ObservabilityPtr ObservabilityController::analyzeNow(const Scenario& sc) {
+  ObservabilityOptions opt;
+  opt.stepInterval = sc.filter.covarianceInterval;
+  opt.target = sc.sigmaTarget;
+  return std::make_shared<ObservabilityReport>(analyzeObservability(sc, opt));
+}
+
+ObservabilityPtr ObservabilityController::lastFor(const Scenario& sc) const {
+  if (!last_ || lastJson_.empty()) return nullptr;
+  return sc.toJson().dump() == lastJson_ ? last_ : nullptr;
+}
+
 void ObservabilityWorker::analyze(int generation, const Scenario& sc) {
   try {
-    ObservabilityOptions opt;
-    opt.stepInterval = sc.filter.covarianceInterval;
-    opt.target = sc.sigmaTarget;
-    auto r = std::make_shared<ObservabilityReport>(analyzeObservability(sc, opt));
-    emit done(generation, r);
+    emit done(generation, ObservabilityController::analyzeNow(sc));
   } catch (const std::exception& e) {
     emit failed(generation, QString::fromStdString(e.what()));
   }
@@ -163,6 +173,7 @@ ObservabilityController::ObservabilityController(QObject* parent, int debounceMs
     running_ = false;
     if (gen == generation_ && !havePending_) {
       last_ = r;
+      lastJson_ = runningJson_;
       emit reportReady(r);
     }
     if (havePending_ && !debounce_.isActive()) launch();
@@ -196,6 +207,7 @@ void ObservabilityController::launch() {
   emit computing();
   ObservabilityWorker* w = worker_;
   const Scenario sc = pending_;
+  runningJson_ = sc.toJson().dump();
   QMetaObject::invokeMethod(
       w, [w, gen, sc] { w->analyze(gen, sc); }, Qt::QueuedConnection);
 }

@@ -22,15 +22,20 @@
 #include <QString>
 #include <QThread>
 
+#include <nlohmann/json.hpp>
+
 #include "design.h"
 #include "guidance/guidance.h"
+#include "judge.h"
 #include "link/link_health.h"
 #include "live/live_link.h"
 #include "pipeline/events.h"
 #include "pipeline/run_recorder.h"
 #include "pipeline/simulation_run.h"
 #include "receiver/live_session.h"
+#include "run_result.h"
 #include "scenario.h"
+#include "uncertainty_budget.h"
 
 namespace starcal::gui {
 
@@ -108,6 +113,15 @@ struct SessionEnd {
   bool sessionStopped = false;  ///< the session stopped itself (e.g. a gap beyond the bridge limit)
   bool truncated = false;       ///< replay: the recording ends in a partial record
   QString summaryJson;  ///< the summary as the CLI writes it (run: runSummaryJson; replay/live: with the link section)
+  /// The run's uncertainty budget (core/uncertainty_budget.h), computed on the worker after the
+  /// data ended; null when the session was stopped by the operator.
+  std::shared_ptr<const UncertaintyBudget> budget;
+  /// The next best maneuver from the final covariance (null when the engine never started).
+  std::shared_ptr<const ManeuverSuggestion> nextBest;
+  /// The session judged as starcal-cli judges it (core/judge.h): the verdict, the summary with
+  /// "verdict", "result" and "next_best_maneuver" (summaryJson is its text), the targets and the
+  /// tolerance applied. Set on every end the worker sends.
+  std::shared_ptr<const SessionJudgement> judgement;
 };
 using SessionEndPtr = std::shared_ptr<const SessionEnd>;
 
@@ -130,9 +144,16 @@ class SessionWorker : public QObject {
   void snapshot(starcal::gui::LiveSnapshotPtr s);
   void ended(starcal::gui::SessionEndPtr e);
   void failed(const QString& message);
+  /// The data ended; the uncertainty budget's twin runs and Monte Carlo check follow.
+  void budgetStarted();
 
  private:
   struct Session;
+  /// The budget of a finished session into e (and its JSON into the summary); not when cancelled.
+  void addBudget(SessionEnd& e, const BudgetInputs& in, nlohmann::json& summary, bool cancelled);
+  /// Judges the session's end (core/judge.h) into e: its judgement, summaryJson and, when the judge
+  /// computed one, the final next best maneuver.
+  static void judge(SessionEnd& e, starcal::SessionEnd end);
   void runSimulation(const SessionRequest& req);
   void runReplay(const SessionRequest& req);
   void startLive(const SessionRequest& req);
@@ -194,6 +215,8 @@ class SessionController : public QObject {
   void finished(starcal::gui::SessionEndPtr e);
   void failed(const QString& message);
   void stateChanged(starcal::gui::SessionController::State s);
+  /// The data ended and the uncertainty budget is being computed (finished() follows).
+  void budgetStarted();
 
  private:
   void setState(State s);

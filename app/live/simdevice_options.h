@@ -66,6 +66,9 @@ inline CommandSpec simDeviceCommand() {
                       "vectors"),
               realOpt("--star-time-offset", "MS", "ms", -10000, 10000, "0",
                       "star times of validity read MS ms later than the stars were seen (IMU clock)"),
+              realOpt("--star-max-rate", "DEG_S", "deg/s", 0, 1000, "0",
+                      "star lists with no star while the body turns faster than this (the tracker loses its "
+                      "smeared stars); 0 = no limit"),
               textOpt("--table-listen", "URL",
                       "also simulate the motion table (docs/table.md), serving its ACUTROL-style command language "
                       "at tcp://HOST:PORT or serial://pty; the rig then follows the table, not the plan"),

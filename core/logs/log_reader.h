@@ -12,6 +12,7 @@
 /// Errors are InputError "FILE:LINE:COLUMN: expected FIELD ..., got '...'".
 /// Plain C++20, no Qt.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,16 @@
 #include "scenario.h"
 
 namespace starcal::live {
+
+/// Limits of a log import (docs/formats.md, "Limits"): the logs are read line by line and what is
+/// held is bounded; reaching a limit is an InputError naming the file and the line.
+inline constexpr std::size_t kMaxLogLineBytes = 65536;      ///< one line of any log
+inline constexpr std::size_t kMaxImuLogSamples = 1u << 24;  ///< 16.8 M: a day at 194 Hz
+inline constexpr std::size_t kMaxStarLogLines = 1u << 24;   ///< star, spot or attitude lines
+inline constexpr std::size_t kMaxClockLogPairs = 1u << 22;  ///< 4.2 M: 48 days at 1 Hz
+inline constexpr double kMaxImuLogValue = 1e6;              ///< |value| in SI units (rad, m/s, rad/s, m/s^2)
+/// Stars of one frame: what one STAR_LIST frame carries (docs/protocol.md).
+inline constexpr std::size_t kMaxStarsPerLogFrame = 1724;
 
 /// The clock a log's times are on, from the unit of its time column.
 enum class LogClock : std::uint8_t {
@@ -59,6 +70,7 @@ struct ImuLog {
   bool rates = false;  ///< the file had rates and specific force (converted to increments)
   Mat3 axes = Mat3::Identity();
   std::int64_t periodNs = 0;  ///< median sample interval
+  int weekRollovers = 0;      ///< device times that fell back by a GPS week (seconds of week, KF-GINS): unwrapped
   struct Sample {
     std::int64_t t_ns = 0;       ///< end of the interval, on the log's clock
     Vec3 dtheta = Vec3::Zero();  ///< rad, frame m (axis map applied)
@@ -68,6 +80,39 @@ struct ImuLog {
   std::vector<Sample> samples;
 };
 ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt = {});
+
+/// An IMU log read sample by sample, for logs too long to hold (starcal-cli noise: 8 h at
+/// 200 Hz). The same layouts, axis maps and errors as readImuLog (which reads through it); the
+/// file is read in 1 MB chunks. info() is the log without samples (periodNs 0).
+class ImuLogStream {
+ public:
+  /// Opens the file and resolves its layout. requireIncreasingTimes: a time at or before the
+  /// previous sample's is an error (readImuLog); false: it is delivered (noise analysis reports
+  /// clock jumps itself).
+  explicit ImuLogStream(const std::string& path, const ImuLogOptions& opt = {}, bool requireIncreasingTimes = true);
+  ~ImuLogStream();
+  ImuLogStream(const ImuLogStream&) = delete;
+  ImuLogStream& operator=(const ImuLogStream&) = delete;
+  struct Sample {
+    std::int64_t t_ns = 0;  ///< on the log's clock
+    /// Frame m (axis map applied): increments dtheta (rad) and dv (m/s), or, when info().rates,
+    /// the rates (rad/s) and specific force (m/s^2) as the file has them.
+    Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+    std::uint32_t status = 0;
+    std::size_t line = 0;  ///< 1-based line in the file
+  };
+  /// The next sample; false at the end of the file. InputError for a bad line.
+  bool next(Sample& s);
+  const ImuLog& info() const;
+  std::uint64_t bytesRead() const;  ///< of the file, for progress
+  std::uint64_t fileSize() const;
+  /// An upper bound on the samples: the lines of the file (a pass over it of its own).
+  std::uint64_t maxSamples() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> d_;
+};
 
 /// One star (or unidentified spot) of a star frame.
 struct LogStar {
@@ -80,6 +125,7 @@ struct LogStar {
 struct LogStarFrame {
   std::int64_t t_ns = 0;  ///< mid-exposure, on the log's clock
   std::vector<LogStar> stars;
+  std::size_t line = 0;  ///< its first line in the file (for messages)
 };
 /// One attitude record of a tracker that outputs attitude (the log-line STAR_ATTITUDE).
 struct LogAttitude {
@@ -88,6 +134,7 @@ struct LogAttitude {
   Mat3 cov = Mat3::Zero();        ///< rad^2, attitude error e in s (C_s_c(meas) = Exp([e x]) C_s_c(true))
   std::uint8_t frame = 1;         ///< reference frame c: 0 simple-inertial, 1 GCRS (link attitude_frame)
   std::uint16_t stars = 0;        ///< stars in the solution, 0 = unknown
+  std::size_t line = 0;           ///< its line in the file (for messages)
 };
 struct StarLogOptions {
   std::string columns;       ///< column map, as for the IMU
@@ -101,6 +148,7 @@ struct StarLog {
   std::uint64_t stars = 0, spots = 0;  ///< identified stars and unidentified spots
   /// Attitude records instead of star frames (a header with q_w q_x q_y q_z): then frames is empty.
   std::vector<LogAttitude> attitudes;
+  int weekRollovers = 0;  ///< as ImuLog::weekRollovers
 };
 /// Star frames: lines with the same time form one frame (times must not decrease). A file whose
 /// header has q_w q_x q_y q_z instead of code/id/u_* holds attitude records (docs/formats.md,
@@ -120,6 +168,7 @@ struct ClockPair {
 struct ClockLog {
   std::string file, layout;
   std::vector<ClockPair> pairs;
+  int weekRollovers = 0;  ///< as ImuLog::weekRollovers (the device column)
 };
 ClockLog readClockLog(const std::string& path);
 
@@ -133,6 +182,7 @@ struct ImportOptions {
 struct ImportSummary {
   std::uint64_t imuSamples = 0, starFrames = 0, stars = 0, spots = 0, clockPairs = 0, frames = 0;
   std::uint64_t attitudes = 0;  ///< attitude records (a tracker that outputs attitude)
+  int weekRollovers = 0;        ///< GPS week rollovers unwrapped, all logs (docs/formats.md)
   std::string imuFormat, imuLayout, starLayout, clockLayout;
   bool imuRates = false;
   double imuPeriodS = 0.0, durationS = 0.0;

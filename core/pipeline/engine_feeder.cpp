@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pipeline/engine_feeder.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "earth.h"
 #include "simulator.h"
@@ -16,6 +18,7 @@ EngineFeeder::EngineFeeder(const EngineConfig& cfg, const Scenario& sc, std::uin
     : engine_(std::in_place, cfg), sc_(sc), seed_(seed), opt_(opt), log_(log) {
   sigma0_ = engine_->estimate().sigma;
   if (opt_.alignFromData) aligner_.emplace(cfg.site, alignmentPriors(sc_), opt_.alignment);
+  if (cfg.timeOffset.enabled) offsetSearch_.emplace(cfg);
 }
 
 std::unique_ptr<EngineFeeder> EngineFeeder::receiver(const Scenario& scIn, FeederOptions opt, MessageLog* log) {
@@ -80,6 +83,13 @@ bool EngineFeeder::aligning(const Event& ev) {
     }
     alignment_ = std::move(r);
   } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
+    for (const StarMeasurement& m : st->frame.stars) {
+      InnovationRow row;
+      row.t = st->frame.t;
+      row.star = m.id;
+      row.r_s = m.r_s;
+      alignmentStars_.push_back(row);
+    }
     std::optional<AlignmentResult> r = aligner_->addStars(st->frame);
     if (!r) return true;
     alignment_ = std::move(r);
@@ -91,6 +101,7 @@ bool EngineFeeder::aligning(const Event& ev) {
   // Aligned: the engine starts here, from the alignment's attitude and covariance.
   engine_.emplace(engineConfigFor(sc_, *alignment_));
   sigma0_ = engine_->estimate().sigma;
+  if (engine_->config().timeOffset.enabled) offsetSearch_.emplace(engine_->config());
   aligner_.reset();
   message(alignment_->method == "stars" ? StatusEvent::Severity::Info : StatusEvent::Severity::Warning, "aligned",
           alignment_->text);
@@ -110,9 +121,44 @@ std::optional<AttitudePrior> EngineFeeder::attitudePrior() const {
   return p;
 }
 
+void EngineFeeder::searchTimeOffset(const ImuSample& s, bool bridged) {
+  std::optional<TimeOffsetFinding> f = offsetSearch_->addImu(s, *engine_, bridged);
+  if (!f) return;
+  char buf[400];
+  // Restart only a state that still rests on its prior: a state the turns had settled that a later
+  // turn excludes means the offset changed (a drifting star clock), which no restart mends.
+  const double prior = engine_->config().timeOffset.sigma0;
+  if (f->excluded && !f->atEdge && f->heldSigma < 0.5 * prior) {
+    std::snprintf(buf, sizeof buf,
+                  "the star frames of the turn at t = %.1f-%.1f s say the star times are %+.1f ms off the IMU's "
+                  "(sigma %.2f ms), but the time-offset state had settled at %+.2f +- %.2f ms: the offset changed "
+                  "(a star clock drifting against the IMU's?)",
+                  f->turnStart, f->turnEnd, f->best * 1e3, f->sigma * 1e3, f->held * 1e3, f->heldSigma * 1e3);
+    message(StatusEvent::Severity::Warning, "time_offset_changed", buf);
+  } else if (f->excluded && !f->atEdge) {
+    const double sigma = std::max(3.0 * f->sigma, offsetSearch_->options().minResetSigma);
+    engine_->resetTimeOffset(f->best, sigma);
+    f->reset = true;
+    std::snprintf(buf, sizeof buf,
+                  "the star frames of the turn at t = %.1f-%.1f s say the star times are %+.1f ms off the IMU's "
+                  "(sigma %.2f ms), not the %+.1f +- %.1f ms the time-offset state held (chi-square %.0f): the state "
+                  "restarts at %+.1f +- %.1f ms",
+                  f->turnStart, f->turnEnd, f->best * 1e3, f->sigma * 1e3, f->held * 1e3, f->heldSigma * 1e3, f->chi2,
+                  f->best * 1e3, sigma * 1e3);
+    message(StatusEvent::Severity::Warning, "time_offset_found", buf);
+  } else if (f->excluded) {
+    std::snprintf(buf, sizeof buf,
+                  "the star frames of the turn at t = %.1f-%.1f s fit best with star times %+.0f ms off the IMU's, the "
+                  "end of the range searched (+-%.0f ms): the offset may lie beyond it",
+                  f->turnStart, f->turnEnd, f->best * 1e3, offsetSearch_->options().maxOffset * 1e3);
+    message(StatusEvent::Severity::Warning, "time_offset_out_of_range", buf);
+  }
+  offsetFindings_.push_back(*f);
+}
+
 void EngineFeeder::onImuBlock(const ImuSample* s, std::size_t n) {
   if (n == 0) return;
-  if (aligner_ || bridgedTime_ > 0) {
+  if (aligner_ || bridgedTime_ > 0 || offsetSearch_) {
     for (std::size_t i = 0; i < n; ++i) onEvent(Event(ImuEvent{s[i], 0}));
     return;
   }
@@ -121,7 +167,7 @@ void EngineFeeder::onImuBlock(const ImuSample* s, std::size_t n) {
 }
 
 void EngineFeeder::onImuPair(const ImuEvent& a, const ImuEvent& b) {
-  if (aligner_ || a.flags != 0 || b.flags != 0 || bridgedTime_ > 0) {
+  if (aligner_ || a.flags != 0 || b.flags != 0 || bridgedTime_ > 0 || offsetSearch_) {
     onEvent(Event(a));
     onEvent(Event(b));
     return;
@@ -132,7 +178,12 @@ void EngineFeeder::onImuPair(const ImuEvent& a, const ImuEvent& b) {
 
 void EngineFeeder::onEvent(const Event& ev) {
   if (const auto* im = std::get_if<ImuEvent>(&ev)) lastT_ = im->sample.t;  // messages carry the data's time
-  if (std::holds_alternative<StarEvent>(ev)) tookStars_ = false;
+  if (const auto* st = std::get_if<StarEvent>(&ev)) {
+    tookStars_ = false;
+    // A frame that came with no star at all (a line of '-' in a star log, an empty list): counted
+    // as the simulator counts its empty frames (summary counters.empty_star_frames).
+    if (st->frame.stars.empty() && st->spots.empty() && !st->frame.attitude) ++emptyStarFrames_;
+  }
   if (aligner_ && aligning(ev)) return;
   aligningRate_.reset();
   if (const auto* im = std::get_if<ImuEvent>(&ev)) {
@@ -144,9 +195,11 @@ void EngineFeeder::onEvent(const Event& ev) {
       inflateForGap();
     }
     engine_->addImu(im->sample);
+    if (offsetSearch_) searchTimeOffset(im->sample, (im->flags & imu_flag::kBridged) != 0);
   } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
     inflateForGap();
     lastInfos_ = &engine_->addStars(st->frame);
+    if (offsetSearch_) offsetSearch_->addStars(st->frame);
     tookStars_ = true;
   } else if (const auto* v = std::get_if<VelocityEvent>(&ev)) {
     inflateForGap();
@@ -165,7 +218,18 @@ RunResult EngineFeeder::result() const {
   r.finalEst = e.x;
   r.finalSigma = e.sigma;
   r.counters = engine_->counters();
+  r.emptyStarFrames = emptyStarFrames_;
   r.alignment = alignment_;
+  r.alignmentStars = alignmentStars_;
+  if (e.hasTimeOffset) {
+    TimeOffsetReport t;
+    t.estimate = e.timeOffset;
+    t.sigma = e.timeOffsetSigma;
+    t.prior = engine_->config().timeOffset.sigma0;
+    t.maxOffset = offsetSearch_ ? offsetSearch_->options().maxOffset : 0.0;
+    t.findings = offsetFindings_;
+    r.timeOffset = std::move(t);
+  }
   return r;
 }
 

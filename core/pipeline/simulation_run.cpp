@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "noise/noise_observer.h"
 #include "pipeline/engine_feeder.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/simulation_source.h"
@@ -66,7 +67,8 @@ struct SimulationRun::Impl {
                    ? engineConfigFor(src.simulator().scenario(), Mat3::Identity())
                    : src.simulator().engineConfig(),
                src.simulator().scenario(), seed, feederOptions(src.simulator().scenario())),
-        pipe(feeder, src.simulator().scenario().plan, rowsOf(o), &src) {
+        pipe(feeder, src.simulator().scenario().plan, rowsOf(o), &src),
+        noise(src.simulator().scenario()) {
     res.scenario = sc;
     res.seed = seed;
     res.spans = src.simulator().trajectory().spans();
@@ -74,6 +76,7 @@ struct SimulationRun::Impl {
       lsq.emplace(sc.site, feeder.engine().config().C_n_m0);
       pipe.addObserver(*lsq);
     }
+    pipe.addObserver(noise);
     if (feeder.aligned()) pipe.takeRow(0.0);
   }
   RunResult res;
@@ -81,6 +84,7 @@ struct SimulationRun::Impl {
   live::EngineFeeder feeder;
   live::Pipeline pipe;
   std::optional<LsqBaseline> lsq;
+  noise::NoiseObserver noise;  // the verdict's noise check (RunResult::noise)
   std::int64_t done = 0;
 };
 
@@ -119,6 +123,7 @@ RunResult SimulationRun::finish(bool cancelled) {
   res.emptyStarFrames = d_->src.simulator().emptyStarFrames();
   if (d_->lsq) res.lsq = d_->lsq->result();
   res.alignment = d_->feeder.alignment();
+  res.noise = d_->noise.evidence();
   return res;
 }
 

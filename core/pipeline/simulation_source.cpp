@@ -3,15 +3,16 @@
 
 namespace starcal::live {
 
-SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping)
-    : sim_(sc, seed), grouping_(grouping) {}
+SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping,
+                                   std::unique_ptr<StarSource> source)
+    : sim_(sc, seed, std::move(source)), grouping_(grouping) {}
 
 TruthEvent SimulationSource::truthNow() const {
   TruthEvent t;
   t.t = sim_.time();
   t.C_n_m = sim_.trueAttitude();
-  t.gyroBias = sim_.truth().gyroBias;
-  t.accelBias = sim_.truth().accelBias;
+  t.gyroBias = sim_.gyroBiasNow();
+  t.accelBias = sim_.accelBiasNow();
   t.installation = sim_.truth().installation;
   return t;
 }

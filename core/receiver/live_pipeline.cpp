@@ -53,6 +53,13 @@ json LivePipeline::header(const Scenario& sc, const LiveOptions& lo, const std::
 
 LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(header), opt_(std::move(opt)) {
   jsonu::object(header, "recording header");
+  // A key no writer puts there, or another format, is not this program's recording.
+  jsonu::onlyKeys(header, {"schema_version", "format", "scenario", "live_options", "listen", "seed", "import"},
+                  "recording header");
+  if (header.contains("format") && header["format"] != "starcal-live-recording")
+    jsonu::fail("recording header.format", "\"starcal-live-recording\"", &header["format"]);
+  if (header.contains("schema_version") && header["schema_version"] != 1)
+    jsonu::fail("recording header.schema_version", "1", &header["schema_version"]);
   if (!jsonu::has(header, "scenario"))
     throw InputError("recording header.scenario: expected the scenario object (field is missing)");
   const Scenario sc = Scenario::fromJson(header.at("scenario"), "recording.scenario");
@@ -86,18 +93,33 @@ LivePipeline::LivePipeline(const json& header, PipelineOptions opt) : header_(he
     obsMessages_ = std::make_unique<ObservabilityMessenger>(opt_.observabilityInterval, *log_);
     pipe_->addObserver(*obsMessages_);
   }
-  table_ = std::make_unique<table::TableTrack>(sc_.table ? *sc_.table : table::TableConfig::defaults());
+  noise_ = std::make_unique<noise::NoiseObserver>(sc_);
+  pipe_->addObserver(*noise_);
 }
 
 LivePipeline::~LivePipeline() = default;
 
-void LivePipeline::record(const std::string& path) { rec_ = std::make_unique<RecordingWriter>(path, header_); }
+void LivePipeline::record(const std::string& path) {
+  rec_ = std::make_unique<RecordingWriter>(path, header_);
+  checkRecording();
+}
+
+void LivePipeline::discardRecording() {
+  if (rec_) rec_->removeFile();
+}
+
+std::string LivePipeline::recordingError() const { return rec_ ? rec_->error() : std::string(); }
+
+void LivePipeline::checkRecording() {
+  if (rec_ && rec_->failed() && !opt_.continueWithoutRecording) recordingStopped_ = true;
+}
 
 void LivePipeline::apply(RecordKind kind, std::int64_t rx_ns, const std::uint8_t* p, std::size_t n) {
-  if (rec_) rec_->append(kind, rx_ns, p, n);
-  if (kind == RecordKind::Table) {
-    table_->apply(p, n, rx_ns, *feeder_, dataTime(), log_.get());
-    return;
+  if (recordingStopped_) return;  // the session ended where its recording failed
+  if (rec_) {
+    rec_->append(kind, rx_ns, p, n);
+    checkRecording();
+    if (recordingStopped_) return;
   }
   Record r{kind, rx_ns, {}};
   if (n) r.bytes.assign(p, p + n);
@@ -106,18 +128,23 @@ void LivePipeline::apply(RecordKind kind, std::int64_t rx_ns, const std::uint8_t
 }
 
 void LivePipeline::apply(const Record& r) {
-  if (rec_) rec_->append(r.kind, r.rx_ns, r.bytes.data(), r.bytes.size());
-  if (r.kind == RecordKind::Table) {
-    table_->apply(r.bytes.data(), r.bytes.size(), r.rx_ns, *feeder_, dataTime(), log_.get());
-    return;
+  if (recordingStopped_) return;
+  if (rec_) {
+    rec_->append(r.kind, r.rx_ns, r.bytes.data(), r.bytes.size());
+    checkRecording();
+    if (recordingStopped_) return;
   }
   applyRecord(*session_, r);
   pipe_->pump(*session_);
 }
 
 bool LivePipeline::tick(std::int64_t now_ns) {
-  if (!session_->holding()) return false;
-  if (rec_) rec_->append(RecordKind::Tick, now_ns, nullptr, 0);
+  if (!session_->holding() || recordingStopped_) return false;
+  if (rec_) {
+    rec_->append(RecordKind::Tick, now_ns, nullptr, 0);
+    checkRecording();
+    if (recordingStopped_) return false;
+  }
   session_->tick(now_ns);
   pipe_->pump(*session_);
   return true;
@@ -127,11 +154,17 @@ void LivePipeline::finish() {
   session_->finish();
   pipe_->pump(*session_);
   pipe_->finish();
-  if (rec_) rec_->flush();
+  if (rec_) {
+    rec_->close();
+    checkRecording();
+  }
 }
 
 void LivePipeline::flushRecording() {
-  if (rec_) rec_->flush();
+  if (rec_) {
+    rec_->flush();
+    checkRecording();
+  }
 }
 
 std::vector<StatusEvent> LivePipeline::takeMessages() { return log_->take(); }
@@ -153,6 +186,7 @@ RunResult LivePipeline::finalResult() const {
     r.finalTruth =
         truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
   }
+  r.noise = noise_->evidence();
   return r;
 }
 
@@ -184,9 +218,29 @@ json LivePipeline::summaryJson() const {
       e.hasTimeOffset
           ? json{{"estimated", true}, {"star_minus_imu_ms", e.timeOffset * 1e3}, {"sigma_ms", e.timeOffsetSigma * 1e3}}
           : json{{"estimated", false}};
+  if (e.hasTimeOffset && r.timeOffset) {
+    json s = json::array();
+    for (const TimeOffsetFinding& f : r.timeOffset->findings)
+      s.push_back({{"t_s", f.t},
+                   {"turn_s", {f.turnStart, f.turnEnd}},
+                   {"frames", f.frames},
+                   {"pairs", f.pairs},
+                   {"outliers", f.outliers},
+                   {"best_ms", f.best * 1e3},
+                   {"sigma_ms", f.sigma * 1e3},
+                   {"held_ms", f.held * 1e3},
+                   {"held_sigma_ms", f.heldSigma * 1e3},
+                   {"chi2", f.chi2},
+                   {"excluded", f.excluded},
+                   {"at_edge", f.atEdge},
+                   {"reset", f.reset},
+                   {"unreliable", f.unreliable},
+                   {"bridged_samples", f.bridgedSamples}});
+    j["time_offset"]["prior_sigma_ms"] = r.timeOffset->prior * 1e3;
+    j["time_offset"]["searches"] = s;
+  }
   j["attitude_updates"] = {{"used", r.counters.attitudesUsed}, {"rejected", r.counters.attitudesRejected}};
   j["identification"] = identifier() ? identifier()->toJson() : json(nullptr);
-  if (table_->active()) j["table"] = table_->toJson();
   return j;
 }
 
@@ -198,31 +252,39 @@ SessionEnd LivePipeline::end() const {
   e.planDuration = duration();
   if (session_->stopped())
     e.sourceStopReason = session_->stopReason().empty() ? std::string("stopped") : session_->stopReason();
-  // The table's stop: a fault stops the session (the source's reason), the operator's Stop is his.
-  if (e.sourceStopReason.empty() && table_->stopped()) {
-    if (table_->stoppedByOperator())
-      e.operatorStopReason = table_->stopCause();
-    else
-      e.sourceStopReason = "table: " + table_->stopCause();
-  } else if (e.sourceStopReason.empty() && table_->planStarted() && !table_->done()) {
-    e.sourceStopReason = "table: the recording ends while the table ran the plan (the receiver was killed?)";
-  }
   if (feeder_->aligned()) {
     const CalibrationEngine& eng = feeder_->engine();
     e.filter = SessionEnd::FilterState{e.result.endTime, eng.attitude(), eng.covariance()};
   }
-  if (table_->active() && table_->latest()) {
-    std::vector<double> at;
-    for (const table::AxisReading& a : table_->latest()->axes) at.push_back(a.position);
-    try {
-      e.table = tableLimitsFor(table_->config(), at);
-    } catch (const InputError&) {
-      // no axis turns the IMU about a body axis where the table stands: the default table's suggestion
-    }
-  }
   return e;
 }
 
-RunResult LivePipeline::result(bool cancelled) const { return pipe_->result(cancelled); }
+RunResult LivePipeline::result(bool cancelled) const {
+  RunResult r = pipe_->result(cancelled);
+  r.noise = noise_->evidence();
+  return r;
+}
 
 }  // namespace starcal::live
+
+namespace starcal {
+
+BudgetInputs receiverBudgetInputs(const live::LivePipeline& p) {
+  BudgetInputs in;
+  in.receiver = true;
+  in.sigma0 = p.sigma0();
+  const Estimate e = p.feeder().engine().estimate();
+  if (e.hasTimeOffset) {
+    in.timeOffset = e.timeOffset;
+    in.timeOffsetSigma = e.timeOffsetSigma;
+  }
+  const live::LiveCounters& c = p.session().counters();
+  if (c.stars_defined > 0)
+    in.catalogueStars = false;
+  else if (c.stars_received > 0 || c.attitude_frames > 0)
+    in.catalogueStars = true;
+  addLinkBudgetInputs(in, p.session().linkJson());
+  return in;
+}
+
+}  // namespace starcal

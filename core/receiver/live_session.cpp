@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "error.h"
@@ -15,6 +16,15 @@ namespace starcal::live {
 
 using nlohmann::json;
 namespace lk = starcal::link;
+
+bool attitudeCovarianceInRange(const Mat3& cov) {
+  if (!cov.allFinite()) return false;
+  const Eigen::SelfAdjointEigenSolver<Mat3> es(cov, Eigen::EigenvaluesOnly);
+  if (es.info() != Eigen::Success) return false;
+  const Vec3& ev = es.eigenvalues();
+  return ev.minCoeff() >= kMinMeasurementSigma * kMinMeasurementSigma &&
+         ev.maxCoeff() <= kMaxMeasurementSigma * kMaxMeasurementSigma;
+}
 
 LiveSession::LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs)
     : opt_(opt),
@@ -123,14 +133,17 @@ std::string LiveSession::screen(lk::Frame& f) {
   } else if (auto* l = std::get_if<lk::StarList>(&f.message)) {
     auto bad = [&](const lk::StarObs& o) {
       const double n = o.u_s.norm();
-      return !finite(o.u_s) || !(n > 0.5 && n < 1.5) || !std::isfinite(o.sigma_rad) || o.sigma_rad < 0 ||
-             o.sigma_rad > 0.1f;
+      const float sg = o.sigma_rad;  // compared as sent (0.1f is 0.1 rad)
+      const bool sigmaOk = sg == 0.0f || (sg >= static_cast<float>(kMinMeasurementSigma) &&
+                                          sg <= static_cast<float>(kMaxMeasurementSigma));
+      if (!sigmaOk) ++c_.star_sigma_out_of_range;
+      return !finite(o.u_s) || !(n > 0.5 && n < 1.5) || !sigmaOk;
     };
     const std::size_t n0 = l->stars.size();
     l->stars.erase(std::remove_if(l->stars.begin(), l->stars.end(), bad), l->stars.end());
     dropped = n0 - l->stars.size();
     c_.stars_rejected += dropped;
-    what = "stars (direction not a unit vector, or sigma not in [0, 0.1] rad): not used";
+    what = "stars (direction not a unit vector, or sigma neither 0 nor in [1e-8, 0.1] rad): not used";
   } else if (auto* d = std::get_if<lk::StarDefine>(&f.message)) {
     const std::size_t n0 = d->stars.size();
     d->stars.erase(std::remove_if(d->stars.begin(), d->stars.end(),
@@ -169,16 +182,118 @@ std::string LiveSession::screen(lk::Frame& f) {
   return {};
 }
 
+void LiveSession::rejectFrame(const lk::Frame& f, const std::string& why) {
+  ++c_.frames_rejected;
+  if (c_.frames_rejected <= 10) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s frame %u rejected: ", lk::messageTypeName(f.header.type), f.header.sequence);
+    status(StatusEvent::Severity::Warning, "frame_rejected",
+           buf + why + (c_.frames_rejected == 10 ? " (further rejected frames are only counted)" : ""));
+  }
+}
+
+void LiveSession::onStarFrame(const lk::Frame& f, const lk::Verdict& v) {
+  const lk::FrameHeader& h = f.header;
+  // An attitude frame takes the star list's path (clock mapping, latency, staleness) with no stars.
+  const auto* att = std::get_if<lk::StarAttitude>(&f.message);
+  static const lk::StarList kNoStars;
+  if (att)
+    ++c_.attitude_frames;
+  else
+    ++c_.star_frames;
+  const lk::StarList& sl = att ? kNoStars : std::get<lk::StarList>(f.message);
+  c_.stars_received += sl.stars.size();
+  if (!seq_.started() && h.time_base != lk::time_base::kSimulation) {
+    ++c_.star_frames_stale;  // no IMU time to relate it to yet
+    return;
+  }
+  std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
+  std::int64_t viaTai = 0;
+  const StreamClocks::StarTime how = streams_.mapStarTime(h, seq_.clock(), sources_, viaTai);
+  if (how == StreamClocks::StarTime::ViaTai) {
+    t = viaTai;
+    ++c_.star_frames_mapped;
+  } else if (how == StreamClocks::StarTime::Unsynced) {
+    ++c_.star_frames_unsynced;
+    return;
+  }
+  if (seq_.started() && queue_.late(t, seq_.periodNs())) {
+    ++c_.star_frames_stale;
+    char buf[200];
+    std::snprintf(
+        buf, sizeof buf,
+        "%s frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
+        att ? "attitude" : "star", att ? att->frame_counter : sl.frame_counter,
+        static_cast<double>(tsub(seq_.lastEngineNs(), t)) * 1e-9, opt_.maxStarLatency);
+    status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
+    return;
+  }
+  StarQueue::Stars ps{t, sl, std::nullopt, std::nullopt};
+  if (att) ps.attitude = *att;
+  std::int64_t tai = 0;
+  if (sources_.toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
+  const std::size_t dropped = queue_.push(std::move(ps));  // the oldest ones, beyond the memory cap
+  c_.star_frames_stale += dropped;
+  c_.star_frames_dropped_memory += dropped;
+  if (seq_.started()) releaseDue(queue_.released());
+}
+
+void LiveSession::onStarDefine(const lk::StarDefine& sd) {
+  ++c_.star_defines;
+  for (const lk::StarDefinition& d : sd.stars) {
+    if (refs_) refs_->define(d.id, d.r_i);
+    ++c_.stars_defined;
+  }
+}
+
+void LiveSession::onTruth(const lk::Frame& f, const lk::Verdict& v) {
+  const lk::FrameHeader& h = f.header;
+  ++c_.truth_frames;
+  if (!seq_.started() && h.time_base != lk::time_base::kSimulation) return;
+  const std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
+  queue_.push(StarQueue::Truth{t, std::get<lk::SimTruth>(f.message)});
+  if (seq_.started()) releaseDue(queue_.released());
+}
+
+void LiveSession::onDeviceStatus(std::uint8_t source, const lk::DeviceStatus& st) {
+  ++c_.status_frames;
+  Device& d = devices_[source];
+  d.source = source;
+  const double tc = st.temperature_degC;
+  if (std::isfinite(tc) && tc > -273.15 && tc < 1000.0) {
+    d.temperatureMin = d.temperatures ? std::min(d.temperatureMin, tc) : tc;
+    d.temperatureMax = d.temperatures ? std::max(d.temperatureMax, tc) : tc;
+    d.temperatureSum += tc;
+    ++d.temperatures;
+  }
+  if (st.health != 0) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "device health bits 0x%08x, error code %u", st.health, st.error_code);
+    status(StatusEvent::Severity::Warning, "device_health", buf);
+  }
+}
+
+void LiveSession::onDeviceInfo(std::uint8_t source, const lk::DeviceInfo& di) {
+  ++c_.info_frames;
+  Device& d = devices_[source];
+  d.source = source;
+  d.kind = di.kind;
+  d.serial = di.serial_number;
+  d.name = di.name;
+  d.firmware = di.firmware_version;
+  d.info = true;
+  if (di.name != deviceName_ || di.firmware_version != deviceFw_) {
+    deviceName_ = di.name;
+    deviceFw_ = di.firmware_version;
+    status(StatusEvent::Severity::Info, "device_info",
+           "device \"" + deviceName_ + "\", firmware \"" + deviceFw_ + "\"");
+  }
+}
+
 void LiveSession::onFrame(lk::Frame& f) {
   ++c_.frames;
   if (const std::string why = screen(f); !why.empty()) {
-    ++c_.frames_rejected;
-    if (c_.frames_rejected <= 10) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%s frame %u rejected: ", lk::messageTypeName(f.header.type), f.header.sequence);
-      status(StatusEvent::Severity::Warning, "frame_rejected",
-             buf + why + (c_.frames_rejected == 10 ? " (further rejected frames are only counted)" : ""));
-    }
+    rejectFrame(f, why);
     return;
   }
   const lk::FrameHeader& h = f.header;
@@ -201,88 +316,11 @@ void LiveSession::onFrame(lk::Frame& f) {
   switch (static_cast<lk::MsgType>(h.type)) {
     case lk::MsgType::ImuIncrements: seq_.onFrame(f, v, rx_); return;
     case lk::MsgType::StarList:
-    case lk::MsgType::StarAttitude: {
-      // An attitude frame takes the star list's path (clock mapping, latency, staleness) with no stars.
-      const auto* att = std::get_if<lk::StarAttitude>(&f.message);
-      static const lk::StarList kNoStars;
-      if (att)
-        ++c_.attitude_frames;
-      else
-        ++c_.star_frames;
-      const lk::StarList& sl = att ? kNoStars : std::get<lk::StarList>(f.message);
-      c_.stars_received += sl.stars.size();
-      if (!seq_.started() && h.time_base != lk::time_base::kSimulation) {
-        ++c_.star_frames_stale;  // no IMU time to relate it to yet
-        break;
-      }
-      std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
-      std::int64_t viaTai = 0;
-      const StreamClocks::StarTime how = streams_.mapStarTime(h, seq_.clock(), sources_, viaTai);
-      if (how == StreamClocks::StarTime::ViaTai) {
-        t = viaTai;
-        ++c_.star_frames_mapped;
-      } else if (how == StreamClocks::StarTime::Unsynced) {
-        ++c_.star_frames_unsynced;
-        break;
-      }
-      if (seq_.started() && queue_.late(t, seq_.periodNs())) {
-        ++c_.star_frames_stale;
-        char buf[200];
-        std::snprintf(
-            buf, sizeof buf,
-            "%s frame %u arrived %.3f s after its time of validity, beyond the latency budget of %.3f s: not used",
-            att ? "attitude" : "star", att ? att->frame_counter : sl.frame_counter,
-            static_cast<double>(tsub(seq_.lastEngineNs(), t)) * 1e-9, opt_.maxStarLatency);
-        status(StatusEvent::Severity::Warning, "star_frame_stale", buf);
-        break;
-      }
-      StarQueue::Stars ps{t, sl, std::nullopt, std::nullopt};
-      if (att) ps.attitude = *att;
-      std::int64_t tai = 0;
-      if (sources_.toTai(h.source_id, h.time_base, h.tov_ns, tai)) ps.taiNs = tai;
-      const std::size_t dropped = queue_.push(std::move(ps));  // the oldest ones, beyond the memory cap
-      c_.star_frames_stale += dropped;
-      c_.star_frames_dropped_memory += dropped;
-      if (seq_.started()) releaseDue(queue_.released());
-      break;
-    }
-    case lk::MsgType::StarDefine: {
-      ++c_.star_defines;
-      for (const lk::StarDefinition& d : std::get<lk::StarDefine>(f.message).stars) {
-        if (refs_) refs_->define(d.id, d.r_i);
-        ++c_.stars_defined;
-      }
-      break;
-    }
-    case lk::MsgType::SimTruth: {
-      ++c_.truth_frames;
-      if (!seq_.started() && h.time_base != lk::time_base::kSimulation) break;
-      const std::int64_t t = streams_.mapTime(h, v, seq_.offsetNs());
-      queue_.push(StarQueue::Truth{t, std::get<lk::SimTruth>(f.message)});
-      if (seq_.started()) releaseDue(queue_.released());
-      break;
-    }
-    case lk::MsgType::DeviceStatus: {
-      ++c_.status_frames;
-      const auto& st = std::get<lk::DeviceStatus>(f.message);
-      if (st.health != 0) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "device health bits 0x%08x, error code %u", st.health, st.error_code);
-        status(StatusEvent::Severity::Warning, "device_health", buf);
-      }
-      break;
-    }
-    case lk::MsgType::DeviceInfo: {
-      ++c_.info_frames;
-      const auto& di = std::get<lk::DeviceInfo>(f.message);
-      if (di.name != deviceName_ || di.firmware_version != deviceFw_) {
-        deviceName_ = di.name;
-        deviceFw_ = di.firmware_version;
-        status(StatusEvent::Severity::Info, "device_info",
-               "device \"" + deviceName_ + "\", firmware \"" + deviceFw_ + "\"");
-      }
-      break;
-    }
+    case lk::MsgType::StarAttitude: onStarFrame(f, v); break;
+    case lk::MsgType::StarDefine: onStarDefine(std::get<lk::StarDefine>(f.message)); break;
+    case lk::MsgType::SimTruth: onTruth(f, v); break;
+    case lk::MsgType::DeviceStatus: onDeviceStatus(h.source_id, std::get<lk::DeviceStatus>(f.message)); break;
+    case lk::MsgType::DeviceInfo: onDeviceInfo(h.source_id, std::get<lk::DeviceInfo>(f.message)); break;
     case lk::MsgType::TimeSync:
       ++c_.time_sync_frames;
       sources_.onTimeSync(h, v, std::get<lk::TimeSync>(f.message));
@@ -403,8 +441,22 @@ void LiveSession::emitStars(const StarQueue::Stars& p) {
                 "(further ones are only counted: attitude_invalid)");
       return;
     }
-    const std::optional<Mat3> C_n_c = refs_ ? refs_->celestialToN(a.frame, FrameTime{f.t, tai}) : std::nullopt;
-    if (!C_n_c) {
+    if (!attitudeCovarianceInRange(cov)) {
+      if (c_.attitude_cov_out_of_range++ == 0) {
+        char buf[320];
+        std::snprintf(buf, sizeof buf,
+                      "attitude frame %u: a covariance axis outside [%.3g, %.3g] rad (1-sigma; largest variance "
+                      "%.3g rad2): not used (further ones are only counted: attitude_cov_out_of_range)",
+                      a.frame_counter, kMinMeasurementSigma, kMaxMeasurementSigma, cov.diagonal().maxCoeff());
+        status(StatusEvent::Severity::Warning, "attitude_cov_out_of_range", buf);
+      }
+      return;
+    }
+    const std::optional<AttitudeReference> ref =
+        refs_ ? refs_->attitudeToN(a.frame, Quat(a.q_c_s.coeffs() / qn).toRotationMatrix(), cov, a.stars_used,
+                                   FrameTime{f.t, tai})
+              : std::nullopt;
+    if (!ref) {
       if (c_.attitude_no_reference++ == 0)
         status(StatusEvent::Severity::Warning, "attitude_unknown_frame",
                "attitude frame " + std::to_string(a.frame_counter) + ": reference frame code " +
@@ -412,8 +464,8 @@ void LiveSession::emitStars(const StarQueue::Stars& p) {
       return;
     }
     AttitudeMeasurement am;
-    am.C_n_s = *C_n_c * Quat(a.q_c_s.coeffs() / qn).toRotationMatrix();
-    am.cov = cov;
+    am.C_n_s = ref->C_n_s;
+    am.cov = cov + ref->addedCov;
     am.stars = a.stars_used;
     f.attitude = am;
   }
@@ -425,6 +477,22 @@ json LiveSession::linkJson() const {
   json j = linkCountersJson(dec_.counters(), health_, c_, queue_.waiting());
   j["time_sync"] = timeSyncJson();
   j["device"] = {{"name", deviceName_}, {"firmware", deviceFw_}, {"simulated", simulated_}};
+  json devs = json::array();
+  for (const auto& [id, d] : devices_) {
+    static const char* const kKinds[] = {"unknown", "imu", "star_sensor", "combined", "simulator"};
+    json e = {{"source", id},
+              {"kind", d.kind < 5 ? kKinds[d.kind] : "unknown"},
+              {"serial", d.info ? json(d.serial) : json(nullptr)},
+              {"name", d.info ? json(d.name) : json(nullptr)},
+              {"firmware", d.info ? json(d.firmware) : json(nullptr)}};
+    e["temperature_c"] = d.temperatures ? json{{"min", d.temperatureMin},
+                                               {"max", d.temperatureMax},
+                                               {"mean", d.temperatureSum / static_cast<double>(d.temperatures)},
+                                               {"reports", d.temperatures}}
+                                        : json(nullptr);
+    devs.push_back(e);
+  }
+  j["devices"] = devs;
   j["stopped"] = seq_.stopped() ? json(seq_.stopReason()) : json(nullptr);
   return j;
 }

@@ -55,6 +55,19 @@
 
 namespace starcal::live {
 
+/// The range of a measurement's 1-sigma that a device may send (docs/live.md, "What the receiver
+/// refuses"): a star vector's sigma_rad (0 = unknown, the fallback) and every axis of a
+/// STAR_ATTITUDE covariance (each eigenvalue in [kMinMeasurementSigma^2, kMaxMeasurementSigma^2]).
+/// Inside it the filter stays well conditioned: a measurement is neither taken as exact (below
+/// 2 mas, 50 times finer than the best tracker) nor so loose that its variance overflows the
+/// update (1e308 was finite and positive definite, and made 9 of 15 estimates null). Outside it,
+/// the star or the attitude frame is not used and is counted (star_sigma_out_of_range,
+/// attitude_cov_out_of_range).
+inline constexpr double kMinMeasurementSigma = 1e-8;  ///< rad, 2 mas
+inline constexpr double kMaxMeasurementSigma = 0.1;   ///< rad, 5.7 deg
+/// Whether an attitude covariance (rad^2, symmetric) has every eigenvalue within the range above.
+bool attitudeCovarianceInRange(const Mat3& cov);
+
 class LiveSession : public DataSource {
  public:
   LiveSession(const LiveOptions& opt, std::unique_ptr<StarReferenceProvider> refs);
@@ -86,7 +99,22 @@ class LiveSession : public DataSource {
   const std::string& deviceName() const { return deviceName_; }
   const std::string& deviceFirmware() const { return deviceFw_; }
   bool simulated() const { return simulated_; }
-  /// {"decoder": {...}, "streams": [...], "session": {...}, "time_sync": {...}, "stopped": reason|null}
+  /// A device as its DEVICE_INFO names it (the last one of its source), with the temperatures
+  /// its DEVICE_STATUS frames reported (NaN = unknown left out).
+  struct Device {
+    std::uint8_t source = 0;
+    std::uint8_t kind = 0;  ///< link::device_kind
+    std::uint32_t serial = 0;
+    std::string name, firmware;  ///< printable (screen())
+    bool info = false;           ///< a DEVICE_INFO came (else only status)
+    std::uint64_t temperatures = 0;
+    double temperatureMin = 0.0, temperatureMax = 0.0, temperatureSum = 0.0;  ///< degC
+  };
+  /// Every source that sent DEVICE_INFO or DEVICE_STATUS, by source id.
+  const std::map<std::uint8_t, Device>& devices() const { return devices_; }
+  /// {"decoder": {...}, "streams": [...], "session": {...}, "time_sync": {...}, "device": {...},
+  /// "devices": [{"source", "kind", "serial", "name", "firmware", "temperature_c": {"min", "max",
+  /// "mean", "reports"} | null}], "stopped": reason|null}
   nlohmann::json linkJson() const;
 
   /// Identifies the spots of star frames (catalogue code 0) as next() hands them over, on the star
@@ -101,6 +129,19 @@ class LiveSession : public DataSource {
  private:
   ImuSequencer::Hooks imuHooks();
   void onFrame(link::Frame& f);
+  /// Counts a frame that screen() refused, with a warning for the first ten.
+  void rejectFrame(const link::Frame& f, const std::string& why);
+  /// A STAR_LIST or STAR_ATTITUDE frame: its time on the engine's clock (through TAI for a star
+  /// source of its own), then queued for the IMU, or counted stale or unsynced.
+  void onStarFrame(const link::Frame& f, const link::Verdict& v);
+  /// A STAR_DEFINE frame: its stars to the star references.
+  void onStarDefine(const link::StarDefine& sd);
+  /// A SIM_TRUTH frame, queued for the IMU as the star frames are.
+  void onTruth(const link::Frame& f, const link::Verdict& v);
+  /// A DEVICE_STATUS frame of source: its temperature range, a warning on health bits.
+  void onDeviceStatus(std::uint8_t source, const link::DeviceStatus& st);
+  /// A DEVICE_INFO frame of source: the device's identity, named when it changes.
+  void onDeviceInfo(std::uint8_t source, const link::DeviceInfo& di);
   /// Refuses what no device sends (times beyond +-126 years, non-finite or absurd values): a
   /// reason to drop the whole frame, or "" after removing the bad samples or stars (counted).
   std::string screen(link::Frame& f);
@@ -129,6 +170,7 @@ class LiveSession : public DataSource {
   bool finished_ = false, simulated_ = false;
   std::string deviceName_, deviceFw_;
   std::optional<SpotIdentification> spots_;
+  std::map<std::uint8_t, Device> devices_;
 };
 
 }  // namespace starcal::live

@@ -10,6 +10,7 @@
 /// or a pseudo-terminal.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -19,6 +20,10 @@
 
 #include "link/link_codec.h"
 #include "simulator.h"
+
+namespace starcal::sky {
+class ObservingContext;
+}
 
 namespace starcal::live {
 
@@ -86,6 +91,14 @@ enum class StarOutput {
   Attitude,  ///< STAR_ATTITUDE: the attitude solved from the frame's stars (Wahba), with its covariance
 };
 
+/// What a DEVICE_INFO frame says of a device.
+struct DeviceIdentity {
+  std::uint8_t kind = 4;  ///< link::device_kind (4 simulator)
+  std::uint32_t serial = 0;
+  std::string name = "starcal-simdevice";
+  std::string firmware;  ///< "" = "scenario=<name>"
+};
+
 /// Motion that the device follows instead of its plan (a simulated table, sim_table.h): before
 /// each IMU sample the device asks it for the motion up to the sample's end.
 class MotionFeed {
@@ -100,6 +113,11 @@ class MotionFeed {
 
 struct SimDeviceOptions {
   int batch = 10;  ///< IMU samples per frame (1..50)
+  /// The DEVICE_INFO of the IMU's source (sourceId), every 10 s.
+  DeviceIdentity identity;
+  /// A second DEVICE_INFO for the star sensor, from starClock.starSourceId (also when the star
+  /// lists share the IMU's source: the tracker is then named by a source of its own).
+  std::optional<DeviceIdentity> starIdentity;
   std::uint8_t sourceId = 1;
   /// TIME_SYNC at every PPS edge (each whole TAI second; TAI = the scenario's UTC epoch in TAI
   /// + simulation time), one per source: the IMU source's device_ns is its simulation clock
@@ -124,6 +142,9 @@ struct SimDeviceOptions {
   /// s: star times of validity (lists and attitudes) read this much later than the instant the
   /// stars were seen (star time minus IMU time; --star-time-offset).
   double starTimeOffset = 0.0;
+  /// rad/s: while the body turns faster than this the tracker loses its smeared stars and sends
+  /// star lists with none (--star-max-rate); 0 = no limit.
+  double starMaxRate = 0.0;
   /// Set: the rig follows this motion (a simulated table) instead of the scenario's plan, for as
   /// long as next() is called; the plan's initial attitude (plus the rig's offset) is the table's
   /// home. Not owned.
@@ -140,6 +161,7 @@ struct InjectedFaults {
   std::uint64_t starDefinitions = 0;               ///< synthetic stars defined (first definitions; repeats not counted)
   std::uint64_t attitudeFrames = 0;                ///< STAR_ATTITUDE frames made (StarOutput::Attitude)
   std::uint64_t attitudeSkipped = 0;               ///< star frames with fewer than 2 stars: no attitude
+  std::uint64_t starFramesSmeared = 0;             ///< star frames sent empty: the body turned faster than starMaxRate
   nlohmann::json toJson() const;
 };
 
@@ -204,11 +226,24 @@ class SimDevice {
     std::optional<link::StarAttitude> attitude;  // StarOutput::Attitude: sent instead of the list
   };
   std::vector<PendingStars> pendingStars_;
+  // The steps of next().
+  void finish(std::vector<OutFrame>& out);                    ///< the data's end: what is left, held back frames
+  void jumpClock(std::vector<OutFrame>& out);                 ///< the clock-jump fault (faults.clockJump)
+  void sendDeviceInfo(std::vector<OutFrame>& out, double t);  ///< DEVICE_INFO of the IMU and the star sensor
+  void sendTruth(std::vector<OutFrame>& out, double t);       ///< SIM_TRUTH now
+  void sendStatus(std::vector<OutFrame>& out, double t);      ///< DEVICE_STATUS
+  /// The star frame's STAR_LIST and the STAR_DEFINEs it needs (faults: bad star, mirrored axis).
+  PendingStars starList(const StarFrame& f, double t);
+  /// The tracker's attitude from the list's stars (StarOutput::Attitude; at least 2 stars).
+  link::StarAttitude solveAttitude(const StarFrame& f, const link::StarList& sl);
+  /// The simulator's star frame due at t: its list or attitude queued, released when due.
+  void takeStarFrame(std::vector<OutFrame>& out, double t);
   std::uint32_t starFrameCounter_ = 0;
   std::map<std::int64_t, std::pair<std::uint8_t, std::uint32_t>> codes_;  // SkyStar id -> (code, id)
   std::set<std::int64_t> defined_;                                        // synthetic ids already defined
   double nextRedefine_ = 10.0;  // next star list whose defined stars are announced again
   bool synthetic_ = false;
+  std::shared_ptr<const sky::ObservingContext> astroCtx_;  // catalogue places for StarOutput::Attitude
   double lastT_ = 0.0, lastTruthT_ = -1.0, nextTruth_ = 0.0, nextStatus_ = 0.0, nextInfo_ = 0.0;
   InjectedFaults inj_;
   std::vector<MotionPiece> motionBuf_;

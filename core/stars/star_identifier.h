@@ -109,6 +109,7 @@ class StarIdentifier {
 
  private:
   struct FieldCand;
+  struct LisSearch;  ///< one lost-in-space search (star_identifier.cpp)
   double skyTime(const FrameTime& ft) const { return clock_.secondsSinceEpoch(ft.t, ft.taiNs); }
   double spotSigma(const Spot& s) const;
   void buildIndex();
@@ -137,7 +138,8 @@ class SpotIdentification {
   SpotIdentification(const Scenario& sc, const sky::SkyClock& clock, IdentifierOptions opt,
                      const AttitudePriorSource* prior)
       : sc_(sc), clock_(clock), opt_(opt), prior_(prior) {}
-  /// The identified spots join the event's stars; its spots are cleared.
+  /// The identified spots join the event's stars; its spots stay as they came (what the tracker saw:
+  /// a frame of spots is not an empty frame, EngineFeeder's empty_star_frames).
   void identify(StarEvent& st);
   /// Null before the first frame with spots.
   const StarIdentifier* identifier() const { return id_.get(); }

@@ -5,7 +5,7 @@
 /// axes from the outermost (on the base) to the innermost (carrying the IMU), each with the IMU
 /// axis it turns about at the home position of the axes inside it, the controller's channel,
 /// rate, acceleration and position range; the settle time and the stated position accuracy. The
-/// same keys are the defaults of `starcal-cli design` (tableLimitsFor, core/design.h).
+/// same keys are meant to become the defaults of `starcal-cli design` (not yet: docs/table.md).
 ///
 /// Kinematics: with the IMU at the plan's initial attitude C_home when every axis reads 0,
 ///   C_n_m(theta) = C_home * R(e_1, theta_1) * R(e_2, theta_2) * ... * R(e_N, theta_N),
