@@ -59,6 +59,11 @@ starcal_add_test(tst_device_logs_attitude DIR live SCRIPT device_logs.py
 starcal_add_test(tst_device_logs_no_axis_maps DIR live SCRIPT device_logs.py
                  ARGS ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} --attitude --no-axis-maps LABELS e2e)
 
+# The motion table (docs/table.md): the ACUTROL-style codec, the driver's session, the simulated table.
+foreach(_t tst_table_codec tst_table_session)
+  starcal_add_test(${_t} DIR table TIMEOUT 120)
+endforeach()
+
 # starcal-cli end to end.
 starcal_add_test(tst_cli LABELS e2e DEPENDS starcal-cli)
 starcal_add_test(tst_hostile_cli LABELS e2e LIBS Qt6::Network TIMEOUT 900 DEPENDS starcal-cli starcal-simdevice)

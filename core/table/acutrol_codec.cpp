@@ -176,13 +176,7 @@ std::string AcutrolCodec::encode(const TableRequest& r) const {
       for (int a : r.axes) s += ":interlock? " + std::to_string(a) + ";";
       return s + "*stb?";
     }
-    case K::Stop: {
-      std::string s;
-      for (int a : r.axes)
-        s += (s.empty() ? "" : ";") + std::string(":mode ") + std::to_string(a) + ",rate;:dem:rate " +
-             std::to_string(a) + ",0";
-      return s;
-    }
+    case K::Stop: return ":mode " + ax + ",rate;:dem:rate " + ax + ",0";
   }
   return "";
 }
@@ -292,8 +286,8 @@ AcutrolLine parseAcutrolLine(const std::string& line) {
       bool amb = false;
       const Node* k = n ? child(*n, t, amb) : nullptr;
       if (!k) {
-        out.error = AcutrolParseError{
-            -113, std::string(amb ? "ambiguous header" : "undefined header") + " \"" + header + "\" in \"" + c.text + "\""};
+        out.error = AcutrolParseError{-113, std::string(amb ? "ambiguous header" : "undefined header") + " \"" +
+                                                header + "\" in \"" + c.text + "\""};
         return out;
       }
       n = k;

@@ -34,9 +34,9 @@ class AcutrolCodec : public TableCodec {
 struct AcutrolCommand {
   /// The header's nodes by their full names ("demand", "position"; "*idn" for a common command).
   std::vector<std::string> path;
-  bool query = false;              ///< the header ended in '?' (or is a read)
-  std::vector<std::string> args;   ///< comma-separated arguments, trimmed
-  std::string text;                ///< the command as written (for messages)
+  bool query = false;             ///< the header ended in '?' (or is a read)
+  std::vector<std::string> args;  ///< comma-separated arguments, trimmed
+  std::string text;               ///< the command as written (for messages)
 };
 
 /// A command line the controller could not read: the SCPI-style code and why.

@@ -46,7 +46,18 @@ const char* requestName(TableRequest::Kind k) {
   return "?";
 }
 
-bool TableReading::moving(double threshold) const {
+const char* settleStatusName(SettleStatus s) {
+  switch (s) {
+    case SettleStatus::Idle: return "idle";
+    case SettleStatus::Waiting: return "waiting";
+    case SettleStatus::Settled: return "settled";
+    case SettleStatus::TimedOut: return "timed out";
+    case SettleStatus::Failed: return "failed";
+  }
+  return "?";
+}
+
+bool TableReading::anyFaster(double threshold) const {
   for (const AxisReading& a : axes)
     if (std::abs(a.rate) > threshold) return true;
   return false;

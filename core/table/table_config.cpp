@@ -26,10 +26,14 @@ bool parseAxisName(const std::string& s, Vec3& e) {
     sign = t[0] == '-' ? -1.0 : 1.0;
     t = t.substr(1);
   }
-  if (t == "x") e = sign * Vec3::UnitX();
-  else if (t == "y") e = sign * Vec3::UnitY();
-  else if (t == "z") e = sign * Vec3::UnitZ();
-  else return false;
+  if (t == "x")
+    e = sign * Vec3::UnitX();
+  else if (t == "y")
+    e = sign * Vec3::UnitY();
+  else if (t == "z")
+    e = sign * Vec3::UnitZ();
+  else
+    return false;
   return true;
 }
 
@@ -64,8 +68,8 @@ TableConfig TableConfig::defaults() {
 
 TableConfig TableConfig::fromJson(const json& j, const std::string& w) {
   jsonu::object(j, w);
-  jsonu::onlyKeys(j, {"axes", "max_rate_deg_s", "max_accel_deg_s2", "position_range_deg", "settle_s", "accuracy_arcsec"},
-                  w);
+  jsonu::onlyKeys(
+      j, {"axes", "max_rate_deg_s", "max_accel_deg_s2", "position_range_deg", "settle_s", "accuracy_arcsec"}, w);
   TableConfig c;
   const TableConfig d = defaults();
   c.settle = jsonu::numberOr(j, "settle_s", w, d.settle);
@@ -105,9 +109,11 @@ TableConfig TableConfig::fromJson(const json& j, const std::string& w) {
       TableAxisConfig a;
       a.name = jsonu::stringOr(o, "name", p, "axis " + std::to_string(i + 1));
       const double ch = jsonu::numberOr(o, "channel", p, static_cast<double>(i + 1));
-      if (!(ch >= 1 && ch <= 16 && ch == std::floor(ch))) jsonu::fail(p + ".channel", "an axis number 1 to 16", &o.at("channel"));
+      if (!(ch >= 1 && ch <= 16 && ch == std::floor(ch)))
+        jsonu::fail(p + ".channel", "an axis number 1 to 16", &o.at("channel"));
       a.channel = static_cast<int>(ch);
-      if (!jsonu::has(o, "imu_axis")) jsonu::fail(p + ".imu_axis", "\"x\", \"y\", \"z\" or with a sign, \"-z\" (field is missing)");
+      if (!jsonu::has(o, "imu_axis"))
+        jsonu::fail(p + ".imu_axis", "\"x\", \"y\", \"z\" or with a sign, \"-z\" (field is missing)");
       a.imuAxisName = jsonu::string(o, "imu_axis", p);
       if (!parseAxisName(a.imuAxisName, a.imuAxis))
         jsonu::fail(p + ".imu_axis", "\"x\", \"y\", \"z\" or with a sign, \"-z\"", &o.at("imu_axis"));

@@ -22,12 +22,12 @@
 namespace starcal::table {
 
 struct TableAxisConfig {
-  std::string name;             ///< shown to the operator ("outer", "inner"); default "axis N"
-  int channel = 1;              ///< the controller's axis number (1-based)
-  Vec3 imuAxis = Vec3::UnitZ(); ///< unit, +-x, +-y or +-z of the IMU frame m
-  std::string imuAxisName = "z";  ///< "x", "-y", ... as written
-  double maxRate = 0.0;         ///< rad/s
-  double maxAccel = 0.0;        ///< rad/s^2
+  std::string name;                   ///< shown to the operator ("outer", "inner"); default "axis N"
+  int channel = 1;                    ///< the controller's axis number (1-based)
+  Vec3 imuAxis = Vec3::UnitZ();       ///< unit, +-x, +-y or +-z of the IMU frame m
+  std::string imuAxisName = "z";      ///< "x", "-y", ... as written
+  double maxRate = 0.0;               ///< rad/s
+  double maxAccel = 0.0;              ///< rad/s^2
   double posMin = 0.0, posMax = 0.0;  ///< rad, the positions the driver may command
 };
 

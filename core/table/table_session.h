@@ -25,19 +25,28 @@
 namespace starcal::table {
 
 struct SessionOptions {
-  std::int64_t pollPeriodNs = 50'000'000;       ///< readings every 50 ms (20 Hz)
-  std::int64_t replyTimeoutNs = 1'000'000'000;  ///< a reply later than this: the link is lost
-  std::size_t maxLine = 4096;                   ///< a longer reply line is garbage: the link is lost
+  std::int64_t pollPeriodNs = 50'000'000;          ///< readings every 50 ms (20 Hz)
+  std::int64_t replyTimeoutNs = 1'000'000'000;     ///< a reply later than this: the link is lost
+  std::size_t maxLine = 4096;                      ///< a longer reply line is garbage: the link is lost
+  double movingThreshold = 1.7453292519943295e-4;  ///< rad/s (0.01 deg/s): faster is "moving"
+  /// On a fault, an interlock that opens by itself, a refusal or a reply it cannot read, the
+  /// session stops the table by itself (docs/table.md, "What the driver does"). Off only in tests.
+  bool stopOnFault = true;
 };
 
 /// Something the session saw that its user must act on.
 struct SessionEvent {
   enum class Kind {
-    Reply,     ///< a request was answered and accepted (not for polls)
-    Refused,   ///< the controller refused a request, or the session did not send it (beyond a limit)
-    BadReply,  ///< a reply the codec cannot read (counted; the request counts as failed)
-    Timeout,   ///< no reply within replyTimeoutNs: the link is taken as lost
-    LinkLost,  ///< the transport closed (linkClosed)
+    Reply,            ///< a request was answered and accepted (not for polls)
+    Refused,          ///< the controller refused a request, or the session did not send it (beyond a limit)
+    BadReply,         ///< a reply the codec cannot read (counted; the request counts as failed)
+    Timeout,          ///< no reply within replyTimeoutNs: the link is taken as lost
+    LinkLost,         ///< the transport closed (linkClosed)
+    Fault,            ///< a reading with an interlock fault, an unknown interlock answer or the fault bit
+    InterlockOpened,  ///< an axis read closed before reads open, and the session did not open it
+    Stopped,          ///< the emergency stop was sent (text: why)
+    Settled,          ///< the wait of waitSettled ended settled
+    SettleTimeout,    ///< the wait of waitSettled reached its deadline
   };
   Kind kind = Kind::Reply;
   TableRequest request;
@@ -45,15 +54,27 @@ struct SessionEvent {
   std::int64_t host_ns = 0;
 };
 
-class TableSession {
+const char* sessionEventName(SessionEvent::Kind k);
+
+class TableSession : public TableDriver {
  public:
   TableSession(std::unique_ptr<TableCodec> codec, const TableConfig& cfg, SessionOptions opt = {});
 
   /// Queues a request (sent after the ones before it).
   void submit(TableRequest r);
-  /// Drops every queued request and sends the stop (every axis: rate mode, rate zero) now, ahead
-  /// of a line still in flight. Polling goes on.
-  void emergencyStop(std::int64_t now_ns);
+  // TableDriver: each queues its request.
+  void identify() override;
+  void setMode(int axis, AxisMode m) override;
+  void demandPosition(int axis, double rad) override;
+  void demandRelative(int axis, double rad) override;
+  void demandRate(int axis, double rad_s) override;
+  void setLimits(int axis, AxisMode mode, double rate, double accel) override;
+  const std::optional<TableReading>& readState() const override { return latest_; }
+  void waitSettled(std::int64_t now_ns, std::int64_t timeout_ns, double tolerance) override;
+  SettleStatus settleStatus() const override { return settle_; }
+  /// Drops every queued request and sends the stop (one line per axis: rate mode, rate zero) now,
+  /// ahead of a line still in flight. Polling goes on. A wait of waitSettled fails.
+  void emergencyStop(std::int64_t now_ns) override;
   /// Sends what is due (the next request, a poll); detects a reply that is overdue.
   void tick(std::int64_t now_ns);
   /// Bytes from the transport, with their receipt time.
@@ -86,12 +107,23 @@ class TableSession {
   const std::vector<int>& channels() const { return channels_; }
   std::uint64_t linesSent() const { return sent_; }
   std::uint64_t badReplies() const { return bad_; }
+  /// Emergency stops sent (by the caller or by the session on a fault).
+  std::uint64_t stopsSent() const { return stops_; }
+  /// The position demand of a channel as the controller accepted it (none: not known).
+  std::optional<double> positionDemand(int channel) const;
 
  private:
   void send(const TableRequest& r, std::int64_t now_ns);
   /// "" when r may go out, else why not (a limit).
   std::string guard(const TableRequest& r) const;
   void onLine(const std::string& line, std::int64_t rx_ns);
+  void onReading(TableReading rd, std::int64_t rx_ns);
+  void onAccepted(const TableRequest& r, std::int64_t rx_ns);
+  /// A fault the session reacts to: the event, then (stopOnFault) the stop with that cause.
+  void fault(SessionEvent::Kind k, const TableRequest& r, const std::string& text, std::int64_t now_ns);
+  void stopNow(std::int64_t now_ns, const std::string& cause);
+  void endWait(SettleStatus s, std::int64_t now_ns, const std::string& text);
+  bool motionPending() const;
   std::unique_ptr<TableCodec> codec_;
   TableConfig cfg_;
   SessionOptions opt_;
@@ -111,7 +143,15 @@ class TableSession {
   std::string identity_;
   std::int64_t lastPoll_ = std::numeric_limits<std::int64_t>::min() / 2, lastSent_ = 0;
   bool up_ = false, lost_ = false;
-  std::uint64_t sent_ = 0, bad_ = 0;
+  std::uint64_t sent_ = 0, bad_ = 0, stops_ = 0;
+  std::map<int, double> posDemand_;  // channel: accepted position demand
+  std::map<int, AxisMode> mode_;     // channel: accepted mode
+  std::map<int, Interlock> lastInterlock_;
+  std::map<int, bool> openAsked_;  // channel: the session sent an interlock open since it last read closed
+  bool faultActive_ = false;       // the last reading showed a fault condition (stop sent once per onset)
+  SettleStatus settle_ = SettleStatus::Idle;
+  std::int64_t settleDeadline_ = 0, settledSince_ = -1;
+  double settleTol_ = 0.0;
 };
 
 }  // namespace starcal::table
