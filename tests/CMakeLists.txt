@@ -60,7 +60,7 @@ starcal_add_test(tst_device_logs_no_axis_maps DIR live SCRIPT device_logs.py
                  ARGS ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} --attitude --no-axis-maps LABELS e2e)
 
 # The motion table (docs/table.md): the ACUTROL-style codec, the driver's session, the simulated table.
-foreach(_t tst_table_codec tst_table_session)
+foreach(_t tst_table_codec tst_table_session tst_sim_table)
   starcal_add_test(${_t} DIR table TIMEOUT 120)
 endforeach()
 
@@ -79,8 +79,8 @@ starcal_add_test(tst_cli_options LABELS e2e LIBS starcal_cli DEPENDS starcal-cli
 if(NOT DEFINED STARCAL_FUZZ_SECONDS)
   set(STARCAL_FUZZ_SECONDS 10)
 endif()
-set(_fuzz_targets scenario recording session logs)
-foreach(_i RANGE 0 3)
+set(_fuzz_targets scenario recording session logs table)
+foreach(_i RANGE 0 4)
   list(GET _fuzz_targets ${_i} _name)
   math(EXPR _code "${_i} + 1")
   starcal_add_test(fuzz_${_name} DIR fuzz MAIN fuzz_inputs.cpp
