@@ -381,10 +381,13 @@ int runWithTable(const Args& a, const Scenario& sc, live::SimDeviceOptions o, st
     // The end: the host gone from both links (or from the table's for 2 s after it had been there),
     // or the simulated duration.
     const bool tableGone = !srv.connected() && (srv.everConnected || srv.dropped) && srv.goneAt > 0;
-    if (maxSim > 0 && table.time() >= maxSim) end = "duration reached";
-    else if (!deviceUp && (tableGone || !srv.everConnected) && now - std::max(deviceGoneWall, deviceDropWall) > 300'000'000)
+    if (maxSim > 0 && table.time() >= maxSim)
+      end = "duration reached";
+    else if (!deviceUp && (tableGone || !srv.everConnected) &&
+             now - std::max(deviceGoneWall, deviceDropWall) > 300'000'000)
       end = "the receiver is gone";
-    else if (tableGone && now - srv.goneAt > 2'000'000'000LL && (!srv.dropped || !deviceUp)) end = "the table's host is gone";
+    else if (tableGone && now - srv.goneAt > 2'000'000'000LL && (!srv.dropped || !deviceUp))
+      end = "the table's host is gone";
   }
   printLog();
   if (deviceUp) {
@@ -392,19 +395,21 @@ int runWithTable(const Args& a, const Scenario& sc, live::SimDeviceOptions o, st
     ::close(sink.fd);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  nlohmann::json rep = {{"to", sink.describe},
-                        {"scenario", sc.name},
-                        {"seed", deviceSeed},
-                        {"simulated_s", table.time()},
-                        {"wall_s", wall},
-                        {"speed", speed},
-                        {"end", end},
-                        {"injected", dev.injected().toJson()},
-                        {"truth", dev.truthJson()},
-                        {"table_listen", srv.describe},
-                        {"device_link", {{"dropped_wall_ns", deviceDropped ? nlohmann::json(deviceDropWall) : nlohmann::json(nullptr)},
-                                         {"receiver_gone_wall_ns", deviceGoneWall ? nlohmann::json(deviceGoneWall) : nlohmann::json(nullptr)}}},
-                        {"table", table.report()}};
+  nlohmann::json rep = {
+      {"to", sink.describe},
+      {"scenario", sc.name},
+      {"seed", deviceSeed},
+      {"simulated_s", table.time()},
+      {"wall_s", wall},
+      {"speed", speed},
+      {"end", end},
+      {"injected", dev.injected().toJson()},
+      {"truth", dev.truthJson()},
+      {"table_listen", srv.describe},
+      {"device_link",
+       {{"dropped_wall_ns", deviceDropped ? nlohmann::json(deviceDropWall) : nlohmann::json(nullptr)},
+        {"receiver_gone_wall_ns", deviceGoneWall ? nlohmann::json(deviceGoneWall) : nlohmann::json(nullptr)}}},
+      {"table", table.report()}};
   if (a.has("--report")) jsonu::writeFileAtomic(a.get("--report"), rep.dump(2) + "\n");
   std::printf("%s\n", rep.dump().c_str());
   return 0;
@@ -485,7 +490,8 @@ int run(const std::vector<std::string>& args) {
   const double speed = a.real("--speed", 0.0);
   std::signal(SIGPIPE, SIG_IGN);
   if (a.has("--table-listen")) return runWithTable(a, sc, o, deviceSeed);
-  for (const char* opt : {"--table-fault", "--table-noise", "--table-watchdog", "--table-interlock-closed", "--duration"})
+  for (const char* opt :
+       {"--table-fault", "--table-noise", "--table-watchdog", "--table-interlock-closed", "--duration"})
     if (a.has(opt)) throw UsageError(std::string(opt) + " needs --table-listen URL");
   live::SimDevice dev(sc, deviceSeed, o);
   Sink sink = openSink(a.get("--to"));

@@ -77,11 +77,16 @@ SimTableFault parseSimTableFault(const std::string& s) {
   const auto at = s.find('@');
   const std::string kind = s.substr(0, at), when = at == std::string::npos ? "" : s.substr(at + 1);
   SimTableFault f;
-  if (kind == "interlock") f.kind = SimTableFault::Kind::Interlock;
-  else if (kind == "refuse") f.kind = SimTableFault::Kind::Refuse;
-  else if (kind == "drop") f.kind = SimTableFault::Kind::Drop;
-  else if (kind == "overshoot") f.kind = SimTableFault::Kind::Overshoot;
-  else if (kind == "device-link") f.kind = SimTableFault::Kind::DeviceLink;
+  if (kind == "interlock")
+    f.kind = SimTableFault::Kind::Interlock;
+  else if (kind == "refuse")
+    f.kind = SimTableFault::Kind::Refuse;
+  else if (kind == "drop")
+    f.kind = SimTableFault::Kind::Drop;
+  else if (kind == "overshoot")
+    f.kind = SimTableFault::Kind::Overshoot;
+  else if (kind == "device-link")
+    f.kind = SimTableFault::Kind::DeviceLink;
   else
     throw InputError("--table-fault: expected interlock, refuse, drop, overshoot or device-link before '@', got \"" +
                      kind + "\"");
@@ -400,7 +405,8 @@ void SimTable::poll(std::int64_t wall_ns) {
   if (opt_.watchdog > 0 && armed_ && lastCommand_ > 0 &&
       static_cast<double>(wall_ns - lastCommand_) * 1e-9 > opt_.watchdog) {
     ++watchdogTrips_;
-    faultLog_.push_back({{"kind", "watchdog"}, {"sim_s", t_}, {"wall_ns", wall_ns}, {"last_command_wall_ns", lastCommand_}});
+    faultLog_.push_back(
+        {{"kind", "watchdog"}, {"sim_s", t_}, {"wall_ns", wall_ns}, {"last_command_wall_ns", lastCommand_}});
     tripAll("host watchdog: no command or query for " + g(opt_.watchdog * 1e3) + " ms", tb::Interlock::Fault);
   }
 }
@@ -447,6 +453,10 @@ std::string SimTable::run(const tb::AcutrolCommand& c) {
                               lower(interlockWord(axes_[k].interlock))};
   };
   const auto& cfg = opt_.cfg;
+  // Only these answer: a '?' on anything else is refused before it does anything.
+  const bool answers = root == "*idn" || root == "*stb" || root == "read" || root == "limit" || root == "utility" ||
+                       ((root == "mode" || root == "interlock") && c.path.size() == 1);
+  if (c.query && !answers) throw Refusal{-113, "\"" + c.text + "\" is not a query"};
   if (root == "*idn") {
     return "StarCal,simulated table (ACUTROL-style),SIM" + std::to_string(axes_.size()) + ",1.0";
   }
@@ -471,10 +481,14 @@ std::string SimTable::run(const tb::AcutrolCommand& c) {
       k = axisArg(0);
       if (c.args.size() < 2) throw Refusal{-109, "missing parameter: the mode in \"" + c.text + "\""};
       const std::string v = lower(c.args[1]);
-      if (v == "off") m = tb::AxisMode::Off;
-      else if (!v.empty() && std::string("position").rfind(v, 0) == 0) m = tb::AxisMode::Position;
-      else if (!v.empty() && std::string("rate").rfind(v, 0) == 0) m = tb::AxisMode::Rate;
-      else throw Refusal{-224, "illegal parameter value \"" + c.args[1].substr(0, 20) + "\" (pos, rate or off)"};
+      if (v == "off")
+        m = tb::AxisMode::Off;
+      else if (!v.empty() && std::string("position").rfind(v, 0) == 0)
+        m = tb::AxisMode::Position;
+      else if (!v.empty() && std::string("rate").rfind(v, 0) == 0)
+        m = tb::AxisMode::Rate;
+      else
+        throw Refusal{-224, "illegal parameter value \"" + c.args[1].substr(0, 20) + "\" (pos, rate or off)"};
     }
     Axis& a = axes_[k];
     if (m == tb::AxisMode::Off) {
@@ -542,8 +556,7 @@ std::string SimTable::run(const tb::AcutrolCommand& c) {
     if (c.path.size() < 2) throw Refusal{-113, "incomplete header in \"" + c.text + "\""};
     const std::size_t k = axisArg(0);
     if (c.path[1] == "position") return tb::acutrolNumber(reading(k) / kDeg);
-    if (c.path[1] == "rate")
-      return tb::acutrolNumber((axes_[k].rate + opt_.readNoise / 0.05 * rng_.normal()) / kDeg);
+    if (c.path[1] == "rate") return tb::acutrolNumber((axes_[k].rate + opt_.readNoise / 0.05 * rng_.normal()) / kDeg);
     double a = 0.0;
     if (!axes_[k].phases.empty()) a = axes_[k].phases.front().accel;
     return tb::acutrolNumber(a / kDeg);
@@ -646,18 +659,10 @@ json SimTable::report() const {
                    {"rate_deg_s", axes_[k].rate / kDeg},
                    {"mode", modeWord(axes_[k].mode)},
                    {"interlock", interlockWord(axes_[k].interlock)}});
-  return {{"axes", axes_.size()},
-          {"config", opt_.cfg.toJson()},
-          {"commands", commands_},
-          {"refused", refused_},
-          {"moves", moveLog_},
-          {"faults", faultLog_},
-          {"stops", stopLog_},
-          {"rests", restLog_},
-          {"watchdog_trips", watchdogTrips_},
-          {"time_s", t_},
-          {"at_rest", atRest()},
-          {"final", fin}};
+  return {{"axes", axes_.size()}, {"config", opt_.cfg.toJson()}, {"commands", commands_},
+          {"refused", refused_},  {"moves", moveLog_},           {"faults", faultLog_},
+          {"stops", stopLog_},    {"rests", restLog_},           {"watchdog_trips", watchdogTrips_},
+          {"time_s", t_},         {"at_rest", atRest()},         {"final", fin}};
 }
 
 }  // namespace starcal::live

@@ -47,9 +47,9 @@ struct SimTableOptions {
   /// rad: a move's profile ends this far past its goal, then settles onto it within cfg.settle
   double settleResidual = 0.002 * 0.017453292519943295;
   double abortDecel = 100.0 * 0.017453292519943295;  ///< rad/s^2: interlock, watchdog, mode off
-  double watchdog = 0.5;                              ///< s of wall time; 0 = off
-  bool interlockClosed = false;                       ///< at power-on
-  double overshoot = 2.0 * 0.017453292519943295;      ///< rad, the overshoot fault's
+  double watchdog = 0.5;                             ///< s of wall time; 0 = off
+  bool interlockClosed = false;                      ///< at power-on
+  double overshoot = 2.0 * 0.017453292519943295;     ///< rad, the overshoot fault's
   std::vector<SimTableFault> faults;
   std::uint64_t seed = 31;
 };
@@ -94,10 +94,10 @@ class SimTable : public MotionFeed {
     table::AxisMode mode = table::AxisMode::Off;
     table::Interlock interlock = table::Interlock::Open;
     std::deque<Phase> phases;
-    bool positionGoal = false;     // after the phases: at goal, at rest
-    double goal = 0.0;             // rad, where the phases end (position mode)
+    bool positionGoal = false;       // after the phases: at goal, at rest
+    double goal = 0.0;               // rad, where the phases end (position mode)
     std::optional<double> thenGoal;  // overshoot fault: the real goal after the overshoot
-    double demand = 0.0;           // rad, the last position demand
+    double demand = 0.0;             // rad, the last position demand
     bool settling = false;
     double settleStart = 0.0, settleFrom = 0.0, settleTo = 0.0;
     double posRate = 0.0, posAccel = 0.0, rateRate = 0.0, rateAccel = 0.0;  // mode limits

@@ -13,6 +13,11 @@
 //                Bit 1 of the first byte repairs the CRCs of every frame found first, so that
 //                mutated bodies (extreme STAR_ATTITUDE covariances and quaternions, issue 23)
 //                reach the session instead of the decoder's CRC check.
+//   5 table      bytes as lines -> the ACUTROL-style codec's decode of every request kind (a reply
+//                it reads has finite numbers, one it cannot has a reason), the driver's session fed
+//                them as the controller's replies (chunks and requests taken from the input; it
+//                must never write a demand beyond the table's limits), and the simulated table fed
+//                them as command lines (one reply line each, a finite state).
 //   4 logs       bytes -> three device-log files (IMU, star, clock pairs: the parts between lines
 //                "%%%%") -> importLogs with the IMU format and star axis map the first byte chooses;
 //                a session that imports must have its counts right, records in time order, and
@@ -54,9 +59,13 @@
 #include "receiver/recording.h"
 #include "scenario.h"
 #include "simdevice/sim_device.h"
+#include "simdevice/sim_table.h"
 #include "simulator.h"
 #include "sky/pointing.h"
 #include "stars/star_reference.h"
+#include "table/acutrol_codec.h"
+#include "table/table_session.h"
+#include "units.h"
 
 #ifndef STARCAL_FUZZ_TARGET
 #define STARCAL_FUZZ_TARGET 1
@@ -245,6 +254,112 @@ void runOne(const std::uint8_t* data, std::size_t size) {
   for (int i = 0; i < kNumStates; ++i) FUZZ_CHECK(std::isfinite(res.finalEst[i]), "estimate not finite");
   (void)pipe->session().linkJson().dump();
 }
+#elif STARCAL_FUZZ_TARGET == 5
+const char* kName = "fuzz_table";
+std::vector<std::string> lines(const std::uint8_t* data, std::size_t size) {
+  std::vector<std::string> v;
+  std::string cur;
+  for (std::size_t i = 0; i < size; ++i) {
+    if (data[i] == '\n') {
+      v.push_back(cur);
+      cur.clear();
+    } else {
+      cur += static_cast<char>(data[i]);
+    }
+  }
+  v.push_back(cur);
+  return v;
+}
+/// Every command the session wrote keeps within the default table's limits.
+void checkWritten(const std::string& out) {
+  const double kD = units::kDeg;
+  const table::TableConfig cfg = table::TableConfig::defaults();
+  std::size_t at = 0;
+  for (std::size_t nl; (nl = out.find('\n', at)) != std::string::npos; at = nl + 1) {
+    const table::AcutrolLine L = table::parseAcutrolLine(out.substr(at, nl - at));
+    FUZZ_CHECK(!L.error, "the session wrote a line its own grammar does not read");
+    for (const table::AcutrolCommand& c : L.commands) {
+      if (c.path.size() < 2 || c.path[0] != "demand" || c.args.size() != 2) continue;
+      const int ch = std::atoi(c.args[0].c_str());
+      FUZZ_CHECK(ch >= 1 && ch <= static_cast<int>(cfg.axes.size()), "a demand to an axis the table lacks");
+      const table::TableAxisConfig& a = cfg.axes[static_cast<std::size_t>(ch - 1)];
+      const double v = std::strtod(c.args[1].c_str(), nullptr) * kD;
+      FUZZ_CHECK(std::isfinite(v), "a demand not finite");
+      if (c.path[1] == "position") FUZZ_CHECK(v >= a.posMin - 1e-9 && v <= a.posMax + 1e-9, "position beyond range");
+      if (c.path[1] == "rate") FUZZ_CHECK(std::abs(v) <= a.maxRate * (1 + 1e-9), "rate beyond the limit");
+    }
+  }
+}
+void runOne(const std::uint8_t* data, std::size_t size) {
+  using K = table::TableRequest::Kind;
+  const std::vector<std::string> ls = lines(data, size);
+  // 1. The codec's meaning of every line as the reply to every request kind.
+  const table::AcutrolCodec codec;
+  for (const std::string& l : ls) {
+    for (int k = 0; k <= static_cast<int>(K::Stop); ++k) {
+      table::TableRequest r;
+      r.kind = static_cast<K>(k);
+      r.axes = {1, 2};
+      const table::TableReply rp = codec.decode(r, l);
+      FUZZ_CHECK(rp.ok || !rp.text.empty(), "a reply refused without a reason");
+      if (rp.reading) {
+        FUZZ_CHECK(rp.reading->axes.size() == 2, "reading axes");
+        for (const auto& a : rp.reading->axes)
+          FUZZ_CHECK(std::isfinite(a.position) && std::isfinite(a.rate), "reading not finite");
+      }
+      if (rp.limits)
+        FUZZ_CHECK(std::isfinite(rp.limits->rate) && std::isfinite(rp.limits->posLo) && std::isfinite(rp.limits->posHi),
+                   "limits not finite");
+    }
+  }
+  // 2. The session, the lines as the controller's replies; its requests from the input's bytes.
+  table::TableSession s(std::make_unique<table::AcutrolCodec>(), table::TableConfig::defaults());
+  std::int64_t now = 1'000'000'000;
+  s.linkOpened(now);
+  for (std::size_t i = 0; i + 2 < size && i < 48; i += 3) {
+    table::TableRequest r;
+    r.kind = static_cast<K>(data[i] % (static_cast<int>(K::Stop) + 1));
+    r.axis = 1 + data[i + 1] % 3;
+    r.mode = static_cast<table::AxisMode>(data[i + 1] % 3);
+    r.value = static_cast<std::int8_t>(data[i + 2]) * 7.0 * units::kDeg;
+    r.value2 = (data[i + 2] % 30) * units::kDeg;
+    s.submit(r);
+    if (data[i] & 0x80) s.waitSettled(now, 1'000'000'000, 1e-5);
+  }
+  for (std::size_t i = 0; i < ls.size(); ++i) {
+    s.tick(now);
+    checkWritten(s.takeOutput());
+    const std::string b = ls[i] + (i + 1 < ls.size() ? "\n" : "");
+    s.feed(b.data(), b.size(), now);
+    now += 10'000'000 * (1 + static_cast<std::int64_t>(ls[i].size() % 7));
+    if (ls[i].size() % 11 == 3) s.emergencyStop(now);
+  }
+  s.tick(now + 2'000'000'000);
+  checkWritten(s.takeOutput());
+  for (const auto& e : s.takeEvents()) (void)table::sessionEventName(e.kind);
+  if (s.readState())
+    for (const auto& a : s.readState()->axes) FUZZ_CHECK(std::isfinite(a.position), "state not finite");
+  // 3. The simulated table, the lines as the host's commands.
+  live::SimTableOptions o;
+  o.interlockClosed = size > 0 && (data[0] & 1);
+  live::SimTable t(o);
+  t.begin(Mat3::Identity(), 0.0);
+  std::vector<MotionPiece> pieces;
+  double tt = 0.0;
+  for (const std::string& l : ls) {
+    const std::string reply = t.command(l, now);
+    FUZZ_CHECK(!reply.empty() && reply.find('\n') == std::string::npos, "not one reply line");
+    tt += 0.05;
+    pieces.clear();
+    t.advanceTo(tt, pieces);
+    for (const MotionPiece& p : pieces)
+      FUZZ_CHECK(std::isfinite(p.rate0) && std::isfinite(p.accel) && p.C0.allFinite(), "table motion not finite");
+    now += 50'000'000;
+    t.poll(now);
+  }
+  for (double p : t.positions()) FUZZ_CHECK(std::isfinite(p), "table position not finite");
+  (void)t.report().dump();
+}
 #else
 const char* kName = "fuzz_session";
 struct Checker : live::EventSink {
@@ -395,6 +510,19 @@ void writeCorpus(const std::string& dir) {
   put("increments-attitude-frd.txt", std::string(1, '\4') + inc + sep + att);
   put("increments-stars-columns.txt",
       std::string(1, '\0') + inc + sep + "t[s] code id u_x u_y u_z sigma[arcsec] mag\n1.00 2 7001 0 0 1 1 0.03\n");
+#elif STARCAL_FUZZ_TARGET == 5
+  (void)sc;
+  // Replies a controller gives (the first line also seeds the session's requests) and command
+  // lines a host writes.
+  put("replies.txt",
+      "StarCal,simulated table (ACUTROL-style),SIM2,1.0\nOK\n20,20,10000,-360,360,22\nPosition\n"
+      "90.00012;0.0003;-0.5;0;Closed;Closed;4\n12.5;19.99;0;0;Closed;Open;4\n0;0;0;0;Fault;Fault;65\n"
+      "ERR -221,\"settings conflict: the interlock of axis 1 is open\"\n1;2;Ajar;Closed;0\n");
+  put("commands.txt",
+      "*idn?\n:int:close 1;:int:close 2\n:mode 1,pos;:mode 2,rate\n:limit:absolute? 1\n:dem:pos 1,90\n"
+      ":read:pos? 1;rate? 1;:read:pos? 2;rate? 2;:interlock? 1;:interlock? 2;*stb?\n:dem:rate 2,-10\n"
+      ":lim:rate pos,1,10;:lim:acc pos,1,5\n:dem:delta 1,-30\n:mode 2,rate;:dem:rate 2,0\n:int:open 1\n"
+      ":int:reset 1\n:utility:lockout on\n:mode? 1\n");
 #else
   live::SimDevice dev(sc, sc.seed);
   std::vector<live::OutFrame> frames;
