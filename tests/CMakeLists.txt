@@ -63,6 +63,9 @@ starcal_add_test(tst_device_logs_no_axis_maps DIR live SCRIPT device_logs.py
 foreach(_t tst_table_codec tst_table_session tst_sim_table)
   starcal_add_test(${_t} DIR table TIMEOUT 120)
 endforeach()
+# The table as starcal-simdevice --table-listen serves it, over a loopback socket (about 15 s).
+starcal_add_test(tst_simtable_served DIR table SCRIPT simtable_served.py ARGS ${PROJECT_BINARY_DIR} LABELS e2e
+                 TIMEOUT 120)
 
 # starcal-cli end to end.
 starcal_add_test(tst_cli LABELS e2e DEPENDS starcal-cli)

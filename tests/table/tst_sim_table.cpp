@@ -156,6 +156,22 @@ class TstSimTable : public QObject {
     QVERIFY(L.table.atRest());
   }
 
+  void oneReplyLinePerCommandLine() {
+    Loop L(options());
+    const std::int64_t t = L.ns();
+    // A '?' on a command that is no query is refused before it does anything (fuzz_table's finding).
+    const std::string r = L.table.command(":int:close? 1", t);
+    QVERIFY2(r.rfind("ERR -113", 0) == 0, r.c_str());
+    QCOMPARE(QString::fromStdString(L.table.command(":interlock? 1", t)), QString("Open"));
+    QCOMPARE(QString::fromStdString(L.table.command(":int:close 1;:int:close 2", t)), QString("OK"));
+    QCOMPARE(QString::fromStdString(L.table.command(":interlock? 1;:interlock? 2;*stb?", t)),
+             QString("Closed;Closed;0"));
+    // A bad command mid-line: the ones before it stand, the reply is its error.
+    const std::string e = L.table.command(":mode 1,pos;:bogus 1;:mode 2,pos", t);
+    QVERIFY2(e.rfind("ERR -113", 0) == 0 && e.find("bogus") != std::string::npos, e.c_str());
+    QCOMPARE(QString::fromStdString(L.table.command(":mode? 1;:mode? 2", t)), QString("Position;Off"));
+  }
+
   void theWatchdogStopsATableItsHostLeft() {
     Loop L(options());
     L.ready();
