@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "scenario.h"
+#include "simdevice/sim_device.h"
 #include "simdevice/sim_table.h"
 #include "table/acutrol_codec.h"
 #include "table/table_session.h"
@@ -154,6 +156,32 @@ class TstSimTable : public QObject {
     QCOMPARE(L.count(SessionEvent::Kind::Refused), 1);
     QCOMPARE(L.count(SessionEvent::Kind::Stopped), 1);  // the session stops on a refusal
     QVERIFY(L.table.atRest());
+  }
+
+  void theDeviceFollowsTheTable() {
+    // The simulated device with the table as its motion: its true attitude is the table's
+    // kinematics at the positions the table reached (both axes turning at once), not the plan's.
+    SimTableOptions o = options();
+    o.interlockClosed = true;
+    SimTable table(o);
+    live::SimDeviceOptions dopt;
+    dopt.motion = &table;
+    live::SimDevice dev(Scenario::preset("paper-group1"), 5, dopt);
+    QVERIFY(std::isinf(dev.duration()));
+    const Mat3 home = dev.simulator().trueAttitude();
+    QCOMPARE(QString::fromStdString(table.command(":mode 1,pos;:mode 2,pos;:dem:pos 1,90;:dem:pos 2,-30", 1)),
+             QString("OK"));
+    std::vector<live::OutFrame> frames;
+    while (table.time() < 12.0 && dev.next(frames)) frames.clear();
+    QVERIFY(std::abs(table.positions()[0] - 90 * kDeg) < 5 * kArcsec);
+    QVERIFY(std::abs(table.positions()[1] + 30 * kDeg) < 5 * kArcsec);
+    const Mat3 want = TableConfig::defaults().attitude(home, table.positions());
+    const Mat3 got = dev.simulator().trueAttitude();
+    const double err = (want.transpose() * got - Mat3::Identity()).cwiseAbs().maxCoeff();
+    QVERIFY2(err < 1e-6, qPrintable(QString::number(err / kArcsec) + " arcsec"));
+    qInfo("device attitude against the table's kinematics after 90 and -30 deg: %.2e\"", err / kArcsec);
+    // And it did turn: 90 deg about z then -30 about y is far from home.
+    QVERIFY((home.transpose() * got - Mat3::Identity()).cwiseAbs().maxCoeff() > 0.5);
   }
 
   void oneReplyLinePerCommandLine() {
