@@ -18,6 +18,7 @@
 #include <QEventLoop>
 #include <QMap>
 #include <QPaintEvent>
+#include <QPointer>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QThread>
@@ -93,23 +94,25 @@ class TimingApp : public QApplication {
     const qint64 startNs = benchClock().nsecsElapsed();
     const double cpu0 = threadCpuMs();
     const int type = e->type();
+    // The receiver can be gone after its delivery (a DeferredDelete, a window closed by it):
+    // its name is read only through a guard.
+    const QPointer<QObject> guard(r);
     ++depth;
     const bool res = QApplication::notify(r, e);
     --depth;
+    const auto name = [&guard] {
+      return guard ? QString::fromLatin1(guard->metaObject()->className()) + "/" + guard->objectName()
+                   : QStringLiteral("(deleted by its event)");
+    };
     const double ms = t.nsecsElapsed() * 1e-6;
     if (depth == 0 && ms > maxDeliveryMs) {
       maxDeliveryMs = ms;
       maxDeliveryCpuMs = threadCpuMs() - cpu0;
-      maxDeliveryWhat = QStringLiteral("type %1 to %2/%3")
-                            .arg(type)
-                            .arg(QString::fromLatin1(r->metaObject()->className()), r->objectName());
+      maxDeliveryWhat = QStringLiteral("type %1 to %2").arg(type).arg(name());
     }
     if (logging && depth == 0 && ms > 0.5 && log.size() < 200000)
-      log.push_back({startNs, ms, threadCpuMs() - cpu0, type,
-                     QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
-    if (ms > 8.0 && slow.size() < 2000)
-      slow.push_back({ms, threadCpuMs() - cpu0, type, depth,
-                      QString::fromLatin1(r->metaObject()->className()) + "/" + r->objectName()});
+      log.push_back({startNs, ms, threadCpuMs() - cpu0, type, name()});
+    if (ms > 8.0 && slow.size() < 2000) slow.push_back({ms, threadCpuMs() - cpu0, type, depth, name()});
     return res;
   }
 };
