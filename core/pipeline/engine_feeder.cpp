@@ -28,7 +28,7 @@ std::unique_ptr<EngineFeeder> EngineFeeder::receiver(const Scenario& scIn, Feede
   // unmodelled 10 ms offset biases alpha by 9 sigma during the turns (docs/results.md).
   Scenario sc = scIn;
   if (!sc.filter.timeOffsetState) sc.filter.timeOffsetState = true;
-  return std::make_unique<EngineFeeder>(engineConfigFor(sc, Mat3::Identity()), sc, 0, std::move(opt), log);
+  return std::make_unique<EngineFeeder>(engineConfigFor(sc, Mat3::Identity()), sc, 0, opt, log);
 }
 
 void EngineFeeder::message(StatusEvent::Severity s, const std::string& code, const std::string& text) {
@@ -83,6 +83,11 @@ bool EngineFeeder::aligning(const Event& ev) {
     }
     alignment_ = std::move(r);
   } else if (const auto* st = std::get_if<StarEvent>(&ev)) {
+    // Bounded (a device that never aligns sends stars for hours): the aligner takes recent
+    // frames, so the oldest half goes when the rows pass kMaxAlignmentStars.
+    if (alignmentStars_.size() > kMaxAlignmentStars)
+      alignmentStars_.erase(alignmentStars_.begin(),
+                            alignmentStars_.begin() + static_cast<std::ptrdiff_t>(kMaxAlignmentStars / 2));
     for (const StarMeasurement& m : st->frame.stars) {
       InnovationRow row;
       row.t = st->frame.t;

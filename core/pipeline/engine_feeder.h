@@ -91,7 +91,8 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   std::vector<TimeOffsetFinding> offsetFindings_;
   std::optional<CoarseAligner> aligner_;
   std::optional<AlignmentResult> alignment_;
-  std::vector<InnovationRow> alignmentStars_;  // RunResult::alignmentStars
+  static constexpr std::size_t kMaxAlignmentStars = 20000;
+  std::vector<InnovationRow> alignmentStars_;  // RunResult::alignmentStars (at most kMaxAlignmentStars + a frame)
   std::optional<Vec3> aligningRate_;
   double lastWaitMessage_ = -1e300;
   double lastT_ = 0.0;  // s, time of the latest IMU sample seen (aligning or not)
