@@ -438,21 +438,162 @@ std::size_t SimTable::axisIndex(const std::string& arg, std::string& err) const 
 
 double SimTable::reading(std::size_t k) { return axes_[k].pos + opt_.readNoise * rng_.normal(); }
 
+std::size_t SimTable::argAxis(const tb::AcutrolCommand& c, std::size_t i) const {
+  if (c.args.size() <= i) throw Refusal{-109, "missing parameter: the axis number in \"" + c.text + "\""};
+  std::string err;
+  const std::size_t k = axisIndex(c.args[i], err);
+  if (k == static_cast<std::size_t>(-1)) throw Refusal{-224, err + " in \"" + c.text + "\""};
+  return k;
+}
+
+void SimTable::requireClosed(std::size_t k) const {
+  if (axes_[k].interlock != tb::Interlock::Closed)
+    throw Refusal{-221, "settings conflict: the interlock of " + opt_.cfg.axisLabel(k) + " is " +
+                            lower(interlockWord(axes_[k].interlock))};
+}
+
+std::string SimTable::runMode(const tb::AcutrolCommand& c) {
+  if (c.path.size() == 1 && c.query) return modeWord(axes_[argAxis(c, 0)].mode);
+  tb::AxisMode m = tb::AxisMode::Unknown;
+  std::size_t k = 0;
+  if (c.path.size() == 2) {
+    k = argAxis(c, 0);
+    m = c.path[1] == "position" ? tb::AxisMode::Position : c.path[1] == "rate" ? tb::AxisMode::Rate : tb::AxisMode::Off;
+  } else {
+    k = argAxis(c, 0);
+    if (c.args.size() < 2) throw Refusal{-109, "missing parameter: the mode in \"" + c.text + "\""};
+    const std::string v = lower(c.args[1]);
+    if (v == "off")
+      m = tb::AxisMode::Off;
+    else if (!v.empty() && std::string("position").rfind(v, 0) == 0)
+      m = tb::AxisMode::Position;
+    else if (!v.empty() && std::string("rate").rfind(v, 0) == 0)
+      m = tb::AxisMode::Rate;
+    else
+      throw Refusal{-224, "illegal parameter value \"" + c.args[1].substr(0, 20) + "\" (pos, rate or off)"};
+  }
+  Axis& a = axes_[k];
+  if (m == tb::AxisMode::Off) {
+    if (!atRest()) noteStop("mode off");
+    planStop(a, opt_.abortDecel);
+    a.mode = m;
+    return "";
+  }
+  requireClosed(k);
+  if (m == a.mode) return "";
+  if (m == tb::AxisMode::Rate) {
+    a.phases.clear();
+    a.settling = false;
+    a.positionGoal = false;
+    a.thenGoal.reset();
+    a.goal = a.rate;
+  } else {
+    // Position mode holds where the axis comes to rest.
+    const double stopAt =
+        a.pos + (a.rate == 0.0 ? 0.0 : (a.rate > 0 ? 1.0 : -1.0) * a.rate * a.rate / (2.0 * a.posAccel));
+    a.demand = stopAt;
+    a.settleTo = stopAt;
+    if (a.rate != 0.0 || !a.phases.empty()) planPosition(a, stopAt, a.posRate, a.posAccel);
+  }
+  a.mode = m;
+  return "";
+}
+
+std::string SimTable::runDemand(const tb::AcutrolCommand& c) {
+  const auto& cfg = opt_.cfg;
+  if (c.path.size() < 2) throw Refusal{-113, "incomplete header in \"" + c.text + "\""};
+  const std::size_t k = argAxis(c, 0);
+  if (c.args.size() < 2) throw Refusal{-109, "missing parameter: the value in \"" + c.text + "\""};
+  const double v = number(c.args[1], c.path[1]) * kDeg;
+  Axis& a = axes_[k];
+  requireClosed(k);
+  if (refuseNext_) {
+    refuseNext_ = false;
+    ++refused_;
+    throw Refusal{-200, "execution error: the demand \"" + c.text + "\" was refused (injected fault)"};
+  }
+  const auto& ac = cfg.axes[k];
+  if (c.path[1] == "rate") {
+    if (a.mode != tb::AxisMode::Rate)
+      throw Refusal{-221, "settings conflict: " + cfg.axisLabel(k) + " is not in rate mode"};
+    if (std::abs(v) > a.rateRate * (1 + 1e-9))
+      throw Refusal{-222, "data out of range: " + g(v / kDeg) + " deg/s beyond the rate limit " + g(a.rateRate / kDeg) +
+                              " deg/s"};
+    if (v == 0.0 && a.rate != 0.0) noteStop("rate demand 0");
+    planRate(a, v, a.rateAccel);
+    return "";
+  }
+  if (a.mode != tb::AxisMode::Position)
+    throw Refusal{-221, "settings conflict: " + cfg.axisLabel(k) + " is not in position mode"};
+  double goal = v;
+  if (c.path[1] == "delta") {
+    if (std::abs(v) > 180.0 * kDeg) throw Refusal{-222, "data out of range: a relative move is at most 180 deg"};
+    goal = a.demand + v;
+  }
+  if (goal < ac.posMin - 1e-12 || goal > ac.posMax + 1e-12)
+    throw Refusal{-222, "data out of range: " + g(goal / kDeg) + " deg outside the position limits [" +
+                            g(ac.posMin / kDeg) + ", " + g(ac.posMax / kDeg) + "] deg"};
+  startMove(k, goal);
+  return "";
+}
+
+std::string SimTable::runLimit(const tb::AcutrolCommand& c) {
+  const auto& cfg = opt_.cfg;
+  if (c.path.size() < 2) throw Refusal{-113, "incomplete header in \"" + c.text + "\""};
+  if (c.path[1] == "absolute") {
+    const std::size_t k = argAxis(c, 0);
+    const auto& ac = cfg.axes[k];
+    return tb::acutrolNumber(ac.maxRate / kDeg) + "," + tb::acutrolNumber(ac.maxAccel / kDeg) + "," +
+           tb::acutrolNumber(10000.0) + "," + tb::acutrolNumber(ac.posMin / kDeg) + "," +
+           tb::acutrolNumber(ac.posMax / kDeg) + "," + tb::acutrolNumber(1.1 * ac.maxRate / kDeg);
+  }
+  if (c.args.size() < 2) throw Refusal{-109, "missing parameter in \"" + c.text + "\" (mode, axis[, value])"};
+  const std::string m = lower(c.args[0]);
+  const bool pos = !m.empty() && std::string("position").rfind(m, 0) == 0;
+  if (!pos && !(!m.empty() && std::string("rate").rfind(m, 0) == 0))
+    throw Refusal{-224, "illegal parameter value \"" + c.args[0].substr(0, 20) + "\" (pos or rate)"};
+  const std::size_t k = argAxis(c, 1);
+  Axis& a = axes_[k];
+  const bool rate = c.path[1] == "rate";
+  double& lim = rate ? (pos ? a.posRate : a.rateRate) : (pos ? a.posAccel : a.rateAccel);
+  if (c.query) return tb::acutrolNumber(lim / kDeg);
+  if (c.args.size() < 3) throw Refusal{-109, "missing parameter: the value in \"" + c.text + "\""};
+  const double v = number(c.args[2], "a limit") * kDeg;
+  const double absl = rate ? cfg.axes[k].maxRate : cfg.axes[k].maxAccel;
+  if (!(v > 0) || v > absl * (1 + 1e-9))
+    throw Refusal{-222, "data out of range: " + g(v / kDeg) + " beyond the absolute limit " + g(absl / kDeg)};
+  lim = v;
+  return "";
+}
+
+std::string SimTable::runInterlock(const tb::AcutrolCommand& c) {
+  const auto& cfg = opt_.cfg;
+  const std::size_t k = argAxis(c, 0);
+  Axis& a = axes_[k];
+  if (c.path.size() == 1) {
+    if (!c.query) throw Refusal{-113, "incomplete header in \"" + c.text + "\""};
+    return interlockWord(a.interlock);
+  }
+  if (c.path[1] == "close") {
+    if (a.interlock == tb::Interlock::Fault)
+      throw Refusal{-221, "settings conflict: the interlock of " + cfg.axisLabel(k) + " faulted: reset it first"};
+    a.interlock = tb::Interlock::Closed;
+    armed_ = true;
+    return "";
+  }
+  if (c.path[1] == "open") {
+    if (!atRest()) noteStop("interlock opened by command");
+    planStop(a, opt_.abortDecel);
+    a.mode = tb::AxisMode::Off;
+    a.interlock = tb::Interlock::Open;
+    return "";
+  }
+  if (a.interlock == tb::Interlock::Fault) a.interlock = tb::Interlock::Open;  // reset
+  return "";
+}
+
 std::string SimTable::run(const tb::AcutrolCommand& c) {
   const std::string& root = c.path[0];
-  auto axisArg = [&](std::size_t i) {
-    if (c.args.size() <= i) throw Refusal{-109, "missing parameter: the axis number in \"" + c.text + "\""};
-    std::string err;
-    const std::size_t k = axisIndex(c.args[i], err);
-    if (k == static_cast<std::size_t>(-1)) throw Refusal{-224, err + " in \"" + c.text + "\""};
-    return k;
-  };
-  auto closed = [&](std::size_t k) {
-    if (axes_[k].interlock != tb::Interlock::Closed)
-      throw Refusal{-221, "settings conflict: the interlock of " + opt_.cfg.axisLabel(k) + " is " +
-                              lower(interlockWord(axes_[k].interlock))};
-  };
-  const auto& cfg = opt_.cfg;
   // Only these answer: a '?' on anything else is refused before it does anything.
   const bool answers = root == "*idn" || root == "*stb" || root == "read" || root == "limit" || root == "utility" ||
                        ((root == "mode" || root == "interlock") && c.path.size() == 1);
@@ -468,150 +609,19 @@ std::string SimTable::run(const tb::AcutrolCommand& c) {
     return std::to_string(st);
   }
   if (root == "*rst" || root == "*cls") return "";
-  if (root == "mode") {
-    if (c.path.size() == 1 && c.query) return modeWord(axes_[axisArg(0)].mode);
-    tb::AxisMode m = tb::AxisMode::Unknown;
-    std::size_t k = 0;
-    if (c.path.size() == 2) {
-      k = axisArg(0);
-      m = c.path[1] == "position" ? tb::AxisMode::Position
-          : c.path[1] == "rate"   ? tb::AxisMode::Rate
-                                  : tb::AxisMode::Off;
-    } else {
-      k = axisArg(0);
-      if (c.args.size() < 2) throw Refusal{-109, "missing parameter: the mode in \"" + c.text + "\""};
-      const std::string v = lower(c.args[1]);
-      if (v == "off")
-        m = tb::AxisMode::Off;
-      else if (!v.empty() && std::string("position").rfind(v, 0) == 0)
-        m = tb::AxisMode::Position;
-      else if (!v.empty() && std::string("rate").rfind(v, 0) == 0)
-        m = tb::AxisMode::Rate;
-      else
-        throw Refusal{-224, "illegal parameter value \"" + c.args[1].substr(0, 20) + "\" (pos, rate or off)"};
-    }
-    Axis& a = axes_[k];
-    if (m == tb::AxisMode::Off) {
-      if (!atRest()) noteStop("mode off");
-      planStop(a, opt_.abortDecel);
-      a.mode = m;
-      return "";
-    }
-    closed(k);
-    if (m == a.mode) return "";
-    if (m == tb::AxisMode::Rate) {
-      a.phases.clear();
-      a.settling = false;
-      a.positionGoal = false;
-      a.thenGoal.reset();
-      a.goal = a.rate;
-    } else {
-      // Position mode holds where the axis comes to rest.
-      const double stopAt =
-          a.pos + (a.rate == 0.0 ? 0.0 : (a.rate > 0 ? 1.0 : -1.0) * a.rate * a.rate / (2.0 * a.posAccel));
-      a.demand = stopAt;
-      a.settleTo = stopAt;
-      if (a.rate != 0.0 || !a.phases.empty()) planPosition(a, stopAt, a.posRate, a.posAccel);
-    }
-    a.mode = m;
-    return "";
-  }
-  if (root == "demand") {
-    if (c.path.size() < 2) throw Refusal{-113, "incomplete header in \"" + c.text + "\""};
-    const std::size_t k = axisArg(0);
-    if (c.args.size() < 2) throw Refusal{-109, "missing parameter: the value in \"" + c.text + "\""};
-    const double v = number(c.args[1], c.path[1]) * kDeg;
-    Axis& a = axes_[k];
-    closed(k);
-    if (refuseNext_) {
-      refuseNext_ = false;
-      ++refused_;
-      throw Refusal{-200, "execution error: the demand \"" + c.text + "\" was refused (injected fault)"};
-    }
-    const auto& ac = cfg.axes[k];
-    if (c.path[1] == "rate") {
-      if (a.mode != tb::AxisMode::Rate)
-        throw Refusal{-221, "settings conflict: " + cfg.axisLabel(k) + " is not in rate mode"};
-      if (std::abs(v) > a.rateRate * (1 + 1e-9))
-        throw Refusal{-222, "data out of range: " + g(v / kDeg) + " deg/s beyond the rate limit " +
-                                g(a.rateRate / kDeg) + " deg/s"};
-      if (v == 0.0 && a.rate != 0.0) noteStop("rate demand 0");
-      planRate(a, v, a.rateAccel);
-      return "";
-    }
-    if (a.mode != tb::AxisMode::Position)
-      throw Refusal{-221, "settings conflict: " + cfg.axisLabel(k) + " is not in position mode"};
-    double goal = v;
-    if (c.path[1] == "delta") {
-      if (std::abs(v) > 180.0 * kDeg) throw Refusal{-222, "data out of range: a relative move is at most 180 deg"};
-      goal = a.demand + v;
-    }
-    if (goal < ac.posMin - 1e-12 || goal > ac.posMax + 1e-12)
-      throw Refusal{-222, "data out of range: " + g(goal / kDeg) + " deg outside the position limits [" +
-                              g(ac.posMin / kDeg) + ", " + g(ac.posMax / kDeg) + "] deg"};
-    startMove(k, goal);
-    return "";
-  }
+  if (root == "mode") return runMode(c);
+  if (root == "demand") return runDemand(c);
   if (root == "read") {
     if (c.path.size() < 2) throw Refusal{-113, "incomplete header in \"" + c.text + "\""};
-    const std::size_t k = axisArg(0);
+    const std::size_t k = argAxis(c, 0);
     if (c.path[1] == "position") return tb::acutrolNumber(reading(k) / kDeg);
     if (c.path[1] == "rate") return tb::acutrolNumber((axes_[k].rate + opt_.readNoise / 0.05 * rng_.normal()) / kDeg);
     double a = 0.0;
     if (!axes_[k].phases.empty()) a = axes_[k].phases.front().accel;
     return tb::acutrolNumber(a / kDeg);
   }
-  if (root == "limit") {
-    if (c.path.size() < 2) throw Refusal{-113, "incomplete header in \"" + c.text + "\""};
-    if (c.path[1] == "absolute") {
-      const std::size_t k = axisArg(0);
-      const auto& ac = cfg.axes[k];
-      return tb::acutrolNumber(ac.maxRate / kDeg) + "," + tb::acutrolNumber(ac.maxAccel / kDeg) + "," +
-             tb::acutrolNumber(10000.0) + "," + tb::acutrolNumber(ac.posMin / kDeg) + "," +
-             tb::acutrolNumber(ac.posMax / kDeg) + "," + tb::acutrolNumber(1.1 * ac.maxRate / kDeg);
-    }
-    if (c.args.size() < 2) throw Refusal{-109, "missing parameter in \"" + c.text + "\" (mode, axis[, value])"};
-    const std::string m = lower(c.args[0]);
-    const bool pos = !m.empty() && std::string("position").rfind(m, 0) == 0;
-    if (!pos && !(!m.empty() && std::string("rate").rfind(m, 0) == 0))
-      throw Refusal{-224, "illegal parameter value \"" + c.args[0].substr(0, 20) + "\" (pos or rate)"};
-    const std::size_t k = axisArg(1);
-    Axis& a = axes_[k];
-    const bool rate = c.path[1] == "rate";
-    double& lim = rate ? (pos ? a.posRate : a.rateRate) : (pos ? a.posAccel : a.rateAccel);
-    if (c.query) return tb::acutrolNumber(lim / kDeg);
-    if (c.args.size() < 3) throw Refusal{-109, "missing parameter: the value in \"" + c.text + "\""};
-    const double v = number(c.args[2], "a limit") * kDeg;
-    const double absl = rate ? cfg.axes[k].maxRate : cfg.axes[k].maxAccel;
-    if (!(v > 0) || v > absl * (1 + 1e-9))
-      throw Refusal{-222, "data out of range: " + g(v / kDeg) + " beyond the absolute limit " + g(absl / kDeg)};
-    lim = v;
-    return "";
-  }
-  if (root == "interlock") {
-    const std::size_t k = axisArg(0);
-    Axis& a = axes_[k];
-    if (c.path.size() == 1) {
-      if (!c.query) throw Refusal{-113, "incomplete header in \"" + c.text + "\""};
-      return interlockWord(a.interlock);
-    }
-    if (c.path[1] == "close") {
-      if (a.interlock == tb::Interlock::Fault)
-        throw Refusal{-221, "settings conflict: the interlock of " + cfg.axisLabel(k) + " faulted: reset it first"};
-      a.interlock = tb::Interlock::Closed;
-      armed_ = true;
-      return "";
-    }
-    if (c.path[1] == "open") {
-      if (!atRest()) noteStop("interlock opened by command");
-      planStop(a, opt_.abortDecel);
-      a.mode = tb::AxisMode::Off;
-      a.interlock = tb::Interlock::Open;
-      return "";
-    }
-    if (a.interlock == tb::Interlock::Fault) a.interlock = tb::Interlock::Open;  // reset
-    return "";
-  }
+  if (root == "limit") return runLimit(c);
+  if (root == "interlock") return runInterlock(c);
   if (root == "utility") {
     if (c.path.size() < 2) throw Refusal{-113, "incomplete header in \"" + c.text + "\""};
     if (c.query) return lockout_ ? "On" : "Off";

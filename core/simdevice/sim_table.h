@@ -103,6 +103,14 @@ class SimTable : public MotionFeed {
     double posRate = 0.0, posAccel = 0.0, rateRate = 0.0, rateAccel = 0.0;  // mode limits
   };
   std::string run(const table::AcutrolCommand& c);
+  std::string runMode(const table::AcutrolCommand& c);
+  std::string runDemand(const table::AcutrolCommand& c);
+  std::string runLimit(const table::AcutrolCommand& c);
+  std::string runInterlock(const table::AcutrolCommand& c);
+  /// The axis index of argument i (refused: missing, not a number, no such axis).
+  std::size_t argAxis(const table::AcutrolCommand& c, std::size_t i) const;
+  /// Refused unless the axis's interlock is closed.
+  void requireClosed(std::size_t k) const;
   void planPosition(Axis& a, double goal, double w, double acc);
   void planRate(Axis& a, double r, double acc);
   void planStop(Axis& a, double decel);
