@@ -25,7 +25,7 @@ Plan Plan::paperDefault() {
     s.until = until;
     return s;
   };
-  auto rot = [](const char* axis, Vec3 e, double rateDeg, double dur, const char* label) {
+  auto rot = [](const char* axis, const Vec3& e, double rateDeg, double dur, const char* label) {
     Segment s;
     s.type = SegmentType::Rotate;
     s.axisName = axis;

@@ -51,7 +51,7 @@ double earthAngleAtEpoch(const std::string& epochUtc) {
 namespace {
 
 using Schema = opt::Schema<Scenario>;
-#define SC_REF(T, member) [](Scenario& s) -> T& { return s.member; }
+#define SC_REF(T, member) [](Scenario& s) -> T& { return s.member; }  // NOLINT(bugprone-macro-parentheses): a lambda
 
 bool writesSky(const Scenario& s) {
   return s.star.mode == StarMode::Catalog ||

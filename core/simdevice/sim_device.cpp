@@ -169,13 +169,13 @@ Scenario deviceScenario(const Scenario& sc, const SimDeviceOptions& o, std::uint
 SimDevice::SimDevice(const Scenario& scIn, std::uint64_t seed, SimDeviceOptions opt)
     : seed_(seed),
       sim_(deviceScenario(scIn, opt, seed), seed),
-      opt_(opt),
-      enc_(opt.sourceId, opt.imuClockPpm != 0.0 ? lk::time_base::kDevice : lk::time_base::kSimulation,
+      opt_(std::move(opt)),
+      enc_(opt_.sourceId, opt_.imuClockPpm != 0.0 ? lk::time_base::kDevice : lk::time_base::kSimulation,
            lk::flag::kSimulated),
-      starEnc_(opt.starClock.starSourceId, lk::time_base::kDevice, lk::flag::kSimulated),
-      rng_(Rng::deriveSeed(opt.faults.seed, 99)),
-      syncRng_(Rng::deriveSeed(opt.faults.seed, 98)),
-      defRng_(Rng::deriveSeed(opt.faults.seed, 97)) {
+      starEnc_(opt_.starClock.starSourceId, lk::time_base::kDevice, lk::flag::kSimulated),
+      rng_(Rng::deriveSeed(opt_.faults.seed, 99)),
+      syncRng_(Rng::deriveSeed(opt_.faults.seed, 98)),
+      defRng_(Rng::deriveSeed(opt_.faults.seed, 97)) {
   if (opt_.batch < 1 || opt_.batch > 50) throw InputError("simdevice: batch must be 1..50 samples");
   if (opt_.starClock.separate && opt_.starClock.starSourceId == opt_.sourceId)
     throw InputError("simdevice: the star sensor's source id must differ from the IMU's");

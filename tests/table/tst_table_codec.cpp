@@ -6,7 +6,11 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
+#include "error.h"
 #include "table/acutrol_codec.h"
+#include "table/table_config.h"
 #include "units.h"
 
 using namespace starcal;
@@ -141,6 +145,42 @@ class TstTableCodec : public QObject {
     const TableReply p = c.decode(poll2(), "ERR -221,\"settings conflict\"");
     QVERIFY(!p.ok && p.refused);
     QCOMPARE(q(acutrolError(-100, "a \"quoted\"\nline")), QString("ERR -100,\"a 'quoted' line\""));
+  }
+
+  void theScenariosTableSection() {
+    using nlohmann::json;
+    const TableConfig c =
+        TableConfig::fromJson(json::parse(R"({"axes": [{"name": "outer", "imu_axis": "z", "max_rate_deg_s": 10},
+                                 {"imu_axis": "-x", "channel": 4, "position_range_deg": [-90, 90]}],
+                        "max_accel_deg_s2": 5, "settle_s": 1.5, "accuracy_arcsec": 1})"),
+                              "table");
+    QCOMPARE(c.axes.size(), std::size_t(2));
+    QVERIFY(std::abs(c.axes[0].maxRate - 10 * kDeg) < 1e-15 && std::abs(c.axes[1].maxRate - 20 * kDeg) < 1e-15);
+    QVERIFY(std::abs(c.axes[1].maxAccel - 5 * kDeg) < 1e-15 && c.axes[1].channel == 4);
+    QVERIFY(std::abs(c.axes[1].posMin + 90 * kDeg) < 1e-15 && c.settle == 1.5);
+    QCOMPARE(q(c.axisLabel(0)), QString("axis 1 (outer)"));
+    QVERIFY(TableConfig::fromJson(c.toJson(), "table") == c);
+    const std::pair<const char*, const char*> bad[] = {
+        {R"({"axes": [{"imu_axis": "z"}, {"imu_axis": "q"}]})", "table.axes[1].imu_axis: expected \"x\", \"y\", \"z\""},
+        {R"({"axes": [{"imu_axis": "z"}, {"imu_axis": "-z"}]})",
+         "table.axes[1].imu_axis: parallel to the axis outside it"},
+        {R"({"axes": [{"imu_axis": "z"}, {"imu_axis": "y", "channel": 1}]})",
+         "table.axes[1].channel: axis number 1 used twice"},
+        {R"({"axes": [{"imu_axis": "z", "position_range_deg": [10, 20]}]})", "range that holds the home position 0"},
+        {R"({"max_rate_deg_s": 0})", "table.axes[0].max_rate_deg_s: expected a rate limit"},
+        {R"({"settle_s": -1})", "table.settle_s"},
+        {R"({"turbo": 1})", "turbo"},
+        {R"({"axes": []})", "expected 1 to 3 axes"},
+    };
+    for (const auto& [text, want] : bad) {
+      QString got;
+      try {
+        (void)TableConfig::fromJson(json::parse(text), "table");
+      } catch (const InputError& e) {
+        got = e.what();
+      }
+      QVERIFY2(got.contains(want), qPrintable(QString(text) + " -> " + got));
+    }
   }
 
   void parsesCommandLines() {
