@@ -93,21 +93,27 @@ bool resolve(const std::string& host, std::uint16_t port, int type, sockaddr_sto
   return true;
 }
 
+/// A pseudo-terminal in raw mode: its name; master and slave set (what: the option, for messages).
+std::string openRawPty(const std::string& what, int& master, int& slave) {
+  char name[256] = {};
+  if (::openpty(&master, &slave, name, nullptr, nullptr) != 0)
+    throw InputError(what + "openpty: " + std::strerror(errno));
+  termios t{};
+  ::tcgetattr(slave, &t);
+  ::cfmakeraw(&t);
+  ::tcsetattr(slave, TCSANOW, &t);
+  return name;
+}
+
 Sink openSink(const std::string& to) {
   Sink s;
   if (to == "serial://pty") {
     int master = -1, slave = -1;
-    char name[256] = {};
-    if (::openpty(&master, &slave, name, nullptr, nullptr) != 0)
-      throw InputError(std::string("openpty: ") + std::strerror(errno));
-    termios t{};
-    ::tcgetattr(slave, &t);
-    ::cfmakeraw(&t);
-    ::tcsetattr(slave, TCSANOW, &t);
+    const std::string name = openRawPty("", master, slave);
     s.fd = master;
     s.ptySlave = slave;  // kept open so the master never sees a hang-up before the receiver opens it
     s.describe = name;
-    std::printf("pty %s\n", name);
+    std::printf("pty %s\n", name.c_str());
     std::fflush(stdout);
     return s;
   }
@@ -183,19 +189,13 @@ struct TableServer {
   void open(const std::string& url) {
     if (url == "serial://pty") {
       int master = -1, slave = -1;
-      char name[256] = {};
-      if (::openpty(&master, &slave, name, nullptr, nullptr) != 0)
-        throw InputError(std::string("--table-listen: openpty: ") + std::strerror(errno));
-      termios t{};
-      ::tcgetattr(slave, &t);
-      ::cfmakeraw(&t);
-      ::tcsetattr(slave, TCSANOW, &t);
+      const std::string name = openRawPty("--table-listen: ", master, slave);
       ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
       fd = master;
       ptySlave = slave;
       pty = true;
       describe = name;
-      std::fprintf(stderr, "table pty %s\n", name);
+      std::fprintf(stderr, "table pty %s\n", name.c_str());
       std::fflush(stderr);
       return;
     }
