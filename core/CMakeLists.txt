@@ -5,8 +5,9 @@ add_library(starcal_core STATIC)
 # core/: the models, the filter and what computes on them
 target_sources(starcal_core PRIVATE
   alignment.cpp alignment.h attitude.cpp attitude.h design.cpp design.h earth.cpp earth.h engine.cpp engine.h
+  imu_model.cpp imu_model.h
   error.h filter.cpp filter.h json_util.cpp json_util.h judge.cpp judge.h mechanization.cpp mechanization.h montecarlo.cpp
-  montecarlo.h observability.cpp observability.h options.h plan.cpp plan.h random.cpp random.h run_result.cpp
+  montecarlo.h observability.cpp observability.h observability_model.cpp observability_prediction.h options.h plan.cpp plan.h random.cpp random.h run_result.cpp
   run_result.h scenario.cpp scenario.h simulator.cpp simulator.h star_source.h states.cpp states.h
   tracker_updates.cpp tracker_updates.h units.h verdict.cpp verdict.h
 )

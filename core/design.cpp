@@ -29,8 +29,10 @@ std::string fmt(const char* f, double v) {
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
-std::string stateName(int i) { return std::string(kStateNames[i]); }
-std::string display(int i, double si) { return fmt("%.3g", si * stateScale(i)) + " " + std::string(stateUnit(i)); }
+std::string stateName(const StateLayout& L, int i) { return std::string(L.name(i)); }
+std::string display(const StateLayout& L, int i, double si) {
+  return fmt("%.3g", si * L.scale(i)) + " " + std::string(L.unit(i));
+}
 
 Vec3 axisVector(const std::string& a) {
   if (a == "x") return Vec3::UnitX();
@@ -118,12 +120,14 @@ int turnCount(const std::vector<Stage>& st) {
   return n;
 }
 
-/// max_i sigma_i / target_i over the targeted states.
-double worstRatio(const StateVec& sigma, const StateVec& target, int* worst = nullptr) {
+/// max_i sigma_i / target_i over the targeted states (sigma over layout L, targets by global id).
+double worstRatio(const Eigen::VectorXd& sigma, const GlobalStateVec& target, const StateLayout& L,
+                  int* worst = nullptr) {
   double w = 0.0;
-  for (int i = 0; i < kNumStates; ++i) {
-    if (target[i] <= 0) continue;
-    const double r = sigma[i] / target[i];
+  for (int i = 0; i < L.size(); ++i) {
+    const double t = target[L.id(i)];
+    if (t <= 0) continue;
+    const double r = sigma[i] / t;
     if (r > w) {
       w = r;
       if (worst) *worst = i;
@@ -149,14 +153,15 @@ struct Evaluator {
     o.segmentDetails = details;
     const int n = nSeeds > 0 ? nSeeds : seeds;
     ObservabilityReport first;
-    StateVec var = StateVec::Zero();
-    std::vector<StateVec> segVar;
+    Eigen::VectorXd var;
+    std::vector<Eigen::VectorXd> segVar;
     for (int k = 0; k < n; ++k) {
       s.seed = sc.seed + static_cast<std::uint64_t>(k);
       ObservabilityReport r = analyzeObservability(s, o);
       ++count;
+      if (var.size() == 0) var = Eigen::VectorXd::Zero(r.finalSigma.size());
       var += r.finalSigma.cwiseProduct(r.finalSigma);
-      if (segVar.empty()) segVar.assign(r.segments.size(), StateVec::Zero());
+      if (segVar.empty()) segVar.assign(r.segments.size(), Eigen::VectorXd::Zero(r.finalSigma.size()));
       for (std::size_t i = 0; i < r.segments.size() && i < segVar.size(); ++i)
         segVar[i] += r.segments[i].sigma.cwiseProduct(r.segments[i].sigma);
       if (k == 0) first = std::move(r);
@@ -231,10 +236,45 @@ void validateTable(const TableLimits& t) {
   if (t.angles.empty()) throw InputError("table: no candidate turn angle");
 }
 
-StateVec parseDesignTargets(const std::string& spec, const std::string& field) {
-  StateVec t = StateVec::Zero();
-  // Split at commas; an item NAME=V starts a group (alpha, eps, nabla, phi: up to 3 values x y z)
-  // or names one state (alpha_z=3); a bare number continues the open group.
+namespace {
+/// The groups of the target syntax, by global id (states.h).
+struct TargetGroup {
+  const char* name;
+  std::vector<int> ids;
+};
+const std::vector<TargetGroup>& targetGroups() {
+  static const std::vector<TargetGroup> g = [] {
+    auto range = [](int from, int n) {
+      std::vector<int> v;
+      for (int i = 0; i < n; ++i) v.push_back(from + i);
+      return v;
+    };
+    const int kg = kGlobalKg, ka = kGlobalKa;
+    return std::vector<TargetGroup>{
+        {"alpha", range(kAlpha, 3)},
+        {"eps", range(kEps, 3)},
+        {"nabla", range(kNabla, 3)},
+        {"phi", range(kPhi, 3)},
+        {"kg", range(kg, 9)},
+        {"kg_scale", {kg, kg + 4, kg + 8}},
+        {"kg_misalignment", {kg + 1, kg + 2, kg + 3, kg + 5, kg + 6, kg + 7}},
+        {"ka", range(ka, 6)},
+        {"ka_scale", {ka, ka + 2, ka + 5}},
+        {"ka_misalignment", {ka + 1, ka + 3, ka + 4}},
+        {"gsens", range(kGlobalGsens, 9)},
+        {"lever", range(kGlobalLever, 6)},
+    };
+  }();
+  return g;
+}
+}  // namespace
+
+GlobalStateVec parseDesignTargets(const std::string& spec, const std::string& field) {
+  GlobalStateVec t = GlobalStateVec::Zero();
+  // Split at commas; an item NAME=V starts a group (alpha, eps, nabla, phi: 1 or 3 values x y z;
+  // kg, ka, ...: 1 or all of theirs) or names one state (alpha_z=3); a bare number continues the
+  // open group. A value is in the state's display unit, or carries its unit: "5ppm", "3arcsec"
+  // (Kg and Ka take either, both being dimensionless: 1 arcsec = 4.85 ppm).
   std::vector<std::string> items;
   std::size_t pos = 0;
   while (true) {
@@ -243,65 +283,66 @@ StateVec parseDesignTargets(const std::string& spec, const std::string& field) {
     if (c == std::string::npos) break;
     pos = c + 1;
   }
-  auto number = [&](const std::string& s, const std::string& item) {
+  auto number = [&](const std::string& s, const std::string& item, int gid) {
     double x = -1;
+    std::string unit;
     try {
       std::size_t used = 0;
       x = std::stod(s, &used);
-      if (used != s.size()) x = -1;
+      unit = s.substr(used);
     } catch (...) {
       x = -1;
     }
     if (!(x > 0) || !std::isfinite(x))
       throw InputError(field + ": expected a positive sigma in display units, got \"" + item + "\"");
-    return x;
+    const StateInfo& si = kAllStates[static_cast<std::size_t>(gid)];
+    if (unit.empty() || unit == si.unit) return x / si.scale;
+    const bool dimensionless = si.unit == "ppm" || (si.unit == "arcsec" && (si.group == "Kg" || si.group == "Ka"));
+    if (dimensionless && unit == "ppm") return x * 1e-6;
+    if (dimensionless && (unit == "arcsec" || unit == "as" || unit == "\"")) return x * units::kArcsec;
+    throw InputError(field + ": " + std::string(si.name) + " takes a sigma in " + std::string(si.unit) +
+                     (dimensionless ? " (or ppm, arcsec)" : "") + ", got \"" + item + "\"");
   };
-  int group = -1, filled = 0;
+  const TargetGroup* group = nullptr;
+  int filled = 0;
   auto closeGroup = [&]() {
-    if (group < 0) return;
-    if (filled == 1)
-      for (int k = 1; k < 3; ++k) t[group + k] = t[group];
-    else if (filled != 3)
-      throw InputError(field + ": " +
-                       std::string(group == kAlpha   ? "alpha"
-                                   : group == kEps   ? "eps"
-                                   : group == kNabla ? "nabla"
-                                                     : "phi") +
-                       " takes 1 or 3 values (x, y, z), got " + std::to_string(filled));
-    group = -1;
+    if (!group) return;
+    const std::size_t n = group->ids.size();
+    if (filled == 1) {
+      // One value for the whole group, each state in its own unit ("kg=5ppm": 5 ppm = 1.03").
+      for (std::size_t k = 1; k < n; ++k) t[group->ids[k]] = t[group->ids[0]];
+    } else if (filled != static_cast<int>(n)) {
+      throw InputError(field + ": " + group->name + " takes 1 or " + std::to_string(n) + " values" +
+                       (n == 3 ? " (x, y, z)" : "") + ", got " + std::to_string(filled));
+    }
+    group = nullptr;
   };
   for (const std::string& it : items) {
     const std::size_t eq = it.find('=');
     if (eq == std::string::npos) {
-      if (group < 0 || filled >= 3)
+      if (!group || filled >= static_cast<int>(group->ids.size()))
         throw InputError(field + ": expected NAME=VALUE (alpha=1,1,3 or alpha_z=3), got \"" + it + "\"");
-      t[group + filled] = number(it, it) / stateScale(group + filled);
+      const int g = group->ids[static_cast<std::size_t>(filled)];
+      t[g] = number(it, it, g);
       ++filled;
       continue;
     }
     closeGroup();
     const std::string name = it.substr(0, eq), val = it.substr(eq + 1);
-    int g = -1;
-    if (name == "alpha")
-      g = kAlpha;
-    else if (name == "eps")
-      g = kEps;
-    else if (name == "nabla")
-      g = kNabla;
-    else if (name == "phi")
-      g = kPhi;
-    if (g >= 0) {
-      group = g;
+    for (const TargetGroup& g : targetGroups())
+      if (name == g.name) group = &g;
+    if (group) {
       filled = 0;
-      t[g] = number(val, it) / stateScale(g);
+      t[group->ids[0]] = number(val, it, group->ids[0]);
       filled = 1;
       continue;
     }
-    const int k = stateIndex(name);
+    const int k = globalStateIndex(name);
     if (k < 0 || (k >= kDv && k < kEps))
       throw InputError(field + ": unknown state \"" + name +
-                       "\" (expected alpha, eps, nabla, phi or a state such as alpha_z)");
-    t[k] = number(val, it) / stateScale(k);
+                       "\" (expected alpha, eps, nabla, phi, kg, kg_scale, kg_misalignment, ka, ka_scale, "
+                       "ka_misalignment, gsens, lever or a state such as alpha_z, Kg_zz, time_skew)");
+    t[k] = number(val, it, k);
   }
   closeGroup();
   if ((t.array() <= 0).all()) throw InputError(field + ": no target given");
@@ -318,8 +359,16 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
   res.table = tb;
   res.target = opt.target;
   res.margin = opt.margin;
+  // The states the scenario's model estimates: a target for another is refused here.
+  const StateLayout L = stateLayoutFor(scIn, false);
+  res.layout = L;
+  for (int g = 0; g < kMaxStates; ++g)
+    if (opt.target[g] > 0 && L.position(g) < 0)
+      throw InputError("--target: the scenario's model (" + L.modelName() + ") does not estimate " +
+                       std::string(kAllStates[static_cast<std::size_t>(g)].name) +
+                       " (set \"model\": \"scale_misalignment\" and the terms it needs, docs/formats.md)");
   // What the search aims at: the target less the design margin (docs/design.md, "The margin").
-  const StateVec aim = opt.target * (1.0 - opt.margin);
+  const GlobalStateVec aim = opt.target * (1.0 - opt.margin);
   res.designTarget = aim;
   Evaluator eval{scIn};
   const bool randomStars = scIn.star.mode != StarMode::Catalog;
@@ -352,7 +401,7 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
     Cand c;
     c.stages = st;
     c.duration = planDuration(st, tb);
-    c.score = worstRatio(eval(buildPlan(initial, st, tb)).finalSigma, aim);
+    c.score = worstRatio(eval(buildPlan(initial, st, tb)).finalSigma, aim, L);
     return c;
   };
   std::vector<Cand> beam = {score({Stage{-1, 0.0, quantum}})};
@@ -463,7 +512,7 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
     // The final check over more star sequences; a plan that misses by a little there gets its
     // last dwell lengthened (bisection on whole seconds) until it reaches, within the limits.
     auto ratioOf = [&](const std::vector<Stage>& st) {
-      return worstRatio(eval(buildPlan(initial, st, tb), false, finalSeeds).finalSigma, aim);
+      return worstRatio(eval(buildPlan(initial, st, tb), false, finalSeeds).finalSigma, aim, L);
     };
     if (ratioOf(best) > 1.0) {
       const double room = tb.maxDuration - planDuration(best, tb);
@@ -491,36 +540,34 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
   const ObservabilityReport rep = eval(res.plan, true, finalSeeds);
   res.sigma = rep.finalSigma;
   res.duration = rep.duration;
-  res.worstRatio = worstRatio(res.sigma, opt.target);
-  res.reached = res.reached && worstRatio(res.sigma, aim) <= 1.0;
-  StateVec before = rep.segments.empty() ? res.sigma : res.sigma;
-  {
-    Scenario s0 = eval.sc;
-    before = initialSigma(s0);
-  }
+  res.worstRatio = worstRatio(res.sigma, opt.target, L);
+  res.reached = res.reached && worstRatio(res.sigma, aim, L) <= 1.0;
+  Eigen::VectorXd before(L.size());
+  before.head<kNumStates>() = initialSigma(eval.sc);
+  if (L.extras() > 0) before.tail(L.extras()) = initialSigmaExtra(eval.sc, L);
   int prevStars = 0;
   for (const SegmentObservability& so : rep.segments) {
     DesignSegmentNote n;
     n.segment = so.segment;
     n.end = so.end;
-    n.worstRatioAfter = worstRatio(so.sigma, opt.target);
+    n.worstRatioAfter = worstRatio(so.sigma, opt.target, L);
     n.stars = so.starSightings - prevStars;
     prevStars = so.starSightings;
     const Segment& seg = res.plan.segments[static_cast<std::size_t>(so.segment)];
     // The states whose sigma falls most over the segment (targeted ones first).
     std::vector<std::pair<double, int>> gains;
-    for (int i = 0; i < kNumStates; ++i) {
+    for (int i = 0; i < L.size(); ++i) {
       if (i >= kDv && i < kEps) continue;
       const double g = before[i] > 0 ? 1.0 - so.sigma[i] / before[i] : 0.0;
-      gains.push_back({(opt.target[i] > 0 ? 1.0 : 0.5) * g, i});
+      gains.push_back({(opt.target[L.id(i)] > 0 ? 1.0 : 0.5) * g, i});
     }
     std::sort(gains.rbegin(), gains.rend());
     std::string what;
     for (int k = 0; k < 3 && k < static_cast<int>(gains.size()); ++k) {
       const int i = gains[static_cast<std::size_t>(k)].second;
       if (gains[static_cast<std::size_t>(k)].first < 0.01) break;
-      what +=
-          (what.empty() ? "" : ", ") + stateName(i) + " " + display(i, before[i]) + " -> " + display(i, so.sigma[i]);
+      what += (what.empty() ? "" : ", ") + stateName(L, i) + " " + display(L, i, before[i]) + " -> " +
+              display(L, i, so.sigma[i]);
     }
     if (seg.type == SegmentType::Hold)
       n.text = "dwell " + fmt("%.0f", *seg.duration) + " s, " + std::to_string(n.stars) +
@@ -534,8 +581,8 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
     res.notes.push_back(n);
     before = so.sigma;
   }
-  for (int i = 0; i < kNumStates; ++i)
-    if (aim[i] > 0 && res.sigma[i] > aim[i]) res.unreached.push_back(i);
+  for (int i = 0; i < L.size(); ++i)
+    if (aim[L.id(i)] > 0 && res.sigma[i] > aim[L.id(i)]) res.unreached.push_back(i);
   if (!res.unreached.empty()) {
     // Why: the analysis' checks on the best plan that name the state.
     Scenario s = eval.sc;
@@ -561,10 +608,11 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
               " deg of it, so a turn about the boresight hardly moves the star. " + why;
       if (turnCount(best) >= tb.maxTurns) why += " The table allows at most " + std::to_string(tb.maxTurns) + " turns.";
       const std::string r =
-          stateName(k) + ": best " + display(k, res.sigma[k]) + " (target " + display(k, opt.target[k]) +
-          (opt.margin > 0
-               ? ", designed for " + display(k, aim[k]) + " with the " + fmt("%.0f", 100 * opt.margin) + " % margin"
-               : std::string()) +
+          stateName(L, k) + ": best " + display(L, k, res.sigma[k]) + " (target " +
+          display(L, k, opt.target[L.id(k)]) +
+          (opt.margin > 0 ? ", designed for " + display(L, k, aim[L.id(k)]) + " with the " +
+                                fmt("%.0f", 100 * opt.margin) + " % margin"
+                          : std::string()) +
           ") within " + fmt("%.0f", tb.maxDuration) + " s on a " + tableKindName(tb.kind) + " table. " + why;
       res.reasons.push_back(r);
       refusal += (refusal.empty() ? "" : "\n") + r;
@@ -579,18 +627,19 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
 }
 
 json designJson(const DesignResult& r) {
-  auto states = [](const StateVec& v) {
+  const StateLayout& L = r.layout;
+  auto states = [&](const Eigen::VectorXd& v) {
     json o = json::object();
-    for (int i = 0; i < kNumStates; ++i)
-      if (i < kDv || i >= kEps) o[stateName(i)] = v[i] * stateScale(i);
+    for (int i = 0; i < L.size() && i < v.size(); ++i)
+      if (i < kDv || i >= kEps) o[stateName(L, i)] = v[i] * L.scale(i);
     return o;
   };
   json tgt = json::object();
-  for (int i = 0; i < kNumStates; ++i)
-    if (r.target[i] > 0) tgt[stateName(i)] = r.target[i] * stateScale(i);
+  for (int i = 0; i < L.size(); ++i)
+    if (r.target[L.id(i)] > 0) tgt[stateName(L, i)] = r.target[L.id(i)] * L.scale(i);
   json dtgt = json::object();
-  for (int i = 0; i < kNumStates; ++i)
-    if (r.designTarget[i] > 0) dtgt[stateName(i)] = r.designTarget[i] * stateScale(i);
+  for (int i = 0; i < L.size(); ++i)
+    if (r.designTarget[L.id(i)] > 0) dtgt[stateName(L, i)] = r.designTarget[L.id(i)] * L.scale(i);
   json notes = json::array();
   for (const auto& n : r.notes)
     notes.push_back({{"segment", n.segment},
@@ -599,20 +648,20 @@ json designJson(const DesignResult& r) {
                      {"stars", n.stars},
                      {"why", n.text}});
   json cmp = json::array();
-  for (int i = 0; i < kNumStates; ++i) {
+  for (int i = 0; i < L.size() && i < r.sigma.size() && i < r.paperSigma.size(); ++i) {
     if (i >= kDv && i < kEps) continue;
-    cmp.push_back({{"state", stateName(i)},
-                   {"designed", r.sigma[i] * stateScale(i)},
-                   {"paper", r.paperSigma[i] * stateScale(i)},
+    cmp.push_back({{"state", stateName(L, i)},
+                   {"designed", r.sigma[i] * L.scale(i)},
+                   {"paper", r.paperSigma[i] * L.scale(i)},
                    {"ratio", r.paperSigma[i] > 0 ? r.sigma[i] / r.paperSigma[i] : 0.0},
-                   {"unit", std::string(stateUnit(i))}});
+                   {"unit", std::string(L.unit(i))}});
   }
   json unreached = json::array();
-  for (int k : r.unreached) unreached.push_back(stateName(k));
+  for (int k : r.unreached) unreached.push_back(stateName(L, k));
   json axes = json::array();
   for (const auto& a : r.table.axes) axes.push_back(a);
   json units = json::object();
-  for (int i = 0; i < kNumStates; ++i) units[stateName(i)] = std::string(stateUnit(i));
+  for (int i = 0; i < L.size(); ++i) units[stateName(L, i)] = std::string(L.unit(i));
   return {{"schema_version", 1},
           {"reached", r.reached},
           {"cancelled", r.cancelled},
@@ -685,16 +734,24 @@ Plan planWindow(const Plan& plan, double t, double horizon, const Euler& start) 
 
 }  // namespace
 
-ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& C_n_m, const StateMat& P,
-                                    const StateVec& targetIn, const TableLimits& tb, const Plan* plan) {
+ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& C_n_m, const Eigen::MatrixXd& P,
+                                    const StateLayout& L, const GlobalStateVec& targetIn, const TableLimits& tb,
+                                    const Plan* plan) {
   validateTable(tb);
   ManeuverSuggestion best;
+  best.layout = L;
   Scenario sc = sky::resolvedPointing(scIn);
-  const StateVec sigma0 = initialSigma(sc);
-  StateVec target = targetIn;
+  if (stateLayoutFor(sc, L.timeOffset() >= 0) != L || P.rows() != L.size() || P.cols() != L.size())
+    throw InputError("nextBestManeuver: the covariance (" + std::to_string(P.rows()) + " states, " + L.describe() +
+                     ") is not over the scenario's layout (" + stateLayoutFor(sc, L.timeOffset() >= 0).describe() +
+                     ")");
+  Eigen::VectorXd sigma0(L.size());
+  sigma0.head<kNumStates>() = initialSigma(sc);
+  if (L.extras() > 0) sigma0.tail(L.extras()) = initialSigmaExtra(sc, L);
+  GlobalStateVec target = targetIn;
   if ((target.array() <= 0).all()) target.segment<3>(kAlpha) = sigma0.segment<3>(kAlpha);
-  const StateVec sigmaNow = P.diagonal().cwiseMax(0.0).cwiseSqrt();
-  best.worstRatioNow = worstRatio(sigmaNow, target, &best.worstState);
+  const Eigen::VectorXd sigmaNow = P.diagonal().cwiseMax(0.0).cwiseSqrt();
+  best.worstRatioNow = worstRatio(sigmaNow, target, L, &best.worstState);
   const Euler start = dcmToEuler(C_n_m);
   const double dwell = std::max(tb.settle, 60.0);
   auto predict = [&](const Plan& p) {
@@ -706,6 +763,7 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
     o.segmentDetails = false;
     o.initialP = P;
     o.sigma0 = sigma0;
+    o.timeOffset = L.timeOffset() >= 0;
     return analyzeObservability(s, o).finalSigma;
   };
   double bestAfter = 1e300;
@@ -717,8 +775,8 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
             (C_n_m * axisAngle(axisVector(tb.axes[a]), angle) * Vec3::UnitZ()).z() < std::sin(10.0 * kDeg))
           continue;  // the boresight would look below 10 deg elevation (see designPlan)
         const Plan p = buildPlan(start, {Stage{-1, 0.0, 0.0}, Stage{static_cast<int>(a), angle, dwell}}, tb);
-        const StateVec s = predict(p);
-        const double w = worstRatio(s, target);
+        const Eigen::VectorXd s = predict(p);
+        const double w = worstRatio(s, target, L);
         if (w < bestAfter - 1e-12) {
           bestAfter = w;
           best.axis = tb.axes[a];
@@ -734,7 +792,7 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
     Plan h;
     h.initialAttitude = start;
     h.segments = {holdSeg(best.horizon, "hold")};
-    best.worstRatioHold = worstRatio(predict(h), target);
+    best.worstRatioHold = worstRatio(predict(h), target, L);
   }
   if (plan && !plan->segments.empty()) {
     best.sigmaPlan = predict(planWindow(*plan, t, best.horizon, start));
@@ -744,14 +802,14 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
     h.segments = {holdSeg(best.horizon, "hold")};
     best.sigmaPlan = predict(h);
   }
-  best.worstRatioPlan = worstRatio(best.sigmaPlan, target);
+  best.worstRatioPlan = worstRatio(best.sigmaPlan, target, L);
   best.confirmed = best.worstRatioAfter <= best.worstRatioPlan + 1e-12;
   best.valid = best.worstRatioAfter < best.worstRatioHold;
   const int w = best.worstState;
   const bool rel = (targetIn.array() <= 0).all();
   best.text = "next best maneuver: turn " + best.axis + " " + fmt("%+.0f", best.angle / kDeg) + " deg at " +
               fmt("%.0f", best.rate / kDeg) + " deg/s, then dwell " + fmt("%.0f", dwell) + " s: worst " +
-              (w >= 0 ? stateName(w) : std::string("state")) + (rel ? " sigma/sigma0 " : " sigma/target ") +
+              (w >= 0 ? stateName(L, w) : std::string("state")) + (rel ? " sigma/sigma0 " : " sigma/target ") +
               fmt("%.3g", best.worstRatioNow) + " -> " + fmt("%.3g", best.worstRatioAfter) +
               " (following the plan: " + fmt("%.3g", best.worstRatioPlan) +
               ", holding: " + fmt("%.3g", best.worstRatioHold) + ")" + (best.valid ? "" : "; no turn beats holding");
@@ -760,10 +818,11 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
 
 json maneuverJson(const ManeuverSuggestion& s) {
   json after = json::object(), planned = json::object();
-  for (int i = 0; i < kNumStates; ++i) {
+  const StateLayout& L = s.layout;
+  for (int i = 0; i < L.size() && i < s.sigmaAfter.size() && i < s.sigmaPlan.size(); ++i) {
     if (i >= kDv && i < kEps) continue;
-    after[stateName(i)] = s.sigmaAfter[i] * stateScale(i);
-    planned[stateName(i)] = s.sigmaPlan[i] * stateScale(i);
+    after[stateName(L, i)] = s.sigmaAfter[i] * L.scale(i);
+    planned[stateName(L, i)] = s.sigmaPlan[i] * L.scale(i);
   }
   return {{"valid", s.valid},
           {"axis", s.axis},
@@ -771,7 +830,7 @@ json maneuverJson(const ManeuverSuggestion& s) {
           {"rate_deg_s", s.rate / kDeg},
           {"dwell_s", s.dwell},
           {"horizon_s", s.horizon},
-          {"worst_state", s.worstState >= 0 ? json(stateName(s.worstState)) : json(nullptr)},
+          {"worst_state", s.worstState >= 0 ? json(stateName(L, s.worstState)) : json(nullptr)},
           {"worst_ratio_now", s.worstRatioNow},
           {"worst_ratio_after", s.worstRatioAfter},
           {"worst_ratio_plan", s.worstRatioPlan},

@@ -53,12 +53,15 @@ const char* tableKindName(TableKind k);
 void validateTable(const TableLimits& t);
 
 /// Sigma targets in display units: "alpha=1,1,3[,eps=a,b,c,nabla=...]" (a group takes 1 or 3
-/// values, x y z), or single states "alpha_z=3" (starcal-cli observability's form). SI result,
-/// 0 where no target. InputError naming the item on a bad spec.
-StateVec parseDesignTargets(const std::string& spec, const std::string& field = "--target");
+/// values, x y z), the whole IMU model's groups "kg=5ppm,ka=20ppm" (kg, kg_scale,
+/// kg_misalignment, ka, ka_scale, ka_misalignment, gsens, lever: 1 value for all, or one per
+/// state), or single states "alpha_z=3", "Kg_zz=2" (starcal-cli observability's form). A value is in
+/// the state's display unit, or carries its unit (Kg and Ka: ppm or arcsec). SI result by global id
+/// (states.h), 0 where no target. InputError naming the item on a bad spec (docs/design.md).
+GlobalStateVec parseDesignTargets(const std::string& spec, const std::string& field = "--target");
 
 struct DesignOptions {
-  StateVec target = StateVec::Zero();  ///< SI, 0 = no target
+  GlobalStateVec target = GlobalStateVec::Zero();  ///< SI by global id, 0 = no target
   TableLimits table = defaultTable(TableKind::TwoAxis);
   int beamWidth = 3;
   /// The predicted sigma must reach target * (1 - margin): a Monte Carlo std of the designed plan
@@ -83,18 +86,19 @@ struct DesignSegmentNote {
 struct DesignResult {
   bool reached = false;
   bool cancelled = false;
-  Plan plan;                          ///< the designed plan (the best one when not reached)
-  double duration = 0.0;              ///< s
-  StateVec sigma = StateVec::Zero();  ///< predicted final 1-sigma, SI
-  StateVec target = StateVec::Zero();
-  double margin = 0.0;                       ///< DesignOptions::margin used
-  StateVec designTarget = StateVec::Zero();  ///< target * (1 - margin): what the search reached for
+  StateLayout layout;     ///< the states of sigma and paperSigma (the scenario's model)
+  Plan plan;              ///< the designed plan (the best one when not reached)
+  double duration = 0.0;  ///< s
+  Eigen::VectorXd sigma;  ///< predicted final 1-sigma, SI
+  GlobalStateVec target = GlobalStateVec::Zero();
+  double margin = 0.0;                                   ///< DesignOptions::margin used
+  GlobalStateVec designTarget = GlobalStateVec::Zero();  ///< target * (1 - margin): what the search reached for
   double worstRatio = 0.0;                   ///< max_i sigma_i / target_i
   std::vector<DesignSegmentNote> notes;
-  std::vector<int> unreached;              ///< states whose target the best plan misses
-  std::string refusal;                     ///< empty when reached: which target and why
-  std::vector<std::string> reasons;        ///< one per unreached state
-  StateVec paperSigma = StateVec::Zero();  ///< the paper plan in the same scenario
+  std::vector<int> unreached;        ///< states (layout index) whose target the best plan misses
+  std::string refusal;               ///< empty when reached: which target and why
+  std::vector<std::string> reasons;  ///< one per unreached state
+  Eigen::VectorXd paperSigma;        ///< the paper plan in the same scenario
   double paperDuration = 0.0;
   int evaluations = 0;  ///< predictions run
   double searchSeconds = 0.0;
@@ -122,8 +126,9 @@ struct ManeuverSuggestion {
   double worstRatioPlan = 0.0;   ///< after following the plan (or holding) for the same time
   double worstRatioHold = 0.0;   ///< after holding for the same time
   bool confirmed = false;        ///< predicted worst ratio after <= after the plan
-  StateVec sigmaAfter = StateVec::Zero();
-  StateVec sigmaPlan = StateVec::Zero();
+  StateLayout layout;            ///< the states of the sigmas
+  Eigen::VectorXd sigmaAfter;
+  Eigen::VectorXd sigmaPlan;
   std::string text;  ///< one line for the operator
 };
 
@@ -131,10 +136,12 @@ struct ManeuverSuggestion {
 /// every turn the table allows (its axes, angles, rate), each followed by a dwell of
 /// max(settle, 60 s), predicts the covariance from P, and keeps the one with the smallest
 /// worst sigma / target. Targets 0 everywhere: the objective is the worst installation sigma
-/// against its initial sigma. plan: the session's plan (resolved), to compare with following
+/// against its initial sigma. P: over layout (the session's engine: the scenario's model, and the
+/// time offset for a receiver). plan: the session's plan (resolved), to compare with following
 /// it over the same time; empty = compare with holding.
-ManeuverSuggestion nextBestManeuver(const Scenario& sc, double t, const Mat3& C_n_m, const StateMat& P,
-                                    const StateVec& target, const TableLimits& table, const Plan* plan = nullptr);
+ManeuverSuggestion nextBestManeuver(const Scenario& sc, double t, const Mat3& C_n_m, const Eigen::MatrixXd& P,
+                                    const StateLayout& layout, const GlobalStateVec& target,
+                                    const TableLimits& table, const Plan* plan = nullptr);
 nlohmann::json maneuverJson(const ManeuverSuggestion& s);
 
 }  // namespace starcal

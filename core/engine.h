@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "filter.h"
+#include "imu_model.h"
 #include "mechanization.h"
 #include "tracker_updates.h"
 
@@ -47,7 +48,8 @@ struct StarFrame {
 };
 
 /// The optional time-offset state (docs/algorithm.md, "Time offset"): dt = star time minus IMU
-/// time, s. A frame stamped t was taken at IMU time t - dt.
+/// time, s. A frame stamped t was taken at IMU time t - dt. One of the states beyond the 15
+/// (time_offset in the layout), after the IMU model's.
 struct TimeOffsetConfig {
   bool enabled = false;
   double sigma0 = 0.05;     ///< s, initial 1-sigma (the estimate starts at 0)
@@ -58,19 +60,24 @@ struct EngineConfig {
   Site site;
   Mat3 C_n_m0 = Mat3::Identity();  ///< initial attitude estimate (truth perturbed by the misalignment)
   Vec3 v_n0 = Vec3::Zero();
+  /// The filter; its layout holds the IMU model's terms (the engine adds the time offset).
   FilterConfig filter;
   double covarianceInterval = 1.0;  ///< s between covariance propagations (flushed before every update)
   TimeOffsetConfig timeOffset;      ///< off: the 15-state filter exactly as without it
 };
 
-/// Total-state estimate and its uncertainty, SI.
+/// Total-state estimate and its uncertainty over the engine's layout, SI.
 struct Estimate {
   double t = 0.0;
-  StateVec x = StateVec::Zero();  ///< phi and dV: error-state estimate (0 after feedback); eps, nabla, alpha: totals
-  StateVec sigma = StateVec::Zero();  ///< 1-sigma
-  bool hasTimeOffset = false;         ///< the time-offset state is on
-  double timeOffset = 0.0;            ///< s, star time minus IMU time
-  double timeOffsetSigma = 0.0;       ///< s
+  StateLayout layout;  ///< the states of x and sigma
+  /// phi and dV: error-state estimate (0 after feedback); eps, nabla, alpha and every state beyond
+  /// the 15: totals.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(kNumStates);
+  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(kNumStates);  ///< 1-sigma
+  bool hasTimeOffset = false;                                 ///< the time-offset state is on
+  double timeOffset = 0.0;                                    ///< s, star time minus IMU time
+  double timeOffsetSigma = 0.0;                               ///< s
+  ImuErrors imu;  ///< the IMU model's estimate (terms outside the layout: zero)
 };
 
 struct EngineCounters {
@@ -135,7 +142,13 @@ class CalibrationEngine {
 
   double time() const { return t_; }
   Estimate estimate() const;
+  /// The states the engine estimates (the filter's layout).
+  const StateLayout& layout() const { return filter_.layout(); }
+  /// The covariance of the paper's 15 states, and over the whole layout.
   const StateMat& covariance() const { return filter_.P(); }
+  StateMatX fullCovariance() const { return filter_.fullP(); }
+  /// The IMU model's estimate, as the samples are compensated (zero without IMU-model terms).
+  const ImuErrors& imuModel() const { return comp_.errors(); }
   Mat3 attitude() const { return mech_.C_n_m(); }  ///< computed C_n_m (the p frame)
   const Vec3& velocity() const { return mech_.v_n(); }
   const Vec3& gyroBias() const { return eps_; }
@@ -143,13 +156,21 @@ class CalibrationEngine {
   Vec3 installation() const;  ///< alpha estimate, rad
   const EngineCounters& counters() const { return counters_; }
   const CalibrationFilter& filter() const { return filter_; }
-  /// The time-offset augmentation, null when the state is off.
-  const TimeOffsetState* timeOffset() const { return offset_ ? &*offset_ : nullptr; }
+  /// Whether the time-offset state is on, and its fed-back value (s).
+  bool hasTimeOffset() const { return offsetAt_ >= 0; }
+  double timeOffsetNominal() const { return offsetNominal_; }
   const EngineConfig& config() const { return cfg_; }
+  /// The filter's configuration of an engine: cfg.filter with the time offset added to its layout
+  /// (the last state) when cfg.timeOffset is on.
+  static FilterConfig filterConfigOf(const EngineConfig& cfg);
 
  private:
   void feedback();
   void flushPropagation();
+  /// A sample's increments compensated by the estimated biases and, with IMU-model terms, the
+  /// whole model (ImuCompensation); the rate change dw since the last sample (size effect).
+  void compensate(const ImuSample& s, Vec3& dtheta, Vec3& dv, Vec3& dw);
+
   UpdateInfo offsetStarUpdate(const StarMeasurement& m, double frameT);
   UpdateInfo attitudeUpdate(const AttitudeMeasurement& a, double frameT);
   UpdateInfo offsetVelocityUpdate(const Vec3& v_ref, double sigma);
@@ -161,7 +182,10 @@ class CalibrationEngine {
   EngineCounters counters_;
   std::vector<UpdateInfo> lastInfo_;
   Mat3 prevC_;
-  std::optional<TimeOffsetState> offset_;
+  int offsetAt_ = -1;           // layout index of the time offset (-1: off)
+  double offsetNominal_ = 0.0;  // its fed-back value, s
+  bool model_ = false;          // IMU-model terms: samples go through comp_ and accumulateModel
+  ImuCompensation comp_;
   Vec3 rate_ = Vec3::Zero();  // compensated body rate of the last IMU sample (w_im in m), rad/s
 };
 

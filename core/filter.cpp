@@ -5,6 +5,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "error.h"
+
 namespace starcal {
 
 namespace {
@@ -50,6 +52,141 @@ CalibrationFilter::CalibrationFilter(const Site& site, const FilterConfig& cfg) 
   isoA_ = cfg.vrw.x() == cfg.vrw.y() && cfg.vrw.y() == cfg.vrw.z();
   qg_ = cfg.arw.x() * cfg.arw.x();
   qa_ = cfg.vrw.x() * cfg.vrw.x();
+  layout_ = cfg.layout;
+  na_ = layout_.extras();
+  if (na_ > 0) {
+    if (cfg.p0SigmaExtra.size() != na_)
+      throw InputError("filter: the initial sigma of the states beyond the 15 has " +
+                       std::to_string(cfg.p0SigmaExtra.size()) + " entries, the layout " + std::to_string(na_));
+    modelTerms_ = (layout_.terms() & ~model_term::kTimeOffset) != 0;
+    xa_.setZero(na_);
+    qx_.setZero(na_);
+    if (cfg.randomWalkExtra.size() == na_) qx_ = cfg.randomWalkExtra.array().square().matrix();
+    Pxa_.setZero(kNumStates, na_);
+    Paa_.setZero(na_, na_);
+    Paa_.diagonal() = cfg.p0SigmaExtra.array().square().matrix();
+    PhiA_.setZero(6, na_);
+    mG_.setZero();
+    mGt_.setZero();
+    mF_.setZero();
+    mFt_.setZero();
+    mL_.setZero();
+    mS_.setZero();
+  }
+}
+
+StateVecX CalibrationFilter::fullX() const {
+  StateVecX x(kNumStates + na_);
+  x.head<kNumStates>() = x_;
+  if (na_ > 0) x.tail(na_) = xa_;
+  return x;
+}
+
+StateMatX CalibrationFilter::fullP() const {
+  const int n = kNumStates + na_;
+  StateMatX P(n, n);
+  P.topLeftCorner<kNumStates, kNumStates>() = P_;
+  if (na_ > 0) {
+    P.topRightCorner(kNumStates, na_) = Pxa_;
+    P.bottomLeftCorner(na_, kNumStates) = Pxa_.transpose();
+    P.bottomRightCorner(na_, na_) = Paa_;
+  }
+  return P;
+}
+
+void CalibrationFilter::setFull(const StateVecX& x, const StateMatX& P) {
+  x_ = x.head<kNumStates>();
+  P_ = P.topLeftCorner<kNumStates, kNumStates>();
+  if (na_ > 0) {
+    xa_ = x.tail(na_);
+    Pxa_ = P.topRightCorner(kNumStates, na_);
+    Paa_ = P.bottomRightCorner(na_, na_);
+  }
+}
+
+void CalibrationFilter::setImuInverses(const Mat3& gyroInverse, const Mat3& accelInverse) {
+  Ginv_ = gyroInverse;
+  Ainv_ = accelInverse;
+}
+
+void CalibrationFilter::accumulateModel(const Mat3& C, const Vec3& dth, const Vec3& dv, double dt, const Vec3& dw) {
+  // After accumulate(): T_ already holds this step.
+  const double tMid = T_ - 0.5 * dt;
+  if (layout_.kg() >= 0)
+    for (int j = 0; j < 3; ++j) {
+      mG_.middleCols<3>(3 * j) += dth[j] * C;
+      mGt_.middleCols<3>(3 * j) += (tMid * dth[j]) * C;
+    }
+  if (layout_.ka() >= 0 || layout_.gsens() >= 0)
+    for (int j = 0; j < 3; ++j) {
+      mF_.middleCols<3>(3 * j) += dv[j] * C;
+      mFt_.middleCols<3>(3 * j) += (tMid * dv[j]) * C;
+    }
+  if (layout_.lever() >= 0 && dt > 0) {
+    // The size effect of accelerometer i: e_i . ([dw x] + [w x]^2 dt) r_i (w = dtheta / dt).
+    const Mat3 W = skew(dth / dt);
+    const Mat3 L = skew(dw) + (W * W) * dt;
+    for (int i = 1; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) mL_.col(3 * (i - 1) + k) += C.col(i) * L(i, k);
+  }
+  if (layout_.skew() >= 0 && dt > 0) mS_ += C * (dth.cross(dv) / dt);
+}
+
+void CalibrationFilter::modelColumns(double T, const Vec3& f, const Vec3& w_in, const Vec3& cor, const Mat3& Mpv) {
+  // The columns of the IMU model's states (docs/algorithm.md, "The error model"), to second order
+  // like eps and nabla: a gyro-type column c(t) in phi' = ... - C Ginv c gives
+  //   phi rows -(I - T/2 [w_in x]) int C c dt,   dV rows -[f x] int (T - t) C c dt;
+  // an accelerometer-type column a(t) in dV' = ... + C a gives
+  //   dV rows (I - T/2 [cor x]) int C a dt,      phi rows (T/2) M_pv int C a dt.
+  const Mat3 Iw = Mat3::Identity() - 0.5 * T * skew(w_in);
+  const Mat3 Ic = Mat3::Identity() - 0.5 * T * skew(cor);
+  const Mat3 fx = skew(f);
+  auto gyroCol = [&](int at, const Mat3& S, const Mat3& St, int i) {
+    const Vec3 g = S * Ginv_.col(i);
+    const Vec3 g2 = (T * S - St) * Ginv_.col(i);
+    PhiA_.col(at).head<3>() = -(Iw * g);
+    PhiA_.col(at).tail<3>() = -(fx * g2);
+  };
+  auto accelCol = [&](int at, const Vec3& a) {
+    PhiA_.col(at).tail<3>() = Ic * a;
+    PhiA_.col(at).head<3>() = (0.5 * T) * (Mpv * PhiA_.col(at).tail<3>());
+  };
+  const int base = -kNumStates;  // layout index -> column of PhiA_
+  if (layout_.kg() >= 0) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        gyroCol(base + layout_.kg() + 3 * i + j, mG_.middleCols<3>(3 * j), mGt_.middleCols<3>(3 * j), i);
+    int k = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j <= i; ++j, ++k) accelCol(base + layout_.ka() + k, mF_.middleCols<3>(3 * j) * Ainv_.col(i));
+    // eps and nabla pass through the inverses too: dw = Ginv d_eps, df = Ainv d_nabla.
+    const Mat3 pe = Phi_.block<3, 3>(kPhi, kEps) * Ginv_, ve = Phi_.block<3, 3>(kDv, kEps) * Ginv_;
+    const Mat3 vn = Phi_.block<3, 3>(kDv, kNabla) * Ainv_, pn = Phi_.block<3, 3>(kPhi, kNabla) * Ainv_;
+    Phi_.block<3, 3>(kPhi, kEps) = pe;
+    Phi_.block<3, 3>(kDv, kEps) = ve;
+    Phi_.block<3, 3>(kDv, kNabla) = vn;
+    Phi_.block<3, 3>(kPhi, kNabla) = pn;
+  }
+  if (layout_.gsens() >= 0)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        gyroCol(base + layout_.gsens() + 3 * i + j, mF_.middleCols<3>(3 * j), mFt_.middleCols<3>(3 * j), i);
+  if (layout_.lever() >= 0)
+    for (int k = 0; k < 6; ++k) accelCol(base + layout_.lever() + k, mL_.col(k));
+  if (layout_.skew() >= 0) accelCol(base + layout_.skew(), mS_);
+  mG_.setZero();
+  mGt_.setZero();
+  mF_.setZero();
+  mFt_.setZero();
+  mL_.setZero();
+  mS_.setZero();
+}
+
+void CalibrationFilter::transition(Eigen::Matrix<double, 6, kNumStates>& phiTop, Eigen::Matrix<double, 6, 6>& Qd,
+                                   TopExtra& phiExtra) {
+  transition(phiTop, Qd);
+  phiTop = Phi_.topRows<6>();
+  phiExtra = PhiA_;
 }
 
 void CalibrationFilter::accumulate(const Mat3& C, const Vec3& f_n, const Vec3& v_n, double dt) {
@@ -120,6 +257,7 @@ void CalibrationFilter::transition(Eigen::Matrix<double, 6, kNumStates>& phiTop,
   Qd.block<3, 3>(kDv, kDv) = sQa_ + fx * sQg_ * fx.transpose() * (T * T / 3.0);
   Qd.block<3, 3>(kPhi, kDv) = 0.5 * T * sQg_ * fx.transpose();
   Qd.block<3, 3>(kDv, kPhi) = Qd.block<3, 3>(kPhi, kDv).transpose();
+  if (modelTerms_) modelColumns(T, f, w_in, 2.0 * w_ie_n_ + w_en, Mpv);
   phiTop = Phi_.topRows<6>();
   T_ = 0.0;
   sC_.setZero();
@@ -132,6 +270,7 @@ void CalibrationFilter::transition(Eigen::Matrix<double, 6, kNumStates>& phiTop,
 
 void CalibrationFilter::propagate() {
   if (T_ <= 0.0) return;
+  const double T = T_;
   Eigen::Matrix<double, 6, kNumStates> phiTop;
   Eigen::Matrix<double, 6, 6> Qd;
   transition(phiTop, Qd);
@@ -149,6 +288,23 @@ void CalibrationFilter::propagate() {
   symmetrize(P_);
   const Eigen::Matrix<double, 6, 1> xTop = Phi_.topRows<6>() * x_;
   x_.head<6>() = xTop;
+  if (na_ == 0) return;
+  // The extra states are constant (or random walks): Phi = [Phi11 B; 0 I] with B = PhiA_ in rows
+  // phi and dV (zero for a time offset). P1a <- Phi11 P1a + B Paa, and P11 gets the coupling
+  //   Phi11 P1a B^T + B Pa1 Phi11^T + B Paa B^T   (Y B^T in the phi/dV columns and its transpose).
+  CrossMat Y = Phi_ * Pxa_;
+  if (modelTerms_) {
+    const Eigen::Matrix<double, kNumStates, 6> Z = Y.lazyProduct(PhiA_.transpose());
+    P_.leftCols<6>() += Z;
+    P_.topRows<6>() += Z.transpose();
+    const TopExtra BP = PhiA_.lazyProduct(Paa_);
+    P_.topLeftCorner<6, 6>() += BP.lazyProduct(PhiA_.transpose());
+    Y.topRows<6>() += BP;
+    x_.head<6>() += PhiA_ * xa_;
+    symmetrize(P_);
+  }
+  Pxa_ = Y;
+  Paa_.diagonal() += qx_ * T;
 }
 
 void CalibrationFilter::starModel(const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNom, Vec3& rsPred,
@@ -201,8 +357,38 @@ UpdateInfo CalibrationFilter::update(const Eigen::Matrix<double, M, kNumStates>&
   const MatNM KR = K.lazyProduct(R);
   P_ = A - AHt.lazyProduct(K.transpose()) + KR.lazyProduct(K.transpose());
   symmetrize(P_);
+  if (na_ > 0) {
+    const Eigen::Matrix<double, M, M> Si = llt.solve(Eigen::Matrix<double, M, M>::Identity());
+    const MatNM B1 = AHt - KR;
+    updateExtras<M>(H, HP, Si, R, &nu, K, B1);
+  }
   info.accepted = true;
   return info;
+}
+
+template <int M>
+void CalibrationFilter::updateExtras(const Eigen::Matrix<double, M, kNumStates>& H,
+                                     const Eigen::Matrix<double, M, kNumStates>& HP0,
+                                     const Eigen::Matrix<double, M, M>& Si, const Eigen::Matrix<double, M, M>& R,
+                                     const Eigen::Matrix<double, M, 1>* nu,
+                                     const Eigen::Matrix<double, kNumStates, M>& K,
+                                     const Eigen::Matrix<double, kNumStates, M>& B1) {
+  // With H zero on the extra states: HPa = H P1a, Ka = HPa^T S^-1; Joseph form per block,
+  //   A1a = P1a - K HPa, Aa1 = Pa1 - Ka HP, Aaa = Paa - Ka HPa, Ba = Aa1 H^T - Ka R,
+  //   P1a+ = A1a - B1 Ka^T, Paa+ = Aaa - Ba Ka^T.
+  using MatMA = Eigen::Matrix<double, M, Eigen::Dynamic, 0, M, kMaxStates - kNumStates>;
+  using MatAM = Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxStates - kNumStates, M>;
+  using MatA1 = Eigen::Matrix<double, Eigen::Dynamic, kNumStates, 0, kMaxStates - kNumStates, kNumStates>;
+  const MatMA HPa = H.lazyProduct(Pxa_);
+  const MatAM Ka = HPa.transpose().lazyProduct(Si);
+  if (nu) xa_ += Ka * (*nu);
+  const CrossMat A1a = Pxa_ - K.lazyProduct(HPa);
+  const MatA1 Aa1 = Pxa_.transpose() - Ka.lazyProduct(HP0);
+  const ExtraMat Aaa = Paa_ - Ka.lazyProduct(HPa);
+  const MatAM Ba = Aa1.lazyProduct(H.transpose()) - Ka.lazyProduct(R);
+  Pxa_ = A1a - B1.lazyProduct(Ka.transpose());
+  Paa_ = Aaa - Ba.lazyProduct(Ka.transpose());
+  Paa_ = (0.5 * (Paa_ + Paa_.transpose())).eval();
 }
 
 UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const Mat3& C_n_m, const Vec3& alphaNom,
@@ -240,6 +426,7 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
   StateVec xi = x_;
   const StateVec x0 = x_;
   const StateMat P0 = P_;
+  ExtraVec xaNew = xa_;
   UpdateInfo info;
   for (int it = 0; it < 10; ++it) {
     const Mat2N HP0 = starHP(H, P0);
@@ -256,6 +443,7 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
     }
     const Eigen::Matrix<double, kNumStates, 2> K = HP0.transpose().lazyProduct(Si);  // S symmetric
     const StateVec xn = x0 + K * nu;
+    if (na_ > 0) xaNew = xa_ + (H.lazyProduct(Pxa_)).transpose() * (Si * nu);
     // Converged when the attitude and installation parts move by less than 1e-9 rad (0.2 mas).
     const double step =
         std::max((xn - xi).segment<3>(kPhi).cwiseAbs().maxCoeff(), (xn - xi).segment<3>(kAlpha).cwiseAbs().maxCoeff());
@@ -278,6 +466,10 @@ UpdateInfo CalibrationFilter::updateStar(const Vec3& r_s, const Vec3& r_n, const
   P_ = A - B.lazyProduct(K.transpose());
   symmetrize(P_);
   x_ = xi;
+  if (na_ > 0) {
+    updateExtras<2>(H, HP0, Si, R, nullptr, K, B);
+    xa_ = xaNew;
+  }
   info.accepted = true;
   return info;
 }
@@ -303,8 +495,19 @@ UpdateInfo CalibrationFilter::updateVelocity(const Vec3& v_n, const Vec3& v_ref,
   const Eigen::Matrix<double, kNumStates, 3> B = A.middleCols<3>(kDv) - (sigma * sigma) * K;
   P_ = A - B.lazyProduct(K.transpose());
   symmetrize(P_);
+  if (na_ > 0) {
+    Eigen::Matrix<double, 3, kNumStates> H = Eigen::Matrix<double, 3, kNumStates>::Zero();
+    H.middleCols<3>(kDv).setIdentity();
+    updateExtras<3>(H, HP, Si, R, &nu, K, B);
+  }
   info.accepted = true;
   return info;
+}
+
+CalibrationFilter::ExtraVec CalibrationFilter::takeExtraFeedback() {
+  ExtraVec fb = xa_;
+  xa_.setZero(na_);
+  return fb;
 }
 
 StateVec CalibrationFilter::takeFeedback() {

@@ -40,6 +40,12 @@ struct FilterConfig {
   Vec3 arw = Vec3::Zero();  ///< gyro angle random walk, rad/sqrt(s), per axis
   Vec3 vrw = Vec3::Zero();  ///< accelerometer velocity random walk, m/s/sqrt(s)
   double gateChi2 = 0.0;    ///< reject a star when its NIS exceeds this (0 = off)
+  /// The states beyond the paper's 15 (states.h): the whole IMU model's terms and, set by the
+  /// engine from EngineConfig::timeOffset, the time offset. With the paper's 15 the filter is the
+  /// 15-state filter exactly (none of the code below runs).
+  StateLayout layout;
+  Eigen::VectorXd p0SigmaExtra;     ///< initial 1-sigma of states 15 ... (layout order), SI
+  Eigen::VectorXd randomWalkExtra;  ///< their random walk, SI per sqrt(s) (0: constant); empty: all 0
 };
 
 /// Result of one measurement update.
@@ -90,6 +96,37 @@ class CalibrationFilter {
   /// followed by P <- Phi P Phi^T + Qd. Only when pending() > 0.
   void transition(Eigen::Matrix<double, 6, kNumStates>& phiTop, Eigen::Matrix<double, 6, 6>& Qd);
 
+  // ---- The states beyond the paper's 15 (docs/algorithm.md, "The estimator over a chosen set") ----
+  /// Kept as blocks beside the 15-state filter: their estimate xa, their covariance Paa and the
+  /// cross-covariance Pxa with the 15 (the full P is [P Pxa; Pxa^T Paa]).
+  using ExtraVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates - kNumStates, 1>;
+  using CrossMat = Eigen::Matrix<double, kNumStates, Eigen::Dynamic, 0, kNumStates, kMaxStates - kNumStates>;
+  using ExtraMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStates - kNumStates,
+                                 kMaxStates - kNumStates>;
+  using TopExtra = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxStates - kNumStates>;
+  const StateLayout& layout() const { return layout_; }
+  int extras() const { return na_; }
+  const ExtraVec& xa() const { return xa_; }
+  const CrossMat& Pxa() const { return Pxa_; }
+  const ExtraMat& Paa() const { return Paa_; }
+  /// The whole state and covariance over the layout (assembled from the blocks).
+  StateVecX fullX() const;
+  StateMatX fullP() const;
+  /// Replaces the whole state and covariance (sizes: the layout's).
+  void setFull(const StateVecX& x, const StateMatX& P);
+  /// The inverses (I + Kg)^-1 and (I + Ka)^-1 of the IMU model's estimate (ImuCompensation), which
+  /// the error model's columns carry; identity until set.
+  void setImuInverses(const Mat3& gyroInverse, const Mat3& accelInverse);
+  /// Accumulates what the IMU model's columns need over one IMU step (after accumulate()):
+  /// C_n_m at the middle of the step, the compensated increments dtheta, dv (m), the step dt and
+  /// the rate change dw since the previous step (size effect). Only with IMU-model terms.
+  void accumulateModel(const Mat3& C_n_m, const Vec3& dtheta, const Vec3& dv, double dt, const Vec3& dw);
+  /// The phi and dV rows of the extra states' columns of the last transition (6 x extras).
+  const TopExtra& lastPhiExtra() const { return PhiA_; }
+  /// The transition of the pending interval for a covariance-only prediction, with the extra
+  /// columns: as transition() and their top rows (6 x extras).
+  void transition(Eigen::Matrix<double, 6, kNumStates>& phiTop, Eigen::Matrix<double, 6, 6>& Qd, TopExtra& phiExtra);
+
   /// Star update. r_s: measured unit vector in s; r_n: reference direction in n;
   /// C_n_m: computed attitude; alphaNominal: the installation estimate the prediction uses
   /// (zero in PaperLinear). sigmaX, sigmaY: 1-sigma noise about the two cross axes, rad.
@@ -112,11 +149,25 @@ class CalibrationFilter {
   /// Takes the fed-back part of x out (phi, dV, eps, nabla and, unless PaperLinear, alpha)
   /// and zeroes it in x. The caller applies it to the mechanization and the nominal biases.
   StateVec takeFeedback();
+  /// The same for the states beyond the 15 (all fed back: the IMU model's compensation and the
+  /// time offset's nominal); empty without them.
+  ExtraVec takeExtraFeedback();
 
  private:
   template <int M>
   UpdateInfo update(const Eigen::Matrix<double, M, kNumStates>& H, const Eigen::Matrix<double, M, 1>& z,
                     const Eigen::Matrix<double, M, M>& R, bool gate);
+  /// The extra states' part of an update whose H has no extra columns (stars and velocity without the
+  /// time offset): K's extra rows from HPa = H Pxa, x and the three blocks in Joseph form. A (the
+  /// 15-state A = P0 - K HP0) and Ht: what the 15-state update used.
+  /// nu: the innovation when x is updated here (null: the caller sets xa), K and B1 = A H^T - K R
+  /// the 15-state update's.
+  template <int M>
+  void updateExtras(const Eigen::Matrix<double, M, kNumStates>& H, const Eigen::Matrix<double, M, kNumStates>& HP0,
+                    const Eigen::Matrix<double, M, M>& Si, const Eigen::Matrix<double, M, M>& R,
+                    const Eigen::Matrix<double, M, 1>* nu, const Eigen::Matrix<double, kNumStates, M>& K,
+                    const Eigen::Matrix<double, kNumStates, M>& B1);
+  void modelColumns(double T, const Vec3& f, const Vec3& w_in, const Vec3& cor, const Mat3& Mpv);
   Site site_;
   FilterConfig cfg_;
   StateVec x_ = StateVec::Zero();
@@ -130,6 +181,20 @@ class CalibrationFilter {
   Vec3 sF_, sV_;
   bool isoG_ = false, isoA_ = false;  ///< the same ARW (VRW) on every axis: C Q C^T = q I
   double qg_ = 0.0, qa_ = 0.0;        ///< that q, per second
+  // The states beyond the 15.
+  StateLayout layout_;
+  int na_ = 0;
+  bool modelTerms_ = false;  ///< IMU-model terms (columns in F), beyond a time offset
+  ExtraVec xa_, qx_;         ///< qx_: random-walk variance per second
+  CrossMat Pxa_;
+  ExtraMat Paa_;
+  TopExtra PhiA_;
+  Mat3 Ginv_ = Mat3::Identity(), Ainv_ = Mat3::Identity();
+  // Pending sums of the IMU-model columns: sum C dtheta_j, sum t C dtheta_j (j = x, y, z side by
+  // side), the same for dv, the size effect's sum C e_i L(i, k), the skew's sum C (dtheta x dv) / dt.
+  Eigen::Matrix<double, 3, 9> mG_, mGt_, mF_, mFt_;
+  Eigen::Matrix<double, 3, 6> mL_;
+  Vec3 mS_;
 };
 
 }  // namespace starcal

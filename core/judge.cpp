@@ -31,8 +31,8 @@ SessionJudgement judgeSession(SessionEnd end) {
   j.summary["next_best_maneuver"] = nullptr;
   if (end.filter) {
     try {
-      j.nextBest = nextBestManeuver(sc, end.filter->t, end.filter->C_n_m, end.filter->P, j.target,
-                                    defaultTable(TableKind::TwoAxis), &sc.plan);
+      j.nextBest = nextBestManeuver(sc, end.filter->t, end.filter->C_n_m, end.filter->P, end.filter->layout,
+                                    j.target, defaultTable(TableKind::TwoAxis), &sc.plan);
       j.summary["next_best_maneuver"] = maneuverJson(*j.nextBest);
     } catch (const std::exception& ex) {
       j.nextBestNote = std::string("next best maneuver: not computed (") + ex.what() + ")";

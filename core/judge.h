@@ -24,9 +24,9 @@ struct SessionEnd {
   /// The run summary before judging: runSummaryJson(result) for a simulation, the receiver's summary
   /// (EngineFeeder::summaryJson with its "link") for a live link, a recording or device logs.
   nlohmann::json summary;
-  /// Initial 1-sigma (after the coarse alignment when there was one); unset: the result's first history
-  /// row at t = 0 (a simulation).
-  std::optional<StateVec> sigma0;
+  /// Initial 1-sigma over the result's layout (after the coarse alignment when there was one); unset: the
+  /// result's first history row at t = 0 (a simulation).
+  std::optional<Eigen::VectorXd> sigma0;
   /// Every star update of the session; unset: from the result's innovation rows.
   std::optional<StarUpdateStats> stars;
   /// The plan's length, s; 0: the end of the result's last segment span.
@@ -35,13 +35,15 @@ struct SessionEnd {
   std::string sourceStopReason;
   /// The operator ended the session early ("interrupted", a GUI Stop): INCONCLUSIVE, run_stopped.
   std::string operatorStopReason;
-  /// Per-state sigma targets the operator gave (--target, SI; all 0: none): these, else the scenario's.
-  std::optional<StateVec> target;
+  /// Per-state sigma targets the operator gave (--target, SI by global id; all 0: none): these, else the
+  /// scenario's.
+  std::optional<GlobalStateVec> target;
   /// The filter at the end, for the next best maneuver; unset (not aligned): none suggested.
   struct FilterState {
     double t = 0.0;
     Mat3 C_n_m = Mat3::Identity();
-    StateMat P = StateMat::Identity();
+    StateLayout layout;  ///< the states of P
+    Eigen::MatrixXd P;   ///< covariance over the layout, SI
   };
   std::optional<FilterState> filter;
 };
@@ -54,8 +56,8 @@ struct SessionJudgement {
   nlohmann::json summary;
   std::optional<ManeuverSuggestion> nextBest;
   std::string nextBestNote;  ///< why none was computed ("" when one was, or when not asked)
-  /// The targets and tolerance that were applied (SI).
-  StateVec target = StateVec::Zero();
+  /// The targets and tolerance that were applied (SI, by global id).
+  GlobalStateVec target = GlobalStateVec::Zero();
   double alphaTolerance = 0.0;
   /// How the session ends for a caller that exits: the source stopped it (exit code 4 in the CLI,
   /// taking precedence), the verdict is FAIL (5), or neither (0).

@@ -51,7 +51,8 @@ MonteCarloResult runMonteCarlo(const Scenario& sc, const MonteCarloOptions& opt)
   r.runs = opt.runs;
   r.threads = std::max(1, opt.threads);
   r.seed = opt.seed;
-  std::vector<StateVec> err(opt.runs), sig(opt.runs);
+  std::vector<Eigen::VectorXd> err(opt.runs), sig(opt.runs);
+  std::vector<StateLayout> layouts(opt.runs);
   std::vector<Vec3> lsqErr(opt.runs);
   std::vector<char> done(opt.runs, 0);
   std::atomic<int> next{0}, finished{0};
@@ -75,6 +76,7 @@ MonteCarloResult runMonteCarlo(const Scenario& sc, const MonteCarloOptions& opt)
       if (rr.cancelled) return;
       err[i] = rr.finalEst - rr.finalTruth;
       sig[i] = rr.finalSigma;
+      layouts[i] = rr.layout;
       if (rr.lsq) lsqErr[i] = rr.lsq->alpha - rr.finalTruth.segment<3>(kAlpha);
       done[i] = 1;
       const int f = finished.fetch_add(1) + 1;
@@ -96,13 +98,19 @@ MonteCarloResult runMonteCarlo(const Scenario& sc, const MonteCarloOptions& opt)
     r.sigmas.push_back(sig[i]);
   }
   r.runs = static_cast<int>(r.errors.size());
-  for (int k = 0; k < kNumStates; ++k) {
+  for (int i = 0; i < opt.runs; ++i)
+    if (done[i]) {
+      r.layout = layouts[i];
+      break;
+    }
+  r.states.assign(static_cast<std::size_t>(r.layout.size()), StateStats{});
+  for (int k = 0; k < r.layout.size(); ++k) {
     std::vector<double> e, s;
     for (std::size_t i = 0; i < r.errors.size(); ++i) {
       e.push_back(r.errors[i][k]);
       s.push_back(r.sigmas[i][k]);
     }
-    r.states[k] = stats(e, s);
+    r.states[static_cast<std::size_t>(k)] = stats(e, s);
   }
   if (sc.lsqBaseline) {
     std::array<StateStats, 3> l;
@@ -123,16 +131,17 @@ MonteCarloResult runMonteCarlo(const Scenario& sc, const MonteCarloOptions& opt)
 
 json monteCarloJson(const MonteCarloResult& r) {
   json st = json::object();
-  for (int i = 0; i < kNumStates; ++i) {
-    const double k = stateScale(i);
-    const StateStats& s = r.states[i];
-    st[std::string(kStateNames[i])] = {{"mean", s.mean * k},
+  const StateLayout& L = r.layout;
+  for (int i = 0; i < L.size(); ++i) {
+    const double k = L.scale(i);
+    const StateStats& s = r.states[static_cast<std::size_t>(i)];
+    st[std::string(L.name(i))] = {{"mean", s.mean * k},
                                        {"std", s.std * k},
                                        {"rms", s.rms * k},
                                        {"mean_sigma", s.meanSigma * k},
                                        {"nees", s.nees},
                                        {"within_3sigma", s.within3Sigma},
-                                       {"unit", std::string(stateUnit(i))}};
+                                       {"unit", std::string(L.unit(i))}};
   }
   json j = {{"schema_version", 1}, {"scenario", r.scenario},   {"runs", r.runs}, {"threads", r.threads},
             {"seed", r.seed},      {"cancelled", r.cancelled}, {"states", st},   {"wall_s", r.wallSeconds}};
@@ -155,41 +164,50 @@ json monteCarloJson(const MonteCarloResult& r) {
 
 std::string monteCarloTable(const MonteCarloResult& r) {
   // Columns as in Table 2: alpha (arcsec), eps (deg/h), nabla (ug); then phi (arcsec) as an extra.
-  const int order[] = {kAlpha, kAlpha + 1, kAlpha + 2, kEps, kEps + 1, kEps + 2,
-                       kNabla, kNabla + 1, kNabla + 2, kPhi, kPhi + 1, kPhi + 2};
+  // The states beyond the paper's 15 (the whole IMU model) follow in tables of 12 columns.
+  const StateLayout& L = r.layout;
+  std::vector<std::vector<int>> tables = {{kAlpha, kAlpha + 1, kAlpha + 2, kEps, kEps + 1, kEps + 2, kNabla,
+                                           kNabla + 1, kNabla + 2, kPhi, kPhi + 1, kPhi + 2}};
+  for (int i = kNumStates; i < L.size(); ++i) {
+    if ((i - kNumStates) % 12 == 0) tables.emplace_back();
+    tables.back().push_back(i);
+  }
   std::string out;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s: %d runs (seed %llu)\n", r.scenario.c_str(), r.runs,
                 static_cast<unsigned long long>(r.seed));
   out += buf;
-  std::snprintf(buf, sizeof buf, "%-13s", "");
-  out += buf;
-  for (int i : order) {
-    std::snprintf(buf, sizeof buf, " %11s", std::string(kStateNames[i]).c_str());
-    out += buf;
-  }
-  out += "\n";
-  std::snprintf(buf, sizeof buf, "%-13s", "unit");
-  out += buf;
-  for (int i : order) {
-    std::snprintf(buf, sizeof buf, " %11s", std::string(stateUnit(i)).c_str());
-    out += buf;
-  }
-  out += "\n";
-  auto row = [&](const char* name, auto get) {
-    std::snprintf(buf, sizeof buf, "%-13s", name);
+  if (r.states.size() < static_cast<std::size_t>(L.size())) return out;
+  for (const std::vector<int>& order : tables) {
+    std::snprintf(buf, sizeof buf, "%-13s", "");
     out += buf;
     for (int i : order) {
-      std::snprintf(buf, sizeof buf, " %11.4g", get(i));
+      std::snprintf(buf, sizeof buf, " %11s", std::string(L.name(i)).c_str());
       out += buf;
     }
     out += "\n";
-  };
-  row("mean", [&](int i) { return r.states[i].mean * stateScale(i); });
-  row("std", [&](int i) { return r.states[i].std * stateScale(i); });
-  row("filter sigma", [&](int i) { return r.states[i].meanSigma * stateScale(i); });
-  row("NEES", [&](int i) { return r.states[i].nees; });
-  row("in 3 sigma", [&](int i) { return r.states[i].within3Sigma; });
+    std::snprintf(buf, sizeof buf, "%-13s", "unit");
+    out += buf;
+    for (int i : order) {
+      std::snprintf(buf, sizeof buf, " %11s", std::string(L.unit(i)).c_str());
+      out += buf;
+    }
+    out += "\n";
+    auto row = [&](const char* name, auto get) {
+      std::snprintf(buf, sizeof buf, "%-13s", name);
+      out += buf;
+      for (int i : order) {
+        std::snprintf(buf, sizeof buf, " %11.4g", get(static_cast<std::size_t>(i)));
+        out += buf;
+      }
+      out += "\n";
+    };
+    row("mean", [&](std::size_t i) { return r.states[i].mean * L.scale(static_cast<int>(i)); });
+    row("std", [&](std::size_t i) { return r.states[i].std * L.scale(static_cast<int>(i)); });
+    row("filter sigma", [&](std::size_t i) { return r.states[i].meanSigma * L.scale(static_cast<int>(i)); });
+    row("NEES", [&](std::size_t i) { return r.states[i].nees; });
+    row("in 3 sigma", [&](std::size_t i) { return r.states[i].within3Sigma; });
+  }
   if (r.lsq) {
     std::snprintf(buf, sizeof buf, "least squares (alpha only, arcsec): mean %.3g %.3g %.3g, std %.3g %.3g %.3g\n",
                   (*r.lsq)[0].mean / units::kArcsec, (*r.lsq)[1].mean / units::kArcsec,

@@ -24,10 +24,11 @@ struct MonteCarloResult {
   int threads = 1;
   std::uint64_t seed = 0;
   bool cancelled = false;
-  std::array<StateStats, kNumStates> states;
-  /// Final errors per run, SI (runs x 15), for histograms.
-  std::vector<StateVec> errors;
-  std::vector<StateVec> sigmas;
+  StateLayout layout;               ///< the states of the runs (the scenario's model)
+  std::vector<StateStats> states;  ///< one per state of the layout
+  /// Final errors per run, SI (runs x layout size), for histograms.
+  std::vector<Eigen::VectorXd> errors;
+  std::vector<Eigen::VectorXd> sigmas;
   /// Least-squares baseline errors of alpha (group 6), if the scenario asks for it.
   std::optional<std::array<StateStats, 3>> lsq;
   double wallSeconds = 0;

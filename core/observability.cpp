@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "observability_prediction.h"
 #include "simulator.h"
 #include "sky/pointing.h"
 #include "units.h"
@@ -16,10 +17,9 @@
 namespace starcal {
 
 using nlohmann::json;
+using obs_detail::StarNoiseScale;
 
 namespace {
-
-std::string name(int i) { return std::string(kStateNames[i]); }
 
 std::string fmt(const char* f, double v) {
   char b[64];
@@ -27,29 +27,40 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
+std::string name(const StateLayout& L, int i) { return std::string(L.name(i)); }
+
 /// Weak directions from the predicted posterior covariance.
 /// (1) Couplings: eigenvectors of the posterior correlation matrix (velocity errors left out)
 ///     with a small eigenvalue mu. For such a vector v the combination sum_i v_i x_i / sigma_i is
 ///     known with variance mu while each x_i alone is not: with two states, "only their sum (or
 ///     difference) is seen". mu < couplingThreshold (0.1, i.e. |correlation| > 0.9 for a pair).
 /// (2) States the plan barely improves: degree sqrt(P0/P) below 1.5.
-std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sigma0, double couplingThreshold) {
+/// K: the number of states without the velocity errors, 12 for the paper's layout (fixed size, its
+/// numbers as before the layouts), Dynamic for the others.
+template <int K, class PM>
+std::vector<WeakDirection> weakDirectionsOf(const StateLayout& L, const PM& P, const Eigen::VectorXd& sigma0,
+                                            double couplingThreshold) {
   std::vector<WeakDirection> out;
-  constexpr int kN = 12;
-  const int idx[kN] = {0, 1, 2, 6, 7, 8, 9, 10, 11, 12, 13, 14};
-  Eigen::Matrix<double, kN, kN> Corr;
-  Eigen::Matrix<double, kN, 1> sig;
+  std::vector<int> idx;
+  for (int i = 0; i < L.size(); ++i)
+    if (i < kDv || i >= kEps) idx.push_back(i);
+  const int kN = static_cast<int>(idx.size());
+  using MatK = Eigen::Matrix<double, K, K>;
+  using VecK = Eigen::Matrix<double, K, 1>;
+  MatK Corr(kN, kN);
+  VecK sig(kN);
   for (int a = 0; a < kN; ++a) sig[a] = std::sqrt(std::max(P(idx[a], idx[a]), 1e-300));
   for (int a = 0; a < kN; ++a)
     for (int b = 0; b < kN; ++b) Corr(a, b) = P(idx[a], idx[b]) / (sig[a] * sig[b]);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kN, kN>> es(Corr);
+  Eigen::SelfAdjointEigenSolver<MatK> es(Corr);
   for (int k = 0; k < kN; ++k) {
     const double mu = es.eigenvalues()[k];
     if (mu >= couplingThreshold) break;
-    const Eigen::Matrix<double, kN, 1> v = es.eigenvectors().col(k);
+    const VecK v = es.eigenvectors().col(k);
     const double vmax = v.cwiseAbs().maxCoeff();
     WeakDirection w;
     w.information = std::max(0.0, mu);
+    w.vector = Eigen::VectorXd::Zero(L.size());
     std::vector<std::pair<int, double>> comp;
     for (int a = 0; a < kN; ++a) {
       w.vector[idx[a]] = v[a];
@@ -59,13 +70,13 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
     for (auto& c : comp) w.states.push_back(c.first);
     if (comp.size() == 2) {
       const bool same = comp[0].second * comp[1].second > 0;
-      w.text = name(comp[0].first) + " and " + name(comp[1].first) + " move together: only their " +
+      w.text = name(L, comp[0].first) + " and " + name(L, comp[1].first) + " move together: only their " +
                (same ? "sum" : "difference") + " is seen";
       w.args = {same ? "sum" : "difference"};
     } else {
       std::string list;
       for (std::size_t i = 0; i < comp.size(); ++i)
-        list += (i == 0 ? "" : i + 1 == comp.size() ? " and " : ", ") + name(comp[i].first);
+        list += (i == 0 ? "" : i + 1 == comp.size() ? " and " : ", ") + name(L, comp[i].first);
       w.text = list + " move together: only a combination of them is seen";
       w.args = {"combination"};
     }
@@ -73,15 +84,16 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
     w.text += " (correlation eigenvalue " + fmt("%.3g", mu) + ")";
     out.push_back(w);
   }
-  for (int i = 0; i < kNumStates; ++i) {
+  for (int i = 0; i < L.size(); ++i) {
     if (i >= kDv && i < kEps) continue;
     const double degree = sigma0[i] / std::sqrt(std::max(P(i, i), 1e-300));
     if (degree >= 1.5) continue;
     WeakDirection w;
     w.information = degree;
+    w.vector = Eigen::VectorXd::Zero(L.size());
     w.vector[i] = 1.0;
     w.states = {i};
-    w.text = name(i) + " is weakly observable: its uncertainty falls only by a factor " + fmt("%.2f", degree);
+    w.text = name(L, i) + " is weakly observable: its uncertainty falls only by a factor " + fmt("%.2f", degree);
     w.args = {"weak", fmt("%.2f", degree)};
     out.push_back(w);
   }
@@ -235,234 +247,163 @@ int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
   return r;
 }
 
-}  // namespace
-
-ObservabilityReport analyzeObservability(const Scenario& sc, const ObservabilityOptions& opt) {
-  ObservabilityReport rep;
-  Simulator sim(sc, sc.seed);
-  const Trajectory& traj = sim.trajectory();
-  const EngineConfig ecfg = sim.engineConfig();
-  FilterConfig fcfg = ecfg.filter;
-  fcfg.model = MeasurementModel::Relinearized;
-  fcfg.gateChi2 = 0.0;
-  if (opt.initialP) {
-    fcfg.p0 = *opt.initialP;
-    fcfg.p0Sigma = opt.initialP->diagonal().cwiseMax(0.0).cwiseSqrt();
+/// The covariance of the paper's 15 states in the prediction: P and the information J as lower
+/// triangles of fixed-size 15 x 15 matrices, the updates factored (StepUpdates), Phi(t, 0) kept as
+/// its phi and dV rows.
+struct CovPaper {
+  static constexpr bool kModel = false;
+  CovPaper(const CalibrationFilter& f, const Eigen::VectorXd& sigma0, const StarNoiseScale& sc,
+           const ObservabilityOptions& o)
+      : P(f.P()), sigma0(sigma0), noise(sc), opt(o) {
+    symmetrize(P);
+    // Phi(t, 0) = [A 0; 0 I]: Phi is the identity outside its phi and dV rows, whose alpha columns
+    // are zero, so only A (those rows, columns phi to nabla) changes. Kept with J only when the
+    // segment details ask for it. A is kept transposed (At = A^T, 12 x 6): its products then run
+    // down 12-long columns.
+    At.topRows<6>().setIdentity();
   }
-  CalibrationFilter filter(sc.site, fcfg);
-  const StateVec sigma0 = opt.sigma0 ? *opt.sigma0 : fcfg.p0Sigma;
-  const RunTruth truth = sim.truth();
-  const Mat3 C_m_s = installationDcm(truth.installation);
-  const InstallationRotations trueInstallation(truth.installation);  // the star model's, once
-  const Vec3 f_n = -gravityN(sc.site);
-  const double dtImu = 1.0 / sc.imu.rateHz;
-  const double starNoiseX = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseX;
-  const double starNoiseY = sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseY;
-  const std::unique_ptr<StarSource> source = makeStarSource(sim.scenario());
-  Rng rng(Rng::deriveSeed(sc.seed, 2));
-  std::vector<SkyStar> sky;
-
-  // Phi(t, 0) = [A 0; 0 I]: Phi is the identity outside its phi and dV rows, whose alpha columns
-  // are zero, so only A (those rows, columns phi to nabla) changes. Kept with J only when the
-  // segment details ask for it.
-  const bool details = opt.segmentDetails;
-  // A is kept transposed (At = A^T, 12 x 6): its products then run down 12-long columns.
-  Eigen::Matrix<double, 12, 6> At = Eigen::Matrix<double, 12, 6>::Zero();
-  At.topRows<6>().setIdentity();
-  StateMat J = StateMat::Zero();  // information about x(0)
-  StateMat P = filter.P();        // the predicted covariance; the filter builds the transitions
-  symmetrize(P);
-  Eigen::Matrix<double, 6, kNumStates> phiTop;
-  Eigen::Matrix<double, 6, 6> Qd;
-  const auto D = sigma0.asDiagonal();
-  const double T = traj.duration();
-  rep.duration = T;
-  const double starPeriod = 1.0 / sc.star.rateHz;
-  // Reciprocals for the information's R^-1/2 H (a multiplication a sighting instead of a division).
-  const double invNoiseX = 1.0 / starNoiseX, invNoiseY = 1.0 / starNoiseY, invVelSigma = 1.0 / sc.zeroVelocitySigma;
-  const double tanHalfX = std::tan(0.5 * sc.star.fieldX), tanHalfY = std::tan(0.5 * sc.star.fieldY);
-  double nextStar = starPeriod, nextVel = sc.zeroVelocityInterval;
-  const double step = std::min({opt.stepInterval, starPeriod, sc.zeroVelocityInterval});
-  std::vector<std::int64_t> starIds;  // every sighting's id; sorted and made unique at the end
-  int sightings = 0;
-  // Each sighting's direction in s, for the boresight check (its mean off-boresight angle is
-  // taken only when that check needs it).
-  std::vector<Vec3> sightedRs;
-  std::size_t segIdx = 0;
-  const auto& spans = traj.spans();
-  const auto& pieces = traj.pieces();
-  std::size_t pieceIdx = 0;
-  // The last transition, when its step was one accumulate call at attitude cachedC.
-  bool haveCached = false;
-  Mat3 cachedC = Mat3::Zero();
-  double cachedDt = 0.0;
-  double nextCurve = 0.0;
-  auto sigmaNow = [&]() { return StateVec(P.diagonal().cwiseMax(0.0).cwiseSqrt()); };
-  auto pushCurve = [&](double t) {
-    if (opt.historyInterval <= 0) return;
-    ObservabilityPoint p;
-    p.t = t;
-    p.sigma = sigmaNow();
-    p.degree = sigma0.cwiseQuotient(p.sigma);
-    rep.curve.push_back(p);
-    nextCurve = t + opt.historyInterval;
-  };
-  if (opt.historyInterval > 0) rep.curve.reserve(static_cast<std::size_t>(T / opt.historyInterval) + 2);
-  pushCurve(0.0);
-
-  auto segmentReport = [&](int segment, double tEnd) {
-    SegmentObservability s;
-    s.segment = segment;
-    s.end = tEnd;
-    s.sigma = sigmaNow();
-    s.degree = sigma0.cwiseQuotient(s.sigma);
-    s.starSightings = sightings;
-    if (!opt.segmentDetails) return s;
+  void step(CalibrationFilter&, const Mat3&, double, const Vec3&, const Vec3&) {}
+  bool cached(const Mat3& C, double dt) const { return haveCached && dt == cachedDt && C == cachedC; }
+  bool transition(CalibrationFilter& filter, bool cachedStep, bool single, const Mat3& C1, double dt1) {
+    if (!cachedStep && !(filter.pending() > 0.0)) return false;
+    if (!cachedStep) {
+      filter.transition(phiTop, Qd);
+      haveCached = single;
+      if (single) {
+        cachedC = C1;
+        cachedDt = dt1;
+      }
+    }
+    return true;
+  }
+  void propagate(bool details) {
+    // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it, on P's lower triangle
+    // (the step ends by mirroring it). With Pt = Phi's top rows, phi to nabla columns (the
+    // alpha ones are zero): M = Pt P[0:12, :] gives the new rows 0-5 right of the first 6
+    // columns, and the new top-left block is Qd + M[:, 0:12] Pt^T (its lower triangle is kept).
+    const Eigen::Matrix<double, 6, 12> Pt = phiTop.leftCols<12>();
+    const Eigen::Matrix<double, 6, kNumStates> M = Pt.lazyProduct(P.topRows<12>());
+    const Eigen::Matrix<double, 6, 6> Ptl = M.leftCols<12>().lazyProduct(Pt.transpose());
+    P.topLeftCorner<6, 6>() = Ptl + Qd;
+    P.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
+    if (details) {
+      // [A 0] <- Phi_top [A 0; 0 I]: A <- Phi_top[:, 0:6] A + [0, Phi_top[:, 6:12]], i.e.
+      // At <- At Phi_top[:, 0:6]^T + [0; Phi_top[:, 6:12]^T].
+      Eigen::Matrix<double, 12, 6> An = At.lazyProduct(phiTop.leftCols<6>().transpose());
+      An.bottomRows<6>() += phiTop.middleCols<6>(6).transpose();
+      At = An;
+    }
+  }
+  void star(const Eigen::Matrix<double, 2, 3>& Hup, const Eigen::Matrix<double, 2, 3>& Hua, const Eigen::Vector2d&,
+            double sx, double sy, bool details) {
+    if (details) {
+      // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
+      Eigen::Matrix<double, 2, 3> Hp = Hup, Ha = Hua;
+      Hp.row(0) *= noise.invX;  // R^-1/2 H
+      Hp.row(1) *= noise.invY;
+      Ha.row(0) *= noise.invX;
+      Ha.row(1) *= noise.invY;
+      Eigen::Matrix<double, kNumStates, 2> HPsiT;  // (H Phi(t, 0))^T
+      HPsiT.topRows<12>() = At.leftCols<3>().lazyProduct(Hp.transpose());
+      HPsiT.bottomRows<3>() = Ha.transpose();
+      addGramLower<2, kNumStates>(J, HPsiT);
+    }
+    updates.star(P, Hup, Hua, sx, sy);
+  }
+  void velocity(double sigma, bool details) {
+    if (details) {
+      const Eigen::Matrix<double, 12, 3> HPsiT = At.middleCols<3>(kDv) * noise.invVel;
+      addGramLower<3, 12>(J, HPsiT);
+    }
+    updates.velocity(P, sigma);
+  }
+  void endStep() {
+    updates.flush(P);
+    // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
+    mirrorLower(P);
+  }
+  Eigen::VectorXd sigma() const { return P.diagonal().cwiseMax(0.0).cwiseSqrt(); }
+  SegmentObservability details(SegmentObservability s) const {
     const StateMat Js = J.selfadjointView<Eigen::Lower>();  // J is kept as its lower triangle
+    const StateVec s0 = sigma0;
+    const auto D = s0.asDiagonal();
     const StateMat Jn = D * Js * D;
     // Only the eigenvalues are reported (and ranked): no eigenvectors to accumulate.
     Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()), Eigen::EigenvaluesOnly);
     s.eigenvalues = es.eigenvalues();
     s.rank = rankOf(es, opt.rankTolerance);
-    s.weak = weakDirections(P, sigma0, opt.couplingThreshold);
+    s.weak = weakDirectionsOf<12>(StateLayout(), P, sigma0, opt.couplingThreshold);
     return s;
-  };
+  }
 
+  StateMat P;
+  StateMat J = StateMat::Zero();  // information about x(0)
+  Eigen::Matrix<double, 12, 6> At = Eigen::Matrix<double, 12, 6>::Zero();
+  Eigen::Matrix<double, 6, kNumStates> phiTop;
+  Eigen::Matrix<double, 6, 6> Qd;
   StepUpdates updates;
-  double t = 0.0;
-  while (t < T - 1e-9) {
-    const double tNext = std::min(T, t + step);
-    // Accumulate the covariance sums over [t, tNext] from the exact motion: one call per
-    // constant-attitude piece, IMU-rate sub-steps inside rotations. The pieces are in time
-    // order and a only grows, so the search resumes where it stopped (the same piece as a
-    // search from the first one).
-    double a = t;
-    bool single = false;  // the step is one accumulate call: (C1, dt1) below
-    Mat3 C1 = Mat3::Zero();
-    double dt1 = 0.0;
-    while (a < tNext - 1e-12) {
-      while (pieceIdx < pieces.size() && !(a < pieces[pieceIdx].t1 - 1e-12)) ++pieceIdx;
-      const MotionPiece* piece =
-          pieceIdx < pieces.size() && a >= pieces[pieceIdx].t0 - 1e-12 ? &pieces[pieceIdx] : nullptr;
-      const double b = piece ? std::min(tNext, piece->t1) : tNext;
-      if (!piece || (piece->rate0 == 0.0 && piece->accel == 0.0)) {
-        const Mat3 C = traj.attitude(a);
-        if (a == t && !(b < tNext - 1e-12)) {
-          // The whole step at one attitude. Its transition depends only on C and the step
-          // length (the filter's sums start from zero): a hold repeats the previous step's.
-          single = true;
-          C1 = C;
-          dt1 = b - a;
-          if (haveCached && dt1 == cachedDt && C1 == cachedC) break;
-        }
-        filter.accumulate(C, f_n, Vec3::Zero(), b - a);
-      } else {
-        // At a constant rate the attitude of the next full sub-step is this one's turned by
-        // rate * dtImu about the same body axis: one matrix product instead of a Rodrigues
-        // rotation (the same attitudes to rounding, about 1e-14 rad over a turn).
-        const bool constantRate = piece->accel == 0.0;
-        const Mat3 Rd = constantRate ? axisAngle(piece->axis, piece->rate0 * dtImu) : Mat3::Identity();
-        Mat3 C;
-        bool haveC = false;  // C is the previous full sub-step's attitude at a constant rate
-        for (double u = a; u < b - 1e-12; u += dtImu) {
-          const double h = std::min(dtImu, b - u);
-          if (haveC && h == dtImu) {
-            const Mat3 Cn = C * Rd;
-            C = Cn;
-          } else {
-            C = traj.attitude(u + 0.5 * h);
-            haveC = constantRate && h == dtImu;
-          }
-          filter.accumulate(C, f_n, Vec3::Zero(), h);
-        }
-      }
-      a = b;
-    }
-    const bool cached = single && haveCached && dt1 == cachedDt && C1 == cachedC;
-    if (cached || filter.pending() > 0.0) {
-      if (!cached) {
-        filter.transition(phiTop, Qd);
-        haveCached = single;
-        if (single) {
-          cachedC = C1;
-          cachedDt = dt1;
-        }
-      }
-      // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it, on P's lower triangle
-      // (the step ends by mirroring it). With Pt = Phi's top rows, phi to nabla columns (the
-      // alpha ones are zero): M = Pt P[0:12, :] gives the new rows 0-5 right of the first 6
-      // columns, and the new top-left block is Qd + M[:, 0:12] Pt^T (its lower triangle is kept).
-      const Eigen::Matrix<double, 6, 12> Pt = phiTop.leftCols<12>();
-      const Eigen::Matrix<double, 6, kNumStates> M = Pt.lazyProduct(P.topRows<12>());
-      const Eigen::Matrix<double, 6, 6> Ptl = M.leftCols<12>().lazyProduct(Pt.transpose());
-      P.topLeftCorner<6, 6>() = Ptl + Qd;
-      P.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
-      if (details) {
-        // [A 0] <- Phi_top [A 0; 0 I]: A <- Phi_top[:, 0:6] A + [0, Phi_top[:, 6:12]], i.e.
-        // At <- At Phi_top[:, 0:6]^T + [0; Phi_top[:, 6:12]^T].
-        Eigen::Matrix<double, 12, 6> An = At.lazyProduct(phiTop.leftCols<6>().transpose());
-        An.bottomRows<6>() += phiTop.middleCols<6>(6).transpose();
-        At = An;
-      }
-    }
-    t = tNext;
-    const Mat3 C_n_m = traj.attitude(t);
-    if (t >= nextStar - 1e-9) {
-      nextStar += starPeriod;
-      const Mat3 C_n_s = C_n_m * C_m_s;
-      source->observe(t, C_n_s, sim.C_n_i(t), rng, sky);
-      for (const SkyStar& st : sky) {
-        const Vec3 r_s = C_n_s.transpose() * st.r_n;
-        // inField(r_s, fieldX, fieldY) with its two tangents taken once.
-        if (!(r_s.z() > 0.0) || !(std::abs(r_s.x() / r_s.z()) <= tanHalfX && std::abs(r_s.y() / r_s.z()) <= tanHalfY))
-          continue;
-        // Information: H at the truth, projected on the tangent plane like the filter does.
-        Vec3 rp;
-        Eigen::Matrix<double, 3, kNumStates> H3;
-        CalibrationFilter::starModel(st.r_n, C_n_m, trueInstallation, rp, H3);
-        const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);  // the filter's update basis
-        const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
-        if (details) {
-          // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
-          Eigen::Matrix<double, 2, 3> Hp = Hup, Ha = Hua;
-          Hp.row(0) *= invNoiseX;  // R^-1/2 H
-          Hp.row(1) *= invNoiseY;
-          Ha.row(0) *= invNoiseX;
-          Ha.row(1) *= invNoiseY;
-          Eigen::Matrix<double, kNumStates, 2> HPsiT;  // (H Phi(t, 0))^T
-          HPsiT.topRows<12>() = At.leftCols<3>().lazyProduct(Hp.transpose());
-          HPsiT.bottomRows<3>() = Ha.transpose();
-          addGramLower<2, kNumStates>(J, HPsiT);
-        }
-        updates.star(P, Hup, Hua, starNoiseX, starNoiseY);
-        starIds.push_back(st.id);
-        ++sightings;
-        if (opt.runChecks) sightedRs.push_back(r_s);
-      }
-    }
-    if (t >= nextVel - 1e-9) {
-      nextVel += sc.zeroVelocityInterval;
-      if (details) {
-        const Eigen::Matrix<double, 12, 3> HPsiT = At.middleCols<3>(kDv) * invVelSigma;
-        addGramLower<3, 12>(J, HPsiT);
-      }
-      updates.velocity(P, sc.zeroVelocitySigma);
-    }
-    updates.flush(P);
-    // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
-    mirrorLower(P);
-    if (opt.historyInterval > 0 && t >= nextCurve - 1e-9) pushCurve(t);
-    while (segIdx < spans.size() && spans[segIdx].end <= t + 1e-9) {
-      rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
-      ++segIdx;
-    }
+  // The last transition, when its step was one accumulate call at attitude cachedC.
+  bool haveCached = false;
+  Mat3 cachedC = Mat3::Zero();
+  double cachedDt = 0.0;
+  Eigen::VectorXd sigma0;
+  StarNoiseScale noise;
+  const ObservabilityOptions& opt;
+};
+
+}  // namespace
+
+namespace obs_detail {
+std::vector<WeakDirection> weakDirections(const StateLayout& L, const StateMatX& P, const Eigen::VectorXd& sigma0,
+                                          double couplingThreshold) {
+  return weakDirectionsOf<Eigen::Dynamic>(L, P, sigma0, couplingThreshold);
+}
+}  // namespace obs_detail
+
+ObservabilityReport analyzeObservability(const Scenario& sc, const ObservabilityOptions& opt) {
+  ObservabilityReport rep;
+  Simulator sim(sc, sc.seed);
+  const Trajectory& traj = sim.trajectory();
+  EngineConfig ecfg = sim.engineConfig();
+  ecfg.timeOffset.enabled = opt.timeOffset;
+  FilterConfig fcfg = CalibrationEngine::filterConfigOf(ecfg);
+  fcfg.model = MeasurementModel::Relinearized;
+  fcfg.gateChi2 = 0.0;
+  const StateLayout& L = fcfg.layout;
+  rep.layout = L;
+  if (opt.initialP) {
+    if (opt.initialP->rows() != L.size() || opt.initialP->cols() != L.size())
+      throw InputError("analyzeObservability: the initial covariance is " + std::to_string(opt.initialP->rows()) +
+                       " x " + std::to_string(opt.initialP->cols()) + ", the scenario's layout has " +
+                       std::to_string(L.size()) + " states");
+    fcfg.p0 = opt.initialP->topLeftCorner<kNumStates, kNumStates>();
+    fcfg.p0Sigma = fcfg.p0->diagonal().cwiseMax(0.0).cwiseSqrt();
+    if (L.extras() > 0) fcfg.p0SigmaExtra = opt.initialP->diagonal().tail(L.extras()).cwiseMax(0.0).cwiseSqrt();
   }
-  while (segIdx < spans.size()) {
-    rep.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
-    ++segIdx;
+  CalibrationFilter filter(sc.site, fcfg);
+  if (opt.initialP && L.extras() > 0) filter.setFull(StateVecX::Zero(L.size()), StateMatX(*opt.initialP));
+  // Linearised at the truth: the IMU model's inverses of the true errors.
+  const ImuCompensation truthModel(sim.truth().imu);
+  filter.setImuInverses(truthModel.gyroInverse(), truthModel.accelInverse());
+  Eigen::VectorXd sigma0(L.size());
+  sigma0.head<kNumStates>() = fcfg.p0Sigma;
+  if (L.extras() > 0) sigma0.tail(L.extras()) = fcfg.p0SigmaExtra;
+  if (opt.sigma0) sigma0 = *opt.sigma0;
+  const RunTruth truth = sim.truth();
+  const Mat3 C_m_s = installationDcm(truth.installation);
+  const double starPeriod = 1.0 / sc.star.rateHz;
+  const auto& spans = traj.spans();
+  const double T = traj.duration();
+  obs_detail::PredictionTrace tr;
+  if (L.extras() == 0) {
+    CovPaper cov(filter, sigma0, StarNoiseScale::of(sc), opt);
+    tr = obs_detail::runPrediction(sc, opt, sim, filter, cov, sigma0, rep);
+  } else {
+    tr = obs_detail::predictModel(sc, opt, sim, filter, sigma0, rep);
   }
-  std::sort(starIds.begin(), starIds.end());
-  starIds.erase(std::unique(starIds.begin(), starIds.end()), starIds.end());
+  const std::vector<std::int64_t>& starIds = tr.starIds;
+  const int sightings = tr.sightings;
+  const std::vector<Vec3>& sightedRs = tr.sightedRs;
   const SegmentObservability& last = rep.segments.back();
   rep.finalSigma = last.sigma;
   rep.finalDegree = last.degree;
@@ -545,10 +486,10 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   for (std::size_t i = 0; i < spans.size(); ++i) {
     const auto& sp = spans[i];
     if (std::abs(sp.angle) > 1e-9 || sp.end - sp.start < 10.0) continue;
-    const StateVec before = i == 0 ? sigma0 : rep.segments[i - 1].sigma;
-    const StateVec after = rep.segments[i].sigma;
+    const Eigen::VectorXd& before = i == 0 ? sigma0 : rep.segments[i - 1].sigma;
+    const Eigen::VectorXd& after = rep.segments[i].sigma;
     double best = 0.0;
-    for (int k = 0; k < kNumStates; ++k) {
+    for (int k = 0; k < L.size(); ++k) {
       if (k >= kDv && k < kEps) continue;
       const double gain = 1.0 - after[k] / before[k];
       best = std::max(best, gain);
@@ -591,45 +532,50 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
              fmt("%.3f", av.perSquareDegree), std::to_string(av.emptyDwells), std::to_string(av.dwells),
              av.emptySegments});
   }
-  // Requested accuracy.
-  for (int k = 0; k < kNumStates; ++k) {
-    if (opt.target[k] <= 0 || rep.finalSigma[k] <= opt.target[k]) continue;
-    const double factor = std::pow(rep.finalSigma[k] / opt.target[k], 2.0);
+  // Requested accuracy (targets of states the layout does not hold: the design and the verdict say so).
+  for (int k = 0; k < L.size(); ++k) {
+    const double target = opt.target[L.id(k)];
+    if (target <= 0 || rep.finalSigma[k] <= target) continue;
+    const double factor = std::pow(rep.finalSigma[k] / target, 2.0);
     check("plan_too_short", "warning",
-          name(k) + " reaches " + fmt("%.3g", rep.finalSigma[k] * stateScale(k)) + " " + std::string(stateUnit(k)) +
-              " (1 sigma), not the requested " + fmt("%.3g", opt.target[k] * stateScale(k)) + ".",
+          name(L, k) + " reaches " + fmt("%.3g", rep.finalSigma[k] * L.scale(k)) + " " + std::string(L.unit(k)) +
+              " (1 sigma), not the requested " + fmt("%.3g", target * L.scale(k)) + ".",
           "For a noise-limited state, about " + fmt("%.0f", T * factor) + " s of plan would be needed (" +
               fmt("%.1f", factor) + "x longer), or better stars/sensors.",
           {k}, -1,
-          {name(k), fmt("%.3g", rep.finalSigma[k] * stateScale(k)), std::string(stateUnit(k)),
-           fmt("%.3g", opt.target[k] * stateScale(k)), fmt("%.0f", T * factor), fmt("%.1f", factor)});
+          {name(L, k), fmt("%.3g", rep.finalSigma[k] * L.scale(k)), std::string(L.unit(k)),
+           fmt("%.3g", target * L.scale(k)), fmt("%.0f", T * factor), fmt("%.1f", factor)});
   }
+  // The IMU model's weak states, with the motion that makes each observable.
+  if (L.extras() > 0) obs_detail::modelStateChecks(traj, rep, opt.target);
   // States the plan does not improve at all.
-  for (int k = 0; k < kNumStates; ++k) {
+  for (int k = 0; k < L.size(); ++k) {
     if (k >= kDv && k < kEps) continue;
     if (rep.finalDegree[k] < 1.05 && std::none_of(rep.checks.begin(), rep.checks.end(), [&](const PlanCheck& c) {
           return std::find(c.states.begin(), c.states.end(), k) != c.states.end();
         }))
       check("state_not_improved", "warning",
-            name(k) + " ends with almost its initial uncertainty (degree " + fmt("%.2f", rep.finalDegree[k]) + ").",
+            name(L, k) + " ends with almost its initial uncertainty (degree " + fmt("%.2f", rep.finalDegree[k]) + ").",
             "See the weak directions: the plan does not excite this state.", {k}, -1,
-            {name(k), fmt("%.2f", rep.finalDegree[k])});
+            {name(L, k), fmt("%.2f", rep.finalDegree[k])});
   }
   return rep;
 }
 
 std::vector<WhatIfRow> compareObservability(const ObservabilityReport& a, const ObservabilityReport& b) {
   std::vector<WhatIfRow> rows;
-  for (int k = 0; k < kNumStates; ++k)
+  const int n = static_cast<int>(std::min(a.finalSigma.size(), b.finalSigma.size()));
+  for (int k = 0; k < n; ++k)
     rows.push_back(
         {k, a.finalSigma[k], b.finalSigma[k], a.finalSigma[k] > 0 ? b.finalSigma[k] / a.finalSigma[k] : 0.0});
   return rows;
 }
 
 json observabilityJson(const ObservabilityReport& r) {
-  auto states = [](const StateVec& v, bool scale) {
+  const StateLayout& L = r.layout;
+  auto states = [&](const Eigen::VectorXd& v, bool scale) {
     json o = json::object();
-    for (int i = 0; i < kNumStates; ++i) o[name(i)] = scale ? v[i] * stateScale(i) : v[i];
+    for (int i = 0; i < L.size(); ++i) o[name(L, i)] = scale ? v[i] * L.scale(i) : v[i];
     return o;
   };
   json segs = json::array();
@@ -647,33 +593,48 @@ json observabilityJson(const ObservabilityReport& r) {
   json checks = json::array();
   for (const auto& c : r.checks) {
     json st = json::array();
-    for (int s : c.states) st.push_back(name(s));
+    for (int s : c.states) st.push_back(name(L, s));
     json o = {{"code", c.code}, {"severity", c.severity}, {"message", c.message}, {"states", st}, {"fix", c.fix}};
     if (c.segment >= 0) o["segment"] = c.segment;
     checks.push_back(o);
   }
   json units = json::object();
-  for (int i = 0; i < kNumStates; ++i) units[name(i)] = std::string(stateUnit(i));
-  return {{"schema_version", 1},
+  for (int i = 0; i < L.size(); ++i) units[name(L, i)] = std::string(L.unit(i));
+  json j = {{"schema_version", 1},
           {"segments", segs},
           {"final",
            {{"sigma", states(r.finalSigma, true)}, {"degree", states(r.finalDegree, false)}, {"rank", r.finalRank}}},
           {"checks", checks},
           {"units", units},
           {"degree_definition", "sqrt(P0_ii / P_ii(t))"}};
+  if (L.extras() > 0) j["model"] = L.modelName();  // the paper's layout: the JSON as before
+  return j;
 }
 
-std::vector<ObservabilityStatus> observabilityStatus(const StateVec& sigma0, const StateVec& sigma, double threshold) {
+std::vector<ObservabilityStatus> observabilityStatus(const StateLayout& L, const Eigen::VectorXd& sigma0,
+                                                     const Eigen::VectorXd& sigma, double threshold) {
   std::vector<ObservabilityStatus> out;
-  for (int i = 0; i < kNumStates; ++i) {
+  const int n = static_cast<int>(std::min({static_cast<Eigen::Index>(L.size()), sigma0.size(), sigma.size()}));
+  for (int i = 0; i < n; ++i) {
     ObservabilityStatus s;
     s.state = i;
     s.degree = sigma[i] > 0 ? sigma0[i] / sigma[i] : 1e9;
     s.observable = s.degree >= threshold;
-    const std::string name(kStateNames[i]);
+    const std::string name(L.name(i));
+    const std::string_view group = L.group(i);
     if (!s.observable) {
       std::string hint;
-      if (name == "alpha_z" || name == "phi_U")
+      if (group == "Kg")
+        hint = name.size() > 3 && name[name.size() - 1] == name[name.size() - 2]
+                   ? std::string("turn at least 180 deg about ") + name.back() + ", with stars before and after"
+                   : std::string("turn about ") + name.back() + ", with stars before and after";
+      else if (group == "Ka" || group == "gsens")
+        hint = std::string("dwell with the ") + name.back() + " axis up, then down";
+      else if (group == "lever")
+        hint = "turn faster, about an axis across the lever arm";
+      else if (group == "time_skew" || group == "time_offset")
+        hint = "turn while the stars are tracked";
+      else if (name == "alpha_z" || name == "phi_U")
         hint = "rotate about a second axis";
       else if (name.rfind("alpha", 0) == 0)
         hint = "wait for more star frames";

@@ -26,14 +26,18 @@ struct ObservabilityOptions {
   double couplingThreshold = 0.1;  ///< posterior-correlation eigenvalue below which states are coupled
   double rankTolerance = 1e-6;     ///< relative to the largest eigenvalue
   double historyInterval = 1.0;    ///< s between stored curve points (0 = none)
-  /// Requested final 1-sigma per state, SI (0 = no request) for the "plan too short" check.
-  StateVec target = StateVec::Zero();
+  /// Requested final 1-sigma per state of kAllStates (global id), SI (0 = no request) for the "plan
+  /// too short" check.
+  GlobalStateVec target = GlobalStateVec::Zero();
   bool runChecks = true;
-  /// Start from this covariance (SI) instead of the scenario's P0: a prediction from a live
-  /// session's covariance (nextBestManeuver). Degrees are then relative to sigma0 below, or
-  /// to this covariance's own sigma.
-  std::optional<StateMat> initialP;
-  std::optional<StateVec> sigma0;
+  /// Start from this covariance (SI, over the scenario's layout) instead of the scenario's P0: a
+  /// prediction from a live session's covariance (nextBestManeuver). Degrees are then relative to
+  /// sigma0 below, or to this covariance's own sigma.
+  std::optional<Eigen::MatrixXd> initialP;
+  std::optional<Eigen::VectorXd> sigma0;
+  /// The time-offset state in the prediction (a receiver's session); the layout is otherwise the
+  /// scenario's model.
+  bool timeOffset = false;
   /// Skip the per-segment eigen-analyses and weak directions (a search needs only sigma).
   bool segmentDetails = true;
 };
@@ -42,7 +46,7 @@ struct ObservabilityOptions {
 /// posterior correlation matrix), or a single state the plan barely improves.
 struct WeakDirection {
   double information = 0.0;  ///< correlation eigenvalue (coupling) or degree (single state)
-  StateVec vector = StateVec::Zero();
+  Eigen::VectorXd vector;    ///< over the report's layout
   std::string text;         ///< e.g. "phi_U and alpha_z move together: only their sum is seen"
   std::vector<int> states;  ///< the states that make up the direction (|component| > 0.3)
   /// text's form and number, for a user interface's own language: {"sum" | "difference" |
@@ -54,9 +58,9 @@ struct SegmentObservability {
   int segment = 0;
   double end = 0.0;  ///< s
   int rank = 0;
-  StateVec sigma = StateVec::Zero();  ///< predicted 1-sigma at the segment end, SI
-  StateVec degree = StateVec::Zero();
-  Eigen::Matrix<double, kNumStates, 1> eigenvalues = Eigen::Matrix<double, kNumStates, 1>::Zero();
+  Eigen::VectorXd sigma;  ///< predicted 1-sigma at the segment end, SI (over the report's layout)
+  Eigen::VectorXd degree;
+  Eigen::VectorXd eigenvalues;
   std::vector<WeakDirection> weak;
   int starSightings = 0;  ///< star measurements so far
 };
@@ -75,14 +79,15 @@ struct PlanCheck {
 
 struct ObservabilityPoint {
   double t = 0.0;
-  StateVec sigma = StateVec::Zero();
-  StateVec degree = StateVec::Zero();
+  Eigen::VectorXd sigma;
+  Eigen::VectorXd degree;
 };
 
 struct ObservabilityReport {
+  StateLayout layout;  ///< the states of every vector below (the scenario's model)
   std::vector<SegmentObservability> segments;
-  StateVec finalSigma = StateVec::Zero();
-  StateVec finalDegree = StateVec::Zero();
+  Eigen::VectorXd finalSigma;
+  Eigen::VectorXd finalDegree;
   std::vector<WeakDirection> finalWeak;
   int finalRank = 0;
   std::vector<PlanCheck> checks;
@@ -111,8 +116,8 @@ struct ObservabilityStatus {
   bool observable = false;  ///< degree >= threshold
   std::string text;         ///< "alpha_z not observable yet: rotate about a second axis"
 };
-/// Per state, with a hint for those whose sigma has not shrunk below sigma0 / threshold.
-std::vector<ObservabilityStatus> observabilityStatus(const StateVec& sigma0, const StateVec& sigma,
-                                                     double threshold = 2.0);
+/// Per state of the layout, with a hint for those whose sigma has not shrunk below sigma0 / threshold.
+std::vector<ObservabilityStatus> observabilityStatus(const StateLayout& layout, const Eigen::VectorXd& sigma0,
+                                                     const Eigen::VectorXd& sigma, double threshold = 2.0);
 
 }  // namespace starcal

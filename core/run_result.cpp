@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <Eigen/SVD>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,15 @@ StateVec truthVector(const Mat3& Cest, const Mat3& Ctrue, const Vec3& v, const V
   x.segment<3>(kEps) = eps;
   x.segment<3>(kNabla) = nabla;
   x.segment<3>(kAlpha) = alpha;
+  return x;
+}
+
+Eigen::VectorXd truthVector(const StateLayout& L, const Mat3& Cest, const Mat3& Ctrue, const Vec3& v, const Vec3& eps,
+                            const Vec3& nabla, const Vec3& alpha, const ImuErrors* imu, double timeOffset) {
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(L.size(), std::numeric_limits<double>::quiet_NaN());
+  x.head<kNumStates>() = truthVector(Cest, Ctrue, v, eps, nabla, alpha);
+  if (imu) forEachImuState(L, *imu, [&](int i, const double& e) { x[i] = e; });
+  if (L.timeOffset() >= 0) x[L.timeOffset()] = timeOffset;
   return x;
 }
 
@@ -58,13 +68,14 @@ json alignmentJson(const std::optional<AlignmentResult>& a) {
 
 json runSummaryJson(const RunResult& r) {
   json fin = json::object();
-  for (int i = 0; i < kNumStates; ++i) {
-    const double k = stateScale(i);
-    fin[std::string(kStateNames[i])] = {{"estimate", r.finalEst[i] * k},
-                                        {"truth", r.finalTruth[i] * k},
-                                        {"error", (r.finalEst[i] - r.finalTruth[i]) * k},
-                                        {"sigma", r.finalSigma[i] * k},
-                                        {"unit", std::string(stateUnit(i))}};
+  const StateLayout& L = r.layout;
+  for (int i = 0; i < L.size(); ++i) {
+    const double k = L.scale(i);
+    fin[std::string(L.name(i))] = {{"estimate", r.finalEst[i] * k},
+                                   {"truth", r.finalTruth[i] * k},
+                                   {"error", (r.finalEst[i] - r.finalTruth[i]) * k},
+                                   {"sigma", r.finalSigma[i] * k},
+                                   {"unit", std::string(L.unit(i))}};
   }
   json j;
   j["schema_version"] = 1;
@@ -102,10 +113,11 @@ json runSummaryJson(const RunResult& r) {
 
 std::string timeseriesCsv(const RunResult& r) {
   std::string out;
-  out.reserve(r.history.size() * 15 * 3 * 16 + 1024);
+  const StateLayout& L = r.layout;
+  out.reserve(r.history.size() * static_cast<std::size_t>(L.size()) * 3 * 16 + 1024);
   out += "time_s,segment";
-  for (int i = 0; i < kNumStates; ++i) {
-    const std::string n(kStateNames[i]);
+  for (int i = 0; i < L.size(); ++i) {
+    const std::string n(L.name(i));
     out += "," + n + "," + n + "_truth," + n + "_sigma";
   }
   out += "\n";
@@ -113,8 +125,8 @@ std::string timeseriesCsv(const RunResult& r) {
   for (const HistoryRow& h : r.history) {
     std::snprintf(buf, sizeof buf, "%.3f,%d", h.t, h.segment);
     out += buf;
-    for (int i = 0; i < kNumStates; ++i) {
-      const double k = stateScale(i);
+    for (int i = 0; i < L.size(); ++i) {
+      const double k = L.scale(i);
       std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g", h.est[i] * k, h.truth[i] * k, h.sigma[i] * k);
       out += buf;
     }

@@ -18,9 +18,12 @@
 
 namespace starcal {
 
+/// One row of a run's history: estimate, truth (NaN where unknown) and sigma of every state of the
+/// run's layout (RunResult::layout), SI.
 struct HistoryRow {
   double t = 0.0;
-  StateVec est = StateVec::Zero(), truth = StateVec::Zero(), sigma = StateVec::Zero();
+  Eigen::VectorXd est = Eigen::VectorXd::Zero(kNumStates), truth = Eigen::VectorXd::Zero(kNumStates),
+                  sigma = Eigen::VectorXd::Zero(kNumStates);
   int segment = 0;
 };
 
@@ -58,7 +61,13 @@ struct RunResult {
   std::uint64_t seed = 0;
   bool cancelled = false;
   double endTime = 0.0;
-  StateVec finalEst = StateVec::Zero(), finalTruth = StateVec::Zero(), finalSigma = StateVec::Zero();
+  /// The states of the run (the scenario's model; the time offset for a receiver that estimates it).
+  StateLayout layout;
+  /// Final estimate, truth (NaN where unknown) and sigma over the layout, SI.
+  Eigen::VectorXd finalEst = Eigen::VectorXd::Zero(kNumStates), finalTruth = Eigen::VectorXd::Zero(kNumStates),
+                  finalSigma = Eigen::VectorXd::Zero(kNumStates);
+  /// The final covariance over the layout, SI (for the correlations of the summary; empty: not kept).
+  Eigen::MatrixXd finalCovariance;
   std::vector<HistoryRow> history;
   std::vector<InnovationRow> innovations;
   EngineCounters counters;
@@ -72,6 +81,11 @@ struct RunResult {
 /// Truth in state layout: phi from the computed and true attitude, dV = v computed (true v = 0).
 StateVec truthVector(const Mat3& C_n_m_est, const Mat3& C_n_m_true, const Vec3& v_est, const Vec3& gyroBias,
                      const Vec3& accelBias, const Vec3& alpha);
+/// The same over a layout: the IMU model's states from imu (NaN when null: a source that does not
+/// know them), the time offset's from timeOffset (s; NaN: unknown).
+Eigen::VectorXd truthVector(const StateLayout& layout, const Mat3& C_n_m_est, const Mat3& C_n_m_true,
+                            const Vec3& v_est, const Vec3& gyroBias, const Vec3& accelBias, const Vec3& alpha,
+                            const ImuErrors* imu, double timeOffset);
 
 /// Least-squares installation estimate (Wahba's problem, SVD) from pairs of measured sensor
 /// vectors r_s and the same stars in m as a given attitude sees them (u = C_m_n r_n).

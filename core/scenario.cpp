@@ -31,6 +31,15 @@ void parseUtc(const std::string& iso, double& jd1, double& jd2, const std::strin
   }
 }
 
+unsigned ModelChoice::terms() const {
+  unsigned t = 0;
+  if (model == ImuModel::ScaleMisalignment) t |= model_term::kScaleMisalignment;
+  if (gSensitivity) t |= model_term::kGSensitivity;
+  if (sizeEffect) t |= model_term::kSizeEffect;
+  if (timeSkew) t |= model_term::kTimeSkew;
+  return t;
+}
+
 double earthAngleAtEpoch(const std::string& epochUtc) {
   // A pure function of the string, and its IAU 2006/2000A nutation series costs more than a
   // third of a million instructions: every simulator (each prediction of a design search, each
@@ -66,6 +75,127 @@ Scenario defaults() {
   return s;
 }
 
+/// N numbers in one key: a number (all N) or an array of N, in unit u (the whole IMU model's
+/// matrices and lever arms). get/set: the N values in SI; optional fields have their own has/clear.
+template <int N>
+using Values = std::array<double, N>;
+template <int N>
+struct ArrayKey {
+  std::function<Values<N>(const Scenario&)> get;
+  std::function<void(Scenario&, const Values<N>&)> set;
+  std::function<bool(const Scenario&)> has;  ///< optional keys: whether set (empty: always)
+  std::function<void(Scenario&)> clear;      ///< optional keys: unset
+};
+template <int N>
+opt::Field<Scenario>& arrayKey(Schema& d, const std::string& key, const ArrayKey<N>& k, const opt::Unit& u,
+                               const opt::Range& r, const std::string& help, const std::string& why) {
+  const std::string shape = "a number or " + std::to_string(N) + " numbers in " + u.name;
+  auto toJson = [u](double v) { return u.out != 0.0 ? v * u.out : u.div * v / u.scale; };
+  opt::Field<Scenario>& f = d.custom(
+      key, opt::Kind::Custom, help,
+      [k, u, shape](Scenario& s, const json& o, const std::string& leaf, const std::string& p,
+                    const opt::Field<Scenario>&) {
+        const json& v = o.at(leaf);
+        Values<N> a{};
+        if (v.is_number()) {
+          a.fill(jsonu::number(o, leaf.c_str(), p));
+        } else if (v.is_array() && v.size() == static_cast<std::size_t>(N) &&
+                   std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); })) {
+          for (int i = 0; i < N; ++i) a[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(i)].get<double>();
+        } else {
+          jsonu::fail(p + "." + leaf, shape, &v);
+        }
+        for (double& x : a) x = x / u.div * u.scale;
+        k.set(s, a);
+      },
+      [k, toJson](const Scenario& s) -> std::optional<json> {
+        if (k.has && !k.has(s)) return std::nullopt;
+        const Values<N> a = k.get(s);
+        json j = json::array();
+        for (double x : a) j.push_back(toJson(x));
+        return j;
+      },
+      [k](const Scenario& a, const Scenario& b) {
+        const bool ha = !k.has || k.has(a), hb = !k.has || k.has(b);
+        if (ha != hb) return false;
+        if (!ha) return true;
+        const Values<N> x = k.get(a), y = k.get(b);
+        for (int i = 0; i < N; ++i)
+          if (!opt::detail::near(x[static_cast<std::size_t>(i)], y[static_cast<std::size_t>(i)])) return false;
+        return true;
+      });
+  f.unit = u;
+  f.range = r;
+  f.optional = static_cast<bool>(k.has);
+  f.expected = why;
+  f.check = [k, u, r](const Scenario& s) -> int {
+    if (k.has && !k.has(s)) return 0;
+    const double lo = r.lo / u.div * u.scale, hi = r.hi / u.div * u.scale;
+    int worst = 0;
+    for (double x : k.get(s)) {
+      const int sd = opt::detail::side(x, lo, hi, r);
+      if (sd < 0) return -1;
+      worst = std::max(worst, sd);
+    }
+    return worst;
+  };
+  // A value inside the range unlike the default, and bad ones (a wrong shape, beyond the range).
+  json sample = json::array();
+  for (int i = 0; i < N; ++i) {
+    const double lo = std::isfinite(r.lo) ? r.lo : -1.0, hi = std::isfinite(r.hi) ? r.hi : 1.0;
+    sample.push_back(lo + (0.37 + 0.01 * i) * (hi - lo));
+  }
+  f.testValue(sample);
+  std::vector<json> bad{"x", json::array({1.0, 2.0})};
+  if (std::isfinite(r.hi)) bad.push_back(r.hi + std::max(1.0, r.hi - r.lo));
+  if (std::isfinite(r.lo)) bad.push_back(r.lo - std::max(1.0, r.hi - r.lo));
+  f.testBad(bad);
+  return f;
+}
+
+/// The truth arrays of the whole IMU model (ImuErrors), with their element order in JSON.
+ArrayKey<3> diagonalKey(Mat3 ImuErrors::*m) {
+  return {[m](const Scenario& s) { return Values<3>{(s.imu.errors.*m)(0, 0), (s.imu.errors.*m)(1, 1), (s.imu.errors.*m)(2, 2)}; },
+          [m](Scenario& s, const Values<3>& a) {
+            for (int i = 0; i < 3; ++i) (s.imu.errors.*m)(i, i) = a[static_cast<std::size_t>(i)];
+          },
+          {},
+          {}};
+}
+template <int N>
+ArrayKey<N> entriesKey(Mat3 ImuErrors::*m, std::array<std::pair<int, int>, N> at) {
+  return {[m, at](const Scenario& s) {
+            Values<N> a{};
+            for (int i = 0; i < N; ++i) a[static_cast<std::size_t>(i)] = (s.imu.errors.*m)(at[i].first, at[i].second);
+            return a;
+          },
+          [m, at](Scenario& s, const Values<N>& a) {
+            for (int i = 0; i < N; ++i) (s.imu.errors.*m)(at[i].first, at[i].second) = a[static_cast<std::size_t>(i)];
+          },
+          {},
+          {}};
+}
+template <int N>
+ArrayKey<N> optionalKey(std::optional<Eigen::Matrix<double, N, 1>> FilterTuning::*m) {
+  return {[m](const Scenario& s) {
+            Values<N> a{};
+            for (int i = 0; i < N; ++i) a[static_cast<std::size_t>(i)] = (*(s.filter.*m))[i];
+            return a;
+          },
+          [m](Scenario& s, const Values<N>& a) {
+            Eigen::Matrix<double, N, 1> v;
+            for (int i = 0; i < N; ++i) v[i] = a[static_cast<std::size_t>(i)];
+            s.filter.*m = v;
+          },
+          [m](const Scenario& s) { return (s.filter.*m).has_value(); },
+          [m](Scenario& s) { (s.filter.*m).reset(); }};
+}
+bool nonZero(const Mat3& m, std::initializer_list<std::pair<int, int>> at) {
+  for (const auto& [i, j] : at)
+    if (m(i, j) != 0.0) return true;
+  return false;
+}
+
 Schema declare() {
   using opt::closed;
   using opt::open;
@@ -99,6 +229,18 @@ Schema declare() {
   d.enumeration<TruthMode>("truth_mode", SC_REF(TruthMode, truth),
                            {{TruthMode::Fixed, "fixed"}, {TruthMode::Drawn, "drawn"}},
                            "constant errors exactly as stated, or drawn per run");
+  d.enumeration<ImuModel>("model", SC_REF(ImuModel, model.model),
+                          {{ImuModel::Paper, "paper"}, {ImuModel::ScaleMisalignment, "scale_misalignment"}},
+                          "the states estimated: the paper's 15, or + gyro and accelerometer scale factors and "
+                          "misalignments (Kg, Ka)")
+      .writtenIf([](const Scenario& s) { return s.model.model != ImuModel::Paper; });
+  d.boolean("model_terms.g_sensitivity", SC_REF(bool, model.gSensitivity), "also estimate the gyro g-sensitivity (9)")
+      .writtenIf([](const Scenario& s) { return s.model.gSensitivity; });
+  d.boolean("model_terms.size_effect", SC_REF(bool, model.sizeEffect),
+            "also estimate the accelerometer size effect (lever arms of the y and z accelerometers, 6)")
+      .writtenIf([](const Scenario& s) { return s.model.sizeEffect; });
+  d.boolean("model_terms.time_skew", SC_REF(bool, model.timeSkew), "also estimate the gyro-accelerometer time skew")
+      .writtenIf([](const Scenario& s) { return s.model.timeSkew; });
   d.number("imu.rate_hz", SC_REF(double, imu.rateHz), Unit{"Hz"}, closed(1, 10000), "IMU sample rate")
       .why("1 to 10000 Hz");
   d.vec3("imu.gyro_bias_deg_h", SC_REF(Vec3, imu.gyroBias), Unit{"deg/h", kDegPerHour}, closed(-3600, 3600),
@@ -115,6 +257,52 @@ Schema declare() {
          "accelerometer velocity random walk")
       .why("values within 1e5 ug/sqrt(Hz)")
       .whyLow("non-negative values");
+  {
+    // The whole IMU model's errors (core/imu_model.h), written only when not zero.
+    const Unit ppm{"ppm", 1e-6}, cm{"cm", 0.01}, dhg{"deg/h/g", kDegPerHour / kG0};
+    using P = std::pair<int, int>;
+    const std::array<P, 6> gyroMis{P{0, 1}, P{0, 2}, P{1, 0}, P{1, 2}, P{2, 0}, P{2, 1}};
+    const std::array<P, 3> accelMis{P{1, 0}, P{2, 0}, P{2, 1}};
+    std::array<P, 9> all;
+    for (int i = 0; i < 9; ++i) all[static_cast<std::size_t>(i)] = P{i / 3, i % 3};
+    arrayKey<3>(d, "imu.gyro_scale_ppm", diagonalKey(&ImuErrors::Kg), ppm, closed(-1e5, 1e5),
+                "gyro scale factor errors x y z (Kg diagonal)", "values within +-1e5 ppm")
+        .writtenIf([](const Scenario& s) { return nonZero(s.imu.errors.Kg, {{0, 0}, {1, 1}, {2, 2}}); });
+    arrayKey<6>(d, "imu.gyro_misalignment_arcsec", entriesKey<6>(&ImuErrors::Kg, gyroMis), arcsec, closed(-3600, 3600),
+                "gyro misalignments Kg_xy Kg_xz Kg_yx Kg_yz Kg_zx Kg_zy", "values within +-3600 arcsec")
+        .writtenIf([](const Scenario& s) {
+          return nonZero(s.imu.errors.Kg, {{0, 1}, {0, 2}, {1, 0}, {1, 2}, {2, 0}, {2, 1}});
+        });
+    arrayKey<3>(d, "imu.accel_scale_ppm", diagonalKey(&ImuErrors::Ka), ppm, closed(-1e5, 1e5),
+                "accelerometer scale factor errors x y z (Ka diagonal)", "values within +-1e5 ppm")
+        .writtenIf([](const Scenario& s) { return nonZero(s.imu.errors.Ka, {{0, 0}, {1, 1}, {2, 2}}); });
+    arrayKey<3>(d, "imu.accel_misalignment_arcsec", entriesKey<3>(&ImuErrors::Ka, accelMis), arcsec,
+                closed(-3600, 3600), "accelerometer misalignments Ka_yx Ka_zx Ka_zy (Ka is lower triangular)",
+                "values within +-3600 arcsec")
+        .writtenIf([](const Scenario& s) { return nonZero(s.imu.errors.Ka, {{1, 0}, {2, 0}, {2, 1}}); });
+    arrayKey<9>(d, "imu.gyro_g_sensitivity_deg_h_g", entriesKey<9>(&ImuErrors::Gs, all), dhg, closed(-100, 100),
+                "gyro g-sensitivity, row by row (gsens_xx gsens_xy ... gsens_zz)", "values within +-100 deg/h/g")
+        .writtenIf([](const Scenario& s) { return !s.imu.errors.Gs.isZero(0.0); });
+    arrayKey<6>(d, "imu.accel_lever_arm_cm",
+                {[](const Scenario& s) {
+                   const ImuErrors& e = s.imu.errors;
+                   return Values<6>{e.leverY.x(), e.leverY.y(), e.leverY.z(), e.leverZ.x(), e.leverZ.y(), e.leverZ.z()};
+                 },
+                 [](Scenario& s, const Values<6>& a) {
+                   s.imu.errors.leverY = Vec3(a[0], a[1], a[2]);
+                   s.imu.errors.leverZ = Vec3(a[3], a[4], a[5]);
+                 },
+                 {},
+                 {}},
+                cm, closed(-100, 100),
+                "size effect: the y then the z accelerometer's position relative to the x one, x y z each",
+                "values within +-100 cm")
+        .writtenIf([](const Scenario& s) { return !s.imu.errors.leverY.isZero(0.0) || !s.imu.errors.leverZ.isZero(0.0); });
+    d.number("imu.time_skew_ms", SC_REF(double, imu.errors.skew), Unit{"ms", 1e-3, 1.0, 1e3}, closed(-100, 100),
+             "the accelerometer samples lag the gyro samples by this")
+        .why("a skew within +-100 ms")
+        .writtenIf([](const Scenario& s) { return s.imu.errors.skew != 0.0; });
+  }
   {
     auto& f = d.pair("star_sensor.field_deg", SC_REF(double, star.fieldX), SC_REF(double, star.fieldY), deg,
                      openHi(0.01, 60), "a number or [width, height] in deg", "full field, width and height");
@@ -214,6 +402,33 @@ Schema declare() {
             "P0 1-sigma of alpha; unset = matched to the truth")
       .why("1-sigma values up to 72000 arcsec (20 deg)")
       .whyLow(pos);
+  {
+    const Unit ppm{"ppm", 1e-6}, cm{"cm", 0.01}, dhg{"deg/h/g", kDegPerHour / kG0};
+    const std::string unset = "; unset = the stated error, or a typical one (docs/formats.md)";
+    d.optVec3("filter.p0.gyro_scale_ppm", SC_REF(std::optional<Vec3>, filter.p0GyroScale), ppm, openLo(0, 1e5),
+              "P0 1-sigma of Kg_xx Kg_yy Kg_zz" + unset)
+        .why("1-sigma values up to 1e5 ppm")
+        .whyLow(pos);
+    arrayKey<6>(d, "filter.p0.gyro_misalignment_arcsec", optionalKey<6>(&FilterTuning::p0GyroMisalignment), arcsec,
+                openLo(0, 3600), "P0 1-sigma of Kg_xy Kg_xz Kg_yx Kg_yz Kg_zx Kg_zy" + unset,
+                "positive 1-sigma values up to 3600 arcsec");
+    d.optVec3("filter.p0.accel_scale_ppm", SC_REF(std::optional<Vec3>, filter.p0AccelScale), ppm, openLo(0, 1e5),
+              "P0 1-sigma of Ka_xx Ka_yy Ka_zz" + unset)
+        .why("1-sigma values up to 1e5 ppm")
+        .whyLow(pos);
+    d.optVec3("filter.p0.accel_misalignment_arcsec", SC_REF(std::optional<Vec3>, filter.p0AccelMisalignment), arcsec,
+              openLo(0, 3600), "P0 1-sigma of Ka_yx Ka_zx Ka_zy" + unset)
+        .why("1-sigma values up to 3600 arcsec")
+        .whyLow(pos);
+    arrayKey<9>(d, "filter.p0.gyro_g_sensitivity_deg_h_g", optionalKey<9>(&FilterTuning::p0GSensitivity), dhg,
+                openLo(0, 100), "P0 1-sigma of gsens_xx ... gsens_zz" + unset,
+                "positive 1-sigma values up to 100 deg/h/g");
+    arrayKey<6>(d, "filter.p0.accel_lever_arm_cm", optionalKey<6>(&FilterTuning::p0Lever), cm, openLo(0, 100),
+                "P0 1-sigma of lever_yx ... lever_zz" + unset, "positive 1-sigma values up to 100 cm");
+    d.optNumber("filter.p0.time_skew_ms", SC_REF(std::optional<double>, filter.p0TimeSkew), Unit{"ms", 1e-3, 1.0, 1e3},
+                openLo(0, 100), "P0 1-sigma of the time skew" + unset)
+        .why("a 1-sigma in (0, 100] ms");
+  }
   d.optVec3("filter.q.arw_deg_sqrt_h", SC_REF(std::optional<Vec3>, filter.arw), Unit{"deg/sqrt(h)", kDegPerSqrtHour},
             closed(0, 10), "Q: gyro ARW; unset = the simulated IMU noise")
       .why("values within 10 deg/sqrt(h)")
@@ -316,24 +531,28 @@ Schema declare() {
          const std::string pt = p + "." + leaf;
          const json& t = jsonu::object(o.at(leaf), pt);
          for (auto it = t.begin(); it != t.end(); ++it) {
-           const int k = stateIndex(it.key());
+           const int k = globalStateIndex(it.key());
            if (k < 0)
-             throw InputError(pt + "." + it.key() + ": unknown state (expected a name such as alpha_z or eps_x)");
+             throw InputError(pt + "." + it.key() +
+                              ": unknown state (expected a name such as alpha_z, eps_x or Kg_zz)");
            const double v = jsonu::numberOr(t, it.key().c_str(), pt, 0.0);
            if (!(v >= 0) || !std::isfinite(v))
-             throw InputError(pt + "." + it.key() + ": expected a 1-sigma target >= 0 in " + std::string(stateUnit(k)));
-           s.sigmaTarget[k] = v / stateScale(k);
+             throw InputError(pt + "." + it.key() + ": expected a 1-sigma target >= 0 in " +
+                              std::string(kAllStates[static_cast<std::size_t>(k)].unit));
+           s.sigmaTarget[k] = v / kAllStates[static_cast<std::size_t>(k)].scale;
          }
        },
        [](const Scenario& s) -> std::optional<json> {
          if (!(s.sigmaTarget.array() > 0).any()) return std::nullopt;
          json t = json::object();
-         for (int k = 0; k < kNumStates; ++k)
-           if (s.sigmaTarget[k] > 0) t[std::string(kStateNames[k])] = s.sigmaTarget[k] * stateScale(k);
+         for (int k = 0; k < kMaxStates; ++k)
+           if (s.sigmaTarget[k] > 0)
+             t[std::string(kAllStates[static_cast<std::size_t>(k)].name)] =
+                 s.sigmaTarget[k] * kAllStates[static_cast<std::size_t>(k)].scale;
          return t;
        },
        [](const Scenario& a, const Scenario& b) {
-         for (int k = 0; k < kNumStates; ++k)
+         for (int k = 0; k < kMaxStates; ++k)
            if (std::abs(a.sigmaTarget[k] - b.sigmaTarget[k]) > 1e-15 * std::abs(a.sigmaTarget[k])) return false;
          return true;
        })

@@ -13,6 +13,7 @@
 
 #include "earth.h"
 #include "filter.h"
+#include "imu_model.h"
 #include "plan.h"
 #include "units.h"
 
@@ -35,6 +36,24 @@ struct ImuConfig {
   Vec3 arw = Vec3::Zero();        ///< rad/sqrt(s)
   Vec3 accelBias = Vec3::Zero();  ///< m/s^2
   Vec3 vrw = Vec3::Zero();        ///< m/s/sqrt(s)
+  /// The whole IMU model's errors (core/imu_model.h): the simulator's truth (fixed, or drawn per run
+  /// like the biases) and the prior magnitude of the filter's Kg, Ka, ... states. Zero: the paper's IMU.
+  ImuErrors errors;
+};
+
+/// Which states the filter estimates (JSON "model" and "model_terms"; docs/algorithm.md, "The whole
+/// IMU model"): the paper's 15, or 15 + Kg (9) + Ka (6), plus the optional terms.
+enum class ImuModel {
+  Paper,              ///< "paper": phi, dV, eps, nabla, alpha
+  ScaleMisalignment,  ///< "scale_misalignment": + the gyro and accelerometer scale factors and misalignments
+};
+struct ModelChoice {
+  ImuModel model = ImuModel::Paper;
+  bool gSensitivity = false;  ///< "model_terms": {"g_sensitivity": true}: gsens_xx ... gsens_zz
+  bool sizeEffect = false;    ///< {"size_effect": true}: lever_yx ... lever_zz
+  bool timeSkew = false;      ///< {"time_skew": true}: time_skew
+  /// The model_term bits (states.h) of the IMU model (the time offset is the filter's own choice).
+  unsigned terms() const;
 };
 
 enum class StarMode {
@@ -93,6 +112,14 @@ struct FilterTuning {
   /// files: EngineFeeder::receiver) and off for simulations (the paper presets).
   std::optional<bool> timeOffsetState;
   double timeOffsetSigma = 0.05;  ///< s, its initial 1-sigma (JSON filter.time_offset_sigma_ms)
+  // 1-sigma of P0 of the whole IMU model's states (SI); unset = the stated errors' magnitude, or a
+  // typical value where none is stated (initialSigmaExtra, simulator.h).
+  std::optional<Vec3> p0GyroScale, p0AccelScale;       ///< Kg_xx Kg_yy Kg_zz; Ka_xx Ka_yy Ka_zz
+  std::optional<Eigen::Matrix<double, 6, 1>> p0GyroMisalignment;  ///< Kg_xy Kg_xz Kg_yx Kg_yz Kg_zx Kg_zy
+  std::optional<Vec3> p0AccelMisalignment;                        ///< Ka_yx Ka_zx Ka_zy
+  std::optional<Eigen::Matrix<double, 9, 1>> p0GSensitivity;      ///< gsens, row by row
+  std::optional<Eigen::Matrix<double, 6, 1>> p0Lever;             ///< lever_yx ... lever_zz
+  std::optional<double> p0TimeSkew;
 };
 
 /// Where a simulated run's initial attitude comes from (live, replay and file sessions always
@@ -118,6 +145,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   TruthMode truth = TruthMode::Fixed;
   ImuConfig imu;
+  ModelChoice model;  ///< JSON "model" and "model_terms": the states the filter estimates
   StarSensorConfig star;
   Vec3 misalignment = Vec3::Zero();   ///< initial attitude error phi (E, N, U), rad
   double zeroVelocityInterval = 1.0;  ///< s
@@ -133,10 +161,11 @@ struct Scenario {
   /// axis; otherwise the verdict is INCONCLUSIVE (tolerance_not_met, docs/verdict.md).
   double alphaTolerance = kDefaultAlphaToleranceArcsec * units::kArcsec;
   static constexpr double kDefaultAlphaToleranceArcsec = 10.0;
-  /// JSON "verdict": {"sigma_targets": {"alpha_z": 3, "eps_x": 0.01, ...}}: the requested final
-  /// 1-sigma per state (reporting units in JSON, SI here; 0 = no target). The observability
-  /// analysis checks the plan against them (plan_too_short) and the verdict (target_not_reached).
-  StateVec sigmaTarget = StateVec::Zero();
+  /// JSON "verdict": {"sigma_targets": {"alpha_z": 3, "eps_x": 0.01, "Kg_zz": 5, ...}}: the requested
+  /// final 1-sigma per state (reporting units in JSON, SI here; 0 = no target), any state of
+  /// kAllStates (indexed by global id). The observability analysis checks the plan against them
+  /// (plan_too_short) and the verdict (target_not_reached).
+  GlobalStateVec sigmaTarget = GlobalStateVec::Zero();
 
   void validate() const;  ///< throws InputError naming the field
   /// The declaration of every key (core/options.h): key, unit, range, default, description;

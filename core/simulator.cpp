@@ -84,6 +84,75 @@ Simulator::Simulator(const Scenario& scIn, std::uint64_t seed, std::unique_ptr<S
     truth_.installation = draw(sc.star.installation);
     truth_.misalignment = draw(sc.misalignment);
   }
+  // The whole IMU model, after the paper's draws (a paper scenario's truth is drawn as before).
+  truth_.imu = sc.imu.errors;
+  if (sc.truth == TruthMode::Drawn && sc.imu.errors.any()) {
+    auto drawM = [&](Mat3& m, bool lower) {
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < (lower ? i + 1 : 3); ++j) m(i, j) *= rngTruth.normal();
+    };
+    drawM(truth_.imu.Kg, false);
+    drawM(truth_.imu.Ka, true);
+    drawM(truth_.imu.Gs, false);
+    for (int i = 0; i < 3; ++i) truth_.imu.leverY[i] *= rngTruth.normal();
+    for (int i = 0; i < 3; ++i) truth_.imu.leverZ[i] *= rngTruth.normal();
+    truth_.imu.skew *= rngTruth.normal();
+  }
+  imuModel_ = truth_.imu.any();
+}
+
+namespace {
+/// The integral of [w x]^2 over [a, b] for the body's inertial rate w = w_nm_m + C_m_n w_ie (the
+/// accelerometer size effect), 3-point Gauss-Legendre on each motion piece (exact for the pieces'
+/// linear rates up to the Earth-rate term).
+Mat3 rateSquaredIntegral(const Trajectory& traj, const Vec3& w_ie_n, double a, double b) {
+  static const double xg[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+  static const double wg[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  Mat3 S = Mat3::Zero();
+  double t = a;
+  for (const MotionPiece& p : traj.pieces()) {
+    if (t >= b) break;
+    if (p.t1 <= t) continue;
+    const double e = std::min(b, p.t1), h = e - t;
+    for (int k = 0; k < 3; ++k) {
+      const double tk = 0.5 * (t + e) + 0.5 * h * xg[k];
+      const Vec3 w = traj.bodyRate(tk) + traj.attitude(tk).transpose() * w_ie_n;
+      const Mat3 W = skew(w);
+      S += (0.5 * h * wg[k]) * (W * W);
+    }
+    t = e;
+  }
+  if (t < b) {  // beyond the plan's ends: at rest
+    const Mat3 W = skew(traj.attitude(t).transpose() * w_ie_n);
+    S += (b - t) * (W * W);
+  }
+  return S;
+}
+}  // namespace
+
+void Simulator::rawSample(double ta, double tb, const Vec3& dthetaTrue, const Vec3& dvTrue, ImuSample& s) const {
+  // The accelerometers' interval lags the gyros' by the time skew: their increment is over
+  // (ta - tau, tb - tau] (before t = 0 the IMU rests at the initial attitude, after the end at the last).
+  const ImuErrors& e = truth_.imu;
+  Vec3 dvA = dvTrue;
+  const double a = ta - e.skew, b = tb - e.skew;
+  if (e.skew != 0.0) {
+    Mat3 M;
+    Vec3 rot;
+    const double a0 = std::max(a, 0.0);
+    traj_.integrate(a0, std::max(b, a0), M, rot);
+    if (a < 0.0) M += (std::min(b, 0.0) - a) * traj_.attitude(0.0).transpose();
+    dvA = M * f_n_;
+  }
+  Vec3 dw = Vec3::Zero();
+  Mat3 W2 = Mat3::Zero();
+  if (!e.leverY.isZero(0.0) || !e.leverZ.isZero(0.0)) {
+    auto rate = [&](double t) { return Vec3(traj_.bodyRate(t) + traj_.attitude(t).transpose() * w_ie_n_); };
+    dw = rate(b) - rate(a);  // right-continuous: a rate step at b belongs to this sample
+    W2 = rateSquaredIntegral(traj_, w_ie_n_, a, b);
+  }
+  s.dtheta = rawGyro(e, dthetaTrue, dvTrue);
+  s.dvel = rawAccel(e, dvA, dw, W2);
 }
 
 Mat3 Simulator::C_n_i(double t) const { return C_n_e_ * dcmEI(A0_ + wgs84::kWie * t); }
@@ -107,14 +176,26 @@ bool Simulator::next(ImuSample& s) {
       holdF_ = hp->C0.transpose() * f_n_;
     }
     const double h = t_ - ta;
-    s.dtheta = h * holdW_ + truth_.gyroBias * dt_;
-    s.dvel = h * holdF_ + truth_.accelBias * dt_;
+    if (imuModel_) {
+      rawSample(ta, t_, h * holdW_, h * holdF_, s);
+      s.dtheta += truth_.gyroBias * dt_;
+      s.dvel += truth_.accelBias * dt_;
+    } else {
+      s.dtheta = h * holdW_ + truth_.gyroBias * dt_;
+      s.dvel = h * holdF_ + truth_.accelBias * dt_;
+    }
   } else {
     Mat3 M;
     Vec3 rot;
     traj_.integrate(ta, t_, M, rot);
-    s.dtheta = rot + M * w_ie_n_ + truth_.gyroBias * dt_;
-    s.dvel = M * f_n_ + truth_.accelBias * dt_;
+    if (imuModel_) {
+      rawSample(ta, t_, rot + M * w_ie_n_, M * f_n_, s);
+      s.dtheta += truth_.gyroBias * dt_;
+      s.dvel += truth_.accelBias * dt_;
+    } else {
+      s.dtheta = rot + M * w_ie_n_ + truth_.gyroBias * dt_;
+      s.dvel = M * f_n_ + truth_.accelBias * dt_;
+    }
   }
   // Noise in the draw order of one gyro and one accelerometer axis at a time; axes without
   // noise draw nothing.
@@ -175,6 +256,54 @@ StateVec initialSigma(const Scenario& sc) {
   return s;
 }
 
+StateLayout stateLayoutFor(const Scenario& sc, bool timeOffset) {
+  return StateLayout(sc.model.terms() | (timeOffset ? model_term::kTimeOffset : 0u));
+}
+
+Eigen::VectorXd initialSigmaExtra(const Scenario& sc, const StateLayout& layout) {
+  using namespace units;
+  const FilterTuning& t = sc.filter;
+  const ImuErrors& e = sc.imu.errors;
+  // The stated error's magnitude (floored), or a typical one where none is stated.
+  auto pick = [](double stated, double floor, double typical) {
+    return stated != 0.0 ? std::max(std::abs(stated), floor) : typical;
+  };
+  const double ppm = 1e-6, scale0 = 100 * ppm, mis0 = 100 * kArcsec;
+  Eigen::VectorXd s(layout.extras());
+  auto at = [&](int i) -> double& { return s[i - kNumStates]; };
+  if (layout.kg() >= 0) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const bool diag = i == j;
+        double v = diag ? pick(e.Kg(i, j), 1 * ppm, scale0) : pick(e.Kg(i, j), 1 * kArcsec, mis0);
+        if (diag && t.p0GyroScale) v = (*t.p0GyroScale)[i];
+        if (!diag && t.p0GyroMisalignment) v = (*t.p0GyroMisalignment)[2 * i + (j < i ? j : j - 1)];
+        at(layout.kg() + 3 * i + j) = v;
+      }
+    // Ka: xx yx yy zx zy zz (lower triangle, row by row).
+    int k = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j <= i; ++j, ++k) {
+        const bool diag = i == j;
+        double v = diag ? pick(e.Ka(i, j), 1 * ppm, scale0) : pick(e.Ka(i, j), 1 * kArcsec, mis0);
+        if (diag && t.p0AccelScale) v = (*t.p0AccelScale)[i];
+        if (!diag && t.p0AccelMisalignment) v = (*t.p0AccelMisalignment)[i == 1 ? 0 : j + 1];
+        at(layout.ka() + k) = v;
+      }
+  }
+  if (layout.gsens() >= 0)
+    for (int k = 0; k < 9; ++k)
+      at(layout.gsens() + k) = t.p0GSensitivity ? (*t.p0GSensitivity)[k]
+                                                : pick(e.Gs(k / 3, k % 3), 1e-4 * kDegPerHour / kG0,
+                                                       0.1 * kDegPerHour / kG0);
+  if (layout.lever() >= 0)
+    for (int k = 0; k < 6; ++k)
+      at(layout.lever() + k) = t.p0Lever ? (*t.p0Lever)[k] : pick(k < 3 ? e.leverY[k] : e.leverZ[k - 3], 1e-4, 0.01);
+  if (layout.skew() >= 0) at(layout.skew()) = t.p0TimeSkew ? *t.p0TimeSkew : pick(e.skew, 1e-5, 1e-3);
+  if (layout.timeOffset() >= 0) at(layout.timeOffset()) = t.timeOffsetSigma;
+  return s;
+}
+
 EngineConfig engineConfigFor(const Scenario& sc, const Mat3& C_n_m0) {
   EngineConfig c;
   c.site = sc.site;
@@ -191,6 +320,8 @@ EngineConfig engineConfigFor(const Scenario& sc, const Mat3& C_n_m0) {
   f.vrw = t.vrw ? *t.vrw : sc.imu.vrw;
   c.timeOffset.enabled = t.timeOffsetState.value_or(false);
   c.timeOffset.sigma0 = t.timeOffsetSigma;
+  f.layout = StateLayout(sc.model.terms());  // the engine adds the time offset (timeOffset)
+  f.p0SigmaExtra = initialSigmaExtra(sc, f.layout);
   return c;
 }
 

@@ -65,7 +65,18 @@ struct RunTruth {
   Vec3 accelBias = Vec3::Zero();     ///< m/s^2
   Vec3 installation = Vec3::Zero();  ///< alpha, rad
   Vec3 misalignment = Vec3::Zero();  ///< initial phi, rad
+  ImuErrors imu;                     ///< the whole IMU model's errors (zero: the paper's IMU)
 };
+
+/// The initial 1-sigma of the states beyond the paper's 15 in a layout (SI, layout order from
+/// state 15 on): filter.p0.* where the scenario sets it, else the magnitude of the stated error
+/// (imu.gyro_scale_ppm, ...; floored), else a typical value of a tactical IMU: 100 ppm for scale
+/// factors, 100 arcsec for misalignments, 0.1 deg/h/g, 1 cm, 1 ms; the time offset's
+/// filter.time_offset_sigma_ms.
+Eigen::VectorXd initialSigmaExtra(const Scenario& sc, const StateLayout& layout);
+/// The state layout a scenario's filter estimates: its model and terms, and the time offset when
+/// timeOffset is on.
+StateLayout stateLayoutFor(const Scenario& sc, bool timeOffset);
 
 class Simulator {
  public:
@@ -106,6 +117,10 @@ class Simulator {
   EngineConfig engineConfig() const;
 
  private:
+  /// The raw increments of the sample (ta, tb] from its true ones through the whole IMU model
+  /// (truth_.imu): scale factors, misalignments, g-sensitivity, size effect, time skew. Biases
+  /// and noise are added by next().
+  void rawSample(double ta, double tb, const Vec3& dthetaTrue, const Vec3& dvTrue, ImuSample& s) const;
   Scenario sc_;
   Trajectory traj_;
   RunTruth truth_;
@@ -118,6 +133,7 @@ class Simulator {
   bool starDue_ = false, velDue_ = false;
   Vec3 w_ie_n_, f_n_;
   Vec3 arwScale_, vrwScale_;  ///< sigma sqrt(dt) of the IMU noise per axis
+  bool imuModel_ = false;     ///< truth_.imu has an error: the samples go through rawGyro/rawAccel
   // The hold the samples are in: its piece index and C0^T w_ie, C0^T f (taken once per hold).
   std::size_t holdPiece_ = 0, holdCached_ = static_cast<std::size_t>(-1);
   Vec3 holdW_, holdF_;

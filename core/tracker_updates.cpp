@@ -38,31 +38,34 @@ Vec3 delayedStar(const Vec3& r_n, const Mat3& C_n_m, const Vec3& alpha, const Ve
   return C_s_m * u;
 }
 
-template <int M>
-UpdateInfo augmentedUpdate(CalibrationFilter& f, TimeOffsetState* d, const AugModel<M>& model,
-                           const Eigen::Matrix<double, M, M>& R, double gate, int maxIter) {
-  constexpr int N = kNumStates + 1;
-  using VecN = Eigen::Matrix<double, N, 1>;
-  using MatN = Eigen::Matrix<double, N, N>;
-  using MatMN = Eigen::Matrix<double, M, N>;
-  using MatNM = Eigen::Matrix<double, N, M>;
+namespace {
+template <int M, int N>
+UpdateInfo fullUpdate(CalibrationFilter& f, const AugModel<M>& model, const Eigen::Matrix<double, M, M>& R,
+                      double gate, int maxIter) {
+  constexpr int MaxN = N == Eigen::Dynamic ? kMaxStates : N;
+  using VecN = Eigen::Matrix<double, N, 1, 0, MaxN, 1>;
+  using MatN = Eigen::Matrix<double, N, N, 0, MaxN, MaxN>;
+  using MatMN = Eigen::Matrix<double, M, N, 0, M, MaxN>;
+  using MatNM = Eigen::Matrix<double, N, M, 0, MaxN, M>;
+  const int n = f.layout().size();
+  const int nn = N == Eigen::Dynamic ? n : N;  // the size the update runs at (a 15-state layout: 16, padded)
   UpdateInfo info;
   info.dof = M;
-  VecN x0 = VecN::Zero();
-  MatN P0 = MatN::Zero();
-  x0.template head<kNumStates>() = f.x();
-  P0.template topLeftCorner<kNumStates, kNumStates>() = f.P();
-  if (d) {
-    x0[kNumStates] = d->x;
-    P0.template topRightCorner<kNumStates, 1>() = d->cross;
-    P0.template bottomLeftCorner<1, kNumStates>() = d->cross.transpose();
-    P0(kNumStates, kNumStates) = d->var;
-  }
+  VecN x0 = VecN::Zero(nn);
+  MatN P0 = MatN::Zero(nn, nn);
+  x0.head(n) = f.fullX();
+  P0.topLeftCorner(n, n) = f.fullP();
   VecN xi = x0;
   Eigen::Matrix<double, M, 1> y;
-  MatMN H;
-  model(xi, y, H);
-  if (!d) H.col(kNumStates).setZero();
+  MatMN H(M, nn);
+  FullRowsH Hd(M, n);
+  auto linearise = [&]() {
+    const StateVecX xs = xi.head(n);
+    model(xs, y, Hd);
+    H.setZero(M, nn);
+    H.leftCols(n) = Hd;
+  };
+  linearise();
   for (int it = 0; it < std::max(1, maxIter); ++it) {
     const MatMN HP = H * P0;
     const Eigen::Matrix<double, M, M> S = HP * H.transpose() + R;
@@ -81,8 +84,7 @@ UpdateInfo augmentedUpdate(CalibrationFilter& f, TimeOffsetState* d, const AugMo
                                  dx.template segment<3>(kAlpha).cwiseAbs().maxCoeff());
     xi = xn;
     if (it + 1 >= maxIter || step < 1e-9) break;
-    model(xi, y, H);
-    if (!d) H.col(kNumStates).setZero();
+    linearise();
   }
   // Covariance with the final linearisation (Joseph form).
   const MatMN HP = H * P0;
@@ -93,19 +95,20 @@ UpdateInfo augmentedUpdate(CalibrationFilter& f, TimeOffsetState* d, const AugMo
   const MatN A = P0 - K * HP;
   MatN P = A - (A * H.transpose()) * K.transpose() + K * R * K.transpose();
   P = 0.5 * (P + P.transpose()).eval();
-  f.setState(xi.template head<kNumStates>(), P.template topLeftCorner<kNumStates, kNumStates>());
-  if (d) {
-    d->x = xi[kNumStates];
-    d->cross = P.template topRightCorner<kNumStates, 1>();
-    d->var = P(kNumStates, kNumStates);
-  }
+  f.setFull(xi.head(n), P.topLeftCorner(n, n));
   info.accepted = true;
   return info;
 }
+}  // namespace
 
-template UpdateInfo augmentedUpdate<2>(CalibrationFilter&, TimeOffsetState*, const AugModel<2>&, const Eigen::Matrix2d&,
-                                       double, int);
-template UpdateInfo augmentedUpdate<3>(CalibrationFilter&, TimeOffsetState*, const AugModel<3>&, const Eigen::Matrix3d&,
-                                       double, int);
+template <int M>
+UpdateInfo augmentedUpdate(CalibrationFilter& f, const AugModel<M>& model, const Eigen::Matrix<double, M, M>& R,
+                           double gate, int maxIter) {
+  if (f.layout().size() <= kNumStates + 1) return fullUpdate<M, kNumStates + 1>(f, model, R, gate, maxIter);
+  return fullUpdate<M, Eigen::Dynamic>(f, model, R, gate, maxIter);
+}
+
+template UpdateInfo augmentedUpdate<2>(CalibrationFilter&, const AugModel<2>&, const Eigen::Matrix2d&, double, int);
+template UpdateInfo augmentedUpdate<3>(CalibrationFilter&, const AugModel<3>&, const Eigen::Matrix3d&, double, int);
 
 }  // namespace starcal

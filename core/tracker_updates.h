@@ -9,12 +9,12 @@
 ///      C_s_n(predicted) = C_s_m(alpha_hat) C_m_n_hat,
 ///      H = [-C_s_n_hat, 0, 0, 0, -G(alpha_hat)]  (+ C_s_m w_m in the time-offset column)
 ///    with G the right Jacobian of eq. (1): C_m_s(alpha + d) = C_m_s(alpha) Exp(G d);
-///  - the optional 16th state dt = star time minus IMU time (s): a frame stamped t was taken at
-///    IMU time t - dt, when the sensor pointed Rot(w_m dt) earlier along the body rate w_m.
+///  - the optional time-offset state dt = star time minus IMU time (s, the state time_offset of
+///    the layout): a frame stamped t was taken at IMU time t - dt, when the sensor pointed
+///    Rot(w_m dt) earlier along the body rate w_m.
 ///
-/// The time-offset state is carried as an augmentation of the 15-state filter: its variance
-/// and its cross-covariance with the 15 states. Propagation is P_xd <- Phi P_xd (dt is
-/// constant, plus an optional random walk); updates run in 16 dimensions and write back.
+/// These updates run over the filter's whole state (augmentedUpdate): the time offset is one of
+/// the states beyond the 15, like the IMU model's (filter.h).
 #include <functional>
 
 #include "filter.h"
@@ -39,32 +39,19 @@ void attitudeModel(const Mat3& C_n_s, const Mat3& C_n_m, const Vec3& alpha, cons
 /// to d, C_s_m (w x Rot(w d) C_m_n r_n) (the time-offset column of the star measurement).
 Vec3 delayedStar(const Vec3& r_n, const Mat3& C_n_m, const Vec3& alpha, const Vec3& w, double d, Vec3* dr_dd = nullptr);
 
-/// The time-offset augmentation (state 16).
-struct TimeOffsetState {
-  double nominal = 0.0;               ///< fed-back estimate, s
-  double x = 0.0;                     ///< error-state part (zero after feedback), s
-  double var = 0.0;                   ///< variance, s^2
-  StateVec cross = StateVec::Zero();  ///< cross-covariance with the 15 states
-  double randomWalk = 0.0;            ///< s/sqrt(s)
-
-  /// After the 15-state filter propagated over T with transition Phi.
-  void propagated(const StateMat& Phi, double T) {
-    cross = Phi * cross;
-    var += randomWalk * randomWalk * T;
-  }
-};
-
-/// Linearised measurement about the state xi (16: 15 states, then dt): y and H such that
-/// y ~ H (x - xi) + v. For a linear model y = z - H xi.
+/// A measurement linearised about the whole state xi (over the filter's layout): y and H (M rows,
+/// one column per state) such that y ~ H (x - xi) + v. For a linear model y = z - H xi.
+using FullRowsH = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, kMaxStates>;
 template <int M>
-using AugModel = std::function<void(const Eigen::Matrix<double, kNumStates + 1, 1>& xi, Eigen::Matrix<double, M, 1>& y,
-                                    Eigen::Matrix<double, M, kNumStates + 1>& H)>;
+using AugModel = std::function<void(const StateVecX& xi, Eigen::Matrix<double, M, 1>& y, FullRowsH& H)>;
 
-/// Iterated (Gauss-Newton) EKF update of filter f, and of the time offset when d is given (else
-/// its column is ignored), with noise R. Gating on the first linearisation (gate <= 0: off).
-/// maxIter 1 = the ordinary EKF. Joseph form with the final linearisation. Writes x and P back.
+/// Iterated (Gauss-Newton) EKF update of the filter's whole state (the 15 and every state beyond
+/// them, the time offset among them) with noise R. Gating on the first linearisation (gate <= 0:
+/// off). maxIter 1 = the ordinary EKF. Joseph form with the final linearisation. Writes x and P
+/// back. With 16 states or fewer it runs at the fixed size 16 (a 15-state layout padded with a
+/// zero state), the arithmetic of the former 15 + time-offset augmentation bit for bit.
 template <int M>
-UpdateInfo augmentedUpdate(CalibrationFilter& f, TimeOffsetState* d, const AugModel<M>& model,
-                           const Eigen::Matrix<double, M, M>& R, double gate, int maxIter);
+UpdateInfo augmentedUpdate(CalibrationFilter& f, const AugModel<M>& model, const Eigen::Matrix<double, M, M>& R,
+                           double gate, int maxIter);
 
 }  // namespace starcal

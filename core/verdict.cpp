@@ -329,25 +329,34 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
              u(th.maxRejectedRunFrames)});
 
   // Targets, or the default observability rule.
-  std::optional<StateVec> sigma0 = opt.sigma0;
+  const StateLayout& L = r.layout;
+  std::optional<Eigen::VectorXd> sigma0 = opt.sigma0;
   if (!sigma0 && !r.history.empty() && r.history.front().t == 0.0) sigma0 = r.history.front().sigma;
   if ((opt.target.array() > 0).any()) {
     std::vector<std::string> missed;
     std::string detail;
-    for (int i = 0; i < kNumStates; ++i) {
-      if (!(opt.target[i] > 0)) continue;
-      if (!(r.finalSigma[i] <= opt.target[i])) {
-        missed.emplace_back(kStateNames[i]);
-        detail +=
-            fmt("%s%s %.4g > %.4g %s", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
-                r.finalSigma[i] * stateScale(i), opt.target[i] * stateScale(i), std::string(stateUnit(i)).c_str());
+    for (int g = 0; g < kMaxStates; ++g) {
+      if (!(opt.target[g] > 0)) continue;
+      const StateInfo& si = kAllStates[static_cast<std::size_t>(g)];
+      const int i = L.position(g);
+      if (i < 0) {
+        // A target for a state this run does not estimate (model "paper" and Kg_zz=5): not reached.
+        missed.emplace_back(si.name);
+        detail += fmt("%s%s not estimated (model %s)", detail.empty() ? "" : ", ", std::string(si.name).c_str(),
+                      L.modelName().c_str());
+        continue;
+      }
+      if (!(r.finalSigma[i] <= opt.target[g])) {
+        missed.emplace_back(si.name);
+        detail += fmt("%s%s %.4g > %.4g %s", detail.empty() ? "" : ", ", std::string(si.name).c_str(),
+                      r.finalSigma[i] * si.scale, opt.target[g] * si.scale, std::string(si.unit).c_str());
       }
     }
     if (!missed.empty())
       add("target_not_reached", S::Inconclusive, "final sigma above the target: " + detail, missed, Args{detail});
     else
       add("targets_reached", S::Info, "every requested sigma target was reached");
-  } else if (!sigma0) {
+  } else if (!sigma0 || sigma0->size() != L.size()) {
     add("observability_not_checked", S::Info, "no initial sigma: the shrinking of the sigmas was not checked");
   } else {
     // alpha is what the calibration is for: each axis must shrink alphaObservabilityFactor-fold
@@ -356,13 +365,16 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     // phi_U + alpha_z is seen and phi_U's prior is smaller; on the boresight star of group 3
     // alpha_z falls 12-fold. Determined axes shrink several hundred-fold (paper-group1: 900-fold).
     // eps and nabla not shrinking observabilityFactor-fold is a warning: with the paper's noise
-    // the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md).
+    // the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md). The IMU model's
+    // states are judged like eps and nabla (a plan that does not excite one leaves it at its
+    // prior, which the summary states; a target makes it binding). The time offset is a property
+    // of the link, not of the calibration: not judged here.
     std::vector<std::string> weakAlpha, weakOther;
     std::string detailAlpha, detailOther, argAlpha, argOther;  // arg*: "alpha_z 8.5" (without "-fold")
-    for (const ObservabilityStatus& s : observabilityStatus(*sigma0, r.finalSigma, th.observabilityFactor)) {
-      if (s.state < kEps) continue;
-      const std::string name(kStateNames[s.state]);
-      if (s.state >= kAlpha) {
+    for (const ObservabilityStatus& s : observabilityStatus(L, *sigma0, r.finalSigma, th.observabilityFactor)) {
+      if (s.state < kEps || s.state == L.timeOffset()) continue;
+      const std::string name(L.name(s.state));
+      if (s.state >= kAlpha && s.state < kNumStates) {
         if (s.degree >= th.alphaObservabilityFactor) continue;
         weakAlpha.push_back(name);
         detailAlpha += fmt("%s%s %.3g-fold", detailAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
@@ -387,7 +399,8 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     if (weakAlpha.empty() && weakOther.empty())
       add("observable", S::Info,
           fmt("every alpha sigma shrank at least %.3g-fold, every eps and nabla sigma at least %.3g-fold",
-              th.alphaObservabilityFactor, th.observabilityFactor),
+              th.alphaObservabilityFactor, th.observabilityFactor) +
+              std::string(L.extras() > (L.timeOffset() >= 0 ? 1 : 0) ? ", and every IMU model state too" : ""),
           {}, Args{fmt("%.3g", th.alphaObservabilityFactor), fmt("%.3g", th.observabilityFactor)});
   }
 
@@ -573,14 +586,14 @@ std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v,
   return out;
 }
 
-StateVec parseSigmaTargets(std::string_view spec) {
-  StateVec t = StateVec::Zero();
+GlobalStateVec parseSigmaTargets(std::string_view spec) {
+  GlobalStateVec t = GlobalStateVec::Zero();
   std::size_t pos = 0;
   while (pos <= spec.size()) {
     const std::size_t comma = spec.find(',', pos);
     const std::string item(spec.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos));
     const std::size_t eq = item.find('=');
-    const int k = eq == std::string::npos ? -1 : stateIndex(item.substr(0, eq));
+    const int k = eq == std::string::npos ? -1 : globalStateIndex(item.substr(0, eq));
     double x = -1;
     if (k >= 0) {
       try {
@@ -594,7 +607,7 @@ StateVec parseSigmaTargets(std::string_view spec) {
     }
     if (k < 0 || !(x > 0) || !std::isfinite(x))
       throw InputError("--target: expected NAME=VALUE pairs such as alpha_z=0.5, got \"" + item + "\"");
-    t[k] = x / stateScale(k);
+    t[k] = x / kAllStates[static_cast<std::size_t>(k)].scale;
     if (comma == std::string_view::npos) break;
     pos = comma + 1;
   }

@@ -143,11 +143,13 @@ struct VerdictThresholds {
 };
 
 struct VerdictOptions {
-  /// Requested final 1-sigma per state, SI (0 = none). Any > 0: states above their target are
-  /// INCONCLUSIVE; all 0: the default rule (alpha, eps, nabla must shrink observabilityFactor-fold).
-  StateVec target = StateVec::Zero();
-  /// Initial 1-sigma; unset: the run's first history row when it is at t = 0.
-  std::optional<StateVec> sigma0;
+  /// Requested final 1-sigma per state of kAllStates (global id), SI (0 = none). Any > 0: states
+  /// above their target, and targets of states the run's layout does not hold, are INCONCLUSIVE;
+  /// all 0: the default rule (alpha must shrink alphaObservabilityFactor-fold; eps, nabla and the
+  /// IMU model's states observabilityFactor-fold, else a warning).
+  GlobalStateVec target = GlobalStateVec::Zero();
+  /// Initial 1-sigma over the run's layout; unset: the run's first history row when it is at t = 0.
+  std::optional<Eigen::VectorXd> sigma0;
   /// Star update statistics; unset: from the run's innovation rows (complete unless decimated).
   std::optional<StarUpdateStats> stars;
   std::vector<ClockResidual> clock;
@@ -200,9 +202,10 @@ nlohmann::json resultJson(const RunResult& r, double alphaTolerance);
 /// The reason the banner shows: the first one that is not Info, else the first one (null if none).
 const VerdictReason* firstVerdictReason(const Verdict& v);
 
-/// Per-state sigma targets "NAME=VALUE[,NAME=VALUE...]" in reporting units (stateUnit), e.g.
-/// "alpha_z=0.5,eps_x=0.01"; returns SI, 0 where not given. InputError for a bad spec.
-StateVec parseSigmaTargets(std::string_view spec);
+/// Per-state sigma targets "NAME=VALUE[,NAME=VALUE...]" in reporting units (kAllStates), e.g.
+/// "alpha_z=0.5,eps_x=0.01,Kg_zz=5"; returns SI by global id, 0 where not given. InputError for a
+/// bad spec.
+GlobalStateVec parseSigmaTargets(std::string_view spec);
 
 /// Chi-square helpers (exposed for tests): the regularized lower incomplete gamma P(a, x),
 /// the chi-square CDF, the standard normal quantile, and the Wilson-Hilferty chi-square quantile.

@@ -59,8 +59,9 @@ void ObservabilityMessenger::onEvent(const Event& e, const EngineFeeder& f) {
   if (!im || f.aligningRate() || im->sample.t < next_) return;
   next_ += interval_;
   std::string weak;
-  for (const ObservabilityStatus& s : observabilityStatus(f.sigma0(), f.engine().estimate().sigma))
-    if (!s.observable && s.state >= kEps) weak += (weak.empty() ? "" : "; ") + s.text;
+  for (const ObservabilityStatus& s : observabilityStatus(f.engine().layout(), f.sigma0(), f.engine().estimate().sigma))
+    if (!s.observable && s.state >= kEps && s.state != f.engine().layout().timeOffset())
+      weak += (weak.empty() ? "" : "; ") + s.text;
   if (!weak.empty()) log_.add(StatusEvent{im->sample.t, StatusEvent::Severity::Info, "observability", weak});
 }
 

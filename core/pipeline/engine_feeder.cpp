@@ -162,8 +162,11 @@ RunResult EngineFeeder::result() const {
   r.seed = seed_;
   const Estimate e = engine_->estimate();
   r.endTime = e.t;
+  r.layout = e.layout;
   r.finalEst = e.x;
   r.finalSigma = e.sigma;
+  r.finalTruth = Eigen::VectorXd::Zero(e.layout.size());
+  r.finalCovariance = engine_->fullCovariance();
   r.counters = engine_->counters();
   r.alignment = alignment_;
   return r;

@@ -63,8 +63,8 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   /// While aligning: the aligner's mean static rate (Earth rate and drift), rad/s in m, at the last
   /// IMU sample the aligner took (the guidance takes it out before checking the plan).
   const std::optional<Vec3>& aligningRate() const { return aligningRate_; }
-  /// Sigma at the start of the engine (after the alignment when there is one).
-  const StateVec& sigma0() const { return sigma0_; }
+  /// Sigma of every state at the start of the engine (after the alignment when there is one).
+  const Eigen::VectorXd& sigma0() const { return sigma0_; }
   const std::optional<AlignmentResult>& alignment() const { return alignment_; }
   bool alignsFromData() const { return opt_.alignFromData; }
   std::uint64_t bridgedSamples() const { return bridged_; }
@@ -93,7 +93,7 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   std::uint64_t seed_;
   FeederOptions opt_;
   MessageLog* log_;
-  StateVec sigma0_;
+  Eigen::VectorXd sigma0_;
   double bridgedTime_ = 0.0;
   Vec3 bridgedAngle_ = Vec3::Zero();  // rad in m, 1-sigma of the gap's made-up rotation (along the rate change)
   std::uint64_t bridged_ = 0;

@@ -14,6 +14,7 @@
 #include <deque>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -63,6 +64,10 @@ struct TruthEvent {
   Vec3 gyroBias = Vec3::Zero();      ///< rad/s
   Vec3 accelBias = Vec3::Zero();     ///< m/s^2
   Vec3 installation = Vec3::Zero();  ///< alpha, rad
+  /// The whole IMU model's truth and the star-minus-IMU time offset (s): a simulation knows them
+  /// (null and NaN from a link, whose SIM_TRUTH carries neither).
+  std::shared_ptr<const ImuErrors> imu;
+  double timeOffset = std::numeric_limits<double>::quiet_NaN();
 };
 /// Something the operator should see: gaps, splits, warnings, the stop reason.
 struct StatusEvent {

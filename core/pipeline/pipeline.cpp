@@ -112,9 +112,10 @@ HistoryRow Pipeline::row() const {
   else if (truth_ && std::abs(truth_->t - est.t) <= 0.5 * lastDt_ + 1e-9)
     tr = truth_;
   if (tr)
-    r.truth = truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
+    r.truth = truthVector(est.layout, eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias,
+                          tr->installation, tr->imu.get(), tr->timeOffset);
   else
-    r.truth.setConstant(std::numeric_limits<double>::quiet_NaN());
+    r.truth.setConstant(est.layout.size(), std::numeric_limits<double>::quiet_NaN());
   // The segment of the last sample (a simulation's rows) or of the engine's time (a receiver's, as
   // before the one loop: the engine's time is 0 between an alignment and the next sample).
   const double ts = truthSrc_ ? lastT_ : est.t;
@@ -128,10 +129,10 @@ RunResult Pipeline::result(bool cancelled) const {
   const std::optional<TruthEvent> tr = truthSrc_ ? std::optional<TruthEvent>(truthSrc_->truthNow()) : truth_;
   if (tr) {
     const CalibrationEngine& eng = feeder_.engine();
-    r.finalTruth =
-        truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
+    r.finalTruth = truthVector(r.layout, eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias,
+                               tr->installation, tr->imu.get(), tr->timeOffset);
   } else {
-    r.finalTruth.setConstant(std::numeric_limits<double>::quiet_NaN());
+    r.finalTruth.setConstant(r.layout.size(), std::numeric_limits<double>::quiet_NaN());
   }
   r.history = rec_.history();
   r.innovations = rec_.innovations();

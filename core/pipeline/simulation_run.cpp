@@ -110,6 +110,8 @@ RunResult SimulationRun::finish(bool cancelled) {
   const HistoryRow last = current();
   res.cancelled = cancelled;
   res.endTime = d_->src.simulator().time();
+  res.layout = d_->feeder.engine().layout();
+  res.finalCovariance = d_->feeder.engine().fullCovariance();
   res.finalEst = last.est;
   res.finalTruth = last.truth;
   res.finalSigma = last.sigma;

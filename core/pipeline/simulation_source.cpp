@@ -4,7 +4,7 @@
 namespace starcal::live {
 
 SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping)
-    : sim_(sc, seed), grouping_(grouping) {}
+    : sim_(sc, seed), imuTruth_(std::make_shared<const ImuErrors>(sim_.truth().imu)), grouping_(grouping) {}
 
 TruthEvent SimulationSource::truthNow() const {
   TruthEvent t;
@@ -13,6 +13,8 @@ TruthEvent SimulationSource::truthNow() const {
   t.gyroBias = sim_.truth().gyroBias;
   t.accelBias = sim_.truth().accelBias;
   t.installation = sim_.truth().installation;
+  t.imu = imuTruth_;
+  t.timeOffset = 0.0;  // the simulator's star times are the IMU's
   return t;
 }
 

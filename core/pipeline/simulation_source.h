@@ -40,6 +40,7 @@ class SimulationSource : public DataSource, public TruthSource {
   /// The events that follow sample s (its star frame and truth, its velocity reference).
   void eventsAfter(const ImuSample& s, std::vector<Event>& out);
   Simulator sim_;
+  std::shared_ptr<const ImuErrors> imuTruth_;  ///< the truth's IMU model, shared by every TruthEvent
   SampleGrouping grouping_;
   std::deque<Event> q_;
   std::vector<Event> second_;

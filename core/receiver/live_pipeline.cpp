@@ -141,8 +141,8 @@ RunResult LivePipeline::finalResult() const {
   RunResult r = feeder_->result();
   if (const auto& tr = pipe_->truth()) {
     const CalibrationEngine& eng = feeder_->engine();
-    r.finalTruth =
-        truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
+    r.finalTruth = truthVector(r.layout, eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias,
+                               tr->installation, tr->imu.get(), tr->timeOffset);
   }
   return r;
 }
@@ -166,8 +166,9 @@ json LivePipeline::summaryJson() const {
     for (const StepCheck& c : gd->checks()) g.push_back({{"step", c.step + 1}, {"ok", c.ok}, {"text", c.text}});
   j["guidance"] = {{"checks", g}, {"warnings", guidance_ ? guidance_->stepWarnings() : 0}};
   json o = json::object();
-  for (const ObservabilityStatus& s : observabilityStatus(feeder_->sigma0(), r.finalSigma))
-    o[std::string(kStateNames[s.state])] = {{"degree", s.degree}, {"observable", s.observable}, {"text", s.text}};
+  for (const ObservabilityStatus& s : observabilityStatus(r.layout, feeder_->sigma0(), r.finalSigma))
+    if (s.state != r.layout.timeOffset())  // the time offset has its own "time_offset" below
+      o[std::string(r.layout.name(s.state))] = {{"degree", s.degree}, {"observable", s.observable}, {"text", s.text}};
   j["observability"] = o;
   j["bridged_imu_samples"] = feeder_->bridgedSamples();
   const Estimate e = feeder_->engine().estimate();
@@ -190,7 +191,7 @@ SessionEnd LivePipeline::end() const {
     e.sourceStopReason = session_->stopReason().empty() ? std::string("stopped") : session_->stopReason();
   if (feeder_->aligned()) {
     const CalibrationEngine& eng = feeder_->engine();
-    e.filter = SessionEnd::FilterState{e.result.endTime, eng.attitude(), eng.covariance()};
+    e.filter = SessionEnd::FilterState{e.result.endTime, eng.attitude(), eng.layout(), eng.fullCovariance()};
   }
   return e;
 }

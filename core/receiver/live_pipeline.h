@@ -111,7 +111,7 @@ class LivePipeline {
   const nlohmann::json& headerJson() const { return header_; }
   const RecordingWriter* recording() const { return rec_.get(); }
   /// Sigma of every state at the start (for observabilityStatus); after the alignment, its own.
-  const StateVec& sigma0() const { return feeder_->sigma0(); }
+  const Eigen::VectorXd& sigma0() const { return feeder_->sigma0(); }
   /// Plan duration, s.
   double duration() const;
 
