@@ -19,6 +19,7 @@ add_library(starcal_cli STATIC
   cli/cli_design.cpp
   cli/cli_import.cpp cli/cli_import.h
   cli/cli_live.cpp cli/cli_live.h
+  cli/cli_noise.cpp
   cli/cli_observability.cpp
   cli/cli_sky.cpp cli/cli_sky.h cli/cli_sky_options.h
   cli/cli_stars.cpp
@@ -60,6 +61,7 @@ add_library(starcal_gui STATIC
   gui/livepanels.cpp gui/livepanels.h
   gui/mainwindow.cpp gui/mainwindow.h gui/mainwindow_live.cpp
   gui/montecarlowindow.cpp gui/montecarlowindow.h
+  gui/noisedialog.cpp gui/noisedialog.h
   gui/observabilitycontroller.cpp gui/observabilitycontroller.h
   gui/panels.cpp gui/panels.h
   gui/skypanel.cpp gui/skypanel.h
@@ -81,7 +83,7 @@ add_custom_target(starcal_lupdate
   COMMENT "Updating resources/i18n/*.ts from widgets/ and app/gui/"
   VERBATIM)
 
-add_executable(starcal gui/gui_main.cpp)
+add_executable(starcal gui/gui_main.cpp gui/gui_scripted.cpp gui/gui_scripted.h)
 target_link_libraries(starcal PRIVATE starcal_gui starcal_flags)
 target_compile_definitions(starcal PRIVATE STARCAL_VERSION="${PROJECT_VERSION}")
 

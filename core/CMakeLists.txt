@@ -4,12 +4,12 @@
 add_library(starcal_core STATIC)
 # core/: the models, the filter and what computes on them
 target_sources(starcal_core PRIVATE
-  alignment.cpp alignment.h attitude.cpp attitude.h design.cpp design.h earth.cpp earth.h engine.cpp engine.h
+  alignment.cpp alignment.h attitude.cpp attitude.h chi2.cpp chi2.h design.cpp design.h earth.cpp earth.h engine.cpp engine.h
   imu_model.cpp imu_model.h
   error.h filter.cpp filter.h json_util.cpp json_util.h judge.cpp judge.h mechanization.cpp mechanization.h montecarlo.cpp
-  montecarlo.h observability.cpp observability.h observability_model.cpp observability_prediction.h options.h plan.cpp plan.h random.cpp random.h run_result.cpp
+  montecarlo.h observability.cpp observability.h options.h output_file.cpp output_file.h plan.cpp plan.h random.cpp random.h run_result.cpp
   run_result.h scenario.cpp scenario.h simulator.cpp simulator.h star_source.h states.cpp states.h
-  tracker_updates.cpp tracker_updates.h units.h verdict.cpp verdict.h
+  time_offset_search.cpp time_offset_search.h tracker_updates.cpp tracker_updates.h uncertainty_budget.cpp uncertainty_budget.h units.h verdict.cpp verdict.h
 )
 # sky/: the real sky: catalogues, IERS Bulletin A, ERFA observed places, visibility, pointing plans
 target_sources(starcal_core PRIVATE
@@ -49,6 +49,13 @@ target_sources(starcal_core PRIVATE
 # guidance/: operator guidance: the procedure, step checks
 target_sources(starcal_core PRIVATE
   guidance/guidance.cpp guidance/guidance.h guidance/guidance_observer.cpp guidance/guidance_observer.h
+)
+# noise/: the IMU's noise from its own data (docs/algorithm.md "IMU noise from its own data"): the
+# streamed Allan variance, the five-term fit, the static log analysis, the verdict's noise check
+# (a NoiseMonitor, observing the pipeline's events)
+target_sources(starcal_core PRIVATE
+  noise/allan.cpp noise/allan.h noise/imu_noise.cpp noise/imu_noise.h noise/noise_check.cpp noise/noise_check.h
+  noise/noise_evidence.h noise/noise_fit.cpp noise/noise_fit.h noise/noise_observer.cpp noise/noise_observer.h
 )
 # simdevice/: the simulated device of starcal-simdevice
 target_sources(starcal_core PRIVATE

@@ -29,10 +29,8 @@ std::string fmt(const char* f, double v) {
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
-std::string stateName(const StateLayout& L, int i) { return std::string(L.name(i)); }
-std::string display(const StateLayout& L, int i, double si) {
-  return fmt("%.3g", si * L.scale(i)) + " " + std::string(L.unit(i));
-}
+std::string stateName(int i) { return std::string(kStateNames[i]); }
+std::string display(int i, double si) { return fmt("%.3g", si * stateScale(i)) + " " + std::string(stateUnit(i)); }
 
 Vec3 axisVector(const std::string& a) {
   if (a == "x") return Vec3::UnitX();
@@ -120,14 +118,12 @@ int turnCount(const std::vector<Stage>& st) {
   return n;
 }
 
-/// max_i sigma_i / target_i over the targeted states (sigma over layout L, targets by global id).
-double worstRatio(const Eigen::VectorXd& sigma, const GlobalStateVec& target, const StateLayout& L,
-                  int* worst = nullptr) {
+/// max_i sigma_i / target_i over the targeted states.
+double worstRatio(const StateVec& sigma, const StateVec& target, int* worst = nullptr) {
   double w = 0.0;
-  for (int i = 0; i < L.size(); ++i) {
-    const double t = target[L.id(i)];
-    if (t <= 0) continue;
-    const double r = sigma[i] / t;
+  for (int i = 0; i < kNumStates; ++i) {
+    if (target[i] <= 0) continue;
+    const double r = sigma[i] / target[i];
     if (r > w) {
       w = r;
       if (worst) *worst = i;
@@ -153,15 +149,14 @@ struct Evaluator {
     o.segmentDetails = details;
     const int n = nSeeds > 0 ? nSeeds : seeds;
     ObservabilityReport first;
-    Eigen::VectorXd var;
-    std::vector<Eigen::VectorXd> segVar;
+    StateVec var = StateVec::Zero();
+    std::vector<StateVec> segVar;
     for (int k = 0; k < n; ++k) {
       s.seed = sc.seed + static_cast<std::uint64_t>(k);
       ObservabilityReport r = analyzeObservability(s, o);
       ++count;
-      if (var.size() == 0) var = Eigen::VectorXd::Zero(r.finalSigma.size());
       var += r.finalSigma.cwiseProduct(r.finalSigma);
-      if (segVar.empty()) segVar.assign(r.segments.size(), Eigen::VectorXd::Zero(r.finalSigma.size()));
+      if (segVar.empty()) segVar.assign(r.segments.size(), StateVec::Zero());
       for (std::size_t i = 0; i < r.segments.size() && i < segVar.size(); ++i)
         segVar[i] += r.segments[i].sigma.cwiseProduct(r.segments[i].sigma);
       if (k == 0) first = std::move(r);
@@ -236,45 +231,10 @@ void validateTable(const TableLimits& t) {
   if (t.angles.empty()) throw InputError("table: no candidate turn angle");
 }
 
-namespace {
-/// The groups of the target syntax, by global id (states.h).
-struct TargetGroup {
-  const char* name;
-  std::vector<int> ids;
-};
-const std::vector<TargetGroup>& targetGroups() {
-  static const std::vector<TargetGroup> g = [] {
-    auto range = [](int from, int n) {
-      std::vector<int> v;
-      for (int i = 0; i < n; ++i) v.push_back(from + i);
-      return v;
-    };
-    const int kg = kGlobalKg, ka = kGlobalKa;
-    return std::vector<TargetGroup>{
-        {"alpha", range(kAlpha, 3)},
-        {"eps", range(kEps, 3)},
-        {"nabla", range(kNabla, 3)},
-        {"phi", range(kPhi, 3)},
-        {"kg", range(kg, 9)},
-        {"kg_scale", {kg, kg + 4, kg + 8}},
-        {"kg_misalignment", {kg + 1, kg + 2, kg + 3, kg + 5, kg + 6, kg + 7}},
-        {"ka", range(ka, 6)},
-        {"ka_scale", {ka, ka + 2, ka + 5}},
-        {"ka_misalignment", {ka + 1, ka + 3, ka + 4}},
-        {"gsens", range(kGlobalGsens, 9)},
-        {"lever", range(kGlobalLever, 6)},
-    };
-  }();
-  return g;
-}
-}  // namespace
-
-GlobalStateVec parseDesignTargets(const std::string& spec, const std::string& field) {
-  GlobalStateVec t = GlobalStateVec::Zero();
-  // Split at commas; an item NAME=V starts a group (alpha, eps, nabla, phi: 1 or 3 values x y z;
-  // kg, ka, ...: 1 or all of theirs) or names one state (alpha_z=3); a bare number continues the
-  // open group. A value is in the state's display unit, or carries its unit: "5ppm", "3arcsec"
-  // (Kg and Ka take either, both being dimensionless: 1 arcsec = 4.85 ppm).
+StateVec parseDesignTargets(const std::string& spec, const std::string& field) {
+  StateVec t = StateVec::Zero();
+  // Split at commas; an item NAME=V starts a group (alpha, eps, nabla, phi: up to 3 values x y z)
+  // or names one state (alpha_z=3); a bare number continues the open group.
   std::vector<std::string> items;
   std::size_t pos = 0;
   while (true) {
@@ -283,165 +243,190 @@ GlobalStateVec parseDesignTargets(const std::string& spec, const std::string& fi
     if (c == std::string::npos) break;
     pos = c + 1;
   }
-  auto number = [&](const std::string& s, const std::string& item, int gid) {
+  auto number = [&](const std::string& s, const std::string& item) {
     double x = -1;
-    std::string unit;
     try {
       std::size_t used = 0;
       x = std::stod(s, &used);
-      unit = s.substr(used);
+      if (used != s.size()) x = -1;
     } catch (...) {
       x = -1;
     }
     if (!(x > 0) || !std::isfinite(x))
       throw InputError(field + ": expected a positive sigma in display units, got \"" + item + "\"");
-    const StateInfo& si = kAllStates[static_cast<std::size_t>(gid)];
-    if (unit.empty() || unit == si.unit) return x / si.scale;
-    const bool dimensionless = si.unit == "ppm" || (si.unit == "arcsec" && (si.group == "Kg" || si.group == "Ka"));
-    if (dimensionless && unit == "ppm") return x * 1e-6;
-    if (dimensionless && (unit == "arcsec" || unit == "as" || unit == "\"")) return x * units::kArcsec;
-    throw InputError(field + ": " + std::string(si.name) + " takes a sigma in " + std::string(si.unit) +
-                     (dimensionless ? " (or ppm, arcsec)" : "") + ", got \"" + item + "\"");
+    return x;
   };
-  const TargetGroup* group = nullptr;
-  int filled = 0;
+  int group = -1, filled = 0;
   auto closeGroup = [&]() {
-    if (!group) return;
-    const std::size_t n = group->ids.size();
-    if (filled == 1) {
-      // One value for the whole group, each state in its own unit ("kg=5ppm": 5 ppm = 1.03").
-      for (std::size_t k = 1; k < n; ++k) t[group->ids[k]] = t[group->ids[0]];
-    } else if (filled != static_cast<int>(n)) {
-      throw InputError(field + ": " + group->name + " takes 1 or " + std::to_string(n) + " values" +
-                       (n == 3 ? " (x, y, z)" : "") + ", got " + std::to_string(filled));
-    }
-    group = nullptr;
+    if (group < 0) return;
+    if (filled == 1)
+      for (int k = 1; k < 3; ++k) t[group + k] = t[group];
+    else if (filled != 3)
+      throw InputError(field + ": " +
+                       std::string(group == kAlpha   ? "alpha"
+                                   : group == kEps   ? "eps"
+                                   : group == kNabla ? "nabla"
+                                                     : "phi") +
+                       " takes 1 or 3 values (x, y, z), got " + std::to_string(filled));
+    group = -1;
   };
   for (const std::string& it : items) {
     const std::size_t eq = it.find('=');
     if (eq == std::string::npos) {
-      if (!group || filled >= static_cast<int>(group->ids.size()))
+      if (group < 0 || filled >= 3)
         throw InputError(field + ": expected NAME=VALUE (alpha=1,1,3 or alpha_z=3), got \"" + it + "\"");
-      const int g = group->ids[static_cast<std::size_t>(filled)];
-      t[g] = number(it, it, g);
+      t[group + filled] = number(it, it) / stateScale(group + filled);
       ++filled;
       continue;
     }
     closeGroup();
     const std::string name = it.substr(0, eq), val = it.substr(eq + 1);
-    for (const TargetGroup& g : targetGroups())
-      if (name == g.name) group = &g;
-    if (group) {
+    int g = -1;
+    if (name == "alpha")
+      g = kAlpha;
+    else if (name == "eps")
+      g = kEps;
+    else if (name == "nabla")
+      g = kNabla;
+    else if (name == "phi")
+      g = kPhi;
+    if (g >= 0) {
+      group = g;
       filled = 0;
-      t[group->ids[0]] = number(val, it, group->ids[0]);
+      t[g] = number(val, it) / stateScale(g);
       filled = 1;
       continue;
     }
-    const int k = globalStateIndex(name);
+    const int k = stateIndex(name);
     if (k < 0 || (k >= kDv && k < kEps))
       throw InputError(field + ": unknown state \"" + name +
-                       "\" (expected alpha, eps, nabla, phi, kg, kg_scale, kg_misalignment, ka, ka_scale, "
-                       "ka_misalignment, gsens, lever or a state such as alpha_z, Kg_zz, time_skew)");
-    t[k] = number(val, it, k);
+                       "\" (expected alpha, eps, nabla, phi or a state such as alpha_z)");
+    t[k] = number(val, it) / stateScale(k);
   }
   closeGroup();
   if ((t.array() <= 0).all()) throw InputError(field + ": no target given");
   return t;
 }
 
-DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const TableLimits& tb = opt.table;
-  validateTable(tb);
-  if ((opt.target.array() <= 0).all()) throw InputError("--target: no target given");
-  if (!(opt.margin >= 0.0 && opt.margin < 0.9)) throw InputError("--margin: expected a fraction in [0, 0.9)");
-  DesignResult res;
-  res.table = tb;
-  res.target = opt.target;
-  res.margin = opt.margin;
-  // The states the scenario's model estimates: a target for another is refused here.
-  const StateLayout L = stateLayoutFor(scIn, false);
-  res.layout = L;
-  for (int g = 0; g < kMaxStates; ++g)
-    if (opt.target[g] > 0 && L.position(g) < 0)
-      throw InputError("--target: the scenario's model (" + L.modelName() + ") does not estimate " +
-                       std::string(kAllStates[static_cast<std::size_t>(g)].name) +
-                       " (set \"model\": \"scale_misalignment\" and the terms it needs, docs/formats.md)");
-  // What the search aims at: the target less the design margin (docs/design.md, "The margin").
-  const GlobalStateVec aim = opt.target * (1.0 - opt.margin);
-  res.designTarget = aim;
-  Evaluator eval{scIn};
-  const bool randomStars = scIn.star.mode != StarMode::Catalog;
-  eval.seeds = randomStars ? kSearchSeeds : 1;
-  eval.sc.plan = sky::resolvedPointing(scIn).plan;  // the initial attitude only
-  const Euler initial = eval.sc.plan.initialAttitude;
-  const bool catalog = scIn.star.mode == StarMode::Catalog;
-  auto progress = [&](double f, const std::string& s) {
-    if (opt.progress) opt.progress(std::clamp(f, 0.0, 1.0), s);
-  };
-  auto cancelled = [&] { return opt.cancel && opt.cancel->load(std::memory_order_relaxed); };
+namespace {
 
-  // The paper plan in the same scenario, for the comparison (RMS over the final star sequences).
-  {
-    progress(0.0, "paper plan");
-    const ObservabilityReport pr = eval(Plan::paperDefault(), false, randomStars ? kFinalSeeds : 1);
-    res.paperSigma = pr.finalSigma;
-    res.paperDuration = pr.duration;
-  }
+/// The search behind designPlan (docs/design.md): a beam search over stages, a local refinement of
+/// the plan that reaches, the final check over more star sequences, and the notes and reasons of
+/// the result. One object a search; its steps read top to bottom in run().
+class PlanSearch {
+ public:
+  PlanSearch(const Scenario& scIn, const DesignOptions& opt);
+  DesignResult run();
 
-  // ---- Beam search over stages. ----
-  const double minDwell = std::max(tb.settle, 1.0);
-  const double quantum = std::max({tb.settle, 20.0, tb.maxDuration / 50.0});
+ private:
   struct Cand {
     std::vector<Stage> stages;
     double score = 1e300;
     double duration = 0.0;
   };
-  auto score = [&](const std::vector<Stage>& st) {
+  void progress(double f, const std::string& s) const {
+    if (opt_.progress) opt_.progress(std::clamp(f, 0.0, 1.0), s);
+  }
+  bool cancelled() const { return opt_.cancel && opt_.cancel->load(std::memory_order_relaxed); }
+  Cand score(const std::vector<Stage>& st) {
     Cand c;
     c.stages = st;
-    c.duration = planDuration(st, tb);
-    c.score = worstRatio(eval(buildPlan(initial, st, tb)).finalSigma, aim, L);
+    c.duration = planDuration(st, tb_);
+    c.score = worstRatio(eval_(buildPlan(initial_, st, tb_)).finalSigma, aim_);
     return c;
-  };
-  std::vector<Cand> beam = {score({Stage{-1, 0.0, quantum}})};
-  std::optional<Cand> bestReach;
-  Cand bestAny = beam[0];
+  }
+  /// The plan of the paper in the same scenario, for the comparison.
+  void paperPlan();
+  /// The beam search; sets bestReach_ (the shortest plan that reaches) and bestAny_.
+  void beamSearch();
+  /// Shortens each dwell and drops turns while the prediction still reaches.
+  std::vector<Stage> refine(std::vector<Stage> best);
+  /// The final check over more star sequences: lengthens the last dwell where it misses by a little.
+  void finalCheck(std::vector<Stage>& best);
+  /// What each segment of the final plan does.
+  void segmentNotes(const ObservabilityReport& rep);
+  /// Why the states that do not reach their target do not.
+  void explainUnreached(const std::vector<Stage>& best);
+
+  const DesignOptions& opt_;
+  const TableLimits& tb_;
+  DesignResult res_;
+  StateVec aim_;
+  Evaluator eval_;
+  bool randomStars_, catalog_;
+  Euler initial_;
+  double minDwell_, quantum_;
+  std::optional<Cand> bestReach_;
+  Cand bestAny_;
+};
+
+PlanSearch::PlanSearch(const Scenario& scIn, const DesignOptions& opt)
+    : opt_(opt),
+      tb_(opt.table),
+      eval_{scIn},
+      randomStars_(scIn.star.mode != StarMode::Catalog),
+      catalog_(scIn.star.mode == StarMode::Catalog) {
+  validateTable(tb_);
+  if ((opt.target.array() <= 0).all()) throw InputError("--target: no target given");
+  if (!(opt.margin >= 0.0 && opt.margin < 0.9)) throw InputError("--margin: expected a fraction in [0, 0.9)");
+  res_.table = tb_;
+  res_.target = opt.target;
+  res_.margin = opt.margin;
+  // What the search aims at: the target less the design margin (docs/design.md, "The margin").
+  aim_ = opt.target * (1.0 - opt.margin);
+  res_.designTarget = aim_;
+  eval_.seeds = randomStars_ ? kSearchSeeds : 1;
+  eval_.sc.plan = sky::resolvedPointing(scIn).plan;  // the initial_ attitude only
+  initial_ = eval_.sc.plan.initialAttitude;
+  minDwell_ = std::max(tb_.settle, 1.0);
+  quantum_ = std::max({tb_.settle, 20.0, tb_.maxDuration / 50.0});
+}
+
+void PlanSearch::paperPlan() {
+  progress(0.0, "paper plan");
+  const ObservabilityReport pr = eval_(Plan::paperDefault(), false, randomStars_ ? kFinalSeeds : 1);
+  res_.paperSigma = pr.finalSigma;
+  res_.paperDuration = pr.duration;
+}
+
+void PlanSearch::beamSearch() {
+  std::vector<Cand> beam = {score({Stage{-1, 0.0, quantum_}})};
+  bestAny_ = beam[0];
   while (!beam.empty() && !cancelled()) {
     std::vector<Cand> next;
     std::set<std::vector<double>> seen;
     double minDur = 1e300;
     for (const Cand& b : beam) minDur = std::min(minDur, b.duration);
-    progress(0.05 + 0.75 * minDur / tb.maxDuration, "searching: " + fmt("%.0f", minDur) + " s plans");
+    progress(0.05 + 0.75 * minDur / tb_.maxDuration, "searching: " + fmt("%.0f", minDur) + " s plans");
     for (const Cand& b : beam) {
       std::vector<std::vector<Stage>> kids;
       // Dwell longer where the plan is.
       {
         auto s = b.stages;
-        s.back().dwell += quantum;
+        s.back().dwell += quantum_;
         kids.push_back(s);
       }
-      if (turnCount(b.stages) < tb.maxTurns)
-        for (int a = 0; a < static_cast<int>(tb.axes.size()); ++a)
-          for (double ang : tb.angles)
+      if (turnCount(b.stages) < tb_.maxTurns)
+        for (int a = 0; a < static_cast<int>(tb_.axes.size()); ++a)
+          for (double ang : tb_.angles)
             for (double sgn : {1.0, -1.0}) {
               auto s = b.stages;
-              s.push_back(Stage{a, sgn * ang, quantum});
+              s.push_back(Stage{a, sgn * ang, quantum_});
               kids.push_back(s);
             }
       for (auto& s : kids) {
-        if (planDuration(s, tb) > tb.maxDuration + 1e-9) continue;
+        if (planDuration(s, tb_) > tb_.maxDuration + 1e-9) continue;
         // Synthetic stars are drawn wherever the sensor looks; no sensor sees stars through the
         // ground, so keep the boresight 10 deg above the horizon. A catalogue's real sky applies
         // its own elevation mask (no star below it is ever in the field).
-        if (!catalog && boresightElevation(initial, s, tb) < 10.0 * kDeg) continue;
+        if (!catalog_ && boresightElevation(initial_, s, tb_) < 10.0 * kDeg) continue;
         std::vector<double> key;
         for (const Stage& x : s) key.insert(key.end(), {double(x.axis), x.angle, x.dwell});
         if (!seen.insert(key).second) continue;
         Cand c = score(s);
-        if (c.score < bestAny.score) bestAny = c;
+        if (c.score < bestAny_.score) bestAny_ = c;
         if (c.score <= 1.0) {
-          if (!bestReach || c.duration < bestReach->duration) bestReach = c;
+          if (!bestReach_ || c.duration < bestReach_->duration) bestReach_ = c;
         } else {
           next.push_back(std::move(c));
         }
@@ -452,122 +437,106 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
     std::sort(next.begin(), next.end(), [](const Cand& x, const Cand& y) {
       return x.score != y.score ? x.score < y.score : x.duration < y.duration;
     });
-    if (bestReach)
+    if (bestReach_)
       next.erase(std::remove_if(next.begin(), next.end(),
-                                [&](const Cand& c) { return c.duration + quantum >= bestReach->duration; }),
+                                [&](const Cand& c) { return c.duration + quantum_ >= bestReach_->duration; }),
                  next.end());
-    if (static_cast<int>(next.size()) > opt.beamWidth) next.resize(static_cast<std::size_t>(opt.beamWidth));
+    if (static_cast<int>(next.size()) > opt_.beamWidth) next.resize(static_cast<std::size_t>(opt_.beamWidth));
     beam = std::move(next);
   }
-  res.cancelled = cancelled();
+}
 
-  std::vector<Stage> best;
-  if (bestReach) {
-    // ---- Local refinement: shorten each dwell, drop turns, while the prediction still reaches. ----
-    progress(0.85, "refining");
-    best = bestReach->stages;
-    auto reaches = [&](const std::vector<Stage>& s) {
-      if (!catalog && boresightElevation(initial, s, tb) < 10.0 * kDeg) return false;
-      return score(s).score <= 1.0;
-    };
-    for (int pass = 0; pass < 2 && !cancelled(); ++pass) {
-      // Drop a turn (its dwell goes to the stage before).
-      for (std::size_t k = best.size(); k-- > 1;) {
-        auto s = best;
-        s[k - 1].dwell += s[k].dwell;
-        s.erase(s.begin() + static_cast<long>(k));
-        if (reaches(s)) best = s;
-      }
-      for (std::size_t k = best.size(); k-- > 0;) {
-        double lo = minDwell, hi = best[k].dwell;
-        auto s = best;
-        s[k].dwell = lo;
-        if (reaches(s)) {
-          best = s;
-          continue;
-        }
-        while (hi - lo > 1.0) {
-          const double mid = std::floor(0.5 * (lo + hi));
-          s[k].dwell = mid;
-          if (reaches(s))
-            hi = mid;
-          else
-            lo = mid;
-          if (mid <= lo && mid >= hi) break;
-        }
-        best[k].dwell = hi;
-      }
-    }
-    res.reached = true;
-  } else {
-    // Not reached: the best plan found, its last dwell stretched to the longest plan allowed.
-    best = bestAny.stages;
-    best.back().dwell += std::max(0.0, tb.maxDuration - planDuration(best, tb));
-  }
-
-  // ---- The result, with the details of the final prediction. ----
-  progress(0.95, "final prediction");
-  const int finalSeeds = randomStars ? kFinalSeeds : 1;
-  if (res.reached) {
-    // The final check over more star sequences; a plan that misses by a little there gets its
-    // last dwell lengthened (bisection on whole seconds) until it reaches, within the limits.
-    auto ratioOf = [&](const std::vector<Stage>& st) {
-      return worstRatio(eval(buildPlan(initial, st, tb), false, finalSeeds).finalSigma, aim, L);
-    };
-    if (ratioOf(best) > 1.0) {
-      const double room = tb.maxDuration - planDuration(best, tb);
+std::vector<Stage> PlanSearch::refine(std::vector<Stage> best) {
+  auto reaches = [&](const std::vector<Stage>& s) {
+    if (!catalog_ && boresightElevation(initial_, s, tb_) < 10.0 * kDeg) return false;
+    return score(s).score <= 1.0;
+  };
+  for (int pass = 0; pass < 2 && !cancelled(); ++pass) {
+    // Drop a turn (its dwell goes to the stage before).
+    for (std::size_t k = best.size(); k-- > 1;) {
       auto s = best;
-      s.back().dwell += room;
-      if (room <= 0 || ratioOf(s) > 1.0) {
+      s[k - 1].dwell += s[k].dwell;
+      s.erase(s.begin() + static_cast<long>(k));
+      if (reaches(s)) best = s;
+    }
+    for (std::size_t k = best.size(); k-- > 0;) {
+      double lo = minDwell_, hi = best[k].dwell;
+      auto s = best;
+      s[k].dwell = lo;
+      if (reaches(s)) {
         best = s;
-        res.reached = false;
-      } else {
-        double lo = best.back().dwell, hi = s.back().dwell;
-        while (hi - lo > 1.0) {
-          const double mid = std::floor(0.5 * (lo + hi));
-          if (mid <= lo) break;
-          s.back().dwell = mid;
-          if (ratioOf(s) <= 1.0)
-            hi = mid;
-          else
-            lo = mid;
-        }
-        best.back().dwell = hi;
+        continue;
       }
+      while (hi - lo > 1.0) {
+        const double mid = std::floor(0.5 * (lo + hi));
+        s[k].dwell = mid;
+        if (reaches(s))
+          hi = mid;
+        else
+          lo = mid;
+        if (mid <= lo && mid >= hi) break;
+      }
+      best[k].dwell = hi;
     }
   }
-  res.plan = buildPlan(initial, best, tb);
-  const ObservabilityReport rep = eval(res.plan, true, finalSeeds);
-  res.sigma = rep.finalSigma;
-  res.duration = rep.duration;
-  res.worstRatio = worstRatio(res.sigma, opt.target, L);
-  res.reached = res.reached && worstRatio(res.sigma, aim, L) <= 1.0;
-  Eigen::VectorXd before(L.size());
-  before.head<kNumStates>() = initialSigma(eval.sc);
-  if (L.extras() > 0) before.tail(L.extras()) = initialSigmaExtra(eval.sc, L);
+  return best;
+}
+
+void PlanSearch::finalCheck(std::vector<Stage>& best) {
+  const int finalSeeds = randomStars_ ? kFinalSeeds : 1;
+  // The final check over more star sequences; a plan that misses by a little there gets its
+  // last dwell lengthened (bisection on whole seconds) until it reaches, within the limits.
+  auto ratioOf = [&](const std::vector<Stage>& st) {
+    return worstRatio(eval_(buildPlan(initial_, st, tb_), false, finalSeeds).finalSigma, aim_);
+  };
+  if (ratioOf(best) > 1.0) {
+    const double room = tb_.maxDuration - planDuration(best, tb_);
+    auto s = best;
+    s.back().dwell += room;
+    if (room <= 0 || ratioOf(s) > 1.0) {
+      best = s;
+      res_.reached = false;
+    } else {
+      double lo = best.back().dwell, hi = s.back().dwell;
+      while (hi - lo > 1.0) {
+        const double mid = std::floor(0.5 * (lo + hi));
+        if (mid <= lo) break;
+        s.back().dwell = mid;
+        if (ratioOf(s) <= 1.0)
+          hi = mid;
+        else
+          lo = mid;
+      }
+      best.back().dwell = hi;
+    }
+  }
+}
+
+void PlanSearch::segmentNotes(const ObservabilityReport& rep) {
+  StateVec before = initialSigma(eval_.sc);
   int prevStars = 0;
   for (const SegmentObservability& so : rep.segments) {
     DesignSegmentNote n;
     n.segment = so.segment;
     n.end = so.end;
-    n.worstRatioAfter = worstRatio(so.sigma, opt.target, L);
+    n.worstRatioAfter = worstRatio(so.sigma, opt_.target);
     n.stars = so.starSightings - prevStars;
     prevStars = so.starSightings;
-    const Segment& seg = res.plan.segments[static_cast<std::size_t>(so.segment)];
+    const Segment& seg = res_.plan.segments[static_cast<std::size_t>(so.segment)];
     // The states whose sigma falls most over the segment (targeted ones first).
     std::vector<std::pair<double, int>> gains;
-    for (int i = 0; i < L.size(); ++i) {
+    for (int i = 0; i < kNumStates; ++i) {
       if (i >= kDv && i < kEps) continue;
       const double g = before[i] > 0 ? 1.0 - so.sigma[i] / before[i] : 0.0;
-      gains.push_back({(opt.target[L.id(i)] > 0 ? 1.0 : 0.5) * g, i});
+      gains.push_back({(opt_.target[i] > 0 ? 1.0 : 0.5) * g, i});
     }
     std::sort(gains.rbegin(), gains.rend());
     std::string what;
     for (int k = 0; k < 3 && k < static_cast<int>(gains.size()); ++k) {
       const int i = gains[static_cast<std::size_t>(k)].second;
       if (gains[static_cast<std::size_t>(k)].first < 0.01) break;
-      what += (what.empty() ? "" : ", ") + stateName(L, i) + " " + display(L, i, before[i]) + " -> " +
-              display(L, i, so.sigma[i]);
+      what +=
+          (what.empty() ? "" : ", ") + stateName(i) + " " + display(i, before[i]) + " -> " + display(i, so.sigma[i]);
     }
     if (seg.type == SegmentType::Hold)
       n.text = "dwell " + fmt("%.0f", *seg.duration) + " s, " + std::to_string(n.stars) +
@@ -578,68 +547,98 @@ DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) {
           fmt("%.1f", so.end - (so.segment > 0 ? rep.segments[static_cast<std::size_t>(so.segment - 1)].end : 0.0)) +
           " s): new attitude for the stars" + (what.empty() ? "" : ": " + what) +
           "; it separates the states the next dwell then reduces";
-    res.notes.push_back(n);
+    res_.notes.push_back(n);
     before = so.sigma;
   }
-  for (int i = 0; i < L.size(); ++i)
-    if (aim[L.id(i)] > 0 && res.sigma[i] > aim[L.id(i)]) res.unreached.push_back(i);
-  if (!res.unreached.empty()) {
-    // Why: the analysis' checks on the best plan that name the state.
-    Scenario s = eval.sc;
-    s.plan = res.plan;
-    ObservabilityOptions o;
-    o.historyInterval = 0;
-    o.target = opt.target;
-    const ObservabilityReport full = analyzeObservability(s, o);
-    std::string refusal;
-    for (int k : res.unreached) {
-      std::string why;
-      for (const PlanCheck& c : full.checks) {
-        if (std::find(c.states.begin(), c.states.end(), k) == c.states.end()) continue;
-        if (c.code == "plan_too_short" && !why.empty()) continue;
-        why += (why.empty() ? "" : " ") + c.message;
-        if (c.code == "plan_too_short") why += " " + c.fix;
-      }
-      if (k == kAlpha + 2 && std::min(s.star.fieldX, s.star.fieldY) <= 2.0 * kDeg &&
-          why.find("boresight") == std::string::npos)
-        why = "alpha_z needs a star off the boresight: a " +
-              fmt("%.1f", std::min(s.star.fieldX, s.star.fieldY) / kDeg) + " deg field keeps every star within " +
-              fmt("%.2f", 0.5 * std::min(s.star.fieldX, s.star.fieldY) / kDeg) +
-              " deg of it, so a turn about the boresight hardly moves the star. " + why;
-      if (turnCount(best) >= tb.maxTurns) why += " The table allows at most " + std::to_string(tb.maxTurns) + " turns.";
-      const std::string r =
-          stateName(L, k) + ": best " + display(L, k, res.sigma[k]) + " (target " +
-          display(L, k, opt.target[L.id(k)]) +
-          (opt.margin > 0 ? ", designed for " + display(L, k, aim[L.id(k)]) + " with the " +
-                                fmt("%.0f", 100 * opt.margin) + " % margin"
-                          : std::string()) +
-          ") within " + fmt("%.0f", tb.maxDuration) + " s on a " + tableKindName(tb.kind) + " table. " + why;
-      res.reasons.push_back(r);
-      refusal += (refusal.empty() ? "" : "\n") + r;
-    }
-    res.refusal = refusal;
-    res.reached = false;
-  }
-  res.evaluations = eval.count;
-  res.searchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  progress(1.0, res.reached ? "reached" : "not reached");
-  return res;
 }
 
+void PlanSearch::explainUnreached(const std::vector<Stage>& best) {
+  // Why: the analysis' checks on the best plan that name the state.
+  Scenario s = eval_.sc;
+  s.plan = res_.plan;
+  ObservabilityOptions o;
+  o.historyInterval = 0;
+  o.target = opt_.target;
+  const ObservabilityReport full = analyzeObservability(s, o);
+  std::string refusal;
+  for (int k : res_.unreached) {
+    std::string why;
+    for (const PlanCheck& c : full.checks) {
+      if (std::find(c.states.begin(), c.states.end(), k) == c.states.end()) continue;
+      if (c.code == "plan_too_short" && !why.empty()) continue;
+      why += (why.empty() ? "" : " ") + c.message;
+      if (c.code == "plan_too_short") why += " " + c.fix;
+    }
+    if (k == kAlpha + 2 && std::min(s.star.fieldX, s.star.fieldY) <= 2.0 * kDeg &&
+        why.find("boresight") == std::string::npos)
+      why = "alpha_z needs a star off the boresight: a " + fmt("%.1f", std::min(s.star.fieldX, s.star.fieldY) / kDeg) +
+            " deg field keeps every star within " + fmt("%.2f", 0.5 * std::min(s.star.fieldX, s.star.fieldY) / kDeg) +
+            " deg of it, so a turn about the boresight hardly moves the star. " + why;
+    if (turnCount(best) >= tb_.maxTurns) why += " The table allows at most " + std::to_string(tb_.maxTurns) + " turns.";
+    const std::string r =
+        stateName(k) + ": best " + display(k, res_.sigma[k]) + " (target " + display(k, opt_.target[k]) +
+        (opt_.margin > 0
+             ? ", designed for " + display(k, aim_[k]) + " with the " + fmt("%.0f", 100 * opt_.margin) + " % margin"
+             : std::string()) +
+        ") within " + fmt("%.0f", tb_.maxDuration) + " s on a " + tableKindName(tb_.kind) + " table. " + why;
+    res_.reasons.push_back(r);
+    refusal += (refusal.empty() ? "" : "\n") + r;
+  }
+  res_.refusal = refusal;
+  res_.reached = false;
+}
+
+DesignResult PlanSearch::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  paperPlan();
+  beamSearch();
+  res_.cancelled = cancelled();
+  std::vector<Stage> best;
+  if (bestReach_) {
+    progress(0.85, "refining");
+    best = refine(bestReach_->stages);
+    res_.reached = true;
+  } else {
+    // Not reached: the best plan found, its last dwell stretched to the longest plan allowed.
+    best = bestAny_.stages;
+    best.back().dwell += std::max(0.0, tb_.maxDuration - planDuration(best, tb_));
+  }
+  // ---- The result, with the details of the final prediction. ----
+  progress(0.95, "final prediction");
+  if (res_.reached) finalCheck(best);
+  res_.plan = buildPlan(initial_, best, tb_);
+  const ObservabilityReport rep = eval_(res_.plan, true, randomStars_ ? kFinalSeeds : 1);
+  res_.sigma = rep.finalSigma;
+  res_.duration = rep.duration;
+  res_.worstRatio = worstRatio(res_.sigma, opt_.target);
+  res_.reached = res_.reached && worstRatio(res_.sigma, aim_) <= 1.0;
+  segmentNotes(rep);
+  for (int i = 0; i < kNumStates; ++i)
+    if (aim_[i] > 0 && res_.sigma[i] > aim_[i]) res_.unreached.push_back(i);
+  if (!res_.unreached.empty()) explainUnreached(best);
+  res_.evaluations = eval_.count;
+  res_.searchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  progress(1.0, res_.reached ? "reached" : "not reached");
+  return std::move(res_);
+}
+
+}  // namespace
+
+DesignResult designPlan(const Scenario& scIn, const DesignOptions& opt) { return PlanSearch(scIn, opt).run(); }
+
 json designJson(const DesignResult& r) {
-  const StateLayout& L = r.layout;
-  auto states = [&](const Eigen::VectorXd& v) {
+  auto states = [](const StateVec& v) {
     json o = json::object();
-    for (int i = 0; i < L.size() && i < v.size(); ++i)
-      if (i < kDv || i >= kEps) o[stateName(L, i)] = v[i] * L.scale(i);
+    for (int i = 0; i < kNumStates; ++i)
+      if (i < kDv || i >= kEps) o[stateName(i)] = v[i] * stateScale(i);
     return o;
   };
   json tgt = json::object();
-  for (int i = 0; i < L.size(); ++i)
-    if (r.target[L.id(i)] > 0) tgt[stateName(L, i)] = r.target[L.id(i)] * L.scale(i);
+  for (int i = 0; i < kNumStates; ++i)
+    if (r.target[i] > 0) tgt[stateName(i)] = r.target[i] * stateScale(i);
   json dtgt = json::object();
-  for (int i = 0; i < L.size(); ++i)
-    if (r.designTarget[L.id(i)] > 0) dtgt[stateName(L, i)] = r.designTarget[L.id(i)] * L.scale(i);
+  for (int i = 0; i < kNumStates; ++i)
+    if (r.designTarget[i] > 0) dtgt[stateName(i)] = r.designTarget[i] * stateScale(i);
   json notes = json::array();
   for (const auto& n : r.notes)
     notes.push_back({{"segment", n.segment},
@@ -648,20 +647,20 @@ json designJson(const DesignResult& r) {
                      {"stars", n.stars},
                      {"why", n.text}});
   json cmp = json::array();
-  for (int i = 0; i < L.size() && i < r.sigma.size() && i < r.paperSigma.size(); ++i) {
+  for (int i = 0; i < kNumStates; ++i) {
     if (i >= kDv && i < kEps) continue;
-    cmp.push_back({{"state", stateName(L, i)},
-                   {"designed", r.sigma[i] * L.scale(i)},
-                   {"paper", r.paperSigma[i] * L.scale(i)},
+    cmp.push_back({{"state", stateName(i)},
+                   {"designed", r.sigma[i] * stateScale(i)},
+                   {"paper", r.paperSigma[i] * stateScale(i)},
                    {"ratio", r.paperSigma[i] > 0 ? r.sigma[i] / r.paperSigma[i] : 0.0},
-                   {"unit", std::string(L.unit(i))}});
+                   {"unit", std::string(stateUnit(i))}});
   }
   json unreached = json::array();
-  for (int k : r.unreached) unreached.push_back(stateName(L, k));
+  for (int k : r.unreached) unreached.push_back(stateName(k));
   json axes = json::array();
   for (const auto& a : r.table.axes) axes.push_back(a);
   json units = json::object();
-  for (int i = 0; i < L.size(); ++i) units[stateName(L, i)] = std::string(L.unit(i));
+  for (int i = 0; i < kNumStates; ++i) units[stateName(i)] = std::string(stateUnit(i));
   return {{"schema_version", 1},
           {"reached", r.reached},
           {"cancelled", r.cancelled},
@@ -734,24 +733,16 @@ Plan planWindow(const Plan& plan, double t, double horizon, const Euler& start) 
 
 }  // namespace
 
-ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& C_n_m, const Eigen::MatrixXd& P,
-                                    const StateLayout& L, const GlobalStateVec& targetIn, const TableLimits& tb,
-                                    const Plan* plan) {
+ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& C_n_m, const StateMat& P,
+                                    const StateVec& targetIn, const TableLimits& tb, const Plan* plan) {
   validateTable(tb);
   ManeuverSuggestion best;
-  best.layout = L;
   Scenario sc = sky::resolvedPointing(scIn);
-  if (stateLayoutFor(sc, L.timeOffset() >= 0) != L || P.rows() != L.size() || P.cols() != L.size())
-    throw InputError("nextBestManeuver: the covariance (" + std::to_string(P.rows()) + " states, " + L.describe() +
-                     ") is not over the scenario's layout (" + stateLayoutFor(sc, L.timeOffset() >= 0).describe() +
-                     ")");
-  Eigen::VectorXd sigma0(L.size());
-  sigma0.head<kNumStates>() = initialSigma(sc);
-  if (L.extras() > 0) sigma0.tail(L.extras()) = initialSigmaExtra(sc, L);
-  GlobalStateVec target = targetIn;
+  const StateVec sigma0 = initialSigma(sc);
+  StateVec target = targetIn;
   if ((target.array() <= 0).all()) target.segment<3>(kAlpha) = sigma0.segment<3>(kAlpha);
-  const Eigen::VectorXd sigmaNow = P.diagonal().cwiseMax(0.0).cwiseSqrt();
-  best.worstRatioNow = worstRatio(sigmaNow, target, L, &best.worstState);
+  const StateVec sigmaNow = P.diagonal().cwiseMax(0.0).cwiseSqrt();
+  best.worstRatioNow = worstRatio(sigmaNow, target, &best.worstState);
   const Euler start = dcmToEuler(C_n_m);
   const double dwell = std::max(tb.settle, 60.0);
   auto predict = [&](const Plan& p) {
@@ -763,7 +754,6 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
     o.segmentDetails = false;
     o.initialP = P;
     o.sigma0 = sigma0;
-    o.timeOffset = L.timeOffset() >= 0;
     return analyzeObservability(s, o).finalSigma;
   };
   double bestAfter = 1e300;
@@ -775,8 +765,8 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
             (C_n_m * axisAngle(axisVector(tb.axes[a]), angle) * Vec3::UnitZ()).z() < std::sin(10.0 * kDeg))
           continue;  // the boresight would look below 10 deg elevation (see designPlan)
         const Plan p = buildPlan(start, {Stage{-1, 0.0, 0.0}, Stage{static_cast<int>(a), angle, dwell}}, tb);
-        const Eigen::VectorXd s = predict(p);
-        const double w = worstRatio(s, target, L);
+        const StateVec s = predict(p);
+        const double w = worstRatio(s, target);
         if (w < bestAfter - 1e-12) {
           bestAfter = w;
           best.axis = tb.axes[a];
@@ -792,7 +782,7 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
     Plan h;
     h.initialAttitude = start;
     h.segments = {holdSeg(best.horizon, "hold")};
-    best.worstRatioHold = worstRatio(predict(h), target, L);
+    best.worstRatioHold = worstRatio(predict(h), target);
   }
   if (plan && !plan->segments.empty()) {
     best.sigmaPlan = predict(planWindow(*plan, t, best.horizon, start));
@@ -802,14 +792,14 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
     h.segments = {holdSeg(best.horizon, "hold")};
     best.sigmaPlan = predict(h);
   }
-  best.worstRatioPlan = worstRatio(best.sigmaPlan, target, L);
+  best.worstRatioPlan = worstRatio(best.sigmaPlan, target);
   best.confirmed = best.worstRatioAfter <= best.worstRatioPlan + 1e-12;
   best.valid = best.worstRatioAfter < best.worstRatioHold;
   const int w = best.worstState;
   const bool rel = (targetIn.array() <= 0).all();
   best.text = "next best maneuver: turn " + best.axis + " " + fmt("%+.0f", best.angle / kDeg) + " deg at " +
               fmt("%.0f", best.rate / kDeg) + " deg/s, then dwell " + fmt("%.0f", dwell) + " s: worst " +
-              (w >= 0 ? stateName(L, w) : std::string("state")) + (rel ? " sigma/sigma0 " : " sigma/target ") +
+              (w >= 0 ? stateName(w) : std::string("state")) + (rel ? " sigma/sigma0 " : " sigma/target ") +
               fmt("%.3g", best.worstRatioNow) + " -> " + fmt("%.3g", best.worstRatioAfter) +
               " (following the plan: " + fmt("%.3g", best.worstRatioPlan) +
               ", holding: " + fmt("%.3g", best.worstRatioHold) + ")" + (best.valid ? "" : "; no turn beats holding");
@@ -818,11 +808,10 @@ ManeuverSuggestion nextBestManeuver(const Scenario& scIn, double t, const Mat3& 
 
 json maneuverJson(const ManeuverSuggestion& s) {
   json after = json::object(), planned = json::object();
-  const StateLayout& L = s.layout;
-  for (int i = 0; i < L.size() && i < s.sigmaAfter.size() && i < s.sigmaPlan.size(); ++i) {
+  for (int i = 0; i < kNumStates; ++i) {
     if (i >= kDv && i < kEps) continue;
-    after[stateName(L, i)] = s.sigmaAfter[i] * L.scale(i);
-    planned[stateName(L, i)] = s.sigmaPlan[i] * L.scale(i);
+    after[stateName(i)] = s.sigmaAfter[i] * stateScale(i);
+    planned[stateName(i)] = s.sigmaPlan[i] * stateScale(i);
   }
   return {{"valid", s.valid},
           {"axis", s.axis},
@@ -830,7 +819,7 @@ json maneuverJson(const ManeuverSuggestion& s) {
           {"rate_deg_s", s.rate / kDeg},
           {"dwell_s", s.dwell},
           {"horizon_s", s.horizon},
-          {"worst_state", s.worstState >= 0 ? json(stateName(L, s.worstState)) : json(nullptr)},
+          {"worst_state", s.worstState >= 0 ? json(stateName(s.worstState)) : json(nullptr)},
           {"worst_ratio_now", s.worstRatioNow},
           {"worst_ratio_after", s.worstRatioAfter},
           {"worst_ratio_plan", s.worstRatioPlan},

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -10,29 +11,18 @@
 
 namespace starcal {
 
-FilterConfig CalibrationEngine::filterConfigOf(const EngineConfig& cfg) {
-  FilterConfig f = cfg.filter;
-  if (!cfg.timeOffset.enabled) return f;
-  // The time offset is the last state of the layout (after the IMU model's).
-  const int na = f.layout.extras();
-  f.layout = StateLayout(f.layout.terms() | model_term::kTimeOffset);
-  Eigen::VectorXd s = Eigen::VectorXd::Zero(na + 1), q = Eigen::VectorXd::Zero(na + 1);
-  if (f.p0SigmaExtra.size() == na) s.head(na) = f.p0SigmaExtra;
-  if (f.randomWalkExtra.size() == na) q.head(na) = f.randomWalkExtra;
-  s[na] = cfg.timeOffset.sigma0;
-  q[na] = cfg.timeOffset.randomWalk;
-  f.p0SigmaExtra = s;
-  f.randomWalkExtra = q;
-  return f;
-}
-
 CalibrationEngine::CalibrationEngine(const EngineConfig& cfg)
-    : cfg_(cfg),
-      mech_(cfg.site, cfg.C_n_m0, cfg.v_n0),
-      filter_(cfg.site, filterConfigOf(cfg)),
-      prevC_(mech_.C_n_m()) {
-  offsetAt_ = filter_.layout().timeOffset();
-  model_ = (filter_.layout().terms() & ~model_term::kTimeOffset) != 0;
+    : cfg_(cfg), mech_(cfg.site, cfg.C_n_m0, cfg.v_n0), filter_(cfg.site, cfg.filter), prevC_(mech_.C_n_m()) {
+  if (cfg.timeOffset.enabled) {
+    offset_.emplace();
+    offset_->var = cfg.timeOffset.sigma0 * cfg.timeOffset.sigma0;
+    offset_->randomWalk = cfg.timeOffset.randomWalk;
+  }
+  model_ = filter_.layout().kg() >= 0;
+  if (filter_.extras() > 0 && offset_)
+    throw InputError("model " + filter_.layout().modelName() +
+                     ": the time-offset state (filter.time_offset_state) is not supported with the IMU model's "
+                     "states yet; set filter.time_offset_state to false");
 }
 
 void CalibrationEngine::compensate(const ImuSample& s, Vec3& dtheta, Vec3& dv, Vec3& dw) {
@@ -55,15 +45,26 @@ void CalibrationEngine::addImu(const ImuSample& s) {
   if (model_) filter_.accumulateModel(Cmid, dth, dv, s.dt, dw);
   t_ = s.t;
   ++counters_.imuSamples;
-  if (offsetAt_ >= 0 && s.dt > 0) rate_ = model_ ? Vec3(dth / s.dt) : Vec3(s.dtheta / s.dt - eps_);
+  if (offset_ && s.dt > 0) {
+    OffsetSample o;
+    o.t = s.t;
+    o.dt = s.dt;
+    o.dtheta = s.dtheta - eps_ * s.dt;
+    o.rel = o.dtheta / s.dt - mech_.C_n_m().transpose() * mech_.w_ie_n();
+    history_.push_back(o);
+    const double keep = std::max(kOffsetHistory, std::abs(offset_->nominal) + 1.5);
+    while (history_.size() > 1 && (history_.front().t < s.t - keep || history_.size() > 400000)) history_.pop_front();
+  }
   if (filter_.pending() >= cfg_.covarianceInterval - 1e-9) {
+    const double T = filter_.pending();
     filter_.propagate();
     ++counters_.propagations;
+    if (offset_) offset_->propagated(filter_.lastPhi(), T);
   }
 }
 
 void CalibrationEngine::addImuPair(const ImuSample& a, const ImuSample& b) {
-  if (offsetAt_ >= 0 || filter_.pending() + a.dt >= cfg_.covarianceInterval - 1e-9) {
+  if (offset_ || filter_.pending() + a.dt >= cfg_.covarianceInterval - 1e-9) {
     addImu(a);
     addImu(b);
     return;
@@ -91,7 +92,7 @@ void CalibrationEngine::addImuPair(const ImuSample& a, const ImuSample& b) {
 }
 
 void CalibrationEngine::addImuBlock(const ImuSample* s, std::size_t n) {
-  if (offsetAt_ >= 0) {
+  if (offset_) {
     for (std::size_t i = 0; i < n; ++i) addImu(s[i]);
     return;
   }
@@ -107,11 +108,11 @@ void CalibrationEngine::addImuBlock(const ImuSample* s, std::size_t n) {
     // With the IMU model: the compensated samples (the compensation keeps the previous sample's
     // rate, so a sample the block refuses is compensated again as the next block's first, from
     // the same previous rate), and their sums for the model's columns.
-    ImuCompensation comp0 = comp_;
+    const ImuCompensation comp0 = comp_;
     Vec3 sumTh = Vec3::Zero(), sumDv = Vec3::Zero(), sumDw = Vec3::Zero();
     if (model_) {
       while (j < n && s[j].dt == b.dt) {
-        ImuCompensation c = comp_;
+        const ImuCompensation c = comp_;
         Vec3 th, dv, dw;
         compensate(s[j], th, dv, dw);
         if (!b.add(th, dv, kBlockMaxAngle)) {
@@ -165,9 +166,8 @@ const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
   for (const StarMeasurement& m : f.stars) {
     // The installation nominal changes with every accepted star (feedback): take it per star.
     const Vec3 alphaNom = cfg_.filter.model == MeasurementModel::Relinearized ? alpha_ : Vec3::Zero();
-    const UpdateInfo info = offsetAt_ >= 0
-                                ? offsetStarUpdate(m, f.t)
-                                : filter_.updateStar(m.r_s, m.r_n, mech_.C_n_m(), alphaNom, m.sigmaX, m.sigmaY);
+    const UpdateInfo info = offset_ ? offsetStarUpdate(m, f.t)
+                                    : filter_.updateStar(m.r_s, m.r_n, mech_.C_n_m(), alphaNom, m.sigmaX, m.sigmaY);
     if (info.accepted) {
       ++counters_.starsUsed;
       feedback();
@@ -192,9 +192,22 @@ const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
 UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sigma) {
   flushPropagation();
   const UpdateInfo info =
-      offsetAt_ >= 0 ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
+      offset_ ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
   if (info.accepted) {
     ++counters_.velocityUpdates;
+    counters_.velocityNisSum += info.nis;
+    if (vWinN_++ == 0) vWinStart_ = t_;
+    vWinSum_ += info.nis;
+    if (vWinN_ == kVelocityNisWindow) {
+      ++counters_.velocityNisWindows;
+      if (!(vWinSum_ <= counters_.velocityNisWindowMax)) {  // NaN too
+        counters_.velocityNisWindowMax = vWinSum_;
+        counters_.velocityNisWindowMaxStart = vWinStart_;
+        counters_.velocityNisWindowMaxEnd = t_;
+      }
+      vWinSum_ = 0.0;
+      vWinN_ = 0;
+    }
     feedback();
   }
   return info;
@@ -202,8 +215,10 @@ UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sig
 
 void CalibrationEngine::flushPropagation() {
   if (filter_.pending() > 0.0) {
+    const double T = filter_.pending();
     filter_.propagate();
     ++counters_.propagations;
+    if (offset_) offset_->propagated(filter_.lastPhi(), T);
   }
 }
 
@@ -241,97 +256,155 @@ void CalibrationEngine::feedback() {
   eps_ += fb.segment<3>(kEps);
   nabla_ += fb.segment<3>(kNabla);
   alpha_ += fb.segment<3>(kAlpha);
-  if (filter_.extras() == 0) return;
-  const CalibrationFilter::ExtraVec xa = filter_.takeExtraFeedback();
-  const StateLayout& L = filter_.layout();
-  auto at = [&](int i) { return xa[i - kNumStates]; };
-  if (offsetAt_ >= 0) offsetNominal_ += at(offsetAt_);
+  if (offset_) {
+    offset_->nominal += offset_->x;
+    offset_->x = 0.0;
+  }
   if (!model_) return;
   // The IMU model's states into the compensation (ImuCompensation), and its inverses into the
   // error model's columns.
+  const CalibrationFilter::ExtraVec xa = filter_.takeExtraFeedback();
   ImuErrors e = comp_.errors();
-  forEachImuState(L, e, [&](int i, double& v) { v += at(i); });
+  forEachImuState(filter_.layout(), e, [&](int i, double& v) { v += xa[i - kNumStates]; });
   comp_.set(e);
   filter_.setImuInverses(comp_.gyroInverse(), comp_.accelInverse());
 }
 
 Vec3 CalibrationEngine::installation() const { return alpha_ + filter_.x().segment<3>(kAlpha); }
 
+void CalibrationEngine::resetTimeOffset(double value, double sigma) {
+  if (!offset_) return;
+  offset_->nominal = value;
+  offset_->x = 0.0;
+  offset_->var = sigma * sigma;
+  offset_->cross.setZero();
+}
+
+Vec3 CalibrationEngine::relativeRateAt(double te) const {
+  auto after = [](const OffsetSample& o, double t) { return o.t < t; };
+  // The sample whose interval (t - dt, t] holds te (the first or the last beyond them).
+  auto k = std::lower_bound(history_.begin(), history_.end(), te, after);
+  if (k == history_.end()) --k;
+  // Is the base still around te? The mean relative rate of the samples within kStillWindow / 2
+  // (the last or first kStillWindow of them beyond the ends) against the gyro noise of that mean
+  // (the filter's ARW; a floor for a noise-free IMU).
+  const double w0 =
+      std::clamp(te - 0.5 * kStillWindow, history_.front().t - history_.front().dt, history_.back().t - kStillWindow);
+  Vec3 sum = Vec3::Zero();
+  double T = 0.0;
+  for (auto it = std::lower_bound(history_.begin(), history_.end(), w0, after);
+       it != history_.end() && it->t - it->dt < w0 + kStillWindow; ++it) {
+    sum += it->rel * it->dt;
+    T += it->dt;
+  }
+  if (T <= 0.0) return k->rel;
+  const Vec3 mean = sum / T;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(mean[i]) > kStillSigmas * std::max(cfg_.filter.arw[i], 1e-12) / std::sqrt(T)) return k->rel;
+  return Vec3::Zero();
+}
+
+Mat3 CalibrationEngine::delayRotation(double d) const {
+  if (!offset_ || history_.empty()) return Mat3::Identity();
+  if (d <= 0.0) return rotvecToDcm(exposureRate(0.0) * d);  // ahead of the samples: the present rate on
+  // C_m(t-d)_m(t) = Exp(dtheta_1) ... Exp(dtheta_N), the earliest first, the earliest in part.
+  Mat3 R = Mat3::Identity();
+  double left = d;
+  for (auto it = history_.rbegin(); it != history_.rend() && left > 0.0; ++it) {
+    if (left < it->dt) {
+      R = rotvecToDcm(it->dtheta * (left / it->dt)) * R;
+      left = 0.0;
+    } else {
+      R = rotvecToDcm(it->dtheta) * R;
+      left -= it->dt;
+    }
+  }
+  if (left > 0.0) R = rotvecToDcm(history_.front().dtheta * (left / history_.front().dt)) * R;
+  return R;
+}
+
+Vec3 CalibrationEngine::exposureRate(double d) const {
+  if (!offset_ || history_.empty()) return Vec3::Zero();
+  const Vec3 earth_m = mech_.C_n_m().transpose() * mech_.w_ie_n();
+  if (d <= 0.0) return earth_m + relativeRateAt(t_);  // the present rate, also ahead of the samples
+  return delayRotation(d) * earth_m + relativeRateAt(t_ - d);
+}
+
 Estimate CalibrationEngine::estimate() const {
   Estimate e;
   e.t = t_;
-  e.layout = filter_.layout();
-  const int n = e.layout.size();
-  e.x.resize(n);
-  e.sigma.resize(n);
-  e.x.head<kNumStates>() = filter_.x();
+  e.x = filter_.x();
   e.x.segment<3>(kEps) += eps_;
   e.x.segment<3>(kNabla) += nabla_;
   e.x.segment<3>(kAlpha) += alpha_;
-  e.sigma.head<kNumStates>() = filter_.P().diagonal().cwiseMax(0.0).cwiseSqrt();
-  e.imu = comp_.errors();
-  if (n == kNumStates) return e;
-  const StateLayout& L = e.layout;
-  const int na = filter_.extras();
-  e.x.tail(na) = filter_.xa();
-  e.sigma.tail(na) = filter_.Paa().diagonal().cwiseMax(0.0).cwiseSqrt();
-  // Totals: the fed-back model plus what is not fed back yet.
-  forEachImuState(L, comp_.errors(), [&](int i, const double& v) { e.x[i] += v; });
-  if (offsetAt_ >= 0) {
-    e.x[offsetAt_] += offsetNominal_;
+  e.sigma = filter_.P().diagonal().cwiseMax(0.0).cwiseSqrt();
+  if (offset_) {
     e.hasTimeOffset = true;
-    e.timeOffset = e.x[offsetAt_];
-    e.timeOffsetSigma = e.sigma[offsetAt_];
+    e.timeOffset = offset_->nominal + offset_->x;
+    e.timeOffsetSigma = std::sqrt(std::max(0.0, offset_->var));
   }
+  e.layout = filter_.layout();
+  e.imu = comp_.errors();
+  if (filter_.extras() == 0) return e;
+  // Totals: the fed-back model plus what is not fed back yet.
+  e.xExtra = filter_.xa();
+  e.sigmaExtra = filter_.Paa().diagonal().cwiseMax(0.0).cwiseSqrt();
+  forEachImuState(e.layout, comp_.errors(), [&](int i, const double& v) { e.xExtra[i - kNumStates] += v; });
   return e;
 }
 
 // ---- updates through tracker_updates.h (attitude measurements, the time-offset state) ----
 
+namespace {
+using Vec16 = Eigen::Matrix<double, kNumStates + 1, 1>;
+}
+
 UpdateInfo CalibrationEngine::offsetVelocityUpdate(const Vec3& v_ref, double sigma) {
   const Vec3 z = mech_.v_n() - v_ref;
-  const AugModel<3> model = [&](const StateVecX& xi, Eigen::Vector3d& y, FullRowsH& H) {
+  const AugModel<3> model = [&](const Vec16& xi, Eigen::Vector3d& y, Eigen::Matrix<double, 3, kNumStates + 1>& H) {
     H.setZero();
     H.block<3, 3>(0, kDv).setIdentity();
     y = z - xi.segment<3>(kDv);
   };
-  return augmentedUpdate<3>(filter_, model, Mat3::Identity() * (sigma * sigma), 0.0, 1);
+  return augmentedUpdate<3>(filter_, &*offset_, model, Mat3::Identity() * (sigma * sigma), 0.0, 1);
 }
 
 UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double frameT) {
   // The star was seen at IMU time frameT - dt: the sensor then pointed Rot(w (t - frameT + dt))
   // back along the body rate w. Predicted with C_n_m Rot(-w d), as filter.starModel takes it.
+  // r_n is the star's direction at the frame's stamp; at the engine time the sky has turned by
+  // the Earth's rate over t - frameT (dr_n/dt = -w_in x r_n). The body then turned by the
+  // increments between the exposure (IMU time frameT - dt) and t: delayRotation(d).
   const bool relin = cfg_.filter.model == MeasurementModel::Relinearized;
   const Vec3 alphaNom = relin ? alpha_ : Vec3::Zero();
   const Mat3 C = mech_.C_n_m();
-  const int o = offsetAt_;
-  const double d0 = (t_ - frameT) + offsetNominal_;
-  const Vec3 w = rate_;
+  const double tau = t_ - frameT;
+  const double d0 = tau + offset_->nominal;
+  const Vec3 r_n = rotvecToDcm(-mech_.w_ie_n() * tau) * m.r_n;
   Eigen::Matrix<double, 2, 3> E;
   bool haveE = false;
   Eigen::Vector2d zLin = Eigen::Vector2d::Zero();
-  FullRowsH HLin;
-  const AugModel<2> model = [&](const StateVecX& xi, Eigen::Vector2d& y, FullRowsH& H) {
+  Eigen::Matrix<double, 2, kNumStates + 1> HLin;
+  const AugModel<2> model = [&](const Vec16& xi, Eigen::Vector2d& y, Eigen::Matrix<double, 2, kNumStates + 1>& H) {
     if (!relin && haveE) {  // the paper's linear form: one fixed linearisation
       H = HLin;
       y = zLin - HLin * xi;
       return;
     }
-    const double di = d0 + (relin ? xi[o] : 0.0);
-    const Mat3 Ci = (relin ? rotvecToDcm(xi.segment<3>(kPhi)) * C : C) * rotvecToDcm(-w * di);
+    const double di = d0 + (relin ? xi[kNumStates] : 0.0);
+    const Mat3 Ci = (relin ? rotvecToDcm(xi.segment<3>(kPhi)) * C : C) * delayRotation(di).transpose();
     const Vec3 al = relin ? Vec3(alphaNom + xi.segment<3>(kAlpha)) : alphaNom;
     Vec3 rp;
     Eigen::Matrix<double, 3, kNumStates> H3;
-    filter_.starModel(m.r_n, Ci, al, rp, H3);
+    filter_.starModel(r_n, Ci, al, rp, H3);
     if (!haveE) {
       E = tangentBasis(rp);
       haveE = true;
     }
     Vec3 drdd;
-    delayedStar(m.r_n, Ci, relin ? al : Vec3::Zero(), w, 0.0, &drdd);  // Ci already holds Rot(-w d)
-    H.setZero();
+    delayedStar(r_n, Ci, relin ? al : Vec3::Zero(), exposureRate(di), 0.0, &drdd);  // Ci holds the delay
     H.leftCols<kNumStates>() = E * H3;
-    H.col(o) = E * drdd;
+    H.col(kNumStates) = E * drdd;
     y = E * (m.r_s - rp);
     if (!relin) {
       HLin = H;
@@ -349,34 +422,39 @@ UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double 
     // until the first turn separates phi_U from alpha_z, and weaken the very stars of the turn
     // that carry the time offset (its sigma came out 6 times its error).
     const StateMat& P = filter_.P();
-    const StateVec cross = filter_.Pxa().col(o - kNumStates);
-    const double var = filter_.Paa()(o - kNumStates, o - kNumStates);
     const Mat3 C_s_m = installationDcm(alphaNom).transpose();
     Eigen::Matrix<double, 3, kNumStates> A = Eigen::Matrix<double, 3, kNumStates>::Zero();
-    A.block<3, 3>(0, kPhi) = C_s_m * rotvecToDcm(w * d0) * C.transpose();
+    A.block<3, 3>(0, kPhi) = C_s_m * delayRotation(d0) * C.transpose();
     A.block<3, 3>(0, kAlpha) = installationRightJacobian(alphaNom);
-    const Vec3 ad = C_s_m * w;
-    const double tr = (A * P * A.transpose()).trace() + 2.0 * ad.dot(A * cross) + ad.squaredNorm() * var;
+    const Vec3 ad = C_s_m * exposureRate(d0);
+    const double tr =
+        (A * P * A.transpose()).trace() + 2.0 * ad.dot(A * offset_->cross) + ad.squaredNorm() * offset_->var;
     R.diagonal().array() += 0.25 * tr * tr;
   }
-  return augmentedUpdate<2>(filter_, model, R, cfg_.filter.gateChi2, relin ? 10 : 1);
+  return augmentedUpdate<2>(filter_, &*offset_, model, R, cfg_.filter.gateChi2, relin ? 10 : 1);
 }
 
 UpdateInfo CalibrationEngine::attitudeUpdate(const AttitudeMeasurement& a, double frameT) {
+  if (filter_.extras() > 0)
+    throw InputError("model " + filter_.layout().modelName() +
+                     ": attitude measurements (STAR_ATTITUDE) are not supported with the IMU model's states yet; "
+                     "send star vectors");
   // Always relinearised (the model is exact); alpha_ is zero in PaperLinear, where x holds alpha.
+  // With the time-offset state: C_n_s is the tracker's attitude at its exposure (IMU time
+  // frameT - dt) brought to n at the stamp frameT; predicted C_s_m R(d) C_m_n(t) Rot(-w_in tau)
+  // with R(d) = delayRotation(d) and the sky's turn over tau = t - frameT (as for stars).
   const Vec3 alphaNom = cfg_.filter.model == MeasurementModel::Relinearized ? alpha_ : Vec3::Zero();
-  const Mat3 C = mech_.C_n_m();
-  const int o = offsetAt_;
-  const double d0 = o >= 0 ? (t_ - frameT) + offsetNominal_ : 0.0;
-  const Vec3 w = rate_;
-  const AugModel<3> model = [&](const StateVecX& xi, Eigen::Vector3d& y, FullRowsH& H) {
+  const double tau = offset_ ? t_ - frameT : 0.0;
+  const Mat3 C = offset_ ? Mat3(rotvecToDcm(mech_.w_ie_n() * tau) * mech_.C_n_m()) : mech_.C_n_m();
+  const double d0 = offset_ ? tau + offset_->nominal : 0.0;
+  const AugModel<3> model = [&](const Vec16& xi, Eigen::Vector3d& y, Eigen::Matrix<double, 3, kNumStates + 1>& H) {
     const Vec3 al = alphaNom + xi.segment<3>(kAlpha);
-    const Vec3 dth = o >= 0 ? Vec3(w * (d0 + xi[o])) : Vec3::Zero();
+    const double di = d0 + (offset_ ? xi[kNumStates] : 0.0);
+    const Vec3 dth = offset_ ? dcmToRotvec(delayRotation(di)) : Vec3::Zero();
     Eigen::Matrix<double, 3, kNumStates> H3;
     attitudeModel(a.C_n_s, rotvecToDcm(xi.segment<3>(kPhi)) * C, al, dth, y, H3);
-    H.setZero();
     H.leftCols<kNumStates>() = H3;
-    if (o >= 0) H.col(o) = installationDcm(al).transpose() * w;
+    H.col(kNumStates) = offset_ ? Vec3(installationDcm(al).transpose() * exposureRate(di)) : Vec3::Zero();
   };
   Mat3 R = 0.5 * (a.cov + a.cov.transpose());
   {
@@ -389,16 +467,14 @@ UpdateInfo CalibrationEngine::attitudeUpdate(const AttitudeMeasurement& a, doubl
     A.block<3, 3>(0, kPhi) = installationDcm(alphaNom).transpose() * C.transpose();
     A.block<3, 3>(0, kAlpha) = installationRightJacobian(alphaNom);
     double tr = (A * P * A.transpose()).trace();
-    if (o >= 0) {
-      const StateVec cross = filter_.Pxa().col(o - kNumStates);
-      const double var = filter_.Paa()(o - kNumStates, o - kNumStates);
-      const Vec3 ad = installationDcm(alphaNom).transpose() * w;
-      tr += 2.0 * ad.dot(A * cross) + ad.squaredNorm() * var;
+    if (offset_) {
+      const Vec3 ad = installationDcm(alphaNom).transpose() * exposureRate(d0);
+      tr += 2.0 * ad.dot(A * offset_->cross) + ad.squaredNorm() * offset_->var;
     }
     R.diagonal().array() += 0.25 * tr * tr;
   }
   flushPropagation();
-  return augmentedUpdate<3>(filter_, model, R, cfg_.filter.gateChi2, 10);
+  return augmentedUpdate<3>(filter_, offset_ ? &*offset_ : nullptr, model, R, cfg_.filter.gateChi2, 10);
 }
 
 }  // namespace starcal

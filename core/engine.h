@@ -6,6 +6,7 @@
 /// time. It does not own a loop, a clock or a thread; the caller (simulation, replay or live
 /// link) drives it. Memory does not grow with time.
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -48,8 +49,7 @@ struct StarFrame {
 };
 
 /// The optional time-offset state (docs/algorithm.md, "Time offset"): dt = star time minus IMU
-/// time, s. A frame stamped t was taken at IMU time t - dt. One of the states beyond the 15
-/// (time_offset in the layout), after the IMU model's.
+/// time, s. A frame stamped t was taken at IMU time t - dt.
 struct TimeOffsetConfig {
   bool enabled = false;
   double sigma0 = 0.05;     ///< s, initial 1-sigma (the estimate starts at 0)
@@ -60,24 +60,24 @@ struct EngineConfig {
   Site site;
   Mat3 C_n_m0 = Mat3::Identity();  ///< initial attitude estimate (truth perturbed by the misalignment)
   Vec3 v_n0 = Vec3::Zero();
-  /// The filter; its layout holds the IMU model's terms (the engine adds the time offset).
   FilterConfig filter;
   double covarianceInterval = 1.0;  ///< s between covariance propagations (flushed before every update)
   TimeOffsetConfig timeOffset;      ///< off: the 15-state filter exactly as without it
 };
 
-/// Total-state estimate and its uncertainty over the engine's layout, SI.
+/// Total-state estimate and its uncertainty, SI.
 struct Estimate {
   double t = 0.0;
-  StateLayout layout;  ///< the states of x and sigma
-  /// phi and dV: error-state estimate (0 after feedback); eps, nabla, alpha and every state beyond
-  /// the 15: totals.
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(kNumStates);
-  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(kNumStates);  ///< 1-sigma
-  bool hasTimeOffset = false;                                 ///< the time-offset state is on
-  double timeOffset = 0.0;                                    ///< s, star time minus IMU time
-  double timeOffsetSigma = 0.0;                               ///< s
-  ImuErrors imu;  ///< the IMU model's estimate (terms outside the layout: zero)
+  StateVec x = StateVec::Zero();  ///< phi and dV: error-state estimate (0 after feedback); eps, nabla, alpha: totals
+  StateVec sigma = StateVec::Zero();  ///< 1-sigma
+  bool hasTimeOffset = false;         ///< the time-offset state is on
+  double timeOffset = 0.0;            ///< s, star time minus IMU time
+  double timeOffsetSigma = 0.0;       ///< s
+  /// The states beyond the paper's 15 (the scenario's model, states.h): the layout, and their totals
+  /// and 1-sigma in layout order from state 15 on (SI; empty with the paper's 15).
+  StateLayout layout;
+  Eigen::VectorXd xExtra, sigmaExtra;
+  ImuErrors imu;  ///< the IMU model's estimate as the samples are compensated (zero: the paper's IMU)
 };
 
 struct EngineCounters {
@@ -86,10 +86,20 @@ struct EngineCounters {
   std::uint64_t starsUsed = 0;
   std::uint64_t starsRejected = 0;  ///< by innovation gating
   std::uint64_t velocityUpdates = 0;
+  double velocityNisSum = 0.0;  ///< sum of the NIS of the velocity updates (3 dof each): the verdict's test
+  /// The velocity updates in consecutive windows of kVelocityNisWindow: how many windows were
+  /// complete, the largest NIS sum of one, and the times of its first and last update. A model
+  /// error that shows only after a turn (an accelerometer scale error) hides in the run's mean
+  /// when zero_velocity.sigma_m_s is pessimistic; a window shows it (docs/verdict.md).
+  std::uint64_t velocityNisWindows = 0;
+  double velocityNisWindowMax = 0.0, velocityNisWindowMaxStart = 0.0, velocityNisWindowMaxEnd = 0.0;
   std::uint64_t propagations = 0;
   std::uint64_t attitudesUsed = 0;      ///< attitude measurements (STAR_ATTITUDE) accepted
   std::uint64_t attitudesRejected = 0;  ///< ... rejected by innovation gating
 };
+
+/// Velocity updates per window of EngineCounters::velocityNisWindow*.
+inline constexpr std::uint64_t kVelocityNisWindow = 100;
 
 class CalibrationEngine {
  public:
@@ -142,13 +152,7 @@ class CalibrationEngine {
 
   double time() const { return t_; }
   Estimate estimate() const;
-  /// The states the engine estimates (the filter's layout).
-  const StateLayout& layout() const { return filter_.layout(); }
-  /// The covariance of the paper's 15 states, and over the whole layout.
   const StateMat& covariance() const { return filter_.P(); }
-  StateMatX fullCovariance() const { return filter_.fullP(); }
-  /// The IMU model's estimate, as the samples are compensated (zero without IMU-model terms).
-  const ImuErrors& imuModel() const { return comp_.errors(); }
   Mat3 attitude() const { return mech_.C_n_m(); }  ///< computed C_n_m (the p frame)
   const Vec3& velocity() const { return mech_.v_n(); }
   const Vec3& gyroBias() const { return eps_; }
@@ -156,21 +160,38 @@ class CalibrationEngine {
   Vec3 installation() const;  ///< alpha estimate, rad
   const EngineCounters& counters() const { return counters_; }
   const CalibrationFilter& filter() const { return filter_; }
-  /// Whether the time-offset state is on, and its fed-back value (s).
-  bool hasTimeOffset() const { return offsetAt_ >= 0; }
-  double timeOffsetNominal() const { return offsetNominal_; }
+  /// The time-offset augmentation, null when the state is off.
+  const TimeOffsetState* timeOffset() const { return offset_ ? &*offset_ : nullptr; }
+  /// The states the engine estimates (the filter's layout), and the covariance over all of them.
+  const StateLayout& layout() const { return filter_.layout(); }
+  StateMatX fullCovariance() const { return filter_.fullP(); }
+  /// The IMU model's estimate the samples are compensated with (zero with the paper's 15).
+  const ImuErrors& imuModel() const { return comp_.errors(); }
+  /// Restarts the time-offset state at `value` with 1-sigma `sigma` (s) and no correlation with
+  /// the 15 states: what a search for an offset beyond the state's prior does when it finds one
+  /// (live::TimeOffsetSearch). No effect with the state off.
+  void resetTimeOffset(double value, double sigma);
+  /// With the time-offset state, from the recent IMU samples it keeps (docs/algorithm.md, "Time
+  /// offset"; identity and zero without it):
+  /// the body rotation from IMU time time() - d to time(), C_m(t-d)_m(t) = product of the
+  /// compensated increments in between (the sample at the far end in part, the oldest sample's
+  /// rate beyond the samples kept; for d < 0, ahead of the samples, Exp(exposureRate(0) d): the
+  /// present rate without the gyro noise of a still base, which over 100 ms is 0.3");
+  Mat3 delayRotation(double d) const;
+  /// and the body's inertial rate at IMU time time() - d in m at that time, the derivative of the
+  /// delay rotation (the time-offset column of a star or attitude update): the Earth's rate seen
+  /// from the computed attitude, plus the body's rate relative to n from the sample that holds
+  /// that instant, or zero when the base is still there (the mean relative rate of the samples
+  /// within 50 ms of it within 5 sigma of the gyro noise). Not the last sample's rate: on a
+  /// static base its gyro noise (20 % of the Earth rate in paper-group1) made the offset look
+  /// observable without stars in the turns (issue 22).
+  Vec3 exposureRate(double d) const;
   const EngineConfig& config() const { return cfg_; }
-  /// The filter's configuration of an engine: cfg.filter with the time offset added to its layout
-  /// (the last state) when cfg.timeOffset is on.
-  static FilterConfig filterConfigOf(const EngineConfig& cfg);
 
  private:
   void feedback();
   void flushPropagation();
-  /// A sample's increments compensated by the estimated biases and, with IMU-model terms, the
-  /// whole model (ImuCompensation); the rate change dw since the last sample (size effect).
-  void compensate(const ImuSample& s, Vec3& dtheta, Vec3& dv, Vec3& dw);
-
+  Vec3 relativeRateAt(double te) const;  ///< exposureRate's rate relative to n at IMU time te (0: still)
   UpdateInfo offsetStarUpdate(const StarMeasurement& m, double frameT);
   UpdateInfo attitudeUpdate(const AttitudeMeasurement& a, double frameT);
   UpdateInfo offsetVelocityUpdate(const Vec3& v_ref, double sigma);
@@ -182,11 +203,26 @@ class CalibrationEngine {
   EngineCounters counters_;
   std::vector<UpdateInfo> lastInfo_;
   Mat3 prevC_;
-  int offsetAt_ = -1;           // layout index of the time offset (-1: off)
-  double offsetNominal_ = 0.0;  // its fed-back value, s
-  bool model_ = false;          // IMU-model terms: samples go through comp_ and accumulateModel
+  std::optional<TimeOffsetState> offset_;
+  /// The whole IMU model (Kg, Ka): the raw samples go through comp_ (ImuCompensation, the
+  /// estimate) and the filter's model columns (CalibrationFilter::accumulateModel).
+  bool model_ = false;
   ImuCompensation comp_;
-  Vec3 rate_ = Vec3::Zero();  // compensated body rate of the last IMU sample (w_im in m), rad/s
+  /// A sample through comp_: compensated increments and the rate change since the last sample.
+  void compensate(const ImuSample& s, Vec3& dtheta, Vec3& dv, Vec3& dw);
+  double vWinSum_ = 0.0, vWinStart_ = 0.0;  // the velocity-update window being filled
+  std::uint64_t vWinN_ = 0;
+  /// With the time-offset state: the compensated samples of the last kOffsetHistory s (or more
+  /// while the offset is larger), their rate relative to n (C_m_n w_in taken out).
+  struct OffsetSample {
+    double t = 0.0, dt = 0.0;
+    Vec3 dtheta = Vec3::Zero();  ///< compensated increment, rad in m
+    Vec3 rel = Vec3::Zero();     ///< rate relative to n, rad/s in m
+  };
+  std::deque<OffsetSample> history_;
+  static constexpr double kOffsetHistory = 2.5;  ///< s
+  static constexpr double kStillWindow = 0.1;    ///< s: the window of the still-base test
+  static constexpr double kStillSigmas = 5.0;
 };
 
 }  // namespace starcal

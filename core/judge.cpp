@@ -21,18 +21,19 @@ SessionJudgement judgeSession(SessionEnd end) {
   vo.planDuration = end.planDuration;
   vo.stopReason = !end.sourceStopReason.empty() ? end.sourceStopReason : end.operatorStopReason;
   vo.alphaTolerance = j.alphaTolerance;
+  vo.budget = end.budget;
   j.verdict = computeVerdict(end.result, vo);
 
   j.summary = end.summary.is_object() ? std::move(end.summary) : runSummaryJson(end.result);
   j.summary["verdict"] = verdictJson(j.verdict);
-  j.summary["result"] = resultJson(end.result, j.alphaTolerance);
+  j.summary["result"] = resultJson(end.result, j.alphaTolerance, end.budget);
   // The rotation that would now most reduce the worst sigma against its target (core/design.h), from
   // the session's final covariance, on the default two-axis table.
   j.summary["next_best_maneuver"] = nullptr;
   if (end.filter) {
     try {
-      j.nextBest = nextBestManeuver(sc, end.filter->t, end.filter->C_n_m, end.filter->P, end.filter->layout,
-                                    j.target, defaultTable(TableKind::TwoAxis), &sc.plan);
+      j.nextBest = nextBestManeuver(sc, end.filter->t, end.filter->C_n_m, end.filter->P, j.target,
+                                    defaultTable(TableKind::TwoAxis), &sc.plan);
       j.summary["next_best_maneuver"] = maneuverJson(*j.nextBest);
     } catch (const std::exception& ex) {
       j.nextBestNote = std::string("next best maneuver: not computed (") + ex.what() + ")";

@@ -18,15 +18,17 @@
 
 namespace starcal {
 
+struct UncertaintyBudget;  // core/uncertainty_budget.h
+
 /// What a session leaves at its end, whatever its source.
 struct SessionEnd {
   RunResult result;  ///< final estimate and sigma, the truth (NaN or 0 when none), counters, spans
   /// The run summary before judging: runSummaryJson(result) for a simulation, the receiver's summary
   /// (EngineFeeder::summaryJson with its "link") for a live link, a recording or device logs.
   nlohmann::json summary;
-  /// Initial 1-sigma over the result's layout (after the coarse alignment when there was one); unset: the
-  /// result's first history row at t = 0 (a simulation).
-  std::optional<Eigen::VectorXd> sigma0;
+  /// Initial 1-sigma (after the coarse alignment when there was one); unset: the result's first history
+  /// row at t = 0 (a simulation).
+  std::optional<StateVec> sigma0;
   /// Every star update of the session; unset: from the result's innovation rows.
   std::optional<StarUpdateStats> stars;
   /// The plan's length, s; 0: the end of the result's last segment span.
@@ -35,17 +37,18 @@ struct SessionEnd {
   std::string sourceStopReason;
   /// The operator ended the session early ("interrupted", a GUI Stop): INCONCLUSIVE, run_stopped.
   std::string operatorStopReason;
-  /// Per-state sigma targets the operator gave (--target, SI by global id; all 0: none): these, else the
-  /// scenario's.
-  std::optional<GlobalStateVec> target;
+  /// Per-state sigma targets the operator gave (--target, SI; all 0: none): these, else the scenario's.
+  std::optional<StateVec> target;
   /// The filter at the end, for the next best maneuver; unset (not aligned): none suggested.
   struct FilterState {
     double t = 0.0;
     Mat3 C_n_m = Mat3::Identity();
-    StateLayout layout;  ///< the states of P
-    Eigen::MatrixXd P;   ///< covariance over the layout, SI
+    StateMat P = StateMat::Identity();
   };
   std::optional<FilterState> filter;
+  /// The session's uncertainty budget (core/uncertainty_budget.h), or null: when set, the tolerance
+  /// is judged on its U and the result's numbers carry it (VerdictOptions::budget). Not owned.
+  const UncertaintyBudget* budget = nullptr;
 };
 
 /// The judgement of a session.
@@ -56,8 +59,8 @@ struct SessionJudgement {
   nlohmann::json summary;
   std::optional<ManeuverSuggestion> nextBest;
   std::string nextBestNote;  ///< why none was computed ("" when one was, or when not asked)
-  /// The targets and tolerance that were applied (SI, by global id).
-  GlobalStateVec target = GlobalStateVec::Zero();
+  /// The targets and tolerance that were applied (SI).
+  StateVec target = StateVec::Zero();
   double alphaTolerance = 0.0;
   /// How the session ends for a caller that exits: the source stopped it (exit code 4 in the CLI,
   /// taking precedence), the verdict is FAIL (5), or neither (0).

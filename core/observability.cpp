@@ -9,7 +9,6 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
-#include "observability_prediction.h"
 #include "simulator.h"
 #include "sky/pointing.h"
 #include "units.h"
@@ -17,9 +16,10 @@
 namespace starcal {
 
 using nlohmann::json;
-using obs_detail::StarNoiseScale;
 
 namespace {
+
+std::string name(int i) { return std::string(kStateNames[i]); }
 
 std::string fmt(const char* f, double v) {
   char b[64];
@@ -27,40 +27,29 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-std::string name(const StateLayout& L, int i) { return std::string(L.name(i)); }
-
 /// Weak directions from the predicted posterior covariance.
 /// (1) Couplings: eigenvectors of the posterior correlation matrix (velocity errors left out)
 ///     with a small eigenvalue mu. For such a vector v the combination sum_i v_i x_i / sigma_i is
 ///     known with variance mu while each x_i alone is not: with two states, "only their sum (or
 ///     difference) is seen". mu < couplingThreshold (0.1, i.e. |correlation| > 0.9 for a pair).
 /// (2) States the plan barely improves: degree sqrt(P0/P) below 1.5.
-/// K: the number of states without the velocity errors, 12 for the paper's layout (fixed size, its
-/// numbers as before the layouts), Dynamic for the others.
-template <int K, class PM>
-std::vector<WeakDirection> weakDirectionsOf(const StateLayout& L, const PM& P, const Eigen::VectorXd& sigma0,
-                                            double couplingThreshold) {
+std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sigma0, double couplingThreshold) {
   std::vector<WeakDirection> out;
-  std::vector<int> idx;
-  for (int i = 0; i < L.size(); ++i)
-    if (i < kDv || i >= kEps) idx.push_back(i);
-  const int kN = static_cast<int>(idx.size());
-  using MatK = Eigen::Matrix<double, K, K>;
-  using VecK = Eigen::Matrix<double, K, 1>;
-  MatK Corr(kN, kN);
-  VecK sig(kN);
+  constexpr int kN = 12;
+  const int idx[kN] = {0, 1, 2, 6, 7, 8, 9, 10, 11, 12, 13, 14};
+  Eigen::Matrix<double, kN, kN> Corr;
+  Eigen::Matrix<double, kN, 1> sig;
   for (int a = 0; a < kN; ++a) sig[a] = std::sqrt(std::max(P(idx[a], idx[a]), 1e-300));
   for (int a = 0; a < kN; ++a)
     for (int b = 0; b < kN; ++b) Corr(a, b) = P(idx[a], idx[b]) / (sig[a] * sig[b]);
-  Eigen::SelfAdjointEigenSolver<MatK> es(Corr);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kN, kN>> es(Corr);
   for (int k = 0; k < kN; ++k) {
     const double mu = es.eigenvalues()[k];
     if (mu >= couplingThreshold) break;
-    const VecK v = es.eigenvectors().col(k);
+    const Eigen::Matrix<double, kN, 1> v = es.eigenvectors().col(k);
     const double vmax = v.cwiseAbs().maxCoeff();
     WeakDirection w;
     w.information = std::max(0.0, mu);
-    w.vector = Eigen::VectorXd::Zero(L.size());
     std::vector<std::pair<int, double>> comp;
     for (int a = 0; a < kN; ++a) {
       w.vector[idx[a]] = v[a];
@@ -70,13 +59,13 @@ std::vector<WeakDirection> weakDirectionsOf(const StateLayout& L, const PM& P, c
     for (auto& c : comp) w.states.push_back(c.first);
     if (comp.size() == 2) {
       const bool same = comp[0].second * comp[1].second > 0;
-      w.text = name(L, comp[0].first) + " and " + name(L, comp[1].first) + " move together: only their " +
+      w.text = name(comp[0].first) + " and " + name(comp[1].first) + " move together: only their " +
                (same ? "sum" : "difference") + " is seen";
       w.args = {same ? "sum" : "difference"};
     } else {
       std::string list;
       for (std::size_t i = 0; i < comp.size(); ++i)
-        list += (i == 0 ? "" : i + 1 == comp.size() ? " and " : ", ") + name(L, comp[i].first);
+        list += (i == 0 ? "" : i + 1 == comp.size() ? " and " : ", ") + name(comp[i].first);
       w.text = list + " move together: only a combination of them is seen";
       w.args = {"combination"};
     }
@@ -84,16 +73,15 @@ std::vector<WeakDirection> weakDirectionsOf(const StateLayout& L, const PM& P, c
     w.text += " (correlation eigenvalue " + fmt("%.3g", mu) + ")";
     out.push_back(w);
   }
-  for (int i = 0; i < L.size(); ++i) {
+  for (int i = 0; i < kNumStates; ++i) {
     if (i >= kDv && i < kEps) continue;
     const double degree = sigma0[i] / std::sqrt(std::max(P(i, i), 1e-300));
     if (degree >= 1.5) continue;
     WeakDirection w;
     w.information = degree;
-    w.vector = Eigen::VectorXd::Zero(L.size());
     w.vector[i] = 1.0;
     w.states = {i};
-    w.text = name(L, i) + " is weakly observable: its uncertainty falls only by a factor " + fmt("%.2f", degree);
+    w.text = name(i) + " is weakly observable: its uncertainty falls only by a factor " + fmt("%.2f", degree);
     w.args = {"weak", fmt("%.2f", degree)};
     out.push_back(w);
   }
@@ -247,180 +235,353 @@ int rankOf(const Eigen::SelfAdjointEigenSolver<StateMat>& es, double tol) {
   return r;
 }
 
-/// The covariance of the paper's 15 states in the prediction: P and the information J as lower
-/// triangles of fixed-size 15 x 15 matrices, the updates factored (StepUpdates), Phi(t, 0) kept as
-/// its phi and dV rows.
-struct CovPaper {
-  static constexpr bool kModel = false;
-  CovPaper(const CalibrationFilter& f, const Eigen::VectorXd& sigma0, const StarNoiseScale& sc,
-           const ObservabilityOptions& o)
-      : P(f.P()), sigma0(sigma0), noise(sc), opt(o) {
-    symmetrize(P);
-    // Phi(t, 0) = [A 0; 0 I]: Phi is the identity outside its phi and dV rows, whose alpha columns
-    // are zero, so only A (those rows, columns phi to nabla) changes. Kept with J only when the
-    // segment details ask for it. A is kept transposed (At = A^T, 12 x 6): its products then run
-    // down 12-long columns.
-    At.topRows<6>().setIdentity();
-  }
-  void step(CalibrationFilter&, const Mat3&, double, const Vec3&, const Vec3&) {}
-  bool cached(const Mat3& C, double dt) const { return haveCached && dt == cachedDt && C == cachedC; }
-  bool transition(CalibrationFilter& filter, bool cachedStep, bool single, const Mat3& C1, double dt1) {
-    if (!cachedStep && !(filter.pending() > 0.0)) return false;
-    if (!cachedStep) {
-      filter.transition(phiTop, Qd);
-      haveCached = single;
-      if (single) {
-        cachedC = C1;
-        cachedDt = dt1;
-      }
-    }
-    return true;
-  }
-  void propagate(bool details) {
-    // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it, on P's lower triangle
-    // (the step ends by mirroring it). With Pt = Phi's top rows, phi to nabla columns (the
-    // alpha ones are zero): M = Pt P[0:12, :] gives the new rows 0-5 right of the first 6
-    // columns, and the new top-left block is Qd + M[:, 0:12] Pt^T (its lower triangle is kept).
-    const Eigen::Matrix<double, 6, 12> Pt = phiTop.leftCols<12>();
-    const Eigen::Matrix<double, 6, kNumStates> M = Pt.lazyProduct(P.topRows<12>());
-    const Eigen::Matrix<double, 6, 6> Ptl = M.leftCols<12>().lazyProduct(Pt.transpose());
-    P.topLeftCorner<6, 6>() = Ptl + Qd;
-    P.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
-    if (details) {
-      // [A 0] <- Phi_top [A 0; 0 I]: A <- Phi_top[:, 0:6] A + [0, Phi_top[:, 6:12]], i.e.
-      // At <- At Phi_top[:, 0:6]^T + [0; Phi_top[:, 6:12]^T].
-      Eigen::Matrix<double, 12, 6> An = At.lazyProduct(phiTop.leftCols<6>().transpose());
-      An.bottomRows<6>() += phiTop.middleCols<6>(6).transpose();
-      At = An;
-    }
-  }
-  void star(const Eigen::Matrix<double, 2, 3>& Hup, const Eigen::Matrix<double, 2, 3>& Hua, const Eigen::Vector2d&,
-            double sx, double sy, bool details) {
-    if (details) {
-      // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
-      Eigen::Matrix<double, 2, 3> Hp = Hup, Ha = Hua;
-      Hp.row(0) *= noise.invX;  // R^-1/2 H
-      Hp.row(1) *= noise.invY;
-      Ha.row(0) *= noise.invX;
-      Ha.row(1) *= noise.invY;
-      Eigen::Matrix<double, kNumStates, 2> HPsiT;  // (H Phi(t, 0))^T
-      HPsiT.topRows<12>() = At.leftCols<3>().lazyProduct(Hp.transpose());
-      HPsiT.bottomRows<3>() = Ha.transpose();
-      addGramLower<2, kNumStates>(J, HPsiT);
-    }
-    updates.star(P, Hup, Hua, sx, sy);
-  }
-  void velocity(double sigma, bool details) {
-    if (details) {
-      const Eigen::Matrix<double, 12, 3> HPsiT = At.middleCols<3>(kDv) * noise.invVel;
-      addGramLower<3, 12>(J, HPsiT);
-    }
-    updates.velocity(P, sigma);
-  }
-  void endStep() {
-    updates.flush(P);
-    // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
-    mirrorLower(P);
-  }
-  Eigen::VectorXd sigma() const { return P.diagonal().cwiseMax(0.0).cwiseSqrt(); }
-  SegmentObservability details(SegmentObservability s) const {
-    const StateMat Js = J.selfadjointView<Eigen::Lower>();  // J is kept as its lower triangle
-    const StateVec s0 = sigma0;
-    const auto D = s0.asDiagonal();
-    const StateMat Jn = D * Js * D;
-    // Only the eigenvalues are reported (and ranked): no eigenvectors to accumulate.
-    Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()), Eigen::EigenvaluesOnly);
-    s.eigenvalues = es.eigenvalues();
-    s.rank = rankOf(es, opt.rankTolerance);
-    s.weak = weakDirectionsOf<12>(StateLayout(), P, sigma0, opt.couplingThreshold);
-    return s;
-  }
-
-  StateMat P;
-  StateMat J = StateMat::Zero();  // information about x(0)
-  Eigen::Matrix<double, 12, 6> At = Eigen::Matrix<double, 12, 6>::Zero();
-  Eigen::Matrix<double, 6, kNumStates> phiTop;
-  Eigen::Matrix<double, 6, 6> Qd;
-  StepUpdates updates;
-  // The last transition, when its step was one accumulate call at attitude cachedC.
-  bool haveCached = false;
-  Mat3 cachedC = Mat3::Zero();
-  double cachedDt = 0.0;
-  Eigen::VectorXd sigma0;
-  StarNoiseScale noise;
-  const ObservabilityOptions& opt;
-};
-
 }  // namespace
 
-namespace obs_detail {
-std::vector<WeakDirection> weakDirections(const StateLayout& L, const StateMatX& P, const Eigen::VectorXd& sigma0,
-                                          double couplingThreshold) {
-  return weakDirectionsOf<Eigen::Dynamic>(L, P, sigma0, couplingThreshold);
+namespace {
+
+/// The covariance-only run of the filter along the plan behind analyzeObservability: the predicted
+/// covariance P and, with the segment details, the information J about x(0), stepped through the
+/// plan's exact motion. One object a prediction; its steps read top to bottom in run().
+class Prediction {
+ public:
+  Prediction(const Scenario& sc, const ObservabilityOptions& opt);
+  ObservabilityReport run();
+
+ private:
+  void propagate(double t, double tNext);
+  void observeStars(double t, const Mat3& C_n_m);
+  void zeroVelocity();
+  void pushCurve(double t);
+  StateVec sigmaNow() const { return StateVec(P_.diagonal().cwiseMax(0.0).cwiseSqrt()); }
+  SegmentObservability segmentReport(int segment, double tEnd) const;
+  void planChecks();
+  void check(std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states, int seg = -1,
+             std::vector<std::string> args = {});
+  void checkBoresight();
+  void checkWeakDirections();
+  void checkDwells();
+  void checkFastRotations();
+  void checkCatalogStars();
+  void checkTargets();
+  void checkNotImproved();
+
+  const Scenario& sc_;
+  const ObservabilityOptions& opt_;
+  Simulator sim_;
+  const Trajectory& traj_;
+  FilterConfig fcfg_;
+  CalibrationFilter filter_;
+  StateVec sigma0_;
+  Mat3 C_m_s_;
+  InstallationRotations trueInstallation_;  // the star model's, once
+  Vec3 f_n_;
+  double dtImu_, starNoiseX_, starNoiseY_;
+  std::unique_ptr<StarSource> source_;
+  Rng rng_;
+  std::vector<SkyStar> sky_;
+  // Phi(t, 0) = [A 0; 0 I]: Phi is the identity outside its phi and dV rows, whose alpha columns
+  // are zero, so only A (those rows, columns phi to nabla) changes. Kept with J only when the
+  // segment details ask for it. A is kept transposed (At = A^T, 12 x 6): its products then run
+  // down 12-long columns.
+  bool details_;
+  Eigen::Matrix<double, 12, 6> At_ = Eigen::Matrix<double, 12, 6>::Zero();
+  StateMat J_ = StateMat::Zero();  // information about x(0)
+  StateMat P_;                     // the predicted covariance; the filter builds the transitions
+  Eigen::Matrix<double, 6, kNumStates> phiTop_;
+  Eigen::Matrix<double, 6, 6> Qd_;
+  double T_, starPeriod_;
+  // Reciprocals for the information's R^-1/2 H (a multiplication a sighting instead of a division).
+  double invNoiseX_, invNoiseY_, invVelSigma_;
+  double tanHalfX_, tanHalfY_;
+  double nextStar_, nextVel_, nextCurve_ = 0.0;
+  std::vector<std::int64_t> starIds_;  // every sighting's id; sorted and made unique at the end
+  int sightings_ = 0;
+  // Each sighting's direction in s, for the boresight check (its mean off-boresight angle is taken
+  // only when that check needs it).
+  std::vector<Vec3> sightedRs_;
+  std::size_t pieceIdx_ = 0;
+  // The last transition, when its step was one accumulate call at attitude cachedC_.
+  bool haveCached_ = false;
+  Mat3 cachedC_ = Mat3::Zero();
+  double cachedDt_ = 0.0;
+  StepUpdates updates_;
+  ObservabilityReport rep_;
+};
+
+Prediction::Prediction(const Scenario& sc, const ObservabilityOptions& opt)
+    : sc_(sc),
+      opt_(opt),
+      sim_(sc, sc.seed),
+      traj_(sim_.trajectory()),
+      fcfg_([&] {
+        FilterConfig f = sim_.engineConfig().filter;
+        f.model = MeasurementModel::Relinearized;
+        f.gateChi2 = 0.0;
+        if (opt.initialP) {
+          f.p0 = *opt.initialP;
+          f.p0Sigma = opt.initialP->diagonal().cwiseMax(0.0).cwiseSqrt();
+        }
+        return f;
+      }()),
+      filter_(sc.site, fcfg_),
+      sigma0_(opt.sigma0 ? *opt.sigma0 : fcfg_.p0Sigma),
+      C_m_s_(installationDcm(sim_.truth().installation)),
+      trueInstallation_(sim_.truth().installation),
+      f_n_(-gravityN(sc.site)),
+      dtImu_(1.0 / sc.imu.rateHz),
+      starNoiseX_(sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseX),
+      starNoiseY_(sc.filter.starNoise ? *sc.filter.starNoise : sc.star.noiseY),
+      source_(makeStarSource(sim_.scenario())),
+      rng_(Rng::deriveSeed(sc.seed, 2)),
+      details_(opt.segmentDetails),
+      P_(filter_.P()),
+      T_(traj_.duration()),
+      starPeriod_(1.0 / sc.star.rateHz),
+      invNoiseX_(1.0 / starNoiseX_),
+      invNoiseY_(1.0 / starNoiseY_),
+      invVelSigma_(1.0 / sc.zeroVelocitySigma),
+      tanHalfX_(std::tan(0.5 * sc.star.fieldX)),
+      tanHalfY_(std::tan(0.5 * sc.star.fieldY)),
+      nextStar_(starPeriod_),
+      nextVel_(sc.zeroVelocityInterval) {
+  At_.topRows<6>().setIdentity();
+  symmetrize(P_);
+  rep_.duration = T_;
 }
-}  // namespace obs_detail
 
-ObservabilityReport analyzeObservability(const Scenario& sc, const ObservabilityOptions& opt) {
-  ObservabilityReport rep;
-  Simulator sim(sc, sc.seed);
-  const Trajectory& traj = sim.trajectory();
-  EngineConfig ecfg = sim.engineConfig();
-  ecfg.timeOffset.enabled = opt.timeOffset;
-  FilterConfig fcfg = CalibrationEngine::filterConfigOf(ecfg);
-  fcfg.model = MeasurementModel::Relinearized;
-  fcfg.gateChi2 = 0.0;
-  const StateLayout& L = fcfg.layout;
-  rep.layout = L;
-  if (opt.initialP) {
-    if (opt.initialP->rows() != L.size() || opt.initialP->cols() != L.size())
-      throw InputError("analyzeObservability: the initial covariance is " + std::to_string(opt.initialP->rows()) +
-                       " x " + std::to_string(opt.initialP->cols()) + ", the scenario's layout has " +
-                       std::to_string(L.size()) + " states");
-    fcfg.p0 = opt.initialP->topLeftCorner<kNumStates, kNumStates>();
-    fcfg.p0Sigma = fcfg.p0->diagonal().cwiseMax(0.0).cwiseSqrt();
-    if (L.extras() > 0) fcfg.p0SigmaExtra = opt.initialP->diagonal().tail(L.extras()).cwiseMax(0.0).cwiseSqrt();
-  }
-  CalibrationFilter filter(sc.site, fcfg);
-  if (opt.initialP && L.extras() > 0) filter.setFull(StateVecX::Zero(L.size()), StateMatX(*opt.initialP));
-  // Linearised at the truth: the IMU model's inverses of the true errors.
-  const ImuCompensation truthModel(sim.truth().imu);
-  filter.setImuInverses(truthModel.gyroInverse(), truthModel.accelInverse());
-  Eigen::VectorXd sigma0(L.size());
-  sigma0.head<kNumStates>() = fcfg.p0Sigma;
-  if (L.extras() > 0) sigma0.tail(L.extras()) = fcfg.p0SigmaExtra;
-  if (opt.sigma0) sigma0 = *opt.sigma0;
-  const RunTruth truth = sim.truth();
-  const Mat3 C_m_s = installationDcm(truth.installation);
-  const double starPeriod = 1.0 / sc.star.rateHz;
-  const auto& spans = traj.spans();
-  const double T = traj.duration();
-  obs_detail::PredictionTrace tr;
-  if (L.extras() == 0) {
-    CovPaper cov(filter, sigma0, StarNoiseScale::of(sc), opt);
-    tr = obs_detail::runPrediction(sc, opt, sim, filter, cov, sigma0, rep);
-  } else {
-    tr = obs_detail::predictModel(sc, opt, sim, filter, sigma0, rep);
-  }
-  const std::vector<std::int64_t>& starIds = tr.starIds;
-  const int sightings = tr.sightings;
-  const std::vector<Vec3>& sightedRs = tr.sightedRs;
-  const SegmentObservability& last = rep.segments.back();
-  rep.finalSigma = last.sigma;
-  rep.finalDegree = last.degree;
-  rep.finalWeak = last.weak;
-  rep.finalRank = last.rank;
-  if (!opt.runChecks) return rep;
+void Prediction::pushCurve(double t) {
+  if (opt_.historyInterval <= 0) return;
+  ObservabilityPoint p;
+  p.t = t;
+  p.sigma = sigmaNow();
+  p.degree = sigma0_.cwiseQuotient(p.sigma);
+  rep_.curve.push_back(p);
+  nextCurve_ = t + opt_.historyInterval;
+}
 
-  // ---- Plan checks, derived from what the analysis found. ----
-  auto check = [&](std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states,
-                   int seg = -1, std::vector<std::string> args = {}) {
-    rep.checks.push_back(
-        {std::move(code), std::move(sev), std::move(msg), std::move(fix), std::move(states), seg, std::move(args)});
-  };
+SegmentObservability Prediction::segmentReport(int segment, double tEnd) const {
+  SegmentObservability s;
+  s.segment = segment;
+  s.end = tEnd;
+  s.sigma = sigmaNow();
+  s.degree = sigma0_.cwiseQuotient(s.sigma);
+  s.starSightings = sightings_;
+  if (!opt_.segmentDetails) return s;
+  const auto D = sigma0_.asDiagonal();
+  const StateMat Js = J_.selfadjointView<Eigen::Lower>();  // J is kept as its lower triangle
+  const StateMat Jn = D * Js * D;
+  // Only the eigenvalues are reported (and ranked): no eigenvectors to accumulate.
+  Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()), Eigen::EigenvaluesOnly);
+  s.eigenvalues = es.eigenvalues();
+  s.rank = rankOf(es, opt_.rankTolerance);
+  s.weak = weakDirections(P_, sigma0_, opt_.couplingThreshold);
+  return s;
+}
+
+void Prediction::propagate(double t, double tNext) {
+  // Accumulate the covariance sums over [t, tNext] from the exact motion: one call per
+  // constant-attitude piece, IMU-rate sub-steps inside rotations. The pieces are in time order and
+  // a only grows, so the search resumes where it stopped (the same piece as a search from the first
+  // one).
+  const auto& pieces = traj_.pieces();
+  double a = t;
+  bool single = false;  // the step is one accumulate call: (C1, dt1) below
+  Mat3 C1 = Mat3::Zero();
+  double dt1 = 0.0;
+  while (a < tNext - 1e-12) {
+    while (pieceIdx_ < pieces.size() && !(a < pieces[pieceIdx_].t1 - 1e-12)) ++pieceIdx_;
+    const MotionPiece* piece =
+        pieceIdx_ < pieces.size() && a >= pieces[pieceIdx_].t0 - 1e-12 ? &pieces[pieceIdx_] : nullptr;
+    const double b = piece ? std::min(tNext, piece->t1) : tNext;
+    if (!piece || (piece->rate0 == 0.0 && piece->accel == 0.0)) {
+      const Mat3 C = traj_.attitude(a);
+      if (a == t && !(b < tNext - 1e-12)) {
+        // The whole step at one attitude. Its transition depends only on C and the step length
+        // (the filter's sums start from zero): a hold repeats the previous step's.
+        single = true;
+        C1 = C;
+        dt1 = b - a;
+        if (haveCached_ && dt1 == cachedDt_ && C1 == cachedC_) break;
+      }
+      filter_.accumulate(C, f_n_, Vec3::Zero(), b - a);
+    } else {
+      // At a constant rate the attitude of the next full sub-step is this one's turned by rate *
+      // dtImu about the same body axis: one matrix product instead of a Rodrigues rotation (the
+      // same attitudes to rounding, about 1e-14 rad over a turn).
+      const bool constantRate = piece->accel == 0.0;
+      const Mat3 Rd = constantRate ? axisAngle(piece->axis, piece->rate0 * dtImu_) : Mat3::Identity();
+      Mat3 C;
+      bool haveC = false;  // C is the previous full sub-step's attitude at a constant rate
+      for (double u = a; u < b - 1e-12; u += dtImu_) {
+        const double h = std::min(dtImu_, b - u);
+        if (haveC && h == dtImu_) {
+          const Mat3 Cn = C * Rd;
+          C = Cn;
+        } else {
+          C = traj_.attitude(u + 0.5 * h);
+          haveC = constantRate && h == dtImu_;
+        }
+        filter_.accumulate(C, f_n_, Vec3::Zero(), h);
+      }
+    }
+    a = b;
+  }
+  const bool cached = single && haveCached_ && dt1 == cachedDt_ && C1 == cachedC_;
+  if (!cached && !(filter_.pending() > 0.0)) return;
+  if (!cached) {
+    filter_.transition(phiTop_, Qd_);
+    haveCached_ = single;
+    if (single) {
+      cachedC_ = C1;
+      cachedDt_ = dt1;
+    }
+  }
+  // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it, on P's lower triangle (the step
+  // ends by mirroring it). With Pt = Phi's top rows, phi to nabla columns (the alpha ones are
+  // zero): M = Pt P[0:12, :] gives the new rows 0-5 right of the first 6 columns, and the new
+  // top-left block is Qd + M[:, 0:12] Pt^T (its lower triangle is kept).
+  const Eigen::Matrix<double, 6, 12> Pt = phiTop_.leftCols<12>();
+  const Eigen::Matrix<double, 6, kNumStates> M = Pt.lazyProduct(P_.topRows<12>());
+  const Eigen::Matrix<double, 6, 6> Ptl = M.leftCols<12>().lazyProduct(Pt.transpose());
+  P_.topLeftCorner<6, 6>() = Ptl + Qd_;
+  P_.bottomLeftCorner<9, 6>() = M.rightCols<9>().transpose();
+  if (details_) {
+    // [A 0] <- Phi_top [A 0; 0 I]: A <- Phi_top[:, 0:6] A + [0, Phi_top[:, 6:12]], i.e.
+    // At <- At Phi_top[:, 0:6]^T + [0; Phi_top[:, 6:12]^T].
+    Eigen::Matrix<double, 12, 6> An = At_.lazyProduct(phiTop_.leftCols<6>().transpose());
+    An.bottomRows<6>() += phiTop_.middleCols<6>(6).transpose();
+    At_ = An;
+  }
+}
+
+void Prediction::observeStars(double t, const Mat3& C_n_m) {
+  const Mat3 C_n_s = C_n_m * C_m_s_;
+  source_->observe(t, C_n_s, sim_.C_n_i(t), rng_, sky_);
+  for (const SkyStar& st : sky_) {
+    const Vec3 r_s = C_n_s.transpose() * st.r_n;
+    // inField(r_s, fieldX, fieldY) with its two tangents taken once.
+    if (!(r_s.z() > 0.0) || !(std::abs(r_s.x() / r_s.z()) <= tanHalfX_ && std::abs(r_s.y() / r_s.z()) <= tanHalfY_))
+      continue;
+    // Information: H at the truth, projected on the tangent plane like the filter does.
+    Vec3 rp;
+    Eigen::Matrix<double, 3, kNumStates> H3;
+    CalibrationFilter::starModel(st.r_n, C_n_m, trueInstallation_, rp, H3);
+    const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);  // the filter's update basis
+    const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
+    if (details_) {
+      // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
+      Eigen::Matrix<double, 2, 3> Hp = Hup, Ha = Hua;
+      Hp.row(0) *= invNoiseX_;  // R^-1/2 H
+      Hp.row(1) *= invNoiseY_;
+      Ha.row(0) *= invNoiseX_;
+      Ha.row(1) *= invNoiseY_;
+      Eigen::Matrix<double, kNumStates, 2> HPsiT;  // (H Phi(t, 0))^T
+      HPsiT.topRows<12>() = At_.leftCols<3>().lazyProduct(Hp.transpose());
+      HPsiT.bottomRows<3>() = Ha.transpose();
+      addGramLower<2, kNumStates>(J_, HPsiT);
+    }
+    updates_.star(P_, Hup, Hua, starNoiseX_, starNoiseY_);
+    starIds_.push_back(st.id);
+    ++sightings_;
+    if (opt_.runChecks) sightedRs_.push_back(r_s);
+  }
+}
+
+void Prediction::zeroVelocity() {
+  if (details_) {
+    const Eigen::Matrix<double, 12, 3> HPsiT = At_.middleCols<3>(kDv) * invVelSigma_;
+    addGramLower<3, 12>(J_, HPsiT);
+  }
+  updates_.velocity(P_, sc_.zeroVelocitySigma);
+}
+
+ObservabilityReport Prediction::run() {
+  const auto& spans = traj_.spans();
+  const double step = std::min({opt_.stepInterval, starPeriod_, sc_.zeroVelocityInterval});
+  if (opt_.historyInterval > 0) rep_.curve.reserve(static_cast<std::size_t>(T_ / opt_.historyInterval) + 2);
+  pushCurve(0.0);
+  std::size_t segIdx = 0;
+  double t = 0.0;
+  while (t < T_ - 1e-9) {
+    const double tNext = std::min(T_, t + step);
+    propagate(t, tNext);
+    t = tNext;
+    if (t >= nextStar_ - 1e-9) {
+      nextStar_ += starPeriod_;
+      observeStars(t, traj_.attitude(t));
+    }
+    if (t >= nextVel_ - 1e-9) {
+      nextVel_ += sc_.zeroVelocityInterval;
+      zeroVelocity();
+    }
+    updates_.flush(P_);
+    // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
+    mirrorLower(P_);
+    if (opt_.historyInterval > 0 && t >= nextCurve_ - 1e-9) pushCurve(t);
+    while (segIdx < spans.size() && spans[segIdx].end <= t + 1e-9) {
+      rep_.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
+      ++segIdx;
+    }
+  }
+  while (segIdx < spans.size()) {
+    rep_.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
+    ++segIdx;
+  }
+  std::sort(starIds_.begin(), starIds_.end());
+  starIds_.erase(std::unique(starIds_.begin(), starIds_.end()), starIds_.end());
+  const SegmentObservability& last = rep_.segments.back();
+  rep_.finalSigma = last.sigma;
+  rep_.finalDegree = last.degree;
+  rep_.finalWeak = last.weak;
+  rep_.finalRank = last.rank;
+  if (opt_.runChecks) planChecks();
+  return std::move(rep_);
+}
+
+void Prediction::check(std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states,
+                       int seg, std::vector<std::string> args) {
+  rep_.checks.push_back(
+      {std::move(code), std::move(sev), std::move(msg), std::move(fix), std::move(states), seg, std::move(args)});
+}
+
+// ---- Plan checks, derived from what the analysis found. ----
+void Prediction::planChecks() {
+  checkBoresight();
+  checkWeakDirections();
+  checkDwells();
+  checkFastRotations();
+  checkCatalogStars();
+  checkTargets();
+  checkNotImproved();
+}
+
+void Prediction::checkBoresight() {
+  // alpha_z against the cross-boresight installation angles: a star on the boresight gives no
+  // lever arm for a turn about it.
+  const double ratio = rep_.finalSigma[kAlpha + 2] / std::max(rep_.finalSigma[kAlpha], rep_.finalSigma[kAlpha + 1]);
+  if (ratio > 20.0 && sightings_ > 0) {
+    double offBoresightSum = 0.0;
+    for (const Vec3& r_s : sightedRs_) offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
+    const double meanOffBoresight = offBoresightSum / sightings_;
+    const bool onAxis = ratio > 50.0;
+    check(onAxis ? "star_on_boresight" : "stars_near_boresight", onAxis ? "error" : "warning",
+          "alpha_z ends " + fmt("%.0f", ratio) + " times less certain than alpha_x/alpha_y (" +
+              fmt("%.3g", rep_.finalSigma[kAlpha + 2] / units::kArcsec) + " arcsec): the stars lie " +
+              fmt("%.1f", meanOffBoresight / units::kArcsec) +
+              " arcsec from the boresight on average, so a turn about the boresight hardly moves them.",
+          "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.",
+          {kAlpha + 2}, -1,
+          {fmt("%.0f", ratio), fmt("%.3g", rep_.finalSigma[kAlpha + 2] / units::kArcsec),
+           fmt("%.1f", meanOffBoresight / units::kArcsec)});
+  }
+}
+
+void Prediction::checkWeakDirections() {
   auto withWeak = [](std::vector<std::string> a, const WeakDirection& w) {
     a.insert(a.end(), w.args.begin(), w.args.end());
     return a;
   };
+  const auto& spans = traj_.spans();
   // Rotation axes in n (the geometry behind a phi-alpha coupling).
   std::vector<Vec3> axesN;
   for (const auto& sp : spans) {
@@ -430,28 +591,7 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
     for (const Vec3& a2 : axesN) dup = dup || a2.cross(e).norm() < std::sin(5 * units::kDeg);
     if (!dup) axesN.push_back(e);
   }
-  const double field = std::min(sc.star.fieldX, sc.star.fieldY);
-  // alpha_z against the cross-boresight installation angles: a star on the boresight gives no
-  // lever arm for a turn about it.
-  {
-    const double ratio = rep.finalSigma[kAlpha + 2] / std::max(rep.finalSigma[kAlpha], rep.finalSigma[kAlpha + 1]);
-    if (ratio > 20.0 && sightings > 0) {
-      double offBoresightSum = 0.0;
-      for (const Vec3& r_s : sightedRs) offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
-      const double meanOffBoresight = offBoresightSum / sightings;
-      const bool onAxis = ratio > 50.0;
-      check(onAxis ? "star_on_boresight" : "stars_near_boresight", onAxis ? "error" : "warning",
-            "alpha_z ends " + fmt("%.0f", ratio) + " times less certain than alpha_x/alpha_y (" +
-                fmt("%.3g", rep.finalSigma[kAlpha + 2] / units::kArcsec) + " arcsec): the stars lie " +
-                fmt("%.1f", meanOffBoresight / units::kArcsec) +
-                " arcsec from the boresight on average, so a turn about the boresight hardly moves them.",
-            "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.",
-            {kAlpha + 2}, -1,
-            {fmt("%.0f", ratio), fmt("%.3g", rep.finalSigma[kAlpha + 2] / units::kArcsec),
-             fmt("%.1f", meanOffBoresight / units::kArcsec)});
-    }
-  }
-  for (const WeakDirection& w : rep.finalWeak) {
+  for (const WeakDirection& w : rep_.finalWeak) {
     const bool phiAlpha = std::any_of(w.states.begin(), w.states.end(), [](int s) { return s < 3; }) &&
                           std::any_of(w.states.begin(), w.states.end(), [](int s) { return s >= kAlpha; });
     if (phiAlpha && axesN.size() < 2) {
@@ -460,11 +600,11 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
                 w.text + ".",
             "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.", w.states,
             -1, withWeak({axesN.empty() ? "none" : "one"}, w));
-    } else if (static_cast<int>(starIds.size()) < 3) {
+    } else if (static_cast<int>(starIds_.size()) < 3) {
       check("few_star_sightings", "error",
-            "Only " + std::to_string(starIds.size()) + " distinct star(s) seen: " + w.text + ".",
+            "Only " + std::to_string(starIds_.size()) + " distinct star(s) seen: " + w.text + ".",
             "Sight at least three different stars, at different attitudes.", w.states, -1,
-            withWeak({std::to_string(starIds.size())}, w));
+            withWeak({std::to_string(starIds_.size())}, w));
     } else if (w.states.size() == 1) {
       check("weakly_observable_state", "info", w.text + " over this plan.",
             "Expected for gyro drift under angle random walk (see docs); a longer plan reduces it as 1/sqrt(T).",
@@ -475,21 +615,25 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
             withWeak({}, w));
     }
   }
-  if (static_cast<int>(starIds.size()) < 3 &&
-      std::none_of(rep.checks.begin(), rep.checks.end(),
+  if (static_cast<int>(starIds_.size()) < 3 &&
+      std::none_of(rep_.checks.begin(), rep_.checks.end(),
                    [](const PlanCheck& c) { return c.code == "few_star_sightings"; }))
     check("few_star_sightings", "error",
-          "Only " + std::to_string(starIds.size()) + " distinct star(s) seen in the whole plan.",
+          "Only " + std::to_string(starIds_.size()) + " distinct star(s) seen in the whole plan.",
           "Sight at least three different stars, at different attitudes.", {kAlpha, kAlpha + 1, kAlpha + 2}, -1,
-          {std::to_string(starIds.size())});
+          {std::to_string(starIds_.size())});
+}
+
+void Prediction::checkDwells() {
+  const auto& spans = traj_.spans();
   // Dwells that add no information: no phi/eps/nabla/alpha sigma drops by 1 % over the dwell.
   for (std::size_t i = 0; i < spans.size(); ++i) {
     const auto& sp = spans[i];
     if (std::abs(sp.angle) > 1e-9 || sp.end - sp.start < 10.0) continue;
-    const Eigen::VectorXd& before = i == 0 ? sigma0 : rep.segments[i - 1].sigma;
-    const Eigen::VectorXd& after = rep.segments[i].sigma;
+    const StateVec before = i == 0 ? sigma0_ : rep_.segments[i - 1].sigma;
+    const StateVec after = rep_.segments[i].sigma;
     double best = 0.0;
-    for (int k = 0; k < L.size(); ++k) {
+    for (int k = 0; k < kNumStates; ++k) {
       if (k >= kDv && k < kEps) continue;
       const double gain = 1.0 - after[k] / before[k];
       best = std::max(best, gain);
@@ -501,81 +645,95 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
             "Shorten it, or move it to an attitude reached by a rotation about a new axis.", {}, static_cast<int>(i),
             {std::to_string(i + 1), fmt("%.0f", sp.end - sp.start)});
   }
+}
+
+void Prediction::checkFastRotations() {
+  const auto& spans = traj_.spans();
+  const double field = std::min(sc_.star.fieldX, sc_.star.fieldY);
   // Rotations fast enough to lose the star between two frames: the boresight sweeps the sky at
   // the rate component perpendicular to it.
-  const Vec3 boresight_m = C_m_s * Vec3::UnitZ();
+  const Vec3 boresight_m = C_m_s_ * Vec3::UnitZ();
   for (std::size_t i = 0; i < spans.size(); ++i) {
     const auto& sp = spans[i];
     if (sp.peakRate <= 0.0) continue;
     const double sweep = sp.peakRate * sp.axis.cross(boresight_m).norm();
     if (sweep <= 0.0) continue;
     const double crossing = field / sweep;
-    if (crossing < starPeriod)
+    if (crossing < starPeriod_)
       check("rotation_loses_star", "warning",
             "Segment " + std::to_string(i + 1) + " sweeps the boresight at " + fmt("%.1f", sweep / units::kDeg) +
                 " deg/s: a star crosses the " + fmt("%.1f", field / units::kDeg) + " deg field in " +
-                fmt("%.2f", crossing) + " s, faster than the " + fmt("%.1f", starPeriod) +
+                fmt("%.2f", crossing) + " s, faster than the " + fmt("%.1f", starPeriod_) +
                 " s frame period, so no star is tracked during the turn.",
-            "Turn slower than " + fmt("%.2f", field / starPeriod / units::kDeg) +
+            "Turn slower than " + fmt("%.2f", field / starPeriod_ / units::kDeg) +
                 " deg/s to keep tracking, or accept re-acquisition after the turn.",
             {}, static_cast<int>(i),
             {std::to_string(i + 1), fmt("%.1f", sweep / units::kDeg), fmt("%.1f", field / units::kDeg),
-             fmt("%.2f", crossing), fmt("%.1f", starPeriod), fmt("%.2f", field / starPeriod / units::kDeg)});
+             fmt("%.2f", crossing), fmt("%.1f", starPeriod_), fmt("%.2f", field / starPeriod_ / units::kDeg)});
   }
+}
+
+void Prediction::checkCatalogStars() {
   // Catalogue stars: a field too small for the catalogue's density.
-  if (sc.star.mode == StarMode::Catalog) {
-    const sky::StarAvailability av = sky::assessStarAvailability(sim.scenario());
+  if (sc_.star.mode == StarMode::Catalog) {
+    const sky::StarAvailability av = sky::assessStarAvailability(sim_.scenario());
     if (av.few)
       check("few_catalog_stars", av.emptyDwells > 0 ? "warning" : "info", av.message, av.suggestion, {}, -1,
-            {fmt("%g", sc.star.fieldX / units::kDeg) + "x" + fmt("%g", sc.star.fieldY / units::kDeg),
-             fmt("%.2f", av.expectedInField), fmt("%.1f", sc.star.magnitudeLimit), std::to_string(av.catalogStars),
+            {fmt("%g", sc_.star.fieldX / units::kDeg) + "x" + fmt("%g", sc_.star.fieldY / units::kDeg),
+             fmt("%.2f", av.expectedInField), fmt("%.1f", sc_.star.magnitudeLimit), std::to_string(av.catalogStars),
              fmt("%.3f", av.perSquareDegree), std::to_string(av.emptyDwells), std::to_string(av.dwells),
              av.emptySegments});
   }
-  // Requested accuracy (targets of states the layout does not hold: the design and the verdict say so).
-  for (int k = 0; k < L.size(); ++k) {
-    const double target = opt.target[L.id(k)];
-    if (target <= 0 || rep.finalSigma[k] <= target) continue;
-    const double factor = std::pow(rep.finalSigma[k] / target, 2.0);
+}
+
+void Prediction::checkTargets() {
+  // Requested accuracy.
+  for (int k = 0; k < kNumStates; ++k) {
+    if (opt_.target[k] <= 0 || rep_.finalSigma[k] <= opt_.target[k]) continue;
+    const double factor = std::pow(rep_.finalSigma[k] / opt_.target[k], 2.0);
     check("plan_too_short", "warning",
-          name(L, k) + " reaches " + fmt("%.3g", rep.finalSigma[k] * L.scale(k)) + " " + std::string(L.unit(k)) +
-              " (1 sigma), not the requested " + fmt("%.3g", target * L.scale(k)) + ".",
-          "For a noise-limited state, about " + fmt("%.0f", T * factor) + " s of plan would be needed (" +
+          name(k) + " reaches " + fmt("%.3g", rep_.finalSigma[k] * stateScale(k)) + " " + std::string(stateUnit(k)) +
+              " (1 sigma), not the requested " + fmt("%.3g", opt_.target[k] * stateScale(k)) + ".",
+          "For a noise-limited state, about " + fmt("%.0f", T_ * factor) + " s of plan would be needed (" +
               fmt("%.1f", factor) + "x longer), or better stars/sensors.",
           {k}, -1,
-          {name(L, k), fmt("%.3g", rep.finalSigma[k] * L.scale(k)), std::string(L.unit(k)),
-           fmt("%.3g", target * L.scale(k)), fmt("%.0f", T * factor), fmt("%.1f", factor)});
+          {name(k), fmt("%.3g", rep_.finalSigma[k] * stateScale(k)), std::string(stateUnit(k)),
+           fmt("%.3g", opt_.target[k] * stateScale(k)), fmt("%.0f", T_ * factor), fmt("%.1f", factor)});
   }
-  // The IMU model's weak states, with the motion that makes each observable.
-  if (L.extras() > 0) obs_detail::modelStateChecks(traj, rep, opt.target);
+}
+
+void Prediction::checkNotImproved() {
   // States the plan does not improve at all.
-  for (int k = 0; k < L.size(); ++k) {
+  for (int k = 0; k < kNumStates; ++k) {
     if (k >= kDv && k < kEps) continue;
-    if (rep.finalDegree[k] < 1.05 && std::none_of(rep.checks.begin(), rep.checks.end(), [&](const PlanCheck& c) {
+    if (rep_.finalDegree[k] < 1.05 && std::none_of(rep_.checks.begin(), rep_.checks.end(), [&](const PlanCheck& c) {
           return std::find(c.states.begin(), c.states.end(), k) != c.states.end();
         }))
       check("state_not_improved", "warning",
-            name(L, k) + " ends with almost its initial uncertainty (degree " + fmt("%.2f", rep.finalDegree[k]) + ").",
+            name(k) + " ends with almost its initial uncertainty (degree " + fmt("%.2f", rep_.finalDegree[k]) + ").",
             "See the weak directions: the plan does not excite this state.", {k}, -1,
-            {name(L, k), fmt("%.2f", rep.finalDegree[k])});
+            {name(k), fmt("%.2f", rep_.finalDegree[k])});
   }
-  return rep;
+}
+
+}  // namespace
+
+ObservabilityReport analyzeObservability(const Scenario& sc, const ObservabilityOptions& opt) {
+  return Prediction(sc, opt).run();
 }
 
 std::vector<WhatIfRow> compareObservability(const ObservabilityReport& a, const ObservabilityReport& b) {
   std::vector<WhatIfRow> rows;
-  const int n = static_cast<int>(std::min(a.finalSigma.size(), b.finalSigma.size()));
-  for (int k = 0; k < n; ++k)
+  for (int k = 0; k < kNumStates; ++k)
     rows.push_back(
         {k, a.finalSigma[k], b.finalSigma[k], a.finalSigma[k] > 0 ? b.finalSigma[k] / a.finalSigma[k] : 0.0});
   return rows;
 }
 
 json observabilityJson(const ObservabilityReport& r) {
-  const StateLayout& L = r.layout;
-  auto states = [&](const Eigen::VectorXd& v, bool scale) {
+  auto states = [](const StateVec& v, bool scale) {
     json o = json::object();
-    for (int i = 0; i < L.size(); ++i) o[name(L, i)] = scale ? v[i] * L.scale(i) : v[i];
+    for (int i = 0; i < kNumStates; ++i) o[name(i)] = scale ? v[i] * stateScale(i) : v[i];
     return o;
   };
   json segs = json::array();
@@ -593,48 +751,33 @@ json observabilityJson(const ObservabilityReport& r) {
   json checks = json::array();
   for (const auto& c : r.checks) {
     json st = json::array();
-    for (int s : c.states) st.push_back(name(L, s));
+    for (int s : c.states) st.push_back(name(s));
     json o = {{"code", c.code}, {"severity", c.severity}, {"message", c.message}, {"states", st}, {"fix", c.fix}};
     if (c.segment >= 0) o["segment"] = c.segment;
     checks.push_back(o);
   }
   json units = json::object();
-  for (int i = 0; i < L.size(); ++i) units[name(L, i)] = std::string(L.unit(i));
-  json j = {{"schema_version", 1},
+  for (int i = 0; i < kNumStates; ++i) units[name(i)] = std::string(stateUnit(i));
+  return {{"schema_version", 1},
           {"segments", segs},
           {"final",
            {{"sigma", states(r.finalSigma, true)}, {"degree", states(r.finalDegree, false)}, {"rank", r.finalRank}}},
           {"checks", checks},
           {"units", units},
           {"degree_definition", "sqrt(P0_ii / P_ii(t))"}};
-  if (L.extras() > 0) j["model"] = L.modelName();  // the paper's layout: the JSON as before
-  return j;
 }
 
-std::vector<ObservabilityStatus> observabilityStatus(const StateLayout& L, const Eigen::VectorXd& sigma0,
-                                                     const Eigen::VectorXd& sigma, double threshold) {
+std::vector<ObservabilityStatus> observabilityStatus(const StateVec& sigma0, const StateVec& sigma, double threshold) {
   std::vector<ObservabilityStatus> out;
-  const int n = static_cast<int>(std::min({static_cast<Eigen::Index>(L.size()), sigma0.size(), sigma.size()}));
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < kNumStates; ++i) {
     ObservabilityStatus s;
     s.state = i;
     s.degree = sigma[i] > 0 ? sigma0[i] / sigma[i] : 1e9;
     s.observable = s.degree >= threshold;
-    const std::string name(L.name(i));
-    const std::string_view group = L.group(i);
+    const std::string name(kStateNames[i]);
     if (!s.observable) {
       std::string hint;
-      if (group == "Kg")
-        hint = name.size() > 3 && name[name.size() - 1] == name[name.size() - 2]
-                   ? std::string("turn at least 180 deg about ") + name.back() + ", with stars before and after"
-                   : std::string("turn about ") + name.back() + ", with stars before and after";
-      else if (group == "Ka" || group == "gsens")
-        hint = std::string("dwell with the ") + name.back() + " axis up, then down";
-      else if (group == "lever")
-        hint = "turn faster, about an axis across the lever arm";
-      else if (group == "time_skew" || group == "time_offset")
-        hint = "turn while the stars are tracked";
-      else if (name == "alpha_z" || name == "phi_U")
+      if (name == "alpha_z" || name == "phi_U")
         hint = "rotate about a second axis";
       else if (name.rfind("alpha", 0) == 0)
         hint = "wait for more star frames";

@@ -25,12 +25,9 @@ StateVec truthVector(const Mat3& Cest, const Mat3& Ctrue, const Vec3& v, const V
   return x;
 }
 
-Eigen::VectorXd truthVector(const StateLayout& L, const Mat3& Cest, const Mat3& Ctrue, const Vec3& v, const Vec3& eps,
-                            const Vec3& nabla, const Vec3& alpha, const ImuErrors* imu, double timeOffset) {
-  Eigen::VectorXd x = Eigen::VectorXd::Constant(L.size(), std::numeric_limits<double>::quiet_NaN());
-  x.head<kNumStates>() = truthVector(Cest, Ctrue, v, eps, nabla, alpha);
-  if (imu) forEachImuState(L, *imu, [&](int i, const double& e) { x[i] = e; });
-  if (L.timeOffset() >= 0) x[L.timeOffset()] = timeOffset;
+Eigen::VectorXd truthExtra(const StateLayout& L, const ImuErrors* imu) {
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(L.extras(), std::numeric_limits<double>::quiet_NaN());
+  if (imu) forEachImuState(L, *imu, [&](int i, const double& e) { x[i - kNumStates] = e; });
   return x;
 }
 
@@ -68,13 +65,24 @@ json alignmentJson(const std::optional<AlignmentResult>& a) {
 
 json runSummaryJson(const RunResult& r) {
   json fin = json::object();
+  for (int i = 0; i < kNumStates; ++i) {
+    const double k = stateScale(i);
+    fin[std::string(kStateNames[i])] = {{"estimate", r.finalEst[i] * k},
+                                        {"truth", r.finalTruth[i] * k},
+                                        {"error", (r.finalEst[i] - r.finalTruth[i]) * k},
+                                        {"sigma", r.finalSigma[i] * k},
+                                        {"unit", std::string(stateUnit(i))}};
+  }
   const StateLayout& L = r.layout;
-  for (int i = 0; i < L.size(); ++i) {
+  for (int i = kNumStates; i < L.size() && r.finalEstExtra.size() == L.extras(); ++i) {
+    const int a = i - kNumStates;
     const double k = L.scale(i);
-    fin[std::string(L.name(i))] = {{"estimate", r.finalEst[i] * k},
-                                   {"truth", r.finalTruth[i] * k},
-                                   {"error", (r.finalEst[i] - r.finalTruth[i]) * k},
-                                   {"sigma", r.finalSigma[i] * k},
+    const double tr = r.finalTruthExtra.size() == L.extras() ? r.finalTruthExtra[a]
+                                                             : std::numeric_limits<double>::quiet_NaN();
+    fin[std::string(L.name(i))] = {{"estimate", r.finalEstExtra[a] * k},
+                                   {"truth", tr * k},
+                                   {"error", (r.finalEstExtra[a] - tr) * k},
+                                   {"sigma", r.finalSigmaExtra[a] * k},
                                    {"unit", std::string(L.unit(i))}};
   }
   json j;
@@ -84,6 +92,10 @@ json runSummaryJson(const RunResult& r) {
   j["end_s"] = r.endTime;
   j["cancelled"] = r.cancelled;
   j["final"] = fin;
+  if (L.extras() > 0) {  // the paper's 15: no key, the summary as before
+    j["model"] = L.modelName();
+    j["imu_model"] = imuErrorsJson(r.imuEstimate);
+  }
   j["counters"] = {{"imu_samples", r.counters.imuSamples},
                    {"star_frames", r.counters.starFrames},
                    {"stars_used", r.counters.starsUsed},
@@ -113,10 +125,14 @@ json runSummaryJson(const RunResult& r) {
 
 std::string timeseriesCsv(const RunResult& r) {
   std::string out;
-  const StateLayout& L = r.layout;
-  out.reserve(r.history.size() * static_cast<std::size_t>(L.size()) * 3 * 16 + 1024);
+  out.reserve(r.history.size() * 15 * 3 * 16 + 1024);
   out += "time_s,segment";
-  for (int i = 0; i < L.size(); ++i) {
+  for (int i = 0; i < kNumStates; ++i) {
+    const std::string n(kStateNames[i]);
+    out += "," + n + "," + n + "_truth," + n + "_sigma";
+  }
+  const StateLayout& L = r.layout;
+  for (int i = kNumStates; i < L.size(); ++i) {
     const std::string n(L.name(i));
     out += "," + n + "," + n + "_truth," + n + "_sigma";
   }
@@ -125,9 +141,17 @@ std::string timeseriesCsv(const RunResult& r) {
   for (const HistoryRow& h : r.history) {
     std::snprintf(buf, sizeof buf, "%.3f,%d", h.t, h.segment);
     out += buf;
-    for (int i = 0; i < L.size(); ++i) {
-      const double k = L.scale(i);
+    for (int i = 0; i < kNumStates; ++i) {
+      const double k = stateScale(i);
       std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g", h.est[i] * k, h.truth[i] * k, h.sigma[i] * k);
+      out += buf;
+    }
+    for (int i = kNumStates; i < L.size(); ++i) {
+      const int a = i - kNumStates;
+      const double k = L.scale(i);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      auto at = [&](const Eigen::VectorXd& v) { return v.size() == L.extras() ? v[a] * k : nan; };
+      std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g", at(h.estExtra), at(h.truthExtra), at(h.sigmaExtra));
       out += buf;
     }
     out += "\n";

@@ -13,18 +13,20 @@
 
 #include "alignment.h"
 #include "engine.h"
+#include "noise/noise_evidence.h"
 #include "plan.h"
 #include "scenario.h"
+#include "time_offset_search.h"
 
 namespace starcal {
 
-/// One row of a run's history: estimate, truth (NaN where unknown) and sigma of every state of the
-/// run's layout (RunResult::layout), SI.
 struct HistoryRow {
   double t = 0.0;
-  Eigen::VectorXd est = Eigen::VectorXd::Zero(kNumStates), truth = Eigen::VectorXd::Zero(kNumStates),
-                  sigma = Eigen::VectorXd::Zero(kNumStates);
+  StateVec est = StateVec::Zero(), truth = StateVec::Zero(), sigma = StateVec::Zero();
   int segment = 0;
+  /// The states beyond the paper's 15 (RunResult::layout, from state 15 on), SI; empty with the
+  /// paper's 15. Truth NaN where the source does not know it (a receiver).
+  Eigen::VectorXd estExtra, truthExtra, sigmaExtra;
 };
 
 struct InnovationRow {
@@ -61,13 +63,13 @@ struct RunResult {
   std::uint64_t seed = 0;
   bool cancelled = false;
   double endTime = 0.0;
-  /// The states of the run (the scenario's model; the time offset for a receiver that estimates it).
+  StateVec finalEst = StateVec::Zero(), finalTruth = StateVec::Zero(), finalSigma = StateVec::Zero();
+  /// The states the run estimated (the scenario's model) and the final values of those beyond the
+  /// paper's 15 (layout order from state 15 on, SI; empty with the paper's 15), the IMU model's
+  /// estimate the samples were compensated with at the end.
   StateLayout layout;
-  /// Final estimate, truth (NaN where unknown) and sigma over the layout, SI.
-  Eigen::VectorXd finalEst = Eigen::VectorXd::Zero(kNumStates), finalTruth = Eigen::VectorXd::Zero(kNumStates),
-                  finalSigma = Eigen::VectorXd::Zero(kNumStates);
-  /// The final covariance over the layout, SI (for the correlations of the summary; empty: not kept).
-  Eigen::MatrixXd finalCovariance;
+  Eigen::VectorXd finalEstExtra, finalTruthExtra, finalSigmaExtra;
+  ImuErrors imuEstimate;
   std::vector<HistoryRow> history;
   std::vector<InnovationRow> innovations;
   EngineCounters counters;
@@ -76,16 +78,24 @@ struct RunResult {
   std::vector<SegmentSpan> spans;
   /// The coarse alignment the engine started from (none: the given, paper-style phi0).
   std::optional<AlignmentResult> alignment;
+  /// The stars of the frames that coarse alignment took before the engine started (those frames
+  /// are no updates, so no innovation row holds them): time, id and r_s of each (nis, dof,
+  /// innovation zero). The uncertainty budget's twin replays them with the innovations, so that it
+  /// aligns from the stars the run aligned from.
+  std::vector<InnovationRow> alignmentStars;
+  /// With the time-offset state (receivers): its final value and the searches for an offset
+  /// beyond its prior (core/time_offset_search.h).
+  std::optional<TimeOffsetReport> timeOffset;
+  /// What the run's static data show of its noise, for the verdict's noise check (docs/verdict.md).
+  std::optional<noise::NoiseEvidence> noise;
 };
 
 /// Truth in state layout: phi from the computed and true attitude, dV = v computed (true v = 0).
 StateVec truthVector(const Mat3& C_n_m_est, const Mat3& C_n_m_true, const Vec3& v_est, const Vec3& gyroBias,
                      const Vec3& accelBias, const Vec3& alpha);
-/// The same over a layout: the IMU model's states from imu (NaN when null: a source that does not
-/// know them), the time offset's from timeOffset (s; NaN: unknown).
-Eigen::VectorXd truthVector(const StateLayout& layout, const Mat3& C_n_m_est, const Mat3& C_n_m_true,
-                            const Vec3& v_est, const Vec3& gyroBias, const Vec3& accelBias, const Vec3& alpha,
-                            const ImuErrors* imu, double timeOffset);
+/// The truth of the states beyond the paper's 15 of a layout (from state 15 on): the IMU model's
+/// errors from imu, NaN where unknown (imu null, the time offset).
+Eigen::VectorXd truthExtra(const StateLayout& layout, const ImuErrors* imu);
 
 /// Least-squares installation estimate (Wahba's problem, SVD) from pairs of measured sensor
 /// vectors r_s and the same stars in m as a given attitude sees them (u = C_m_n r_n).

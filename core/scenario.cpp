@@ -34,9 +34,6 @@ void parseUtc(const std::string& iso, double& jd1, double& jd2, const std::strin
 unsigned ModelChoice::terms() const {
   unsigned t = 0;
   if (model == ImuModel::ScaleMisalignment) t |= model_term::kScaleMisalignment;
-  if (gSensitivity) t |= model_term::kGSensitivity;
-  if (sizeEffect) t |= model_term::kSizeEffect;
-  if (timeSkew) t |= model_term::kTimeSkew;
   return t;
 }
 
@@ -190,7 +187,7 @@ ArrayKey<N> optionalKey(std::optional<Eigen::Matrix<double, N, 1>> FilterTuning:
           [m](const Scenario& s) { return (s.filter.*m).has_value(); },
           [m](Scenario& s) { (s.filter.*m).reset(); }};
 }
-bool nonZero(const Mat3& m, std::initializer_list<std::pair<int, int>> at) {
+bool anyEntryNonZero(const Mat3& m, std::initializer_list<std::pair<int, int>> at) {
   for (const auto& [i, j] : at)
     if (m(i, j) != 0.0) return true;
   return false;
@@ -234,13 +231,6 @@ Schema declare() {
                           "the states estimated: the paper's 15, or + gyro and accelerometer scale factors and "
                           "misalignments (Kg, Ka)")
       .writtenIf([](const Scenario& s) { return s.model.model != ImuModel::Paper; });
-  d.boolean("model_terms.g_sensitivity", SC_REF(bool, model.gSensitivity), "also estimate the gyro g-sensitivity (9)")
-      .writtenIf([](const Scenario& s) { return s.model.gSensitivity; });
-  d.boolean("model_terms.size_effect", SC_REF(bool, model.sizeEffect),
-            "also estimate the accelerometer size effect (lever arms of the y and z accelerometers, 6)")
-      .writtenIf([](const Scenario& s) { return s.model.sizeEffect; });
-  d.boolean("model_terms.time_skew", SC_REF(bool, model.timeSkew), "also estimate the gyro-accelerometer time skew")
-      .writtenIf([](const Scenario& s) { return s.model.timeSkew; });
   d.number("imu.rate_hz", SC_REF(double, imu.rateHz), Unit{"Hz"}, closed(1, 10000), "IMU sample rate")
       .why("1 to 10000 Hz");
   d.vec3("imu.gyro_bias_deg_h", SC_REF(Vec3, imu.gyroBias), Unit{"deg/h", kDegPerHour}, closed(-3600, 3600),
@@ -257,51 +247,61 @@ Schema declare() {
          "accelerometer velocity random walk")
       .why("values within 1e5 ug/sqrt(Hz)")
       .whyLow("non-negative values");
+  // Bias instability and rate random walk (issue 25): simulated only, off (0) by default, and
+  // written only when on, so that the presets' JSON and their runs stay as they were.
+  auto nonZero = [](const Vec3& v) { return (v.array() != 0.0).any(); };
+  d.vec3("imu.gyro_bias_instability_deg_h", SC_REF(Vec3, imu.gyroBiasInstability), Unit{"deg/h", kDegPerHour},
+         closed(0, 3600), "gyro bias instability B (Allan floor 0.664 B), simulated")
+      .why("values within 3600 deg/h")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.gyroBiasInstability); });
+  d.vec3("imu.accel_bias_instability_ug", SC_REF(Vec3, imu.accelBiasInstability), Unit{"ug", kMicroG}, closed(0, 1e5),
+         "accelerometer bias instability B (Allan floor 0.664 B), simulated")
+      .why("values within 1e5 ug")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.accelBiasInstability); });
+  d.vec3("imu.gyro_rrw_deg_h_sqrt_h", SC_REF(Vec3, imu.gyroRrw), Unit{"deg/h/sqrt(h)", kDegPerHour / 60.0},
+         closed(0, 1e4), "gyro rate random walk K (Allan +1/2 line at tau = 3 s), simulated")
+      .why("values within 1e4 deg/h/sqrt(h)")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.gyroRrw); });
+  d.vec3("imu.accel_rrw_ug_sqrt_h", SC_REF(Vec3, imu.accelRrw), Unit{"ug/sqrt(h)", kMicroG / 60.0}, closed(0, 1e6),
+         "accelerometer bias random walk K (Allan +1/2 line at tau = 3 s), simulated")
+      .why("values within 1e6 ug/sqrt(h)")
+      .whyLow("non-negative values")
+      .writtenIf([nonZero](const Scenario& s) { return nonZero(s.imu.accelRrw); });
+  {
+    auto& f = d.pair("imu.bias_instability_tau_s", SC_REF(double, imu.biasInstabilityTauMin),
+                     SC_REF(double, imu.biasInstabilityTauMax), s_, open(0, 1e7), "[min, max] in s",
+                     "correlation times of the Gauss-Markov processes of the bias instability", false);
+    f.why("times in (0, 1e7) s");
+    f.also([](const Scenario& s) {
+       return s.imu.biasInstabilityTauMin < s.imu.biasInstabilityTauMax ? ""
+                                                                        : "expected min < max (the floor spans them)";
+     }).writtenIf([](const Scenario& s) { return s.imu.coloredNoise(); });
+    f.testValue(json::array({2.0, 5000.0}));
+  }
   {
     // The whole IMU model's errors (core/imu_model.h), written only when not zero.
-    const Unit ppm{"ppm", 1e-6}, cm{"cm", 0.01}, dhg{"deg/h/g", kDegPerHour / kG0};
+    const Unit ppm{"ppm", 1e-6};
     using P = std::pair<int, int>;
     const std::array<P, 6> gyroMis{P{0, 1}, P{0, 2}, P{1, 0}, P{1, 2}, P{2, 0}, P{2, 1}};
     const std::array<P, 3> accelMis{P{1, 0}, P{2, 0}, P{2, 1}};
-    std::array<P, 9> all;
-    for (int i = 0; i < 9; ++i) all[static_cast<std::size_t>(i)] = P{i / 3, i % 3};
     arrayKey<3>(d, "imu.gyro_scale_ppm", diagonalKey(&ImuErrors::Kg), ppm, closed(-1e5, 1e5),
                 "gyro scale factor errors x y z (Kg diagonal)", "values within +-1e5 ppm")
-        .writtenIf([](const Scenario& s) { return nonZero(s.imu.errors.Kg, {{0, 0}, {1, 1}, {2, 2}}); });
+        .writtenIf([](const Scenario& s) { return anyEntryNonZero(s.imu.errors.Kg, {{0, 0}, {1, 1}, {2, 2}}); });
     arrayKey<6>(d, "imu.gyro_misalignment_arcsec", entriesKey<6>(&ImuErrors::Kg, gyroMis), arcsec, closed(-3600, 3600),
                 "gyro misalignments Kg_xy Kg_xz Kg_yx Kg_yz Kg_zx Kg_zy", "values within +-3600 arcsec")
         .writtenIf([](const Scenario& s) {
-          return nonZero(s.imu.errors.Kg, {{0, 1}, {0, 2}, {1, 0}, {1, 2}, {2, 0}, {2, 1}});
+          return anyEntryNonZero(s.imu.errors.Kg, {{0, 1}, {0, 2}, {1, 0}, {1, 2}, {2, 0}, {2, 1}});
         });
     arrayKey<3>(d, "imu.accel_scale_ppm", diagonalKey(&ImuErrors::Ka), ppm, closed(-1e5, 1e5),
                 "accelerometer scale factor errors x y z (Ka diagonal)", "values within +-1e5 ppm")
-        .writtenIf([](const Scenario& s) { return nonZero(s.imu.errors.Ka, {{0, 0}, {1, 1}, {2, 2}}); });
+        .writtenIf([](const Scenario& s) { return anyEntryNonZero(s.imu.errors.Ka, {{0, 0}, {1, 1}, {2, 2}}); });
     arrayKey<3>(d, "imu.accel_misalignment_arcsec", entriesKey<3>(&ImuErrors::Ka, accelMis), arcsec,
                 closed(-3600, 3600), "accelerometer misalignments Ka_yx Ka_zx Ka_zy (Ka is lower triangular)",
                 "values within +-3600 arcsec")
-        .writtenIf([](const Scenario& s) { return nonZero(s.imu.errors.Ka, {{1, 0}, {2, 0}, {2, 1}}); });
-    arrayKey<9>(d, "imu.gyro_g_sensitivity_deg_h_g", entriesKey<9>(&ImuErrors::Gs, all), dhg, closed(-100, 100),
-                "gyro g-sensitivity, row by row (gsens_xx gsens_xy ... gsens_zz)", "values within +-100 deg/h/g")
-        .writtenIf([](const Scenario& s) { return !s.imu.errors.Gs.isZero(0.0); });
-    arrayKey<6>(d, "imu.accel_lever_arm_cm",
-                {[](const Scenario& s) {
-                   const ImuErrors& e = s.imu.errors;
-                   return Values<6>{e.leverY.x(), e.leverY.y(), e.leverY.z(), e.leverZ.x(), e.leverZ.y(), e.leverZ.z()};
-                 },
-                 [](Scenario& s, const Values<6>& a) {
-                   s.imu.errors.leverY = Vec3(a[0], a[1], a[2]);
-                   s.imu.errors.leverZ = Vec3(a[3], a[4], a[5]);
-                 },
-                 {},
-                 {}},
-                cm, closed(-100, 100),
-                "size effect: the y then the z accelerometer's position relative to the x one, x y z each",
-                "values within +-100 cm")
-        .writtenIf([](const Scenario& s) { return !s.imu.errors.leverY.isZero(0.0) || !s.imu.errors.leverZ.isZero(0.0); });
-    d.number("imu.time_skew_ms", SC_REF(double, imu.errors.skew), Unit{"ms", 1e-3, 1.0, 1e3}, closed(-100, 100),
-             "the accelerometer samples lag the gyro samples by this")
-        .why("a skew within +-100 ms")
-        .writtenIf([](const Scenario& s) { return s.imu.errors.skew != 0.0; });
+        .writtenIf([](const Scenario& s) { return anyEntryNonZero(s.imu.errors.Ka, {{1, 0}, {2, 0}, {2, 1}}); });
   }
   {
     auto& f = d.pair("star_sensor.field_deg", SC_REF(double, star.fieldX), SC_REF(double, star.fieldY), deg,
@@ -403,7 +403,7 @@ Schema declare() {
       .why("1-sigma values up to 72000 arcsec (20 deg)")
       .whyLow(pos);
   {
-    const Unit ppm{"ppm", 1e-6}, cm{"cm", 0.01}, dhg{"deg/h/g", kDegPerHour / kG0};
+    const Unit ppm{"ppm", 1e-6};
     const std::string unset = "; unset = the stated error, or a typical one (docs/formats.md)";
     d.optVec3("filter.p0.gyro_scale_ppm", SC_REF(std::optional<Vec3>, filter.p0GyroScale), ppm, openLo(0, 1e5),
               "P0 1-sigma of Kg_xx Kg_yy Kg_zz" + unset)
@@ -420,14 +420,6 @@ Schema declare() {
               openLo(0, 3600), "P0 1-sigma of Ka_yx Ka_zx Ka_zy" + unset)
         .why("1-sigma values up to 3600 arcsec")
         .whyLow(pos);
-    arrayKey<9>(d, "filter.p0.gyro_g_sensitivity_deg_h_g", optionalKey<9>(&FilterTuning::p0GSensitivity), dhg,
-                openLo(0, 100), "P0 1-sigma of gsens_xx ... gsens_zz" + unset,
-                "positive 1-sigma values up to 100 deg/h/g");
-    arrayKey<6>(d, "filter.p0.accel_lever_arm_cm", optionalKey<6>(&FilterTuning::p0Lever), cm, openLo(0, 100),
-                "P0 1-sigma of lever_yx ... lever_zz" + unset, "positive 1-sigma values up to 100 cm");
-    d.optNumber("filter.p0.time_skew_ms", SC_REF(std::optional<double>, filter.p0TimeSkew), Unit{"ms", 1e-3, 1.0, 1e3},
-                openLo(0, 100), "P0 1-sigma of the time skew" + unset)
-        .why("a 1-sigma in (0, 100] ms");
   }
   d.optVec3("filter.q.arw_deg_sqrt_h", SC_REF(std::optional<Vec3>, filter.arw), Unit{"deg/sqrt(h)", kDegPerSqrtHour},
             closed(0, 10), "Q: gyro ARW; unset = the simulated IMU noise")
@@ -531,33 +523,97 @@ Schema declare() {
          const std::string pt = p + "." + leaf;
          const json& t = jsonu::object(o.at(leaf), pt);
          for (auto it = t.begin(); it != t.end(); ++it) {
-           const int k = globalStateIndex(it.key());
+           const int k = stateIndex(it.key());
            if (k < 0)
-             throw InputError(pt + "." + it.key() +
-                              ": unknown state (expected a name such as alpha_z, eps_x or Kg_zz)");
+             throw InputError(pt + "." + it.key() + ": unknown state (expected a name such as alpha_z or eps_x)");
            const double v = jsonu::numberOr(t, it.key().c_str(), pt, 0.0);
            if (!(v >= 0) || !std::isfinite(v))
-             throw InputError(pt + "." + it.key() + ": expected a 1-sigma target >= 0 in " +
-                              std::string(kAllStates[static_cast<std::size_t>(k)].unit));
-           s.sigmaTarget[k] = v / kAllStates[static_cast<std::size_t>(k)].scale;
+             throw InputError(pt + "." + it.key() + ": expected a 1-sigma target >= 0 in " + std::string(stateUnit(k)));
+           s.sigmaTarget[k] = v / stateScale(k);
          }
        },
        [](const Scenario& s) -> std::optional<json> {
          if (!(s.sigmaTarget.array() > 0).any()) return std::nullopt;
          json t = json::object();
-         for (int k = 0; k < kMaxStates; ++k)
-           if (s.sigmaTarget[k] > 0)
-             t[std::string(kAllStates[static_cast<std::size_t>(k)].name)] =
-                 s.sigmaTarget[k] * kAllStates[static_cast<std::size_t>(k)].scale;
+         for (int k = 0; k < kNumStates; ++k)
+           if (s.sigmaTarget[k] > 0) t[std::string(kStateNames[k])] = s.sigmaTarget[k] * stateScale(k);
          return t;
        },
        [](const Scenario& a, const Scenario& b) {
-         for (int k = 0; k < kMaxStates; ++k)
+         for (int k = 0; k < kNumStates; ++k)
            if (std::abs(a.sigmaTarget[k] - b.sigmaTarget[k]) > 1e-15 * std::abs(a.sigmaTarget[k])) return false;
          return true;
        })
       .testValue(json{{"alpha_z", 3.0}, {"eps_x", 0.01}})
       .testBad({json{{"alpha_z", -1.0}}, json{{"alpha_q", 1.0}}, json{{"alpha_z", "x"}}, 5});
+  d.enumeration<DecisionRule>(
+       "verdict.decision_rule", SC_REF(DecisionRule, decisionRule),
+       {{DecisionRule::SimpleAcceptance, "simple_acceptance"}, {DecisionRule::GuardBand, "guard_band"}},
+       "how the tolerance is decided on the budget's U (ILAC-G8)")
+      .writtenIf([](const Scenario& s) { return s.decisionRule != DecisionRule::SimpleAcceptance; });
+  d.number("verdict.guard_band_arcsec", SC_REF(double, guardBand), arcsec, openHi(0, 3600),
+           "guard band: with guard_band, U must be at most the tolerance minus this")
+      .why("a guard band in [0, 3600) arcsec, below the tolerance")
+      .also([](const Scenario& s) {
+        return s.decisionRule == DecisionRule::GuardBand && !(s.guardBand < s.alphaTolerance)
+                   ? "expected a guard band below verdict.alpha_tolerance_arcsec"
+                   : "";
+      })
+      .writtenIf([](const Scenario& s) { return s.guardBand != 0.0; })
+      .testValue(5.0);
+  // What was calibrated, as the certificate names it.
+  const auto item = [&d](const char* key, CalibrationItem Scenario::*m, const char* what) {
+    const std::string k(key);
+    d.string(
+         k + ".model", [m](Scenario& s) -> std::string& { return (s.*m).model; }, std::string("model of the ") + what)
+        .writtenIf([m](const Scenario& s) { return !(s.*m).model.empty(); });
+    d.string(
+         k + ".serial", [m](Scenario& s) -> std::string& { return (s.*m).serial; },
+         std::string("serial number of the ") + what)
+        .writtenIf([m](const Scenario& s) { return !(s.*m).serial.empty(); });
+  };
+  item("items.imu", &Scenario::imuItem, "IMU");
+  item("items.star_sensor", &Scenario::starSensorItem, "star sensor");
+  item("items.table", &Scenario::tableItem, "turntable");
+  // The uncertainty budget's inputs (core/uncertainty_budget.h).
+  const InputUncertainties u0;
+  d.optNumber("uncertainty.catalog_position_arcsec", SC_REF(std::optional<double>, uncertainty.catalogPosition), arcsec,
+              closed(0, 3600),
+              "catalogue position of each star, 1-sigma per axis; unset = 0 for synthetic stars, 0.4 for a catalogue")
+      .why("a 1-sigma in [0, 3600] arcsec");
+  d.number("uncertainty.time_offset_ms", SC_REF(double, uncertainty.timeOffset), Unit{"ms", 1e-3, 1.0, 1e3},
+           closed(0, 10000), "star minus IMU time, 1-sigma, when the time-offset state is off")
+      .why("a 1-sigma in [0, 10000] ms")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.timeOffset != u0.timeOffset; });
+  d.optNumber("uncertainty.time_reference_ms", SC_REF(std::optional<double>, uncertainty.timeReference),
+              Unit{"ms", 1e-3, 1.0, 1e3}, closed(0, 1e6),
+              "absolute time of the data (UTC), 1-sigma; unset = TIME_SYNC's stated accuracy, 1000 without it, 1 for a "
+              "simulation")
+      .why("a 1-sigma in [0, 1e6] ms");
+  d.number("uncertainty.refraction_fraction", SC_REF(double, uncertainty.refraction), none, closed(0, 1),
+           "relative 1-sigma of the refraction the model applies")
+      .why("a fraction 0 to 1")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.refraction != u0.refraction; });
+  d.number("uncertainty.sensor_scale_ppm", SC_REF(double, uncertainty.sensorScale), Unit{"ppm", 1e-6, 1.0, 1e6},
+           closed(0, 1e5), "star sensor plate scale (focal length), relative 1-sigma")
+      .why("a 1-sigma in [0, 1e5] ppm")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.sensorScale != u0.sensorScale; });
+  d.number("uncertainty.latitude_arcsec", SC_REF(double, uncertainty.latitude), arcsec, closed(0, 3600),
+           "site latitude with the deflection of the vertical, 1-sigma")
+      .why("a 1-sigma in [0, 3600] arcsec")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.latitude != u0.latitude; });
+  d.number("uncertainty.longitude_arcsec", SC_REF(double, uncertainty.longitude), arcsec, closed(0, 3600),
+           "site longitude with the deflection of the vertical, 1-sigma")
+      .why("a 1-sigma in [0, 3600] arcsec")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.longitude != u0.longitude; });
+  d.number("uncertainty.height_m", SC_REF(double, uncertainty.height), Unit{"m"}, closed(0, 10000),
+           "site height, 1-sigma")
+      .why("a 1-sigma in [0, 10000] m")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.height != u0.height; });
+  d.number("uncertainty.gravity_ug", SC_REF(double, uncertainty.gravity), Unit{"ug", kMicroG}, closed(0, 1e5),
+           "local gravity against the normal gravity the filter uses, 1-sigma")
+      .why("a 1-sigma in [0, 1e5] ug")
+      .writtenIf([u0](const Scenario& s) { return s.uncertainty.gravity != u0.gravity; });
   return d;
 }
 #undef SC_REF

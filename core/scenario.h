@@ -39,19 +39,32 @@ struct ImuConfig {
   /// The whole IMU model's errors (core/imu_model.h): the simulator's truth (fixed, or drawn per run
   /// like the biases) and the prior magnitude of the filter's Kg, Ka, ... states. Zero: the paper's IMU.
   ImuErrors errors;
+  /// Bias instability B of IEEE Std 952 (the flat Allan floor is 0.664 B), simulated as a sum of
+  /// first-order Gauss-Markov processes with correlation times from biasInstabilityTauMin to
+  /// biasInstabilityTauMax (docs/algorithm.md, "Simulated bias instability and rate random
+  /// walk"). Zero: none, and no random numbers drawn for it.
+  Vec3 gyroBiasInstability = Vec3::Zero();   ///< rad/s
+  Vec3 accelBiasInstability = Vec3::Zero();  ///< m/s^2
+  Vec3 gyroRrw = Vec3::Zero();               ///< rate random walk, rad/s/sqrt(s)
+  Vec3 accelRrw = Vec3::Zero();              ///< accelerometer bias random walk, m/s^2/sqrt(s)
+  double biasInstabilityTauMin = 0.01;       ///< s (processes below 2 samples are left out)
+  double biasInstabilityTauMax = 10000.0;    ///< s
+  /// Whether any of the four is on (the simulator then draws them from a stream of their own).
+  bool coloredNoise() const {
+    auto on = [](const Vec3& v) { return (v.array() != 0.0).any(); };
+    return on(gyroBiasInstability) || on(accelBiasInstability) || on(gyroRrw) || on(accelRrw);
+  }
 };
 
 /// Which states the filter estimates (JSON "model" and "model_terms"; docs/algorithm.md, "The whole
-/// IMU model"): the paper's 15, or 15 + Kg (9) + Ka (6), plus the optional terms.
+/// IMU model"): the paper's 15, or 15 + Kg (9) + Ka (6). The optional terms of states.h (g-sensitivity,
+/// size effect, time skew) are not parsed yet.
 enum class ImuModel {
   Paper,              ///< "paper": phi, dV, eps, nabla, alpha
   ScaleMisalignment,  ///< "scale_misalignment": + the gyro and accelerometer scale factors and misalignments
 };
 struct ModelChoice {
   ImuModel model = ImuModel::Paper;
-  bool gSensitivity = false;  ///< "model_terms": {"g_sensitivity": true}: gsens_xx ... gsens_zz
-  bool sizeEffect = false;    ///< {"size_effect": true}: lever_yx ... lever_zz
-  bool timeSkew = false;      ///< {"time_skew": true}: time_skew
   /// The model_term bits (states.h) of the IMU model (the time offset is the filter's own choice).
   unsigned terms() const;
 };
@@ -117,9 +130,6 @@ struct FilterTuning {
   std::optional<Vec3> p0GyroScale, p0AccelScale;       ///< Kg_xx Kg_yy Kg_zz; Ka_xx Ka_yy Ka_zz
   std::optional<Eigen::Matrix<double, 6, 1>> p0GyroMisalignment;  ///< Kg_xy Kg_xz Kg_yx Kg_yz Kg_zx Kg_zy
   std::optional<Vec3> p0AccelMisalignment;                        ///< Ka_yx Ka_zx Ka_zy
-  std::optional<Eigen::Matrix<double, 9, 1>> p0GSensitivity;      ///< gsens, row by row
-  std::optional<Eigen::Matrix<double, 6, 1>> p0Lever;             ///< lever_yx ... lever_zz
-  std::optional<double> p0TimeSkew;
 };
 
 /// Where a simulated run's initial attitude comes from (live, replay and file sessions always
@@ -135,6 +145,40 @@ enum class StarVectors {
   Observed,     ///< "observed": aberration, light deflection and refraction in (a camera on the ground)
   Astrometric,  ///< "astrometric": the tracker removed aberration on board; refraction in
   Geometric,    ///< "geometric": aberration and refraction removed
+};
+
+/// An item calibrated (scenario "items", docs/formats.md): its model and serial number as the
+/// certificate names it; "" = not stated (a live device's DEVICE_INFO may name it instead).
+struct CalibrationItem {
+  std::string model;
+  std::string serial;
+};
+
+/// How the statement on the tolerance is decided (ILAC-G8:09/2019; docs/verdict.md): JSON
+/// verdict.decision_rule.
+enum class DecisionRule {
+  SimpleAcceptance,  ///< "simple_acceptance": met when U <= the tolerance (shared risk)
+  GuardBand,         ///< "guard_band": met when U <= the tolerance minus verdict.guard_band_arcsec
+};
+
+/// Standard uncertainties of the inputs the filter takes as exact (scenario "uncertainty"; the
+/// uncertainty budget, core/uncertainty_budget.h). SI.
+struct InputUncertainties {
+  /// rad per axis, each star's catalogue position; unset: 0 for synthetic stars (their directions
+  /// are exact), kCatalogPositionArcsec for catalogue stars.
+  std::optional<double> catalogPosition;
+  static constexpr double kCatalogPositionArcsec = 0.4;  ///< the bundled BSC5: RA to 0.1 s, Dec to 1"
+  double timeOffset = 1e-3;  ///< s: star time minus IMU time, when the time-offset state is off
+  /// s: the absolute time of the data (their UTC against the sky); unset: the stated accuracy of
+  /// the link's TIME_SYNC sources (1 us when they state none), 1 s for a receiver without
+  /// TIME_SYNC (its time is the scenario's epoch_utc, set by hand), 1 ms for a simulation.
+  std::optional<double> timeReference;
+  double refraction = 0.02;                 ///< relative error of the refraction the model applies
+  double sensorScale = 20e-6;               ///< relative error of the star sensor's plate scale (focal length)
+  double latitude = 1.0 * units::kArcsec;   ///< rad: the site's, with the deflection of the vertical
+  double longitude = 1.0 * units::kArcsec;  ///< rad
+  double height = 1.0;                      ///< m
+  double gravity = 20.0 * units::kMicroG;   ///< m/s^2: local gravity against the normal gravity used
 };
 
 struct Scenario {
@@ -161,11 +205,18 @@ struct Scenario {
   /// axis; otherwise the verdict is INCONCLUSIVE (tolerance_not_met, docs/verdict.md).
   double alphaTolerance = kDefaultAlphaToleranceArcsec * units::kArcsec;
   static constexpr double kDefaultAlphaToleranceArcsec = 10.0;
-  /// JSON "verdict": {"sigma_targets": {"alpha_z": 3, "eps_x": 0.01, "Kg_zz": 5, ...}}: the requested
-  /// final 1-sigma per state (reporting units in JSON, SI here; 0 = no target), any state of
-  /// kAllStates (indexed by global id). The observability analysis checks the plan against them
-  /// (plan_too_short) and the verdict (target_not_reached).
-  GlobalStateVec sigmaTarget = GlobalStateVec::Zero();
+  /// JSON "verdict": {"sigma_targets": {"alpha_z": 3, "eps_x": 0.01, ...}}: the requested final
+  /// 1-sigma per state (reporting units in JSON, SI here; 0 = no target). The observability
+  /// analysis checks the plan against them (plan_too_short) and the verdict (target_not_reached).
+  StateVec sigmaTarget = StateVec::Zero();
+  /// JSON "verdict": {"decision_rule": ..., "guard_band_arcsec": ...}: how the tolerance is
+  /// decided on the budget's U (docs/verdict.md); the guard band in rad.
+  DecisionRule decisionRule = DecisionRule::SimpleAcceptance;
+  double guardBand = 0.0;
+  /// JSON "items": {"imu": {"model", "serial"}, "star_sensor": {...}, "table": {...}}.
+  CalibrationItem imuItem, starSensorItem, tableItem;
+  /// JSON "uncertainty": the inputs' standard uncertainties for the budget.
+  InputUncertainties uncertainty;
 
   void validate() const;  ///< throws InputError naming the field
   /// The declaration of every key (core/options.h): key, unit, range, default, description;

@@ -39,12 +39,15 @@ struct StateInfo {
   double scale;                 ///< reporting value = SI value * scale
   std::string_view group;       ///< "phi", "dV", "eps", "nabla", "alpha", "Kg", "Ka", "gsens", "lever", ...
   std::string_view groupLabel;  ///< for a user: "gyro scale factor and misalignment", ...
+  /// Initial 1-sigma (SI) of the states beyond the paper's 15 when the scenario states neither the
+  /// error nor filter.p0 (a tactical-grade IMU); 0 for the paper's 15, whose P0 the scenario sets.
+  double sigma0 = 0.0;
 };
 
 namespace detail {
 inline constexpr StateInfo st(std::string_view n, std::string_view u, double s, std::string_view g,
-                              std::string_view l) {
-  return StateInfo{n, u, s, g, l};
+                              std::string_view l, double sigma0 = 0.0) {
+  return StateInfo{n, u, s, g, l, sigma0};
 }
 inline constexpr double kAs = 1.0 / units::kArcsec;              // rad -> arcsec
 inline constexpr double kDh = 1.0 / units::kDegPerHour;          // rad/s -> deg/h
@@ -77,38 +80,38 @@ inline constexpr std::array<StateInfo, kMaxStates> kAllStates = {
     detail::st("alpha_x", "arcsec", detail::kAs, "alpha", "star sensor installation error"),
     detail::st("alpha_y", "arcsec", detail::kAs, "alpha", "star sensor installation error"),
     detail::st("alpha_z", "arcsec", detail::kAs, "alpha", "star sensor installation error"),
-    detail::st("Kg_xx", "ppm", 1e6, "Kg", detail::kGa),
-    detail::st("Kg_xy", "arcsec", detail::kAs, "Kg", detail::kGa),
-    detail::st("Kg_xz", "arcsec", detail::kAs, "Kg", detail::kGa),
-    detail::st("Kg_yx", "arcsec", detail::kAs, "Kg", detail::kGa),
-    detail::st("Kg_yy", "ppm", 1e6, "Kg", detail::kGa),
-    detail::st("Kg_yz", "arcsec", detail::kAs, "Kg", detail::kGa),
-    detail::st("Kg_zx", "arcsec", detail::kAs, "Kg", detail::kGa),
-    detail::st("Kg_zy", "arcsec", detail::kAs, "Kg", detail::kGa),
-    detail::st("Kg_zz", "ppm", 1e6, "Kg", detail::kGa),
-    detail::st("Ka_xx", "ppm", 1e6, "Ka", detail::kAa),
-    detail::st("Ka_yx", "arcsec", detail::kAs, "Ka", detail::kAa),
-    detail::st("Ka_yy", "ppm", 1e6, "Ka", detail::kAa),
-    detail::st("Ka_zx", "arcsec", detail::kAs, "Ka", detail::kAa),
-    detail::st("Ka_zy", "arcsec", detail::kAs, "Ka", detail::kAa),
-    detail::st("Ka_zz", "ppm", 1e6, "Ka", detail::kAa),
-    detail::st("gsens_xx", "deg/h/g", detail::kDhg, "gsens", detail::kGs),
-    detail::st("gsens_xy", "deg/h/g", detail::kDhg, "gsens", detail::kGs),
-    detail::st("gsens_xz", "deg/h/g", detail::kDhg, "gsens", detail::kGs),
-    detail::st("gsens_yx", "deg/h/g", detail::kDhg, "gsens", detail::kGs),
-    detail::st("gsens_yy", "deg/h/g", detail::kDhg, "gsens", detail::kGs),
-    detail::st("gsens_yz", "deg/h/g", detail::kDhg, "gsens", detail::kGs),
-    detail::st("gsens_zx", "deg/h/g", detail::kDhg, "gsens", detail::kGs),
-    detail::st("gsens_zy", "deg/h/g", detail::kDhg, "gsens", detail::kGs),
-    detail::st("gsens_zz", "deg/h/g", detail::kDhg, "gsens", detail::kGs),
-    detail::st("lever_yx", "cm", 100.0, "lever", detail::kLv),
-    detail::st("lever_yy", "cm", 100.0, "lever", detail::kLv),
-    detail::st("lever_yz", "cm", 100.0, "lever", detail::kLv),
-    detail::st("lever_zx", "cm", 100.0, "lever", detail::kLv),
-    detail::st("lever_zy", "cm", 100.0, "lever", detail::kLv),
-    detail::st("lever_zz", "cm", 100.0, "lever", detail::kLv),
-    detail::st("time_skew", "ms", 1e3, "time_skew", "gyro-accelerometer time skew"),
-    detail::st("time_offset", "ms", 1e3, "time_offset", "star-minus-IMU time offset"),
+    detail::st("Kg_xx", "ppm", 1e6, "Kg", detail::kGa, 100e-6),
+    detail::st("Kg_xy", "arcsec", detail::kAs, "Kg", detail::kGa, 100.0 * units::kArcsec),
+    detail::st("Kg_xz", "arcsec", detail::kAs, "Kg", detail::kGa, 100.0 * units::kArcsec),
+    detail::st("Kg_yx", "arcsec", detail::kAs, "Kg", detail::kGa, 100.0 * units::kArcsec),
+    detail::st("Kg_yy", "ppm", 1e6, "Kg", detail::kGa, 100e-6),
+    detail::st("Kg_yz", "arcsec", detail::kAs, "Kg", detail::kGa, 100.0 * units::kArcsec),
+    detail::st("Kg_zx", "arcsec", detail::kAs, "Kg", detail::kGa, 100.0 * units::kArcsec),
+    detail::st("Kg_zy", "arcsec", detail::kAs, "Kg", detail::kGa, 100.0 * units::kArcsec),
+    detail::st("Kg_zz", "ppm", 1e6, "Kg", detail::kGa, 100e-6),
+    detail::st("Ka_xx", "ppm", 1e6, "Ka", detail::kAa, 100e-6),
+    detail::st("Ka_yx", "arcsec", detail::kAs, "Ka", detail::kAa, 100.0 * units::kArcsec),
+    detail::st("Ka_yy", "ppm", 1e6, "Ka", detail::kAa, 100e-6),
+    detail::st("Ka_zx", "arcsec", detail::kAs, "Ka", detail::kAa, 100.0 * units::kArcsec),
+    detail::st("Ka_zy", "arcsec", detail::kAs, "Ka", detail::kAa, 100.0 * units::kArcsec),
+    detail::st("Ka_zz", "ppm", 1e6, "Ka", detail::kAa, 100e-6),
+    detail::st("gsens_xx", "deg/h/g", detail::kDhg, "gsens", detail::kGs, 0.1 * units::kDegPerHour / units::kG0),
+    detail::st("gsens_xy", "deg/h/g", detail::kDhg, "gsens", detail::kGs, 0.1 * units::kDegPerHour / units::kG0),
+    detail::st("gsens_xz", "deg/h/g", detail::kDhg, "gsens", detail::kGs, 0.1 * units::kDegPerHour / units::kG0),
+    detail::st("gsens_yx", "deg/h/g", detail::kDhg, "gsens", detail::kGs, 0.1 * units::kDegPerHour / units::kG0),
+    detail::st("gsens_yy", "deg/h/g", detail::kDhg, "gsens", detail::kGs, 0.1 * units::kDegPerHour / units::kG0),
+    detail::st("gsens_yz", "deg/h/g", detail::kDhg, "gsens", detail::kGs, 0.1 * units::kDegPerHour / units::kG0),
+    detail::st("gsens_zx", "deg/h/g", detail::kDhg, "gsens", detail::kGs, 0.1 * units::kDegPerHour / units::kG0),
+    detail::st("gsens_zy", "deg/h/g", detail::kDhg, "gsens", detail::kGs, 0.1 * units::kDegPerHour / units::kG0),
+    detail::st("gsens_zz", "deg/h/g", detail::kDhg, "gsens", detail::kGs, 0.1 * units::kDegPerHour / units::kG0),
+    detail::st("lever_yx", "cm", 100.0, "lever", detail::kLv, 0.01),
+    detail::st("lever_yy", "cm", 100.0, "lever", detail::kLv, 0.01),
+    detail::st("lever_yz", "cm", 100.0, "lever", detail::kLv, 0.01),
+    detail::st("lever_zx", "cm", 100.0, "lever", detail::kLv, 0.01),
+    detail::st("lever_zy", "cm", 100.0, "lever", detail::kLv, 0.01),
+    detail::st("lever_zz", "cm", 100.0, "lever", detail::kLv, 0.01),
+    detail::st("time_skew", "ms", 1e3, "time_skew", "gyro-accelerometer time skew", 1e-3),
+    detail::st("time_offset", "ms", 1e3, "time_offset", "star-minus-IMU time offset", 0.05),
 };
 
 /// Where each block of kAllStates starts (global ids), and its length.

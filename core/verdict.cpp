@@ -8,8 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "chi2.h"
 #include "error.h"
+#include "noise/noise_check.h"
 #include "observability.h"
+#include "plan.h"
+#include "uncertainty_budget.h"
 #include "units.h"
 
 namespace starcal {
@@ -47,83 +51,132 @@ std::pair<double, double> truncatedChi2Moments(int k, double g) {
   return {m1, std::max(0.0, m2 - m1 * m1)};
 }
 
-}  // namespace
+using S = VerdictReason::Severity;
+using Args = std::vector<std::string>;
 
-// ---- chi-square helpers ----
-
-double regularizedGammaP(double a, double x) {
-  if (!(a > 0)) throw InputError("regularizedGammaP: expected a > 0");
-  if (x <= 0) return 0.0;
-  const double lnPre = a * std::log(x) - x - std::lgamma(a);
-  if (x < a + 1.0) {
-    // Series: P = x^a e^-x / Gamma(a+1) * sum x^n / ((a+1)...(a+n)).
-    double term = 1.0 / a, sum = term, ap = a;
-    for (int n = 0; n < 10000; ++n) {
-      ap += 1.0;
-      term *= x / ap;
-      sum += term;
-      if (std::abs(term) < std::abs(sum) * 1e-16) break;
+/// What the data cannot show but the scenario can: a consistent mis-mapping of the axes (an frd IMU
+/// and its tracker read as rfu) calibrates to a consistent wrong answer (docs/verdict.md, "Axis
+/// maps"). (a) The coarse alignment's vertical in m against the one of the attitude the plan
+/// states for that time; (b) the installation estimate against its prior (centre 0, the initial
+/// sigma).
+void axisMapReasons(const RunResult& r, const std::optional<StateVec>& sigma0, const VerdictThresholds& th,
+                    std::vector<VerdictReason>& out) {
+  const std::string maps = "the axis maps (--imu-axes, --star-axes) are the likely cause";
+  if (r.alignment) {
+    Mat3 stated = eulerToDcm(r.scenario.plan.initialAttitude);
+    try {
+      stated = Trajectory(r.scenario.plan).attitude(r.alignment->t);
+    } catch (const std::exception&) {  // a plan that cannot be compiled here: its initial attitude
     }
-    return std::min(1.0, sum * std::exp(lnPre));
+    const Vec3 upStated = stated.transpose() * Vec3::UnitZ(), upFound = r.alignment->C_n_m.transpose() * Vec3::UnitZ();
+    const double tilt = std::atan2(upStated.cross(upFound).norm(), upStated.dot(upFound));
+    if (tilt > th.maxAlignmentTilt) {
+      const Euler es = dcmToEuler(stated), ef = dcmToEuler(r.alignment->C_n_m);
+      const double d = units::kDeg;
+      out.push_back(VerdictReason{
+          "alignment_tilt_far",
+          S::Fail,
+          fmt("the alignment found the IMU %.1f deg from the vertical the scenario states (pitch %.1f, roll %.1f deg "
+              "stated; pitch %.1f, roll %.1f deg found; limit %.0f deg): ",
+              tilt / d, es.pitch / d, es.roll / d, ef.pitch / d, ef.roll / d, th.maxAlignmentTilt / d) +
+              maps + ", or the scenario's initial attitude",
+          {},
+          Args{fmt("%.1f", tilt / d), fmt("%.1f", es.pitch / d), fmt("%.1f", es.roll / d), fmt("%.1f", ef.pitch / d),
+               fmt("%.1f", ef.roll / d), fmt("%.0f", th.maxAlignmentTilt / d)}});
+    }
   }
-  // Continued fraction for Q (modified Lentz), P = 1 - Q.
-  const double tiny = 1e-300;
-  double b = x + 1.0 - a, c = 1.0 / tiny, d = 1.0 / b, h = d;
-  for (int i = 1; i < 10000; ++i) {
-    const double an = -i * (i - a);
-    b += 2.0;
-    d = an * d + b;
-    if (std::abs(d) < tiny) d = tiny;
-    c = b + an / c;
-    if (std::abs(c) < tiny) c = tiny;
-    d = 1.0 / d;
-    const double del = d * c;
-    h *= del;
-    if (std::abs(del - 1.0) < 1e-16) break;
+  if (sigma0 && th.maxInstallationPriorSigmas > 0) {
+    std::vector<std::string> far;
+    std::string detail;
+    for (int i = kAlpha; i < kAlpha + 3; ++i) {
+      const double p = (*sigma0)[i];
+      if (!(p > 0) || !(std::abs(r.finalEst[i]) > th.maxInstallationPriorSigmas * p)) continue;
+      far.emplace_back(kStateNames[i]);
+      detail += fmt("%s%s %+.5g\" = %.3g x %.4g\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
+                    r.finalEst[i] / units::kArcsec, std::abs(r.finalEst[i]) / p, p / units::kArcsec);
+    }
+    if (!far.empty())
+      out.push_back(VerdictReason{"installation_outside_prior", S::Fail,
+                                  fmt("the installation estimate is far outside its stated prior (more than %.3g "
+                                      "sigma): ",
+                                      th.maxInstallationPriorSigmas) +
+                                      detail + ": " + maps + ", or the stated installation prior is too small",
+                                  far, Args{fmt("%.3g", th.maxInstallationPriorSigmas), detail}});
   }
-  return std::max(0.0, 1.0 - std::exp(lnPre) * h);
 }
 
-double chi2Cdf(double x, double dof) { return regularizedGammaP(0.5 * dof, 0.5 * x); }
-
-double normalQuantile(double p) {
-  // Acklam's rational approximation (relative error < 1.2e-9), one Halley step on erfc.
-  if (!(p > 0 && p < 1))
-    return p <= 0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
-                             1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
-  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                             6.680131188771972e+01, -1.328068155288572e+01};
-  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                             -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
-  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
-                             3.754408661907416e+00};
-  double x;
-  if (p < 0.02425) {
-    const double q = std::sqrt(-2 * std::log(p));
-    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-  } else if (p > 1 - 0.02425) {
-    const double q = std::sqrt(-2 * std::log(1 - p));
-    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-  } else {
-    const double q = p - 0.5, r = q * q;
-    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+/// The time-offset state and its searches (core/time_offset_search.h).
+void timeOffsetReasons(const RunResult& r, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
+  if (!r.timeOffset) return;
+  const TimeOffsetReport& t = *r.timeOffset;
+  const TimeOffsetFinding* reset = nullptr;
+  for (const TimeOffsetFinding& f : t.findings) {
+    if (f.excluded && f.atEdge) {
+      out.push_back(VerdictReason{
+          "time_offset_beyond_prior",
+          S::Fail,
+          fmt("the star frames of the turn at t = %.1f-%.1f s fit best with star times %+.0f ms off the IMU's, the end "
+              "of the range searched (+-%.0f ms): the star-IMU time offset lies beyond it and was not found; relate "
+              "the "
+              "clocks (TIME_SYNC, or the star log's --star-offset-ms)",
+              f.turnStart, f.turnEnd, f.best * 1e3, t.maxOffset * 1e3),
+          {},
+          Args{"edge", fmt("%.1f", f.turnStart), fmt("%.1f", f.turnEnd), fmt("%+.0f", f.best * 1e3),
+               fmt("%.0f", t.maxOffset * 1e3)}});
+      return;
+    }
+    if (f.excluded && !f.reset) {
+      out.push_back(VerdictReason{
+          "time_offset_beyond_prior",
+          S::Fail,
+          fmt("the star frames of the turn at t = %.1f-%.1f s say the star times are %+.1f ms off the IMU's, but the "
+              "time-offset state had settled at %+.2f +- %.2f ms: the offset changed (a star clock drifting against "
+              "the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)",
+              f.turnStart, f.turnEnd, f.best * 1e3, f.held * 1e3, f.heldSigma * 1e3),
+          {},
+          Args{"changed", fmt("%.1f", f.turnStart), fmt("%.1f", f.turnEnd), fmt("%+.1f", f.best * 1e3),
+               fmt("%+.2f", f.held * 1e3), fmt("%.2f", f.heldSigma * 1e3)}});
+      return;
+    }
+    if (f.reset) reset = &f;
   }
-  const double e = 0.5 * std::erfc(-x / std::sqrt(2.0)) - p;
-  const double u = e * std::sqrt(2 * 3.141592653589793) * std::exp(x * x / 2);
-  return x - u / (1 + x * u / 2);
+  if (reset) {
+    const double dev = std::abs(t.estimate - reset->best);
+    const double tol = th.timeOffsetAgreeSigmas * std::hypot(reset->sigma, t.sigma);
+    const bool agree = dev <= tol;
+    const Args a{agree ? "found" : "disagree", fmt("%+.1f", reset->best * 1e3), fmt("%.1f", reset->turnStart),
+                 fmt("%.1f", reset->turnEnd),  fmt("%.0f", t.prior * 1e3),      fmt("%+.2f", t.estimate * 1e3),
+                 fmt("%.2f", t.sigma * 1e3)};
+    std::string msg =
+        fmt("the star times are %+.1f ms off the IMU's (search after the turn at t = %.1f-%.1f s), "
+            "beyond the time-offset state's prior of %.0f ms; ",
+            reset->best * 1e3, reset->turnStart, reset->turnEnd, t.prior * 1e3);
+    if (agree)
+      msg +=
+          fmt("the state restarted there and ended at %+.2f +- %.2f ms (the stars of that turn were lost: relate "
+              "the clocks, TIME_SYNC or the star log's --star-offset-ms)",
+              t.estimate * 1e3, t.sigma * 1e3);
+    else
+      msg +=
+          fmt("the state restarted there but ended at %+.2f +- %.2f ms, which disagrees: the star times are not "
+              "trustworthy",
+              t.estimate * 1e3, t.sigma * 1e3);
+    out.push_back(VerdictReason{"time_offset_beyond_prior", agree ? S::Warning : S::Fail, msg, {}, a});
+    return;
+  }
+  if (t.prior > 0 && t.sigma > th.timeOffsetUndeterminedFraction * t.prior)
+    out.push_back(
+        VerdictReason{"time_offset_not_checked",
+                      S::Warning,
+                      fmt("the star-IMU time offset was not determined (%+.1f +- %.1f ms against a prior of %.0f ms): "
+                          "no star was seen "
+                          "while the body turned, so an offset beyond the prior would go unseen",
+                          t.estimate * 1e3, t.sigma * 1e3, t.prior * 1e3),
+                      {},
+                      Args{fmt("%+.1f", t.estimate * 1e3), fmt("%.1f", t.sigma * 1e3), fmt("%.0f", t.prior * 1e3)}});
 }
 
-double chi2Quantile(double p, double dof) {
-  if (!(dof > 0)) throw InputError("chi2Quantile: expected dof > 0");
-  // Wilson-Hilferty: (X/nu)^(1/3) is nearly normal with mean 1 - 2/(9 nu), variance 2/(9 nu).
-  const double s = 2.0 / (9.0 * dof);
-  const double base = std::max(0.0, 1.0 - s + normalQuantile(p) * std::sqrt(s));
-  return dof * base * base * base;
-}
+}  // namespace
 
 // ---- star update statistics ----
 
@@ -199,6 +252,14 @@ double ImuClockRate::biasBound() const {
 void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link) {
   using nlohmann::json;
   if (!link.is_object()) return;
+  if (link.contains("session") && link["session"].is_object()) {
+    const json& ss = link["session"];
+    if (ss.contains("imu_samples") && ss["imu_samples"].is_number_unsigned() && ss.contains("imu_samples_faulty") &&
+        ss["imu_samples_faulty"].is_number_unsigned()) {
+      opt.imuSamples = ss["imu_samples"].get<std::uint64_t>();
+      opt.imuSamplesFaulty = ss["imu_samples_faulty"].get<std::uint64_t>();
+    }
+  }
   const json* ts = link.contains("time_sync") && link["time_sync"].is_object() ? &link["time_sync"] : nullptr;
   const json* src = ts && ts->contains("sources") && (*ts)["sources"].is_array() ? &(*ts)["sources"] : nullptr;
   if (!src) return;
@@ -232,94 +293,109 @@ void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link) {
   opt.imuClock = c;
 }
 
-Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
-  const VerdictThresholds& th = opt.thresholds;
-  Verdict v;
-  auto add = [&](const std::string& code, VerdictReason::Severity s, const std::string& msg,
-                 std::vector<std::string> states = {}, std::vector<std::string> args = {}) {
-    v.reasons.push_back(VerdictReason{code, s, msg, std::move(states), std::move(args)});
-  };
-  using Args = std::vector<std::string>;
-  auto u = [](std::uint64_t n) { return std::to_string(n); };
-  using S = VerdictReason::Severity;
+namespace {
 
-  // Stopped or incomplete.
+/// Appends one reason to the verdict's list.
+void add(std::vector<VerdictReason>& out, const std::string& code, VerdictReason::Severity s, const std::string& msg,
+         std::vector<std::string> states = {}, std::vector<std::string> args = {}) {
+  out.push_back(VerdictReason{code, s, msg, std::move(states), std::move(args)});
+}
+
+/// A count as a reason's argument.
+std::string u(std::uint64_t n) { return std::to_string(n); }
+
+/// Stopped or incomplete: the run stopped before its end, or its data end before the plan's.
+void completenessReasons(const RunResult& r, const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  const VerdictThresholds& th = opt.thresholds;
   if (r.cancelled || !opt.stopReason.empty())
-    add("run_stopped", S::Inconclusive,
+    add(out, "run_stopped", S::Inconclusive,
         "the run was stopped before its end" + (opt.stopReason.empty() ? std::string() : " (" + opt.stopReason + ")"),
         {}, Args{opt.stopReason});
   const double planEnd = opt.planDuration > 0 ? opt.planDuration : (r.spans.empty() ? 0.0 : r.spans.back().end);
   if (planEnd > 0 && r.endTime < planEnd - th.planEndTolerance)
-    add("plan_incomplete", S::Inconclusive, fmt("the data end at %.1f s, the plan at %.1f s", r.endTime, planEnd), {},
-        Args{fmt("%.1f", r.endTime), fmt("%.1f", planEnd)});
+    add(out, "plan_incomplete", S::Inconclusive, fmt("the data end at %.1f s, the plan at %.1f s", r.endTime, planEnd),
+        {}, Args{fmt("%.1f", r.endTime), fmt("%.1f", planEnd)});
+}
 
-  // Stars used and rejected.
-  // Attitude measurements (STAR_ATTITUDE) count as star updates.
-  const std::uint64_t used = r.counters.starsUsed + r.counters.attitudesUsed,
-                      rej = r.counters.starsRejected + r.counters.attitudesRejected;
+/// The star updates made: used and rejected. Attitude measurements (STAR_ATTITUDE) count as star
+/// updates.
+std::pair<std::uint64_t, std::uint64_t> starUpdatesUsedRejected(const RunResult& r) {
+  return {r.counters.starsUsed + r.counters.attitudesUsed, r.counters.starsRejected + r.counters.attitudesRejected};
+}
+
+/// Stars used and rejected.
+void starsUsedReasons(const RunResult& r, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
+  const auto [used, rej] = starUpdatesUsedRejected(r);
   if (used == 0) {
-    add("no_stars_used", S::Fail,
+    add(out, "no_stars_used", S::Fail,
         rej == 0
             ? std::string("no star update was made: nothing calibrated alpha")
             : fmt("all %llu star updates were rejected by the innovation gate", static_cast<unsigned long long>(rej)),
         {}, rej == 0 ? Args{} : Args{u(rej)});
   } else {
     const double fr = static_cast<double>(rej) / static_cast<double>(used + rej);
-    const std::string msg = fmt("%.1f %% of the star updates rejected (%llu of %llu)", 100.0 * fr,
-                                static_cast<unsigned long long>(rej), static_cast<unsigned long long>(used + rej));
+    const std::string msg =
+        fmt("%.1f %% of the star updates rejected (%llu of %llu)", 100.0 * fr, static_cast<unsigned long long>(rej),
+            static_cast<unsigned long long>(used) + static_cast<unsigned long long>(rej));
     const Args a{fmt("%.1f", 100.0 * fr), u(rej), u(used + rej)};
     if (1.0 - fr < th.minUsedFraction)
-      add("stars_used_fraction_low", S::Fail, msg + fmt(": fewer than %.0f %% used", 100.0 * th.minUsedFraction), {},
-          Args{a[0], a[1], a[2], fmt("%.0f", 100.0 * th.minUsedFraction)});
+      add(out, "stars_used_fraction_low", S::Fail, msg + fmt(": fewer than %.0f %% used", 100.0 * th.minUsedFraction),
+          {}, Args{a[0], a[1], a[2], fmt("%.0f", 100.0 * th.minUsedFraction)});
     else if (rej > 0)
-      add("stars_rejected", fr >= th.rejectedWarnFraction ? S::Warning : S::Info, msg, {}, a);
+      add(out, "stars_rejected", fr >= th.rejectedWarnFraction ? S::Warning : S::Info, msg, {}, a);
   }
+}
 
-  // NIS consistency and runs of rejected stars.
-  const StarUpdateStats st = opt.stars ? *opt.stars : StarUpdateStats::of(r.innovations, r.scenario.filter.gateChi2);
+/// NIS consistency of the accepted star updates after the filter's start-up.
+void starNisReasons(const RunResult& r, const StarUpdateStats& st, const VerdictThresholds& th,
+                    std::vector<VerdictReason>& out) {
   if (st.updates() < th.minNisUpdates) {
+    const auto [used, rej] = starUpdatesUsedRejected(r);
     if (used + rej > 0)
-      add("nis_not_tested", S::Info,
+      add(out, "nis_not_tested", S::Info,
           fmt("%llu accepted star updates after the first %llu star frames: too few for a NIS test (at least %llu)",
               static_cast<unsigned long long>(st.updates()), static_cast<unsigned long long>(st.burnInFrames()),
               static_cast<unsigned long long>(th.minNisUpdates)),
           {}, Args{u(st.updates()), u(st.burnInFrames()), u(th.minNisUpdates)});
-  } else {
-    const auto [lo, hi] = st.interval(th.nisProbability);
-    const double k = st.dofSum();
-    const double mean = st.nisSum() / k;
-    std::string msg =
-        fmt("NIS mean %.3f per degree of freedom over %llu accepted star updates, %.0f %% interval [%.3f, %.3f]", mean,
-            static_cast<unsigned long long>(st.updates()), 100.0 * th.nisProbability, lo / k, hi / k);
-    if (st.gate() > 0) msg += fmt(" (chi-square truncated at the gate %.3g)", st.gate());
-    if (st.burnInUpdates() > 0)
-      msg +=
-          fmt("; the %llu updates of the first %llu star frames left out (filter start-up)",
-              static_cast<unsigned long long>(st.burnInUpdates()), static_cast<unsigned long long>(st.burnInFrames()));
-    // mean, updates, probability %, interval, gate ("" = none), start-up updates and frames ("" = none)
-    const Args a{fmt("%.3f", mean),
-                 u(st.updates()),
-                 fmt("%.0f", 100.0 * th.nisProbability),
-                 fmt("%.3f", lo / k),
-                 fmt("%.3f", hi / k),
-                 st.gate() > 0 ? fmt("%.3g", st.gate()) : std::string(),
-                 st.burnInUpdates() > 0 ? u(st.burnInUpdates()) : std::string(),
-                 u(st.burnInFrames())};
-    if (st.nisSum() > hi)
-      add("nis_too_large", S::Fail,
-          msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)", {}, a);
-    else if (st.nisSum() < lo)
-      // Conservative, not wrong: the estimate is at least as good as its sigma says.
-      add("nis_too_small", S::Warning,
-          msg +
-              ": the innovations are smaller than the filter expects (R too large or "
-              "covariance inflated: the sigmas are pessimistic)",
-          {}, a);
-    else
-      add("nis_consistent", S::Info, msg, {}, a);
+    return;
   }
+  const auto [lo, hi] = st.interval(th.nisProbability);
+  const double k = st.dofSum();
+  const double mean = st.nisSum() / k;
+  std::string msg =
+      fmt("NIS mean %.3f per degree of freedom over %llu accepted star updates, %.0f %% interval [%.3f, %.3f]", mean,
+          static_cast<unsigned long long>(st.updates()), 100.0 * th.nisProbability, lo / k, hi / k);
+  if (st.gate() > 0) msg += fmt(" (chi-square truncated at the gate %.3g)", st.gate());
+  if (st.burnInUpdates() > 0)
+    msg += fmt("; the %llu updates of the first %llu star frames left out (filter start-up)",
+               static_cast<unsigned long long>(st.burnInUpdates()), static_cast<unsigned long long>(st.burnInFrames()));
+  // mean, updates, probability %, interval, gate ("" = none), start-up updates and frames ("" = none)
+  const Args a{fmt("%.3f", mean),
+               u(st.updates()),
+               fmt("%.0f", 100.0 * th.nisProbability),
+               fmt("%.3f", lo / k),
+               fmt("%.3f", hi / k),
+               st.gate() > 0 ? fmt("%.3g", st.gate()) : std::string(),
+               st.burnInUpdates() > 0 ? u(st.burnInUpdates()) : std::string(),
+               u(st.burnInFrames())};
+  if (st.nisSum() > hi)
+    add(out, "nis_too_large", S::Fail,
+        msg + ": the innovations are larger than the filter expects (R or Q too small, or a model error)", {}, a);
+  else if (st.nisSum() < lo)
+    // Conservative, not wrong: the estimate is at least as good as its sigma says.
+    add(out, "nis_too_small", S::Warning,
+        msg +
+            ": the innovations are smaller than the filter expects (R too large or "
+            "covariance inflated: the sigmas are pessimistic)",
+        {}, a);
+  else
+    add(out, "nis_consistent", S::Info, msg, {}, a);
+}
+
+/// The longest run of consecutive rejected star updates.
+void rejectedRunReasons(const StarUpdateStats& st, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
   if (st.longestRejectedRunFrames() > th.maxRejectedRunFrames)
-    add("rejected_run_long", S::Fail,
+    add(out, "rejected_run_long", S::Fail,
         fmt("%llu consecutive star updates rejected over %llu star frames from t = %.1f s (limit %llu frames)",
             static_cast<unsigned long long>(st.longestRejectedRun()),
             static_cast<unsigned long long>(st.longestRejectedRunFrames()), st.longestRejectedRunStart(),
@@ -327,160 +403,313 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
         {},
         Args{u(st.longestRejectedRun()), u(st.longestRejectedRunFrames()), fmt("%.1f", st.longestRejectedRunStart()),
              u(th.maxRejectedRunFrames)});
+}
 
-  // Targets, or the default observability rule.
-  const StateLayout& L = r.layout;
-  std::optional<Eigen::VectorXd> sigma0 = opt.sigma0;
+/// The zero-velocity updates, judged as the stars are: their NIS sum over N updates of 3 dof is
+/// chi-square with 3N dof for a consistent filter (no gate). Too large FAILs: the velocity
+/// residuals are larger than the model allows (an accelerometer scale error the bias cannot
+/// absorb, a moving base, a wrong gravity or site). Too small is only said: the reference is
+/// exact on a static base and zero_velocity.sigma_m_s is an upper bound, so a live session has
+/// a small NIS by design (docs/verdict.md).
+void velocityNisReasons(const RunResult& r, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
+  const std::uint64_t nv = r.counters.velocityUpdates;
+  if (nv > 0 && nv < th.minNisUpdates) {
+    add(out, "velocity_nis_not_tested", S::Info,
+        fmt("%llu zero-velocity updates: too few for a NIS test (at least %llu)", static_cast<unsigned long long>(nv),
+            static_cast<unsigned long long>(th.minNisUpdates)),
+        {}, Args{u(nv), u(th.minNisUpdates)});
+    return;
+  }
+  if (nv == 0) return;
+  const double k = 3.0 * static_cast<double>(nv), sum = r.counters.velocityNisSum;
+  const double lo = chi2Quantile(0.5 * (1.0 - th.nisProbability), k),
+               hi = chi2Quantile(1.0 - 0.5 * (1.0 - th.nisProbability), k);
+  const std::string msg =
+      fmt("zero-velocity NIS mean %.3f per degree of freedom over %llu updates, %.0f %% interval [%.3f, %.3f]", sum / k,
+          static_cast<unsigned long long>(nv), 100.0 * th.nisProbability, lo / k, hi / k);
+  const Args a{fmt("%.3f", sum / k), u(nv), fmt("%.0f", 100.0 * th.nisProbability), fmt("%.3f", lo / k),
+               fmt("%.3f", hi / k)};
+  static const char* kLarge =
+      ": the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving "
+      "base, or zero_velocity.sigma_m_s too small)";
+  // The same test on each window of kVelocityNisWindow updates, against the upper bound that
+  // holds for all of them together (Bonferroni): measured, 300 ppm of z scale error gave 1.006
+  // per dof over the run (inside [0.934, 1.068], the clean run 0.051) but 5.20 over the 100 s
+  // after the roll at 500 s.
+  const std::uint64_t nw = r.counters.velocityNisWindows;
+  const double kw = 3.0 * static_cast<double>(kVelocityNisWindow);
+  const double hiW = nw >= 2 ? chi2Quantile(1.0 - 0.5 * (1.0 - th.nisProbability) / static_cast<double>(nw), kw) : 0;
+  const double mx = r.counters.velocityNisWindowMax;
+  if (!(sum <= hi)) {  // NaN too: a poisoned velocity update is never consistent
+    add(out, "velocity_nis_too_large", S::Fail, msg + kLarge, {}, a);
+  } else if (nw >= 2 && !(mx <= hiW)) {
+    add(out, "velocity_nis_too_large", S::Fail,
+        fmt("zero-velocity NIS mean %.3f per degree of freedom over the %llu updates from t = %.1f s to %.1f s, "
+            "above "
+            "%.3f (the %.0f %% bound over %llu windows of %llu updates)",
+            mx / kw, static_cast<unsigned long long>(kVelocityNisWindow), r.counters.velocityNisWindowMaxStart,
+            r.counters.velocityNisWindowMaxEnd, hiW / kw, 100.0 * th.nisProbability,
+            static_cast<unsigned long long>(nw), static_cast<unsigned long long>(kVelocityNisWindow)) +
+            kLarge,
+        {},
+        Args{fmt("%.3f", mx / kw), u(kVelocityNisWindow), fmt("%.1f", r.counters.velocityNisWindowMaxStart),
+             fmt("%.1f", r.counters.velocityNisWindowMaxEnd), fmt("%.3f", hiW / kw),
+             fmt("%.0f", 100.0 * th.nisProbability), u(nw)});
+  } else if (sum < lo)
+    add(out, "velocity_nis_small", S::Info,
+        msg +
+            ": smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static "
+            "base)",
+        {}, a);
+  else
+    add(out, "velocity_nis_consistent", S::Info, msg, {}, a);
+}
+
+/// IMU samples the sensor itself flagged wrong (GYRO_FAULT, ACCEL_FAULT, saturated): they were
+/// integrated like the others, so any is a warning, and more than th.imuFaultFailShare a FAIL.
+void imuFaultReasons(const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  const VerdictThresholds& th = opt.thresholds;
+  if (opt.imuSamplesFaulty == 0) return;
+  const double share = static_cast<double>(opt.imuSamplesFaulty) /
+                       static_cast<double>(std::max<std::uint64_t>(opt.imuSamples, opt.imuSamplesFaulty));
+  const bool fail = share > th.imuFaultFailShare;
+  add(out, "imu_samples_faulty", fail ? S::Fail : S::Warning,
+      fmt("%llu of %llu IMU samples (%.3g %%) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor were used",
+          static_cast<unsigned long long>(opt.imuSamplesFaulty), static_cast<unsigned long long>(opt.imuSamples),
+          100.0 * share) +
+          (fail ? fmt(": more than %.3g %%, the estimate cannot be trusted", 100.0 * th.imuFaultFailShare)
+                : std::string()),
+      {},
+      Args{u(opt.imuSamplesFaulty), u(opt.imuSamples), fmt("%.3g", 100.0 * share),
+           fmt("%.3g", 100.0 * th.imuFaultFailShare), fail ? "fail" : "warning"});
+}
+
+/// The initial sigma: the caller's, else the history's first row when it is at t = 0.
+std::optional<StateVec> initialSigmaOf(const RunResult& r, const VerdictOptions& opt) {
+  std::optional<StateVec> sigma0 = opt.sigma0;
   if (!sigma0 && !r.history.empty() && r.history.front().t == 0.0) sigma0 = r.history.front().sigma;
-  if ((opt.target.array() > 0).any()) {
-    std::vector<std::string> missed;
-    std::string detail;
-    for (int g = 0; g < kMaxStates; ++g) {
-      if (!(opt.target[g] > 0)) continue;
-      const StateInfo& si = kAllStates[static_cast<std::size_t>(g)];
-      const int i = L.position(g);
-      if (i < 0) {
-        // A target for a state this run does not estimate (model "paper" and Kg_zz=5): not reached.
-        missed.emplace_back(si.name);
-        detail += fmt("%s%s not estimated (model %s)", detail.empty() ? "" : ", ", std::string(si.name).c_str(),
-                      L.modelName().c_str());
-        continue;
-      }
-      if (!(r.finalSigma[i] <= opt.target[g])) {
-        missed.emplace_back(si.name);
-        detail += fmt("%s%s %.4g > %.4g %s", detail.empty() ? "" : ", ", std::string(si.name).c_str(),
-                      r.finalSigma[i] * si.scale, opt.target[g] * si.scale, std::string(si.unit).c_str());
-      }
-    }
-    if (!missed.empty())
-      add("target_not_reached", S::Inconclusive, "final sigma above the target: " + detail, missed, Args{detail});
-    else
-      add("targets_reached", S::Info, "every requested sigma target was reached");
-  } else if (!sigma0 || sigma0->size() != L.size()) {
-    add("observability_not_checked", S::Info, "no initial sigma: the shrinking of the sigmas was not checked");
-  } else {
-    // alpha is what the calibration is for: each axis must shrink alphaObservabilityFactor-fold
-    // (20). A weaker shrink is what a plan that does not observe an axis still gets from the
-    // others: on a hold-only plan alpha_z falls 1200" -> 141" (8.5-fold) only because the sum
-    // phi_U + alpha_z is seen and phi_U's prior is smaller; on the boresight star of group 3
-    // alpha_z falls 12-fold. Determined axes shrink several hundred-fold (paper-group1: 900-fold).
-    // eps and nabla not shrinking observabilityFactor-fold is a warning: with the paper's noise
-    // the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md). The IMU model's
-    // states are judged like eps and nabla (a plan that does not excite one leaves it at its
-    // prior, which the summary states; a target makes it binding). The time offset is a property
-    // of the link, not of the calibration: not judged here.
-    std::vector<std::string> weakAlpha, weakOther;
-    std::string detailAlpha, detailOther, argAlpha, argOther;  // arg*: "alpha_z 8.5" (without "-fold")
-    for (const ObservabilityStatus& s : observabilityStatus(L, *sigma0, r.finalSigma, th.observabilityFactor)) {
-      if (s.state < kEps || s.state == L.timeOffset()) continue;
-      const std::string name(L.name(s.state));
-      if (s.state >= kAlpha && s.state < kNumStates) {
-        if (s.degree >= th.alphaObservabilityFactor) continue;
-        weakAlpha.push_back(name);
-        detailAlpha += fmt("%s%s %.3g-fold", detailAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
-        argAlpha += fmt("%s%s %.3g", argAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
-      } else if (!s.observable) {
-        weakOther.push_back(name);
-        detailOther += fmt("%s%s %.2f-fold", detailOther.empty() ? "" : ", ", name.c_str(), s.degree);
-        argOther += fmt("%s%s %.2f", argOther.empty() ? "" : ", ", name.c_str(), s.degree);
-      }
-    }
-    if (!weakAlpha.empty())
-      add("not_observable", S::Inconclusive,
-          "the installation error is not determined: sigma shrank only " + detailAlpha +
-              fmt(" from its initial value (at least %.3g-fold expected; the plan or the star data did not make these "
-                  "states observable)",
-                  th.alphaObservabilityFactor),
-          weakAlpha, Args{argAlpha, fmt("%.3g", th.alphaObservabilityFactor)});
-    if (!weakOther.empty())
-      add("weakly_observable", S::Warning,
-          fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther,
-          weakOther, Args{fmt("%.3g", th.observabilityFactor), argOther});
-    if (weakAlpha.empty() && weakOther.empty())
-      add("observable", S::Info,
-          fmt("every alpha sigma shrank at least %.3g-fold, every eps and nabla sigma at least %.3g-fold",
-              th.alphaObservabilityFactor, th.observabilityFactor) +
-              std::string(L.extras() > (L.timeOffset() >= 0 ? 1 : 0) ? ", and every IMU model state too" : ""),
-          {}, Args{fmt("%.3g", th.alphaObservabilityFactor), fmt("%.3g", th.observabilityFactor)});
-  }
+  return sigma0;
+}
 
-  // The operator's tolerance on alpha: U = k sigma on every axis.
-  if (opt.alphaTolerance > 0) {
-    std::vector<std::string> over;
-    std::string detail;
-    for (int i = kAlpha; i < kAlpha + 3; ++i) {
-      const double U = kCoverageFactor * r.finalSigma[i];
-      if (U <= opt.alphaTolerance) continue;
-      over.emplace_back(kStateNames[i]);
-      detail +=
-          fmt("%s%s U = %.4g\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), U / units::kArcsec);
+/// The requested sigma targets: every state with a target must end at or below it.
+void targetReasons(const RunResult& r, const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  std::vector<std::string> missed;
+  std::string detail;
+  for (int i = 0; i < kNumStates; ++i) {
+    if (!(opt.target[i] > 0)) continue;
+    if (!(r.finalSigma[i] <= opt.target[i])) {
+      missed.emplace_back(kStateNames[i]);
+      detail += fmt("%s%s %.4g > %.4g %s", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
+                    r.finalSigma[i] * stateScale(i), opt.target[i] * stateScale(i), std::string(stateUnit(i)).c_str());
     }
-    if (!over.empty())
-      add("tolerance_not_met", S::Inconclusive,
-          "alpha has not converged to the tolerance U <= " +
-              fmt("%.4g\" (k = 2): ", opt.alphaTolerance / units::kArcsec) + detail,
-          over, Args{fmt("%.4g", opt.alphaTolerance / units::kArcsec), detail});
-    else
-      add("tolerance_met", S::Info,
-          fmt("every alpha axis converged to U <= %.4g\" (k = 2)", opt.alphaTolerance / units::kArcsec), {},
-          Args{fmt("%.4g", opt.alphaTolerance / units::kArcsec)});
   }
+  if (!missed.empty())
+    add(out, "target_not_reached", S::Inconclusive, "final sigma above the target: " + detail, missed, Args{detail});
+  else
+    add(out, "targets_reached", S::Info, "every requested sigma target was reached");
+}
 
-  // Clock fits of a live link.
+/// The default observability rule, the shrinking of the sigmas from their initial values.
+///
+/// alpha is what the calibration is for: each axis must shrink alphaObservabilityFactor-fold
+/// (20). A weaker shrink is what a plan that does not observe an axis still gets from the
+/// others: on a hold-only plan alpha_z falls 1200" -> 141" (8.5-fold) only because the sum
+/// phi_U + alpha_z is seen and phi_U's prior is smaller; on the boresight star of group 3
+/// alpha_z falls 12-fold. Determined axes shrink several hundred-fold (paper-group1: 900-fold).
+/// eps and nabla not shrinking observabilityFactor-fold is a warning: with the paper's noise
+/// the gyro drifts shrink only about 1.4-fold in 1000 s (docs/results.md).
+void observabilityReasons(const RunResult& r, const StateVec& sigma0, const VerdictThresholds& th,
+                          std::vector<VerdictReason>& out) {
+  std::vector<std::string> weakAlpha, weakOther;
+  std::string detailAlpha, detailOther, argAlpha, argOther;  // arg*: "alpha_z 8.5" (without "-fold")
+  for (const ObservabilityStatus& s : observabilityStatus(sigma0, r.finalSigma, th.observabilityFactor)) {
+    if (s.state < kEps) continue;
+    const std::string name(kStateNames[s.state]);
+    if (s.state >= kAlpha) {
+      if (s.degree >= th.alphaObservabilityFactor) continue;
+      weakAlpha.push_back(name);
+      detailAlpha += fmt("%s%s %.3g-fold", detailAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
+      argAlpha += fmt("%s%s %.3g", argAlpha.empty() ? "" : ", ", name.c_str(), s.degree);
+    } else if (!s.observable) {
+      weakOther.push_back(name);
+      detailOther += fmt("%s%s %.2f-fold", detailOther.empty() ? "" : ", ", name.c_str(), s.degree);
+      argOther += fmt("%s%s %.2f", argOther.empty() ? "" : ", ", name.c_str(), s.degree);
+    }
+  }
+  if (!weakAlpha.empty())
+    add(out, "not_observable", S::Inconclusive,
+        "sigma shrank only " + detailAlpha +
+            fmt(" from its initial value (at least %.3g-fold expected; the plan or the star data did not make these "
+                "states observable)",
+                th.alphaObservabilityFactor),
+        weakAlpha, Args{argAlpha, fmt("%.3g", th.alphaObservabilityFactor)});
+  if (!weakOther.empty())
+    add(out, "weakly_observable", S::Warning,
+        fmt("sigma shrank less than %.3g-fold from its initial value: ", th.observabilityFactor) + detailOther,
+        weakOther, Args{fmt("%.3g", th.observabilityFactor), argOther});
+  if (weakAlpha.empty() && weakOther.empty())
+    add(out, "observable", S::Info,
+        fmt("every alpha sigma shrank at least %.3g-fold, every eps and nabla sigma at least %.3g-fold",
+            th.alphaObservabilityFactor, th.observabilityFactor),
+        {}, Args{fmt("%.3g", th.alphaObservabilityFactor), fmt("%.3g", th.observabilityFactor)});
+}
+
+/// Targets, or the default observability rule.
+void sigmaShrinkReasons(const RunResult& r, const VerdictOptions& opt, const std::optional<StateVec>& sigma0,
+                        std::vector<VerdictReason>& out) {
+  if ((opt.target.array() > 0).any())
+    targetReasons(r, opt, out);
+  else if (!sigma0)
+    add(out, "observability_not_checked", S::Info, "no initial sigma: the shrinking of the sigmas was not checked");
+  else
+    observabilityReasons(r, *sigma0, opt.thresholds, out);
+}
+
+/// The operator's tolerance on alpha: U = k sigma on every axis, or the budget's U with its
+/// decision rule (budget: the computed budget, else null).
+void alphaToleranceReasons(const RunResult& r, const VerdictOptions& opt, const UncertaintyBudget* budget,
+                           std::vector<VerdictReason>& out) {
+  if (!(opt.alphaTolerance > 0)) return;
+  std::vector<std::string> over;
+  std::string detail;
+  const double accept =
+      budget ? std::min(opt.alphaTolerance, budget->acceptance) : opt.alphaTolerance;  // the largest U accepted
+  for (int i = kAlpha; i < kAlpha + 3; ++i) {
+    const double U = budget ? budget->expanded[i] : kCoverageFactor * r.finalSigma[i];
+    if (U <= accept) continue;
+    over.emplace_back(kStateNames[i]);
+    const double Ua = U / units::kArcsec;  // two significant digits, as the banner shows it
+    detail += fmt("%s%s U = %.*f\"", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(),
+                  uncertaintyDecimals(Ua), Ua);
+  }
+  // With a budget: which U and which rule ("" without one).
+  std::string how;
+  if (budget)
+    how = budget->rule == DecisionRule::GuardBand ? fmt(", uncertainty budget, guard band %.4g\": U <= %.4g\"",
+                                                        budget->guardBand / units::kArcsec, accept / units::kArcsec)
+                                                  : std::string(", uncertainty budget, simple acceptance");
+  const std::string tol = fmt("%.4g", opt.alphaTolerance / units::kArcsec);
+  // args: the tolerance, [the axes over it,] the guard band and the largest U accepted (arcsec),
+  // then the rule ("" without a budget, "simple_acceptance", "guard_band").
+  const std::string rule = !budget ? "" : budget->rule == DecisionRule::GuardBand ? "guard_band" : "simple_acceptance";
+  const std::string gb = budget ? fmt("%.4g", budget->guardBand / units::kArcsec) : std::string();
+  const std::string ac = fmt("%.4g", accept / units::kArcsec);
+  if (!over.empty())
+    add(out, "tolerance_not_met", S::Inconclusive,
+        "alpha has not converged to the tolerance U <= " + tol + "\" (k = 2" + how + "): " + detail, over,
+        Args{tol, detail, gb, ac, rule});
+  else
+    add(out, "tolerance_met", S::Info, "every alpha axis converged to U <= " + tol + "\" (k = 2" + how + ")", {},
+        Args{tol, gb, ac, rule});
+}
+
+/// The budget's Monte Carlo check of the filter's sigma: the states whose NEES is above its band.
+void monteCarloNeesReasons(const UncertaintyBudget* budget, std::vector<VerdictReason>& out) {
+  if (!budget || budget->monteCarloRuns <= 0) return;
+  std::vector<std::string> low;
+  std::string detail;
+  for (int i = kEps; i < kNumStates; ++i) {
+    if (budget->neesConsistent[i]) continue;
+    low.emplace_back(kStateNames[i]);
+    detail += fmt("%s%s %.3g", detail.empty() ? "" : ", ", std::string(kStateNames[i]).c_str(), budget->nees[i]);
+  }
+  if (!low.empty())
+    add(out, "filter_sigma_too_small", S::Warning,
+        fmt("the Monte Carlo check of this plan (%d runs) found the filter's sigma too small: NEES ",
+            budget->monteCarloRuns) +
+            detail + fmt(" above %.3g (95 %% band); the budget scales those sigmas by sqrt(NEES)", budget->neesHigh),
+        low, Args{fmt("%d", budget->monteCarloRuns), detail, fmt("%.3g", budget->neesHigh)});
+}
+
+/// The uncertainty budget: not computed, the tolerance on alpha, and its Monte Carlo check.
+void budgetReasons(const RunResult& r, const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  const UncertaintyBudget* budget = opt.budget && opt.budget->computed ? opt.budget : nullptr;
+  if (opt.budget && !opt.budget->computed)
+    add(out, "budget_not_computed", S::Warning,
+        "the uncertainty budget could not be computed (" + opt.budget->error +
+            "): U is the filter's 2 sigma alone, without the inputs it takes as exact",
+        {}, Args{opt.budget->error});
+  alphaToleranceReasons(r, opt, budget, out);
+  monteCarloNeesReasons(budget, out);
+}
+
+/// Clock fits of a live link.
+void clockFitReasons(const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  const VerdictThresholds& th = opt.thresholds;
   for (const ClockResidual& c : opt.clock) {
     const std::string msg = fmt("clock fit of %s: rms residual %.3g us", c.source.c_str(), c.residualRmsNs * 1e-3);
     if (c.residualRmsNs > th.clockFailNs)
-      add("clock_residual_high", S::Fail,
+      add(out, "clock_residual_high", S::Fail,
           msg + fmt(" above %.3g us: star times are not trustworthy", th.clockFailNs * 1e-3), {},
           Args{c.source, fmt("%.3g", c.residualRmsNs * 1e-3), fmt("%.3g", th.clockFailNs * 1e-3), "fail"});
     else if (c.residualRmsNs > th.clockWarnNs)
-      add("clock_residual_high", S::Warning, msg + fmt(" above %.3g us", th.clockWarnNs * 1e-3), {},
+      add(out, "clock_residual_high", S::Warning, msg + fmt(" above %.3g us", th.clockWarnNs * 1e-3), {},
           Args{c.source, fmt("%.3g", c.residualRmsNs * 1e-3), fmt("%.3g", th.clockWarnNs * 1e-3), "warning"});
   }
+}
 
-  // The IMU clock's rate: samples whose interval was not put on the TAI scale.
-  if (opt.imuClock && opt.imuClock->samples > 0) {
-    const ImuClockRate& c = *opt.imuClock;
-    double sigma = std::numeric_limits<double>::infinity();
-    for (int i = kNabla; i < kNabla + 3; ++i) sigma = std::min(sigma, r.finalSigma[i]);
-    const std::vector<std::string> nabla{"nabla_x", "nabla_y", "nabla_z"};
-    if (c.fitted) {
-      const double bound = c.biasBound();
-      const double share = 1.0 - static_cast<double>(c.samplesOnTai) / static_cast<double>(c.samples);
-      const std::string msg =
-          fmt("%.1f %% of the IMU samples kept their interval on the IMU clock, which runs %+.3g ppm against TAI: "
-              "the accelerometer bias may be off by up to %.3g ug",
-              100.0 * share, c.driftPpm, bound / units::kMicroG);
-      for (const bool fail : {true, false}) {
-        const double k = fail ? th.imuClockFailSigma : th.imuClockWarnSigma;
-        if (!(std::isfinite(sigma) && bound > k * sigma)) continue;
-        add("imu_clock_rate_partial", fail ? S::Fail : S::Warning,
-            msg + fmt(", more than %.3g sigma (%.3g ug)", k, sigma / units::kMicroG), nabla,
-            Args{fmt("%.1f", 100.0 * share), fmt("%+.3g", c.driftPpm), fmt("%.3g", bound / units::kMicroG),
-                 fmt("%.3g", k), fmt("%.3g", sigma / units::kMicroG)});
-        break;
-      }
-    } else if (c.deviceClock && c.statedPpm) {
-      add("imu_clock_rate_stated", S::Info,
-          fmt("the IMU sample intervals were corrected by the stated clock rate of %+.3g ppm (no TIME_SYNC: not "
-              "measured)",
-              *c.statedPpm),
-          {}, Args{fmt("%+.3g", *c.statedPpm)});
-    } else if (c.deviceClock) {
-      const double perPpm = 1e-6 * units::kG0;
-      if (std::isfinite(sigma) && th.imuClockAssumedPpm * perPpm > th.imuClockWarnSigma * sigma)
-        add("imu_clock_rate_unknown", S::Warning,
-            fmt("the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes "
-                "the clock's rate error, %.3g ug per ppm (a %.3g ppm crystal: %.3g ug; nabla sigma %.3g ug). A "
-                "PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it",
-                perPpm / units::kMicroG, th.imuClockAssumedPpm, th.imuClockAssumedPpm * perPpm / units::kMicroG,
-                sigma / units::kMicroG),
-            nabla,
-            Args{fmt("%.3g", perPpm / units::kMicroG), fmt("%.3g", th.imuClockAssumedPpm),
-                 fmt("%.3g", th.imuClockAssumedPpm * perPpm / units::kMicroG), fmt("%.3g", sigma / units::kMicroG)});
+/// The IMU clock's rate: samples whose interval was not put on the TAI scale.
+void imuClockRateReasons(const RunResult& r, const VerdictOptions& opt, std::vector<VerdictReason>& out) {
+  const VerdictThresholds& th = opt.thresholds;
+  if (!opt.imuClock || opt.imuClock->samples == 0) return;
+  const ImuClockRate& c = *opt.imuClock;
+  double sigma = std::numeric_limits<double>::infinity();
+  for (int i = kNabla; i < kNabla + 3; ++i) sigma = std::min(sigma, r.finalSigma[i]);
+  const std::vector<std::string> nabla{"nabla_x", "nabla_y", "nabla_z"};
+  if (c.fitted) {
+    const double bound = c.biasBound();
+    const double share = 1.0 - static_cast<double>(c.samplesOnTai) / static_cast<double>(c.samples);
+    const std::string msg =
+        fmt("%.1f %% of the IMU samples kept their interval on the IMU clock, which runs %+.3g ppm against TAI: "
+            "the accelerometer bias may be off by up to %.3g ug",
+            100.0 * share, c.driftPpm, bound / units::kMicroG);
+    for (const bool fail : {true, false}) {
+      const double k = fail ? th.imuClockFailSigma : th.imuClockWarnSigma;
+      if (!(std::isfinite(sigma) && bound > k * sigma)) continue;
+      add(out, "imu_clock_rate_partial", fail ? S::Fail : S::Warning,
+          msg + fmt(", more than %.3g sigma (%.3g ug)", k, sigma / units::kMicroG), nabla,
+          Args{fmt("%.1f", 100.0 * share), fmt("%+.3g", c.driftPpm), fmt("%.3g", bound / units::kMicroG),
+               fmt("%.3g", k), fmt("%.3g", sigma / units::kMicroG)});
+      break;
     }
+  } else if (c.deviceClock && c.statedPpm) {
+    add(out, "imu_clock_rate_stated", S::Info,
+        fmt("the IMU sample intervals were corrected by the stated clock rate of %+.3g ppm (no TIME_SYNC: not "
+            "measured)",
+            *c.statedPpm),
+        {}, Args{fmt("%+.3g", *c.statedPpm)});
+  } else if (c.deviceClock) {
+    const double perPpm = 1e-6 * units::kG0;
+    if (std::isfinite(sigma) && th.imuClockAssumedPpm * perPpm > th.imuClockWarnSigma * sigma)
+      add(out, "imu_clock_rate_unknown", S::Warning,
+          fmt("the IMU clock is not related to TAI (no TIME_SYNC) and its rate was not stated: nabla includes "
+              "the clock's rate error, %.3g ug per ppm (a %.3g ppm crystal: %.3g ug; nabla sigma %.3g ug). A "
+              "PPS/TIME_SYNC link or the stated rate (--imu-clock-ppm) removes it",
+              perPpm / units::kMicroG, th.imuClockAssumedPpm, th.imuClockAssumedPpm * perPpm / units::kMicroG,
+              sigma / units::kMicroG),
+          nabla,
+          Args{fmt("%.3g", perPpm / units::kMicroG), fmt("%.3g", th.imuClockAssumedPpm),
+               fmt("%.3g", th.imuClockAssumedPpm * perPpm / units::kMicroG), fmt("%.3g", sigma / units::kMicroG)});
   }
+}
 
+/// The noise the data show against the scenario's (core/noise/noise_check.h).
+void noiseCheckReasons(const RunResult& r, const VerdictThresholds& th, std::vector<VerdictReason>& out) {
+  if (!r.noise) return;
+  std::vector<noise::NoiseReason> noiseReasons;
+  noise::appendNoiseReasons(*r.noise, th.noiseFactor, noiseReasons);
+  using NS = noise::NoiseReason::Severity;
+  for (noise::NoiseReason& n : noiseReasons) {
+    const VerdictReason::Severity s = n.severity == NS::Fail      ? VerdictReason::Severity::Fail
+                                      : n.severity == NS::Warning ? VerdictReason::Severity::Warning
+                                                                  : VerdictReason::Severity::Info;
+    out.push_back({std::move(n.code), s, std::move(n.message), {}, std::move(n.args)});
+  }
+}
+
+/// The reasons ordered by severity (FAIL first, stable within one), and the status they give: any
+/// FAIL fails, else any INCONCLUSIVE is inconclusive, else PASS.
+void rankAndDecide(Verdict& v) {
   std::stable_sort(v.reasons.begin(), v.reasons.end(),
                    [](const VerdictReason& a, const VerdictReason& b) { return rank(a.severity) < rank(b.severity); });
   v.status = Verdict::Status::Pass;
@@ -490,6 +719,30 @@ Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
     else if (x.severity == S::Inconclusive && v.status == Verdict::Status::Pass)
       v.status = Verdict::Status::Inconclusive;
   }
+}
+
+}  // namespace
+
+Verdict computeVerdict(const RunResult& r, const VerdictOptions& opt) {
+  const VerdictThresholds& th = opt.thresholds;
+  Verdict v;
+  completenessReasons(r, opt, v.reasons);
+  starsUsedReasons(r, th, v.reasons);
+  const StarUpdateStats st = opt.stars ? *opt.stars : StarUpdateStats::of(r.innovations, r.scenario.filter.gateChi2);
+  starNisReasons(r, st, th, v.reasons);
+  rejectedRunReasons(st, th, v.reasons);
+  velocityNisReasons(r, th, v.reasons);
+  imuFaultReasons(opt, v.reasons);
+  const std::optional<StateVec> sigma0 = initialSigmaOf(r, opt);
+  sigmaShrinkReasons(r, opt, sigma0, v.reasons);
+  budgetReasons(r, opt, v.reasons);
+  clockFitReasons(opt, v.reasons);
+  imuClockRateReasons(r, opt, v.reasons);
+  // Axis maps and the time offset (issue 22).
+  axisMapReasons(r, sigma0, th, v.reasons);
+  timeOffsetReasons(r, th, v.reasons);
+  noiseCheckReasons(r, th, v.reasons);
+  rankAndDecide(v);
   return v;
 }
 
@@ -545,19 +798,51 @@ std::string roundedToUncertainty(double v, double U) {
   return s;
 }
 
-nlohmann::json resultJson(const RunResult& r, double alphaTolerance) {
-  nlohmann::json a = nlohmann::json::array(), u = nlohmann::json::array();
+double expandedUncertainty(const RunResult& r, int i, const UncertaintyBudget* budget) {
+  return budget && budget->computed ? budget->expanded[i] : kCoverageFactor * r.finalSigma[i];
+}
+
+namespace {
+/// The largest U the tolerance accepts: the tolerance, less the budget's guard band.
+double acceptedU(double alphaTolerance, const UncertaintyBudget* budget) {
+  return budget && budget->computed ? std::min(alphaTolerance, budget->acceptance) : alphaTolerance;
+}
+}  // namespace
+
+nlohmann::json resultJson(const RunResult& r, double alphaTolerance, const UncertaintyBudget* budget) {
+  nlohmann::json a = nlohmann::json::array(), u = nlohmann::json::array(), uf = nlohmann::json::array();
   bool converged = true;
+  const double accept = acceptedU(alphaTolerance, budget);
   for (int i = kAlpha; i < kAlpha + 3; ++i) {
     a.push_back(r.finalEst[i] / units::kArcsec);
-    u.push_back(kCoverageFactor * r.finalSigma[i] / units::kArcsec);
-    converged = converged && kCoverageFactor * r.finalSigma[i] <= alphaTolerance;
+    const double U = expandedUncertainty(r, i, budget);
+    u.push_back(U / units::kArcsec);
+    uf.push_back(kCoverageFactor * r.finalSigma[i] / units::kArcsec);
+    converged = converged && U <= accept;
   }
   return {{"alpha_arcsec", a},
           {"u_arcsec", u},
+          {"u_filter_arcsec", uf},
+          {"u_from", budget && budget->computed ? "uncertainty_budget" : "filter"},
           {"coverage_factor", kCoverageFactor},
           {"alpha_tolerance_arcsec", alphaTolerance / units::kArcsec},
           {"converged", converged}};
+}
+
+std::vector<std::string> resultBannerNotes(const Verdict& v, const std::string& nextStep) {
+  std::vector<std::string> out;
+  if (v.status == Verdict::Status::Pass) {
+    for (const VerdictReason& r : v.reasons)
+      if (r.code == "weakly_observable" && r.args.size() >= 2) {
+        std::string names;
+        for (const std::string& st : r.states) names += (names.empty() ? "" : ", ") + st;
+        out.push_back("not calibrated by this run: " + names + ": sigma shrank less than " + r.args[0] + "-fold (" +
+                      r.args[1] + ")");
+      }
+  } else if (v.status == Verdict::Status::Inconclusive && !nextStep.empty()) {
+    out.push_back("next step: " + nextStep);
+  }
+  return out;
 }
 
 const VerdictReason* firstVerdictReason(const Verdict& v) {
@@ -566,34 +851,39 @@ const VerdictReason* firstVerdictReason(const Verdict& v) {
   return v.reasons.empty() ? nullptr : &v.reasons.front();
 }
 
-std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance) {
+std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance,
+                                           const UncertaintyBudget* budget) {
   std::vector<std::string> out;
   std::string over;
+  const double accept = acceptedU(alphaTolerance, budget);
   for (int i = kAlpha; i < kAlpha + 3; ++i) {
-    const double est = r.finalEst[i] / units::kArcsec, U = kCoverageFactor * r.finalSigma[i] / units::kArcsec;
+    const double est = r.finalEst[i] / units::kArcsec, U = expandedUncertainty(r, i, budget) / units::kArcsec;
     const std::string name(kStateNames[i]);
     out.push_back(name + " = " + roundedToUncertainty(est, U) + "\" = " + roundedToUncertainty(est / 60.0, U / 60.0) +
                   "' +- " + fmt("%.*f", uncertaintyDecimals(U), U) + "\" (U, k = 2)");
-    if (alphaTolerance > 0 && !(U * units::kArcsec <= alphaTolerance))
+    if (alphaTolerance > 0 && !(U * units::kArcsec <= accept))
       over += (over.empty() ? "" : ", ") + name + " U = " + fmt("%.*f", uncertaintyDecimals(U), U) + "\"";
   }
   if (alphaTolerance > 0)
-    out.push_back(fmt("tolerance U <= %g\" (k = 2): ", alphaTolerance / units::kArcsec) +
-                  (over.empty() ? std::string("met") : "not met: " + over));
+    out.push_back(fmt("tolerance U <= %g\" (k = 2", alphaTolerance / units::kArcsec) +
+                  (accept < alphaTolerance ? fmt(", guard band %g\": U <= %g\"",
+                                                 (alphaTolerance - accept) / units::kArcsec, accept / units::kArcsec)
+                                           : std::string()) +
+                  "): " + (over.empty() ? std::string("met") : "not met: " + over));
   std::string line = std::string("verdict: ") + verdictStatusName(v.status);
   if (const VerdictReason* first = firstVerdictReason(v)) line += " - " + first->code + ": " + first->message;
   out.push_back(line);
   return out;
 }
 
-GlobalStateVec parseSigmaTargets(std::string_view spec) {
-  GlobalStateVec t = GlobalStateVec::Zero();
+StateVec parseSigmaTargets(std::string_view spec) {
+  StateVec t = StateVec::Zero();
   std::size_t pos = 0;
   while (pos <= spec.size()) {
     const std::size_t comma = spec.find(',', pos);
     const std::string item(spec.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos));
     const std::size_t eq = item.find('=');
-    const int k = eq == std::string::npos ? -1 : globalStateIndex(item.substr(0, eq));
+    const int k = eq == std::string::npos ? -1 : stateIndex(item.substr(0, eq));
     double x = -1;
     if (k >= 0) {
       try {
@@ -607,7 +897,7 @@ GlobalStateVec parseSigmaTargets(std::string_view spec) {
     }
     if (k < 0 || !(x > 0) || !std::isfinite(x))
       throw InputError("--target: expected NAME=VALUE pairs such as alpha_z=0.5, got \"" + item + "\"");
-    t[k] = x / kAllStates[static_cast<std::size_t>(k)].scale;
+    t[k] = x / stateScale(k);
     if (comma == std::string_view::npos) break;
     pos = comma + 1;
   }

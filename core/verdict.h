@@ -14,10 +14,13 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "chi2.h"
 #include "run_result.h"
 #include "states.h"
 
 namespace starcal {
+
+struct UncertaintyBudget;
 
 struct VerdictReason {
   enum class Severity { Info, Warning, Fail, Inconclusive };
@@ -140,16 +143,30 @@ struct VerdictThresholds {
   /// common crystal's tolerance); Warning when it could move nabla by imuClockWarnSigma.
   double imuClockAssumedPpm = 20.0;
   double planEndTolerance = 1.0;  ///< s: a run ending earlier than the plan is incomplete
+  /// IMU samples the sensor flagged wrong (imu_samples_faulty): Warning from the first, FAIL above this share.
+  double imuFaultFailShare = 0.001;
+  /// rad: FAIL (alignment_tilt_far) when the coarse alignment's vertical in m is further than this
+  /// from the vertical of the attitude the scenario's plan states for that time.
+  double maxAlignmentTilt = 20.0 * 0.017453292519943295;
+  /// FAIL (installation_outside_prior) when an alpha axis's estimate is further than this many
+  /// of its prior sigmas (the initial sigma) from the prior's centre, 0.
+  double maxInstallationPriorSigmas = 5.0;
+  /// time_offset_beyond_prior: the final time offset must agree with the search that restarted
+  /// it within this many combined sigma (else FAIL).
+  double timeOffsetAgreeSigmas = 5.0;
+  /// time_offset_not_checked (warning): the offset's final sigma above this fraction of its prior.
+  double timeOffsetUndeterminedFraction = 0.5;
+  /// Noise check (RunResult::noise): a term the scenario states more than this factor off what
+  /// the static data show is a reason (too small: FAIL, too large: warning).
+  double noiseFactor = 2.0;
 };
 
 struct VerdictOptions {
-  /// Requested final 1-sigma per state of kAllStates (global id), SI (0 = none). Any > 0: states
-  /// above their target, and targets of states the run's layout does not hold, are INCONCLUSIVE;
-  /// all 0: the default rule (alpha must shrink alphaObservabilityFactor-fold; eps, nabla and the
-  /// IMU model's states observabilityFactor-fold, else a warning).
-  GlobalStateVec target = GlobalStateVec::Zero();
-  /// Initial 1-sigma over the run's layout; unset: the run's first history row when it is at t = 0.
-  std::optional<Eigen::VectorXd> sigma0;
+  /// Requested final 1-sigma per state, SI (0 = none). Any > 0: states above their target are
+  /// INCONCLUSIVE; all 0: the default rule (alpha, eps, nabla must shrink observabilityFactor-fold).
+  StateVec target = StateVec::Zero();
+  /// Initial 1-sigma; unset: the run's first history row when it is at t = 0.
+  std::optional<StateVec> sigma0;
   /// Star update statistics; unset: from the run's innovation rows (complete unless decimated).
   std::optional<StarUpdateStats> stars;
   std::vector<ClockResidual> clock;
@@ -163,12 +180,21 @@ struct VerdictOptions {
   /// uncertainty U = 2 sigma (k = 2) must be at most this, else INCONCLUSIVE (tolerance_not_met).
   /// 0 = not judged.
   double alphaTolerance = 0.0;
+  /// IMU samples received and, of them, those flagged GYRO_FAULT, ACCEL_FAULT or saturated (live
+  /// links: link.session.imu_samples, imu_samples_faulty); 0 = not known.
+  std::uint64_t imuSamples = 0, imuSamplesFaulty = 0;
+  /// The run's uncertainty budget (core/uncertainty_budget.h), or null. When it was computed, the
+  /// tolerance is judged on its U (every term, k = 2) with its decision rule instead of the
+  /// filter's 2 sigma (tolerance_met / tolerance_not_met say so), and a Monte Carlo check that
+  /// found the filter's sigma too small is a warning (filter_sigma_too_small); when it could not
+  /// be computed, a warning says why (budget_not_computed). Not owned; must outlive the call.
+  const UncertaintyBudget* budget = nullptr;
   VerdictThresholds thresholds;
 };
 
 /// Fills the verdict inputs that a live session's link summary carries (the "link" object of
-/// its JSON, LiveSession::linkJson): the clock fits with 3 pairs or more (clock) and the IMU
-/// clock's rate (imuClock). Missing or ill-typed members are left out.
+/// its JSON, LiveSession::linkJson): the clock fits with 3 pairs or more (clock), the IMU
+/// clock's rate (imuClock) and the faulty IMU samples. Missing or ill-typed members are left out.
 void addLinkVerdictInputs(VerdictOptions& opt, const nlohmann::json& link);
 
 /// The verdict of a run.
@@ -182,8 +208,7 @@ nlohmann::json verdictJson(const Verdict& v);
 /// One line for a human: "verdict: FAIL - nis_too_large: ...; ..." (Info reasons left out).
 std::string verdictLine(const Verdict& v);
 
-/// Coverage factor of the expanded uncertainty U = k sigma in every result StarCal reports.
-inline constexpr double kCoverageFactor = 2.0;
+// kCoverageFactor, the k of U = k sigma in every result StarCal reports: core/chi2.h.
 
 /// The decimals that show U to two significant digits (never negative): 3.14 -> 1, 0.0314 -> 3, 194 -> 0.
 int uncertaintyDecimals(double U);
@@ -194,24 +219,30 @@ std::string roundedToUncertainty(double v, double U);
 ///   alpha_x = -26.4" = -0.440' +- 3.1" (U, k = 2)        (one line per axis)
 ///   tolerance U <= 10" (k = 2): met | not met: alpha_z U = 194"
 ///   verdict: PASS - weakly_observable: <first reason's message>
-/// With truth unknown (replay, live) nothing changes: the banner never shows the truth.
-std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance);
+/// With truth unknown (replay, live) nothing changes: the banner never shows the truth. With a
+/// computed uncertainty budget, U is the budget's (every term, k = 2) and the tolerance line
+/// applies its decision rule (a guard band is named); otherwise U = 2 sigma of the filter.
+std::vector<std::string> resultBannerLines(const RunResult& r, const Verdict& v, double alphaTolerance,
+                                           const UncertaintyBudget* budget = nullptr);
 /// The banner's numbers for the summary JSON: {"alpha_arcsec": [x, y, z], "u_arcsec": [...],
-/// "coverage_factor": 2, "alpha_tolerance_arcsec": T, "converged": bool}.
-nlohmann::json resultJson(const RunResult& r, double alphaTolerance);
+/// "u_filter_arcsec": [...], "u_from": "uncertainty_budget" | "filter", "coverage_factor": 2,
+/// "alpha_tolerance_arcsec": T, "converged": bool}.
+nlohmann::json resultJson(const RunResult& r, double alphaTolerance, const UncertaintyBudget* budget = nullptr);
+/// U (k = 2) of state i as the banner states it: the budget's when computed, else 2 sigma.
+double expandedUncertainty(const RunResult& r, int i, const UncertaintyBudget* budget = nullptr);
 /// The reason the banner shows: the first one that is not Info, else the first one (null if none).
 const VerdictReason* firstVerdictReason(const Verdict& v);
+/// What the banner adds under its verdict line (the window and the certificate list every reason
+/// besides; the CLI prints verdictLine):
+///   on PASS: "not calibrated by this run: eps_x 1.44-fold, ... (sigma shrank less than 2-fold)"
+///     when the weakly_observable reason names states;
+///   on INCONCLUSIVE: "next step: <nextStep>" when nextStep is not empty.
+std::vector<std::string> resultBannerNotes(const Verdict& v, const std::string& nextStep = std::string());
 
-/// Per-state sigma targets "NAME=VALUE[,NAME=VALUE...]" in reporting units (kAllStates), e.g.
-/// "alpha_z=0.5,eps_x=0.01,Kg_zz=5"; returns SI by global id, 0 where not given. InputError for a
-/// bad spec.
-GlobalStateVec parseSigmaTargets(std::string_view spec);
+/// Per-state sigma targets "NAME=VALUE[,NAME=VALUE...]" in reporting units (stateUnit), e.g.
+/// "alpha_z=0.5,eps_x=0.01"; returns SI, 0 where not given. InputError for a bad spec.
+StateVec parseSigmaTargets(std::string_view spec);
 
-/// Chi-square helpers (exposed for tests): the regularized lower incomplete gamma P(a, x),
-/// the chi-square CDF, the standard normal quantile, and the Wilson-Hilferty chi-square quantile.
-double regularizedGammaP(double a, double x);
-double chi2Cdf(double x, double dof);
-double normalQuantile(double p);
-double chi2Quantile(double p, double dof);
+// The chi-square helpers (regularizedGammaP, chi2Cdf, normalQuantile, chi2Quantile): core/chi2.h.
 
 }  // namespace starcal

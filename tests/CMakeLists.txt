@@ -14,7 +14,11 @@ starcal_add_test(tst_design)
 starcal_add_test(tst_scenario)
 starcal_add_test(tst_options)
 starcal_add_test(tst_verdict)
+# The IMU noise from its own data (issue 25).
+starcal_add_test(tst_noise)
 starcal_add_test(tst_hostile)
+starcal_add_test(tst_hostile2)
+starcal_add_test(tst_uncertainty_budget)
 starcal_add_test(tst_montecarlo LABELS unit slow)
 
 # The real sky (core/sky) and `starcal-cli sky`. ERFA is linked directly: the tests use eraAtco13
@@ -32,11 +36,15 @@ foreach(_t tst_link_codec tst_link_decoder tst_link_health tst_link_url)
 endforeach()
 
 # Live sessions, the receiver's parts, device logs and spots (docs/live.md).
-foreach(_t tst_live_session tst_time_sync tst_guidance tst_sim_device tst_attitude_output tst_star_identifier
-           tst_log_reader)
+foreach(_t tst_live_session tst_time_sync tst_guidance tst_sim_device tst_star_identifier tst_log_reader)
   starcal_add_test(${_t} DIR live TIMEOUT 300)
 endforeach()
+# 20 s in Release; 218 s and, on a busier machine, over 300 s under the sanitizers (2026-12-25).
+starcal_add_test(tst_attitude_output DIR live TIMEOUT 900)
 starcal_add_test(tst_live_parts DIR live TIMEOUT 120)
+# The time-offset state's NEES over 200 runs each with and without stars in the turns (issue 22): 0.6-1.4.
+starcal_add_test(tst_time_offset_nees COMMAND $<TARGET_FILE:tst_attitude_output> timeOffsetNees LABELS slow TIMEOUT 900)
+set_property(TEST tst_time_offset_nees APPEND PROPERTY ENVIRONMENT "STARCAL_MC_RUNS=200")
 starcal_add_test(tst_live_e2e DIR live LABELS e2e TIMEOUT 300 DEPENDS starcal-live starcal-simdevice)
 # An imperfect rig (attitude offset, plan jitter, late stars, a drifting IMU clock, drops and
 # duplicates, its own seed) calibrates over UDP for four geometries.
@@ -47,10 +55,16 @@ starcal_add_test(tst_device_logs DIR live SCRIPT device_logs.py ARGS ${PROJECT_B
                  LABELS e2e)
 starcal_add_test(tst_device_logs_attitude DIR live SCRIPT device_logs.py
                  ARGS ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} --attitude LABELS e2e)
+# The same logs read without their axis maps: FAIL naming them (issue 22, item 3).
+starcal_add_test(tst_device_logs_no_axis_maps DIR live SCRIPT device_logs.py
+                 ARGS ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} --attitude --no-axis-maps LABELS e2e)
 
 # starcal-cli end to end.
 starcal_add_test(tst_cli LABELS e2e DEPENDS starcal-cli)
-starcal_add_test(tst_hostile_cli LABELS e2e LIBS Qt6::Network TIMEOUT 300 DEPENDS starcal-cli)
+starcal_add_test(tst_hostile_cli LABELS e2e LIBS Qt6::Network TIMEOUT 900 DEPENDS starcal-cli starcal-simdevice)
+if(TARGET starcal)
+  add_dependencies(tst_hostile_cli starcal)  # its workbench case runs the scripted window
+endif()
 starcal_add_test(tst_cli_design LABELS e2e DEPENDS starcal-cli)
 starcal_add_test(tst_cli_options LABELS e2e LIBS starcal_cli DEPENDS starcal-cli starcal-simdevice)
 
@@ -88,6 +102,15 @@ if(STARCAL_LINK_LIBFUZZER)
   target_link_libraries(fuzz_decoder_libfuzzer PRIVATE starcal_core starcal_flags)
 endif()
 
+# The house stays walkable (issue 24): no include cycle among core's modules, no function over 120
+# lines outside the scenario's key schema (a table of data).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+starcal_add_test(tst_include_cycles COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/include_cycles.py
+                 ${PROJECT_SOURCE_DIR}/core TIMEOUT 60)
+starcal_add_test(tst_function_lengths COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/function_lengths.py
+                 --top 5 --max 120 --exempt core/scenario.cpp:declare ${PROJECT_SOURCE_DIR}/core
+                 ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/widgets TIMEOUT 60)
+
 # Install into a temporary prefix, move it, run from there.
 if(TARGET starcal)
   set(_gui 1)
@@ -99,14 +122,22 @@ starcal_add_test(tst_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/ts
 
 # The workbench (QTEST_MAIN, offscreen).
 if(STARCAL_BUILD_GUI)
-  foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guicertificate tst_guiwhatif
-             tst_designdialog tst_guinextbest)
+  foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guiwhatif tst_designdialog
+             tst_guinextbest tst_noisedialog)
     starcal_add_test(${_t} DIR gui LIBS starcal_gui starcal_widgets LABELS widget TIMEOUT 300)
   endforeach()
+  # The certificate of a live session (issue 22): a simulated device on a TCP loopback.
+  starcal_add_test(tst_guicertificate DIR gui LIBS starcal_gui starcal_widgets Qt6::Network LABELS widget TIMEOUT 300)
+  # The scripted replay's certificate (issue 22, item 4) runs the starcal binary.
+  starcal_add_test(tst_guireplayplan DIR gui LIBS starcal_gui starcal_widgets LABELS widget TIMEOUT 300
+                   DEPENDS starcal)
   # Live calibration in the workbench: replay, UDP loopback, link settings.
   starcal_add_test(tst_guilive DIR gui LIBS starcal_gui starcal_widgets Qt6::Network LABELS widget live TIMEOUT 120)
   # The main job prints nothing alarming: runs scripts/setup.sh's "run" commands.
   starcal_add_test(tst_mainjob DIR gui LIBS starcal_widgets Qt6::Widgets LABELS widget e2e TIMEOUT 300
                    DEPENDS starcal starcal-cli)
   starcal_add_test(tst_uithrottle DIR gui LIBS starcal_widgets LABELS widget TIMEOUT 60)
+  # The session judged once (issue 24): live, replay, calibrate, run and the workbench, field by field.
+  starcal_add_test(tst_guijudge DIR gui LIBS starcal_gui starcal_widgets starcal_cli LABELS widget live e2e TIMEOUT 300
+                   DEPENDS starcal-cli starcal-simdevice)
 endif()

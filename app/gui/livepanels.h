@@ -13,6 +13,7 @@
 
 class QComboBox;
 class QDialog;
+class QFormLayout;
 class QLineEdit;
 class QLabel;
 class QCheckBox;
@@ -52,8 +53,18 @@ class SourceSelector : public QWidget {
 
  signals:
   void sourceChanged(starcal::gui::SourceSelector::Source s);
+  /// The operator chose a recording to replay (Browse, or the file name edited): the window loads
+  /// the scenario in its header (MainWindow::openRecording).
+  void recordingChosen(const QString& path);
 
  private:
+  void buildSourceBox();
+  QPushButton* buildReplayRow();
+  QPushButton* buildLogRow();
+  void buildLogDialog();
+  void addLogFile(QFormLayout* form, QLineEdit*& edit, const char* name, const QString& label,
+                  const QString& placeholder, const QString& caption);
+  void connectSourceChoice(QPushButton* browse);
   QComboBox* combo_;
   QWidget* replayRow_;
   QLineEdit* file_;

@@ -162,10 +162,43 @@ void SessionWorker::runSimulation(const SessionRequest& req) {
   e->reason = cancelled ? tr("stopped by the operator") : tr("end of the plan");
   auto res = std::make_shared<RunResult>(run.finish(cancelled));
   e->result = res;
-  e->summaryJson = QString::fromStdString(runSummaryJson(*res).dump(2));
   flush(true);
+  e->nextBest = s.nextBest;
+  nlohmann::json summary = runSummaryJson(*res);
+  summary["traceability"] = traceabilityJson(res->scenario, nullptr, std::nullopt);
+  addBudget(*e, BudgetInputs{}, summary, cancelled);
+  // Judged as `starcal-cli run` judges it: the initial sigma from the first history row, the
+  // scenario's targets, the filter at the end for the next best maneuver.
+  starcal::SessionEnd end;
+  end.result = *res;
+  end.summary = std::move(summary);
+  if (cancelled) end.operatorStopReason = "stopped by the operator";
+  if (run.engine().time() > 0.0)
+    end.filter = starcal::SessionEnd::FilterState{res->endTime, run.engine().attitude(), run.engine().covariance()};
+  end.budget = e->budget.get();
+  judge(*e, std::move(end));
   s_.reset();
   emit ended(e);
+}
+
+void SessionWorker::judge(SessionEnd& e, starcal::SessionEnd end) {
+  auto j = std::make_shared<const SessionJudgement>(judgeSession(std::move(end)));
+  e.summaryJson = QString::fromStdString(j->summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
+  if (j->nextBest) e.nextBest = std::make_shared<const ManeuverSuggestion>(*j->nextBest);
+  e.judgement = std::move(j);
+}
+
+void SessionWorker::addBudget(SessionEnd& e, const BudgetInputs& in, nlohmann::json& summary, bool cancelled) {
+  if (cancelled || cancel.load()) {
+    summary["uncertainty_budget"] = {{"computed", false}, {"error", "the session was stopped by the operator"}};
+    return;
+  }
+  emit budgetStarted();
+  BudgetOptions bo;
+  bo.cancel = &cancel;
+  auto b = std::make_shared<UncertaintyBudget>(computeUncertaintyBudget(*e.result, in, bo));
+  summary["uncertainty_budget"] = uncertaintyBudgetJson(*b);
+  if (!cancel.load()) e.budget = b;
 }
 
 namespace {
@@ -336,11 +369,22 @@ void SessionWorker::endSession(const QString& reason, bool cancelled) {
   e->sessionStopped = s.pipe->session().stopped();
   e->truncated = s.truncated;
   e->result = std::make_shared<RunResult>(s.pipe->result(cancelled || e->sessionStopped));
-  nlohmann::json j = s.pipe->summaryJson();
+  // Judged as `starcal-cli live` and `replay` judge it (LivePipeline::end: the initial sigma after
+  // the alignment, the plan's length, the session's own stop, the filter at the end), with every
+  // star update the session kept and an operator's stop.
+  starcal::SessionEnd end = s.pipe->end();
+  nlohmann::json& j = end.summary;
   j["end_reason"] = reason.toStdString();
   if (s.link) j["chunk_latency_ms"] = s.link->latency().toJson();
   if (const auto* rec = s.pipe->recording()) j["recording"] = {{"records", rec->records()}, {"bytes", rec->bytes()}};
-  e->summaryJson = QString::fromStdString(j.dump(2));
+  e->nextBest = s.nextBest;
+  const BudgetInputs in = receiverBudgetInputs(*s.pipe);
+  j["traceability"] = traceabilityJson(s.pipe->scenario(), j["link"], in.catalogueStars);
+  addBudget(*e, in, j, cancelled);
+  end.stars = StarUpdateStats::of(e->result->innovations, s.pipe->scenario().filter.gateChi2);
+  if (cancelled) end.operatorStopReason = reason.toStdString();
+  end.budget = e->budget.get();
+  judge(*e, std::move(end));
   emit ended(e);
 }
 
@@ -354,12 +398,13 @@ SessionController::SessionController(QObject* parent) : QObject(parent), worker_
   qRegisterMetaType<std::shared_ptr<const Scenario>>();
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-  connect(worker_, &SessionWorker::prepared, this, [this](std::shared_ptr<const Scenario> sc, const QString& where) {
-    where_ = where;
-    duration_ = Trajectory(sc->plan).duration();
-    emit started(sc, where);
-  });
-  connect(worker_, &SessionWorker::batch, this, [this](RunBatchPtr b) {
+  connect(worker_, &SessionWorker::prepared, this,
+          [this](const std::shared_ptr<const Scenario>& sc, const QString& where) {
+            where_ = where;
+            duration_ = Trajectory(sc->plan).duration();
+            emit started(sc, where);
+          });
+  connect(worker_, &SessionWorker::batch, this, [this](const RunBatchPtr& b) {
     if (state_ == State::Idle) return;
     const qint64 ms = wall_.elapsed();
     if (ms > lastWallMs_ && b->simTime > lastT_) {
@@ -380,15 +425,16 @@ SessionController::SessionController(QObject* parent) : QObject(parent), worker_
                                                        : -1.0;
     emit progress(b->fraction, b->simTime, secondsLeft);
   });
-  connect(worker_, &SessionWorker::snapshot, this, [this](LiveSnapshotPtr s) {
+  connect(worker_, &SessionWorker::snapshot, this, [this](const LiveSnapshotPtr& s) {
     snap_ = s;
     emit snapshotReady(s);
   });
-  connect(worker_, &SessionWorker::ended, this, [this](SessionEndPtr e) {
+  connect(worker_, &SessionWorker::ended, this, [this](const SessionEndPtr& e) {
     last_ = e;
     setState(State::Idle);
     emit finished(e);
   });
+  connect(worker_, &SessionWorker::budgetStarted, this, &SessionController::budgetStarted);
   connect(worker_, &SessionWorker::failed, this, [this](const QString& m) {
     setState(State::Idle);
     emit failed(m);
@@ -420,7 +466,7 @@ QString SessionController::validate(const SessionRequest& req) {
     return {};
   }
   if (req.mode == Mode::Live) {
-    const QString err = validateLink(req.url, req.idleTimeout, req.recordPath);
+    QString err = validateLink(req.url, req.idleTimeout, req.recordPath);
     if (!err.isEmpty()) return err;
   }
   try {

@@ -16,6 +16,7 @@
 #include "pipeline/events.h"
 #include "run_result.h"
 #include "scenario.h"
+#include "time_offset_search.h"
 
 namespace starcal::live {
 
@@ -63,8 +64,8 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   /// While aligning: the aligner's mean static rate (Earth rate and drift), rad/s in m, at the last
   /// IMU sample the aligner took (the guidance takes it out before checking the plan).
   const std::optional<Vec3>& aligningRate() const { return aligningRate_; }
-  /// Sigma of every state at the start of the engine (after the alignment when there is one).
-  const Eigen::VectorXd& sigma0() const { return sigma0_; }
+  /// Sigma at the start of the engine (after the alignment when there is one).
+  const StateVec& sigma0() const { return sigma0_; }
   const std::optional<AlignmentResult>& alignment() const { return alignment_; }
   bool alignsFromData() const { return opt_.alignFromData; }
   std::uint64_t bridgedSamples() const { return bridged_; }
@@ -83,9 +84,14 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   void inflateForGap();
   /// While aligning: feeds the aligner; true when the event is consumed.
   bool aligning(const Event& ev);
+  /// With the time-offset state: the search for an offset beyond its prior after every turn.
+  void searchTimeOffset(const ImuSample& s, bool bridged);
   std::optional<CalibrationEngine> engine_;
+  std::optional<TimeOffsetSearch> offsetSearch_;
+  std::vector<TimeOffsetFinding> offsetFindings_;
   std::optional<CoarseAligner> aligner_;
   std::optional<AlignmentResult> alignment_;
+  std::vector<InnovationRow> alignmentStars_;  // RunResult::alignmentStars
   std::optional<Vec3> aligningRate_;
   double lastWaitMessage_ = -1e300;
   double lastT_ = 0.0;  // s, time of the latest IMU sample seen (aligning or not)
@@ -93,13 +99,14 @@ class EngineFeeder : public EventSink, public AttitudePriorSource {
   std::uint64_t seed_;
   FeederOptions opt_;
   MessageLog* log_;
-  Eigen::VectorXd sigma0_;
+  StateVec sigma0_;
   double bridgedTime_ = 0.0;
   Vec3 bridgedAngle_ = Vec3::Zero();  // rad in m, 1-sigma of the gap's made-up rotation (along the rate change)
   std::uint64_t bridged_ = 0;
   bool tookStars_ = false;
   const std::vector<UpdateInfo>* lastInfos_ = &kNoInfos;
   static const std::vector<UpdateInfo> kNoInfos;
+  std::uint64_t emptyStarFrames_ = 0;  // star frames with no star, spot or attitude
 };
 
 }  // namespace starcal::live

@@ -49,7 +49,7 @@ struct Spot {
 };
 struct StarEvent {
   StarFrame frame;                    ///< measured r_s with their reference directions r_n at frame.t
-  std::vector<Spot> spots;            ///< unidentified spots of the same exposure
+  std::vector<Spot> spots;            ///< unidentified spots of the same exposure (kept once identified)
   std::optional<std::int64_t> taiNs;  ///< TAI of frame.t when the source's clock is related to TAI
 };
 struct VelocityEvent {
@@ -64,10 +64,8 @@ struct TruthEvent {
   Vec3 gyroBias = Vec3::Zero();      ///< rad/s
   Vec3 accelBias = Vec3::Zero();     ///< m/s^2
   Vec3 installation = Vec3::Zero();  ///< alpha, rad
-  /// The whole IMU model's truth and the star-minus-IMU time offset (s): a simulation knows them
-  /// (null and NaN from a link, whose SIM_TRUTH carries neither).
+  /// The whole IMU model's truth (a simulation knows it; null from a link, whose SIM_TRUTH has none).
   std::shared_ptr<const ImuErrors> imu;
-  double timeOffset = std::numeric_limits<double>::quiet_NaN();
 };
 /// Something the operator should see: gaps, splits, warnings, the stop reason.
 struct StatusEvent {

@@ -106,16 +106,18 @@ HistoryRow Pipeline::row() const {
   r.t = est.t;
   r.est = est.x;
   r.sigma = est.sigma;
+  r.estExtra = est.xExtra;
+  r.sigmaExtra = est.sigmaExtra;
   std::optional<TruthEvent> tr;
   if (truthSrc_)
     tr = truthSrc_->truthNow();
   else if (truth_ && std::abs(truth_->t - est.t) <= 0.5 * lastDt_ + 1e-9)
     tr = truth_;
   if (tr)
-    r.truth = truthVector(est.layout, eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias,
-                          tr->installation, tr->imu.get(), tr->timeOffset);
+    r.truth = truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
   else
-    r.truth.setConstant(est.layout.size(), std::numeric_limits<double>::quiet_NaN());
+    r.truth.setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (est.layout.extras() > 0) r.truthExtra = truthExtra(est.layout, tr ? tr->imu.get() : nullptr);
   // The segment of the last sample (a simulation's rows) or of the engine's time (a receiver's, as
   // before the one loop: the engine's time is 0 between an alignment and the next sample).
   const double ts = truthSrc_ ? lastT_ : est.t;
@@ -129,11 +131,12 @@ RunResult Pipeline::result(bool cancelled) const {
   const std::optional<TruthEvent> tr = truthSrc_ ? std::optional<TruthEvent>(truthSrc_->truthNow()) : truth_;
   if (tr) {
     const CalibrationEngine& eng = feeder_.engine();
-    r.finalTruth = truthVector(r.layout, eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias,
-                               tr->installation, tr->imu.get(), tr->timeOffset);
+    r.finalTruth =
+        truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
   } else {
-    r.finalTruth.setConstant(r.layout.size(), std::numeric_limits<double>::quiet_NaN());
+    r.finalTruth.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
+  if (r.layout.extras() > 0) r.finalTruthExtra = truthExtra(r.layout, tr ? tr->imu.get() : nullptr);
   r.history = rec_.history();
   r.innovations = rec_.innovations();
   r.spans = traj_.spans();

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "noise/noise_observer.h"
 #include "pipeline/engine_feeder.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/simulation_source.h"
@@ -66,7 +67,8 @@ struct SimulationRun::Impl {
                    ? engineConfigFor(src.simulator().scenario(), Mat3::Identity())
                    : src.simulator().engineConfig(),
                src.simulator().scenario(), seed, feederOptions(src.simulator().scenario())),
-        pipe(feeder, src.simulator().scenario().plan, rowsOf(o), &src) {
+        pipe(feeder, src.simulator().scenario().plan, rowsOf(o), &src),
+        noise(src.simulator().scenario()) {
     res.scenario = sc;
     res.seed = seed;
     res.spans = src.simulator().trajectory().spans();
@@ -74,6 +76,7 @@ struct SimulationRun::Impl {
       lsq.emplace(sc.site, feeder.engine().config().C_n_m0);
       pipe.addObserver(*lsq);
     }
+    pipe.addObserver(noise);
     if (feeder.aligned()) pipe.takeRow(0.0);
   }
   RunResult res;
@@ -81,6 +84,7 @@ struct SimulationRun::Impl {
   live::EngineFeeder feeder;
   live::Pipeline pipe;
   std::optional<LsqBaseline> lsq;
+  noise::NoiseObserver noise;  // the verdict's noise check (RunResult::noise)
   std::int64_t done = 0;
 };
 
@@ -110,17 +114,21 @@ RunResult SimulationRun::finish(bool cancelled) {
   const HistoryRow last = current();
   res.cancelled = cancelled;
   res.endTime = d_->src.simulator().time();
-  res.layout = d_->feeder.engine().layout();
-  res.finalCovariance = d_->feeder.engine().fullCovariance();
   res.finalEst = last.est;
   res.finalTruth = last.truth;
   res.finalSigma = last.sigma;
+  res.layout = d_->feeder.engine().layout();
+  res.imuEstimate = d_->feeder.engine().imuModel();
+  res.finalEstExtra = last.estExtra;
+  res.finalTruthExtra = last.truthExtra;
+  res.finalSigmaExtra = last.sigmaExtra;
   res.history = d_->pipe.recorder().history();
   res.innovations = d_->pipe.recorder().innovations();
   res.counters = d_->feeder.engine().counters();
   res.emptyStarFrames = d_->src.simulator().emptyStarFrames();
   if (d_->lsq) res.lsq = d_->lsq->result();
   res.alignment = d_->feeder.alignment();
+  res.noise = d_->noise.evidence();
   return res;
 }
 

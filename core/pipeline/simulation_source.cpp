@@ -3,18 +3,20 @@
 
 namespace starcal::live {
 
-SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping)
-    : sim_(sc, seed), imuTruth_(std::make_shared<const ImuErrors>(sim_.truth().imu)), grouping_(grouping) {}
+SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping,
+                                   std::unique_ptr<StarSource> source)
+    : sim_(sc, seed, std::move(source)),
+      imuTruth_(std::make_shared<const ImuErrors>(sim_.truth().imu)),
+      grouping_(grouping) {}
 
 TruthEvent SimulationSource::truthNow() const {
   TruthEvent t;
   t.t = sim_.time();
   t.C_n_m = sim_.trueAttitude();
-  t.gyroBias = sim_.truth().gyroBias;
-  t.accelBias = sim_.truth().accelBias;
+  t.gyroBias = sim_.gyroBiasNow();
+  t.accelBias = sim_.accelBiasNow();
   t.installation = sim_.truth().installation;
   t.imu = imuTruth_;
-  t.timeOffset = 0.0;  // the simulator's star times are the IMU's
   return t;
 }
 

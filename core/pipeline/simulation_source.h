@@ -4,6 +4,7 @@
 /// A simulation as a DataSource: the same events runSimulation feeds the engine (IMU samples,
 /// star frames, velocity references), plus the truth at every star frame and at the end.
 #include <deque>
+#include <memory>
 #include <vector>
 
 #include "pipeline/events.h"
@@ -14,8 +15,10 @@ namespace starcal::live {
 class SimulationSource : public DataSource, public TruthSource {
  public:
   /// grouping: how nextBatch may group samples when the consumer allows it (docs/algorithm.md,
-  /// "Sample pairs", "Sample blocks").
-  SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping = SampleGrouping::Single);
+  /// "Sample pairs", "Sample blocks"); source: where the simulator's stars come from (null: the
+  /// scenario's, makeStarSource).
+  SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping = SampleGrouping::Single,
+                   std::unique_ptr<StarSource> source = nullptr);
   bool next(Event& out) override;
   bool ended() const override { return done_ && q_.empty(); }
   /// Groups of samples when hints.group (Pair: two when the first is an odd one with nothing after

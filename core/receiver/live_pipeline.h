@@ -19,12 +19,14 @@
 
 #include "guidance/guidance_observer.h"
 #include "judge.h"
+#include "noise/noise_observer.h"
 #include "pipeline/engine_feeder.h"
 #include "pipeline/pipeline.h"
 #include "receiver/live_session.h"
 #include "receiver/recording.h"
 #include "run_result.h"
 #include "stars/star_reference.h"
+#include "uncertainty_budget.h"
 
 namespace starcal::live {
 
@@ -43,6 +45,10 @@ struct PipelineOptions {
   /// tracking from the current attitude and installation once aligned, lost in space before and after
   /// a loss.
   IdentifierOptions identifier{};
+  /// When a write of the recording fails (a full disk): false (the default) stops the session
+  /// there (recordingStopped(), nothing more is applied); true goes on calibrating without the
+  /// recording (the operator asked for it: `live --continue-without-recording`).
+  bool continueWithoutRecording = false;
 };
 
 /// Chunk latency (arrival to the end of its processing) in 0.01 ms bins up to 100 ms.
@@ -77,6 +83,14 @@ class LivePipeline {
 
   /// Records every chunk applied from now on into a new file (InputError when it exists).
   void record(const std::string& path);
+  /// The recording's failure ("FILE: recording write failed (...) after K bytes were kept"), ""
+  /// while it is well or when there is none.
+  std::string recordingError() const;
+  /// The recording failed and the session stopped there (continueWithoutRecording false).
+  bool recordingStopped() const { return recordingStopped_; }
+  /// Removes the recording file it created (a derived file whose writing failed: `calibrate
+  /// --out`, whose logs remain); nothing more is recorded.
+  void discardRecording();
   /// A chunk as received (or as read back from a recording): recorded when recording, handed
   /// to the session (applyRecord), and the events drained into the feeder.
   void apply(RecordKind kind, std::int64_t rx_ns, const std::uint8_t* p, std::size_t n);
@@ -84,7 +98,7 @@ class LivePipeline {
   /// Time passes without data. When the session holds frames for reordering, records a Tick
   /// and applies it; returns whether it did.
   bool tick(std::int64_t now_ns);
-  /// End of the session: releases what is held, drains, flushes the recording.
+  /// End of the session: releases what is held, drains, closes the recording (its end record).
   void finish();
   void flushRecording();
 
@@ -111,7 +125,7 @@ class LivePipeline {
   const nlohmann::json& headerJson() const { return header_; }
   const RecordingWriter* recording() const { return rec_.get(); }
   /// Sigma of every state at the start (for observabilityStatus); after the alignment, its own.
-  const Eigen::VectorXd& sigma0() const { return feeder_->sigma0(); }
+  const StateVec& sigma0() const { return feeder_->sigma0(); }
   /// Plan duration, s.
   double duration() const;
 
@@ -122,11 +136,13 @@ class LivePipeline {
   /// filter at the end. The caller adds the star statistics, its targets and an operator's stop.
   SessionEnd end() const;
   /// The session so far in the layout of SimulationRun::finish: final estimate and sigma, the
-  /// truth (NaN when the source sent none), history, innovations, counters, spans.
+  /// truth (NaN when the source sent none), history, innovations, counters, spans, the noise
+  /// evidence.
   RunResult result(bool cancelled) const;
 
  private:
-  /// The feeder's result with the truth of the last TruthEvent (zero when none).
+  /// The feeder's result with the truth of the last TruthEvent (zero when none) and the noise
+  /// evidence.
   RunResult finalResult() const;
   nlohmann::json header_;
   Scenario sc_;
@@ -138,7 +154,19 @@ class LivePipeline {
   std::unique_ptr<Pipeline> pipe_;
   std::unique_ptr<GuidanceObserver> guidance_;
   std::unique_ptr<ObservabilityMessenger> obsMessages_;
+  std::unique_ptr<noise::NoiseObserver> noise_;  // the verdict's noise check (RunResult::noise)
   std::unique_ptr<RecordingWriter> rec_;
+  bool recordingStopped_ = false;
+  /// After a write of the recording: on a failure, stops the session unless told to go on.
+  void checkRecording();
 };
 
 }  // namespace starcal::live
+
+namespace starcal {
+/// The inputs of a receiver (live session, replay, device logs) at its end for its uncertainty
+/// budget (core/uncertainty_budget.h): receiver, its sigma0, the time-offset state's estimate,
+/// where its star references came from (STAR_DEFINE: exact; catalogue ids or attitudes: a
+/// catalogue) and its clock fits.
+BudgetInputs receiverBudgetInputs(const live::LivePipeline& p);
+}  // namespace starcal

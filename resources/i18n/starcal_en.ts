@@ -2,6 +2,65 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>Budget</name>
+    <message>
+        <source>catalogue position of the stars</source>
+        <translation>catalogue position of the stars</translation>
+    </message>
+    <message>
+        <source>time offset star minus IMU</source>
+        <translation>time offset star minus IMU</translation>
+    </message>
+    <message>
+        <source>time reference (UTC of the data)</source>
+        <translation>time reference (UTC of the data)</translation>
+    </message>
+    <message>
+        <source>clock fits of the time tags</source>
+        <translation>clock fits of the time tags</translation>
+    </message>
+    <message>
+        <source>star time rounded to the IMU sample</source>
+        <translation>star time rounded to the IMU sample</translation>
+    </message>
+    <message>
+        <source>refraction model</source>
+        <translation>refraction model</translation>
+    </message>
+    <message>
+        <source>star sensor calibration (plate scale)</source>
+        <translation>star sensor calibration (plate scale)</translation>
+    </message>
+    <message>
+        <source>site latitude</source>
+        <translation>site latitude</translation>
+    </message>
+    <message>
+        <source>site longitude</source>
+        <translation>site longitude</translation>
+    </message>
+    <message>
+        <source>site height</source>
+        <translation>site height</translation>
+    </message>
+    <message>
+        <source>local gravity</source>
+        <translation>local gravity</translation>
+    </message>
+    <message>
+        <source>held by the filter</source>
+        <translation>held by the filter</translation>
+    </message>
+    <message>
+        <source>not applicable</source>
+        <translation>not applicable</translation>
+    </message>
+    <message>
+        <source>central difference</source>
+        <translation>central difference</translation>
+    </message>
+</context>
+<context>
     <name>PlanCheck</name>
     <message>
         <source>, </source>
@@ -151,10 +210,6 @@
         <translation>%1: could not write the file</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
         <source>Seed</source>
         <translation>Seed</translation>
     </message>
@@ -189,10 +244,6 @@
     <message>
         <source>Initial misalignment</source>
         <translation>Initial misalignment</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Plan&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Plan&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Type</source>
@@ -251,14 +302,6 @@
         <translation>&lt;p&gt;Least-squares α baseline: %1 arcsec (%2 stars).&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Plan checks&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Plan checks&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;p&gt;No observability analysis available.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;No observability analysis available.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>&lt;p&gt;No findings. Final rank %1 of 15.&lt;/p&gt;</source>
         <translation>&lt;p&gt;No findings. Final rank %1 of 15.&lt;/p&gt;</translation>
     </message>
@@ -315,56 +358,16 @@
         <translation>%1 (commit %2)</translation>
     </message>
     <message>
-        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;Calibration certificate&lt;/h1&gt;&lt;p class='small'&gt;StarCal calibration report: installation of a star sensor on a strapdown inertial navigation system (SINS)&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Simulation (scenario %1)</source>
-        <translation>Simulation (scenario %1)</translation>
-    </message>
-    <message>
-        <source>device not identified (no DEVICE_INFO)</source>
-        <translation>device not identified (no DEVICE_INFO)</translation>
-    </message>
-    <message>
-        <source>%1; serial: %2; firmware: %3%4</source>
-        <translation>%1; serial: %2; firmware: %3%4</translation>
-    </message>
-    <message>
         <source>not sent</source>
         <translation>not sent</translation>
-    </message>
-    <message>
-        <source> (a simulated device)</source>
-        <translation> (a simulated device)</translation>
-    </message>
-    <message>
-        <source>Item calibrated</source>
-        <translation>Item calibrated</translation>
     </message>
     <message>
         <source>Quantity</source>
         <translation>Quantity</translation>
     </message>
     <message>
-        <source>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</source>
-        <translation>installation error α of the star sensor (body frame), with the gyro drifts and accelerometer biases of the IMU</translation>
-    </message>
-    <message>
-        <source>Date</source>
-        <translation>Date</translation>
-    </message>
-    <message>
-        <source>report %1; data epoch %2</source>
-        <translation>report %1; data epoch %2</translation>
-    </message>
-    <message>
         <source>Place</source>
         <translation>Place</translation>
-    </message>
-    <message>
-        <source>longitude %1°, latitude %2°, height %3 m</source>
-        <translation>longitude %1°, latitude %2°, height %3 m</translation>
     </message>
     <message>
         <source>Operator</source>
@@ -373,14 +376,6 @@
     <message>
         <source>not given</source>
         <translation>not given</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;Result&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Result (t = %1 s%2)&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Estimate [arcsec]</source>
@@ -395,10 +390,6 @@
         <translation>U (k = 2) [arcsec]</translation>
     </message>
     <message>
-        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</source>
-        <translation>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (U = 2σ of the filter's covariance, about 95 % for a normal error); each value is rounded to the last digit of its U.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>Verdict:</source>
         <translation>Verdict:</translation>
     </message>
@@ -407,16 +398,8 @@
         <translation>&lt;p class='small'&gt;Stars used %1, rejected %2; velocity updates %3.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Data source&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Data source&lt;/h2&gt;</translation>
-    </message>
-    <message>
         <source>Source</source>
         <translation>Source</translation>
-    </message>
-    <message>
-        <source>simulation, seed %1 (settings in the appendix)</source>
-        <translation>simulation, seed %1 (settings in the appendix)</translation>
     </message>
     <message>
         <source>replay of a recording</source>
@@ -451,10 +434,6 @@
         <translation>End</translation>
     </message>
     <message>
-        <source>sent by the device (errors in the tables)</source>
-        <translation>sent by the device (errors in the tables)</translation>
-    </message>
-    <message>
         <source>unknown (real data)</source>
         <translation>unknown (real data)</translation>
     </message>
@@ -463,16 +442,8 @@
         <translation>Software</translation>
     </message>
     <message>
-        <source>StarCal %1, Qt %2</source>
-        <translation>StarCal %1, Qt %2</translation>
-    </message>
-    <message>
         <source>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;Every state (t = %1 s)&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Appendix: simulation settings&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Scenario</source>
@@ -489,10 +460,6 @@
     <message>
         <source>Figure %1: %2</source>
         <translation>Figure %1: %2</translation>
-    </message>
-    <message>
-        <source>StarCal calibration certificate</source>
-        <translation>StarCal calibration certificate</translation>
     </message>
     <message>
         <source>Star definitions</source>
@@ -513,14 +480,6 @@
     <message>
         <source>INCONCLUSIVE</source>
         <translation>INCONCLUSIVE</translation>
-    </message>
-    <message>
-        <source>Tolerance U ≤ %1″ (k = 2): met</source>
-        <translation>Tolerance U ≤ %1″ (k = 2): met</translation>
-    </message>
-    <message>
-        <source>Tolerance U ≤ %1″ (k = 2): not met (%2)</source>
-        <translation>Tolerance U ≤ %1″ (k = 2): not met (%2)</translation>
     </message>
     <message>
         <source>Verdict: %1</source>
@@ -565,6 +524,466 @@
     <message>
         <source>Logs</source>
         <translation>Logs</translation>
+    </message>
+    <message>
+        <source>DEVICE_INFO of source %1 in the recording</source>
+        <translation>DEVICE_INFO of source %1 in the recording</translation>
+    </message>
+    <message>
+        <source>DEVICE_INFO of source %1 on the link</source>
+        <translation>DEVICE_INFO of source %1 on the link</translation>
+    </message>
+    <message>
+        <source>%1, serial %2, firmware %3 (%4)</source>
+        <translation>%1, serial %2, firmware %3 (%4)</translation>
+    </message>
+    <message>
+        <source>0 (not set)</source>
+        <translation>0 (not set)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;the scenario's %1.serial says %2&lt;/b&gt;</source>
+        <translation>&lt;b&gt;the scenario's %1.serial says %2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>%1, serial %2 (scenario %3)</source>
+        <translation>%1, serial %2 (scenario %3)</translation>
+    </message>
+    <message>
+        <source>model not stated</source>
+        <translation>model not stated</translation>
+    </message>
+    <message>
+        <source>not stated</source>
+        <translation>not stated</translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation>simulated</translation>
+    </message>
+    <message>
+        <source>not identified (no DEVICE_INFO, no scenario %1)</source>
+        <translation>not identified (no DEVICE_INFO, no scenario %1)</translation>
+    </message>
+    <message>
+        <source>simulated:</source>
+        <translation>simulated:</translation>
+    </message>
+    <message>
+        <source>not applicable (simulation)</source>
+        <translation>not applicable (simulation)</translation>
+    </message>
+    <message>
+        <source>source %1</source>
+        <translation>source %1</translation>
+    </message>
+    <message>
+        <source>%1: mean %2 °C (%3 to %4 °C, %5 reports)</source>
+        <translation>%1: mean %2 °C (%3 to %4 °C, %5 reports)</translation>
+    </message>
+    <message>
+        <source>not reported by the device (no DEVICE_STATUS temperature)</source>
+        <translation>not reported by the device (no DEVICE_STATUS temperature)</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the data were simulated by StarCal. This is not a calibration certificate; it shows what the plan and the stated uncertainties give.&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the data were simulated by StarCal. This is not a calibration certificate; it shows what the plan and the stated uncertainties give.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the device marks its data as simulated (the SIMULATED flag of its frames). This is not a calibration certificate.&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;Simulation report&lt;/h1&gt;&lt;p class='sim'&gt;SIMULATION: the device marks its data as simulated (the SIMULATED flag of its frames). This is not a calibration certificate.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h1&gt;Calibration certificate&lt;/h1&gt;</source>
+        <translation>&lt;h1&gt;Calibration certificate&lt;/h1&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;StarCal: installation error of a star sensor on a strapdown inertial navigation system (SINS), with the gyro drifts and accelerometer biases of its IMU&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;StarCal: installation error of a star sensor on a strapdown inertial navigation system (SINS), with the gyro drifts and accelerometer biases of its IMU&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Report No.</source>
+        <translation>Report No.</translation>
+    </message>
+    <message>
+        <source>Certificate No.</source>
+        <translation>Certificate No.</translation>
+    </message>
+    <message>
+        <source>Date of issue</source>
+        <translation>Date of issue</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;1 Items calibrated&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;1 Items calibrated&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Star sensor</source>
+        <translation>Star sensor</translation>
+    </message>
+    <message>
+        <source>Turntable</source>
+        <translation>Turntable</translation>
+    </message>
+    <message>
+        <source>installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and accelerometer biases ∇ of the IMU</source>
+        <translation>installation error α of the star sensor (body frame, eq. (1) of the method); gyro drifts ε and accelerometer biases ∇ of the IMU</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;2 Results&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;2 Results&lt;/h2&gt;&lt;p&gt;No run yet.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;2 Results (t = %1 s%2)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;2 Results (t = %1 s%2)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>U (k = 2), budget [arcsec]</source>
+        <translation>U (k = 2), budget [arcsec]</translation>
+    </message>
+    <message>
+        <source>filter's 2σ [arcsec]</source>
+        <translation>filter's 2σ [arcsec]</translation>
+    </message>
+    <message>
+        <source>U (k = 2)</source>
+        <translation>U (k = 2)</translation>
+    </message>
+    <message>
+        <source>&lt;td colspan='2'&gt;not calibrated by this run (σ shrank only %1-fold, at least 2-fold expected)&lt;/td&gt;</source>
+        <translation>&lt;td colspan='2'&gt;not calibrated by this run (σ shrank only %1-fold, at least 2-fold expected)&lt;/td&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a normal error), from the uncertainty budget of section 5: the filter's σ and every input it takes as exact. Each value is rounded to the last digit of its U.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U is the expanded uncertainty with coverage factor k = 2 (about 95 % for a normal error), from the uncertainty budget of section 5: the filter's σ and every input it takes as exact. Each value is rounded to the last digit of its U.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;U = 2σ of the filter's covariance (k = 2): &lt;b&gt;the uncertainty budget was not computed&lt;/b&gt; (%1), so U leaves out the inputs the filter takes as exact.&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;U = 2σ of the filter's covariance (k = 2): &lt;b&gt;the uncertainty budget was not computed&lt;/b&gt; (%1), so U leaves out the inputs the filter takes as exact.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>the session was stopped or the budget skipped</source>
+        <translation>the session was stopped or the budget skipped</translation>
+    </message>
+    <message>
+        <source>on the filter's 2σ (no budget)</source>
+        <translation>on the filter's 2σ (no budget)</translation>
+    </message>
+    <message>
+        <source>guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″</source>
+        <translation>guard band (ILAC-G8:09/2019 4.2.2): accepted when U ≤ %1″ − %2″ = %3″</translation>
+    </message>
+    <message>
+        <source>simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″</source>
+        <translation>simple acceptance (ILAC-G8:09/2019 4.2.1, shared risk): accepted when U ≤ %1″</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Decision rule: %2 (scenario verdict.decision_rule).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Decision rule: %2 (scenario verdict.decision_rule).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;3 Conditions&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;3 Conditions&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>longitude %1°, latitude %2°, height %3 m (WGS-84)</source>
+        <translation>longitude %1°, latitude %2°, height %3 m (WGS-84)</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Time</translation>
+    </message>
+    <message>
+        <source>data from %1 (scenario epoch_utc), %2 s of data</source>
+        <translation>data from %1 (scenario epoch_utc), %2 s of data</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>Temperature</translation>
+    </message>
+    <message>
+        <source>Atmosphere (model)</source>
+        <translation>Atmosphere (model)</translation>
+    </message>
+    <message>
+        <source>%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)</source>
+        <translation>%1 hPa, %2 °C, relative humidity %3, %4 µm (refraction)</translation>
+    </message>
+    <message>
+        <source>no refraction modelled (sky.pressure_hpa 0)</source>
+        <translation>no refraction modelled (sky.pressure_hpa 0)</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;4 Method&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;4 Method&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Kalman-filter calibration on a static base after Xu Zhihao et al., "SINS/CNS fast calibration method based on global observability analysis", Infrared and Laser Engineering, 2022: the SINS attitude and velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are estimated from the star vectors of the star sensor and zero-velocity references while the table holds and turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper (docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation has two components in the plane normal to the star and the update is relinearised and iterated; the star references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); %3; %4.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Kalman-filter calibration on a static base after Xu Zhihao et al., "SINS/CNS fast calibration method based on global observability analysis", Infrared and Laser Engineering, 2022: the SINS attitude and velocity errors, the gyro drifts, the accelerometer biases and the installation error α (15 states) are estimated from the star vectors of the star sensor and zero-velocity references while the table holds and turns through the plan (%1 segments, %2 s; the plan is in appendix A). StarCal's departures from the paper (docs/algorithm.md): the sign of M1 follows eq. (1) (the printed one converges to −α); the star innovation has two components in the plane normal to the star and the update is relinearised and iterated; the star references are the observed places of the catalogue (ERFA, IAU 2006/2000A) instead of the paper's eq. (6); %3; %4.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>the initial attitude is the paper's φ0</source>
+        <translation>the initial attitude is the paper's φ0</translation>
+    </message>
+    <message>
+        <source>the initial attitude comes from a coarse alignment of the data</source>
+        <translation>the initial attitude comes from a coarse alignment of the data</translation>
+    </message>
+    <message>
+        <source>a 16th state estimates the time offset between the star sensor and the IMU</source>
+        <translation>a 16th state estimates the time offset between the star sensor and the IMU</translation>
+    </message>
+    <message>
+        <source>the time offset between the star sensor and the IMU is not estimated (it is a term of the budget)</source>
+        <translation>the time offset between the star sensor and the IMU is not estimated (it is a term of the budget)</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;5 Uncertainty budget (standard uncertainties, arcsec)&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;5 Uncertainty budget (standard uncertainties, arcsec)&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Not computed&lt;/b&gt;: %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Not computed&lt;/b&gt;: %1.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>the session was stopped, or the budget was not asked for</source>
+        <translation>the session was stopped, or the budget was not asked for</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>Term</translation>
+    </message>
+    <message>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <source>Source of u, notes</source>
+        <translation>Source of u, notes</translation>
+    </message>
+    <message>
+        <source>filter (its σ)</source>
+        <translation>filter (its σ)</translation>
+    </message>
+    <message>
+        <source>the run's covariance, scaled by √NEES where the Monte Carlo check found it too small</source>
+        <translation>the run's covariance, scaled by √NEES where the Monte Carlo check found it too small</translation>
+    </message>
+    <message>
+        <source>the run's covariance</source>
+        <translation>the run's covariance</translation>
+    </message>
+    <message>
+        <source> (nonlinear)</source>
+        <translation> (nonlinear)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;combined u&lt;sub&gt;c&lt;/sub&gt;&lt;/b&gt;</source>
+        <translation>&lt;b&gt;combined u&lt;sub&gt;c&lt;/sub&gt;&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>root sum of squares</source>
+        <translation>root sum of squares</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;U (k = 2)&lt;/b&gt;</source>
+        <translation>&lt;b&gt;U (k = 2)&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p class='small'&gt;Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to t = %2 s; a term's contribution is half the difference of the two final estimates (a central difference). Random inputs (catalogue positions, the rounding of star times) by random draws. Uncorrelated terms, combined as the root sum of squares (GUM).&lt;/p&gt;</source>
+        <translation>&lt;p class='small'&gt;Sensitivities: each input off by −u and +u on the receiver side of a noise-free twin of this run (its plan, site, epoch, star sensor, tuning and alignment; stars: %1), the filter run again to t = %2 s; a term's contribution is half the difference of the two final estimates (a central difference). Random inputs (catalogue positions, the rounding of star times) by random draws. Uncorrelated terms, combined as the root sum of squares (GUM).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is right; band [%8, %9] for the nine calibrated states together): &lt;b&gt;%10&lt;/b&gt;.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Check of the filter's σ for this plan: %1 Monte Carlo runs, NEES %2 %3, %4 %5, %6 %7 (1 when σ is right; band [%8, %9] for the nine calibrated states together): &lt;b&gt;%10&lt;/b&gt;.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>consistent</source>
+        <translation>consistent</translation>
+    </message>
+    <message>
+        <source>σ too small for some states (scaled above)</source>
+        <translation>σ too small for some states (scaled above)</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;6 Traceability&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;6 Traceability&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>catalogue: %1 (%2 stars; file %3)</source>
+        <translation>catalogue: %1 (%2 stars; file %3)</translation>
+    </message>
+    <message>
+        <source>synthetic stars of the simulation (exact directions)</source>
+        <translation>synthetic stars of the simulation (exact directions)</translation>
+    </message>
+    <message>
+        <source>Star references</source>
+        <translation>Star references</translation>
+    </message>
+    <message>
+        <source>; tracker vectors %1 (device.star_vectors)</source>
+        <translation>; tracker vectors %1 (device.star_vectors)</translation>
+    </message>
+    <message>
+        <source>Astrometry</source>
+        <translation>Astrometry</translation>
+    </message>
+    <message>
+        <source>ERFA %1 (IAU SOFA algorithms)</source>
+        <translation>ERFA %1 (IAU SOFA algorithms)</translation>
+    </message>
+    <message>
+        <source>Earth orientation</source>
+        <translation>Earth orientation</translation>
+    </message>
+    <message>
+        <source>IERS file %1</source>
+        <translation>IERS file %1</translation>
+    </message>
+    <message>
+        <source>UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)</source>
+        <translation>UT1 − UTC %1 s, polar motion %2″, %3″ (stated, no IERS file)</translation>
+    </message>
+    <message>
+        <source>simulation time (exact)</source>
+        <translation>simulation time (exact)</translation>
+    </message>
+    <message>
+        <source>no TIME_SYNC: star and IMU times taken as one clock</source>
+        <translation>no TIME_SYNC: star and IMU times taken as one clock</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unknown</translation>
+    </message>
+    <message>
+        <source>source %1: %2, not fitted</source>
+        <translation>source %1: %2, not fitted</translation>
+    </message>
+    <message>
+        <source>source %1: %2, fit of %3 pairs, rms residual %4 µs%5</source>
+        <translation>source %1: %2, fit of %3 pairs, rms residual %4 µs%5</translation>
+    </message>
+    <message>
+        <source>, stated accuracy %1 µs</source>
+        <translation>, stated accuracy %1 µs</translation>
+    </message>
+    <message>
+        <source>TIME_SYNC to TAI (%1): %2</source>
+        <translation>TIME_SYNC to TAI (%1): %2</translation>
+    </message>
+    <message>
+        <source>Time source</source>
+        <translation>Time source</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;7 Data&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;7 Data&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>simulation, seed %1 (settings in appendix C)</source>
+        <translation>simulation, seed %1 (settings in appendix C)</translation>
+    </message>
+    <message>
+        <source>sent by the device (errors in appendix B)</source>
+        <translation>sent by the device (errors in appendix B)</translation>
+    </message>
+    <message>
+        <source>StarCal %1, Qt %2, ERFA %3</source>
+        <translation>StarCal %1, Qt %2, ERFA %3</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;8 Signatures&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;8 Signatures&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Performed by: %1</source>
+        <translation>Performed by: %1</translation>
+    </message>
+    <message>
+        <source>Approved by:</source>
+        <translation>Approved by:</translation>
+    </message>
+    <message>
+        <source>signature and date</source>
+        <translation>signature and date</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix A: plan checks and plan&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Appendix A: plan checks and plan&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;No observability analysis: %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;No observability analysis: %1.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>none was computed</source>
+        <translation>none was computed</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix B: navigation errors φ and δV&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Appendix B: navigation errors φ and δV&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Appendix C: simulation settings&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Appendix C: simulation settings&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Simulation report No. %1</source>
+        <translation>Simulation report No. %1</translation>
+    </message>
+    <message>
+        <source>Calibration certificate No. %1</source>
+        <translation>Calibration certificate No. %1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Page %1 of %2</translation>
+    </message>
+    <message>
+        <source>SIMULATION</source>
+        <translation>SIMULATION</translation>
+    </message>
+    <message>
+        <source>StarCal simulation report %1</source>
+        <translation>StarCal simulation report %1</translation>
+    </message>
+    <message>
+        <source>StarCal calibration certificate %1</source>
+        <translation>StarCal calibration certificate %1</translation>
+    </message>
+    <message>
+        <source>, guard band %1″: U ≤ %2″</source>
+        <translation>, guard band %1″: U ≤ %2″</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2%2): met</source>
+        <translation>Tolerance U ≤ %1″ (k = 2%2): met</translation>
+    </message>
+    <message>
+        <source>Tolerance U ≤ %1″ (k = 2%2): not met (%3)</source>
+        <translation>Tolerance U ≤ %1″ (k = 2%2): not met (%3)</translation>
+    </message>
+    <message>
+        <source>Not calibrated by this run: %1: σ shrank less than %2-fold (%3)</source>
+        <translation>Not calibrated by this run: %1: σ shrank less than %2-fold (%3)</translation>
+    </message>
+    <message>
+        <source>Next step: %1</source>
+        <translation>Next step: %1</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>state</translation>
+    </message>
+    <message>
+        <source>no turn beats holding now (worst %1 σ/σ0 %2): extend the holds or the plan</source>
+        <translation>no turn beats holding now (worst %1 σ/σ0 %2): extend the holds or the plan</translation>
+    </message>
+    <message>
+        <source>turn about %1 by %2° at %3°/s, then hold %4 s: worst %5 σ/σ0 %6 → %7</source>
+        <translation>turn about %1 by %2° at %3°/s, then hold %4 s: worst %5 σ/σ0 %6 → %7</translation>
     </message>
 </context>
 <context>
@@ -745,10 +1164,6 @@
         <translation>no initial sigma: the shrinking of the sigmas was not checked</translation>
     </message>
     <message>
-        <source>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
-        <translation>the installation error is not determined: sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</translation>
-    </message>
-    <message>
         <source>sigma shrank less than %1-fold from its initial value: %2</source>
         <translation>sigma shrank less than %1-fold from its initial value: %2</translation>
     </message>
@@ -796,6 +1211,186 @@
         <source>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</source>
         <translation>the IMU sample intervals were corrected by the stated clock rate of %1 ppm (no TIME_SYNC: not measured)</translation>
     </message>
+    <message>
+        <source>Velocity residuals too large (zero-velocity NIS)</source>
+        <translation>Velocity residuals too large (zero-velocity NIS)</translation>
+    </message>
+    <message>
+        <source>Velocity residuals small (zero-velocity NIS)</source>
+        <translation>Velocity residuals small (zero-velocity NIS)</translation>
+    </message>
+    <message>
+        <source>Velocity residuals consistent (zero-velocity NIS)</source>
+        <translation>Velocity residuals consistent (zero-velocity NIS)</translation>
+    </message>
+    <message>
+        <source>Zero-velocity NIS not tested</source>
+        <translation>Zero-velocity NIS not tested</translation>
+    </message>
+    <message>
+        <source>IMU samples flagged faulty</source>
+        <translation>IMU samples flagged faulty</translation>
+    </message>
+    <message>
+        <source>%1 zero-velocity updates: too few for a NIS test (at least %2)</source>
+        <translation>%1 zero-velocity updates: too few for a NIS test (at least %2)</translation>
+    </message>
+    <message>
+        <source>zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]</source>
+        <translation>zero-velocity NIS mean %1 per degree of freedom over %2 updates, %3 % interval [%4, %5]</translation>
+    </message>
+    <message>
+        <source>: the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving base, or zero_velocity.sigma_m_s too small)</source>
+        <translation>: the velocity residuals are larger than the filter expects (an accelerometer scale or axis error, a moving base, or zero_velocity.sigma_m_s too small)</translation>
+    </message>
+    <message>
+        <source>: smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static base)</source>
+        <translation>: smaller than zero_velocity.sigma_m_s implies (an upper bound: the reference is exact on a static base)</translation>
+    </message>
+    <message>
+        <source>%1 of %2 IMU samples (%3 %) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor were used</source>
+        <translation>%1 of %2 IMU samples (%3 %) flagged GYRO_FAULT, ACCEL_FAULT or saturated by the sensor were used</translation>
+    </message>
+    <message>
+        <source>: more than %1 %, the estimate cannot be trusted</source>
+        <translation>: more than %1 %, the estimate cannot be trusted</translation>
+    </message>
+    <message>
+        <source>zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, above %5 (the %6 % bound over %7 windows of %2 updates)</source>
+        <translation>zero-velocity NIS mean %1 per degree of freedom over the %2 updates from t = %3 s to %4 s, above %5 (the %6 % bound over %7 windows of %2 updates)</translation>
+    </message>
+    <message>
+        <source>IMU tilt far from the stated attitude</source>
+        <translation>IMU tilt far from the stated attitude</translation>
+    </message>
+    <message>
+        <source>Installation far outside its prior</source>
+        <translation>Installation far outside its prior</translation>
+    </message>
+    <message>
+        <source>Star-IMU time offset beyond its prior</source>
+        <translation>Star-IMU time offset beyond its prior</translation>
+    </message>
+    <message>
+        <source>Star-IMU time offset not determined</source>
+        <translation>Star-IMU time offset not determined</translation>
+    </message>
+    <message>
+        <source>Uncertainty budget not computed</source>
+        <translation>Uncertainty budget not computed</translation>
+    </message>
+    <message>
+        <source>Filter sigma too small (Monte Carlo check)</source>
+        <translation>Filter sigma too small (Monte Carlo check)</translation>
+    </message>
+    <message>
+        <source>sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</source>
+        <translation>sigma shrank only %1-fold from its initial value (at least %2-fold expected; the plan or the star data did not make these states observable)</translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, guard band %3": U &lt;= %4"): %2</source>
+        <translation>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, guard band %3": U &lt;= %4"): %2</translation>
+    </message>
+    <message>
+        <source>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, simple acceptance): %2</source>
+        <translation>alpha has not converged to the tolerance U &lt;= %1" (k = 2, uncertainty budget, simple acceptance): %2</translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, guard band %2": U &lt;= %3")</source>
+        <translation>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, guard band %2": U &lt;= %3")</translation>
+    </message>
+    <message>
+        <source>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, simple acceptance)</source>
+        <translation>every alpha axis converged to U &lt;= %1" (k = 2, uncertainty budget, simple acceptance)</translation>
+    </message>
+    <message>
+        <source>the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, without the inputs it takes as exact</source>
+        <translation>the uncertainty budget could not be computed (%1): U is the filter's 2 sigma alone, without the inputs it takes as exact</translation>
+    </message>
+    <message>
+        <source>the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)</source>
+        <translation>the Monte Carlo check of this plan (%1 runs) found the filter's sigma too small: NEES %2 above %3 (the band of the nine states); the budget scales those sigmas by sqrt(NEES)</translation>
+    </message>
+    <message>
+        <source>the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, --star-axes) are the likely cause, or the scenario's initial attitude</source>
+        <translation>the alignment found the IMU %1 deg from the vertical the scenario states (pitch %2, roll %3 deg stated; pitch %4, roll %5 deg found; limit %6 deg): the axis maps (--imu-axes, --star-axes) are the likely cause, or the scenario's initial attitude</translation>
+    </message>
+    <message>
+        <source>the installation estimate is far outside its stated prior (more than %1 sigma): %2: the axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation prior is too small</source>
+        <translation>the installation estimate is far outside its stated prior (more than %1 sigma): %2: the axis maps (--imu-axes, --star-axes) are the likely cause, or the stated installation prior is too small</translation>
+    </message>
+    <message>
+        <source>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</source>
+        <translation>the star frames of the turn at t = %1-%2 s say the star times are %3 ms off the IMU's, but the time-offset state had settled at %4 +- %5 ms: the offset changed (a star clock drifting against the IMU's?), the star times are not trustworthy; relate the clocks (TIME_SYNC)</translation>
+    </message>
+    <message>
+        <source>the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the IMU's, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond it and was not found; relate the clocks (TIME_SYNC, or the star log's --star-offset-ms)</source>
+        <translation>the star frames of the turn at t = %1-%2 s fit best with star times %3 ms off the IMU's, the end of the range searched (+-%4 ms): the star-IMU time offset lies beyond it and was not found; relate the clocks (TIME_SYNC, or the star log's --star-offset-ms)</translation>
+    </message>
+    <message>
+        <source>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there and ended at %5 +- %6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star log's --star-offset-ms)</source>
+        <translation>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there and ended at %5 +- %6 ms (the stars of that turn were lost: relate the clocks, TIME_SYNC or the star log's --star-offset-ms)</translation>
+    </message>
+    <message>
+        <source>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there but ended at %5 +- %6 ms, which disagrees: the star times are not trustworthy</source>
+        <translation>the star times are %1 ms off the IMU's (search after the turn at t = %2-%3 s), beyond the time-offset state's prior of %4 ms; the state restarted there but ended at %5 +- %6 ms, which disagrees: the star times are not trustworthy</translation>
+    </message>
+    <message>
+        <source>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</source>
+        <translation>the star-IMU time offset was not determined (%1 +- %2 ms against a prior of %3 ms): no star was seen while the body turned, so an offset beyond the prior would go unseen</translation>
+    </message>
+    <message>
+        <source>Noise understated: sigmas too small</source>
+        <translation>Noise understated: sigmas too small</translation>
+    </message>
+    <message>
+        <source>Noise overstated: sigmas pessimistic</source>
+        <translation>Noise overstated: sigmas pessimistic</translation>
+    </message>
+    <message>
+        <source>Noise as stated</source>
+        <translation>Noise as stated</translation>
+    </message>
+    <message>
+        <source>Noise not checked</source>
+        <translation>Noise not checked</translation>
+    </message>
+    <message>
+        <source>star noise</source>
+        <translation>star noise</translation>
+    </message>
+    <message>
+        <source> (x, y, z)</source>
+        <translation> (x, y, z)</translation>
+    </message>
+    <message>
+        <source>the gyro increments (1-s blocks)</source>
+        <translation>the gyro increments (1-s blocks)</translation>
+    </message>
+    <message>
+        <source>the velocity innovations (between zero-velocity updates)</source>
+        <translation>the velocity innovations (between zero-velocity updates)</translation>
+    </message>
+    <message>
+        <source>the star residuals (about each static stretch's best-fitting attitude)</source>
+        <translation>the star residuals (about each static stretch's best-fitting attitude)</translation>
+    </message>
+    <message>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from %8 of %9 s of static segments: the filter's sigmas are too small; set %2 to the data's value</source>
+        <translation>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x more, from %8 of %9 s of static segments: the filter's sigmas are too small; set %2 to the data's value</translation>
+    </message>
+    <message>
+        <source>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from %8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 to the data's value</source>
+        <translation>%1 (%2): the scenario states %3 %7, the data show %4 %7%5, %6x less, from %8 of %9 s of static segments: the filter's sigmas are pessimistic; set %2 to the data's value</translation>
+    </message>
+    <message>
+        <source>the scenario's noise is within %1x of what the static data show: %2 (stated / data)</source>
+        <translation>the scenario's noise is within %1x of what the static data show: %2 (stated / data)</translation>
+    </message>
+    <message>
+        <source>too little static data to check %1 (%2 s of static IMU data)</source>
+        <translation>too little static data to check %1 (%2 s of static IMU data)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::SkyView</name>
@@ -810,6 +1405,17 @@
     <message>
         <source>Moon</source>
         <translation>Moon</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::AllanPlot</name>
+    <message>
+        <source>τ [s]</source>
+        <translation>τ [s]</translation>
+    </message>
+    <message>
+        <source>Allan deviation [%1]</source>
+        <translation>Allan deviation [%1]</translation>
     </message>
 </context>
 <context>
@@ -1667,6 +2273,34 @@ state      target    designed  paper plan
         <source>Device logs unchanged since their import: replaying %1 (%2)</source>
         <translation>Device logs unchanged since their import: replaying %1 (%2)</translation>
     </message>
+    <message>
+        <source>JSON files (*.json);;StarCal recordings (*.scr)</source>
+        <translation>JSON files (*.json);;StarCal recordings (*.scr)</translation>
+    </message>
+    <message>
+        <source>%1: the scenario being edited is kept; the replay runs the recording's own scenario (%2)</source>
+        <translation>%1: the scenario being edited is kept; the replay runs the recording's own scenario (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</source>
+        <translation><numerusform>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</numerusform><numerusform>Recording %1 opened: its scenario %2 (%n plan segments) is in the plan editor</numerusform></translation>
+    </message>
+    <message>
+        <source>Uncertainty budget…</source>
+        <translation>Uncertainty budget…</translation>
+    </message>
+    <message>
+        <source>The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…</source>
+        <translation>The data ended: computing the uncertainty budget (twin runs of the plan and a Monte Carlo check)…</translation>
+    </message>
+    <message>
+        <source>&amp;IMU noise…</source>
+        <translation>&amp;IMU noise…</translation>
+    </message>
+    <message>
+        <source>Use IMU noise figures</source>
+        <translation>Use IMU noise figures</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::MonteCarloWindow</name>
@@ -1801,6 +2435,237 @@ state      target    designed  paper plan
     <message>
         <source>; NEES 95 % band [%1, %2]: %3 state(s) outside</source>
         <translation>; NEES 95 % band [%1, %2]: %3 states outside</translation>
+    </message>
+</context>
+<context>
+    <name>starcal::gui::NoiseDialog</name>
+    <message>
+        <source>Quantization</source>
+        <translation>Quantization</translation>
+    </message>
+    <message>
+        <source>White noise (ARW / VRW)</source>
+        <translation>White noise (ARW / VRW)</translation>
+    </message>
+    <message>
+        <source>Bias instability</source>
+        <translation>Bias instability</translation>
+    </message>
+    <message>
+        <source>Rate random walk</source>
+        <translation>Rate random walk</translation>
+    </message>
+    <message>
+        <source>Rate ramp</source>
+        <translation>Rate ramp</translation>
+    </message>
+    <message>
+        <source>gyro %1</source>
+        <translation>gyro %1</translation>
+    </message>
+    <message>
+        <source>accel %1</source>
+        <translation>accel %1</translation>
+    </message>
+    <message>
+        <source>never the largest term</source>
+        <translation>never the largest term</translation>
+    </message>
+    <message>
+        <source>not in the fit (its best value is 0)</source>
+        <translation>not in the fit (its best value is 0)</translation>
+    </message>
+    <message>
+        <source>the largest term at one τ only</source>
+        <translation>the largest term at one τ only</translation>
+    </message>
+    <message>
+        <source>only %1 σ above 0</source>
+        <translation>only %1 σ above 0</translation>
+    </message>
+    <message>
+        <source>too few points to fit</source>
+        <translation>too few points to fit</translation>
+    </message>
+    <message>
+        <source>Too short for the bias instability</source>
+        <translation>Too short for the bias instability</translation>
+    </message>
+    <message>
+        <source>Not static</source>
+        <translation>Not static</translation>
+    </message>
+    <message>
+        <source>Vibration</source>
+        <translation>Vibration</translation>
+    </message>
+    <message>
+        <source>Gaps</source>
+        <translation>Gaps</translation>
+    </message>
+    <message>
+        <source>Clock jumps</source>
+        <translation>Clock jumps</translation>
+    </message>
+    <message>
+        <source>Other IMU sources</source>
+        <translation>Other IMU sources</translation>
+    </message>
+    <message>
+        <source>Damaged recording</source>
+        <translation>Damaged recording</translation>
+    </message>
+    <message>
+        <source>IMU noise</source>
+        <translation>IMU noise</translation>
+    </message>
+    <message>
+        <source>a static IMU log (text, any layout import reads) or a recording (.scr)</source>
+        <translation>a static IMU log (text, any layout import reads) or a recording (.scr)</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Browse…</translation>
+    </message>
+    <message>
+        <source>the layout's</source>
+        <translation>the layout's</translation>
+    </message>
+    <message>
+        <source>axis map: rfu, frd, flu, a signed permutation such as y,x,-z, or 9 numbers</source>
+        <translation>axis map: rfu, frd, flu, a signed permutation such as y,x,-z, or 9 numbers</translation>
+    </message>
+    <message>
+        <source>the file's header</source>
+        <translation>the file's header</translation>
+    </message>
+    <message>
+        <source>column map: a header line for a file without one, e.g. t[s] gyro_x[deg/s] ...</source>
+        <translation>column map: a header line for a file without one, e.g. t[s] gyro_x[deg/s] ...</translation>
+    </message>
+    <message>
+        <source>&amp;Analyse</source>
+        <translation>&amp;Analyse</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancel</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Log</translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation>Format</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Axes</translation>
+    </message>
+    <message>
+        <source>Columns</source>
+        <translation>Columns</translation>
+    </message>
+    <message>
+        <source>Open a static log: at least an hour for the white noise, several for the bias instability.</source>
+        <translation>Open a static log: at least an hour for the white noise, several for the bias instability.</translation>
+    </message>
+    <message>
+        <source>Warnings about the log appear here.</source>
+        <translation>Warnings about the log appear here.</translation>
+    </message>
+    <message>
+        <source>&amp;Use in scenario</source>
+        <translation>&amp;Use in scenario</translation>
+    </message>
+    <message>
+        <source>put the terms seen on all three axes into the scenario's IMU noise keys (Edit &gt; Undo takes them back)</source>
+        <translation>put the terms seen on all three axes into the scenario's IMU noise keys (Edit &gt; Undo takes them back)</translation>
+    </message>
+    <message>
+        <source>&amp;Save JSON…</source>
+        <translation>&amp;Save JSON…</translation>
+    </message>
+    <message>
+        <source>Static IMU log</source>
+        <translation>Static IMU log</translation>
+    </message>
+    <message>
+        <source>IMU logs and recordings (*.txt *.csv *.dat *.imu *.scr);;All files (*)</source>
+        <translation>IMU logs and recordings (*.txt *.csv *.dat *.imu *.scr);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Save the noise report</source>
+        <translation>Save the noise report</translation>
+    </message>
+    <message>
+        <source>JSON files (*.json)</source>
+        <translation>JSON files (*.json)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>Could not write %1: %2</translation>
+    </message>
+    <message>
+        <source>Choose a log first.</source>
+        <translation>Choose a log first.</translation>
+    </message>
+    <message>
+        <source>Reading and analysing %1…</source>
+        <translation>Reading and analysing %1…</translation>
+    </message>
+    <message>
+        <source>The log could not be analysed: %1</source>
+        <translation>The log could not be analysed: %1</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelled.</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples at %3 ms over %4 h (%5), τ from %6 s to %7 s</source>
+        <translation>%1: %2 samples at %3 ms over %4 h (%5), τ from %6 s to %7 s</translation>
+    </message>
+    <message>
+        <source>Gyroscopes</source>
+        <translation>Gyroscopes</translation>
+    </message>
+    <message>
+        <source>Accelerometers</source>
+        <translation>Accelerometers</translation>
+    </message>
+    <message>
+        <source>%1 %2 (SI); the largest term for τ from %3 s to %4 s</source>
+        <translation>%1 %2 (SI); the largest term for τ from %3 s to %4 s</translation>
+    </message>
+    <message>
+        <source>; %1 m/s/√h</source>
+        <translation>; %1 m/s/√h</translation>
+    </message>
+    <message>
+        <source>not seen (&lt; %1 %2)</source>
+        <translation>not seen (&lt; %1 %2)</translation>
+    </message>
+    <message>
+        <source>not seen</source>
+        <translation>not seen</translation>
+    </message>
+    <message>
+        <source>: </source>
+        <translation>: </translation>
+    </message>
+    <message>
+        <source>No warnings: the log looks static, without gaps or clock jumps.</source>
+        <translation>No warnings: the log looks static, without gaps or clock jumps.</translation>
+    </message>
+    <message>
+        <source>Not used: %1</source>
+        <translation>Not used: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n scenario key(s) set from the fit (Edit &gt; Undo takes them back).</source>
+        <translation><numerusform>%n scenario key set from the fit (Edit &gt; Undo takes them back).</numerusform><numerusform>%n scenario keys set from the fit (Edit &gt; Undo takes them back).</numerusform></translation>
     </message>
 </context>
 <context>
@@ -2035,13 +2900,6 @@ state      target    designed  paper plan
     <message>
         <source>degree √(P0/P) [-]</source>
         <translation>degree √(P0/P) [-]</translation>
-    </message>
-</context>
-<context>
-    <name>starcal::gui::ObservabilityWorker</name>
-    <message>
-        <source>the observability analysis is not part of this build of the core</source>
-        <translation>the observability analysis is not part of this build of the core</translation>
     </message>
 </context>
 <context>
@@ -2606,9 +3464,13 @@ state      target    designed  paper plan
         <source>   (U, k = 2)</source>
         <translation>   (U, k = 2)</translation>
     </message>
-    <message numerus="yes">
-        <source> (+%n more, in the tooltip)</source>
-        <translation><numerusform> (+%n more, in the tooltip)</numerusform><numerusform> (+%n more, in the tooltip)</numerusform></translation>
+    <message>
+        <source>   (U, k = 2, uncertainty budget)</source>
+        <translation>   (U, k = 2, uncertainty budget)</translation>
+    </message>
+    <message>
+        <source>Also: %1</source>
+        <translation>Also: %1</translation>
     </message>
 </context>
 <context>
@@ -3043,6 +3905,38 @@ state      target    designed  paper plan
     <message>
         <source>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</source>
         <translation>α has converged when its expanded uncertainty U = 2σ is at most this on every axis</translation>
+    </message>
+    <message>
+        <source>Gyro bias instability</source>
+        <translation>Gyro bias instability</translation>
+    </message>
+    <message>
+        <source>Gyro rate random walk</source>
+        <translation>Gyro rate random walk</translation>
+    </message>
+    <message>
+        <source>Accel bias instability</source>
+        <translation>Accel bias instability</translation>
+    </message>
+    <message>
+        <source>Accel bias random walk</source>
+        <translation>Accel bias random walk</translation>
+    </message>
+    <message>
+        <source>Bias instability τ from</source>
+        <translation>Bias instability τ from</translation>
+    </message>
+    <message>
+        <source>shortest correlation time of the simulated bias instability</source>
+        <translation>shortest correlation time of the simulated bias instability</translation>
+    </message>
+    <message>
+        <source>Bias instability τ to</source>
+        <translation>Bias instability τ to</translation>
+    </message>
+    <message>
+        <source>longest correlation time of the simulated bias instability</source>
+        <translation>longest correlation time of the simulated bias instability</translation>
     </message>
 </context>
 <context>
