@@ -19,6 +19,10 @@ CalibrationEngine::CalibrationEngine(const EngineConfig& cfg)
     offset_->randomWalk = cfg.timeOffset.randomWalk;
   }
   model_ = filter_.layout().kg() >= 0;
+  if (model_) {
+    comp_.set(cfg.imu0);
+    filter_.setImuInverses(comp_.gyroInverse(), comp_.accelInverse());
+  }
   if (filter_.extras() > 0 && offset_)
     throw InputError("model " + filter_.layout().modelName() +
                      ": the time-offset state (filter.time_offset_state) is not supported with the IMU model's "
@@ -133,7 +137,7 @@ void CalibrationEngine::addImuBlock(const ImuSample* s, std::size_t n) {
         if (pending >= interval) break;
       }
     }
-    if (j - i < 3) {  // a turn (or the end of an interval): pairs and single samples
+    if (j - i < 3) {              // a turn (or the end of an interval): pairs and single samples
       if (model_) comp_ = comp0;  // compensated again there
       if (i + 1 < n && s[i + 1].dt == s[i].dt) {
         addImuPair(s[i], s[i + 1]);

@@ -63,6 +63,9 @@ struct EngineConfig {
   FilterConfig filter;
   double covarianceInterval = 1.0;  ///< s between covariance propagations (flushed before every update)
   TimeOffsetConfig timeOffset;      ///< off: the 15-state filter exactly as without it
+  /// With the IMU model's states (filter.layout): the Kg/Ka estimate the engine starts compensating
+  /// the raw samples with (a previous calibration); its states are then the errors left. Zero: none.
+  ImuErrors imu0;
 };
 
 /// Total-state estimate and its uncertainty, SI.

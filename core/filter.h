@@ -101,8 +101,8 @@ class CalibrationFilter {
   /// cross-covariance Pxa with the 15 (the full P is [P Pxa; Pxa^T Paa]).
   using ExtraVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates - kNumStates, 1>;
   using CrossMat = Eigen::Matrix<double, kNumStates, Eigen::Dynamic, 0, kNumStates, kMaxStates - kNumStates>;
-  using ExtraMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStates - kNumStates,
-                                 kMaxStates - kNumStates>;
+  using ExtraMat =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStates - kNumStates, kMaxStates - kNumStates>;
   using TopExtra = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxStates - kNumStates>;
   const StateLayout& layout() const { return layout_; }
   int extras() const { return na_; }

@@ -77,8 +77,8 @@ json runSummaryJson(const RunResult& r) {
   for (int i = kNumStates; i < L.size() && r.finalEstExtra.size() == L.extras(); ++i) {
     const int a = i - kNumStates;
     const double k = L.scale(i);
-    const double tr = r.finalTruthExtra.size() == L.extras() ? r.finalTruthExtra[a]
-                                                             : std::numeric_limits<double>::quiet_NaN();
+    const double tr =
+        r.finalTruthExtra.size() == L.extras() ? r.finalTruthExtra[a] : std::numeric_limits<double>::quiet_NaN();
     fin[std::string(L.name(i))] = {{"estimate", r.finalEstExtra[a] * k},
                                    {"truth", tr * k},
                                    {"error", (r.finalEstExtra[a] - tr) * k},

@@ -70,6 +70,8 @@ struct RunResult {
   StateLayout layout;
   Eigen::VectorXd finalEstExtra, finalTruthExtra, finalSigmaExtra;
   ImuErrors imuEstimate;
+  /// The final covariance over the whole layout (SI); empty with the paper's 15 (a simulation's).
+  Eigen::MatrixXd finalCovariance;
   std::vector<HistoryRow> history;
   std::vector<InnovationRow> innovations;
   EngineCounters counters;

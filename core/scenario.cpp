@@ -152,7 +152,9 @@ opt::Field<Scenario>& arrayKey(Schema& d, const std::string& key, const ArrayKey
 
 /// The truth arrays of the whole IMU model (ImuErrors), with their element order in JSON.
 ArrayKey<3> diagonalKey(Mat3 ImuErrors::*m) {
-  return {[m](const Scenario& s) { return Values<3>{(s.imu.errors.*m)(0, 0), (s.imu.errors.*m)(1, 1), (s.imu.errors.*m)(2, 2)}; },
+  return {[m](const Scenario& s) {
+            return Values<3>{(s.imu.errors.*m)(0, 0), (s.imu.errors.*m)(1, 1), (s.imu.errors.*m)(2, 2)};
+          },
           [m](Scenario& s, const Values<3>& a) {
             for (int i = 0; i < 3; ++i) (s.imu.errors.*m)(i, i) = a[static_cast<std::size_t>(i)];
           },
@@ -184,8 +186,7 @@ ArrayKey<N> optionalKey(std::optional<Eigen::Matrix<double, N, 1>> FilterTuning:
             for (int i = 0; i < N; ++i) v[i] = a[static_cast<std::size_t>(i)];
             s.filter.*m = v;
           },
-          [m](const Scenario& s) { return (s.filter.*m).has_value(); },
-          [m](Scenario& s) { (s.filter.*m).reset(); }};
+          [m](const Scenario& s) { return (s.filter.*m).has_value(); }, [m](Scenario& s) { (s.filter.*m).reset(); }};
 }
 bool anyEntryNonZero(const Mat3& m, std::initializer_list<std::pair<int, int>> at) {
   for (const auto& [i, j] : at)
@@ -289,7 +290,9 @@ Schema declare() {
     const std::array<P, 3> accelMis{P{1, 0}, P{2, 0}, P{2, 1}};
     arrayKey<3>(d, "imu.gyro_scale_ppm", diagonalKey(&ImuErrors::Kg), ppm, closed(-1e5, 1e5),
                 "gyro scale factor errors x y z (Kg diagonal)", "values within +-1e5 ppm")
-        .writtenIf([](const Scenario& s) { return anyEntryNonZero(s.imu.errors.Kg, {{0, 0}, {1, 1}, {2, 2}}); });
+        .writtenIf([](const Scenario& s) {
+          return anyEntryNonZero(s.imu.errors.Kg, {{0, 0}, {1, 1}, {2, 2}});
+        });
     arrayKey<6>(d, "imu.gyro_misalignment_arcsec", entriesKey<6>(&ImuErrors::Kg, gyroMis), arcsec, closed(-3600, 3600),
                 "gyro misalignments Kg_xy Kg_xz Kg_yx Kg_yz Kg_zx Kg_zy", "values within +-3600 arcsec")
         .writtenIf([](const Scenario& s) {
@@ -297,11 +300,15 @@ Schema declare() {
         });
     arrayKey<3>(d, "imu.accel_scale_ppm", diagonalKey(&ImuErrors::Ka), ppm, closed(-1e5, 1e5),
                 "accelerometer scale factor errors x y z (Ka diagonal)", "values within +-1e5 ppm")
-        .writtenIf([](const Scenario& s) { return anyEntryNonZero(s.imu.errors.Ka, {{0, 0}, {1, 1}, {2, 2}}); });
+        .writtenIf([](const Scenario& s) {
+          return anyEntryNonZero(s.imu.errors.Ka, {{0, 0}, {1, 1}, {2, 2}});
+        });
     arrayKey<3>(d, "imu.accel_misalignment_arcsec", entriesKey<3>(&ImuErrors::Ka, accelMis), arcsec,
                 closed(-3600, 3600), "accelerometer misalignments Ka_yx Ka_zx Ka_zy (Ka is lower triangular)",
                 "values within +-3600 arcsec")
-        .writtenIf([](const Scenario& s) { return anyEntryNonZero(s.imu.errors.Ka, {{1, 0}, {2, 0}, {2, 1}}); });
+        .writtenIf([](const Scenario& s) {
+          return anyEntryNonZero(s.imu.errors.Ka, {{1, 0}, {2, 0}, {2, 1}});
+        });
   }
   {
     auto& f = d.pair("star_sensor.field_deg", SC_REF(double, star.fieldX), SC_REF(double, star.fieldY), deg,

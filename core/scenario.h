@@ -127,7 +127,7 @@ struct FilterTuning {
   double timeOffsetSigma = 0.05;  ///< s, its initial 1-sigma (JSON filter.time_offset_sigma_ms)
   // 1-sigma of P0 of the whole IMU model's states (SI); unset = the stated errors' magnitude, or a
   // typical value where none is stated (initialSigmaExtra, simulator.h).
-  std::optional<Vec3> p0GyroScale, p0AccelScale;       ///< Kg_xx Kg_yy Kg_zz; Ka_xx Ka_yy Ka_zz
+  std::optional<Vec3> p0GyroScale, p0AccelScale;                  ///< Kg_xx Kg_yy Kg_zz; Ka_xx Ka_yy Ka_zz
   std::optional<Eigen::Matrix<double, 6, 1>> p0GyroMisalignment;  ///< Kg_xy Kg_xz Kg_yx Kg_yz Kg_zx Kg_zy
   std::optional<Vec3> p0AccelMisalignment;                        ///< Ka_yx Ka_zx Ka_zy
 };

@@ -45,8 +45,8 @@ struct StateInfo {
 };
 
 namespace detail {
-inline constexpr StateInfo st(std::string_view n, std::string_view u, double s, std::string_view g,
-                              std::string_view l, double sigma0 = 0.0) {
+inline constexpr StateInfo st(std::string_view n, std::string_view u, double s, std::string_view g, std::string_view l,
+                              double sigma0 = 0.0) {
   return StateInfo{n, u, s, g, l, sigma0};
 }
 inline constexpr double kAs = 1.0 / units::kArcsec;              // rad -> arcsec

@@ -119,6 +119,7 @@ RunResult SimulationRun::finish(bool cancelled) {
   res.finalSigma = last.sigma;
   res.layout = d_->feeder.engine().layout();
   res.imuEstimate = d_->feeder.engine().imuModel();
+  if (res.layout.extras() > 0) res.finalCovariance = d_->feeder.engine().fullCovariance();
   res.finalEstExtra = last.estExtra;
   res.finalTruthExtra = last.truthExtra;
   res.finalSigmaExtra = last.sigmaExtra;
