@@ -195,8 +195,7 @@ const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
 
 UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sigma) {
   flushPropagation();
-  const UpdateInfo info =
-      offset_ ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
+  UpdateInfo info = offset_ ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
   if (info.accepted) {
     ++counters_.velocityUpdates;
     counters_.velocityNisSum += info.nis;

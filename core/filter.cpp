@@ -346,7 +346,8 @@ UpdateInfo CalibrationFilter::update(const Eigen::Matrix<double, M, kNumStates>&
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   if (llt.info() != Eigen::Success) return info;
   info.nis = nu.dot(llt.solve(nu));
-  for (int i = 0; i < M && i < 3; ++i) info.innovation[i] = nu[i];
+  constexpr int kShown = M < 3 ? M : 3;  // UpdateInfo::innovation holds 3
+  for (int i = 0; i < kShown; ++i) info.innovation[i] = nu[i];
   if (gate && cfg_.gateChi2 > 0.0 && info.nis > cfg_.gateChi2) return info;
   const MatNM K = llt.solve(HP).transpose();  // P H^T S^-1
   x_ += K * nu;

@@ -181,7 +181,8 @@ class TstImuModel : public QObject {
     const Vec3 w(0.2, -0.15, 0.3), f(1.5, -2.0, 9.3);
     const double h = 0.01, d = 1e-6;
     ImuCompensation c(est);
-    const Mat3 Gi = c.gyroInverse(), Ai = c.accelInverse();
+    const Mat3& Gi = c.gyroInverse();
+    const Mat3& Ai = c.accelInverse();
     double worst = 0.0;
     for (int i = kNumStates; i < kSm.size(); ++i) {
       auto compensated = [&](double delta, Vec3& thc, Vec3& dvc) {
