@@ -57,6 +57,7 @@ double earthAngleAtEpoch(const std::string& epochUtc) {
 namespace {
 
 using Schema = opt::Schema<Scenario>;
+// NOLINTNEXTLINE(bugprone-macro-parentheses): member is a member name, it cannot be parenthesised
 #define SC_REF(T, member) [](Scenario& s) -> T& { return s.member; }
 
 bool writesSky(const Scenario& s) {

@@ -28,7 +28,7 @@ std::unique_ptr<EngineFeeder> EngineFeeder::receiver(const Scenario& scIn, Feede
   // unmodelled 10 ms offset biases alpha by 9 sigma during the turns (docs/results.md).
   Scenario sc = scIn;
   if (!sc.filter.timeOffsetState) sc.filter.timeOffsetState = true;
-  return std::make_unique<EngineFeeder>(engineConfigFor(sc, Mat3::Identity()), sc, 0, std::move(opt), log);
+  return std::make_unique<EngineFeeder>(engineConfigFor(sc, Mat3::Identity()), sc, 0, opt, log);
 }
 
 void EngineFeeder::message(StatusEvent::Severity s, const std::string& code, const std::string& text) {
