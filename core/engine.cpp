@@ -18,14 +18,35 @@ CalibrationEngine::CalibrationEngine(const EngineConfig& cfg)
     offset_->var = cfg.timeOffset.sigma0 * cfg.timeOffset.sigma0;
     offset_->randomWalk = cfg.timeOffset.randomWalk;
   }
+  model_ = filter_.layout().kg() >= 0;
+  if (model_) {
+    comp_.set(cfg.imu0);
+    filter_.setImuInverses(comp_.gyroInverse(), comp_.accelInverse());
+  }
+  if (filter_.extras() > 0 && offset_)
+    throw InputError("model " + filter_.layout().modelName() +
+                     ": the time-offset state (filter.time_offset_state) is not supported with the IMU model's "
+                     "states yet; set filter.time_offset_state to false");
+}
+
+void CalibrationEngine::compensate(const ImuSample& s, Vec3& dtheta, Vec3& dv, Vec3& dw) {
+  comp_.apply(s.dtheta, s.dvel, s.dt, eps_, nabla_, dtheta, dv);
+  dw = comp_.lastRateChange();
 }
 
 void CalibrationEngine::addImu(const ImuSample& s) {
-  mech_.update(s.dtheta - eps_ * s.dt, s.dvel - nabla_ * s.dt, s.dt);
+  Vec3 dth = Vec3::Zero(), dv = Vec3::Zero(), dw = Vec3::Zero();
+  if (model_) {
+    compensate(s, dth, dv, dw);
+    mech_.update(dth, dv, s.dt);
+  } else {
+    mech_.update(s.dtheta - eps_ * s.dt, s.dvel - nabla_ * s.dt, s.dt);
+  }
   // Mid-step attitude for the covariance sums (average of the two ends, orthogonal to 2nd order).
   const Mat3 Cmid = 0.5 * (prevC_ + mech_.C_n_m());
   prevC_ = mech_.C_n_m();
   filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), s.dt);
+  if (model_) filter_.accumulateModel(Cmid, dth, dv, s.dt, dw);
   t_ = s.t;
   ++counters_.imuSamples;
   if (offset_ && s.dt > 0) {
@@ -53,10 +74,19 @@ void CalibrationEngine::addImuPair(const ImuSample& a, const ImuSample& b) {
     return;
   }
   const double T = a.dt + b.dt;
-  mech_.update2(a.dtheta - eps_ * a.dt, a.dvel - nabla_ * a.dt, b.dtheta - eps_ * b.dt, b.dvel - nabla_ * b.dt, T);
+  Vec3 tha = Vec3::Zero(), dva = Vec3::Zero(), dwa = Vec3::Zero(), thb = Vec3::Zero(), dvb = Vec3::Zero(),
+       dwb = Vec3::Zero();
+  if (model_) {
+    compensate(a, tha, dva, dwa);
+    compensate(b, thb, dvb, dwb);
+    mech_.update2(tha, dva, thb, dvb, T);
+  } else {
+    mech_.update2(a.dtheta - eps_ * a.dt, a.dvel - nabla_ * a.dt, b.dtheta - eps_ * b.dt, b.dvel - nabla_ * b.dt, T);
+  }
   const Mat3 Cmid = 0.5 * (prevC_ + mech_.C_n_m());
   prevC_ = mech_.C_n_m();
   filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), T);
+  if (model_) filter_.accumulateModel(Cmid, tha + thb, dva + dvb, T, dwa + dwb);
   t_ = b.t;
   counters_.imuSamples += 2;
   if (filter_.pending() >= cfg_.covarianceInterval - 1e-9) {
@@ -79,12 +109,36 @@ void CalibrationEngine::addImuBlock(const ImuSample* s, std::size_t n) {
     const Vec3 epsDt = eps_ * b.dt, nablaDt = nabla_ * b.dt;
     double pending = filter_.pending();
     std::size_t j = i;
-    while (j < n && s[j].dt == b.dt && b.add(s[j].dtheta - epsDt, s[j].dvel - nablaDt, kBlockMaxAngle)) {
-      pending += b.dt;
-      ++j;
-      if (pending >= interval) break;
+    // With the IMU model: the compensated samples (the compensation keeps the previous sample's
+    // rate, so a sample the block refuses is compensated again as the next block's first, from
+    // the same previous rate), and their sums for the model's columns.
+    const ImuCompensation comp0 = comp_;
+    Vec3 sumTh = Vec3::Zero(), sumDv = Vec3::Zero(), sumDw = Vec3::Zero();
+    if (model_) {
+      while (j < n && s[j].dt == b.dt) {
+        const ImuCompensation c = comp_;
+        Vec3 th, dv, dw;
+        compensate(s[j], th, dv, dw);
+        if (!b.add(th, dv, kBlockMaxAngle)) {
+          comp_ = c;
+          break;
+        }
+        sumTh += th;
+        sumDv += dv;
+        sumDw += dw;
+        pending += b.dt;
+        ++j;
+        if (pending >= interval) break;
+      }
+    } else {
+      while (j < n && s[j].dt == b.dt && b.add(s[j].dtheta - epsDt, s[j].dvel - nablaDt, kBlockMaxAngle)) {
+        pending += b.dt;
+        ++j;
+        if (pending >= interval) break;
+      }
     }
-    if (j - i < 3) {  // a turn (or the end of an interval): pairs and single samples
+    if (j - i < 3) {              // a turn (or the end of an interval): pairs and single samples
+      if (model_) comp_ = comp0;  // compensated again there
       if (i + 1 < n && s[i + 1].dt == s[i].dt) {
         addImuPair(s[i], s[i + 1]);
         i += 2;
@@ -98,6 +152,7 @@ void CalibrationEngine::addImuBlock(const ImuSample* s, std::size_t n) {
     const Mat3 Cmid = 0.5 * (prevC_ + mech_.C_n_m());
     prevC_ = mech_.C_n_m();
     filter_.accumulate(Cmid, mech_.f_n(), mech_.v_n(), b.n * b.dt);
+    if (model_) filter_.accumulateModel(Cmid, sumTh, sumDv, b.n * b.dt, sumDw);
     t_ = s[j - 1].t;
     counters_.imuSamples += static_cast<std::uint64_t>(b.n);
     if (filter_.pending() >= interval) {
@@ -140,8 +195,7 @@ const std::vector<UpdateInfo>& CalibrationEngine::addStars(const StarFrame& f) {
 
 UpdateInfo CalibrationEngine::addVelocityReference(const Vec3& v_ref, double sigma) {
   flushPropagation();
-  const UpdateInfo info =
-      offset_ ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
+  UpdateInfo info = offset_ ? offsetVelocityUpdate(v_ref, sigma) : filter_.updateVelocity(mech_.v_n(), v_ref, sigma);
   if (info.accepted) {
     ++counters_.velocityUpdates;
     counters_.velocityNisSum += info.nis;
@@ -209,6 +263,14 @@ void CalibrationEngine::feedback() {
     offset_->nominal += offset_->x;
     offset_->x = 0.0;
   }
+  if (!model_) return;
+  // The IMU model's states into the compensation (ImuCompensation), and its inverses into the
+  // error model's columns.
+  const CalibrationFilter::ExtraVec xa = filter_.takeExtraFeedback();
+  ImuErrors e = comp_.errors();
+  forEachImuState(filter_.layout(), e, [&](int i, double& v) { v += xa[i - kNumStates]; });
+  comp_.set(e);
+  filter_.setImuInverses(comp_.gyroInverse(), comp_.accelInverse());
 }
 
 Vec3 CalibrationEngine::installation() const { return alpha_ + filter_.x().segment<3>(kAlpha); }
@@ -284,6 +346,13 @@ Estimate CalibrationEngine::estimate() const {
     e.timeOffset = offset_->nominal + offset_->x;
     e.timeOffsetSigma = std::sqrt(std::max(0.0, offset_->var));
   }
+  e.layout = filter_.layout();
+  e.imu = comp_.errors();
+  if (filter_.extras() == 0) return e;
+  // Totals: the fed-back model plus what is not fed back yet.
+  e.xExtra = filter_.xa();
+  e.sigmaExtra = filter_.Paa().diagonal().cwiseMax(0.0).cwiseSqrt();
+  forEachImuState(e.layout, comp_.errors(), [&](int i, const double& v) { e.xExtra[i - kNumStates] += v; });
   return e;
 }
 
@@ -369,6 +438,10 @@ UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double 
 }
 
 UpdateInfo CalibrationEngine::attitudeUpdate(const AttitudeMeasurement& a, double frameT) {
+  if (filter_.extras() > 0)
+    throw InputError("model " + filter_.layout().modelName() +
+                     ": attitude measurements (STAR_ATTITUDE) are not supported with the IMU model's states yet; "
+                     "send star vectors");
   // Always relinearised (the model is exact); alpha_ is zero in PaperLinear, where x holds alpha.
   // With the time-offset state: C_n_s is the tracker's attitude at its exposure (IMU time
   // frameT - dt) brought to n at the stamp frameT; predicted C_s_m R(d) C_m_n(t) Rot(-w_in tau)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "filter.h"
+#include "imu_model.h"
 #include "mechanization.h"
 #include "tracker_updates.h"
 
@@ -62,6 +63,9 @@ struct EngineConfig {
   FilterConfig filter;
   double covarianceInterval = 1.0;  ///< s between covariance propagations (flushed before every update)
   TimeOffsetConfig timeOffset;      ///< off: the 15-state filter exactly as without it
+  /// With the IMU model's states (filter.layout): the Kg/Ka estimate the engine starts compensating
+  /// the raw samples with (a previous calibration); its states are then the errors left. Zero: none.
+  ImuErrors imu0;
 };
 
 /// Total-state estimate and its uncertainty, SI.
@@ -72,6 +76,11 @@ struct Estimate {
   bool hasTimeOffset = false;         ///< the time-offset state is on
   double timeOffset = 0.0;            ///< s, star time minus IMU time
   double timeOffsetSigma = 0.0;       ///< s
+  /// The states beyond the paper's 15 (the scenario's model, states.h): the layout, and their totals
+  /// and 1-sigma in layout order from state 15 on (SI; empty with the paper's 15).
+  StateLayout layout;
+  Eigen::VectorXd xExtra, sigmaExtra;
+  ImuErrors imu;  ///< the IMU model's estimate as the samples are compensated (zero: the paper's IMU)
 };
 
 struct EngineCounters {
@@ -156,6 +165,11 @@ class CalibrationEngine {
   const CalibrationFilter& filter() const { return filter_; }
   /// The time-offset augmentation, null when the state is off.
   const TimeOffsetState* timeOffset() const { return offset_ ? &*offset_ : nullptr; }
+  /// The states the engine estimates (the filter's layout), and the covariance over all of them.
+  const StateLayout& layout() const { return filter_.layout(); }
+  StateMatX fullCovariance() const { return filter_.fullP(); }
+  /// The IMU model's estimate the samples are compensated with (zero with the paper's 15).
+  const ImuErrors& imuModel() const { return comp_.errors(); }
   /// Restarts the time-offset state at `value` with 1-sigma `sigma` (s) and no correlation with
   /// the 15 states: what a search for an offset beyond the state's prior does when it finds one
   /// (live::TimeOffsetSearch). No effect with the state off.
@@ -193,6 +207,12 @@ class CalibrationEngine {
   std::vector<UpdateInfo> lastInfo_;
   Mat3 prevC_;
   std::optional<TimeOffsetState> offset_;
+  /// The whole IMU model (Kg, Ka): the raw samples go through comp_ (ImuCompensation, the
+  /// estimate) and the filter's model columns (CalibrationFilter::accumulateModel).
+  bool model_ = false;
+  ImuCompensation comp_;
+  /// A sample through comp_: compensated increments and the rate change since the last sample.
+  void compensate(const ImuSample& s, Vec3& dtheta, Vec3& dv, Vec3& dw);
   double vWinSum_ = 0.0, vWinStart_ = 0.0;  // the velocity-update window being filled
   std::uint64_t vWinN_ = 0;
   /// With the time-offset state: the compensated samples of the last kOffsetHistory s (or more

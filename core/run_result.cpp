@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <Eigen/SVD>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,12 @@ StateVec truthVector(const Mat3& Cest, const Mat3& Ctrue, const Vec3& v, const V
   x.segment<3>(kEps) = eps;
   x.segment<3>(kNabla) = nabla;
   x.segment<3>(kAlpha) = alpha;
+  return x;
+}
+
+Eigen::VectorXd truthExtra(const StateLayout& L, const ImuErrors* imu) {
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(L.extras(), std::numeric_limits<double>::quiet_NaN());
+  if (imu) forEachImuState(L, *imu, [&](int i, const double& e) { x[i - kNumStates] = e; });
   return x;
 }
 
@@ -66,6 +73,18 @@ json runSummaryJson(const RunResult& r) {
                                         {"sigma", r.finalSigma[i] * k},
                                         {"unit", std::string(stateUnit(i))}};
   }
+  const StateLayout& L = r.layout;
+  for (int i = kNumStates; i < L.size() && r.finalEstExtra.size() == L.extras(); ++i) {
+    const int a = i - kNumStates;
+    const double k = L.scale(i);
+    const double tr =
+        r.finalTruthExtra.size() == L.extras() ? r.finalTruthExtra[a] : std::numeric_limits<double>::quiet_NaN();
+    fin[std::string(L.name(i))] = {{"estimate", r.finalEstExtra[a] * k},
+                                   {"truth", tr * k},
+                                   {"error", (r.finalEstExtra[a] - tr) * k},
+                                   {"sigma", r.finalSigmaExtra[a] * k},
+                                   {"unit", std::string(L.unit(i))}};
+  }
   json j;
   j["schema_version"] = 1;
   j["scenario"] = r.scenario.name;
@@ -73,6 +92,10 @@ json runSummaryJson(const RunResult& r) {
   j["end_s"] = r.endTime;
   j["cancelled"] = r.cancelled;
   j["final"] = fin;
+  if (L.extras() > 0) {  // the paper's 15: no key, the summary as before
+    j["model"] = L.modelName();
+    j["imu_model"] = imuErrorsJson(r.imuEstimate);
+  }
   j["counters"] = {{"imu_samples", r.counters.imuSamples},
                    {"star_frames", r.counters.starFrames},
                    {"stars_used", r.counters.starsUsed},
@@ -108,6 +131,11 @@ std::string timeseriesCsv(const RunResult& r) {
     const std::string n(kStateNames[i]);
     out += "," + n + "," + n + "_truth," + n + "_sigma";
   }
+  const StateLayout& L = r.layout;
+  for (int i = kNumStates; i < L.size(); ++i) {
+    const std::string n(L.name(i));
+    out += "," + n + "," + n + "_truth," + n + "_sigma";
+  }
   out += "\n";
   char buf[64];
   for (const HistoryRow& h : r.history) {
@@ -116,6 +144,14 @@ std::string timeseriesCsv(const RunResult& r) {
     for (int i = 0; i < kNumStates; ++i) {
       const double k = stateScale(i);
       std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g", h.est[i] * k, h.truth[i] * k, h.sigma[i] * k);
+      out += buf;
+    }
+    for (int i = kNumStates; i < L.size(); ++i) {
+      const int a = i - kNumStates;
+      const double k = L.scale(i);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      auto at = [&](const Eigen::VectorXd& v) { return v.size() == L.extras() ? v[a] * k : nan; };
+      std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g", at(h.estExtra), at(h.truthExtra), at(h.sigmaExtra));
       out += buf;
     }
     out += "\n";

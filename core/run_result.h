@@ -24,6 +24,9 @@ struct HistoryRow {
   double t = 0.0;
   StateVec est = StateVec::Zero(), truth = StateVec::Zero(), sigma = StateVec::Zero();
   int segment = 0;
+  /// The states beyond the paper's 15 (RunResult::layout, from state 15 on), SI; empty with the
+  /// paper's 15. Truth NaN where the source does not know it (a receiver).
+  Eigen::VectorXd estExtra, truthExtra, sigmaExtra;
 };
 
 struct InnovationRow {
@@ -61,6 +64,14 @@ struct RunResult {
   bool cancelled = false;
   double endTime = 0.0;
   StateVec finalEst = StateVec::Zero(), finalTruth = StateVec::Zero(), finalSigma = StateVec::Zero();
+  /// The states the run estimated (the scenario's model) and the final values of those beyond the
+  /// paper's 15 (layout order from state 15 on, SI; empty with the paper's 15), the IMU model's
+  /// estimate the samples were compensated with at the end.
+  StateLayout layout;
+  Eigen::VectorXd finalEstExtra, finalTruthExtra, finalSigmaExtra;
+  ImuErrors imuEstimate;
+  /// The final covariance over the whole layout (SI); empty with the paper's 15 (a simulation's).
+  Eigen::MatrixXd finalCovariance;
   std::vector<HistoryRow> history;
   std::vector<InnovationRow> innovations;
   EngineCounters counters;
@@ -84,6 +95,9 @@ struct RunResult {
 /// Truth in state layout: phi from the computed and true attitude, dV = v computed (true v = 0).
 StateVec truthVector(const Mat3& C_n_m_est, const Mat3& C_n_m_true, const Vec3& v_est, const Vec3& gyroBias,
                      const Vec3& accelBias, const Vec3& alpha);
+/// The truth of the states beyond the paper's 15 of a layout (from state 15 on): the IMU model's
+/// errors from imu, NaN where unknown (imu null, the time offset).
+Eigen::VectorXd truthExtra(const StateLayout& layout, const ImuErrors* imu);
 
 /// Least-squares installation estimate (Wahba's problem, SVD) from pairs of measured sensor
 /// vectors r_s and the same stars in m as a given attitude sees them (u = C_m_n r_n).

@@ -13,6 +13,7 @@
 
 #include "earth.h"
 #include "filter.h"
+#include "imu_model.h"
 #include "plan.h"
 #include "table/table_config.h"
 #include "units.h"
@@ -36,6 +37,9 @@ struct ImuConfig {
   Vec3 arw = Vec3::Zero();        ///< rad/sqrt(s)
   Vec3 accelBias = Vec3::Zero();  ///< m/s^2
   Vec3 vrw = Vec3::Zero();        ///< m/s/sqrt(s)
+  /// The whole IMU model's errors (core/imu_model.h): the simulator's truth (fixed, or drawn per run
+  /// like the biases) and the prior magnitude of the filter's Kg, Ka, ... states. Zero: the paper's IMU.
+  ImuErrors errors;
   /// Bias instability B of IEEE Std 952 (the flat Allan floor is 0.664 B), simulated as a sum of
   /// first-order Gauss-Markov processes with correlation times from biasInstabilityTauMin to
   /// biasInstabilityTauMax (docs/algorithm.md, "Simulated bias instability and rate random
@@ -51,6 +55,19 @@ struct ImuConfig {
     auto on = [](const Vec3& v) { return (v.array() != 0.0).any(); };
     return on(gyroBiasInstability) || on(accelBiasInstability) || on(gyroRrw) || on(accelRrw);
   }
+};
+
+/// Which states the filter estimates (JSON "model" and "model_terms"; docs/algorithm.md, "The whole
+/// IMU model"): the paper's 15, or 15 + Kg (9) + Ka (6). The optional terms of states.h (g-sensitivity,
+/// size effect, time skew) are not parsed yet.
+enum class ImuModel {
+  Paper,              ///< "paper": phi, dV, eps, nabla, alpha
+  ScaleMisalignment,  ///< "scale_misalignment": + the gyro and accelerometer scale factors and misalignments
+};
+struct ModelChoice {
+  ImuModel model = ImuModel::Paper;
+  /// The model_term bits (states.h) of the IMU model (the time offset is the filter's own choice).
+  unsigned terms() const;
 };
 
 enum class StarMode {
@@ -109,6 +126,11 @@ struct FilterTuning {
   /// files: EngineFeeder::receiver) and off for simulations (the paper presets).
   std::optional<bool> timeOffsetState;
   double timeOffsetSigma = 0.05;  ///< s, its initial 1-sigma (JSON filter.time_offset_sigma_ms)
+  // 1-sigma of P0 of the whole IMU model's states (SI); unset = the stated errors' magnitude, or a
+  // typical value where none is stated (initialSigmaExtra, simulator.h).
+  std::optional<Vec3> p0GyroScale, p0AccelScale;                  ///< Kg_xx Kg_yy Kg_zz; Ka_xx Ka_yy Ka_zz
+  std::optional<Eigen::Matrix<double, 6, 1>> p0GyroMisalignment;  ///< Kg_xy Kg_xz Kg_yx Kg_yz Kg_zx Kg_zy
+  std::optional<Vec3> p0AccelMisalignment;                        ///< Ka_yx Ka_zx Ka_zy
 };
 
 /// Where a simulated run's initial attitude comes from (live, replay and file sessions always
@@ -168,6 +190,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   TruthMode truth = TruthMode::Fixed;
   ImuConfig imu;
+  ModelChoice model;  ///< JSON "model" and "model_terms": the states the filter estimates
   StarSensorConfig star;
   Vec3 misalignment = Vec3::Zero();   ///< initial attitude error phi (E, N, U), rad
   double zeroVelocityInterval = 1.0;  ///< s

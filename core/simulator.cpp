@@ -117,6 +117,75 @@ Simulator::Simulator(const Scenario& scIn, std::uint64_t seed, std::unique_ptr<S
     truth_.installation = draw(sc.star.installation);
     truth_.misalignment = draw(sc.misalignment);
   }
+  // The whole IMU model, after the paper's draws (a paper scenario's truth is drawn as before).
+  truth_.imu = sc.imu.errors;
+  if (sc.truth == TruthMode::Drawn && sc.imu.errors.any()) {
+    auto drawM = [&](Mat3& m, bool lower) {
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < (lower ? i + 1 : 3); ++j) m(i, j) *= rngTruth.normal();
+    };
+    drawM(truth_.imu.Kg, false);
+    drawM(truth_.imu.Ka, true);
+    drawM(truth_.imu.Gs, false);
+    for (int i = 0; i < 3; ++i) truth_.imu.leverY[i] *= rngTruth.normal();
+    for (int i = 0; i < 3; ++i) truth_.imu.leverZ[i] *= rngTruth.normal();
+    truth_.imu.skew *= rngTruth.normal();
+  }
+  imuModel_ = truth_.imu.any();
+}
+
+namespace {
+/// The integral of [w x]^2 over [a, b] for the body's inertial rate w = w_nm_m + C_m_n w_ie (the
+/// accelerometer size effect), 3-point Gauss-Legendre on each motion piece (exact for the pieces'
+/// linear rates up to the Earth-rate term).
+Mat3 rateSquaredIntegral(const Trajectory& traj, const Vec3& w_ie_n, double a, double b) {
+  static const double xg[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+  static const double wg[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  Mat3 S = Mat3::Zero();
+  double t = a;
+  for (const MotionPiece& p : traj.pieces()) {
+    if (t >= b) break;
+    if (p.t1 <= t) continue;
+    const double e = std::min(b, p.t1), h = e - t;
+    for (int k = 0; k < 3; ++k) {
+      const double tk = 0.5 * (t + e) + 0.5 * h * xg[k];
+      const Vec3 w = traj.bodyRate(tk) + traj.attitude(tk).transpose() * w_ie_n;
+      const Mat3 W = skew(w);
+      S += (0.5 * h * wg[k]) * (W * W);
+    }
+    t = e;
+  }
+  if (t < b) {  // beyond the plan's ends: at rest
+    const Mat3 W = skew(traj.attitude(t).transpose() * w_ie_n);
+    S += (b - t) * (W * W);
+  }
+  return S;
+}
+}  // namespace
+
+void Simulator::rawSample(double ta, double tb, const Vec3& dthetaTrue, const Vec3& dvTrue, ImuSample& s) const {
+  // The accelerometers' interval lags the gyros' by the time skew: their increment is over
+  // (ta - tau, tb - tau] (before t = 0 the IMU rests at the initial attitude, after the end at the last).
+  const ImuErrors& e = truth_.imu;
+  Vec3 dvA = dvTrue;
+  const double a = ta - e.skew, b = tb - e.skew;
+  if (e.skew != 0.0) {
+    Mat3 M;
+    Vec3 rot;
+    const double a0 = std::max(a, 0.0);
+    traj_.integrate(a0, std::max(b, a0), M, rot);
+    if (a < 0.0) M += (std::min(b, 0.0) - a) * traj_.attitude(0.0).transpose();
+    dvA = M * f_n_;
+  }
+  Vec3 dw = Vec3::Zero();
+  Mat3 W2 = Mat3::Zero();
+  if (!e.leverY.isZero(0.0) || !e.leverZ.isZero(0.0)) {
+    auto rate = [&](double t) { return Vec3(traj_.bodyRate(t) + traj_.attitude(t).transpose() * w_ie_n_); };
+    dw = rate(b) - rate(a);  // right-continuous: a rate step at b belongs to this sample
+    W2 = rateSquaredIntegral(traj_, w_ie_n_, a, b);
+  }
+  s.dtheta = rawGyro(e, dthetaTrue, dvTrue);
+  s.dvel = rawAccel(e, dvA, dw, W2);
 }
 
 void Simulator::appendMotion(const std::vector<MotionPiece>& pieces) {
@@ -145,14 +214,26 @@ bool Simulator::next(ImuSample& s) {
       holdF_ = hp->C0.transpose() * f_n_;
     }
     const double h = t_ - ta;
-    s.dtheta = h * holdW_ + truth_.gyroBias * dt_;
-    s.dvel = h * holdF_ + truth_.accelBias * dt_;
+    if (imuModel_) {
+      rawSample(ta, t_, h * holdW_, h * holdF_, s);
+      s.dtheta += truth_.gyroBias * dt_;
+      s.dvel += truth_.accelBias * dt_;
+    } else {
+      s.dtheta = h * holdW_ + truth_.gyroBias * dt_;
+      s.dvel = h * holdF_ + truth_.accelBias * dt_;
+    }
   } else {
     Mat3 M;
     Vec3 rot;
     traj_.integrate(ta, t_, M, rot);
-    s.dtheta = rot + M * w_ie_n_ + truth_.gyroBias * dt_;
-    s.dvel = M * f_n_ + truth_.accelBias * dt_;
+    if (imuModel_) {
+      rawSample(ta, t_, rot + M * w_ie_n_, M * f_n_, s);
+      s.dtheta += truth_.gyroBias * dt_;
+      s.dvel += truth_.accelBias * dt_;
+    } else {
+      s.dtheta = rot + M * w_ie_n_ + truth_.gyroBias * dt_;
+      s.dvel = M * f_n_ + truth_.accelBias * dt_;
+    }
   }
   // Noise in the draw order of one gyro and one accelerometer axis at a time; axes without
   // noise draw nothing.
@@ -247,6 +328,40 @@ StateVec initialSigma(const Scenario& sc) {
   return s;
 }
 
+StateLayout stateLayoutFor(const Scenario& sc, bool timeOffset) {
+  return StateLayout(sc.model.terms() | (timeOffset ? model_term::kTimeOffset : 0u));
+}
+
+Eigen::VectorXd initialSigmaExtra(const Scenario& sc, const StateLayout& layout) {
+  const FilterTuning& t = sc.filter;
+  Eigen::VectorXd s(layout.extras());
+  // The stated error's magnitude (floored at a hundredth of the typical value), or the typical
+  // value of the state (states.h, StateInfo::sigma0) where none is stated.
+  ImuErrors stated = sc.imu.errors;
+  forEachImuState(layout, stated, [&](int i, double& v) {
+    const double typical = layout.info(i).sigma0;
+    s[i - kNumStates] = v != 0.0 ? std::max(std::abs(v), 0.01 * typical) : typical;
+  });
+  if (layout.kg() >= 0) {
+    // filter.p0.*: Kg_xx Kg_yy Kg_zz; Kg_xy Kg_xz Kg_yx Kg_yz Kg_zx Kg_zy; Ka_xx Ka_yy Ka_zz; Ka_yx Ka_zx Ka_zy.
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        double& v = s[layout.kg() - kNumStates + 3 * i + j];
+        if (i == j && t.p0GyroScale) v = (*t.p0GyroScale)[i];
+        if (i != j && t.p0GyroMisalignment) v = (*t.p0GyroMisalignment)[2 * i + (j < i ? j : j - 1)];
+      }
+    int k = 0;  // Ka: xx yx yy zx zy zz (lower triangle, row by row)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j <= i; ++j, ++k) {
+        double& v = s[layout.ka() - kNumStates + k];
+        if (i == j && t.p0AccelScale) v = (*t.p0AccelScale)[i];
+        if (i != j && t.p0AccelMisalignment) v = (*t.p0AccelMisalignment)[i == 1 ? 0 : j + 1];
+      }
+  }
+  if (layout.timeOffset() >= 0) s[layout.timeOffset() - kNumStates] = t.timeOffsetSigma;
+  return s;
+}
+
 EngineConfig engineConfigFor(const Scenario& sc, const Mat3& C_n_m0) {
   EngineConfig c;
   c.site = sc.site;
@@ -263,6 +378,8 @@ EngineConfig engineConfigFor(const Scenario& sc, const Mat3& C_n_m0) {
   f.vrw = t.vrw ? *t.vrw : sc.imu.vrw;
   c.timeOffset.enabled = t.timeOffsetState.value_or(false);
   c.timeOffset.sigma0 = t.timeOffsetSigma;
+  f.layout = StateLayout(sc.model.terms());  // the engine adds the time offset (timeOffset)
+  f.p0SigmaExtra = initialSigmaExtra(sc, f.layout);
   return c;
 }
 

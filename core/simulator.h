@@ -66,7 +66,18 @@ struct RunTruth {
   Vec3 accelBias = Vec3::Zero();     ///< m/s^2
   Vec3 installation = Vec3::Zero();  ///< alpha, rad
   Vec3 misalignment = Vec3::Zero();  ///< initial phi, rad
+  ImuErrors imu;                     ///< the whole IMU model's errors (zero: the paper's IMU)
 };
+
+/// The initial 1-sigma of the states beyond the paper's 15 in a layout (SI, layout order from
+/// state 15 on): filter.p0.* where the scenario sets it, else the magnitude of the stated error
+/// (imu.gyro_scale_ppm, ...; floored), else a typical value of a tactical IMU: 100 ppm for scale
+/// factors, 100 arcsec for misalignments, 0.1 deg/h/g, 1 cm, 1 ms; the time offset's
+/// filter.time_offset_sigma_ms.
+Eigen::VectorXd initialSigmaExtra(const Scenario& sc, const StateLayout& layout);
+/// The state layout a scenario's filter estimates: its model and terms, and the time offset when
+/// timeOffset is on.
+StateLayout stateLayoutFor(const Scenario& sc, bool timeOffset);
 
 class Simulator {
  public:
@@ -114,6 +125,10 @@ class Simulator {
   EngineConfig engineConfig() const;
 
  private:
+  /// The raw increments of the sample (ta, tb] from its true ones through the whole IMU model
+  /// (truth_.imu): scale factors, misalignments, g-sensitivity, size effect, time skew. Biases
+  /// and noise are added by next().
+  void rawSample(double ta, double tb, const Vec3& dthetaTrue, const Vec3& dvTrue, ImuSample& s) const;
   Scenario sc_;
   Trajectory traj_;
   RunTruth truth_;
@@ -126,6 +141,7 @@ class Simulator {
   bool starDue_ = false, velDue_ = false;
   Vec3 w_ie_n_, f_n_;
   Vec3 arwScale_, vrwScale_;  ///< sigma sqrt(dt) of the IMU noise per axis
+  bool imuModel_ = false;     ///< truth_.imu has an error: the samples go through rawGyro/rawAccel
   /// Bias instability and rate random walk (off unless ImuConfig::coloredNoise()): per channel
   /// (gyro x y z, accelerometer x y z) the states of its Gauss-Markov processes and its random
   /// walk, drawn from a stream of their own so that the white noise stays as it was.

@@ -222,6 +222,11 @@ RunResult EngineFeeder::result() const {
   r.endTime = e.t;
   r.finalEst = e.x;
   r.finalSigma = e.sigma;
+  r.layout = e.layout;
+  r.imuEstimate = e.imu;
+  r.finalEstExtra = e.xExtra;
+  r.finalSigmaExtra = e.sigmaExtra;
+  r.finalTruthExtra = truthExtra(e.layout, nullptr);
   r.counters = engine_->counters();
   r.emptyStarFrames = emptyStarFrames_;
   r.alignment = alignment_;

@@ -106,6 +106,8 @@ HistoryRow Pipeline::row() const {
   r.t = est.t;
   r.est = est.x;
   r.sigma = est.sigma;
+  r.estExtra = est.xExtra;
+  r.sigmaExtra = est.sigmaExtra;
   std::optional<TruthEvent> tr;
   if (truthSrc_)
     tr = truthSrc_->truthNow();
@@ -115,6 +117,7 @@ HistoryRow Pipeline::row() const {
     r.truth = truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
   else
     r.truth.setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (est.layout.extras() > 0) r.truthExtra = truthExtra(est.layout, tr ? tr->imu.get() : nullptr);
   // The segment of the last sample (a simulation's rows) or of the engine's time (a receiver's, as
   // before the one loop: the engine's time is 0 between an alignment and the next sample).
   const double ts = truthSrc_ ? lastT_ : est.t;
@@ -133,6 +136,7 @@ RunResult Pipeline::result(bool cancelled) const {
   } else {
     r.finalTruth.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
+  if (r.layout.extras() > 0) r.finalTruthExtra = truthExtra(r.layout, tr ? tr->imu.get() : nullptr);
   r.history = rec_.history();
   r.innovations = rec_.innovations();
   r.spans = traj_.spans();

@@ -117,6 +117,12 @@ RunResult SimulationRun::finish(bool cancelled) {
   res.finalEst = last.est;
   res.finalTruth = last.truth;
   res.finalSigma = last.sigma;
+  res.layout = d_->feeder.engine().layout();
+  res.imuEstimate = d_->feeder.engine().imuModel();
+  if (res.layout.extras() > 0) res.finalCovariance = d_->feeder.engine().fullCovariance();
+  res.finalEstExtra = last.estExtra;
+  res.finalTruthExtra = last.truthExtra;
+  res.finalSigmaExtra = last.sigmaExtra;
   res.history = d_->pipe.recorder().history();
   res.innovations = d_->pipe.recorder().innovations();
   res.counters = d_->feeder.engine().counters();

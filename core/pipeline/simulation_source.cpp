@@ -5,7 +5,9 @@ namespace starcal::live {
 
 SimulationSource::SimulationSource(const Scenario& sc, std::uint64_t seed, SampleGrouping grouping,
                                    std::unique_ptr<StarSource> source)
-    : sim_(sc, seed, std::move(source)), grouping_(grouping) {}
+    : sim_(sc, seed, std::move(source)),
+      imuTruth_(std::make_shared<const ImuErrors>(sim_.truth().imu)),
+      grouping_(grouping) {}
 
 TruthEvent SimulationSource::truthNow() const {
   TruthEvent t;
@@ -14,6 +16,7 @@ TruthEvent SimulationSource::truthNow() const {
   t.gyroBias = sim_.gyroBiasNow();
   t.accelBias = sim_.accelBiasNow();
   t.installation = sim_.truth().installation;
+  t.imu = imuTruth_;
   return t;
 }
 

@@ -185,6 +185,7 @@ RunResult LivePipeline::finalResult() const {
     const CalibrationEngine& eng = feeder_->engine();
     r.finalTruth =
         truthVector(eng.attitude(), tr->C_n_m, eng.velocity(), tr->gyroBias, tr->accelBias, tr->installation);
+    if (r.layout.extras() > 0) r.finalTruthExtra = truthExtra(r.layout, tr->imu.get());
   }
   r.noise = noise_->evidence();
   return r;
