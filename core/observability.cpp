@@ -21,6 +21,10 @@ namespace {
 
 std::string name(int i) { return std::string(kStateNames[i]); }
 
+/// Below this field width (rad) stars as far off the boresight as the field allows still give
+/// alpha_z a short lever arm: the narrow_field check (the paper's 1x1 deg field, group 2).
+constexpr double kNarrowField = 3.0 * units::kDeg;
+
 std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -264,6 +268,7 @@ class Prediction {
   void checkCatalogStars();
   void checkTargets();
   void checkNotImproved();
+  void rankChecks();
 
   const Scenario& sc_;
   const ObservabilityOptions& opt_;
@@ -540,8 +545,15 @@ ObservabilityReport Prediction::run() {
 
 void Prediction::check(std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states,
                        int seg, std::vector<std::string> args) {
-  rep_.checks.push_back(
-      {std::move(code), std::move(sev), std::move(msg), std::move(fix), std::move(states), seg, std::move(args)});
+  PlanCheck c;
+  c.code = std::move(code);
+  c.severity = std::move(sev);
+  c.message = std::move(msg);
+  c.fix = std::move(fix);
+  c.states = std::move(states);
+  c.segment = seg;
+  c.args = std::move(args);
+  rep_.checks.push_back(std::move(c));
 }
 
 // ---- Plan checks, derived from what the analysis found. ----
@@ -553,6 +565,67 @@ void Prediction::planChecks() {
   checkCatalogStars();
   checkTargets();
   checkNotImproved();
+  rankChecks();
+}
+
+namespace {
+
+/// Which what-if a check's cause takes (checks of one family share one prediction).
+std::string whatIfFamily(const PlanCheck& c) {
+  if (c.code == "star_on_boresight" || c.code == "stars_near_boresight") return "off-axis";
+  if (c.code == "narrow_field") return "wide-field";
+  if (c.code == "single_rotation_axis") return !c.args.empty() && c.args[0] == "none" ? "two-turns" : "turn";
+  if (c.code == "weak_direction" || c.code == "state_not_improved") return "turn";
+  if (c.code == "few_star_sightings") return "new-stars";
+  if (c.code == "rotation_loses_star") return "slower-" + std::to_string(c.segment);
+  if (c.code == "weakly_observable_state") return "longer-2";
+  if (c.code == "plan_too_short") return "longer-" + (c.args.size() > 5 ? c.args[5] : std::string());
+  return "";
+}
+
+int severityRank(const std::string& s) { return s == "error" ? 0 : s == "warning" ? 1 : 2; }
+
+}  // namespace
+
+void Prediction::rankChecks() {
+  // Each cause removed, predicted (covariance only, no checks, no segment details): how much
+  // sigma it explains. Then severity first, the larger improvement first within a severity.
+  ObservabilityOptions o = opt_;
+  o.runChecks = false;
+  o.segmentDetails = false;
+  o.historyInterval = 0.0;
+  std::vector<std::pair<std::string, std::optional<StateVec>>> done;
+  for (PlanCheck& c : rep_.checks) {
+    const std::string family = whatIfFamily(c);
+    if (family.empty()) continue;
+    auto it = std::find_if(done.begin(), done.end(), [&](const auto& d) { return d.first == family; });
+    if (it == done.end()) {
+      std::optional<StateVec> sigma;
+      if (const std::optional<Scenario> s2 = scenarioWithoutCause(sim_.scenario(), c))
+        sigma = analyzeObservability(*s2, o).finalSigma;
+      done.emplace_back(family, sigma);
+      it = done.end() - 1;
+    }
+    if (!it->second) continue;
+    const StateVec& fixed = *it->second;
+    std::vector<int> states = c.states;
+    if (states.empty())
+      for (int k = 0; k < kNumStates; ++k)
+        if (k < kDv || k >= kEps) states.push_back(k);
+    for (int k : states) {
+      if (!(fixed[k] > 0.0)) continue;
+      const double r = rep_.finalSigma[k] / fixed[k];
+      if (c.improvedState < 0 || r > c.improvement) {
+        c.improvement = r;
+        c.improvedState = k;
+        c.sigmaIfFixed = fixed[k];
+      }
+    }
+  }
+  std::stable_sort(rep_.checks.begin(), rep_.checks.end(), [](const PlanCheck& a, const PlanCheck& b) {
+    const int ra = severityRank(a.severity), rb = severityRank(b.severity);
+    return ra != rb ? ra < rb : a.improvement > b.improvement;
+  });
 }
 
 void Prediction::checkBoresight() {
@@ -563,16 +636,31 @@ void Prediction::checkBoresight() {
     double offBoresightSum = 0.0;
     for (const Vec3& r_s : sightedRs_) offBoresightSum += std::atan2(std::hypot(r_s.x(), r_s.y()), r_s.z());
     const double meanOffBoresight = offBoresightSum / sightings_;
-    const bool onAxis = ratio > 50.0;
-    check(onAxis ? "star_on_boresight" : "stars_near_boresight", onAxis ? "error" : "warning",
-          "alpha_z ends " + fmt("%.0f", ratio) + " times less certain than alpha_x/alpha_y (" +
-              fmt("%.3g", rep_.finalSigma[kAlpha + 2] / units::kArcsec) + " arcsec): the stars lie " +
-              fmt("%.1f", meanOffBoresight / units::kArcsec) +
-              " arcsec from the boresight on average, so a turn about the boresight hardly moves them.",
-          "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.",
-          {kAlpha + 2}, -1,
-          {fmt("%.0f", ratio), fmt("%.3g", rep_.finalSigma[kAlpha + 2] / units::kArcsec),
-           fmt("%.1f", meanOffBoresight / units::kArcsec)});
+    // Stars spread uniformly over a square field lie 0.77 of its half width off the boresight on
+    // average. Below 0.3 of the half width they are near it; above, they are already as far off
+    // as the field allows, and the advice to choose stars off the boresight would teach the wrong
+    // lesson: either the field is narrow (the lever arm it allows is small) or the cause is
+    // elsewhere (a single rotation axis: the weak-direction checks name it).
+    const double field = std::min(sc_.star.fieldX, sc_.star.fieldY);
+    const double fraction = meanOffBoresight / (0.5 * field);
+    const std::vector<std::string> args = {fmt("%.0f", ratio),
+                                           fmt("%.3g", rep_.finalSigma[kAlpha + 2] / units::kArcsec),
+                                           fmt("%.1f", meanOffBoresight / units::kArcsec)};
+    const std::string lead = "alpha_z ends " + args[0] + " times less certain than alpha_x/alpha_y (" + args[1] +
+                             " arcsec): the stars lie " + args[2] + " arcsec from the boresight on average";
+    if (fraction < 0.3) {
+      const bool onAxis = ratio > 50.0;
+      check(onAxis ? "star_on_boresight" : "stars_near_boresight", onAxis ? "error" : "warning",
+            lead + ", so a turn about the boresight hardly moves them.",
+            "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field.",
+            {kAlpha + 2}, -1, args);
+    } else if (field < kNarrowField) {
+      check("narrow_field", "warning",
+            lead + " (" + fmt("%.2f", fraction) + " of the half field): as far off as the " +
+                fmt("%g", field / units::kDeg) + " deg field allows, so a turn about the boresight moves them little.",
+            "Use a wider field: alpha_z's lever arm is the stars' offset from the boresight.", {kAlpha + 2}, -1,
+            {args[0], args[1], args[2], fmt("%.2f", fraction), fmt("%g", field / units::kDeg)});
+    }
   }
 }
 
@@ -598,8 +686,11 @@ void Prediction::checkWeakDirections() {
       check("single_rotation_axis", "error",
             std::string(axesN.empty() ? "The plan has no rotation" : "Every rotation turns about one axis") + ": " +
                 w.text + ".",
-            "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.", w.states,
-            -1, withWeak({axesN.empty() ? "none" : "one"}, w));
+            axesN.empty()
+                ? "Add rotations about two different axes (for example heading 90 deg, then roll 45 deg at "
+                  "15 deg/s), each followed by a dwell."
+                : "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one.",
+            w.states, -1, withWeak({axesN.empty() ? "none" : "one"}, w));
     } else if (static_cast<int>(starIds_.size()) < 3) {
       check("few_star_sightings", "error",
             "Only " + std::to_string(starIds_.size()) + " distinct star(s) seen: " + w.text + ".",
@@ -722,6 +813,135 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
   return Prediction(sc, opt).run();
 }
 
+namespace {
+
+/// The plan with a 45 deg turn at 15 deg/s about the body axis (z, y or x) most perpendicular in
+/// n to the plan's turn axes, in the middle of its longest hold (the hold shortened by the turn).
+/// False when no hold is long enough (20 s).
+bool insertTurn(Plan& plan) {
+  plan = plan.withDurations();
+  const Trajectory traj(plan);
+  const auto& spans = traj.spans();
+  std::vector<Vec3> axesN;
+  for (const auto& sp : spans)
+    if (std::abs(sp.angle) > 1e-9) axesN.push_back(eulerToDcm(sp.startAttitude) * sp.axis);
+  std::size_t hold = spans.size();
+  double longest = 20.0;
+  for (std::size_t i = 0; i < spans.size() && i < plan.segments.size(); ++i)
+    if (plan.segments[i].type == SegmentType::Hold && spans[i].end - spans[i].start >= longest) {
+      hold = i;
+      longest = spans[i].end - spans[i].start;
+    }
+  if (hold == spans.size()) return false;
+  const Mat3 C = eulerToDcm(spans[hold].startAttitude);
+  const char* names[3] = {"z", "y", "x"};
+  const Vec3 body[3] = {Vec3::UnitZ(), Vec3::UnitY(), Vec3::UnitX()};
+  int pick = 0;
+  double pickDot = 2.0;
+  for (int b = 0; b < 3; ++b) {
+    double worst = 0.0;
+    for (const Vec3& a : axesN) worst = std::max(worst, std::abs((C * body[b]).dot(a)));
+    if (worst < pickDot - 1e-9) {
+      pick = b;
+      pickDot = worst;
+    }
+  }
+  Segment turn;
+  turn.type = SegmentType::Rotate;
+  turn.label = "what-if: turn about a new axis";
+  turn.axis = body[pick];
+  turn.axisName = names[pick];
+  turn.rate = 15.0 * units::kDeg;
+  turn.angle = 45.0 * units::kDeg;
+  const double turnTime = *turn.angle / turn.rate;
+  Segment first = plan.segments[hold], second = plan.segments[hold];
+  first.duration = 0.5 * longest;
+  second.duration = 0.5 * longest - turnTime;
+  plan.segments[hold] = first;
+  const auto at = plan.segments.begin() + static_cast<std::ptrdiff_t>(hold) + 1;
+  plan.segments.insert(plan.segments.insert(at, turn) + 1, second);
+  return true;
+}
+
+/// A final hold making the plan `factor` times as long (within Plan::kMaxDuration).
+bool lengthen(Plan& plan, double factor) {
+  plan = plan.withDurations();
+  const double T = Trajectory(plan).duration();
+  const double add = std::min(T * (factor - 1.0), Plan::kMaxDuration - T);
+  if (!(add >= 1.0)) return false;
+  Segment h;
+  h.type = SegmentType::Hold;
+  h.label = "what-if: a longer plan";
+  h.duration = add;
+  plan.segments.push_back(h);
+  return true;
+}
+
+/// Segment k turned at no more than maxRate (rad/s), the following hold shortened by the time
+/// added when it is long enough.
+bool slowDown(Plan& plan, std::size_t k, double maxRate) {
+  plan = plan.withDurations();
+  if (k >= plan.segments.size()) return false;
+  const double before = Trajectory(plan).spans()[k].end - Trajectory(plan).spans()[k].start;
+  Segment& s = plan.segments[k];
+  if (s.type == SegmentType::Rotate) {
+    if (std::abs(s.rate) <= maxRate) return false;
+    const double angle = s.angle ? *s.angle : s.rate * *s.duration;
+    s.rate = std::copysign(maxRate, s.rate);
+    s.angle = angle;
+    s.duration.reset();
+  } else if (s.type == SegmentType::RotateTo) {
+    if (s.maxRate <= maxRate) return false;
+    s.maxRate = maxRate;
+  } else {
+    return false;
+  }
+  const Trajectory traj(plan);
+  const double added = traj.spans()[k].end - traj.spans()[k].start - before;
+  if (k + 1 < plan.segments.size() && plan.segments[k + 1].type == SegmentType::Hold &&
+      *plan.segments[k + 1].duration > added + 1.0)
+    *plan.segments[k + 1].duration -= added;
+  return true;
+}
+
+}  // namespace
+
+std::optional<Scenario> scenarioWithoutCause(const Scenario& sc, const PlanCheck& c) {
+  Scenario s = sc;
+  const std::string family = whatIfFamily(c);
+  try {
+    bool changed = false;
+    if (family == "off-axis") {
+      s.star.mode = StarMode::Synthetic;
+      changed = true;
+    } else if (family == "wide-field") {
+      s.star.fieldX = std::max(s.star.fieldX, 10.0 * units::kDeg);
+      s.star.fieldY = std::max(s.star.fieldY, 10.0 * units::kDeg);
+      changed = true;
+    } else if (family == "turn") {
+      changed = insertTurn(s.plan);
+    } else if (family == "two-turns") {
+      changed = insertTurn(s.plan) && insertTurn(s.plan);
+    } else if (family == "new-stars") {
+      const double quarter = 0.25 * Trajectory(s.plan).duration();
+      changed = s.star.changeInterval > quarter;
+      s.star.changeInterval = std::min(s.star.changeInterval, quarter);
+    } else if (family.rfind("slower-", 0) == 0 && c.segment >= 0) {
+      changed = slowDown(s.plan, static_cast<std::size_t>(c.segment),
+                         0.8 * std::min(s.star.fieldX, s.star.fieldY) * s.star.rateHz);
+    } else if (family == "longer-2") {
+      changed = lengthen(s.plan, 2.0);
+    } else if (family.rfind("longer-", 0) == 0 && c.args.size() > 5) {
+      changed = lengthen(s.plan, std::min(4.0, std::max(1.0, std::stod(c.args[5]))));
+    }
+    if (!changed) return std::nullopt;
+    s.plan.validate();
+    return s;
+  } catch (const std::exception&) {
+    return std::nullopt;  // the changed plan is refused: no what-if for this cause
+  }
+}
+
 std::vector<WhatIfRow> compareObservability(const ObservabilityReport& a, const ObservabilityReport& b) {
   std::vector<WhatIfRow> rows;
   for (int k = 0; k < kNumStates; ++k)
@@ -754,6 +974,11 @@ json observabilityJson(const ObservabilityReport& r) {
     for (int s : c.states) st.push_back(name(s));
     json o = {{"code", c.code}, {"severity", c.severity}, {"message", c.message}, {"states", st}, {"fix", c.fix}};
     if (c.segment >= 0) o["segment"] = c.segment;
+    if (c.improvedState >= 0) {
+      o["improvement_if_fixed"] = c.improvement;
+      o["improved_state"] = name(c.improvedState);
+      o["sigma_if_fixed"] = c.sigmaIfFixed * stateScale(c.improvedState);
+    }
     checks.push_back(o);
   }
   json units = json::object();

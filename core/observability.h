@@ -68,6 +68,14 @@ struct PlanCheck {
   std::string fix;
   std::vector<int> states;
   int segment = -1;  ///< the segment it points at, or -1
+  /// How much the check explains: the what-if of its cause removed (scenarioWithoutCause), run
+  /// as a prediction. improvedState is the state of `states` (all but dV when empty) whose sigma
+  /// improves most; improvement = sigma now / sigmaIfFixed of that state (> 1: better).
+  /// improvedState -1 (improvement 1): no what-if for this cause (it costs time, not accuracy)
+  /// or the what-if plan was refused. JSON: improvement_if_fixed, improved_state, sigma_if_fixed.
+  double improvement = 1.0;
+  int improvedState = -1;
+  double sigmaIfFixed = 0.0;  ///< SI
   /// The numbers and names of message and fix, in order, for a user interface's own language
   /// (by code; a weak direction's args end the list). Not part of the JSON.
   std::vector<std::string> args;
@@ -93,6 +101,21 @@ struct ObservabilityReport {
 /// Analyses the scenario's plan and star sequence (the scenario's star source with its seed,
 /// no noise drawn). Linearised at the truth.
 ObservabilityReport analyzeObservability(const Scenario& sc, const ObservabilityOptions& opt = {});
+
+/// The scenario with a check's cause removed, for the what-if behind PlanCheck::improvement:
+/// - star_on_boresight / stars_near_boresight: synthetic stars spread over the field;
+/// - single_rotation_axis, weak_direction, state_not_improved: a 45 deg turn (15 deg/s) about the
+///   body axis most perpendicular (in n) to the plan's turn axes, put in the middle of the longest
+///   hold (the hold is shortened by the turn: the plan keeps its length); with no rotation at all
+///   two such turns (heading, then about a second axis);
+/// - few_star_sightings: a new star at least every quarter of the plan;
+/// - rotation_loses_star: the segment turned at 0.8 x field / frame period (the following hold
+///   shortened by the time added, when it can be);
+/// - weakly_observable_state: the plan twice as long (a final hold); plan_too_short: as long as
+///   the check estimates (at most 4x);
+/// - dwell_no_information, few_catalog_stars: none (nullopt).
+/// sc's plan must be resolved (no point_at). Nullopt also when the changed plan is refused.
+std::optional<Scenario> scenarioWithoutCause(const Scenario& sc, const PlanCheck& check);
 
 /// State-by-state comparison of two analyses (b relative to a): ratio of final sigmas.
 struct WhatIfRow {
