@@ -417,7 +417,8 @@ void Prediction::propagate(double t, double tNext) {
       const Mat3 Rd = constantRate ? axisAngle(piece->axis, piece->rate0 * dtImu_) : Mat3::Identity();
       Mat3 C;
       bool haveC = false;  // C is the previous full sub-step's attitude at a constant rate
-      for (double u = a; u < b - 1e-12; u += dtImu_) {
+      double u = a;        // the sub-step's start: a + k dtImu, summed as before (the same times)
+      while (u < b - 1e-12) {
         const double h = std::min(dtImu_, b - u);
         if (haveC && h == dtImu_) {
           const Mat3 Cn = C * Rd;
@@ -427,6 +428,7 @@ void Prediction::propagate(double t, double tNext) {
           haveC = constantRate && h == dtImu_;
         }
         filter_.accumulate(C, f_n_, Vec3::Zero(), h);
+        u += dtImu_;
       }
     }
     a = b;
@@ -921,7 +923,8 @@ std::optional<Scenario> scenarioWithoutCause(const Scenario& sc, const PlanCheck
     } else if (family == "turn") {
       changed = insertTurn(s.plan);
     } else if (family == "two-turns") {
-      changed = insertTurn(s.plan) && insertTurn(s.plan);
+      changed = insertTurn(s.plan);               // the first axis
+      if (changed) changed = insertTurn(s.plan);  // and a second one
     } else if (family == "new-stars") {
       const double quarter = 0.25 * Trajectory(s.plan).duration();
       changed = s.star.changeInterval > quarter;
@@ -944,6 +947,7 @@ std::optional<Scenario> scenarioWithoutCause(const Scenario& sc, const PlanCheck
 
 std::vector<WhatIfRow> compareObservability(const ObservabilityReport& a, const ObservabilityReport& b) {
   std::vector<WhatIfRow> rows;
+  rows.reserve(kNumStates);
   for (int k = 0; k < kNumStates; ++k)
     rows.push_back(
         {k, a.finalSigma[k], b.finalSigma[k], a.finalSigma[k] > 0 ? b.finalSigma[k] / a.finalSigma[k] : 0.0});

@@ -195,10 +195,12 @@ void PlanEditor::showStatus() {
         tr("<span style='color:#b00000'>Invalid plan: %1</span>").arg(model_->validationError().toHtmlEscaped()));
     return;
   }
-  const QString valid =
-      tr("Valid plan: %n segment(s), %1 s.", nullptr, model_->rowCount()).arg(model_->duration(), 0, 'f', 1);
-  // Green only when no error or warning check stands.
+  // Green only when no error or warning check stands. With an error the plan runs but cannot
+  // calibrate: it is not called valid next to the error.
   const bool error = worstSeverity_ == QLatin1String("error"), warning = worstSeverity_ == QLatin1String("warning");
+  const QString valid =
+      error ? tr("Plan: %n segment(s), %1 s.", nullptr, model_->rowCount()).arg(model_->duration(), 0, 'f', 1)
+            : tr("Valid plan: %n segment(s), %1 s.", nullptr, model_->rowCount()).arg(model_->duration(), 0, 'f', 1);
   const char* colour = error ? "#b00000" : warning ? "#8a5a00" : "#006000";
   QString html = QStringLiteral("<span style='color:%1'>%2</span>").arg(QLatin1String(colour), valid.toHtmlEscaped());
   if ((error || warning) && !worstText_.isEmpty())

@@ -75,8 +75,14 @@ int cmdObservability(const std::vector<std::string>& args) {
   }
   std::printf("checks:\n");
   if (r.checks.empty()) std::printf("  none: every state is observable with this plan\n");
-  for (const auto& c : r.checks)
+  for (const auto& c : r.checks) {
     std::printf("  [%s] %s: %s\n      fix: %s\n", c.severity.c_str(), c.code.c_str(), c.message.c_str(), c.fix.c_str());
+    if (c.improvedState >= 0)
+      std::printf("      if fixed: %s %.4g -> %.4g %s (x%.3g)\n", std::string(kStateNames[c.improvedState]).c_str(),
+                  r.finalSigma[c.improvedState] * stateScale(c.improvedState),
+                  c.sigmaIfFixed * stateScale(c.improvedState), std::string(stateUnit(c.improvedState)).c_str(),
+                  c.improvement);
+  }
   return 0;
 }
 

@@ -502,6 +502,16 @@ bool localizedCheck(const PlanCheck& c, QString* message, QString* fix) {
         a);
     f = fixOf(QT_TRANSLATE_NOOP(
         "PlanCheck", "Choose stars well off the boresight (a few tenths of the field or more), or use a wider field."));
+  } else if (k == "narrow_field") {
+    m = localized(
+        "PlanCheck",
+        QT_TRANSLATE_NOOP("PlanCheck",
+                          "alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie "
+                          "%3 arcsec from the boresight on average (%4 of the half field): as far off as the "
+                          "%5 deg field allows, so a turn about the boresight moves them little."),
+        a);
+    f = fixOf(QT_TRANSLATE_NOOP("PlanCheck",
+                                "Use a wider field: alpha_z's lever arm is the stars' offset from the boresight."));
   } else if (k == "single_rotation_axis" && !a.empty()) {
     const QString w = localizedWeak(c.states, a, 1);
     const QString lead = a[0] == "none"
@@ -509,8 +519,13 @@ bool localizedCheck(const PlanCheck& c, QString* message, QString* fix) {
                              : QCoreApplication::translate("PlanCheck", "Every rotation turns about one axis");
     if (!w.isEmpty())
       m = localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "%1: %2."), {lead.toStdString(), w.toStdString()});
-    f = fixOf(QT_TRANSLATE_NOOP(
-        "PlanCheck", "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after the first one."));
+    f = a[0] == "none"
+            ? fixOf(QT_TRANSLATE_NOOP("PlanCheck",
+                                      "Add rotations about two different axes (for example heading 90 deg, then roll "
+                                      "45 deg at 15 deg/s), each followed by a dwell."))
+            : fixOf(QT_TRANSLATE_NOOP("PlanCheck",
+                                      "Add a rotation about a second axis (for example roll 45 deg at 15 deg/s) after "
+                                      "the first one."));
   } else if (k == "few_star_sightings" && !a.empty()) {
     const QString w = a.size() > 1 ? localizedWeak(c.states, a, 1) : QString();
     m = a.size() > 1 ? localized("PlanCheck", QT_TRANSLATE_NOOP("PlanCheck", "Only %1 distinct star(s) seen: %2."),
@@ -614,9 +629,18 @@ void ObservabilityPanel::setReport(const ObservabilityReport& r, const std::vect
   refreshTargets();
   table_->resizeColumnsToContents();
   checks_->clear();
-  // Worst first: what to change comes before what is merely noted.
+  // Worst first: what to change comes before what is merely noted (the core's order: severity, then
+  // how much each cause explains).
   for (const PlanCheck& c : sortedChecks(r.checks)) {
-    auto* it = new QListWidgetItem(checkDisplayText(c), checks_);
+    QString text = checkDisplayText(c);
+    // How much the check explains: its cause removed, predicted (the order's reason).
+    if (c.improvedState >= 0)
+      text += QStringLiteral("\n") + tr("Without this cause: %1 %2 → %3 %4 (×%5)")
+                                         .arg(stateLabel(c.improvedState),
+                                              fmt(r.finalSigma[c.improvedState] * stateScale(c.improvedState)),
+                                              fmt(c.sigmaIfFixed * stateScale(c.improvedState)),
+                                              stateUnitLabel(c.improvedState), fmt(c.improvement, 3));
+    auto* it = new QListWidgetItem(text, checks_);
     const QStyle::StandardPixmap icon = c.severity == "error"     ? QStyle::SP_MessageBoxCritical
                                         : c.severity == "warning" ? QStyle::SP_MessageBoxWarning
                                                                   : QStyle::SP_MessageBoxInformation;

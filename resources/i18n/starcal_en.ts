@@ -178,6 +178,18 @@
         <source>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</source>
         <translation>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</translation>
     </message>
+    <message>
+        <source>alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie %3 arcsec from the boresight on average (%4 of the half field): as far off as the %5 deg field allows, so a turn about the boresight moves them little.</source>
+        <translation>alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie %3 arcsec from the boresight on average (%4 of the half field): as far off as the %5 deg field allows, so a turn about the boresight moves them little.</translation>
+    </message>
+    <message>
+        <source>Use a wider field: alpha_z's lever arm is the stars' offset from the boresight.</source>
+        <translation>Use a wider field: alpha_z's lever arm is the stars' offset from the boresight.</translation>
+    </message>
+    <message>
+        <source>Add rotations about two different axes (for example heading 90 deg, then roll 45 deg at 15 deg/s), each followed by a dwell.</source>
+        <translation>Add rotations about two different axes (for example heading 90 deg, then roll 45 deg at 15 deg/s), each followed by a dwell.</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -2878,6 +2890,10 @@ state      target    designed  paper plan
         <source>%1 (×%2)</source>
         <translation>%1 (×%2)</translation>
     </message>
+    <message>
+        <source>Without this cause: %1 %2 → %3 %4 (×%5)</source>
+        <translation>Without this cause: %1 %2 → %3 %4 (×%5)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ObservabilityPlot</name>
@@ -3003,6 +3019,10 @@ state      target    designed  paper plan
     <message>
         <source>Warning:</source>
         <translation>Warning:</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: %n segment(s), %1 s.</source>
+        <translation><numerusform>Plan: %n segment, %1 s.</numerusform><numerusform>Plan: %n segments, %1 s.</numerusform></translation>
     </message>
 </context>
 <context>

@@ -178,6 +178,18 @@
         <source>Use a deeper catalogue (kstars-data's stars.dat, about 126,000 stars to V 9, or stellarium-data's Hipparcos/Tycho files) with a matching magnitude limit, or point_at segments that aim the boresight at bright stars.</source>
         <translation>使用更深的星表(kstars-data 的 stars.dat,约 126,000 颗星至 9 等,或 stellarium-data 的 Hipparcos/Tycho 文件)并设相应的星等限,或用 point_at 段将视轴对准亮星。</translation>
     </message>
+    <message>
+        <source>alpha_z ends %1 times less certain than alpha_x/alpha_y (%2 arcsec): the stars lie %3 arcsec from the boresight on average (%4 of the half field): as far off as the %5 deg field allows, so a turn about the boresight moves them little.</source>
+        <translation>αz 最终的不确定度是 αx/αy 的 %1 倍(%2″):恒星平均距视轴 %3″(半视场的 %4),已是 %5° 视场所允许的最远处,因此绕视轴转动对它们的移动很小。</translation>
+    </message>
+    <message>
+        <source>Use a wider field: alpha_z's lever arm is the stars' offset from the boresight.</source>
+        <translation>使用更大的视场:αz 的力臂就是恒星偏离视轴的距离。</translation>
+    </message>
+    <message>
+        <source>Add rotations about two different axes (for example heading 90 deg, then roll 45 deg at 15 deg/s), each followed by a dwell.</source>
+        <translation>加入绕两个不同轴的转动(例如先转航向 90°,再以 15°/s 横滚 45°),每次转动后停留一段时间。</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -2878,6 +2890,10 @@ state      target    designed  paper plan
         <source>%1 (×%2)</source>
         <translation>%1(×%2)</translation>
     </message>
+    <message>
+        <source>Without this cause: %1 %2 → %3 %4 (×%5)</source>
+        <translation>去掉此原因:%1 %2 → %3 %4(×%5)</translation>
+    </message>
 </context>
 <context>
     <name>starcal::gui::ObservabilityPlot</name>
@@ -3003,6 +3019,10 @@ state      target    designed  paper plan
     <message>
         <source>Warning:</source>
         <translation>警告:</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: %n segment(s), %1 s.</source>
+        <translation><numerusform>计划:%n 段,%1 秒。</numerusform></translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QUndoStack>
 #include <QtTest>
@@ -103,6 +104,22 @@ class TstPlanEditor : public QObject {
     m.undoStack()->undo();
     QVERIFY(m.isValid());
     QCOMPARE(m.errorRow(), -1);
+  }
+
+  void statusNeverValidWithAnError() {
+    // Issue 28: the plan's status line never says "Valid" and "Error" together.
+    PlanEditor ed;
+    auto* status = ed.findChild<QLabel*>(QStringLiteral("plan-status"));
+    QVERIFY(status);
+    ed.setWorstCheck(QStringLiteral("error"), QStringLiteral("Every rotation turns about one axis"));
+    QVERIFY2(status->text().contains(QStringLiteral("Error:")), qPrintable(status->text()));
+    QVERIFY2(!status->text().contains(QStringLiteral("Valid")), qPrintable(status->text()));
+    ed.setWorstCheck(QStringLiteral("warning"), QStringLiteral("a weak direction"));
+    QVERIFY2(
+        status->text().contains(QStringLiteral("Valid plan")) && status->text().contains(QStringLiteral("Warning:")),
+        qPrintable(status->text()));
+    ed.setWorstCheck(QString(), QString());
+    QVERIFY(status->text().contains(QStringLiteral("Valid plan")) && !status->text().contains(QStringLiteral("Error")));
   }
 
   void moveAndEditorWidget() {
