@@ -773,9 +773,9 @@ void Prediction::checkCatalogStars() {
     if (av.few)
       check("few_catalog_stars", av.emptyDwells > 0 ? "warning" : "info", av.message, av.suggestion, {}, -1,
             {fmt("%g", sc_.star.fieldX / units::kDeg) + "x" + fmt("%g", sc_.star.fieldY / units::kDeg),
-             fmt("%.2f", av.expectedInField), fmt("%.1f", sc_.star.magnitudeLimit), std::to_string(av.catalogStars),
-             fmt("%.3f", av.perSquareDegree), std::to_string(av.emptyDwells), std::to_string(av.dwells),
-             av.emptySegments});
+             fmt(av.expectedInField < 10.0 ? "%.2g" : "%.0f", av.expectedInField), fmt("%.1f", sc_.star.magnitudeLimit),
+             std::to_string(av.catalogStars), fmt("%.3f", av.perSquareDegree), std::to_string(av.emptyDwells),
+             std::to_string(av.dwells), av.emptySegments});
   }
 }
 

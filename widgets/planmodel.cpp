@@ -39,6 +39,17 @@ const char* const kTypeKeys[4] = {"hold", "rotate", "rotate_to", "point_at"};
 
 QString num(double v, int prec = 6) { return QString::number(v, 'g', prec); }
 
+/// A value the plan computes (a slew's duration, a start or end time, a turned angle): to 0.1 s or
+/// 0.1 deg, the precision a plan is read at, without a trailing ".0" ("311.4", "300"; a value
+/// under 1 with two significant digits). What was typed is shown as typed (num).
+QString derivedNum(double v) {
+  if (std::abs(v) < 1.0 && v != 0.0) return QString::number(v, 'g', 2);
+  QString t = QString::number(v, 'f', 1);
+  if (t.endsWith(QStringLiteral(".0"))) t.chop(2);
+  if (t == QStringLiteral("-0")) t = QStringLiteral("0");
+  return t;
+}
+
 bool parseNumber(const QVariant& v, double& out) {
   bool ok = false;
   out = v.toString().trimmed().toDouble(&ok);
@@ -132,7 +143,7 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const {
       if (s.duration)
         text = num(*s.duration);
       else if (span) {
-        text = num(span->end - span->start);
+        text = derivedNum(span->end - span->start);
         derived = true;
       }
       break;
@@ -141,7 +152,7 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const {
         if (s.angle)
           text = num(*s.angle / kDeg);
         else if (span) {
-          text = num(span->angle / kDeg);
+          text = derivedNum(span->angle / kDeg);
           derived = true;
         }
       }
@@ -151,18 +162,18 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const {
         if (s.until)
           text = num(*s.until);
         else if (span) {
-          text = num(span->end);
+          text = derivedNum(span->end);
           derived = true;
         }
       }
       break;
     case ColLabel: text = QString::fromStdString(s.label); break;
     case ColStart:
-      if (span) text = num(span->start);
+      if (span) text = derivedNum(span->start);
       derived = true;
       break;
     case ColEnd:
-      if (span) text = num(span->end);
+      if (span) text = derivedNum(span->end);
       derived = true;
       break;
     case ColAttitude: {

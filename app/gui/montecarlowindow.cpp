@@ -133,16 +133,17 @@ void MonteCarloWindow::buildTable() {
     for (int c = 0; c < 8; ++c) {
       auto* it = new QTableWidgetItem(c == 0 ? stateLabel(i) : c == 1 ? stateUnitLabel(i) : QString());
       it->setTextAlignment(c < 2 ? (Qt::AlignLeft | Qt::AlignVCenter) : (Qt::AlignRight | Qt::AlignVCenter));
-      table_->setItem(i, c, it);
+      table_->setItem(rowOf(i), c, it);
     }
   table_->setToolTip(tr("NEES: mean of error²/σ² over the runs (1 when the filter's σ is right)."));
 }
 
 QWidget* MonteCarloWindow::buildHistogram() {
   histState_ = new QComboBox(this);
-  for (int i = 0; i < kNumStates; ++i)
-    histState_->addItem(QStringLiteral("%1 [%2]").arg(stateLabel(i), stateUnitLabel(i)), i);
-  histState_->setCurrentIndex(12);
+  for (int r = 0; r < kNumStates; ++r)
+    for (int i = 0; i < kNumStates; ++i)
+      if (rowOf(i) == r) histState_->addItem(QStringLiteral("%1 [%2]").arg(stateLabel(i), stateUnitLabel(i)), i);
+  histState_->setCurrentIndex(rowOf(kAlpha));
   hist_ = new QCustomPlot(this);
   hist_->setObjectName(QStringLiteral("mc-histogram"));
   stylePlot(hist_);
@@ -224,6 +225,21 @@ void MonteCarloWindow::start() {
 
 void MonteCarloWindow::cancel() { worker_->cancel = true; }
 
+int MonteCarloWindow::rowOf(int state) {
+  if (state >= kAlpha) return state - kAlpha;
+  if (state >= kEps) return state - kEps + 3;
+  return state + 9;
+}
+
+QString MonteCarloWindow::statisticText(double value, double se) {
+  if (!std::isfinite(value)) return QStringLiteral("—");
+  if (!(se > 0) || !std::isfinite(se)) return QString::number(value, 'g', 4);  // one run: no spread known
+  const int d = std::clamp(-static_cast<int>(std::floor(std::log10(se))), 0, 15);
+  QString t = QString::number(value, 'f', d);
+  if (t.startsWith(QLatin1Char('-')) && QString::number(0.0, 'f', d) == t.mid(1)) t.remove(0, 1);  // no "-0.00"
+  return t;
+}
+
 void MonteCarloWindow::showResult(const MonteCarloResult& r) {
   // NEES of one state over N runs: N x NEES is chi-square with N degrees of freedom for a filter
   // whose sigma is right, so its 95 % band is [chi2(0.025, N), chi2(0.975, N)] / N (50 runs:
@@ -234,17 +250,26 @@ void MonteCarloWindow::showResult(const MonteCarloResult& r) {
   for (int i = 0; i < kNumStates; ++i) {
     const StateStats& s = r.states[static_cast<std::size_t>(i)];
     const double k = stateScale(i);
-    const double vals[6] = {s.mean * k, s.std * k, s.rms * k, s.meanSigma * k, s.nees, 100.0 * s.within3Sigma};
-    for (int c = 0; c < 6; ++c) {
-      QString t = QString::number(vals[c], 'g', 4);
-      if (c == 5) t = QString::number(vals[c], 'f', 1) + QStringLiteral(" %");
-      table_->item(i, c + 2)->setText(t);
-    }
+    const int row = rowOf(i);
+    // Digits the runs support: the mean to its standard error std / sqrt(n), std and RMS to theirs,
+    // about value / sqrt(2 (n - 1)); the filter's sigma (an average of the filter's own numbers, not a
+    // sample statistic) to two significant digits; NEES to 0.01 (its band's digits); the fraction
+    // within 3 sigma in whole per cent (one run of 50 is 2 %).
+    const double seMean = n >= 2 ? s.std * k / std::sqrt(static_cast<double>(n)) : 0.0;
+    const double seStd = n >= 2 ? 1.0 / std::sqrt(2.0 * (n - 1)) : 0.0;
+    table_->item(row, 2)->setText(statisticText(s.mean * k, seMean));
+    table_->item(row, 3)->setText(statisticText(s.std * k, s.std * k * seStd));
+    table_->item(row, 4)->setText(statisticText(s.rms * k, s.rms * k * seStd));
+    const double sg = s.meanSigma * k;
+    table_->item(row, 5)->setText(sg > 0 && std::isfinite(sg) ? QString::number(sg, 'f', uncertaintyDecimals(sg))
+                                                              : QString::number(sg, 'g', 4));
+    table_->item(row, 6)->setText(QString::number(s.nees, 'f', 2));
+    table_->item(row, 7)->setText(QString::number(100.0 * s.within3Sigma, 'f', 0) + QStringLiteral(" %"));
     // Outside the band: the filter's sigma does not describe its error.
     const bool off = n >= 2 && (s.nees > bandHi || s.nees < bandLo);
     outside += off ? 1 : 0;
-    table_->item(i, 6)->setForeground(off ? QColor(190, 0, 0) : palette().color(QPalette::Text));
-    table_->item(i, 6)->setToolTip(
+    table_->item(row, 6)->setForeground(off ? QColor(190, 0, 0) : palette().color(QPalette::Text));
+    table_->item(row, 6)->setToolTip(
         off ? tr("outside the 95 % band [%1, %2] for %3 runs").arg(bandLo, 0, 'f', 2).arg(bandHi, 0, 'f', 2).arg(n)
             : QString());
   }

@@ -48,6 +48,12 @@ class MonteCarloWindow : public QWidget {
   void setThreads(int threads);
   MonteCarloPtr result() const { return result_; }
   QTableWidget* table() const { return table_; }
+  /// The table row of state i: alpha first (the result), then eps, nabla, phi and dV, as the
+  /// final estimates table.
+  static int rowOf(int state);
+  /// A Monte Carlo statistic to the digit its standard error allows: the value rounded at the
+  /// first significant digit of se (50 runs: a std to about 10 %, "0.020", not "0.01975").
+  static QString statisticText(double value, double se);
   QCustomPlot* histogram() const { return hist_; }
   bool running() const { return running_; }
 

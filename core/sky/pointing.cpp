@@ -22,6 +22,16 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
+/// An expected number of stars as it can be read: two significant digits under 10 ("0.2", "2.3"),
+/// whole above ("20", not "20.32": an average over the sky, not a count to a hundredth).
+std::string expectedCount(double v) { return v < 10.0 ? fmt("%.2g", v) : fmt("%.0f", v); }
+
+/// The catalogue as the scenario names it: "the bundled catalogue" rather than the path it was found
+/// at on this machine (a build tree's absolute path), a file of the user's as given.
+std::string catalogName(const std::string& configured) {
+  return configured.empty() || configured == kBundledCatalog ? "the bundled BSC5 catalogue" : configured;
+}
+
 std::string segName(std::size_t i, const Segment& s) {
   return "plan.segments[" + std::to_string(i) + "] (point_at " + s.star + ")";
 }
@@ -190,8 +200,8 @@ StarAvailability assessStarAvailability(const Scenario& sc) {
   a.ok = !a.few && a.emptyDwells == 0;
   a.emptySegments = emptyList;
   const std::string field = fmt("%g", sc.star.fieldX / kDeg) + "x" + fmt("%g", sc.star.fieldY / kDeg) + " deg field";
-  a.message = "The " + field + " holds " + fmt("%.2f", a.expectedInField) + " stars brighter than V " +
-              fmt("%.1f", sc.star.magnitudeLimit) + " on average with " + cat->source + " (" +
+  a.message = "The " + field + " holds " + expectedCount(a.expectedInField) + " stars brighter than V " +
+              fmt("%.1f", sc.star.magnitudeLimit) + " on average with " + catalogName(sc.star.catalog) + " (" +
               std::to_string(a.catalogStars) + " stars, " + fmt("%.3f", a.perSquareDegree) + " per square degree)";
   if (a.few) a.message += ": most pointings see no star";
   if (a.dwells > 0) {

@@ -140,8 +140,29 @@ class TstGuiExport : public QObject {
     QVERIFY(done.wait(120000));
     QVERIFY(mc.result());
     QCOMPARE(static_cast<int>(mc.result()->errors.size()), 12);
-    QVERIFY(!mc.table()->item(12, 2)->text().isEmpty());  // alpha_x mean error
-    QVERIFY(!mc.table()->item(12, 6)->text().isEmpty());  // NEES
+    // alpha first, as the final estimates table (issue 28: it was listed last).
+    QCOMPARE(MonteCarloWindow::rowOf(kAlpha), 0);
+    QCOMPARE(mc.table()->item(0, 0)->text(), stateLabel(kAlpha));
+    QCOMPARE(mc.table()->item(3, 0)->text(), stateLabel(kEps));
+    QVERIFY(!mc.table()->item(0, 2)->text().isEmpty());  // alpha_x mean error
+    QVERIFY(!mc.table()->item(0, 6)->text().isEmpty());  // NEES
+    // Digits the 12 runs support: the std ends at the first digit of its standard error
+    // (std / sqrt(22), about 21 %): one or two significant digits, and it rounds the std.
+    for (int i : {int(kAlpha), kAlpha + 2, int(kEps), int(kNabla)}) {
+      const StateStats& st = mc.result()->states[static_cast<std::size_t>(i)];
+      const double k = stateScale(i), se = st.std * k / std::sqrt(22.0);
+      const QString t = mc.table()->item(MonteCarloWindow::rowOf(i), 3)->text();
+      bool ok = false;
+      const double shown = t.toDouble(&ok);
+      QVERIFY2(ok && std::abs(shown - st.std * k) <= se, qPrintable(t));
+      QString digits = t;
+      digits.remove(QLatin1Char('.'));
+      while (digits.startsWith(QLatin1Char('0'))) digits.remove(0, 1);
+      if (se < 1.0) QVERIFY2(digits.size() <= 2, qPrintable(t));
+    }
+    QCOMPARE(MonteCarloWindow::statisticText(0.01975, 0.002), QString("0.020"));
+    QCOMPARE(MonteCarloWindow::statisticText(1.432e-05, 2e-6), QString("0.000014"));
+    QCOMPARE(MonteCarloWindow::statisticText(-0.001, 0.05), QString("0.00"));
     QVERIFY(mc.histogram()->plottableCount() >= 1);
     const QString csv = dir.filePath("mc.csv");
     QString err;

@@ -208,6 +208,14 @@ class TstPlanEditor : public QObject {
     });
     QVERIFY2(m.isValid(), qPrintable(m.validationError()));
     QVERIFY(m.spans()[2].end > m.spans()[2].start);
+    // The slew's computed times to 0.1 s (issue 28: "11.4074", "311.407"), the typed ones as typed.
+    for (int c : {int(PlanModel::ColDuration), int(PlanModel::ColStart), int(PlanModel::ColEnd)}) {
+      const QString t = m.data(m.index(2, c)).toString();
+      QVERIFY2(!t.contains(QLatin1Char('.')) || t.size() - t.indexOf(QLatin1Char('.')) <= 2, qPrintable(t));
+    }
+    const double end = m.spans()[2].end;
+    QCOMPARE(m.data(m.index(2, PlanModel::ColEnd)).toString().toDouble(), std::round(end * 10) / 10);
+    QCOMPARE(m.data(m.index(0, PlanModel::ColDuration)).toString(), QStringLiteral("300"));
     // Named as the operator knows the star (issue 12).
     QVERIFY2(m.data(m.index(2, PlanModel::ColAttitude))
                  .toString()

@@ -430,7 +430,9 @@ void TestSkySource::narrowFieldFewStars() {
   QVERIFY(a.emptyDwells > 0);
   const QString msg = QString::fromStdString(a.message), fix = QString::fromStdString(a.suggestion);
   qInfo("%s | %s", qPrintable(msg), qPrintable(fix));
-  QVERIFY2(msg.contains("1x1 deg field") && msg.contains("0.20"), qPrintable(msg));
+  QVERIFY2(msg.contains("1x1 deg field") && msg.contains("holds 0.2 stars"), qPrintable(msg));
+  // The catalogue by its name, not the path it was found at on this machine (issue 28).
+  QVERIFY2(msg.contains("the bundled BSC5 catalogue") && !msg.contains(QLatin1Char('/')), qPrintable(msg));
   QVERIFY2(fix.contains("kstars-data") && fix.contains("stellarium-data") && fix.contains("point_at"), qPrintable(fix));
   // The run itself reports the empty frames.
   const RunResult r = runSimulation(sc, 1);
@@ -441,6 +443,8 @@ void TestSkySource::narrowFieldFewStars() {
   const StarAvailability w = assessStarAvailability(catalogScenario(10.0, 3));
   QVERIFY(w.ok && !w.few);
   QVERIFY(w.expectedInField > 19.0);
+  // An average number of stars, written as one (issue 28: "20.32 stars").
+  QVERIFY2(QString::fromStdString(w.message).contains("holds 20 stars"), w.message.c_str());
   const StarAvailability n = assessStarAvailability(Scenario::preset("sky-narrow"));
   QVERIFY(n.few);
   QCOMPARE(n.emptyDwells, std::size_t(1));  // only the zenith dwell
