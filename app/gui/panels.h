@@ -43,7 +43,9 @@ QString withStateSymbols(QString text);
 
 /// What the window, the banner and the certificate know about a finished run beyond its
 /// RunResult: the verdict (computed here, as the CLI does), the tolerance, and the source.
-struct RunOutcome {
+// bugprone-exception-escape: the implicit special members, through the noexcept move of the nlohmann::json
+// member (library code clang-tidy 14 cannot prove non-throwing); reported for any change of panels.cpp.
+struct RunOutcome {  // NOLINT(bugprone-exception-escape)
   enum class Source { Simulation, Replay, Live };
   Source source = Source::Simulation;
   Verdict verdict;
