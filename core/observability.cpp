@@ -579,7 +579,7 @@ std::string whatIfFamily(const PlanCheck& c) {
   if (c.code == "single_rotation_axis") return !c.args.empty() && c.args[0] == "none" ? "two-turns" : "turn";
   if (c.code == "weak_direction" || c.code == "state_not_improved") return "turn";
   if (c.code == "few_star_sightings") return "new-stars";
-  if (c.code == "rotation_loses_star") return "slower-" + std::to_string(c.segment);
+  if (c.code == "rotation_loses_star") return "slower";  // one cause: turns too fast to track
   if (c.code == "weakly_observable_state") return "longer-2";
   if (c.code == "plan_too_short") return "longer-" + (c.args.size() > 5 ? c.args[5] : std::string());
   return "";
@@ -880,7 +880,7 @@ bool lengthen(Plan& plan, double factor) {
 }
 
 /// Segment k turned at no more than maxRate (rad/s), the following hold shortened by the time
-/// added when it is long enough.
+/// added when it is long enough. False when it turns no faster already (or does not turn).
 bool slowDown(Plan& plan, std::size_t k, double maxRate) {
   plan = plan.withDurations();
   if (k >= plan.segments.size()) return false;
@@ -929,9 +929,9 @@ std::optional<Scenario> scenarioWithoutCause(const Scenario& sc, const PlanCheck
       const double quarter = 0.25 * Trajectory(s.plan).duration();
       changed = s.star.changeInterval > quarter;
       s.star.changeInterval = std::min(s.star.changeInterval, quarter);
-    } else if (family.rfind("slower-", 0) == 0 && c.segment >= 0) {
-      changed = slowDown(s.plan, static_cast<std::size_t>(c.segment),
-                         0.8 * std::min(s.star.fieldX, s.star.fieldY) * s.star.rateHz);
+    } else if (family == "slower") {
+      const double maxRate = 0.8 * std::min(s.star.fieldX, s.star.fieldY) * s.star.rateHz;
+      for (std::size_t k = 0; k < s.plan.segments.size(); ++k) changed = slowDown(s.plan, k, maxRate) || changed;
     } else if (family == "longer-2") {
       changed = lengthen(s.plan, 2.0);
     } else if (family.rfind("longer-", 0) == 0 && c.args.size() > 5) {

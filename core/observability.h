@@ -109,8 +109,8 @@ ObservabilityReport analyzeObservability(const Scenario& sc, const Observability
 ///   hold (the hold is shortened by the turn: the plan keeps its length); with no rotation at all
 ///   two such turns (heading, then about a second axis);
 /// - few_star_sightings: a new star at least every quarter of the plan;
-/// - rotation_loses_star: the segment turned at 0.8 x field / frame period (the following hold
-///   shortened by the time added, when it can be);
+/// - rotation_loses_star: every turn faster than 0.8 x field / frame period turned at that rate
+///   (each following hold shortened by the time added, when it can be): one cause, one prediction;
 /// - weakly_observable_state: the plan twice as long (a final hold); plan_too_short: as long as
 ///   the check estimates (at most 4x);
 /// - dwell_no_information, few_catalog_stars: none (nullopt).

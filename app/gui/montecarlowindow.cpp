@@ -171,7 +171,7 @@ void MonteCarloWindow::connectControls() {
     bar_->setValue(done);
     status_->setText(tr("%1 of %2 runs").arg(done).arg(total));
   });
-  connect(worker_, &MonteCarloWorker::finished, this, [this](MonteCarloPtr r) {
+  connect(worker_, &MonteCarloWorker::finished, this, [this](const MonteCarloPtr& r) {
     running_ = false;
     result_ = r;
     showResult(*r);
