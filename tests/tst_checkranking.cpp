@@ -9,34 +9,17 @@
 
 #include "design.h"
 #include "observability.h"
+#include "plan_test_util.h"
 #include "simulator.h"
 #include "units.h"
 
 using namespace starcal;
+using starcal::test::hold;
+using starcal::test::rot;
+using starcal::test::withPlan;
 using units::kArcsec;
-using units::kDeg;
 
 namespace {
-Segment hold(double d) {
-  Segment s;
-  s.type = SegmentType::Hold;
-  s.duration = d;
-  return s;
-}
-Segment rot(const char* axis, double rateDeg, double dur) {
-  Segment s;
-  s.type = SegmentType::Rotate;
-  s.axisName = axis;
-  s.axis = axis[0] == 'x' ? Vec3::UnitX() : axis[0] == 'y' ? Vec3::UnitY() : Vec3::UnitZ();
-  s.rate = rateDeg * kDeg;
-  s.duration = dur;
-  return s;
-}
-Scenario withPlan(const char* preset, std::vector<Segment> segs) {
-  Scenario sc = Scenario::preset(preset);
-  sc.plan.segments = std::move(segs);
-  return sc;
-}
 ObservabilityOptions quick() {
   ObservabilityOptions o;
   o.runChecks = false;
