@@ -81,6 +81,18 @@ struct Sink {
       n -= static_cast<std::size_t>(w);
     }
   }
+
+  /// One batch of frames: a datagram each over UDP, one write of them all over a stream (buf is
+  /// the caller's scratch, kept between batches).
+  void send(const std::vector<live::OutFrame>& frames, std::vector<std::uint8_t>& buf) {
+    if (datagram) {
+      for (const auto& f : frames) write(f.bytes.data(), f.bytes.size());
+      return;
+    }
+    buf.clear();
+    for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
+    write(buf.data(), buf.size());
+  }
 };
 
 bool resolve(const std::string& host, std::uint16_t port, int type, sockaddr_storage& out, socklen_t& len) {
@@ -363,13 +375,7 @@ int runWithTable(const Args& a, const Scenario& sc, live::SimDeviceOptions o, st
     }
     if (deviceUp) {
       try {
-        if (sink.datagram) {
-          for (const auto& f : frames) sink.write(f.bytes.data(), f.bytes.size());
-        } else {
-          buf.clear();
-          for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
-          sink.write(buf.data(), buf.size());
-        }
+        sink.send(frames, buf);
       } catch (const InputError&) {
         deviceUp = false;  // the receiver went away
         deviceGoneWall = wallNs();
@@ -504,13 +510,7 @@ int run(const std::vector<std::string>& args) {
                                 std::chrono::duration<double>(frames.front().t / speed));
       std::this_thread::sleep_until(due);
     }
-    if (sink.datagram) {
-      for (const auto& f : frames) sink.write(f.bytes.data(), f.bytes.size());
-    } else {
-      buf.clear();
-      for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
-      sink.write(buf.data(), buf.size());
-    }
+    sink.send(frames, buf);
     frames.clear();
   }
   if (sink.ptySlave >= 0) {  // let the receiver drain the pty before the hang-up
