@@ -438,10 +438,6 @@ UpdateInfo CalibrationEngine::offsetStarUpdate(const StarMeasurement& m, double 
 }
 
 UpdateInfo CalibrationEngine::attitudeUpdate(const AttitudeMeasurement& a, double frameT) {
-  if (filter_.extras() > 0)
-    throw InputError("model " + filter_.layout().modelName() +
-                     ": attitude measurements (STAR_ATTITUDE) are not supported with the IMU model's states yet; "
-                     "send star vectors");
   // Always relinearised (the model is exact); alpha_ is zero in PaperLinear, where x holds alpha.
   // With the time-offset state: C_n_s is the tracker's attitude at its exposure (IMU time
   // frameT - dt) brought to n at the stamp frameT; predicted C_s_m R(d) C_m_n(t) Rot(-w_in tau)

@@ -505,6 +505,17 @@ UpdateInfo CalibrationFilter::updateVelocity(const Vec3& v_n, const Vec3& v_ref,
   return info;
 }
 
+template void CalibrationFilter::updateExtras<2>(const Eigen::Matrix<double, 2, kNumStates>&,
+                                                 const Eigen::Matrix<double, 2, kNumStates>&, const Eigen::Matrix2d&,
+                                                 const Eigen::Matrix2d&, const Eigen::Vector2d*,
+                                                 const Eigen::Matrix<double, kNumStates, 2>&,
+                                                 const Eigen::Matrix<double, kNumStates, 2>&);
+template void CalibrationFilter::updateExtras<3>(const Eigen::Matrix<double, 3, kNumStates>&,
+                                                 const Eigen::Matrix<double, 3, kNumStates>&, const Eigen::Matrix3d&,
+                                                 const Eigen::Matrix3d&, const Eigen::Vector3d*,
+                                                 const Eigen::Matrix<double, kNumStates, 3>&,
+                                                 const Eigen::Matrix<double, kNumStates, 3>&);
+
 CalibrationFilter::ExtraVec CalibrationFilter::takeExtraFeedback() {
   ExtraVec fb = xa_;
   xa_.setZero(na_);

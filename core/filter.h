@@ -153,20 +153,21 @@ class CalibrationFilter {
   /// time offset's nominal); empty without them.
   ExtraVec takeExtraFeedback();
 
- private:
-  template <int M>
-  UpdateInfo update(const Eigen::Matrix<double, M, kNumStates>& H, const Eigen::Matrix<double, M, 1>& z,
-                    const Eigen::Matrix<double, M, M>& R, bool gate);
   /// The extra states' part of an update whose H has no extra columns (stars and velocity without the
-  /// time offset): K's extra rows from HPa = H Pxa, x and the three blocks in Joseph form. A (the
-  /// 15-state A = P0 - K HP0) and Ht: what the 15-state update used.
-  /// nu: the innovation when x is updated here (null: the caller sets xa), K and B1 = A H^T - K R
-  /// the 15-state update's.
+  /// time offset, and the attitude update of tracker_updates.h, which calls it after setState): K's
+  /// extra rows from HPa = H Pxa, x and the three blocks in Joseph form. HP0 = H P0 with the 15-state
+  /// P0 before the update, Si = S^-1. nu: the innovation when x is updated here (null: the caller
+  /// sets xa), K and B1 = A H^T - K R the 15-state update's (A = P0 - K HP0). Instantiated for M = 2, 3.
   template <int M>
   void updateExtras(const Eigen::Matrix<double, M, kNumStates>& H, const Eigen::Matrix<double, M, kNumStates>& HP0,
                     const Eigen::Matrix<double, M, M>& Si, const Eigen::Matrix<double, M, M>& R,
                     const Eigen::Matrix<double, M, 1>* nu, const Eigen::Matrix<double, kNumStates, M>& K,
                     const Eigen::Matrix<double, kNumStates, M>& B1);
+
+ private:
+  template <int M>
+  UpdateInfo update(const Eigen::Matrix<double, M, kNumStates>& H, const Eigen::Matrix<double, M, 1>& z,
+                    const Eigen::Matrix<double, M, M>& R, bool gate);
   void modelColumns(double T, const Vec3& f, const Vec3& w_in, const Vec3& cor, const Mat3& Mpv);
   Site site_;
   FilterConfig cfg_;

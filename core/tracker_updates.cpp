@@ -60,6 +60,7 @@ UpdateInfo augmentedUpdate(CalibrationFilter& f, TimeOffsetState* d, const AugMo
   }
   VecN xi = x0;
   Eigen::Matrix<double, M, 1> y;
+  Eigen::Matrix<double, M, 1> nuLast = Eigen::Matrix<double, M, 1>::Zero();  // the innovation of the last step
   MatMN H;
   model(xi, y, H);
   if (!d) H.col(kNumStates).setZero();
@@ -76,6 +77,7 @@ UpdateInfo augmentedUpdate(CalibrationFilter& f, TimeOffsetState* d, const AugMo
     }
     const MatNM K = llt.solve(HP).transpose();
     const VecN xn = x0 + K * nu;
+    nuLast = nu;
     const VecN dx = xn - xi;
     const double step = std::max(dx.template segment<3>(kPhi).cwiseAbs().maxCoeff(),
                                  dx.template segment<3>(kAlpha).cwiseAbs().maxCoeff());
@@ -93,7 +95,20 @@ UpdateInfo augmentedUpdate(CalibrationFilter& f, TimeOffsetState* d, const AugMo
   const MatN A = P0 - K * HP;
   MatN P = A - (A * H.transpose()) * K.transpose() + K * R * K.transpose();
   P = 0.5 * (P + P.transpose()).eval();
+  const StateMat P15 = f.P();  // the 15-state P0, before setState
   f.setState(xi.template head<kNumStates>(), P.template topLeftCorner<kNumStates, kNumStates>());
+  if (!d && f.extras() > 0) {
+    // The IMU model's states (never together with the time offset: CalibrationEngine refuses it).
+    // H has no column for them, so their part is the filter's own updateExtras with this update's
+    // last linearisation and innovation, as the iterated star update does it.
+    const Eigen::Matrix<double, M, kNumStates> H15 = H.template leftCols<kNumStates>();
+    const Eigen::Matrix<double, M, kNumStates> HP15 = H15 * P15;
+    const Eigen::Matrix<double, M, M> Si = llt.solve(Eigen::Matrix<double, M, M>::Identity());
+    const Eigen::Matrix<double, kNumStates, M> K15 = K.template topRows<kNumStates>();
+    const Eigen::Matrix<double, kNumStates, M> B1 =
+        A.template topLeftCorner<kNumStates, kNumStates>() * H15.transpose() - K15 * R;
+    f.updateExtras<M>(H15, HP15, Si, R, &nuLast, K15, B1);
+  }
   if (d) {
     d->x = xi[kNumStates];
     d->cross = P.template topRightCorner<kNumStates, 1>();

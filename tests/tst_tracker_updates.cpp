@@ -12,6 +12,7 @@
 #include "alignment.h"
 #include "engine.h"
 #include "error.h"
+#include "imu_model.h"
 #include "random.h"
 #include "simulator.h"
 #include "tracker_updates.h"
@@ -274,6 +275,136 @@ class TstTrackerUpdates : public QObject {
     qInfo("%d frames: NEES per axis %.3f; mean sigma roll %.2f\", cross %.2f\"", n, nees, roll / n / units::kArcsec,
           cross / n / units::kArcsec);
     QVERIFY2(nees > 0.9 && nees < 1.1, qPrintable(QString::number(nees)));
+  }
+
+  void attitudeUpdateCarriesTheImuModelStates_data() {
+    QTest::addColumn<int>("iterations");
+    QTest::newRow("EKF") << 1;
+    QTest::newRow("iterated") << 10;
+  }
+  void attitudeUpdateCarriesTheImuModelStates() {
+    // The attitude update of a filter with the IMU model's 15 extra states (Kg, Ka) against the
+    // same update done over the whole 30-state vector and covariance (H padded with zeros): the
+    // block update must give the same x and P. Without the extras' part the Kg/Ka rows stay put.
+    QFETCH(int, iterations);
+    FilterConfig fc;
+    fc.layout = StateLayout(model_term::kScaleMisalignment);
+    const int n = fc.layout.size(), na = fc.layout.extras();
+    fc.p0SigmaExtra = Eigen::VectorXd::Constant(na, 1e-4);
+    CalibrationFilter f(Site{}, fc);
+    Rng rng(11);
+    Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j) L(i, j) = rng.normal() * (i == j ? 1.0 : 0.3);
+    Eigen::VectorXd scale(n);
+    for (int i = 0; i < n; ++i) scale[i] = i < kNumStates ? 30.0 * units::kArcsec : 1e-4;
+    const Eigen::MatrixXd P0 = scale.asDiagonal() * (L * L.transpose()) * scale.asDiagonal();
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(n);
+    for (int i = kNumStates; i < n; ++i) x0[i] = rng.normal() * 1e-5;
+    f.setFull(x0, P0);
+    const Mat3 C = rotvecToDcm(Vec3(0.3, -0.2, 1.1));
+    const Vec3 alpha = Vec3(0.01, -0.02, 0.015);
+    const Mat3 C_n_s_true = C * installationDcm(alpha + Vec3(20, -10, 60) * units::kArcsec) *
+                            rotvecToDcm(Vec3(3, 1, -2) * units::kArcsec).transpose();
+    const AugModel<3> model = [&](const Eigen::Matrix<double, kNumStates + 1, 1>& xi, Eigen::Vector3d& y,
+                                  Eigen::Matrix<double, 3, kNumStates + 1>& H) {
+      Eigen::Matrix<double, 3, kNumStates> H3;
+      attitudeModel(C_n_s_true, rotvecToDcm(xi.segment<3>(kPhi)) * C, alpha + xi.segment<3>(kAlpha), Vec3::Zero(), y,
+                    H3);
+      H.leftCols<kNumStates>() = H3;
+      H.col(kNumStates).setZero();
+    };
+    const Mat3 R = Mat3(Vec3(4, 4, 400).asDiagonal()) * units::kArcsec * units::kArcsec;
+    const UpdateInfo info = augmentedUpdate<3>(f, nullptr, model, R, 0.0, iterations);
+    QVERIFY(info.accepted);
+    // The same iterated update over all n states.
+    Eigen::VectorXd xi = x0;
+    Eigen::Vector3d y;
+    Eigen::Matrix<double, 3, kNumStates + 1> H16;
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, n);
+    auto linearise = [&]() {
+      Eigen::Matrix<double, kNumStates + 1, 1> x16 = Eigen::Matrix<double, kNumStates + 1, 1>::Zero();
+      x16.head<kNumStates>() = xi.head<kNumStates>();
+      model(x16, y, H16);
+      H.leftCols<kNumStates>() = H16.leftCols<kNumStates>();
+    };
+    linearise();
+    Eigen::MatrixXd K;
+    for (int it = 0; it < iterations; ++it) {
+      const Eigen::Matrix3d S = H * P0 * H.transpose() + R;
+      K = P0 * H.transpose() * S.inverse();
+      const Eigen::VectorXd xn = x0 + K * (y - H * (x0 - xi));
+      const double step = std::max((xn - xi).segment<3>(kPhi).cwiseAbs().maxCoeff(),
+                                   (xn - xi).segment<3>(kAlpha).cwiseAbs().maxCoeff());
+      xi = xn;
+      if (it + 1 >= iterations || step < 1e-9) break;
+      linearise();
+    }
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+    const Eigen::MatrixXd P = (I - K * H) * P0 * (I - K * H).transpose() + K * R * K.transpose();
+    const StateVecX xf = f.fullX();
+    const StateMatX Pf = f.fullP();
+    const double dx = (Eigen::VectorXd(xf) - xi).cwiseQuotient(P0.diagonal().cwiseSqrt()).cwiseAbs().maxCoeff();
+    const double dp = (Eigen::MatrixXd(Pf) - P).cwiseAbs().maxCoeff() / P0.diagonal().maxCoeff();
+    QVERIFY2(dx < 1e-9, qPrintable(QString("x differs by %1 sigma").arg(dx)));
+    QVERIFY2(dp < 1e-9, qPrintable(QString("P differs by %1 of its largest variance").arg(dp)));
+    // And the extras did move (the check above is not vacuous).
+    QVERIFY((Eigen::VectorXd(xf).tail(na) - x0.tail(na)).cwiseAbs().maxCoeff() > 1e-7);
+  }
+
+  void attitudeFramesCalibrateTheWholeImuModel() {
+    // An attitude-output tracker (STAR_ATTITUDE) with model scale_misalignment: the paper's two-axis
+    // plan, Kg and Ka drawn from their stated sigma; every one of the 30 states ends within 4 sigma.
+    Scenario sc = Scenario::preset("paper-group1");
+    sc.model.model = ImuModel::ScaleMisalignment;
+    sc.truth = TruthMode::Drawn;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        sc.imu.errors.Kg(i, j) = i == j ? 100e-6 : 100 * units::kArcsec;
+        if (j <= i) sc.imu.errors.Ka(i, j) = i == j ? 100e-6 : 100 * units::kArcsec;
+      }
+    Simulator sim(sc, 21);
+    const EngineConfig cfg = sim.engineConfig();
+    CalibrationEngine eng(cfg);
+    Rng rng(22);
+    const double sig = 2.0 * units::kArcsec;
+    Mat3 cov = Mat3::Identity() * sig * sig;
+    cov(2, 2) = std::pow(20.0 * units::kArcsec, 2);
+    ImuSample s;
+    while (sim.next(s)) {
+      eng.addImu(s);
+      if (sim.starFrameDue()) {
+        StarFrame f;
+        f.t = s.t;
+        const Mat3 C_s_n = installationDcm(sim.truth().installation).transpose() * sim.trueAttitude().transpose();
+        const Vec3 e(rng.normal() * sig, rng.normal() * sig, rng.normal() * 20.0 * units::kArcsec);
+        AttitudeMeasurement a;
+        a.C_n_s = (rotvecToDcm(e) * C_s_n).transpose();
+        a.cov = cov;
+        f.attitude = a;
+        eng.addStars(f);
+      }
+      if (sim.velocityDue()) eng.addVelocityReference(sim.velocityReference(), sc.zeroVelocitySigma);
+    }
+    QVERIFY(eng.counters().attitudesUsed > 900);
+    const Estimate e = eng.estimate();
+    const StateLayout& L = e.layout;
+    QCOMPARE(L.size(), 30);
+    Eigen::VectorXd truth(L.extras());
+    forEachImuState(L, sim.truth().imu, [&](int k, double v) { truth[k - kNumStates] = v; });
+    QString bad;
+    int reduced = 0;
+    for (int k = 0; k < L.extras(); ++k) {
+      const double z = (e.xExtra[k] - truth[k]) / e.sigmaExtra[k];
+      if (!(std::abs(z) < 4.0))
+        bad += QString(" %1 %2 sigma").arg(QString::fromLatin1(L.name(kNumStates + k).data())).arg(z);
+      if (e.sigmaExtra[k] < 0.5 * cfg.filter.p0SigmaExtra[k]) ++reduced;
+    }
+    qInfo("attitude frames, model scale_misalignment on paper-group1's plan: %d of 15 Kg/Ka sigmas halved", reduced);
+    QVERIFY2(bad.isEmpty(), qPrintable("outside 4 sigma:" + bad));
+    // The attitudes did inform the model: the paper's two turns halve 8 of the 15 sigmas (the rest
+    // need the turns this plan lacks); none would move if the update left the extra states alone.
+    QVERIFY2(reduced >= 6, qPrintable(QString("%1 of 15 sigmas halved").arg(reduced)));
   }
 
   void timeOffsetSwitch() {
