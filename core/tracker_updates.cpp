@@ -72,7 +72,8 @@ UpdateInfo augmentedUpdate(CalibrationFilter& f, TimeOffsetState* d, const AugMo
     const Eigen::Matrix<double, M, 1> nu = y - H * (x0 - xi);
     if (it == 0) {
       info.nis = nu.dot(llt.solve(nu));
-      for (int i = 0; i < M && i < 3; ++i) info.innovation[i] = nu[i];
+      static_assert(M <= 3, "UpdateInfo keeps three innovation components");
+      info.innovation.template head<M>() = nu;
       if (gate > 0.0 && !(info.nis <= gate)) return info;
     }
     const MatNM K = llt.solve(HP).transpose();
