@@ -186,6 +186,7 @@ std::optional<AlignmentResult> CoarseAligner::finish(double t, Heading how) {
     // the rest (the level's error over the star's zenith distance, the noise) is not.
     const Mat3 Prest = Jn * Pn * Jn.transpose() + Je * Pe * Je.transpose() + Pnoise;
     if (!(std::sqrt(Prest(2, 2)) <= opt_.maxSingleStarSigma)) return std::nullopt;
+    if (!(r.sigmaPhi.z() <= opt_.maxSingleStarHeadingSigma)) return std::nullopt;
   }
   std::set<std::int64_t> ids;
   for (const Pair& p : pairs_) ids.insert(p.id);

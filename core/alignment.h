@@ -15,8 +15,8 @@
 ///    through the installation prior and the level, onto its r_n (one rotation about the
 ///    vertical). Its error carries the level's error divided by the star's zenith distance (the
 ///    Jacobian of nabla says so): a zenith-looking sensor's one star gives no usable heading, and
-///    a heading sigma (without the installation's correlated part) above maxSingleStarSigma is
-///    refused (keep waiting).
+///    a heading sigma (without the installation's correlated part) above maxSingleStarSigma, or
+///    a whole heading sigma above maxSingleStarHeadingSigma, is refused (keep waiting).
 ///  - Without stars (none identified within AlignmentOptions::maxStarWait of static data):
 ///    analytic gyrocompassing, the heading from the horizontal part of the mean gyro rate (error
 ///    about eps / (w_ie cos L): fine for navigation-grade gyros, hopeless for 1 deg/h ones; the
@@ -48,7 +48,11 @@ struct AlignmentOptions {
       0.1 * 0.017453292519943295;  ///< rad: refused when the heading sigma from all but the
                                    ///< installation (which the filter undoes) is above: a star near the zenith
                                    ///< carries the level's error divided by its zenith distance
-  double maxStarWait = 120.0;      ///< s of static data without a usable star geometry: gyrocompass
+  /// rad: a level-and-star heading whose whole 1-sigma (the installation's part included) is above
+  /// this is refused too: the filter undoes that part only while it is linear, and a 3.5 deg heading
+  /// error (a 10' installation prior through a star 5 deg from the zenith) left alpha 32 sigma off.
+  double maxSingleStarHeadingSigma = 1.0 * 0.017453292519943295;
+  double maxStarWait = 120.0;  ///< s of static data without a usable star geometry: gyrocompass
   double maxGyrocompassSigma = 2.0 * 0.017453292519943295;  ///< rad: a worse heading is refused (keep waiting)
   double outlierSigma = 6.0;  ///< a star pair off the common C_n_s by more sigmas is left out (misidentified)
 };

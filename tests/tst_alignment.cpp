@@ -29,8 +29,8 @@ struct Draw {
 /// frames of the given s-frame directions (each star noise sigma).
 AlignmentResult alignOnce(const Site& site, const Mat3& C_n_m, const Draw& d, const AlignmentPriors& pri,
                           const std::vector<Vec3>& starsS, double sigma, Rng& rng, int nFrames = 3,
-                          bool withStars = true) {
-  CoarseAligner al(site, pri);
+                          bool withStars = true, const AlignmentOptions& opt = {}) {
+  CoarseAligner al(site, pri, opt);
   const Vec3 f_m = C_n_m.transpose() * (-gravityN(site)) + d.nabla;
   const Vec3 w_m = C_n_m.transpose() * earthRateN(site) + d.eps;
   const double dt = 0.01;
@@ -203,6 +203,24 @@ class TestAlignment : public QObject {
       const AlignmentResult r =
           alignOnce(site, eulerToDcm(Euler{0, 0, 40 * kDeg}), small, pri, one, 1 * kArcsec, rng, 200);
       QCOMPARE(r.method, std::string("gyrocompass"));
+    }
+    {
+      // 5 deg off the zenith: the level's part of the heading error passes (20" / tan 5 deg), but the
+      // installation prior's (10' / tan 5 deg, about 2 deg) is more than the linear filter can undo.
+      AlignmentPriors near = pri;
+      near.alpha0 = Vec3(5 * kDeg, 0, 0);
+      Draw d = small;
+      d.alpha += near.alpha0;
+      const AlignmentResult r =
+          alignOnce(site, eulerToDcm(Euler{0, 0, 40 * kDeg}), d, near, one, 1 * kArcsec, rng, 200);
+      QCOMPARE(r.method, std::string("gyrocompass"));
+      // With the bound lifted the same star is taken, with that sigma.
+      AlignmentOptions lifted;
+      lifted.maxSingleStarHeadingSigma = 10 * kDeg;
+      const AlignmentResult r2 =
+          alignOnce(site, eulerToDcm(Euler{0, 0, 40 * kDeg}), d, near, one, 1 * kArcsec, rng, 200, true, lifted);
+      QCOMPARE(r2.method, std::string("level_and_star"));
+      QVERIFY2(std::sqrt(r2.P0(kPhi + 2, kPhi + 2)) > 1 * kDeg, qPrintable(QString::fromStdString(r2.text)));
     }
     pri.alpha0 = Vec3(30 * kDeg, 0, 0);  // the sensor looks 30 deg off the zenith
     for (double yaw : {0.0, 137.0, -100.0}) {
