@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "imu_model.h"
 #include "simulator.h"
 #include "sky/pointing.h"
 #include "units.h"
@@ -37,39 +38,56 @@ std::string fmt(const char* f, double v) {
 ///     known with variance mu while each x_i alone is not: with two states, "only their sum (or
 ///     difference) is seen". mu < couplingThreshold (0.1, i.e. |correlation| > 0.9 for a pair).
 /// (2) States the plan barely improves: degree sqrt(P0/P) below 1.5.
-std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sigma0, double couplingThreshold) {
+/// N: the states without dV (12 for the paper's 15, Eigen::Dynamic over a larger layout); P and
+/// sigma0 over the layout L.
+template <int N, typename PM, typename SV>
+std::vector<WeakDirection> weakDirectionsOf(const PM& P, const SV& sigma0, double couplingThreshold,
+                                            const StateLayout& L) {
   std::vector<WeakDirection> out;
-  constexpr int kN = 12;
-  const int idx[kN] = {0, 1, 2, 6, 7, 8, 9, 10, 11, 12, 13, 14};
-  Eigen::Matrix<double, kN, kN> Corr;
-  Eigen::Matrix<double, kN, 1> sig;
+  const int n = L.size();
+  std::vector<int> idx;
+  for (int i = 0; i < n; ++i)
+    if (i < kDv || i >= kEps) idx.push_back(i);
+  const int kN = static_cast<int>(idx.size());
+  auto stateName = [&](int i) { return std::string(L.name(i)); };
+  auto setComponent = [&](WeakDirection& w, int i, double v) {
+    if (i < kNumStates)
+      w.vector[i] = v;
+    else
+      w.vectorExtra[i - kNumStates] = v;
+  };
+  Eigen::Matrix<double, N, N> Corr;
+  Eigen::Matrix<double, N, 1> sig;
+  Corr.resize(kN, kN);
+  sig.resize(kN);
   for (int a = 0; a < kN; ++a) sig[a] = std::sqrt(std::max(P(idx[a], idx[a]), 1e-300));
   for (int a = 0; a < kN; ++a)
     for (int b = 0; b < kN; ++b) Corr(a, b) = P(idx[a], idx[b]) / (sig[a] * sig[b]);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kN, kN>> es(Corr);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> es(Corr);
   for (int k = 0; k < kN; ++k) {
     const double mu = es.eigenvalues()[k];
     if (mu >= couplingThreshold) break;
-    const Eigen::Matrix<double, kN, 1> v = es.eigenvectors().col(k);
+    const Eigen::Matrix<double, N, 1> v = es.eigenvectors().col(k);
     const double vmax = v.cwiseAbs().maxCoeff();
     WeakDirection w;
+    if (n > kNumStates) w.vectorExtra = Eigen::VectorXd::Zero(n - kNumStates);
     w.information = std::max(0.0, mu);
     std::vector<std::pair<int, double>> comp;
     for (int a = 0; a < kN; ++a) {
-      w.vector[idx[a]] = v[a];
+      setComponent(w, idx[a], v[a]);
       if (std::abs(v[a]) > 0.3 * vmax) comp.push_back({idx[a], v[a]});
     }
     std::sort(comp.begin(), comp.end(), [](auto& x, auto& y) { return std::abs(x.second) > std::abs(y.second); });
     for (auto& c : comp) w.states.push_back(c.first);
     if (comp.size() == 2) {
       const bool same = comp[0].second * comp[1].second > 0;
-      w.text = name(comp[0].first) + " and " + name(comp[1].first) + " move together: only their " +
+      w.text = stateName(comp[0].first) + " and " + stateName(comp[1].first) + " move together: only their " +
                (same ? "sum" : "difference") + " is seen";
       w.args = {same ? "sum" : "difference"};
     } else {
       std::string list;
       for (std::size_t i = 0; i < comp.size(); ++i)
-        list += (i == 0 ? "" : i + 1 == comp.size() ? " and " : ", ") + name(comp[i].first);
+        list += (i == 0 ? "" : i + 1 == comp.size() ? " and " : ", ") + stateName(comp[i].first);
       w.text = list + " move together: only a combination of them is seen";
       w.args = {"combination"};
     }
@@ -77,15 +95,16 @@ std::vector<WeakDirection> weakDirections(const StateMat& P, const StateVec& sig
     w.text += " (correlation eigenvalue " + fmt("%.3g", mu) + ")";
     out.push_back(w);
   }
-  for (int i = 0; i < kNumStates; ++i) {
+  for (int i = 0; i < n; ++i) {
     if (i >= kDv && i < kEps) continue;
     const double degree = sigma0[i] / std::sqrt(std::max(P(i, i), 1e-300));
     if (degree >= 1.5) continue;
     WeakDirection w;
+    if (n > kNumStates) w.vectorExtra = Eigen::VectorXd::Zero(n - kNumStates);
     w.information = degree;
-    w.vector[i] = 1.0;
+    setComponent(w, i, 1.0);
     w.states = {i};
-    w.text = name(i) + " is weakly observable: its uncertainty falls only by a factor " + fmt("%.2f", degree);
+    w.text = stateName(i) + " is weakly observable: its uncertainty falls only by a factor " + fmt("%.2f", degree);
     w.args = {"weak", fmt("%.2f", degree)};
     out.push_back(w);
   }
@@ -253,10 +272,20 @@ class Prediction {
 
  private:
   void propagate(double t, double tNext);
+  // The states beyond the 15 (the IMU model's): the filter's model columns fed with the true
+  // increments, and the whole covariance propagated and updated as one (docs/observability.md).
+  void accumulateModel(const Mat3& C, const Vec3& w_nm, double h);
+  void propagateLayout(double T);
+  template <int M>
+  void downdateLayout(const Eigen::Matrix<double, M, Eigen::Dynamic, 0, M, kMaxStates>& HP,
+                      const Eigen::Matrix<double, M, M>& S);
   void observeStars(double t, const Mat3& C_n_m);
   void zeroVelocity();
   void pushCurve(double t);
   StateVec sigmaNow() const { return StateVec(P_.diagonal().cwiseMax(0.0).cwiseSqrt()); }
+  Eigen::VectorXd sigmaExtraNow() const { return Pf_.diagonal().tail(na_).cwiseMax(0.0).cwiseSqrt(); }
+  /// sigma0 over the whole layout.
+  Eigen::VectorXd sigma0Layout() const;
   SegmentObservability segmentReport(int segment, double tEnd) const;
   void planChecks();
   void check(std::string code, std::string sev, std::string msg, std::string fix, std::vector<int> states, int seg = -1,
@@ -268,6 +297,7 @@ class Prediction {
   void checkCatalogStars();
   void checkTargets();
   void checkNotImproved();
+  void checkImuModel();
   void rankChecks();
 
   const Scenario& sc_;
@@ -310,6 +340,18 @@ class Prediction {
   Mat3 cachedC_ = Mat3::Zero();
   double cachedDt_ = 0.0;
   StepUpdates updates_;
+  // The states beyond the 15 (none with the paper's model: then nothing below is used).
+  StateLayout layout_;
+  int na_ = 0;
+  bool lever_ = false;  // the size effect's columns depend on the rate change: no cached transition
+  using TopRows = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxStates>;
+  StateMatX Pf_;                          // the whole covariance
+  StateMatX Jf_;                          // the information about x(0) over the layout
+  TopRows PsiTop_;                        // Phi(t, 0)'s phi and dV rows (the others are the identity's)
+  CalibrationFilter::TopExtra phiExtra_;  // the last transition's extra columns (phi and dV rows)
+  Eigen::VectorXd sigma0Extra_, qExtra_;
+  Vec3 w_ie_n_ = Vec3::Zero(), prevW_ = Vec3::Zero();
+  bool havePrevW_ = false;
   ObservabilityReport rep_;
 };
 
@@ -325,6 +367,18 @@ Prediction::Prediction(const Scenario& sc, const ObservabilityOptions& opt)
         if (opt.initialP) {
           f.p0 = *opt.initialP;
           f.p0Sigma = opt.initialP->diagonal().cwiseMax(0.0).cwiseSqrt();
+        }
+        if (f.layout.has(model_term::kTimeOffset)) {
+          // The time offset stays outside the prediction (as before the chosen layouts): it is the
+          // layout's last state.
+          const StateLayout L(f.layout.terms() & ~model_term::kTimeOffset);
+          const Eigen::VectorXd s0 = f.p0SigmaExtra.head(L.extras());
+          f.p0SigmaExtra = s0;
+          if (f.randomWalkExtra.size() > L.extras()) {
+            const Eigen::VectorXd rw = f.randomWalkExtra.head(L.extras());
+            f.randomWalkExtra = rw;
+          }
+          f.layout = L;
         }
         return f;
       }()),
@@ -352,6 +406,77 @@ Prediction::Prediction(const Scenario& sc, const ObservabilityOptions& opt)
   At_.topRows<6>().setIdentity();
   symmetrize(P_);
   rep_.duration = T_;
+  layout_ = fcfg_.layout;
+  rep_.layout = layout_;
+  na_ = layout_.extras();
+  if (na_ > 0) {
+    const int n = layout_.size();
+    lever_ = layout_.lever() >= 0;
+    // Linearised at the truth: the compensation's inverses of the true model.
+    const ImuCompensation truthModel(sim_.truth().imu);
+    filter_.setImuInverses(truthModel.gyroInverse(), truthModel.accelInverse());
+    Pf_ = filter_.fullP();
+    Pf_ = (0.5 * (Pf_ + Pf_.transpose())).eval();
+    sigma0Extra_ = fcfg_.p0SigmaExtra;
+    qExtra_ = fcfg_.randomWalkExtra.size() == na_ ? Eigen::VectorXd(fcfg_.randomWalkExtra.array().square().matrix())
+                                                  : Eigen::VectorXd::Zero(na_);
+    w_ie_n_ = earthRateN(sc.site);
+    if (details_) {
+      Jf_ = StateMatX::Zero(n, n);
+      PsiTop_ = TopRows::Zero(6, n);
+      PsiTop_.leftCols<6>().setIdentity();
+    }
+  }
+}
+
+Eigen::VectorXd Prediction::sigma0Layout() const {
+  Eigen::VectorXd s(layout_.size());
+  s.head<kNumStates>() = sigma0_;
+  if (na_ > 0) s.tail(na_) = sigma0Extra_;
+  return s;
+}
+
+void Prediction::accumulateModel(const Mat3& C, const Vec3& w_nm, double h) {
+  // The true (compensated) increments of the step: the gyros sense the earth rate and the table's
+  // turn, the accelerometers the reaction to gravity; the size effect's rate change from the
+  // previous step (as ImuCompensation::lastRateChange).
+  const Vec3 w = C.transpose() * w_ie_n_ + w_nm;
+  const Vec3 dw = havePrevW_ ? Vec3(w - prevW_) : Vec3::Zero();
+  prevW_ = w;
+  havePrevW_ = true;
+  filter_.accumulateModel(C, w * h, C.transpose() * f_n_ * h, h, dw);
+}
+
+void Prediction::propagateLayout(double T) {
+  // P <- Phi P Phi^T + Qd over the whole layout, as CalibrationFilter::propagate with its blocks:
+  // Phi is the identity but in its phi and dV rows Ft = [phiTop phiExtra].
+  const int n = layout_.size();
+  TopRows Ft(6, n);
+  Ft.leftCols<kNumStates>() = phiTop_;
+  Ft.rightCols(na_) = phiExtra_;
+  const TopRows M = Ft * Pf_;
+  const Eigen::Matrix<double, 6, 6> tl = M * Ft.transpose() + Qd_;
+  Pf_.topRows<6>() = M;
+  Pf_.leftCols<6>() = M.transpose();
+  Pf_.topLeftCorner<6, 6>() = tl;
+  Pf_.diagonal().tail(na_) += qExtra_ * T;
+  if (details_) {
+    // Phi(t, 0) <- Phi Phi(t, 0): its top rows Ft[:, 0:6] PsiTop + [0 Ft[:, 6:n]].
+    TopRows Pn = Ft.leftCols<6>() * PsiTop_;
+    Pn.rightCols(n - 6) += Ft.rightCols(n - 6);
+    PsiTop_ = Pn;
+  }
+}
+
+template <int M>
+void Prediction::downdateLayout(const Eigen::Matrix<double, M, Eigen::Dynamic, 0, M, kMaxStates>& HP,
+                                const Eigen::Matrix<double, M, M>& S) {
+  // P <- P - (HP)^T S^-1 HP, as a factor: U = L^-1 HP with S = L L^T (no update when S is not
+  // positive definite, like the filter's).
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
+  if (llt.info() != Eigen::Success) return;
+  const Eigen::Matrix<double, M, Eigen::Dynamic, 0, M, kMaxStates> U = llt.matrixL().solve(HP);
+  Pf_.noalias() -= U.transpose() * U;
 }
 
 void Prediction::pushCurve(double t) {
@@ -360,6 +485,10 @@ void Prediction::pushCurve(double t) {
   p.t = t;
   p.sigma = sigmaNow();
   p.degree = sigma0_.cwiseQuotient(p.sigma);
+  if (na_ > 0) {
+    p.sigmaExtra = sigmaExtraNow();
+    p.degreeExtra = sigma0Extra_.cwiseQuotient(p.sigmaExtra);
+  }
   rep_.curve.push_back(p);
   nextCurve_ = t + opt_.historyInterval;
 }
@@ -371,6 +500,19 @@ SegmentObservability Prediction::segmentReport(int segment, double tEnd) const {
   s.sigma = sigmaNow();
   s.degree = sigma0_.cwiseQuotient(s.sigma);
   s.starSightings = sightings_;
+  if (na_ > 0) {
+    s.sigmaExtra = sigmaExtraNow();
+    s.degreeExtra = sigma0Extra_.cwiseQuotient(s.sigmaExtra);
+    if (!opt_.segmentDetails) return s;
+    const Eigen::VectorXd s0 = sigma0Layout();
+    const StateMatX Jn = s0.asDiagonal() * Jf_ * s0.asDiagonal();
+    Eigen::SelfAdjointEigenSolver<StateMatX> es(0.5 * (Jn + Jn.transpose()), Eigen::EigenvaluesOnly);
+    s.eigenvaluesLayout = es.eigenvalues();
+    const double mx = es.eigenvalues().maxCoeff();
+    s.rank = static_cast<int>((es.eigenvalues().array() > opt_.rankTolerance * mx).count());
+    s.weak = weakDirectionsOf<Eigen::Dynamic>(Pf_, s0, opt_.couplingThreshold, layout_);
+    return s;
+  }
   if (!opt_.segmentDetails) return s;
   const auto D = sigma0_.asDiagonal();
   const StateMat Js = J_.selfadjointView<Eigen::Lower>();  // J is kept as its lower triangle
@@ -379,7 +521,7 @@ SegmentObservability Prediction::segmentReport(int segment, double tEnd) const {
   Eigen::SelfAdjointEigenSolver<StateMat> es(0.5 * (Jn + Jn.transpose()), Eigen::EigenvaluesOnly);
   s.eigenvalues = es.eigenvalues();
   s.rank = rankOf(es, opt_.rankTolerance);
-  s.weak = weakDirections(P_, sigma0_, opt_.couplingThreshold);
+  s.weak = weakDirectionsOf<12>(P_, sigma0_, opt_.couplingThreshold, layout_);
   return s;
 }
 
@@ -409,6 +551,7 @@ void Prediction::propagate(double t, double tNext) {
         if (haveCached_ && dt1 == cachedDt_ && C1 == cachedC_) break;
       }
       filter_.accumulate(C, f_n_, Vec3::Zero(), b - a);
+      if (na_ > 0) accumulateModel(C, Vec3::Zero(), b - a);
     } else {
       // At a constant rate the attitude of the next full sub-step is this one's turned by rate *
       // dtImu about the same body axis: one matrix product instead of a Rodrigues rotation (the
@@ -428,6 +571,7 @@ void Prediction::propagate(double t, double tNext) {
           haveC = constantRate && h == dtImu_;
         }
         filter_.accumulate(C, f_n_, Vec3::Zero(), h);
+        if (na_ > 0) accumulateModel(C, piece->axis * piece->rateAt(u + 0.5 * h), h);
         u += dtImu_;
       }
     }
@@ -435,14 +579,19 @@ void Prediction::propagate(double t, double tNext) {
   }
   const bool cached = single && haveCached_ && dt1 == cachedDt_ && C1 == cachedC_;
   if (!cached && !(filter_.pending() > 0.0)) return;
+  const double T = cached ? dt1 : filter_.pending();
   if (!cached) {
-    filter_.transition(phiTop_, Qd_);
-    haveCached_ = single;
+    if (na_ > 0)
+      filter_.transition(phiTop_, Qd_, phiExtra_);
+    else
+      filter_.transition(phiTop_, Qd_);
+    haveCached_ = single && !lever_;
     if (single) {
       cachedC_ = C1;
       cachedDt_ = dt1;
     }
   }
+  if (na_ > 0) return propagateLayout(T);
   // P <- Phi P Phi^T + Qd as CalibrationFilter::propagate does it, on P's lower triangle (the step
   // ends by mirroring it). With Pt = Phi's top rows, phi to nabla columns (the alpha ones are
   // zero): M = Pt P[0:12, :] gives the new rows 0-5 right of the first 6 columns, and the new
@@ -475,6 +624,31 @@ void Prediction::observeStars(double t, const Mat3& C_n_m) {
     CalibrationFilter::starModel(st.r_n, C_n_m, trueInstallation_, rp, H3);
     const Eigen::Matrix<double, 2, 3> E = tangentBasis(rp);  // the filter's update basis
     const Eigen::Matrix<double, 2, 3> Hup = E * H3.middleCols<3>(kPhi), Hua = E * H3.middleCols<3>(kAlpha);
+    if (na_ > 0) {
+      using Rows2 = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxStates>;
+      if (details_) {
+        // H Phi(t, 0) = Hphi PsiTop[0:3, :] + [0 Halpha 0]: the alpha columns of PsiTop are zero.
+        Rows2 HPsi = Rows2::Zero(2, layout_.size());
+        HPsi.middleCols<3>(kAlpha) = Hua;
+        HPsi.noalias() += Hup * PsiTop_.topRows<3>();
+        HPsi.row(0) *= invNoiseX_;
+        HPsi.row(1) *= invNoiseY_;
+        Jf_.noalias() += HPsi.transpose() * HPsi;
+      }
+      // The filter's star update (updateStar, R with its second-order term) over the layout.
+      const double trTheta = Pf_.block<3, 3>(kAlpha, kAlpha).trace() + Pf_.block<3, 3>(kPhi, kPhi).trace();
+      const double var2 = 0.25 * trTheta * trTheta;
+      Rows2 HP = Hup * Pf_.middleRows<3>(kPhi);
+      HP.noalias() += Hua * Pf_.middleRows<3>(kAlpha);
+      Eigen::Matrix2d S = HP.middleCols<3>(kPhi) * Hup.transpose() + HP.middleCols<3>(kAlpha) * Hua.transpose();
+      S(0, 0) += starNoiseX_ * starNoiseX_ + var2;
+      S(1, 1) += starNoiseY_ * starNoiseY_ + var2;
+      downdateLayout<2>(HP, S);
+      starIds_.push_back(st.id);
+      ++sightings_;
+      if (opt_.runChecks) sightedRs_.push_back(r_s);
+      continue;
+    }
     if (details_) {
       // H Phi(t, 0) = [Hphi A[0:3, :], Halpha]: H has only phi and alpha columns.
       Eigen::Matrix<double, 2, 3> Hp = Hup, Ha = Hua;
@@ -495,6 +669,18 @@ void Prediction::observeStars(double t, const Mat3& C_n_m) {
 }
 
 void Prediction::zeroVelocity() {
+  if (na_ > 0) {
+    using Rows3 = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxStates>;
+    if (details_) {
+      const Rows3 HPsi = PsiTop_.middleRows<3>(kDv) * invVelSigma_;
+      Jf_.noalias() += HPsi.transpose() * HPsi;
+    }
+    const Rows3 HP = Pf_.middleRows<3>(kDv);
+    Eigen::Matrix3d S = HP.middleCols<3>(kDv);
+    S.diagonal().array() += sc_.zeroVelocitySigma * sc_.zeroVelocitySigma;
+    downdateLayout<3>(HP, S);
+    return;
+  }
   if (details_) {
     const Eigen::Matrix<double, 12, 3> HPsiT = At_.middleCols<3>(kDv) * invVelSigma_;
     addGramLower<3, 12>(J_, HPsiT);
@@ -521,9 +707,14 @@ ObservabilityReport Prediction::run() {
       nextVel_ += sc_.zeroVelocityInterval;
       zeroVelocity();
     }
-    updates_.flush(P_);
-    // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
-    mirrorLower(P_);
+    if (na_ > 0) {
+      Pf_ = (0.5 * (Pf_ + Pf_.transpose())).eval();
+      P_ = Pf_.topLeftCorner<kNumStates, kNumStates>();
+    } else {
+      updates_.flush(P_);
+      // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
+      mirrorLower(P_);
+    }
     if (opt_.historyInterval > 0 && t >= nextCurve_ - 1e-9) pushCurve(t);
     while (segIdx < spans.size() && spans[segIdx].end <= t + 1e-9) {
       rep_.segments.push_back(segmentReport(static_cast<int>(segIdx), spans[segIdx].end));
@@ -541,6 +732,8 @@ ObservabilityReport Prediction::run() {
   rep_.finalDegree = last.degree;
   rep_.finalWeak = last.weak;
   rep_.finalRank = last.rank;
+  rep_.finalSigmaExtra = last.sigmaExtra;
+  rep_.finalDegreeExtra = last.degreeExtra;
   if (opt_.runChecks) planChecks();
   return std::move(rep_);
 }
@@ -567,6 +760,7 @@ void Prediction::planChecks() {
   checkCatalogStars();
   checkTargets();
   checkNotImproved();
+  checkImuModel();
   rankChecks();
 }
 
@@ -596,6 +790,8 @@ void Prediction::rankChecks() {
   o.runChecks = false;
   o.segmentDetails = false;
   o.historyInterval = 0.0;
+  // improvedState is one of the paper's 15 (what the user interfaces index by): the IMU model's
+  // states are named by checkImuModel, which has no what-if.
   std::vector<std::pair<std::string, std::optional<StateVec>>> done;
   for (PlanCheck& c : rep_.checks) {
     const std::string family = whatIfFamily(c);
@@ -615,7 +811,7 @@ void Prediction::rankChecks() {
       for (int k = 0; k < kNumStates; ++k)
         if (k < kDv || k >= kEps) states.push_back(k);
     for (int k : states) {
-      if (!(fixed[k] > 0.0)) continue;
+      if (k >= kNumStates || !(fixed[k] > 0.0)) continue;
       const double r = rep_.finalSigma[k] / fixed[k];
       if (c.improvedState < 0 || r > c.improvement) {
         c.improvement = r;
@@ -682,8 +878,11 @@ void Prediction::checkWeakDirections() {
     if (!dup) axesN.push_back(e);
   }
   for (const WeakDirection& w : rep_.finalWeak) {
-    const bool phiAlpha = std::any_of(w.states.begin(), w.states.end(), [](int s) { return s < 3; }) &&
-                          std::any_of(w.states.begin(), w.states.end(), [](int s) { return s >= kAlpha; });
+    // A single IMU-model state: checkImuModel names it with the motion it lacks.
+    if (w.states.size() == 1 && w.states[0] >= kNumStates) continue;
+    const bool phiAlpha =
+        std::any_of(w.states.begin(), w.states.end(), [](int s) { return s < 3; }) &&
+        std::any_of(w.states.begin(), w.states.end(), [](int s) { return s >= kAlpha && s < kNumStates; });
     if (phiAlpha && axesN.size() < 2) {
       check("single_rotation_axis", "error",
             std::string(axesN.empty() ? "The plan has no rotation" : "Every rotation turns about one axis") + ": " +
@@ -806,6 +1005,94 @@ void Prediction::checkNotImproved() {
             name(k) + " ends with almost its initial uncertainty (degree " + fmt("%.2f", rep_.finalDegree[k]) + ").",
             "See the weak directions: the plan does not excite this state.", {k}, -1,
             {name(k), fmt("%.2f", rep_.finalDegree[k])});
+  }
+}
+
+void Prediction::checkImuModel() {
+  // The IMU model's states the plan leaves weak (degree below kImuWeakDegree), each with the
+  // motion that makes it observable (docs/observability.md, "Which motion shows which IMU term")
+  // and what this plan has of it: the turn angle about each body axis, and the range of gravity
+  // along each body axis over the dwells.
+  if (na_ == 0) return;
+  constexpr double kImuWeakDegree = 3.0;
+  const char* axisName[3] = {"x", "y", "z"};
+  std::array<double, 3> turned{}, largest{};  // rad, about each body axis
+  std::array<double, 3> upMin{1.0, 1.0, 1.0}, upMax{-1.0, -1.0, -1.0};
+  bool anyDwell = false;
+  for (const auto& sp : traj_.spans()) {
+    if (std::abs(sp.angle) > 1e-9) {
+      for (int j = 0; j < 3; ++j) {
+        const double a = std::abs(sp.angle * sp.axis[j]);
+        turned[static_cast<std::size_t>(j)] += a;
+        largest[static_cast<std::size_t>(j)] = std::max(largest[static_cast<std::size_t>(j)], a);
+      }
+    } else if (sp.end - sp.start >= 10.0) {
+      const Vec3 up_m = eulerToDcm(sp.startAttitude).transpose() * Vec3::UnitZ();  // gravity's reaction, in g
+      anyDwell = true;
+      for (int j = 0; j < 3; ++j) {
+        upMin[static_cast<std::size_t>(j)] = std::min(upMin[static_cast<std::size_t>(j)], up_m[j]);
+        upMax[static_cast<std::size_t>(j)] = std::max(upMax[static_cast<std::size_t>(j)], up_m[j]);
+      }
+    }
+  }
+  auto deg = [](double rad) { return fmt("%.0f", rad / units::kDeg); };
+  auto gravityHas = [&](int j) {
+    const auto u = static_cast<std::size_t>(j);
+    return anyDwell ? "gravity along " + std::string(axisName[j]) + " spans " + fmt("%+.2f", upMin[u]) + " g to " +
+                          fmt("%+.2f", upMax[u]) + " g over its dwells"
+                    : std::string("it has no dwell of 10 s or more");
+  };
+  for (int k = kNumStates; k < layout_.size(); ++k) {
+    const double degree = rep_.finalDegreeOf(k);
+    if (degree >= kImuWeakDegree) continue;
+    const std::string nm(layout_.name(k));
+    const int id = layout_.id(k);
+    std::string what, fix, has;
+    std::vector<std::string> args = {nm, fmt("%.2f", degree)};
+    if (id >= kGlobalKg && id < kGlobalKa) {
+      const int i = (id - kGlobalKg) / 3, j = (id - kGlobalKg) % 3;
+      const auto u = static_cast<std::size_t>(j);
+      const std::string gi = axisName[i], aj = axisName[j];
+      has = "this plan turns " + deg(turned[u]) + " deg about " + aj + " in all (largest turn " + deg(largest[u]) +
+            " deg)";
+      if (i == j) {
+        what = "gyro " + gi + "'s scale factor";
+        fix = nm + " needs a rotation about " + aj + " of at least 180 deg measured by stars before and after it.";
+      } else {
+        what = "gyro " + gi + "'s misalignment towards " + aj;
+        fix = nm + " needs a rotation about " + aj + " sensed by gyro " + gi + ": turn about " + aj +
+              " by about 180 deg (not a whole 360 deg, which cancels it), with stars measured before and after it.";
+      }
+      args.insert(args.end(), {aj, deg(turned[u]), deg(largest[u])});
+    } else if (id >= kGlobalKa && id < kGlobalGsens) {
+      static constexpr int kaRow[6] = {0, 1, 1, 2, 2, 2}, kaCol[6] = {0, 0, 1, 0, 1, 2};
+      const int i = kaRow[id - kGlobalKa], j = kaCol[id - kGlobalKa];
+      const std::string ai = axisName[i], aj = axisName[j];
+      what =
+          i == j ? "accelerometer " + ai + "'s scale factor" : "accelerometer " + ai + "'s misalignment towards " + aj;
+      has = gravityHas(j);
+      fix = nm + " needs dwells with the " + aj + " axis up and with it down (gravity along " + aj +
+            " of both signs, e.g. a 180 deg turn about a horizontal axis), each with zero-velocity updates and stars.";
+      args.insert(args.end(), {aj, fmt("%+.2f", upMin[static_cast<std::size_t>(j)]),
+                               fmt("%+.2f", upMax[static_cast<std::size_t>(j)])});
+    } else if (id >= kGlobalGsens && id < kGlobalLever) {
+      const int i = (id - kGlobalGsens) / 3, j = (id - kGlobalGsens) % 3;
+      const std::string aj = axisName[j];
+      what = "gyro " + std::string(axisName[i]) + "'s sensitivity to specific force along " + aj;
+      has = gravityHas(j);
+      fix = nm + " needs long dwells with the " + aj + " axis up and with it down, stars measured through them.";
+      args.push_back(aj);
+    } else {
+      what = std::string(layout_.info(k).groupLabel);
+      has = "this plan turns " + deg(turned[0] + turned[1] + turned[2]) + " deg in all";
+      fix = nm +
+            " needs fast turns (high rates and rate changes) about axes across the IMU, with stars and "
+            "zero-velocity updates between them.";
+    }
+    check("imu_model_state_weak", "warning",
+          nm + " (" + what + ") is weakly observable: its uncertainty falls only by a factor " + fmt("%.2f", degree) +
+              "; " + has + ".",
+          fix, {k}, -1, args);
   }
 }
 
@@ -955,9 +1242,12 @@ std::vector<WhatIfRow> compareObservability(const ObservabilityReport& a, const 
 }
 
 json observabilityJson(const ObservabilityReport& r) {
-  auto states = [](const StateVec& v, bool scale) {
+  const StateLayout& L = r.layout;
+  auto states = [&](const StateVec& v, const Eigen::VectorXd& extra, bool scale) {
     json o = json::object();
     for (int i = 0; i < kNumStates; ++i) o[name(i)] = scale ? v[i] * stateScale(i) : v[i];
+    for (int i = 0; i < extra.size(); ++i)
+      o[std::string(L.name(kNumStates + i))] = scale ? extra[i] * L.scale(kNumStates + i) : extra[i];
     return o;
   };
   json segs = json::array();
@@ -967,33 +1257,38 @@ json observabilityJson(const ObservabilityReport& r) {
     segs.push_back({{"segment", s.segment},
                     {"end_s", s.end},
                     {"rank", s.rank},
-                    {"sigma", states(s.sigma, true)},
-                    {"degree", states(s.degree, false)},
+                    {"sigma", states(s.sigma, s.sigmaExtra, true)},
+                    {"degree", states(s.degree, s.degreeExtra, false)},
                     {"weak_directions", w},
                     {"star_sightings", s.starSightings}});
   }
   json checks = json::array();
   for (const auto& c : r.checks) {
     json st = json::array();
-    for (int s : c.states) st.push_back(name(s));
+    for (int s : c.states) st.push_back(std::string(L.name(s)));
     json o = {{"code", c.code}, {"severity", c.severity}, {"message", c.message}, {"states", st}, {"fix", c.fix}};
     if (c.segment >= 0) o["segment"] = c.segment;
     if (c.improvedState >= 0) {
       o["improvement_if_fixed"] = c.improvement;
-      o["improved_state"] = name(c.improvedState);
-      o["sigma_if_fixed"] = c.sigmaIfFixed * stateScale(c.improvedState);
+      o["improved_state"] = std::string(L.name(c.improvedState));
+      o["sigma_if_fixed"] = c.sigmaIfFixed * L.scale(c.improvedState);
     }
     checks.push_back(o);
   }
   json units = json::object();
-  for (int i = 0; i < kNumStates; ++i) units[name(i)] = std::string(stateUnit(i));
-  return {{"schema_version", 1},
-          {"segments", segs},
-          {"final",
-           {{"sigma", states(r.finalSigma, true)}, {"degree", states(r.finalDegree, false)}, {"rank", r.finalRank}}},
-          {"checks", checks},
-          {"units", units},
-          {"degree_definition", "sqrt(P0_ii / P_ii(t))"}};
+  for (int i = 0; i < L.size(); ++i) units[std::string(L.name(i))] = std::string(L.unit(i));
+  json out = {{"schema_version", 1},
+              {"segments", segs},
+              {"final",
+               {{"sigma", states(r.finalSigma, r.finalSigmaExtra, true)},
+                {"degree", states(r.finalDegree, r.finalDegreeExtra, false)},
+                {"rank", r.finalRank}}},
+              {"checks", checks},
+              {"units", units},
+              {"degree_definition", "sqrt(P0_ii / P_ii(t))"}};
+  // The model only when it is not the paper's (whose output stays as it was).
+  if (L.extras() > 0) out["model"] = L.modelName();
+  return out;
 }
 
 std::vector<ObservabilityStatus> observabilityStatus(const StateVec& sigma0, const StateVec& sigma, double threshold) {

@@ -10,6 +10,13 @@
 ///   J(t) = D (sum_k Phi_k0^T H_k^T R_k^-1 H_k Phi_k0) D with D = diag(sigma0), accumulated
 ///   segment by segment. Its eigenvalues say how much the measurements tell about each
 ///   direction compared with the prior; its eigenvectors name the weak directions.
+///
+/// Over the scenario's state layout (its model): the paper's 15 states always, and with
+/// `model: "scale_misalignment"` (or further terms) the IMU model's states too, with the filter's own
+/// columns of the error model (CalibrationFilter::accumulateModel / transition). The per-state
+/// results of those states sit beside the 15's (the *Extra vectors, layout order from state 15 on;
+/// empty with the paper's 15). The time-offset state is not predicted (it stays outside the layout
+/// here, as before).
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,8 +50,9 @@ struct ObservabilityOptions {
 struct WeakDirection {
   double information = 0.0;  ///< correlation eigenvalue (coupling) or degree (single state)
   StateVec vector = StateVec::Zero();
-  std::string text;         ///< e.g. "phi_U and alpha_z move together: only their sum is seen"
-  std::vector<int> states;  ///< the states that make up the direction (|component| > 0.3)
+  Eigen::VectorXd vectorExtra;  ///< its components on the states beyond the 15 (empty with the paper's 15)
+  std::string text;             ///< e.g. "phi_U and alpha_z move together: only their sum is seen"
+  std::vector<int> states;      ///< the states that make up the direction (|component| > 0.3)
   /// text's form and number, for a user interface's own language: {"sum" | "difference" |
   /// "combination", eigenvalue} for a coupling of states, {"weak", degree} for a single state.
   std::vector<std::string> args;
@@ -57,6 +65,9 @@ struct SegmentObservability {
   StateVec sigma = StateVec::Zero();  ///< predicted 1-sigma at the segment end, SI
   StateVec degree = StateVec::Zero();
   Eigen::Matrix<double, kNumStates, 1> eigenvalues = Eigen::Matrix<double, kNumStates, 1>::Zero();
+  /// With states beyond the 15: their sigma (SI) and degree, and the information's eigenvalues over
+  /// the whole layout (rank is then over the layout; eigenvalues above stays zero). Empty otherwise.
+  Eigen::VectorXd sigmaExtra, degreeExtra, eigenvaluesLayout;
   std::vector<WeakDirection> weak;
   int starSightings = 0;  ///< star measurements so far
 };
@@ -85,12 +96,18 @@ struct ObservabilityPoint {
   double t = 0.0;
   StateVec sigma = StateVec::Zero();
   StateVec degree = StateVec::Zero();
+  Eigen::VectorXd sigmaExtra, degreeExtra;  ///< the states beyond the 15 (empty with the paper's 15)
 };
 
 struct ObservabilityReport {
+  StateLayout layout;  ///< the states predicted (the scenario's model, without the time offset)
   std::vector<SegmentObservability> segments;
   StateVec finalSigma = StateVec::Zero();
   StateVec finalDegree = StateVec::Zero();
+  Eigen::VectorXd finalSigmaExtra, finalDegreeExtra;  ///< the states beyond the 15 (empty with the paper's 15)
+  /// Final sigma (SI) and degree of state i of the layout.
+  double finalSigmaOf(int i) const { return i < kNumStates ? finalSigma[i] : finalSigmaExtra[i - kNumStates]; }
+  double finalDegreeOf(int i) const { return i < kNumStates ? finalDegree[i] : finalDegreeExtra[i - kNumStates]; }
   std::vector<WeakDirection> finalWeak;
   int finalRank = 0;
   std::vector<PlanCheck> checks;

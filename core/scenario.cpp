@@ -719,8 +719,8 @@ Scenario Scenario::load(const std::string& path) {
 void Scenario::save(const std::string& path) const { jsonu::writeFileAtomic(path, toJson().dump(2) + "\n"); }
 
 std::vector<std::string> Scenario::presetNames() {
-  return {"paper-group1", "paper-group2", "paper-group3", "paper-group4",
-          "paper-group5", "paper-group6", "sky-wide",     "sky-narrow"};
+  return {"paper-group1", "paper-group2", "paper-group3", "paper-group4",    "paper-group5",
+          "paper-group6", "sky-wide",     "sky-narrow",   "imu-19-position", "imu-hand-mount"};
 }
 
 std::string Scenario::presetDescription(const std::string& n) {
@@ -737,6 +737,12 @@ std::string Scenario::presetDescription(const std::string& n) {
     return "real sky: bundled V<=6.5 catalogue, 1x1 deg field, brightest star in the field, 2025-06-15 14:00 UTC at "
            "the "
            "paper site, 60 s dwells pointed at bright stars (a zenith dwell first: empty frames)";
+  if (n == "imu-19-position")
+    return "whole IMU model (scale_misalignment): PSINS-style 19 positions on a two-axis table, 18 turns of 90 deg "
+           "at 9 deg/s (stars tracked through them), 40 s dwells, group 1 sensors";
+  if (n == "imu-hand-mount")
+    return "whole IMU model (scale_misalignment): a hand-turned mount, 6 turns of 90 or 180 deg at 10 deg/s, 120 s "
+           "dwells, group 1 sensors";
   return "";
 }
 
@@ -822,6 +828,52 @@ Scenario Scenario::preset(const std::string& n) {
         p.segments.push_back(point(star, 5.0, 2.0));
         p.segments.push_back(hold(60.0));
       }
+    }
+    s.plan = p;
+  } else if (n == "imu-19-position" || n == "imu-hand-mount") {
+    // The whole IMU model (docs/observability.md, "Which motion shows which IMU term"): every body
+    // axis turned about (Kg's columns) and pointed up and down (Ka's), the turns measured by the
+    // stars before and after them. Group 1's sensors and synthetic star field (docs/results.md).
+    s.model.model = ImuModel::ScaleMisalignment;
+    // A stated IMU (the simulator's truth; the filter's initial sigma is each error's magnitude):
+    // scale factors 60 to 200 ppm, misalignments 20 to 50 arcsec.
+    s.imu.errors.Kg << 100e-6, 30 * kArcsec, -20 * kArcsec, 40 * kArcsec, -200e-6, 25 * kArcsec, -35 * kArcsec,
+        50 * kArcsec, 150e-6;
+    s.imu.errors.Ka << 80e-6, 0.0, 0.0, 30 * kArcsec, -120e-6, 0.0, -40 * kArcsec, 25 * kArcsec, 60e-6;
+    const bool table = n == "imu-19-position";
+    const double rate = (table ? 9.0 : 10.0) * kDeg, dwell = table ? 40.0 : 120.0;
+    std::vector<std::pair<const char*, double>> turns;  // body axis, deg
+    if (table) {
+      // PSINS' 19-position scheme turns the IMU through 90 deg steps about each axis so that each
+      // axis points up and down; here 4 turns about x, y and z each (each axis's gravity through
+      // +1, 0, -1, 0 g and 360 deg about it), then x +90, 4 turns about the now horizontal z (gravity
+      // along x and y both ways) and x -90 back: 18 turns, 19 positions. 9 deg/s keeps a star in
+      // the 10 deg field from frame to frame (checkFastRotations).
+      for (const char* a : {"x", "y", "z"})
+        for (int k = 0; k < 4; ++k) turns.emplace_back(a, 90.0);
+      turns.emplace_back("x", 90.0);
+      for (int k = 0; k < 4; ++k) turns.emplace_back("z", 90.0);
+      turns.emplace_back("x", -90.0);
+    } else {
+      // A fixture turned by hand about its faces: half turns about z, x and z, a quarter about y,
+      // a half about z, a quarter about x.
+      turns = {{"z", 180.0}, {"x", 180.0}, {"z", 180.0}, {"y", 90.0}, {"z", 180.0}, {"x", 90.0}};
+    }
+    Plan p;
+    Segment h;
+    h.type = SegmentType::Hold;
+    h.duration = dwell;
+    p.segments.push_back(h);
+    for (const auto& [axis, deg] : turns) {
+      Segment r;
+      r.type = SegmentType::Rotate;
+      r.axisName = axis;
+      r.axis = axis[0] == 'x' ? Vec3::UnitX() : axis[0] == 'y' ? Vec3::UnitY() : Vec3::UnitZ();
+      r.rate = std::copysign(rate, deg);
+      r.duration = std::abs(deg) * kDeg / rate;
+      r.label = std::string(axis) + (deg > 0 ? " +" : " ") + std::to_string(static_cast<int>(deg)) + " deg";
+      p.segments.push_back(r);
+      p.segments.push_back(h);
     }
     s.plan = p;
   } else {
