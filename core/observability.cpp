@@ -276,6 +276,7 @@ class Prediction {
   // increments, and the whole covariance propagated and updated as one (docs/observability.md).
   void accumulateModel(const Mat3& C, const Vec3& w_nm, double h);
   void propagateLayout(double T);
+  using Rows3 = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxStates>;
   template <int M>
   void downdateLayout(const Eigen::Matrix<double, M, Eigen::Dynamic, 0, M, kMaxStates>& HP,
                       const Eigen::Matrix<double, M, M>& S);
@@ -454,15 +455,17 @@ void Prediction::propagateLayout(double T) {
   TopRows Ft(6, n);
   Ft.leftCols<kNumStates>() = phiTop_;
   Ft.rightCols(na_) = phiExtra_;
-  const TopRows M = Ft * Pf_;
-  const Eigen::Matrix<double, 6, 6> tl = M * Ft.transpose() + Qd_;
+  // Small products, coefficient-based (lazyProduct): at these sizes the dynamic-size GEMM's packing
+  // costs more than the arithmetic. P stays exactly symmetric (the new top-left block symmetrised).
+  const TopRows M = Ft.lazyProduct(Pf_);
+  const Eigen::Matrix<double, 6, 6> tl = M.lazyProduct(Ft.transpose()) + Qd_;
   Pf_.topRows<6>() = M;
   Pf_.leftCols<6>() = M.transpose();
-  Pf_.topLeftCorner<6, 6>() = tl;
+  Pf_.topLeftCorner<6, 6>() = 0.5 * (tl + tl.transpose());
   Pf_.diagonal().tail(na_) += qExtra_ * T;
   if (details_) {
     // Phi(t, 0) <- Phi Phi(t, 0): its top rows Ft[:, 0:6] PsiTop + [0 Ft[:, 6:n]].
-    TopRows Pn = Ft.leftCols<6>() * PsiTop_;
+    TopRows Pn = Ft.leftCols<6>().lazyProduct(PsiTop_);
     Pn.rightCols(n - 6) += Ft.rightCols(n - 6);
     PsiTop_ = Pn;
   }
@@ -476,7 +479,7 @@ void Prediction::downdateLayout(const Eigen::Matrix<double, M, Eigen::Dynamic, 0
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   if (llt.info() != Eigen::Success) return;
   const Eigen::Matrix<double, M, Eigen::Dynamic, 0, M, kMaxStates> U = llt.matrixL().solve(HP);
-  Pf_.noalias() -= U.transpose() * U;
+  Pf_.noalias() -= U.transpose().lazyProduct(U);  // entry (i, j) and (j, i) summed alike: P stays symmetric
 }
 
 void Prediction::pushCurve(double t) {
@@ -630,17 +633,19 @@ void Prediction::observeStars(double t, const Mat3& C_n_m) {
         // H Phi(t, 0) = Hphi PsiTop[0:3, :] + [0 Halpha 0]: the alpha columns of PsiTop are zero.
         Rows2 HPsi = Rows2::Zero(2, layout_.size());
         HPsi.middleCols<3>(kAlpha) = Hua;
-        HPsi.noalias() += Hup * PsiTop_.topRows<3>();
+        HPsi.noalias() += Hup.lazyProduct(PsiTop_.topRows<3>());
         HPsi.row(0) *= invNoiseX_;
         HPsi.row(1) *= invNoiseY_;
-        Jf_.noalias() += HPsi.transpose() * HPsi;
+        Jf_.noalias() += HPsi.transpose().lazyProduct(HPsi);
       }
       // The filter's star update (updateStar, R with its second-order term) over the layout.
       const double trTheta = Pf_.block<3, 3>(kAlpha, kAlpha).trace() + Pf_.block<3, 3>(kPhi, kPhi).trace();
       const double var2 = 0.25 * trTheta * trTheta;
-      Rows2 HP = Hup * Pf_.middleRows<3>(kPhi);
-      HP.noalias() += Hua * Pf_.middleRows<3>(kAlpha);
-      Eigen::Matrix2d S = HP.middleCols<3>(kPhi) * Hup.transpose() + HP.middleCols<3>(kAlpha) * Hua.transpose();
+      // Small products: coefficient-based (lazyProduct), the dynamic-size GEMM's packing costs more.
+      Rows2 HP = Hup.lazyProduct(Pf_.middleRows<3>(kPhi));
+      HP.noalias() += Hua.lazyProduct(Pf_.middleRows<3>(kAlpha));
+      Eigen::Matrix2d S = HP.middleCols<3>(kPhi).lazyProduct(Hup.transpose());
+      S.noalias() += HP.middleCols<3>(kAlpha).lazyProduct(Hua.transpose());
       S(0, 0) += starNoiseX_ * starNoiseX_ + var2;
       S(1, 1) += starNoiseY_ * starNoiseY_ + var2;
       downdateLayout<2>(HP, S);
@@ -670,10 +675,9 @@ void Prediction::observeStars(double t, const Mat3& C_n_m) {
 
 void Prediction::zeroVelocity() {
   if (na_ > 0) {
-    using Rows3 = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxStates>;
     if (details_) {
       const Rows3 HPsi = PsiTop_.middleRows<3>(kDv) * invVelSigma_;
-      Jf_.noalias() += HPsi.transpose() * HPsi;
+      Jf_.noalias() += HPsi.transpose().lazyProduct(HPsi);
     }
     const Rows3 HP = Pf_.middleRows<3>(kDv);
     Eigen::Matrix3d S = HP.middleCols<3>(kDv);
@@ -708,8 +712,7 @@ ObservabilityReport Prediction::run() {
       zeroVelocity();
     }
     if (na_ > 0) {
-      Pf_ = (0.5 * (Pf_ + Pf_.transpose())).eval();
-      P_ = Pf_.topLeftCorner<kNumStates, kNumStates>();
+      P_ = Pf_.topLeftCorner<kNumStates, kNumStates>();  // the 15's sigma
     } else {
       updates_.flush(P_);
       // The updates leave only P's lower triangle current: mirror it (P is then exactly symmetric).
