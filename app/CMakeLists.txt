@@ -16,6 +16,7 @@ set_target_properties(starcal_live_transport PROPERTIES AUTOMOC OFF)
 # object code.
 add_library(starcal_cli STATIC
   cli/cli_args.h cli/cli_commands.h cli/cli_exit.h cli/cli_options.h cli/cli_progress.h cli/cli_scenario.h
+  cli/cli_compensate.cpp
   cli/cli_design.cpp
   cli/cli_import.cpp cli/cli_import.h
   cli/cli_live.cpp cli/cli_live.h

@@ -40,7 +40,7 @@ target_sources(starcal_core PRIVATE
 )
 # logs/: device logs (docs/formats.md, "Device logs"): readers and import
 target_sources(starcal_core PRIVATE
-  logs/log_reader.cpp logs/log_reader.h
+  logs/log_reader.cpp logs/log_reader.h logs/imu_compensate.cpp logs/imu_compensate.h
 )
 # stars/: star references from the sky and identification of unidentified spots
 target_sources(starcal_core PRIVATE

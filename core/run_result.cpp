@@ -63,6 +63,186 @@ json alignmentJson(const std::optional<AlignmentResult>& a) {
           {"text", a->text}};
 }
 
+namespace {
+
+/// The states of the lab's calibration, in layout positions: Kg (9), Ka (6), eps, nabla, alpha.
+std::vector<int> calibrationStates(const StateLayout& L) {
+  std::vector<int> s;
+  for (int k = 0; k < 9; ++k) s.push_back(L.kg() + k);
+  for (int k = 0; k < 6; ++k) s.push_back(L.ka() + k);
+  for (int k = kEps; k < kNumStates; ++k) s.push_back(k);
+  return s;
+}
+
+double finalEstimate(const RunResult& r, int i) {
+  return i < kNumStates ? r.finalEst[i] : r.finalEstExtra[i - kNumStates];
+}
+double finalSigma(const RunResult& r, int i) {
+  return i < kNumStates ? r.finalSigma[i] : r.finalSigmaExtra[i - kNumStates];
+}
+
+/// The final total Kg and Ka (SI) of the run: the states' estimates in the matrices.
+void finalKgKa(const RunResult& r, Mat3& Kg, Mat3& Ka, Mat3* KgU = nullptr, Mat3* KaU = nullptr) {
+  const StateLayout& L = r.layout;
+  Kg.setZero();
+  Ka.setZero();
+  for (int k = 0; k < 9; ++k) Kg(k / 3, k % 3) = finalEstimate(r, L.kg() + k);
+  if (KgU) {
+    KgU->setZero();
+    for (int k = 0; k < 9; ++k) (*KgU)(k / 3, k % 3) = 2.0 * finalSigma(r, L.kg() + k);
+  }
+  if (KaU) KaU->setZero();
+  int k = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j <= i; ++j, ++k) {
+      Ka(i, j) = finalEstimate(r, L.ka() + k);
+      if (KaU) (*KaU)(i, j) = 2.0 * finalSigma(r, L.ka() + k);
+    }
+}
+
+json matJson(const Mat3& m, double k = 1.0) {
+  json a = json::array();
+  for (int i = 0; i < 3; ++i) a.push_back({m(i, 0) * k + 0.0, m(i, 1) * k + 0.0, m(i, 2) * k + 0.0});  // no -0
+  return a;
+}
+json vecJson(const Vec3& v, double k = 1.0) { return json::array({v.x() * k, v.y() * k, v.z() * k}); }
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+/// "[[a, b, c], [d, e, f], [g, h, i]]" with 12 significant digits.
+std::string matText(const Mat3& m) {
+  std::string s = "[";
+  for (int i = 0; i < 3; ++i) {
+    s += i ? ", [" : "[";
+    for (int j = 0; j < 3; ++j) s += (j ? ", " : "") + fmt("%.12g", m(i, j) + 0.0);  // + 0.0: no "-0"
+    s += "]";
+  }
+  return s + "]";
+}
+std::string vecText(const Vec3& v, double k) {
+  return "[" + fmt("%.9g", v.x() * k) + ", " + fmt("%.9g", v.y() * k) + ", " + fmt("%.9g", v.z() * k) + "]";
+}
+
+}  // namespace
+
+ImuCalibrationModel imuCalibrationModel(const RunResult& r) {
+  ImuCalibrationModel m;
+  if (r.layout.kg() < 0 || r.finalEstExtra.size() != r.layout.extras()) return m;
+  m.valid = true;
+  finalKgKa(r, m.Kg, m.Ka);
+  m.eps = r.finalEst.segment<3>(kEps);
+  m.nabla = r.finalEst.segment<3>(kNabla);
+  m.gyroInverse = (Mat3::Identity() + m.Kg).inverse();
+  m.accelInverse = (Mat3::Identity() + m.Ka).inverse();
+  return m;
+}
+
+std::vector<std::string> compensationFormulaLines(const ImuCalibrationModel& m) {
+  const double dh = 1.0 / units::kDegPerHour, ug = 1.0 / units::kMicroG;
+  return {
+      "in the IMU frame m, w and w_meas in rad/s, f and f_meas in m/s^2 (increments: eps h and nabla h, h the "
+      "sample interval in s):",
+      "w = (I + Kg)^-1 (w_meas - eps)",
+      "f = (I + Ka)^-1 (f_meas - nabla)",
+      "(I + Kg)^-1 = " + matText(m.gyroInverse),
+      "eps = " + vecText(m.eps, 1.0) + " rad/s = " + vecText(m.eps, dh) + " deg/h",
+      "(I + Ka)^-1 = " + matText(m.accelInverse),
+      "nabla = " + vecText(m.nabla, 1.0) + " m/s^2 = " + vecText(m.nabla, ug) + " ug"};
+}
+
+json imuCalibrationJson(const RunResult& r) {
+  const StateLayout& L = r.layout;
+  const ImuCalibrationModel m = imuCalibrationModel(r);
+  if (!m.valid) return nullptr;
+  const std::vector<int> st = calibrationStates(L);
+  json el = json::object();
+  for (int i : st) {
+    const double k = L.scale(i);
+    el[std::string(L.name(i))] = {
+        {"estimate", finalEstimate(r, i) * k}, {"U", 2.0 * finalSigma(r, i) * k}, {"unit", std::string(L.unit(i))}};
+  }
+  Mat3 Kg, Ka, KgU, KaU;
+  finalKgKa(r, Kg, Ka, &KgU, &KaU);
+  json j;
+  j["coverage_factor"] = 2;
+  j["frame"] =
+      "m, the IMU frame the accelerometer triad defines: x along the x accelerometer, y in the plane of the x and y "
+      "accelerometers, z completing a right-handed frame";
+  j["elements"] = el;
+  j["Kg"] = matJson(Kg);
+  j["Kg_U"] = matJson(KgU);
+  j["Ka"] = matJson(Ka);
+  j["Ka_U"] = matJson(KaU);
+  // The correlation matrix of the calibrated states, from the final covariance (null without it).
+  json corr = nullptr;
+  const Eigen::Index n = L.size();
+  if (r.finalCovariance.rows() == n && r.finalCovariance.cols() == n) {
+    json names = json::array(), rows = json::array();
+    for (int i : st) names.push_back(std::string(L.name(i)));
+    for (int i : st) {
+      json row = json::array();
+      for (int k : st) {
+        const double d = std::sqrt(r.finalCovariance(i, i) * r.finalCovariance(k, k));
+        row.push_back(i == k ? 1.0 : d > 0 ? r.finalCovariance(i, k) / d : 0.0);
+      }
+      rows.push_back(row);
+    }
+    corr = {{"states", names}, {"matrix", rows}};
+  }
+  j["correlation"] = corr;
+  const std::vector<std::string> lines = compensationFormulaLines(m);
+  j["compensation"] = {
+      {"gyro", "w = (I + Kg)^-1 (w_meas - eps)"},
+      {"accelerometer", "f = (I + Ka)^-1 (f_meas - nabla)"},
+      {"increments", "dtheta = (I + Kg)^-1 (dtheta_meas - eps h), dv = (I + Ka)^-1 (dv_meas - nabla h)"},
+      {"units",
+       "w, w_meas, eps rad/s; f, f_meas, nabla m/s^2; dtheta rad; dv m/s; h the sample interval, s; "
+       "the inverses dimensionless"},
+      {"gyro_inverse", matJson(m.gyroInverse)},
+      {"eps_rad_s", vecJson(m.eps)},
+      {"eps_deg_h", vecJson(m.eps, 1.0 / units::kDegPerHour)},
+      {"accel_inverse", matJson(m.accelInverse)},
+      {"nabla_m_s2", vecJson(m.nabla)},
+      {"nabla_ug", vecJson(m.nabla, 1.0 / units::kMicroG)},
+      {"text", lines}};
+  return j;
+}
+
+std::string imuCalibrationText(const RunResult& r) {
+  const ImuCalibrationModel m = imuCalibrationModel(r);
+  if (!m.valid) return {};
+  const StateLayout& L = r.layout;
+  const std::vector<int> st = calibrationStates(L);
+  std::string out = "IMU calibration (expanded uncertainty U, k = 2, frame m):\n";
+  for (int i : st) {
+    const double k = L.scale(i);
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "  %-8s %14.6g +- %-12.4g %s\n", std::string(L.name(i)).c_str(),
+                  finalEstimate(r, i) * k, 2.0 * finalSigma(r, i) * k, std::string(L.unit(i)).c_str());
+    out += buf;
+  }
+  const Eigen::Index n = L.size();
+  if (r.finalCovariance.rows() == n && r.finalCovariance.cols() == n) {
+    std::string strong;
+    for (std::size_t a = 0; a < st.size(); ++a)
+      for (std::size_t b = a + 1; b < st.size(); ++b) {
+        const int i = st[a], k = st[b];
+        const double d = std::sqrt(r.finalCovariance(i, i) * r.finalCovariance(k, k));
+        const double c = d > 0 ? r.finalCovariance(i, k) / d : 0.0;
+        if (std::abs(c) >= 0.5)
+          strong += " " + std::string(L.name(i)) + "/" + std::string(L.name(k)) + " " + fmt("%.2f", c);
+      }
+    out += "  correlations |rho| >= 0.5:" + (strong.empty() ? std::string(" none") : strong) + "\n";
+  }
+  out += "compensation model (starcal-cli compensate applies it):\n";
+  for (const std::string& l : compensationFormulaLines(m)) out += "  " + l + "\n";
+  return out;
+}
+
 json runSummaryJson(const RunResult& r) {
   json fin = json::object();
   for (int i = 0; i < kNumStates; ++i) {
@@ -95,6 +275,7 @@ json runSummaryJson(const RunResult& r) {
   if (L.extras() > 0) {  // the paper's 15: no key, the summary as before
     j["model"] = L.modelName();
     j["imu_model"] = imuErrorsJson(r.imuEstimate);
+    if (L.kg() >= 0) j["imu_calibration"] = imuCalibrationJson(r);
   }
   j["counters"] = {{"imu_samples", r.counters.imuSamples},
                    {"star_frames", r.counters.starFrames},

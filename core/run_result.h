@@ -70,7 +70,7 @@ struct RunResult {
   StateLayout layout;
   Eigen::VectorXd finalEstExtra, finalTruthExtra, finalSigmaExtra;
   ImuErrors imuEstimate;
-  /// The final covariance over the whole layout (SI); empty with the paper's 15 (a simulation's).
+  /// The final covariance over the whole layout (SI); empty with the paper's 15.
   Eigen::MatrixXd finalCovariance;
   std::vector<HistoryRow> history;
   std::vector<InnovationRow> innovations;
@@ -111,6 +111,27 @@ class InstallationLsq {
   Mat3 B_ = Mat3::Zero();
   int n_ = 0;
 };
+
+/// The compensation model of a run with the whole IMU model: the final Kg, Ka (total estimates), eps,
+/// nabla (SI, frame m) and the inverses the raw data are corrected with (docs/formats.md,
+/// "IMU calibration"). valid false without Kg/Ka (model "paper").
+struct ImuCalibrationModel {
+  bool valid = false;
+  Mat3 Kg = Mat3::Zero(), Ka = Mat3::Zero();
+  Vec3 eps = Vec3::Zero(), nabla = Vec3::Zero();
+  Mat3 gyroInverse = Mat3::Identity(), accelInverse = Mat3::Identity();  ///< (I + Kg)^-1, (I + Ka)^-1
+};
+ImuCalibrationModel imuCalibrationModel(const RunResult& r);
+/// The formula written out with its numbers, one line each.
+std::vector<std::string> compensationFormulaLines(const ImuCalibrationModel& m);
+/// The summary's "imu_calibration" (null without Kg/Ka): "coverage_factor", "frame", "elements" {NAME:
+/// {"estimate", "U", "unit"}} of Kg, Ka, eps, nabla, alpha, "Kg", "Kg_U", "Ka", "Ka_U" (SI matrices),
+/// "correlation" {"states", "matrix"} of Kg, Ka, eps, nabla, alpha (null without the final
+/// covariance) and "compensation" (the formula, the inverses, eps and nabla, "text").
+nlohmann::json imuCalibrationJson(const RunResult& r);
+/// The same for a terminal: the elements with U, the strong correlations, the formula (empty
+/// without Kg/Ka).
+std::string imuCalibrationText(const RunResult& r);
 
 /// Summary JSON: {"scenario", "seed", "end_s", "final": {NAME: {"estimate","truth","error","sigma","unit"}},
 /// "counters", "lsq"}.

@@ -44,6 +44,8 @@ endforeach()
 # 20 s in Release; 218 s and, on a busier machine, over 300 s under the sanitizers (2026-12-25).
 starcal_add_test(tst_attitude_output DIR live TIMEOUT 900)
 starcal_add_test(tst_live_parts DIR live TIMEOUT 120)
+# `starcal-cli compensate` and the summary's imu_calibration (issue 27): two 1000 s calibrations from logs.
+starcal_add_test(tst_compensate DIR live INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} TIMEOUT 300 DEPENDS starcal-cli)
 # The time-offset state's NEES over 200 runs each with and without stars in the turns (issue 22): 0.6-1.4.
 starcal_add_test(tst_time_offset_nees COMMAND $<TARGET_FILE:tst_attitude_output> timeOffsetNees LABELS slow TIMEOUT 900)
 set_property(TEST tst_time_offset_nees APPEND PROPERTY ENVIRONMENT "STARCAL_MC_RUNS=200")

@@ -154,6 +154,7 @@ int cmdCalibrate(const std::vector<std::string>& args) {
       std::printf("%-9s %14.6g %12.4g  %s\n", std::string(kStateNames[i]).c_str(), r.finalEst[i] * k,
                   r.finalSigma[i] * k, std::string(stateUnit(i)).c_str());
     }
+    std::printf("%s", imuCalibrationText(r).c_str());  // the whole IMU model's (nothing with the paper's)
   }
   if (!quiet) {
     if (budget) std::printf("%s", uncertaintyBudgetTable(*budget).c_str());

@@ -148,6 +148,7 @@ int finishAndReport(LivePipeline& p, MessagePrinter& pr, const std::string& json
         std::printf("%-9s %14.6g %14s %12s %12.4g  %s\n", std::string(kStateNames[i]).c_str(), r.finalEst[i] * k, "-",
                     "-", r.finalSigma[i] * k, std::string(stateUnit(i)).c_str());
     }
+    std::printf("%s", imuCalibrationText(r).c_str());  // the whole IMU model's (nothing with the paper's)
     const auto& c = p.session().counters();
     const auto& d = p.session().decoderCounters();
     std::printf(

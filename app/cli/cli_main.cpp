@@ -138,6 +138,7 @@ int cmdRun(const std::vector<std::string>& args) {
                 r.finalTruth[i] * k, e * k, r.finalSigma[i] * k, r.finalSigma[i] > 0 ? e / r.finalSigma[i] : 0.0,
                 std::string(stateUnit(i)).c_str());
   }
+  std::printf("%s", imuCalibrationText(r).c_str());  // the whole IMU model's (nothing with the paper's)
   std::printf("stars used %llu, rejected %llu, velocity updates %llu\n",
               static_cast<unsigned long long>(r.counters.starsUsed),
               static_cast<unsigned long long>(r.counters.starsRejected),
@@ -268,6 +269,7 @@ int main(int argc, char** argv) {
       {"import", cli::cmdImport},
       {"calibrate", cli::cmdCalibrate},
       {"noise", cli::cmdNoise},
+      {"compensate", cli::cmdCompensate},
       {"sky",
        [](const std::vector<std::string>& a) {
          return cli::runSkyCommand(a, std::cout, std::cerr, cli::defaultSkyCatalogPath());

@@ -200,6 +200,21 @@ inline CommandSpec noiseCommand() {
       1};  // the log or recording FILE
 }
 
+/// compensate: a calibration summary's IMU model applied to a device IMU log (docs/formats.md).
+inline CommandSpec compensateCommand() {
+  return {"compensate", "apply a calibration's eps, nabla, Kg, Ka to a device IMU log, same layout",
+          "usage: starcal-cli compensate --imu LOG --calibration summary.json --out LOG2 [--imu-format FMT] "
+          "[--imu-columns MAP] [--imu-axes MAP]",
+          OptionSpecs{textOpt("--imu", "FILE", "IMU log (required)"),
+                      textOpt("--calibration", "FILE",
+                              "calibration summary JSON of model scale_misalignment (run --json, calibrate --json; "
+                              "required)"),
+                      textOpt("--out", "FILE", "the compensated log to write, a new file (required)"),
+                      textOpt("--imu-format", "FMT", "auto | starcal | kf-gins | psins", "auto"),
+                      textOpt("--imu-columns", "MAP", "IMU column layout"),
+                      textOpt("--imu-axes", "MAP", "IMU axis map"), quietOption()}};
+}
+
 inline CommandSpec presetsCommand() {
   return {"presets", "list the built-in scenarios", "usage: starcal-cli presets", {}};
 }
@@ -207,9 +222,10 @@ inline CommandSpec presetsCommand() {
 /// Every command, in the order of the program's usage; starcal-cli runs only the commands
 /// listed here (cli_main.cpp), so none can be missing from its usage (tests walk them too).
 inline std::vector<CommandSpec> allCommands() {
-  return {presetsCommand(),   runCommand(),    monteCarloCommand(), observabilityCommand(), scenarioCommand(),
-          starsCommand(),     designCommand(), liveCommand(),       replayCommand(),        importCommand(),
-          calibrateCommand(), noiseCommand(),  skyCommand()};
+  return {presetsCommand(),    runCommand(),    monteCarloCommand(), observabilityCommand(),
+          scenarioCommand(),   starsCommand(),  designCommand(),     liveCommand(),
+          replayCommand(),     importCommand(), calibrateCommand(),  noiseCommand(),
+          compensateCommand(), skyCommand()};
 }
 
 /// `starcal-cli` (no command) and `starcal-cli --help`: every command with its one line.

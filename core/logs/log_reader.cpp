@@ -658,6 +658,33 @@ std::uint64_t ImuLogStream::maxSamples() const {
   return lines;
 }
 
+const std::string& ImuLogStream::lineText() const { return d_->line; }
+
+std::string ImuLogStream::withValues(const std::string& line, const Vec3& a, const Vec3& b) const {
+  const ImuColumns& c = d_->c;
+  const std::vector<Field> fs = split(line);
+  if (fs.size() != c.n)
+    throw InputError(d_->path + ": expected a sample line of " + std::to_string(c.n) + " fields, got '" + line + "'");
+  const Vec3 va = d_->log.axes.transpose() * a, vb = d_->log.axes.transpose() * b;  // the axis map is a rotation
+  const double v[6] = {va.x(), va.y(), va.z(), vb.x(), vb.y(), vb.z()};
+  std::vector<std::pair<int, std::string>> put;  // field index, new text
+  for (int k = 0; k < 6; ++k) {
+    const int col = c.rates ? c.rate[k] : c.inc[k];
+    const double unit = c.rates ? c.kRate[k] : c.kInc[k];
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v[k] / unit);
+    put.emplace_back(col, std::string(buf, r.ptr));
+  }
+  // From the last field to the first: the positions of the ones before stay valid.
+  std::sort(put.begin(), put.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::string out = line;
+  for (const auto& [col, text] : put) {
+    const Field& f = fs[static_cast<std::size_t>(col)];
+    out.replace(static_cast<std::size_t>(f.col - 1), f.text.size(), text);
+  }
+  return out;
+}
+
 ImuLog readImuLog(const std::string& path, const ImuLogOptions& opt) {
   ImuLogStream st(path, opt, true);
   ImuLog log = st.info();

@@ -108,6 +108,14 @@ class ImuLogStream {
   std::uint64_t fileSize() const;
   /// An upper bound on the samples: the lines of the file (a pass over it of its own).
   std::uint64_t maxSamples() const;
+  /// The text of the line of the sample next() delivered last (without its end of line).
+  const std::string& lineText() const;
+  /// A sample line of this log (lineText()) with its six values (dtheta_x..dv_z, or gyro_x..accel_z
+  /// when info().rates) replaced by a and b, given as next() delivers them (frame m, SI): through the
+  /// axis map back to the log's axes and the columns' units, each written as the shortest text that
+  /// reads back as the same double. The time, status, skipped columns and separators stay as they are
+  /// (`starcal-cli compensate`).
+  std::string withValues(const std::string& line, const Vec3& a, const Vec3& b) const;
 
  private:
   struct Impl;

@@ -227,6 +227,7 @@ RunResult EngineFeeder::result() const {
   r.finalEstExtra = e.xExtra;
   r.finalSigmaExtra = e.sigmaExtra;
   r.finalTruthExtra = truthExtra(e.layout, nullptr);
+  if (e.layout.extras() > 0) r.finalCovariance = engine_->fullCovariance();  // for the correlations
   r.counters = engine_->counters();
   r.emptyStarFrames = emptyStarFrames_;
   r.alignment = alignment_;

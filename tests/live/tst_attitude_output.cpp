@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "device_log_writer.h"
 #include "link/link_decoder.h"
 #include "logs/log_reader.h"
 #include "receiver/live_pipeline.h"
@@ -116,48 +117,6 @@ Outcome runChunks(const Scenario& rx, const std::vector<std::vector<std::uint8_t
   for (const auto& c : chunks) p.apply(RecordKind::Stream, rxNs += 1'000'000, c.data(), c.size());
   p.finish();
   return outcomeOf(p);
-}
-
-/// The device's frames written as the device logs of docs/formats.md: IMU increments (t[ns] on
-/// the device's clock), the tracker's attitude records (c = GCRS or the simple frame) and the
-/// clock pairs of its TIME_SYNC frames.
-ImportOptions writeLogs(const std::vector<std::vector<std::uint8_t>>& chunks, const QTemporaryDir& dir) {
-  ImportOptions io;
-  io.imuFile = dir.filePath("imu.txt").toStdString();
-  io.starFile = dir.filePath("attitude.txt").toStdString();
-  io.syncFile = dir.filePath("sync.txt").toStdString();
-  std::FILE* imu = std::fopen(io.imuFile.c_str(), "w");
-  std::FILE* att = std::fopen(io.starFile.c_str(), "w");
-  std::FILE* syn = std::fopen(io.syncFile.c_str(), "w");
-  std::fprintf(imu, "t[ns] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n");
-  std::fprintf(att,
-               "t[ns] q_w q_x q_y q_z c_xx[rad2] c_xy[rad2] c_xz[rad2] c_yy[rad2] c_yz[rad2] c_zz[rad2] frame stars\n");
-  std::fprintf(syn, "device[ns] tai[s] accuracy[ns] clock\n");
-  link::FrameDecoder d;
-  link::Frame fr;
-  for (const auto& c : chunks) {
-    d.feed(c.data(), c.size());
-    while (d.poll(fr)) {
-      if (const auto* b = std::get_if<link::ImuBatch>(&fr.message)) {
-        for (const auto& x : b->samples)
-          std::fprintf(imu, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(x.tov_ns),
-                       x.dtheta_m.x(), x.dtheta_m.y(), x.dtheta_m.z(), x.dvel_m.x(), x.dvel_m.y(), x.dvel_m.z());
-      } else if (const auto* a = std::get_if<link::StarAttitude>(&fr.message)) {
-        std::fprintf(att, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %s %d\n",
-                     static_cast<long long>(a->exposure_mid_ns), a->q_c_s.w(), a->q_c_s.x(), a->q_c_s.y(), a->q_c_s.z(),
-                     a->cov[0], a->cov[1], a->cov[2], a->cov[3], a->cov[4], a->cov[5],
-                     a->frame == link::attitude_frame::kGcrs ? "gcrs" : "simple-inertial", int(a->stars_used));
-      } else if (const auto* t = std::get_if<link::TimeSync>(&fr.message)) {
-        std::fprintf(syn, "%lld %lld.%09lld 50 both\n", static_cast<long long>(t->device_ns),
-                     static_cast<long long>(t->tai_ns / 1'000'000'000),
-                     static_cast<long long>(t->tai_ns % 1'000'000'000));
-      }
-    }
-  }
-  std::fclose(imu);
-  std::fclose(att);
-  std::fclose(syn);
-  return io;
 }
 
 /// Imports the logs for receiver rx and calibrates them as `starcal-cli calibrate` does.
