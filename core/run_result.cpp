@@ -68,6 +68,7 @@ namespace {
 /// The states of the lab's calibration, in layout positions: Kg (9), Ka (6), eps, nabla, alpha.
 std::vector<int> calibrationStates(const StateLayout& L) {
   std::vector<int> s;
+  s.reserve(24);
   for (int k = 0; k < 9; ++k) s.push_back(L.kg() + k);
   for (int k = 0; k < 6; ++k) s.push_back(L.ka() + k);
   for (int k = kEps; k < kNumStates; ++k) s.push_back(k);
@@ -143,15 +144,16 @@ ImuCalibrationModel imuCalibrationModel(const RunResult& r) {
 
 std::vector<std::string> compensationFormulaLines(const ImuCalibrationModel& m) {
   const double dh = 1.0 / units::kDegPerHour, ug = 1.0 / units::kMicroG;
-  return {
+  const std::string head =
       "in the IMU frame m, w and w_meas in rad/s, f and f_meas in m/s^2 (increments: eps h and nabla h, h the "
-      "sample interval in s):",
-      "w = (I + Kg)^-1 (w_meas - eps)",
-      "f = (I + Ka)^-1 (f_meas - nabla)",
-      "(I + Kg)^-1 = " + matText(m.gyroInverse),
-      "eps = " + vecText(m.eps, 1.0) + " rad/s = " + vecText(m.eps, dh) + " deg/h",
-      "(I + Ka)^-1 = " + matText(m.accelInverse),
-      "nabla = " + vecText(m.nabla, 1.0) + " m/s^2 = " + vecText(m.nabla, ug) + " ug"};
+      "sample interval in s):";
+  return {head,
+          "w = (I + Kg)^-1 (w_meas - eps)",
+          "f = (I + Ka)^-1 (f_meas - nabla)",
+          "(I + Kg)^-1 = " + matText(m.gyroInverse),
+          "eps = " + vecText(m.eps, 1.0) + " rad/s = " + vecText(m.eps, dh) + " deg/h",
+          "(I + Ka)^-1 = " + matText(m.accelInverse),
+          "nabla = " + vecText(m.nabla, 1.0) + " m/s^2 = " + vecText(m.nabla, ug) + " ug"};
 }
 
 json imuCalibrationJson(const RunResult& r) {

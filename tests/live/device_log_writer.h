@@ -2,7 +2,8 @@
 #pragma once
 /// @file device_log_writer.h
 /// Shared by the tests that calibrate a simulated device from its logs (tst_attitude_output,
-/// tst_compensate): the device's link frames written as the device logs of docs/formats.md.
+/// tst_compensate): the device's link frames, and those frames written as the device logs of
+/// docs/formats.md.
 #include <QTemporaryDir>
 
 #include <cstdint>
@@ -12,8 +13,25 @@
 
 #include "link/link_decoder.h"
 #include "logs/log_reader.h"
+#include "simdevice/sim_device.h"
 
 namespace starcal::live {
+
+/// The device's frames, one chunk per call of SimDevice::next.
+inline std::vector<std::vector<std::uint8_t>> deviceChunks(const Scenario& device, std::uint64_t seed,
+                                                           const SimDeviceOptions& o, RunTruth* truth = nullptr) {
+  SimDevice dev(device, seed, o);
+  if (truth) *truth = dev.simulator().truth();
+  std::vector<std::vector<std::uint8_t>> chunks;
+  std::vector<OutFrame> frames;
+  while (dev.next(frames)) {
+    std::vector<std::uint8_t> buf;
+    for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
+    frames.clear();
+    chunks.push_back(std::move(buf));
+  }
+  return chunks;
+}
 
 /// The device's frames written as the device logs of docs/formats.md: IMU increments (t[ns] on
 /// the device's clock), the tracker's attitude records (c = GCRS or the simple frame) or its star

@@ -75,22 +75,6 @@ Outcome run(const Scenario& rx, const Scenario& device, std::uint64_t seed, cons
   return out;
 }
 
-/// The device's frames, one chunk per call of SimDevice::next.
-std::vector<std::vector<std::uint8_t>> deviceChunks(const Scenario& device, std::uint64_t seed,
-                                                    const SimDeviceOptions& o, RunTruth* truth = nullptr) {
-  SimDevice dev(device, seed, o);
-  if (truth) *truth = dev.simulator().truth();
-  std::vector<std::vector<std::uint8_t>> chunks;
-  std::vector<OutFrame> frames;
-  while (dev.next(frames)) {
-    std::vector<std::uint8_t> buf;
-    for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
-    frames.clear();
-    chunks.push_back(std::move(buf));
-  }
-  return chunks;
-}
-
 /// The verdict as `starcal-cli calibrate` and `replay` compute it (link inputs, plan duration).
 Verdict verdictOf(LivePipeline& p, const RunResult& r) {
   VerdictOptions vo;

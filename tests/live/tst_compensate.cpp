@@ -284,16 +284,8 @@ class TstCompensate : public QObject {
     const Scenario rx = receiverScenario();
     SimDeviceOptions o;
     o.sendTruth = false;
-    SimDevice dev(device, 77, o);
-    const RunTruth truth = dev.simulator().truth();
-    std::vector<std::vector<std::uint8_t>> chunks;
-    std::vector<OutFrame> frames;
-    while (dev.next(frames)) {
-      std::vector<std::uint8_t> buf;
-      for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
-      frames.clear();
-      chunks.push_back(std::move(buf));
-    }
+    RunTruth truth;
+    const std::vector<std::vector<std::uint8_t>> chunks = deviceChunks(device, 77, o, &truth);
     QTemporaryDir dir;
     ImportOptions io = writeLogs(chunks, dir);
     const RunResult first = calibrate(rx, io);
