@@ -37,9 +37,7 @@
 namespace starcal::cli {
 
 namespace {
-using live::EngineFeeder;
 using live::LivePipeline;
-using live::LiveSession;
 using nlohmann::json;
 
 std::atomic<int> gSignal{0};  // the signal that asked the session to end, 0 = none

@@ -202,17 +202,18 @@ inline CommandSpec noiseCommand() {
 
 /// compensate: a calibration summary's IMU model applied to a device IMU log (docs/formats.md).
 inline CommandSpec compensateCommand() {
-  return {"compensate", "apply a calibration's eps, nabla, Kg, Ka to a device IMU log, same layout",
-          "usage: starcal-cli compensate --imu LOG --calibration summary.json --out LOG2 [--imu-format FMT] "
-          "[--imu-columns MAP] [--imu-axes MAP]",
-          OptionSpecs{textOpt("--imu", "FILE", "IMU log (required)"),
-                      textOpt("--calibration", "FILE",
-                              "calibration summary JSON of model scale_misalignment (run --json, calibrate --json; "
-                              "required)"),
-                      textOpt("--out", "FILE", "the compensated log to write, a new file (required)"),
-                      textOpt("--imu-format", "FMT", "auto | starcal | kf-gins | psins", "auto"),
-                      textOpt("--imu-columns", "MAP", "IMU column layout"),
-                      textOpt("--imu-axes", "MAP", "IMU axis map"), quietOption()}};
+  return {
+      "compensate", "apply a calibration's eps, nabla, Kg, Ka to a device IMU log, same layout",
+      "usage: starcal-cli compensate --imu LOG --calibration summary.json --out LOG2 [--imu-format FMT] "
+      "[--imu-columns MAP] [--imu-axes MAP]",
+      OptionSpecs{textOpt("--imu", "FILE", "IMU log (required)"),
+                  textOpt("--calibration", "FILE",
+                          "calibration summary JSON of model scale_misalignment (run --json, calibrate --json; "
+                          "required)"),
+                  textOpt("--out", "FILE", "the compensated log to write, a new file (required)"),
+                  textOpt("--imu-format", "FMT", "auto | starcal | kf-gins | psins", "auto"),
+                  textOpt("--imu-columns", "MAP", "IMU column layout"), textOpt("--imu-axes", "MAP", "IMU axis map"),
+                  flagOpt("--quiet", "no summary line (lines, samples, layout) on stderr")}};
 }
 
 inline CommandSpec presetsCommand() {

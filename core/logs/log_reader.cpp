@@ -1444,6 +1444,7 @@ std::vector<Record> packRecords(std::vector<ImportFrame>& outs) {
     std::vector<std::uint8_t>().swap(o.bytes);  // one copy of the frames at a time
     if (++inCur == 16) {
       records.push_back(std::move(cur));
+      cur = Record{};  // moved from: the next frame starts a new one (clang-tidy bugprone-use-after-move)
       inCur = 0;
     }
   }

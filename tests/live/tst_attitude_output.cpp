@@ -31,7 +31,7 @@ namespace {
 
 int mcRuns(int dflt) {
   const char* e = std::getenv("STARCAL_MC_RUNS");
-  return e ? std::max(1, std::atoi(e)) : dflt;
+  return e ? std::max(1, static_cast<int>(std::strtol(e, nullptr, 10))) : dflt;
 }
 
 /// paper-group1 with three stars per frame (an attitude needs at least two).
@@ -218,10 +218,12 @@ class TstAttitudeOutput : public QObject {
     sc.filter.timeOffsetState = true;
     const int n = mcRuns(3);
     SimDeviceOptions o;
-    const double truth = std::getenv("STARCAL_OFFSET_MS") ? std::atof(std::getenv("STARCAL_OFFSET_MS")) * 1e-3 : 0.020;
+    const double truth =
+        std::getenv("STARCAL_OFFSET_MS") ? std::strtod(std::getenv("STARCAL_OFFSET_MS"), nullptr) * 1e-3 : 0.020;
     o.starTimeOffset = truth;
     double nees = 0;
-    const int seed0 = std::getenv("STARCAL_SEED0") ? std::atoi(std::getenv("STARCAL_SEED0")) : 200;
+    const int seed0 =
+        std::getenv("STARCAL_SEED0") ? static_cast<int>(std::strtol(std::getenv("STARCAL_SEED0"), nullptr, 10)) : 200;
     for (int k = 0; k < n; ++k) {
       const Outcome a = run(sc, sc, seed0 + k, o);
       QVERIFY(a.e.hasTimeOffset);
