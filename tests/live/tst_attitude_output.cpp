@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "device_log_writer.h"
 #include "link/link_decoder.h"
 #include "logs/log_reader.h"
 #include "receiver/live_pipeline.h"
@@ -30,7 +31,7 @@ namespace {
 
 int mcRuns(int dflt) {
   const char* e = std::getenv("STARCAL_MC_RUNS");
-  return e ? std::max(1, std::atoi(e)) : dflt;
+  return e ? std::max(1, static_cast<int>(std::strtol(e, nullptr, 10))) : dflt;
 }
 
 /// paper-group1 with three stars per frame (an attitude needs at least two).
@@ -74,22 +75,6 @@ Outcome run(const Scenario& rx, const Scenario& device, std::uint64_t seed, cons
   return out;
 }
 
-/// The device's frames, one chunk per call of SimDevice::next.
-std::vector<std::vector<std::uint8_t>> deviceChunks(const Scenario& device, std::uint64_t seed,
-                                                    const SimDeviceOptions& o, RunTruth* truth = nullptr) {
-  SimDevice dev(device, seed, o);
-  if (truth) *truth = dev.simulator().truth();
-  std::vector<std::vector<std::uint8_t>> chunks;
-  std::vector<OutFrame> frames;
-  while (dev.next(frames)) {
-    std::vector<std::uint8_t> buf;
-    for (const auto& f : frames) buf.insert(buf.end(), f.bytes.begin(), f.bytes.end());
-    frames.clear();
-    chunks.push_back(std::move(buf));
-  }
-  return chunks;
-}
-
 /// The verdict as `starcal-cli calibrate` and `replay` compute it (link inputs, plan duration).
 Verdict verdictOf(LivePipeline& p, const RunResult& r) {
   VerdictOptions vo;
@@ -116,48 +101,6 @@ Outcome runChunks(const Scenario& rx, const std::vector<std::vector<std::uint8_t
   for (const auto& c : chunks) p.apply(RecordKind::Stream, rxNs += 1'000'000, c.data(), c.size());
   p.finish();
   return outcomeOf(p);
-}
-
-/// The device's frames written as the device logs of docs/formats.md: IMU increments (t[ns] on
-/// the device's clock), the tracker's attitude records (c = GCRS or the simple frame) and the
-/// clock pairs of its TIME_SYNC frames.
-ImportOptions writeLogs(const std::vector<std::vector<std::uint8_t>>& chunks, const QTemporaryDir& dir) {
-  ImportOptions io;
-  io.imuFile = dir.filePath("imu.txt").toStdString();
-  io.starFile = dir.filePath("attitude.txt").toStdString();
-  io.syncFile = dir.filePath("sync.txt").toStdString();
-  std::FILE* imu = std::fopen(io.imuFile.c_str(), "w");
-  std::FILE* att = std::fopen(io.starFile.c_str(), "w");
-  std::FILE* syn = std::fopen(io.syncFile.c_str(), "w");
-  std::fprintf(imu, "t[ns] dtheta_x[rad] dtheta_y[rad] dtheta_z[rad] dv_x[m/s] dv_y[m/s] dv_z[m/s]\n");
-  std::fprintf(att,
-               "t[ns] q_w q_x q_y q_z c_xx[rad2] c_xy[rad2] c_xz[rad2] c_yy[rad2] c_yz[rad2] c_zz[rad2] frame stars\n");
-  std::fprintf(syn, "device[ns] tai[s] accuracy[ns] clock\n");
-  link::FrameDecoder d;
-  link::Frame fr;
-  for (const auto& c : chunks) {
-    d.feed(c.data(), c.size());
-    while (d.poll(fr)) {
-      if (const auto* b = std::get_if<link::ImuBatch>(&fr.message)) {
-        for (const auto& x : b->samples)
-          std::fprintf(imu, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(x.tov_ns),
-                       x.dtheta_m.x(), x.dtheta_m.y(), x.dtheta_m.z(), x.dvel_m.x(), x.dvel_m.y(), x.dvel_m.z());
-      } else if (const auto* a = std::get_if<link::StarAttitude>(&fr.message)) {
-        std::fprintf(att, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %s %d\n",
-                     static_cast<long long>(a->exposure_mid_ns), a->q_c_s.w(), a->q_c_s.x(), a->q_c_s.y(), a->q_c_s.z(),
-                     a->cov[0], a->cov[1], a->cov[2], a->cov[3], a->cov[4], a->cov[5],
-                     a->frame == link::attitude_frame::kGcrs ? "gcrs" : "simple-inertial", int(a->stars_used));
-      } else if (const auto* t = std::get_if<link::TimeSync>(&fr.message)) {
-        std::fprintf(syn, "%lld %lld.%09lld 50 both\n", static_cast<long long>(t->device_ns),
-                     static_cast<long long>(t->tai_ns / 1'000'000'000),
-                     static_cast<long long>(t->tai_ns % 1'000'000'000));
-      }
-    }
-  }
-  std::fclose(imu);
-  std::fclose(att);
-  std::fclose(syn);
-  return io;
 }
 
 /// Imports the logs for receiver rx and calibrates them as `starcal-cli calibrate` does.
@@ -275,10 +218,12 @@ class TstAttitudeOutput : public QObject {
     sc.filter.timeOffsetState = true;
     const int n = mcRuns(3);
     SimDeviceOptions o;
-    const double truth = std::getenv("STARCAL_OFFSET_MS") ? std::atof(std::getenv("STARCAL_OFFSET_MS")) * 1e-3 : 0.020;
+    const double truth =
+        std::getenv("STARCAL_OFFSET_MS") ? std::strtod(std::getenv("STARCAL_OFFSET_MS"), nullptr) * 1e-3 : 0.020;
     o.starTimeOffset = truth;
     double nees = 0;
-    const int seed0 = std::getenv("STARCAL_SEED0") ? std::atoi(std::getenv("STARCAL_SEED0")) : 200;
+    const int seed0 =
+        std::getenv("STARCAL_SEED0") ? static_cast<int>(std::strtol(std::getenv("STARCAL_SEED0"), nullptr, 10)) : 200;
     for (int k = 0; k < n; ++k) {
       const Outcome a = run(sc, sc, seed0 + k, o);
       QVERIFY(a.e.hasTimeOffset);
