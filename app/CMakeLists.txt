@@ -57,9 +57,10 @@ add_library(starcal_gui STATIC
   gui/designdialog.cpp gui/designdialog.h
   gui/exports.cpp gui/exports.h
   gui/i18n.cpp gui/i18n.h
+  gui/lessons.cpp gui/lessons.h
   gui/sessioncontroller.cpp gui/sessioncontroller.h
   gui/livepanels.cpp gui/livepanels.h
-  gui/mainwindow.cpp gui/mainwindow.h gui/mainwindow_live.cpp
+  gui/mainwindow.cpp gui/mainwindow.h gui/mainwindow_live.cpp gui/mainwindow_lessons.cpp
   gui/montecarlowindow.cpp gui/montecarlowindow.h
   gui/noisedialog.cpp gui/noisedialog.h
   gui/observabilitycontroller.cpp gui/observabilitycontroller.h

@@ -133,7 +133,8 @@ starcal_add_test(tst_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/ts
 # The workbench (QTEST_MAIN, offscreen).
 if(STARCAL_BUILD_GUI)
   foreach(_t tst_planeditor tst_guirun tst_guiexport tst_i18n tst_skyview tst_guiwhatif tst_designdialog
-             tst_guinextbest tst_noisedialog)
+             tst_guinextbest tst_noisedialog tst_lessons tst_plotlegends
+             tst_presentation)
     starcal_add_test(${_t} DIR gui LIBS starcal_gui starcal_widgets LABELS widget TIMEOUT 300)
   endforeach()
   # The certificate of a live session (issue 22): a simulated device on a TCP loopback.

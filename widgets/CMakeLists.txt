@@ -2,6 +2,7 @@
 # or devices; they take core types (Plan, Scenario, HistoryRow, ...) and show or edit them.
 add_library(starcal_widgets STATIC
   plotstyle.cpp plotstyle.h
+  presentation.cpp presentation.h
   uithrottle.cpp uithrottle.h
   timeplot.cpp timeplot.h
   observabilityplot.cpp observabilityplot.h

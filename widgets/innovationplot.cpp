@@ -70,7 +70,7 @@ InnovationPlot::InnovationPlot(QWidget* parent) : QWidget(parent) {
   plot_->legend->setVisible(true);
   plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
   plot_->legend->setWrap(2);
-  top->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  placeLegendOutside(plot_, plot_->legend, top);
 
   auto* nisLegend = new QCPLegend;
   nisRect_->insetLayout()->addElement(nisLegend, Qt::AlignTop | Qt::AlignRight);
@@ -82,6 +82,7 @@ InnovationPlot::InnovationPlot(QWidget* parent) : QWidget(parent) {
   nisLegend->setWrap(2);
   nisOk_->addToLegend(nisLegend);
   nisBad_->addToLegend(nisLegend);
+  placeLegendOutside(plot_, nisLegend, nisRect_);
 
   bound_ = new QCPItemStraightLine(plot_);
   bound_->setClipAxisRect(nisRect_);

@@ -41,7 +41,7 @@ ObservabilityPlot::ObservabilityPlot(QWidget* parent) : QWidget(parent) {
   plot_->legend->setVisible(true);
   plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
   plot_->legend->setWrap(5);
-  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  placeLegendOutside(plot_, plot_->legend, plot_->axisRect());
   plot_->installEventFilter(this);
   connect(groupBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
     group_ = groupBox_->itemData(i).toInt();
@@ -49,9 +49,10 @@ ObservabilityPlot::ObservabilityPlot(QWidget* parent) : QWidget(parent) {
   });
 }
 
-void ObservabilityPlot::setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans) {
+void ObservabilityPlot::setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans,
+                                  const QStringList& names) {
   report_ = r;
-  markSegments(plot_, spans);
+  markSegments(plot_, spans, names);
   rebuild();
 }
 
@@ -70,10 +71,14 @@ void ObservabilityPlot::rebuild() {
   for (int i = 0; i < n; ++i) t[i] = report_.curve[i].t;
   for (int s = from; s < to; ++s) {
     QCPGraph* g = plot_->addGraph();
-    // All states: one hue per group, three shades per component; one group: the axis colours.
-    static const int hues[5] = {0, 30, 120, 210, 280};
-    const QColor col = group_ < 0 ? QColor::fromHsv(hues[s / 3], 220, 120 + 55 * (s % 3)) : axisColor(s % 3);
-    g->setPen(QPen(col, 1));
+    // All states: one colour per group; one group: the axis colours. The component (x, y, z) is
+    // also the line style (solid, dashed, dotted), so the three states of a group differ by more
+    // than a shade, and in print.
+    static const QColor groupColors[5] = {QColor(200, 30, 30), QColor(230, 130, 0), QColor(20, 140, 40),
+                                          QColor(30, 80, 210), QColor(140, 40, 170)};
+    static const Qt::PenStyle styles[3] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine};
+    const QColor col = group_ < 0 ? groupColors[s / 3] : axisColor(s % 3);
+    g->setPen(QPen(col, 1.5, styles[s % 3]));
     g->setName(stateLabel(s));
     for (int i = 0; i < n; ++i) {
       const double d = report_.curve[i].degree[s];

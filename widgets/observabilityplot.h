@@ -3,6 +3,7 @@
 /// @file observabilityplot.h
 /// Covariance observability degree d_i(t) = sqrt(P0_ii / P_ii(t)) over time (log scale), for one
 /// group of three states or all fifteen, from an ObservabilityReport.
+#include <QStringList>
 #include <QWidget>
 
 #include "observability.h"
@@ -18,7 +19,9 @@ class ObservabilityPlot : public QWidget {
   Q_OBJECT
  public:
   explicit ObservabilityPlot(QWidget* parent = nullptr);
-  void setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans = {});
+  /// names: each segment's name for its marker (segmentNames), or none.
+  void setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans = {},
+                 const QStringList& names = {});
   /// -1 = all states, otherwise the first state of a group (0, 3, ..., 12).
   void setGroup(int first);
   int group() const { return group_; }

@@ -28,9 +28,10 @@ PlanTimeline::PlanTimeline(QWidget* parent) : QWidget(parent) {
     g->setName(names[k]);
   }
   plot_->legend->setVisible(true);
-  plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  // One column to the right of the (short) timeline: the legend never covers the curves.
+  plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst);
   plot_->legend->setWrap(3);
-  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  placeLegendOutside(plot_, plot_->legend, plot_->axisRect(), LegendSide::Right);
   highlight_ = new QCPItemRect(plot_);
   highlight_->setPen(Qt::NoPen);
   highlight_->setBrush(QColor(255, 200, 0, 60));

@@ -9,7 +9,9 @@
 #include <QSvgGenerator>
 
 #include "plan.h"
+#include "presentation.h"
 #include "states.h"
+#include "units.h"
 
 namespace starcal::gui {
 
@@ -64,6 +66,8 @@ class EmptyResizeGuard : public QObject {
 
 void stylePlot(QCustomPlot* plot) {
   new EmptyResizeGuard(plot);
+  // The presentation mode's fonts and pens, taken at every replot (presentation.h).
+  QObject::connect(plot, &QCustomPlot::beforeReplot, plot, [plot] { applyPresentationStyle(plot); });
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot->axisRect()->setRangeDrag(Qt::Horizontal | Qt::Vertical);
   plot->axisRect()->setRangeZoom(Qt::Horizontal);
@@ -185,9 +189,65 @@ void linkTimeAxes(const std::vector<QCustomPlot*>& plots) {
     }
 }
 
-void markSegments(QCustomPlot* plot, const std::vector<SegmentSpan>& spans) {
+void placeLegendOutside(QCustomPlot* plot, QCPLegend* legend, QCPAxisRect* rect, LegendSide side) {
+  if (rect->insetLayout()->take(legend)) rect->insetLayout()->simplify();
+  QCPLayoutGrid* grid = plot->plotLayout();
+  int row = -1, col = -1;
+  for (int r = 0; r < grid->rowCount() && row < 0; ++r)
+    for (int c = 0; c < grid->columnCount(); ++c)
+      if (grid->element(r, c) == rect) {
+        row = r;
+        col = c;
+        break;
+      }
+  if (row < 0) return;  // not a cell of the plot layout: left where it is
+  // The legend and a stretching filler share a cell: the legend keeps its minimum size.
+  auto* holder = new QCPLayoutGrid;
+  holder->setMargins(QMargins(0, 0, 0, 0));
+  if (side == LegendSide::Below) {
+    grid->insertRow(row + 1);
+    grid->addElement(row + 1, col, holder);
+    grid->setRowStretchFactor(row + 1, 0.001);
+    holder->addElement(0, 0, legend);
+    holder->addElement(0, 1, new QCPLayoutElement(plot));
+    holder->setColumnStretchFactor(0, 0.001);
+    holder->setColumnStretchFactor(1, 1);
+  } else {
+    grid->insertColumn(col + 1);
+    grid->addElement(row, col + 1, holder);
+    grid->setColumnStretchFactor(col + 1, 0.001);
+    holder->addElement(0, 0, legend);
+    holder->addElement(1, 0, new QCPLayoutElement(plot));
+    holder->setRowStretchFactor(0, 0.001);
+    holder->setRowStretchFactor(1, 1);
+  }
+  legend->setMargins(QMargins(4, 2, 4, 2));
+}
+
+void markSegments(QCustomPlot* plot, const std::vector<SegmentSpan>& spans, const QStringList& names) {
   for (int i = plot->itemCount() - 1; i >= 0; --i)
-    if (plot->item(i)->objectName() == QLatin1String("segment-boundary")) plot->removeItem(i);
+    if (plot->item(i)->objectName() == QLatin1String("segment-boundary") ||
+        plot->item(i)->objectName() == QLatin1String("segment-name"))
+      plot->removeItem(i);
+  QFont small = plot->xAxis->tickLabelFont();
+  for (std::size_t k = 0; k < spans.size() && k < std::size_t(names.size()); ++k) {
+    if (names[int(k)].isEmpty()) continue;
+    // Down the marker, just right of it, from the top of the axis rect.
+    auto* t = new QCPItemText(plot);
+    t->setObjectName(QStringLiteral("segment-name"));
+    t->setText(names[int(k)]);
+    t->setFont(small);
+    t->setColor(QColor(90, 90, 90));
+    t->setSelectable(false);
+    t->setLayer(plot->layer("grid") ? "grid" : "main");
+    t->setClipToAxisRect(true);
+    t->position->setTypeX(QCPItemPosition::ptPlotCoords);
+    t->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    t->position->setCoords(spans[k].start, 0.0);
+    t->setRotation(90);
+    t->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    t->setPadding(QMargins(4, 0, 0, 2));
+  }
   QPen pen(QColor(120, 120, 120), 0, Qt::DashLine);
   for (std::size_t k = 0; k + 1 < spans.size(); ++k) {
     auto* line = new QCPItemStraightLine(plot);
@@ -198,6 +258,26 @@ void markSegments(QCustomPlot* plot, const std::vector<SegmentSpan>& spans) {
     line->point1->setCoords(spans[k].end, 0);
     line->point2->setCoords(spans[k].end, 1);
   }
+}
+
+QStringList segmentNames(const Plan& plan, const std::vector<SegmentSpan>& spans) {
+  QStringList names;
+  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+    const Segment& s = plan.segments[k];
+    if (s.type == SegmentType::Hold) {
+      names << QString();
+    } else if (!s.label.empty()) {
+      names << QString::fromStdString(s.label);
+    } else if (s.type == SegmentType::PointAt) {
+      names << QStringLiteral("→ %1").arg(QString::fromStdString(s.star));
+    } else {
+      const double deg = k < spans.size() ? spans[k].angle / units::kDeg : 0.0;
+      const QString axis =
+          s.type == SegmentType::Rotate && !s.axisName.empty() ? QString::fromStdString(s.axisName) : QString();
+      names << QStringLiteral("%1 %2%3°").arg(axis).arg(deg >= 0 ? "+" : "").arg(deg, 0, 'f', 0).trimmed();
+    }
+  }
+  return names;
 }
 
 bool exportPlot(QCustomPlot* plot, const QString& path, int width, int height, QString* error) {

@@ -11,15 +11,19 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 #include <vector>
 
 class QCustomPlot;
 class QCPAxis;
+class QCPAxisRect;
+class QCPLegend;
 
 namespace starcal {
 struct SegmentSpan;
-}
+class Plan;
+}  // namespace starcal
 
 namespace starcal::gui {
 
@@ -34,6 +38,12 @@ QString groupTitle(int first);
 QColor axisColor(int k);
 /// Fonts, margins, interactions (drag and wheel zoom on the time axis, double click to fit).
 void stylePlot(QCustomPlot* plot);
+
+/// Where placeLegendOutside puts a legend: in a row below its axis rect, or a column to its right.
+enum class LegendSide { Below, Right };
+/// Moves legend out of rect's inset layout (where it covers data) into the plot layout next to
+/// rect, at its minimum size, aligned to rect's left (Below) or top (Right) edge (issue 28).
+void placeLegendOutside(QCustomPlot* plot, QCPLegend* legend, QCPAxisRect* rect, LegendSide side = LegendSide::Below);
 
 /// Coalesces replot requests: request() many times, one queued replot at most every interval ms.
 class ReplotCoalescer : public QObject {
@@ -57,8 +67,13 @@ class ReplotCoalescer : public QObject {
 void linkTimeAxes(const std::vector<QCustomPlot*>& plots);
 
 /// Draws a dashed vertical line at each segment boundary (removes the previous ones, which it
-/// recognises by their object name).
-void markSegments(QCustomPlot* plot, const std::vector<SegmentSpan>& spans);
+/// recognises by their object name). names (optional, one per span): a non-empty name is written
+/// down the marker where its segment starts.
+void markSegments(QCustomPlot* plot, const std::vector<SegmentSpan>& spans, const QStringList& names = {});
+/// The names markSegments writes for plan's segments: a turn's label, or its axis and angle
+/// ("z +90°"; a rotate_to its angle, "+60°"; "→ HR7001"); holds are left unnamed (the gaps
+/// between the turns).
+QStringList segmentNames(const Plan& plan, const std::vector<SegmentSpan>& spans);
 
 /// Writes the plot to path, format from the suffix: .png, .pdf or .svg. width/height 0 = as shown.
 /// Returns false and sets *error on failure.

@@ -35,7 +35,7 @@ StarFieldView::StarFieldView(QWidget* parent) : QWidget(parent) {
   newest_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(250, 180, 0), QColor(250, 180, 0), 8));
   newest_->setName(tr("current star"));
   plot_->legend->setVisible(true);
-  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+  placeLegendOutside(plot_, plot_->legend, plot_->axisRect());
   setField(10 * units::kDeg, 10 * units::kDeg);
 }
 

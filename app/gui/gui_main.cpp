@@ -19,6 +19,7 @@
 #include "cli/cli_exit.h"  // the exit codes of every StarCal program (README "Exit codes")
 #include "gui_scripted.h"
 #include "i18n.h"
+#include "lessons.h"
 #include "livepanels.h"
 #include "mainwindow.h"
 #include "sessioncontroller.h"
@@ -89,15 +90,24 @@ struct CommandLine {
   QCommandLineOption noiseLogOpt{"noise-log", "Open Run > IMU noise... on the static log FILE and analyse it.", "FILE"};
   QCommandLineOption noiseShot{"noise-screenshot", "With --noise-log: save a PNG of the IMU noise dialog (at --size).",
                                "FILE"};
+  QCommandLineOption lessonOpt{"lesson",
+                               "Open lesson N of the Lessons menu at its first step (or --step K), instead of a "
+                               "preset or file. The lessons:\n" +
+                                   lessonListText().trimmed(),
+                               "N"};
+  QCommandLineOption stepOpt{"step", "With --lesson: open step K (default 1).", "K"};
+  QCommandLineOption presentationOpt{"presentation",
+                                     "Presentation mode (View menu): large text, thick lines, the docks hidden."};
 
   CommandLine() {
     parser.setApplicationDescription(QStringLiteral("StarCal workbench: SINS/star-sensor calibration"));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addOptions({preset,     scenarioOpt, runOpt,      shot,        reportOpt, csvOpt,      quitOpt,   speedOpt,
-                       seedOpt,    langOpt,     planShot,    formShot,    mcShot,    mcRuns,      allTabs,   replayOpt,
-                       listenOpt,  idleOpt,     recordOpt,   midShot,     sizeOpt,   operatorOpt, imuLogOpt, starLogOpt,
-                       syncLogOpt, imuAxesOpt,  starAxesOpt, noiseLogOpt, noiseShot});
+    parser.addOptions({preset,      scenarioOpt, runOpt,     shot,           reportOpt,  csvOpt,      quitOpt,
+                       speedOpt,    seedOpt,     langOpt,    planShot,       formShot,   mcShot,      mcRuns,
+                       allTabs,     replayOpt,   listenOpt,  idleOpt,        recordOpt,  midShot,     sizeOpt,
+                       operatorOpt, imuLogOpt,   starLogOpt, syncLogOpt,     imuAxesOpt, starAxesOpt, noiseLogOpt,
+                       noiseShot,   lessonOpt,   stepOpt,    presentationOpt});
     parser.addPositionalArgument("file", "Scenario or plan JSON file to open.", "[file]");
   }
   bool isSet(const QCommandLineOption& o) const { return parser.isSet(o); }
@@ -146,6 +156,24 @@ std::optional<int> openScenario(MainWindow& w, const CommandLine& cl, bool scrip
   if (!file.isEmpty() && !w.openFile(file, &err)) {
     std::fprintf(stderr, "starcal: %s\n", qPrintable(err));
     if (scripted) return kExitBadInput;
+  }
+  if (cl.isSet(cl.stepOpt) && !cl.isSet(cl.lessonOpt)) {
+    std::fprintf(stderr, "starcal: --step needs --lesson N\n");
+    return kExitUsage;
+  }
+  if (cl.isSet(cl.lessonOpt)) {
+    bool okN = false, okK = true;
+    const int n = cl.value(cl.lessonOpt).toInt(&okN);
+    const int k = cl.isSet(cl.stepOpt) ? cl.value(cl.stepOpt).toInt(&okK) : 1;
+    if (!okN || !okK) {
+      std::fprintf(stderr, "starcal: --lesson N and --step K: expected whole numbers, got \"%s\" and \"%s\"\n",
+                   qPrintable(cl.value(cl.lessonOpt)), qPrintable(cl.value(cl.stepOpt)));
+      return kExitUsage;
+    }
+    if (!w.openLesson(n, k, &err)) {
+      std::fprintf(stderr, "starcal: --lesson: %s\n", qPrintable(err));
+      return kExitUsage;
+    }
   }
   if (cl.isSet(cl.seedOpt)) {
     starcal::Scenario sc = w.scenario();
@@ -254,6 +282,7 @@ int main(int argc, char** argv) {
   }
   if (const std::optional<int> stop = openScenario(w, cl, scripted)) return *stop;
   if (const std::optional<int> stop = chooseSource(w, cl, scripted)) return *stop;
+  if (cl.isSet(cl.presentationOpt)) w.setPresentationMode(true);
   w.show();
   if (!scripted) {
     followLanguageChanges(&w);  // Settings > Language rebuilds the window in that language

@@ -83,7 +83,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(obsPanel_, &ObservabilityPanel::targetsChanged, this, &MainWindow::scenarioEdited);
   connect(obs_, &ObservabilityController::reportReady, this, [this](const ObservabilityPtr& r) {
     obsPanel_->setAlphaTolerance(form_->scenario().alphaTolerance);
-    obsPanel_->setReport(*r, planEditor_->model()->spans());
+    const std::vector<SegmentSpan> spans = planEditor_->model()->spans();
+    obsPanel_->setReport(*r, spans, segmentNames(planEditor_->model()->plan(), spans));
     const std::vector<PlanCheck> checks = sortedChecks(r->checks);
     if (checks.empty())
       planEditor_->setWorstCheck(QString(), QString());
@@ -192,6 +193,7 @@ void MainWindow::buildCentral() {
   auto* cv = new QVBoxLayout(central);
   cv->setContentsMargins(0, 0, 0, 0);
   cv->setSpacing(2);
+  cv->addWidget(buildLessonBar(central));
   banner_ = new ResultBanner(central);
   cv->addWidget(banner_);
   cv->addWidget(tabs_, 1);
@@ -235,6 +237,7 @@ void MainWindow::buildMenus() {
   edit->addAction(planEditor_->redoAction());
   buildRunMenu();
   buildViewMenu();
+  buildLessonsMenu();
   buildSettingsMenu();
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About StarCal"), this, [this] {
@@ -359,6 +362,11 @@ void MainWindow::buildViewMenu() {
   view->addSeparator();
   for (QDockWidget* d : {runDock_, scenarioDock_, planDock_}) view->addAction(d->toggleViewAction());
   for (QDockWidget* d : liveDocks_) view->addAction(d->toggleViewAction());
+  view->addSeparator();
+  presentationAct_ = view->addAction(tr("&Presentation mode"));
+  presentationAct_->setCheckable(true);
+  presentationAct_->setShortcut(QKeySequence(Qt::Key_F11));
+  connect(presentationAct_, &QAction::toggled, this, &MainWindow::setPresentationMode);
 }
 
 /// The language, saved for the next start or applied by rebuilding the window.
@@ -412,7 +420,7 @@ void MainWindow::setRunSpeed(double x) {
 void MainWindow::saveSettings() {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
-  s.setValue("window/state", saveState());
+  s.setValue("window/state", presentation_ ? normalLayout_ : saveState());  // not the docks presentation hid
   s.setValue("run/speed", runPanel_->speed());
 }
 

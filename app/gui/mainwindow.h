@@ -119,6 +119,27 @@ class MainWindow : public QMainWindow {
   QList<QCustomPlot*> allPlots() const;
   /// Suppresses message boxes (scripted mode, tests): errors go to the status bar and stderr.
   void setQuiet(bool q) { quiet_ = q; }
+  // Lessons (mainwindow_lessons.cpp, lessons.h)
+  /// Opens step of lesson (both 1-based): its plan replaces the scenario (without asking about
+  /// unsaved edits: the menu asks first), the prediction runs, the Observability tab shows the
+  /// step's state group and the lesson bar its sentence. False (and *error) for a lesson or step
+  /// that does not exist, or a plan that cannot be built.
+  bool openLesson(int lesson, int step, QString* error = nullptr);
+  /// Hides the lesson bar (the scenario stays).
+  void endLesson();
+  /// The lesson and step open (1-based), 0 when none is.
+  int lessonNumber() const { return lesson_; }
+  int lessonStep() const { return lessonStep_; }
+  /// The lesson bar above the tabs and its sentence.
+  QWidget* lessonBar() const { return lessonBar_; }
+  QLabel* lessonText() const { return lessonText_; }
+  /// View > Presentation mode (F11, starcal --presentation): text of at least 20 pt, plots with
+  /// data lines of 3 px and high contrast (widgets/presentation.h), the Observability plot on one
+  /// state group (alpha when it showed all states), the docks and toolbars hidden; off gives back
+  /// the layout, the fonts and the pens.
+  void setPresentationMode(bool on);
+  bool presentationMode() const { return presentation_; }
+  QAction* presentationAction() const { return presentationAct_; }
 
  public slots:
   void startRun();
@@ -174,6 +195,9 @@ class MainWindow : public QMainWindow {
   void buildRunMenu();
   void buildViewMenu();
   void buildSettingsMenu();
+  void buildLessonsMenu();
+  /// The lesson bar (hidden until a lesson opens), placed above the result banner.
+  QWidget* buildLessonBar(QWidget* parent);
   /// Clears the plots and sets their spans and time range for a run of sc.
   void resetPlots(const Scenario& sc);
   // Live calibration (mainwindow_live.cpp): source selector, link, health and procedure docks.
@@ -244,6 +268,15 @@ class MainWindow : public QMainWindow {
   UiThrottle statusThrottle_{250, this};  ///< the status-bar progress text changes at most 4 times a second
   QString currentFile_;
   bool modified_ = false, quiet_ = false;
+  QWidget* lessonBar_ = nullptr;
+  QLabel *lessonTitle_ = nullptr, *lessonText_ = nullptr;
+  QAction *lessonPrevAct_ = nullptr, *lessonNextAct_ = nullptr, *lessonEndAct_ = nullptr;
+  int lesson_ = 0, lessonStep_ = 0;
+  void updateLessonActions();
+  QAction* presentationAct_ = nullptr;
+  bool presentation_ = false;
+  QByteArray normalLayout_;  ///< the docks and toolbars before presentation mode
+  int normalObsGroup_ = -1;  ///< the Observability plot's group before presentation mode
 };
 
 /// Makes a language change in w's Settings rebuild the window in that language: a new window

@@ -147,6 +147,7 @@ QWidget* MonteCarloWindow::buildHistogram() {
   hist_ = new QCustomPlot(this);
   hist_->setObjectName(QStringLiteral("mc-histogram"));
   stylePlot(hist_);
+  placeLegendOutside(hist_, hist_->legend, hist_->axisRect());
   hist_->setMinimumHeight(220);
   auto* histTop = new QHBoxLayout;
   histTop->addWidget(new QLabel(tr("Histogram of the final error of"), this));

@@ -616,8 +616,9 @@ QString checkDisplayText(const PlanCheck& c) {
   return text;
 }
 
-void ObservabilityPanel::setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans) {
-  plot_->setReport(r, spans);
+void ObservabilityPanel::setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans,
+                                   const QStringList& names) {
+  plot_->setReport(r, spans, names);
   updating_ = true;
   for (int i = 0; i < kNumStates; ++i) {
     const double sig = r.finalSigma[i] * stateScale(i);

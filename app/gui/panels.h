@@ -133,7 +133,8 @@ class ObservabilityPanel : public QWidget {
   /// Items of compareBox().
   enum Compare { CompareNone, CompareSegment, CompareSaved, CompareFile };
   explicit ObservabilityPanel(QWidget* parent = nullptr);
-  void setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans);
+  /// names: each segment's name for the degree plot's markers (segmentNames).
+  void setReport(const ObservabilityReport& r, const std::vector<SegmentSpan>& spans, const QStringList& names = {});
   void setComputing();
   void setFailed(const QString& why);
   ObservabilityPlot* plot() const { return plot_; }

@@ -61,6 +61,73 @@
     </message>
 </context>
 <context>
+    <name>Lessons</name>
+    <message>
+        <source>Which turn makes which state observable</source>
+        <translation>Which turn makes which state observable</translation>
+    </message>
+    <message>
+        <source>Hold only</source>
+        <translation>Hold only</translation>
+    </message>
+    <message>
+        <source>One turn about the boresight</source>
+        <translation>One turn about the boresight</translation>
+    </message>
+    <message>
+        <source>One turn about another axis</source>
+        <translation>One turn about another axis</translation>
+    </message>
+    <message>
+        <source>Two axes</source>
+        <translation>Two axes</translation>
+    </message>
+    <message>
+        <source>From the paper's plan to a designed one</source>
+        <translation>From the paper's plan to a designed one</translation>
+    </message>
+    <message>
+        <source>The paper plan</source>
+        <translation>The paper plan</translation>
+    </message>
+    <message>
+        <source>The paper's plan (Table 1, group 1) turns 90° in heading, then rolls +45° and back, in 1000 s: α ends near 0.7″, 0.2″ and 1.3″, the reference for the next steps.</source>
+        <translation>The paper's plan (Table 1, group 1) turns 90° in heading, then rolls +45° and back, in 1000 s: α ends near 0.7″, 0.2″ and 1.3″, the reference for the next steps.</translation>
+    </message>
+    <message>
+        <source>A narrow field</source>
+        <translation>A narrow field</translation>
+    </message>
+    <message>
+        <source>The designed plan</source>
+        <translation>The designed plan</translation>
+    </message>
+    <message>
+        <source>The plan optimizer (Run &gt; Design plan) asked for 3″ on every α finds a plan of about 100 s that meets it, ten times shorter than the paper's.</source>
+        <translation>The plan optimizer (Run &gt; Design plan) asked for 3″ on every α finds a plan of about 100 s that meets it, ten times shorter than the paper's.</translation>
+    </message>
+    <message>
+        <source>Held still, the star sensor sees only the sum of the installation error α and the attitude error φ: nothing tells αz from the heading error φU, and αz ends near 140″ after 1000 s.</source>
+        <translation>Held still, the star sensor sees only the sum of the installation error α and the attitude error φ: nothing tells αz from the heading error φU, and αz ends near 140″ after 1000 s.</translation>
+    </message>
+    <message>
+        <source>A 90° heading turn about the boresight separates αx and αy from the tilt (below 1″), but a turn about the boresight cannot reveal αz: it stays near 130″.</source>
+        <translation>A 90° heading turn about the boresight separates αx and αy from the tilt (below 1″), but a turn about the boresight cannot reveal αz: it stays near 130″.</translation>
+    </message>
+    <message>
+        <source>A 45° roll (about y, across the boresight) makes αz observable (about 1.3″), but with one axis αx stays near 3″ and the accelerometer bias ∇y near 15 µg.</source>
+        <translation>A 45° roll (about y, across the boresight) makes αz observable (about 1.3″), but with one axis αx stays near 3″ and the accelerometer bias ∇y near 15 µg.</translation>
+    </message>
+    <message>
+        <source>A heading turn followed by a roll makes every α observable to about 1″ or better, and ∇y falls to about 3 µg: two axes are the minimum.</source>
+        <translation>A heading turn followed by a roll makes every α observable to about 1″ or better, and ∇y falls to about 3 µg: two axes are the minimum.</translation>
+    </message>
+    <message>
+        <source>With the same plan and a 1°×1° field the stars sit close to the boresight, so a turn about it moves them little: αz grows from about 1.3″ to about 8.5″.</source>
+        <translation>With the same plan and a 1°×1° field the stars sit close to the boresight, so a turn about it moves them little: αz grows from about 1.3″ to about 8.5″.</translation>
+    </message>
+</context>
+<context>
     <name>PlanCheck</name>
     <message>
         <source>, </source>
@@ -2312,6 +2379,50 @@ state      target    designed  paper plan
     <message>
         <source>Use IMU noise figures</source>
         <translation>Use IMU noise figures</translation>
+    </message>
+    <message>
+        <source>&amp;Presentation mode</source>
+        <translation>&amp;Presentation mode</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Previous step</source>
+        <translation>◀ &amp;Previous step</translation>
+    </message>
+    <message>
+        <source>&amp;Next step ▶</source>
+        <translation>&amp;Next step ▶</translation>
+    </message>
+    <message>
+        <source>&amp;End lesson</source>
+        <translation>&amp;End lesson</translation>
+    </message>
+    <message>
+        <source>&amp;Lessons</source>
+        <translation>&amp;Lessons</translation>
+    </message>
+    <message>
+        <source>&amp;%1. %2</source>
+        <translation>&amp;%1. %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s)</source>
+        <translation><numerusform>%n step</numerusform><numerusform>%n steps</numerusform></translation>
+    </message>
+    <message>
+        <source>No lesson %1: the lessons are 1 to %2</source>
+        <translation>No lesson %1: the lessons are 1 to %2</translation>
+    </message>
+    <message>
+        <source>Lesson %1 has no step %2: its steps are 1 to %3</source>
+        <translation>Lesson %1 has no step %2: its steps are 1 to %3</translation>
+    </message>
+    <message>
+        <source>Lesson %1, step %2: %3</source>
+        <translation>Lesson %1, step %2: %3</translation>
+    </message>
+    <message>
+        <source>Lesson %1: %2 · step %3 of %4: %5</source>
+        <translation>Lesson %1: %2 · step %3 of %4: %5</translation>
     </message>
 </context>
 <context>

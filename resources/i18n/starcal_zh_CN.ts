@@ -61,6 +61,73 @@
     </message>
 </context>
 <context>
+    <name>Lessons</name>
+    <message>
+        <source>Which turn makes which state observable</source>
+        <translation>哪种转动使哪个状态可观</translation>
+    </message>
+    <message>
+        <source>Hold only</source>
+        <translation>仅静止</translation>
+    </message>
+    <message>
+        <source>One turn about the boresight</source>
+        <translation>绕视轴转动一次</translation>
+    </message>
+    <message>
+        <source>One turn about another axis</source>
+        <translation>绕另一轴转动一次</translation>
+    </message>
+    <message>
+        <source>Two axes</source>
+        <translation>两个转轴</translation>
+    </message>
+    <message>
+        <source>From the paper's plan to a designed one</source>
+        <translation>从论文的计划到设计的计划</translation>
+    </message>
+    <message>
+        <source>The paper plan</source>
+        <translation>论文的计划</translation>
+    </message>
+    <message>
+        <source>The paper's plan (Table 1, group 1) turns 90° in heading, then rolls +45° and back, in 1000 s: α ends near 0.7″, 0.2″ and 1.3″, the reference for the next steps.</source>
+        <translation>论文的计划(表 1,第 1 组)在 1000 秒内先航向转动 90°,再横滚 +45° 并转回:α 最终约为 0.7″、0.2″ 和 1.3″,作为后续步骤的参照。</translation>
+    </message>
+    <message>
+        <source>A narrow field</source>
+        <translation>窄视场</translation>
+    </message>
+    <message>
+        <source>The designed plan</source>
+        <translation>设计的计划</translation>
+    </message>
+    <message>
+        <source>The plan optimizer (Run &gt; Design plan) asked for 3″ on every α finds a plan of about 100 s that meets it, ten times shorter than the paper's.</source>
+        <translation>要求每个 α 达到 3″ 时,计划优化器(运行 &gt; 设计计划)找到一个约 100 秒、满足要求的计划,比论文的计划短十倍。</translation>
+    </message>
+    <message>
+        <source>Held still, the star sensor sees only the sum of the installation error α and the attitude error φ: nothing tells αz from the heading error φU, and αz ends near 140″ after 1000 s.</source>
+        <translation>保持静止时,星敏感器只能看到安装误差 α 与姿态误差 φ 之和:没有任何量能把 αz 与航向误差 φU 区分开,1000 秒后 αz 仍约为 140″。</translation>
+    </message>
+    <message>
+        <source>A 90° heading turn about the boresight separates αx and αy from the tilt (below 1″), but a turn about the boresight cannot reveal αz: it stays near 130″.</source>
+        <translation>绕视轴的 90° 航向转动把 αx、αy 与水平姿态误差分开(低于 1″),但绕视轴的转动无法揭示 αz:它仍约为 130″。</translation>
+    </message>
+    <message>
+        <source>A 45° roll (about y, across the boresight) makes αz observable (about 1.3″), but with one axis αx stays near 3″ and the accelerometer bias ∇y near 15 µg.</source>
+        <translation>45° 横滚(绕与视轴垂直的 y 轴)使 αz 可观(约 1.3″),但只有一个转轴时 αx 仍约为 3″,加速度计零偏 ∇y 仍约为 15 µg。</translation>
+    </message>
+    <message>
+        <source>A heading turn followed by a roll makes every α observable to about 1″ or better, and ∇y falls to about 3 µg: two axes are the minimum.</source>
+        <translation>先航向转动再横滚,每个 α 都可观,精度约 1″ 或更好,∇y 降至约 3 µg:两个转轴是最低要求。</translation>
+    </message>
+    <message>
+        <source>With the same plan and a 1°×1° field the stars sit close to the boresight, so a turn about it moves them little: αz grows from about 1.3″ to about 8.5″.</source>
+        <translation>同样的计划、1°×1° 的视场下恒星都靠近视轴,绕视轴的转动几乎不移动它们:αz 从约 1.3″ 增大到约 8.5″。</translation>
+    </message>
+</context>
+<context>
     <name>PlanCheck</name>
     <message>
         <source>, </source>
@@ -2312,6 +2379,50 @@ state      target    designed  paper plan
     <message>
         <source>Use IMU noise figures</source>
         <translation>使用 IMU 噪声参数</translation>
+    </message>
+    <message>
+        <source>&amp;Presentation mode</source>
+        <translation>演示模式(&amp;P)</translation>
+    </message>
+    <message>
+        <source>◀ &amp;Previous step</source>
+        <translation>◀ 上一步(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Next step ▶</source>
+        <translation>下一步(&amp;N) ▶</translation>
+    </message>
+    <message>
+        <source>&amp;End lesson</source>
+        <translation>结束课程(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Lessons</source>
+        <translation>课程(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;%1. %2</source>
+        <translation>&amp;%1. %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s)</source>
+        <translation><numerusform>%n 步</numerusform></translation>
+    </message>
+    <message>
+        <source>No lesson %1: the lessons are 1 to %2</source>
+        <translation>没有第 %1 课:课程编号为 1 到 %2</translation>
+    </message>
+    <message>
+        <source>Lesson %1 has no step %2: its steps are 1 to %3</source>
+        <translation>第 %1 课没有第 %2 步:步骤编号为 1 到 %3</translation>
+    </message>
+    <message>
+        <source>Lesson %1, step %2: %3</source>
+        <translation>第 %1 课第 %2 步:%3</translation>
+    </message>
+    <message>
+        <source>Lesson %1: %2 · step %3 of %4: %5</source>
+        <translation>第 %1 课:%2 · 第 %3 步(共 %4 步):%5</translation>
     </message>
 </context>
 <context>
