@@ -151,7 +151,8 @@ void ScriptedSession::finish() {
   auto* started = new QElapsedTimer;
   started->start();
   QObject::connect(wait, &QTimer::timeout, &w_, [this, wait, started] {
-    if (w_.observability()->busy() && started->elapsed() < 20000) return;
+    // The what-if table follows the analysis (the Observability tab shows both).
+    if ((w_.observability()->busy() || w_.observabilityPanel()->whatIf()->busy()) && started->elapsed() < 20000) return;
     wait->stop();
     delete started;
     afterRun();

@@ -7,9 +7,12 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QFrame>
+#include <QGridLayout>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
+#include <QTableView>
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -21,6 +24,7 @@
 #include "panels.h"
 #include "presentation.h"
 #include "states.h"
+#include "timeplot.h"
 
 namespace starcal::gui {
 
@@ -148,11 +152,45 @@ void MainWindow::setPresentationMode(bool on) {
     // One plot per state group: the degree plot leaves "All states" for alpha.
     normalObsGroup_ = obsPlot->group();
     if (normalObsGroup_ < 0) obsPlot->setGroup(kAlpha);
+    // The Estimation tab: the plot of the Observability plot's group alone, over the whole tab
+    // (five plots and the table at 20 pt leave no room for data).
+    const int shown = obsPlot->group() / 3;
+    for (int g = 0; g < timePlots_.size(); ++g) timePlots_[g]->setVisible(g == shown);
+    final_->hide();
+    // The grid (buildCentral: plot g at row g / 2, column g % 2) gives the shown plot's row and
+    // column all the stretch.
+    if (auto* grid = timePlots_[0]->parentWidget()->findChild<QGridLayout*>()) {
+      for (int r = 0; r < grid->rowCount(); ++r) grid->setRowStretch(r, r == shown / 2 ? 1 : 0);
+      for (int c = 0; c < grid->columnCount(); ++c) grid->setColumnStretch(c, c == shown % 2 ? 1 : 0);
+    }
   } else {
+    for (TimePlot* p : timePlots_) p->show();
+    final_->show();
+    if (auto* grid = timePlots_[0]->parentWidget()->findChild<QGridLayout*>()) {
+      for (int r = 0; r < grid->rowCount(); ++r) grid->setRowStretch(r, 1);
+      for (int c = 0; c < grid->columnCount(); ++c) grid->setColumnStretch(c, 1);
+    }
     setFont(QFont());
     restoreState(normalLayout_);
     if (normalObsGroup_ < 0) obsPlot->setGroup(-1);
   }
+  // Rows as tall as the font, the banner refitted to it.
+  for (QTableView* t : findChildren<QTableView*>()) {
+    QHeaderView* v = t->verticalHeader();
+    if (on) {
+      v->setProperty("normal-row-height", v->defaultSectionSize());
+      v->setDefaultSectionSize(t->fontMetrics().height() + 6);
+    } else if (v->property("normal-row-height").isValid()) {
+      v->setDefaultSectionSize(v->property("normal-row-height").toInt());
+      v->setProperty("normal-row-height", QVariant());
+    }
+  }
+  if (busy())
+    banner_->clear(true);
+  else if (lastRun_)
+    banner_->setOutcome(*lastRun_, outcome_);
+  else
+    banner_->clear();
   for (QCustomPlot* p : allPlots()) p->replot(QCustomPlot::rpQueuedReplot);
   if (mc_) mc_->histogram()->replot(QCustomPlot::rpQueuedReplot);
 }

@@ -1277,6 +1277,7 @@ void ResultBanner::clear(bool running) {
   tolerance_->clear();
   reason_->clear();
   reason_->setVisible(false);
+  minHeight_ = 3 * fontMetrics().lineSpacing() + 14;  // the font may have changed (presentation mode)
   setFixedHeight(minHeight_);
 }
 
@@ -1313,6 +1314,7 @@ void ResultBanner::fitHeight() {
   // The reasons wrap at the banner's width: the banner is as tall as they need under its top row,
   // set once per result and on a resize, never while a run goes.
   if (!reason_->isVisible() && reason_->text().isEmpty()) return;
+  minHeight_ = 3 * fontMetrics().lineSpacing() + 14;  // the font may have changed (presentation mode)
   const int w = std::max(200, width() - 14);
   const int top = std::max(3 * alpha_[0]->fontMetrics().lineSpacing(), status_->sizeHint().height());
   const int h = std::max(minHeight_, top + reason_->heightForWidth(w) + 14);

@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
+#include <QTableWidget>
 #include <QToolBar>
 #include <QtTest>
 
@@ -82,6 +83,15 @@ class TstPresentation : public QObject {
     QVERIFY(QFontInfo(w.tabs()->tabBar()->font()).pointSizeF() >= 18.0);
     QVERIFY(QFontInfo(w.observabilityPanel()->table()->font()).pointSizeF() >= 18.0);
     QCOMPARE(w.observabilityPanel()->plot()->group(), int(kAlpha));  // one group, not all fifteen
+    // The Estimation tab shows one group's plot (alpha's), alone.
+    int timePlotsShown = 0;
+    for (TimePlot* p : w.timePlots()) timePlotsShown += !p->isHidden();
+    QCOMPARE(timePlotsShown, 1);
+    QVERIFY(!w.timePlots().at(4)->isHidden());
+    // Table rows and the banner grow with the font: no clipped text.
+    QTableWidget* table = w.observabilityPanel()->table();
+    QVERIFY(table->rowHeight(0) >= table->fontMetrics().height());
+    QVERIFY(w.resultBanner()->height() >= 3 * w.resultBanner()->fontMetrics().lineSpacing());
     for (int t = 0; t < w.tabs()->count(); ++t) {
       w.tabs()->setCurrentIndex(t);
       QCoreApplication::processEvents();
@@ -108,6 +118,7 @@ class TstPresentation : public QObject {
     for (QDockWidget* d : w.findChildren<QDockWidget*>()) docksBack += d->isVisible();
     QCOMPARE(docksBack, docksShown);
     QVERIFY(QFontInfo(w.font()).pointSizeF() < 18.0);
+    for (TimePlot* p : w.timePlots()) QVERIFY(!p->isHidden());
     double backFont = 0, backPen = 0;
     plotExtremes(w.timePlots().first()->plot(), &backFont, &backPen);
     QCOMPARE(backFont, normalFont);
