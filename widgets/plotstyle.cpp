@@ -201,9 +201,20 @@ void placeLegendOutside(QCustomPlot* plot, QCPLegend* legend, QCPAxisRect* rect,
         break;
       }
   if (row < 0) return;  // not a cell of the plot layout: left where it is
-  // The legend and a stretching filler share a cell: the legend keeps its minimum size.
+  // The legend and a stretching filler share a cell: the legend keeps its minimum size. The cell
+  // shares rect's margins (a margin group) on the sides along rect, so the legend starts where
+  // the axes do.
   auto* holder = new QCPLayoutGrid;
   holder->setMargins(QMargins(0, 0, 0, 0));
+  const QCP::MarginSides along = side == LegendSide::Below ? QCP::msLeft | QCP::msRight : QCP::msTop | QCP::msBottom;
+  const QCP::MarginSide first = side == LegendSide::Below ? QCP::msLeft : QCP::msTop;
+  QCPMarginGroup* group = rect->marginGroup(first);
+  if (!group) {
+    group = new QCPMarginGroup(plot);
+    rect->setMarginGroup(along, group);
+  }
+  holder->setAutoMargins(along);
+  holder->setMarginGroup(along, group);
   if (side == LegendSide::Below) {
     grid->insertRow(row + 1);
     grid->addElement(row + 1, col, holder);
