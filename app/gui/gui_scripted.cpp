@@ -119,7 +119,7 @@ void ScriptedSession::reportSessionStart() {
     QApplication::exit(kExitBadInput);
   });
   QObject::connect(w_.sessionController(), &SessionController::started, &w_,
-                   [this](std::shared_ptr<const Scenario>, const QString& where) {
+                   [this](const std::shared_ptr<const Scenario>&, const QString& where) {
                      if (w_.sessionController()->mode() != SessionController::Mode::Simulation)
                        std::fprintf(stderr, "starcal: %s\n", qPrintable(where));
                    });

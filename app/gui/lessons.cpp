@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "lessons.h"
 
+#include <utility>
+
 #include <QCoreApplication>
 
 #include "design.h"
@@ -41,7 +43,7 @@ Segment turn(char axis, double rateDeg, double seconds, const char* label) {
 /// paper-group1 (the wide 10 deg field) with its plan replaced, from the level attitude (0, 0, 0),
 /// where the boresight is the body z axis (up to the installation error).
 std::function<Scenario()> group1With(std::vector<Segment> segs) {
-  return [segs] {
+  return [segs = std::move(segs)] {
     Scenario sc = Scenario::preset("paper-group1");
     sc.plan.segments = segs;
     sc.plan.initialAttitude = {};
