@@ -145,7 +145,7 @@ class TstLessons : public QObject {
     QMenu* menu = nullptr;
     for (QAction* a : w.menuBar()->actions())
       if (a->text() == QStringLiteral("&Lessons")) menu = a->menu();
-    QVERIFY(menu);
+    if (!menu) QFAIL("no Lessons menu");
     QAction *first = nullptr, *next = nullptr, *prev = nullptr, *end = nullptr;
     for (QAction* a : menu->actions()) {
       if (a->text().startsWith(QStringLiteral("&1. "))) first = a;
@@ -153,7 +153,7 @@ class TstLessons : public QObject {
       if (a->text().contains(QStringLiteral("Previous step"))) prev = a;
       if (a->text().contains(QStringLiteral("End lesson"))) end = a;
     }
-    QVERIFY(first && next && prev && end);
+    if (!first || !next || !prev || !end) QFAIL("the Lessons menu lacks a lesson or a step action");
     QVERIFY(!next->isEnabled() && !prev->isEnabled() && !w.lessonBar()->isVisible());
     first->trigger();  // unmodified: no question
     QCOMPARE(w.lessonNumber(), 1);

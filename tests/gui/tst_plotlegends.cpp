@@ -150,7 +150,7 @@ class TstPlotLegends : public QObject {
     for (int i = 0; i < p->itemCount(); ++i)
       if (p->item(i)->objectName() == QLatin1String("segment-name")) {
         auto* t = qobject_cast<QCPItemText*>(p->item(i));
-        QVERIFY(t);
+        if (!t) QFAIL("a segment name that is not a text item");
         names << t->text();
         at << t->position->coords().x();
       }
