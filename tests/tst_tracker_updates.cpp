@@ -24,6 +24,20 @@ namespace {
 
 Vec3 randomVec(Rng& r, double s) { return Vec3(r.normal(), r.normal(), r.normal()) * s; }
 
+/// The frame an attitude-output tracker sends at t: the simulator's true C_n_s turned by noise of
+/// 1-sigma trueSig (x, y, z = boresight, rad) about s, stating the covariance cov.
+StarFrame attitudeFrame(const Simulator& sim, double t, Rng& rng, const Vec3& trueSig, const Mat3& cov) {
+  StarFrame f;
+  f.t = t;
+  const Mat3 C_s_n = installationDcm(sim.truth().installation).transpose() * sim.trueAttitude().transpose();
+  const Vec3 e(rng.normal() * trueSig.x(), rng.normal() * trueSig.y(), rng.normal() * trueSig.z());
+  AttitudeMeasurement a;
+  a.C_n_s = (rotvecToDcm(e) * C_s_n).transpose();
+  a.cov = cov;
+  f.attitude = a;
+  return f;
+}
+
 /// paper-group1 engine fed with attitude frames: true error sigmas (2", 2", 20") about s
 /// (x, y, z = boresight), the covariance stated as `stated` (arcsec per axis). Returns the
 /// normalised errors of alpha.
@@ -40,17 +54,7 @@ Vec3 attitudeRun(std::uint64_t seed, const Vec3& stated, Vec3* sigmaOut = nullpt
   ImuSample s;
   while (sim.next(s)) {
     eng->addImu(s);
-    if (sim.starFrameDue()) {
-      StarFrame f;
-      f.t = s.t;
-      const Mat3 C_s_n = installationDcm(sim.truth().installation).transpose() * sim.trueAttitude().transpose();
-      const Vec3 e(rng.normal() * trueSig.x(), rng.normal() * trueSig.y(), rng.normal() * trueSig.z());
-      AttitudeMeasurement a;
-      a.C_n_s = (rotvecToDcm(e) * C_s_n).transpose();
-      a.cov = cov;
-      f.attitude = a;
-      eng->addStars(f);
-    }
+    if (sim.starFrameDue()) eng->addStars(attitudeFrame(sim, s.t, rng, trueSig, cov));
     if (sim.velocityDue()) eng->addVelocityReference(sim.velocityReference(), sc.zeroVelocitySigma);
   }
   const Estimate est = eng->estimate();
@@ -174,15 +178,7 @@ class TstTrackerUpdates : public QObject {
     while (sim.next(s)) {
       eng.addImu(s);
       if (sim.starFrameDue()) {
-        StarFrame f;
-        f.t = s.t;
-        const Mat3 C_s_n = installationDcm(sim.truth().installation).transpose() * sim.trueAttitude().transpose();
-        const Vec3 e(rng.normal() * sig, rng.normal() * sig, rng.normal() * 20.0 * units::kArcsec);
-        AttitudeMeasurement a;
-        a.C_n_s = (rotvecToDcm(e) * C_s_n).transpose();
-        a.cov = cov;
-        f.attitude = a;
-        const auto& infos = eng.addStars(f);
+        const auto& infos = eng.addStars(attitudeFrame(sim, s.t, rng, Vec3(sig, sig, 20.0 * units::kArcsec), cov));
         QCOMPARE(int(infos.size()), 1);
         QCOMPARE(infos[0].dof, 3);
       }
@@ -373,17 +369,7 @@ class TstTrackerUpdates : public QObject {
     ImuSample s;
     while (sim.next(s)) {
       eng.addImu(s);
-      if (sim.starFrameDue()) {
-        StarFrame f;
-        f.t = s.t;
-        const Mat3 C_s_n = installationDcm(sim.truth().installation).transpose() * sim.trueAttitude().transpose();
-        const Vec3 e(rng.normal() * sig, rng.normal() * sig, rng.normal() * 20.0 * units::kArcsec);
-        AttitudeMeasurement a;
-        a.C_n_s = (rotvecToDcm(e) * C_s_n).transpose();
-        a.cov = cov;
-        f.attitude = a;
-        eng.addStars(f);
-      }
+      if (sim.starFrameDue()) eng.addStars(attitudeFrame(sim, s.t, rng, Vec3(sig, sig, 20.0 * units::kArcsec), cov));
       if (sim.velocityDue()) eng.addVelocityReference(sim.velocityReference(), sc.zeroVelocitySigma);
     }
     QVERIFY(eng.counters().attitudesUsed > 900);
