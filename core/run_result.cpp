@@ -82,23 +82,23 @@ double finalSigma(const RunResult& r, int i) {
   return i < kNumStates ? r.finalSigma[i] : r.finalSigmaExtra[i - kNumStates];
 }
 
-/// The final total Kg and Ka (SI) of the run: the states' estimates in the matrices.
+/// The final total Kg and Ka (SI) of the run, and their U (k = 2): the states' estimates in the
+/// matrices, through the one mapping between the layout and ImuErrors (forEachImuState).
 void finalKgKa(const RunResult& r, Mat3& Kg, Mat3& Ka, Mat3* KgU = nullptr, Mat3* KaU = nullptr) {
-  const StateLayout& L = r.layout;
-  Kg.setZero();
-  Ka.setZero();
-  for (int k = 0; k < 9; ++k) Kg(k / 3, k % 3) = finalEstimate(r, L.kg() + k);
-  if (KgU) {
-    KgU->setZero();
-    for (int k = 0; k < 9; ++k) (*KgU)(k / 3, k % 3) = 2.0 * finalSigma(r, L.kg() + k);
-  }
-  if (KaU) KaU->setZero();
-  int k = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j <= i; ++j, ++k) {
-      Ka(i, j) = finalEstimate(r, L.ka() + k);
-      if (KaU) (*KaU)(i, j) = 2.0 * finalSigma(r, L.ka() + k);
-    }
+  ImuErrors est, u;
+  forEachImuState(r.layout, est, [&](int i, double& v) { v = finalEstimate(r, i); });
+  forEachImuState(r.layout, u, [&](int i, double& v) { v = 2.0 * finalSigma(r, i); });
+  Kg = est.Kg;
+  Ka = est.Ka;
+  if (KgU) *KgU = u.Kg;
+  if (KaU) *KaU = u.Ka;
+}
+
+/// The correlation of layout states i and k in the final covariance (0 when a variance is 0).
+double finalCorrelation(const RunResult& r, int i, int k) {
+  if (i == k) return 1.0;
+  const double d = std::sqrt(r.finalCovariance(i, i) * r.finalCovariance(k, k));
+  return d > 0 ? r.finalCovariance(i, k) / d : 0.0;
 }
 
 json matJson(const Mat3& m, double k = 1.0) {
@@ -187,10 +187,7 @@ json imuCalibrationJson(const RunResult& r) {
     for (int i : st) names.push_back(std::string(L.name(i)));
     for (int i : st) {
       json row = json::array();
-      for (int k : st) {
-        const double d = std::sqrt(r.finalCovariance(i, i) * r.finalCovariance(k, k));
-        row.push_back(i == k ? 1.0 : d > 0 ? r.finalCovariance(i, k) / d : 0.0);
-      }
+      for (int k : st) row.push_back(finalCorrelation(r, i, k));
       rows.push_back(row);
     }
     corr = {{"states", names}, {"matrix", rows}};
@@ -233,8 +230,7 @@ std::string imuCalibrationText(const RunResult& r) {
     for (std::size_t a = 0; a < st.size(); ++a)
       for (std::size_t b = a + 1; b < st.size(); ++b) {
         const int i = st[a], k = st[b];
-        const double d = std::sqrt(r.finalCovariance(i, i) * r.finalCovariance(k, k));
-        const double c = d > 0 ? r.finalCovariance(i, k) / d : 0.0;
+        const double c = finalCorrelation(r, i, k);
         if (std::abs(c) >= 0.5)
           strong += " " + std::string(L.name(i)) + "/" + std::string(L.name(k)) + " " + fmt("%.2f", c);
       }
